@@ -1,0 +1,14 @@
+# The CLI: one small file per subcommand, wiring only.
+file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cc")
+add_executable(mannequin ${sources})
+target_compile_options(mannequin PRIVATE ${MANNEQUIN_WARNINGS})
+target_compile_definitions(mannequin PRIVATE
+  MANNEQUIN_VERSION="${PROJECT_VERSION}"
+  MANNEQUIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+foreach(lib body kinematics calib retarget io io_legacy io_mesh io_mocap io_model io_config io_landmarks io_report io_render)
+  if(TARGET ${lib})
+    target_link_libraries(mannequin PRIVATE mannequin::${lib})
+  endif()
+endforeach()
+target_link_libraries(mannequin PRIVATE CLI11::CLI11)
+install(TARGETS mannequin RUNTIME DESTINATION bin)

@@ -1,0 +1,43 @@
+// mannequin centroids FILE... [--json]: boundary loops and their centroids per file.
+#include <iostream>
+
+#include "app/commands.h"
+#include "body/edge_loops.h"
+#include "io/mesh/load_mesh.h"
+#include "io/report/centroids_report.h"
+
+namespace mannequin::app {
+
+void AddCentroidsCommand(CLI::App& root, int& exit_code) {
+  struct Options {
+    std::vector<std::string> files;
+    bool json = false;
+    std::string group;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* cmd = root.add_subcommand(
+      "centroids",
+      "Edge loops of segment files or meshes (.seg, .obj, .ply): length, centroid, "
+      "plane, widths, and mesh diagnostics");
+  cmd->add_option("files", options->files, "Body segment files or meshes")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_flag("--json", options->json, "Print JSON (SPEC 7) instead of a table");
+  cmd->add_option("--group", options->group, "OBJ: read only this g/o group (e.g. body)")
+      ->capture_default_str();
+  cmd->callback([options, &exit_code] {
+    std::vector<Mesh> meshes;
+    meshes.reserve(options->files.size());
+    std::vector<CentroidsEntry> entries;
+    for (const auto& path : options->files) {
+      meshes.push_back(LoadMeshFile(path, MeshLoadOptions{options->group}));
+    }
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+      entries.push_back({options->files[i], &meshes[i], FindEdgeLoops(meshes[i])});
+    }
+    std::cout << (options->json ? CentroidsJson(entries) : CentroidsTable(entries));
+    exit_code = 0;
+  });
+}
+
+}  // namespace mannequin::app

@@ -1,0 +1,24 @@
+// Every subcommand registers itself on the root app through one Add*Command function.
+// A command's callback sets `exit_code` (0 ok, 1 quality gate failed); bad input throws
+// mannequin::Error, which main() maps to exit 2.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace mannequin::app {
+
+void AddCentroidsCommand(CLI::App& root, int& exit_code);
+void AddSynthCommand(CLI::App& root, int& exit_code);
+void AddFkCommand(CLI::App& root, int& exit_code);
+void AddCalibrateCommand(CLI::App& root, int& exit_code);
+void AddAlignCommand(CLI::App& root, int& exit_code);
+void AddControlPointsCommand(CLI::App& root, int& exit_code);
+void AddAnimateCommand(CLI::App& root, int& exit_code);
+void AddPatchesCommand(CLI::App& root, int& exit_code);
+void AddRenderCommand(CLI::App& root, int& exit_code);
+void AddSegmentCommand(CLI::App& root, int& exit_code);
+void AddInspectCommand(CLI::App& root, int& exit_code);
+void AddDemoCommand(CLI::App& root, int& exit_code);
+void AddBatchCommand(CLI::App& root, int& exit_code);
+
+}  // namespace mannequin::app

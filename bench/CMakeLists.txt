@@ -1,0 +1,13 @@
+# One benchmark binary for the whole project; each file adds its benchmarks with baselines.
+file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cc")
+if(sources)
+  add_executable(mannequin_bench ${sources})
+  target_compile_options(mannequin_bench PRIVATE ${MANNEQUIN_WARNINGS})
+  target_compile_definitions(mannequin_bench PRIVATE MANNEQUIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  foreach(lib body kinematics calib retarget io io_legacy io_mesh io_mocap io_model io_config io_landmarks io_report io_render)
+    if(TARGET ${lib})
+      target_link_libraries(mannequin_bench PRIVATE mannequin::${lib})
+    endif()
+  endforeach()
+  target_link_libraries(mannequin_bench PRIVATE benchmark::benchmark benchmark::benchmark_main)
+endif()

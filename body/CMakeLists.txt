@@ -1,0 +1,1 @@
+mannequin_library(body DEPS mannequin::core Eigen3::Eigen)

@@ -1,0 +1,287 @@
+#include "body/edge_loops.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cassert>
+#include <cstdint>
+#include <numeric>
+
+namespace mannequin {
+namespace {
+
+// Sides are bucketed by their smaller node (a counting sort), so finding all uses of a side
+// costs O(bucket) and the whole pass is linear in the number of polygon sides.
+struct SideTable {
+  struct Use {
+    int other;    // the larger node of the side
+    int polygon;  // polygon index using it
+  };
+  std::vector<int> bucket_start;  // size nodes + 1
+  std::vector<Use> uses;          // grouped by smaller node, then sorted by `other`
+
+  SideTable(const Mesh& mesh) {
+    const int n = static_cast<int>(mesh.nodes.size());
+    bucket_start.assign(n + 1, 0);
+    for (const Polygon& p : mesh.polygons) {
+      for (int k = 0; k < p.size; ++k) {
+        const int a = p.nodes[k], b = p.nodes[(k + 1) % p.size];
+        ++bucket_start[std::min(a, b) + 1];
+      }
+    }
+    std::partial_sum(bucket_start.begin(), bucket_start.end(), bucket_start.begin());
+    uses.resize(bucket_start.back());
+    std::vector<int> fill(bucket_start.begin(), bucket_start.end() - 1);
+    for (int pi = 0; pi < static_cast<int>(mesh.polygons.size()); ++pi) {
+      const Polygon& p = mesh.polygons[pi];
+      for (int k = 0; k < p.size; ++k) {
+        const int a = p.nodes[k], b = p.nodes[(k + 1) % p.size];
+        uses[fill[std::min(a, b)]++] = Use{std::max(a, b), pi};
+      }
+    }
+    for (int v = 0; v < n; ++v) {
+      std::sort(uses.begin() + bucket_start[v], uses.begin() + bucket_start[v + 1],
+                [](const Use& x, const Use& y) {
+                  return x.other != y.other ? x.other < y.other : x.polygon < y.polygon;
+                });
+    }
+  }
+
+  // Range [first, last) of uses of side {a, b}.
+  std::pair<int, int> Find(int a, int b) const {
+    const int lo = std::min(a, b), hi = std::max(a, b);
+    int first = bucket_start[lo];
+    const int end = bucket_start[lo + 1];
+    while (first < end && uses[first].other < hi) ++first;
+    int last = first;
+    while (last < end && uses[last].other == hi) ++last;
+    return {first, last};
+  }
+};
+
+// The node of polygon p next to `v` on the side other than the one shared with `u`.
+int OtherNeighbour(const Polygon& p, int v, int u) {
+  for (int k = 0; k < p.size; ++k) {
+    if (p.nodes[k] != v) continue;
+    const int prev = p.nodes[(k + p.size - 1) % p.size];
+    const int next = p.nodes[(k + 1) % p.size];
+    if (prev == u) return next;
+    if (next == u) return prev;
+  }
+  return -1;
+}
+
+double PolygonAreaTwice(const Mesh& mesh, const Polygon& p) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d& o = mesh.nodes[p.nodes[0]];
+  for (int k = 1; k + 1 < p.size; ++k) {
+    sum += (mesh.nodes[p.nodes[k]] - o).cross(mesh.nodes[p.nodes[k + 1]] - o);
+  }
+  return sum.norm();
+}
+
+}  // namespace
+
+void MeasureLoop(const Mesh& mesh, EdgeLoop& loop) {
+  const int n = static_cast<int>(loop.nodes.size());
+  loop.length = 0.0;
+  loop.centroid.setZero();
+  if (n < 2) return;
+  std::vector<double> arc(n + 1, 0.0);  // arc length at each node from node 0
+  Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d& a = mesh.nodes[loop.nodes[i]];
+    const Eigen::Vector3d& b = mesh.nodes[loop.nodes[(i + 1) % n]];
+    const double l = (b - a).norm();
+    weighted += l * 0.5 * (a + b);
+    arc[i + 1] = arc[i] + l;
+  }
+  loop.length = arc[n];
+  if (loop.length <= 0.0) {
+    for (int v : loop.nodes) loop.centroid += mesh.nodes[v];
+    loop.centroid /= n;
+    return;
+  }
+  loop.centroid = weighted / loop.length;
+
+  // Best-fit plane: smallest principal axis of the nodes' scatter about the centroid, each
+  // node weighted by half its two sides so that uneven sampling does not tilt the plane.
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d area_vector = Eigen::Vector3d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const double w =
+        0.5 * ((arc[i + 1] - arc[i]) + (i == 0 ? arc[n] - arc[n - 1] : arc[i] - arc[i - 1]));
+    const Eigen::Vector3d d = mesh.nodes[loop.nodes[i]] - loop.centroid;
+    scatter += w * d * d.transpose();
+    area_vector += d.cross(mesh.nodes[loop.nodes[(i + 1) % n]] - loop.centroid);
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+  Eigen::Vector3d normal = eigen.eigenvectors().col(0);
+  if (normal.dot(area_vector) < 0.0) normal = -normal;
+  loop.plane_normal = normal;
+  double sq = 0.0;
+  for (int v : loop.nodes) {
+    const double dist = (mesh.nodes[v] - loop.centroid).dot(normal);
+    sq += dist * dist;
+  }
+  loop.planarity_rms = std::sqrt(sq / n);
+
+  // Opposite node of i: the node whose arc position is nearest arc[i] + L/2 (two pointers).
+  double sum = 0.0;
+  loop.widths.min = std::numeric_limits<double>::infinity();
+  loop.widths.max = 0.0;
+  int j = 0;
+  for (int i = 0; i < n; ++i) {
+    const double target = arc[i] + 0.5 * loop.length;
+    auto arc_at = [&](int k) { return k < n ? arc[k] : arc[k - n] + loop.length; };
+    if (j < i) j = i;
+    while (j + 1 < i + n && std::abs(arc_at(j + 1) - target) <= std::abs(arc_at(j) - target)) ++j;
+    const double width = (mesh.nodes[loop.nodes[j % n]] - mesh.nodes[loop.nodes[i]]).norm();
+    sum += width;
+    loop.widths.min = std::min(loop.widths.min, width);
+    loop.widths.max = std::max(loop.widths.max, width);
+  }
+  loop.widths.mean = sum / n;
+}
+
+EdgeLoopResult FindEdgeLoops(const Mesh& mesh) {
+  EdgeLoopResult result;
+  MeshDiagnostics& diag = result.diagnostics;
+  const int node_count = static_cast<int>(mesh.nodes.size());
+  const SideTable table(mesh);
+
+  std::vector<char> referenced(node_count, 0);
+  for (int pi = 0; pi < static_cast<int>(mesh.polygons.size()); ++pi) {
+    const Polygon& p = mesh.polygons[pi];
+    for (int k = 0; k < p.size; ++k) referenced[p.nodes[k]] = 1;
+    // Degenerate: twice the area below a tiny fraction of the squared longest side.
+    double longest = 0.0;
+    for (int k = 0; k < p.size; ++k) {
+      longest = std::max(
+          longest, (mesh.nodes[p.nodes[(k + 1) % p.size]] - mesh.nodes[p.nodes[k]]).squaredNorm());
+    }
+    if (PolygonAreaTwice(mesh, p) <= 1e-12 * longest || longest == 0.0) {
+      diag.degenerate_polygons.push_back(pi);
+    }
+  }
+  for (int v = 0; v < node_count; ++v) {
+    if (!referenced[v]) diag.unreferenced_nodes.push_back(v);
+  }
+
+  // Unique sides: boundary (one use) and non-manifold (more than two uses).
+  struct BoundarySide {
+    int a, b, polygon;
+  };
+  std::vector<BoundarySide> boundary;
+  for (int v = 0; v < node_count; ++v) {
+    const int end = table.bucket_start[v + 1];
+    for (int i = table.bucket_start[v]; i < end;) {
+      int j = i;
+      while (j < end && table.uses[j].other == table.uses[i].other) ++j;
+      if (j - i == 1) boundary.push_back({v, table.uses[i].other, table.uses[i].polygon});
+      if (j - i > 2) diag.non_manifold_sides.emplace_back(v, table.uses[i].other);
+      i = j;
+    }
+  }
+  // Walk in polygon order so the loop runs in the polygon's winding direction.
+  std::sort(boundary.begin(), boundary.end(), [](const BoundarySide& x, const BoundarySide& y) {
+    return x.polygon != y.polygon ? x.polygon < y.polygon : std::tie(x.a, x.b) < std::tie(y.a, y.b);
+  });
+
+  // Boundary adjacency per node (CSR): side ids touching each node.
+  const int side_count = static_cast<int>(boundary.size());
+  std::vector<int> adj_start(node_count + 1, 0);
+  for (const auto& s : boundary) {
+    ++adj_start[s.a + 1];
+    ++adj_start[s.b + 1];
+  }
+  std::partial_sum(adj_start.begin(), adj_start.end(), adj_start.begin());
+  std::vector<int> adj(adj_start.back());
+  {
+    std::vector<int> fill(adj_start.begin(), adj_start.end() - 1);
+    for (int s = 0; s < side_count; ++s) {
+      adj[fill[boundary[s].a]++] = s;
+      adj[fill[boundary[s].b]++] = s;
+    }
+  }
+  auto degree = [&](int v) { return adj_start[v + 1] - adj_start[v]; };
+  std::vector<char> used(side_count, 0);
+  auto other_end = [&](int s, int v) { return boundary[s].a == v ? boundary[s].b : boundary[s].a; };
+
+  // The boundary side to leave `v` by after arriving along side `in_side`: at an ordinary
+  // node the only other one; at a pinch node the one found by walking around `v` from the
+  // incoming side's polygon through its neighbours across interior sides.
+  auto next_side = [&](int in_side, int v) -> int {
+    if (degree(v) == 2) {
+      for (int k = adj_start[v]; k < adj_start[v + 1]; ++k) {
+        if (adj[k] != in_side && !used[adj[k]]) return adj[k];
+      }
+      return -1;
+    }
+    int polygon = boundary[in_side].polygon;
+    int from = other_end(in_side, v);
+    for (std::size_t guard = 0; guard <= mesh.polygons.size(); ++guard) {
+      const int w = OtherNeighbour(mesh.polygons[polygon], v, from);
+      if (w < 0) break;
+      const auto [first, last] = table.Find(v, w);
+      if (last - first == 1) {
+        for (int k = adj_start[v]; k < adj_start[v + 1]; ++k) {
+          const int s = adj[k];
+          if (!used[s] && s != in_side && other_end(s, v) == w) return s;
+        }
+        break;
+      }
+      if (last - first != 2) break;  // non-manifold: fall back below
+      polygon = table.uses[first].polygon == polygon ? table.uses[first + 1].polygon
+                                                     : table.uses[first].polygon;
+      from = w;
+    }
+    for (int k = adj_start[v]; k < adj_start[v + 1]; ++k) {
+      if (!used[adj[k]]) return adj[k];
+    }
+    return -1;
+  };
+
+  auto walk = [&](int start_side, int start_node) {
+    std::vector<int> nodes{start_node};
+    int side = start_side;
+    int v = start_node;
+    while (true) {
+      used[side] = 1;
+      v = other_end(side, v);
+      if (v == start_node) return std::make_pair(nodes, true);
+      nodes.push_back(v);
+      side = next_side(side, v);
+      if (side < 0) return std::make_pair(nodes, false);
+    }
+  };
+
+  // Open chains first, from their ends, so each is reported whole.
+  for (int v = 0; v < node_count; ++v) {
+    if (degree(v) % 2 == 0) continue;
+    for (int k = adj_start[v]; k < adj_start[v + 1]; ++k) {
+      if (used[adj[k]]) continue;
+      auto [nodes, closed] = walk(adj[k], v);
+      if (closed) {
+        result.loops.emplace_back().nodes = std::move(nodes);
+      } else {
+        diag.open_chains.push_back(std::move(nodes));
+      }
+    }
+  }
+  for (int s = 0; s < side_count; ++s) {
+    if (used[s]) continue;
+    auto [nodes, closed] = walk(s, boundary[s].a);
+    if (closed) {
+      result.loops.emplace_back().nodes = std::move(nodes);
+    } else {
+      diag.open_chains.push_back(std::move(nodes));
+    }
+  }
+  for (int v = 0; v < node_count; ++v) {
+    if (degree(v) > 2) diag.pinch_nodes.push_back(v);
+  }
+  for (EdgeLoop& loop : result.loops) MeasureLoop(mesh, loop);
+  return result;
+}
+
+}  // namespace mannequin

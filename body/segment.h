@@ -1,0 +1,26 @@
+// A body segment as the legacy segment file (SPEC 4.1) holds it: the mesh in the file's own
+// coordinates, the file's transform (global = R * x + t, applied only when asked), and the
+// three control-point numbers that drive it.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+
+#include "body/mesh.h"
+
+namespace mannequin {
+
+struct BodySegment {
+  std::string title;                    // free text of the title line
+  Mesh mesh;                            // raw file coordinates
+  std::array<int, 3> control_points{};  // 1-based control point numbers (first, second, offset)
+  Eigen::Matrix3d world_from_file_rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d world_from_file_translation = Eigen::Vector3d::Zero();
+  std::array<int, 5> misc{};  // the misc line; misc[2] is the element count
+
+  // Node positions in the global frame: R * x + t.
+  Mesh WorldMesh() const;
+};
+
+}  // namespace mannequin

@@ -1,0 +1,1 @@
+mannequin_library(calib DEPS mannequin::body mannequin::kinematics Ceres::ceres)

@@ -1,0 +1,37 @@
+# One library target per source folder. Sources are every .cc directly in the folder;
+# CONFIGURE_DEPENDS keeps the build correct when files are added.
+function(mannequin_library name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cc")
+  if(sources)
+    add_library(${name} ${sources})
+    target_include_directories(${name} PUBLIC
+      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+      $<INSTALL_INTERFACE:include/mannequin>)
+    target_link_libraries(${name} PUBLIC ${ARG_DEPS})
+    target_compile_options(${name} PRIVATE ${MANNEQUIN_WARNINGS})
+  else()
+    # Header-only (templates), e.g. kinematics.
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE
+      $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+      $<INSTALL_INTERFACE:include/mannequin>)
+    target_link_libraries(${name} INTERFACE ${ARG_DEPS})
+  endif()
+  add_library(mannequin::${name} ALIAS ${name})
+endfunction()
+
+# One GoogleTest executable per test folder, registered with CTest test by test.
+function(mannequin_test name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cc")
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} test_support GTest::gmock GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${MANNEQUIN_WARNINGS})
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+    "MANNEQUIN_BIN=$<TARGET_FILE:mannequin>")
+endfunction()

@@ -1,0 +1,17 @@
+# libFuzzer targets (clang only): fuzz/<name>_fuzzer.cc becomes fuzz_<name>, run by
+# scripts/fuzz.sh from the seed corpus fuzz/corpus/<name>/.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "MANNEQUIN_BUILD_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++)")
+endif()
+file(GLOB fuzzers CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_fuzzer.cc")
+foreach(source ${fuzzers})
+  get_filename_component(stem ${source} NAME_WE)
+  string(REGEX REPLACE "_fuzzer$" "" name ${stem})
+  add_executable(fuzz_${name} ${source})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  foreach(lib io io_legacy io_mesh io_mocap io_model io_config io_landmarks)
+    if(TARGET ${lib})
+      target_link_libraries(fuzz_${name} PRIVATE mannequin::${lib})
+    endif()
+  endforeach()
+endforeach()

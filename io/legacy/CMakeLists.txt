@@ -1,0 +1,1 @@
+mannequin_library(io_legacy DEPS mannequin::io mannequin::body)

@@ -1,0 +1,167 @@
+#include "io/legacy/segment_file.h"
+
+#include <unordered_map>
+
+#include "io/atomic_file.h"
+#include "io/legacy/number_format.h"
+#include "io/text_reader.h"
+
+namespace mannequin {
+namespace {
+
+// Guards against absurd counts in corrupt files before anything is allocated for them.
+constexpr long long kMaxCount = 50'000'000;
+
+}  // namespace
+
+BodySegment ParseSegmentFile(const std::string& name, std::string text) {
+  TextReader in = TextReader::FromString(name, std::move(text));
+  BodySegment seg;
+  if (!in.NextLine()) in.Fail("title", "empty file, expected a segment file title line");
+  seg.title = std::string(in.line());
+
+  in.RequireLine("node count and 3 control-point numbers");
+  auto tokens = in.RequireTokens(4, "node count and 3 control-point numbers");
+  const long long node_count = in.ParseInt(tokens[0], "node count");
+  if (node_count <= 0) in.Fail("node count", "expected a positive node count (empty mesh)");
+  if (node_count > kMaxCount) in.Fail("node count", "node count is implausibly large");
+  for (int k = 0; k < 3; ++k) {
+    const long long cp = in.ParseInt(tokens[k + 1], "control point " + std::to_string(k + 1));
+    if (cp < 1 || cp > 1'000'000) {
+      in.Fail("control point " + std::to_string(k + 1), "expected a control-point number >= 1");
+    }
+    seg.control_points[k] = static_cast<int>(cp);
+  }
+
+  for (int r = 0; r < 3; ++r) {
+    const std::string field = "rotation row " + std::to_string(r + 1);
+    in.RequireLine(field);
+    tokens = in.RequireTokens(3, field);
+    for (int c = 0; c < 3; ++c)
+      seg.world_from_file_rotation(r, c) = in.ParseDouble(tokens[c], field);
+  }
+  in.RequireLine("translation");
+  tokens = in.RequireTokens(3, "translation");
+  for (int c = 0; c < 3; ++c)
+    seg.world_from_file_translation[c] = in.ParseDouble(tokens[c], "translation");
+
+  Mesh& mesh = seg.mesh;
+  mesh.nodes.reserve(node_count);
+  mesh.node_numbers.reserve(node_count);
+  std::unordered_map<long long, int> index_of_number;
+  index_of_number.reserve(node_count);
+  for (long long i = 0; i < node_count; ++i) {
+    const std::string field =
+        "node line " + std::to_string(i + 1) + " of " + std::to_string(node_count);
+    in.RequireLine(field);
+    tokens = in.RequireTokens(4, field + " (number x y z)");
+    const long long number = in.ParseInt(tokens[0], "node number");
+    if (number < 1 || number > kMaxCount) in.Fail("node number", "expected a node number >= 1");
+    const std::string node = "node " + std::to_string(number);
+    Eigen::Vector3d p(in.ParseDouble(tokens[1], node + " x"),
+                      in.ParseDouble(tokens[2], node + " y"),
+                      in.ParseDouble(tokens[3], node + " z"));
+    if (!index_of_number.emplace(number, static_cast<int>(i)).second) {
+      in.Fail(node, "duplicate node number");
+    }
+    mesh.nodes.push_back(p);
+    mesh.node_numbers.push_back(static_cast<int>(number));
+  }
+
+  in.RequireLine("misc line (5 integers, the 3rd the element count)");
+  tokens = in.RequireTokens(5, "misc line (5 integers, the 3rd the element count)");
+  for (int k = 0; k < 5; ++k)
+    seg.misc[k] = static_cast<int>(in.ParseInt(tokens[k], "misc value " + std::to_string(k + 1)));
+  const long long element_count = seg.misc[2];
+  if (element_count <= 0)
+    in.Fail("element count", "expected a positive element count (empty mesh)");
+  if (element_count > kMaxCount) in.Fail("element count", "element count is implausibly large");
+
+  mesh.polygons.reserve(element_count);
+  for (long long e = 0; e < element_count; ++e) {
+    const std::string field =
+        "element line " + std::to_string(e + 1) + " of " + std::to_string(element_count);
+    in.RequireLine(field);
+    tokens = in.RequireTokens(6, field + " (number material n1 n2 n3 n4)");
+    Polygon p;
+    p.number = static_cast<int>(in.ParseInt(tokens[0], "element number"));
+    const std::string element = "element " + std::to_string(p.number);
+    p.material = static_cast<int>(in.ParseInt(tokens[1], element + " material"));
+    long long numbers[4];
+    for (int k = 0; k < 4; ++k) {
+      const std::string nfield = element + " node " + std::to_string(k + 1);
+      numbers[k] = in.ParseInt(tokens[k + 2], nfield);
+      const auto it = index_of_number.find(numbers[k]);
+      if (it == index_of_number.end()) {
+        in.Fail(nfield, "refers to node " + std::to_string(numbers[k]) +
+                            ", which the file does not define");
+      }
+      p.nodes[k] = it->second;
+    }
+    // A triangle repeats its third node as the fourth; any other repeat is degenerate.
+    p.size = numbers[2] == numbers[3] ? 3 : 4;
+    for (int a = 0; a < p.size; ++a) {
+      for (int b = a + 1; b < p.size; ++b) {
+        if (numbers[a] == numbers[b]) {
+          in.Fail(element, "repeats node " + std::to_string(numbers[a]) +
+                               " (only n3 == n4 is allowed, marking a triangle)");
+        }
+      }
+    }
+    mesh.polygons.push_back(p);
+  }
+  if (in.NextNonBlankLine()) {
+    in.Fail("end of file", "unexpected content after the " + std::to_string(element_count) +
+                               " elements the misc line announced");
+  }
+  return seg;
+}
+
+BodySegment ReadSegmentFile(const std::string& path) {
+  return ParseSegmentFile(path, ReadTextFile(path));
+}
+
+std::string FormatSegmentFile(const BodySegment& seg) {
+  std::string out;
+  const Mesh& mesh = seg.mesh;
+  out.reserve(64 * (mesh.nodes.size() + mesh.polygons.size()) + 256);
+  out += seg.title + "\n";
+  out += std::to_string(mesh.nodes.size()) + Padded(seg.control_points[0], 10) +
+         Padded(seg.control_points[1], 10) + Padded(seg.control_points[2], 10) + "\n";
+  for (int r = 0; r < 3; ++r) {
+    out += ShortestDecimal(seg.world_from_file_rotation(r, 0)) + "  " +
+           ShortestDecimal(seg.world_from_file_rotation(r, 1)) + "  " +
+           ShortestDecimal(seg.world_from_file_rotation(r, 2)) + "\n";
+  }
+  out += ShortestDecimal(seg.world_from_file_translation[0]) + "  " +
+         ShortestDecimal(seg.world_from_file_translation[1]) + "  " +
+         ShortestDecimal(seg.world_from_file_translation[2]) + "\n";
+  for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
+    out += std::to_string(mesh.NumberOf(static_cast<int>(i)));
+    for (int c = 0; c < 3; ++c) out += Fixed(mesh.nodes[i][c], 16, 8);
+    out += "\n";
+  }
+  std::array<int, 5> misc = seg.misc;
+  if (misc == std::array<int, 5>{}) misc = {1, 5, 0, 4, 1};
+  misc[2] = static_cast<int>(mesh.polygons.size());
+  out += std::to_string(misc[0]);
+  for (int k = 1; k < 5; ++k) out += Padded(misc[k], 10);
+  out += "\n";
+  for (std::size_t e = 0; e < mesh.polygons.size(); ++e) {
+    const Polygon& p = mesh.polygons[e];
+    out +=
+        std::to_string(p.number > 0 ? p.number : static_cast<int>(e) + 1) + Padded(p.material, 10);
+    for (int k = 0; k < 4; ++k) {
+      const int index = k < p.size ? p.nodes[k] : p.nodes[p.size - 1];
+      out += Padded(mesh.NumberOf(index), 10);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+void WriteSegmentFile(const std::string& path, const BodySegment& segment) {
+  WriteStringAtomically(path, FormatSegmentFile(segment));
+}
+
+}  // namespace mannequin

@@ -1,0 +1,1 @@
+mannequin_library(io_mesh DEPS mannequin::io mannequin::io_legacy mannequin::body)

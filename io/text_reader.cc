@@ -1,0 +1,149 @@
+#include "io/text_reader.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace mannequin {
+namespace {
+
+bool IsSpace(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
+}
+
+std::string Quote(std::string_view token) {
+  std::string out = "'";
+  for (char c : token.substr(0, 40)) out += (static_cast<unsigned char>(c) < 32 ? '?' : c);
+  if (token.size() > 40) out += "...";
+  return out + "'";
+}
+
+}  // namespace
+
+std::vector<std::string_view> SplitWhitespace(std::string_view text) {
+  std::vector<std::string_view> out;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && IsSpace(text[i])) ++i;
+    std::size_t j = i;
+    while (j < text.size() && !IsSpace(text[j])) ++j;
+    if (j > i) out.push_back(text.substr(i, j - i));
+    i = j;
+  }
+  return out;
+}
+
+double ParseFiniteDouble(std::string_view token, const ErrorLocation& where) {
+  // from_chars does not accept a leading '+'; legacy writers sometimes emit one.
+  std::string_view t = token;
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+  if (t.empty() || ec == std::errc::invalid_argument || end != t.data() + t.size()) {
+    throw Error(where, "expected a number, got " + Quote(token));
+  }
+  if (ec == std::errc::result_out_of_range || !std::isfinite(value)) {
+    throw Error(where, "expected a finite number, got " + Quote(token));
+  }
+  return value;
+}
+
+long long ParseInteger(std::string_view token, const ErrorLocation& where) {
+  std::string_view t = token;
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  long long value = 0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
+  if (t.empty() || ec != std::errc() || end != t.data() + t.size()) {
+    throw Error(where, "expected an integer, got " + Quote(token));
+  }
+  return value;
+}
+
+TextReader::TextReader(std::string name, std::string text)
+    : name_(std::move(name)), text_(std::move(text)) {}
+
+std::string ReadTextFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw Error(ErrorLocation{path, 0, ""}, "is a folder, expected a file");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(ErrorLocation{path, 0, ""}, "cannot open file for reading");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw Error(ErrorLocation{path, 0, ""}, "read error");
+  return buffer.str();
+}
+
+TextReader TextReader::FromFile(const std::string& path) {
+  return TextReader(path, ReadTextFile(path));
+}
+
+TextReader TextReader::FromString(std::string name, std::string text) {
+  return TextReader(std::move(name), std::move(text));
+}
+
+bool TextReader::NextLine() {
+  if (pos_ >= text_.size()) {
+    line_ = {};
+    return false;
+  }
+  const std::size_t end = text_.find('\n', pos_);
+  const std::size_t stop = end == std::string::npos ? text_.size() : end;
+  line_ = std::string_view(text_).substr(pos_, stop - pos_);
+  if (!line_.empty() && line_.back() == '\r') line_.remove_suffix(1);
+  pos_ = end == std::string::npos ? text_.size() : end + 1;
+  ++line_number_;
+  return true;
+}
+
+bool TextReader::NextNonBlankLine(char comment) {
+  while (NextLine()) {
+    std::size_t i = 0;
+    while (i < line_.size() && IsSpace(line_[i])) ++i;
+    if (i == line_.size()) continue;
+    if (comment != 0 && line_[i] == comment) continue;
+    return true;
+  }
+  return false;
+}
+
+void TextReader::RequireLine(const std::string& what, char comment) {
+  if (!NextNonBlankLine(comment)) {
+    throw Error(ErrorLocation{name_, line_number_ + 1, what},
+                "unexpected end of file, expected " + what);
+  }
+}
+
+std::vector<std::string_view> TextReader::Tokens() const { return SplitWhitespace(line_); }
+
+ErrorLocation TextReader::Here(const std::string& field) const {
+  return ErrorLocation{name_, line_number_, field};
+}
+
+void TextReader::Fail(const std::string& field, const std::string& what) const {
+  throw Error(Here(field), what);
+}
+
+double TextReader::ParseDouble(std::string_view token, const std::string& field) const {
+  return ParseFiniteDouble(token, Here(field));
+}
+
+long long TextReader::ParseInt(std::string_view token, const std::string& field) const {
+  return ParseInteger(token, Here(field));
+}
+
+std::vector<std::string_view> TextReader::RequireTokens(std::size_t count, const std::string& field,
+                                                        bool exact) const {
+  auto tokens = Tokens();
+  if (tokens.size() < count || (exact && tokens.size() != count)) {
+    Fail(field, "expected " + std::string(exact ? "" : "at least ") + std::to_string(count) +
+                    " values, got " + std::to_string(tokens.size()));
+  }
+  return tokens;
+}
+
+}  // namespace mannequin

@@ -1,0 +1,63 @@
+// Line-oriented reading of text formats with locations for every error: each parser reads
+// records through a TextReader and reports problems as Error{file, line, field}.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/error.h"
+
+namespace mannequin {
+
+// Reads a whole file (or a string) and hands out lines and whitespace-separated tokens.
+class TextReader {
+ public:
+  // Reads `path`; throws Error naming the file when it cannot be read.
+  static TextReader FromFile(const std::string& path);
+  // `name` is used in error messages in place of a path.
+  static TextReader FromString(std::string name, std::string text);
+
+  // Advances to the next line; false at the end of the text.
+  bool NextLine();
+  // Advances to the next line that holds more than whitespace (and, when `comment` is not
+  // 0, is not a comment line starting with it); false at the end.
+  bool NextNonBlankLine(char comment = 0);
+  // As NextNonBlankLine, but a missing line is an error naming `what` was expected.
+  void RequireLine(const std::string& what, char comment = 0);
+
+  std::string_view line() const { return line_; }
+  int line_number() const { return line_number_; }
+  const std::string& name() const { return name_; }
+  // Tokens of the current line split at whitespace.
+  std::vector<std::string_view> Tokens() const;
+
+  // Parses a token as a finite double / integer; errors name `field` and the token.
+  double ParseDouble(std::string_view token, const std::string& field) const;
+  long long ParseInt(std::string_view token, const std::string& field) const;
+
+  // Tokens of the current line, requiring exactly `count` (or at least, when !exact).
+  std::vector<std::string_view> RequireTokens(std::size_t count, const std::string& field,
+                                              bool exact = true) const;
+
+  [[noreturn]] void Fail(const std::string& field, const std::string& what) const;
+  ErrorLocation Here(const std::string& field) const;
+
+ private:
+  TextReader(std::string name, std::string text);
+  std::string name_;
+  std::string text_;
+  std::size_t pos_ = 0;
+  std::string_view line_;
+  int line_number_ = 0;
+};
+
+// The whole content of a file; throws Error naming the path when it cannot be read.
+std::string ReadTextFile(const std::string& path);
+
+// Free parsing helpers for formats that are not line-oriented. Errors name `where`.
+double ParseFiniteDouble(std::string_view token, const ErrorLocation& where);
+long long ParseInteger(std::string_view token, const ErrorLocation& where);
+std::vector<std::string_view> SplitWhitespace(std::string_view text);
+
+}  // namespace mannequin

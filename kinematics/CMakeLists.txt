@@ -1,0 +1,1 @@
+mannequin_library(kinematics DEPS mannequin::core Eigen3::Eigen)

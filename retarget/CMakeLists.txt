@@ -1,0 +1,1 @@
+mannequin_library(retarget DEPS mannequin::body mannequin::kinematics TBB::tbb)

@@ -1,0 +1,1 @@
+mannequin_test(app_tests DEPS mannequin::io)

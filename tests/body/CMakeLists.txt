@@ -1,0 +1,1 @@
+mannequin_test(body_tests DEPS mannequin::body)

@@ -1,0 +1,1 @@
+mannequin_test(calib_tests DEPS mannequin::calib)

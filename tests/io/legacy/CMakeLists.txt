@@ -1,0 +1,1 @@
+mannequin_test(io_legacy_tests DEPS mannequin::io_legacy mannequin::body)

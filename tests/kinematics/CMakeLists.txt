@@ -1,0 +1,1 @@
+mannequin_test(kinematics_tests DEPS mannequin::kinematics)

@@ -1,0 +1,1 @@
+mannequin_test(retarget_tests DEPS mannequin::retarget)
