@@ -35,6 +35,18 @@ add_subdirectory(retarget)
 add_subdirectory(io)
 add_subdirectory(app)
 
+# Installable package: `cmake --install` puts the CLI, the libraries, their headers and a
+# CMake package config in the prefix, so another project can find_package(mannequin).
+include(CMakePackageConfigHelpers)
+install(EXPORT mannequinTargets NAMESPACE mannequin:: DESTINATION lib/cmake/mannequin)
+configure_package_config_file(cmake/mannequinConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/mannequinConfig.cmake" INSTALL_DESTINATION lib/cmake/mannequin)
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/mannequinConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${PROJECT_BINARY_DIR}/mannequinConfig.cmake"
+  "${PROJECT_BINARY_DIR}/mannequinConfigVersion.cmake" cmake/FindMannequinOpenCV.cmake
+  DESTINATION lib/cmake/mannequin)
+
 if(MANNEQUIN_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

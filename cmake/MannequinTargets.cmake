@@ -19,6 +19,17 @@ function(mannequin_library name)
     target_link_libraries(${name} INTERFACE ${ARG_DEPS})
   endif()
   add_library(mannequin::${name} ALIAS ${name})
+  mannequin_install(${name})
+endfunction()
+
+# Installs a library target into the exported package (find_package(mannequin) gives
+# mannequin::<name>) with the headers of its folder under include/mannequin/<folder>/.
+function(mannequin_install name)
+  install(TARGETS ${name} EXPORT mannequinTargets
+    ARCHIVE DESTINATION lib LIBRARY DESTINATION lib RUNTIME DESTINATION bin)
+  file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  file(GLOB headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
+  install(FILES ${headers} DESTINATION include/mannequin/${folder})
 endfunction()
 
 # One GoogleTest executable per test folder, registered with CTest test by test.

@@ -3,3 +3,4 @@ add_library(core INTERFACE)
 add_library(mannequin::core ALIAS core)
 target_include_directories(core INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/mannequin>)
+mannequin_install(core)

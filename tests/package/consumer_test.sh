@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs the built project into a temporary prefix, then configures and builds a tiny
+# consumer against it with find_package(mannequin) and runs it on a fixture.
+set -euo pipefail
+build_dir=$1
+source_dir=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
+cmake -S "$source_dir/tests/package/consumer" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
+  -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$work/build" -j 2 >/dev/null
+out=$("$work/build/consumer" "$source_dir/tests/fixtures/package/tube.seg")
+echo "$out"
+[ "$out" = "loops 2" ]
+test -x "$work/prefix/bin/mannequin"
