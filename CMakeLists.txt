@@ -25,13 +25,15 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(TinyGLTF REQUIRED)
 find_package(TBB REQUIRED)
 find_package(MannequinOpenCV REQUIRED)
+find_package(Threads REQUIRED)
 
-# Floors, lowest first: core <- body, kinematics <- calib, retarget <- io <- app.
+# Floors, lowest first: core <- body, kinematics <- calib, retarget, batch <- io <- app.
 add_subdirectory(core)
 add_subdirectory(body)
 add_subdirectory(kinematics)
 add_subdirectory(calib)
 add_subdirectory(retarget)
+add_subdirectory(batch)
 add_subdirectory(io)
 add_subdirectory(app)
 

@@ -1,0 +1,35 @@
+// Expands a manifest into jobs (one per subject x motion) with the exact command line of
+// every step, and selects a shard of them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "batch/manifest.h"
+
+namespace mannequin {
+
+struct BatchStep {
+  std::string name;               // e.g. "align"
+  std::vector<std::string> args;  // CLI arguments after the executable
+  std::vector<std::string> inputs;  // files or folders whose content the step depends on
+  bool gate = false;              // exit 1 means a quality gate failed, not an error
+};
+
+struct BatchJob {
+  std::string id;       // "<subject>/<motion>", unique, the sort key
+  std::string subject;
+  std::string motion;
+  std::string folder;   // output folder of the job
+  std::vector<BatchStep> steps;
+};
+
+// All jobs, sorted by id. Throws Error for a manifest that cannot form a job (e.g. a
+// joint-angle motion for a subject without a DH model).
+std::vector<BatchJob> PlanBatch(const BatchManifest& manifest);
+
+// Shard `index` of `count` (0 <= index < count): every job whose position in the sorted
+// list is congruent to `index` modulo `count`. Deterministic; the shards partition the jobs.
+std::vector<BatchJob> SelectShard(const std::vector<BatchJob>& jobs, int index, int count);
+
+}  // namespace mannequin

@@ -1,0 +1,63 @@
+// Runs batch jobs in parallel on the local cores. Each step is a child process of the CLI
+// (stdout and stderr to a log file per step), so a failing or crashing job is isolated.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "batch/plan.h"
+
+namespace mannequin {
+
+enum class JobStatus {
+  kOk,          // every step exited 0
+  kGateFailed,  // a gated step (align) exited 1; the remaining steps still ran
+  kBadInput,    // a step exited 2 (bad input); the job stopped there
+  kFailed,      // a step crashed or exited otherwise; the job stopped there
+};
+
+const char* JobStatusName(JobStatus status);  // "ok", "gate_failed", "bad_input", "failed"
+
+struct StepOutcome {
+  std::string name;
+  int exit_code = 0;   // -1 when killed by a signal or not started
+  double time_s = 0.0;
+  std::string log;     // path of the step's log file
+  std::string message; // last non-empty line of the log when the step did not succeed
+};
+
+struct JobOutcome {
+  std::string id, subject, motion, folder;
+  JobStatus status = JobStatus::kOk;
+  bool skipped = false;  // unchanged since a previous run: outcome taken from its record
+  double time_s = 0.0;
+  std::string hash;      // content hash of tool version, command lines and inputs
+  std::vector<StepOutcome> steps;
+  std::optional<double> rms, max;  // from the job's align report, when it has one (io/ fills)
+};
+
+struct BatchRunOptions {
+  std::string executable;          // the mannequin binary that runs each step
+  std::string tool_version;        // part of every job hash
+  int parallel_jobs = 1;           // jobs run at once (-j)
+  bool force = false;              // rerun jobs even when unchanged
+  // Previous outcome recorded in a job folder, if any (io/ reads it).
+  std::function<std::optional<JobOutcome>(const BatchJob&)> load_record;
+  // Records an outcome in its job folder (io/ writes it).
+  std::function<void(const JobOutcome&)> save_record;
+  // Called after each job finishes, from worker threads (serialised by the runner).
+  std::function<void(const JobOutcome&, int done, int total)> on_job_done;
+
+  void Check() const;
+};
+
+// The hash a job would have now (tool version, every step's arguments, input contents
+// outside the job's own folder).
+std::string JobHash(const BatchJob& job, const std::string& tool_version);
+
+// Runs (or skips) every job; outcomes in the order of `jobs`.
+std::vector<JobOutcome> RunBatch(const std::vector<BatchJob>& jobs, const BatchRunOptions& options);
+
+}  // namespace mannequin

@@ -1,0 +1,30 @@
+// Batch manifest YAML -> BatchManifest. Paths in the manifest are relative to its folder.
+//
+//   output: out/batch                 # job folders go to <output>/<subject>/<motion>/
+//   steps: [calibrate, control-points, align, patches, animate, render]
+//   gates: {max_rms: 0.01, max_error: 0.02}
+//   animate: {format: gltf, stride: 2}
+//   align: {args: [--loss, huber]}
+//   subjects:
+//     - {name: fixture, mannequin: ../tests/fixtures/mannequin,
+//        model: ../tests/fixtures/dh/full_body.yaml, stature: 1.75}
+//     - {name: makehuman, mesh: base.obj, landmarks: default.mhskel,
+//        segment_args: [--group, body, --units, dm, --up, y, --front, z]}
+//   motions:
+//     - {name: walk, angles: ../tests/fixtures/dh/walking.angles}
+//     - {name: cmu, mocap: 131_01.bvh, map: ../tests/fixtures/maps/cmu_131.yaml,
+//        args: [--gaps, "fill:5"]}
+//     - {name: still, data: control_points.dat}
+#pragma once
+
+#include <string>
+
+#include "batch/manifest.h"
+
+namespace mannequin {
+
+// Throws Error{file, line, field} for unknown keys, missing fields, bad values.
+BatchManifest ReadManifestFile(const std::string& path);
+BatchManifest ParseManifest(const std::string& name, const std::string& text, const std::string& base_dir);
+
+}  // namespace mannequin

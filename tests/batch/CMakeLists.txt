@@ -1,0 +1,1 @@
+mannequin_test(batch_tests DEPS mannequin::batch mannequin::io_batch)
