@@ -30,7 +30,9 @@ void AddCentroidsCommand(CLI::App& root, int& exit_code) {
     meshes.reserve(options->files.size());
     std::vector<CentroidsEntry> entries;
     for (const auto& path : options->files) {
-      meshes.push_back(LoadMeshFile(path, MeshLoadOptions{options->group}));
+      LoadedMesh loaded = LoadMeshFileWithNotes(path, MeshLoadOptions{options->group});
+      for (const auto& note : loaded.notes) std::cerr << "mannequin: note: " << note << "\n";
+      meshes.push_back(std::move(loaded.mesh));
     }
     for (std::size_t i = 0; i < meshes.size(); ++i) {
       entries.push_back({options->files[i], &meshes[i], FindEdgeLoops(meshes[i])});

@@ -72,10 +72,20 @@ std::string ReadTextFile(const std::string& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(ErrorLocation{path, 0, ""}, "cannot open file for reading");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw Error(ErrorLocation{path, 0, ""}, "read error");
-  return buffer.str();
+  // One read of the known size (large scans are hundreds of MB; a stringstream copies twice).
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  if (size < 0) {
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    if (in.bad()) throw Error(ErrorLocation{path, 0, ""}, "read error");
+    return buffer.str();
+  }
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), size);
+  if (in.gcount() != size || in.bad()) throw Error(ErrorLocation{path, 0, ""}, "read error");
+  return text;
 }
 
 TextReader TextReader::FromFile(const std::string& path) {
@@ -119,6 +129,19 @@ void TextReader::RequireLine(const std::string& what, char comment) {
 }
 
 std::vector<std::string_view> TextReader::Tokens() const { return SplitWhitespace(line_); }
+
+void TextReader::TokensInto(std::vector<std::string_view>& out) const {
+  out.clear();
+  std::size_t i = 0;
+  const std::size_t n = line_.size();
+  while (i < n) {
+    while (i < n && IsSpace(line_[i])) ++i;
+    std::size_t j = i;
+    while (j < n && !IsSpace(line_[j])) ++j;
+    if (j > i) out.push_back(line_.substr(i, j - i));
+    i = j;
+  }
+}
 
 ErrorLocation TextReader::Here(const std::string& field) const {
   return ErrorLocation{name_, line_number_, field};

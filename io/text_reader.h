@@ -31,6 +31,8 @@ class TextReader {
   const std::string& name() const { return name_; }
   // Tokens of the current line split at whitespace.
   std::vector<std::string_view> Tokens() const;
+  // As Tokens(), into a vector the caller reuses (no allocation per line on hot paths).
+  void TokensInto(std::vector<std::string_view>& out) const;
 
   // Parses a token as a finite double / integer; errors name `field` and the token.
   double ParseDouble(std::string_view token, const std::string& field) const;

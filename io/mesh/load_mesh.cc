@@ -5,19 +5,41 @@
 
 #include "core/error.h"
 #include "io/legacy/segment_file.h"
+#include "io/mesh/obj.h"
+#include "io/mesh/ply.h"
+#include "io/text_reader.h"
 
 namespace mannequin {
 
-Mesh LoadMeshFile(const std::string& path, const MeshLoadOptions& options) {
+LoadedMesh LoadMeshFileWithNotes(const std::string& path, const MeshLoadOptions& options) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".seg") {
-    (void)options;
-    return ReadSegmentFile(path).WorldMesh();
+  LoadedMesh loaded;
+  MeshReadReport report;
+  if (ext == ".obj") {
+    loaded.mesh = ParseObj(path, ReadTextFile(path), options.group, &report);
+  } else if (!options.group.empty() && (ext == ".seg" || ext == ".ply")) {
+    throw Error(ErrorLocation{path, 0, "group"},
+                "a group ('" + options.group + "') can only be selected in OBJ files");
+  } else if (ext == ".seg") {
+    loaded.mesh = ReadSegmentFile(path).WorldMesh();
+  } else if (ext == ".ply") {
+    loaded.mesh = ParsePly(path, ReadTextFile(path), &report);
+  } else {
+    throw Error(ErrorLocation{path, 0, "file type"},
+                "unknown mesh file type '" + ext + "', expected .seg, .obj or .ply");
   }
-  throw Error(ErrorLocation{path, 0, "file type"},
-              "unknown mesh file type '" + ext + "', expected .seg, .obj or .ply");
+  if (report.triangulated_faces > 0) {
+    loaded.notes.push_back(path + ": " + std::to_string(report.triangulated_faces) +
+                           " faces with more than 4 nodes were split into " +
+                           std::to_string(report.triangles_added) + " triangles (fan)");
+  }
+  return loaded;
+}
+
+Mesh LoadMeshFile(const std::string& path, const MeshLoadOptions& options) {
+  return LoadMeshFileWithNotes(path, options).mesh;
 }
 
 }  // namespace mannequin

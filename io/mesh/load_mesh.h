@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "body/mesh.h"
 
@@ -12,6 +13,13 @@ struct MeshLoadOptions {
   std::string group;  // OBJ: read only this `g`/`o` group; empty reads every polygon
 };
 
+// A mesh and what the reader changed on the way (e.g. n-gons triangulated), one line each.
+struct LoadedMesh {
+  Mesh mesh;
+  std::vector<std::string> notes;
+};
+
 Mesh LoadMeshFile(const std::string& path, const MeshLoadOptions& options = {});
+LoadedMesh LoadMeshFileWithNotes(const std::string& path, const MeshLoadOptions& options = {});
 
 }  // namespace mannequin
