@@ -1,0 +1,488 @@
+#include "io/model/dh_model_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "body/body_model.h"
+#include "io/atomic_file.h"
+#include "io/text_reader.h"
+
+namespace mannequin {
+namespace {
+
+constexpr std::array<std::string_view, 3> kScanAxisNames = {"frontal", "lateral", "vertical"};
+
+// Reads one YAML document and reports every problem with the file and 1-based line.
+class ModelParser {
+ public:
+  explicit ModelParser(std::string name) : name_(std::move(name)) {}
+
+  DhModel Parse(const std::string& text) {
+    YAML::Node root;
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      throw Error(ErrorLocation{name_, e.mark.line + 1, ""}, "YAML syntax error: " + e.msg);
+    }
+    if (!root.IsMap()) Fail(root, "", "expected a YAML map with 'dofs:' (a DH model, SPEC 5)");
+    const auto keys = Keys(root, "model",
+                           {"name", "convention", "axes", "dofs", "control_points", "calibration"});
+    DhModel model;
+    if (auto it = keys.find("name"); it != keys.end()) model.name = Scalar(it->second, "name");
+    if (auto it = keys.find("convention"); it != keys.end()) {
+      const std::string c = Scalar(it->second, "convention");
+      if (c == "standard") {
+        model.convention = DhConvention::kStandard;
+      } else if (c == "modified") {
+        model.convention = DhConvention::kModified;
+      } else {
+        Fail(it->second, "convention", "expected 'standard' or 'modified', got '" + c + "'");
+      }
+    }
+    if (auto it = keys.find("axes"); it != keys.end()) {
+      model.scan_from_model = ParseAxes(it->second);
+    }
+    const auto dofs = keys.find("dofs");
+    if (dofs == keys.end()) Fail(root, "dofs", "missing 'dofs:' (the list of DH rows)");
+    ParseDofs(dofs->second, model);
+    if (auto it = keys.find("control_points"); it != keys.end()) {
+      model.control_points_location = Where(it->second, "control_points");
+      ParseControlPoints(it->second, model);
+    } else {
+      model.control_points_location = ErrorLocation{name_, 1, "control_points"};
+    }
+    if (auto it = keys.find("calibration"); it != keys.end()) {
+      model.calibration = ParseCalibration(it->second, model);
+    }
+    try {
+      model.Finalize();
+    } catch (const Error& e) {
+      throw Error(ErrorLocation{name_, 0, ""}, e.problem());
+    }
+    return model;
+  }
+
+ private:
+  ErrorLocation Where(const YAML::Node& node, const std::string& field) const {
+    return ErrorLocation{name_, std::max(node.Mark().line + 1, 1), field};
+  }
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& field,
+                         const std::string& what) const {
+    throw Error(Where(node, field), what);
+  }
+
+  // The entries of a map, checking for unknown and duplicate keys.
+  std::map<std::string, YAML::Node> Keys(const YAML::Node& map, const std::string& what,
+                                         std::initializer_list<std::string_view> allowed) const {
+    if (!map.IsMap()) Fail(map, what, "expected a map of " + Join(allowed));
+    std::map<std::string, YAML::Node> out;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      if (!it->first.IsScalar()) Fail(it->first, what, "expected a key name");
+      const std::string key = it->first.Scalar();
+      bool known = false;
+      for (auto a : allowed) known |= (a == key);
+      if (!known) {
+        Fail(it->first, what, "unknown key '" + key + "' (expected one of " + Join(allowed) + ")");
+      }
+      if (!out.emplace(key, it->second).second) {
+        Fail(it->first, what, "duplicate key '" + key + "'");
+      }
+    }
+    return out;
+  }
+
+  static std::string Join(std::initializer_list<std::string_view> names) {
+    std::string out;
+    for (auto n : names) out += (out.empty() ? "" : ", ") + std::string(n);
+    return out;
+  }
+
+  std::string Scalar(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) Fail(node, field, "expected a single value");
+    return node.Scalar();
+  }
+
+  double Number(const YAML::Node& node, const std::string& field) const {
+    const std::string s = Scalar(node, field);
+    return ParseFiniteDouble(s, Where(node, field));
+  }
+
+  Eigen::Vector3d Vector3(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsSequence() || node.size() != 3) Fail(node, field, "expected [x, y, z]");
+    return {Number(node[0], field + " x"), Number(node[1], field + " y"),
+            Number(node[2], field + " z")};
+  }
+
+  static bool ValidName(const std::string& s) {
+    if (s.empty()) return false;
+    for (char c : s) {
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+    }
+    return true;
+  }
+
+  Eigen::Matrix3d ParseAxes(const YAML::Node& node) const {
+    const auto keys = Keys(node, "axes", {"x", "y", "z"});
+    Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+    std::set<int> used;
+    int column = 0;
+    for (const char* axis : {"x", "y", "z"}) {
+      const auto it = keys.find(axis);
+      const std::string field = std::string("axes ") + axis;
+      if (it == keys.end()) Fail(node, field, "missing model axis '" + std::string(axis) + "'");
+      std::string v = Scalar(it->second, field);
+      double sign = 1.0;
+      if (!v.empty() && (v[0] == '-' || v[0] == '+')) {
+        sign = v[0] == '-' ? -1.0 : 1.0;
+        v.erase(0, 1);
+      }
+      int scan = -1;
+      for (int k = 0; k < 3; ++k) {
+        if (kScanAxisNames[k] == v) scan = k;
+      }
+      if (scan < 0) {
+        Fail(it->second, field,
+             "expected frontal, lateral or vertical (optionally with '-'), got '" +
+                 it->second.Scalar() + "'");
+      }
+      if (!used.insert(scan).second) {
+        Fail(it->second, field, "scan axis '" + v + "' is used twice");
+      }
+      m(scan, column++) = sign;
+    }
+    if (m.determinant() < 0) {
+      Fail(node, "axes", "the mapping is left-handed (model x cross y must be model z)");
+    }
+    return m;
+  }
+
+  void ParseDofs(const YAML::Node& node, DhModel& model) {
+    if (!node.IsSequence() || node.size() == 0) {
+      Fail(node, "dofs", "expected a non-empty list of DOFs");
+    }
+    struct Pending {
+      bool has_parent = false;
+      YAML::Node parent;
+      int line = 0;
+    };
+    std::vector<Pending> pending;
+    std::map<std::string, int> index;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const YAML::Node entry = node[i];
+      const std::string where = "dof " + std::to_string(i + 1);
+      const auto keys =
+          Keys(entry, where, {"name", "parent", "type", "d", "a", "alpha", "theta", "limits"});
+      auto require = [&](const char* key) -> const YAML::Node& {
+        const auto it = keys.find(key);
+        if (it == keys.end()) Fail(entry, where, "missing '" + std::string(key) + "'");
+        return it->second;
+      };
+      DhDof dof;
+      dof.name = Scalar(require("name"), where + " name");
+      if (!ValidName(dof.name) || dof.name == "base") {
+        Fail(require("name"), where + " name",
+             "DOF names use letters, digits, '_' and '-' ('base' is reserved), got '" + dof.name +
+                 "'");
+      }
+      const std::string field = "dof '" + dof.name + "'";
+      if (const auto [it, fresh] = index.emplace(dof.name, static_cast<int>(i)); !fresh) {
+        Fail(require("name"), field,
+             "duplicate DOF name (first defined at line " +
+                 std::to_string(pending[it->second].line) + ")");
+      }
+      const std::string type = Scalar(require("type"), field + " type");
+      if (type == "revolute") {
+        dof.type = DofType::kRevolute;
+      } else if (type == "prismatic") {
+        dof.type = DofType::kPrismatic;
+      } else {
+        Fail(require("type"), field + " type",
+             "expected 'revolute' or 'prismatic', got '" + type + "'");
+      }
+      dof.d = Number(require("d"), field + " d");
+      dof.a = Number(require("a"), field + " a");
+      dof.alpha = Number(require("alpha"), field + " alpha");
+      dof.theta = Number(require("theta"), field + " theta");
+      if (auto it = keys.find("limits"); it != keys.end()) {
+        const YAML::Node& l = it->second;
+        if (!l.IsSequence() || l.size() != 2) Fail(l, field + " limits", "expected [lower, upper]");
+        dof.limits = DofLimits{Number(l[0], field + " limits"), Number(l[1], field + " limits")};
+        if (dof.limits->lower > dof.limits->upper) {
+          Fail(l, field + " limits", "lower limit is above upper limit");
+        }
+      }
+      Pending p;
+      p.line = entry.Mark().line + 1;
+      if (auto it = keys.find("parent"); it != keys.end()) {
+        p.has_parent = true;
+        p.parent = it->second;
+      }
+      pending.push_back(p);
+      model.dofs.push_back(std::move(dof));
+    }
+    // Parents may name a DOF later in the file; columns keep the file order.
+    for (std::size_t i = 0; i < pending.size(); ++i) {
+      DhDof& dof = model.dofs[i];
+      if (!pending[i].has_parent) {
+        dof.parent = static_cast<int>(i) - 1;  // previous DOF, or base for the first
+        continue;
+      }
+      const std::string field = "dof '" + dof.name + "' parent";
+      const std::string parent = Scalar(pending[i].parent, field);
+      if (parent == "base") {
+        dof.parent = -1;
+        continue;
+      }
+      const auto it = index.find(parent);
+      if (it == index.end()) {
+        Fail(pending[i].parent, field, "unknown parent DOF '" + parent + "'");
+      }
+      if (it->second == static_cast<int>(i))
+        Fail(pending[i].parent, field, "a DOF cannot be its own parent");
+      dof.parent = it->second;
+    }
+    // A chain of parents longer than the DOF count revisits a DOF: a cycle.
+    const int n = static_cast<int>(model.dofs.size());
+    for (int i = 0; i < n; ++i) {
+      int steps = 0;
+      for (int j = model.dofs[i].parent; j != -1; j = model.dofs[j].parent) {
+        if (++steps > n) {
+          throw Error(
+              ErrorLocation{name_, pending[i].line, "dof '" + model.dofs[i].name + "' parent"},
+              "parent cycle: following parents from this DOF never reaches 'base'");
+        }
+      }
+    }
+  }
+
+  void ParseControlPoints(const YAML::Node& node, DhModel& model) const {
+    if (node.IsNull()) return;
+    if (!node.IsMap()) Fail(node, "control_points", "expected a map name: {dof, offset}");
+    std::set<std::string> seen;
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string name = Scalar(it->first, "control_points");
+      const std::string field = "control point '" + name + "'";
+      if (!ControlPointNumber(name)) {
+        Fail(it->first, field,
+             "not a control point name of SPEC 3 (e.g. right_wrist, pelvis, left_lower_leg)");
+      }
+      if (!seen.insert(name).second) Fail(it->first, field, "duplicate control point");
+      const auto keys = Keys(it->second, field, {"dof", "offset"});
+      const auto dof = keys.find("dof");
+      if (dof == keys.end()) Fail(it->second, field, "missing 'dof'");
+      const std::string dof_name = Scalar(dof->second, field + " dof");
+      DhControlPoint point;
+      point.name = name;
+      point.dof = model.DofIndex(dof_name);
+      if (point.dof < 0) Fail(dof->second, field + " dof", "unknown DOF '" + dof_name + "'");
+      if (auto o = keys.find("offset"); o != keys.end()) {
+        point.offset_in_dof = Vector3(o->second, field + " offset");
+      }
+      model.control_points.push_back(point);
+    }
+  }
+
+  DhLengthRef LengthRef(const YAML::Node& node, const DhModel& model,
+                        const std::string& field) const {
+    const std::string s = Scalar(node, field);
+    const auto dot = s.rfind('.');
+    if (dot == std::string::npos || dot + 2 != s.size() || (s.back() != 'd' && s.back() != 'a')) {
+      Fail(node, field, "expected '<dof>.d' or '<dof>.a', got '" + s + "'");
+    }
+    DhLengthRef ref;
+    ref.dof = model.DofIndex(s.substr(0, dot));
+    ref.parameter = s.back();
+    if (ref.dof < 0) Fail(node, field, "unknown DOF '" + s.substr(0, dot) + "'");
+    return ref;
+  }
+
+  double PositiveNumber(const YAML::Node& node, const std::string& field) const {
+    const double v = Number(node, field);
+    if (!(v > 0)) Fail(node, field, "expected a positive number");
+    return v;
+  }
+
+  DhCalibrationSettings ParseCalibration(const YAML::Node& node, const DhModel& model) const {
+    DhCalibrationSettings out;
+    const auto keys =
+        Keys(node, "calibration",
+             {"free", "ratio_priors", "symmetry", "symmetry_weight", "stature", "stature_weight"});
+    if (auto it = keys.find("free"); it != keys.end()) {
+      if (!it->second.IsSequence()) Fail(it->second, "calibration free", "expected a list");
+      for (const auto& item : it->second) {
+        const DhLengthRef ref = LengthRef(item, model, "calibration free");
+        for (const auto& f : out.free) {
+          if (f == ref) Fail(item, "calibration free", "listed twice");
+        }
+        out.free.push_back(ref);
+      }
+    }
+    if (auto it = keys.find("ratio_priors"); it != keys.end()) {
+      if (!it->second.IsSequence()) Fail(it->second, "calibration ratio_priors", "expected a list");
+      for (const auto& item : it->second) {
+        const std::string field = "calibration ratio_priors";
+        const auto k = Keys(item, field, {"lengths", "ratios", "weight"});
+        DhRatioPrior prior;
+        const auto lengths = k.find("lengths");
+        const auto ratios = k.find("ratios");
+        if (lengths == k.end() || ratios == k.end()) {
+          Fail(item, field, "needs 'lengths' and 'ratios'");
+        }
+        if (!lengths->second.IsSequence() || !ratios->second.IsSequence() ||
+            lengths->second.size() != ratios->second.size() || lengths->second.size() < 2) {
+          Fail(item, field, "'lengths' and 'ratios' must be lists of the same size (at least 2)");
+        }
+        for (const auto& l : lengths->second) prior.lengths.push_back(LengthRef(l, model, field));
+        for (const auto& r : ratios->second) prior.ratios.push_back(PositiveNumber(r, field));
+        if (auto w = k.find("weight"); w != k.end()) {
+          prior.weight = PositiveNumber(w->second, field + " weight");
+        }
+        out.ratio_priors.push_back(prior);
+      }
+    }
+    if (auto it = keys.find("symmetry"); it != keys.end()) {
+      if (!it->second.IsSequence()) Fail(it->second, "calibration symmetry", "expected a list");
+      for (const auto& item : it->second) {
+        const std::string field = "calibration symmetry";
+        if (!item.IsSequence() || item.size() != 2) Fail(item, field, "expected [right, left]");
+        DhSymmetryPair pair{model.DofIndex(Scalar(item[0], field)),
+                            model.DofIndex(Scalar(item[1], field))};
+        if (pair.right_dof < 0) Fail(item[0], field, "unknown DOF '" + item[0].Scalar() + "'");
+        if (pair.left_dof < 0) Fail(item[1], field, "unknown DOF '" + item[1].Scalar() + "'");
+        out.symmetry.push_back(pair);
+      }
+    }
+    if (auto it = keys.find("symmetry_weight"); it != keys.end()) {
+      out.symmetry_weight = PositiveNumber(it->second, "calibration symmetry_weight");
+    }
+    if (auto it = keys.find("stature"); it != keys.end()) {
+      out.stature = PositiveNumber(it->second, "calibration stature");
+    }
+    if (auto it = keys.find("stature_weight"); it != keys.end()) {
+      out.stature_weight = PositiveNumber(it->second, "calibration stature_weight");
+    }
+    return out;
+  }
+
+  std::string name_;
+};
+
+std::string Num(double v) {
+  char buffer[64];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  (void)ec;
+  return std::string(buffer, end);
+}
+
+// A YAML double-quoted string.
+std::string Quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) >= 32) out += c;
+  }
+  return out + "\"";
+}
+
+std::string AxisName(const Eigen::Matrix3d& scan_from_model, int column) {
+  for (int k = 0; k < 3; ++k) {
+    const double v = scan_from_model(k, column);
+    if (v > 0.5) return std::string(kScanAxisNames[k]);
+    if (v < -0.5) return "-" + std::string(kScanAxisNames[k]);
+  }
+  throw Error("axes mapping of DH model '' is not a signed permutation; cannot be written");
+}
+
+std::string LengthName(const DhModel& model, const DhLengthRef& ref) {
+  return model.dofs.at(ref.dof).name + "." + ref.parameter;
+}
+
+}  // namespace
+
+DhModel ParseDhModel(const std::string& name, const std::string& text) {
+  return ModelParser(name).Parse(text);
+}
+
+DhModel ReadDhModel(const std::string& path) { return ParseDhModel(path, ReadTextFile(path)); }
+
+std::string FormatDhModel(const DhModel& model) {
+  std::string out = "# DH model (SPEC 5), written by mannequin\n";
+  if (!model.name.empty()) out += "name: " + Quoted(model.name) + "\n";
+  out += std::string("convention: ") +
+         (model.convention == DhConvention::kStandard ? "standard" : "modified") + "\n";
+  out += "axes: {x: " + AxisName(model.scan_from_model, 0) +
+         ", y: " + AxisName(model.scan_from_model, 1) +
+         ", z: " + AxisName(model.scan_from_model, 2) + "}\n";
+  out += "dofs:\n";
+  for (int i = 0; i < model.DofCount(); ++i) {
+    const DhDof& dof = model.dofs[i];
+    out += "  - {name: " + dof.name;
+    if (dof.parent != i - 1) {
+      out += ", parent: " + (dof.parent < 0 ? std::string("base") : model.dofs[dof.parent].name);
+    }
+    out += std::string(", type: ") + (dof.type == DofType::kRevolute ? "revolute" : "prismatic");
+    out += ", d: " + Num(dof.d) + ", a: " + Num(dof.a) + ", alpha: " + Num(dof.alpha) +
+           ", theta: " + Num(dof.theta);
+    if (dof.limits) {
+      out += ", limits: [" + Num(dof.limits->lower) + ", " + Num(dof.limits->upper) + "]";
+    }
+    out += "}\n";
+  }
+  if (!model.control_points.empty()) {
+    out += "control_points:\n";
+    for (const auto& p : model.control_points) {
+      out += "  " + p.name + ": {dof: " + model.dofs.at(p.dof).name + ", offset: [" +
+             Num(p.offset_in_dof.x()) + ", " + Num(p.offset_in_dof.y()) + ", " +
+             Num(p.offset_in_dof.z()) + "]}\n";
+    }
+  }
+  if (model.calibration) {
+    const DhCalibrationSettings& c = *model.calibration;
+    out += "calibration:\n";
+    if (!c.free.empty()) {
+      out += "  free: [";
+      for (std::size_t i = 0; i < c.free.size(); ++i) {
+        out += (i ? ", " : "") + LengthName(model, c.free[i]);
+      }
+      out += "]\n";
+    }
+    if (!c.ratio_priors.empty()) {
+      out += "  ratio_priors:\n";
+      for (const auto& prior : c.ratio_priors) {
+        out += "    - {lengths: [";
+        for (std::size_t i = 0; i < prior.lengths.size(); ++i) {
+          out += (i ? ", " : "") + LengthName(model, prior.lengths[i]);
+        }
+        out += "], ratios: [";
+        for (std::size_t i = 0; i < prior.ratios.size(); ++i) {
+          out += (i ? ", " : "") + Num(prior.ratios[i]);
+        }
+        out += "], weight: " + Num(prior.weight) + "}\n";
+      }
+    }
+    if (!c.symmetry.empty()) {
+      out += "  symmetry:\n";
+      for (const auto& pair : c.symmetry) {
+        out += "    - [" + model.dofs.at(pair.right_dof).name + ", " +
+               model.dofs.at(pair.left_dof).name + "]\n";
+      }
+    }
+    out += "  symmetry_weight: " + Num(c.symmetry_weight) + "\n";
+    if (c.stature) out += "  stature: " + Num(*c.stature) + "\n";
+    out += "  stature_weight: " + Num(c.stature_weight) + "\n";
+  }
+  return out;
+}
+
+void WriteDhModel(const std::string& path, const DhModel& model) {
+  WriteStringAtomically(path, FormatDhModel(model));
+}
+
+}  // namespace mannequin
