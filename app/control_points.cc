@@ -1,17 +1,118 @@
-// mannequin control-points: placeholder until its issue lands.
+// mannequin control-points --from mocap|dh ... --out DATA: an animation data file (SPEC 4.3).
+#include <iostream>
+
 #include "app/commands.h"
 #include "core/error.h"
+#include "io/legacy/data_file.h"
+#include "io/mocap/joint_map.h"
+#include "io/mocap/mocap_file.h"
+#include "io/report/inspect_report.h"
+#include "io/text_reader.h"
+#include "retarget/mocap_control_points.h"
 
 namespace mannequin::app {
+namespace {
+
+GapPolicy ParseGapPolicy(const std::string& text) {
+  GapPolicy policy;
+  if (text == "fail") return policy;
+  if (text == "drop") {
+    policy.kind = GapPolicyKind::kDrop;
+    return policy;
+  }
+  if (text.rfind("fill:", 0) == 0) {
+    policy.kind = GapPolicyKind::kFill;
+    const long long n = ParseInteger(text.substr(5), ErrorLocation{"", 0, "--gaps"});
+    if (n < 1 || n > 1000000)
+      throw Error(ErrorLocation{"", 0, "--gaps"}, "fill length must be 1 or more frames");
+    policy.max_fill_frames = static_cast<int>(n);
+    return policy;
+  }
+  throw Error(ErrorLocation{"", 0, "--gaps"},
+              "expected fail, drop or fill:N, found '" + text + "'");
+}
+
+// "A:B", "A:" or ":B" (0-based, B exclusive) into the options.
+void ParseFrameRange(const std::string& text, MocapConversionOptions& options) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) {
+    throw Error(ErrorLocation{"", 0, "--frames"},
+                "expected A:B (0-based, B exclusive), found '" + text + "'");
+  }
+  const ErrorLocation where{"", 0, "--frames"};
+  const std::string a = text.substr(0, colon);
+  const std::string b = text.substr(colon + 1);
+  if (!a.empty()) options.first_frame = static_cast<int>(ParseInteger(a, where));
+  if (!b.empty()) options.last_frame = static_cast<int>(ParseInteger(b, where));
+}
+
+}  // namespace
 
 void AddControlPointsCommand(CLI::App& root, int& exit_code) {
+  struct Options {
+    std::string from;
+    std::string input;
+    std::string map;
+    std::string out;
+    std::string gaps = "fail";
+    std::string frames;
+    int stride = 1;
+    std::string units;
+    std::string model;
+    std::string angles;
+  };
+  auto options = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand(
       "control-points",
-      "Animation data file from a DH history or from mocap (not implemented yet)");
-  cmd->allow_extras();
-  cmd->callback([&exit_code] {
-    exit_code = 2;
-    throw Error("'control-points' is not implemented yet");
+      "Animation data file (24 control points per step, metres, scan axes) from mocap "
+      "(BVH, TRC, C3D with a joint map) or from a DH model and a joint-angle history");
+  cmd->add_option("--from", options->from, "Source: mocap or dh")
+      ->required()
+      ->check(CLI::IsMember({"mocap", "dh"}));
+  cmd->add_option("--input,--mocap", options->input, "mocap: BVH, TRC or C3D file")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--map", options->map, "mocap: joint map YAML (tests/fixtures/maps/)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--gaps", options->gaps,
+                  "mocap: missing points: fail (name them), fill:N (cubic, gaps <= N frames) "
+                  "or drop (skip frames)")
+      ->capture_default_str();
+  cmd->add_option("--frames", options->frames,
+                  "mocap: frame range A:B (0-based, B exclusive; "
+                  "empty = all)")
+      ->capture_default_str();
+  cmd->add_option("--stride", options->stride, "Use every K-th frame")->capture_default_str();
+  cmd->add_option("--units", options->units,
+                  "mocap: unit of a file that declares none (BVH), if the map does not")
+      ->capture_default_str();
+  cmd->add_option("--model", options->model, "dh: DH model YAML");
+  cmd->add_option("--angles", options->angles, "dh: joint-angle history");
+  cmd->add_option("--out", options->out, "Animation data file to write")->required();
+  cmd->callback([options, &exit_code] {
+    if (options->from == "dh") {
+      throw Error(ErrorLocation{"", 0, "--from dh"},
+                  "control points from a DH model are not wired into this command yet; use "
+                  "`mannequin fk --model M --angles H --out DATA`");
+    }
+    if (options->input.empty() || options->map.empty()) {
+      throw Error(ErrorLocation{"", 0, "--from mocap"}, "needs --input FILE and --map MAP.yaml");
+    }
+    MocapConversionOptions conversion;
+    conversion.gaps = ParseGapPolicy(options->gaps);
+    if (!options->frames.empty()) ParseFrameRange(options->frames, conversion);
+    conversion.stride = options->stride;
+    conversion.Check();
+    const MocapJointMap map = ReadJointMap(options->map);
+    const MocapRecording recording =
+        ReadMocapFile(options->input, MocapReadOptions{options->units});
+    const MocapConversion result = ConvertMocap(recording, map, conversion);
+    WriteDataFile(options->out, result.points.series);
+    std::cout << GapStatisticsText(recording, result.gaps);
+    std::cout << "wrote " << options->out << ": " << result.points.series.StepCount()
+              << " steps x 24 control points (metres, scan axes) from frames "
+              << result.points.source_frames.front() << ".." << result.points.source_frames.back()
+              << " of " << options->input << "\n";
+    exit_code = 0;
   });
 }
 

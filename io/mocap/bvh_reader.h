@@ -1,0 +1,26 @@
+// BVH (Biovision hierarchy) motion files: HIERARCHY with ROOT/JOINT/End Site, OFFSET and
+// per-joint CHANNELS in any order, then MOTION with the frame count, frame time and one line
+// of channel values per frame. The reader composes every joint's world transform per frame
+// and returns the world positions (joints and End Sites) as a MocapRecording.
+#pragma once
+
+#include <string>
+
+#include "retarget/mocap_recording.h"
+
+namespace mannequin {
+
+struct BvhReadOptions {
+  std::string units;             // unit name recorded in the recording ("" = not declared)
+  double metres_per_unit = 0.0;  // scale to metres; 0 = unknown (a joint map declares it)
+};
+
+// Labels: every joint in hierarchy order, each End Site as "<parent>_end" right after its
+// parent's subtree. Rotation channels are degrees and compose in the order listed
+// (R = R_first * R_second * R_third); position channels add to the OFFSET. orientations hold
+// world_from_joint per frame (an End Site takes its parent's). Throws Error{file, line, field}.
+MocapRecording ReadBvhFile(const std::string& path, const BvhReadOptions& options = {});
+MocapRecording ParseBvh(const std::string& name, const std::string& text,
+                        const BvhReadOptions& options = {});
+
+}  // namespace mannequin

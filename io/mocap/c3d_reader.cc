@@ -1,0 +1,393 @@
+#include "io/mocap/c3d_reader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace mannequin {
+namespace {
+
+constexpr std::size_t kBlock = 512;
+
+// Bounds-checked access to the file's bytes in the file's processor format.
+class Bytes {
+ public:
+  Bytes(const std::string& name, const std::string& data) : name_(name), data_(data) {}
+
+  std::size_t size() const { return data_.size(); }
+  void set_processor(C3dProcessor p) { processor_ = p; }
+  C3dProcessor processor() const { return processor_; }
+
+  void Need(std::size_t offset, std::size_t count, const std::string& field) const {
+    if (offset > data_.size() || count > data_.size() - offset) {
+      Fail(field, "needs bytes " + std::to_string(offset) + ".." + std::to_string(offset + count) +
+                      " but the file has " + std::to_string(data_.size()) +
+                      " bytes (truncated or corrupt)");
+    }
+  }
+  std::uint8_t U8(std::size_t offset, const std::string& field) const {
+    Need(offset, 1, field);
+    return static_cast<std::uint8_t>(data_[offset]);
+  }
+  std::int8_t I8(std::size_t offset, const std::string& field) const {
+    return static_cast<std::int8_t>(U8(offset, field));
+  }
+  std::uint16_t U16(std::size_t offset, const std::string& field) const {
+    Need(offset, 2, field);
+    return DecodeU16(reinterpret_cast<const std::uint8_t*>(data_.data()) + offset);
+  }
+  std::int16_t I16(std::size_t offset, const std::string& field) const {
+    return static_cast<std::int16_t>(U16(offset, field));
+  }
+  float F32(std::size_t offset, const std::string& field) const {
+    Need(offset, 4, field);
+    return DecodeF32(reinterpret_cast<const std::uint8_t*>(data_.data()) + offset);
+  }
+  std::string Text(std::size_t offset, std::size_t count, const std::string& field) const {
+    Need(offset, count, field);
+    return data_.substr(offset, count);
+  }
+
+  std::uint16_t DecodeU16(const std::uint8_t* b) const {
+    if (processor_ == C3dProcessor::kMips) return static_cast<std::uint16_t>((b[0] << 8) | b[1]);
+    return static_cast<std::uint16_t>(b[0] | (b[1] << 8));
+  }
+  float DecodeF32(const std::uint8_t* b) const {
+    std::uint32_t bits = 0;
+    switch (processor_) {
+      case C3dProcessor::kIntel:
+        bits = b[0] | (b[1] << 8) | (b[2] << 16) | (static_cast<std::uint32_t>(b[3]) << 24);
+        break;
+      case C3dProcessor::kMips:
+        bits = b[3] | (b[2] << 8) | (b[1] << 16) | (static_cast<std::uint32_t>(b[0]) << 24);
+        break;
+      case C3dProcessor::kDec: {
+        // VAX F_floating: 16-bit words in the order (sign, exponent, high mantissa) then
+        // (low mantissa), each little-endian; exponent bias 128 with the hidden bit as 0.1f.
+        // Swapping the words gives IEEE bits whose value is 4x the VAX value (bias 127, 1.f).
+        // A zero exponent is zero (or a reserved operand) in VAX.
+        if ((b[1] & 0x7f) == 0 && (b[0] & 0x80) == 0) return 0.0f;
+        bits = b[2] | (b[3] << 8) | (b[0] << 16) | (static_cast<std::uint32_t>(b[1]) << 24);
+        float f;
+        std::memcpy(&f, &bits, 4);
+        return f / 4.0f;
+      }
+    }
+    float f;
+    std::memcpy(&f, &bits, 4);
+    return f;
+  }
+
+  [[noreturn]] void Fail(const std::string& field, const std::string& what) const {
+    throw Error(ErrorLocation{name_, 0, field}, what);
+  }
+
+ private:
+  const std::string& name_;
+  const std::string& data_;
+  C3dProcessor processor_ = C3dProcessor::kIntel;
+};
+
+std::string Upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string TrimText(const std::string& s) {
+  std::size_t end = s.size();
+  while (end > 0 && (s[end - 1] == ' ' || s[end - 1] == '\0' || s[end - 1] == '\t')) --end;
+  std::size_t begin = 0;
+  while (begin < end && (s[begin] == ' ' || s[begin] == '\t')) ++begin;
+  return s.substr(begin, end - begin);
+}
+
+std::size_t ElementCount(const C3dParameter& p) {
+  std::size_t n = 1;
+  for (int d : p.dimensions) n *= static_cast<std::size_t>(d);
+  return n;
+}
+
+class Parameters {
+ public:
+  Parameters(const Bytes& bytes, std::map<std::string, C3dParameter>& table)
+      : bytes_(bytes), table_(table) {}
+
+  const C3dParameter* Find(const std::string& key) const {
+    auto it = table_.find(key);
+    return it == table_.end() ? nullptr : &it->second;
+  }
+
+  // Numeric element `index` of a parameter (int16 read as unsigned when `unsigned16`).
+  std::optional<double> Number(const std::string& key, bool unsigned16 = false,
+                               std::size_t index = 0) const {
+    const C3dParameter* p = Find(key);
+    if (!p || index >= ElementCount(*p)) return std::nullopt;
+    const auto* b = p->data.data();
+    switch (p->type) {
+      case 1:
+        return static_cast<double>(b[index]);
+      case 2: {
+        const std::uint16_t u = bytes_.DecodeU16(b + 2 * index);
+        return unsigned16 ? static_cast<double>(u)
+                          : static_cast<double>(static_cast<std::int16_t>(u));
+      }
+      case 4:
+        return static_cast<double>(bytes_.DecodeF32(b + 4 * index));
+      default:
+        return std::nullopt;
+    }
+  }
+
+  // A char parameter as strings: dimensions [length, count...] give count strings.
+  std::vector<std::string> Strings(const std::string& key) const {
+    const C3dParameter* p = Find(key);
+    std::vector<std::string> out;
+    if (!p || p->type != -1) return out;
+    if (p->dimensions.empty()) {
+      out.push_back(TrimText(std::string(p->data.begin(), p->data.end())));
+      return out;
+    }
+    const std::size_t length = static_cast<std::size_t>(p->dimensions[0]);
+    if (length == 0) return out;
+    const std::size_t count = p->data.size() / length;
+    for (std::size_t i = 0; i < count; ++i) {
+      out.push_back(
+          TrimText(std::string(p->data.begin() + static_cast<std::ptrdiff_t>(i * length),
+                               p->data.begin() + static_cast<std::ptrdiff_t>((i + 1) * length))));
+    }
+    return out;
+  }
+
+ private:
+  const Bytes& bytes_;
+  std::map<std::string, C3dParameter>& table_;
+};
+
+void ReadParameterSection(const Bytes& bytes, std::size_t section, std::size_t section_end,
+                          std::map<std::string, C3dParameter>& table) {
+  std::map<int, std::string> groups;
+  struct Pending {
+    int group_id;
+    C3dParameter parameter;
+  };
+  std::vector<Pending> pending;
+  std::size_t pos = section + 4;
+  const std::string field = "parameter section";
+  while (pos + 2 <= section_end) {
+    const int name_length = std::abs(static_cast<int>(bytes.I8(pos, field)));
+    const int id = bytes.I8(pos + 1, field);
+    if (name_length == 0 || id == 0) break;
+    const std::string item_name = Upper(TrimText(bytes.Text(pos + 2, name_length, field)));
+    const std::size_t link = pos + 2 + static_cast<std::size_t>(name_length);
+    const int next_offset = bytes.I16(link, field + " (" + item_name + " link)");
+    std::size_t p = link + 2;
+    const std::string where = field + " (" + item_name + ")";
+    if (id < 0) {
+      groups[-id] = item_name;
+    } else {
+      C3dParameter parameter;
+      parameter.name = item_name;
+      parameter.type = bytes.I8(p, where);
+      if (parameter.type != -1 && parameter.type != 1 && parameter.type != 2 &&
+          parameter.type != 4) {
+        bytes.Fail(where,
+                   "parameter type must be -1, 1, 2 or 4, found " + std::to_string(parameter.type));
+      }
+      const int dims = bytes.U8(p + 1, where);
+      if (dims > 7) bytes.Fail(where, "more than 7 dimensions");
+      p += 2;
+      std::size_t elements = 1;
+      for (int d = 0; d < dims; ++d) {
+        parameter.dimensions.push_back(bytes.U8(p + static_cast<std::size_t>(d), where));
+        elements *= static_cast<std::size_t>(parameter.dimensions.back());
+        if (elements > section_end) bytes.Fail(where, "dimensions larger than the section");
+      }
+      p += static_cast<std::size_t>(dims);
+      const std::size_t size = elements * static_cast<std::size_t>(std::abs(parameter.type));
+      if (p + size > section_end) bytes.Fail(where, "data runs past the parameter section");
+      bytes.Need(p, size, where);
+      for (std::size_t i = 0; i < size; ++i) parameter.data.push_back(bytes.U8(p + i, where));
+      pending.push_back({id, std::move(parameter)});
+    }
+    if (next_offset == 0) break;
+    const std::size_t next = link + static_cast<std::size_t>(next_offset);
+    // Links must move forward inside the section (a backward link would loop forever).
+    if (next_offset < 0 || next <= pos || next > section_end) {
+      if (next_offset < 0 || next <= pos) {
+        bytes.Fail(where,
+                   "link to the next item points backwards (" + std::to_string(next_offset) + ")");
+      }
+      break;
+    }
+    pos = next;
+  }
+  for (auto& item : pending) {
+    auto g = groups.find(item.group_id);
+    item.parameter.group = g == groups.end() ? "GROUP" + std::to_string(item.group_id) : g->second;
+    const std::string key = item.parameter.group + ":" + item.parameter.name;
+    table.emplace(key, std::move(item.parameter));  // first definition wins
+  }
+}
+
+}  // namespace
+
+MocapRecording ParseC3d(const std::string& name, const std::string& data, C3dDetails* details_out) {
+  C3dDetails details;
+  Bytes bytes(name, data);
+  if (data.size() < kBlock) bytes.Fail("header", "shorter than the 512-byte C3D header");
+  const int parameter_block = bytes.U8(0, "header");
+  if (bytes.U8(1, "header") != 0x50) {
+    bytes.Fail("header", "byte 2 must be 0x50 (80): not a C3D file");
+  }
+  if (parameter_block < 1) bytes.Fail("header", "parameter block number must be at least 1");
+  const std::size_t section = (static_cast<std::size_t>(parameter_block) - 1) * kBlock;
+  const int processor_code = bytes.U8(section + 3, "parameter section header");
+  if (processor_code < 84 || processor_code > 86) {
+    bytes.Fail("parameter section header",
+               "processor type must be 84 (Intel), 85 (DEC) or 86 (MIPS/SGI), found " +
+                   std::to_string(processor_code));
+  }
+  details.processor = static_cast<C3dProcessor>(processor_code - 83);
+  bytes.set_processor(details.processor);
+  const int parameter_blocks = bytes.U8(section + 2, "parameter section header");
+  const std::size_t section_end =
+      std::min(bytes.size(), section + std::max(1, parameter_blocks) * kBlock);
+
+  const int header_points = bytes.U16(2, "header point count");
+  const int header_analog = bytes.U16(4, "header analog count");
+  details.header_first_frame = bytes.U16(6, "header first frame");
+  details.header_last_frame = bytes.U16(8, "header last frame");
+  const double header_scale = bytes.F32(12, "header scale");
+  const int header_data_start = bytes.U16(16, "header data start");
+  const double header_rate = bytes.F32(20, "header frame rate");
+
+  ReadParameterSection(bytes, section, section_end, details.parameters);
+  const Parameters parameters(bytes, details.parameters);
+
+  MocapRecording rec;
+  rec.format = "c3d";
+  rec.source = name;
+  const int points = header_points;
+  details.analog_words_per_frame = header_analog;
+  const double scale = parameters.Number("POINT:SCALE").value_or(header_scale);
+  if (!std::isfinite(scale) || scale == 0.0) {
+    bytes.Fail("POINT:SCALE", "must be a finite non-zero number");
+  }
+  details.real_storage = scale < 0.0;
+  details.scale = std::abs(scale);
+  const double rate = parameters.Number("POINT:RATE").value_or(header_rate);
+  rec.rate_hz = std::isfinite(rate) && rate > 0.0 ? rate : 0.0;
+  const auto units = parameters.Strings("POINT:UNITS");
+  rec.units = units.empty() ? "" : units[0];
+  rec.metres_per_unit = MetresPerUnitNamed(rec.units).value_or(0.0);
+
+  // Labels: POINT:LABELS, then LABELS2, LABELS3 ... for more than 255 points.
+  std::vector<std::string> labels = parameters.Strings("POINT:LABELS");
+  for (int k = 2; static_cast<int>(labels.size()) < points; ++k) {
+    const auto more = parameters.Strings("POINT:LABELS" + std::to_string(k));
+    if (more.empty()) break;
+    labels.insert(labels.end(), more.begin(), more.end());
+  }
+  for (int i = 0; i < points; ++i) {
+    std::string label = i < static_cast<int>(labels.size()) ? labels[i] : "";
+    if (label.empty()) label = "point" + std::to_string(i + 1);
+    // Labels must be unique to be addressable; repeats get a suffix.
+    std::string unique = label;
+    for (int k = 2; std::find(rec.labels.begin(), rec.labels.end(), unique) != rec.labels.end();
+         ++k) {
+      unique = label + "_" + std::to_string(k);
+    }
+    rec.labels.push_back(unique);
+  }
+
+  const auto data_start_parameter = parameters.Number("POINT:DATA_START", true);
+  const int data_start =
+      data_start_parameter ? static_cast<int>(*data_start_parameter) : header_data_start;
+  if (data_start < 2) bytes.Fail("data start", "data start block must be 2 or more");
+  const std::size_t data_offset = (static_cast<std::size_t>(data_start) - 1) * kBlock;
+  const std::size_t word = details.real_storage ? 4 : 2;
+  const std::size_t frame_bytes =
+      (static_cast<std::size_t>(points) * 4 + static_cast<std::size_t>(header_analog)) * word;
+
+  // Frame count: the header's 16-bit range; when it overflowed (more than 65535 frames) the
+  // TRIAL:ACTUAL_START/END_FIELD pair (two 16-bit words each) or POINT:FRAMES says more.
+  long long frames = 0;
+  if (details.header_last_frame >= details.header_first_frame) {
+    frames = details.header_last_frame - details.header_first_frame + 1;
+  }
+  const auto point_frames = parameters.Number("POINT:FRAMES", true);
+  if (point_frames && std::isfinite(*point_frames) && *point_frames > frames &&
+      details.header_last_frame == 65535) {
+    frames = static_cast<long long>(*point_frames);
+  }
+  const auto start_lo = parameters.Number("TRIAL:ACTUAL_START_FIELD", true, 0);
+  const auto start_hi = parameters.Number("TRIAL:ACTUAL_START_FIELD", true, 1);
+  const auto end_lo = parameters.Number("TRIAL:ACTUAL_END_FIELD", true, 0);
+  const auto end_hi = parameters.Number("TRIAL:ACTUAL_END_FIELD", true, 1);
+  if (start_lo && start_hi && end_lo && end_hi) {
+    const long long start =
+        static_cast<long long>(*start_lo) + 65536LL * static_cast<long long>(*start_hi);
+    const long long end =
+        static_cast<long long>(*end_lo) + 65536LL * static_cast<long long>(*end_hi);
+    if (end >= start && end - start + 1 > frames) frames = end - start + 1;
+  }
+  rec.first_frame_number = details.header_first_frame;
+  if (frame_bytes > 0 && frames > 0) {
+    const std::size_t available = data_offset <= bytes.size() ? bytes.size() - data_offset : 0;
+    if (static_cast<unsigned long long>(frames) > available / frame_bytes) {
+      bytes.Fail("point data", "the header promises " + std::to_string(frames) + " frames of " +
+                                   std::to_string(frame_bytes) + " bytes from byte " +
+                                   std::to_string(data_offset) + ", but the file holds only " +
+                                   std::to_string(available / frame_bytes) + " (truncated)");
+    }
+  }
+  if (points == 0) frames = std::min<long long>(frames, 65535);  // nothing stored per frame
+  rec.Allocate(static_cast<int>(frames));
+
+  const auto* base = reinterpret_cast<const std::uint8_t*>(data.data());
+  for (long long f = 0; f < frames; ++f) {
+    const std::size_t frame_offset = data_offset + static_cast<std::size_t>(f) * frame_bytes;
+    for (int i = 0; i < points; ++i) {
+      const std::uint8_t* b = base + frame_offset + static_cast<std::size_t>(i) * 4 * word;
+      Eigen::Vector3d p;
+      double residual;
+      if (details.real_storage) {
+        for (int k = 0; k < 3; ++k) p[k] = bytes.DecodeF32(b + 4 * k);
+        residual = bytes.DecodeF32(b + 12);
+      } else {
+        for (int k = 0; k < 3; ++k) {
+          p[k] = static_cast<std::int16_t>(bytes.DecodeU16(b + 2 * k)) * details.scale;
+        }
+        residual = static_cast<std::int16_t>(bytes.DecodeU16(b + 6));
+      }
+      const std::size_t index = rec.Index(static_cast<int>(f), i);
+      // The residual word: negative marks a point not seen in this frame.
+      if (!(residual >= 0.0)) {
+        rec.missing[index] = 1;
+        continue;
+      }
+      if (!p.allFinite()) {
+        bytes.Fail("point data", "point '" + rec.labels[i] + "' at frame " + std::to_string(f) +
+                                     " has a non-finite coordinate but a valid residual");
+      }
+      rec.positions[index] = p;
+    }
+  }
+  if (details_out) *details_out = std::move(details);
+  return rec;
+}
+
+MocapRecording ReadC3dFile(const std::string& path, C3dDetails* details) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(ErrorLocation{path, 0, ""}, "cannot open the file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return ParseC3d(path, buffer.str(), details);
+}
+
+}  // namespace mannequin

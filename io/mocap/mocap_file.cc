@@ -1,0 +1,49 @@
+#include "io/mocap/mocap_file.h"
+
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+#include "io/mocap/bvh_reader.h"
+#include "io/mocap/c3d_reader.h"
+#include "io/mocap/trc_reader.h"
+
+namespace mannequin {
+
+void MocapReadOptions::Check() const {
+  if (!units.empty() && !MetresPerUnitNamed(units)) {
+    throw Error(ErrorLocation{"", 0, "units"},
+                "expected one of m, dm, cm, mm, in, found '" + units + "'");
+  }
+}
+
+std::string MocapFormatOf(const std::string& path, const std::string& head) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".bvh" || ext == ".trc" || ext == ".c3d") return ext.substr(1);
+  if (head.size() >= 2 && static_cast<unsigned char>(head[1]) == 0x50) return "c3d";
+  if (head.rfind("HIERARCHY", 0) == 0) return "bvh";
+  if (head.rfind("PathFileType", 0) == 0) return "trc";
+  throw Error(ErrorLocation{path, 0, "format"},
+              "not a BVH, TRC or C3D file (expected extension .bvh, .trc or .c3d)");
+}
+
+MocapRecording ReadMocapFile(const std::string& path, const MocapReadOptions& options) {
+  options.Check();
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(ErrorLocation{path, 0, ""}, "cannot open the file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  std::string bytes = buffer.str();
+  const std::string format = MocapFormatOf(path, bytes.substr(0, 16));
+  if (format == "c3d") return ParseC3d(path, bytes);
+  if (format == "trc") return ParseTrc(path, std::move(bytes));
+  BvhReadOptions bvh;
+  bvh.units = options.units;
+  bvh.metres_per_unit = options.units.empty() ? 0.0 : *MetresPerUnitNamed(options.units);
+  return ParseBvh(path, bytes, bvh);
+}
+
+}  // namespace mannequin

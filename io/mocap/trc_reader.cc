@@ -1,0 +1,155 @@
+#include "io/mocap/trc_reader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+
+#include "io/text_reader.h"
+
+namespace mannequin {
+namespace {
+
+std::string_view Trim(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return s;
+}
+
+// Cells of a row: split at tabs when the line has any (so blank cells survive), else at
+// whitespace. Cells are trimmed.
+std::vector<std::string_view> Cells(std::string_view line) {
+  std::vector<std::string_view> cells;
+  if (line.find('\t') == std::string_view::npos) return SplitWhitespace(line);
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t tab = line.find('\t', start);
+    cells.push_back(Trim(
+        line.substr(start, tab == std::string_view::npos ? line.size() - start : tab - start)));
+    if (tab == std::string_view::npos) break;
+    start = tab + 1;
+  }
+  // Trailing empty cells carry nothing (writers often end rows with a tab).
+  while (!cells.empty() && cells.back().empty()) cells.pop_back();
+  return cells;
+}
+
+bool IsNanText(std::string_view cell) {
+  std::string lower;
+  for (char c : cell) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return lower == "nan" || lower == "-nan";
+}
+
+}  // namespace
+
+MocapRecording ParseTrc(const std::string& name, std::string text) {
+  TextReader reader = TextReader::FromString(name, std::move(text));
+  reader.RequireLine("PathFileType header line");
+  if (Trim(reader.line()).substr(0, 12) != "PathFileType") {
+    reader.Fail("header", "expected a TRC file starting with 'PathFileType'");
+  }
+  reader.RequireLine("header field names (DataRate, NumFrames, NumMarkers, Units, ...)");
+  const std::vector<std::string_view> keys = Cells(reader.line());
+  reader.RequireLine("header field values");
+  const int values_line = reader.line_number();
+  const std::vector<std::string_view> values = Cells(reader.line());
+  if (values.size() < keys.size()) {
+    reader.Fail("header values", "expected " + std::to_string(keys.size()) +
+                                     " values under the field names, found " +
+                                     std::to_string(values.size()));
+  }
+  std::map<std::string, std::string, std::less<>> header;
+  for (std::size_t i = 0; i < keys.size(); ++i) header[std::string(keys[i])] = values[i];
+  auto field = [&](const std::string& key) -> const std::string& {
+    auto it = header.find(key);
+    if (it == header.end()) {
+      throw Error(ErrorLocation{name, values_line - 1, key}, "missing header field '" + key + "'");
+    }
+    return it->second;
+  };
+  const ErrorLocation header_at{name, values_line, ""};
+  auto at = [&](const std::string& key) {
+    ErrorLocation where = header_at;
+    where.field = key;
+    return where;
+  };
+
+  MocapRecording rec;
+  rec.format = "trc";
+  rec.source = name;
+  rec.rate_hz = ParseFiniteDouble(field("DataRate"), at("DataRate"));
+  if (!(rec.rate_hz > 0.0)) throw Error(at("DataRate"), "must be positive");
+  const long long frames = ParseInteger(field("NumFrames"), at("NumFrames"));
+  const long long markers = ParseInteger(field("NumMarkers"), at("NumMarkers"));
+  if (frames < 0) throw Error(at("NumFrames"), "must not be negative");
+  if (markers < 1) throw Error(at("NumMarkers"), "must be at least 1");
+  rec.units = field("Units");
+  rec.metres_per_unit = MetresPerUnitNamed(rec.units).value_or(0.0);
+
+  reader.RequireLine("marker name row (Frame# Time names...)");
+  const std::vector<std::string_view> name_cells = Cells(reader.line());
+  if (name_cells.size() < 2 || name_cells[0] != "Frame#") {
+    reader.Fail("marker names", "expected a row starting with 'Frame#' and 'Time'");
+  }
+  for (std::size_t i = 2; i < name_cells.size(); ++i) {
+    if (name_cells[i].empty()) continue;
+    const std::string label(name_cells[i]);
+    if (std::find(rec.labels.begin(), rec.labels.end(), label) != rec.labels.end()) {
+      reader.Fail("marker names", "duplicate marker name '" + label + "'");
+    }
+    rec.labels.push_back(label);
+  }
+  if (static_cast<long long>(rec.labels.size()) != markers) {
+    reader.Fail("marker names", "NumMarkers is " + std::to_string(markers) + " but the row names " +
+                                    std::to_string(rec.labels.size()) + " markers");
+  }
+  reader.RequireLine("coordinate row (X1 Y1 Z1 ...)");
+
+  // Rows are counted before storing, so a huge NumFrames allocates nothing.
+  const std::size_t n = rec.labels.size();
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<std::uint8_t> missing;
+  int rows = 0;
+  while (reader.NextNonBlankLine()) {
+    const std::vector<std::string_view> cells = Cells(reader.line());
+    if (cells.size() > 2 + 3 * n) {
+      reader.Fail("frame row", "expected at most " + std::to_string(2 + 3 * n) +
+                                   " cells (Frame#, Time, " + std::to_string(n) +
+                                   " markers x 3), found " + std::to_string(cells.size()));
+    }
+    if (cells.size() < 2) reader.Fail("frame row", "expected Frame# and Time");
+    reader.ParseInt(cells[0], "Frame#");
+    reader.ParseDouble(cells[1], "Time");
+    for (std::size_t m = 0; m < n; ++m) {
+      Eigen::Vector3d p = Eigen::Vector3d::Zero();
+      bool absent = false;
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t c = 2 + 3 * m + static_cast<std::size_t>(k);
+        const std::string_view cell = c < cells.size() ? cells[c] : std::string_view();
+        if (cell.empty() || IsNanText(cell)) {
+          absent = true;
+        } else {
+          p[k] = reader.ParseDouble(cell, "marker " + rec.labels[m] + " " + "XYZ"[k]);
+        }
+      }
+      positions.push_back(absent ? Eigen::Vector3d::Zero() : p);
+      missing.push_back(absent ? 1 : 0);
+    }
+    ++rows;
+    if (rows > frames) {
+      reader.Fail("frame row", "more frame rows than NumFrames (" + std::to_string(frames) + ")");
+    }
+  }
+  if (rows != frames) {
+    throw Error(ErrorLocation{name, reader.line_number(), "NumFrames"},
+                "header says " + std::to_string(frames) + " frames, the file has " +
+                    std::to_string(rows) + " frame rows");
+  }
+  rec.frame_count = rows;
+  rec.positions = std::move(positions);
+  rec.missing = std::move(missing);
+  return rec;
+}
+
+MocapRecording ReadTrcFile(const std::string& path) { return ParseTrc(path, ReadTextFile(path)); }
+
+}  // namespace mannequin

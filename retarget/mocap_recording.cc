@@ -1,0 +1,40 @@
+#include "retarget/mocap_recording.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace mannequin {
+
+std::optional<double> MetresPerUnitNamed(std::string_view units) {
+  std::string name;
+  for (char c : units) {
+    if (!std::isspace(static_cast<unsigned char>(c))) {
+      name += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+  }
+  if (name == "m") return 1.0;
+  if (name == "dm") return 0.1;
+  if (name == "cm") return 0.01;
+  if (name == "mm") return 0.001;
+  if (name == "in") return 0.0254;
+  return std::nullopt;
+}
+
+MocapRecording SliceFrames(const MocapRecording& recording, int first, int last) {
+  assert(0 <= first && first <= last && last <= recording.frame_count);
+  MocapRecording out = recording;
+  const std::size_t n = recording.labels.size();
+  const auto begin = static_cast<std::ptrdiff_t>(static_cast<std::size_t>(first) * n);
+  const auto end = static_cast<std::ptrdiff_t>(static_cast<std::size_t>(last) * n);
+  out.frame_count = last - first;
+  out.first_frame_number = recording.first_frame_number + first;
+  out.positions.assign(recording.positions.begin() + begin, recording.positions.begin() + end);
+  out.missing.assign(recording.missing.begin() + begin, recording.missing.begin() + end);
+  if (recording.HasOrientations()) {
+    out.orientations.assign(recording.orientations.begin() + begin,
+                            recording.orientations.begin() + end);
+  }
+  return out;
+}
+
+}  // namespace mannequin

@@ -1,0 +1,1 @@
+mannequin_test(io_mocap_tests DEPS mannequin::io_mocap mannequin::io_report)

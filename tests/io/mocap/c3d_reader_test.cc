@@ -1,0 +1,253 @@
+#include "io/mocap/c3d_reader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/error.h"
+#include "io/mocap/mocap_file.h"
+#include "tests/io/mocap/c3d_writer.h"
+#include "tests/support/test_support.h"
+
+namespace mannequin {
+namespace {
+
+using testing::SyntheticC3d;
+using testing::WriteSyntheticC3d;
+
+// Three points over four frames; point B is missing in frame 2.
+SyntheticC3d SmallC3d(C3dProcessor processor, bool real) {
+  SyntheticC3d c;
+  c.processor = processor;
+  c.real_storage = real;
+  c.scale = 0.5;
+  c.labels = {"A", "B", "LONGNAME"};
+  c.frames = 4;
+  for (int f = 0; f < c.frames; ++f) {
+    for (int i = 0; i < 3; ++i) {
+      // Multiples of the scale so integer storage is exact too.
+      c.positions.push_back(Eigen::Vector3d(100.5 * (i + 1) + f, -20.0 * f - i, 1500.0 + 0.5 * i));
+      c.residuals.push_back(f == 2 && i == 1 ? -1.0 : 1.0);
+    }
+  }
+  c.analog_words = 6;
+  return c;
+}
+
+struct StorageCase {
+  C3dProcessor processor;
+  bool real;
+};
+
+class C3dStorage : public ::testing::TestWithParam<StorageCase> {};
+
+TEST_P(C3dStorage, ReadsBackWhatWasWrittenExactly) {
+  const SyntheticC3d c = SmallC3d(GetParam().processor, GetParam().real);
+  C3dDetails details;
+  const MocapRecording rec = ParseC3d("synthetic.c3d", WriteSyntheticC3d(c), &details);
+  EXPECT_EQ(details.processor, c.processor);
+  EXPECT_EQ(details.real_storage, c.real_storage);
+  EXPECT_EQ(details.analog_words_per_frame, 6);
+  EXPECT_EQ(rec.format, "c3d");
+  EXPECT_EQ(rec.frame_count, 4);
+  EXPECT_DOUBLE_EQ(rec.rate_hz, 100.0);
+  EXPECT_EQ(rec.units, "mm");
+  EXPECT_DOUBLE_EQ(rec.metres_per_unit, 0.001);
+  EXPECT_EQ(rec.labels, (std::vector<std::string>{"A", "B", "LONGNAME"}));
+  for (int f = 0; f < 4; ++f) {
+    for (int i = 0; i < 3; ++i) {
+      const bool missing = f == 2 && i == 1;
+      EXPECT_EQ(rec.IsMissing(f, i), missing) << f << " " << i;
+      // Every value is exactly representable in float and in int16 * 0.5.
+      if (!missing) {
+        EXPECT_EQ(rec.At(f, i), c.positions[f * 3 + i]) << f << " " << i;
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllProcessors, C3dStorage,
+    ::testing::Values(StorageCase{C3dProcessor::kIntel, true}, StorageCase{C3dProcessor::kIntel, false},
+                      StorageCase{C3dProcessor::kDec, true}, StorageCase{C3dProcessor::kDec, false},
+                      StorageCase{C3dProcessor::kMips, true}, StorageCase{C3dProcessor::kMips, false}));
+
+TEST(C3dReader, DecFloatKnownBitPattern) {
+  // VAX F 1.0 is the word 0x4080 then 0x0000, each little-endian: bytes 80 40 00 00.
+  SyntheticC3d c = SmallC3d(C3dProcessor::kDec, true);
+  std::string bytes = WriteSyntheticC3d(c);
+  // Header frame rate (word 11-12) holds 100.0: VAX 100.0 = 0x43C8 0x0000 -> C8 43 00 00.
+  EXPECT_EQ(static_cast<unsigned char>(bytes[20]), 0xC8);
+  EXPECT_EQ(static_cast<unsigned char>(bytes[21]), 0x43);
+  EXPECT_EQ(static_cast<unsigned char>(bytes[22]), 0x00);
+  EXPECT_EQ(static_cast<unsigned char>(bytes[23]), 0x00);
+  C3dDetails details;
+  ParseC3d("dec.c3d", bytes, &details);
+  EXPECT_EQ(details.processor, C3dProcessor::kDec);
+}
+
+TEST(C3dReader, MoreThan255LabelsUseLabels2) {
+  SyntheticC3d c;
+  c.frames = 1;
+  for (int i = 0; i < 300; ++i) {
+    c.labels.push_back("P" + std::to_string(i));
+    c.positions.push_back(Eigen::Vector3d(i, 2 * i, 3 * i));
+    c.residuals.push_back(0.0);
+  }
+  const MocapRecording rec = ParseC3d("many.c3d", WriteSyntheticC3d(c));
+  ASSERT_EQ(rec.LabelCount(), 300);
+  EXPECT_EQ(rec.labels[254], "P254");
+  EXPECT_EQ(rec.labels[255], "P255");
+  EXPECT_EQ(rec.labels[299], "P299");
+  EXPECT_EQ(rec.At(0, 299), Eigen::Vector3d(299, 598, 897));
+}
+
+TEST(C3dReader, HeaderFrameOverflowUsesTrialFields) {
+  // Header words are 16 bits: a trial past frame 65535 stores 65535 as the last frame and
+  // the true range in TRIAL:ACTUAL_*_FIELD (two words each). Use a first frame near the limit.
+  SyntheticC3d c = SmallC3d(C3dProcessor::kIntel, true);
+  c.analog_words = 0;
+  c.first_frame = 65534;
+  c.header_last_frame = 65535;  // true last frame 65537 does not fit
+  c.trial_actual_fields = true;
+  const MocapRecording rec = ParseC3d("long.c3d", WriteSyntheticC3d(c));
+  EXPECT_EQ(rec.frame_count, 4);
+  EXPECT_EQ(rec.first_frame_number, 65534);
+}
+
+TEST(C3dReader, MissingPointScaleFallsBackToHeader) {
+  SyntheticC3d c = SmallC3d(C3dProcessor::kIntel, false);
+  c.write_point_scale = false;
+  const MocapRecording rec = ParseC3d("noscale.c3d", WriteSyntheticC3d(c));
+  EXPECT_EQ(rec.At(3, 2), c.positions[3 * 3 + 2]);
+}
+
+TEST(C3dReader, RejectsMalformedHeaders) {
+  const std::string good = WriteSyntheticC3d(SmallC3d(C3dProcessor::kIntel, true));
+  auto expect_error = [](const std::string& bytes, const std::string& what) {
+    try {
+      ParseC3d("bad.c3d", bytes);
+      ADD_FAILURE() << "no error for " << what;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("bad.c3d"), std::string::npos) << e.what();
+    }
+  };
+  expect_error("", "empty");
+  expect_error(good.substr(0, 100), "shorter than a header");
+  std::string no_key = good;
+  no_key[1] = 0x00;
+  expect_error(no_key, "no 0x50 key");
+  std::string processor = good;
+  processor[512 + 3] = 90;
+  expect_error(processor, "processor type");
+  std::string far_parameters = good;
+  far_parameters[0] = static_cast<char>(200);
+  expect_error(far_parameters, "parameter block past the end");
+  std::string huge_frames = good;
+  huge_frames[8] = static_cast<char>(0xff), huge_frames[9] = static_cast<char>(0x7f);
+  expect_error(huge_frames, "last frame far beyond the data");
+  expect_error(good.substr(0, good.size() - 512), "truncated point data");
+}
+
+TEST(C3dReader, NonFiniteCoordinateWithValidResidualIsAnError) {
+  SyntheticC3d c = SmallC3d(C3dProcessor::kIntel, true);
+  c.positions[4].x() = std::nan("");
+  EXPECT_THROW(ParseC3d("nan.c3d", WriteSyntheticC3d(c)), Error);
+  c.residuals[4] = -1.0;  // the same NaN in a point marked missing is ignored
+  EXPECT_TRUE(ParseC3d("nan.c3d", WriteSyntheticC3d(c)).IsMissing(1, 1));
+}
+
+TEST(C3dReader, EveryTruncationAndRandomCorruptionFailsCleanly) {
+  // Truncation at every length and random byte changes must give an Error or a recording,
+  // never a crash or an out-of-range read (run under ASan in the fuzz build).
+  const std::string good = WriteSyntheticC3d(SmallC3d(C3dProcessor::kMips, false));
+  for (std::size_t n = 0; n < good.size(); n += 7) {
+    try {
+      ParseC3d("cut.c3d", good.substr(0, n));
+    } catch (const Error&) {
+    }
+  }
+  std::mt19937 random(6);
+  for (int trial = 0; trial < 2000; ++trial) {
+    std::string bytes = good;
+    for (int k = 0; k < 4; ++k) {
+      bytes[random() % 1100] = static_cast<char>(random() & 0xff);
+    }
+    try {
+      const MocapRecording rec = ParseC3d("flip.c3d", bytes);
+      EXPECT_EQ(rec.positions.size(), static_cast<std::size_t>(rec.frame_count) * rec.labels.size());
+    } catch (const Error&) {
+    }
+  }
+}
+
+// Real data: Vicon Plug-in Gait files from BTKData (../shared/data/btk, BSD-3).
+TEST(C3dReader, PlugInGaitCalibrationTrial) {
+  const std::string path = testing::SharedDataPath("btk/PiG_Calibration-FlatFoot-One.c3d");
+  MANNEQUIN_REQUIRE_SHARED_DATA(path);
+  C3dDetails details;
+  const MocapRecording rec = ReadC3dFile(path, &details);
+  EXPECT_EQ(rec.frame_count, 1);
+  EXPECT_EQ(rec.LabelCount(), 138);
+  EXPECT_EQ(rec.units, "mm");
+  EXPECT_DOUBLE_EQ(rec.rate_hz, 100.0);
+  EXPECT_EQ(details.processor, C3dProcessor::kIntel);
+  EXPECT_TRUE(details.real_storage);
+  for (const char* label : {"RFEP", "RFEO", "RTIO", "LFEP", "LFEO", "LTIO", "RHUP", "RHUO",
+                            "RRAO", "PELO", "LASI", "RASI"}) {
+    ASSERT_TRUE(rec.LabelIndex(label)) << label;
+    EXPECT_FALSE(rec.IsMissing(0, *rec.LabelIndex(label))) << label;
+  }
+  auto at = [&](const char* label) { return rec.At(0, *rec.LabelIndex(label)); };
+  // Anatomical plausibility (mm): thigh (hip-knee centre) and shank (knee-ankle) lengths of an
+  // adult lie in 300-500 mm; left and right agree within 2 cm; the hip centres are 15-25 cm
+  // apart; the hip centres stand 0.7-1.1 m above the floor (+Z up).
+  const double right_thigh = (at("RFEP") - at("RFEO")).norm();
+  const double left_thigh = (at("LFEP") - at("LFEO")).norm();
+  const double right_shank = (at("RFEO") - at("RTIO")).norm();
+  const double left_shank = (at("LFEO") - at("LTIO")).norm();
+  for (double length : {right_thigh, left_thigh, right_shank, left_shank}) {
+    EXPECT_GT(length, 300.0);
+    EXPECT_LT(length, 500.0);
+  }
+  EXPECT_NEAR(right_thigh, left_thigh, 20.0);
+  EXPECT_NEAR(right_shank, left_shank, 20.0);
+  const double hip_width = (at("RFEP") - at("LFEP")).norm();
+  EXPECT_GT(hip_width, 150.0);
+  EXPECT_LT(hip_width, 250.0);
+  EXPECT_GT(at("RFEP").z(), 700.0);
+  EXPECT_LT(at("RFEP").z(), 1100.0);
+  EXPECT_LT(at("RTIO").z(), 150.0);
+}
+
+TEST(C3dReader, PlugInGaitWalkingTrialHasRealGapsAndRigidSegments) {
+  const std::string path = testing::SharedDataPath("btk/PiG_Motion-FlatFoot-Full.c3d");
+  MANNEQUIN_REQUIRE_SHARED_DATA(path);
+  const MocapRecording rec = ReadC3dFile(path);
+  EXPECT_EQ(rec.frame_count, 315);
+  EXPECT_DOUBLE_EQ(rec.rate_hz, 100.0);
+  EXPECT_EQ(rec.units, "mm");
+  int missing = 0;
+  for (int l = 0; l < rec.LabelCount(); ++l) missing += rec.MissingFrameCount(l);
+  EXPECT_GT(missing, 0) << "the walking trial is known to have gaps";
+  // The Plug-in Gait model treats the thigh as rigid: the hip-knee centre distance is
+  // constant over the trial wherever both are present (within 1 mm: float storage, model).
+  const int hip = *rec.LabelIndex("RFEP");
+  const int knee = *rec.LabelIndex("RFEO");
+  double lo = 1e9, hi = 0;
+  int used = 0;
+  for (int f = 0; f < rec.frame_count; ++f) {
+    if (rec.IsMissing(f, hip) || rec.IsMissing(f, knee)) continue;
+    const double d = (rec.At(f, hip) - rec.At(f, knee)).norm();
+    lo = std::min(lo, d), hi = std::max(hi, d);
+    ++used;
+  }
+  EXPECT_GT(used, 100);
+  EXPECT_GT(lo, 300.0);
+  EXPECT_LT(hi, 500.0);
+  EXPECT_LT(hi - lo, 1.0);
+}
+
+}  // namespace
+}  // namespace mannequin
