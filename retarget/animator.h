@@ -1,0 +1,107 @@
+// Rigid animation of a whole mannequin (SPEC 6.2): every part (segment or patch file) follows
+// the three-point frame of its control points. Local coordinates x_n = E0 (X_n - O0) are
+// computed once from the first used time step; at used step k, X_n = O(k) + E(k)^T x_n.
+//
+// Every frame of every used step is built (and checked) when the animator is made, so a
+// degenerate frame is reported before any output is written; posing a step is then one tight
+// loop over contiguous node arrays, parallel over node blocks, without allocation.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "body/control_points.h"
+#include "retarget/three_point_frame.h"
+
+namespace mannequin {
+
+struct AnimationOptions {
+  int stride = 1;      // use every stride-th time step of the data (SPEC 4.2); >= 1
+  int first_step = 0;  // first data time step used (0-based); it defines the local coordinates
+  int last_step = -1;  // last data time step used (0-based, inclusive); -1: the data's last
+
+  void Check() const;  // throws Error on stride < 1, negative first, last < first
+};
+
+// A rigid motion p -> rotation * p + translation.
+struct RigidTransform {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+
+  Eigen::Vector3d operator*(const Eigen::Vector3d& p) const { return rotation * p + translation; }
+  RigidTransform operator*(const RigidTransform& other) const {
+    return {rotation * other.rotation, rotation * other.translation + translation};
+  }
+  RigidTransform Inverse() const {
+    return {rotation.transpose(), -(rotation.transpose() * translation)};
+  }
+};
+
+// One mesh that moves with a group: a segment file or a patch file.
+struct AnimatedPart {
+  std::string name;                                 // e.g. "right_hand" or a patch's file stem
+  std::array<int, 3> control_points{};              // 1-based numbers into the data (P1, P2, P3)
+  std::span<const Eigen::Vector3d> nodes_in_world;  // positions at the first used step
+};
+
+class RigidAnimator {
+ public:
+  // Copies the node positions; `parts` and `data` need not outlive the animator. Throws Error
+  // when a control-point number is beyond the data's columns, the step range is outside the
+  // data, or any used frame is degenerate (naming the group and the time step).
+  RigidAnimator(const std::vector<AnimatedPart>& parts, const ControlPointSeries& data,
+                const AnimationOptions& options = {});
+
+  int StepCount() const { return static_cast<int>(data_steps_.size()); }  // used steps
+  int DataStep(int k) const { return data_steps_[k]; }  // 0-based data step of used step k
+  int PartCount() const { return static_cast<int>(parts_.size()); }
+  int NodeCount() const { return static_cast<int>(local_.cols()); }
+  const std::string& PartName(int part) const { return parts_[part].name; }
+  int PartNodeBegin(int part) const { return parts_[part].node_begin; }
+  int PartNodeCount(int part) const { return parts_[part].node_count; }
+  // The name of the part's frame group: the SPEC 3 group when the control points are one of
+  // its triples (e.g. "torso" for head and torso), otherwise "control points a b c".
+  const std::string& GroupName(int part) const { return groups_[parts_[part].group].name; }
+
+  // The frame (O, E) of the part's group at used step k.
+  const ThreePointFrame& Frame(int part, int k) const;
+  // world_from_frame(k) = [E(k)^T, O(k)] composed with the inverse of the first used step's:
+  // the rigid motion that takes the part's nodes from the first used step to used step k.
+  RigidTransform WorldFromRest(int part, int k) const;
+
+  // Local coordinates x_n of every node (3 x NodeCount, parts one after another).
+  const Eigen::Matrix3Xd& LocalCoordinates() const { return local_; }
+  // Node positions at used step k, parts one after another. `positions_in_world` is resized
+  // only when its size differs, so reusing one matrix across steps allocates nothing.
+  void Pose(int k, Eigen::Matrix3Xd& positions_in_world) const;
+
+ private:
+  struct PartInfo {
+    std::string name;
+    int group = 0;
+    int node_begin = 0;
+    int node_count = 0;
+  };
+  struct FrameGroup {
+    std::string name;
+    std::array<int, 3> control_points{};
+  };
+  struct Block {  // a run of nodes of one group, the unit of parallel work
+    int group = 0;
+    int begin = 0;
+    int end = 0;
+  };
+
+  std::vector<PartInfo> parts_;
+  std::vector<FrameGroup> groups_;
+  std::vector<int> data_steps_;
+  std::vector<ThreePointFrame> frames_;  // step-major: used step k, group g at k * groups + g
+  std::vector<Block> blocks_;
+  Eigen::Matrix3Xd local_;
+};
+
+}  // namespace mannequin

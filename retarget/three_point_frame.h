@@ -1,0 +1,63 @@
+// The rigid three-point frame of SPEC 6.2: a group's two end control points P1, P2 and its
+// offset point P3 fix an orthonormal frame that moves with the group.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <string>
+#include <string_view>
+
+namespace mannequin {
+
+// Relative tolerance for degenerate frames. Coincident ends: |P2-P1| <= tol * size, where
+// size is the largest of the three pairwise distances and of the points' distances from the
+// origin (so a frame far from the origin is judged against the rounding it carries).
+// Collinear: the distance of P3 from the P1-P2 line <= tol * max(|P2-P1|, |P3-P1|), i.e. the
+// sine of the angle at P1 is below tol (this also catches P3 on P1 or on P2). 1e-9 is far above
+// double rounding (1e-16 relative) and far below any real offset point (sines of ~0.1 or
+// more), so it flags only frames whose e2 would be mostly rounding noise.
+inline constexpr double kThreePointFrameTolerance = 1e-9;
+
+struct ThreePointFrame {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // O: P3 projected on the P1-P2 line
+  // E: rows e1 (P1 -> P2), e2 (O -> P3), e3 = e1 x e2. It maps world directions to frame
+  // coordinates (x = E (X - O)); its transpose maps back (X = O + E^T x).
+  Eigen::Matrix3d frame_from_world = Eigen::Matrix3d::Identity();
+
+  Eigen::Vector3d ToFrame(const Eigen::Vector3d& p_in_world) const {
+    return frame_from_world * (p_in_world - origin);
+  }
+  Eigen::Vector3d ToWorld(const Eigen::Vector3d& p_in_frame) const {
+    return origin + frame_from_world.transpose() * p_in_frame;
+  }
+};
+
+enum class FrameDefect {
+  kNone,
+  kCoincidentEnds,   // P1 and P2 (nearly) the same point: no e1
+  kCollinearOffset,  // P3 on (or nearly on) the P1-P2 line, or on P1 or P2: no e2
+};
+
+// What is wrong with the three points, if anything (see kThreePointFrameTolerance).
+FrameDefect CheckThreePointFrame(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
+                                 const Eigen::Vector3d& p3,
+                                 double relative_tolerance = kThreePointFrameTolerance);
+
+// Where a frame comes from, for the error message: the group's name and the 0-based data
+// time step (shown 1-based as the data file's line too).
+struct FrameContext {
+  std::string_view group;  // e.g. "right_lower_arm"
+  int step = -1;           // 0-based time step; -1 when not from a series
+};
+
+// SPEC 6.2. Throws mannequin::Error naming the group and the time step when the frame is
+// degenerate (non-finite points count as degenerate too).
+ThreePointFrame MakeThreePointFrame(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
+                                    const Eigen::Vector3d& p3, const FrameContext& context = {},
+                                    double relative_tolerance = kThreePointFrameTolerance);
+
+// "group right_lower_arm, time step 12 (data line 13)" as used in error messages.
+std::string DescribeFrameContext(const FrameContext& context);
+
+}  // namespace mannequin
