@@ -1,0 +1,592 @@
+#include "body/segmentation.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <numeric>
+#include <queue>
+#include <sstream>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "body/edge_loops.h"
+#include "body/plane_cut.h"
+#include "core/error.h"
+
+namespace mannequin {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::uint64_t SideKey(int a, int b) {
+  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
+  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
+  return (static_cast<std::uint64_t>(lo) << 32) | hi;
+}
+
+int JointIndex(std::string_view name) {
+  for (int j = 0; j < kJointCount; ++j) {
+    if (kJoints[j].name == name) return j;
+  }
+  return -1;
+}
+
+std::string Format(const Eigen::Vector3d& p) {
+  std::ostringstream s;
+  s.precision(4);
+  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return s.str();
+}
+
+bool IsRight(std::string_view joint) { return joint.substr(0, 6) == "right_"; }
+
+// Polygons of a piece grouped by side, for flood fills: sorted (side key, polygon) pairs.
+class SideIndex {
+ public:
+  SideIndex(const Mesh& mesh, const std::vector<int>& piece) {
+    for (int pi : piece) {
+      const Polygon& p = mesh.polygons[pi];
+      for (int k = 0; k < p.size; ++k) {
+        entries_.emplace_back(SideKey(p.nodes[k], p.nodes[(k + 1) % p.size]), pi);
+      }
+    }
+    std::sort(entries_.begin(), entries_.end());
+  }
+  template <typename F>
+  void ForEachPolygon(std::uint64_t key, F&& f) const {
+    auto it = std::lower_bound(entries_.begin(), entries_.end(), std::make_pair(key, -1));
+    for (; it != entries_.end() && it->first == key; ++it) f(it->second);
+  }
+
+ private:
+  std::vector<std::pair<std::uint64_t, int>> entries_;
+};
+
+// Chains loop sides (node pairs) into cycles; `closed` when they form exactly one cycle
+// through nodes of degree two.
+struct Chain {
+  std::vector<int> nodes;
+  bool closed = false;
+};
+Chain ChainLoop(const std::vector<std::pair<int, int>>& sides) {
+  Chain out;
+  std::unordered_map<int, std::vector<int>> next;
+  for (const auto& [a, b] : sides) {
+    next[a].push_back(b);
+    next[b].push_back(a);
+  }
+  bool degree_two = !sides.empty();
+  for (const auto& [v, n] : next) degree_two &= n.size() == 2;
+  if (!degree_two) {
+    for (const auto& [v, n] : next) out.nodes.push_back(v);
+    return out;
+  }
+  const int start = sides.front().first;
+  int prev = -1, cur = start;
+  do {
+    out.nodes.push_back(cur);
+    const auto& n = next[cur];
+    const int nxt = n[0] != prev ? n[0] : n[1];
+    prev = cur;
+    cur = nxt;
+  } while (cur != start && out.nodes.size() <= sides.size());
+  out.closed = cur == start && out.nodes.size() == sides.size();
+  return out;
+}
+
+class Segmenter {
+ public:
+  Segmenter(const Mesh& mesh, const JointLandmarks& landmarks, const SegmentOptions& options)
+      : mesh_(mesh), landmarks_(landmarks), options_(options) {
+    mesh_.NumberNodesSequentially();
+    for (int j = 0; j < kJointCount; ++j) landmark_[j] = *landmarks.centres[j];
+  }
+
+  Segmentation Run() {
+    InspectInput();
+    std::vector<int> body(mesh_.polygons.size());
+    std::iota(body.begin(), body.end(), 0);
+
+    std::array<std::vector<int>, 2> arms;
+    for (int side = 0; side < 2; ++side) arms[side] = CutArmToNeutral(side, body);
+
+    std::array<std::vector<int>, kSegmentCount> parts;
+    auto put = [&](std::string_view segment, std::vector<int> polygons) {
+      parts[*SegmentIndex(segment)] = std::move(polygons);
+    };
+    for (int side = 0; side < 2; ++side) {
+      const std::string s = side == 0 ? "right_" : "left_";
+      put(s + "hand", CutOff(s + "wrist", arms[side]));
+      put(s + "lower_arm", CutOff(s + "elbow", arms[side]));
+      put(s + "upper_arm", std::move(arms[side]));
+    }
+    put("head", CutOff("neck", body));
+    for (const char* s : {"right_", "left_"})
+      put(std::string(s) + "foot", CutOff(std::string(s) + "ankle", body));
+    for (const char* s : {"right_", "left_"}) {
+      put(std::string(s) + "lower_leg", CutOff(std::string(s) + "knee", body));
+    }
+    for (const char* s : {"right_", "left_"}) {
+      put(std::string(s) + "upper_leg", CutOff(std::string(s) + "hip", body));
+    }
+    put("torso", CutOff("pelvis_torso", body));
+    put("pelvis", std::move(body));
+
+    BuildSegments(parts);
+    return std::move(result_);
+  }
+
+ private:
+  void InspectInput() {
+    const EdgeLoopResult loops = FindEdgeLoops(mesh_);
+    const MeshDiagnostics& d = loops.diagnostics;
+    if (!d.non_manifold_sides.empty()) {
+      result_.warnings.push_back(
+          std::to_string(d.non_manifold_sides.size()) +
+          " non-manifold sides in the input (first at nodes " +
+          std::to_string(mesh_.NumberOf(d.non_manifold_sides[0].first)) + "-" +
+          std::to_string(mesh_.NumberOf(d.non_manifold_sides[0].second)) + ")");
+    }
+    if (!d.open_chains.empty()) {
+      result_.warnings.push_back(std::to_string(d.open_chains.size()) +
+                                 " boundary chains of the input do not close");
+    }
+    if (!d.pinch_nodes.empty()) {
+      result_.warnings.push_back(std::to_string(d.pinch_nodes.size()) +
+                                 " pinch nodes in the input (first node " +
+                                 std::to_string(mesh_.NumberOf(d.pinch_nodes[0])) + ")");
+    }
+    if (!d.degenerate_polygons.empty()) {
+      result_.warnings.push_back(std::to_string(d.degenerate_polygons.size()) +
+                                 " degenerate polygons in the input");
+    }
+    if (!d.unreferenced_nodes.empty()) {
+      result_.warnings.push_back(std::to_string(d.unreferenced_nodes.size()) +
+                                 " unreferenced nodes in the input (dropped)");
+    }
+    std::unordered_set<std::uint64_t> directed;
+    if (options_.cap_holes) {
+      for (const Polygon& p : mesh_.polygons) {
+        for (int k = 0; k < p.size; ++k) {
+          directed.insert((static_cast<std::uint64_t>(p.nodes[k]) << 32) |
+                          static_cast<std::uint32_t>(p.nodes[(k + 1) % p.size]));
+        }
+      }
+    }
+    for (const EdgeLoop& loop : loops.loops) {
+      HoleReport hole;
+      hole.centroid = loop.centroid;
+      hole.length = loop.length;
+      hole.nodes = static_cast<int>(loop.nodes.size());
+      hole_first_node_.push_back(loop.nodes.empty() ? -1 : loop.nodes[0]);
+      if (options_.cap_holes && loop.nodes.size() >= 3) {
+        // Fan around the centroid, oriented against the polygons that use the boundary.
+        const int a = loop.nodes[0], b = loop.nodes[1];
+        const bool forward_used =
+            directed.count((static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b));
+        const int centre = static_cast<int>(mesh_.nodes.size());
+        mesh_.nodes.push_back(loop.centroid);
+        mesh_.node_numbers.push_back(mesh_.node_numbers.empty() ? centre + 1
+                                                                : mesh_.node_numbers.back() + 1);
+        const int n = static_cast<int>(loop.nodes.size());
+        for (int k = 0; k < n; ++k) {
+          const int u = loop.nodes[k], v = loop.nodes[(k + 1) % n];
+          mesh_.polygons.push_back(forward_used ? Polygon::Triangle(v, u, centre)
+                                                : Polygon::Triangle(u, v, centre));
+        }
+        hole.capped = true;
+      }
+      result_.holes.push_back(hole);
+    }
+  }
+
+  // Cuts arm `side` (0 right, 1 left) off `body` at the shoulder and brings it to the neutral
+  // posture. Returns the arm's polygons.
+  std::vector<int> CutArmToNeutral(int side, std::vector<int>& body) {
+    const int shoulder = JointIndex(side == 0 ? "right_shoulder" : "left_shoulder");
+    const int elbow = JointIndex(side == 0 ? "right_elbow" : "left_elbow");
+    const int wrist = JointIndex(side == 0 ? "right_wrist" : "left_wrist");
+    const Eigen::Vector3d s = landmark_[shoulder];
+    const Eigen::Vector3d v = landmark_[wrist] - s;
+    // Rotation about +x (frontal) through the shoulder centre that makes the coronal (y-z)
+    // projection of shoulder -> wrist horizontal and lateral.
+    double angle = 0.0;
+    if (options_.neutral_posture && std::hypot(v.y(), v.z()) > 0.0) {
+      const double current = std::atan2(v.z(), v.y());
+      const double target = side == 0 ? kPi : 0.0;
+      angle = std::remainder(target - current, 2.0 * kPi);
+    }
+    result_.arm_rotation_rad[side] = angle;
+    const Eigen::Matrix3d rotation = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()).matrix();
+    // The shoulder plane is sagittal in the neutral posture; in the A-pose it is that plane
+    // rotated back, so that the arm's rotation carries its edge into the sagittal plane.
+    const Eigen::Vector3d neutral_normal = DefaultNormal(shoulder);
+    std::vector<int> arm =
+        CutOff(kJoints[shoulder].name, body, rotation.transpose() * neutral_normal);
+    if (angle == 0.0) return arm;
+
+    std::vector<char> on_arm(mesh_.nodes.size(), 0);
+    for (int pi : arm) {
+      const Polygon& p = mesh_.polygons[pi];
+      for (int k = 0; k < p.size; ++k) on_arm[p.nodes[k]] = 1;
+    }
+    for (std::size_t i = 0; i < mesh_.nodes.size(); ++i) {
+      if (on_arm[i]) mesh_.nodes[i] = s + rotation * (mesh_.nodes[i] - s);
+    }
+    BlendTorsoBand(body, on_arm, s, angle);
+    for (int j : {elbow, wrist}) landmark_[j] = s + rotation * (landmark_[j] - s);
+    // The cut was made in the A-pose; report the edge in the posture the segments are in.
+    JointCut& cut = result_.joints[shoulder];
+    cut.centroid = s + rotation * (cut.centroid - s);
+    cut.normal = neutral_normal;
+    for (auto& other : cut.others) other.centroid = s + rotation * (other.centroid - s);
+    cut.max_plane_distance = MaxPlaneDistance(loop_nodes_[shoulder], Plane{s, neutral_normal});
+    return arm;
+  }
+
+  // Torso nodes within blend_band (geodesic, along mesh sides) of the shoulder edge rotate
+  // with weight w = smoothstep(1 - d / band) about the shoulder centre, so the torso meets the
+  // rotated arm without a step. Dijkstra from the edge nodes, bounded by the band.
+  void BlendTorsoBand(const std::vector<int>& body, const std::vector<char>& on_arm,
+                      const Eigen::Vector3d& centre, double angle) {
+    if (options_.blend_band <= 0.0) return;
+    std::unordered_map<int, std::vector<int>> neighbours;
+    for (int pi : body) {
+      const Polygon& p = mesh_.polygons[pi];
+      for (int k = 0; k < p.size; ++k) {
+        const int a = p.nodes[k], b = p.nodes[(k + 1) % p.size];
+        neighbours[a].push_back(b);
+        neighbours[b].push_back(a);
+      }
+    }
+    // Distances are measured on the unrotated torso (its nodes have not moved yet), from the
+    // edge nodes' positions before rotation.
+    std::unordered_map<int, double> dist;
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    const Eigen::Matrix3d unrotate = Eigen::AngleAxisd(-angle, Eigen::Vector3d::UnitX()).matrix();
+    auto position = [&](int v) -> Eigen::Vector3d {
+      return on_arm[v] ? Eigen::Vector3d(centre + unrotate * (mesh_.nodes[v] - centre))
+                       : mesh_.nodes[v];
+    };
+    for (const auto& [v, n] : neighbours) {
+      if (on_arm[v]) {
+        dist[v] = 0.0;
+        queue.emplace(0.0, v);
+      }
+    }
+    while (!queue.empty()) {
+      const auto [d, v] = queue.top();
+      queue.pop();
+      if (d > dist[v]) continue;
+      for (int w : neighbours[v]) {
+        if (on_arm[w]) continue;
+        const double nd = d + (position(w) - position(v)).norm();
+        if (nd >= options_.blend_band) continue;
+        auto it = dist.find(w);
+        if (it == dist.end() || nd < it->second) {
+          dist[w] = nd;
+          queue.emplace(nd, w);
+        }
+      }
+    }
+    for (const auto& [v, d] : dist) {
+      if (on_arm[v]) continue;
+      const double x = std::clamp(1.0 - d / options_.blend_band, 0.0, 1.0);
+      const double weight = x * x * (3.0 - 2.0 * x);
+      const Eigen::Matrix3d r =
+          Eigen::AngleAxisd(weight * angle, Eigen::Vector3d::UnitX()).matrix();
+      mesh_.nodes[v] = centre + r * (mesh_.nodes[v] - centre);
+    }
+  }
+
+  Eigen::Vector3d DefaultNormal(int joint) const {
+    const std::string_view name = kJoints[joint].name;
+    const double lateral = IsRight(name) ? -1.0 : 1.0;
+    if (landmarks_.normals[joint]) return landmarks_.normals[joint]->normalized();
+    switch (kJoints[joint].plane) {
+      case EdgePlane::kSagittal:
+        return Eigen::Vector3d(0.0, lateral, 0.0);
+      case EdgePlane::kTransverse:
+        // Head and torso lie above their edges; feet and lower legs below.
+        return (name == "neck" || name == "pelvis_torso") ? Eigen::Vector3d(0.0, 0.0, 1.0)
+                                                          : Eigen::Vector3d(0.0, 0.0, -1.0);
+      case EdgePlane::kHip:
+        return Eigen::Vector3d(0.0, lateral, -1.0).normalized();
+    }
+    return Eigen::Vector3d::UnitZ();
+  }
+
+  CutSurface SurfaceOf(int joint, const Eigen::Vector3d& normal) const {
+    const Eigen::Vector3d l = landmark_[joint];
+    CutSurface surface = CutSurface::FromPlane(Plane{l, normal});
+    if (kJoints[joint].plane != EdgePlane::kHip) return surface;
+    // Hip: the front part (in front of the hip's coronal plane) is inclined; the back part is
+    // transverse, by default at the height where the front plane meets the median plane
+    // (midway between the hips), so the two parts join along the inner thigh.
+    surface.piecewise = true;
+    surface.selector = Plane{l, Eigen::Vector3d::UnitX()};
+    const Eigen::Vector3d back_normal = landmarks_.back_normals[joint]
+                                            ? landmarks_.back_normals[joint]->normalized()
+                                            : Eigen::Vector3d(-Eigen::Vector3d::UnitZ());
+    double offset = 0.0;
+    if (landmarks_.back_offsets[joint]) {
+      offset = *landmarks_.back_offsets[joint];
+    } else if (std::abs(normal.z()) > 1e-9) {
+      const double mid_y =
+          0.5 * (landmark_[JointIndex("right_hip")].y() + landmark_[JointIndex("left_hip")].y());
+      offset = normal.y() * (mid_y - l.y()) / normal.z();
+    }
+    surface.back = Plane{l - offset * Eigen::Vector3d::UnitZ(), back_normal};
+    return surface;
+  }
+
+  double MaxPlaneDistance(const std::vector<int>& nodes, const Plane& plane) const {
+    double m = 0.0;
+    for (int v : nodes) m = std::max(m, std::abs(plane.SignedDistance(mesh_.nodes[v])));
+    return m;
+  }
+
+  // Projects into the plane perpendicular to `normal` and counts crossings of a ray from the
+  // landmark: odd means the cross-section encloses it.
+  static bool Encloses(const CutAnalysis& analysis, const CutCrossSection& section,
+                       const Eigen::Vector3d& landmark, const Eigen::Vector3d& normal) {
+    const Eigen::Vector3d u = normal.unitOrthogonal();
+    const Eigen::Vector3d w = normal.cross(u);
+    const double lu = u.dot(landmark), lw = w.dot(landmark);
+    int crossings = 0;
+    for (const auto& [p, q] : section.sides) {
+      const Eigen::Vector3d& a = analysis.points[p].position;
+      const Eigen::Vector3d& b = analysis.points[q].position;
+      const double au = u.dot(a) - lu, aw = w.dot(a) - lw;
+      const double bu = u.dot(b) - lu, bw = w.dot(b) - lw;
+      if ((aw > 0.0) == (bw > 0.0)) continue;
+      const double cu = au + (bu - au) * (-aw) / (bw - aw);
+      if (cu > 0.0) ++crossings;
+    }
+    return crossings % 2 == 1;
+  }
+
+  std::vector<int> CutOff(std::string_view joint_name, std::vector<int>& piece) {
+    const int joint = JointIndex(joint_name);
+    return CutOff(joint_name, piece, DefaultNormal(joint));
+  }
+
+  // Cuts the distal segment of `joint` off `piece` (which keeps the rest) and returns it.
+  std::vector<int> CutOff(std::string_view joint_name, std::vector<int>& piece,
+                          const Eigen::Vector3d& normal) {
+    const int joint = JointIndex(joint_name);
+    const Eigen::Vector3d landmark = landmark_[joint];
+    const CutSurface surface = SurfaceOf(joint, normal);
+    PlaneCutOptions cut_options;
+    cut_options.snap_tolerance = options_.snap_tolerance;
+    const CutAnalysis analysis = AnalyseCut(mesh_, piece, surface, cut_options);
+    result_.snapped_nodes += analysis.snapped_nodes;
+    const std::string where = std::string(joint_name) + ": ";
+    if (analysis.sections.empty()) {
+      throw Error(where + "the cut plane through the landmark " + Format(landmark) +
+                  " does not meet the mesh (is the landmark on the body?)");
+    }
+    int chosen = -1;
+    bool enclosed = false;
+    double best = 0.0;
+    for (int s = 0; s < static_cast<int>(analysis.sections.size()); ++s) {
+      const auto& section = analysis.sections[s];
+      const bool inside = Encloses(analysis, section, landmark, surface.front.normal);
+      const double d = (section.centroid - landmark).norm();
+      if (chosen < 0 || (inside && !enclosed) || (inside == enclosed && d < best)) {
+        chosen = s;
+        enclosed = inside;
+        best = d;
+      }
+    }
+    const AppliedCut applied = ApplyCut(mesh_, analysis, {chosen});
+
+    // The piece after splitting.
+    std::vector<char> removed(mesh_.polygons.size(), 0);
+    for (int r : applied.removed_polygons) removed[r] = 1;
+    std::vector<int> cut_piece;
+    cut_piece.reserve(piece.size() + applied.added_polygons.size());
+    for (int pi : piece) {
+      if (!removed[pi]) cut_piece.push_back(pi);
+    }
+    cut_piece.insert(cut_piece.end(), applied.added_polygons.begin(), applied.added_polygons.end());
+    std::unordered_map<int, int8_t> added_side;
+    for (std::size_t j = 0; j < applied.added_polygons.size(); ++j) {
+      added_side[applied.added_polygons[j]] = applied.added_sides[j];
+    }
+    auto side_of = [&](int pi) {
+      auto it = added_side.find(pi);
+      return it != added_side.end() ? static_cast<int>(it->second)
+                                    : PolygonSide(analysis, mesh_.polygons[pi]);
+    };
+
+    // Flood the distal side from the loop without crossing it.
+    std::unordered_set<std::uint64_t> barrier;
+    for (const auto& [a, b] : applied.loop_sides) barrier.insert(SideKey(a, b));
+    const SideIndex index(mesh_, cut_piece);
+    std::vector<char> distal(mesh_.polygons.size(), 0);
+    std::vector<int> stack, proximal_seeds;
+    for (const auto& [a, b] : applied.loop_sides) {
+      index.ForEachPolygon(SideKey(a, b), [&](int pi) {
+        const int s = side_of(pi);
+        if (s > 0 && !distal[pi]) {
+          distal[pi] = 1;
+          stack.push_back(pi);
+        } else if (s < 0) {
+          proximal_seeds.push_back(pi);
+        }
+      });
+    }
+    while (!stack.empty()) {
+      const int pi = stack.back();
+      stack.pop_back();
+      const Polygon& p = mesh_.polygons[pi];
+      for (int k = 0; k < p.size; ++k) {
+        const std::uint64_t key = SideKey(p.nodes[k], p.nodes[(k + 1) % p.size]);
+        if (barrier.count(key)) continue;
+        index.ForEachPolygon(key, [&](int qi) {
+          if (!distal[qi]) {
+            distal[qi] = 1;
+            stack.push_back(qi);
+          }
+        });
+      }
+    }
+    for (int pi : proximal_seeds) {
+      if (distal[pi]) {
+        throw Error(where + "the cut loop does not separate the mesh (the mesh is open or " +
+                    "non-manifold near the edge, or the landmark is off)");
+      }
+    }
+    std::vector<int> out, rest;
+    for (int pi : cut_piece) (distal[pi] ? out : rest).push_back(pi);
+    if (out.empty() || rest.empty()) {
+      throw Error(where + "the cut leaves an empty segment");
+    }
+    piece = std::move(rest);
+
+    JointCut& cut = result_.joints[joint];
+    cut.name = std::string(joint_name);
+    cut.landmark = landmark;
+    cut.normal = surface.front.normal;
+    cut.centroid = analysis.sections[chosen].centroid;
+    cut.distance = (cut.centroid - landmark).norm();
+    cut.length = analysis.sections[chosen].length;
+    cut.enclosed = enclosed;
+    const Chain chain = ChainLoop(applied.loop_sides);
+    cut.closed = chain.closed;
+    cut.loop_nodes = static_cast<int>(chain.nodes.size());
+    loop_nodes_[joint] = chain.nodes;
+    double plane_distance = 0.0;
+    for (int v : chain.nodes)
+      plane_distance = std::max(plane_distance, std::abs(surface.Value(mesh_.nodes[v])));
+    cut.max_plane_distance = plane_distance;
+    for (int s = 0; s < static_cast<int>(analysis.sections.size()); ++s) {
+      if (s == chosen) continue;
+      cut.others.push_back({analysis.sections[s].centroid, analysis.sections[s].length});
+    }
+    if (!chain.closed) {
+      result_.warnings.push_back(where +
+                                 "the edge is not one simple closed loop (it meets a hole "
+                                 "or pinches); try --cap-holes or move the landmark");
+    }
+    if (!enclosed) {
+      result_.warnings.push_back(where +
+                                 "no cross-section encloses the landmark; used the nearest");
+    }
+    return out;
+  }
+
+  void BuildSegments(const std::array<std::vector<int>, kSegmentCount>& parts) {
+    // The reported shoulder distance compares with the landmark in the cut posture.
+    for (int side = 0; side < 2; ++side) {
+      JointCut& cut = result_.joints[JointIndex(side == 0 ? "right_shoulder" : "left_shoulder")];
+      cut.distance = (cut.centroid - cut.landmark).norm();
+    }
+    std::vector<int> segment_of_node(mesh_.nodes.size(), -1);
+    for (int s = 0; s < kSegmentCount; ++s) {
+      BodySegment& seg = result_.segments[s];
+      seg.title = "mannequin segment: " + std::string(kSegmentNames[s]);
+      seg.control_points = kGroups[GroupOfSegment(kSegmentNames[s])].control_points;
+      std::vector<int> local(mesh_.nodes.size(), -1);
+      for (int pi : parts[s]) {
+        Polygon p = mesh_.polygons[pi];
+        for (int k = 0; k < p.size; ++k) {
+          int& l = local[p.nodes[k]];
+          if (l < 0) {
+            l = static_cast<int>(seg.mesh.nodes.size());
+            seg.mesh.nodes.push_back(mesh_.nodes[p.nodes[k]]);
+            if (segment_of_node[p.nodes[k]] < 0) segment_of_node[p.nodes[k]] = s;
+          }
+          p.nodes[k] = l;
+        }
+        if (p.size == 3) p.nodes[3] = p.nodes[2];
+        p.number = static_cast<int>(seg.mesh.polygons.size()) + 1;
+        seg.mesh.polygons.push_back(p);
+      }
+      seg.mesh.NumberNodesSequentially();
+    }
+    for (std::size_t h = 0; h < result_.holes.size(); ++h) {
+      const int v = hole_first_node_[h];
+      if (v >= 0 && segment_of_node[v] >= 0) {
+        result_.holes[h].segment = std::string(kSegmentNames[segment_of_node[v]]);
+      }
+    }
+  }
+
+  Mesh mesh_;
+  const JointLandmarks& landmarks_;
+  const SegmentOptions& options_;
+  std::array<Eigen::Vector3d, kJointCount> landmark_;
+  std::array<std::vector<int>, kJointCount> loop_nodes_;
+  std::vector<int> hole_first_node_;
+  Segmentation result_;
+};
+
+}  // namespace
+
+void SegmentOptions::Check() const {
+  if (!(blend_band >= 0.0) || !std::isfinite(blend_band)) {
+    throw Error(ErrorLocation{"", 0, "blend_band"}, "expected a finite length >= 0 (m)");
+  }
+  if (!(snap_tolerance >= 0.0) || !std::isfinite(snap_tolerance) || snap_tolerance > 1e-3) {
+    throw Error(ErrorLocation{"", 0, "snap_tolerance"}, "expected a length in [0, 1e-3] m");
+  }
+}
+
+Segmentation SegmentBody(const Mesh& mesh, const JointLandmarks& landmarks,
+                         const SegmentOptions& options) {
+  options.Check();
+  if (mesh.polygons.empty()) throw Error("segment: the mesh has no polygons");
+  for (int j = 0; j < kJointCount; ++j) {
+    if (!landmarks.centres[j]) {
+      throw Error("segment: landmark missing for joint '" + std::string(kJoints[j].name) + "'");
+    }
+    if (!landmarks.centres[j]->allFinite()) {
+      throw Error("segment: landmark of joint '" + std::string(kJoints[j].name) +
+                  "' is not finite");
+    }
+    for (const auto* n : {&landmarks.normals[j], &landmarks.back_normals[j]}) {
+      if (*n && !((*n)->norm() > 1e-12 && (*n)->allFinite())) {
+        throw Error("segment: plane normal of joint '" + std::string(kJoints[j].name) +
+                    "' must be finite and non-zero");
+      }
+    }
+  }
+  for (const Polygon& p : mesh.polygons) {
+    for (int k = 0; k < p.size; ++k) {
+      if (p.nodes[k] < 0 || p.nodes[k] >= static_cast<int>(mesh.nodes.size())) {
+        throw Error("segment: a polygon refers to a node that does not exist");
+      }
+    }
+  }
+  for (const auto& n : mesh.nodes) {
+    if (!n.allFinite()) throw Error("segment: the mesh has a node that is not finite");
+  }
+  Segmenter segmenter(mesh, landmarks, options);
+  return segmenter.Run();
+}
+
+}  // namespace mannequin

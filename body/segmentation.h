@@ -1,0 +1,95 @@
+// Automatic segmentation of a closed whole-body mesh into the 15 segments of SPEC 3 (SPEC 6.7).
+//
+// Input: the mesh in scan axes and metres, and landmarks (approximate centres of the 14
+// joints). Steps:
+//  1. Neutral posture. Each arm is cut off at its shoulder, rotated rigidly about the shoulder
+//     centre within the coronal plane until the shoulder-wrist line is horizontal, and the
+//     torso within a short band (geodesic distance from the shoulder edge) follows the
+//     rotation with a smoothly decreasing weight. The shoulder plane is chosen in the rotated
+//     frame (normal R^T * lateral in the A-pose), so after the rotation the shoulder edge is
+//     exactly sagittal and is one loop shared by torso and arm. Artefact: the torso band is
+//     deformed (stretched above the shoulder, compressed in the armpit); the arm itself is
+//     rigid, so arm lengths and cross-sections stay as scanned.
+//  2. Cuts with the planes of SPEC 3 through the landmarks (orientations adjustable per
+//     joint): wrists, elbows on the arms; neck, ankles, knees, hips, pelvis_torso on the
+//     body. A plane may meet the mesh in several loops (a wrist plane catching the thumb, a
+//     hip plane the other leg): only the cross-section around the landmark is cut, the
+//     others are reported. The distal segment is the part reached from the distal side of
+//     that loop without crossing it, so each joint edge is one closed loop, lying in its
+//     plane, whose nodes are shared by its two segments.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "body/body_model.h"
+#include "body/mesh.h"
+#include "body/segment.h"
+
+namespace mannequin {
+
+// Landmarks in scan axes and metres (io/landmarks converts files into this).
+struct JointLandmarks {
+  std::array<std::optional<Eigen::Vector3d>, kJointCount> centres;  // by kJoints index
+  std::optional<Eigen::Vector3d> head_top;                          // optional, reported only
+  // Optional per-joint plane overrides in scan axes (neutral posture); normals point to the
+  // distal segment and need not be unit length.
+  std::array<std::optional<Eigen::Vector3d>, kJointCount> normals;
+  std::array<std::optional<Eigen::Vector3d>, kJointCount> back_normals;  // hips: back part
+  std::array<std::optional<double>, kJointCount> back_offsets;  // hips: back plane, m below
+};
+
+struct SegmentOptions {
+  bool neutral_posture = true;   // rotate the arms to horizontal before cutting
+  double blend_band = 0.08;      // m: geodesic width of the torso band that follows an arm
+  double snap_tolerance = 1e-9;  // m: nodes this close to a cut plane are moved onto it
+  bool cap_holes = false;        // close holes of the input (eyes, mouth) with fans first
+
+  void Check() const;  // throws mannequin::Error
+};
+
+struct CrossSectionReport {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double length = 0.0;
+};
+
+struct JointCut {
+  std::string name;
+  Eigen::Vector3d landmark = Eigen::Vector3d::Zero();  // in the posture that was cut
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();    // front plane normal (unit)
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // length-weighted edge centroid
+  double distance = 0.0;                               // |centroid - landmark|
+  double length = 0.0;
+  int loop_nodes = 0;
+  bool closed = false;              // one simple closed loop
+  bool enclosed = false;            // the landmark lies inside the loop (seen along the normal)
+  double max_plane_distance = 0.0;  // largest distance of a loop node to its plane
+  std::vector<CrossSectionReport> others;  // other loops the plane met (not cut)
+};
+
+struct HoleReport {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double length = 0.0;
+  int nodes = 0;
+  std::string segment;  // segment it ends up in
+  bool capped = false;
+};
+
+struct Segmentation {
+  std::array<BodySegment, kSegmentCount> segments;  // by kSegmentNames index
+  std::array<JointCut, kJointCount> joints;         // by kJoints index
+  std::vector<HoleReport> holes;
+  std::array<double, 2> arm_rotation_rad{};  // right, left (about +x, scan axes)
+  int snapped_nodes = 0;
+  std::vector<std::string> warnings;
+};
+
+// Throws mannequin::Error when a landmark is missing, a plane misses the mesh, or a loop
+// does not separate the mesh (an open or non-manifold mesh); milder problems are warnings.
+Segmentation SegmentBody(const Mesh& mesh, const JointLandmarks& landmarks,
+                         const SegmentOptions& options = {});
+
+}  // namespace mannequin

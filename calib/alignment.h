@@ -1,0 +1,178 @@
+// Alignment of a segmented scan to the first frame of a motion (SPEC 6.5) as one Ceres
+// problem.
+//
+// Model. The ten animated groups form a tree rooted at the pelvis:
+//   pelvis (root: the global rigid transform)
+//   ├─ torso (+head) about pelvis_torso ─┬─ upper arm about shoulder ─ lower arm (+hand) about
+//   elbow │                                    └─ (the other arm) └─ upper leg about hip ─ lower
+//   leg (+foot) about knee   (both legs)
+// A point p of group g (scan frame, neutral posture) is posed by composing, from g up to the
+// root, x <- pivot_g + R_g S_g (x - pivot_g), and finally x <- t + R_0 S_0 (x - c_ref), where
+// R_g is the group's rotation relative to its parent (a unit quaternion on
+// ceres::QuaternionManifold), S_g = I + (s_g - 1) a_g a_g^T an optional length scale along the
+// group's neutral long axis a_g, pivot_g its proximal joint and c_ref the pelvis_torso centroid.
+//
+// Joints and offsets. Ten joints are modelled by their edge centroid (shoulders, elbows,
+// wrists, knees, ankles: round edges whose centroid is the joint centre). Four are not: the
+// spine runs along the back of the torso, so the neck and pelvis_torso centroids lie in front
+// of the spinal joints, and the hip edge's centroid lies nearer the median plane than the hip
+// centre. Those are modelled as centroid + offset, the offset a free 3-vector in the group's
+// own (neutral scan) frame with a Gaussian prior. The torso pivots about the modelled
+// pelvis_torso joint and the upper legs about the modelled hips.
+//
+// Observability (why the priors and penalties exist):
+//  - A rotation of a limb about its own long axis moves neither of its joints: the next
+//    group's rotation absorbs it. That twist is pinned by a penalty (twist_weight); without it
+//    the normal equations are singular.
+//  - Pitching the pelvis about pelvis_torso while shifting both hip offsets frontally leaves
+//    every joint where it was (the legs re-rotate); likewise pitching the torso about the
+//    shoulder line while shifting the pelvis_torso and neck offsets frontally. The frontal
+//    components of those offsets are decided by their priors, not by the data.
+//  - The lateral hip offsets are seen through the hip width and the pelvis_torso target; the
+//    vertical ones through the thigh lengths; the neck offset through the torso's pose.
+// Scale factors trade against nothing when the limb has a distal target, but a group whose
+// far end has no target (weight 0) keeps s = 1 through its prior.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "body/body_model.h"
+#include "body/control_points.h"
+#include "body/segment.h"
+#include "calib/scan_joints.h"
+
+namespace mannequin {
+
+enum class RobustLoss { kNone, kHuber, kCauchy };
+
+// The four joints whose edge centroid is not the joint centre, in this order.
+inline constexpr int kOffsetJointCount = 4;
+inline constexpr std::array<int, kOffsetJointCount> kOffsetJoints = {0, 1, 8, 9};  // joint indices
+// Index into kOffsetJoints of joint j, or -1 when the joint is modelled by its centroid.
+constexpr int OffsetSlotOfJoint(int joint) {
+  for (int k = 0; k < kOffsetJointCount; ++k) {
+    if (kOffsetJoints[k] == joint) return k;
+  }
+  return -1;
+}
+
+// Gaussian prior on an offset (joint centre minus edge centroid), per component, in the
+// group's own frame (neutral scan axes: frontal, lateral, vertical), metres.
+struct OffsetPrior {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();  // expected joint - centroid (m)
+  Eigen::Vector3d sigma{0.01, 0.01, 0.01};         // standard deviation per component (m)
+};
+
+struct AlignOptions {
+  // Weight of each joint's residual (kJoints order); 0 leaves a joint out of the fit.
+  std::array<double, kJointCount> joint_weight = [] {
+    std::array<double, kJointCount> w;
+    w.fill(1.0);
+    return w;
+  }();
+  // Expected accuracy of the targets (m); priors enter as sigma_target / sigma_prior.
+  double target_sigma = 0.003;
+  // Offset priors for neck, pelvis_torso, right_hip, left_hip (kOffsetJoints order). Spinal
+  // joints: 3 cm behind the cross-section centroid, on its lateral and vertical position.
+  // Hips: no expected shift but a loose lateral one (the centroid sits nearer the median
+  // plane by an amount that depends on the cut).
+  std::array<OffsetPrior, kOffsetJointCount> offset_prior = {{
+      {{-0.03, 0.0, 0.0}, {0.01, 0.002, 0.01}},
+      {{-0.03, 0.0, 0.0}, {0.01, 0.002, 0.01}},
+      {{0.0, 0.0, 0.0}, {0.005, 0.03, 0.01}},
+      {{0.0, 0.0, 0.0}, {0.005, 0.03, 0.01}},
+  }};
+  // Penalty (m per rad) on each limb's twist about its own long axis (unobservable, see above).
+  double twist_weight = 0.05;
+  // Same for the torso about the pelvis_torso-neck line; the shoulders observe that twist,
+  // so the default only regularises.
+  double torso_twist_weight = 0.005;
+  // Fit a length scale factor per group (retargeting to other proportions).
+  bool scale_segments = false;
+  // Standard deviation of the scale factors' prior at 1 (dimensionless).
+  double scale_sigma = 0.05;
+  // Robust loss on the joint residuals and its scale (m).
+  RobustLoss loss = RobustLoss::kNone;
+  double loss_scale = 0.02;
+  // Solver limits.
+  int max_iterations = 100;
+  double function_tolerance = 1e-12;
+  double parameter_tolerance = 1e-12;
+
+  void Check() const;
+};
+
+// Joint centres of the first frame, kJoints order (scan axes, m).
+using JointTargets = std::array<Eigen::Vector3d, kJointCount>;
+
+// The first `step` of a control-point series as joint targets (control points 1-14).
+// Throws Error when the series has fewer than 14 points per step, no such step, or a
+// non-finite coordinate (naming the joint).
+JointTargets JointTargetsFromSeries(const ControlPointSeries& series, int step = 0);
+
+struct JointFit {
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  Eigen::Vector3d fitted = Eigen::Vector3d::Zero();    // modelled joint (centroid + offset)
+  Eigen::Vector3d residual = Eigen::Vector3d::Zero();  // fitted - target
+  double error = 0.0;                                  // |residual|
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // posed edge centroid
+  double centroid_error = 0.0;                         // |centroid - target|
+  bool offset_joint = false;                           // neck, pelvis_torso, hips
+  double weight = 1.0;
+};
+
+// A group's fitted placement.
+struct GroupFit {
+  Eigen::Vector3d rotation_deg = Eigen::Vector3d::Zero();  // angle-axis relative to parent (deg)
+  double angle_deg = 0.0;                                  // |rotation_deg|
+  double twist_deg = 0.0;  // twist about the group's own long axis (deg)
+  double scale = 1.0;      // length scale factor
+  // world_from_scan of the group's points: p_world = linear * p_scan + translation (linear
+  // is a rotation times the scale matrices of the group and its ancestors).
+  Eigen::Matrix3d world_from_scan_linear = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d world_from_scan_translation = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d world_rotation = Eigen::Matrix3d::Identity();  // rotation part only
+};
+
+struct AlignmentSolverSummary {
+  int iterations = 0;
+  double initial_cost = 0.0;
+  double final_cost = 0.0;
+  std::string termination;  // Ceres termination type, e.g. CONVERGENCE
+  std::string message;      // Ceres' own explanation
+  double time_s = 0.0;
+};
+
+struct JointResidualSummary {
+  std::array<JointFit, kJointCount> joints{};
+  double rms = 0.0;  // over the weighted-in joints, modelled joint error
+  double max = 0.0;
+  double rms_non_offset = 0.0;  // over the ten centroid-modelled joints
+  double max_non_offset = 0.0;
+};
+
+struct AlignmentResult {
+  JointResidualSummary initial;  // at the closed-form start
+  JointResidualSummary final;    // after the solve
+  std::array<GroupFit, kGroupCount> groups{};
+  std::array<Eigen::Vector3d, kOffsetJointCount> offsets{};  // joint - centroid, group frame
+  AlignmentSolverSummary solver;
+};
+
+// Fits `scan` to `targets`. Throws Error when options are invalid, a target is not finite,
+// two targets a group needs are coincident, or Ceres' solution is not usable.
+AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
+                      const AlignOptions& options = {});
+
+// The segments (kSegmentNames order) with their file R and t composed with their group's
+// fitted transform, so that R * x + t of the unchanged node coordinates is the aligned mesh.
+std::vector<BodySegment> ApplyAlignment(const std::vector<BodySegment>& segments,
+                                        const AlignmentResult& result);
+
+// Names used by reports and configuration.
+std::string_view RobustLossName(RobustLoss loss);
+
+}  // namespace mannequin

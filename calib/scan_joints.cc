@@ -1,0 +1,74 @@
+#include "calib/scan_joints.h"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "body/edge_loops.h"
+#include "core/error.h"
+
+namespace mannequin {
+
+void ScanJointOptions::Check() const {
+  if (!(match_tolerance > 0.0) || !std::isfinite(match_tolerance)) {
+    throw Error("scan joints: match_tolerance must be a positive distance in metres");
+  }
+}
+
+ScanJoints FindScanJoints(const std::vector<BodySegment>& segments,
+                          const ScanJointOptions& options) {
+  options.Check();
+  if (segments.size() != static_cast<std::size_t>(kSegmentCount)) {
+    throw Error("scan joints: expected " + std::to_string(kSegmentCount) + " segments, got " +
+                std::to_string(segments.size()));
+  }
+  std::array<std::vector<EdgeLoop>, kSegmentCount> loops;
+  for (int s = 0; s < kSegmentCount; ++s) {
+    const Mesh world = segments[s].WorldMesh();
+    if (world.nodes.empty()) {
+      throw Error("segment '" + std::string(kSegmentNames[s]) + "' has no nodes");
+    }
+    EdgeLoopResult found = FindEdgeLoops(world);
+    if (!found.diagnostics.open_chains.empty()) {
+      const auto& chain = found.diagnostics.open_chains.front();
+      std::ostringstream msg;
+      msg << "segment '" << kSegmentNames[s]
+          << "': an edge is not one closed loop (open boundary chain from node "
+          << world.NumberOf(chain.front()) << " to node " << world.NumberOf(chain.back()) << ", "
+          << chain.size() << " nodes)";
+      throw Error(msg.str());
+    }
+    loops[s] = std::move(found.loops);
+  }
+  ScanJoints out;
+  for (int j = 0; j < kJointCount; ++j) {
+    const JointSpec& joint = kJoints[j];
+    const int a = *SegmentIndex(joint.proximal_segment);
+    const int b = *SegmentIndex(joint.distal_segment);
+    double best = std::numeric_limits<double>::infinity();
+    const EdgeLoop* best_loop = nullptr;
+    for (const EdgeLoop& la : loops[a]) {
+      for (const EdgeLoop& lb : loops[b]) {
+        const double d = (la.centroid - lb.centroid).norm();
+        if (d < best) {
+          best = d;
+          best_loop = &la;
+        }
+      }
+    }
+    if (best_loop == nullptr || best > options.match_tolerance) {
+      std::ostringstream msg;
+      msg << "joint '" << joint.name << "': no edge loop of '" << joint.proximal_segment << "' ("
+          << loops[a].size() << " loops) coincides with one of '" << joint.distal_segment << "' ("
+          << loops[b].size() << " loops)";
+      if (best_loop != nullptr) msg << "; closest centroids are " << best * 1000.0 << " mm apart";
+      throw Error(msg.str());
+    }
+    out.centroid[j] = best_loop->centroid;
+    out.loop_length[j] = best_loop->length;
+  }
+  return out;
+}
+
+}  // namespace mannequin

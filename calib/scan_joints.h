@@ -1,0 +1,37 @@
+// The scan side of calibration and alignment: the 14 joint edge centroids of a segmented
+// mannequin (SPEC 3), found as the boundary loop shared by a joint's two segment files.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "body/body_model.h"
+#include "body/segment.h"
+
+namespace mannequin {
+
+// Edge centroids in the scan's global frame (segment file R and t applied), by joint index
+// (kJoints order), plus the loop data that patch sizing and reports use.
+struct ScanJoints {
+  std::array<Eigen::Vector3d, kJointCount> centroid{};
+  std::array<double, kJointCount> loop_length{};  // length of the shared edge loop (m)
+};
+
+// Options for matching a joint's edge loop on its two segments.
+struct ScanJointOptions {
+  // Largest distance (m) between the centroids of the two loops that form one joint edge;
+  // adjacent segments share identical edge nodes, so a cut mesh gives ~0.
+  double match_tolerance = 0.002;
+
+  void Check() const;
+};
+
+// `segments` in kSegmentNames order (15). Throws Error naming the segment or joint when a
+// segment's boundary does not close into loops (open chains), when a joint's two segments
+// have no pair of loops with coinciding centroids (the edge is missing or not shared), or
+// when a segment has loops that no joint claims is fine (a hole is reported by centroids).
+ScanJoints FindScanJoints(const std::vector<BodySegment>& segments,
+                          const ScanJointOptions& options = {});
+
+}  // namespace mannequin
