@@ -1,1 +1,1 @@
-mannequin_test(body_tests DEPS mannequin::body)
+mannequin_test(body_tests DEPS mannequin::body mannequin::io_legacy mannequin::io_mesh)

@@ -1,1 +1,6 @@
-mannequin_test(kinematics_tests DEPS mannequin::kinematics)
+find_package(orocos_kdl REQUIRED)
+mannequin_test(kinematics_tests DEPS mannequin::kinematics mannequin::io_model mannequin::retarget)
+if(TARGET kinematics_tests)
+  target_include_directories(kinematics_tests PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(kinematics_tests PRIVATE ${orocos_kdl_LIBRARIES})
+endif()
