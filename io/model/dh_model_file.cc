@@ -410,7 +410,7 @@ DhModel ParseDhModel(const std::string& name, const std::string& text) {
   return ModelParser(name).Parse(text);
 }
 
-DhModel ReadDhModel(const std::string& path) { return ParseDhModel(path, ReadTextFile(path)); }
+DhModel ReadDhModelFile(const std::string& path) { return ParseDhModel(path, ReadTextFile(path)); }
 
 std::string FormatDhModel(const DhModel& model) {
   std::string out = "# DH model (SPEC 5), written by mannequin\n";
@@ -481,7 +481,7 @@ std::string FormatDhModel(const DhModel& model) {
   return out;
 }
 
-void WriteDhModel(const std::string& path, const DhModel& model) {
+void WriteDhModelFile(const std::string& path, const DhModel& model) {
   WriteStringAtomically(path, FormatDhModel(model));
 }
 
