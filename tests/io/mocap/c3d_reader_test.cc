@@ -67,11 +67,13 @@ TEST_P(C3dStorage, ReadsBackWhatWasWrittenExactly) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    AllProcessors, C3dStorage,
-    ::testing::Values(StorageCase{C3dProcessor::kIntel, true}, StorageCase{C3dProcessor::kIntel, false},
-                      StorageCase{C3dProcessor::kDec, true}, StorageCase{C3dProcessor::kDec, false},
-                      StorageCase{C3dProcessor::kMips, true}, StorageCase{C3dProcessor::kMips, false}));
+INSTANTIATE_TEST_SUITE_P(AllProcessors, C3dStorage,
+                         ::testing::Values(StorageCase{C3dProcessor::kIntel, true},
+                                           StorageCase{C3dProcessor::kIntel, false},
+                                           StorageCase{C3dProcessor::kDec, true},
+                                           StorageCase{C3dProcessor::kDec, false},
+                                           StorageCase{C3dProcessor::kMips, true},
+                                           StorageCase{C3dProcessor::kMips, false}));
 
 TEST(C3dReader, DecFloatKnownBitPattern) {
   // VAX F 1.0 is the word 0x4080 then 0x0000, each little-endian: bytes 80 40 00 00.
@@ -176,33 +178,48 @@ TEST(C3dReader, EveryTruncationAndRandomCorruptionFailsCleanly) {
     }
     try {
       const MocapRecording rec = ParseC3d("flip.c3d", bytes);
-      EXPECT_EQ(rec.positions.size(), static_cast<std::size_t>(rec.frame_count) * rec.labels.size());
+      EXPECT_EQ(rec.positions.size(),
+                static_cast<std::size_t>(rec.frame_count) * rec.labels.size());
     } catch (const Error&) {
     }
   }
 }
 
-// Real data: Vicon Plug-in Gait files from BTKData (../shared/data/btk, BSD-3).
+// Real data: Vicon Plug-in Gait files from BTKData (../shared/data/btk, BSD-3). The expected
+// header values and coordinates were decoded independently (a separate Python script reading
+// the bytes by the C3D specification); the anatomical checks do not depend on any decoder.
 TEST(C3dReader, PlugInGaitCalibrationTrial) {
   const std::string path = testing::SharedDataPath("btk/PiG_Calibration-FlatFoot-One.c3d");
   MANNEQUIN_REQUIRE_SHARED_DATA(path);
   C3dDetails details;
   const MocapRecording rec = ReadC3dFile(path, &details);
   EXPECT_EQ(rec.frame_count, 1);
+  EXPECT_EQ(rec.first_frame_number, 140);
   EXPECT_EQ(rec.LabelCount(), 138);
+  EXPECT_EQ(rec.labels.front(), "LFHD");
+  EXPECT_EQ(rec.labels.back(), "RFootProgressAngles");
   EXPECT_EQ(rec.units, "mm");
+  EXPECT_DOUBLE_EQ(rec.metres_per_unit, 0.001);
   EXPECT_DOUBLE_EQ(rec.rate_hz, 100.0);
   EXPECT_EQ(details.processor, C3dProcessor::kIntel);
   EXPECT_TRUE(details.real_storage);
-  for (const char* label : {"RFEP", "RFEO", "RTIO", "LFEP", "LFEO", "LTIO", "RHUP", "RHUO",
-                            "RRAO", "PELO", "LASI", "RASI"}) {
-    ASSERT_TRUE(rec.LabelIndex(label)) << label;
-    EXPECT_FALSE(rec.IsMissing(0, *rec.LabelIndex(label))) << label;
-  }
-  auto at = [&](const char* label) { return rec.At(0, *rec.LabelIndex(label)); };
-  // Anatomical plausibility (mm): thigh (hip-knee centre) and shank (knee-ankle) lengths of an
-  // adult lie in 300-500 mm; left and right agree within 2 cm; the hip centres are 15-25 cm
-  // apart; the hip centres stand 0.7-1.1 m above the floor (+Z up).
+  EXPECT_NEAR(details.scale, 0.01, 1e-8);
+  EXPECT_EQ(details.analog_words_per_frame, 380);  // skipped: 3728-byte frames end the file
+  int missing = 0;
+  for (int l = 0; l < rec.LabelCount(); ++l) missing += rec.MissingFrameCount(l);
+  EXPECT_EQ(missing, 0);
+  auto at = [&](const char* label) {
+    const auto index = rec.LabelIndex(label);
+    EXPECT_TRUE(index) << label;
+    return index ? rec.At(0, *index) : Eigen::Vector3d::Zero();
+  };
+  // Float storage: the decoded floats exactly, within float rounding (1e-4 mm).
+  EXPECT_TRUE(at("RFEP").isApprox(Eigen::Vector3d(-107.712471, 236.274918, 926.117432), 1e-6));
+  EXPECT_TRUE(at("LHUP").isApprox(Eigen::Vector3d(127.828613, 267.965820, 1465.675293), 1e-6));
+  // Anatomical plausibility (mm), from the Plug-in Gait joint centres: thigh (hip-knee) and
+  // shank (knee-ankle) of an adult lie in 300-500 mm (here 415-443), left and right agree
+  // within 2 cm; the hip centres are 12-20 cm apart (Plug-in Gait's regression: 139.7 here);
+  // the hips stand 0.7-1.1 m above the floor and the ankles below 15 cm (+Z up).
   const double right_thigh = (at("RFEP") - at("RFEO")).norm();
   const double left_thigh = (at("LFEP") - at("LFEO")).norm();
   const double right_shank = (at("RFEO") - at("RTIO")).norm();
@@ -211,42 +228,86 @@ TEST(C3dReader, PlugInGaitCalibrationTrial) {
     EXPECT_GT(length, 300.0);
     EXPECT_LT(length, 500.0);
   }
+  EXPECT_NEAR(right_thigh, 421.868, 0.01);
+  EXPECT_NEAR(right_shank, 437.904, 0.01);
   EXPECT_NEAR(right_thigh, left_thigh, 20.0);
   EXPECT_NEAR(right_shank, left_shank, 20.0);
   const double hip_width = (at("RFEP") - at("LFEP")).norm();
-  EXPECT_GT(hip_width, 150.0);
-  EXPECT_LT(hip_width, 250.0);
+  EXPECT_GT(hip_width, 120.0);
+  EXPECT_LT(hip_width, 200.0);
   EXPECT_GT(at("RFEP").z(), 700.0);
   EXPECT_LT(at("RFEP").z(), 1100.0);
   EXPECT_LT(at("RTIO").z(), 150.0);
+  // Axes of this trial (the joint map must declare them): up +Z (head over hips over ankles),
+  // the subject's left towards +X (left markers at larger x), facing -Y (ASIS in front of the
+  // PSIS at smaller y, toes in front of the heels).
+  EXPECT_GT(at("LFHD").z(), at("RFEP").z() + 600.0);
+  EXPECT_GT(at("LASI").x(), at("RASI").x() + 150.0);
+  EXPECT_LT(at("LASI").y(), at("LPSI").y() - 100.0);
+  EXPECT_LT(at("LTOE").y(), at("LHEE").y() - 100.0);
 }
 
 TEST(C3dReader, PlugInGaitWalkingTrialHasRealGapsAndRigidSegments) {
   const std::string path = testing::SharedDataPath("btk/PiG_Motion-FlatFoot-Full.c3d");
   MANNEQUIN_REQUIRE_SHARED_DATA(path);
-  const MocapRecording rec = ReadC3dFile(path);
+  C3dDetails details;
+  const MocapRecording rec = ReadC3dFile(path, &details);
   EXPECT_EQ(rec.frame_count, 315);
+  EXPECT_EQ(rec.first_frame_number, 148);
+  EXPECT_EQ(rec.LabelCount(), 193);
   EXPECT_DOUBLE_EQ(rec.rate_hz, 100.0);
   EXPECT_EQ(rec.units, "mm");
+  EXPECT_TRUE(details.real_storage);
+  EXPECT_NEAR(details.scale, 0.1, 1e-7);
+  EXPECT_EQ(details.analog_words_per_frame, 380);
+  // Gaps (residual < 0), counted independently: 6048 missing samples, all in model outputs
+  // (kinetics, head); the head marker LFHD is missing in 30 frames, joint centres never.
   int missing = 0;
   for (int l = 0; l < rec.LabelCount(); ++l) missing += rec.MissingFrameCount(l);
-  EXPECT_GT(missing, 0) << "the walking trial is known to have gaps";
-  // The Plug-in Gait model treats the thigh as rigid: the hip-knee centre distance is
-  // constant over the trial wherever both are present (within 1 mm: float storage, model).
-  const int hip = *rec.LabelIndex("RFEP");
-  const int knee = *rec.LabelIndex("RFEO");
-  double lo = 1e9, hi = 0;
-  int used = 0;
-  for (int f = 0; f < rec.frame_count; ++f) {
-    if (rec.IsMissing(f, hip) || rec.IsMissing(f, knee)) continue;
-    const double d = (rec.At(f, hip) - rec.At(f, knee)).norm();
-    lo = std::min(lo, d), hi = std::max(hi, d);
-    ++used;
+  EXPECT_EQ(missing, 6048);
+  EXPECT_EQ(rec.MissingFrameCount(*rec.LabelIndex("LFHD")), 30);
+  EXPECT_EQ(rec.MissingFrameCount(*rec.LabelIndex("RGroundReactionForce")), 261);
+  auto index = [&](const char* label) {
+    const auto i = rec.LabelIndex(label);
+    EXPECT_TRUE(i) << label;
+    return i.value_or(0);
+  };
+  for (const char* label : {"RFEP", "LFEP", "RFEO", "LFEO", "RTIO", "LTIO", "RHUP", "RHUO", "RRAO",
+                            "LHUP", "LHUO", "LRAO"}) {
+    EXPECT_EQ(rec.MissingFrameCount(index(label)), 0) << label;
   }
-  EXPECT_GT(used, 100);
-  EXPECT_GT(lo, 300.0);
-  EXPECT_LT(hi, 500.0);
-  EXPECT_LT(hi - lo, 1.0);
+  // Distance ranges over the 315 frames (mm). The pelvis is one rigid Plug-in Gait segment:
+  // the hip centres stay 126.36 mm apart to float precision. Plug-in Gait re-estimates the knee
+  // centre every frame from the thigh marker, so the thigh is not rigid in its output: it
+  // spans 387.4-405.6 mm (an 18 mm range; soft-tissue motion). The forearm (elbow-wrist
+  // centre) stays within 239.1-241.5 mm.
+  auto range = [&](const char* a, const char* b) {
+    double lo = 1e9, hi = 0;
+    for (int f = 0; f < rec.frame_count; ++f) {
+      const double d = (rec.At(f, index(a)) - rec.At(f, index(b))).norm();
+      lo = std::min(lo, d), hi = std::max(hi, d);
+    }
+    return std::pair{lo, hi};
+  };
+  const auto [hip_lo, hip_hi] = range("RFEP", "LFEP");
+  EXPECT_NEAR(hip_lo, 126.36, 0.05);
+  EXPECT_LT(hip_hi - hip_lo, 0.05);
+  const auto [thigh_lo, thigh_hi] = range("RFEP", "RFEO");
+  EXPECT_NEAR(thigh_lo, 387.4, 0.5);
+  EXPECT_NEAR(thigh_hi, 405.6, 0.5);
+  const auto [arm_lo, arm_hi] = range("RHUO", "RRAO");
+  EXPECT_GT(arm_lo, 238.0);
+  EXPECT_LT(arm_hi, 242.0);
+  // Walking towards +X over 3.6 m: the hips move from x = -1959 mm to x = 1677 mm, at a
+  // steady height (0.7-0.9 m), left hip at larger y (this trial faces +X, left +Y).
+  const int hip = index("RFEP");
+  EXPECT_NEAR(rec.At(0, hip).x(), -1959.17, 0.01);
+  EXPECT_NEAR(rec.At(rec.frame_count - 1, hip).x(), 1677.36, 0.01);
+  for (int f = 0; f < rec.frame_count; ++f) {
+    EXPECT_GT(rec.At(f, hip).z(), 700.0);
+    EXPECT_LT(rec.At(f, hip).z(), 900.0);
+    EXPECT_GT(rec.At(f, index("LFEP")).y(), rec.At(f, hip).y() + 100.0);
+  }
 }
 
 }  // namespace
