@@ -3,8 +3,8 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <thread>
 #include <iostream>
+#include <thread>
 
 #include "app/commands.h"
 #include "batch/plan.h"
@@ -23,15 +23,17 @@ namespace fs = std::filesystem;
 std::pair<int, int> ParseShard(const std::string& text) {
   const auto slash = text.find('/');
   const ErrorLocation where{"--shard", 0, ""};
-  if (slash == std::string::npos) throw Error(where, "expected I/N (0 <= I < N), got '" + text + "'");
+  if (slash == std::string::npos)
+    throw Error(where, "expected I/N (0 <= I < N), got '" + text + "'");
   const long long i = ParseInteger(text.substr(0, slash), where);
   const long long n = ParseInteger(text.substr(slash + 1), where);
-  if (n < 1 || i < 0 || i >= n) throw Error(where, "expected I/N with 0 <= I < N, got '" + text + "'");
+  if (n < 1 || i < 0 || i >= n)
+    throw Error(where, "expected I/N with 0 <= I < N, got '" + text + "'");
   return {static_cast<int>(i), static_cast<int>(n)};
 }
 
-void WriteSummaries(const BatchSummary& summary, const std::string& json_path, const std::string& markdown,
-                    const std::string& junit) {
+void WriteSummaries(const BatchSummary& summary, const std::string& json_path,
+                    const std::string& markdown, const std::string& junit) {
   WriteStringAtomically(json_path, SummaryJson(summary));
   if (!markdown.empty()) WriteStringAtomically(markdown, SummaryMarkdown(summary));
   if (!junit.empty()) WriteStringAtomically(junit, SummaryJUnit(summary));
@@ -51,28 +53,36 @@ void AddBatchCommand(CLI::App& root, int& exit_code) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand(
-      "batch", "Run many subjects x motions from a manifest: jobs in parallel, resumable, shardable");
+      "batch",
+      "Run many subjects x motions from a manifest: jobs in parallel, resumable, shardable");
   cmd->add_option("manifest", o->manifest, "Batch manifest YAML (see io/batch/manifest_file.h)");
-  cmd->add_option("-j,--jobs", o->jobs, "Jobs to run at once")->capture_default_str()->check(CLI::PositiveNumber);
-  cmd->add_option("--shard", o->shard, "Run only shard I of N (I/N, 0 <= I < N), e.g. $SLURM_ARRAY_TASK_ID/4");
+  cmd->add_option("-j,--jobs", o->jobs, "Jobs to run at once")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--shard", o->shard,
+                  "Run only shard I of N (I/N, 0 <= I < N), e.g. $SLURM_ARRAY_TASK_ID/4");
   cmd->add_flag("--force", o->force, "Rerun jobs even when their inputs are unchanged");
-  cmd->add_option("--summary", o->summary,
-                  "Summary JSON (default <output>/summary.json, or summary-<I>-of-<N>.json for a shard)");
+  cmd->add_option(
+      "--summary", o->summary,
+      "Summary JSON (default <output>/summary.json, or summary-<I>-of-<N>.json for a shard)");
   cmd->add_option("--markdown", o->markdown, "Also write a Markdown table here");
   cmd->add_option("--junit", o->junit, "Also write a JUnit XML here (a testcase per job step)");
 
   CLI::App* merge = cmd->add_subcommand("merge", "Combine shard summaries into one summary");
-  merge->add_option("summaries", o->merge_inputs, "Shard summary JSON files")->required()->check(CLI::ExistingFile);
+  merge->add_option("summaries", o->merge_inputs, "Shard summary JSON files")
+      ->required()
+      ->check(CLI::ExistingFile);
   merge->add_option("--out", o->merge_out, "Merged summary JSON")->required();
   merge->add_option("--markdown", o->markdown, "Also write a Markdown table here");
   merge->add_option("--junit", o->junit, "Also write a JUnit XML here");
   merge->callback([o, &exit_code] {
     std::vector<BatchSummary> shards;
-    for (const auto& path : o->merge_inputs) shards.push_back(ParseSummaryJson(path, ReadTextFile(path)));
+    for (const auto& path : o->merge_inputs)
+      shards.push_back(ParseSummaryJson(path, ReadTextFile(path)));
     const BatchSummary merged = MergeSummaries(shards, o->merge_inputs);
     WriteSummaries(merged, o->merge_out, o->markdown, o->junit);
-    std::cout << "batch merge: " << merged.jobs.size() << " jobs from " << shards.size() << " summaries -> "
-              << o->merge_out << "\n";
+    std::cout << "batch merge: " << merged.jobs.size() << " jobs from " << shards.size()
+              << " summaries -> " << o->merge_out << "\n";
     exit_code = BatchExitCode(merged.jobs);
   });
 
@@ -90,8 +100,8 @@ void AddBatchCommand(CLI::App& root, int& exit_code) {
       jobs = SelectShard(jobs, index, count);
       summary.shard = std::to_string(index) + "/" + std::to_string(count);
       if (summary_path.empty()) {
-        summary_path = (fs::path(manifest.output) /
-                        ("summary-" + std::to_string(index) + "-of-" + std::to_string(count) + ".json"))
+        summary_path = (fs::path(manifest.output) / ("summary-" + std::to_string(index) + "-of-" +
+                                                     std::to_string(count) + ".json"))
                            .string();
       }
     }
@@ -123,8 +133,8 @@ void AddBatchCommand(CLI::App& root, int& exit_code) {
       skipped += j.skipped;
     }
     std::cout << "batch: " << summary.jobs.size() << " jobs: " << counts[0] << " ok, " << counts[1]
-              << " gate failed, " << counts[2] << " bad input, " << counts[3] << " failed (" << skipped
-              << " unchanged and skipped); summary " << summary_path << "\n";
+              << " gate failed, " << counts[2] << " bad input, " << counts[3] << " failed ("
+              << skipped << " unchanged and skipped); summary " << summary_path << "\n";
     exit_code = BatchExitCode(summary.jobs);
   });
 }

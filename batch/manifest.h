@@ -14,7 +14,7 @@ struct BatchSubject {
   std::string mesh;       // a whole-body mesh to segment first (with `landmarks`)
   std::string landmarks;  // landmarks for `segment`
   std::vector<std::string> segment_args;  // extra flags for `segment` (--group, --units, ...)
-  std::string model;      // DH template to calibrate (needed for joint-angle motions)
+  std::string model;              // DH template to calibrate (needed for joint-angle motions)
   std::optional<double> stature;  // metres, a prior for `calibrate`
 };
 
@@ -27,8 +27,8 @@ enum class MotionKind {
 struct BatchMotion {
   std::string name;  // unique; names the job folder
   MotionKind kind = MotionKind::kData;
-  std::string path;  // the history, mocap or data file
-  std::string map;   // joint map (mocap)
+  std::string path;                             // the history, mocap or data file
+  std::string map;                              // joint map (mocap)
   std::vector<std::string> control_point_args;  // extra flags (e.g. --gaps fill:5)
 };
 
@@ -42,8 +42,8 @@ inline const std::vector<std::string> kBatchStepOrder = {
     "segment", "calibrate", "control-points", "align", "patches", "animate", "render"};
 
 struct BatchManifest {
-  std::string path;        // the manifest file (relative paths in it are resolved already)
-  std::string output;      // folder receiving one sub-folder per job
+  std::string path;    // the manifest file (relative paths in it are resolved already)
+  std::string output;  // folder receiving one sub-folder per job
   std::vector<BatchSubject> subjects;
   std::vector<BatchMotion> motions;
   std::vector<std::string> steps;  // subset of kBatchStepOrder, kept in that order

@@ -42,8 +42,8 @@ std::vector<BatchJob> PlanBatch(const BatchManifest& m) {
                       "a subject given as a mesh needs the 'segment' step");
         }
         BatchStep step{"segment",
-                       {"segment", "--mesh", subject.mesh, "--landmarks", subject.landmarks, "--out",
-                        mannequin, "--report", dir + "segment.json"},
+                       {"segment", "--mesh", subject.mesh, "--landmarks", subject.landmarks,
+                        "--out", mannequin, "--report", dir + "segment.json"},
                        {subject.mesh, subject.landmarks}};
         step.args.insert(step.args.end(), subject.segment_args.begin(), subject.segment_args.end());
         job.steps.push_back(step);
@@ -58,8 +58,8 @@ std::vector<BatchJob> PlanBatch(const BatchManifest& m) {
         if (Wants(m, "calibrate")) {
           model = dir + "model.yaml";
           BatchStep step{"calibrate",
-                         {"calibrate", "--model", subject.model, "--mannequin", mannequin, "--out", model,
-                          "--report", dir + "calibrate.json"},
+                         {"calibrate", "--model", subject.model, "--mannequin", mannequin, "--out",
+                          model, "--report", dir + "calibrate.json"},
                          {subject.model, mannequin}};
           if (subject.stature) {
             step.args.push_back("--stature");
@@ -75,12 +75,12 @@ std::vector<BatchJob> PlanBatch(const BatchManifest& m) {
         BatchStep step;
         step.name = "control-points";
         if (motion.kind == MotionKind::kAngles) {
-          step.args = {"control-points", "--from", "dh", "--model", model, "--angles", motion.path,
-                       "--out", data};
+          // `fk` is the SPEC 7 contract for DH histories (same output as control-points --from dh).
+          step.args = {"fk", "--model", model, "--angles", motion.path, "--out", data};
           step.inputs = {model, motion.path};
         } else {
-          step.args = {"control-points", "--from", "mocap", "--input", motion.path, "--map", motion.map,
-                       "--out", data};
+          step.args = {"control-points", "--from",   "mocap", "--mocap", motion.path,
+                       "--map",          motion.map, "--out", data};
           step.inputs = {motion.path, motion.map};
         }
         step.args.insert(step.args.end(), motion.control_point_args.begin(),
@@ -110,32 +110,41 @@ std::vector<BatchJob> PlanBatch(const BatchManifest& m) {
         step.args.insert(step.args.end(), m.align_args.begin(), m.align_args.end());
         job.steps.push_back(step);
       }
+      // Patches go to their own folder so the aligned mannequin stays the 15 segments.
+      const std::string patches = dir + "patches";
       if (Wants(m, "patches")) {
         job.steps.push_back({"patches",
-                             {"patches", "--mannequin", animated, "--out", animated, "--report",
+                             {"patches", "--mannequin", animated, "--out", patches, "--report",
                               dir + "patches.json"},
                              {animated}});
       }
       if (Wants(m, "animate")) {
-        job.steps.push_back({"animate",
-                             {"animate", "--mannequin", animated, "--data", data, "--out",
-                              dir + "animation", "--format", m.animate_format, "--stride",
-                              std::to_string(m.animate_stride)},
-                             {animated, data}});
+        BatchStep step{
+            "animate",
+            {"animate", "--mannequin", animated, "--data", data, "--out", dir + "animation",
+             "--format", m.animate_format, "--stride", std::to_string(m.animate_stride)},
+            {animated, data}};
+        if (Wants(m, "patches")) {
+          step.args.push_back("--patches");
+          step.args.push_back(patches);
+        }
+        job.steps.push_back(step);
       }
       if (Wants(m, "render")) {
         job.steps.push_back({"render",
-                             {"render", "--mannequin", animated, "--data", data, "--sheet", "6", "--out",
-                              dir + "preview.png"},
+                             {"render", "--mannequin", animated, "--data", data, "--sheet", "6",
+                              "--out", dir + "preview.png"},
                              {animated, data}});
       }
       jobs.push_back(std::move(job));
     }
   }
-  std::sort(jobs.begin(), jobs.end(), [](const BatchJob& a, const BatchJob& b) { return a.id < b.id; });
+  std::sort(jobs.begin(), jobs.end(),
+            [](const BatchJob& a, const BatchJob& b) { return a.id < b.id; });
   for (std::size_t i = 1; i < jobs.size(); ++i) {
     if (jobs[i].id == jobs[i - 1].id) {
-      throw Error(ErrorLocation{m.path, 0, "subjects/motions"}, "duplicate job '" + jobs[i].id + "'");
+      throw Error(ErrorLocation{m.path, 0, "subjects/motions"},
+                  "duplicate job '" + jobs[i].id + "'");
     }
   }
   return jobs;

@@ -10,17 +10,17 @@
 namespace mannequin {
 
 struct BatchStep {
-  std::string name;               // e.g. "align"
-  std::vector<std::string> args;  // CLI arguments after the executable
+  std::string name;                 // e.g. "align"
+  std::vector<std::string> args;    // CLI arguments after the executable
   std::vector<std::string> inputs;  // files or folders whose content the step depends on
-  bool gate = false;              // exit 1 means a quality gate failed, not an error
+  bool gate = false;                // exit 1 means a quality gate failed, not an error
 };
 
 struct BatchJob {
-  std::string id;       // "<subject>/<motion>", unique, the sort key
+  std::string id;  // "<subject>/<motion>", unique, the sort key
   std::string subject;
   std::string motion;
-  std::string folder;   // output folder of the job
+  std::string folder;  // output folder of the job
   std::vector<BatchStep> steps;
 };
 

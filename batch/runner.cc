@@ -38,7 +38,8 @@ std::string LastLine(const std::string& path) {
 }
 
 // Runs `executable args...` with stdin from /dev/null and stdout+stderr to `log`.
-int Spawn(const std::string& executable, const std::vector<std::string>& args, const std::string& log) {
+int Spawn(const std::string& executable, const std::vector<std::string>& args,
+          const std::string& log) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
@@ -88,7 +89,8 @@ JobOutcome RunJob(const BatchJob& job, const BatchRunOptions& options, const std
     outcome.status = s.exit_code == 2 ? JobStatus::kBadInput : JobStatus::kFailed;
     break;
   }
-  outcome.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - job_start).count();
+  outcome.time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - job_start).count();
   return outcome;
 }
 
@@ -127,7 +129,8 @@ std::string JobHash(const BatchJob& job, const std::string& tool_version) {
   return h.Hex();
 }
 
-std::vector<JobOutcome> RunBatch(const std::vector<BatchJob>& jobs, const BatchRunOptions& options) {
+std::vector<JobOutcome> RunBatch(const std::vector<BatchJob>& jobs,
+                                 const BatchRunOptions& options) {
   options.Check();
   std::vector<JobOutcome> outcomes(jobs.size());
   std::atomic<std::size_t> next{0};

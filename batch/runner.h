@@ -22,10 +22,10 @@ const char* JobStatusName(JobStatus status);  // "ok", "gate_failed", "bad_input
 
 struct StepOutcome {
   std::string name;
-  int exit_code = 0;   // -1 when killed by a signal or not started
+  int exit_code = 0;  // -1 when killed by a signal or not started
   double time_s = 0.0;
-  std::string log;     // path of the step's log file
-  std::string message; // last non-empty line of the log when the step did not succeed
+  std::string log;      // path of the step's log file
+  std::string message;  // last non-empty line of the log when the step did not succeed
 };
 
 struct JobOutcome {
@@ -33,16 +33,16 @@ struct JobOutcome {
   JobStatus status = JobStatus::kOk;
   bool skipped = false;  // unchanged since a previous run: outcome taken from its record
   double time_s = 0.0;
-  std::string hash;      // content hash of tool version, command lines and inputs
+  std::string hash;  // content hash of tool version, command lines and inputs
   std::vector<StepOutcome> steps;
   std::optional<double> rms, max;  // from the job's align report, when it has one (io/ fills)
 };
 
 struct BatchRunOptions {
-  std::string executable;          // the mannequin binary that runs each step
-  std::string tool_version;        // part of every job hash
-  int parallel_jobs = 1;           // jobs run at once (-j)
-  bool force = false;              // rerun jobs even when unchanged
+  std::string executable;    // the mannequin binary that runs each step
+  std::string tool_version;  // part of every job hash
+  int parallel_jobs = 1;     // jobs run at once (-j)
+  bool force = false;        // rerun jobs even when unchanged
   // Previous outcome recorded in a job folder, if any (io/ reads it).
   std::function<std::optional<JobOutcome>(const BatchJob&)> load_record;
   // Records an outcome in its job folder (io/ writes it).

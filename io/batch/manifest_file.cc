@@ -20,10 +20,12 @@ struct Context {
   ErrorLocation At(const YAML::Node& node, const std::string& field) const {
     return ErrorLocation{name, node.Mark().line + 1, field};
   }
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& field, const std::string& what) const {
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& field,
+                         const std::string& what) const {
     throw Error(At(node, field), what);
   }
-  void OnlyKeys(const YAML::Node& map, const std::string& field, const std::set<std::string>& allowed) const {
+  void OnlyKeys(const YAML::Node& map, const std::string& field,
+                const std::set<std::string>& allowed) const {
     if (!map.IsMap()) Fail(map, field, "expected a mapping");
     for (const auto& kv : map) {
       const std::string key = kv.first.as<std::string>();
@@ -56,7 +58,8 @@ struct Context {
   }
   std::string Name(const YAML::Node& node, const std::string& field) const {
     const std::string name = String(node, field);
-    if (name.empty() || name.find_first_of("/\\ \t") != std::string::npos || name == "." || name == "..") {
+    if (name.empty() || name.find_first_of("/\\ \t") != std::string::npos || name == "." ||
+        name == "..") {
       Fail(node, field, "expected a name without '/', spaces or dots only (it names a folder)");
     }
     return name;
@@ -65,9 +68,11 @@ struct Context {
 
 }  // namespace
 
-BatchManifest ParseManifestNodes(const std::string& name, const std::string& text, const std::string& base_dir);
+BatchManifest ParseManifestNodes(const std::string& name, const std::string& text,
+                                 const std::string& base_dir);
 
-BatchManifest ParseManifest(const std::string& name, const std::string& text, const std::string& base_dir) {
+BatchManifest ParseManifest(const std::string& name, const std::string& text,
+                            const std::string& base_dir) {
   try {
     return ParseManifestNodes(name, text, base_dir);
   } catch (const YAML::Exception& e) {
@@ -75,16 +80,21 @@ BatchManifest ParseManifest(const std::string& name, const std::string& text, co
   }
 }
 
-BatchManifest ParseManifestNodes(const std::string& name, const std::string& text, const std::string& base_dir) {
+BatchManifest ParseManifestNodes(const std::string& name, const std::string& text,
+                                 const std::string& base_dir) {
   const Context c{name, base_dir};
   const YAML::Node root = YAML::Load(text);
-  if (!root.IsMap()) throw Error(ErrorLocation{name, 1, "manifest"}, "expected a mapping at the top level");
-  c.OnlyKeys(root, "manifest", {"output", "steps", "gates", "animate", "align", "subjects", "motions"});
+  if (!root.IsMap())
+    throw Error(ErrorLocation{name, 1, "manifest"}, "expected a mapping at the top level");
+  c.OnlyKeys(root, "manifest",
+             {"output", "steps", "gates", "animate", "align", "subjects", "motions"});
   BatchManifest m;
   m.path = name;
-  m.output = root["output"] ? c.PathOf(root["output"], "output") : (fs::path(base_dir) / "batch-out").string();
+  m.output = root["output"] ? c.PathOf(root["output"], "output")
+                            : (fs::path(base_dir) / "batch-out").string();
 
-  if (!root["steps"]) c.Fail(root, "steps", "missing: list the steps to run, e.g. [align, animate]");
+  if (!root["steps"])
+    c.Fail(root, "steps", "missing: list the steps to run, e.g. [align, animate]");
   for (const auto& s : c.Strings(root["steps"], "steps")) {
     if (std::find(kBatchStepOrder.begin(), kBatchStepOrder.end(), s) == kBatchStepOrder.end()) {
       c.Fail(root["steps"], "steps", "unknown step '" + s + "'");
@@ -107,11 +117,13 @@ BatchManifest ParseManifestNodes(const std::string& name, const std::string& tex
     if (a["format"]) {
       m.animate_format = c.String(a["format"], "animate.format");
       const std::set<std::string> formats{"seg", "obj", "ply", "gltf"};
-      if (!formats.count(m.animate_format)) c.Fail(a["format"], "animate.format", "expected seg, obj, ply or gltf");
+      if (!formats.count(m.animate_format))
+        c.Fail(a["format"], "animate.format", "expected seg, obj, ply or gltf");
     }
     if (a["stride"]) {
       const double stride = c.Number(a["stride"], "animate.stride");
-      if (stride < 1 || stride != static_cast<int>(stride)) c.Fail(a["stride"], "animate.stride", "expected a whole number >= 1");
+      if (stride < 1 || stride != static_cast<int>(stride))
+        c.Fail(a["stride"], "animate.stride", "expected a whole number >= 1");
       m.animate_stride = static_cast<int>(stride);
     }
   }
@@ -125,22 +137,27 @@ BatchManifest ParseManifestNodes(const std::string& name, const std::string& tex
   }
   std::set<std::string> names;
   for (const auto& s : root["subjects"]) {
-    c.OnlyKeys(s, "subjects[]", {"name", "mannequin", "mesh", "landmarks", "segment_args", "model", "stature"});
+    c.OnlyKeys(s, "subjects[]",
+               {"name", "mannequin", "mesh", "landmarks", "segment_args", "model", "stature"});
     BatchSubject subject;
     if (!s["name"]) c.Fail(s, "subjects[].name", "missing");
     subject.name = c.Name(s["name"], "subjects[].name");
     const std::string field = "subjects." + subject.name;
-    if (!names.insert("s:" + subject.name).second) c.Fail(s["name"], field, "duplicate subject name");
+    if (!names.insert("s:" + subject.name).second)
+      c.Fail(s["name"], field, "duplicate subject name");
     if (s["mannequin"]) subject.mannequin = c.PathOf(s["mannequin"], field + ".mannequin");
     if (s["mesh"]) subject.mesh = c.PathOf(s["mesh"], field + ".mesh");
     if (s["landmarks"]) subject.landmarks = c.PathOf(s["landmarks"], field + ".landmarks");
-    if (s["segment_args"]) subject.segment_args = c.Strings(s["segment_args"], field + ".segment_args");
+    if (s["segment_args"])
+      subject.segment_args = c.Strings(s["segment_args"], field + ".segment_args");
     if (s["model"]) subject.model = c.PathOf(s["model"], field + ".model");
     if (s["stature"]) subject.stature = c.Number(s["stature"], field + ".stature");
     if (subject.mannequin.empty() == subject.mesh.empty()) {
-      c.Fail(s, field, "expected exactly one of 'mannequin' (a folder) or 'mesh' (with 'landmarks')");
+      c.Fail(s, field,
+             "expected exactly one of 'mannequin' (a folder) or 'mesh' (with 'landmarks')");
     }
-    if (!subject.mesh.empty() && subject.landmarks.empty()) c.Fail(s, field + ".landmarks", "missing (needed with 'mesh')");
+    if (!subject.mesh.empty() && subject.landmarks.empty())
+      c.Fail(s, field + ".landmarks", "missing (needed with 'mesh')");
     m.subjects.push_back(subject);
   }
 
@@ -153,7 +170,8 @@ BatchManifest ParseManifestNodes(const std::string& name, const std::string& tex
     if (!mo["name"]) c.Fail(mo, "motions[].name", "missing");
     motion.name = c.Name(mo["name"], "motions[].name");
     const std::string field = "motions." + motion.name;
-    if (!names.insert("m:" + motion.name).second) c.Fail(mo["name"], field, "duplicate motion name");
+    if (!names.insert("m:" + motion.name).second)
+      c.Fail(mo["name"], field, "duplicate motion name");
     int kinds = 0;
     if (mo["angles"]) {
       motion.kind = MotionKind::kAngles;
@@ -172,7 +190,8 @@ BatchManifest ParseManifestNodes(const std::string& name, const std::string& tex
     }
     if (kinds != 1) c.Fail(mo, field, "expected exactly one of 'angles', 'mocap' or 'data'");
     if (mo["map"]) motion.map = c.PathOf(mo["map"], field + ".map");
-    if (motion.kind == MotionKind::kMocap && motion.map.empty()) c.Fail(mo, field + ".map", "missing (a mocap motion needs a joint map)");
+    if (motion.kind == MotionKind::kMocap && motion.map.empty())
+      c.Fail(mo, field + ".map", "missing (a mocap motion needs a joint map)");
     if (mo["args"]) motion.control_point_args = c.Strings(mo["args"], field + ".args");
     m.motions.push_back(motion);
   }

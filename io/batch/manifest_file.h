@@ -25,6 +25,7 @@ namespace mannequin {
 
 // Throws Error{file, line, field} for unknown keys, missing fields, bad values.
 BatchManifest ReadManifestFile(const std::string& path);
-BatchManifest ParseManifest(const std::string& name, const std::string& text, const std::string& base_dir);
+BatchManifest ParseManifest(const std::string& name, const std::string& text,
+                            const std::string& base_dir);
 
 }  // namespace mannequin

@@ -19,19 +19,29 @@ using nlohmann::json;
 json JobJson(const JobOutcome& j) {
   json steps = json::array();
   for (const auto& s : j.steps) {
-    steps.push_back({{"name", s.name}, {"exit_code", s.exit_code}, {"time_s", s.time_s}, {"log", s.log},
+    steps.push_back({{"name", s.name},
+                     {"exit_code", s.exit_code},
+                     {"time_s", s.time_s},
+                     {"log", s.log},
                      {"message", s.message}});
   }
-  json out = {{"id", j.id},         {"subject", j.subject}, {"motion", j.motion}, {"folder", j.folder},
-              {"status", JobStatusName(j.status)}, {"skipped", j.skipped}, {"hash", j.hash},
-              {"time_s", j.time_s}, {"steps", steps}};
+  json out = {{"id", j.id},
+              {"subject", j.subject},
+              {"motion", j.motion},
+              {"folder", j.folder},
+              {"status", JobStatusName(j.status)},
+              {"skipped", j.skipped},
+              {"hash", j.hash},
+              {"time_s", j.time_s},
+              {"steps", steps}};
   out["rms"] = j.rms ? json(*j.rms) : json(nullptr);
   out["max"] = j.max ? json(*j.max) : json(nullptr);
   return out;
 }
 
 JobStatus StatusFromName(const std::string& name, const ErrorLocation& where) {
-  for (JobStatus s : {JobStatus::kOk, JobStatus::kGateFailed, JobStatus::kBadInput, JobStatus::kFailed}) {
+  for (JobStatus s :
+       {JobStatus::kOk, JobStatus::kGateFailed, JobStatus::kBadInput, JobStatus::kFailed}) {
     if (name == JobStatusName(s)) return s;
   }
   throw Error(where, "unknown job status '" + name + "'");
@@ -50,8 +60,9 @@ JobOutcome JobFromJson(const json& j, const ErrorLocation& where) {
   if (!j.at("rms").is_null()) o.rms = j.at("rms").get<double>();
   if (!j.at("max").is_null()) o.max = j.at("max").get<double>();
   for (const auto& s : j.at("steps")) {
-    o.steps.push_back({s.at("name").get<std::string>(), s.at("exit_code").get<int>(), s.at("time_s").get<double>(),
-                       s.at("log").get<std::string>(), s.at("message").get<std::string>()});
+    o.steps.push_back({s.at("name").get<std::string>(), s.at("exit_code").get<int>(),
+                       s.at("time_s").get<double>(), s.at("log").get<std::string>(),
+                       s.at("message").get<std::string>()});
   }
   return o;
 }
@@ -60,10 +71,18 @@ std::string XmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
       default:
         if (static_cast<unsigned char>(c) >= 32 || c == '\n' || c == '\t') out += c;
     }
@@ -82,14 +101,19 @@ std::string Metres(const std::optional<double>& v) {
 
 std::string SummaryJson(const BatchSummary& summary) {
   json jobs = json::array();
-  std::map<std::string, int> counts{{"ok", 0}, {"gate_failed", 0}, {"bad_input", 0}, {"failed", 0}, {"skipped", 0}};
+  std::map<std::string, int> counts{
+      {"ok", 0}, {"gate_failed", 0}, {"bad_input", 0}, {"failed", 0}, {"skipped", 0}};
   for (const auto& j : summary.jobs) {
     jobs.push_back(JobJson(j));
     ++counts[JobStatusName(j.status)];
     if (j.skipped) ++counts["skipped"];
   }
-  const json out = {{"tool_version", summary.tool_version}, {"manifest", summary.manifest},
-                    {"shard", summary.shard}, {"units", "m"}, {"counts", counts}, {"jobs", jobs}};
+  const json out = {{"tool_version", summary.tool_version},
+                    {"manifest", summary.manifest},
+                    {"shard", summary.shard},
+                    {"units", "m"},
+                    {"counts", counts},
+                    {"jobs", jobs}};
   return out.dump(2) + "\n";
 }
 
@@ -109,7 +133,8 @@ BatchSummary ParseSummaryJson(const std::string& name, const std::string& text) 
 }
 
 std::string SummaryMarkdown(const BatchSummary& summary) {
-  std::string out = "| job | status | RMS [mm] | max [mm] | time [s] | note |\n|---|---|---:|---:|---:|---|\n";
+  std::string out =
+      "| job | status | RMS [mm] | max [mm] | time [s] | note |\n|---|---|---:|---:|---:|---|\n";
   for (const auto& j : summary.jobs) {
     std::string note;
     for (const auto& s : j.steps) {
@@ -119,8 +144,8 @@ std::string SummaryMarkdown(const BatchSummary& summary) {
     char time[32];
     std::snprintf(time, sizeof time, "%.2f", j.time_s);
     std::replace(note.begin(), note.end(), '|', '/');
-    out += "| " + j.id + " | " + JobStatusName(j.status) + " | " + Metres(j.rms) + " | " + Metres(j.max) +
-           " | " + time + " | " + note + " |\n";
+    out += "| " + j.id + " | " + JobStatusName(j.status) + " | " + Metres(j.rms) + " | " +
+           Metres(j.max) + " | " + time + " | " + note + " |\n";
   }
   return out;
 }
@@ -136,8 +161,8 @@ std::string SummaryJUnit(const BatchSummary& summary) {
                std::to_string(s.time_s) + "\">";
       if (s.exit_code != 0) {
         ++failures;
-        cases += "<failure message=\"" + XmlEscape(s.message) + "\">exit " + std::to_string(s.exit_code) +
-                 ", log " + XmlEscape(s.log) + "</failure>";
+        cases += "<failure message=\"" + XmlEscape(s.message) + "\">exit " +
+                 std::to_string(s.exit_code) + ", log " + XmlEscape(s.log) + "</failure>";
       }
       cases += "</testcase>\n";
     }
@@ -146,12 +171,14 @@ std::string SummaryJUnit(const BatchSummary& summary) {
       cases += "    <testcase classname=\"" + XmlEscape(j.id) + "\" name=\"job\"/>\n";
     }
   }
-  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n  <testsuite name=\"mannequin batch\" tests=\"" +
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites>\n  <testsuite name=\"mannequin "
+         "batch\" tests=\"" +
          std::to_string(tests) + "\" failures=\"" + std::to_string(failures) + "\">\n" + cases +
          "  </testsuite>\n</testsuites>\n";
 }
 
-BatchSummary MergeSummaries(const std::vector<BatchSummary>& shards, const std::vector<std::string>& names) {
+BatchSummary MergeSummaries(const std::vector<BatchSummary>& shards,
+                            const std::vector<std::string>& names) {
   BatchSummary merged;
   std::set<std::string> seen;
   for (std::size_t i = 0; i < shards.size(); ++i) {
@@ -165,12 +192,14 @@ BatchSummary MergeSummaries(const std::vector<BatchSummary>& shards, const std::
     }
     for (const auto& j : s.jobs) {
       if (!seen.insert(j.id).second) {
-        throw Error(ErrorLocation{names[i], 0, "jobs"}, "job '" + j.id + "' appears in more than one summary");
+        throw Error(ErrorLocation{names[i], 0, "jobs"},
+                    "job '" + j.id + "' appears in more than one summary");
       }
       merged.jobs.push_back(j);
     }
   }
-  std::sort(merged.jobs.begin(), merged.jobs.end(), [](const JobOutcome& a, const JobOutcome& b) { return a.id < b.id; });
+  std::sort(merged.jobs.begin(), merged.jobs.end(),
+            [](const JobOutcome& a, const JobOutcome& b) { return a.id < b.id; });
   return merged;
 }
 
@@ -179,14 +208,16 @@ std::optional<JobOutcome> ReadJobRecord(const std::string& folder) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return std::nullopt;
   try {
-    return JobFromJson(json::parse(ReadTextFile(path.string())), ErrorLocation{path.string(), 0, "record"});
+    return JobFromJson(json::parse(ReadTextFile(path.string())),
+                       ErrorLocation{path.string(), 0, "record"});
   } catch (const json::exception&) {
     return std::nullopt;  // unreadable: the job reruns
   }
 }
 
 void WriteJobRecord(const JobOutcome& outcome) {
-  WriteStringAtomically((fs::path(outcome.folder) / ".mannequin-job.json").string(), JobJson(outcome).dump(2) + "\n");
+  WriteStringAtomically((fs::path(outcome.folder) / ".mannequin-job.json").string(),
+                        JobJson(outcome).dump(2) + "\n");
 }
 
 void ReadAlignMetrics(JobOutcome& outcome) {

@@ -13,7 +13,7 @@ namespace mannequin {
 struct BatchSummary {
   std::string tool_version;
   std::string manifest;
-  std::string shard;  // "I/N", or empty for a whole run or a merge
+  std::string shard;             // "I/N", or empty for a whole run or a merge
   std::vector<JobOutcome> jobs;  // sorted by id
 };
 
@@ -28,7 +28,8 @@ std::string SummaryJUnit(const BatchSummary& summary);
 
 // Combines shard summaries into one: jobs of every shard, sorted by id; a job id present in
 // two summaries is an error (shards must partition the jobs).
-BatchSummary MergeSummaries(const std::vector<BatchSummary>& shards, const std::vector<std::string>& names);
+BatchSummary MergeSummaries(const std::vector<BatchSummary>& shards,
+                            const std::vector<std::string>& names);
 
 // The job record in <folder>/.mannequin-job.json.
 std::optional<JobOutcome> ReadJobRecord(const std::string& folder);

@@ -1,0 +1,3 @@
+steps: [align]
+subjects: [{name: a, mannequin: m}]
+motions: [{name: s, data: d.dat}]

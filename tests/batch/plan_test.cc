@@ -1,0 +1,120 @@
+#include "batch/plan.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "core/error.h"
+
+namespace mannequin {
+namespace {
+
+BatchManifest ThreeByTwo() {
+  BatchManifest m;
+  m.path = "manifest.yaml";
+  m.output = "/tmp/out";
+  m.steps = {"calibrate", "control-points", "align", "animate"};
+  for (const char* name : {"carol", "alice", "bob"}) {
+    BatchSubject s;
+    s.name = name;
+    s.mannequin = std::string("/data/") + name;
+    s.model = "/data/full_body.yaml";
+    m.subjects.push_back(s);
+  }
+  BatchMotion walk{"walk", MotionKind::kAngles, "/data/walk.angles", "", {}};
+  BatchMotion run{
+      "run", MotionKind::kMocap, "/data/run.c3d", "/data/pig.yaml", {"--gaps", "fill:5"}};
+  m.motions = {walk, run};
+  m.gates.max_rms = 0.01;
+  return m;
+}
+
+TEST(PlanBatch, OneJobPerSubjectAndMotionSortedById) {
+  const auto jobs = PlanBatch(ThreeByTwo());
+  ASSERT_EQ(jobs.size(), 6u);
+  std::vector<std::string> ids;
+  for (const auto& j : jobs) ids.push_back(j.id);
+  EXPECT_TRUE(std::is_sorted(ids.begin(), ids.end()));
+  EXPECT_EQ(ids.front(), "alice/run");
+  EXPECT_EQ(jobs.front().folder, "/tmp/out/alice/run");
+}
+
+TEST(PlanBatch, StepsFollowTheFixedOrderAndChainOutputs) {
+  const auto jobs = PlanBatch(ThreeByTwo());
+  const BatchJob& walk = jobs[1];  // alice/walk
+  ASSERT_EQ(walk.id, "alice/walk");
+  std::vector<std::string> names;
+  for (const auto& s : walk.steps) names.push_back(s.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"calibrate", "control-points", "align", "animate"}));
+  // control-points uses the calibrated model; align the control points; animate the aligned.
+  const auto& cp = walk.steps[1].args;
+  EXPECT_EQ(cp[0], "fk");
+  EXPECT_NE(std::find(cp.begin(), cp.end(), "/tmp/out/alice/walk/model.yaml"), cp.end());
+  const auto& align = walk.steps[2].args;
+  EXPECT_TRUE(walk.steps[2].gate);
+  EXPECT_NE(std::find(align.begin(), align.end(), "--max-rms"), align.end());
+  EXPECT_NE(std::find(align.begin(), align.end(), "/tmp/out/alice/walk/motion.dat"), align.end());
+  const auto& animate = walk.steps[3].args;
+  EXPECT_NE(std::find(animate.begin(), animate.end(), "/tmp/out/alice/walk/aligned"),
+            animate.end());
+}
+
+TEST(PlanBatch, MocapMotionsSkipCalibrationAndPassTheirFlags) {
+  const auto jobs = PlanBatch(ThreeByTwo());
+  const BatchJob& run = jobs[0];    // alice/run
+  ASSERT_EQ(run.steps.size(), 3u);  // no calibrate for mocap
+  const auto& cp = run.steps[0].args;
+  EXPECT_EQ(cp[0], "control-points");
+  EXPECT_EQ(cp.back(), "fill:5");
+  EXPECT_NE(std::find(cp.begin(), cp.end(), "--mocap"), cp.end());
+}
+
+TEST(PlanBatch, AnglesWithoutModelIsAnError) {
+  BatchManifest m = ThreeByTwo();
+  m.subjects[0].model.clear();
+  try {
+    PlanBatch(m);
+    FAIL() << "expected Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("subjects.carol.model"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PlanBatch, MeshSubjectNeedsSegmentStep) {
+  BatchManifest m = ThreeByTwo();
+  m.subjects[0].mannequin.clear();
+  m.subjects[0].mesh = "/data/body.obj";
+  m.subjects[0].landmarks = "/data/body.mhskel";
+  EXPECT_THROW(PlanBatch(m), Error);
+  m.steps.insert(m.steps.begin(), "segment");
+  const auto jobs = PlanBatch(m);
+  const auto carol = std::find_if(jobs.begin(), jobs.end(),
+                                  [](const BatchJob& j) { return j.id == "carol/walk"; });
+  ASSERT_NE(carol, jobs.end());
+  EXPECT_EQ(carol->steps.front().name, "segment");
+}
+
+TEST(SelectShard, ShardsPartitionTheJobs) {
+  BatchManifest m = ThreeByTwo();
+  const auto jobs = PlanBatch(m);
+  for (int count = 1; count <= 8; ++count) {
+    std::multiset<std::string> seen;
+    for (int index = 0; index < count; ++index) {
+      for (const auto& j : SelectShard(jobs, index, count)) seen.insert(j.id);
+    }
+    ASSERT_EQ(seen.size(), jobs.size()) << count;
+    for (const auto& j : jobs) EXPECT_EQ(seen.count(j.id), 1u) << count << " " << j.id;
+  }
+}
+
+TEST(SelectShard, IsDeterministic) {
+  const auto jobs = PlanBatch(ThreeByTwo());
+  const auto a = SelectShard(jobs, 1, 4);
+  const auto b = SelectShard(PlanBatch(ThreeByTwo()), 1, 4);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].id, b[i].id);
+}
+
+}  // namespace
+}  // namespace mannequin
