@@ -1,0 +1,76 @@
+// Writing a rigid animation (retarget/animator.h) to disk in one of four layouts
+// (`mannequin animate --format`):
+//
+//   seg   OUT/step_0000/<part>.seg ...  one folder per used step, one legacy segment file
+//         (SPEC 4.1) per part, R = I, t = 0, nodes at that step, same numbers, elements and
+//         control points as the input part.
+//   obj   OUT/step_0000.obj ...         one Wavefront OBJ per used step; every part is its own
+//         `o`/`g` object; coordinates in metres with 1e-6 m (micrometre) resolution.
+//   ply   OUT/step_0000.ply ...         one binary little-endian PLY per used step, all parts
+//         merged (PLY has no groups; the part order is that of the input).
+//   gltf  OUT/mannequin.glb (or OUT itself when it ends in .glb): every part is a mesh stored
+//         once, in its group's three-point-frame coordinates, under its own node; the node is
+//         moved by one translation + rotation keyframe per used step (E(k)^T, O(k)), so
+//         interpolation between keyframes turns each part about its own joint.
+//
+// Steps are numbered 0, 1, 2, ... by used step (data step = first + k * stride), zero-padded
+// to at least 4 digits. Every file is written atomically; frames are all checked when the
+// animator is built, so a bad input fails before anything is written.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "body/segment.h"
+#include "retarget/animator.h"
+
+namespace mannequin {
+
+// The meshes an animation moves: the 15 segments of a mannequin directory, then every `*.seg`
+// of an optional patches directory (by file name; the part name is the file stem). Each is in
+// world coordinates (R * x + t applied, then R = I, t = 0), driven by its own control points.
+struct AnimationParts {
+  std::vector<std::string> names;
+  std::vector<BodySegment> segments;
+  std::vector<std::vector<Eigen::Vector3d>> nodes;  // copies for AnimatedPart's spans
+};
+
+// Throws Error on a missing/bad segment file or a patch named like a segment (or another patch).
+AnimationParts LoadAnimationParts(const std::string& mannequin_directory,
+                                  const std::string& patches_directory = "");
+// Views into `parts` for RigidAnimator (they must outlive the returned vector's use).
+std::vector<AnimatedPart> ToAnimatedParts(const AnimationParts& parts);
+
+enum class AnimationFormat { kSeg, kObj, kPly, kGltf };
+
+// "seg", "obj", "ply", "gltf" (also "glb"); anything else is an Error naming the field.
+AnimationFormat ParseAnimationFormat(std::string_view text);
+
+struct AnimationExportOptions {
+  AnimationFormat format = AnimationFormat::kGltf;  // output layout (see above)
+  double fps = 100.0;         // glTF keyframes per second (the DH walking data are 100 Hz)
+  bool show_progress = true;  // progress bar on a terminal (never when stderr is not a tty)
+
+  void Check() const;  // fps finite and > 0
+};
+
+struct AnimationExportSummary {
+  int steps = 0;                   // used steps written
+  std::vector<std::string> files;  // every file written, in order
+  std::uintmax_t bytes = 0;        // total size written
+};
+
+// `parts` are the animator's parts in its order (same node counts), each in world coordinates
+// at the first used step (R = I, t = 0): they give names, polygons, node numbers, titles,
+// control points and misc lines (names come from the animator). `out` is a directory (created when
+// missing), or for gltf also a `.glb` path.
+AnimationExportSummary WriteAnimation(const std::string& out, const RigidAnimator& animator,
+                                      const std::vector<BodySegment>& parts,
+                                      const AnimationExportOptions& options = {});
+
+// "step_0042" for used step 42 of `step_count` (at least 4 digits).
+std::string AnimationStepName(int k, int step_count);
+
+}  // namespace mannequin

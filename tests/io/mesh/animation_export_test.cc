@@ -1,0 +1,116 @@
+// The seg, OBJ and PLY sequences of `mannequin animate`, read back with the project's readers.
+#include "io/mesh/animation_export.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "io/legacy/segment_file.h"
+#include "io/mesh/obj.h"
+#include "io/mesh/ply.h"
+#include "tests/io/mesh/animated_fixture.h"
+#include "tests/support/test_support.h"
+
+namespace mannequin {
+namespace {
+
+using Eigen::Vector3d;
+using testing::MakeAnimated;
+
+// Segment files print %16.8f: half a unit of the 8th decimal, plus rounding.
+constexpr double kSegTolerance = 1e-8;
+// The OBJ sequence prints 6 decimals (micrometres).
+constexpr double kObjTolerance = 1e-6;
+
+TEST(AnimationExport, StepNamesArePaddedToAtLeastFourDigits) {
+  EXPECT_EQ(AnimationStepName(7, 50), "step_0007");
+  EXPECT_EQ(AnimationStepName(12, 20000), "step_00012");
+}
+
+TEST(AnimationExport, FormatNames) {
+  EXPECT_EQ(ParseAnimationFormat("seg"), AnimationFormat::kSeg);
+  EXPECT_EQ(ParseAnimationFormat("obj"), AnimationFormat::kObj);
+  EXPECT_EQ(ParseAnimationFormat("ply"), AnimationFormat::kPly);
+  EXPECT_EQ(ParseAnimationFormat("gltf"), AnimationFormat::kGltf);
+  EXPECT_EQ(ParseAnimationFormat("glb"), AnimationFormat::kGltf);
+  EXPECT_THROW(ParseAnimationFormat("fbx"), Error);
+}
+
+TEST(AnimationExport, SegmentFolderPerStepHoldsThePosedNodes) {
+  const auto a = MakeAnimated(4);
+  const std::string dir = testing::TempDir("anim_seg");
+  AnimationExportOptions options;
+  options.format = AnimationFormat::kSeg;
+  const AnimationExportSummary summary = WriteAnimation(dir, *a->animator, a->parts, options);
+  EXPECT_EQ(summary.steps, 4);
+  EXPECT_EQ(summary.files.size(), 4u * kSegmentCount);
+  EXPECT_GT(summary.bytes, 0u);
+  Eigen::Matrix3Xd expected;
+  for (int k = 0; k < 4; ++k) {
+    a->animator->Pose(k, expected);
+    for (int p = 0; p < a->animator->PartCount(); ++p) {
+      const std::string path =
+          dir + "/" + AnimationStepName(k, 4) + "/" + a->animator->PartName(p) + ".seg";
+      const BodySegment segment = ReadSegmentFile(path);
+      EXPECT_EQ(segment.control_points, a->parts[p].control_points);
+      EXPECT_EQ(segment.mesh.polygons.size(), a->parts[p].mesh.polygons.size());
+      EXPECT_TRUE(segment.world_from_file_rotation.isIdentity());
+      ASSERT_EQ(segment.mesh.nodes.size(), a->parts[p].mesh.nodes.size());
+      for (std::size_t i = 0; i < segment.mesh.nodes.size(); ++i) {
+        EXPECT_NEAR(
+            (segment.mesh.nodes[i] - expected.col(a->animator->PartNodeBegin(p) + i)).norm(), 0,
+            kSegTolerance);
+      }
+    }
+  }
+}
+
+TEST(AnimationExport, ObjSequenceHasOneObjectPerPart) {
+  const auto a = MakeAnimated(3);
+  const std::string dir = testing::TempDir("anim_obj");
+  AnimationExportOptions options;
+  options.format = AnimationFormat::kObj;
+  const AnimationExportSummary summary = WriteAnimation(dir, *a->animator, a->parts, options);
+  ASSERT_EQ(summary.files.size(), 3u);
+  Eigen::Matrix3Xd expected;
+  a->animator->Pose(2, expected);
+  const std::string path = dir + "/step_0002.obj";
+  EXPECT_EQ(ListObjGroups(path).size(), static_cast<std::size_t>(kSegmentCount));
+  const int p = *SegmentIndex("right_lower_arm");
+  const Mesh mesh = ReadObjFile(path, "right_lower_arm");
+  ASSERT_EQ(mesh.nodes.size(), a->parts[p].mesh.nodes.size());
+  EXPECT_EQ(mesh.polygons.size(), a->parts[p].mesh.polygons.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < mesh.nodes.size(); ++i)
+    worst =
+        std::max(worst, (mesh.nodes[i] - expected.col(a->animator->PartNodeBegin(p) + i)).norm());
+  EXPECT_LT(worst, kObjTolerance);
+}
+
+TEST(AnimationExport, PlySequenceIsTheMergedPoseExactly) {
+  const auto a = MakeAnimated(3);
+  const std::string dir = testing::TempDir("anim_ply");
+  AnimationExportOptions options;
+  options.format = AnimationFormat::kPly;
+  WriteAnimation(dir, *a->animator, a->parts, options);
+  Eigen::Matrix3Xd expected;
+  a->animator->Pose(1, expected);
+  const Mesh mesh = ReadPlyFile(dir + "/step_0001.ply");
+  ASSERT_EQ(static_cast<int>(mesh.nodes.size()), a->animator->NodeCount());
+  for (int i = 0; i < a->animator->NodeCount(); ++i)
+    ASSERT_EQ(mesh.nodes[i], Vector3d(expected.col(i))) << i;  // binary doubles: exact
+}
+
+TEST(AnimationExport, PartCountMismatchIsAnError) {
+  const auto a = MakeAnimated(2);
+  std::vector<BodySegment> fewer(a->parts.begin(), a->parts.end() - 1);
+  EXPECT_THROW(WriteAnimation(testing::TempDir("anim_bad"), *a->animator, fewer), Error);
+  AnimationExportOptions options;
+  options.fps = -1;
+  EXPECT_THROW(WriteAnimation(testing::TempDir("anim_bad"), *a->animator, a->parts, options),
+               Error);
+}
+
+}  // namespace
+}  // namespace mannequin
