@@ -54,6 +54,17 @@ long long ResolveIndex(const TextReader& in, std::string_view token, long long c
   return index;
 }
 
+// A '#' starts a comment anywhere on a line (exporters append them to statements).
+void DropComment(std::vector<std::string_view>& tokens) {
+  for (std::size_t k = 0; k < tokens.size(); ++k) {
+    const std::size_t hash = tokens[k].find('#');
+    if (hash == std::string_view::npos) continue;
+    tokens[k] = tokens[k].substr(0, hash);
+    tokens.resize(tokens[k].empty() ? k : k + 1);
+    return;
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> ParseObjGroups(std::string_view text) {
@@ -63,6 +74,7 @@ std::vector<std::string> ParseObjGroups(std::string_view text) {
   std::vector<std::string_view> tokens;
   while (in.NextLine()) {
     in.TokensInto(tokens);
+    DropComment(tokens);
     if (tokens.empty() || (tokens[0] != "g" && tokens[0] != "o")) continue;
     if (tokens.size() == 1 && tokens[0] == "g") tokens.push_back("default");
     for (std::size_t k = 1; k < tokens.size(); ++k) {
@@ -98,7 +110,8 @@ Mesh ParseObj(const std::string& name, std::string text, const std::string& grou
 
   while (in.NextLine()) {
     in.TokensInto(tokens);
-    if (tokens.empty() || tokens[0].front() == '#') continue;
+    DropComment(tokens);
+    if (tokens.empty()) continue;
     const std::string_view keyword = tokens[0];
     if (keyword == "v") {
       if (tokens.size() < 4 || tokens.size() > 8) {
@@ -186,7 +199,9 @@ Mesh ParseObj(const std::string& name, std::string text, const std::string& grou
     }
   }
 
-  const ErrorLocation whole_file{name, 0, group.empty() ? "" : "group " + group};
+  // Whole-file problems point at the end of the file, where the missing part was expected.
+  const ErrorLocation whole_file{name, std::max(1, in.line_number()),
+                                 group.empty() ? "" : "group " + group};
   if (!group.empty() && !group_seen) {
     const auto& names = group_names;
     std::string list;

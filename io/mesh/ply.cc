@@ -177,7 +177,10 @@ Layout FindLayout(const std::string& name, const Header& h) {
     if (el.name == "vertex" && l.vertex_element < 0) l.vertex_element = e;
     if (el.name == "face" && l.face_element < 0) l.face_element = e;
   }
-  if (l.vertex_element < 0) throw Error(ErrorLocation{name, 0, "header"}, "no 'element vertex'");
+  // Whole-header problems point at the end_header line.
+  if (l.vertex_element < 0) {
+    throw Error(ErrorLocation{name, h.line_count, "header"}, "no 'element vertex'");
+  }
   const Element& v = h.elements[l.vertex_element];
   for (int p = 0; p < static_cast<int>(v.properties.size()); ++p) {
     for (int c = 0; c < 3; ++c) {
@@ -192,11 +195,16 @@ Layout FindLayout(const std::string& name, const Header& h) {
                   std::string("no scalar property '") + "xyz"[c] + "'");
     }
   }
-  if (l.face_element < 0 || h.elements[l.face_element].count == 0) {
-    throw Error(ErrorLocation{name, 0, "header"}, "no faces (empty mesh)");
-  }
-  if (v.count == 0)
+  if (v.count == 0) {
     throw Error(ErrorLocation{name, v.header_line, "element vertex"}, "no vertices (empty mesh)");
+  }
+  if (l.face_element < 0) {
+    throw Error(ErrorLocation{name, h.line_count, "header"}, "no 'element face' (empty mesh)");
+  }
+  if (h.elements[l.face_element].count == 0) {
+    throw Error(ErrorLocation{name, h.elements[l.face_element].header_line, "element face"},
+                "no faces (empty mesh)");
+  }
   const Element& f = h.elements[l.face_element];
   for (int p = 0; p < static_cast<int>(f.properties.size()); ++p) {
     const Property& prop = f.properties[p];
