@@ -3,8 +3,11 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
+#include <tuple>
 
 namespace mannequin {
 namespace {
@@ -169,7 +172,7 @@ EdgeLoopResult FindEdgeLoops(const Mesh& mesh) {
 
   // Unique sides: boundary (one use) and non-manifold (more than two uses).
   struct BoundarySide {
-    int a, b, polygon;
+    int a, b, polygon;  // the polygon runs from a to b
   };
   std::vector<BoundarySide> boundary;
   for (int v = 0; v < node_count; ++v) {
@@ -177,7 +180,16 @@ EdgeLoopResult FindEdgeLoops(const Mesh& mesh) {
     for (int i = table.bucket_start[v]; i < end;) {
       int j = i;
       while (j < end && table.uses[j].other == table.uses[i].other) ++j;
-      if (j - i == 1) boundary.push_back({v, table.uses[i].other, table.uses[i].polygon});
+      if (j - i == 1) {
+        // Store the side in the direction its polygon runs along it.
+        const int w = table.uses[i].other, pi = table.uses[i].polygon;
+        const Polygon& p = mesh.polygons[pi];
+        bool forward = false;
+        for (int k = 0; k < p.size; ++k) {
+          forward = forward || (p.nodes[k] == v && p.nodes[(k + 1) % p.size] == w);
+        }
+        boundary.push_back(forward ? BoundarySide{v, w, pi} : BoundarySide{w, v, pi});
+      }
       if (j - i > 2) diag.non_manifold_sides.emplace_back(v, table.uses[i].other);
       i = j;
     }
@@ -241,41 +253,44 @@ EdgeLoopResult FindEdgeLoops(const Mesh& mesh) {
     return -1;
   };
 
+  // Walks unused boundary sides from `start_node`. Whenever the walk comes back to a node
+  // already on its path, the part since that node's earlier visit is a closed loop: it is cut
+  // off, so every loop is simple (no node twice) even where loops touch at a pinch node. What
+  // remains when no unused side continues the path is an open chain.
+  std::vector<int> position(node_count, -1);  // index of a node in the current path, or -1
   auto walk = [&](int start_side, int start_node) {
-    std::vector<int> nodes{start_node};
+    std::vector<int> path{start_node};
+    position[start_node] = 0;
     int side = start_side;
     int v = start_node;
-    while (true) {
+    while (side >= 0) {
       used[side] = 1;
       v = other_end(side, v);
-      if (v == start_node) return std::make_pair(nodes, true);
-      nodes.push_back(v);
+      if (position[v] >= 0) {
+        const int from = position[v];
+        result.loops.emplace_back().nodes.assign(path.begin() + from, path.end());
+        for (std::size_t k = from + 1; k < path.size(); ++k) position[path[k]] = -1;
+        path.resize(from + 1);
+      } else {
+        position[v] = static_cast<int>(path.size());
+        path.push_back(v);
+      }
       side = next_side(side, v);
-      if (side < 0) return std::make_pair(nodes, false);
     }
+    for (int u : path) position[u] = -1;
+    if (path.size() > 1) diag.open_chains.push_back(std::move(path));
   };
 
   // Open chains first, from their ends, so each is reported whole.
   for (int v = 0; v < node_count; ++v) {
     if (degree(v) % 2 == 0) continue;
     for (int k = adj_start[v]; k < adj_start[v + 1]; ++k) {
-      if (used[adj[k]]) continue;
-      auto [nodes, closed] = walk(adj[k], v);
-      if (closed) {
-        result.loops.emplace_back().nodes = std::move(nodes);
-      } else {
-        diag.open_chains.push_back(std::move(nodes));
-      }
+      if (!used[adj[k]]) walk(adj[k], v);
     }
   }
+  // Then closed loops, each started along its first polygon's winding direction.
   for (int s = 0; s < side_count; ++s) {
-    if (used[s]) continue;
-    auto [nodes, closed] = walk(s, boundary[s].a);
-    if (closed) {
-      result.loops.emplace_back().nodes = std::move(nodes);
-    } else {
-      diag.open_chains.push_back(std::move(nodes));
-    }
+    if (!used[s]) walk(s, boundary[s].a);
   }
   for (int v = 0; v < node_count; ++v) {
     if (degree(v) > 2) diag.pinch_nodes.push_back(v);

@@ -50,9 +50,12 @@ struct EdgeLoopResult {
   MeshDiagnostics diagnostics;
 };
 
-// Finds every boundary loop of `mesh`. Pinch nodes (where two loops touch) are split
-// deterministically: each pass through the node continues along the boundary side reached
-// by walking around the node through the polygons of the incoming side's sector.
+// Finds every boundary loop of `mesh`. Each loop starts along the winding of the lowest
+// numbered polygon on it and follows that direction. Pinch nodes (where loops touch) are split
+// deterministically: a pass through the node continues along the boundary side reached by
+// walking around the node through the polygons of the incoming side's sector, and whenever a
+// walk returns to a node already on it the closed part is cut off as its own loop, so every
+// loop is simple (each node once).
 EdgeLoopResult FindEdgeLoops(const Mesh& mesh);
 
 // Fills length, centroid, plane and widths of a loop whose `nodes` are set.
