@@ -1,0 +1,18 @@
+// libFuzzer target: the C3D reader must throw mannequin::Error on bad input and never crash,
+// hang, read out of bounds or allocate for counts the data cannot hold.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "core/error.h"
+#include "io/mocap/c3d_reader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    const auto recording = mannequin::ParseC3d("fuzz.c3d", text);
+    (void)recording;
+  } catch (const mannequin::Error&) {
+  }
+  return 0;
+}

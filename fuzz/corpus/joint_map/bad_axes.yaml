@@ -1,0 +1,2 @@
+axes: {frontal: x, lateral: x, up: z}
+points: {neck: {control_point: neck}}
