@@ -230,38 +230,32 @@ CutSurface CutSurface::FromPlane(const Plane& plane) {
   return s;
 }
 
+CutSurface CutSurface::FromTwoPlanes(const Plane& front, const Plane& back) {
+  CutSurface s;
+  s.front = front;
+  s.back = back;
+  s.piecewise = true;
+  return s;
+}
+
 const Plane& CutSurface::ActivePlane(const Eigen::Vector3d& p) const {
-  return !piecewise || selector.SignedDistance(p) >= 0.0 ? front : back;
+  return !piecewise || front.SignedDistance(p) <= back.SignedDistance(p) ? front : back;
 }
 
 Eigen::Vector3d CutSurface::Crossing(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  // Walk from the distal end so that the result is independent of the argument order.
+  if (!(Value(a) > 0.0) && Value(b) > 0.0) return Crossing(b, a);
   const Eigen::Vector3d d = b - a;
-  const bool start_positive = Value(a) > 0.0;
-  // Sub-intervals of [0, 1] on which one plane applies (split where the selector changes).
-  double breaks[3] = {0.0, 1.0, 1.0};
-  int intervals = 1;
-  if (piecewise) {
-    const double sa = selector.SignedDistance(a), sb = selector.SignedDistance(b);
-    if ((sa >= 0.0) != (sb >= 0.0)) {
-      breaks[1] = std::clamp(sa / (sa - sb), 0.0, 1.0);
-      breaks[2] = 1.0;
-      intervals = 2;
-    }
+  // Along a + t d each plane's signed distance is linear, f_i(t) = f_i(0) + t (f_i(1) - f_i(0)),
+  // and the surface value is their minimum, so it first reaches zero at the smallest root t_i
+  // of a plane whose distance turns negative: t_i = f_i(0) / (f_i(0) - f_i(1)).
+  double t = 1.0;
+  const Plane* planes[2] = {&front, &back};
+  for (int i = 0; i < (piecewise ? 2 : 1); ++i) {
+    const double f0 = planes[i]->SignedDistance(a), f1 = planes[i]->SignedDistance(b);
+    if (f1 < 0.0 && f0 > f1) t = std::min(t, std::clamp(f0 / (f0 - f1), 0.0, 1.0));
   }
-  for (int i = 0; i < intervals; ++i) {
-    const double t0 = breaks[i], t1 = breaks[i + 1];
-    const Plane& plane = ActivePlane(a + 0.5 * (t0 + t1) * d);
-    const double v0 = plane.SignedDistance(a) + t0 * plane.normal.dot(d);
-    const double v1 = plane.SignedDistance(a) + t1 * plane.normal.dot(d);
-    // A jump of side at the selector: the cut runs along the selector plane there.
-    if ((v0 > 0.0) != start_positive) return a + t0 * d;
-    if ((v1 > 0.0) != start_positive) {
-      const double denom = plane.normal.dot(d);
-      const double t = denom != 0.0 ? std::clamp(-plane.SignedDistance(a) / denom, t0, t1) : t0;
-      return a + t * d;
-    }
-  }
-  return a + 0.5 * d;  // only reachable through rounding at a selector boundary
+  return a + t * d;
 }
 
 void PlaneCutOptions::Check() const {

@@ -1,5 +1,5 @@
 // Cutting a polygon mesh by a plane, or by a surface made of two planes (the hip edge: an
-// inclined front plane and a transverse back plane, chosen per point by a selector plane).
+// inclined plane medially, a transverse plane laterally, meeting in a crease).
 //
 // Polygons that cross the surface are split with new nodes exactly on the surface. A new node
 // is computed once per crossed side and shared by the polygons on both sides, so the cut is
@@ -31,22 +31,26 @@ struct Plane {
 };
 
 // The surface that separates two segments; its positive side is the distal segment. Either
-// one plane (`front`), or piecewise: `front` where selector(p) >= 0, `back` elsewhere. A
-// piecewise surface is not continuous where the two planes disagree on the selector plane;
-// the cut there runs along the selector plane (a short bridge between the two parts).
+// one plane (`front`), or two planes whose half-spaces intersect: the distal side is where
+// both signed distances are positive, Value(p) = min(front(p), back(p)). That surface is
+// continuous (a crease along the line where the planes meet), so a cut by it is one loop per
+// cross-section with every node exactly on one of the two planes. The hip edge is such a
+// surface (SPEC 3): the inclined plane on the medial side, the transverse plane on the lateral
+// side, meeting at the hip centre.
 struct CutSurface {
   Plane front;
   bool piecewise = false;
-  Plane back;      // used where selector(p) < 0 (piecewise only)
-  Plane selector;  // chooses front/back (piecewise only)
+  Plane back;  // the second plane (piecewise only)
 
   static CutSurface FromPlane(const Plane& plane);
-  // The plane that applies at p.
+  static CutSurface FromTwoPlanes(const Plane& front, const Plane& back);
+  // The plane that applies at p (the one with the smaller signed distance).
   const Plane& ActivePlane(const Eigen::Vector3d& p) const;
   // Signed distance to the active plane; > 0 on the distal side.
   double Value(const Eigen::Vector3d& p) const { return ActivePlane(p).SignedDistance(p); }
-  // The first point on segment a -> b where the side changes; a and b must be on opposite
-  // sides. The point lies exactly on one of the planes (or on the selector for a bridge).
+  // The point on segment a -> b where the side changes; a and b must be on opposite sides.
+  // The point lies exactly (up to rounding) on one of the planes; the result does not depend
+  // on the order of a and b.
   Eigen::Vector3d Crossing(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
 };
 
