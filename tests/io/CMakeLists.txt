@@ -4,3 +4,5 @@ foreach(family legacy mesh mocap model config landmarks report render batch)
     add_subdirectory(${family})
   endif()
 endforeach()
+# The shared io target (text reading, atomic writes): tests directly in tests/io/.
+mannequin_test(io_tests DEPS mannequin::io)
