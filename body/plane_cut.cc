@@ -1,5 +1,6 @@
 #include "body/plane_cut.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -222,6 +223,19 @@ void AppendPiecePolygons(const std::vector<int>& nodes, const std::vector<bool>&
   (void)material;
 }
 
+// Side of a polygon whose nodes all lie on the surface (see PolygonSide).
+int8_t InSurfaceSide(const Mesh& mesh, const Polygon& polygon, const CutSurface& surface) {
+  // Newell's normal (area-weighted, robust for non-planar quads) and the polygon's centre.
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero(), centre = Eigen::Vector3d::Zero();
+  for (int k = 0; k < polygon.size; ++k) {
+    const Eigen::Vector3d& a = mesh.nodes[polygon.nodes[k]];
+    const Eigen::Vector3d& b = mesh.nodes[polygon.nodes[(k + 1) % polygon.size]];
+    normal += a.cross(b);
+    centre += a / polygon.size;
+  }
+  return normal.dot(surface.ActivePlane(centre).normal) > 0.0 ? -1 : 1;
+}
+
 }  // namespace
 
 CutSurface CutSurface::FromPlane(const Plane& plane) {
@@ -268,6 +282,7 @@ CutAnalysis AnalyseCut(Mesh& mesh, const std::vector<int>& piece, const CutSurfa
                        const PlaneCutOptions& options) {
   options.Check();
   CutAnalysis out;
+  out.surface = surface;
   out.node_side.assign(mesh.nodes.size(), 2);
   for (int pi : piece) {
     const Polygon& poly = mesh.polygons[pi];
@@ -300,7 +315,7 @@ CutAnalysis AnalyseCut(Mesh& mesh, const std::vector<int>& piece, const CutSurfa
       neg |= out.node_side[v] < 0;
     }
     if (!(pos && neg)) {
-      builder.RecordPlaneSides(corners, pos ? 1 : (neg ? -1 : 1));
+      builder.RecordPlaneSides(corners, pos ? 1 : (neg ? -1 : InSurfaceSide(mesh, poly, surface)));
       continue;
     }
     CutAnalysis::SplitPolygon split;
@@ -398,7 +413,7 @@ AppliedCut ApplyCut(Mesh& mesh, const CutAnalysis& analysis, const std::vector<i
   return out;
 }
 
-int PolygonSide(const CutAnalysis& analysis, const Polygon& polygon) {
+int PolygonSide(const CutAnalysis& analysis, const Mesh& mesh, const Polygon& polygon) {
   bool pos = false, neg = false;
   for (int k = 0; k < polygon.size; ++k) {
     const int v = polygon.nodes[k];
@@ -406,7 +421,7 @@ int PolygonSide(const CutAnalysis& analysis, const Polygon& polygon) {
     pos |= s == 1;
     neg |= s == -1;
   }
-  return pos ? 1 : (neg ? -1 : 0);
+  return pos ? 1 : (neg ? -1 : InSurfaceSide(mesh, polygon, analysis.surface));
 }
 
 MeshCut CutMesh(const Mesh& mesh, const CutSurface& surface, const PlaneCutOptions& options) {
@@ -429,7 +444,7 @@ MeshCut CutMesh(const Mesh& mesh, const CutSurface& surface, const PlaneCutOptio
   for (int i = 0; i < original_count; ++i) {
     if (removed[i]) continue;
     polygons.push_back(out.mesh.polygons[i]);
-    sides.push_back(static_cast<int8_t>(PolygonSide(analysis, out.mesh.polygons[i])));
+    sides.push_back(static_cast<int8_t>(PolygonSide(analysis, out.mesh, out.mesh.polygons[i])));
   }
   for (std::size_t j = 0; j < applied.added_polygons.size(); ++j) {
     polygons.push_back(out.mesh.polygons[applied.added_polygons[j]]);

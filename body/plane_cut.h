@@ -93,6 +93,7 @@ struct CutAnalysis {
   std::vector<SplitPolygon> split;  // polygons with nodes on both sides
   std::vector<int8_t> node_side;    // per mesh node: +1, -1, 0 (on the surface), 2 (not in piece)
   int snapped_nodes = 0;            // nodes moved onto the surface
+  CutSurface surface;               // the surface analysed
 };
 
 // Finds the cross-sections of `surface` with the polygons `piece` (indices into
@@ -115,9 +116,12 @@ struct AppliedCut {
 // the caller (see removed_polygons). Pentagons are triangulated.
 AppliedCut ApplyCut(Mesh& mesh, const CutAnalysis& analysis, const std::vector<int>& sections);
 
-// Side of a polygon that does not cross: +1 if any node is distal, -1 if any is proximal,
-// 0 if every node is on the surface.
-int PolygonSide(const CutAnalysis& analysis, const Polygon& polygon);
+// Side of a polygon that does not cross: +1 if any node is distal, -1 if any is proximal.
+// A polygon lying in the surface (every node on it, e.g. the flat top of a torso at the neck
+// plane) goes with the body it closes: proximal when its normal points along the surface
+// normal (it is the proximal part's distal face), distal otherwise. This needs consistently
+// outward-oriented polygons, as segment meshes are.
+int PolygonSide(const CutAnalysis& analysis, const Mesh& mesh, const Polygon& polygon);
 
 // Convenience: cuts every crossing polygon of the whole mesh. Returns the cut mesh (split
 // polygons replaced by their pieces, others kept in order) and the side of each polygon.

@@ -104,12 +104,16 @@ class Segmenter {
   }
 
   Segmentation Run() {
+    result_.head_top = landmarks_.head_top;
     InspectInput();
     std::vector<int> body(mesh_.polygons.size());
     std::iota(body.begin(), body.end(), 0);
 
+    for (int side = 0; side < 2; ++side) PoseArmToNeutral(side);
     std::array<std::vector<int>, 2> arms;
-    for (int side = 0; side < 2; ++side) arms[side] = CutArmToNeutral(side, body);
+    for (int side = 0; side < 2; ++side) {
+      arms[side] = CutOff(side == 0 ? "right_shoulder" : "left_shoulder", body);
+    }
 
     std::array<std::vector<int>, kSegmentCount> parts;
     auto put = [&](std::string_view segment, std::vector<int> polygons) {
@@ -201,104 +205,66 @@ class Segmenter {
     }
   }
 
-  // Cuts arm `side` (0 right, 1 left) off `body` at the shoulder and brings it to the neutral
-  // posture. Returns the arm's polygons.
-  std::vector<int> CutArmToNeutral(int side, std::vector<int>& body) {
+  // Brings arm `side` (0 right, 1 left) to the neutral posture before any cut: a rotation
+  // about the frontal axis through the shoulder centre, by the angle that makes the coronal
+  // (y-z) projection of shoulder -> wrist horizontal, blended over the directions seen from
+  // the shoulder centre so the mesh deforms continuously (no cut, no seam, same topology).
+  //
+  // Each node gets the angle phi of (p - s) in the coronal plane, measured from straight down
+  // (0) towards lateral (90 deg) and up (180 deg); medial directions are negative. The arm of
+  // an A-pose lies near phi_arm (e.g. 45 deg); the torso below the shoulder near 0, the neck
+  // and head beyond 180. Weight w(phi): 0 below 0.3 phi_arm, rising (smoothstep) to 1 at
+  // 0.8 phi_arm, 1 up to 90 deg, falling to 0 at 170 deg. A node rotates by w * angle. Why
+  // angles rather than a first cut: a plane through the shoulder centre across the A-pose arm
+  // also slices the chest side below the armpit, so a clean arm loop cannot be had there.
+  // Artefacts: the armpit (phi between 0.3 and 0.8 phi_arm) is stretched, the top of the
+  // shoulder (90-170 deg) compressed; the 80 deg fall keeps that map monotonic for arm angles
+  // up to 53 deg (slope of smoothstep 1.5 / 80 deg times the angle < 1), so it does not fold
+  // for an ordinary A-pose. Upper arm, forearm and hand (phi near phi_arm) move rigidly, so
+  // their lengths and cross-sections stay as scanned.
+  void PoseArmToNeutral(int side) {
     const int shoulder = JointIndex(side == 0 ? "right_shoulder" : "left_shoulder");
     const int elbow = JointIndex(side == 0 ? "right_elbow" : "left_elbow");
     const int wrist = JointIndex(side == 0 ? "right_wrist" : "left_wrist");
     const Eigen::Vector3d s = landmark_[shoulder];
+    const double lateral = side == 0 ? -1.0 : 1.0;
     const Eigen::Vector3d v = landmark_[wrist] - s;
-    // Rotation about +x (frontal) through the shoulder centre that makes the coronal (y-z)
-    // projection of shoulder -> wrist horizontal and lateral.
-    double angle = 0.0;
-    if (options_.neutral_posture && std::hypot(v.y(), v.z()) > 0.0) {
-      const double current = std::atan2(v.z(), v.y());
-      const double target = side == 0 ? kPi : 0.0;
-      angle = std::remainder(target - current, 2.0 * kPi);
-    }
+    const double out = lateral * v.y(), down = -v.z();
+    if (!options_.neutral_posture || !(std::hypot(out, down) > 0.0)) return;
+    // Arm direction from straight down; the neutral arm is at 90 degrees.
+    const double phi_arm = std::atan2(out, down);
+    const double lift = kPi / 2 - phi_arm;  // > 0 raises the arm
+    if (std::abs(lift) < 1e-12) return;
+    // A rotation about +x by alpha moves (y, z) by alpha counter-clockwise seen from +x; for
+    // the right arm (lateral = -y) raising is negative alpha, for the left positive.
+    const double angle = lateral * lift;
     result_.arm_rotation_rad[side] = angle;
-    const Eigen::Matrix3d rotation = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()).matrix();
-    // The shoulder plane is sagittal in the neutral posture; in the A-pose it is that plane
-    // rotated back, so that the arm's rotation carries its edge into the sagittal plane.
-    const Eigen::Vector3d neutral_normal = DefaultNormal(shoulder);
-    std::vector<int> arm =
-        CutOff(kJoints[shoulder].name, body, rotation.transpose() * neutral_normal);
-    if (angle == 0.0) return arm;
-
-    std::vector<char> on_arm(mesh_.nodes.size(), 0);
-    for (int pi : arm) {
-      const Polygon& p = mesh_.polygons[pi];
-      for (int k = 0; k < p.size; ++k) on_arm[p.nodes[k]] = 1;
-    }
-    for (std::size_t i = 0; i < mesh_.nodes.size(); ++i) {
-      if (on_arm[i]) mesh_.nodes[i] = s + rotation * (mesh_.nodes[i] - s);
-    }
-    BlendTorsoBand(body, on_arm, s, angle);
-    for (int j : {elbow, wrist}) landmark_[j] = s + rotation * (landmark_[j] - s);
-    // The cut was made in the A-pose; report the edge in the posture the segments are in.
-    JointCut& cut = result_.joints[shoulder];
-    cut.centroid = s + rotation * (cut.centroid - s);
-    cut.normal = neutral_normal;
-    for (auto& other : cut.others) other.centroid = s + rotation * (other.centroid - s);
-    cut.max_plane_distance = MaxPlaneDistance(loop_nodes_[shoulder], Plane{s, neutral_normal});
-    return arm;
-  }
-
-  // Torso nodes within blend_band (geodesic, along mesh sides) of the shoulder edge rotate
-  // with weight w = smoothstep(1 - d / band) about the shoulder centre, so the torso meets the
-  // rotated arm without a step. Dijkstra from the edge nodes, bounded by the band.
-  void BlendTorsoBand(const std::vector<int>& body, const std::vector<char>& on_arm,
-                      const Eigen::Vector3d& centre, double angle) {
-    if (options_.blend_band <= 0.0) return;
-    std::unordered_map<int, std::vector<int>> neighbours;
-    for (int pi : body) {
-      const Polygon& p = mesh_.polygons[pi];
-      for (int k = 0; k < p.size; ++k) {
-        const int a = p.nodes[k], b = p.nodes[(k + 1) % p.size];
-        neighbours[a].push_back(b);
-        neighbours[b].push_back(a);
-      }
-    }
-    // Distances are measured on the unrotated torso (its nodes have not moved yet), from the
-    // edge nodes' positions before rotation.
-    std::unordered_map<int, double> dist;
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-    const Eigen::Matrix3d unrotate = Eigen::AngleAxisd(-angle, Eigen::Vector3d::UnitX()).matrix();
-    auto position = [&](int v) -> Eigen::Vector3d {
-      return on_arm[v] ? Eigen::Vector3d(centre + unrotate * (mesh_.nodes[v] - centre))
-                       : mesh_.nodes[v];
+    const double rise0 = 0.3 * phi_arm, rise1 = 0.8 * phi_arm;
+    const double fall0 = kPi / 2, fall1 = 170.0 * kPi / 180.0;
+    auto smooth = [](double x) {
+      x = std::clamp(x, 0.0, 1.0);
+      return x * x * (3.0 - 2.0 * x);
     };
-    for (const auto& [v, n] : neighbours) {
-      if (on_arm[v]) {
-        dist[v] = 0.0;
-        queue.emplace(0.0, v);
-      }
+    auto weight = [&](const Eigen::Vector3d& p) {
+      const Eigen::Vector3d d = p - s;
+      const double phi = std::atan2(lateral * d.y(), -d.z());
+      if (phi <= rise0 || phi >= fall1) return 0.0;
+      if (phi < rise1) return smooth((phi - rise0) / (rise1 - rise0));
+      if (phi <= fall0) return 1.0;
+      return 1.0 - smooth((phi - fall0) / (fall1 - fall0));
+    };
+    if (!(phi_arm > 0.1 && phi_arm < kPi / 2 + 1e-9)) {
+      result_.warnings.push_back(std::string(kJoints[shoulder].name) +
+                                 ": the arm points up or medially; posture left as is");
+      result_.arm_rotation_rad[side] = 0.0;
+      return;
     }
-    while (!queue.empty()) {
-      const auto [d, v] = queue.top();
-      queue.pop();
-      if (d > dist[v]) continue;
-      for (int w : neighbours[v]) {
-        if (on_arm[w]) continue;
-        const double nd = d + (position(w) - position(v)).norm();
-        if (nd >= options_.blend_band) continue;
-        auto it = dist.find(w);
-        if (it == dist.end() || nd < it->second) {
-          dist[w] = nd;
-          queue.emplace(nd, w);
-        }
-      }
+    for (auto& p : mesh_.nodes) {
+      const double w = weight(p);
+      if (w > 0.0) p = s + Eigen::AngleAxisd(w * angle, Eigen::Vector3d::UnitX()) * (p - s);
     }
-    for (const auto& [v, d] : dist) {
-      if (on_arm[v]) continue;
-      const double x = std::clamp(1.0 - d / options_.blend_band, 0.0, 1.0);
-      const double weight = x * x * (3.0 - 2.0 * x);
-      const Eigen::Matrix3d r =
-          Eigen::AngleAxisd(weight * angle, Eigen::Vector3d::UnitX()).matrix();
-      mesh_.nodes[v] = centre + r * (mesh_.nodes[v] - centre);
-    }
+    const Eigen::Matrix3d rotation = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()).matrix();
+    for (int j : {elbow, wrist}) landmark_[j] = s + rotation * (landmark_[j] - s);
   }
 
   Eigen::Vector3d DefaultNormal(int joint) const {
@@ -320,26 +286,18 @@ class Segmenter {
 
   CutSurface SurfaceOf(int joint, const Eigen::Vector3d& normal) const {
     const Eigen::Vector3d l = landmark_[joint];
-    CutSurface surface = CutSurface::FromPlane(Plane{l, normal});
-    if (kJoints[joint].plane != EdgePlane::kHip) return surface;
-    // Hip: the front part (in front of the hip's coronal plane) is inclined; the back part is
-    // transverse, by default at the height where the front plane meets the median plane
-    // (midway between the hips), so the two parts join along the inner thigh.
-    surface.piecewise = true;
-    surface.selector = Plane{l, Eigen::Vector3d::UnitX()};
+    if (kJoints[joint].plane != EdgePlane::kHip) return CutSurface::FromPlane(Plane{l, normal});
+    // Hip (SPEC 3): the inclined plane through the hip centre, closed by a transverse plane;
+    // the upper leg is below both (the intersection of their distal half-spaces). By default
+    // both pass through the hip centre, so they meet in a line parallel to x there: the loop's
+    // medial half (towards the crotch) lies in the inclined plane, its lateral half in the
+    // transverse plane, as in the fixture mannequin. `back_offsets` lowers the transverse part.
     const Eigen::Vector3d back_normal = landmarks_.back_normals[joint]
                                             ? landmarks_.back_normals[joint]->normalized()
                                             : Eigen::Vector3d(-Eigen::Vector3d::UnitZ());
-    double offset = 0.0;
-    if (landmarks_.back_offsets[joint]) {
-      offset = *landmarks_.back_offsets[joint];
-    } else if (std::abs(normal.z()) > 1e-9) {
-      const double mid_y =
-          0.5 * (landmark_[JointIndex("right_hip")].y() + landmark_[JointIndex("left_hip")].y());
-      offset = normal.y() * (mid_y - l.y()) / normal.z();
-    }
-    surface.back = Plane{l - offset * Eigen::Vector3d::UnitZ(), back_normal};
-    return surface;
+    const double offset = landmarks_.back_offsets[joint].value_or(0.0);
+    return CutSurface::FromTwoPlanes(Plane{l, normal},
+                                     Plane{l - offset * Eigen::Vector3d::UnitZ(), back_normal});
   }
 
   double MaxPlaneDistance(const std::vector<int>& nodes, const Plane& plane) const {
@@ -419,7 +377,7 @@ class Segmenter {
     auto side_of = [&](int pi) {
       auto it = added_side.find(pi);
       return it != added_side.end() ? static_cast<int>(it->second)
-                                    : PolygonSide(analysis, mesh_.polygons[pi]);
+                                    : PolygonSide(analysis, mesh_, mesh_.polygons[pi]);
     };
 
     // Flood the distal side from the loop without crossing it.
@@ -500,11 +458,6 @@ class Segmenter {
   }
 
   void BuildSegments(const std::array<std::vector<int>, kSegmentCount>& parts) {
-    // The reported shoulder distance compares with the landmark in the cut posture.
-    for (int side = 0; side < 2; ++side) {
-      JointCut& cut = result_.joints[JointIndex(side == 0 ? "right_shoulder" : "left_shoulder")];
-      cut.distance = (cut.centroid - cut.landmark).norm();
-    }
     std::vector<int> segment_of_node(mesh_.nodes.size(), -1);
     for (int s = 0; s < kSegmentCount; ++s) {
       BodySegment& seg = result_.segments[s];
@@ -548,9 +501,6 @@ class Segmenter {
 }  // namespace
 
 void SegmentOptions::Check() const {
-  if (!(blend_band >= 0.0) || !std::isfinite(blend_band)) {
-    throw Error(ErrorLocation{"", 0, "blend_band"}, "expected a finite length >= 0 (m)");
-  }
   if (!(snap_tolerance >= 0.0) || !std::isfinite(snap_tolerance) || snap_tolerance > 1e-3) {
     throw Error(ErrorLocation{"", 0, "snap_tolerance"}, "expected a length in [0, 1e-3] m");
   }

@@ -2,14 +2,11 @@
 //
 // Input: the mesh in scan axes and metres, and landmarks (approximate centres of the 14
 // joints). Steps:
-//  1. Neutral posture. Each arm is cut off at its shoulder, rotated rigidly about the shoulder
-//     centre within the coronal plane until the shoulder-wrist line is horizontal, and the
-//     torso within a short band (geodesic distance from the shoulder edge) follows the
-//     rotation with a smoothly decreasing weight. The shoulder plane is chosen in the rotated
-//     frame (normal R^T * lateral in the A-pose), so after the rotation the shoulder edge is
-//     exactly sagittal and is one loop shared by torso and arm. Artefact: the torso band is
-//     deformed (stretched above the shoulder, compressed in the armpit); the arm itself is
-//     rigid, so arm lengths and cross-sections stay as scanned.
+//  1. Neutral posture. Each arm is rotated about the frontal axis through its shoulder centre
+//     until the shoulder-wrist line is horizontal in the coronal plane; the rotation is
+//     blended over the directions seen from the shoulder (full on the arm, none on the torso
+//     below and the neck above), so the mesh deforms without a cut (see PoseArmToNeutral for
+//     the weights and the artefacts: stretched armpit, compressed shoulder top).
 //  2. Cuts with the planes of SPEC 3 through the landmarks (orientations adjustable per
 //     joint): wrists, elbows on the arms; neck, ankles, knees, hips, pelvis_torso on the
 //     body. A plane may meet the mesh in several loops (a wrist plane catching the thumb, a
@@ -44,7 +41,6 @@ struct JointLandmarks {
 
 struct SegmentOptions {
   bool neutral_posture = true;   // rotate the arms to horizontal before cutting
-  double blend_band = 0.08;      // m: geodesic width of the torso band that follows an arm
   double snap_tolerance = 1e-9;  // m: nodes this close to a cut plane are moved onto it
   bool cap_holes = false;        // close holes of the input (eyes, mouth) with fans first
 
@@ -83,6 +79,7 @@ struct Segmentation {
   std::array<JointCut, kJointCount> joints;         // by kJoints index
   std::vector<HoleReport> holes;
   std::array<double, 2> arm_rotation_rad{};  // right, left (about +x, scan axes)
+  std::optional<Eigen::Vector3d> head_top;   // the landmark, if given (reported only)
   int snapped_nodes = 0;
   std::vector<std::string> warnings;
 };

@@ -1,0 +1,295 @@
+// Segmentation of a whole-body mesh (SPEC 6.7) on the synthetic fixture mannequin: its 15
+// segments welded into one closed mesh and cut again with the true joint centres as
+// landmarks (synthetic ground truth), plus malformed inputs.
+#include "body/segmentation.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "body/edge_loops.h"
+#include "body/synth_mannequin.h"
+#include "core/error.h"
+
+namespace mannequin {
+namespace {
+
+// The fixture's edges are cut again by the same planes through the same points; the only
+// differences are the snap tolerance (1e-9 m) and rounding, so 1 mm (the brief's bar) is loose.
+constexpr double kCentroidTolerance = 1e-3;
+
+int JointIndex(std::string_view name) {
+  for (int j = 0; j < kJointCount; ++j) {
+    if (kJoints[j].name == name) return j;
+  }
+  return -1;
+}
+
+// The 15 segments as one mesh, nodes with identical coordinates merged (the fixture's joint
+// loops are shared node-for-node by their two segments).
+Mesh WeldedBody(const SyntheticMannequin& synth) {
+  Mesh body;
+  std::map<std::array<double, 3>, int> index;
+  for (const BodySegment& seg : synth.segments) {
+    std::vector<int> local(seg.mesh.nodes.size());
+    for (std::size_t i = 0; i < seg.mesh.nodes.size(); ++i) {
+      const Eigen::Vector3d& p = seg.mesh.nodes[i];
+      auto [it, inserted] =
+          index.try_emplace({p.x(), p.y(), p.z()}, static_cast<int>(body.nodes.size()));
+      if (inserted) body.nodes.push_back(p);
+      local[i] = it->second;
+    }
+    for (Polygon p : seg.mesh.polygons) {
+      for (int k = 0; k < 4; ++k) p.nodes[k] = local[p.nodes[k]];
+      body.polygons.push_back(p);
+    }
+  }
+  body.NumberNodesSequentially();
+  return body;
+}
+
+JointLandmarks TrueLandmarks() {
+  JointLandmarks l;
+  const auto centres = SyntheticJointCentres();
+  for (int j = 0; j < kJointCount; ++j) l.centres[j] = centres[j];
+  return l;
+}
+
+bool Closed(const Mesh& mesh) {
+  const EdgeLoopResult r = FindEdgeLoops(mesh);
+  return r.loops.empty() && r.diagnostics.Clean();
+}
+
+class SegmentationOfFixture : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    synth_ = new SyntheticMannequin(GenerateSyntheticMannequin());
+    body_ = new Mesh(WeldedBody(*synth_));
+  }
+  static void TearDownTestSuite() {
+    delete synth_;
+    delete body_;
+  }
+  static SyntheticMannequin* synth_;
+  static Mesh* body_;
+};
+SyntheticMannequin* SegmentationOfFixture::synth_ = nullptr;
+Mesh* SegmentationOfFixture::body_ = nullptr;
+
+TEST_F(SegmentationOfFixture, WeldedBodyIsClosed) { EXPECT_TRUE(Closed(*body_)); }
+
+TEST_F(SegmentationOfFixture, ReproducesTheFourteenEdgeCentroids) {
+  const Segmentation result = SegmentBody(*body_, TrueLandmarks());
+  for (const auto& w : result.warnings) ADD_FAILURE() << "warning: " << w;
+  for (int j = 0; j < kJointCount; ++j) {
+    const JointCut& cut = result.joints[j];
+    EXPECT_EQ(cut.name, kJoints[j].name);
+    EXPECT_TRUE(cut.closed) << cut.name;
+    EXPECT_TRUE(cut.enclosed) << cut.name;
+    EXPECT_LE((cut.centroid - synth_->joints.edge_centroids[j]).norm(), kCentroidTolerance)
+        << cut.name << " centroid " << cut.centroid.transpose() << " expected "
+        << synth_->joints.edge_centroids[j].transpose();
+    EXPECT_LE(cut.max_plane_distance, 1e-9) << cut.name;
+  }
+  EXPECT_EQ(result.arm_rotation_rad[0], 0.0);
+  EXPECT_EQ(result.arm_rotation_rad[1], 0.0);
+}
+
+TEST_F(SegmentationOfFixture, EachJointEdgeIsOneLoopSharedByItsTwoSegments) {
+  const Segmentation result = SegmentBody(*body_, TrueLandmarks());
+  std::size_t polygons = 0;
+  for (int s = 0; s < kSegmentCount; ++s) {
+    polygons += result.segments[s].mesh.polygons.size();
+    EXPECT_FALSE(result.segments[s].mesh.polygons.empty()) << kSegmentNames[s];
+    EXPECT_EQ(result.segments[s].mesh.polygons.size(), synth_->segments[s].mesh.polygons.size())
+        << kSegmentNames[s];
+  }
+  EXPECT_EQ(polygons, body_->polygons.size());
+  for (int j = 0; j < kJointCount; ++j) {
+    const JointSpec& spec = kJoints[j];
+    std::array<std::set<std::array<double, 3>>, 2> loop_nodes;
+    int side = 0;
+    for (std::string_view name : {spec.proximal_segment, spec.distal_segment}) {
+      const Mesh& mesh = result.segments[*SegmentIndex(name)].mesh;
+      const EdgeLoopResult loops = FindEdgeLoops(mesh);
+      EXPECT_TRUE(loops.diagnostics.Clean()) << name;
+      int matches = 0;
+      for (const EdgeLoop& loop : loops.loops) {
+        if ((loop.centroid - result.joints[j].centroid).norm() > 1e-9) continue;
+        ++matches;
+        for (int v : loop.nodes)
+          loop_nodes[side].insert({mesh.nodes[v].x(), mesh.nodes[v].y(), mesh.nodes[v].z()});
+      }
+      EXPECT_EQ(matches, 1) << spec.name << " on " << name;
+      ++side;
+    }
+    EXPECT_EQ(loop_nodes[0], loop_nodes[1]) << spec.name;
+    EXPECT_EQ(static_cast<int>(loop_nodes[0].size()), result.joints[j].loop_nodes) << spec.name;
+  }
+  // Segment loops: torso 4 (neck, pelvis_torso, shoulders), pelvis 3, hands 1, ...
+  EXPECT_EQ(FindEdgeLoops(result.segments[*SegmentIndex("torso")].mesh).loops.size(), 4u);
+  EXPECT_EQ(FindEdgeLoops(result.segments[*SegmentIndex("pelvis")].mesh).loops.size(), 3u);
+  EXPECT_EQ(FindEdgeLoops(result.segments[*SegmentIndex("right_hand")].mesh).loops.size(), 1u);
+}
+
+TEST_F(SegmentationOfFixture, ArmsInAnAPoseAreBroughtBackToHorizontal) {
+  // Rotate everything lateral of each shoulder plane 40 degrees down about the shoulder
+  // centre (coronal plane): the arms of an A-pose, torso connectivity unchanged.
+  Mesh apose = *body_;
+  const auto centres = SyntheticJointCentres();
+  const double angle = 40.0 * 3.14159265358979323846 / 180.0;
+  for (int side = 0; side < 2; ++side) {
+    const Eigen::Vector3d s = centres[JointIndex(side == 0 ? "right_shoulder" : "left_shoulder")];
+    const double sign = side == 0 ? -1.0 : 1.0;
+    // Right arm (-y) goes down by a rotation of +angle about +x, the left by -angle.
+    const Eigen::Matrix3d r =
+        Eigen::AngleAxisd(side == 0 ? angle : -angle, Eigen::Vector3d::UnitX()).matrix();
+    for (auto& p : apose.nodes) {
+      if (sign * (p.y() - s.y()) >= -1e-12) p = s + r * (p - s);
+    }
+  }
+  JointLandmarks landmarks = TrueLandmarks();
+  for (int side = 0; side < 2; ++side) {
+    const std::string prefix = side == 0 ? "right_" : "left_";
+    const Eigen::Vector3d s = centres[JointIndex(prefix + "shoulder")];
+    const Eigen::Matrix3d r =
+        Eigen::AngleAxisd(side == 0 ? angle : -angle, Eigen::Vector3d::UnitX()).matrix();
+    for (const char* j : {"elbow", "wrist"}) {
+      const int i = JointIndex(prefix + j);
+      landmarks.centres[i] = s + r * (centres[i] - s);
+    }
+  }
+  const Segmentation result = SegmentBody(apose, landmarks);
+  EXPECT_NEAR(result.arm_rotation_rad[0], -angle, 1e-9);
+  EXPECT_NEAR(result.arm_rotation_rad[1], angle, 1e-9);
+  // The blend deforms the shoulder (its loop is only partly rotated back); elbows and wrists
+  // lie where the weight is 1 and come back exactly.
+  for (const char* name : {"right_shoulder", "left_shoulder"}) {
+    const int j = JointIndex(name);
+    EXPECT_TRUE(result.joints[j].closed) << name;
+    EXPECT_LE((result.joints[j].centroid - synth_->joints.edge_centroids[j]).norm(), 0.03) << name;
+  }
+  for (const char* name : {"right_elbow", "left_elbow", "right_wrist", "left_wrist"}) {
+    const int j = JointIndex(name);
+    EXPECT_TRUE(result.joints[j].closed) << name;
+    EXPECT_LE((result.joints[j].centroid - synth_->joints.edge_centroids[j]).norm(),
+              kCentroidTolerance)
+        << name << " " << result.joints[j].centroid.transpose();
+  }
+  // The arm is rigid: the hand comes back to where the fixture's hand is.
+  const Mesh& hand = result.segments[*SegmentIndex("right_hand")].mesh;
+  const Mesh& expected = synth_->segments[*SegmentIndex("right_hand")].mesh;
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
+  for (const auto& p : hand.nodes) a += p / hand.nodes.size();
+  for (const auto& p : expected.nodes) b += p / expected.nodes.size();
+  EXPECT_LE((a - b).norm(), 1e-6);
+}
+
+TEST_F(SegmentationOfFixture, MissingLandmarkIsAnErrorNamingTheJoint) {
+  JointLandmarks landmarks = TrueLandmarks();
+  landmarks.centres[JointIndex("left_knee")].reset();
+  try {
+    SegmentBody(*body_, landmarks);
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("left_knee"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(SegmentationOfFixture, PlaneMissingTheMeshIsAnErrorNamingTheJoint) {
+  JointLandmarks landmarks = TrueLandmarks();
+  landmarks.centres[JointIndex("neck")] = Eigen::Vector3d(0.0, 0.0, 2.5);
+  try {
+    SegmentBody(*body_, landmarks);
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("neck"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("does not meet the mesh"), std::string::npos);
+  }
+}
+
+TEST_F(SegmentationOfFixture, HoleAwayFromTheCutsIsReportedAndCanBeCapped) {
+  // Remove one polygon of the head's top: an open mesh with one hole.
+  Mesh open = *body_;
+  int top = -1;
+  double best = -1.0;
+  for (std::size_t i = 0; i < open.polygons.size(); ++i) {
+    const double z = open.nodes[open.polygons[i].nodes[0]].z();
+    if (z > best) {
+      best = z;
+      top = static_cast<int>(i);
+    }
+  }
+  open.polygons.erase(open.polygons.begin() + top);
+  const Segmentation result = SegmentBody(open, TrueLandmarks());
+  ASSERT_EQ(result.holes.size(), 1u);
+  EXPECT_EQ(result.holes[0].segment, "head");
+  EXPECT_FALSE(result.holes[0].capped);
+  SegmentOptions options;
+  options.cap_holes = true;
+  const Segmentation capped = SegmentBody(open, TrueLandmarks(), options);
+  ASSERT_EQ(capped.holes.size(), 1u);
+  EXPECT_TRUE(capped.holes[0].capped);
+  EXPECT_EQ(FindEdgeLoops(capped.segments[*SegmentIndex("head")].mesh).loops.size(), 1u);
+}
+
+TEST_F(SegmentationOfFixture, HoleAcrossACutPlaneIsAWarningOrAnErrorNeverACrash) {
+  // Remove polygons the left knee plane crosses: its loop then runs into the hole.
+  Mesh open = *body_;
+  const double knee_z = SyntheticJointCentres()[JointIndex("left_knee")].z();
+  std::vector<Polygon> kept;
+  bool removed = false;
+  for (const Polygon& p : open.polygons) {
+    // A polygon just above the knee loop, touching it: the hole opens onto the loop.
+    bool above = false, on = false, left = true;
+    for (int k = 0; k < p.size; ++k) {
+      above |= open.nodes[p.nodes[k]].z() > knee_z + 1e-6;
+      on |= std::abs(open.nodes[p.nodes[k]].z() - knee_z) < 1e-9;
+      left &= open.nodes[p.nodes[k]].y() > 0.09;
+    }
+    if (!removed && above && on && left) {
+      removed = true;
+      continue;
+    }
+    kept.push_back(p);
+  }
+  ASSERT_TRUE(removed);
+  open.polygons = kept;
+  try {
+    const Segmentation result = SegmentBody(open, TrueLandmarks());
+    EXPECT_FALSE(result.warnings.empty());
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("left_knee"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(SegmentationOfFixture, NonManifoldSideIsReported) {
+  Mesh fin = *body_;
+  // A triangle hanging off a side of the head: that side is used three times.
+  const Polygon& p = fin.polygons.back();
+  const int extra = static_cast<int>(fin.nodes.size());
+  fin.nodes.push_back(fin.nodes[p.nodes[0]] + Eigen::Vector3d(0.0, 0.0, 0.001));
+  fin.node_numbers.push_back(extra + 1);
+  fin.polygons.push_back(Polygon::Triangle(p.nodes[0], p.nodes[1], extra));
+  try {
+    const Segmentation result = SegmentBody(fin, TrueLandmarks());
+    bool reported = false;
+    for (const auto& w : result.warnings) reported |= w.find("non-manifold") != std::string::npos;
+    EXPECT_TRUE(reported);
+  } catch (const Error& e) {
+    SUCCEED() << e.what();
+  }
+}
+
+TEST(Segmentation, EmptyMeshAndBadOptionsAreErrors) {
+  EXPECT_THROW(SegmentBody(Mesh{}, TrueLandmarks()), Error);
+  SegmentOptions options;
+  options.snap_tolerance = -1.0;
+  EXPECT_THROW(options.Check(), Error);
+}
+
+}  // namespace
+}  // namespace mannequin
