@@ -1,5 +1,6 @@
 #include "body/synth_mannequin.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -9,8 +10,6 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
-
-#include <Eigen/Geometry>
 
 #include "body/edge_loops.h"
 #include "core/error.h"
@@ -645,7 +644,9 @@ SyntheticMannequin GenerateSyntheticMannequin(const SynthOptions& options) {
       EdgeLoop loop;
       for (int i = 0; i < n; ++i) loop.nodes.push_back(i);
       MeasureLoop(ring, loop);
-      centroid = loop.centroid;
+      // Rounded to 1e-12 m so that the sidecar shows clean mirror-image numbers (the sums
+      // differ in their last bits between the sides, and x is 0 by front/back symmetry).
+      for (int c = 0; c < 3; ++c) centroid[c] = std::round(loop.centroid[c] * 1e12) / 1e12 + 0.0;
     }
     out.joints.edge_centroids[j] = centroid;
   }

@@ -63,8 +63,11 @@ TEST(SynthMannequin, NeighboursShareIdenticalEdgeNodes) {
   for (int j = 0; j < kJointCount; ++j) {
     const Mesh& a = Segment(m, kJoints[j].proximal_segment).mesh;
     const Mesh& b = Segment(m, kJoints[j].distal_segment).mesh;
-    const EdgeLoop* la = MatchingLoop(a, FindEdgeLoops(a), m.edge_loops[j]);
-    const EdgeLoop* lb = MatchingLoop(b, FindEdgeLoops(b), m.edge_loops[j]);
+    // Keep the results alive: MatchingLoop returns a pointer into them.
+    const EdgeLoopResult loops_a = FindEdgeLoops(a);
+    const EdgeLoopResult loops_b = FindEdgeLoops(b);
+    const EdgeLoop* la = MatchingLoop(a, loops_a, m.edge_loops[j]);
+    const EdgeLoop* lb = MatchingLoop(b, loops_b, m.edge_loops[j]);
     ASSERT_NE(la, nullptr) << kJoints[j].name;
     ASSERT_NE(lb, nullptr) << kJoints[j].name;
     // Same positions bit for bit (the set comparison in MatchingLoop is exact).
@@ -128,7 +131,8 @@ TEST(SynthMannequin, EdgeCentroidsEqualTheRecordedOnes) {
   const auto centres = SyntheticJointCentres();
   for (int j = 0; j < kJointCount; ++j) {
     const Mesh& mesh = Segment(m, kJoints[j].proximal_segment).mesh;
-    const EdgeLoop* loop = MatchingLoop(mesh, FindEdgeLoops(mesh), m.edge_loops[j]);
+    const EdgeLoopResult loops = FindEdgeLoops(mesh);
+    const EdgeLoop* loop = MatchingLoop(mesh, loops, m.edge_loops[j]);
     ASSERT_NE(loop, nullptr);
     const std::string_view name = kJoints[j].name;
     EXPECT_LT((loop->centroid - m.joints.edge_centroids[j]).norm(), kExactTolerance) << name;
