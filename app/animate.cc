@@ -1,17 +1,76 @@
-// mannequin animate: placeholder until its issue lands.
+// mannequin animate --mannequin DIR --data DATA --out OUT --format seg|obj|ply|gltf
+//   [--stride K] [--first K] [--last K] [--fps F] [--patches DIR]
+// Moves every node of the mannequin (and of the patches) rigidly with its group's three-point
+// frame (SPEC 6.2) and writes the animation; the layouts are described in
+// io/mesh/animation_export.h.
+#include <iostream>
+
 #include "app/commands.h"
 #include "core/error.h"
+#include "io/legacy/data_file.h"
+#include "io/mesh/animation_export.h"
+#include "retarget/animator.h"
 
 namespace mannequin::app {
 
 void AddAnimateCommand(CLI::App& root, int& exit_code) {
+  struct Options {
+    std::string mannequin, data, out, format = "gltf", patches;
+    AnimationOptions animation;
+    double fps = 100.0;
+  };
+  auto options = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand(
       "animate",
-      "Move every mesh node rigidly with its group's three-point frame (not implemented yet)");
-  cmd->allow_extras();
-  cmd->callback([&exit_code] {
-    exit_code = 2;
-    throw Error("'animate' is not implemented yet");
+      "Move every mesh node rigidly with its group's three-point frame (SPEC 6.2) and write "
+      "segment files per step, an OBJ or PLY sequence, or one animated .glb");
+  cmd->add_option("--mannequin", options->mannequin, "Directory with the 15 <segment>.seg files")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--data", options->data, "Animation data file (SPEC 4.3), 24 control points")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", options->out,
+                  "Output directory (gltf: also a .glb path; default OUT/mannequin.glb)")
+      ->required();
+  cmd->add_option("--format", options->format,
+                  "seg: OUT/step_NNNN/<part>.seg; obj, ply: OUT/step_NNNN.obj|.ply; gltf: .glb")
+      ->check(CLI::IsMember({"seg", "obj", "ply", "gltf", "glb"}))
+      ->capture_default_str();
+  cmd->add_option("--stride", options->animation.stride, "Use every K-th time step")
+      ->capture_default_str();
+  cmd->add_option("--first", options->animation.first_step,
+                  "First time step used (0-based); it defines the local coordinates")
+      ->capture_default_str();
+  cmd->add_option("--last", options->animation.last_step,
+                  "Last time step used (0-based, inclusive; -1: the data's last)")
+      ->capture_default_str();
+  cmd->add_option("--fps", options->fps, "glTF keyframes per second")->capture_default_str();
+  cmd->add_option("--patches", options->patches,
+                  "Directory of patch .seg files (each follows its own control points)")
+      ->check(CLI::ExistingDirectory);
+  cmd->callback([options, &exit_code] {
+    AnimationExportOptions export_options;
+    export_options.format = ParseAnimationFormat(options->format);
+    export_options.fps = options->fps;
+    export_options.Check();
+    const AnimationParts parts = LoadAnimationParts(options->mannequin, options->patches);
+    const ControlPointSeries data = ReadDataFile(options->data);
+    RigidAnimator animator = [&] {
+      try {
+        return RigidAnimator(ToAnimatedParts(parts), data, options->animation);
+      } catch (const Error& e) {
+        throw Error(options->data + ": " + e.what());
+      }
+    }();
+    const AnimationExportSummary summary =
+        WriteAnimation(options->out, animator, parts.segments, export_options);
+    std::cout << "animated " << animator.PartCount() << " parts (" << animator.NodeCount()
+              << " nodes) over " << summary.steps << " time steps: " << summary.files.size()
+              << " file(s), " << summary.bytes << " bytes";
+    if (summary.files.size() == 1) std::cout << ": " << summary.files[0];
+    std::cout << "\n";
+    exit_code = 0;
   });
 }
 

@@ -1,0 +1,137 @@
+// `mannequin animate` end to end on the synthetic mannequin written to a temporary folder.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+
+#include "body/synth_mannequin.h"
+#include "io/legacy/data_file.h"
+#include "io/legacy/mannequin_directory.h"
+#include "io/legacy/segment_file.h"
+#include "tests/support/test_support.h"
+
+namespace mannequin {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::RunCli;
+
+struct Inputs {
+  std::string mannequin, data, root;
+  std::array<Eigen::Vector3d, kControlPointCount> neutral;
+};
+
+// The low-resolution synthetic mannequin and `steps` steps of it turning about the vertical.
+Inputs WriteInputs(const std::string& tag, int steps) {
+  Inputs in;
+  in.root = testing::TempDir(tag);
+  in.mannequin = in.root + "/mannequin";
+  in.data = in.root + "/walk.dat";
+  SynthOptions synth;
+  synth.loop_nodes = 8;
+  synth.ring_spacing = 0.1;
+  const SyntheticMannequin m = GenerateSyntheticMannequin(synth);
+  WriteMannequinDirectory(in.mannequin, m.segments);
+  in.neutral = m.joints.neutral_control_points;
+  ControlPointSeries data;
+  data.point_count = kControlPointCount;
+  for (int s = 0; s < steps; ++s) {
+    const Eigen::Matrix3d r =
+        Eigen::AngleAxisd(0.1 * s, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    std::vector<Eigen::Vector3d> points;
+    for (const auto& p : in.neutral) points.push_back(r * p);
+    data.AppendStep(points);
+  }
+  WriteDataFile(in.data, data);
+  return in;
+}
+
+TEST(AnimateCommand, WritesOneGlb) {
+  const Inputs in = WriteInputs("cli_animate_glb", 6);
+  const auto r = RunCli({"animate", "--mannequin", in.mannequin, "--data", in.data, "--out",
+                         in.root + "/out", "--format", "gltf", "--fps", "30"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(in.root + "/out/mannequin.glb"));
+  EXPECT_NE(r.out.find("6 time steps"), std::string::npos) << r.out;
+  EXPECT_TRUE(r.err.empty()) << r.err;  // no progress bar when stderr is not a terminal
+}
+
+TEST(AnimateCommand, SegmentFoldersWithStrideAndPatches) {
+  const Inputs in = WriteInputs("cli_animate_seg", 7);
+  // A patch that follows the right lower arm: a copy of the right hand file.
+  const std::string patches = in.root + "/patches";
+  fs::create_directories(patches);
+  fs::copy_file(in.mannequin + "/right_hand.seg", patches + "/right_wrist_sphere.seg");
+  const auto r =
+      RunCli({"animate", "--mannequin", in.mannequin, "--data", in.data, "--out", in.root + "/out",
+              "--format", "seg", "--stride", "3", "--patches", patches});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* step : {"step_0000", "step_0001", "step_0002"}) {
+    EXPECT_TRUE(fs::exists(in.root + "/out/" + step + "/torso.seg")) << step;
+    EXPECT_TRUE(fs::exists(in.root + "/out/" + step + "/right_wrist_sphere.seg")) << step;
+  }
+  EXPECT_FALSE(fs::exists(in.root + "/out/step_0003"));
+  // The patch rides exactly like the hand it copies (data steps 0, 3, 6).
+  const BodySegment hand = ReadSegmentFile(in.root + "/out/step_0002/right_hand.seg");
+  const BodySegment patch = ReadSegmentFile(in.root + "/out/step_0002/right_wrist_sphere.seg");
+  ASSERT_EQ(hand.mesh.nodes.size(), patch.mesh.nodes.size());
+  for (std::size_t i = 0; i < hand.mesh.nodes.size(); ++i)
+    EXPECT_EQ(hand.mesh.nodes[i], patch.mesh.nodes[i]);
+}
+
+TEST(AnimateCommand, ObjAndPlySequences) {
+  const Inputs in = WriteInputs("cli_animate_seq", 3);
+  for (const std::string format : {"obj", "ply"}) {
+    const auto r = RunCli({"animate", "--mannequin", in.mannequin, "--data", in.data, "--out",
+                           in.root + "/" + format, "--format", format});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(in.root + "/" + format + "/step_0002." + format)) << format;
+  }
+}
+
+TEST(AnimateCommand, DegenerateFrameNamesGroupAndStep) {
+  Inputs in = WriteInputs("cli_animate_degenerate", 3);
+  ControlPointSeries data = ReadDataFile(in.data);
+  // Step 2: the left upper leg's offset point on its hip-knee line.
+  data.At(2, 22) = 0.5 * (data.At(2, 10) + data.At(2, 12));
+  WriteDataFile(in.data, data);
+  const auto r = RunCli({"animate", "--mannequin", in.mannequin, "--data", in.data, "--out",
+                         in.root + "/out", "--format", "obj"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("left_upper_leg"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("time step 2"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(in.root + "/out/step_0000.obj"));  // nothing written
+}
+
+TEST(AnimateCommand, TooFewControlPointColumnsIsAnError) {
+  Inputs in = WriteInputs("cli_animate_columns", 2);
+  ControlPointSeries data = ReadDataFile(in.data);
+  ControlPointSeries short_data;
+  short_data.point_count = 20;
+  for (int s = 0; s < data.StepCount(); ++s) {
+    std::vector<Eigen::Vector3d> points;
+    for (int i = 1; i <= 20; ++i) points.push_back(data.At(s, i));
+    short_data.AppendStep(points);
+  }
+  WriteDataFile(in.data, short_data);
+  const auto r = RunCli(
+      {"animate", "--mannequin", in.mannequin, "--data", in.data, "--out", in.root + "/out"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("control point 2"), std::string::npos) << r.err;  // 21..24
+  EXPECT_NE(r.err.find("20 control points"), std::string::npos) << r.err;
+}
+
+TEST(AnimateCommand, BadFormatAndFpsAreUsageErrors) {
+  const Inputs in = WriteInputs("cli_animate_usage", 2);
+  EXPECT_EQ(RunCli({"animate", "--mannequin", in.mannequin, "--data", in.data, "--out",
+                    in.root + "/out", "--format", "fbx"})
+                .exit_code,
+            2);
+  EXPECT_EQ(RunCli({"animate", "--mannequin", in.mannequin, "--data", in.data, "--out",
+                    in.root + "/out", "--fps", "0"})
+                .exit_code,
+            2);
+}
+
+}  // namespace
+}  // namespace mannequin
