@@ -1,0 +1,500 @@
+#include "io/landmarks/landmarks_file.h"
+
+#include <tiny_gltf.h>
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "io/mesh/obj.h"
+#include "io/text_reader.h"
+
+namespace mannequin {
+
+// MakeHuman default rig (default.mhskel) -> canonical joints. Glenohumeral joint = head of
+// upperarm01 (shoulder01 is the clavicle's end); pelvis_torso = head of spine03, the lumbar
+// joint about 14 cm above the hip centres (the fixture's torso/pelvis edge sits 15.5 cm
+// above them); neck = head of neck01 (the base of the neck); hip = head of upperleg01.
+const std::string_view kMakeHumanDefaultJointMap =
+    R"(# Canonical joints (SPEC 3) -> joints of MakeHuman's default skeleton (default.mhskel).
+# A value is a key of the skeleton's "joints" table or <bone>.head / <bone>.tail.
+skeleton: MakeHuman default skeleton (default.mhskel, version 110)
+joints:
+  neck: neck01.head
+  pelvis_torso: spine03.head
+  right_shoulder: upperarm01.R.head
+  left_shoulder: upperarm01.L.head
+  right_elbow: lowerarm01.R.head
+  left_elbow: lowerarm01.L.head
+  right_wrist: wrist.R.head
+  left_wrist: wrist.L.head
+  right_hip: upperleg01.R.head
+  left_hip: upperleg01.L.head
+  right_knee: lowerleg01.R.head
+  left_knee: lowerleg01.L.head
+  right_ankle: foot.R.head
+  left_ankle: foot.L.head
+head_top: head.tail
+)";
+
+namespace {
+
+int JointIndex(std::string_view name) {
+  for (int j = 0; j < kJointCount; ++j) {
+    if (kJoints[j].name == name) return j;
+  }
+  return -1;
+}
+
+std::string JointNames() {
+  std::string out;
+  for (const auto& j : kJoints) out += (out.empty() ? "" : ", ") + std::string(j.name);
+  return out;
+}
+
+// A YAML document read with locations and strict keys.
+class YamlReader {
+ public:
+  explicit YamlReader(std::string name) : name_(std::move(name)) {}
+
+  YAML::Node Load(const std::string& text) const {
+    try {
+      return YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      throw Error(ErrorLocation{name_, e.mark.line + 1, ""}, "YAML syntax error: " + e.msg);
+    }
+  }
+  ErrorLocation Where(const YAML::Node& node, const std::string& field) const {
+    return ErrorLocation{name_, std::max(node.Mark().line + 1, 1), field};
+  }
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& field,
+                         const std::string& what) const {
+    throw Error(Where(node, field), what);
+  }
+  // Entries of a map; unknown (when `allowed` is not empty) and duplicate keys are errors.
+  std::vector<std::pair<std::string, YAML::Node>> Entries(
+      const YAML::Node& map, const std::string& what,
+      const std::vector<std::string_view>& allowed) const {
+    if (!map.IsMap()) Fail(map, what, "expected a map");
+    std::vector<std::pair<std::string, YAML::Node>> out;
+    std::set<std::string> seen;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      if (!it->first.IsScalar()) Fail(it->first, what, "expected a key name");
+      const std::string key = it->first.Scalar();
+      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        std::string list;
+        for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        Fail(it->first, what, "unknown key '" + key + "' (expected one of " + list + ")");
+      }
+      if (!seen.insert(key).second) Fail(it->first, what, "duplicate key '" + key + "'");
+      out.emplace_back(key, it->second);
+    }
+    return out;
+  }
+  std::string Scalar(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) Fail(node, field, "expected a single value");
+    return node.Scalar();
+  }
+  double Number(const YAML::Node& node, const std::string& field) const {
+    return ParseFiniteDouble(Scalar(node, field), Where(node, field));
+  }
+  Eigen::Vector3d Vector3(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsSequence() || node.size() != 3) Fail(node, field, "expected [x, y, z]");
+    return {Number(node[0], field + " x"), Number(node[1], field + " y"),
+            Number(node[2], field + " z")};
+  }
+  Eigen::Vector3d Direction(const YAML::Node& node, const std::string& field) const {
+    const Eigen::Vector3d v = Vector3(node, field);
+    if (!(v.norm() > 1e-12)) Fail(node, field, "expected a non-zero direction");
+    return v;
+  }
+  int Joint(const YAML::Node& key_node, const std::string& key, const std::string& field) const {
+    const int j = JointIndex(key);
+    if (j < 0) {
+      Fail(key_node, field, "unknown joint '" + key + "' (expected one of " + JointNames() + ")");
+    }
+    return j;
+  }
+  const std::string& name() const { return name_; }
+
+ private:
+  std::string name_;
+};
+
+Eigen::Vector3d AxisVector(const std::string& axis, const ErrorLocation& where,
+                           const std::string& what) {
+  static const std::map<std::string, Eigen::Vector3d> axes = {
+      {"x", Eigen::Vector3d::UnitX()},   {"y", Eigen::Vector3d::UnitY()},
+      {"z", Eigen::Vector3d::UnitZ()},   {"-x", -Eigen::Vector3d::UnitX()},
+      {"-y", -Eigen::Vector3d::UnitY()}, {"-z", -Eigen::Vector3d::UnitZ()},
+      {"+x", Eigen::Vector3d::UnitX()},  {"+y", Eigen::Vector3d::UnitY()},
+      {"+z", Eigen::Vector3d::UnitZ()}};
+  auto it = axes.find(axis);
+  if (it == axes.end()) {
+    throw Error(where, what + ": expected one of x, y, z, -x, -y, -z, got '" + axis + "'");
+  }
+  return it->second;
+}
+
+void CheckFrameFields(const LandmarkSource& source, const ErrorLocation& where) {
+  if (source.units) MetresPerUnit(*source.units, where);
+  if (source.up && source.front) {
+    MakeInputFrame(source.units.value_or("m"), *source.up, *source.front, where);
+  } else if (source.up || source.front) {
+    throw Error(where, "'up' and 'front' must be given together");
+  }
+}
+
+void RequireAllJoints(const JointLandmarks& l, const ErrorLocation& where) {
+  std::string missing;
+  for (int j = 0; j < kJointCount; ++j) {
+    if (!l.centres[j]) missing += (missing.empty() ? "" : ", ") + std::string(kJoints[j].name);
+  }
+  if (!missing.empty()) throw Error(where, "missing joints: " + missing);
+}
+
+// "upperarm01.R.head" -> ("upperarm01.R", "head"); otherwise end is empty.
+std::pair<std::string, std::string> SplitBoneEnd(const std::string& value) {
+  for (const char* end : {"head", "tail"}) {
+    const std::string suffix = std::string(".") + end;
+    if (value.size() > suffix.size() &&
+        value.compare(value.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      return {value.substr(0, value.size() - suffix.size()), end};
+    }
+  }
+  return {value, ""};
+}
+
+std::string Lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+}  // namespace
+
+double MetresPerUnit(const std::string& units, const ErrorLocation& where) {
+  if (units == "m") return 1.0;
+  if (units == "dm") return 0.1;
+  if (units == "cm") return 0.01;
+  if (units == "mm") return 0.001;
+  ErrorLocation w = where;
+  if (w.field.empty()) w.field = "units";
+  throw Error(w, "expected one of m, dm, cm, mm, got '" + units + "'");
+}
+
+InputFrame MakeInputFrame(const std::string& units, const std::string& up, const std::string& front,
+                          const ErrorLocation& where) {
+  InputFrame frame;
+  frame.metres_per_unit = MetresPerUnit(units, where);
+  ErrorLocation w = where;
+  w.field = where.field.empty() ? "up" : where.field;
+  const Eigen::Vector3d u = AxisVector(up, w, "up");
+  w.field = where.field.empty() ? "front" : where.field;
+  const Eigen::Vector3d f = AxisVector(front, w, "front");
+  if (std::abs(u.dot(f)) > 0.5) {
+    throw Error(w, "up '" + up + "' and front '" + front + "' must be different axes");
+  }
+  // Rows: scan x = front, scan y = lateral (right to left) = up x front, scan z = up.
+  frame.scan_from_input.row(0) = f.transpose();
+  frame.scan_from_input.row(1) = u.cross(f).transpose();
+  frame.scan_from_input.row(2) = u.transpose();
+  return frame;
+}
+
+LandmarkSource ReadLandmarksYaml(const std::string& path) {
+  return ParseLandmarksYaml(path, ReadTextFile(path));
+}
+
+LandmarkSource ParseLandmarksYaml(const std::string& name, const std::string& text) {
+  const YamlReader r(name);
+  const YAML::Node root = r.Load(text);
+  if (!root.IsMap()) r.Fail(root, "", "expected a landmarks map with 'joints:'");
+  LandmarkSource out;
+  bool have_joints = false;
+  for (const auto& [key, node] :
+       r.Entries(root, "landmarks", {"units", "up", "front", "joints", "head_top", "planes"})) {
+    if (key == "units") {
+      out.units = r.Scalar(node, "units");
+      MetresPerUnit(*out.units, r.Where(node, "units"));
+    } else if (key == "up") {
+      out.up = r.Scalar(node, "up");
+    } else if (key == "front") {
+      out.front = r.Scalar(node, "front");
+    } else if (key == "head_top") {
+      out.landmarks.head_top = r.Vector3(node, "head_top");
+    } else if (key == "joints") {
+      have_joints = true;
+      for (const auto& [joint, value] : r.Entries(node, "joints", {})) {
+        const int j = r.Joint(value, joint, "joints");
+        out.landmarks.centres[j] = r.Vector3(value, "joints." + joint);
+      }
+      RequireAllJoints(out.landmarks, r.Where(node, "joints"));
+    } else if (key == "planes") {
+      for (const auto& [joint, value] : r.Entries(node, "planes", {})) {
+        const int j = r.Joint(value, joint, "planes");
+        const std::string field = "planes." + joint;
+        const bool hip = kJoints[j].plane == EdgePlane::kHip;
+        std::vector<std::string_view> allowed = {"normal"};
+        if (hip) allowed = {"normal", "back_normal", "back_offset"};
+        for (const auto& [k, v] : r.Entries(value, field, allowed)) {
+          if (k == "normal") out.landmarks.normals[j] = r.Direction(v, field + ".normal");
+          if (k == "back_normal") {
+            out.landmarks.back_normals[j] = r.Direction(v, field + ".back_normal");
+          }
+          if (k == "back_offset")
+            out.landmarks.back_offsets[j] = r.Number(v, field + ".back_offset");
+        }
+      }
+    }
+  }
+  if (!have_joints) r.Fail(root, "joints", "missing 'joints:' (the 14 joint landmarks)");
+  CheckFrameFields(out, ErrorLocation{name, 0, "landmarks"});
+  return out;
+}
+
+JointNameMap ReadJointNameMap(const std::string& path) {
+  return ParseJointNameMap(path, ReadTextFile(path));
+}
+
+JointNameMap ParseJointNameMap(const std::string& name, const std::string& text) {
+  const YamlReader r(name);
+  const YAML::Node root = r.Load(text);
+  if (!root.IsMap()) r.Fail(root, "", "expected a joint map with 'joints:'");
+  JointNameMap out;
+  bool have_joints = false;
+  for (const auto& [key, node] : r.Entries(root, "joint map", {"skeleton", "joints", "head_top"})) {
+    if (key == "skeleton") r.Scalar(node, "skeleton");
+    if (key == "head_top") out.head_top = r.Scalar(node, "head_top");
+    if (key == "joints") {
+      have_joints = true;
+      for (const auto& [joint, value] : r.Entries(node, "joints", {})) {
+        const int j = r.Joint(value, joint, "joints");
+        out.joints[j] = r.Scalar(value, "joints." + joint);
+        if (out.joints[j].empty()) r.Fail(value, "joints." + joint, "expected a joint name");
+      }
+      std::string missing;
+      for (int j = 0; j < kJointCount; ++j) {
+        if (out.joints[j].empty())
+          missing += (missing.empty() ? "" : ", ") + std::string(kJoints[j].name);
+      }
+      if (!missing.empty()) r.Fail(node, "joints", "missing joints: " + missing);
+    }
+  }
+  if (!have_joints) r.Fail(root, "joints", "missing 'joints:' (canonical joint -> name)");
+  return out;
+}
+
+LandmarkSource ReadMakeHumanSkeleton(const std::string& path,
+                                     const std::vector<Eigen::Vector3d>& base_vertices,
+                                     const JointNameMap& map) {
+  return ParseMakeHumanSkeleton(path, ReadTextFile(path), base_vertices, map);
+}
+
+LandmarkSource ParseMakeHumanSkeleton(const std::string& name, const std::string& text,
+                                      const std::vector<Eigen::Vector3d>& base_vertices,
+                                      const JointNameMap& map) {
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(ErrorLocation{name, 0, ""}, std::string("JSON syntax error: ") + e.what());
+  }
+  if (!root.is_object() || !root.contains("joints") || !root["joints"].is_object()) {
+    throw Error(ErrorLocation{name, 0, "joints"},
+                "expected a MakeHuman skeleton (JSON object with a 'joints' table)");
+  }
+  const nlohmann::json& joints = root["joints"];
+  const nlohmann::json* bones =
+      root.contains("bones") && root["bones"].is_object() ? &root["bones"] : nullptr;
+  // The skeleton joint a map value names: a key of "joints", or <bone>.head / <bone>.tail.
+  auto resolve = [&](const std::string& value, const std::string& field) -> std::string {
+    if (joints.contains(value)) return value;
+    const auto [bone, end] = SplitBoneEnd(value);
+    if (!end.empty() && bones && bones->contains(bone) && (*bones)[bone].is_object() &&
+        (*bones)[bone].contains(end) && (*bones)[bone][end].is_string()) {
+      const std::string joint = (*bones)[bone][end].get<std::string>();
+      if (joints.contains(joint)) return joint;
+      throw Error(ErrorLocation{name, 0, field}, "bone '" + bone + "' " + end + " names joint '" +
+                                                     joint +
+                                                     "', which is not in the 'joints' table");
+    }
+    throw Error(ErrorLocation{name, 0, field},
+                "no joint or bone end '" + value + "' in the skeleton");
+  };
+  auto position = [&](const std::string& value, const std::string& field) {
+    const std::string joint = resolve(value, field);
+    const nlohmann::json& list = joints[joint];
+    if (!list.is_array() || list.empty()) {
+      throw Error(ErrorLocation{name, 0, "joints." + joint},
+                  "expected a non-empty list of vertex indices");
+    }
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const auto& v : list) {
+      if (!v.is_number_integer()) {
+        throw Error(ErrorLocation{name, 0, "joints." + joint}, "expected integer vertex indices");
+      }
+      const long long i = v.get<long long>();
+      if (i < 0 || i >= static_cast<long long>(base_vertices.size())) {
+        throw Error(ErrorLocation{name, 0, "joints." + joint},
+                    "vertex index " + std::to_string(i) + " is outside the base mesh (" +
+                        std::to_string(base_vertices.size()) + " vertices)");
+      }
+      sum += base_vertices[static_cast<std::size_t>(i)];
+    }
+    return Eigen::Vector3d(sum / static_cast<double>(list.size()));
+  };
+  LandmarkSource out;
+  for (int j = 0; j < kJointCount; ++j) {
+    out.landmarks.centres[j] = position(map.joints[j], std::string(kJoints[j].name));
+  }
+  if (!map.head_top.empty()) out.landmarks.head_top = position(map.head_top, "head_top");
+  out.notes.push_back("landmarks: " + std::to_string(kJointCount) +
+                      " joints from MakeHuman skeleton " + name +
+                      " (mean of listed base-mesh vertices)");
+  return out;
+}
+
+namespace {
+
+// Column-major 4x4 float matrices of an accessor (MAT4, FLOAT).
+std::vector<Eigen::Matrix4d> ReadMat4Accessor(const tinygltf::Model& model, int index,
+                                              const std::string& path) {
+  const ErrorLocation where{path, 0, "skins[0].inverseBindMatrices"};
+  if (index < 0 || index >= static_cast<int>(model.accessors.size())) {
+    throw Error(where, "expected an accessor of inverse bind matrices");
+  }
+  const tinygltf::Accessor& a = model.accessors[index];
+  if (a.type != TINYGLTF_TYPE_MAT4 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) {
+    throw Error(where, "expected a MAT4 FLOAT accessor");
+  }
+  if (a.bufferView < 0 || a.bufferView >= static_cast<int>(model.bufferViews.size())) {
+    throw Error(where, "accessor has no valid buffer view");
+  }
+  const tinygltf::BufferView& view = model.bufferViews[a.bufferView];
+  if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size())) {
+    throw Error(where, "buffer view has no valid buffer");
+  }
+  const auto& data = model.buffers[view.buffer].data;
+  const std::size_t stride = view.byteStride != 0 ? view.byteStride : 64;
+  const std::size_t start = view.byteOffset + a.byteOffset;
+  if (stride < 64 || a.count == 0 || start + (a.count - 1) * stride + 64 > data.size() ||
+      start + (a.count - 1) * stride + 64 > view.byteOffset + view.byteLength) {
+    throw Error(where, "inverse bind matrices run past their buffer");
+  }
+  std::vector<Eigen::Matrix4d> out;
+  for (std::size_t i = 0; i < a.count; ++i) {
+    float f[16];
+    std::memcpy(f, data.data() + start + i * stride, sizeof(f));
+    Eigen::Matrix4d m;
+    for (int c = 0; c < 4; ++c) {
+      for (int r = 0; r < 4; ++r) m(r, c) = f[c * 4 + r];
+    }
+    if (!m.allFinite()) throw Error(where, "matrix " + std::to_string(i) + " is not finite");
+    out.push_back(m);
+  }
+  return out;
+}
+
+}  // namespace
+
+LandmarkSource ReadGltfSkinLandmarks(const std::string& path, const JointNameMap& map) {
+  tinygltf::TinyGLTF loader;
+  tinygltf::Model model;
+  std::string err, warn;
+  const std::string ext = Lower(std::filesystem::path(path).extension().string());
+  const bool ok = ext == ".gltf" ? loader.LoadASCIIFromFile(&model, &err, &warn, path)
+                                 : loader.LoadBinaryFromFile(&model, &err, &warn, path);
+  if (!ok) throw Error(ErrorLocation{path, 0, ""}, "cannot read glTF: " + err);
+  if (model.skins.empty()) {
+    throw Error(ErrorLocation{path, 0, "skins"}, "expected a rigged glTF (no skin found)");
+  }
+  const tinygltf::Skin& skin = model.skins[0];
+  if (skin.inverseBindMatrices < 0) {
+    throw Error(ErrorLocation{path, 0, "skins[0].inverseBindMatrices"},
+                "the skin has no inverse bind matrices");
+  }
+  const std::vector<Eigen::Matrix4d> ibm = ReadMat4Accessor(model, skin.inverseBindMatrices, path);
+  if (ibm.size() != skin.joints.size()) {
+    throw Error(ErrorLocation{path, 0, "skins[0]"}, "expected one inverse bind matrix per joint (" +
+                                                        std::to_string(skin.joints.size()) +
+                                                        "), got " + std::to_string(ibm.size()));
+  }
+  // Joint node name -> world position in the bind pose, and node -> skin joint index.
+  std::map<std::string, Eigen::Vector3d> position;
+  std::map<int, std::size_t> joint_of_node;
+  for (std::size_t i = 0; i < skin.joints.size(); ++i) {
+    const int node = skin.joints[i];
+    if (node < 0 || node >= static_cast<int>(model.nodes.size())) {
+      throw Error(ErrorLocation{path, 0, "skins[0].joints"}, "joint refers to no node");
+    }
+    const Eigen::FullPivLU<Eigen::Matrix4d> lu(ibm[i]);
+    if (!lu.isInvertible()) {
+      throw Error(ErrorLocation{path, 0, "skins[0].inverseBindMatrices"},
+                  "matrix of joint '" + model.nodes[node].name + "' is singular");
+    }
+    // world_from_joint = inverse(IBM); its translation is the joint centre.
+    const Eigen::Matrix4d world_from_joint = lu.inverse();
+    position[model.nodes[node].name] = world_from_joint.block<3, 1>(0, 3);
+    joint_of_node[node] = i;
+  }
+  auto lookup = [&](const std::string& value, const std::string& field) -> Eigen::Vector3d {
+    if (auto it = position.find(value); it != position.end()) return it->second;
+    const auto [bone, end] = SplitBoneEnd(value);
+    auto it = position.find(bone);
+    if (it == position.end() || end.empty()) {
+      throw Error(ErrorLocation{path, 0, field}, "no joint node '" + value + "' in the skin");
+    }
+    if (end == "head") return it->second;
+    for (std::size_t i = 0; i < skin.joints.size(); ++i) {
+      if (model.nodes[skin.joints[i]].name != bone) continue;
+      for (int child : model.nodes[skin.joints[i]].children) {
+        if (joint_of_node.count(child)) return position[model.nodes[child].name];
+      }
+    }
+    throw Error(ErrorLocation{path, 0, field},
+                "joint node '" + bone + "' has no child joint for its tail");
+  };
+  LandmarkSource out;
+  for (int j = 0; j < kJointCount; ++j) {
+    out.landmarks.centres[j] = lookup(map.joints[j], std::string(kJoints[j].name));
+  }
+  if (!map.head_top.empty()) out.landmarks.head_top = lookup(map.head_top, "head_top");
+  out.notes.push_back("landmarks: " + std::to_string(kJointCount) + " joints from the skin of " +
+                      path + " (inverse bind matrices)");
+  if (!warn.empty()) out.notes.push_back("glTF: " + warn);
+  return out;
+}
+
+LandmarkSource ReadLandmarks(const std::string& path, const std::string& mesh_path,
+                             const std::optional<JointNameMap>& map) {
+  const std::string ext = Lower(std::filesystem::path(path).extension().string());
+  if (ext == ".yaml" || ext == ".yml") return ReadLandmarksYaml(path);
+  const JointNameMap joint_map = map ? *map
+                                     : ParseJointNameMap("built-in MakeHuman joint map",
+                                                         std::string(kMakeHumanDefaultJointMap));
+  if (ext == ".mhskel") {
+    const Mesh base = ReadObjFile(mesh_path);
+    return ReadMakeHumanSkeleton(path, base.nodes, joint_map);
+  }
+  if (ext == ".glb" || ext == ".gltf") return ReadGltfSkinLandmarks(path, joint_map);
+  throw Error(ErrorLocation{path, 0, ""},
+              "expected landmarks as .yaml/.yml, MakeHuman .mhskel or rigged .glb/.gltf");
+}
+
+JointLandmarks ToScan(const LandmarkSource& source, const InputFrame& frame) {
+  JointLandmarks out = source.landmarks;
+  for (auto& c : out.centres) {
+    if (c) c = frame.ToScan(*c);
+  }
+  if (out.head_top) out.head_top = frame.ToScan(*out.head_top);
+  return out;
+}
+
+}  // namespace mannequin
