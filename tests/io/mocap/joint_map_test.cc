@@ -1,0 +1,225 @@
+#include "io/mocap/joint_map.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "core/error.h"
+#include "io/mocap/mocap_file.h"
+#include "retarget/mocap_control_points.h"
+#include "tests/support/test_support.h"
+
+namespace mannequin {
+namespace {
+
+// Control point by canonical name at a step.
+Eigen::Vector3d At(const MocapControlPoints& points, int step, const char* name) {
+  return points.series.At(step, *ControlPointNumber(name));
+}
+
+std::vector<int> AllFrames(const MocapRecording& rec) {
+  std::vector<int> frames;
+  for (int f = 0; f < rec.frame_count; ++f) frames.push_back(f);
+  return frames;
+}
+
+// A map whose 14 joints are markers J1..J14 and whose offset points are all given in the
+// three-point frame of markers A, B, C.
+std::string SyntheticMap(const std::string& axes) {
+  std::string yaml = "units: mm\naxes: " + axes + "\npoints:\n";
+  for (int i = 1; i <= kJointCount; ++i) {
+    yaml += "  " + std::string(ControlPointName(i)) + ": J" + std::to_string(i) + "\n";
+  }
+  for (int i = kJointCount + 1; i <= kControlPointCount; ++i) {
+    yaml += "  " + std::string(ControlPointName(i)) +
+            ": {at: {mean: [A, B]}, frame: [A, B, C], offset: [0.01, 0.1, -0.05]}\n";
+  }
+  return yaml;
+}
+
+MocapRecording SyntheticRecording(int frames) {
+  MocapRecording rec;
+  rec.format = "c3d";
+  rec.metres_per_unit = 0.001;
+  rec.units = "mm";
+  for (int i = 1; i <= kJointCount; ++i) rec.labels.push_back("J" + std::to_string(i));
+  rec.labels.insert(rec.labels.end(), {"A", "B", "C"});
+  rec.Allocate(frames);
+  const Eigen::Vector3d a(0, 0, 0), b(400, 0, 0), c(100, 50, 0);  // mm
+  for (int f = 0; f < frames; ++f) {
+    // A rigid motion of the three markers: rotation about a tilted axis plus a drift.
+    const Eigen::Matrix3d r =
+        Eigen::AngleAxisd(0.3 * f, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    const Eigen::Vector3d t(10.0 * f, -5.0 * f, 900.0);
+    for (int i = 0; i < kJointCount; ++i) rec.positions[rec.Index(f, i)] = Eigen::Vector3d(i, 0, 0);
+    rec.positions[rec.Index(f, kJointCount)] = r * a + t;
+    rec.positions[rec.Index(f, kJointCount + 1)] = r * b + t;
+    rec.positions[rec.Index(f, kJointCount + 2)] = r * c + t;
+  }
+  return rec;
+}
+
+TEST(JointMap, OffsetPointsMoveRigidlyWithTheirFrame) {
+  const MocapJointMap map =
+      ParseJointMap("synthetic.yaml", SyntheticMap("{frontal: x, lateral: y, up: z}"));
+  const MocapRecording rec = SyntheticRecording(6);
+  const MocapControlPoints points = ComputeMocapControlPoints(rec, map, AllFrames(rec));
+  // Known answer at frame 0 (identity pose): mean(A, B) = (0.2, 0, 0.9) m, e1 = +x,
+  // e2 = +y (towards C), e3 = +z; offset (0.01, 0.1, -0.05) m.
+  EXPECT_LT((At(points, 0, "torso") - Eigen::Vector3d(0.21, 0.1, 0.85)).norm(), 1e-12);
+  for (int f = 1; f < rec.frame_count; ++f) {
+    const Eigen::Matrix3d r =
+        Eigen::AngleAxisd(0.3 * f, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    const Eigen::Vector3d t(0.010 * f, -0.005 * f, 0.0);
+    const Eigen::Vector3d expected =
+        r * (At(points, 0, "torso") - Eigen::Vector3d(0, 0, 0.9)) + Eigen::Vector3d(0, 0, 0.9) + t;
+    // Exact in exact arithmetic; 1e-12 m covers the rounding of a few dozen operations.
+    EXPECT_LT((At(points, f, "pelvis") - expected).norm(), 1e-12) << f;
+  }
+}
+
+TEST(JointMap, AxesAndUnitsAreApplied) {
+  // Source +Y up, facing -Z, left -X: scan x = -z, y = -x, z = y.
+  const MocapJointMap map =
+      ParseJointMap("axes.yaml", SyntheticMap("{frontal: -z, lateral: -x, up: y}"));
+  MocapRecording rec = SyntheticRecording(1);
+  rec.positions[rec.Index(0, 0)] = Eigen::Vector3d(1000, 2000, 3000);  // neck, mm
+  const MocapControlPoints points = ComputeMocapControlPoints(rec, map, {0});
+  EXPECT_LT((At(points, 0, "neck") - Eigen::Vector3d(-3.0, -1.0, 2.0)).norm(), 1e-12);
+}
+
+TEST(JointMap, RejectsBadMaps) {
+  auto expect_error = [](const std::string& yaml, const std::string& needle) {
+    try {
+      ParseJointMap("bad.yaml", yaml);
+      ADD_FAILURE() << "no error, expected '" << needle << "'";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  const std::string good = SyntheticMap("{frontal: x, lateral: y, up: z}");
+  EXPECT_NO_THROW(ParseJointMap("good.yaml", good));
+  expect_error(SyntheticMap("{frontal: x, lateral: x, up: z}"), "different");
+  expect_error(SyntheticMap("{frontal: x, lateral: -y, up: z}"), "mirror");
+  std::string missing = good;
+  missing.erase(missing.find("  neck: J1\n"), 11);
+  expect_error(missing, "'neck' is not mapped");
+  std::string unknown = good;
+  unknown.replace(unknown.find("units: mm"), 9, "unit: mm");
+  expect_error(unknown, "unknown key 'unit'");
+  std::string cycle = good;
+  cycle.replace(cycle.find("  neck: J1\n"), 11, "  neck: {control_point: pelvis_torso}\n");
+  cycle.replace(cycle.find("  pelvis_torso: J2\n"), 19, "  pelvis_torso: {control_point: neck}\n");
+  expect_error(cycle, "refers back");
+  std::string weights = good;
+  weights.replace(weights.find("  neck: J1\n"), 11, "  neck: {weights: {J1: 0.5, J3: 0.6}}\n");
+  expect_error(weights, "sum to 1");
+  expect_error("axes: [", "bad.yaml");
+}
+
+// Shipped maps on the real files: every control point computable, in metres and scan axes
+// (+x frontal, +y to the left, +z up), so left is at larger y, and up at larger z.
+struct ShippedCase {
+  const char* map;
+  const char* data;
+};
+
+class ShippedMap : public ::testing::TestWithParam<ShippedCase> {};
+
+TEST_P(ShippedMap, GivesAnatomicalControlPointsInScanAxes) {
+  const std::string data = testing::SharedDataPath(GetParam().data);
+  MANNEQUIN_REQUIRE_SHARED_DATA(data);
+  const MocapJointMap map =
+      ReadJointMap(testing::FixturePath(std::string("maps/") + GetParam().map));
+  const MocapRecording rec = ReadMocapFile(data);
+  const MocapControlPoints points = ComputeMocapControlPoints(rec, map, {0});
+  EXPECT_EQ(points.MissingCount(), 0);
+  auto p = [&](const char* name) { return At(points, 0, name); };
+  for (const char* side : {"right", "left"}) {
+    const std::string s = side;
+    auto q = [&](const std::string& joint) { return p((s + "_" + joint).c_str()); };
+    // Thigh, shank 0.3-0.5 m; upper arm 0.2-0.4 m; forearm 0.15-0.35 m.
+    EXPECT_GT((q("hip") - q("knee")).norm(), 0.3) << s;
+    EXPECT_LT((q("hip") - q("knee")).norm(), 0.5) << s;
+    EXPECT_GT((q("knee") - q("ankle")).norm(), 0.3) << s;
+    EXPECT_LT((q("knee") - q("ankle")).norm(), 0.5) << s;
+    EXPECT_GT((q("shoulder") - q("elbow")).norm(), 0.2) << s;
+    EXPECT_LT((q("shoulder") - q("elbow")).norm(), 0.4) << s;
+    EXPECT_GT((q("elbow") - q("wrist")).norm(), 0.15) << s;
+    EXPECT_LT((q("elbow") - q("wrist")).norm(), 0.35) << s;
+    // Standing: hip over knee over ankle; the neck above the shoulders above the hips.
+    EXPECT_GT(q("hip").z(), q("knee").z() + 0.25) << s;
+    EXPECT_GT(q("knee").z(), q("ankle").z() + 0.25) << s;
+    EXPECT_GT(q("shoulder").z(), q("hip").z() + 0.3) << s;
+    EXPECT_GT(p("neck").z(), q("shoulder").z() - 0.02) << s;
+  }
+  // Left of right, 10-40 cm apart at the hips and shoulders (the axes are declared right).
+  EXPECT_GT(p("left_hip").y() - p("right_hip").y(), 0.1);
+  EXPECT_LT(p("left_hip").y() - p("right_hip").y(), 0.3);
+  EXPECT_GT(p("left_shoulder").y() - p("right_shoulder").y(), 0.2);
+  EXPECT_LT(p("left_shoulder").y() - p("right_shoulder").y(), 0.5);
+  EXPECT_GT(p("pelvis_torso").z(), 0.5 * (p("left_hip").z() + p("right_hip").z()));
+  EXPECT_LT(p("pelvis_torso").z(), p("neck").z());
+  // Every offset point lies at least 4 cm off the line of its group's end joints (SPEC 3).
+  for (const GroupSpec& group : kGroups) {
+    const Eigen::Vector3d a = points.series.At(0, group.control_points[0]);
+    const Eigen::Vector3d b = points.series.At(0, group.control_points[1]);
+    const Eigen::Vector3d c = points.series.At(0, group.control_points[2]);
+    const double off_line = (c - a).cross((b - a).normalized()).norm();
+    EXPECT_GT(off_line, 0.04) << group.name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    RealData, ShippedMap,
+    ::testing::Values(ShippedCase{"vicon_plugin_gait.yaml", "btk/PiG_Calibration-FlatFoot-One.c3d"},
+                      ShippedCase{"vicon_plugin_gait_walk.yaml",
+                                  "btk/PiG_Motion-FlatFoot-Full.c3d"},
+                      ShippedCase{"cmu_bvh.yaml", "cmu/131_01.bvh"},
+                      ShippedCase{"opensim_trc.yaml", "opensim/subject01_static.trc"},
+                      ShippedCase{"opensim_trc.yaml", "opensim/subject01_walk1.trc"}));
+
+// The BVH map's offset points are fixed in a joint's frame: over the whole walk they keep
+// their distances to the group's two end joints (rigid with the segment), to rounding.
+TEST(ShippedMapCmu, OffsetPointsMoveRigidlyWithTheirGroup) {
+  const std::string data = testing::SharedDataPath("cmu/131_01.bvh");
+  MANNEQUIN_REQUIRE_SHARED_DATA(data);
+  const MocapJointMap map = ReadJointMap(testing::FixturePath("maps/cmu_bvh.yaml"));
+  const MocapRecording rec = ReadMocapFile(data);
+  const MocapControlPoints points = ComputeMocapControlPoints(rec, map, AllFrames(rec));
+  for (const GroupSpec& group : kGroups) {
+    if (group.name == "torso") continue;  // the BVH spine bends: not one rigid segment
+    const auto distances = [&](int step) {
+      const Eigen::Vector3d c = points.series.At(step, group.control_points[2]);
+      return Eigen::Vector2d((c - points.series.At(step, group.control_points[0])).norm(),
+                             (c - points.series.At(step, group.control_points[1])).norm());
+    };
+    const Eigen::Vector2d first = distances(0);
+    for (int step = 1; step < points.series.StepCount(); ++step) {
+      // 1e-5 m: the file's 4-decimal degrees leave the rotations exact; rounding only.
+      ASSERT_LT((distances(step) - first).norm(), 1e-5) << group.name << " step " << step;
+    }
+  }
+}
+
+// Plug-in Gait's pelvis is one rigid segment: its offset point keeps its distances to the two
+// hip centres over the walking trial (float storage: within 0.1 mm).
+TEST(ShippedMapPlugInGait, PelvisOffsetMovesRigidlyOverTheWalk) {
+  const std::string data = testing::SharedDataPath("btk/PiG_Motion-FlatFoot-Full.c3d");
+  MANNEQUIN_REQUIRE_SHARED_DATA(data);
+  const MocapJointMap map = ReadJointMap(testing::FixturePath("maps/vicon_plugin_gait_walk.yaml"));
+  const MocapRecording rec = ReadMocapFile(data);
+  const MocapControlPoints points = ComputeMocapControlPoints(rec, map, AllFrames(rec));
+  const double right0 = (At(points, 0, "pelvis") - At(points, 0, "right_hip")).norm();
+  const double left0 = (At(points, 0, "pelvis") - At(points, 0, "left_hip")).norm();
+  for (int step = 0; step < points.series.StepCount(); ++step) {
+    ASSERT_NEAR((At(points, step, "pelvis") - At(points, step, "right_hip")).norm(), right0, 1e-4);
+    ASSERT_NEAR((At(points, step, "pelvis") - At(points, step, "left_hip")).norm(), left0, 1e-4);
+    // Facing +x while walking: the pelvis offset point is in front of the hip centres.
+    ASSERT_GT(At(points, step, "pelvis").x(), At(points, step, "right_hip").x() + 0.05);
+  }
+}
+
+}  // namespace
+}  // namespace mannequin
