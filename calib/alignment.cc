@@ -4,6 +4,8 @@
 #include <ceres/rotation.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -72,21 +74,27 @@ Vec3<T> ModelledJointInScan(const Geometry& geo, int joint, const ParameterView<
   return p;
 }
 
-// x_world of a scan point of `group`: x <- pivot_g + R_g S_g (x - pivot_g) from the group up to
-// (not including) the root, then x <- t + R_0 S_0 (x - c_ref).
+// x_world of a scan point x of `group`. A group's scale stretches only its own points, not
+// its descendants (a longer upper arm moves the forearm, it does not lengthen it): with
+// anchor a = x and arm u = 0, for g from the group up to the root
+//   u <- R_g (S_g (a - pivot_g) + u),  a <- pivot_g,
+// and finally x_world = t + u (the root's pivot is c_ref, which t places).
+// S_g = I + (s_g - 1) axis_g axis_g^T scales along the group's neutral long axis.
 template <typename T>
-Vec3<T> PoseInWorld(const Geometry& geo, int group, Vec3<T> x, const ParameterView<T>& v) {
+Vec3<T> PoseInWorld(const Geometry& geo, int group, const Vec3<T>& x, const ParameterView<T>& v) {
+  Vec3<T> anchor = x;
+  Vec3<T> arm = Vec3<T>::Zero();
   for (int g = group; g != -1; g = kTree[g].parent) {
     const Vec3<T> pivot = g == kPelvis ? Vec3<T>(geo.reference.cast<T>())
                                        : ModelledJointInScan(geo, kTree[g].pivot_joint, v);
-    Vec3<T> d = x - pivot;
+    Vec3<T> d = anchor - pivot;
     const Vec3<T> a = geo.axis[g].cast<T>();
     d += (*v.scale[g] - T(1)) * a * a.dot(d);
-    Vec3<T> rotated;
-    ceres::QuaternionRotatePoint(v.rotation[g], d.data(), rotated.data());
-    x = (g == kPelvis ? Vec3<T>(Eigen::Map<const Vec3<T>>(v.translation)) : pivot) + rotated;
+    d += arm;
+    ceres::QuaternionRotatePoint(v.rotation[g], d.data(), arm.data());
+    anchor = pivot;
   }
-  return x;
+  return Vec3<T>(Eigen::Map<const Vec3<T>>(v.translation)) + arm;
 }
 
 // Twist angle of unit quaternion q about unit axis a (swing-twist decomposition q = swing *
@@ -193,19 +201,24 @@ struct TwistPenalty {
   }
 };
 
-// Gaussian prior on an offset, r_k = (sigma_target / sigma_k) (o_k - mean_k). Block: o [3].
+// Gaussian prior on an offset o (scan axes) given in the body axes B = scan_from_body,
+// r_k = (sigma_target / sigma_k) (B_k . o - mean_k), B_k the k-th body axis. Block: o [3].
 struct OffsetPriorCost {
+  Eigen::Matrix3d body_from_scan;
   Eigen::Vector3d mean;
   Eigen::Vector3d scale;  // sigma_target / sigma_k
 
   template <typename T>
   bool operator()(const T* o, T* residual) const {
-    for (int k = 0; k < 3; ++k) residual[k] = T(scale[k]) * (o[k] - T(mean[k]));
+    const Vec3<T> in_body = body_from_scan.cast<T>() * Eigen::Map<const Vec3<T>>(o);
+    for (int k = 0; k < 3; ++k) residual[k] = T(scale[k]) * (in_body[k] - T(mean[k]));
     return true;
   }
-  static ceres::CostFunction* Create(const OffsetPrior& prior, double target_sigma) {
-    return new ceres::AutoDiffCostFunction<OffsetPriorCost, 3, 3>(new OffsetPriorCost{
-        prior.mean, Eigen::Vector3d::Constant(target_sigma).cwiseQuotient(prior.sigma)});
+  static ceres::CostFunction* Create(const OffsetPrior& prior, double target_sigma,
+                                     const Eigen::Matrix3d& scan_from_body) {
+    return new ceres::AutoDiffCostFunction<OffsetPriorCost, 3, 3>(
+        new OffsetPriorCost{scan_from_body.transpose(), prior.mean,
+                            Eigen::Vector3d::Constant(target_sigma).cwiseQuotient(prior.sigma)});
   }
 };
 
@@ -309,7 +322,8 @@ Parameters Initialise(const Geometry& geo, const JointTargets& targets,
                       const AlignOptions& options) {
   Parameters p;
   for (int k = 0; k < kOffsetJointCount; ++k) {
-    for (int c = 0; c < 3; ++c) p.offset[k][c] = options.offset_prior[k].mean[c];
+    const Eigen::Vector3d mean = options.scan_from_body * options.offset_prior[k].mean;
+    for (int c = 0; c < 3; ++c) p.offset[k][c] = mean[c];
   }
   const ParameterView<double> view = p.View();
   auto modelled = [&](int j) { return ModelledJointInScan(geo, j, view); };
@@ -323,6 +337,10 @@ Parameters Initialise(const Geometry& geo, const JointTargets& targets,
     }
     return KabschRotation(from, to);
   };
+  if (!options.closed_form_start) {
+    for (int c = 0; c < 3; ++c) p.translation[c] = targets[kPelvisTorsoJoint][c];
+    return p;
+  }
   const Eigen::Matrix3d torso_world = kabsch({kPelvisTorsoJoint, 0, 2, 3});
   const int pelvis_points = used(kPelvisTorsoJoint) + used(kRightHipJoint) + used(kLeftHipJoint);
   const Eigen::Matrix3d pelvis_world =
@@ -405,7 +423,58 @@ ceres::LossFunction* MakeLoss(const AlignOptions& options) {
   return nullptr;
 }
 
+// A free parameter block with the name errors use for it.
+struct NamedBlock {
+  double* data;
+  std::string name;
+};
+
+// The parameter the problem leaves undetermined at the solution, or "" when the Jacobian
+// (tangent space, robust loss not applied) has full column rank. Columns are scaled to unit
+// norm first so that metres, radians and scale factors compare; the block holding the largest
+// share of the null vector names the cause.
+std::string UndeterminedParameter(ceres::Problem& problem, const std::vector<NamedBlock>& blocks,
+                                  double rank_tolerance) {
+  ceres::Problem::EvaluateOptions evaluate;
+  for (const NamedBlock& b : blocks) evaluate.parameter_blocks.push_back(b.data);
+  evaluate.apply_loss_function = false;
+  evaluate.num_threads = 1;
+  ceres::CRSMatrix crs;
+  if (!problem.Evaluate(evaluate, nullptr, nullptr, nullptr, &crs)) {
+    return "(the Jacobian could not be evaluated at the solution)";
+  }
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int r = 0; r < crs.num_rows; ++r) {
+    for (int i = crs.rows[r]; i < crs.rows[r + 1]; ++i) jacobian(r, crs.cols[i]) = crs.values[i];
+  }
+  std::vector<int> column_block;
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    const int size = problem.ParameterBlockTangentSize(blocks[k].data);
+    column_block.insert(column_block.end(), size, static_cast<int>(k));
+  }
+  for (int c = 0; c < jacobian.cols(); ++c) {
+    const double norm = jacobian.col(c).norm();
+    if (!(norm > 0.0)) return blocks[column_block[c]].name;
+    jacobian.col(c) /= norm;
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeFullV);
+  const Eigen::VectorXd& sv = svd.singularValues();
+  if (sv.size() == 0 || sv[sv.size() - 1] > rank_tolerance * sv[0]) return "";
+  const Eigen::VectorXd null = svd.matrixV().col(sv.size() - 1);
+  std::vector<double> share(blocks.size(), 0.0);
+  for (int c = 0; c < null.size(); ++c) share[column_block[c]] += null[c] * null[c];
+  const auto worst = std::max_element(share.begin(), share.end()) - share.begin();
+  return blocks[worst].name;
+}
+
 }  // namespace
+
+std::optional<RobustLoss> RobustLossFromName(std::string_view name) {
+  for (RobustLoss loss : {RobustLoss::kNone, RobustLoss::kHuber, RobustLoss::kCauchy}) {
+    if (RobustLossName(loss) == name) return loss;
+  }
+  return std::nullopt;
+}
 
 std::string_view RobustLossName(RobustLoss loss) {
   switch (loss) {
@@ -442,6 +511,18 @@ void AlignOptions::Check() const {
   if (!positive(scale_sigma)) throw Error("align options: scale_sigma must be > 0");
   if (!positive(loss_scale)) throw Error("align options: loss_scale must be > 0 (m)");
   if (max_iterations < 1) throw Error("align options: max_iterations must be >= 1");
+  // A signed permutation: every entry 0 or +-1, orthogonal, right-handed.
+  const bool entries_ok =
+      ((scan_from_body.array() == 0.0) || (scan_from_body.array().abs() == 1.0)).all();
+  if (!entries_ok || !(scan_from_body.transpose() * scan_from_body).isIdentity(1e-12) ||
+      scan_from_body.determinant() < 0.0) {
+    throw Error(
+        "align options: axes must map front, lateral (left) and up onto distinct scan axes "
+        "(x, y, z, -x, -y, -z) forming a right-handed frame");
+  }
+  if (!std::isfinite(rank_tolerance) || !(rank_tolerance > 0.0) || rank_tolerance >= 1.0) {
+    throw Error("align options: rank_tolerance must be in (0, 1)");
+  }
   if (!positive(function_tolerance) || !positive(parameter_tolerance)) {
     throw Error("align options: solver tolerances must be > 0");
   }
@@ -473,6 +554,16 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
     }
     if (!scan.centroid[j].allFinite()) {
       throw Error("scan: centroid of joint '" + std::string(kJoints[j].name) + "' is not finite");
+    }
+  }
+  for (int g = 0; g < kGroupCount; ++g) {
+    const int a = g == kPelvis ? kRightHipJoint : kTree[g].pivot_joint;
+    const int b = g == kPelvis ? kLeftHipJoint : kTree[g].end_joint;
+    if (options.joint_weight[a] > 0.0 && options.joint_weight[b] > 0.0 &&
+        !((targets[a] - targets[b]).norm() > 1e-6)) {
+      throw Error("targets: '" + std::string(kJoints[a].name) + "' and '" +
+                  std::string(kJoints[b].name) + "' coincide, so group '" +
+                  std::string(kGroups[g].name) + "' has no direction");
     }
   }
   const Geometry geo = MakeGeometry(scan);
@@ -520,7 +611,8 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
     }
   }
   for (int k = 0; k < kOffsetJointCount; ++k) {
-    problem.AddResidualBlock(OffsetPriorCost::Create(options.offset_prior[k], options.target_sigma),
+    problem.AddResidualBlock(OffsetPriorCost::Create(options.offset_prior[k], options.target_sigma,
+                                                     options.scan_from_body),
                              nullptr, p.offset[k].data());
   }
   for (int g = 0; g < kGroupCount; ++g) {
@@ -554,6 +646,35 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
                 std::string(ceres::TerminationTypeToString(summary.termination_type)) + ": " +
                 summary.message + ")");
   }
+  {
+    std::vector<NamedBlock> free_blocks{{p.translation.data(), "the global translation"}};
+    for (int g = 0; g < kGroupCount; ++g) {
+      if (!problem.IsParameterBlockConstant(p.rotation[g].data())) {
+        free_blocks.push_back(
+            {p.rotation[g].data(),
+             "the rotation of group '" + std::string(kGroups[g].name) +
+                 "' (a twist about its long axis needs twist_weight > 0, a swing a target on "
+                 "its distal joint)"});
+      }
+      if (!problem.IsParameterBlockConstant(&p.scale[g])) {
+        free_blocks.push_back(
+            {&p.scale[g], "the length scale of group '" + std::string(kGroups[g].name) + "'"});
+      }
+    }
+    for (int k = 0; k < kOffsetJointCount; ++k) {
+      free_blocks.push_back({p.offset[k].data(), "the offset of joint '" +
+                                                     std::string(kJoints[kOffsetJoints[k]].name) +
+                                                     "' (its prior or its target is missing)"});
+    }
+    const std::string undetermined =
+        UndeterminedParameter(problem, free_blocks, options.rank_tolerance);
+    if (!undetermined.empty()) {
+      throw Error(
+          "align: the problem is rank-deficient: the targets, penalties and priors do "
+          "not determine " +
+          undetermined);
+    }
+  }
   result.solver.iterations = static_cast<int>(summary.iterations.size());
   result.solver.initial_cost = summary.initial_cost;
   result.solver.final_cost = summary.final_cost;
@@ -580,7 +701,8 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
     fit.world_rotation = world[g];
   }
   for (int k = 0; k < kOffsetJointCount; ++k) {
-    result.offsets[k] = Eigen::Vector3d(p.offset[k][0], p.offset[k][1], p.offset[k][2]);
+    result.offsets[k] = options.scan_from_body.transpose() *
+                        Eigen::Vector3d(p.offset[k][0], p.offset[k][1], p.offset[k][2]);
   }
   return result;
 }
@@ -599,6 +721,15 @@ std::vector<BodySegment> ApplyAlignment(const std::vector<BodySegment>& segments
                                       fit.world_from_scan_translation;
     seg.world_from_file_rotation = fit.world_from_scan_linear * seg.world_from_file_rotation;
   }
+  return out;
+}
+
+std::array<BodySegment, kSegmentCount> ApplyAlignment(
+    const std::array<BodySegment, kSegmentCount>& segments, const AlignmentResult& result) {
+  const std::vector<BodySegment> aligned =
+      ApplyAlignment(std::vector<BodySegment>(segments.begin(), segments.end()), result);
+  std::array<BodySegment, kSegmentCount> out;
+  std::copy(aligned.begin(), aligned.end(), out.begin());
   return out;
 }
 

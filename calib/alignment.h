@@ -3,14 +3,18 @@
 //
 // Model. The ten animated groups form a tree rooted at the pelvis:
 //   pelvis (root: the global rigid transform)
-//   ├─ torso (+head) about pelvis_torso ─┬─ upper arm about shoulder ─ lower arm (+hand) about
-//   elbow │                                    └─ (the other arm) └─ upper leg about hip ─ lower
-//   leg (+foot) about knee   (both legs)
-// A point p of group g (scan frame, neutral posture) is posed by composing, from g up to the
-// root, x <- pivot_g + R_g S_g (x - pivot_g), and finally x <- t + R_0 S_0 (x - c_ref), where
+//     torso (+head) about pelvis_torso
+//       right / left upper arm about the shoulder
+//         right / left lower arm (+hand) about the elbow
+//     right / left upper leg about the hip
+//       right / left lower leg (+foot) about the knee
+// A point x of group g (scan frame, neutral posture) is posed as
+//   x_world = T_parent(pivot_g) + W_parent R_g S_g (x - pivot_g),   W_g = W_parent R_g,
+// and for the root x_world = t + R_0 S_0 (x - c_ref), where
 // R_g is the group's rotation relative to its parent (a unit quaternion on
 // ceres::QuaternionManifold), S_g = I + (s_g - 1) a_g a_g^T an optional length scale along the
-// group's neutral long axis a_g, pivot_g its proximal joint and c_ref the pelvis_torso centroid.
+// group's neutral long axis a_g (it stretches the group's own points only; descendants move
+// with its far joint), pivot_g its proximal joint and c_ref the pelvis_torso centroid.
 //
 // Joints and offsets. Ten joints are modelled by their edge centroid (shoulders, elbows,
 // wrists, knees, ankles: round edges whose centroid is the joint centre). Four are not: the
@@ -36,7 +40,9 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "body/body_model.h"
@@ -97,6 +103,16 @@ struct AlignOptions {
   // Robust loss on the joint residuals and its scale (m).
   RobustLoss loss = RobustLoss::kNone;
   double loss_scale = 0.02;
+  // The mannequin's body axes in its file (scan) axes: columns frontal, lateral, vertical.
+  // A signed permutation (io/config `axes: {front: x, up: z}`); offset priors are given and
+  // offsets reported in these axes (the group's own, neutral frame).
+  Eigen::Matrix3d scan_from_body = Eigen::Matrix3d::Identity();
+  // Singular values of the column-scaled Jacobian below rank_tolerance * largest mean that
+  // the targets, penalties and priors do not determine some parameter (an error).
+  double rank_tolerance = 1e-9;
+  // Start from SPEC 6.5's closed-form sequence; false starts from the neutral posture
+  // translated onto the targets (the benchmark's baseline).
+  bool closed_form_start = true;
   // Solver limits.
   int max_iterations = 100;
   double function_tolerance = 1e-12;
@@ -158,12 +174,14 @@ struct AlignmentResult {
   JointResidualSummary initial;  // at the closed-form start
   JointResidualSummary final;    // after the solve
   std::array<GroupFit, kGroupCount> groups{};
-  std::array<Eigen::Vector3d, kOffsetJointCount> offsets{};  // joint - centroid, group frame
+  // Joint centre minus edge centroid, in the group's own (neutral, body-axes) frame.
+  std::array<Eigen::Vector3d, kOffsetJointCount> offsets{};
   AlignmentSolverSummary solver;
 };
 
 // Fits `scan` to `targets`. Throws Error when options are invalid, a target is not finite,
-// two targets a group needs are coincident, or Ceres' solution is not usable.
+// two targets a group needs are coincident, Ceres' solution is not usable, or the problem is
+// rank-deficient (the message names the parameter the data do not determine).
 AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
                       const AlignOptions& options = {});
 
@@ -171,6 +189,11 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
 // fitted transform, so that R * x + t of the unchanged node coordinates is the aligned mesh.
 std::vector<BodySegment> ApplyAlignment(const std::vector<BodySegment>& segments,
                                         const AlignmentResult& result);
+std::array<BodySegment, kSegmentCount> ApplyAlignment(
+    const std::array<BodySegment, kSegmentCount>& segments, const AlignmentResult& result);
+
+// Reads a name of RobustLossName; nullopt for anything else.
+std::optional<RobustLoss> RobustLossFromName(std::string_view name);
 
 // Names used by reports and configuration.
 std::string_view RobustLossName(RobustLoss loss);

@@ -71,4 +71,9 @@ ScanJoints FindScanJoints(const std::vector<BodySegment>& segments,
   return out;
 }
 
+ScanJoints FindScanJoints(const std::array<BodySegment, kSegmentCount>& segments,
+                          const ScanJointOptions& options) {
+  return FindScanJoints(std::vector<BodySegment>(segments.begin(), segments.end()), options);
+}
+
 }  // namespace mannequin

@@ -33,5 +33,7 @@ struct ScanJointOptions {
 // when a segment has loops that no joint claims is fine (a hole is reported by centroids).
 ScanJoints FindScanJoints(const std::vector<BodySegment>& segments,
                           const ScanJointOptions& options = {});
+ScanJoints FindScanJoints(const std::array<BodySegment, kSegmentCount>& segments,
+                          const ScanJointOptions& options = {});
 
 }  // namespace mannequin

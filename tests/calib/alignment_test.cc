@@ -5,89 +5,108 @@
 #include <Eigen/Geometry>
 #include <random>
 
+#include "body/edge_loops.h"
+#include "body/synth_mannequin.h"
 #include "core/error.h"
 
 namespace mannequin {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
+constexpr int kRoot = 1;  // the pelvis group
 
-// The fixture mannequin's edge centroids (prompts/proportions: round edges at the joint
-// centres, spinal centroids 3 cm in front of the spine) with hip centroids 2 cm nearer the
-// median plane than the hip centres.
-ScanJoints FixtureLikeScan() {
+const SyntheticMannequin& Fixture() {
+  static const SyntheticMannequin m = GenerateSyntheticMannequin();
+  return m;
+}
+
+// The fixture mannequin's edge centroids (what FindScanJoints measures on its segments).
+ScanJoints FixtureScan() {
   ScanJoints scan;
-  const double sh = 0.174903, el = 0.461847, wr = 0.688985;
-  scan.centroid = {{
-      {0.030, 0.0, 1.500},
-      {0.030, 0.0, 1.045},
-      {0.0, -sh, 1.430},
-      {0.0, sh, 1.430},
-      {0.0, -el, 1.430},
-      {0.0, el, 1.430},
-      {0.0, -wr, 1.430},
-      {0.0, wr, 1.430},
-      {0.0, -0.070, 0.890},
-      {0.0, 0.070, 0.890},
-      {0.0, -0.090, 0.480},
-      {0.0, 0.090, 0.480},
-      {0.0, -0.090, 0.080},
-      {0.0, 0.090, 0.080},
-  }};
+  scan.centroid = Fixture().joints.edge_centroids;
   return scan;
 }
 
-// Joint centre minus centroid of the scan above, kOffsetJoints order.
-std::array<Eigen::Vector3d, kOffsetJointCount> FixtureLikeOffsets() {
-  return {{{-0.030, 0.0, 0.0}, {-0.030, 0.0, 0.0}, {0.0, -0.020, 0.0}, {0.0, 0.020, 0.0}}};
+// The fixture's true offsets (joint centre minus edge centroid), kOffsetJoints order.
+std::array<Eigen::Vector3d, kOffsetJointCount> FixtureOffsets() {
+  std::array<Eigen::Vector3d, kOffsetJointCount> out;
+  for (int k = 0; k < kOffsetJointCount; ++k) {
+    const int j = kOffsetJoints[k];
+    out[k] = Fixture().joints.joint_centres[j] - Fixture().joints.edge_centroids[j];
+  }
+  return out;
 }
 
-// An independent forward model of the tree of calib/alignment.h: group world transforms
-// composed from relative rotations about the true joint centres.
+// Options whose offset priors are centred on `offsets`.
+AlignOptions OptionsWithPriorsAt(const std::array<Eigen::Vector3d, kOffsetJointCount>& offsets) {
+  AlignOptions options;
+  for (int k = 0; k < kOffsetJointCount; ++k) options.offset_prior[k].mean = offsets[k];
+  return options;
+}
+
+// An independent forward model of SPEC 6.5's tree: every group's world transform composed
+// from its relative rotation (and length scale) about its true proximal joint centre.
 struct KnownPose {
   Eigen::Matrix3d root = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
-  std::array<Eigen::Matrix3d, kGroupCount> relative;  // kGroups order; pelvis unused
-  KnownPose() { relative.fill(Eigen::Matrix3d::Identity()); }
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // where the pelvis_torso centroid goes
+  std::array<Eigen::Matrix3d, kGroupCount> relative;      // kGroups order; pelvis unused
+  std::array<double, kGroupCount> scale;
+  KnownPose() {
+    relative.fill(Eigen::Matrix3d::Identity());
+    scale.fill(1.0);
+  }
 };
 
-struct PosedTruth {
-  JointTargets joints;
+// Parent group, pivot joint and far joint of each group (far end defines the long axis).
+struct Link {
+  int parent, pivot, far;
 };
+constexpr std::array<Link, kGroupCount> kLinks = {{{1, 1, 0},
+                                                   {-1, 8, 9},
+                                                   {0, 2, 4},
+                                                   {0, 3, 5},
+                                                   {2, 4, 6},
+                                                   {3, 5, 7},
+                                                   {1, 8, 10},
+                                                   {1, 9, 11},
+                                                   {6, 10, 12},
+                                                   {7, 11, 13}}};
+constexpr std::array<int, kJointCount> kCarrier = {0, 1, 0, 0, 2, 3, 4, 5, 1, 1, 6, 7, 8, 9};
+
+Eigen::Vector3d LongAxis(const ScanJoints& scan, int g) {
+  return (scan.centroid[kLinks[g].far] - scan.centroid[kLinks[g].pivot]).normalized();
+}
 
 JointTargets PoseJoints(const ScanJoints& scan,
                         const std::array<Eigen::Vector3d, kOffsetJointCount>& offsets,
                         const KnownPose& pose) {
   std::array<Eigen::Vector3d, kJointCount> centre = scan.centroid;
   for (int k = 0; k < kOffsetJointCount; ++k) centre[kOffsetJoints[k]] += offsets[k];
-  const Eigen::Vector3d c_ref = scan.centroid[1];
-  // world(x) = A x + b per group.
-  std::array<Eigen::Matrix3d, kGroupCount> a;
+  // Per group: world rotation w, and world(x) = a x + b of its own points, where
+  // world_g(x) = world_parent(pivot_g) + w_parent R_g S_g (x - pivot_g), w_g = w_parent R_g.
+  std::array<Eigen::Matrix3d, kGroupCount> w, a;
   std::array<Eigen::Vector3d, kGroupCount> b;
-  a[1] = pose.root;
-  b[1] = pose.translation - pose.root * c_ref;
-  auto child = [&](int g, int parent, int pivot_joint) {
-    const Eigen::Vector3d& pivot = centre[pivot_joint];
-    // world_parent(pivot + R (x - pivot))
-    a[g] = a[parent] * pose.relative[g];
-    b[g] = a[parent] * (pivot - pose.relative[g] * pivot) + b[parent];
+  auto stretch = [&](int g) {
+    const Eigen::Vector3d axis = LongAxis(scan, g);
+    return Eigen::Matrix3d(Eigen::Matrix3d::Identity() +
+                           (pose.scale[g] - 1.0) * axis * axis.transpose());
   };
-  child(0, 1, 1);
-  child(2, 0, 2);
-  child(3, 0, 3);
-  child(4, 2, 4);
-  child(5, 3, 5);
-  child(6, 1, 8);
-  child(7, 1, 9);
-  child(8, 6, 10);
-  child(9, 7, 11);
-  constexpr std::array<int, kJointCount> carrier = {0, 1, 0, 0, 2, 3, 4, 5, 1, 1, 6, 7, 8, 9};
+  w[kRoot] = pose.root;
+  a[kRoot] = pose.root * stretch(kRoot);
+  b[kRoot] = pose.translation - a[kRoot] * scan.centroid[1];
+  for (int g : {0, 2, 3, 4, 5, 6, 7, 8, 9}) {  // parents first
+    const Eigen::Vector3d& pivot = centre[kLinks[g].pivot];
+    const int parent = kLinks[g].parent;
+    w[g] = w[parent] * pose.relative[g];
+    a[g] = w[parent] * pose.relative[g] * stretch(g);
+    b[g] = a[parent] * pivot + b[parent] - a[g] * pivot;
+  }
   JointTargets out;
-  for (int j = 0; j < kJointCount; ++j) out[j] = a[carrier[j]] * centre[j] + b[carrier[j]];
+  for (int j = 0; j < kJointCount; ++j) out[j] = a[kCarrier[j]] * centre[j] + b[kCarrier[j]];
   return out;
 }
 
-// A swing of up to `max_angle` about a random axis perpendicular to `long_axis` (no twist).
+// A rotation of up to `max_angle` about a random axis perpendicular to `long_axis` (no twist).
 Eigen::Matrix3d RandomSwing(std::mt19937& rng, const Eigen::Vector3d& long_axis, double max_angle) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Eigen::Vector3d axis(u(rng), u(rng), u(rng));
@@ -101,17 +120,15 @@ Eigen::Matrix3d RandomRotation(std::mt19937& rng, double max_angle) {
   return Eigen::AngleAxisd(u(rng) * max_angle, axis).toRotationMatrix();
 }
 
+// Up to 40 degrees per group (SPEC 6.5 assumes no limb twist: limbs only swing; the torso,
+// whose twist the shoulders observe, turns freely), a 40-degree global rotation and a shift.
 KnownPose RandomPose(std::mt19937& rng, const ScanJoints& scan) {
   KnownPose pose;
   pose.root = RandomRotation(rng, 40 * kDeg);
   pose.translation = Eigen::Vector3d(0.4, -0.3, 0.05);
   pose.relative[0] = RandomRotation(rng, 40 * kDeg);
-  constexpr std::array<std::array<int, 2>, kGroupCount> ends = {
-      {{1, 0}, {8, 9}, {2, 4}, {3, 5}, {4, 6}, {5, 7}, {8, 10}, {9, 11}, {10, 12}, {11, 13}}};
   for (int g = 2; g < kGroupCount; ++g) {
-    const Eigen::Vector3d axis =
-        (scan.centroid[ends[g][1]] - scan.centroid[ends[g][0]]).normalized();
-    pose.relative[g] = RandomSwing(rng, axis, 40 * kDeg);
+    pose.relative[g] = RandomSwing(rng, LongAxis(scan, g), 40 * kDeg);
   }
   return pose;
 }
@@ -126,56 +143,268 @@ Eigen::Matrix3d FittedRelative(const AlignmentResult& r, int g) {
   return Eigen::AngleAxisd(v.norm(), v.normalized()).toRotationMatrix();
 }
 
-TEST(Alignment, NoiseFreePoseIsRecoveredExactly) {
-  std::mt19937 rng(7);
-  const ScanJoints scan = FixtureLikeScan();
-  const auto offsets = FixtureLikeOffsets();
-  AlignOptions options;
-  options.offset_prior[2].mean = offsets[2];
-  options.offset_prior[3].mean = offsets[3];
-  for (int trial = 0; trial < 5; ++trial) {
-    const KnownPose pose = RandomPose(rng, scan);
-    const JointTargets targets = PoseJoints(scan, offsets, pose);
-    const AlignmentResult r = Align(scan, targets, options);
-    EXPECT_LT(r.final.max, 1e-6) << "trial " << trial;
-    EXPECT_LT(AngleBetweenDeg(r.groups[1].world_rotation, pose.root), 1e-4);
-    for (int g = 0; g < kGroupCount; ++g) {
-      if (g == 1) continue;
-      EXPECT_LT(AngleBetweenDeg(FittedRelative(r, g), pose.relative[g]), 1e-4)
-          << kGroups[g].name << " trial " << trial;
-    }
-    EXPECT_LE(r.solver.final_cost, r.solver.initial_cost);
+// Largest rotation error over the groups (global rotation for the pelvis, relative for the
+// others), degrees.
+double WorstRotationErrorDeg(const AlignmentResult& r, const KnownPose& pose) {
+  double worst = AngleBetweenDeg(r.groups[kRoot].world_rotation, pose.root);
+  for (int g = 0; g < kGroupCount; ++g) {
+    if (g != kRoot)
+      worst = std::max(worst, AngleBetweenDeg(FittedRelative(r, g), pose.relative[g]));
+  }
+  return worst;
+}
+
+TEST(Alignment, FixtureScanMatchesMeasuredCentroids) {
+  const ScanJoints measured = FindScanJoints(Fixture().segments);
+  for (int j = 0; j < kJointCount; ++j) {
+    // The fixture stores coordinates rounded to 1e-8 m; the designed centroids of round
+    // edges agree with the measured ones to well below a micrometre.
+    EXPECT_LT((measured.centroid[j] - Fixture().joints.edge_centroids[j]).norm(), 1e-6)
+        << kJoints[j].name;
   }
 }
 
-TEST(Alignment, NoisyPoseRecoveredNearNoiseLevel) {
+TEST(Alignment, NoiseFreePoseIsRecoveredExactly) {
+  std::mt19937 rng(7);
+  const ScanJoints scan = FixtureScan();
+  const auto offsets = FixtureOffsets();
+  AlignOptions options = OptionsWithPriorsAt(offsets);
+  // The torso turns freely in these poses; its twist is observed by the shoulders, so an
+  // exact answer needs no torso twist penalty.
+  options.torso_twist_weight = 0.0;
+  for (int trial = 0; trial < 5; ++trial) {
+    const KnownPose pose = RandomPose(rng, scan);
+    const AlignmentResult r = Align(scan, PoseJoints(scan, offsets, pose), options);
+    // Exact data, zero-residual optimum: only the solver's tolerances remain.
+    EXPECT_LT(r.final.max, 1e-6) << "trial " << trial;
+    EXPECT_LT(WorstRotationErrorDeg(r, pose), 1e-4) << "trial " << trial;
+    for (int k = 0; k < kOffsetJointCount; ++k) {
+      EXPECT_LT((r.offsets[k] - offsets[k]).norm(), 1e-6) << kJoints[kOffsetJoints[k]].name;
+    }
+    EXPECT_LE(r.solver.final_cost, r.solver.initial_cost);
+    EXPECT_EQ(r.solver.termination, "CONVERGENCE");
+  }
+}
+
+Eigen::Vector3d RotationErrorDeg(const Eigen::Matrix3d& truth, const Eigen::Matrix3d& fitted) {
+  const Eigen::AngleAxisd e(truth.transpose() * fitted);
+  return e.axis() * e.angle() / kDeg;
+}
+
+// 2 mm Gaussian noise per target coordinate, 40 fixed-seed poses.
+//
+// Tolerance. 0.5 degrees is the bound on the estimator's bias: the mean rotation error vector
+// per group over the poses. A single pose cannot do better than its noise allows: a group
+// whose ends are 2 mm-noisy targets L apart is off by about sqrt(2) sigma / L per axis
+// (0.7 degrees for the 0.23 m forearm), and the pelvis and torso pitch are set by the offset
+// priors against noisy spine and hip targets, so per pose only a gross bound (6 degrees)
+// is checked.
+TEST(Alignment, NoisyPoseRecoversRotationsWithinHalfADegree) {
   std::mt19937 rng(11);
-  const ScanJoints scan = FixtureLikeScan();
-  const auto offsets = FixtureLikeOffsets();
-  AlignOptions options;
-  options.offset_prior[2].mean = offsets[2];
-  options.offset_prior[3].mean = offsets[3];
+  const ScanJoints scan = FixtureScan();
+  const auto offsets = FixtureOffsets();
+  const AlignOptions options = OptionsWithPriorsAt(offsets);
   const double sigma = 0.002;
   std::normal_distribution<double> noise(0.0, sigma);
-  for (int trial = 0; trial < 10; ++trial) {
+  double rms_sq_sum = 0.0;
+  const int trials = 40;
+  std::array<Eigen::Vector3d, kGroupCount> bias;
+  bias.fill(Eigen::Vector3d::Zero());
+  for (int trial = 0; trial < trials; ++trial) {
     const KnownPose pose = RandomPose(rng, scan);
     JointTargets targets = PoseJoints(scan, offsets, pose);
-    double noise_sq = 0.0;
-    for (auto& t : targets) {
-      const Eigen::Vector3d n(noise(rng), noise(rng), noise(rng));
-      t += n;
-      noise_sq += n.squaredNorm();
-    }
+    for (auto& t : targets) t += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
     const AlignmentResult r = Align(scan, targets, options);
-    std::printf("trial %d rms %.4f noise %.4f init %.4f:", trial, r.final.rms,
-                std::sqrt(noise_sq / kJointCount), r.initial.rms);
+    EXPECT_LT(WorstRotationErrorDeg(r, pose), 6.0) << "trial " << trial;
     for (int g = 0; g < kGroupCount; ++g) {
-      const double e = g == 1 ? AngleBetweenDeg(r.groups[1].world_rotation, pose.root)
-                              : AngleBetweenDeg(FittedRelative(r, g), pose.relative[g]);
-      std::printf(" %.2f", e);
+      bias[g] += (g == kRoot ? RotationErrorDeg(pose.root, r.groups[g].world_rotation)
+                             : RotationErrorDeg(pose.relative[g], FittedRelative(r, g))) /
+                 trials;
     }
-    std::printf("  iters %d time %.4f\n", r.solver.iterations, r.solver.time_s);
+    // The closed-form start is already near the optimum; the solve only improves it.
+    EXPECT_LE(r.final.rms, r.initial.rms + 1e-12);
+    rms_sq_sum += r.final.rms * r.final.rms;
   }
+  for (int g = 0; g < kGroupCount; ++g) EXPECT_LT(bias[g].norm(), 0.5) << kGroups[g].name;
+  // RMS bound. 42 target coordinates against p ~ 35 effective parameters (6 global, 3 torso,
+  // 2 swing per limb x 8, 12 offsets less the 2 pitch directions only the priors decide), so
+  // E[sum |r_j|^2] = sigma^2 (42 - p) and E[rms^2] = sigma^2 (42 - p) / 14 ~ (1.4 mm)^2:
+  // far below the raw noise per joint (sqrt(3) sigma = 3.5 mm), since the model absorbs most
+  // of it. Over 40 trials the mean of rms^2 must lie within a factor 2 of that value
+  // (p = 35 +- 2 and the chi-square spread over 280 residual degrees of freedom).
+  const double expected_rms_sq = sigma * sigma * (42.0 - 35.0) / 14.0;
+  const double mean_rms_sq = rms_sq_sum / trials;
+  EXPECT_GT(mean_rms_sq, 0.5 * expected_rms_sq);
+  EXPECT_LT(mean_rms_sq, 2.0 * expected_rms_sq);
+  EXPECT_LT(std::sqrt(mean_rms_sq), std::sqrt(3.0) * sigma);
+}
+
+// Known hip and spine offsets, different from the default priors' means where the data
+// observe them (hip lateral and vertical, spine vertical; see calib/alignment.h for the two
+// frontal directions only priors decide), are recovered.
+TEST(Alignment, InjectedOffsetsAreRecoveredWithin2mm) {
+  std::mt19937 rng(23);
+  const ScanJoints scan = FixtureScan();
+  std::array<Eigen::Vector3d, kOffsetJointCount> offsets = {
+      {{-0.03, 0.0, 0.012}, {-0.03, 0.0, -0.010}, {0.0, -0.025, 0.008}, {0.0, 0.018, 0.004}}};
+  const AlignOptions options;  // default priors: spine (-0.03, 0, 0), hips 0 (loose laterally)
+  std::normal_distribution<double> noise(0.0, 0.002);
+  for (bool noisy : {false, true}) {
+    std::array<Eigen::Vector3d, kOffsetJointCount> mean{};
+    mean.fill(Eigen::Vector3d::Zero());
+    const int trials = noisy ? 20 : 3;
+    for (int trial = 0; trial < trials; ++trial) {
+      const KnownPose pose = RandomPose(rng, scan);
+      JointTargets targets = PoseJoints(scan, offsets, pose);
+      if (noisy) {
+        for (auto& t : targets) t += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+      }
+      const AlignmentResult r = Align(scan, targets, options);
+      for (int k = 0; k < kOffsetJointCount; ++k) {
+        mean[k] += r.offsets[k] / trials;
+        // Noise-free: only the priors' pull on the observed components remains (< 2 mm).
+        if (!noisy) {
+          EXPECT_LT((r.offsets[k] - offsets[k]).norm(), 0.002) << kJoints[kOffsetJoints[k]].name;
+        }
+      }
+    }
+    // With 2 mm noise a hip offset is read off essentially one noisy target, so a single
+    // estimate scatters by ~sqrt(3) x 2 mm; the 2 mm bound applies to the estimator's bias,
+    // the mean over 20 poses (its own scatter ~3.5 / sqrt(20) = 0.8 mm).
+    for (int k = 0; k < kOffsetJointCount; ++k) {
+      EXPECT_LT((mean[k] - offsets[k]).norm(), 0.002)
+          << kJoints[kOffsetJoints[k]].name << (noisy ? " (noisy mean)" : "");
+    }
+  }
+}
+
+TEST(Alignment, TwistWithoutPenaltyIsARankDeficiencyNamingTheGroup) {
+  std::mt19937 rng(3);
+  const ScanJoints scan = FixtureScan();
+  const auto offsets = FixtureOffsets();
+  AlignOptions options = OptionsWithPriorsAt(offsets);
+  options.twist_weight = 0.0;  // nothing observes a limb's twist about its long axis
+  const JointTargets targets = PoseJoints(scan, offsets, RandomPose(rng, scan));
+  try {
+    Align(scan, targets, options);
+    FAIL() << "expected a rank-deficiency error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("rank-deficient"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the rotation of group"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Alignment, UnweightedArmKeepsItsNeutralPose) {
+  std::mt19937 rng(5);
+  const ScanJoints scan = FixtureScan();
+  const auto offsets = FixtureOffsets();
+  AlignOptions options = OptionsWithPriorsAt(offsets);
+  options.joint_weight[4] = 0.0;  // right elbow and wrist (e.g. markers missing)
+  options.joint_weight[6] = 0.0;
+  KnownPose pose = RandomPose(rng, scan);
+  const AlignmentResult r = Align(scan, PoseJoints(scan, offsets, pose), options);
+  EXPECT_EQ(r.groups[4].angle_deg, 0.0);  // right lower arm: nothing observes it
+  EXPECT_LT(r.final.max, 2e-4);           // the remaining joints still fit
+}
+
+TEST(Alignment, NonFiniteTargetNamesTheJoint) {
+  JointTargets targets = FixtureScan().centroid;
+  targets[6].y() = std::numeric_limits<double>::quiet_NaN();
+  try {
+    Align(FixtureScan(), targets);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("right_wrist"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Alignment, CoincidentTargetsAreAnError) {
+  JointTargets targets = FixtureScan().centroid;
+  targets[6] = targets[4];  // right wrist on the right elbow: the lower arm has no direction
+  EXPECT_THROW(Align(FixtureScan(), targets), Error);
+}
+
+TEST(Alignment, RobustLossLimitsAnOutliersPull) {
+  std::mt19937 rng(13);
+  const ScanJoints scan = FixtureScan();
+  const auto offsets = FixtureOffsets();
+  const KnownPose pose = RandomPose(rng, scan);
+  JointTargets targets = PoseJoints(scan, offsets, pose);
+  targets[0] += Eigen::Vector3d(0.0, 0.08, 0.0);  // a neck target 8 cm off (a bad marker)
+  AlignOptions plain = OptionsWithPriorsAt(offsets);
+  AlignOptions cauchy = plain;
+  cauchy.loss = RobustLoss::kCauchy;
+  cauchy.loss_scale = 0.005;
+  const AlignmentResult r_plain = Align(scan, targets, plain);
+  const AlignmentResult r_cauchy = Align(scan, targets, cauchy);
+  // Shoulders share the torso with the neck: least squares drags them, Cauchy much less.
+  const double plain_shoulder =
+      std::max(r_plain.final.joints[2].error, r_plain.final.joints[3].error);
+  const double cauchy_shoulder =
+      std::max(r_cauchy.final.joints[2].error, r_cauchy.final.joints[3].error);
+  EXPECT_LT(cauchy_shoulder, 0.5 * plain_shoulder);
+  EXPECT_GT(r_cauchy.final.joints[0].error, 0.05);  // the outlier stays an outlier
+}
+
+TEST(Alignment, ScaleFactorsRetargetLimbLengths) {
+  std::mt19937 rng(17);
+  const ScanJoints scan = FixtureScan();
+  const auto offsets = FixtureOffsets();
+  KnownPose pose = RandomPose(rng, scan);
+  pose.scale[2] = 1.10;  // right upper arm 10 % longer
+  pose.scale[8] = 0.92;  // right lower leg 8 % shorter
+  const JointTargets targets = PoseJoints(scan, offsets, pose);
+  AlignOptions options = OptionsWithPriorsAt(offsets);
+  const AlignmentResult rigid = Align(scan, targets, options);
+  options.scale_segments = true;
+  const AlignmentResult scaled = Align(scan, targets, options);
+  EXPECT_GT(rigid.final.max, 0.01);
+  // The prior at 1 (weight target_sigma / scale_sigma = 0.06 m against a far-joint residual
+  // of L per unit scale, L the group's length) keeps the fraction w^2 / (L^2 + w^2) of the
+  // deviation: s = 1 + (s_true - 1) L^2 / (L^2 + w^2). 2e-3 covers the small coupling with
+  // the neighbours' rotations.
+  auto expected = [&](int g, double truth) {
+    const double length = (scan.centroid[kLinks[g].far] - scan.centroid[kLinks[g].pivot]).norm();
+    const double w = options.target_sigma / options.scale_sigma;
+    return 1.0 + (truth - 1.0) * length * length / (length * length + w * w);
+  };
+  EXPECT_NEAR(scaled.groups[2].scale, expected(2, 1.10), 0.002);
+  EXPECT_NEAR(scaled.groups[8].scale, expected(8, 0.92), 0.002);
+  EXPECT_NEAR(scaled.groups[3].scale, 1.0, 0.002);
+  EXPECT_LT(scaled.final.max, 0.003);
+}
+
+TEST(Alignment, AppliedSegmentsReproduceTheFittedJoints) {
+  std::mt19937 rng(19);
+  const ScanJoints scan = FixtureScan();
+  const auto offsets = FixtureOffsets();
+  const AlignmentResult r =
+      Align(scan, PoseJoints(scan, offsets, RandomPose(rng, scan)), OptionsWithPriorsAt(offsets));
+  const auto aligned = ApplyAlignment(Fixture().segments, r);
+  // Rigid groups open gaps at the joints, so each joint's edge is looked up on its proximal
+  // segment (the group that carries the fitted centroid), through the file's R and t.
+  for (int j = 0; j < kJointCount; ++j) {
+    const BodySegment& seg = aligned[*SegmentIndex(kJoints[j].proximal_segment)];
+    double nearest = 1e9;
+    for (const EdgeLoop& loop : FindEdgeLoops(seg.WorldMesh()).loops) {
+      nearest = std::min(nearest, (loop.centroid - r.final.joints[j].centroid).norm());
+    }
+    EXPECT_LT(nearest, 1e-6) << kJoints[j].name;
+  }
+}
+
+TEST(Alignment, OptionsAreChecked) {
+  AlignOptions options;
+  options.loss_scale = 0.0;
+  EXPECT_THROW(options.Check(), Error);
+  options = {};
+  options.scan_from_body(0, 0) = 0.5;
+  EXPECT_THROW(options.Check(), Error);
+  options = {};
+  options.joint_weight[3] = -1.0;
+  EXPECT_THROW(options.Check(), Error);
+  EXPECT_EQ(RobustLossFromName("huber"), RobustLoss::kHuber);
+  EXPECT_EQ(RobustLossFromName("l2"), std::nullopt);
 }
 
 }  // namespace
