@@ -1,1 +1,1 @@
-mannequin_library(io_render DEPS mannequin::io mannequin::body mannequin::retarget opencv::core opencv::imgproc opencv::imgcodecs opencv::videoio nlohmann_json::nlohmann_json)
+mannequin_library(io_render DEPS mannequin::io mannequin::io_mesh mannequin::body mannequin::retarget opencv::core opencv::imgproc opencv::imgcodecs opencv::videoio nlohmann_json::nlohmann_json)

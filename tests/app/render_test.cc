@@ -1,0 +1,99 @@
+// `mannequin render` end to end: one step, a contact sheet, a residual chart, usage errors.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "body/synth_mannequin.h"
+#include "io/legacy/data_file.h"
+#include "io/legacy/mannequin_directory.h"
+#include "tests/support/test_support.h"
+
+namespace mannequin {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::RunCli;
+
+struct Inputs {
+  std::string root, mannequin, data;
+};
+
+Inputs WriteInputs(const std::string& tag, int steps) {
+  Inputs in;
+  in.root = testing::TempDir(tag);
+  in.mannequin = in.root + "/mannequin";
+  in.data = in.root + "/walk.dat";
+  SynthOptions synth;
+  synth.loop_nodes = 8;
+  synth.ring_spacing = 0.1;
+  const SyntheticMannequin m = GenerateSyntheticMannequin(synth);
+  WriteMannequinDirectory(in.mannequin, m.segments);
+  ControlPointSeries data;
+  data.point_count = kControlPointCount;
+  for (int s = 0; s < steps; ++s) {
+    const Eigen::Matrix3d r =
+        Eigen::AngleAxisd(0.2 * s, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    std::vector<Eigen::Vector3d> points;
+    for (const auto& p : m.joints.neutral_control_points) points.push_back(r * p);
+    data.AppendStep(points);
+  }
+  WriteDataFile(in.data, data);
+  return in;
+}
+
+void ExpectPng(const std::string& path, int width, int height) {
+  const cv::Mat image = cv::imread(path);
+  ASSERT_FALSE(image.empty()) << path;
+  EXPECT_EQ(image.cols, width) << path;
+  EXPECT_EQ(image.rows, height) << path;
+}
+
+TEST(RenderCommand, OneStepAndAContactSheet) {
+  const Inputs in = WriteInputs("cli_render", 8);
+  auto r = RunCli({"render", "--mannequin", in.mannequin, "--data", in.data, "--step", "3", "--out",
+                   in.root + "/step3.png", "--width", "640", "--height", "360"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ExpectPng(in.root + "/step3.png", 640, 360);
+  r = RunCli({"render", "--mannequin", in.mannequin, "--data", in.data, "--sheet", "6", "--out",
+              in.root + "/sheet.png"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ExpectPng(in.root + "/sheet.png", 1200, 800);
+  r = RunCli({"render", "--mannequin", in.mannequin, "--out", in.root + "/rest.png"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ExpectPng(in.root + "/rest.png", 1200, 800);
+}
+
+TEST(RenderCommand, ResidualChartFromAnAlignmentReport) {
+  const Inputs in = WriteInputs("cli_render_residuals", 1);
+  const std::string report = in.root + "/align.json";
+  std::ofstream(report) << R"({"units": "m", "joints": [{"name": "neck", "error": 0.004},
+      {"name": "left_hip", "error": 0.011}], "rms": 0.008, "max": 0.011})";
+  const auto r = RunCli({"render", "--residuals", report, "--out", in.root + "/residuals.png",
+                         "--width", "800", "--height", "300"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ExpectPng(in.root + "/residuals.png", 800, 300);
+  std::ofstream(report) << R"({"joints": "none"})";
+  const auto bad = RunCli({"render", "--residuals", report, "--out", in.root + "/bad.png"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("joints"), std::string::npos) << bad.err;
+}
+
+TEST(RenderCommand, StepOutsideTheDataAndMissingOutputAreUsageErrors) {
+  const Inputs in = WriteInputs("cli_render_usage", 2);
+  auto r = RunCli({"render", "--mannequin", in.mannequin, "--data", in.data, "--step", "5", "--out",
+                   in.root + "/x.png"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("step 5"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(in.root + "/x.png"));
+  r = RunCli({"render", "--mannequin", in.mannequin});
+  EXPECT_EQ(r.exit_code, 2);
+  r = RunCli({"render", "--mannequin", in.mannequin, "--out", in.root + "/y.png", "--video",
+              in.root + "/v.gif"});
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace mannequin
