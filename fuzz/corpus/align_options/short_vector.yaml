@@ -1,0 +1,1 @@
+offset_priors: {neck: {mean: [0, 0]}}

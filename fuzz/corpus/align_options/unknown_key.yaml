@@ -1,0 +1,2 @@
+loss: huber
+foo: 1

@@ -1,0 +1,197 @@
+#include "io/config/align_options_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <initializer_list>
+#include <map>
+
+#include "body/body_model.h"
+#include "io/text_reader.h"
+
+namespace mannequin {
+namespace {
+
+class AlignOptionsParser {
+ public:
+  explicit AlignOptionsParser(std::string name) : name_(std::move(name)) {}
+
+  AlignOptions Parse(const std::string& text, AlignOptions out) {
+    YAML::Node root;
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      throw Error(ErrorLocation{name_, e.mark.line + 1, ""}, "YAML syntax error: " + e.msg);
+    }
+    if (root.IsNull()) return out;  // an empty file keeps every default
+    const auto keys =
+        Keys(root, "align options",
+             {"target_sigma", "weights", "offset_priors", "twist_weight", "torso_twist_weight",
+              "scale_segments", "scale_sigma", "loss", "loss_scale", "max_iterations", "axes"});
+    for (const auto& [key, node] : keys) {
+      if (key == "target_sigma") {
+        out.target_sigma = Number(node, key);
+      } else if (key == "twist_weight") {
+        out.twist_weight = Number(node, key);
+      } else if (key == "torso_twist_weight") {
+        out.torso_twist_weight = Number(node, key);
+      } else if (key == "scale_sigma") {
+        out.scale_sigma = Number(node, key);
+      } else if (key == "loss_scale") {
+        out.loss_scale = Number(node, key);
+      } else if (key == "max_iterations") {
+        const double n = Number(node, key);
+        if (n != std::floor(n) || n < 1 || n > 1e6) Fail(node, key, "expected an integer >= 1");
+        out.max_iterations = static_cast<int>(n);
+      } else if (key == "scale_segments") {
+        bool value = false;
+        if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
+          Fail(node, key, "expected true or false");
+        }
+        out.scale_segments = value;
+      } else if (key == "loss") {
+        const auto loss = node.IsScalar() ? RobustLossFromName(node.Scalar()) : std::nullopt;
+        if (!loss) Fail(node, key, "expected none, huber or cauchy");
+        out.loss = *loss;
+      } else if (key == "weights") {
+        Weights(node, out);
+      } else if (key == "offset_priors") {
+        OffsetPriors(node, out);
+      } else if (key == "axes") {
+        out.scan_from_body = Axes(node);
+      }
+    }
+    try {
+      out.Check();
+    } catch (const Error& e) {
+      throw Error(ErrorLocation{name_, 0, ""}, e.problem());
+    }
+    return out;
+  }
+
+ private:
+  ErrorLocation Where(const YAML::Node& node, const std::string& field) const {
+    return ErrorLocation{name_, std::max(node.Mark().line + 1, 1), field};
+  }
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& field,
+                         const std::string& what) const {
+    throw Error(Where(node, field), what);
+  }
+
+  std::map<std::string, YAML::Node> Keys(const YAML::Node& map, const std::string& what,
+                                         std::initializer_list<std::string_view> allowed) const {
+    std::string expected;
+    for (auto a : allowed) expected += (expected.empty() ? "" : ", ") + std::string(a);
+    if (!map.IsMap()) Fail(map, what, "expected a map of " + expected);
+    std::map<std::string, YAML::Node> out;
+    for (auto it = map.begin(); it != map.end(); ++it) {
+      if (!it->first.IsScalar()) Fail(it->first, what, "expected a key name");
+      const std::string key = it->first.Scalar();
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        Fail(it->first, what, "unknown key '" + key + "' (expected one of " + expected + ")");
+      }
+      if (!out.emplace(key, it->second).second) {
+        Fail(it->first, what, "duplicate key '" + key + "'");
+      }
+    }
+    return out;
+  }
+
+  double Number(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) Fail(node, field, "expected a number");
+    return ParseFiniteDouble(node.Scalar(), Where(node, field));
+  }
+
+  Eigen::Vector3d Vector(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsSequence() || node.size() != 3) Fail(node, field, "expected [x, y, z]");
+    Eigen::Vector3d p;
+    for (int k = 0; k < 3; ++k) p[k] = Number(node[k], field);
+    return p;
+  }
+
+  void Weights(const YAML::Node& node, AlignOptions& out) const {
+    if (!node.IsMap()) Fail(node, "weights", "expected a map from joint name to weight");
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string name = it->first.IsScalar() ? it->first.Scalar() : "";
+      const auto number = ControlPointNumber(name);
+      if (!number || *number > kJointCount) {
+        Fail(it->first, "weights", "unknown joint '" + name + "' (expected a SPEC 3 joint name)");
+      }
+      const double w = Number(it->second, "weights." + name);
+      if (w < 0.0) Fail(it->second, "weights." + name, "expected a weight >= 0");
+      out.joint_weight[*number - 1] = w;
+    }
+  }
+
+  void OffsetPriors(const YAML::Node& node, AlignOptions& out) const {
+    if (!node.IsMap()) {
+      Fail(node, "offset_priors", "expected a map from neck, pelvis_torso, right_hip, left_hip");
+    }
+    for (auto it = node.begin(); it != node.end(); ++it) {
+      const std::string name = it->first.IsScalar() ? it->first.Scalar() : "";
+      const auto number = ControlPointNumber(name);
+      const int slot = number && *number <= kJointCount ? OffsetSlotOfJoint(*number - 1) : -1;
+      if (slot < 0) {
+        Fail(it->first, "offset_priors",
+             "unknown offset joint '" + name +
+                 "' (expected neck, pelvis_torso, right_hip, left_hip)");
+      }
+      const std::string field = "offset_priors." + name;
+      const auto fields = Keys(it->second, field, {"mean", "sigma"});
+      if (auto m = fields.find("mean"); m != fields.end()) {
+        out.offset_prior[slot].mean = Vector(m->second, field + ".mean");
+      }
+      if (auto s = fields.find("sigma"); s != fields.end()) {
+        const Eigen::Vector3d sigma = Vector(s->second, field + ".sigma");
+        if (!(sigma.array() > 0.0).all())
+          Fail(s->second, field + ".sigma", "expected sigmas > 0 (m)");
+        out.offset_prior[slot].sigma = sigma;
+      }
+    }
+  }
+
+  Eigen::Vector3d AxisOf(const YAML::Node& node, const std::string& field) const {
+    static const std::map<std::string, Eigen::Vector3d> kAxes = {
+        {"x", Eigen::Vector3d::UnitX()},   {"y", Eigen::Vector3d::UnitY()},
+        {"z", Eigen::Vector3d::UnitZ()},   {"-x", -Eigen::Vector3d::UnitX()},
+        {"-y", -Eigen::Vector3d::UnitY()}, {"-z", -Eigen::Vector3d::UnitZ()}};
+    const auto it = node.IsScalar() ? kAxes.find(node.Scalar()) : kAxes.end();
+    if (it == kAxes.end()) Fail(node, field, "expected one of x, y, z, -x, -y, -z");
+    return it->second;
+  }
+
+  // Columns frontal, lateral (= up x front, towards the left), vertical.
+  Eigen::Matrix3d Axes(const YAML::Node& node) const {
+    const auto fields = Keys(node, "axes", {"front", "up"});
+    const auto front = fields.find("front"), up = fields.find("up");
+    if (front == fields.end() || up == fields.end()) Fail(node, "axes", "expected front and up");
+    const Eigen::Vector3d f = AxisOf(front->second, "axes.front");
+    const Eigen::Vector3d u = AxisOf(up->second, "axes.up");
+    if (f.cross(u).norm() == 0.0) Fail(node, "axes", "front and up must be different axes");
+    Eigen::Matrix3d m;
+    m << f, u.cross(f), u;
+    return m;
+  }
+
+  std::string name_;
+};
+
+}  // namespace
+
+AlignOptions ParseAlignOptionsFile(const std::string& name, const std::string& text,
+                                   const AlignOptions& base) {
+  return AlignOptionsParser(name).Parse(text, base);
+}
+
+AlignOptions ReadAlignOptionsFile(const std::string& path, const AlignOptions& base) {
+  return ParseAlignOptionsFile(path, ReadTextFile(path), base);
+}
+
+std::string AlignOptionsPathBesideMannequin(const std::string& directory) {
+  return (std::filesystem::path(directory) / kAlignOptionsFileName).string();
+}
+
+}  // namespace mannequin

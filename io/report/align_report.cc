@@ -1,0 +1,233 @@
+#include "io/report/align_report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace mannequin {
+namespace {
+
+nlohmann::json Vec(const Eigen::Vector3d& v) {
+  return nlohmann::json::array({v.x(), v.y(), v.z()});
+}
+
+nlohmann::json Residuals(const JointResidualSummary& s) {
+  return {{"rms", s.rms},
+          {"max", s.max},
+          {"rms_non_offset", s.rms_non_offset},
+          {"max_non_offset", s.max_non_offset}};
+}
+
+bool Gated(const JointFit& fit) { return fit.weight > 0.0; }
+
+std::string XmlEscaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string Format(const char* format, double a, double b = 0.0, double c = 0.0) {
+  char buffer[128];
+  std::snprintf(buffer, sizeof buffer, format, a, b, c);
+  return buffer;
+}
+
+std::string Mm(double metres) { return Format("%.2f", metres * 1000.0); }
+
+}  // namespace
+
+AlignGateResult EvaluateAlignGate(const AlignmentResult& result, const AlignGate& gate) {
+  AlignGateResult out;
+  if (gate.max_rms && result.final.rms > *gate.max_rms) out.rms_failed = true;
+  if (gate.max_error) {
+    for (int j = 0; j < kJointCount; ++j) {
+      const JointFit& fit = result.final.joints[j];
+      if (Gated(fit) && fit.error > *gate.max_error) out.failed_joints.push_back(j);
+    }
+  }
+  out.passed = !out.rms_failed && out.failed_joints.empty();
+  return out;
+}
+
+std::string AlignReportJson(const AlignReportInput& input) {
+  const AlignmentResult& r = *input.result;
+  nlohmann::json joints = nlohmann::json::array();
+  for (int j = 0; j < kJointCount; ++j) {
+    const JointFit& f = r.final.joints[j];
+    joints.push_back({{"name", std::string(kJoints[j].name)},
+                      {"target", Vec(f.target)},
+                      {"fitted", Vec(f.fitted)},
+                      {"residual", Vec(f.residual)},
+                      {"error", f.error},
+                      {"centroid", Vec(f.centroid)},
+                      {"centroid_error", f.centroid_error},
+                      {"offset_joint", f.offset_joint},
+                      {"weight", f.weight},
+                      {"initial_error", r.initial.joints[j].error},
+                      {"initial_residual", Vec(r.initial.joints[j].residual)}});
+  }
+  nlohmann::json offsets = nlohmann::json::object();
+  for (int k = 0; k < kOffsetJointCount; ++k) {
+    offsets[std::string(kJoints[kOffsetJoints[k]].name)] = Vec(r.offsets[k]);
+  }
+  nlohmann::json groups = nlohmann::json::array();
+  for (int g = 0; g < kGroupCount; ++g) {
+    const GroupFit& fit = r.groups[g];
+    groups.push_back({{"name", std::string(kGroups[g].name)},
+                      {"rotation_deg", Vec(fit.rotation_deg)},
+                      {"angle_deg", fit.angle_deg},
+                      {"twist_deg", fit.twist_deg},
+                      {"scale", fit.scale}});
+  }
+  const AlignGateResult gate = EvaluateAlignGate(r, input.gate);
+  nlohmann::json failed = nlohmann::json::array();
+  for (int j : gate.failed_joints) failed.push_back(std::string(kJoints[j].name));
+  nlohmann::json out = {
+      {"units", "m"},
+      {"angle_units", "deg"},
+      {"mannequin", input.mannequin},
+      {"targets", input.targets},
+      {"joints", joints},
+      {"rms", r.final.rms},
+      {"max", r.final.max},
+      {"rms_non_offset", r.final.rms_non_offset},
+      {"max_non_offset", r.final.max_non_offset},
+      {"initial", Residuals(r.initial)},
+      {"offsets", offsets},
+      {"offsets_frame",
+       "joint centre minus edge centroid in the group's own neutral frame (frontal, lateral, "
+       "vertical)"},
+      {"groups", groups},
+      {"solver",
+       {{"iterations", r.solver.iterations},
+        {"initial_cost", r.solver.initial_cost},
+        {"final_cost", r.solver.final_cost},
+        {"termination", r.solver.termination},
+        {"time_s", r.solver.time_s},
+        {"message", r.solver.message},
+        {"loss", std::string(RobustLossName(input.options.loss))},
+        {"loss_scale", input.options.loss_scale},
+        {"scale_segments", input.options.scale_segments}}},
+      {"gate",
+       {{"max_rms", input.gate.max_rms ? nlohmann::json(*input.gate.max_rms) : nlohmann::json()},
+        {"max_error",
+         input.gate.max_error ? nlohmann::json(*input.gate.max_error) : nlohmann::json()},
+        {"passed", gate.passed},
+        {"rms_failed", gate.rms_failed},
+        {"failed_joints", failed}}}};
+  return out.dump(2) + "\n";
+}
+
+std::string AlignJunitXml(const AlignReportInput& input) {
+  const AlignmentResult& r = *input.result;
+  const AlignGateResult gate = EvaluateAlignGate(r, input.gate);
+  int tests = 0, skipped = 0;
+  std::ostringstream cases;
+  for (int j = 0; j < kJointCount; ++j) {
+    const JointFit& f = r.final.joints[j];
+    ++tests;
+    cases << "    <testcase classname=\"align.joints\" name=\"" << kJoints[j].name
+          << "\" time=\"0\">\n";
+    if (!Gated(f)) {
+      ++skipped;
+      cases << "      <skipped message=\"weight 0: not part of the fit\"/>\n";
+    } else if (input.gate.max_error && f.error > *input.gate.max_error) {
+      const std::string message = Format("error %.3f mm exceeds --max-error %.3f mm",
+                                         f.error * 1000.0, *input.gate.max_error * 1000.0);
+      cases << "      <failure type=\"max-error\" message=\"" << XmlEscaped(message) << "\">"
+            << XmlEscaped(std::string(kJoints[j].name) + ": residual (m) " +
+                          Format("%.6f %.6f %.6f", f.residual.x(), f.residual.y(), f.residual.z()))
+            << "</failure>\n";
+    }
+    cases << "      <system-out>"
+          << XmlEscaped("error_m=" + Format("%.6g", f.error) +
+                        " initial_error_m=" + Format("%.6g", r.initial.joints[j].error))
+          << "</system-out>\n";
+    cases << "    </testcase>\n";
+  }
+  if (input.gate.max_rms) {
+    ++tests;
+    cases << "    <testcase classname=\"align\" name=\"rms\" time=\"0\">\n";
+    if (gate.rms_failed) {
+      cases << "      <failure type=\"max-rms\" message=\""
+            << XmlEscaped(Format("rms %.3f mm exceeds --max-rms %.3f mm", r.final.rms * 1000.0,
+                                 *input.gate.max_rms * 1000.0))
+            << "\"/>\n";
+    }
+    cases << "    </testcase>\n";
+  }
+  const int failures = static_cast<int>(gate.failed_joints.size()) + (gate.rms_failed ? 1 : 0);
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<testsuites tests=\"" << tests << "\" failures=\"" << failures << "\">\n"
+      << "  <testsuite name=\"mannequin align\" tests=\"" << tests << "\" failures=\"" << failures
+      << "\" errors=\"0\" skipped=\"" << skipped << "\" time=\"" << Format("%.6f", r.solver.time_s)
+      << "\">\n"
+      << cases.str() << "  </testsuite>\n</testsuites>\n";
+  return out.str();
+}
+
+std::string AlignMarkdown(const AlignReportInput& input) {
+  const AlignmentResult& r = *input.result;
+  const AlignGateResult gate = EvaluateAlignGate(r, input.gate);
+  std::ostringstream out;
+  out << "# Alignment of " << input.mannequin << " to " << input.targets << "\n\n"
+      << "RMS " << Mm(r.final.rms) << " mm, max " << Mm(r.final.max) << " mm (initial RMS "
+      << Mm(r.initial.rms) << " mm); non-offset joints RMS " << Mm(r.final.rms_non_offset)
+      << " mm. Gate: " << (gate.passed ? "passed" : "FAILED") << ".\n\n"
+      << "| joint | target (m) | fitted (m) | error (mm) | initial (mm) | gate |\n"
+      << "|---|---|---|---:|---:|---|\n";
+  for (int j = 0; j < kJointCount; ++j) {
+    const JointFit& f = r.final.joints[j];
+    const bool failed = std::find(gate.failed_joints.begin(), gate.failed_joints.end(), j) !=
+                        gate.failed_joints.end();
+    out << "| " << kJoints[j].name << (f.offset_joint ? " (offset)" : "") << " | "
+        << Format("%.4f %.4f %.4f", f.target.x(), f.target.y(), f.target.z()) << " | "
+        << Format("%.4f %.4f %.4f", f.fitted.x(), f.fitted.y(), f.fitted.z()) << " | "
+        << Mm(f.error) << " | " << Mm(r.initial.joints[j].error) << " | "
+        << (!Gated(f) ? "skipped"
+            : failed  ? "FAIL"
+                      : "ok")
+        << " |\n";
+  }
+  out << "\n| offset (group frame) | frontal (mm) | lateral (mm) | vertical (mm) |\n"
+      << "|---|---:|---:|---:|\n";
+  for (int k = 0; k < kOffsetJointCount; ++k) {
+    out << "| " << kJoints[kOffsetJoints[k]].name << " | " << Mm(r.offsets[k].x()) << " | "
+        << Mm(r.offsets[k].y()) << " | " << Mm(r.offsets[k].z()) << " |\n";
+  }
+  out << "\n| group | rotation (deg, angle-axis) | angle (deg) | twist (deg) | scale |\n"
+      << "|---|---|---:|---:|---:|\n";
+  for (int g = 0; g < kGroupCount; ++g) {
+    const GroupFit& fit = r.groups[g];
+    out << "| " << kGroups[g].name << " | "
+        << Format("%.2f %.2f %.2f", fit.rotation_deg.x(), fit.rotation_deg.y(),
+                  fit.rotation_deg.z())
+        << " | " << Format("%.2f", fit.angle_deg) << " | " << Format("%.2f", fit.twist_deg) << " | "
+        << Format("%.4f", fit.scale) << " |\n";
+  }
+  out << "\nSolver: " << r.solver.termination << ", " << r.solver.iterations << " iterations, cost "
+      << Format("%.3g", r.solver.initial_cost) << " -> " << Format("%.3g", r.solver.final_cost)
+      << ", " << Format("%.1f", r.solver.time_s * 1000.0) << " ms.\n";
+  return out.str();
+}
+
+}  // namespace mannequin

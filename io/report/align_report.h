@@ -1,0 +1,51 @@
+// Output of `mannequin align`: the report JSON (SPEC 7 keys plus initial residuals, fitted
+// rotations in degrees per group and offsets), a JUnit XML with one testcase per joint for CI,
+// and a Markdown table. Also the quality gate (--max-rms, --max-error) they all show.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calib/alignment.h"
+
+namespace mannequin {
+
+struct AlignGate {
+  std::optional<double> max_rms;    // m; the final RMS over the weighted joints
+  std::optional<double> max_error;  // m; every weighted joint's final error
+};
+
+struct AlignGateResult {
+  bool passed = true;
+  bool rms_failed = false;
+  std::vector<int> failed_joints;  // joint indices (kJoints order) whose error > max_error
+};
+
+// Joints with weight 0 take no part in the fit and are never gated.
+AlignGateResult EvaluateAlignGate(const AlignmentResult& result, const AlignGate& gate);
+
+struct AlignReportInput {
+  const AlignmentResult* result = nullptr;
+  AlignOptions options;  // what the solve used (loss, weights, scale_segments)
+  AlignGate gate;
+  std::string mannequin;  // paths as the user gave them
+  std::string targets;
+};
+
+// {"units": "m", "angle_units": "deg", "mannequin", "targets", "joints": [{"name", "target",
+//  "fitted", "residual", "error", "centroid", "centroid_error", "offset_joint", "weight",
+//  "initial_error"}], "rms", "max", "rms_non_offset", "max_non_offset", "initial": {"rms",
+//  "max", "rms_non_offset", "max_non_offset"}, "offsets": {"neck": [f, l, v], ...},
+//  "offsets_frame", "groups": [{"name", "rotation_deg", "angle_deg", "twist_deg", "scale"}],
+//  "solver": {"iterations", "initial_cost", "final_cost", "termination", "time_s", "message",
+//  "loss", "loss_scale", "scale_segments"}, "gate": {"max_rms", "max_error", "passed",
+//  "failed_joints"}}
+std::string AlignReportJson(const AlignReportInput& input);
+// <testsuites><testsuite name="mannequin align"> one <testcase> per joint (failed when its
+// error exceeds max_error, skipped when its weight is 0) and one for the RMS when max_rms
+// is set.
+std::string AlignJunitXml(const AlignReportInput& input);
+std::string AlignMarkdown(const AlignReportInput& input);
+
+}  // namespace mannequin

@@ -1,0 +1,102 @@
+#include "io/config/align_options_file.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+
+namespace mannequin {
+namespace {
+
+TEST(AlignOptionsFile, EmptyFileKeepsDefaults) {
+  const AlignOptions o = ParseAlignOptionsFile("align.yaml", "");
+  EXPECT_EQ(o.target_sigma, AlignOptions{}.target_sigma);
+  EXPECT_EQ(o.loss, RobustLoss::kNone);
+}
+
+TEST(AlignOptionsFile, EveryKeyIsRead) {
+  const AlignOptions o = ParseAlignOptionsFile("align.yaml", R"(
+target_sigma: 0.004
+weights: {right_wrist: 0.5, left_ankle: 0}
+offset_priors:
+  neck: {mean: [-0.025, 0, 0.001], sigma: [0.02, 0.003, 0.01]}
+  left_hip: {sigma: [0.004, 0.01, 0.01]}
+twist_weight: 0.1
+torso_twist_weight: 0.0
+scale_segments: true
+scale_sigma: 0.1
+loss: cauchy
+loss_scale: 0.01
+max_iterations: 50
+axes: {front: -y, up: z}
+)");
+  EXPECT_EQ(o.target_sigma, 0.004);
+  EXPECT_EQ(o.joint_weight[6], 0.5);
+  EXPECT_EQ(o.joint_weight[13], 0.0);
+  EXPECT_EQ(o.joint_weight[0], 1.0);
+  EXPECT_EQ(o.offset_prior[0].mean, Eigen::Vector3d(-0.025, 0, 0.001));
+  EXPECT_EQ(o.offset_prior[0].sigma, Eigen::Vector3d(0.02, 0.003, 0.01));
+  EXPECT_EQ(o.offset_prior[3].mean, AlignOptions{}.offset_prior[3].mean);
+  EXPECT_EQ(o.offset_prior[3].sigma, Eigen::Vector3d(0.004, 0.01, 0.01));
+  EXPECT_EQ(o.twist_weight, 0.1);
+  EXPECT_EQ(o.torso_twist_weight, 0.0);
+  EXPECT_TRUE(o.scale_segments);
+  EXPECT_EQ(o.scale_sigma, 0.1);
+  EXPECT_EQ(o.loss, RobustLoss::kCauchy);
+  EXPECT_EQ(o.loss_scale, 0.01);
+  EXPECT_EQ(o.max_iterations, 50);
+  // front -y, up z: lateral (towards the left) = up x front = +x.
+  EXPECT_EQ(o.scan_from_body.col(0), Eigen::Vector3d(0, -1, 0));
+  EXPECT_EQ(o.scan_from_body.col(1), Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(o.scan_from_body.col(2), Eigen::Vector3d(0, 0, 1));
+}
+
+// Each malformed input fails with the file, its line and the key.
+struct Malformed {
+  const char* text;
+  const char* expect;  // part of the message
+};
+
+class AlignOptionsFileMalformed : public ::testing::TestWithParam<Malformed> {};
+
+TEST_P(AlignOptionsFileMalformed, IsAnErrorNamingTheProblem) {
+  try {
+    ParseAlignOptionsFile("align.yaml", GetParam().text);
+    FAIL() << "expected an error for: " << GetParam().text;
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("align.yaml"), std::string::npos) << what;
+    EXPECT_NE(what.find(GetParam().expect), std::string::npos) << what;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, AlignOptionsFileMalformed,
+    ::testing::Values(
+        Malformed{"target_sigma: 0.003\nfoo: 1\n", "unknown key 'foo'"},
+        Malformed{"loss: l1\n", "expected none, huber or cauchy"},
+        Malformed{"weights: {right_thumb: 1}\n", "unknown joint 'right_thumb'"},
+        Malformed{"weights: {neck: -1}\n", ">= 0"},
+        Malformed{"weights: {neck: .nan}\n", "weights.neck"},
+        Malformed{"offset_priors: {right_knee: {mean: [0, 0, 0]}}\n", "unknown offset joint"},
+        Malformed{"offset_priors: {neck: {mean: [0, 0]}}\n", "expected [x, y, z]"},
+        Malformed{"offset_priors: {neck: {sigma: [0, 1, 1]}}\n", "sigmas > 0"},
+        Malformed{"offset_priors: {neck: {median: [0, 0, 0]}}\n", "unknown key 'median'"},
+        Malformed{"axes: {front: x, up: x}\n", "different axes"},
+        Malformed{"axes: {front: q, up: z}\n", "expected one of x"},
+        Malformed{"max_iterations: 2.5\n", "integer"},
+        Malformed{"scale_segments: maybe\n", "true or false"},
+        Malformed{"loss_scale: 0\n", "loss_scale"}, Malformed{"[1, 2]\n", "expected a map"},
+        Malformed{"a: [\n", "YAML syntax error"}));
+
+TEST(AlignOptionsFile, ErrorNamesTheLine) {
+  try {
+    ParseAlignOptionsFile("align.yaml", "target_sigma: 0.003\n\nloss: l1\n");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_EQ(e.where().field, "loss");
+  }
+}
+
+}  // namespace
+}  // namespace mannequin
