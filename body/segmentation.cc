@@ -272,8 +272,25 @@ class Segmenter {
     const double lateral = IsRight(name) ? -1.0 : 1.0;
     if (landmarks_.normals[joint]) return landmarks_.normals[joint]->normalized();
     switch (kJoints[joint].plane) {
-      case EdgePlane::kSagittal:
-        return Eigen::Vector3d(0.0, lateral, 0.0);
+      case EdgePlane::kSagittal: {
+        const Eigen::Vector3d sagittal(0.0, lateral, 0.0);
+        if (!options_.follow_limb || name.find("shoulder") != std::string_view::npos) {
+          return sagittal;
+        }
+        // Elbow: bisector of the upper arm and forearm directions; wrist: the forearm
+        // direction; both projected into the transverse plane so the plane stays vertical. For
+        // a straight neutral arm this is the sagittal normal; a bent elbow (MakeHuman's forearm
+        // points forward) would otherwise be cut obliquely through the hand.
+        const std::string prefix = IsRight(name) ? "right_" : "left_";
+        const Eigen::Vector3d shoulder = landmark_[JointIndex(prefix + "shoulder")];
+        const Eigen::Vector3d elbow = landmark_[JointIndex(prefix + "elbow")];
+        const Eigen::Vector3d wrist = landmark_[JointIndex(prefix + "wrist")];
+        Eigen::Vector3d d = (wrist - elbow).normalized();
+        if (name.find("elbow") != std::string_view::npos) d += (elbow - shoulder).normalized();
+        d.z() = 0.0;
+        if (!(d.norm() > 1e-9) || d.dot(sagittal) <= 0.0) return sagittal;
+        return d.normalized();
+      }
       case EdgePlane::kTransverse:
         // Head and torso lie above their edges; feet and lower legs below.
         return (name == "neck" || name == "pelvis_torso") ? Eigen::Vector3d(0.0, 0.0, 1.0)

@@ -41,6 +41,7 @@ struct JointLandmarks {
 
 struct SegmentOptions {
   bool neutral_posture = true;   // rotate the arms to horizontal before cutting
+  bool follow_limb = true;       // elbow/wrist planes across the limb (sagittal if it is straight)
   double snap_tolerance = 1e-9;  // m: nodes this close to a cut plane are moved onto it
   bool cap_holes = false;        // close holes of the input (eyes, mouth) with fans first
 
