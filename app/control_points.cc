@@ -6,8 +6,11 @@
 #include "io/legacy/data_file.h"
 #include "io/mocap/joint_map.h"
 #include "io/mocap/mocap_file.h"
+#include "io/model/dh_model_file.h"
+#include "io/model/joint_angle_history_file.h"
 #include "io/report/inspect_report.h"
 #include "io/text_reader.h"
+#include "retarget/dh_control_points.h"
 #include "retarget/mocap_control_points.h"
 
 namespace mannequin::app {
@@ -90,9 +93,25 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--out", options->out, "Animation data file to write")->required();
   cmd->callback([options, &exit_code] {
     if (options->from == "dh") {
-      throw Error(ErrorLocation{"", 0, "--from dh"},
-                  "control points from a DH model are not wired into this command yet; use "
-                  "`mannequin fk --model M --angles H --out DATA`");
+      // The same path as `mannequin fk --out` (io/model + retarget/dh_control_points): all 24
+      // control points in scan axes, every stride-th step.
+      if (options->model.empty() || options->angles.empty()) {
+        throw Error(ErrorLocation{"", 0, "--from dh"}, "needs --model M.yaml and --angles H");
+      }
+      DhControlPointOptions fk;
+      fk.stride = options->stride;
+      fk.points = DhPointSelection::kAll;
+      fk.Check();
+      const DhModel model = ReadDhModelFile(options->model);
+      const JointAngleHistory history = ReadJointAngleHistory(options->angles, model);
+      const DhControlPointResult result = DhControlPoints(model, history, fk);
+      WriteDataFile(options->out, result.series);
+      std::cout << "wrote " << options->out << ": " << result.series.StepCount()
+                << " steps x 24 control points (metres, scan axes) from steps "
+                << result.steps.front() << ".." << result.steps.back() << " of " << options->angles
+                << "\n";
+      exit_code = 0;
+      return;
     }
     if (options->input.empty() || options->map.empty()) {
       throw Error(ErrorLocation{"", 0, "--from mocap"}, "needs --input FILE and --map MAP.yaml");
