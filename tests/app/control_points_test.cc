@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "io/legacy/data_file.h"
@@ -125,6 +126,48 @@ TEST(ControlPointsCli, FromDhEqualsFk) {
   result = RunCli({"control-points", "--from", "dh", "--model", model, "--out", dir + "/x.dat"});
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("--angles"), std::string::npos) << result.err;
+}
+
+// Real-data fits (issue 6): the fixture mannequin aligned with --scale-segments to the first
+// frame of the Plug-in Gait calibration trial and of CMU 131_01, through the animation data
+// file that control-points writes (`align --map` is not wired yet). Observed on 2026-12-14:
+// PiG rms 7.4 mm, max 18.7 mm (shoulders); CMU rms 5.4 mm, max 13.8 mm (right shoulder).
+// Tolerances: +-2 mm on the rms and a 25 mm ceiling on the max leave room for solver
+// changes but not for a wrong fit (without --scale-segments the rms is 24.7 mm and
+// 31.0 mm; a mirroring axes declaration is rejected by the map reader).
+// docs/real_data.md explains what limits them.
+TEST(ControlPointsCli, RealDataFitsOfTheFixtureMannequin) {
+  struct Case {
+    const char* data;
+    const char* map;
+    double rms_m;
+    double limb_m;  // knees and ankles: the scaled legs fit almost exactly
+  };
+  const std::string dir = testing::TempDir("real_fits");
+  for (const Case& c :
+       {Case{"btk/PiG_Calibration-FlatFoot-One.c3d", "vicon_plugin_gait.yaml", 0.0074, 0.003},
+        Case{"cmu/131_01.bvh", "cmu_bvh.yaml", 0.0054, 0.003}}) {
+    const std::string data = SharedDataPath(c.data);
+    MANNEQUIN_REQUIRE_SHARED_DATA(data);
+    const std::string targets = dir + "/targets.dat";
+    auto result =
+        RunCli({"control-points", "--from", "mocap", "--mocap", data, "--map",
+                FixturePath(std::string("maps/") + c.map), "--frames", "0:1", "--out", targets});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    const std::string report = dir + "/report.json";
+    result = RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", targets,
+                     "--scale-segments", "--out", dir + "/aligned", "--report", report});
+    ASSERT_EQ(result.exit_code, 0) << c.data << ": " << result.err;
+    const auto json = nlohmann::json::parse(ReadText(report));
+    EXPECT_NEAR(json["rms"].get<double>(), c.rms_m, 0.002) << c.data;
+    EXPECT_LT(json["max"].get<double>(), 0.025) << c.data;
+    for (const auto& joint : json["joints"]) {
+      const std::string name = joint["name"];
+      if (name.find("knee") != std::string::npos || name.find("ankle") != std::string::npos) {
+        EXPECT_LT(joint["error"].get<double>(), c.limb_m) << c.data << " " << name;
+      }
+    }
+  }
 }
 
 }  // namespace
