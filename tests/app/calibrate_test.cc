@@ -1,0 +1,121 @@
+// CLI tests of `mannequin calibrate` on the fixture mannequin and DH template.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "body/synth_mannequin.h"
+#include "io/legacy/mannequin_directory.h"
+#include "io/model/dh_model_file.h"
+#include "kinematics/forward_kinematics.h"
+#include "tests/support/test_support.h"
+
+namespace mannequin {
+namespace {
+
+using testing::FixturePath;
+using testing::RunCli;
+using testing::TempDir;
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The committed fixture mannequin, or (until it is committed) the same synthetic mannequin
+// written to a temporary folder.
+std::string FixtureMannequin() {
+  const std::string committed = FixturePath("mannequin");
+  if (std::filesystem::exists(committed + "/torso.seg")) return committed;
+  const std::string dir = TempDir("calibrate_mannequin");
+  const SyntheticMannequin synth = GenerateSyntheticMannequin();
+  MannequinSegments segments;
+  for (int s = 0; s < kSegmentCount; ++s) segments[s] = synth.segments[s];
+  WriteMannequinDirectory(dir, segments);
+  return dir;
+}
+
+TEST(CalibrateCli, FixtureGivesAModelThatLoadsAndRunsFk) {
+  const std::string dir = TempDir("calibrate_cli");
+  const std::string out = dir + "/model.yaml", report = dir + "/r.json", md = dir + "/r.md";
+  const auto result = RunCli({"calibrate", "--model", FixturePath("dh/full_body.yaml"),
+                              "--mannequin", FixtureMannequin(), "--out", out, "--report", report,
+                              "--markdown", md, "--stature", "1.75", "--symmetry-weight", "10"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const DhModel calibrated = ReadDhModel(out);
+  const DhModel tmpl = ReadDhModel(FixturePath("dh/full_body.yaml"));
+  ASSERT_EQ(calibrated.DofCount(), tmpl.DofCount());
+  // The fixture mannequin is built to the template's limbs: forearm and shank within 2 mm
+  // (their centroids are the joint centres; the priors only touch them weakly).
+  for (const char* name : {"r_wrist_2", "l_wrist_2"}) {
+    const int i = calibrated.DofIndex(name);
+    EXPECT_NEAR(std::abs(calibrated.dofs[i].d), std::abs(tmpl.dofs[i].d), 0.002) << name;
+  }
+  for (const char* name : {"r_knee_1", "l_knee_1"}) {
+    const int i = calibrated.DofIndex(name);
+    EXPECT_NEAR(calibrated.dofs[i].a, tmpl.dofs[i].a, 0.002) << name;
+  }
+  const auto frames = DofFrames(calibrated, std::vector<double>(calibrated.DofCount(), 0.0));
+  EXPECT_EQ(frames.size(), static_cast<size_t>(calibrated.DofCount()));
+
+  const std::string json = ReadText(report);
+  for (const char* key : {"\"units\"", "\"joints\"", "\"rms\"", "\"max\"", "\"lengths\"",
+                          "\"std_dev\"", "\"closed_form\"", "\"correlated\"", "\"unobservable\"",
+                          "\"offsets\"", "\"solver\"", "\"iterations\"", "\"termination\""}) {
+    EXPECT_NE(json.find(key), std::string::npos) << key;
+  }
+  EXPECT_NE(ReadText(md).find("| r_elbow_2.d |"), std::string::npos);
+
+  // fk accepts the calibrated model (a zero history of the model's DOF count).
+  const std::string angles = dir + "/zero.angles";
+  {
+    std::ofstream a(angles);
+    for (int i = 0; i < calibrated.DofCount(); ++i) a << (i ? " " : "") << 0;
+    a << "\n";
+  }
+  const auto fk = RunCli({"fk", "--model", out, "--angles", angles, "--out", dir + "/cp.dat"});
+  if (fk.err.find("not implemented") != std::string::npos) {
+    GTEST_SKIP() << "fk is not implemented yet; the model was checked in-process";
+  }
+  EXPECT_EQ(fk.exit_code, 0) << fk.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/cp.dat"));
+}
+
+TEST(CalibrateCli, MalformedTemplateExitsTwoWithFileAndLine) {
+  const std::string dir = TempDir("calibrate_bad");
+  const std::string bad = dir + "/bad.yaml";
+  std::string text = ReadText(FixturePath("dh/full_body.yaml"));
+  const auto at = text.find("d: 0.08663");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 10, "d: nope");
+  { std::ofstream(bad) << text; }
+  const auto result = RunCli({"calibrate", "--model", bad, "--mannequin", FixtureMannequin(),
+                              "--out", dir + "/m.yaml", "--report", dir + "/r.json"});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find(bad + ":"), std::string::npos) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/m.yaml"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/r.json"));
+}
+
+TEST(CalibrateCli, MissingMannequinAndBadFlagsExitTwo) {
+  const std::string dir = TempDir("calibrate_missing");
+  auto run = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {
+        "calibrate", "--model",      FixturePath("dh/full_body.yaml"), "--out", dir + "/m.yaml",
+        "--report",  dir + "/r.json"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return RunCli(args);
+  };
+  const auto missing = run({"--mannequin", dir + "/nowhere"});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("nowhere"), std::string::npos) << missing.err;
+  EXPECT_EQ(run({"--mannequin", FixtureMannequin(), "--loss", "square"}).exit_code, 2);
+  EXPECT_EQ(run({"--mannequin", FixtureMannequin(), "--stature", "-1"}).exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/m.yaml"));
+}
+
+}  // namespace
+}  // namespace mannequin
