@@ -1,16 +1,103 @@
-// mannequin segment: placeholder until its issue lands.
+// mannequin segment: cut a whole-body mesh into the 15 segment files (SPEC 6.7, 7).
+#include <filesystem>
+#include <iostream>
+
 #include "app/commands.h"
+#include "body/segmentation.h"
 #include "core/error.h"
+#include "io/atomic_file.h"
+#include "io/landmarks/landmarks_file.h"
+#include "io/legacy/mannequin_directory.h"
+#include "io/mesh/load_mesh.h"
+#include "io/report/segment_report.h"
 
 namespace mannequin::app {
 
 void AddSegmentCommand(CLI::App& root, int& exit_code) {
+  struct Options {
+    std::string mesh, group, units, up, front, landmarks, joint_map, out, report, png;
+    bool cap_holes = false;
+    bool keep_posture = false;
+  };
+  auto o = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand(
-      "segment", "Cut a whole-body mesh into the 15 segment files (not implemented yet)");
-  cmd->allow_extras();
-  cmd->callback([&exit_code] {
-    exit_code = 2;
-    throw Error("'segment' is not implemented yet");
+      "segment",
+      "Cut a whole-body mesh into the 15 segment files (SPEC 6.7), posed to neutral first");
+  cmd->add_option("--mesh", o->mesh, "Body mesh (.obj, .ply)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--group", o->group, "OBJ: read only this g/o group (MakeHuman: body)");
+  cmd->add_option("--units", o->units,
+                  "Units of the mesh: m, dm, cm, mm (default: landmarks "
+                  "file's, else m)");
+  cmd->add_option("--up", o->up, "Mesh axis pointing up: x, y, z, -x, -y, -z (default z)");
+  cmd->add_option("--front", o->front, "Mesh axis the subject faces (default x)");
+  cmd->add_option("--landmarks", o->landmarks,
+                  "Joint landmarks: landmarks .yaml, MakeHuman .mhskel, or rigged .glb/.gltf")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--joint-map", o->joint_map,
+                  "Canonical joint -> skeleton joint names for .mhskel/.glb (default: "
+                  "MakeHuman's default rig)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "Output folder for the 15 <segment>.seg files")->required();
+  cmd->add_option("--report", o->report, "Write the JSON report here");
+  cmd->add_flag("--cap-holes", o->cap_holes, "Close holes of the input (eyes, mouth) first");
+  cmd->add_flag("--keep-posture", o->keep_posture,
+                "Do not rotate the arms to horizontal (the mesh is already neutral)");
+  cmd->add_option("--png", o->png, "Picture of the segmented mannequin (needs io/render)");
+  cmd->callback([o, &exit_code] {
+    if (!o->png.empty()) {
+      throw Error(ErrorLocation{"", 0, "--png"},
+                  "rendering the segmented mannequin is not available yet; use `mannequin "
+                  "render` on the output folder");
+    }
+    const std::optional<JointNameMap> map =
+        o->joint_map.empty() ? std::nullopt : std::optional(ReadJointNameMap(o->joint_map));
+    LandmarkSource source = ReadLandmarks(o->landmarks, o->mesh, map);
+    // The mesh frame: flags, else what the landmarks file declares, else metres, z up, x front.
+    const std::string units = !o->units.empty() ? o->units : source.units.value_or("m");
+    const std::string up = !o->up.empty() ? o->up : source.up.value_or("z");
+    const std::string front = !o->front.empty() ? o->front : source.front.value_or("x");
+    const InputFrame mesh_frame =
+        MakeInputFrame(units, up, front, ErrorLocation{"", 0, "--up/--front"});
+    // Landmarks: in the frame their file declares, else in the mesh's.
+    const InputFrame landmark_frame =
+        MakeInputFrame(source.units.value_or(units), source.up.value_or(up),
+                       source.front.value_or(front), ErrorLocation{o->landmarks, 0, "landmarks"});
+
+    LoadedMesh loaded = LoadMeshFileWithNotes(o->mesh, MeshLoadOptions{o->group});
+    SegmentInputs inputs{o->mesh,
+                         o->group,
+                         units,
+                         up,
+                         front,
+                         static_cast<int>(loaded.mesh.nodes.size()),
+                         static_cast<int>(loaded.mesh.polygons.size()),
+                         o->landmarks,
+                         {}};
+    for (const auto& n : loaded.notes) inputs.notes.push_back(n);
+    for (const auto& n : source.notes) inputs.notes.push_back(n);
+    for (const auto& n : inputs.notes) std::cerr << "mannequin: note: " << n << "\n";
+    for (auto& p : loaded.mesh.nodes) p = mesh_frame.ToScan(p);
+
+    SegmentOptions options;
+    options.cap_holes = o->cap_holes;
+    options.neutral_posture = !o->keep_posture;
+    const Segmentation result = SegmentBody(loaded.mesh, ToScan(source, landmark_frame), options);
+
+    WriteMannequinDirectory(o->out, result.segments);
+    if (!o->report.empty()) WriteStringAtomically(o->report, SegmentReportJson(inputs, result));
+    std::cout << SegmentSummary(result);
+    for (const auto& w : result.warnings) std::cerr << "mannequin: warning: " << w << "\n";
+    // Quality gate: every joint edge must be one closed loop.
+    exit_code = 0;
+    for (const JointCut& j : result.joints) {
+      if (!j.closed) {
+        std::cerr << "mannequin: " << j.name << " edge is not one closed loop\n";
+        exit_code = 1;
+      }
+    }
   });
 }
 
