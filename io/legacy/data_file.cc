@@ -1,5 +1,7 @@
 #include "io/legacy/data_file.h"
 
+#include <algorithm>
+
 #include "io/atomic_file.h"
 #include "io/legacy/number_format.h"
 #include "io/text_reader.h"
@@ -36,7 +38,10 @@ ControlPointSeries ParseDataFile(const std::string& name, std::string text, int 
     }
     ++step;
   }
-  if (step == 0) in.Fail("time step 1", "no time steps (empty data file)");
+  if (step == 0) {
+    throw Error(ErrorLocation{name, std::max(1, in.line_number()), "time step 1"},
+                "no time steps (empty data file)");
+  }
   return series;
 }
 

@@ -1,5 +1,9 @@
 #include "io/legacy/segment_file.h"
 
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
 #include <unordered_map>
 
 #include "io/atomic_file.h"
@@ -12,12 +16,47 @@ namespace {
 // Guards against absurd counts in corrupt files before anything is allocated for them.
 constexpr long long kMaxCount = 50'000'000;
 
+// An integer that must fit the int the format's columns hold.
+int IntField(const TextReader& in, std::string_view token, const std::string& field) {
+  const long long v = in.ParseInt(token, field);
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
+    in.Fail(field, "integer out of range: " + std::string(token));
+  }
+  return static_cast<int>(v);
+}
+
+// Parses an integer (or a finite double) directly; only a bad token builds the field name
+// (`field()`) and goes through TextReader for the message. `fits_int` also requires an int.
+template <typename Field>
+long long FastInt(const TextReader& in, std::string_view token, const Field& field,
+                  bool fits_int = false) {
+  long long v = 0;
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
+  if (ec != std::errc() || end != token.data() + token.size() || token.empty()) {
+    v = in.ParseInt(token, field());  // throws unless the token has a leading '+'
+  }
+  if (fits_int && (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())) {
+    in.Fail(field(), "integer out of range: " + std::string(token));
+  }
+  return v;
+}
+
+template <typename Field>
+double FastDouble(const TextReader& in, std::string_view token, const Field& field) {
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
+  if (ec == std::errc() && end == token.data() + token.size() && std::isfinite(v)) return v;
+  return in.ParseDouble(token, field());
+}
+
 }  // namespace
 
 BodySegment ParseSegmentFile(const std::string& name, std::string text) {
   TextReader in = TextReader::FromString(name, std::move(text));
   BodySegment seg;
-  if (!in.NextLine()) in.Fail("title", "empty file, expected a segment file title line");
+  if (!in.NextLine()) {
+    throw Error(ErrorLocation{name, 1, "title"}, "empty file, expected a segment file title line");
+  }
   seg.title = std::string(in.line());
 
   in.RequireLine("node count and 3 control-point numbers");
@@ -45,33 +84,73 @@ BodySegment ParseSegmentFile(const std::string& name, std::string text) {
   for (int c = 0; c < 3; ++c)
     seg.world_from_file_translation[c] = in.ParseDouble(tokens[c], "translation");
 
+  // The node and element loops run once per line of a 230k-polygon scan: they parse without
+  // building field names, and build them only to throw.
+  std::vector<std::string_view> line_tokens;
+  const auto next_record = [&](auto&& field, std::size_t count) {
+    if (!in.NextNonBlankLine()) {
+      throw Error(ErrorLocation{in.name(), in.line_number() + 1, field()},
+                  "unexpected end of file, expected " + field());
+    }
+    in.TokensInto(line_tokens);
+    if (line_tokens.size() != count) {
+      in.Fail(field(), "expected " + std::to_string(count) + " values, got " +
+                           std::to_string(line_tokens.size()));
+    }
+  };
   Mesh& mesh = seg.mesh;
   mesh.nodes.reserve(node_count);
   mesh.node_numbers.reserve(node_count);
-  std::unordered_map<long long, int> index_of_number;
-  index_of_number.reserve(node_count);
+  long long max_number = 0;
+  std::vector<int> node_line;  // line of each node, for the duplicate-number message
+  node_line.reserve(node_count);
   for (long long i = 0; i < node_count; ++i) {
-    const std::string field =
-        "node line " + std::to_string(i + 1) + " of " + std::to_string(node_count);
-    in.RequireLine(field);
-    tokens = in.RequireTokens(4, field + " (number x y z)");
-    const long long number = in.ParseInt(tokens[0], "node number");
+    next_record(
+        [&] {
+          return "node line " + std::to_string(i + 1) + " of " + std::to_string(node_count) +
+                 " (number x y z)";
+        },
+        4);
+    const long long number = FastInt(in, line_tokens[0], [] { return std::string("node number"); });
     if (number < 1 || number > kMaxCount) in.Fail("node number", "expected a node number >= 1");
-    const std::string node = "node " + std::to_string(number);
-    Eigen::Vector3d p(in.ParseDouble(tokens[1], node + " x"),
-                      in.ParseDouble(tokens[2], node + " y"),
-                      in.ParseDouble(tokens[3], node + " z"));
-    if (!index_of_number.emplace(number, static_cast<int>(i)).second) {
-      in.Fail(node, "duplicate node number");
+    Eigen::Vector3d p;
+    for (int c = 0; c < 3; ++c) {
+      p[c] = FastDouble(in, line_tokens[c + 1],
+                        [&] { return "node " + std::to_string(number) + " " + "xyz"[c]; });
     }
+    max_number = std::max(max_number, number);
+    node_line.push_back(in.line_number());
     mesh.nodes.push_back(p);
     mesh.node_numbers.push_back(static_cast<int>(number));
   }
+  // Node number -> index: a dense table when the numbers are (nearly) 1..n, else a hash map.
+  const bool dense = max_number <= 4 * node_count + 1024;
+  std::vector<int> dense_index(dense ? max_number + 1 : 0, -1);
+  std::unordered_map<long long, int> sparse_index;
+  if (!dense) sparse_index.reserve(node_count);
+  for (long long i = 0; i < node_count; ++i) {
+    const long long number = mesh.node_numbers[i];
+    const bool fresh =
+        dense ? dense_index[number] < 0 : sparse_index.emplace(number, static_cast<int>(i)).second;
+    if (!fresh) {
+      const int first = dense ? dense_index[number] : sparse_index[number];
+      throw Error(
+          ErrorLocation{in.name(), node_line[i], "node " + std::to_string(number)},
+          "duplicate node number (first defined on line " + std::to_string(node_line[first]) + ")");
+    }
+    if (dense) dense_index[number] = static_cast<int>(i);
+  }
+  const auto index_of_number = [&](long long number) {
+    if (dense) return number >= 0 && number <= max_number ? dense_index[number] : -1;
+    const auto it = sparse_index.find(number);
+    return it == sparse_index.end() ? -1 : it->second;
+  };
 
   in.RequireLine("misc line (5 integers, the 3rd the element count)");
   tokens = in.RequireTokens(5, "misc line (5 integers, the 3rd the element count)");
-  for (int k = 0; k < 5; ++k)
-    seg.misc[k] = static_cast<int>(in.ParseInt(tokens[k], "misc value " + std::to_string(k + 1)));
+  for (int k = 0; k < 5; ++k) {
+    seg.misc[k] = IntField(in, tokens[k], "misc value " + std::to_string(k + 1));
+  }
   const long long element_count = seg.misc[2];
   if (element_count <= 0)
     in.Fail("element count", "expected a positive element count (empty mesh)");
@@ -79,32 +158,35 @@ BodySegment ParseSegmentFile(const std::string& name, std::string text) {
 
   mesh.polygons.reserve(element_count);
   for (long long e = 0; e < element_count; ++e) {
-    const std::string field =
-        "element line " + std::to_string(e + 1) + " of " + std::to_string(element_count);
-    in.RequireLine(field);
-    tokens = in.RequireTokens(6, field + " (number material n1 n2 n3 n4)");
+    next_record(
+        [&] {
+          return "element line " + std::to_string(e + 1) + " of " + std::to_string(element_count) +
+                 " (number material n1 n2 n3 n4)";
+        },
+        6);
     Polygon p;
-    p.number = static_cast<int>(in.ParseInt(tokens[0], "element number"));
-    const std::string element = "element " + std::to_string(p.number);
-    p.material = static_cast<int>(in.ParseInt(tokens[1], element + " material"));
+    p.number = static_cast<int>(FastInt(
+        in, line_tokens[0], [] { return std::string("element number"); }, true));
+    const auto element = [&] { return "element " + std::to_string(p.number); };
+    p.material = static_cast<int>(FastInt(
+        in, line_tokens[1], [&] { return element() + " material"; }, true));
     long long numbers[4];
     for (int k = 0; k < 4; ++k) {
-      const std::string nfield = element + " node " + std::to_string(k + 1);
-      numbers[k] = in.ParseInt(tokens[k + 2], nfield);
-      const auto it = index_of_number.find(numbers[k]);
-      if (it == index_of_number.end()) {
-        in.Fail(nfield, "refers to node " + std::to_string(numbers[k]) +
-                            ", which the file does not define");
+      const auto nfield = [&] { return element() + " node " + std::to_string(k + 1); };
+      numbers[k] = FastInt(in, line_tokens[k + 2], nfield);
+      p.nodes[k] = index_of_number(numbers[k]);
+      if (p.nodes[k] < 0) {
+        in.Fail(nfield(), "refers to node " + std::to_string(numbers[k]) +
+                              ", which the file does not define");
       }
-      p.nodes[k] = it->second;
     }
     // A triangle repeats its third node as the fourth; any other repeat is degenerate.
     p.size = numbers[2] == numbers[3] ? 3 : 4;
     for (int a = 0; a < p.size; ++a) {
       for (int b = a + 1; b < p.size; ++b) {
         if (numbers[a] == numbers[b]) {
-          in.Fail(element, "repeats node " + std::to_string(numbers[a]) +
-                               " (only n3 == n4 is allowed, marking a triangle)");
+          in.Fail(element(), "repeats node " + std::to_string(numbers[a]) +
+                                 " (only n3 == n4 is allowed, marking a triangle)");
         }
       }
     }

@@ -80,16 +80,36 @@ std::string CentroidsTable(const std::vector<CentroidsEntry>& entries) {
       out += line;
     }
     const MeshDiagnostics& d = e.loops.diagnostics;
-    auto count = [&](const char* what, std::size_t n) {
-      if (n == 0) return;
-      std::snprintf(line, sizeof line, "  warning: %zu %s\n", n, what);
-      out += line;
+    // Each problem by the file's node (or element) numbers, the first few of them.
+    auto list = [&](const char* what, const std::vector<std::string>& items) {
+      if (items.empty()) return;
+      out += "  warning: " + std::to_string(items.size()) + " " + what + ":";
+      for (std::size_t k = 0; k < items.size() && k < 8; ++k) out += " " + items[k];
+      if (items.size() > 8) out += " ...";
+      out += "\n";
     };
-    count("non-manifold sides (used by more than two polygons)", d.non_manifold_sides.size());
-    count("open boundary chains", d.open_chains.size());
-    count("pinch nodes (split between loops)", d.pinch_nodes.size());
-    count("degenerate polygons", d.degenerate_polygons.size());
-    count("unreferenced nodes", d.unreferenced_nodes.size());
+    auto node_items = [&](const std::vector<int>& indices) {
+      std::vector<std::string> items;
+      for (int i : indices) items.push_back(std::to_string(mesh.NumberOf(i)));
+      return items;
+    };
+    std::vector<std::string> sides, chains, degenerate;
+    for (auto [a, b] : d.non_manifold_sides) {
+      sides.push_back(std::to_string(mesh.NumberOf(a)) + "-" + std::to_string(mesh.NumberOf(b)));
+    }
+    for (const auto& chain : d.open_chains) {
+      chains.push_back(std::to_string(mesh.NumberOf(chain.front())) + ".." +
+                       std::to_string(mesh.NumberOf(chain.back())));
+    }
+    for (int p : d.degenerate_polygons) {
+      const int number = mesh.polygons[p].number;
+      degenerate.push_back(std::to_string(number > 0 ? number : p + 1));
+    }
+    list("non-manifold sides (used by more than two polygons), nodes", sides);
+    list("open boundary chains, from..to nodes", chains);
+    list("pinch nodes (split between loops)", node_items(d.pinch_nodes));
+    list("degenerate polygons, elements", degenerate);
+    list("unreferenced nodes", node_items(d.unreferenced_nodes));
   }
   return out;
 }
