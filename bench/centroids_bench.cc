@@ -1,0 +1,185 @@
+// Centroid resolution (SPEC 6.1): parse a legacy segment file, find its boundary loops and
+// measure them, on generated open meshes of 2k, 32k and 230k quads (a raw scan has ~230,000
+// polygons). Next to it, a QUADRATIC BASELINE written here only: all-pairs side matching as
+// the method's own program does it (every side compared with every other side, then the
+// boundary sides chained by searching all of them for the next one), run on the sizes where
+// it finishes in reasonable time. Target: 230k polygons in < 100 ms including parsing.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <ctime>
+#include <string>
+#include <vector>
+
+#include "body/edge_loops.h"
+#include "io/legacy/segment_file.h"
+
+namespace mannequin {
+namespace {
+
+// An open tube (two boundary loops) of `around` x `rings` quads, radius 0.1 m, 1 m long, with
+// an irregular radius so that the loops are not trivially symmetric.
+BodySegment Tube(int around, int rings) {
+  BodySegment seg;
+  seg.title = "GENERATED TUBE";
+  seg.control_points = {1, 2, 3};
+  Mesh& mesh = seg.mesh;
+  for (int j = 0; j <= rings; ++j) {
+    for (int i = 0; i < around; ++i) {
+      const double a = 2 * M_PI * i / around;
+      const double r = 0.1 * (1 + 0.2 * std::sin(3 * a) + 0.1 * std::cos(7.0 * j / rings));
+      mesh.nodes.emplace_back(r * std::cos(a), r * std::sin(a), static_cast<double>(j) / rings);
+    }
+  }
+  mesh.NumberNodesSequentially();
+  const auto id = [&](int i, int j) { return j * around + i % around; };
+  for (int j = 0; j < rings; ++j) {
+    for (int i = 0; i < around; ++i) {
+      Polygon p = Polygon::Quad(id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+      p.number = static_cast<int>(mesh.polygons.size()) + 1;
+      mesh.polygons.push_back(p);
+    }
+  }
+  return seg;
+}
+
+// Sizes: 2,000 = 50 x 40; 8,000 = 100 x 80; 32,000 = 200 x 160; 230,000 = 500 x 460. Each text is
+// generated once, on first use.
+const std::string& TubeText(int polygons) {
+  switch (polygons) {
+    case 2000: {
+      static const std::string text = FormatSegmentFile(Tube(50, 40));
+      return text;
+    }
+    case 8000: {
+      static const std::string text = FormatSegmentFile(Tube(100, 80));
+      return text;
+    }
+    case 32000: {
+      static const std::string text = FormatSegmentFile(Tube(200, 160));
+      return text;
+    }
+    default: {
+      static const std::string text = FormatSegmentFile(Tube(500, 460));
+      return text;
+    }
+  }
+}
+
+// The project's method: linear time (sides bucketed by node, no all-pairs comparison). It
+// takes the file's text by value, as ReadSegmentFile hands it over (moved, not copied).
+EdgeLoopResult Resolve(std::string text) {
+  const BodySegment seg = ParseSegmentFile("bench.seg", std::move(text));
+  return FindEdgeLoops(seg.mesh);  // FindEdgeLoops measures every loop (MeasureLoop)
+}
+
+// QUADRATIC BASELINE (bench only): the method's program. Every polygon side is compared with
+// every side of every other polygon; a side nobody else has is a boundary side. The boundary
+// sides are then chained by scanning all of them for one that starts where the chain ends.
+std::vector<Eigen::Vector3d> QuadraticBaselineCentroids(const Mesh& mesh) {
+  struct Side {
+    int a, b;
+  };
+  std::vector<Side> sides;
+  for (const Polygon& p : mesh.polygons) {
+    for (int k = 0; k < p.size; ++k) sides.push_back({p.nodes[k], p.nodes[(k + 1) % p.size]});
+  }
+  std::vector<Side> boundary;
+  for (std::size_t s = 0; s < sides.size(); ++s) {
+    bool shared = false;
+    for (std::size_t t = 0; t < sides.size() && !shared; ++t) {
+      shared = t != s && ((sides[s].a == sides[t].a && sides[s].b == sides[t].b) ||
+                          (sides[s].a == sides[t].b && sides[s].b == sides[t].a));
+    }
+    if (!shared) boundary.push_back(sides[s]);
+  }
+  std::vector<char> used(boundary.size(), 0);
+  std::vector<Eigen::Vector3d> centroids;
+  for (std::size_t start = 0; start < boundary.size(); ++start) {
+    if (used[start]) continue;
+    used[start] = 1;
+    Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+    double length = 0;
+    int first = boundary[start].a, end = boundary[start].b;
+    auto add = [&](int a, int b) {
+      const double l = (mesh.nodes[b] - mesh.nodes[a]).norm();
+      weighted += l * 0.5 * (mesh.nodes[a] + mesh.nodes[b]);
+      length += l;
+    };
+    add(first, end);
+    while (end != first) {
+      bool found = false;
+      for (std::size_t s = 0; s < boundary.size() && !found; ++s) {
+        if (used[s]) continue;
+        if (boundary[s].a == end || boundary[s].b == end) {
+          used[s] = 1;
+          const int next = boundary[s].a == end ? boundary[s].b : boundary[s].a;
+          add(end, next);
+          end = next;
+          found = true;
+        }
+      }
+      if (!found) break;
+    }
+    centroids.push_back(weighted / length);
+  }
+  return centroids;
+}
+
+void BM_CentroidsLinear(benchmark::State& state) {
+  const int polygons = static_cast<int>(state.range(0));
+  const std::string& text = TubeText(polygons);
+  for (auto _ : state) {
+    state.PauseTiming();  // the copy stands for reading the file, which is not parsing
+    std::string copy = text;
+    state.ResumeTiming();
+    EdgeLoopResult result = Resolve(std::move(copy));
+    benchmark::DoNotOptimize(result);
+    if (result.loops.size() != 2) state.SkipWithError("expected two loops");
+  }
+  state.counters["polygons"] = polygons;
+  state.SetItemsProcessed(state.iterations() * polygons);
+}
+BENCHMARK(BM_CentroidsLinear)
+    ->Arg(2000)
+    ->Arg(8000)
+    ->Arg(32000)
+    ->Arg(230000)
+    ->Unit(benchmark::kMillisecond);
+
+// Times the baseline (parse included, like the method) and, for the ratio, the linear method
+// on the same input; counters baseline_ms, linear_ms (CPU time) and ratio = baseline / linear.
+void BM_CentroidsQuadraticBaseline(benchmark::State& state) {
+  const int polygons = static_cast<int>(state.range(0));
+  const std::string& text = TubeText(polygons);
+  for (auto _ : state) {
+    const BodySegment seg = ParseSegmentFile("bench.seg", text);
+    auto centroids = QuadraticBaselineCentroids(seg.mesh);
+    benchmark::DoNotOptimize(centroids);
+    if (centroids.size() != 2) state.SkipWithError("expected two loops");
+  }
+  // CPU time of this process (single-threaded work), so that a loaded machine does not skew
+  // the ratio.
+  const auto cpu_ms = [] { return 1e3 * static_cast<double>(std::clock()) / CLOCKS_PER_SEC; };
+  const int reps = 20;
+  const double t0 = cpu_ms();
+  for (int r = 0; r < reps; ++r) benchmark::DoNotOptimize(Resolve(text));
+  const double linear_ms = (cpu_ms() - t0) / reps;
+  // The baseline's own time per iteration is only known after the loop: re-time one run.
+  const double t1 = cpu_ms();
+  {
+    const BodySegment seg = ParseSegmentFile("bench.seg", text);
+    benchmark::DoNotOptimize(QuadraticBaselineCentroids(seg.mesh));
+  }
+  const double baseline_ms = cpu_ms() - t1;
+  state.counters["polygons"] = polygons;
+  state.counters["baseline_ms"] = baseline_ms;
+  state.counters["linear_ms"] = linear_ms;
+  state.counters["ratio"] = baseline_ms / linear_ms;
+}
+BENCHMARK(BM_CentroidsQuadraticBaseline)->Arg(2000)->Arg(8000)->Unit(benchmark::kMillisecond);
+// Not run at 32k and beyond: 16x the 8k time per quadrupling (about 4.5 s CPU at 32k, 4 min
+// at 230k), which is the point of the comparison.
+
+}  // namespace
+}  // namespace mannequin
