@@ -1,5 +1,6 @@
 // mannequin animate --mannequin DIR --data DATA --out OUT --format seg|obj|ply|gltf
 //   [--stride K] [--first K] [--last K] [--fps F] [--patches DIR]
+// or --control CONTROL_FILE instead of (or, when it lists no segment files, with) --mannequin.
 // Moves every node of the mannequin (and of the patches) rigidly with its group's three-point
 // frame (SPEC 6.2) and writes the animation; the layouts are described in
 // io/mesh/animation_export.h.
@@ -7,6 +8,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "io/legacy/control_file.h"
 #include "io/legacy/data_file.h"
 #include "io/mesh/animation_export.h"
 #include "retarget/animator.h"
@@ -15,7 +17,7 @@ namespace mannequin::app {
 
 void AddAnimateCommand(CLI::App& root, int& exit_code) {
   struct Options {
-    std::string mannequin, data, out, format = "gltf", patches;
+    std::string mannequin, data, out, format = "gltf", patches, control;
     AnimationOptions animation;
     double fps = 100.0;
   };
@@ -24,9 +26,13 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
       "animate",
       "Move every mesh node rigidly with its group's three-point frame (SPEC 6.2) and write "
       "segment files per step, an OBJ or PLY sequence, or one animated .glb");
-  cmd->add_option("--mannequin", options->mannequin, "Directory with the 15 <segment>.seg files")
-      ->required()
-      ->check(CLI::ExistingDirectory);
+  auto* mannequin = cmd->add_option("--mannequin", options->mannequin,
+                                    "Directory with the 15 <segment>.seg files")
+                        ->check(CLI::ExistingDirectory);
+  cmd->add_option("--control", options->control,
+                  "Legacy control file (SPEC 4.2): segment list, transform, "
+                  "stride (a segment-less one needs --mannequin)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--data", options->data, "Animation data file (SPEC 4.3), 24 control points")
       ->required()
       ->check(CLI::ExistingFile);
@@ -37,8 +43,8 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
                   "seg: OUT/step_NNNN/<part>.seg; obj, ply: OUT/step_NNNN.obj|.ply; gltf: .glb")
       ->check(CLI::IsMember({"seg", "obj", "ply", "gltf", "glb"}))
       ->capture_default_str();
-  cmd->add_option("--stride", options->animation.stride, "Use every K-th time step")
-      ->capture_default_str();
+  auto* stride = cmd->add_option("--stride", options->animation.stride,
+                                 "Use every K-th time step (default: the control file's, or 1)");
   cmd->add_option("--first", options->animation.first_step,
                   "First time step used (0-based); it defines the local coordinates")
       ->capture_default_str();
@@ -49,13 +55,28 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--patches", options->patches,
                   "Directory of patch .seg files (each follows its own control points)")
       ->check(CLI::ExistingDirectory);
-  cmd->callback([options, &exit_code] {
+  cmd->callback([options, mannequin, stride, &exit_code] {
+    if (options->control.empty() && mannequin->count() == 0)
+      throw Error(ErrorLocation{"", 0, "--mannequin"}, "needed (or --control)");
     AnimationExportOptions export_options;
     export_options.format = ParseAnimationFormat(options->format);
     export_options.fps = options->fps;
     export_options.Check();
-    const AnimationParts parts = LoadAnimationParts(options->mannequin, options->patches);
     const ControlPointSeries data = ReadDataFile(options->data);
+    AnimationParts parts;
+    if (options->control.empty()) {
+      parts = LoadAnimationParts(options->mannequin, options->patches);
+    } else {
+      const AnimationControl control = ReadControlFile(options->control);
+      if (control.control_point_count != data.point_count || control.time_steps != data.StepCount())
+        throw Error(ErrorLocation{options->control, 1, "counts"},
+                    "says " + std::to_string(control.control_point_count) + " control points x " +
+                        std::to_string(control.time_steps) + " time steps, but " + options->data +
+                        " has " + std::to_string(data.point_count) + " x " +
+                        std::to_string(data.StepCount()));
+      if (stride->count() == 0) options->animation.stride = control.stride;
+      parts = LoadControlParts(options->control, options->mannequin, options->patches);
+    }
     RigidAnimator animator = [&] {
       try {
         return RigidAnimator(ToAnimatedParts(parts), data, options->animation);

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/legacy/control_file.h"
 #include "io/legacy/mannequin_directory.h"
 #include "io/legacy/segment_file.h"
 #include "io/mesh/gltf.h"
@@ -102,6 +103,39 @@ AnimationParts LoadAnimationParts(const std::string& mannequin_directory,
       throw Error(ErrorLocation{file.string(), 0, "name"},
                   "a patch file must not be named like a segment: " + name);
     add(name, ReadSegmentFile(file.string()));
+  }
+  return parts;
+}
+
+AnimationParts LoadControlParts(const std::string& control_path,
+                                const std::string& mannequin_directory,
+                                const std::string& patches_directory) {
+  const AnimationControl control = ReadControlFile(control_path);
+  AnimationParts parts;
+  if (control.segment_files.empty()) {
+    if (mannequin_directory.empty())
+      throw Error(ErrorLocation{control_path, 0, "segment files"},
+                  "the control file lists no segment files; give --mannequin too");
+    parts = LoadAnimationParts(mannequin_directory, patches_directory);
+  } else {
+    for (const std::string& file : ResolveSegmentFiles(control_path, control)) {
+      const std::string name = fs::path(file).stem().string();
+      if (std::find(parts.names.begin(), parts.names.end(), name) != parts.names.end())
+        throw Error(ErrorLocation{control_path, 0, "segment files"},
+                    "two segment files are named " + name);
+      BodySegment segment = ReadSegmentFile(file);
+      segment.mesh = segment.WorldMesh();
+      segment.world_from_file_rotation.setIdentity();
+      segment.world_from_file_translation.setZero();
+      parts.names.push_back(name);
+      parts.segments.push_back(std::move(segment));
+    }
+  }
+  // SPEC 4.2: the control file's transform is applied to every segment before animating.
+  parts.nodes.clear();
+  for (BodySegment& segment : parts.segments) {
+    for (Eigen::Vector3d& p : segment.mesh.nodes) p = control.rotation * p + control.translation;
+    parts.nodes.push_back(segment.mesh.nodes);
   }
   return parts;
 }

@@ -40,6 +40,14 @@ struct AnimationParts {
 // Throws Error on a missing/bad segment file or a patch named like a segment (or another patch).
 AnimationParts LoadAnimationParts(const std::string& mannequin_directory,
                                   const std::string& patches_directory = "");
+// The parts of a legacy control file (SPEC 4.2): its segment list (part name = file stem), or,
+// when it lists none, `mannequin_directory` (+ patches); then the control file's rigid
+// transform applied to every part (after each file's own R, t). Throws Error on a name used
+// twice, an unreadable file, or a control file without segments and no mannequin directory.
+AnimationParts LoadControlParts(const std::string& control_path,
+                                const std::string& mannequin_directory = "",
+                                const std::string& patches_directory = "");
+
 // Views into `parts` for RigidAnimator (they must outlive the returned vector's use).
 std::vector<AnimatedPart> ToAnimatedParts(const AnimationParts& parts);
 

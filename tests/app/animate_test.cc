@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "body/synth_mannequin.h"
+#include "io/legacy/control_file.h"
 #include "io/legacy/data_file.h"
 #include "io/legacy/mannequin_directory.h"
 #include "io/legacy/segment_file.h"
@@ -119,6 +120,36 @@ TEST(AnimateCommand, TooFewControlPointColumnsIsAnError) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("control point 2"), std::string::npos) << r.err;  // 21..24
   EXPECT_NE(r.err.find("20 control points"), std::string::npos) << r.err;
+}
+
+TEST(AnimateCommand, ControlFileGivesSegmentsTransformAndStride) {
+  const Inputs in = WriteInputs("cli_animate_control", 5);
+  AnimationControl control;
+  control.segment_count = 2;
+  control.control_point_count = kControlPointCount;
+  control.time_steps = 5;
+  control.stride = 2;
+  control.translation = Eigen::Vector3d(0, 0, 0.5);  // applied before animating
+  control.segment_files = {"mannequin/torso.seg", "mannequin/head.seg"};
+  const std::string path = in.root + "/walk.ctl";
+  WriteControlFile(path, control);
+  auto r = RunCli({"animate", "--control", path, "--data", in.data, "--out", in.root + "/out",
+                   "--format", "seg"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(in.root + "/out/step_0002/head.seg"));  // steps 0, 2, 4
+  EXPECT_FALSE(fs::exists(in.root + "/out/step_0003"));
+  EXPECT_FALSE(fs::exists(in.root + "/out/step_0000/pelvis.seg"));
+  // Step 0 is the transformed input itself.
+  const BodySegment original = ReadSegmentFile(in.mannequin + "/head.seg");
+  const BodySegment moved = ReadSegmentFile(in.root + "/out/step_0000/head.seg");
+  ASSERT_EQ(original.mesh.nodes.size(), moved.mesh.nodes.size());
+  EXPECT_NEAR((moved.mesh.nodes[0] - original.mesh.nodes[0] - Eigen::Vector3d(0, 0, 0.5)).norm(), 0,
+              1e-8);
+  control.time_steps = 4;  // disagrees with the data
+  WriteControlFile(path, control);
+  r = RunCli({"animate", "--control", path, "--data", in.data, "--out", in.root + "/out2"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("time steps"), std::string::npos) << r.err;
 }
 
 TEST(AnimateCommand, BadFormatAndFpsAreUsageErrors) {
