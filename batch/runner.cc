@@ -32,6 +32,8 @@ std::string LastLine(const std::string& path) {
   std::ifstream in(path);
   std::string line, last;
   while (std::getline(in, line)) {
+    // CLI11 closes usage errors with this hint; the line before it says what was wrong.
+    if (line.rfind("Run with --help", 0) == 0) continue;
     if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
   }
   return last;
