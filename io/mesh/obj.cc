@@ -40,6 +40,13 @@ double Coordinate(const TextReader& in, std::string_view token, const char* fiel
   return in.ParseDouble(token, field);  // throws with the message, or accepts a leading '+'
 }
 
+// "vertex" -> "vertices", "normal" -> "normals".
+std::string Plural(const char* what) {
+  const std::string w(what);
+  return w.size() >= 2 && w.compare(w.size() - 2, 2, "ex") == 0 ? w.substr(0, w.size() - 2) + "ices"
+                                                                : w + "s";
+}
+
 // Resolves a 1-based or negative (relative) OBJ index against `count` defined so far.
 long long ResolveIndex(const TextReader& in, std::string_view token, long long count,
                        const std::string& field, const char* what) {
@@ -48,7 +55,8 @@ long long ResolveIndex(const TextReader& in, std::string_view token, long long c
   const long long index = raw > 0 ? raw - 1 : count + raw;
   if (index < 0 || index >= count) {
     in.Fail(field, "refers to " + std::string(what) + " " + std::string(token) + ", but only " +
-                       std::to_string(count) + " " + what + (count == 1 ? " is" : "s are") +
+                       std::to_string(count) + " " +
+                       (count == 1 ? std::string(what) + " is" : Plural(what) + " are") +
                        " defined before this line");
   }
   return index;
