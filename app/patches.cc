@@ -1,16 +1,61 @@
-// mannequin patches: placeholder until its issue lands.
+// mannequin patches --mannequin DIR --out DIR [--report R.json] [--resolution N]: sphere and
+// ellipsoid patches over the joint gaps (SPEC 6.6), one legacy segment file per patch.
+#include "body/patches.h"
+
+#include <filesystem>
+#include <iostream>
+
 #include "app/commands.h"
-#include "core/error.h"
+#include "io/atomic_file.h"
+#include "io/legacy/mannequin_directory.h"
+#include "io/legacy/segment_file.h"
+#include "io/report/patches_report.h"
 
 namespace mannequin::app {
 
 void AddPatchesCommand(CLI::App& root, int& exit_code) {
-  CLI::App* cmd = root.add_subcommand(
-      "patches", "Sphere and ellipsoid patches over the joint gaps (not implemented yet)");
-  cmd->allow_extras();
-  cmd->callback([&exit_code] {
-    exit_code = 2;
-    throw Error("'patches' is not implemented yet");
+  struct Options {
+    std::string mannequin, out, report;
+    PatchOptions patches;
+    bool json = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* cmd =
+      root.add_subcommand("patches",
+                          "Sphere and ellipsoid patches over the joint gaps (SPEC 6.6), written as "
+                          "patch_<joint>[_<group>].seg segment files placed by their R and t");
+  cmd->add_option("--mannequin", options->mannequin, "Folder of the 15 <segment>.seg files")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--out", options->out, "Output folder for the patch files")->required();
+  cmd->add_option("--report", options->report, "Write the patch sizes as JSON to this file");
+  cmd->add_option("--resolution", options->patches.resolution,
+                  "Nodes around each patch's equator (even, >= 4)")
+      ->capture_default_str();
+  cmd->add_option("--pelvis-torso-vertical-ratio", options->patches.pelvis_torso_vertical_ratio,
+                  "pelvis_torso vertical axis / its minor axis (0.5-1)")
+      ->capture_default_str();
+  cmd->add_option("--hip-vertical-ratio", options->patches.hip_vertical_ratio,
+                  "Hip vertical axis / pelvis vertical span (1.5-2)")
+      ->capture_default_str();
+  cmd->add_option("--hip-medial-shift", options->patches.hip_medial_shift,
+                  "Hip patch move towards the median plane, fraction of its lateral semi-axis")
+      ->capture_default_str();
+  cmd->add_flag("--wrists-and-ankles", options->patches.wrists_and_ankles,
+                "Also a sphere at each wrist and ankle");
+  cmd->add_flag("--json", options->json, "Print the report JSON instead of the table");
+  cmd->callback([options, &exit_code] {
+    const MannequinSegments segments = ReadMannequinDirectory(options->mannequin);
+    PatchesReportInput report{options->mannequin, options->out, options->patches,
+                              GeneratePatches(segments, options->patches)};
+    std::filesystem::create_directories(options->out);
+    for (const JointPatch& p : report.patches) {
+      WriteSegmentFile((std::filesystem::path(options->out) / (p.name + ".seg")).string(),
+                       p.segment);
+    }
+    if (!options->report.empty()) WriteStringAtomically(options->report, PatchesJson(report));
+    std::cout << (options->json ? PatchesJson(report) : PatchesTable(report));
+    exit_code = 0;
   });
 }
 

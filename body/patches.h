@@ -1,0 +1,93 @@
+// Joint patches (SPEC 6.6): closed spheres and ellipsoids centred at the joint edges that hide
+// the gaps rigid segment motion opens. Each patch is an ordinary body segment: its mesh is in
+// the patch's own frame (centre at the origin, semi-axes along x, y, z), the segment's R and t
+// place it in the scan (t = the patch centre, as in the method's appendix sphere), and its
+// control points are those of the group it follows.
+//
+// Sizing (from the edge loops of the mannequin, SPEC 6.1 widths = opposite-node distances):
+// - shoulders, elbows, knees (and wrists, ankles when asked): a sphere of diameter = mean
+//   width, centred at the edge centroid, one identical copy per neighbouring group;
+// - pelvis_torso: an ellipsoid at the edge centroid, largest axis = max width along the edge's
+//   widest direction (lateral), second = min width, third (normal to the edge, vertical) =
+//   pelvis_torso_vertical_ratio * min width; one copy per neighbouring group (torso, pelvis),
+//   as the method's 4 ellipsoids suggest;
+// - hips: an ellipsoid with a circular transverse section (lateral = frontal = the hip edge's
+//   lateral span), vertical axis = hip_vertical_ratio * the pelvis segment's vertical span,
+//   at the edge centroid's frontal and vertical coordinates, moved towards the median plane
+//   (see PatchOptions::hip_medial_shift); it follows the pelvis.
+// "Vertical" is the pelvis_torso edge normal and "lateral" the direction from the right hip
+// centroid to the left one, so a mannequin that is not exactly neutral still gets sensible
+// frames.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "body/body_model.h"
+#include "body/edge_loops.h"
+#include "body/segment.h"
+
+namespace mannequin {
+
+struct PatchOptions {
+  int resolution = 16;  // nodes around a patch's equator (even, >= 4); resolution/2 latitude bands
+  double pelvis_torso_vertical_ratio = 0.75;  // pelvis_torso vertical axis / its minor axis, 0.5-1
+  double hip_vertical_ratio = 1.5;            // hip vertical axis / pelvis vertical span, 1.5-2
+  // Extra move of a hip patch's centre towards the median plane, as a fraction of the patch's
+  // lateral semi-axis, after it is placed no further out than the middle of the hip edge's
+  // lateral span (so its outer side does not pass the edge's outer side). 0-1.
+  double hip_medial_shift = 0.1;
+  bool wrists_and_ankles = false;  // also a sphere pair at each wrist and ankle
+
+  void Check() const;  // throws Error on a bad value
+};
+
+enum class PatchShape { kSphere, kEllipsoid };
+
+struct JointPatch {
+  std::string name;  // file stem: patch_<joint> or patch_<joint>_<group>
+  int joint = 0;     // index into kJoints
+  int group = 0;     // index into kGroups of the group it follows
+  PatchShape shape = PatchShape::kSphere;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // scan frame
+  // Full axis lengths (diameters) along the patch frame's x, y, z (world_from_file_rotation
+  // columns); for a sphere all three equal the diameter.
+  Eigen::Vector3d axes = Eigen::Vector3d::Zero();
+  BodySegment segment;  // the closed mesh in the patch frame, placed by R and t
+};
+
+// Closed UV ellipsoid mesh centred at the origin with the given semi-axes: `resolution` nodes
+// per latitude ring, resolution/2 bands, triangle fans at the poles, quads elsewhere,
+// outward winding.
+Mesh EllipsoidMesh(const Eigen::Vector3d& semi_axes, int resolution);
+
+// A joint's edge as found on the mannequin: the loop measured on the proximal segment's world
+// mesh (R and t applied) and the positions of its nodes in loop order.
+struct JointEdge {
+  EdgeLoop loop;
+  std::vector<Eigen::Vector3d> points;
+};
+
+// The edge of every joint (segments in kSegmentNames order): the loop of the proximal segment
+// whose centroid is nearest a loop centroid of the distal segment. Throws Error naming the
+// joint when either segment has no boundary loop.
+std::array<JointEdge, kJointCount> FindJointEdges(
+    const std::array<BodySegment, kSegmentCount>& segments);
+
+// Sphere at an edge: centre = edge centroid, diameter = mean opposite-node width, R = I.
+JointPatch SpherePatch(const JointEdge& edge, int resolution);
+
+// Ellipsoid at an elliptic planar edge (the pelvis_torso rule): centre = edge centroid; along
+// the edge's widest direction (largest in-plane principal axis of its nodes) the max width,
+// across it the min width, along `normal` (unit, normal to the edge) vertical_ratio * min.
+// The patch frame is (across, widest, normal), with `widest` turned to point along +`lateral`.
+JointPatch EllipticEdgePatch(const JointEdge& edge, const Eigen::Vector3d& normal,
+                             const Eigen::Vector3d& lateral, double vertical_ratio, int resolution);
+
+// All patches of the mannequin, in kJoints order (per joint the proximal group's copy first).
+std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCount>& segments,
+                                        const PatchOptions& options = {});
+
+}  // namespace mannequin

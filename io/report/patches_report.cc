@@ -1,0 +1,70 @@
+#include "io/report/patches_report.h"
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+namespace mannequin {
+namespace {
+
+nlohmann::json Vec(const Eigen::Vector3d& v) {
+  return nlohmann::json::array({v.x(), v.y(), v.z()});
+}
+
+const char* ShapeName(PatchShape shape) {
+  return shape == PatchShape::kSphere ? "sphere" : "ellipsoid";
+}
+
+}  // namespace
+
+std::string PatchesJson(const PatchesReportInput& input) {
+  nlohmann::json patches = nlohmann::json::array();
+  int spheres = 0, ellipsoids = 0;
+  for (const JointPatch& p : input.patches) {
+    (p.shape == PatchShape::kSphere ? spheres : ellipsoids)++;
+    const Eigen::Matrix3d& r = p.segment.world_from_file_rotation;
+    patches.push_back(
+        {{"name", p.name},
+         {"file", p.name + ".seg"},
+         {"joint", std::string(kJoints[p.joint].name)},
+         {"group", std::string(kGroups[p.group].name)},
+         {"shape", ShapeName(p.shape)},
+         {"centre", Vec(p.centre)},
+         {"axes", Vec(p.axes)},
+         {"frame",
+          {Vec(r.row(0).transpose()), Vec(r.row(1).transpose()), Vec(r.row(2).transpose())}},
+         {"control_points", p.segment.control_points},
+         {"nodes", p.segment.mesh.nodes.size()},
+         {"polygons", p.segment.mesh.polygons.size()}});
+  }
+  const PatchOptions& o = input.options;
+  nlohmann::json root = {{"units", "m"},
+                         {"mannequin", input.mannequin},
+                         {"out", input.out},
+                         {"options",
+                          {{"resolution", o.resolution},
+                           {"pelvis_torso_vertical_ratio", o.pelvis_torso_vertical_ratio},
+                           {"hip_vertical_ratio", o.hip_vertical_ratio},
+                           {"hip_medial_shift", o.hip_medial_shift},
+                           {"wrists_and_ankles", o.wrists_and_ankles}}},
+                         {"counts", {{"spheres", spheres}, {"ellipsoids", ellipsoids}}},
+                         {"patches", patches}};
+  return root.dump(2) + "\n";
+}
+
+std::string PatchesTable(const PatchesReportInput& input) {
+  std::string out = std::to_string(input.patches.size()) + " patches from " + input.mannequin +
+                    " (axes are full lengths along the patch frame; metres)\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "  %-38s %-9s %-16s %9s %9s %9s   %9s %9s %9s\n", "patch",
+                "shape", "follows", "axis 1", "axis 2", "axis 3", "centre x", "y", "z");
+  out += line;
+  for (const JointPatch& p : input.patches) {
+    std::snprintf(line, sizeof line, "  %-38s %-9s %-16s %9.4f %9.4f %9.4f   %9.4f %9.4f %9.4f\n",
+                  p.name.c_str(), ShapeName(p.shape), std::string(kGroups[p.group].name).c_str(),
+                  p.axes.x(), p.axes.y(), p.axes.z(), p.centre.x(), p.centre.y(), p.centre.z());
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace mannequin

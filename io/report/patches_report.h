@@ -1,0 +1,25 @@
+// Output of `mannequin patches`: the patch sizes as JSON and as a readable table.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "body/patches.h"
+
+namespace mannequin {
+
+struct PatchesReportInput {
+  std::string mannequin;  // input mannequin directory
+  std::string out;        // output directory of the patch files
+  PatchOptions options;
+  std::vector<JointPatch> patches;
+};
+
+// {"units": "m", "mannequin", "out", "options": {...}, "counts": {"spheres", "ellipsoids"},
+//  "patches": [{"name", "file", "joint", "group", "shape", "centre": [x, y, z],
+//   "axes": [a, b, c] (full lengths along the patch frame), "frame": [[3x3 rows]],
+//   "control_points": [3], "nodes", "polygons"}]}
+std::string PatchesJson(const PatchesReportInput& input);
+std::string PatchesTable(const PatchesReportInput& input);
+
+}  // namespace mannequin
