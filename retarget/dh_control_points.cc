@@ -26,9 +26,8 @@ DhControlPointResult DhControlPoints(const DhModel& model, const JointAngleHisto
   const int step_count = history.StepCount();
   const int last = options.last_step == 0 ? step_count : options.last_step;
   if (options.first_step > step_count || last > step_count) {
-    throw Error("steps: range " + std::to_string(options.first_step) + ":" +
-                std::to_string(last) + " is outside the history's " + std::to_string(step_count) +
-                " steps");
+    throw Error("steps: range " + std::to_string(options.first_step) + ":" + std::to_string(last) +
+                " is outside the history's " + std::to_string(step_count) + " steps");
   }
 
   DhControlPointResult result;
@@ -39,8 +38,7 @@ DhControlPointResult DhControlPoints(const DhModel& model, const JointAngleHisto
     if (p == nullptr) {
       if (options.points == DhPointSelection::kAll) {
         throw Error(model.control_points_location,
-                    "DH model '" + model.name + "' defines no control point '" +
-                        std::string(name) +
+                    "DH model '" + model.name + "' defines no control point '" + std::string(name) +
                         "' (an animation data file needs all 24 of SPEC 3; use only the "
                         "defined points to write fewer)");
       }
@@ -68,7 +66,12 @@ DhControlPointResult DhControlPoints(const DhModel& model, const JointAngleHisto
       result.series.points.push_back(axes * ControlPointInModel(frames.data(), *p));
     }
     result.steps.push_back(step);
+    // Every 4096 steps: a callback per step would cost more than the step itself.
+    if (options.progress && result.steps.size() % 4096 == 0) {
+      options.progress(static_cast<int>(result.steps.size()), used);
+    }
   }
+  if (options.progress) options.progress(used, used);
   return result;
 }
 

@@ -3,6 +3,7 @@
 // model axes), as a ControlPointSeries ready for an animation data file (SPEC 4.3).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@ struct DhControlPointOptions {
   int first_step = 1;                                // 1-based first time step used
   int last_step = 0;                                 // 1-based last step used; 0 = the last
   int stride = 1;                                    // use every stride-th step from first_step
+  // Called now and then with (steps done, steps to do), e.g. for a progress bar; may be empty.
+  std::function<void(int, int)> progress;
 
   void Check() const;  // throws Error on a non-positive stride or a reversed range
 };
