@@ -1,16 +1,96 @@
-// mannequin demo: placeholder until its issue lands.
+// mannequin demo [--out DIR]: the whole pipeline on the built-in fixtures, as one batch job
+// (batch/demo.h), then a short summary with the paths of what it made.
+#include "batch/demo.h"
+
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
 #include "app/commands.h"
+#include "batch/plan.h"
+#include "batch/runner.h"
 #include "core/error.h"
+#include "io/atomic_file.h"
+#include "io/batch/summary_file.h"
 
 namespace mannequin::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The first file under `folder` with extension `ext`, or "" (the animate step names its files).
+std::string FirstWithExtension(const fs::path& folder, const std::string& ext) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) return "";
+  for (const auto& entry : fs::recursive_directory_iterator(folder, ec)) {
+    if (entry.path().extension() == ext) return entry.path().string();
+  }
+  return "";
+}
+
+}  // namespace
 
 void AddDemoCommand(CLI::App& root, int& exit_code) {
+  struct Options {
+    std::string out = "out/demo";
+    std::string fixtures = std::string(MANNEQUIN_SOURCE_DIR) + "/tests/fixtures";
+    bool force = false;
+  };
+  auto o = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand(
-      "demo", "The full pipeline on the built-in fixtures (not implemented yet)");
-  cmd->allow_extras();
-  cmd->callback([&exit_code] {
-    exit_code = 2;
-    throw Error("'demo' is not implemented yet");
+      "demo",
+      "The full pipeline on the built-in fixtures: calibrate -> fk -> align -> patches -> "
+      "animate (.glb) -> contact sheet, with a report");
+  cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
+  cmd->add_option("--fixtures", o->fixtures, "The project's fixtures folder")
+      ->capture_default_str()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_flag("--force", o->force, "Rerun every step even when its inputs are unchanged");
+  cmd->callback([o, &exit_code] {
+    const BatchManifest manifest = DemoManifest(o->fixtures, o->out);
+    const std::vector<BatchJob> jobs = PlanBatch(manifest);
+    BatchRunOptions run;
+    run.executable = fs::read_symlink("/proc/self/exe").string();
+    run.tool_version = MANNEQUIN_VERSION;
+    run.force = o->force;
+    run.load_record = [](const BatchJob& job) { return ReadJobRecord(job.folder); };
+    run.save_record = [](const JobOutcome& outcome) {
+      JobOutcome with_metrics = outcome;
+      ReadAlignMetrics(with_metrics);
+      WriteJobRecord(with_metrics);
+    };
+    BatchSummary summary;
+    summary.tool_version = MANNEQUIN_VERSION;
+    summary.manifest = manifest.path;
+    summary.jobs = RunBatch(jobs, run);
+    for (auto& j : summary.jobs) ReadAlignMetrics(j);
+    const fs::path out(o->out);
+    WriteStringAtomically((out / "report.json").string(), SummaryJson(summary));
+    WriteStringAtomically((out / "report.md").string(), SummaryMarkdown(summary));
+
+    const JobOutcome& job = summary.jobs.at(0);
+    const fs::path folder(job.folder);
+    std::cout << "mannequin demo: " << JobStatusName(job.status)
+              << (job.skipped ? " (unchanged since the last run)" : "") << "\n";
+    for (const StepOutcome& s : job.steps) {
+      std::cout << "  " << s.name << ": "
+                << (s.exit_code == 0 ? "ok" : "exit " + std::to_string(s.exit_code)) << " ("
+                << s.time_s << " s)" << (s.message.empty() ? "" : " - " + s.message) << "\n";
+    }
+    if (job.rms) std::cout << "  alignment RMS: " << *job.rms * 1000.0 << " mm\n";
+    std::cout << "outputs in " << folder.string() << "/\n"
+              << "  calibrated model  " << (folder / "model.yaml").string() << "\n"
+              << "  control points    " << (folder / "motion.dat").string() << "\n"
+              << "  aligned mannequin " << (folder / "aligned").string() << "/\n"
+              << "  patches           " << (folder / "patches").string() << "/\n"
+              << "  animation (.glb)  " << FirstWithExtension(folder / "animation", ".glb") << "\n"
+              << "  contact sheet     " << (folder / "preview.png").string() << "\n"
+              << "  residual chart    " << (folder / "preview_residuals.png").string() << "\n"
+              << "  logs              " << (folder / "logs").string() << "/\n"
+              << "report: " << (out / "report.md").string() << ", "
+              << (out / "report.json").string() << ", alignment "
+              << (folder / "align.json").string() << "\n";
+    exit_code = BatchExitCode(summary.jobs);
   });
 }
 

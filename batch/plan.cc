@@ -131,10 +131,19 @@ std::vector<BatchJob> PlanBatch(const BatchManifest& m) {
         job.steps.push_back(step);
       }
       if (Wants(m, "render")) {
-        job.steps.push_back({"render",
-                             {"render", "--mannequin", animated, "--data", data, "--sheet", "6",
-                              "--out", dir + "preview.png"},
-                             {animated, data}});
+        BatchStep step{"render",
+                       {"render", "--mannequin", animated, "--data", data, "--sheet", "6", "--out",
+                        dir + "preview.png"},
+                       {animated, data}};
+        if (Wants(m, "patches")) {
+          step.args.push_back("--patches");
+          step.args.push_back(patches);
+        }
+        if (Wants(m, "align")) {  // the residual bar chart goes to preview_residuals.png
+          step.args.push_back("--residuals");
+          step.args.push_back(dir + "align.json");
+        }
+        job.steps.push_back(step);
       }
       jobs.push_back(std::move(job));
     }
