@@ -13,6 +13,8 @@
 #include "io/config/align_options_file.h"
 #include "io/legacy/data_file.h"
 #include "io/legacy/mannequin_directory.h"
+#include "io/mocap/joint_map.h"
+#include "io/mocap/mocap_file.h"
 #include "io/report/align_report.h"
 
 namespace mannequin::app {
@@ -21,6 +23,7 @@ namespace {
 struct AlignCliOptions {
   std::string mannequin;
   std::string targets;
+  std::string map;  // joint map: --targets is then a BVH, TRC or C3D file
   std::string out;
   std::string report;
   std::string junit;
@@ -36,6 +39,23 @@ struct AlignCliOptions {
 // The joint targets of the first frame. All target sources go through here: today an
 // animation data file (SPEC 4.3, its first line); mocap files with a joint map plug in here.
 JointTargets LoadAlignTargets(const AlignCliOptions& cli) {
+  if (!cli.map.empty()) {
+    // Mocap: the first frame through the joint map (metres, scan axes); a point missing in
+    // that frame is an error naming it.
+    const MocapJointMap map = ReadJointMap(cli.map);
+    const MocapRecording recording = ReadMocapFile(cli.targets);
+    if (recording.frame_count < 1) {
+      throw Error(ErrorLocation{cli.targets, 0, "frames"}, "the file holds no frame");
+    }
+    const MocapControlPoints points = ComputeMocapControlPoints(recording, map, {0});
+    for (int n = 1; n <= kControlPointCount; ++n) {
+      if (points.IsMissing(0, n)) {
+        throw Error(ErrorLocation{cli.targets, 0, std::string(ControlPointName(n))},
+                    "control point missing in the first frame (a label it reads is missing)");
+      }
+    }
+    return JointTargetsFromSeries(points.series, 0);
+  }
   const ControlPointSeries series = ReadDataFile(cli.targets);
   try {
     return JointTargetsFromSeries(series, 0);
@@ -87,7 +107,10 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
       "files, residual report, JUnit/Markdown; exit 1 when a gate is exceeded");
   cmd->add_option("--mannequin", cli->mannequin, "Folder of the 15 <segment>.seg files")
       ->required();
-  cmd->add_option("--targets", cli->targets, "Animation data file (its first line is used)")
+  cmd->add_option("--map", cli->map,
+                  "Joint map YAML: --targets is a BVH, TRC or C3D file (its first frame)");
+  cmd->add_option("--targets", cli->targets,
+                  "Animation data file (its first line is used), or mocap with --map")
       ->required();
   cmd->add_option("--out", cli->out, "Folder for the aligned <segment>.seg files")->required();
   cmd->add_option("--report", cli->report, "Report JSON (SPEC 7)")->required();
