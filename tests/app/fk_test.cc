@@ -82,7 +82,7 @@ TEST(FkCommand, DataFileNeedsAll24ControlPoints) {
   const auto r = RunCli({"fk", "--model", FixturePath("dh/golden_right_arm.yaml"), "--angles",
                          FixturePath("dh/golden_first_step.angles"), "--out", out});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.err, HasSubstr("golden_right_arm.yaml:33"));  // its control_points: line
+  EXPECT_THAT(r.err, HasSubstr("golden_right_arm.yaml:34"));  // its control_points entries
   EXPECT_THAT(r.err, HasSubstr("no control point 'neck'"));
   EXPECT_FALSE(std::filesystem::exists(out));
 }
@@ -118,7 +118,8 @@ TEST(FkCommand, FullBodyWritesDataFileWithStepsAndStride) {
     }
   }
   // Control points in JSON follow SPEC 3 order.
-  EXPECT_EQ(json["steps"][0]["control_points"].begin().key(), "neck");
+  EXPECT_EQ(nlohmann::ordered_json::parse(some.out)["steps"][0]["control_points"].begin().key(),
+            "neck");
   // One millimetre of global_tz per step moves every point 1 mm frontally (scan +x).
   EXPECT_NEAR(part.At(1, 7).x() - part.At(0, 7).x(), 0.003, 1e-9);
 
