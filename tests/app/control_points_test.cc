@@ -170,5 +170,23 @@ TEST(ControlPointsCli, RealDataFitsOfTheFixtureMannequin) {
   }
 }
 
+// `align --map`: the mocap file straight in, the same fit as through the data file.
+TEST(ControlPointsCli, AlignTakesMocapWithAMap) {
+  const std::string data = SharedDataPath("btk/PiG_Calibration-FlatFoot-One.c3d");
+  MANNEQUIN_REQUIRE_SHARED_DATA(data);
+  const std::string dir = testing::TempDir("align_map");
+  const std::string report = dir + "/report.json";
+  auto result = RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", data,
+                        "--map", FixturePath("maps/vicon_plugin_gait.yaml"), "--scale-segments",
+                        "--out", dir + "/aligned", "--report", report});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NEAR(nlohmann::json::parse(ReadText(report))["rms"].get<double>(), 0.0074, 0.002);
+  result =
+      RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", data, "--map",
+              FixturePath("maps/cmu_bvh.yaml"), "--out", dir + "/x", "--report", dir + "/x.json"});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("bvh"), std::string::npos) << result.err;
+}
+
 }  // namespace
 }  // namespace mannequin
