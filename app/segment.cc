@@ -9,6 +9,8 @@
 #include "io/landmarks/landmarks_file.h"
 #include "io/legacy/mannequin_directory.h"
 #include "io/mesh/load_mesh.h"
+#include "io/mesh/segment_colours.h"
+#include "io/render/mannequin_render.h"
 #include "io/report/segment_report.h"
 
 namespace mannequin::app {
@@ -45,13 +47,10 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
   cmd->add_flag("--cap-holes", o->cap_holes, "Close holes of the input (eyes, mouth) first");
   cmd->add_flag("--keep-posture", o->keep_posture,
                 "Do not rotate the arms to horizontal (the mesh is already neutral)");
-  cmd->add_option("--png", o->png, "Picture of the segmented mannequin (needs io/render)");
+  cmd->add_option("--png", o->png,
+                  "Picture of the segmented mannequin (front and side, a colour per segment, "
+                  "edge centroids as dots, landmarks as crosses)");
   cmd->callback([o, &exit_code] {
-    if (!o->png.empty()) {
-      throw Error(ErrorLocation{"", 0, "--png"},
-                  "rendering the segmented mannequin is not available yet; use `mannequin "
-                  "render` on the output folder");
-    }
     const std::optional<JointNameMap> map =
         o->joint_map.empty() ? std::nullopt : std::optional(ReadJointNameMap(o->joint_map));
     LandmarkSource source = ReadLandmarks(o->landmarks, o->mesh, map);
@@ -88,6 +87,24 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
 
     WriteMannequinDirectory(o->out, result.segments);
     if (!o->report.empty()) WriteStringAtomically(o->report, SegmentReportJson(inputs, result));
+    if (!o->png.empty()) {
+      std::vector<Mesh> meshes;
+      meshes.reserve(kSegmentCount);
+      RenderScene scene;
+      for (int s = 0; s < kSegmentCount; ++s) meshes.push_back(result.segments[s].WorldMesh());
+      for (int s = 0; s < kSegmentCount; ++s) {
+        scene.parts.push_back({std::string(kSegmentNames[s]), &meshes[s],
+                               SegmentColour(kSegmentNames[s], result.segments[s].control_points)});
+      }
+      for (const JointCut& j : result.joints) {
+        scene.joint_centres.push_back(j.centroid);
+        scene.targets.push_back(j.landmark);
+      }
+      scene.caption = "segmented: " + o->mesh;
+      scene.joint_centres_label = "edge centroid";
+      scene.targets_label = "landmark";
+      WritePng(o->png, RenderScene8(scene, RenderOptions{}));
+    }
     std::cout << SegmentSummary(result);
     for (const auto& w : result.warnings) std::cerr << "mannequin: warning: " << w << "\n";
     // Quality gate: every joint edge must be one closed loop.

@@ -255,13 +255,13 @@ void DrawLegend(const RenderScene& scene, const RenderOptions& options, cv::Mat&
   if (room() && !scene.joint_centres.empty()) {
     cv::circle(image, cv::Point(x + 7, y - 4), options.marker_radius, cv::Scalar(kJointMarkerBgr),
                cv::FILLED);
-    PutText(image, "joint centre", cv::Point(x + 20, y), font);
+    PutText(image, scene.joint_centres_label, cv::Point(x + 20, y), font);
     y += line;
   }
   if (room() && !scene.targets.empty()) {
     cv::drawMarker(image, cv::Point(x + 7, y - 4), cv::Scalar(kTargetMarkerBgr),
                    cv::MARKER_TILTED_CROSS, 12, 2);
-    PutText(image, "alignment target", cv::Point(x + 20, y), font);
+    PutText(image, scene.targets_label, cv::Point(x + 20, y), font);
   }
 }
 

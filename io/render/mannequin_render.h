@@ -36,6 +36,8 @@ struct RenderScene {
   std::vector<Eigen::Vector3d> joint_centres;  // drawn as dots
   std::vector<Eigen::Vector3d> targets;        // alignment targets, drawn as crosses (optional)
   std::string caption;                         // e.g. "step 12"
+  std::string joint_centres_label = "joint centre";  // legend text of the dots
+  std::string targets_label = "alignment target";    // legend text of the crosses
 };
 
 enum class RenderViews { kFrontAndSide, kFront, kSide };

@@ -111,10 +111,21 @@ TEST(SegmentCli, MakeHumanBaseMeshWithDefaultSkeleton) {
   MANNEQUIN_REQUIRE_SHARED_DATA(obj);
   MANNEQUIN_REQUIRE_SHARED_DATA(skel);
   const std::string dir = TempDir("segment_mh");
-  const auto r =
-      RunCli({"segment", "--mesh", obj, "--group", "body", "--units", "dm", "--up", "y", "--front",
-              "z", "--landmarks", skel, "--out", dir + "/out", "--report", dir + "/report.json"});
+  const auto r = RunCli({"segment", "--mesh", obj, "--group", "body", "--units", "dm", "--up", "y",
+                         "--front", "z", "--landmarks", skel, "--out", dir + "/out", "--report",
+                         dir + "/report.json", "--png", dir + "/segmented.png"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The picture: a PNG of the default render size (IHDR width and height, big-endian).
+  std::ifstream png(dir + "/segmented.png", std::ios::binary);
+  unsigned char header[24] = {};
+  png.read(reinterpret_cast<char*>(header), sizeof header);
+  ASSERT_TRUE(png.good());
+  EXPECT_EQ(std::string(reinterpret_cast<char*>(header) + 1, 3), "PNG");
+  const auto be32 = [&](int at) {
+    return (header[at] << 24) | (header[at + 1] << 16) | (header[at + 2] << 8) | header[at + 3];
+  };
+  EXPECT_EQ(be32(16), 1200);
+  EXPECT_EQ(be32(20), 800);
   const nlohmann::json report = ReadJson(dir + "/report.json");
   ASSERT_EQ(report["segments"].size(), 15u);
   for (const auto& s : report["segments"]) EXPECT_GT(s["polygons"].get<int>(), 100) << s["name"];
