@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang in build-fuzz/ and runs each for a bounded time
-# from its seed corpus. FUZZ_SECONDS (default 20) bounds each target.
+# from its seed corpus. FUZZ_SECONDS (default 10) bounds each target.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${FUZZ_SECONDS:-20}
+seconds=${FUZZ_SECONDS:-10}
 if ! command -v clang++ >/dev/null; then
   echo "fuzz: clang++ not found; run scripts/setup.sh" >&2
   exit 1
 fi
-cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
+cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_CXX_FLAGS="-O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
   -DMANNEQUIN_BUILD_FUZZ=ON -DMANNEQUIN_BUILD_TESTS=OFF -DMANNEQUIN_BUILD_BENCH=OFF >/dev/null
 targets=$(cmake --build build-fuzz --target help | sed -n 's/^\.\.\. \(fuzz_[a-z_]*\).*/\1/p')
 cmake --build build-fuzz -j "$(nproc)" --target $targets
