@@ -112,12 +112,7 @@ void AddBatchCommand(CLI::App& root, int& exit_code) {
     run.tool_version = MANNEQUIN_VERSION;
     run.parallel_jobs = o->jobs;
     run.force = o->force;
-    run.load_record = [](const BatchJob& job) { return ReadJobRecord(job.folder); };
-    run.save_record = [](const JobOutcome& outcome) {
-      JobOutcome with_metrics = outcome;
-      ReadAlignMetrics(with_metrics);
-      WriteJobRecord(with_metrics);
-    };
+    UseJobRecords(run);
     const bool tty = ::isatty(STDERR_FILENO);
     run.on_job_done = [tty](const JobOutcome& j, int done, int total) {
       if (!tty) return;

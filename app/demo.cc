@@ -53,12 +53,7 @@ void AddDemoCommand(CLI::App& root, int& exit_code) {
     run.executable = fs::read_symlink("/proc/self/exe").string();
     run.tool_version = MANNEQUIN_VERSION;
     run.force = o->force;
-    run.load_record = [](const BatchJob& job) { return ReadJobRecord(job.folder); };
-    run.save_record = [](const JobOutcome& outcome) {
-      JobOutcome with_metrics = outcome;
-      ReadAlignMetrics(with_metrics);
-      WriteJobRecord(with_metrics);
-    };
+    UseJobRecords(run);
     BatchSummary summary;
     summary.tool_version = MANNEQUIN_VERSION;
     summary.manifest = manifest.path;

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/text_reader.h"
+#include "io/xml_escape.h"
 
 namespace mannequin {
 namespace {
@@ -65,29 +66,6 @@ JobOutcome JobFromJson(const json& j, const ErrorLocation& where) {
                        s.at("message").get<std::string>()});
   }
   return o;
-}
-
-std::string XmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) >= 32 || c == '\n' || c == '\t') out += c;
-    }
-  }
-  return out;
 }
 
 std::string Metres(const std::optional<double>& v) {
@@ -230,6 +208,15 @@ void ReadAlignMetrics(JobOutcome& outcome) {
     if (j.contains("max") && j["max"].is_number()) outcome.max = j["max"].get<double>();
   } catch (const json::exception&) {
   }
+}
+
+void UseJobRecords(BatchRunOptions& options) {
+  options.load_record = [](const BatchJob& job) { return ReadJobRecord(job.folder); };
+  options.save_record = [](const JobOutcome& outcome) {
+    JobOutcome with_metrics = outcome;
+    ReadAlignMetrics(with_metrics);
+    WriteJobRecord(with_metrics);
+  };
 }
 
 int BatchExitCode(const std::vector<JobOutcome>& jobs) {

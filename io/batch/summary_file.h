@@ -37,6 +37,9 @@ void WriteJobRecord(const JobOutcome& outcome);
 // Fills rms and max from <folder>/align.json when it exists.
 void ReadAlignMetrics(JobOutcome& outcome);
 
+// Lets `options` resume from and record to the job records above (with align metrics).
+void UseJobRecords(BatchRunOptions& options);
+
 // 0 all ok; 1 a gate failed; 2 any job had bad input or failed.
 int BatchExitCode(const std::vector<JobOutcome>& jobs);
 

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "io/xml_escape.h"
+
 namespace mannequin {
 namespace {
 
@@ -20,29 +22,6 @@ nlohmann::json Residuals(const JointResidualSummary& s) {
 }
 
 bool Gated(const JointFit& fit) { return fit.weight > 0.0; }
-
-std::string XmlEscaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string Format(const char* format, double a, double b = 0.0, double c = 0.0) {
   char buffer[128];
@@ -152,14 +131,14 @@ std::string AlignJunitXml(const AlignReportInput& input) {
     } else if (input.gate.max_error && f.error > *input.gate.max_error) {
       const std::string message = Format("error %.3f mm exceeds --max-error %.3f mm",
                                          f.error * 1000.0, *input.gate.max_error * 1000.0);
-      cases << "      <failure type=\"max-error\" message=\"" << XmlEscaped(message) << "\">"
-            << XmlEscaped(std::string(kJoints[j].name) + ": residual (m) " +
-                          Format("%.6f %.6f %.6f", f.residual.x(), f.residual.y(), f.residual.z()))
+      cases << "      <failure type=\"max-error\" message=\"" << XmlEscape(message) << "\">"
+            << XmlEscape(std::string(kJoints[j].name) + ": residual (m) " +
+                         Format("%.6f %.6f %.6f", f.residual.x(), f.residual.y(), f.residual.z()))
             << "</failure>\n";
     }
     cases << "      <system-out>"
-          << XmlEscaped("error_m=" + Format("%.6g", f.error) +
-                        " initial_error_m=" + Format("%.6g", r.initial.joints[j].error))
+          << XmlEscape("error_m=" + Format("%.6g", f.error) +
+                       " initial_error_m=" + Format("%.6g", r.initial.joints[j].error))
           << "</system-out>\n";
     cases << "    </testcase>\n";
   }
@@ -168,8 +147,8 @@ std::string AlignJunitXml(const AlignReportInput& input) {
     cases << "    <testcase classname=\"align\" name=\"rms\" time=\"0\">\n";
     if (gate.rms_failed) {
       cases << "      <failure type=\"max-rms\" message=\""
-            << XmlEscaped(Format("rms %.3f mm exceeds --max-rms %.3f mm", r.final.rms * 1000.0,
-                                 *input.gate.max_rms * 1000.0))
+            << XmlEscape(Format("rms %.3f mm exceeds --max-rms %.3f mm", r.final.rms * 1000.0,
+                                *input.gate.max_rms * 1000.0))
             << "\"/>\n";
     }
     cases << "    </testcase>\n";
