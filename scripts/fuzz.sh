@@ -11,7 +11,7 @@ fi
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS="-O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
   -DMANNEQUIN_BUILD_FUZZ=ON -DMANNEQUIN_BUILD_TESTS=OFF -DMANNEQUIN_BUILD_BENCH=OFF >/dev/null
-targets=$(cmake --build build-fuzz --target help | sed -n 's/^\.\.\. \(fuzz_[a-z_]*\).*/\1/p')
+targets=$(cmake --build build-fuzz --target help | sed -n 's/^\.\.\. \(fuzz_[a-z0-9_]*\).*/\1/p')
 cmake --build build-fuzz -j "$(nproc)" --target $targets
 passed=0
 failed=0
