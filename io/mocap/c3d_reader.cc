@@ -6,6 +6,8 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "core/error.h"
 
@@ -293,15 +295,17 @@ MocapRecording ParseC3d(const std::string& name, const std::string& data, C3dDet
     if (more.empty()) break;
     labels.insert(labels.end(), more.begin(), more.end());
   }
+  // Labels must be unique to be addressable; repeats get a suffix _2, _3, ... Hashed, so a
+  // file of 65535 identical labels stays linear (a linear search per label was cubic).
+  std::unordered_set<std::string> used;
+  std::unordered_map<std::string, int> next_suffix;
   for (int i = 0; i < points; ++i) {
     std::string label = i < static_cast<int>(labels.size()) ? labels[i] : "";
     if (label.empty()) label = "point" + std::to_string(i + 1);
-    // Labels must be unique to be addressable; repeats get a suffix.
     std::string unique = label;
-    for (int k = 2; std::find(rec.labels.begin(), rec.labels.end(), unique) != rec.labels.end();
-         ++k) {
-      unique = label + "_" + std::to_string(k);
-    }
+    int& k = next_suffix.try_emplace(label, 2).first->second;
+    while (used.count(unique)) unique = label + "_" + std::to_string(k++);
+    used.insert(unique);
     rec.labels.push_back(unique);
   }
 

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <random>
+#include <set>
 
 #include "core/error.h"
 #include "io/mocap/mocap_file.h"
@@ -307,6 +310,28 @@ TEST(C3dReader, PlugInGaitWalkingTrialHasRealGapsAndRigidSegments) {
     EXPECT_GT(rec.At(f, hip).z(), 700.0);
     EXPECT_LT(rec.At(f, hip).z(), 900.0);
     EXPECT_GT(rec.At(f, index("LFEP")).y(), rec.At(f, hip).y() + 100.0);
+  }
+}
+
+}  // namespace
+}  // namespace mannequin
+
+namespace mannequin {
+namespace {
+
+// Found by fuzz_c3d (a timeout): thousands of points with repeated labels made the suffixing
+// of duplicate labels cubic. It must now finish at once (ctest's timeout would catch a hang)
+// with unique labels or a clean Error.
+TEST(C3dReader, FuzzRegressionRepeatedLabelsStayLinear) {
+  const std::string path = testing::FixturePath("regression/c3d_repeated_labels_timeout.c3d");
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(bytes.empty());
+  try {
+    const MocapRecording rec = ParseC3d(path, bytes);
+    std::set<std::string> unique(rec.labels.begin(), rec.labels.end());
+    EXPECT_EQ(unique.size(), rec.labels.size());
+  } catch (const Error&) {
   }
 }
 
