@@ -83,8 +83,10 @@ void AddDemoCommand(CLI::App& root, int& exit_code) {
               << "  residual chart    " << (folder / "preview_residuals.png").string() << "\n"
               << "  logs              " << (folder / "logs").string() << "/\n"
               << "report: " << (out / "report.md").string() << ", "
-              << (out / "report.json").string() << ", alignment "
-              << (folder / "align.json").string() << "\n";
+              << (out / "report.json").string()
+              << "; per step: " << (folder / "calibrate.json").string() << ", "
+              << (folder / "align.json").string() << ", " << (folder / "patches.json").string()
+              << "\n";
     exit_code = BatchExitCode(summary.jobs);
   });
 }
