@@ -411,18 +411,6 @@ JointResidualSummary Summarise(const Geometry& geo, const Parameters& p,
   return out;
 }
 
-ceres::LossFunction* MakeLoss(const AlignOptions& options) {
-  switch (options.loss) {
-    case RobustLoss::kNone:
-      return nullptr;
-    case RobustLoss::kHuber:
-      return new ceres::HuberLoss(options.loss_scale);
-    case RobustLoss::kCauchy:
-      return new ceres::CauchyLoss(options.loss_scale);
-  }
-  return nullptr;
-}
-
 // A free parameter block with the name errors use for it.
 struct NamedBlock {
   double* data;
@@ -474,6 +462,18 @@ std::optional<RobustLoss> RobustLossFromName(std::string_view name) {
     if (RobustLossName(loss) == name) return loss;
   }
   return std::nullopt;
+}
+
+ceres::LossFunction* MakeRobustLoss(RobustLoss loss, double scale) {
+  switch (loss) {
+    case RobustLoss::kNone:
+      return nullptr;
+    case RobustLoss::kHuber:
+      return new ceres::HuberLoss(scale);
+    case RobustLoss::kCauchy:
+      return new ceres::CauchyLoss(scale);
+  }
+  return nullptr;
 }
 
 std::string_view RobustLossName(RobustLoss loss) {
@@ -600,7 +600,7 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
           break;
       }
     }
-    problem.AddResidualBlock(cost, MakeLoss(options), blocks);
+    problem.AddResidualBlock(cost, MakeRobustLoss(options.loss, options.loss_scale), blocks);
     for (int g = kCarrierGroup[j]; g != -1; g = kTree[g].parent) rotation_observed[g] = true;
   }
   for (int g = 0; g < kGroupCount; ++g) {

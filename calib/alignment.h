@@ -50,6 +50,10 @@
 #include "body/segment.h"
 #include "calib/scan_joints.h"
 
+namespace ceres {
+class LossFunction;
+}  // namespace ceres
+
 namespace mannequin {
 
 enum class RobustLoss { kNone, kHuber, kCauchy };
@@ -197,5 +201,9 @@ std::optional<RobustLoss> RobustLossFromName(std::string_view name);
 
 // Names used by reports and configuration.
 std::string_view RobustLossName(RobustLoss loss);
+
+// The Ceres loss for `loss` with its scale in metres (nullptr: plain squares); the problem
+// that receives it takes ownership. Shared by alignment and link-length calibration.
+ceres::LossFunction* MakeRobustLoss(RobustLoss loss, double scale);
 
 }  // namespace mannequin

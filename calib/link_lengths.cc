@@ -232,18 +232,6 @@ struct StatureCost {
   }
 };
 
-ceres::LossFunction* MakeLoss(const LinkLengthOptions& options) {
-  switch (options.loss) {
-    case RobustLoss::kNone:
-      return nullptr;
-    case RobustLoss::kHuber:
-      return new ceres::HuberLoss(options.loss_scale);
-    case RobustLoss::kCauchy:
-      return new ceres::CauchyLoss(options.loss_scale);
-  }
-  return nullptr;
-}
-
 // Everything both solvers need, checked once.
 struct Setup {
   std::vector<DhLengthRef> free;
@@ -644,7 +632,7 @@ LinkLengthResult CalibrateLinkLengths(const DhModel& model, const DhCalibrationS
     }
     problem.AddResidualBlock(JointCost::Create(model, s.free, s.chain[j], s.control_point[j],
                                                scan.centroid[j], s.weight[j], slot >= 0),
-                             MakeLoss(options), parameters);
+                             MakeRobustLoss(options.loss, options.loss_scale), parameters);
     residual_count += 3;
   }
   for (const Setup::Ratio& r : s.ratios) {
