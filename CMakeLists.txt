@@ -15,6 +15,10 @@ option(MANNEQUIN_BUILD_BENCH "Build the benchmarks (bench/)" ON)
 option(MANNEQUIN_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 set(MANNEQUIN_WARNINGS -Wall -Wextra)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 at -O3 warns falsely on `"text" + std::string` (-Wrestrict, GCC bug 105329).
+  list(APPEND MANNEQUIN_WARNINGS -Wno-restrict)
+endif()
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(MannequinTargets)
 
@@ -27,6 +31,7 @@ find_package(TinyGLTF REQUIRED)
 find_package(TBB REQUIRED)
 find_package(MannequinOpenCV REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # Floors, lowest first: core <- body, kinematics <- calib, retarget, batch <- io <- app.
 add_subdirectory(core)

@@ -6,15 +6,16 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 #include <sstream>
 
 #include "body/body_model.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/render/png_encoder.h"
+#include "io/render/video_plugin.h"
 
 namespace mannequin {
 namespace {
@@ -363,10 +364,7 @@ cv::Mat RenderContactSheet(const std::vector<RenderScene>& scenes, const RenderO
 }
 
 void WritePng(const std::string& path, const cv::Mat& image) {
-  std::vector<unsigned char> bytes;
-  if (!cv::imencode(".png", image, bytes))
-    throw Error(ErrorLocation{path, 0, ""}, "PNG encoding failed");
-  WriteStringAtomically(path, std::string(bytes.begin(), bytes.end()));
+  WriteStringAtomically(path, EncodePng(image));
 }
 
 void WriteVideo(const std::string& path, int frame_count, const std::function<cv::Mat(int)>& frame,
@@ -379,9 +377,9 @@ void WriteVideo(const std::string& path, int frame_count, const std::function<cv
   std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
   int fourcc = 0;
   if (extension == ".mp4") {
-    fourcc = cv::VideoWriter::fourcc('m', 'p', '4', 'v');
+    fourcc = FourCc('m', 'p', '4', 'v');
   } else if (extension == ".avi") {
-    fourcc = cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+    fourcc = FourCc('M', 'J', 'P', 'G');
   } else {
     throw Error(ErrorLocation{path, 0, "video"}, "expected a .mp4 or .avi file name");
   }
@@ -389,9 +387,9 @@ void WriteVideo(const std::string& path, int frame_count, const std::function<cv
   fs::create_directories(folder);
   const fs::path temporary = folder / ("." + target.stem().string() + ".partial" + extension);
   {
-    cv::VideoWriter writer;
-    writer.open(temporary.string(), fourcc, fps, size, true);
-    if (!writer.isOpened()) {
+    std::unique_ptr<VideoSink> writer(
+        LoadVideoPlugin().open(temporary.string(), fourcc, fps, size));
+    if (writer == nullptr) {
       std::error_code ec;
       fs::remove(temporary, ec);
       throw Error(ErrorLocation{path, 0, "video"},
@@ -402,15 +400,15 @@ void WriteVideo(const std::string& path, int frame_count, const std::function<cv
     for (int i = 0; i < frame_count; ++i) {
       const cv::Mat image = frame(i);
       if (image.size() != size || image.type() != CV_8UC3) {
-        writer.release();
+        writer->Close();
         std::error_code ec;
         fs::remove(temporary, ec);
         throw Error(ErrorLocation{path, 0, "video"},
                     "frame " + std::to_string(i) + " has a different size than the video");
       }
-      writer.write(image);
+      writer->Write(image);
     }
-    writer.release();
+    writer->Close();
   }
   std::error_code ec;
   if (!fs::exists(temporary, ec) || fs::file_size(temporary, ec) == 0) {

@@ -73,10 +73,11 @@ Eigen::Vector2d ProjectToImage(const RenderScene& scene, const RenderOptions& op
 // each cell captioned with its scene's caption; `options` gives the whole sheet's size.
 cv::Mat RenderContactSheet(const std::vector<RenderScene>& scenes, const RenderOptions& options);
 
-// PNG, written atomically. Throws Error when encoding fails.
+// PNG (png_encoder.h), written atomically. Throws Error when the image cannot be encoded.
 void WritePng(const std::string& path, const cv::Mat& image);
 
-// `frame_count` frames of `size` (BGR 8-bit, from `frame(i)`) through cv::VideoWriter
+// `frame_count` frames of `size` (BGR 8-bit, from `frame(i)`) through cv::VideoWriter in the
+// video plugin (video_plugin.h, loaded on the first call),
 // (.mp4: mp4v, .avi: MJPG), written to a temporary file beside `path` and renamed. Throws Error
 // with a clear message when OpenCV has no usable encoder or backend for the extension, or the
 // extension is neither. Frames are made one at a time, so long animations need little memory.

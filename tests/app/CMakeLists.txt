@@ -5,4 +5,5 @@ foreach(lib io_legacy io_mesh io_mocap io_model io_config io_landmarks io_report
     list(APPEND app_test_deps mannequin::${lib})
   endif()
 endforeach()
-mannequin_test(app_tests DEPS ${app_test_deps})
+# imgcodecs: the independent PNG decoder of what the CLI writes.
+mannequin_test(app_tests DEPS ${app_test_deps} opencv::imgcodecs)

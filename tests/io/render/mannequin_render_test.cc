@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "body/synth_mannequin.h"
 #include "core/error.h"
@@ -185,6 +186,13 @@ TEST(WriteVideo, WritesAFileOrSaysThatNoCodecIsAvailable) {
     WriteVideo(path, 5, frame, size, 10);
     EXPECT_TRUE(fs::exists(path));
     EXPECT_GT(fs::file_size(path), 0u);
+    // Read back through videoio itself: the plugin wrote a real video of 5 frames.
+    cv::VideoCapture video(path);
+    ASSERT_TRUE(video.isOpened());
+    EXPECT_EQ(video.get(cv::CAP_PROP_FRAME_COUNT), 5);
+    cv::Mat first;
+    ASSERT_TRUE(video.read(first));
+    EXPECT_EQ(first.size(), size);
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("no usable encoder"), std::string::npos) << e.what();
     EXPECT_FALSE(fs::exists(path));

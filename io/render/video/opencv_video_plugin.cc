@@ -1,0 +1,34 @@
+// The plugin behind io/render/video_plugin.h, the only code that links OpenCV's videoio.
+// Loaded with dlopen by the first video write of a process.
+#include <opencv2/videoio.hpp>
+
+#include "io/render/video_plugin.h"
+
+namespace {
+
+class OpenCvVideoSink final : public mannequin::VideoSink {
+ public:
+  explicit OpenCvVideoSink(cv::VideoWriter writer) : writer_(std::move(writer)) {}
+  void Write(const cv::Mat& frame) override {
+    if (writer_.isOpened()) writer_.write(frame);
+  }
+  void Close() override { writer_.release(); }
+
+ private:
+  cv::VideoWriter writer_;
+};
+
+mannequin::VideoSink* Open(const std::string& path, int fourcc, double fps, cv::Size size) {
+  cv::VideoWriter writer;
+  writer.open(path, fourcc, fps, size, true);
+  if (!writer.isOpened()) return nullptr;
+  return new OpenCvVideoSink(std::move(writer));
+}
+
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) const mannequin::VideoPlugin*
+mannequin_video_plugin() {
+  static const mannequin::VideoPlugin plugin{mannequin::kVideoPluginVersion, &Open};
+  return &plugin;
+}
