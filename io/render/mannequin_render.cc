@@ -143,14 +143,18 @@ void RasteriseTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const
   const int y1 = std::min(clip.y + clip.height - 1,
                           static_cast<int>(std::ceil(std::max({a.y(), b.y(), c.y()}))));
   const double inv = 1.0 / area;
+  // Barycentric weights are linear in the pixel centre (px, py): evaluated at the start of each
+  // row, then stepped by their constant x derivatives.
+  const double dw0_dx = (b.y() - c.y()) * inv;
+  const double dw1_dx = (c.y() - a.y()) * inv;
   for (int y = y0; y <= y1; ++y) {
     const double py = y + 0.5;
+    const double px = x0 + 0.5;
+    double w0 = ((b.x() - px) * (c.y() - py) - (b.y() - py) * (c.x() - px)) * inv;
+    double w1 = ((c.x() - px) * (a.y() - py) - (c.y() - py) * (a.x() - px)) * inv;
     auto* row = image.ptr<cv::Vec3b>(y);
     auto* zrow = depth.ptr<float>(y);
-    for (int x = x0; x <= x1; ++x) {
-      const double px = x + 0.5;
-      const double w0 = ((b.x() - px) * (c.y() - py) - (b.y() - py) * (c.x() - px)) * inv;
-      const double w1 = ((c.x() - px) * (a.y() - py) - (c.y() - py) * (a.x() - px)) * inv;
+    for (int x = x0; x <= x1; ++x, w0 += dw0_dx, w1 += dw1_dx) {
       const double w2 = 1.0 - w0 - w1;
       if (w0 < 0 || w1 < 0 || w2 < 0) continue;
       const float z = static_cast<float>(w0 * a.z() + w1 * b.z() + w2 * c.z());
@@ -308,9 +312,18 @@ cv::Mat RenderScene8(const RenderScene& scene, const RenderOptions& options) {
     PutText(image, scene.caption, cv::Point(8, 18), 0.55);
     for (int v = 0; v < layout.view_count; ++v) {
       const char* name = IsSideView(options, v) ? "side (from the right)" : "front";
+      // Centred under its view, smaller where the view is narrow (contact sheet cells).
+      double scale = 0.4;
+      int baseline = 0;
+      int width = cv::getTextSize(name, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline).width;
+      if (width > layout.view_width - 8) {
+        scale *= std::max(0.5, (layout.view_width - 8.0) / width);
+        width = cv::getTextSize(name, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline).width;
+      }
       PutText(image, name,
-              cv::Point(layout.view_width * v + layout.view_width / 2 - 30, options.height - 8),
-              0.4);
+              cv::Point(layout.view_width * v + std::max(2, (layout.view_width - width) / 2),
+                        options.height - 8),
+              scale);
     }
   }
   if (layout.view_count == 2) {

@@ -14,6 +14,10 @@
 namespace mannequin {
 namespace {
 
+// Level 3: on a contact sheet, 113 kB in ~17 ms against level 6's 97 kB in ~28 ms and
+// cv::imencode's 266 kB in ~9 ms (bench/README.md, "Batch").
+constexpr int kDeflateLevel = 3;
+
 void AppendBigEndian32(std::string& out, std::uint32_t v) {
   out.push_back(static_cast<char>(v >> 24));
   out.push_back(static_cast<char>(v >> 16));
@@ -33,13 +37,11 @@ void AppendChunk(std::string& out, const char type[4], const unsigned char* data
                     static_cast<std::uint32_t>(crc32(0L, crc_from, static_cast<uInt>(size + 4))));
 }
 
-// Paeth predictor (PNG specification, section 9.4).
-unsigned char Paeth(int a, int b, int c) {
-  const int p = a + b - c;
-  const int pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
-  if (pa <= pb && pa <= pc) return static_cast<unsigned char>(a);
-  if (pb <= pc) return static_cast<unsigned char>(b);
-  return static_cast<unsigned char>(c);
+// Paeth predictor (PNG specification, section 9.4) with p = a + b - c written out:
+// |p - a| = |b - c|, |p - b| = |a - c|, |p - c| = |a + b - 2c|; branch-free, so it vectorises.
+inline int Paeth(int a, int b, int c) {
+  const int pa = std::abs(b - c), pb = std::abs(a - c), pc = std::abs(a + b - 2 * c);
+  return (pa <= pb && pa <= pc) ? a : (pb <= pc ? b : c);
 }
 
 long SumOfAbsoluteSignedBytes(const unsigned char* f, int length) {
@@ -52,10 +54,10 @@ long SumOfAbsoluteSignedBytes(const unsigned char* f, int length) {
 // Filters `row` (the one above is `up`, all zeros for the first) with each of the five filter
 // types (PNG specification, section 9.2; a is the byte `bpp` to the left, b the one above, c
 // above-left) and appends the filter byte and the row of the one with the least sum of
-// |signed byte|. One plain loop per type, so the compiler vectorises all but Paeth.
-void AppendFilteredRow(std::vector<unsigned char>& out, const unsigned char* row,
-                       const unsigned char* up, int length, int bpp,
-                       std::array<std::vector<unsigned char>, 5>& scratch) {
+// |signed byte| to `line`. One plain loop per type, so that the compiler vectorises them.
+void FilterRow(const unsigned char* row, const unsigned char* up, int length, int bpp,
+               std::array<std::vector<unsigned char>, 5>& scratch,
+               std::vector<unsigned char>& line) {
   const int head = std::min(bpp, length);
   unsigned char* none = scratch[0].data();
   unsigned char* sub = scratch[1].data();
@@ -83,8 +85,8 @@ void AppendFilteredRow(std::vector<unsigned char>& out, const unsigned char* row
       best = type;
     }
   }
-  out.push_back(static_cast<unsigned char>(best));
-  out.insert(out.end(), scratch[best].begin(), scratch[best].begin() + length);
+  line[0] = static_cast<unsigned char>(best);
+  std::copy(scratch[best].begin(), scratch[best].begin() + length, line.begin() + 1);
 }
 
 }  // namespace
@@ -98,46 +100,62 @@ std::string EncodePng(const cv::Mat& image) {
   const int width = image.cols, height = image.rows, channels = image.channels();
   const int length = width * channels;  // bytes per row without the filter byte
 
-  // PNG stores RGB(A): swap OpenCV's BGR(A) one row at a time.
-  std::vector<unsigned char> raw;
-  raw.reserve(static_cast<std::size_t>(height) * (length + 1));
-  std::vector<unsigned char> previous(length, 0), current(length);
+  // Rows are swapped from OpenCV's BGR(A) to PNG's RGB(A), filtered and deflated one at a
+  // time, so memory stays at a few rows plus the compressed output.
+  z_stream stream{};
+  if (deflateInit2(&stream, kDeflateLevel, Z_DEFLATED, 15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+    throw Error(ErrorLocation{"", 0, "png"}, "zlib could not start deflating");
+  std::string idat;
+  std::vector<unsigned char> buffer(1 << 16);
+  auto pump = [&](const unsigned char* data, std::size_t size, int flush) {
+    stream.next_in = const_cast<unsigned char*>(data);
+    stream.avail_in = static_cast<uInt>(size);
+    int status = Z_OK;
+    do {
+      stream.next_out = buffer.data();
+      stream.avail_out = static_cast<uInt>(buffer.size());
+      status = deflate(&stream, flush);
+      idat.append(reinterpret_cast<const char*>(buffer.data()), buffer.size() - stream.avail_out);
+    } while (status == Z_OK && (stream.avail_in > 0 || stream.avail_out == 0));
+    return flush == Z_FINISH ? status == Z_STREAM_END : status == Z_OK || status == Z_BUF_ERROR;
+  };
+
+  std::vector<unsigned char> previous(length, 0), current(length), line(length + 1);
   std::array<std::vector<unsigned char>, 5> scratch;
   for (auto& s : scratch) s.resize(length);
-  for (int y = 0; y < height; ++y) {
+  bool ok = true;
+  for (int y = 0; y < height && ok; ++y) {
     const unsigned char* source = image.ptr<unsigned char>(y);
-    for (int x = 0; x < width; ++x) {
-      const unsigned char* p = source + x * channels;
-      unsigned char* q = current.data() + x * channels;
-      if (channels == 1) {
-        q[0] = p[0];
-      } else {
+    if (channels == 1) {
+      std::copy(source, source + length, current.begin());
+    } else {
+      for (int x = 0; x < width; ++x) {
+        const unsigned char* p = source + x * channels;
+        unsigned char* q = current.data() + x * channels;
         q[0] = p[2];
         q[1] = p[1];
         q[2] = p[0];
         if (channels == 4) q[3] = p[3];
       }
     }
-    AppendFilteredRow(raw, current.data(), previous.data(), length, channels, scratch);
+    FilterRow(current.data(), previous.data(), length, channels, scratch, line);
+    ok = pump(line.data(), line.size(), Z_NO_FLUSH);
     previous.swap(current);
   }
+  ok = ok && pump(nullptr, 0, Z_FINISH);
+  deflateEnd(&stream);
+  if (!ok) throw Error(ErrorLocation{"", 0, "png"}, "zlib could not deflate the image");
 
-  uLongf deflated_size = compressBound(static_cast<uLong>(raw.size()));
-  std::vector<unsigned char> deflated(deflated_size);
-  if (compress2(deflated.data(), &deflated_size, raw.data(), static_cast<uLong>(raw.size()),
-                Z_DEFAULT_COMPRESSION) != Z_OK) {
-    throw Error(ErrorLocation{"", 0, "png"}, "zlib could not deflate the image");
-  }
-
-  std::string png("\x89PNG\r\n\x1a\n", 8);
   std::string header;
   AppendBigEndian32(header, static_cast<std::uint32_t>(width));
   AppendBigEndian32(header, static_cast<std::uint32_t>(height));
   const char colour_type = channels == 1 ? 0 : channels == 3 ? 2 : 6;
   header +=
       std::string{8, colour_type, 0, 0, 0};  // bit depth, colour, compression, filter, interlace
+  std::string png("\x89PNG\r\n\x1a\n", 8);
+  png.reserve(idat.size() + 64);
   AppendChunk(png, "IHDR", reinterpret_cast<const unsigned char*>(header.data()), header.size());
-  AppendChunk(png, "IDAT", deflated.data(), deflated_size);
+  AppendChunk(png, "IDAT", reinterpret_cast<const unsigned char*>(idat.data()), idat.size());
   AppendChunk(png, "IEND", nullptr, 0);
   return png;
 }

@@ -3,7 +3,7 @@
 // (GDAL, GDCM, OpenEXR, ...) into every process that links it, ~0.15 s of CPU at each start;
 // zlib is already loaded by OpenCV core. Output: 8-bit, non-interlaced, one IDAT chunk, each
 // row filtered with the PNG filter that minimises its sum of absolute values (the heuristic of
-// the PNG specification, section 12.8), deflated at zlib's default level.
+// the PNG specification, section 12.8), deflated at zlib level 3.
 
 #include <opencv2/core.hpp>
 #include <string>
