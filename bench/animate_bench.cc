@@ -9,6 +9,7 @@
 #include <memory>
 #include <random>
 
+#include "bench/baselines.h"
 #include "body/body_model.h"
 #include "body/synth_mannequin.h"
 #include "io/mesh/animation_export.h"
@@ -155,6 +156,9 @@ void BM_NaiveKernel1000Steps(benchmark::State& state) {
   SetCounters(state, b, kBenchSteps);
 }
 BENCHMARK(BM_NaiveKernel1000Steps)->Unit(benchmark::kMillisecond)->UseRealTime();
+MANNEQUIN_BASELINE({"animator, 1000 steps of 118,594 nodes, vs the naive memory-bound loop",
+                    "BM_AnimatorPose1000Steps/real_time", "BM_NaiveKernel1000Steps/real_time",
+                    bench::Clock::kReal, 1.0, ">= 0.5"});
 
 std::uintmax_t WriteAndMeasure(benchmark::State& state, const BenchAnimation& b,
                                AnimationFormat format, const std::string& tag) {
@@ -193,6 +197,10 @@ BENCHMARK(BM_WriteObjSequenceScan10Steps)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
+MANNEQUIN_BASELINE({"1000 steps at scan resolution: .glb vs an OBJ sequence (10 steps x 100)",
+                    "BM_WriteGlb1000Steps/iterations:1/real_time",
+                    "BM_WriteObjSequenceScan10Steps/iterations:1/real_time", bench::Clock::kReal,
+                    100.0, ""});
 
 void BM_WriteObjSequenceFixture1000Steps(benchmark::State& state) {
   static const auto b = MakeBenchAnimation(SynthOptions{}, kBenchSteps);

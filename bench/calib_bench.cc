@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <random>
 
+#include "bench/baselines.h"
 #include "body/synth_mannequin.h"
 #include "calib/alignment.h"
 
@@ -78,6 +79,9 @@ void BM_AlignTenGroupsFromNeutralBaseline(benchmark::State& state) { RunAlign(st
 
 BENCHMARK(BM_AlignTenGroups)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AlignTenGroupsFromNeutralBaseline)->Unit(benchmark::kMillisecond);
+MANNEQUIN_BASELINE({"align ten groups: closed-form start vs the neutral posture",
+                    "BM_AlignTenGroups", "BM_AlignTenGroupsFromNeutralBaseline", bench::Clock::kCpu,
+                    1.0, "< 20 ms per solve"});
 
 }  // namespace
 }  // namespace mannequin

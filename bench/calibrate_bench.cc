@@ -3,6 +3,7 @@
 // linear solve of the same equations (what the solver starts from).
 #include <benchmark/benchmark.h>
 
+#include "bench/baselines.h"
 #include "body/synth_mannequin.h"
 #include "calib/link_lengths.h"
 #include "io/model/dh_model_file.h"
@@ -44,6 +45,10 @@ void BM_ClosedFormLinkLengths(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ClosedFormLinkLengths)->Unit(benchmark::kMillisecond);
+// A lower bound rather than a rival: the ratio is the price of the Ceres solve, its rank check
+// and covariance over the linear solve it starts from.
+MANNEQUIN_BASELINE({"calibrate link lengths vs its closed-form start", "BM_CalibrateLinkLengths",
+                    "BM_ClosedFormLinkLengths", bench::Clock::kCpu, 1.0, "< 50 ms per solve"});
 
 }  // namespace
 }  // namespace mannequin

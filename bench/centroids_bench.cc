@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/baselines.h"
 #include "body/edge_loops.h"
 #include "io/legacy/segment_file.h"
 
@@ -178,6 +179,13 @@ void BM_CentroidsQuadraticBaseline(benchmark::State& state) {
   state.counters["ratio"] = baseline_ms / linear_ms;
 }
 BENCHMARK(BM_CentroidsQuadraticBaseline)->Arg(2000)->Arg(8000)->Unit(benchmark::kMillisecond);
+MANNEQUIN_BASELINE({"edge loops + centroids, 2,000 polygons, vs all-pairs matching",
+                    "BM_CentroidsLinear/2000", "BM_CentroidsQuadraticBaseline/2000",
+                    bench::Clock::kCpu, 1.0, ""});
+MANNEQUIN_BASELINE({"edge loops + centroids, 8,000 polygons, vs all-pairs matching",
+                    "BM_CentroidsLinear/8000", "BM_CentroidsQuadraticBaseline/8000",
+                    bench::Clock::kCpu, 1.0,
+                    "230k polygons < 100 ms (see BM_CentroidsLinear/230000)"});
 // Not run at 32k and beyond: 16x the 8k time per quadrupling (about 4.5 s CPU at 32k, 4 min
 // at 230k), which is the point of the comparison.
 

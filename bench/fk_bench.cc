@@ -13,6 +13,7 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <random>
 
+#include "bench/baselines.h"
 #include "io/model/dh_model_file.h"
 #include "kinematics/forward_kinematics.h"
 
@@ -174,6 +175,11 @@ BENCHMARK(BM_FkFullBody51_Ours);
 BENCHMARK(BM_FkFullBody51_Kdl);
 BENCHMARK(BM_FkFullBody51_Ratio);
 BENCHMARK(BM_FkFullBody51_ControlPoints);
+MANNEQUIN_BASELINE({"FK, golden 25-DOF chain, vs Orocos KDL", "BM_FkGolden25_Ours",
+                    "BM_FkGolden25_Kdl", bench::Clock::kCpu, 1.0, ">= 2"});
+MANNEQUIN_BASELINE({"FK, full body 51 DOFs, vs Orocos KDL (one chain per branch)",
+                    "BM_FkFullBody51_Ours", "BM_FkFullBody51_Kdl", bench::Clock::kCpu, 1.0,
+                    ">= 2"});
 
 }  // namespace
 }  // namespace mannequin

@@ -1,0 +1,100 @@
+// The CLI as a batch uses it: one process per step. Baselines: the same commands with OpenCV's
+// imgcodecs and videoio preloaded into every process (LD_PRELOAD), which is what each start
+// cost while the CLI linked them (before PNGs went through zlib and video through a plugin).
+#include <benchmark/benchmark.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "bench/baselines.h"
+
+extern char** environ;
+
+namespace mannequin {
+namespace {
+
+namespace fs = std::filesystem;
+using bench::Clock;
+
+// Runs the CLI with `args` (stdout and stderr to /dev/null); its exit code.
+int RunCli(const std::vector<std::string>& args, bool preload_codecs) {
+  std::vector<std::string> env_storage;
+  for (char** e = environ; *e != nullptr; ++e) env_storage.emplace_back(*e);
+  if (preload_codecs) {
+    env_storage.push_back(std::string("LD_PRELOAD=") + MANNEQUIN_OPENCV_IMGCODECS + ":" +
+                          MANNEQUIN_OPENCV_VIDEOIO);
+  }
+  std::vector<char*> env;
+  for (auto& e : env_storage) env.push_back(e.data());
+  env.push_back(nullptr);
+  std::vector<std::string> argv_storage{MANNEQUIN_BIN};
+  argv_storage.insert(argv_storage.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_storage) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, MANNEQUIN_BIN, &actions, nullptr, argv.data(), env.data());
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return -1;
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+void Spawn(benchmark::State& state, const std::vector<std::string>& args, bool preload) {
+  for (auto _ : state) {
+    if (RunCli(args, preload) != 0) {
+      state.SkipWithError("the command failed");
+      break;
+    }
+  }
+}
+
+void BM_CliStart(benchmark::State& s) { Spawn(s, {"--version"}, false); }
+void BM_CliStartLoadingCodecs(benchmark::State& s) { Spawn(s, {"--version"}, true); }
+BENCHMARK(BM_CliStart)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CliStartLoadingCodecs)->Unit(benchmark::kMillisecond)->UseRealTime();
+MANNEQUIN_BASELINE({"CLI start (`mannequin --version`)", "BM_CliStart/real_time",
+                    "BM_CliStartLoadingCodecs/real_time", Clock::kReal, 1.0, ""});
+
+const std::string kDemoOut = (fs::temp_directory_path() / "mannequin_bench_demo").string();
+void BM_Demo(benchmark::State& s) { Spawn(s, {"demo", "--out", kDemoOut, "--force"}, false); }
+void BM_DemoLoadingCodecs(benchmark::State& s) {
+  Spawn(s, {"demo", "--out", kDemoOut, "--force"}, true);
+}
+BENCHMARK(BM_Demo)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+BENCHMARK(BM_DemoLoadingCodecs)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+MANNEQUIN_BASELINE({"`mannequin demo` (6 steps, one process each)",
+                    "BM_Demo/iterations:5/real_time", "BM_DemoLoadingCodecs/iterations:5/real_time",
+                    Clock::kReal, 1.0, ""});
+
+// bench/batch20.yaml: 4 subjects x 5 motions (real data from ../shared/data), every step.
+void Batch20(benchmark::State& state, bool preload) {
+  const std::string manifest = std::string(MANNEQUIN_SOURCE_DIR) + "/bench/batch20.yaml";
+  if (!fs::exists(std::string(MANNEQUIN_SOURCE_DIR) + "/../shared/data/cmu/131_01.bvh")) {
+    state.SkipWithError("../shared/data is missing (bench/batch20.yaml uses it)");
+    return;
+  }
+  const std::string jobs = std::to_string(std::max(1u, std::thread::hardware_concurrency()));
+  Spawn(state, {"batch", manifest, "-j", jobs, "--force"}, preload);
+}
+void BM_Batch20(benchmark::State& s) { Batch20(s, false); }
+void BM_Batch20LoadingCodecs(benchmark::State& s) { Batch20(s, true); }
+BENCHMARK(BM_Batch20)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_Batch20LoadingCodecs)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+MANNEQUIN_BASELINE({"`mannequin batch bench/batch20.yaml` (20 jobs, 115 steps, -j cores)",
+                    "BM_Batch20/iterations:1/real_time",
+                    "BM_Batch20LoadingCodecs/iterations:1/real_time", Clock::kReal, 1.0, ""});
+
+}  // namespace
+}  // namespace mannequin
