@@ -18,7 +18,6 @@ std::vector<std::string> CandidatePaths() {
   std::vector<std::string> paths;
   if (const char* override_path = std::getenv("MANNEQUIN_VIDEO_PLUGIN"))
     paths.push_back(override_path);
-  paths.push_back(MANNEQUIN_VIDEO_PLUGIN_BUILD_PATH);  // tests, `make demo`
   // An installed CLI, wherever its prefix was moved to: <prefix>/bin/mannequin.
   std::error_code ec;
   const fs::path executable = fs::read_symlink("/proc/self/exe", ec);
@@ -28,6 +27,7 @@ std::vector<std::string> CandidatePaths() {
             .lexically_normal()
             .string());
   }
+  paths.push_back(MANNEQUIN_VIDEO_PLUGIN_BUILD_PATH);    // tests, `make demo`: the build tree
   paths.push_back(MANNEQUIN_VIDEO_PLUGIN_INSTALL_PATH);  // programs using the installed package
   return paths;
 }

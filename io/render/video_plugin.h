@@ -27,9 +27,10 @@ struct VideoPlugin {
   VideoSink* (*open)(const std::string& path, int fourcc, double fps, cv::Size size) = nullptr;
 };
 
-// The loaded plugin. Looks, in order, at $MANNEQUIN_VIDEO_PLUGIN, in this build tree, under
-// <executable>/../lib/mannequin/ and under the configured install prefix; throws Error naming
-// every place it looked when none loads.
+// The loaded plugin. Looks, in order, at $MANNEQUIN_VIDEO_PLUGIN, under
+// <executable>/../lib/mannequin/ (an installed CLI, even in a moved prefix), in this build tree
+// and under the configured install prefix; throws Error naming every place it looked when none
+// loads.
 const VideoPlugin& LoadVideoPlugin();
 
 // FOURCC code as cv::VideoWriter::fourcc computes it (that function lives in videoio).
