@@ -8,34 +8,18 @@
 
 #include "core/error.h"
 #include "io/text_reader.h"
+#include "io/yaml/yaml_reader.h"
 
 namespace mannequin {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Context {
-  std::string name;
+// The shared YAML reader, plus where relative paths start and the manifest's own values.
+struct Context : YamlReader {
+  Context(std::string name, std::string base_dir)
+      : YamlReader(std::move(name)), base(std::move(base_dir)) {}
   std::string base;
-  ErrorLocation At(const YAML::Node& node, const std::string& field) const {
-    return ErrorLocation{name, node.Mark().line + 1, field};
-  }
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& field,
-                         const std::string& what) const {
-    throw Error(At(node, field), what);
-  }
-  void OnlyKeys(const YAML::Node& map, const std::string& field,
-                const std::set<std::string>& allowed) const {
-    if (!map.IsMap()) Fail(map, field, "expected a mapping");
-    for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
-      if (!allowed.count(key)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        Fail(kv.first, field + "." + key, "unknown key (expected one of: " + list + ")");
-      }
-    }
-  }
   std::string String(const YAML::Node& node, const std::string& field) const {
     if (!node.IsScalar()) Fail(node, field, "expected a text value");
     return node.as<std::string>();
@@ -45,10 +29,6 @@ struct Context {
     if (value.empty()) Fail(node, field, "expected a path");
     const fs::path p(value);
     return p.is_absolute() ? value : (fs::path(base) / p).lexically_normal().string();
-  }
-  double Number(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) Fail(node, field, "expected a number");
-    return ParseFiniteDouble(node.Scalar(), At(node, field));
   }
   std::vector<std::string> Strings(const YAML::Node& node, const std::string& field) const {
     if (!node.IsSequence()) Fail(node, field, "expected a list");
@@ -82,7 +62,7 @@ BatchManifest ParseManifest(const std::string& name, const std::string& text,
 
 BatchManifest ParseManifestNodes(const std::string& name, const std::string& text,
                                  const std::string& base_dir) {
-  const Context c{name, base_dir};
+  const Context c(name, base_dir);
   const YAML::Node root = YAML::Load(text);
   if (!root.IsMap())
     throw Error(ErrorLocation{name, 1, "manifest"}, "expected a mapping at the top level");

@@ -11,21 +11,17 @@
 
 #include "body/body_model.h"
 #include "io/text_reader.h"
+#include "io/yaml/yaml_reader.h"
 
 namespace mannequin {
 namespace {
 
-class AlignOptionsParser {
+class AlignOptionsParser : public YamlReader {
  public:
-  explicit AlignOptionsParser(std::string name) : name_(std::move(name)) {}
+  using YamlReader::YamlReader;
 
   AlignOptions Parse(const std::string& text, AlignOptions out) {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      throw Error(ErrorLocation{name_, e.mark.line + 1, ""}, "YAML syntax error: " + e.msg);
-    }
+    const YAML::Node root = Load(text);
     if (root.IsNull()) return out;  // an empty file keeps every default
     const auto keys =
         Keys(root, "align options",
@@ -67,61 +63,21 @@ class AlignOptionsParser {
     try {
       out.Check();
     } catch (const Error& e) {
-      throw Error(ErrorLocation{name_, 0, ""}, e.problem());
+      throw Error(ErrorLocation{file(), 0, ""}, e.problem());
     }
     return out;
   }
 
  private:
-  ErrorLocation Where(const YAML::Node& node, const std::string& field) const {
-    return ErrorLocation{name_, std::max(node.Mark().line + 1, 1), field};
-  }
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& field,
-                         const std::string& what) const {
-    throw Error(Where(node, field), what);
-  }
-
-  std::map<std::string, YAML::Node> Keys(const YAML::Node& map, const std::string& what,
-                                         std::initializer_list<std::string_view> allowed) const {
-    std::string expected;
-    for (auto a : allowed) expected += (expected.empty() ? "" : ", ") + std::string(a);
-    if (!map.IsMap()) Fail(map, what, "expected a map of " + expected);
-    std::map<std::string, YAML::Node> out;
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      if (!it->first.IsScalar()) Fail(it->first, what, "expected a key name");
-      const std::string key = it->first.Scalar();
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        Fail(it->first, what, "unknown key '" + key + "' (expected one of " + expected + ")");
-      }
-      if (!out.emplace(key, it->second).second) {
-        Fail(it->first, what, "duplicate key '" + key + "'");
-      }
-    }
-    return out;
-  }
-
-  double Number(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) Fail(node, field, "expected a number");
-    return ParseFiniteDouble(node.Scalar(), Where(node, field));
-  }
-
-  Eigen::Vector3d Vector(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsSequence() || node.size() != 3) Fail(node, field, "expected [x, y, z]");
-    Eigen::Vector3d p;
-    for (int k = 0; k < 3; ++k) p[k] = Number(node[k], field);
-    return p;
-  }
-
   void Weights(const YAML::Node& node, AlignOptions& out) const {
     if (!node.IsMap()) Fail(node, "weights", "expected a map from joint name to weight");
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      const std::string name = it->first.IsScalar() ? it->first.Scalar() : "";
+    for (const auto& [name, value] : Entries(node, "weights", {})) {
       const auto number = ControlPointNumber(name);
       if (!number || *number > kJointCount) {
-        Fail(it->first, "weights", "unknown joint '" + name + "' (expected a SPEC 3 joint name)");
+        Fail(value, "weights", "unknown joint '" + name + "' (expected a SPEC 3 joint name)");
       }
-      const double w = Number(it->second, "weights." + name);
-      if (w < 0.0) Fail(it->second, "weights." + name, "expected a weight >= 0");
+      const double w = Number(value, "weights." + name);
+      if (w < 0.0) Fail(value, "weights." + name, "expected a weight >= 0");
       out.joint_weight[*number - 1] = w;
     }
   }
@@ -130,22 +86,21 @@ class AlignOptionsParser {
     if (!node.IsMap()) {
       Fail(node, "offset_priors", "expected a map from neck, pelvis_torso, right_hip, left_hip");
     }
-    for (auto it = node.begin(); it != node.end(); ++it) {
-      const std::string name = it->first.IsScalar() ? it->first.Scalar() : "";
+    for (const auto& [name, value] : Entries(node, "offset_priors", {})) {
       const auto number = ControlPointNumber(name);
       const int slot = number && *number <= kJointCount ? OffsetSlotOfJoint(*number - 1) : -1;
       if (slot < 0) {
-        Fail(it->first, "offset_priors",
+        Fail(value, "offset_priors",
              "unknown offset joint '" + name +
                  "' (expected neck, pelvis_torso, right_hip, left_hip)");
       }
       const std::string field = "offset_priors." + name;
-      const auto fields = Keys(it->second, field, {"mean", "sigma"});
+      const auto fields = Keys(value, field, {"mean", "sigma"});
       if (auto m = fields.find("mean"); m != fields.end()) {
-        out.offset_prior[slot].mean = Vector(m->second, field + ".mean");
+        out.offset_prior[slot].mean = Vector3(m->second, field + ".mean");
       }
       if (auto s = fields.find("sigma"); s != fields.end()) {
-        const Eigen::Vector3d sigma = Vector(s->second, field + ".sigma");
+        const Eigen::Vector3d sigma = Vector3(s->second, field + ".sigma");
         if (!(sigma.array() > 0.0).all())
           Fail(s->second, field + ".sigma", "expected sigmas > 0 (m)");
         out.offset_prior[slot].sigma = sigma;
@@ -175,8 +130,6 @@ class AlignOptionsParser {
     m << f, u.cross(f), u;
     return m;
   }
-
-  std::string name_;
 };
 
 }  // namespace

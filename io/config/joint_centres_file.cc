@@ -11,21 +11,17 @@
 #include "body/body_model.h"
 #include "io/atomic_file.h"
 #include "io/text_reader.h"
+#include "io/yaml/yaml_reader.h"
 
 namespace mannequin {
 namespace {
 
-class JointCentresParser {
+class JointCentresParser : public YamlReader {
  public:
-  explicit JointCentresParser(std::string name) : name_(std::move(name)) {}
+  using YamlReader::YamlReader;
 
   MannequinJoints Parse(const std::string& text) {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      throw Error(ErrorLocation{name_, e.mark.line + 1, ""}, "YAML syntax error: " + e.msg);
-    }
+    const YAML::Node root = Load(text);
     if (!root.IsMap()) {
       Fail(root, "", "expected a YAML map with 'units', 'spine_base' and 'joints'");
     }
@@ -63,32 +59,6 @@ class JointCentresParser {
   }
 
  private:
-  ErrorLocation Where(const YAML::Node& node, const std::string& field) const {
-    return ErrorLocation{name_, std::max(node.Mark().line + 1, 1), field};
-  }
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& field,
-                         const std::string& what) const {
-    throw Error(Where(node, field), what);
-  }
-
-  std::map<std::string, YAML::Node> Keys(const YAML::Node& map, const std::string& what,
-                                         std::initializer_list<std::string_view> allowed) const {
-    std::string expected;
-    for (auto a : allowed) expected += (expected.empty() ? "" : ", ") + std::string(a);
-    if (!map.IsMap()) Fail(map, what, "expected a map of " + expected);
-    std::map<std::string, YAML::Node> out;
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      if (!it->first.IsScalar()) Fail(it->first, what, "expected a key name");
-      const std::string key = it->first.Scalar();
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        Fail(it->first, what, "unknown key '" + key + "' (expected one of " + expected + ")");
-      }
-      if (!out.emplace(key, it->second).second)
-        Fail(it->first, what, "duplicate key '" + key + "'");
-    }
-    return out;
-  }
-
   const YAML::Node& Require(const std::map<std::string, YAML::Node>& keys, const YAML::Node& parent,
                             const std::string& key) const {
     const auto it = keys.find(key);
@@ -99,14 +69,9 @@ class JointCentresParser {
   Eigen::Vector3d Point(const YAML::Node& node, const std::string& field) const {
     if (!node.IsSequence() || node.size() != 3) Fail(node, field, "expected [x, y, z]");
     Eigen::Vector3d p;
-    for (int k = 0; k < 3; ++k) {
-      if (!node[k].IsScalar()) Fail(node[k], field, "expected a number");
-      p[k] = ParseFiniteDouble(node[k].Scalar(), Where(node[k], field));
-    }
+    for (int k = 0; k < 3; ++k) p[k] = Number(node[k], field);
     return p;
   }
-
-  std::string name_;
 };
 
 std::string Shortest(double value) {

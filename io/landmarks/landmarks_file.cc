@@ -15,6 +15,7 @@
 
 #include "io/mesh/obj.h"
 #include "io/text_reader.h"
+#include "io/yaml/yaml_reader.h"
 
 namespace mannequin {
 
@@ -59,57 +60,11 @@ std::string JointNames() {
   return out;
 }
 
-// A YAML document read with locations and strict keys.
-class YamlReader {
+// The shared YAML reader plus the landmark files' own conversions.
+class LandmarksReader : public YamlReader {
  public:
-  explicit YamlReader(std::string name) : name_(std::move(name)) {}
+  using YamlReader::YamlReader;
 
-  YAML::Node Load(const std::string& text) const {
-    try {
-      return YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      throw Error(ErrorLocation{name_, e.mark.line + 1, ""}, "YAML syntax error: " + e.msg);
-    }
-  }
-  ErrorLocation Where(const YAML::Node& node, const std::string& field) const {
-    return ErrorLocation{name_, std::max(node.Mark().line + 1, 1), field};
-  }
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& field,
-                         const std::string& what) const {
-    throw Error(Where(node, field), what);
-  }
-  // Entries of a map; unknown (when `allowed` is not empty) and duplicate keys are errors.
-  std::vector<std::pair<std::string, YAML::Node>> Entries(
-      const YAML::Node& map, const std::string& what,
-      const std::vector<std::string_view>& allowed) const {
-    if (!map.IsMap()) Fail(map, what, "expected a map");
-    std::vector<std::pair<std::string, YAML::Node>> out;
-    std::set<std::string> seen;
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      if (!it->first.IsScalar()) Fail(it->first, what, "expected a key name");
-      const std::string key = it->first.Scalar();
-      if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        std::string list;
-        for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        Fail(it->first, what, "unknown key '" + key + "' (expected one of " + list + ")");
-      }
-      if (!seen.insert(key).second) Fail(it->first, what, "duplicate key '" + key + "'");
-      out.emplace_back(key, it->second);
-    }
-    return out;
-  }
-  std::string Scalar(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) Fail(node, field, "expected a single value");
-    return node.Scalar();
-  }
-  double Number(const YAML::Node& node, const std::string& field) const {
-    return ParseFiniteDouble(Scalar(node, field), Where(node, field));
-  }
-  Eigen::Vector3d Vector3(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsSequence() || node.size() != 3) Fail(node, field, "expected [x, y, z]");
-    return {Number(node[0], field + " x"), Number(node[1], field + " y"),
-            Number(node[2], field + " z")};
-  }
   Eigen::Vector3d Direction(const YAML::Node& node, const std::string& field) const {
     const Eigen::Vector3d v = Vector3(node, field);
     if (!(v.norm() > 1e-12)) Fail(node, field, "expected a non-zero direction");
@@ -122,10 +77,6 @@ class YamlReader {
     }
     return j;
   }
-  const std::string& name() const { return name_; }
-
- private:
-  std::string name_;
 };
 
 Eigen::Vector3d AxisVector(const std::string& axis, const ErrorLocation& where,
@@ -213,7 +164,7 @@ LandmarkSource ReadLandmarksYaml(const std::string& path) {
 }
 
 LandmarkSource ParseLandmarksYaml(const std::string& name, const std::string& text) {
-  const YamlReader r(name);
+  const LandmarksReader r(name);
   const YAML::Node root = r.Load(text);
   if (!root.IsMap()) r.Fail(root, "", "expected a landmarks map with 'joints:'");
   LandmarkSource out;
@@ -264,7 +215,7 @@ JointNameMap ReadJointNameMap(const std::string& path) {
 }
 
 JointNameMap ParseJointNameMap(const std::string& name, const std::string& text) {
-  const YamlReader r(name);
+  const LandmarksReader r(name);
   const YAML::Node root = r.Load(text);
   if (!root.IsMap()) r.Fail(root, "", "expected a joint map with 'joints:'");
   JointNameMap out;

@@ -1,1 +1,1 @@
-mannequin_library(io_mocap DEPS mannequin::io mannequin::body mannequin::retarget yaml-cpp)
+mannequin_library(io_mocap DEPS mannequin::io mannequin::io_yaml mannequin::body mannequin::retarget yaml-cpp)

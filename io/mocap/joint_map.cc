@@ -6,43 +6,14 @@
 #include <set>
 
 #include "io/text_reader.h"
+#include "io/yaml/yaml_reader.h"
 
 namespace mannequin {
 namespace {
 
-class MapParser {
+class MapParser : public YamlReader {
  public:
-  explicit MapParser(std::string name) : name_(std::move(name)) {}
-
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& field,
-                         const std::string& what) const {
-    const int line = node.Mark().is_null() ? 0 : node.Mark().line + 1;
-    throw Error(ErrorLocation{name_, line, field}, what);
-  }
-
-  void OnlyKeys(const YAML::Node& node, const std::string& field,
-                const std::set<std::string>& allowed) const {
-    if (!node.IsMap()) Fail(node, field, "expected a mapping");
-    for (const auto& item : node) {
-      const std::string key = Scalar(item.first, field);
-      if (!allowed.count(key)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        Fail(item.first, field, "unknown key '" + key + "' (expected one of: " + list + ")");
-      }
-    }
-  }
-
-  std::string Scalar(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) Fail(node, field, "expected a plain value");
-    return node.Scalar();
-  }
-
-  double Number(const YAML::Node& node, const std::string& field) const {
-    const std::string text = Scalar(node, field);
-    const int line = node.Mark().is_null() ? 0 : node.Mark().line + 1;
-    return ParseFiniteDouble(text, ErrorLocation{name_, line, field});
-  }
+  using YamlReader::YamlReader;
 
   Eigen::Vector3d Vector(const YAML::Node& node, const std::string& field) const {
     if (!node.IsSequence() || node.size() != 3) Fail(node, field, "expected [x, y, z]");
@@ -140,7 +111,7 @@ class MapParser {
 
   MocapJointMap Parse(const YAML::Node& root) const {
     MocapJointMap map;
-    map.name = name_;
+    map.name = file();
     if (!root.IsMap()) Fail(root, "", "expected a joint map (a YAML mapping)");
     OnlyKeys(root, "", {"format", "units", "axes", "points", "description"});
     if (root["format"]) {
@@ -200,7 +171,6 @@ class MapParser {
   }
 
  private:
-  std::string name_;
 };
 
 }  // namespace

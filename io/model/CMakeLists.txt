@@ -1,1 +1,1 @@
-mannequin_library(io_model DEPS mannequin::io mannequin::kinematics mannequin::body yaml-cpp)
+mannequin_library(io_model DEPS mannequin::io mannequin::io_yaml mannequin::kinematics mannequin::body yaml-cpp)

@@ -13,6 +13,7 @@
 #include "body/body_model.h"
 #include "io/atomic_file.h"
 #include "io/text_reader.h"
+#include "io/yaml/yaml_reader.h"
 
 namespace mannequin {
 namespace {
@@ -20,17 +21,12 @@ namespace {
 constexpr std::array<std::string_view, 3> kScanAxisNames = {"frontal", "lateral", "vertical"};
 
 // Reads one YAML document and reports every problem with the file and 1-based line.
-class ModelParser {
+class ModelParser : public YamlReader {
  public:
-  explicit ModelParser(std::string name) : name_(std::move(name)) {}
+  using YamlReader::YamlReader;
 
   DhModel Parse(const std::string& text) {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::Exception& e) {
-      throw Error(ErrorLocation{name_, e.mark.line + 1, ""}, "YAML syntax error: " + e.msg);
-    }
+    const YAML::Node root = Load(text);
     if (!root.IsMap()) Fail(root, "", "expected a YAML map with 'dofs:' (a DH model, SPEC 5)");
     const auto keys = Keys(root, "model",
                            {"name", "convention", "axes", "dofs", "control_points", "calibration"});
@@ -56,7 +52,7 @@ class ModelParser {
       model.control_points_location = Where(it->second, "control_points");
       ParseControlPoints(it->second, model);
     } else {
-      model.control_points_location = ErrorLocation{name_, 1, "control_points"};
+      model.control_points_location = ErrorLocation{file(), 1, "control_points"};
     }
     if (auto it = keys.find("calibration"); it != keys.end()) {
       model.calibration = ParseCalibration(it->second, model);
@@ -64,62 +60,12 @@ class ModelParser {
     try {
       model.Finalize();
     } catch (const Error& e) {
-      throw Error(ErrorLocation{name_, 0, ""}, e.problem());
+      throw Error(ErrorLocation{file(), 0, ""}, e.problem());
     }
     return model;
   }
 
  private:
-  ErrorLocation Where(const YAML::Node& node, const std::string& field) const {
-    return ErrorLocation{name_, std::max(node.Mark().line + 1, 1), field};
-  }
-  [[noreturn]] void Fail(const YAML::Node& node, const std::string& field,
-                         const std::string& what) const {
-    throw Error(Where(node, field), what);
-  }
-
-  // The entries of a map, checking for unknown and duplicate keys.
-  std::map<std::string, YAML::Node> Keys(const YAML::Node& map, const std::string& what,
-                                         std::initializer_list<std::string_view> allowed) const {
-    if (!map.IsMap()) Fail(map, what, "expected a map of " + Join(allowed));
-    std::map<std::string, YAML::Node> out;
-    for (auto it = map.begin(); it != map.end(); ++it) {
-      if (!it->first.IsScalar()) Fail(it->first, what, "expected a key name");
-      const std::string key = it->first.Scalar();
-      bool known = false;
-      for (auto a : allowed) known |= (a == key);
-      if (!known) {
-        Fail(it->first, what, "unknown key '" + key + "' (expected one of " + Join(allowed) + ")");
-      }
-      if (!out.emplace(key, it->second).second) {
-        Fail(it->first, what, "duplicate key '" + key + "'");
-      }
-    }
-    return out;
-  }
-
-  static std::string Join(std::initializer_list<std::string_view> names) {
-    std::string out;
-    for (auto n : names) out += (out.empty() ? "" : ", ") + std::string(n);
-    return out;
-  }
-
-  std::string Scalar(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) Fail(node, field, "expected a single value");
-    return node.Scalar();
-  }
-
-  double Number(const YAML::Node& node, const std::string& field) const {
-    const std::string s = Scalar(node, field);
-    return ParseFiniteDouble(s, Where(node, field));
-  }
-
-  Eigen::Vector3d Vector3(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsSequence() || node.size() != 3) Fail(node, field, "expected [x, y, z]");
-    return {Number(node[0], field + " x"), Number(node[1], field + " y"),
-            Number(node[2], field + " z")};
-  }
-
   static bool ValidName(const std::string& s) {
     if (s.empty()) return false;
     for (char c : s) {
@@ -255,7 +201,7 @@ class ModelParser {
       for (int j = model.dofs[i].parent; j != -1; j = model.dofs[j].parent) {
         if (++steps > n) {
           throw Error(
-              ErrorLocation{name_, pending[i].line, "dof '" + model.dofs[i].name + "' parent"},
+              ErrorLocation{file(), pending[i].line, "dof '" + model.dofs[i].name + "' parent"},
               "parent cycle: following parents from this DOF never reaches 'base'");
         }
       }
@@ -370,8 +316,6 @@ class ModelParser {
     }
     return out;
   }
-
-  std::string name_;
 };
 
 std::string Num(double v) {

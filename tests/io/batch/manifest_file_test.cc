@@ -71,6 +71,8 @@ INSTANTIATE_TEST_SUITE_P(
         MalformedCase{"unknown top key", "steps: [align]\nsubject: []\n",
                       "bad.yaml:2: manifest.subject"},
         MalformedCase{"unknown step", "steps: [align, dance]\n", "unknown step 'dance'"},
+        MalformedCase{"repeated key", "steps: [align]\nsteps: [fk]\n",
+                      "bad.yaml:2: manifest: duplicate key 'steps'"},
         MalformedCase{"no steps", "subjects: []\n", "bad.yaml:1: steps"},
         MalformedCase{"no subjects", "steps: [align]\nmotions: [{name: a, data: x.dat}]\n",
                       "subjects"},

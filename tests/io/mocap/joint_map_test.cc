@@ -108,6 +108,10 @@ TEST(JointMap, RejectsBadMaps) {
   std::string unknown = good;
   unknown.replace(unknown.find("units: mm"), 9, "unit: mm");
   expect_error(unknown, "unknown key 'unit'");
+  // yaml-cpp keeps both entries of a repeated key; the map must not pick one silently.
+  std::string repeated = good;
+  repeated.replace(repeated.find("units: mm"), 9, "units: mm\nunits: cm");
+  expect_error(repeated, "duplicate key 'units'");
   std::string cycle = good;
   cycle.replace(cycle.find("  neck: J1\n"), 11, "  neck: {control_point: pelvis_torso}\n");
   cycle.replace(cycle.find("  pelvis_torso: J2\n"), 19, "  pelvis_torso: {control_point: neck}\n");

@@ -1,0 +1,1 @@
+mannequin_test(io_yaml_tests DEPS mannequin::io_yaml)
