@@ -353,6 +353,14 @@ class BinaryCursor {
   std::size_t remaining() const { return data_.size() - pos_; }
   std::size_t position() const { return pos_; }
 
+  // The value of type T in the first sizeof(T) bytes of `b` (already in host byte order).
+  template <typename T>
+  static T Load(const unsigned char* b) {
+    T v;
+    std::memcpy(&v, b, sizeof v);
+    return v;
+  }
+
   // Reads one value of `type`; `integer` receives it for integer types.
   double Read(Type type, const std::string& field, long long* integer = nullptr) {
     const int size = SizeOf(type);
@@ -365,45 +373,29 @@ class BinaryCursor {
     double d = 0.0;
     switch (type) {
       case Type::kInt8:
-        i = static_cast<int8_t>(b[0]);
+        i = Load<int8_t>(b);
         break;
       case Type::kUint8:
-        i = b[0];
+        i = Load<uint8_t>(b);
         break;
-      case Type::kInt16: {
-        int16_t v;
-        std::memcpy(&v, b, 2);
-        i = v;
+      case Type::kInt16:
+        i = Load<int16_t>(b);
         break;
-      }
-      case Type::kUint16: {
-        uint16_t v;
-        std::memcpy(&v, b, 2);
-        i = v;
+      case Type::kUint16:
+        i = Load<uint16_t>(b);
         break;
-      }
-      case Type::kInt32: {
-        int32_t v;
-        std::memcpy(&v, b, 4);
-        i = v;
+      case Type::kInt32:
+        i = Load<int32_t>(b);
         break;
-      }
-      case Type::kUint32: {
-        uint32_t v;
-        std::memcpy(&v, b, 4);
-        i = v;
+      case Type::kUint32:
+        i = Load<uint32_t>(b);
         break;
-      }
-      case Type::kFloat32: {
-        float v;
-        std::memcpy(&v, b, 4);
-        d = v;
+      case Type::kFloat32:
+        d = Load<float>(b);
         break;
-      }
-      case Type::kFloat64: {
-        std::memcpy(&d, b, 8);
+      case Type::kFloat64:
+        d = Load<double>(b);
         break;
-      }
     }
     if (IsInteger(type)) {
       if (integer != nullptr) *integer = i;
