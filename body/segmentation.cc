@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <numeric>
 #include <queue>
 #include <sstream>
@@ -554,6 +555,27 @@ Segmentation SegmentBody(const Mesh& mesh, const JointLandmarks& landmarks,
   }
   Segmenter segmenter(mesh, landmarks, options);
   return segmenter.Run();
+}
+
+Mesh WeldSegments(std::span<const BodySegment> segments) {
+  Mesh body;
+  std::map<std::array<double, 3>, int> index;
+  for (const BodySegment& seg : segments) {
+    std::vector<int> local(seg.mesh.nodes.size());
+    for (std::size_t i = 0; i < seg.mesh.nodes.size(); ++i) {
+      const Eigen::Vector3d& p = seg.mesh.nodes[i];
+      auto [it, inserted] =
+          index.try_emplace({p.x(), p.y(), p.z()}, static_cast<int>(body.nodes.size()));
+      if (inserted) body.nodes.push_back(p);
+      local[i] = it->second;
+    }
+    for (Polygon p : seg.mesh.polygons) {
+      for (int& n : p.nodes) n = local[n];  // a triangle repeats its third node
+      body.polygons.push_back(p);
+    }
+  }
+  body.NumberNodesSequentially();
+  return body;
 }
 
 }  // namespace mannequin

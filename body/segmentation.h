@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,11 @@ struct Segmentation {
 
 // Throws mannequin::Error when a landmark is missing, a plane misses the mesh, or a loop
 // does not separate the mesh (an open or non-manifold mesh); milder problems are warnings.
+// The inverse: segments joined into one whole-body mesh, nodes with identical coordinates
+// merged (segments that share their edge loops node for node, like the synthetic fixture's,
+// give a closed body). Node numbers are sequential.
+Mesh WeldSegments(std::span<const BodySegment> segments);
+
 Segmentation SegmentBody(const Mesh& mesh, const JointLandmarks& landmarks,
                          const SegmentOptions& options = {});
 

@@ -9,6 +9,7 @@
 #include "body/synth_mannequin.h"
 #include "io/legacy/data_file.h"
 #include "io/legacy/mannequin_directory.h"
+#include "tests/app/turning_mannequin.h"
 #include "tests/support/test_support.h"
 
 namespace mannequin {
@@ -17,31 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 using testing::RunCli;
 
-struct Inputs {
-  std::string root, mannequin, data;
-};
-
+using Inputs = testing::TurningMannequin;
 Inputs WriteInputs(const std::string& tag, int steps) {
-  Inputs in;
-  in.root = testing::TempDir(tag);
-  in.mannequin = in.root + "/mannequin";
-  in.data = in.root + "/walk.dat";
-  SynthOptions synth;
-  synth.loop_nodes = 8;
-  synth.ring_spacing = 0.1;
-  const SyntheticMannequin m = GenerateSyntheticMannequin(synth);
-  WriteMannequinDirectory(in.mannequin, m.segments);
-  ControlPointSeries data;
-  data.point_count = kControlPointCount;
-  for (int s = 0; s < steps; ++s) {
-    const Eigen::Matrix3d r =
-        Eigen::AngleAxisd(0.2 * s, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    std::vector<Eigen::Vector3d> points;
-    for (const auto& p : m.joints.neutral_control_points) points.push_back(r * p);
-    data.AppendStep(points);
-  }
-  WriteDataFile(in.data, data);
-  return in;
+  return testing::WriteTurningMannequin(tag, steps, 0.2);
 }
 
 void ExpectPng(const std::string& path, int width, int height) {

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "body/edge_loops.h"
+#include "body/segmentation.h"
 #include "body/synth_mannequin.h"
 #include "io/legacy/mannequin_directory.h"
 #include "io/mesh/obj.h"
@@ -26,24 +27,7 @@ using ::mannequin::testing::TempDir;
 
 // The 15 synthetic segments as one OBJ, nodes with identical coordinates merged.
 std::string WriteWeldedSynthetic(const std::string& dir) {
-  const SyntheticMannequin synth = GenerateSyntheticMannequin();
-  Mesh body;
-  std::map<std::array<double, 3>, int> index;
-  for (const BodySegment& seg : synth.segments) {
-    std::vector<int> local(seg.mesh.nodes.size());
-    for (std::size_t i = 0; i < seg.mesh.nodes.size(); ++i) {
-      const Eigen::Vector3d& p = seg.mesh.nodes[i];
-      auto [it, inserted] =
-          index.try_emplace({p.x(), p.y(), p.z()}, static_cast<int>(body.nodes.size()));
-      if (inserted) body.nodes.push_back(p);
-      local[i] = it->second;
-    }
-    for (Polygon p : seg.mesh.polygons) {
-      for (int k = 0; k < 4; ++k) p.nodes[k] = local[p.nodes[k]];
-      body.polygons.push_back(p);
-    }
-  }
-  body.NumberNodesSequentially();
+  const Mesh body = WeldSegments(GenerateSyntheticMannequin().segments);
   const std::string path = dir + "/body.obj";
   WriteObjFile(path, body);
   return path;

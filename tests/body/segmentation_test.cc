@@ -28,29 +28,6 @@ int JointIndex(std::string_view name) {
   return -1;
 }
 
-// The 15 segments as one mesh, nodes with identical coordinates merged (the fixture's joint
-// loops are shared node-for-node by their two segments).
-Mesh WeldedBody(const SyntheticMannequin& synth) {
-  Mesh body;
-  std::map<std::array<double, 3>, int> index;
-  for (const BodySegment& seg : synth.segments) {
-    std::vector<int> local(seg.mesh.nodes.size());
-    for (std::size_t i = 0; i < seg.mesh.nodes.size(); ++i) {
-      const Eigen::Vector3d& p = seg.mesh.nodes[i];
-      auto [it, inserted] =
-          index.try_emplace({p.x(), p.y(), p.z()}, static_cast<int>(body.nodes.size()));
-      if (inserted) body.nodes.push_back(p);
-      local[i] = it->second;
-    }
-    for (Polygon p : seg.mesh.polygons) {
-      for (int k = 0; k < 4; ++k) p.nodes[k] = local[p.nodes[k]];
-      body.polygons.push_back(p);
-    }
-  }
-  body.NumberNodesSequentially();
-  return body;
-}
-
 JointLandmarks TrueLandmarks() {
   JointLandmarks l;
   const auto centres = SyntheticJointCentres();
@@ -67,7 +44,7 @@ class SegmentationOfFixture : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     synth_ = new SyntheticMannequin(GenerateSyntheticMannequin());
-    body_ = new Mesh(WeldedBody(*synth_));
+    body_ = new Mesh(WeldSegments(synth_->segments));
   }
   static void TearDownTestSuite() {
     delete synth_;
