@@ -42,7 +42,10 @@ function(mannequin_test name)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} test_support GTest::gmock GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${MANNEQUIN_WARNINGS})
+  # PRE_TEST: tests are listed when CTest runs, not after each link, so a test target does not
+  # depend on the CLI that MANNEQUIN_BIN names (a broken subcommand no longer blocks building
+  # the unit tests, and rebuilding one test binary does not relink the CLI).
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
+    DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT
     "MANNEQUIN_BIN=$<TARGET_FILE:mannequin>")
 endfunction()
