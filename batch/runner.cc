@@ -39,9 +39,42 @@ std::string LastLine(const std::string& path) {
   return last;
 }
 
-// Runs `executable args...` with stdin from /dev/null and stdout+stderr to `log`.
-int Spawn(const std::string& executable, const std::vector<std::string>& args,
-          const std::string& log) {
+JobOutcome RunJob(const BatchJob& job, const BatchRunOptions& options, const std::string& hash) {
+  JobOutcome outcome;
+  outcome.id = job.id;
+  outcome.subject = job.subject;
+  outcome.motion = job.motion;
+  outcome.folder = job.folder;
+  outcome.hash = hash;
+  const auto job_start = std::chrono::steady_clock::now();
+  std::error_code ec;
+  fs::create_directories(fs::path(job.folder) / "logs", ec);
+  for (const BatchStep& step : job.steps) {
+    StepOutcome s;
+    s.name = step.name;
+    s.log = (fs::path(job.folder) / "logs" / (step.name + ".log")).string();
+    const auto start = std::chrono::steady_clock::now();
+    s.exit_code = RunProcess(options.executable, step.args, s.log);
+    s.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (s.exit_code != 0) s.message = LastLine(s.log);
+    outcome.steps.push_back(s);
+    if (s.exit_code == 0) continue;
+    if (s.exit_code == 1 && step.gate) {
+      outcome.status = JobStatus::kGateFailed;
+      continue;
+    }
+    outcome.status = s.exit_code == 2 ? JobStatus::kBadInput : JobStatus::kFailed;
+    break;
+  }
+  outcome.time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - job_start).count();
+  return outcome;
+}
+
+}  // namespace
+
+int RunProcess(const std::string& executable, const std::vector<std::string>& args,
+               const std::string& log) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
@@ -63,40 +96,6 @@ int Spawn(const std::string& executable, const std::vector<std::string>& args,
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
-
-JobOutcome RunJob(const BatchJob& job, const BatchRunOptions& options, const std::string& hash) {
-  JobOutcome outcome;
-  outcome.id = job.id;
-  outcome.subject = job.subject;
-  outcome.motion = job.motion;
-  outcome.folder = job.folder;
-  outcome.hash = hash;
-  const auto job_start = std::chrono::steady_clock::now();
-  std::error_code ec;
-  fs::create_directories(fs::path(job.folder) / "logs", ec);
-  for (const BatchStep& step : job.steps) {
-    StepOutcome s;
-    s.name = step.name;
-    s.log = (fs::path(job.folder) / "logs" / (step.name + ".log")).string();
-    const auto start = std::chrono::steady_clock::now();
-    s.exit_code = Spawn(options.executable, step.args, s.log);
-    s.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (s.exit_code != 0) s.message = LastLine(s.log);
-    outcome.steps.push_back(s);
-    if (s.exit_code == 0) continue;
-    if (s.exit_code == 1 && step.gate) {
-      outcome.status = JobStatus::kGateFailed;
-      continue;
-    }
-    outcome.status = s.exit_code == 2 ? JobStatus::kBadInput : JobStatus::kFailed;
-    break;
-  }
-  outcome.time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - job_start).count();
-  return outcome;
-}
-
-}  // namespace
 
 const char* JobStatusName(JobStatus status) {
   switch (status) {

@@ -18,7 +18,13 @@ enum class JobStatus {
   kFailed,      // a step crashed or exited otherwise; the job stopped there
 };
 
-const char* JobStatusName(JobStatus status);  // "ok", "gate_failed", "bad_input", "failed"
+const char* JobStatusName(JobStatus status);
+
+// Runs `executable args...` in the current environment with stdin from /dev/null and stdout and
+// stderr to the file `log` (truncated), and waits: its exit code, -1 when it could not start or
+// was killed by a signal.
+int RunProcess(const std::string& executable, const std::vector<std::string>& args,
+               const std::string& log);  // "ok", "gate_failed", "bad_input", "failed"
 
 struct StepOutcome {
   std::string name;

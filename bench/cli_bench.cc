@@ -2,19 +2,16 @@
 // imgcodecs and videoio preloaded into every process (LD_PRELOAD), which is what each start
 // cost while the CLI linked them (before PNGs went through zlib and video through a plugin).
 #include <benchmark/benchmark.h>
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "batch/runner.h"
 #include "bench/baselines.h"
-
-extern char** environ;
 
 namespace mannequin {
 namespace {
@@ -22,42 +19,19 @@ namespace {
 namespace fs = std::filesystem;
 using bench::Clock;
 
-// Runs the CLI with `args` (stdout and stderr to /dev/null); its exit code.
-int RunCli(const std::vector<std::string>& args, bool preload_codecs) {
-  std::vector<std::string> env_storage;
-  for (char** e = environ; *e != nullptr; ++e) env_storage.emplace_back(*e);
+// Runs the CLI as the batch runner does, `state.iterations()` times; the baseline preloads
+// imgcodecs and videoio into each child through the environment it inherits.
+void Spawn(benchmark::State& state, const std::vector<std::string>& args, bool preload_codecs) {
   if (preload_codecs) {
-    env_storage.push_back(std::string("LD_PRELOAD=") + MANNEQUIN_OPENCV_IMGCODECS + ":" +
-                          MANNEQUIN_OPENCV_VIDEOIO);
+    setenv("LD_PRELOAD", MANNEQUIN_OPENCV_IMGCODECS ":" MANNEQUIN_OPENCV_VIDEOIO, 1);
   }
-  std::vector<char*> env;
-  for (auto& e : env_storage) env.push_back(e.data());
-  env.push_back(nullptr);
-  std::vector<std::string> argv_storage{MANNEQUIN_BIN};
-  argv_storage.insert(argv_storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_storage) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, MANNEQUIN_BIN, &actions, nullptr, argv.data(), env.data());
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return -1;
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-void Spawn(benchmark::State& state, const std::vector<std::string>& args, bool preload) {
   for (auto _ : state) {
-    if (RunCli(args, preload) != 0) {
+    if (RunProcess(MANNEQUIN_BIN, args, "/dev/null") != 0) {
       state.SkipWithError("the command failed");
       break;
     }
   }
+  if (preload_codecs) unsetenv("LD_PRELOAD");
 }
 
 void BM_CliStart(benchmark::State& s) { Spawn(s, {"--version"}, false); }
