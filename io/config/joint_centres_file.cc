@@ -29,7 +29,7 @@ class JointCentresParser : public YamlReader {
     MannequinJoints out;
     const YAML::Node& units = Require(keys, root, "units");
     if (!units.IsScalar() || units.Scalar() != "m") Fail(units, "units", "expected 'm' (metres)");
-    out.spine_base = Point(Require(keys, root, "spine_base"), "spine_base");
+    out.spine_base = Vector3(Require(keys, root, "spine_base"), "spine_base");
     const YAML::Node& joints = Require(keys, root, "joints");
     if (!joints.IsMap()) Fail(joints, "joints", "expected a map from joint name to its points");
     std::set<int> seen;
@@ -44,9 +44,9 @@ class JointCentresParser : public YamlReader {
       if (!seen.insert(*number).second) Fail(it->first, "joints", "duplicate joint '" + name + "'");
       const auto fields = Keys(it->second, "joint " + name, {"centre", "edge_centroid"});
       out.joint_centres[*number - 1] =
-          Point(Require(fields, it->second, "centre"), name + " centre");
+          Vector3(Require(fields, it->second, "centre"), name + " centre");
       out.edge_centroids[*number - 1] =
-          Point(Require(fields, it->second, "edge_centroid"), name + " edge_centroid");
+          Vector3(Require(fields, it->second, "edge_centroid"), name + " edge_centroid");
     }
     std::string missing;
     for (int j = 1; j <= kJointCount; ++j) {
@@ -64,13 +64,6 @@ class JointCentresParser : public YamlReader {
     const auto it = keys.find(key);
     if (it == keys.end()) Fail(parent, key, "missing '" + key + "'");
     return it->second;
-  }
-
-  Eigen::Vector3d Point(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsSequence() || node.size() != 3) Fail(node, field, "expected [x, y, z]");
-    Eigen::Vector3d p;
-    for (int k = 0; k < 3; ++k) p[k] = Number(node[k], field);
-    return p;
   }
 };
 

@@ -15,11 +15,6 @@ class MapParser : public YamlReader {
  public:
   using YamlReader::YamlReader;
 
-  Eigen::Vector3d Vector(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsSequence() || node.size() != 3) Fail(node, field, "expected [x, y, z]");
-    return {Number(node[0], field), Number(node[1], field), Number(node[2], field)};
-  }
-
   MocapPointExpression Expression(const YAML::Node& node, const std::string& field,
                                   int depth) const {
     using Kind = MocapPointExpression::Kind;
@@ -82,7 +77,7 @@ class MapParser : public YamlReader {
         return base;
       }
       if (!has_offset) Fail(node, field, "'frame' needs an 'offset'");
-      const Eigen::Vector3d offset = Vector(node["offset"], field + " offset");
+      const Eigen::Vector3d offset = Vector3(node["offset"], field + " offset");
       if (!has_frame) {
         if (std::string(key) != "joint") {
           Fail(node, field,
@@ -169,8 +164,6 @@ class MapParser : public YamlReader {
     map.Check();
     return map;
   }
-
- private:
 };
 
 }  // namespace

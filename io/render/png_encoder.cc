@@ -6,7 +6,6 @@
 #include <array>
 #include <cstdint>
 #include <cstdlib>
-#include <limits>
 #include <vector>
 
 #include "core/error.h"
@@ -56,15 +55,13 @@ long SumOfAbsoluteSignedBytes(const unsigned char* f, int length) {
 // above-left) and appends the filter byte and the row of the one with the least sum of
 // |signed byte| to `line`. One plain loop per type, so that the compiler vectorises them.
 void FilterRow(const unsigned char* row, const unsigned char* up, int length, int bpp,
-               std::array<std::vector<unsigned char>, 5>& scratch,
+               std::array<std::vector<unsigned char>, 4>& scratch,
                std::vector<unsigned char>& line) {
   const int head = std::min(bpp, length);
-  unsigned char* none = scratch[0].data();
-  unsigned char* sub = scratch[1].data();
-  unsigned char* above = scratch[2].data();
-  unsigned char* average = scratch[3].data();
-  unsigned char* paeth = scratch[4].data();
-  for (int i = 0; i < length; ++i) none[i] = row[i];
+  unsigned char* sub = scratch[0].data();
+  unsigned char* above = scratch[1].data();
+  unsigned char* average = scratch[2].data();
+  unsigned char* paeth = scratch[3].data();
   for (int i = 0; i < head; ++i) sub[i] = row[i];
   for (int i = head; i < length; ++i) sub[i] = static_cast<unsigned char>(row[i] - row[i - bpp]);
   for (int i = 0; i < length; ++i) above[i] = static_cast<unsigned char>(row[i] - up[i]);
@@ -76,17 +73,20 @@ void FilterRow(const unsigned char* row, const unsigned char* up, int length, in
   for (int i = head; i < length; ++i) {
     paeth[i] = static_cast<unsigned char>(row[i] - Paeth(row[i - bpp], up[i], up[i - bpp]));
   }
-  long best_cost = std::numeric_limits<long>::max();
-  int best = 0;
-  for (int type = 0; type < 5; ++type) {
-    const long cost = SumOfAbsoluteSignedBytes(scratch[type].data(), length);
+  // Type 0 (None) is the row itself; types 1-4 are scratch[0-3].
+  const unsigned char* best = row;
+  int best_type = 0;
+  long best_cost = SumOfAbsoluteSignedBytes(row, length);
+  for (int type = 1; type < 5; ++type) {
+    const long cost = SumOfAbsoluteSignedBytes(scratch[type - 1].data(), length);
     if (cost < best_cost) {
       best_cost = cost;
-      best = type;
+      best_type = type;
+      best = scratch[type - 1].data();
     }
   }
-  line[0] = static_cast<unsigned char>(best);
-  std::copy(scratch[best].begin(), scratch[best].begin() + length, line.begin() + 1);
+  line[0] = static_cast<unsigned char>(best_type);
+  std::copy(best, best + length, line.begin() + 1);
 }
 
 }  // namespace
@@ -121,7 +121,7 @@ std::string EncodePng(const cv::Mat& image) {
   };
 
   std::vector<unsigned char> previous(length, 0), current(length), line(length + 1);
-  std::array<std::vector<unsigned char>, 5> scratch;
+  std::array<std::vector<unsigned char>, 4> scratch;  // filter types 1-4
   for (auto& s : scratch) s.resize(length);
   bool ok = true;
   for (int y = 0; y < height && ok; ++y) {
