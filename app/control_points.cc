@@ -74,7 +74,7 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
       ->check(CLI::IsMember({"mocap", "dh"}));
   cmd->add_option("--input,--mocap", options->input, "mocap: BVH, TRC or C3D file")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--map", options->map, "mocap: joint map YAML (tests/fixtures/maps/)")
+  cmd->add_option("--map", options->map, "mocap: joint map YAML (data/maps/)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--gaps", options->gaps,
                   "mocap: missing points: fail (name them), fill:N (cubic, gaps <= N frames) "

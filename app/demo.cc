@@ -33,7 +33,7 @@ std::string FirstWithExtension(const fs::path& folder, const std::string& ext) {
 void AddDemoCommand(CLI::App& root, int& exit_code) {
   struct Options {
     std::string out = "out/demo";
-    std::string fixtures = std::string(MANNEQUIN_SOURCE_DIR) + "/tests/fixtures";
+    std::string fixtures = std::string(MANNEQUIN_SOURCE_DIR) + "/fixtures";
     bool force = false;
   };
   auto o = std::make_shared<Options>();

@@ -9,7 +9,7 @@
 
 namespace mannequin {
 
-// `fixtures` is the tests/fixtures folder; the job writes under `output`/fixture/walk/.
+// `fixtures` is the fixtures folder; the job writes under `output`/fixture/walk/.
 BatchManifest DemoManifest(const std::string& fixtures, const std::string& output);
 
 }  // namespace mannequin

@@ -9,22 +9,22 @@ gates: {max_rms: 0.05, max_error: 0.15}
 animate: {format: gltf, stride: 2}
 align: {args: [--scale-segments]}
 subjects:
-  - {name: fixture, mannequin: ../tests/fixtures/mannequin,
-     model: ../tests/fixtures/dh/full_body.yaml, stature: 1.75}
-  - {name: fixture_tall, mannequin: ../tests/fixtures/mannequin,
-     model: ../tests/fixtures/dh/full_body.yaml, stature: 1.90}
-  - {name: fixture_short, mannequin: ../tests/fixtures/mannequin,
-     model: ../tests/fixtures/dh/full_body.yaml, stature: 1.60}
+  - {name: fixture, mannequin: ../fixtures/mannequin,
+     model: ../fixtures/dh/full_body.yaml, stature: 1.75}
+  - {name: fixture_tall, mannequin: ../fixtures/mannequin,
+     model: ../fixtures/dh/full_body.yaml, stature: 1.90}
+  - {name: fixture_short, mannequin: ../fixtures/mannequin,
+     model: ../fixtures/dh/full_body.yaml, stature: 1.60}
   - {name: makehuman, mesh: ../../shared/data/makehuman/base.obj,
      landmarks: ../../shared/data/makehuman/default.mhskel,
-     model: ../tests/fixtures/dh/full_body.yaml,
+     model: ../fixtures/dh/full_body.yaml,
      segment_args: [--group, body, --units, dm, --up, y, --front, z]}
 motions:
-  - {name: walk, angles: ../tests/fixtures/dh/walking.angles}
-  - {name: cmu, mocap: ../../shared/data/cmu/131_01.bvh, map: ../tests/fixtures/maps/cmu_bvh.yaml}
+  - {name: walk, angles: ../fixtures/dh/walking.angles}
+  - {name: cmu, mocap: ../../shared/data/cmu/131_01.bvh, map: ../data/maps/cmu_bvh.yaml}
   - {name: pig_walk, mocap: ../../shared/data/btk/PiG_Motion-FlatFoot-Full.c3d,
-     map: ../tests/fixtures/maps/vicon_plugin_gait_walk.yaml, args: [--gaps, "fill:10"]}
+     map: ../data/maps/vicon_plugin_gait_walk.yaml, args: [--gaps, "fill:10"]}
   - {name: pig_static, mocap: ../../shared/data/btk/PiG_Calibration-FlatFoot-One.c3d,
-     map: ../tests/fixtures/maps/vicon_plugin_gait.yaml}
+     map: ../data/maps/vicon_plugin_gait.yaml}
   - {name: opensim_walk, mocap: ../../shared/data/opensim/subject01_walk1.trc,
-     map: ../tests/fixtures/maps/opensim_trc.yaml}
+     map: ../data/maps/opensim_trc.yaml}

@@ -13,7 +13,7 @@ namespace {
 
 struct CalibrateFixture {
   DhModel model =
-      ReadDhModel(std::string(MANNEQUIN_SOURCE_DIR) + "/tests/fixtures/dh/full_body.yaml");
+      ReadDhModel(std::string(MANNEQUIN_SOURCE_DIR) + "/fixtures/dh/full_body.yaml");
   ScanJoints scan = [] {
     ScanJoints s;
     s.centroid = GenerateSyntheticMannequin().joints.edge_centroids;

@@ -1,5 +1,5 @@
 // DH forward kinematics throughput (time steps per second) on the SPEC 5.1 golden 25-DOF
-// chain and on the full-body model (tests/fixtures/dh/full_body.yaml, 51 DOFs in a tree),
+// chain and on the full-body model (fixtures/dh/full_body.yaml, 51 DOFs in a tree),
 // beside Orocos KDL's ChainFkSolverPos_recursive on the same chains in the same run.
 //
 // Baseline: KDL computing the same frames (every DOF frame; for the tree, one KDL chain per
@@ -24,13 +24,13 @@ constexpr int kPostures = 256;  // random postures cycled through (defeats const
 
 const DhModel& Golden() {
   static const DhModel model = ReadDhModelFile(std::string(MANNEQUIN_SOURCE_DIR) +
-                                               "/tests/fixtures/dh/golden_right_arm.yaml");
+                                               "/fixtures/dh/golden_right_arm.yaml");
   return model;
 }
 
 const DhModel& FullBody() {
   static const DhModel model =
-      ReadDhModelFile(std::string(MANNEQUIN_SOURCE_DIR) + "/tests/fixtures/dh/full_body.yaml");
+      ReadDhModelFile(std::string(MANNEQUIN_SOURCE_DIR) + "/fixtures/dh/full_body.yaml");
   return model;
 }
 

@@ -6,13 +6,13 @@
 //   animate: {format: gltf, stride: 2}
 //   align: {args: [--loss, huber]}
 //   subjects:
-//     - {name: fixture, mannequin: ../tests/fixtures/mannequin,
-//        model: ../tests/fixtures/dh/full_body.yaml, stature: 1.75}
+//     - {name: fixture, mannequin: ../fixtures/mannequin,
+//        model: ../fixtures/dh/full_body.yaml, stature: 1.75}
 //     - {name: makehuman, mesh: base.obj, landmarks: default.mhskel,
 //        segment_args: [--group, body, --units, dm, --up, y, --front, z]}
 //   motions:
-//     - {name: walk, angles: ../tests/fixtures/dh/walking.angles}
-//     - {name: cmu, mocap: 131_01.bvh, map: ../tests/fixtures/maps/cmu_131.yaml,
+//     - {name: walk, angles: ../fixtures/dh/walking.angles}
+//     - {name: cmu, mocap: 131_01.bvh, map: ../data/maps/cmu_131.yaml,
 //        args: [--gaps, "fill:5"]}
 //     - {name: still, data: control_points.dat}
 #pragma once

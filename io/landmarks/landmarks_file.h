@@ -70,7 +70,7 @@ struct JointNameMap {
 };
 
 // The map for MakeHuman's default skeleton (default.mhskel); the same text is shipped as
-// tests/fixtures/landmarks/makehuman_default.yaml.
+// fixtures/landmarks/makehuman_default.yaml.
 extern const std::string_view kMakeHumanDefaultJointMap;
 
 // YAML: {joints: {neck: NAME, ...all 14...}, head_top: NAME (optional), skeleton: TEXT

@@ -36,7 +36,7 @@
 //     stature: 1.75                       # optional, metres; enables Winter's priors (6.4)
 //     stature_weight: 0.1                 # optional, 1/m (default 0.1)
 //
-// tests/fixtures/dh/full_body.yaml is a complete example (51 DOFs, 24 control points,
+// fixtures/dh/full_body.yaml is a complete example (51 DOFs, 24 control points,
 // calibration section).
 #pragma once
 

@@ -1,4 +1,4 @@
-// `mannequin align` end to end: the fixture mannequin (tests/fixtures/mannequin, or the same
+// `mannequin align` end to end: the fixture mannequin (fixtures/mannequin, or the same
 // synthetic mannequin written to a temporary folder while the fixture is absent) aligned to
 // its own control points and to a posed copy of them.
 #include <gtest/gtest.h>

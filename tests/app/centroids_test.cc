@@ -1,5 +1,5 @@
 // CLI tests of `mannequin centroids`: SPEC 7 JSON keys, and exit 2 with one `file:line` line for
-// every file of the malformed mesh corpus (tests/fixtures/malformed/{seg,obj,ply}).
+// every file of the malformed mesh corpus (fixtures/malformed/{seg,obj,ply}).
 #include <gtest/gtest.h>
 
 #include <algorithm>

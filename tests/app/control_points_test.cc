@@ -47,7 +47,7 @@ TEST(ControlPointsCli, FromEveryRealFileWithItsShippedMap) {
     MANNEQUIN_REQUIRE_SHARED_DATA(data);
     const std::string out = dir + "/out.dat";
     const auto result = RunCli({"control-points", "--from", "mocap", "--mocap", data, "--map",
-                                FixturePath(std::string("maps/") + c.map), "--out", out});
+                                MapPath(c.map), "--out", out});
     ASSERT_EQ(result.exit_code, 0) << c.data << ": " << result.err;
     // Gap statistics are printed in every run (the used points of these files have none).
     EXPECT_NE(result.out.find("gaps: "), std::string::npos) << result.out;
@@ -65,7 +65,7 @@ TEST(ControlPointsCli, FromEveryRealFileWithItsShippedMap) {
 
 // A map that reads the head marker LFHD, missing in 30 frames of the walking trial.
 std::string MapWithHeadMarker(const std::string& dir) {
-  std::string map = ReadText(FixturePath("maps/vicon_plugin_gait_walk.yaml"));
+  std::string map = ReadText(MapPath("vicon_plugin_gait_walk.yaml"));
   const std::string neck = "neck: {mean: [C7, CLAV]}";
   map.replace(map.find(neck), neck.size(), "neck: {mean: [C7, CLAV, LFHD]}");
   const std::string path = dir + "/head.yaml";
@@ -152,7 +152,7 @@ TEST(ControlPointsCli, RealDataFitsOfTheFixtureMannequin) {
     const std::string targets = dir + "/targets.dat";
     auto result =
         RunCli({"control-points", "--from", "mocap", "--mocap", data, "--map",
-                FixturePath(std::string("maps/") + c.map), "--frames", "0:1", "--out", targets});
+                MapPath(c.map), "--frames", "0:1", "--out", targets});
     ASSERT_EQ(result.exit_code, 0) << result.err;
     const std::string report = dir + "/report.json";
     result = RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", targets,
@@ -177,13 +177,13 @@ TEST(ControlPointsCli, AlignTakesMocapWithAMap) {
   const std::string dir = testing::TempDir("align_map");
   const std::string report = dir + "/report.json";
   auto result = RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", data,
-                        "--map", FixturePath("maps/vicon_plugin_gait.yaml"), "--scale-segments",
+                        "--map", MapPath("vicon_plugin_gait.yaml"), "--scale-segments",
                         "--out", dir + "/aligned", "--report", report});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NEAR(nlohmann::json::parse(ReadText(report))["rms"].get<double>(), 0.0074, 0.002);
   result =
       RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", data, "--map",
-              FixturePath("maps/cmu_bvh.yaml"), "--out", dir + "/x", "--report", dir + "/x.json"});
+              MapPath("cmu_bvh.yaml"), "--out", dir + "/x", "--report", dir + "/x.json"});
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("bvh"), std::string::npos) << result.err;
 }

@@ -1,4 +1,4 @@
-// The full-body DH fixture (tests/fixtures/dh/full_body.yaml) against the agreed fixture
+// The full-body DH fixture (fixtures/dh/full_body.yaml) against the agreed fixture
 // geometry: SPEC 5.1 rows, neutral posture at q = 0, the 24 control points of SPEC 3 at the
 // fixture mannequin's proportions, left side mirrored, calibration section consistent.
 #include <gmock/gmock.h>

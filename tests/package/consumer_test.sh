@@ -10,15 +10,15 @@ cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
 cmake -S "$source_dir/tests/package/consumer" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
   -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$work/build" -j 2 >/dev/null
-out=$("$work/build/consumer" "$source_dir/tests/fixtures/package/tube.seg")
+out=$("$work/build/consumer" "$source_dir/fixtures/package/tube.seg")
 echo "$out"
 [ "$out" = "loops 2" ]
 test -x "$work/prefix/bin/mannequin"
 # The installed CLI writes video through the plugin installed beside it (lib/mannequin/), not
 # the one in the build tree: LD_DEBUG=files names every object the loader opens.
 test -f "$work/prefix/lib/mannequin/libmannequin_video_plugin.so"
-LD_DEBUG=files "$work/prefix/bin/mannequin" render --mannequin "$source_dir/tests/fixtures/mannequin" \
-  --data "$source_dir/tests/fixtures/mannequin/control_points.dat" --video "$work/walk.avi" \
+LD_DEBUG=files "$work/prefix/bin/mannequin" render --mannequin "$source_dir/fixtures/mannequin" \
+  --data "$source_dir/fixtures/mannequin/control_points.dat" --video "$work/walk.avi" \
   >/dev/null 2>"$work/loader.log"
 grep -q "file=$work/prefix/lib/mannequin/libmannequin_video_plugin.so" "$work/loader.log"
 test -s "$work/walk.avi"

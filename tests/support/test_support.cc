@@ -11,7 +11,11 @@ namespace mannequin::testing {
 namespace fs = std::filesystem;
 
 std::string FixturePath(const std::string& relative) {
-  return (fs::path(MANNEQUIN_SOURCE_DIR) / "tests" / "fixtures" / relative).string();
+  return (fs::path(MANNEQUIN_SOURCE_DIR) / "fixtures" / relative).string();
+}
+
+std::string MapPath(const std::string& relative) {
+  return (fs::path(MANNEQUIN_SOURCE_DIR) / "data" / "maps" / relative).string();
 }
 
 std::string SharedDataPath(const std::string& relative) {

@@ -10,7 +10,7 @@
 
 namespace mannequin::testing {
 
-// Absolute path of a file under the project's tests/fixtures/.
+// Absolute path of a file under the project's fixtures/.
 std::string FixturePath(const std::string& relative);
 // Absolute path of a file under ../shared/data/ (it may not exist on a user's clone).
 std::string SharedDataPath(const std::string& relative);

@@ -1,4 +1,4 @@
-// The committed fixture mannequin (tests/fixtures/mannequin, written by `mannequin synth`):
+// The committed fixture mannequin (fixtures/mannequin, written by `mannequin synth`):
 // its edge centroids against the sidecar's joint centres, and that it still equals what the
 // generator produces (so nobody edits it by hand and generator changes are re-committed).
 #include <gtest/gtest.h>
@@ -84,7 +84,7 @@ TEST(SynthFixture, EqualsWhatTheGeneratorProducesNow) {
     const std::string path = MannequinSegmentPath(Dir(), s);
     EXPECT_EQ(ReadTextFile(path), FormatSegmentFile(m.segments[s]))
         << path << " differs from GenerateSyntheticMannequin(); regenerate with "
-        << "`mannequin synth --out tests/fixtures/mannequin`";
+        << "`mannequin synth --out fixtures/mannequin`";
   }
   EXPECT_EQ(ReadTextFile(Dir() + "/joints.yaml"), FormatJointCentresFile(m.joints));
   ControlPointSeries neutral;

@@ -1,4 +1,4 @@
-// The control- and data-file part of the malformed corpus (tests/fixtures/malformed/): every
+// The control- and data-file part of the malformed corpus (fixtures/malformed/): every
 // file is rejected with an Error naming the file, a line and a field. (The mesh formats are
 // walked through the CLI in tests/app/centroids_test.cc.)
 #include <gtest/gtest.h>

@@ -135,7 +135,7 @@ TEST_P(ShippedMap, GivesAnatomicalControlPointsInScanAxes) {
   const std::string data = testing::SharedDataPath(GetParam().data);
   MANNEQUIN_REQUIRE_SHARED_DATA(data);
   const MocapJointMap map =
-      ReadJointMap(testing::FixturePath(std::string("maps/") + GetParam().map));
+      ReadJointMap(testing::MapPath(GetParam().map));
   const MocapRecording rec = ReadMocapFile(data);
   const MocapControlPoints points = ComputeMocapControlPoints(rec, map, {0});
   EXPECT_EQ(points.MissingCount(), 0);
@@ -189,7 +189,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(ShippedMapCmu, OffsetPointsMoveRigidlyWithTheirGroup) {
   const std::string data = testing::SharedDataPath("cmu/131_01.bvh");
   MANNEQUIN_REQUIRE_SHARED_DATA(data);
-  const MocapJointMap map = ReadJointMap(testing::FixturePath("maps/cmu_bvh.yaml"));
+  const MocapJointMap map = ReadJointMap(testing::MapPath("cmu_bvh.yaml"));
   const MocapRecording rec = ReadMocapFile(data);
   const MocapControlPoints points = ComputeMocapControlPoints(rec, map, AllFrames(rec));
   for (const GroupSpec& group : kGroups) {
@@ -212,7 +212,7 @@ TEST(ShippedMapCmu, OffsetPointsMoveRigidlyWithTheirGroup) {
 TEST(ShippedMapPlugInGait, PelvisOffsetMovesRigidlyOverTheWalk) {
   const std::string data = testing::SharedDataPath("btk/PiG_Motion-FlatFoot-Full.c3d");
   MANNEQUIN_REQUIRE_SHARED_DATA(data);
-  const MocapJointMap map = ReadJointMap(testing::FixturePath("maps/vicon_plugin_gait_walk.yaml"));
+  const MocapJointMap map = ReadJointMap(testing::MapPath("vicon_plugin_gait_walk.yaml"));
   const MocapRecording rec = ReadMocapFile(data);
   const MocapControlPoints points = ComputeMocapControlPoints(rec, map, AllFrames(rec));
   const double right0 = (At(points, 0, "pelvis") - At(points, 0, "right_hip")).norm();

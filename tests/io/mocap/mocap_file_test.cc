@@ -10,7 +10,7 @@
 namespace mannequin {
 namespace {
 
-// Every file of the malformed corpus (tests/fixtures/malformed/{bvh,trc,c3d}) is rejected
+// Every file of the malformed corpus (fixtures/malformed/{bvh,trc,c3d}) is rejected
 // with an Error that names the file, never a crash or a recording.
 TEST(MocapFile, RejectsEveryFileOfTheMalformedCorpus) {
   int files = 0;
