@@ -1,0 +1,98 @@
+#include "io/cli_values.h"
+
+#include <cmath>
+#include <utility>
+
+#include "io/text_reader.h"
+
+namespace mannequin {
+namespace {
+
+std::string_view Trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+int ParseFrameIndex(std::string_view text, const std::string& flag) {
+  const ErrorLocation where{"", 0, flag};
+  const long long k = ParseInteger(Trim(text), where);
+  if (k < 0) throw Error(where, "frames count from 0, found " + std::string(text));
+  if (k > 1'000'000'000) throw Error(where, "frame " + std::string(text) + " is out of range");
+  return static_cast<int>(k);
+}
+
+// Splits "10mm" into (10, 0.001); "10" into (10, 1) with `suffixed` false.
+struct LengthToken {
+  double value = 0.0;
+  double metres_per_unit = 1.0;
+  bool suffixed = false;
+};
+
+LengthToken SplitLength(std::string_view text, const std::string& flag) {
+  static constexpr std::pair<std::string_view, double> kUnits[] = {
+      {"mm", 1e-3}, {"cm", 1e-2}, {"dm", 1e-1}, {"m", 1.0}};
+  const ErrorLocation where{"", 0, flag};
+  std::string_view s = Trim(text);
+  LengthToken token;
+  for (const auto& [suffix, scale] : kUnits) {
+    if (s.size() > suffix.size() && s.substr(s.size() - suffix.size()) == suffix) {
+      s = Trim(s.substr(0, s.size() - suffix.size()));
+      token.metres_per_unit = scale;
+      token.suffixed = true;
+      break;
+    }
+  }
+  if (s.empty()) {
+    throw Error(where, "expected a length such as 0.01, 10mm, 1cm or 0.01m, found '" +
+                           std::string(text) + "'");
+  }
+  token.value = ParseFiniteDouble(s, where);
+  return token;
+}
+
+}  // namespace
+
+FrameRange ParseFrameRange(std::string_view text, const std::string& flag) {
+  const auto colon = text.find(':');
+  if (colon == std::string_view::npos) {
+    throw Error(ErrorLocation{"", 0, flag},
+                "expected A:B (frames from 0, A inclusive, B exclusive, either side may be "
+                "open), found '" +
+                    std::string(text) + "'; one frame is --frame K");
+  }
+  FrameRange range;
+  const std::string_view a = Trim(text.substr(0, colon));
+  const std::string_view b = Trim(text.substr(colon + 1));
+  if (!a.empty()) range.begin = ParseFrameIndex(a, flag);
+  if (!b.empty()) range.end = ParseFrameIndex(b, flag);
+  if (range.begin && range.end && *range.end <= *range.begin) {
+    throw Error(ErrorLocation{"", 0, flag},
+                "the range '" + std::string(text) + "' holds no frame (B is exclusive)");
+  }
+  return range;
+}
+
+FrameRange ParseSingleFrame(std::string_view text, const std::string& flag) {
+  return FrameRange::Single(ParseFrameIndex(text, flag));
+}
+
+double ParseLength(std::string_view text, const std::string& flag) {
+  const LengthToken token = SplitLength(text, flag);
+  return token.value * token.metres_per_unit;
+}
+
+double ParseResidualGate(std::string_view text, const std::string& flag) {
+  const ErrorLocation where{"", 0, flag};
+  const LengthToken token = SplitLength(text, flag);
+  const double metres = token.value * token.metres_per_unit;
+  if (!(metres > 0.0)) throw Error(where, "a residual gate must be > 0");
+  if (!token.suffixed && metres > 1.0) {
+    throw Error(where, "a residual gate of " + std::string(Trim(text)) +
+                           " m is probably meant in millimetres: write " + std::string(Trim(text)) +
+                           "mm (bare numbers are metres)");
+  }
+  return metres;
+}
+
+}  // namespace mannequin

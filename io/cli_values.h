@@ -1,0 +1,26 @@
+// Values typed on the command line, parsed once for every command (SPEC 7.1): frame ranges,
+// single frames and lengths with a unit suffix. Errors name the flag the user typed.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "core/frame_range.h"
+
+namespace mannequin {
+
+// "A:B", "A:", ":B" or ":" (A inclusive, B exclusive, frames from 0). A lone "K" is refused
+// with a hint to use --frame K, so that a range is never mistaken for a single frame.
+FrameRange ParseFrameRange(std::string_view text, const std::string& flag = "--frames");
+
+// A frame index >= 0, as given to --frame K.
+FrameRange ParseSingleFrame(std::string_view text, const std::string& flag = "--frame");
+
+// A length in metres from "0.01", "0.01m", "10mm", "1cm", "1.5 dm". A bare number is metres.
+double ParseLength(std::string_view text, const std::string& flag);
+
+// A residual gate (--max-rms, --max-error): a length as above, finite and > 0; a bare number
+// above 1 m is refused as probably millimetres (the message suggests the suffix).
+double ParseResidualGate(std::string_view text, const std::string& flag);
+
+}  // namespace mannequin

@@ -1,0 +1,67 @@
+#include "io/cli_values.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "core/frame_range.h"
+
+namespace mannequin {
+namespace {
+
+TEST(FrameRange, ParsesBothSidesAndOpenEnds) {
+  const FrameRange r = ParseFrameRange("2:5");
+  EXPECT_EQ(r.begin, 2);
+  EXPECT_EQ(r.end, 5);
+  EXPECT_EQ(r.Resolve(10).begin, 2);
+  EXPECT_EQ(r.Resolve(10).count(), 3);
+  EXPECT_EQ(ParseFrameRange("2:").Resolve(10).end, 10);
+  EXPECT_EQ(ParseFrameRange(":4").Resolve(10).begin, 0);
+  EXPECT_TRUE(ParseFrameRange(":").IsAll());
+  EXPECT_EQ(ParseSingleFrame("7").Resolve(10).begin, 7);
+  EXPECT_EQ(ParseSingleFrame("7").Resolve(10).count(), 1);
+}
+
+TEST(FrameRange, RefusesWhatIsNoRange) {
+  EXPECT_THROW(ParseFrameRange("5"), Error);  // a single frame is --frame K
+  EXPECT_THROW(ParseFrameRange("5:5"), Error);
+  EXPECT_THROW(ParseFrameRange("5:2"), Error);
+  EXPECT_THROW(ParseFrameRange("-1:2"), Error);
+  EXPECT_THROW(ParseFrameRange("a:2"), Error);
+  EXPECT_THROW(ParseSingleFrame("-3"), Error);
+  EXPECT_THROW(ParseFrameRange("8:").Resolve(8), Error);
+  EXPECT_THROW(ParseFrameRange(":9").Resolve(8), Error);
+  EXPECT_THROW(ParseSingleFrame("8").Resolve(8, "--frame"), Error);
+}
+
+TEST(FrameRange, MessagesNameTheFlag) {
+  try {
+    ParseSingleFrame("12").Resolve(10, "--frame");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--frame"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("10 frames"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Length, AcceptsUnitSuffixes) {
+  EXPECT_DOUBLE_EQ(ParseLength("0.01", "--x"), 0.01);
+  EXPECT_DOUBLE_EQ(ParseLength("10mm", "--x"), 0.01);
+  EXPECT_DOUBLE_EQ(ParseLength("1cm", "--x"), 0.01);
+  EXPECT_DOUBLE_EQ(ParseLength("0.01m", "--x"), 0.01);
+  EXPECT_DOUBLE_EQ(ParseLength("1.5 dm", "--x"), 0.15);
+  EXPECT_THROW(ParseLength("mm", "--x"), Error);
+  EXPECT_THROW(ParseLength("10 furlongs", "--x"), Error);
+  EXPECT_THROW(ParseLength("nan", "--x"), Error);
+}
+
+TEST(Length, ResidualGateRefusesProbableMillimetres) {
+  EXPECT_DOUBLE_EQ(ParseResidualGate("10mm", "--max-rms"), 0.01);
+  EXPECT_DOUBLE_EQ(ParseResidualGate("0.01", "--max-rms"), 0.01);
+  EXPECT_DOUBLE_EQ(ParseResidualGate("1.5m", "--max-rms"), 1.5);  // explicit: allowed
+  EXPECT_THROW(ParseResidualGate("10", "--max-rms"), Error);
+  EXPECT_THROW(ParseResidualGate("0", "--max-rms"), Error);
+  EXPECT_THROW(ParseResidualGate("-1mm", "--max-rms"), Error);
+}
+
+}  // namespace
+}  // namespace mannequin
