@@ -12,6 +12,8 @@ namespace mannequin::testing {
 
 // Absolute path of a file under the project's fixtures/.
 std::string FixturePath(const std::string& relative);
+// Absolute path of a shipped joint or rig map under the project's data/maps/.
+std::string MapPath(const std::string& relative);
 // Absolute path of a file under ../shared/data/ (it may not exist on a user's clone).
 std::string SharedDataPath(const std::string& relative);
 // True when CI demands that real-data tests run (MANNEQUIN_REQUIRE_SHARED_DATA set).
