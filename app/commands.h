@@ -17,6 +17,7 @@ void AddAnimateCommand(CLI::App& root, int& exit_code);
 void AddPatchesCommand(CLI::App& root, int& exit_code);
 void AddRenderCommand(CLI::App& root, int& exit_code);
 void AddSegmentCommand(CLI::App& root, int& exit_code);
+void AddLandmarksCommand(CLI::App& root, int& exit_code);
 void AddInspectCommand(CLI::App& root, int& exit_code);
 void AddDemoCommand(CLI::App& root, int& exit_code);
 void AddBatchCommand(CLI::App& root, int& exit_code);

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   app::AddPatchesCommand(root, exit_code);
   app::AddRenderCommand(root, exit_code);
   app::AddSegmentCommand(root, exit_code);
+  app::AddLandmarksCommand(root, exit_code);
   app::AddInspectCommand(root, exit_code);
   app::AddDemoCommand(root, exit_code);
   app::AddBatchCommand(root, exit_code);

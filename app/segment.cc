@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "body/auto_landmarks.h"
 #include "body/segmentation.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -35,8 +36,8 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--up", o->up, "Mesh axis pointing up: x, y, z, -x, -y, -z (default z)");
   cmd->add_option("--front", o->front, "Mesh axis the subject faces (default x)");
   cmd->add_option("--landmarks", o->landmarks,
-                  "Joint landmarks: landmarks .yaml, MakeHuman .mhskel, or rigged .glb/.gltf")
-      ->required()
+                  "Joint landmarks: landmarks .yaml, MakeHuman .mhskel, or rigged .glb/.gltf "
+                  "(default: estimated from the mesh's shape, see `mannequin landmarks`)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--joint-map", o->joint_map,
                   "Canonical joint -> skeleton joint names for .mhskel/.glb (default: "
@@ -53,7 +54,8 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
   cmd->callback([o, &exit_code] {
     const std::optional<JointNameMap> map =
         o->joint_map.empty() ? std::nullopt : std::optional(ReadJointNameMap(o->joint_map));
-    LandmarkSource source = ReadLandmarks(o->landmarks, o->mesh, map);
+    LandmarkSource source =
+        o->landmarks.empty() ? LandmarkSource{} : ReadLandmarks(o->landmarks, o->mesh, map);
     // The mesh frame: flags, else what the landmarks file declares, else metres, z up, x front.
     const std::string units = !o->units.empty() ? o->units : source.units.value_or("m");
     const std::string up = !o->up.empty() ? o->up : source.up.value_or("z");
@@ -77,13 +79,22 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
                          {}};
     for (const auto& n : loaded.notes) inputs.notes.push_back(n);
     for (const auto& n : source.notes) inputs.notes.push_back(n);
-    for (const auto& n : inputs.notes) std::cerr << "mannequin: note: " << n << "\n";
     for (auto& p : loaded.mesh.nodes) p = mesh_frame.ToScan(p);
+    JointLandmarks landmarks;
+    if (o->landmarks.empty()) {
+      const AutoLandmarks found = EstimateLandmarks(loaded.mesh);
+      landmarks = found.landmarks;
+      inputs.notes.push_back("no --landmarks: joint centres estimated from the mesh's shape");
+      for (const auto& n : found.notes) inputs.notes.push_back(n);
+    } else {
+      landmarks = ToScan(source, landmark_frame);
+    }
+    for (const auto& n : inputs.notes) std::cerr << "mannequin: note: " << n << "\n";
 
     SegmentOptions options;
     options.cap_holes = o->cap_holes;
     options.neutral_posture = !o->keep_posture;
-    const Segmentation result = SegmentBody(loaded.mesh, ToScan(source, landmark_frame), options);
+    const Segmentation result = SegmentBody(loaded.mesh, landmarks, options);
 
     WriteMannequinDirectory(o->out, result.segments);
     if (!o->report.empty()) WriteStringAtomically(o->report, SegmentReportJson(inputs, result));

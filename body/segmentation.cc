@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <queue>
@@ -102,6 +103,12 @@ class Segmenter {
       : mesh_(mesh), landmarks_(landmarks), options_(options) {
     mesh_.NumberNodesSequentially();
     for (int j = 0; j < kJointCount; ++j) landmark_[j] = *landmarks.centres[j];
+    double low = std::numeric_limits<double>::infinity(), high = -low;
+    for (const auto& p : mesh_.nodes) {
+      low = std::min(low, p.z());
+      high = std::max(high, p.z());
+    }
+    stature_ = high - low;
   }
 
   Segmentation Run() {
@@ -111,6 +118,7 @@ class Segmenter {
     std::iota(body.begin(), body.end(), 0);
 
     for (int side = 0; side < 2; ++side) PoseArmToNeutral(side);
+    for (int side = 0; side < 2; ++side) PoseLegToNeutral(side);
     std::array<std::vector<int>, 2> arms;
     for (int side = 0; side < 2; ++side) {
       arms[side] = CutOff(side == 0 ? "right_shoulder" : "left_shoulder", body);
@@ -235,7 +243,8 @@ class Segmenter {
     // Arm direction from straight down; the neutral arm is at 90 degrees.
     const double phi_arm = std::atan2(out, down);
     const double lift = kPi / 2 - phi_arm;  // > 0 raises the arm
-    if (std::abs(lift) < 1e-12) return;
+    // A T-pose arm (within 5 deg of horizontal) needs no rotation.
+    if (std::abs(lift) <= 5.0 * kPi / 180.0) return;
     // A rotation about +x by alpha moves (y, z) by alpha counter-clockwise seen from +x; for
     // the right arm (lateral = -y) raising is negative alpha, for the left positive.
     const double angle = lateral * lift;
@@ -266,6 +275,51 @@ class Segmenter {
     }
     const Eigen::Matrix3d rotation = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()).matrix();
     for (int j : {elbow, wrist}) landmark_[j] = s + rotation * (landmark_[j] - s);
+  }
+
+  // Brings leg `side` (0 right, 1 left) to vertical in the coronal plane before any cut, when
+  // it is further than leg_tolerance_deg from it (a spread A-pose stance): a rotation about
+  // the frontal axis through the hip centre by the angle between the coronal projection of
+  // hip -> ankle and straight down, blended so the mesh deforms without a cut. A node's
+  // weight is w = a(phi) b(m): phi is the coronal angle of (p - hip) from straight down
+  // (either way), a = 1 up to 60 deg falling (smoothstep) to 0 at 110 deg, so the pelvis above
+  // the hip stays; m is the node's lateral distance from the median plane over the hip's,
+  // b = smoothstep(m), so the other leg and the crotch (m <= 0) stay and the inner thigh
+  // blends in. The thigh below the hip and everything further down move rigidly.
+  void PoseLegToNeutral(int side) {
+    const std::string prefix = side == 0 ? "right_" : "left_";
+    const int hip = JointIndex(prefix + "hip");
+    const Eigen::Vector3d h = landmark_[hip];
+    const double lateral = side == 0 ? -1.0 : 1.0;
+    const Eigen::Vector3d v = landmark_[JointIndex(prefix + "ankle")] - h;
+    const double out = lateral * v.y(), down = -v.z();
+    if (!options_.neutral_posture || !(down > 0.0)) return;
+    const double phi_leg = std::atan2(out, down);  // > 0: the ankle is lateral of the hip
+    if (std::abs(phi_leg) * 180.0 / kPi <= options_.leg_tolerance_deg) return;
+    const double angle = -lateral * phi_leg;  // about +x: turns hip -> ankle to straight down
+    result_.leg_rotation_rad[side] = angle;
+    const double median =
+        0.5 * (landmark_[JointIndex("right_hip")].y() + landmark_[JointIndex("left_hip")].y());
+    const double hip_offset = lateral * (h.y() - median);
+    if (!(hip_offset > 0.0)) return;
+    auto smooth = [](double x) {
+      x = std::clamp(x, 0.0, 1.0);
+      return x * x * (3.0 - 2.0 * x);
+    };
+    const double full = 60.0 * kPi / 180.0, none = 110.0 * kPi / 180.0;
+    const Eigen::Matrix3d rotation = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()).matrix();
+    for (auto& p : mesh_.nodes) {
+      const Eigen::Vector3d d = p - h;
+      const double phi = std::abs(std::atan2(d.y(), -d.z()));
+      const double a = 1.0 - smooth((phi - full) / (none - full));
+      const double b = smooth(lateral * (p.y() - median) / hip_offset);
+      const double w = a * b;
+      if (w > 0.0) p = h + Eigen::AngleAxisd(w * angle, Eigen::Vector3d::UnitX()) * d;
+    }
+    for (const char* j : {"knee", "ankle"}) {
+      const int k = JointIndex(prefix + j);
+      landmark_[k] = h + rotation * (landmark_[k] - h);
+    }
   }
 
   Eigen::Vector3d DefaultNormal(int joint) const {
@@ -344,38 +398,129 @@ class Segmenter {
     return crossings % 2 == 1;
   }
 
-  std::vector<int> CutOff(std::string_view joint_name, std::vector<int>& piece) {
-    const int joint = JointIndex(joint_name);
-    return CutOff(joint_name, piece, DefaultNormal(joint));
+  // A plane to try for a joint: through `point` with `normal` (the joint's own surface when
+  // `own`, a single plane otherwise) and what it is, for the warning.
+  struct Attempt {
+    Eigen::Vector3d point;
+    Eigen::Vector3d normal;
+    bool own = false;
+    std::string what;
+  };
+
+  // The joint's plane first; then planes across the limb (normal along the limb's proximal ->
+  // distal landmark direction) through the landmark and moved along the limb by 10, 20, 30%
+  // of the segment's length (distally; proximally for wrists and ankles, whose distal side
+  // is the hand or foot).
+  std::vector<Attempt> AttemptsFor(int joint) const {
+    std::vector<Attempt> out{{landmark_[joint], DefaultNormal(joint), true, "its plane"}};
+    const std::string name(kJoints[joint].name);
+    const std::string prefix =
+        IsRight(name) ? "right_" : (name.starts_with("left_") ? "left_" : "");
+    auto at = [&](const std::string& n) { return landmark_[JointIndex(prefix + n)]; };
+    Eigen::Vector3d from, to;
+    double slide = 1.0;
+    if (name.ends_with("shoulder")) {
+      from = at("shoulder"), to = at("elbow");
+    } else if (name.ends_with("elbow")) {
+      from = at("elbow"), to = at("wrist");
+    } else if (name.ends_with("wrist")) {
+      from = at("elbow"), to = at("wrist"), slide = -1.0;
+    } else if (name.ends_with("hip")) {
+      from = at("hip"), to = at("knee");
+    } else if (name.ends_with("knee")) {
+      from = at("knee"), to = at("ankle");
+    } else if (name.ends_with("ankle")) {
+      from = at("knee"), to = at("ankle"), slide = -1.0;
+    } else {
+      from = landmark_[JointIndex("pelvis_torso")], to = landmark_[JointIndex("neck")];
+    }
+    const Eigen::Vector3d u = (to - from).normalized();
+    if (!u.allFinite()) return out;
+    const double length = (to - from).norm();
+    out.push_back({landmark_[joint], u, false, "a plane across the limb"});
+    for (double f : {0.1, 0.2, 0.3}) {
+      out.push_back({landmark_[joint] + slide * f * length * u, u, false,
+                     "a plane across the limb, moved " + std::to_string(int(f * 100 + 0.5)) +
+                         "% of the segment " + (slide > 0 ? "distally" : "proximally")});
+    }
+    return out;
+  }
+
+  // Why the chosen section cannot be this joint's edge, or empty: a loop longer than
+  // kMaxLoopLengthPerStature x stature, or one that encloses another landmark lying within
+  // half the loop's equivalent radius (length / 2 pi) of its plane.
+  std::string Implausible(int joint, const CutAnalysis& analysis, int chosen,
+                          const Plane& plane) const {
+    const CutCrossSection& section = analysis.sections[chosen];
+    const double limit = kMaxLoopLengthPerStature[joint] * stature_;
+    std::ostringstream why;
+    why.precision(3);
+    if (section.length > limit) {
+      why << "its loop is " << section.length << " m long, more than " << limit
+          << " m plausible for this joint";
+      return why.str();
+    }
+    const double window = 0.5 * section.length / (2.0 * kPi);
+    for (int k = 0; k < kJointCount; ++k) {
+      if (k == joint || std::abs(plane.SignedDistance(landmark_[k])) > window) continue;
+      if (Encloses(analysis, section, landmark_[k], plane.normal)) {
+        why << "its loop encloses the " << kJoints[k].name << " landmark";
+        return why.str();
+      }
+    }
+    return {};
   }
 
   // Cuts the distal segment of `joint` off `piece` (which keeps the rest) and returns it.
-  std::vector<int> CutOff(std::string_view joint_name, std::vector<int>& piece,
-                          const Eigen::Vector3d& normal) {
+  std::vector<int> CutOff(std::string_view joint_name, std::vector<int>& piece) {
     const int joint = JointIndex(joint_name);
     const Eigen::Vector3d landmark = landmark_[joint];
-    const CutSurface surface = SurfaceOf(joint, normal);
+    const std::string where = std::string(joint_name) + ": ";
     PlaneCutOptions cut_options;
     cut_options.snap_tolerance = options_.snap_tolerance;
-    const CutAnalysis analysis = AnalyseCut(mesh_, piece, surface, cut_options);
-    result_.snapped_nodes += analysis.snapped_nodes;
-    const std::string where = std::string(joint_name) + ": ";
-    if (analysis.sections.empty()) {
-      throw Error(where + "the cut plane through the landmark " + Format(landmark) +
-                  " does not meet the mesh (is the landmark on the body?)");
-    }
-    int chosen = -1;
+    const std::vector<Attempt> attempts = AttemptsFor(joint);
+    std::vector<std::string> refused;
+    CutAnalysis analysis;
+    CutSurface surface;
+    int chosen = -1, attempt = 0;
     bool enclosed = false;
-    double best = 0.0;
-    for (int s = 0; s < static_cast<int>(analysis.sections.size()); ++s) {
-      const auto& section = analysis.sections[s];
-      const bool inside = Encloses(analysis, section, landmark, surface.front.normal);
-      const double d = (section.centroid - landmark).norm();
-      if (chosen < 0 || (inside && !enclosed) || (inside == enclosed && d < best)) {
-        chosen = s;
-        enclosed = inside;
-        best = d;
+    for (; attempt < static_cast<int>(attempts.size()); ++attempt) {
+      const Attempt& a = attempts[attempt];
+      surface =
+          a.own ? SurfaceOf(joint, a.normal) : CutSurface::FromPlane(Plane{a.point, a.normal});
+      analysis = AnalyseCut(mesh_, piece, surface, cut_options);
+      result_.snapped_nodes += analysis.snapped_nodes;
+      if (analysis.sections.empty()) {
+        refused.push_back(a.what + ": does not meet the mesh");
+        continue;
       }
+      chosen = -1;
+      enclosed = false;
+      double best = 0.0;
+      for (int s = 0; s < static_cast<int>(analysis.sections.size()); ++s) {
+        const auto& section = analysis.sections[s];
+        const bool inside = Encloses(analysis, section, a.point, surface.front.normal);
+        const double d = (section.centroid - a.point).norm();
+        if (chosen < 0 || (inside && !enclosed) || (inside == enclosed && d < best)) {
+          chosen = s;
+          enclosed = inside;
+          best = d;
+        }
+      }
+      const std::string why = Implausible(joint, analysis, chosen, surface.front);
+      if (why.empty()) break;
+      refused.push_back(a.what + ": " + why);
+      chosen = -1;
+    }
+    if (chosen < 0) {
+      std::string message = where + "no plausible cut through the landmark " + Format(landmark);
+      for (const auto& r : refused) message += "; " + r;
+      throw Error(message + " (is the landmark at the joint? see `mannequin landmarks`)");
+    }
+    if (attempt > 0) {
+      std::string message = where + "cut with " + attempts[attempt].what + " (";
+      for (std::size_t r = 0; r < refused.size(); ++r) message += (r ? "; " : "") + refused[r];
+      result_.warnings.push_back(message + ")");
     }
     const AppliedCut applied = ApplyCut(mesh_, analysis, {chosen});
 
@@ -449,6 +594,7 @@ class Segmenter {
     cut.normal = surface.front.normal;
     cut.centroid = analysis.sections[chosen].centroid;
     cut.distance = (cut.centroid - landmark).norm();
+    cut.attempt = attempt;
     cut.length = analysis.sections[chosen].length;
     cut.enclosed = enclosed;
     const Chain chain = ChainLoop(applied.loop_sides);
@@ -514,6 +660,7 @@ class Segmenter {
   std::array<std::vector<int>, kJointCount> loop_nodes_;
   std::vector<int> hole_first_node_;
   Segmentation result_;
+  double stature_ = 0.0;
 };
 
 }  // namespace

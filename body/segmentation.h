@@ -11,7 +11,11 @@
 //     joint): wrists, elbows on the arms; neck, ankles, knees, hips, pelvis_torso on the
 //     body. A plane may meet the mesh in several loops (a wrist plane catching the thumb, a
 //     hip plane the other leg): only the cross-section around the landmark is cut, the
-//     others are reported. The distal segment is the part reached from the distal side of
+//     others are reported. A loop implausible for its joint (longer than
+//     kMaxLoopLengthPerStature times the stature, or enclosing another landmark near its
+//     plane) is refused and the cut retried with the plane turned to the limb's direction and
+//     then moved distally; if no attempt is plausible, SegmentBody throws (nothing written).
+//     The distal segment is the part reached from the distal side of
 //     that loop without crossing it, so each joint edge is one closed loop, lying in its
 //     plane, whose nodes are shared by its two segments.
 #pragma once
@@ -45,6 +49,7 @@ struct SegmentOptions {
   bool follow_limb = true;       // elbow/wrist planes across the limb (sagittal if it is straight)
   double snap_tolerance = 1e-9;  // m: nodes this close to a cut plane are moved onto it
   bool cap_holes = false;        // close holes of the input (eyes, mouth) with fans first
+  double leg_tolerance_deg = 3.0;  // legs further than this from vertical are posed vertical
 
   void Check() const;  // throws mannequin::Error
 };
@@ -65,6 +70,7 @@ struct JointCut {
   bool closed = false;              // one simple closed loop
   bool enclosed = false;            // the landmark lies inside the loop (seen along the normal)
   double max_plane_distance = 0.0;  // largest distance of a loop node to its plane
+  int attempt = 0;                  // 0: the joint's plane; > 0: a retry (see warnings)
   std::vector<CrossSectionReport> others;  // other loops the plane met (not cut)
 };
 
@@ -81,10 +87,17 @@ struct Segmentation {
   std::array<JointCut, kJointCount> joints;         // by kJoints index
   std::vector<HoleReport> holes;
   std::array<double, 2> arm_rotation_rad{};  // right, left (about +x, scan axes)
+  std::array<double, 2> leg_rotation_rad{};  // right, left (about +x through the hip)
   std::optional<Eigen::Vector3d> head_top;   // the landmark, if given (reported only)
   int snapped_nodes = 0;
   std::vector<std::string> warnings;
 };
+
+// Longest plausible edge loop of each joint (kJoints order) as a fraction of stature: about
+// twice the mean adult girth there (ANSUR II 2012 means over stature: neck 0.22, waist 0.54,
+// armscye 0.27, elbow 0.16, wrist 0.10, upper thigh 0.35, knee 0.22, ankle 0.14).
+inline constexpr std::array<double, kJointCount> kMaxLoopLengthPerStature = {
+    0.40, 1.00, 0.50, 0.50, 0.30, 0.30, 0.20, 0.20, 0.65, 0.65, 0.40, 0.40, 0.30, 0.30};
 
 // Throws mannequin::Error when a landmark is missing, a plane misses the mesh, or a loop
 // does not separate the mesh (an open or non-manifold mesh); milder problems are warnings.

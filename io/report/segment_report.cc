@@ -40,6 +40,7 @@ std::string SegmentReportJson(const SegmentInputs& inputs, const Segmentation& r
                       {"landmark", Vec(j.landmark)},
                       {"centroid", Vec(j.centroid)},
                       {"distance", j.distance},
+                      {"attempt", j.attempt},
                       {"offset", Vec(j.centroid - j.landmark)},
                       {"length", j.length},
                       {"loop_nodes", j.loop_nodes},
@@ -71,6 +72,9 @@ std::string SegmentReportJson(const SegmentInputs& inputs, const Segmentation& r
                         {"arm_rotation_deg",
                          {{"right", result.arm_rotation_rad[0] * kRadToDeg},
                           {"left", result.arm_rotation_rad[1] * kRadToDeg}}},
+                        {"leg_rotation_deg",
+                         {{"right", result.leg_rotation_rad[0] * kRadToDeg},
+                          {"left", result.leg_rotation_rad[1] * kRadToDeg}}},
                         {"segments", segments},
                         {"joints", joints},
                         {"holes", holes},
@@ -92,8 +96,11 @@ std::string SegmentSummary(const Segmentation& result) {
                   j.others.size());
     out += line;
   }
-  std::snprintf(line, sizeof line, "arms rotated: right %.1f deg, left %.1f deg; holes: %zu\n",
+  std::snprintf(line, sizeof line,
+                "arms rotated: right %.1f deg, left %.1f deg; legs rotated: right %.1f deg, "
+                "left %.1f deg; holes: %zu\n",
                 result.arm_rotation_rad[0] * kRadToDeg, result.arm_rotation_rad[1] * kRadToDeg,
+                result.leg_rotation_rad[0] * kRadToDeg, result.leg_rotation_rad[1] * kRadToDeg,
                 result.holes.size());
   out += line;
   return out;

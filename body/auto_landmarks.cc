@@ -1,0 +1,454 @@
+#include "body/auto_landmarks.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <sstream>
+
+#include "body/body_model.h"
+#include "body/plane_cut.h"
+#include "core/error.h"
+
+namespace mannequin {
+namespace {
+
+using Eigen::Vector3d;
+
+// Drillis & Contini (1966) via Winter (2009) fig. 4.1, fractions of stature H.
+constexpr double kUpperArm = 0.186, kForearm = 0.146, kHand = 0.108;
+constexpr double kThigh = 0.245, kLeg = 0.246;
+constexpr double kAnkleHeight = 0.039, kShoulderHeight = 0.818, kHipHeight = 0.530;
+constexpr double kShoulderHalfWidth = 0.259 / 2, kChinHeight = 0.870;
+
+int JointIndex(std::string_view name) {
+  for (int j = 0; j < kJointCount; ++j) {
+    if (kJoints[j].name == name) return j;
+  }
+  return -1;
+}
+
+std::string Cm(double metres) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(1);
+  s << metres * 100.0 << " cm";
+  return s.str();
+}
+
+// One connected piece of a plane's intersection with the mesh.
+struct Section {
+  Vector3d centroid = Vector3d::Zero();
+  double length = 0.0;
+  std::vector<std::pair<Vector3d, Vector3d>> sides;
+};
+
+// Cuts the (unchanged) mesh by planes; only the polygons that straddle a plane are analysed.
+class Slicer {
+ public:
+  explicit Slicer(const Mesh& mesh) : mesh_(mesh), distance_(mesh.nodes.size()) {}
+
+  std::vector<Section> Slice(const Plane& plane) {
+    for (std::size_t v = 0; v < mesh_.nodes.size(); ++v)
+      distance_[v] = plane.SignedDistance(mesh_.nodes[v]);
+    std::vector<int> piece;
+    for (int pi = 0; pi < static_cast<int>(mesh_.polygons.size()); ++pi) {
+      const Polygon& p = mesh_.polygons[pi];
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (int k = 0; k < p.size; ++k) {
+        lo = std::min(lo, distance_[p.nodes[k]]);
+        hi = std::max(hi, distance_[p.nodes[k]]);
+      }
+      if (lo < 0.0 && hi > 0.0) piece.push_back(pi);
+    }
+    PlaneCutOptions options;
+    options.snap_tolerance = 0.0;
+    const CutAnalysis analysis = AnalyseCut(mesh_, piece, CutSurface::FromPlane(plane), options);
+    std::vector<Section> out(analysis.sections.size());
+    for (std::size_t s = 0; s < out.size(); ++s) {
+      out[s].centroid = analysis.sections[s].centroid;
+      out[s].length = analysis.sections[s].length;
+      for (const auto& [a, b] : analysis.sections[s].sides) {
+        out[s].sides.emplace_back(analysis.points[a].position, analysis.points[b].position);
+      }
+    }
+    return out;
+  }
+
+ private:
+  Mesh mesh_;  // a copy: AnalyseCut may snap nodes (not with tolerance 0, but it takes Mesh&)
+  std::vector<double> distance_;
+};
+
+// Whether `p` (on the plane with unit `normal`) lies inside the section: ray crossings.
+bool Encloses(const Section& section, const Vector3d& p, const Vector3d& normal) {
+  const Vector3d u = normal.unitOrthogonal(), w = normal.cross(u);
+  int crossings = 0;
+  for (const auto& [a, b] : section.sides) {
+    const double au = u.dot(a - p), aw = w.dot(a - p), bu = u.dot(b - p), bw = w.dot(b - p);
+    if ((aw > 0.0) == (bw > 0.0)) continue;
+    if (au + (bu - au) * (-aw) / (bw - aw) > 0.0) ++crossings;
+  }
+  return crossings % 2 == 1;
+}
+
+// The section that encloses `p`, else the one whose centroid is nearest; -1 if none.
+int SectionAt(const std::vector<Section>& sections, const Vector3d& p, const Vector3d& normal) {
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  bool best_in = false;
+  for (int s = 0; s < static_cast<int>(sections.size()); ++s) {
+    const bool in = Encloses(sections[s], p, normal);
+    const double d = (sections[s].centroid - p).norm();
+    if (best < 0 || (in && !best_in) || (in == best_in && d < best_d)) {
+      best = s;
+      best_d = d;
+      best_in = in;
+    }
+  }
+  return best;
+}
+
+struct Station {
+  Vector3d point = Vector3d::Zero();  // where the plane was put
+  Vector3d normal = Vector3d::UnitZ();
+  Vector3d centroid = Vector3d::Zero();
+  double length = 0.0;
+  double along = 0.0;  // distance from the start of the track
+};
+
+class Estimator {
+ public:
+  Estimator(const Mesh& mesh, const AutoLandmarkOptions& options)
+      : mesh_(mesh), slicer_(mesh), options_(options) {}
+
+  AutoLandmarks Run() {
+    MeasureBox();
+    TrackLegs();
+    for (int side = 0; side < 2; ++side) TrackArm(side);
+    PlaceLegJoints();
+    PlaceTrunkJoints();
+    for (int side = 0; side < 2; ++side) PlaceArmJoints(side);
+    const double worst = std::max(out_.arm_elevation_deg[0], out_.arm_elevation_deg[1]);
+    out_.posture = worst < 20.0 ? "T-pose" : "A-pose";
+    out_.notes.insert(out_.notes.begin(),
+                      "automatic landmarks: " + out_.posture + ", stature " + Cm(height_) +
+                          ", crotch at " + Cm(out_.crotch.z() - floor_) + ", arms " +
+                          Degrees(out_.arm_elevation_deg[0]) + " (right) and " +
+                          Degrees(out_.arm_elevation_deg[1]) + " (left) below horizontal");
+    return std::move(out_);
+  }
+
+ private:
+  static std::string Degrees(double d) {
+    std::ostringstream s;
+    s.setf(std::ios::fixed);
+    s.precision(1);
+    s << d << " deg";
+    return s.str();
+  }
+
+  double Step() const { return options_.step_fraction * height_; }
+  void Set(std::string_view joint, const Vector3d& p) {
+    out_.landmarks.centres[JointIndex(joint)] = p;
+  }
+
+  void MeasureBox() {
+    Vector3d lo = Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    Vector3d sum = Vector3d::Zero();
+    for (const Vector3d& p : mesh_.nodes) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+      sum += p;
+    }
+    floor_ = lo.z();
+    height_ = hi.z() - lo.z();
+    out_.stature = height_;
+    if (!(height_ >= 0.3 && height_ <= 3.0)) {
+      throw Error("landmarks: the mesh is " + Cm(height_) +
+                  " tall; a standing body in metres is 0.3-3 m (check --units and --up)");
+    }
+    centre_ = sum / static_cast<double>(mesh_.nodes.size());
+    top_ = hi.z();
+    // The median plane: middle of the lateral extent of the lower half (the legs), which is
+    // not moved by an arm held differently from the other.
+    double ylo = std::numeric_limits<double>::infinity(), yhi = -ylo;
+    for (const Vector3d& p : mesh_.nodes) {
+      if (p.z() > floor_ + 0.4 * height_) continue;
+      ylo = std::min(ylo, p.y());
+      yhi = std::max(yhi, p.y());
+    }
+    median_y_ = 0.5 * (ylo + yhi);
+  }
+
+  std::vector<Section> Horizontal(double z) {
+    return slicer_.Slice(Plane{Vector3d(0, 0, z), Vector3d::UnitZ()});
+  }
+
+  // Legs: horizontal sections from just above the feet, one per leg, followed upwards by
+  // continuity of their centroids until both legs are the same section (the crotch).
+  void TrackLegs() {
+    const double z_start = floor_ + 0.05 * height_;
+    std::vector<Section> first = Horizontal(z_start);
+    std::array<int, 2> pick{-1, -1};
+    for (int s = 0; s < static_cast<int>(first.size()); ++s) {
+      const int side = first[s].centroid.y() < median_y_ ? 0 : 1;
+      if (pick[side] < 0 || first[s].length > first[pick[side]].length) pick[side] = s;
+    }
+    if (pick[0] < 0 || pick[1] < 0) {
+      throw Error("landmarks: no two legs at " + Cm(0.05 * height_) +
+                  " above the floor (is this a standing body, feet apart, with --up right?)");
+    }
+    std::array<Vector3d, 2> at{first[pick[0]].centroid, first[pick[1]].centroid};
+    for (int side = 0; side < 2; ++side) {
+      legs_[side].push_back({at[side], Vector3d::UnitZ(), at[side], first[pick[side]].length, 0});
+    }
+    double z_separate = z_start, z_merged = std::numeric_limits<double>::quiet_NaN();
+    for (double z = z_start + Step(); z < floor_ + 0.75 * height_; z += Step()) {
+      const std::vector<Section> sections = Horizontal(z);
+      std::array<int, 2> s{};
+      for (int side = 0; side < 2; ++side) {
+        s[side] = SectionAt(sections, Vector3d(at[side].x(), at[side].y(), z), Vector3d::UnitZ());
+      }
+      if (s[0] < 0 || s[0] == s[1]) {
+        z_merged = z;
+        break;
+      }
+      for (int side = 0; side < 2; ++side) {
+        at[side] = sections[s[side]].centroid;
+        legs_[side].push_back(
+            {at[side], Vector3d::UnitZ(), at[side], sections[s[side]].length, z - z_start});
+      }
+      z_separate = z;
+    }
+    if (std::isnan(z_merged)) {
+      throw Error("landmarks: the legs do not meet below 75% of the height (no crotch found)");
+    }
+    // Bisection for the crotch height to 0.1% of the step.
+    for (int i = 0; i < 10; ++i) {
+      const double z = 0.5 * (z_separate + z_merged);
+      const std::vector<Section> sections = Horizontal(z);
+      std::array<int, 2> s{};
+      for (int side = 0; side < 2; ++side) {
+        s[side] = SectionAt(sections, Vector3d(at[side].x(), at[side].y(), z), Vector3d::UnitZ());
+      }
+      (s[0] >= 0 && s[0] != s[1] ? z_separate : z_merged) = z;
+    }
+    out_.crotch = Vector3d(0.5 * (at[0].x() + at[1].x()), 0.5 * (at[0].y() + at[1].y()),
+                           0.5 * (z_separate + z_merged));
+    const double crotch_fraction = (out_.crotch.z() - floor_) / height_;
+    if (crotch_fraction < 0.3) {
+      throw Error("landmarks: the legs meet at " + Cm(out_.crotch.z() - floor_) +
+                  ", below 30% of the height: not a standing body with separate legs");
+    }
+  }
+
+  // Arm `side`: sections perpendicular to the arm from the fingertip inwards, along the track
+  // of their centroids, until the arm's section joins the torso's.
+  void TrackArm(int side) {
+    const double lateral = side == 0 ? -1.0 : 1.0;
+    Vector3d tip = mesh_.nodes.front();
+    for (const Vector3d& p : mesh_.nodes) {
+      if (lateral * p.y() > lateral * tip.y()) tip = p;
+    }
+    const char* name = side == 0 ? "right" : "left";
+    if (lateral * (tip.y() - median_y_) < 0.25 * height_) {
+      throw Error(std::string("landmarks: the ") + name + " hand reaches only " +
+                  Cm(lateral * (tip.y() - median_y_)) +
+                  " from the median plane; the arms must be held away from the body (T- or "
+                  "A-pose)");
+    }
+    const Vector3d shoulder_guess(centre_.x(), median_y_ + lateral * kShoulderHalfWidth * height_,
+                                  floor_ + kShoulderHeight * height_);
+    Vector3d inward = (shoulder_guess - tip).normalized();
+    std::vector<Station>& track = arms_[side];
+    Vector3d point = tip + 0.04 * height_ * inward;
+    const double reach = (shoulder_guess - tip).norm() + 0.1 * height_;
+    const int window = std::max(3, static_cast<int>(0.06 / options_.step_fraction));
+    double upper_arm = std::numeric_limits<double>::infinity();
+    for (double along = 0.04 * height_; along < reach; along += Step()) {
+      const Vector3d normal = -inward;  // towards the hand: the distal side
+      const std::vector<Section> sections = slicer_.Slice(Plane{point, normal});
+      const int s = SectionAt(sections, point, normal);
+      if (s < 0) break;
+      const Section& section = sections[s];
+      // The armpit: the section jumps (more than 1.8 x the median of the last 6 cm: the
+      // plane has reached the torso), grows past 1.7 x the upper arm's girth (the least such
+      // median since a quarter of the stature from the fingertip, beyond hand and forearm),
+      // or no longer encloses the track.
+      if (along > 1.6 * kHand * height_ && track.size() >= 5) {
+        std::vector<double> recent;
+        for (std::size_t k = track.size() - std::min<std::size_t>(track.size(), window);
+             k < track.size(); ++k) {
+          recent.push_back(track[k].length);
+        }
+        std::nth_element(recent.begin(), recent.begin() + recent.size() / 2, recent.end());
+        const double median = recent[recent.size() / 2];
+        if (along > 0.25 * height_) upper_arm = std::min(upper_arm, median);
+        if (section.length > 1.8 * median || section.length > 1.7 * upper_arm ||
+            !Encloses(section, point, normal)) {
+          break;
+        }
+      }
+      track.push_back({point, normal, section.centroid, section.length, along});
+      // Direction from the centroids of the last stations (once the forearm is reached).
+      if (track.size() > static_cast<std::size_t>(window)) {
+        const Vector3d d = track.back().centroid - track[track.size() - 1 - window].centroid;
+        if (d.norm() > 1e-9) inward = d.normalized();
+      }
+      point = section.centroid + Step() * inward;
+    }
+    if (track.size() < 10 || track.back().along < 0.25 * height_) {
+      throw Error(std::string("landmarks: the ") + name +
+                  " arm could not be followed from the hand to the torso (is it apart from the "
+                  "body?)");
+    }
+    const Vector3d arm = (track.front().centroid - track.back().centroid).normalized();
+    out_.arm_elevation_deg[side] =
+        std::asin(std::clamp(-arm.z(), -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
+  }
+
+  // The station of `track` nearest `along`.
+  static const Station& StationAt(const std::vector<Station>& track, double along) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < track.size(); ++k) {
+      if (std::abs(track[k].along - along) < std::abs(track[best].along - along)) best = k;
+    }
+    return track[best];
+  }
+
+  // The narrowest station with `along` in [lo, hi].
+  static const Station& Narrowest(const std::vector<Station>& track, double lo, double hi) {
+    const Station* best = &StationAt(track, lo);
+    for (const Station& s : track) {
+      if (s.along >= lo && s.along <= hi && s.length < best->length) best = &s;
+    }
+    return *best;
+  }
+
+  void PlaceLegJoints() {
+    for (int side = 0; side < 2; ++side) {
+      const std::string prefix = side == 0 ? "right_" : "left_";
+      const std::vector<Station>& leg = legs_[side];
+      const double base = floor_ + 0.05 * height_;
+      (void)base;
+      // Ankle: at the anthropometric ankle height (the narrowest section of the shank lies
+      // higher, above the malleoli), in the section around the shank's narrowest centroid.
+      const Station& shank = Narrowest(leg, 0.0, 0.15 * height_);
+      const double ankle_z = floor_ + kAnkleHeight * height_;
+      const std::vector<Section> at_ankle = Horizontal(ankle_z);
+      const Vector3d shank_axis(shank.centroid.x(), shank.centroid.y(), ankle_z);
+      const int a = SectionAt(at_ankle, shank_axis, Vector3d::UnitZ());
+      Station ankle = shank;
+      ankle.centroid = a < 0 ? shank_axis : at_ankle[a].centroid;
+      ankle.centroid.z() = ankle_z;
+      const double hip_z = floor_ + kHipHeight * height_;
+      const Station& thigh = StationAt(leg, out_.crotch.z() - 0.02 * height_ - base);
+      // Hip height: the anthropometric one, but no higher than the crotch plus 0.8 of the
+      // hip's distance from the median plane, so the hip edge's inclined plane (SPEC 3, 45
+      // deg down to the median) meets the median plane below the crotch and cuts one leg.
+      const double hip_offset = std::abs(thigh.centroid.y() - median_y_);
+      const Vector3d hip(thigh.centroid.x(), thigh.centroid.y(),
+                         std::max(std::min(hip_z, out_.crotch.z() + 0.8 * hip_offset),
+                                  out_.crotch.z() + 0.01 * height_));
+      // Knee between ankle and hip by the leg's share of thigh + leg.
+      const double knee_z =
+          ankle.centroid.z() + kLeg / (kThigh + kLeg) * (hip.z() - ankle.centroid.z());
+      const Station& knee = StationAt(leg, knee_z - base);
+      Set(prefix + "ankle", ankle.centroid);
+      Set(prefix + "knee", knee.centroid);
+      Set(prefix + "hip", hip);
+    }
+  }
+
+  // The section of the trunk (the one nearest the median axis) at height z.
+  std::optional<Section> TrunkSection(double z, const Vector3d& near) {
+    std::vector<Section> sections = Horizontal(z);
+    const int s = SectionAt(sections, Vector3d(near.x(), near.y(), z), Vector3d::UnitZ());
+    if (s < 0) return std::nullopt;
+    return sections[s];
+  }
+
+  void PlaceTrunkJoints() {
+    const Vector3d axis(out_.crotch.x(), median_y_, 0.0);
+    // Neck: the narrowest trunk section between the shoulders and the chin.
+    const double z_lo = floor_ + (kShoulderHeight + 0.01) * height_;
+    const double z_hi = floor_ + (kChinHeight + 0.01) * height_;
+    std::optional<Section> neck;
+    double neck_z = z_lo;
+    Vector3d near = axis;
+    for (double z = z_lo; z <= z_hi; z += Step()) {
+      std::optional<Section> s = TrunkSection(z, near);
+      if (!s) continue;
+      if (!neck || s->length < neck->length) {
+        neck = s;
+        neck_z = z;
+      }
+    }
+    if (!neck) throw Error("landmarks: no neck found between shoulder and chin height");
+    Set("neck", Vector3d(neck->centroid.x(), neck->centroid.y(), neck_z));
+    out_.landmarks.head_top = Vector3d(neck->centroid.x(), neck->centroid.y(), top_);
+    // pelvis_torso: between the hips and the shoulders.
+    const double pt_z = floor_ + 0.60 * height_;
+    std::optional<Section> waist = TrunkSection(pt_z, axis);
+    if (!waist) throw Error("landmarks: no trunk section at the waist");
+    Set("pelvis_torso", Vector3d(waist->centroid.x(), waist->centroid.y(), pt_z));
+  }
+
+  void PlaceArmJoints(int side) {
+    const std::string prefix = side == 0 ? "right_" : "left_";
+    const std::vector<Station>& arm = arms_[side];
+    const double h = height_;
+    // Wrist: the narrowest section between 0.6 and 1.6 hand lengths from the fingertip.
+    const Station& wrist = Narrowest(arm, 0.6 * kHand * h, 1.6 * kHand * h);
+    // Shoulder: where a raised arm's section stops growing like a limb the glenohumeral
+    // centre lies at that station; the oblique plane of a lowered arm reaches the armpit
+    // below it, and the centre lies about one arm radius (length / 2 pi of the last arm
+    // section) further in. Between the two the share of the radius is sin(elevation) /
+    // sin(45 deg), clamped to [0, 1]: an interpolation checked on a T-pose (SMPL) and an
+    // A-pose (MakeHuman, against its skeleton), not a published rule.
+    const Station& armpit = arm.back();
+    const Vector3d inward =
+        (armpit.centroid - StationAt(arm, armpit.along - 0.05 * h).centroid).normalized();
+    Station shoulder = armpit;
+    const double elevation = out_.arm_elevation_deg[side] * 3.14159265358979323846 / 180.0;
+    const double share = std::clamp(std::sin(elevation) / std::sin(0.7853981633974483), 0.0, 1.0);
+    const double radius = share * armpit.length / (2.0 * 3.14159265358979323846);
+    shoulder.centroid += radius * inward;
+    shoulder.along += radius;
+    const double elbow_along =
+        wrist.along + kForearm / (kUpperArm + kForearm) * (shoulder.along - wrist.along);
+    Set(prefix + "wrist", wrist.centroid);
+    Set(prefix + "elbow", StationAt(arm, elbow_along).centroid);
+    Set(prefix + "shoulder", shoulder.centroid);
+  }
+
+  const Mesh& mesh_;
+  Slicer slicer_;
+  const AutoLandmarkOptions& options_;
+  AutoLandmarks out_;
+  double floor_ = 0, height_ = 0, top_ = 0, median_y_ = 0;
+  Vector3d centre_ = Vector3d::Zero();
+  std::array<std::vector<Station>, 2> legs_, arms_;
+};
+
+}  // namespace
+
+void AutoLandmarkOptions::Check() const {
+  if (!(step_fraction >= 0.001 && step_fraction <= 0.02)) {
+    throw Error(ErrorLocation{"", 0, "step_fraction"}, "expected a value in [0.001, 0.02]");
+  }
+}
+
+AutoLandmarks EstimateLandmarks(const Mesh& mesh, const AutoLandmarkOptions& options) {
+  options.Check();
+  if (mesh.polygons.size() < 100) {
+    throw Error("landmarks: the mesh has " + std::to_string(mesh.polygons.size()) +
+                " polygons; a body surface has hundreds at least");
+  }
+  Estimator estimator(mesh, options);
+  return estimator.Run();
+}
+
+}  // namespace mannequin
