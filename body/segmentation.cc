@@ -284,7 +284,7 @@ class Segmenter {
   // weight is w = a(phi) b(m): phi is the coronal angle of (p - hip) from straight down
   // (either way), a = 1 up to 60 deg falling (smoothstep) to 0 at 110 deg, so the pelvis above
   // the hip stays; m is the node's lateral distance from the median plane over the hip's,
-  // b = smoothstep(m), so the other leg and the crotch (m <= 0) stay and the inner thigh
+  // b = smoothstep(2 m), so the other leg and the crotch (m <= 0) stay and the inner thigh
   // blends in. The thigh below the hip and everything further down move rigidly.
   void PoseLegToNeutral(int side) {
     const std::string prefix = side == 0 ? "right_" : "left_";
@@ -312,7 +312,7 @@ class Segmenter {
       const Eigen::Vector3d d = p - h;
       const double phi = std::abs(std::atan2(d.y(), -d.z()));
       const double a = 1.0 - smooth((phi - full) / (none - full));
-      const double b = smooth(lateral * (p.y() - median) / hip_offset);
+      const double b = smooth(2.0 * lateral * (p.y() - median) / hip_offset);
       const double w = a * b;
       if (w > 0.0) p = h + Eigen::AngleAxisd(w * angle, Eigen::Vector3d::UnitX()) * d;
     }

@@ -3,6 +3,7 @@
 // data, SPEC 7 example flags), and malformed inputs (exit 2 with a clear message).
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -10,8 +11,10 @@
 #include <set>
 
 #include "body/edge_loops.h"
+#include "body/patches.h"
 #include "body/segmentation.h"
 #include "body/synth_mannequin.h"
+#include "io/landmarks/landmarks_file.h"
 #include "io/legacy/mannequin_directory.h"
 #include "io/mesh/obj.h"
 #include "io/text_reader.h"
@@ -21,6 +24,7 @@ namespace mannequin {
 namespace {
 
 using ::mannequin::testing::FixturePath;
+using ::mannequin::testing::MapPath;
 using ::mannequin::testing::RunCli;
 using ::mannequin::testing::SharedDataPath;
 using ::mannequin::testing::TempDir;
@@ -164,6 +168,174 @@ TEST(SegmentCli, MalformedInputsExitTwoWithAMessage) {
   r = RunCli({"segment", "--mesh", obj, "--landmarks", dir + "/l.txt", "--out", dir + "/o5"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("expected landmarks as"), std::string::npos) << r.err;
+}
+
+// The reference joints posed as the report says segment posed the mesh: arm joints turned about
+// the shoulder landmark, knee and ankle about the hip landmark, each about +x (scan axes).
+std::array<Eigen::Vector3d, kJointCount> PoseLikeReport(std::array<Eigen::Vector3d, kJointCount> p,
+                                                        const nlohmann::json& report) {
+  auto index = [](const std::string& name) {
+    for (int j = 0; j < kJointCount; ++j)
+      if (kJoints[j].name == name) return j;
+    return -1;
+  };
+  for (const std::string side : {"right", "left"}) {
+    const double arm = report["arm_rotation_deg"][side].get<double>() * M_PI / 180.0;
+    const double leg = report["leg_rotation_deg"][side].get<double>() * M_PI / 180.0;
+    const Eigen::Vector3d s = Vec(report["joints"][index(side + "_shoulder")]["landmark"]);
+    const Eigen::Vector3d h = Vec(report["joints"][index(side + "_hip")]["landmark"]);
+    for (const char* j : {"_elbow", "_wrist"}) {
+      Eigen::Vector3d& q = p[index(side + j)];
+      q = s + Eigen::AngleAxisd(arm, Eigen::Vector3d::UnitX()) * (q - s);
+    }
+    for (const char* j : {"_knee", "_ankle"}) {
+      Eigen::Vector3d& q = p[index(side + j)];
+      q = h + Eigen::AngleAxisd(leg, Eigen::Vector3d::UnitX()) * (q - h);
+    }
+  }
+  return p;
+}
+
+// The bar: edge centroids within 3 cm of the reference joints (shoulders, elbows,
+// wrists, knees, ankles) and 6 cm (neck, pelvis_torso, hips).
+double JointTolerance(std::string_view name) {
+  return name == "neck" || name == "pelvis_torso" || name.ends_with("hip") ? 0.06 : 0.03;
+}
+
+TEST(SegmentCli, MakeHumanWithoutSkeletonGetsAutomaticLandmarksNearItsJoints) {
+  const std::string obj = SharedDataPath("makehuman/base.obj");
+  const std::string skel = SharedDataPath("makehuman/default.mhskel");
+  MANNEQUIN_REQUIRE_SHARED_DATA(obj);
+  MANNEQUIN_REQUIRE_SHARED_DATA(skel);
+  const std::string dir = TempDir("segment_mh_auto");
+  const auto r = RunCli({"segment", "--mesh", obj, "--group", "body", "--units", "dm", "--up", "y",
+                         "--front", "z", "--out", dir + "/out", "--report", dir + "/report.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("estimated from the mesh's shape"), std::string::npos) << r.err;
+  const nlohmann::json report = ReadJson(dir + "/report.json");
+  ASSERT_EQ(report["segments"].size(), 15u);
+  ExpectSharedLoops(dir + "/out", report);
+  // Reference: the skeleton's joints (means of listed vertices), posed like the mesh.
+  const JointLandmarks skeleton = ToScan(ReadLandmarks(skel, obj), MakeInputFrame("dm", "y", "z"));
+  std::array<Eigen::Vector3d, kJointCount> reference;
+  for (int j = 0; j < kJointCount; ++j) reference[j] = *skeleton.centres[j];
+  reference = PoseLikeReport(reference, report);
+  for (int j = 0; j < kJointCount; ++j) {
+    const Eigen::Vector3d centroid = Vec(report["joints"][j]["centroid"]);
+    EXPECT_LE((centroid - reference[j]).norm(), JointTolerance(kJoints[j].name))
+        << kJoints[j].name << " edge centroid " << centroid.transpose() << " reference "
+        << reference[j].transpose();
+  }
+  // The A-pose: arms raised, spread legs turned to vertical, mirrored left and right.
+  EXPECT_GT(report["arm_rotation_deg"]["left"].get<double>(), 30.0);
+  EXPECT_NEAR(report["arm_rotation_deg"]["left"].get<double>(),
+              -report["arm_rotation_deg"]["right"].get<double>(), 0.1);
+  EXPECT_GT(std::abs(report["leg_rotation_deg"]["left"].get<double>()), 3.0);
+  EXPECT_NEAR(report["leg_rotation_deg"]["left"].get<double>(),
+              -report["leg_rotation_deg"]["right"].get<double>(), 0.1);
+}
+
+// Mirror image in the median plane (scan y).
+Eigen::Vector3d Mirrored(Eigen::Vector3d p) {
+  p.y() = -p.y();
+  return p;
+}
+
+TEST(SegmentCli, SmplTPoseWithoutLandmarksSegmentsAlignsAndAnimates) {
+  const std::string obj = SharedDataPath("bodies/smpl_man_tpose.obj");
+  const std::string bvh = SharedDataPath("cmu/131_01.bvh");
+  MANNEQUIN_REQUIRE_SHARED_DATA(obj);
+  MANNEQUIN_REQUIRE_SHARED_DATA(bvh);
+  const std::string dir = TempDir("segment_smpl");
+  auto r = RunCli({"segment", "--mesh", obj, "--up", "y", "--front", "z", "--out", dir + "/out",
+                   "--report", dir + "/report.json", "--png", dir + "/segmented.png"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json report = ReadJson(dir + "/report.json");
+  ASSERT_EQ(report["segments"].size(), 15u);
+  ExpectSharedLoops(dir + "/out", report);
+  // T-pose arms need no rotation; the legs stand vertical already.
+  for (const char* side : {"right", "left"}) {
+    EXPECT_EQ(report["arm_rotation_deg"][side].get<double>(), 0.0);
+    EXPECT_EQ(report["leg_rotation_deg"][side].get<double>(), 0.0);
+  }
+  // SMPL's template is nearly symmetric: left and right edge centroids mirror each other
+  // (1 cm: the mesh is not exactly symmetric). SMPL's joint regressor is not at hand, so the
+  // reference is geometric: each landmark at the height Winter's stature fractions give
+  // (Drillis & Contini; SPEC 6.4: hip 0.530 H, knee 0.285 H, ankle 0.039 H, shoulder 0.818 H;
+  // 6 cm for the spread of real proportions), and each edge centroid within the issue's
+  // 3 cm / 6 cm of its landmark. The strict check against real joints is the MakeHuman test.
+  const double stature = 1.791;  // the mesh's height (README: feet at y = 0)
+  for (int j = 2; j < kJointCount; j += 2) {
+    const Eigen::Vector3d right = Vec(report["joints"][j]["centroid"]);
+    const Eigen::Vector3d left = Vec(report["joints"][j + 1]["centroid"]);
+    EXPECT_LE((right - Mirrored(left)).norm(), 0.01) << kJoints[j].name;
+    EXPECT_LT(right.y(), 0.0) << kJoints[j].name;
+  }
+  const std::map<std::string, double> height = {{"right_shoulder", 0.818},
+                                                {"right_hip", 0.530},
+                                                {"right_knee", 0.285},
+                                                {"right_ankle", 0.039}};
+  for (int j = 0; j < kJointCount; ++j) {
+    const nlohmann::json& joint = report["joints"][j];
+    EXPECT_LE(joint["distance"].get<double>(), JointTolerance(kJoints[j].name)) << kJoints[j].name;
+    // Every loop plausible for its joint (the refused 2.7 m "shoulder").
+    EXPECT_LE(joint["length"].get<double>(), kMaxLoopLengthPerStature[j] * stature)
+        << kJoints[j].name;
+    const auto it = height.find(std::string(kJoints[j].name));
+    if (it == height.end()) continue;
+    EXPECT_NEAR(Vec(joint["landmark"]).z(), it->second * stature, 0.06) << kJoints[j].name;
+  }
+  // The CMU walk: align to its first frame, then animate to its end.
+  r = RunCli({"align", "--mannequin", dir + "/out", "--targets", bvh, "--map",
+              MapPath("cmu_bvh.yaml"), "--out", dir + "/aligned", "--report", dir + "/align.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli({"control-points", "--from", "mocap", "--input", bvh, "--map", MapPath("cmu_bvh.yaml"),
+              "--stride", "8", "--out", dir + "/walk.dat"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli({"animate", "--mannequin", dir + "/aligned", "--data", dir + "/walk.dat", "--out",
+              dir + "/walk.glb"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/walk.glb"));
+}
+
+TEST(LandmarksCli, WritesLandmarksThatSegmentReadsBack) {
+  const std::string obj = SharedDataPath("bodies/smpl_man_tpose.obj");
+  MANNEQUIN_REQUIRE_SHARED_DATA(obj);
+  const std::string dir = TempDir("landmarks_smpl");
+  auto r = RunCli({"landmarks", "--mesh", obj, "--up", "y", "--front", "z", "--out",
+                   dir + "/l.yaml", "--png", dir + "/l.png"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("T-pose"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/l.png"));
+  // The file states its frame (the mesh's), so segment needs no axis flags for it.
+  const LandmarkSource source = ReadLandmarksYaml(dir + "/l.yaml");
+  EXPECT_EQ(source.up.value_or(""), "y");
+  r = RunCli({"segment", "--mesh", obj, "--up", "y", "--front", "z", "--landmarks", dir + "/l.yaml",
+              "--out", dir + "/out", "--report", dir + "/report.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Same landmarks as segment's own estimate: the same cuts.
+  r = RunCli({"segment", "--mesh", obj, "--up", "y", "--front", "z", "--out", dir + "/auto",
+              "--report", dir + "/auto.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json a = ReadJson(dir + "/report.json"), b = ReadJson(dir + "/auto.json");
+  for (int j = 0; j < kJointCount; ++j) {
+    // The YAML keeps 6 significant digits.
+    EXPECT_LE((Vec(a["joints"][j]["centroid"]) - Vec(b["joints"][j]["centroid"])).norm(), 1e-3)
+        << kJoints[j].name;
+  }
+}
+
+TEST(LandmarksCli, RefusesAMeshThatIsNoBody) {
+  const std::string dir = TempDir("landmarks_bad");
+  // A closed ellipsoid of a person's size: no legs, no arms.
+  WriteObjFile(dir + "/blob.obj", EllipsoidMesh(Eigen::Vector3d(0.2, 0.3, 0.9), 32));
+  auto r = RunCli({"landmarks", "--mesh", dir + "/blob.obj", "--out", dir + "/l.yaml"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("legs"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/l.yaml"));
+  r = RunCli({"segment", "--mesh", dir + "/blob.obj", "--out", dir + "/out"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
 }
 
 }  // namespace

@@ -261,6 +261,71 @@ TEST_F(SegmentationOfFixture, NonManifoldSideIsReported) {
   }
 }
 
+TEST_F(SegmentationOfFixture, SpreadLegsAreBroughtBackToVertical) {
+  // Rotate everything below each hip centre and lateral of the median plane 8 degrees
+  // outwards about the hip (coronal plane): the legs of a spread stance, connectivity kept.
+  Mesh spread = *body_;
+  const auto centres = SyntheticJointCentres();
+  const double angle = 8.0 * 3.14159265358979323846 / 180.0;
+  JointLandmarks landmarks = TrueLandmarks();
+  for (int side = 0; side < 2; ++side) {
+    const std::string prefix = side == 0 ? "right_" : "left_";
+    const Eigen::Vector3d h = centres[JointIndex(prefix + "hip")];
+    const double sign = side == 0 ? -1.0 : 1.0;
+    // Outwards: the right leg's foot to -y is a rotation of -angle about +x, the left +angle.
+    const Eigen::Matrix3d r =
+        Eigen::AngleAxisd(side == 0 ? -angle : angle, Eigen::Vector3d::UnitX()).matrix();
+    for (auto& p : spread.nodes) {
+      if (sign * p.y() > 0.0 && p.z() < h.z()) p = h + r * (p - h);
+    }
+    for (const char* j : {"knee", "ankle"}) {
+      const int i = JointIndex(prefix + j);
+      landmarks.centres[i] = h + r * (centres[i] - h);
+    }
+  }
+  const Segmentation result = SegmentBody(spread, landmarks);
+  EXPECT_NEAR(result.leg_rotation_rad[0], angle, 1e-9);
+  EXPECT_NEAR(result.leg_rotation_rad[1], -angle, 1e-9);
+  // Knees and ankles lie where the weight is 1 (the leg moves rigidly) and come back; 5 mm
+  // allows for the blended inner thigh near the knee loop.
+  for (const char* name : {"right_knee", "left_knee", "right_ankle", "left_ankle"}) {
+    const int j = JointIndex(name);
+    EXPECT_TRUE(result.joints[j].closed) << name;
+    EXPECT_LE((result.joints[j].centroid - synth_->joints.edge_centroids[j]).norm(), 0.005)
+        << name << " " << result.joints[j].centroid.transpose();
+  }
+}
+
+TEST_F(SegmentationOfFixture, ImplausibleShoulderLoopIsRetriedAndMirrored) {
+  // Both shoulder landmarks 12 cm towards the median plane, inside the torso: the sagittal
+  // plane there would cut through the chest. The loop must be refused, the cut retried, and
+  // whatever is written must be plausible and mirrored left to right.
+  JointLandmarks landmarks = TrueLandmarks();
+  for (const char* name : {"right_shoulder", "left_shoulder"}) {
+    Eigen::Vector3d& p = *landmarks.centres[JointIndex(name)];
+    p.y() -= (p.y() > 0 ? 1.0 : -1.0) * 0.12;
+  }
+  double low = 1e9, high = -1e9;
+  for (const auto& p : body_->nodes) {
+    low = std::min(low, p.z());
+    high = std::max(high, p.z());
+  }
+  try {
+    const Segmentation result = SegmentBody(*body_, landmarks);
+    const JointCut& right = result.joints[JointIndex("right_shoulder")];
+    const JointCut& left = result.joints[JointIndex("left_shoulder")];
+    for (const JointCut* cut : {&right, &left}) {
+      EXPECT_LE(cut->length, kMaxLoopLengthPerStature[JointIndex(cut->name)] * (high - low));
+      EXPECT_TRUE(cut->closed);
+    }
+    EXPECT_NEAR(right.length, left.length, 1e-6);
+    EXPECT_NEAR(right.centroid.y(), -left.centroid.y(), 1e-6);
+    EXPECT_EQ(right.attempt, left.attempt);
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no plausible cut"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Segmentation, EmptyMeshAndBadOptionsAreErrors) {
   EXPECT_THROW(SegmentBody(Mesh{}, TrueLandmarks()), Error);
   SegmentOptions options;
