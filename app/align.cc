@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/file_options.h"
 #include "calib/alignment.h"
 #include "calib/scan_joints.h"
 #include "core/error.h"
@@ -36,14 +37,15 @@ struct AlignCliOptions {
   bool scale_segments = false;
 };
 
-// The joint targets of the first frame. All target sources go through here: today an
-// animation data file (SPEC 4.3, its first line); mocap files with a joint map plug in here.
-JointTargets LoadAlignTargets(const AlignCliOptions& cli) {
+// The joint targets of the first frame, from an animation data file (SPEC 4.3, its first
+// line) or a mocap file through a joint map; the mocap reader's warnings go to `warnings`.
+JointTargets LoadAlignTargets(const AlignCliOptions& cli, std::vector<std::string>& warnings) {
   if (!cli.map.empty()) {
     // Mocap: the first frame through the joint map (metres, scan axes); a point missing in
     // that frame is an error naming it.
     const MocapJointMap map = ReadJointMap(cli.map);
-    const MocapRecording recording = ReadMocapFile(cli.targets);
+    const MocapRecording recording = ReadMocapFile(cli.targets, {}, &warnings);
+    PrintWarnings(warnings);
     if (recording.frame_count < 1) {
       throw Error(ErrorLocation{cli.targets, 0, "frames"}, "the file holds no frame");
     }
@@ -106,12 +108,15 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
       "Fit a mannequin to the first frame of a motion (Ceres, SPEC 6.5): aligned segment "
       "files, residual report, JUnit/Markdown; exit 1 when a gate is exceeded");
   cmd->add_option("--mannequin", cli->mannequin, "Folder of the 15 <segment>.seg files")
-      ->required();
+      ->required()
+      ->check(ExistingDirectoryCheck());
   cmd->add_option("--map", cli->map,
-                  "Joint map YAML: --targets is a BVH, TRC or C3D file (its first frame)");
+                  "Joint map YAML: --targets is a BVH, TRC or C3D file (its first frame)")
+      ->check(ExistingFileCheck());
   cmd->add_option("--targets", cli->targets,
                   "Animation data file (its first line is used), or mocap with --map")
-      ->required();
+      ->required()
+      ->check(ExistingFileCheck());
   cmd->add_option("--out", cli->out, "Folder for the aligned <segment>.seg files")->required();
   cmd->add_option("--report", cli->report, "Report JSON (SPEC 7)")->required();
   cmd->add_option("--junit", cli->junit, "JUnit XML, one testcase per joint");
@@ -123,7 +128,8 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--loss", cli->loss, "Robust loss: none, huber or cauchy");
   cmd->add_option("--loss-scale", cli->loss_scale, "Scale of the robust loss (m)");
   cmd->add_option("--config", cli->config,
-                  "Alignment YAML (default: align.yaml beside the mannequin, if present)");
+                  "Alignment YAML (default: align.yaml beside the mannequin, if present)")
+      ->check(ExistingFileCheck());
   cmd->callback([cli, &exit_code] {
     CheckThreshold(cli->max_rms, "--max-rms");
     CheckThreshold(cli->max_error, "--max-error");
@@ -135,12 +141,13 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
     } catch (const Error& e) {
       throw Error(ErrorLocation{cli->mannequin, 0, "mannequin"}, e.problem());
     }
-    const JointTargets targets = LoadAlignTargets(*cli);
+    std::vector<std::string> warnings;
+    const JointTargets targets = LoadAlignTargets(*cli, warnings);
     const AlignmentResult result = Align(scan, targets, options);
 
     WriteMannequinDirectory(cli->out, ApplyAlignment(segments, result));
-    AlignReportInput report{&result, options, AlignGate{cli->max_rms, cli->max_error},
-                            cli->mannequin, cli->targets};
+    AlignReportInput report{&result,        options,      AlignGate{cli->max_rms, cli->max_error},
+                            cli->mannequin, cli->targets, warnings};
     WriteStringAtomically(cli->report, AlignReportJson(report));
     if (!cli->junit.empty()) WriteStringAtomically(cli->junit, AlignJunitXml(report));
     if (!cli->markdown.empty()) WriteStringAtomically(cli->markdown, AlignMarkdown(report));

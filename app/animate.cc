@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/file_options.h"
 #include "core/error.h"
 #include "io/legacy/control_file.h"
 #include "io/legacy/data_file.h"
@@ -28,14 +29,14 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
       "segment files per step, an OBJ or PLY sequence, or one animated .glb");
   auto* mannequin = cmd->add_option("--mannequin", options->mannequin,
                                     "Directory with the 15 <segment>.seg files")
-                        ->check(CLI::ExistingDirectory);
+                        ->check(ExistingDirectoryCheck());
   cmd->add_option("--control", options->control,
                   "Legacy control file (SPEC 4.2): segment list, transform, "
                   "stride (a segment-less one needs --mannequin)")
-      ->check(CLI::ExistingFile);
+      ->check(ExistingFileCheck());
   cmd->add_option("--data", options->data, "Animation data file (SPEC 4.3), 24 control points")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(ExistingFileCheck());
   cmd->add_option("--out", options->out,
                   "Output directory (gltf: also a .glb path; default OUT/mannequin.glb)")
       ->required();
@@ -54,7 +55,7 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--fps", options->fps, "glTF keyframes per second")->capture_default_str();
   cmd->add_option("--patches", options->patches,
                   "Directory of patch .seg files (each follows its own control points)")
-      ->check(CLI::ExistingDirectory);
+      ->check(ExistingDirectoryCheck());
   cmd->callback([options, mannequin, stride, &exit_code] {
     if (options->control.empty() && mannequin->count() == 0)
       throw Error(ErrorLocation{"", 0, "--mannequin"}, "needed (or --control)");

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "app/commands.h"
+#include "app/file_options.h"
 #include "batch/plan.h"
 #include "batch/runner.h"
 #include "core/error.h"
@@ -71,7 +72,7 @@ void AddBatchCommand(CLI::App& root, int& exit_code) {
   CLI::App* merge = cmd->add_subcommand("merge", "Combine shard summaries into one summary");
   merge->add_option("summaries", o->merge_inputs, "Shard summary JSON files")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(ExistingFileCheck());
   merge->add_option("--out", o->merge_out, "Merged summary JSON")->required();
   merge->add_option("--markdown", o->markdown, "Also write a Markdown table here");
   merge->add_option("--junit", o->junit, "Also write a JUnit XML here");

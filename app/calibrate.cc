@@ -4,6 +4,7 @@
 #include <map>
 
 #include "app/commands.h"
+#include "app/file_options.h"
 #include "calib/link_lengths.h"
 #include "calib/scan_joints.h"
 #include "core/error.h"
@@ -27,9 +28,11 @@ void AddCalibrateCommand(CLI::App& root, int& exit_code) {
       "DH link lengths from a scan's edge centroids (anthropometry, SPEC 6.4): calibrated model "
       "YAML and a report with residuals, standard deviations and closed-form lengths");
   cmd->add_option("--model", options->model, "DH template (YAML with a calibration: section)")
-      ->required();
+      ->required()
+      ->check(ExistingFileCheck());
   cmd->add_option("--mannequin", options->mannequin, "Mannequin directory (<segment>.seg files)")
-      ->required();
+      ->required()
+      ->check(ExistingDirectoryCheck());
   cmd->add_option("--out", options->out, "Calibrated model YAML to write")->required();
   cmd->add_option("--report", options->report, "Report JSON to write")->required();
   cmd->add_option("--markdown", options->markdown, "Also write a Markdown summary");

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/file_options.h"
 #include "body/edge_loops.h"
 #include "io/mesh/load_mesh.h"
 #include "io/report/centroids_report.h"
@@ -21,7 +22,7 @@ void AddCentroidsCommand(CLI::App& root, int& exit_code) {
       "plane, widths, and mesh diagnostics");
   cmd->add_option("files", options->files, "Body segment files or meshes")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(ExistingFileCheck());
   cmd->add_flag("--json", options->json, "Print JSON (SPEC 7) instead of a table");
   cmd->add_option("--group", options->group, "OBJ: read only this g/o group (e.g. body)")
       ->capture_default_str();

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/file_options.h"
 #include "core/error.h"
 #include "io/legacy/data_file.h"
 #include "io/mocap/joint_map.h"
@@ -60,7 +61,7 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
     std::string gaps = "fail";
     std::string frames;
     int stride = 1;
-    std::string units;
+    MocapReadOptions read;
     std::string model;
     std::string angles;
   };
@@ -72,10 +73,14 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--from", options->from, "Source: mocap or dh")
       ->required()
       ->check(CLI::IsMember({"mocap", "dh"}));
-  cmd->add_option("--input,--mocap", options->input, "mocap: BVH, TRC or C3D file")
-      ->check(CLI::ExistingFile);
+  // Two options (not one with two names), so that a message names the one the user typed.
+  cmd->add_option("--input", options->input, "mocap: BVH, TRC or C3D file")
+      ->check(ExistingFileCheck());
+  cmd->add_option("--mocap", options->input, "mocap: the same as --input")
+      ->check(ExistingFileCheck())
+      ->excludes("--input");
   cmd->add_option("--map", options->map, "mocap: joint map YAML (data/maps/)")
-      ->check(CLI::ExistingFile);
+      ->check(ExistingFileCheck());
   cmd->add_option("--gaps", options->gaps,
                   "mocap: missing points: fail (name them), fill:N (cubic, gaps <= N frames) "
                   "or drop (skip frames)")
@@ -85,11 +90,10 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
                   "empty = all)")
       ->capture_default_str();
   cmd->add_option("--stride", options->stride, "Use every K-th frame")->capture_default_str();
-  cmd->add_option("--units", options->units,
-                  "mocap: unit of a file that declares none (BVH), if the map does not")
-      ->capture_default_str();
-  cmd->add_option("--model", options->model, "dh: DH model YAML");
-  cmd->add_option("--angles", options->angles, "dh: joint-angle history");
+  AddMocapReadFlags(cmd, options->read);
+  cmd->add_option("--model", options->model, "dh: DH model YAML")->check(ExistingFileCheck());
+  cmd->add_option("--angles", options->angles, "dh: joint-angle history")
+      ->check(ExistingFileCheck());
   cmd->add_option("--out", options->out, "Animation data file to write")->required();
   cmd->callback([options, &exit_code] {
     if (options->from == "dh") {
@@ -122,8 +126,9 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
     conversion.stride = options->stride;
     conversion.Check();
     const MocapJointMap map = ReadJointMap(options->map);
-    const MocapRecording recording =
-        ReadMocapFile(options->input, MocapReadOptions{options->units});
+    std::vector<std::string> warnings;
+    const MocapRecording recording = ReadMocapFile(options->input, options->read, &warnings);
+    PrintWarnings(warnings);
     const MocapConversion result = ConvertMocap(recording, map, conversion);
     WriteDataFile(options->out, result.points.series);
     std::cout << GapStatisticsText(recording, result.gaps);

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "app/commands.h"
+#include "app/file_options.h"
 #include "batch/plan.h"
 #include "batch/runner.h"
 #include "core/error.h"
@@ -44,7 +45,7 @@ void AddDemoCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
   cmd->add_option("--fixtures", o->fixtures, "The project's fixtures folder")
       ->capture_default_str()
-      ->check(CLI::ExistingDirectory);
+      ->check(ExistingDirectoryCheck());
   cmd->add_flag("--force", o->force, "Rerun every step even when its inputs are unchanged");
   cmd->callback([o, &exit_code] {
     const BatchManifest manifest = DemoManifest(o->fixtures, o->out);

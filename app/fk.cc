@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "app/commands.h"
+#include "app/file_options.h"
 #include "core/error.h"
 #include "io/legacy/data_file.h"
 #include "io/model/dh_model_file.h"
@@ -52,8 +53,12 @@ void AddFkCommand(CLI::App& root, int& exit_code) {
       "fk",
       "Control points for every step of a joint-angle history through a DH model: an "
       "animation data file (24 points per step) and/or JSON");
-  cmd->add_option("--model", options->model, "DH model YAML (SPEC 5)")->required();
-  cmd->add_option("--angles", options->angles, "Joint-angle history (SPEC 4.4)")->required();
+  cmd->add_option("--model", options->model, "DH model YAML (SPEC 5)")
+      ->required()
+      ->check(ExistingFileCheck());
+  cmd->add_option("--angles", options->angles, "Joint-angle history (SPEC 4.4)")
+      ->required()
+      ->check(ExistingFileCheck());
   cmd->add_option("--out", options->out,
                   "Animation data file to write (needs all 24 control points in the model)");
   cmd->add_flag("--json", options->json,

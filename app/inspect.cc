@@ -1,8 +1,10 @@
-// mannequin inspect FILE [--json] [--frame K]: what a mocap file (BVH, TRC, C3D) holds.
+// mannequin inspect FILE [--json] [--frame K] [--units U] [--fps F]: what a mocap file (BVH, TRC,
+// C3D) holds.
 #include <iostream>
 #include <optional>
 
 #include "app/commands.h"
+#include "app/file_options.h"
 #include "core/error.h"
 #include "io/mocap/mocap_file.h"
 #include "io/report/inspect_report.h"
@@ -14,7 +16,7 @@ void AddInspectCommand(CLI::App& root, int& exit_code) {
     std::string file;
     bool json = false;
     int frame = -1;
-    std::string units;
+    MocapReadOptions read;
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand(
@@ -23,16 +25,16 @@ void AddInspectCommand(CLI::App& root, int& exit_code) {
       "frames per label, and with --frame K every label's position (file units and axes)");
   cmd->add_option("file", options->file, "BVH, TRC or C3D file")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(ExistingFileCheck());
   cmd->add_flag("--json", options->json, "Print JSON instead of a table");
   cmd->add_option("--frame", options->frame,
                   "Also print every label's position at frame K (0 = first; -1 = none)")
       ->capture_default_str();
-  cmd->add_option("--units", options->units,
-                  "Length unit of a file that does not declare one (BVH): m|dm|cm|mm|in")
-      ->capture_default_str();
+  AddMocapReadFlags(cmd, options->read);
   cmd->callback([options, &exit_code] {
-    const MocapRecording recording = ReadMocapFile(options->file, MocapReadOptions{options->units});
+    std::vector<std::string> warnings;
+    const MocapRecording recording = ReadMocapFile(options->file, options->read, &warnings);
+    PrintWarnings(warnings);
     std::optional<int> frame;
     if (options->frame >= 0) {
       if (options->frame >= recording.frame_count) {
@@ -42,7 +44,8 @@ void AddInspectCommand(CLI::App& root, int& exit_code) {
       }
       frame = options->frame;
     }
-    std::cout << (options->json ? InspectJson(recording, frame) : InspectText(recording, frame));
+    std::cout << (options->json ? InspectJson(recording, frame, warnings)
+                                : InspectText(recording, frame));
     exit_code = 0;
   });
 }

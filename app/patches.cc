@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/file_options.h"
 #include "io/atomic_file.h"
 #include "io/legacy/mannequin_directory.h"
 #include "io/legacy/segment_file.h"
@@ -26,7 +27,7 @@ void AddPatchesCommand(CLI::App& root, int& exit_code) {
                           "patch_<joint>[_<group>].seg segment files placed by their R and t");
   cmd->add_option("--mannequin", options->mannequin, "Folder of the 15 <segment>.seg files")
       ->required()
-      ->check(CLI::ExistingDirectory);
+      ->check(ExistingDirectoryCheck());
   cmd->add_option("--out", options->out, "Output folder for the patch files")->required();
   cmd->add_option("--report", options->report, "Write the patch sizes as JSON to this file");
   cmd->add_option("--resolution", options->patches.resolution,

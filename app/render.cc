@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "app/commands.h"
+#include "app/file_options.h"
 #include "core/error.h"
 #include "io/legacy/data_file.h"
 #include "io/mesh/animation_export.h"
@@ -32,9 +33,9 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
       "render",
       "PNG previews (front and side views), contact sheets, videos and residual bar charts");
   cmd->add_option("--mannequin", options->mannequin, "Directory with the 15 <segment>.seg files")
-      ->check(CLI::ExistingDirectory);
+      ->check(ExistingDirectoryCheck());
   cmd->add_option("--data", options->data, "Animation data file: pose the mannequin by it")
-      ->check(CLI::ExistingFile);
+      ->check(ExistingFileCheck());
   auto* step = cmd->add_option("--step", options->step, "Data time step to render (0-based)")
                    ->capture_default_str();
   cmd->add_option("--sheet", options->sheet, "Contact sheet of N evenly spaced steps")
@@ -44,17 +45,17 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--height", options->render.height, "Image height, pixels")
       ->capture_default_str();
   cmd->add_option("--patches", options->patches, "Directory of patch .seg files")
-      ->check(CLI::ExistingDirectory);
+      ->check(ExistingDirectoryCheck());
   cmd->add_option("--targets", options->targets,
                   "Data file of alignment targets (joint centres 1-14) drawn as crosses")
-      ->check(CLI::ExistingFile);
+      ->check(ExistingFileCheck());
   cmd->add_option("--video", options->video, "Video of every stride-th step (.mp4 or .avi)");
   cmd->add_option("--fps", options->fps, "Video frames per second")->capture_default_str();
   cmd->add_option("--stride", options->stride, "Video: use every K-th step")->capture_default_str();
   cmd->add_option("--residuals", options->residuals,
                   "Alignment report JSON: bar chart of joints[].error (to --out, or to "
                   "<out>_residuals.png when a mannequin is rendered too)")
-      ->check(CLI::ExistingFile);
+      ->check(ExistingFileCheck());
   cmd->callback([options, &exit_code] {
     Options& o = *options;
     o.render.Check();

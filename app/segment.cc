@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/file_options.h"
 #include "body/segmentation.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -27,7 +28,7 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
       "Cut a whole-body mesh into the 15 segment files (SPEC 6.7), posed to neutral first");
   cmd->add_option("--mesh", o->mesh, "Body mesh (.obj, .ply)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(ExistingFileCheck());
   cmd->add_option("--group", o->group, "OBJ: read only this g/o group (MakeHuman: body)");
   cmd->add_option("--units", o->units,
                   "Units of the mesh: m, dm, cm, mm (default: landmarks "
@@ -37,11 +38,11 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--landmarks", o->landmarks,
                   "Joint landmarks: landmarks .yaml, MakeHuman .mhskel, or rigged .glb/.gltf")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(ExistingFileCheck());
   cmd->add_option("--joint-map", o->joint_map,
                   "Canonical joint -> skeleton joint names for .mhskel/.glb (default: "
                   "MakeHuman's default rig)")
-      ->check(CLI::ExistingFile);
+      ->check(ExistingFileCheck());
   cmd->add_option("--out", o->out, "Output folder for the 15 <segment>.seg files")->required();
   cmd->add_option("--report", o->report, "Write the JSON report here");
   cmd->add_flag("--cap-holes", o->cap_holes, "Close holes of the input (eyes, mouth) first");

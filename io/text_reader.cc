@@ -68,7 +68,7 @@ TextReader::TextReader(std::string name, std::string text)
 std::string ReadTextFile(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
-    throw Error(ErrorLocation{path, 0, ""}, "is a folder, expected a file");
+    throw Error(ErrorLocation{path, 0, ""}, "is a directory, expected a file");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(ErrorLocation{path, 0, ""}, "cannot open file for reading");

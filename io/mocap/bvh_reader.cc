@@ -3,7 +3,11 @@
 #include <Eigen/Geometry>
 #include <cctype>
 #include <cmath>
+#include <limits>
+#include <optional>
+#include <unordered_set>
 
+#include "io/mocap/read_warnings.h"
 #include "io/text_reader.h"
 
 namespace mannequin {
@@ -12,23 +16,27 @@ namespace {
 struct Token {
   std::string_view text;
   int line = 0;
+  int column = 0;  // characters from the start of the line (a tab counts one)
 };
 
+// Splits at any whitespace (blanks, tabs, CR of CRLF files), keeping each token's line.
 std::vector<Token> Tokenize(std::string_view text) {
   std::vector<Token> tokens;
   int line = 1;
+  std::size_t line_start = 0;
   std::size_t i = 0;
   while (i < text.size()) {
     const char c = text[i];
     if (c == '\n') {
       ++line;
       ++i;
+      line_start = i;
     } else if (std::isspace(static_cast<unsigned char>(c))) {
       ++i;
     } else {
       const std::size_t start = i;
       while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
-      tokens.push_back({text.substr(start, i - start), line});
+      tokens.push_back({text.substr(start, i - start), line, static_cast<int>(start - line_start)});
     }
   }
   return tokens;
@@ -44,9 +52,18 @@ struct Joint {
   int first_channel = 0;
 };
 
+// A ROOT, JOINT or End Site block being read: where its keyword stands, so that an unbalanced
+// brace is reported at the opening of the block that lacks its '}'.
+struct OpenBlock {
+  int joint;  // index into joints_ (End Sites included)
+  int line;   // line of the ROOT / JOINT / End keyword
+  int column;
+};
+
 class Parser {
  public:
-  Parser(const std::string& name, std::string_view text) : name_(name), tokens_(Tokenize(text)) {}
+  Parser(const std::string& name, std::string_view text, std::vector<std::string>* warnings)
+      : name_(name), tokens_(Tokenize(text)), warnings_(warnings) {}
 
   MocapRecording Parse(const BvhReadOptions& options) {
     Expect("HIERARCHY", "file start");
@@ -54,46 +71,97 @@ class Parser {
     while (AtWord("ROOT")) ParseJoint(-1);
     if (joints_.empty()) Fail("hierarchy", "no joints");
     Expect("MOTION", "motion section");
+    const Token& frames_keyword = tokens_[pos_ < tokens_.size() ? pos_ : tokens_.size() - 1];
     Expect("Frames:", "frame count");
     const Token& count_token = Next("frame count");
-    const long long frames = ParseInteger(count_token.text, Where(count_token, "frame count"));
-    if (frames < 0) FailAt(count_token, "frame count", "must not be negative");
-    Expect("Frame", "frame time");
-    Expect("Time:", "frame time");
-    const Token& time_token = Next("frame time");
-    const double frame_time = ParseFiniteDouble(time_token.text, Where(time_token, "frame time"));
-    if (!(frame_time > 0.0)) FailAt(time_token, "frame time", "must be positive seconds");
-
-    const std::size_t available = tokens_.size() - pos_;
-    const auto channels = static_cast<std::size_t>(channel_count_);
-    // Checked before allocating, so a huge declared count cannot exhaust memory.
-    if (channels == 0 && frames > 0) Fail("motion data", "the hierarchy has no channels");
-    if (static_cast<unsigned long long>(frames) > available ||
-        static_cast<unsigned long long>(frames) * channels != available) {
-      const int line = pos_ < tokens_.size() ? tokens_[pos_].line : LastLine();
-      throw Error(ErrorLocation{name_, line, "motion data"},
-                  "expected " + std::to_string(frames) + " frames x " +
-                      std::to_string(channel_count_) +
-                      " channels = " + std::to_string(frames * static_cast<long long>(channels)) +
-                      " values, found " + std::to_string(available));
+    const long long declared = ParseInteger(count_token.text, Where(count_token, "frame count"));
+    if (declared < 0) FailAt(count_token, "frame count", "must not be negative");
+    if (declared > std::numeric_limits<int>::max()) {
+      FailAt(count_token, "frame count",
+             "frame count " + std::to_string(declared) + " is too large");
     }
+    const double rate_hz = ReadRate(options, frames_keyword);
+    const std::vector<std::size_t> frame_lines = FrameLines(declared, count_token);
 
     MocapRecording rec;
     rec.format = "bvh";
     rec.source = name_;
-    rec.rate_hz = 1.0 / frame_time;
+    rec.rate_hz = rate_hz;
     rec.units = options.units;
     rec.metres_per_unit = options.metres_per_unit;
     rec.labels = labels_;
-    rec.Allocate(static_cast<int>(frames));
+    rec.Allocate(static_cast<int>(frame_lines.size()));
     rec.orientations.assign(rec.positions.size(), Eigen::Quaterniond::Identity());
+    ComposeFrames(frame_lines, rec);
+    return rec;
+  }
 
+ private:
+  // 1 / Frame Time, or options.rate_hz when given (it overrides). A Frame Time of 0 or a
+  // missing one is an error unless the rate is given.
+  double ReadRate(const BvhReadOptions& options, const Token& frames_keyword) {
+    double frame_time = 0.0;
+    int line = frames_keyword.line;
+    if (AtWord("Frame") && pos_ + 1 < tokens_.size() && tokens_[pos_ + 1].text == "Time:") {
+      pos_ += 2;
+      const Token& time_token = Next("frame time");
+      line = time_token.line;
+      frame_time = ParseFiniteDouble(time_token.text, Where(time_token, "frame time"));
+      if (frame_time < 0.0) FailAt(time_token, "frame time", "must be positive seconds");
+    }
+    if (options.rate_hz > 0.0) return options.rate_hz;
+    if (!(frame_time > 0.0)) {
+      throw Error(ErrorLocation{name_, line, "frame time"},
+                  frame_time == 0.0 && line != frames_keyword.line
+                      ? "Frame Time is 0, so the frame rate is unknown: give it with --fps"
+                      : "no 'Frame Time:' line, so the frame rate is unknown: give it with --fps");
+    }
+    return 1.0 / frame_time;
+  }
+
+  // The first token of each frame line to read: one frame per line, each with one value per
+  // channel. More lines than declared: the declared count is read; fewer: those present are;
+  // both warn with the two numbers.
+  std::vector<std::size_t> FrameLines(long long declared, const Token& count_token) {
+    const std::size_t channels = static_cast<std::size_t>(channel_count_);
+    if (channels == 0 && declared > 0 && pos_ < tokens_.size()) {
+      Fail("motion data", "the hierarchy has no channels");
+    }
+    std::vector<std::size_t> lines;
+    long long present = 0;
+    std::size_t i = pos_;
+    while (i < tokens_.size()) {
+      const std::size_t start = i;
+      const int line = tokens_[i].line;
+      while (i < tokens_.size() && tokens_[i].line == line) ++i;
+      if (present < declared) {
+        if (i - start != channels) {
+          throw Error(ErrorLocation{name_, line, "frame " + std::to_string(present)},
+                      "expected " + std::to_string(channels) +
+                          " values (one per channel of the hierarchy), found " +
+                          std::to_string(i - start));
+        }
+        lines.push_back(start);
+      }
+      ++present;
+    }
+    if (present != declared) {
+      AddReadWarning(warnings_, Where(count_token, "frame count"),
+                     "declares Frames: " + std::to_string(declared) + " but holds " +
+                         std::to_string(present) + " frame lines; read " +
+                         std::to_string(lines.size()) + " frames");
+    }
+    return lines;
+  }
+
+  void ComposeFrames(const std::vector<std::size_t>& frame_lines, MocapRecording& rec) const {
+    const std::size_t channels = static_cast<std::size_t>(channel_count_);
     std::vector<double> values(channels);
     std::vector<Eigen::Vector3d> joint_position(joints_.size());
     std::vector<Eigen::Matrix3d> joint_rotation(joints_.size());
-    for (long long f = 0; f < frames; ++f) {
+    for (std::size_t f = 0; f < frame_lines.size(); ++f) {
       for (std::size_t c = 0; c < channels; ++c) {
-        const Token& t = tokens_[pos_++];
+        const Token& t = tokens_[frame_lines[f] + c];
         values[c] = ParseFiniteDouble(
             t.text, Where(t, "frame " + std::to_string(f) + " channel " + std::to_string(c + 1)));
       }
@@ -138,10 +206,8 @@ class Parser {
         rec.orientations[i] = Eigen::Quaterniond(joint_rotation[j]);
       }
     }
-    return rec;
   }
 
- private:
   int LastLine() const { return tokens_.empty() ? 1 : tokens_.back().line; }
 
   ErrorLocation Where(const Token& t, const std::string& field) const {
@@ -151,12 +217,13 @@ class Parser {
                            const std::string& what) const {
     throw Error(Where(t, field), what);
   }
+  std::string Found() const {
+    return pos_ < tokens_.size() ? "found '" + std::string(tokens_[pos_].text.substr(0, 40)) + "'"
+                                 : "found the end of the file";
+  }
   [[noreturn]] void Fail(const std::string& field, const std::string& what) const {
     const int line = pos_ < tokens_.size() ? tokens_[pos_].line : LastLine();
-    const std::string found =
-        pos_ < tokens_.size() ? ", found '" + std::string(tokens_[pos_].text.substr(0, 40)) + "'"
-                              : ", found the end of the file";
-    throw Error(ErrorLocation{name_, line, field}, what + found);
+    throw Error(ErrorLocation{name_, line, field}, what + ", " + Found());
   }
   bool AtWord(std::string_view word) const {
     return pos_ < tokens_.size() && tokens_[pos_].text == word;
@@ -178,26 +245,58 @@ class Parser {
     }
     return v;
   }
+  std::string BlockName(const OpenBlock& block) const {
+    const Joint& joint = joints_[block.joint];
+    return joint.first_channel < 0 ? "End Site of joint '" + joints_[joint.parent].name + "'"
+                                   : "joint '" + joint.name + "'";
+  }
+
+  // The '{' after a keyword; its absence is reported at the keyword's line (the opening).
+  void ExpectOpeningBrace(const Token& keyword, const std::string& what) {
+    if (AtWord("{")) {
+      ++pos_;
+      return;
+    }
+    throw Error(Where(keyword, what), "expected '{' to open its block, " + Found());
+  }
+
+  // A joint's name: the rest of its keyword's line up to '{' (names may hold spaces).
+  std::string JointName(const Token& keyword) {
+    std::string name;
+    while (pos_ < tokens_.size() && tokens_[pos_].line == keyword.line && !AtWord("{")) {
+      if (!name.empty()) name += ' ';
+      name += tokens_[pos_++].text;
+    }
+    if (name.empty()) FailAt(keyword, "joint name", "missing joint name");
+    return name;
+  }
+
+  // A hierarchy that ends (MOTION, the end of the file, a stray word) with blocks still open
+  // lacks a '}': named at the opening of the block that lacks it. When the file is indented,
+  // that is the first block closed by a '}' aligned with an enclosing block's keyword instead
+  // of its own; otherwise the innermost block left open.
+  [[noreturn]] void FailUnclosed(const std::vector<OpenBlock>& stack) const {
+    const OpenBlock& culprit = misaligned_close_ ? *misaligned_close_ : stack.back();
+    throw Error(ErrorLocation{name_, culprit.line, BlockName(culprit)},
+                "the block opened here is not closed: " + std::to_string(stack.size()) +
+                    " '}' missing when the hierarchy ends at line " +
+                    std::to_string(pos_ < tokens_.size() ? tokens_[pos_].line : LastLine()) + " (" +
+                    Found() + ")");
+  }
 
   // ROOT/JOINT name { OFFSET CHANNELS children } with an explicit stack: a deeply nested
   // (e.g. fuzzed) file cannot overflow the call stack.
   void ParseJoint(int parent) {
-    struct Open {
-      int joint;  // -1 for an End Site
-    };
-    std::vector<Open> stack;
+    std::vector<OpenBlock> stack;
     auto open_joint = [&](int parent_joint) {
-      ++pos_;  // ROOT or JOINT
-      const Token& name = Next("joint name");
-      if (name.text == "{") FailAt(name, "joint name", "missing joint name");
+      const Token& keyword = tokens_[pos_++];  // ROOT or JOINT
       Joint joint;
-      joint.name = std::string(name.text);
+      joint.name = JointName(keyword);
       joint.parent = parent_joint;
-      for (const auto& existing : labels_) {
-        if (existing == joint.name)
-          FailAt(name, "joint name", "duplicate name '" + joint.name + "'");
+      if (!names_.insert(joint.name).second) {
+        FailAt(keyword, "joint name", "duplicate name '" + joint.name + "'");
       }
-      Expect("{", "joint " + joint.name);
+      ExpectOpeningBrace(keyword, "joint " + joint.name);
       joint.offset = ParseOffset("joint " + joint.name + " OFFSET");
       Expect("CHANNELS", "joint " + joint.name + " CHANNELS");
       const Token& n_token = Next("channel count");
@@ -225,34 +324,54 @@ class Parser {
       channel_count_ += static_cast<int>(n);
       joints_.push_back(joint);
       labels_.push_back(joint.name);
-      stack.push_back({static_cast<int>(joints_.size()) - 1});
+      stack.push_back({static_cast<int>(joints_.size()) - 1, keyword.line, keyword.column});
     };
     open_joint(parent);
     while (!stack.empty()) {
-      const int current = stack.back().joint;
+      const OpenBlock current = stack.back();
+      const bool in_joint = joints_[current.joint].first_channel >= 0;
       if (AtWord("}")) {
+        NoteClosingBrace(stack);
         ++pos_;
         stack.pop_back();
-      } else if (AtWord("JOINT") && current >= 0) {
-        open_joint(current);
-      } else if (AtWord("End") && current >= 0) {
-        ++pos_;
+      } else if (AtWord("JOINT") && in_joint) {
+        open_joint(current.joint);
+      } else if (AtWord("End") && in_joint) {
+        const Token& keyword = tokens_[pos_++];
         Expect("Site", "End Site");
-        Expect("{", "End Site");
+        ExpectOpeningBrace(keyword, "End Site of " + joints_[current.joint].name);
         Joint end;
-        end.name = joints_[current].name + "_end";
-        end.parent = current;
-        end.offset = ParseOffset("End Site of " + joints_[current].name);
-        end.first_channel = channel_count_;
-        for (const auto& existing : labels_) {
-          if (existing == end.name) Fail("End Site", "duplicate name '" + end.name + "'");
+        end.name = joints_[current.joint].name + "_end";
+        end.parent = current.joint;
+        end.offset = ParseOffset("End Site of " + joints_[current.joint].name);
+        end.first_channel = -1;  // marks an End Site (no channels)
+        if (!names_.insert(end.name).second) {
+          FailAt(keyword, "End Site", "duplicate name '" + end.name + "'");
         }
         joints_.push_back(end);
         labels_.push_back(end.name);
-        stack.push_back({-1});
+        stack.push_back({static_cast<int>(joints_.size()) - 1, keyword.line, keyword.column});
+      } else if (AtWord("MOTION") || AtWord("ROOT") || pos_ >= tokens_.size()) {
+        FailUnclosed(stack);
       } else {
-        Fail(current >= 0 ? "joint " + joints_[current].name : "End Site",
-             current >= 0 ? "expected JOINT, End Site or '}'" : "expected '}'");
+        Fail(BlockName(current), in_joint ? "expected JOINT, End Site or '}'" : "expected '}'");
+      }
+    }
+    // End Sites carry no channels: their first channel marks them only while reading.
+    for (Joint& joint : joints_) joint.first_channel = std::max(joint.first_channel, 0);
+  }
+
+  // Remembers the first block whose '}' stands in an enclosing block's keyword column rather
+  // than its own: in an indented file that block is the one missing its '}'.
+  void NoteClosingBrace(const std::vector<OpenBlock>& stack) {
+    if (misaligned_close_) return;
+    const int column = tokens_[pos_].column;
+    const OpenBlock& top = stack.back();
+    if (column == top.column) return;
+    for (std::size_t k = stack.size() - 1; k-- > 0;) {
+      if (stack[k].column == column) {
+        misaligned_close_ = top;
+        return;
       }
     }
   }
@@ -260,20 +379,24 @@ class Parser {
   std::string name_;
   std::vector<Token> tokens_;
   std::size_t pos_ = 0;
+  std::vector<std::string>* warnings_;
   std::vector<Joint> joints_;
   std::vector<std::string> labels_;
+  std::unordered_set<std::string> names_;
+  std::optional<OpenBlock> misaligned_close_;
   int channel_count_ = 0;
 };
 
 }  // namespace
 
 MocapRecording ParseBvh(const std::string& name, const std::string& text,
-                        const BvhReadOptions& options) {
-  return Parser(name, text).Parse(options);
+                        const BvhReadOptions& options, std::vector<std::string>* warnings) {
+  return Parser(name, text, warnings).Parse(options);
 }
 
-MocapRecording ReadBvhFile(const std::string& path, const BvhReadOptions& options) {
-  return ParseBvh(path, ReadTextFile(path), options);
+MocapRecording ReadBvhFile(const std::string& path, const BvhReadOptions& options,
+                           std::vector<std::string>* warnings) {
+  return ParseBvh(path, ReadTextFile(path), options, warnings);
 }
 
 }  // namespace mannequin

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "retarget/mocap_recording.h"
 
@@ -13,14 +14,21 @@ namespace mannequin {
 struct BvhReadOptions {
   std::string units;             // unit name recorded in the recording ("" = not declared)
   double metres_per_unit = 0.0;  // scale to metres; 0 = unknown (a joint map declares it)
+  double rate_hz = 0.0;          // frame rate overriding Frame Time (0 = the file's)
 };
 
 // Labels: every joint in hierarchy order, each End Site as "<parent>_end" right after its
 // parent's subtree. Rotation channels are degrees and compose in the order listed
 // (R = R_first * R_second * R_third); position channels add to the OFFSET. orientations hold
 // world_from_joint per frame (an End Site takes its parent's). Throws Error{file, line, field}.
-MocapRecording ReadBvhFile(const std::string& path, const BvhReadOptions& options = {});
+// Lenient where real files are (as Assimp and Blender are), with a warning appended to
+// `warnings` when not null: a frame count that disagrees with the frame lines (more lines:
+// the declared count is read; fewer: those present). Frame Time 0 or missing is an error
+// unless options.rate_hz gives the rate. Joint names may hold spaces (the rest of the line).
+MocapRecording ReadBvhFile(const std::string& path, const BvhReadOptions& options = {},
+                           std::vector<std::string>* warnings = nullptr);
 MocapRecording ParseBvh(const std::string& name, const std::string& text,
-                        const BvhReadOptions& options = {});
+                        const BvhReadOptions& options = {},
+                        std::vector<std::string>* warnings = nullptr);
 
 }  // namespace mannequin

@@ -4,12 +4,13 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
-#include <fstream>
-#include <sstream>
+#include <optional>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "core/error.h"
+#include "io/mocap/read_warnings.h"
+#include "io/text_reader.h"
 
 namespace mannequin {
 namespace {
@@ -236,9 +237,54 @@ void ReadParameterSection(const Bytes& bytes, std::size_t section, std::size_t s
   }
 }
 
+// Frame count: the parameter section's when it has one, as the C3D specification and BTK
+// do (TRIAL:ACTUAL_START/END_FIELD, two 16-bit words each, for more than 65535 frames; else
+// POINT:FRAMES, whose 16-bit integer may hold up to 65535), else the header's 16-bit range. A
+// header that disagrees (and did not merely overflow at 65535) is a warning.
+long long FrameCount(const std::string& name, const C3dDetails& details,
+                     const Parameters& parameters, std::vector<std::string>* warnings) {
+  long long header = 0;
+  if (details.header_last_frame >= details.header_first_frame) {
+    header = details.header_last_frame - details.header_first_frame + 1;
+  }
+  std::optional<long long> from_parameters;
+  std::string parameter_name;
+  const auto point_frames = parameters.Number("POINT:FRAMES", true);
+  if (point_frames && std::isfinite(*point_frames) && *point_frames >= 0 && *point_frames < 1e9) {
+    from_parameters = static_cast<long long>(*point_frames);
+    parameter_name = "POINT:FRAMES";
+  }
+  const auto start_lo = parameters.Number("TRIAL:ACTUAL_START_FIELD", true, 0);
+  const auto start_hi = parameters.Number("TRIAL:ACTUAL_START_FIELD", true, 1);
+  const auto end_lo = parameters.Number("TRIAL:ACTUAL_END_FIELD", true, 0);
+  const auto end_hi = parameters.Number("TRIAL:ACTUAL_END_FIELD", true, 1);
+  if (start_lo && start_hi && end_lo && end_hi) {
+    const long long start =
+        static_cast<long long>(*start_lo) + 65536LL * static_cast<long long>(*start_hi);
+    const long long end =
+        static_cast<long long>(*end_lo) + 65536LL * static_cast<long long>(*end_hi);
+    if (end >= start && (!from_parameters || end - start + 1 > *from_parameters)) {
+      from_parameters = end - start + 1;
+      parameter_name = "TRIAL:ACTUAL_START_FIELD/END_FIELD";
+    }
+  }
+  if (!from_parameters) return header;
+  const bool header_overflowed = details.header_last_frame == 65535 && *from_parameters > header;
+  if (*from_parameters != header && !header_overflowed) {
+    AddReadWarning(warnings, ErrorLocation{name, 0, "frame count"},
+                   "the header's frames " + std::to_string(details.header_first_frame) + ".." +
+                       std::to_string(details.header_last_frame) + " make " +
+                       std::to_string(header) + " frames but " + parameter_name + " says " +
+                       std::to_string(*from_parameters) + "; read " +
+                       std::to_string(*from_parameters) + " (the parameter section)");
+  }
+  return *from_parameters;
+}
+
 }  // namespace
 
-MocapRecording ParseC3d(const std::string& name, const std::string& data, C3dDetails* details_out) {
+MocapRecording ParseC3d(const std::string& name, const std::string& data, C3dDetails* details_out,
+                        std::vector<std::string>* warnings) {
   C3dDetails details;
   Bytes bytes(name, data);
   if (data.size() < kBlock) bytes.Fail("header", "shorter than the 512-byte C3D header");
@@ -318,28 +364,7 @@ MocapRecording ParseC3d(const std::string& name, const std::string& data, C3dDet
   const std::size_t frame_bytes =
       (static_cast<std::size_t>(points) * 4 + static_cast<std::size_t>(header_analog)) * word;
 
-  // Frame count: the header's 16-bit range; when it overflowed (more than 65535 frames) the
-  // TRIAL:ACTUAL_START/END_FIELD pair (two 16-bit words each) or POINT:FRAMES says more.
-  long long frames = 0;
-  if (details.header_last_frame >= details.header_first_frame) {
-    frames = details.header_last_frame - details.header_first_frame + 1;
-  }
-  const auto point_frames = parameters.Number("POINT:FRAMES", true);
-  if (point_frames && std::isfinite(*point_frames) && *point_frames > frames &&
-      details.header_last_frame == 65535) {
-    frames = static_cast<long long>(*point_frames);
-  }
-  const auto start_lo = parameters.Number("TRIAL:ACTUAL_START_FIELD", true, 0);
-  const auto start_hi = parameters.Number("TRIAL:ACTUAL_START_FIELD", true, 1);
-  const auto end_lo = parameters.Number("TRIAL:ACTUAL_END_FIELD", true, 0);
-  const auto end_hi = parameters.Number("TRIAL:ACTUAL_END_FIELD", true, 1);
-  if (start_lo && start_hi && end_lo && end_hi) {
-    const long long start =
-        static_cast<long long>(*start_lo) + 65536LL * static_cast<long long>(*start_hi);
-    const long long end =
-        static_cast<long long>(*end_lo) + 65536LL * static_cast<long long>(*end_hi);
-    if (end >= start && end - start + 1 > frames) frames = end - start + 1;
-  }
+  long long frames = FrameCount(name, details, parameters, warnings);
   rec.first_frame_number = details.header_first_frame;
   if (frame_bytes > 0 && frames > 0) {
     const std::size_t available = data_offset <= bytes.size() ? bytes.size() - data_offset : 0;
@@ -386,12 +411,9 @@ MocapRecording ParseC3d(const std::string& name, const std::string& data, C3dDet
   return rec;
 }
 
-MocapRecording ReadC3dFile(const std::string& path, C3dDetails* details) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ErrorLocation{path, 0, ""}, "cannot open the file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return ParseC3d(path, buffer.str(), details);
+MocapRecording ReadC3dFile(const std::string& path, C3dDetails* details,
+                           std::vector<std::string>* warnings) {
+  return ParseC3d(path, ReadTextFile(path), details, warnings);
 }
 
 }  // namespace mannequin

@@ -37,8 +37,13 @@ struct C3dDetails {
   std::map<std::string, C3dParameter> parameters;  // key "GROUP:NAME", upper case
 };
 
-MocapRecording ReadC3dFile(const std::string& path, C3dDetails* details = nullptr);
+// A header frame range that disagrees with the parameter section (POINT:FRAMES, or
+// TRIAL:ACTUAL_START/END_FIELD) is a warning appended to `warnings` when not null; the
+// parameters are read.
+MocapRecording ReadC3dFile(const std::string& path, C3dDetails* details = nullptr,
+                           std::vector<std::string>* warnings = nullptr);
 MocapRecording ParseC3d(const std::string& name, const std::string& bytes,
-                        C3dDetails* details = nullptr);
+                        C3dDetails* details = nullptr,
+                        std::vector<std::string>* warnings = nullptr);
 
 }  // namespace mannequin

@@ -1,14 +1,14 @@
 #include "io/mocap/mocap_file.h"
 
 #include <cctype>
+#include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "core/error.h"
 #include "io/mocap/bvh_reader.h"
 #include "io/mocap/c3d_reader.h"
 #include "io/mocap/trc_reader.h"
+#include "io/text_reader.h"
 
 namespace mannequin {
 
@@ -16,6 +16,9 @@ void MocapReadOptions::Check() const {
   if (!units.empty() && !MetresPerUnitNamed(units)) {
     throw Error(ErrorLocation{"", 0, "units"},
                 "expected one of m, dm, cm, mm, in, found '" + units + "'");
+  }
+  if (!(rate_hz >= 0.0) || !std::isfinite(rate_hz)) {
+    throw Error(ErrorLocation{"", 0, "--fps"}, "must be a positive frame rate in Hz");
   }
 }
 
@@ -30,20 +33,25 @@ std::string MocapFormatOf(const std::string& path, const std::string& head) {
               "not a BVH, TRC or C3D file (expected extension .bvh, .trc or .c3d)");
 }
 
-MocapRecording ReadMocapFile(const std::string& path, const MocapReadOptions& options) {
+MocapRecording ReadMocapFile(const std::string& path, const MocapReadOptions& options,
+                             std::vector<std::string>* warnings) {
   options.Check();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ErrorLocation{path, 0, ""}, "cannot open the file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  std::string bytes = buffer.str();
+  std::string bytes = ReadTextFile(path);
   const std::string format = MocapFormatOf(path, bytes.substr(0, 16));
-  if (format == "c3d") return ParseC3d(path, bytes);
-  if (format == "trc") return ParseTrc(path, std::move(bytes));
-  BvhReadOptions bvh;
-  bvh.units = options.units;
-  bvh.metres_per_unit = options.units.empty() ? 0.0 : *MetresPerUnitNamed(options.units);
-  return ParseBvh(path, bytes, bvh);
+  MocapRecording recording;
+  if (format == "c3d") {
+    recording = ParseC3d(path, bytes, nullptr, warnings);
+  } else if (format == "trc") {
+    recording = ParseTrc(path, std::move(bytes), warnings);
+  } else {
+    BvhReadOptions bvh;
+    bvh.units = options.units;
+    bvh.metres_per_unit = options.units.empty() ? 0.0 : *MetresPerUnitNamed(options.units);
+    bvh.rate_hz = options.rate_hz;
+    return ParseBvh(path, bytes, bvh, warnings);
+  }
+  if (options.rate_hz > 0.0) recording.rate_hz = options.rate_hz;
+  return recording;
 }
 
 }  // namespace mannequin

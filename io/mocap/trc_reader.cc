@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <limits>
 #include <map>
 
+#include "io/mocap/read_warnings.h"
 #include "io/text_reader.h"
 
 namespace mannequin {
@@ -33,15 +35,21 @@ std::vector<std::string_view> Cells(std::string_view line) {
   return cells;
 }
 
-bool IsNanText(std::string_view cell) {
+std::string Lower(std::string_view text) {
   std::string lower;
-  for (char c : cell) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return lower;
+}
+
+bool IsNanText(std::string_view cell) {
+  const std::string lower = Lower(cell);
   return lower == "nan" || lower == "-nan";
 }
 
 }  // namespace
 
-MocapRecording ParseTrc(const std::string& name, std::string text) {
+MocapRecording ParseTrc(const std::string& name, std::string text,
+                        std::vector<std::string>* warnings) {
   TextReader reader = TextReader::FromString(name, std::move(text));
   reader.RequireLine("PathFileType header line");
   if (Trim(reader.line()).substr(0, 12) != "PathFileType") {
@@ -57,10 +65,11 @@ MocapRecording ParseTrc(const std::string& name, std::string text) {
                                      " values under the field names, found " +
                                      std::to_string(values.size()));
   }
+  // Field names in any case ("Units", "UNITS", "units"), as writers differ.
   std::map<std::string, std::string, std::less<>> header;
-  for (std::size_t i = 0; i < keys.size(); ++i) header[std::string(keys[i])] = values[i];
+  for (std::size_t i = 0; i < keys.size(); ++i) header[Lower(keys[i])] = values[i];
   auto field = [&](const std::string& key) -> const std::string& {
-    auto it = header.find(key);
+    auto it = header.find(Lower(key));
     if (it == header.end()) {
       throw Error(ErrorLocation{name, values_line - 1, key}, "missing header field '" + key + "'");
     }
@@ -81,7 +90,7 @@ MocapRecording ParseTrc(const std::string& name, std::string text) {
   const long long frames = ParseInteger(field("NumFrames"), at("NumFrames"));
   const long long markers = ParseInteger(field("NumMarkers"), at("NumMarkers"));
   if (frames < 0) throw Error(at("NumFrames"), "must not be negative");
-  if (markers < 1) throw Error(at("NumMarkers"), "must be at least 1");
+  if (markers < 0) throw Error(at("NumMarkers"), "must not be negative");
   rec.units = field("Units");
   rec.metres_per_unit = MetresPerUnitNamed(rec.units).value_or(0.0);
 
@@ -98,9 +107,12 @@ MocapRecording ParseTrc(const std::string& name, std::string text) {
     }
     rec.labels.push_back(label);
   }
+  if (rec.labels.empty()) reader.Fail("marker names", "the row names no marker");
   if (static_cast<long long>(rec.labels.size()) != markers) {
-    reader.Fail("marker names", "NumMarkers is " + std::to_string(markers) + " but the row names " +
-                                    std::to_string(rec.labels.size()) + " markers");
+    AddReadWarning(warnings, at("NumMarkers"),
+                   "NumMarkers is " + std::to_string(markers) + " but the marker name row (line " +
+                       std::to_string(reader.line_number()) + ") names " +
+                       std::to_string(rec.labels.size()) + "; read the named markers");
   }
   reader.RequireLine("coordinate row (X1 Y1 Z1 ...)");
 
@@ -135,21 +147,23 @@ MocapRecording ParseTrc(const std::string& name, std::string text) {
       missing.push_back(absent ? 1 : 0);
     }
     ++rows;
-    if (rows > frames) {
-      reader.Fail("frame row", "more frame rows than NumFrames (" + std::to_string(frames) + ")");
-    }
+    if (rows == std::numeric_limits<int>::max()) reader.Fail("frame row", "too many frame rows");
   }
+  // The rows are what counts (a header count goes stale when rows are cut or added by hand).
   if (rows != frames) {
-    throw Error(ErrorLocation{name, reader.line_number(), "NumFrames"},
-                "header says " + std::to_string(frames) + " frames, the file has " +
-                    std::to_string(rows) + " frame rows");
+    AddReadWarning(warnings, at("NumFrames"),
+                   "NumFrames is " + std::to_string(frames) + " but the file holds " +
+                       std::to_string(rows) + " frame rows; read " + std::to_string(rows));
   }
+
   rec.frame_count = rows;
   rec.positions = std::move(positions);
   rec.missing = std::move(missing);
   return rec;
 }
 
-MocapRecording ReadTrcFile(const std::string& path) { return ParseTrc(path, ReadTextFile(path)); }
+MocapRecording ReadTrcFile(const std::string& path, std::vector<std::string>* warnings) {
+  return ParseTrc(path, ReadTextFile(path), warnings);
+}
 
 }  // namespace mannequin

@@ -111,7 +111,8 @@ std::string AlignReportJson(const AlignReportInput& input) {
          input.gate.max_error ? nlohmann::json(*input.gate.max_error) : nlohmann::json()},
         {"passed", gate.passed},
         {"rms_failed", gate.rms_failed},
-        {"failed_joints", failed}}}};
+        {"failed_joints", failed}}},
+      {"warnings", input.warnings}};
   return out.dump(2) + "\n";
 }
 

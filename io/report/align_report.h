@@ -31,6 +31,7 @@ struct AlignReportInput {
   AlignGate gate;
   std::string mannequin;  // paths as the user gave them
   std::string targets;
+  std::vector<std::string> warnings;  // the targets reader's, once each (reported as given)
 };
 
 // {"units": "m", "angle_units": "deg", "mannequin", "targets", "joints": [{"name", "target",
@@ -40,7 +41,7 @@ struct AlignReportInput {
 //  "offsets_frame", "groups": [{"name", "rotation_deg", "angle_deg", "twist_deg", "scale"}],
 //  "solver": {"iterations", "initial_cost", "final_cost", "termination", "time_s", "message",
 //  "loss", "loss_scale", "scale_segments"}, "gate": {"max_rms", "max_error", "passed",
-//  "failed_joints"}}
+//  "failed_joints"}, "warnings": [...]}
 std::string AlignReportJson(const AlignReportInput& input);
 // <testsuites><testsuite name="mannequin align"> one <testcase> per joint (failed when its
 // error exceeds max_error, skipped when its weight is 0) and one for the RMS when max_rms

@@ -7,7 +7,8 @@
 
 namespace mannequin {
 
-std::string InspectJson(const MocapRecording& recording, std::optional<int> frame) {
+std::string InspectJson(const MocapRecording& recording, std::optional<int> frame,
+                        const std::vector<std::string>& warnings) {
   // ordered_json keeps the file's label order in "missing" and "points".
   nlohmann::ordered_json out;
   out["format"] = recording.format;
@@ -34,6 +35,7 @@ std::string InspectJson(const MocapRecording& recording, std::optional<int> fram
     }
     out["frame"] = {{"index", *frame}, {"points", points}};
   }
+  out["warnings"] = warnings;
   return out.dump(2) + "\n";
 }
 

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "retarget/mocap_gaps.h"
 #include "retarget/mocap_recording.h"
@@ -11,9 +12,11 @@
 namespace mannequin {
 
 // {"format", "frames", "rate", "units", "labels": [...], "missing": {"label": n},
-//  "frame": {"index": K, "points": {"label": [x, y, z] or null}}} (frame only when given);
-// positions in the file's own units and axes. `frame` must be in range (checked by caller).
-std::string InspectJson(const MocapRecording& recording, std::optional<int> frame);
+//  "frame": {"index": K, "points": {"label": [x, y, z] or null}}, "warnings": [...]} (frame
+// only when given); positions in the file's own units and axes; warnings the reader's.
+// `frame` must be in range (checked by caller).
+std::string InspectJson(const MocapRecording& recording, std::optional<int> frame,
+                        const std::vector<std::string>& warnings = {});
 // The same as a readable summary.
 std::string InspectText(const MocapRecording& recording, std::optional<int> frame);
 

@@ -72,7 +72,7 @@ TEST(BvhReader, RejectsMalformedInputNamingTheLine) {
   expect_error(good.substr(0, good.size() - 4), "values");  // one value short
   std::string huge = good;
   huge.replace(huge.find("Frames: 2"), 9, "Frames: 99999999999");
-  expect_error(huge, "frames");
+  expect_error(huge, "frame count");
   std::string nan = good;
   nan.replace(nan.find("0 90 0\n"), 6, "0 nan 0");
   expect_error(nan, "channel");
@@ -86,6 +86,120 @@ TEST(BvhReader, RejectsMalformedInputNamingTheLine) {
   seven.replace(seven.find("CHANNELS 3"), 10, "CHANNELS 7");
   expect_error(seven, "0 to 6");
   expect_error("HIERARCHY\nROOT\n", "joint name");
+}
+
+// Frame counts that disagree with the frame lines: more lines read the declared count, fewer
+// read those present; one warning each, with both numbers, at the Frames line.
+TEST(BvhReader, FrameCountsThatDisagreeWarnWithBothNumbers) {
+  std::string more = kSmallBvh;
+  more += "0 0 0 0 0 0 0 0 0\n";
+  std::vector<std::string> warnings;
+  EXPECT_EQ(ParseBvh("more.bvh", more, {}, &warnings).frame_count, 2);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0],
+            "more.bvh:17: frame count: declares Frames: 2 but holds 3 frame lines; read 2 frames");
+  std::string fewer = kSmallBvh;
+  fewer.replace(fewer.find("Frames: 2"), 9, "Frames: 7");
+  warnings.clear();
+  const MocapRecording rec = ParseBvh("fewer.bvh", fewer, {}, &warnings);
+  EXPECT_EQ(rec.frame_count, 2);
+  EXPECT_TRUE(rec.At(1, 2).allFinite());
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("Frames: 7 but holds 2"), std::string::npos) << warnings[0];
+  EXPECT_EQ(ParseBvh("small.bvh", kSmallBvh, {}, &warnings).frame_count, 2);
+  EXPECT_EQ(warnings.size(), 1u);  // a consistent file adds none
+}
+
+// A Frame Time of 0 or none leaves the rate unknown: an error naming --fps, unless the rate is
+// given (which also overrides a valid Frame Time).
+TEST(BvhReader, ZeroOrMissingFrameTimeNeedsTheRate) {
+  std::string zero = kSmallBvh;
+  zero.replace(zero.find("0.02"), 4, "0");
+  std::string missing = kSmallBvh;
+  missing.erase(missing.find("Frame Time: 0.02\n"), 17);
+  for (const std::string& text : {zero, missing}) {
+    try {
+      ParseBvh("rate.bvh", text);
+      ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("--fps"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("rate.bvh:"), std::string::npos) << e.what();
+    }
+    BvhReadOptions options;
+    options.rate_hz = 30.0;
+    const MocapRecording rec = ParseBvh("rate.bvh", text, options);
+    EXPECT_DOUBLE_EQ(rec.rate_hz, 30.0);
+    EXPECT_EQ(rec.frame_count, 2);
+  }
+  BvhReadOptions options;
+  options.rate_hz = 25.0;
+  EXPECT_DOUBLE_EQ(ParseBvh("small.bvh", kSmallBvh, options).rate_hz, 25.0);
+}
+
+// CRLF line ends, tabs, trailing blanks and joint names with spaces read as the plain file.
+TEST(BvhReader, CrlfTabsAndSpacedNames) {
+  std::string text;
+  for (char c : std::string(kSmallBvh)) {
+    if (c == '\n')
+      text += " \t\r\n";
+    else
+      text += c;
+  }
+  text.replace(text.find("JOINT Knee"), 10, "JOINT\tLeft  Knee");
+  const MocapRecording rec = ParseBvh("crlf.bvh", text);
+  EXPECT_EQ(rec.labels, (std::vector<std::string>{"Hips", "Left Knee", "Left Knee_end"}));
+  const MocapRecording plain = ParseBvh("small.bvh", kSmallBvh);
+  ASSERT_EQ(rec.positions.size(), plain.positions.size());
+  for (std::size_t i = 0; i < rec.positions.size(); ++i) {
+    EXPECT_EQ(rec.positions[i], plain.positions[i]);
+  }
+}
+
+// A brace mismatch is named at the opening of the block that lacks its '}', not where the
+// hierarchy happens to end (MOTION, many lines later).
+TEST(BvhReader, UnbalancedBraceNamesTheOpeningLine) {
+  auto message = [](const std::string& text) -> std::string {
+    try {
+      ParseBvh("brace.bvh", text);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  // The Knee block (JOINT at line 6) loses its '}' (line 13): the file is indented, so the
+  // '}' left at the Hips column shows which block lacks one.
+  std::string no_close = kSmallBvh;
+  no_close.erase(no_close.find("  }\n}\nMOTION"), 4);
+  EXPECT_NE(
+      message(no_close).find("brace.bvh:6: joint 'Knee': the block opened here is not closed"),
+      std::string::npos)
+      << message(no_close);
+  // Unindented: the innermost block left open.
+  std::string flat;
+  bool line_start = true;
+  for (char c : no_close) {
+    if (c == ' ' && line_start) continue;
+    flat += c;
+    line_start = c == '\n';
+  }
+  EXPECT_NE(message(flat).find("brace.bvh:2: joint 'Hips'"), std::string::npos) << message(flat);
+  // A missing '{' is named at its block's keyword.
+  std::string no_open = kSmallBvh;
+  no_open.erase(no_open.find("  {\n    OFFSET 0 -2 0"), 4);
+  EXPECT_NE(message(no_open).find("brace.bvh:6: joint Knee: expected '{'"), std::string::npos)
+      << message(no_open);
+}
+
+// Real file: Debian assimp-testmodels' Boxing_Toes declares 3069 frames and holds 3070; Assimp
+// and Blender read the declared count, and so do we, with one warning giving both numbers.
+TEST(BvhReader, BoxingToesReadsTheDeclaredFramesWithAWarning) {
+  const std::string path = "/usr/share/assimp/models/BVH/Boxing_Toes.bvh";
+  MANNEQUIN_REQUIRE_SHARED_DATA(path);
+  std::vector<std::string> warnings;
+  const MocapRecording rec = ReadBvhFile(path, {}, &warnings);
+  EXPECT_EQ(rec.frame_count, 3069);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("Frames: 3069 but holds 3070"), std::string::npos) << warnings[0];
 }
 
 TEST(BvhReader, DeepNestingDoesNotOverflowTheStack) {

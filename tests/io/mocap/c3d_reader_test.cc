@@ -121,6 +121,24 @@ TEST(C3dReader, HeaderFrameOverflowUsesTrialFields) {
   EXPECT_EQ(rec.first_frame_number, 65534);
 }
 
+// Header and parameter section disagreeing on the frame count: the parameters (POINT:FRAMES)
+// are read, with one warning giving both counts.
+TEST(C3dReader, HeaderThatDisagreesWithTheParametersWarns) {
+  SyntheticC3d c = SmallC3d(C3dProcessor::kIntel, true);
+  c.header_last_frame = c.first_frame + 1;  // the header claims 2 of the 4 frames
+  std::vector<std::string> warnings;
+  const MocapRecording rec = ParseC3d("stale.c3d", WriteSyntheticC3d(c), nullptr, &warnings);
+  EXPECT_EQ(rec.frame_count, 4);
+  EXPECT_EQ(rec.At(3, 2), c.positions[3 * 3 + 2]);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("make 2 frames but POINT:FRAMES says 4"), std::string::npos)
+      << warnings[0];
+  warnings.clear();
+  ParseC3d("small.c3d", WriteSyntheticC3d(SmallC3d(C3dProcessor::kIntel, true)), nullptr,
+           &warnings);
+  EXPECT_TRUE(warnings.empty());
+}
+
 TEST(C3dReader, MissingPointScaleFallsBackToHeader) {
   SyntheticC3d c = SmallC3d(C3dProcessor::kIntel, false);
   c.write_point_scale = false;
@@ -149,9 +167,13 @@ TEST(C3dReader, RejectsMalformedHeaders) {
   std::string far_parameters = good;
   far_parameters[0] = static_cast<char>(200);
   expect_error(far_parameters, "parameter block past the end");
+  // A header last frame far beyond the data, against POINT:FRAMES 4: the parameters are
+  // read (with a warning); without POINT:FRAMES agreeing with the data it is an error.
   std::string huge_frames = good;
   huge_frames[8] = static_cast<char>(0xff), huge_frames[9] = static_cast<char>(0x7f);
-  expect_error(huge_frames, "last frame far beyond the data");
+  std::vector<std::string> warnings;
+  EXPECT_EQ(ParseC3d("bad.c3d", huge_frames, nullptr, &warnings).frame_count, 4);
+  EXPECT_EQ(warnings.size(), 1u);
   expect_error(good.substr(0, good.size() - 512), "truncated point data");
 }
 

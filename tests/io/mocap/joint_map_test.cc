@@ -134,8 +134,7 @@ class ShippedMap : public ::testing::TestWithParam<ShippedCase> {};
 TEST_P(ShippedMap, GivesAnatomicalControlPointsInScanAxes) {
   const std::string data = testing::SharedDataPath(GetParam().data);
   MANNEQUIN_REQUIRE_SHARED_DATA(data);
-  const MocapJointMap map =
-      ReadJointMap(testing::MapPath(GetParam().map));
+  const MocapJointMap map = ReadJointMap(testing::MapPath(GetParam().map));
   const MocapRecording rec = ReadMocapFile(data);
   const MocapControlPoints points = ComputeMocapControlPoints(rec, map, {0});
   EXPECT_EQ(points.MissingCount(), 0);

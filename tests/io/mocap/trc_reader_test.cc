@@ -49,16 +49,51 @@ TEST(TrcReader, RejectsMalformedInputNamingTheLine) {
   const std::string row = "1\t0.0\t1\t2\t3\t4\t5\t6\n";
   expect_error("", "PathFileType");
   expect_error("garbage\n", "PathFileType");
-  expect_error(SmallTrc("2", row), "frame rows");                      // one row short
-  expect_error(SmallTrc("1", row + row), "more frame rows");           // one row too many
-  expect_error(SmallTrc("99999999999", row), "frame");                 // huge count, no alloc
   expect_error(SmallTrc("1", "1\t0.0\t1\t2\tinf\t4\t5\t6\n"), "A Z");  // non-finite
   expect_error(SmallTrc("1", "1\t0.0\t1\t2\tabc\t4\t5\t6\n"), "A Z");  // garbage
   expect_error(SmallTrc("1", "1\t0.0\t1\t2\t3\t4\t5\t6\t7\n"), "cells");
   expect_error(SmallTrc("x", row), "NumFrames");
+  expect_error(SmallTrc("1", "1\t0.0\t1\t2\t3\t4\t5\t6\n") + "1\n", "Frame# and Time");
+}
+
+// Header counts that disagree with the rows are read as the rows say, with one warning each
+// naming the header line; a huge NumFrames allocates nothing.
+TEST(TrcReader, HeaderCountsThatDisagreeWarn) {
+  const std::string row = "1\t0.0\t1\t2\t3\t4\t5\t6\n";
+  struct Case {
+    std::string text;
+    int frames;
+    std::string warning;
+  };
   std::string markers = SmallTrc("1", row);
   markers.replace(markers.find("\t2\tmm"), 5, "\t3\tmm");
-  expect_error(markers, "NumMarkers");
+  for (const Case& c :
+       {Case{SmallTrc("2", row), 1, "small.trc:3: NumFrames: NumFrames is 2 but the file holds 1"},
+        Case{SmallTrc("1", row + row), 2, "NumFrames is 1 but the file holds 2 frame rows"},
+        Case{SmallTrc("99999999999", row), 1, "NumFrames is 99999999999"},
+        Case{markers, 1, "small.trc:3: NumMarkers: NumMarkers is 3 but the marker name row"}}) {
+    std::vector<std::string> warnings;
+    const MocapRecording rec = ParseTrc("small.trc", c.text, &warnings);
+    EXPECT_EQ(rec.frame_count, c.frames);
+    EXPECT_EQ(rec.LabelCount(), 2);
+    ASSERT_EQ(warnings.size(), 1u) << c.warning;
+    EXPECT_NE(warnings[0].find(c.warning), std::string::npos) << warnings[0];
+  }
+}
+
+// Header field names in any case; rows that end before the last marker read it as missing.
+TEST(TrcReader, UnitsInAnyCaseAndShortRows) {
+  for (const char* name : {"UNITS", "units", "Units"}) {
+    std::string text = SmallTrc("1", "1\t0.0\t1\t2\t3\n");
+    text.replace(text.find("Units"), 5, name);
+    std::vector<std::string> warnings;
+    const MocapRecording rec = ParseTrc("case.trc", text, &warnings);
+    EXPECT_EQ(rec.units, "mm") << name;
+    EXPECT_DOUBLE_EQ(rec.metres_per_unit, 0.001);
+    EXPECT_TRUE(warnings.empty());
+    EXPECT_FALSE(rec.IsMissing(0, 0));
+    EXPECT_TRUE(rec.IsMissing(0, 1));
+  }
 }
 
 // Real data: OpenSim Gait2354 marker files (../shared/data/opensim, mm, +Y up). Values

@@ -1,0 +1,44 @@
+#include "app/file_options.h"
+
+#include <filesystem>
+#include <iostream>
+
+namespace mannequin::app {
+namespace {
+
+// "" when `path` exists and is (or is not, for want_directory = false) a directory.
+std::string CheckPath(const std::string& path, bool want_directory) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status)) return "'" + path + "' does not exist";
+  const bool directory = std::filesystem::is_directory(status);
+  if (directory && !want_directory) return "'" + path + "' is a directory, expected a file";
+  if (!directory && want_directory) return "'" + path + "' is not a directory";
+  return "";
+}
+
+}  // namespace
+
+CLI::Validator ExistingFileCheck() {
+  return CLI::Validator([](std::string& path) { return CheckPath(path, false); }, "FILE");
+}
+
+CLI::Validator ExistingDirectoryCheck() {
+  return CLI::Validator([](std::string& path) { return CheckPath(path, true); }, "DIR");
+}
+
+void AddMocapReadFlags(CLI::App* cmd, MocapReadOptions& options) {
+  cmd->add_option("--units", options.units,
+                  "Length unit of a file that does not declare one (BVH): m|dm|cm|mm|in")
+      ->capture_default_str();
+  cmd->add_option("--fps", options.rate_hz,
+                  "Frame rate (Hz) overriding the file's; needed when a BVH's Frame Time is 0 "
+                  "or missing (0 = the file's)")
+      ->capture_default_str();
+}
+
+void PrintWarnings(const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) std::cerr << "mannequin: warning: " << w << "\n";
+}
+
+}  // namespace mannequin::app

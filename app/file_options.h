@@ -1,0 +1,25 @@
+// What every command shares about file options: checks that name the option the user typed
+// and say what is wrong ("is a directory, expected a file"), the mocap reading flags, and
+// how reader warnings reach the user.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "io/mocap/mocap_file.h"
+
+namespace mannequin::app {
+
+// For ->check(): the path exists and is a file (a directory is "is a directory").
+CLI::Validator ExistingFileCheck();
+// For ->check(): the path exists and is a directory.
+CLI::Validator ExistingDirectoryCheck();
+
+// --units and --fps of a command that reads mocap, into `options`.
+void AddMocapReadFlags(CLI::App* cmd, MocapReadOptions& options);
+
+// Each warning on stderr, once: "mannequin: warning: <file:line: field: what>".
+void PrintWarnings(const std::vector<std::string>& warnings);
+
+}  // namespace mannequin::app
