@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all setup configure build demo test bench fuzz format clean
+.PHONY: all setup configure build demo test bench fuzz fuzz-long format clean
 
 all: build
 
@@ -28,6 +28,15 @@ demo: build
 test: build
 	@bash scripts/fuzz.sh
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600
+
+# The bounded fuzz run alone (FUZZ_SECONDS per target, default 10 s).
+fuzz: setup
+	@bash scripts/fuzz.sh
+
+# Every fuzz target for FUZZ_SECONDS each (default 600 s), one after another; prints each
+# target's executions, executions per second and coverage (figures: fuzz/README.md).
+fuzz-long: setup
+	@bash scripts/fuzz.sh --long
 
 bench: build
 	$(BUILD)/bench/mannequin_bench

@@ -3,15 +3,19 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "io/mocap/trc_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
+  std::vector<std::string> warnings;
   try {
-    const auto recording = mannequin::ParseTrc("fuzz.trc", text);
-    (void)recording;
+    const auto recording = mannequin::ParseTrc("fuzz.trc", text, &warnings);
+    // What the reader hands on is whole: one position and one flag per frame and label.
+    const std::size_t n = static_cast<std::size_t>(recording.frame_count) * recording.labels.size();
+    if (recording.positions.size() != n || recording.missing.size() != n) __builtin_trap();
   } catch (const mannequin::Error&) {
   }
   return 0;

@@ -1,34 +1,93 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with clang in build-fuzz/ and runs each for a bounded time
-# from its seed corpus. FUZZ_SECONDS (default 10) bounds each target.
+# Builds the libFuzzer targets with clang in build-fuzz/ and runs each for a bounded time.
+#   scripts/fuzz.sh            bounded run (CI): FUZZ_SECONDS per target, default 10
+#   scripts/fuzz.sh --long     long run (make fuzz-long): FUZZ_SECONDS per target, default 600,
+#                              printing executions, execs/s, coverage and crashes per target
+# FUZZ_TARGETS="bvh trc" limits the run to those targets (default: all of them).
+# Each target starts from its committed seeds (fuzz/corpus/<name>/) plus seeds derived at fuzz
+# time from the real files in ../shared/data and Debian's assimp-testmodels (cut to a few
+# frames, never committed), minimised together with -merge=1 in a temporary folder.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${FUZZ_SECONDS:-10}
+mode=bounded
+if [ "${1:-}" = "--long" ]; then mode=long; fi
+if [ "$mode" = long ]; then seconds=${FUZZ_SECONDS:-600}; else seconds=${FUZZ_SECONDS:-10}; fi
 if ! command -v clang++ >/dev/null; then
   echo "fuzz: clang++ not found; run scripts/setup.sh" >&2
   exit 1
 fi
-cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_COMPILER=clang++ \
+shared=../shared/data
+assimp_models=/usr/share/assimp/models
+launcher=()
+if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}" \
   -DCMAKE_CXX_FLAGS="-O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
   -DMANNEQUIN_BUILD_FUZZ=ON -DMANNEQUIN_BUILD_TESTS=OFF -DMANNEQUIN_BUILD_BENCH=OFF >/dev/null
-targets=$(cmake --build build-fuzz --target help | sed -n 's/^\.\.\. \(fuzz_[a-z0-9_]*\).*/\1/p')
-cmake --build build-fuzz -j "$(nproc)" --target $targets
+all_targets=$(cmake --build build-fuzz --target help | sed -n 's/^\.\.\. \(fuzz_[a-z0-9_]*\).*/\1/p')
+targets=$all_targets
+if [ -n "${FUZZ_TARGETS:-}" ]; then
+  targets=$(for t in $FUZZ_TARGETS; do echo "fuzz_$t"; done)
+fi
+cmake --build build-fuzz -j "${FUZZ_JOBS:-2}" --target $targets
+
+# Real files cut small (a few frames or bytes), so that each execution stays fast.
+derive_seeds() {
+  local name=$1 out=$2 f
+  case $name in
+    bvh)
+      for f in "$shared"/cmu/*.bvh "$assimp_models"/BVH/*.bvh; do
+        [ -f "$f" ] || continue
+        # The hierarchy, then two frames (declared as 2), and the file's own declared count.
+        awk 'd && c >= 2 {exit} /^[[:space:]]*Frames:/ {print "Frames: 2"; next} {print} d {c++} /Frame Time:/ {d = 1}' \
+          "$f" >"$out/$(basename "$f" .bvh)_2frames.bvh"
+        awk 'd && c >= 3 {exit} {print} d {c++} /Frame Time:/ {d = 1}' \
+          "$f" >"$out/$(basename "$f" .bvh)_declared.bvh"
+      done ;;
+    trc)
+      for f in "$shared"/opensim/*.trc; do
+        [ -f "$f" ] && head -n 9 "$f" >"$out/$(basename "$f" .trc)_4rows.trc"
+      done ;;
+    c3d)
+      for f in "$shared"/btk/*.c3d; do
+        [ -f "$f" ] || continue
+        # Header, parameter section and the first 8 KB of point data.
+        local start
+        start=$(od -An -tu2 -j16 -N2 "$f" | tr -d ' ')
+        head -c $(( (start - 1) * 512 + 8192 )) "$f" >"$out/$(basename "$f" .c3d)_cut.c3d"
+      done ;;
+  esac
+}
+
 passed=0
 failed=0
+summary=""
 for t in $targets; do
-  corpus=fuzz/corpus/${t#fuzz_}
+  name=${t#fuzz_}
   work=$(mktemp -d)
-  cp -r "$corpus"/. "$work"/ 2>/dev/null || true
+  derived=$(mktemp -d)
+  derive_seeds "$name" "$derived"
+  build-fuzz/fuzz/$t -merge=1 -rss_limit_mb=2048 -timeout=10 "$work" "fuzz/corpus/$name" "$derived" \
+    >build-fuzz/"$t"-merge.log 2>&1 || cp -r "fuzz/corpus/$name"/. "$work"/ 2>/dev/null || true
+  seeds=$(find "$work" -type f | wc -l)
   if build-fuzz/fuzz/$t -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
-       -artifact_prefix=build-fuzz/"$t"- "$work" >build-fuzz/"$t".log 2>&1; then
-    echo "fuzz: $t ok ($(grep -c . build-fuzz/"$t".log) log lines, ${seconds}s)"
+       -print_final_stats=1 -artifact_prefix=build-fuzz/"$t"- "$work" >build-fuzz/"$t".log 2>&1; then
+    status=ok
     passed=$((passed + 1))
   else
+    status=FAILED
+    failed=$((failed + 1))
     echo "fuzz: $t FAILED, see build-fuzz/$t.log:" >&2
     tail -30 build-fuzz/"$t".log >&2
-    failed=$((failed + 1))
   fi
-  rm -rf "$work"
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' build-fuzz/"$t".log | tail -1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' build-fuzz/"$t".log | tail -1)
+  cov=$(grep -o 'cov: [0-9]*' build-fuzz/"$t".log | tail -1 | tr -dc 0-9)
+  ft=$(grep -o 'ft: [0-9]*' build-fuzz/"$t".log | tail -1 | tr -dc 0-9)
+  line="$t $status ${seconds}s seeds=$seeds execs=${execs:-?} execs/s=${rate:-?} cov=${cov:-?} ft=${ft:-?}"
+  echo "fuzz: $line"
+  summary+="$line"$'\n'
+  rm -rf "$work" "$derived"
 done
+if [ "$mode" = long ]; then printf 'fuzz-long summary:\n%s' "$summary"; fi
 echo "fuzz: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
