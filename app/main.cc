@@ -39,6 +39,11 @@ int main(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     std::cerr << "mannequin: out of memory (is an input count implausibly large?)\n";
     return 2;
+  } catch (const std::exception& e) {
+    // Anything else a library throws (std::filesystem_error from a full or read-only disk, a
+    // std::runtime_error from a codec): one line, exit 2, never std::terminate.
+    std::cerr << "mannequin: " << e.what() << "\n";
+    return 2;
   }
   return exit_code;
 }

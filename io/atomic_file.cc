@@ -115,6 +115,31 @@ void WriteFileAtomically(const std::string& path, const std::function<void(std::
   }
 }
 
+void WriteNamedFileAtomically(const std::string& path,
+                              const std::function<void(const std::string& temporary)>& write) {
+  const fs::path target(path);
+  std::error_code ec;
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  fs::create_directories(folder, ec);
+  if (ec) {
+    throw Error(ErrorLocation{path, 0, ""}, "cannot create the folder: " + ec.message());
+  }
+  const fs::path temp = TemporaryName(target).string() + target.extension().string();
+  try {
+    write(temp.string());
+    if (!fs::exists(temp, ec) || fs::file_size(temp, ec) == 0) {
+      throw Error(ErrorLocation{path, 0, ""}, "the writer wrote nothing (cannot write here?)");
+    }
+    fs::rename(temp, target, ec);
+    if (ec) {
+      throw Error(ErrorLocation{path, 0, ""}, "cannot rename temporary file: " + ec.message());
+    }
+  } catch (...) {
+    fs::remove(temp, ec);
+    throw;
+  }
+}
+
 void WriteStringAtomically(const std::string& path, const std::string& contents) {
   WriteFileAtomically(path, [&](std::ostream& out) { out << contents; });
 }

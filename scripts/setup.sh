@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package the build, tests and benchmarks need, skipping what is
 # already installed. Runs apt-get as root (with sudo only when not root already).
+# libpng-dev: PNG output (io/render). libassimp-dev and assimp-testmodels: the BVH reader's
+# peer test (tests/io/mocap/bvh_reader_peer: Assimp on the BVH files Debian ships with it).
 set -euo pipefail
 
 packages=(
@@ -9,6 +11,8 @@ packages=(
   libtbb-dev
   zlib1g-dev libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
+  libpng-dev
+  libassimp-dev assimp-testmodels
 )
 
 missing=()

@@ -396,15 +396,9 @@ void WriteVideo(const std::string& path, int frame_count, const std::function<cv
   } else {
     throw Error(ErrorLocation{path, 0, "video"}, "expected a .mp4 or .avi file name");
   }
-  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  fs::create_directories(folder);
-  const fs::path temporary = folder / ("." + target.stem().string() + ".partial" + extension);
-  {
-    std::unique_ptr<VideoSink> writer(
-        LoadVideoPlugin().open(temporary.string(), fourcc, fps, size));
+  WriteNamedFileAtomically(path, [&](const std::string& temporary) {
+    std::unique_ptr<VideoSink> writer(LoadVideoPlugin().open(temporary, fourcc, fps, size));
     if (writer == nullptr) {
-      std::error_code ec;
-      fs::remove(temporary, ec);
       throw Error(ErrorLocation{path, 0, "video"},
                   "OpenCV has no usable encoder for " + extension +
                       " on this system (its videoio backend, e.g. FFmpeg, is missing); write a "
@@ -414,21 +408,13 @@ void WriteVideo(const std::string& path, int frame_count, const std::function<cv
       const cv::Mat image = frame(i);
       if (image.size() != size || image.type() != CV_8UC3) {
         writer->Close();
-        std::error_code ec;
-        fs::remove(temporary, ec);
         throw Error(ErrorLocation{path, 0, "video"},
                     "frame " + std::to_string(i) + " has a different size than the video");
       }
       writer->Write(image);
     }
     writer->Close();
-  }
-  std::error_code ec;
-  if (!fs::exists(temporary, ec) || fs::file_size(temporary, ec) == 0) {
-    fs::remove(temporary, ec);
-    throw Error(ErrorLocation{path, 0, "video"}, "the video encoder wrote nothing");
-  }
-  fs::rename(temporary, target);
+  });
 }
 
 ResidualChart ParseResidualReport(const std::string& name, const std::string& json_text) {

@@ -1,9 +1,9 @@
 #pragma once
-// PNG encoding with zlib. Why not cv::imencode: OpenCV's imgcodecs drags ~100 shared libraries
-// (GDAL, GDCM, OpenEXR, ...) into every process that links it, ~0.15 s of CPU at each start;
-// zlib is already loaded by OpenCV core. Output: 8-bit, non-interlaced, one IDAT chunk, each
-// row filtered with the PNG filter that minimises its sum of absolute values (the heuristic of
-// the PNG specification, section 12.8), deflated at zlib level 3.
+// PNG encoding with libpng (Debian libpng-dev). Why not cv::imencode: OpenCV's imgcodecs drags
+// ~100 shared libraries (GDAL, GDCM, OpenEXR, ...) into every process that links it, ~0.15 s of
+// CPU at each start; libpng needs only zlib, which OpenCV core loads anyway. Output: 8-bit,
+// non-interlaced, each row filtered with the PNG filter libpng's heuristic picks (least sum of
+// absolute values, the PNG specification's section 12.8), deflated at zlib level 3.
 
 #include <opencv2/core.hpp>
 #include <string>

@@ -71,15 +71,60 @@ TEST(InspectCli, BvhAndTrcText) {
 }
 
 TEST(InspectCli, BadInputExitsTwoNamingTheFile) {
-  const std::string garbage = testing::FixturePath("malformed/trc/too_few_rows.trc");
+  const std::string garbage = testing::FixturePath("malformed/trc/garbage_cell.trc");
   auto result = RunCli({"inspect", garbage});
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.err.find("too_few_rows.trc"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("garbage_cell.trc"), std::string::npos) << result.err;
   const std::string bvh = SharedDataPath("cmu/131_01.bvh");
   MANNEQUIN_REQUIRE_SHARED_DATA(bvh);
   result = RunCli({"inspect", bvh, "--frame", "994"});
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("994"), std::string::npos) << result.err;
+}
+
+// Debian assimp-testmodels' Boxing_Toes declares 3069 frames and holds 3070: it loads, with
+// one warning on stderr and the same in the JSON's "warnings".
+TEST(InspectCli, BoxingToesLoadsWithAWarning) {
+  const std::string path = "/usr/share/assimp/models/BVH/Boxing_Toes.bvh";
+  MANNEQUIN_REQUIRE_SHARED_DATA(path);
+  const auto result = RunCli({"inspect", path, "--json"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto json = nlohmann::json::parse(result.out);
+  EXPECT_EQ(json["frames"], 3069);
+  ASSERT_EQ(json["warnings"].size(), 1u);
+  const std::string warning = json["warnings"][0];
+  EXPECT_NE(warning.find("Frames: 3069 but holds 3070"), std::string::npos) << warning;
+  EXPECT_EQ(result.err, "mannequin: warning: " + warning + "\n");
+}
+
+// A Frame Time of 0 needs --fps; with it the file loads at that rate.
+TEST(InspectCli, ZeroFrameTimeNeedsFps) {
+  const std::string path = testing::FixturePath("malformed/bvh/zero_frame_time.bvh");
+  auto result = RunCli({"inspect", path, "--json"});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("--fps"), std::string::npos) << result.err;
+  result = RunCli({"inspect", path, "--json", "--fps", "30"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(result.out)["rate"].get<double>(), 30.0);
+}
+
+// A directory where a file is expected: "is a directory", with the option the user typed.
+TEST(InspectCli, DirectoryIsNamedWithTheOptionTyped) {
+  const std::string folder = testing::TempDir("cli_directory");
+  auto result = RunCli({"inspect", folder});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("is a directory"), std::string::npos) << result.err;
+  result = RunCli({"control-points", "--from", "mocap", "--mocap", folder, "--map",
+                   testing::MapPath("cmu_bvh.yaml"), "--out", folder + "/x.dat"});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("--mocap: '" + folder + "' is a directory"), std::string::npos)
+      << result.err;
+  result = RunCli({"align", "--mannequin", testing::FixturePath("mannequin"), "--targets", folder,
+                   "--map", testing::MapPath("cmu_bvh.yaml"), "--out", folder + "/o", "--report",
+                   folder + "/r.json"});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("--targets: '" + folder + "' is a directory"), std::string::npos)
+      << result.err;
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -72,6 +73,25 @@ TEST(RenderCommand, StepOutsideTheDataAndMissingOutputAreUsageErrors) {
   r = RunCli({"render", "--mannequin", in.mannequin, "--out", in.root + "/y.png", "--video",
               in.root + "/v.gif"});
   EXPECT_EQ(r.exit_code, 2);
+}
+
+// A video that cannot be written (its folder would have to be made under a regular file) is
+// a one-line error and exit 2 (it was a std::filesystem_error ending in std::terminate), and
+// nothing is left behind.
+TEST(RenderCommand, FailingVideoWriteExitsTwo) {
+  const Inputs in = WriteInputs("cli_render_video_fail", 3);
+  const std::string blocker = in.root + "/not_a_folder";
+  std::ofstream(blocker) << "x";
+  auto entries = [&] {
+    return std::distance(fs::directory_iterator(in.root), fs::directory_iterator());
+  };
+  const auto before = entries();
+  const auto r = RunCli(
+      {"render", "--mannequin", in.mannequin, "--data", in.data, "--video", blocker + "/walk.avi"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("walk.avi"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(entries(), before);
 }
 
 }  // namespace
