@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/file_options.h"
 #include "body/auto_landmarks.h"
 #include "io/landmarks/landmarks_file.h"
 #include "io/landmarks/landmarks_writer.h"
@@ -22,7 +23,7 @@ void AddLandmarksCommand(CLI::App& root, int& exit_code) {
       "write them as a landmarks .yaml (for `segment --landmarks`)");
   cmd->add_option("--mesh", o->mesh, "Body mesh (.obj, .ply)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(ExistingFileCheck());
   cmd->add_option("--group", o->group, "OBJ: read only this g/o group (MakeHuman: body)");
   cmd->add_option("--units", o->units, "Units of the mesh: m, dm, cm, mm (default m)");
   cmd->add_option("--up", o->up, "Mesh axis pointing up: x, y, z, -x, -y, -z (default z)");
