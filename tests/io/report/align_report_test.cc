@@ -37,7 +37,7 @@ AlignmentResult MadeUpResult() {
 }
 
 AlignReportInput Input(const AlignmentResult& r, AlignGate gate) {
-  return AlignReportInput{&r, AlignOptions{}, gate, "mannequin/", "walk.dat"};
+  return AlignReportInput{&r, AlignOptions{}, gate, "mannequin/", "walk.dat", {}};
 }
 
 TEST(AlignReport, JsonHasTheSpecKeys) {
