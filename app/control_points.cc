@@ -125,7 +125,11 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
     const MocapRecording recording =
         ReadMocapFile(options->input, MocapReadOptions{options->units});
     const MocapConversion result = ConvertMocap(recording, map, conversion);
+    for (const std::string& warning : result.points.orientation.warnings) {
+      std::cerr << "warning: " << options->map << ": " << warning << "\n";
+    }
     WriteDataFile(options->out, result.points.series);
+    std::cout << MocapOrientationText(result.points.orientation);
     std::cout << GapStatisticsText(recording, result.gaps);
     std::cout << "wrote " << options->out << ": " << result.points.series.StepCount()
               << " steps x 24 control points (metres, scan axes) from frames "

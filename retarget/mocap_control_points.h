@@ -18,14 +18,25 @@
 
 namespace mannequin {
 
+// A length in metres: constant + sum of factor * parameter (parameters by name, resolved per
+// recording from the map's `parameters`), e.g. 0.5 * left_knee_width + marker_radius.
+struct MocapLength {
+  double constant_m = 0.0;
+  std::vector<std::pair<double, std::string>> terms;  // factor, parameter name
+  bool IsSet() const { return constant_m != 0.0 || !terms.empty(); }
+};
+
 // A point computed from a recording's labels at one frame.
 struct MocapPointExpression {
   enum class Kind {
-    kLabel,          // the position of label `name` (a BVH joint, a C3D/TRC point or marker)
+    kLabel,          // the position of label `name` (a computed point of the map, else a
+                     // BVH joint, a C3D/TRC point or marker)
     kControlPoint,   // another control point of the same map, by canonical name `name`
     kWeighted,       // sum of weights[i] * operands[i]; the weights sum to 1
     kOffsetInFrame,  // operands[0] + E^T offset_m, E the three-point frame of operands[1..3]
     kOffsetInJoint,  // label `name` + world_from_joint * offset_m (BVH joint orientation)
+    kChord,          // Plug-in Gait's chord function on operands [A, B, C] and `distance`
+    kDavisHip,       // Davis et al. (1991) hip centre from operands [RASI, LASI, RPSI, LPSI]
   };
   Kind kind = Kind::kLabel;
   std::string name;
@@ -34,6 +45,16 @@ struct MocapPointExpression {
   // Metres. kOffsetInFrame: along e1 (P1->P2), e2 (towards P3, orthogonal to e1), e3 = e1 x e2
   // of the frame (SPEC 6.2 construction). kOffsetInJoint: in the joint's local axes.
   Eigen::Vector3d offset_m = Eigen::Vector3d::Zero();
+  // Parameter terms added to offset_m's components (e.g. 0.5 * right_wrist_width).
+  std::array<MocapLength, 3> offset_terms;
+  // kChord: distance from C. kDavisHip: leg length (distance = its `leg_length`).
+  MocapLength distance;
+  // kDavisHip only: +1 left hip, -1 right; inter-ASIS distance and ASIS-trochanter distance
+  // (unset: measured from the markers / Davis' regression on the leg length); marker radius.
+  int side = 1;
+  MocapLength inter_asis;
+  MocapLength asis_trochanter;
+  MocapLength marker_radius;
 };
 
 // Which signed source axis each scan axis is: scan[i] = sign[i] * source[axis[i]].
@@ -46,20 +67,64 @@ struct SourceAxes {
   void Check() const;
 };
 
+// A direction in the data: from one point to another (evaluated per frame).
+struct MocapDirection {
+  MocapPointExpression from;
+  MocapPointExpression to;
+};
+
+// How a trial's vertical and heading are found from its data (defaults: SPEC 3 names).
+struct MocapOrientationSpec {
+  // Standing subject: from the mid-ankle towards the neck; averaged over the trial and snapped
+  // to the nearest source axis when within 30 degrees (labs record along an axis).
+  MocapDirection up;
+  // Towards the subject's left: right hip centre -> left hip centre. Frontal = left x up.
+  MocapDirection left;
+  // Optional check (e.g. mid-PSIS -> mid-ASIS): a warning when it points backwards.
+  std::optional<MocapDirection> front;
+  MocapOrientationSpec();
+};
+
+// A named subject measurement: the file's value (C3D PROCESSING group, file units; the first
+// of file_names present and positive), else the default (metres), else unset (a length that
+// uses it is then an error, or measured/regressed where the expression allows that).
+struct MocapParameter {
+  std::vector<std::string> file_names;  // e.g. {"LKneeWidth", "LeftKneeWidth"}
+  std::optional<double> default_m;      // metres
+};
+
 struct MocapJointMap {
   std::string name;                       // where the map came from, for messages
   std::string format;                     // "bvh", "trc", "c3d", or "" for any
+  std::string marker_set;                 // what the map is for (free text, for messages)
   std::optional<double> metres_per_unit;  // declared source units; else the file's own
-  SourceAxes axes;                        // source axes -> scan axes
+  std::optional<SourceAxes> axes;         // declared axes: a check against the data's
+  MocapOrientationSpec orientation;       // how the vertical and heading are found
+  std::vector<std::pair<std::string, MocapParameter>> parameters;
+  // Named computed points, referenced like labels (they shadow the recording's labels).
+  std::vector<std::pair<std::string, MocapPointExpression>> computed;
   // Control point number n (1-based, SPEC 3 order) at index n - 1.
   std::array<MocapPointExpression, kControlPointCount> points;
-  // Throws Error on cycles among control-point references, bad weights, empty operands.
+  // Throws Error on cycles among control-point or computed-point references, bad weights,
+  // empty operands, unknown parameters.
   void Check() const;
+};
+
+// The rotation from a trial's source axes to scan axes, found from its data.
+struct MocapOrientation {
+  Eigen::Matrix3d scan_from_source = Eigen::Matrix3d::Identity();  // a rotation
+  Eigen::Vector3d up_in_source = Eigen::Vector3d::UnitZ();         // unit
+  Eigen::Vector3d front_in_source = Eigen::Vector3d::UnitX();      // unit, horizontal
+  bool up_on_axis = true;             // the vertical was snapped to a source axis
+  std::string heading_from;           // "hip centres", "progression" or "first frame"
+  int frames_used = 0;                // frames the estimate averaged
+  std::vector<std::string> warnings;  // contradictions with declared axes or the front check
 };
 
 // Control points per step in metres and scan axes, with a missing flag per point.
 struct MocapControlPoints {
   ControlPointSeries series;          // 24 points per step
+  MocapOrientation orientation;       // source -> scan axes used
   std::vector<int> source_frames;     // recording frame (0-based) of each step
   std::vector<std::uint8_t> missing;  // same layout as series.points; 1 = not computable
   bool IsMissing(int step, int number) const {
@@ -75,12 +140,24 @@ std::vector<int> ReferencedLabels(const MocapJointMap& map, const MocapRecording
 // Metres per source unit: the map's declaration, else the recording's; throws when neither.
 double SourceMetresPerUnit(const MocapJointMap& map, const MocapRecording& recording);
 
+// The trial's vertical and heading from the map's orientation spec over (a sample of) all
+// frames; throws Error naming the points when the heading or vertical is degenerate in every
+// frame (coincident hips, neck at the ankles).
+MocapOrientation EstimateMocapOrientation(const MocapRecording& recording,
+                                          const MocapJointMap& map);
+
 // Control points at the given recording frames. A point is flagged missing when any label it
 // reads is missing at that frame; a degenerate offset frame (coincident or collinear points)
 // throws Error naming the control point and the frame.
+// The orientation is estimated from the whole recording (EstimateMocapOrientation).
 MocapControlPoints ComputeMocapControlPoints(const MocapRecording& recording,
                                              const MocapJointMap& map,
                                              const std::vector<int>& frames);
+// Same, with a given orientation (e.g. estimated before slicing the recording).
+MocapControlPoints ComputeMocapControlPoints(const MocapRecording& recording,
+                                             const MocapJointMap& map,
+                                             const std::vector<int>& frames,
+                                             const MocapOrientation& orientation);
 
 struct MocapConversionOptions {
   int first_frame = 0;  // first recording frame used (0-based)

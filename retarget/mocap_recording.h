@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <cassert>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -28,6 +29,9 @@ struct MocapRecording {
   std::vector<std::uint8_t> missing;  // same layout; 1 = point missing in that frame
   // BVH only (else empty): world_from_joint rotation per frame and joint, same layout.
   std::vector<Eigen::Quaterniond> orientations;
+  // C3D only: subject measurements of the PROCESSING group by upper-case name
+  // (e.g. LEFTKNEEWIDTH), lengths in the file's units.
+  std::map<std::string, double> subject_parameters;
 
   int LabelCount() const { return static_cast<int>(labels.size()); }
   std::size_t Index(int frame, int label) const {

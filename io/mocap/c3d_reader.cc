@@ -382,6 +382,14 @@ MocapRecording ParseC3d(const std::string& name, const std::string& data, C3dDet
       rec.positions[index] = p;
     }
   }
+  // Subject measurements (Vicon's PROCESSING group: LeftKneeWidth, InterAsisDistance, ...):
+  // the first number of every numeric parameter, for joint maps that read them.
+  for (const auto& [key, parameter] : details.parameters) {
+    if (parameter.group != "PROCESSING" || parameter.type == -1) continue;
+    if (const auto value = parameters.Number(key); value && std::isfinite(*value)) {
+      rec.subject_parameters[parameter.name] = *value;
+    }
+  }
   if (details_out) *details_out = std::move(details);
   return rec;
 }

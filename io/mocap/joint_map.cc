@@ -11,6 +11,12 @@
 namespace mannequin {
 namespace {
 
+MocapPointExpression LabelExpression(const std::string& name) {
+  MocapPointExpression e;
+  e.name = name;
+  return e;
+}
+
 class MapParser : public YamlReader {
  public:
   using YamlReader::YamlReader;
@@ -27,18 +33,64 @@ class MapParser : public YamlReader {
       return e;
     }
     if (!node.IsMap()) Fail(node, field, "expected a label or a mapping");
-    OnlyKeys(
-        node, field,
-        {"joint", "point", "marker", "control_point", "mean", "weights", "at", "frame", "offset"});
+    OnlyKeys(node, field,
+             {"joint", "point", "marker", "control_point", "mean", "weights", "at", "frame",
+              "offset", "chord", "distance", "davis_hip", "pelvis", "leg_length", "inter_asis",
+              "asis_trochanter", "marker_radius"});
     const bool has_frame = static_cast<bool>(node["frame"]);
     const bool has_offset = static_cast<bool>(node["offset"]);
     int forms = 0;
-    for (const char* key : {"joint", "point", "marker", "control_point", "mean", "weights", "at"}) {
+    for (const char* key : {"joint", "point", "marker", "control_point", "mean", "weights", "at",
+                            "chord", "davis_hip"}) {
       forms += node[key] ? 1 : 0;
     }
     if (forms != 1) {
       Fail(node, field,
-           "expected exactly one of joint, point, marker, control_point, mean, weights, at");
+           "expected exactly one of joint, point, marker, control_point, mean, weights, at, "
+           "chord, davis_hip");
+    }
+    if (!node["chord"] && node["distance"]) Fail(node, field, "'distance' goes with 'chord'");
+    for (const char* key :
+         {"pelvis", "leg_length", "inter_asis", "asis_trochanter", "marker_radius"}) {
+      if (!node["davis_hip"] && node[key]) {
+        Fail(node, field, std::string("'") + key + "' goes with 'davis_hip'");
+      }
+    }
+    if ((node["chord"] || node["davis_hip"]) && (has_frame || has_offset)) {
+      Fail(node, field, "'frame'/'offset' go with joint, marker, point or at");
+    }
+    if (node["chord"]) {
+      const YAML::Node list = node["chord"];
+      if (!list.IsSequence() || list.size() != 3) {
+        Fail(list, field, "chord needs three points [A, B, C] (plane point, joint, marker)");
+      }
+      if (!node["distance"]) Fail(node, field, "chord needs a 'distance'");
+      e.kind = Kind::kChord;
+      for (const auto& item : list) e.operands.push_back(Expression(item, field, depth + 1));
+      e.distance = Length(node["distance"], field + " distance");
+      return e;
+    }
+    if (node["davis_hip"]) {
+      const std::string side = Scalar(node["davis_hip"], field);
+      if (side != "left" && side != "right")
+        Fail(node["davis_hip"], field, "expected left or right");
+      e.kind = Kind::kDavisHip;
+      e.side = side == "left" ? 1 : -1;
+      const YAML::Node list = node["pelvis"];
+      if (!list || !list.IsSequence() || list.size() != 4) {
+        Fail(node, field, "davis_hip needs 'pelvis: [RASI, LASI, RPSI, LPSI]'");
+      }
+      for (const auto& item : list) e.operands.push_back(Expression(item, field, depth + 1));
+      if (!node["leg_length"]) Fail(node, field, "davis_hip needs a 'leg_length'");
+      e.distance = Length(node["leg_length"], field + " leg_length");
+      if (node["inter_asis"]) e.inter_asis = Length(node["inter_asis"], field + " inter_asis");
+      if (node["asis_trochanter"]) {
+        e.asis_trochanter = Length(node["asis_trochanter"], field + " asis_trochanter");
+      }
+      if (node["marker_radius"]) {
+        e.marker_radius = Length(node["marker_radius"], field + " marker_radius");
+      }
+      return e;
     }
     if (node["mean"]) {
       const YAML::Node list = node["mean"];
@@ -71,18 +123,22 @@ class MapParser : public YamlReader {
                         : node["point"] ? "point"
                                         : "marker";
       base = node["at"] ? Expression(node["at"], field, depth + 1)
-                        : MocapPointExpression{Kind::kLabel, Scalar(node[key], field), {}, {}, {}};
+                        : LabelExpression(Scalar(node[key], field));
       if (!has_frame && !has_offset) {
         if (std::string(key) == "at") Fail(node, field, "'at' needs 'frame' and 'offset'");
         return base;
       }
       if (!has_offset) Fail(node, field, "'frame' needs an 'offset'");
-      const Eigen::Vector3d offset = Vector3(node["offset"], field + " offset");
+      std::array<MocapLength, 3> offset_lengths;
+      const Eigen::Vector3d offset = Offset(node["offset"], field + " offset", offset_lengths);
       if (!has_frame) {
         if (std::string(key) != "joint") {
           Fail(node, field,
                "an offset needs a 'frame' of three points (or use 'joint:' for a BVH joint's "
                "own frame)");
+        }
+        for (const auto& l : offset_lengths) {
+          if (!l.terms.empty()) Fail(node, field, "a joint offset takes numbers only");
         }
         e.kind = Kind::kOffsetInJoint;
         e.name = base.name;
@@ -97,6 +153,7 @@ class MapParser : public YamlReader {
       e.operands.push_back(base);
       for (const auto& item : frame) e.operands.push_back(Expression(item, field, depth + 1));
       e.offset_m = offset;
+      e.offset_terms = offset_lengths;
       return e;
     }
     if (has_frame || has_offset)
@@ -104,11 +161,135 @@ class MapParser : public YamlReader {
     return e;
   }
 
+  // A length: a number (metres) or "0.5*left_knee_width + marker_radius" (terms of an optional
+  // factor times a parameter name, or numbers, joined by + and -).
+  MocapLength Length(const YAML::Node& node, const std::string& field) const {
+    MocapLength length;
+    const std::string text = Scalar(node, field);
+    std::size_t i = 0;
+    auto skip = [&] {
+      while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    };
+    auto name_char = [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.';
+    };
+    double sign = 1.0;
+    skip();
+    if (i < text.size() && (text[i] == '-' || text[i] == '+')) sign = text[i++] == '-' ? -1 : 1;
+    while (true) {
+      skip();
+      const std::size_t start = i;
+      while (i < text.size() && name_char(text[i])) ++i;
+      std::string word = text.substr(start, i - start);
+      if (word.empty())
+        Fail(node, field, "expected a number or a parameter name in '" + text + "'");
+      double factor = 1.0;
+      bool number = std::isdigit(static_cast<unsigned char>(word[0])) || word[0] == '.';
+      skip();
+      if (number && i < text.size() && text[i] == '*') {
+        factor = Number(YAML::Node(word), field);
+        ++i;
+        skip();
+        const std::size_t s2 = i;
+        while (i < text.size() && name_char(text[i])) ++i;
+        word = text.substr(s2, i - s2);
+        if (word.empty() || std::isdigit(static_cast<unsigned char>(word[0]))) {
+          Fail(node, field, "expected a parameter name after '*' in '" + text + "'");
+        }
+        number = false;
+      }
+      if (number) {
+        length.constant_m += sign * Number(YAML::Node(word), field);
+      } else {
+        length.terms.emplace_back(sign * factor, word);
+      }
+      skip();
+      if (i == text.size()) break;
+      if (text[i] != '+' && text[i] != '-') Fail(node, field, "expected + or - in '" + text + "'");
+      sign = text[i++] == '-' ? -1.0 : 1.0;
+    }
+    return length;
+  }
+
+  SourceAxes Axes(const YAML::Node& axes) const {
+    SourceAxes out;
+    OnlyKeys(axes, "axes", {"frontal", "lateral", "up"});
+    const std::array<const char*, 3> names = {"frontal", "lateral", "up"};
+    for (int i = 0; i < 3; ++i) {
+      if (!axes[names[i]]) Fail(axes, "axes", std::string("missing '") + names[i] + "'");
+      const std::string text = Scalar(axes[names[i]], std::string("axes ") + names[i]);
+      if (!ParseSignedAxis(text, out.axis[i], out.sign[i])) {
+        Fail(axes[names[i]], std::string("axes ") + names[i], "expected x, y, z, -x, -y or -z");
+      }
+    }
+    try {
+      out.Check();
+    } catch (const Error& e) {
+      Fail(axes, "axes", e.problem());
+    }
+    return out;
+  }
+
+  // [x, y, z]: numbers (metres) or lengths with parameters; the constants are returned, the
+  // parameter terms go to `lengths`.
+  Eigen::Vector3d Offset(const YAML::Node& node, const std::string& field,
+                         std::array<MocapLength, 3>& lengths) const {
+    if (!node.IsSequence() || node.size() != 3) Fail(node, field, "expected [x, y, z]");
+    Eigen::Vector3d out;
+    for (int i = 0; i < 3; ++i) {
+      lengths[i] = Length(node[i], field);
+      out[i] = lengths[i].constant_m;
+      lengths[i].constant_m = 0.0;
+    }
+    return out;
+  }
+
+  MocapDirection Direction(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsSequence() || node.size() != 2) Fail(node, field, "expected [FROM, TO]");
+    return {Expression(node[0], field, 0), Expression(node[1], field, 0)};
+  }
+
+  void ParseOrientation(const YAML::Node& node, MocapJointMap& map) const {
+    const auto keys = Keys(node, "orientation", {"up", "left", "front"});
+    if (keys.count("up")) map.orientation.up = Direction(keys.at("up"), "orientation up");
+    if (keys.count("left")) map.orientation.left = Direction(keys.at("left"), "orientation left");
+    if (keys.count("front")) {
+      map.orientation.front = Direction(keys.at("front"), "orientation front");
+    }
+  }
+
+  void ParseParameters(const YAML::Node& node, MocapJointMap& map) const {
+    for (const auto& [name, value] : Entries(node, "parameters", {})) {
+      const std::string field = "parameters " + name;
+      MocapParameter parameter;
+      if (value.IsScalar()) {
+        parameter.default_m = Number(value, field);
+      } else {
+        const auto keys = Keys(value, field, {"file", "default"});
+        if (keys.count("file")) {
+          const YAML::Node file = keys.at("file");
+          if (file.IsSequence()) {
+            for (const auto& item : file) parameter.file_names.push_back(Scalar(item, field));
+          } else {
+            parameter.file_names.push_back(Scalar(file, field + " file"));
+          }
+        }
+        if (keys.count("default")) parameter.default_m = Number(keys.at("default"), field);
+        if (parameter.file_names.empty() && !parameter.default_m) {
+          Fail(value, field, "expected a number (metres) or {file: NAMES, default: METRES}");
+        }
+      }
+      map.parameters.emplace_back(name, parameter);
+    }
+  }
+
   MocapJointMap Parse(const YAML::Node& root) const {
     MocapJointMap map;
     map.name = file();
     if (!root.IsMap()) Fail(root, "", "expected a joint map (a YAML mapping)");
-    OnlyKeys(root, "", {"format", "units", "axes", "points", "description"});
+    OnlyKeys(root, "",
+             {"format", "marker_set", "units", "axes", "orientation", "parameters", "computed",
+              "points", "description"});
     if (root["format"]) {
       map.format = Scalar(root["format"], "format");
       if (map.format != "bvh" && map.format != "trc" && map.format != "c3d") {
@@ -128,21 +309,14 @@ class MapParser : public YamlReader {
         map.metres_per_unit = m;
       }
     }
-    const YAML::Node axes = root["axes"];
-    if (!axes) Fail(root, "axes", "missing 'axes: {frontal: ..., lateral: ..., up: ...}'");
-    OnlyKeys(axes, "axes", {"frontal", "lateral", "up"});
-    const std::array<const char*, 3> names = {"frontal", "lateral", "up"};
-    for (int i = 0; i < 3; ++i) {
-      if (!axes[names[i]]) Fail(axes, "axes", std::string("missing '") + names[i] + "'");
-      const std::string text = Scalar(axes[names[i]], std::string("axes ") + names[i]);
-      if (!ParseSignedAxis(text, map.axes.axis[i], map.axes.sign[i])) {
-        Fail(axes[names[i]], std::string("axes ") + names[i], "expected x, y, z, -x, -y or -z");
+    if (root["marker_set"]) map.marker_set = Scalar(root["marker_set"], "marker_set");
+    if (const YAML::Node axes = root["axes"]) map.axes = Axes(axes);
+    if (root["orientation"]) ParseOrientation(root["orientation"], map);
+    if (root["parameters"]) ParseParameters(root["parameters"], map);
+    if (const YAML::Node computed = root["computed"]) {
+      for (const auto& [name, value] : Entries(computed, "computed", {})) {
+        map.computed.emplace_back(name, Expression(value, "computed " + name, 0));
       }
-    }
-    try {
-      map.axes.Check();
-    } catch (const Error& e) {
-      Fail(axes, "axes", e.problem());
     }
     const YAML::Node points = root["points"];
     if (!points || !points.IsMap()) Fail(root, "points", "missing 'points:' mapping");

@@ -1,6 +1,7 @@
 #include "io/report/inspect_report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -95,6 +96,24 @@ std::string GapStatisticsText(const MocapRecording& recording, const GapStatisti
   if (!stats.dropped_frames.empty())
     out << "; dropped " << stats.dropped_frames.size() << " frames";
   out << "\n";
+  return out.str();
+}
+
+std::string MocapOrientationText(const MocapOrientation& orientation) {
+  auto direction = [](const Eigen::Vector3d& v) {
+    for (int axis = 0; axis < 3; ++axis) {
+      if (std::abs(std::abs(v[axis]) - 1.0) < 1e-12) {
+        return std::string(v[axis] < 0 ? "-" : "+") + static_cast<char>('x' + axis);
+      }
+    }
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "(%.3f, %.3f, %.3f)", v.x(), v.y(), v.z());
+    return std::string(buffer);
+  };
+  std::ostringstream out;
+  out << "axes: up " << direction(orientation.up_in_source) << ", facing "
+      << direction(orientation.front_in_source) << " in the file's axes, from the "
+      << orientation.heading_from << " over " << orientation.frames_used << " frames\n";
   return out.str();
 }
 

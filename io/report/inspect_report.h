@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "retarget/mocap_control_points.h"
 #include "retarget/mocap_gaps.h"
 #include "retarget/mocap_recording.h"
 
@@ -20,5 +21,9 @@ std::string InspectText(const MocapRecording& recording, std::optional<int> fram
 // One paragraph: frames and labels examined, missing samples, gaps (count, longest, the
 // worst labels), and what the policy did (filled, dropped).
 std::string GapStatisticsText(const MocapRecording& recording, const GapStatistics& stats);
+
+// One line: the vertical and heading a joint map found in the trial ("axes: up +z, facing
+// (0.99, 0.02, 0) in the file's axes, from the progression over 315 frames").
+std::string MocapOrientationText(const MocapOrientation& orientation);
 
 }  // namespace mannequin

@@ -2,6 +2,7 @@
 // with the shipped maps, gap policies with statistics, the DH path equal to `fk --out`.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -39,11 +40,12 @@ TEST(ControlPointsCli, FromEveryRealFileWithItsShippedMap) {
     int steps;
   };
   const std::string dir = testing::TempDir("control_points");
-  for (const Case& c :
-       {Case{"btk/PiG_Calibration-FlatFoot-One.c3d", "vicon_plugin_gait.yaml", 1},
-        Case{"btk/PiG_Motion-FlatFoot-Full.c3d", "vicon_plugin_gait_walk.yaml", 315},
-        Case{"cmu/131_01.bvh", "cmu_bvh.yaml", 994},
-        Case{"opensim/subject01_walk1.trc", "opensim_trc.yaml", 151}}) {
+  for (const Case& c : {Case{"btk/PiG_Calibration-FlatFoot-One.c3d", "vicon_plugin_gait.yaml", 1},
+                        Case{"btk/PiG_Motion-FlatFoot-Full.c3d", "vicon_plugin_gait.yaml", 315},
+                        Case{"btk/PiG_Calibration-FlatFoot-One.c3d", "plugin_gait_markers.yaml", 1},
+                        Case{"btk/PiG_Motion-FlatFoot-Full.c3d", "plugin_gait_markers.yaml", 315},
+                        Case{"cmu/131_01.bvh", "cmu_bvh.yaml", 994},
+                        Case{"opensim/subject01_walk1.trc", "opensim_trc.yaml", 151}}) {
     const std::string data = SharedDataPath(c.data);
     MANNEQUIN_REQUIRE_SHARED_DATA(data);
     const std::string out = dir + "/out.dat";
@@ -66,7 +68,7 @@ TEST(ControlPointsCli, FromEveryRealFileWithItsShippedMap) {
 
 // A map that reads the head marker LFHD, missing in 30 frames of the walking trial.
 std::string MapWithHeadMarker(const std::string& dir) {
-  std::string map = ReadText(MapPath("vicon_plugin_gait_walk.yaml"));
+  std::string map = ReadText(MapPath("vicon_plugin_gait.yaml"));
   const std::string neck = "neck: {mean: [C7, CLAV]}";
   map.replace(map.find(neck), neck.size(), "neck: {mean: [C7, CLAV, LFHD]}");
   const std::string path = dir + "/head.yaml";
@@ -113,6 +115,49 @@ TEST(ControlPointsCli, GapPoliciesOnTheRealWalkingTrial) {
   EXPECT_EQ(result.exit_code, 2);
 }
 
+// One map for the static and the walking trial: the walk, converted with the map the static
+// trial uses, faces its walking direction (+x in scan axes) with its left at +y.
+TEST(ControlPointsCli, TheWalkFacesItsWalkingDirection) {
+  const std::string data = SharedDataPath("btk/PiG_Motion-FlatFoot-Full.c3d");
+  MANNEQUIN_REQUIRE_SHARED_DATA(data);
+  const std::string dir = testing::TempDir("control_points_walk");
+  for (const char* map : {"vicon_plugin_gait.yaml", "plugin_gait_markers.yaml"}) {
+    const std::string out = dir + "/walk.dat";
+    const auto result = RunCli({"control-points", "--from", "mocap", "--mocap", data, "--map",
+                                MapPath(map), "--out", out});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    EXPECT_EQ(result.err.find("warning"), std::string::npos) << result.err;
+    EXPECT_NE(result.out.find("axes: up +z"), std::string::npos) << result.out;
+    const ControlPointSeries series = ReadDataFile(out);
+    const int last = series.StepCount() - 1;
+    auto mid_hip = [&](int step) { return 0.5 * (series.At(step, 9) + series.At(step, 10)); };
+    const Eigen::Vector3d travel = mid_hip(last) - mid_hip(0);
+    // More than 2 m forward; sideways drift under 5 degrees of it.
+    EXPECT_GT(travel.x(), 2.0) << map;
+    EXPECT_LT(std::abs(travel.y()), std::tan(5.0 * M_PI / 180.0) * travel.x()) << map;
+    for (int step = 0; step <= last; ++step) {
+      ASSERT_GT(series.At(step, 10).y(), series.At(step, 9).y()) << map << " step " << step;
+    }
+  }
+}
+
+// Coincident hip centres give no heading: exit 2 naming the points.
+TEST(ControlPointsCli, DegenerateHeadingExitsTwoNamingThePoints) {
+  const std::string data = SharedDataPath("btk/PiG_Calibration-FlatFoot-One.c3d");
+  MANNEQUIN_REQUIRE_SHARED_DATA(data);
+  const std::string dir = testing::TempDir("control_points_degenerate");
+  std::string map = ReadText(MapPath("vicon_plugin_gait.yaml"));
+  map.replace(map.find("left_hip: LFEP"), 14, "left_hip: RFEP");
+  const std::string path = dir + "/coincident_hips.yaml";
+  std::ofstream(path) << map;
+  const auto result = RunCli({"control-points", "--from", "mocap", "--mocap", data, "--map", path,
+                              "--out", dir + "/x.dat"});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("degenerate"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("right_hip (RFEP) -> left_hip (RFEP)"), std::string::npos)
+      << result.err;
+}
+
 TEST(ControlPointsCli, FromDhEqualsFk) {
   const std::string dir = testing::TempDir("control_points_dh");
   const std::string model = FixturePath("dh/full_body.yaml");
@@ -151,9 +196,8 @@ TEST(ControlPointsCli, RealDataFitsOfTheFixtureMannequin) {
     const std::string data = SharedDataPath(c.data);
     MANNEQUIN_REQUIRE_SHARED_DATA(data);
     const std::string targets = dir + "/targets.dat";
-    auto result =
-        RunCli({"control-points", "--from", "mocap", "--mocap", data, "--map",
-                MapPath(c.map), "--frames", "0:1", "--out", targets});
+    auto result = RunCli({"control-points", "--from", "mocap", "--mocap", data, "--map",
+                          MapPath(c.map), "--frames", "0:1", "--out", targets});
     ASSERT_EQ(result.exit_code, 0) << result.err;
     const std::string report = dir + "/report.json";
     result = RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", targets,
@@ -178,13 +222,12 @@ TEST(ControlPointsCli, AlignTakesMocapWithAMap) {
   const std::string dir = testing::TempDir("align_map");
   const std::string report = dir + "/report.json";
   auto result = RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", data,
-                        "--map", MapPath("vicon_plugin_gait.yaml"), "--scale-segments",
-                        "--out", dir + "/aligned", "--report", report});
+                        "--map", MapPath("vicon_plugin_gait.yaml"), "--scale-segments", "--out",
+                        dir + "/aligned", "--report", report});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NEAR(nlohmann::json::parse(ReadText(report))["rms"].get<double>(), 0.0074, 0.002);
-  result =
-      RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", data, "--map",
-              MapPath("cmu_bvh.yaml"), "--out", dir + "/x", "--report", dir + "/x.json"});
+  result = RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", data, "--map",
+                   MapPath("cmu_bvh.yaml"), "--out", dir + "/x", "--report", dir + "/x.json"});
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("bvh"), std::string::npos) << result.err;
 }

@@ -64,7 +64,8 @@ TEST(JointMap, OffsetPointsMoveRigidlyWithTheirFrame) {
   const MocapJointMap map =
       ParseJointMap("synthetic.yaml", SyntheticMap("{frontal: x, lateral: y, up: z}"));
   const MocapRecording rec = SyntheticRecording(6);
-  const MocapControlPoints points = ComputeMocapControlPoints(rec, map, AllFrames(rec));
+  const MocapOrientation file_axes;  // identity: the synthetic joints give no heading
+  const MocapControlPoints points = ComputeMocapControlPoints(rec, map, AllFrames(rec), file_axes);
   // Known answer at frame 0 (identity pose): mean(A, B) = (0.2, 0, 0.9) m, e1 = +x,
   // e2 = +y (towards C), e3 = +z; offset (0.01, 0.1, -0.05) m.
   EXPECT_LT((At(points, 0, "torso") - Eigen::Vector3d(0.21, 0.1, 0.85)).norm(), 1e-12);
@@ -79,14 +80,90 @@ TEST(JointMap, OffsetPointsMoveRigidlyWithTheirFrame) {
   }
 }
 
-TEST(JointMap, AxesAndUnitsAreApplied) {
-  // Source +Y up, facing -Z, left -X: scan x = -z, y = -x, z = y.
+// A standing subject in scan axes (metres): +x frontal, +y to the left, +z up.
+Eigen::Vector3d StandingJoint(int number) {
+  const std::string name(ControlPointName(number));
+  const double side = name.rfind("left_", 0) == 0 ? 1.0 : name.rfind("right_", 0) == 0 ? -1.0 : 0;
+  auto is = [&](const char* joint) { return name.find(joint) != std::string::npos; };
+  if (is("shoulder")) return {0.0, 0.2 * side, 1.45};
+  if (is("elbow")) return {0.0, 0.25 * side, 1.15};
+  if (is("wrist")) return {0.05, 0.25 * side, 0.9};
+  if (is("hip")) return {0.0, 0.1 * side, 0.95};
+  if (is("knee")) return {0.02, 0.1 * side, 0.5};
+  if (is("ankle")) return {0.0, 0.1 * side, 0.08};
+  return name == "neck" ? Eigen::Vector3d(0, 0, 1.5) : Eigen::Vector3d(0, 0, 1.0);
+}
+
+// The standing subject in a lab's axes: source = source_from_scan * scan, in mm, facing
+// `heading` (radians about up from the lab's frontal axis), walking `walk_mm` per frame.
+MocapRecording StandingRecording(const Eigen::Matrix3d& source_from_scan, double heading,
+                                 int frames, double walk_mm) {
+  MocapRecording rec = SyntheticRecording(frames);
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()).matrix();
+  for (int f = 0; f < frames; ++f) {
+    for (int n = 1; n <= kControlPointCount; ++n) {
+      if (n > kJointCount) break;
+      const Eigen::Vector3d scan = 1000.0 * StandingJoint(n) + Eigen::Vector3d(walk_mm * f, 0, 0);
+      rec.positions[rec.Index(f, n - 1)] = source_from_scan * (turn * scan);
+    }
+    for (int k = 0; k < 3; ++k) {  // A, B, C: keep them rigid with the subject
+      const std::size_t i = rec.Index(f, kJointCount + k);
+      rec.positions[i] =
+          source_from_scan * (turn * (rec.positions[i] - Eigen::Vector3d(0, 0, 900)));
+    }
+  }
+  return rec;
+}
+
+TEST(JointMap, VerticalAndHeadingComeFromTheData) {
   const MocapJointMap map =
-      ParseJointMap("axes.yaml", SyntheticMap("{frontal: -z, lateral: -x, up: y}"));
-  MocapRecording rec = SyntheticRecording(1);
-  rec.positions[rec.Index(0, 0)] = Eigen::Vector3d(1000, 2000, 3000);  // neck, mm
-  const MocapControlPoints points = ComputeMocapControlPoints(rec, map, {0});
-  EXPECT_LT((At(points, 0, "neck") - Eigen::Vector3d(-3.0, -1.0, 2.0)).norm(), 1e-12);
+      ParseJointMap("any_axes.yaml", SyntheticMap("{frontal: x, lateral: y, up: z}"));
+  // +Z up facing +X (the scan's own axes) against a +Y-up lab facing -Z, turned 30 degrees.
+  const MocapRecording z_up = StandingRecording(Eigen::Matrix3d::Identity(), 0.0, 3, 0.0);
+  Eigen::Matrix3d y_up;  // scan x -> lab -z, scan y -> lab -x, scan z -> lab +y
+  y_up << 0, -1, 0, 0, 0, 1, -1, 0, 0;
+  const MocapRecording rotated = StandingRecording(y_up, 30.0 * M_PI / 180.0, 3, 0.0);
+  const MocapControlPoints a = ComputeMocapControlPoints(z_up, map, AllFrames(z_up));
+  const MocapControlPoints b = ComputeMocapControlPoints(rotated, map, AllFrames(rotated));
+  EXPECT_TRUE(a.orientation.warnings.empty());
+  ASSERT_EQ(b.orientation.warnings.size(), 1u);  // the declared axes contradict the +Y-up lab
+  EXPECT_NE(b.orientation.warnings[0].find("declares up +z"), std::string::npos);
+  EXPECT_NE(b.orientation.warnings[0].find("the data give +y"), std::string::npos);
+  EXPECT_TRUE(b.orientation.up_on_axis);
+  for (int n = 1; n <= kJointCount; ++n) {
+    // The same control points, to rounding (1e-9 m), wherever the lab's axes point.
+    EXPECT_LT((a.series.At(0, n) - StandingJoint(n)).norm(), 1e-9) << ControlPointName(n);
+    EXPECT_LT((b.series.At(0, n) - StandingJoint(n)).norm(), 1e-9) << ControlPointName(n);
+  }
+}
+
+TEST(JointMap, AWalkFacesItsProgression) {
+  // Walking 2 m along the lab's -Y (10 mm per frame, 200 frames) with +Z up.
+  const MocapJointMap map =
+      ParseJointMap("walk.yaml", SyntheticMap("{frontal: x, lateral: y, up: z}"));
+  const Eigen::Matrix3d facing_minus_y =
+      Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ()).matrix();
+  const MocapRecording rec = StandingRecording(facing_minus_y, 0.0, 200, 10.0);
+  const MocapControlPoints points = ComputeMocapControlPoints(rec, map, {0, 199});
+  EXPECT_EQ(points.orientation.heading_from, "progression");
+  const Eigen::Vector3d travel = At(points, 1, "pelvis_torso") - At(points, 0, "pelvis_torso");
+  EXPECT_NEAR(travel.x(), 1.99, 1e-9);
+  EXPECT_NEAR(travel.y(), 0.0, 1e-9);
+}
+
+TEST(JointMap, DegenerateHeadingNamesThePoints) {
+  std::string yaml = SyntheticMap("{frontal: x, lateral: y, up: z}");
+  yaml.replace(yaml.find("left_hip: J10"), 13, "left_hip: J9");  // both hips on one marker
+  const MocapJointMap map = ParseJointMap("coincident.yaml", yaml);
+  const MocapRecording rec = StandingRecording(Eigen::Matrix3d::Identity(), 0.0, 2, 0.0);
+  try {
+    ComputeMocapControlPoints(rec, map, {0});
+    ADD_FAILURE() << "no error for coincident hips";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("degenerate"), std::string::npos) << what;
+    EXPECT_NE(what.find("right_hip (J9) -> left_hip (J9)"), std::string::npos) << what;
+  }
 }
 
 TEST(JointMap, RejectsBadMaps) {
@@ -120,6 +197,31 @@ TEST(JointMap, RejectsBadMaps) {
   weights.replace(weights.find("  neck: J1\n"), 11, "  neck: {weights: {J1: 0.5, J3: 0.6}}\n");
   expect_error(weights, "sum to 1");
   expect_error("axes: [", "bad.yaml");
+  // The map language's computed points, parameters, chords and Davis hips.
+  auto with_neck = [&](const std::string& neck, const std::string& extra = "") {
+    std::string yaml = good;
+    yaml.replace(yaml.find("  neck: J1\n"), 11, "  neck: " + neck + "\n");
+    return extra + yaml;
+  };
+  expect_error(with_neck("{chord: [J1, J2], distance: 0.05}"), "three points");
+  expect_error(with_neck("{chord: [J1, J2, J3]}"), "needs a 'distance'");
+  expect_error(with_neck("{chord: [J1, J2, J3], distance: 0.5*width}"),
+               "'width' is used but not declared");
+  expect_error(with_neck("{chord: [J1, J2, J3], distance: 0.5*}"), "parameter name");
+  expect_error(with_neck("{chord: [J1, J2, J3], distance: 0.05 width}"), "expected + or -");
+  expect_error(with_neck("{davis_hip: middle, pelvis: [J1, J2, J3, J4], leg_length: 0.9}"),
+               "left or right");
+  expect_error(with_neck("{davis_hip: left, pelvis: [J1, J2], leg_length: 0.9}"), "pelvis:");
+  expect_error(with_neck("{mean: [J1, J2], distance: 0.1}"), "'distance' goes with 'chord'");
+  expect_error(with_neck("p", "computed:\n  p: {mean: [q, J1]}\n  q: {mean: [p, J2]}\n"),
+               "refers back");
+  expect_error(with_neck("J1", "computed:\n  torso: J2\n"), "control point's name");
+  expect_error(with_neck("J1", "parameters:\n  w: {file: [KneeWidth], unit: mm}\n"),
+               "unknown key 'unit'");
+  expect_error(with_neck("J1", "orientation:\n  up: [J1]\n"), "[FROM, TO]");
+  EXPECT_NO_THROW(ParseJointMap(
+      "lengths.yaml", with_neck("{chord: [J1, J2, J3], distance: 0.5*w - 0.002 + 2*w}",
+                                "parameters:\n  w: {file: [KneeWidth], default: 0.1}\n")));
 }
 
 // Shipped maps on the real files: every control point computable, in metres and scan axes
@@ -134,8 +236,7 @@ class ShippedMap : public ::testing::TestWithParam<ShippedCase> {};
 TEST_P(ShippedMap, GivesAnatomicalControlPointsInScanAxes) {
   const std::string data = testing::SharedDataPath(GetParam().data);
   MANNEQUIN_REQUIRE_SHARED_DATA(data);
-  const MocapJointMap map =
-      ReadJointMap(testing::MapPath(GetParam().map));
+  const MocapJointMap map = ReadJointMap(testing::MapPath(GetParam().map));
   const MocapRecording rec = ReadMocapFile(data);
   const MocapControlPoints points = ComputeMocapControlPoints(rec, map, {0});
   EXPECT_EQ(points.MissingCount(), 0);
@@ -178,8 +279,10 @@ TEST_P(ShippedMap, GivesAnatomicalControlPointsInScanAxes) {
 INSTANTIATE_TEST_SUITE_P(
     RealData, ShippedMap,
     ::testing::Values(ShippedCase{"vicon_plugin_gait.yaml", "btk/PiG_Calibration-FlatFoot-One.c3d"},
-                      ShippedCase{"vicon_plugin_gait_walk.yaml",
-                                  "btk/PiG_Motion-FlatFoot-Full.c3d"},
+                      ShippedCase{"vicon_plugin_gait.yaml", "btk/PiG_Motion-FlatFoot-Full.c3d"},
+                      ShippedCase{"plugin_gait_markers.yaml",
+                                  "btk/PiG_Calibration-FlatFoot-One.c3d"},
+                      ShippedCase{"plugin_gait_markers.yaml", "btk/PiG_Motion-FlatFoot-Full.c3d"},
                       ShippedCase{"cmu_bvh.yaml", "cmu/131_01.bvh"},
                       ShippedCase{"opensim_trc.yaml", "opensim/subject01_static.trc"},
                       ShippedCase{"opensim_trc.yaml", "opensim/subject01_walk1.trc"}));
@@ -212,7 +315,7 @@ TEST(ShippedMapCmu, OffsetPointsMoveRigidlyWithTheirGroup) {
 TEST(ShippedMapPlugInGait, PelvisOffsetMovesRigidlyOverTheWalk) {
   const std::string data = testing::SharedDataPath("btk/PiG_Motion-FlatFoot-Full.c3d");
   MANNEQUIN_REQUIRE_SHARED_DATA(data);
-  const MocapJointMap map = ReadJointMap(testing::MapPath("vicon_plugin_gait_walk.yaml"));
+  const MocapJointMap map = ReadJointMap(testing::MapPath("vicon_plugin_gait.yaml"));
   const MocapRecording rec = ReadMocapFile(data);
   const MocapControlPoints points = ComputeMocapControlPoints(rec, map, AllFrames(rec));
   const double right0 = (At(points, 0, "pelvis") - At(points, 0, "right_hip")).norm();
@@ -222,6 +325,58 @@ TEST(ShippedMapPlugInGait, PelvisOffsetMovesRigidlyOverTheWalk) {
     ASSERT_NEAR((At(points, step, "pelvis") - At(points, step, "left_hip")).norm(), left0, 1e-4);
     // Facing +x while walking: the pelvis offset point is in front of the hip centres.
     ASSERT_GT(At(points, step, "pelvis").x(), At(points, step, "right_hip").x() + 0.05);
+  }
+}
+
+}  // namespace
+}  // namespace mannequin
+
+namespace mannequin {
+namespace {
+
+// Plug-in Gait from markers alone against Vicon's own model outputs in the same files (both
+// are stored): every frame of both trials, in the files' axes (one orientation for both maps).
+struct PigTolerance {
+  const char* joint;
+  double tolerance_m;  // issue 12: hips 15 mm; knees, ankles, elbows, wrists 10 mm; shoulders 20
+};
+
+TEST(ShippedMapPlugInGaitMarkers, MatchesViconModelOutputs) {
+  const std::vector<PigTolerance> joints = {{"hip", 0.015},   {"knee", 0.010},
+                                            {"ankle", 0.010}, {"elbow", 0.010},
+                                            {"wrist", 0.010}, {"shoulder", 0.020}};
+  const MocapJointMap markers = ReadJointMap(testing::MapPath("plugin_gait_markers.yaml"));
+  const MocapJointMap outputs = ReadJointMap(testing::MapPath("vicon_plugin_gait.yaml"));
+  for (const char* trial :
+       {"btk/PiG_Calibration-FlatFoot-One.c3d", "btk/PiG_Motion-FlatFoot-Full.c3d"}) {
+    const std::string data = testing::SharedDataPath(trial);
+    MANNEQUIN_REQUIRE_SHARED_DATA(data);
+    const MocapRecording rec = ReadMocapFile(data);
+    const MocapOrientation file_axes;  // identity: compare in the file's own axes
+    const MocapControlPoints ours =
+        ComputeMocapControlPoints(rec, markers, AllFrames(rec), file_axes);
+    const MocapControlPoints vicon =
+        ComputeMocapControlPoints(rec, outputs, AllFrames(rec), file_axes);
+    for (const PigTolerance& joint : joints) {
+      for (const char* side : {"left_", "right_"}) {
+        const std::string name = side + std::string(joint.joint);
+        const int number = *ControlPointNumber(name);
+        double worst = 0.0, sum = 0.0;
+        int compared = 0;
+        for (int step = 0; step < ours.series.StepCount(); ++step) {
+          if (ours.IsMissing(step, number) || vicon.IsMissing(step, number)) continue;
+          const double e = (ours.series.At(step, number) - vicon.series.At(step, number)).norm();
+          worst = std::max(worst, e);
+          sum += e;
+          ++compared;
+        }
+        // Most of the walk has every marker: at least 80 % of the frames are compared.
+        EXPECT_GE(compared, 0.8 * rec.frame_count) << trial << " " << name;
+        EXPECT_LT(worst, joint.tolerance_m) << trial << " " << name;
+        std::cout << trial << " " << name << ": mean " << 1000 * sum / std::max(1, compared)
+                  << " mm, max " << 1000 * worst << " mm over " << compared << " frames\n";
+      }
+    }
   }
 }
 
