@@ -23,7 +23,7 @@ motions:
   - {name: walk, angles: ../fixtures/dh/walking.angles}
   - {name: cmu, mocap: ../../shared/data/cmu/131_01.bvh, map: ../data/maps/cmu_bvh.yaml}
   - {name: pig_walk, mocap: ../../shared/data/btk/PiG_Motion-FlatFoot-Full.c3d,
-     map: ../data/maps/vicon_plugin_gait_walk.yaml, args: [--gaps, "fill:10"]}
+     map: ../data/maps/vicon_plugin_gait.yaml, args: [--gaps, "fill:10"]}
   - {name: pig_static, mocap: ../../shared/data/btk/PiG_Calibration-FlatFoot-One.c3d,
      map: ../data/maps/vicon_plugin_gait.yaml}
   - {name: opensim_walk, mocap: ../../shared/data/opensim/subject01_walk1.trc,

@@ -314,6 +314,8 @@ class MapParser : public YamlReader {
     if (root["orientation"]) ParseOrientation(root["orientation"], map);
     if (root["parameters"]) ParseParameters(root["parameters"], map);
     if (const YAML::Node computed = root["computed"]) {
+      // A bound keeps evaluation and the cycle search shallow on any input.
+      if (computed.size() > 256) Fail(computed, "computed", "at most 256 computed points");
       for (const auto& [name, value] : Entries(computed, "computed", {})) {
         map.computed.emplace_back(name, Expression(value, "computed " + name, 0));
       }
