@@ -373,10 +373,36 @@ TEST(ShippedMapPlugInGaitMarkers, MatchesViconModelOutputs) {
         // Most of the walk has every marker: at least 80 % of the frames are compared.
         EXPECT_GE(compared, 0.8 * rec.frame_count) << trial << " " << name;
         EXPECT_LT(worst, joint.tolerance_m) << trial << " " << name;
+        // What the map achieves: the 14 mm default markers vs the trials' 16 mm leave 1 mm
+        // (Davis' (AT + r) term and the chords' r); 1.5 mm guards the formulas.
+        EXPECT_LT(worst, 0.0015) << trial << " " << name;
         std::cout << trial << " " << name << ": mean " << 1000 * sum / std::max(1, compared)
                   << " mm, max " << 1000 * worst << " mm over " << compared << " frames\n";
       }
     }
+  }
+}
+
+// A TRC of the same markers holds no subject measurements: the map's defaults stand in (a
+// 900 mm leg, 105 mm knees, ...), every control point is computed, and the joint centres stay
+// within 20 mm of Vicon's (the defaults are not this subject's measurements).
+TEST(ShippedMapPlugInGaitMarkers, WorksWithoutSubjectParameters) {
+  const std::string data = testing::SharedDataPath("btk/PiG_Calibration-FlatFoot-One.c3d");
+  MANNEQUIN_REQUIRE_SHARED_DATA(data);
+  MocapRecording rec = ReadMocapFile(data);
+  ASSERT_GT(rec.subject_parameters.count("LKNEEWIDTH"), 0u);
+  EXPECT_DOUBLE_EQ(rec.subject_parameters.at("LKNEEWIDTH"), 110.0);
+  rec.format = "trc";
+  rec.subject_parameters.clear();
+  const MocapJointMap markers = ReadJointMap(testing::MapPath("plugin_gait_markers.yaml"));
+  const MocapJointMap outputs = ReadJointMap(testing::MapPath("vicon_plugin_gait.yaml"));
+  const MocapOrientation file_axes;
+  const MocapControlPoints ours = ComputeMocapControlPoints(rec, markers, {0}, file_axes);
+  rec.format = "c3d";
+  const MocapControlPoints vicon = ComputeMocapControlPoints(rec, outputs, {0}, file_axes);
+  EXPECT_EQ(ours.MissingCount(), 0);
+  for (int n = 1; n <= kJointCount; ++n) {
+    EXPECT_LT((ours.series.At(0, n) - vicon.series.At(0, n)).norm(), 0.02) << ControlPointName(n);
   }
 }
 
