@@ -32,6 +32,7 @@ find_package(TBB REQUIRED)
 find_package(MannequinOpenCV REQUIRED)
 find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(assimp 5 REQUIRED)  # only the FBX/Collada plugin links it (io/mesh/assimp_plugin.h)
 
 # Floors, lowest first: core <- body, kinematics <- calib, retarget, batch <- io <- app.
 add_subdirectory(core)

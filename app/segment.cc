@@ -6,9 +6,11 @@
 #include "body/segmentation.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/landmarks/input_frame_choice.h"
 #include "io/landmarks/landmarks_file.h"
+#include "io/landmarks/rig_maps.h"
 #include "io/legacy/mannequin_directory.h"
-#include "io/mesh/load_mesh.h"
+#include "io/mesh/body_mesh.h"
 #include "io/mesh/segment_colours.h"
 #include "io/render/mannequin_render.h"
 #include "io/report/segment_report.h"
@@ -25,22 +27,26 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
   CLI::App* cmd = root.add_subcommand(
       "segment",
       "Cut a whole-body mesh into the 15 segment files (SPEC 6.7), posed to neutral first");
-  cmd->add_option("--mesh", o->mesh, "Body mesh (.obj, .ply)")
+  cmd->add_option("--mesh", o->mesh, "Body mesh (.obj, .ply, .glb, .gltf, .fbx, .dae, .zae)")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--group", o->group, "OBJ: read only this g/o group (MakeHuman: body)");
   cmd->add_option("--units", o->units,
                   "Units of the mesh: m, dm, cm, mm (default: landmarks "
                   "file's, else m)");
-  cmd->add_option("--up", o->up, "Mesh axis pointing up: x, y, z, -x, -y, -z (default z)");
-  cmd->add_option("--front", o->front, "Mesh axis the subject faces (default x)");
+  cmd->add_option("--up", o->up,
+                  "Mesh axis pointing up: x, y, z, -x, -y, -z (default: from the skeleton, "
+                  "else the file format's, else z)");
+  cmd->add_option("--front", o->front,
+                  "Mesh axis the subject faces (default: from the skeleton, else the file "
+                  "format's, else x)");
   cmd->add_option("--landmarks", o->landmarks,
-                  "Joint landmarks: landmarks .yaml, MakeHuman .mhskel, or rigged .glb/.gltf")
-      ->required()
+                  "Joint landmarks: landmarks .yaml, MakeHuman .mhskel, or a rigged mesh "
+                  "(default: the mesh's own skin)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--joint-map", o->joint_map,
-                  "Canonical joint -> skeleton joint names for .mhskel/.glb (default: "
-                  "MakeHuman's default rig)")
+                  "Canonical joint -> skeleton joint names (default: MakeHuman's rig for "
+                  ".mhskel; for a skin, the built-in rig map its joint names fit)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Output folder for the 15 <segment>.seg files")->required();
   cmd->add_option("--report", o->report, "Write the JSON report here");
@@ -53,31 +59,41 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
   cmd->callback([o, &exit_code] {
     const std::optional<JointNameMap> map =
         o->joint_map.empty() ? std::nullopt : std::optional(ReadJointNameMap(o->joint_map));
-    LandmarkSource source = ReadLandmarks(o->landmarks, o->mesh, map);
-    // The mesh frame: flags, else what the landmarks file declares, else metres, z up, x front.
-    const std::string units = !o->units.empty() ? o->units : source.units.value_or("m");
-    const std::string up = !o->up.empty() ? o->up : source.up.value_or("z");
-    const std::string front = !o->front.empty() ? o->front : source.front.value_or("x");
+    LoadedMesh loaded = LoadBodyMesh(o->mesh, BodyMeshOptions{o->group});
+    const std::optional<LandmarkSource> found =
+        LandmarksForMesh(o->landmarks, o->mesh, loaded, map);
+    if (!found) {
+      throw Error(ErrorLocation{o->mesh, 0, "landmarks"},
+                  "the mesh has no skin to take joint landmarks from; give --landmarks");
+    }
+    const LandmarkSource& source = *found;
+    const ChosenFrame frame =
+        ChooseMeshFrame(FrameFlags{o->units, o->up, o->front}, loaded.frame, &source);
     const InputFrame mesh_frame =
-        MakeInputFrame(units, up, front, ErrorLocation{"", 0, "--up/--front"});
+        MakeInputFrame(frame.units, frame.up, frame.front, ErrorLocation{"", 0, "--up/--front"});
     // Landmarks: in the frame their file declares, else in the mesh's.
-    const InputFrame landmark_frame =
-        MakeInputFrame(source.units.value_or(units), source.up.value_or(up),
-                       source.front.value_or(front), ErrorLocation{o->landmarks, 0, "landmarks"});
+    const InputFrame landmark_frame = MakeInputFrame(
+        source.units.value_or(frame.units), source.up.value_or(frame.up),
+        source.front.value_or(frame.front),
+        ErrorLocation{o->landmarks.empty() ? o->mesh : o->landmarks, 0, "landmarks"});
 
-    LoadedMesh loaded = LoadMeshFileWithNotes(o->mesh, MeshLoadOptions{o->group});
     SegmentInputs inputs{o->mesh,
                          o->group,
-                         units,
-                         up,
-                         front,
+                         frame.units,
+                         frame.up,
+                         frame.front,
                          static_cast<int>(loaded.mesh.nodes.size()),
                          static_cast<int>(loaded.mesh.polygons.size()),
-                         o->landmarks,
+                         o->landmarks.empty() ? o->mesh : o->landmarks,
                          {}};
     for (const auto& n : loaded.notes) inputs.notes.push_back(n);
     for (const auto& n : source.notes) inputs.notes.push_back(n);
+    for (const auto& n : frame.notes) inputs.notes.push_back(n);
     for (const auto& n : inputs.notes) std::cerr << "mannequin: note: " << n << "\n";
+    for (const auto& w : frame.warnings) {
+      inputs.notes.push_back("warning: " + w);
+      std::cerr << "mannequin: warning: " << w << "\n";
+    }
     for (auto& p : loaded.mesh.nodes) p = mesh_frame.ToScan(p);
 
     SegmentOptions options;

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake clang clang-format libclang-rt-14-dev
   libeigen3-dev libceres-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libtinygltf-dev
-  libtbb-dev
+  libtbb-dev libassimp-dev assimp-testmodels
   zlib1g-dev libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
 )

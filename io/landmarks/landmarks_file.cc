@@ -1,6 +1,5 @@
 #include "io/landmarks/landmarks_file.h"
 
-#include <tiny_gltf.h>
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Geometry>
@@ -13,37 +12,25 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "io/landmarks/rig_maps.h"
+#include "io/mesh/gltf_reader.h"
+#include "io/mesh/load_mesh.h"
 #include "io/mesh/obj.h"
 #include "io/text_reader.h"
 #include "io/yaml/yaml_reader.h"
 
 namespace mannequin {
 
-// MakeHuman default rig (default.mhskel) -> canonical joints. Glenohumeral joint = head of
+// MakeHuman default rig (data/maps/rigs/makehuman_default.yaml). Glenohumeral joint = head of
 // upperarm01 (shoulder01 is the clavicle's end); pelvis_torso = head of spine03, the lumbar
 // joint about 14 cm above the hip centres (the fixture's torso/pelvis edge sits 15.5 cm
 // above them); neck = head of neck01 (the base of the neck); hip = head of upperleg01.
-const std::string_view kMakeHumanDefaultJointMap =
-    R"(# Canonical joints (SPEC 3) -> joints of MakeHuman's default skeleton (default.mhskel).
-# A value is a key of the skeleton's "joints" table or <bone>.head / <bone>.tail.
-skeleton: MakeHuman default skeleton (default.mhskel, version 110)
-joints:
-  neck: neck01.head
-  pelvis_torso: spine03.head
-  right_shoulder: upperarm01.R.head
-  left_shoulder: upperarm01.L.head
-  right_elbow: lowerarm01.R.head
-  left_elbow: lowerarm01.L.head
-  right_wrist: wrist.R.head
-  left_wrist: wrist.L.head
-  right_hip: upperleg01.R.head
-  left_hip: upperleg01.L.head
-  right_knee: lowerleg01.R.head
-  left_knee: lowerleg01.L.head
-  right_ankle: foot.R.head
-  left_ankle: foot.L.head
-head_top: head.tail
-)";
+const std::string_view kMakeHumanDefaultJointMap = [] {
+  for (const RigMapText& t : BuiltInRigMapTexts()) {
+    if (t.name == "makehuman_default") return t.text;
+  }
+  return std::string_view();
+}();
 
 namespace {
 
@@ -312,131 +299,36 @@ LandmarkSource ParseMakeHumanSkeleton(const std::string& name, const std::string
   return out;
 }
 
-namespace {
-
-// Column-major 4x4 float matrices of an accessor (MAT4, FLOAT).
-std::vector<Eigen::Matrix4d> ReadMat4Accessor(const tinygltf::Model& model, int index,
-                                              const std::string& path) {
-  const ErrorLocation where{path, 0, "skins[0].inverseBindMatrices"};
-  if (index < 0 || index >= static_cast<int>(model.accessors.size())) {
-    throw Error(where, "expected an accessor of inverse bind matrices");
-  }
-  const tinygltf::Accessor& a = model.accessors[index];
-  if (a.type != TINYGLTF_TYPE_MAT4 || a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) {
-    throw Error(where, "expected a MAT4 FLOAT accessor");
-  }
-  if (a.bufferView < 0 || a.bufferView >= static_cast<int>(model.bufferViews.size())) {
-    throw Error(where, "accessor has no valid buffer view");
-  }
-  const tinygltf::BufferView& view = model.bufferViews[a.bufferView];
-  if (view.buffer < 0 || view.buffer >= static_cast<int>(model.buffers.size())) {
-    throw Error(where, "buffer view has no valid buffer");
-  }
-  const auto& data = model.buffers[view.buffer].data;
-  const std::size_t stride = view.byteStride != 0 ? view.byteStride : 64;
-  const std::size_t start = view.byteOffset + a.byteOffset;
-  if (stride < 64 || a.count == 0 || start + (a.count - 1) * stride + 64 > data.size() ||
-      start + (a.count - 1) * stride + 64 > view.byteOffset + view.byteLength) {
-    throw Error(where, "inverse bind matrices run past their buffer");
-  }
-  std::vector<Eigen::Matrix4d> out;
-  for (std::size_t i = 0; i < a.count; ++i) {
-    float f[16];
-    std::memcpy(f, data.data() + start + i * stride, sizeof(f));
-    Eigen::Matrix4d m;
-    for (int c = 0; c < 4; ++c) {
-      for (int r = 0; r < 4; ++r) m(r, c) = f[c * 4 + r];
-    }
-    if (!m.allFinite()) throw Error(where, "matrix " + std::to_string(i) + " is not finite");
-    out.push_back(m);
-  }
-  return out;
-}
-
-}  // namespace
-
 LandmarkSource ReadGltfSkinLandmarks(const std::string& path, const JointNameMap& map) {
-  tinygltf::TinyGLTF loader;
-  tinygltf::Model model;
-  std::string err, warn;
-  const std::string ext = Lower(std::filesystem::path(path).extension().string());
-  const bool ok = ext == ".gltf" ? loader.LoadASCIIFromFile(&model, &err, &warn, path)
-                                 : loader.LoadBinaryFromFile(&model, &err, &warn, path);
-  if (!ok) throw Error(ErrorLocation{path, 0, ""}, "cannot read glTF: " + err);
-  if (model.skins.empty()) {
+  const LoadedMesh loaded = ReadGltfMesh(path);
+  if (loaded.skin.empty()) {
     throw Error(ErrorLocation{path, 0, "skins"}, "expected a rigged glTF (no skin found)");
   }
-  const tinygltf::Skin& skin = model.skins[0];
-  if (skin.inverseBindMatrices < 0) {
-    throw Error(ErrorLocation{path, 0, "skins[0].inverseBindMatrices"},
-                "the skin has no inverse bind matrices");
-  }
-  const std::vector<Eigen::Matrix4d> ibm = ReadMat4Accessor(model, skin.inverseBindMatrices, path);
-  if (ibm.size() != skin.joints.size()) {
-    throw Error(ErrorLocation{path, 0, "skins[0]"}, "expected one inverse bind matrix per joint (" +
-                                                        std::to_string(skin.joints.size()) +
-                                                        "), got " + std::to_string(ibm.size()));
-  }
-  // Joint node name -> world position in the bind pose, and node -> skin joint index.
-  std::map<std::string, Eigen::Vector3d> position;
-  std::map<int, std::size_t> joint_of_node;
-  for (std::size_t i = 0; i < skin.joints.size(); ++i) {
-    const int node = skin.joints[i];
-    if (node < 0 || node >= static_cast<int>(model.nodes.size())) {
-      throw Error(ErrorLocation{path, 0, "skins[0].joints"}, "joint refers to no node");
-    }
-    const Eigen::FullPivLU<Eigen::Matrix4d> lu(ibm[i]);
-    if (!lu.isInvertible()) {
-      throw Error(ErrorLocation{path, 0, "skins[0].inverseBindMatrices"},
-                  "matrix of joint '" + model.nodes[node].name + "' is singular");
-    }
-    // world_from_joint = inverse(IBM); its translation is the joint centre.
-    const Eigen::Matrix4d world_from_joint = lu.inverse();
-    position[model.nodes[node].name] = world_from_joint.block<3, 1>(0, 3);
-    joint_of_node[node] = i;
-  }
-  auto lookup = [&](const std::string& value, const std::string& field) -> Eigen::Vector3d {
-    if (auto it = position.find(value); it != position.end()) return it->second;
-    const auto [bone, end] = SplitBoneEnd(value);
-    auto it = position.find(bone);
-    if (it == position.end() || end.empty()) {
-      throw Error(ErrorLocation{path, 0, field}, "no joint node '" + value + "' in the skin");
-    }
-    if (end == "head") return it->second;
-    for (std::size_t i = 0; i < skin.joints.size(); ++i) {
-      if (model.nodes[skin.joints[i]].name != bone) continue;
-      for (int child : model.nodes[skin.joints[i]].children) {
-        if (joint_of_node.count(child)) return position[model.nodes[child].name];
-      }
-    }
-    throw Error(ErrorLocation{path, 0, field},
-                "joint node '" + bone + "' has no child joint for its tail");
-  };
-  LandmarkSource out;
-  for (int j = 0; j < kJointCount; ++j) {
-    out.landmarks.centres[j] = lookup(map.joints[j], std::string(kJoints[j].name));
-  }
-  if (!map.head_top.empty()) out.landmarks.head_top = lookup(map.head_top, "head_top");
-  out.notes.push_back("landmarks: " + std::to_string(kJointCount) + " joints from the skin of " +
-                      path + " (inverse bind matrices)");
-  if (!warn.empty()) out.notes.push_back("glTF: " + warn);
-  return out;
+  return LandmarksFromSkin(loaded.skin, ChosenRig{"given", map}, path);
 }
 
 LandmarkSource ReadLandmarks(const std::string& path, const std::string& mesh_path,
                              const std::optional<JointNameMap>& map) {
   const std::string ext = Lower(std::filesystem::path(path).extension().string());
   if (ext == ".yaml" || ext == ".yml") return ReadLandmarksYaml(path);
-  const JointNameMap joint_map = map ? *map
-                                     : ParseJointNameMap("built-in MakeHuman joint map",
-                                                         std::string(kMakeHumanDefaultJointMap));
   if (ext == ".mhskel") {
+    const JointNameMap joint_map = map ? *map
+                                       : ParseJointNameMap("built-in MakeHuman joint map",
+                                                           std::string(kMakeHumanDefaultJointMap));
     const Mesh base = ReadObjFile(mesh_path);
     return ReadMakeHumanSkeleton(path, base.nodes, joint_map);
   }
-  if (ext == ".glb" || ext == ".gltf") return ReadGltfSkinLandmarks(path, joint_map);
+  if (ext == ".glb" || ext == ".gltf" || IsAssimpMeshFile(path)) {
+    const LoadedMesh rigged = LoadMeshFileWithNotes(path);
+    if (rigged.skin.empty()) {
+      throw Error(ErrorLocation{path, 0, "skins"}, "expected a rigged mesh (no skin found)");
+    }
+    return LandmarksFromSkin(
+        rigged.skin, map ? ChosenRig{"--joint-map", *map} : ChooseRigMap(rigged.skin, path), path);
+  }
   throw Error(ErrorLocation{path, 0, ""},
-              "expected landmarks as .yaml/.yml, MakeHuman .mhskel or rigged .glb/.gltf");
+              "expected landmarks as .yaml/.yml, MakeHuman .mhskel or a rigged .glb/.gltf/.fbx/"
+              ".dae/.zae");
 }
 
 JointLandmarks ToScan(const LandmarkSource& source, const InputFrame& frame) {

@@ -17,9 +17,10 @@
 //    the base mesh (0-based indices into every `v` of base.obj); a joint map (YAML, built-in
 //    default for MakeHuman's default rig, see kMakeHumanDefaultJointMap) names the skeleton
 //    joint of each canonical joint. Coordinates are in the base mesh's units and axes.
-//  * A rigged glTF (.glb/.gltf): the first skin's joints, world positions from the inverse
-//    bind matrices (bind pose: world_from_joint = inverse(IBM)); a joint map names the glTF
-//    node of each canonical joint. Coordinates are in the mesh's units and axes.
+//  * A rigged mesh (.glb/.gltf, or .fbx/.dae/.zae through Assimp): the first skin's joints in
+//    the bind pose (world_from_joint = inverse(inverse bind matrix)); a joint map names the
+//    joint of each canonical joint, by default the built-in rig map that fits the joint names
+//    (io/landmarks/rig_maps.h). Coordinates are in the mesh's units and axes.
 #pragma once
 
 #include <Eigen/Core>
@@ -69,8 +70,8 @@ struct JointNameMap {
   std::string head_top;  // empty when not mapped
 };
 
-// The map for MakeHuman's default skeleton (default.mhskel); the same text is shipped as
-// fixtures/landmarks/makehuman_default.yaml.
+// The map for MakeHuman's default skeleton (default.mhskel): the built-in text of
+// data/maps/rigs/makehuman_default.yaml.
 extern const std::string_view kMakeHumanDefaultJointMap;
 
 // YAML: {joints: {neck: NAME, ...all 14...}, head_top: NAME (optional), skeleton: TEXT
@@ -91,9 +92,9 @@ LandmarkSource ParseMakeHumanSkeleton(const std::string& name, const std::string
 // is that joint node, `<node>.tail` its first child joint.
 LandmarkSource ReadGltfSkinLandmarks(const std::string& path, const JointNameMap& map);
 
-// Reads any of the three by extension (.yaml/.yml, .mhskel, .glb/.gltf). `mesh_path` is
+// Reads any of the three by extension (.yaml/.yml, .mhskel, rigged mesh). `mesh_path` is
 // needed for .mhskel (its vertices are read without a group filter); `map` overrides the
-// built-in MakeHuman map for .mhskel and .glb.
+// built-in MakeHuman map for .mhskel and the automatic rig choice for rigged meshes.
 LandmarkSource ReadLandmarks(const std::string& path, const std::string& mesh_path,
                              const std::optional<JointNameMap>& map = std::nullopt);
 

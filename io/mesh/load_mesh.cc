@@ -5,16 +5,38 @@
 
 #include "core/error.h"
 #include "io/legacy/segment_file.h"
+#include "io/mesh/assimp_plugin.h"
+#include "io/mesh/gltf_reader.h"
 #include "io/mesh/obj.h"
 #include "io/mesh/ply.h"
 #include "io/text_reader.h"
 
 namespace mannequin {
+namespace {
 
-LoadedMesh LoadMeshFileWithNotes(const std::string& path, const MeshLoadOptions& options) {
+std::string Extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+}  // namespace
+
+bool IsAssimpMeshFile(const std::string& path) {
+  const std::string ext = Extension(path);
+  return ext == ".fbx" || ext == ".dae" || ext == ".zae";
+}
+
+LoadedMesh LoadMeshFileWithNotes(const std::string& path, const MeshLoadOptions& options) {
+  const std::string ext = Extension(path);
+  const bool scene = ext == ".glb" || ext == ".gltf" || IsAssimpMeshFile(path);
+  if (!options.group.empty() && scene) {
+    throw Error(ErrorLocation{path, 0, "group"},
+                "a group ('" + options.group + "') can only be selected in OBJ files");
+  }
+  if (ext == ".glb" || ext == ".gltf") return ReadGltfMesh(path);
+  if (IsAssimpMeshFile(path)) return ReadAssimpMesh(path);
   LoadedMesh loaded;
   MeshReadReport report;
   if (ext == ".obj") {
@@ -28,7 +50,8 @@ LoadedMesh LoadMeshFileWithNotes(const std::string& path, const MeshLoadOptions&
     loaded.mesh = ParsePly(path, ReadTextFile(path), &report);
   } else {
     throw Error(ErrorLocation{path, 0, "file type"},
-                "unknown mesh file type '" + ext + "', expected .seg, .obj or .ply");
+                "unknown mesh file type '" + ext +
+                    "', expected .seg, .obj, .ply, .glb, .gltf, .fbx, .dae or .zae");
   }
   if (report.triangulated_faces > 0) {
     loaded.notes.push_back(path + ": " + std::to_string(report.triangulated_faces) +

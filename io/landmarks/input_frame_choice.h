@@ -1,0 +1,48 @@
+// Which units and axes a body mesh is in (SPEC 7.1 --units/--up/--front), from what is known:
+// the command-line flags, the skeleton (neck above pelvis above ankles, left shoulder on the
+// left), the landmarks file, and what the mesh format declares (glTF: +Y up, +Z front;
+// Collada: its up axis; FBX: its axis settings). Flags win; a skeleton that disagrees with
+// them is a warning naming both. Without flags the skeleton decides, then the landmarks file,
+// then the format, then the defaults (m, z up, x front).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "body/body_model.h"
+#include "io/landmarks/landmarks_file.h"
+#include "io/mesh/skinned_mesh.h"
+
+namespace mannequin {
+
+// Up and front of a standing subject's landmarks, each snapped to the nearest signed axis of
+// the input (x, y, z, -x, -y, -z), with how far (degrees) the skeleton is from that axis.
+struct SkeletonAxes {
+  std::string up, front;
+  double up_off_degrees = 0.0, front_off_degrees = 0.0;
+};
+
+// Up: from the ankles' midpoint to the neck, when the pelvis lies between them along it.
+// Left: left minus right shoulder plus left minus right hip, made perpendicular to up.
+// Front = left x up (scan axes: x front, y left, z up). Unset (with `why`) when the
+// landmarks do not look like a standing skeleton.
+std::optional<SkeletonAxes> AxesFromSkeleton(const JointLandmarks& landmarks,
+                                             std::string* why = nullptr);
+
+struct FrameFlags {
+  std::string units, up, front;  // empty when not given
+};
+
+struct ChosenFrame {
+  std::string units, up, front;
+  std::vector<std::string> notes;     // where each came from
+  std::vector<std::string> warnings;  // flags contradicting the skeleton
+};
+
+// `landmarks`: the source as read; its own frame fields say whether its coordinates are in
+// the mesh's frame (none declared: the skeleton can tell the mesh's axes).
+ChosenFrame ChooseMeshFrame(const FrameFlags& flags, const DeclaredFrame& declared,
+                            const LandmarkSource* landmarks);
+
+}  // namespace mannequin

@@ -1,0 +1,42 @@
+// FBX and Collada (.dae, .zae) meshes through Assimp, which lives in a plugin
+// (io/mesh/assimp/) loaded on the first such read, like the video plugin
+// (io/render/video_plugin.h). Why: linking libassimp (10 MB of C++ with many static
+// initialisers) costs every start of the CLI ~8 ms of CPU, measured, against ~5 ms for a start
+// without it, and a batch starts the CLI once per step; most commands never read FBX.
+//
+// What is read: every triangle of every mesh of the node tree, placed by its node's world
+// transform (Assimp's root holds the file's unit and, for Collada, its up-axis conversion to
+// +Y up). A skinned mesh is taken in its bind pose: Assimp stores its vertices in mesh space,
+// undeformed, and each bone's offset matrix is bone_from_mesh at bind time, so the joint
+// centre is the translation of world_from_mesh * inverse(offset); the node transforms of the
+// bones (an animation pose) are not used.
+#pragma once
+
+#include <string>
+
+#include "io/mesh/load_mesh.h"
+
+namespace mannequin {
+
+// The plugin's table; its one exported symbol, mannequin_assimp_plugin(), returns it. Bump the
+// version when the layout of this table or of LoadedMesh changes.
+inline constexpr int kAssimpPluginVersion = 1;
+struct AssimpPlugin {
+  int version = kAssimpPluginVersion;
+  // Reads the file at `path`, or when `bytes` is non-null those bytes with `path`'s extension
+  // as the format hint. False with `error` set when Assimp cannot read it. Node numbers are
+  // left to the caller.
+  bool (*read)(const std::string& path, const std::string* bytes, LoadedMesh* out,
+               std::string* error) = nullptr;
+};
+
+// The loaded plugin. Looks, in order, at $MANNEQUIN_ASSIMP_PLUGIN, under
+// <executable>/../lib/mannequin/, in this build tree and under the configured install prefix;
+// throws Error naming every place it looked when none loads.
+const AssimpPlugin& LoadAssimpPlugin();
+
+LoadedMesh ReadAssimpMesh(const std::string& path);
+// For fuzzing and tests: `name`'s extension selects the format.
+LoadedMesh ParseAssimpMesh(const std::string& name, const std::string& bytes);
+
+}  // namespace mannequin
