@@ -16,6 +16,7 @@ namespace mannequin {
 namespace {
 
 using ::mannequin::testing::FixturePath;
+using ::mannequin::testing::MapPath;
 using ::mannequin::testing::SharedDataPath;
 using ::mannequin::testing::TempDir;
 
@@ -140,14 +141,14 @@ TEST(LandmarksYaml, MalformedInputsAreErrorsWithLocations) {
   ExpectErrorContaining([] { ReadLandmarksYaml("/nonexistent/l.yaml"); }, "/nonexistent/l.yaml");
 }
 
-TEST(JointNameMap, BuiltInMapEqualsTheShippedFixture) {
+TEST(JointNameMap, BuiltInMapEqualsTheShippedRigMap) {
   const JointNameMap built_in =
       ParseJointNameMap("built-in", std::string(kMakeHumanDefaultJointMap));
-  const JointNameMap fixture = ReadJointNameMap(FixturePath("landmarks/makehuman_default.yaml"));
+  const JointNameMap fixture = ReadJointNameMap(MapPath("rigs/makehuman_default.yaml"));
   EXPECT_EQ(built_in.joints, fixture.joints);
   EXPECT_EQ(built_in.head_top, fixture.head_top);
   EXPECT_EQ(built_in.joints[JointIndex("right_shoulder")], "upperarm01.R.head");
-  EXPECT_EQ(ReadTextFile(FixturePath("landmarks/makehuman_default.yaml")),
+  EXPECT_EQ(ReadTextFile(MapPath("rigs/makehuman_default.yaml")),
             std::string(kMakeHumanDefaultJointMap));
 }
 

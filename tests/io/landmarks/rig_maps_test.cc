@@ -1,0 +1,183 @@
+// Landmarks from a skin: each built-in rig map is chosen by the joint names of a synthetic
+// skeleton of that rig (namespaces and separators as exporters rewrite them), an unknown rig
+// is an error listing its joints, the built-in texts are the shipped data/maps/rigs files,
+// and the mesh axes follow from the skeleton in any of the 24 axis-aligned frames.
+#include "io/landmarks/rig_maps.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <map>
+
+#include "core/error.h"
+#include "io/landmarks/input_frame_choice.h"
+#include "io/text_reader.h"
+#include "tests/support/test_support.h"
+
+namespace mannequin {
+namespace {
+
+using ::mannequin::testing::MapPath;
+
+template <typename F>
+void ExpectErrorContaining(F&& f, const std::string& needle) {
+  try {
+    f();
+    ADD_FAILURE() << "expected an Error containing '" << needle << "'";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+// Standing subject in scan axes (x front, y left, z up), metres.
+std::map<std::string, Eigen::Vector3d> StandingJoints() {
+  return {{"neck", {0, 0, 1.5}},
+          {"pelvis_torso", {0, 0, 1.05}},
+          {"right_shoulder", {0, -0.18, 1.42}},
+          {"left_shoulder", {0, 0.18, 1.42}},
+          {"right_elbow", {0, -0.2, 1.12}},
+          {"left_elbow", {0, 0.2, 1.12}},
+          {"right_wrist", {0, -0.22, 0.85}},
+          {"left_wrist", {0, 0.22, 0.85}},
+          {"right_hip", {0, -0.09, 0.92}},
+          {"left_hip", {0, 0.09, 0.92}},
+          {"right_knee", {0, -0.1, 0.5}},
+          {"left_knee", {0, 0.1, 0.5}},
+          {"right_ankle", {0, -0.1, 0.08}},
+          {"left_ankle", {0, 0.1, 0.08}}};
+}
+
+// A skin whose joints carry the names `map` gives them (".head" stripped), at the standing
+// positions, plus a few unmapped extra bones.
+std::vector<SkinJoint> SkinFor(const std::string& rig, const std::string& prefix = "",
+                               bool dots_as_underscores = false) {
+  ChosenRig chosen;
+  for (const RigMapText& t : BuiltInRigMapTexts()) {
+    if (t.name == rig) chosen.map = ParseJointNameMap(std::string(t.file), std::string(t.text));
+  }
+  const auto standing = StandingJoints();
+  std::vector<SkinJoint> skin;
+  for (int j = 0; j < kJointCount; ++j) {
+    std::string name = chosen.map.joints[j];
+    if (name.size() > 5 && name.substr(name.size() - 5) == ".head") name.resize(name.size() - 5);
+    if (const auto colon = name.find(':'); colon != std::string::npos) name.erase(0, colon + 1);
+    name = prefix + name;
+    if (dots_as_underscores) {
+      for (char& c : name) c = c == '.' ? '_' : c;
+    }
+    skin.push_back(SkinJoint{name, -1, standing.at(std::string(kJoints[j].name))});
+  }
+  skin.push_back(SkinJoint{prefix + "extra_bone", 0, Eigen::Vector3d(0, 0, 1.7)});
+  return skin;
+}
+
+TEST(RigMaps, BuiltInTextsAreTheShippedFiles) {
+  ASSERT_GE(BuiltInRigMapTexts().size(), 5u);
+  for (const RigMapText& t : BuiltInRigMapTexts()) {
+    EXPECT_EQ(ReadTextFile(MapPath("rigs/" + std::string(t.name) + ".yaml")), std::string(t.text))
+        << t.name;
+    ParseJointNameMap(std::string(t.file), std::string(t.text));  // each one parses
+  }
+  EXPECT_EQ(std::string(kMakeHumanDefaultJointMap),
+            ReadTextFile(MapPath("rigs/makehuman_default.yaml")));
+}
+
+TEST(RigMaps, EachRigIsChosenByItsJointNames) {
+  struct Case {
+    std::string rig, prefix;
+    bool underscores;
+  };
+  for (const Case& c : {Case{"makehuman_default", "", false}, Case{"makehuman_default", "", true},
+                        Case{"rigify_metarig", "", false}, Case{"rigify_deform", "", false},
+                        Case{"mixamo", "mixamorig:", false}, Case{"mixamo", "mixamorig1:", false},
+                        Case{"mixamo", "", false}, Case{"unreal", "", false}}) {
+    const std::vector<SkinJoint> skin = SkinFor(c.rig, c.prefix, c.underscores);
+    const ChosenRig chosen = ChooseRigMap(skin, "rig.glb");
+    EXPECT_EQ(chosen.name, c.rig) << c.prefix;
+    const LandmarkSource s = LandmarksFromSkin(skin, chosen, "rig.glb");
+    const auto standing = StandingJoints();
+    for (int j = 0; j < kJointCount; ++j) {
+      EXPECT_EQ(*s.landmarks.centres[j], standing.at(std::string(kJoints[j].name)))
+          << c.rig << " " << kJoints[j].name;
+    }
+  }
+}
+
+TEST(RigMaps, TailIsTheFirstChildJoint) {
+  const std::vector<SkinJoint> skin = {{"head", -1, {0, 0, 1.6}}, {"head_end", 0, {0, 0, 1.8}}};
+  EXPECT_EQ(FindSkinJoint(skin, "head.tail"), 1);
+  EXPECT_EQ(FindSkinJoint(skin, "head.head"), 0);
+  EXPECT_EQ(FindSkinJoint(skin, "head_end.tail"), -1);
+  EXPECT_EQ(FindSkinJoint(skin, "nobody"), -1);
+}
+
+TEST(RigMaps, UnknownRigListsItsJoints) {
+  const std::vector<SkinJoint> skin = {{"Bone", -1, {}}, {"Bone.001", 0, {}}};
+  ExpectErrorContaining([&] { ChooseRigMap(skin, "x.fbx"); }, "no built-in rig map fits");
+  ExpectErrorContaining([&] { ChooseRigMap(skin, "x.fbx"); }, "Bone, Bone.001");
+  ExpectErrorContaining([&] { ChooseRigMap(skin, "x.fbx"); }, "--joint-map");
+}
+
+// Landmarks in an input frame given by (up, front) axis names.
+JointLandmarks InFrame(const std::string& up, const std::string& front) {
+  const InputFrame frame = MakeInputFrame("m", up, front);
+  JointLandmarks l;
+  const auto standing = StandingJoints();
+  for (int j = 0; j < kJointCount; ++j) {
+    // p_in_scan = scan_from_input * p_in_input: invert with the transpose (a rotation).
+    l.centres[j] = frame.scan_from_input.transpose() * standing.at(std::string(kJoints[j].name));
+  }
+  return l;
+}
+
+TEST(SkeletonAxes, RecoverAllTwentyFourFrames) {
+  const char* axes[] = {"x", "y", "z", "-x", "-y", "-z"};
+  int frames = 0;
+  for (const char* up : axes) {
+    for (const char* front : axes) {
+      if (up[std::string(up).size() - 1] == front[std::string(front).size() - 1]) continue;
+      std::string why;
+      const auto found = AxesFromSkeleton(InFrame(up, front), &why);
+      ASSERT_TRUE(found) << why;
+      EXPECT_EQ(found->up, up);
+      EXPECT_EQ(found->front, front) << "up " << up;
+      EXPECT_NEAR(found->up_off_degrees, 0.0, 1e-9);
+      ++frames;
+    }
+  }
+  EXPECT_EQ(frames, 24);
+}
+
+TEST(SkeletonAxes, UpsideDownOrDegenerateSkeletonsTellNothing) {
+  JointLandmarks l = InFrame("z", "x");
+  std::swap(l.centres[0], l.centres[1]);  // pelvis above the neck
+  std::string why;
+  EXPECT_FALSE(AxesFromSkeleton(l, &why));
+  EXPECT_NE(why.find("pelvis"), std::string::npos);
+}
+
+TEST(ChooseMeshFrame, SkeletonDecidesOverTheFormatAndFlagsWinWithAWarning) {
+  LandmarkSource source;
+  source.landmarks = InFrame("y", "x");  // like male_base_mesh.glb: +Y up, faces +X
+  const DeclaredFrame gltf{"m", "y", "z", "glTF 2.0"};
+  const ChosenFrame free = ChooseMeshFrame({}, gltf, &source);
+  EXPECT_EQ(free.up, "y");
+  EXPECT_EQ(free.front, "x");
+  EXPECT_TRUE(free.warnings.empty());
+  const ChosenFrame flagged = ChooseMeshFrame({"", "y", "z"}, gltf, &source);
+  EXPECT_EQ(flagged.front, "z");
+  ASSERT_EQ(flagged.warnings.size(), 1u);
+  EXPECT_NE(flagged.warnings[0].find("--up y --front z"), std::string::npos);
+  EXPECT_NE(flagged.warnings[0].find("up y, front x"), std::string::npos);
+  // No skeleton: the format's axes; nothing at all: z up, x front, metres.
+  const ChosenFrame bare = ChooseMeshFrame({}, gltf, nullptr);
+  EXPECT_EQ(bare.front, "z");
+  const ChosenFrame none = ChooseMeshFrame({}, DeclaredFrame{}, nullptr);
+  EXPECT_EQ(none.up, "z");
+  EXPECT_EQ(none.front, "x");
+  EXPECT_EQ(none.units, "m");
+}
+
+}  // namespace
+}  // namespace mannequin
