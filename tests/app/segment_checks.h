@@ -1,0 +1,57 @@
+// Checks shared by the `mannequin segment` CLI tests: the JSON report and the closed joint
+// edges shared node for node by the two segment files of each joint.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <array>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "body/edge_loops.h"
+#include "body/segmentation.h"
+#include "io/legacy/mannequin_directory.h"
+#include "io/text_reader.h"
+
+namespace mannequin::testing {
+
+inline nlohmann::json ReadJson(const std::string& path) {
+  return nlohmann::json::parse(ReadTextFile(path));
+}
+
+inline Eigen::Vector3d Vec(const nlohmann::json& j) {
+  return Eigen::Vector3d(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
+}
+
+// Each joint edge: exactly one loop of each of its two segment files at the reported
+// centroid, with the same node coordinates on both.
+inline void ExpectSharedLoops(const std::string& dir, const nlohmann::json& report) {
+  const MannequinSegments segments = ReadMannequinDirectory(dir);
+  for (int j = 0; j < kJointCount; ++j) {
+    const nlohmann::json& joint = report["joints"][j];
+    ASSERT_EQ(joint["name"], std::string(kJoints[j].name));
+    EXPECT_TRUE(joint["closed"].get<bool>()) << kJoints[j].name;
+    const Eigen::Vector3d centroid = Vec(joint["centroid"]);
+    std::array<std::set<std::array<double, 3>>, 2> nodes;
+    int side = 0;
+    for (std::string_view name : {kJoints[j].proximal_segment, kJoints[j].distal_segment}) {
+      const Mesh mesh = segments[*SegmentIndex(name)].WorldMesh();
+      int matches = 0;
+      for (const EdgeLoop& loop : FindEdgeLoops(mesh).loops) {
+        // Files hold %16.8f coordinates: centroids agree to ~1e-8.
+        if ((loop.centroid - centroid).norm() > 1e-6) continue;
+        ++matches;
+        for (int v : loop.nodes)
+          nodes[side].insert({mesh.nodes[v].x(), mesh.nodes[v].y(), mesh.nodes[v].z()});
+      }
+      EXPECT_EQ(matches, 1) << kJoints[j].name << " on " << name;
+      ++side;
+    }
+    EXPECT_EQ(nodes[0], nodes[1]) << kJoints[j].name;
+    EXPECT_FALSE(nodes[0].empty()) << kJoints[j].name;
+  }
+}
+
+}  // namespace mannequin::testing
