@@ -69,7 +69,7 @@ TEST(SegmentInputsCli, RiggedGlbBodyFromOneCommandThenWalks) {
                           MapPath("cmu_bvh.yaml"), "--out", dir + "/cmu.dat"});
   ASSERT_EQ(cp.exit_code, 0) << cp.err;
   const auto align = RunCli({"align", "--mannequin", dir + "/out", "--targets", dir + "/cmu.dat",
-                             "--out", dir + "/aligned"});
+                             "--out", dir + "/aligned", "--report", dir + "/align.json"});
   ASSERT_EQ(align.exit_code, 0) << align.err;
   const auto animate = RunCli({"animate", "--mannequin", dir + "/aligned", "--data",
                                dir + "/cmu.dat", "--out", dir + "/anim", "--format", "gltf"});

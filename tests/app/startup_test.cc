@@ -1,6 +1,7 @@
 // Every step of a batch starts the CLI anew, so what it loads at start is paid per step:
 // OpenCV imgcodecs and videoio (GDAL, FFmpeg, GStreamer, ...) cost ~0.4 s of CPU per start
-// (bench/README.md, "Batch"). PNGs go through zlib and video through a plugin instead.
+// (bench/README.md, "Batch"). PNGs go through zlib and video through a plugin instead; so does
+// Assimp (FBX/Collada, ~8 ms of CPU per start when linked, io/mesh/assimp_plugin.h).
 #include <gtest/gtest.h>
 
 #include <array>
@@ -26,7 +27,8 @@ TEST(CliStartup, DoesNotLinkImageCodecOrVideoLibraries) {
   const std::string libraries = LinkedLibraries(bin);
   ASSERT_NE(libraries.find("libc.so"), std::string::npos) << libraries;  // ldd worked
   for (const char* heavy :
-       {"libopencv_imgcodecs", "libopencv_videoio", "libgdal", "libavcodec", "libgstreamer"}) {
+       {"libopencv_imgcodecs", "libopencv_videoio", "libgdal", "libavcodec", "libgstreamer",
+        "libassimp"}) {
     EXPECT_EQ(libraries.find(heavy), std::string::npos) << heavy << " is linked:\n" << libraries;
   }
 }
