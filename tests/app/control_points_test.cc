@@ -14,6 +14,7 @@ namespace mannequin {
 namespace {
 
 using testing::FixturePath;
+using testing::MapPath;
 using testing::RunCli;
 using testing::SharedDataPath;
 
