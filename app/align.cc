@@ -1,7 +1,14 @@
-// mannequin align --mannequin DIR --targets FILE --out DIR --report R.json [--junit J.xml]
-// [--markdown M.md] [--max-rms M] [--max-error M] [--scale-segments] [--loss none|huber|cauchy]
-// [--loss-scale S] [--config C.yaml]: fits the mannequin to the first frame of a motion
-// (SPEC 6.5) and gates on the residuals (exit 1).
+// mannequin align --mannequin DIR --targets FILE [--map MAP.yaml] --out DIR --report R.json
+// [--frame K] [--junit J.xml] [--markdown M.md] [--max-rms M] [--max-error M]
+// [--scale-segments | --no-scale] [--floor Z] [--loss none|huber|cauchy] [--loss-scale S]
+// [--config C.yaml]: fits the mannequin to one frame of a motion (SPEC 6.5) and gates on the
+// residuals (exit 1).
+//
+// Scaling and floor by target kind (docs/real_data.md): mocap through --map is another person
+// than the scan, so the per-axis scale factors are fitted and the feet put on the capture's
+// floor (io/mocap/capture_floor.h); an animation data file carries no provenance (SPEC 4.3),
+// so it is taken as DH FK of the scan's own model (s = 1, no floor) unless --scale-segments
+// or --floor say otherwise.
 #include <filesystem>
 #include <iostream>
 
@@ -11,9 +18,11 @@
 #include "calib/scan_joints.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/cli_values.h"
 #include "io/config/align_options_file.h"
 #include "io/legacy/data_file.h"
 #include "io/legacy/mannequin_directory.h"
+#include "io/mocap/capture_floor.h"
 #include "io/mocap/joint_map.h"
 #include "io/mocap/mocap_file.h"
 #include "io/report/align_report.h"
@@ -32,50 +41,78 @@ struct AlignCliOptions {
   std::string config;
   std::string loss;
   std::optional<double> loss_scale;
-  std::optional<double> max_rms;
-  std::optional<double> max_error;
-  bool scale_segments = false;
+  std::string frame = "0";      // --frame K
+  std::string max_rms;          // --max-rms, a length (10mm)
+  std::string max_error;        // --max-error
+  std::string floor;            // --floor Z, a length
+  bool scale_segments = false;  // --scale-segments: force scaling on
+  bool no_scale = false;        // --no-scale: force it off
 };
 
-// The joint targets of the first frame, from an animation data file (SPEC 4.3, its first
-// line) or a mocap file through a joint map; the mocap reader's warnings go to `warnings`.
-JointTargets LoadAlignTargets(const AlignCliOptions& cli, std::vector<std::string>& warnings) {
+// The fit's targets, with what the target file says about the subject and the floor.
+struct LoadedTargets {
+  JointTargets joints;
+  int frame = 0;
+  bool mocap = false;                  // another person than the scan
+  std::optional<double> floor_height;  // the capture's floor (scan axes, m)
+};
+
+// The joint targets of frame --frame: through the joint map for mocap (metres, scan axes; a
+// point missing in that frame is an error naming it), else a line of an animation data file.
+// The mocap reader's warnings go to `warnings`.
+LoadedTargets LoadAlignTargets(const AlignCliOptions& cli, std::vector<std::string>& warnings) {
+  const FrameRange frame = ParseSingleFrame(cli.frame, "--frame");
+  LoadedTargets out;
   if (!cli.map.empty()) {
-    // Mocap: the first frame through the joint map (metres, scan axes); a point missing in
-    // that frame is an error naming it.
     const MocapJointMap map = ReadJointMap(cli.map);
     const MocapRecording recording = ReadMocapFile(cli.targets, {}, &warnings);
     PrintWarnings(warnings);
     if (recording.frame_count < 1) {
       throw Error(ErrorLocation{cli.targets, 0, "frames"}, "the file holds no frame");
     }
-    const MocapControlPoints points = ComputeMocapControlPoints(recording, map, {0});
+    out.frame = frame.Resolve(recording.frame_count, "--frame").begin;
+    const MocapControlPoints points = ComputeMocapControlPoints(recording, map, {out.frame});
     for (int n = 1; n <= kControlPointCount; ++n) {
       if (points.IsMissing(0, n)) {
         throw Error(ErrorLocation{cli.targets, 0, std::string(ControlPointName(n))},
-                    "control point missing in the first frame (a label it reads is missing)");
+                    "control point missing in frame " + std::to_string(out.frame) +
+                        " (a label it reads is missing)");
       }
     }
-    return JointTargetsFromSeries(points.series, 0);
+    out.joints = JointTargetsFromSeries(points.series, 0);
+    out.mocap = true;
+    out.floor_height = CaptureFloorHeight(
+        recording, map.axes.ScanFromSource() * SourceMetresPerUnit(map, recording));
+    return out;
   }
   const ControlPointSeries series = ReadDataFile(cli.targets);
   try {
-    return JointTargetsFromSeries(series, 0);
+    out.frame = frame.Resolve(series.StepCount(), "--frame").begin;
+    out.joints = JointTargetsFromSeries(series, out.frame);
   } catch (const Error& e) {
-    throw Error(ErrorLocation{cli.targets, 1, "control points"}, e.problem());
+    throw Error(ErrorLocation{cli.targets, out.frame + 1, "control points"}, e.problem());
   }
+  return out;
 }
 
 // Defaults, then the YAML (--config, or align.yaml beside the mannequin), then the flags.
-AlignOptions LoadAlignOptions(const AlignCliOptions& cli) {
+AlignOptions LoadAlignOptions(const AlignCliOptions& cli, const LoadedTargets& targets) {
   AlignOptions options;
+  // Another person than the scan: scale and stand on the floor by default.
+  options.scale_segments = targets.mocap;
+  options.floor_height = targets.floor_height;
   const std::string beside = AlignOptionsPathBesideMannequin(cli.mannequin);
   if (!cli.config.empty()) {
     options = ReadAlignOptionsFile(cli.config, options);
   } else if (std::filesystem::exists(beside)) {
     options = ReadAlignOptionsFile(beside, options);
   }
+  if (cli.scale_segments && cli.no_scale) {
+    throw Error(ErrorLocation{"", 0, "--no-scale"}, "contradicts --scale-segments");
+  }
   if (cli.scale_segments) options.scale_segments = true;
+  if (cli.no_scale) options.scale_segments = false;
+  if (!cli.floor.empty()) options.floor_height = ParseLength(cli.floor, "--floor");
   if (!cli.loss.empty()) {
     const auto loss = RobustLossFromName(cli.loss);
     if (!loss) {
@@ -93,9 +130,32 @@ AlignOptions LoadAlignOptions(const AlignCliOptions& cli) {
   return options;
 }
 
-void CheckThreshold(const std::optional<double>& value, const char* flag) {
-  if (value && !(std::isfinite(*value) && *value >= 0.0)) {
-    throw Error(ErrorLocation{"", 0, flag}, "expected a distance >= 0 in metres");
+std::optional<double> GateOf(const std::string& text, const char* flag) {
+  if (text.empty()) return std::nullopt;
+  return ParseResidualGate(text, flag);
+}
+
+// One line per group with its scale factors per axis, and the feet against the floor.
+void PrintScalesAndFloor(const AlignmentResult& result) {
+  std::cout << "scales:";
+  for (int g = 0; g < kGroupCount; ++g) {
+    const GroupFit& fit = result.groups[g];
+    std::cout << " " << kGroups[g].name << " " << fit.scale_axis_names[0] << " "
+              << fit.scale_axes[0];
+    if (fit.scale_fitted[1]) {
+      std::cout << " " << fit.scale_axis_names[1] << " " << fit.scale_axes[1] << " "
+                << fit.scale_axis_names[2] << " " << fit.scale_axes[2];
+    }
+    std::cout << (g + 1 < kGroupCount ? ";" : "\n");
+  }
+  const FloorFit& floor = result.floor;
+  if (floor.measured && floor.used) {
+    std::cout << "floor: z " << floor.floor_height << " m, sole height right "
+              << floor.sole_height[0] * 1000.0 << " mm, left " << floor.sole_height[1] * 1000.0
+              << " mm, foot height scale " << floor.foot_height_scale << "\n";
+  } else if (floor.measured) {
+    std::cout << "floor: not fitted; lowest sole z right " << floor.lowest_sole_z[0] << " m, left "
+              << floor.lowest_sole_z[1] << " m\n";
   }
 }
 
@@ -105,49 +165,66 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
   auto cli = std::make_shared<AlignCliOptions>();
   CLI::App* cmd = root.add_subcommand(
       "align",
-      "Fit a mannequin to the first frame of a motion (Ceres, SPEC 6.5): aligned segment "
-      "files, residual report, JUnit/Markdown; exit 1 when a gate is exceeded");
+      "Fit a mannequin to one frame of a motion (Ceres, SPEC 6.5): aligned segment files, "
+      "residual report, JUnit/Markdown; exit 1 when a gate is exceeded");
   cmd->add_option("--mannequin", cli->mannequin, "Folder of the 15 <segment>.seg files")
       ->required()
       ->check(ExistingDirectoryCheck());
   cmd->add_option("--map", cli->map,
-                  "Joint map YAML: --targets is a BVH, TRC or C3D file (its first frame)")
+                  "Joint map YAML: --targets is a BVH, TRC or C3D file (another person: scaled)")
       ->check(ExistingFileCheck());
   cmd->add_option("--targets", cli->targets,
-                  "Animation data file (its first line is used), or mocap with --map")
+                  "Animation data file (DH FK of the scan: s = 1), or mocap with --map")
       ->required()
       ->check(ExistingFileCheck());
   cmd->add_option("--out", cli->out, "Folder for the aligned <segment>.seg files")->required();
   cmd->add_option("--report", cli->report, "Report JSON (SPEC 7)")->required();
   cmd->add_option("--junit", cli->junit, "JUnit XML, one testcase per joint");
   cmd->add_option("--markdown", cli->markdown, "Markdown table of the residuals");
-  cmd->add_option("--max-rms", cli->max_rms, "Gate: largest final RMS (m)");
-  cmd->add_option("--max-error", cli->max_error, "Gate: largest final error of any joint (m)");
+  cmd->add_option("--frame", cli->frame, "Frame to fit (from 0; default 0)");
+  cmd->add_option("--max-rms", cli->max_rms, "Gate: largest final RMS (10mm, 0.01m, 1cm)");
+  cmd->add_option("--max-error", cli->max_error,
+                  "Gate: largest final error of any joint (10mm, 0.01m, 1cm)");
   cmd->add_flag("--scale-segments", cli->scale_segments,
-                "Fit a length scale per group (prior 1): retarget to other proportions");
+                "Fit per-axis scale factors per group (prior 1); the default for --map");
+  cmd->add_flag("--no-scale", cli->no_scale, "Keep the scan's proportions (s = 1), also for --map");
+  cmd->add_option("--floor", cli->floor,
+                  "Floor height (scan z, a length) the soles stand on; --map decides it from "
+                  "the file type");
   cmd->add_option("--loss", cli->loss, "Robust loss: none, huber or cauchy");
   cmd->add_option("--loss-scale", cli->loss_scale, "Scale of the robust loss (m)");
   cmd->add_option("--config", cli->config,
                   "Alignment YAML (default: align.yaml beside the mannequin, if present)")
       ->check(ExistingFileCheck());
   cmd->callback([cli, &exit_code] {
-    CheckThreshold(cli->max_rms, "--max-rms");
-    CheckThreshold(cli->max_error, "--max-error");
-    const AlignOptions options = LoadAlignOptions(*cli);
+    const AlignGate gate_limits{GateOf(cli->max_rms, "--max-rms"),
+                                GateOf(cli->max_error, "--max-error")};
+    std::vector<std::string> warnings;
+    const LoadedTargets targets = LoadAlignTargets(*cli, warnings);
+    const AlignOptions options = LoadAlignOptions(*cli, targets);
     const MannequinSegments segments = ReadMannequinDirectory(cli->mannequin);
     ScanJoints scan;
     try {
-      scan = FindScanJoints(segments);
+      ScanJointOptions scan_options;
+      scan_options.up = options.scan_from_body.col(2);
+      scan = FindScanJoints(segments, scan_options);
     } catch (const Error& e) {
       throw Error(ErrorLocation{cli->mannequin, 0, "mannequin"}, e.problem());
     }
-    std::vector<std::string> warnings;
-    const JointTargets targets = LoadAlignTargets(*cli, warnings);
-    const AlignmentResult result = Align(scan, targets, options);
+    AlignmentResult result;
+    try {
+      result = Align(scan, targets.joints, options);
+    } catch (const Error& e) {
+      // Degenerate targets (coincident joints) are bad input of that frame.
+      if (e.problem().rfind("targets:", 0) != 0) throw;
+      throw Error(ErrorLocation{cli->targets, 0, "frame " + std::to_string(targets.frame)},
+                  e.problem());
+    }
 
     WriteMannequinDirectory(cli->out, ApplyAlignment(segments, result));
-    AlignReportInput report{&result,        options,      AlignGate{cli->max_rms, cli->max_error},
-                            cli->mannequin, cli->targets, warnings};
+    AlignReportInput report{&result, options, gate_limits, cli->mannequin, cli->targets, warnings};
+    report.frame = targets.frame;
+    report.target_kind = targets.mocap ? "mocap" : "data";
     WriteStringAtomically(cli->report, AlignReportJson(report));
     if (!cli->junit.empty()) WriteStringAtomically(cli->junit, AlignJunitXml(report));
     if (!cli->markdown.empty()) WriteStringAtomically(cli->markdown, AlignMarkdown(report));
@@ -157,9 +234,12 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
               << result.final.max * 1000.0 << " mm (initial rms " << result.initial.rms * 1000.0
               << " mm), " << result.solver.iterations << " iterations, "
               << result.solver.termination << "\n";
+    PrintScalesAndFloor(result);
     if (!gate.passed) {
       std::cerr << "mannequin: align: quality gate failed:";
-      if (gate.rms_failed) std::cerr << " rms " << result.final.rms << " m > " << *cli->max_rms;
+      if (gate.rms_failed) {
+        std::cerr << " rms " << result.final.rms << " m > " << *gate_limits.max_rms << " m";
+      }
       for (int j : gate.failed_joints) {
         std::cerr << " " << kJoints[j].name << " " << result.final.joints[j].error << " m";
       }

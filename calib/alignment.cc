@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -46,11 +47,42 @@ constexpr std::array<TreeLink, kGroupCount> kTree = {{
 constexpr std::array<int, kJointCount> kCarrierGroup = {kTorso, kPelvis, kTorso,  kTorso, 2, 3, 4,
                                                         5,      kPelvis, kPelvis, 6,      7, 8, 9};
 
+constexpr std::array<int, 2> kLowerLeg = {8, 9};
+
+// The joints modelled as centroid + offset here: kOffsetJoints (spine, hips), then the two
+// shoulders (the girdle rises with raised arms; fitted with scaling, else held at 0).
+constexpr int kModelOffsetCount = kOffsetJointCount + 2;
+constexpr std::array<int, kModelOffsetCount> kModelOffsetJoints = {
+    kOffsetJoints[0], kOffsetJoints[1], kOffsetJoints[2], kOffsetJoints[3], 2, 3};
+constexpr int ModelOffsetSlot(int joint) {
+  for (int k = 0; k < kModelOffsetCount; ++k) {
+    if (kModelOffsetJoints[k] == joint) return k;
+  }
+  return -1;
+}
+const OffsetPrior& ModelOffsetPrior(const AlignOptions& options, int k) {
+  return k < kOffsetJointCount ? options.offset_prior[k]
+                               : options.shoulder_offset_prior[k - kOffsetJointCount];
+}  // groups carrying the right / left foot
+
+// Names of each group's scale axes (long axis first), SPEC 3 body terms.
+constexpr std::array<std::string_view, 3> kTorsoScaleAxes = {"length", "depth", "width"};
+constexpr std::array<std::string_view, 3> kPelvisScaleAxes = {"width", "depth", "height"};
+constexpr std::array<std::string_view, 3> kLimbScaleAxes = {"length", "girth", "girth"};
+constexpr const std::array<std::string_view, 3>& ScaleAxisNames(int g) {
+  return g == kTorso ? kTorsoScaleAxes : g == kPelvis ? kPelvisScaleAxes : kLimbScaleAxes;
+}
+// Limbs scale along their long axis only: no joint centre sees their girth.
+constexpr bool AcrossScaleFitted(int g) { return g == kTorso || g == kPelvis; }
+
 // Neutral-posture geometry the residuals need.
 struct Geometry {
   std::array<Eigen::Vector3d, kJointCount> centroid;
   std::array<Eigen::Vector3d, kGroupCount> axis;  // unit long axis per group
-  Eigen::Vector3d reference;                      // c_ref: the root rotates about it
+  // Columns: the group's scale axes (long, frontal made orthogonal to it, their cross product).
+  std::array<Eigen::Matrix3d, kGroupCount> scale_frame;
+  Eigen::Vector3d reference;                         // c_ref: the root rotates about it
+  std::array<std::vector<Eigen::Vector3d>, 2> sole;  // right / left foot sole nodes
 };
 
 // Pointers to the parameter blocks one residual sees (Ceres order for quaternions: w, x, y, z).
@@ -59,7 +91,8 @@ struct ParameterView {
   const T* translation = nullptr;
   std::array<const T*, kGroupCount> rotation{};
   std::array<const T*, kGroupCount> scale{};
-  std::array<const T*, kOffsetJointCount> offset{};
+  std::array<const T*, kModelOffsetCount> offset{};
+  const T* foot = nullptr;  // foot height scale f
 };
 
 template <typename T>
@@ -69,27 +102,44 @@ using Vec3 = Eigen::Matrix<T, 3, 1>;
 template <typename T>
 Vec3<T> ModelledJointInScan(const Geometry& geo, int joint, const ParameterView<T>& v) {
   Vec3<T> p = geo.centroid[joint].cast<T>();
-  const int slot = OffsetSlotOfJoint(joint);
+  const int slot = ModelOffsetSlot(joint);
   if (slot >= 0) p += Eigen::Map<const Vec3<T>>(v.offset[slot]);
   return p;
+}
+
+// S_g d = d + sum_k (s_gk - 1) e_gk (e_gk . d), the group's per-axis scaling.
+template <typename T>
+Vec3<T> Stretch(const Geometry& geo, int g, const Vec3<T>& d, const ParameterView<T>& v) {
+  Vec3<T> out = d;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3<T> e = geo.scale_frame[g].col(k).cast<T>();
+    out += (v.scale[g][k] - T(1)) * e * e.dot(d);
+  }
+  return out;
 }
 
 // x_world of a scan point x of `group`. A group's scale stretches only its own points, not
 // its descendants (a longer upper arm moves the forearm, it does not lengthen it): with
 // anchor a = x and arm u = 0, for g from the group up to the root
 //   u <- R_g (S_g (a - pivot_g) + u),  a <- pivot_g,
-// and finally x_world = t + u (the root's pivot is c_ref, which t places).
-// S_g = I + (s_g - 1) axis_g axis_g^T scales along the group's neutral long axis.
+// and finally x_world = t + u (the root's pivot is c_ref, which t places). A point of a foot
+// (`in_foot`, group a lower leg) starts with S_g (ankle - knee) + F (x - ankle) instead.
 template <typename T>
-Vec3<T> PoseInWorld(const Geometry& geo, int group, const Vec3<T>& x, const ParameterView<T>& v) {
+Vec3<T> PoseInWorld(const Geometry& geo, int group, const Vec3<T>& x, const ParameterView<T>& v,
+                    bool in_foot = false) {
   Vec3<T> anchor = x;
   Vec3<T> arm = Vec3<T>::Zero();
+  if (in_foot) {
+    const Vec3<T> ankle = geo.centroid[kTree[group].end_joint].cast<T>();
+    const Vec3<T> a = geo.axis[group].cast<T>();
+    const Vec3<T> below = x - ankle;
+    arm = below + (*v.foot - T(1)) * a * a.dot(below);
+    anchor = ankle;
+  }
   for (int g = group; g != -1; g = kTree[g].parent) {
     const Vec3<T> pivot = g == kPelvis ? Vec3<T>(geo.reference.cast<T>())
                                        : ModelledJointInScan(geo, kTree[g].pivot_joint, v);
-    Vec3<T> d = anchor - pivot;
-    const Vec3<T> a = geo.axis[g].cast<T>();
-    d += (*v.scale[g] - T(1)) * a * a.dot(d);
+    Vec3<T> d = Stretch(geo, g, Vec3<T>(anchor - pivot), v);
     d += arm;
     ceres::QuaternionRotatePoint(v.rotation[g], d.data(), arm.data());
     anchor = pivot;
@@ -110,11 +160,82 @@ T TwistAngle(const T* q, const Eigen::Vector3d& a) {
   return T(2) * atan2(along, w);
 }
 
-enum class BlockKind { kTranslation, kRotation, kScale, kOffset };
+enum class BlockKind { kTranslation, kRotation, kScale, kOffset, kFoot };
 struct BlockRef {
   BlockKind kind;
   int index;
 };
+
+// The parameter view of a dynamic cost's blocks, listed in `layout`.
+template <typename T>
+ParameterView<T> ViewOf(const std::vector<BlockRef>& layout, T const* const* parameters) {
+  ParameterView<T> v;
+  for (std::size_t i = 0; i < layout.size(); ++i) {
+    switch (layout[i].kind) {
+      case BlockKind::kTranslation:
+        v.translation = parameters[i];
+        break;
+      case BlockKind::kRotation:
+        v.rotation[layout[i].index] = parameters[i];
+        break;
+      case BlockKind::kScale:
+        v.scale[layout[i].index] = parameters[i];
+        break;
+      case BlockKind::kOffset:
+        v.offset[layout[i].index] = parameters[i];
+        break;
+      case BlockKind::kFoot:
+        v.foot = parameters[i];
+        break;
+    }
+  }
+  return v;
+}
+
+// The blocks the pose of points carried by `carriers` depends on (plus the offset of
+// `own_offset_joint`, -1 for none): the root translation, per group on each path to the root
+// its rotation and scale, the offsets of pivots on those paths, and the foot scale when asked.
+std::vector<BlockRef> LayoutForGroups(std::initializer_list<int> carriers, int own_offset_joint,
+                                      bool foot) {
+  std::vector<BlockRef> layout{{BlockKind::kTranslation, 0}};
+  std::array<bool, kGroupCount> group_used{};
+  std::array<bool, kModelOffsetCount> offset_used{};
+  if (const int slot = ModelOffsetSlot(own_offset_joint); own_offset_joint >= 0 && slot >= 0) {
+    offset_used[slot] = true;
+  }
+  for (int carrier : carriers) {
+    for (int g = carrier; g != -1; g = kTree[g].parent) {
+      if (group_used[g]) continue;
+      group_used[g] = true;
+      layout.push_back({BlockKind::kRotation, g});
+      layout.push_back({BlockKind::kScale, g});
+      if (g != kPelvis) {
+        if (const int slot = ModelOffsetSlot(kTree[g].pivot_joint); slot >= 0) {
+          offset_used[slot] = true;
+        }
+      }
+    }
+  }
+  for (int k = 0; k < kModelOffsetCount; ++k) {
+    if (offset_used[k]) layout.push_back({BlockKind::kOffset, k});
+  }
+  if (foot) layout.push_back({BlockKind::kFoot, 0});
+  return layout;
+}
+
+int BlockSize(BlockKind kind) {
+  switch (kind) {
+    case BlockKind::kRotation:
+      return 4;
+    case BlockKind::kScale:
+    case BlockKind::kTranslation:
+    case BlockKind::kOffset:
+      return 3;
+    case BlockKind::kFoot:
+      return 1;
+  }
+  return 0;
+}
 
 // Residual of one joint target, r = w (X_j(params) - target_j) with X_j the modelled joint
 // posed through the tree (PoseInWorld). Blocks (dynamic, listed in `layout`): the root
@@ -129,23 +250,7 @@ struct JointTargetCost {
 
   template <typename T>
   bool operator()(T const* const* parameters, T* residual) const {
-    ParameterView<T> v;
-    for (std::size_t i = 0; i < layout.size(); ++i) {
-      switch (layout[i].kind) {
-        case BlockKind::kTranslation:
-          v.translation = parameters[i];
-          break;
-        case BlockKind::kRotation:
-          v.rotation[layout[i].index] = parameters[i];
-          break;
-        case BlockKind::kScale:
-          v.scale[layout[i].index] = parameters[i];
-          break;
-        case BlockKind::kOffset:
-          v.offset[layout[i].index] = parameters[i];
-          break;
-      }
-    }
+    const ParameterView<T> v = ViewOf(layout, parameters);
     const Vec3<T> x = ModelledJointInScan(*geometry, joint, v);
     const Vec3<T> posed = PoseInWorld(*geometry, kCarrierGroup[joint], x, v);
     for (int k = 0; k < 3; ++k) residual[k] = T(weight) * (posed[k] - T(target[k]));
@@ -154,34 +259,60 @@ struct JointTargetCost {
 
   // The blocks joint `joint` depends on, in the order the functor expects them.
   static std::vector<BlockRef> LayoutFor(int joint) {
-    std::vector<BlockRef> layout{{BlockKind::kTranslation, 0}};
-    std::array<bool, kOffsetJointCount> offset_used{};
-    if (const int slot = OffsetSlotOfJoint(joint); slot >= 0) offset_used[slot] = true;
-    for (int g = kCarrierGroup[joint]; g != -1; g = kTree[g].parent) {
-      layout.push_back({BlockKind::kRotation, g});
-      layout.push_back({BlockKind::kScale, g});
-      if (g != kPelvis) {
-        if (const int slot = OffsetSlotOfJoint(kTree[g].pivot_joint); slot >= 0) {
-          offset_used[slot] = true;
-        }
-      }
-    }
-    for (int k = 0; k < kOffsetJointCount; ++k) {
-      if (offset_used[k]) layout.push_back({BlockKind::kOffset, k});
-    }
-    return layout;
+    return LayoutForGroups({kCarrierGroup[joint]}, joint, false);
   }
 
   static ceres::CostFunction* Create(const Geometry* geometry, int joint,
                                      const Eigen::Vector3d& target, double weight) {
     auto* functor = new JointTargetCost{geometry, joint, target, weight, LayoutFor(joint)};
     auto* cost = new ceres::DynamicAutoDiffCostFunction<JointTargetCost, 8>(functor);
-    for (const BlockRef& b : functor->layout) {
-      cost->AddParameterBlock(b.kind == BlockKind::kRotation ? 4
-                              : b.kind == BlockKind::kScale  ? 1
-                                                             : 3);
-    }
+    for (const BlockRef& b : functor->layout) cost->AddParameterBlock(BlockSize(b.kind));
     cost->SetNumResiduals(3);
+    return cost;
+  }
+};
+
+// Lowest posed sole node of one foot (z, the targets' vertical).
+template <typename T>
+T LowestSoleZ(const Geometry& geo, const ParameterView<T>& v, int side) {
+  T lowest = T(std::numeric_limits<double>::infinity());
+  for (const Eigen::Vector3d& node : geo.sole[side]) {
+    const Vec3<T> p = PoseInWorld(geo, kLowerLeg[side], Vec3<T>(node.cast<T>()), v, true);
+    if (p.z() < lowest) lowest = p.z();
+  }
+  return lowest;
+}
+
+// Floor contact of the stance foot, r = w (min_i z_i - z_floor) over its posed sole nodes i
+// (the minimum is piecewise smooth; its active node carries the derivative). The stance foot
+// is the one whose ankle target is lower: in a standing trial either, in a walking frame the
+// planted one (the other foot's orientation follows its shank, with no ankle joint to flex,
+// so it is reported, not constrained). Blocks (dynamic, `layout`): translation, rotation and
+// scale of the stance leg's groups and the pelvis, its hip offset, the foot height scale f [1].
+struct FloorContactCost {
+  const Geometry* geometry;
+  int side;
+  double floor_height;
+  double weight;
+  std::vector<BlockRef> layout;
+
+  template <typename T>
+  bool operator()(T const* const* parameters, T* residual) const {
+    const ParameterView<T> v = ViewOf(layout, parameters);
+    residual[0] = T(weight) * (LowestSoleZ(*geometry, v, side) - T(floor_height));
+    return true;
+  }
+
+  static std::vector<BlockRef> Layout(int side) {
+    return LayoutForGroups({kLowerLeg[side]}, -1, true);
+  }
+
+  static ceres::CostFunction* Create(const Geometry* geometry, int side, double floor_height,
+                                     double weight) {
+    auto* functor = new FloorContactCost{geometry, side, floor_height, weight, Layout(side)};
+    auto* cost = new ceres::DynamicAutoDiffCostFunction<FloorContactCost, 8>(functor);
+    for (const BlockRef& b : functor->layout) cost->AddParameterBlock(BlockSize(b.kind));
+    cost->SetNumResiduals(1);
     return cost;
   }
 };
@@ -222,18 +353,34 @@ struct OffsetPriorCost {
   }
 };
 
-// Prior on a length scale factor, r = (sigma_target / sigma_s) (s - 1). Block: s [1].
+// Prior on a group's scale factors, r_k = (sigma_target / sigma_k) (s_k - 1), sigma_0 the
+// long axis' and sigma_1 = sigma_2 the across axes'. Block: s [3].
 struct ScalePriorCost {
-  double scale;
+  Eigen::Vector3d scale;
 
   template <typename T>
   bool operator()(const T* s, T* residual) const {
-    residual[0] = T(scale) * (s[0] - T(1));
+    for (int k = 0; k < 3; ++k) residual[k] = T(scale[k]) * (s[k] - T(1));
     return true;
   }
-  static ceres::CostFunction* Create(double target_sigma, double scale_sigma) {
-    return new ceres::AutoDiffCostFunction<ScalePriorCost, 1, 1>(
-        new ScalePriorCost{target_sigma / scale_sigma});
+  static ceres::CostFunction* Create(double target_sigma, double long_sigma, double across_sigma) {
+    return new ceres::AutoDiffCostFunction<ScalePriorCost, 3, 3>(new ScalePriorCost{
+        {target_sigma / long_sigma, target_sigma / across_sigma, target_sigma / across_sigma}});
+  }
+};
+
+// Prior on the foot height scale, r = (sigma_target / sigma_f) (f - 1). Block: f [1].
+struct FootPriorCost {
+  double scale;
+
+  template <typename T>
+  bool operator()(const T* f, T* residual) const {
+    residual[0] = T(scale) * (f[0] - T(1));
+    return true;
+  }
+  static ceres::CostFunction* Create(double target_sigma, double foot_sigma) {
+    return new ceres::AutoDiffCostFunction<FootPriorCost, 1, 1>(
+        new FootPriorCost{target_sigma / foot_sigma});
   }
 };
 
@@ -241,21 +388,23 @@ struct ScalePriorCost {
 struct Parameters {
   std::array<double, 3> translation{};
   std::array<std::array<double, 4>, kGroupCount> rotation{};  // w, x, y, z
-  std::array<double, kGroupCount> scale{};
-  std::array<std::array<double, 3>, kOffsetJointCount> offset{};
+  std::array<std::array<double, 3>, kGroupCount> scale{};
+  std::array<std::array<double, 3>, kModelOffsetCount> offset{};
+  double foot = 1.0;
 
   Parameters() {
     for (auto& q : rotation) q = {1.0, 0.0, 0.0, 0.0};
-    scale.fill(1.0);
+    for (auto& s : scale) s = {1.0, 1.0, 1.0};
   }
   ParameterView<double> View() const {
     ParameterView<double> v;
     v.translation = translation.data();
     for (int g = 0; g < kGroupCount; ++g) {
       v.rotation[g] = rotation[g].data();
-      v.scale[g] = &scale[g];
+      v.scale[g] = scale[g].data();
     }
-    for (int k = 0; k < kOffsetJointCount; ++k) v.offset[k] = offset[k].data();
+    for (int k = 0; k < kModelOffsetCount; ++k) v.offset[k] = offset[k].data();
+    v.foot = &foot;
     return v;
   }
   void SetRotation(int g, const Eigen::Matrix3d& r) {
@@ -269,10 +418,11 @@ struct Parameters {
   }
 };
 
-Geometry MakeGeometry(const ScanJoints& scan) {
+Geometry MakeGeometry(const ScanJoints& scan, const Eigen::Matrix3d& scan_from_body) {
   Geometry geo;
   geo.centroid = scan.centroid;
   geo.reference = scan.centroid[kPelvisTorsoJoint];
+  geo.sole = scan.sole;
   for (int g = 0; g < kGroupCount; ++g) {
     const Eigen::Vector3d from =
         g == kPelvis ? scan.centroid[kRightHipJoint] : scan.centroid[kTree[g].pivot_joint];
@@ -284,6 +434,17 @@ Geometry MakeGeometry(const ScanJoints& scan) {
                   std::string(kGroups[g].name) + "' coincide; the group has no long axis");
     }
     geo.axis[g] = d.normalized();
+    // Across axes: the body's frontal axis made orthogonal to the long one (the vertical for
+    // a group whose long axis is frontal), and their cross product.
+    Eigen::Vector3d across =
+        scan_from_body.col(0) - scan_from_body.col(0).dot(geo.axis[g]) * geo.axis[g];
+    if (across.norm() < 0.3) {
+      across = scan_from_body.col(2) - scan_from_body.col(2).dot(geo.axis[g]) * geo.axis[g];
+    }
+    across.normalize();
+    geo.scale_frame[g].col(0) = geo.axis[g];
+    geo.scale_frame[g].col(1) = across;
+    geo.scale_frame[g].col(2) = geo.axis[g].cross(across);
   }
   return geo;
 }
@@ -321,8 +482,8 @@ Eigen::Matrix3d KabschRotation(const std::vector<Eigen::Vector3d>& from,
 Parameters Initialise(const Geometry& geo, const JointTargets& targets,
                       const AlignOptions& options) {
   Parameters p;
-  for (int k = 0; k < kOffsetJointCount; ++k) {
-    const Eigen::Vector3d mean = options.scan_from_body * options.offset_prior[k].mean;
+  for (int k = 0; k < kModelOffsetCount; ++k) {
+    const Eigen::Vector3d mean = options.scan_from_body * ModelOffsetPrior(options, k).mean;
     for (int c = 0; c < 3; ++c) p.offset[k][c] = mean[c];
   }
   const ParameterView<double> view = p.View();
@@ -394,7 +555,8 @@ JointResidualSummary Summarise(const Geometry& geo, const Parameters& p,
     f.error = f.residual.norm();
     f.centroid = PoseInWorld(geo, kCarrierGroup[j], Eigen::Vector3d(geo.centroid[j]), v);
     f.centroid_error = (f.centroid - f.target).norm();
-    f.offset_joint = OffsetSlotOfJoint(j) >= 0;
+    f.offset_joint =
+        OffsetSlotOfJoint(j) >= 0 || (options.scale_segments && ModelOffsetSlot(j) >= 0);
     f.weight = options.joint_weight[j];
     if (f.weight <= 0.0) continue;
     sum += f.error * f.error;
@@ -408,6 +570,36 @@ JointResidualSummary Summarise(const Geometry& geo, const Parameters& p,
   }
   out.rms = n > 0 ? std::sqrt(sum / n) : 0.0;
   out.rms_non_offset = n_non_offset > 0 ? std::sqrt(sum_non_offset / n_non_offset) : 0.0;
+  return out;
+}
+
+// The foot whose ankle target is lower (0 right, 1 left); a foot without an ankle target
+// cannot stand.
+int StanceFoot(const JointTargets& targets, const AlignOptions& options) {
+  constexpr int kRightAnkle = 12, kLeftAnkle = 13;
+  if (options.joint_weight[kLeftAnkle] <= 0.0) return 0;
+  if (options.joint_weight[kRightAnkle] <= 0.0) return 1;
+  return targets[kLeftAnkle].z() < targets[kRightAnkle].z() ? 1 : 0;
+}
+
+FloorFit SummariseFloor(const Geometry& geo, const Parameters& p, const AlignOptions& options,
+                        bool used) {
+  FloorFit out;
+  out.used = used;
+  out.floor_height = options.floor_height.value_or(0.0);
+  out.foot_height_scale = p.foot;
+  out.foot_height_fitted = used;
+  out.measured = !geo.sole[0].empty() && !geo.sole[1].empty();
+  if (!out.measured) return out;
+  const ParameterView<double> v = p.View();
+  for (int side = 0; side < 2; ++side) {
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& node : geo.sole[side]) {
+      lowest = std::min(lowest, PoseInWorld(geo, kLowerLeg[side], node, v, true).z());
+    }
+    out.lowest_sole_z[side] = lowest;
+    out.sole_height[side] = options.floor_height ? lowest - *options.floor_height : 0.0;
+  }
   return out;
 }
 
@@ -497,10 +689,11 @@ void AlignOptions::Check() const {
     }
   }
   if (!positive(target_sigma)) throw Error("align options: target_sigma must be > 0 (m)");
-  for (int k = 0; k < kOffsetJointCount; ++k) {
-    const OffsetPrior& prior = offset_prior[k];
+  for (int k = 0; k < kModelOffsetCount; ++k) {
+    const OffsetPrior& prior = ModelOffsetPrior(*this, k);
     if (!prior.mean.allFinite() || !(prior.sigma.array() > 0.0).all() || !prior.sigma.allFinite()) {
-      throw Error("align options: offset prior of '" + std::string(kJoints[kOffsetJoints[k]].name) +
+      throw Error("align options: offset prior of '" +
+                  std::string(kJoints[kModelOffsetJoints[k]].name) +
                   "' needs a finite mean and sigmas > 0 (m)");
     }
   }
@@ -508,7 +701,16 @@ void AlignOptions::Check() const {
       torso_twist_weight < 0.0) {
     throw Error("align options: twist weights must be finite and >= 0 (m/rad)");
   }
-  if (!positive(scale_sigma)) throw Error("align options: scale_sigma must be > 0");
+  if (!positive(scale_sigma) || !positive(across_scale_sigma)) {
+    throw Error("align options: scale_sigma and across_scale_sigma must be > 0");
+  }
+  if (floor_height && !std::isfinite(*floor_height)) {
+    throw Error("align options: floor_height must be finite (m)");
+  }
+  if (!std::isfinite(floor_weight) || floor_weight < 0.0) {
+    throw Error("align options: floor_weight must be finite and >= 0");
+  }
+  if (!positive(foot_height_sigma)) throw Error("align options: foot_height_sigma must be > 0");
   if (!positive(loss_scale)) throw Error("align options: loss_scale must be > 0 (m)");
   if (max_iterations < 1) throw Error("align options: max_iterations must be >= 1");
   // A signed permutation: every entry 0 or +-1, orthogonal, right-handed.
@@ -566,7 +768,12 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
                   std::string(kGroups[g].name) + "' has no direction");
     }
   }
-  const Geometry geo = MakeGeometry(scan);
+  const Geometry geo = MakeGeometry(scan, options.scan_from_body);
+  // The floor decides the foot height scale; without scaling the feet keep the scan's height
+  // and the contact would only fight the joint targets, so it is left out (the sole height is
+  // still reported).
+  const bool floor_used = options.floor_height.has_value() && options.floor_weight > 0.0 &&
+                          options.scale_segments && !scan.sole[0].empty() && !scan.sole[1].empty();
   Parameters p = Initialise(geo, targets, options);
   AlignmentResult result;
   result.initial = Summarise(geo, p, targets, options);
@@ -575,9 +782,14 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
   problem.AddParameterBlock(p.translation.data(), 3);
   for (int g = 0; g < kGroupCount; ++g) {
     problem.AddParameterBlock(p.rotation[g].data(), 4, new ceres::QuaternionManifold);
-    problem.AddParameterBlock(&p.scale[g], 1);
+    if (options.scale_segments && !AcrossScaleFitted(g)) {
+      problem.AddParameterBlock(p.scale[g].data(), 3, new ceres::SubsetManifold(3, {1, 2}));
+    } else {
+      problem.AddParameterBlock(p.scale[g].data(), 3);
+    }
   }
-  for (int k = 0; k < kOffsetJointCount; ++k) problem.AddParameterBlock(p.offset[k].data(), 3);
+  for (int k = 0; k < kModelOffsetCount; ++k) problem.AddParameterBlock(p.offset[k].data(), 3);
+  problem.AddParameterBlock(&p.foot, 1);
 
   std::array<bool, kGroupCount> rotation_observed{};
   for (int j = 0; j < kJointCount; ++j) {
@@ -593,15 +805,50 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
           blocks.push_back(p.rotation[b.index].data());
           break;
         case BlockKind::kScale:
-          blocks.push_back(&p.scale[b.index]);
+          blocks.push_back(p.scale[b.index].data());
           break;
         case BlockKind::kOffset:
           blocks.push_back(p.offset[b.index].data());
+          break;
+        case BlockKind::kFoot:
+          blocks.push_back(&p.foot);
           break;
       }
     }
     problem.AddResidualBlock(cost, MakeRobustLoss(options.loss, options.loss_scale), blocks);
     for (int g = kCarrierGroup[j]; g != -1; g = kTree[g].parent) rotation_observed[g] = true;
+  }
+  const int stance = StanceFoot(targets, options);
+  if (floor_used) {
+    std::vector<double*> blocks;
+    for (const BlockRef& b : FloorContactCost::Layout(stance)) {
+      switch (b.kind) {
+        case BlockKind::kTranslation:
+          blocks.push_back(p.translation.data());
+          break;
+        case BlockKind::kRotation:
+          blocks.push_back(p.rotation[b.index].data());
+          break;
+        case BlockKind::kScale:
+          blocks.push_back(p.scale[b.index].data());
+          break;
+        case BlockKind::kOffset:
+          blocks.push_back(p.offset[b.index].data());
+          break;
+        case BlockKind::kFoot:
+          blocks.push_back(&p.foot);
+          break;
+      }
+    }
+    problem.AddResidualBlock(
+        FloorContactCost::Create(&geo, stance, *options.floor_height, options.floor_weight),
+        nullptr, blocks);
+    problem.AddResidualBlock(FootPriorCost::Create(options.target_sigma, options.foot_height_sigma),
+                             nullptr, &p.foot);
+    problem.SetParameterLowerBound(&p.foot, 0, 0.2);
+    problem.SetParameterUpperBound(&p.foot, 0, 3.0);
+  } else {
+    problem.SetParameterBlockConstant(&p.foot);
   }
   for (int g = 0; g < kGroupCount; ++g) {
     if (g == kPelvis) continue;
@@ -610,22 +857,30 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
       problem.AddResidualBlock(TwistPenalty::Create(geo.axis[g], w), nullptr, p.rotation[g].data());
     }
   }
-  for (int k = 0; k < kOffsetJointCount; ++k) {
-    problem.AddResidualBlock(OffsetPriorCost::Create(options.offset_prior[k], options.target_sigma,
-                                                     options.scan_from_body),
+  for (int k = 0; k < kModelOffsetCount; ++k) {
+    problem.AddResidualBlock(OffsetPriorCost::Create(ModelOffsetPrior(options, k),
+                                                     options.target_sigma, options.scan_from_body),
                              nullptr, p.offset[k].data());
+    // The shoulders' offsets belong to another person's girdle: held at the prior's mean
+    // unless the proportions are fitted too.
+    if (k >= kOffsetJointCount && !options.scale_segments) {
+      problem.SetParameterBlockConstant(p.offset[k].data());
+    }
   }
   for (int g = 0; g < kGroupCount; ++g) {
     // A group no weighted joint rides on keeps its closed-form (identity) rotation: nothing
     // observes it, and a free block would only make the problem singular.
     if (!rotation_observed[g]) problem.SetParameterBlockConstant(p.rotation[g].data());
     if (options.scale_segments) {
-      problem.AddResidualBlock(ScalePriorCost::Create(options.target_sigma, options.scale_sigma),
-                               nullptr, &p.scale[g]);
-      problem.SetParameterLowerBound(&p.scale[g], 0, 0.5);
-      problem.SetParameterUpperBound(&p.scale[g], 0, 2.0);
+      problem.AddResidualBlock(ScalePriorCost::Create(options.target_sigma, options.scale_sigma,
+                                                      options.across_scale_sigma),
+                               nullptr, p.scale[g].data());
+      for (int k = 0; k < 3; ++k) {
+        problem.SetParameterLowerBound(p.scale[g].data(), k, 0.5);
+        problem.SetParameterUpperBound(p.scale[g].data(), k, 2.0);
+      }
     } else {
-      problem.SetParameterBlockConstant(&p.scale[g]);
+      problem.SetParameterBlockConstant(p.scale[g].data());
     }
   }
 
@@ -656,15 +911,20 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
                  "' (a twist about its long axis needs twist_weight > 0, a swing a target on "
                  "its distal joint)"});
       }
-      if (!problem.IsParameterBlockConstant(&p.scale[g])) {
-        free_blocks.push_back(
-            {&p.scale[g], "the length scale of group '" + std::string(kGroups[g].name) + "'"});
+      if (!problem.IsParameterBlockConstant(p.scale[g].data())) {
+        free_blocks.push_back({p.scale[g].data(), "the scale factors of group '" +
+                                                      std::string(kGroups[g].name) + "'"});
       }
     }
-    for (int k = 0; k < kOffsetJointCount; ++k) {
-      free_blocks.push_back({p.offset[k].data(), "the offset of joint '" +
-                                                     std::string(kJoints[kOffsetJoints[k]].name) +
-                                                     "' (its prior or its target is missing)"});
+    if (!problem.IsParameterBlockConstant(&p.foot)) {
+      free_blocks.push_back({&p.foot, "the foot height scale (the floor contact sees it)"});
+    }
+    for (int k = 0; k < kModelOffsetCount; ++k) {
+      if (problem.IsParameterBlockConstant(p.offset[k].data())) continue;
+      free_blocks.push_back(
+          {p.offset[k].data(), "the offset of joint '" +
+                                   std::string(kJoints[kModelOffsetJoints[k]].name) +
+                                   "' (its prior or its target is missing)"});
     }
     const std::string undetermined =
         UndeterminedParameter(problem, free_blocks, options.rank_tolerance);
@@ -691,7 +951,11 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
     fit.rotation_deg = aa.axis() * aa.angle() * kRadToDeg;
     fit.angle_deg = aa.angle() * kRadToDeg;
     fit.twist_deg = g == kPelvis ? 0.0 : TwistAngle(p.rotation[g].data(), geo.axis[g]) * kRadToDeg;
-    fit.scale = p.scale[g];
+    fit.scale = p.scale[g][0];
+    fit.scale_axes = Eigen::Vector3d(p.scale[g][0], p.scale[g][1], p.scale[g][2]);
+    fit.scale_axis_names = ScaleAxisNames(g);
+    const bool fitted = !problem.IsParameterBlockConstant(p.scale[g].data());
+    fit.scale_fitted = {fitted, fitted && AcrossScaleFitted(g), fitted && AcrossScaleFitted(g)};
     const Eigen::Vector3d origin = PoseInWorld(geo, g, Eigen::Vector3d(0, 0, 0), v);
     for (int c = 0; c < 3; ++c) {
       fit.world_from_scan_linear.col(c) =
@@ -700,10 +964,26 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
     fit.world_from_scan_translation = origin;
     fit.world_rotation = world[g];
   }
-  for (int k = 0; k < kOffsetJointCount; ++k) {
-    result.offsets[k] = options.scan_from_body.transpose() *
-                        Eigen::Vector3d(p.offset[k][0], p.offset[k][1], p.offset[k][2]);
+  for (int k = 0; k < kModelOffsetCount; ++k) {
+    const Eigen::Vector3d in_body = options.scan_from_body.transpose() *
+                                    Eigen::Vector3d(p.offset[k][0], p.offset[k][1], p.offset[k][2]);
+    if (k < kOffsetJointCount) {
+      result.offsets[k] = in_body;
+    } else {
+      result.shoulder_offsets[k - kOffsetJointCount] = in_body;
+    }
   }
+  for (int side = 0; side < 2; ++side) {
+    const int g = kLowerLeg[side];
+    const Eigen::Vector3d origin = PoseInWorld(geo, g, Eigen::Vector3d(0, 0, 0), v, true);
+    for (int c = 0; c < 3; ++c) {
+      result.feet[side].linear.col(c) =
+          PoseInWorld(geo, g, Eigen::Vector3d(Eigen::Vector3d::Unit(c)), v, true) - origin;
+    }
+    result.feet[side].translation = origin;
+  }
+  result.floor = SummariseFloor(geo, p, options, floor_used);
+  result.floor.stance_foot = stance;
   return result;
 }
 
@@ -716,10 +996,13 @@ std::vector<BodySegment> ApplyAlignment(const std::vector<BodySegment>& segments
   std::vector<BodySegment> out = segments;
   for (int s = 0; s < kSegmentCount; ++s) {
     const GroupFit& fit = result.groups[GroupOfSegment(kSegmentNames[s])];
+    Placement placement{fit.world_from_scan_linear, fit.world_from_scan_translation};
+    if (kSegmentNames[s] == "right_foot") placement = result.feet[0];
+    if (kSegmentNames[s] == "left_foot") placement = result.feet[1];
     BodySegment& seg = out[s];
-    seg.world_from_file_translation = fit.world_from_scan_linear * seg.world_from_file_translation +
-                                      fit.world_from_scan_translation;
-    seg.world_from_file_rotation = fit.world_from_scan_linear * seg.world_from_file_rotation;
+    seg.world_from_file_translation =
+        placement.linear * seg.world_from_file_translation + placement.translation;
+    seg.world_from_file_rotation = placement.linear * seg.world_from_file_rotation;
   }
   return out;
 }

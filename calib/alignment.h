@@ -12,9 +12,21 @@
 //   x_world = T_parent(pivot_g) + W_parent R_g S_g (x - pivot_g),   W_g = W_parent R_g,
 // and for the root x_world = t + R_0 S_0 (x - c_ref), where
 // R_g is the group's rotation relative to its parent (a unit quaternion on
-// ceres::QuaternionManifold), S_g = I + (s_g - 1) a_g a_g^T an optional length scale along the
-// group's neutral long axis a_g (it stretches the group's own points only; descendants move
-// with its far joint), pivot_g its proximal joint and c_ref the pelvis_torso centroid.
+// ceres::QuaternionManifold), pivot_g its proximal joint and c_ref the pelvis_torso centroid.
+// S_g = sum_k s_gk e_gk e_gk^T is the group's optional per-axis scaling (OpenSim's three-axis
+// body scaling) in its neutral frame e_g1 = the long axis a_g, e_g2 = the body's frontal axis
+// made orthogonal to a_g, e_g3 = e_g1 x e_g2: torso length / depth / width, pelvis width (hip
+// to hip) / depth / height, limbs length / girth (girth is seen by no joint centre and stays
+// 1). It stretches the group's own points only; descendants move with its far joint.
+//
+// Feet. The foot rides on the lower leg, but below the ankle it has its own height scale f
+// (one for both feet, prior 1) along the shank's long axis: a foot point x is posed through
+// the lower leg with S_g (x - knee) replaced by S_g (ankle - knee) + F (x - ankle),
+// F = I + (f - 1) a_g a_g^T. When the capture's floor height is given (and scaling is on), a
+// contact residual puts the lowest posed sole node of the stance foot (the one whose ankle
+// target is lower) on it, w_floor (min_i z_i - z_floor): the ankle height above the sole is
+// the subject's, which no joint target sees. With no ankle joint the other foot follows its
+// shank; its sole height is reported.
 //
 // Joints and offsets. Ten joints are modelled by their edge centroid (shoulders, elbows,
 // wrists, knees, ankles: round edges whose centroid is the joint centre). Four are not: the
@@ -95,15 +107,33 @@ struct AlignOptions {
       {{0.0, 0.0, 0.0}, {0.005, 0.03, 0.01}},
       {{0.0, 0.0, 0.0}, {0.005, 0.03, 0.01}},
   }};
+  // Shoulder centre minus shoulder edge centroid (right, left; body axes), fitted only with
+  // scale_segments: raised arms lift the shoulder girdle, and another person's shoulder
+  // centre (a marker-set regression) sits where a one-piece torso cannot put it.
+  std::array<OffsetPrior, 2> shoulder_offset_prior = {{
+      {{0.0, 0.0, 0.0}, {0.01, 0.01, 0.01}},
+      {{0.0, 0.0, 0.0}, {0.01, 0.01, 0.01}},
+  }};
   // Penalty (m per rad) on each limb's twist about its own long axis (unobservable, see above).
   double twist_weight = 0.05;
   // Same for the torso about the pelvis_torso-neck line; the shoulders observe that twist,
   // so the default only regularises.
   double torso_twist_weight = 0.005;
-  // Fit a length scale factor per group (retargeting to other proportions).
+  // Fit per-axis scale factors per group (another person than the scan: retargeting to other
+  // proportions). The CLI turns it on for mocap targets.
   bool scale_segments = false;
-  // Standard deviation of the scale factors' prior at 1 (dimensionless).
-  double scale_sigma = 0.05;
+  // Standard deviation of the long-axis scale factors' prior at 1 (dimensionless): adult
+  // segment lengths vary by some 10-15 % from a scan's, so the data decide, not the prior.
+  double scale_sigma = 0.15;
+  // Same for the scale factors across the long axis (torso and pelvis width, depth, height).
+  double across_scale_sigma = 0.15;
+  // Height of the capture's floor in the targets' frame (scan axes: +z up), metres; unset: no
+  // floor contact residual and the feet keep the scan's height (f = 1).
+  std::optional<double> floor_height;
+  // Weight of the floor contact residual (like a joint's: residual in metres).
+  double floor_weight = 1.0;
+  // Standard deviation of the foot height scale's prior at 1: loose, the floor decides it.
+  double foot_height_sigma = 0.5;
   // Robust loss on the joint residuals and its scale (m).
   RobustLoss loss = RobustLoss::kNone;
   double loss_scale = 0.02;
@@ -140,7 +170,7 @@ struct JointFit {
   double error = 0.0;                                  // |residual|
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // posed edge centroid
   double centroid_error = 0.0;                         // |centroid - target|
-  bool offset_joint = false;                           // neck, pelvis_torso, hips
+  bool offset_joint = false;  // neck, pelvis_torso, hips; shoulders when scaling
   double weight = 1.0;
 };
 
@@ -149,12 +179,37 @@ struct GroupFit {
   Eigen::Vector3d rotation_deg = Eigen::Vector3d::Zero();  // angle-axis relative to parent (deg)
   double angle_deg = 0.0;                                  // |rotation_deg|
   double twist_deg = 0.0;  // twist about the group's own long axis (deg)
-  double scale = 1.0;      // length scale factor
+  double scale = 1.0;      // length scale factor (= scale_axes[0])
+  // Scale factor along each of the group's neutral axes (see the model above): long axis,
+  // then the two across it; names in scale_axis_names (limbs: girth twice, one factor).
+  Eigen::Vector3d scale_axes = Eigen::Vector3d::Ones();
+  std::array<std::string_view, 3> scale_axis_names{};
+  // Which of scale_axes were fitted (the rest are held at 1).
+  std::array<bool, 3> scale_fitted{};
   // world_from_scan of the group's points: p_world = linear * p_scan + translation (linear
   // is a rotation times the scale matrices of the group and its ancestors).
   Eigen::Matrix3d world_from_scan_linear = Eigen::Matrix3d::Identity();
   Eigen::Vector3d world_from_scan_translation = Eigen::Vector3d::Zero();
   Eigen::Matrix3d world_rotation = Eigen::Matrix3d::Identity();  // rotation part only
+};
+
+// An affine placement p_world = linear * p_scan + translation.
+struct Placement {
+  Eigen::Matrix3d linear = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+};
+
+// The feet against the capture's floor (right, left).
+struct FloorFit {
+  bool used = false;               // a floor height was given (contact residual in the fit)
+  double floor_height = 0.0;       // m, targets' frame (+z)
+  double foot_height_scale = 1.0;  // f of the model above
+  bool foot_height_fitted = false;
+  // Lowest posed sole node per foot: its height (z, m) and, with a floor, above the floor.
+  std::array<double, 2> lowest_sole_z{};
+  std::array<double, 2> sole_height{};  // lowest_sole_z - floor_height (0 without a floor)
+  bool measured = false;                // the scan had sole nodes
+  int stance_foot = 0;                  // the foot put on the floor: 0 right, 1 left
 };
 
 struct AlignmentSolverSummary {
@@ -180,6 +235,10 @@ struct AlignmentResult {
   std::array<GroupFit, kGroupCount> groups{};
   // Joint centre minus edge centroid, in the group's own (neutral, body-axes) frame.
   std::array<Eigen::Vector3d, kOffsetJointCount> offsets{};
+  // Same for the right and left shoulder (zero unless fitted, see shoulder_offset_prior).
+  std::array<Eigen::Vector3d, 2> shoulder_offsets{};
+  FloorFit floor;
+  std::array<Placement, 2> feet{};  // world_from_scan of the right / left foot segments
   AlignmentSolverSummary solver;
 };
 

@@ -1,5 +1,6 @@
 #include "calib/scan_joints.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -9,10 +10,32 @@
 #include "core/error.h"
 
 namespace mannequin {
+namespace {
+
+// The foot's nodes within `band` of its lowest node along `up` (global frame).
+std::vector<Eigen::Vector3d> SoleNodes(const BodySegment& foot, const Eigen::Vector3d& up,
+                                       double band) {
+  const Mesh world = foot.WorldMesh();
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& p : world.nodes) lowest = std::min(lowest, up.dot(p));
+  std::vector<Eigen::Vector3d> sole;
+  for (const Eigen::Vector3d& p : world.nodes) {
+    if (up.dot(p) <= lowest + band) sole.push_back(p);
+  }
+  return sole;
+}
+
+}  // namespace
 
 void ScanJointOptions::Check() const {
   if (!(match_tolerance > 0.0) || !std::isfinite(match_tolerance)) {
     throw Error("scan joints: match_tolerance must be a positive distance in metres");
+  }
+  if (!up.allFinite() || std::abs(up.norm() - 1.0) > 1e-9) {
+    throw Error("scan joints: up must be a unit vector");
+  }
+  if (!(sole_band >= 0.0) || !std::isfinite(sole_band)) {
+    throw Error("scan joints: sole_band must be a distance >= 0 in metres");
   }
 }
 
@@ -67,6 +90,10 @@ ScanJoints FindScanJoints(const std::vector<BodySegment>& segments,
     }
     out.centroid[j] = best_loop->centroid;
     out.loop_length[j] = best_loop->length;
+  }
+  for (int side = 0; side < 2; ++side) {
+    out.sole[side] = SoleNodes(segments[*SegmentIndex(side == 0 ? "right_foot" : "left_foot")],
+                               options.up, options.sole_band);
   }
   return out;
 }

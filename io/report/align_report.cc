@@ -67,15 +67,40 @@ std::string AlignReportJson(const AlignReportInput& input) {
   for (int k = 0; k < kOffsetJointCount; ++k) {
     offsets[std::string(kJoints[kOffsetJoints[k]].name)] = Vec(r.offsets[k]);
   }
+  offsets["right_shoulder"] = Vec(r.shoulder_offsets[0]);  // fitted only with scaling
+  offsets["left_shoulder"] = Vec(r.shoulder_offsets[1]);
   nlohmann::json groups = nlohmann::json::array();
   for (int g = 0; g < kGroupCount; ++g) {
     const GroupFit& fit = r.groups[g];
+    nlohmann::json scales = nlohmann::json::object();
+    nlohmann::json fitted = nlohmann::json::array();
+    for (int k = 0; k < 3; ++k) {
+      const std::string axis(fit.scale_axis_names[k]);
+      if (axis.empty() || scales.contains(axis)) continue;  // limbs: one girth factor
+      scales[axis] = fit.scale_axes[k];
+      if (fit.scale_fitted[k]) fitted.push_back(axis);
+    }
     groups.push_back({{"name", std::string(kGroups[g].name)},
                       {"rotation_deg", Vec(fit.rotation_deg)},
                       {"angle_deg", fit.angle_deg},
                       {"twist_deg", fit.twist_deg},
-                      {"scale", fit.scale}});
+                      {"scale", fit.scale},
+                      {"scales", scales},
+                      {"scales_fitted", fitted}});
   }
+  const FloorFit& fl = r.floor;
+  auto per_foot = [&](const std::array<double, 2>& v) {
+    return fl.measured ? nlohmann::json{{"right_foot", v[0]}, {"left_foot", v[1]}}
+                       : nlohmann::json();
+  };
+  const nlohmann::json floor = {
+      {"used", fl.used},
+      {"stance_foot", fl.stance_foot == 0 ? "right_foot" : "left_foot"},
+      {"height",
+       input.options.floor_height ? nlohmann::json(*input.options.floor_height) : nlohmann::json()},
+      {"foot_height_scale", fl.foot_height_scale},
+      {"sole_height", input.options.floor_height ? per_foot(fl.sole_height) : nlohmann::json()},
+      {"lowest_sole_z", per_foot(fl.lowest_sole_z)}};
   const AlignGateResult gate = EvaluateAlignGate(r, input.gate);
   nlohmann::json failed = nlohmann::json::array();
   for (int j : gate.failed_joints) failed.push_back(std::string(kJoints[j].name));
@@ -84,6 +109,8 @@ std::string AlignReportJson(const AlignReportInput& input) {
       {"angle_units", "deg"},
       {"mannequin", input.mannequin},
       {"targets", input.targets},
+      {"frame", input.frame},
+      {"target_kind", input.target_kind},
       {"joints", joints},
       {"rms", r.final.rms},
       {"max", r.final.max},
@@ -95,6 +122,7 @@ std::string AlignReportJson(const AlignReportInput& input) {
        "joint centre minus edge centroid in the group's own neutral frame (frontal, lateral, "
        "vertical)"},
       {"groups", groups},
+      {"floor", floor},
       {"solver",
        {{"iterations", r.solver.iterations},
         {"initial_cost", r.solver.initial_cost},
@@ -194,15 +222,34 @@ std::string AlignMarkdown(const AlignReportInput& input) {
     out << "| " << kJoints[kOffsetJoints[k]].name << " | " << Mm(r.offsets[k].x()) << " | "
         << Mm(r.offsets[k].y()) << " | " << Mm(r.offsets[k].z()) << " |\n";
   }
-  out << "\n| group | rotation (deg, angle-axis) | angle (deg) | twist (deg) | scale |\n"
-      << "|---|---|---:|---:|---:|\n";
+  for (int side = 0; side < 2; ++side) {
+    const Eigen::Vector3d& o = r.shoulder_offsets[side];
+    out << "| " << (side == 0 ? "right_shoulder" : "left_shoulder") << " | " << Mm(o.x()) << " | "
+        << Mm(o.y()) << " | " << Mm(o.z()) << " |\n";
+  }
+  out << "\n| group | rotation (deg, angle-axis) | angle (deg) | twist (deg) | scale per axis |\n"
+      << "|---|---|---:|---:|---|\n";
   for (int g = 0; g < kGroupCount; ++g) {
     const GroupFit& fit = r.groups[g];
+    std::string scales =
+        std::string(fit.scale_axis_names[0]) + " " + Format("%.4f", fit.scale_axes[0]) + ", " +
+        std::string(fit.scale_axis_names[1]) + " " + Format("%.4f", fit.scale_axes[1]);
+    if (fit.scale_axis_names[2] != fit.scale_axis_names[1]) {
+      scales +=
+          ", " + std::string(fit.scale_axis_names[2]) + " " + Format("%.4f", fit.scale_axes[2]);
+    }
     out << "| " << kGroups[g].name << " | "
         << Format("%.2f %.2f %.2f", fit.rotation_deg.x(), fit.rotation_deg.y(),
                   fit.rotation_deg.z())
         << " | " << Format("%.2f", fit.angle_deg) << " | " << Format("%.2f", fit.twist_deg) << " | "
-        << Format("%.4f", fit.scale) << " |\n";
+        << scales << " |\n";
+  }
+  if (r.floor.measured && input.options.floor_height) {
+    out << "\nFloor at z = " << Format("%.4f", *input.options.floor_height)
+        << " m: sole height right " << Mm(r.floor.sole_height[0]) << " mm, left "
+        << Mm(r.floor.sole_height[1]) << " mm, foot height scale "
+        << Format("%.4f", r.floor.foot_height_scale)
+        << (r.floor.used ? "" : " (not fitted: scaling off)") << ".\n";
   }
   out << "\nSolver: " << r.solver.termination << ", " << r.solver.iterations << " iterations, cost "
       << Format("%.3g", r.solver.initial_cost) << " -> " << Format("%.3g", r.solver.final_cost)

@@ -32,13 +32,18 @@ struct AlignReportInput {
   std::string mannequin;  // paths as the user gave them
   std::string targets;
   std::vector<std::string> warnings;  // the targets reader's, once each (reported as given)
+  int frame = 0;                      // the frame fitted (from 0)
+  std::string target_kind = "data";   // "mocap" (through a joint map) or "data" (a data file)
 };
 
 // {"units": "m", "angle_units": "deg", "mannequin", "targets", "joints": [{"name", "target",
 //  "fitted", "residual", "error", "centroid", "centroid_error", "offset_joint", "weight",
 //  "initial_error"}], "rms", "max", "rms_non_offset", "max_non_offset", "initial": {"rms",
 //  "max", "rms_non_offset", "max_non_offset"}, "offsets": {"neck": [f, l, v], ...},
-//  "offsets_frame", "groups": [{"name", "rotation_deg", "angle_deg", "twist_deg", "scale"}],
+//  "offsets_frame", "groups": [{"name", "rotation_deg", "angle_deg", "twist_deg", "scale",
+//  "scales": {"length"|"width"|...: s}, "scales_fitted": [axis names]}], "frame",
+//  "target_kind", "floor": {"used", "height", "foot_height_scale", "sole_height": {"right_foot",
+//  "left_foot"}, "lowest_sole_z": {...}},
 //  "solver": {"iterations", "initial_cost", "final_cost", "termination", "time_s", "message",
 //  "loss", "loss_scale", "scale_segments"}, "gate": {"max_rms", "max_error", "passed",
 //  "failed_joints"}, "warnings": [...]}
