@@ -110,9 +110,11 @@ struct AlignOptions {
   // Shoulder centre minus shoulder edge centroid (right, left; body axes), fitted only with
   // scale_segments: raised arms lift the shoulder girdle, and another person's shoulder
   // centre (a marker-set regression) sits where a one-piece torso cannot put it.
+  // The girdle moves up and forward, hardly sideways: a tight lateral sigma leaves the
+  // shoulder width to the torso's width scale.
   std::array<OffsetPrior, 2> shoulder_offset_prior = {{
-      {{0.0, 0.0, 0.0}, {0.01, 0.01, 0.01}},
-      {{0.0, 0.0, 0.0}, {0.01, 0.01, 0.01}},
+      {{0.0, 0.0, 0.0}, {0.01, 0.003, 0.01}},
+      {{0.0, 0.0, 0.0}, {0.01, 0.003, 0.01}},
   }};
   // Penalty (m per rad) on each limb's twist about its own long axis (unobservable, see above).
   double twist_weight = 0.05;

@@ -26,7 +26,8 @@ class AlignOptionsParser : public YamlReader {
     const auto keys =
         Keys(root, "align options",
              {"target_sigma", "weights", "offset_priors", "twist_weight", "torso_twist_weight",
-              "scale_segments", "scale_sigma", "loss", "loss_scale", "max_iterations", "axes"});
+              "scale_segments", "scale_sigma", "across_scale_sigma", "floor_weight",
+              "foot_height_sigma", "loss", "loss_scale", "max_iterations", "axes"});
     for (const auto& [key, node] : keys) {
       if (key == "target_sigma") {
         out.target_sigma = Number(node, key);
@@ -36,6 +37,12 @@ class AlignOptionsParser : public YamlReader {
         out.torso_twist_weight = Number(node, key);
       } else if (key == "scale_sigma") {
         out.scale_sigma = Number(node, key);
+      } else if (key == "across_scale_sigma") {
+        out.across_scale_sigma = Number(node, key);
+      } else if (key == "floor_weight") {
+        out.floor_weight = Number(node, key);
+      } else if (key == "foot_height_sigma") {
+        out.foot_height_sigma = Number(node, key);
       } else if (key == "loss_scale") {
         out.loss_scale = Number(node, key);
       } else if (key == "max_iterations") {
@@ -84,26 +91,31 @@ class AlignOptionsParser : public YamlReader {
 
   void OffsetPriors(const YAML::Node& node, AlignOptions& out) const {
     if (!node.IsMap()) {
-      Fail(node, "offset_priors", "expected a map from neck, pelvis_torso, right_hip, left_hip");
+      Fail(node, "offset_priors",
+           "expected a map from neck, pelvis_torso, right_shoulder, left_shoulder, right_hip, "
+           "left_hip");
     }
     for (const auto& [name, value] : Entries(node, "offset_priors", {})) {
       const auto number = ControlPointNumber(name);
       const int slot = number && *number <= kJointCount ? OffsetSlotOfJoint(*number - 1) : -1;
-      if (slot < 0) {
+      const int shoulder = name == "right_shoulder" ? 0 : name == "left_shoulder" ? 1 : -1;
+      if (slot < 0 && shoulder < 0) {
         Fail(value, "offset_priors",
              "unknown offset joint '" + name +
-                 "' (expected neck, pelvis_torso, right_hip, left_hip)");
+                 "' (expected neck, pelvis_torso, right_shoulder, left_shoulder, right_hip, "
+                 "left_hip)");
       }
+      OffsetPrior& prior = slot >= 0 ? out.offset_prior[slot] : out.shoulder_offset_prior[shoulder];
       const std::string field = "offset_priors." + name;
       const auto fields = Keys(value, field, {"mean", "sigma"});
       if (auto m = fields.find("mean"); m != fields.end()) {
-        out.offset_prior[slot].mean = Vector3(m->second, field + ".mean");
+        prior.mean = Vector3(m->second, field + ".mean");
       }
       if (auto s = fields.find("sigma"); s != fields.end()) {
         const Eigen::Vector3d sigma = Vector3(s->second, field + ".sigma");
         if (!(sigma.array() > 0.0).all())
           Fail(s->second, field + ".sigma", "expected sigmas > 0 (m)");
-        out.offset_prior[slot].sigma = sigma;
+        prior.sigma = sigma;
       }
     }
   }

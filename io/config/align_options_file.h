@@ -7,10 +7,14 @@
 //   offset_priors:               # joint centre - edge centroid, body axes (frontal, lateral,
 //     neck: {mean: [-0.03, 0, 0], sigma: [0.01, 0.002, 0.01]}   # vertical), metres
 //     right_hip: {mean: [0, -0.02, 0.005], sigma: [0.005, 0.01, 0.01]}
+//     right_shoulder: {sigma: [0.01, 0.003, 0.01]}   # fitted with scaling only
 //   twist_weight: 0.05           # m per rad, limbs
 //   torso_twist_weight: 0.005    # m per rad
-//   scale_segments: false
-//   scale_sigma: 0.05
+//   scale_segments: false       # default: true for mocap (--map), false for a data file
+//   scale_sigma: 0.15            # prior of the long-axis scale factors
+//   across_scale_sigma: 0.15     # prior of torso/pelvis width, depth, height factors
+//   floor_weight: 1              # floor contact of the stance sole (m residual)
+//   foot_height_sigma: 0.5       # prior of the foot height scale
 //   loss: huber                  # none | huber | cauchy
 //   loss_scale: 0.02             # m
 //   max_iterations: 100

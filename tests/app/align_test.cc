@@ -203,6 +203,67 @@ TEST(AlignCommand, MissingSegmentOrJointExitsTwo) {
   EXPECT_NE(joint.err.find("left_wrist"), std::string::npos) << joint.err;
 }
 
+TEST(AlignCommand, FrameFlagPicksALineAndBeyondTheTrialExitsTwo) {
+  const Inputs in = WriteInputs("cli_align_frame");
+  ControlPointSeries series;
+  series.point_count = kControlPointCount;
+  series.AppendStep({in.neutral.begin(), in.neutral.end()});
+  const std::vector<Eigen::Vector3d> posed = Posed(in);
+  series.AppendStep(posed);
+  const std::string targets = in.root + "/two.dat";
+  WriteDataFile(targets, series);
+  const std::string report = in.root + "/report.json";
+  auto run = [&](const std::string& frame) {
+    return RunCli({"align", "--mannequin", in.mannequin, "--targets", targets, "--out",
+                   in.root + "/aligned", "--report", report, "--frame", frame});
+  };
+  const auto ok = run("1");
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const auto json = ReadJson(report);
+  EXPECT_EQ(json["frame"].get<int>(), 1);
+  EXPECT_EQ(json["target_kind"], "data");
+  EXPECT_NEAR(json["groups"][2]["angle_deg"].get<double>(), 30.0, 1.0);  // the posed line
+  // A data file is DH FK of the scan's own model: no scaling unless asked.
+  for (const auto& group : json["groups"]) {
+    EXPECT_TRUE(group["scales_fitted"].empty()) << group;
+    EXPECT_EQ(group["scale"].get<double>(), 1.0);
+  }
+  const auto beyond = run("2");
+  EXPECT_EQ(beyond.exit_code, 2);
+  EXPECT_NE(beyond.err.find("--frame"), std::string::npos) << beyond.err;
+  EXPECT_EQ(run("-1").exit_code, 2);
+}
+
+TEST(AlignCommand, GatesTakeUnitsAndRefuseBareMillimetres) {
+  const Inputs in = WriteInputs("cli_align_gate_units");
+  auto run = [&](const std::string& flag, const std::string& value) {
+    return RunCli({"align", "--mannequin", in.mannequin, "--targets", in.neutral_data, "--out",
+                   in.root + "/aligned", "--report", in.root + "/report.json", flag, value});
+  };
+  EXPECT_EQ(run("--max-rms", "30mm").exit_code, 0);
+  EXPECT_EQ(run("--max-error", "5cm").exit_code, 0);
+  const auto bare = run("--max-rms", "5");  // 5 m: surely millimetres
+  EXPECT_EQ(bare.exit_code, 2);
+  EXPECT_NE(bare.err.find("--max-rms"), std::string::npos) << bare.err;
+  const auto both = RunCli({"align", "--mannequin", in.mannequin, "--targets", in.neutral_data,
+                            "--out", in.root + "/aligned", "--report", in.root + "/report.json",
+                            "--scale-segments", "--no-scale"});
+  EXPECT_EQ(both.exit_code, 2);
+}
+
+TEST(AlignCommand, CoincidentHipsExitTwoNamingThePoints) {
+  const Inputs in = WriteInputs("cli_align_coincident");
+  std::vector<Eigen::Vector3d> points(in.neutral.begin(), in.neutral.end());
+  points[9] = points[8];  // left hip on the right hip: the pelvis has no direction
+  const std::string targets = WriteSteps(in.root + "/hips.dat", points);
+  const auto r = RunCli({"align", "--mannequin", in.mannequin, "--targets", targets, "--out",
+                         in.root + "/aligned", "--report", in.root + "/report.json"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("right_hip"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("left_hip"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("hips.dat"), std::string::npos) << r.err;
+}
+
 TEST(AlignCommand, ConfigIsReadAndUnknownKeysFail) {
   const Inputs in = WriteInputs("cli_align_config");
   const std::string config = in.root + "/align.yaml";

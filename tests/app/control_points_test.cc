@@ -129,46 +129,71 @@ TEST(ControlPointsCli, FromDhEqualsFk) {
   EXPECT_NE(result.err.find("--angles"), std::string::npos) << result.err;
 }
 
-// Real-data fits (issue 6): the fixture mannequin aligned with --scale-segments to the first
-// frame of the Plug-in Gait calibration trial and of CMU 131_01, through the animation data
-// file that control-points writes (`align --map` is not wired yet). Observed on 2026-12-14:
-// PiG rms 7.4 mm, max 18.7 mm (shoulders); CMU rms 5.4 mm, max 13.8 mm (right shoulder).
-// Tolerances: +-2 mm on the rms and a 25 mm ceiling on the max leave room for solver
-// changes but not for a wrong fit (without --scale-segments the rms is 24.7 mm and
-// 31.0 mm; a mirroring axes declaration is rejected by the map reader).
-// docs/real_data.md explains what limits them.
+// Real-data fits (issue 12): the fixture mannequin aligned straight from the mocap files with
+// the shipped maps and no flag beyond --mannequin --targets --map --out --report (scaling and
+// the floor are the default for mocap). Thresholds are the issue's (OpenSim's scaling best
+// practice: RMS < 1 cm, max < 2 cm), not this file's numbers: observed on 2026-12-15 PiG
+// static rms 1.0 mm / max 2.2 mm, walk frame 0 0.8 / 1.6, CMU 1.5 / 4.0, OpenSim TRC 0.8 / 1.9.
+// The stance sole stands on the capture's floor within 2 mm. docs/real_data.md explains the
+// numbers and what limits them.
+// The walk still needs its own map until `maps` lands one map per marker set (then this
+// becomes vicon_plugin_gait.yaml).
+constexpr const char* kWalkMap = "vicon_plugin_gait_walk.yaml";
+
 TEST(ControlPointsCli, RealDataFitsOfTheFixtureMannequin) {
   struct Case {
     const char* data;
     const char* map;
-    double rms_m;
-    double limb_m;  // knees and ankles: the scaled legs fit almost exactly
+    double max_rms_m;
+    double max_error_m;
   };
   const std::string dir = testing::TempDir("real_fits");
   for (const Case& c :
-       {Case{"btk/PiG_Calibration-FlatFoot-One.c3d", "vicon_plugin_gait.yaml", 0.0074, 0.003},
-        Case{"cmu/131_01.bvh", "cmu_bvh.yaml", 0.0054, 0.003}}) {
+       {Case{"btk/PiG_Calibration-FlatFoot-One.c3d", "vicon_plugin_gait.yaml", 0.005, 0.010},
+        Case{"btk/PiG_Motion-FlatFoot-Full.c3d", kWalkMap, 0.010, 0.020},
+        Case{"cmu/131_01.bvh", "cmu_bvh.yaml", 0.010, 0.020},
+        Case{"opensim/subject01_static.trc", "opensim_trc.yaml", 0.010, 0.020}}) {
     const std::string data = SharedDataPath(c.data);
     MANNEQUIN_REQUIRE_SHARED_DATA(data);
-    const std::string targets = dir + "/targets.dat";
-    auto result =
-        RunCli({"control-points", "--from", "mocap", "--mocap", data, "--map",
-                MapPath(c.map), "--frames", "0:1", "--out", targets});
-    ASSERT_EQ(result.exit_code, 0) << result.err;
     const std::string report = dir + "/report.json";
-    result = RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", targets,
-                     "--scale-segments", "--out", dir + "/aligned", "--report", report});
+    const auto result =
+        RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", data, "--map",
+                MapPath(c.map), "--out", dir + "/aligned", "--report", report});
     ASSERT_EQ(result.exit_code, 0) << c.data << ": " << result.err;
+    EXPECT_NE(result.out.find("scales: torso length"), std::string::npos) << result.out;
     const auto json = nlohmann::json::parse(ReadText(report));
-    EXPECT_NEAR(json["rms"].get<double>(), c.rms_m, 0.002) << c.data;
-    EXPECT_LT(json["max"].get<double>(), 0.025) << c.data;
+    EXPECT_EQ(json["target_kind"], "mocap");
+    EXPECT_LE(json["rms"].get<double>(), c.max_rms_m) << c.data;
     for (const auto& joint : json["joints"]) {
-      const std::string name = joint["name"];
-      if (name.find("knee") != std::string::npos || name.find("ankle") != std::string::npos) {
-        EXPECT_LT(joint["error"].get<double>(), c.limb_m) << c.data << " " << name;
-      }
+      EXPECT_LE(joint["error"].get<double>(), c.max_error_m) << c.data << " " << joint["name"];
     }
+    // Every group reports its scale per axis; the torso's width is fitted apart from its length.
+    const auto& torso = json["groups"][0];
+    EXPECT_EQ(torso["scales_fitted"].size(), 3u) << torso;
+    EXPECT_TRUE(json["floor"]["used"].get<bool>()) << c.data;
+    const std::string stance = json["floor"]["stance_foot"];
+    EXPECT_LT(std::abs(json["floor"]["sole_height"][stance].get<double>()), 0.002) << c.data;
   }
+}
+
+// --frame K fits another frame of the walk; beyond the trial exits 2 naming the flag.
+TEST(ControlPointsCli, AlignFrameOfTheWalk) {
+  const std::string data = SharedDataPath("btk/PiG_Motion-FlatFoot-Full.c3d");
+  MANNEQUIN_REQUIRE_SHARED_DATA(data);
+  const std::string dir = testing::TempDir("align_frame");
+  auto run = [&](const std::string& frame) {
+    return RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", data, "--map",
+                   MapPath(kWalkMap), "--frame", frame, "--out", dir + "/aligned", "--report",
+                   dir + "/report.json"});
+  };
+  const auto ok = run("100");
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const auto json = nlohmann::json::parse(ReadText(dir + "/report.json"));
+  EXPECT_EQ(json["frame"].get<int>(), 100);
+  EXPECT_LE(json["rms"].get<double>(), 0.010);
+  const auto beyond = run("315");
+  EXPECT_EQ(beyond.exit_code, 2);
+  EXPECT_NE(beyond.err.find("--frame"), std::string::npos) << beyond.err;
 }
 
 // `align --map`: the mocap file straight in, the same fit as through the data file.
@@ -178,13 +203,20 @@ TEST(ControlPointsCli, AlignTakesMocapWithAMap) {
   const std::string dir = testing::TempDir("align_map");
   const std::string report = dir + "/report.json";
   auto result = RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", data,
-                        "--map", MapPath("vicon_plugin_gait.yaml"), "--scale-segments",
-                        "--out", dir + "/aligned", "--report", report});
+                        "--map", MapPath("vicon_plugin_gait.yaml"), "--scale-segments", "--out",
+                        dir + "/aligned", "--report", report});
   ASSERT_EQ(result.exit_code, 0) << result.err;
-  EXPECT_NEAR(nlohmann::json::parse(ReadText(report))["rms"].get<double>(), 0.0074, 0.002);
-  result =
-      RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", data, "--map",
-              MapPath("cmu_bvh.yaml"), "--out", dir + "/x", "--report", dir + "/x.json"});
+  EXPECT_LE(nlohmann::json::parse(ReadText(report))["rms"].get<double>(), 0.005);
+  // --no-scale keeps the scan's proportions: the rigid fit is far worse (issue 12: 24.7 mm).
+  result = RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", data, "--map",
+                   MapPath("vicon_plugin_gait.yaml"), "--no-scale", "--out", dir + "/rigid",
+                   "--report", dir + "/rigid.json"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto rigid = nlohmann::json::parse(ReadText(dir + "/rigid.json"));
+  EXPECT_GT(rigid["rms"].get<double>(), 0.015);
+  EXPECT_EQ(rigid["groups"][0]["scale"].get<double>(), 1.0);
+  result = RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", data, "--map",
+                   MapPath("cmu_bvh.yaml"), "--out", dir + "/x", "--report", dir + "/x.json"});
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("bvh"), std::string::npos) << result.err;
 }

@@ -50,10 +50,14 @@ struct KnownPose {
   Eigen::Matrix3d root = Eigen::Matrix3d::Identity();
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // where the pelvis_torso centroid goes
   std::array<Eigen::Matrix3d, kGroupCount> relative;      // kGroups order; pelvis unused
-  std::array<double, kGroupCount> scale;
+  std::array<double, kGroupCount> scale;                  // along the long axis
+  // Across it: along the frontal axis made orthogonal to the long one, and along their cross
+  // product (torso depth and width, pelvis depth and height).
+  std::array<Eigen::Vector2d, kGroupCount> across;
   KnownPose() {
     relative.fill(Eigen::Matrix3d::Identity());
     scale.fill(1.0);
+    across.fill(Eigen::Vector2d::Ones());
   }
 };
 
@@ -88,8 +92,12 @@ JointTargets PoseJoints(const ScanJoints& scan,
   std::array<Eigen::Vector3d, kGroupCount> b;
   auto stretch = [&](int g) {
     const Eigen::Vector3d axis = LongAxis(scan, g);
-    return Eigen::Matrix3d(Eigen::Matrix3d::Identity() +
-                           (pose.scale[g] - 1.0) * axis * axis.transpose());
+    const Eigen::Vector3d frontal =
+        (Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(axis) * axis).normalized();
+    const Eigen::Vector3d third = axis.cross(frontal);
+    return Eigen::Matrix3d(pose.scale[g] * axis * axis.transpose() +
+                           pose.across[g].x() * frontal * frontal.transpose() +
+                           pose.across[g].y() * third * third.transpose());
   };
   w[kRoot] = pose.root;
   a[kRoot] = pose.root * stretch(kRoot);
@@ -359,7 +367,7 @@ TEST(Alignment, ScaleFactorsRetargetLimbLengths) {
   options.scale_segments = true;
   const AlignmentResult scaled = Align(scan, targets, options);
   EXPECT_GT(rigid.final.max, 0.01);
-  // The prior at 1 (weight target_sigma / scale_sigma = 0.06 m against a far-joint residual
+  // The prior at 1 (weight target_sigma / scale_sigma = 0.02 m against a far-joint residual
   // of L per unit scale, L the group's length) keeps the fraction w^2 / (L^2 + w^2) of the
   // deviation: s = 1 + (s_true - 1) L^2 / (L^2 + w^2). 2e-3 covers the small coupling with
   // the neighbours' rotations.
@@ -372,6 +380,69 @@ TEST(Alignment, ScaleFactorsRetargetLimbLengths) {
   EXPECT_NEAR(scaled.groups[8].scale, expected(8, 0.92), 0.002);
   EXPECT_NEAR(scaled.groups[3].scale, 1.0, 0.002);
   EXPECT_LT(scaled.final.max, 0.003);
+}
+
+// Issue 12's ground truth: the fixture posed with known rotations and per-axis scales (torso
+// 1.1 wide and 0.95 long, limbs 0.9-1.12 long), 2 mm noise per target coordinate.
+// Tolerances. Scales within 0.02: a 2 mm error over a lever of 0.2-0.45 m is 0.005-0.01, and
+// the prior (sigma 0.15 against sigma_target 3 mm) pulls a 10 % deviation by < 0.005. Joints
+// within 3 mm: a joint at the end of a chain absorbs most of its noise (sqrt(3) x 2 mm raw).
+// Torso depth and the pelvis' three scales are 1 in the truth: the joints hardly see them
+// (depth trades with the spinal offsets, the pelvis width with the hips' loose lateral
+// offsets), so only their priors decide; the test checks they stay there.
+TEST(Alignment, PerAxisScalesAreRecoveredFromNoisyTargets) {
+  std::mt19937 rng(29);
+  const ScanJoints scan = FixtureScan();
+  const auto offsets = FixtureOffsets();
+  AlignOptions options = OptionsWithPriorsAt(offsets);
+  options.scale_segments = true;
+  std::normal_distribution<double> noise(0.0, 0.002);
+  for (int trial = 0; trial < 5; ++trial) {
+    KnownPose pose = RandomPose(rng, scan);
+    pose.scale = {0.95, 1.0, 1.08, 1.05, 1.12, 0.9, 1.06, 0.94, 0.92, 1.1};
+    pose.across[0] = Eigen::Vector2d(1.0, 1.1);  // torso depth 1, width 1.1
+    JointTargets targets = PoseJoints(scan, offsets, pose);
+    for (auto& t : targets) t += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    const AlignmentResult r = Align(scan, targets, options);
+    for (int g = 0; g < kGroupCount; ++g) {
+      const Eigen::Vector3d truth(pose.scale[g], pose.across[g].x(), pose.across[g].y());
+      for (int k = 0; k < 3; ++k) {
+        if (!r.groups[g].scale_fitted[k]) continue;
+        EXPECT_NEAR(r.groups[g].scale_axes[k], truth[k], 0.02)
+            << "trial " << trial << " " << kGroups[g].name << " "
+            << r.groups[g].scale_axis_names[k];
+      }
+    }
+    EXPECT_TRUE(r.groups[0].scale_fitted[2]);  // the torso's width is fitted
+    for (int j = 0; j < kJointCount; ++j) {
+      if (r.final.joints[j].offset_joint) continue;
+      EXPECT_LT(r.final.joints[j].error, 0.003) << "trial " << trial << " " << kJoints[j].name;
+    }
+  }
+}
+
+// The feet: a floor below the fixture's soles by 2 cm more than the scan's ankle height
+// allows is reached through the foot height scale, and the stance sole lands on it.
+TEST(Alignment, FloorContactPutsTheStanceSoleOnTheFloor) {
+  ScanJoints scan = FindScanJoints(Fixture().segments);
+  ASSERT_FALSE(scan.sole[0].empty());
+  double sole_z = 1e9;
+  for (const auto& p : scan.sole[0]) sole_z = std::min(sole_z, p.z());
+  AlignOptions options = OptionsWithPriorsAt(FixtureOffsets());
+  options.scale_segments = true;
+  options.floor_height = sole_z - 0.02;
+  const AlignmentResult r = Align(scan, PoseJoints(scan, FixtureOffsets(), KnownPose{}), options);
+  EXPECT_TRUE(r.floor.used);
+  EXPECT_LT(std::abs(r.floor.sole_height[r.floor.stance_foot]), 5e-4);
+  const double ankle_height = scan.centroid[12].z() - sole_z;
+  EXPECT_NEAR(r.floor.foot_height_scale, (ankle_height + 0.02) / ankle_height, 0.01);
+  EXPECT_LT(r.final.max, 1e-3);  // the joints do not pay for it
+  // Without scaling the feet keep the scan's height: the floor is reported, not fitted.
+  options.scale_segments = false;
+  const AlignmentResult rigid =
+      Align(scan, PoseJoints(scan, FixtureOffsets(), KnownPose{}), options);
+  EXPECT_FALSE(rigid.floor.used);
+  EXPECT_NEAR(rigid.floor.sole_height[0], 0.02, 1e-3);
 }
 
 TEST(Alignment, AppliedSegmentsReproduceTheFittedJoints) {
