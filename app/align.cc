@@ -86,8 +86,8 @@ LoadedTargets LoadAlignTargets(const AlignCliOptions& cli, std::vector<std::stri
     return out;
   }
   const ControlPointSeries series = ReadDataFile(cli.targets);
+  out.frame = frame.Resolve(series.StepCount(), "--frame").begin;
   try {
-    out.frame = frame.Resolve(series.StepCount(), "--frame").begin;
     out.joints = JointTargetsFromSeries(series, out.frame);
   } catch (const Error& e) {
     throw Error(ErrorLocation{cli.targets, out.frame + 1, "control points"}, e.problem());

@@ -383,13 +383,15 @@ TEST(Alignment, ScaleFactorsRetargetLimbLengths) {
 }
 
 // Issue 12's ground truth: the fixture posed with known rotations and per-axis scales (torso
-// 1.1 wide and 0.95 long, limbs 0.9-1.12 long), 2 mm noise per target coordinate.
-// Tolerances. Scales within 0.02: a 2 mm error over a lever of 0.2-0.45 m is 0.005-0.01, and
-// the prior (sigma 0.15 against sigma_target 3 mm) pulls a 10 % deviation by < 0.005. Joints
-// within 3 mm: a joint at the end of a chain absorbs most of its noise (sqrt(3) x 2 mm raw).
+// 1.1 wide and 0.95 long, limbs 0.9-1.12 long), 2 mm noise per target coordinate, 10 poses.
+// Tolerances. Every scale within 0.02 of the truth is checked on the estimator's bias, the
+// mean over the poses: a single pose cannot do better than its noise allows, sqrt(2) x 2 mm
+// over the 0.23 m forearm is 0.012 per pose (so per pose only a gross 0.06 is checked). The
+// prior (sigma 0.15 against sigma_target 3 mm) pulls a 10 % deviation by < 0.005. Joints
+// within 3 mm per pose: a chain's end absorbs most of its noise (sqrt(3) x 2 mm raw).
 // Torso depth and the pelvis' three scales are 1 in the truth: the joints hardly see them
 // (depth trades with the spinal offsets, the pelvis width with the hips' loose lateral
-// offsets), so only their priors decide; the test checks they stay there.
+// offsets), so their priors decide; the test checks they stay there.
 TEST(Alignment, PerAxisScalesAreRecoveredFromNoisyTargets) {
   std::mt19937 rng(29);
   const ScanJoints scan = FixtureScan();
@@ -397,26 +399,36 @@ TEST(Alignment, PerAxisScalesAreRecoveredFromNoisyTargets) {
   AlignOptions options = OptionsWithPriorsAt(offsets);
   options.scale_segments = true;
   std::normal_distribution<double> noise(0.0, 0.002);
-  for (int trial = 0; trial < 5; ++trial) {
+  const int trials = 10;
+  std::array<Eigen::Vector3d, kGroupCount> mean_error;
+  mean_error.fill(Eigen::Vector3d::Zero());
+  AlignmentResult r;
+  for (int trial = 0; trial < trials; ++trial) {
     KnownPose pose = RandomPose(rng, scan);
     pose.scale = {0.95, 1.0, 1.08, 1.05, 1.12, 0.9, 1.06, 0.94, 0.92, 1.1};
     pose.across[0] = Eigen::Vector2d(1.0, 1.1);  // torso depth 1, width 1.1
     JointTargets targets = PoseJoints(scan, offsets, pose);
     for (auto& t : targets) t += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
-    const AlignmentResult r = Align(scan, targets, options);
+    r = Align(scan, targets, options);
     for (int g = 0; g < kGroupCount; ++g) {
       const Eigen::Vector3d truth(pose.scale[g], pose.across[g].x(), pose.across[g].y());
+      const Eigen::Vector3d error = r.groups[g].scale_axes - truth;
+      mean_error[g] += error / trials;
       for (int k = 0; k < 3; ++k) {
-        if (!r.groups[g].scale_fitted[k]) continue;
-        EXPECT_NEAR(r.groups[g].scale_axes[k], truth[k], 0.02)
-            << "trial " << trial << " " << kGroups[g].name << " "
-            << r.groups[g].scale_axis_names[k];
+        EXPECT_LT(std::abs(error[k]), 0.06) << "trial " << trial << " " << kGroups[g].name;
       }
     }
-    EXPECT_TRUE(r.groups[0].scale_fitted[2]);  // the torso's width is fitted
     for (int j = 0; j < kJointCount; ++j) {
       if (r.final.joints[j].offset_joint) continue;
       EXPECT_LT(r.final.joints[j].error, 0.003) << "trial " << trial << " " << kJoints[j].name;
+    }
+  }
+  EXPECT_TRUE(r.groups[0].scale_fitted[2]);  // the torso's width is fitted
+  for (int g = 0; g < kGroupCount; ++g) {
+    for (int k = 0; k < 3; ++k) {
+      if (!r.groups[g].scale_fitted[k]) continue;
+      EXPECT_LT(std::abs(mean_error[g][k]), 0.02)
+          << kGroups[g].name << " " << r.groups[g].scale_axis_names[k];
     }
   }
 }
@@ -431,7 +443,9 @@ TEST(Alignment, FloorContactPutsTheStanceSoleOnTheFloor) {
   AlignOptions options = OptionsWithPriorsAt(FixtureOffsets());
   options.scale_segments = true;
   options.floor_height = sole_z - 0.02;
-  const AlignmentResult r = Align(scan, PoseJoints(scan, FixtureOffsets(), KnownPose{}), options);
+  KnownPose neutral;  // the scan where it stands
+  neutral.translation = scan.centroid[1];
+  const AlignmentResult r = Align(scan, PoseJoints(scan, FixtureOffsets(), neutral), options);
   EXPECT_TRUE(r.floor.used);
   EXPECT_LT(std::abs(r.floor.sole_height[r.floor.stance_foot]), 5e-4);
   const double ankle_height = scan.centroid[12].z() - sole_z;
@@ -439,8 +453,7 @@ TEST(Alignment, FloorContactPutsTheStanceSoleOnTheFloor) {
   EXPECT_LT(r.final.max, 1e-3);  // the joints do not pay for it
   // Without scaling the feet keep the scan's height: the floor is reported, not fitted.
   options.scale_segments = false;
-  const AlignmentResult rigid =
-      Align(scan, PoseJoints(scan, FixtureOffsets(), KnownPose{}), options);
+  const AlignmentResult rigid = Align(scan, PoseJoints(scan, FixtureOffsets(), neutral), options);
   EXPECT_FALSE(rigid.floor.used);
   EXPECT_NEAR(rigid.floor.sole_height[0], 0.02, 1e-3);
 }
