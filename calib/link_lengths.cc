@@ -8,20 +8,20 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <memory>
 #include <set>
 #include <sstream>
 
+#include "calib/link_length_costs.h"
+#include "calib/link_length_diagnosis.h"
 #include "core/error.h"
 #include "kinematics/forward_kinematics.h"
 
 namespace mannequin {
 namespace {
 
-using Vec3 = Eigen::Vector3d;
-
-// Stride of the dynamic Jets: a joint's chain has at most ~16 varying scalars.
-constexpr int kJetStride = 8;
+using namespace link_length_detail;
 
 double SignOf(double value) { return value < 0.0 ? -1.0 : 1.0; }
 
@@ -47,131 +47,6 @@ std::vector<int> UnionOf(const std::vector<int>& a, const std::vector<int>& b) {
   std::set_union(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
   return out;
 }
-
-// Control point positions in scan axes (model base at the scan origin, no global transform)
-// for the lengths `values` of the `chain` entries of `free`; other lengths from the model.
-template <typename T>
-void NeutralPointsInScan(const DhModel& model, const std::vector<DhLengthRef>& free,
-                         const std::vector<int>& chain, const T* const* values,
-                         const std::vector<int>& control_points,
-                         std::vector<Eigen::Matrix<T, 3, 1>>& out) {
-  const int n = model.DofCount();
-  std::vector<T> q(n, T(0.0)), d(n), a(n);
-  for (int i = 0; i < n; ++i) {
-    d[i] = T(model.dofs[i].d);
-    a[i] = T(model.dofs[i].a);
-  }
-  for (size_t k = 0; k < chain.size(); ++k) {
-    const DhLengthRef& ref = free[chain[k]];
-    (ref.parameter == 'd' ? d : a)[ref.dof] = values[k][0];
-  }
-  std::vector<RigidTransform<T>> frames(n);
-  ComputeDofFrames<T>(model, q.data(), d.data(), a.data(), frames.data());
-  out.resize(control_points.size());
-  for (size_t c = 0; c < control_points.size(); ++c) {
-    out[c] = ControlPointInScan(model, frames.data(), model.control_points[control_points[c]]);
-  }
-}
-
-// Joint residual (3): w * (R(aa) * scan_from_model * FK_j(L) + t - (c + o)).
-// Blocks: [0] angle-axis aa (3), [1] translation t (3), [2, 2+n) the n free lengths on the
-// joint's chain (1 each), [2+n] the offset o (3) for neck, pelvis_torso and hips.
-struct JointCost {
-  const DhModel* model;
-  const std::vector<DhLengthRef>* free;
-  std::vector<int> chain;
-  int control_point;
-  Vec3 centroid;
-  double weight;
-  bool has_offset;
-
-  template <typename T>
-  bool operator()(T const* const* p, T* r) const {
-    std::vector<Eigen::Matrix<T, 3, 1>> points;
-    NeutralPointsInScan<T>(*model, *free, chain, p + 2, {control_point}, points);
-    T rotated[3];
-    ceres::AngleAxisRotatePoint(p[0], points[0].data(), rotated);
-    const int n = static_cast<int>(chain.size());
-    for (int c = 0; c < 3; ++c) {
-      T target = T(centroid[c]);
-      if (has_offset) target += p[2 + n][c];
-      r[c] = T(weight) * (rotated[c] + p[1][c] - target);
-    }
-    return true;
-  }
-
-  static ceres::CostFunction* Create(const DhModel& model, const std::vector<DhLengthRef>& free,
-                                     std::vector<int> chain, int control_point,
-                                     const Vec3& centroid, double weight, bool has_offset) {
-    const int n = static_cast<int>(chain.size());
-    auto* cost = new ceres::DynamicAutoDiffCostFunction<JointCost, kJetStride>(new JointCost{
-        &model, &free, std::move(chain), control_point, centroid, weight, has_offset});
-    cost->AddParameterBlock(3);
-    cost->AddParameterBlock(3);
-    for (int k = 0; k < n; ++k) cost->AddParameterBlock(1);
-    if (has_offset) cost->AddParameterBlock(3);
-    cost->SetNumResiduals(3);
-    return cost;
-  }
-};
-
-// Offset prior (3): (o - mean) * target_sigma / sigma, per component. Block: o (3).
-struct OffsetPriorCost {
-  Vec3 mean;
-  Vec3 scale;  // target_sigma / sigma
-
-  template <typename T>
-  bool operator()(const T* o, T* r) const {
-    for (int c = 0; c < 3; ++c) r[c] = (o[c] - T(mean[c])) * T(scale[c]);
-    return true;
-  }
-  static ceres::CostFunction* Create(const OffsetPrior& prior, double target_sigma) {
-    return new ceres::AutoDiffCostFunction<OffsetPriorCost, 3, 3>(new OffsetPriorCost{
-        prior.mean, Vec3(target_sigma / prior.sigma.x(), target_sigma / prior.sigma.y(),
-                         target_sigma / prior.sigma.z())});
-  }
-};
-
-// Ratio prior (n): w * (s_i L_i - r_i / sum(r) * sum_k s_k L_k). Blocks: L_1 .. L_n (1 each).
-struct RatioPriorCost {
-  std::vector<double> fractions;  // r_i / sum(r)
-  std::vector<double> signs;
-  double weight;
-
-  template <typename T>
-  bool operator()(T const* const* p, T* r) const {
-    T sum(0.0);
-    for (size_t k = 0; k < signs.size(); ++k) sum += T(signs[k]) * p[k][0];
-    for (size_t k = 0; k < signs.size(); ++k) {
-      r[k] = T(weight) * (T(signs[k]) * p[k][0] - T(fractions[k]) * sum);
-    }
-    return true;
-  }
-  static ceres::CostFunction* Create(std::vector<double> fractions, std::vector<double> signs,
-                                     double weight) {
-    const int n = static_cast<int>(signs.size());
-    auto* cost = new ceres::DynamicAutoDiffCostFunction<RatioPriorCost, kJetStride>(
-        new RatioPriorCost{std::move(fractions), std::move(signs), weight});
-    for (int k = 0; k < n; ++k) cost->AddParameterBlock(1);
-    cost->SetNumResiduals(n);
-    return cost;
-  }
-};
-
-// Symmetry tie (1): w * (s_r L_r - s_l L_l). Blocks: L_r (1), L_l (1).
-struct SymmetryCost {
-  double sign_right, sign_left, weight;
-
-  template <typename T>
-  bool operator()(const T* right, const T* left, T* r) const {
-    r[0] = T(weight) * (T(sign_right) * right[0] - T(sign_left) * left[0]);
-    return true;
-  }
-  static ceres::CostFunction* Create(double sign_right, double sign_left, double weight) {
-    return new ceres::AutoDiffCostFunction<SymmetryCost, 1, 1, 1>(
-        new SymmetryCost{sign_right, sign_left, weight});
-  }
-};
 
 // Winter's ratios of stature H (SPEC 6.4) that joint centres can measure: the distance
 // between two joints, or a joint's standing height (scan z with the model base on the floor).
@@ -202,36 +77,6 @@ constexpr std::array<WinterEntry, 18> kWinterTable = {{
     {"left shoulder height", 0.818, 3, -1},
 }};
 
-// Stature prior (1): w * (measure(FK(L)) - ratio * H), measure = |p_a - p_b| or p_a.z (scan
-// axes, model base at the origin). Blocks: the free lengths on the chains of a and b.
-struct StatureCost {
-  const DhModel* model;
-  const std::vector<DhLengthRef>* free;
-  std::vector<int> chain;
-  std::vector<int> control_points;  // one (height) or two (distance)
-  double expected;
-  double weight;
-
-  template <typename T>
-  bool operator()(T const* const* p, T* r) const {
-    std::vector<Eigen::Matrix<T, 3, 1>> points;
-    NeutralPointsInScan<T>(*model, *free, chain, p, control_points, points);
-    const T measure = control_points.size() == 1 ? points[0].z() : (points[0] - points[1]).norm();
-    r[0] = T(weight) * (measure - T(expected));
-    return true;
-  }
-  static ceres::CostFunction* Create(const DhModel& model, const std::vector<DhLengthRef>& free,
-                                     std::vector<int> chain, std::vector<int> control_points,
-                                     double expected, double weight) {
-    const int n = static_cast<int>(chain.size());
-    auto* cost = new ceres::DynamicAutoDiffCostFunction<StatureCost, kJetStride>(new StatureCost{
-        &model, &free, std::move(chain), std::move(control_points), expected, weight});
-    for (int k = 0; k < n; ++k) cost->AddParameterBlock(1);
-    cost->SetNumResiduals(1);
-    return cost;
-  }
-};
-
 // Everything both solvers need, checked once.
 struct Setup {
   std::vector<DhLengthRef> free;
@@ -259,6 +104,10 @@ struct Setup {
     std::string what;
   };
   std::vector<Stature> stature;
+  // Posture DOFs (file order) and, per joint, the indices into `posture` on its chain.
+  std::vector<int> posture;
+  std::vector<double> posture_weight;  // prior weight (m/rad) per posture DOF
+  std::array<std::vector<int>, kJointCount> posture_chain;
 };
 
 int FreeIndex(const std::vector<DhLengthRef>& free, const DhLengthRef& ref) {
@@ -272,9 +121,106 @@ std::string Num(double v) {
   return s.str();
 }
 
-Setup MakeSetup(const DhModel& model, const DhCalibrationSettings& settings, const ScanJoints& scan,
-                const LinkLengthOptions& options) {
+// DOFs from the base to `dof` (inclusive).
+std::set<int> AncestorsOf(const DhModel& model, int dof) {
+  std::set<int> out;
+  for (int i = dof; i >= 0; i = model.dofs[i].parent) out.insert(i);
+  return out;
+}
+
+// The posture DOFs: revolute DOFs on some fitted joint's chain but not on every one (those
+// move all joints rigidly, which the global transform does).
+void FindPostureDofs(const DhModel& model, Setup& s) {
+  std::set<int> any, every;
+  bool first = true;
+  for (int j = 0; j < kJointCount; ++j) {
+    if (s.control_point[j] < 0 || s.weight[j] <= 0.0) continue;
+    const std::set<int> chain = AncestorsOf(model, model.control_points[s.control_point[j]].dof);
+    any.insert(chain.begin(), chain.end());
+    if (first) {
+      every = chain;
+    } else {
+      std::set<int> both;
+      std::set_intersection(every.begin(), every.end(), chain.begin(), chain.end(),
+                            std::inserter(both, both.begin()));
+      every = both;
+    }
+    first = false;
+  }
+  for (int i = 0; i < model.DofCount(); ++i) {
+    if (model.dofs[i].type == DofType::kRevolute && any.count(i) && !every.count(i)) {
+      s.posture.push_back(i);
+    }
+  }
+  for (int j = 0; j < kJointCount; ++j) {
+    if (s.control_point[j] < 0) continue;
+    const std::set<int> chain = AncestorsOf(model, model.control_points[s.control_point[j]].dof);
+    for (size_t k = 0; k < s.posture.size(); ++k) {
+      if (chain.count(s.posture[k])) s.posture_chain[j].push_back(static_cast<int>(k));
+    }
+  }
+}
+
+// Depth of a DOF in the tree (the base's children are 1).
+int DepthOf(const DhModel& model, int dof) {
+  int depth = 0;
+  for (int i = dof; i >= 0; i = model.dofs[i].parent) ++depth;
+  return depth;
+}
+
+// Prior weight of each posture DOF: joint or segment (LinkLengthOptions). The nearest fitted
+// joint on the DOF's chain is the one whose control point hangs from the deepest ancestor (or
+// the DOF itself); the distance of its neutral position from the DOF's axis is how far a
+// point fixed in the DOF's frame there moves per radian (a small turn, measured).
+void WeighPostureDofs(const DhModel& model, const LinkLengthOptions& options, Setup& s) {
+  const std::vector<double> zero(model.DofCount(), 0.0);
+  const std::vector<RigidTransform<double>> neutral = DofFrames(model, zero);
+  constexpr double kTurn = 1e-4;  // rad
+  for (const int dof : s.posture) {
+    const std::set<int> chain = AncestorsOf(model, dof);
+    int nearest = -1, depth = -1;
+    for (int j = 0; j < kJointCount; ++j) {
+      if (s.control_point[j] < 0 || s.weight[j] <= 0.0) continue;
+      const int at = model.control_points[s.control_point[j]].dof;
+      if (chain.count(at) && DepthOf(model, at) > depth) {
+        nearest = j;
+        depth = DepthOf(model, at);
+      }
+    }
+    bool about_joint = false;
+    if (nearest >= 0) {
+      const DhControlPoint& cp = model.control_points[s.control_point[nearest]];
+      const Vec3 p = neutral[cp.dof] * cp.offset_in_dof;
+      const Vec3 local = neutral[dof].rotation.transpose() * (p - neutral[dof].translation);
+      std::vector<double> q = zero;
+      q[dof] = kTurn;
+      const Vec3 moved = DofFrames(model, q)[dof] * local;
+      about_joint = (moved - p).norm() / kTurn < options.joint_axis_tolerance;
+    }
+    s.posture_weight.push_back(about_joint ? options.posture_prior_weight
+                                           : options.segment_posture_prior_weight);
+  }
+}
+
+// Every present target of the fitted joints is finite.
+void CheckTargets(const CalibrationTargets& targets) {
+  if (targets.frames.empty()) throw Error("calibrate: no target frame");
+  for (const CalibrationFrame& frame : targets.frames) {
+    for (int j = 0; j < kJointCount; ++j) {
+      if (frame.present[j] && !frame.joints[j].allFinite()) {
+        throw Error(ErrorLocation{"", 0, std::string(kJoints[j].name)},
+                    targets.edge_centroids ? std::string("the edge centroid is not finite")
+                                           : "the target is not finite in frame " +
+                                                 std::to_string(frame.source_frame));
+      }
+    }
+  }
+}
+
+Setup MakeSetup(const DhModel& model, const DhCalibrationSettings& settings,
+                const CalibrationTargets& targets, const LinkLengthOptions& options) {
   options.Check();
+  CheckTargets(targets);
   if (!model.finalized()) throw Error("calibrate: the DH model is not finalized");
   Setup s;
   s.free = settings.free;
@@ -295,10 +241,6 @@ Setup MakeSetup(const DhModel& model, const DhCalibrationSettings& settings, con
       if (model.control_points[c].name == kJoints[j].name) s.control_point[j] = c;
     }
     if (s.control_point[j] < 0) continue;
-    if (!scan.centroid[j].allFinite()) {
-      throw Error(ErrorLocation{"", 0, std::string(kJoints[j].name)},
-                  "the edge centroid is not finite");
-    }
     s.chain[j] = ChainLengths(model, s.free, model.control_points[s.control_point[j]].dof);
     s.weight[j] = options.joint_weight[j];
     if (s.weight[j] > 0.0) ++joints;
@@ -306,6 +248,10 @@ Setup MakeSetup(const DhModel& model, const DhCalibrationSettings& settings, con
   if (joints < 3) {
     throw Error(
         "calibrate: fewer than three joints are both fitted and control points of the model");
+  }
+  if (options.fit_posture) {
+    FindPostureDofs(model, s);
+    WeighPostureDofs(model, options, s);
   }
   // Ratio priors (the model's, else the default spine split).
   std::vector<DhRatioPrior> ratios = settings.ratio_priors;
@@ -392,23 +338,38 @@ Setup MakeSetup(const DhModel& model, const DhCalibrationSettings& settings, con
   return s;
 }
 
-// Neutral points (scan axes, model base at the origin) of the fitted joints for lengths L.
-std::array<Vec3, kJointCount> NeutralJoints(const DhModel& model, const Setup& s,
-                                            const std::vector<double>& lengths) {
+// Joint positions (scan axes, model base at the origin) for lengths L and the model's q.
+std::array<Vec3, kJointCount> PosedJoints(const DhModel& model, const Setup& s,
+                                          const std::vector<double>& lengths,
+                                          const std::vector<double>& q) {
   std::vector<int> all(s.free.size());
-  for (size_t k = 0; k < all.size(); ++k) all[k] = static_cast<int>(k);
   std::vector<const double*> values(all.size());
-  for (size_t k = 0; k < all.size(); ++k) values[k] = &lengths[k];
+  for (size_t k = 0; k < all.size(); ++k) {
+    all[k] = static_cast<int>(k);
+    values[k] = &lengths[k];
+  }
+  std::vector<int> dofs(model.DofCount());
+  std::vector<const double*> angles(dofs.size());
+  for (size_t i = 0; i < dofs.size(); ++i) {
+    dofs[i] = static_cast<int>(i);
+    angles[i] = &q[i];
+  }
   std::vector<int> cps;
   for (int j = 0; j < kJointCount; ++j) cps.push_back(std::max(s.control_point[j], 0));
   std::vector<Vec3> points;
-  NeutralPointsInScan<double>(model, s.free, all, values.data(), cps, points);
+  PointsInScan<double>(model, s.free, all, values.data(), dofs, angles.data(), cps, points);
   std::array<Vec3, kJointCount> out{};
   for (int j = 0; j < kJointCount; ++j) out[j] = points[j];
   return out;
 }
 
-std::vector<double> ClosedForm(const DhModel& model, const Setup& s, const ScanJoints& scan,
+// The same in the neutral posture.
+std::array<Vec3, kJointCount> NeutralJoints(const DhModel& model, const Setup& s,
+                                            const std::vector<double>& lengths) {
+  return PosedJoints(model, s, lengths, std::vector<double>(model.DofCount(), 0.0));
+}
+
+std::vector<double> ClosedForm(const DhModel& model, const Setup& s, const JointTargets& centroid,
                                const LinkLengthOptions& options) {
   const int n = static_cast<int>(s.free.size());
   std::vector<double> zero(n, 0.0), template_values(n);
@@ -445,7 +406,7 @@ std::vector<double> ClosedForm(const DhModel& model, const Setup& s, const ScanJ
       Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(unknowns);
       for (int k = 0; k < n; ++k) row[k] = s.weight[j] * columns[k][j][c];
       if (offset_column[j] >= 0) row[offset_column[j] + c] = -s.weight[j];
-      add(row, s.weight[j] * (scan.centroid[j][c] - p0[j][c]));
+      add(row, s.weight[j] * (centroid[j][c] - p0[j][c]));
     }
     if (offset_column[j] >= 0) {
       const OffsetPrior& prior = options.offset_prior[OffsetSlotOfJoint(j)];
@@ -513,6 +474,510 @@ std::vector<double> ClosedForm(const DhModel& model, const Setup& s, const ScanJ
 
 const char* kAxis[3] = {"x", "y", "z"};
 
+// ---- The problem: unknowns, start, residuals ------------------------------------------------
+
+// The unknowns, laid out once so that Ceres can hold pointers into them.
+struct Parameters {
+  std::vector<double> lengths;                               // s.free order
+  std::vector<std::array<double, 3>> rotation, translation;  // per frame (angle-axis, m)
+  std::vector<std::vector<double>> q;                        // per frame, s.posture order
+  std::array<std::array<double, 3>, kOffsetJointCount> offsets{};
+};
+
+// A named parameter block, for the diagnosis and the report.
+struct NamedBlock {
+  double* data;
+  int size;
+  std::string name;
+  double prior = 0.0;  // weight of a prior row w * x on this (size-1) block alone
+};
+
+struct CalibrationProblem {
+  std::unique_ptr<ceres::Problem> problem = std::make_unique<ceres::Problem>();
+  std::vector<NamedBlock> shared;                  // lengths, offsets; one frame: its R and t
+  std::vector<std::vector<NamedBlock>> per_frame;  // posture; several frames: R and t too
+  std::vector<std::pair<ceres::ResidualBlockId, LinkLengthPriorInfo>> priors;
+  int residuals = 0;
+};
+
+// Joints whose targets fix the body's placement best (they move least with the posture).
+constexpr std::array<int, 6> kCoreJoints = {0, 1, 2, 3, 8, 9};
+
+// The target of joint j at frame f as the start sees it (centroid + the offset prior mean).
+Vec3 StartTarget(const CalibrationTargets& targets, int f, int j,
+                 const LinkLengthOptions& options) {
+  Vec3 target = targets.frames[f].joints[j];
+  if (targets.edge_centroids && OffsetSlotOfJoint(j) >= 0) {
+    target += options.offset_prior[OffsetSlotOfJoint(j)].mean;
+  }
+  return target;
+}
+
+// Similarity (Umeyama) from the neutral model joints to frame f's targets over the core
+// joints (all fitted joints when fewer than three core ones are present).
+Eigen::Matrix4d SimilarityStart(const Setup& s, const std::array<Vec3, kJointCount>& neutral,
+                                const CalibrationTargets& targets, int f,
+                                const LinkLengthOptions& options) {
+  auto usable = [&](int j) {
+    return s.control_point[j] >= 0 && s.weight[j] > 0.0 && targets.frames[f].present[j];
+  };
+  std::vector<int> joints;
+  for (int j : kCoreJoints) {
+    if (usable(j)) joints.push_back(j);
+  }
+  if (joints.size() < 3) {
+    joints.clear();
+    for (int j = 0; j < kJointCount; ++j) {
+      if (usable(j)) joints.push_back(j);
+    }
+  }
+  if (joints.size() < 3) return Eigen::Matrix4d::Identity();
+  Eigen::Matrix3Xd from(3, joints.size()), to(3, joints.size());
+  for (size_t i = 0; i < joints.size(); ++i) {
+    from.col(i) = neutral[joints[i]];
+    to.col(i) = StartTarget(targets, f, joints[i], options);
+  }
+  return Eigen::umeyama(from, to, true);
+}
+
+// Start: lengths from the closed form (a neutral fit) or the template scaled to the subject;
+// each frame's global transform from the similarity; neutral posture; offsets at their means.
+Parameters StartParameters(const DhModel& model, const Setup& s, const CalibrationTargets& targets,
+                           const LinkLengthOptions& options) {
+  const int frames = static_cast<int>(targets.frames.size());
+  const int n = static_cast<int>(s.free.size());
+  Parameters p;
+  p.rotation.assign(frames, {0.0, 0.0, 0.0});
+  p.translation.assign(frames, {0.0, 0.0, 0.0});
+  p.q.assign(frames, std::vector<double>(s.posture.size(), 0.0));
+  for (int k = 0; k < kOffsetJointCount; ++k) {
+    for (int c = 0; c < 3; ++c) p.offsets[k][c] = options.offset_prior[k].mean[c];
+  }
+  p.lengths.resize(n);
+  for (int k = 0; k < n; ++k) p.lengths[k] = TemplateValue(model, s.free[k]);
+  if (targets.edge_centroids && s.posture.empty()) {
+    // Neutral: the closed form is the answer but for the scan's small departures from it.
+    p.lengths = ClosedForm(model, s, targets.frames[0].joints, options);
+  } else {
+    // The closed form reads a bent limb as a short one and takes the scan's origin for the
+    // model's base: start from the template at the subject's size instead.
+    const Eigen::Matrix4d similarity =
+        SimilarityStart(s, NeutralJoints(model, s, p.lengths), targets, 0, options);
+    const double scale = std::clamp(similarity.block<3, 1>(0, 0).norm(), 0.5, 2.0);
+    for (double& length : p.lengths) length *= scale;
+  }
+  const std::array<Vec3, kJointCount> neutral = NeutralJoints(model, s, p.lengths);
+  for (int f = 0; f < frames; ++f) {
+    const Eigen::Matrix4d similarity = SimilarityStart(s, neutral, targets, f, options);
+    const double scale = similarity.block<3, 1>(0, 0).norm();
+    Eigen::Matrix3d rotation = similarity.block<3, 3>(0, 0) / scale;
+    if (!options.fit_rotation) rotation.setIdentity();
+    ceres::RotationMatrixToAngleAxis(
+        ceres::ColumnMajorAdapter3x3(static_cast<const double*>(rotation.data())),
+        p.rotation[f].data());
+    if (options.fit_translation) {
+      // The translation that matches the core joints' mean under the (unscaled) rotation.
+      Vec3 from = Vec3::Zero(), to = Vec3::Zero();
+      int count = 0;
+      for (int j = 0; j < kJointCount; ++j) {
+        if (s.control_point[j] < 0 || s.weight[j] <= 0.0 || !targets.frames[f].present[j]) continue;
+        from += neutral[j];
+        to += StartTarget(targets, f, j, options);
+        ++count;
+      }
+      const Vec3 t = (to - rotation * from) / std::max(count, 1);
+      for (int c = 0; c < 3; ++c) p.translation[f][c] = t[c];
+    }
+  }
+  return p;
+}
+
+// The global transform and posture blocks of every frame.
+void AddFrameBlocks(const DhModel& model, const Setup& s, const LinkLengthOptions& options,
+                    Parameters& p, CalibrationProblem& built) {
+  const int frames = static_cast<int>(p.q.size());
+  ceres::Problem& problem = *built.problem;
+  built.per_frame.assign(frames, {});
+  for (int f = 0; f < frames; ++f) {
+    const std::string prefix = frames == 1 ? "" : "frame " + std::to_string(f) + " ";
+    std::vector<NamedBlock>& globals = frames == 1 ? built.shared : built.per_frame[f];
+    problem.AddParameterBlock(p.rotation[f].data(), 3);
+    problem.AddParameterBlock(p.translation[f].data(), 3);
+    if (options.fit_rotation) {
+      globals.push_back({p.rotation[f].data(), 3, prefix + "rotation"});
+    } else {
+      problem.SetParameterBlockConstant(p.rotation[f].data());
+    }
+    if (options.fit_translation) {
+      globals.push_back({p.translation[f].data(), 3, prefix + "translation"});
+    } else {
+      problem.SetParameterBlockConstant(p.translation[f].data());
+    }
+    for (size_t k = 0; k < s.posture.size(); ++k) {
+      double* q = &p.q[f][k];
+      const DhDof& dof = model.dofs[s.posture[k]];
+      problem.AddResidualBlock(PosturePriorCost::Create(s.posture_weight[k]), nullptr, q);
+      ++built.residuals;
+      if (dof.limits && dof.limits->lower <= 0.0 && dof.limits->upper >= 0.0) {
+        problem.SetParameterLowerBound(q, 0, dof.limits->lower);
+        problem.SetParameterUpperBound(q, 0, dof.limits->upper);
+      }
+      built.per_frame[f].push_back({q, 1, prefix + dof.name, s.posture_weight[k]});
+    }
+  }
+}
+
+// One joint residual per fitted joint and frame (and the offset priors of a scan).
+void AddJointResiduals(const DhModel& model, const Setup& s, const CalibrationTargets& targets,
+                       const LinkLengthOptions& options, Parameters& p, CalibrationProblem& built) {
+  ceres::Problem& problem = *built.problem;
+  std::array<bool, kOffsetJointCount> offset_used{};
+  for (size_t f = 0; f < targets.frames.size(); ++f) {
+    for (int j = 0; j < kJointCount; ++j) {
+      if (s.control_point[j] < 0 || s.weight[j] <= 0.0 || !targets.frames[f].present[j]) continue;
+      const int slot = targets.edge_centroids ? OffsetSlotOfJoint(j) : -1;
+      std::vector<double*> parameters = {p.rotation[f].data(), p.translation[f].data()};
+      for (int k : s.chain[j]) parameters.push_back(&p.lengths[k]);
+      std::vector<int> posture;
+      for (int k : s.posture_chain[j]) {
+        parameters.push_back(&p.q[f][k]);
+        posture.push_back(s.posture[k]);
+      }
+      if (slot >= 0) {
+        parameters.push_back(p.offsets[slot].data());
+        if (!offset_used[slot]) {
+          offset_used[slot] = true;
+          built.shared.push_back(
+              {p.offsets[slot].data(), 3, "offset." + std::string(kJoints[j].name)});
+          const ceres::ResidualBlockId id = problem.AddResidualBlock(
+              OffsetPriorCost::Create(options.offset_prior[slot], options.target_sigma), nullptr,
+              p.offsets[slot].data());
+          built.priors.push_back({id, {"offset", std::string(kJoints[j].name), 1.0, 0.0}});
+          built.residuals += 3;
+        }
+      }
+      problem.AddResidualBlock(
+          JointCost::Create(model, s.free, s.chain[j], std::move(posture), s.control_point[j],
+                            targets.frames[f].joints[j], s.weight[j], slot >= 0),
+          MakeRobustLoss(options.loss, options.loss_scale), parameters);
+      built.residuals += 3;
+    }
+  }
+}
+
+// Ratio, symmetry and stature priors on the lengths.
+void AddLengthPriors(const DhModel& model, const Setup& s, Parameters& p,
+                     CalibrationProblem& built) {
+  ceres::Problem& problem = *built.problem;
+  std::vector<double>& lengths = p.lengths;
+  for (const Setup::Ratio& r : s.ratios) {
+    std::vector<double> signs;
+    std::vector<double*> parameters;
+    for (int k : r.members) {
+      signs.push_back(s.signs[k]);
+      parameters.push_back(&lengths[k]);
+    }
+    const ceres::ResidualBlockId id = problem.AddResidualBlock(
+        RatioPriorCost::Create(r.fractions, signs, r.weight), nullptr, parameters);
+    built.priors.push_back({id, {"ratio", r.what, r.weight, 0.0}});
+    built.residuals += static_cast<int>(r.members.size());
+  }
+  for (const Setup::Symmetry& sym : s.symmetry) {
+    const ceres::ResidualBlockId id = problem.AddResidualBlock(
+        SymmetryCost::Create(s.signs[sym.right], s.signs[sym.left], sym.weight), nullptr,
+        &lengths[sym.right], &lengths[sym.left]);
+    built.priors.push_back({id, {"symmetry", sym.what, sym.weight, 0.0}});
+    built.residuals += 1;
+  }
+  for (const Setup::Stature& st : s.stature) {
+    std::vector<int> cps;
+    for (int j : st.joints) cps.push_back(s.control_point[j]);
+    std::vector<double*> parameters;
+    for (int k : st.chain) parameters.push_back(&lengths[k]);
+    const ceres::ResidualBlockId id = problem.AddResidualBlock(
+        StatureCost::Create(model, s.free, st.chain, cps, st.expected, st.weight), nullptr,
+        parameters);
+    built.priors.push_back({id, {"stature", st.what, st.weight, 0.0}});
+    built.residuals += 1;
+  }
+}
+
+void BuildProblem(const DhModel& model, const Setup& s, const CalibrationTargets& targets,
+                  const LinkLengthOptions& options, Parameters& p, CalibrationProblem& built) {
+  for (size_t k = 0; k < p.lengths.size(); ++k) {
+    built.problem->AddParameterBlock(&p.lengths[k], 1);
+    const double weight = s.posture.empty() ? 0.0 : options.length_prior_weight;
+    built.shared.push_back({&p.lengths[k], 1, LengthName(model, s.free[k]), weight});
+    if (weight > 0.0) {
+      built.problem->AddResidualBlock(LengthPriorCost::Create(p.lengths[k], weight), nullptr,
+                                      &p.lengths[k]);
+      ++built.residuals;
+    }
+  }
+  AddFrameBlocks(model, s, options, p, built);
+  AddJointResiduals(model, s, targets, options, p, built);
+  AddLengthPriors(model, s, p, built);
+}
+
+// ---- Solve -----------------------------------------------------------------------------------
+
+ceres::Solver::Summary RunSolver(ceres::Problem& problem, const LinkLengthOptions& options,
+                                 bool many_frames) {
+  ceres::Solver::Options solver_options;
+  solver_options.linear_solver_type = ceres::DENSE_QR;
+  if (many_frames && ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)) {
+    solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  }
+  solver_options.max_num_iterations = options.max_iterations;
+  solver_options.function_tolerance = options.function_tolerance;
+  solver_options.parameter_tolerance = options.parameter_tolerance;
+  solver_options.gradient_tolerance = options.gradient_tolerance;
+  solver_options.num_threads = 1;
+  solver_options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver_options, &problem, &summary);
+  if (!summary.IsSolutionUsable()) {
+    throw Error("calibrate: the link-length solve did not give a usable solution (" +
+                summary.message + ")");
+  }
+  return summary;
+}
+
+// With a posture to find, first the postures and global transforms with the lengths held
+// (the start's lengths are roughly right, its neutral posture may be far off), then all.
+LinkLengthSolverSummary SolveInStages(const Setup& s, const CalibrationTargets& targets,
+                                      const LinkLengthOptions& options, Parameters& p,
+                                      CalibrationProblem& built) {
+  ceres::Problem& problem = *built.problem;
+  const bool many_frames = targets.frames.size() > 1;
+  const auto start = std::chrono::steady_clock::now();
+  LinkLengthSolverSummary out;
+  bool first = true;
+  if (!s.posture.empty()) {
+    for (double& length : p.lengths) problem.SetParameterBlockConstant(&length);
+    const ceres::Solver::Summary posture = RunSolver(problem, options, many_frames);
+    for (double& length : p.lengths) problem.SetParameterBlockVariable(&length);
+    out.iterations = static_cast<int>(posture.iterations.size()) - 1;
+    out.initial_cost = posture.initial_cost;
+    first = false;
+  }
+  const ceres::Solver::Summary summary = RunSolver(problem, options, many_frames);
+  out.iterations += static_cast<int>(summary.iterations.size()) - 1;
+  if (first) out.initial_cost = summary.initial_cost;
+  out.final_cost = summary.final_cost;
+  out.termination = ceres::TerminationTypeToString(summary.termination_type);
+  out.message = summary.message;
+  out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.residuals = built.residuals;
+  return out;
+}
+
+// ---- Diagnose: null space, standard deviations, correlations -------------------------------
+
+// Scalar names of blocks ("rotation.x" for a 3-block).
+std::vector<std::string> ScalarNames(const std::vector<NamedBlock>& blocks) {
+  std::vector<std::string> names;
+  for (const NamedBlock& b : blocks) {
+    if (b.size == 1) {
+      names.push_back(b.name);
+    } else {
+      for (int c = 0; c < b.size; ++c) names.push_back(b.name + "." + kAxis[c]);
+    }
+  }
+  return names;
+}
+
+// Jacobian at the solution with the shared blocks first, then each frame's; the Schur
+// diagnosis of it.
+SchurDiagnosis DiagnoseProblem(const CalibrationProblem& built, const LinkLengthOptions& options) {
+  std::vector<double*> order;
+  SchurPartition partition;
+  for (const NamedBlock& b : built.shared) {
+    order.push_back(b.data);
+    partition.shared += b.size;
+    for (int c = 0; c < b.size; ++c) partition.shared_prior_weight.push_back(b.prior);
+  }
+  int column = partition.shared;
+  for (const std::vector<NamedBlock>& frame : built.per_frame) {
+    partition.frame_begin.push_back(column);
+    std::vector<double> diagonal;
+    for (const NamedBlock& b : frame) {
+      order.push_back(b.data);
+      for (int c = 0; c < b.size; ++c) diagonal.push_back(b.prior);
+    }
+    partition.frame_size.push_back(static_cast<int>(diagonal.size()));
+    partition.frame_prior_weight.push_back(std::move(diagonal));
+    column += partition.frame_size.back();
+  }
+  ceres::Problem::EvaluateOptions evaluate;
+  evaluate.parameter_blocks = order;
+  ceres::CRSMatrix jacobian;
+  built.problem->Evaluate(evaluate, nullptr, nullptr, nullptr, &jacobian);
+  return DiagnoseSchur(jacobian, partition, options.rank_tolerance);
+}
+
+// Unobservable names, standard deviations and correlations of the shared parameters.
+void ReportObservability(const CalibrationProblem& built, const SchurDiagnosis& diagnosis,
+                         const LinkLengthOptions& options, LinkLengthResult& result) {
+  const std::vector<std::string> names = ScalarNames(built.shared);
+  const int m = static_cast<int>(names.size());
+  const Eigen::MatrixXd covariance =
+      diagnosis.shared_covariance * (options.target_sigma * options.target_sigma);
+  for (int i = 0; i < m; ++i) {
+    if (diagnosis.shared_null[i]) result.unobservable.push_back(names[i]);
+  }
+  for (size_t k = 0; k < result.lengths.size(); ++k) {
+    FittedLength& fl = result.lengths[k];
+    fl.observable = !diagnosis.shared_null[k];
+    if (fl.observable) fl.std_dev = std::sqrt(std::max(0.0, covariance(k, k)));
+  }
+  for (int a = 0; a < m; ++a) {
+    for (int b = a + 1; b < m; ++b) {
+      if (diagnosis.shared_null[a] || diagnosis.shared_null[b]) continue;
+      const double denom = std::sqrt(covariance(a, a) * covariance(b, b));
+      if (!(denom > 0.0)) continue;
+      const double rho = covariance(a, b) / denom;
+      if (std::abs(rho) > options.correlation_threshold) {
+        result.correlated.push_back({names[a], names[b], rho});
+      }
+    }
+  }
+  std::set<std::string> from_prior;
+  for (size_t f = 0; f < built.per_frame.size(); ++f) {
+    int column = 0;
+    for (const NamedBlock& b : built.per_frame[f]) {
+      if (b.size == 1 && diagnosis.frame_from_prior[f][column]) {
+        from_prior.insert(b.name.substr(b.name.rfind(' ') + 1));
+      }
+      column += b.size;
+    }
+  }
+  result.posture_from_prior.assign(from_prior.begin(), from_prior.end());
+}
+
+// ---- Report ----------------------------------------------------------------------------------
+
+void ReportLengths(const DhModel& model, const Setup& s, const CalibrationTargets& targets,
+                   const LinkLengthOptions& options, const Parameters& p,
+                   LinkLengthResult& result) {
+  const int n = static_cast<int>(s.free.size());
+  std::vector<double> closed_form;
+  if (targets.edge_centroids) closed_form = ClosedForm(model, s, targets.frames[0].joints, options);
+  result.lengths.resize(n);
+  for (int k = 0; k < n; ++k) {
+    FittedLength& fl = result.lengths[k];
+    fl.ref = s.free[k];
+    fl.name = LengthName(model, s.free[k]);
+    fl.template_value = TemplateValue(model, s.free[k]);
+    fl.fitted = p.lengths[k];
+    if (!closed_form.empty()) fl.closed_form = closed_form[k];
+  }
+  result.calibrated = model;
+  for (int k = 0; k < n; ++k) {
+    DhDof& dof = result.calibrated.dofs[s.free[k].dof];
+    (s.free[k].parameter == 'd' ? dof.d : dof.a) = p.lengths[k];
+  }
+  result.calibrated.Finalize();
+}
+
+// q wrapped into (-pi, pi]: the same posture, as a reader expects it.
+double WrappedAngle(double q) { return std::remainder(q, 2.0 * M_PI); }
+
+LinkLengthFrameFit ReportFrame(const DhModel& model, const Setup& s,
+                               const CalibrationTargets& targets, const Parameters& p, int f,
+                               const std::vector<bool>& from_prior) {
+  const CalibrationFrame& frame = targets.frames[f];
+  LinkLengthFrameFit out;
+  out.source_frame = frame.source_frame;
+  out.q.assign(model.DofCount(), 0.0);
+  for (size_t k = 0; k < s.posture.size(); ++k) {
+    out.q[s.posture[k]] = WrappedAngle(p.q[f][k]);
+    out.posture.push_back({model.dofs[s.posture[k]].name, out.q[s.posture[k]] * 180.0 / M_PI,
+                           k < from_prior.size() && from_prior[k]});
+  }
+  const std::array<Vec3, kJointCount> posed = PosedJoints(model, s, p.lengths, out.q);
+  Eigen::Matrix3d r_world;
+  ceres::AngleAxisToRotationMatrix(p.rotation[f].data(),
+                                   ceres::ColumnMajorAdapter3x3(r_world.data()));
+  const Vec3 t(p.translation[f][0], p.translation[f][1], p.translation[f][2]);
+  double sum_sq = 0.0;
+  int fitted = 0;
+  out.joints.resize(kJointCount);
+  for (int j = 0; j < kJointCount; ++j) {
+    LinkLengthJointFit& fit = out.joints[j];
+    fit.name = std::string(kJoints[j].name);
+    fit.centroid = frame.joints[j];
+    fit.in_model = s.control_point[j] >= 0;
+    fit.weight = fit.in_model && frame.present[j] ? s.weight[j] : 0.0;
+    const int slot = targets.edge_centroids ? OffsetSlotOfJoint(j) : -1;
+    fit.offset_joint = slot >= 0;
+    fit.target = fit.centroid;
+    if (slot >= 0 && fit.weight > 0.0) {
+      fit.target += Vec3(p.offsets[slot][0], p.offsets[slot][1], p.offsets[slot][2]);
+    }
+    if (!fit.in_model) continue;
+    fit.fitted = r_world * posed[j] + t;
+    fit.residual = fit.fitted - fit.target;
+    fit.error = fit.residual.norm();
+    if (fit.weight > 0.0) {
+      sum_sq += fit.error * fit.error;
+      out.max = std::max(out.max, fit.error);
+      ++fitted;
+    }
+  }
+  out.rms = fitted > 0 ? std::sqrt(sum_sq / fitted) : 0.0;
+  out.rotation_deg = Vec3(p.rotation[f][0], p.rotation[f][1], p.rotation[f][2]) * (180.0 / M_PI);
+  out.translation = t;
+  return out;
+}
+
+// Every frame, the overall RMS / max, frame 0's summary fields, the priors' residuals.
+void ReportFrames(const DhModel& model, const Setup& s, const CalibrationTargets& targets,
+                  const LinkLengthOptions& options, const Parameters& p,
+                  const CalibrationProblem& built, const SchurDiagnosis& diagnosis,
+                  LinkLengthResult& result) {
+  double sum_sq = 0.0;
+  int fitted = 0;
+  for (size_t f = 0; f < targets.frames.size(); ++f) {
+    // The posture blocks of a frame follow its global blocks (several frames only).
+    std::vector<bool> from_prior = diagnosis.frame_from_prior[f];
+    const size_t globals = from_prior.size() - s.posture.size();
+    from_prior.erase(from_prior.begin(), from_prior.begin() + globals);
+    result.frames.push_back(ReportFrame(model, s, targets, p, static_cast<int>(f), from_prior));
+    const LinkLengthFrameFit& frame = result.frames.back();
+    for (const LinkLengthJointFit& joint : frame.joints) {
+      if (!joint.in_model || joint.weight <= 0.0) continue;
+      sum_sq += joint.error * joint.error;
+      ++fitted;
+    }
+    result.max = std::max(result.max, frame.max);
+    if (!s.posture.empty()) {
+      double prior_sq = 0.0;
+      for (size_t k = 0; k < s.posture.size(); ++k) {
+        prior_sq += std::pow(s.posture_weight[k] * p.q[f][k], 2);
+      }
+      result.priors.push_back({"posture",
+                               "frame " + std::to_string(frame.source_frame) + ": " +
+                                   std::to_string(s.posture.size()) + " angles towards q = 0",
+                               options.posture_prior_weight, std::sqrt(prior_sq)});
+    }
+  }
+  result.rms = fitted > 0 ? std::sqrt(sum_sq / fitted) : 0.0;
+  result.joints = result.frames[0].joints;
+  result.rotation_deg = result.frames[0].rotation_deg;
+  result.translation = result.frames[0].translation;
+  for (int k = 0; k < kOffsetJointCount; ++k) {
+    result.offsets[k] = Vec3(p.offsets[k][0], p.offsets[k][1], p.offsets[k][2]);
+  }
+  for (const auto& [id, info] : built.priors) {
+    double cost = 0.0;
+    built.problem->EvaluateResidualBlock(id, false, &cost, nullptr, nullptr);
+    LinkLengthPriorInfo evaluated = info;
+    evaluated.residual = std::sqrt(2.0 * cost);
+    result.priors.push_back(evaluated);
+  }
+}
+
 }  // namespace
 
 std::string LengthName(const DhModel& model, const DhLengthRef& ref) {
@@ -548,6 +1013,16 @@ void LinkLengthOptions::Check() const {
   if (!(loss_scale > 0.0) || !std::isfinite(loss_scale)) {
     throw Error("calibrate options: loss_scale must be > 0");
   }
+  if (!(posture_prior_weight > 0.0) || !std::isfinite(posture_prior_weight) ||
+      !(segment_posture_prior_weight > 0.0) || !std::isfinite(segment_posture_prior_weight)) {
+    throw Error("calibrate options: the posture prior weights must be finite and > 0");
+  }
+  if (!(length_prior_weight >= 0.0) || !std::isfinite(length_prior_weight)) {
+    throw Error("calibrate options: length_prior_weight must be finite and >= 0");
+  }
+  if (!(joint_axis_tolerance >= 0.0) || !std::isfinite(joint_axis_tolerance)) {
+    throw Error("calibrate options: joint_axis_tolerance must be finite and >= 0");
+  }
   if (!(correlation_threshold >= 0.0 && correlation_threshold <= 1.0)) {
     throw Error("calibrate options: correlation_threshold must be in [0, 1]");
   }
@@ -560,278 +1035,71 @@ void LinkLengthOptions::Check() const {
   }
 }
 
+CalibrationTargets TargetsOfScan(const ScanJoints& scan) {
+  CalibrationTargets targets;
+  targets.edge_centroids = true;
+  targets.frames.resize(1);
+  targets.frames[0].joints = scan.centroid;
+  return targets;
+}
+
+CalibrationTargets TargetsOfSeries(const ControlPointSeries& series,
+                                   const std::vector<int>& source_frames,
+                                   const std::vector<std::uint8_t>& missing) {
+  if (series.point_count < kJointCount) {
+    throw Error(ErrorLocation{"", 0, "control points"},
+                "expected at least " + std::to_string(kJointCount) + " control points per step");
+  }
+  CalibrationTargets targets;
+  targets.edge_centroids = false;
+  for (int step = 0; step < series.StepCount(); ++step) {
+    CalibrationFrame frame;
+    frame.source_frame = step < static_cast<int>(source_frames.size()) ? source_frames[step] : step;
+    for (int j = 0; j < kJointCount; ++j) {
+      const size_t at = static_cast<size_t>(step) * series.point_count + j;
+      frame.present[j] = missing.empty() || missing[at] == 0;
+      frame.joints[j] = series.At(step, j + 1);
+      if (frame.present[j] && !frame.joints[j].allFinite()) {
+        throw Error(ErrorLocation{"", 0, std::string(kJoints[j].name)},
+                    "not finite in frame " + std::to_string(frame.source_frame));
+      }
+    }
+    targets.frames.push_back(frame);
+  }
+  return targets;
+}
+
 std::vector<double> ClosedFormLinkLengths(const DhModel& model,
                                           const DhCalibrationSettings& settings,
                                           const ScanJoints& scan,
                                           const LinkLengthOptions& options) {
-  const Setup s = MakeSetup(model, settings, scan, options);
-  return ClosedForm(model, s, scan, options);
+  const CalibrationTargets targets = TargetsOfScan(scan);
+  const Setup s = MakeSetup(model, settings, targets, options);
+  return ClosedForm(model, s, targets.frames[0].joints, options);
 }
 
 LinkLengthResult CalibrateLinkLengths(const DhModel& model, const DhCalibrationSettings& settings,
                                       const ScanJoints& scan, const LinkLengthOptions& options) {
-  const Setup s = MakeSetup(model, settings, scan, options);
-  const int n = static_cast<int>(s.free.size());
+  return CalibrateLinkLengths(model, settings, TargetsOfScan(scan), options);
+}
+
+LinkLengthResult CalibrateLinkLengths(const DhModel& model, const DhCalibrationSettings& settings,
+                                      const CalibrationTargets& targets,
+                                      const LinkLengthOptions& options) {
+  const Setup s = MakeSetup(model, settings, targets, options);
+  Parameters p = StartParameters(model, s, targets, options);
+  CalibrationProblem built;
+  BuildProblem(model, s, targets, options, p, built);
   LinkLengthResult result;
-
-  // Parameters. The solver starts at the closed form, so only the scan's departure from the
-  // exact neutral posture is left to iterate on.
-  const std::vector<double> closed_form = ClosedForm(model, s, scan, options);
-  std::vector<double> lengths = closed_form;
-  double rotation[3] = {0.0, 0.0, 0.0};
-  double translation[3] = {0.0, 0.0, 0.0};
-  std::array<std::array<double, 3>, kOffsetJointCount> offsets{};
-  for (int k = 0; k < kOffsetJointCount; ++k) {
-    for (int c = 0; c < 3; ++c) offsets[k][c] = options.offset_prior[k].mean[c];
+  result.solver = SolveInStages(s, targets, options, p, built);
+  result.solver.parameters = static_cast<int>(ScalarNames(built.shared).size());
+  for (const std::vector<NamedBlock>& frame : built.per_frame) {
+    result.solver.parameters += static_cast<int>(ScalarNames(frame).size());
   }
-
-  ceres::Problem problem;
-  problem.AddParameterBlock(rotation, 3);
-  problem.AddParameterBlock(translation, 3);
-  for (int k = 0; k < n; ++k) problem.AddParameterBlock(&lengths[k], 1);
-  if (!options.fit_rotation) problem.SetParameterBlockConstant(rotation);
-  if (!options.fit_translation) problem.SetParameterBlockConstant(translation);
-
-  // Named scalar parameters in one order: the lengths, then rotation, translation, offsets.
-  std::vector<double*> blocks;
-  std::vector<int> block_size;
-  std::vector<std::string> block_name;
-  for (int k = 0; k < n; ++k) {
-    blocks.push_back(&lengths[k]);
-    block_size.push_back(1);
-    block_name.push_back(LengthName(model, s.free[k]));
-  }
-  if (options.fit_rotation) {
-    blocks.push_back(rotation);
-    block_size.push_back(3);
-    block_name.push_back("rotation");
-  }
-  if (options.fit_translation) {
-    blocks.push_back(translation);
-    block_size.push_back(3);
-    block_name.push_back("translation");
-  }
-
-  std::vector<std::pair<ceres::ResidualBlockId, LinkLengthPriorInfo>> prior_blocks;
-  int residual_count = 0;
-  for (int j = 0; j < kJointCount; ++j) {
-    if (s.control_point[j] < 0 || s.weight[j] <= 0.0) continue;
-    const int slot = OffsetSlotOfJoint(j);
-    std::vector<double*> parameters = {rotation, translation};
-    for (int k : s.chain[j]) parameters.push_back(&lengths[k]);
-    if (slot >= 0) {
-      parameters.push_back(offsets[slot].data());
-      blocks.push_back(offsets[slot].data());
-      block_size.push_back(3);
-      block_name.push_back("offset." + std::string(kJoints[j].name));
-      const ceres::ResidualBlockId id = problem.AddResidualBlock(
-          OffsetPriorCost::Create(options.offset_prior[slot], options.target_sigma), nullptr,
-          offsets[slot].data());
-      prior_blocks.push_back({id, {"offset", std::string(kJoints[j].name), 1.0, 0.0}});
-      residual_count += 3;
-    }
-    problem.AddResidualBlock(JointCost::Create(model, s.free, s.chain[j], s.control_point[j],
-                                               scan.centroid[j], s.weight[j], slot >= 0),
-                             MakeRobustLoss(options.loss, options.loss_scale), parameters);
-    residual_count += 3;
-  }
-  for (const Setup::Ratio& r : s.ratios) {
-    std::vector<double> signs;
-    std::vector<double*> parameters;
-    for (int k : r.members) {
-      signs.push_back(s.signs[k]);
-      parameters.push_back(&lengths[k]);
-    }
-    const ceres::ResidualBlockId id = problem.AddResidualBlock(
-        RatioPriorCost::Create(r.fractions, signs, r.weight), nullptr, parameters);
-    prior_blocks.push_back({id, {"ratio", r.what, r.weight, 0.0}});
-    residual_count += static_cast<int>(r.members.size());
-  }
-  for (const Setup::Symmetry& sym : s.symmetry) {
-    const ceres::ResidualBlockId id = problem.AddResidualBlock(
-        SymmetryCost::Create(s.signs[sym.right], s.signs[sym.left], sym.weight), nullptr,
-        &lengths[sym.right], &lengths[sym.left]);
-    prior_blocks.push_back({id, {"symmetry", sym.what, sym.weight, 0.0}});
-    residual_count += 1;
-  }
-  for (const Setup::Stature& st : s.stature) {
-    std::vector<int> cps;
-    for (int j : st.joints) cps.push_back(s.control_point[j]);
-    std::vector<double*> parameters;
-    for (int k : st.chain) parameters.push_back(&lengths[k]);
-    const ceres::ResidualBlockId id = problem.AddResidualBlock(
-        StatureCost::Create(model, s.free, st.chain, cps, st.expected, st.weight), nullptr,
-        parameters);
-    prior_blocks.push_back({id, {"stature", st.what, st.weight, 0.0}});
-    residual_count += 1;
-  }
-
-  ceres::Solver::Options solver_options;
-  solver_options.linear_solver_type = ceres::DENSE_QR;
-  solver_options.max_num_iterations = options.max_iterations;
-  solver_options.function_tolerance = options.function_tolerance;
-  solver_options.parameter_tolerance = options.parameter_tolerance;
-  solver_options.gradient_tolerance = options.gradient_tolerance;
-  solver_options.num_threads = 1;
-  solver_options.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  const auto start = std::chrono::steady_clock::now();
-  ceres::Solve(solver_options, &problem, &summary);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!summary.IsSolutionUsable()) {
-    throw Error("calibrate: the link-length solve did not give a usable solution (" +
-                summary.message + ")");
-  }
-  result.solver.iterations = static_cast<int>(summary.iterations.size()) - 1;
-  result.solver.initial_cost = summary.initial_cost;
-  result.solver.final_cost = summary.final_cost;
-  result.solver.termination = ceres::TerminationTypeToString(summary.termination_type);
-  result.solver.message = summary.message;
-  result.solver.time_s = seconds;
-  result.solver.residuals = residual_count;
-
-  // Scalar parameter names in `blocks` order.
-  std::vector<std::string> names;
-  for (size_t b = 0; b < blocks.size(); ++b) {
-    if (block_size[b] == 1) {
-      names.push_back(block_name[b]);
-    } else {
-      for (int c = 0; c < 3; ++c) names.push_back(block_name[b] + "." + kAxis[c]);
-    }
-  }
-  const int m = static_cast<int>(names.size());
-  result.solver.parameters = m;
-
-  // Null space of the Jacobian at the solution: the parameters it touches are unobservable.
-  std::vector<bool> observable(m, true);
-  {
-    ceres::Problem::EvaluateOptions evaluate;
-    evaluate.parameter_blocks = blocks;
-    ceres::CRSMatrix crs;
-    problem.Evaluate(evaluate, nullptr, nullptr, nullptr, &crs);
-    Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
-    for (int r = 0; r < crs.num_rows; ++r) {
-      for (int i = crs.rows[r]; i < crs.rows[r + 1]; ++i) jacobian(r, crs.cols[i]) = crs.values[i];
-    }
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeFullV);
-    const Eigen::VectorXd& sv = svd.singularValues();
-    const double largest = sv.size() > 0 ? sv[0] : 0.0;
-    Eigen::VectorXd null_weight = Eigen::VectorXd::Zero(m);
-    for (int c = 0; c < m; ++c) {
-      const double value = c < sv.size() ? sv[c] : 0.0;
-      if (value <= options.rank_tolerance * largest) {
-        null_weight += svd.matrixV().col(c).cwiseAbs2();
-      }
-    }
-    for (int i = 0; i < m; ++i) {
-      if (null_weight[i] > 1e-8) {
-        observable[i] = false;
-        result.unobservable.push_back(names[i]);
-      }
-    }
-  }
-
-  // Covariance (pseudo-inverse), scaled by the centroids' expected accuracy.
-  Eigen::MatrixXd covariance = Eigen::MatrixXd::Zero(m, m);
-  bool have_covariance = false;
-  {
-    ceres::Covariance::Options covariance_options;
-    covariance_options.algorithm_type = ceres::DENSE_SVD;
-    covariance_options.null_space_rank = -1;
-    covariance_options.min_reciprocal_condition_number =
-        options.rank_tolerance * options.rank_tolerance;
-    covariance_options.num_threads = 1;
-    ceres::Covariance cov(covariance_options);
-    std::vector<std::pair<const double*, const double*>> pairs;
-    for (size_t a = 0; a < blocks.size(); ++a) {
-      for (size_t b = a; b < blocks.size(); ++b) pairs.emplace_back(blocks[a], blocks[b]);
-    }
-    if (cov.Compute(pairs, &problem)) {
-      std::vector<const double*> const_blocks(blocks.begin(), blocks.end());
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> full(m, m);
-      if (cov.GetCovarianceMatrix(const_blocks, full.data())) {
-        covariance = full * (options.target_sigma * options.target_sigma);
-        have_covariance = true;
-      }
-    }
-  }
-
-  result.lengths.resize(n);
-  for (int k = 0; k < n; ++k) {
-    FittedLength& fl = result.lengths[k];
-    fl.ref = s.free[k];
-    fl.name = names[k];
-    fl.template_value = TemplateValue(model, s.free[k]);
-    fl.fitted = lengths[k];
-    fl.closed_form = closed_form[k];
-    fl.observable = observable[k];
-    if (observable[k] && have_covariance) fl.std_dev = std::sqrt(std::max(0.0, covariance(k, k)));
-  }
-  if (have_covariance) {
-    for (int a = 0; a < m; ++a) {
-      for (int b = a + 1; b < m; ++b) {
-        if (!observable[a] || !observable[b]) continue;
-        const double denom = std::sqrt(covariance(a, a) * covariance(b, b));
-        if (!(denom > 0.0)) continue;
-        const double rho = covariance(a, b) / denom;
-        if (std::abs(rho) > options.correlation_threshold) {
-          result.correlated.push_back({names[a], names[b], rho});
-        }
-      }
-    }
-  }
-
-  for (auto& [id, info] : prior_blocks) {
-    double cost = 0.0;
-    problem.EvaluateResidualBlock(id, false, &cost, nullptr, nullptr);
-    info.residual = std::sqrt(2.0 * cost);
-    result.priors.push_back(info);
-  }
-
-  // Joints.
-  const std::array<Vec3, kJointCount> neutral = NeutralJoints(model, s, lengths);
-  Eigen::Matrix3d r_world;
-  ceres::AngleAxisToRotationMatrix(rotation, ceres::ColumnMajorAdapter3x3(r_world.data()));
-  const Vec3 t(translation[0], translation[1], translation[2]);
-  double sum_sq = 0.0;
-  int fitted = 0;
-  result.joints.resize(kJointCount);
-  for (int j = 0; j < kJointCount; ++j) {
-    LinkLengthJointFit& fit = result.joints[j];
-    fit.name = std::string(kJoints[j].name);
-    fit.centroid = scan.centroid[j];
-    fit.in_model = s.control_point[j] >= 0;
-    fit.weight = fit.in_model ? s.weight[j] : 0.0;
-    const int slot = OffsetSlotOfJoint(j);
-    fit.offset_joint = slot >= 0;
-    fit.target = fit.centroid;
-    if (slot >= 0 && fit.weight > 0.0) {
-      fit.target += Vec3(offsets[slot][0], offsets[slot][1], offsets[slot][2]);
-    }
-    if (!fit.in_model) continue;
-    fit.fitted = r_world * neutral[j] + t;
-    fit.residual = fit.fitted - fit.target;
-    fit.error = fit.residual.norm();
-    if (fit.weight > 0.0) {
-      sum_sq += fit.error * fit.error;
-      result.max = std::max(result.max, fit.error);
-      ++fitted;
-    }
-  }
-  result.rms = fitted > 0 ? std::sqrt(sum_sq / fitted) : 0.0;
-  result.rotation_deg = Vec3(rotation[0], rotation[1], rotation[2]) * (180.0 / M_PI);
-  result.translation = t;
-  for (int k = 0; k < kOffsetJointCount; ++k) {
-    result.offsets[k] = Vec3(offsets[k][0], offsets[k][1], offsets[k][2]);
-  }
-
-  result.calibrated = model;
-  for (int k = 0; k < n; ++k) {
-    DhDof& dof = result.calibrated.dofs[s.free[k].dof];
-    (s.free[k].parameter == 'd' ? dof.d : dof.a) = lengths[k];
-  }
-  result.calibrated.Finalize();
+  const SchurDiagnosis diagnosis = DiagnoseProblem(built, options);
+  ReportLengths(model, s, targets, options, p, result);
+  ReportObservability(built, diagnosis, options, result);
+  ReportFrames(model, s, targets, options, p, built, diagnosis, result);
   return result;
 }
 

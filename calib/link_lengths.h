@@ -1,43 +1,61 @@
-// DH link lengths from a scan's edge centroids (SPEC 6.4) as one Ceres problem, plus the
-// closed-form lengths of the same section.
+// DH link lengths from joint targets (SPEC 6.4) as one Ceres problem: a scan's edge
+// centroids, or joint centres from mocap over one or more frames; plus the closed-form
+// lengths of the same section.
 //
-// Model. In the neutral posture (all q = 0) the template's joint control points (SPEC 3
-// joints 1-14, kinematics/forward_kinematics.h with Jets) are mapped to scan axes by the
-// model's `axes:` and then by a fitted global rigid transform (angle-axis R, translation t):
-//   joint_in_scan = R * scan_from_model * FK_j(L) + t.
+// Model. At frame f the template's joint control points (SPEC 3 joints 1-14,
+// kinematics/forward_kinematics.h with Jets) at the posture q_f are mapped to scan axes by
+// the model's `axes:` and then by a fitted global rigid transform (angle-axis R_f,
+// translation t_f):
+//   joint_in_scan = R_f * scan_from_model * FK_j(L, q_f) + t_f.
 // L are the free lengths the model's `calibration:` section declares (each `d` or `a` of a
-// DOF, one parameter block of size 1 each). Ten joints are matched to their edge centroid;
-// neck, pelvis_torso and the hips to centroid + offset, the offset a free 3-vector (scan
-// axes) with the Gaussian prior of alignment (AlignOptions::offset_prior): the spinal joints
-// lie behind the neck / pelvis_torso centroids, the hip centres lateral of the hip centroids.
+// DOF, one parameter block of size 1 each), shared by every frame. q_f holds one angle per
+// posture DOF: the revolute DOFs that move some fitted joint relative to another (DOFs on
+// the chain every joint shares are the global transform's business; DOFs no joint sees are
+// left at 0). With fit_posture false q = 0 (the neutral posture SPEC 6.4's closed form
+// assumes). For a scan (edge_centroids) neck, pelvis_torso and the hips are matched to
+// centroid + offset, the offset a free 3-vector (scan axes) with the Gaussian prior of
+// alignment (AlignOptions::offset_prior): the spinal joints lie behind the neck /
+// pelvis_torso centroids, the hip centres lateral of the hip centroids. Mocap joint centres
+// are matched as they are.
 //
 // Residuals (all in metres, so that the model file's prior weights in 1/m are relative to a
 // joint residual of weight 1):
-//   joint j:     w_j * (R scan_from_model FK_j(L) + t - (c_j + o_j))            (3, robust loss)
+//   joint j, frame f: w_j * (R_f scan_from_model FK_j(L, q_f) + t_f - (c_fj + o_j))  (3, robust)
+//   posture prior:    w_i * q_fi for each posture DOF i (towards neutral; w_i by where the
+//                     DOF turns: about a joint centre or inside a segment)             (1)
 //   offset k:    (o_k - mean_k) * target_sigma / sigma_k                        (3)
 //   ratio prior: w * (s_i L_i - r_i / sum(r) * sum_k s_k L_k) for each member  (n)
 //   symmetry:    w * (s_r L_r - s_l L_l) for each free d / a of a left/right pair (1)
-//   stature:     w * (measure(FK(L)) - ratio * H), the Winter table of SPEC 6.4 (1 each)
+//   length:      w_L * (L_k - L_k,start), L_start the template at the subject's size (1)
+//   stature:     w * (measure(FK(L, 0)) - ratio * H), the Winter table of SPEC 6.4 (1 each)
 // s = sign of the template's value (the mirrored left arm has negative d), so priors act
-// on the anatomical length |L|.
+// on the anatomical length |L|. The solve runs in two stages from a rigid (Kabsch) start:
+// posture and global transforms with the lengths held, then everything.
 //
 // Observability. Collinear links (the spine links; a clavicle's lateral `a` and the
 // shoulder's lateral `a`) are seen only through their sum, and the global chain's vertical
 // length only through the global translation: such directions are decided by priors or not
-// at all. After the solve the Jacobian's null space (relative singular value below
-// rank_tolerance) names the parameters it touches as unobservable; they keep (about) their
-// template value and get no standard deviation. The standard deviations of the rest come
-// from ceres::Covariance (DENSE_SVD, pseudo-inverse; a parameter outside the null space has
-// the same marginal variance under every gauge), scaled by target_sigma^2.
+// at all. After the solve the per-frame parameters (posture; the global transform when
+// there are several frames) are eliminated from the normal equations (Schur complement
+// S = H_ss - sum_f H_sf H_ff^+ H_fs of H = J^T J); S's null space (eigenvalue below
+// rank_tolerance^2 * largest) names the shared parameters it touches as unobservable; they
+// keep (about) their start value and get no standard deviation. The rest get standard
+// deviations from S^+ (the marginal covariance; the same under every gauge for a parameter
+// outside the null space), scaled by target_sigma^2. A posture DOF whose angle the joints do
+// not see at the fitted lengths (null space of its frame's H_ff without the posture prior:
+// a twist of a straight limb, a spine bend that trades with another) is reported as decided
+// by the prior.
 #pragma once
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "body/body_model.h"
+#include "body/control_points.h"
 #include "calib/alignment.h"
 #include "calib/scan_joints.h"
 #include "kinematics/dh_model.h"
@@ -66,7 +84,27 @@ struct LinkLengthOptions {
   // global chain's vertical length observable.
   bool fit_rotation = true;
   bool fit_translation = true;
-  // Robust loss on the joint residuals and its scale (m).
+  // Fit the posture of each frame (see above); false keeps every frame neutral.
+  bool fit_posture = true;
+  // Weight (m/rad) of the posture prior towards q = 0 on a DOF that turns about a joint
+  // centre (its axis passes within joint_axis_tolerance of the nearest fitted joint on its
+  // chain: shoulder, elbow, hip, knee, the spine at pelvis_torso): weak beside a joint
+  // residual (a limb of 0.3 m turns its far joint 0.3 m/rad), strong enough to decide what no
+  // joint sees (a twist about a straight limb).
+  double posture_prior_weight = 0.001;
+  // The same for a DOF inside a segment (a shoulder girdle, the pelvis link, the spine between
+  // joint centres): such a turn moves a joint centre as a length would (the shoulder drops as
+  // the clavicle lengthens), so it is kept stiffer and the joints turn first.
+  double segment_posture_prior_weight = 0.03;
+  // Weight of the prior of each free length towards its start (the template at the
+  // subject's size): w * (L - L_start). Decides what the joints do not (with a posture to fit,
+  // collinear links are no longer exactly collinear, and could trade without bound); such
+  // lengths are reported unobservable. 0.01: a 10 cm change weighs as 1 mm of joint residual.
+  double length_prior_weight = 0.01;
+  // Distance (m) from a DOF's axis to a joint centre within which it turns about that joint.
+  double joint_axis_tolerance = 0.005;
+  // Robust loss on the joint residuals and its scale (m): a noisy frame or a bad joint
+  // weighs less (e.g. kCauchy over many mocap frames).
   RobustLoss loss = RobustLoss::kNone;
   double loss_scale = 0.02;
   // Pairs of fitted parameters whose |correlation| exceeds this are reported.
@@ -85,12 +123,12 @@ struct LinkLengthOptions {
 // One free length of the template.
 struct FittedLength {
   DhLengthRef ref;
-  std::string name;               // "<dof>.<d|a>", as in the model file's `free:` list
-  double template_value = 0.0;    // m
-  double fitted = 0.0;            // m (least squares)
-  double closed_form = 0.0;       // m (ClosedFormLinkLengths)
-  bool observable = true;         // false: in the Jacobian's null space, no std dev
-  std::optional<double> std_dev;  // m, from ceres::Covariance
+  std::string name;                   // "<dof>.<d|a>", as in the model file's `free:` list
+  double template_value = 0.0;        // m
+  double fitted = 0.0;                // m (least squares)
+  std::optional<double> closed_form;  // m (ClosedFormLinkLengths; scans only)
+  bool observable = true;             // false: in the Jacobian's null space, no std dev
+  std::optional<double> std_dev;      // m, from ceres::Covariance
 };
 
 struct LinkLengthJointFit {
@@ -103,6 +141,24 @@ struct LinkLengthJointFit {
   Eigen::Vector3d fitted = Eigen::Vector3d::Zero();    // R scan_from_model FK + t
   Eigen::Vector3d residual = Eigen::Vector3d::Zero();  // fitted - target
   double error = 0.0;                                  // |residual|
+};
+
+// The posture of one frame, per posture DOF.
+struct PostureAngle {
+  std::string dof;          // DOF name
+  double angle_deg = 0.0;   // fitted q (degrees)
+  bool from_prior = false;  // the joints do not see it: the neutral prior decided it
+};
+
+// One frame of the fit.
+struct LinkLengthFrameFit {
+  int source_frame = 0;                    // frame number in the source (0 for a scan)
+  std::vector<LinkLengthJointFit> joints;  // kJoints order
+  double rms = 0.0, max = 0.0;             // over this frame's fitted joints
+  Eigen::Vector3d rotation_deg = Eigen::Vector3d::Zero();  // global angle-axis (deg)
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();   // global translation (m)
+  std::vector<double> q;              // the model's DofCount() values (posture; 0 elsewhere)
+  std::vector<PostureAngle> posture;  // the posture DOFs, file order
 };
 
 struct CorrelatedPair {
@@ -131,23 +187,58 @@ struct LinkLengthPriorInfo {
 
 struct LinkLengthResult {
   std::vector<FittedLength> lengths;       // in the model's `free:` order
-  std::vector<LinkLengthJointFit> joints;  // kJoints order
-  double rms = 0.0;                        // over the fitted joints
+  std::vector<LinkLengthFrameFit> frames;  // one per target frame
+  std::vector<LinkLengthJointFit> joints;  // frames[0].joints
+  double rms = 0.0;                        // over the fitted joints of every frame
   double max = 0.0;
-  Eigen::Vector3d rotation_deg = Eigen::Vector3d::Zero();    // global angle-axis (deg)
-  Eigen::Vector3d translation = Eigen::Vector3d::Zero();     // global translation (m)
+  Eigen::Vector3d rotation_deg = Eigen::Vector3d::Zero();    // frames[0]'s global angle-axis
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();     // frames[0]'s translation (m)
   std::array<Eigen::Vector3d, kOffsetJointCount> offsets{};  // joint - centroid, scan axes
-  std::vector<std::string> unobservable;                     // every parameter in the null space
-  std::vector<CorrelatedPair> correlated;  // |correlation| > threshold, observable only
+  std::vector<std::string> unobservable;        // every shared parameter in the null space
+  std::vector<std::string> posture_from_prior;  // posture DOFs the prior decided (any frame)
+  std::vector<CorrelatedPair> correlated;       // |correlation| > threshold, observable only
   std::vector<LinkLengthPriorInfo> priors;
   LinkLengthSolverSummary solver;
   DhModel calibrated;  // the template with the fitted lengths, finalized
 };
 
-// Fits the free lengths of `model` (its calibration settings: free lengths and priors) to
-// the scan's edge centroids. Throws Error when options or settings are invalid, the model
-// declares no free length or has fewer than three joint control points, a centroid is not
-// finite, or Ceres' solution is not usable.
+// One frame of joint targets.
+struct CalibrationFrame {
+  int source_frame = 0;   // frame number in the source, for reports
+  JointTargets joints{};  // kJoints order, scan axes (m)
+  std::array<bool, kJointCount> present = [] {
+    std::array<bool, kJointCount> p;
+    p.fill(true);
+    return p;
+  }();  // false: missing in this frame (left out of it)
+};
+
+struct CalibrationTargets {
+  std::vector<CalibrationFrame> frames;
+  // true: a scan's edge centroids (neck, pelvis_torso and hips are centroid + offset);
+  // false: joint centres (mocap), each its own target.
+  bool edge_centroids = true;
+};
+
+// The scan's edge centroids as one frame of targets.
+CalibrationTargets TargetsOfScan(const ScanJoints& scan);
+
+// Joint centres (control points 1-14) of every step of a control-point series, step k
+// labelled source_frames[k] (empty: k). `missing` (series layout, 1 = missing; empty: none)
+// leaves a joint out of its frame. Throws Error when the series has fewer than 14 points per
+// step or a present joint is not finite (naming joint and frame).
+CalibrationTargets TargetsOfSeries(const ControlPointSeries& series,
+                                   const std::vector<int>& source_frames = {},
+                                   const std::vector<std::uint8_t>& missing = {});
+
+// Fits the free lengths of `model` (its calibration settings: free lengths and priors) and
+// the posture of every frame to the targets. Throws Error when options or settings are
+// invalid, the model declares no free length or has fewer than three joint control points,
+// a target is not finite, or Ceres' solution is not usable.
+LinkLengthResult CalibrateLinkLengths(const DhModel& model, const DhCalibrationSettings& settings,
+                                      const CalibrationTargets& targets,
+                                      const LinkLengthOptions& options = {});
+// The same for a scan (TargetsOfScan).
 LinkLengthResult CalibrateLinkLengths(const DhModel& model, const DhCalibrationSettings& settings,
                                       const ScanJoints& scan,
                                       const LinkLengthOptions& options = {});

@@ -22,17 +22,9 @@ std::string M(double metres) {
   return buffer;
 }
 
-}  // namespace
-
-std::string CalibrateReportJson(const LinkLengthResult& result, const CalibrateReportInputs& inputs,
-                                double correlation_threshold) {
-  nlohmann::json report;
-  report["units"] = "m";
-  report["model"] = inputs.model;
-  report["mannequin"] = inputs.mannequin;
-  report["out"] = inputs.out;
+nlohmann::json JointsJson(const std::vector<LinkLengthJointFit>& fits) {
   nlohmann::json joints = nlohmann::json::array();
-  for (const LinkLengthJointFit& joint : result.joints) {
+  for (const LinkLengthJointFit& joint : fits) {
     if (!joint.in_model) continue;
     joints.push_back({{"name", joint.name},
                       {"centroid", Vec(joint.centroid)},
@@ -43,7 +35,70 @@ std::string CalibrateReportJson(const LinkLengthResult& result, const CalibrateR
                       {"offset_joint", joint.offset_joint},
                       {"weight", joint.weight}});
   }
-  report["joints"] = joints;
+  return joints;
+}
+
+nlohmann::json PostureJson(const LinkLengthFrameFit& frame) {
+  nlohmann::json posture = nlohmann::json::object();
+  for (const PostureAngle& angle : frame.posture) posture[angle.dof] = angle.angle_deg;
+  return posture;
+}
+
+nlohmann::json GlobalJson(const LinkLengthFrameFit& frame) {
+  return {{"rotation_deg", Vec(frame.rotation_deg)}, {"translation", Vec(frame.translation)}};
+}
+
+nlohmann::json FramesJson(const LinkLengthResult& result) {
+  nlohmann::json frames = nlohmann::json::array();
+  for (const LinkLengthFrameFit& frame : result.frames) {
+    frames.push_back({{"frame", frame.source_frame},
+                      {"rms", frame.rms},
+                      {"max", frame.max},
+                      {"global", GlobalJson(frame)},
+                      {"posture", PostureJson(frame)},
+                      {"joints", JointsJson(frame.joints)}});
+  }
+  return frames;
+}
+
+std::string Deg(double degrees) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.1f", degrees);
+  return buffer;
+}
+
+}  // namespace
+
+CalibrateGateResult EvaluateCalibrateGate(const LinkLengthResult& result,
+                                          const CalibrateGate& gate) {
+  CalibrateGateResult out;
+  if (gate.max_rms && result.rms > *gate.max_rms) out.rms_failed = true;
+  if (gate.max_error) {
+    for (const LinkLengthFrameFit& frame : result.frames) {
+      for (const LinkLengthJointFit& joint : frame.joints) {
+        if (!joint.in_model || joint.weight <= 0.0 || joint.error <= *gate.max_error) continue;
+        std::string what = result.frames.size() > 1
+                               ? "frame " + std::to_string(frame.source_frame) + " "
+                               : std::string();
+        out.failed.push_back(what + joint.name + " " + M(joint.error) + " m");
+      }
+    }
+  }
+  out.passed = !out.rms_failed && out.failed.empty();
+  return out;
+}
+
+std::string CalibrateReportJson(const LinkLengthResult& result, const CalibrateReportInputs& inputs,
+                                double correlation_threshold, const CalibrateGate& gate) {
+  nlohmann::json report;
+  report["units"] = "m";
+  report["angle_units"] = "deg";
+  report["model"] = inputs.model;
+  report["mannequin"] = inputs.mannequin;
+  report["targets"] = inputs.targets;
+  report["map"] = inputs.map;
+  report["out"] = inputs.out;
+  report["joints"] = JointsJson(result.joints);
   report["rms"] = result.rms;
   report["max"] = result.max;
   nlohmann::json lengths = nlohmann::json::array();
@@ -53,9 +108,12 @@ std::string CalibrateReportJson(const LinkLengthResult& result, const CalibrateR
                             {"parameter", std::string(1, length.ref.parameter)},
                             {"template", length.template_value},
                             {"fitted", length.fitted},
-                            {"closed_form", length.closed_form},
-                            {"closed_form_difference", length.fitted - length.closed_form},
                             {"observable", length.observable}};
+    entry["closed_form"] =
+        length.closed_form ? nlohmann::json(*length.closed_form) : nlohmann::json(nullptr);
+    entry["closed_form_difference"] = length.closed_form
+                                          ? nlohmann::json(length.fitted - *length.closed_form)
+                                          : nlohmann::json(nullptr);
     entry["std_dev"] = length.std_dev ? nlohmann::json(*length.std_dev) : nlohmann::json(nullptr);
     lengths.push_back(entry);
   }
@@ -76,6 +134,17 @@ std::string CalibrateReportJson(const LinkLengthResult& result, const CalibrateR
   report["offsets"] = offsets;
   report["global"] = {{"rotation_deg", Vec(result.rotation_deg)},
                       {"translation", Vec(result.translation)}};
+  report["posture"] =
+      result.frames.empty() ? nlohmann::json::object() : PostureJson(result.frames[0]);
+  report["posture_from_prior"] = result.posture_from_prior;
+  report["frames"] = FramesJson(result);
+  const CalibrateGateResult verdict = EvaluateCalibrateGate(result, gate);
+  report["gate"] = {
+      {"max_rms", gate.max_rms ? nlohmann::json(*gate.max_rms) : nlohmann::json(nullptr)},
+      {"max_error", gate.max_error ? nlohmann::json(*gate.max_error) : nlohmann::json(nullptr)},
+      {"passed", verdict.passed},
+      {"rms_failed", verdict.rms_failed},
+      {"failed", verdict.failed}};
   nlohmann::json priors = nlohmann::json::array();
   for (const LinkLengthPriorInfo& prior : result.priors) {
     priors.push_back({{"kind", prior.kind},
@@ -95,8 +164,10 @@ std::string CalibrateReportJson(const LinkLengthResult& result, const CalibrateR
 std::string CalibrateReportMarkdown(const LinkLengthResult& result,
                                     const CalibrateReportInputs& inputs) {
   std::string out = "# Link-length calibration\n\n";
-  out += "Template `" + inputs.model + "`, mannequin `" + inputs.mannequin +
-         "`, model written to `" + inputs.out + "`. Lengths in m, residuals in mm.\n\n";
+  const std::string source = inputs.targets.empty() ? "mannequin `" + inputs.mannequin + "`"
+                                                    : "targets `" + inputs.targets + "`";
+  out += "Template `" + inputs.model + "`, " + source + ", model written to `" + inputs.out +
+         "`. Lengths in m, residuals in mm, angles in degrees.\n\n";
   out += "Joint residual RMS " + Mm(result.rms) + " mm, max " + Mm(result.max) + " mm; solver " +
          result.solver.termination + " after " + std::to_string(result.solver.iterations) +
          " iterations.\n\n";
@@ -111,7 +182,22 @@ std::string CalibrateReportMarkdown(const LinkLengthResult& result,
   for (const FittedLength& length : result.lengths) {
     out += "| " + length.name + " | " + M(length.template_value) + " | " + M(length.fitted) +
            " | " + (length.std_dev ? M(*length.std_dev) : std::string("unobservable")) + " | " +
-           M(length.closed_form) + " |\n";
+           (length.closed_form ? M(*length.closed_form) : std::string("-")) + " |\n";
+  }
+  if (!result.frames.empty() && !result.frames[0].posture.empty()) {
+    out += "\nPosture of frame " + std::to_string(result.frames[0].source_frame) +
+           " (degrees from neutral; * = decided by the neutral prior, the joints do not see it):";
+    for (const PostureAngle& angle : result.frames[0].posture) {
+      out += " " + angle.dof + " " + Deg(angle.angle_deg) + (angle.from_prior ? "*" : "");
+    }
+    out += "\n";
+  }
+  if (result.frames.size() > 1) {
+    out += "\n| frame | RMS (mm) | max (mm) |\n|---:|---:|---:|\n";
+    for (const LinkLengthFrameFit& frame : result.frames) {
+      out += "| " + std::to_string(frame.source_frame) + " | " + Mm(frame.rms) + " | " +
+             Mm(frame.max) + " |\n";
+    }
   }
   if (!result.correlated.empty()) {
     out += "\n| correlated pair | correlation |\n|---|---:|\n";

@@ -1,8 +1,11 @@
 // CLI tests of `mannequin calibrate` on the fixture mannequin and DH template.
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "body/synth_mannequin.h"
@@ -115,6 +118,87 @@ TEST(CalibrateCli, MissingMannequinAndBadFlagsExitTwo) {
   EXPECT_EQ(run({"--mannequin", FixtureMannequin(), "--loss", "square"}).exit_code, 2);
   EXPECT_EQ(run({"--mannequin", FixtureMannequin(), "--stature", "-1"}).exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(dir + "/m.yaml"));
+}
+
+// Issue 12: the MakeHuman body segmented from its skeleton (docs/real_body.md). Joint RMS
+// <= 10 mm; upper arm, forearm, thigh and shank of the calibrated model (q = 0) within 5 mm
+// (ISO 20685) of the scan's distances between edge centroids; the gates exit 1.
+TEST(CalibrateCli, MakeHumanBodyPostureAwareLengths) {
+  const std::string obj = testing::SharedDataPath("makehuman/base.obj");
+  const std::string skel = testing::SharedDataPath("makehuman/default.mhskel");
+  MANNEQUIN_REQUIRE_SHARED_DATA(obj);
+  MANNEQUIN_REQUIRE_SHARED_DATA(skel);
+  const std::string dir = TempDir("calibrate_mh");
+  const auto seg = RunCli({"segment", "--mesh", obj, "--group", "body", "--units", "dm", "--up",
+                           "y", "--front", "z", "--landmarks", skel, "--out", dir + "/mannequin"});
+  ASSERT_EQ(seg.exit_code, 0) << seg.err;
+  const std::string report = dir + "/r.json";
+  const auto run = RunCli({"calibrate", "--model", FixturePath("dh/full_body.yaml"), "--mannequin",
+                           dir + "/mannequin", "--out", dir + "/model.yaml", "--report", report,
+                           "--max-rms", "10mm"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json r = nlohmann::json::parse(ReadText(report));
+  EXPECT_LE(r["rms"].get<double>(), 0.010);
+  EXPECT_FALSE(r["posture"].empty());
+  std::map<std::string, Eigen::Vector3d> centroid;
+  for (const auto& joint : r["joints"]) {
+    const auto& c = joint["centroid"];
+    centroid[joint["name"]] = Eigen::Vector3d(c[0], c[1], c[2]);
+  }
+  std::map<std::string, double> length;
+  for (const auto& l : r["lengths"]) length[l["name"]] = std::abs(l["fitted"].get<double>());
+  constexpr double kIso20685 = 0.005;
+  for (const std::string side : {"right", "left"}) {
+    const std::string p = side.substr(0, 1) + "_";
+    auto dist = [&](const char* a, const char* b) {
+      return (centroid[side + "_" + a] - centroid[side + "_" + b]).norm();
+    };
+    EXPECT_NEAR(length[p + "elbow_2.d"], dist("shoulder", "elbow"), kIso20685) << side;
+    EXPECT_NEAR(length[p + "wrist_2.d"], dist("elbow", "wrist"), kIso20685) << side;
+    EXPECT_NEAR(length[p + "hip_3.d"], dist("hip", "knee"), kIso20685) << side;
+    EXPECT_NEAR(length[p + "knee_1.a"], dist("knee", "ankle"), kIso20685) << side;
+  }
+  const auto gated = RunCli({"calibrate", "--model", FixturePath("dh/full_body.yaml"),
+                             "--mannequin", dir + "/mannequin", "--out", dir + "/m2.yaml",
+                             "--report", dir + "/r2.json", "--max-error", "0.1mm"});
+  EXPECT_EQ(gated.exit_code, 1) << gated.err;
+  EXPECT_NE(gated.err.find("quality gate failed"), std::string::npos) << gated.err;
+  EXPECT_EQ(RunCli({"calibrate", "--model", FixturePath("dh/full_body.yaml"), "--mannequin",
+                    dir + "/mannequin", "--out", dir + "/m3.yaml", "--report", dir + "/r3.json",
+                    "--max-rms", "10"})
+                .exit_code,
+            2);
+}
+
+// Lengths from joint centres: the fixture model's own walking motion through fk, several
+// frames; the limbs come back to the template.
+TEST(CalibrateCli, TargetsFromAnimationDataGiveTheTemplatesLimbs) {
+  const std::string dir = TempDir("calibrate_targets");
+  const auto fk = RunCli({"fk", "--model", FixturePath("dh/full_body.yaml"), "--angles",
+                          FixturePath("dh/walking.angles"), "--out", dir + "/walk.dat"});
+  ASSERT_EQ(fk.exit_code, 0) << fk.err;
+  const auto run = RunCli({"calibrate", "--model", FixturePath("dh/full_body.yaml"), "--targets",
+                           dir + "/walk.dat", "--frames", "0:4", "--out", dir + "/model.yaml",
+                           "--report", dir + "/r.json"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json r = nlohmann::json::parse(ReadText(dir + "/r.json"));
+  EXPECT_EQ(r["frames"].size(), 4u);
+  EXPECT_LT(r["rms"].get<double>(), 0.002);
+  const DhModel tmpl = ReadDhModel(FixturePath("dh/full_body.yaml"));
+  for (const auto& l : r["lengths"]) {
+    const std::string name = l["name"];
+    if (name.find("elbow_2.d") == std::string::npos &&
+        name.find("wrist_2.d") == std::string::npos && name.find("hip_3.d") == std::string::npos &&
+        name.find("knee_1.a") == std::string::npos) {
+      continue;
+    }
+    EXPECT_NEAR(l["fitted"].get<double>(), l["template"].get<double>(), 0.002) << name;
+  }
+  EXPECT_EQ(RunCli({"calibrate", "--model", FixturePath("dh/full_body.yaml"), "--targets",
+                    dir + "/walk.dat", "--frames", "0:100000", "--out", dir + "/m.yaml", "--report",
+                    dir + "/r2.json"})
+                .exit_code,
+            2);
 }
 
 }  // namespace

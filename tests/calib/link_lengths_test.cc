@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <map>
+#include <random>
 
 #include "body/synth_mannequin.h"
 #include "core/error.h"
@@ -132,7 +133,9 @@ TEST(LinkLengths, ScaledFixtureLengthsRecoveredWithinOneMillimetre) {
     EXPECT_GT(*length.std_dev, 0.0) << length.name;
     EXPECT_LT(*length.std_dev, 0.05) << length.name;
   }
-  EXPECT_LT(result.rms, 1e-6);
+  // The weak length prior towards the start (LinkLengthOptions::length_prior_weight) costs
+  // a few micrometres.
+  EXPECT_LT(result.rms, 1e-5);
   EXPECT_NEAR(result.rotation_deg.norm(), Eigen::AngleAxisd(turn).angle() / kDeg, 1e-4);
   // The calibrated model carries the fitted lengths and reproduces the truth's joints.
   const auto fitted_centres = NeutralJointCentres(result.calibrated);
@@ -167,6 +170,7 @@ TEST(LinkLengths, ClosedFormAgreesWithLeastSquaresOnExactlyNeutralFixture) {
   scan.centroid = mannequin.joints.edge_centroids;
   LinkLengthOptions options;
   options.fit_translation = false;  // exactly neutral: scan origin = model base
+  options.fit_posture = false;      // the closed form's own assumption
   const LinkLengthResult result = CalibrateLinkLengths(model, *model.calibration, scan, options);
   const std::vector<double> closed =
       ClosedFormLinkLengths(model, *model.calibration, scan, options);
@@ -175,7 +179,8 @@ TEST(LinkLengths, ClosedFormAgreesWithLeastSquaresOnExactlyNeutralFixture) {
   // priors' conflicts with the data (0.1 mm bound).
   for (size_t k = 0; k < closed.size(); ++k) {
     EXPECT_NEAR(result.lengths[k].fitted, closed[k], 1e-4) << result.lengths[k].name;
-    EXPECT_DOUBLE_EQ(result.lengths[k].closed_form, closed[k]);
+    ASSERT_TRUE(result.lengths[k].closed_form.has_value());
+    EXPECT_DOUBLE_EQ(*result.lengths[k].closed_form, closed[k]);
   }
   // The links between round edges (centroid = joint centre) are read off the centroids as the
   // fixture has them: upper arm, forearm, shank. (The thigh is not: the hip centroid sits
@@ -246,6 +251,203 @@ TEST(LinkLengths, StandardDeviationsScaleWithTargetSigmaAndCorrelationsAreReport
   for (const CorrelatedPair& pair : base.correlated) {
     EXPECT_GT(std::abs(pair.correlation), 0.5);
     EXPECT_LE(std::abs(pair.correlation), 1.0 + 1e-9);
+  }
+}
+
+// Joint centres of `model` at posture q, turned by scan_from_posed and shifted by t.
+JointTargets PosedJointCentres(const DhModel& model, const std::vector<double>& q,
+                               const Eigen::Matrix3d& scan_from_posed = Eigen::Matrix3d::Identity(),
+                               const Eigen::Vector3d& t = Eigen::Vector3d::Zero()) {
+  const auto frames = DofFrames(model, q);
+  JointTargets out{};
+  for (int j = 0; j < kJointCount; ++j) {
+    out[j] = scan_from_posed * ControlPointInScan(model, frames.data(),
+                                                  *model.FindControlPoint(kJoints[j].name)) +
+             t;
+  }
+  return out;
+}
+
+// A body in an A-pose as a scan: arms lowered, elbows bent, legs apart, knees a little bent,
+// the spine leaning (degrees per DOF name; every other DOF neutral).
+// (Twists about a limb's own axis, the girdle DOFs that move the shoulder centre like the
+// clavicle's length does, and a spine bend shared among four levels are not identifiable
+// from joint centres; the prior keeps them neutral, and so does this truth.)
+const std::map<std::string, double> kAPose = {
+    {"r_shoulder_3", 40.0}, {"l_shoulder_3", 40.0}, {"r_elbow_1", 10.0}, {"l_elbow_1", 10.0},
+    {"r_wrist_1", 25.0},    {"l_wrist_1", 25.0},    {"r_hip_1", 6.0},    {"l_hip_1", 6.0},
+    {"r_hip_2", 4.0},       {"l_hip_2", 4.0},       {"r_knee_1", 5.0},   {"l_knee_1", 5.0},
+    {"spine_6", 3.0}};
+
+std::vector<double> PostureOf(const DhModel& model, const std::map<std::string, double>& degrees) {
+  std::vector<double> q(model.DofCount(), 0.0);
+  for (const auto& [name, deg] : degrees) {
+    const int i = model.DofIndex(name);
+    EXPECT_GE(i, 0) << name;
+    if (i >= 0) q[i] = deg * kDeg;
+  }
+  return q;
+}
+
+// Named tolerances of the issue: angles within 1 degree, lengths within 2 mm.
+constexpr double kAngleToleranceDeg = 1.0;
+constexpr double kPosedLengthTolerance = 0.002;
+
+TEST(LinkLengths, PosedModelIsCalibratedBackToItsAnglesAndLengths) {
+  const DhModel model = FixtureModel();
+  const DhCalibrationSettings settings = ConsistentSettings(model);
+  const DhModel truth = ScaledModel(model, KnownFactors());
+  const std::vector<double> q = PostureOf(truth, kAPose);
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(5.0 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  // Joint centres (no edge-centroid offsets: a hip offset trades with the pelvis width).
+  CalibrationTargets scan;
+  scan.edge_centroids = false;
+  scan.frames.resize(1);
+  scan.frames[0].joints = PosedJointCentres(truth, q, turn);
+  LinkLengthOptions options;
+  options.fit_translation = false;
+  const LinkLengthResult result = CalibrateLinkLengths(model, settings, scan, options);
+  // The posture and length priors cost a fraction of a millimetre.
+  EXPECT_LT(result.rms, 5e-4);
+  for (const FittedLength& length : result.lengths) {
+    const double expected =
+        truth.dofs[length.ref.dof].*(length.ref.parameter == 'd' ? &DhDof::d : &DhDof::a);
+    EXPECT_NEAR(length.fitted, expected, kPosedLengthTolerance) << length.name;
+  }
+  ASSERT_EQ(result.frames.size(), 1u);
+  for (const PostureAngle& angle : result.frames[0].posture) {
+    const double expected = q[model.DofIndex(angle.dof)] / kDeg;
+    EXPECT_NEAR(angle.angle_deg, expected, kAngleToleranceDeg) << angle.dof;
+  }
+  for (const auto& [name, deg] : kAPose) {
+    EXPECT_EQ(std::count(result.posture_from_prior.begin(), result.posture_from_prior.end(), name),
+              0)
+        << name << " is set in the truth, the joints must see it";
+  }
+  // The calibrated model at the fitted posture reproduces the joint centres.
+  const JointTargets reproduced = PosedJointCentres(
+      result.calibrated, result.frames[0].q,
+      Eigen::AngleAxisd(result.rotation_deg.norm() * kDeg, result.rotation_deg.norm() > 0
+                                                               ? result.rotation_deg.normalized()
+                                                               : Eigen::Vector3d::UnitZ())
+          .toRotationMatrix(),
+      result.translation);
+  for (int j = 0; j < kJointCount; ++j) {
+    EXPECT_LT((reproduced[j] - result.joints[j].fitted).norm(), 1e-9) << kJoints[j].name;
+    EXPECT_LT((reproduced[j] - result.joints[j].target).norm(), 1e-3) << kJoints[j].name;
+  }
+  // The neutral-only fit cannot: the old behaviour is far off on this body.
+  options.fit_posture = false;
+  const LinkLengthResult neutral = CalibrateLinkLengths(model, settings, scan, options);
+  EXPECT_GT(neutral.rms, 0.01);
+  // The same body as a scan (spinal centroids 3 cm in front of the joints, the offset
+  // prior's mean): the limbs' lengths and angles still come back.
+  ScanJoints centroids;
+  centroids.centroid = scan.frames[0].joints;
+  for (int j : {0, 1}) centroids.centroid[j] += Eigen::Vector3d(0.03, 0.0, 0.0);
+  options.fit_posture = true;
+  const LinkLengthResult from_scan = CalibrateLinkLengths(model, settings, centroids, options);
+  for (const char* name : {"r_elbow_2.d", "l_elbow_2.d", "r_wrist_2.d", "l_wrist_2.d", "r_hip_3.d",
+                           "l_hip_3.d", "r_knee_1.a", "l_knee_1.a"}) {
+    const DhLengthRef ref = Ref(model, name);
+    const auto it = std::find_if(from_scan.lengths.begin(), from_scan.lengths.end(),
+                                 [&](const FittedLength& l) { return l.ref == ref; });
+    ASSERT_NE(it, from_scan.lengths.end());
+    EXPECT_NEAR(it->fitted, truth.dofs[ref.dof].*(ref.parameter == 'd' ? &DhDof::d : &DhDof::a),
+                kPosedLengthTolerance)
+        << name;
+  }
+  for (const PostureAngle& angle : from_scan.frames[0].posture) {
+    if (angle.dof.find("shoulder_3") == std::string::npos &&
+        angle.dof.find("wrist_1") == std::string::npos &&
+        angle.dof.find("elbow_1") == std::string::npos) {
+      continue;
+    }
+    EXPECT_NEAR(angle.angle_deg, q[model.DofIndex(angle.dof)] / kDeg, kAngleToleranceDeg)
+        << angle.dof;
+  }
+  EXPECT_TRUE(neutral.frames[0].posture.empty());
+}
+
+TEST(LinkLengths, MocapSubjectLengthsFromSeveralFramesDespiteAnOutlierFrame) {
+  const DhModel model = FixtureModel();
+  const DhCalibrationSettings settings = ConsistentSettings(model);
+  const DhModel truth = ScaledModel(model, KnownFactors());
+  std::mt19937 random(12);
+  std::normal_distribution<double> noise(0.0, 0.002);  // 2 mm joint-centre noise
+  std::uniform_real_distribution<double> swing(-1.0, 1.0);
+  CalibrationTargets targets;
+  targets.edge_centroids = false;
+  constexpr int kFrames = 6, kOutlier = 3;
+  std::vector<std::vector<double>> postures;
+  for (int f = 0; f < kFrames; ++f) {
+    std::map<std::string, double> pose = kAPose;
+    for (auto& [name, deg] : pose) deg += 10.0 * swing(random);  // a different posture per frame
+    postures.push_back(PostureOf(truth, pose));
+    const Eigen::Matrix3d heading =
+        Eigen::AngleAxisd((30.0 * f) * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    CalibrationFrame frame;
+    frame.source_frame = 10 + f;
+    frame.joints =
+        PosedJointCentres(truth, postures.back(), heading, Eigen::Vector3d(0.5 * f, 0.2, 0.0));
+    const double sigma = f == kOutlier ? 20.0 : 1.0;  // the outlier frame: 4 cm noise
+    for (Eigen::Vector3d& joint : frame.joints) {
+      joint += sigma * Eigen::Vector3d(noise(random), noise(random), noise(random));
+    }
+    targets.frames.push_back(frame);
+  }
+  // Mocap: joint centres are the joints (no offsets); the outlier weighs less under Cauchy.
+  LinkLengthOptions options;
+  options.loss = RobustLoss::kCauchy;
+  options.loss_scale = 0.01;
+  const LinkLengthResult result = CalibrateLinkLengths(model, settings, targets, options);
+  ASSERT_EQ(result.frames.size(), static_cast<size_t>(kFrames));
+  EXPECT_EQ(result.frames[2].source_frame, 12);
+  // Free translation per frame: the global chain's height is unobservable.
+  EXPECT_NE(std::find(result.unobservable.begin(), result.unobservable.end(), "global_ty.d"),
+            result.unobservable.end());
+  // 2 mm noise over five good frames: the limbs within 3 mm (a few standard deviations).
+  // (The girdle and spine lengths trade with girdle and spine angles frame by frame: joint
+  // centres alone do not tell them apart, the length prior keeps them near the start.)
+  constexpr double kMocapLengthTolerance = 0.003;
+  for (const FittedLength& length : result.lengths) {
+    const std::string limb = length.name.substr(2);
+    if (limb != "elbow_2.d" && limb != "wrist_2.d" && limb != "hip_3.d" && limb != "knee_1.a") {
+      continue;
+    }
+    const double expected =
+        truth.dofs[length.ref.dof].*(length.ref.parameter == 'd' ? &DhDof::d : &DhDof::a);
+    EXPECT_NEAR(length.fitted, expected, kMocapLengthTolerance) << length.name;
+  }
+  for (int f = 0; f < kFrames; ++f) {
+    if (f == kOutlier) {
+      EXPECT_GT(result.frames[f].rms, 0.01);
+      continue;
+    }
+    EXPECT_LT(result.frames[f].rms, 0.005) << f;
+  }
+}
+
+TEST(LinkLengths, TargetsOfSeriesKeepsFramesAndMissingJoints) {
+  ControlPointSeries series;
+  series.point_count = kControlPointCount;
+  series.points.assign(2 * kControlPointCount, Eigen::Vector3d(1.0, 2.0, 3.0));
+  std::vector<std::uint8_t> missing(series.points.size(), 0);
+  missing[kControlPointCount + 4] = 1;  // frame 1, control point 5 (right_elbow)
+  const CalibrationTargets targets = TargetsOfSeries(series, {7, 8}, missing);
+  ASSERT_EQ(targets.frames.size(), 2u);
+  EXPECT_FALSE(targets.edge_centroids);
+  EXPECT_EQ(targets.frames[1].source_frame, 8);
+  EXPECT_TRUE(targets.frames[0].present[4]);
+  EXPECT_FALSE(targets.frames[1].present[4]);
+  series.points[3] = Eigen::Vector3d(std::nan(""), 0.0, 0.0);
+  try {
+    TargetsOfSeries(series, {7, 8});
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("left_shoulder"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("frame 7"), std::string::npos) << e.what();
   }
 }
 
