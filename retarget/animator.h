@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "body/control_points.h"
+#include "retarget/animated_part.h"
 #include "retarget/three_point_frame.h"
 
 namespace mannequin {
@@ -41,13 +42,6 @@ struct RigidTransform {
   }
 };
 
-// One mesh that moves with a group: a segment file or a patch file.
-struct AnimatedPart {
-  std::string name;                                 // e.g. "right_hand" or a patch's file stem
-  std::array<int, 3> control_points{};              // 1-based numbers into the data (P1, P2, P3)
-  std::span<const Eigen::Vector3d> nodes_in_world;  // positions at the first used step
-};
-
 class RigidAnimator {
  public:
   // Copies the node positions; `parts` and `data` need not outlive the animator. Throws Error
@@ -66,6 +60,13 @@ class RigidAnimator {
   // The name of the part's frame group: the SPEC 3 group when the control points are one of
   // its triples (e.g. "torso" for head and torso), otherwise "control points a b c".
   const std::string& GroupName(int part) const { return groups_[parts_[part].group].name; }
+  // Frame groups (parts sharing a control-point triple share one): count, a part's group
+  // index, and a group's control points (1-based P1, P2, P3).
+  int GroupCount() const { return static_cast<int>(groups_.size()); }
+  int PartGroup(int part) const { return parts_[part].group; }
+  const std::array<int, 3>& GroupControlPoints(int group) const {
+    return groups_[group].control_points;
+  }
 
   // The frame (O, E) of the part's group at used step k.
   const ThreePointFrame& Frame(int part, int k) const;

@@ -61,4 +61,30 @@ ThreePointFrame MakeThreePointFrame(const Eigen::Vector3d& p1, const Eigen::Vect
   return frame;
 }
 
+FrameTwist ThreePointFrameTwist(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
+                                const Eigen::Vector3d& p3, const Eigen::Vector3d& dp1,
+                                const Eigen::Vector3d& dp2, const Eigen::Vector3d& dp3) {
+  const Eigen::Vector3d d12 = p2 - p1;
+  const Eigen::Vector3d dd12 = dp2 - dp1;
+  const double l12_squared = d12.squaredNorm();
+  const double lambda = (p3 - p1).dot(d12) / l12_squared;
+  const double dlambda =
+      ((dp3 - dp1).dot(d12) + (p3 - p1).dot(dd12) - 2.0 * lambda * d12.dot(dd12)) / l12_squared;
+  const Eigen::Vector3d origin = p1 + lambda * d12;
+  FrameTwist twist;
+  twist.origin_velocity = dp1 + dlambda * d12 + lambda * dd12;
+  const double l12 = std::sqrt(l12_squared);
+  const Eigen::Vector3d e1 = d12 / l12;
+  const Eigen::Vector3d u = p3 - origin;
+  const double lu = u.norm();
+  const Eigen::Vector3d e2 = u / lu;
+  const Eigen::Vector3d e3 = e1.cross(e2);
+  const Eigen::Vector3d de1 = (dd12 - e1 * e1.dot(dd12)) / l12;
+  const Eigen::Vector3d du = dp3 - twist.origin_velocity;
+  const Eigen::Vector3d de2 = (du - e2 * e2.dot(du)) / lu;
+  const Eigen::Vector3d de3 = de1.cross(e2) + e1.cross(de2);
+  twist.angular_velocity = 0.5 * (e1.cross(de1) + e2.cross(de2) + e3.cross(de3));
+  return twist;
+}
+
 }  // namespace mannequin

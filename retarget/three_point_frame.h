@@ -57,6 +57,26 @@ ThreePointFrame MakeThreePointFrame(const Eigen::Vector3d& p1, const Eigen::Vect
                                     const Eigen::Vector3d& p3, const FrameContext& context = {},
                                     double relative_tolerance = kThreePointFrameTolerance);
 
+// The instantaneous rigid motion (twist) of a three-point frame whose points move with
+// velocities dP1, dP2, dP3: the origin's velocity dO/dt and the angular velocity w, both in
+// world axes, so that a point rigidly attached to the frame at X moves with dX/dt = dO/dt +
+// w x (X - O). With d12 = P2 - P1 and lambda, O, e1, e2, e3 of SPEC 6.2 (differentiating
+// each step of MakeThreePointFrame):
+//   dlambda = ((dP3 - dP1).d12 + (P3 - P1).dd12 - 2 lambda d12.dd12) / |d12|^2,
+//   dO = dP1 + dlambda d12 + lambda dd12,
+//   de1 = (I - e1 e1^T) dd12 / |d12|,  de2 = (I - e2 e2^T) (dP3 - dO) / |P3 - O|,
+//   de3 = de1 x e2 + e1 x de2,          w = (e1 x de1 + e2 x de2 + e3 x de3) / 2
+// (for an orthonormal frame de_i = w x e_i, so sum e_i x de_i = 3w - sum (e_i.w) e_i = 2w).
+// The same formula turns the Jacobians of the control points into the frame's (one call per
+// column). The frame must not be degenerate (MakeThreePointFrame checks that).
+struct FrameTwist {
+  Eigen::Vector3d origin_velocity = Eigen::Vector3d::Zero();   // dO/dt
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // w, world axes
+};
+FrameTwist ThreePointFrameTwist(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
+                                const Eigen::Vector3d& p3, const Eigen::Vector3d& dp1,
+                                const Eigen::Vector3d& dp2, const Eigen::Vector3d& dp3);
+
 // "group right_lower_arm, time step 12 (data line 13)" as used in error messages.
 std::string DescribeFrameContext(const FrameContext& context);
 
