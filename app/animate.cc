@@ -1,5 +1,6 @@
 // mannequin animate --mannequin DIR --data DATA --out OUT --format seg|obj|ply|gltf
 //   [--stride K] [--first K] [--last K] [--fps F] [--patches DIR]
+//   [--velocities [--accelerations]]
 // or --control CONTROL_FILE instead of (or, when it lists no segment files, with) --mannequin.
 // Moves every node of the mannequin (and of the patches) rigidly with its group's three-point
 // frame (SPEC 6.2) and writes the animation; the layouts are described in
@@ -11,7 +12,9 @@
 #include "io/legacy/control_file.h"
 #include "io/legacy/data_file.h"
 #include "io/mesh/animation_export.h"
+#include "io/mesh/node_rates_export.h"
 #include "retarget/animator.h"
+#include "retarget/node_rates.h"
 
 namespace mannequin::app {
 
@@ -20,6 +23,7 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
     std::string mannequin, data, out, format = "gltf", patches, control;
     AnimationOptions animation;
     double fps = 100.0;
+    bool velocities = false, accelerations = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand(
@@ -55,6 +59,11 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--patches", options->patches,
                   "Directory of patch .seg files (each follows its own control points)")
       ->check(CLI::ExistingDirectory);
+  cmd->add_flag("--velocities", options->velocities,
+                "Also node velocities for a contact model: positions/velocities.pc2 point "
+                "caches and .vel sidecars beside seg/obj/ply steps (docs/contact.md)");
+  cmd->add_flag("--accelerations", options->accelerations,
+                "With --velocities: node accelerations too (accelerations.pc2, sidecar columns)");
   cmd->callback([options, mannequin, stride, &exit_code] {
     if (options->control.empty() && mannequin->count() == 0)
       throw Error(ErrorLocation{"", 0, "--mannequin"}, "needed (or --control)");
@@ -86,6 +95,20 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
     }();
     const AnimationExportSummary summary =
         WriteAnimation(options->out, animator, parts.segments, export_options);
+    if (options->velocities || options->accelerations) {
+      // The data's time step is 1/fps: velocities use the data's own steps, not the stride.
+      NodeRateOptions rate_options;
+      rate_options.fps = options->fps;
+      rate_options.accelerations = options->accelerations;
+      const NodeRates rates(animator, data, rate_options);
+      NodeRatesExportOptions rates_export;
+      rates_export.format = export_options.format;
+      const AnimationExportSummary written =
+          WriteNodeRates(options->out, animator, rates, parts.segments, rates_export);
+      std::cout << "node velocities" << (options->accelerations ? " and accelerations" : "")
+                << " at " << options->fps << " Hz: " << written.files.size() << " file(s), "
+                << written.bytes << " bytes\n";
+    }
     std::cout << "animated " << animator.PartCount() << " parts (" << animator.NodeCount()
               << " nodes) over " << summary.steps << " time steps: " << summary.files.size()
               << " file(s), " << summary.bytes << " bytes";

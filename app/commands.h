@@ -21,5 +21,6 @@ void AddLandmarksCommand(CLI::App& root, int& exit_code);
 void AddInspectCommand(CLI::App& root, int& exit_code);
 void AddDemoCommand(CLI::App& root, int& exit_code);
 void AddBatchCommand(CLI::App& root, int& exit_code);
+void AddTorquesCommand(CLI::App& root, int& exit_code);
 
 }  // namespace mannequin::app

@@ -1,6 +1,6 @@
 // mannequin render --mannequin DIR [--data DATA] [--step K | --sheet N] --out PNG
 //   [--width W --height H] [--patches DIR] [--targets DATA] [--video V [--fps F] [--stride K]]
-//   [--residuals REPORT.json]
+//   [--residuals REPORT.json] [--torques T.json]
 // PNG previews (front and side views) of one step, a contact sheet of N steps, a video of
 // every (stride-th) step, and a residual bar chart of an alignment report.
 #include <algorithm>
@@ -15,12 +15,13 @@
 #include "io/progress.h"
 #include "io/render/mannequin_render.h"
 #include "io/render/posed_scene.h"
+#include "io/render/torques_chart.h"
 
 namespace mannequin::app {
 
 void AddRenderCommand(CLI::App& root, int& exit_code) {
   struct Options {
-    std::string mannequin, data, out, video, residuals, patches, targets;
+    std::string mannequin, data, out, video, residuals, patches, targets, torques;
     int step = 0;
     int sheet = 0;
     int stride = 1;
@@ -55,11 +56,16 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
                   "Alignment report JSON: bar chart of joints[].error (to --out, or to "
                   "<out>_residuals.png when a mannequin is rendered too)")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--torques", options->torques,
+                  "Torques JSON of `mannequin torques`: line chart of the clothing's torques over "
+                  "the motion (to --out, or to <out>_torques.png when a mannequin is rendered too)")
+      ->check(CLI::ExistingFile);
   cmd->callback([options, &exit_code] {
     Options& o = *options;
     o.render.Check();
-    if (o.mannequin.empty() && o.residuals.empty())
-      throw Error(ErrorLocation{"", 0, "--mannequin"}, "needed (unless only --residuals is given)");
+    if (o.mannequin.empty() && o.residuals.empty() && o.torques.empty())
+      throw Error(ErrorLocation{"", 0, "--mannequin"},
+                  "needed (unless only --residuals or --torques is given)");
     if (o.out.empty() && o.video.empty())
       throw Error(ErrorLocation{"", 0, "--out"}, "needed (or --video)");
     if (!o.video.empty()) {
@@ -77,6 +83,18 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
       }
       const ResidualChart chart = ReadResidualReport(o.residuals);
       WritePng(path, RenderResidualChart(chart, o.render.width, std::max(o.render.height, 120)));
+      written.push_back(path);
+    }
+
+    if (!o.torques.empty()) {
+      std::string path = o.out;
+      if (!o.mannequin.empty() || !o.residuals.empty() || path.empty()) {
+        const std::filesystem::path base(o.out.empty() ? o.video : o.out);
+        path = (base.parent_path() / (base.stem().string() + "_torques.png")).string();
+      }
+      const TorqueChartData chart = ReadTorqueChartData(o.torques);
+      WritePng(path, RenderTorqueChart(chart, std::max(o.render.width, 320),
+                                       std::max(o.render.height, 200)));
       written.push_back(path);
     }
 

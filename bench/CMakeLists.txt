@@ -11,7 +11,7 @@ if(sources)
     MANNEQUIN_BIN="$<TARGET_FILE:mannequin>"
     MANNEQUIN_OPENCV_IMGCODECS="${MANNEQUIN_OPENCV_imgcodecs_LIBRARY}"
     MANNEQUIN_OPENCV_VIDEOIO="${MANNEQUIN_OPENCV_videoio_LIBRARY}")
-  foreach(lib body kinematics calib retarget io io_legacy io_mesh io_mocap io_model io_config io_landmarks io_report io_render io_batch batch)
+  foreach(lib body kinematics calib retarget io io_legacy io_mesh io_mocap io_model io_config io_landmarks io_report io_render io_batch io_contact batch)
     if(TARGET ${lib})
       target_link_libraries(mannequin_bench PRIVATE mannequin::${lib})
     endif()

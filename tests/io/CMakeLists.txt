@@ -1,5 +1,5 @@
 # One test executable per io family, mirroring io/.
-foreach(family yaml legacy mesh mocap model config landmarks report render batch)
+foreach(family yaml legacy mesh mocap model config landmarks report render batch contact)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${family}/CMakeLists.txt")
     add_subdirectory(${family})
   endif()

@@ -1,0 +1,1 @@
+mannequin_library(io_contact DEPS mannequin::io mannequin::body mannequin::retarget)

@@ -1,0 +1,1 @@
+mannequin_test(io_contact_tests DEPS mannequin::io_contact mannequin::io_legacy)
