@@ -126,7 +126,7 @@ cv::Mat RenderTorqueChart(const TorqueChartData& data, int width, int height, in
   auto y_of = [&](double v) { return top + plot_h * (high - v) / (high - low); };
   Text(image, data.title, cv::Point(left, 22), 0.5);
   // Grid and ticks.
-  const double vstep = TickStep(high - low, 6);
+  const double vstep = TickStep(high - low, 8);
   for (double v = std::ceil(low / vstep) * vstep; v <= high; v += vstep) {
     const int y = static_cast<int>(y_of(v));
     cv::line(image, cv::Point(left, y), cv::Point(left + plot_w, y), kGrid);

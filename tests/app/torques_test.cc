@@ -6,6 +6,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "body/body_model.h"
+#include "io/legacy/mannequin_directory.h"
 #include "io/mesh/point_cache.h"
 #include "io/model/dh_model_file.h"
 #include "io/text_reader.h"
@@ -69,6 +71,14 @@ TEST(TorquesCommand, WritesTorquesPowerAndWorkAsJsonAndMarkdown) {
   const std::string markdown = ReadTextFile(in.root + "/t.md");
   EXPECT_NE(markdown.find("| r_shoulder |"), std::string::npos) << markdown;
   EXPECT_NE(r.out.find("5 frames"), std::string::npos) << r.out;
+  // render --torques: a chart of it; a file that is not a torques report is exit 2.
+  const auto chart = RunCli({"render", "--torques", in.root + "/t.json", "--out",
+                             in.root + "/t.png", "--width", "640", "--height", "360"});
+  ASSERT_EQ(chart.exit_code, 0) << chart.err;
+  EXPECT_GT(fs::file_size(in.root + "/t.png"), 1000u);
+  const auto bad = RunCli({"render", "--torques", in.forces, "--out", in.root + "/bad.png"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_FALSE(fs::exists(in.root + "/bad.png"));
 }
 
 TEST(TorquesCommand, MocapDataGivesGroupWrenchesInGroupAxes) {
@@ -100,6 +110,51 @@ TEST(TorquesCommand, BadForcesExitTwoNamingFileAndLine) {
     EXPECT_NE(r.err.find("cloth.forces"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(":2"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(in.root + "/t.json"));
+  }
+}
+
+// The loop closed end to end: the node velocities `animate --velocities` hands to a contact
+// model, a viscous drag f = -c v on the right hand's nodes handed back, and `torques`' power
+// sum_j tau_j dq_j/dt equals sum_n f_n . v_n (both O(h^2) approximations of the same rigid
+// motion; the caches are float32, ~1e-7 relative).
+TEST(TorquesCommand, PowerEqualsForcesTimesAnimatedVelocities) {
+  const TorqueInputs in = WriteTorqueInputs("cli_torques_loop");
+  const std::string model = testing::FixturePath("dh/full_body.yaml");
+  const std::string mannequin = testing::FixturePath("mannequin");
+  ASSERT_EQ(RunCli({"fk", "--model", model, "--angles", in.angles, "--out", in.root + "/raise.dat"})
+                .exit_code,
+            0);
+  const auto animate =
+      RunCli({"animate", "--mannequin", mannequin, "--data", in.root + "/raise.dat", "--out",
+              in.root + "/anim", "--format", "ply", "--velocities"});
+  ASSERT_EQ(animate.exit_code, 0) << animate.err;
+  const Pc2Cache velocities = ReadPc2File(in.root + "/anim/velocities.pc2");
+  // The right hand's nodes in the cache: segments in SPEC 3 order, nodes in file order.
+  const MannequinSegments segments = ReadMannequinDirectory(mannequin);
+  const int hand = *SegmentIndex("right_hand");
+  int first = 0;
+  for (int s = 0; s < hand; ++s) first += static_cast<int>(segments[s].mesh.nodes.size());
+  const double c = 2.0;  // N s/m
+  std::ofstream forces(in.forces);
+  std::vector<double> expected(velocities.frames.size(), 0.0);
+  for (std::size_t k = 0; k < velocities.frames.size(); ++k) {
+    for (int i = 0; i < static_cast<int>(segments[hand].mesh.nodes.size()); ++i) {
+      const Eigen::Vector3d v = velocities.frames[k].col(first + i).cast<double>();
+      forces << k << " right_hand " << segments[hand].mesh.NumberOf(i) << ' ' << -c * v.x() << ' '
+             << -c * v.y() << ' ' << -c * v.z() << '\n';
+      expected[k] -= c * v.squaredNorm();
+    }
+  }
+  forces.close();
+  const auto r = RunCli({"torques", "--model", model, "--angles", in.angles, "--mannequin",
+                         mannequin, "--forces", in.forces, "--out", in.root + "/t.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto json = nlohmann::json::parse(ReadTextFile(in.root + "/t.json"));
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    EXPECT_LT(expected[k], 0.0);
+    EXPECT_NEAR(json["frames"][k]["total_power"].get<double>(), expected[k],
+                1e-4 * std::abs(expected[k]))
+        << "frame " << k;
   }
 }
 
