@@ -46,6 +46,8 @@ add_subdirectory(app)
 # Installable package: `cmake --install` puts the CLI, the libraries, their headers and a
 # CMake package config in the prefix, so another project can find_package(mannequin).
 include(CMakePackageConfigHelpers)
+# The shipped joint and rig maps, which `--map NAME` finds beside the installed CLI.
+install(DIRECTORY data/maps/ DESTINATION share/mannequin/maps FILES_MATCHING PATTERN "*.yaml")
 install(EXPORT mannequinTargets NAMESPACE mannequin:: DESTINATION lib/cmake/mannequin)
 configure_package_config_file(cmake/mannequinConfig.cmake.in
   "${PROJECT_BINARY_DIR}/mannequinConfig.cmake" INSTALL_DESTINATION lib/cmake/mannequin)

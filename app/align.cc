@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/conventions.h"
 #include "calib/alignment.h"
 #include "calib/scan_joints.h"
 #include "core/error.h"
@@ -42,7 +43,7 @@ JointTargets LoadAlignTargets(const AlignCliOptions& cli) {
   if (!cli.map.empty()) {
     // Mocap: the first frame through the joint map (metres, scan axes); a point missing in
     // that frame is an error naming it.
-    const MocapJointMap map = ReadJointMap(cli.map);
+    const MocapJointMap map = ReadJointMap(ResolveMap(cli.map));
     const MocapRecording recording = ReadMocapFile(cli.targets);
     if (recording.frame_count < 1) {
       throw Error(ErrorLocation{cli.targets, 0, "frames"}, "the file holds no frame");

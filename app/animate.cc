@@ -1,5 +1,5 @@
 // mannequin animate --mannequin DIR --data DATA --out OUT --format seg|obj|ply|gltf
-//   [--stride K] [--first K] [--last K] [--fps F] [--patches DIR]
+//   [--frames A:B | --frame K] [--stride K] [--fps F] [--layout parts|skinned] [--patches DIR]
 // or --control CONTROL_FILE instead of (or, when it lists no segment files, with) --mannequin.
 // Moves every node of the mannequin (and of the patches) rigidly with its group's three-point
 // frame (SPEC 6.2) and writes the animation; the layouts are described in
@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/conventions.h"
 #include "core/error.h"
 #include "io/legacy/control_file.h"
 #include "io/legacy/data_file.h"
@@ -17,15 +18,18 @@ namespace mannequin::app {
 
 void AddAnimateCommand(CLI::App& root, int& exit_code) {
   struct Options {
-    std::string mannequin, data, out, format = "gltf", patches, control;
+    std::string mannequin, data, out, format = "gltf", patches, control, layout = "parts";
     AnimationOptions animation;
-    double fps = 100.0;
+    FrameFlags frames;
+    double fps = 0.0;
+    bool floor = false;
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand(
       "animate",
       "Move every mesh node rigidly with its group's three-point frame (SPEC 6.2) and write "
-      "segment files per step, an OBJ or PLY sequence, or one animated .glb");
+      "segment files per frame, an OBJ or PLY sequence, or one animated .glb (+Y up, metres, "
+      "the data's frame rate)");
   auto* mannequin = cmd->add_option("--mannequin", options->mannequin,
                                     "Directory with the 15 <segment>.seg files")
                         ->check(CLI::ExistingDirectory);
@@ -33,25 +37,34 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
                   "Legacy control file (SPEC 4.2): segment list, transform, "
                   "stride (a segment-less one needs --mannequin)")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--data", options->data, "Animation data file (SPEC 4.3), 24 control points")
+  cmd->add_option("--data", options->data,
+                  "Animation data file (SPEC 4.3), 24 control points; its rate from DATA.meta")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", options->out,
                   "Output directory (gltf: also a .glb path; default OUT/mannequin.glb)")
       ->required();
   cmd->add_option("--format", options->format,
-                  "seg: OUT/step_NNNN/<part>.seg; obj, ply: OUT/step_NNNN.obj|.ply; gltf: .glb")
+                  "seg: OUT/frame_NNNN/<part>.seg; obj, ply: OUT/frame_NNNN.obj|.ply (NNNN: the "
+                  "data frame); gltf: .glb")
       ->check(CLI::IsMember({"seg", "obj", "ply", "gltf", "glb"}))
       ->capture_default_str();
+  options->frames.AddTo(cmd, " of the data; the first defines the local coordinates");
   auto* stride = cmd->add_option("--stride", options->animation.stride,
-                                 "Use every K-th time step (default: the control file's, or 1)");
-  cmd->add_option("--first", options->animation.first_step,
-                  "First time step used (0-based); it defines the local coordinates")
+                                 "Use every K-th frame (default: the control file's, or 1)");
+  cmd->add_option("--fps", options->fps,
+                  "Frames per second of the data (default: the data's own rate, DATA.meta)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--layout", options->layout,
+                  "gltf: parts (a node per part) or skinned (one skinned mesh, a joint per "
+                  "group)")
+      ->check(CLI::IsMember({"parts", "skinned"}))
       ->capture_default_str();
-  cmd->add_option("--last", options->animation.last_step,
-                  "Last time step used (0-based, inclusive; -1: the data's last)")
-      ->capture_default_str();
-  cmd->add_option("--fps", options->fps, "glTF keyframes per second")->capture_default_str();
+  cmd->add_flag("--floor", options->floor,
+                "gltf: shift the motion vertically so that its lowest point over the clip is on "
+                "the viewer's ground (y = 0)");
+  RetireFlag(cmd, "--first", "--frames A:B");
+  RetireFlag(cmd, "--last", "--frames A:B (B exclusive)");
   cmd->add_option("--patches", options->patches,
                   "Directory of patch .seg files (each follows its own control points)")
       ->check(CLI::ExistingDirectory);
@@ -60,9 +73,13 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
       throw Error(ErrorLocation{"", 0, "--mannequin"}, "needed (or --control)");
     AnimationExportOptions export_options;
     export_options.format = ParseAnimationFormat(options->format);
-    export_options.fps = options->fps;
-    export_options.Check();
+    export_options.gltf_layout =
+        options->layout == "skinned" ? GltfLayout::kSkinned : GltfLayout::kNodePerPart;
+    export_options.on_floor = options->floor;
+    options->animation.frames = options->frames.Range();
     const ControlPointSeries data = ReadDataFile(options->data);
+    export_options.rate_hz = OutputRate(options->fps, data.rate_hz, options->data);
+    export_options.Check();
     AnimationParts parts;
     if (options->control.empty()) {
       parts = LoadAnimationParts(options->mannequin, options->patches);
@@ -86,9 +103,13 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
     }();
     const AnimationExportSummary summary =
         WriteAnimation(options->out, animator, parts.segments, export_options);
+    const int first = animator.DataStep(0);
+    const int last = animator.DataStep(animator.StepCount() - 1);
     std::cout << "animated " << animator.PartCount() << " parts (" << animator.NodeCount()
-              << " nodes) over " << summary.steps << " time steps: " << summary.files.size()
-              << " file(s), " << summary.bytes << " bytes";
+              << " nodes) over " << summary.steps << " frames (data frames " << first << ".."
+              << last << " at " << export_options.rate_hz
+              << " Hz: " << (last - first + 1) / export_options.rate_hz
+              << " s): " << summary.files.size() << " file(s), " << summary.bytes << " bytes";
     if (summary.files.size() == 1) std::cout << ": " << summary.files[0];
     std::cout << "\n";
     exit_code = 0;

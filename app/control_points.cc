@@ -1,7 +1,9 @@
 // mannequin control-points --from mocap|dh ... --out DATA: an animation data file (SPEC 4.3).
 #include <iostream>
+#include <sstream>
 
 #include "app/commands.h"
+#include "app/conventions.h"
 #include "core/error.h"
 #include "io/legacy/data_file.h"
 #include "io/mocap/joint_map.h"
@@ -35,18 +37,12 @@ GapPolicy ParseGapPolicy(const std::string& text) {
               "expected fail, drop or fill:N, found '" + text + "'");
 }
 
-// "A:B", "A:" or ":B" (0-based, B exclusive) into the options.
-void ParseFrameRange(const std::string& text, MocapConversionOptions& options) {
-  const auto colon = text.find(':');
-  if (colon == std::string::npos) {
-    throw Error(ErrorLocation{"", 0, "--frames"},
-                "expected A:B (0-based, B exclusive), found '" + text + "'");
-  }
-  const ErrorLocation where{"", 0, "--frames"};
-  const std::string a = text.substr(0, colon);
-  const std::string b = text.substr(colon + 1);
-  if (!a.empty()) options.first_frame = static_cast<int>(ParseInteger(a, where));
-  if (!b.empty()) options.last_frame = static_cast<int>(ParseInteger(b, where));
+// ", 120 Hz" when the series has a rate.
+std::string RateText(const ControlPointSeries& series) {
+  if (!(series.rate_hz > 0)) return ", no frame rate known";
+  std::ostringstream out;
+  out << ", " << series.rate_hz << " Hz";
+  return out.str();
 }
 
 }  // namespace
@@ -58,7 +54,7 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
     std::string map;
     std::string out;
     std::string gaps = "fail";
-    std::string frames;
+    FrameFlags frames;
     int stride = 1;
     std::string units;
     std::string model;
@@ -67,24 +63,22 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
   auto options = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand(
       "control-points",
-      "Animation data file (24 control points per step, metres, scan axes) from mocap "
+      "Animation data file (24 control points per frame, metres, scan axes, its rate in DATA.meta) "
+      "from mocap "
       "(BVH, TRC, C3D with a joint map) or from a DH model and a joint-angle history");
   cmd->add_option("--from", options->from, "Source: mocap or dh")
       ->required()
       ->check(CLI::IsMember({"mocap", "dh"}));
   cmd->add_option("--input,--mocap", options->input, "mocap: BVH, TRC or C3D file")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--map", options->map, "mocap: joint map YAML (data/maps/)")
-      ->check(CLI::ExistingFile);
+  cmd->add_option("--map", options->map, std::string("mocap: ") + kMapHelp);
   cmd->add_option("--gaps", options->gaps,
                   "mocap: missing points: fail (name them), fill:N (cubic, gaps <= N frames) "
                   "or drop (skip frames)")
       ->capture_default_str();
-  cmd->add_option("--frames", options->frames,
-                  "mocap: frame range A:B (0-based, B exclusive; "
-                  "empty = all)")
+  options->frames.AddTo(cmd, " of the mocap file or history");
+  cmd->add_option("--stride", options->stride, "Use every K-th frame of the range")
       ->capture_default_str();
-  cmd->add_option("--stride", options->stride, "Use every K-th frame")->capture_default_str();
   cmd->add_option("--units", options->units,
                   "mocap: unit of a file that declares none (BVH), if the map does not")
       ->capture_default_str();
@@ -100,6 +94,7 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
       }
       DhControlPointOptions fk;
       fk.stride = options->stride;
+      fk.frames = options->frames.Range();
       fk.points = DhPointSelection::kAll;
       fk.Check();
       const DhModel model = ReadDhModelFile(options->model);
@@ -107,9 +102,9 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
       const DhControlPointResult result = DhControlPoints(model, history, fk);
       WriteDataFile(options->out, result.series);
       std::cout << "wrote " << options->out << ": " << result.series.StepCount()
-                << " steps x 24 control points (metres, scan axes) from steps "
-                << result.steps.front() << ".." << result.steps.back() << " of " << options->angles
-                << "\n";
+                << " frames x 24 control points (metres, scan axes" << RateText(result.series)
+                << ") from frames " << result.steps.front() << ".." << result.steps.back() << " of "
+                << options->angles << "\n";
       exit_code = 0;
       return;
     }
@@ -118,19 +113,21 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
     }
     MocapConversionOptions conversion;
     conversion.gaps = ParseGapPolicy(options->gaps);
-    if (!options->frames.empty()) ParseFrameRange(options->frames, conversion);
+    const FrameRange frames = options->frames.Range();
+    conversion.first_frame = frames.begin.value_or(0);
+    conversion.last_frame = frames.end.value_or(-1);
     conversion.stride = options->stride;
     conversion.Check();
-    const MocapJointMap map = ReadJointMap(options->map);
+    const MocapJointMap map = ReadJointMap(ResolveMap(options->map));
     const MocapRecording recording =
         ReadMocapFile(options->input, MocapReadOptions{options->units});
     const MocapConversion result = ConvertMocap(recording, map, conversion);
     WriteDataFile(options->out, result.points.series);
     std::cout << GapStatisticsText(recording, result.gaps);
     std::cout << "wrote " << options->out << ": " << result.points.series.StepCount()
-              << " steps x 24 control points (metres, scan axes) from frames "
-              << result.points.source_frames.front() << ".." << result.points.source_frames.back()
-              << " of " << options->input << "\n";
+              << " frames x 24 control points (metres, scan axes" << RateText(result.points.series)
+              << ") from frames " << result.points.source_frames.front() << ".."
+              << result.points.source_frames.back() << " of " << options->input << "\n";
     exit_code = 0;
   });
 }

@@ -1,8 +1,10 @@
-// mannequin inspect FILE [--json] [--frame K]: what a mocap file (BVH, TRC, C3D) holds.
+// mannequin inspect FILE [--json] [--frame K | --frames A:B]: what a mocap file (BVH, TRC,
+// C3D) holds, and the positions at the frames asked for (frames count from 0, SPEC 7.1).
 #include <iostream>
-#include <optional>
+#include <vector>
 
 #include "app/commands.h"
+#include "app/conventions.h"
 #include "core/error.h"
 #include "io/mocap/mocap_file.h"
 #include "io/report/inspect_report.h"
@@ -13,36 +15,38 @@ void AddInspectCommand(CLI::App& root, int& exit_code) {
   struct Options {
     std::string file;
     bool json = false;
-    int frame = -1;
+    FrameFlags frames;
     std::string units;
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand(
       "inspect",
       "What a mocap file (BVH, TRC, C3D) holds: format, frames, rate, units, labels, missing "
-      "frames per label, and with --frame K every label's position (file units and axes)");
+      "frames per label, and with --frame K or --frames A:B every label's position (file "
+      "units and axes)");
   cmd->add_option("file", options->file, "BVH, TRC or C3D file")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_flag("--json", options->json, "Print JSON instead of a table");
-  cmd->add_option("--frame", options->frame,
-                  "Also print every label's position at frame K (0 = first; -1 = none)")
-      ->capture_default_str();
+  options->frames.AddTo(cmd, ": also print every label's position there");
   cmd->add_option("--units", options->units,
                   "Length unit of a file that does not declare one (BVH): m|dm|cm|mm|in")
       ->capture_default_str();
   cmd->callback([options, &exit_code] {
     const MocapRecording recording = ReadMocapFile(options->file, MocapReadOptions{options->units});
-    std::optional<int> frame;
-    if (options->frame >= 0) {
-      if (options->frame >= recording.frame_count) {
-        throw Error(ErrorLocation{options->file, 0, "--frame"},
-                    "frame " + std::to_string(options->frame) + " is out of range: the file has " +
-                        std::to_string(recording.frame_count) + " frames (0 is the first)");
-      }
-      frame = options->frame;
+    std::vector<int> frames;
+    if (!options->frames.frame.empty() || !options->frames.frames.empty()) {
+      const FrameRange::Resolved range = [&] {
+        try {
+          return options->frames.Range().Resolve(
+              recording.frame_count, options->frames.frame.empty() ? "--frames" : "--frame");
+        } catch (const Error& e) {
+          throw Error(options->file + ": " + e.what());
+        }
+      }();
+      for (int f = range.begin; f < range.end; ++f) frames.push_back(f);
     }
-    std::cout << (options->json ? InspectJson(recording, frame) : InspectText(recording, frame));
+    std::cout << (options->json ? InspectJson(recording, frames) : InspectText(recording, frames));
     exit_code = 0;
   });
 }

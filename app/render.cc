@@ -1,14 +1,16 @@
-// mannequin render --mannequin DIR [--data DATA] [--step K | --sheet N] --out PNG
-//   [--width W --height H] [--patches DIR] [--targets DATA] [--video V [--fps F] [--stride K]]
-//   [--residuals REPORT.json]
-// PNG previews (front and side views) of one step, a contact sheet of N steps, a video of
-// every (stride-th) step, and a residual bar chart of an alignment report.
+// mannequin render --mannequin DIR [--data DATA] [--frame K | --frames A:B] [--sheet N]
+//   --out PNG [--width W --height H] [--patches DIR] [--targets DATA]
+//   [--video V.mp4|V.webm [--fps F] [--stride K]] [--residuals REPORT.json]
+// PNG previews (front and side views) of one frame, a contact sheet of N frames, a video of
+// every (stride-th) frame at the data's rate, and a residual bar chart of an alignment report.
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include "app/commands.h"
+#include "app/conventions.h"
 #include "core/error.h"
 #include "io/legacy/data_file.h"
 #include "io/mesh/animation_export.h"
@@ -21,10 +23,10 @@ namespace mannequin::app {
 void AddRenderCommand(CLI::App& root, int& exit_code) {
   struct Options {
     std::string mannequin, data, out, video, residuals, patches, targets;
-    int step = 0;
+    FrameFlags frames;
     int sheet = 0;
     int stride = 1;
-    double fps = 25.0;
+    double fps = 0.0;
     RenderOptions render;
   };
   auto options = std::make_shared<Options>();
@@ -35,10 +37,11 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--data", options->data, "Animation data file: pose the mannequin by it")
       ->check(CLI::ExistingFile);
-  auto* step = cmd->add_option("--step", options->step, "Data time step to render (0-based)")
-                   ->capture_default_str();
-  cmd->add_option("--sheet", options->sheet, "Contact sheet of N evenly spaced steps")
-      ->excludes(step);
+  options->frames.AddTo(cmd,
+                        " of the data: --frame is the PNG's frame (default: the first); "
+                        "--frames limits the sheet and the video");
+  cmd->add_option("--sheet", options->sheet, "Contact sheet of N evenly spaced frames");
+  RetireFlag(cmd, "--step", "--frame K");
   cmd->add_option("--out", options->out, "PNG to write (the view, sheet or residual chart)");
   cmd->add_option("--width", options->render.width, "Image width, pixels")->capture_default_str();
   cmd->add_option("--height", options->render.height, "Image height, pixels")
@@ -48,9 +51,15 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--targets", options->targets,
                   "Data file of alignment targets (joint centres 1-14) drawn as crosses")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--video", options->video, "Video of every stride-th step (.mp4 or .avi)");
-  cmd->add_option("--fps", options->fps, "Video frames per second")->capture_default_str();
-  cmd->add_option("--stride", options->stride, "Video: use every K-th step")->capture_default_str();
+  cmd->add_option("--video", options->video,
+                  "Video of every stride-th frame: .mp4 (H.264) or .webm (VP9), which browsers "
+                  "play; .avi (Motion JPEG)");
+  cmd->add_option("--fps", options->fps,
+                  "Frames per second of the data (default: the data's own rate, DATA.meta); the "
+                  "video plays at fps / stride, in real time")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--stride", options->stride, "Video: use every K-th frame")
+      ->capture_default_str();
   cmd->add_option("--residuals", options->residuals,
                   "Alignment report JSON: bar chart of joints[].error (to --out, or to "
                   "<out>_residuals.png when a mannequin is rendered too)")
@@ -64,8 +73,9 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
       throw Error(ErrorLocation{"", 0, "--out"}, "needed (or --video)");
     if (!o.video.empty()) {
       const std::string extension = std::filesystem::path(o.video).extension().string();
-      if (extension != ".mp4" && extension != ".avi")
-        throw Error(ErrorLocation{o.video, 0, "--video"}, "expected a .mp4 or .avi file name");
+      if (extension != ".mp4" && extension != ".webm" && extension != ".avi")
+        throw Error(ErrorLocation{o.video, 0, "--video"},
+                    "expected a .mp4, .webm or .avi file name");
     }
     std::vector<std::string> written;
 
@@ -88,17 +98,24 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
       const ControlPointSeries* data_ptr = data ? &*data : nullptr;
       const ControlPointSeries* targets_ptr = targets ? &*targets : nullptr;
       if (o.sheet < 0) throw Error(ErrorLocation{"", 0, "--sheet"}, "must be 1 or more");
-      const PosedSceneMaker maker(parts, data_ptr, {}, targets_ptr);
-      if (o.step < 0 || o.step >= maker.StepCount())
-        throw Error(ErrorLocation{o.data, 0, "--step"},
-                    "step " + std::to_string(o.step) + " is not among the " +
-                        std::to_string(maker.StepCount()) + " time steps (0-based)");
+      if (data_ptr == nullptr && (!o.frames.frame.empty() || !o.frames.frames.empty()))
+        throw Error(ErrorLocation{"", 0, o.frames.frame.empty() ? "--frames" : "--frame"},
+                    "needs --data (the mannequin alone has one pose)");
+      AnimationOptions range;
+      range.frames = o.frames.Range();
+      const PosedSceneMaker maker(parts, data_ptr, range, targets_ptr);
+      const auto frame_text = [&maker](const std::vector<int>& used) {
+        std::string text;
+        for (int k : used) text += (text.empty() ? "" : ", ") + std::to_string(maker.DataStep(k));
+        return text;
+      };
 
       if (!o.out.empty()) {
         if (o.sheet > 0) {
           const int n = std::min(o.sheet, maker.StepCount());
           std::vector<std::unique_ptr<PosedScene>> posed;
           std::vector<RenderScene> scenes;
+          std::vector<int> used;
           for (int i = 0; i < n; ++i) {
             const int k =
                 n == 1
@@ -106,18 +123,23 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
                     : static_cast<int>(std::lround(double(i) * (maker.StepCount() - 1) / (n - 1)));
             posed.push_back(maker.Scene(k));
             scenes.push_back(posed.back()->scene);
+            used.push_back(k);
           }
           WritePng(o.out, RenderContactSheet(scenes, o.render));
+          written.push_back(o.out + " (frames " + frame_text(used) + ")");
         } else {
-          WritePng(o.out, RenderScene8(maker.Scene(o.step)->scene, o.render));
+          WritePng(o.out, RenderScene8(maker.Scene(0)->scene, o.render));
+          written.push_back(o.out + (data_ptr ? " (frame " + frame_text({0}) + ")" : ""));
         }
-        written.push_back(o.out);
       }
 
       if (!o.video.empty()) {
-        AnimationOptions stride;
+        AnimationOptions stride = range;
         stride.stride = o.stride;
         const PosedSceneMaker video_maker(parts, data_ptr, stride, targets_ptr);
+        // Real time: the data's rate divided by the stride.
+        const double video_fps =
+            data_ptr ? OutputRate(o.fps, data_ptr->rate_hz, o.data) / o.stride : 25.0;
         // One scale for every frame, from up to 20 evenly spaced steps.
         std::vector<std::unique_ptr<PosedScene>> sample;
         std::vector<RenderScene> sample_scenes;
@@ -136,9 +158,13 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
               progress.Update(k + 1);
               return RenderScene8(video_maker.Scene(k)->scene, frame_options);
             },
-            cv::Size(o.render.width, o.render.height), o.fps);
+            cv::Size(o.render.width, o.render.height), video_fps);
         progress.Finish();
-        written.push_back(o.video);
+        std::ostringstream what;
+        what << o.video << " (" << VideoCodecName(o.video) << ", " << count << " frames "
+             << video_maker.DataStep(0) << ".." << video_maker.DataStep(count - 1) << " at "
+             << video_fps << " fps: " << count / video_fps << " s)";
+        written.push_back(what.str());
       }
     }
     for (const auto& path : written) std::cout << "wrote " << path << "\n";

@@ -10,6 +10,7 @@ namespace mannequin {
 
 struct ControlPointSeries {
   int point_count = 0;                  // control points per step
+  double rate_hz = 0.0;                 // time steps per second; 0 when the source did not say
   std::vector<Eigen::Vector3d> points;  // step-major: step s, point p at s * point_count + p
 
   int StepCount() const {

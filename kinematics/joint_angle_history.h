@@ -11,6 +11,7 @@ namespace mannequin {
 struct JointAngleHistory {
   std::vector<std::string> dof_names;  // the `# dofs:` header; empty when the file had none
   int dof_count = 0;                   // values per step
+  double rate_hz = 0.0;                // steps per second (`# rate:` header); 0 when unknown
   std::vector<double> values;          // step-major: step s, DOF i at s * dof_count + i
 
   int StepCount() const { return dof_count == 0 ? 0 : static_cast<int>(values.size()) / dof_count; }

@@ -30,9 +30,6 @@ std::string GroupNameFor(const std::array<int, 3>& points) {
 
 void AnimationOptions::Check() const {
   if (stride < 1) throw Error(ErrorLocation{"", 0, "stride"}, "must be at least 1");
-  if (first_step < 0) throw Error(ErrorLocation{"", 0, "first step"}, "must be 0 or more");
-  if (last_step >= 0 && last_step < first_step)
-    throw Error(ErrorLocation{"", 0, "last step"}, "must not be before the first step");
 }
 
 RigidAnimator::RigidAnimator(const std::vector<AnimatedPart>& parts, const ControlPointSeries& data,
@@ -40,18 +37,8 @@ RigidAnimator::RigidAnimator(const std::vector<AnimatedPart>& parts, const Contr
   options.Check();
   const int data_steps = data.StepCount();
   if (data_steps == 0) throw Error("animation data has no time steps");
-  if (options.first_step >= data_steps) {
-    throw Error(ErrorLocation{"", 0, "first step"},
-                "step " + std::to_string(options.first_step) + " is beyond the data's " +
-                    std::to_string(data_steps) + " time steps (0-based)");
-  }
-  if (options.last_step >= data_steps) {
-    throw Error(ErrorLocation{"", 0, "last step"},
-                "step " + std::to_string(options.last_step) + " is beyond the data's " +
-                    std::to_string(data_steps) + " time steps (0-based)");
-  }
-  const int last = options.last_step < 0 ? data_steps - 1 : options.last_step;
-  for (int s = options.first_step; s <= last; s += options.stride) data_steps_.push_back(s);
+  const FrameRange::Resolved range = options.frames.Resolve(data_steps);
+  for (int s = range.begin; s < range.end; s += options.stride) data_steps_.push_back(s);
 
   // Parts sharing a control-point triple share one frame per step.
   int node_total = 0;

@@ -15,16 +15,16 @@
 #include <vector>
 
 #include "body/control_points.h"
+#include "core/frame_range.h"
 #include "retarget/three_point_frame.h"
 
 namespace mannequin {
 
 struct AnimationOptions {
-  int stride = 1;      // use every stride-th time step of the data (SPEC 4.2); >= 1
-  int first_step = 0;  // first data time step used (0-based); it defines the local coordinates
-  int last_step = -1;  // last data time step used (0-based, inclusive); -1: the data's last
+  int stride = 1;     // use every stride-th time step of the data (SPEC 4.2); >= 1
+  FrameRange frames;  // data steps used (SPEC 7.1); the first defines the local coordinates
 
-  void Check() const;  // throws Error on stride < 1, negative first, last < first
+  void Check() const;  // throws Error on stride < 1
 };
 
 // A rigid motion p -> rotation * p + translation.

@@ -7,11 +7,6 @@ namespace mannequin {
 
 void DhControlPointOptions::Check() const {
   if (stride < 1) throw Error("stride must be at least 1, got " + std::to_string(stride));
-  if (first_step < 1) throw Error("steps: the first step is 1, got " + std::to_string(first_step));
-  if (last_step != 0 && last_step < first_step) {
-    throw Error("steps: range " + std::to_string(first_step) + ":" + std::to_string(last_step) +
-                " is empty (last before first)");
-  }
 }
 
 DhControlPointResult DhControlPoints(const DhModel& model, const JointAngleHistory& history,
@@ -24,11 +19,7 @@ DhControlPointResult DhControlPoints(const DhModel& model, const JointAngleHisto
                 std::to_string(model.DofCount()) + " DOFs");
   }
   const int step_count = history.StepCount();
-  const int last = options.last_step == 0 ? step_count : options.last_step;
-  if (options.first_step > step_count || last > step_count) {
-    throw Error("steps: range " + std::to_string(options.first_step) + ":" + std::to_string(last) +
-                " is outside the history's " + std::to_string(step_count) + " steps");
-  }
+  const FrameRange::Resolved range = options.frames.Resolve(step_count);
 
   DhControlPointResult result;
   std::vector<const DhControlPoint*> points;
@@ -54,14 +45,15 @@ DhControlPointResult DhControlPoints(const DhModel& model, const JointAngleHisto
 
   const int point_count = static_cast<int>(points.size());
   result.series.point_count = point_count;
-  const int used = (last - options.first_step) / options.stride + 1;
+  result.series.rate_hz = history.rate_hz / options.stride;
+  const int used = (range.count() - 1) / options.stride + 1;
   result.series.points.reserve(static_cast<std::size_t>(used) * point_count);
   result.steps.reserve(used);
   std::vector<RigidTransform<double>> frames(model.dofs.size());
   const Eigen::Matrix3d axes =
       options.scan_axes ? model.scan_from_model : Eigen::Matrix3d::Identity();
-  for (int step = options.first_step; step <= last; step += options.stride) {
-    ComputeDofFrames<double>(model, history.Step(step - 1), nullptr, nullptr, frames.data());
+  for (int step = range.begin; step < range.end; step += options.stride) {
+    ComputeDofFrames<double>(model, history.Step(step), nullptr, nullptr, frames.data());
     for (const DhControlPoint* p : points) {
       result.series.points.push_back(axes * ControlPointInModel(frames.data(), *p));
     }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "body/control_points.h"
+#include "core/frame_range.h"
 #include "kinematics/dh_model.h"
 #include "kinematics/joint_angle_history.h"
 
@@ -21,22 +22,22 @@ enum class DhPointSelection {
 struct DhControlPointOptions {
   bool scan_axes = true;                             // false keeps the model's axes
   DhPointSelection points = DhPointSelection::kAll;  // which control points, in which order
-  int first_step = 1;                                // 1-based first time step used
-  int last_step = 0;                                 // 1-based last step used; 0 = the last
-  int stride = 1;                                    // use every stride-th step from first_step
+  FrameRange frames;                                 // history steps used (SPEC 7.1, from 0)
+  int stride = 1;                                    // use every stride-th step of the range
   // Called now and then with (steps done, steps to do), e.g. for a progress bar; may be empty.
   std::function<void(int, int)> progress;
 
-  void Check() const;  // throws Error on a non-positive stride or a reversed range
+  void Check() const;  // throws Error on a non-positive stride
 };
 
 struct DhControlPointResult {
   std::vector<std::string> names;  // control point names, in series order
-  std::vector<int> steps;          // 1-based history step of each series step
+  std::vector<int> steps;          // history step (from 0) of each series step
   ControlPointSeries series;
 };
 
-// Throws Error when the history does not fit the model (DOF count), the step range lies
+// The series' rate is the history's divided by the stride. Throws Error when the history does
+// not fit the model (DOF count), the step range lies
 // outside the history, or (kAll) the model lacks one of the 24 control points (the error
 // names the model file's control_points line).
 DhControlPointResult DhControlPoints(const DhModel& model, const JointAngleHistory& history,

@@ -317,6 +317,8 @@ MocapConversion ConvertMocap(const MocapRecording& recording, const MocapJointMa
   MocapConversion out;
   out.points = ComputeMocapControlPoints(gaps.recording, map, frames);
   for (int& f : out.points.source_frames) f = gaps.kept_frames[f] + options.first_frame;
+  // Dropped frames break the even spacing; the nominal rate is still the best there is.
+  out.points.series.rate_hz = recording.rate_hz / options.stride;
   out.gaps = std::move(gaps.statistics);
   return out;
 }

@@ -9,6 +9,7 @@ packages=(
   libtbb-dev
   zlib1g-dev libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
+  chromium libjs-three  # test tooling: the headless glTF viewer check (docs/animation_data.md)
 )
 
 missing=()
@@ -17,8 +18,23 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+# Test tooling (not needed to build or use mannequin): the Khronos glTF-Validator for the glTF
+# tests (npm, into .tools/node of the source tree; the tests assert the same properties in C++
+# when it is missing), and Chromium + Debian's three.js for the headless viewer check.
+install_test_tools() {
+  local root
+  root=$(cd "$(dirname "$0")/.." && pwd)
+  if command -v npm >/dev/null && [ ! -d "$root/.tools/node/node_modules/gltf-validator" ]; then
+    echo "setup: npm install gltf-validator into $root/.tools/node"
+    mkdir -p "$root/.tools/node"
+    npm install --silent --prefix "$root/.tools/node" gltf-validator@2.0.0-dev.3.10 ||
+      echo "setup: npm install failed; the glTF tests fall back to their C++ checks"
+  fi
+}
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages already installed"
+  install_test_tools
   exit 0
 fi
 sudo_cmd=()
@@ -26,3 +42,4 @@ if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
 echo "setup: installing ${missing[*]}"
 "${sudo_cmd[@]}" apt-get update -qq
 DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+install_test_tools

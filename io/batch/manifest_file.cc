@@ -169,7 +169,13 @@ BatchManifest ParseManifestNodes(const std::string& name, const std::string& tex
       ++kinds;
     }
     if (kinds != 1) c.Fail(mo, field, "expected exactly one of 'angles', 'mocap' or 'data'");
-    if (mo["map"]) motion.map = c.PathOf(mo["map"], field + ".map");
+    if (mo["map"]) {
+      // A shipped map's name (`cmu`, `plugin-gait`: no folder, no extension) stays a name for
+      // `--map` to resolve; anything else is a path relative to the manifest.
+      const std::string value = c.String(mo["map"], field + ".map");
+      const bool name = value.find('/') == std::string::npos && !fs::path(value).has_extension();
+      motion.map = name && !value.empty() ? value : c.PathOf(mo["map"], field + ".map");
+    }
     if (motion.kind == MotionKind::kMocap && motion.map.empty())
       c.Fail(mo, field + ".map", "missing (a mocap motion needs a joint map)");
     if (mo["args"]) motion.control_point_args = c.Strings(mo["args"], field + ".args");

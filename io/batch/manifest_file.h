@@ -1,4 +1,5 @@
-// Batch manifest YAML -> BatchManifest. Paths in the manifest are relative to its folder.
+// Batch manifest YAML -> BatchManifest (every key: docs/batch_manifest.md). Paths in the
+// manifest are relative to its folder; a joint map may also be a shipped map's name.
 //
 //   output: out/batch                 # job folders go to <output>/<subject>/<motion>/
 //   steps: [calibrate, control-points, align, patches, animate, render]
@@ -12,7 +13,7 @@
 //        segment_args: [--group, body, --units, dm, --up, y, --front, z]}
 //   motions:
 //     - {name: walk, angles: ../fixtures/dh/walking.angles}
-//     - {name: cmu, mocap: 131_01.bvh, map: ../data/maps/cmu_131.yaml,
+//     - {name: cmu, mocap: 131_01.bvh, map: cmu,
 //        args: [--gaps, "fill:5"]}
 //     - {name: still, data: control_points.dat}
 #pragma once

@@ -1,6 +1,9 @@
 #include "io/legacy/data_file.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
 
 #include "io/atomic_file.h"
 #include "io/legacy/number_format.h"
@@ -45,8 +48,44 @@ ControlPointSeries ParseDataFile(const std::string& name, std::string text, int 
   return series;
 }
 
+std::string DataFileSidecarPath(const std::string& data_path) { return data_path + ".meta"; }
+
+void ParseDataFileSidecar(const std::string& name, std::string text, ControlPointSeries& series) {
+  TextReader in = TextReader::FromString(name, std::move(text));
+  double rate = 0.0;
+  long long steps = -1;
+  while (in.NextNonBlankLine('#')) {
+    const std::string_view line = in.line();
+    const auto colon = line.find(':');
+    if (colon == std::string_view::npos) in.Fail("key", "expected 'key: value'");
+    const auto key_tokens = SplitWhitespace(line.substr(0, colon));
+    auto value_tokens = SplitWhitespace(line.substr(colon + 1));
+    if (key_tokens.size() != 1 || value_tokens.size() != 1) in.Fail("key", "expected 'key: value'");
+    const std::string key(key_tokens[0]);
+    if (key == "rate_hz") {
+      rate = in.ParseDouble(value_tokens[0], "rate_hz");
+      if (!(rate > 0)) in.Fail("rate_hz", "must be above 0 (time steps per second)");
+    } else if (key == "steps") {
+      steps = in.ParseInt(value_tokens[0], "steps");
+    } else {
+      in.Fail(key, "unknown key (expected rate_hz or steps)");
+    }
+  }
+  if (steps >= 0 && steps != series.StepCount()) {
+    throw Error(ErrorLocation{name, 0, "steps"},
+                "says " + std::to_string(steps) + " time steps, but the data file has " +
+                    std::to_string(series.StepCount()) + " (a stale sidecar: fix or delete it)");
+  }
+  series.rate_hz = rate;
+}
+
 ControlPointSeries ReadDataFile(const std::string& path, int expected_points) {
-  return ParseDataFile(path, ReadTextFile(path), expected_points);
+  ControlPointSeries series = ParseDataFile(path, ReadTextFile(path), expected_points);
+  const std::string sidecar = DataFileSidecarPath(path);
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(sidecar, ec))
+    ParseDataFileSidecar(sidecar, ReadTextFile(sidecar), series);
+  return series;
 }
 
 std::string FormatDataFile(const ControlPointSeries& series) {
@@ -65,8 +104,22 @@ std::string FormatDataFile(const ControlPointSeries& series) {
   return out;
 }
 
+std::string FormatDataFileSidecar(const ControlPointSeries& series) {
+  char rate[64];
+  std::snprintf(rate, sizeof rate, "rate_hz: %.9g\n", series.rate_hz);
+  return std::string("# mannequin animation data sidecar (docs/animation_data.md)\n") + rate +
+         "steps: " + std::to_string(series.StepCount()) + "\n";
+}
+
 void WriteDataFile(const std::string& path, const ControlPointSeries& series) {
   WriteStringAtomically(path, FormatDataFile(series));
+  const std::string sidecar = DataFileSidecarPath(path);
+  if (std::isfinite(series.rate_hz) && series.rate_hz > 0) {
+    WriteStringAtomically(sidecar, FormatDataFileSidecar(series));
+  } else {
+    std::error_code ec;
+    std::filesystem::remove(sidecar, ec);  // a rate-less series must not inherit an old rate
+  }
 }
 
 }  // namespace mannequin

@@ -5,7 +5,9 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
+#include "body/body_model.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/legacy/control_file.h"
@@ -36,7 +38,7 @@ void AppendFixed6(std::string& out, double value) {
 
 std::string FormatObjStep(const RigidAnimator& animator, const std::vector<BodySegment>& parts,
                           const Eigen::Matrix3Xd& positions, int data_step) {
-  std::string out = "# mannequin animate: data time step " + std::to_string(data_step) + "\n";
+  std::string out = "# mannequin animate: data frame " + std::to_string(data_step) + " (metres)\n";
   out.reserve(out.size() + 40 * positions.cols() + 24 * positions.cols());
   long first_vertex = 1;
   for (int p = 0; p < animator.PartCount(); ++p) {
@@ -157,16 +159,120 @@ AnimationFormat ParseAnimationFormat(std::string_view text) {
 }
 
 void AnimationExportOptions::Check() const {
-  if (!(std::isfinite(fps) && fps > 0))
-    throw Error(ErrorLocation{"", 0, "fps"}, "must be a finite number above 0");
+  if (!(std::isfinite(rate_hz) && rate_hz > 0))
+    throw Error(ErrorLocation{"", 0, "fps"}, "the rate must be a finite number above 0 Hz");
 }
 
-std::string AnimationStepName(int k, int step_count) {
-  const int width =
-      std::max(4, static_cast<int>(std::to_string(std::max(step_count - 1, 0)).size()));
-  std::string digits = std::to_string(k);
+std::string AnimationFrameName(int frame, int last_frame) {
+  const int width = std::max(4, static_cast<int>(std::to_string(std::max(last_frame, 0)).size()));
+  std::string digits = std::to_string(frame);
   if (static_cast<int>(digits.size()) < width) digits.insert(0, width - digits.size(), '0');
-  return "step_" + digits;
+  return "frame_" + digits;
+}
+
+namespace {
+
+// Parent of each SPEC 3 group in the body's hierarchy ("" for the root, the pelvis).
+std::string_view ParentGroup(std::string_view group) {
+  if (group == "torso" || group == "right_upper_leg" || group == "left_upper_leg") return "pelvis";
+  if (group == "right_upper_arm" || group == "left_upper_arm") return "torso";
+  if (group == "right_lower_arm") return "right_upper_arm";
+  if (group == "left_lower_arm") return "left_upper_arm";
+  if (group == "right_lower_leg") return "right_upper_leg";
+  if (group == "left_lower_leg") return "left_upper_leg";
+  return "";
+}
+
+// Depth in the hierarchy above, so that sorting by it puts parents before children; groups
+// outside SPEC 3 (patches on other triples) come last.
+int GroupDepth(std::string_view group) {
+  if (group == "pelvis") return 0;
+  bool known = false;
+  for (const GroupSpec& spec : kGroups) known = known || spec.name == group;
+  if (!known) return 100;
+  int depth = 0;
+  for (std::string_view g = group; !g.empty(); g = ParentGroup(g)) ++depth;
+  return depth;
+}
+
+}  // namespace
+
+GltfAnimation MakeGltfAnimation(const RigidAnimator& animator,
+                                const std::vector<BodySegment>& parts, double rate_hz,
+                                std::vector<Mesh>& meshes, bool on_floor) {
+  GltfAnimation clip;
+  const int steps = animator.StepCount();
+  for (int k = 0; k < steps; ++k)
+    clip.times_s.push_back((animator.DataStep(k) - animator.DataStep(0)) / rate_hz);
+
+  // One joint per group, parents first; the first part of a group gives its frames.
+  std::vector<int> first_part_of_joint;
+  std::vector<std::string> group_of_joint;
+  for (int p = 0; p < animator.PartCount(); ++p) {
+    const std::string& group = animator.GroupName(p);
+    if (std::find(group_of_joint.begin(), group_of_joint.end(), group) == group_of_joint.end()) {
+      group_of_joint.push_back(group);
+      first_part_of_joint.push_back(p);
+    }
+  }
+  std::vector<int> order(group_of_joint.size());
+  for (std::size_t j = 0; j < order.size(); ++j) order[j] = static_cast<int>(j);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return GroupDepth(group_of_joint[a]) < GroupDepth(group_of_joint[b]);
+  });
+  std::vector<std::string> joint_names;
+  for (int j : order) {
+    GltfJoint joint;
+    joint.name = group_of_joint[j];
+    // The nearest ancestor present in this animation.
+    for (std::string_view g = ParentGroup(joint.name); !g.empty() && joint.parent < 0;
+         g = ParentGroup(g)) {
+      const auto it = std::find(joint_names.begin(), joint_names.end(), g);
+      if (it != joint_names.end()) joint.parent = static_cast<int>(it - joint_names.begin());
+    }
+    for (int k = 0; k < steps; ++k) {
+      const ThreePointFrame& frame = animator.Frame(first_part_of_joint[j], k);
+      joint.rotations.emplace_back(Eigen::Matrix3d(frame.frame_from_world.transpose()));
+      joint.translations.push_back(frame.origin);
+    }
+    joint_names.push_back(joint.name);
+    clip.joints.push_back(std::move(joint));
+  }
+
+  if (on_floor) {
+    double lowest = std::numeric_limits<double>::infinity();
+    Eigen::Matrix3Xd positions;
+    for (int k = 0; k < steps; ++k) {
+      animator.Pose(k, positions);
+      if (positions.cols() > 0) lowest = std::min(lowest, positions.row(2).minCoeff());
+    }
+    if (std::isfinite(lowest)) {
+      for (GltfJoint& joint : clip.joints)
+        for (Eigen::Vector3d& t : joint.translations) t.z() -= lowest;
+    }
+  }
+
+  // Meshes in frame coordinates x_n = E0 (X_n - O0); pose at step k is X = O(k) + E(k)^T x.
+  meshes.assign(animator.PartCount(), Mesh{});
+  const Eigen::Matrix3Xd& local = animator.LocalCoordinates();
+  for (int p = 0; p < animator.PartCount(); ++p) {
+    Mesh& mesh = meshes[p];
+    mesh.polygons = parts[p].mesh.polygons;
+    mesh.nodes.resize(animator.PartNodeCount(p));
+    for (int i = 0; i < animator.PartNodeCount(p); ++i)
+      mesh.nodes[i] = local.col(animator.PartNodeBegin(p) + i);
+    GltfPart part;
+    part.name = animator.PartName(p);
+    part.mesh = &mesh;
+    part.joint =
+        static_cast<int>(std::find(joint_names.begin(), joint_names.end(), animator.GroupName(p)) -
+                         joint_names.begin());
+    const Rgb colour = SegmentColour(part.name, parts[p].control_points);
+    part.base_colour = {float(SrgbToLinear(colour.r)), float(SrgbToLinear(colour.g)),
+                        float(SrgbToLinear(colour.b)), 1.0f};
+    clip.parts.push_back(part);
+  }
+  return clip;
 }
 
 AnimationExportSummary WriteAnimation(const std::string& out, const RigidAnimator& animator,
@@ -191,33 +297,12 @@ AnimationExportSummary WriteAnimation(const std::string& out, const RigidAnimato
   if (options.format == AnimationFormat::kGltf) {
     const std::string path =
         EndsWith(out, ".glb") ? out : (fs::path(out) / "mannequin.glb").string();
-    // Meshes in frame coordinates x_n = E0 (X_n - O0); node pose at step k is X = O(k) + E(k)^T x.
-    std::vector<Mesh> meshes(animator.PartCount());
-    std::vector<GltfAnimatedNode> nodes(animator.PartCount());
-    const Eigen::Matrix3Xd& local = animator.LocalCoordinates();
-    for (int p = 0; p < animator.PartCount(); ++p) {
-      Mesh& mesh = meshes[p];
-      mesh.polygons = parts[p].mesh.polygons;
-      mesh.nodes.resize(animator.PartNodeCount(p));
-      for (int i = 0; i < animator.PartNodeCount(p); ++i)
-        mesh.nodes[i] = local.col(animator.PartNodeBegin(p) + i);
-      GltfAnimatedNode& node = nodes[p];
-      node.name = animator.PartName(p);
-      node.mesh = &mesh;
-      const Rgb colour = SegmentColour(node.name, parts[p].control_points);
-      node.base_colour = {float(SrgbToLinear(colour.r)), float(SrgbToLinear(colour.g)),
-                          float(SrgbToLinear(colour.b)), 1.0f};
-      node.rotations.reserve(animator.StepCount());
-      node.translations.reserve(animator.StepCount());
-      for (int k = 0; k < animator.StepCount(); ++k) {
-        const ThreePointFrame& frame = animator.Frame(p, k);
-        node.rotations.emplace_back(Eigen::Matrix3d(frame.frame_from_world.transpose()));
-        node.translations.push_back(frame.origin);
-      }
-    }
+    std::vector<Mesh> meshes;
+    const GltfAnimation clip =
+        MakeGltfAnimation(animator, parts, options.rate_hz, meshes, options.on_floor);
     GltfExportOptions gltf;
-    gltf.fps = options.fps;
-    WriteAnimatedGlb(path, nodes, gltf);
+    gltf.layout = options.gltf_layout;
+    WriteAnimatedGlb(path, clip, gltf);
     record(path);
     return summary;
   }
@@ -243,7 +328,8 @@ AnimationExportSummary WriteAnimation(const std::string& out, const RigidAnimato
 
   for (int k = 0; k < animator.StepCount(); ++k) {
     animator.Pose(k, positions);
-    const std::string step = AnimationStepName(k, animator.StepCount());
+    const std::string step =
+        AnimationFrameName(animator.DataStep(k), animator.DataStep(animator.StepCount() - 1));
     switch (options.format) {
       case AnimationFormat::kSeg: {
         const fs::path folder = fs::path(out) / step;

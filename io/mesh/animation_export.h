@@ -1,21 +1,24 @@
 // Writing a rigid animation (retarget/animator.h) to disk in one of four layouts
 // (`mannequin animate --format`):
 //
-//   seg   OUT/step_0000/<part>.seg ...  one folder per used step, one legacy segment file
-//         (SPEC 4.1) per part, R = I, t = 0, nodes at that step, same numbers, elements and
+//   seg   OUT/frame_0000/<part>.seg ...  one folder per used frame, one legacy segment file
+//         (SPEC 4.1) per part, R = I, t = 0, nodes at that frame, same numbers, elements and
 //         control points as the input part.
-//   obj   OUT/step_0000.obj ...         one Wavefront OBJ per used step; every part is its own
-//         `o`/`g` object; coordinates in metres with 1e-6 m (micrometre) resolution.
-//   ply   OUT/step_0000.ply ...         one binary little-endian PLY per used step, all parts
+//   obj   OUT/frame_0000.obj ...         one Wavefront OBJ per used frame; every part is its
+//         own `o`/`g` object; coordinates in metres with 1e-6 m (micrometre) resolution.
+//   ply   OUT/frame_0000.ply ...         one binary little-endian PLY per used frame, all parts
 //         merged (PLY has no groups; the part order is that of the input).
-//   gltf  OUT/mannequin.glb (or OUT itself when it ends in .glb): every part is a mesh stored
-//         once, in its group's three-point-frame coordinates, under its own node; the node is
-//         moved by one translation + rotation keyframe per used step (E(k)^T, O(k)), so
-//         interpolation between keyframes turns each part about its own joint.
+//   gltf  OUT/mannequin.glb (or OUT itself when it ends in .glb), +Y up, metres, normals
+//         (io/mesh/gltf.h): either every part as a mesh stored once in its group's
+//         three-point-frame coordinates under its own node, moved by one keyframe per used
+//         frame (E(k)^T, O(k)); or one skinned mesh whose skeleton has a joint per group.
+//         Keyframe k lies at (data frame(k) - data frame(0)) / rate, so the clip lasts as
+//         long as the capture whatever the stride.
 //
-// Steps are numbered 0, 1, 2, ... by used step (data step = first + k * stride), zero-padded
-// to at least 4 digits. Every file is written atomically; frames are all checked when the
-// animator is built, so a bad input fails before anything is written.
+// Files carry the data frame's own index (SPEC 7.1: `frame_0010.obj` is data frame 10, also
+// with --stride or --frames), zero-padded to at least 4 digits. Every file is written
+// atomically; frames are all checked when the animator is built, so a bad input fails before
+// anything is written.
 #pragma once
 
 #include <cstdint>
@@ -24,6 +27,7 @@
 #include <vector>
 
 #include "body/segment.h"
+#include "io/mesh/gltf.h"
 #include "retarget/animator.h"
 
 namespace mannequin {
@@ -58,10 +62,12 @@ AnimationFormat ParseAnimationFormat(std::string_view text);
 
 struct AnimationExportOptions {
   AnimationFormat format = AnimationFormat::kGltf;  // output layout (see above)
-  double fps = 100.0;         // glTF keyframes per second (the DH walking data are 100 Hz)
+  double rate_hz = 100.0;  // data frames per second (the data's own rate, or --fps)
+  GltfLayout gltf_layout = GltfLayout::kNodePerPart;  // gltf: a node per part, or skinned
+  bool on_floor = false;      // gltf: shift vertically so the lowest node of the clip is at y = 0
   bool show_progress = true;  // progress bar on a terminal (never when stderr is not a tty)
 
-  void Check() const;  // fps finite and > 0
+  void Check() const;  // rate_hz finite and > 0
 };
 
 struct AnimationExportSummary {
@@ -78,7 +84,18 @@ AnimationExportSummary WriteAnimation(const std::string& out, const RigidAnimato
                                       const std::vector<BodySegment>& parts,
                                       const AnimationExportOptions& options = {});
 
-// "step_0042" for used step 42 of `step_count` (at least 4 digits).
-std::string AnimationStepName(int k, int step_count);
+// "frame_0042" for data frame 42 of a motion whose last frame is `last_frame` (at least 4
+// digits, as many as the last frame needs).
+std::string AnimationFrameName(int frame, int last_frame);
+
+// The glTF clip of an animation (scan axes; io/mesh/gltf.h rotates to glTF's): one joint per
+// frame group, the SPEC 3 groups in their body hierarchy (pelvis the root; torso and upper
+// legs on it; upper arms on the torso; lower limbs on the upper), other groups roots; every
+// part a mesh in its group's frame coordinates. `meshes` receives the part meshes the clip
+// points into. `on_floor`: every keyframe shifted along scan z so that the lowest node over
+// the whole clip lies at z = 0 (glTF y = 0, where viewers draw their ground).
+GltfAnimation MakeGltfAnimation(const RigidAnimator& animator,
+                                const std::vector<BodySegment>& parts, double rate_hz,
+                                std::vector<Mesh>& meshes, bool on_floor = false);
 
 }  // namespace mannequin

@@ -17,6 +17,10 @@ namespace {
 constexpr int kArrayBuffer = 34962;         // GL ARRAY_BUFFER
 constexpr int kElementArrayBuffer = 34963;  // GL ELEMENT_ARRAY_BUFFER
 
+using Eigen::Matrix3d;
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+
 // Appends raw bytes to the one buffer (4-byte aligned, as every accessor here is 4-byte
 // typed) and returns the index of a new buffer view over them.
 int AddView(tinygltf::Model& model, const void* data, std::size_t bytes, int target) {
@@ -63,24 +67,275 @@ int AddFloatAccessor(tinygltf::Model& model, const std::vector<float>& values, i
                      std::move(min), std::move(max));
 }
 
-}  // namespace
-
-void GltfExportOptions::Check() const {
-  if (!(std::isfinite(fps) && fps > 0))
-    throw Error(ErrorLocation{"", 0, "fps"}, "must be a finite number above 0");
+void Append(std::vector<float>& out, const Vector3d& v) {
+  out.insert(out.end(), {float(v.x()), float(v.y()), float(v.z())});
 }
 
-std::string FormatAnimatedGlb(const std::vector<GltfAnimatedNode>& nodes,
-                              const GltfExportOptions& options) {
-  options.Check();
-  if (nodes.empty()) throw Error("glTF export: no meshes to write");
-  const std::size_t keyframes = nodes.front().rotations.size();
-  for (const auto& node : nodes) {
-    assert(node.mesh != nullptr);
-    if (node.rotations.size() != keyframes || node.translations.size() != keyframes ||
-        keyframes == 0) {
-      throw Error("glTF export: node " + node.name +
-                  " has a different number of keyframes than the others");
+// A rigid pose world_from_x in glTF axes.
+struct Pose {
+  Quaterniond rotation = Quaterniond::Identity();
+  Vector3d translation = Vector3d::Zero();
+  Pose Inverse() const {
+    const Quaterniond inverse = rotation.conjugate();
+    return {inverse, -(inverse * translation)};
+  }
+  Pose operator*(const Pose& other) const {
+    return {rotation * other.rotation, rotation * other.translation + translation};
+  }
+  Vector3d operator*(const Vector3d& p) const { return rotation * p + translation; }
+};
+
+// Triangles (quads split along their first diagonal) as indices into the mesh's nodes.
+std::vector<std::uint32_t> TriangleIndices(const Mesh& mesh) {
+  std::vector<std::uint32_t> indices;
+  indices.reserve(mesh.polygons.size() * 6);
+  for (const auto& polygon : mesh.polygons) {
+    const auto& n = polygon.nodes;
+    indices.insert(indices.end(), {std::uint32_t(n[0]), std::uint32_t(n[1]), std::uint32_t(n[2])});
+    if (polygon.size == 4)
+      indices.insert(indices.end(),
+                     {std::uint32_t(n[0]), std::uint32_t(n[2]), std::uint32_t(n[3])});
+  }
+  return indices;
+}
+
+// Vertex normals: n_v = normalize(sum over adjacent triangles of (b - a) x (c - a)), the
+// area-weighted mean, in the mesh's winding. A node no triangle uses gets +z (glTF needs unit
+// normals on every vertex; it is never drawn).
+std::vector<Vector3d> VertexNormals(const Mesh& mesh, const std::vector<std::uint32_t>& indices) {
+  std::vector<Vector3d> normals(mesh.nodes.size(), Vector3d::Zero());
+  for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+    const Vector3d& a = mesh.nodes[indices[t]];
+    const Vector3d& b = mesh.nodes[indices[t + 1]];
+    const Vector3d& c = mesh.nodes[indices[t + 2]];
+    const Vector3d n = (b - a).cross(c - a);
+    for (int i = 0; i < 3; ++i) normals[indices[t + i]] += n;
+  }
+  for (Vector3d& n : normals) {
+    const double length = n.norm();
+    n = length > 1e-300 ? Vector3d(n / length) : Vector3d::UnitZ();
+  }
+  return normals;
+}
+
+void Validate(const GltfAnimation& animation) {
+  if (animation.parts.empty()) throw Error("glTF export: no meshes to write");
+  const std::size_t keyframes = animation.times_s.size();
+  if (keyframes == 0) throw Error("glTF export: no keyframes");
+  for (std::size_t k = 0; k < keyframes; ++k) {
+    if (!std::isfinite(animation.times_s[k]) ||
+        (k > 0 && animation.times_s[k] <= animation.times_s[k - 1]))
+      throw Error("glTF export: keyframe times must be finite and increasing (keyframe " +
+                  std::to_string(k) + ")");
+  }
+  for (std::size_t j = 0; j < animation.joints.size(); ++j) {
+    const GltfJoint& joint = animation.joints[j];
+    if (joint.rotations.size() != keyframes || joint.translations.size() != keyframes)
+      throw Error("glTF export: joint " + joint.name + " has " +
+                  std::to_string(joint.rotations.size()) + " keyframes, the clip " +
+                  std::to_string(keyframes));
+    if (joint.parent < -1 || joint.parent >= static_cast<int>(j))
+      throw Error("glTF export: joint " + joint.name + " has a parent that does not precede it");
+  }
+  for (const GltfPart& part : animation.parts) {
+    assert(part.mesh != nullptr);
+    if (part.joint < 0 || part.joint >= static_cast<int>(animation.joints.size()))
+      throw Error("glTF export: part " + part.name + " names no joint of the clip");
+  }
+}
+
+int AddMaterial(tinygltf::Model& model, const GltfPart& part) {
+  tinygltf::Material material;
+  material.name = part.name;
+  material.pbrMetallicRoughness.baseColorFactor.assign(part.base_colour.begin(),
+                                                       part.base_colour.end());
+  material.pbrMetallicRoughness.metallicFactor = 0.0;
+  material.pbrMetallicRoughness.roughnessFactor = 0.8;
+  material.doubleSided = true;  // segments are open at their edges: show the inside too
+  model.materials.push_back(material);
+  return static_cast<int>(model.materials.size()) - 1;
+}
+
+// A triangle primitive of `mesh` with its nodes and normals moved by `pose` (identity for
+// the per-part layout, the bind pose for the skinned one). No primitive for an empty mesh.
+bool AddPrimitive(tinygltf::Model& model, const Mesh& mesh, const Pose& pose, int material,
+                  tinygltf::Primitive& primitive) {
+  const std::vector<std::uint32_t> indices = TriangleIndices(mesh);
+  if (mesh.nodes.empty() || indices.empty()) return false;
+  const std::vector<Vector3d> normals = VertexNormals(mesh, indices);
+  std::vector<float> positions, normal_values;
+  positions.reserve(mesh.nodes.size() * 3);
+  normal_values.reserve(mesh.nodes.size() * 3);
+  for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
+    Append(positions, pose * mesh.nodes[i]);
+    Append(normal_values, pose.rotation * normals[i]);
+  }
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  primitive.material = material;
+  primitive.attributes["POSITION"] =
+      AddFloatAccessor(model, positions, 3, TINYGLTF_TYPE_VEC3, kArrayBuffer, true);
+  primitive.attributes["NORMAL"] =
+      AddFloatAccessor(model, normal_values, 3, TINYGLTF_TYPE_VEC3, kArrayBuffer, false);
+  const int view =
+      AddView(model, indices.data(), indices.size() * sizeof(std::uint32_t), kElementArrayBuffer);
+  primitive.indices = AddAccessor(model, view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, indices.size(),
+                                  TINYGLTF_TYPE_SCALAR);
+  return true;
+}
+
+// Rotation and translation channels of `node` along `poses` (one per keyframe); the node's
+// static transform is the first keyframe.
+void AddTrack(tinygltf::Model& model, tinygltf::Animation& animation, int time_accessor, int node,
+              const std::vector<Pose>& poses) {
+  std::vector<float> rotations, translations;
+  rotations.reserve(poses.size() * 4);
+  translations.reserve(poses.size() * 3);
+  Quaterniond previous = Quaterniond::Identity();
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    Quaterniond q = poses[k].rotation.normalized();
+    if (k > 0 && q.dot(previous) < 0) q.coeffs() = -q.coeffs();
+    previous = q;
+    rotations.insert(rotations.end(), {float(q.x()), float(q.y()), float(q.z()), float(q.w())});
+    Append(translations, poses[k].translation);
+  }
+  tinygltf::Node& target = model.nodes[node];
+  target.rotation.assign(rotations.begin(), rotations.begin() + 4);
+  target.translation.assign(translations.begin(), translations.begin() + 3);
+  const int rotation_accessor =
+      AddFloatAccessor(model, rotations, 4, TINYGLTF_TYPE_VEC4, 0, /*with_bounds=*/false);
+  const int translation_accessor =
+      AddFloatAccessor(model, translations, 3, TINYGLTF_TYPE_VEC3, 0, /*with_bounds=*/false);
+  for (const auto& [accessor, path] :
+       {std::pair{rotation_accessor, "rotation"}, std::pair{translation_accessor, "translation"}}) {
+    tinygltf::AnimationSampler sampler;
+    sampler.input = time_accessor;
+    sampler.output = accessor;
+    sampler.interpolation = "LINEAR";
+    animation.samplers.push_back(sampler);
+    tinygltf::AnimationChannel channel;
+    channel.sampler = static_cast<int>(animation.samplers.size()) - 1;
+    channel.target_node = node;
+    channel.target_path = path;
+    animation.channels.push_back(channel);
+  }
+}
+
+int AddNode(tinygltf::Model& model, const std::string& name) {
+  tinygltf::Node node;
+  node.name = name;
+  model.nodes.push_back(node);
+  return static_cast<int>(model.nodes.size()) - 1;
+}
+
+void AddNodePerPart(tinygltf::Model& model, tinygltf::Scene& scene, tinygltf::Animation& clip,
+                    int time_accessor, const GltfAnimation& animation,
+                    const std::vector<std::vector<Pose>>& world_from_joint) {
+  for (const GltfPart& part : animation.parts) {
+    const int node = AddNode(model, part.name);
+    tinygltf::Primitive primitive;
+    if (AddPrimitive(model, *part.mesh, Pose{}, AddMaterial(model, part), primitive)) {
+      tinygltf::Mesh mesh;
+      mesh.name = part.name;
+      mesh.primitives.push_back(primitive);
+      model.meshes.push_back(mesh);
+      model.nodes[node].mesh = static_cast<int>(model.meshes.size()) - 1;
+    }
+    scene.nodes.push_back(node);
+    AddTrack(model, clip, time_accessor, node, world_from_joint[part.joint]);
+  }
+}
+
+void AddSkinned(tinygltf::Model& model, tinygltf::Scene& scene, tinygltf::Animation& clip,
+                int time_accessor, const GltfAnimation& animation,
+                const std::vector<std::vector<Pose>>& world_from_joint) {
+  // Skeleton: one root holding the root joints, so that every joint has a common root.
+  const int armature = AddNode(model, "armature");
+  scene.nodes.push_back(armature);
+  tinygltf::Skin skin;
+  skin.name = "mannequin";
+  skin.skeleton = armature;
+  std::vector<float> inverse_bind;
+  const std::size_t keyframes = animation.times_s.size();
+  for (std::size_t j = 0; j < animation.joints.size(); ++j) {
+    const GltfJoint& joint = animation.joints[j];
+    const int node = AddNode(model, joint.name);
+    const int parent_node = joint.parent < 0 ? armature : skin.joints[joint.parent];
+    model.nodes[parent_node].children.push_back(node);
+    skin.joints.push_back(node);
+    // Local keyframes: parent_from_joint = world_from_parent^-1 * world_from_joint.
+    std::vector<Pose> local(keyframes);
+    for (std::size_t k = 0; k < keyframes; ++k) {
+      local[k] = joint.parent < 0
+                     ? world_from_joint[j][k]
+                     : world_from_joint[joint.parent][k].Inverse() * world_from_joint[j][k];
+    }
+    AddTrack(model, clip, time_accessor, node, local);
+    // Inverse bind matrix: joint_from_world at the first keyframe, 4x4 column-major.
+    const Pose bind = world_from_joint[j][0].Inverse();
+    Eigen::Matrix4f m = Eigen::Matrix4f::Identity();
+    m.topLeftCorner<3, 3>() = bind.rotation.toRotationMatrix().cast<float>();
+    m.topRightCorner<3, 1>() = bind.translation.cast<float>();
+    inverse_bind.insert(inverse_bind.end(), m.data(), m.data() + 16);
+  }
+  skin.inverseBindMatrices =
+      AddFloatAccessor(model, inverse_bind, 16, TINYGLTF_TYPE_MAT4, 0, /*with_bounds=*/false);
+  model.skins.push_back(skin);
+
+  // One mesh, one primitive per part in the bind pose (the first keyframe), each vertex
+  // weighted 1 to its part's joint.
+  tinygltf::Mesh mesh;
+  mesh.name = "mannequin";
+  for (const GltfPart& part : animation.parts) {
+    tinygltf::Primitive primitive;
+    if (!AddPrimitive(model, *part.mesh, world_from_joint[part.joint][0], AddMaterial(model, part),
+                      primitive))
+      continue;
+    const std::size_t n = part.mesh->nodes.size();
+    std::vector<std::uint16_t> joints(n * 4, 0);
+    std::vector<float> weights(n * 4, 0.0f);
+    for (std::size_t i = 0; i < n; ++i) {
+      joints[4 * i] = static_cast<std::uint16_t>(part.joint);
+      weights[4 * i] = 1.0f;
+    }
+    const int view =
+        AddView(model, joints.data(), joints.size() * sizeof(std::uint16_t), kArrayBuffer);
+    primitive.attributes["JOINTS_0"] =
+        AddAccessor(model, view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, n, TINYGLTF_TYPE_VEC4);
+    primitive.attributes["WEIGHTS_0"] =
+        AddFloatAccessor(model, weights, 4, TINYGLTF_TYPE_VEC4, kArrayBuffer, false);
+    mesh.primitives.push_back(primitive);
+  }
+  if (mesh.primitives.empty()) throw Error("glTF export: every mesh is empty");
+  model.meshes.push_back(mesh);
+  const int node = AddNode(model, "mannequin");
+  model.nodes[node].mesh = static_cast<int>(model.meshes.size()) - 1;
+  model.nodes[node].skin = 0;
+  scene.nodes.push_back(node);
+}
+
+}  // namespace
+
+Matrix3d GltfFromScan() {
+  Matrix3d m;
+  m << 0, 1, 0,  // X_glTF = y_scan (the figure's left)
+      0, 0, 1,   // Y_glTF = z_scan (up)
+      1, 0, 0;   // Z_glTF = x_scan (the direction the figure faces)
+  return m;
+}
+
+std::string FormatAnimatedGlb(const GltfAnimation& animation, const GltfExportOptions& options) {
+  Validate(animation);
+  const std::size_t keyframes = animation.times_s.size();
+
+  // Every joint pose in glTF axes: world'(k) = A world(k), A = gltf_from_scan (applied once).
+  const Matrix3d a = GltfFromScan();
+  const Quaterniond qa(a);
+  std::vector<std::vector<Pose>> world_from_joint(animation.joints.size());
+  for (std::size_t j = 0; j < animation.joints.size(); ++j) {
+    world_from_joint[j].resize(keyframes);
+    for (std::size_t k = 0; k < keyframes; ++k) {
+      world_from_joint[j][k] = {qa * animation.joints[j].rotations[k].normalized(),
+                                a * animation.joints[j].translations[k]};
     }
   }
 
@@ -90,104 +345,19 @@ std::string FormatAnimatedGlb(const std::vector<GltfAnimatedNode>& nodes,
   model.buffers.resize(1);
   tinygltf::Scene scene;
   scene.name = "mannequin";
-
-  // Keyframe times, shared by every sampler.
   std::vector<float> times(keyframes);
-  for (std::size_t k = 0; k < keyframes; ++k) times[k] = static_cast<float>(k / options.fps);
+  for (std::size_t k = 0; k < keyframes; ++k) times[k] = static_cast<float>(animation.times_s[k]);
   const int time_accessor =
       AddFloatAccessor(model, times, 1, TINYGLTF_TYPE_SCALAR, 0, /*with_bounds=*/true);
-  tinygltf::Animation animation;
-  animation.name = options.animation_name;
+  tinygltf::Animation clip;
+  clip.name = options.animation_name;
 
-  for (const auto& node_in : nodes) {
-    const Mesh& mesh = *node_in.mesh;
-    std::vector<float> positions;
-    positions.reserve(mesh.nodes.size() * 3);
-    for (const auto& p : mesh.nodes) {
-      for (int c = 0; c < 3; ++c) positions.push_back(static_cast<float>(p[c]));
-    }
-    std::vector<std::uint32_t> indices;
-    indices.reserve(mesh.polygons.size() * 6);
-    for (const auto& polygon : mesh.polygons) {
-      const auto& n = polygon.nodes;
-      indices.insert(indices.end(),
-                     {std::uint32_t(n[0]), std::uint32_t(n[1]), std::uint32_t(n[2])});
-      if (polygon.size == 4)
-        indices.insert(indices.end(),
-                       {std::uint32_t(n[0]), std::uint32_t(n[2]), std::uint32_t(n[3])});
-    }
-
-    tinygltf::Material material;
-    material.name = node_in.name;
-    material.pbrMetallicRoughness.baseColorFactor.assign(node_in.base_colour.begin(),
-                                                         node_in.base_colour.end());
-    material.pbrMetallicRoughness.metallicFactor = 0.0;
-    material.pbrMetallicRoughness.roughnessFactor = 0.8;
-    material.doubleSided = true;  // segments are open at their edges: show the inside too
-    model.materials.push_back(material);
-
-    tinygltf::Primitive primitive;
-    primitive.mode = TINYGLTF_MODE_TRIANGLES;
-    primitive.material = static_cast<int>(model.materials.size()) - 1;
-    if (!positions.empty()) {
-      primitive.attributes["POSITION"] = AddFloatAccessor(model, positions, 3, TINYGLTF_TYPE_VEC3,
-                                                          kArrayBuffer, /*with_bounds=*/true);
-    }
-    if (!indices.empty()) {
-      const int view = AddView(model, indices.data(), indices.size() * sizeof(std::uint32_t),
-                               kElementArrayBuffer);
-      primitive.indices = AddAccessor(model, view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
-                                      indices.size(), TINYGLTF_TYPE_SCALAR);
-    }
-    tinygltf::Mesh gltf_mesh;
-    gltf_mesh.name = node_in.name;
-    if (!positions.empty()) gltf_mesh.primitives.push_back(primitive);
-
-    // Keyframes: quaternions (x, y, z, w) with continuous sign, translations.
-    std::vector<float> rotations, translations;
-    rotations.reserve(keyframes * 4);
-    translations.reserve(keyframes * 3);
-    Eigen::Quaterniond previous = Eigen::Quaterniond::Identity();
-    for (std::size_t k = 0; k < keyframes; ++k) {
-      Eigen::Quaterniond q = node_in.rotations[k].normalized();
-      if (k > 0 && q.dot(previous) < 0) q.coeffs() = -q.coeffs();
-      previous = q;
-      rotations.insert(rotations.end(), {float(q.x()), float(q.y()), float(q.z()), float(q.w())});
-      const Eigen::Vector3d& t = node_in.translations[k];
-      translations.insert(translations.end(), {float(t.x()), float(t.y()), float(t.z())});
-    }
-
-    tinygltf::Node node;
-    node.name = node_in.name;
-    if (!gltf_mesh.primitives.empty()) {
-      model.meshes.push_back(gltf_mesh);
-      node.mesh = static_cast<int>(model.meshes.size()) - 1;
-    }
-    node.rotation.assign(rotations.begin(), rotations.begin() + 4);
-    node.translation.assign(translations.begin(), translations.begin() + 3);
-    model.nodes.push_back(node);
-    const int node_index = static_cast<int>(model.nodes.size()) - 1;
-    scene.nodes.push_back(node_index);
-
-    const int rotation_accessor =
-        AddFloatAccessor(model, rotations, 4, TINYGLTF_TYPE_VEC4, 0, /*with_bounds=*/false);
-    const int translation_accessor =
-        AddFloatAccessor(model, translations, 3, TINYGLTF_TYPE_VEC3, 0, /*with_bounds=*/false);
-    for (const auto& [accessor, path] : {std::pair{rotation_accessor, "rotation"},
-                                         std::pair{translation_accessor, "translation"}}) {
-      tinygltf::AnimationSampler sampler;
-      sampler.input = time_accessor;
-      sampler.output = accessor;
-      sampler.interpolation = "LINEAR";
-      animation.samplers.push_back(sampler);
-      tinygltf::AnimationChannel channel;
-      channel.sampler = static_cast<int>(animation.samplers.size()) - 1;
-      channel.target_node = node_index;
-      channel.target_path = path;
-      animation.channels.push_back(channel);
-    }
+  if (options.layout == GltfLayout::kSkinned) {
+    AddSkinned(model, scene, clip, time_accessor, animation, world_from_joint);
+  } else {
+    AddNodePerPart(model, scene, clip, time_accessor, animation, world_from_joint);
   }
-  model.animations.push_back(animation);
+  model.animations.push_back(clip);
   model.scenes.push_back(scene);
   model.defaultScene = 0;
 
@@ -198,9 +368,9 @@ std::string FormatAnimatedGlb(const std::vector<GltfAnimatedNode>& nodes,
   return out.str();
 }
 
-void WriteAnimatedGlb(const std::string& path, const std::vector<GltfAnimatedNode>& nodes,
+void WriteAnimatedGlb(const std::string& path, const GltfAnimation& animation,
                       const GltfExportOptions& options) {
-  const std::string bytes = FormatAnimatedGlb(nodes, options);
+  const std::string bytes = FormatAnimatedGlb(animation, options);
   WriteStringAtomically(path, bytes);
 }
 

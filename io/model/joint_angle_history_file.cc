@@ -9,6 +9,17 @@ namespace mannequin {
 namespace {
 
 constexpr std::string_view kHeader = "dofs:";
+constexpr std::string_view kRateHeader = "rate:";
+
+// "# rate: 100" or "# rate: 100 Hz": steps per second, finite and > 0.
+double ParseRateHeader(TextReader& in, std::string_view value) {
+  auto tokens = SplitWhitespace(value);
+  if (tokens.size() == 2 && (tokens[1] == "Hz" || tokens[1] == "hz")) tokens.pop_back();
+  if (tokens.size() != 1) in.Fail("# rate", "expected '# rate: R' (steps per second, Hz)");
+  const double rate = in.ParseDouble(tokens[0], "# rate");
+  if (!(rate > 0)) in.Fail("# rate", "the rate must be above 0 Hz");
+  return rate;
+}
 
 std::string_view StripComment(std::string_view line) {
   const auto hash = line.find('#');
@@ -42,6 +53,11 @@ JointAngleHistory ParseJointAngleHistory(const std::string& name, const std::str
       const auto start = rest.find_first_not_of(" \t");
       if (start == std::string_view::npos) continue;
       rest = rest.substr(start);
+      if (rest.substr(0, kRateHeader.size()) == kRateHeader) {
+        if (history.rate_hz > 0) in.Fail("# rate", "a second '# rate:' header");
+        history.rate_hz = ParseRateHeader(in, rest.substr(kRateHeader.size()));
+        continue;
+      }
       if (rest.substr(0, kHeader.size()) != kHeader) continue;
       if (steps > 0) in.Fail("# dofs", "the '# dofs:' header must come before the first step");
       if (header_seen) in.Fail("# dofs", "a second '# dofs:' header");
@@ -96,6 +112,11 @@ JointAngleHistory ReadJointAngleHistory(const std::string& path, const DhModel& 
 
 std::string FormatJointAngleHistory(const JointAngleHistory& history, const std::string& comment) {
   std::string out;
+  if (history.rate_hz > 0) {
+    char rate[48];
+    std::snprintf(rate, sizeof rate, "# rate: %.9g Hz\n", history.rate_hz);
+    out += rate;
+  }
   if (!history.dof_names.empty()) {
     out += "# dofs:";
     for (const auto& n : history.dof_names) out += " " + n;

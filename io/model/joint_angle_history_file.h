@@ -1,6 +1,7 @@
 // Joint-angle history files (SPEC 4.4): one line per time step, one number per DOF in the
 // model's DOF order; `#` starts a comment; an optional `# dofs: name1 name2 ...` comment
-// before the first step names the columns and must then match the model.
+// before the first step names the columns and must then match the model; an optional
+// `# rate: R` (or `# rate: R Hz`) comment gives the steps per second (docs/rates.md).
 #pragma once
 
 #include <string>

@@ -380,22 +380,45 @@ void WritePng(const std::string& path, const cv::Mat& image) {
   WriteStringAtomically(path, EncodePng(image));
 }
 
+namespace {
+
+std::string LowerExtension(const std::string& path) {
+  std::string extension = fs::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  return extension;
+}
+
+}  // namespace
+
+std::string VideoCodecName(const std::string& path) {
+  const std::string extension = LowerExtension(path);
+  if (extension == ".mp4") return "H.264";
+  if (extension == ".webm") return "VP9";
+  if (extension == ".avi") return "Motion JPEG";
+  return "";
+}
+
 void WriteVideo(const std::string& path, int frame_count, const std::function<cv::Mat(int)>& frame,
                 cv::Size size, double fps) {
   if (!(std::isfinite(fps) && fps > 0))
     throw Error(ErrorLocation{"", 0, "fps"}, "must be a finite number above 0");
   if (frame_count <= 0) throw Error(ErrorLocation{path, 0, ""}, "no steps to write");
   const fs::path target(path);
-  std::string extension = target.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), ::tolower);
+  const std::string extension = LowerExtension(path);
   int fourcc = 0;
   if (extension == ".mp4") {
-    fourcc = FourCc('m', 'p', '4', 'v');
+    fourcc = FourCc('a', 'v', 'c', '1');  // H.264: what every browser plays in MP4
+  } else if (extension == ".webm") {
+    fourcc = FourCc('V', 'P', '9', '0');
   } else if (extension == ".avi") {
     fourcc = FourCc('M', 'J', 'P', 'G');
   } else {
-    throw Error(ErrorLocation{path, 0, "video"}, "expected a .mp4 or .avi file name");
+    throw Error(ErrorLocation{path, 0, "video"}, "expected a .mp4, .webm or .avi file name");
   }
+  if (extension != ".avi" && (size.width % 2 != 0 || size.height % 2 != 0))
+    throw Error(ErrorLocation{path, 0, "video"},
+                VideoCodecName(path) + " needs an even width and height, got " +
+                    std::to_string(size.width) + " x " + std::to_string(size.height));
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
   fs::create_directories(folder);
   const fs::path temporary = folder / ("." + target.stem().string() + ".partial" + extension);
@@ -408,7 +431,7 @@ void WriteVideo(const std::string& path, int frame_count, const std::function<cv
       throw Error(ErrorLocation{path, 0, "video"},
                   "OpenCV has no usable encoder for " + extension +
                       " on this system (its videoio backend, e.g. FFmpeg, is missing); write a "
-                      "contact sheet (--sheet N) or try the other of .mp4 / .avi");
+                      "contact sheet (--sheet N) or try .avi (Motion JPEG)");
     }
     for (int i = 0; i < frame_count; ++i) {
       const cv::Mat image = frame(i);

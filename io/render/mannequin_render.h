@@ -76,11 +76,16 @@ cv::Mat RenderContactSheet(const std::vector<RenderScene>& scenes, const RenderO
 // PNG (png_encoder.h), written atomically. Throws Error when the image cannot be encoded.
 void WritePng(const std::string& path, const cv::Mat& image);
 
+// The codec WriteVideo uses for a file name's extension: "H.264" (.mp4, what browsers play;
+// FFmpeg's libx264 on Debian), "VP9" (.webm, libvpx), "Motion JPEG" (.avi); "" for others.
+std::string VideoCodecName(const std::string& path);
+
 // `frame_count` frames of `size` (BGR 8-bit, from `frame(i)`) through cv::VideoWriter
-// (.mp4: mp4v, .avi: MJPG) in the video plugin (video_plugin.h, loaded on the first call),
-// written to a temporary file beside `path` and renamed. Throws Error
-// with a clear message when OpenCV has no usable encoder or backend for the extension, or the
-// extension is neither. Frames are made one at a time, so long animations need little memory.
+// (codec by VideoCodecName; H.264 and VP9 need an even width and height) in the video plugin
+// (video_plugin.h, loaded on the first call), written to a temporary file beside `path` and
+// renamed. Throws Error with a clear message when OpenCV has no usable encoder or backend for the
+// extension, or the extension is neither. Frames are made one at a time, so long animations need
+// little memory.
 void WriteVideo(const std::string& path, int frame_count, const std::function<cv::Mat(int)>& frame,
                 cv::Size size, double fps);
 

@@ -48,7 +48,7 @@ std::unique_ptr<PosedScene> PosedSceneMaker::Scene(int k) const {
     const int step = animator_->DataStep(k);
     for (int j = 1; j <= std::min(kJointCount, data_->point_count); ++j)
       scene.joint_centres.push_back(data_->At(step, j));
-    scene.caption = "step " + std::to_string(step);
+    scene.caption = "frame " + std::to_string(step);
   } else {
     scene.joint_centres = rest_joint_centres_;
     scene.caption = "mannequin";

@@ -31,7 +31,7 @@ class PosedSceneMaker {
 
   int StepCount() const { return animator_ ? animator_->StepCount() : 1; }
   int DataStep(int k) const { return animator_ ? animator_->DataStep(k) : 0; }
-  // The scene of used step k, captioned "step <data step>" (or "mannequin").
+  // The scene of used step k, captioned "frame <data frame>" (or "mannequin").
   std::unique_ptr<PosedScene> Scene(int k) const;
 
  private:

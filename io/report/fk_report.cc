@@ -14,9 +14,11 @@ std::string FkJson(const DhControlPointResult& result, bool scan_axes) {
       const Eigen::Vector3d& v = result.series.At(s, p + 1);
       points[result.names[p]] = Json::array({v.x(), v.y(), v.z()});
     }
-    steps.push_back(Json{{"step", result.steps[s]}, {"control_points", std::move(points)}});
+    steps.push_back(Json{{"frame", result.steps[s]}, {"control_points", std::move(points)}});
   }
-  const Json out{{"units", "m"}, {"axes", scan_axes ? "scan" : "model"}, {"steps", steps}};
+  Json out{{"units", "m"}, {"axes", scan_axes ? "scan" : "model"}};
+  if (result.series.rate_hz > 0) out["rate_hz"] = result.series.rate_hz;
+  out["steps"] = std::move(steps);
   return out.dump(2) + "\n";
 }
 

@@ -7,8 +7,9 @@
 
 namespace mannequin {
 
-// {"units": "m", "axes": "scan"|"model", "steps": [{"step": 1-based history step,
-//   "control_points": {"right_wrist": [x, y, z], ...}}]}, points in SPEC 3 order.
+// {"units": "m", "axes": "scan"|"model", "rate_hz": R (when the history states it),
+//   "steps": [{"frame": history frame (from 0, SPEC 7.1), "control_points": {"right_wrist": [x, y,
+//   z], ...}}]}, points in SPEC 3 order.
 std::string FkJson(const DhControlPointResult& result, bool scan_axes);
 
 }  // namespace mannequin

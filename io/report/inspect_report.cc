@@ -7,12 +7,13 @@
 
 namespace mannequin {
 
-std::string InspectJson(const MocapRecording& recording, std::optional<int> frame) {
+std::string InspectJson(const MocapRecording& recording, const std::vector<int>& frames) {
   // ordered_json keeps the file's label order in "missing" and "points".
   nlohmann::ordered_json out;
   out["format"] = recording.format;
   out["frames"] = recording.frame_count;
   out["rate"] = recording.rate_hz;
+  out["rate_units"] = "Hz";
   out["units"] = recording.units;
   if (recording.metres_per_unit > 0.0) out["metres_per_unit"] = recording.metres_per_unit;
   out["first_frame_number"] = recording.first_frame_number;
@@ -22,22 +23,27 @@ std::string InspectJson(const MocapRecording& recording, std::optional<int> fram
     missing[recording.labels[l]] = recording.MissingFrameCount(l);
   }
   out["missing"] = missing;
-  if (frame) {
+  nlohmann::ordered_json positions = nlohmann::ordered_json::array();
+  for (const int frame : frames) {
     nlohmann::ordered_json points = nlohmann::ordered_json::object();
     for (int l = 0; l < recording.LabelCount(); ++l) {
-      if (recording.IsMissing(*frame, l)) {
+      if (recording.IsMissing(frame, l)) {
         points[recording.labels[l]] = nullptr;
       } else {
-        const Eigen::Vector3d& p = recording.At(*frame, l);
+        const Eigen::Vector3d& p = recording.At(frame, l);
         points[recording.labels[l]] = {p.x(), p.y(), p.z()};
       }
     }
-    out["frame"] = {{"index", *frame}, {"points", points}};
+    positions.push_back({{"index", frame}, {"points", points}});
+  }
+  if (!frames.empty()) {
+    out["frame"] = positions[0];
+    out["positions"] = positions;
   }
   return out.dump(2) + "\n";
 }
 
-std::string InspectText(const MocapRecording& recording, std::optional<int> frame) {
+std::string InspectText(const MocapRecording& recording, const std::vector<int>& frames) {
   std::ostringstream out;
   out << "format  " << recording.format << "\n";
   out << "frames  " << recording.frame_count << "\n";
@@ -50,12 +56,14 @@ std::string InspectText(const MocapRecording& recording, std::optional<int> fram
     std::snprintf(line, sizeof line, "  %-24s", recording.labels[l].c_str());
     out << line;
     if (missing > 0) out << " missing in " << missing << " frames";
-    if (frame) {
-      if (recording.IsMissing(*frame, l)) {
-        out << "  frame " << *frame << ": missing";
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      const int frame = frames[i];
+      if (i > 0) out << "\n" << std::string(26, ' ');
+      if (recording.IsMissing(frame, l)) {
+        out << "  frame " << frame << ": missing";
       } else {
-        const Eigen::Vector3d& p = recording.At(*frame, l);
-        std::snprintf(line, sizeof line, "  frame %d: %12.4f %12.4f %12.4f", *frame, p.x(), p.y(),
+        const Eigen::Vector3d& p = recording.At(frame, l);
+        std::snprintf(line, sizeof line, "  frame %d: %12.4f %12.4f %12.4f", frame, p.x(), p.y(),
                       p.z());
         out << line;
       }

@@ -4,18 +4,20 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "retarget/mocap_gaps.h"
 #include "retarget/mocap_recording.h"
 
 namespace mannequin {
 
-// {"format", "frames", "rate", "units", "labels": [...], "missing": {"label": n},
-//  "frame": {"index": K, "points": {"label": [x, y, z] or null}}} (frame only when given);
-// positions in the file's own units and axes. `frame` must be in range (checked by caller).
-std::string InspectJson(const MocapRecording& recording, std::optional<int> frame);
+// {"format", "frames", "rate", "rate_units": "Hz", "units", "labels": [...],
+//  "missing": {"label": n}, "positions": [{"index": K, "points": {"label": [x, y, z] or null}}]
+//  (one entry per shown frame), "frame": the same for the first shown frame}; positions in the
+// file's own units and axes. `frames` (from 0) must be in range (checked by the caller).
+std::string InspectJson(const MocapRecording& recording, const std::vector<int>& frames);
 // The same as a readable summary.
-std::string InspectText(const MocapRecording& recording, std::optional<int> frame);
+std::string InspectText(const MocapRecording& recording, const std::vector<int>& frames);
 
 // One paragraph: frames and labels examined, missing samples, gaps (count, longest, the
 // worst labels), and what the policy did (filled, dropped).

@@ -5,7 +5,7 @@ foreach(lib io_legacy io_mesh io_mocap io_model io_config io_landmarks io_report
     list(APPEND app_test_deps mannequin::${lib})
   endif()
 endforeach()
-# imgcodecs: the independent PNG decoder of what the CLI writes.
-mannequin_test(app_tests DEPS ${app_test_deps} opencv::imgcodecs)
+# imgcodecs, videoio: the independent PNG and video decoders of what the CLI writes.
+mannequin_test(app_tests DEPS ${app_test_deps} opencv::imgcodecs opencv::videoio TinyGLTF::TinyGLTF)
 # The CLI tests run the built CLI (MANNEQUIN_BIN), so it must be built first.
 add_dependencies(app_tests mannequin)

@@ -29,7 +29,7 @@ TEST(AnimateCommand, WritesOneGlb) {
                          in.root + "/out", "--format", "gltf", "--fps", "30"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(in.root + "/out/mannequin.glb"));
-  EXPECT_NE(r.out.find("6 time steps"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("6 frames (data frames 0..5 at 30 Hz"), std::string::npos) << r.out;
   EXPECT_TRUE(r.err.empty()) << r.err;  // no progress bar when stderr is not a terminal
 }
 
@@ -43,14 +43,15 @@ TEST(AnimateCommand, SegmentFoldersWithStrideAndPatches) {
       RunCli({"animate", "--mannequin", in.mannequin, "--data", in.data, "--out", in.root + "/out",
               "--format", "seg", "--stride", "3", "--patches", patches});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* step : {"step_0000", "step_0001", "step_0002"}) {
+  // Folders carry the data frame's own index (SPEC 7.1): frames 0, 3, 6.
+  for (const char* step : {"frame_0000", "frame_0003", "frame_0006"}) {
     EXPECT_TRUE(fs::exists(in.root + "/out/" + step + "/torso.seg")) << step;
     EXPECT_TRUE(fs::exists(in.root + "/out/" + step + "/right_wrist_sphere.seg")) << step;
   }
-  EXPECT_FALSE(fs::exists(in.root + "/out/step_0003"));
-  // The patch rides exactly like the hand it copies (data steps 0, 3, 6).
-  const BodySegment hand = ReadSegmentFile(in.root + "/out/step_0002/right_hand.seg");
-  const BodySegment patch = ReadSegmentFile(in.root + "/out/step_0002/right_wrist_sphere.seg");
+  EXPECT_FALSE(fs::exists(in.root + "/out/frame_0001"));
+  // The patch rides exactly like the hand it copies (data frames 0, 3, 6).
+  const BodySegment hand = ReadSegmentFile(in.root + "/out/frame_0006/right_hand.seg");
+  const BodySegment patch = ReadSegmentFile(in.root + "/out/frame_0006/right_wrist_sphere.seg");
   ASSERT_EQ(hand.mesh.nodes.size(), patch.mesh.nodes.size());
   for (std::size_t i = 0; i < hand.mesh.nodes.size(); ++i)
     EXPECT_EQ(hand.mesh.nodes[i], patch.mesh.nodes[i]);
@@ -62,7 +63,7 @@ TEST(AnimateCommand, ObjAndPlySequences) {
     const auto r = RunCli({"animate", "--mannequin", in.mannequin, "--data", in.data, "--out",
                            in.root + "/" + format, "--format", format});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_TRUE(fs::exists(in.root + "/" + format + "/step_0002." + format)) << format;
+    EXPECT_TRUE(fs::exists(in.root + "/" + format + "/frame_0002." + format)) << format;
   }
 }
 
@@ -77,7 +78,7 @@ TEST(AnimateCommand, DegenerateFrameNamesGroupAndStep) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("left_upper_leg"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("time step 2"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(in.root + "/out/step_0000.obj"));  // nothing written
+  EXPECT_FALSE(fs::exists(in.root + "/out/frame_0000.obj"));  // nothing written
 }
 
 TEST(AnimateCommand, TooFewControlPointColumnsIsAnError) {
@@ -112,12 +113,12 @@ TEST(AnimateCommand, ControlFileGivesSegmentsTransformAndStride) {
   auto r = RunCli({"animate", "--control", path, "--data", in.data, "--out", in.root + "/out",
                    "--format", "seg"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(fs::exists(in.root + "/out/step_0002/head.seg"));  // steps 0, 2, 4
-  EXPECT_FALSE(fs::exists(in.root + "/out/step_0003"));
-  EXPECT_FALSE(fs::exists(in.root + "/out/step_0000/pelvis.seg"));
+  EXPECT_TRUE(fs::exists(in.root + "/out/frame_0004/head.seg"));  // frames 0, 2, 4
+  EXPECT_FALSE(fs::exists(in.root + "/out/frame_0003"));
+  EXPECT_FALSE(fs::exists(in.root + "/out/frame_0000/pelvis.seg"));
   // Step 0 is the transformed input itself.
   const BodySegment original = ReadSegmentFile(in.mannequin + "/head.seg");
-  const BodySegment moved = ReadSegmentFile(in.root + "/out/step_0000/head.seg");
+  const BodySegment moved = ReadSegmentFile(in.root + "/out/frame_0000/head.seg");
   ASSERT_EQ(original.mesh.nodes.size(), moved.mesh.nodes.size());
   EXPECT_NEAR((moved.mesh.nodes[0] - original.mesh.nodes[0] - Eigen::Vector3d(0, 0, 0.5)).norm(), 0,
               1e-8);

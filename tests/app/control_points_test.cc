@@ -14,6 +14,7 @@ namespace mannequin {
 namespace {
 
 using testing::FixturePath;
+using testing::MapPath;
 using testing::RunCli;
 using testing::SharedDataPath;
 
@@ -150,9 +151,8 @@ TEST(ControlPointsCli, RealDataFitsOfTheFixtureMannequin) {
     const std::string data = SharedDataPath(c.data);
     MANNEQUIN_REQUIRE_SHARED_DATA(data);
     const std::string targets = dir + "/targets.dat";
-    auto result =
-        RunCli({"control-points", "--from", "mocap", "--mocap", data, "--map",
-                MapPath(c.map), "--frames", "0:1", "--out", targets});
+    auto result = RunCli({"control-points", "--from", "mocap", "--mocap", data, "--map",
+                          MapPath(c.map), "--frames", "0:1", "--out", targets});
     ASSERT_EQ(result.exit_code, 0) << result.err;
     const std::string report = dir + "/report.json";
     result = RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", targets,
@@ -177,13 +177,12 @@ TEST(ControlPointsCli, AlignTakesMocapWithAMap) {
   const std::string dir = testing::TempDir("align_map");
   const std::string report = dir + "/report.json";
   auto result = RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", data,
-                        "--map", MapPath("vicon_plugin_gait.yaml"), "--scale-segments",
-                        "--out", dir + "/aligned", "--report", report});
+                        "--map", MapPath("vicon_plugin_gait.yaml"), "--scale-segments", "--out",
+                        dir + "/aligned", "--report", report});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NEAR(nlohmann::json::parse(ReadText(report))["rms"].get<double>(), 0.0074, 0.002);
-  result =
-      RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", data, "--map",
-              MapPath("cmu_bvh.yaml"), "--out", dir + "/x", "--report", dir + "/x.json"});
+  result = RunCli({"align", "--mannequin", FixturePath("mannequin"), "--targets", data, "--map",
+                   MapPath("cmu_bvh.yaml"), "--out", dir + "/x", "--report", dir + "/x.json"});
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("bvh"), std::string::npos) << result.err;
 }

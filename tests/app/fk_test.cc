@@ -38,11 +38,11 @@ std::string ReadText(const std::string& path) {
   return s.str();
 }
 
-// `steps` lines of zeros for a model with `dofs` DOFs; step s (1-based) gets s/1000 in its
-// first column (global_tz) so that steps can be told apart.
+// `steps` lines of zeros for a model with `dofs` DOFs; frame s (from 0) gets s/1000 in its
+// first column (global_tz) so that frames can be told apart.
 std::string ZeroHistory(int dofs, int steps) {
   std::string out;
-  for (int s = 1; s <= steps; ++s) {
+  for (int s = 0; s < steps; ++s) {
     out += std::to_string(s / 1000.0);
     for (int i = 1; i < dofs; ++i) out += " 0";
     out += "\n";
@@ -66,7 +66,7 @@ TEST(FkCommand, GoldenFixturePrintsSpecWrist) {
   const auto json = nlohmann::json::parse(model_axes.out);
   EXPECT_EQ(json["axes"], "model");
   EXPECT_EQ(json["units"], "m");
-  EXPECT_EQ(json["steps"][0]["step"], 1);
+  EXPECT_EQ(json["steps"][0]["frame"], 0);  // frames count from 0 (SPEC 7.1)
   ExpectWrist(json, {-0.332, 0.871, 0.455});
 
   // Scan axes (default): x frontal = model z, y lateral = model x, z vertical = model y.
@@ -95,13 +95,14 @@ TEST(FkCommand, FullBodyWritesDataFileWithStepsAndStride) {
   const std::string out = dir + "/all.dat";
   const auto all = RunCli({"fk", "--model", model, "--angles", angles, "--out", out});
   ASSERT_EQ(all.exit_code, 0) << all.err;
-  EXPECT_THAT(all.out, HasSubstr("10 steps x 24 control points"));
+  EXPECT_THAT(all.out, HasSubstr("10 frames x 24 control points"));
+  EXPECT_THAT(all.out, HasSubstr("from frames 0..9"));
   const ControlPointSeries series = ReadDataFile(out, 24);
   ASSERT_EQ(series.StepCount(), 10);
 
-  // Steps 2..9, every third: 2, 5, 8. global_tz (step/1000) moves everything frontally.
+  // Frames 2..8, every third: 2, 5, 8. global_tz (frame/1000) moves everything frontally.
   const std::string picked = dir + "/picked.dat";
-  const auto some = RunCli({"fk", "--model", model, "--angles", angles, "--out", picked, "--steps",
+  const auto some = RunCli({"fk", "--model", model, "--angles", angles, "--out", picked, "--frames",
                             "2:9", "--stride", "3", "--json"});
   ASSERT_EQ(some.exit_code, 0) << some.err;
   const ControlPointSeries part = ReadDataFile(picked, 24);
@@ -110,11 +111,11 @@ TEST(FkCommand, FullBodyWritesDataFileWithStepsAndStride) {
   const auto json = nlohmann::json::parse(some.out);
   ASSERT_EQ(json["steps"].size(), 3u);
   for (int s = 0; s < 3; ++s) {
-    EXPECT_EQ(json["steps"][s]["step"], expected_steps[s]);
+    EXPECT_EQ(json["steps"][s]["frame"], expected_steps[s]);
     EXPECT_EQ(json["steps"][s]["control_points"].size(), 24u);
     for (int p = 1; p <= 24; ++p) {
       // The data file prints 9 decimals.
-      EXPECT_NEAR((part.At(s, p) - series.At(expected_steps[s] - 1, p)).norm(), 0.0, 1e-9);
+      EXPECT_NEAR((part.At(s, p) - series.At(expected_steps[s], p)).norm(), 0.0, 1e-9);
     }
   }
   // Control points in JSON follow SPEC 3 order.
@@ -124,7 +125,7 @@ TEST(FkCommand, FullBodyWritesDataFileWithStepsAndStride) {
   EXPECT_NEAR(part.At(1, 7).x() - part.At(0, 7).x(), 0.003, 1e-9);
 
   const auto open_end =
-      RunCli({"fk", "--model", model, "--angles", angles, "--json", "--steps", "9:"});
+      RunCli({"fk", "--model", model, "--angles", angles, "--json", "--frames", "8:"});
   ASSERT_EQ(open_end.exit_code, 0) << open_end.err;
   EXPECT_EQ(nlohmann::json::parse(open_end.out)["steps"].size(), 2u);
 }
@@ -207,9 +208,10 @@ TEST(FkCommand, UsageErrorsExit2) {
   const std::vector<std::vector<std::string>> cases = {
       {"fk", "--model", model, "--angles", angles},  // neither --out nor --json
       {"fk", "--model", model, "--angles", angles, "--json", "--stride", "0"},
-      {"fk", "--model", model, "--angles", angles, "--json", "--steps", "0:1"},
-      {"fk", "--model", model, "--angles", angles, "--json", "--steps", "3"},
-      {"fk", "--model", model, "--angles", angles, "--json", "--steps", "2:2"},  // 1 step only
+      {"fk", "--model", model, "--angles", angles, "--json", "--steps", "0:1"},  // retired
+      {"fk", "--model", model, "--angles", angles, "--json", "--frames", "3"},
+      {"fk", "--model", model, "--angles", angles, "--json", "--frames", "1:2"},  // 1 frame only
+      {"fk", "--model", model, "--angles", angles, "--json", "--frame", "-1"},
       {"fk", "--model", model, "--angles", angles, "--json", "--axes", "dh"},
       {"fk", "--angles", angles, "--json"},
   };

@@ -32,8 +32,8 @@ void ExpectPng(const std::string& path, int width, int height) {
 
 TEST(RenderCommand, OneStepAndAContactSheet) {
   const Inputs in = WriteInputs("cli_render", 8);
-  auto r = RunCli({"render", "--mannequin", in.mannequin, "--data", in.data, "--step", "3", "--out",
-                   in.root + "/step3.png", "--width", "640", "--height", "360"});
+  auto r = RunCli({"render", "--mannequin", in.mannequin, "--data", in.data, "--frame", "3",
+                   "--out", in.root + "/step3.png", "--width", "640", "--height", "360"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ExpectPng(in.root + "/step3.png", 640, 360);
   r = RunCli({"render", "--mannequin", in.mannequin, "--data", in.data, "--sheet", "6", "--out",
@@ -62,10 +62,10 @@ TEST(RenderCommand, ResidualChartFromAnAlignmentReport) {
 
 TEST(RenderCommand, StepOutsideTheDataAndMissingOutputAreUsageErrors) {
   const Inputs in = WriteInputs("cli_render_usage", 2);
-  auto r = RunCli({"render", "--mannequin", in.mannequin, "--data", in.data, "--step", "5", "--out",
-                   in.root + "/x.png"});
+  auto r = RunCli({"render", "--mannequin", in.mannequin, "--data", in.data, "--frame", "5",
+                   "--out", in.root + "/x.png"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("step 5"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("frame 5"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(in.root + "/x.png"));
   r = RunCli({"render", "--mannequin", in.mannequin});
   EXPECT_EQ(r.exit_code, 2);

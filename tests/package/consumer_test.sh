@@ -14,6 +14,8 @@ out=$("$work/build/consumer" "$source_dir/fixtures/package/tube.seg")
 echo "$out"
 [ "$out" = "loops 2" ]
 test -x "$work/prefix/bin/mannequin"
+# The shipped maps are installed where `--map NAME` looks first (beside the binary).
+for map in vicon_plugin_gait cmu_bvh opensim_trc; do test -f "$work/prefix/share/mannequin/maps/$map.yaml"; done
 # The installed CLI writes video through the plugin installed beside it (lib/mannequin/), not
 # the one in the build tree: LD_DEBUG=files names every object the loader opens.
 test -f "$work/prefix/lib/mannequin/libmannequin_video_plugin.so"

@@ -143,8 +143,7 @@ TEST(RigidAnimator, CanonicalControlPointsNameTheGroup) {
 TEST(RigidAnimator, StrideAndRangeSelectStepsAndTheRestFrame) {
   const SyntheticMannequin m = MakeSynthetic(12, 10);
   AnimationOptions options;
-  options.first_step = 2;
-  options.last_step = 9;
+  options.frames = FrameRange{2, 10};
   options.stride = 3;
   const RigidAnimator animator(m.parts, m.data, options);
   ASSERT_EQ(animator.StepCount(), 3);
@@ -235,10 +234,10 @@ TEST(RigidAnimator, BadOptionsAndRangesAreErrors) {
   options.stride = 0;
   EXPECT_THROW(RigidAnimator(m.parts, m.data, options), Error);
   options = {};
-  options.first_step = 4;
+  options.frames = FrameRange{4, std::nullopt};  // the data has frames 0..3
   EXPECT_THROW(RigidAnimator(m.parts, m.data, options), Error);
   options = {};
-  options.last_step = 4;
+  options.frames = FrameRange{std::nullopt, 5};
   EXPECT_THROW(RigidAnimator(m.parts, m.data, options), Error);
   EXPECT_THROW(RigidAnimator(m.parts, ControlPointSeries{30, {}}), Error);
 }

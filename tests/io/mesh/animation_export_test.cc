@@ -23,9 +23,9 @@ constexpr double kSegTolerance = 1e-8;
 // The OBJ sequence prints 6 decimals (micrometres).
 constexpr double kObjTolerance = 1e-6;
 
-TEST(AnimationExport, StepNamesArePaddedToAtLeastFourDigits) {
-  EXPECT_EQ(AnimationStepName(7, 50), "step_0007");
-  EXPECT_EQ(AnimationStepName(12, 20000), "step_00012");
+TEST(AnimationExport, FrameNamesAreTheFramesOwnIndexPaddedToFourDigits) {
+  EXPECT_EQ(AnimationFrameName(7, 49), "frame_0007");
+  EXPECT_EQ(AnimationFrameName(12, 19999), "frame_00012");
 }
 
 TEST(AnimationExport, FormatNames) {
@@ -51,7 +51,7 @@ TEST(AnimationExport, SegmentFolderPerStepHoldsThePosedNodes) {
     a->animator->Pose(k, expected);
     for (int p = 0; p < a->animator->PartCount(); ++p) {
       const std::string path =
-          dir + "/" + AnimationStepName(k, 4) + "/" + a->animator->PartName(p) + ".seg";
+          dir + "/" + AnimationFrameName(k, 3) + "/" + a->animator->PartName(p) + ".seg";
       const BodySegment segment = ReadSegmentFile(path);
       EXPECT_EQ(segment.control_points, a->parts[p].control_points);
       EXPECT_EQ(segment.mesh.polygons.size(), a->parts[p].mesh.polygons.size());
@@ -75,7 +75,7 @@ TEST(AnimationExport, ObjSequenceHasOneObjectPerPart) {
   ASSERT_EQ(summary.files.size(), 3u);
   Eigen::Matrix3Xd expected;
   a->animator->Pose(2, expected);
-  const std::string path = dir + "/step_0002.obj";
+  const std::string path = dir + "/frame_0002.obj";
   EXPECT_EQ(ListObjGroups(path).size(), static_cast<std::size_t>(kSegmentCount));
   const int p = *SegmentIndex("right_lower_arm");
   const Mesh mesh = ReadObjFile(path, "right_lower_arm");
@@ -96,7 +96,7 @@ TEST(AnimationExport, PlySequenceIsTheMergedPoseExactly) {
   WriteAnimation(dir, *a->animator, a->parts, options);
   Eigen::Matrix3Xd expected;
   a->animator->Pose(1, expected);
-  const Mesh mesh = ReadPlyFile(dir + "/step_0001.ply");
+  const Mesh mesh = ReadPlyFile(dir + "/frame_0001.ply");
   ASSERT_EQ(static_cast<int>(mesh.nodes.size()), a->animator->NodeCount());
   for (int i = 0; i < a->animator->NodeCount(); ++i)
     ASSERT_EQ(mesh.nodes[i], Vector3d(expected.col(i))) << i;  // binary doubles: exact
@@ -107,7 +107,7 @@ TEST(AnimationExport, PartCountMismatchIsAnError) {
   std::vector<BodySegment> fewer(a->parts.begin(), a->parts.end() - 1);
   EXPECT_THROW(WriteAnimation(testing::TempDir("anim_bad"), *a->animator, fewer), Error);
   AnimationExportOptions options;
-  options.fps = -1;
+  options.rate_hz = -1;
   EXPECT_THROW(WriteAnimation(testing::TempDir("anim_bad"), *a->animator, a->parts, options),
                Error);
 }

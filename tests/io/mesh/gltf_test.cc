@@ -1,6 +1,7 @@
-// The animated .glb read back with tinygltf: one mesh per part under its own node, keyframes
-// per used step, and node pose (translation, rotation) applied to the stored mesh reproduces
-// the animator's node positions.
+// The animated .glb read back with tinygltf, in both layouts: +Y up (SPEC 7.1's fixed
+// rotation of scan axes), normals on every primitive, keyframe times from the rate, and the
+// nodes' (or the skin's) poses applied to the stored meshes reproduce the animator's node
+// positions. The Khronos validator checks both layouts where npm installed it.
 #include "io/mesh/gltf.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include "core/error.h"
 #include "io/mesh/animation_export.h"
 #include "tests/io/mesh/animated_fixture.h"
+#include "tests/support/gltf_validator.h"
 #include "tests/support/test_support.h"
 
 namespace mannequin {
@@ -22,18 +24,23 @@ using Eigen::Vector3d;
 using testing::MakeAnimated;
 
 // glTF stores float32: ~6e-8 relative on coordinates and quaternions of order 1, times lever
-// arms under 1 m, is well under 1e-6 m; 1e-5 m leaves margin and is invisible in any viewer.
+// arms under 1 m (composed twice through the skeleton), is well under 1e-6 m; 1e-5 m leaves
+// margin and is invisible in any viewer.
 constexpr double kFloatTolerance = 1e-5;
 
-std::vector<float> ReadFloats(const tinygltf::Model& model, int accessor_index, int width) {
+template <typename T>
+std::vector<T> Read(const tinygltf::Model& model, int accessor_index, int width) {
   const tinygltf::Accessor& accessor = model.accessors.at(accessor_index);
-  EXPECT_EQ(accessor.componentType, TINYGLTF_COMPONENT_TYPE_FLOAT);
   const tinygltf::BufferView& view = model.bufferViews.at(accessor.bufferView);
   const auto& buffer = model.buffers.at(view.buffer).data;
-  std::vector<float> values(accessor.count * width);
+  std::vector<T> values(accessor.count * width);
   std::memcpy(values.data(), buffer.data() + view.byteOffset + accessor.byteOffset,
-              values.size() * sizeof(float));
+              values.size() * sizeof(T));
   return values;
+}
+std::vector<float> ReadFloats(const tinygltf::Model& model, int accessor, int width) {
+  EXPECT_EQ(model.accessors.at(accessor).componentType, TINYGLTF_COMPONENT_TYPE_FLOAT);
+  return Read<float>(model, accessor, width);
 }
 
 tinygltf::Model LoadGlb(const std::string& path) {
@@ -46,100 +53,259 @@ tinygltf::Model LoadGlb(const std::string& path) {
   return model;
 }
 
-TEST(AnimatedGlb, NodePosesReproduceTheAnimatedNodes) {
-  const auto a = MakeAnimated(12);
-  const std::string dir = testing::TempDir("glb");
-  const AnimationExportSummary summary = WriteAnimation(dir, *a->animator, a->parts);
-  ASSERT_EQ(summary.files.size(), 1u);
-  EXPECT_EQ(summary.files[0], dir + "/mannequin.glb");
-  const tinygltf::Model model = LoadGlb(summary.files[0]);
+// A node's local transform at keyframe k: its animation channels, else its static TRS.
+Eigen::Affine3d LocalAt(const tinygltf::Model& model, int node, int k) {
+  const tinygltf::Node& n = model.nodes.at(node);
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  Vector3d t = Vector3d::Zero();
+  if (n.rotation.size() == 4)
+    q = Eigen::Quaterniond(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);
+  if (n.translation.size() == 3) t = Vector3d(n.translation[0], n.translation[1], n.translation[2]);
+  for (const auto& channel : model.animations.at(0).channels) {
+    if (channel.target_node != node) continue;
+    const auto& sampler = model.animations[0].samplers.at(channel.sampler);
+    if (channel.target_path == "rotation") {
+      const auto v = ReadFloats(model, sampler.output, 4);
+      q = Eigen::Quaterniond(v[4 * k + 3], v[4 * k], v[4 * k + 1], v[4 * k + 2]);
+    } else if (channel.target_path == "translation") {
+      const auto v = ReadFloats(model, sampler.output, 3);
+      t = Vector3d(v[3 * k], v[3 * k + 1], v[3 * k + 2]);
+    }
+  }
+  Eigen::Affine3d a = Eigen::Affine3d::Identity();
+  a.linear() = q.normalized().toRotationMatrix();
+  a.translation() = t;
+  return a;
+}
 
-  ASSERT_EQ(model.nodes.size(), static_cast<std::size_t>(kSegmentCount));
-  ASSERT_EQ(model.meshes.size(), static_cast<std::size_t>(kSegmentCount));
+// world_from_node at keyframe k through the node hierarchy.
+Eigen::Affine3d WorldAt(const tinygltf::Model& model, int node, int k) {
+  for (std::size_t p = 0; p < model.nodes.size(); ++p) {
+    for (int child : model.nodes[p].children)
+      if (child == node) return WorldAt(model, static_cast<int>(p), k) * LocalAt(model, node, k);
+  }
+  return LocalAt(model, node, k);
+}
+
+// Every vertex of the scene at keyframe k in glTF world coordinates, primitive by primitive
+// (node-per-part: node transform; skinned: joint world * inverse bind * bind position).
+std::vector<std::vector<Vector3d>> PosedVertices(const tinygltf::Model& model, int k) {
+  std::vector<std::vector<Vector3d>> out;
+  for (std::size_t n = 0; n < model.nodes.size(); ++n) {
+    const tinygltf::Node& node = model.nodes[n];
+    if (node.mesh < 0) continue;
+    for (const auto& primitive : model.meshes.at(node.mesh).primitives) {
+      const auto positions = ReadFloats(model, primitive.attributes.at("POSITION"), 3);
+      std::vector<Vector3d> posed(positions.size() / 3);
+      for (std::size_t i = 0; i < posed.size(); ++i) {
+        const Vector3d p(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
+        if (node.skin < 0) {
+          posed[i] = WorldAt(model, static_cast<int>(n), k) * p;
+          continue;
+        }
+        const tinygltf::Skin& skin = model.skins.at(node.skin);
+        const auto joints = Read<std::uint16_t>(model, primitive.attributes.at("JOINTS_0"), 4);
+        const auto weights = ReadFloats(model, primitive.attributes.at("WEIGHTS_0"), 4);
+        const auto inverse_bind = ReadFloats(model, skin.inverseBindMatrices, 16);
+        Vector3d sum = Vector3d::Zero();
+        for (int c = 0; c < 4; ++c) {
+          const float w = weights[4 * i + c];
+          if (w == 0) continue;
+          const int j = joints[4 * i + c];
+          Eigen::Matrix4d m =
+              Eigen::Map<const Eigen::Matrix4f>(&inverse_bind[16 * j]).cast<double>();
+          const Eigen::Affine3d ibm(m);
+          sum += w * (WorldAt(model, skin.joints.at(j), k) * (ibm * p));
+        }
+        posed[i] = sum;
+      }
+      out.push_back(std::move(posed));
+    }
+  }
+  return out;
+}
+
+class AnimatedGlbLayouts : public ::testing::TestWithParam<GltfLayout> {};
+
+TEST_P(AnimatedGlbLayouts, PosesReproduceTheAnimatedNodesInGltfAxes) {
+  const auto a = MakeAnimated(6);
+  const std::string path = testing::TempDir("glb") + "/walk.glb";
+  AnimationExportOptions options;
+  options.gltf_layout = GetParam();
+  WriteAnimation(path, *a->animator, a->parts, options);
+  const tinygltf::Model model = LoadGlb(path);
   ASSERT_EQ(model.animations.size(), 1u);
-  ASSERT_EQ(model.scenes.size(), 1u);
-  EXPECT_EQ(model.scenes[0].nodes.size(), static_cast<std::size_t>(kSegmentCount));
-  const tinygltf::Animation& animation = model.animations[0];
-  EXPECT_EQ(animation.channels.size(), 2u * kSegmentCount);
-
+  const Eigen::Matrix3d gltf_from_scan = GltfFromScan();
   Eigen::Matrix3Xd expected;
   double worst = 0;
   for (int k = 0; k < a->animator->StepCount(); ++k) {
     a->animator->Pose(k, expected);
-    for (const tinygltf::AnimationChannel& channel : animation.channels) {
-      if (channel.target_path != "rotation") continue;
-      const int n = channel.target_node;
-      const tinygltf::Node& node = model.nodes.at(n);
-      const int part = n;  // nodes are written in part order
-      EXPECT_EQ(node.name, a->animator->PartName(part));
-      // The translation channel of the same node.
-      const tinygltf::AnimationChannel* translation_channel = nullptr;
-      for (const auto& c : animation.channels)
-        if (c.target_node == n && c.target_path == "translation") translation_channel = &c;
-      ASSERT_NE(translation_channel, nullptr);
-      const auto& rotation_sampler = animation.samplers.at(channel.sampler);
-      const auto& translation_sampler = animation.samplers.at(translation_channel->sampler);
-      EXPECT_EQ(rotation_sampler.interpolation, "LINEAR");
-      const std::vector<float> times = ReadFloats(model, rotation_sampler.input, 1);
-      ASSERT_EQ(times.size(), static_cast<std::size_t>(a->animator->StepCount()));
-      EXPECT_NEAR(times[k], k / 100.0, 1e-6);  // default 100 fps
-      const std::vector<float> q = ReadFloats(model, rotation_sampler.output, 4);
-      const std::vector<float> t = ReadFloats(model, translation_sampler.output, 3);
-      const Eigen::Quaterniond rotation(q[4 * k + 3], q[4 * k], q[4 * k + 1], q[4 * k + 2]);
-      const Vector3d translation(t[3 * k], t[3 * k + 1], t[3 * k + 2]);
-
-      const tinygltf::Primitive& primitive = model.meshes.at(node.mesh).primitives.at(0);
-      const std::vector<float> positions =
-          ReadFloats(model, primitive.attributes.at("POSITION"), 3);
-      ASSERT_EQ(positions.size(), 3u * a->animator->PartNodeCount(part));
+    const auto posed = PosedVertices(model, k);
+    ASSERT_EQ(posed.size(), static_cast<std::size_t>(kSegmentCount));  // parts in order
+    for (int part = 0; part < kSegmentCount; ++part) {
+      ASSERT_EQ(posed[part].size(), static_cast<std::size_t>(a->animator->PartNodeCount(part)));
       for (int i = 0; i < a->animator->PartNodeCount(part); ++i) {
-        const Vector3d local(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
-        const Vector3d world = rotation.normalized() * local + translation;
-        worst =
-            std::max(worst, (world - expected.col(a->animator->PartNodeBegin(part) + i)).norm());
+        const Vector3d want = gltf_from_scan * expected.col(a->animator->PartNodeBegin(part) + i);
+        worst = std::max(worst, (posed[part][i] - want).norm());
       }
     }
   }
   EXPECT_LT(worst, kFloatTolerance);
 }
 
-TEST(AnimatedGlb, StaticPoseIsTheFirstStepAndFpsSetsTheTimes) {
+TEST_P(AnimatedGlbLayouts, EveryPrimitiveHasUnitNormalsAndIsYUp) {
+  const auto a = MakeAnimated(3);
+  const std::string path = testing::TempDir("glb_normals") + "/walk.glb";
+  AnimationExportOptions options;
+  options.gltf_layout = GetParam();
+  WriteAnimation(path, *a->animator, a->parts, options);
+  const tinygltf::Model model = LoadGlb(path);
+  int primitives = 0;
+  for (const auto& mesh : model.meshes) {
+    for (const auto& primitive : mesh.primitives) {
+      ++primitives;
+      ASSERT_TRUE(primitive.attributes.count("NORMAL")) << mesh.name;
+      const auto normals = ReadFloats(model, primitive.attributes.at("NORMAL"), 3);
+      EXPECT_EQ(model.accessors.at(primitive.attributes.at("NORMAL")).count,
+                model.accessors.at(primitive.attributes.at("POSITION")).count);
+      for (std::size_t i = 0; i < normals.size(); i += 3)
+        EXPECT_NEAR(Vector3d(normals[i], normals[i + 1], normals[i + 2]).norm(), 1.0, 1e-5);
+    }
+  }
+  EXPECT_EQ(primitives, kSegmentCount);
+  // Step 0 is the neutral posture: the body's height is along glTF Y, its front along +Z,
+  // its left along +X; the extents are those of scan z, x and y.
+  Eigen::Matrix3Xd scan;
+  a->animator->Pose(0, scan);
+  Vector3d lo = Vector3d::Constant(1e9), hi = -lo;
+  for (const auto& posed : PosedVertices(model, 0)) {
+    for (const Vector3d& p : posed) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  const Vector3d scan_lo = scan.rowwise().minCoeff(), scan_hi = scan.rowwise().maxCoeff();
+  EXPECT_NEAR(lo.y(), scan_lo.z(), kFloatTolerance);  // feet where the scan's are:
+  EXPECT_NEAR(lo.y(), 0.0, 0.01);   // the synthetic body stands on z = 0, now y = 0
+  EXPECT_GT(hi.y() - lo.y(), 1.5);  // its height runs along Y
+  EXPECT_NEAR(hi.y(), scan_hi.z(), kFloatTolerance);  // head
+  EXPECT_NEAR(hi.z(), scan_hi.x(), kFloatTolerance);  // front
+  EXPECT_NEAR(hi.x(), scan_hi.y(), kFloatTolerance);  // left hand
+}
+
+TEST_P(AnimatedGlbLayouts, PassesTheKhronosValidator) {
+  const auto a = MakeAnimated(4);
+  const std::string path = testing::TempDir("glb_validator") + "/walk.glb";
+  AnimationExportOptions options;
+  options.gltf_layout = GetParam();
+  WriteAnimation(path, *a->animator, a->parts, options);
+  const testing::GltfValidation validation = testing::ValidateGltf(path);
+  if (!validation.available) {
+    // The C++ tests above assert the same properties (normals, axes, poses).
+    GTEST_SKIP() << "npm gltf-validator not installed (scripts/setup.sh installs it)";
+  }
+  EXPECT_EQ(validation.exit_code, 0) << validation.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(Layouts, AnimatedGlbLayouts,
+                         ::testing::Values(GltfLayout::kNodePerPart, GltfLayout::kSkinned),
+                         [](const auto& info) {
+                           return info.param == GltfLayout::kSkinned ? "Skinned" : "NodePerPart";
+                         });
+
+TEST(AnimatedGlb, SkinnedSkeletonFollowsTheBodyHierarchy) {
+  const auto a = MakeAnimated(2);
+  const std::string path = testing::TempDir("glb_skin") + "/walk.glb";
+  AnimationExportOptions options;
+  options.gltf_layout = GltfLayout::kSkinned;
+  WriteAnimation(path, *a->animator, a->parts, options);
+  const tinygltf::Model model = LoadGlb(path);
+  ASSERT_EQ(model.skins.size(), 1u);
+  EXPECT_EQ(model.skins[0].joints.size(), static_cast<std::size_t>(kGroupCount));
+  auto parent_of = [&model](const std::string& name) -> std::string {
+    for (const auto& node : model.nodes)
+      for (int child : node.children)
+        if (model.nodes.at(child).name == name) return node.name;
+    return "";
+  };
+  EXPECT_EQ(parent_of("pelvis"), "armature");
+  EXPECT_EQ(parent_of("torso"), "pelvis");
+  EXPECT_EQ(parent_of("left_upper_arm"), "torso");
+  EXPECT_EQ(parent_of("left_lower_arm"), "left_upper_arm");
+  EXPECT_EQ(parent_of("right_lower_leg"), "right_upper_leg");
+  EXPECT_EQ(parent_of("right_upper_leg"), "pelvis");
+}
+
+TEST(AnimatedGlb, TimesFollowTheRateAndTheDataFrames) {
   const auto a = MakeAnimated(5);
   const std::string path = testing::TempDir("glb_fps") + "/walk.glb";
   AnimationExportOptions options;
-  options.fps = 25;
+  options.rate_hz = 25;
   WriteAnimation(path, *a->animator, a->parts, options);
   const tinygltf::Model model = LoadGlb(path);
   const auto& sampler = model.animations.at(0).samplers.at(0);
   const std::vector<float> times = ReadFloats(model, sampler.input, 1);
   ASSERT_EQ(times.size(), 5u);
   EXPECT_NEAR(times[4], 4 / 25.0, 1e-6);
-  // The node's own transform equals its first keyframe (viewers without animation see step 0).
-  const tinygltf::Node& torso = model.nodes.at(*SegmentIndex("torso"));
-  const ThreePointFrame& frame = a->animator->Frame(*SegmentIndex("torso"), 0);
-  ASSERT_EQ(torso.translation.size(), 3u);
-  for (int c = 0; c < 3; ++c) EXPECT_NEAR(torso.translation[c], frame.origin[c], 1e-6);
   // Triangles: quads split in two, every index within the mesh.
+  const tinygltf::Node& torso = model.nodes.at(*SegmentIndex("torso"));
   const auto& primitive = model.meshes.at(torso.mesh).primitives.at(0);
-  const auto& indices = model.accessors.at(primitive.indices);
   std::size_t expected_indices = 0;
   for (const Polygon& p : a->parts[*SegmentIndex("torso")].mesh.polygons)
     expected_indices += p.size == 4 ? 6 : 3;
-  EXPECT_EQ(indices.count, expected_indices);
+  EXPECT_EQ(model.accessors.at(primitive.indices).count, expected_indices);
+
+  // With a stride the keyframes keep the capture's timing: frames 0, 2, 4 at 0, 2/25, 4/25 s.
+  std::vector<AnimatedPart> animated;
+  for (int i = 0; i < kSegmentCount; ++i)
+    animated.push_back({std::string(kSegmentNames[i]), a->parts[i].control_points, a->world[i]});
+  AnimationOptions stride;
+  stride.stride = 2;
+  const RigidAnimator every_other(animated, a->data, stride);
+  WriteAnimation(path, every_other, a->parts, options);
+  const tinygltf::Model strided = LoadGlb(path);
+  const std::vector<float> strided_times =
+      ReadFloats(strided, strided.animations.at(0).samplers.at(0).input, 1);
+  ASSERT_EQ(strided_times.size(), 3u);
+  EXPECT_NEAR(strided_times[2], 4 / 25.0, 1e-6);
 }
 
 TEST(AnimatedGlb, BadInputsAreErrors) {
-  GltfExportOptions options;
-  options.fps = 0;
+  AnimationExportOptions options;
+  options.rate_hz = 0;
   EXPECT_THROW(options.Check(), Error);
-  EXPECT_THROW(FormatAnimatedGlb({}, {}), Error);
+  EXPECT_THROW(FormatAnimatedGlb(GltfAnimation{}), Error);
   Mesh mesh;
   mesh.nodes = {Vector3d::Zero(), Vector3d::UnitX(), Vector3d::UnitY()};
   mesh.polygons = {Polygon::Triangle(0, 1, 2)};
-  GltfAnimatedNode a{"a", &mesh, {}, {Eigen::Quaterniond::Identity()}, {Vector3d::Zero()}};
-  GltfAnimatedNode b{"b", &mesh, {}, {}, {}};
-  EXPECT_THROW(FormatAnimatedGlb({a, b}, {}), Error);
-  EXPECT_NO_THROW(FormatAnimatedGlb({a}, {}));
+  GltfAnimation clip;
+  clip.times_s = {0.0};
+  clip.joints = {GltfJoint{"a", -1, {Eigen::Quaterniond::Identity()}, {Vector3d::Zero()}}};
+  clip.parts = {GltfPart{"a", &mesh, 0}};
+  EXPECT_NO_THROW(FormatAnimatedGlb(clip));
+  GltfAnimation two_times = clip;
+  two_times.times_s = {0.0, 0.01};  // one keyframe per joint only
+  EXPECT_THROW(FormatAnimatedGlb(two_times), Error);
+  GltfAnimation bad_joint = clip;
+  bad_joint.parts[0].joint = 1;
+  EXPECT_THROW(FormatAnimatedGlb(bad_joint), Error);
+  GltfAnimation bad_parent = clip;
+  bad_parent.joints[0].parent = 0;  // its own parent
+  EXPECT_THROW(FormatAnimatedGlb(bad_parent), Error);
+  GltfAnimation backwards = clip;
+  backwards.times_s = {0.1};
+  backwards.joints[0].rotations.push_back(Eigen::Quaterniond::Identity());
+  backwards.joints[0].translations.push_back(Vector3d::Zero());
+  backwards.times_s = {0.1, 0.05};
+  EXPECT_THROW(FormatAnimatedGlb(backwards), Error);
+}
+
+TEST(AnimatedGlb, GltfFromScanIsTheSpecRotation) {
+  const Eigen::Matrix3d m = GltfFromScan();
+  EXPECT_NEAR(m.determinant(), 1.0, 1e-12);
+  EXPECT_EQ(m * Vector3d(0, 0, 1), Vector3d(0, 1, 0));  // up is +Y
+  EXPECT_EQ(m * Vector3d(1, 0, 0), Vector3d(0, 0, 1));  // the figure faces +Z
+  EXPECT_EQ(m * Vector3d(0, 1, 0), Vector3d(1, 0, 0));  // its left is +X
 }
 
 }  // namespace

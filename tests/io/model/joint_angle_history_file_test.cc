@@ -142,5 +142,27 @@ TEST(JointAngleHistoryFile, WriterRoundTripsWithHeaderAndComment) {
   EXPECT_EQ(back.values, h.values);  // 9 decimals are exact for these values
 }
 
+TEST(JointAngleHistoryFile, RateLineGivesStepsPerSecondAndRoundTrips) {
+  const DhModel model = ThreeDofs();
+  JointAngleHistory h = ParseJointAngleHistory("h", "# rate: 100\n0 0 0\n", &model);
+  EXPECT_EQ(h.rate_hz, 100);
+  h = ParseJointAngleHistory("h", "# rate: 59.94 Hz\n# dofs: tz hip knee\n0 0 0\n", &model);
+  EXPECT_DOUBLE_EQ(h.rate_hz, 59.94);
+  EXPECT_EQ(ParseJointAngleHistory("h", "0 0 0\n", &model).rate_hz, 0);  // unknown
+  const JointAngleHistory back = ParseJointAngleHistory("h", FormatJointAngleHistory(h), &model);
+  EXPECT_DOUBLE_EQ(back.rate_hz, 59.94);
+  EXPECT_THAT(FormatJointAngleHistory(h), HasSubstr("# rate: 59.94 Hz\n"));
+}
+
+TEST(JointAngleHistoryFile, BadRateLinesAreErrors) {
+  for (const char* text :
+       {"# rate: 0\n0 0 0\n", "# rate: -5\n0 0 0\n", "# rate: fast\n0 0 0\n",
+        "# rate: 100 kHz\n0 0 0\n", "# rate: 100\n# rate: 50\n0 0 0\n", "# rate:\n0 0 0\n"}) {
+    const Error e = HistoryError(text);
+    EXPECT_THAT(e.what(), HasSubstr("h.angles:")) << text;
+    EXPECT_THAT(e.what(), HasSubstr("# rate")) << text;
+  }
+}
+
 }  // namespace
 }  // namespace mannequin

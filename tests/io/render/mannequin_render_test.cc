@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
@@ -199,6 +200,39 @@ TEST(WriteVideo, WritesAFileOrSaysThatNoCodecIsAvailable) {
   }
   EXPECT_THROW(WriteVideo(testing::TempDir("video") + "/walk.gif", 5, frame, size, 10), Error);
   EXPECT_THROW(WriteVideo(path, 0, frame, size, 10), Error);
+}
+
+// Browsers play H.264 in MP4 and VP9 in WebM; Debian's OpenCV encodes both through FFmpeg
+// (libx264, libvpx). Decoded back, the stream is that codec at the rate asked for.
+TEST(WriteVideo, Mp4IsH264AndWebmIsVp9AtTheGivenRate) {
+  const cv::Size size(160, 120);
+  auto frame = [&](int i) { return cv::Mat(size, CV_8UC3, cv::Scalar(10 * i, 100, 200)); };
+  struct Case {
+    const char* file;
+    std::vector<std::string> fourccs;  // as FFmpeg reports the stream's codec
+    const char* name;
+  };
+  for (const Case& c : {Case{"walk.mp4", {"avc1", "h264", "H264"}, "H.264"},
+                        Case{"walk.webm", {"VP90", "vp09", "vp90"}, "VP9"}}) {
+    const std::string path = testing::TempDir("browser_video") + "/" + c.file;
+    EXPECT_EQ(VideoCodecName(path), c.name);
+    WriteVideo(path, 12, frame, size, 120);
+    cv::VideoCapture video(path);
+    ASSERT_TRUE(video.isOpened()) << path;
+    const int code = static_cast<int>(video.get(cv::CAP_PROP_FOURCC));
+    const std::string fourcc{char(code & 0xff), char((code >> 8) & 0xff), char((code >> 16) & 0xff),
+                             char((code >> 24) & 0xff)};
+    EXPECT_NE(std::find(c.fourccs.begin(), c.fourccs.end(), fourcc), c.fourccs.end())
+        << c.file << ": " << fourcc;
+    EXPECT_NEAR(video.get(cv::CAP_PROP_FPS), 120, 0.01) << c.file;
+    cv::Mat first;
+    ASSERT_TRUE(video.read(first));
+    EXPECT_EQ(first.size(), size);
+  }
+  // H.264 and VP9 (4:2:0) need even sizes.
+  const cv::Size odd(161, 120);
+  auto odd_frame = [&](int) { return cv::Mat(odd, CV_8UC3, cv::Scalar(0, 0, 0)); };
+  EXPECT_THROW(WriteVideo(testing::TempDir("odd") + "/x.mp4", 2, odd_frame, odd, 10), Error);
 }
 
 TEST(ResidualChart, ParsesTheAlignmentReportAndRendersBars) {

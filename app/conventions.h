@@ -1,0 +1,85 @@
+// The CLI conventions every command shares (SPEC 7.1), wired once: the frame flags
+// (`--frames A:B`, `--frame K`), retired flags that name their replacement, and the rate a
+// motion's outputs use (the data's own unless `--fps` overrides it).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/frame_range.h"
+#include "io/cli_values.h"
+#include "io/mocap/map_lookup.h"
+
+namespace mannequin::app {
+
+inline constexpr const char* kFramesHelp =
+    "Frames A:B (frames count from 0; A inclusive, B exclusive; A: or :B open)";
+inline constexpr const char* kFrameHelp = "One frame K (frames count from 0)";
+
+// The text of --frames and --frame, filled by the parser.
+struct FrameFlags {
+  std::string frames;
+  std::string frame;
+
+  // Both flags; they exclude each other. `what` ends the help, e.g. " of the history".
+  void AddTo(CLI::App* cmd, const std::string& what = "") {
+    auto* range = cmd->add_option("--frames", frames, kFramesHelp + what);
+    cmd->add_option("--frame", frame, kFrameHelp + what)->excludes(range);
+  }
+  // The selection: all frames when neither flag was given.
+  FrameRange Range() const {
+    if (!frame.empty()) return ParseSingleFrame(frame, "--frame");
+    if (!frames.empty()) return ParseFrameRange(frames, "--frames");
+    return FrameRange::All();
+  }
+};
+
+// A flag that was renamed: giving it is a usage error (exit 2) naming the new flag. Hidden
+// from --help.
+inline void RetireFlag(CLI::App* cmd, const std::string& old_flag, const std::string& now) {
+  cmd->add_option_function<std::string>(
+         old_flag,
+         [old_flag, now](const std::string&) {
+           throw Error(ErrorLocation{"", 0, old_flag},
+                       "was replaced by " + now + " (SPEC 7.1: frames count from 0)");
+         })
+      ->group("");
+}
+
+// Where `--map NAME` looks: share/mannequin/maps beside the binary (an installed package),
+// then data/maps of the source tree the binary was built from.
+inline std::vector<std::string> MapSearchDirs() {
+  namespace fs = std::filesystem;
+  std::vector<std::string> dirs;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) dirs.push_back((exe.parent_path().parent_path() / "share/mannequin/maps").string());
+  dirs.push_back(std::string(MANNEQUIN_SOURCE_DIR) + "/data/maps");
+  return dirs;
+}
+
+inline constexpr const char* kMapHelp =
+    "Joint map: a YAML path or a shipped map's name (plugin-gait, cmu, opensim; data/maps/)";
+
+// The joint map file `--map` names (a path or a shipped map's name); "" stays "".
+inline std::string ResolveMap(const std::string& name_or_path) {
+  return name_or_path.empty() ? name_or_path : ResolveMapPath(name_or_path, MapSearchDirs());
+}
+
+// Frames per second of a motion's outputs: --fps when given (> 0), else the data's own rate.
+// Data without a rate (a legacy data file without its sidecar) fall back to `fallback_hz`,
+// with a note on stderr.
+inline double OutputRate(double fps_flag, double data_rate_hz, const std::string& data,
+                         double fallback_hz = 100.0) {
+  if (fps_flag > 0) return fps_flag;
+  if (data_rate_hz > 0) return data_rate_hz;
+  std::cerr << "note: " << data << " states no frame rate (no " << data << ".meta sidecar); using "
+            << fallback_hz << " Hz, give --fps to set it\n";
+  return fallback_hz;
+}
+
+}  // namespace mannequin::app

@@ -1,0 +1,54 @@
+#include "io/mocap/map_lookup.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "core/error.h"
+
+namespace mannequin {
+
+namespace fs = std::filesystem;
+
+const std::vector<NamedMap>& NamedMaps() {
+  static const std::vector<NamedMap> maps = {
+      {"plugin-gait", "vicon_plugin_gait.yaml", "Vicon Plug-in Gait markers (C3D)"},
+      {"cmu", "cmu_bvh.yaml", "CMU motion-capture skeleton (BVH)"},
+      {"opensim", "opensim_trc.yaml", "OpenSim gait markers (TRC)"},
+  };
+  return maps;
+}
+
+std::string NamedMapList() {
+  std::string out;
+  for (const NamedMap& map : NamedMaps()) out += (out.empty() ? "" : ", ") + std::string(map.name);
+  return out;
+}
+
+std::string ResolveMapPath(const std::string& name_or_path,
+                           const std::vector<std::string>& search_dirs, const std::string& flag) {
+  std::error_code ec;
+  if (fs::is_regular_file(name_or_path, ec)) return name_or_path;
+  // A name: the shipped table first, then any map file stem ('-' standing for '_').
+  std::vector<std::string> files;
+  for (const NamedMap& map : NamedMaps()) {
+    if (name_or_path == map.name) files.emplace_back(map.file);
+  }
+  std::string stem = name_or_path;
+  std::replace(stem.begin(), stem.end(), '-', '_');
+  const bool looks_like_name =
+      !stem.empty() && stem.find('/') == std::string::npos && fs::path(stem).extension().empty();
+  if (looks_like_name) files.push_back(stem + ".yaml");
+  for (const std::string& dir : search_dirs) {
+    for (const std::string& file : files) {
+      const fs::path candidate = fs::path(dir) / file;
+      if (fs::is_regular_file(candidate, ec)) return candidate.string();
+    }
+  }
+  std::string searched;
+  for (const std::string& dir : search_dirs) searched += (searched.empty() ? "" : ", ") + dir;
+  throw Error(ErrorLocation{name_or_path, 0, flag},
+              "is neither a joint map file nor a map name (" + NamedMapList() + "; searched " +
+                  (searched.empty() ? std::string("nowhere") : searched) + ")");
+}
+
+}  // namespace mannequin

@@ -1,0 +1,52 @@
+// `--map NAME`: shipped names and file stems resolve to the first search folder that holds
+// them; an existing path is used as it is; anything else names the flag and the known names.
+#include "io/mocap/map_lookup.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.h"
+#include "tests/support/test_support.h"
+
+namespace mannequin {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+TEST(MapLookup, NamesResolveInSearchOrderAndPathsStayPaths) {
+  const fs::path root = testing::TempDir("map_lookup");
+  fs::create_directories(root / "installed");
+  fs::create_directories(root / "source");
+  std::ofstream(root / "installed" / "cmu_bvh.yaml") << "format: bvh\n";
+  std::ofstream(root / "source" / "cmu_bvh.yaml") << "format: bvh\n";
+  std::ofstream(root / "source" / "opensim_trc.yaml") << "format: trc\n";
+  const std::vector<std::string> dirs = {(root / "installed").string(), (root / "source").string()};
+  EXPECT_EQ(ResolveMapPath("cmu", dirs), (root / "installed" / "cmu_bvh.yaml").string());
+  EXPECT_EQ(ResolveMapPath("opensim", dirs), (root / "source" / "opensim_trc.yaml").string());
+  EXPECT_EQ(ResolveMapPath("cmu-bvh", dirs), (root / "installed" / "cmu_bvh.yaml").string());
+  const std::string path = (root / "source" / "opensim_trc.yaml").string();
+  EXPECT_EQ(ResolveMapPath(path, {}), path);
+  try {
+    ResolveMapPath("plugin-gait", dirs);  // not in these folders
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("--map"));
+    EXPECT_THAT(e.what(), HasSubstr("plugin-gait, cmu, opensim"));
+    EXPECT_THAT(e.what(), HasSubstr((root / "installed").string()));
+  }
+  EXPECT_THROW(ResolveMapPath("no/such/map.yaml", dirs), Error);
+}
+
+TEST(MapLookup, EveryShippedNameIsInDataMaps) {
+  const std::vector<std::string> dirs = {std::string(MANNEQUIN_SOURCE_DIR) + "/data/maps"};
+  for (const NamedMap& map : NamedMaps()) {
+    EXPECT_EQ(fs::path(ResolveMapPath(map.name, dirs)).filename(), map.file) << map.name;
+  }
+}
+
+}  // namespace
+}  // namespace mannequin
