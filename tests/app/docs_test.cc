@@ -85,7 +85,7 @@ TEST(Readme, ExamplesRunAsWritten) {
 TEST(Readme, CommandTableUsesTheWordsOfHelp) {
   const std::string readme = ReadSource("README.md");
   // Rows "| `command ...` | what it does |".
-  const std::regex row(R"(\n\| `([a-z-]+)[^|]*` \| ([^|\n]+) \|)");
+  const std::regex row(R"(\n\| `([a-z-]+)[^`]*` \| ([^|\n]+) \|)");
   int rows = 0;
   for (std::sregex_iterator it(readme.begin(), readme.end(), row), last; it != last; ++it) {
     const std::string command = (*it)[1];

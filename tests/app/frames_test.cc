@@ -76,8 +76,8 @@ TEST(FrameConvention, TheSameRangeUsesFramesTwoThreeFourInEveryCommand) {
        false,
        [](const testing::CliResult& r) {
          std::vector<int> frames;
-         for (const auto& step : nlohmann::json::parse(r.out)["steps"])
-           frames.push_back(step["frame"]);
+         const nlohmann::json json = nlohmann::json::parse(r.out);
+         for (const auto& step : json["steps"]) frames.push_back(step["frame"]);
          return frames;
        }},
       {"control-points --from dh",
@@ -120,8 +120,8 @@ TEST(FrameConvention, TheSameRangeUsesFramesTwoThreeFourInEveryCommand) {
        true,
        [](const testing::CliResult& r) {
          std::vector<int> frames;
-         for (const auto& p : nlohmann::json::parse(r.out)["positions"])
-           frames.push_back(p["index"]);
+         const nlohmann::json json = nlohmann::json::parse(r.out);
+         for (const auto& p : json["positions"]) frames.push_back(p["index"]);
          return frames;
        }},
   };

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 using testing::FixturePath;
 using testing::RunCli;
 
-std::string Run(const std::string& command) {
+std::string Shell(const std::string& command) {
   std::string out;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return out;
@@ -57,7 +57,7 @@ TEST(WebViewer, CmuWalkStandsUprightOnTheGroundForItsCaptureDuration) {
                 glb, "--layout", layout, "--floor"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string url = "file://" + page + "?glb=" + glb + "&t=0";
-    const std::string dom = Run(Chromium("--dump-dom", url));
+    const std::string dom = Shell(Chromium("--dump-dom", url));
     std::smatch m;
     ASSERT_TRUE(std::regex_search(dom, m, std::regex(R"(<title>ready (\S+) (\S+) (\S+)</title>)")))
         << layout << ": " << dom.substr(0, 400);
@@ -70,7 +70,7 @@ TEST(WebViewer, CmuWalkStandsUprightOnTheGroundForItsCaptureDuration) {
     // within a few centimetres (a bounding box of the parts' boxes is a little looser).
     EXPECT_NEAR(lowest, 0.0, 0.05) << layout;
     EXPECT_NEAR(duration, 993 / 120.0, 0.01) << layout;
-    Run(Chromium("--window-size=640,720 --screenshot=" + dir + "/cmu_" + layout + ".png", url));
+    Shell(Chromium("--window-size=640,720 --screenshot=" + dir + "/cmu_" + layout + ".png", url));
     EXPECT_TRUE(fs::exists(dir + "/cmu_" + layout + ".png"));
     std::printf("screenshot: %s/cmu_%s.png\n", dir.c_str(), layout);
   }
