@@ -14,6 +14,7 @@
 
 #include "app/commands.h"
 #include "app/file_options.h"
+#include "app/conventions.h"
 #include "calib/alignment.h"
 #include "calib/scan_joints.h"
 #include "core/error.h"
@@ -64,7 +65,7 @@ LoadedTargets LoadAlignTargets(const AlignCliOptions& cli, std::vector<std::stri
   const FrameRange frame = ParseSingleFrame(cli.frame, "--frame");
   LoadedTargets out;
   if (!cli.map.empty()) {
-    const MocapJointMap map = ReadJointMap(cli.map);
+    const MocapJointMap map = ReadJointMap(ResolveMap(cli.map));
     const MocapRecording recording = ReadMocapFile(cli.targets, {}, &warnings);
     PrintWarnings(warnings);
     if (recording.frame_count < 1) {
