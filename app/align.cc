@@ -82,8 +82,13 @@ LoadedTargets LoadAlignTargets(const AlignCliOptions& cli, std::vector<std::stri
     }
     out.joints = JointTargetsFromSeries(points.series, 0);
     out.mocap = true;
+    for (const std::string& w : points.orientation.warnings) {
+      std::cerr << "warning: " << cli.map << ": " << w << "\n";
+      warnings.push_back(cli.map + ": " + w);
+    }
+    // The vertical and heading found from this trial's data (the map's axes only check them).
     out.floor_height = CaptureFloorHeight(
-        recording, map.axes.ScanFromSource() * SourceMetresPerUnit(map, recording));
+        recording, points.orientation.scan_from_source * SourceMetresPerUnit(map, recording));
     return out;
   }
   const ControlPointSeries series = ReadDataFile(cli.targets);

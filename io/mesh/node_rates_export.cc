@@ -86,7 +86,8 @@ AnimationExportSummary WriteNodeRates(const std::string& out, const RigidAnimato
     }
     if (options.sidecars && !gltf) {
       const Eigen::Matrix3Xd* a = rates.HasAccelerations() ? &accelerations : nullptr;
-      const std::string step = AnimationStepName(k, animator.StepCount());
+      const std::string step =
+          AnimationFrameName(animator.DataStep(k), animator.DataStep(animator.StepCount() - 1));
       if (options.format == AnimationFormat::kSeg) {
         for (int p = 0; p < animator.PartCount(); ++p) {
           const std::string path = (folder / step / (animator.PartName(p) + ".vel")).string();

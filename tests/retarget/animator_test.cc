@@ -239,7 +239,7 @@ TEST(RigidAnimator, BadOptionsAndRangesAreErrors) {
   options = {};
   options.frames = FrameRange{std::nullopt, 5};
   EXPECT_THROW(RigidAnimator(m.parts, m.data, options), Error);
-  EXPECT_THROW(RigidAnimator(m.parts, ControlPointSeries{30, {}}), Error);
+  EXPECT_THROW(RigidAnimator(m.parts, ControlPointSeries{30, 0.0, {}}), Error);
 }
 
 }  // namespace
