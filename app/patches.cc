@@ -42,6 +42,12 @@ void AddPatchesCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--hip-medial-shift", options->patches.hip_medial_shift,
                   "Hip patch move towards the median plane, fraction of its lateral semi-axis")
       ->capture_default_str();
+  cmd->add_option("--skin-tolerance", options->patches.skin_tolerance,
+                  "How far (m) a patch node may stand out of its two segments; patches shrink "
+                  "until none does, in any posture of the joint")
+      ->capture_default_str();
+  cmd->add_flag("!--no-skin-fit", options->patches.keep_under_skin,
+                "Keep SPEC 6.6's sizes even where a patch stands out of the skin");
   cmd->add_flag("--wrists-and-ankles", options->patches.wrists_and_ankles,
                 "Also a sphere at each wrist and ankle");
   cmd->add_flag("--json", options->json, "Print the report JSON instead of the table");

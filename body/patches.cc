@@ -35,6 +35,7 @@ JointPatch MakePatch(PatchShape shape, const Vector3d& centre,
   patch.shape = shape;
   patch.centre = centre;
   patch.axes = axes;
+  patch.sized_axes = axes;
   patch.segment.mesh = EllipsoidMesh(0.5 * axes, resolution);
   patch.segment.world_from_file_rotation = world_from_patch;
   patch.segment.world_from_file_translation = centre;
@@ -43,6 +44,36 @@ JointPatch MakePatch(PatchShape shape, const Vector3d& centre,
 
 // Unit vector of `v` with its component along unit `n` removed.
 Vector3d InPlane(const Vector3d& v, const Vector3d& n) { return (v - v.dot(n) * n).normalized(); }
+
+// A segment's joint edge nearest a patch centre: its plane, oriented out of the segment.
+struct JointSide {
+  Vector3d centroid = Vector3d::Zero();
+  Vector3d out = Vector3d::UnitZ();  // unit normal pointing away from the segment's body
+  const std::vector<Vector3d>* points = nullptr;
+  bool Beyond(const Vector3d& p) const { return (p - centroid).dot(out) > 0.0; }
+};
+
+JointSide SideNear(const ClosedSkin& solid, const Vector3d& centre) {
+  JointSide side;
+  const int l = NearestLoop(solid, centre);
+  if (l < 0) return side;  // a closed segment: nothing is beyond it
+  Vector3d mean = Vector3d::Zero();
+  for (const auto& t : solid.skin) mean += t[0] + t[1] + t[2];
+  mean /= 3.0 * std::max<std::size_t>(1, solid.skin.size());
+  side.centroid = solid.loops[l].centroid;
+  side.out = solid.loops[l].plane_normal.normalized();
+  if ((side.centroid - mean).dot(side.out) < 0.0) side.out = -side.out;
+  side.points = &solid.loop_points[l];
+  return side;
+}
+
+// World nodes of an ellipsoid of `semi` axes placed at centre by rotation.
+std::vector<Vector3d> PlacedNodes(const Vector3d& semi, const Eigen::Matrix3d& rotation,
+                                  const Vector3d& centre, int resolution) {
+  std::vector<Vector3d> nodes = EllipsoidMesh(semi, resolution).nodes;
+  for (Vector3d& p : nodes) p = centre + rotation * p;
+  return nodes;
+}
 
 }  // namespace
 
@@ -59,6 +90,9 @@ void PatchOptions::Check() const {
   }
   if (!(hip_medial_shift >= 0.0 && hip_medial_shift <= 1.0)) {
     throw Error("patches: hip_medial_shift must be in [0, 1]");
+  }
+  if (!(skin_tolerance > 0.0 && skin_tolerance < 1.0)) {
+    throw Error("patches: skin_tolerance must be in (0, 1) m");
   }
 }
 
@@ -95,6 +129,74 @@ Mesh EllipsoidMesh(const Vector3d& semi_axes, int resolution) {
     mesh.polygons[e].number = static_cast<int>(e) + 1;
   mesh.NumberNodesSequentially();
   return mesh;
+}
+
+StandOut MeasureStandOut(const std::vector<Vector3d>& patch_nodes, const Vector3d& patch_centre,
+                         const ClosedSkin& a, const ClosedSkin& b) {
+  const JointSide side_a = SideNear(a, patch_centre), side_b = SideNear(b, patch_centre);
+  double reach = 0.0;  // farthest joint-edge node from the centre
+  for (const JointSide* side : {&side_a, &side_b}) {
+    if (side->points == nullptr) continue;
+    for (const Vector3d& q : *side->points) reach = std::max(reach, (q - patch_centre).norm());
+  }
+  StandOut result;
+  for (int i = 0; i < static_cast<int>(patch_nodes.size()); ++i) {
+    const Vector3d& p = patch_nodes[i];
+    if (IsInside(a, p) || IsInside(b, p)) continue;
+    const double excess = side_a.Beyond(p) && side_b.Beyond(p)
+                              ? (p - patch_centre).norm() - reach
+                              : std::min(DistanceToSurface(a, p), DistanceToSurface(b, p));
+    if (excess > result.max) {
+      result.max = excess;
+      result.node = i;
+    }
+  }
+  return result;
+}
+
+void FitUnderSkin(JointPatch& patch, const ClosedSkin& followed, const ClosedSkin& neighbour,
+                  const Vector3d& rotation_centre, double tolerance, int resolution) {
+  const Vector3d& c = patch.centre;
+  const Vector3d& q = rotation_centre;
+  const Eigen::Matrix3d& rotation = patch.segment.world_from_file_rotation;
+  const JointSide side = SideNear(followed, c);
+  // The ball about q that stays inside the two segments however the neighbour turns about q.
+  const double ball =
+      std::min(DistanceToSurface(followed, q, false), DistanceToSurface(neighbour, q, false));
+  auto excess = [&](const Vector3d& p) {
+    if (!side.Beyond(p)) return IsInside(followed, p) ? 0.0 : DistanceToSurface(followed, p);
+    return (p - q).norm() - ball;
+  };
+  constexpr int kMaxSteps = 200;
+  constexpr double kSmallest = 1e-3;  // m, a semi-axis is not shrunk below this
+  Vector3d semi = 0.5 * patch.axes;
+  for (int step = 0; step < kMaxSteps; ++step) {
+    const std::vector<Vector3d> nodes = PlacedNodes(semi, rotation, c, resolution);
+    double worst = tolerance;
+    Vector3d worst_in_patch = Vector3d::Zero();
+    for (const Vector3d& p : nodes) {
+      const double e = excess(p);
+      if (e > worst) {
+        worst = e;
+        worst_in_patch = rotation.transpose() * (p - c);
+      }
+    }
+    if (worst <= tolerance || semi.minCoeff() <= kSmallest) break;
+    // Pull the worst node in by its excess: uniformly for a sphere, along the axis it lies
+    // farthest along for an ellipsoid (at most halving, at least a 2% step).
+    if (patch.shape == PatchShape::kSphere) {
+      const double r = worst_in_patch.norm();
+      semi *= std::clamp(1.0 - worst / r, 0.5, 0.98);
+    } else {
+      int k = 0;
+      worst_in_patch.cwiseAbs().maxCoeff(&k);
+      const double x = std::abs(worst_in_patch[k]);
+      semi[k] *= std::clamp(1.0 - worst / x, 0.5, 0.98);
+    }
+    semi = semi.cwiseMax(kSmallest);
+  }
+  patch.axes = 2.0 * semi;
+  patch.segment.mesh = EllipsoidMesh(semi, resolution);
 }
 
 std::array<JointEdge, kJointCount> FindJointEdges(
@@ -162,7 +264,8 @@ JointPatch EllipticEdgePatch(const JointEdge& edge, const Vector3d& normal, cons
 }
 
 std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCount>& segments,
-                                        const PatchOptions& options) {
+                                        const PatchOptions& options,
+                                        const std::array<Vector3d, kJointCount>* joint_centres) {
   options.Check();
   const std::array<JointEdge, kJointCount> edges = FindJointEdges(segments);
   const int waist = JointIndex("pelvis_torso");
@@ -190,13 +293,40 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
     patch.segment.control_points = kGroups[group].control_points;
     patches.push_back(std::move(patch));
   };
+  // The closed segments, for keeping patches under the skin.
+  std::array<ClosedSkin, kSegmentCount> solids;
+  if (options.keep_under_skin) {
+    for (int s = 0; s < kSegmentCount; ++s) solids[s] = CloseSkin(segments[s].WorldMesh());
+  }
+  // Fits `patch` under the skin as the copy that follows the group of segment `followed` at
+  // joint j (the neighbour is the joint's other segment).
+  auto fit = [&](JointPatch& patch, int joint, std::string_view followed) {
+    if (!options.keep_under_skin) return;
+    const int a = *SegmentIndex(kJoints[joint].proximal_segment);
+    const int b = *SegmentIndex(kJoints[joint].distal_segment);
+    const bool proximal = kJoints[joint].proximal_segment == followed;
+    const Vector3d centre = joint_centres != nullptr ? (*joint_centres)[joint] : patch.centre;
+    FitUnderSkin(patch, solids[proximal ? a : b], solids[proximal ? b : a], centre,
+                 options.skin_tolerance, options.resolution);
+  };
   // One copy per neighbouring group; a single patch when both segments ride with one group
-  // (wrist: lower arm + hand; ankle: lower leg + foot).
+  // (wrist: lower arm + hand; ankle: lower leg + foot). Each copy is fitted for the group it
+  // follows, then both take the smaller size so the pair stays identical (SPEC 6.6).
   auto add_pair = [&](const JointPatch& patch, int joint) {
     const int g0 = GroupOfSegment(kJoints[joint].proximal_segment);
     const int g1 = GroupOfSegment(kJoints[joint].distal_segment);
-    add(patch, joint, g0, g0 != g1);
-    if (g1 != g0) add(patch, joint, g1, true);
+    JointPatch first = patch, second = patch;
+    fit(first, joint, kJoints[joint].proximal_segment);
+    if (g1 != g0) {
+      fit(second, joint, kJoints[joint].distal_segment);
+      const Vector3d semi = 0.5 * first.axes.cwiseMin(second.axes);
+      for (JointPatch* p : {&first, &second}) {
+        p->axes = 2.0 * semi;
+        p->segment.mesh = EllipsoidMesh(semi, options.resolution);
+      }
+    }
+    add(first, joint, g0, g0 != g1);
+    if (g1 != g0) add(second, joint, g1, true);
   };
 
   // Pelvis vertical span (hip rule), along the body's vertical.
@@ -239,6 +369,7 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
       const Vector3d axes(span, span, options.hip_vertical_ratio * (pelvis_high - pelvis_low));
       JointPatch patch =
           MakePatch(PatchShape::kEllipsoid, centre, world_from_body, axes, options.resolution);
+      fit(patch, j, "pelvis");
       add(patch, j, GroupOfSegment("pelvis"), false);
     }
   }

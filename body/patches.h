@@ -28,6 +28,7 @@
 #include "body/body_model.h"
 #include "body/edge_loops.h"
 #include "body/segment.h"
+#include "body/skin_surface.h"
 
 namespace mannequin {
 
@@ -40,6 +41,10 @@ struct PatchOptions {
   // lateral span (so its outer side does not pass the edge's outer side). 0-1.
   double hip_medial_shift = 0.1;
   bool wrists_and_ankles = false;  // also a sphere pair at each wrist and ankle
+  // Keep every patch under the skin: after sizing, shrink its axes until no node stands out of
+  // its two segments by more than skin_tolerance (see FitUnderSkin).
+  bool keep_under_skin = true;
+  double skin_tolerance = 0.005;  // m, how far a patch node may stand out of the skin, > 0
 
   void Check() const;  // throws Error on a bad value
 };
@@ -55,6 +60,9 @@ struct JointPatch {
   // Full axis lengths (diameters) along the patch frame's x, y, z (world_from_file_rotation
   // columns); for a sphere all three equal the diameter.
   Eigen::Vector3d axes = Eigen::Vector3d::Zero();
+  // The axes SPEC 6.6's rules gave before FitUnderSkin shrank them (equal to `axes` when the
+  // patch did not have to shrink).
+  Eigen::Vector3d sized_axes = Eigen::Vector3d::Zero();
   BodySegment segment;  // the closed mesh in the patch frame, placed by R and t
 };
 
@@ -86,8 +94,37 @@ JointPatch SpherePatch(const JointEdge& edge, int resolution);
 JointPatch EllipticEdgePatch(const JointEdge& edge, const Eigen::Vector3d& normal,
                              const Eigen::Vector3d& lateral, double vertical_ratio, int resolution);
 
+// How far a patch stands out of the surface its joint's two segments bound, in any pose: for
+// each patch node p (world), 0 when p is inside either closed segment (CloseSkin); when p lies
+// beyond both segments' joint-edge planes (the gap a bent joint opens, where no skin is), how
+// far p is from the patch centre beyond the farthest joint-edge node; otherwise p's distance
+// to the nearer of the two surfaces.
+struct StandOut {
+  double max = 0.0;  // m, largest over the nodes
+  int node = -1;     // index of that node, -1 when no node stands out
+};
+StandOut MeasureStandOut(const std::vector<Eigen::Vector3d>& patch_nodes,
+                         const Eigen::Vector3d& patch_centre, const ClosedSkin& a,
+                         const ClosedSkin& b);
+
+// Shrinks the patch (axes and mesh, centre and frame kept) until, in the neutral posture, no
+// node is more than `tolerance` outside the space it may use in ANY posture of the joint: the
+// patch follows `followed`, so where a node lies on the followed segment's side of the joint
+// edge it must be inside that segment; beyond the edge's plane the neighbour may rotate away,
+// so there a node must lie within the ball about `rotation_centre` (the point the neighbour
+// turns about: the joint centre, or the patch centre when it is not known) whose radius is
+// that point's distance to the nearest skin of either segment (a ball inside both segments
+// that turning the neighbour about the point maps onto itself: the inscribed size). Spheres shrink
+// uniformly; an ellipsoid shrinks the axis along which its worst node lies, step by step.
+void FitUnderSkin(JointPatch& patch, const ClosedSkin& followed, const ClosedSkin& neighbour,
+                  const Eigen::Vector3d& rotation_centre, double tolerance, int resolution);
+
 // All patches of the mannequin, in kJoints order (per joint the proximal group's copy first).
-std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCount>& segments,
-                                        const PatchOptions& options = {});
+// `joint_centres` (scan frame, kJoints order; e.g. the joint control points of the first step
+// of the motion the mannequin is aligned to) are the points the segments turn about, used by
+// FitUnderSkin; without them each patch's own centre stands in.
+std::vector<JointPatch> GeneratePatches(
+    const std::array<BodySegment, kSegmentCount>& segments, const PatchOptions& options = {},
+    const std::array<Eigen::Vector3d, kJointCount>* joint_centres = nullptr);
 
 }  // namespace mannequin

@@ -1,5 +1,7 @@
 #include "io/report/patches_report.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -10,6 +12,15 @@ nlohmann::json Vec(const Eigen::Vector3d& v) {
   return nlohmann::json::array({v.x(), v.y(), v.z()});
 }
 
+// Smallest ratio of a fitted axis to the axis SPEC 6.6's rule gave (1 = not shrunk).
+double Shrink(const JointPatch& p) {
+  double ratio = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    if (p.sized_axes[k] > 0.0) ratio = std::min(ratio, p.axes[k] / p.sized_axes[k]);
+  }
+  return ratio;
+}
+
 const char* ShapeName(PatchShape shape) {
   return shape == PatchShape::kSphere ? "sphere" : "ellipsoid";
 }
@@ -18,8 +29,9 @@ const char* ShapeName(PatchShape shape) {
 
 std::string PatchesJson(const PatchesReportInput& input) {
   nlohmann::json patches = nlohmann::json::array();
-  int spheres = 0, ellipsoids = 0;
+  int spheres = 0, ellipsoids = 0, shrunk = 0;
   for (const JointPatch& p : input.patches) {
+    if (Shrink(p) < 1.0) ++shrunk;
     (p.shape == PatchShape::kSphere ? spheres : ellipsoids)++;
     const Eigen::Matrix3d& r = p.segment.world_from_file_rotation;
     patches.push_back(
@@ -30,6 +42,8 @@ std::string PatchesJson(const PatchesReportInput& input) {
          {"shape", ShapeName(p.shape)},
          {"centre", Vec(p.centre)},
          {"axes", Vec(p.axes)},
+         {"sized_axes", Vec(p.sized_axes)},
+         {"shrink", Shrink(p)},
          {"frame",
           {Vec(r.row(0).transpose()), Vec(r.row(1).transpose()), Vec(r.row(2).transpose())}},
          {"control_points", p.segment.control_points},
@@ -45,8 +59,11 @@ std::string PatchesJson(const PatchesReportInput& input) {
                            {"pelvis_torso_vertical_ratio", o.pelvis_torso_vertical_ratio},
                            {"hip_vertical_ratio", o.hip_vertical_ratio},
                            {"hip_medial_shift", o.hip_medial_shift},
-                           {"wrists_and_ankles", o.wrists_and_ankles}}},
+                           {"wrists_and_ankles", o.wrists_and_ankles},
+                           {"keep_under_skin", o.keep_under_skin},
+                           {"skin_tolerance", o.skin_tolerance}}},
                          {"counts", {{"spheres", spheres}, {"ellipsoids", ellipsoids}}},
+                         {"shrunk", shrunk},
                          {"patches", patches}};
   return root.dump(2) + "\n";
 }
@@ -55,13 +72,18 @@ std::string PatchesTable(const PatchesReportInput& input) {
   std::string out = std::to_string(input.patches.size()) + " patches from " + input.mannequin +
                     " (axes are full lengths along the patch frame; metres)\n";
   char line[256];
-  std::snprintf(line, sizeof line, "  %-38s %-9s %-16s %9s %9s %9s   %9s %9s %9s\n", "patch",
-                "shape", "follows", "axis 1", "axis 2", "axis 3", "centre x", "y", "z");
+  std::snprintf(line, sizeof line, "  %-38s %-9s %-16s %9s %9s %9s   %9s %9s %9s  %s\n", "patch",
+                "shape", "follows", "axis 1", "axis 2", "axis 3", "centre x", "y", "z",
+                "shrunk to (smallest axis ratio, to stay under the skin)");
   out += line;
   for (const JointPatch& p : input.patches) {
-    std::snprintf(line, sizeof line, "  %-38s %-9s %-16s %9.4f %9.4f %9.4f   %9.4f %9.4f %9.4f\n",
-                  p.name.c_str(), ShapeName(p.shape), std::string(kGroups[p.group].name).c_str(),
-                  p.axes.x(), p.axes.y(), p.axes.z(), p.centre.x(), p.centre.y(), p.centre.z());
+    const double shrink = Shrink(p);
+    std::snprintf(
+        line, sizeof line, "  %-38s %-9s %-16s %9.4f %9.4f %9.4f   %9.4f %9.4f %9.4f  %s\n",
+        p.name.c_str(), ShapeName(p.shape), std::string(kGroups[p.group].name).c_str(), p.axes.x(),
+        p.axes.y(), p.axes.z(), p.centre.x(), p.centre.y(), p.centre.z(),
+        shrink < 1.0 ? (std::to_string(static_cast<int>(std::lround(100.0 * shrink))) + "%").c_str()
+                     : "");
     out += line;
   }
   return out;

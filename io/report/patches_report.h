@@ -16,8 +16,11 @@ struct PatchesReportInput {
 };
 
 // {"units": "m", "mannequin", "out", "options": {...}, "counts": {"spheres", "ellipsoids"},
+// "shrunk" (patches shrunk),
 //  "patches": [{"name", "file", "joint", "group", "shape", "centre": [x, y, z],
-//   "axes": [a, b, c] (full lengths along the patch frame), "frame": [[3x3 rows]],
+//   "axes": [a, b, c] (full lengths along the patch frame),
+//   "sized_axes" (SPEC 6.6's sizes before fitting under the skin), "shrink" (smallest
+//   axes / sized_axes ratio, 1 = not shrunk), "frame": [[3x3 rows]],
 //   "control_points": [3], "nodes", "polygons"}]}
 std::string PatchesJson(const PatchesReportInput& input);
 std::string PatchesTable(const PatchesReportInput& input);

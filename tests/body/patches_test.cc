@@ -118,7 +118,18 @@ TEST(Patches, EllipsoidMeshIsClosedAtEveryResolution) {
 
 TEST(Patches, FixtureMannequinGetsTheMethodsSixteenPatches) {
   const SyntheticMannequin m = GenerateSyntheticMannequin();
-  const std::vector<JointPatch> patches = GeneratePatches(m.segments);
+  PatchOptions spec_sizes;  // SPEC 6.6's sizes, before fitting them under the skin
+  spec_sizes.keep_under_skin = false;
+  const std::vector<JointPatch> patches = GeneratePatches(m.segments, spec_sizes);
+  // Fitted under the skin, the same patches at most as large, centres and frames kept.
+  const std::vector<JointPatch> fitted = GeneratePatches(m.segments);
+  ASSERT_EQ(fitted.size(), patches.size());
+  for (std::size_t i = 0; i < fitted.size(); ++i) {
+    EXPECT_EQ(fitted[i].sized_axes, patches[i].axes) << fitted[i].name;
+    EXPECT_TRUE((fitted[i].axes.array() <= patches[i].axes.array() + 1e-15).all())
+        << fitted[i].name;
+    EXPECT_EQ(fitted[i].centre, patches[i].centre) << fitted[i].name;
+  }
   int spheres = 0, ellipsoids = 0;
   std::set<std::string> names;
   for (const JointPatch& p : patches) {

@@ -1,0 +1,110 @@
+#include "body/skin_surface.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <set>
+#include <utility>
+
+namespace mannequin {
+namespace {
+
+using Eigen::Vector3d;
+using Triangle = std::array<Vector3d, 3>;
+
+// Closest point on triangle abc to p (Ericson 2005, section 5.1.5, Voronoi regions).
+Vector3d ClosestPointOnTriangle(const Vector3d& p, const Vector3d& a, const Vector3d& b,
+                                const Vector3d& c) {
+  const Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+  const Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+// Signed solid angle of triangle abc seen from p (Van Oosterom and Strackee 1983):
+// tan(omega / 2) = a.(b x c) / (|a||b||c| + (a.b)|c| + (a.c)|b| + (b.c)|a|), a, b, c from p.
+double SolidAngle(const Vector3d& p, const Triangle& t) {
+  const Vector3d a = t[0] - p, b = t[1] - p, c = t[2] - p;
+  const double la = a.norm(), lb = b.norm(), lc = c.norm();
+  const double numerator = a.dot(b.cross(c));
+  const double denominator = la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
+  return 2.0 * std::atan2(numerator, denominator);
+}
+
+}  // namespace
+
+ClosedSkin CloseSkin(const Mesh& mesh) {
+  ClosedSkin solid;
+  std::set<std::pair<int, int>> directed;  // the skin's directed sides
+  for (const Polygon& poly : mesh.polygons) {
+    for (int k = 1; k + 1 < poly.size; ++k) {
+      solid.skin.push_back(
+          {mesh.nodes[poly.nodes[0]], mesh.nodes[poly.nodes[k]], mesh.nodes[poly.nodes[k + 1]]});
+    }
+    for (int k = 0; k < poly.size; ++k)
+      directed.insert({poly.nodes[k], poly.nodes[(k + 1) % poly.size]});
+  }
+  solid.loops = FindEdgeLoops(mesh).loops;
+  for (const EdgeLoop& loop : solid.loops) {
+    const int n = static_cast<int>(loop.nodes.size());
+    std::vector<Vector3d> points;
+    for (int v : loop.nodes) points.push_back(mesh.nodes[v]);
+    // A cap side runs against the skin's side on the same two nodes.
+    const bool reverse = n > 1 && directed.count({loop.nodes[0], loop.nodes[1]}) > 0;
+    for (int i = 0; i < n; ++i) {
+      const Vector3d& u = points[i];
+      const Vector3d& w = points[(i + 1) % n];
+      solid.caps.push_back(reverse ? Triangle{loop.centroid, w, u} : Triangle{loop.centroid, u, w});
+    }
+    solid.loop_points.push_back(std::move(points));
+  }
+  return solid;
+}
+
+double WindingNumber(const ClosedSkin& solid, const Vector3d& p) {
+  double omega = 0.0;
+  for (const Triangle& t : solid.skin) omega += SolidAngle(p, t);
+  for (const Triangle& t : solid.caps) omega += SolidAngle(p, t);
+  return std::abs(omega) / (4.0 * std::numbers::pi);
+}
+
+double DistanceToSurface(const ClosedSkin& solid, const Vector3d& p, bool with_caps) {
+  double best = std::numeric_limits<double>::infinity();
+  auto visit = [&](const std::vector<Triangle>& triangles) {
+    for (const Triangle& t : triangles)
+      best = std::min(best, (ClosestPointOnTriangle(p, t[0], t[1], t[2]) - p).squaredNorm());
+  };
+  visit(solid.skin);
+  if (with_caps) visit(solid.caps);
+  return std::sqrt(best);
+}
+
+int NearestLoop(const ClosedSkin& solid, const Vector3d& point) {
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < static_cast<int>(solid.loops.size()); ++i) {
+    const double d = (solid.loops[i].centroid - point).norm();
+    if (d < best_d) {
+      best_d = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+}  // namespace mannequin

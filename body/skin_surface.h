@@ -1,0 +1,41 @@
+// The solid a body segment bounds: its skin triangles (world frame) with every open edge loop
+// closed by a fan cap from the loop centroid, so that inside-ness is defined (winding number)
+// and distances to the surface can be measured. Used to keep joint patches under the skin.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "body/edge_loops.h"
+#include "body/mesh.h"
+
+namespace mannequin {
+
+struct ClosedSkin {
+  std::vector<std::array<Eigen::Vector3d, 3>> skin;       // the mesh's own faces, fan-triangulated
+  std::vector<std::array<Eigen::Vector3d, 3>> caps;       // fans closing its open loops
+  std::vector<EdgeLoop> loops;                            // the open loops the caps close
+  std::vector<std::vector<Eigen::Vector3d>> loop_points;  // their node positions
+};
+
+// Closes `mesh` (positions in the frame wanted, e.g. a segment's WorldMesh()). Caps are wound
+// against the skin's side at each boundary edge, so the winding number is +-1 inside and 0
+// outside whatever the skin's orientation.
+ClosedSkin CloseSkin(const Mesh& mesh);
+
+// |generalized winding number| of p (sum of signed solid angles / 4 pi, Van Oosterom and
+// Strackee 1983): ~1 inside, ~0 outside, robust to small cracks.
+double WindingNumber(const ClosedSkin& solid, const Eigen::Vector3d& p);
+inline bool IsInside(const ClosedSkin& solid, const Eigen::Vector3d& p) {
+  return WindingNumber(solid, p) > 0.5;
+}
+
+// Distance from p to the nearest triangle (Ericson, Real-Time Collision Detection, 5.1.5);
+// `with_caps` = false measures to the skin alone.
+double DistanceToSurface(const ClosedSkin& solid, const Eigen::Vector3d& p, bool with_caps = true);
+
+// Index into solid.loops of the loop whose centroid is nearest `point`, -1 when none.
+int NearestLoop(const ClosedSkin& solid, const Eigen::Vector3d& point);
+
+}  // namespace mannequin

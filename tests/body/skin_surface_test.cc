@@ -1,0 +1,96 @@
+#include "body/skin_surface.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "body/patches.h"
+#include "body/synth_mannequin.h"
+
+namespace mannequin {
+namespace {
+
+using Eigen::Vector3d;
+constexpr double kPi = std::numbers::pi;
+
+// An open cylinder of radius r along z from 0 to h, `n` nodes per ring, `rings` rings.
+Mesh OpenCylinder(double r, double h, int n, int rings, bool reversed) {
+  Mesh mesh;
+  for (int k = 0; k < rings; ++k) {
+    for (int i = 0; i < n; ++i) {
+      const double t = 2.0 * kPi * i / n;
+      mesh.nodes.push_back(Vector3d(r * std::cos(t), r * std::sin(t), h * k / (rings - 1)));
+    }
+  }
+  for (int k = 0; k + 1 < rings; ++k) {
+    for (int i = 0; i < n; ++i) {
+      const int a = k * n + i, b = k * n + (i + 1) % n;
+      mesh.polygons.push_back(reversed ? Polygon::Quad(a, a + n, b + n, b)
+                                       : Polygon::Quad(a, b, b + n, a + n));
+    }
+  }
+  mesh.NumberNodesSequentially();
+  return mesh;
+}
+
+TEST(SkinSurface, WindingNumberOfAClosedEllipsoid) {
+  const ClosedSkin solid = CloseSkin(EllipsoidMesh(Vector3d(0.1, 0.2, 0.3), 32));
+  EXPECT_TRUE(solid.caps.empty());
+  EXPECT_NEAR(WindingNumber(solid, Vector3d::Zero()), 1.0, 1e-9);
+  EXPECT_NEAR(WindingNumber(solid, Vector3d(0.05, 0.1, 0.1)), 1.0, 1e-9);
+  EXPECT_NEAR(WindingNumber(solid, Vector3d(0.2, 0, 0)), 0.0, 1e-9);
+  EXPECT_NEAR(WindingNumber(solid, Vector3d(0, 0, 0.5)), 0.0, 1e-9);
+}
+
+// The caps close an open tube whichever way its skin is wound; distances are to the nearest
+// triangle, caps included or not.
+TEST(SkinSurface, CapsCloseAnOpenTubeEitherWinding) {
+  for (bool reversed : {false, true}) {
+    const ClosedSkin solid = CloseSkin(OpenCylinder(0.05, 0.3, 24, 4, reversed));
+    EXPECT_EQ(solid.loops.size(), 2u);
+    EXPECT_EQ(solid.caps.size(), 48u);
+    EXPECT_TRUE(IsInside(solid, Vector3d(0, 0, 0.15))) << reversed;
+    EXPECT_TRUE(IsInside(solid, Vector3d(0.04, 0, 0.01))) << reversed;
+    EXPECT_FALSE(IsInside(solid, Vector3d(0, 0, -0.01))) << reversed;
+    EXPECT_FALSE(IsInside(solid, Vector3d(0, 0, 0.31))) << reversed;
+    EXPECT_FALSE(IsInside(solid, Vector3d(0.06, 0, 0.15))) << reversed;
+    EXPECT_NEAR(DistanceToSurface(solid, Vector3d(0, 0, -0.02)), 0.02, 1e-12);
+    // Without caps the nearest skin of the axis point is the ring (chord error of a 24-gon).
+    EXPECT_NEAR(DistanceToSurface(solid, Vector3d(0, 0, 0.15), false), 0.05, 0.05 * 0.01);
+    EXPECT_NEAR(DistanceToSurface(solid, Vector3d(0.08, 0, 0.15)), 0.03, 0.05 * 0.01);
+  }
+}
+
+// A patch sticking out of a straight tube shrinks until its nodes are within the tolerance.
+TEST(SkinSurface, FitUnderSkinShrinksASphereToTheTube) {
+  const ClosedSkin upper = CloseSkin(OpenCylinder(0.05, 0.3, 48, 8, false));
+  Mesh lower_mesh = OpenCylinder(0.05, 0.3, 48, 8, false);
+  for (Vector3d& p : lower_mesh.nodes) p.z() -= 0.3;
+  const ClosedSkin lower = CloseSkin(lower_mesh);
+  JointPatch patch;
+  patch.shape = PatchShape::kSphere;
+  patch.axes = patch.sized_axes = Vector3d::Constant(0.14);  // 2 cm out of the skin
+  patch.segment.mesh = EllipsoidMesh(0.5 * patch.axes, 16);
+  FitUnderSkin(patch, upper, lower, Vector3d::Zero(), 0.002, 16);
+  EXPECT_LT(patch.axes.x(), 0.1 + 2 * 0.002);
+  EXPECT_GT(patch.axes.x(), 0.09);
+  EXPECT_EQ(patch.axes.x(), patch.axes.z());
+  std::vector<Vector3d> nodes = patch.segment.mesh.nodes;
+  EXPECT_LE(MeasureStandOut(nodes, Vector3d::Zero(), upper, lower).max, 0.002 + 1e-9);
+}
+
+TEST(SkinSurface, FixturePatchesStayUnderTheSkin) {
+  const SyntheticMannequin m = GenerateSyntheticMannequin();
+  PatchOptions options;
+  std::array<ClosedSkin, kSegmentCount> solids;
+  for (int s = 0; s < kSegmentCount; ++s) solids[s] = CloseSkin(m.segments[s].WorldMesh());
+  for (const JointPatch& p : GeneratePatches(m.segments, options)) {
+    const StandOut out = MeasureStandOut(p.segment.WorldMesh().nodes, p.centre,
+                                         solids[*SegmentIndex(kJoints[p.joint].proximal_segment)],
+                                         solids[*SegmentIndex(kJoints[p.joint].distal_segment)]);
+    EXPECT_LE(out.max, options.skin_tolerance) << p.name;
+  }
+}
+
+}  // namespace
+}  // namespace mannequin
