@@ -164,8 +164,8 @@ TEST(AnimateVelocities, PointCachesAndSidecarsBesideTheSequence) {
   const auto r = RunCli({"animate", "--mannequin", in.mannequin, "--data", in.data, "--out", out,
                          "--format", "obj", "--fps", "50", "--velocities", "--accelerations"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"positions.pc2", "velocities.pc2", "accelerations.pc2", "step_0000.vel",
-                        "step_0003.vel", "step_0000.obj"})
+  for (const char* f : {"positions.pc2", "velocities.pc2", "accelerations.pc2", "frame_0000.vel",
+                        "frame_0003.vel", "frame_0000.obj"})
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
   const Pc2Cache positions = ReadPc2File(out + "/positions.pc2");
   const Pc2Cache velocities = ReadPc2File(out + "/velocities.pc2");
@@ -181,7 +181,7 @@ TEST(AnimateVelocities, PointCachesAndSidecarsBesideTheSequence) {
     const double radius = std::hypot(x(0, i), x(1, i));
     EXPECT_NEAR(v.col(i).cast<double>().norm(), 50 * std::sin(0.1) * radius, 1e-5) << i;
   }
-  const std::string sidecar = ReadTextFile(out + "/step_0001.vel");
+  const std::string sidecar = ReadTextFile(out + "/frame_0001.vel");
   EXPECT_NE(sidecar.find("# part node vx vy vz ax ay az"), std::string::npos);
   EXPECT_NE(sidecar.find("\nhead 1 "), std::string::npos);
 }

@@ -77,7 +77,7 @@ TEST(RenderScene8, HasTheRequestedSizeAndMarkersAtProjectedJointCentres) {
       EXPECT_EQ(Pixel(image, p), kJointMarkerBgr) << "view " << view << " at " << p.transpose();
     }
   }
-  EXPECT_EQ(posed->scene.caption, "step 1");
+  EXPECT_EQ(posed->scene.caption, "frame 1");
 }
 
 TEST(RenderScene8, TargetsAreCrossesAtTheirProjections) {
@@ -222,7 +222,10 @@ TEST(WriteVideo, Mp4IsH264AndWebmIsVp9AtTheGivenRate) {
     const int code = static_cast<int>(video.get(cv::CAP_PROP_FOURCC));
     const std::string fourcc{char(code & 0xff), char((code >> 8) & 0xff), char((code >> 16) & 0xff),
                              char((code >> 24) & 0xff)};
-    EXPECT_NE(std::find(c.fourccs.begin(), c.fourccs.end(), fourcc), c.fourccs.end())
+    // WebM (Matroska) stores no fourcc: FFmpeg reports 0 for its VP9 stream.
+    const bool webm_without_tag = std::string(c.name) == "VP9" && code == 0;
+    EXPECT_TRUE(webm_without_tag ||
+                std::find(c.fourccs.begin(), c.fourccs.end(), fourcc) != c.fourccs.end())
         << c.file << ": " << fourcc;
     EXPECT_NEAR(video.get(cv::CAP_PROP_FPS), 120, 0.01) << c.file;
     cv::Mat first;
