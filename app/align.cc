@@ -13,8 +13,8 @@
 #include <iostream>
 
 #include "app/commands.h"
-#include "app/file_options.h"
 #include "app/conventions.h"
+#include "app/file_options.h"
 #include "calib/alignment.h"
 #include "calib/scan_joints.h"
 #include "core/error.h"
@@ -177,8 +177,8 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
       ->required()
       ->check(ExistingDirectoryCheck());
   cmd->add_option("--map", cli->map,
-                  "Joint map YAML: --targets is a BVH, TRC or C3D file (another person: scaled)")
-      ->check(ExistingFileCheck());
+                  std::string(kMapHelp) +
+                      "; --targets is then a BVH, TRC or C3D file (another person: scaled)");
   cmd->add_option("--targets", cli->targets,
                   "Animation data file (DH FK of the scan: s = 1), or mocap with --map")
       ->required()

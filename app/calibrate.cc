@@ -6,6 +6,7 @@
 #include <map>
 
 #include "app/commands.h"
+#include "app/conventions.h"
 #include "app/file_options.h"
 #include "calib/link_lengths.h"
 #include "calib/scan_joints.h"
@@ -50,7 +51,7 @@ CalibrationTargets LoadJointTargets(const CalibrateCliOptions& cli) {
   std::vector<int> numbers;
   std::vector<std::uint8_t> missing;
   if (!cli.map.empty()) {
-    const MocapJointMap map = ReadJointMap(cli.map);
+    const MocapJointMap map = ReadJointMap(ResolveMap(cli.map));
     const MocapRecording recording = ReadMocapFile(cli.targets);
     const FrameRange::Resolved frames = range.Resolve(recording.frame_count);
     for (int f = frames.begin; f < frames.end; ++f) numbers.push_back(f);
@@ -141,8 +142,8 @@ void AddCalibrateCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--targets", cli->targets,
                   "Joint centres instead of a scan: animation data file, or mocap with --map")
       ->check(ExistingFileCheck());
-  cmd->add_option("--map", cli->map, "Joint map YAML: --targets is a BVH, TRC or C3D file")
-      ->check(ExistingFileCheck());
+  cmd->add_option("--map", cli->map,
+                  std::string(kMapHelp) + "; --targets is then a BVH, TRC or C3D file");
   cmd->add_option("--frames", cli->frames,
                   "Frames A:B of --targets (from 0, B exclusive; default all): lengths shared, "
                   "a posture per frame");

@@ -11,9 +11,11 @@ namespace fs = std::filesystem;
 
 const std::vector<NamedMap>& NamedMaps() {
   static const std::vector<NamedMap> maps = {
-      {"plugin-gait", "vicon_plugin_gait.yaml", "Vicon Plug-in Gait markers (C3D)"},
+      {"plugin-gait", "vicon_plugin_gait.yaml", "Vicon Plug-in Gait model outputs (C3D)"},
       {"cmu", "cmu_bvh.yaml", "CMU motion-capture skeleton (BVH)"},
       {"opensim", "opensim_trc.yaml", "OpenSim gait markers (TRC)"},
+      {"plugin-gait-markers", "plugin_gait_markers.yaml",
+       "Plug-in Gait markers alone, joint centres computed (C3D or TRC)"},
   };
   return maps;
 }

@@ -35,7 +35,7 @@ TEST(MapLookup, NamesResolveInSearchOrderAndPathsStayPaths) {
     ADD_FAILURE();
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("--map"));
-    EXPECT_THAT(e.what(), HasSubstr("plugin-gait, cmu, opensim"));
+    EXPECT_THAT(e.what(), HasSubstr("plugin-gait, cmu, opensim, plugin-gait-markers"));
     EXPECT_THAT(e.what(), HasSubstr((root / "installed").string()));
   }
   EXPECT_THROW(ResolveMapPath("no/such/map.yaml", dirs), Error);
