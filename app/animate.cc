@@ -8,8 +8,8 @@
 #include <iostream>
 
 #include "app/commands.h"
-#include "app/file_options.h"
 #include "app/conventions.h"
+#include "app/file_options.h"
 #include "core/error.h"
 #include "io/legacy/control_file.h"
 #include "io/legacy/data_file.h"
@@ -124,8 +124,8 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
       const AnimationExportSummary written =
           WriteNodeRates(options->out, animator, rates, parts.segments, rates_export);
       std::cout << "node velocities" << (options->accelerations ? " and accelerations" : "")
-                << " at " << export_options.rate_hz << " Hz: " << written.files.size() << " file(s), "
-                << written.bytes << " bytes\n";
+                << " at " << export_options.rate_hz << " Hz: " << written.files.size()
+                << " file(s), " << written.bytes << " bytes\n";
     }
     const int first = animator.DataStep(0);
     const int last = animator.DataStep(animator.StepCount() - 1);

@@ -3,8 +3,8 @@
 #include <sstream>
 
 #include "app/commands.h"
-#include "app/file_options.h"
 #include "app/conventions.h"
+#include "app/file_options.h"
 #include "core/error.h"
 #include "io/legacy/data_file.h"
 #include "io/mocap/joint_map.h"

@@ -63,7 +63,8 @@ inline std::vector<std::string> MapSearchDirs() {
 }
 
 inline constexpr const char* kMapHelp =
-    "Joint map: a YAML path or a shipped map's name (plugin-gait, cmu, opensim, plugin-gait-markers; data/maps/)";
+    "Joint map: a YAML path or a shipped map's name (plugin-gait, cmu, opensim, "
+    "plugin-gait-markers; data/maps/)";
 
 // The joint map file `--map` names (a path or a shipped map's name); "" stays "".
 inline std::string ResolveMap(const std::string& name_or_path) {

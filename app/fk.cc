@@ -5,8 +5,8 @@
 #include <optional>
 
 #include "app/commands.h"
-#include "app/file_options.h"
 #include "app/conventions.h"
+#include "app/file_options.h"
 #include "core/error.h"
 #include "io/legacy/data_file.h"
 #include "io/model/dh_model_file.h"

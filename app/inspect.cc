@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "app/commands.h"
-#include "app/file_options.h"
 #include "app/conventions.h"
+#include "app/file_options.h"
 #include "core/error.h"
 #include "io/mocap/mocap_file.h"
 #include "io/report/inspect_report.h"

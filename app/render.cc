@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "app/commands.h"
-#include "app/file_options.h"
 #include "app/conventions.h"
+#include "app/file_options.h"
 #include "core/error.h"
 #include "io/legacy/data_file.h"
 #include "io/mesh/animation_export.h"

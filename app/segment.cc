@@ -67,8 +67,8 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
     const std::optional<LandmarkSource> found =
         LandmarksForMesh(o->landmarks, o->mesh, loaded, map);
     const LandmarkSource source = found.value_or(LandmarkSource{});
-    const ChosenFrame frame = ChooseMeshFrame(FrameFlags{o->units, o->up, o->front},
-                                              loaded.frame, found ? &source : nullptr);
+    const ChosenFrame frame = ChooseMeshFrame(FrameFlags{o->units, o->up, o->front}, loaded.frame,
+                                              found ? &source : nullptr);
     const InputFrame mesh_frame =
         MakeInputFrame(frame.units, frame.up, frame.front, ErrorLocation{"", 0, "--up/--front"});
     // Landmarks: in the frame their file declares, else in the mesh's.

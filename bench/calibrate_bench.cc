@@ -12,8 +12,7 @@ namespace mannequin {
 namespace {
 
 struct CalibrateFixture {
-  DhModel model =
-      ReadDhModel(std::string(MANNEQUIN_SOURCE_DIR) + "/fixtures/dh/full_body.yaml");
+  DhModel model = ReadDhModel(std::string(MANNEQUIN_SOURCE_DIR) + "/fixtures/dh/full_body.yaml");
   ScanJoints scan = [] {
     ScanJoints s;
     s.centroid = GenerateSyntheticMannequin().joints.edge_centroids;

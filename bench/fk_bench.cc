@@ -23,8 +23,8 @@ namespace {
 constexpr int kPostures = 256;  // random postures cycled through (defeats constant folding)
 
 const DhModel& Golden() {
-  static const DhModel model = ReadDhModelFile(std::string(MANNEQUIN_SOURCE_DIR) +
-                                               "/fixtures/dh/golden_right_arm.yaml");
+  static const DhModel model =
+      ReadDhModelFile(std::string(MANNEQUIN_SOURCE_DIR) + "/fixtures/dh/golden_right_arm.yaml");
   return model;
 }
 

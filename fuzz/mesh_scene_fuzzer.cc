@@ -16,10 +16,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     mannequin::LoadedMesh m;
     switch (data[0] % 4) {
-      case 0: m = mannequin::ParseGltfMesh("fuzz.glb", bytes, true); break;
-      case 1: m = mannequin::ParseGltfMesh("fuzz.gltf", bytes, false); break;
-      case 2: m = mannequin::ParseAssimpMesh("fuzz.dae", bytes); break;
-      default: m = mannequin::ParseAssimpMesh("fuzz.fbx", bytes); break;
+      case 0:
+        m = mannequin::ParseGltfMesh("fuzz.glb", bytes, true);
+        break;
+      case 1:
+        m = mannequin::ParseGltfMesh("fuzz.gltf", bytes, false);
+        break;
+      case 2:
+        m = mannequin::ParseAssimpMesh("fuzz.dae", bytes);
+        break;
+      default:
+        m = mannequin::ParseAssimpMesh("fuzz.fbx", bytes);
+        break;
     }
     const auto welded = mannequin::WeldCoincidentNodes(m.mesh, 1e-5);
     (void)mannequin::SplitConnectedParts(welded.mesh);

@@ -86,9 +86,8 @@ TEST(RenderCommand, FailingVideoWriteExitsTwo) {
     return std::distance(fs::directory_iterator(in.root), fs::directory_iterator());
   };
   const auto before = entries();
-  const auto r = RunCli(
-      {"render", "--mannequin", in.mannequin, "--data", in.data, "--fps", "25", "--video",
-       blocker + "/walk.avi"});
+  const auto r = RunCli({"render", "--mannequin", in.mannequin, "--data", in.data, "--fps", "25",
+                         "--video", blocker + "/walk.avi"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("walk.avi"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;

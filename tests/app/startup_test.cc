@@ -26,9 +26,8 @@ TEST(CliStartup, DoesNotLinkImageCodecOrVideoLibraries) {
   ASSERT_NE(bin, nullptr) << "MANNEQUIN_BIN not set";
   const std::string libraries = LinkedLibraries(bin);
   ASSERT_NE(libraries.find("libc.so"), std::string::npos) << libraries;  // ldd worked
-  for (const char* heavy :
-       {"libopencv_imgcodecs", "libopencv_videoio", "libgdal", "libavcodec", "libgstreamer",
-        "libassimp"}) {
+  for (const char* heavy : {"libopencv_imgcodecs", "libopencv_videoio", "libgdal", "libavcodec",
+                            "libgstreamer", "libassimp"}) {
     EXPECT_EQ(libraries.find(heavy), std::string::npos) << heavy << " is linked:\n" << libraries;
   }
 }
