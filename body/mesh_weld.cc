@@ -111,10 +111,16 @@ WeldResult WeldCoincidentNodes(const Mesh& mesh, double tolerance) {
   if (tolerance > 0.0) {
     // Cells of the tolerance's size: any two nodes within it lie in neighbouring cells.
     std::unordered_map<std::array<long long, 3>, std::vector<int>, CellHash> cells;
+    // A cell index clamped to what a long long holds (far-off or non-finite nodes of a broken
+    // file share the outermost cells instead of overflowing the cast).
+    auto index_of = [&](double v) {
+      double q = std::floor(v / tolerance);
+      if (!(q > -4e18)) q = -4e18;
+      if (!(q < 4e18)) q = 4e18;
+      return static_cast<long long>(q);
+    };
     auto cell_of = [&](const Eigen::Vector3d& p) {
-      return std::array<long long, 3>{static_cast<long long>(std::floor(p.x() / tolerance)),
-                                      static_cast<long long>(std::floor(p.y() / tolerance)),
-                                      static_cast<long long>(std::floor(p.z() / tolerance))};
+      return std::array<long long, 3>{index_of(p.x()), index_of(p.y()), index_of(p.z())};
     };
     for (std::size_t i = 0; i < n; ++i) {
       const auto c = cell_of(mesh.nodes[i]);
