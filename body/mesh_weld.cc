@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -34,7 +35,11 @@ struct DisjointSets {
 
 struct CellHash {
   std::size_t operator()(const std::array<long long, 3>& c) const {
-    return static_cast<std::size_t>(c[0] * 73856093LL ^ c[1] * 19349663LL ^ c[2] * 83492791LL);
+    // Unsigned arithmetic: the products wrap instead of overflowing (spatial hash primes of
+    // Teschner et al. 2003).
+    const auto u = [](long long v) { return static_cast<std::uint64_t>(v); };
+    return static_cast<std::size_t>(u(c[0]) * 73856093ULL ^ u(c[1]) * 19349663ULL ^
+                                    u(c[2]) * 83492791ULL);
   }
 };
 
