@@ -449,6 +449,32 @@ Geometry MakeGeometry(const ScanJoints& scan, const Eigen::Matrix3d& scan_from_b
   return geo;
 }
 
+// The parameter blocks of `layout`, in its order, as Ceres takes them.
+std::vector<double*> BlockPointers(const std::vector<BlockRef>& layout, Parameters& p) {
+  std::vector<double*> blocks;
+  blocks.reserve(layout.size());
+  for (const BlockRef& b : layout) {
+    switch (b.kind) {
+      case BlockKind::kTranslation:
+        blocks.push_back(p.translation.data());
+        break;
+      case BlockKind::kRotation:
+        blocks.push_back(p.rotation[b.index].data());
+        break;
+      case BlockKind::kScale:
+        blocks.push_back(p.scale[b.index].data());
+        break;
+      case BlockKind::kOffset:
+        blocks.push_back(p.offset[b.index].data());
+        break;
+      case BlockKind::kFoot:
+        blocks.push_back(&p.foot);
+        break;
+    }
+  }
+  return blocks;
+}
+
 std::array<Eigen::Matrix3d, kGroupCount> WorldRotations(const Parameters& p) {
   std::array<Eigen::Matrix3d, kGroupCount> world;
   // kTree lists every parent before its children except the torso (whose parent, the pelvis,
@@ -795,51 +821,13 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
   for (int j = 0; j < kJointCount; ++j) {
     if (options.joint_weight[j] <= 0.0) continue;
     auto* cost = JointTargetCost::Create(&geo, j, targets[j], options.joint_weight[j]);
-    std::vector<double*> blocks;
-    for (const BlockRef& b : JointTargetCost::LayoutFor(j)) {
-      switch (b.kind) {
-        case BlockKind::kTranslation:
-          blocks.push_back(p.translation.data());
-          break;
-        case BlockKind::kRotation:
-          blocks.push_back(p.rotation[b.index].data());
-          break;
-        case BlockKind::kScale:
-          blocks.push_back(p.scale[b.index].data());
-          break;
-        case BlockKind::kOffset:
-          blocks.push_back(p.offset[b.index].data());
-          break;
-        case BlockKind::kFoot:
-          blocks.push_back(&p.foot);
-          break;
-      }
-    }
+    const std::vector<double*> blocks = BlockPointers(JointTargetCost::LayoutFor(j), p);
     problem.AddResidualBlock(cost, MakeRobustLoss(options.loss, options.loss_scale), blocks);
     for (int g = kCarrierGroup[j]; g != -1; g = kTree[g].parent) rotation_observed[g] = true;
   }
   const int stance = StanceFoot(targets, options);
   if (floor_used) {
-    std::vector<double*> blocks;
-    for (const BlockRef& b : FloorContactCost::Layout(stance)) {
-      switch (b.kind) {
-        case BlockKind::kTranslation:
-          blocks.push_back(p.translation.data());
-          break;
-        case BlockKind::kRotation:
-          blocks.push_back(p.rotation[b.index].data());
-          break;
-        case BlockKind::kScale:
-          blocks.push_back(p.scale[b.index].data());
-          break;
-        case BlockKind::kOffset:
-          blocks.push_back(p.offset[b.index].data());
-          break;
-        case BlockKind::kFoot:
-          blocks.push_back(&p.foot);
-          break;
-      }
-    }
+    const std::vector<double*> blocks = BlockPointers(FloorContactCost::Layout(stance), p);
     problem.AddResidualBlock(
         FloorContactCost::Create(&geo, stance, *options.floor_height, options.floor_weight),
         nullptr, blocks);
