@@ -29,8 +29,7 @@ std::vector<BodySegment> WorldSegments(const std::string& directory) {
   std::vector<BodySegment> out(segments.begin(), segments.end());
   for (BodySegment& s : out) {
     s.mesh = s.WorldMesh();
-    s.world_from_file_rotation.setIdentity();
-    s.world_from_file_translation.setZero();
+    s.world_from_file = {};
   }
   return out;
 }

@@ -54,11 +54,11 @@ std::unique_ptr<BenchAnimation> MakeBenchAnimation(const SynthOptions& synth, in
     const double phase = 2 * M_PI * s / 100.0;  // one gait cycle per 100 steps
     auto about = [&](const Eigen::Vector3d& pivot, double angle, const Eigen::Vector3d& axis) {
       const Eigen::Matrix3d r = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
-      return RigidTransform{r, pivot - r * pivot};
+      return RigidTransform<double>{r, pivot - r * pivot};
     };
     const Eigen::Vector3d lateral = Eigen::Vector3d::UnitY();
-    RigidTransform pelvis{Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.012 * s, 0, 0)};
-    std::array<RigidTransform, kGroupCount> g;
+    RigidTransform<double> pelvis{Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.012 * s, 0, 0)};
+    std::array<RigidTransform<double>, kGroupCount> g;
     g[1] = pelvis;
     g[0] = pelvis * about(cp("pelvis_torso"), 0.05 * std::sin(phase), lateral);
     const double swing[2] = {0.4 * std::sin(phase), -0.4 * std::sin(phase)};

@@ -37,8 +37,8 @@ JointPatch MakePatch(PatchShape shape, const Vector3d& centre,
   patch.axes = axes;
   patch.sized_axes = axes;
   patch.segment.mesh = EllipsoidMesh(0.5 * axes, resolution);
-  patch.segment.world_from_file_rotation = world_from_patch;
-  patch.segment.world_from_file_translation = centre;
+  patch.segment.world_from_file.linear = world_from_patch;
+  patch.segment.world_from_file.translation = centre;
   return patch;
 }
 
@@ -158,7 +158,7 @@ void FitUnderSkin(JointPatch& patch, const ClosedSkin& followed, const ClosedSki
                   const Vector3d& rotation_centre, double tolerance, int resolution) {
   const Vector3d& c = patch.centre;
   const Vector3d& q = rotation_centre;
-  const Eigen::Matrix3d& rotation = patch.segment.world_from_file_rotation;
+  const Eigen::Matrix3d& rotation = patch.segment.world_from_file.linear;
   const JointSide side = SideNear(followed, c);
   // The ball about q that stays inside the two segments however the neighbour turns about q.
   const double ball =

@@ -57,7 +57,7 @@ struct JointPatch {
   int group = 0;     // index into kGroups of the group it follows
   PatchShape shape = PatchShape::kSphere;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // scan frame
-  // Full axis lengths (diameters) along the patch frame's x, y, z (world_from_file_rotation
+  // Full axis lengths (diameters) along the patch frame's x, y, z (world_from_file.linear
   // columns); for a sphere all three equal the diameter.
   Eigen::Vector3d axes = Eigen::Vector3d::Zero();
   // The axes SPEC 6.6's rules gave before FitUnderSkin shrank them (equal to `axes` when the

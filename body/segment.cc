@@ -4,7 +4,7 @@ namespace mannequin {
 
 Mesh BodySegment::WorldMesh() const {
   Mesh out = mesh;
-  for (auto& p : out.nodes) p = world_from_file_rotation * p + world_from_file_translation;
+  for (auto& p : out.nodes) p = world_from_file * p;
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "body/mesh.h"
+#include "core/rigid_transform.h"
 
 namespace mannequin {
 
@@ -15,8 +16,8 @@ struct BodySegment {
   std::string title;                    // free text of the title line
   Mesh mesh;                            // raw file coordinates
   std::array<int, 3> control_points{};  // 1-based control point numbers (first, second, offset)
-  Eigen::Matrix3d world_from_file_rotation = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d world_from_file_translation = Eigen::Vector3d::Zero();
+  // p_in_world = linear * p_in_file + translation; an aligned segment's is scaled (SPEC 6.5).
+  ScaledTransform<double> world_from_file;
   std::array<int, 5> misc{};  // the misc line; misc[2] is the element count
 
   // Node positions in the global frame: R * x + t.

@@ -946,10 +946,10 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
     fit.scale_fitted = {fitted, fitted && AcrossScaleFitted(g), fitted && AcrossScaleFitted(g)};
     const Eigen::Vector3d origin = PoseInWorld(geo, g, Eigen::Vector3d(0, 0, 0), v);
     for (int c = 0; c < 3; ++c) {
-      fit.world_from_scan_linear.col(c) =
+      fit.world_from_scan.linear.col(c) =
           PoseInWorld(geo, g, Eigen::Vector3d(Eigen::Vector3d::Unit(c)), v) - origin;
     }
-    fit.world_from_scan_translation = origin;
+    fit.world_from_scan.translation = origin;
     fit.world_rotation = world[g];
   }
   for (int k = 0; k < kModelOffsetCount; ++k) {
@@ -984,13 +984,11 @@ std::vector<BodySegment> ApplyAlignment(const std::vector<BodySegment>& segments
   std::vector<BodySegment> out = segments;
   for (int s = 0; s < kSegmentCount; ++s) {
     const GroupFit& fit = result.groups[GroupOfSegment(kSegmentNames[s])];
-    Placement placement{fit.world_from_scan_linear, fit.world_from_scan_translation};
-    if (kSegmentNames[s] == "right_foot") placement = result.feet[0];
-    if (kSegmentNames[s] == "left_foot") placement = result.feet[1];
+    ScaledTransform<double> world_from_scan = fit.world_from_scan;
+    if (kSegmentNames[s] == "right_foot") world_from_scan = result.feet[0];
+    if (kSegmentNames[s] == "left_foot") world_from_scan = result.feet[1];
     BodySegment& seg = out[s];
-    seg.world_from_file_translation =
-        placement.linear * seg.world_from_file_translation + placement.translation;
-    seg.world_from_file_rotation = placement.linear * seg.world_from_file_rotation;
+    seg.world_from_file = world_from_scan * seg.world_from_file;
   }
   return out;
 }

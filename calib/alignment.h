@@ -61,6 +61,7 @@
 #include "body/control_points.h"
 #include "body/segment.h"
 #include "calib/scan_joints.h"
+#include "core/rigid_transform.h"
 
 namespace ceres {
 class LossFunction;
@@ -190,15 +191,8 @@ struct GroupFit {
   std::array<bool, 3> scale_fitted{};
   // world_from_scan of the group's points: p_world = linear * p_scan + translation (linear
   // is a rotation times the scale matrices of the group and its ancestors).
-  Eigen::Matrix3d world_from_scan_linear = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d world_from_scan_translation = Eigen::Vector3d::Zero();
+  ScaledTransform<double> world_from_scan;
   Eigen::Matrix3d world_rotation = Eigen::Matrix3d::Identity();  // rotation part only
-};
-
-// An affine placement p_world = linear * p_scan + translation.
-struct Placement {
-  Eigen::Matrix3d linear = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
 };
 
 // The feet against the capture's floor (right, left).
@@ -240,7 +234,8 @@ struct AlignmentResult {
   // Same for the right and left shoulder (zero unless fitted, see shoulder_offset_prior).
   std::array<Eigen::Vector3d, 2> shoulder_offsets{};
   FloorFit floor;
-  std::array<Placement, 2> feet{};  // world_from_scan of the right / left foot segments
+  std::array<ScaledTransform<double>, 2>
+      feet{};  // world_from_scan of the right / left foot segments
   AlignmentSolverSummary solver;
 };
 

@@ -14,29 +14,10 @@
 #include <cmath>
 #include <vector>
 
+#include "core/rigid_transform.h"
 #include "kinematics/dh_model.h"
 
 namespace mannequin {
-
-// A rigid transform target_from_source: p_in_target = rotation * p_in_source + translation.
-// As the frame of a DOF (model_from_dof), the columns of `rotation` are the DOF frame's
-// axes in model coordinates and `translation` is its origin.
-template <typename T>
-struct RigidTransform {
-  Eigen::Matrix<T, 3, 3> rotation = Eigen::Matrix<T, 3, 3>::Identity();
-  Eigen::Matrix<T, 3, 1> translation = Eigen::Matrix<T, 3, 1>::Zero();
-
-  Eigen::Matrix<T, 3, 1> operator*(const Eigen::Matrix<T, 3, 1>& p) const {
-    return rotation * p + translation;
-  }
-  // The homogeneous 4x4 matrix [R t; 0 1].
-  Eigen::Matrix<T, 4, 4> Matrix() const {
-    Eigen::Matrix<T, 4, 4> m = Eigen::Matrix<T, 4, 4>::Identity();
-    m.template topLeftCorner<3, 3>() = rotation;
-    m.template topRightCorner<3, 1>() = translation;
-    return m;
-  }
-};
 
 // Frames of every DOF for one time step: model_from_dof[i] = T_0..i, the product of the DH
 // link transforms from the base along the parent links to DOF i (in model axes).

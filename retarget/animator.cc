@@ -94,12 +94,10 @@ const ThreePointFrame& RigidAnimator::Frame(int part, int k) const {
   return frames_[static_cast<std::size_t>(k) * groups_.size() + parts_[part].group];
 }
 
-RigidTransform RigidAnimator::WorldFromRest(int part, int k) const {
+RigidTransform<double> RigidAnimator::WorldFromRest(int part, int k) const {
   const ThreePointFrame& now = Frame(part, k);
   const ThreePointFrame& rest = Frame(part, 0);
-  const RigidTransform world_from_frame{now.frame_from_world.transpose(), now.origin};
-  const RigidTransform rest_from_frame{rest.frame_from_world.transpose(), rest.origin};
-  return world_from_frame * rest_from_frame.Inverse();
+  return now.WorldFromFrame() * rest.WorldFromFrame().Inverse();
 }
 
 void RigidAnimator::Pose(int k, Eigen::Matrix3Xd& positions_in_world) const {

@@ -16,30 +16,24 @@
 
 #include "body/control_points.h"
 #include "core/frame_range.h"
-#include "retarget/animated_part.h"
+#include "core/rigid_transform.h"
 #include "retarget/three_point_frame.h"
 
 namespace mannequin {
+
+// One mesh that moves rigidly with a group's three-point frame: a segment file or a patch
+// file, as the animator and the contact loads (retarget/contact_loads.h) take it.
+struct AnimatedPart {
+  std::string name;                                 // e.g. "right_hand" or a patch's file stem
+  std::array<int, 3> control_points{};              // 1-based numbers into the data (P1, P2, P3)
+  std::span<const Eigen::Vector3d> nodes_in_world;  // positions at the first used step
+};
 
 struct AnimationOptions {
   int stride = 1;     // use every stride-th time step of the data (SPEC 4.2); >= 1
   FrameRange frames;  // data steps used (SPEC 7.1); the first defines the local coordinates
 
   void Check() const;  // throws Error on stride < 1
-};
-
-// A rigid motion p -> rotation * p + translation.
-struct RigidTransform {
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
-
-  Eigen::Vector3d operator*(const Eigen::Vector3d& p) const { return rotation * p + translation; }
-  RigidTransform operator*(const RigidTransform& other) const {
-    return {rotation * other.rotation, rotation * other.translation + translation};
-  }
-  RigidTransform Inverse() const {
-    return {rotation.transpose(), -(rotation.transpose() * translation)};
-  }
 };
 
 class RigidAnimator {
@@ -72,7 +66,7 @@ class RigidAnimator {
   const ThreePointFrame& Frame(int part, int k) const;
   // world_from_frame(k) = [E(k)^T, O(k)] composed with the inverse of the first used step's:
   // the rigid motion that takes the part's nodes from the first used step to used step k.
-  RigidTransform WorldFromRest(int part, int k) const;
+  RigidTransform<double> WorldFromRest(int part, int k) const;
 
   // Local coordinates x_n of every node (3 x NodeCount, parts one after another).
   const Eigen::Matrix3Xd& LocalCoordinates() const { return local_; }

@@ -8,6 +8,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/rigid_transform.h"
+
 namespace mannequin {
 
 // Relative tolerance for degenerate frames. Coincident ends: |P2-P1| <= tol * size, where
@@ -31,6 +33,8 @@ struct ThreePointFrame {
   Eigen::Vector3d ToWorld(const Eigen::Vector3d& p_in_frame) const {
     return origin + frame_from_world.transpose() * p_in_frame;
   }
+  // The frame as a rigid transform: X = O + E^T x.
+  RigidTransform<double> WorldFromFrame() const { return {frame_from_world.transpose(), origin}; }
 };
 
 enum class FrameDefect {

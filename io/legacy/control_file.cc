@@ -55,14 +55,15 @@ AnimationControl ParseControlFile(const std::string& name, std::string text) {
     in.RequireLine(field);
     tokens = in.RequireTokens(3, field);
     for (int c = 0; c < 3; ++c) {
-      control.rotation(r, c) =
+      control.world_from_segment.linear(r, c) =
           in.ParseDouble(tokens[c], field + " column " + std::to_string(c + 1));
     }
   }
   in.RequireLine("translation");
   tokens = in.RequireTokens(3, "translation");
   for (int c = 0; c < 3; ++c) {
-    control.translation[c] = in.ParseDouble(tokens[c], std::string("translation ") + "xyz"[c]);
+    control.world_from_segment.translation[c] =
+        in.ParseDouble(tokens[c], std::string("translation ") + "xyz"[c]);
   }
 
   // Optional segment list: nothing more, or exactly segment_count non-blank lines.
@@ -111,10 +112,12 @@ std::string FormatControlFile(const AnimationControl& control) {
   std::string out = Padded(control.segment_count, 5) + Padded(control.control_point_count, 5) +
                     Padded(control.time_steps, 6) + Padded(control.stride, 4) + "\n";
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) out += "   " + ShortestDecimal(control.rotation(r, c));
+    for (int c = 0; c < 3; ++c)
+      out += "   " + ShortestDecimal(control.world_from_segment.linear(r, c));
     out += '\n';
   }
-  for (int c = 0; c < 3; ++c) out += "   " + ShortestDecimal(control.translation[c]);
+  for (int c = 0; c < 3; ++c)
+    out += "   " + ShortestDecimal(control.world_from_segment.translation[c]);
   out += '\n';
   for (const std::string& file : control.segment_files) out += file + '\n';
   return out;

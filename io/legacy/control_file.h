@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/rigid_transform.h"
+
 namespace mannequin {
 
 struct AnimationControl {
@@ -13,9 +15,9 @@ struct AnimationControl {
   int control_point_count = 0;  // control points per time step of the data file
   int time_steps = 0;           // time steps of the data file
   int stride = 1;               // use every stride-th time step
-  // Applied to every segment before animating: p_in_world = rotation * p + translation.
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  // Applied to every segment before animating: p_in_world = linear * p + translation (the
+  // file's matrix is taken as written, so it may scale).
+  ScaledTransform<double> world_from_segment;
   // Segment-file paths as written in the file (relative to the control file's folder, unless
   // absolute): empty when the file leaves them implicit, else exactly segment_count entries.
   std::vector<std::string> segment_files;

@@ -76,13 +76,12 @@ BodySegment ParseSegmentFile(const std::string& name, std::string text) {
     const std::string field = "rotation row " + std::to_string(r + 1);
     in.RequireLine(field);
     tokens = in.RequireTokens(3, field);
-    for (int c = 0; c < 3; ++c)
-      seg.world_from_file_rotation(r, c) = in.ParseDouble(tokens[c], field);
+    for (int c = 0; c < 3; ++c) seg.world_from_file.linear(r, c) = in.ParseDouble(tokens[c], field);
   }
   in.RequireLine("translation");
   tokens = in.RequireTokens(3, "translation");
   for (int c = 0; c < 3; ++c)
-    seg.world_from_file_translation[c] = in.ParseDouble(tokens[c], "translation");
+    seg.world_from_file.translation[c] = in.ParseDouble(tokens[c], "translation");
 
   // The node and element loops run once per line of a 230k-polygon scan: they parse without
   // building field names, and build them only to throw.
@@ -211,13 +210,13 @@ std::string FormatSegmentFile(const BodySegment& seg) {
   out += std::to_string(mesh.nodes.size()) + Padded(seg.control_points[0], 10) +
          Padded(seg.control_points[1], 10) + Padded(seg.control_points[2], 10) + "\n";
   for (int r = 0; r < 3; ++r) {
-    out += ShortestDecimal(seg.world_from_file_rotation(r, 0)) + "  " +
-           ShortestDecimal(seg.world_from_file_rotation(r, 1)) + "  " +
-           ShortestDecimal(seg.world_from_file_rotation(r, 2)) + "\n";
+    out += ShortestDecimal(seg.world_from_file.linear(r, 0)) + "  " +
+           ShortestDecimal(seg.world_from_file.linear(r, 1)) + "  " +
+           ShortestDecimal(seg.world_from_file.linear(r, 2)) + "\n";
   }
-  out += ShortestDecimal(seg.world_from_file_translation[0]) + "  " +
-         ShortestDecimal(seg.world_from_file_translation[1]) + "  " +
-         ShortestDecimal(seg.world_from_file_translation[2]) + "\n";
+  out += ShortestDecimal(seg.world_from_file.translation[0]) + "  " +
+         ShortestDecimal(seg.world_from_file.translation[1]) + "  " +
+         ShortestDecimal(seg.world_from_file.translation[2]) + "\n";
   for (std::size_t i = 0; i < mesh.nodes.size(); ++i) {
     out += std::to_string(mesh.NumberOf(static_cast<int>(i)));
     for (int c = 0; c < 3; ++c) out += Fixed(mesh.nodes[i][c], 16, 8);

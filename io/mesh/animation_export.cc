@@ -81,8 +81,7 @@ AnimationParts LoadAnimationParts(const std::string& mannequin_directory,
   auto add = [&parts](std::string name, const BodySegment& segment) {
     BodySegment world = segment;
     world.mesh = segment.WorldMesh();
-    world.world_from_file_rotation.setIdentity();
-    world.world_from_file_translation.setZero();
+    world.world_from_file = {};
     parts.nodes.push_back(world.mesh.nodes);
     parts.segments.push_back(std::move(world));
     parts.names.push_back(std::move(name));
@@ -127,8 +126,7 @@ AnimationParts LoadControlParts(const std::string& control_path,
                     "two segment files are named " + name);
       BodySegment segment = ReadSegmentFile(file);
       segment.mesh = segment.WorldMesh();
-      segment.world_from_file_rotation.setIdentity();
-      segment.world_from_file_translation.setZero();
+      segment.world_from_file = {};
       parts.names.push_back(name);
       parts.segments.push_back(std::move(segment));
     }
@@ -136,7 +134,7 @@ AnimationParts LoadControlParts(const std::string& control_path,
   // SPEC 4.2: the control file's transform is applied to every segment before animating.
   parts.nodes.clear();
   for (BodySegment& segment : parts.segments) {
-    for (Eigen::Vector3d& p : segment.mesh.nodes) p = control.rotation * p + control.translation;
+    for (Eigen::Vector3d& p : segment.mesh.nodes) p = control.world_from_segment * p;
     parts.nodes.push_back(segment.mesh.nodes);
   }
   return parts;
@@ -335,8 +333,7 @@ AnimationExportSummary WriteAnimation(const std::string& out, const RigidAnimato
         const fs::path folder = fs::path(out) / step;
         for (int p = 0; p < animator.PartCount(); ++p) {
           BodySegment segment = parts[p];
-          segment.world_from_file_rotation.setIdentity();
-          segment.world_from_file_translation.setZero();
+          segment.world_from_file = {};
           const int begin = animator.PartNodeBegin(p);
           for (int i = 0; i < animator.PartNodeCount(p); ++i)
             segment.mesh.nodes[i] = positions.col(begin + i);

@@ -33,7 +33,7 @@ std::string PatchesJson(const PatchesReportInput& input) {
   for (const JointPatch& p : input.patches) {
     if (Shrink(p) < 1.0) ++shrunk;
     (p.shape == PatchShape::kSphere ? spheres : ellipsoids)++;
-    const Eigen::Matrix3d& r = p.segment.world_from_file_rotation;
+    const Eigen::Matrix3d& r = p.segment.world_from_file.linear;
     patches.push_back(
         {{"name", p.name},
          {"file", p.name + ".seg"},

@@ -106,7 +106,7 @@ TEST(AnimateCommand, ControlFileGivesSegmentsTransformAndStride) {
   control.control_point_count = kControlPointCount;
   control.time_steps = 5;
   control.stride = 2;
-  control.translation = Eigen::Vector3d(0, 0, 0.5);  // applied before animating
+  control.world_from_segment.translation = Eigen::Vector3d(0, 0, 0.5);  // applied before animating
   control.segment_files = {"mannequin/torso.seg", "mannequin/head.seg"};
   const std::string path = in.root + "/walk.ctl";
   WriteControlFile(path, control);

@@ -92,7 +92,7 @@ WorstStandOut StandOutThroughMotion(const std::string& mannequin, const std::str
       if (joint < 0) continue;
       const int part = static_cast<int>(segments.size() + p);
       const Eigen::Vector3d centre =
-          animator.WorldFromRest(part, k) * patch_files[p].world_from_file_translation;
+          animator.WorldFromRest(part, k) * patch_files[p].world_from_file.translation;
       const StandOut out = MeasureStandOut(meshes[part].nodes, centre,
                                            solids[*SegmentIndex(kJoints[joint].proximal_segment)],
                                            solids[*SegmentIndex(kJoints[joint].distal_segment)]);
@@ -139,7 +139,7 @@ TEST(PatchesCommand, WritesClosedPatchesAndAReport) {
     EXPECT_EQ(p["control_points"], nlohmann::json::array({5, 7, 19}));
     const BodySegment seg = ReadSegmentFile(out + "/" + p["file"].get<std::string>());
     EXPECT_EQ(seg.control_points, (std::array<int, 3>{5, 7, 19}));
-    EXPECT_NEAR(seg.world_from_file_translation.y(), -0.461847, 1e-8);
+    EXPECT_NEAR(seg.world_from_file.translation.y(), -0.461847, 1e-8);
   }
   EXPECT_TRUE(found);
 }

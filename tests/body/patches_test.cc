@@ -59,7 +59,7 @@ TEST(Patches, SphereFromACircularEdgeHasItsDiameter) {
   EXPECT_NEAR(patch.axes.z(), 2 * r, kRounding);
   EXPECT_LT((patch.centre - Vector3d(0.1, -0.2, 1.3)).norm(), kRounding);
   // Placed by R and t: the file holds the sphere about the origin, t = centre.
-  EXPECT_EQ(patch.segment.world_from_file_translation, patch.centre);
+  EXPECT_EQ(patch.segment.world_from_file.translation, patch.centre);
   const Mesh world = patch.segment.WorldMesh();
   for (const Vector3d& p : world.nodes) EXPECT_NEAR((p - patch.centre).norm(), r, kRounding);
   EXPECT_EQ(LoopCount(patch.segment.mesh), 0);
@@ -72,7 +72,7 @@ TEST(Patches, EllipsoidAxesFromAnEllipticEdge) {
   const JointPatch patch = EllipticEdgePatch(edge, Vector3d::UnitZ(), Vector3d::UnitY(), 0.75, 20);
   EXPECT_EQ(patch.shape, PatchShape::kEllipsoid);
   // Frame (across, widest, normal) = (x, y, z) for a laterally wide transverse edge.
-  EXPECT_LT((patch.segment.world_from_file_rotation - Eigen::Matrix3d::Identity()).norm(), 1e-9);
+  EXPECT_LT((patch.segment.world_from_file.linear - Eigen::Matrix3d::Identity()).norm(), 1e-9);
   EXPECT_NEAR(patch.axes.x(), 2 * a, kRounding);         // minimum width
   EXPECT_NEAR(patch.axes.y(), 2 * b, kRounding);         // maximum width, lateral
   EXPECT_NEAR(patch.axes.z(), 0.75 * 2 * a, kRounding);  // vertical = ratio * minor
@@ -92,7 +92,7 @@ TEST(Patches, EllipsoidTurnsWithAnEdgeWideAlongAnotherDirection) {
   // Same ellipse with its long axis along x: the widest direction becomes the patch's y.
   const JointEdge edge = BottomEdgeOfEllipticTube(0.145, 0.10, 32, Vector3d::Zero());
   const JointPatch patch = EllipticEdgePatch(edge, Vector3d::UnitZ(), Vector3d::UnitX(), 1.0, 8);
-  const Eigen::Matrix3d& r = patch.segment.world_from_file_rotation;
+  const Eigen::Matrix3d& r = patch.segment.world_from_file.linear;
   EXPECT_LT((r.col(1) - Vector3d::UnitX()).norm(), 1e-9);
   EXPECT_LT((r.col(2) - Vector3d::UnitZ()).norm(), 1e-9);
   EXPECT_NEAR(r.determinant(), 1.0, 1e-12);

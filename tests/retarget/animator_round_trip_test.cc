@@ -27,7 +27,7 @@ constexpr double kExact = 1e-9;
 constexpr int kSteps = 50;
 
 // Rotation by a random angle up to `max_angle` about a random axis through `pivot`.
-RigidTransform RotationAbout(const Vector3d& pivot, double max_angle, std::mt19937& rng) {
+RigidTransform<double> RotationAbout(const Vector3d& pivot, double max_angle, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const Vector3d axis = Vector3d(u(rng), u(rng), u(rng)).normalized();
   const Eigen::Matrix3d r = Eigen::AngleAxisd(max_angle * u(rng), axis).toRotationMatrix();
@@ -36,7 +36,7 @@ RigidTransform RotationAbout(const Vector3d& pivot, double max_angle, std::mt199
 
 // world_from_neutral per step and group (kGroups order): pelvis moves freely, the torso turns
 // about pelvis_torso, the arms about shoulder and elbow, the legs about hip and knee.
-std::vector<std::array<RigidTransform, kGroupCount>> KnownMotions(
+std::vector<std::array<RigidTransform<double>, kGroupCount>> KnownMotions(
     const std::array<Vector3d, kControlPointCount>& neutral, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-0.5, 0.5);
@@ -46,10 +46,10 @@ std::vector<std::array<RigidTransform, kGroupCount>> KnownMotions(
       if (kGroups[g].name == name) return g;
     return -1;
   };
-  std::vector<std::array<RigidTransform, kGroupCount>> motions(kSteps);
+  std::vector<std::array<RigidTransform<double>, kGroupCount>> motions(kSteps);
   for (int s = 1; s < kSteps; ++s) {
     auto& m = motions[s];
-    RigidTransform root = RotationAbout(joint("pelvis_torso"), 3.0, rng);
+    RigidTransform<double> root = RotationAbout(joint("pelvis_torso"), 3.0, rng);
     root.translation += Vector3d(u(rng), u(rng), u(rng));
     m[group("pelvis")] = root;
     m[group("torso")] = root * RotationAbout(joint("pelvis_torso"), 0.8, rng);
@@ -70,7 +70,7 @@ std::vector<std::array<RigidTransform, kGroupCount>> KnownMotions(
 // (the tree makes every other group that uses it agree).
 ControlPointSeries ImpliedControlPoints(
     const std::array<Vector3d, kControlPointCount>& neutral,
-    const std::vector<std::array<RigidTransform, kGroupCount>>& motions) {
+    const std::vector<std::array<RigidTransform<double>, kGroupCount>>& motions) {
   std::array<int, kControlPointCount> mover{};
   mover.fill(-1);
   for (int g = 0; g < kGroupCount; ++g)
@@ -145,7 +145,7 @@ void ExpectRoundTrip(const MannequinSegments& segments,
   for (int k = 0; k < kSteps; ++k) {
     animator.Pose(k, positions);
     for (int p = 0; p < animator.PartCount(); ++p) {
-      const RigidTransform& truth = motions[k][parts[p].group];
+      const RigidTransform<double>& truth = motions[k][parts[p].group];
       for (int i = 0; i < animator.PartNodeCount(p); ++i, ++checked) {
         const double d =
             (positions.col(animator.PartNodeBegin(p) + i) - truth * parts[p].nodes[i]).norm();

@@ -17,7 +17,7 @@ using Eigen::Vector3d;
 // rounding steps of building and applying two frames, and is what the issue demands.
 constexpr double kExact = 1e-9;
 
-RigidTransform RandomMotion(std::mt19937& rng) {
+RigidTransform<double> RandomMotion(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const Eigen::Quaterniond q = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized();
   return {q.toRotationMatrix(), Vector3d(u(rng), u(rng), u(rng))};
@@ -36,7 +36,7 @@ std::vector<Vector3d> RandomNodes(std::mt19937& rng, int count, const Vector3d& 
 struct SyntheticMannequin {
   std::vector<std::vector<Vector3d>> nodes;  // per part, at step 0
   std::vector<AnimatedPart> parts;
-  std::vector<std::vector<RigidTransform>> motion;  // [step][group]: world_from_step0
+  std::vector<std::vector<RigidTransform<double>>> motion;  // [step][group]: world_from_step0
   ControlPointSeries data;
   std::vector<int> group_of_part;
 };
@@ -54,7 +54,7 @@ SyntheticMannequin MakeSynthetic(int steps, int nodes_per_part, unsigned seed = 
   for (int s = 0; s < steps; ++s) {
     std::vector<Vector3d> step_points;
     for (int g = 0; g < kGroupCount; ++g) {
-      m.motion[s].push_back(s == 0 ? RigidTransform{} : RandomMotion(rng));
+      m.motion[s].push_back(s == 0 ? RigidTransform<double>{} : RandomMotion(rng));
       for (const auto& p : points0[g]) step_points.push_back(m.motion[s][g] * p);
     }
     m.data.AppendStep(step_points);
@@ -81,7 +81,7 @@ TEST(RigidAnimator, ReproducesKnownRigidMotionsPerGroup) {
   for (int k = 0; k < animator.StepCount(); ++k) {
     animator.Pose(k, positions);
     for (int p = 0; p < animator.PartCount(); ++p) {
-      const RigidTransform& truth = m.motion[k][m.group_of_part[p]];
+      const RigidTransform<double>& truth = m.motion[k][m.group_of_part[p]];
       for (int i = 0; i < animator.PartNodeCount(p); ++i) {
         const Vector3d expected = truth * m.nodes[p][i];
         worst = std::max(worst, (positions.col(animator.PartNodeBegin(p) + i) - expected).norm());
@@ -96,8 +96,8 @@ TEST(RigidAnimator, WorldFromRestIsTheKnownMotion) {
   const RigidAnimator animator(m.parts, m.data);
   for (int k = 0; k < animator.StepCount(); ++k) {
     for (int p = 0; p < animator.PartCount(); ++p) {
-      const RigidTransform t = animator.WorldFromRest(p, k);
-      const RigidTransform& truth = m.motion[k][m.group_of_part[p]];
+      const RigidTransform<double> t = animator.WorldFromRest(p, k);
+      const RigidTransform<double>& truth = m.motion[k][m.group_of_part[p]];
       EXPECT_NEAR((t.rotation - truth.rotation).norm(), 0, kExact);
       EXPECT_NEAR((t.translation - truth.translation).norm(), 0, kExact);
     }
@@ -158,7 +158,7 @@ TEST(RigidAnimator, StrideAndRangeSelectStepsAndTheRestFrame) {
     const int s = animator.DataStep(k);
     for (int p = 0; p < animator.PartCount(); ++p) {
       const int g = m.group_of_part[p];
-      const RigidTransform t = m.motion[s][g] * m.motion[2][g].Inverse();
+      const RigidTransform<double> t = m.motion[s][g] * m.motion[2][g].Inverse();
       for (int i = 0; i < animator.PartNodeCount(p); ++i) {
         EXPECT_NEAR((positions.col(animator.PartNodeBegin(p) + i) - t * m.nodes[p][i]).norm(), 0,
                     kExact);
@@ -178,7 +178,7 @@ TEST(RigidAnimator, ParallelPathMatchesTheKnownMotion) {
   animator.Pose(2, positions);
   double worst = 0;
   for (int p = 0; p < animator.PartCount(); ++p) {
-    const RigidTransform& truth = m.motion[2][m.group_of_part[p]];
+    const RigidTransform<double>& truth = m.motion[2][m.group_of_part[p]];
     for (int i = 0; i < animator.PartNodeCount(p); ++i) {
       worst = std::max(
           worst, (positions.col(animator.PartNodeBegin(p) + i) - truth * m.nodes[p][i]).norm());

@@ -23,8 +23,8 @@ TEST(ControlFile, ReadsTheSpecExample) {
   EXPECT_EQ(c.control_point_count, 24);
   EXPECT_EQ(c.time_steps, 202);
   EXPECT_EQ(c.stride, 1);
-  EXPECT_EQ(c.rotation, Eigen::Matrix3d::Identity());
-  EXPECT_EQ(c.translation, Eigen::Vector3d::Zero());
+  EXPECT_EQ(c.world_from_segment.linear, Eigen::Matrix3d::Identity());
+  EXPECT_EQ(c.world_from_segment.translation, Eigen::Vector3d::Zero());
   EXPECT_TRUE(c.segment_files.empty());
   EXPECT_EQ(c.UsedSteps().size(), 202u);
 }
@@ -52,16 +52,17 @@ TEST(ControlFile, RoundTripsWithASegmentListThroughAFile) {
   c.control_point_count = 24;
   c.time_steps = 5;
   c.stride = 2;
-  c.rotation << 0, -1, 0, 1, 0, 0, 0, 0, 1;
-  c.translation = {0.1 + 0.2, -1.5e-7, 1.2858};
+  c.world_from_segment.linear << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  c.world_from_segment.translation = {0.1 + 0.2, -1.5e-7, 1.2858};
   c.segment_files = {"torso.seg", "patches/right shoulder.seg", "/abs/head.seg"};
   const std::string dir = testing::TempDir("control_file");
   WriteControlFile(dir + "/anim.ctl", c);
   const AnimationControl back = ReadControlFile(dir + "/anim.ctl");
   EXPECT_EQ(back.segment_count, 3);
   EXPECT_EQ(back.stride, 2);
-  EXPECT_EQ(back.rotation, c.rotation);
-  EXPECT_EQ(back.translation, c.translation);  // exact: shortest round-trip decimals
+  EXPECT_EQ(back.world_from_segment.linear, c.world_from_segment.linear);
+  EXPECT_EQ(back.world_from_segment.translation,
+            c.world_from_segment.translation);  // exact: shortest round-trip decimals
   EXPECT_EQ(back.segment_files, c.segment_files);
   EXPECT_EQ(ResolveSegmentFiles(dir + "/anim.ctl", back),
             (std::vector<std::string>{dir + "/torso.seg", dir + "/patches/right shoulder.seg",
@@ -72,7 +73,7 @@ TEST(ControlFile, AcceptsAnyWhitespaceAndBlankLines) {
   const AnimationControl c = ParseControlFile(
       "ws.ctl", "\n2\t24 10 5\r\n1 0 0\n0 1 0\n0 0 1\n\n0 0 0.5\n\n a.seg \n\nb.seg\n");
   EXPECT_EQ(c.stride, 5);
-  EXPECT_EQ(c.translation.z(), 0.5);
+  EXPECT_EQ(c.world_from_segment.translation.z(), 0.5);
   EXPECT_EQ(c.segment_files, (std::vector<std::string>{"a.seg", "b.seg"}));
 }
 

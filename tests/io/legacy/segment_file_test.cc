@@ -19,8 +19,8 @@ TEST(SegmentFile, ReadsAppendixSphere) {
   EXPECT_EQ(seg.mesh.nodes.size(), 42u);
   EXPECT_EQ(seg.mesh.polygons.size(), 40u);
   EXPECT_EQ(seg.control_points, (std::array<int, 3>{7, 23, 9}));
-  EXPECT_DOUBLE_EQ(seg.world_from_file_translation.y(), 0.1585);
-  EXPECT_DOUBLE_EQ(seg.world_from_file_translation.z(), 1.2858);
+  EXPECT_DOUBLE_EQ(seg.world_from_file.translation.y(), 0.1585);
+  EXPECT_DOUBLE_EQ(seg.world_from_file.translation.z(), 1.2858);
   // Every node lies on the sphere of radius 0.062 around the file origin.
   for (const auto& p : seg.mesh.nodes) EXPECT_NEAR(p.norm(), 0.062, 1e-7);
 }

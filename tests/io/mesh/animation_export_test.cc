@@ -55,7 +55,7 @@ TEST(AnimationExport, SegmentFolderPerStepHoldsThePosedNodes) {
       const BodySegment segment = ReadSegmentFile(path);
       EXPECT_EQ(segment.control_points, a->parts[p].control_points);
       EXPECT_EQ(segment.mesh.polygons.size(), a->parts[p].mesh.polygons.size());
-      EXPECT_TRUE(segment.world_from_file_rotation.isIdentity());
+      EXPECT_TRUE(segment.world_from_file.linear.isIdentity());
       ASSERT_EQ(segment.mesh.nodes.size(), a->parts[p].mesh.nodes.size());
       for (std::size_t i = 0; i < segment.mesh.nodes.size(); ++i) {
         EXPECT_NEAR(
