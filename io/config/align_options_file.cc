@@ -10,6 +10,7 @@
 #include <map>
 
 #include "body/body_model.h"
+#include "io/axis_name.h"
 #include "io/text_reader.h"
 #include "io/yaml/yaml_reader.h"
 
@@ -121,13 +122,9 @@ class AlignOptionsParser : public YamlReader {
   }
 
   Eigen::Vector3d AxisOf(const YAML::Node& node, const std::string& field) const {
-    static const std::map<std::string, Eigen::Vector3d> kAxes = {
-        {"x", Eigen::Vector3d::UnitX()},   {"y", Eigen::Vector3d::UnitY()},
-        {"z", Eigen::Vector3d::UnitZ()},   {"-x", -Eigen::Vector3d::UnitX()},
-        {"-y", -Eigen::Vector3d::UnitY()}, {"-z", -Eigen::Vector3d::UnitZ()}};
-    const auto it = node.IsScalar() ? kAxes.find(node.Scalar()) : kAxes.end();
-    if (it == kAxes.end()) Fail(node, field, "expected one of x, y, z, -x, -y, -z");
-    return it->second;
+    const auto axis = node.IsScalar() ? ParseSignedAxis(node.Scalar()) : std::nullopt;
+    if (!axis) Fail(node, field, "expected one of x, y, z, -x, -y, -z");
+    return axis->Direction();
   }
 
   // Columns frontal, lateral (= up x front, towards the left), vertical.
@@ -138,9 +135,7 @@ class AlignOptionsParser : public YamlReader {
     const Eigen::Vector3d f = AxisOf(front->second, "axes.front");
     const Eigen::Vector3d u = AxisOf(up->second, "axes.up");
     if (f.cross(u).norm() == 0.0) Fail(node, "axes", "front and up must be different axes");
-    Eigen::Matrix3d m;
-    m << f, u.cross(f), u;
-    return m;
+    return ScanFromFrontUp(f, u).transpose();
   }
 };
 

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "io/axis_name.h"
 #include "io/landmarks/rig_maps.h"
 #include "io/mesh/gltf_reader.h"
 #include "io/mesh/load_mesh.h"
@@ -68,17 +69,11 @@ class LandmarksReader : public YamlReader {
 
 Eigen::Vector3d AxisVector(const std::string& axis, const ErrorLocation& where,
                            const std::string& what) {
-  static const std::map<std::string, Eigen::Vector3d> axes = {
-      {"x", Eigen::Vector3d::UnitX()},   {"y", Eigen::Vector3d::UnitY()},
-      {"z", Eigen::Vector3d::UnitZ()},   {"-x", -Eigen::Vector3d::UnitX()},
-      {"-y", -Eigen::Vector3d::UnitY()}, {"-z", -Eigen::Vector3d::UnitZ()},
-      {"+x", Eigen::Vector3d::UnitX()},  {"+y", Eigen::Vector3d::UnitY()},
-      {"+z", Eigen::Vector3d::UnitZ()}};
-  auto it = axes.find(axis);
-  if (it == axes.end()) {
+  const auto parsed = ParseSignedAxis(axis);
+  if (!parsed) {
     throw Error(where, what + ": expected one of x, y, z, -x, -y, -z, got '" + axis + "'");
   }
-  return it->second;
+  return parsed->Direction();
 }
 
 void CheckFrameFields(const LandmarkSource& source, const ErrorLocation& where) {
@@ -139,10 +134,7 @@ InputFrame MakeInputFrame(const std::string& units, const std::string& up, const
   if (std::abs(u.dot(f)) > 0.5) {
     throw Error(w, "up '" + up + "' and front '" + front + "' must be different axes");
   }
-  // Rows: scan x = front, scan y = lateral (right to left) = up x front, scan z = up.
-  frame.scan_from_input.row(0) = f.transpose();
-  frame.scan_from_input.row(1) = u.cross(f).transpose();
-  frame.scan_from_input.row(2) = u.transpose();
+  frame.scan_from_input = ScanFromFrontUp(f, u);
   return frame;
 }
 

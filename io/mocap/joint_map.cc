@@ -5,6 +5,7 @@
 #include <cctype>
 #include <set>
 
+#include "io/axis_name.h"
 #include "io/text_reader.h"
 #include "io/yaml/yaml_reader.h"
 
@@ -218,9 +219,12 @@ class MapParser : public YamlReader {
     for (int i = 0; i < 3; ++i) {
       if (!axes[names[i]]) Fail(axes, "axes", std::string("missing '") + names[i] + "'");
       const std::string text = Scalar(axes[names[i]], std::string("axes ") + names[i]);
-      if (!ParseSignedAxis(text, out.axis[i], out.sign[i])) {
+      const auto axis = ParseSignedAxis(text);
+      if (!axis) {
         Fail(axes[names[i]], std::string("axes ") + names[i], "expected x, y, z, -x, -y or -z");
       }
+      out.axis[i] = axis->index;
+      out.sign[i] = axis->sign;
     }
     try {
       out.Check();
@@ -343,22 +347,6 @@ class MapParser : public YamlReader {
 };
 
 }  // namespace
-
-bool ParseSignedAxis(const std::string& text, int& axis, int& sign) {
-  std::string t;
-  for (char c : text) {
-    if (!std::isspace(static_cast<unsigned char>(c)))
-      t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  sign = 1;
-  if (!t.empty() && (t[0] == '-' || t[0] == '+')) {
-    sign = t[0] == '-' ? -1 : 1;
-    t = t.substr(1);
-  }
-  if (t.size() != 1 || t[0] < 'x' || t[0] > 'z') return false;
-  axis = t[0] - 'x';
-  return true;
-}
 
 MocapJointMap ParseJointMap(const std::string& name, const std::string& yaml_text) {
   YAML::Node root;

@@ -46,7 +46,4 @@ namespace mannequin {
 MocapJointMap ReadJointMap(const std::string& path);
 MocapJointMap ParseJointMap(const std::string& name, const std::string& yaml_text);
 
-// Parses "x", "+y", "-z" (case-insensitive) into axis index and sign; false when not one.
-bool ParseSignedAxis(const std::string& text, int& axis, int& sign);
-
 }  // namespace mannequin

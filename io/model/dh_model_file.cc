@@ -12,6 +12,7 @@
 
 #include "body/body_model.h"
 #include "io/atomic_file.h"
+#include "io/axis_name.h"
 #include "io/text_reader.h"
 #include "io/yaml/yaml_reader.h"
 
@@ -83,25 +84,17 @@ class ModelParser : public YamlReader {
       const auto it = keys.find(axis);
       const std::string field = std::string("axes ") + axis;
       if (it == keys.end()) Fail(node, field, "missing model axis '" + std::string(axis) + "'");
-      std::string v = Scalar(it->second, field);
-      double sign = 1.0;
-      if (!v.empty() && (v[0] == '-' || v[0] == '+')) {
-        sign = v[0] == '-' ? -1.0 : 1.0;
-        v.erase(0, 1);
-      }
-      int scan = -1;
-      for (int k = 0; k < 3; ++k) {
-        if (kScanAxisNames[k] == v) scan = k;
-      }
-      if (scan < 0) {
+      const auto scan = ParseSignedAxis(Scalar(it->second, field), kScanAxisNames);
+      if (!scan) {
         Fail(it->second, field,
              "expected frontal, lateral or vertical (optionally with '-'), got '" +
                  it->second.Scalar() + "'");
       }
-      if (!used.insert(scan).second) {
-        Fail(it->second, field, "scan axis '" + v + "' is used twice");
+      if (!used.insert(scan->index).second) {
+        Fail(it->second, field,
+             "scan axis '" + std::string(kScanAxisNames[scan->index]) + "' is used twice");
       }
-      m(scan, column++) = sign;
+      m(scan->index, column++) = scan->sign;
     }
     if (m.determinant() < 0) {
       Fail(node, "axes", "the mapping is left-handed (model x cross y must be model z)");
