@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/report/align_report_reader.h"
 #include "io/text_reader.h"
 #include "io/xml_escape.h"
 
@@ -202,11 +203,16 @@ void ReadAlignMetrics(JobOutcome& outcome) {
   const fs::path path = fs::path(outcome.folder) / "align.json";
   std::error_code ec;
   if (!fs::exists(path, ec)) return;
+  // A report that cannot be read is said in the job's steps (once), not passed over: the
+  // summary then shows why the job has no rms.
+  constexpr const char* kStep = "align report";
+  std::erase_if(outcome.steps, [&](const StepOutcome& s) { return s.name == kStep; });
   try {
-    const json j = json::parse(ReadTextFile(path.string()));
-    if (j.contains("rms") && j["rms"].is_number()) outcome.rms = j["rms"].get<double>();
-    if (j.contains("max") && j["max"].is_number()) outcome.max = j["max"].get<double>();
-  } catch (const json::exception&) {
+    const AlignReportSummary report = ReadAlignReport(path.string());
+    outcome.rms = report.rms;
+    outcome.max = report.max;
+  } catch (const Error& e) {
+    outcome.steps.push_back({kStep, -1, 0.0, "", e.what()});
   }
 }
 

@@ -34,7 +34,8 @@ BatchSummary MergeSummaries(const std::vector<BatchSummary>& shards,
 // The job record in <folder>/.mannequin-job.json.
 std::optional<JobOutcome> ReadJobRecord(const std::string& folder);
 void WriteJobRecord(const JobOutcome& outcome);
-// Fills rms and max from <folder>/align.json when it exists.
+// Fills rms and max from <folder>/align.json when it exists; a report that cannot be read
+// (io/report/align_report_reader.h) becomes an "align report" step carrying the error.
 void ReadAlignMetrics(JobOutcome& outcome);
 
 // Lets `options` resume from and record to the job records above (with align metrics).

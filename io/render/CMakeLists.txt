@@ -1,4 +1,4 @@
-mannequin_library(io_render DEPS mannequin::io mannequin::io_mesh mannequin::body mannequin::retarget opencv::core opencv::imgproc PNG::PNG ZLIB::ZLIB nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+mannequin_library(io_render DEPS mannequin::io mannequin::io_mesh mannequin::io_report mannequin::body mannequin::retarget opencv::core opencv::imgproc PNG::PNG ZLIB::ZLIB nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # Video goes through a plugin loaded on first use (video_plugin.h says why).
 add_subdirectory(video)
 add_dependencies(io_render mannequin_video_plugin)

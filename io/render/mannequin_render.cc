@@ -4,10 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
@@ -16,6 +14,7 @@
 #include "io/atomic_file.h"
 #include "io/render/png_encoder.h"
 #include "io/render/video_plugin.h"
+#include "io/report/align_report_reader.h"
 
 namespace mannequin {
 namespace {
@@ -440,49 +439,21 @@ void WriteVideo(const std::string& path, int frame_count, const std::function<cv
   });
 }
 
-ResidualChart ParseResidualReport(const std::string& name, const std::string& json_text) {
-  nlohmann::json report;
-  try {
-    report = nlohmann::json::parse(json_text);
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(ErrorLocation{name, 0, "json"}, std::string("not valid JSON: ") + e.what());
-  }
-  if (!report.is_object() || !report.contains("joints") || !report["joints"].is_array())
-    throw Error(ErrorLocation{name, 0, "joints"}, "expected an array of {name, error} objects");
+ResidualChart ResidualChartOf(const AlignReportSummary& report) {
   ResidualChart chart;
-  const auto& joints = report["joints"];
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    const auto& joint = joints[i];
-    const std::string field = "joints[" + std::to_string(i) + "]";
-    if (!joint.is_object() || !joint.contains("name") || !joint["name"].is_string())
-      throw Error(ErrorLocation{name, 0, field + ".name"}, "expected a string");
-    if (!joint.contains("error") || !joint["error"].is_number())
-      throw Error(ErrorLocation{name, 0, field + ".error"}, "expected a number (metres)");
-    const double error = joint["error"].get<double>();
-    if (!std::isfinite(error) || error < 0)
-      throw Error(ErrorLocation{name, 0, field + ".error"}, "expected a finite number >= 0");
-    chart.bars.push_back({joint["name"].get<std::string>(), error});
-  }
-  if (chart.bars.empty()) throw Error(ErrorLocation{name, 0, "joints"}, "is empty");
-  for (const char* key : {"rms", "max"}) {
-    if (!report.contains(key)) continue;
-    if (!report[key].is_number())
-      throw Error(ErrorLocation{name, 0, key}, "expected a number (metres)");
-    (std::string(key) == "rms" ? chart.rms : chart.max) = report[key].get<double>();
-  }
-  if (report.contains("units")) {
-    if (!report["units"].is_string() || report["units"].get<std::string>() != "m")
-      throw Error(ErrorLocation{name, 0, "units"}, "expected \"m\"");
-  }
+  for (const AlignReportJoint& joint : report.joints)
+    chart.bars.push_back({joint.name, joint.error});
+  chart.rms = report.rms.value_or(-1.0);
+  chart.max = report.max.value_or(-1.0);
   return chart;
 }
 
+ResidualChart ParseResidualReport(const std::string& name, const std::string& json_text) {
+  return ResidualChartOf(ParseAlignReport(name, json_text));
+}
+
 ResidualChart ReadResidualReport(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(ErrorLocation{path, 0, ""}, "cannot open the report");
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseResidualReport(path, text.str());
+  return ResidualChartOf(ReadAlignReport(path));
 }
 
 cv::Mat RenderResidualChart(const ResidualChart& chart, int width, int height) {
