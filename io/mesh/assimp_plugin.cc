@@ -1,60 +1,26 @@
 #include "io/mesh/assimp_plugin.h"
 
-#include <dlfcn.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <mutex>
-#include <vector>
 
 #include "core/error.h"
+#include "io/plugin_loader.h"
 
 namespace mannequin {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> CandidatePaths() {
-  std::vector<std::string> paths;
-  if (const char* override_path = std::getenv("MANNEQUIN_ASSIMP_PLUGIN"))
-    paths.push_back(override_path);
-  std::error_code ec;
-  const fs::path executable = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    paths.push_back(
-        (executable.parent_path() / ".." / "lib" / "mannequin" / MANNEQUIN_ASSIMP_PLUGIN_FILE_NAME)
-            .lexically_normal()
-            .string());
-  }
-  paths.push_back(MANNEQUIN_ASSIMP_PLUGIN_BUILD_PATH);
-  paths.push_back(MANNEQUIN_ASSIMP_PLUGIN_INSTALL_PATH);
-  return paths;
-}
-
 const AssimpPlugin* Load(std::string& tried) {
-  for (const std::string& path : CandidatePaths()) {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) {
-      tried += "\n  " + path + " (no such file)";
-      continue;
-    }
-    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (handle == nullptr) {
-      tried += "\n  " + path + " (" + dlerror() + ")";
-      continue;
-    }
-    using Entry = const AssimpPlugin* (*)();
-    const auto entry = reinterpret_cast<Entry>(dlsym(handle, "mannequin_assimp_plugin"));
-    const AssimpPlugin* plugin = entry != nullptr ? entry() : nullptr;
-    if (plugin == nullptr || plugin->version != kAssimpPluginVersion || plugin->read == nullptr) {
-      tried += "\n  " + path + " (not a mannequin Assimp plugin of version " +
-               std::to_string(kAssimpPluginVersion) + ")";
-      dlclose(handle);
-      continue;
-    }
-    return plugin;  // stays loaded for the life of the process
-  }
-  return nullptr;
+  const PluginLocation location{"MANNEQUIN_ASSIMP_PLUGIN", MANNEQUIN_ASSIMP_PLUGIN_FILE_NAME,
+                                MANNEQUIN_ASSIMP_PLUGIN_BUILD_PATH,
+                                MANNEQUIN_ASSIMP_PLUGIN_INSTALL_PATH};
+  const auto accept = [](const AssimpPlugin& plugin) {
+    return plugin.version == kAssimpPluginVersion && plugin.read != nullptr;
+  };
+  return LoadPlugin<AssimpPlugin>(
+      location, "mannequin_assimp_plugin", +accept,
+      "a mannequin Assimp plugin of version " + std::to_string(kAssimpPluginVersion), tried);
 }
 
 LoadedMesh Read(const std::string& path, const std::string* bytes) {
