@@ -5,15 +5,22 @@
 // boundary sides chained by searching all of them for the next one), run on the sizes where
 // it finishes in reasonable time. Target: 230k polygons in < 100 ms including parsing.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "batch/runner.h"
 #include "bench/baselines.h"
 #include "body/edge_loops.h"
+#include "io/atomic_file.h"
 #include "io/legacy/segment_file.h"
+#include "io/mesh/load_mesh.h"
+#include "io/text_reader.h"
 
 namespace mannequin {
 namespace {
@@ -186,6 +193,69 @@ MANNEQUIN_BASELINE({"edge loops + centroids, 8,000 polygons, vs all-pairs matchi
                     "BM_CentroidsLinear/8000", "BM_CentroidsQuadraticBaseline/8000",
                     bench::Clock::kCpu, 1.0,
                     "230k polygons < 100 ms (see BM_CentroidsLinear/230000)"});
+// The 230k tube as a file, and the whole `mannequin centroids` on it: reading the file is
+// most of the command (the in-process figure above leaves it out).
+const std::string& TubeFile() {
+  static const std::string path = [] {
+    const std::string p =
+        (std::filesystem::temp_directory_path() / "mannequin_bench_tube230k.seg").string();
+    WriteStringAtomically(p, TubeText(230000));
+    return p;
+  }();
+  return path;
+}
+
+// As the command reads it (io/mesh/load_mesh.h: the file mapped into the parser).
+void BM_CentroidsFromFile(benchmark::State& state) {
+  const std::string& path = TubeFile();
+  for (auto _ : state) {
+    LoadedMesh loaded = LoadMeshFileWithNotes(path, MeshLoadOptions{});
+    EdgeLoopResult result = FindEdgeLoops(loaded.mesh);
+    benchmark::DoNotOptimize(result);
+    if (result.loops.size() != 2) state.SkipWithError("expected two loops");
+  }
+}
+BENCHMARK(BM_CentroidsFromFile)->Unit(benchmark::kMillisecond);
+
+// BASELINE: the reading the command did before (the whole file read into a zero-filled
+// string, then parsed).
+void BM_CentroidsFromFileCopied(benchmark::State& state) {
+  const std::string& path = TubeFile();
+  for (auto _ : state) {
+    const BodySegment seg = ParseSegmentFile(path, ReadTextFile(path));
+    const Mesh mesh = seg.WorldMesh();
+    EdgeLoopResult result = FindEdgeLoops(mesh);
+    benchmark::DoNotOptimize(result);
+    if (result.loops.size() != 2) state.SkipWithError("expected two loops");
+  }
+}
+BENCHMARK(BM_CentroidsFromFileCopied)->Unit(benchmark::kMillisecond);
+MANNEQUIN_BASELINE({"edge loops + centroids from the 230k-polygon file: mapped vs copied read",
+                    "BM_CentroidsFromFile", "BM_CentroidsFromFileCopied", bench::Clock::kCpu, 1.0,
+                    ""});
+
+// The whole command, one process per run (wall clock, start-up included); counter child_cpu_ms
+// is the command's own CPU time (user + system), which a loaded machine does not inflate.
+void BM_CentroidsCommand(benchmark::State& state) {
+  const std::string& path = TubeFile();
+  const auto children_cpu_ms = [] {
+    rusage usage{};
+    getrusage(RUSAGE_CHILDREN, &usage);
+    const auto ms = [](const timeval& t) { return 1e3 * t.tv_sec + 1e-3 * t.tv_usec; };
+    return ms(usage.ru_utime) + ms(usage.ru_stime);
+  };
+  const double before = children_cpu_ms();
+  for (auto _ : state) {
+    if (RunProcess(MANNEQUIN_BIN, {"centroids", path}, "/dev/null") != 0) {
+      state.SkipWithError("the command failed");
+      break;
+    }
+  }
+  state.counters["child_cpu_ms"] =
+      (children_cpu_ms() - before) / std::max<double>(1, state.iterations());
+}
+BENCHMARK(BM_CentroidsCommand)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 // Not run at 32k and beyond: 16x the 8k time per quadrupling (about 4.5 s CPU at 32k, 4 min
 // at 230k), which is the point of the comparison.
 

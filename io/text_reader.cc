@@ -1,5 +1,10 @@
 #include "io/text_reader.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -62,8 +67,8 @@ long long ParseInteger(std::string_view token, const ErrorLocation& where) {
   return value;
 }
 
-TextReader::TextReader(std::string name, std::string text)
-    : name_(std::move(name)), text_(std::move(text)) {}
+TextReader::TextReader(std::string name, std::shared_ptr<const void> owner, std::string_view text)
+    : name_(std::move(name)), owner_(std::move(owner)), text_(text) {}
 
 std::string ReadTextFile(const std::string& path) {
   std::error_code ec;
@@ -88,12 +93,48 @@ std::string ReadTextFile(const std::string& path) {
   return text;
 }
 
+namespace {
+
+// A read-only mapping of a whole file, unmapped when the last owner goes.
+struct FileMapping {
+  void* address = nullptr;
+  std::size_t size = 0;
+  FileMapping(void* a, std::size_t n) : address(a), size(n) {}
+  FileMapping(const FileMapping&) = delete;
+  FileMapping& operator=(const FileMapping&) = delete;
+  ~FileMapping() { ::munmap(address, size); }
+};
+
+MappedText OwnedText(std::string text) {
+  auto owner = std::make_shared<const std::string>(std::move(text));
+  const std::string_view view(*owner);
+  return {std::move(owner), view};
+}
+
+}  // namespace
+
+MappedText MapTextFile(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  struct stat st {};
+  const bool mappable = fd >= 0 && ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0;
+  void* address = mappable ? ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ,
+                                    MAP_PRIVATE | MAP_POPULATE, fd, 0)
+                           : MAP_FAILED;
+  if (fd >= 0) ::close(fd);  // a mapping outlives its descriptor
+  if (address == MAP_FAILED) return OwnedText(ReadTextFile(path));  // and its messages
+  const auto size = static_cast<std::size_t>(st.st_size);
+  auto owner = std::make_shared<const FileMapping>(address, size);
+  return {std::move(owner), std::string_view(static_cast<const char*>(address), size)};
+}
+
 TextReader TextReader::FromFile(const std::string& path) {
-  return TextReader(path, ReadTextFile(path));
+  MappedText mapped = MapTextFile(path);
+  return TextReader(path, std::move(mapped.owner), mapped.text);
 }
 
 TextReader TextReader::FromString(std::string name, std::string text) {
-  return TextReader(std::move(name), std::move(text));
+  MappedText owned = OwnedText(std::move(text));
+  return TextReader(std::move(name), std::move(owned.owner), owned.text);
 }
 
 bool TextReader::NextLine() {
@@ -103,7 +144,7 @@ bool TextReader::NextLine() {
   }
   const std::size_t end = text_.find('\n', pos_);
   const std::size_t stop = end == std::string::npos ? text_.size() : end;
-  line_ = std::string_view(text_).substr(pos_, stop - pos_);
+  line_ = text_.substr(pos_, stop - pos_);
   if (!line_.empty() && line_.back() == '\r') line_.remove_suffix(1);
   pos_ = end == std::string::npos ? text_.size() : end + 1;
   ++line_number_;

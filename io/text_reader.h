@@ -2,6 +2,7 @@
 // records through a TextReader and reports problems as Error{file, line, field}.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,7 +14,8 @@ namespace mannequin {
 // Reads a whole file (or a string) and hands out lines and whitespace-separated tokens.
 class TextReader {
  public:
-  // Reads `path`; throws Error naming the file when it cannot be read.
+  // Maps `path` (MapTextFile: no copy of the text); throws Error naming the file when it
+  // cannot be read.
   static TextReader FromFile(const std::string& path);
   // `name` is used in error messages in place of a path.
   static TextReader FromString(std::string name, std::string text);
@@ -46,9 +48,10 @@ class TextReader {
   ErrorLocation Here(const std::string& field) const;
 
  private:
-  TextReader(std::string name, std::string text);
+  TextReader(std::string name, std::shared_ptr<const void> owner, std::string_view text);
   std::string name_;
-  std::string text_;
+  std::shared_ptr<const void> owner_;  // keeps text_ alive (a string or a mapping)
+  std::string_view text_;
   std::size_t pos_ = 0;
   std::string_view line_;
   int line_number_ = 0;
@@ -56,6 +59,15 @@ class TextReader {
 
 // The whole content of a file; throws Error naming the path when it cannot be read.
 std::string ReadTextFile(const std::string& path);
+
+// The whole content of a file without copying it: a regular file is mapped read-only with its
+// pages mapped in advance (no zero-filled buffer, no page fault per 4 kB), anything else (a
+// pipe, /proc) is read. The text lives as long as the returned owner. Throws as ReadTextFile.
+struct MappedText {
+  std::shared_ptr<const void> owner;
+  std::string_view text;
+};
+MappedText MapTextFile(const std::string& path);
 
 // Free parsing helpers for formats that are not line-oriented. Errors name `where`.
 double ParseFiniteDouble(std::string_view token, const ErrorLocation& where);

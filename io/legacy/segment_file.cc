@@ -51,8 +51,11 @@ double FastDouble(const TextReader& in, std::string_view token, const Field& fie
 
 }  // namespace
 
-BodySegment ParseSegmentFile(const std::string& name, std::string text) {
-  TextReader in = TextReader::FromString(name, std::move(text));
+namespace {
+
+// The records of a segment file (SPEC 4.1), from a reader over a string or a mapped file.
+BodySegment ParseSegment(TextReader in) {
+  const std::string& name = in.name();
   BodySegment seg;
   if (!in.NextLine()) {
     throw Error(ErrorLocation{name, 1, "title"}, "empty file, expected a segment file title line");
@@ -199,8 +202,14 @@ BodySegment ParseSegmentFile(const std::string& name, std::string text) {
   return seg;
 }
 
+}  // namespace
+
+BodySegment ParseSegmentFile(const std::string& name, std::string text) {
+  return ParseSegment(TextReader::FromString(name, std::move(text)));
+}
+
 BodySegment ReadSegmentFile(const std::string& path) {
-  return ParseSegmentFile(path, ReadTextFile(path));
+  return ParseSegment(TextReader::FromFile(path));
 }
 
 std::string FormatSegmentFile(const BodySegment& seg) {
