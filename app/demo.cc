@@ -65,7 +65,7 @@ void AddDemoCommand(CLI::App& root, int& exit_code) {
     WriteStringAtomically((out / "report.md").string(), SummaryMarkdown(summary));
 
     const JobOutcome& job = summary.jobs.at(0);
-    const fs::path folder(job.folder);
+    const BatchJobOutputs& made = jobs.at(0).outputs;  // the planner's names for them
     std::cout << "mannequin demo: " << JobStatusName(job.status)
               << (job.skipped ? " (unchanged since the last run)" : "") << "\n";
     for (const StepOutcome& s : job.steps) {
@@ -74,20 +74,19 @@ void AddDemoCommand(CLI::App& root, int& exit_code) {
                 << s.time_s << " s)" << (s.message.empty() ? "" : " - " + s.message) << "\n";
     }
     if (job.rms) std::cout << "  alignment RMS: " << *job.rms * 1000.0 << " mm\n";
-    std::cout << "outputs in " << folder.string() << "/\n"
-              << "  calibrated model  " << (folder / "model.yaml").string() << "\n"
-              << "  control points    " << (folder / "motion.dat").string() << "\n"
-              << "  aligned mannequin " << (folder / "aligned").string() << "/\n"
-              << "  patches           " << (folder / "patches").string() << "/\n"
-              << "  animation (.glb)  " << FirstWithExtension(folder / "animation", ".glb") << "\n"
-              << "  contact sheet     " << (folder / "preview.png").string() << "\n"
-              << "  residual chart    " << (folder / "preview_residuals.png").string() << "\n"
-              << "  logs              " << (folder / "logs").string() << "/\n"
+    std::string reports;
+    for (const std::string& r : made.reports) reports += (reports.empty() ? "" : ", ") + r;
+    std::cout << "outputs in " << job.folder << "/\n"
+              << "  calibrated model  " << made.model << "\n"
+              << "  control points    " << made.motion << "\n"
+              << "  aligned mannequin " << made.aligned << "/\n"
+              << "  patches           " << made.patches << "/\n"
+              << "  animation (.glb)  " << FirstWithExtension(made.animation, ".glb") << "\n"
+              << "  contact sheet     " << made.preview << "\n"
+              << "  residual chart    " << made.residual_chart << "\n"
+              << "  logs              " << JobLogFolder(jobs.at(0)) << "/\n"
               << "report: " << (out / "report.md").string() << ", "
-              << (out / "report.json").string()
-              << "; per step: " << (folder / "calibrate.json").string() << ", "
-              << (folder / "align.json").string() << ", " << (folder / "patches.json").string()
-              << "\n";
+              << (out / "report.json").string() << "; per step: " << reports << "\n";
     exit_code = BatchExitCode(summary.jobs);
   });
 }

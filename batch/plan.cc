@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "batch/cli_flags.h"
 #include "core/error.h"
 
 namespace mannequin {
@@ -20,7 +21,149 @@ std::string Num(double v) {
   return buffer;
 }
 
+// One job's steps in the fixed order; each step's outputs are named once, in `job.outputs`,
+// and its arguments are built from them and from batch/cli_flags.h.
+void PlanSteps(const BatchManifest& m, const BatchSubject& subject, const BatchMotion& motion,
+               BatchJob& job) {
+  using namespace cli;
+  const std::string dir = job.folder + "/";
+  BatchJobOutputs& out = job.outputs;
+
+  out.mannequin = subject.mannequin;
+  if (!subject.mesh.empty()) {
+    out.mannequin = dir + "mannequin";
+    if (!Wants(m, kSegmentCommand)) {
+      throw Error(ErrorLocation{m.path, 0, "subjects." + subject.name},
+                  "a subject given as a mesh needs the 'segment' step");
+    }
+    out.reports.push_back(dir + "segment.json");
+    BatchStep step{kSegmentCommand,
+                   {kSegmentCommand, kMesh, subject.mesh, kLandmarks, subject.landmarks, kOut,
+                    out.mannequin, kReport, out.reports.back()},
+                   {subject.mesh, subject.landmarks}};
+    step.args.insert(step.args.end(), subject.segment_args.begin(), subject.segment_args.end());
+    job.steps.push_back(step);
+  }
+
+  std::string model = subject.model;
+  if (motion.kind == MotionKind::kAngles) {
+    if (subject.model.empty()) {
+      throw Error(ErrorLocation{m.path, 0, "subjects." + subject.name + ".model"},
+                  "motion '" + motion.name + "' is a joint-angle history and needs a DH model");
+    }
+    if (Wants(m, kCalibrateCommand)) {
+      model = out.model = dir + "model.yaml";
+      out.reports.push_back(dir + "calibrate.json");
+      BatchStep step{kCalibrateCommand,
+                     {kCalibrateCommand, kModel, subject.model, kMannequin, out.mannequin, kOut,
+                      model, kReport, out.reports.back()},
+                     {subject.model, out.mannequin}};
+      if (subject.stature) {
+        step.args.push_back(kStature);
+        step.args.push_back(Num(*subject.stature));
+      }
+      job.steps.push_back(step);
+    }
+  }
+
+  out.motion = motion.path;
+  if (motion.kind != MotionKind::kData && Wants(m, kControlPointsCommand)) {
+    out.motion = dir + "motion.dat";
+    BatchStep step;
+    step.name = kControlPointsCommand;
+    if (motion.kind == MotionKind::kAngles) {
+      // `fk` is the SPEC 7 contract for DH histories (same output as control-points --from dh).
+      step.args = {kFkCommand, kModel, model, kAngles, motion.path, kOut, out.motion};
+      step.inputs = {model, motion.path};
+    } else {
+      step.args = {kControlPointsCommand,
+                   kFrom,
+                   "mocap",
+                   kMocap,
+                   motion.path,
+                   kMap,
+                   motion.map,
+                   kOut,
+                   out.motion};
+      step.inputs = {motion.path, motion.map};
+    }
+    step.args.insert(step.args.end(), motion.control_point_args.begin(),
+                     motion.control_point_args.end());
+    job.steps.push_back(step);
+  } else if (motion.kind != MotionKind::kData) {
+    throw Error(ErrorLocation{m.path, 0, "steps"},
+                "motion '" + motion.name + "' needs the 'control-points' step");
+  }
+  const std::string& data = out.motion;
+
+  std::string animated = out.mannequin;
+  std::string align_report;
+  if (Wants(m, kAlignCommand)) {
+    animated = out.aligned = dir + "aligned";
+    align_report = dir + "align.json";
+    out.reports.push_back(align_report);
+    BatchStep step{kAlignCommand,
+                   {kAlignCommand, kMannequin, out.mannequin, kTargets, data, kOut, animated,
+                    kReport, align_report, kJunit, dir + "align.xml"},
+                   {out.mannequin, data},
+                   true};
+    if (m.gates.max_rms) {
+      step.args.push_back(kMaxRms);
+      step.args.push_back(Num(*m.gates.max_rms));
+    }
+    if (m.gates.max_error) {
+      step.args.push_back(kMaxError);
+      step.args.push_back(Num(*m.gates.max_error));
+    }
+    step.args.insert(step.args.end(), m.align_args.begin(), m.align_args.end());
+    job.steps.push_back(step);
+  }
+  // Patches go to their own folder so the aligned mannequin stays the 15 segments.
+  if (Wants(m, kPatchesCommand)) {
+    out.patches = dir + "patches";
+    out.reports.push_back(dir + "patches.json");
+    job.steps.push_back(
+        {kPatchesCommand,
+         {kPatchesCommand, kMannequin, animated, kOut, out.patches, kReport, out.reports.back()},
+         {animated}});
+  }
+  if (Wants(m, kAnimateCommand)) {
+    out.animation = dir + "animation";
+    BatchStep step{kAnimateCommand,
+                   {kAnimateCommand, kMannequin, animated, kData, data, kOut, out.animation,
+                    kFormat, m.animate_format, kStride, std::to_string(m.animate_stride)},
+                   {animated, data}};
+    if (!out.patches.empty()) {
+      step.args.push_back(kPatches);
+      step.args.push_back(out.patches);
+    }
+    job.steps.push_back(step);
+  }
+  if (Wants(m, kRenderCommand)) {
+    out.preview = dir + "preview.png";
+    BatchStep step{
+        kRenderCommand,
+        {kRenderCommand, kMannequin, animated, kData, data, kSheet, "6", kOut, out.preview},
+        {animated, data}};
+    if (!out.patches.empty()) {
+      step.args.push_back(kPatches);
+      step.args.push_back(out.patches);
+    }
+    if (!align_report.empty()) {
+      // render writes the residual bar chart beside the sheet: <out>_residuals.png.
+      out.residual_chart = dir + "preview_residuals.png";
+      step.args.push_back(kResiduals);
+      step.args.push_back(align_report);
+    }
+    job.steps.push_back(step);
+  }
+}
+
 }  // namespace
+
+std::string JobLogFolder(const BatchJob& job) {
+  return (std::filesystem::path(job.folder) / "logs").string();
+}
 
 std::vector<BatchJob> PlanBatch(const BatchManifest& m) {
   namespace fs = std::filesystem;
@@ -32,119 +175,7 @@ std::vector<BatchJob> PlanBatch(const BatchManifest& m) {
       job.motion = motion.name;
       job.id = subject.name + "/" + motion.name;
       job.folder = (fs::path(m.output) / subject.name / motion.name).string();
-      const std::string dir = job.folder + "/";
-
-      std::string mannequin = subject.mannequin;
-      if (!subject.mesh.empty()) {
-        mannequin = dir + "mannequin";
-        if (!Wants(m, "segment")) {
-          throw Error(ErrorLocation{m.path, 0, "subjects." + subject.name},
-                      "a subject given as a mesh needs the 'segment' step");
-        }
-        BatchStep step{"segment",
-                       {"segment", "--mesh", subject.mesh, "--landmarks", subject.landmarks,
-                        "--out", mannequin, "--report", dir + "segment.json"},
-                       {subject.mesh, subject.landmarks}};
-        step.args.insert(step.args.end(), subject.segment_args.begin(), subject.segment_args.end());
-        job.steps.push_back(step);
-      }
-
-      std::string model = subject.model;
-      if (motion.kind == MotionKind::kAngles) {
-        if (subject.model.empty()) {
-          throw Error(ErrorLocation{m.path, 0, "subjects." + subject.name + ".model"},
-                      "motion '" + motion.name + "' is a joint-angle history and needs a DH model");
-        }
-        if (Wants(m, "calibrate")) {
-          model = dir + "model.yaml";
-          BatchStep step{"calibrate",
-                         {"calibrate", "--model", subject.model, "--mannequin", mannequin, "--out",
-                          model, "--report", dir + "calibrate.json"},
-                         {subject.model, mannequin}};
-          if (subject.stature) {
-            step.args.push_back("--stature");
-            step.args.push_back(Num(*subject.stature));
-          }
-          job.steps.push_back(step);
-        }
-      }
-
-      std::string data = motion.path;
-      if (motion.kind != MotionKind::kData && Wants(m, "control-points")) {
-        data = dir + "motion.dat";
-        BatchStep step;
-        step.name = "control-points";
-        if (motion.kind == MotionKind::kAngles) {
-          // `fk` is the SPEC 7 contract for DH histories (same output as control-points --from dh).
-          step.args = {"fk", "--model", model, "--angles", motion.path, "--out", data};
-          step.inputs = {model, motion.path};
-        } else {
-          step.args = {"control-points", "--from",   "mocap", "--mocap", motion.path,
-                       "--map",          motion.map, "--out", data};
-          step.inputs = {motion.path, motion.map};
-        }
-        step.args.insert(step.args.end(), motion.control_point_args.begin(),
-                         motion.control_point_args.end());
-        job.steps.push_back(step);
-      } else if (motion.kind != MotionKind::kData) {
-        throw Error(ErrorLocation{m.path, 0, "steps"},
-                    "motion '" + motion.name + "' needs the 'control-points' step");
-      }
-
-      std::string animated = mannequin;
-      if (Wants(m, "align")) {
-        animated = dir + "aligned";
-        BatchStep step{"align",
-                       {"align", "--mannequin", mannequin, "--targets", data, "--out", animated,
-                        "--report", dir + "align.json", "--junit", dir + "align.xml"},
-                       {mannequin, data},
-                       true};
-        if (m.gates.max_rms) {
-          step.args.push_back("--max-rms");
-          step.args.push_back(Num(*m.gates.max_rms));
-        }
-        if (m.gates.max_error) {
-          step.args.push_back("--max-error");
-          step.args.push_back(Num(*m.gates.max_error));
-        }
-        step.args.insert(step.args.end(), m.align_args.begin(), m.align_args.end());
-        job.steps.push_back(step);
-      }
-      // Patches go to their own folder so the aligned mannequin stays the 15 segments.
-      const std::string patches = dir + "patches";
-      if (Wants(m, "patches")) {
-        job.steps.push_back({"patches",
-                             {"patches", "--mannequin", animated, "--out", patches, "--report",
-                              dir + "patches.json"},
-                             {animated}});
-      }
-      if (Wants(m, "animate")) {
-        BatchStep step{
-            "animate",
-            {"animate", "--mannequin", animated, "--data", data, "--out", dir + "animation",
-             "--format", m.animate_format, "--stride", std::to_string(m.animate_stride)},
-            {animated, data}};
-        if (Wants(m, "patches")) {
-          step.args.push_back("--patches");
-          step.args.push_back(patches);
-        }
-        job.steps.push_back(step);
-      }
-      if (Wants(m, "render")) {
-        BatchStep step{"render",
-                       {"render", "--mannequin", animated, "--data", data, "--sheet", "6", "--out",
-                        dir + "preview.png"},
-                       {animated, data}};
-        if (Wants(m, "patches")) {
-          step.args.push_back("--patches");
-          step.args.push_back(patches);
-        }
-        if (Wants(m, "align")) {  // the residual bar chart goes to preview_residuals.png
-          step.args.push_back("--residuals");
-          step.args.push_back(dir + "align.json");
-        }
-        job.steps.push_back(step);
-      }
+      PlanSteps(m, subject, motion, job);
       jobs.push_back(std::move(job));
     }
   }

@@ -48,11 +48,11 @@ JobOutcome RunJob(const BatchJob& job, const BatchRunOptions& options, const std
   outcome.hash = hash;
   const auto job_start = std::chrono::steady_clock::now();
   std::error_code ec;
-  fs::create_directories(fs::path(job.folder) / "logs", ec);
+  fs::create_directories(JobLogFolder(job), ec);
   for (const BatchStep& step : job.steps) {
     StepOutcome s;
     s.name = step.name;
-    s.log = (fs::path(job.folder) / "logs" / (step.name + ".log")).string();
+    s.log = (fs::path(JobLogFolder(job)) / (step.name + ".log")).string();
     const auto start = std::chrono::steady_clock::now();
     s.exit_code = RunProcess(options.executable, step.args, s.log);
     s.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -60,6 +60,34 @@ TEST(PlanBatch, StepsFollowTheFixedOrderAndChainOutputs) {
             animate.end());
 }
 
+// What the job writes is named once, in outputs, and those are the paths the steps are given.
+TEST(PlanBatch, OutputsAreThePathsTheStepsWrite) {
+  const auto jobs = PlanBatch(ThreeByTwo());
+  const BatchJob& walk = jobs[1];  // alice/walk
+  const BatchJobOutputs& out = walk.outputs;
+  EXPECT_EQ(out.mannequin, "/data/alice");
+  EXPECT_EQ(out.model, "/tmp/out/alice/walk/model.yaml");
+  EXPECT_EQ(out.motion, "/tmp/out/alice/walk/motion.dat");
+  EXPECT_EQ(out.aligned, "/tmp/out/alice/walk/aligned");
+  EXPECT_EQ(out.animation, "/tmp/out/alice/walk/animation");
+  EXPECT_TRUE(out.patches.empty());  // not planned
+  EXPECT_TRUE(out.preview.empty());
+  EXPECT_EQ(out.reports, (std::vector<std::string>{"/tmp/out/alice/walk/calibrate.json",
+                                                   "/tmp/out/alice/walk/align.json"}));
+  const auto has = [](const BatchStep& step, const std::string& arg) {
+    return std::find(step.args.begin(), step.args.end(), arg) != step.args.end();
+  };
+  EXPECT_TRUE(has(walk.steps[0], out.model));
+  EXPECT_TRUE(has(walk.steps[1], out.motion));
+  EXPECT_TRUE(has(walk.steps[2], out.aligned));
+  EXPECT_TRUE(has(walk.steps[2], out.reports[1]));
+  EXPECT_TRUE(has(walk.steps[3], out.animation));
+  EXPECT_EQ(JobLogFolder(walk), "/tmp/out/alice/walk/logs");
+  // A mocap motion keeps no model; its data come from control-points.
+  EXPECT_TRUE(jobs[0].outputs.model.empty());
+  EXPECT_EQ(jobs[0].outputs.motion, "/tmp/out/alice/run/motion.dat");
+}
+
 TEST(PlanBatch, MocapMotionsSkipCalibrationAndPassTheirFlags) {
   const auto jobs = PlanBatch(ThreeByTwo());
   const BatchJob& run = jobs[0];    // alice/run
