@@ -1,6 +1,7 @@
-// libFuzzer target: the glTF reader (tinygltf, GLB and JSON) and the Assimp plugin path (FBX,
-// Collada), then welding and part splitting, must throw mannequin::Error on bad input and never
-// crash, hang or read out of bounds. The first byte picks the format.
+// libFuzzer target: the glTF reader (tinygltf, GLB and JSON), the Assimp plugin path (FBX,
+// Collada) and the decoder of the Assimp child's answer, then welding and part splitting, must
+// throw mannequin::Error on bad input and never crash, hang or read out of bounds. The first
+// byte picks the format (its value mod 5).
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -12,19 +13,23 @@
 #include "io/mesh/gltf_reader.h"
 
 // Debian's libassimp 5.2 leaks, and within seconds SEGVs, inside its own Collada/FBX importers
-// on malformed scenes (every frame of the reports is in libassimp.so). Until the Assimp import
-// runs in a child process (open work), CI fuzzes our glTF reader and the welding; set
-// MANNEQUIN_FUZZ_ASSIMP=1 to fuzz the Assimp path too.
+// on malformed scenes (every frame of the reports is in libassimp.so). The CLI survives that:
+// it imports in a child process (io/mesh/assimp_plugin.h). Here the import runs in process
+// (kInProcess), because libFuzzer's coverage and the sanitizers see only this process; so CI
+// fuzzes our glTF reader, the child's answer decoder and the welding, and
+// MANNEQUIN_FUZZ_ASSIMP=1 adds the Assimp path, whose crashes are then libassimp's (they make
+// test inputs for the child-process isolation, tests/io/mesh/data/).
 extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size == 0) return 0;
   static const bool with_assimp = std::getenv("MANNEQUIN_FUZZ_ASSIMP") != nullptr;
-  if (!with_assimp && data[0] % 4 >= 2) return 0;
+  const int format = data[0] % 5;
+  if (!with_assimp && (format == 2 || format == 3)) return 0;
   const std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
   try {
     mannequin::LoadedMesh m;
-    switch (data[0] % 4) {
+    switch (format) {
       case 0:
         m = mannequin::ParseGltfMesh("fuzz.glb", bytes, true);
         break;
@@ -32,10 +37,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         m = mannequin::ParseGltfMesh("fuzz.gltf", bytes, false);
         break;
       case 2:
-        m = mannequin::ParseAssimpMesh("fuzz.dae", bytes);
+        m = mannequin::ParseAssimpMesh("fuzz.dae", bytes, mannequin::AssimpIsolation::kInProcess);
+        break;
+      case 3:
+        m = mannequin::ParseAssimpMesh("fuzz.fbx", bytes, mannequin::AssimpIsolation::kInProcess);
         break;
       default:
-        m = mannequin::ParseAssimpMesh("fuzz.fbx", bytes);
+        m = mannequin::DecodeLoadedMesh("fuzz.wire", bytes);
         break;
     }
     const auto welded = mannequin::WeldCoincidentNodes(m.mesh, 1e-5);

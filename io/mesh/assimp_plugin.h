@@ -10,6 +10,13 @@
 // undeformed, and each bone's offset matrix is bone_from_mesh at bind time, so the joint
 // centre is the translation of world_from_mesh * inverse(offset); the node transforms of the
 // bones (an animation pose) are not used.
+//
+// Where it runs: in a child process (fork), the mesh coming back through a pipe. Why: Debian's
+// libassimp 5.2 SEGVs and aborts inside its own Collada and FBX importers on some malformed
+// files (fuzz_mesh_scene finds such inputs within minutes; tests/io/mesh/data/ keeps one), and
+// a library must not take the CLI down with it. A crash in the child becomes an Error naming
+// the file and the signal. The fork costs ~1 ms against the import's 10-1000 ms; nothing
+// changes for commands that never read FBX or Collada (CliStartup).
 #pragma once
 
 #include <string>
@@ -35,8 +42,20 @@ struct AssimpPlugin {
 // throws Error naming every place it looked when none loads.
 const AssimpPlugin& LoadAssimpPlugin();
 
-LoadedMesh ReadAssimpMesh(const std::string& path);
+// kChildProcess: the import runs in a forked child (see above). kInProcess: in this process,
+// for the fuzzer, whose coverage and sanitizers see only its own process.
+enum class AssimpIsolation { kChildProcess, kInProcess };
+
+LoadedMesh ReadAssimpMesh(const std::string& path,
+                          AssimpIsolation isolation = AssimpIsolation::kChildProcess);
 // For fuzzing and tests: `name`'s extension selects the format.
-LoadedMesh ParseAssimpMesh(const std::string& name, const std::string& bytes);
+LoadedMesh ParseAssimpMesh(const std::string& name, const std::string& bytes,
+                           AssimpIsolation isolation = AssimpIsolation::kChildProcess);
+
+// The child's answer on the pipe: a LoadedMesh as bytes (host byte order, the two ends are one
+// executable) and back. DecodeLoadedMesh throws Error(`name`) on a truncated or inconsistent
+// message (counts the bytes cannot hold, node indices out of range).
+std::string EncodeLoadedMesh(const LoadedMesh& mesh);
+LoadedMesh DecodeLoadedMesh(const std::string& name, const std::string& bytes);
 
 }  // namespace mannequin

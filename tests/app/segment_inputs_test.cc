@@ -1,9 +1,11 @@
 // CLI tests of `mannequin segment` inputs (issue 13): a rigged glTF body from one command
 // (landmarks from its skin, axes from its skeleton, seams welded), then align + animate with
 // the CMU walk to the end; the rig map override; an unknown rig; axes flags that contradict
-// the skeleton; a mesh without skin or landmarks; the MakeHuman Collada export.
+// the skeleton; a mesh without skin or landmarks; the MakeHuman Collada export; a Collada file
+// that crashes libassimp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -137,6 +139,29 @@ TEST(SegmentInputsCli, MalformedMeshFilesExitTwo) {
     EXPECT_EQ(r.exit_code, 2) << name;
     EXPECT_TRUE(Contains(r.err, path)) << r.err;
   }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
+// A Collada scene of 200,000 nested <node>s: Debian's libassimp 5.2 reads nodes recursively and
+// overflows its stack (SIGSEGV) from a few thousand levels on (8 MB stack; 200,000 still crash
+// with 64 MB). The import runs in a child process: one line naming the file, exit 2, no output.
+TEST(SegmentInputsCli, ColladaThatCrashesAssimpIsAnErrorNamingTheFile) {
+  const std::string dir = TempDir("segment_assimp_crash");
+  const std::string dae = dir + "/deep_nodes.dae";
+  {
+    std::ofstream out(dae);
+    out << "<?xml version=\"1.0\"?><COLLADA xmlns=\"http://www.collada.org/2005/11/"
+           "COLLADASchema\" version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\">";
+    constexpr int kDepth = 200000;
+    for (int i = 0; i < kDepth; ++i) out << "<node>";
+    for (int i = 0; i < kDepth; ++i) out << "</node>";
+    out << "</visual_scene></library_visual_scenes><scene><instance_visual_scene url=\"#s\"/>"
+           "</scene></COLLADA>\n";
+  }
+  const auto r = RunCli({"segment", "--mesh", dae, "--out", dir + "/out"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(Contains(r.err, dae + ": cannot read with Assimp: libassimp crashed")) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
 }
 

@@ -1,6 +1,7 @@
 // FBX and Collada through the Assimp plugin: the MakeHuman Collada export of Debian's
 // assimp-testmodels (body and separate eyes, +Y up, metres), a rigged FBX (bind pose and
-// joint tree), the plugin's absence as a clear error, and malformed files.
+// joint tree), the plugin's absence as a clear error, malformed files, and the import in a
+// child process (the same mesh as in process; the answer's decoder refuses truncations).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -104,6 +105,82 @@ TEST(AssimpReader, MalformedFilesAreErrors) {
   ExpectErrorContaining([&] { LoadMeshFileWithNotes(dir + "/missing.fbx"); }, "cannot open");
   ExpectErrorContaining([&] { LoadMeshFileWithNotes(dir + "/x.fbx", MeshLoadOptions{"body"}); },
                         "only be selected in OBJ");
+}
+
+TEST(AssimpReader, ChildProcessImportGivesWhatTheInProcessImportGives) {
+  const std::string path = kModels + "FBX/animation_with_skeleton.fbx";
+  RequireModel(path);
+  const LoadedMesh child = ReadAssimpMesh(path, AssimpIsolation::kChildProcess);
+  const LoadedMesh here = ReadAssimpMesh(path, AssimpIsolation::kInProcess);
+  ASSERT_EQ(child.mesh.nodes.size(), here.mesh.nodes.size());
+  ASSERT_GT(child.mesh.nodes.size(), 0u);
+  for (std::size_t i = 0; i < here.mesh.nodes.size(); ++i) {
+    ASSERT_EQ(child.mesh.nodes[i], here.mesh.nodes[i]) << i;  // bit for bit through the pipe
+  }
+  EXPECT_EQ(child.mesh.node_numbers, here.mesh.node_numbers);
+  ASSERT_EQ(child.mesh.polygons.size(), here.mesh.polygons.size());
+  for (std::size_t i = 0; i < here.mesh.polygons.size(); ++i) {
+    EXPECT_EQ(child.mesh.polygons[i].nodes, here.mesh.polygons[i].nodes) << i;
+    EXPECT_EQ(child.mesh.polygons[i].size, here.mesh.polygons[i].size) << i;
+  }
+  ASSERT_EQ(child.skin.size(), here.skin.size());
+  for (std::size_t j = 0; j < here.skin.size(); ++j) {
+    EXPECT_EQ(child.skin[j].name, here.skin[j].name);
+    EXPECT_EQ(child.skin[j].parent, here.skin[j].parent);
+    EXPECT_EQ(child.skin[j].p_in_mesh, here.skin[j].p_in_mesh);
+  }
+  EXPECT_EQ(child.frame.up, here.frame.up);
+  EXPECT_EQ(child.frame.front, here.frame.front);
+  EXPECT_EQ(child.frame.units, here.frame.units);
+  EXPECT_EQ(child.frame.source, here.frame.source);
+  EXPECT_EQ(child.notes, here.notes);
+}
+
+// libassimp 5.2 overflows its stack on deeply nested Collada nodes (it recurses per level);
+// the child process dies, this one reports it.
+TEST(AssimpReader, CrashInsideLibassimpIsAnErrorNamingTheFile) {
+  constexpr int kDepth = 200000;
+  std::string dae =
+      "<?xml version=\"1.0\"?><COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" "
+      "version=\"1.4.1\"><library_visual_scenes><visual_scene id=\"s\">";
+  for (int i = 0; i < kDepth; ++i) dae += "<node>";
+  for (int i = 0; i < kDepth; ++i) dae += "</node>";
+  dae += "</visual_scene></library_visual_scenes></COLLADA>";
+  ExpectErrorContaining(
+      [&] { ParseAssimpMesh("deep.dae", dae); },
+      "deep.dae: cannot read with Assimp: libassimp crashed on this file (signal");
+  // The process is unharmed: the next import works.
+  const std::string path = kModels + "FBX/animation_with_skeleton.fbx";
+  RequireModel(path);
+  EXPECT_FALSE(ReadAssimpMesh(path).mesh.polygons.empty());
+}
+
+TEST(AssimpReader, ChildAnswerDecoderRefusesTruncatedOrInconsistentAnswers) {
+  LoadedMesh m;
+  m.mesh.nodes = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 0)};
+  m.mesh.polygons = {Polygon::Triangle(0, 1, 2)};
+  m.skin = {SkinJoint{"root", -1, Eigen::Vector3d(0.5, 0.5, 0)}};
+  m.frame.units = "m";
+  m.frame.up = "y";
+  m.frame.source = "test";
+  m.notes = {"a note"};
+  const std::string bytes = EncodeLoadedMesh(m);
+  const LoadedMesh back = DecodeLoadedMesh("answer", bytes);
+  EXPECT_EQ(back.mesh.nodes, m.mesh.nodes);
+  EXPECT_EQ(back.mesh.polygons[0].nodes, m.mesh.polygons[0].nodes);
+  EXPECT_EQ(back.skin[0].name, "root");
+  EXPECT_EQ(back.frame.up, "y");
+  EXPECT_FALSE(back.frame.front.has_value());
+  EXPECT_EQ(back.notes, m.notes);
+  // Every proper prefix (a child that died while writing) and a trailing byte are errors.
+  for (std::size_t n = 0; n < bytes.size(); ++n) {
+    ExpectErrorContaining([&] { DecodeLoadedMesh("answer", bytes.substr(0, n)); }, "answer: ");
+  }
+  ExpectErrorContaining([&] { DecodeLoadedMesh("answer", bytes + "x"); }, "truncated or");
+  // A polygon naming a node that does not exist.
+  LoadedMesh bad = m;
+  bad.mesh.polygons[0].nodes[2] = 3;
+  ExpectErrorContaining([&] { DecodeLoadedMesh("answer", EncodeLoadedMesh(bad)); }, "polygons");
 }
 
 }  // namespace
