@@ -18,7 +18,7 @@
 // (kInProcess), because libFuzzer's coverage and the sanitizers see only this process; so CI
 // fuzzes our glTF reader, the child's answer decoder and the welding, and
 // MANNEQUIN_FUZZ_ASSIMP=1 adds the Assimp path, whose crashes are then libassimp's (they make
-// test inputs for the child-process isolation, tests/io/mesh/data/).
+// test inputs for the child-process isolation, as in tests/io/mesh/assimp_reader_test.cc).
 extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -13,10 +13,11 @@
 //
 // Where it runs: in a child process (fork), the mesh coming back through a pipe. Why: Debian's
 // libassimp 5.2 SEGVs and aborts inside its own Collada and FBX importers on some malformed
-// files (fuzz_mesh_scene finds such inputs within minutes; tests/io/mesh/data/ keeps one), and
-// a library must not take the CLI down with it. A crash in the child becomes an Error naming
-// the file and the signal. The fork costs ~1 ms against the import's 10-1000 ms; nothing
-// changes for commands that never read FBX or Collada (CliStartup).
+// files (fuzz_mesh_scene with MANNEQUIN_FUZZ_ASSIMP=1 reports them; a Collada scene nested
+// 200,000 <node>s deep overflows its stack, see tests/io/mesh/assimp_reader_test.cc), and a
+// library must not take the CLI down with it. A crash in the child becomes an Error naming the
+// file and the signal. The child shares the parent's pages until it writes, so the fork adds
+// little to an import; commands that never read FBX or Collada do not fork (CliStartup).
 #pragma once
 
 #include <string>
