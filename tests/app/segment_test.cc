@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -263,6 +264,77 @@ TEST(SegmentCli, SmplTPoseWithoutLandmarksSegmentsAlignsAndAnimates) {
               dir + "/walk.glb"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(std::filesystem::exists(dir + "/walk.glb"));
+}
+
+// An A-pose body whose joints are known: SMPL's T-pose with both arms lowered 45 degrees about
+// its shoulder landmarks (a rotation about the frontal axis, blended over the direction seen
+// from the shoulder: full from lateral to 10 degrees above it, smoothstep to none straight
+// down and at 170 degrees, so the mesh stays one surface). segment, with its own automatic
+// landmarks, must pose it back and cut each shoulder within the 3 cm of the shoulder
+// the arm turned about (and every other joint within its bar), mirrored left and right.
+TEST(SegmentCli, SmplWithArmsLoweredIntoAnAPoseCutsItsShouldersAtTheJoints) {
+  const std::string obj = SharedDataPath("bodies/smpl_man_tpose.obj");
+  MANNEQUIN_REQUIRE_SHARED_DATA(obj);
+  const std::string dir = TempDir("segment_smpl_apose");
+  auto r = RunCli(
+      {"landmarks", "--mesh", obj, "--up", "y", "--front", "z", "--out", dir + "/tpose.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const InputFrame frame = MakeInputFrame("m", "y", "z");
+  const JointLandmarks tpose = ToScan(ReadLandmarksYaml(dir + "/tpose.yaml"), frame);
+  const double lowered = 45.0 * M_PI / 180.0;
+  Mesh mesh = ReadObjFile(obj);
+  std::array<Eigen::Vector3d, kJointCount> reference;
+  for (int j = 0; j < kJointCount; ++j) reference[j] = *tpose.centres[j];
+  for (int side = 0; side < 2; ++side) {
+    const double lateral = side == 0 ? -1.0 : 1.0;  // scan y of the right and left arm
+    const std::string prefix = side == 0 ? "right_" : "left_";
+    const Eigen::Vector3d s = reference[*ControlPointNumber(prefix + "shoulder") - 1];
+    // About +x (scan): lowering the right arm (-y) is positive, the left negative.
+    const double angle = -lateral * lowered;
+    auto weight = [&](const Eigen::Vector3d& d) {
+      const double phi = std::atan2(lateral * d.y(), -d.z()) * 180.0 / M_PI;
+      auto smooth = [](double x) {
+        x = std::clamp(x, 0.0, 1.0);
+        return x * x * (3.0 - 2.0 * x);
+      };
+      if (phi <= 0.0 || phi >= 170.0) return 0.0;
+      if (phi < 90.0) return smooth(phi / 90.0);
+      if (phi <= 100.0) return 1.0;
+      return 1.0 - smooth((phi - 100.0) / 70.0);
+    };
+    for (Eigen::Vector3d& p_in_file : mesh.nodes) {
+      const Eigen::Vector3d p = frame.ToScan(p_in_file);
+      if (lateral * p.y() <= 0.0) continue;
+      const Eigen::Vector3d q =
+          s + Eigen::AngleAxisd(weight(p - s) * angle, Eigen::Vector3d::UnitX()) * (p - s);
+      p_in_file = Eigen::Vector3d(q.y(), q.z(), q.x());  // scan (front, left, up) -> file (x, y, z)
+    }
+    for (const char* j : {"elbow", "wrist"}) {
+      Eigen::Vector3d& e = reference[*ControlPointNumber(prefix + j) - 1];
+      e = s + Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()) * (e - s);
+    }
+  }
+  WriteObjFile(dir + "/apose.obj", mesh);
+  r = RunCli({"segment", "--mesh", dir + "/apose.obj", "--up", "y", "--front", "z", "--out",
+              dir + "/out", "--report", dir + "/report.json", "--png", dir + "/segmented.png"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json report = ReadJson(dir + "/report.json");
+  ASSERT_EQ(report["segments"].size(), 15u);
+  ExpectSharedLoops(dir + "/out", report);
+  EXPECT_NEAR(report["arm_rotation_deg"]["left"].get<double>(), 45.0, 3.0);
+  EXPECT_NEAR(report["arm_rotation_deg"]["right"].get<double>(), -45.0, 3.0);
+  reference = PoseLikeReport(reference, report);
+  for (int j = 0; j < kJointCount; ++j) {
+    const Eigen::Vector3d centroid = Vec(report["joints"][j]["centroid"]);
+    EXPECT_LE((centroid - reference[j]).norm(), JointTolerance(kJoints[j].name))
+        << kJoints[j].name << " edge centroid " << centroid.transpose() << " reference "
+        << reference[j].transpose();
+  }
+  for (int j = 2; j < kJointCount; j += 2) {
+    const Eigen::Vector3d right = Vec(report["joints"][j]["centroid"]);
+    const Eigen::Vector3d left = Vec(report["joints"][j + 1]["centroid"]);
+    EXPECT_LE((right - Mirrored(left)).norm(), 0.015) << kJoints[j].name;
+  }
 }
 
 TEST(LandmarksCli, WritesLandmarksThatSegmentReadsBack) {
