@@ -3,13 +3,15 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/error.h"
 #include "io/mocap/bvh_reader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const std::string text(reinterpret_cast<const char*>(data), size);
+  // Read in place (a copy per execution cost a fresh allocation of the whole input).
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
   std::vector<std::string> warnings;
   try {
     const auto recording = mannequin::ParseBvh("fuzz.bvh", text, {}, &warnings);

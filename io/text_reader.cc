@@ -51,6 +51,13 @@ double ParseFiniteDouble(std::string_view token, const ErrorLocation& where) {
   return value;
 }
 
+bool TryParseFiniteDouble(std::string_view token, double* value) {
+  if (!token.empty() && token.front() == '+') token.remove_prefix(1);
+  const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), *value);
+  return !token.empty() && ec == std::errc() && end == token.data() + token.size() &&
+         std::isfinite(*value);
+}
+
 long long ParseInteger(std::string_view token, const ErrorLocation& where) {
   std::string_view t = token;
   if (!t.empty() && t.front() == '+') t.remove_prefix(1);
@@ -152,6 +159,8 @@ void TextReader::Fail(const std::string& field, const std::string& what) const {
 }
 
 double TextReader::ParseDouble(std::string_view token, const std::string& field) const {
+  double value = 0.0;
+  if (TryParseFiniteDouble(token, &value)) return value;
   return ParseFiniteDouble(token, Here(field));
 }
 

@@ -60,6 +60,9 @@ std::string ReadTextFile(const std::string& path);
 // Free parsing helpers for formats that are not line-oriented. Errors name `where`.
 double ParseFiniteDouble(std::string_view token, const ErrorLocation& where);
 long long ParseInteger(std::string_view token, const ErrorLocation& where);
+// As ParseFiniteDouble without building a location: false when `token` is not a finite
+// number (hot loops over frames call ParseFiniteDouble only then, for the message).
+bool TryParseFiniteDouble(std::string_view token, double* value);
 std::vector<std::string_view> SplitWhitespace(std::string_view text);
 
 }  // namespace mannequin

@@ -162,8 +162,10 @@ class Parser {
     for (std::size_t f = 0; f < frame_lines.size(); ++f) {
       for (std::size_t c = 0; c < channels; ++c) {
         const Token& t = tokens_[frame_lines[f] + c];
-        values[c] = ParseFiniteDouble(
-            t.text, Where(t, "frame " + std::to_string(f) + " channel " + std::to_string(c + 1)));
+        if (!TryParseFiniteDouble(t.text, &values[c])) {
+          ParseFiniteDouble(
+              t.text, Where(t, "frame " + std::to_string(f) + " channel " + std::to_string(c + 1)));
+        }
       }
       for (std::size_t j = 0; j < joints_.size(); ++j) {
         const Joint& joint = joints_[j];
@@ -389,7 +391,7 @@ class Parser {
 
 }  // namespace
 
-MocapRecording ParseBvh(const std::string& name, const std::string& text,
+MocapRecording ParseBvh(const std::string& name, std::string_view text,
                         const BvhReadOptions& options, std::vector<std::string>* warnings) {
   return Parser(name, text, warnings).Parse(options);
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "retarget/mocap_recording.h"
@@ -27,7 +28,7 @@ struct BvhReadOptions {
 // unless options.rate_hz gives the rate. Joint names may hold spaces (the rest of the line).
 MocapRecording ReadBvhFile(const std::string& path, const BvhReadOptions& options = {},
                            std::vector<std::string>* warnings = nullptr);
-MocapRecording ParseBvh(const std::string& name, const std::string& text,
+MocapRecording ParseBvh(const std::string& name, std::string_view text,
                         const BvhReadOptions& options = {},
                         std::vector<std::string>* warnings = nullptr);
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <string_view>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -20,14 +21,18 @@ constexpr std::size_t kBlock = 512;
 // Bounds-checked access to the file's bytes in the file's processor format.
 class Bytes {
  public:
-  Bytes(const std::string& name, const std::string& data) : name_(name), data_(data) {}
+  Bytes(const std::string& name, std::string_view data) : name_(name), data_(data) {}
 
   std::size_t size() const { return data_.size(); }
+  const char* data() const { return data_.data(); }
+  bool Has(std::size_t offset, std::size_t count) const {
+    return offset <= data_.size() && count <= data_.size() - offset;
+  }
   void set_processor(C3dProcessor p) { processor_ = p; }
   C3dProcessor processor() const { return processor_; }
 
   void Need(std::size_t offset, std::size_t count, const std::string& field) const {
-    if (offset > data_.size() || count > data_.size() - offset) {
+    if (!Has(offset, count)) {
       Fail(field, "needs bytes " + std::to_string(offset) + ".." + std::to_string(offset + count) +
                       " but the file has " + std::to_string(data_.size()) +
                       " bytes (truncated or corrupt)");
@@ -53,7 +58,7 @@ class Bytes {
   }
   std::string Text(std::size_t offset, std::size_t count, const std::string& field) const {
     Need(offset, count, field);
-    return data_.substr(offset, count);
+    return std::string(data_.substr(offset, count));
   }
 
   std::uint16_t DecodeU16(const std::uint8_t* b) const {
@@ -92,21 +97,22 @@ class Bytes {
 
  private:
   const std::string& name_;
-  const std::string& data_;
+  std::string_view data_;
   C3dProcessor processor_ = C3dProcessor::kIntel;
 };
 
-std::string Upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
-std::string TrimText(const std::string& s) {
+std::string TrimText(std::string_view s) {
   std::size_t end = s.size();
   while (end > 0 && (s[end - 1] == ' ' || s[end - 1] == '\0' || s[end - 1] == '\t')) --end;
   std::size_t begin = 0;
   while (begin < end && (s[begin] == ' ' || s[begin] == '\t')) ++begin;
-  return s.substr(begin, end - begin);
+  return std::string(s.substr(begin, end - begin));
+}
+
+// `count` bytes of a char parameter's data from `offset`, as text.
+std::string_view Chars(const std::vector<std::uint8_t>& data, std::size_t offset,
+                       std::size_t count) {
+  return std::string_view(reinterpret_cast<const char*>(data.data()) + offset, count);
 }
 
 std::size_t ElementCount(const C3dParameter& p) {
@@ -152,16 +158,14 @@ class Parameters {
     std::vector<std::string> out;
     if (!p || p->type != -1) return out;
     if (p->dimensions.empty()) {
-      out.push_back(TrimText(std::string(p->data.begin(), p->data.end())));
+      out.push_back(TrimText(Chars(p->data, 0, p->data.size())));
       return out;
     }
     const std::size_t length = static_cast<std::size_t>(p->dimensions[0]);
     if (length == 0) return out;
     const std::size_t count = p->data.size() / length;
     for (std::size_t i = 0; i < count; ++i) {
-      out.push_back(
-          TrimText(std::string(p->data.begin() + static_cast<std::ptrdiff_t>(i * length),
-                               p->data.begin() + static_cast<std::ptrdiff_t>((i + 1) * length))));
+      out.push_back(TrimText(Chars(p->data, i * length, length)));
     }
     return out;
   }
@@ -170,6 +174,21 @@ class Parameters {
   const Bytes& bytes_;
   std::map<std::string, C3dParameter>& table_;
 };
+
+// An item's name as stored (trailing blanks and NULs dropped), in upper case: one string per
+// item (the section holds hundreds and is read on every load).
+std::string ItemName(const Bytes& bytes, std::size_t offset, std::size_t length,
+                     const std::string& field) {
+  bytes.Need(offset, length, field);
+  const char* text = bytes.data() + offset;
+  std::size_t end = length;
+  while (end > 0 && (text[end - 1] == ' ' || text[end - 1] == '\0' || text[end - 1] == '\t')) --end;
+  std::size_t begin = 0;
+  while (begin < end && (text[begin] == ' ' || text[begin] == '\t')) ++begin;
+  std::string name(text + begin, end - begin);
+  for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return name;
+}
 
 void ReadParameterSection(const Bytes& bytes, std::size_t section, std::size_t section_end,
                           std::map<std::string, C3dParameter>& table) {
@@ -185,36 +204,42 @@ void ReadParameterSection(const Bytes& bytes, std::size_t section, std::size_t s
     const int name_length = std::abs(static_cast<int>(bytes.I8(pos, field)));
     const int id = bytes.I8(pos + 1, field);
     if (name_length == 0 || id == 0) break;
-    const std::string item_name = Upper(TrimText(bytes.Text(pos + 2, name_length, field)));
+    std::string item_name = ItemName(bytes, pos + 2, static_cast<std::size_t>(name_length), field);
     const std::size_t link = pos + 2 + static_cast<std::size_t>(name_length);
-    const int next_offset = bytes.I16(link, field + " (" + item_name + " link)");
+    if (!bytes.Has(link, 2)) bytes.Need(link, 2, field + " (" + item_name + " link)");
+    const int next_offset = bytes.I16(link, field);
     std::size_t p = link + 2;
-    const std::string where = field + " (" + item_name + ")";
+    // The item's name in messages, built only when one is thrown.
+    auto fail = [&](const std::string& what) { bytes.Fail(field + " (" + item_name + ")", what); };
     if (id < 0) {
-      groups[-id] = item_name;
+      groups[-id] = std::move(item_name);
     } else {
       C3dParameter parameter;
-      parameter.name = item_name;
-      parameter.type = bytes.I8(p, where);
+      if (!bytes.Has(p, 2)) bytes.Need(p, 2, field + " (" + item_name + ")");
+      parameter.type = bytes.I8(p, field);
       if (parameter.type != -1 && parameter.type != 1 && parameter.type != 2 &&
           parameter.type != 4) {
-        bytes.Fail(where,
-                   "parameter type must be -1, 1, 2 or 4, found " + std::to_string(parameter.type));
+        fail("parameter type must be -1, 1, 2 or 4, found " + std::to_string(parameter.type));
       }
-      const int dims = bytes.U8(p + 1, where);
-      if (dims > 7) bytes.Fail(where, "more than 7 dimensions");
+      const int dims = bytes.U8(p + 1, field);
+      if (dims > 7) fail("more than 7 dimensions");
       p += 2;
+      if (!bytes.Has(p, static_cast<std::size_t>(dims))) {
+        bytes.Need(p, static_cast<std::size_t>(dims), field + " (" + item_name + ")");
+      }
       std::size_t elements = 1;
       for (int d = 0; d < dims; ++d) {
-        parameter.dimensions.push_back(bytes.U8(p + static_cast<std::size_t>(d), where));
+        parameter.dimensions.push_back(bytes.U8(p + static_cast<std::size_t>(d), field));
         elements *= static_cast<std::size_t>(parameter.dimensions.back());
-        if (elements > section_end) bytes.Fail(where, "dimensions larger than the section");
+        if (elements > section_end) fail("dimensions larger than the section");
       }
       p += static_cast<std::size_t>(dims);
       const std::size_t size = elements * static_cast<std::size_t>(std::abs(parameter.type));
-      if (p + size > section_end) bytes.Fail(where, "data runs past the parameter section");
-      bytes.Need(p, size, where);
-      for (std::size_t i = 0; i < size; ++i) parameter.data.push_back(bytes.U8(p + i, where));
+      if (p + size > section_end) fail("data runs past the parameter section");
+      if (!bytes.Has(p, size)) bytes.Need(p, size, field + " (" + item_name + ")");
+      const auto* first = reinterpret_cast<const std::uint8_t*>(bytes.data()) + p;
+      parameter.data.assign(first, first + size);
+      parameter.name = std::move(item_name);
       pending.push_back({id, std::move(parameter)});
     }
     if (next_offset == 0) break;
@@ -222,7 +247,8 @@ void ReadParameterSection(const Bytes& bytes, std::size_t section, std::size_t s
     // Links must move forward inside the section (a backward link would loop forever).
     if (next_offset < 0 || next <= pos || next > section_end) {
       if (next_offset < 0 || next <= pos) {
-        bytes.Fail(where,
+        const std::string& named = id < 0 ? groups[-id] : pending.back().parameter.name;
+        bytes.Fail(field + " (" + named + ")",
                    "link to the next item points backwards (" + std::to_string(next_offset) + ")");
       }
       break;
@@ -235,6 +261,39 @@ void ReadParameterSection(const Bytes& bytes, std::size_t section, std::size_t s
     const std::string key = item.parameter.group + ":" + item.parameter.name;
     table.emplace(key, std::move(item.parameter));  // first definition wins
   }
+}
+
+// Point labels: the file's, "pointN" for a point it leaves unnamed, repeats renamed with a
+// suffix _2, _3, ... so that every label is addressable. Hashed, so that 65535 identical labels
+// stay linear (a linear search per label was cubic). A made-up "pointN" can repeat only a file
+// label that starts with "point" (a renamed label holds '_', a made-up one never does), so
+// when none does, the made-up labels skip the hash set (a header may claim 65535 points).
+std::vector<std::string> PointLabels(std::vector<std::string> file_labels, int points) {
+  const std::size_t count = static_cast<std::size_t>(std::max(points, 0));
+  file_labels.resize(std::min(file_labels.size(), count));
+  const bool file_names_points =
+      std::any_of(file_labels.begin(), file_labels.end(),
+                  [](const std::string& label) { return label.rfind("point", 0) == 0; });
+  std::vector<std::string> labels(count);
+  std::unordered_set<std::string_view> used;  // views of final labels (the vector never grows)
+  used.reserve(file_labels.size());
+  std::unordered_map<std::string, int> next_suffix;
+  for (std::size_t i = 0; i < count; ++i) {
+    std::string& label = labels[i];
+    const bool named = i < file_labels.size() && !file_labels[i].empty();
+    label = named ? std::move(file_labels[i]) : "point" + std::to_string(i + 1);
+    if (!named && !file_names_points) continue;
+    if (used.count(label)) {
+      int& k = next_suffix.try_emplace(label, 2).first->second;
+      std::string unique;
+      do {
+        unique = label + "_" + std::to_string(k++);
+      } while (used.count(unique));
+      label = std::move(unique);
+    }
+    used.insert(label);
+  }
+  return labels;
 }
 
 // Frame count: the parameter section's when it has one, as the C3D specification and BTK
@@ -283,7 +342,7 @@ long long FrameCount(const std::string& name, const C3dDetails& details,
 
 }  // namespace
 
-MocapRecording ParseC3d(const std::string& name, const std::string& data, C3dDetails* details_out,
+MocapRecording ParseC3d(const std::string& name, std::string_view data, C3dDetails* details_out,
                         std::vector<std::string>* warnings) {
   C3dDetails details;
   Bytes bytes(name, data);
@@ -341,19 +400,7 @@ MocapRecording ParseC3d(const std::string& name, const std::string& data, C3dDet
     if (more.empty()) break;
     labels.insert(labels.end(), more.begin(), more.end());
   }
-  // Labels must be unique to be addressable; repeats get a suffix _2, _3, ... Hashed, so a
-  // file of 65535 identical labels stays linear (a linear search per label was cubic).
-  std::unordered_set<std::string> used;
-  std::unordered_map<std::string, int> next_suffix;
-  for (int i = 0; i < points; ++i) {
-    std::string label = i < static_cast<int>(labels.size()) ? labels[i] : "";
-    if (label.empty()) label = "point" + std::to_string(i + 1);
-    std::string unique = label;
-    int& k = next_suffix.try_emplace(label, 2).first->second;
-    while (used.count(unique)) unique = label + "_" + std::to_string(k++);
-    used.insert(unique);
-    rec.labels.push_back(unique);
-  }
+  rec.labels = PointLabels(std::move(labels), points);
 
   const auto data_start_parameter = parameters.Number("POINT:DATA_START", true);
   const int data_start =

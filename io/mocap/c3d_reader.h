@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "retarget/mocap_recording.h"
@@ -42,7 +43,7 @@ struct C3dDetails {
 // parameters are read.
 MocapRecording ReadC3dFile(const std::string& path, C3dDetails* details = nullptr,
                            std::vector<std::string>* warnings = nullptr);
-MocapRecording ParseC3d(const std::string& name, const std::string& bytes,
+MocapRecording ParseC3d(const std::string& name, std::string_view bytes,
                         C3dDetails* details = nullptr,
                         std::vector<std::string>* warnings = nullptr);
 

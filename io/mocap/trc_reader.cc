@@ -4,6 +4,7 @@
 #include <cctype>
 #include <limits>
 #include <map>
+#include <unordered_set>
 
 #include "io/mocap/read_warnings.h"
 #include "io/text_reader.h"
@@ -99,13 +100,13 @@ MocapRecording ParseTrc(const std::string& name, std::string text,
   if (name_cells.size() < 2 || name_cells[0] != "Frame#") {
     reader.Fail("marker names", "expected a row starting with 'Frame#' and 'Time'");
   }
+  std::unordered_set<std::string_view> seen;  // views into the line (the reader owns the text)
   for (std::size_t i = 2; i < name_cells.size(); ++i) {
     if (name_cells[i].empty()) continue;
-    const std::string label(name_cells[i]);
-    if (std::find(rec.labels.begin(), rec.labels.end(), label) != rec.labels.end()) {
-      reader.Fail("marker names", "duplicate marker name '" + label + "'");
+    if (!seen.insert(name_cells[i]).second) {
+      reader.Fail("marker names", "duplicate marker name '" + std::string(name_cells[i]) + "'");
     }
-    rec.labels.push_back(label);
+    rec.labels.emplace_back(name_cells[i]);
   }
   if (rec.labels.empty()) reader.Fail("marker names", "the row names no marker");
   if (static_cast<long long>(rec.labels.size()) != markers) {
@@ -139,8 +140,9 @@ MocapRecording ParseTrc(const std::string& name, std::string text,
         const std::string_view cell = c < cells.size() ? cells[c] : std::string_view();
         if (cell.empty() || IsNanText(cell)) {
           absent = true;
-        } else {
-          p[k] = reader.ParseDouble(cell, "marker " + rec.labels[m] + " " + "XYZ"[k]);
+        } else if (!TryParseFiniteDouble(cell, &p[k])) {
+          // The field is named only for the message (a string per cell slowed every read).
+          reader.ParseDouble(cell, "marker " + rec.labels[m] + " " + "XYZ"[k]);
         }
       }
       positions.push_back(absent ? Eigen::Vector3d::Zero() : p);
