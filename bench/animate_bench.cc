@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <memory>
+#include <numbers>
 #include <random>
 
 #include "bench/baselines.h"
@@ -51,7 +52,7 @@ std::unique_ptr<BenchAnimation> MakeBenchAnimation(const SynthOptions& synth, in
   auto cp = [&](std::string_view name) { return neutral[*ControlPointNumber(name) - 1]; };
   b->data.point_count = kControlPointCount;
   for (int s = 0; s < steps; ++s) {
-    const double phase = 2 * M_PI * s / 100.0;  // one gait cycle per 100 steps
+    const double phase = 2 * std::numbers::pi * s / 100.0;  // one gait cycle per 100 steps
     auto about = [&](const Eigen::Vector3d& pivot, double angle, const Eigen::Vector3d& axis) {
       const Eigen::Matrix3d r = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
       return RigidTransform<double>{r, pivot - r * pivot};
@@ -68,8 +69,9 @@ std::unique_ptr<BenchAnimation> MakeBenchAnimation(const SynthOptions& synth, in
       g[4 + side] = g[2 + side] *
                     about(cp(prefix + "elbow"), 0.2 + 0.2 * swing[side], Eigen::Vector3d::UnitZ());
       g[6 + side] = pelvis * about(cp(prefix + "hip"), swing[side], lateral);
-      g[8 + side] = g[6 + side] *
-                    about(cp(prefix + "knee"), 0.3 * (1 + std::sin(phase + side * M_PI)), lateral);
+      g[8 + side] =
+          g[6 + side] * about(cp(prefix + "knee"),
+                              0.3 * (1 + std::sin(phase + side * std::numbers::pi)), lateral);
     }
     std::array<int, kControlPointCount> mover{};
     mover.fill(-1);

@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
+#include <numbers>
 #include <random>
 
 #include "bench/baselines.h"
@@ -31,7 +32,7 @@ const AlignFixture& Fixture() {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     auto rotation = [&] {
       const Eigen::Vector3d axis = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
-      return Eigen::AngleAxisd(u(rng) * 40.0 * M_PI / 180.0, axis).toRotationMatrix();
+      return Eigen::AngleAxisd(u(rng) * 40.0 * std::numbers::pi / 180.0, axis).toRotationMatrix();
     };
     // A rough pose is enough for timing: align a rigid copy, then swing each limb chain.
     std::array<Eigen::Vector3d, kJointCount> c = m.joints.joint_centres;

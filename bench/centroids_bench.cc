@@ -11,6 +11,7 @@
 #include <cmath>
 #include <ctime>
 #include <filesystem>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,7 @@ BodySegment Tube(int around, int rings) {
   Mesh& mesh = seg.mesh;
   for (int j = 0; j <= rings; ++j) {
     for (int i = 0; i < around; ++i) {
-      const double a = 2 * M_PI * i / around;
+      const double a = 2 * std::numbers::pi * i / around;
       const double r = 0.1 * (1 + 0.2 * std::sin(3 * a) + 0.1 * std::cos(7.0 * j / rings));
       mesh.nodes.emplace_back(r * std::cos(a), r * std::sin(a), static_cast<double>(j) / rings);
     }

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <random>
 
 #include "bench/baselines.h"
@@ -43,7 +44,7 @@ const TorqueBench& Bench() {
     for (int k = 0; k < kFrames; ++k) {
       for (int i = 0; i < n; ++i) {
         const double amplitude = b->model.dofs[i].type == DofType::kPrismatic ? 0.02 : 0.2;
-        b->history.values.push_back(amplitude * std::sin(2 * M_PI * k / 100.0 + i));
+        b->history.values.push_back(amplitude * std::sin(2 * std::numbers::pi * k / 100.0 + i));
       }
     }
     SynthOptions synth;  // scan resolution, as bench/animate_bench.cc: ~118k nodes

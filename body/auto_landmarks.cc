@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <sstream>
 
@@ -21,13 +22,6 @@ constexpr double kUpperArm = 0.186, kForearm = 0.146, kHand = 0.108;
 constexpr double kThigh = 0.245, kLeg = 0.246;
 constexpr double kAnkleHeight = 0.039, kShoulderHeight = 0.818, kHipHeight = 0.530;
 constexpr double kShoulderHalfWidth = 0.259 / 2, kChinHeight = 0.870;
-
-int JointIndex(std::string_view name) {
-  for (int j = 0; j < kJointCount; ++j) {
-    if (kJoints[j].name == name) return j;
-  }
-  return -1;
-}
 
 std::string Cm(double metres) {
   std::ostringstream s;
@@ -150,9 +144,7 @@ class Estimator {
   }
 
   double Step() const { return options_.step_fraction * height_; }
-  void Set(std::string_view joint, const Vector3d& p) {
-    out_.landmarks.centres[JointIndex(joint)] = p;
-  }
+  void Set(int joint, const Vector3d& p) { out_.landmarks.centres[joint] = p; }
 
   void MeasureBox() {
     Vector3d lo = Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
@@ -306,7 +298,7 @@ class Estimator {
     }
     const Vector3d arm = (track.front().centroid - track.back().centroid).normalized();
     out_.arm_elevation_deg[side] =
-        std::asin(std::clamp(-arm.z(), -1.0, 1.0)) * 180.0 / 3.14159265358979323846;
+        std::asin(std::clamp(-arm.z(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
   }
 
   // The station of `track` nearest `along`.
@@ -329,7 +321,6 @@ class Estimator {
 
   void PlaceLegJoints() {
     for (int side = 0; side < 2; ++side) {
-      const std::string prefix = side == 0 ? "right_" : "left_";
       const std::vector<Station>& leg = legs_[side];
       const double base = floor_ + 0.05 * height_;
       (void)base;
@@ -356,9 +347,9 @@ class Estimator {
       const double knee_z =
           ankle.centroid.z() + kLeg / (kThigh + kLeg) * (hip.z() - ankle.centroid.z());
       const Station& knee = StationAt(leg, knee_z - base);
-      Set(prefix + "ankle", ankle.centroid);
-      Set(prefix + "knee", knee.centroid);
-      Set(prefix + "hip", hip);
+      Set(kAnkleJoints[side], ankle.centroid);
+      Set(kKneeJoints[side], knee.centroid);
+      Set(kHipJoints[side], hip);
     }
   }
 
@@ -387,17 +378,16 @@ class Estimator {
       }
     }
     if (!neck) throw Error("landmarks: no neck found between shoulder and chin height");
-    Set("neck", Vector3d(neck->centroid.x(), neck->centroid.y(), neck_z));
+    Set(kNeckJoint, Vector3d(neck->centroid.x(), neck->centroid.y(), neck_z));
     out_.landmarks.head_top = Vector3d(neck->centroid.x(), neck->centroid.y(), top_);
     // pelvis_torso: between the hips and the shoulders.
     const double pt_z = floor_ + 0.60 * height_;
     std::optional<Section> waist = TrunkSection(pt_z, axis);
     if (!waist) throw Error("landmarks: no trunk section at the waist");
-    Set("pelvis_torso", Vector3d(waist->centroid.x(), waist->centroid.y(), pt_z));
+    Set(kPelvisTorsoJoint, Vector3d(waist->centroid.x(), waist->centroid.y(), pt_z));
   }
 
   void PlaceArmJoints(int side) {
-    const std::string prefix = side == 0 ? "right_" : "left_";
     const std::vector<Station>& arm = arms_[side];
     const double h = height_;
     // Wrist: the narrowest section between 0.6 and 1.6 hand lengths from the fingertip.
@@ -412,16 +402,16 @@ class Estimator {
     const Vector3d inward =
         (armpit.centroid - StationAt(arm, armpit.along - 0.05 * h).centroid).normalized();
     Station shoulder = armpit;
-    const double elevation = out_.arm_elevation_deg[side] * 3.14159265358979323846 / 180.0;
+    const double elevation = out_.arm_elevation_deg[side] * std::numbers::pi / 180.0;
     const double share = std::clamp(std::sin(elevation) / std::sin(0.7853981633974483), 0.0, 1.0);
-    const double radius = share * armpit.length / (2.0 * 3.14159265358979323846);
+    const double radius = share * armpit.length / (2.0 * std::numbers::pi);
     shoulder.centroid += radius * inward;
     shoulder.along += radius;
     const double elbow_along =
         wrist.along + kForearm / (kUpperArm + kForearm) * (shoulder.along - wrist.along);
-    Set(prefix + "wrist", wrist.centroid);
-    Set(prefix + "elbow", StationAt(arm, elbow_along).centroid);
-    Set(prefix + "shoulder", shoulder.centroid);
+    Set(kWristJoints[side], wrist.centroid);
+    Set(kElbowJoints[side], StationAt(arm, elbow_along).centroid);
+    Set(kShoulderJoints[side], shoulder.centroid);
   }
 
   const Mesh& mesh_;

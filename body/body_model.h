@@ -1,6 +1,8 @@
 // The canonical body model of SPEC section 3: segment files, joints (edges shared by two
 // segments), animated groups and the 24 control points. Every file and report uses these
-// names; nothing else in the code base spells them out.
+// names; nothing else in the code base spells them out. Below the tables, named indices,
+// left/right pairs, the body tree (parents, pivots) and the offset joints are derived from
+// them, so a new segment group changes this file alone in body/.
 #pragma once
 
 #include <array>
@@ -99,5 +101,157 @@ constexpr int GroupOfSegment(std::string_view segment) {
   }
   return -1;
 }
+
+// Index into kJoints of a joint name, or -1.
+constexpr int JointIndex(std::string_view name) {
+  for (int j = 0; j < kJointCount; ++j) {
+    if (kJoints[j].name == name) return j;
+  }
+  return -1;
+}
+
+// Index into kGroups of a group name, or -1.
+constexpr int GroupIndex(std::string_view name) {
+  for (int g = 0; g < kGroupCount; ++g) {
+    if (kGroups[g].name == name) return g;
+  }
+  return -1;
+}
+
+// Joints (indices into kJoints; joint number = index + 1), named from the table above.
+inline constexpr int kNeckJoint = JointIndex("neck");
+inline constexpr int kPelvisTorsoJoint = JointIndex("pelvis_torso");
+inline constexpr int kRightShoulderJoint = JointIndex("right_shoulder");
+inline constexpr int kLeftShoulderJoint = JointIndex("left_shoulder");
+inline constexpr int kRightElbowJoint = JointIndex("right_elbow");
+inline constexpr int kLeftElbowJoint = JointIndex("left_elbow");
+inline constexpr int kRightWristJoint = JointIndex("right_wrist");
+inline constexpr int kLeftWristJoint = JointIndex("left_wrist");
+inline constexpr int kRightHipJoint = JointIndex("right_hip");
+inline constexpr int kLeftHipJoint = JointIndex("left_hip");
+inline constexpr int kRightKneeJoint = JointIndex("right_knee");
+inline constexpr int kLeftKneeJoint = JointIndex("left_knee");
+inline constexpr int kRightAnkleJoint = JointIndex("right_ankle");
+inline constexpr int kLeftAnkleJoint = JointIndex("left_ankle");
+
+// Groups (indices into kGroups).
+inline constexpr int kTorsoGroup = GroupIndex("torso");
+inline constexpr int kPelvisGroup = GroupIndex("pelvis");
+inline constexpr int kRightUpperArmGroup = GroupIndex("right_upper_arm");
+inline constexpr int kLeftUpperArmGroup = GroupIndex("left_upper_arm");
+inline constexpr int kRightLowerArmGroup = GroupIndex("right_lower_arm");
+inline constexpr int kLeftLowerArmGroup = GroupIndex("left_lower_arm");
+inline constexpr int kRightUpperLegGroup = GroupIndex("right_upper_leg");
+inline constexpr int kLeftUpperLegGroup = GroupIndex("left_upper_leg");
+inline constexpr int kRightLowerLegGroup = GroupIndex("right_lower_leg");
+inline constexpr int kLeftLowerLegGroup = GroupIndex("left_lower_leg");
+
+// Left/right pairs: side 0 is the right, 1 the left (the order of every table above).
+inline constexpr int kSideCount = 2;
+inline constexpr std::array<std::string_view, kSideCount> kSidePrefixes = {"right_", "left_"};
+
+// The side of a name ("right_..." 0, "left_..." 1), or -1 on the midline ("neck", "torso").
+constexpr int SideOf(std::string_view name) {
+  for (int side = 0; side < kSideCount; ++side) {
+    if (name.starts_with(kSidePrefixes[side])) return side;
+  }
+  return -1;
+}
+// The name without its side prefix: "right_hip" -> "hip", "neck" -> "neck".
+constexpr std::string_view WithoutSide(std::string_view name) {
+  const int side = SideOf(name);
+  return side < 0 ? name : name.substr(kSidePrefixes[side].size());
+}
+// Whether `name` is `part` on `side` ("left_hip" is "hip" on side 1).
+constexpr bool IsOnSide(std::string_view name, std::string_view part, int side) {
+  return SideOf(name) == side && WithoutSide(name) == part;
+}
+// The joint, segment or group `part` on `side`: SidedJoint("hip", 1) = kLeftHipJoint; -1 if
+// there is none.
+constexpr int SidedJoint(std::string_view part, int side) {
+  for (int j = 0; j < kJointCount; ++j) {
+    if (IsOnSide(kJoints[j].name, part, side)) return j;
+  }
+  return -1;
+}
+constexpr int SidedSegment(std::string_view part, int side) {
+  for (int s = 0; s < kSegmentCount; ++s) {
+    if (IsOnSide(kSegmentNames[s], part, side)) return s;
+  }
+  return -1;
+}
+constexpr int SidedGroup(std::string_view part, int side) {
+  for (int g = 0; g < kGroupCount; ++g) {
+    if (IsOnSide(kGroups[g].name, part, side)) return g;
+  }
+  return -1;
+}
+// The same joint on the other side (right_knee <-> left_knee); a midline joint is its own.
+constexpr int MirrorJoint(int joint) {
+  const int side = SideOf(kJoints[joint].name);
+  return side < 0 ? joint : SidedJoint(WithoutSide(kJoints[joint].name), 1 - side);
+}
+// Pairs, [right, left].
+inline constexpr std::array<int, kSideCount> kShoulderJoints = {kRightShoulderJoint,
+                                                                kLeftShoulderJoint};
+inline constexpr std::array<int, kSideCount> kElbowJoints = {kRightElbowJoint, kLeftElbowJoint};
+inline constexpr std::array<int, kSideCount> kWristJoints = {kRightWristJoint, kLeftWristJoint};
+inline constexpr std::array<int, kSideCount> kHipJoints = {kRightHipJoint, kLeftHipJoint};
+inline constexpr std::array<int, kSideCount> kKneeJoints = {kRightKneeJoint, kLeftKneeJoint};
+inline constexpr std::array<int, kSideCount> kAnkleJoints = {kRightAnkleJoint, kLeftAnkleJoint};
+inline constexpr std::array<int, kSideCount> kLowerLegGroups = {kRightLowerLegGroup,
+                                                                kLeftLowerLegGroup};
+inline constexpr std::array<int, kSideCount> kFootSegments = {SidedSegment("foot", 0),
+                                                              SidedSegment("foot", 1)};
+
+// The body tree over kGroups (SPEC 6.5), rooted at the pelvis. A group's long axis runs
+// between its two end control points, which are joints: from the joint it pivots about to
+// the joint at its far end (the pelvis: right hip to left hip). Its parent is the group
+// that carries its pivot joint.
+inline constexpr int kRootGroup = kPelvisGroup;
+// kGroups lists the trunk (torso, pelvis) first, then the limbs, each after its parent, so
+// one pass from kFirstLimbGroup on meets every parent before its children.
+inline constexpr int kFirstLimbGroup = kRightUpperArmGroup;
+// [proximal, distal] joints of group g's long axis (its first and second control points).
+constexpr std::array<int, 2> AxisJoints(int group) {
+  return {kGroups[group].control_points[0] - 1, kGroups[group].control_points[1] - 1};
+}
+// The group whose transform places a joint's centre: the group of its proximal segment.
+constexpr int CarrierGroup(int joint) { return GroupOfSegment(kJoints[joint].proximal_segment); }
+// The joint group g turns about (-1 for the root, which turns about a reference point).
+constexpr int PivotJoint(int group) { return group == kRootGroup ? -1 : AxisJoints(group)[0]; }
+// The joint at the far end of group g's long axis (-1 for the root).
+constexpr int DistalJoint(int group) { return group == kRootGroup ? -1 : AxisJoints(group)[1]; }
+// The parent of group g in the tree (-1 for the root).
+constexpr int ParentGroup(int group) {
+  return group == kRootGroup ? -1 : CarrierGroup(PivotJoint(group));
+}
+
+// The joints whose centre is not at their edge loop's centroid (SPEC 6.5): the spine's
+// (neck, pelvis_torso) and the hips, modelled as the centroid plus a fitted offset.
+inline constexpr int kOffsetJointCount = 4;
+inline constexpr std::array<int, kOffsetJointCount> kOffsetJoints = {kNeckJoint, kPelvisTorsoJoint,
+                                                                     kRightHipJoint, kLeftHipJoint};
+// Index into kOffsetJoints of joint j, or -1 when the joint is modelled by its centroid.
+constexpr int OffsetSlotOfJoint(int joint) {
+  for (int k = 0; k < kOffsetJointCount; ++k) {
+    if (kOffsetJoints[k] == joint) return k;
+  }
+  return -1;
+}
+
+// Checks of the tables' shape, so that a table edit that breaks the tree fails to compile.
+static_assert(kNeckJoint >= 0 && kLeftAnkleJoint >= 0 && kLeftLowerLegGroup >= 0);
+static_assert(ParentGroup(kTorsoGroup) == kPelvisGroup);
+static_assert(ParentGroup(kRightLowerArmGroup) == kRightUpperArmGroup);
+static_assert(ParentGroup(kLeftUpperLegGroup) == kPelvisGroup);
+static_assert([] {
+  for (int g = kFirstLimbGroup; g < kGroupCount; ++g) {
+    if (ParentGroup(g) >= g) return false;
+  }
+  return ParentGroup(kTorsoGroup) == kRootGroup && kFirstLimbGroup == 2;
+}());
+static_assert(MirrorJoint(kRightKneeJoint) == kLeftKneeJoint &&
+              MirrorJoint(kNeckJoint) == kNeckJoint);
 
 }  // namespace mannequin

@@ -9,19 +9,13 @@
 #include <numbers>
 #include <sstream>
 
+#include "body/body_model.h"
 #include "core/error.h"
 
 namespace mannequin {
 namespace {
 
 using Eigen::Vector3d;
-
-int JointIndex(std::string_view name) {
-  for (int j = 0; j < kJointCount; ++j) {
-    if (kJoints[j].name == name) return j;
-  }
-  return -1;
-}
 
 std::string ShapeTitle(PatchShape shape) {
   return shape == PatchShape::kSphere ? "SPHERICAL PATCH" : "ELLIPSOIDAL PATCH";
@@ -99,7 +93,6 @@ void PatchOptions::Check() const {
 Mesh EllipsoidMesh(const Vector3d& semi_axes, int resolution) {
   assert(resolution >= 4 && resolution % 2 == 0);
   const int n = resolution, bands = resolution / 2;
-  constexpr double kPi = std::numbers::pi;
   Mesh mesh;
   auto at = [&](double theta, double phi) {
     return Vector3d(semi_axes.x() * std::sin(theta) * std::cos(phi),
@@ -108,7 +101,8 @@ Mesh EllipsoidMesh(const Vector3d& semi_axes, int resolution) {
   };
   mesh.nodes.push_back(Vector3d(0, 0, semi_axes.z()));  // north pole
   for (int k = 1; k < bands; ++k) {
-    for (int i = 0; i < n; ++i) mesh.nodes.push_back(at(kPi * k / bands, 2.0 * kPi * i / n));
+    for (int i = 0; i < n; ++i)
+      mesh.nodes.push_back(at(std::numbers::pi * k / bands, 2.0 * std::numbers::pi * i / n));
   }
   mesh.nodes.push_back(Vector3d(0, 0, -semi_axes.z()));  // south pole
   const int south = static_cast<int>(mesh.nodes.size()) - 1;
@@ -268,9 +262,9 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
                                         const std::array<Vector3d, kJointCount>* joint_centres) {
   options.Check();
   const std::array<JointEdge, kJointCount> edges = FindJointEdges(segments);
-  const int waist = JointIndex("pelvis_torso");
-  const int neck = JointIndex("neck");
-  const int right_hip = JointIndex("right_hip"), left_hip = JointIndex("left_hip");
+  const int waist = kPelvisTorsoJoint;
+  const int neck = kNeckJoint;
+  const int right_hip = kRightHipJoint, left_hip = kLeftHipJoint;
   // Body frame from the edges: vertical = pelvis_torso normal pointing towards the neck,
   // lateral = right hip -> left hip centroid, orthogonalised.
   Vector3d vertical = edges[waist].loop.plane_normal.normalized();

@@ -6,12 +6,14 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <numeric>
 #include <queue>
 #include <sstream>
 #include <unordered_map>
 #include <unordered_set>
 
+#include "body/body_model.h"
 #include "body/edge_loops.h"
 #include "body/plane_cut.h"
 #include "core/error.h"
@@ -19,19 +21,10 @@
 namespace mannequin {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 std::uint64_t SideKey(int a, int b) {
   const auto lo = static_cast<std::uint32_t>(std::min(a, b));
   const auto hi = static_cast<std::uint32_t>(std::max(a, b));
   return (static_cast<std::uint64_t>(lo) << 32) | hi;
-}
-
-int JointIndex(std::string_view name) {
-  for (int j = 0; j < kJointCount; ++j) {
-    if (kJoints[j].name == name) return j;
-  }
-  return -1;
 }
 
 std::string Format(const Eigen::Vector3d& p) {
@@ -40,8 +33,6 @@ std::string Format(const Eigen::Vector3d& p) {
   s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
   return s.str();
 }
-
-bool IsRight(std::string_view joint) { return joint.substr(0, 6) == "right_"; }
 
 // Polygons of a piece grouped by side, for flood fills: sorted (side key, polygon) pairs.
 class SideIndex {
@@ -119,32 +110,29 @@ class Segmenter {
 
     for (int side = 0; side < 2; ++side) PoseArmToNeutral(side);
     for (int side = 0; side < 2; ++side) PoseLegToNeutral(side);
-    std::array<std::vector<int>, 2> arms;
-    for (int side = 0; side < 2; ++side) {
-      arms[side] = CutOff(side == 0 ? "right_shoulder" : "left_shoulder", body);
-    }
+    std::array<std::vector<int>, kSideCount> arms;
+    for (int side = 0; side < kSideCount; ++side) arms[side] = CutOff(kShoulderJoints[side], body);
 
+    // Each cut takes a joint's distal segment off the piece, outermost joints first, so the
+    // piece left over is the proximal segment.
     std::array<std::vector<int>, kSegmentCount> parts;
     auto put = [&](std::string_view segment, std::vector<int> polygons) {
       parts[*SegmentIndex(segment)] = std::move(polygons);
     };
-    for (int side = 0; side < 2; ++side) {
-      const std::string s = side == 0 ? "right_" : "left_";
-      put(s + "hand", CutOff(s + "wrist", arms[side]));
-      put(s + "lower_arm", CutOff(s + "elbow", arms[side]));
-      put(s + "upper_arm", std::move(arms[side]));
+    auto cut = [&](int joint, std::vector<int>& piece) {
+      put(kJoints[joint].distal_segment, CutOff(joint, piece));
+    };
+    for (int side = 0; side < kSideCount; ++side) {
+      cut(kWristJoints[side], arms[side]);
+      cut(kElbowJoints[side], arms[side]);
+      put(kJoints[kShoulderJoints[side]].distal_segment, std::move(arms[side]));
     }
-    put("head", CutOff("neck", body));
-    for (const char* s : {"right_", "left_"})
-      put(std::string(s) + "foot", CutOff(std::string(s) + "ankle", body));
-    for (const char* s : {"right_", "left_"}) {
-      put(std::string(s) + "lower_leg", CutOff(std::string(s) + "knee", body));
-    }
-    for (const char* s : {"right_", "left_"}) {
-      put(std::string(s) + "upper_leg", CutOff(std::string(s) + "hip", body));
-    }
-    put("torso", CutOff("pelvis_torso", body));
-    put("pelvis", std::move(body));
+    cut(kNeckJoint, body);
+    for (int side = 0; side < kSideCount; ++side) cut(kAnkleJoints[side], body);
+    for (int side = 0; side < kSideCount; ++side) cut(kKneeJoints[side], body);
+    for (int side = 0; side < kSideCount; ++side) cut(kHipJoints[side], body);
+    cut(kPelvisTorsoJoint, body);
+    put(kJoints[kPelvisTorsoJoint].proximal_segment, std::move(body));
 
     BuildSegments(parts);
     return std::move(result_);
@@ -232,9 +220,9 @@ class Segmenter {
   // for an ordinary A-pose. Upper arm, forearm and hand (phi near phi_arm) move rigidly, so
   // their lengths and cross-sections stay as scanned.
   void PoseArmToNeutral(int side) {
-    const int shoulder = JointIndex(side == 0 ? "right_shoulder" : "left_shoulder");
-    const int elbow = JointIndex(side == 0 ? "right_elbow" : "left_elbow");
-    const int wrist = JointIndex(side == 0 ? "right_wrist" : "left_wrist");
+    const int shoulder = kShoulderJoints[side];
+    const int elbow = kElbowJoints[side];
+    const int wrist = kWristJoints[side];
     const Eigen::Vector3d s = landmark_[shoulder];
     const double lateral = side == 0 ? -1.0 : 1.0;
     const Eigen::Vector3d v = landmark_[wrist] - s;
@@ -242,15 +230,15 @@ class Segmenter {
     if (!options_.neutral_posture || !(std::hypot(out, down) > 0.0)) return;
     // Arm direction from straight down; the neutral arm is at 90 degrees.
     const double phi_arm = std::atan2(out, down);
-    const double lift = kPi / 2 - phi_arm;  // > 0 raises the arm
+    const double lift = std::numbers::pi / 2 - phi_arm;  // > 0 raises the arm
     // A T-pose arm (within 5 deg of horizontal) needs no rotation.
-    if (std::abs(lift) <= 5.0 * kPi / 180.0) return;
+    if (std::abs(lift) <= 5.0 * std::numbers::pi / 180.0) return;
     // A rotation about +x by alpha moves (y, z) by alpha counter-clockwise seen from +x; for
     // the right arm (lateral = -y) raising is negative alpha, for the left positive.
     const double angle = lateral * lift;
     result_.arm_rotation_rad[side] = angle;
     const double rise0 = 0.3 * phi_arm, rise1 = 0.8 * phi_arm;
-    const double fall0 = kPi / 2, fall1 = 170.0 * kPi / 180.0;
+    const double fall0 = std::numbers::pi / 2, fall1 = 170.0 * std::numbers::pi / 180.0;
     auto smooth = [](double x) {
       x = std::clamp(x, 0.0, 1.0);
       return x * x * (3.0 - 2.0 * x);
@@ -263,7 +251,7 @@ class Segmenter {
       if (phi <= fall0) return 1.0;
       return 1.0 - smooth((phi - fall0) / (fall1 - fall0));
     };
-    if (!(phi_arm > 0.1 && phi_arm < kPi / 2 + 1e-9)) {
+    if (!(phi_arm > 0.1 && phi_arm < std::numbers::pi / 2 + 1e-9)) {
       result_.warnings.push_back(std::string(kJoints[shoulder].name) +
                                  ": the arm points up or medially; posture left as is");
       result_.arm_rotation_rad[side] = 0.0;
@@ -287,26 +275,24 @@ class Segmenter {
   // b = smoothstep(2 m), so the other leg and the crotch (m <= 0) stay and the inner thigh
   // blends in. The thigh below the hip and everything further down move rigidly.
   void PoseLegToNeutral(int side) {
-    const std::string prefix = side == 0 ? "right_" : "left_";
-    const int hip = JointIndex(prefix + "hip");
+    const int hip = kHipJoints[side];
     const Eigen::Vector3d h = landmark_[hip];
     const double lateral = side == 0 ? -1.0 : 1.0;
-    const Eigen::Vector3d v = landmark_[JointIndex(prefix + "ankle")] - h;
+    const Eigen::Vector3d v = landmark_[kAnkleJoints[side]] - h;
     const double out = lateral * v.y(), down = -v.z();
     if (!options_.neutral_posture || !(down > 0.0)) return;
     const double phi_leg = std::atan2(out, down);  // > 0: the ankle is lateral of the hip
-    if (std::abs(phi_leg) * 180.0 / kPi <= options_.leg_tolerance_deg) return;
+    if (std::abs(phi_leg) * 180.0 / std::numbers::pi <= options_.leg_tolerance_deg) return;
     const double angle = -lateral * phi_leg;  // about +x: turns hip -> ankle to straight down
     result_.leg_rotation_rad[side] = angle;
-    const double median =
-        0.5 * (landmark_[JointIndex("right_hip")].y() + landmark_[JointIndex("left_hip")].y());
+    const double median = 0.5 * (landmark_[kRightHipJoint].y() + landmark_[kLeftHipJoint].y());
     const double hip_offset = lateral * (h.y() - median);
     if (!(hip_offset > 0.0)) return;
     auto smooth = [](double x) {
       x = std::clamp(x, 0.0, 1.0);
       return x * x * (3.0 - 2.0 * x);
     };
-    const double full = 60.0 * kPi / 180.0, none = 110.0 * kPi / 180.0;
+    const double full = 60.0 * std::numbers::pi / 180.0, none = 110.0 * std::numbers::pi / 180.0;
     const Eigen::Matrix3d rotation = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()).matrix();
     for (auto& p : mesh_.nodes) {
       const Eigen::Vector3d d = p - h;
@@ -316,15 +302,14 @@ class Segmenter {
       const double w = a * b;
       if (w > 0.0) p = h + Eigen::AngleAxisd(w * angle, Eigen::Vector3d::UnitX()) * d;
     }
-    for (const char* j : {"knee", "ankle"}) {
-      const int k = JointIndex(prefix + j);
+    for (const int k : {kKneeJoints[side], kAnkleJoints[side]}) {
       landmark_[k] = h + rotation * (landmark_[k] - h);
     }
   }
 
   Eigen::Vector3d DefaultNormal(int joint) const {
     const std::string_view name = kJoints[joint].name;
-    const double lateral = IsRight(name) ? -1.0 : 1.0;
+    const double lateral = SideOf(name) == 0 ? -1.0 : 1.0;
     if (landmarks_.normals[joint]) return landmarks_.normals[joint]->normalized();
     switch (kJoints[joint].plane) {
       case EdgePlane::kSagittal: {
@@ -336,10 +321,10 @@ class Segmenter {
         // direction; both projected into the transverse plane so the plane stays vertical. For
         // a straight neutral arm this is the sagittal normal; a bent elbow (MakeHuman's forearm
         // points forward) would otherwise be cut obliquely through the hand.
-        const std::string prefix = IsRight(name) ? "right_" : "left_";
-        const Eigen::Vector3d shoulder = landmark_[JointIndex(prefix + "shoulder")];
-        const Eigen::Vector3d elbow = landmark_[JointIndex(prefix + "elbow")];
-        const Eigen::Vector3d wrist = landmark_[JointIndex(prefix + "wrist")];
+        const int side = SideOf(name);
+        const Eigen::Vector3d shoulder = landmark_[kShoulderJoints[side]];
+        const Eigen::Vector3d elbow = landmark_[kElbowJoints[side]];
+        const Eigen::Vector3d wrist = landmark_[kWristJoints[side]];
         Eigen::Vector3d d = (wrist - elbow).normalized();
         if (name.find("elbow") != std::string_view::npos) d += (elbow - shoulder).normalized();
         d.z() = 0.0;
@@ -413,26 +398,25 @@ class Segmenter {
   // is the hand or foot).
   std::vector<Attempt> AttemptsFor(int joint) const {
     std::vector<Attempt> out{{landmark_[joint], DefaultNormal(joint), true, "its plane"}};
-    const std::string name(kJoints[joint].name);
-    const std::string prefix =
-        IsRight(name) ? "right_" : (name.starts_with("left_") ? "left_" : "");
-    auto at = [&](const std::string& n) { return landmark_[JointIndex(prefix + n)]; };
+    const int side = SideOf(kJoints[joint].name);
+    const std::string_view part = WithoutSide(kJoints[joint].name);
+    auto at = [&](std::string_view p) { return landmark_[SidedJoint(p, side)]; };
     Eigen::Vector3d from, to;
     double slide = 1.0;
-    if (name.ends_with("shoulder")) {
+    if (part == "shoulder") {
       from = at("shoulder"), to = at("elbow");
-    } else if (name.ends_with("elbow")) {
+    } else if (part == "elbow") {
       from = at("elbow"), to = at("wrist");
-    } else if (name.ends_with("wrist")) {
+    } else if (part == "wrist") {
       from = at("elbow"), to = at("wrist"), slide = -1.0;
-    } else if (name.ends_with("hip")) {
+    } else if (part == "hip") {
       from = at("hip"), to = at("knee");
-    } else if (name.ends_with("knee")) {
+    } else if (part == "knee") {
       from = at("knee"), to = at("ankle");
-    } else if (name.ends_with("ankle")) {
+    } else if (part == "ankle") {
       from = at("knee"), to = at("ankle"), slide = -1.0;
     } else {
-      from = landmark_[JointIndex("pelvis_torso")], to = landmark_[JointIndex("neck")];
+      from = landmark_[kPelvisTorsoJoint], to = landmark_[kNeckJoint];
     }
     const Eigen::Vector3d u = (to - from).normalized();
     if (!u.allFinite()) return out;
@@ -460,7 +444,7 @@ class Segmenter {
           << " m plausible for this joint";
       return why.str();
     }
-    const double window = 0.5 * section.length / (2.0 * kPi);
+    const double window = 0.5 * section.length / (2.0 * std::numbers::pi);
     for (int k = 0; k < kJointCount; ++k) {
       if (k == joint || std::abs(plane.SignedDistance(landmark_[k])) > window) continue;
       if (Encloses(analysis, section, landmark_[k], plane.normal)) {
@@ -472,8 +456,8 @@ class Segmenter {
   }
 
   // Cuts the distal segment of `joint` off `piece` (which keeps the rest) and returns it.
-  std::vector<int> CutOff(std::string_view joint_name, std::vector<int>& piece) {
-    const int joint = JointIndex(joint_name);
+  std::vector<int> CutOff(int joint, std::vector<int>& piece) {
+    const std::string_view joint_name = kJoints[joint].name;
     const Eigen::Vector3d landmark = landmark_[joint];
     const std::string where = std::string(joint_name) + ": ";
     PlaneCutOptions cut_options;
@@ -600,7 +584,6 @@ class Segmenter {
     const Chain chain = ChainLoop(applied.loop_sides);
     cut.closed = chain.closed;
     cut.loop_nodes = static_cast<int>(chain.nodes.size());
-    loop_nodes_[joint] = chain.nodes;
     double plane_distance = 0.0;
     for (int v : chain.nodes)
       plane_distance = std::max(plane_distance, std::abs(surface.Value(mesh_.nodes[v])));
@@ -657,7 +640,6 @@ class Segmenter {
   const JointLandmarks& landmarks_;
   const SegmentOptions& options_;
   std::array<Eigen::Vector3d, kJointCount> landmark_;
-  std::array<std::vector<int>, kJointCount> loop_nodes_;
   std::vector<int> hole_first_node_;
   Segmentation result_;
   double stature_ = 0.0;

@@ -99,13 +99,14 @@ struct Segmentation {
 inline constexpr std::array<double, kJointCount> kMaxLoopLengthPerStature = {
     0.40, 1.00, 0.50, 0.50, 0.30, 0.30, 0.20, 0.20, 0.65, 0.65, 0.40, 0.40, 0.30, 0.30};
 
-// Throws mannequin::Error when a landmark is missing, a plane misses the mesh, or a loop
-// does not separate the mesh (an open or non-manifold mesh); milder problems are warnings.
-// The inverse: segments joined into one whole-body mesh, nodes with identical coordinates
-// merged (segments that share their edge loops node for node, like the synthetic fixture's,
-// give a closed body). Node numbers are sequential.
+// The inverse of SegmentBody: segments joined into one whole-body mesh, nodes with identical
+// coordinates merged (segments that share their edge loops node for node, like the synthetic
+// fixture's, give a closed body). Node numbers are sequential.
 Mesh WeldSegments(std::span<const BodySegment> segments);
 
+// Cuts a whole-body mesh into the 15 segments (SPEC 6.7). Throws mannequin::Error when a
+// landmark is missing, a plane misses the mesh, or a loop does not separate the mesh (an
+// open or non-manifold mesh); milder problems are warnings.
 Segmentation SegmentBody(const Mesh& mesh, const JointLandmarks& landmarks,
                          const SegmentOptions& options = {});
 

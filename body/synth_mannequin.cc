@@ -11,6 +11,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "body/body_model.h"
 #include "body/edge_loops.h"
 #include "core/error.h"
 
@@ -19,8 +20,6 @@ namespace {
 
 using Eigen::Vector2d;
 using Eigen::Vector3d;
-constexpr double kPi = std::numbers::pi;
-
 // ---- Proportions (metres, scan axes; see the team's proportions sheet) ----
 constexpr double kShoulderY = 0.174903, kElbowY = 0.461847, kWristY = 0.688985;
 constexpr double kArmZ = 1.430;
@@ -69,7 +68,7 @@ double Profile(const std::vector<std::pair<double, double>>& stations, double t)
 
 // Loop node angle: node i of an n-node loop sits at pi/4 + 2 pi i / n in the loop's (u, v)
 // axes, so nodes 0, n/4, n/2, 3n/4 meet the corners of a square hole tile (see BoxLattice).
-double LoopAngle(int i, int n) { return kPi / 4.0 + 2.0 * kPi * i / n; }
+double LoopAngle(int i, int n) { return std::numbers::pi / 4.0 + 2.0 * std::numbers::pi * i / n; }
 
 // Ellipse loop in the plane spanned by unit axes u, v through `centre`, half-axes ru, rv.
 std::vector<Vector3d> EllipseLoop(const Vector3d& centre, const Vector3d& u, const Vector3d& v,
@@ -235,17 +234,9 @@ struct Loops {
   std::array<std::vector<Vector3d>, kJointCount> edge;
 };
 
-int JointIndex(std::string_view name) {
-  for (int j = 0; j < kJointCount; ++j) {
-    if (kJoints[j].name == name) return j;
-  }
-  assert(false);
-  return -1;
-}
-
 // side: -1 right (y < 0), +1 left.
 std::string Sided(int side, const char* what) {
-  return std::string(side < 0 ? "right_" : "left_") + what;
+  return std::string(kSidePrefixes[side < 0 ? 0 : 1]) + what;
 }
 
 }  // namespace
@@ -266,8 +257,8 @@ void SynthOptions::Check() const {
 
 std::array<Vector3d, kJointCount> SyntheticJointCentres() {
   std::array<Vector3d, kJointCount> c{};
-  c[JointIndex("neck")] = {0, 0, kNeckZ};
-  c[JointIndex("pelvis_torso")] = {0, 0, kWaistZ};
+  c[kNeckJoint] = {0, 0, kNeckZ};
+  c[kPelvisTorsoJoint] = {0, 0, kWaistZ};
   for (int side : {-1, 1}) {
     c[JointIndex(Sided(side, "shoulder"))] = {0, side * kShoulderY, kArmZ};
     c[JointIndex(Sided(side, "elbow"))] = {0, side * kElbowY, kArmZ};
@@ -371,7 +362,7 @@ SyntheticMannequin GenerateSyntheticMannequin(const SynthOptions& options) {
   const Vector3d ex = Vector3d::UnitX(), ey = Vector3d::UnitY(), ez = Vector3d::UnitZ();
 
   // ---- Edge loops (computed once; both neighbours take these very positions) ----
-  loops.edge[JointIndex("neck")] =
+  loops.edge[kNeckJoint] =
       EllipseLoop(Vector3d(kTrunkFrontal, 0, kNeckZ), ex, ey, kNeckA, kNeckB, n);
   {
     // Waist: rim of the k x 2k trunk rectangle, counter-clockwise seen from above.
@@ -380,7 +371,7 @@ SyntheticMannequin GenerateSyntheticMannequin(const SynthOptions& options) {
     for (int i = k; i > 0; --i) waist.push_back(WaistPoint(i, 2 * k, k));
     for (int j = 2 * k; j > 0; --j) waist.push_back(WaistPoint(0, j, k));
     for (int i = 0; i < k; ++i) waist.push_back(WaistPoint(i, 0, k));
-    loops.edge[JointIndex("pelvis_torso")] = waist;
+    loops.edge[kPelvisTorsoJoint] = waist;
   }
   for (int side : {-1, 1}) {
     loops.edge[JointIndex(Sided(side, "shoulder"))] =
@@ -484,7 +475,7 @@ SyntheticMannequin GenerateSyntheticMannequin(const SynthOptions& options) {
     std::vector<int> next = AddRing(mesh, neck_top);
     AddBand(mesh, ring, next);
     ring = next;
-    const double psi0 = -std::acos(0.65), psi1 = kPi / 2.0;
+    const double psi0 = -std::acos(0.65), psi1 = std::numbers::pi / 2.0;
     const int steps = Intervals((psi1 - psi0) * 0.105, spacing, 4);
     for (int s = 0; s < steps; ++s) {  // the last latitude before the crown is s = steps - 1
       const double psi = psi0 + (psi1 - psi0) * s / steps;
@@ -586,7 +577,7 @@ SyntheticMannequin GenerateSyntheticMannequin(const SynthOptions& options) {
       for (int s = 1; s < steps; ++s) {
         const double t = static_cast<double>(s) / steps;
         const double r = Profile({{0.0, kKneeR}, {0.3, 0.058}, {0.75, 0.041}, {1.0, kAnkleR}}, t);
-        const double calf = -0.012 * std::sin(kPi * t);  // calf bulges backwards
+        const double calf = -0.012 * std::sin(std::numbers::pi * t);  // calf bulges backwards
         std::vector<Vector3d> rr = EllipseLoop(
             Vector3d(calf, side * kHipY, kKneeZ + (kAnkleZ - kKneeZ) * t), ex, ey, r, r, n);
         std::vector<int> next = AddRing(mesh, rr);

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <sstream>
 
 #include "core/error.h"
@@ -17,43 +18,34 @@
 namespace mannequin {
 namespace {
 
-constexpr int kTorso = 0;
-constexpr int kPelvis = 1;
-constexpr int kPelvisTorsoJoint = 1;
-constexpr int kRightHipJoint = 8;
-constexpr int kLeftHipJoint = 9;
-constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-// The kinematic tree of SPEC 6.5 over kGroups: parent group, the joint it pivots about and the
-// joint at the far end of its long axis (-1 for the pelvis, whose axis is hip to hip).
+// The kinematic tree of SPEC 6.5 over kGroups (body/body_model.h), tabled for the residuals:
+// parent group, the joint it pivots about and the joint at the far end of its long axis (-1
+// for the pelvis, the root, whose axis is hip to hip).
 struct TreeLink {
   int parent;
   int pivot_joint;
   int end_joint;
 };
-constexpr std::array<TreeLink, kGroupCount> kTree = {{
-    {kPelvis, kPelvisTorsoJoint, 0},  // torso about pelvis_torso, axis to the neck
-    {-1, kPelvisTorsoJoint, -1},      // pelvis: the root
-    {kTorso, 2, 4},                   // right upper arm about the shoulder
-    {kTorso, 3, 5},
-    {2, 4, 6},  // right lower arm about the elbow
-    {3, 5, 7},
-    {kPelvis, 8, 10},  // right upper leg about the hip
-    {kPelvis, 9, 11},
-    {6, 10, 12},  // right lower leg about the knee
-    {7, 11, 13},
-}};
+constexpr std::array<TreeLink, kGroupCount> kTree = [] {
+  std::array<TreeLink, kGroupCount> tree{};
+  for (int g = 0; g < kGroupCount; ++g) tree[g] = {ParentGroup(g), PivotJoint(g), DistalJoint(g)};
+  return tree;
+}();
 // The group whose transform places each joint's modelled point (kJoints order).
-constexpr std::array<int, kJointCount> kCarrierGroup = {kTorso, kPelvis, kTorso,  kTorso, 2, 3, 4,
-                                                        5,      kPelvis, kPelvis, 6,      7, 8, 9};
-
-constexpr std::array<int, 2> kLowerLeg = {8, 9};
+constexpr std::array<int, kJointCount> kCarrierGroup = [] {
+  std::array<int, kJointCount> carrier{};
+  for (int j = 0; j < kJointCount; ++j) carrier[j] = CarrierGroup(j);
+  return carrier;
+}();
 
 // The joints modelled as centroid + offset here: kOffsetJoints (spine, hips), then the two
 // shoulders (the girdle rises with raised arms; fitted with scaling, else held at 0).
-constexpr int kModelOffsetCount = kOffsetJointCount + 2;
+constexpr int kModelOffsetCount = kOffsetJointCount + kSideCount;
 constexpr std::array<int, kModelOffsetCount> kModelOffsetJoints = {
-    kOffsetJoints[0], kOffsetJoints[1], kOffsetJoints[2], kOffsetJoints[3], 2, 3};
+    kOffsetJoints[0], kOffsetJoints[1],   kOffsetJoints[2],
+    kOffsetJoints[3], kShoulderJoints[0], kShoulderJoints[1]};
 constexpr int ModelOffsetSlot(int joint) {
   for (int k = 0; k < kModelOffsetCount; ++k) {
     if (kModelOffsetJoints[k] == joint) return k;
@@ -70,10 +62,10 @@ constexpr std::array<std::string_view, 3> kTorsoScaleAxes = {"length", "depth", 
 constexpr std::array<std::string_view, 3> kPelvisScaleAxes = {"width", "depth", "height"};
 constexpr std::array<std::string_view, 3> kLimbScaleAxes = {"length", "girth", "girth"};
 constexpr const std::array<std::string_view, 3>& ScaleAxisNames(int g) {
-  return g == kTorso ? kTorsoScaleAxes : g == kPelvis ? kPelvisScaleAxes : kLimbScaleAxes;
+  return g == kTorsoGroup ? kTorsoScaleAxes : g == kPelvisGroup ? kPelvisScaleAxes : kLimbScaleAxes;
 }
 // Limbs scale along their long axis only: no joint centre sees their girth.
-constexpr bool AcrossScaleFitted(int g) { return g == kTorso || g == kPelvis; }
+constexpr bool AcrossScaleFitted(int g) { return g == kTorsoGroup || g == kPelvisGroup; }
 
 // Neutral-posture geometry the residuals need.
 struct Geometry {
@@ -137,8 +129,8 @@ Vec3<T> PoseInWorld(const Geometry& geo, int group, const Vec3<T>& x, const Para
     anchor = ankle;
   }
   for (int g = group; g != -1; g = kTree[g].parent) {
-    const Vec3<T> pivot = g == kPelvis ? Vec3<T>(geo.reference.cast<T>())
-                                       : ModelledJointInScan(geo, kTree[g].pivot_joint, v);
+    const Vec3<T> pivot = g == kPelvisGroup ? Vec3<T>(geo.reference.cast<T>())
+                                            : ModelledJointInScan(geo, kTree[g].pivot_joint, v);
     Vec3<T> d = Stretch(geo, g, Vec3<T>(anchor - pivot), v);
     d += arm;
     ceres::QuaternionRotatePoint(v.rotation[g], d.data(), arm.data());
@@ -209,7 +201,7 @@ std::vector<BlockRef> LayoutForGroups(std::initializer_list<int> carriers, int o
       group_used[g] = true;
       layout.push_back({BlockKind::kRotation, g});
       layout.push_back({BlockKind::kScale, g});
-      if (g != kPelvis) {
+      if (g != kPelvisGroup) {
         if (const int slot = ModelOffsetSlot(kTree[g].pivot_joint); slot >= 0) {
           offset_used[slot] = true;
         }
@@ -277,7 +269,7 @@ template <typename T>
 T LowestSoleZ(const Geometry& geo, const ParameterView<T>& v, int side) {
   T lowest = T(std::numeric_limits<double>::infinity());
   for (const Eigen::Vector3d& node : geo.sole[side]) {
-    const Vec3<T> p = PoseInWorld(geo, kLowerLeg[side], Vec3<T>(node.cast<T>()), v, true);
+    const Vec3<T> p = PoseInWorld(geo, kLowerLegGroups[side], Vec3<T>(node.cast<T>()), v, true);
     if (p.z() < lowest) lowest = p.z();
   }
   return lowest;
@@ -304,7 +296,7 @@ struct FloorContactCost {
   }
 
   static std::vector<BlockRef> Layout(int side) {
-    return LayoutForGroups({kLowerLeg[side]}, -1, true);
+    return LayoutForGroups({kLowerLegGroups[side]}, -1, true);
   }
 
   static ceres::CostFunction* Create(const Geometry* geometry, int side, double floor_height,
@@ -425,9 +417,9 @@ Geometry MakeGeometry(const ScanJoints& scan, const Eigen::Matrix3d& scan_from_b
   geo.sole = scan.sole;
   for (int g = 0; g < kGroupCount; ++g) {
     const Eigen::Vector3d from =
-        g == kPelvis ? scan.centroid[kRightHipJoint] : scan.centroid[kTree[g].pivot_joint];
+        g == kPelvisGroup ? scan.centroid[kRightHipJoint] : scan.centroid[kTree[g].pivot_joint];
     const Eigen::Vector3d to =
-        g == kPelvis ? scan.centroid[kLeftHipJoint] : scan.centroid[kTree[g].end_joint];
+        g == kPelvisGroup ? scan.centroid[kLeftHipJoint] : scan.centroid[kTree[g].end_joint];
     const Eigen::Vector3d d = to - from;
     if (!(d.norm() > 1e-6)) {
       throw Error("scan: the edge centroids at both ends of group '" +
@@ -479,9 +471,10 @@ std::array<Eigen::Matrix3d, kGroupCount> WorldRotations(const Parameters& p) {
   std::array<Eigen::Matrix3d, kGroupCount> world;
   // kTree lists every parent before its children except the torso (whose parent, the pelvis,
   // is index 1), so resolve the pelvis first.
-  world[kPelvis] = p.Rotation(kPelvis);
-  world[kTorso] = world[kPelvis] * p.Rotation(kTorso);
-  for (int g = 2; g < kGroupCount; ++g) world[g] = world[kTree[g].parent] * p.Rotation(g);
+  world[kPelvisGroup] = p.Rotation(kPelvisGroup);
+  world[kTorsoGroup] = world[kPelvisGroup] * p.Rotation(kTorsoGroup);
+  for (int g = kFirstLimbGroup; g < kGroupCount; ++g)
+    world[g] = world[kTree[g].parent] * p.Rotation(g);
   return world;
 }
 
@@ -532,8 +525,8 @@ Parameters Initialise(const Geometry& geo, const JointTargets& targets,
   const int pelvis_points = used(kPelvisTorsoJoint) + used(kRightHipJoint) + used(kLeftHipJoint);
   const Eigen::Matrix3d pelvis_world =
       pelvis_points == 3 ? kabsch({kPelvisTorsoJoint, kRightHipJoint, kLeftHipJoint}) : torso_world;
-  p.SetRotation(kPelvis, pelvis_world);
-  p.SetRotation(kTorso, pelvis_world.transpose() * torso_world);
+  p.SetRotation(kPelvisGroup, pelvis_world);
+  p.SetRotation(kTorsoGroup, pelvis_world.transpose() * torso_world);
 
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();
   double weight_sum = 0.0;
@@ -547,7 +540,7 @@ Parameters Initialise(const Geometry& geo, const JointTargets& targets,
     for (int c = 0; c < 3; ++c) p.translation[c] = shift[c] / weight_sum;
   }
 
-  for (int g = 2; g < kGroupCount; ++g) {
+  for (int g = kFirstLimbGroup; g < kGroupCount; ++g) {
     const TreeLink& link = kTree[g];
     if (!used(link.end_joint)) continue;
     const ParameterView<double> v = p.View();
@@ -602,10 +595,9 @@ JointResidualSummary Summarise(const Geometry& geo, const Parameters& p,
 // The foot whose ankle target is lower (0 right, 1 left); a foot without an ankle target
 // cannot stand.
 int StanceFoot(const JointTargets& targets, const AlignOptions& options) {
-  constexpr int kRightAnkle = 12, kLeftAnkle = 13;
-  if (options.joint_weight[kLeftAnkle] <= 0.0) return 0;
-  if (options.joint_weight[kRightAnkle] <= 0.0) return 1;
-  return targets[kLeftAnkle].z() < targets[kRightAnkle].z() ? 1 : 0;
+  if (options.joint_weight[kLeftAnkleJoint] <= 0.0) return 0;
+  if (options.joint_weight[kRightAnkleJoint] <= 0.0) return 1;
+  return targets[kLeftAnkleJoint].z() < targets[kRightAnkleJoint].z() ? 1 : 0;
 }
 
 FloorFit SummariseFloor(const Geometry& geo, const Parameters& p, const AlignOptions& options,
@@ -621,7 +613,7 @@ FloorFit SummariseFloor(const Geometry& geo, const Parameters& p, const AlignOpt
   for (int side = 0; side < 2; ++side) {
     double lowest = std::numeric_limits<double>::infinity();
     for (const Eigen::Vector3d& node : geo.sole[side]) {
-      lowest = std::min(lowest, PoseInWorld(geo, kLowerLeg[side], node, v, true).z());
+      lowest = std::min(lowest, PoseInWorld(geo, kLowerLegGroups[side], node, v, true).z());
     }
     out.lowest_sole_z[side] = lowest;
     out.sole_height[side] = options.floor_height ? lowest - *options.floor_height : 0.0;
@@ -785,8 +777,8 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
     }
   }
   for (int g = 0; g < kGroupCount; ++g) {
-    const int a = g == kPelvis ? kRightHipJoint : kTree[g].pivot_joint;
-    const int b = g == kPelvis ? kLeftHipJoint : kTree[g].end_joint;
+    const int a = g == kPelvisGroup ? kRightHipJoint : kTree[g].pivot_joint;
+    const int b = g == kPelvisGroup ? kLeftHipJoint : kTree[g].end_joint;
     if (options.joint_weight[a] > 0.0 && options.joint_weight[b] > 0.0 &&
         !((targets[a] - targets[b]).norm() > 1e-6)) {
       throw Error("targets: '" + std::string(kJoints[a].name) + "' and '" +
@@ -839,8 +831,8 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
     problem.SetParameterBlockConstant(&p.foot);
   }
   for (int g = 0; g < kGroupCount; ++g) {
-    if (g == kPelvis) continue;
-    const double w = g == kTorso ? options.torso_twist_weight : options.twist_weight;
+    if (g == kPelvisGroup) continue;
+    const double w = g == kTorsoGroup ? options.torso_twist_weight : options.twist_weight;
     if (w > 0.0) {
       problem.AddResidualBlock(TwistPenalty::Create(geo.axis[g], w), nullptr, p.rotation[g].data());
     }
@@ -938,7 +930,8 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
     const Eigen::AngleAxisd aa(p.Rotation(g));
     fit.rotation_deg = aa.axis() * aa.angle() * kRadToDeg;
     fit.angle_deg = aa.angle() * kRadToDeg;
-    fit.twist_deg = g == kPelvis ? 0.0 : TwistAngle(p.rotation[g].data(), geo.axis[g]) * kRadToDeg;
+    fit.twist_deg =
+        g == kPelvisGroup ? 0.0 : TwistAngle(p.rotation[g].data(), geo.axis[g]) * kRadToDeg;
     fit.scale = p.scale[g][0];
     fit.scale_axes = Eigen::Vector3d(p.scale[g][0], p.scale[g][1], p.scale[g][2]);
     fit.scale_axis_names = ScaleAxisNames(g);
@@ -962,7 +955,7 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
     }
   }
   for (int side = 0; side < 2; ++side) {
-    const int g = kLowerLeg[side];
+    const int g = kLowerLegGroups[side];
     const Eigen::Vector3d origin = PoseInWorld(geo, g, Eigen::Vector3d(0, 0, 0), v, true);
     for (int c = 0; c < 3; ++c) {
       result.feet[side].linear.col(c) =
@@ -985,8 +978,9 @@ std::vector<BodySegment> ApplyAlignment(const std::vector<BodySegment>& segments
   for (int s = 0; s < kSegmentCount; ++s) {
     const GroupFit& fit = result.groups[GroupOfSegment(kSegmentNames[s])];
     ScaledTransform<double> world_from_scan = fit.world_from_scan;
-    if (kSegmentNames[s] == "right_foot") world_from_scan = result.feet[0];
-    if (kSegmentNames[s] == "left_foot") world_from_scan = result.feet[1];
+    for (int side = 0; side < kSideCount; ++side) {
+      if (s == kFootSegments[side]) world_from_scan = result.feet[side];
+    }
     BodySegment& seg = out[s];
     seg.world_from_file = world_from_scan * seg.world_from_file;
   }

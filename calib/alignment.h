@@ -71,16 +71,7 @@ namespace mannequin {
 
 enum class RobustLoss { kNone, kHuber, kCauchy };
 
-// The four joints whose edge centroid is not the joint centre, in this order.
-inline constexpr int kOffsetJointCount = 4;
-inline constexpr std::array<int, kOffsetJointCount> kOffsetJoints = {0, 1, 8, 9};  // joint indices
-// Index into kOffsetJoints of joint j, or -1 when the joint is modelled by its centroid.
-constexpr int OffsetSlotOfJoint(int joint) {
-  for (int k = 0; k < kOffsetJointCount; ++k) {
-    if (kOffsetJoints[k] == joint) return k;
-  }
-  return -1;
-}
+// The joints whose edge centroid is not the joint centre: kOffsetJoints (body/body_model.h).
 
 // Gaussian prior on an offset (joint centre minus edge centroid), per component, in the
 // group's own frame (neutral scan axes: frontal, lateral, vertical), metres.

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <iterator>
 #include <memory>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -57,24 +58,24 @@ struct WinterEntry {
   int joint_b;  // -1: standing height of joint_a
 };
 constexpr std::array<WinterEntry, 18> kWinterTable = {{
-    {"right upper arm", 0.186, 2, 4},
-    {"left upper arm", 0.186, 3, 5},
-    {"right forearm", 0.146, 4, 6},
-    {"left forearm", 0.146, 5, 7},
-    {"right thigh", 0.245, 8, 10},
-    {"left thigh", 0.245, 9, 11},
-    {"right shank", 0.246, 10, 12},
-    {"left shank", 0.246, 11, 13},
-    {"shoulder width", 0.259, 2, 3},
-    {"hip width", 0.191, 8, 9},
-    {"right hip height", 0.530, 8, -1},
-    {"left hip height", 0.530, 9, -1},
-    {"right knee height", 0.285, 10, -1},
-    {"left knee height", 0.285, 11, -1},
-    {"right ankle height", 0.039, 12, -1},
-    {"left ankle height", 0.039, 13, -1},
-    {"right shoulder height", 0.818, 2, -1},
-    {"left shoulder height", 0.818, 3, -1},
+    {"right upper arm", 0.186, kRightShoulderJoint, kRightElbowJoint},
+    {"left upper arm", 0.186, kLeftShoulderJoint, kLeftElbowJoint},
+    {"right forearm", 0.146, kRightElbowJoint, kRightWristJoint},
+    {"left forearm", 0.146, kLeftElbowJoint, kLeftWristJoint},
+    {"right thigh", 0.245, kRightHipJoint, kRightKneeJoint},
+    {"left thigh", 0.245, kLeftHipJoint, kLeftKneeJoint},
+    {"right shank", 0.246, kRightKneeJoint, kRightAnkleJoint},
+    {"left shank", 0.246, kLeftKneeJoint, kLeftAnkleJoint},
+    {"shoulder width", 0.259, kRightShoulderJoint, kLeftShoulderJoint},
+    {"hip width", 0.191, kRightHipJoint, kLeftHipJoint},
+    {"right hip height", 0.530, kRightHipJoint, -1},
+    {"left hip height", 0.530, kLeftHipJoint, -1},
+    {"right knee height", 0.285, kRightKneeJoint, -1},
+    {"left knee height", 0.285, kLeftKneeJoint, -1},
+    {"right ankle height", 0.039, kRightAnkleJoint, -1},
+    {"left ankle height", 0.039, kLeftAnkleJoint, -1},
+    {"right shoulder height", 0.818, kRightShoulderJoint, -1},
+    {"left shoulder height", 0.818, kLeftShoulderJoint, -1},
 }};
 
 // Everything both solvers need, checked once.
@@ -881,7 +882,7 @@ void ReportLengths(const DhModel& model, const Setup& s, const CalibrationTarget
 }
 
 // q wrapped into (-pi, pi]: the same posture, as a reader expects it.
-double WrappedAngle(double q) { return std::remainder(q, 2.0 * M_PI); }
+double WrappedAngle(double q) { return std::remainder(q, 2.0 * std::numbers::pi); }
 
 LinkLengthFrameFit ReportFrame(const DhModel& model, const Setup& s,
                                const CalibrationTargets& targets, const Parameters& p, int f,
@@ -892,7 +893,8 @@ LinkLengthFrameFit ReportFrame(const DhModel& model, const Setup& s,
   out.q.assign(model.DofCount(), 0.0);
   for (size_t k = 0; k < s.posture.size(); ++k) {
     out.q[s.posture[k]] = WrappedAngle(p.q[f][k]);
-    out.posture.push_back({model.dofs[s.posture[k]].name, out.q[s.posture[k]] * 180.0 / M_PI,
+    out.posture.push_back({model.dofs[s.posture[k]].name,
+                           out.q[s.posture[k]] * 180.0 / std::numbers::pi,
                            k < from_prior.size() && from_prior[k]});
   }
   const std::array<Vec3, kJointCount> posed = PosedJoints(model, s, p.lengths, out.q);
@@ -926,7 +928,8 @@ LinkLengthFrameFit ReportFrame(const DhModel& model, const Setup& s,
     }
   }
   out.rms = fitted > 0 ? std::sqrt(sum_sq / fitted) : 0.0;
-  out.rotation_deg = Vec3(p.rotation[f][0], p.rotation[f][1], p.rotation[f][2]) * (180.0 / M_PI);
+  out.rotation_deg =
+      Vec3(p.rotation[f][0], p.rotation[f][1], p.rotation[f][2]) * (180.0 / std::numbers::pi);
   out.translation = t;
   return out;
 }

@@ -92,8 +92,7 @@ ScanJoints FindScanJoints(const std::vector<BodySegment>& segments,
     out.loop_length[j] = best_loop->length;
   }
   for (int side = 0; side < 2; ++side) {
-    out.sole[side] = SoleNodes(segments[*SegmentIndex(side == 0 ? "right_foot" : "left_foot")],
-                               options.up, options.sole_band);
+    out.sole[side] = SoleNodes(segments[kFootSegments[side]], options.up, options.sole_band);
   }
   return out;
 }

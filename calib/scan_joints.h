@@ -37,9 +37,9 @@ struct ScanJointOptions {
 };
 
 // `segments` in kSegmentNames order (15). Throws Error naming the segment or joint when a
-// segment's boundary does not close into loops (open chains), when a joint's two segments
-// have no pair of loops with coinciding centroids (the edge is missing or not shared), or
-// when a segment has loops that no joint claims is fine (a hole is reported by centroids).
+// segment's boundary does not close into loops (open chains) or when a joint's two segments
+// have no pair of loops with coinciding centroids (the edge is missing or not shared). A
+// loop that no joint claims (a hole) is no error; `mannequin centroids` reports it.
 ScanJoints FindScanJoints(const std::vector<BodySegment>& segments,
                           const ScanJointOptions& options = {});
 ScanJoints FindScanJoints(const std::array<BodySegment, kSegmentCount>& segments,

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <numbers>
 
 #include "core/error.h"
 
@@ -581,7 +582,7 @@ std::string AxisName(const Eigen::Vector3d& v) {
 }
 
 double AngleDegrees(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / std::numbers::pi;
 }
 
 // Per-frame samples of the orientation spec's directions, in source units.

@@ -3,11 +3,12 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 namespace mannequin {
 namespace {
 
-constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
+constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
 
 Eigen::Vector3d Centre(const JointLandmarks& l, std::string_view joint) {
   for (int j = 0; j < kJointCount; ++j) {

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "body/body_model.h"
 #include "io/axis_name.h"
 #include "io/landmarks/rig_maps.h"
 #include "io/mesh/gltf_reader.h"
@@ -34,13 +35,6 @@ const std::string_view kMakeHumanDefaultJointMap = [] {
 }();
 
 namespace {
-
-int JointIndex(std::string_view name) {
-  for (int j = 0; j < kJointCount; ++j) {
-    if (kJoints[j].name == name) return j;
-  }
-  return -1;
-}
 
 std::string JointNames() {
   std::string out;

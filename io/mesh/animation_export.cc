@@ -170,15 +170,12 @@ std::string AnimationFrameName(int frame, int last_frame) {
 
 namespace {
 
-// Parent of each SPEC 3 group in the body's hierarchy ("" for the root, the pelvis).
-std::string_view ParentGroup(std::string_view group) {
-  if (group == "torso" || group == "right_upper_leg" || group == "left_upper_leg") return "pelvis";
-  if (group == "right_upper_arm" || group == "left_upper_arm") return "torso";
-  if (group == "right_lower_arm") return "right_upper_arm";
-  if (group == "left_lower_arm") return "left_upper_arm";
-  if (group == "right_lower_leg") return "right_upper_leg";
-  if (group == "left_lower_leg") return "left_upper_leg";
-  return "";
+// Parent of a SPEC 3 group in the body tree ("" for the root, the pelvis, and for groups
+// outside SPEC 3).
+std::string_view ParentGroupName(std::string_view group) {
+  const int g = GroupIndex(group);
+  const int parent = g < 0 ? -1 : ParentGroup(g);
+  return parent < 0 ? std::string_view() : kGroups[parent].name;
 }
 
 // Depth in the hierarchy above, so that sorting by it puts parents before children; groups
@@ -189,7 +186,7 @@ int GroupDepth(std::string_view group) {
   for (const GroupSpec& spec : kGroups) known = known || spec.name == group;
   if (!known) return 100;
   int depth = 0;
-  for (std::string_view g = group; !g.empty(); g = ParentGroup(g)) ++depth;
+  for (std::string_view g = group; !g.empty(); g = ParentGroupName(g)) ++depth;
   return depth;
 }
 
@@ -223,8 +220,8 @@ GltfAnimation MakeGltfAnimation(const RigidAnimator& animator,
     GltfJoint joint;
     joint.name = group_of_joint[j];
     // The nearest ancestor present in this animation.
-    for (std::string_view g = ParentGroup(joint.name); !g.empty() && joint.parent < 0;
-         g = ParentGroup(g)) {
+    for (std::string_view g = ParentGroupName(joint.name); !g.empty() && joint.parent < 0;
+         g = ParentGroupName(g)) {
       const auto it = std::find(joint_names.begin(), joint_names.end(), g);
       if (it != joint_names.end()) joint.parent = static_cast<int>(it - joint_names.begin());
     }

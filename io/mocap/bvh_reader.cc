@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <unordered_set>
 
@@ -173,7 +174,7 @@ class Parser {
         Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
         for (std::size_t k = 0; k < joint.channels.size(); ++k) {
           const double v = values[joint.first_channel + k];
-          const double radians = v * M_PI / 180.0;
+          const double radians = v * std::numbers::pi / 180.0;
           switch (joint.channels[k]) {
             case Channel::kXpos:
               translation.x() += v;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "body/edge_loops.h"
 #include "body/synth_mannequin.h"
@@ -65,10 +66,11 @@ std::vector<Eigen::Vector3d> Posed(const Inputs& in) {
   std::vector<Eigen::Vector3d> p(in.neutral.begin(), in.neutral.end());
   const Eigen::Vector3d shoulder = p[2];
   const Eigen::Matrix3d lower =
-      Eigen::AngleAxisd(-30.0 * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
+      Eigen::AngleAxisd(-30.0 * std::numbers::pi / 180, Eigen::Vector3d::UnitX())
+          .toRotationMatrix();
   for (int number : {5, 7, 17, 19}) p[number - 1] = shoulder + lower * (p[number - 1] - shoulder);
   const Eigen::Matrix3d turn =
-      Eigen::AngleAxisd(25.0 * M_PI / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      Eigen::AngleAxisd(25.0 * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   for (auto& x : p) x = turn * x + Eigen::Vector3d(0.3, -0.2, 0.01);
   return p;
 }

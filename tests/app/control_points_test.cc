@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 
 #include "io/legacy/data_file.h"
@@ -134,7 +135,7 @@ TEST(ControlPointsCli, TheWalkFacesItsWalkingDirection) {
     const Eigen::Vector3d travel = mid_hip(last) - mid_hip(0);
     // More than 2 m forward; sideways drift under 5 degrees of it.
     EXPECT_GT(travel.x(), 2.0) << map;
-    EXPECT_LT(std::abs(travel.y()), std::tan(5.0 * M_PI / 180.0) * travel.x()) << map;
+    EXPECT_LT(std::abs(travel.y()), std::tan(5.0 * std::numbers::pi / 180.0) * travel.x()) << map;
     for (int step = 0; step <= last; ++step) {
       ASSERT_GT(series.At(step, 10).y(), series.At(step, 9).y()) << map << " step " << step;
     }

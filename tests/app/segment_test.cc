@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <set>
 
 #include "body/edge_loops.h"
@@ -148,8 +149,8 @@ std::array<Eigen::Vector3d, kJointCount> PoseLikeReport(std::array<Eigen::Vector
     return -1;
   };
   for (const std::string side : {"right", "left"}) {
-    const double arm = report["arm_rotation_deg"][side].get<double>() * M_PI / 180.0;
-    const double leg = report["leg_rotation_deg"][side].get<double>() * M_PI / 180.0;
+    const double arm = report["arm_rotation_deg"][side].get<double>() * std::numbers::pi / 180.0;
+    const double leg = report["leg_rotation_deg"][side].get<double>() * std::numbers::pi / 180.0;
     const Eigen::Vector3d s = Vec(report["joints"][index(side + "_shoulder")]["landmark"]);
     const Eigen::Vector3d h = Vec(report["joints"][index(side + "_hip")]["landmark"]);
     for (const char* j : {"_elbow", "_wrist"}) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <numeric>
 #include <random>
 #include <set>
@@ -99,7 +100,8 @@ TEST(EdgeLoops, RegularOctagonWidthsAreTheDiameter) {
   std::vector<Eigen::Vector3d> nodes;
   for (int ring = 0; ring < 2; ++ring) {
     for (int k = 0; k < 8; ++k) {
-      nodes.emplace_back(r * std::cos(k * M_PI / 4), r * std::sin(k * M_PI / 4), 0.3 * ring);
+      nodes.emplace_back(r * std::cos(k * std::numbers::pi / 4),
+                         r * std::sin(k * std::numbers::pi / 4), 0.3 * ring);
     }
   }
   std::vector<Polygon> quads;
@@ -108,7 +110,7 @@ TEST(EdgeLoops, RegularOctagonWidthsAreTheDiameter) {
   const EdgeLoopResult result = FindEdgeLoops(MakeMesh(nodes, quads));
   ASSERT_EQ(result.loops.size(), 2u);
   for (const EdgeLoop& loop : result.loops) {
-    EXPECT_NEAR(loop.length, 16 * r * std::sin(M_PI / 8), kExact);
+    EXPECT_NEAR(loop.length, 16 * r * std::sin(std::numbers::pi / 8), kExact);
     EXPECT_NEAR(loop.widths.min, 2 * r, kExact);
     EXPECT_NEAR(loop.widths.mean, 2 * r, kExact);
     EXPECT_NEAR(loop.widths.max, 2 * r, kExact);
@@ -278,7 +280,7 @@ Mesh Torus(int m, int n, std::mt19937& rng) {
   const double R = 1.0, r = 0.3;
   for (int i = 0; i < m; ++i) {
     for (int j = 0; j < n; ++j) {
-      const double u = 2 * M_PI * i / m, v = 2 * M_PI * j / n;
+      const double u = 2 * std::numbers::pi * i / m, v = 2 * std::numbers::pi * j / n;
       nodes.emplace_back((R + r * std::cos(v)) * std::cos(u) + jitter(rng),
                          (R + r * std::cos(v)) * std::sin(u) + jitter(rng),
                          r * std::sin(v) + jitter(rng));

@@ -14,15 +14,13 @@ namespace mannequin {
 namespace {
 
 using Eigen::Vector3d;
-constexpr double kPi = std::numbers::pi;
-
 // An open elliptic tube along z: `n` nodes per ring at angles 2 pi i / n, half-axes a (x) and
 // b (y), rings at z = 0 and z = 0.1. Its bottom edge is an ellipse of known axes.
 JointEdge BottomEdgeOfEllipticTube(double a, double b, int n, const Vector3d& centre) {
   Mesh mesh;
   for (double z : {0.0, 0.1}) {
     for (int i = 0; i < n; ++i) {
-      const double t = 2.0 * kPi * i / n;
+      const double t = 2.0 * std::numbers::pi * i / n;
       mesh.nodes.push_back(centre + Vector3d(a * std::cos(t), b * std::sin(t), z));
     }
   }
@@ -107,7 +105,8 @@ TEST(Patches, EllipsoidMeshIsClosedAtEveryResolution) {
     EXPECT_TRUE(loops.diagnostics.Clean()) << resolution;
     EXPECT_EQ(static_cast<int>(mesh.nodes.size()), 2 + (resolution / 2 - 1) * resolution);
     // Volume of the polyhedron approaches 4/3 pi abc from below.
-    const double v = CappedSignedVolume(mesh), exact = 4.0 / 3.0 * kPi * 0.1 * 0.2 * 0.3;
+    const double v = CappedSignedVolume(mesh),
+                 exact = 4.0 / 3.0 * std::numbers::pi * 0.1 * 0.2 * 0.3;
     EXPECT_GT(v, 0.0);
     EXPECT_LT(v, exact);
     if (resolution == 64) {

@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <numeric>
 #include <set>
 
@@ -18,7 +19,6 @@
 namespace mannequin {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // New nodes are computed as a + t (b - a) with t from the plane equation: exact up to a few
 // ulps of coordinates of order 1, far below 1e-12.
 constexpr double kOnPlaneTolerance = 1e-12;
@@ -33,7 +33,7 @@ Mesh SurfaceOfRevolution(const std::vector<std::pair<double, double>>& profile, 
   mesh.nodes.emplace_back(0.0, 0.0, profile.front().second);
   for (int i = 1; i <= rings; ++i) {
     for (int j = 0; j < around; ++j) {
-      const double phi = 2.0 * kPi * j / around;
+      const double phi = 2.0 * std::numbers::pi * j / around;
       mesh.nodes.emplace_back(profile[i].first * std::cos(phi), profile[i].first * std::sin(phi),
                               profile[i].second);
     }
@@ -61,13 +61,13 @@ Mesh Capsule(double r, double h, int around, int cap_rings, int cylinder_rings) 
   std::vector<std::pair<double, double>> profile;
   profile.emplace_back(0.0, -h - r);
   for (int i = 1; i <= cap_rings; ++i) {
-    const double a = -kPi / 2 + (kPi / 2) * i / cap_rings;
+    const double a = -std::numbers::pi / 2 + (std::numbers::pi / 2) * i / cap_rings;
     profile.emplace_back(r * std::cos(a), -h + r * std::sin(a));
   }
   for (int i = 1; i < cylinder_rings; ++i)
     profile.emplace_back(r, -h + 2.0 * h * i / cylinder_rings);
   for (int i = 0; i < cap_rings; ++i) {
-    const double a = (kPi / 2) * i / cap_rings;
+    const double a = (std::numbers::pi / 2) * i / cap_rings;
     profile.emplace_back(r * std::cos(a), h + r * std::sin(a));
   }
   profile.emplace_back(0.0, h + r);
@@ -81,7 +81,7 @@ Mesh TorusSegment(double big_r, double r, double u0, double u1, int along, int a
   for (int i = 0; i <= along; ++i) {
     const double u = u0 + (u1 - u0) * i / along;
     for (int j = 0; j < around; ++j) {
-      const double v = 2.0 * kPi * j / around;
+      const double v = 2.0 * std::numbers::pi * j / around;
       const double rho = big_r + r * std::cos(v);
       mesh.nodes.emplace_back(rho * std::cos(u), rho * std::sin(u), r * std::sin(v));
     }
@@ -253,7 +253,7 @@ TEST(PlaneCut, CapsuleTransversePlaneGivesOneSharedLoop) {
   ASSERT_EQ(loops.loops.size(), 1u);
   EXPECT_NEAR(loops.loops[0].centroid.z(), 0.0123, 1e-12);
   EXPECT_NEAR(loops.loops[0].centroid.head<2>().norm(), 0.0, 1e-12);
-  EXPECT_NEAR(loops.loops[0].length, 24 * 2 * 0.05 * std::sin(kPi / 24), 1e-12);
+  EXPECT_NEAR(loops.loops[0].length, 24 * 2 * 0.05 * std::sin(std::numbers::pi / 24), 1e-12);
 }
 
 TEST(PlaneCut, CapsuleObliquePlaneThroughCylinderAndCap) {
@@ -284,7 +284,8 @@ TEST(PlaneCut, PlaneThroughExistingRingSnapsAndAddsNoNodes) {
 
 TEST(PlaneCut, TorusSegmentPlaneMeetsTwoTubesAndCutsBoth) {
   // 270 degrees of torus; the plane x = 0.2 crosses the tube twice (near u = +-80 degrees).
-  const Mesh torus = TorusSegment(1.0, 0.25, -0.75 * kPi, 0.75 * kPi, 60, 20);
+  const Mesh torus =
+      TorusSegment(1.0, 0.25, -0.75 * std::numbers::pi, 0.75 * std::numbers::pi, 60, 20);
   const CutSurface surface = CutSurface::FromPlane(Plane{{0.2, 0, 0}, {1, 0, 0}});
   const MeshCut cut = CutMesh(torus, surface);
   EXPECT_EQ(cut.sections, 2);
@@ -293,7 +294,8 @@ TEST(PlaneCut, TorusSegmentPlaneMeetsTwoTubesAndCutsBoth) {
 }
 
 TEST(PlaneCut, ApplyingOneOfTwoCrossSectionsLeavesTheOtherTubeWhole) {
-  const Mesh original = TorusSegment(1.0, 0.25, -0.75 * kPi, 0.75 * kPi, 60, 20);
+  const Mesh original =
+      TorusSegment(1.0, 0.25, -0.75 * std::numbers::pi, 0.75 * std::numbers::pi, 60, 20);
   Mesh mesh = original;
   const CutSurface surface = CutSurface::FromPlane(Plane{{0.2, 0, 0}, {1, 0, 0}});
   const CutAnalysis analysis = AnalyseCut(mesh, All(mesh), surface);

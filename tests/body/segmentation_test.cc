@@ -8,8 +8,10 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <set>
 
+#include "body/body_model.h"
 #include "body/edge_loops.h"
 #include "body/synth_mannequin.h"
 #include "core/error.h"
@@ -20,13 +22,6 @@ namespace {
 // The fixture's edges are cut again by the same planes through the same points; the only
 // differences are the snap tolerance (1e-9 m) and rounding, so 1 mm (the brief's bar) is loose.
 constexpr double kCentroidTolerance = 1e-3;
-
-int JointIndex(std::string_view name) {
-  for (int j = 0; j < kJointCount; ++j) {
-    if (kJoints[j].name == name) return j;
-  }
-  return -1;
-}
 
 JointLandmarks TrueLandmarks() {
   JointLandmarks l;
@@ -117,7 +112,7 @@ TEST_F(SegmentationOfFixture, ArmsInAnAPoseAreBroughtBackToHorizontal) {
   // centre (coronal plane): the arms of an A-pose, torso connectivity unchanged.
   Mesh apose = *body_;
   const auto centres = SyntheticJointCentres();
-  const double angle = 40.0 * 3.14159265358979323846 / 180.0;
+  const double angle = 40.0 * std::numbers::pi / 180.0;
   for (int side = 0; side < 2; ++side) {
     const Eigen::Vector3d s = centres[JointIndex(side == 0 ? "right_shoulder" : "left_shoulder")];
     const double sign = side == 0 ? -1.0 : 1.0;
@@ -167,7 +162,7 @@ TEST_F(SegmentationOfFixture, ArmsInAnAPoseAreBroughtBackToHorizontal) {
 
 TEST_F(SegmentationOfFixture, MissingLandmarkIsAnErrorNamingTheJoint) {
   JointLandmarks landmarks = TrueLandmarks();
-  landmarks.centres[JointIndex("left_knee")].reset();
+  landmarks.centres[kLeftKneeJoint].reset();
   try {
     SegmentBody(*body_, landmarks);
     FAIL() << "expected an Error";
@@ -178,7 +173,7 @@ TEST_F(SegmentationOfFixture, MissingLandmarkIsAnErrorNamingTheJoint) {
 
 TEST_F(SegmentationOfFixture, PlaneMissingTheMeshIsAnErrorNamingTheJoint) {
   JointLandmarks landmarks = TrueLandmarks();
-  landmarks.centres[JointIndex("neck")] = Eigen::Vector3d(0.0, 0.0, 2.5);
+  landmarks.centres[kNeckJoint] = Eigen::Vector3d(0.0, 0.0, 2.5);
   try {
     SegmentBody(*body_, landmarks);
     FAIL() << "expected an Error";
@@ -216,7 +211,7 @@ TEST_F(SegmentationOfFixture, HoleAwayFromTheCutsIsReportedAndCanBeCapped) {
 TEST_F(SegmentationOfFixture, HoleAcrossACutPlaneIsAWarningOrAnErrorNeverACrash) {
   // Remove polygons the left knee plane crosses: its loop then runs into the hole.
   Mesh open = *body_;
-  const double knee_z = SyntheticJointCentres()[JointIndex("left_knee")].z();
+  const double knee_z = SyntheticJointCentres()[kLeftKneeJoint].z();
   std::vector<Polygon> kept;
   bool removed = false;
   for (const Polygon& p : open.polygons) {
@@ -266,7 +261,7 @@ TEST_F(SegmentationOfFixture, SpreadLegsAreBroughtBackToVertical) {
   // outwards about the hip (coronal plane): the legs of a spread stance, connectivity kept.
   Mesh spread = *body_;
   const auto centres = SyntheticJointCentres();
-  const double angle = 8.0 * 3.14159265358979323846 / 180.0;
+  const double angle = 8.0 * std::numbers::pi / 180.0;
   JointLandmarks landmarks = TrueLandmarks();
   for (int side = 0; side < 2; ++side) {
     const std::string prefix = side == 0 ? "right_" : "left_";
@@ -312,8 +307,8 @@ TEST_F(SegmentationOfFixture, ImplausibleShoulderLoopIsRetriedAndMirrored) {
   }
   try {
     const Segmentation result = SegmentBody(*body_, landmarks);
-    const JointCut& right = result.joints[JointIndex("right_shoulder")];
-    const JointCut& left = result.joints[JointIndex("left_shoulder")];
+    const JointCut& right = result.joints[kRightShoulderJoint];
+    const JointCut& left = result.joints[kLeftShoulderJoint];
     for (const JointCut* cut : {&right, &left}) {
       EXPECT_LE(cut->length, kMaxLoopLengthPerStature[JointIndex(cut->name)] * (high - low));
       EXPECT_TRUE(cut->closed);

@@ -11,14 +11,12 @@ namespace mannequin {
 namespace {
 
 using Eigen::Vector3d;
-constexpr double kPi = std::numbers::pi;
-
 // An open cylinder of radius r along z from 0 to h, `n` nodes per ring, `rings` rings.
 Mesh OpenCylinder(double r, double h, int n, int rings, bool reversed) {
   Mesh mesh;
   for (int k = 0; k < rings; ++k) {
     for (int i = 0; i < n; ++i) {
-      const double t = 2.0 * kPi * i / n;
+      const double t = 2.0 * std::numbers::pi * i / n;
       mesh.nodes.push_back(Vector3d(r * std::cos(t), r * std::sin(t), h * k / (rings - 1)));
     }
   }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <numbers>
 #include <random>
 
 #include "body/edge_loops.h"
@@ -12,8 +13,7 @@
 namespace mannequin {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-constexpr int kRoot = 1;  // the pelvis group
+constexpr double kDeg = std::numbers::pi / 180.0;
 
 const SyntheticMannequin& Fixture() {
   static const SyntheticMannequin m = GenerateSyntheticMannequin();
@@ -61,24 +61,10 @@ struct KnownPose {
   }
 };
 
-// Parent group, pivot joint and far joint of each group (far end defines the long axis).
-struct Link {
-  int parent, pivot, far;
-};
-constexpr std::array<Link, kGroupCount> kLinks = {{{1, 1, 0},
-                                                   {-1, 8, 9},
-                                                   {0, 2, 4},
-                                                   {0, 3, 5},
-                                                   {2, 4, 6},
-                                                   {3, 5, 7},
-                                                   {1, 8, 10},
-                                                   {1, 9, 11},
-                                                   {6, 10, 12},
-                                                   {7, 11, 13}}};
-constexpr std::array<int, kJointCount> kCarrier = {0, 1, 0, 0, 2, 3, 4, 5, 1, 1, 6, 7, 8, 9};
-
+// The tree (parents, pivots, long axes) is body/body_model.h's; the forward model is this
+// test's own.
 Eigen::Vector3d LongAxis(const ScanJoints& scan, int g) {
-  return (scan.centroid[kLinks[g].far] - scan.centroid[kLinks[g].pivot]).normalized();
+  return (scan.centroid[AxisJoints(g)[1]] - scan.centroid[AxisJoints(g)[0]]).normalized();
 }
 
 JointTargets PoseJoints(const ScanJoints& scan,
@@ -99,18 +85,20 @@ JointTargets PoseJoints(const ScanJoints& scan,
                            pose.across[g].x() * frontal * frontal.transpose() +
                            pose.across[g].y() * third * third.transpose());
   };
-  w[kRoot] = pose.root;
-  a[kRoot] = pose.root * stretch(kRoot);
-  b[kRoot] = pose.translation - a[kRoot] * scan.centroid[1];
-  for (int g : {0, 2, 3, 4, 5, 6, 7, 8, 9}) {  // parents first
-    const Eigen::Vector3d& pivot = centre[kLinks[g].pivot];
-    const int parent = kLinks[g].parent;
+  w[kRootGroup] = pose.root;
+  a[kRootGroup] = pose.root * stretch(kRootGroup);
+  b[kRootGroup] = pose.translation - a[kRootGroup] * scan.centroid[kPelvisTorsoJoint];
+  for (int g = 0; g < kGroupCount; ++g) {  // parents first (kGroups order)
+    if (g == kRootGroup) continue;
+    const Eigen::Vector3d& pivot = centre[PivotJoint(g)];
+    const int parent = ParentGroup(g);
     w[g] = w[parent] * pose.relative[g];
     a[g] = w[parent] * pose.relative[g] * stretch(g);
     b[g] = a[parent] * pivot + b[parent] - a[g] * pivot;
   }
   JointTargets out;
-  for (int j = 0; j < kJointCount; ++j) out[j] = a[kCarrier[j]] * centre[j] + b[kCarrier[j]];
+  for (int j = 0; j < kJointCount; ++j)
+    out[j] = a[CarrierGroup(j)] * centre[j] + b[CarrierGroup(j)];
   return out;
 }
 
@@ -134,7 +122,7 @@ KnownPose RandomPose(std::mt19937& rng, const ScanJoints& scan) {
   KnownPose pose;
   pose.root = RandomRotation(rng, 40 * kDeg);
   pose.translation = Eigen::Vector3d(0.4, -0.3, 0.05);
-  pose.relative[0] = RandomRotation(rng, 40 * kDeg);
+  pose.relative[kTorsoGroup] = RandomRotation(rng, 40 * kDeg);
   for (int g = 2; g < kGroupCount; ++g) {
     pose.relative[g] = RandomSwing(rng, LongAxis(scan, g), 40 * kDeg);
   }
@@ -154,9 +142,9 @@ Eigen::Matrix3d FittedRelative(const AlignmentResult& r, int g) {
 // Largest rotation error over the groups (global rotation for the pelvis, relative for the
 // others), degrees.
 double WorstRotationErrorDeg(const AlignmentResult& r, const KnownPose& pose) {
-  double worst = AngleBetweenDeg(r.groups[kRoot].world_rotation, pose.root);
+  double worst = AngleBetweenDeg(r.groups[kRootGroup].world_rotation, pose.root);
   for (int g = 0; g < kGroupCount; ++g) {
-    if (g != kRoot)
+    if (g != kRootGroup)
       worst = std::max(worst, AngleBetweenDeg(FittedRelative(r, g), pose.relative[g]));
   }
   return worst;
@@ -225,8 +213,8 @@ TEST(Alignment, NoisyPoseRecoversRotationsWithinHalfADegree) {
     const AlignmentResult r = Align(scan, targets, options);
     EXPECT_LT(WorstRotationErrorDeg(r, pose), 6.0) << "trial " << trial;
     for (int g = 0; g < kGroupCount; ++g) {
-      bias[g] += (g == kRoot ? RotationErrorDeg(pose.root, r.groups[g].world_rotation)
-                             : RotationErrorDeg(pose.relative[g], FittedRelative(r, g))) /
+      bias[g] += (g == kRootGroup ? RotationErrorDeg(pose.root, r.groups[g].world_rotation)
+                                  : RotationErrorDeg(pose.relative[g], FittedRelative(r, g))) /
                  trials;
     }
     // The closed-form start is already near the optimum; the solve only improves it.
@@ -307,17 +295,17 @@ TEST(Alignment, UnweightedArmKeepsItsNeutralPose) {
   const ScanJoints scan = FixtureScan();
   const auto offsets = FixtureOffsets();
   AlignOptions options = OptionsWithPriorsAt(offsets);
-  options.joint_weight[4] = 0.0;  // right elbow and wrist (e.g. markers missing)
-  options.joint_weight[6] = 0.0;
+  options.joint_weight[kRightElbowJoint] = 0.0;  // right elbow and wrist (e.g. markers missing)
+  options.joint_weight[kRightWristJoint] = 0.0;
   KnownPose pose = RandomPose(rng, scan);
   const AlignmentResult r = Align(scan, PoseJoints(scan, offsets, pose), options);
-  EXPECT_EQ(r.groups[4].angle_deg, 0.0);  // right lower arm: nothing observes it
-  EXPECT_LT(r.final.max, 2e-4);           // the remaining joints still fit
+  EXPECT_EQ(r.groups[kRightLowerArmGroup].angle_deg, 0.0);  // right lower arm: nothing observes it
+  EXPECT_LT(r.final.max, 2e-4);                             // the remaining joints still fit
 }
 
 TEST(Alignment, NonFiniteTargetNamesTheJoint) {
   JointTargets targets = FixtureScan().centroid;
-  targets[6].y() = std::numeric_limits<double>::quiet_NaN();
+  targets[kRightWristJoint].y() = std::numeric_limits<double>::quiet_NaN();
   try {
     Align(FixtureScan(), targets);
     FAIL() << "expected an error";
@@ -328,7 +316,8 @@ TEST(Alignment, NonFiniteTargetNamesTheJoint) {
 
 TEST(Alignment, CoincidentTargetsAreAnError) {
   JointTargets targets = FixtureScan().centroid;
-  targets[6] = targets[4];  // right wrist on the right elbow: the lower arm has no direction
+  targets[kRightWristJoint] =
+      targets[kRightElbowJoint];  // right wrist on the right elbow: the lower arm has no direction
   EXPECT_THROW(Align(FixtureScan(), targets), Error);
 }
 
@@ -338,7 +327,7 @@ TEST(Alignment, RobustLossLimitsAnOutliersPull) {
   const auto offsets = FixtureOffsets();
   const KnownPose pose = RandomPose(rng, scan);
   JointTargets targets = PoseJoints(scan, offsets, pose);
-  targets[0] += Eigen::Vector3d(0.0, 0.08, 0.0);  // a neck target 8 cm off (a bad marker)
+  targets[kNeckJoint] += Eigen::Vector3d(0.0, 0.08, 0.0);  // a neck target 8 cm off (a bad marker)
   AlignOptions plain = OptionsWithPriorsAt(offsets);
   AlignOptions cauchy = plain;
   cauchy.loss = RobustLoss::kCauchy;
@@ -346,12 +335,12 @@ TEST(Alignment, RobustLossLimitsAnOutliersPull) {
   const AlignmentResult r_plain = Align(scan, targets, plain);
   const AlignmentResult r_cauchy = Align(scan, targets, cauchy);
   // Shoulders share the torso with the neck: least squares drags them, Cauchy much less.
-  const double plain_shoulder =
-      std::max(r_plain.final.joints[2].error, r_plain.final.joints[3].error);
-  const double cauchy_shoulder =
-      std::max(r_cauchy.final.joints[2].error, r_cauchy.final.joints[3].error);
+  const double plain_shoulder = std::max(r_plain.final.joints[kRightShoulderJoint].error,
+                                         r_plain.final.joints[kLeftShoulderJoint].error);
+  const double cauchy_shoulder = std::max(r_cauchy.final.joints[kRightShoulderJoint].error,
+                                          r_cauchy.final.joints[kLeftShoulderJoint].error);
   EXPECT_LT(cauchy_shoulder, 0.5 * plain_shoulder);
-  EXPECT_GT(r_cauchy.final.joints[0].error, 0.05);  // the outlier stays an outlier
+  EXPECT_GT(r_cauchy.final.joints[kNeckJoint].error, 0.05);  // the outlier stays an outlier
 }
 
 TEST(Alignment, ScaleFactorsRetargetLimbLengths) {
@@ -359,8 +348,8 @@ TEST(Alignment, ScaleFactorsRetargetLimbLengths) {
   const ScanJoints scan = FixtureScan();
   const auto offsets = FixtureOffsets();
   KnownPose pose = RandomPose(rng, scan);
-  pose.scale[2] = 1.10;  // right upper arm 10 % longer
-  pose.scale[8] = 0.92;  // right lower leg 8 % shorter
+  pose.scale[kRightUpperArmGroup] = 1.10;  // right upper arm 10 % longer
+  pose.scale[kRightLowerLegGroup] = 0.92;  // right lower leg 8 % shorter
   const JointTargets targets = PoseJoints(scan, offsets, pose);
   AlignOptions options = OptionsWithPriorsAt(offsets);
   const AlignmentResult rigid = Align(scan, targets, options);
@@ -372,13 +361,14 @@ TEST(Alignment, ScaleFactorsRetargetLimbLengths) {
   // deviation: s = 1 + (s_true - 1) L^2 / (L^2 + w^2). 2e-3 covers the small coupling with
   // the neighbours' rotations.
   auto expected = [&](int g, double truth) {
-    const double length = (scan.centroid[kLinks[g].far] - scan.centroid[kLinks[g].pivot]).norm();
+    const double length =
+        (scan.centroid[AxisJoints(g)[1]] - scan.centroid[AxisJoints(g)[0]]).norm();
     const double w = options.target_sigma / options.scale_sigma;
     return 1.0 + (truth - 1.0) * length * length / (length * length + w * w);
   };
-  EXPECT_NEAR(scaled.groups[2].scale, expected(2, 1.10), 0.002);
-  EXPECT_NEAR(scaled.groups[8].scale, expected(8, 0.92), 0.002);
-  EXPECT_NEAR(scaled.groups[3].scale, 1.0, 0.002);
+  EXPECT_NEAR(scaled.groups[kRightUpperArmGroup].scale, expected(kRightUpperArmGroup, 1.10), 0.002);
+  EXPECT_NEAR(scaled.groups[kRightLowerLegGroup].scale, expected(kRightLowerLegGroup, 0.92), 0.002);
+  EXPECT_NEAR(scaled.groups[kLeftUpperArmGroup].scale, 1.0, 0.002);
   EXPECT_LT(scaled.final.max, 0.003);
 }
 
@@ -406,7 +396,7 @@ TEST(Alignment, PerAxisScalesAreRecoveredFromNoisyTargets) {
   for (int trial = 0; trial < trials; ++trial) {
     KnownPose pose = RandomPose(rng, scan);
     pose.scale = {0.95, 1.0, 1.08, 1.05, 1.12, 0.9, 1.06, 0.94, 0.92, 1.1};
-    pose.across[0] = Eigen::Vector2d(1.0, 1.1);  // torso depth 1, width 1.1
+    pose.across[kTorsoGroup] = Eigen::Vector2d(1.0, 1.1);  // torso depth 1, width 1.1
     JointTargets targets = PoseJoints(scan, offsets, pose);
     for (auto& t : targets) t += Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
     r = Align(scan, targets, options);
@@ -423,7 +413,7 @@ TEST(Alignment, PerAxisScalesAreRecoveredFromNoisyTargets) {
       EXPECT_LT(r.final.joints[j].error, 0.003) << "trial " << trial << " " << kJoints[j].name;
     }
   }
-  EXPECT_TRUE(r.groups[0].scale_fitted[2]);  // the torso's width is fitted
+  EXPECT_TRUE(r.groups[kTorsoGroup].scale_fitted[2]);  // the torso's width is fitted
   for (int g = 0; g < kGroupCount; ++g) {
     for (int k = 0; k < 3; ++k) {
       if (!r.groups[g].scale_fitted[k]) continue;
@@ -444,11 +434,11 @@ TEST(Alignment, FloorContactPutsTheStanceSoleOnTheFloor) {
   options.scale_segments = true;
   options.floor_height = sole_z - 0.02;
   KnownPose neutral;  // the scan where it stands
-  neutral.translation = scan.centroid[1];
+  neutral.translation = scan.centroid[kPelvisTorsoJoint];
   const AlignmentResult r = Align(scan, PoseJoints(scan, FixtureOffsets(), neutral), options);
   EXPECT_TRUE(r.floor.used);
   EXPECT_LT(std::abs(r.floor.sole_height[r.floor.stance_foot]), 5e-4);
-  const double ankle_height = scan.centroid[12].z() - sole_z;
+  const double ankle_height = scan.centroid[kRightAnkleJoint].z() - sole_z;
   EXPECT_NEAR(r.floor.foot_height_scale, (ankle_height + 0.02) / ankle_height, 0.01);
   EXPECT_LT(r.final.max, 1e-3);  // the joints do not pay for it
   // Without scaling the feet keep the scan's height: the floor is reported, not fitted.
@@ -485,7 +475,7 @@ TEST(Alignment, OptionsAreChecked) {
   options.scan_from_body(0, 0) = 0.5;
   EXPECT_THROW(options.Check(), Error);
   options = {};
-  options.joint_weight[3] = -1.0;
+  options.joint_weight[kLeftShoulderJoint] = -1.0;
   EXPECT_THROW(options.Check(), Error);
   EXPECT_EQ(RobustLossFromName("huber"), RobustLoss::kHuber);
   EXPECT_EQ(RobustLossFromName("l2"), std::nullopt);

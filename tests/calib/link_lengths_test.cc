@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <map>
+#include <numbers>
 #include <random>
 
 #include "body/synth_mannequin.h"
@@ -16,7 +17,7 @@
 namespace mannequin {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 
 DhModel FixtureModel() { return ReadDhModel(testing::FixturePath("dh/full_body.yaml")); }
 

@@ -8,6 +8,7 @@
 #include <kdl/chainjnttojacsolver.hpp>
 #include <kdl/frames.hpp>
 #include <kdl/jacobian.hpp>
+#include <numbers>
 #include <random>
 
 #include "io/model/dh_model_file.h"
@@ -36,7 +37,8 @@ KDL::Segment KdlSegment(DhConvention convention, const DhDof& dof) {
 }
 
 DhModel RandomChain(std::mt19937& rng, int n, DhConvention convention) {
-  std::uniform_real_distribution<double> length(-1.0, 1.0), angle(-M_PI, M_PI);
+  std::uniform_real_distribution<double> length(-1.0, 1.0),
+      angle(-std::numbers::pi, std::numbers::pi);
   std::uniform_int_distribution<int> pick(0, 5);
   DhModel model;
   model.name = "random";
@@ -48,7 +50,7 @@ DhModel RandomChain(std::mt19937& rng, int n, DhConvention convention) {
     dof.type = pick(rng) < 2 ? DofType::kPrismatic : DofType::kRevolute;
     dof.d = length(rng);
     dof.a = length(rng);
-    dof.alpha = pick(rng) < 3 ? M_PI / 2 * (pick(rng) % 3 - 1) : angle(rng);
+    dof.alpha = pick(rng) < 3 ? std::numbers::pi / 2 * (pick(rng) % 3 - 1) : angle(rng);
     dof.theta = angle(rng);
     model.dofs.push_back(dof);
   }
@@ -91,7 +93,8 @@ TEST(DofJacobian, TransposeTimesForceMatchesKdlOnGoldenArm) {
 
 TEST(DofJacobian, TransposeTimesForceMatchesKdlOnRandomChains) {
   std::mt19937 rng(16);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0), angle(-M_PI, M_PI);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0),
+      angle(-std::numbers::pi, std::numbers::pi);
   double worst = 0.0;
   for (const DhConvention convention : {DhConvention::kStandard, DhConvention::kModified}) {
     for (int n = 1; n <= 40; n += 3) {

@@ -16,6 +16,7 @@
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/frames.hpp>
+#include <numbers>
 #include <random>
 
 #include "io/model/dh_model_file.h"
@@ -95,9 +96,9 @@ double WorstDifferenceToKdl(const DhModel& model, const std::vector<double>& q) 
 // shuffled so parents may come after their children.
 DhModel RandomModel(std::mt19937& rng, int n, DhConvention convention, bool tree) {
   std::uniform_real_distribution<double> length(-1.0, 1.0);
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
   std::uniform_int_distribution<int> pick(0, 5);
-  const double special[] = {0.0, M_PI / 2, -M_PI / 2};
+  const double special[] = {0.0, std::numbers::pi / 2, -std::numbers::pi / 2};
   auto random_angle = [&] { return pick(rng) < 3 ? special[pick(rng) % 3] : angle(rng); };
   std::vector<int> parent_in_build(n);
   for (int i = 0; i < n; ++i) {
@@ -125,7 +126,7 @@ DhModel RandomModel(std::mt19937& rng, int n, DhConvention convention, bool tree
 }
 
 std::vector<double> RandomQ(std::mt19937& rng, const DhModel& model) {
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
   std::uniform_real_distribution<double> shift(-0.5, 0.5);
   std::vector<double> q;
   for (const auto& dof : model.dofs) {

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <numbers>
 #include <random>
 
 #include "body/body_model.h"
@@ -106,7 +107,7 @@ std::vector<Part> PartsOf(const MannequinSegments& segments,
     std::vector<Vector3d> nodes;
     for (int a = 0; a < 8; ++a)
       for (int b = 1; b < 8; ++b) {
-        const double theta = M_PI * b / 8, phi = 2 * M_PI * a / 8;
+        const double theta = std::numbers::pi * b / 8, phi = 2 * std::numbers::pi * a / 8;
         nodes.push_back(centre + radius * Vector3d(std::sin(theta) * std::cos(phi),
                                                    std::sin(theta) * std::sin(phi),
                                                    std::cos(theta)));

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <random>
 
 #include "body/body_model.h"
@@ -20,7 +21,7 @@ struct SmoothMotion {  // q(t) = A sin(2 pi t + phase) per DOF
   std::vector<double> At(double t) const {
     std::vector<double> q(amplitude.size());
     for (std::size_t i = 0; i < q.size(); ++i)
-      q[i] = amplitude[i] * std::sin(2 * M_PI * t + phase[i]);
+      q[i] = amplitude[i] * std::sin(2 * std::numbers::pi * t + phase[i]);
     return q;
   }
 };
@@ -40,7 +41,7 @@ struct WalkingFixture {
     for (const DhDof& dof : model.dofs) {
       motion.amplitude.push_back(dof.type == DofType::kPrismatic ? 0.05 * unit(rng)
                                                                  : 0.3 * unit(rng));
-      motion.phase.push_back(M_PI * unit(rng));
+      motion.phase.push_back(std::numbers::pi * unit(rng));
     }
   }
   // Control points at the given times (one step each).

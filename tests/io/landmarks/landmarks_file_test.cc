@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "body/body_model.h"
 #include "core/error.h"
 #include "io/text_reader.h"
 #include "tests/support/test_support.h"
@@ -19,13 +20,6 @@ using ::mannequin::testing::FixturePath;
 using ::mannequin::testing::MapPath;
 using ::mannequin::testing::SharedDataPath;
 using ::mannequin::testing::TempDir;
-
-int JointIndex(std::string_view name) {
-  for (int j = 0; j < kJointCount; ++j) {
-    if (kJoints[j].name == name) return j;
-  }
-  return -1;
-}
 
 std::string AllJointsYaml(double scale = 1.0) {
   std::string out = "joints:\n";
@@ -85,9 +79,9 @@ TEST(LandmarksYaml, ReadsJointsFrameHeadTopAndPlanes) {
     EXPECT_DOUBLE_EQ(s.landmarks.centres[j]->z(), 1.0 + j);
   }
   ASSERT_TRUE(s.landmarks.head_top);
-  EXPECT_EQ(*s.landmarks.normals[JointIndex("right_wrist")], Eigen::Vector3d(0, -1, 0.2));
-  EXPECT_EQ(*s.landmarks.back_normals[JointIndex("left_hip")], Eigen::Vector3d(0, 0, -1));
-  EXPECT_DOUBLE_EQ(*s.landmarks.back_offsets[JointIndex("left_hip")], 0.01);
+  EXPECT_EQ(*s.landmarks.normals[kRightWristJoint], Eigen::Vector3d(0, -1, 0.2));
+  EXPECT_EQ(*s.landmarks.back_normals[kLeftHipJoint], Eigen::Vector3d(0, 0, -1));
+  EXPECT_DOUBLE_EQ(*s.landmarks.back_offsets[kLeftHipJoint], 0.01);
   // Converted: cm, y up, z front.
   const JointLandmarks scan = ToScan(s, MakeInputFrame(*s.units, *s.up, *s.front));
   const Eigen::Vector3d neck = *scan.centres[0];  // input (0, 0.5, 1) cm
@@ -99,7 +93,7 @@ TEST(LandmarksYaml, ReadsJointsFrameHeadTopAndPlanes) {
 TEST(LandmarksYaml, FixtureFileReads) {
   const LandmarkSource s = ReadLandmarksYaml(FixturePath("landmarks/synthetic_true_centres.yaml"));
   EXPECT_EQ(s.units, "m");
-  EXPECT_NEAR(s.landmarks.centres[JointIndex("right_shoulder")]->y(), -0.174903, 1e-12);
+  EXPECT_NEAR(s.landmarks.centres[kRightShoulderJoint]->y(), -0.174903, 1e-12);
 }
 
 TEST(LandmarksYaml, MalformedInputsAreErrorsWithLocations) {
@@ -147,7 +141,7 @@ TEST(JointNameMap, BuiltInMapEqualsTheShippedRigMap) {
   const JointNameMap fixture = ReadJointNameMap(MapPath("rigs/makehuman_default.yaml"));
   EXPECT_EQ(built_in.joints, fixture.joints);
   EXPECT_EQ(built_in.head_top, fixture.head_top);
-  EXPECT_EQ(built_in.joints[JointIndex("right_shoulder")], "upperarm01.R.head");
+  EXPECT_EQ(built_in.joints[kRightShoulderJoint], "upperarm01.R.head");
   EXPECT_EQ(ReadTextFile(MapPath("rigs/makehuman_default.yaml")),
             std::string(kMakeHumanDefaultJointMap));
 }
@@ -222,11 +216,11 @@ TEST(MakeHumanSkeleton, RealDefaultSkeletonOnBaseMesh) {
   const JointLandmarks scan = ToScan(s, MakeInputFrame("dm", "y", "z"));
   // Values computed independently from the JSON (mean of the listed vertices), decimetres:
   // upperarm01.R head (-1.677, 5.246, 0.146), upperleg01.L head (1.104, 0.486, 0.123).
-  const Eigen::Vector3d rs = *scan.centres[JointIndex("right_shoulder")];
+  const Eigen::Vector3d rs = *scan.centres[kRightShoulderJoint];
   EXPECT_NEAR(rs.x(), 0.0146, 1e-4);
   EXPECT_NEAR(rs.y(), -0.1677, 1e-4);
   EXPECT_NEAR(rs.z(), 0.5246, 1e-4);
-  const Eigen::Vector3d lh = *scan.centres[JointIndex("left_hip")];
+  const Eigen::Vector3d lh = *scan.centres[kLeftHipJoint];
   EXPECT_NEAR(lh.y(), 0.1104, 1e-4);
   EXPECT_NEAR(lh.z(), 0.0486, 1e-4);
   ASSERT_TRUE(scan.head_top);

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 
 #include "core/error.h"
 #include "tests/support/test_support.h"
@@ -50,9 +51,10 @@ TEST(BvhReader, ComposesOffsetsAndRotationsInChannelOrder) {
   const double tolerance = 1e-12;  // exact trigonometry of 90 degrees, rounding only
   EXPECT_LT((rec.At(1, 1) - Eigen::Vector3d(2, 0, 0)).norm(), tolerance);
   EXPECT_LT((rec.At(1, 2) - Eigen::Vector3d(2, 0, -3)).norm(), tolerance);
-  const Eigen::Matrix3d expected = (Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()) *
-                                    Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()))
-                                       .toRotationMatrix();
+  const Eigen::Matrix3d expected =
+      (Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()) *
+       Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   EXPECT_LT((rec.orientations[rec.Index(1, 1)].toRotationMatrix() - expected).norm(), 1e-12);
 }
 

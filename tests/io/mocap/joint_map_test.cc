@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 
 #include "core/error.h"
 #include "io/mocap/mocap_file.h"
@@ -122,7 +123,7 @@ TEST(JointMap, VerticalAndHeadingComeFromTheData) {
   const MocapRecording z_up = StandingRecording(Eigen::Matrix3d::Identity(), 0.0, 3, 0.0);
   Eigen::Matrix3d y_up;  // scan x -> lab -z, scan y -> lab -x, scan z -> lab +y
   y_up << 0, -1, 0, 0, 0, 1, -1, 0, 0;
-  const MocapRecording rotated = StandingRecording(y_up, 30.0 * M_PI / 180.0, 3, 0.0);
+  const MocapRecording rotated = StandingRecording(y_up, 30.0 * std::numbers::pi / 180.0, 3, 0.0);
   const MocapControlPoints a = ComputeMocapControlPoints(z_up, map, AllFrames(z_up));
   const MocapControlPoints b = ComputeMocapControlPoints(rotated, map, AllFrames(rotated));
   EXPECT_TRUE(a.orientation.warnings.empty());
@@ -142,7 +143,7 @@ TEST(JointMap, AWalkFacesItsProgression) {
   const MocapJointMap map =
       ParseJointMap("walk.yaml", SyntheticMap("{frontal: x, lateral: y, up: z}"));
   const Eigen::Matrix3d facing_minus_y =
-      Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ()).matrix();
+      Eigen::AngleAxisd(-std::numbers::pi / 2, Eigen::Vector3d::UnitZ()).matrix();
   const MocapRecording rec = StandingRecording(facing_minus_y, 0.0, 200, 10.0);
   const MocapControlPoints points = ComputeMocapControlPoints(rec, map, {0, 199});
   EXPECT_EQ(points.orientation.heading_from, "progression");
