@@ -282,7 +282,7 @@ TEST(SegmentCli, SmplWithArmsLoweredIntoAnAPoseCutsItsShouldersAtTheJoints) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const InputFrame frame = MakeInputFrame("m", "y", "z");
   const JointLandmarks tpose = ToScan(ReadLandmarksYaml(dir + "/tpose.yaml"), frame);
-  const double lowered = 45.0 * M_PI / 180.0;
+  const double lowered = 45.0 * std::numbers::pi / 180.0;
   Mesh mesh = ReadObjFile(obj);
   std::array<Eigen::Vector3d, kJointCount> reference;
   for (int j = 0; j < kJointCount; ++j) reference[j] = *tpose.centres[j];
@@ -293,7 +293,7 @@ TEST(SegmentCli, SmplWithArmsLoweredIntoAnAPoseCutsItsShouldersAtTheJoints) {
     // About +x (scan): lowering the right arm (-y) is positive, the left negative.
     const double angle = -lateral * lowered;
     auto weight = [&](const Eigen::Vector3d& d) {
-      const double phi = std::atan2(lateral * d.y(), -d.z()) * 180.0 / M_PI;
+      const double phi = std::atan2(lateral * d.y(), -d.z()) * 180.0 / std::numbers::pi;
       auto smooth = [](double x) {
         x = std::clamp(x, 0.0, 1.0);
         return x * x * (3.0 - 2.0 * x);
