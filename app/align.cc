@@ -125,9 +125,9 @@ AlignOptions LoadAlignOptions(const AlignCliOptions& cli, const LoadedTargets& t
       throw Error(ErrorLocation{"", 0, "--loss"},
                   "expected none, huber or cauchy, found '" + cli.loss + "'");
     }
-    options.loss = *loss;
+    options.loss.kind = *loss;
   }
-  if (cli.loss_scale) options.loss_scale = *cli.loss_scale;
+  if (cli.loss_scale) options.loss.scale = *cli.loss_scale;
   try {
     options.Check();
   } catch (const Error& e) {

@@ -79,16 +79,16 @@ CalibrationTargets LoadJointTargets(const CalibrateCliOptions& cli) {
 // then weighs less than the rest.
 LinkLengthOptions LoadCalibrateOptions(const CalibrateCliOptions& cli, int frames) {
   LinkLengthOptions solve;
-  solve.loss = frames > 1 ? RobustLoss::kCauchy : RobustLoss::kNone;
+  solve.loss.kind = frames > 1 ? RobustLoss::kCauchy : RobustLoss::kNone;
   if (!cli.loss.empty()) {
     const auto loss = RobustLossFromName(cli.loss);
     if (!loss) {
       throw Error(ErrorLocation{"", 0, "--loss"},
                   "expected none, huber or cauchy, got '" + cli.loss + "'");
     }
-    solve.loss = *loss;
+    solve.loss.kind = *loss;
   }
-  solve.loss_scale = cli.loss_scale;
+  solve.loss.scale = cli.loss_scale;
   solve.fit_translation = !cli.fixed_origin;
   solve.fit_posture = !cli.neutral;
   try {

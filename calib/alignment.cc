@@ -6,12 +6,10 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
-#include <memory>
-#include <sstream>
 
+#include "calib/rank_diagnosis.h"
 #include "core/error.h"
 
 namespace mannequin {
@@ -636,75 +634,251 @@ struct NamedBlock {
 };
 
 // The parameter the problem leaves undetermined at the solution, or "" when the Jacobian
-// (tangent space, robust loss not applied) has full column rank. Columns are scaled to unit
-// norm first so that metres, radians and scale factors compare; the block holding the largest
-// share of the null vector names the cause.
+// (tangent space, robust loss not applied) has full column rank (UndeterminedBlock).
 std::string UndeterminedParameter(ceres::Problem& problem, const std::vector<NamedBlock>& blocks,
                                   double rank_tolerance) {
-  ceres::Problem::EvaluateOptions evaluate;
-  for (const NamedBlock& b : blocks) evaluate.parameter_blocks.push_back(b.data);
-  evaluate.apply_loss_function = false;
-  evaluate.num_threads = 1;
-  ceres::CRSMatrix crs;
-  if (!problem.Evaluate(evaluate, nullptr, nullptr, nullptr, &crs)) {
-    return "(the Jacobian could not be evaluated at the solution)";
-  }
-  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
-  for (int r = 0; r < crs.num_rows; ++r) {
-    for (int i = crs.rows[r]; i < crs.rows[r + 1]; ++i) jacobian(r, crs.cols[i]) = crs.values[i];
-  }
+  std::vector<double*> data;
   std::vector<int> column_block;
   for (std::size_t k = 0; k < blocks.size(); ++k) {
+    data.push_back(blocks[k].data);
     const int size = problem.ParameterBlockTangentSize(blocks[k].data);
     column_block.insert(column_block.end(), size, static_cast<int>(k));
   }
-  for (int c = 0; c < jacobian.cols(); ++c) {
-    const double norm = jacobian.col(c).norm();
-    if (!(norm > 0.0)) return blocks[column_block[c]].name;
-    jacobian.col(c) /= norm;
+  ceres::CRSMatrix crs;
+  if (!EvaluateJacobian(problem, data, false, crs)) {
+    return "(the Jacobian could not be evaluated at the solution)";
   }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(jacobian, Eigen::ComputeFullV);
-  const Eigen::VectorXd& sv = svd.singularValues();
-  if (sv.size() == 0 || sv[sv.size() - 1] > rank_tolerance * sv[0]) return "";
-  const Eigen::VectorXd null = svd.matrixV().col(sv.size() - 1);
-  std::vector<double> share(blocks.size(), 0.0);
-  for (int c = 0; c < null.size(); ++c) share[column_block[c]] += null[c] * null[c];
-  const auto worst = std::max_element(share.begin(), share.end()) - share.begin();
-  return blocks[worst].name;
+  const std::optional<int> block = UndeterminedBlock(DenseOf(crs), column_block, rank_tolerance);
+  return block ? blocks[*block].name : "";
+}
+
+// ---- Build: parameter blocks, residuals, priors ----------------------------------------------
+
+// Finite targets and centroids; the two targets that give each weighted group its direction
+// apart.
+void CheckInputs(const ScanJoints& scan, const JointTargets& targets, const AlignOptions& options) {
+  for (int j = 0; j < kJointCount; ++j) {
+    if (!targets[j].allFinite()) {
+      throw Error("targets: joint '" + std::string(kJoints[j].name) + "' is not finite");
+    }
+    if (!scan.centroid[j].allFinite()) {
+      throw Error("scan: centroid of joint '" + std::string(kJoints[j].name) + "' is not finite");
+    }
+  }
+  for (int g = 0; g < kGroupCount; ++g) {
+    const int a = g == kPelvis ? kRightHipJoint : kTree[g].pivot_joint;
+    const int b = g == kPelvis ? kLeftHipJoint : kTree[g].end_joint;
+    if (options.joint_weight[a] > 0.0 && options.joint_weight[b] > 0.0 &&
+        !((targets[a] - targets[b]).norm() > 1e-6)) {
+      throw Error("targets: '" + std::string(kJoints[a].name) + "' and '" +
+                  std::string(kJoints[b].name) + "' coincide, so group '" +
+                  std::string(kGroups[g].name) + "' has no direction");
+    }
+  }
+}
+
+// Every block, with its manifold: quaternions on the sphere, a limb's scale along its long
+// axis only (the girth factors held) when scaling.
+void AddParameterBlocks(const AlignOptions& options, Parameters& p, ceres::Problem& problem) {
+  problem.AddParameterBlock(p.translation.data(), 3);
+  for (int g = 0; g < kGroupCount; ++g) {
+    problem.AddParameterBlock(p.rotation[g].data(), 4, new ceres::QuaternionManifold);
+    if (options.scale_segments && !AcrossScaleFitted(g)) {
+      problem.AddParameterBlock(p.scale[g].data(), 3, new ceres::SubsetManifold(3, {1, 2}));
+    } else {
+      problem.AddParameterBlock(p.scale[g].data(), 3);
+    }
+  }
+  for (int k = 0; k < kModelOffsetCount; ++k) problem.AddParameterBlock(p.offset[k].data(), 3);
+  problem.AddParameterBlock(&p.foot, 1);
+}
+
+// One residual per weighted joint; returns which groups' rotations some joint observes.
+std::array<bool, kGroupCount> AddJointResiduals(const Geometry& geo, const JointTargets& targets,
+                                                const AlignOptions& options, Parameters& p,
+                                                ceres::Problem& problem) {
+  std::array<bool, kGroupCount> rotation_observed{};
+  for (int j = 0; j < kJointCount; ++j) {
+    if (options.joint_weight[j] <= 0.0) continue;
+    auto* cost = JointTargetCost::Create(&geo, j, targets[j], options.joint_weight[j]);
+    const std::vector<double*> blocks = BlockPointers(JointTargetCost::LayoutFor(j), p);
+    problem.AddResidualBlock(cost, MakeRobustLoss(options.loss), blocks);
+    for (int g = kCarrierGroup[j]; g != -1; g = kTree[g].parent) rotation_observed[g] = true;
+  }
+  return rotation_observed;
+}
+
+// The stance foot's floor contact and the foot height scale's prior, or the scale held at 1.
+void AddFloorContact(const Geometry& geo, const AlignOptions& options, bool floor_used, int stance,
+                     Parameters& p, ceres::Problem& problem) {
+  if (!floor_used) {
+    problem.SetParameterBlockConstant(&p.foot);
+    return;
+  }
+  const std::vector<double*> blocks = BlockPointers(FloorContactCost::Layout(stance), p);
+  problem.AddResidualBlock(
+      FloorContactCost::Create(&geo, stance, *options.floor_height, options.floor_weight), nullptr,
+      blocks);
+  problem.AddResidualBlock(FootPriorCost::Create(options.target_sigma, options.foot_height_sigma),
+                           nullptr, &p.foot);
+  problem.SetParameterLowerBound(&p.foot, 0, 0.2);
+  problem.SetParameterUpperBound(&p.foot, 0, 3.0);
+}
+
+void AddTwistPenalties(const Geometry& geo, const AlignOptions& options, Parameters& p,
+                       ceres::Problem& problem) {
+  for (int g = 0; g < kGroupCount; ++g) {
+    if (g == kPelvis) continue;
+    const double w = g == kTorso ? options.torso_twist_weight : options.twist_weight;
+    if (w > 0.0) {
+      problem.AddResidualBlock(TwistPenalty::Create(geo.axis[g], w), nullptr, p.rotation[g].data());
+    }
+  }
+}
+
+void AddOffsetPriors(const AlignOptions& options, Parameters& p, ceres::Problem& problem) {
+  for (int k = 0; k < kModelOffsetCount; ++k) {
+    problem.AddResidualBlock(OffsetPriorCost::Create(ModelOffsetPrior(options, k),
+                                                     options.target_sigma, options.scan_from_body),
+                             nullptr, p.offset[k].data());
+    // The shoulders' offsets belong to another person's girdle: held at the prior's mean
+    // unless the proportions are fitted too.
+    if (k >= kOffsetJointCount && !options.scale_segments) {
+      problem.SetParameterBlockConstant(p.offset[k].data());
+    }
+  }
+}
+
+// Unobserved rotations held; with scaling, the scale priors and bounds, else scales held.
+void AddGroupPriors(const AlignOptions& options, const std::array<bool, kGroupCount>& observed,
+                    Parameters& p, ceres::Problem& problem) {
+  for (int g = 0; g < kGroupCount; ++g) {
+    // A group no weighted joint rides on keeps its closed-form (identity) rotation: nothing
+    // observes it, and a free block would only make the problem singular.
+    if (!observed[g]) problem.SetParameterBlockConstant(p.rotation[g].data());
+    if (options.scale_segments) {
+      problem.AddResidualBlock(ScalePriorCost::Create(options.target_sigma, options.scale_sigma,
+                                                      options.across_scale_sigma),
+                               nullptr, p.scale[g].data());
+      for (int k = 0; k < 3; ++k) {
+        problem.SetParameterLowerBound(p.scale[g].data(), k, 0.5);
+        problem.SetParameterUpperBound(p.scale[g].data(), k, 2.0);
+      }
+    } else {
+      problem.SetParameterBlockConstant(p.scale[g].data());
+    }
+  }
+}
+
+// The whole problem, residuals in a fixed order (joints, floor, twists, offsets, groups).
+void BuildProblem(const Geometry& geo, const JointTargets& targets, const AlignOptions& options,
+                  bool floor_used, int stance, Parameters& p, ceres::Problem& problem) {
+  AddParameterBlocks(options, p, problem);
+  const std::array<bool, kGroupCount> observed =
+      AddJointResiduals(geo, targets, options, p, problem);
+  AddFloorContact(geo, options, floor_used, stance, p, problem);
+  AddTwistPenalties(geo, options, p, problem);
+  AddOffsetPriors(options, p, problem);
+  AddGroupPriors(options, observed, p, problem);
+}
+
+// ---- Diagnose: a parameter the data, penalties and priors leave free -------------------------
+
+// The free blocks, each named as the error says what would determine it.
+std::vector<NamedBlock> FreeBlocks(const ceres::Problem& problem, Parameters& p) {
+  std::vector<NamedBlock> free_blocks{{p.translation.data(), "the global translation"}};
+  for (int g = 0; g < kGroupCount; ++g) {
+    if (!problem.IsParameterBlockConstant(p.rotation[g].data())) {
+      free_blocks.push_back(
+          {p.rotation[g].data(),
+           "the rotation of group '" + std::string(kGroups[g].name) +
+               "' (a twist about its long axis needs twist_weight > 0, a swing a target on "
+               "its distal joint)"});
+    }
+    if (!problem.IsParameterBlockConstant(p.scale[g].data())) {
+      free_blocks.push_back(
+          {p.scale[g].data(), "the scale factors of group '" + std::string(kGroups[g].name) + "'"});
+    }
+  }
+  if (!problem.IsParameterBlockConstant(&p.foot)) {
+    free_blocks.push_back({&p.foot, "the foot height scale (the floor contact sees it)"});
+  }
+  for (int k = 0; k < kModelOffsetCount; ++k) {
+    if (problem.IsParameterBlockConstant(p.offset[k].data())) continue;
+    free_blocks.push_back(
+        {p.offset[k].data(), "the offset of joint '" +
+                                 std::string(kJoints[kModelOffsetJoints[k]].name) +
+                                 "' (its prior or its target is missing)"});
+  }
+  return free_blocks;
+}
+
+// Throws Error naming the parameter the solved problem does not determine.
+void CheckRank(ceres::Problem& problem, Parameters& p, const AlignOptions& options) {
+  const std::string undetermined =
+      UndeterminedParameter(problem, FreeBlocks(problem, p), options.rank_tolerance);
+  if (!undetermined.empty()) {
+    throw Error(
+        "align: the problem is rank-deficient: the targets, penalties and priors do "
+        "not determine " +
+        undetermined);
+  }
+}
+
+// ---- Report ----------------------------------------------------------------------------------
+
+// p_world = linear p_scan + translation of a group's (or with in_foot, its foot's) points.
+ScaledTransform<double> PlacementOf(const Geometry& geo, int g, const ParameterView<double>& v,
+                                    bool in_foot = false) {
+  ScaledTransform<double> out;
+  const Eigen::Vector3d origin = PoseInWorld(geo, g, Eigen::Vector3d(0, 0, 0), v, in_foot);
+  for (int c = 0; c < 3; ++c) {
+    out.linear.col(c) =
+        PoseInWorld(geo, g, Eigen::Vector3d(Eigen::Vector3d::Unit(c)), v, in_foot) - origin;
+  }
+  out.translation = origin;
+  return out;
+}
+
+void ReportGroups(const Geometry& geo, const Parameters& p, const ceres::Problem& problem,
+                  AlignmentResult& result) {
+  const ParameterView<double> v = p.View();
+  const auto world = WorldRotations(p);
+  for (int g = 0; g < kGroupCount; ++g) {
+    GroupFit& fit = result.groups[g];
+    const Eigen::AngleAxisd aa(p.Rotation(g));
+    fit.rotation_deg = aa.axis() * aa.angle() * kRadToDeg;
+    fit.angle_deg = aa.angle() * kRadToDeg;
+    fit.twist_deg = g == kPelvis ? 0.0 : TwistAngle(p.rotation[g].data(), geo.axis[g]) * kRadToDeg;
+    fit.scale = p.scale[g][0];
+    fit.scale_axes = Eigen::Vector3d(p.scale[g][0], p.scale[g][1], p.scale[g][2]);
+    fit.scale_axis_names = ScaleAxisNames(g);
+    const bool fitted = !problem.IsParameterBlockConstant(p.scale[g].data());
+    fit.scale_fitted = {fitted, fitted && AcrossScaleFitted(g), fitted && AcrossScaleFitted(g)};
+    fit.world_from_scan = PlacementOf(geo, g, v);
+    fit.world_rotation = world[g];
+  }
+}
+
+// The offsets in the body axes; the feet's placements; the floor.
+void ReportOffsetsAndFeet(const Geometry& geo, const Parameters& p, const AlignOptions& options,
+                          bool floor_used, AlignmentResult& result) {
+  for (int k = 0; k < kModelOffsetCount; ++k) {
+    const Eigen::Vector3d in_body = options.scan_from_body.transpose() *
+                                    Eigen::Vector3d(p.offset[k][0], p.offset[k][1], p.offset[k][2]);
+    if (k < kOffsetJointCount) {
+      result.offsets[k] = in_body;
+    } else {
+      result.shoulder_offsets[k - kOffsetJointCount] = in_body;
+    }
+  }
+  const ParameterView<double> v = p.View();
+  for (int side = 0; side < 2; ++side)
+    result.feet[side] = PlacementOf(geo, kLowerLeg[side], v, true);
+  result.floor = SummariseFloor(geo, p, options, floor_used);
 }
 
 }  // namespace
-
-std::optional<RobustLoss> RobustLossFromName(std::string_view name) {
-  for (RobustLoss loss : {RobustLoss::kNone, RobustLoss::kHuber, RobustLoss::kCauchy}) {
-    if (RobustLossName(loss) == name) return loss;
-  }
-  return std::nullopt;
-}
-
-ceres::LossFunction* MakeRobustLoss(RobustLoss loss, double scale) {
-  switch (loss) {
-    case RobustLoss::kNone:
-      return nullptr;
-    case RobustLoss::kHuber:
-      return new ceres::HuberLoss(scale);
-    case RobustLoss::kCauchy:
-      return new ceres::CauchyLoss(scale);
-  }
-  return nullptr;
-}
-
-std::string_view RobustLossName(RobustLoss loss) {
-  switch (loss) {
-    case RobustLoss::kNone:
-      return "none";
-    case RobustLoss::kHuber:
-      return "huber";
-    case RobustLoss::kCauchy:
-      return "cauchy";
-  }
-  return "none";
-}
 
 void AlignOptions::Check() const {
   auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
@@ -716,8 +890,7 @@ void AlignOptions::Check() const {
   }
   if (!positive(target_sigma)) throw Error("align options: target_sigma must be > 0 (m)");
   for (int k = 0; k < kModelOffsetCount; ++k) {
-    const OffsetPrior& prior = ModelOffsetPrior(*this, k);
-    if (!prior.mean.allFinite() || !(prior.sigma.array() > 0.0).all() || !prior.sigma.allFinite()) {
+    if (!IsValidOffsetPrior(ModelOffsetPrior(*this, k))) {
       throw Error("align options: offset prior of '" +
                   std::string(kJoints[kModelOffsetJoints[k]].name) +
                   "' needs a finite mean and sigmas > 0 (m)");
@@ -737,8 +910,8 @@ void AlignOptions::Check() const {
     throw Error("align options: floor_weight must be finite and >= 0");
   }
   if (!positive(foot_height_sigma)) throw Error("align options: foot_height_sigma must be > 0");
-  if (!positive(loss_scale)) throw Error("align options: loss_scale must be > 0 (m)");
-  if (max_iterations < 1) throw Error("align options: max_iterations must be >= 1");
+  loss.Check("align");
+  solver.Check("align");
   // A signed permutation: every entry 0 or +-1, orthogonal, right-handed.
   const bool entries_ok =
       ((scan_from_body.array() == 0.0) || (scan_from_body.array().abs() == 1.0)).all();
@@ -750,9 +923,6 @@ void AlignOptions::Check() const {
   }
   if (!std::isfinite(rank_tolerance) || !(rank_tolerance > 0.0) || rank_tolerance >= 1.0) {
     throw Error("align options: rank_tolerance must be in (0, 1)");
-  }
-  if (!positive(function_tolerance) || !positive(parameter_tolerance)) {
-    throw Error("align options: solver tolerances must be > 0");
   }
 }
 
@@ -776,201 +946,26 @@ JointTargets JointTargetsFromSeries(const ControlPointSeries& series, int step) 
 AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
                       const AlignOptions& options) {
   options.Check();
-  for (int j = 0; j < kJointCount; ++j) {
-    if (!targets[j].allFinite()) {
-      throw Error("targets: joint '" + std::string(kJoints[j].name) + "' is not finite");
-    }
-    if (!scan.centroid[j].allFinite()) {
-      throw Error("scan: centroid of joint '" + std::string(kJoints[j].name) + "' is not finite");
-    }
-  }
-  for (int g = 0; g < kGroupCount; ++g) {
-    const int a = g == kPelvis ? kRightHipJoint : kTree[g].pivot_joint;
-    const int b = g == kPelvis ? kLeftHipJoint : kTree[g].end_joint;
-    if (options.joint_weight[a] > 0.0 && options.joint_weight[b] > 0.0 &&
-        !((targets[a] - targets[b]).norm() > 1e-6)) {
-      throw Error("targets: '" + std::string(kJoints[a].name) + "' and '" +
-                  std::string(kJoints[b].name) + "' coincide, so group '" +
-                  std::string(kGroups[g].name) + "' has no direction");
-    }
-  }
+  CheckInputs(scan, targets, options);
   const Geometry geo = MakeGeometry(scan, options.scan_from_body);
   // The floor decides the foot height scale; without scaling the feet keep the scan's height
   // and the contact would only fight the joint targets, so it is left out (the sole height is
   // still reported).
   const bool floor_used = options.floor_height.has_value() && options.floor_weight > 0.0 &&
                           options.scale_segments && !scan.sole[0].empty() && !scan.sole[1].empty();
+  const int stance = StanceFoot(targets, options);
   Parameters p = Initialise(geo, targets, options);
   AlignmentResult result;
   result.initial = Summarise(geo, p, targets, options);
 
   ceres::Problem problem;
-  problem.AddParameterBlock(p.translation.data(), 3);
-  for (int g = 0; g < kGroupCount; ++g) {
-    problem.AddParameterBlock(p.rotation[g].data(), 4, new ceres::QuaternionManifold);
-    if (options.scale_segments && !AcrossScaleFitted(g)) {
-      problem.AddParameterBlock(p.scale[g].data(), 3, new ceres::SubsetManifold(3, {1, 2}));
-    } else {
-      problem.AddParameterBlock(p.scale[g].data(), 3);
-    }
-  }
-  for (int k = 0; k < kModelOffsetCount; ++k) problem.AddParameterBlock(p.offset[k].data(), 3);
-  problem.AddParameterBlock(&p.foot, 1);
-
-  std::array<bool, kGroupCount> rotation_observed{};
-  for (int j = 0; j < kJointCount; ++j) {
-    if (options.joint_weight[j] <= 0.0) continue;
-    auto* cost = JointTargetCost::Create(&geo, j, targets[j], options.joint_weight[j]);
-    const std::vector<double*> blocks = BlockPointers(JointTargetCost::LayoutFor(j), p);
-    problem.AddResidualBlock(cost, MakeRobustLoss(options.loss, options.loss_scale), blocks);
-    for (int g = kCarrierGroup[j]; g != -1; g = kTree[g].parent) rotation_observed[g] = true;
-  }
-  const int stance = StanceFoot(targets, options);
-  if (floor_used) {
-    const std::vector<double*> blocks = BlockPointers(FloorContactCost::Layout(stance), p);
-    problem.AddResidualBlock(
-        FloorContactCost::Create(&geo, stance, *options.floor_height, options.floor_weight),
-        nullptr, blocks);
-    problem.AddResidualBlock(FootPriorCost::Create(options.target_sigma, options.foot_height_sigma),
-                             nullptr, &p.foot);
-    problem.SetParameterLowerBound(&p.foot, 0, 0.2);
-    problem.SetParameterUpperBound(&p.foot, 0, 3.0);
-  } else {
-    problem.SetParameterBlockConstant(&p.foot);
-  }
-  for (int g = 0; g < kGroupCount; ++g) {
-    if (g == kPelvis) continue;
-    const double w = g == kTorso ? options.torso_twist_weight : options.twist_weight;
-    if (w > 0.0) {
-      problem.AddResidualBlock(TwistPenalty::Create(geo.axis[g], w), nullptr, p.rotation[g].data());
-    }
-  }
-  for (int k = 0; k < kModelOffsetCount; ++k) {
-    problem.AddResidualBlock(OffsetPriorCost::Create(ModelOffsetPrior(options, k),
-                                                     options.target_sigma, options.scan_from_body),
-                             nullptr, p.offset[k].data());
-    // The shoulders' offsets belong to another person's girdle: held at the prior's mean
-    // unless the proportions are fitted too.
-    if (k >= kOffsetJointCount && !options.scale_segments) {
-      problem.SetParameterBlockConstant(p.offset[k].data());
-    }
-  }
-  for (int g = 0; g < kGroupCount; ++g) {
-    // A group no weighted joint rides on keeps its closed-form (identity) rotation: nothing
-    // observes it, and a free block would only make the problem singular.
-    if (!rotation_observed[g]) problem.SetParameterBlockConstant(p.rotation[g].data());
-    if (options.scale_segments) {
-      problem.AddResidualBlock(ScalePriorCost::Create(options.target_sigma, options.scale_sigma,
-                                                      options.across_scale_sigma),
-                               nullptr, p.scale[g].data());
-      for (int k = 0; k < 3; ++k) {
-        problem.SetParameterLowerBound(p.scale[g].data(), k, 0.5);
-        problem.SetParameterUpperBound(p.scale[g].data(), k, 2.0);
-      }
-    } else {
-      problem.SetParameterBlockConstant(p.scale[g].data());
-    }
-  }
-
-  ceres::Solver::Options solver_options;
-  solver_options.linear_solver_type = ceres::DENSE_QR;
-  solver_options.max_num_iterations = options.max_iterations;
-  solver_options.function_tolerance = options.function_tolerance;
-  solver_options.parameter_tolerance = options.parameter_tolerance;
-  solver_options.gradient_tolerance = 1e-14;
-  solver_options.logging_type = ceres::SILENT;
-  solver_options.num_threads = 1;
-  ceres::Solver::Summary summary;
-  const auto start = std::chrono::steady_clock::now();
-  ceres::Solve(solver_options, &problem, &summary);
-  const auto stop = std::chrono::steady_clock::now();
-  if (!summary.IsSolutionUsable()) {
-    throw Error("align: the solver found no usable solution (" +
-                std::string(ceres::TerminationTypeToString(summary.termination_type)) + ": " +
-                summary.message + ")");
-  }
-  {
-    std::vector<NamedBlock> free_blocks{{p.translation.data(), "the global translation"}};
-    for (int g = 0; g < kGroupCount; ++g) {
-      if (!problem.IsParameterBlockConstant(p.rotation[g].data())) {
-        free_blocks.push_back(
-            {p.rotation[g].data(),
-             "the rotation of group '" + std::string(kGroups[g].name) +
-                 "' (a twist about its long axis needs twist_weight > 0, a swing a target on "
-                 "its distal joint)"});
-      }
-      if (!problem.IsParameterBlockConstant(p.scale[g].data())) {
-        free_blocks.push_back({p.scale[g].data(), "the scale factors of group '" +
-                                                      std::string(kGroups[g].name) + "'"});
-      }
-    }
-    if (!problem.IsParameterBlockConstant(&p.foot)) {
-      free_blocks.push_back({&p.foot, "the foot height scale (the floor contact sees it)"});
-    }
-    for (int k = 0; k < kModelOffsetCount; ++k) {
-      if (problem.IsParameterBlockConstant(p.offset[k].data())) continue;
-      free_blocks.push_back(
-          {p.offset[k].data(), "the offset of joint '" +
-                                   std::string(kJoints[kModelOffsetJoints[k]].name) +
-                                   "' (its prior or its target is missing)"});
-    }
-    const std::string undetermined =
-        UndeterminedParameter(problem, free_blocks, options.rank_tolerance);
-    if (!undetermined.empty()) {
-      throw Error(
-          "align: the problem is rank-deficient: the targets, penalties and priors do "
-          "not determine " +
-          undetermined);
-    }
-  }
-  result.solver.iterations = static_cast<int>(summary.iterations.size());
-  result.solver.initial_cost = summary.initial_cost;
-  result.solver.final_cost = summary.final_cost;
-  result.solver.termination = ceres::TerminationTypeToString(summary.termination_type);
-  result.solver.message = summary.message;
-  result.solver.time_s = std::chrono::duration<double>(stop - start).count();
+  BuildProblem(geo, targets, options, floor_used, stance, p, problem);
+  result.solver = Solve(problem, options.solver, "align");
+  CheckRank(problem, p, options);
 
   result.final = Summarise(geo, p, targets, options);
-  const ParameterView<double> v = p.View();
-  const auto world = WorldRotations(p);
-  for (int g = 0; g < kGroupCount; ++g) {
-    GroupFit& fit = result.groups[g];
-    const Eigen::AngleAxisd aa(p.Rotation(g));
-    fit.rotation_deg = aa.axis() * aa.angle() * kRadToDeg;
-    fit.angle_deg = aa.angle() * kRadToDeg;
-    fit.twist_deg = g == kPelvis ? 0.0 : TwistAngle(p.rotation[g].data(), geo.axis[g]) * kRadToDeg;
-    fit.scale = p.scale[g][0];
-    fit.scale_axes = Eigen::Vector3d(p.scale[g][0], p.scale[g][1], p.scale[g][2]);
-    fit.scale_axis_names = ScaleAxisNames(g);
-    const bool fitted = !problem.IsParameterBlockConstant(p.scale[g].data());
-    fit.scale_fitted = {fitted, fitted && AcrossScaleFitted(g), fitted && AcrossScaleFitted(g)};
-    const Eigen::Vector3d origin = PoseInWorld(geo, g, Eigen::Vector3d(0, 0, 0), v);
-    for (int c = 0; c < 3; ++c) {
-      fit.world_from_scan.linear.col(c) =
-          PoseInWorld(geo, g, Eigen::Vector3d(Eigen::Vector3d::Unit(c)), v) - origin;
-    }
-    fit.world_from_scan.translation = origin;
-    fit.world_rotation = world[g];
-  }
-  for (int k = 0; k < kModelOffsetCount; ++k) {
-    const Eigen::Vector3d in_body = options.scan_from_body.transpose() *
-                                    Eigen::Vector3d(p.offset[k][0], p.offset[k][1], p.offset[k][2]);
-    if (k < kOffsetJointCount) {
-      result.offsets[k] = in_body;
-    } else {
-      result.shoulder_offsets[k - kOffsetJointCount] = in_body;
-    }
-  }
-  for (int side = 0; side < 2; ++side) {
-    const int g = kLowerLeg[side];
-    const Eigen::Vector3d origin = PoseInWorld(geo, g, Eigen::Vector3d(0, 0, 0), v, true);
-    for (int c = 0; c < 3; ++c) {
-      result.feet[side].linear.col(c) =
-          PoseInWorld(geo, g, Eigen::Vector3d(Eigen::Vector3d::Unit(c)), v, true) - origin;
-    }
-    result.feet[side].translation = origin;
-  }
-  result.floor = SummariseFloor(geo, p, options, floor_used);
+  ReportGroups(geo, p, problem, result);
+  ReportOffsetsAndFeet(geo, p, options, floor_used, result);
   result.floor.stance_foot = stance;
   return result;
 }

@@ -60,54 +60,21 @@
 #include "body/body_model.h"
 #include "body/control_points.h"
 #include "body/segment.h"
+#include "calib/loss_and_priors.h"
 #include "calib/scan_joints.h"
+#include "calib/solver.h"
 #include "core/rigid_transform.h"
-
-namespace ceres {
-class LossFunction;
-}  // namespace ceres
 
 namespace mannequin {
 
-enum class RobustLoss { kNone, kHuber, kCauchy };
-
-// The four joints whose edge centroid is not the joint centre, in this order.
-inline constexpr int kOffsetJointCount = 4;
-inline constexpr std::array<int, kOffsetJointCount> kOffsetJoints = {0, 1, 8, 9};  // joint indices
-// Index into kOffsetJoints of joint j, or -1 when the joint is modelled by its centroid.
-constexpr int OffsetSlotOfJoint(int joint) {
-  for (int k = 0; k < kOffsetJointCount; ++k) {
-    if (kOffsetJoints[k] == joint) return k;
-  }
-  return -1;
-}
-
-// Gaussian prior on an offset (joint centre minus edge centroid), per component, in the
-// group's own frame (neutral scan axes: frontal, lateral, vertical), metres.
-struct OffsetPrior {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();  // expected joint - centroid (m)
-  Eigen::Vector3d sigma{0.01, 0.01, 0.01};         // standard deviation per component (m)
-};
-
 struct AlignOptions {
   // Weight of each joint's residual (kJoints order); 0 leaves a joint out of the fit.
-  std::array<double, kJointCount> joint_weight = [] {
-    std::array<double, kJointCount> w;
-    w.fill(1.0);
-    return w;
-  }();
+  JointWeights joint_weight = AllJointsWeighted();
   // Expected accuracy of the targets (m); priors enter as sigma_target / sigma_prior.
   double target_sigma = 0.003;
-  // Offset priors for neck, pelvis_torso, right_hip, left_hip (kOffsetJoints order). Spinal
-  // joints: 3 cm behind the cross-section centroid, on its lateral and vertical position.
-  // Hips: no expected shift but a loose lateral one (the centroid sits nearer the median
-  // plane by an amount that depends on the cut).
-  std::array<OffsetPrior, kOffsetJointCount> offset_prior = {{
-      {{-0.03, 0.0, 0.0}, {0.01, 0.002, 0.01}},
-      {{-0.03, 0.0, 0.0}, {0.01, 0.002, 0.01}},
-      {{0.0, 0.0, 0.0}, {0.005, 0.03, 0.01}},
-      {{0.0, 0.0, 0.0}, {0.005, 0.03, 0.01}},
-  }};
+  // Offset priors for neck, pelvis_torso, right_hip, left_hip (kOffsetJoints order; see
+  // DefaultOffsetPriors).
+  std::array<OffsetPrior, kOffsetJointCount> offset_prior = DefaultOffsetPriors();
   // Shoulder centre minus shoulder edge centroid (right, left; body axes), fitted only with
   // scale_segments: raised arms lift the shoulder girdle, and another person's shoulder
   // centre (a marker-set regression) sits where a one-piece torso cannot put it.
@@ -138,8 +105,7 @@ struct AlignOptions {
   // Standard deviation of the foot height scale's prior at 1: loose, the floor decides it.
   double foot_height_sigma = 0.5;
   // Robust loss on the joint residuals and its scale (m).
-  RobustLoss loss = RobustLoss::kNone;
-  double loss_scale = 0.02;
+  LossOptions loss;
   // The mannequin's body axes in its file (scan) axes: columns frontal, lateral, vertical.
   // A signed permutation (io/config `axes: {front: x, up: z}`); offset priors are given and
   // offsets reported in these axes (the group's own, neutral frame).
@@ -151,15 +117,10 @@ struct AlignOptions {
   // translated onto the targets (the benchmark's baseline).
   bool closed_form_start = true;
   // Solver limits.
-  int max_iterations = 100;
-  double function_tolerance = 1e-12;
-  double parameter_tolerance = 1e-12;
+  SolverOptions solver;
 
   void Check() const;
 };
-
-// Joint centres of the first frame, kJoints order (scan axes, m).
-using JointTargets = std::array<Eigen::Vector3d, kJointCount>;
 
 // The first `step` of a control-point series as joint targets (control points 1-14).
 // Throws Error when the series has fewer than 14 points per step, no such step, or a
@@ -208,15 +169,6 @@ struct FloorFit {
   int stance_foot = 0;                  // the foot put on the floor: 0 right, 1 left
 };
 
-struct AlignmentSolverSummary {
-  int iterations = 0;
-  double initial_cost = 0.0;
-  double final_cost = 0.0;
-  std::string termination;  // Ceres termination type, e.g. CONVERGENCE
-  std::string message;      // Ceres' own explanation
-  double time_s = 0.0;
-};
-
 struct JointResidualSummary {
   std::array<JointFit, kJointCount> joints{};
   double rms = 0.0;  // over the weighted-in joints, modelled joint error
@@ -236,7 +188,7 @@ struct AlignmentResult {
   FloorFit floor;
   std::array<ScaledTransform<double>, 2>
       feet{};  // world_from_scan of the right / left foot segments
-  AlignmentSolverSummary solver;
+  SolveSummary solver;
 };
 
 // Fits `scan` to `targets`. Throws Error when options are invalid, a target is not finite,
@@ -251,15 +203,5 @@ std::vector<BodySegment> ApplyAlignment(const std::vector<BodySegment>& segments
                                         const AlignmentResult& result);
 std::array<BodySegment, kSegmentCount> ApplyAlignment(
     const std::array<BodySegment, kSegmentCount>& segments, const AlignmentResult& result);
-
-// Reads a name of RobustLossName; nullopt for anything else.
-std::optional<RobustLoss> RobustLossFromName(std::string_view name);
-
-// Names used by reports and configuration.
-std::string_view RobustLossName(RobustLoss loss);
-
-// The Ceres loss for `loss` with its scale in metres (nullptr: plain squares); the problem
-// that receives it takes ownership. Shared by alignment and link-length calibration.
-ceres::LossFunction* MakeRobustLoss(RobustLoss loss, double scale);
 
 }  // namespace mannequin

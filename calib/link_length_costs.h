@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "calib/alignment.h"
+#include "calib/loss_and_priors.h"
 #include "kinematics/dh_model.h"
 #include "kinematics/forward_kinematics.h"
 

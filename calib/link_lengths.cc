@@ -6,7 +6,6 @@
 #include <Eigen/Dense>
 #include <Eigen/SVD>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <iterator>
 #include <memory>
@@ -14,7 +13,7 @@
 #include <sstream>
 
 #include "calib/link_length_costs.h"
-#include "calib/link_length_diagnosis.h"
+#include "calib/rank_diagnosis.h"
 #include "core/error.h"
 #include "kinematics/forward_kinematics.h"
 
@@ -659,7 +658,7 @@ void AddJointResiduals(const DhModel& model, const Setup& s, const CalibrationTa
       problem.AddResidualBlock(
           JointCost::Create(model, s.free, s.chain[j], std::move(posture), s.control_point[j],
                             targets.frames[f].joints[j], s.weight[j], slot >= 0),
-          MakeRobustLoss(options.loss, options.loss_scale), parameters);
+          MakeRobustLoss(options.loss), parameters);
       built.residuals += 3;
     }
   }
@@ -721,55 +720,20 @@ void BuildProblem(const DhModel& model, const Setup& s, const CalibrationTargets
 
 // ---- Solve -----------------------------------------------------------------------------------
 
-ceres::Solver::Summary RunSolver(ceres::Problem& problem, const LinkLengthOptions& options,
-                                 bool many_frames) {
-  ceres::Solver::Options solver_options;
-  solver_options.linear_solver_type = ceres::DENSE_QR;
-  if (many_frames && ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)) {
-    solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
-  }
-  solver_options.max_num_iterations = options.max_iterations;
-  solver_options.function_tolerance = options.function_tolerance;
-  solver_options.parameter_tolerance = options.parameter_tolerance;
-  solver_options.gradient_tolerance = options.gradient_tolerance;
-  solver_options.num_threads = 1;
-  solver_options.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver_options, &problem, &summary);
-  if (!summary.IsSolutionUsable()) {
-    throw Error("calibrate: the link-length solve did not give a usable solution (" +
-                summary.message + ")");
-  }
-  return summary;
-}
-
 // With a posture to find, first the postures and global transforms with the lengths held
 // (the start's lengths are roughly right, its neutral posture may be far off), then all.
-LinkLengthSolverSummary SolveInStages(const Setup& s, const CalibrationTargets& targets,
-                                      const LinkLengthOptions& options, Parameters& p,
-                                      CalibrationProblem& built) {
+SolveSummary SolveInStages(const Setup& s, const CalibrationTargets& targets,
+                           const LinkLengthOptions& options, Parameters& p,
+                           CalibrationProblem& built) {
   ceres::Problem& problem = *built.problem;
-  const bool many_frames = targets.frames.size() > 1;
-  const auto start = std::chrono::steady_clock::now();
-  LinkLengthSolverSummary out;
-  bool first = true;
-  if (!s.posture.empty()) {
-    for (double& length : p.lengths) problem.SetParameterBlockConstant(&length);
-    const ceres::Solver::Summary posture = RunSolver(problem, options, many_frames);
-    for (double& length : p.lengths) problem.SetParameterBlockVariable(&length);
-    out.iterations = static_cast<int>(posture.iterations.size()) - 1;
-    out.initial_cost = posture.initial_cost;
-    first = false;
-  }
-  const ceres::Solver::Summary summary = RunSolver(problem, options, many_frames);
-  out.iterations += static_cast<int>(summary.iterations.size()) - 1;
-  if (first) out.initial_cost = summary.initial_cost;
-  out.final_cost = summary.final_cost;
-  out.termination = ceres::TerminationTypeToString(summary.termination_type);
-  out.message = summary.message;
-  out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  out.residuals = built.residuals;
-  return out;
+  SolverOptions solver = options.solver;
+  solver.sparse = targets.frames.size() > 1;
+  const std::string what = "calibrate";
+  if (s.posture.empty()) return Solve(problem, solver, what);
+  for (double& length : p.lengths) problem.SetParameterBlockConstant(&length);
+  const SolveSummary posture = Solve(problem, solver, what);
+  for (double& length : p.lengths) problem.SetParameterBlockVariable(&length);
+  return Then(posture, Solve(problem, solver, what));
 }
 
 // ---- Diagnose: null space, standard deviations, correlations -------------------------------
@@ -809,10 +773,8 @@ SchurDiagnosis DiagnoseProblem(const CalibrationProblem& built, const LinkLength
     partition.frame_prior_weight.push_back(std::move(diagonal));
     column += partition.frame_size.back();
   }
-  ceres::Problem::EvaluateOptions evaluate;
-  evaluate.parameter_blocks = order;
   ceres::CRSMatrix jacobian;
-  built.problem->Evaluate(evaluate, nullptr, nullptr, nullptr, &jacobian);
+  EvaluateJacobian(*built.problem, order, true, jacobian);
   return DiagnoseSchur(jacobian, partition, options.rank_tolerance);
 }
 
@@ -826,21 +788,15 @@ void ReportObservability(const CalibrationProblem& built, const SchurDiagnosis& 
   for (int i = 0; i < m; ++i) {
     if (diagnosis.shared_null[i]) result.unobservable.push_back(names[i]);
   }
+  const Eigen::VectorXd std_dev = StandardDeviations(covariance);
   for (size_t k = 0; k < result.lengths.size(); ++k) {
     FittedLength& fl = result.lengths[k];
     fl.observable = !diagnosis.shared_null[k];
-    if (fl.observable) fl.std_dev = std::sqrt(std::max(0.0, covariance(k, k)));
+    if (fl.observable) fl.std_dev = std_dev[k];
   }
-  for (int a = 0; a < m; ++a) {
-    for (int b = a + 1; b < m; ++b) {
-      if (diagnosis.shared_null[a] || diagnosis.shared_null[b]) continue;
-      const double denom = std::sqrt(covariance(a, a) * covariance(b, b));
-      if (!(denom > 0.0)) continue;
-      const double rho = covariance(a, b) / denom;
-      if (std::abs(rho) > options.correlation_threshold) {
-        result.correlated.push_back({names[a], names[b], rho});
-      }
-    }
+  for (const Correlation& c :
+       StrongCorrelations(covariance, diagnosis.shared_null, options.correlation_threshold)) {
+    result.correlated.push_back({names[c.first], names[c.second], c.value});
   }
   std::set<std::string> from_prior;
   for (size_t f = 0; f < built.per_frame.size(); ++f) {
@@ -995,8 +951,7 @@ void LinkLengthOptions::Check() const {
     throw Error("calibrate options: target_sigma must be > 0");
   }
   for (int k = 0; k < kOffsetJointCount; ++k) {
-    const OffsetPrior& p = offset_prior[k];
-    if (!p.mean.allFinite() || !(p.sigma.minCoeff() > 0.0) || !p.sigma.allFinite()) {
+    if (!IsValidOffsetPrior(offset_prior[k])) {
       throw Error("calibrate options: offset prior of " +
                   std::string(kJoints[kOffsetJoints[k]].name) +
                   " needs a finite mean and sigmas > 0");
@@ -1010,9 +965,7 @@ void LinkLengthOptions::Check() const {
   if (!(default_spine_ratio_weight >= 0.0)) {
     throw Error("calibrate options: default_spine_ratio_weight must be >= 0");
   }
-  if (!(loss_scale > 0.0) || !std::isfinite(loss_scale)) {
-    throw Error("calibrate options: loss_scale must be > 0");
-  }
+  loss.Check("calibrate");
   if (!(posture_prior_weight > 0.0) || !std::isfinite(posture_prior_weight) ||
       !(segment_posture_prior_weight > 0.0) || !std::isfinite(segment_posture_prior_weight)) {
     throw Error("calibrate options: the posture prior weights must be finite and > 0");
@@ -1029,10 +982,7 @@ void LinkLengthOptions::Check() const {
   if (!(rank_tolerance > 0.0 && rank_tolerance < 1.0)) {
     throw Error("calibrate options: rank_tolerance must be in (0, 1)");
   }
-  if (max_iterations < 1) throw Error("calibrate options: max_iterations must be >= 1");
-  if (!(function_tolerance > 0.0) || !(parameter_tolerance > 0.0) || !(gradient_tolerance > 0.0)) {
-    throw Error("calibrate options: solver tolerances must be > 0");
-  }
+  solver.Check("calibrate");
 }
 
 CalibrationTargets TargetsOfScan(const ScanJoints& scan) {

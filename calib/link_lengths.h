@@ -56,24 +56,21 @@
 
 #include "body/body_model.h"
 #include "body/control_points.h"
-#include "calib/alignment.h"
+#include "calib/loss_and_priors.h"
 #include "calib/scan_joints.h"
+#include "calib/solver.h"
 #include "kinematics/dh_model.h"
 
 namespace mannequin {
 
 struct LinkLengthOptions {
   // Weight of each joint's residual (kJoints order); 0 leaves a joint out of the fit.
-  std::array<double, kJointCount> joint_weight = [] {
-    std::array<double, kJointCount> w;
-    w.fill(1.0);
-    return w;
-  }();
+  JointWeights joint_weight = AllJointsWeighted();
   // Expected accuracy of the edge centroids (m): scales the offset priors and the reported
   // standard deviations (covariance = target_sigma^2 (J^T J)^-1).
   double target_sigma = 0.003;
   // Offset priors for neck, pelvis_torso, right_hip, left_hip (scan axes), as in alignment.
-  std::array<OffsetPrior, kOffsetJointCount> offset_prior = AlignOptions{}.offset_prior;
+  std::array<OffsetPrior, kOffsetJointCount> offset_prior = DefaultOffsetPriors();
   // Spine ratios used when the model declares no ratio prior: applied to the free `d` of
   // the DOFs named spine_* in file order (SPEC 6.4 default); ignored if counts differ.
   std::vector<double> default_spine_ratios = {0.15, 0.15, 0.15, 0.55};
@@ -105,17 +102,13 @@ struct LinkLengthOptions {
   double joint_axis_tolerance = 0.005;
   // Robust loss on the joint residuals and its scale (m): a noisy frame or a bad joint
   // weighs less (e.g. kCauchy over many mocap frames).
-  RobustLoss loss = RobustLoss::kNone;
-  double loss_scale = 0.02;
+  LossOptions loss;
   // Pairs of fitted parameters whose |correlation| exceeds this are reported.
   double correlation_threshold = 0.5;
   // Singular values of the Jacobian below rank_tolerance * largest span the null space.
   double rank_tolerance = 1e-7;
-  // Solver limits.
-  int max_iterations = 100;
-  double function_tolerance = 1e-14;
-  double parameter_tolerance = 1e-12;
-  double gradient_tolerance = 1e-14;
+  // Solver limits (sparse is chosen per problem: several frames).
+  SolverOptions solver = {.function_tolerance = 1e-14};
 
   void Check() const;
 };
@@ -166,17 +159,6 @@ struct CorrelatedPair {
   double correlation = 0.0;
 };
 
-struct LinkLengthSolverSummary {
-  int iterations = 0;
-  double initial_cost = 0.0;
-  double final_cost = 0.0;
-  std::string termination;  // Ceres termination type, e.g. CONVERGENCE
-  std::string message;
-  double time_s = 0.0;
-  int residuals = 0;
-  int parameters = 0;  // varying scalar parameters
-};
-
 // A prior that entered the problem, for the report.
 struct LinkLengthPriorInfo {
   std::string kind;  // "ratio", "symmetry", "stature", "offset"
@@ -198,7 +180,7 @@ struct LinkLengthResult {
   std::vector<std::string> posture_from_prior;  // posture DOFs the prior decided (any frame)
   std::vector<CorrelatedPair> correlated;       // |correlation| > threshold, observable only
   std::vector<LinkLengthPriorInfo> priors;
-  LinkLengthSolverSummary solver;
+  SolveSummary solver;
   DhModel calibrated;  // the template with the fitted lengths, finalized
 };
 

@@ -45,11 +45,11 @@ class AlignOptionsParser : public YamlReader {
       } else if (key == "foot_height_sigma") {
         out.foot_height_sigma = Number(node, key);
       } else if (key == "loss_scale") {
-        out.loss_scale = Number(node, key);
+        out.loss.scale = Number(node, key);
       } else if (key == "max_iterations") {
         const double n = Number(node, key);
         if (n != std::floor(n) || n < 1 || n > 1e6) Fail(node, key, "expected an integer >= 1");
-        out.max_iterations = static_cast<int>(n);
+        out.solver.max_iterations = static_cast<int>(n);
       } else if (key == "scale_segments") {
         bool value = false;
         if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
@@ -59,7 +59,7 @@ class AlignOptionsParser : public YamlReader {
       } else if (key == "loss") {
         const auto loss = node.IsScalar() ? RobustLossFromName(node.Scalar()) : std::nullopt;
         if (!loss) Fail(node, key, "expected none, huber or cauchy");
-        out.loss = *loss;
+        out.loss.kind = *loss;
       } else if (key == "weights") {
         Weights(node, out);
       } else if (key == "offset_priors") {

@@ -341,8 +341,8 @@ TEST(Alignment, RobustLossLimitsAnOutliersPull) {
   targets[0] += Eigen::Vector3d(0.0, 0.08, 0.0);  // a neck target 8 cm off (a bad marker)
   AlignOptions plain = OptionsWithPriorsAt(offsets);
   AlignOptions cauchy = plain;
-  cauchy.loss = RobustLoss::kCauchy;
-  cauchy.loss_scale = 0.005;
+  cauchy.loss.kind = RobustLoss::kCauchy;
+  cauchy.loss.scale = 0.005;
   const AlignmentResult r_plain = Align(scan, targets, plain);
   const AlignmentResult r_cauchy = Align(scan, targets, cauchy);
   // Shoulders share the torso with the neck: least squares drags them, Cauchy much less.
@@ -479,7 +479,7 @@ TEST(Alignment, AppliedSegmentsReproduceTheFittedJoints) {
 
 TEST(Alignment, OptionsAreChecked) {
   AlignOptions options;
-  options.loss_scale = 0.0;
+  options.loss.scale = 0.0;
   EXPECT_THROW(options.Check(), Error);
   options = {};
   options.scan_from_body(0, 0) = 0.5;

@@ -151,7 +151,7 @@ TEST(LinkLengths, RobustLossKeepsTheAnswerOnCleanData) {
   const DhModel truth = ScaledModel(model, KnownFactors());
   LinkLengthOptions options;
   options.fit_translation = false;
-  options.loss = RobustLoss::kCauchy;
+  options.loss.kind = RobustLoss::kCauchy;
   const LinkLengthResult result =
       CalibrateLinkLengths(model, settings, ScanOf(truth, Eigen::Matrix3d::Identity()), options);
   for (const FittedLength& length : result.lengths) {
@@ -399,8 +399,8 @@ TEST(LinkLengths, MocapSubjectLengthsFromSeveralFramesDespiteAnOutlierFrame) {
   }
   // Mocap: joint centres are the joints (no offsets); the outlier weighs less under Cauchy.
   LinkLengthOptions options;
-  options.loss = RobustLoss::kCauchy;
-  options.loss_scale = 0.01;
+  options.loss.kind = RobustLoss::kCauchy;
+  options.loss.scale = 0.01;
   const LinkLengthResult result = CalibrateLinkLengths(model, settings, targets, options);
   ASSERT_EQ(result.frames.size(), static_cast<size_t>(kFrames));
   EXPECT_EQ(result.frames[2].source_frame, 12);

@@ -10,7 +10,7 @@ namespace {
 TEST(AlignOptionsFile, EmptyFileKeepsDefaults) {
   const AlignOptions o = ParseAlignOptionsFile("align.yaml", "");
   EXPECT_EQ(o.target_sigma, AlignOptions{}.target_sigma);
-  EXPECT_EQ(o.loss, RobustLoss::kNone);
+  EXPECT_EQ(o.loss.kind, RobustLoss::kNone);
 }
 
 TEST(AlignOptionsFile, EveryKeyIsRead) {
@@ -41,9 +41,9 @@ axes: {front: -y, up: z}
   EXPECT_EQ(o.torso_twist_weight, 0.0);
   EXPECT_TRUE(o.scale_segments);
   EXPECT_EQ(o.scale_sigma, 0.1);
-  EXPECT_EQ(o.loss, RobustLoss::kCauchy);
-  EXPECT_EQ(o.loss_scale, 0.01);
-  EXPECT_EQ(o.max_iterations, 50);
+  EXPECT_EQ(o.loss.kind, RobustLoss::kCauchy);
+  EXPECT_EQ(o.loss.scale, 0.01);
+  EXPECT_EQ(o.solver.max_iterations, 50);
   // front -y, up z: lateral (towards the left) = up x front = +x.
   EXPECT_EQ(o.scan_from_body.col(0), Eigen::Vector3d(0, -1, 0));
   EXPECT_EQ(o.scan_from_body.col(1), Eigen::Vector3d(1, 0, 0));

@@ -1,3 +1,8 @@
+// Rank and null-space diagnosis and covariance of the calibration problems, in one place.
+//
+// Undetermined parameters (alignment): the column-scaled Jacobian's smallest singular value
+// against the largest; its right-singular vector names the block the data leave free.
+//
 // Observability and covariance of a least-squares problem with shared parameters and many
 // per-frame ones (the link-length calibration: lengths shared, postures per frame), without
 // forming the whole Jacobian densely: each frame's parameters are eliminated from its own rows
@@ -12,13 +17,47 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 namespace ceres {
+class Problem;
 struct CRSMatrix;
 }  // namespace ceres
 
 namespace mannequin {
+
+// The Jacobian of `problem` at its current parameters with respect to `blocks` (columns in
+// that order, each block's tangent space), robust losses applied or not. False when Ceres
+// cannot evaluate it.
+bool EvaluateJacobian(ceres::Problem& problem, const std::vector<double*>& blocks, bool apply_loss,
+                      ceres::CRSMatrix& jacobian);
+
+// The same matrix dense.
+Eigen::MatrixXd DenseOf(const ceres::CRSMatrix& jacobian);
+
+// The block (index into the blocks whose columns `column_block` names, one entry per column)
+// that `jacobian` leaves undetermined, or nullopt when it has full column rank. A zero column
+// names its block; otherwise columns are scaled to unit norm (so that metres, radians and
+// scale factors compare) and a smallest singular value at or below rank_tolerance times the
+// largest names the block holding the largest share of its right-singular vector.
+std::optional<int> UndeterminedBlock(Eigen::MatrixXd jacobian, const std::vector<int>& column_block,
+                                     double rank_tolerance);
+
+// Standard deviations sqrt(max(0, C_ii)) of a covariance matrix C.
+Eigen::VectorXd StandardDeviations(const Eigen::MatrixXd& covariance);
+
+// A pair of parameters (indices, first < second) and their correlation.
+struct Correlation {
+  int first = 0;
+  int second = 0;
+  double value = 0.0;
+};
+
+// The pairs outside `excluded` whose |correlation| exceeds `threshold`, in (first, second)
+// order; a pair with a zero variance has none.
+std::vector<Correlation> StrongCorrelations(const Eigen::MatrixXd& covariance,
+                                            const std::vector<bool>& excluded, double threshold);
 
 // Columns [0, shared) are shared; frame f owns [frame_begin[f], frame_begin[f] + frame_size[f]).
 // A row may touch the shared columns and at most one frame.
