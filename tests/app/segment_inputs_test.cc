@@ -56,9 +56,16 @@ TEST(SegmentInputsCli, RiggedGlbBodyFromOneCommandThenWalks) {
     const std::string name = joint["name"];
     const double distance = joint["distance"];
     if (Contains(name, "shoulder")) {
-      // KNOWN GAP (issue 13, body/ half): the shoulder plane passes through the armpit, its
-      // loop centroid 6.7 cm below the glenohumeral joint of this A-pose rig. Tighten to the
-      // issue's 3 cm when the shoulder cut is refit.
+      // KNOWN GAP (issue 13): the loop centroid is 6.7 cm below this rig's upper_arm.head.
+      // Not the cut's orientation alone: that joint sits 0.7 cm under the top of the shoulder
+      // and 5.9 cm off the arm's own axis (the line through the section centroids of the mid
+      // upper arm and the elbow, measured unposed), so no cross-section of the arm has its
+      // centroid within 3 cm of it; planes through it tilted -40..70 deg about the frontal axis
+      // all stay 6.7-10 cm away. And the blended arm rotation of this steep A-pose (56 deg)
+      // leaves the inner arm near the armpit unrotated (a joint at the arm's top sees the
+      // inner arm at ~7 deg from straight down, below the blend's 10 deg), so the posed upper
+      // arm is a 0.55 m web. SMPL with arms lowered 45 deg about central joints is cut within
+      // 3 cm (SegmentCli.SmplWithArmsLoweredIntoAnAPoseCutsItsShouldersAtTheJoints).
       EXPECT_LE(distance, 0.08) << name;
       continue;
     }
