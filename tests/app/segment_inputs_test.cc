@@ -62,10 +62,11 @@ TEST(SegmentInputsCli, RiggedGlbBodyFromOneCommandThenWalks) {
       // upper arm and the elbow, measured unposed), so no cross-section of the arm has its
       // centroid within 3 cm of it; planes through it tilted -40..70 deg about the frontal axis
       // all stay 6.7-10 cm away. And the blended arm rotation of this steep A-pose (56 deg)
-      // leaves the inner arm near the armpit unrotated (a joint at the arm's top sees the
-      // inner arm at ~7 deg from straight down, below the blend's 10 deg), so the posed upper
-      // arm is a 0.55 m web. SMPL with arms lowered 45 deg about central joints is cut within
-      // 3 cm (SegmentCli.SmplWithArmsLoweredIntoAnAPoseCutsItsShouldersAtTheJoints).
+      // rotates the inner arm only in part (seen from a joint at the arm's top, the inner arm
+      // 15-25 cm out lies 10-19 deg from straight down, inside the blend's 10-27 deg ramp),
+      // so the posed upper arm's sections are 0.55 m webs. SMPL with arms lowered 45 deg about
+      // central joints is cut within 3 cm
+      // (SegmentCli.SmplWithArmsLoweredIntoAnAPoseCutsItsShouldersAtTheJoints).
       EXPECT_LE(distance, 0.08) << name;
       continue;
     }
