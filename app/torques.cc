@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/file_options.h"
 #include "body/body_model.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -49,21 +50,21 @@ void AddTorquesCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--mannequin", options->mannequin,
                   "Directory with the 15 <segment>.seg files, aligned to the motion's first frame")
       ->required()
-      ->check(CLI::ExistingDirectory);
+      ->check(ExistingDirectoryCheck());
   cmd->add_option("--forces", options->forces,
                   "Nodal forces file: 'frame segment node fx fy fz' lines (N, scan axes)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(ExistingFileCheck());
   cmd->add_option("--out", options->out, "Torques JSON to write")->required();
   cmd->add_option("--report", options->report,
                   "Markdown report to write (default: --out with the extension .md)");
   auto* model = cmd->add_option("--model", options->model, "DH model YAML (SPEC 5)")
-                    ->check(CLI::ExistingFile);
+                    ->check(ExistingFileCheck());
   auto* angles = cmd->add_option("--angles", options->angles, "Joint-angle history (SPEC 4.4)")
-                     ->check(CLI::ExistingFile);
+                     ->check(ExistingFileCheck());
   auto* data = cmd->add_option("--data", options->data,
                                "Animation data file (SPEC 4.3) of a mocap-driven motion")
-                   ->check(CLI::ExistingFile);
+                   ->check(ExistingFileCheck());
   model->needs(angles);
   angles->needs(model);
   data->excludes(model)->excludes(angles);

@@ -125,6 +125,13 @@ TEST(InspectCli, DirectoryIsNamedWithTheOptionTyped) {
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("--targets: '" + folder + "' is a directory"), std::string::npos)
       << result.err;
+  // torques used CLI11's own check ("File is actually a directory").
+  result = RunCli({"torques", "--mannequin", testing::FixturePath("mannequin"), "--forces", folder,
+                   "--data", testing::FixturePath("mannequin/control_points.dat"), "--out",
+                   folder + "/t.json"});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("--forces: '" + folder + "' is a directory"), std::string::npos)
+      << result.err;
 }
 
 }  // namespace
