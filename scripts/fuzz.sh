@@ -69,8 +69,11 @@ for t in $targets; do
   build-fuzz/fuzz/$t -merge=1 -rss_limit_mb=2048 -timeout=10 "$work" "fuzz/corpus/$name" "$derived" \
     >build-fuzz/"$t"-merge.log 2>&1 || cp -r "fuzz/corpus/$name"/. "$work"/ 2>/dev/null || true
   seeds=$(find "$work" -type f | wc -l)
-  if build-fuzz/fuzz/$t -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
-       -print_final_stats=1 -artifact_prefix=build-fuzz/"$t"- "$work" >build-fuzz/"$t".log 2>&1; then
+  # CPU seconds (user + system) beside wall time: on a shared machine the wall-clock rate
+  # says more about the load than about the target.
+  if { TIMEFORMAT='%U %S'; time build-fuzz/fuzz/$t -max_total_time="$seconds" -rss_limit_mb=2048 \
+       -timeout=10 -print_final_stats=1 -artifact_prefix=build-fuzz/"$t"- "$work" \
+       >build-fuzz/"$t".log 2>&1; } 2>build-fuzz/"$t".cpu; then
     status=ok
     passed=$((passed + 1))
   else
@@ -83,7 +86,10 @@ for t in $targets; do
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' build-fuzz/"$t".log | tail -1)
   cov=$(grep -o 'cov: [0-9]*' build-fuzz/"$t".log | tail -1 | tr -dc 0-9)
   ft=$(grep -o 'ft: [0-9]*' build-fuzz/"$t".log | tail -1 | tr -dc 0-9)
-  line="$t $status ${seconds}s seeds=$seeds execs=${execs:-?} execs/s=${rate:-?} cov=${cov:-?} ft=${ft:-?}"
+  cpu=$(awk '{printf "%.0f", $1 + $2}' build-fuzz/"$t".cpu)
+  per_cpu=$(awk -v e="${execs:-0}" '{c = $1 + $2; printf "%.0f", (c > 0 ? e / c : 0)}' build-fuzz/"$t".cpu)
+  line="$t $status ${seconds}s seeds=$seeds execs=${execs:-?} execs/s=${rate:-?} cpu=${cpu}s"
+  line+=" execs/cpu-s=$per_cpu cov=${cov:-?} ft=${ft:-?}"
   echo "fuzz: $line"
   summary+="$line"$'\n'
   rm -rf "$work" "$derived"
