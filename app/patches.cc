@@ -1,22 +1,30 @@
-// mannequin patches --mannequin DIR --out DIR [--report R.json] [--resolution N]: sphere and
-// ellipsoid patches over the joint gaps (SPEC 6.6), one legacy segment file per patch.
+// mannequin patches --mannequin DIR --out DIR [--report R.json] [--resolution N]
+//   [--data DATA [--frames A:B | --frame K] [--stride K]]: sphere and ellipsoid patches over
+// the joint gaps (SPEC 6.6), one legacy segment file per patch; with --data, sized to stay
+// under the skin in every frame of that motion (the one `animate --patches` then plays).
 #include "body/patches.h"
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "app/commands.h"
+#include "app/conventions.h"
 #include "app/file_options.h"
 #include "io/atomic_file.h"
+#include "io/legacy/data_file.h"
 #include "io/legacy/mannequin_directory.h"
 #include "io/legacy/segment_file.h"
 #include "io/report/patches_report.h"
+#include "retarget/group_motion.h"
 
 namespace mannequin::app {
 
 void AddPatchesCommand(CLI::App& root, int& exit_code) {
   struct Options {
-    std::string mannequin, out, report;
+    std::string mannequin, out, report, data;
+    FrameFlags frames;
+    AnimationOptions animation;
     PatchOptions patches;
     bool json = false;
   };
@@ -30,6 +38,17 @@ void AddPatchesCommand(CLI::App& root, int& exit_code) {
       ->check(ExistingDirectoryCheck());
   cmd->add_option("--out", options->out, "Output folder for the patch files")->required();
   cmd->add_option("--report", options->report, "Write the patch sizes as JSON to this file");
+  cmd->add_option("--data", options->data,
+                  "Animation data file the mannequin is aligned to: size the patches to stay "
+                  "under the skin in every frame of it (as `animate --data` plays it), not "
+                  "only in the mannequin's own posture")
+      ->check(ExistingFileCheck());
+  options->frames.AddTo(cmd,
+                        " of the data (as given to animate; the first is the mannequin's "
+                        "posture)");
+  cmd->add_option("--stride", options->animation.stride,
+                  "Fit against every K-th frame only (faster; frames in between are not checked)")
+      ->capture_default_str();
   cmd->add_option("--resolution", options->patches.resolution,
                   "Nodes around each patch's equator (even, >= 4)")
       ->capture_default_str();
@@ -53,8 +72,22 @@ void AddPatchesCommand(CLI::App& root, int& exit_code) {
   cmd->add_flag("--json", options->json, "Print the report JSON instead of the table");
   cmd->callback([options, &exit_code] {
     const MannequinSegments segments = ReadMannequinDirectory(options->mannequin);
-    PatchesReportInput report{options->mannequin, options->out, options->patches,
-                              GeneratePatches(segments, options->patches)};
+    if (options->data.empty() &&
+        (!options->frames.frame.empty() || !options->frames.frames.empty() ||
+         options->animation.stride != 1))
+      throw Error(ErrorLocation{"", 0, "--frames"}, "needs --data (the motion to fit against)");
+    std::optional<GroupMotion> motion;
+    if (!options->data.empty()) {
+      options->animation.frames = options->frames.Range();
+      motion = GroupMotionOf(ReadDataFile(options->data), options->animation);
+    }
+    PatchesReportInput report{
+        options->mannequin,
+        options->out,
+        options->patches,
+        GeneratePatches(segments, options->patches, nullptr, motion ? &*motion : nullptr),
+        options->data,
+        motion ? static_cast<int>(motion->world_from_rest.size()) : 0};
     std::filesystem::create_directories(options->out);
     for (const JointPatch& p : report.patches) {
       WriteSegmentFile((std::filesystem::path(options->out) / (p.name + ".seg")).string(),

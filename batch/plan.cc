@@ -118,14 +118,16 @@ void PlanSteps(const BatchManifest& m, const BatchSubject& subject, const BatchM
     step.args.insert(step.args.end(), m.align_args.begin(), m.align_args.end());
     job.steps.push_back(step);
   }
-  // Patches go to their own folder so the aligned mannequin stays the 15 segments.
+  // Patches go to their own folder so the aligned mannequin stays the 15 segments; they are
+  // fitted against the motion the mannequin is then animated by (under the skin in each of
+  // its frames).
   if (Wants(m, kPatchesCommand)) {
     out.patches = dir + "patches";
     out.reports.push_back(dir + "patches.json");
-    job.steps.push_back(
-        {kPatchesCommand,
-         {kPatchesCommand, kMannequin, animated, kOut, out.patches, kReport, out.reports.back()},
-         {animated}});
+    job.steps.push_back({kPatchesCommand,
+                         {kPatchesCommand, kMannequin, animated, kData, data, kOut, out.patches,
+                          kReport, out.reports.back()},
+                         {animated, data}});
   }
   if (Wants(m, kAnimateCommand)) {
     out.animation = dir + "animation";

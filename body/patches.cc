@@ -199,6 +199,241 @@ void FitUnderSkin(JointPatch& patch, const ClosedSkin& followed, const ClosedSki
   patch.segment.mesh = EllipsoidMesh(semi, resolution);
 }
 
+namespace {
+
+// A patch carrier prepared for one patch: the solids near the patch and, per frame of the
+// motion, where the neighbour is relative to the followed segment.
+class CarriedPatch {
+ public:
+  CarriedPatch(const PatchCarrier& carrier, const GroupMotion& motion, const Vector3d& centre,
+               double patch_reach, double tolerance)
+      : centre_(centre), tolerance_(tolerance) {
+    constexpr double kMargin = 1e-3;  // m, so that faces just beyond a ray's end are kept
+    side_ = SideNear(*carrier.followed, centre);
+    followed_ = NearPart(*carrier.followed, centre, patch_reach + kMargin);
+    centre_inside_ = IsInside(*carrier.followed, centre);
+    const double centre_distance = DistanceToSurface(followed_, centre);
+    double own_reach = 0.0;  // MeasureStandOut's reach, the followed segment's part
+    if (side_.points != nullptr) {
+      for (const Vector3d& q : *side_.points) own_reach = std::max(own_reach, (q - centre).norm());
+    }
+    double drift = 0.0;  // how far the centre moves in the neighbour's rest coordinates
+    for (const auto& pose : motion.world_from_rest) {
+      Frame f;
+      f.neighbour_from_followed =
+          pose[carrier.neighbour_group].Inverse() * pose[carrier.followed_group];
+      const Vector3d c = f.neighbour_from_followed * centre;
+      drift = std::max(drift, (c - centre).norm());
+      f.side = SideNear(*carrier.neighbour, c);
+      f.reach = own_reach;
+      if (f.side.points != nullptr) {
+        for (const Vector3d& q : *f.side.points) f.reach = std::max(f.reach, (q - c).norm());
+      }
+      f.centre_inside = IsInside(*carrier.neighbour, c);
+      frames_.push_back(std::move(f));
+    }
+    neighbour_ = NearPart(*carrier.neighbour, centre, patch_reach + drift + kMargin);
+    for (Frame& f : frames_) {
+      f.centre_distance = std::min(
+          centre_distance, DistanceToSurface(neighbour_, f.neighbour_from_followed * centre));
+    }
+  }
+
+  // The largest t in [0, 1] such that, in every frame, no point of centre + [0, t] * ray (rest
+  // coordinates of the followed segment) stands out by more than the tolerance.
+  double Allowed(const Vector3d& ray) const {
+    if (ray.norm() <= 0.0) return 1.0;
+    const std::vector<SurfaceCrossing> in_followed = RayCrossings(followed_, centre_, ray, 1.0);
+    double allowed = 1.0;
+    for (const Frame& f : frames_) {
+      allowed = std::min(allowed, AllowedInFrame(f, ray, in_followed));
+      if (allowed <= 0.0) break;
+    }
+    return allowed;
+  }
+
+ private:
+  struct Frame {
+    RigidTransform neighbour_from_followed;  // rest coordinates to rest coordinates
+    JointSide side;                          // the neighbour's joint edge, its rest coordinates
+    double reach = 0.0;                      // the gap ball's radius about the centre
+    bool centre_inside = false;              // the centre is inside the neighbour
+    double centre_distance = 0.0;            // >= the centre's distance to the nearer surface
+  };
+
+  // Walks the ray through the frame's events (crossings of either solid and of the two
+  // joint-edge planes) keeping an upper bound E(t) of MeasureStandOut's excess: 0 inside either
+  // solid; t |ray| - reach in the gap (beyond both planes); elsewhere the distance to the
+  // nearer surface, at most d(t_a) + (t - t_a) |ray| for any earlier point t_a whose distance
+  // d(t_a) is known (the triangle inequality): the centre, each crossing (0), each plane
+  // crossing. Returns the first t where E(t) > tolerance, 1 when there is none.
+  double AllowedInFrame(const Frame& f, const Vector3d& ray,
+                        const std::vector<SurfaceCrossing>& in_followed) const {
+    const RigidTransform& m = f.neighbour_from_followed;
+    const Vector3d c = m * centre_, d = m.rotation * ray;
+    const double length = ray.norm();
+    struct Event {
+      double t = 0.0;
+      int solid = -1;  // 0 followed, 1 neighbour, -1 a plane or the end
+      bool entering = false;
+    };
+    std::vector<Event> events;
+    for (const SurfaceCrossing& x : in_followed) events.push_back({x.t, 0, x.entering});
+    for (const SurfaceCrossing& x : RayCrossings(neighbour_, c, d, 1.0))
+      events.push_back({x.t, 1, x.entering});
+    // Signed distances beyond the two planes along the ray: s + t * rate.
+    const double s_f = (centre_ - side_.centroid).dot(side_.out), r_f = ray.dot(side_.out);
+    const double s_n = (c - f.side.centroid).dot(f.side.out), r_n = d.dot(f.side.out);
+    for (const auto& [s0, rate] : {std::pair{s_f, r_f}, std::pair{s_n, r_n}}) {
+      const double t = rate != 0.0 ? -s0 / rate : -1.0;
+      if (t > 0.0 && t < 1.0) events.push_back({t});
+    }
+    std::sort(events.begin(), events.end(),
+              [](const Event& a, const Event& b) { return a.t < b.t; });
+    events.push_back({1.0});
+    // Which solids the ray starts in. A centre on a joint edge's cap (the edge centroid, the
+    // cap's apex) is in the solid just when the ray goes into it; crossings at t ~ 0 are then
+    // that same cap and are not counted again.
+    bool inside[2] = {centre_inside_, f.centre_inside};
+    // The bound anchored at the best point seen so far: E(t) <= anchor_d + (t - anchor_t) |ray|.
+    double anchor_t = 0.0, anchor_d = f.centre_distance;
+    auto anchor = [&](double t, double distance) {
+      if (t - distance / length > anchor_t - anchor_d / length) {
+        anchor_t = t;
+        anchor_d = distance;
+      }
+    };
+    const bool on_cap[2] = {(centre_ - side_.centroid).norm() < kOnCap,
+                            (c - f.side.centroid).norm() < kOnCap};
+    if (on_cap[0]) inside[0] = r_f < 0.0;
+    if (on_cap[1]) inside[1] = r_n < 0.0;
+    double from = 0.0;
+    for (const Event& e : events) {
+      const double to = std::max(from, e.t);
+      if (to > from && !inside[0] && !inside[1]) {
+        const double mid = 0.5 * (from + to);
+        const bool gap = s_f + mid * r_f > 0.0 && s_n + mid * r_n > 0.0;
+        const double limit =
+            gap ? (f.reach + tolerance_) / length : anchor_t + (tolerance_ - anchor_d) / length;
+        if (limit < to) return std::max(limit, from);
+      }
+      if (e.solid >= 0 && !(on_cap[e.solid] && e.t < kOnCap / length)) {
+        inside[e.solid] = e.entering;
+        anchor(e.t, 0.0);
+      } else if (e.solid < 0 && e.t < 1.0) {
+        // A joint-edge plane: where it is crossed inside its cap, the point is on the surface
+        // (the cap and the plane coincide, so their events come in either order).
+        anchor(e.t, std::min(DistanceToSurface(followed_, centre_ + e.t * ray),
+                             DistanceToSurface(neighbour_, c + e.t * d)));
+      }
+      from = to;
+    }
+    return 1.0;
+  }
+
+  static constexpr double kOnCap = 1e-7;  // m, a centre this near a cap's apex is on it
+
+  Vector3d centre_;
+  double tolerance_ = 0.0;
+  JointSide side_;                   // the followed segment's joint edge
+  ClosedSkin followed_, neighbour_;  // the parts near the patch
+  bool centre_inside_ = false;       // the centre is inside the followed segment
+  std::vector<Frame> frames_;
+};
+
+// Extent from the centre of the ellipsoid of semi-axes `semi` along unit direction u (patch
+// frame): 1 / sqrt(sum u_j^2 / semi_j^2).
+double Extent(const Vector3d& semi, const Vector3d& u) {
+  return 1.0 / std::sqrt(u.cwiseQuotient(semi).squaredNorm());
+}
+
+struct DirectionLimit {
+  Vector3d u;          // unit, patch frame
+  double limit = 0.0;  // m, how far from the centre the patch may reach along u
+};
+
+// The largest-volume semi-axes (s_j * sized_j, s_j in (0, 1], each >= smallest) whose extent
+// along every u stays within its limit: sum_j u_j^2 / semi_j^2 >= 1 / limit^2, linear in
+// 1 / semi_j^2. A grid over the first two scales; the third is then the largest that fits.
+Vector3d LargestEllipsoidWithin(const std::vector<DirectionLimit>& limits, const Vector3d& sized,
+                                double smallest) {
+  constexpr int kSteps = 100;
+  Vector3d best = Vector3d::Constant(smallest);
+  double best_volume = -1.0;
+  for (int i = 1; i <= kSteps; ++i) {
+    const double a = std::max(smallest, sized.x() * i / kSteps);
+    for (int k = 1; k <= kSteps; ++k) {
+      const double b = std::max(smallest, sized.y() * k / kSteps);
+      double c = sized.z();
+      bool feasible = true;
+      for (const DirectionLimit& l : limits) {
+        const double need =
+            1.0 / (l.limit * l.limit) - l.u.x() * l.u.x() / (a * a) - l.u.y() * l.u.y() / (b * b);
+        if (need <= 0.0) continue;
+        const double z2 = l.u.z() * l.u.z();
+        if (z2 < 1e-12) {
+          feasible = false;
+          break;
+        }
+        c = std::min(c, std::sqrt(z2 / need));
+      }
+      if (feasible && c >= smallest && a * b * c > best_volume) {
+        best_volume = a * b * c;
+        best = Vector3d(a, b, c);
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+void FitUnderSkinThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
+                               const GroupMotion& motion, double tolerance, int resolution) {
+  constexpr double kSmallest = 1e-3;  // m, a semi-axis is not shrunk below this
+  constexpr int kMaxRounds = 8;
+  const Vector3d sized = 0.5 * patch.axes;
+  const Eigen::Matrix3d& rotation = patch.segment.world_from_file_rotation;
+  std::vector<CarriedPatch> carried;
+  for (const PatchCarrier& carrier : carriers)
+    carried.emplace_back(carrier, motion, patch.centre, sized.maxCoeff(), tolerance);
+  // How far the patch may reach along unit u (patch frame) in every frame, for every carrier;
+  // each direction's ray is walked once.
+  std::vector<DirectionLimit> limits;
+  auto limit_along = [&](const Vector3d& u) {
+    for (const DirectionLimit& l : limits) {
+      if (l.u.dot(u) > 1.0 - 1e-12) return l.limit;
+    }
+    const double extent = Extent(sized, u);
+    double t = 1.0;
+    for (const CarriedPatch& c : carried) t = std::min(t, c.Allowed(rotation * (extent * u)));
+    limits.push_back({u, std::max(t * extent, 1e-9)});
+    return limits.back().limit;
+  };
+  // Largest extent / limit over the nodes of the ellipsoid of semi-axes `semi`.
+  auto worst_ratio = [&](const Vector3d& semi) {
+    double worst = 0.0;
+    for (const Vector3d& p : EllipsoidMesh(semi, resolution).nodes)
+      worst = std::max(worst, p.norm() / limit_along(p.normalized()));
+    return worst;
+  };
+  Vector3d semi = sized;
+  for (int round = 0; round < kMaxRounds && worst_ratio(semi) > 1.0 + 1e-9; ++round) {
+    if (patch.shape == PatchShape::kSphere) {
+      double r = semi.x();
+      for (const DirectionLimit& l : limits) r = std::min(r, l.limit);
+      semi = Vector3d::Constant(std::max(r, kSmallest));
+    } else {
+      semi = LargestEllipsoidWithin(limits, sized, kSmallest);
+    }
+  }
+  // Rounds that did not settle: shrink uniformly onto the limits of the nodes' directions.
+  const double ratio = worst_ratio(semi);
+  if (ratio > 1.0 + 1e-9) semi = (semi / ratio).cwiseMax(kSmallest);
+  patch.axes = 2.0 * semi;
+  patch.segment.mesh = EllipsoidMesh(semi, resolution);
+}
+
 std::array<JointEdge, kJointCount> FindJointEdges(
     const std::array<BodySegment, kSegmentCount>& segments) {
   std::array<Mesh, kSegmentCount> world;
@@ -265,7 +500,8 @@ JointPatch EllipticEdgePatch(const JointEdge& edge, const Vector3d& normal, cons
 
 std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCount>& segments,
                                         const PatchOptions& options,
-                                        const std::array<Vector3d, kJointCount>* joint_centres) {
+                                        const std::array<Vector3d, kJointCount>* joint_centres,
+                                        const GroupMotion* motion) {
   options.Check();
   const std::array<JointEdge, kJointCount> edges = FindJointEdges(segments);
   const int waist = JointIndex("pelvis_torso");
@@ -300,8 +536,23 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
   }
   // Fits `patch` under the skin as the copy that follows the group of segment `followed` at
   // joint j (the neighbour is the joint's other segment).
+  // With a motion: the carriers of the joint's copies (one per group that carries a copy).
+  auto carrier = [&](int joint, bool proximal_follows) {
+    const std::string_view a = kJoints[joint].proximal_segment, b = kJoints[joint].distal_segment;
+    const std::string_view followed = proximal_follows ? a : b, other = proximal_follows ? b : a;
+    return PatchCarrier{&solids[*SegmentIndex(followed)], &solids[*SegmentIndex(other)],
+                        GroupOfSegment(followed), GroupOfSegment(other)};
+  };
+  auto fit_through_motion = [&](JointPatch& patch, const std::vector<PatchCarrier>& carriers) {
+    if (!options.keep_under_skin) return;
+    FitUnderSkinThroughMotion(patch, carriers, *motion, options.skin_tolerance, options.resolution);
+  };
   auto fit = [&](JointPatch& patch, int joint, std::string_view followed) {
     if (!options.keep_under_skin) return;
+    if (motion != nullptr) {
+      fit_through_motion(patch, {carrier(joint, kJoints[joint].proximal_segment == followed)});
+      return;
+    }
     const int a = *SegmentIndex(kJoints[joint].proximal_segment);
     const int b = *SegmentIndex(kJoints[joint].distal_segment);
     const bool proximal = kJoints[joint].proximal_segment == followed;
@@ -316,8 +567,14 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
     const int g0 = GroupOfSegment(kJoints[joint].proximal_segment);
     const int g1 = GroupOfSegment(kJoints[joint].distal_segment);
     JointPatch first = patch, second = patch;
-    fit(first, joint, kJoints[joint].proximal_segment);
-    if (g1 != g0) {
+    if (motion != nullptr && g1 != g0) {  // one fit that holds for both copies
+      fit_through_motion(first, {carrier(joint, true), carrier(joint, false)});
+      second.axes = first.axes;
+      second.segment.mesh = first.segment.mesh;
+    } else {
+      fit(first, joint, kJoints[joint].proximal_segment);
+    }
+    if (motion == nullptr && g1 != g0) {
       fit(second, joint, kJoints[joint].distal_segment);
       const Vector3d semi = 0.5 * first.axes.cwiseMin(second.axes);
       for (JointPatch* p : {&first, &second}) {

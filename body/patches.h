@@ -27,6 +27,7 @@
 
 #include "body/body_model.h"
 #include "body/edge_loops.h"
+#include "body/rigid_transform.h"
 #include "body/segment.h"
 #include "body/skin_surface.h"
 
@@ -119,12 +120,45 @@ StandOut MeasureStandOut(const std::vector<Eigen::Vector3d>& patch_nodes,
 void FitUnderSkin(JointPatch& patch, const ClosedSkin& followed, const ClosedSkin& neighbour,
                   const Eigen::Vector3d& rotation_centre, double tolerance, int resolution);
 
+// The motion patches are fitted against (e.g. the frames of an animation data file): for each
+// frame, the rigid motion of every animated group (kGroups order) from the mannequin's own
+// posture, which is the motion's first frame, to that frame, as the animator moves it.
+struct GroupMotion {
+  std::vector<std::array<RigidTransform, kGroupCount>> world_from_rest;  // one entry per frame
+};
+
+// One way a patch is carried through a motion: rigidly with the `followed` segment (which rides
+// with group `followed_group`), next to its joint's other segment `neighbour` (group
+// `neighbour_group`). The solids are the closed segments in the mannequin's own posture.
+struct PatchCarrier {
+  const ClosedSkin* followed = nullptr;
+  const ClosedSkin* neighbour = nullptr;
+  int followed_group = 0;
+  int neighbour_group = 0;
+};
+
+// Sizes the patch (centre and frame kept, axes only shrink) so that in EVERY frame of `motion`,
+// carried by each of `carriers` (a sphere pair: one per copy, both copies then identical), no
+// node stands out of the joint's two posed segments by more than `tolerance` as
+// MeasureStandOut measures it; and not only the nodes: the whole segment from the centre to
+// each node stays within the tolerance. Each node direction gets its radial limit from the
+// crossings of its ray with the two posed solids, their joint-edge planes and the gap ball
+// (an exact walk along the ray, the distance to the skin bounded by the distance to the last
+// crossing); a sphere then takes the smallest limit, an ellipsoid the largest volume whose
+// extent stays within every limit found (the limits of its new node directions added until
+// all hold). A semi-axis is not shrunk below 1 mm.
+void FitUnderSkinThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
+                               const GroupMotion& motion, double tolerance, int resolution);
+
 // All patches of the mannequin, in kJoints order (per joint the proximal group's copy first).
 // `joint_centres` (scan frame, kJoints order; e.g. the joint control points of the first step
 // of the motion the mannequin is aligned to) are the points the segments turn about, used by
-// FitUnderSkin; without them each patch's own centre stands in.
+// FitUnderSkin; without them each patch's own centre stands in. With `motion` (the mannequin
+// being in its first frame's posture), every patch is fitted against that motion instead
+// (FitUnderSkinThroughMotion): under the skin in each of its frames, not in any posture.
 std::vector<JointPatch> GeneratePatches(
     const std::array<BodySegment, kSegmentCount>& segments, const PatchOptions& options = {},
-    const std::array<Eigen::Vector3d, kJointCount>* joint_centres = nullptr);
+    const std::array<Eigen::Vector3d, kJointCount>* joint_centres = nullptr,
+    const GroupMotion* motion = nullptr);
 
 }  // namespace mannequin

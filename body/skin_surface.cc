@@ -1,6 +1,7 @@
 #include "body/skin_surface.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -73,7 +74,61 @@ ClosedSkin CloseSkin(const Mesh& mesh) {
     }
     solid.loop_points.push_back(std::move(points));
   }
+  // Signed volume (divergence theorem): sum of a.(b x c) / 6 over the closed surface.
+  double volume = 0.0;
+  for (const auto* faces : {&solid.skin, &solid.caps}) {
+    for (const Triangle& t : *faces) volume += t[0].dot(t[1].cross(t[2])) / 6.0;
+  }
+  solid.orientation = volume < 0.0 ? -1 : 1;
   return solid;
+}
+
+ClosedSkin NearPart(const ClosedSkin& solid, const Vector3d& centre, double radius) {
+  ClosedSkin part;
+  part.loops = solid.loops;
+  part.loop_points = solid.loop_points;
+  part.orientation = solid.orientation;
+  const double r2 = radius * radius;
+  auto keep = [&](const std::vector<Triangle>& from, std::vector<Triangle>& to) {
+    for (const Triangle& t : from) {
+      if ((ClosestPointOnTriangle(centre, t[0], t[1], t[2]) - centre).squaredNorm() <= r2)
+        to.push_back(t);
+    }
+  };
+  keep(solid.skin, part.skin);
+  keep(solid.caps, part.caps);
+  return part;
+}
+
+std::vector<SurfaceCrossing> RayCrossings(const ClosedSkin& solid, const Vector3d& origin,
+                                          const Vector3d& direction, double t_max) {
+  std::vector<SurfaceCrossing> crossings;
+  auto visit = [&](const std::vector<Triangle>& faces) {
+    for (const Triangle& f : faces) {
+      // Moller-Trumbore: origin + t d = f0 + u e1 + v e2.
+      const Vector3d e1 = f[1] - f[0], e2 = f[2] - f[0];
+      const Vector3d h = direction.cross(e2);
+      const double det = e1.dot(h);
+      if (std::abs(det) < 1e-300) continue;  // parallel to the face
+      const double inv = 1.0 / det;
+      const Vector3d s = origin - f[0];
+      const double u = inv * s.dot(h);
+      if (u < 0.0 || u > 1.0) continue;
+      const Vector3d q = s.cross(e1);
+      const double v = inv * direction.dot(q);
+      if (v < 0.0 || u + v > 1.0) continue;
+      const double t = inv * e2.dot(q);
+      if (t < 0.0 || t > t_max) continue;
+      // det = -d.(e1 x e2): negative when the ray runs along the face normal (outwards for
+      // outward-wound faces).
+      crossings.push_back({t, (det > 0.0) == (solid.orientation > 0)});
+    }
+  };
+  visit(solid.skin);
+  visit(solid.caps);
+  std::sort(crossings.begin(), crossings.end(),
+            [](const SurfaceCrossing& a, const SurfaceCrossing& b) { return a.t < b.t; });
+  return crossings;
 }
 
 double WindingNumber(const ClosedSkin& solid, const Vector3d& p) {

@@ -17,6 +17,9 @@ struct ClosedSkin {
   std::vector<std::array<Eigen::Vector3d, 3>> caps;       // fans closing its open loops
   std::vector<EdgeLoop> loops;                            // the open loops the caps close
   std::vector<std::vector<Eigen::Vector3d>> loop_points;  // their node positions
+  // +1 when the faces (skin and caps) wind outwards (the enclosed signed volume is positive),
+  // -1 when inwards: which way a ray crossing a face goes, into or out of the solid.
+  int orientation = 1;
 };
 
 // Closes `mesh` (positions in the frame wanted, e.g. a segment's WorldMesh()). Caps are wound
@@ -34,6 +37,21 @@ inline bool IsInside(const ClosedSkin& solid, const Eigen::Vector3d& p) {
 // Distance from p to the nearest triangle (Ericson, Real-Time Collision Detection, 5.1.5);
 // `with_caps` = false measures to the skin alone.
 double DistanceToSurface(const ClosedSkin& solid, const Eigen::Vector3d& p, bool with_caps = true);
+
+// The part of `solid` a ball sees: its skin and cap triangles that come within `radius` of
+// `centre` (loops and orientation kept). Every crossing of a ray that stays in the ball, and
+// an upper bound of the distance to the surface from any point in it, are found on this part
+// alone, at the cost of its size; inside-ness (winding numbers) needs the whole solid.
+ClosedSkin NearPart(const ClosedSkin& solid, const Eigen::Vector3d& centre, double radius);
+
+// Where the segment origin + t * direction, t in [0, t_max], crosses the faces of `solid`
+// (Moller and Trumbore 1997), sorted by t; `entering` says whether it goes into the solid there.
+struct SurfaceCrossing {
+  double t = 0.0;
+  bool entering = false;
+};
+std::vector<SurfaceCrossing> RayCrossings(const ClosedSkin& solid, const Eigen::Vector3d& origin,
+                                          const Eigen::Vector3d& direction, double t_max);
 
 // Index into solid.loops of the loop whose centroid is nearest `point`, -1 when none.
 int NearestLoop(const ClosedSkin& solid, const Eigen::Vector3d& point);

@@ -51,26 +51,34 @@ std::string PatchesJson(const PatchesReportInput& input) {
          {"polygons", p.segment.mesh.polygons.size()}});
   }
   const PatchOptions& o = input.options;
-  nlohmann::json root = {{"units", "m"},
-                         {"mannequin", input.mannequin},
-                         {"out", input.out},
-                         {"options",
-                          {{"resolution", o.resolution},
-                           {"pelvis_torso_vertical_ratio", o.pelvis_torso_vertical_ratio},
-                           {"hip_vertical_ratio", o.hip_vertical_ratio},
-                           {"hip_medial_shift", o.hip_medial_shift},
-                           {"wrists_and_ankles", o.wrists_and_ankles},
-                           {"keep_under_skin", o.keep_under_skin},
-                           {"skin_tolerance", o.skin_tolerance}}},
-                         {"counts", {{"spheres", spheres}, {"ellipsoids", ellipsoids}}},
-                         {"shrunk", shrunk},
-                         {"patches", patches}};
+  nlohmann::json root = {
+      {"units", "m"},
+      {"mannequin", input.mannequin},
+      {"out", input.out},
+      {"options",
+       {{"resolution", o.resolution},
+        {"pelvis_torso_vertical_ratio", o.pelvis_torso_vertical_ratio},
+        {"hip_vertical_ratio", o.hip_vertical_ratio},
+        {"hip_medial_shift", o.hip_medial_shift},
+        {"wrists_and_ankles", o.wrists_and_ankles},
+        {"keep_under_skin", o.keep_under_skin},
+        {"skin_tolerance", o.skin_tolerance}}},
+      {"counts", {{"spheres", spheres}, {"ellipsoids", ellipsoids}}},
+      {"shrunk", shrunk},
+      {"fitted_to", input.data.empty()
+                        ? nlohmann::json(nullptr)
+                        : nlohmann::json{{"data", input.data}, {"frames", input.data_frames}}},
+      {"patches", patches}};
   return root.dump(2) + "\n";
 }
 
 std::string PatchesTable(const PatchesReportInput& input) {
-  std::string out = std::to_string(input.patches.size()) + " patches from " + input.mannequin +
-                    " (axes are full lengths along the patch frame; metres)\n";
+  std::string out =
+      std::to_string(input.patches.size()) + " patches from " + input.mannequin +
+      (input.data.empty() ? std::string()
+                          : ", under the skin through the " + std::to_string(input.data_frames) +
+                                " frames of " + input.data) +
+      " (axes are full lengths along the patch frame; metres)\n";
   char line[256];
   std::snprintf(line, sizeof line, "  %-38s %-9s %-16s %9s %9s %9s   %9s %9s %9s  %s\n", "patch",
                 "shape", "follows", "axis 1", "axis 2", "axis 3", "centre x", "y", "z",

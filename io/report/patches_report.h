@@ -13,10 +13,13 @@ struct PatchesReportInput {
   std::string out;        // output directory of the patch files
   PatchOptions options;
   std::vector<JointPatch> patches;
+  std::string data;     // the animation data file the patches were fitted against, "" when none
+  int data_frames = 0;  // how many of its frames (every used one)
 };
 
 // {"units": "m", "mannequin", "out", "options": {...}, "counts": {"spheres", "ellipsoids"},
-// "shrunk" (patches shrunk),
+// "shrunk" (patches shrunk), "fitted_to": {"data", "frames"} (the motion the patches stay under
+// the skin through; null when fitted for any posture),
 //  "patches": [{"name", "file", "joint", "group", "shape", "centre": [x, y, z],
 //   "axes": [a, b, c] (full lengths along the patch frame),
 //   "sized_axes" (SPEC 6.6's sizes before fitting under the skin), "shrink" (smallest

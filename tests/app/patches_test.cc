@@ -51,7 +51,21 @@ struct WorstStandOut {
   double first_step_mm = 0.0;  // at the step the mannequin is aligned to (the patches' pose)
   std::string where;           // patch and data step
   int steps = 0;               // steps checked
+  // The gaps the motion opens: at each joint with patches, the midpoint of every pair of edge
+  // nodes (shared at rest) that the step pulls more than kOpenGap apart. Its "hole depth" is
+  // its distance to the nearest posed solid (segments, and patches when counted): how far a
+  // cloth lying across the gap could sink into it.
+  int gap_points = 0;
+  double hole_mm_without_patches = 0.0;  // mean depth, segments alone
+  double hole_mm_with_patches = 0.0;     // mean depth, segments and the joint's patches
 };
+
+constexpr double kOpenGap = 0.005;  // m, an edge node pair this far apart is an open gap
+
+// Distance from p to the solid (0 inside).
+double DepthOutside(const ClosedSkin& solid, const Eigen::Vector3d& p) {
+  return IsInside(solid, p) ? 0.0 : DistanceToSurface(solid, p);
+}
 
 // Poses the mannequin and its patches by every `stride`-th step of `data` (the rigid animator,
 // SPEC 6.2) and measures how far each patch stands out of its joint's two posed segments.
@@ -76,6 +90,29 @@ WorstStandOut StandOutThroughMotion(const std::string& mannequin, const std::str
   options.stride = stride;
   const RigidAnimator animator(parts, ReadDataFile(data), options);
   WorstStandOut worst;
+  // Each joint's edge as node pairs: proximal node index, distal node index (the same place
+  // at rest).
+  std::array<std::vector<std::pair<int, int>>, kJointCount> edge_pairs;
+  for (int j = 0; j < kJointCount; ++j) {
+    const int a = *SegmentIndex(kJoints[j].proximal_segment);
+    const int b = *SegmentIndex(kJoints[j].distal_segment);
+    const std::vector<EdgeLoop> loops_b = FindEdgeLoops(world[b]).loops;
+    for (const EdgeLoop& la : FindEdgeLoops(world[a]).loops) {
+      for (const EdgeLoop& lb : loops_b) {
+        if ((la.centroid - lb.centroid).norm() > 1e-6) continue;
+        for (int u : la.nodes) {
+          int best = lb.nodes.front();
+          for (int v : lb.nodes) {
+            if ((world[b].nodes[v] - world[a].nodes[u]).norm() <
+                (world[b].nodes[best] - world[a].nodes[u]).norm())
+              best = v;
+          }
+          edge_pairs[j].push_back({u, best});
+        }
+      }
+    }
+  }
+  double hole_without = 0.0, hole_with = 0.0;
   Eigen::Matrix3Xd posed;
   for (int k = 0; k < animator.StepCount(); ++k) {
     animator.Pose(k, posed);
@@ -102,7 +139,32 @@ WorstStandOut StandOutThroughMotion(const std::string& mannequin, const std::str
         worst.where = stems[p] + " at data step " + std::to_string(animator.DataStep(k));
       }
     }
+    for (int j = 0; j < kJointCount; ++j) {
+      std::vector<ClosedSkin> patch_solids;
+      for (std::size_t p = 0; p < patch_files.size(); ++p) {
+        if (JointOfPatch(stems[p]) == j)
+          patch_solids.push_back(CloseSkin(meshes[segments.size() + p]));
+      }
+      if (patch_solids.empty()) continue;
+      const int a = *SegmentIndex(kJoints[j].proximal_segment);
+      const int b = *SegmentIndex(kJoints[j].distal_segment);
+      for (const auto& [u, v] : edge_pairs[j]) {
+        const Eigen::Vector3d pa = meshes[a].nodes[u], pb = meshes[b].nodes[v];
+        if ((pa - pb).norm() <= kOpenGap) continue;
+        const Eigen::Vector3d m = 0.5 * (pa + pb);
+        const double without = std::min(DepthOutside(solids[a], m), DepthOutside(solids[b], m));
+        double with = without;
+        for (const ClosedSkin& patch : patch_solids) with = std::min(with, DepthOutside(patch, m));
+        hole_without += without;
+        hole_with += with;
+        ++worst.gap_points;
+      }
+    }
     ++worst.steps;
+  }
+  if (worst.gap_points > 0) {
+    worst.hole_mm_without_patches = 1000.0 * hole_without / worst.gap_points;
+    worst.hole_mm_with_patches = 1000.0 * hole_with / worst.gap_points;
   }
   return worst;
 }
@@ -157,7 +219,8 @@ TEST(PatchesCommand, BadInputExitsTwo) {
 }
 
 // The fixture mannequin aligned to the DH walk: no patch node stands out of its two segments
-// by more than the tolerance, in the neutral posture (step 0) or any 10th step of the walk.
+// by more than the tolerance, in the neutral posture (step 0) or any 10th step of the walk;
+// fitted against the walk (--data), in every step of it.
 TEST(PatchesCommand, StayUnderTheSkinOfTheFixtureThroughTheDhWalk) {
   const std::string root = testing::TempDir("cli_patches_skin_fixture");
   const std::string data = root + "/walking.dat", aligned = root + "/aligned";
@@ -169,17 +232,66 @@ TEST(PatchesCommand, StayUnderTheSkinOfTheFixtureThroughTheDhWalk) {
                     "--out", aligned, "--report", root + "/align.json"})
                 .exit_code,
             0);
-  const auto r = RunCli({"patches", "--mannequin", aligned, "--out", root + "/patches"});
+  auto r = RunCli({"patches", "--mannequin", aligned, "--out", root + "/patches"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const WorstStandOut worst = StandOutThroughMotion(aligned, root + "/patches", data, 10);
+  WorstStandOut worst = StandOutThroughMotion(aligned, root + "/patches", data, 10);
   EXPECT_GT(worst.steps, 10);
+  EXPECT_LE(worst.mm, 1000.0 * (kSkinTolerance + kPoseSlack)) << worst.where;
+  // Fitted against the walk itself: every frame.
+  r = RunCli({"patches", "--mannequin", aligned, "--data", data, "--out", root + "/walk"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  worst = StandOutThroughMotion(aligned, root + "/walk", data, 1);
   EXPECT_LE(worst.mm, 1000.0 * (kSkinTolerance + kPoseSlack)) << worst.where;
 }
 
+// A body aligned to a motion, its patches fitted against that motion (`patches --data`), and
+// the unfitted SPEC 6.6 sizes for comparison.
+struct FittedToMotion {
+  std::string aligned, data, patches, unfitted, report;
+};
+FittedToMotion FitToMotion(const std::string& root, const std::string& body,
+                           const std::vector<std::string>& control_points_args) {
+  FittedToMotion f{root + "/aligned", root + "/motion.dat", root + "/patches", root + "/unfitted",
+                   root + "/patches.json"};
+  std::vector<std::string> args = {"control-points"};
+  args.insert(args.end(), control_points_args.begin(), control_points_args.end());
+  args.insert(args.end(), {"--out", f.data});
+  auto r = RunCli(args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli({"align", "--mannequin", body, "--targets", f.data, "--out", f.aligned, "--report",
+              root + "/align.json"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli({"patches", "--mannequin", f.aligned, "--data", f.data, "--out", f.patches, "--report",
+              f.report});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli({"patches", "--mannequin", f.aligned, "--no-skin-fit", "--out", f.unfitted});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return f;
+}
+
+// Patches fitted against a motion stay under the skin in EVERY frame of it, and still fill the
+// gaps the motion opens: the mean hole depth at the open edges is at most kHoleLeft of what it
+// is without patches.
+constexpr double kHoleLeft = 0.5;
+void ExpectUnderTheSkinAndFillingTheGaps(const FittedToMotion& f, const std::string& body) {
+  const WorstStandOut worst = StandOutThroughMotion(f.aligned, f.patches, f.data, 1);
+  const WorstStandOut unfitted = StandOutThroughMotion(f.aligned, f.unfitted, f.data, 1);
+  std::printf(
+      "%s: %d frames; stand-out fitted %.1f mm (%s), unfitted %.1f mm (%s); hole depth at %d "
+      "open edge points: %.1f mm without patches, %.1f mm fitted, %.1f mm unfitted\n",
+      body.c_str(), worst.steps, worst.mm, worst.where.c_str(), unfitted.mm, unfitted.where.c_str(),
+      worst.gap_points, worst.hole_mm_without_patches, worst.hole_mm_with_patches,
+      unfitted.hole_mm_with_patches);
+  EXPECT_LE(worst.mm, 1000.0 * (kSkinTolerance + kPoseSlack)) << worst.where;
+  EXPECT_GT(unfitted.mm, 3.0 * worst.mm);
+  EXPECT_GT(worst.gap_points, 0);
+  EXPECT_LE(worst.hole_mm_with_patches, kHoleLeft * worst.hole_mm_without_patches);
+  const nlohmann::json j = nlohmann::json::parse(ReadTextFile(f.report));
+  EXPECT_EQ(j["fitted_to"]["frames"].get<int>(), worst.steps);
+}
+
 // The MakeHuman body (docs/real_body.md) aligned to the Plug-in Gait walk (the case of issue
-// 13, whose hip ellipsoids stood out of the front of the thighs): within the tolerance at the
-// aligned frame, a bounded stand-out over every 15th frame of the walk (see below), far less
-// than SPEC 6.6's unfitted sizes, and the report says which patches had to shrink.
+// 13, whose hip ellipsoids stood out of the front of the thighs), every frame of it.
 TEST(PatchesCommand, StayUnderTheSkinOfMakeHumanThroughThePlugInGaitWalk) {
   const std::string mesh = testing::SharedDataPath("makehuman/base.obj");
   const std::string skeleton = testing::SharedDataPath("makehuman/default.mhskel");
@@ -187,41 +299,46 @@ TEST(PatchesCommand, StayUnderTheSkinOfMakeHumanThroughThePlugInGaitWalk) {
   MANNEQUIN_REQUIRE_SHARED_DATA(mesh);
   MANNEQUIN_REQUIRE_SHARED_DATA(c3d);
   const std::string root = testing::TempDir("cli_patches_skin_makehuman");
-  const std::string body = root + "/mh", data = root + "/pig.dat", aligned = root + "/aligned";
-  auto r = RunCli({"segment", "--mesh", mesh, "--group", "body", "--units", "dm", "--up", "y",
-                   "--front", "z", "--landmarks", skeleton, "--out", body});
+  const std::string body = root + "/mh";
+  const auto r = RunCli({"segment", "--mesh", mesh, "--group", "body", "--units", "dm", "--up", "y",
+                         "--front", "z", "--landmarks", skeleton, "--out", body});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = RunCli({"control-points", "--from", "mocap", "--mocap", c3d, "--map",
-              testing::MapPath("vicon_plugin_gait.yaml"), "--out", data});
+  const FittedToMotion f = FitToMotion(
+      root, body,
+      {"--from", "mocap", "--mocap", c3d, "--map", testing::MapPath("vicon_plugin_gait.yaml")});
+  ExpectUnderTheSkinAndFillingTheGaps(f, "MakeHuman, Plug-in Gait walk");
+  // Without the motion the patches are sized for the aligned posture: within the tolerance
+  // there, but not through the walk.
+  const auto posture = RunCli({"patches", "--mannequin", f.aligned, "--out", root + "/posture"});
+  ASSERT_EQ(posture.exit_code, 0) << posture.err;
+  const WorstStandOut at_posture = StandOutThroughMotion(f.aligned, root + "/posture", f.data, 1);
+  EXPECT_LE(at_posture.first_step_mm, 1000.0 * (kSkinTolerance + kPoseSlack));
+}
+
+// The same body through the CMU walk (BVH), every frame.
+TEST(PatchesCommand, StayUnderTheSkinOfMakeHumanThroughTheCmuWalk) {
+  const std::string mesh = testing::SharedDataPath("makehuman/base.obj");
+  const std::string skeleton = testing::SharedDataPath("makehuman/default.mhskel");
+  const std::string bvh = testing::SharedDataPath("cmu/131_01.bvh");
+  MANNEQUIN_REQUIRE_SHARED_DATA(mesh);
+  MANNEQUIN_REQUIRE_SHARED_DATA(bvh);
+  const std::string root = testing::TempDir("cli_patches_skin_makehuman_cmu");
+  const std::string body = root + "/mh";
+  const auto r = RunCli({"segment", "--mesh", mesh, "--group", "body", "--units", "dm", "--up", "y",
+                         "--front", "z", "--landmarks", skeleton, "--out", body});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = RunCli({"align", "--mannequin", body, "--targets", data, "--out", aligned, "--report",
-              root + "/align.json"});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string report = root + "/patches.json";
-  r = RunCli({"patches", "--mannequin", aligned, "--out", root + "/patches", "--report", report});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const WorstStandOut worst = StandOutThroughMotion(aligned, root + "/patches", data, 15);
-  EXPECT_GT(worst.steps, 20);
-  EXPECT_LE(worst.first_step_mm, 1000.0 * (kSkinTolerance + kPoseSlack));
-  // Over the walk the shoulders and hips turn about joint centres 1-4 cm from their edge
-  // centroids, so the inscribed ball about the centroid is not kept exactly: measured 21.3 mm
-  // (right shoulder), against 5x that and more for SPEC 6.6's unfitted sizes.
-  constexpr double kWalkBoundMm = 25.0;
-  EXPECT_LE(worst.mm, kWalkBoundMm) << worst.where;
-  r = RunCli({"patches", "--mannequin", aligned, "--no-skin-fit", "--out", root + "/unfitted"});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const WorstStandOut unfitted = StandOutThroughMotion(aligned, root + "/unfitted", data, 15);
-  std::printf("stand-out: fitted %.1f mm (%s; %.1f mm at step 0), unfitted %.1f mm (%s)\n",
-              worst.mm, worst.where.c_str(), worst.first_step_mm, unfitted.mm,
-              unfitted.where.c_str());
-  EXPECT_GT(unfitted.mm, 3.0 * worst.mm);
-  // The hips had to shrink on this body; the report says by how much.
-  const nlohmann::json j = nlohmann::json::parse(ReadTextFile(report));
-  bool hip_shrunk = false;
-  for (const auto& p : j["patches"]) {
-    if (p["name"] == "patch_right_hip") hip_shrunk = p["shrink"].get<double>() < 1.0;
-  }
-  EXPECT_TRUE(hip_shrunk) << r.out;
+  const FittedToMotion f = FitToMotion(
+      root, body, {"--from", "mocap", "--mocap", bvh, "--map", testing::MapPath("cmu_bvh.yaml")});
+  ExpectUnderTheSkinAndFillingTheGaps(f, "MakeHuman, CMU walk");
+}
+
+// Flags that need the motion are refused without it.
+TEST(PatchesCommand, FramesWithoutDataExitTwo) {
+  const std::string root = testing::TempDir("cli_patches_frames");
+  const auto r = RunCli({"patches", "--mannequin", testing::FixturePath("mannequin"), "--out",
+                         root + "/p", "--frames", "0:10"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--data"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <numbers>
 
 #include "body/patches.h"
@@ -77,6 +78,77 @@ TEST(SkinSurface, FitUnderSkinShrinksASphereToTheTube) {
   EXPECT_EQ(patch.axes.x(), patch.axes.z());
   std::vector<Vector3d> nodes = patch.segment.mesh.nodes;
   EXPECT_LE(MeasureStandOut(nodes, Vector3d::Zero(), upper, lower).max, 0.002 + 1e-9);
+}
+
+// A ray along the tube's axis from inside leaves through the far cap; one across it enters
+// and leaves the skin; the directions say in or out whichever way the skin is wound.
+TEST(SkinSurface, RayCrossingsSayInAndOut) {
+  for (bool reversed : {false, true}) {
+    const ClosedSkin solid = CloseSkin(OpenCylinder(0.05, 0.3, 24, 4, reversed));
+    std::vector<SurfaceCrossing> x =
+        RayCrossings(solid, Vector3d(0, 0, 0.1), Vector3d(0, 0, 1), 1.0);
+    ASSERT_EQ(x.size(), 1u) << reversed;
+    EXPECT_NEAR(x[0].t, 0.2, 1e-12);
+    EXPECT_FALSE(x[0].entering);
+    x = RayCrossings(solid, Vector3d(-0.1, 0.001, 0.15), Vector3d(0.2, 0, 0), 1.0);
+    ASSERT_EQ(x.size(), 2u) << reversed;
+    EXPECT_TRUE(x[0].entering);
+    EXPECT_FALSE(x[1].entering);
+    EXPECT_NEAR(x[0].t, 0.25, 0.01);
+    EXPECT_TRUE(RayCrossings(solid, Vector3d(-0.1, 0, 0.15), Vector3d(0.02, 0, 0), 1.0).empty());
+    // The part near a point keeps the faces a ball about it can reach.
+    const ClosedSkin near = NearPart(solid, Vector3d(0, 0, 0.3), 0.06);
+    EXPECT_EQ(near.caps.size(), 24u);
+    EXPECT_LT(near.skin.size(), solid.skin.size());
+  }
+}
+
+// A knee bending 60 degrees about a centre 1 cm off its edge centroid, the lower tube sliding
+// 3 mm away along its axis on the way: the sphere pair fitted against that motion stands out
+// by no more than the tolerance in any frame, and is still more than half the tube's width.
+TEST(SkinSurface, FitUnderSkinThroughMotionHoldsInEveryFrame) {
+  const ClosedSkin upper = CloseSkin(OpenCylinder(0.05, 0.3, 48, 8, false));
+  Mesh lower_mesh = OpenCylinder(0.05, 0.3, 48, 8, false);
+  for (Vector3d& p : lower_mesh.nodes) p.z() -= 0.3;
+  const ClosedSkin lower = CloseSkin(lower_mesh);
+  const Vector3d turn_centre(0.0, 0.0, 0.01);
+  GroupMotion motion;
+  constexpr int kFrames = 13;
+  std::vector<RigidTransform> lower_poses;
+  for (int k = 0; k < kFrames; ++k) {
+    const double angle = kPi / 3.0 * k / (kFrames - 1);
+    RigidTransform pose;
+    pose.rotation = Eigen::AngleAxisd(angle, Vector3d::UnitY()).toRotationMatrix();
+    pose.translation = turn_centre - pose.rotation * turn_centre;
+    pose.translation += pose.rotation * Vector3d(0, 0, -0.003 * k / (kFrames - 1));
+    std::array<RigidTransform, kGroupCount> groups{};
+    groups[1] = pose;  // group 1 carries the lower tube, group 0 the upper one
+    motion.world_from_rest.push_back(groups);
+    lower_poses.push_back(pose);
+  }
+  constexpr double kTolerance = 0.002;
+  JointPatch patch;
+  patch.shape = PatchShape::kSphere;
+  patch.axes = patch.sized_axes = Vector3d::Constant(0.1);
+  patch.segment.mesh = EllipsoidMesh(0.5 * patch.axes, 16);
+  FitUnderSkinThroughMotion(patch, {{&upper, &lower, 0, 1}, {&lower, &upper, 1, 0}}, motion,
+                            kTolerance, 16);
+  EXPECT_GT(patch.axes.x(), 0.05);
+  EXPECT_LT(patch.axes.x(), 0.1);
+  EXPECT_EQ(patch.axes.x(), patch.axes.z());
+  for (int k = 0; k < kFrames; ++k) {
+    Mesh posed_lower = lower_mesh;
+    for (Vector3d& p : posed_lower.nodes) p = lower_poses[k] * p;
+    const ClosedSkin lower_k = CloseSkin(posed_lower);
+    // The copy following the upper tube, then the one following the lower tube.
+    std::vector<Vector3d> nodes = patch.segment.mesh.nodes;
+    EXPECT_LE(MeasureStandOut(nodes, Vector3d::Zero(), upper, lower_k).max, kTolerance + 1e-9)
+        << "frame " << k;
+    for (Vector3d& p : nodes) p = lower_poses[k] * p;
+    EXPECT_LE(MeasureStandOut(nodes, lower_poses[k] * Vector3d::Zero(), upper, lower_k).max,
+              kTolerance + 1e-9)
+        << "frame " << k;
+  }
 }
 
 TEST(SkinSurface, FixturePatchesStayUnderTheSkin) {
