@@ -254,11 +254,11 @@ class CarriedPatch {
 
  private:
   struct Frame {
-    RigidTransform neighbour_from_followed;  // rest coordinates to rest coordinates
-    JointSide side;                          // the neighbour's joint edge, its rest coordinates
-    double reach = 0.0;                      // the gap ball's radius about the centre
-    bool centre_inside = false;              // the centre is inside the neighbour
-    double centre_distance = 0.0;            // >= the centre's distance to the nearer surface
+    RigidTransform<double> neighbour_from_followed;  // rest coordinates to rest coordinates
+    JointSide side;                // the neighbour's joint edge, its rest coordinates
+    double reach = 0.0;            // the gap ball's radius about the centre
+    bool centre_inside = false;    // the centre is inside the neighbour
+    double centre_distance = 0.0;  // >= the centre's distance to the nearer surface
   };
 
   // Walks the ray through the frame's events (crossings of either solid and of the two
@@ -269,7 +269,7 @@ class CarriedPatch {
   // crossing. Returns the first t where E(t) > tolerance, 1 when there is none.
   double AllowedInFrame(const Frame& f, const Vector3d& ray,
                         const std::vector<SurfaceCrossing>& in_followed) const {
-    const RigidTransform& m = f.neighbour_from_followed;
+    const RigidTransform<double>& m = f.neighbour_from_followed;
     const Vector3d c = m * centre_, d = m.rotation * ray;
     const double length = ray.norm();
     struct Event {
@@ -393,7 +393,7 @@ void FitUnderSkinThroughMotion(JointPatch& patch, const std::vector<PatchCarrier
   constexpr double kSmallest = 1e-3;  // m, a semi-axis is not shrunk below this
   constexpr int kMaxRounds = 8;
   const Vector3d sized = 0.5 * patch.axes;
-  const Eigen::Matrix3d& rotation = patch.segment.world_from_file_rotation;
+  const Eigen::Matrix3d& rotation = patch.segment.world_from_file.linear;
   std::vector<CarriedPatch> carried;
   for (const PatchCarrier& carrier : carriers)
     carried.emplace_back(carrier, motion, patch.centre, sized.maxCoeff(), tolerance);

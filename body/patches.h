@@ -27,9 +27,9 @@
 
 #include "body/body_model.h"
 #include "body/edge_loops.h"
-#include "body/rigid_transform.h"
 #include "body/segment.h"
 #include "body/skin_surface.h"
+#include "core/rigid_transform.h"
 
 namespace mannequin {
 
@@ -124,7 +124,8 @@ void FitUnderSkin(JointPatch& patch, const ClosedSkin& followed, const ClosedSki
 // frame, the rigid motion of every animated group (kGroups order) from the mannequin's own
 // posture, which is the motion's first frame, to that frame, as the animator moves it.
 struct GroupMotion {
-  std::vector<std::array<RigidTransform, kGroupCount>> world_from_rest;  // one entry per frame
+  std::vector<std::array<RigidTransform<double>, kGroupCount>>
+      world_from_rest;  // one entry per frame
 };
 
 // One way a patch is carried through a motion: rigidly with the `followed` segment (which rides

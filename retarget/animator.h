@@ -15,7 +15,6 @@
 #include <vector>
 
 #include "body/control_points.h"
-#include "body/rigid_transform.h"
 #include "core/frame_range.h"
 #include "core/rigid_transform.h"
 #include "retarget/three_point_frame.h"

@@ -114,14 +114,14 @@ TEST(SkinSurface, FitUnderSkinThroughMotionHoldsInEveryFrame) {
   const Vector3d turn_centre(0.0, 0.0, 0.01);
   GroupMotion motion;
   constexpr int kFrames = 13;
-  std::vector<RigidTransform> lower_poses;
+  std::vector<RigidTransform<double>> lower_poses;
   for (int k = 0; k < kFrames; ++k) {
     const double angle = kPi / 3.0 * k / (kFrames - 1);
-    RigidTransform pose;
+    RigidTransform<double> pose;
     pose.rotation = Eigen::AngleAxisd(angle, Vector3d::UnitY()).toRotationMatrix();
     pose.translation = turn_centre - pose.rotation * turn_centre;
     pose.translation += pose.rotation * Vector3d(0, 0, -0.003 * k / (kFrames - 1));
-    std::array<RigidTransform, kGroupCount> groups{};
+    std::array<RigidTransform<double>, kGroupCount> groups{};
     groups[1] = pose;  // group 1 carries the lower tube, group 0 the upper one
     motion.world_from_rest.push_back(groups);
     lower_poses.push_back(pose);
