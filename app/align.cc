@@ -15,17 +15,15 @@
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
+#include "batch/cli_flags.h"
 #include "calib/alignment.h"
 #include "calib/scan_joints.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/cli_values.h"
 #include "io/config/align_options_file.h"
-#include "io/legacy/data_file.h"
+#include "io/config/align_targets.h"
 #include "io/legacy/mannequin_directory.h"
-#include "io/mocap/capture_floor.h"
-#include "io/mocap/joint_map.h"
-#include "io/mocap/mocap_file.h"
 #include "io/report/align_report.h"
 
 namespace mannequin::app {
@@ -50,59 +48,27 @@ struct AlignCliOptions {
   bool no_scale = false;        // --no-scale: force it off
 };
 
-// The fit's targets, with what the target file says about the subject and the floor.
-struct LoadedTargets {
-  JointTargets joints;
-  int frame = 0;
-  bool mocap = false;                  // another person than the scan
-  std::optional<double> floor_height;  // the capture's floor (scan axes, m)
-};
-
-// The joint targets of frame --frame: through the joint map for mocap (metres, scan axes; a
-// point missing in that frame is an error naming it), else a line of an animation data file.
-// The mocap reader's warnings go to `warnings`.
-LoadedTargets LoadAlignTargets(const AlignCliOptions& cli, std::vector<std::string>& warnings) {
+// The targets of --frame (io/config/align_targets.h); the reader's and the orientation's
+// warnings go to stderr and to `warnings` (the report's).
+AlignTargets LoadAlignTargets(const AlignCliOptions& cli, std::vector<std::string>& warnings) {
   const FrameRange frame = ParseSingleFrame(cli.frame, "--frame");
-  LoadedTargets out;
-  if (!cli.map.empty()) {
-    const MocapJointMap map = ReadJointMap(ResolveMap(cli.map));
-    const MocapRecording recording = ReadMocapFile(cli.targets, {}, &warnings);
-    PrintWarnings(warnings);
-    if (recording.frame_count < 1) {
-      throw Error(ErrorLocation{cli.targets, 0, "frames"}, "the file holds no frame");
-    }
-    out.frame = frame.Resolve(recording.frame_count, "--frame").begin;
-    const MocapControlPoints points = ComputeMocapControlPoints(recording, map, {out.frame});
-    for (int n = 1; n <= kControlPointCount; ++n) {
-      if (points.IsMissing(0, n)) {
-        throw Error(ErrorLocation{cli.targets, 0, std::string(ControlPointName(n))},
-                    "control point missing in frame " + std::to_string(out.frame) +
-                        " (a label it reads is missing)");
-      }
-    }
-    out.joints = JointTargetsFromSeries(points.series, 0);
-    out.mocap = true;
-    for (const std::string& w : points.orientation.warnings) {
-      std::cerr << "warning: " << cli.map << ": " << w << "\n";
-      warnings.push_back(cli.map + ": " + w);
-    }
-    // The vertical and heading found from this trial's data (the map's axes only check them).
-    out.floor_height = CaptureFloorHeight(
-        recording, points.orientation.scan_from_source * SourceMetresPerUnit(map, recording));
-    return out;
-  }
-  const ControlPointSeries series = ReadDataFile(cli.targets);
-  out.frame = frame.Resolve(series.StepCount(), "--frame").begin;
+  AlignTargets out;
   try {
-    out.joints = JointTargetsFromSeries(series, out.frame);
-  } catch (const Error& e) {
-    throw Error(ErrorLocation{cli.targets, out.frame + 1, "control points"}, e.problem());
+    out = ReadAlignTargets(cli.targets, ResolveMap(cli.map), frame, warnings);
+  } catch (const Error&) {
+    PrintWarnings(warnings);
+    throw;
+  }
+  PrintWarnings(warnings);
+  for (const std::string& w : out.orientation_warnings) {
+    std::cerr << "warning: " << cli.map << ": " << w << "\n";
+    warnings.push_back(cli.map + ": " + w);
   }
   return out;
 }
 
 // Defaults, then the YAML (--config, or align.yaml beside the mannequin), then the flags.
-AlignOptions LoadAlignOptions(const AlignCliOptions& cli, const LoadedTargets& targets) {
+AlignOptions LoadAlignOptions(const AlignCliOptions& cli, const AlignTargets& targets) {
   AlignOptions options;
   // Another person than the scan: scale and stand on the floor by default.
   options.scale_segments = targets.mocap;
@@ -119,14 +85,7 @@ AlignOptions LoadAlignOptions(const AlignCliOptions& cli, const LoadedTargets& t
   if (cli.scale_segments) options.scale_segments = true;
   if (cli.no_scale) options.scale_segments = false;
   if (!cli.floor.empty()) options.floor_height = ParseLength(cli.floor, "--floor");
-  if (!cli.loss.empty()) {
-    const auto loss = RobustLossFromName(cli.loss);
-    if (!loss) {
-      throw Error(ErrorLocation{"", 0, "--loss"},
-                  "expected none, huber or cauchy, found '" + cli.loss + "'");
-    }
-    options.loss = *loss;
-  }
+  options.loss = LossFlag(cli.loss, options.loss);
   if (cli.loss_scale) options.loss_scale = *cli.loss_scale;
   try {
     options.Check();
@@ -170,26 +129,23 @@ void PrintScalesAndFloor(const AlignmentResult& result) {
 void AddAlignCommand(CLI::App& root, int& exit_code) {
   auto cli = std::make_shared<AlignCliOptions>();
   CLI::App* cmd = root.add_subcommand(
-      "align",
+      cli::kAlignCommand,
       "Fit a mannequin to one frame of a motion (Ceres, SPEC 6.5): aligned segment files, "
       "residual report, JUnit/Markdown; exit 1 when a gate is exceeded");
-  cmd->add_option("--mannequin", cli->mannequin, "Folder of the 15 <segment>.seg files")
-      ->required()
-      ->check(ExistingDirectoryCheck());
-  cmd->add_option("--map", cli->map,
+  AddRequiredDirectory(cmd, cli::kMannequin, cli->mannequin,
+                       "Folder of the 15 <segment>.seg files");
+  cmd->add_option(cli::kMap, cli->map,
                   std::string(kMapHelp) +
                       "; --targets is then a BVH, TRC or C3D file (another person: scaled)");
-  cmd->add_option("--targets", cli->targets,
-                  "Animation data file (DH FK of the scan: s = 1), or mocap with --map")
-      ->required()
-      ->check(ExistingFileCheck());
-  cmd->add_option("--out", cli->out, "Folder for the aligned <segment>.seg files")->required();
-  cmd->add_option("--report", cli->report, "Report JSON (SPEC 7)")->required();
-  cmd->add_option("--junit", cli->junit, "JUnit XML, one testcase per joint");
+  AddRequiredFile(cmd, cli::kTargets, cli->targets,
+                  "Animation data file (DH FK of the scan: s = 1), or mocap with --map");
+  cmd->add_option(cli::kOut, cli->out, "Folder for the aligned <segment>.seg files")->required();
+  cmd->add_option(cli::kReport, cli->report, "Report JSON (SPEC 7)")->required();
+  cmd->add_option(cli::kJunit, cli->junit, "JUnit XML, one testcase per joint");
   cmd->add_option("--markdown", cli->markdown, "Markdown table of the residuals");
   cmd->add_option("--frame", cli->frame, "Frame to fit (from 0; default 0)");
-  cmd->add_option("--max-rms", cli->max_rms, "Gate: largest final RMS (10mm, 0.01m, 1cm)");
-  cmd->add_option("--max-error", cli->max_error,
+  cmd->add_option(cli::kMaxRms, cli->max_rms, "Gate: largest final RMS (10mm, 0.01m, 1cm)");
+  cmd->add_option(cli::kMaxError, cli->max_error,
                   "Gate: largest final error of any joint (10mm, 0.01m, 1cm)");
   cmd->add_flag("--scale-segments", cli->scale_segments,
                 "Fit per-axis scale factors per group (prior 1); the default for --map");
@@ -206,7 +162,7 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
     const AlignGate gate_limits{GateOf(cli->max_rms, "--max-rms"),
                                 GateOf(cli->max_error, "--max-error")};
     std::vector<std::string> warnings;
-    const LoadedTargets targets = LoadAlignTargets(*cli, warnings);
+    const AlignTargets targets = LoadAlignTargets(*cli, warnings);
     const AlignOptions options = LoadAlignOptions(*cli, targets);
     const MannequinSegments segments = ReadMannequinDirectory(cli->mannequin);
     ScanJoints scan;
