@@ -4,15 +4,12 @@
 
 #include "app/commands.h"
 #include "app/file_options.h"
-#include "body/auto_landmarks.h"
+#include "batch/cli_flags.h"
 #include "body/segmentation.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
-#include "io/landmarks/input_frame_choice.h"
-#include "io/landmarks/landmarks_file.h"
-#include "io/landmarks/rig_maps.h"
+#include "io/landmarks/body_in_scan.h"
 #include "io/legacy/mannequin_directory.h"
-#include "io/mesh/body_mesh.h"
 #include "io/mesh/segment_colours.h"
 #include "io/render/mannequin_render.h"
 #include "io/report/segment_report.h"
@@ -27,11 +24,10 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand(
-      "segment",
+      cli::kSegmentCommand,
       "Cut a whole-body mesh into the 15 segment files (SPEC 6.7), posed to neutral first");
-  cmd->add_option("--mesh", o->mesh, "Body mesh (.obj, .ply, .glb, .gltf, .fbx, .dae, .zae)")
-      ->required()
-      ->check(ExistingFileCheck());
+  AddRequiredFile(cmd, cli::kMesh, o->mesh,
+                  "Body mesh (.obj, .ply, .glb, .gltf, .fbx, .dae, .zae)");
   cmd->add_option("--group", o->group, "OBJ: read only this g/o group (MakeHuman: body)");
   cmd->add_option("--units", o->units,
                   "Units of the mesh: m, dm, cm, mm (default: landmarks "
@@ -42,7 +38,7 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--front", o->front,
                   "Mesh axis the subject faces (default: from the skeleton, else the file "
                   "format's, else x)");
-  cmd->add_option("--landmarks", o->landmarks,
+  cmd->add_option(cli::kLandmarks, o->landmarks,
                   "Joint landmarks: landmarks .yaml, MakeHuman .mhskel, or a rigged mesh "
                   "(default: the mesh's own skin, else estimated from the mesh's shape, see "
                   "`mannequin landmarks`)")
@@ -51,8 +47,8 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
                   "Canonical joint -> skeleton joint names (default: MakeHuman's rig for "
                   ".mhskel; for a skin, the built-in rig map its joint names fit)")
       ->check(ExistingFileCheck());
-  cmd->add_option("--out", o->out, "Output folder for the 15 <segment>.seg files")->required();
-  cmd->add_option("--report", o->report, "Write the JSON report here");
+  cmd->add_option(cli::kOut, o->out, "Output folder for the 15 <segment>.seg files")->required();
+  cmd->add_option(cli::kReport, o->report, "Write the JSON report here");
   cmd->add_flag("--cap-holes", o->cap_holes, "Close holes of the input (eyes, mouth) first");
   cmd->add_flag("--keep-posture", o->keep_posture,
                 "Do not rotate the arms to horizontal (the mesh is already neutral)");
@@ -60,56 +56,24 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
                   "Picture of the segmented mannequin (front and side, a colour per segment, "
                   "edge centroids as dots, landmarks as crosses)");
   cmd->callback([o, &exit_code] {
-    const std::optional<JointNameMap> map =
-        o->joint_map.empty() ? std::nullopt : std::optional(ReadJointNameMap(o->joint_map));
-    LoadedMesh loaded = LoadBodyMesh(o->mesh, BodyMeshOptions{o->group});
-    // Landmarks: the file given, else the mesh's own skin, else (below) the mesh's shape.
-    const std::optional<LandmarkSource> found =
-        LandmarksForMesh(o->landmarks, o->mesh, loaded, map);
-    const LandmarkSource source = found.value_or(LandmarkSource{});
-    const ChosenFrame frame = ChooseMeshFrame(FrameFlags{o->units, o->up, o->front}, loaded.frame,
-                                              found ? &source : nullptr);
-    const InputFrame mesh_frame =
-        MakeInputFrame(frame.units, frame.up, frame.front, ErrorLocation{"", 0, "--up/--front"});
-    // Landmarks: in the frame their file declares, else in the mesh's.
-    const InputFrame landmark_frame = MakeInputFrame(
-        source.units.value_or(frame.units), source.up.value_or(frame.up),
-        source.front.value_or(frame.front),
-        ErrorLocation{o->landmarks.empty() ? o->mesh : o->landmarks, 0, "landmarks"});
-
-    SegmentInputs inputs{o->mesh,
-                         o->group,
-                         frame.units,
-                         frame.up,
-                         frame.front,
-                         static_cast<int>(loaded.mesh.nodes.size()),
-                         static_cast<int>(loaded.mesh.polygons.size()),
-                         o->landmarks.empty() ? o->mesh : o->landmarks,
-                         {}};
-    for (const auto& n : loaded.notes) inputs.notes.push_back(n);
-    for (const auto& n : source.notes) inputs.notes.push_back(n);
-    for (const auto& n : frame.notes) inputs.notes.push_back(n);
-    for (const auto& w : frame.warnings) {
-      inputs.notes.push_back("warning: " + w);
-      std::cerr << "mannequin: warning: " << w << "\n";
-    }
-    for (auto& p : loaded.mesh.nodes) p = mesh_frame.ToScan(p);
-    JointLandmarks landmarks;
-    if (!found) {
-      const AutoLandmarks estimated = EstimateLandmarks(loaded.mesh);
-      landmarks = estimated.landmarks;
-      inputs.notes.push_back(
-          "no --landmarks and no skin: joint centres estimated from the mesh's shape");
-      for (const auto& n : estimated.notes) inputs.notes.push_back(n);
-    } else {
-      landmarks = ToScan(source, landmark_frame);
-    }
+    BodyInScan body = LoadBodyInScan(
+        {o->mesh, o->group, FrameFlags{o->units, o->up, o->front}, o->landmarks, o->joint_map});
+    const SegmentInputs inputs{o->mesh,
+                               o->group,
+                               body.frame.units,
+                               body.frame.up,
+                               body.frame.front,
+                               body.input_nodes,
+                               body.input_polygons,
+                               o->landmarks.empty() ? o->mesh : o->landmarks,
+                               body.notes};
+    for (const auto& w : body.frame.warnings) std::cerr << "mannequin: warning: " << w << "\n";
     for (const auto& n : inputs.notes) std::cerr << "mannequin: note: " << n << "\n";
 
     SegmentOptions options;
     options.cap_holes = o->cap_holes;
     options.neutral_posture = !o->keep_posture;
-    const Segmentation result = SegmentBody(loaded.mesh, landmarks, options);
+    const Segmentation result = SegmentBody(body.mesh, body.landmarks, options);
 
     WriteMannequinDirectory(o->out, result.segments);
     if (!o->report.empty()) WriteStringAtomically(o->report, SegmentReportJson(inputs, result));
@@ -133,14 +97,11 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
     }
     std::cout << SegmentSummary(result);
     for (const auto& w : result.warnings) std::cerr << "mannequin: warning: " << w << "\n";
-    // Quality gate: every joint edge must be one closed loop.
-    exit_code = 0;
-    for (const JointCut& j : result.joints) {
-      if (!j.closed) {
-        std::cerr << "mannequin: " << j.name << " edge is not one closed loop\n";
-        exit_code = 1;
-      }
+    const std::vector<std::string> open = OpenJointEdges(result);
+    for (const auto& name : open) {
+      std::cerr << "mannequin: " << name << " edge is not one closed loop\n";
     }
+    exit_code = open.empty() ? 0 : 1;
   });
 }
 

@@ -106,4 +106,12 @@ std::string SegmentSummary(const Segmentation& result) {
   return out;
 }
 
+std::vector<std::string> OpenJointEdges(const Segmentation& result) {
+  std::vector<std::string> open;
+  for (const JointCut& j : result.joints) {
+    if (!j.closed) open.push_back(j.name);
+  }
+  return open;
+}
+
 }  // namespace mannequin

@@ -26,4 +26,8 @@ struct SegmentInputs {
 std::string SegmentReportJson(const SegmentInputs& inputs, const Segmentation& result);
 std::string SegmentSummary(const Segmentation& result);
 
+// The quality gate of `segment` (exit 1): every joint edge must be one closed loop. The names
+// of the joints whose edge is not, in kJoints order; empty when the gate passes.
+std::vector<std::string> OpenJointEdges(const Segmentation& result);
+
 }  // namespace mannequin

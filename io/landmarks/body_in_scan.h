@@ -1,0 +1,37 @@
+// What `segment` cuts (SPEC 6.7): a body mesh in scan axes and metres with its joint
+// landmarks, from what the user gave. Landmarks: the landmarks file, else the mesh's own skin,
+// else estimated from the mesh's shape (body/auto_landmarks.h). Units and axes: the flags, the
+// skeleton, the landmarks file, the mesh format, then the defaults (input_frame_choice.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "body/body_model.h"
+#include "body/mesh.h"
+#include "io/landmarks/input_frame_choice.h"
+
+namespace mannequin {
+
+struct BodyInScanRequest {
+  std::string mesh;       // body mesh path
+  std::string group;      // OBJ: only this g/o group ("" all)
+  FrameFlags frame;       // --units/--up/--front, empty when not given
+  std::string landmarks;  // landmarks file ("" none)
+  std::string joint_map;  // canonical joint -> skeleton joint names ("" the default)
+};
+
+struct BodyInScan {
+  Mesh mesh;                                // scan axes, metres
+  JointLandmarks landmarks;                 // scan axes, metres
+  ChosenFrame frame;                        // the mesh's units and axes as used, and why
+  int input_nodes = 0, input_polygons = 0;  // as read, before anything is changed
+  // Reader, landmark-source and frame notes, then each frame warning as "warning: ...", then
+  // how the landmarks were estimated when they were.
+  std::vector<std::string> notes;
+};
+
+// Throws Error naming the file and field of anything that cannot be read or used.
+BodyInScan LoadBodyInScan(const BodyInScanRequest& request);
+
+}  // namespace mannequin
