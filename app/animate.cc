@@ -10,6 +10,7 @@
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
+#include "batch/cli_flags.h"
 #include "core/error.h"
 #include "io/legacy/control_file.h"
 #include "io/legacy/data_file.h"
@@ -31,31 +32,29 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand(
-      "animate",
+      cli::kAnimateCommand,
       "Move every mesh node rigidly with its group's three-point frame (SPEC 6.2) and write "
       "segment files per frame, an OBJ or PLY sequence, or one animated .glb (+Y up, metres, "
       "the data's frame rate)");
-  auto* mannequin = cmd->add_option("--mannequin", options->mannequin,
+  auto* mannequin = cmd->add_option(cli::kMannequin, options->mannequin,
                                     "Directory with the 15 <segment>.seg files")
                         ->check(ExistingDirectoryCheck());
   cmd->add_option("--control", options->control,
                   "Legacy control file (SPEC 4.2): segment list, transform, "
                   "stride (a segment-less one needs --mannequin)")
       ->check(ExistingFileCheck());
-  cmd->add_option("--data", options->data,
-                  "Animation data file (SPEC 4.3), 24 control points; its rate from DATA.meta")
-      ->required()
-      ->check(ExistingFileCheck());
-  cmd->add_option("--out", options->out,
+  AddRequiredFile(cmd, cli::kData, options->data,
+                  "Animation data file (SPEC 4.3), 24 control points; its rate from DATA.meta");
+  cmd->add_option(cli::kOut, options->out,
                   "Output directory (gltf: also a .glb path; default OUT/mannequin.glb)")
       ->required();
-  cmd->add_option("--format", options->format,
+  cmd->add_option(cli::kFormat, options->format,
                   "seg: OUT/frame_NNNN/<part>.seg; obj, ply: OUT/frame_NNNN.obj|.ply (NNNN: the "
                   "data frame); gltf: .glb")
       ->check(CLI::IsMember({"seg", "obj", "ply", "gltf", "glb"}))
       ->capture_default_str();
   options->frames.AddTo(cmd, " of the data; the first defines the local coordinates");
-  auto* stride = cmd->add_option("--stride", options->animation.stride,
+  auto* stride = cmd->add_option(cli::kStride, options->animation.stride,
                                  "Use every K-th frame (default: the control file's, or 1)");
   cmd->add_option("--fps", options->fps,
                   "Frames per second of the data (default: the data's own rate, DATA.meta)")
@@ -70,7 +69,7 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
                 "the viewer's ground (y = 0)");
   RetireFlag(cmd, "--first", "--frames A:B");
   RetireFlag(cmd, "--last", "--frames A:B (B exclusive)");
-  cmd->add_option("--patches", options->patches,
+  cmd->add_option(cli::kPatches, options->patches,
                   "Directory of patch .seg files (each follows its own control points)")
       ->check(ExistingDirectoryCheck());
   cmd->add_flag("--velocities", options->velocities,

@@ -8,6 +8,7 @@
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
+#include "batch/cli_flags.h"
 #include "calib/link_lengths.h"
 #include "calib/scan_joints.h"
 #include "core/error.h"
@@ -79,15 +80,7 @@ CalibrationTargets LoadJointTargets(const CalibrateCliOptions& cli) {
 // then weighs less than the rest.
 LinkLengthOptions LoadCalibrateOptions(const CalibrateCliOptions& cli, int frames) {
   LinkLengthOptions solve;
-  solve.loss = frames > 1 ? RobustLoss::kCauchy : RobustLoss::kNone;
-  if (!cli.loss.empty()) {
-    const auto loss = RobustLossFromName(cli.loss);
-    if (!loss) {
-      throw Error(ErrorLocation{"", 0, "--loss"},
-                  "expected none, huber or cauchy, got '" + cli.loss + "'");
-    }
-    solve.loss = *loss;
-  }
+  solve.loss = LossFlag(cli.loss, frames > 1 ? RobustLoss::kCauchy : RobustLoss::kNone);
   solve.loss_scale = cli.loss_scale;
   solve.fit_translation = !cli.fixed_origin;
   solve.fit_posture = !cli.neutral;
@@ -130,29 +123,27 @@ void PrintSummary(const LinkLengthResult& result, const CalibrateGate& gate) {
 void AddCalibrateCommand(CLI::App& root, int& exit_code) {
   auto cli = std::make_shared<CalibrateCliOptions>();
   CLI::App* cmd = root.add_subcommand(
-      "calibrate",
+      cli::kCalibrateCommand,
       "DH link lengths and posture from a scan's edge centroids or mocap joint centres "
       "(SPEC 6.4): calibrated model YAML and a report with residuals, posture, standard "
       "deviations and what is unobservable; exit 1 when a gate is exceeded");
-  cmd->add_option("--model", cli->model, "DH template (YAML with a calibration: section)")
-      ->required()
-      ->check(ExistingFileCheck());
-  cmd->add_option("--mannequin", cli->mannequin, "Mannequin directory (<segment>.seg files)")
+  AddRequiredFile(cmd, cli::kModel, cli->model, "DH template (YAML with a calibration: section)");
+  cmd->add_option(cli::kMannequin, cli->mannequin, "Mannequin directory (<segment>.seg files)")
       ->check(ExistingDirectoryCheck());
-  cmd->add_option("--targets", cli->targets,
+  cmd->add_option(cli::kTargets, cli->targets,
                   "Joint centres instead of a scan: animation data file, or mocap with --map")
       ->check(ExistingFileCheck());
-  cmd->add_option("--map", cli->map,
+  cmd->add_option(cli::kMap, cli->map,
                   std::string(kMapHelp) + "; --targets is then a BVH, TRC or C3D file");
   cmd->add_option("--frames", cli->frames,
                   "Frames A:B of --targets (from 0, B exclusive; default all): lengths shared, "
                   "a posture per frame");
-  cmd->add_option("--out", cli->out, "Calibrated model YAML to write")->required();
-  cmd->add_option("--report", cli->report, "Report JSON to write")->required();
+  cmd->add_option(cli::kOut, cli->out, "Calibrated model YAML to write")->required();
+  cmd->add_option(cli::kReport, cli->report, "Report JSON to write")->required();
   cmd->add_option("--markdown", cli->markdown, "Also write a Markdown summary");
-  cmd->add_option("--max-rms", cli->max_rms, "Gate: largest joint RMS (e.g. 10mm)");
-  cmd->add_option("--max-error", cli->max_error, "Gate: largest error of any joint (e.g. 20mm)");
-  cmd->add_option("--stature", cli->stature,
+  cmd->add_option(cli::kMaxRms, cli->max_rms, "Gate: largest joint RMS (e.g. 10mm)");
+  cmd->add_option(cli::kMaxError, cli->max_error, "Gate: largest error of any joint (e.g. 20mm)");
+  cmd->add_option(cli::kStature, cli->stature,
                   "Stature H (m): enables the Winter ratio priors (overrides the model file)");
   cmd->add_option("--symmetry-weight", cli->symmetry_weight,
                   "Weight (1/m) of the left/right ties (overrides the model file)");

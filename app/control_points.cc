@@ -5,6 +5,7 @@
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
+#include "batch/cli_flags.h"
 #include "core/error.h"
 #include "io/legacy/data_file.h"
 #include "io/mocap/joint_map.h"
@@ -63,32 +64,32 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand(
-      "control-points",
+      cli::kControlPointsCommand,
       "Animation data file (24 control points per frame, metres, scan axes, its rate in DATA.meta) "
       "from mocap "
       "(BVH, TRC, C3D with a joint map) or from a DH model and a joint-angle history");
-  cmd->add_option("--from", options->from, "Source: mocap or dh")
+  cmd->add_option(cli::kFrom, options->from, "Source: mocap or dh")
       ->required()
       ->check(CLI::IsMember({"mocap", "dh"}));
   // Two options (not one with two names), so that a message names the one the user typed.
   cmd->add_option("--input", options->input, "mocap: BVH, TRC or C3D file")
       ->check(ExistingFileCheck());
-  cmd->add_option("--mocap", options->input, "mocap: the same as --input")
+  cmd->add_option(cli::kMocap, options->input, "mocap: the same as --input")
       ->check(ExistingFileCheck())
       ->excludes("--input");
-  cmd->add_option("--map", options->map, std::string("mocap: ") + kMapHelp);
+  cmd->add_option(cli::kMap, options->map, std::string("mocap: ") + kMapHelp);
   cmd->add_option("--gaps", options->gaps,
                   "mocap: missing points: fail (name them), fill:N (cubic, gaps <= N frames) "
                   "or drop (skip frames)")
       ->capture_default_str();
   options->frames.AddTo(cmd, " of the mocap file or history");
-  cmd->add_option("--stride", options->stride, "Use every K-th frame of the range")
+  cmd->add_option(cli::kStride, options->stride, "Use every K-th frame of the range")
       ->capture_default_str();
   AddMocapReadFlags(cmd, options->read);
-  cmd->add_option("--model", options->model, "dh: DH model YAML")->check(ExistingFileCheck());
-  cmd->add_option("--angles", options->angles, "dh: joint-angle history")
+  cmd->add_option(cli::kModel, options->model, "dh: DH model YAML")->check(ExistingFileCheck());
+  cmd->add_option(cli::kAngles, options->angles, "dh: joint-angle history")
       ->check(ExistingFileCheck());
-  cmd->add_option("--out", options->out, "Animation data file to write")->required();
+  cmd->add_option(cli::kOut, options->out, "Animation data file to write")->required();
   cmd->callback([options, &exit_code] {
     if (options->from == "dh") {
       // The same path as `mannequin fk --out` (io/model + retarget/dh_control_points): all 24

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "calib/alignment.h"
 #include "core/error.h"
 #include "core/frame_range.h"
 #include "io/cli_values.h"
@@ -69,6 +70,17 @@ inline constexpr const char* kMapHelp =
 // The joint map file `--map` names (a path or a shipped map's name); "" stays "".
 inline std::string ResolveMap(const std::string& name_or_path) {
   return name_or_path.empty() ? name_or_path : ResolveMapPath(name_or_path, MapSearchDirs());
+}
+
+// The robust loss `--loss` names (none, huber, cauchy), or `fallback` when it was not given.
+inline RobustLoss LossFlag(const std::string& name, RobustLoss fallback) {
+  if (name.empty()) return fallback;
+  const auto loss = RobustLossFromName(name);
+  if (!loss) {
+    throw Error(ErrorLocation{"", 0, "--loss"},
+                "expected none, huber or cauchy, got '" + name + "'");
+  }
+  return *loss;
 }
 
 // Frames per second of a motion's outputs: --fps when given (> 0), else the data's own rate.

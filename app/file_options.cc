@@ -27,6 +27,16 @@ CLI::Validator ExistingDirectoryCheck() {
   return CLI::Validator([](std::string& path) { return CheckPath(path, true); }, "DIR");
 }
 
+CLI::Option* AddRequiredFile(CLI::App* cmd, const std::string& flag, std::string& path,
+                             const std::string& help) {
+  return cmd->add_option(flag, path, help)->required()->check(ExistingFileCheck());
+}
+
+CLI::Option* AddRequiredDirectory(CLI::App* cmd, const std::string& flag, std::string& path,
+                                  const std::string& help) {
+  return cmd->add_option(flag, path, help)->required()->check(ExistingDirectoryCheck());
+}
+
 void AddMocapReadFlags(CLI::App* cmd, MocapReadOptions& options) {
   cmd->add_option("--units", options.units,
                   "Length unit of a file that does not declare one (BVH): m|dm|cm|mm|in")

@@ -16,6 +16,12 @@ CLI::Validator ExistingFileCheck();
 // For ->check(): the path exists and is a directory.
 CLI::Validator ExistingDirectoryCheck();
 
+// `flag PATH` that the command needs: required, and an existing file (directory).
+CLI::Option* AddRequiredFile(CLI::App* cmd, const std::string& flag, std::string& path,
+                             const std::string& help);
+CLI::Option* AddRequiredDirectory(CLI::App* cmd, const std::string& flag, std::string& path,
+                                  const std::string& help);
+
 // --units and --fps of a command that reads mocap, into `options`.
 void AddMocapReadFlags(CLI::App* cmd, MocapReadOptions& options);
 

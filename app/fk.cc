@@ -7,6 +7,7 @@
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
+#include "batch/cli_flags.h"
 #include "core/error.h"
 #include "io/legacy/data_file.h"
 #include "io/model/dh_model_file.h"
@@ -29,17 +30,13 @@ void AddFkCommand(CLI::App& root, int& exit_code) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand(
-      "fk",
+      cli::kFkCommand,
       "Control points for every frame of a joint-angle history through a DH model: an "
       "animation data file (24 points per frame, metres) and/or JSON");
-  cmd->add_option("--model", options->model, "DH model YAML (SPEC 5)")
-      ->required()
-      ->check(ExistingFileCheck());
-  cmd->add_option("--angles", options->angles,
-                  "Joint-angle history (SPEC 4.4; its '# rate: R' line gives the rate)")
-      ->required()
-      ->check(ExistingFileCheck());
-  cmd->add_option("--out", options->out,
+  AddRequiredFile(cmd, cli::kModel, options->model, "DH model YAML (SPEC 5)");
+  AddRequiredFile(cmd, cli::kAngles, options->angles,
+                  "Joint-angle history (SPEC 4.4; its '# rate: R' line gives the rate)");
+  cmd->add_option(cli::kOut, options->out,
                   "Animation data file to write (needs all 24 control points in the model); "
                   "its rate goes to DATA.meta");
   cmd->add_flag("--json", options->json,
@@ -49,7 +46,7 @@ void AddFkCommand(CLI::App& root, int& exit_code) {
       ->check(CLI::IsMember({"scan", "model"}))
       ->capture_default_str();
   options->frames.AddTo(cmd, " of the history");
-  cmd->add_option("--stride", options->stride, "Use every K-th frame of the range")
+  cmd->add_option(cli::kStride, options->stride, "Use every K-th frame of the range")
       ->capture_default_str();
   RetireFlag(cmd, "--steps", "--frames A:B");
   cmd->callback([options, &exit_code] {

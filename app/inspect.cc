@@ -25,9 +25,7 @@ void AddInspectCommand(CLI::App& root, int& exit_code) {
       "What a mocap file (BVH, TRC, C3D) holds: format, frames, rate, units, labels, missing "
       "frames per label, and with --frame K or --frames A:B every label's position (file "
       "units and axes)");
-  cmd->add_option("file", options->file, "BVH, TRC or C3D file")
-      ->required()
-      ->check(ExistingFileCheck());
+  AddRequiredFile(cmd, "file", options->file, "BVH, TRC or C3D file");
   cmd->add_flag("--json", options->json, "Print JSON instead of a table");
   options->frames.AddTo(cmd, ": also print every label's position there");
   AddMocapReadFlags(cmd, options->read);

@@ -21,9 +21,7 @@ void AddLandmarksCommand(CLI::App& root, int& exit_code) {
       "landmarks",
       "Estimate the 14 joint centres of a standing T- or A-pose body mesh from its shape and "
       "write them as a landmarks .yaml (for `segment --landmarks`)");
-  cmd->add_option("--mesh", o->mesh, "Body mesh (.obj, .ply)")
-      ->required()
-      ->check(ExistingFileCheck());
+  AddRequiredFile(cmd, "--mesh", o->mesh, "Body mesh (.obj, .ply)");
   cmd->add_option("--group", o->group, "OBJ: read only this g/o group (MakeHuman: body)");
   cmd->add_option("--units", o->units, "Units of the mesh: m, dm, cm, mm (default m)");
   cmd->add_option("--up", o->up, "Mesh axis pointing up: x, y, z, -x, -y, -z (default z)");

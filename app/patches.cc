@@ -7,6 +7,7 @@
 
 #include "app/commands.h"
 #include "app/file_options.h"
+#include "batch/cli_flags.h"
 #include "io/atomic_file.h"
 #include "io/legacy/mannequin_directory.h"
 #include "io/legacy/segment_file.h"
@@ -22,14 +23,13 @@ void AddPatchesCommand(CLI::App& root, int& exit_code) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd =
-      root.add_subcommand("patches",
+      root.add_subcommand(cli::kPatchesCommand,
                           "Sphere and ellipsoid patches over the joint gaps (SPEC 6.6), written as "
                           "patch_<joint>[_<group>].seg segment files placed by their R and t");
-  cmd->add_option("--mannequin", options->mannequin, "Folder of the 15 <segment>.seg files")
-      ->required()
-      ->check(ExistingDirectoryCheck());
-  cmd->add_option("--out", options->out, "Output folder for the patch files")->required();
-  cmd->add_option("--report", options->report, "Write the patch sizes as JSON to this file");
+  AddRequiredDirectory(cmd, cli::kMannequin, options->mannequin,
+                       "Folder of the 15 <segment>.seg files");
+  cmd->add_option(cli::kOut, options->out, "Output folder for the patch files")->required();
+  cmd->add_option(cli::kReport, options->report, "Write the patch sizes as JSON to this file");
   cmd->add_option("--resolution", options->patches.resolution,
                   "Nodes around each patch's equator (even, >= 4)")
       ->capture_default_str();

@@ -13,6 +13,7 @@
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
+#include "batch/cli_flags.h"
 #include "core/error.h"
 #include "io/legacy/data_file.h"
 #include "io/mesh/animation_export.h"
@@ -34,24 +35,24 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand(
-      "render",
+      cli::kRenderCommand,
       "PNG previews (front and side views), contact sheets, videos and residual bar charts");
-  cmd->add_option("--mannequin", options->mannequin, "Directory with the 15 <segment>.seg files")
+  cmd->add_option(cli::kMannequin, options->mannequin, "Directory with the 15 <segment>.seg files")
       ->check(ExistingDirectoryCheck());
-  cmd->add_option("--data", options->data, "Animation data file: pose the mannequin by it")
+  cmd->add_option(cli::kData, options->data, "Animation data file: pose the mannequin by it")
       ->check(ExistingFileCheck());
   options->frames.AddTo(cmd,
                         " of the data: --frame is the PNG's frame (default: the first); "
                         "--frames limits the sheet and the video");
-  cmd->add_option("--sheet", options->sheet, "Contact sheet of N evenly spaced frames");
+  cmd->add_option(cli::kSheet, options->sheet, "Contact sheet of N evenly spaced frames");
   RetireFlag(cmd, "--step", "--frame K");
-  cmd->add_option("--out", options->out, "PNG to write (the view, sheet or residual chart)");
+  cmd->add_option(cli::kOut, options->out, "PNG to write (the view, sheet or residual chart)");
   cmd->add_option("--width", options->render.width, "Image width, pixels")->capture_default_str();
   cmd->add_option("--height", options->render.height, "Image height, pixels")
       ->capture_default_str();
-  cmd->add_option("--patches", options->patches, "Directory of patch .seg files")
+  cmd->add_option(cli::kPatches, options->patches, "Directory of patch .seg files")
       ->check(ExistingDirectoryCheck());
-  cmd->add_option("--targets", options->targets,
+  cmd->add_option(cli::kTargets, options->targets,
                   "Data file of alignment targets (joint centres 1-14) drawn as crosses")
       ->check(ExistingFileCheck());
   cmd->add_option("--video", options->video,
@@ -61,9 +62,9 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
                   "Frames per second of the data (default: the data's own rate, DATA.meta); the "
                   "video plays at fps / stride, in real time")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--stride", options->stride, "Video: use every K-th frame")
+  cmd->add_option(cli::kStride, options->stride, "Video: use every K-th frame")
       ->capture_default_str();
-  cmd->add_option("--residuals", options->residuals,
+  cmd->add_option(cli::kResiduals, options->residuals,
                   "Alignment report JSON: bar chart of joints[].error (to --out, or to "
                   "<out>_residuals.png when a mannequin is rendered too)")
       ->check(ExistingFileCheck());
