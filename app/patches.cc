@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
+#include "batch/cli_flags.h"
 #include "io/atomic_file.h"
 #include "io/legacy/data_file.h"
 #include "io/legacy/mannequin_directory.h"
@@ -30,15 +31,14 @@ void AddPatchesCommand(CLI::App& root, int& exit_code) {
   };
   auto options = std::make_shared<Options>();
   CLI::App* cmd =
-      root.add_subcommand("patches",
+      root.add_subcommand(cli::kPatchesCommand,
                           "Sphere and ellipsoid patches over the joint gaps (SPEC 6.6), written as "
                           "patch_<joint>[_<group>].seg segment files placed by their R and t");
-  cmd->add_option("--mannequin", options->mannequin, "Folder of the 15 <segment>.seg files")
-      ->required()
-      ->check(ExistingDirectoryCheck());
-  cmd->add_option("--out", options->out, "Output folder for the patch files")->required();
-  cmd->add_option("--report", options->report, "Write the patch sizes as JSON to this file");
-  cmd->add_option("--data", options->data,
+  AddRequiredDirectory(cmd, cli::kMannequin, options->mannequin,
+                       "Folder of the 15 <segment>.seg files");
+  cmd->add_option(cli::kOut, options->out, "Output folder for the patch files")->required();
+  cmd->add_option(cli::kReport, options->report, "Write the patch sizes as JSON to this file");
+  cmd->add_option(cli::kData, options->data,
                   "Animation data file the mannequin is aligned to: size the patches to stay "
                   "under the skin in every frame of it (as `animate --data` plays it), not "
                   "only in the mannequin's own posture")
@@ -46,7 +46,7 @@ void AddPatchesCommand(CLI::App& root, int& exit_code) {
   options->frames.AddTo(cmd,
                         " of the data (as given to animate; the first is the mannequin's "
                         "posture)");
-  cmd->add_option("--stride", options->animation.stride,
+  cmd->add_option(cli::kStride, options->animation.stride,
                   "Fit against every K-th frame only (faster; frames in between are not checked)")
       ->capture_default_str();
   cmd->add_option("--resolution", options->patches.resolution,
