@@ -114,7 +114,7 @@ TEST(SkinSurface, FitUnderSkinThroughMotionHoldsInEveryFrame) {
   constexpr int kFrames = 13;
   std::vector<RigidTransform<double>> lower_poses;
   for (int k = 0; k < kFrames; ++k) {
-    const double angle = kPi / 3.0 * k / (kFrames - 1);
+    const double angle = std::numbers::pi / 3.0 * k / (kFrames - 1);
     RigidTransform<double> pose;
     pose.rotation = Eigen::AngleAxisd(angle, Vector3d::UnitY()).toRotationMatrix();
     pose.translation = turn_centre - pose.rotation * turn_centre;
