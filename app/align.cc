@@ -4,11 +4,13 @@
 // [--config C.yaml]: fits the mannequin to one frame of a motion (SPEC 6.5) and gates on the
 // residuals (exit 1).
 //
-// Scaling and floor by target kind (docs/real_data.md): mocap through --map is another person
-// than the scan, so the per-axis scale factors are fitted and the feet put on the capture's
-// floor (io/mocap/capture_floor.h); an animation data file carries no provenance (SPEC 4.3),
-// so it is taken as DH FK of the scan's own model (s = 1, no floor) unless --scale-segments
-// or --floor say otherwise.
+// Scaling and floor by target kind (docs/real_data.md): mocap is another person than the
+// scan, so the per-axis scale factors are fitted and the feet put on the capture's floor
+// (io/mocap/capture_floor.h). Mocap is a file read through --map, or an animation data file
+// whose sidecar says `source: mocap` (control-points --from mocap writes it, with the floor
+// as `floor_z`); a data file of DH FK (`source: dh`, fk and control-points --from dh) or of
+// unstated source is the scan's own model: s = 1, no floor. --scale-segments, --no-scale and
+// --floor override.
 #include <filesystem>
 #include <iostream>
 
@@ -54,8 +56,9 @@ struct AlignCliOptions {
 struct LoadedTargets {
   JointTargets joints;
   int frame = 0;
-  bool mocap = false;                  // another person than the scan
-  std::optional<double> floor_height;  // the capture's floor (scan axes, m)
+  bool mocap = false;                            // another person than the scan
+  MotionSource source = MotionSource::kUnknown;  // what the target file says produced it
+  std::optional<double> floor_height;            // the capture's floor (scan axes, m)
 };
 
 // The joint targets of frame --frame: through the joint map for mocap (metres, scan axes; a
@@ -82,6 +85,7 @@ LoadedTargets LoadAlignTargets(const AlignCliOptions& cli, std::vector<std::stri
     }
     out.joints = JointTargetsFromSeries(points.series, 0);
     out.mocap = true;
+    out.source = MotionSource::kMocap;
     for (const std::string& w : points.orientation.warnings) {
       std::cerr << "warning: " << cli.map << ": " << w << "\n";
       warnings.push_back(cli.map + ": " + w);
@@ -98,6 +102,10 @@ LoadedTargets LoadAlignTargets(const AlignCliOptions& cli, std::vector<std::stri
   } catch (const Error& e) {
     throw Error(ErrorLocation{cli.targets, out.frame + 1, "control points"}, e.problem());
   }
+  // The sidecar's provenance: control-points --from mocap fits like the --map route.
+  out.source = series.source;
+  out.mocap = series.source == MotionSource::kMocap;
+  if (out.mocap) out.floor_height = series.floor_z;
   return out;
 }
 
@@ -180,7 +188,8 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
                   std::string(kMapHelp) +
                       "; --targets is then a BVH, TRC or C3D file (another person: scaled)");
   cmd->add_option("--targets", cli->targets,
-                  "Animation data file (DH FK of the scan: s = 1), or mocap with --map")
+                  "Animation data file (its DATA.meta source: mocap is scaled, dh keeps s = 1), "
+                  "or mocap with --map")
       ->required()
       ->check(ExistingFileCheck());
   cmd->add_option("--out", cli->out, "Folder for the aligned <segment>.seg files")->required();
@@ -192,8 +201,8 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--max-error", cli->max_error,
                   "Gate: largest final error of any joint (10mm, 0.01m, 1cm)");
   cmd->add_flag("--scale-segments", cli->scale_segments,
-                "Fit per-axis scale factors per group (prior 1); the default for --map");
-  cmd->add_flag("--no-scale", cli->no_scale, "Keep the scan's proportions (s = 1), also for --map");
+                "Fit per-axis scale factors per group (prior 1); the default for mocap");
+  cmd->add_flag("--no-scale", cli->no_scale, "Keep the scan's proportions (s = 1), also for mocap");
   cmd->add_option("--floor", cli->floor,
                   "Floor height (scan z, a length) the soles stand on; --map decides it from "
                   "the file type");
@@ -230,7 +239,8 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
     WriteMannequinDirectory(cli->out, ApplyAlignment(segments, result));
     AlignReportInput report{&result, options, gate_limits, cli->mannequin, cli->targets, warnings};
     report.frame = targets.frame;
-    report.target_kind = targets.mocap ? "mocap" : "data";
+    report.target_kind = cli->map.empty() ? "data" : "mocap";
+    report.target_source = std::string(MotionSourceName(targets.source));
     WriteStringAtomically(cli->report, AlignReportJson(report));
     if (!cli->junit.empty()) WriteStringAtomically(cli->junit, AlignJunitXml(report));
     if (!cli->markdown.empty()) WriteStringAtomically(cli->markdown, AlignMarkdown(report));

@@ -181,6 +181,13 @@ void AddCalibrateCommand(CLI::App& root, int& exit_code) {
 
     const CalibrationTargets targets =
         cli->targets.empty() ? LoadScanTargets(*cli) : LoadJointTargets(*cli);
+    // The Winter priors are ratios of the subject's stature: a scan measures its own, the
+    // model file's `stature` is the template's subject (--stature overrides both).
+    if (!cli->stature && settings.stature && targets.stature) {
+      std::cerr << "note: the Winter ratio priors use the scan's stature " << *targets.stature
+                << " m (the template's is " << *settings.stature << " m; --stature sets it)\n";
+      settings.stature = *targets.stature;
+    }
     const LinkLengthOptions solve =
         LoadCalibrateOptions(*cli, static_cast<int>(targets.frames.size()));
     const LinkLengthResult result = CalibrateLinkLengths(model, settings, targets, solve);

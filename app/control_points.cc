@@ -7,6 +7,7 @@
 #include "app/file_options.h"
 #include "core/error.h"
 #include "io/legacy/data_file.h"
+#include "io/mocap/capture_floor.h"
 #include "io/mocap/joint_map.h"
 #include "io/mocap/mocap_file.h"
 #include "io/model/dh_model_file.h"
@@ -126,10 +127,14 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
     std::vector<std::string> warnings;
     const MocapRecording recording = ReadMocapFile(options->input, options->read, &warnings);
     PrintWarnings(warnings);
-    const MocapConversion result = ConvertMocap(recording, map, conversion);
+    MocapConversion result = ConvertMocap(recording, map, conversion);
     for (const std::string& warning : result.points.orientation.warnings) {
       std::cerr << "warning: " << options->map << ": " << warning << "\n";
     }
+    // The sidecar says "mocap" (align then scales) and where the capture's floor is.
+    result.points.series.floor_z =
+        CaptureFloorHeight(recording, result.points.orientation.scan_from_source *
+                                          SourceMetresPerUnit(map, recording));
     WriteDataFile(options->out, result.points.series);
     std::cout << MocapOrientationText(result.points.orientation);
     std::cout << GapStatisticsText(recording, result.gaps);

@@ -4,13 +4,25 @@
 
 #include <Eigen/Core>
 #include <cassert>
+#include <optional>
 #include <vector>
 
 namespace mannequin {
 
+// Where a motion's control points came from: tells a fit whether the subject is the scan
+// (DH forward kinematics of the scan's own model keeps its proportions) or another person
+// (motion capture: scale the segments, stand on the capture's floor).
+enum class MotionSource {
+  kUnknown,  // not stated (a data file without a sidecar, or one written before sources)
+  kDh,       // forward kinematics of a DH model
+  kMocap,    // motion capture through a joint map
+};
+
 struct ControlPointSeries {
-  int point_count = 0;                  // control points per step
-  double rate_hz = 0.0;                 // time steps per second; 0 when the source did not say
+  int point_count = 0;   // control points per step
+  double rate_hz = 0.0;  // time steps per second; 0 when the source did not say
+  MotionSource source = MotionSource::kUnknown;  // what produced the points
+  std::optional<double> floor_z;        // the capture's floor height (scan z, m); mocap only
   std::vector<Eigen::Vector3d> points;  // step-major: step s, point p at s * point_count + p
 
   int StepCount() const {

@@ -50,13 +50,19 @@ std::vector<int> UnionOf(const std::vector<int>& a, const std::vector<int>& b) {
 
 // Winter's ratios of stature H (SPEC 6.4) that joint centres can measure: the distance
 // between two joints, or a joint's standing height (scan z with the model base on the floor).
+// Not his shoulder width (0.259 H) and hip width (0.191 H): in his figure (Winter,
+// "Biomechanics and Motor Control of Human Movement", fig. 4.1) they are breadths of the
+// body's outline, skin to skin, not distances between joint centres (the hip joint centres
+// are about half the hip breadth apart: 0.18 m on the MakeHuman body against 0.191 H =
+// 0.33 m). As joint-centre priors they pulled the hips, whose lateral offset from the edge
+// centroid is loosely known, 45 mm outward, and so lengthened the thighs by 10 mm.
 struct WinterEntry {
   const char* what;
   double ratio;
   int joint_a;
   int joint_b;  // -1: standing height of joint_a
 };
-constexpr std::array<WinterEntry, 18> kWinterTable = {{
+constexpr std::array<WinterEntry, 16> kWinterTable = {{
     {"right upper arm", 0.186, 2, 4},
     {"left upper arm", 0.186, 3, 5},
     {"right forearm", 0.146, 4, 6},
@@ -65,8 +71,6 @@ constexpr std::array<WinterEntry, 18> kWinterTable = {{
     {"left thigh", 0.245, 9, 11},
     {"right shank", 0.246, 10, 12},
     {"left shank", 0.246, 11, 13},
-    {"shoulder width", 0.259, 2, 3},
-    {"hip width", 0.191, 8, 9},
     {"right hip height", 0.530, 8, -1},
     {"left hip height", 0.530, 9, -1},
     {"right knee height", 0.285, 10, -1},
@@ -325,7 +329,13 @@ Setup MakeSetup(const DhModel& model, const DhCalibrationSettings& settings,
       bool usable = true;
       std::vector<int> chain;
       for (int j : joints_used) {
-        if (s.control_point[j] < 0)
+        // On a scan, a ratio through a hip (thigh, hip height) would decide the hip's offset
+        // from its edge centroid (where the joint lies inside the section), which the offset
+        // prior describes and Winter's table does not: it moved MakeHuman's hips 5-8 mm up
+        // and lengthened its thighs by as much. Such ratios are left out for scans.
+        if (targets.edge_centroids && OffsetSlotOfJoint(j) >= 0)
+          usable = false;
+        else if (s.control_point[j] < 0)
           usable = false;
         else
           chain = UnionOf(chain, s.chain[j]);
@@ -1040,6 +1050,7 @@ CalibrationTargets TargetsOfScan(const ScanJoints& scan) {
   targets.edge_centroids = true;
   targets.frames.resize(1);
   targets.frames[0].joints = scan.centroid;
+  if (scan.stature > 0.0) targets.stature = scan.stature;
   return targets;
 }
 

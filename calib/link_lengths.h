@@ -218,6 +218,9 @@ struct CalibrationTargets {
   // true: a scan's edge centroids (neck, pelvis_torso and hips are centroid + offset);
   // false: joint centres (mocap), each its own target.
   bool edge_centroids = true;
+  // The subject's stature when the targets measure it (a scan: head top to sole), for the
+  // Winter ratio priors in place of the template's (the model file's `stature`).
+  std::optional<double> stature;
 };
 
 // The scan's edge centroids as one frame of targets.

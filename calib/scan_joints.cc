@@ -47,11 +47,13 @@ ScanJoints FindScanJoints(const std::vector<BodySegment>& segments,
                 std::to_string(segments.size()));
   }
   std::array<std::vector<EdgeLoop>, kSegmentCount> loops;
+  double highest = -std::numeric_limits<double>::infinity();
   for (int s = 0; s < kSegmentCount; ++s) {
     const Mesh world = segments[s].WorldMesh();
     if (world.nodes.empty()) {
       throw Error("segment '" + std::string(kSegmentNames[s]) + "' has no nodes");
     }
+    for (const Eigen::Vector3d& p : world.nodes) highest = std::max(highest, options.up.dot(p));
     EdgeLoopResult found = FindEdgeLoops(world);
     if (!found.diagnostics.open_chains.empty()) {
       const auto& chain = found.diagnostics.open_chains.front();
@@ -95,6 +97,11 @@ ScanJoints FindScanJoints(const std::vector<BodySegment>& segments,
     out.sole[side] = SoleNodes(segments[*SegmentIndex(side == 0 ? "right_foot" : "left_foot")],
                                options.up, options.sole_band);
   }
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const auto& sole : out.sole) {
+    for (const Eigen::Vector3d& p : sole) lowest = std::min(lowest, options.up.dot(p));
+  }
+  if (std::isfinite(lowest)) out.stature = highest - lowest;
   return out;
 }
 

@@ -21,6 +21,9 @@ struct ScanJoints {
   // lowest node along the scan's up axis; empty when not measured (alignment then ignores
   // the floor).
   std::array<std::vector<Eigen::Vector3d>, 2> sole{};
+  // The scan's stature (m): its highest node minus its lowest sole node along the up axis
+  // (a standing body: head top to sole); 0 when the feet have no nodes.
+  double stature = 0.0;
 };
 
 // Options for matching a joint's edge loop on its two segments.

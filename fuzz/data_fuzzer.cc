@@ -1,5 +1,6 @@
-// libFuzzer target: the animation data file (SPEC 4.3) must throw mannequin::Error on bad
-// input and never crash, hang or read out of bounds.
+// libFuzzer target: the animation data file (SPEC 4.3) and its sidecar (docs/
+// animation_data.md) must throw mannequin::Error on bad input and never crash, hang or read
+// out of bounds.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -12,6 +13,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     const auto parsed = mannequin::ParseDataFile("fuzz.dat", text);
     (void)mannequin::FormatDataFile(parsed);
+  } catch (const mannequin::Error&) {
+  }
+  try {
+    mannequin::ControlPointSeries series;
+    series.point_count = 1;
+    series.AppendStep({Eigen::Vector3d::Zero()});
+    mannequin::ParseDataFileSidecar("fuzz.dat.meta", text, series);
+    (void)mannequin::FormatDataFileSidecar(series);
   } catch (const mannequin::Error&) {
   }
   return 0;

@@ -46,6 +46,7 @@ DhControlPointResult DhControlPoints(const DhModel& model, const JointAngleHisto
   const int point_count = static_cast<int>(points.size());
   result.series.point_count = point_count;
   result.series.rate_hz = history.rate_hz / options.stride;
+  result.series.source = MotionSource::kDh;
   const int used = (range.count() - 1) / options.stride + 1;
   result.series.points.reserve(static_cast<std::size_t>(used) * point_count);
   result.steps.reserve(used);

@@ -786,6 +786,7 @@ MocapControlPoints ComputeMocapControlPoints(const MocapRecording& recording,
   MocapControlPoints out;
   out.orientation = orientation;
   out.series.point_count = kControlPointCount;
+  out.series.source = MotionSource::kMocap;
   out.series.points.reserve(frames.size() * kControlPointCount);
   out.missing.reserve(frames.size() * kControlPointCount);
   out.source_frames = frames;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "io/atomic_file.h"
 #include "io/legacy/number_format.h"
@@ -50,10 +51,24 @@ ControlPointSeries ParseDataFile(const std::string& name, std::string text, int 
 
 std::string DataFileSidecarPath(const std::string& data_path) { return data_path + ".meta"; }
 
+std::string_view MotionSourceName(MotionSource source) {
+  switch (source) {
+    case MotionSource::kDh:
+      return "dh";
+    case MotionSource::kMocap:
+      return "mocap";
+    case MotionSource::kUnknown:
+      break;
+  }
+  return "unknown";
+}
+
 void ParseDataFileSidecar(const std::string& name, std::string text, ControlPointSeries& series) {
   TextReader in = TextReader::FromString(name, std::move(text));
   double rate = 0.0;
   long long steps = -1;
+  MotionSource source = MotionSource::kUnknown;
+  std::optional<double> floor_z;
   while (in.NextNonBlankLine('#')) {
     const std::string_view line = in.line();
     const auto colon = line.find(':');
@@ -62,13 +77,24 @@ void ParseDataFileSidecar(const std::string& name, std::string text, ControlPoin
     auto value_tokens = SplitWhitespace(line.substr(colon + 1));
     if (key_tokens.size() != 1 || value_tokens.size() != 1) in.Fail("key", "expected 'key: value'");
     const std::string key(key_tokens[0]);
+    const std::string_view value = value_tokens[0];
     if (key == "rate_hz") {
-      rate = in.ParseDouble(value_tokens[0], "rate_hz");
+      rate = in.ParseDouble(value, "rate_hz");
       if (!(rate > 0)) in.Fail("rate_hz", "must be above 0 (time steps per second)");
     } else if (key == "steps") {
-      steps = in.ParseInt(value_tokens[0], "steps");
+      steps = in.ParseInt(value, "steps");
+    } else if (key == "source") {
+      if (value == "dh") {
+        source = MotionSource::kDh;
+      } else if (value == "mocap") {
+        source = MotionSource::kMocap;
+      } else {
+        in.Fail("source", "expected dh or mocap, found '" + std::string(value) + "'");
+      }
+    } else if (key == "floor_z") {
+      floor_z = in.ParseDouble(value, "floor_z");
     } else {
-      in.Fail(key, "unknown key (expected rate_hz or steps)");
+      in.Fail(key, "unknown key (expected rate_hz, steps, source or floor_z)");
     }
   }
   if (steps >= 0 && steps != series.StepCount()) {
@@ -77,6 +103,8 @@ void ParseDataFileSidecar(const std::string& name, std::string text, ControlPoin
                     std::to_string(series.StepCount()) + " (a stale sidecar: fix or delete it)");
   }
   series.rate_hz = rate;
+  series.source = source;
+  series.floor_z = floor_z;
 }
 
 ControlPointSeries ReadDataFile(const std::string& path, int expected_points) {
@@ -104,21 +132,42 @@ std::string FormatDataFile(const ControlPointSeries& series) {
   return out;
 }
 
+namespace {
+
+bool HasSidecarContent(const ControlPointSeries& series) {
+  return (std::isfinite(series.rate_hz) && series.rate_hz > 0) ||
+         series.source != MotionSource::kUnknown ||
+         (series.floor_z && std::isfinite(*series.floor_z));
+}
+
+}  // namespace
+
 std::string FormatDataFileSidecar(const ControlPointSeries& series) {
-  char rate[64];
-  std::snprintf(rate, sizeof rate, "rate_hz: %.9g\n", series.rate_hz);
-  return std::string("# mannequin animation data sidecar (docs/animation_data.md)\n") + rate +
-         "steps: " + std::to_string(series.StepCount()) + "\n";
+  std::string out = "# mannequin animation data sidecar (docs/animation_data.md)\n";
+  char number[64];
+  if (std::isfinite(series.rate_hz) && series.rate_hz > 0) {
+    std::snprintf(number, sizeof number, "rate_hz: %.9g\n", series.rate_hz);
+    out += number;
+  }
+  out += "steps: " + std::to_string(series.StepCount()) + "\n";
+  if (series.source != MotionSource::kUnknown) {
+    out += "source: " + std::string(MotionSourceName(series.source)) + "\n";
+  }
+  if (series.floor_z && std::isfinite(*series.floor_z)) {
+    std::snprintf(number, sizeof number, "floor_z: %.9g\n", *series.floor_z);
+    out += number;
+  }
+  return out;
 }
 
 void WriteDataFile(const std::string& path, const ControlPointSeries& series) {
   WriteStringAtomically(path, FormatDataFile(series));
   const std::string sidecar = DataFileSidecarPath(path);
-  if (std::isfinite(series.rate_hz) && series.rate_hz > 0) {
+  if (HasSidecarContent(series)) {
     WriteStringAtomically(sidecar, FormatDataFileSidecar(series));
   } else {
     std::error_code ec;
-    std::filesystem::remove(sidecar, ec);  // a rate-less series must not inherit an old rate
+    std::filesystem::remove(sidecar, ec);  // a bare series must not inherit an old rate
   }
 }
 

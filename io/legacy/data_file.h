@@ -7,12 +7,18 @@
 //   # mannequin animation data sidecar (docs/animation_data.md)
 //   rate_hz: 120
 //   steps: 994
+//   source: mocap
+//   floor_z: 0
 //
-// `steps` guards against a stale sidecar: a data file rewritten by another tool with a
-// different number of lines makes the sidecar an error, never a silently wrong clip length.
+// `source` (dh | mocap) says whether the points are DH forward kinematics (the scan's own
+// proportions) or motion capture (another person: `align` scales the segments), `floor_z`
+// the capture's floor height in scan axes (m). `steps` guards against a stale sidecar: a data file
+// rewritten by another tool with a different number of lines makes the sidecar an error, never a
+// silently wrong clip length.
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "body/control_points.h"
 
@@ -28,12 +34,17 @@ ControlPointSeries ReadDataFile(const std::string& path, int expected_points = 0
 ControlPointSeries ParseDataFile(const std::string& name, std::string text,
                                  int expected_points = 0);
 
-// The sidecar's content: sets series.rate_hz after checking `steps` against the series.
+// The sidecar's content: sets series.rate_hz, source and floor_z after checking `steps`
+// against the series.
 void ParseDataFileSidecar(const std::string& name, std::string text, ControlPointSeries& series);
+
+// "dh", "mocap" or "unknown" (the sidecar's `source` values; reports use them too).
+std::string_view MotionSourceName(MotionSource source);
 
 std::string FormatDataFile(const ControlPointSeries& series);
 std::string FormatDataFileSidecar(const ControlPointSeries& series);
-// Writes the data file and, when series.rate_hz > 0, its sidecar (else removes a stale one).
+// Writes the data file and, when the series has a rate, a source or a floor, its sidecar (else
+// removes a stale one).
 void WriteDataFile(const std::string& path, const ControlPointSeries& series);
 
 }  // namespace mannequin

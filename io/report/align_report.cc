@@ -111,6 +111,7 @@ std::string AlignReportJson(const AlignReportInput& input) {
       {"targets", input.targets},
       {"frame", input.frame},
       {"target_kind", input.target_kind},
+      {"target_source", input.target_source},
       {"joints", joints},
       {"rms", r.final.rms},
       {"max", r.final.max},

@@ -31,9 +31,10 @@ struct AlignReportInput {
   AlignGate gate;
   std::string mannequin;  // paths as the user gave them
   std::string targets;
-  std::vector<std::string> warnings;  // the targets reader's, once each (reported as given)
-  int frame = 0;                      // the frame fitted (from 0)
-  std::string target_kind = "data";   // "mocap" (through a joint map) or "data" (a data file)
+  std::vector<std::string> warnings;      // the targets reader's, once each (reported as given)
+  int frame = 0;                          // the frame fitted (from 0)
+  std::string target_kind = "data";       // "mocap" (through a joint map) or "data" (a data file)
+  std::string target_source = "unknown";  // "mocap", "dh" or "unknown" (a data file's sidecar)
 };
 
 // {"units": "m", "angle_units": "deg", "mannequin", "targets", "joints": [{"name", "target",
@@ -42,11 +43,10 @@ struct AlignReportInput {
 //  "max", "rms_non_offset", "max_non_offset"}, "offsets": {"neck": [f, l, v], ...},
 //  "offsets_frame", "groups": [{"name", "rotation_deg", "angle_deg", "twist_deg", "scale",
 //  "scales": {"length"|"width"|...: s}, "scales_fitted": [axis names]}], "frame",
-//  "target_kind", "floor": {"used", "height", "foot_height_scale", "sole_height": {"right_foot",
-//  "left_foot"}, "lowest_sole_z": {...}},
-//  "solver": {"iterations", "initial_cost", "final_cost", "termination", "time_s", "message",
-//  "loss", "loss_scale", "scale_segments"}, "gate": {"max_rms", "max_error", "passed",
-//  "failed_joints"}, "warnings": [...]}
+//  "target_kind", "target_source", "floor": {"used", "height", "foot_height_scale", "sole_height":
+//  {"right_foot", "left_foot"}, "lowest_sole_z": {...}}, "solver": {"iterations", "initial_cost",
+//  "final_cost", "termination", "time_s", "message", "loss", "loss_scale", "scale_segments"},
+//  "gate": {"max_rms", "max_error", "passed", "failed_joints"}, "warnings": [...]}
 std::string AlignReportJson(const AlignReportInput& input);
 // <testsuites><testsuite name="mannequin align"> one <testcase> per joint (failed when its
 // error exceeds max_error, skipped when its weight is 0) and one for the RMS when max_rms

@@ -137,6 +137,8 @@ TEST(CalibrateCli, MakeHumanBodyPostureAwareLengths) {
                            dir + "/mannequin", "--out", dir + "/model.yaml", "--report", report,
                            "--max-rms", "10mm"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
+  // The Winter priors take the scan's own stature (head top to sole), not the template's.
+  EXPECT_NE(run.err.find("the scan's stature"), std::string::npos) << run.err;
   const nlohmann::json r = nlohmann::json::parse(ReadText(report));
   EXPECT_LE(r["rms"].get<double>(), 0.010);
   EXPECT_FALSE(r["posture"].empty());
@@ -155,11 +157,7 @@ TEST(CalibrateCli, MakeHumanBodyPostureAwareLengths) {
     };
     EXPECT_NEAR(length[p + "elbow_2.d"], dist("shoulder", "elbow"), kIso20685) << side;
     EXPECT_NEAR(length[p + "wrist_2.d"], dist("elbow", "wrist"), kIso20685) << side;
-    // KNOWN GAP: since segment welds seams and poses spread legs vertical, the thigh of
-    // this body comes out ~10 mm longer than its hip-knee centroid distance (before: -3.7 mm);
-    // issue 12 asks 5 mm. Held to 12 mm here until the hip offset is understood.
-    constexpr double kThighKnownGap = 0.012;
-    EXPECT_NEAR(length[p + "hip_3.d"], dist("hip", "knee"), kThighKnownGap) << side;
+    EXPECT_NEAR(length[p + "hip_3.d"], dist("hip", "knee"), kIso20685) << side;
     EXPECT_NEAR(length[p + "knee_1.a"], dist("knee", "ankle"), kIso20685) << side;
   }
   const auto gated = RunCli({"calibrate", "--model", FixturePath("dh/full_body.yaml"),

@@ -219,6 +219,55 @@ TEST(ControlPointsCli, RealDataFitsOfTheFixtureMannequin) {
   }
 }
 
+// Scaling by default for every mocap target: a data file written by control-points --from
+// mocap says `source: mocap` (and its floor) in its sidecar, so align fits it as the --map
+// route does (same rms and scales, feet on the floor); --no-scale still wins; a DH data file
+// (fk) keeps s = 1.
+TEST(ControlPointsCli, MocapDataFilesAreScaledByDefaultDhDataIsNot) {
+  const std::string c3d = SharedDataPath("btk/PiG_Calibration-FlatFoot-One.c3d");
+  MANNEQUIN_REQUIRE_SHARED_DATA(c3d);
+  const std::string dir = testing::TempDir("mocap_data_scaled");
+  const std::string map = MapPath("vicon_plugin_gait.yaml");
+  ASSERT_EQ(RunCli({"control-points", "--from", "mocap", "--input", c3d, "--map", map, "--out",
+                    dir + "/pig.dat"})
+                .exit_code,
+            0);
+  const std::string meta = ReadText(dir + "/pig.dat.meta");
+  EXPECT_NE(meta.find("source: mocap"), std::string::npos) << meta;
+  EXPECT_NE(meta.find("floor_z: 0"), std::string::npos) << meta;  // C3D: the lab floor
+  auto align = [&](const std::string& targets, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"align",          "--mannequin", FixturePath("mannequin"),
+                                     "--targets",      targets,       "--out",
+                                     dir + "/aligned", "--report",    dir + "/r.json"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto run = RunCli(args);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    return nlohmann::json::parse(ReadText(dir + "/r.json"));
+  };
+  const auto via_map = align(c3d, {"--map", map});
+  const auto via_data = align(dir + "/pig.dat", {});
+  EXPECT_EQ(via_data["target_kind"], "data");
+  EXPECT_EQ(via_data["target_source"], "mocap");
+  EXPECT_TRUE(via_data["solver"]["scale_segments"].get<bool>());
+  EXPECT_TRUE(via_data["floor"]["used"].get<bool>());
+  // The same frame through either route: the same fit (the data file rounds to 1e-9 m).
+  EXPECT_NEAR(via_data["rms"].get<double>(), via_map["rms"].get<double>(), 1e-5);
+  EXPECT_LE(via_data["rms"].get<double>(), 0.005);  // issue 12's static bar
+  const auto unscaled = align(dir + "/pig.dat", {"--no-scale"});
+  EXPECT_FALSE(unscaled["solver"]["scale_segments"].get<bool>());
+  EXPECT_GT(unscaled["rms"].get<double>(), 0.005);
+
+  ASSERT_EQ(RunCli({"fk", "--model", FixturePath("dh/full_body.yaml"), "--angles",
+                    FixturePath("dh/walking.angles"), "--out", dir + "/walk.dat"})
+                .exit_code,
+            0);
+  EXPECT_NE(ReadText(dir + "/walk.dat.meta").find("source: dh"), std::string::npos);
+  const auto dh = align(dir + "/walk.dat", {});
+  EXPECT_EQ(dh["target_source"], "dh");
+  EXPECT_FALSE(dh["solver"]["scale_segments"].get<bool>());
+  EXPECT_FALSE(dh["floor"]["used"].get<bool>());
+}
+
 // --frame K fits another frame of the walk; beyond the trial exits 2 naming the flag.
 TEST(ControlPointsCli, AlignFrameOfTheWalk) {
   const std::string data = SharedDataPath("btk/PiG_Motion-FlatFoot-Full.c3d");

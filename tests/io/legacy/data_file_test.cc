@@ -50,6 +50,31 @@ TEST(DataFileSidecar, ARatelessSeriesRemovesAStaleSidecar) {
   EXPECT_EQ(ReadDataFile(dir + "/walk.dat").rate_hz, 0);
 }
 
+TEST(DataFileSidecar, SourceAndFloorSurviveAWriteAndARead) {
+  const std::string dir = testing::TempDir("data_sidecar_source");
+  ControlPointSeries series = TwoSteps();
+  series.source = MotionSource::kMocap;
+  series.floor_z = -0.0233;
+  WriteDataFile(dir + "/walk.dat", series);  // no rate: the sidecar still carries the source
+  ASSERT_TRUE(fs::exists(dir + "/walk.dat.meta"));
+  ControlPointSeries back = ReadDataFile(dir + "/walk.dat");
+  EXPECT_EQ(back.rate_hz, 0);
+  EXPECT_EQ(back.source, MotionSource::kMocap);
+  ASSERT_TRUE(back.floor_z.has_value());
+  EXPECT_DOUBLE_EQ(*back.floor_z, -0.0233);
+  series = TwoSteps();
+  series.source = MotionSource::kDh;
+  series.rate_hz = 100;
+  WriteDataFile(dir + "/walk.dat", series);
+  back = ReadDataFile(dir + "/walk.dat");
+  EXPECT_EQ(back.source, MotionSource::kDh);
+  EXPECT_FALSE(back.floor_z.has_value());
+  EXPECT_EQ(back.rate_hz, 100);
+  // A legacy file (no sidecar) states no source.
+  WriteDataFile(dir + "/walk.dat", TwoSteps());
+  EXPECT_EQ(ReadDataFile(dir + "/walk.dat").source, MotionSource::kUnknown);
+}
+
 TEST(DataFileSidecar, StaleOrMalformedSidecarsAreErrors) {
   const std::string dir = testing::TempDir("data_sidecar_bad");
   WriteDataFile(dir + "/walk.dat", TwoSteps());
@@ -57,9 +82,11 @@ TEST(DataFileSidecar, StaleOrMalformedSidecarsAreErrors) {
     std::string text;
     std::string message;
   };
-  for (const Case& c : {Case{"rate_hz: 100\nsteps: 3\n", "says 3 time steps"},
-                        Case{"rate_hz: 0\n", "above 0"}, Case{"rate_hz: fast\n", "rate_hz"},
-                        Case{"rate: 100\n", "unknown key"}, Case{"rate_hz 100\n", "key: value"}}) {
+  for (const Case& c :
+       {Case{"rate_hz: 100\nsteps: 3\n", "says 3 time steps"}, Case{"rate_hz: 0\n", "above 0"},
+        Case{"rate_hz: fast\n", "rate_hz"}, Case{"rate: 100\n", "unknown key"},
+        Case{"rate_hz 100\n", "key: value"}, Case{"source: vicon\n", "expected dh or mocap"},
+        Case{"floor_z: low\n", "floor_z"}}) {
     Write(dir + "/walk.dat.meta", c.text);
     try {
       ReadDataFile(dir + "/walk.dat");
