@@ -4,11 +4,13 @@
 // [--config C.yaml]: fits the mannequin to one frame of a motion (SPEC 6.5) and gates on the
 // residuals (exit 1).
 //
-// Scaling and floor by target kind (docs/real_data.md): mocap through --map is another person
-// than the scan, so the per-axis scale factors are fitted and the feet put on the capture's
-// floor (io/mocap/capture_floor.h); an animation data file carries no provenance (SPEC 4.3),
-// so it is taken as DH FK of the scan's own model (s = 1, no floor) unless --scale-segments
-// or --floor say otherwise.
+// Scaling and floor by target kind (docs/real_data.md): mocap is another person than the
+// scan, so the per-axis scale factors are fitted and the feet put on the capture's floor
+// (io/mocap/capture_floor.h). Mocap is a file read through --map, or an animation data file
+// whose sidecar says `source: mocap` (control-points --from mocap writes it, with the floor
+// as `floor_z`); a data file of DH FK (`source: dh`, fk and control-points --from dh) or of
+// unstated source is the scan's own model: s = 1, no floor. --scale-segments, --no-scale and
+// --floor override.
 #include <filesystem>
 #include <iostream>
 
@@ -138,7 +140,8 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
                   std::string(kMapHelp) +
                       "; --targets is then a BVH, TRC or C3D file (another person: scaled)");
   AddRequiredFile(cmd, cli::kTargets, cli->targets,
-                  "Animation data file (DH FK of the scan: s = 1), or mocap with --map");
+                  "Animation data file (its DATA.meta source: mocap is scaled, dh keeps s = 1), "
+                  "or mocap with --map");
   cmd->add_option(cli::kOut, cli->out, "Folder for the aligned <segment>.seg files")->required();
   cmd->add_option(cli::kReport, cli->report, "Report JSON (SPEC 7)")->required();
   cmd->add_option(cli::kJunit, cli->junit, "JUnit XML, one testcase per joint");
@@ -148,8 +151,8 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
   cmd->add_option(cli::kMaxError, cli->max_error,
                   "Gate: largest final error of any joint (10mm, 0.01m, 1cm)");
   cmd->add_flag("--scale-segments", cli->scale_segments,
-                "Fit per-axis scale factors per group (prior 1); the default for --map");
-  cmd->add_flag("--no-scale", cli->no_scale, "Keep the scan's proportions (s = 1), also for --map");
+                "Fit per-axis scale factors per group (prior 1); the default for mocap");
+  cmd->add_flag("--no-scale", cli->no_scale, "Keep the scan's proportions (s = 1), also for mocap");
   cmd->add_option("--floor", cli->floor,
                   "Floor height (scan z, a length) the soles stand on; --map decides it from "
                   "the file type");
@@ -186,7 +189,8 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
     WriteMannequinDirectory(cli->out, ApplyAlignment(segments, result));
     AlignReportInput report{&result, options, gate_limits, cli->mannequin, cli->targets, warnings};
     report.frame = targets.frame;
-    report.target_kind = targets.mocap ? "mocap" : "data";
+    report.target_kind = cli->map.empty() ? "data" : "mocap";
+    report.target_source = std::string(MotionSourceName(targets.source));
     WriteStringAtomically(cli->report, AlignReportJson(report));
     if (!cli->junit.empty()) WriteStringAtomically(cli->junit, AlignJunitXml(report));
     if (!cli->markdown.empty()) WriteStringAtomically(cli->markdown, AlignMarkdown(report));

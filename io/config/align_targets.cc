@@ -28,6 +28,7 @@ AlignTargets MocapTargets(const std::string& targets, const std::string& map_pat
   }
   out.joints = JointTargetsFromSeries(points.series, 0);
   out.mocap = true;
+  out.source = MotionSource::kMocap;
   out.orientation_warnings = points.orientation.warnings;
   // The vertical and heading found from this trial's data (the map's axes only check them).
   out.floor_height = CaptureFloorHeight(
@@ -44,6 +45,11 @@ AlignTargets DataFileTargets(const std::string& targets, const FrameRange& frame
   } catch (const Error& e) {
     throw Error(ErrorLocation{targets, out.frame + 1, "control points"}, e.problem());
   }
+  // The sidecar's provenance: control-points --from mocap fits like the --map route (scaled,
+  // on the capture's floor); dh or unstated keeps the scan's proportions.
+  out.source = series.source;
+  out.mocap = series.source == MotionSource::kMocap;
+  if (out.mocap) out.floor_height = series.floor_z;
   return out;
 }
 

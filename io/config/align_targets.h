@@ -14,9 +14,10 @@ namespace mannequin {
 
 struct AlignTargets {
   JointTargets joints{};
-  int frame = 0;                       // the frame read (from 0)
-  bool mocap = false;                  // another person than the scan
-  std::optional<double> floor_height;  // the capture's floor (scan axes, m); mocap only
+  int frame = 0;                                 // the frame read (from 0)
+  bool mocap = false;                            // another person than the scan
+  MotionSource source = MotionSource::kUnknown;  // what the target file says produced it
+  std::optional<double> floor_height;            // the capture's floor (scan axes, m); mocap only
   // What finding the trial's vertical and heading noticed (mocap only), each as found.
   std::vector<std::string> orientation_warnings;
 };
