@@ -25,6 +25,7 @@
 #include "io/cli_values.h"
 #include "io/config/align_options_file.h"
 #include "io/config/align_targets.h"
+#include "io/legacy/data_file.h"
 #include "io/legacy/mannequin_directory.h"
 #include "io/report/align_report.h"
 

@@ -239,7 +239,9 @@ TEST(RigidAnimator, BadOptionsAndRangesAreErrors) {
   options = {};
   options.frames = FrameRange{std::nullopt, 5};
   EXPECT_THROW(RigidAnimator(m.parts, m.data, options), Error);
-  EXPECT_THROW(RigidAnimator(m.parts, ControlPointSeries{30, 0.0, {}}), Error);
+  ControlPointSeries empty;
+  empty.point_count = 30;  // no step at all
+  EXPECT_THROW(RigidAnimator(m.parts, empty), Error);
 }
 
 }  // namespace
