@@ -13,6 +13,7 @@
 
 #include "io/model/dh_model_file.h"
 #include "io/model/joint_angle_history_file.h"
+#include "tests/kinematics/kdl_segment.h"
 #include "tests/support/test_support.h"
 
 namespace mannequin {
@@ -21,20 +22,6 @@ namespace {
 // The bar for J^T f against KDL: both are sums of cross products of the same frames in
 // double, so over 40 links of up to 1 m and unit forces the differences stay near 1e-14.
 constexpr double kKdlAgreement = 1e-9;
-
-// As in kdl_cross_check_test.cc: KDL segments whose poses are our T_i exactly.
-KDL::Segment KdlSegment(DhConvention convention, const DhDof& dof) {
-  const bool revolute = dof.type == DofType::kRevolute;
-  if (convention == DhConvention::kStandard) {
-    return KDL::Segment(dof.name, KDL::Joint(revolute ? KDL::Joint::RotZ : KDL::Joint::TransZ),
-                        KDL::Frame::DH(dof.a, dof.alpha, dof.d, dof.theta));
-  }
-  const KDL::Vector axis = KDL::Rotation::RotX(dof.alpha) * KDL::Vector(0, 0, 1);
-  const KDL::Joint joint(dof.name, KDL::Vector(dof.a, 0, 0), axis,
-                         revolute ? KDL::Joint::RotAxis : KDL::Joint::TransAxis);
-  return KDL::Segment(dof.name, joint,
-                      KDL::Frame::DH_Craig1989(dof.a, dof.alpha, dof.d, dof.theta));
-}
 
 DhModel RandomChain(std::mt19937& rng, int n, DhConvention convention) {
   std::uniform_real_distribution<double> length(-1.0, 1.0),

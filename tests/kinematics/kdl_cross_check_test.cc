@@ -22,6 +22,7 @@
 #include "io/model/dh_model_file.h"
 #include "io/model/joint_angle_history_file.h"
 #include "kinematics/forward_kinematics.h"
+#include "tests/kinematics/kdl_segment.h"
 #include "tests/support/test_support.h"
 
 namespace mannequin {
@@ -30,19 +31,6 @@ namespace {
 // Both implementations compose the same rotations in double; over 40 links with lengths up
 // to 1 m the rounding differences stay near 1e-14.
 constexpr double kAgreement = 1e-12;
-
-KDL::Segment KdlSegment(DhConvention convention, const DhDof& dof) {
-  const bool revolute = dof.type == DofType::kRevolute;
-  if (convention == DhConvention::kStandard) {
-    return KDL::Segment(dof.name, KDL::Joint(revolute ? KDL::Joint::RotZ : KDL::Joint::TransZ),
-                        KDL::Frame::DH(dof.a, dof.alpha, dof.d, dof.theta));
-  }
-  const KDL::Vector axis = KDL::Rotation::RotX(dof.alpha) * KDL::Vector(0, 0, 1);
-  const KDL::Joint joint(dof.name, KDL::Vector(dof.a, 0, 0), axis,
-                         revolute ? KDL::Joint::RotAxis : KDL::Joint::TransAxis);
-  return KDL::Segment(dof.name, joint,
-                      KDL::Frame::DH_Craig1989(dof.a, dof.alpha, dof.d, dof.theta));
-}
 
 // Largest absolute difference between our frame and KDL's (rotation and origin entries).
 double FrameDifference(const RigidTransform<double>& ours, const KDL::Frame& kdl) {
