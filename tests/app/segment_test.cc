@@ -171,6 +171,17 @@ double JointTolerance(std::string_view name) {
   return name == "neck" || name == "pelvis_torso" || name.ends_with("hip") ? 0.06 : 0.03;
 }
 
+// Every joint's edge centroid in `report` within JointTolerance of `reference` (scan axes).
+void ExpectCentroidsNear(const nlohmann::json& report,
+                         const std::array<Eigen::Vector3d, kJointCount>& reference) {
+  for (int j = 0; j < kJointCount; ++j) {
+    const Eigen::Vector3d centroid = Vec(report["joints"][j]["centroid"]);
+    EXPECT_LE((centroid - reference[j]).norm(), JointTolerance(kJoints[j].name))
+        << kJoints[j].name << " edge centroid " << centroid.transpose() << " reference "
+        << reference[j].transpose();
+  }
+}
+
 TEST(SegmentCli, MakeHumanWithoutSkeletonGetsAutomaticLandmarksNearItsJoints) {
   const std::string obj = SharedDataPath("makehuman/base.obj");
   const std::string skel = SharedDataPath("makehuman/default.mhskel");
@@ -189,12 +200,7 @@ TEST(SegmentCli, MakeHumanWithoutSkeletonGetsAutomaticLandmarksNearItsJoints) {
   std::array<Eigen::Vector3d, kJointCount> reference;
   for (int j = 0; j < kJointCount; ++j) reference[j] = *skeleton.centres[j];
   reference = PoseLikeReport(reference, report);
-  for (int j = 0; j < kJointCount; ++j) {
-    const Eigen::Vector3d centroid = Vec(report["joints"][j]["centroid"]);
-    EXPECT_LE((centroid - reference[j]).norm(), JointTolerance(kJoints[j].name))
-        << kJoints[j].name << " edge centroid " << centroid.transpose() << " reference "
-        << reference[j].transpose();
-  }
+  ExpectCentroidsNear(report, reference);
   // The A-pose: arms raised, spread legs turned to vertical, mirrored left and right.
   EXPECT_GT(report["arm_rotation_deg"]["left"].get<double>(), 30.0);
   EXPECT_NEAR(report["arm_rotation_deg"]["left"].get<double>(),
@@ -325,12 +331,7 @@ TEST(SegmentCli, SmplWithArmsLoweredIntoAnAPoseCutsItsShouldersAtTheJoints) {
   EXPECT_NEAR(report["arm_rotation_deg"]["left"].get<double>(), 45.0, 3.0);
   EXPECT_NEAR(report["arm_rotation_deg"]["right"].get<double>(), -45.0, 3.0);
   reference = PoseLikeReport(reference, report);
-  for (int j = 0; j < kJointCount; ++j) {
-    const Eigen::Vector3d centroid = Vec(report["joints"][j]["centroid"]);
-    EXPECT_LE((centroid - reference[j]).norm(), JointTolerance(kJoints[j].name))
-        << kJoints[j].name << " edge centroid " << centroid.transpose() << " reference "
-        << reference[j].transpose();
-  }
+  ExpectCentroidsNear(report, reference);
   for (int j = 2; j < kJointCount; j += 2) {
     const Eigen::Vector3d right = Vec(report["joints"][j]["centroid"]);
     const Eigen::Vector3d left = Vec(report["joints"][j + 1]["centroid"]);
