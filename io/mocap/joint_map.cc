@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cctype>
+#include <map>
 #include <set>
 
 #include "io/axis_name.h"
@@ -22,146 +23,193 @@ class MapParser : public YamlReader {
  public:
   using YamlReader::YamlReader;
 
+  // One expression. The node's keys are read into a map once: yaml-cpp's node[key] is a linear
+  // scan that converts every key to a string, and an expression is asked for ~40 keys.
   MocapPointExpression Expression(const YAML::Node& node, const std::string& field,
                                   int depth) const {
-    using Kind = MocapPointExpression::Kind;
     if (depth > 16) Fail(node, field, "expression nested too deeply");
-    MocapPointExpression e;
     if (node.IsScalar()) {
-      e.kind = Kind::kLabel;
+      MocapPointExpression e;
+      e.kind = MocapPointExpression::Kind::kLabel;
       e.name = node.Scalar();
       if (e.name.empty()) Fail(node, field, "empty label");
       return e;
     }
     if (!node.IsMap()) Fail(node, field, "expected a label or a mapping");
-    OnlyKeys(node, field,
+    const ExpressionKeys keys{
+        Keys(node, field,
              {"joint", "point", "marker", "control_point", "mean", "weights", "at", "frame",
               "offset", "chord", "distance", "davis_hip", "pelvis", "leg_length", "inter_asis",
-              "asis_trochanter", "marker_radius"});
-    const bool has_frame = static_cast<bool>(node["frame"]);
-    const bool has_offset = static_cast<bool>(node["offset"]);
+              "asis_trochanter", "marker_radius"})};
+    CheckExpressionForm(node, field, keys);
+    if (keys.Has("chord")) return Chord(node, field, keys, depth);
+    if (keys.Has("davis_hip")) return DavisHip(node, field, keys, depth);
+    if (keys.Has("mean")) return Mean(keys.At("mean"), field, depth);
+    if (keys.Has("weights")) return Weights(keys.At("weights"), field);
+    if (keys.Has("control_point")) return ControlPoint(keys.At("control_point"), field);
+    return PointWithOffset(node, field, keys, depth);
+  }
+
+ private:
+  // The keys of one expression mapping, looked up without going back to yaml-cpp.
+  struct ExpressionKeys {
+    std::map<std::string, YAML::Node> entries;
+    bool Has(const std::string& key) const { return entries.count(key) > 0; }
+    const YAML::Node& At(const std::string& key) const { return entries.at(key); }
+  };
+
+  // Exactly one form, and the modifiers only with the forms they belong to.
+  void CheckExpressionForm(const YAML::Node& node, const std::string& field,
+                           const ExpressionKeys& keys) const {
     int forms = 0;
     for (const char* key : {"joint", "point", "marker", "control_point", "mean", "weights", "at",
                             "chord", "davis_hip"}) {
-      forms += node[key] ? 1 : 0;
+      forms += keys.Has(key) ? 1 : 0;
     }
     if (forms != 1) {
       Fail(node, field,
            "expected exactly one of joint, point, marker, control_point, mean, weights, at, "
            "chord, davis_hip");
     }
-    if (!node["chord"] && node["distance"]) Fail(node, field, "'distance' goes with 'chord'");
+    if (!keys.Has("chord") && keys.Has("distance")) {
+      Fail(node, field, "'distance' goes with 'chord'");
+    }
     for (const char* key :
          {"pelvis", "leg_length", "inter_asis", "asis_trochanter", "marker_radius"}) {
-      if (!node["davis_hip"] && node[key]) {
+      if (!keys.Has("davis_hip") && keys.Has(key)) {
         Fail(node, field, std::string("'") + key + "' goes with 'davis_hip'");
       }
     }
-    if ((node["chord"] || node["davis_hip"]) && (has_frame || has_offset)) {
+    const bool framed = keys.Has("frame") || keys.Has("offset");
+    const bool point_form =
+        keys.Has("joint") || keys.Has("point") || keys.Has("marker") || keys.Has("at");
+    if (framed && !point_form) {
       Fail(node, field, "'frame'/'offset' go with joint, marker, point or at");
     }
-    if (node["chord"]) {
-      const YAML::Node list = node["chord"];
-      if (!list.IsSequence() || list.size() != 3) {
-        Fail(list, field, "chord needs three points [A, B, C] (plane point, joint, marker)");
-      }
-      if (!node["distance"]) Fail(node, field, "chord needs a 'distance'");
-      e.kind = Kind::kChord;
-      for (const auto& item : list) e.operands.push_back(Expression(item, field, depth + 1));
-      e.distance = Length(node["distance"], field + " distance");
-      return e;
+  }
+
+  MocapPointExpression Chord(const YAML::Node& node, const std::string& field,
+                             const ExpressionKeys& keys, int depth) const {
+    const YAML::Node& list = keys.At("chord");
+    if (!list.IsSequence() || list.size() != 3) {
+      Fail(list, field, "chord needs three points [A, B, C] (plane point, joint, marker)");
     }
-    if (node["davis_hip"]) {
-      const std::string side = Scalar(node["davis_hip"], field);
-      if (side != "left" && side != "right")
-        Fail(node["davis_hip"], field, "expected left or right");
-      e.kind = Kind::kDavisHip;
-      e.side = side == "left" ? 1 : -1;
-      const YAML::Node list = node["pelvis"];
-      if (!list || !list.IsSequence() || list.size() != 4) {
-        Fail(node, field, "davis_hip needs 'pelvis: [RASI, LASI, RPSI, LPSI]'");
-      }
-      for (const auto& item : list) e.operands.push_back(Expression(item, field, depth + 1));
-      if (!node["leg_length"]) Fail(node, field, "davis_hip needs a 'leg_length'");
-      e.distance = Length(node["leg_length"], field + " leg_length");
-      if (node["inter_asis"]) e.inter_asis = Length(node["inter_asis"], field + " inter_asis");
-      if (node["asis_trochanter"]) {
-        e.asis_trochanter = Length(node["asis_trochanter"], field + " asis_trochanter");
-      }
-      if (node["marker_radius"]) {
-        e.marker_radius = Length(node["marker_radius"], field + " marker_radius");
-      }
-      return e;
-    }
-    if (node["mean"]) {
-      const YAML::Node list = node["mean"];
-      if (!list.IsSequence() || list.size() == 0) Fail(list, field, "mean needs a list of points");
-      e.kind = Kind::kWeighted;
-      for (const auto& item : list) {
-        e.operands.push_back(Expression(item, field, depth + 1));
-        e.weights.push_back(1.0 / static_cast<double>(list.size()));
-      }
-    } else if (node["weights"]) {
-      const YAML::Node map = node["weights"];
-      if (!map.IsMap() || map.size() == 0) Fail(map, field, "weights needs {label: weight, ...}");
-      e.kind = Kind::kWeighted;
-      for (const auto& item : map) {
-        MocapPointExpression term;
-        term.name = Scalar(item.first, field);
-        e.operands.push_back(term);
-        e.weights.push_back(Number(item.second, field + " weight of " + term.name));
-      }
-    } else if (node["control_point"]) {
-      e.kind = Kind::kControlPoint;
-      e.name = Scalar(node["control_point"], field);
-      if (!ControlPointNumber(e.name)) {
-        Fail(node["control_point"], field, "'" + e.name + "' is not a control point name");
-      }
-    } else {
-      MocapPointExpression base;
-      const char* key = node["at"]      ? "at"
-                        : node["joint"] ? "joint"
-                        : node["point"] ? "point"
-                                        : "marker";
-      base = node["at"] ? Expression(node["at"], field, depth + 1)
-                        : LabelExpression(Scalar(node[key], field));
-      if (!has_frame && !has_offset) {
-        if (std::string(key) == "at") Fail(node, field, "'at' needs 'frame' and 'offset'");
-        return base;
-      }
-      if (!has_offset) Fail(node, field, "'frame' needs an 'offset'");
-      std::array<MocapLength, 3> offset_lengths;
-      const Eigen::Vector3d offset = Offset(node["offset"], field + " offset", offset_lengths);
-      if (!has_frame) {
-        if (std::string(key) != "joint") {
-          Fail(node, field,
-               "an offset needs a 'frame' of three points (or use 'joint:' for a BVH joint's "
-               "own frame)");
-        }
-        for (const auto& l : offset_lengths) {
-          if (!l.terms.empty()) Fail(node, field, "a joint offset takes numbers only");
-        }
-        e.kind = Kind::kOffsetInJoint;
-        e.name = base.name;
-        e.offset_m = offset;
-        return e;
-      }
-      const YAML::Node frame = node["frame"];
-      if (!frame.IsSequence() || frame.size() != 3) {
-        Fail(frame, field, "frame needs three points [P1, P2, P3]");
-      }
-      e.kind = Kind::kOffsetInFrame;
-      e.operands.push_back(base);
-      for (const auto& item : frame) e.operands.push_back(Expression(item, field, depth + 1));
-      e.offset_m = offset;
-      e.offset_terms = offset_lengths;
-      return e;
-    }
-    if (has_frame || has_offset)
-      Fail(node, field, "'frame'/'offset' go with joint, marker, point or at");
+    if (!keys.Has("distance")) Fail(node, field, "chord needs a 'distance'");
+    MocapPointExpression e;
+    e.kind = MocapPointExpression::Kind::kChord;
+    for (const auto& item : list) e.operands.push_back(Expression(item, field, depth + 1));
+    e.distance = Length(keys.At("distance"), field + " distance");
     return e;
   }
 
+  MocapPointExpression DavisHip(const YAML::Node& node, const std::string& field,
+                                const ExpressionKeys& keys, int depth) const {
+    const std::string side = Scalar(keys.At("davis_hip"), field);
+    if (side != "left" && side != "right") {
+      Fail(keys.At("davis_hip"), field, "expected left or right");
+    }
+    MocapPointExpression e;
+    e.kind = MocapPointExpression::Kind::kDavisHip;
+    e.side = side == "left" ? 1 : -1;
+    if (!keys.Has("pelvis") || !keys.At("pelvis").IsSequence() || keys.At("pelvis").size() != 4) {
+      Fail(node, field, "davis_hip needs 'pelvis: [RASI, LASI, RPSI, LPSI]'");
+    }
+    for (const auto& item : keys.At("pelvis")) {
+      e.operands.push_back(Expression(item, field, depth + 1));
+    }
+    if (!keys.Has("leg_length")) Fail(node, field, "davis_hip needs a 'leg_length'");
+    e.distance = Length(keys.At("leg_length"), field + " leg_length");
+    if (keys.Has("inter_asis")) e.inter_asis = Length(keys.At("inter_asis"), field + " inter_asis");
+    if (keys.Has("asis_trochanter")) {
+      e.asis_trochanter = Length(keys.At("asis_trochanter"), field + " asis_trochanter");
+    }
+    if (keys.Has("marker_radius")) {
+      e.marker_radius = Length(keys.At("marker_radius"), field + " marker_radius");
+    }
+    return e;
+  }
+
+  MocapPointExpression Mean(const YAML::Node& list, const std::string& field, int depth) const {
+    if (!list.IsSequence() || list.size() == 0) Fail(list, field, "mean needs a list of points");
+    MocapPointExpression e;
+    e.kind = MocapPointExpression::Kind::kWeighted;
+    for (const auto& item : list) {
+      e.operands.push_back(Expression(item, field, depth + 1));
+      e.weights.push_back(1.0 / static_cast<double>(list.size()));
+    }
+    return e;
+  }
+
+  MocapPointExpression Weights(const YAML::Node& map, const std::string& field) const {
+    if (!map.IsMap() || map.size() == 0) Fail(map, field, "weights needs {label: weight, ...}");
+    MocapPointExpression e;
+    e.kind = MocapPointExpression::Kind::kWeighted;
+    for (const auto& item : map) {
+      MocapPointExpression term;
+      term.name = Scalar(item.first, field);
+      e.operands.push_back(term);
+      e.weights.push_back(Number(item.second, field + " weight of " + term.name));
+    }
+    return e;
+  }
+
+  MocapPointExpression ControlPoint(const YAML::Node& node, const std::string& field) const {
+    MocapPointExpression e;
+    e.kind = MocapPointExpression::Kind::kControlPoint;
+    e.name = Scalar(node, field);
+    if (!ControlPointNumber(e.name)) {
+      Fail(node, field, "'" + e.name + "' is not a control point name");
+    }
+    return e;
+  }
+
+  // joint/point/marker/at, alone or moved by an offset: in a frame of three points, or (for a
+  // BVH joint) in the joint's own frame.
+  MocapPointExpression PointWithOffset(const YAML::Node& node, const std::string& field,
+                                       const ExpressionKeys& keys, int depth) const {
+    const std::string key = keys.Has("at")      ? "at"
+                            : keys.Has("joint") ? "joint"
+                            : keys.Has("point") ? "point"
+                                                : "marker";
+    const bool has_frame = keys.Has("frame");
+    const bool has_offset = keys.Has("offset");
+    MocapPointExpression base = key == "at" ? Expression(keys.At("at"), field, depth + 1)
+                                            : LabelExpression(Scalar(keys.At(key), field));
+    if (!has_frame && !has_offset) {
+      if (key == "at") Fail(node, field, "'at' needs 'frame' and 'offset'");
+      return base;
+    }
+    if (!has_offset) Fail(node, field, "'frame' needs an 'offset'");
+    std::array<MocapLength, 3> offset_lengths;
+    const Eigen::Vector3d offset = Offset(keys.At("offset"), field + " offset", offset_lengths);
+    MocapPointExpression e;
+    if (!has_frame) {
+      if (key != "joint") {
+        Fail(node, field,
+             "an offset needs a 'frame' of three points (or use 'joint:' for a BVH joint's "
+             "own frame)");
+      }
+      for (const auto& l : offset_lengths) {
+        if (!l.terms.empty()) Fail(node, field, "a joint offset takes numbers only");
+      }
+      e.kind = MocapPointExpression::Kind::kOffsetInJoint;
+      e.name = base.name;
+      e.offset_m = offset;
+      return e;
+    }
+    const YAML::Node& frame = keys.At("frame");
+    if (!frame.IsSequence() || frame.size() != 3) {
+      Fail(frame, field, "frame needs three points [P1, P2, P3]");
+    }
+    e.kind = MocapPointExpression::Kind::kOffsetInFrame;
+    e.operands.push_back(base);
+    for (const auto& item : frame) e.operands.push_back(Expression(item, field, depth + 1));
+    e.offset_m = offset;
+    e.offset_terms = offset_lengths;
+    return e;
+  }
+
+ public:
   // A length: a number (metres) or "0.5*left_knee_width + marker_radius" (terms of an optional
   // factor times a parameter name, or numbers, joined by + and -).
   MocapLength Length(const YAML::Node& node, const std::string& field) const {
