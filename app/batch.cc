@@ -56,7 +56,8 @@ void AddBatchCommand(CLI::App& root, int& exit_code) {
   CLI::App* cmd = root.add_subcommand(
       "batch",
       "Run many subjects x motions from a manifest: jobs in parallel, resumable, shardable");
-  cmd->add_option("manifest", o->manifest, "Batch manifest YAML (see io/batch/manifest_file.h)");
+  cmd->add_option("manifest", o->manifest, "Batch manifest YAML (see io/batch/manifest_file.h)")
+      ->check(ExistingFileCheck());
   cmd->add_option("-j,--jobs", o->jobs, "Jobs to run at once")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

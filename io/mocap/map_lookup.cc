@@ -30,6 +30,13 @@ std::string ResolveMapPath(const std::string& name_or_path,
                            const std::vector<std::string>& search_dirs, const std::string& flag) {
   std::error_code ec;
   if (fs::is_regular_file(name_or_path, ec)) return name_or_path;
+  if (fs::is_directory(name_or_path, ec)) {
+    // Worded as the CLI's file checks are: "--map: 'DIR' is a directory, ...".
+    const std::string what = "'" + name_or_path +
+                             "' is a directory, expected a joint map file or a map name (" +
+                             NamedMapList() + ")";
+    throw Error(ErrorLocation{"", 0, flag}, what);
+  }
   // A name: the shipped table first, then any map file stem ('-' standing for '_').
   std::vector<std::string> files;
   for (const NamedMap& map : NamedMaps()) {

@@ -132,6 +132,18 @@ TEST(InspectCli, DirectoryIsNamedWithTheOptionTyped) {
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.err.find("--forces: '" + folder + "' is a directory"), std::string::npos)
       << result.err;
+  // --map takes a path or a shipped map's name; a directory is neither.
+  result = RunCli({"control-points", "--from", "mocap", "--mocap",
+                   testing::FixturePath("mannequin/control_points.dat"), "--map", folder, "--out",
+                   folder + "/x.dat"});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("--map: '" + folder + "' is a directory"), std::string::npos)
+      << result.err;
+  // batch's manifest is positional: the check names it as --help does ("manifest").
+  result = RunCli({"batch", folder});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("manifest: '" + folder + "' is a directory"), std::string::npos)
+      << result.err;
 }
 
 }  // namespace
