@@ -16,10 +16,22 @@ std::string Format(const char* format, double a, double b = 0.0) {
 }
 
 std::string Describe(const MeshPart& part) {
+  // Rounding noise of a centred part (1e-19) printed as 0.
+  const Eigen::Vector3d c =
+      part.centre.unaryExpr([&](double x) { return std::abs(x) < 1e-9 * part.size ? 0.0 : x; });
   return std::to_string(part.mesh.nodes.size()) + " nodes, " +
          (part.Closed() ? "closed" : std::to_string(part.boundary_edges) + " open edges") + ", " +
-         Format("%.3g across at (%.3g, ", part.size, part.centre.x()) +
-         Format("%.3g, %.3g)", part.centre.y(), part.centre.z());
+         Format("%.3g across at (%.3g, ", part.size, c.x()) + Format("%.3g, %.3g)", c.y(), c.z());
+}
+
+// Parts 2.. (up to five of them), a line each.
+std::string DescribeOthers(const std::vector<MeshPart>& parts) {
+  std::string out;
+  for (std::size_t i = 1; i < parts.size() && i <= 5; ++i) {
+    out += "\n  part " + std::to_string(i + 1) + ": " + Describe(parts[i]);
+  }
+  if (parts.size() > 6) out += "\n  ... and " + std::to_string(parts.size() - 6) + " more";
+  return out;
 }
 
 }  // namespace
@@ -27,6 +39,9 @@ std::string Describe(const MeshPart& part) {
 void BodyMeshOptions::Check() const {
   if (!(weld_tolerance >= 0.0 && weld_tolerance < 0.01)) {
     throw Error(ErrorLocation{"", 0, "weld tolerance"}, "expected a fraction in [0, 0.01)");
+  }
+  if (!(min_body_span > 0.0 && min_body_span <= 1.0)) {
+    throw Error(ErrorLocation{"", 0, "min body span"}, "expected a fraction in (0, 1]");
   }
 }
 
@@ -49,11 +64,18 @@ LoadedMesh LoadBodyMesh(const std::string& path, const BodyMeshOptions& options)
   }
   std::vector<MeshPart> parts = SplitConnectedParts(welded.mesh);
   if (parts.size() > 1) {
-    std::string aside;
-    for (std::size_t i = 1; i < parts.size() && i <= 5; ++i) {
-      aside += "\n  part " + std::to_string(i + 1) + ": " + Describe(parts[i]);
+    const std::string aside = DescribeOthers(parts);
+    const double span = parts[0].size / BoundingBoxDiagonal(welded.mesh);
+    if (span < options.min_body_span) {
+      throw Error(ErrorLocation{path, 0, ""},
+                  "no single body surface: " + std::to_string(parts.size()) +
+                      " separate parts, and the largest (" + Describe(parts[0]) + ") spans " +
+                      Format("%.0f%% of the whole mesh (at least %.0f%% expected); ", 100 * span,
+                             100 * options.min_body_span) +
+                      "a body in separate pieces (e.g. a jointed mannequin) must be joined into "
+                      "one surface first:" +
+                      aside);
     }
-    if (parts.size() > 6) aside += "\n  ... and " + std::to_string(parts.size() - 6) + " more";
     loaded.notes.push_back(path + ": " + std::to_string(parts.size()) +
                            " separate parts; the body is the largest (" + Describe(parts[0]) +
                            "), the others are set aside:" + aside);

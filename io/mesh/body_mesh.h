@@ -1,6 +1,8 @@
 // A body mesh as `segment` needs it: read by LoadMeshFileWithNotes, coincident nodes (seams)
 // welded with a tolerance relative to the mesh's size, and separate parts (eyes, teeth, hair
-// cards) set aside, the body being the part of largest area. Every step is a note.
+// cards) set aside, the body being the part of largest area. Every step is a note. A mesh whose
+// largest part does not span the whole (a jointed mannequin of separate pieces, a crowd) is no
+// single body surface: refused with an Error listing the pieces.
 #pragma once
 
 #include <string>
@@ -12,7 +14,10 @@ namespace mannequin {
 struct BodyMeshOptions {
   std::string group;             // OBJ: read only this g/o group
   double weld_tolerance = 1e-5;  // welding distance as a fraction of the bounding-box diagonal
-  void Check() const;            // weld_tolerance finite, >= 0 and < 0.01
+  // The body part's bounding-box diagonal at least this fraction of the whole mesh's: eyes,
+  // teeth and hair cards lie inside the body's box; a torso among separate limbs spans ~1/3.
+  double min_body_span = 0.6;
+  void Check() const;  // weld_tolerance in [0, 0.01), min_body_span in (0, 1]
 };
 
 LoadedMesh LoadBodyMesh(const std::string& path, const BodyMeshOptions& options = {});
