@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
+
 namespace mannequin::testing {
 
 // Absolute path of a file under the project's fixtures/.
@@ -28,6 +30,17 @@ struct CliResult {
 };
 // Runs the built `mannequin` binary (path from MANNEQUIN_BIN) with `args`.
 CliResult RunCli(const std::vector<std::string>& args);
+
+// Expects `f()` to throw mannequin::Error with `needle` in its message.
+template <typename F>
+void ExpectErrorContaining(F&& f, const std::string& needle) {
+  try {
+    f();
+    ADD_FAILURE() << "expected an Error containing '" << needle << "'";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
 
 }  // namespace mannequin::testing
 

@@ -30,16 +30,7 @@ std::string AllJointsYaml(double scale = 1.0) {
   return out;
 }
 
-// Expects an Error whose message contains `needle`.
-template <typename F>
-void ExpectErrorContaining(F&& f, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "expected an Error containing '" << needle << "'";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
-}
+using ::mannequin::testing::ExpectErrorContaining;
 
 TEST(InputFrame, MakeHumanAxesMapToScanAxes) {
   // MakeHuman: +Y up, +Z front, +X the subject's left, decimetres.

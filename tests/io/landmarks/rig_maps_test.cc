@@ -20,15 +20,7 @@ namespace {
 
 using ::mannequin::testing::MapPath;
 
-template <typename F>
-void ExpectErrorContaining(F&& f, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "expected an Error containing '" << needle << "'";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
-}
+using ::mannequin::testing::ExpectErrorContaining;
 
 // Standing subject in scan axes (x front, y left, z up), metres.
 std::map<std::string, Eigen::Vector3d> StandingJoints() {

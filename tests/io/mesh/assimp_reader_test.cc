@@ -21,15 +21,7 @@ using ::mannequin::testing::TempDir;
 // Debian package assimp-testmodels (scripts/setup.sh installs it).
 const std::string kModels = "/usr/share/assimp/models/";
 
-template <typename F>
-void ExpectErrorContaining(F&& f, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "expected an Error containing '" << needle << "'";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
-}
+using ::mannequin::testing::ExpectErrorContaining;
 
 void RequireModel(const std::string& path) {
   if (!std::ifstream(path)) {

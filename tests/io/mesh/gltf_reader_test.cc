@@ -29,15 +29,7 @@ using ::mannequin::testing::TempDir;
 // Positions are stored as float32: 1e-6 m on coordinates of order 1 m.
 constexpr double kFloatTolerance = 1e-6;
 
-template <typename F>
-void ExpectErrorContaining(F&& f, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "expected an Error containing '" << needle << "'";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
-}
+using ::mannequin::testing::ExpectErrorContaining;
 
 int AddBytes(tinygltf::Model& model, const void* data, std::size_t size) {
   if (model.buffers.empty()) model.buffers.emplace_back();
