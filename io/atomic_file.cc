@@ -73,6 +73,26 @@ void Fail(const std::string& path, const std::string& what) {
   throw Error(ErrorLocation{path, 0, ""}, what + ": " + std::strerror(errno));
 }
 
+// The complete temporary file takes the target's name in one step (rename(2) is atomic).
+void RenameIntoPlace(const fs::path& temp, const fs::path& target, const std::string& path) {
+  std::error_code ec;
+  fs::rename(temp, target, ec);
+  if (ec) {
+    throw Error(ErrorLocation{path, 0, ""}, "cannot rename temporary file: " + ec.message());
+  }
+}
+
+// The folder of `target`, created when missing.
+fs::path CreateFolderOf(const fs::path& target, const std::string& path) {
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) {
+    throw Error(ErrorLocation{path, 0, ""}, "cannot create the folder: " + ec.message());
+  }
+  return folder;
+}
+
 }  // namespace
 
 // Where the file system supports it, the data goes to an unnamed O_TMPFILE inode in the
@@ -80,9 +100,7 @@ void Fail(const std::string& path, const std::string& what) {
 // mid-write leaves no partial file behind; elsewhere a hidden named temporary file is used.
 void WriteFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
   const fs::path target(path);
-  std::error_code ec;
-  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  fs::create_directories(folder, ec);
+  const fs::path folder = CreateFolderOf(target, path);
   const fs::path temp = TemporaryName(target);
 
   bool named = false;
@@ -105,11 +123,9 @@ void WriteFileAtomically(const std::string& path, const std::function<void(std::
         Fail(path, "cannot name the temporary file");
       }
     }
-    fs::rename(temp, target, ec);
-    if (ec) {
-      throw Error(ErrorLocation{path, 0, ""}, "cannot rename temporary file: " + ec.message());
-    }
+    RenameIntoPlace(temp, target, path);
   } catch (...) {
+    std::error_code ec;
     fs::remove(temp, ec);
     throw;
   }
@@ -118,23 +134,17 @@ void WriteFileAtomically(const std::string& path, const std::function<void(std::
 void WriteNamedFileAtomically(const std::string& path,
                               const std::function<void(const std::string& temporary)>& write) {
   const fs::path target(path);
-  std::error_code ec;
-  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  fs::create_directories(folder, ec);
-  if (ec) {
-    throw Error(ErrorLocation{path, 0, ""}, "cannot create the folder: " + ec.message());
-  }
+  CreateFolderOf(target, path);
   const fs::path temp = TemporaryName(target).string() + target.extension().string();
   try {
     write(temp.string());
+    std::error_code ec;
     if (!fs::exists(temp, ec) || fs::file_size(temp, ec) == 0) {
       throw Error(ErrorLocation{path, 0, ""}, "the writer wrote nothing (cannot write here?)");
     }
-    fs::rename(temp, target, ec);
-    if (ec) {
-      throw Error(ErrorLocation{path, 0, ""}, "cannot rename temporary file: " + ec.message());
-    }
+    RenameIntoPlace(temp, target, path);
   } catch (...) {
+    std::error_code ec;
     fs::remove(temp, ec);
     throw;
   }
