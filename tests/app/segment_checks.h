@@ -14,6 +14,7 @@
 #include "body/segmentation.h"
 #include "io/legacy/mannequin_directory.h"
 #include "io/text_reader.h"
+#include "tests/support/test_support.h"
 
 namespace mannequin::testing {
 
@@ -52,6 +53,26 @@ inline void ExpectSharedLoops(const std::string& dir, const nlohmann::json& repo
     EXPECT_EQ(nodes[0], nodes[1]) << kJoints[j].name;
     EXPECT_FALSE(nodes[0].empty()) << kJoints[j].name;
   }
+}
+
+// The issue-13 end-to-end check of a segmented body in `dir`/out: align it to the first frame
+// of the CMU walk, then animate it with the walk (every 8th frame) to the walk's end.
+inline void ExpectAlignsAndWalksTheCmuWalk(const std::string& dir) {
+  const std::string bvh = SharedDataPath("cmu/131_01.bvh");
+  MANNEQUIN_REQUIRE_SHARED_DATA(bvh);
+  auto r =
+      RunCli({"align", "--mannequin", dir + "/out", "--targets", bvh, "--map",
+              MapPath("cmu_bvh.yaml"), "--out", dir + "/aligned", "--report", dir + "/align.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli({"control-points", "--from", "mocap", "--input", bvh, "--map", MapPath("cmu_bvh.yaml"),
+              "--stride", "8", "--out", dir + "/walk.dat"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli({"animate", "--mannequin", dir + "/aligned", "--data", dir + "/walk.dat", "--out",
+              dir + "/walk.glb"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // 994 frames at stride 8: frames 0, 8, ..., 992.
+  EXPECT_NE(r.out.find("over 125 frames"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/walk.glb"));
 }
 
 }  // namespace mannequin::testing

@@ -15,6 +15,7 @@
 namespace mannequin {
 namespace {
 
+using ::mannequin::testing::ExpectAlignsAndWalksTheCmuWalk;
 using ::mannequin::testing::ExpectSharedLoops;
 using ::mannequin::testing::MapPath;
 using ::mannequin::testing::ReadJson;
@@ -129,13 +130,15 @@ TEST(SegmentInputsCli, MakeHumanColladaWithoutSkin) {
   const std::string zae = kModels + "Collada/human.zae";
   MANNEQUIN_REQUIRE_SHARED_DATA(zae);
   const std::string dir = TempDir("segment_zae");
-  const auto r = RunCli({"segment", "--mesh", zae, "--out", dir + "/out"});
+  const auto r =
+      RunCli({"segment", "--mesh", zae, "--out", dir + "/out", "--report", dir + "/report.json"});
   // human.zae has no skin: segment estimates the landmarks from the mesh's shape and says so.
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(Contains(r.err, "estimated from the mesh's shape")) << r.err;
-  for (const char* s : {"head", "torso", "pelvis", "right_hand", "left_foot"}) {
-    EXPECT_TRUE(std::filesystem::exists(dir + "/out/" + s + ".seg")) << s;
-  }
+  const nlohmann::json report = ReadJson(dir + "/report.json");
+  ASSERT_EQ(report["segments"].size(), 15u);
+  ExpectSharedLoops(dir + "/out", report);
+  ExpectAlignsAndWalksTheCmuWalk(dir);
 }
 
 TEST(SegmentInputsCli, MalformedMeshFilesExitTwo) {

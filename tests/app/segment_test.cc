@@ -26,6 +26,7 @@
 namespace mannequin {
 namespace {
 
+using ::mannequin::testing::ExpectAlignsAndWalksTheCmuWalk;
 using ::mannequin::testing::ExpectSharedLoops;
 using ::mannequin::testing::FixturePath;
 using ::mannequin::testing::MapPath;
@@ -208,6 +209,7 @@ TEST(SegmentCli, MakeHumanWithoutSkeletonGetsAutomaticLandmarksNearItsJoints) {
   EXPECT_GT(std::abs(report["leg_rotation_deg"]["left"].get<double>()), 3.0);
   EXPECT_NEAR(report["leg_rotation_deg"]["left"].get<double>(),
               -report["leg_rotation_deg"]["right"].get<double>(), 0.1);
+  ExpectAlignsAndWalksTheCmuWalk(dir);
 }
 
 // Mirror image in the median plane (scan y).
