@@ -27,6 +27,19 @@ std::uint64_t SideKey(int a, int b) {
   return (static_cast<std::uint64_t>(lo) << 32) | hi;
 }
 
+// 0 below 0, 1 above 1, 3 x^2 - 2 x^3 between (continuous slope).
+double Smoothstep(double x) {
+  x = std::clamp(x, 0.0, 1.0);
+  return x * x * (3.0 - 2.0 * x);
+}
+
+// An arm's radius as a fraction of stature, when its sections cannot be measured (ANSUR II
+// 2012: mean upper arm circumference 0.19 of stature, over 2 pi).
+constexpr double kArmRadiusPerStature = 0.03;
+
+// Step of the shoulder plane's tilt search (SegmentOptions::shoulder_tilt_max_deg), degrees.
+constexpr double kShoulderTiltStepDeg = 5.0;
+
 std::string Format(const Eigen::Vector3d& p) {
   std::ostringstream s;
   s.precision(4);
@@ -202,23 +215,73 @@ class Segmenter {
     }
   }
 
+  // The upper arm's girth about its bone (shoulder -> elbow landmarks), from the
+  // cross-sections perpendicular to the bone at kGirthStations of its length (the section
+  // whose centroid is nearest the bone point there): `inner`, the largest distance of a
+  // section point from the bone line on the medial side (towards the torso) in the coronal
+  // plane; `radius`, the sections' mean equivalent radius (length / 2 pi).
+  struct ArmGirth {
+    double inner = 0.0;
+    double radius = 0.0;
+  };
+  ArmGirth MeasureUpperArm(const Eigen::Vector3d& s, const Eigen::Vector3d& e,
+                           const Eigen::Vector2d& medial, double lateral) {
+    static constexpr std::array<double, 2> kGirthStations = {0.5, 0.7};
+    std::vector<int> all(mesh_.polygons.size());
+    std::iota(all.begin(), all.end(), 0);
+    PlaneCutOptions exact;
+    exact.snap_tolerance = 0.0;  // measure only: no node moves
+    ArmGirth girth;
+    int found = 0;
+    for (const double f : kGirthStations) {
+      const Eigen::Vector3d at = s + f * (e - s);
+      const CutAnalysis a =
+          AnalyseCut(mesh_, all, CutSurface::FromPlane(Plane{at, (e - s).normalized()}), exact);
+      int best = -1;
+      for (int k = 0; k < static_cast<int>(a.sections.size()); ++k) {
+        if (best < 0 || (a.sections[k].centroid - at).squaredNorm() <
+                            (a.sections[best].centroid - at).squaredNorm()) {
+          best = k;
+        }
+      }
+      if (best < 0) continue;
+      for (int q = 0; q < static_cast<int>(a.points.size()); ++q) {
+        if (a.point_section[q] != best) continue;
+        const Eigen::Vector3d d = a.points[q].position - s;
+        girth.inner = std::max(girth.inner, medial.dot(Eigen::Vector2d(lateral * d.y(), d.z())));
+      }
+      girth.radius += a.sections[best].length / (2.0 * std::numbers::pi);
+      ++found;
+    }
+    if (found == 0) return {kArmRadiusPerStature * stature_, kArmRadiusPerStature * stature_};
+    girth.radius /= found;
+    girth.inner = std::max(girth.inner, 0.5 * girth.radius);
+    return girth;
+  }
+
   // Brings arm `side` (0 right, 1 left) to the neutral posture before any cut: a rotation
   // about the frontal axis through the shoulder centre, by the angle that makes the coronal
-  // (y-z) projection of shoulder -> wrist horizontal, blended over the directions seen from
-  // the shoulder centre so the mesh deforms continuously (no cut, no seam, same topology).
+  // (y-z) projection of shoulder -> wrist horizontal, weighted by where a node lies along the
+  // limb so the mesh deforms continuously (no cut, no seam, same topology).
   //
-  // Each node gets the angle phi of (p - s) in the coronal plane, measured from straight down
-  // (0) towards lateral (90 deg) and up (180 deg); medial directions are negative. The arm of
-  // an A-pose lies near phi_arm (e.g. 45 deg); the torso below the shoulder near 0, the neck
-  // and head beyond 180. Weight w(phi): 0 below 0.3 phi_arm, rising (smoothstep) to 1 at
-  // 0.8 phi_arm, 1 up to 90 deg, falling to 0 at 170 deg. A node rotates by w * angle. Why
-  // angles rather than a first cut: a plane through the shoulder centre across the A-pose arm
-  // also slices the chest side below the armpit, so a clean arm loop cannot be had there.
-  // Artefacts: the armpit (phi between 0.3 and 0.8 phi_arm) is stretched, the top of the
-  // shoulder (90-170 deg) compressed; the 80 deg fall keeps that map monotonic for arm angles
-  // up to 53 deg (slope of smoothstep 1.5 / 80 deg times the angle < 1), so it does not fold
-  // for an ordinary A-pose. Upper arm, forearm and hand (phi near phi_arm) move rigidly, so
-  // their lengths and cross-sections stay as scanned.
+  // In the coronal plane (lateral, up) about the shoulder centre s, the limb is the chain of
+  // the bone s -> elbow and the ray elbow -> wrist -> beyond (the hand). A node at distance
+  // t along the bone from s (its projection) and c medially of the chain (signed: > 0 towards
+  // the torso, < 0 lateral or above) rotates by w * angle with
+  //   w = along(t) * across(c),  along = smoothstep((t + r) / 2 r),
+  //   across = 1 - smoothstep((c - c_in) / r)  beside the upper arm,
+  //   across = smoothstep((d_other - d_forearm) / r)  beyond the elbow,
+  // r the upper arm's radius and c_in its inner extent measured on its own mid cross-sections
+  // (MeasureUpperArm), d_forearm and d_other the node's distances to the forearm ray and to the
+  // nearest other bone (spine, legs: where a hanging hand may come near the thigh). So the
+  // whole upper arm from the armpit out, forearm and hand turn
+  // rigidly (their lengths and cross-sections stay as scanned), the torso below and medial of
+  // the armpit (c > c_in + r) and the neck and the far side of the shoulder (t < -r) stay,
+  // and the blend lies in two short ramps: across the armpit (stretched, as a raised arm
+  // stretches it) and over the top of the shoulder (compressed). Why by position along the
+  // limb rather than by the direction seen from s: in a steep A-pose the inner upper arm
+  // seen from a high joint lies only 10-20 deg from straight down, where the torso side lies
+  // too, so no angular ramp separates them and the upper arm is rotated only in part.
   void PoseArmToNeutral(int side) {
     const int shoulder = kShoulderJoints[side];
     const int elbow = kElbowJoints[side];
@@ -233,30 +296,63 @@ class Segmenter {
     const double lift = std::numbers::pi / 2 - phi_arm;  // > 0 raises the arm
     // A T-pose arm (within 5 deg of horizontal) needs no rotation.
     if (std::abs(lift) <= 5.0 * std::numbers::pi / 180.0) return;
+    if (!(phi_arm > 0.1 && phi_arm < std::numbers::pi / 2 + 1e-9)) {
+      result_.warnings.push_back(std::string(kJoints[shoulder].name) +
+                                 ": the arm points up or medially; posture left as is");
+      return;
+    }
     // A rotation about +x by alpha moves (y, z) by alpha counter-clockwise seen from +x; for
     // the right arm (lateral = -y) raising is negative alpha, for the left positive.
     const double angle = lateral * lift;
     result_.arm_rotation_rad[side] = angle;
-    const double rise0 = 0.3 * phi_arm, rise1 = 0.8 * phi_arm;
-    const double fall0 = std::numbers::pi / 2, fall1 = 170.0 * std::numbers::pi / 180.0;
-    auto smooth = [](double x) {
-      x = std::clamp(x, 0.0, 1.0);
-      return x * x * (3.0 - 2.0 * x);
+    auto coronal = [&](const Eigen::Vector3d& p) {
+      return Eigen::Vector2d(lateral * (p.y() - s.y()), p.z() - s.z());
+    };
+    const Eigen::Vector2d e2 = coronal(landmark_[elbow]), w2 = coronal(landmark_[wrist]);
+    if (!(e2.norm() > 0.0) || !((w2 - e2).norm() > 0.0)) return;
+    const Eigen::Vector2d bone = e2.normalized(), forearm = (w2 - e2).normalized();
+    // Medial normals: the directions turned a quarter clockwise (a down-lateral bone gives a
+    // medial-down normal).
+    const Eigen::Vector2d bone_medial(bone.y(), -bone.x()),
+        forearm_medial(forearm.y(), -forearm.x());
+    const ArmGirth girth = MeasureUpperArm(s, landmark_[elbow], bone_medial, lateral);
+    const double r = girth.radius, c_in = girth.inner, length = e2.norm();
+    // The bones that are not this arm's, in the same coronal coordinates: the spine and the
+    // legs (segments between their landmarks).
+    std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> others = {
+        {coronal(landmark_[kPelvisTorsoJoint]), coronal(landmark_[kNeckJoint])}};
+    for (int leg = 0; leg < kSideCount; ++leg) {
+      others.push_back({coronal(landmark_[kHipJoints[leg]]), coronal(landmark_[kKneeJoints[leg]])});
+      others.push_back(
+          {coronal(landmark_[kKneeJoints[leg]]), coronal(landmark_[kAnkleJoints[leg]])});
+    }
+    auto distance_to_others = [&](const Eigen::Vector2d& d) {
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& [a, b] : others) {
+        const double f = (b - a).squaredNorm() > 0.0
+                             ? std::clamp((d - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0)
+                             : 0.0;
+        best = std::min(best, (d - a - f * (b - a)).norm());
+      }
+      return best;
     };
     auto weight = [&](const Eigen::Vector3d& p) {
-      const Eigen::Vector3d d = p - s;
-      const double phi = std::atan2(lateral * d.y(), -d.z());
-      if (phi <= rise0 || phi >= fall1) return 0.0;
-      if (phi < rise1) return smooth((phi - rise0) / (rise1 - rise0));
-      if (phi <= fall0) return 1.0;
-      return 1.0 - smooth((phi - fall0) / (fall1 - fall0));
+      const Eigen::Vector2d d = coronal(p);
+      const double t = d.dot(bone);
+      const double along = Smoothstep((t + r) / (2.0 * r));
+      if (along <= 0.0) return 0.0;
+      // Nearest piece of the chain: the bone (projection clamped to it) or the forearm ray.
+      const Eigen::Vector2d on_bone = std::clamp(t, 0.0, length) * bone;
+      const Eigen::Vector2d on_forearm = e2 + std::max(0.0, (d - e2).dot(forearm)) * forearm;
+      if ((d - on_bone).squaredNorm() <= (d - on_forearm).squaredNorm()) {
+        // Beside the upper arm lies the torso: the node is the arm's up to its inner extent.
+        const double c = (d - on_bone).dot(bone_medial);
+        return along * (1.0 - Smoothstep((c - c_in) / r));
+      }
+      // Beyond the elbow (forearm, hand) only the pelvis and thighs may come near: the node is
+      // the arm's unless it lies nearer the spine or a leg than the forearm.
+      return along * Smoothstep((distance_to_others(d) - (d - on_forearm).norm()) / r);
     };
-    if (!(phi_arm > 0.1 && phi_arm < std::numbers::pi / 2 + 1e-9)) {
-      result_.warnings.push_back(std::string(kJoints[shoulder].name) +
-                                 ": the arm points up or medially; posture left as is");
-      result_.arm_rotation_rad[side] = 0.0;
-      return;
-    }
     for (auto& p : mesh_.nodes) {
       const double w = weight(p);
       if (w > 0.0) p = s + Eigen::AngleAxisd(w * angle, Eigen::Vector3d::UnitX()) * (p - s);
@@ -396,8 +492,8 @@ class Segmenter {
   // distal landmark direction) through the landmark and moved along the limb by 10, 20, 30%
   // of the segment's length (distally; proximally for wrists and ankles, whose distal side
   // is the hand or foot).
-  std::vector<Attempt> AttemptsFor(int joint) const {
-    std::vector<Attempt> out{{landmark_[joint], DefaultNormal(joint), true, "its plane"}};
+  std::vector<Attempt> AttemptsFor(int joint, const Eigen::Vector3d& own_normal) const {
+    std::vector<Attempt> out{{landmark_[joint], own_normal, true, "its plane"}};
     const int side = SideOf(kJoints[joint].name);
     const std::string_view part = WithoutSide(kJoints[joint].name);
     auto at = [&](std::string_view p) { return landmark_[SidedJoint(p, side)]; };
@@ -455,6 +551,42 @@ class Segmenter {
     return {};
   }
 
+  // The shoulder's plane: through the landmark, its normal the lateral axis turned about the
+  // frontal axis by the angle in [-shoulder_tilt_max_deg, +shoulder_tilt_max_deg] (steps of
+  // kShoulderTiltStepDeg, mirrored left and right) whose cross-section around the landmark is
+  // the shortest plausible loop: the narrowest passage between arm and trunk through the
+  // joint, wherever the armpit lies below it. Why not the sagittal plane alone: where the
+  // trunk's side wall lies under the joint (a steep A-pose posed to neutral stretches the
+  // armpit there), the sagittal plane runs down that wall. For a limb like a cylinder the
+  // sagittal plane is the shortest and is kept; ties keep the smaller tilt.
+  Eigen::Vector3d ShoulderNormal(int joint, const std::vector<int>& piece) {
+    const double lateral = SideOf(kJoints[joint].name) == 0 ? -1.0 : 1.0;
+    const Eigen::Vector3d sagittal(0.0, lateral, 0.0);
+    PlaneCutOptions exact;
+    exact.snap_tolerance = 0.0;  // measure only: no node moves
+    const int steps = static_cast<int>(options_.shoulder_tilt_max_deg / kShoulderTiltStepDeg);
+    Eigen::Vector3d best = sagittal;
+    double shortest = std::numeric_limits<double>::infinity();
+    for (int k = 0; k <= 2 * steps; ++k) {
+      const int step = (k + 1) / 2 * (k % 2 == 1 ? 1 : -1);  // 0, +1, -1, +2, -2, ...
+      const double tilt = step * kShoulderTiltStepDeg * std::numbers::pi / 180.0;
+      const Eigen::Vector3d normal(0.0, lateral * std::cos(tilt), std::sin(tilt));
+      const Plane plane{landmark_[joint], normal};
+      const CutAnalysis analysis = AnalyseCut(mesh_, piece, CutSurface::FromPlane(plane), exact);
+      for (int c = 0; c < static_cast<int>(analysis.sections.size()); ++c) {
+        const double length = analysis.sections[c].length;
+        if (!(length < shortest - 1e-9) ||
+            !Encloses(analysis, analysis.sections[c], landmark_[joint], normal) ||
+            !Implausible(joint, analysis, c, plane).empty()) {
+          continue;
+        }
+        shortest = length;
+        best = normal;
+      }
+    }
+    return best;
+  }
+
   // Cuts the distal segment of `joint` off `piece` (which keeps the rest) and returns it.
   std::vector<int> CutOff(int joint, std::vector<int>& piece) {
     const std::string_view joint_name = kJoints[joint].name;
@@ -462,7 +594,10 @@ class Segmenter {
     const std::string where = std::string(joint_name) + ": ";
     PlaneCutOptions cut_options;
     cut_options.snap_tolerance = options_.snap_tolerance;
-    const std::vector<Attempt> attempts = AttemptsFor(joint);
+    const bool shoulder = joint == kShoulderJoints[0] || joint == kShoulderJoints[1];
+    const std::vector<Attempt> attempts =
+        AttemptsFor(joint, shoulder && !landmarks_.normals[joint] ? ShoulderNormal(joint, piece)
+                                                                  : DefaultNormal(joint));
     std::vector<std::string> refused;
     CutAnalysis analysis;
     CutSurface surface;
@@ -648,6 +783,9 @@ class Segmenter {
 }  // namespace
 
 void SegmentOptions::Check() const {
+  if (!(shoulder_tilt_max_deg >= 0.0 && shoulder_tilt_max_deg <= 80.0)) {
+    throw Error(ErrorLocation{"", 0, "shoulder_tilt_max_deg"}, "expected an angle in [0, 80] deg");
+  }
   if (!(snap_tolerance >= 0.0) || !std::isfinite(snap_tolerance) || snap_tolerance > 1e-3) {
     throw Error(ErrorLocation{"", 0, "snap_tolerance"}, "expected a length in [0, 1e-3] m");
   }

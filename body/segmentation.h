@@ -4,17 +4,19 @@
 // joints). Steps:
 //  1. Neutral posture. Each arm is rotated about the frontal axis through its shoulder centre
 //     until the shoulder-wrist line is horizontal in the coronal plane; the rotation is
-//     blended over the directions seen from the shoulder (full on the arm, none on the torso
-//     below and the neck above), so the mesh deforms without a cut (see PoseArmToNeutral for
-//     the weights and the artefacts: stretched armpit, compressed shoulder top).
+//     weighted by where a node lies along the limb (full on the whole arm from the armpit
+//     out, none on the torso beside it and the neck), so the mesh deforms without a cut (see
+//     PoseArmToNeutral for the weights and the artefacts: stretched armpit, compressed
+//     shoulder top).
 //  2. Cuts with the planes of SPEC 3 through the landmarks (orientations adjustable per
 //     joint): wrists, elbows on the arms; neck, ankles, knees, hips, pelvis_torso on the
-//     body. A plane may meet the mesh in several loops (a wrist plane catching the thumb, a
-//     hip plane the other leg): only the cross-section around the landmark is cut, the
-//     others are reported. A loop implausible for its joint (longer than
-//     kMaxLoopLengthPerStature times the stature, or enclosing another landmark near its
-//     plane) is refused and the cut retried with the plane turned to the limb's direction and
-//     then moved distally; if no attempt is plausible, SegmentBody throws (nothing written).
+//     body. A shoulder's plane is the sagittal one turned about the frontal axis to give the
+//     shortest loop around the landmark (up to shoulder_tilt_max_deg). A plane may meet the mesh in
+//     several loops (a wrist plane catching the thumb, a hip plane the other leg): only the
+//     cross-section around the landmark is cut, the others are reported. A loop implausible for its
+//     joint (longer than kMaxLoopLengthPerStature times the stature, or enclosing another landmark
+//     near its plane) is refused and the cut retried with the plane turned to the limb's direction
+//     and then moved distally; if no attempt is plausible, SegmentBody throws (nothing written).
 //     The distal segment is the part reached from the distal side of
 //     that loop without crossing it, so each joint edge is one closed loop, lying in its
 //     plane, whose nodes are shared by its two segments.
@@ -49,7 +51,9 @@ struct SegmentOptions {
   bool follow_limb = true;       // elbow/wrist planes across the limb (sagittal if it is straight)
   double snap_tolerance = 1e-9;  // m: nodes this close to a cut plane are moved onto it
   bool cap_holes = false;        // close holes of the input (eyes, mouth) with fans first
-  double leg_tolerance_deg = 3.0;  // legs further than this from vertical are posed vertical
+  double leg_tolerance_deg = 3.0;       // legs further than this from vertical are posed vertical
+  double shoulder_tilt_max_deg = 60.0;  // shoulder plane: turned up to this about the frontal
+                                        // axis for the shortest loop (0: sagittal)
 
   void Check() const;  // throws mannequin::Error
 };

@@ -56,18 +56,18 @@ TEST(SegmentInputsCli, RiggedGlbBodyFromOneCommandThenWalks) {
     const std::string name = joint["name"];
     const double distance = joint["distance"];
     if (Contains(name, "shoulder")) {
-      // KNOWN GAP (issue 13): the loop centroid is 6.7 cm below this rig's upper_arm.head.
-      // Not the cut's orientation alone: that joint sits 0.7 cm under the top of the shoulder
-      // and 5.9 cm off the arm's own axis (the line through the section centroids of the mid
-      // upper arm and the elbow, measured unposed), so no cross-section of the arm has its
-      // centroid within 3 cm of it; planes through it tilted -40..70 deg about the frontal axis
-      // all stay 6.7-10 cm away. And the blended arm rotation of this steep A-pose (56 deg)
-      // rotates the inner arm only in part (seen from a joint at the arm's top, the inner arm
-      // 15-25 cm out lies 10-19 deg from straight down, inside the blend's 10-27 deg ramp),
-      // so the posed upper arm's sections are 0.55 m webs. SMPL with arms lowered 45 deg about
-      // central joints is cut within 3 cm
-      // (SegmentCli.SmplWithArmsLoweredIntoAnAPoseCutsItsShouldersAtTheJoints).
-      EXPECT_LE(distance, 0.08) << name;
+      // KNOWN GAP (issue 13): the loop centroid is 6.0 cm from this rig's upper_arm.head
+      // (6.7 cm before the arm was posed by position along the limb and the shoulder plane
+      // tilted to its shortest loop), and 3 cm cannot be had from a loop around the arm. The
+      // joint sits 1.6 cm under the top of the shoulder straight above it, and 6.3 cm off the
+      // arm's own axis (the line through the section centroids at 50% and 90% of the upper
+      // arm, unposed); posed to neutral, the horizontal arm's sections 8-10 cm out have their
+      // centroids 3.9-4.7 cm below and 2.6 cm behind the joint, so a loop of the arm alone has
+      // its centroid about 4.7 cm away or more. The planes through the joint turned -60..60
+      // deg about the frontal axis give 6.0 cm (50 deg, the shortest loop, 0.55 m) to 9.0 cm
+      // (sagittal: 0.67 m down the torso's side wall, which lies under this joint).
+      constexpr double kShoulderGap = 0.065;  // m: the 6.0 cm above and 5 mm of margin
+      EXPECT_LE(distance, kShoulderGap) << name;
       continue;
     }
     EXPECT_LE(distance, Tolerance(name)) << name;
