@@ -37,10 +37,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         m = mannequin::ParseGltfMesh("fuzz.gltf", bytes, false);
         break;
       case 2:
-        m = mannequin::ParseAssimpMesh("fuzz.dae", bytes, mannequin::AssimpIsolation::kInProcess);
+        m = mannequin::ParseAssimpMesh("fuzz.dae", bytes, {mannequin::AssimpIsolation::kInProcess});
         break;
       case 3:
-        m = mannequin::ParseAssimpMesh("fuzz.fbx", bytes, mannequin::AssimpIsolation::kInProcess);
+        m = mannequin::ParseAssimpMesh("fuzz.fbx", bytes, {mannequin::AssimpIsolation::kInProcess});
         break;
       default:
         m = mannequin::DecodeLoadedMesh("fuzz.wire", bytes);

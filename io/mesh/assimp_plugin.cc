@@ -1,11 +1,15 @@
 #include "io/mesh/assimp_plugin.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdint>
 #include <cstdlib>
@@ -13,6 +17,7 @@
 #include <filesystem>
 #include <mutex>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -125,10 +130,19 @@ bool WriteAll(int fd, const std::string& data) {
   return true;
 }
 
-std::string ReadAll(int fd) {
+// Reads `fd` to its end, or until `deadline`: nullopt when the deadline passed first.
+std::optional<std::string> ReadAllUntil(int fd, std::chrono::steady_clock::time_point deadline) {
   std::string data;
   char buffer[1 << 16];
   for (;;) {
+    const auto left =
+        std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return std::nullopt;
+    pollfd wait{fd, POLLIN, 0};
+    const int ready = poll(&wait, 1, static_cast<int>(std::min<long long>(left.count(), 60000)));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0) continue;  // the deadline is checked above
+    if (ready < 0) return data;
     const ssize_t n = read(fd, buffer, sizeof buffer);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return data;
@@ -163,7 +177,7 @@ std::string SignalName(int signal) {
 }
 
 LoadedMesh ReadInChild(const AssimpPlugin& plugin, const std::string& path,
-                       const std::string* bytes) {
+                       const std::string* bytes, double time_limit_s) {
   const ErrorLocation where{path, 0, ""};
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) {
@@ -183,11 +197,24 @@ LoadedMesh ReadInChild(const AssimpPlugin& plugin, const std::string& path,
     RunChild(plugin, path, bytes, fds[1]);
   }
   close(fds[1]);
-  const std::string answer = ReadAll(fds[0]);
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(time_limit_s));
+  const std::optional<std::string> read = ReadAllUntil(fds[0], deadline);
   close(fds[0]);
+  if (!read) kill(pid, SIGKILL);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  if (!read) {
+    std::ostringstream limit;
+    limit << time_limit_s;
+    throw Error(where,
+                "cannot read with Assimp: the import did not finish within the time limit "
+                "of " +
+                    limit.str() + " s (stopped); is it a complete, valid file?");
+  }
+  const std::string& answer = *read;
   if (WIFSIGNALED(status)) {
     throw Error(where, "cannot read with Assimp: libassimp crashed on this file (" +
                            SignalName(WTERMSIG(status)) + "); is it a complete, valid file?");
@@ -201,10 +228,13 @@ LoadedMesh ReadInChild(const AssimpPlugin& plugin, const std::string& path,
   return DecodeLoadedMesh(path, answer.substr(1));
 }
 
-LoadedMesh Read(const std::string& path, const std::string* bytes, AssimpIsolation isolation) {
+LoadedMesh Read(const std::string& path, const std::string* bytes,
+                const AssimpReadOptions& options) {
+  options.Check();
   const AssimpPlugin& plugin = LoadAssimpPlugin();
-  LoadedMesh out = isolation == AssimpIsolation::kInProcess ? ReadInProcess(plugin, path, bytes)
-                                                            : ReadInChild(plugin, path, bytes);
+  LoadedMesh out = options.isolation == AssimpIsolation::kInProcess
+                       ? ReadInProcess(plugin, path, bytes)
+                       : ReadInChild(plugin, path, bytes, options.time_limit_s);
   out.mesh.NumberNodesSequentially();
   return out;
 }
@@ -224,17 +254,23 @@ const AssimpPlugin& LoadAssimpPlugin() {
   return *plugin;
 }
 
-LoadedMesh ReadAssimpMesh(const std::string& path, AssimpIsolation isolation) {
+void AssimpReadOptions::Check() const {
+  if (!(time_limit_s > 0.0) || !std::isfinite(time_limit_s)) {
+    throw Error(ErrorLocation{"", 0, "time_limit_s"}, "expected a positive, finite time in s");
+  }
+}
+
+LoadedMesh ReadAssimpMesh(const std::string& path, const AssimpReadOptions& options) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
     throw Error(ErrorLocation{path, 0, ""}, "cannot open file for reading");
   }
-  return Read(path, nullptr, isolation);
+  return Read(path, nullptr, options);
 }
 
 LoadedMesh ParseAssimpMesh(const std::string& name, const std::string& bytes,
-                           AssimpIsolation isolation) {
-  return Read(name, &bytes, isolation);
+                           const AssimpReadOptions& options) {
+  return Read(name, &bytes, options);
 }
 
 std::string EncodeLoadedMesh(const LoadedMesh& mesh) {

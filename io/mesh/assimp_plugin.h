@@ -17,7 +17,9 @@
 // 200,000 <node>s deep overflows its stack, see tests/io/mesh/assimp_reader_test.cc), and a
 // library must not take the CLI down with it. A crash in the child becomes an Error naming the
 // file and the signal. The child shares the parent's pages until it writes, so the fork adds
-// little to an import; commands that never read FBX or Collada do not fork (CliStartup).
+// little to an import; commands that never read FBX or Collada do not fork (CliStartup). A hang
+// inside libassimp must not hang the CLI either: the parent kills a child that has not answered
+// within AssimpReadOptions::time_limit_s and reports the file and the limit.
 #pragma once
 
 #include <string>
@@ -47,11 +49,17 @@ const AssimpPlugin& LoadAssimpPlugin();
 // for the fuzzer, whose coverage and sanitizers see only its own process.
 enum class AssimpIsolation { kChildProcess, kInProcess };
 
-LoadedMesh ReadAssimpMesh(const std::string& path,
-                          AssimpIsolation isolation = AssimpIsolation::kChildProcess);
+struct AssimpReadOptions {
+  AssimpIsolation isolation = AssimpIsolation::kChildProcess;  // where the import runs
+  double time_limit_s = 120.0;  // child process: killed when it has not answered by then (s)
+
+  void Check() const;  // throws mannequin::Error
+};
+
+LoadedMesh ReadAssimpMesh(const std::string& path, const AssimpReadOptions& options = {});
 // For fuzzing and tests: `name`'s extension selects the format.
 LoadedMesh ParseAssimpMesh(const std::string& name, const std::string& bytes,
-                           AssimpIsolation isolation = AssimpIsolation::kChildProcess);
+                           const AssimpReadOptions& options = {});
 
 // The child's answer on the pipe: a LoadedMesh as bytes (host byte order, the two ends are one
 // executable) and back. DecodeLoadedMesh throws Error(`name`) on a truncated or inconsistent

@@ -4,6 +4,7 @@
 // child process (the same mesh as in process; the answer's decoder refuses truncations).
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 
@@ -110,8 +111,8 @@ TEST(AssimpReader, MalformedFilesAreErrors) {
 TEST(AssimpReader, ChildProcessImportGivesWhatTheInProcessImportGives) {
   const std::string path = kModels + "FBX/animation_with_skeleton.fbx";
   RequireModel(path);
-  const LoadedMesh child = ReadAssimpMesh(path, AssimpIsolation::kChildProcess);
-  const LoadedMesh here = ReadAssimpMesh(path, AssimpIsolation::kInProcess);
+  const LoadedMesh child = ReadAssimpMesh(path, {AssimpIsolation::kChildProcess});
+  const LoadedMesh here = ReadAssimpMesh(path, {AssimpIsolation::kInProcess});
   ASSERT_EQ(child.mesh.nodes.size(), here.mesh.nodes.size());
   ASSERT_GT(child.mesh.nodes.size(), 0u);
   for (std::size_t i = 0; i < here.mesh.nodes.size(); ++i) {
@@ -153,6 +154,30 @@ TEST(AssimpReader, CrashInsideLibassimpIsAnErrorNamingTheFile) {
   const std::string path = kModels + "FBX/animation_with_skeleton.fbx";
   RequireModel(path);
   EXPECT_FALSE(ReadAssimpMesh(path).mesh.polygons.empty());
+}
+
+// A hang inside libassimp must not hang the CLI: a child that has not answered within the time
+// limit is killed and reported with the file and the limit. A limit of 1 ms on the MakeHuman
+// Collada export (1 MB zipped; its import takes far longer than 1 ms: unzip, XML, 14,000
+// vertices) stands for a hang; the call must come back at once, not after the import.
+TEST(AssimpReader, ImportOverItsTimeLimitIsStoppedAndAnErrorNamingFileAndLimit) {
+  const std::string path = kModels + "Collada/human.zae";
+  RequireModel(path);
+  AssimpReadOptions options;
+  options.time_limit_s = 0.001;
+  const auto start = std::chrono::steady_clock::now();
+  ExpectErrorContaining([&] { ReadAssimpMesh(path, options); },
+                        path +
+                            ": cannot read with Assimp: the import did not finish within the "
+                            "time limit of 0.001 s");
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  constexpr double kPromptly = 0.5;  // s: the parent kills, it does not wait for the import
+  EXPECT_LT(seconds, kPromptly);
+  // The default limit lets the same import through; a limit must be positive.
+  EXPECT_FALSE(ReadAssimpMesh(path).mesh.polygons.empty());
+  options.time_limit_s = 0.0;
+  ExpectErrorContaining([&] { ReadAssimpMesh(path, options); }, "time_limit_s");
 }
 
 TEST(AssimpReader, ChildAnswerDecoderRefusesTruncatedOrInconsistentAnswers) {
