@@ -274,9 +274,9 @@ class Segmenter {
   // r the upper arm's radius and c_in its inner extent measured on its own mid cross-sections
   // (MeasureUpperArm), d_forearm and d_other the node's distances to the forearm ray and to the
   // nearest other bone (spine, legs: where a hanging hand may come near the thigh). So the
-  // whole upper arm from the armpit out, forearm and hand turn
-  // rigidly (their lengths and cross-sections stay as scanned), the torso below and medial of
-  // the armpit (c > c_in + r) and the neck and the far side of the shoulder (t < -r) stay,
+  // whole upper arm from the armpit out, forearm and hand turn rigidly (their lengths and
+  // cross-sections stay as scanned), the torso below and medial of the armpit
+  // (c > c_in + r) and the neck and the far side of the shoulder (t < -r) stay,
   // and the blend lies in two short ramps: across the armpit (stretched, as a raised arm
   // stretches it) and over the top of the shoulder (compressed). Why by position along the
   // limb rather than by the direction seen from s: in a steep A-pose the inner upper arm
