@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <set>
@@ -158,6 +159,54 @@ TEST_F(SegmentationOfFixture, ArmsInAnAPoseAreBroughtBackToHorizontal) {
   for (const auto& p : hand.nodes) a += p / hand.nodes.size();
   for (const auto& p : expected.nodes) b += p / expected.nodes.size();
   EXPECT_LE((a - b).norm(), 1e-6);
+}
+
+// A steep A-pose (arms 56 degrees below horizontal, shoulder -> wrist 34 degrees from straight
+// down): seen from the shoulder centre the inner upper arm lies only 15-25 degrees from
+// straight down, beside the torso. Posing by position along the limb turns the whole upper arm
+// back rigidly: every upper-arm node more than kBlendReach from the shoulder centre comes back
+// onto the fixture's upper arm.
+TEST_F(SegmentationOfFixture, SteepAPoseUpperArmsComeBackRigidlyFromTheArmpitOut) {
+  Mesh apose = *body_;
+  const auto centres = SyntheticJointCentres();
+  const double angle = 56.0 * std::numbers::pi / 180.0;
+  JointLandmarks landmarks = TrueLandmarks();
+  for (int side = 0; side < 2; ++side) {
+    const std::string prefix = side == 0 ? "right_" : "left_";
+    const Eigen::Vector3d s = centres[JointIndex(prefix + "shoulder")];
+    const double sign = side == 0 ? -1.0 : 1.0;
+    const Eigen::Matrix3d r =
+        Eigen::AngleAxisd(side == 0 ? angle : -angle, Eigen::Vector3d::UnitX()).matrix();
+    for (auto& p : apose.nodes) {
+      if (sign * (p.y() - s.y()) >= -1e-12) p = s + r * (p - s);
+    }
+    for (const char* j : {"elbow", "wrist"}) {
+      const int i = JointIndex(prefix + j);
+      landmarks.centres[i] = s + r * (centres[i] - s);
+    }
+  }
+  const Segmentation result = SegmentBody(apose, landmarks);
+  EXPECT_NEAR(result.arm_rotation_rad[0], -angle, 1e-9);
+  EXPECT_NEAR(result.arm_rotation_rad[1], angle, 1e-9);
+  // The blend reaches one arm radius along the bone past the shoulder centre, and the
+  // upper arm's radius (5 cm at the shoulder) across it: 2.5 radii.
+  constexpr double kBlendReach = 0.125;  // m
+  constexpr double kRigid = 1e-9;        // m: rotated down and back, rounding only
+  for (const char* name : {"right_upper_arm", "left_upper_arm"}) {
+    const Mesh& posed = result.segments[*SegmentIndex(name)].mesh;
+    const Mesh& expected = synth_->segments[*SegmentIndex(name)].mesh;
+    const Eigen::Vector3d s =
+        centres[JointIndex(name[0] == 'r' ? "right_shoulder" : "left_shoulder")];
+    int checked = 0;
+    for (const auto& p : posed.nodes) {
+      if ((p - s).norm() <= kBlendReach) continue;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& q : expected.nodes) nearest = std::min(nearest, (p - q).norm());
+      EXPECT_LE(nearest, kRigid) << name << " node " << p.transpose();
+      ++checked;
+    }
+    EXPECT_GT(checked, 100) << name;
+  }
 }
 
 TEST_F(SegmentationOfFixture, MissingLandmarkIsAnErrorNamingTheJoint) {
