@@ -67,6 +67,9 @@ void AddPatchesCommand(CLI::App& root, int& exit_code) {
       ->capture_default_str();
   cmd->add_flag("!--no-skin-fit", options->patches.keep_under_skin,
                 "Keep SPEC 6.6's sizes even where a patch stands out of the skin");
+  cmd->add_flag("!--no-placement", options->patches.place_through_motion,
+                "With --data, keep SPEC 6.6's patch centres (only shrink the patches) instead "
+                "of placing each where it fills most of its joint's gap");
   cmd->add_flag("--wrists-and-ankles", options->patches.wrists_and_ankles,
                 "Also a sphere at each wrist and ankle");
   cmd->add_flag("--json", options->json, "Print the report JSON instead of the table");

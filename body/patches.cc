@@ -1,5 +1,6 @@
 #include "body/patches.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -30,6 +31,7 @@ JointPatch MakePatch(PatchShape shape, const Vector3d& centre,
   patch.centre = centre;
   patch.axes = axes;
   patch.sized_axes = axes;
+  patch.rule_centre = centre;
   patch.segment.mesh = EllipsoidMesh(0.5 * axes, resolution);
   patch.segment.world_from_file.linear = world_from_patch;
   patch.segment.world_from_file.translation = centre;
@@ -260,7 +262,9 @@ class CarriedPatch {
   // solid; t |ray| - reach in the gap (beyond both planes); elsewhere the distance to the
   // nearer surface, at most d(t_a) + (t - t_a) |ray| for any earlier point t_a whose distance
   // d(t_a) is known (the triangle inequality): the centre, each crossing (0), each plane
-  // crossing. Returns the first t where E(t) > tolerance, 1 when there is none.
+  // crossing, and each point where the bound reached the tolerance but the distance measured
+  // there was still well within it. Returns the first t where E(t) > tolerance, 1 when there is
+  // none.
   double AllowedInFrame(const Frame& f, const Vector3d& ray,
                         const std::vector<SurfaceCrossing>& in_followed) const {
     const RigidTransform<double>& m = f.neighbour_from_followed;
@@ -307,9 +311,23 @@ class CarriedPatch {
       if (to > from && !inside[0] && !inside[1]) {
         const double mid = 0.5 * (from + to);
         const bool gap = s_f + mid * r_f > 0.0 && s_n + mid * r_n > 0.0;
-        const double limit =
-            gap ? (f.reach + tolerance_) / length : anchor_t + (tolerance_ - anchor_d) / length;
-        if (limit < to) return std::max(limit, from);
+        if (gap) {
+          const double limit = (f.reach + tolerance_) / length;
+          if (limit < to) return std::max(limit, from);
+        } else {
+          // Where the bound reaches the tolerance, measure the distance there and anchor anew
+          // while it is well within it (a ray running along the skin or a cap stays near it
+          // for long); stop where it is not.
+          double limit = std::max(from, anchor_t + (tolerance_ - anchor_d) / length);
+          while (limit < to) {
+            const double distance = std::min(DistanceToSurface(followed_, centre_ + limit * ray),
+                                             DistanceToSurface(neighbour_, c + limit * d));
+            if (distance > kReanchor * tolerance_) return limit;
+            anchor_t = limit;
+            anchor_d = distance;
+            limit = anchor_t + (tolerance_ - anchor_d) / length;
+          }
+        }
       }
       if (e.solid >= 0 && !(on_cap[e.solid] && e.t < kOnCap / length)) {
         inside[e.solid] = e.entering;
@@ -326,6 +344,9 @@ class CarriedPatch {
   }
 
   static constexpr double kOnCap = 1e-7;  // m, a centre this near a cap's apex is on it
+  // A point outside both solids whose distance to them is at most this fraction of the
+  // tolerance anchors the bound anew (each step then advances by >= (1 - it) * tolerance).
+  static constexpr double kReanchor = 0.75;
 
   Vector3d centre_;
   double tolerance_ = 0.0;
@@ -380,6 +401,38 @@ Vector3d LargestEllipsoidWithin(const std::vector<DirectionLimit>& limits, const
   return best;
 }
 
+// Every k-th frame of `motion` (the first kept), k the smallest giving at most `frames`.
+GroupMotion Thinned(const GroupMotion& motion, int frames) {
+  const std::size_t n = motion.world_from_rest.size();
+  const std::size_t k = std::max<std::size_t>(1, (n + frames - 1) / std::max(1, frames));
+  GroupMotion thinned;
+  for (std::size_t i = 0; i < n; i += k)
+    thinned.world_from_rest.push_back(motion.world_from_rest[i]);
+  return thinned;
+}
+
+// The point the neighbour turns about relative to the followed segment through the motion: the
+// least-squares fixed point of the relative motions m_k = neighbour_from_followed (a functional
+// joint centre, cf. SCoRE, Ehrig et al. 2006, J Biomech 39:2798),
+//   argmin_c sum_k |(R_k - I) c + t_k|^2 + lambda K |c - prior|^2,
+// the prior holding c where the motion leaves it free (along a hinge's axis, or no motion).
+// lambda = (2 deg)^2: rotations much smaller than that do not place the centre.
+Vector3d FunctionalCentre(const PatchCarrier& carrier, const GroupMotion& motion,
+                          const Vector3d& prior) {
+  const double lambda = std::pow(2.0 * std::numbers::pi / 180.0, 2);
+  const double k = static_cast<double>(motion.world_from_rest.size());
+  Eigen::Matrix3d normal = lambda * k * Eigen::Matrix3d::Identity();
+  Vector3d rhs = lambda * k * prior;
+  for (const auto& pose : motion.world_from_rest) {
+    const RigidTransform<double> m =
+        pose[carrier.neighbour_group].Inverse() * pose[carrier.followed_group];
+    const Eigen::Matrix3d a = m.rotation - Eigen::Matrix3d::Identity();
+    normal += a.transpose() * a;
+    rhs -= a.transpose() * m.translation;
+  }
+  return normal.ldlt().solve(rhs);
+}
+
 }  // namespace
 
 void FitUnderSkinThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
@@ -426,6 +479,130 @@ void FitUnderSkinThroughMotion(JointPatch& patch, const std::vector<PatchCarrier
   if (ratio > 1.0 + 1e-9) semi = (semi / ratio).cwiseMax(kSmallest);
   patch.axes = 2.0 * semi;
   patch.segment.mesh = EllipsoidMesh(semi, resolution);
+}
+
+bool PlacedEllipsoid::Contains(const Vector3d& p) const {
+  return (world_from_patch.transpose() * (p - centre)).cwiseQuotient(semi_axes).squaredNorm() <=
+         1.0;
+}
+
+GapFill CountGapFill(const PosedRim& a, const PosedRim& b,
+                     const std::vector<PlacedEllipsoid>& patches, double open_gap) {
+  GapFill fill;
+  const std::size_t n = std::min(a.nodes.size(), b.nodes.size());
+  if (n == 0) return fill;
+  Vector3d ca = Vector3d::Zero(), cb = Vector3d::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    ca += a.nodes[i];
+    cb += b.nodes[i];
+  }
+  ca /= static_cast<double>(n);
+  cb /= static_cast<double>(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if ((a.nodes[i] - b.nodes[i]).norm() <= open_gap) continue;
+    for (double r : {0.5, 0.75, 1.0}) {
+      const Vector3d qa = ca + r * (a.nodes[i] - ca), qb = cb + r * (b.nodes[i] - cb);
+      for (double s : {0.25, 0.5, 0.75}) {
+        const Vector3d q = (1.0 - s) * qa + s * qb;
+        if ((q - ca).dot(a.out) <= 0.0 || (q - cb).dot(b.out) <= 0.0) continue;
+        ++fill.gap_points;
+        if (std::any_of(patches.begin(), patches.end(),
+                        [&](const PlacedEllipsoid& e) { return e.Contains(q); }))
+          ++fill.covered;
+      }
+    }
+  }
+  return fill;
+}
+
+GapFill MeasureGapFill(int joint, const JointEdge& edge, const Vector3d& proximal_out,
+                       const std::vector<JointPatch>& patches, const GroupMotion& motion,
+                       int stride) {
+  const int ga = GroupOfSegment(kJoints[joint].proximal_segment);
+  const int gb = GroupOfSegment(kJoints[joint].distal_segment);
+  GapFill fill;
+  if (ga == gb) return fill;  // both segments ride with one group: no gap opens
+  for (std::size_t k = 0; k < motion.world_from_rest.size();
+       k += static_cast<std::size_t>(std::max(1, stride))) {
+    const auto& pose = motion.world_from_rest[k];
+    PosedRim a, b;
+    for (const Vector3d& p : edge.points) {
+      a.nodes.push_back(pose[ga] * p);
+      b.nodes.push_back(pose[gb] * p);
+    }
+    a.out = pose[ga].rotation * proximal_out;
+    b.out = -(pose[gb].rotation * proximal_out);
+    std::vector<PlacedEllipsoid> placed;
+    for (const JointPatch& patch : patches) {
+      if (patch.joint != joint) continue;
+      const RigidTransform<double>& m = pose[patch.group];
+      placed.push_back(
+          {m * patch.centre, m.rotation * patch.segment.world_from_file.linear, 0.5 * patch.axes});
+    }
+    fill.Add(CountGapFill(a, b, placed, kOpenGap));
+  }
+  return fill;
+}
+
+namespace {
+
+// Along the edge's normal, a hip ellipsoid in the hip edge's frame starts as long as the edge's
+// minor width (fitting under the skin then decides).
+constexpr double kHipEdgeNormalRatio = 1.0;
+constexpr double kFillTie = 1e-6;  // gap fills this close are equal; the larger patch wins
+
+}  // namespace
+
+void PlaceThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
+                        const JointEdge& edge, const Vector3d& proximal_out,
+                        const GroupMotion& motion, double tolerance, int resolution) {
+  constexpr int kSearchFrames = 24;  // frames each candidate is fitted and scored on
+  const Vector3d c0 = patch.rule_centre;
+  const double radius = 0.5 * edge.loop.widths.mean;  // the edge's mean radius
+  Vector3d to_centre = carriers.empty()
+                           ? Vector3d::Zero()
+                           : Vector3d(FunctionalCentre(carriers.front(), motion, c0) - c0);
+  if (to_centre.norm() > 2.0 * radius) to_centre *= 2.0 * radius / to_centre.norm();
+  const GroupMotion sample = Thinned(motion, kSearchFrames);
+  auto copies = [&](const JointPatch& p) {
+    std::vector<JointPatch> all;
+    for (const PatchCarrier& c : carriers) {
+      all.push_back(p);
+      all.back().group = c.followed_group;
+    }
+    return all;
+  };
+  auto at = [&](const Vector3d& centre) {
+    JointPatch trial = patch;
+    trial.centre = centre;
+    trial.segment.world_from_file.translation = centre;
+    // The rule's axes, grown by the move so the patch can still reach the rule's extent.
+    trial.axes = patch.sized_axes + Vector3d::Constant(2.0 * (centre - c0).norm());
+    return trial;
+  };
+  JointPatch best = at(c0);
+  double best_fill = -1.0, best_volume = -1.0;
+  for (double along : {0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0}) {
+    for (double normal : {-0.5, 0.0, 0.5}) {
+      const Vector3d centre = c0 + along * to_centre + normal * radius * proximal_out;
+      JointPatch trial = at(centre);
+      const Vector3d cap = trial.axes;
+      FitUnderSkinThroughMotion(trial, carriers, sample, tolerance, resolution);
+      const double fill =
+          MeasureGapFill(trial.joint, edge, proximal_out, copies(trial), sample).Fraction();
+      const double volume = trial.axes.prod();
+      if (fill > best_fill + kFillTie || (fill > best_fill - kFillTie && volume > best_volume)) {
+        best = trial;
+        best.axes = cap;
+        best_fill = fill;
+        best_volume = volume;
+      }
+    }
+  }
+  patch = best;
+  FitUnderSkinThroughMotion(patch, carriers, motion, tolerance, resolution);
+  const GapFill fill = MeasureGapFill(patch.joint, edge, proximal_out, copies(patch), motion);
+  patch.gap_fill = fill.gap_points > 0 ? fill.Fraction() : -1.0;
 }
 
 std::array<JointEdge, kJointCount> FindJointEdges(
@@ -537,14 +714,41 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
     return PatchCarrier{&solids[*SegmentIndex(followed)], &solids[*SegmentIndex(other)],
                         GroupOfSegment(followed), GroupOfSegment(other)};
   };
-  auto fit_through_motion = [&](JointPatch& patch, const std::vector<PatchCarrier>& carriers) {
+  // The proximal edge's normal pointing out of the proximal segment, towards the distal one.
+  auto proximal_out = [&](int joint) {
+    Vector3d n = edges[joint].loop.plane_normal.normalized();
+    const Mesh a = segments[*SegmentIndex(kJoints[joint].proximal_segment)].WorldMesh();
+    const Mesh b = segments[*SegmentIndex(kJoints[joint].distal_segment)].WorldMesh();
+    auto mean = [](const Mesh& m) {
+      Vector3d sum = Vector3d::Zero();
+      for (const Vector3d& p : m.nodes) sum += p;
+      return Vector3d(sum / std::max<std::size_t>(1, m.nodes.size()));
+    };
+    return (mean(b) - mean(a)).dot(n) < 0.0 ? Vector3d(-n) : n;
+  };
+  auto fit_through_motion = [&](JointPatch& patch, int joint,
+                                const std::vector<PatchCarrier>& carriers) {
     if (!options.keep_under_skin) return;
+    patch.joint = joint;
+    if (options.place_through_motion) {
+      PlaceThroughMotion(patch, carriers, edges[joint], proximal_out(joint), *motion,
+                         options.skin_tolerance, options.resolution);
+      return;
+    }
     FitUnderSkinThroughMotion(patch, carriers, *motion, options.skin_tolerance, options.resolution);
+    std::vector<JointPatch> copies;
+    for (const PatchCarrier& c : carriers) {
+      copies.push_back(patch);
+      copies.back().group = c.followed_group;
+    }
+    const GapFill fill = MeasureGapFill(joint, edges[joint], proximal_out(joint), copies, *motion);
+    patch.gap_fill = fill.gap_points > 0 ? fill.Fraction() : -1.0;
   };
   auto fit = [&](JointPatch& patch, int joint, std::string_view followed) {
     if (!options.keep_under_skin) return;
     if (motion != nullptr) {
-      fit_through_motion(patch, {carrier(joint, kJoints[joint].proximal_segment == followed)});
+      fit_through_motion(patch, joint,
+                         {carrier(joint, kJoints[joint].proximal_segment == followed)});
       return;
     }
     const int a = *SegmentIndex(kJoints[joint].proximal_segment);
@@ -562,9 +766,10 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
     const int g1 = GroupOfSegment(kJoints[joint].distal_segment);
     JointPatch first = patch, second = patch;
     if (motion != nullptr && g1 != g0) {  // one fit that holds for both copies
-      fit_through_motion(first, {carrier(joint, true), carrier(joint, false)});
-      second.axes = first.axes;
-      second.segment.mesh = first.segment.mesh;
+      fit_through_motion(first, joint, {carrier(joint, true), carrier(joint, false)});
+      const int group = second.group;
+      second = first;
+      second.group = group;
     } else {
       fit(first, joint, kJoints[joint].proximal_segment);
     }
@@ -621,6 +826,18 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
       JointPatch patch =
           MakePatch(PatchShape::kEllipsoid, centre, world_from_body, axes, options.resolution);
       fit(patch, j, "pelvis");
+      if (motion != nullptr && options.keep_under_skin && options.place_through_motion) {
+        // Through a motion the hip edge's own frame competes with the body frame: on a body
+        // whose hip edge runs obliquely from the crotch to the side of the hip the gap opens
+        // along that edge's normal, which a tall body-frame ellipsoid cannot follow.
+        JointPatch along_edge = EllipticEdgePatch(edges[j], proximal_out(j), lateral,
+                                                  kHipEdgeNormalRatio, options.resolution);
+        fit(along_edge, j, "pelvis");
+        if (along_edge.gap_fill > patch.gap_fill + kFillTie ||
+            (along_edge.gap_fill > patch.gap_fill - kFillTie &&
+             along_edge.axes.prod() > patch.axes.prod()))
+          patch = along_edge;
+      }
       add(patch, j, GroupOfSegment("pelvis"), false);
     }
   }

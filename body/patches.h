@@ -18,6 +18,9 @@
 // "Vertical" is the pelvis_torso edge normal and "lateral" the direction from the right hip
 // centroid to the left one, so a mannequin that is not exactly neutral still gets sensible
 // frames.
+// Through a motion (issue 13) these are starting points: each patch is moved to where it fills
+// most of the gap its joint opens and sized as large as staying under the skin in every frame
+// allows (PlaceThroughMotion), instead of only shrinking about the rule's centre.
 #pragma once
 
 #include <Eigen/Core>
@@ -46,6 +49,9 @@ struct PatchOptions {
   // its two segments by more than skin_tolerance (see FitUnderSkin).
   bool keep_under_skin = true;
   double skin_tolerance = 0.005;  // m, how far a patch node may stand out of the skin, > 0
+  // With a motion: also place each patch (PlaceThroughMotion), not only shrink it about the
+  // centre SPEC 6.6's rule gives.
+  bool place_through_motion = true;
 
   void Check() const;  // throws Error on a bad value
 };
@@ -64,6 +70,12 @@ struct JointPatch {
   // The axes SPEC 6.6's rules gave before FitUnderSkin shrank them (equal to `axes` when the
   // patch did not have to shrink).
   Eigen::Vector3d sized_axes = Eigen::Vector3d::Zero();
+  // Where SPEC 6.6's rule put the centre (equal to `centre` unless placement through a motion
+  // moved it, see GeneratePatches).
+  Eigen::Vector3d rule_centre = Eigen::Vector3d::Zero();
+  // Fraction of its joint's gap the joint's patches fill through the motion they were fitted
+  // against (MeasureGapFill); -1 when fitted without a motion or the joint opens no gap.
+  double gap_fill = -1.0;
   BodySegment segment;  // the closed mesh in the patch frame, placed by R and t
 };
 
@@ -145,18 +157,77 @@ struct PatchCarrier {
 // each node stays within the tolerance. Each node direction gets its radial limit from the
 // crossings of its ray with the two posed solids, their joint-edge planes and the gap ball
 // (an exact walk along the ray, the distance to the skin bounded by the distance to the last
-// crossing); a sphere then takes the smallest limit, an ellipsoid the largest volume whose
-// extent stays within every limit found (the limits of its new node directions added until
+// crossing or to the last point where it was measured, measured again wherever that bound
+// reaches the tolerance); a sphere then takes the smallest limit, an ellipsoid the largest volume
+// whose extent stays within every limit found (the limits of its new node directions added until
 // all hold). A semi-axis is not shrunk below 1 mm.
 void FitUnderSkinThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
                                const GroupMotion& motion, double tolerance, int resolution);
+
+// A patch as a solid, posed: p is inside when |semi^-1 world_from_patch^T (p - centre)| <= 1.
+struct PlacedEllipsoid {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d world_from_patch = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d semi_axes = Eigen::Vector3d::Zero();
+  bool Contains(const Eigen::Vector3d& p) const;
+};
+
+// How much of a joint's gap its patches fill (issue 13). In one frame the joint edge exists
+// twice, posed with each of its two segments: rims a and b, node i of one at node i of the
+// other at rest, each with its centroid (node mean) and the unit normal of its cap plane
+// pointing out of its segment. Where rim nodes a_i, b_i are more than `open_gap` apart the
+// joint has opened; the gap there is sampled between the two caps,
+//   q(r, s) = (1 - s) (c_a + r (a_i - c_a)) + s (c_b + r (b_i - c_b)),
+//   r in {1/2, 3/4, 1} (from the cap centre to the rim), s in {1/4, 1/2, 3/4} (across the gap),
+// and a sample is a gap point when it lies beyond both cap planes (outside both segments,
+// where no skin is). `covered` counts the gap points inside any of `patches`.
+struct GapFill {
+  int gap_points = 0;
+  int covered = 0;
+  double Fraction() const { return gap_points > 0 ? double(covered) / gap_points : 1.0; }
+  void Add(const GapFill& other) {
+    gap_points += other.gap_points;
+    covered += other.covered;
+  }
+};
+struct PosedRim {
+  std::vector<Eigen::Vector3d> nodes;
+  Eigen::Vector3d out = Eigen::Vector3d::UnitZ();  // unit, out of its segment
+};
+GapFill CountGapFill(const PosedRim& a, const PosedRim& b,
+                     const std::vector<PlacedEllipsoid>& patches, double open_gap);
+constexpr double kOpenGap = 0.005;  // m, rim nodes this far apart have opened a gap
+
+// CountGapFill summed over every `stride`-th frame of `motion` for joint `joint` of the
+// mannequin: `edge` and `proximal_out` (unit, out of the proximal segment) in the mannequin's
+// own posture, the rims posed by the groups of the joint's two segments, each patch of the
+// joint (`patches` may hold others; they are skipped) by the group it follows.
+GapFill MeasureGapFill(int joint, const JointEdge& edge, const Eigen::Vector3d& proximal_out,
+                       const std::vector<JointPatch>& patches, const GroupMotion& motion,
+                       int stride = 1);
+
+// Places and sizes `patch` (SPEC 6.6's centre, frame and axes given; `joint` set) for
+// `motion`, carried by `carriers` as FitUnderSkinThroughMotion is: candidate centres lie on the
+// segment from the rule's centre to the joint's functional centre (the least-squares fixed
+// point of the neighbour's motion relative to the followed segment, at most twice the edge's
+// mean radius away), each also moved +-half that radius along `proximal_out` (the joint edge's
+// unit normal out of the proximal segment). Each candidate, its axes capped by the rule's
+// grown by twice its move, is fitted under the skin and scored by MeasureGapFill on a few
+// evenly spaced frames; the one filling most of the gap (then the largest) is fitted on every
+// frame. Sets `gap_fill`. Frame kept; the every-frame under-the-skin rule is that of
+// FitUnderSkinThroughMotion.
+void PlaceThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
+                        const JointEdge& edge, const Eigen::Vector3d& proximal_out,
+                        const GroupMotion& motion, double tolerance, int resolution);
 
 // All patches of the mannequin, in kJoints order (per joint the proximal group's copy first).
 // `joint_centres` (scan frame, kJoints order; e.g. the joint control points of the first step
 // of the motion the mannequin is aligned to) are the points the segments turn about, used by
 // FitUnderSkin; without them each patch's own centre stands in. With `motion` (the mannequin
 // being in its first frame's posture), every patch is fitted against that motion instead
-// (FitUnderSkinThroughMotion): under the skin in each of its frames, not in any posture.
+// (FitUnderSkinThroughMotion): under the skin in each of its frames, not in any posture; and,
+// with options.place_through_motion, placed where it fills most of its joint's gap
+// (PlaceThroughMotion; a hip ellipsoid also tried in its edge's own frame), with `gap_fill` set.
 std::vector<JointPatch> GeneratePatches(
     const std::array<BodySegment, kSegmentCount>& segments, const PatchOptions& options = {},
     const std::array<Eigen::Vector3d, kJointCount>* joint_centres = nullptr,

@@ -44,6 +44,8 @@ std::string PatchesJson(const PatchesReportInput& input) {
          {"axes", Vec(p.axes)},
          {"sized_axes", Vec(p.sized_axes)},
          {"shrink", Shrink(p)},
+         {"rule_centre", Vec(p.rule_centre)},
+         {"gap_fill", p.gap_fill < 0.0 ? nlohmann::json(nullptr) : nlohmann::json(p.gap_fill)},
          {"frame",
           {Vec(r.row(0).transpose()), Vec(r.row(1).transpose()), Vec(r.row(2).transpose())}},
          {"control_points", p.segment.control_points},
@@ -62,7 +64,8 @@ std::string PatchesJson(const PatchesReportInput& input) {
         {"hip_medial_shift", o.hip_medial_shift},
         {"wrists_and_ankles", o.wrists_and_ankles},
         {"keep_under_skin", o.keep_under_skin},
-        {"skin_tolerance", o.skin_tolerance}}},
+        {"skin_tolerance", o.skin_tolerance},
+        {"place_through_motion", o.place_through_motion}}},
       {"counts", {{"spheres", spheres}, {"ellipsoids", ellipsoids}}},
       {"shrunk", shrunk},
       {"fitted_to", input.data.empty()
@@ -80,16 +83,21 @@ std::string PatchesTable(const PatchesReportInput& input) {
                                 " frames of " + input.data) +
       " (axes are full lengths along the patch frame; metres)\n";
   char line[256];
-  std::snprintf(line, sizeof line, "  %-38s %-9s %-16s %9s %9s %9s   %9s %9s %9s  %s\n", "patch",
-                "shape", "follows", "axis 1", "axis 2", "axis 3", "centre x", "y", "z",
-                "shrunk to (smallest axis ratio, to stay under the skin)");
+  std::snprintf(line, sizeof line, "  %-38s %-9s %-16s %9s %9s %9s   %9s %9s %9s %8s %8s  %s\n",
+                "patch", "shape", "follows", "axis 1", "axis 2", "axis 3", "centre x", "y", "z",
+                "moved mm", "gap fill", "shrunk to (smallest axis ratio, to stay under the skin)");
   out += line;
   for (const JointPatch& p : input.patches) {
     const double shrink = Shrink(p);
     std::snprintf(
-        line, sizeof line, "  %-38s %-9s %-16s %9.4f %9.4f %9.4f   %9.4f %9.4f %9.4f  %s\n",
-        p.name.c_str(), ShapeName(p.shape), std::string(kGroups[p.group].name).c_str(), p.axes.x(),
-        p.axes.y(), p.axes.z(), p.centre.x(), p.centre.y(), p.centre.z(),
+        line, sizeof line,
+        "  %-38s %-9s %-16s %9.4f %9.4f %9.4f   %9.4f %9.4f %9.4f %8.1f %8s  %s\n", p.name.c_str(),
+        ShapeName(p.shape), std::string(kGroups[p.group].name).c_str(), p.axes.x(), p.axes.y(),
+        p.axes.z(), p.centre.x(), p.centre.y(), p.centre.z(),
+        1000.0 * (p.centre - p.rule_centre).norm(),
+        p.gap_fill < 0.0
+            ? "-"
+            : (std::to_string(static_cast<int>(std::lround(100.0 * p.gap_fill))) + "%").c_str(),
         shrink < 1.0 ? (std::to_string(static_cast<int>(std::lround(100.0 * shrink))) + "%").c_str()
                      : "");
     out += line;

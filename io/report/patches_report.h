@@ -23,7 +23,10 @@ struct PatchesReportInput {
 //  "patches": [{"name", "file", "joint", "group", "shape", "centre": [x, y, z],
 //   "axes": [a, b, c] (full lengths along the patch frame),
 //   "sized_axes" (SPEC 6.6's sizes before fitting under the skin), "shrink" (smallest
-//   axes / sized_axes ratio, 1 = not shrunk), "frame": [[3x3 rows]],
+//   axes / sized_axes ratio, 1 = not shrunk; above 1 where a patch placed through the motion
+//   grew), "rule_centre" (SPEC 6.6's centre), "gap_fill" (fraction of its joint's gap the
+//   joint's patches fill through the motion, MeasureGapFill; null without one or no gap),
+//   "frame": [[3x3 rows]],
 //   "control_points": [3], "nodes", "polygons"}]}
 std::string PatchesJson(const PatchesReportInput& input);
 std::string PatchesTable(const PatchesReportInput& input);

@@ -2,11 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <cstdio>
 #include <numbers>
 #include <set>
 
 #include "body/edge_loops.h"
+#include "body/skin_surface.h"
 #include "body/synth_mannequin.h"
 #include "core/error.h"
 
@@ -177,6 +180,149 @@ TEST(Patches, FixtureMannequinGetsTheMethodsSixteenPatches) {
   EXPECT_NEAR(hip.centre.x(), 0.0, 1e-9);
   EXPECT_EQ(hip.group, GroupOfSegment("pelvis"));
   EXPECT_NEAR(find("patch_left_hip").centre.y(), -hip.centre.y(), 1e-9);
+}
+
+// An open round tube of radius r along z between z0 and z1 (rings every 1 cm, n nodes each;
+// node i of the ring at z sits at angle 2 pi i / n, so two tubes meeting at one z share it
+// node for node).
+Mesh RoundTube(double r, double z0, double z1, int n) {
+  Mesh mesh;
+  const int rings = static_cast<int>(std::lround((z1 - z0) / 0.01)) + 1;
+  for (int k = 0; k < rings; ++k) {
+    const double z = z0 + (z1 - z0) * k / (rings - 1);
+    for (int i = 0; i < n; ++i) {
+      const double t = 2.0 * std::numbers::pi * i / n;
+      mesh.nodes.push_back(Vector3d(r * std::cos(t), r * std::sin(t), z));
+    }
+  }
+  for (int k = 0; k + 1 < rings; ++k) {
+    for (int i = 0; i < n; ++i) {
+      const int j = (i + 1) % n;
+      mesh.polygons.push_back(
+          Polygon::Quad(k * n + i, k * n + j, (k + 1) * n + j, (k + 1) * n + i));
+    }
+  }
+  for (std::size_t e = 0; e < mesh.polygons.size(); ++e)
+    mesh.polygons[e].number = static_cast<int>(e) + 1;
+  mesh.NumberNodesSequentially();
+  return mesh;
+}
+
+// A knee made of two round tubes of radius 5 cm meeting at z = 0 (thigh above, shank below)
+// whose shank bends up to 90 deg about the x axis through a centre 3 cm BELOW the edge, as a
+// real knee turns about a point off its edge loop. Ground truth: the ball of radius 5 cm about
+// that centre stays inside the two tubes in every frame (it turns onto itself and lies inside
+// the thigh's and the shank's cylinder), so a patch placed there need not shrink; the edge
+// centroid, where SPEC 6.6 puts the sphere, is 3 cm off it.
+struct OffCentreKnee {
+  static constexpr double kRadius = 0.05;
+  const Vector3d centre = Vector3d(0, 0, -0.03);
+  Mesh thigh = RoundTube(kRadius, 0.0, 0.25, 32), shank = RoundTube(kRadius, -0.25, 0.0, 32);
+  ClosedSkin thigh_solid = CloseSkin(thigh), shank_solid = CloseSkin(shank);
+  int thigh_group = GroupOfSegment("right_upper_leg"),
+      shank_group = GroupOfSegment("right_lower_leg");
+  GroupMotion motion;
+  JointEdge edge;
+  Vector3d thigh_out = -Vector3d::UnitZ();  // out of the thigh, towards the shank
+
+  OffCentreKnee() {
+    for (int k = 0; k <= 18; ++k) {
+      std::array<RigidTransform<double>, kGroupCount> pose;
+      const Eigen::Matrix3d r =
+          Eigen::AngleAxisd(std::numbers::pi / 2.0 * k / 18, Vector3d::UnitX()).toRotationMatrix();
+      pose[shank_group] = {r, centre - r * centre};  // about `centre`
+      motion.world_from_rest.push_back(pose);
+    }
+    for (const EdgeLoop& loop : FindEdgeLoops(thigh).loops) {
+      if (std::abs(loop.centroid.z()) > 1e-9) continue;
+      edge.loop = loop;
+      for (int v : loop.nodes) edge.points.push_back(thigh.nodes[v]);
+    }
+  }
+  std::vector<PatchCarrier> Carriers() const {
+    return {{&thigh_solid, &shank_solid, thigh_group, shank_group},
+            {&shank_solid, &thigh_solid, shank_group, thigh_group}};
+  }
+  // Largest stand-out of the two copies (following thigh, shank) over the frames, posed.
+  double WorstStandOut(const JointPatch& patch) const {
+    double worst = 0.0;
+    for (const auto& pose : motion.world_from_rest) {
+      Mesh shank_posed = shank;
+      for (Vector3d& p : shank_posed.nodes) p = pose[shank_group] * p;
+      const ClosedSkin shank_now = CloseSkin(shank_posed);
+      for (int group : {thigh_group, shank_group}) {
+        std::vector<Vector3d> nodes = patch.segment.WorldMesh().nodes;
+        for (Vector3d& p : nodes) p = pose[group] * p;
+        worst = std::max(
+            worst, MeasureStandOut(nodes, pose[group] * patch.centre, thigh_solid, shank_now).max);
+      }
+    }
+    return worst;
+  }
+};
+
+// Fitted about SPEC 6.6's centre the knee sphere must shrink and leaves the gap open; placed
+// through the motion it moves to the true turning centre, keeps (nearly) its full size and
+// fills more of the gap; both stay under the skin in every frame.
+TEST(Patches, PlacedThroughAMotionMovesToTheTurningCentre) {
+  const OffCentreKnee knee;
+  constexpr double kTolerance = 0.005;    // m, PatchOptions::skin_tolerance
+  constexpr double kPolygonSlack = 5e-4;  // m, the 32-gon tubes lie inside the true cylinders
+  JointPatch shrunk = SpherePatch(knee.edge, 16);
+  shrunk.joint = kRightKneeJoint;
+  ASSERT_NEAR(shrunk.axes.x(), 2 * OffCentreKnee::kRadius, 1e-9);
+  JointPatch placed = shrunk;
+  FitUnderSkinThroughMotion(shrunk, knee.Carriers(), knee.motion, kTolerance, 16);
+  PlaceThroughMotion(placed, knee.Carriers(), knee.edge, knee.thigh_out, knee.motion, kTolerance,
+                     16);
+  std::vector<JointPatch> copies = {shrunk, shrunk};
+  copies[0].group = knee.thigh_group;
+  copies[1].group = knee.shank_group;
+  const GapFill shrunk_fill =
+      MeasureGapFill(kRightKneeJoint, knee.edge, knee.thigh_out, copies, knee.motion);
+  std::printf(
+      "off-centre knee: shrunk to %.1f%% fills %.1f%%; placed %.1f mm off the edge, %.1f%% "
+      "of its size, fills %.1f%%\n",
+      100.0 * shrunk.axes.x() / shrunk.sized_axes.x(), 100.0 * shrunk_fill.Fraction(),
+      1000.0 * (placed.centre - placed.rule_centre).norm(),
+      100.0 * placed.axes.x() / placed.sized_axes.x(), 100.0 * placed.gap_fill);
+  // Moved at least half-way to the turning centre (the candidates are a few on the way there,
+  // each also moved along the edge's normal; the best filling one need not be the centre).
+  EXPECT_LT((placed.centre - knee.centre).norm(), 0.5 * (placed.rule_centre - knee.centre).norm());
+  EXPECT_GT(placed.axes.x(), 0.95 * 2 * OffCentreKnee::kRadius);
+  EXPECT_LT(shrunk.axes.x(), 0.9 * 2 * OffCentreKnee::kRadius);
+  EXPECT_GT(placed.gap_fill, shrunk_fill.Fraction());
+  EXPECT_LE(knee.WorstStandOut(placed), kTolerance + kPolygonSlack);
+  EXPECT_LE(knee.WorstStandOut(shrunk), kTolerance + kPolygonSlack);
+}
+
+// The gap-fill measure on a hinge opened by a known angle: a ball of the edge's radius about
+// the hinge's centre (the edge centroid) covers every gap point, half that radius only the
+// samples near the centre.
+TEST(Patches, GapFillCountsTheOpenGapBetweenTheCaps) {
+  PosedRim a, b;
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(0.5, Vector3d::UnitX()).toRotationMatrix();
+  for (int i = 0; i < 32; ++i) {
+    const double t = 2.0 * std::numbers::pi * i / 32;
+    a.nodes.push_back(Vector3d(0.05 * std::cos(t), 0.05 * std::sin(t), 0));
+    b.nodes.push_back(r * a.nodes.back());
+  }
+  a.out = -Vector3d::UnitZ();
+  b.out = r * Vector3d::UnitZ();
+  const GapFill none = CountGapFill(a, b, {}, kOpenGap);
+  EXPECT_GT(none.gap_points, 0);
+  EXPECT_EQ(none.covered, 0);
+  const GapFill full = CountGapFill(
+      a, b, {{Vector3d::Zero(), Eigen::Matrix3d::Identity(), Vector3d::Constant(0.0501)}},
+      kOpenGap);
+  EXPECT_EQ(full.covered, full.gap_points);
+  EXPECT_EQ(full.gap_points, none.gap_points);
+  const GapFill half = CountGapFill(
+      a, b, {{Vector3d::Zero(), Eigen::Matrix3d::Identity(), Vector3d::Constant(0.025)}}, kOpenGap);
+  EXPECT_GT(half.covered, 0);
+  EXPECT_LT(half.covered, half.gap_points / 2);
+  // Closed (b on a): no gap.
+  EXPECT_EQ(CountGapFill(a, a, {}, kOpenGap).gap_points, 0);
 }
 
 TEST(Patches, OptionsAreChecked) {
