@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -58,9 +59,26 @@ struct WorstStandOut {
   int gap_points = 0;
   double hole_mm_without_patches = 0.0;  // mean depth, segments alone
   double hole_mm_with_patches = 0.0;     // mean depth, segments and the joint's patches
+  // The gap between the two posed caps of each joint, as CountGapFill samples it (body/
+  // patches.h), and how much of it the joint's posed patches fill, summed over the steps.
+  std::array<GapFill, kJointCount> gap_fill;
+  GapFill all_gaps;
 };
 
-constexpr double kOpenGap = 0.005;  // m, an edge node pair this far apart is an open gap
+// A patch file's ellipsoid: semi-axes = its nodes' extents in the file frame (the mesh has
+// nodes on every axis), placed by R and t.
+PlacedEllipsoid EllipsoidOfPatch(const BodySegment& patch) {
+  Eigen::Vector3d semi = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : patch.mesh.nodes) semi = semi.cwiseMax(p.cwiseAbs());
+  return {patch.world_from_file.translation, patch.world_from_file.linear, semi};
+}
+
+// Mean of a mesh's nodes.
+Eigen::Vector3d MeanNode(const Mesh& mesh) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : mesh.nodes) sum += p;
+  return sum / static_cast<double>(mesh.nodes.size());
+}
 
 // Distance from p to the solid (0 inside).
 double DepthOutside(const ClosedSkin& solid, const Eigen::Vector3d& p) {
@@ -93,23 +111,40 @@ WorstStandOut StandOutThroughMotion(const std::string& mannequin, const std::str
   // Each joint's edge as node pairs: proximal node index, distal node index (the same place
   // at rest).
   std::array<std::vector<std::pair<int, int>>, kJointCount> edge_pairs;
+  // Each joint's cap normal at rest, out of the proximal segment (towards the distal one).
+  std::array<Eigen::Vector3d, kJointCount> proximal_out;
   for (int j = 0; j < kJointCount; ++j) {
     const int a = *SegmentIndex(kJoints[j].proximal_segment);
     const int b = *SegmentIndex(kJoints[j].distal_segment);
+    // The joint's edge: the proximal and distal loops with the nearest centroids (the same
+    // nodes at rest; `align` places each segment by its own fit, so on MakeHuman through the
+    // PiG walk the two copies of a hip edge are 1.8 mm apart).
+    const std::vector<EdgeLoop> loops_a = FindEdgeLoops(world[a]).loops;
     const std::vector<EdgeLoop> loops_b = FindEdgeLoops(world[b]).loops;
-    for (const EdgeLoop& la : FindEdgeLoops(world[a]).loops) {
+    const EdgeLoop* edge_a = nullptr;
+    const EdgeLoop* edge_b = nullptr;
+    for (const EdgeLoop& la : loops_a) {
       for (const EdgeLoop& lb : loops_b) {
-        if ((la.centroid - lb.centroid).norm() > 1e-6) continue;
-        for (int u : la.nodes) {
-          int best = lb.nodes.front();
-          for (int v : lb.nodes) {
-            if ((world[b].nodes[v] - world[a].nodes[u]).norm() <
-                (world[b].nodes[best] - world[a].nodes[u]).norm())
-              best = v;
-          }
-          edge_pairs[j].push_back({u, best});
+        if (edge_a == nullptr ||
+            (la.centroid - lb.centroid).norm() < (edge_a->centroid - edge_b->centroid).norm()) {
+          edge_a = &la;
+          edge_b = &lb;
         }
       }
+    }
+    constexpr double kSameEdge = 0.01;  // m, the two loops of one joint edge
+    if (edge_a == nullptr || (edge_a->centroid - edge_b->centroid).norm() > kSameEdge) continue;
+    proximal_out[j] = edge_a->plane_normal.normalized();
+    if ((MeanNode(world[b]) - MeanNode(world[a])).dot(proximal_out[j]) < 0.0)
+      proximal_out[j] = -proximal_out[j];
+    for (int u : edge_a->nodes) {
+      int best = edge_b->nodes.front();
+      for (int v : edge_b->nodes) {
+        if ((world[b].nodes[v] - world[a].nodes[u]).norm() <
+            (world[b].nodes[best] - world[a].nodes[u]).norm())
+          best = v;
+      }
+      edge_pairs[j].push_back({u, best});
     }
   }
   double hole_without = 0.0, hole_with = 0.0;
@@ -148,6 +183,26 @@ WorstStandOut StandOutThroughMotion(const std::string& mannequin, const std::str
       if (patch_solids.empty()) continue;
       const int a = *SegmentIndex(kJoints[j].proximal_segment);
       const int b = *SegmentIndex(kJoints[j].distal_segment);
+      PosedRim rim_a, rim_b;
+      for (const auto& [u, v] : edge_pairs[j]) {
+        rim_a.nodes.push_back(meshes[a].nodes[u]);
+        rim_b.nodes.push_back(meshes[b].nodes[v]);
+      }
+      rim_a.out = animator.WorldFromRest(a, k).rotation * proximal_out[j];
+      rim_b.out = -(animator.WorldFromRest(b, k).rotation * proximal_out[j]);
+      std::vector<PlacedEllipsoid> placed;
+      for (std::size_t p = 0; p < patch_files.size(); ++p) {
+        if (JointOfPatch(stems[p]) != j) continue;
+        const int part = static_cast<int>(segments.size() + p);
+        PlacedEllipsoid e = EllipsoidOfPatch(patch_files[p]);
+        const RigidTransform<double> m = animator.WorldFromRest(part, k);
+        e.centre = m * e.centre;
+        e.world_from_patch = m.rotation * e.world_from_patch;
+        placed.push_back(e);
+      }
+      const GapFill fill = CountGapFill(rim_a, rim_b, placed, kOpenGap);
+      worst.gap_fill[j].Add(fill);
+      worst.all_gaps.Add(fill);
       for (const auto& [u, v] : edge_pairs[j]) {
         const Eigen::Vector3d pa = meshes[a].nodes[u], pb = meshes[b].nodes[v];
         if ((pa - pb).norm() <= kOpenGap) continue;
@@ -248,11 +303,13 @@ TEST(PatchesCommand, StayUnderTheSkinOfTheFixtureThroughTheDhWalk) {
 // the unfitted SPEC 6.6 sizes for comparison.
 struct FittedToMotion {
   std::string aligned, data, patches, unfitted, report;
+  std::string shrunk_only, shrunk_only_report;  // `--no-placement`: SPEC 6.6's centres kept
 };
 FittedToMotion FitToMotion(const std::string& root, const std::string& body,
                            const std::vector<std::string>& control_points_args) {
-  FittedToMotion f{root + "/aligned", root + "/motion.dat", root + "/patches", root + "/unfitted",
-                   root + "/patches.json"};
+  FittedToMotion f{root + "/aligned",         root + "/motion.dat",   root + "/patches",
+                   root + "/unfitted",        root + "/patches.json", root + "/shrunk_only",
+                   root + "/shrunk_only.json"};
   std::vector<std::string> args = {"control-points"};
   args.insert(args.end(), control_points_args.begin(), control_points_args.end());
   args.insert(args.end(), {"--out", f.data});
@@ -264,6 +321,9 @@ FittedToMotion FitToMotion(const std::string& root, const std::string& body,
   r = RunCli({"patches", "--mannequin", f.aligned, "--data", f.data, "--out", f.patches, "--report",
               f.report});
   EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli({"patches", "--mannequin", f.aligned, "--data", f.data, "--no-placement", "--out",
+              f.shrunk_only, "--report", f.shrunk_only_report});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   r = RunCli({"patches", "--mannequin", f.aligned, "--no-skin-fit", "--out", f.unfitted});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return f;
@@ -274,7 +334,9 @@ FittedToMotion FitToMotion(const std::string& root, const std::string& body,
 // is without patches. Measured on MakeHuman through the PiG walk: 3.2 mm without patches,
 // 2.2 mm fitted (0.69), 0.4 mm with SPEC 6.6's unfitted sizes, which stand out by 118 mm.
 constexpr double kHoleLeft = 0.8;
-void ExpectUnderTheSkinAndFillingTheGaps(const FittedToMotion& f, const std::string& body) {
+// Returns the measures of the placed patches and of those only shrunk (--no-placement).
+std::pair<WorstStandOut, WorstStandOut> ExpectUnderTheSkinAndFillingTheGaps(
+    const FittedToMotion& f, const std::string& body) {
   const WorstStandOut worst = StandOutThroughMotion(f.aligned, f.patches, f.data, 1);
   const WorstStandOut unfitted = StandOutThroughMotion(f.aligned, f.unfitted, f.data, 1);
   std::printf(
@@ -289,6 +351,65 @@ void ExpectUnderTheSkinAndFillingTheGaps(const FittedToMotion& f, const std::str
   EXPECT_LE(worst.hole_mm_with_patches, kHoleLeft * worst.hole_mm_without_patches);
   const nlohmann::json j = nlohmann::json::parse(ReadTextFile(f.report));
   EXPECT_EQ(j["fitted_to"]["frames"].get<int>(), worst.steps);
+  const WorstStandOut shrunk_only = StandOutThroughMotion(f.aligned, f.shrunk_only, f.data, 1);
+  const nlohmann::json shrunk_report = nlohmann::json::parse(ReadTextFile(f.shrunk_only_report));
+  std::printf(
+      "  gap filled: %.1f%% of %d gap points placed, %.1f%% shrunk about SPEC 6.6's "
+      "centres (stand-out %.1f mm)\n",
+      100.0 * worst.all_gaps.Fraction(), worst.all_gaps.gap_points,
+      100.0 * shrunk_only.all_gaps.Fraction(), shrunk_only.mm);
+  for (int joint = 0; joint < kJointCount; ++joint) {
+    if (worst.gap_fill[joint].gap_points == 0 && shrunk_only.gap_fill[joint].gap_points == 0)
+      continue;
+    std::printf("  %-15s gap filled %5.1f%% placed, %5.1f%% shrunk only (%d gap points)\n",
+                std::string(kJoints[joint].name).c_str(), 100.0 * worst.gap_fill[joint].Fraction(),
+                100.0 * shrunk_only.gap_fill[joint].Fraction(), worst.gap_fill[joint].gap_points);
+  }
+  for (std::size_t i = 0; i < j["patches"].size(); ++i) {
+    const auto& p = j["patches"][i];
+    const auto& q = shrunk_report["patches"][i];
+    std::printf(
+        "  %-40s axes %5.1f %5.1f %5.1f cm (%3.0f%% of SPEC 6.6), moved %4.1f cm; shrunk "
+        "only: %5.1f %5.1f %5.1f cm (%3.0f%%)\n",
+        p["name"].get<std::string>().c_str(), 100 * p["axes"][0].get<double>(),
+        100 * p["axes"][1].get<double>(), 100 * p["axes"][2].get<double>(),
+        100 * p["shrink"].get<double>(),
+        100 * std::hypot(p["centre"][0].get<double>() - p["rule_centre"][0].get<double>(),
+                         p["centre"][1].get<double>() - p["rule_centre"][1].get<double>(),
+                         p["centre"][2].get<double>() - p["rule_centre"][2].get<double>()),
+        100 * q["axes"][0].get<double>(), 100 * q["axes"][1].get<double>(),
+        100 * q["axes"][2].get<double>(), 100 * q["shrink"].get<double>());
+  }
+  return {worst, shrunk_only};
+}
+
+// Smallest axis ratio (report "shrink") over the hip patches of a `patches` report.
+double LeastHipShrink(const std::string& report) {
+  const nlohmann::json j = nlohmann::json::parse(ReadTextFile(report));
+  double least = 1.0;
+  for (const auto& p : j["patches"]) {
+    const std::string joint = p["joint"];
+    if (joint.ends_with("hip")) least = std::min(least, p["shrink"].get<double>());
+  }
+  return least;
+}
+
+// Placed through the walk (PlaceThroughMotion), the patches fill the joints' gaps far better
+// than when they are only shrunk about SPEC 6.6's centres. On MakeHuman through the PiG walk,
+// before placement the hip ellipsoids were left at 7-8% of their size and filled 0% of the hip
+// gaps (the body's own MeasureGapFill); measured here: placed, the hips keep 34% and 55% of
+// their size and fill 22% and 39% of their gaps, all joints 48.5% of 103,603 gap points (32%
+// shrunk only, with today's fit). Bars well below that:
+constexpr double kLeastHipAxisRatio = 0.25;  // no hip patch axis shrinks below 25%
+constexpr double kLeastHipGapFilled = 0.15;  // each hip's gap at least 15% filled
+constexpr double kLeastGapFilled = 0.40;     // all joints' gap points at least 40% filled
+void ExpectPlacedToFillTheGaps(const FittedToMotion& f, const WorstStandOut& placed,
+                               const WorstStandOut& shrunk_only) {
+  EXPECT_GE(LeastHipShrink(f.report), kLeastHipAxisRatio);
+  for (int hip : {kRightHipJoint, kLeftHipJoint})
+    EXPECT_GE(placed.gap_fill[hip].Fraction(), kLeastHipGapFilled) << kJoints[hip].name;
+  EXPECT_GE(placed.all_gaps.Fraction(), kLeastGapFilled);
+  EXPECT_GT(placed.all_gaps.Fraction(), shrunk_only.all_gaps.Fraction());
 }
 
 // The MakeHuman body (docs/real_body.md) aligned to the Plug-in Gait walk (the case of issue
@@ -307,7 +428,9 @@ TEST(PatchesCommand, StayUnderTheSkinOfMakeHumanThroughThePlugInGaitWalk) {
   const FittedToMotion f = FitToMotion(
       root, body,
       {"--from", "mocap", "--mocap", c3d, "--map", testing::MapPath("vicon_plugin_gait.yaml")});
-  ExpectUnderTheSkinAndFillingTheGaps(f, "MakeHuman, Plug-in Gait walk");
+  const auto [placed, shrunk_only] =
+      ExpectUnderTheSkinAndFillingTheGaps(f, "MakeHuman, Plug-in Gait walk");
+  ExpectPlacedToFillTheGaps(f, placed, shrunk_only);
   // Without the motion the patches are sized for the aligned posture: within the tolerance
   // there, but not through the walk.
   const auto posture = RunCli({"patches", "--mannequin", f.aligned, "--out", root + "/posture"});
