@@ -1,13 +1,6 @@
-# CMU BVH (Acclaim-derived skeleton of ../shared/data/cmu/131_01.bvh) -> the 24 control
-# points of SPEC 3. Joint positions are the BVH joints' origins: LeftHip is the hip centre,
-# LeftShoulder the shoulder (LeftCollar is the clavicle), LeftWrist the wrist.
-# Offset points: {joint: J, offset: [x, y, z]} is J + world_from_J * offset, the offset in
-# metres in J's own axes (the file's rest-pose axes), so the point moves rigidly with the
-# segment J rotates. Each limb offset = half the child joint's OFFSET (the middle of the
-# segment, converted at 0.05644 m per unit) + 0.10 m along +Z (frontal in the rest pose).
+# Seed: data/maps/cmu_bvh.yaml without its comment lines (fuzz/README.md: smaller seeds, faster runs).
 format: bvh
 units: {metres_per_unit: 0.05644}   # CMU: 1 unit = 1/0.45 inch
-# Rest pose: +Y up, facing +Z, the subject's left towards +X (LeftHip has OFFSET x > 0).
 axes: {frontal: z, lateral: x, up: y}
 points:
   neck: Neck
@@ -25,7 +18,6 @@ points:
   right_ankle: RightAnkle
   left_ankle: LeftAnkle
   torso: {joint: Chest2, offset: [0, 0, 0.1]}
-  # Middle of the hip centres (OFFSETs (+-1.2, -1.64261, 0.71711)) + 0.10 m frontal.
   pelvis: {joint: Hips, offset: [0.00182, -0.09271, 0.14047]}
   right_upper_arm: {joint: RightShoulder, offset: [0, -0.12588, 0.1]}
   left_upper_arm: {joint: LeftShoulder, offset: [0, -0.11997, 0.1]}
