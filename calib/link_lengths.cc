@@ -81,6 +81,12 @@ constexpr std::array<WinterEntry, 16> kWinterTable = {{
     {"left shoulder height", 0.818, kLeftShoulderJoint, -1},
 }};
 
+// The joints a Winter entry measures: a and b, or a alone for a height.
+std::vector<int> StatureJoints(const WinterEntry& entry) {
+  if (entry.joint_b < 0) return {entry.joint_a};
+  return {entry.joint_a, entry.joint_b};
+}
+
 // Everything both solvers need, checked once.
 struct Setup {
   std::vector<DhLengthRef> free;
@@ -221,12 +227,8 @@ void CheckTargets(const CalibrationTargets& targets) {
   }
 }
 
-Setup MakeSetup(const DhModel& model, const DhCalibrationSettings& settings,
-                const CalibrationTargets& targets, const LinkLengthOptions& options) {
-  options.Check();
-  CheckTargets(targets);
-  if (!model.finalized()) throw Error("calibrate: the DH model is not finalized");
-  Setup s;
+// The free lengths, checked against the model, and the signs of their template values.
+void FindFreeLengths(const DhModel& model, const DhCalibrationSettings& settings, Setup& s) {
   s.free = settings.free;
   if (s.free.empty()) {
     throw Error("calibrate: the model declares no free link length (calibration: free:)");
@@ -238,6 +240,11 @@ Setup MakeSetup(const DhModel& model, const DhCalibrationSettings& settings,
     }
     s.signs.push_back(SignOf(TemplateValue(model, ref)));
   }
+}
+
+// Each joint's control point in the model (the last of its name), the free lengths on its
+// chain and its weight; at least three joints must be both fitted and in the model.
+void FindFittedJoints(const DhModel& model, const LinkLengthOptions& options, Setup& s) {
   int joints = 0;
   for (int j = 0; j < kJointCount; ++j) {
     s.control_point[j] = -1;
@@ -253,98 +260,135 @@ Setup MakeSetup(const DhModel& model, const DhCalibrationSettings& settings,
     throw Error(
         "calibrate: fewer than three joints are both fitted and control points of the model");
   }
+}
+
+// The model's ratio priors, else the default split of the free spine lengths (when the
+// option gives one ratio per such length).
+std::vector<DhRatioPrior> RatioPriorsOf(const DhModel& model, const DhCalibrationSettings& settings,
+                                        const LinkLengthOptions& options, const Setup& s) {
+  std::vector<DhRatioPrior> ratios = settings.ratio_priors;
+  if (!ratios.empty() || options.default_spine_ratios.empty()) return ratios;
+  DhRatioPrior spine;
+  for (const DhLengthRef& ref : s.free) {
+    if (ref.parameter == 'd' && model.dofs[ref.dof].name.rfind("spine_", 0) == 0) {
+      spine.lengths.push_back(ref);
+    }
+  }
+  if (spine.lengths.size() == options.default_spine_ratios.size()) {
+    spine.ratios = options.default_spine_ratios;
+    spine.weight = options.default_spine_ratio_weight;
+    ratios.push_back(spine);
+  }
+  return ratios;
+}
+
+// One ratio prior, checked, as fractions of the free lengths it names.
+Setup::Ratio MakeRatio(const DhModel& model, const DhRatioPrior& prior, const Setup& s) {
+  if (prior.lengths.size() != prior.ratios.size() || prior.lengths.size() < 2) {
+    throw Error("calibrate: a ratio prior needs as many ratios as lengths (at least two)");
+  }
+  if (!(prior.weight >= 0.0) || !std::isfinite(prior.weight)) {
+    throw Error("calibrate: a ratio prior's weight must be finite and >= 0");
+  }
+  Setup::Ratio r;
+  double total = 0.0;
+  for (double v : prior.ratios) {
+    if (!(v > 0.0) || !std::isfinite(v)) throw Error("calibrate: ratios must be positive");
+    total += v;
+  }
+  for (size_t k = 0; k < prior.lengths.size(); ++k) {
+    const int index = FreeIndex(s.free, prior.lengths[k]);
+    if (index < 0) {
+      throw Error("calibrate: ratio prior on " + LengthName(model, prior.lengths[k]) +
+                  ", which is not a free length");
+    }
+    r.members.push_back(index);
+    r.fractions.push_back(prior.ratios[k] / total);
+    r.what += (k ? ":" : "") + LengthName(model, prior.lengths[k]);
+  }
+  r.what += " = ";
+  for (size_t k = 0; k < prior.ratios.size(); ++k) r.what += (k ? ":" : "") + Num(prior.ratios[k]);
+  r.weight = prior.weight;
+  return r;
+}
+
+void AddRatioPriors(const DhModel& model, const DhCalibrationSettings& settings,
+                    const LinkLengthOptions& options, Setup& s) {
+  for (const DhRatioPrior& prior : RatioPriorsOf(model, settings, options, s)) {
+    Setup::Ratio r = MakeRatio(model, prior, s);
+    if (r.weight > 0.0) s.ratios.push_back(std::move(r));
+  }
+}
+
+// |right| = |left| for the d and a of every symmetric pair whose lengths are both free.
+void AddSymmetryPriors(const DhModel& model, const DhCalibrationSettings& settings, Setup& s) {
+  if (!(settings.symmetry_weight >= 0.0) || !std::isfinite(settings.symmetry_weight)) {
+    throw Error("calibrate: the symmetry weight must be finite and >= 0");
+  }
+  if (settings.symmetry_weight <= 0.0) return;
+  for (const DhSymmetryPair& pair : settings.symmetry) {
+    for (const char parameter : {'d', 'a'}) {
+      const int right = FreeIndex(s.free, DhLengthRef{pair.right_dof, parameter});
+      const int left = FreeIndex(s.free, DhLengthRef{pair.left_dof, parameter});
+      if (right < 0 || left < 0) continue;
+      s.symmetry.push_back({right, left, settings.symmetry_weight,
+                            "|" + LengthName(model, s.free[right]) + "| = |" +
+                                LengthName(model, s.free[left]) + "|"});
+    }
+  }
+}
+
+// The free lengths a Winter entry depends on; empty when it cannot be used. On a scan, a
+// ratio through a hip (thigh, hip height) would decide the hip's offset from its edge
+// centroid (where the joint lies inside the section), which the offset prior describes and
+// Winter's table does not: it moved MakeHuman's hips 5-8 mm up and lengthened its thighs by
+// as much. Such ratios are left out for scans.
+std::vector<int> StatureChain(const WinterEntry& entry, const CalibrationTargets& targets,
+                              const Setup& s) {
+  std::vector<int> chain;
+  for (int j : StatureJoints(entry)) {
+    if (targets.edge_centroids && OffsetSlotOfJoint(j) >= 0) return {};
+    if (s.control_point[j] < 0) return {};
+    chain = UnionOf(chain, s.chain[j]);
+  }
+  return chain;
+}
+
+// Winter's ratios of the given stature that the fitted joints can measure.
+void AddStaturePriors(const DhCalibrationSettings& settings, const CalibrationTargets& targets,
+                      Setup& s) {
+  if (!settings.stature) return;
+  const double h = *settings.stature;
+  if (!(h > 0.5 && h < 3.0)) throw Error("calibrate: stature must be in (0.5, 3) m");
+  if (!(settings.stature_weight >= 0.0) || !std::isfinite(settings.stature_weight)) {
+    throw Error("calibrate: the stature weight must be finite and >= 0");
+  }
+  if (settings.stature_weight == 0.0) return;
+  for (const WinterEntry& entry : kWinterTable) {
+    const std::vector<int> chain = StatureChain(entry, targets, s);
+    if (chain.empty()) continue;
+    s.stature.push_back({StatureJoints(entry), chain, entry.ratio * h, settings.stature_weight,
+                         std::string(entry.what) + " = " + Num(entry.ratio) + " H"});
+  }
+}
+
+// Everything both solvers need, checked once: free lengths, fitted joints, posture DOFs,
+// then the priors on the lengths.
+Setup MakeSetup(const DhModel& model, const DhCalibrationSettings& settings,
+                const CalibrationTargets& targets, const LinkLengthOptions& options) {
+  options.Check();
+  CheckTargets(targets);
+  if (!model.finalized()) throw Error("calibrate: the DH model is not finalized");
+  Setup s;
+  FindFreeLengths(model, settings, s);
+  FindFittedJoints(model, options, s);
   if (options.fit_posture) {
     FindPostureDofs(model, s);
     WeighPostureDofs(model, options, s);
   }
-  // Ratio priors (the model's, else the default spine split).
-  std::vector<DhRatioPrior> ratios = settings.ratio_priors;
-  if (ratios.empty() && !options.default_spine_ratios.empty()) {
-    DhRatioPrior spine;
-    for (const DhLengthRef& ref : s.free) {
-      if (ref.parameter == 'd' && model.dofs[ref.dof].name.rfind("spine_", 0) == 0) {
-        spine.lengths.push_back(ref);
-      }
-    }
-    if (spine.lengths.size() == options.default_spine_ratios.size()) {
-      spine.ratios = options.default_spine_ratios;
-      spine.weight = options.default_spine_ratio_weight;
-      ratios.push_back(spine);
-    }
-  }
-  for (const DhRatioPrior& prior : ratios) {
-    if (prior.lengths.size() != prior.ratios.size() || prior.lengths.size() < 2) {
-      throw Error("calibrate: a ratio prior needs as many ratios as lengths (at least two)");
-    }
-    if (!(prior.weight >= 0.0) || !std::isfinite(prior.weight)) {
-      throw Error("calibrate: a ratio prior's weight must be finite and >= 0");
-    }
-    Setup::Ratio r;
-    double total = 0.0;
-    for (double v : prior.ratios) {
-      if (!(v > 0.0) || !std::isfinite(v)) throw Error("calibrate: ratios must be positive");
-      total += v;
-    }
-    for (size_t k = 0; k < prior.lengths.size(); ++k) {
-      const int index = FreeIndex(s.free, prior.lengths[k]);
-      if (index < 0) {
-        throw Error("calibrate: ratio prior on " + LengthName(model, prior.lengths[k]) +
-                    ", which is not a free length");
-      }
-      r.members.push_back(index);
-      r.fractions.push_back(prior.ratios[k] / total);
-      r.what += (k ? ":" : "") + LengthName(model, prior.lengths[k]);
-    }
-    r.what += " = ";
-    for (size_t k = 0; k < prior.ratios.size(); ++k)
-      r.what += (k ? ":" : "") + Num(prior.ratios[k]);
-    r.weight = prior.weight;
-    if (r.weight > 0.0) s.ratios.push_back(std::move(r));
-  }
-  if (!(settings.symmetry_weight >= 0.0) || !std::isfinite(settings.symmetry_weight)) {
-    throw Error("calibrate: the symmetry weight must be finite and >= 0");
-  }
-  if (settings.symmetry_weight > 0.0) {
-    for (const DhSymmetryPair& pair : settings.symmetry) {
-      for (const char parameter : {'d', 'a'}) {
-        const int right = FreeIndex(s.free, DhLengthRef{pair.right_dof, parameter});
-        const int left = FreeIndex(s.free, DhLengthRef{pair.left_dof, parameter});
-        if (right < 0 || left < 0) continue;
-        s.symmetry.push_back({right, left, settings.symmetry_weight,
-                              "|" + LengthName(model, s.free[right]) + "| = |" +
-                                  LengthName(model, s.free[left]) + "|"});
-      }
-    }
-  }
-  if (settings.stature) {
-    const double h = *settings.stature;
-    if (!(h > 0.5 && h < 3.0)) throw Error("calibrate: stature must be in (0.5, 3) m");
-    if (!(settings.stature_weight >= 0.0) || !std::isfinite(settings.stature_weight)) {
-      throw Error("calibrate: the stature weight must be finite and >= 0");
-    }
-    for (const WinterEntry& entry : kWinterTable) {
-      if (settings.stature_weight == 0.0) break;
-      std::vector<int> joints_used{entry.joint_a};
-      if (entry.joint_b >= 0) joints_used.push_back(entry.joint_b);
-      bool usable = true;
-      std::vector<int> chain;
-      for (int j : joints_used) {
-        // On a scan, a ratio through a hip (thigh, hip height) would decide the hip's offset
-        // from its edge centroid (where the joint lies inside the section), which the offset
-        // prior describes and Winter's table does not: it moved MakeHuman's hips 5-8 mm up
-        // and lengthened its thighs by as much. Such ratios are left out for scans.
-        if (targets.edge_centroids && OffsetSlotOfJoint(j) >= 0)
-          usable = false;
-        else if (s.control_point[j] < 0)
-          usable = false;
-        else
-          chain = UnionOf(chain, s.chain[j]);
-      }
-      if (!usable || chain.empty()) continue;
-      s.stature.push_back({joints_used, chain, entry.ratio * h, settings.stature_weight,
-                           std::string(entry.what) + " = " + Num(entry.ratio) + " H"});
-    }
-  }
+  AddRatioPriors(model, settings, options, s);
+  AddSymmetryPriors(model, settings, s);
+  AddStaturePriors(settings, targets, s);
   return s;
 }
 
@@ -379,107 +423,161 @@ std::array<Vec3, kJointCount> NeutralJoints(const DhModel& model, const Setup& s
   return PosedJoints(model, s, lengths, std::vector<double>(model.DofCount(), 0.0));
 }
 
-std::vector<double> ClosedForm(const DhModel& model, const Setup& s, const JointTargets& centroid,
-                               const LinkLengthOptions& options) {
+// Neutral FK is affine in the lengths: p(L) = p(0) + A L, column k of A = p(e_k) - p(0).
+// Also the template's neutral joints (for the directions of the stature distances).
+struct NeutralAffine {
+  std::array<Vec3, kJointCount> p0;
+  std::vector<std::array<Vec3, kJointCount>> columns;  // one per free length
+  std::array<Vec3, kJointCount> p_template;
+};
+
+NeutralAffine LinearizeNeutralJoints(const DhModel& model, const Setup& s) {
   const int n = static_cast<int>(s.free.size());
   std::vector<double> zero(n, 0.0), template_values(n);
   for (int k = 0; k < n; ++k) template_values[k] = TemplateValue(model, s.free[k]);
-  // Neutral FK is affine in the lengths: p(L) = p(0) + A L; column k = p(e_k) - p(0).
-  const std::array<Vec3, kJointCount> p0 = NeutralJoints(model, s, zero);
-  std::vector<std::array<Vec3, kJointCount>> columns(n);
+  NeutralAffine out;
+  out.p0 = NeutralJoints(model, s, zero);
+  out.columns.resize(n);
   for (int k = 0; k < n; ++k) {
     std::vector<double> unit(n, 0.0);
     unit[k] = 1.0;
-    columns[k] = NeutralJoints(model, s, unit);
-    for (int j = 0; j < kJointCount; ++j) columns[k][j] -= p0[j];
+    out.columns[k] = NeutralJoints(model, s, unit);
+    for (int j = 0; j < kJointCount; ++j) out.columns[k][j] -= out.p0[j];
   }
-  const std::array<Vec3, kJointCount> p_template = NeutralJoints(model, s, template_values);
-  // Unknowns: the n lengths, then the offsets (3 each) of the fitted offset joints.
-  std::array<int, kJointCount> offset_column{};
-  int unknowns = n;
-  for (int j = 0; j < kJointCount; ++j) {
-    offset_column[j] = -1;
-    if (s.control_point[j] < 0 || s.weight[j] <= 0.0 || OffsetSlotOfJoint(j) < 0) continue;
-    offset_column[j] = unknowns;
-    unknowns += 3;
-  }
+  out.p_template = NeutralJoints(model, s, template_values);
+  return out;
+}
+
+// The rows of the closed form's least-squares system M x = y. Unknowns: the n lengths, then
+// the offsets (3 each) of the fitted offset joints.
+struct LinearRows {
+  int lengths = 0;
+  int unknowns = 0;
+  std::array<int, kJointCount> offset_column{};  // first column of joint j's offset, or -1
   std::vector<Eigen::RowVectorXd> rows;
   std::vector<double> rhs;
-  auto add = [&](Eigen::RowVectorXd row, double value) {
+
+  Eigen::RowVectorXd Zero() const { return Eigen::RowVectorXd::Zero(unknowns); }
+  void Add(Eigen::RowVectorXd row, double value) {
     rows.push_back(std::move(row));
     rhs.push_back(value);
-  };
+  }
+};
+
+LinearRows LayOutUnknowns(const Setup& s) {
+  LinearRows sys;
+  sys.lengths = static_cast<int>(s.free.size());
+  sys.unknowns = sys.lengths;
+  for (int j = 0; j < kJointCount; ++j) {
+    sys.offset_column[j] = -1;
+    if (s.control_point[j] < 0 || s.weight[j] <= 0.0 || OffsetSlotOfJoint(j) < 0) continue;
+    sys.offset_column[j] = sys.unknowns;
+    sys.unknowns += 3;
+  }
+  return sys;
+}
+
+// w (p0 + A L - (c + o)) = 0 per fitted joint, and (o - mean) target_sigma / sigma = 0 per
+// offset.
+void AddJointRows(const Setup& s, const NeutralAffine& fk, const JointTargets& centroid,
+                  const LinkLengthOptions& options, LinearRows& sys) {
   for (int j = 0; j < kJointCount; ++j) {
     if (s.control_point[j] < 0 || s.weight[j] <= 0.0) continue;
-    // w (p0 + A L - (c + o)) = 0, and (o - mean) target_sigma / sigma = 0.
+    const int offset = sys.offset_column[j];
     for (int c = 0; c < 3; ++c) {
-      Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(unknowns);
-      for (int k = 0; k < n; ++k) row[k] = s.weight[j] * columns[k][j][c];
-      if (offset_column[j] >= 0) row[offset_column[j] + c] = -s.weight[j];
-      add(row, s.weight[j] * (centroid[j][c] - p0[j][c]));
+      Eigen::RowVectorXd row = sys.Zero();
+      for (int k = 0; k < sys.lengths; ++k) row[k] = s.weight[j] * fk.columns[k][j][c];
+      if (offset >= 0) row[offset + c] = -s.weight[j];
+      sys.Add(row, s.weight[j] * (centroid[j][c] - fk.p0[j][c]));
     }
-    if (offset_column[j] >= 0) {
-      const OffsetPrior& prior = options.offset_prior[OffsetSlotOfJoint(j)];
-      for (int c = 0; c < 3; ++c) {
-        Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(unknowns);
-        const double scale = options.target_sigma / prior.sigma[c];
-        row[offset_column[j] + c] = scale;
-        add(row, scale * prior.mean[c]);
-      }
+    if (offset < 0) continue;
+    const OffsetPrior& prior = options.offset_prior[OffsetSlotOfJoint(j)];
+    for (int c = 0; c < 3; ++c) {
+      Eigen::RowVectorXd row = sys.Zero();
+      const double scale = options.target_sigma / prior.sigma[c];
+      row[offset + c] = scale;
+      sys.Add(row, scale * prior.mean[c]);
     }
   }
+}
+
+// The ratio and symmetry priors, linear in the signed lengths.
+void AddRatioAndSymmetryRows(const Setup& s, LinearRows& sys) {
   for (const Setup::Ratio& r : s.ratios) {
     for (size_t i = 0; i < r.members.size(); ++i) {
-      Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(unknowns);
+      Eigen::RowVectorXd row = sys.Zero();
       for (size_t k = 0; k < r.members.size(); ++k) {
         row[r.members[k]] -= r.weight * r.fractions[i] * s.signs[r.members[k]];
       }
       row[r.members[i]] += r.weight * s.signs[r.members[i]];
-      add(row, 0.0);
+      sys.Add(row, 0.0);
     }
   }
   for (const Setup::Symmetry& sym : s.symmetry) {
-    Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(unknowns);
+    Eigen::RowVectorXd row = sys.Zero();
     row[sym.right] += sym.weight * s.signs[sym.right];
     row[sym.left] -= sym.weight * s.signs[sym.left];
-    add(row, 0.0);
+    sys.Add(row, 0.0);
   }
+}
+
+// The stature priors. Neutral directions do not change with the lengths:
+// |p_a - p_b| = u^T (p_a - p_b), u the template's direction.
+void AddStatureRows(const Setup& s, const NeutralAffine& fk, LinearRows& sys) {
   for (const Setup::Stature& st : s.stature) {
-    // Neutral directions do not change with the lengths: |p_a - p_b| = u^T (p_a - p_b).
-    Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(unknowns);
+    Eigen::RowVectorXd row = sys.Zero();
     const int a = st.joints[0];
     if (st.joints.size() == 1) {
-      for (int k = 0; k < n; ++k) row[k] = st.weight * columns[k][a].z();
-      add(row, st.weight * (st.expected - p0[a].z()));
-    } else {
-      const int b = st.joints[1];
-      const Vec3 span = p_template[a] - p_template[b];
-      if (span.norm() < 1e-9) continue;
-      const Vec3 u = span.normalized();
-      for (int k = 0; k < n; ++k) row[k] = st.weight * u.dot(columns[k][a] - columns[k][b]);
-      add(row, st.weight * (st.expected - u.dot(p0[a] - p0[b])));
+      for (int k = 0; k < sys.lengths; ++k) row[k] = st.weight * fk.columns[k][a].z();
+      sys.Add(row, st.weight * (st.expected - fk.p0[a].z()));
+      continue;
     }
+    const int b = st.joints[1];
+    const Vec3 span = fk.p_template[a] - fk.p_template[b];
+    if (span.norm() < 1e-9) continue;
+    const Vec3 u = span.normalized();
+    for (int k = 0; k < sys.lengths; ++k) {
+      row[k] = st.weight * u.dot(fk.columns[k][a] - fk.columns[k][b]);
+    }
+    sys.Add(row, st.weight * (st.expected - u.dot(fk.p0[a] - fk.p0[b])));
   }
-  Eigen::MatrixXd m(rows.size(), unknowns);
-  Eigen::VectorXd y(rows.size());
-  for (size_t i = 0; i < rows.size(); ++i) {
-    m.row(i) = rows[i];
-    y[i] = rhs[i];
+}
+
+// Minimum-norm change from the template (lengths at their template values, offsets at their
+// prior means): undecided directions keep the template's value. Returns the lengths.
+std::vector<double> SolveFromTemplate(const DhModel& model, const Setup& s, const LinearRows& sys,
+                                      const LinkLengthOptions& options) {
+  Eigen::MatrixXd m(sys.rows.size(), sys.unknowns);
+  Eigen::VectorXd y(sys.rows.size());
+  for (size_t i = 0; i < sys.rows.size(); ++i) {
+    m.row(i) = sys.rows[i];
+    y[i] = sys.rhs[i];
   }
-  Eigen::VectorXd l0 = Eigen::VectorXd::Zero(unknowns);
-  for (int k = 0; k < n; ++k) l0[k] = template_values[k];
+  Eigen::VectorXd l0 = Eigen::VectorXd::Zero(sys.unknowns);
+  for (int k = 0; k < sys.lengths; ++k) l0[k] = TemplateValue(model, s.free[k]);
   for (int j = 0; j < kJointCount; ++j) {
-    if (offset_column[j] >= 0) {
-      l0.segment<3>(offset_column[j]) = options.offset_prior[OffsetSlotOfJoint(j)].mean;
+    if (sys.offset_column[j] >= 0) {
+      l0.segment<3>(sys.offset_column[j]) = options.offset_prior[OffsetSlotOfJoint(j)].mean;
     }
   }
-  // Minimum-norm change from the template: undecided directions keep the template's value.
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(m);
   cod.setThreshold(options.rank_tolerance);
   const Eigen::VectorXd delta = cod.solve(y - m * l0);
-  std::vector<double> out(n);
-  for (int k = 0; k < n; ++k) out[k] = l0[k] + delta[k];
+  std::vector<double> out(sys.lengths);
+  for (int k = 0; k < sys.lengths; ++k) out[k] = l0[k] + delta[k];
   return out;
+}
+
+// The lengths of a neutral scan in closed form: the joint, offset and length priors as one
+// linear least-squares system.
+std::vector<double> ClosedForm(const DhModel& model, const Setup& s, const JointTargets& centroid,
+                               const LinkLengthOptions& options) {
+  const NeutralAffine fk = LinearizeNeutralJoints(model, s);
+  LinearRows sys = LayOutUnknowns(s);
+  AddJointRows(s, fk, centroid, options, sys);
+  AddRatioAndSymmetryRows(s, sys);
+  AddStatureRows(s, fk, sys);
+  return SolveFromTemplate(model, s, sys, options);
 }
 
 const char* kAxis[3] = {"x", "y", "z"};
