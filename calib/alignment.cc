@@ -322,27 +322,6 @@ struct TwistPenalty {
   }
 };
 
-// Gaussian prior on an offset o (scan axes) given in the body axes B = scan_from_body,
-// r_k = (sigma_target / sigma_k) (B_k . o - mean_k), B_k the k-th body axis. Block: o [3].
-struct OffsetPriorCost {
-  Eigen::Matrix3d body_from_scan;
-  Eigen::Vector3d mean;
-  Eigen::Vector3d scale;  // sigma_target / sigma_k
-
-  template <typename T>
-  bool operator()(const T* o, T* residual) const {
-    const Vec3<T> in_body = body_from_scan.cast<T>() * Eigen::Map<const Vec3<T>>(o);
-    for (int k = 0; k < 3; ++k) residual[k] = T(scale[k]) * (in_body[k] - T(mean[k]));
-    return true;
-  }
-  static ceres::CostFunction* Create(const OffsetPrior& prior, double target_sigma,
-                                     const Eigen::Matrix3d& scan_from_body) {
-    return new ceres::AutoDiffCostFunction<OffsetPriorCost, 3, 3>(
-        new OffsetPriorCost{scan_from_body.transpose(), prior.mean,
-                            Eigen::Vector3d::Constant(target_sigma).cwiseQuotient(prior.sigma)});
-  }
-};
-
 // Prior on a group's scale factors, r_k = (sigma_target / sigma_k) (s_k - 1), sigma_0 the
 // long axis' and sigma_1 = sigma_2 the across axes'. Block: s [3].
 struct ScalePriorCost {

@@ -125,22 +125,7 @@ struct PosturePriorCost {
   }
 };
 
-// Offset prior (3): (o - mean) * target_sigma / sigma, per component. Block: o (3).
-struct OffsetPriorCost {
-  Vec3 mean;
-  Vec3 scale;  // target_sigma / sigma
-
-  template <typename T>
-  bool operator()(const T* o, T* r) const {
-    for (int c = 0; c < 3; ++c) r[c] = (o[c] - T(mean[c])) * T(scale[c]);
-    return true;
-  }
-  static ceres::CostFunction* Create(const OffsetPrior& prior, double target_sigma) {
-    return new ceres::AutoDiffCostFunction<OffsetPriorCost, 3, 3>(new OffsetPriorCost{
-        prior.mean, Vec3(target_sigma / prior.sigma.x(), target_sigma / prior.sigma.y(),
-                         target_sigma / prior.sigma.z())});
-  }
-};
+// The offset prior (3): OffsetPriorCost (calib/loss_and_priors.h), in scan axes.
 
 // Ratio prior (n): w * (s_i L_i - r_i / sum(r) * sum_k s_k L_k). Blocks: L_1 .. L_n (1 each).
 struct RatioPriorCost {

@@ -1,5 +1,6 @@
 #include "calib/loss_and_priors.h"
 
+#include <ceres/autodiff_cost_function.h>
 #include <ceres/loss_function.h>
 
 #include <cmath>
@@ -52,6 +53,13 @@ ceres::LossFunction* MakeRobustLoss(const LossOptions& loss) {
 
 bool IsValidOffsetPrior(const OffsetPrior& prior) {
   return prior.mean.allFinite() && prior.sigma.allFinite() && (prior.sigma.array() > 0.0).all();
+}
+
+ceres::CostFunction* OffsetPriorCost::Create(const OffsetPrior& prior, double target_sigma,
+                                             const Eigen::Matrix3d& scan_from_body) {
+  return new ceres::AutoDiffCostFunction<OffsetPriorCost, 3, 3>(
+      new OffsetPriorCost{scan_from_body.transpose(), prior.mean,
+                          Eigen::Vector3d::Constant(target_sigma).cwiseQuotient(prior.sigma)});
 }
 
 }  // namespace mannequin

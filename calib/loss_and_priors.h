@@ -12,6 +12,7 @@
 #include "body/body_model.h"
 
 namespace ceres {
+class CostFunction;
 class LossFunction;
 }  // namespace ceres
 
@@ -74,5 +75,27 @@ inline std::array<OffsetPrior, kOffsetJointCount> DefaultOffsetPriors() {
 
 // A finite mean and finite sigmas > 0.
 bool IsValidOffsetPrior(const OffsetPrior& prior);
+
+// The offset prior as a residual, for the alignment and the link lengths alike: the offset o
+// is in scan axes and its prior in the axes B = scan_from_body (the identity when the prior is
+// in scan axes too), r_k = (target_sigma / sigma_k) (B_k . o - mean_k), B_k the k-th column.
+// Block: o [3].
+struct OffsetPriorCost {
+  Eigen::Matrix3d body_from_scan;
+  Eigen::Vector3d mean;
+  Eigen::Vector3d scale;  // target_sigma / sigma_k
+
+  template <typename T>
+  bool operator()(const T* o, T* residual) const {
+    using Vec3T = Eigen::Matrix<T, 3, 1>;
+    const Vec3T in_body = body_from_scan.cast<T>() * Eigen::Map<const Vec3T>(o);
+    for (int k = 0; k < 3; ++k) residual[k] = T(scale[k]) * (in_body[k] - T(mean[k]));
+    return true;
+  }
+  // The problem that receives the cost takes ownership.
+  static ceres::CostFunction* Create(
+      const OffsetPrior& prior, double target_sigma,
+      const Eigen::Matrix3d& scan_from_body = Eigen::Matrix3d::Identity());
+};
 
 }  // namespace mannequin
