@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/command.h"
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
@@ -130,9 +131,8 @@ void PrintScalesAndFloor(const AlignmentResult& result) {
 }  // namespace
 
 void AddAlignCommand(CLI::App& root, int& exit_code) {
-  auto cli = std::make_shared<AlignCliOptions>();
-  CLI::App* cmd = root.add_subcommand(
-      cli::kAlignCommand,
+  const auto [cmd, cli] = AddCommand<AlignCliOptions>(
+      root, cli::kAlignCommand,
       "Fit a mannequin to one frame of a motion (Ceres, SPEC 6.5): aligned segment files, "
       "residual report, JUnit/Markdown; exit 1 when a gate is exceeded");
   AddRequiredDirectory(cmd, cli::kMannequin, cli->mannequin,
@@ -162,20 +162,19 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--config", cli->config,
                   "Alignment YAML (default: align.yaml beside the mannequin, if present)")
       ->check(ExistingFileCheck());
-  cmd->callback([cli, &exit_code] {
-    const AlignGate gate_limits{GateOf(cli->max_rms, "--max-rms"),
-                                GateOf(cli->max_error, "--max-error")};
+  OnRun(cmd, cli, exit_code, [](AlignCliOptions& o) {
+    const AlignGate gate_limits{GateOf(o.max_rms, "--max-rms"), GateOf(o.max_error, "--max-error")};
     std::vector<std::string> warnings;
-    const AlignTargets targets = LoadAlignTargets(*cli, warnings);
-    const AlignOptions options = LoadAlignOptions(*cli, targets);
-    const MannequinSegments segments = ReadMannequinDirectory(cli->mannequin);
+    const AlignTargets targets = LoadAlignTargets(o, warnings);
+    const AlignOptions options = LoadAlignOptions(o, targets);
+    const MannequinSegments segments = ReadMannequinDirectory(o.mannequin);
     ScanJoints scan;
     try {
       ScanJointOptions scan_options;
       scan_options.up = options.scan_from_body.col(2);
       scan = FindScanJoints(segments, scan_options);
     } catch (const Error& e) {
-      throw Error(ErrorLocation{cli->mannequin, 0, "mannequin"}, e.problem());
+      throw Error(ErrorLocation{o.mannequin, 0, "mannequin"}, e.problem());
     }
     AlignmentResult result;
     try {
@@ -183,18 +182,18 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
     } catch (const Error& e) {
       // Degenerate targets (coincident joints) are bad input of that frame.
       if (e.problem().rfind("targets:", 0) != 0) throw;
-      throw Error(ErrorLocation{cli->targets, 0, "frame " + std::to_string(targets.frame)},
+      throw Error(ErrorLocation{o.targets, 0, "frame " + std::to_string(targets.frame)},
                   e.problem());
     }
 
-    WriteMannequinDirectory(cli->out, ApplyAlignment(segments, result));
-    AlignReportInput report{&result, options, gate_limits, cli->mannequin, cli->targets, warnings};
+    WriteMannequinDirectory(o.out, ApplyAlignment(segments, result));
+    AlignReportInput report{&result, options, gate_limits, o.mannequin, o.targets, warnings};
     report.frame = targets.frame;
-    report.target_kind = cli->map.empty() ? "data" : "mocap";
+    report.target_kind = o.map.empty() ? "data" : "mocap";
     report.target_source = std::string(MotionSourceName(targets.source));
-    WriteStringAtomically(cli->report, AlignReportJson(report));
-    if (!cli->junit.empty()) WriteStringAtomically(cli->junit, AlignJunitXml(report));
-    if (!cli->markdown.empty()) WriteStringAtomically(cli->markdown, AlignMarkdown(report));
+    WriteStringAtomically(o.report, AlignReportJson(report));
+    if (!o.junit.empty()) WriteStringAtomically(o.junit, AlignJunitXml(report));
+    if (!o.markdown.empty()) WriteStringAtomically(o.markdown, AlignMarkdown(report));
 
     const AlignGateResult gate = EvaluateAlignGate(result, report.gate);
     std::cout << "align: rms " << result.final.rms * 1000.0 << " mm, max "
@@ -212,7 +211,7 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
       }
       std::cerr << "\n";
     }
-    exit_code = gate.passed ? 0 : 1;
+    return gate.passed ? 0 : 1;
   });
 }
 

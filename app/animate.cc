@@ -7,6 +7,7 @@
 // io/mesh/animation_export.h.
 #include <iostream>
 
+#include "app/command.h"
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
@@ -30,9 +31,8 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
     bool floor = false;
     bool velocities = false, accelerations = false;
   };
-  auto options = std::make_shared<Options>();
-  CLI::App* cmd = root.add_subcommand(
-      cli::kAnimateCommand,
+  const auto [cmd, options] = AddCommand<Options>(
+      root, cli::kAnimateCommand,
       "Move every mesh node rigidly with its group's three-point frame (SPEC 6.2) and write "
       "segment files per frame, an OBJ or PLY sequence, or one animated .glb (+Y up, metres, "
       "the data's frame rate)");
@@ -77,54 +77,54 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
                 "caches and .vel sidecars beside seg/obj/ply steps (docs/contact.md)");
   cmd->add_flag("--accelerations", options->accelerations,
                 "With --velocities: node accelerations too (accelerations.pc2, sidecar columns)");
-  cmd->callback([options, mannequin, stride, &exit_code] {
-    if (options->control.empty() && mannequin->count() == 0)
+  OnRun(cmd, options, exit_code, [mannequin, stride](Options& o) {
+    if (o.control.empty() && mannequin->count() == 0)
       throw Error(ErrorLocation{"", 0, "--mannequin"}, "needed (or --control)");
     AnimationExportOptions export_options;
-    export_options.format = ParseAnimationFormat(options->format);
+    export_options.format = ParseAnimationFormat(o.format);
     export_options.gltf_layout =
-        options->layout == "skinned" ? GltfLayout::kSkinned : GltfLayout::kNodePerPart;
-    export_options.on_floor = options->floor;
-    options->animation.frames = options->frames.Range();
-    const ControlPointSeries data = ReadDataFile(options->data);
-    export_options.rate_hz = OutputRate(options->fps, data.rate_hz, options->data);
+        o.layout == "skinned" ? GltfLayout::kSkinned : GltfLayout::kNodePerPart;
+    export_options.on_floor = o.floor;
+    o.animation.frames = o.frames.Range();
+    const ControlPointSeries data = ReadDataFile(o.data);
+    export_options.rate_hz = OutputRate(o.fps, data.rate_hz, o.data);
     export_options.Check();
     AnimationParts parts;
-    if (options->control.empty()) {
-      parts = LoadAnimationParts(options->mannequin, options->patches);
+    if (o.control.empty()) {
+      parts = LoadAnimationParts(o.mannequin, o.patches);
     } else {
-      const AnimationControl control = ReadControlFile(options->control);
+      const AnimationControl control = ReadControlFile(o.control);
       if (control.control_point_count != data.point_count || control.time_steps != data.StepCount())
-        throw Error(ErrorLocation{options->control, 1, "counts"},
+        throw Error(ErrorLocation{o.control, 1, "counts"},
                     "says " + std::to_string(control.control_point_count) + " control points x " +
-                        std::to_string(control.time_steps) + " time steps, but " + options->data +
+                        std::to_string(control.time_steps) + " time steps, but " + o.data +
                         " has " + std::to_string(data.point_count) + " x " +
                         std::to_string(data.StepCount()));
-      if (stride->count() == 0) options->animation.stride = control.stride;
-      parts = LoadControlParts(options->control, options->mannequin, options->patches);
+      if (stride->count() == 0) o.animation.stride = control.stride;
+      parts = LoadControlParts(o.control, o.mannequin, o.patches);
     }
     RigidAnimator animator = [&] {
       try {
-        return RigidAnimator(ToAnimatedParts(parts), data, options->animation);
+        return RigidAnimator(ToAnimatedParts(parts), data, o.animation);
       } catch (const Error& e) {
-        throw Error(options->data + ": " + e.what());
+        throw Error(o.data + ": " + e.what());
       }
     }();
     const AnimationExportSummary summary =
-        WriteAnimation(options->out, animator, parts.segments, export_options);
-    if (options->velocities || options->accelerations) {
+        WriteAnimation(o.out, animator, parts.segments, export_options);
+    if (o.velocities || o.accelerations) {
       // The data's time step is 1/fps: velocities use the data's own steps, not the stride.
       NodeRateOptions rate_options;
       rate_options.fps = export_options.rate_hz;
-      rate_options.accelerations = options->accelerations;
+      rate_options.accelerations = o.accelerations;
       const NodeRates rates(animator, data, rate_options);
       NodeRatesExportOptions rates_export;
       rates_export.format = export_options.format;
       const AnimationExportSummary written =
-          WriteNodeRates(options->out, animator, rates, parts.segments, rates_export);
-      std::cout << "node velocities" << (options->accelerations ? " and accelerations" : "")
-                << " at " << export_options.rate_hz << " Hz: " << written.files.size()
-                << " file(s), " << written.bytes << " bytes\n";
+          WriteNodeRates(o.out, animator, rates, parts.segments, rates_export);
+      std::cout << "node velocities" << (o.accelerations ? " and accelerations" : "") << " at "
+                << export_options.rate_hz << " Hz: " << written.files.size() << " file(s), "
+                << written.bytes << " bytes\n";
     }
     const int first = animator.DataStep(0);
     const int last = animator.DataStep(animator.StepCount() - 1);
@@ -135,7 +135,7 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
               << " s): " << summary.files.size() << " file(s), " << summary.bytes << " bytes";
     if (summary.files.size() == 1) std::cout << ": " << summary.files[0];
     std::cout << "\n";
-    exit_code = 0;
+    return 0;
   });
 }
 

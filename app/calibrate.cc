@@ -5,6 +5,7 @@
 #include <iostream>
 #include <map>
 
+#include "app/command.h"
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
@@ -121,9 +122,8 @@ void PrintSummary(const LinkLengthResult& result, const CalibrateGate& gate) {
 }  // namespace
 
 void AddCalibrateCommand(CLI::App& root, int& exit_code) {
-  auto cli = std::make_shared<CalibrateCliOptions>();
-  CLI::App* cmd = root.add_subcommand(
-      cli::kCalibrateCommand,
+  const auto [cmd, cli] = AddCommand<CalibrateCliOptions>(
+      root, cli::kCalibrateCommand,
       "DH link lengths and posture from a scan's edge centroids or mocap joint centres "
       "(SPEC 6.4): calibrated model YAML and a report with residuals, posture, standard "
       "deviations and what is unobservable; exit 1 when a gate is exceeded");
@@ -156,43 +156,41 @@ void AddCalibrateCommand(CLI::App& root, int& exit_code) {
                 "global chain's height is observable");
   cmd->add_flag("--neutral", cli->neutral,
                 "Take every frame as the neutral posture (q = 0) instead of fitting it");
-  cmd->callback([cli, &exit_code] {
-    CheckSources(*cli);
+  OnRun(cmd, cli, exit_code, [](CalibrateCliOptions& o) {
+    CheckSources(o);
     CalibrateGate gate;
-    if (!cli->max_rms.empty()) gate.max_rms = ParseResidualGate(cli->max_rms, "--max-rms");
-    if (!cli->max_error.empty()) gate.max_error = ParseResidualGate(cli->max_error, "--max-error");
-    const DhModel model = ReadDhModelFile(cli->model);
+    if (!o.max_rms.empty()) gate.max_rms = ParseResidualGate(o.max_rms, "--max-rms");
+    if (!o.max_error.empty()) gate.max_error = ParseResidualGate(o.max_error, "--max-error");
+    const DhModel model = ReadDhModelFile(o.model);
     if (!model.calibration) {
-      throw Error(ErrorLocation{cli->model, 0, "calibration"},
+      throw Error(ErrorLocation{o.model, 0, "calibration"},
                   "the template has no calibration: section (which d/a are free)");
     }
     DhCalibrationSettings settings = *model.calibration;
-    if (cli->stature) settings.stature = *cli->stature;
-    if (cli->symmetry_weight) settings.symmetry_weight = *cli->symmetry_weight;
+    if (o.stature) settings.stature = *o.stature;
+    if (o.symmetry_weight) settings.symmetry_weight = *o.symmetry_weight;
 
-    const CalibrationTargets targets =
-        cli->targets.empty() ? LoadScanTargets(*cli) : LoadJointTargets(*cli);
+    const CalibrationTargets targets = o.targets.empty() ? LoadScanTargets(o) : LoadJointTargets(o);
     // The Winter priors are ratios of the subject's stature: a scan measures its own, the
     // model file's `stature` is the template's subject (--stature overrides both).
-    if (!cli->stature && settings.stature && targets.stature) {
+    if (!o.stature && settings.stature && targets.stature) {
       std::cerr << "note: the Winter ratio priors use the scan's stature " << *targets.stature
                 << " m (the template's is " << *settings.stature << " m; --stature sets it)\n";
       settings.stature = *targets.stature;
     }
     const LinkLengthOptions solve =
-        LoadCalibrateOptions(*cli, static_cast<int>(targets.frames.size()));
+        LoadCalibrateOptions(o, static_cast<int>(targets.frames.size()));
     const LinkLengthResult result = CalibrateLinkLengths(model, settings, targets, solve);
 
-    const CalibrateReportInputs inputs{cli->model, cli->mannequin, cli->out, cli->targets,
-                                       cli->map};
-    WriteDhModelFile(cli->out, result.calibrated);
-    WriteStringAtomically(cli->report,
+    const CalibrateReportInputs inputs{o.model, o.mannequin, o.out, o.targets, o.map};
+    WriteDhModelFile(o.out, result.calibrated);
+    WriteStringAtomically(o.report,
                           CalibrateReportJson(result, inputs, solve.correlation_threshold, gate));
-    if (!cli->markdown.empty()) {
-      WriteStringAtomically(cli->markdown, CalibrateReportMarkdown(result, inputs));
+    if (!o.markdown.empty()) {
+      WriteStringAtomically(o.markdown, CalibrateReportMarkdown(result, inputs));
     }
     PrintSummary(result, gate);
-    exit_code = EvaluateCalibrateGate(result, gate).passed ? 0 : 1;
+    return EvaluateCalibrateGate(result, gate).passed ? 0 : 1;
   });
 }
 

@@ -1,6 +1,7 @@
 // mannequin centroids FILE... [--json]: boundary loops and their centroids per file.
 #include <iostream>
 
+#include "app/command.h"
 #include "app/commands.h"
 #include "app/file_options.h"
 #include "body/edge_loops.h"
@@ -15,9 +16,8 @@ void AddCentroidsCommand(CLI::App& root, int& exit_code) {
     bool json = false;
     std::string group;
   };
-  auto options = std::make_shared<Options>();
-  CLI::App* cmd = root.add_subcommand(
-      "centroids",
+  const auto [cmd, options] = AddCommand<Options>(
+      root, "centroids",
       "Edge loops of segment files or meshes (.seg, .obj, .ply): length, centroid, "
       "plane, widths, and mesh diagnostics");
   cmd->add_option("files", options->files, "Body segment files or meshes")
@@ -26,20 +26,20 @@ void AddCentroidsCommand(CLI::App& root, int& exit_code) {
   cmd->add_flag("--json", options->json, "Print JSON (SPEC 7) instead of a table");
   cmd->add_option("--group", options->group, "OBJ: read only this g/o group (e.g. body)")
       ->capture_default_str();
-  cmd->callback([options, &exit_code] {
+  OnRun(cmd, options, exit_code, [](Options& o) {
     std::vector<Mesh> meshes;
-    meshes.reserve(options->files.size());
+    meshes.reserve(o.files.size());
     std::vector<CentroidsEntry> entries;
-    for (const auto& path : options->files) {
-      LoadedMesh loaded = LoadMeshFileWithNotes(path, MeshLoadOptions{options->group});
+    for (const auto& path : o.files) {
+      LoadedMesh loaded = LoadMeshFileWithNotes(path, MeshLoadOptions{o.group});
       for (const auto& note : loaded.notes) std::cerr << "mannequin: note: " << note << "\n";
       meshes.push_back(std::move(loaded.mesh));
     }
     for (std::size_t i = 0; i < meshes.size(); ++i) {
-      entries.push_back({options->files[i], &meshes[i], FindEdgeLoops(meshes[i])});
+      entries.push_back({o.files[i], &meshes[i], FindEdgeLoops(meshes[i])});
     }
-    std::cout << (options->json ? CentroidsJson(entries) : CentroidsTable(entries));
-    exit_code = 0;
+    std::cout << (o.json ? CentroidsJson(entries) : CentroidsTable(entries));
+    return 0;
   });
 }
 

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/command.h"
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
@@ -63,9 +64,8 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
     std::string model;
     std::string angles;
   };
-  auto options = std::make_shared<Options>();
-  CLI::App* cmd = root.add_subcommand(
-      cli::kControlPointsCommand,
+  const auto [cmd, options] = AddCommand<Options>(
+      root, cli::kControlPointsCommand,
       "Animation data file (24 control points per frame, metres, scan axes, its rate in DATA.meta) "
       "from mocap "
       "(BVH, TRC, C3D with a joint map) or from a DH model and a joint-angle history");
@@ -91,59 +91,58 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
   cmd->add_option(cli::kAngles, options->angles, "dh: joint-angle history")
       ->check(ExistingFileCheck());
   cmd->add_option(cli::kOut, options->out, "Animation data file to write")->required();
-  cmd->callback([options, &exit_code] {
-    if (options->from == "dh") {
+  OnRun(cmd, options, exit_code, [](Options& o) {
+    if (o.from == "dh") {
       // The same path as `mannequin fk --out` (io/model + retarget/dh_control_points): all 24
       // control points in scan axes, every stride-th step.
-      if (options->model.empty() || options->angles.empty()) {
+      if (o.model.empty() || o.angles.empty()) {
         throw Error(ErrorLocation{"", 0, "--from dh"}, "needs --model M.yaml and --angles H");
       }
       DhControlPointOptions fk;
-      fk.stride = options->stride;
-      fk.frames = options->frames.Range();
+      fk.stride = o.stride;
+      fk.frames = o.frames.Range();
       fk.points = DhPointSelection::kAll;
       fk.Check();
-      const DhModel model = ReadDhModelFile(options->model);
-      const JointAngleHistory history = ReadJointAngleHistory(options->angles, model);
+      const DhModel model = ReadDhModelFile(o.model);
+      const JointAngleHistory history = ReadJointAngleHistory(o.angles, model);
       const DhControlPointResult result = DhControlPoints(model, history, fk);
-      WriteDataFile(options->out, result.series);
-      std::cout << "wrote " << options->out << ": " << result.series.StepCount()
+      WriteDataFile(o.out, result.series);
+      std::cout << "wrote " << o.out << ": " << result.series.StepCount()
                 << " frames x 24 control points (metres, scan axes" << RateText(result.series)
                 << ") from frames " << result.steps.front() << ".." << result.steps.back() << " of "
-                << options->angles << "\n";
-      exit_code = 0;
-      return;
+                << o.angles << "\n";
+      return 0;
     }
-    if (options->input.empty() || options->map.empty()) {
+    if (o.input.empty() || o.map.empty()) {
       throw Error(ErrorLocation{"", 0, "--from mocap"}, "needs --input FILE and --map MAP.yaml");
     }
     MocapConversionOptions conversion;
-    conversion.gaps = ParseGapPolicy(options->gaps);
-    const FrameRange frames = options->frames.Range();
+    conversion.gaps = ParseGapPolicy(o.gaps);
+    const FrameRange frames = o.frames.Range();
     conversion.first_frame = frames.begin.value_or(0);
     conversion.last_frame = frames.end.value_or(-1);
-    conversion.stride = options->stride;
+    conversion.stride = o.stride;
     conversion.Check();
-    const MocapJointMap map = ReadJointMap(ResolveMap(options->map));
+    const MocapJointMap map = ReadJointMap(ResolveMap(o.map));
     std::vector<std::string> warnings;
-    const MocapRecording recording = ReadMocapFile(options->input, options->read, &warnings);
+    const MocapRecording recording = ReadMocapFile(o.input, o.read, &warnings);
     PrintWarnings(warnings);
     MocapConversion result = ConvertMocap(recording, map, conversion);
     for (const std::string& warning : result.points.orientation.warnings) {
-      std::cerr << "warning: " << options->map << ": " << warning << "\n";
+      std::cerr << "warning: " << o.map << ": " << warning << "\n";
     }
     // The sidecar says "mocap" (align then scales) and where the capture's floor is.
     result.points.series.floor_z =
         CaptureFloorHeight(recording, result.points.orientation.scan_from_source *
                                           SourceMetresPerUnit(map, recording));
-    WriteDataFile(options->out, result.points.series);
+    WriteDataFile(o.out, result.points.series);
     std::cout << MocapOrientationText(result.points.orientation);
     std::cout << GapStatisticsText(recording, result.gaps);
-    std::cout << "wrote " << options->out << ": " << result.points.series.StepCount()
+    std::cout << "wrote " << o.out << ": " << result.points.series.StepCount()
               << " frames x 24 control points (metres, scan axes" << RateText(result.points.series)
               << ") from frames " << result.points.source_frames.front() << ".."
-              << result.points.source_frames.back() << " of " << options->input << "\n";
-    exit_code = 0;
+              << result.points.source_frames.back() << " of " << o.input << "\n";
+    return 0;
   });
 }
 

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <thread>
 
+#include "app/command.h"
 #include "app/commands.h"
 #include "app/file_options.h"
 #include "batch/plan.h"
@@ -37,30 +38,29 @@ void AddDemoCommand(CLI::App& root, int& exit_code) {
     std::string fixtures = std::string(MANNEQUIN_SOURCE_DIR) + "/fixtures";
     bool force = false;
   };
-  auto o = std::make_shared<Options>();
-  CLI::App* cmd = root.add_subcommand(
-      "demo",
+  const auto [cmd, options] = AddCommand<Options>(
+      root, "demo",
       "The full pipeline on the built-in fixtures: calibrate -> fk -> align -> patches -> "
       "animate (.glb) -> contact sheet, with a report");
-  cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
-  cmd->add_option("--fixtures", o->fixtures, "The project's fixtures folder")
+  cmd->add_option("--out", options->out, "Output folder")->capture_default_str();
+  cmd->add_option("--fixtures", options->fixtures, "The project's fixtures folder")
       ->capture_default_str()
       ->check(ExistingDirectoryCheck());
-  cmd->add_flag("--force", o->force, "Rerun every step even when its inputs are unchanged");
-  cmd->callback([o, &exit_code] {
-    const BatchManifest manifest = DemoManifest(o->fixtures, o->out);
+  cmd->add_flag("--force", options->force, "Rerun every step even when its inputs are unchanged");
+  OnRun(cmd, options, exit_code, [](Options& o) {
+    const BatchManifest manifest = DemoManifest(o.fixtures, o.out);
     const std::vector<BatchJob> jobs = PlanBatch(manifest);
     BatchRunOptions run;
     run.executable = fs::read_symlink("/proc/self/exe").string();
     run.tool_version = MANNEQUIN_VERSION;
-    run.force = o->force;
+    run.force = o.force;
     UseJobRecords(run);
     BatchSummary summary;
     summary.tool_version = MANNEQUIN_VERSION;
     summary.manifest = manifest.path;
     summary.jobs = RunBatch(jobs, run);
     for (auto& j : summary.jobs) ReadAlignMetrics(j);
-    const fs::path out(o->out);
+    const fs::path out(o.out);
     WriteStringAtomically((out / "report.json").string(), SummaryJson(summary));
     WriteStringAtomically((out / "report.md").string(), SummaryMarkdown(summary));
 
@@ -87,7 +87,7 @@ void AddDemoCommand(CLI::App& root, int& exit_code) {
               << "  logs              " << JobLogFolder(jobs.at(0)) << "/\n"
               << "report: " << (out / "report.md").string() << ", "
               << (out / "report.json").string() << "; per step: " << reports << "\n";
-    exit_code = BatchExitCode(summary.jobs);
+    return BatchExitCode(summary.jobs);
   });
 }
 

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <optional>
 
+#include "app/command.h"
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
@@ -28,9 +29,8 @@ void AddFkCommand(CLI::App& root, int& exit_code) {
     int stride = 1;
     bool json = false;
   };
-  auto options = std::make_shared<Options>();
-  CLI::App* cmd = root.add_subcommand(
-      cli::kFkCommand,
+  const auto [cmd, options] = AddCommand<Options>(
+      root, cli::kFkCommand,
       "Control points for every frame of a joint-angle history through a DH model: an "
       "animation data file (24 points per frame, metres) and/or JSON");
   AddRequiredFile(cmd, cli::kModel, options->model, "DH model YAML (SPEC 5)");
@@ -49,20 +49,20 @@ void AddFkCommand(CLI::App& root, int& exit_code) {
   cmd->add_option(cli::kStride, options->stride, "Use every K-th frame of the range")
       ->capture_default_str();
   RetireFlag(cmd, "--steps", "--frames A:B");
-  cmd->callback([options, &exit_code] {
-    if (options->out.empty() && !options->json) {
+  OnRun(cmd, options, exit_code, [](Options& o) {
+    if (o.out.empty() && !o.json) {
       throw Error(ErrorLocation{"", 0, "--out"}, "nothing to do: give --out DATA and/or --json");
     }
     DhControlPointOptions fk;
-    fk.scan_axes = options->axes == "scan";
-    fk.stride = options->stride;
-    fk.frames = options->frames.Range();
+    fk.scan_axes = o.axes == "scan";
+    fk.stride = o.stride;
+    fk.frames = o.frames.Range();
     // A data file has all 24 points in SPEC 3 order; JSON alone shows what the model has.
-    fk.points = options->out.empty() ? DhPointSelection::kDefined : DhPointSelection::kAll;
+    fk.points = o.out.empty() ? DhPointSelection::kDefined : DhPointSelection::kAll;
     fk.Check();
     // Everything is read and checked before anything is written.
-    const DhModel model = ReadDhModelFile(options->model);
-    const JointAngleHistory history = ReadJointAngleHistory(options->angles, model);
+    const DhModel model = ReadDhModelFile(o.model);
+    const JointAngleHistory history = ReadJointAngleHistory(o.angles, model);
     std::optional<ProgressBar> progress;
     fk.progress = [&progress](int done, int total) {
       if (!progress) progress.emplace("fk", total);
@@ -70,18 +70,18 @@ void AddFkCommand(CLI::App& root, int& exit_code) {
     };
     const DhControlPointResult result = DhControlPoints(model, history, fk);
     if (progress) progress->Finish();
-    if (!options->out.empty()) WriteDataFile(options->out, result.series);
-    if (options->json) {
+    if (!o.out.empty()) WriteDataFile(o.out, result.series);
+    if (o.json) {
       std::cout << FkJson(result, fk.scan_axes);
     } else {
-      std::cout << "wrote " << options->out << ": " << result.series.StepCount() << " frames x "
+      std::cout << "wrote " << o.out << ": " << result.series.StepCount() << " frames x "
                 << result.series.point_count << " control points (metres, "
                 << (fk.scan_axes ? "scan" : "model") << " axes";
       if (result.series.rate_hz > 0) std::cout << ", " << result.series.rate_hz << " Hz";
       std::cout << ") from frames " << result.steps.front() << ".." << result.steps.back() << " of "
-                << options->angles << "\n";
+                << o.angles << "\n";
     }
-    exit_code = 0;
+    return 0;
   });
 }
 

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <vector>
 
+#include "app/command.h"
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
@@ -19,9 +20,8 @@ void AddInspectCommand(CLI::App& root, int& exit_code) {
     FrameFlags frames;
     MocapReadOptions read;
   };
-  auto options = std::make_shared<Options>();
-  CLI::App* cmd = root.add_subcommand(
-      "inspect",
+  const auto [cmd, options] = AddCommand<Options>(
+      root, "inspect",
       "What a mocap file (BVH, TRC, C3D) holds: format, frames, rate, units, labels, missing "
       "frames per label, and with --frame K or --frames A:B every label's position (file "
       "units and axes)");
@@ -29,25 +29,25 @@ void AddInspectCommand(CLI::App& root, int& exit_code) {
   cmd->add_flag("--json", options->json, "Print JSON instead of a table");
   options->frames.AddTo(cmd, ": also print every label's position there");
   AddMocapReadFlags(cmd, options->read);
-  cmd->callback([options, &exit_code] {
+  OnRun(cmd, options, exit_code, [](Options& o) {
     std::vector<std::string> warnings;
-    const MocapRecording recording = ReadMocapFile(options->file, options->read, &warnings);
+    const MocapRecording recording = ReadMocapFile(o.file, o.read, &warnings);
     PrintWarnings(warnings);
     std::vector<int> frames;
-    if (!options->frames.frame.empty() || !options->frames.frames.empty()) {
+    if (!o.frames.frame.empty() || !o.frames.frames.empty()) {
       const FrameRange::Resolved range = [&] {
         try {
-          return options->frames.Range().Resolve(
-              recording.frame_count, options->frames.frame.empty() ? "--frames" : "--frame");
+          return o.frames.Range().Resolve(recording.frame_count,
+                                          o.frames.frame.empty() ? "--frames" : "--frame");
         } catch (const Error& e) {
-          throw Error(options->file + ": " + e.what());
+          throw Error(o.file + ": " + e.what());
         }
       }();
       for (int f = range.begin; f < range.end; ++f) frames.push_back(f);
     }
-    std::cout << (options->json ? InspectJson(recording, frames, warnings)
-                                : InspectText(recording, frames));
-    exit_code = 0;
+    std::cout << (o.json ? InspectJson(recording, frames, warnings)
+                         : InspectText(recording, frames));
+    return 0;
   });
 }
 

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <optional>
 
+#include "app/command.h"
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
@@ -29,9 +30,8 @@ void AddPatchesCommand(CLI::App& root, int& exit_code) {
     PatchOptions patches;
     bool json = false;
   };
-  auto options = std::make_shared<Options>();
-  CLI::App* cmd =
-      root.add_subcommand(cli::kPatchesCommand,
+  const auto [cmd, options] =
+      AddCommand<Options>(root, cli::kPatchesCommand,
                           "Sphere and ellipsoid patches over the joint gaps (SPEC 6.6), written as "
                           "patch_<joint>[_<group>].seg segment files placed by their R and t");
   AddRequiredDirectory(cmd, cli::kMannequin, options->mannequin,
@@ -70,32 +70,27 @@ void AddPatchesCommand(CLI::App& root, int& exit_code) {
   cmd->add_flag("--wrists-and-ankles", options->patches.wrists_and_ankles,
                 "Also a sphere at each wrist and ankle");
   cmd->add_flag("--json", options->json, "Print the report JSON instead of the table");
-  cmd->callback([options, &exit_code] {
-    const MannequinSegments segments = ReadMannequinDirectory(options->mannequin);
-    if (options->data.empty() &&
-        (!options->frames.frame.empty() || !options->frames.frames.empty() ||
-         options->animation.stride != 1))
+  OnRun(cmd, options, exit_code, [](Options& o) {
+    const MannequinSegments segments = ReadMannequinDirectory(o.mannequin);
+    if (o.data.empty() &&
+        (!o.frames.frame.empty() || !o.frames.frames.empty() || o.animation.stride != 1))
       throw Error(ErrorLocation{"", 0, "--frames"}, "needs --data (the motion to fit against)");
     std::optional<GroupMotion> motion;
-    if (!options->data.empty()) {
-      options->animation.frames = options->frames.Range();
-      motion = GroupMotionOf(ReadDataFile(options->data), options->animation);
+    if (!o.data.empty()) {
+      o.animation.frames = o.frames.Range();
+      motion = GroupMotionOf(ReadDataFile(o.data), o.animation);
     }
     PatchesReportInput report{
-        options->mannequin,
-        options->out,
-        options->patches,
-        GeneratePatches(segments, options->patches, nullptr, motion ? &*motion : nullptr),
-        options->data,
-        motion ? static_cast<int>(motion->world_from_rest.size()) : 0};
-    std::filesystem::create_directories(options->out);
+        o.mannequin, o.out,
+        o.patches,   GeneratePatches(segments, o.patches, nullptr, motion ? &*motion : nullptr),
+        o.data,      motion ? static_cast<int>(motion->world_from_rest.size()) : 0};
+    std::filesystem::create_directories(o.out);
     for (const JointPatch& p : report.patches) {
-      WriteSegmentFile((std::filesystem::path(options->out) / (p.name + ".seg")).string(),
-                       p.segment);
+      WriteSegmentFile((std::filesystem::path(o.out) / (p.name + ".seg")).string(), p.segment);
     }
-    if (!options->report.empty()) WriteStringAtomically(options->report, PatchesJson(report));
-    std::cout << (options->json ? PatchesJson(report) : PatchesTable(report));
-    exit_code = 0;
+    if (!o.report.empty()) WriteStringAtomically(o.report, PatchesJson(report));
+    std::cout << (o.json ? PatchesJson(report) : PatchesTable(report));
+    return 0;
   });
 }
 

@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 
+#include "app/command.h"
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
@@ -33,9 +34,8 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
     double fps = 0.0;
     RenderOptions render;
   };
-  auto options = std::make_shared<Options>();
-  CLI::App* cmd = root.add_subcommand(
-      cli::kRenderCommand,
+  const auto [cmd, options] = AddCommand<Options>(
+      root, cli::kRenderCommand,
       "PNG previews (front and side views), contact sheets, videos and residual bar charts");
   cmd->add_option(cli::kMannequin, options->mannequin, "Directory with the 15 <segment>.seg files")
       ->check(ExistingDirectoryCheck());
@@ -72,8 +72,7 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
                   "Torques JSON of `mannequin torques`: line chart of the clothing's torques over "
                   "the motion (to --out, or to <out>_torques.png when a mannequin is rendered too)")
       ->check(ExistingFileCheck());
-  cmd->callback([options, &exit_code] {
-    Options& o = *options;
+  OnRun(cmd, options, exit_code, [](Options& o) {
     o.render.Check();
     if (o.mannequin.empty() && o.residuals.empty() && o.torques.empty())
       throw Error(ErrorLocation{"", 0, "--mannequin"},
@@ -189,7 +188,7 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
       }
     }
     for (const auto& path : written) std::cout << "wrote " << path << "\n";
-    exit_code = 0;
+    return 0;
   });
 }
 

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/command.h"
 #include "app/commands.h"
 #include "app/file_options.h"
 #include "batch/cli_flags.h"
@@ -22,62 +23,62 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
     bool cap_holes = false;
     bool keep_posture = false;
   };
-  auto o = std::make_shared<Options>();
-  CLI::App* cmd = root.add_subcommand(
-      cli::kSegmentCommand,
+  const auto [cmd, options] = AddCommand<Options>(
+      root, cli::kSegmentCommand,
       "Cut a whole-body mesh into the 15 segment files (SPEC 6.7), posed to neutral first");
-  AddRequiredFile(cmd, cli::kMesh, o->mesh,
+  AddRequiredFile(cmd, cli::kMesh, options->mesh,
                   "Body mesh (.obj, .ply, .glb, .gltf, .fbx, .dae, .zae)");
-  cmd->add_option("--group", o->group, "OBJ: read only this g/o group (MakeHuman: body)");
-  cmd->add_option("--units", o->units,
+  cmd->add_option("--group", options->group, "OBJ: read only this g/o group (MakeHuman: body)");
+  cmd->add_option("--units", options->units,
                   "Units of the mesh: m, dm, cm, mm (default: landmarks "
                   "file's, else m)");
-  cmd->add_option("--up", o->up,
+  cmd->add_option("--up", options->up,
                   "Mesh axis pointing up: x, y, z, -x, -y, -z (default: from the skeleton, "
                   "else the file format's, else z)");
-  cmd->add_option("--front", o->front,
+  cmd->add_option("--front", options->front,
                   "Mesh axis the subject faces (default: from the skeleton, else the file "
                   "format's, else x)");
-  cmd->add_option(cli::kLandmarks, o->landmarks,
+  cmd->add_option(cli::kLandmarks, options->landmarks,
                   "Joint landmarks: landmarks .yaml, MakeHuman .mhskel, or a rigged mesh "
                   "(default: the mesh's own skin, else estimated from the mesh's shape, see "
                   "`mannequin landmarks`)")
       ->check(ExistingFileCheck());
-  cmd->add_option("--joint-map", o->joint_map,
+  cmd->add_option("--joint-map", options->joint_map,
                   "Canonical joint -> skeleton joint names (default: MakeHuman's rig for "
                   ".mhskel; for a skin, the built-in rig map its joint names fit)")
       ->check(ExistingFileCheck());
-  cmd->add_option(cli::kOut, o->out, "Output folder for the 15 <segment>.seg files")->required();
-  cmd->add_option(cli::kReport, o->report, "Write the JSON report here");
-  cmd->add_flag("--cap-holes", o->cap_holes, "Close holes of the input (eyes, mouth) first");
-  cmd->add_flag("--keep-posture", o->keep_posture,
+  cmd->add_option(cli::kOut, options->out, "Output folder for the 15 <segment>.seg files")
+      ->required();
+  cmd->add_option(cli::kReport, options->report, "Write the JSON report here");
+  cmd->add_flag("--cap-holes", options->cap_holes, "Close holes of the input (eyes, mouth) first");
+  cmd->add_flag("--keep-posture", options->keep_posture,
                 "Do not rotate the arms to horizontal (the mesh is already neutral)");
-  cmd->add_option("--png", o->png,
+  cmd->add_option("--png", options->png,
                   "Picture of the segmented mannequin (front and side, a colour per segment, "
                   "edge centroids as dots, landmarks as crosses)");
-  cmd->callback([o, &exit_code] {
+  OnRun(cmd, options, exit_code, [](Options& o) {
     BodyInScan body = LoadBodyInScan(
-        {o->mesh, o->group, FrameFlags{o->units, o->up, o->front}, o->landmarks, o->joint_map});
-    const SegmentInputs inputs{o->mesh,
-                               o->group,
+        {o.mesh, o.group, FrameFlags{o.units, o.up, o.front}, o.landmarks, o.joint_map});
+    const SegmentInputs inputs{o.mesh,
+                               o.group,
                                body.frame.units,
                                body.frame.up,
                                body.frame.front,
                                body.input_nodes,
                                body.input_polygons,
-                               o->landmarks.empty() ? o->mesh : o->landmarks,
+                               o.landmarks.empty() ? o.mesh : o.landmarks,
                                body.notes};
     for (const auto& w : body.frame.warnings) std::cerr << "mannequin: warning: " << w << "\n";
     for (const auto& n : inputs.notes) std::cerr << "mannequin: note: " << n << "\n";
 
-    SegmentOptions options;
-    options.cap_holes = o->cap_holes;
-    options.neutral_posture = !o->keep_posture;
-    const Segmentation result = SegmentBody(body.mesh, body.landmarks, options);
+    SegmentOptions segmentation;
+    segmentation.cap_holes = o.cap_holes;
+    segmentation.neutral_posture = !o.keep_posture;
+    const Segmentation result = SegmentBody(body.mesh, body.landmarks, segmentation);
 
-    WriteMannequinDirectory(o->out, result.segments);
-    if (!o->report.empty()) WriteStringAtomically(o->report, SegmentReportJson(inputs, result));
-    if (!o->png.empty()) {
+    WriteMannequinDirectory(o.out, result.segments);
+    if (!o.report.empty()) WriteStringAtomically(o.report, SegmentReportJson(inputs, result));
+    if (!o.png.empty()) {
       std::vector<Mesh> meshes;
       meshes.reserve(kSegmentCount);
       RenderScene scene;
@@ -90,10 +91,10 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
         scene.joint_centres.push_back(j.centroid);
         scene.targets.push_back(j.landmark);
       }
-      scene.caption = "segmented: " + o->mesh;
+      scene.caption = "segmented: " + o.mesh;
       scene.joint_centres_label = "edge centroid";
       scene.targets_label = "landmark";
-      WritePng(o->png, RenderScene8(scene, RenderOptions{}));
+      WritePng(o.png, RenderScene8(scene, RenderOptions{}));
     }
     std::cout << SegmentSummary(result);
     for (const auto& w : result.warnings) std::cerr << "mannequin: warning: " << w << "\n";
@@ -101,7 +102,7 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
     for (const auto& name : open) {
       std::cerr << "mannequin: " << name << " edge is not one closed loop\n";
     }
-    exit_code = open.empty() ? 0 : 1;
+    return open.empty() ? 0 : 1;
   });
 }
 

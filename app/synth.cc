@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/command.h"
 #include "app/commands.h"
 #include "body/synth_mannequin.h"
 #include "io/config/joint_centres_file.h"
@@ -17,9 +18,8 @@ void AddSynthCommand(CLI::App& root, int& exit_code) {
     std::string out;
     SynthOptions synth;
   };
-  auto options = std::make_shared<Options>();
-  CLI::App* cmd = root.add_subcommand(
-      "synth",
+  const auto [cmd, options] = AddCommand<Options>(
+      root, "synth",
       "Generate the built-in synthetic mannequin: 15 <segment>.seg files in the neutral "
       "posture, joints.yaml (true joint centres) and control_points.dat");
   cmd->add_option("--out", options->out, "Output folder (created if missing)")->required();
@@ -32,10 +32,10 @@ void AddSynthCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--annulus-rings", options->synth.annulus_rings,
                   "Quad rings between a hole's edge loop and the surrounding grid")
       ->capture_default_str();
-  cmd->callback([options, &exit_code] {
-    const SyntheticMannequin m = GenerateSyntheticMannequin(options->synth);
-    WriteMannequinDirectory(options->out, m.segments);
-    const std::filesystem::path dir(options->out);
+  OnRun(cmd, options, exit_code, [](Options& o) {
+    const SyntheticMannequin m = GenerateSyntheticMannequin(o.synth);
+    WriteMannequinDirectory(o.out, m.segments);
+    const std::filesystem::path dir(o.out);
     WriteJointCentresFile((dir / "joints.yaml").string(), m.joints);
     ControlPointSeries neutral;
     neutral.point_count = kControlPointCount;
@@ -48,8 +48,8 @@ void AddSynthCommand(CLI::App& root, int& exit_code) {
       polygons += static_cast<int>(s.mesh.polygons.size());
     }
     std::cout << "wrote " << kSegmentCount << " segment files (" << nodes << " nodes, " << polygons
-              << " polygons), joints.yaml and control_points.dat to " << options->out << "\n";
-    exit_code = 0;
+              << " polygons), joints.yaml and control_points.dat to " << o.out << "\n";
+    return 0;
   });
 }
 

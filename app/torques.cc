@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/command.h"
 #include "app/commands.h"
 #include "app/file_options.h"
 #include "body/body_model.h"
@@ -42,9 +43,8 @@ void AddTorquesCommand(CLI::App& root, int& exit_code) {
     std::string mannequin, forces, out, report, model, angles, data;
     ContactTorqueOptions torques;
   };
-  auto options = std::make_shared<Options>();
-  CLI::App* cmd = root.add_subcommand(
-      "torques",
+  const auto [cmd, options] = AddCommand<Options>(
+      root, "torques",
       "Clothing nodal forces -> generalised forces on every DOF (tau = sum J^T f), power and "
       "work; or, for mocap data, net force and moment on each group (docs/contact.md)");
   cmd->add_option("--mannequin", options->mannequin,
@@ -70,8 +70,7 @@ void AddTorquesCommand(CLI::App& root, int& exit_code) {
   data->excludes(model)->excludes(angles);
   cmd->add_option("--fps", options->torques.fps, "Frames per second of the motion")
       ->capture_default_str();
-  cmd->callback([options, data, &exit_code] {
-    Options& o = *options;
+  OnRun(cmd, options, exit_code, [data](Options& o) {
     o.torques.Check();
     if (data->count() == 0 && o.model.empty())
       throw Error(ErrorLocation{"", 0, "--model"}, "needed with --angles (or --data for mocap)");
@@ -97,8 +96,7 @@ void AddTorquesCommand(CLI::App& root, int& exit_code) {
       WriteStringAtomically(report, GroupWrenchesMarkdown(groups, o.torques.fps, title));
       std::cout << "group wrenches of " << forces.forces.size() << " nodal forces over "
                 << body.FrameCount() << " frames: " << o.out << ", " << report << "\n";
-      exit_code = 0;
-      return;
+      return 0;
     }
     const DhModel dh = ReadDhModelFile(o.model);
     const JointAngleHistory history = ReadJointAngleHistory(o.angles, dh);
@@ -112,7 +110,7 @@ void AddTorquesCommand(CLI::App& root, int& exit_code) {
     std::cout << "torques on " << dh.DofCount() << " DOFs from " << forces.forces.size()
               << " nodal forces over " << body.FrameCount() << " frames: total work "
               << torques.work.sum() << " J: " << o.out << ", " << report << "\n";
-    exit_code = 0;
+    return 0;
   });
 }
 
