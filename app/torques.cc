@@ -29,10 +29,7 @@ namespace {
 std::vector<BodySegment> WorldSegments(const std::string& directory) {
   const MannequinSegments segments = ReadMannequinDirectory(directory);
   std::vector<BodySegment> out(segments.begin(), segments.end());
-  for (BodySegment& s : out) {
-    s.mesh = s.WorldMesh();
-    s.world_from_file = {};
-  }
+  for (BodySegment& s : out) s.MoveToWorld();
   return out;
 }
 

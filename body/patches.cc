@@ -582,7 +582,7 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
 
   // Pelvis vertical span (hip rule), along the body's vertical.
   double pelvis_low = std::numeric_limits<double>::infinity(), pelvis_high = -pelvis_low;
-  for (const Vector3d& p : segments[*SegmentIndex("pelvis")].WorldMesh().nodes) {
+  for (const Vector3d& p : segments[*SegmentIndex("pelvis")].WorldNodes()) {
     pelvis_low = std::min(pelvis_low, p.dot(vertical));
     pelvis_high = std::max(pelvis_high, p.dot(vertical));
   }

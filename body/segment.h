@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <string>
+#include <vector>
 
 #include "body/mesh.h"
 #include "core/rigid_transform.h"
@@ -20,8 +21,13 @@ struct BodySegment {
   ScaledTransform<double> world_from_file;
   std::array<int, 5> misc{};  // the misc line; misc[2] is the element count
 
-  // Node positions in the global frame: R * x + t.
+  // A copy of the mesh with node positions in the global frame: R * x + t.
   Mesh WorldMesh() const;
+  // The node positions alone in the global frame (no copy of the polygons).
+  std::vector<Eigen::Vector3d> WorldNodes() const;
+  // The segment itself moved to the global frame: nodes at R * x + t, world_from_file the
+  // identity (no copy of the mesh).
+  void MoveToWorld();
 };
 
 }  // namespace mannequin

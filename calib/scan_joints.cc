@@ -15,11 +15,11 @@ namespace {
 // The foot's nodes within `band` of its lowest node along `up` (global frame).
 std::vector<Eigen::Vector3d> SoleNodes(const BodySegment& foot, const Eigen::Vector3d& up,
                                        double band) {
-  const Mesh world = foot.WorldMesh();
+  const std::vector<Eigen::Vector3d> world = foot.WorldNodes();
   double lowest = std::numeric_limits<double>::infinity();
-  for (const Eigen::Vector3d& p : world.nodes) lowest = std::min(lowest, up.dot(p));
+  for (const Eigen::Vector3d& p : world) lowest = std::min(lowest, up.dot(p));
   std::vector<Eigen::Vector3d> sole;
-  for (const Eigen::Vector3d& p : world.nodes) {
+  for (const Eigen::Vector3d& p : world) {
     if (up.dot(p) <= lowest + band) sole.push_back(p);
   }
   return sole;

@@ -112,13 +112,13 @@ struct FileMapping {
   ~FileMapping() { ::munmap(address, size); }
 };
 
+}  // namespace
+
 MappedText OwnedText(std::string text) {
   auto owner = std::make_shared<const std::string>(std::move(text));
   const std::string_view view(*owner);
   return {std::move(owner), view};
 }
-
-}  // namespace
 
 MappedText MapTextFile(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -142,6 +142,10 @@ TextReader TextReader::FromFile(const std::string& path) {
 TextReader TextReader::FromString(std::string name, std::string text) {
   MappedText owned = OwnedText(std::move(text));
   return TextReader(std::move(name), std::move(owned.owner), owned.text);
+}
+
+TextReader TextReader::FromMapped(std::string name, MappedText text) {
+  return TextReader(std::move(name), std::move(text.owner), text.text);
 }
 
 bool TextReader::NextLine() {

@@ -11,6 +11,12 @@
 
 namespace mannequin {
 
+// Text and what keeps it alive (a mapping of a file or a string): MapTextFile, OwnedText.
+struct MappedText {
+  std::shared_ptr<const void> owner;
+  std::string_view text;
+};
+
 // Reads a whole file (or a string) and hands out lines and whitespace-separated tokens.
 class TextReader {
  public:
@@ -19,6 +25,8 @@ class TextReader {
   static TextReader FromFile(const std::string& path);
   // `name` is used in error messages in place of a path.
   static TextReader FromString(std::string name, std::string text);
+  // Reads `text` (MapTextFile's or OwnedText's), kept alive by its owner.
+  static TextReader FromMapped(std::string name, MappedText text);
 
   // Advances to the next line; false at the end of the text.
   bool NextLine();
@@ -63,11 +71,9 @@ std::string ReadTextFile(const std::string& path);
 // The whole content of a file without copying it: a regular file is mapped read-only with its
 // pages mapped in advance (no zero-filled buffer, no page fault per 4 kB), anything else (a
 // pipe, /proc) is read. The text lives as long as the returned owner. Throws as ReadTextFile.
-struct MappedText {
-  std::shared_ptr<const void> owner;
-  std::string_view text;
-};
 MappedText MapTextFile(const std::string& path);
+// A string as MappedText (the owner holds it), for parsers that take either.
+MappedText OwnedText(std::string text);
 
 // Free parsing helpers for formats that are not line-oriented. Errors name `where`.
 double ParseFiniteDouble(std::string_view token, const ErrorLocation& where);

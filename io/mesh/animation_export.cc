@@ -80,8 +80,7 @@ AnimationParts LoadAnimationParts(const std::string& mannequin_directory,
   AnimationParts parts;
   auto add = [&parts](std::string name, const BodySegment& segment) {
     BodySegment world = segment;
-    world.mesh = segment.WorldMesh();
-    world.world_from_file = {};
+    world.MoveToWorld();
     parts.nodes.push_back(world.mesh.nodes);
     parts.segments.push_back(std::move(world));
     parts.names.push_back(std::move(name));
@@ -125,8 +124,7 @@ AnimationParts LoadControlParts(const std::string& control_path,
         throw Error(ErrorLocation{control_path, 0, "segment files"},
                     "two segment files are named " + name);
       BodySegment segment = ReadSegmentFile(file);
-      segment.mesh = segment.WorldMesh();
-      segment.world_from_file = {};
+      segment.MoveToWorld();
       parts.names.push_back(name);
       parts.segments.push_back(std::move(segment));
     }

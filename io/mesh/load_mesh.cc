@@ -40,14 +40,16 @@ LoadedMesh LoadMeshFileWithNotes(const std::string& path, const MeshLoadOptions&
   LoadedMesh loaded;
   MeshReadReport report;
   if (ext == ".obj") {
-    loaded.mesh = ParseObj(path, ReadTextFile(path), options.group, &report);
+    loaded.mesh = ReadObjFile(path, options.group, &report);
   } else if (!options.group.empty() && (ext == ".seg" || ext == ".ply")) {
     throw Error(ErrorLocation{path, 0, "group"},
                 "a group ('" + options.group + "') can only be selected in OBJ files");
   } else if (ext == ".seg") {
-    loaded.mesh = ReadSegmentFile(path).WorldMesh();
+    BodySegment segment = ReadSegmentFile(path);
+    segment.MoveToWorld();
+    loaded.mesh = std::move(segment.mesh);
   } else if (ext == ".ply") {
-    loaded.mesh = ParsePly(path, ReadTextFile(path), &report);
+    loaded.mesh = ReadPlyFile(path, &report);
   } else {
     throw Error(ErrorLocation{path, 0, "file type"},
                 "unknown mesh file type '" + ext +

@@ -73,12 +73,9 @@ void DropComment(std::vector<std::string_view>& tokens) {
   }
 }
 
-}  // namespace
-
-std::vector<std::string> ParseObjGroups(std::string_view text) {
+std::vector<std::string> GroupsOf(TextReader in) {
   std::vector<std::string> names;
   std::unordered_set<std::string> seen;
-  TextReader in = TextReader::FromString("obj", std::string(text));
   std::vector<std::string_view> tokens;
   while (in.NextLine()) {
     in.TokensInto(tokens);
@@ -93,13 +90,8 @@ std::vector<std::string> ParseObjGroups(std::string_view text) {
   return names;
 }
 
-std::vector<std::string> ListObjGroups(const std::string& path) {
-  return ParseObjGroups(ReadTextFile(path));
-}
-
-Mesh ParseObj(const std::string& name, std::string text, const std::string& group,
-              MeshReadReport* report) {
-  TextReader in = TextReader::FromString(name, std::move(text));
+// The mesh of an OBJ text (ParseObj, ReadObjFile).
+Mesh MeshOf(TextReader in, const std::string& group, MeshReadReport* report) {
   MeshReadReport local_report;
   MeshReadReport& rep = report != nullptr ? *report : local_report;
   rep = MeshReadReport{};
@@ -208,7 +200,7 @@ Mesh ParseObj(const std::string& name, std::string text, const std::string& grou
   }
 
   // Whole-file problems point at the end of the file, where the missing part was expected.
-  const ErrorLocation whole_file{name, std::max(1, in.line_number()),
+  const ErrorLocation whole_file{in.name(), std::max(1, in.line_number()),
                                  group.empty() ? "" : "group " + group};
   if (!group.empty() && !group_seen) {
     const auto& names = group_names;
@@ -247,8 +239,23 @@ Mesh ParseObj(const std::string& name, std::string text, const std::string& grou
   return mesh;
 }
 
-Mesh ReadObjFile(const std::string& path, const std::string& group) {
-  return ParseObj(path, ReadTextFile(path), group);
+}  // namespace
+
+std::vector<std::string> ParseObjGroups(std::string_view text) {
+  return GroupsOf(TextReader::FromString("obj", std::string(text)));
+}
+
+std::vector<std::string> ListObjGroups(const std::string& path) {
+  return GroupsOf(TextReader::FromFile(path));
+}
+
+Mesh ParseObj(const std::string& name, std::string text, const std::string& group,
+              MeshReadReport* report) {
+  return MeshOf(TextReader::FromString(name, std::move(text)), group, report);
+}
+
+Mesh ReadObjFile(const std::string& path, const std::string& group, MeshReadReport* report) {
+  return MeshOf(TextReader::FromFile(path), group, report);
 }
 
 std::string FormatObj(const Mesh& mesh, const std::string& group_name) {

@@ -22,7 +22,9 @@
 
 namespace mannequin {
 
-Mesh ReadObjFile(const std::string& path, const std::string& group = "");
+// Maps the file (no copy of its text); `report` (optional) receives what was changed.
+Mesh ReadObjFile(const std::string& path, const std::string& group = "",
+                 MeshReadReport* report = nullptr);
 // `name` stands for the path in error messages; `report` (optional) receives what was changed.
 Mesh ParseObj(const std::string& name, std::string text, const std::string& group = "",
               MeshReadReport* report = nullptr);

@@ -74,7 +74,7 @@ struct Header {
   int line_count = 0;           // lines of the header, end_header included
 };
 
-Header ParseHeader(const std::string& name, const std::string& data) {
+Header ParseHeader(const std::string& name, std::string_view data) {
   Header h;
   std::size_t pos = 0;
   int line_number = 0;
@@ -88,8 +88,8 @@ Header ParseHeader(const std::string& name, const std::string& data) {
       fail("header", "unexpected end of file, expected 'end_header'");
     }
     std::size_t end = data.find('\n', pos);
-    if (end == std::string::npos) end = data.size();
-    std::string_view line = std::string_view(data).substr(pos, end - pos);
+    if (end == std::string_view::npos) end = data.size();
+    std::string_view line = data.substr(pos, end - pos);
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     pos = std::min(end + 1, data.size());
     ++line_number;
@@ -269,9 +269,9 @@ class FaceBuilder {
   std::vector<long long> sorted_;
 };
 
-void ParseAscii(const std::string& name, std::string data, const Header& h, const Layout& l,
+void ParseAscii(const std::string& name, MappedText data, const Header& h, const Layout& l,
                 Mesh& mesh, MeshReadReport& report) {
-  TextReader in = TextReader::FromString(name, std::move(data));
+  TextReader in = TextReader::FromMapped(name, std::move(data));
   for (int k = 0; k < h.line_count; ++k) in.NextLine();
   const long long vertex_count = h.elements[l.vertex_element].count;
   FaceBuilder faces(vertex_count, mesh, report);
@@ -341,7 +341,7 @@ void ParseAscii(const std::string& name, std::string data, const Header& h, cons
 // Reads values of the binary body with bounds checks; errors give the byte offset.
 class BinaryCursor {
  public:
-  BinaryCursor(const std::string& name, const std::string& data, std::size_t offset, bool big)
+  BinaryCursor(const std::string& name, std::string_view data, std::size_t offset, bool big)
       : name_(name),
         data_(data),
         pos_(offset),
@@ -410,12 +410,12 @@ class BinaryCursor {
 
  private:
   const std::string& name_;
-  const std::string& data_;
+  std::string_view data_;
   std::size_t pos_;
   bool swap_;
 };
 
-void ParseBinary(const std::string& name, const std::string& data, const Header& h, const Layout& l,
+void ParseBinary(const std::string& name, std::string_view data, const Header& h, const Layout& l,
                  Mesh& mesh, MeshReadReport& report) {
   BinaryCursor in(name, data, h.data_offset, h.encoding == Encoding::kBig);
   const long long vertex_count = h.elements[l.vertex_element].count;
@@ -478,25 +478,32 @@ void AppendRaw(std::string& out, const void* value, std::size_t size) {
   out.append(static_cast<const char*>(value), size);
 }
 
-}  // namespace
-
-Mesh ParsePly(const std::string& name, std::string data, MeshReadReport* report) {
+// The mesh of a PLY file's bytes (ParsePly, ReadPlyFile).
+Mesh MeshOf(const std::string& name, MappedText data, MeshReadReport* report) {
   MeshReadReport local_report;
   MeshReadReport& rep = report != nullptr ? *report : local_report;
   rep = MeshReadReport{};
-  const Header header = ParseHeader(name, data);
+  const Header header = ParseHeader(name, data.text);
   const Layout layout = FindLayout(name, header);
   Mesh mesh;
   if (header.encoding == Encoding::kAscii) {
     ParseAscii(name, std::move(data), header, layout, mesh, rep);
   } else {
-    ParseBinary(name, data, header, layout, mesh, rep);
+    ParseBinary(name, data.text, header, layout, mesh, rep);
   }
   mesh.NumberNodesSequentially();
   return mesh;
 }
 
-Mesh ReadPlyFile(const std::string& path) { return ParsePly(path, ReadTextFile(path)); }
+}  // namespace
+
+Mesh ParsePly(const std::string& name, std::string data, MeshReadReport* report) {
+  return MeshOf(name, OwnedText(std::move(data)), report);
+}
+
+Mesh ReadPlyFile(const std::string& path, MeshReadReport* report) {
+  return MeshOf(path, MapTextFile(path), report);
+}
 
 std::string FormatPly(const Mesh& mesh, PlyFormat format) {
   static_assert(std::endian::native == std::endian::little,

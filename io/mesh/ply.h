@@ -17,7 +17,8 @@ namespace mannequin {
 
 enum class PlyFormat { kAscii, kBinaryLittleEndian };
 
-Mesh ReadPlyFile(const std::string& path);
+// Maps the file (no copy of its bytes); `report` (optional) receives what was changed.
+Mesh ReadPlyFile(const std::string& path, MeshReadReport* report = nullptr);
 // `name` stands for the path in error messages; `report` (optional) receives what was changed.
 Mesh ParsePly(const std::string& name, std::string data, MeshReadReport* report = nullptr);
 
