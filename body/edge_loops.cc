@@ -8,6 +8,7 @@
 #include <limits>
 #include <numeric>
 #include <tuple>
+#include <utility>
 
 namespace mannequin {
 namespace {
@@ -146,17 +147,16 @@ void MeasureLoop(const Mesh& mesh, EdgeLoop& loop) {
   loop.widths.mean = sum / n;
 }
 
-EdgeLoopResult FindEdgeLoops(const Mesh& mesh) {
-  EdgeLoopResult result;
-  MeshDiagnostics& diag = result.diagnostics;
-  const int node_count = static_cast<int>(mesh.nodes.size());
-  const SideTable table(mesh);
+namespace {
 
+// Degenerate polygons (twice the area below a tiny fraction of the squared longest side) and
+// nodes no polygon uses.
+void FindDegenerateParts(const Mesh& mesh, MeshDiagnostics& diag) {
+  const int node_count = static_cast<int>(mesh.nodes.size());
   std::vector<char> referenced(node_count, 0);
   for (int pi = 0; pi < static_cast<int>(mesh.polygons.size()); ++pi) {
     const Polygon& p = mesh.polygons[pi];
     for (int k = 0; k < p.size; ++k) referenced[p.nodes[k]] = 1;
-    // Degenerate: twice the area below a tiny fraction of the squared longest side.
     double longest = 0.0;
     for (int k = 0; k < p.size; ++k) {
       longest = std::max(
@@ -169,19 +169,24 @@ EdgeLoopResult FindEdgeLoops(const Mesh& mesh) {
   for (int v = 0; v < node_count; ++v) {
     if (!referenced[v]) diag.unreferenced_nodes.push_back(v);
   }
+}
 
-  // Unique sides: boundary (one use) and non-manifold (more than two uses).
-  struct BoundarySide {
-    int a, b, polygon;  // the polygon runs from a to b
-  };
+struct BoundarySide {
+  int a, b, polygon;  // the polygon runs from a to b
+};
+
+// Unique sides: boundary (one use; returned in the direction their polygon runs along them,
+// in polygon order so that a loop runs in the polygon's winding direction) and non-manifold
+// (more than two uses; into `diag`).
+std::vector<BoundarySide> FindBoundarySides(const Mesh& mesh, const SideTable& table,
+                                            MeshDiagnostics& diag) {
   std::vector<BoundarySide> boundary;
-  for (int v = 0; v < node_count; ++v) {
+  for (int v = 0; v < static_cast<int>(mesh.nodes.size()); ++v) {
     const int end = table.bucket_start[v + 1];
     for (int i = table.bucket_start[v]; i < end;) {
       int j = i;
       while (j < end && table.uses[j].other == table.uses[i].other) ++j;
       if (j - i == 1) {
-        // Store the side in the direction its polygon runs along it.
         const int w = table.uses[i].other, pi = table.uses[i].polygon;
         const Polygon& p = mesh.polygons[pi];
         bool forward = false;
@@ -194,107 +199,135 @@ EdgeLoopResult FindEdgeLoops(const Mesh& mesh) {
       i = j;
     }
   }
-  // Walk in polygon order so the loop runs in the polygon's winding direction.
   std::sort(boundary.begin(), boundary.end(), [](const BoundarySide& x, const BoundarySide& y) {
     return x.polygon != y.polygon ? x.polygon < y.polygon : std::tie(x.a, x.b) < std::tie(y.a, y.b);
   });
+  return boundary;
+}
 
-  // Boundary adjacency per node (CSR): side ids touching each node.
-  const int side_count = static_cast<int>(boundary.size());
-  std::vector<int> adj_start(node_count + 1, 0);
-  for (const auto& s : boundary) {
-    ++adj_start[s.a + 1];
-    ++adj_start[s.b + 1];
-  }
-  std::partial_sum(adj_start.begin(), adj_start.end(), adj_start.begin());
-  std::vector<int> adj(adj_start.back());
-  {
-    std::vector<int> fill(adj_start.begin(), adj_start.end() - 1);
-    for (int s = 0; s < side_count; ++s) {
-      adj[fill[boundary[s].a]++] = s;
-      adj[fill[boundary[s].b]++] = s;
+// Walks the boundary sides into loops and open chains.
+class BoundaryWalk {
+ public:
+  BoundaryWalk(const Mesh& mesh, const SideTable& table, std::vector<BoundarySide> boundary)
+      : mesh_(mesh),
+        table_(table),
+        boundary_(std::move(boundary)),
+        used_(boundary_.size(), 0),
+        position_(mesh.nodes.size(), -1) {
+    // Boundary adjacency per node (CSR): side ids touching each node.
+    const int node_count = static_cast<int>(mesh.nodes.size());
+    adj_start_.assign(node_count + 1, 0);
+    for (const auto& s : boundary_) {
+      ++adj_start_[s.a + 1];
+      ++adj_start_[s.b + 1];
+    }
+    std::partial_sum(adj_start_.begin(), adj_start_.end(), adj_start_.begin());
+    adj_.resize(adj_start_.back());
+    std::vector<int> fill(adj_start_.begin(), adj_start_.end() - 1);
+    for (int s = 0; s < static_cast<int>(boundary_.size()); ++s) {
+      adj_[fill[boundary_[s].a]++] = s;
+      adj_[fill[boundary_[s].b]++] = s;
     }
   }
-  auto degree = [&](int v) { return adj_start[v + 1] - adj_start[v]; };
-  std::vector<char> used(side_count, 0);
-  auto other_end = [&](int s, int v) { return boundary[s].a == v ? boundary[s].b : boundary[s].a; };
+
+  // Open chains first, from their ends, so each is reported whole; then closed loops, each
+  // started along its first polygon's winding direction; then the pinch nodes.
+  void Run(EdgeLoopResult& result) {
+    const int node_count = static_cast<int>(mesh_.nodes.size());
+    for (int v = 0; v < node_count; ++v) {
+      if (Degree(v) % 2 == 0) continue;
+      for (int k = adj_start_[v]; k < adj_start_[v + 1]; ++k) {
+        if (!used_[adj_[k]]) Walk(adj_[k], v, result);
+      }
+    }
+    for (int s = 0; s < static_cast<int>(boundary_.size()); ++s) {
+      if (!used_[s]) Walk(s, boundary_[s].a, result);
+    }
+    for (int v = 0; v < node_count; ++v) {
+      if (Degree(v) > 2) result.diagnostics.pinch_nodes.push_back(v);
+    }
+  }
+
+ private:
+  int Degree(int v) const { return adj_start_[v + 1] - adj_start_[v]; }
+  int OtherEnd(int s, int v) const { return boundary_[s].a == v ? boundary_[s].b : boundary_[s].a; }
 
   // The boundary side to leave `v` by after arriving along side `in_side`: at an ordinary
   // node the only other one; at a pinch node the one found by walking around `v` from the
   // incoming side's polygon through its neighbours across interior sides.
-  auto next_side = [&](int in_side, int v) -> int {
-    if (degree(v) == 2) {
-      for (int k = adj_start[v]; k < adj_start[v + 1]; ++k) {
-        if (adj[k] != in_side && !used[adj[k]]) return adj[k];
+  int NextSide(int in_side, int v) const {
+    if (Degree(v) == 2) {
+      for (int k = adj_start_[v]; k < adj_start_[v + 1]; ++k) {
+        if (adj_[k] != in_side && !used_[adj_[k]]) return adj_[k];
       }
       return -1;
     }
-    int polygon = boundary[in_side].polygon;
-    int from = other_end(in_side, v);
-    for (std::size_t guard = 0; guard <= mesh.polygons.size(); ++guard) {
-      const int w = OtherNeighbour(mesh.polygons[polygon], v, from);
+    int polygon = boundary_[in_side].polygon;
+    int from = OtherEnd(in_side, v);
+    for (std::size_t guard = 0; guard <= mesh_.polygons.size(); ++guard) {
+      const int w = OtherNeighbour(mesh_.polygons[polygon], v, from);
       if (w < 0) break;
-      const auto [first, last] = table.Find(v, w);
+      const auto [first, last] = table_.Find(v, w);
       if (last - first == 1) {
-        for (int k = adj_start[v]; k < adj_start[v + 1]; ++k) {
-          const int s = adj[k];
-          if (!used[s] && s != in_side && other_end(s, v) == w) return s;
+        for (int k = adj_start_[v]; k < adj_start_[v + 1]; ++k) {
+          const int s = adj_[k];
+          if (!used_[s] && s != in_side && OtherEnd(s, v) == w) return s;
         }
         break;
       }
       if (last - first != 2) break;  // non-manifold: fall back below
-      polygon = table.uses[first].polygon == polygon ? table.uses[first + 1].polygon
-                                                     : table.uses[first].polygon;
+      polygon = table_.uses[first].polygon == polygon ? table_.uses[first + 1].polygon
+                                                      : table_.uses[first].polygon;
       from = w;
     }
-    for (int k = adj_start[v]; k < adj_start[v + 1]; ++k) {
-      if (!used[adj[k]]) return adj[k];
+    for (int k = adj_start_[v]; k < adj_start_[v + 1]; ++k) {
+      if (!used_[adj_[k]]) return adj_[k];
     }
     return -1;
-  };
+  }
 
   // Walks unused boundary sides from `start_node`. Whenever the walk comes back to a node
   // already on its path, the part since that node's earlier visit is a closed loop: it is cut
   // off, so every loop is simple (no node twice) even where loops touch at a pinch node. What
   // remains when no unused side continues the path is an open chain.
-  std::vector<int> position(node_count, -1);  // index of a node in the current path, or -1
-  auto walk = [&](int start_side, int start_node) {
+  void Walk(int start_side, int start_node, EdgeLoopResult& result) {
     std::vector<int> path{start_node};
-    position[start_node] = 0;
+    position_[start_node] = 0;
     int side = start_side;
     int v = start_node;
     while (side >= 0) {
-      used[side] = 1;
-      v = other_end(side, v);
-      if (position[v] >= 0) {
-        const int from = position[v];
+      used_[side] = 1;
+      v = OtherEnd(side, v);
+      if (position_[v] >= 0) {
+        const int from = position_[v];
         result.loops.emplace_back().nodes.assign(path.begin() + from, path.end());
-        for (std::size_t k = from + 1; k < path.size(); ++k) position[path[k]] = -1;
+        for (std::size_t k = from + 1; k < path.size(); ++k) position_[path[k]] = -1;
         path.resize(from + 1);
       } else {
-        position[v] = static_cast<int>(path.size());
+        position_[v] = static_cast<int>(path.size());
         path.push_back(v);
       }
-      side = next_side(side, v);
+      side = NextSide(side, v);
     }
-    for (int u : path) position[u] = -1;
-    if (path.size() > 1) diag.open_chains.push_back(std::move(path));
-  };
+    for (int u : path) position_[u] = -1;
+    if (path.size() > 1) result.diagnostics.open_chains.push_back(std::move(path));
+  }
 
-  // Open chains first, from their ends, so each is reported whole.
-  for (int v = 0; v < node_count; ++v) {
-    if (degree(v) % 2 == 0) continue;
-    for (int k = adj_start[v]; k < adj_start[v + 1]; ++k) {
-      if (!used[adj[k]]) walk(adj[k], v);
-    }
-  }
-  // Then closed loops, each started along its first polygon's winding direction.
-  for (int s = 0; s < side_count; ++s) {
-    if (!used[s]) walk(s, boundary[s].a);
-  }
-  for (int v = 0; v < node_count; ++v) {
-    if (degree(v) > 2) diag.pinch_nodes.push_back(v);
-  }
+  const Mesh& mesh_;
+  const SideTable& table_;
+  const std::vector<BoundarySide> boundary_;
+  std::vector<int> adj_start_, adj_;
+  std::vector<char> used_;
+  std::vector<int> position_;  // index of a node in the current path, or -1
+};
+
+}  // namespace
+
+EdgeLoopResult FindEdgeLoops(const Mesh& mesh) {
+  EdgeLoopResult result;
+  const SideTable table(mesh);
+  FindDegenerateParts(mesh, result.diagnostics);
+  BoundaryWalk(mesh, table, FindBoundarySides(mesh, table, result.diagnostics)).Run(result);
   for (EdgeLoop& loop : result.loops) MeasureLoop(mesh, loop);
   return result;
 }

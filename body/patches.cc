@@ -492,6 +492,63 @@ JointPatch EllipticEdgePatch(const JointEdge& edge, const Vector3d& normal, cons
                    Vector3d(w.min, w.max, vertical_ratio * w.min), resolution);
 }
 
+namespace {
+
+// Body frame from the edges (columns frontal, lateral, vertical): vertical = pelvis_torso
+// normal pointing towards the neck, lateral = right hip -> left hip centroid, orthogonalised.
+Eigen::Matrix3d BodyAxesOfEdges(const std::array<JointEdge, kJointCount>& edges) {
+  const int waist = kPelvisTorsoJoint;
+  Vector3d vertical = edges[waist].loop.plane_normal.normalized();
+  if (vertical.dot(edges[kNeckJoint].loop.centroid - edges[waist].loop.centroid) < 0.0)
+    vertical = -vertical;
+  const Vector3d lateral =
+      InPlane(edges[kLeftHipJoint].loop.centroid - edges[kRightHipJoint].loop.centroid, vertical);
+  const Vector3d frontal = lateral.cross(vertical);
+  Eigen::Matrix3d world_from_body;
+  world_from_body << frontal, lateral, vertical;
+  return world_from_body;
+}
+
+// The pelvis' span along the body's vertical (the hip rule).
+double PelvisVerticalSpan(const std::array<BodySegment, kSegmentCount>& segments,
+                          const Vector3d& vertical) {
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (const Vector3d& p : segments[*SegmentIndex("pelvis")].WorldNodes()) {
+    low = std::min(low, p.dot(vertical));
+    high = std::max(high, p.dot(vertical));
+  }
+  return high - low;
+}
+
+// The ellipsoid of hip `joint`: circular transverse section of diameter = the edge's lateral
+// span; vertical axis = ratio * pelvis vertical span; centre at the centroid's frontal and
+// vertical position, laterally no further out than the middle of the span, then moved
+// medially.
+JointPatch HipPatch(const std::array<JointEdge, kJointCount>& edges, int joint,
+                    const Eigen::Matrix3d& world_from_body, double pelvis_span,
+                    const PatchOptions& options) {
+  const Vector3d lateral = world_from_body.col(1);
+  const Vector3d median_point =
+      0.5 * (edges[kLeftHipJoint].loop.centroid + edges[kRightHipJoint].loop.centroid);
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (const Vector3d& p : edges[joint].points) {
+    low = std::min(low, (p - median_point).dot(lateral));
+    high = std::max(high, (p - median_point).dot(lateral));
+  }
+  const double span = high - low;
+  const Vector3d& c = edges[joint].loop.centroid;
+  const double offset = (c - median_point).dot(lateral);  // signed, < 0 on the right
+  const double side = offset < 0.0 ? -1.0 : 1.0;
+  const double middle = 0.5 * (high + low);
+  const double placed = side * (std::max(0.0, std::min(std::abs(offset), std::abs(middle)) -
+                                                  options.hip_medial_shift * 0.5 * span));
+  const Vector3d centre = c + (placed - offset) * lateral;
+  const Vector3d axes(span, span, options.hip_vertical_ratio * pelvis_span);
+  return MakePatch(PatchShape::kEllipsoid, centre, world_from_body, axes, options.resolution);
+}
+
+}  // namespace
+
 std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCount>& segments,
                                         const PatchOptions& options,
                                         const std::array<Vector3d, kJointCount>* joint_centres,
@@ -499,18 +556,9 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
   options.Check();
   const std::array<JointEdge, kJointCount> edges = FindJointEdges(segments);
   const int waist = kPelvisTorsoJoint;
-  const int neck = kNeckJoint;
   const int right_hip = kRightHipJoint, left_hip = kLeftHipJoint;
-  // Body frame from the edges: vertical = pelvis_torso normal pointing towards the neck,
-  // lateral = right hip -> left hip centroid, orthogonalised.
-  Vector3d vertical = edges[waist].loop.plane_normal.normalized();
-  if (vertical.dot(edges[neck].loop.centroid - edges[waist].loop.centroid) < 0.0)
-    vertical = -vertical;
-  const Vector3d lateral =
-      InPlane(edges[left_hip].loop.centroid - edges[right_hip].loop.centroid, vertical);
-  const Vector3d frontal = lateral.cross(vertical);
-  Eigen::Matrix3d world_from_body;
-  world_from_body << frontal, lateral, vertical;
+  const Eigen::Matrix3d world_from_body = BodyAxesOfEdges(edges);
+  const Vector3d lateral = world_from_body.col(1), vertical = world_from_body.col(2);
 
   std::vector<JointPatch> patches;
   auto add = [&](JointPatch patch, int joint, int group, bool with_group_suffix) {
@@ -580,14 +628,7 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
     if (g1 != g0) add(second, joint, g1, true);
   };
 
-  // Pelvis vertical span (hip rule), along the body's vertical.
-  double pelvis_low = std::numeric_limits<double>::infinity(), pelvis_high = -pelvis_low;
-  for (const Vector3d& p : segments[*SegmentIndex("pelvis")].WorldNodes()) {
-    pelvis_low = std::min(pelvis_low, p.dot(vertical));
-    pelvis_high = std::max(pelvis_high, p.dot(vertical));
-  }
-  const Vector3d median_point =
-      0.5 * (edges[left_hip].loop.centroid + edges[right_hip].loop.centroid);
+  const double pelvis_span = PelvisVerticalSpan(segments, vertical);
 
   for (int j = 0; j < kJointCount; ++j) {
     const std::string_view name = kJoints[j].name;
@@ -601,25 +642,7 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
                                  options.resolution),
                j);
     } else if (j == right_hip || j == left_hip) {
-      // Circular transverse section of diameter = the edge's lateral span; vertical axis =
-      // ratio * pelvis vertical span; centre at the centroid's frontal and vertical position,
-      // laterally no further out than the middle of the span, then moved medially.
-      double low = std::numeric_limits<double>::infinity(), high = -low;
-      for (const Vector3d& p : edges[j].points) {
-        low = std::min(low, (p - median_point).dot(lateral));
-        high = std::max(high, (p - median_point).dot(lateral));
-      }
-      const double span = high - low;
-      const Vector3d& c = edges[j].loop.centroid;
-      const double offset = (c - median_point).dot(lateral);  // signed, < 0 on the right
-      const double side = offset < 0.0 ? -1.0 : 1.0;
-      const double middle = 0.5 * (high + low);
-      const double placed = side * (std::max(0.0, std::min(std::abs(offset), std::abs(middle)) -
-                                                      options.hip_medial_shift * 0.5 * span));
-      const Vector3d centre = c + (placed - offset) * lateral;
-      const Vector3d axes(span, span, options.hip_vertical_ratio * (pelvis_high - pelvis_low));
-      JointPatch patch =
-          MakePatch(PatchShape::kEllipsoid, centre, world_from_body, axes, options.resolution);
+      JointPatch patch = HipPatch(edges, j, world_from_body, pelvis_span, options);
       fit(patch, j, "pelvis");
       add(patch, j, GroupOfSegment("pelvis"), false);
     }

@@ -73,6 +73,15 @@ void Fail(const std::string& path, const std::string& what) {
   throw Error(ErrorLocation{path, 0, ""}, what + ": " + std::strerror(errno));
 }
 
+// The finished temporary file `temp` takes the name `target`; throws Error naming `path`.
+void RenameOver(const fs::path& temp, const fs::path& target, const std::string& path) {
+  std::error_code ec;
+  fs::rename(temp, target, ec);
+  if (ec) {
+    throw Error(ErrorLocation{path, 0, ""}, "cannot rename temporary file: " + ec.message());
+  }
+}
+
 }  // namespace
 
 // Where the file system supports it, the data goes to an unnamed O_TMPFILE inode in the
@@ -105,10 +114,7 @@ void WriteFileAtomically(const std::string& path, const std::function<void(std::
         Fail(path, "cannot name the temporary file");
       }
     }
-    fs::rename(temp, target, ec);
-    if (ec) {
-      throw Error(ErrorLocation{path, 0, ""}, "cannot rename temporary file: " + ec.message());
-    }
+    RenameOver(temp, target, path);
   } catch (...) {
     fs::remove(temp, ec);
     throw;
@@ -130,10 +136,7 @@ void WriteNamedFileAtomically(const std::string& path,
     if (!fs::exists(temp, ec) || fs::file_size(temp, ec) == 0) {
       throw Error(ErrorLocation{path, 0, ""}, "the writer wrote nothing (cannot write here?)");
     }
-    fs::rename(temp, target, ec);
-    if (ec) {
-      throw Error(ErrorLocation{path, 0, ""}, "cannot rename temporary file: " + ec.message());
-    }
+    RenameOver(temp, target, path);
   } catch (...) {
     fs::remove(temp, ec);
     throw;

@@ -53,12 +53,11 @@ double FastDouble(const TextReader& in, std::string_view token, const Field& fie
 
 namespace {
 
-// The records of a segment file (SPEC 4.1), from a reader over a string or a mapped file.
-BodySegment ParseSegment(TextReader in) {
-  const std::string& name = in.name();
-  BodySegment seg;
+// The title, the node count line (returns the count) and the file's transform.
+long long ReadHeader(TextReader& in, BodySegment& seg) {
   if (!in.NextLine()) {
-    throw Error(ErrorLocation{name, 1, "title"}, "empty file, expected a segment file title line");
+    throw Error(ErrorLocation{in.name(), 1, "title"},
+                "empty file, expected a segment file title line");
   }
   seg.title = std::string(in.line());
 
@@ -85,71 +84,96 @@ BodySegment ParseSegment(TextReader in) {
   tokens = in.RequireTokens(3, "translation");
   for (int c = 0; c < 3; ++c)
     seg.world_from_file.translation[c] = in.ParseDouble(tokens[c], "translation");
+  return node_count;
+}
 
-  // The node and element loops run once per line of a 230k-polygon scan: they parse without
-  // building field names, and build them only to throw.
-  std::vector<std::string_view> line_tokens;
-  const auto next_record = [&](auto&& field, std::size_t count) {
-    if (!in.NextNonBlankLine()) {
-      throw Error(ErrorLocation{in.name(), in.line_number() + 1, field()},
-                  "unexpected end of file, expected " + field());
-    }
-    in.TokensInto(line_tokens);
-    if (line_tokens.size() != count) {
-      in.Fail(field(), "expected " + std::to_string(count) + " values, got " +
-                           std::to_string(line_tokens.size()));
-    }
-  };
-  Mesh& mesh = seg.mesh;
+// The node and element loops run once per line of a 230k-polygon scan: they parse without
+// building field names, and build them (`field()`) only to throw.
+template <typename Field>
+void NextRecord(TextReader& in, const Field& field, std::size_t count,
+                std::vector<std::string_view>& tokens) {
+  if (!in.NextNonBlankLine()) {
+    throw Error(ErrorLocation{in.name(), in.line_number() + 1, field()},
+                "unexpected end of file, expected " + field());
+  }
+  in.TokensInto(tokens);
+  if (tokens.size() != count) {
+    in.Fail(field(),
+            "expected " + std::to_string(count) + " values, got " + std::to_string(tokens.size()));
+  }
+}
+
+// `node_count` node lines into `mesh`; returns the line of each node (for the
+// duplicate-number message).
+std::vector<int> ReadNodes(TextReader& in, long long node_count, Mesh& mesh) {
+  std::vector<std::string_view> tokens;
   mesh.nodes.reserve(node_count);
   mesh.node_numbers.reserve(node_count);
-  long long max_number = 0;
-  std::vector<int> node_line;  // line of each node, for the duplicate-number message
+  std::vector<int> node_line;
   node_line.reserve(node_count);
   for (long long i = 0; i < node_count; ++i) {
-    next_record(
-        [&] {
-          return "node line " + std::to_string(i + 1) + " of " + std::to_string(node_count) +
-                 " (number x y z)";
-        },
-        4);
-    const long long number = FastInt(in, line_tokens[0], [] { return std::string("node number"); });
+    const auto field = [&] {
+      return "node line " + std::to_string(i + 1) + " of " + std::to_string(node_count) +
+             " (number x y z)";
+    };
+    NextRecord(in, field, 4, tokens);
+    const long long number = FastInt(in, tokens[0], [] { return std::string("node number"); });
     if (number < 1 || number > kMaxCount) in.Fail("node number", "expected a node number >= 1");
     Eigen::Vector3d p;
     for (int c = 0; c < 3; ++c) {
-      p[c] = FastDouble(in, line_tokens[c + 1],
+      p[c] = FastDouble(in, tokens[c + 1],
                         [&] { return "node " + std::to_string(number) + " " + "xyz"[c]; });
     }
-    max_number = std::max(max_number, number);
     node_line.push_back(in.line_number());
     mesh.nodes.push_back(p);
     mesh.node_numbers.push_back(static_cast<int>(number));
   }
-  // Node number -> index: a dense table when the numbers are (nearly) 1..n, else a hash map.
-  const bool dense = max_number <= 4 * node_count + 1024;
-  std::vector<int> dense_index(dense ? max_number + 1 : 0, -1);
-  std::unordered_map<long long, int> sparse_index;
-  if (!dense) sparse_index.reserve(node_count);
-  for (long long i = 0; i < node_count; ++i) {
-    const long long number = mesh.node_numbers[i];
-    const bool fresh =
-        dense ? dense_index[number] < 0 : sparse_index.emplace(number, static_cast<int>(i)).second;
-    if (!fresh) {
-      const int first = dense ? dense_index[number] : sparse_index[number];
-      throw Error(
-          ErrorLocation{in.name(), node_line[i], "node " + std::to_string(number)},
-          "duplicate node number (first defined on line " + std::to_string(node_line[first]) + ")");
-    }
-    if (dense) dense_index[number] = static_cast<int>(i);
-  }
-  const auto index_of_number = [&](long long number) {
-    if (dense) return number >= 0 && number <= max_number ? dense_index[number] : -1;
-    const auto it = sparse_index.find(number);
-    return it == sparse_index.end() ? -1 : it->second;
-  };
+  return node_line;
+}
 
+// Node number -> index: a dense table when the numbers are (nearly) 1..n, else a hash map.
+// Throws on a repeated number.
+class NodeIndex {
+ public:
+  NodeIndex(const TextReader& in, const Mesh& mesh, const std::vector<int>& node_line) {
+    const long long node_count = static_cast<long long>(mesh.node_numbers.size());
+    for (const int number : mesh.node_numbers)
+      max_number_ = std::max<long long>(max_number_, number);
+    dense_ = max_number_ <= 4 * node_count + 1024;
+    dense_index_.assign(dense_ ? max_number_ + 1 : 0, -1);
+    if (!dense_) sparse_index_.reserve(node_count);
+    for (long long i = 0; i < node_count; ++i) {
+      const long long number = mesh.node_numbers[i];
+      const bool fresh = dense_ ? dense_index_[number] < 0
+                                : sparse_index_.emplace(number, static_cast<int>(i)).second;
+      if (!fresh) {
+        const int first = dense_ ? dense_index_[number] : sparse_index_[number];
+        throw Error(ErrorLocation{in.name(), node_line[i], "node " + std::to_string(number)},
+                    "duplicate node number (first defined on line " +
+                        std::to_string(node_line[first]) + ")");
+      }
+      if (dense_) dense_index_[number] = static_cast<int>(i);
+    }
+  }
+
+  // The index of node `number`, or -1.
+  int operator()(long long number) const {
+    if (dense_) return number >= 0 && number <= max_number_ ? dense_index_[number] : -1;
+    const auto it = sparse_index_.find(number);
+    return it == sparse_index_.end() ? -1 : it->second;
+  }
+
+ private:
+  long long max_number_ = 0;
+  bool dense_ = true;
+  std::vector<int> dense_index_;
+  std::unordered_map<long long, int> sparse_index_;
+};
+
+// The misc line; returns its element count.
+long long ReadMisc(TextReader& in, BodySegment& seg) {
   in.RequireLine("misc line (5 integers, the 3rd the element count)");
-  tokens = in.RequireTokens(5, "misc line (5 integers, the 3rd the element count)");
+  const auto tokens = in.RequireTokens(5, "misc line (5 integers, the 3rd the element count)");
   for (int k = 0; k < 5; ++k) {
     seg.misc[k] = IntField(in, tokens[k], "misc value " + std::to_string(k + 1));
   }
@@ -157,42 +181,57 @@ BodySegment ParseSegment(TextReader in) {
   if (element_count <= 0)
     in.Fail("element count", "expected a positive element count (empty mesh)");
   if (element_count > kMaxCount) in.Fail("element count", "element count is implausibly large");
+  return element_count;
+}
 
-  mesh.polygons.reserve(element_count);
+// One element line's polygon (its node numbers resolved through `index`).
+Polygon ReadElement(const TextReader& in, const std::vector<std::string_view>& tokens,
+                    const NodeIndex& index) {
+  Polygon p;
+  p.number = static_cast<int>(FastInt(
+      in, tokens[0], [] { return std::string("element number"); }, true));
+  const auto element = [&] { return "element " + std::to_string(p.number); };
+  p.material = static_cast<int>(FastInt(
+      in, tokens[1], [&] { return element() + " material"; }, true));
+  long long numbers[4];
+  for (int k = 0; k < 4; ++k) {
+    const auto nfield = [&] { return element() + " node " + std::to_string(k + 1); };
+    numbers[k] = FastInt(in, tokens[k + 2], nfield);
+    p.nodes[k] = index(numbers[k]);
+    if (p.nodes[k] < 0) {
+      in.Fail(nfield(),
+              "refers to node " + std::to_string(numbers[k]) + ", which the file does not define");
+    }
+  }
+  // A triangle repeats its third node as the fourth; any other repeat is degenerate.
+  p.size = numbers[2] == numbers[3] ? 3 : 4;
+  for (int a = 0; a < p.size; ++a) {
+    for (int b = a + 1; b < p.size; ++b) {
+      if (numbers[a] == numbers[b]) {
+        in.Fail(element(), "repeats node " + std::to_string(numbers[a]) +
+                               " (only n3 == n4 is allowed, marking a triangle)");
+      }
+    }
+  }
+  return p;
+}
+
+// The records of a segment file (SPEC 4.1), from a reader over a string or a mapped file.
+BodySegment ParseSegment(TextReader in) {
+  BodySegment seg;
+  const long long node_count = ReadHeader(in, seg);
+  const std::vector<int> node_line = ReadNodes(in, node_count, seg.mesh);
+  const NodeIndex index(in, seg.mesh, node_line);
+  const long long element_count = ReadMisc(in, seg);
+  std::vector<std::string_view> tokens;
+  seg.mesh.polygons.reserve(element_count);
   for (long long e = 0; e < element_count; ++e) {
-    next_record(
-        [&] {
-          return "element line " + std::to_string(e + 1) + " of " + std::to_string(element_count) +
-                 " (number material n1 n2 n3 n4)";
-        },
-        6);
-    Polygon p;
-    p.number = static_cast<int>(FastInt(
-        in, line_tokens[0], [] { return std::string("element number"); }, true));
-    const auto element = [&] { return "element " + std::to_string(p.number); };
-    p.material = static_cast<int>(FastInt(
-        in, line_tokens[1], [&] { return element() + " material"; }, true));
-    long long numbers[4];
-    for (int k = 0; k < 4; ++k) {
-      const auto nfield = [&] { return element() + " node " + std::to_string(k + 1); };
-      numbers[k] = FastInt(in, line_tokens[k + 2], nfield);
-      p.nodes[k] = index_of_number(numbers[k]);
-      if (p.nodes[k] < 0) {
-        in.Fail(nfield(), "refers to node " + std::to_string(numbers[k]) +
-                              ", which the file does not define");
-      }
-    }
-    // A triangle repeats its third node as the fourth; any other repeat is degenerate.
-    p.size = numbers[2] == numbers[3] ? 3 : 4;
-    for (int a = 0; a < p.size; ++a) {
-      for (int b = a + 1; b < p.size; ++b) {
-        if (numbers[a] == numbers[b]) {
-          in.Fail(element(), "repeats node " + std::to_string(numbers[a]) +
-                                 " (only n3 == n4 is allowed, marking a triangle)");
-        }
-      }
-    }
-    mesh.polygons.push_back(p);
+    const auto field = [&] {
+      return "element line " + std::to_string(e + 1) + " of " + std::to_string(element_count) +
+             " (number material n1 n2 n3 n4)";
+    };
+    NextRecord(in, field, 6, tokens);
+    seg.mesh.polygons.push_back(ReadElement(in, tokens, index));
   }
   if (in.NextNonBlankLine()) {
     in.Fail("end of file", "unexpected content after the " + std::to_string(element_count) +

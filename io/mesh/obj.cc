@@ -90,153 +90,193 @@ std::vector<std::string> GroupsOf(TextReader in) {
   return names;
 }
 
+// The reading of one OBJ text (ParseObj, ReadObjFile): statement by statement, then the mesh.
+class ObjParser {
+ public:
+  ObjParser(TextReader& in, const std::string& group, MeshReadReport& report)
+      : in_(in), group_(group), rep_(report), selected_(group.empty()) {}
+
+  void ReadStatements() {
+    while (in_.NextLine()) {
+      in_.TokensInto(tokens_);
+      DropComment(tokens_);
+      if (tokens_.empty()) continue;
+      const std::string_view keyword = tokens_[0];
+      if (keyword == "v") {
+        ReadVertex();
+      } else if (keyword == "f") {
+        ReadFace();
+      } else if (keyword == "g" || keyword == "o") {
+        if (!group_.empty()) ReadGroup(keyword);
+      } else if (keyword == "vt") {
+        ++texture_count_;
+      } else if (keyword == "vn") {
+        ++normal_count_;
+      } else if (IsIgnoredStatement(keyword)) {
+        continue;
+      } else if (IsFreeFormStatement(keyword)) {
+        in_.Fail(std::string(keyword), "free-form curves and surfaces are not supported");
+      } else {
+        in_.Fail("statement", "unknown OBJ statement '" + std::string(keyword.substr(0, 40)) +
+                                  "', expected v, f, g, o or a display statement");
+      }
+    }
+  }
+
+  // Whole-file problems point at the end of the file, where the missing part was expected.
+  void CheckWholeFile() const {
+    const ErrorLocation whole_file{in_.name(), std::max(1, in_.line_number()),
+                                   group_.empty() ? "" : "group " + group_};
+    if (!group_.empty() && !group_seen_) {
+      const auto& names = group_names_;
+      std::string list;
+      for (std::size_t k = 0; k < names.size() && k < 12; ++k) list += (k ? ", " : "") + names[k];
+      if (names.size() > 12) list += ", ... (" + std::to_string(names.size()) + " in all)";
+      throw Error(whole_file, "no g/o group named '" + group_ + "'; the file has " +
+                                  (names.empty() ? std::string("no groups") : list));
+    }
+    if (polygons_.empty()) {
+      throw Error(whole_file, group_.empty() ? "no faces (empty mesh)" : "the group has no faces");
+    }
+  }
+
+  // Every vertex, or with a group only the nodes its faces use, in file order.
+  Mesh TakeMesh() {
+    Mesh mesh;
+    if (group_.empty()) {
+      mesh.nodes = std::move(positions_);
+      mesh.NumberNodesSequentially();
+      mesh.polygons = std::move(polygons_);
+      return mesh;
+    }
+    std::vector<int> index_of(positions_.size(), -1);
+    for (const Polygon& p : polygons_) {
+      for (int k = 0; k < p.size; ++k) index_of[p.nodes[k]] = 0;
+    }
+    for (std::size_t v = 0; v < positions_.size(); ++v) {
+      if (index_of[v] < 0) continue;
+      index_of[v] = static_cast<int>(mesh.nodes.size());
+      mesh.nodes.push_back(positions_[v]);
+      mesh.node_numbers.push_back(static_cast<int>(v) + 1);
+    }
+    mesh.polygons = std::move(polygons_);
+    for (Polygon& p : mesh.polygons) {
+      for (int k = 0; k < 4; ++k) p.nodes[k] = index_of[p.nodes[k]];
+    }
+    return mesh;
+  }
+
+ private:
+  void ReadVertex() {
+    if (tokens_.size() < 4 || tokens_.size() > 8) {
+      in_.Fail("vertex " + std::to_string(positions_.size() + 1),
+               "expected 'v x y z' (optionally w or r g b), got " +
+                   std::to_string(tokens_.size() - 1) + " values");
+    }
+    positions_.emplace_back(Coordinate(in_, tokens_[1], "vertex x"),
+                            Coordinate(in_, tokens_[2], "vertex y"),
+                            Coordinate(in_, tokens_[3], "vertex z"));
+    for (std::size_t k = 4; k < tokens_.size(); ++k) {
+      Coordinate(in_, tokens_[k], "vertex w/colour");
+    }
+  }
+
+  // Corner k of the face (`v`, `v/vt`, `v//vn` or `v/vt/vn`): its vertex index, every index
+  // checked.
+  int ReadCorner(std::size_t k) {
+    const std::string_view corner = tokens_[k];
+    const std::size_t slash = corner.find('/');
+    const std::string field = "face node " + std::to_string(k);
+    const int vertex = static_cast<int>(ResolveIndex(
+        in_, corner.substr(0, slash), static_cast<long long>(positions_.size()), field, "vertex"));
+    if (slash == std::string_view::npos) return vertex;
+    const std::string_view rest = corner.substr(slash + 1);
+    const std::size_t slash2 = rest.find('/');
+    const std::string_view vt = rest.substr(0, slash2);
+    if (!vt.empty()) ResolveIndex(in_, vt, texture_count_, field + " texture", "texture vertex");
+    if (slash2 != std::string_view::npos) {
+      const std::string_view vn = rest.substr(slash2 + 1);
+      if (vn.find('/') != std::string_view::npos) {
+        in_.Fail(field, "expected v, v/vt, v//vn or v/vt/vn, got '" + std::string(corner) + "'");
+      }
+      if (!vn.empty()) ResolveIndex(in_, vn, normal_count_, field + " normal", "normal");
+    }
+    return vertex;
+  }
+
+  // A face: its corners, and when selected its polygon (more than 4 nodes: a fan).
+  void ReadFace() {
+    const std::size_t n = tokens_.size() - 1;
+    const std::string face = "face on this line";
+    if (n < 3) in_.Fail(face, "expected at least 3 nodes, got " + std::to_string(n));
+    if (n > kMaxFaceNodes) in_.Fail(face, "implausibly many nodes");
+    corners_.clear();
+    for (std::size_t k = 1; k <= n; ++k) corners_.push_back(ReadCorner(k));
+    if (!selected_) return;
+    sorted_.assign(corners_.begin(), corners_.end());
+    std::sort(sorted_.begin(), sorted_.end());
+    const auto repeat = std::adjacent_find(sorted_.begin(), sorted_.end());
+    if (repeat != sorted_.end()) {
+      in_.Fail(face, "repeats vertex " + std::to_string(*repeat + 1) +
+                         " (a polygon must have distinct nodes)");
+    }
+    if (n == 3) {
+      polygons_.push_back(Polygon::Triangle(corners_[0], corners_[1], corners_[2]));
+    } else if (n == 4) {
+      polygons_.push_back(Polygon::Quad(corners_[0], corners_[1], corners_[2], corners_[3]));
+    } else {
+      ++rep_.triangulated_faces;
+      for (std::size_t k = 1; k + 1 < n; ++k) {
+        polygons_.push_back(Polygon::Triangle(corners_[0], corners_[k], corners_[k + 1]));
+        ++rep_.triangles_added;
+      }
+    }
+  }
+
+  // A `g` or `o` line (only read when a group is wanted): which faces are selected next.
+  void ReadGroup(std::string_view keyword) {
+    for (std::size_t k = 1; k < tokens_.size() || (k == 1 && keyword == "g"); ++k) {
+      std::string group_name(k < tokens_.size() ? tokens_[k] : std::string_view("default"));
+      if (group_names_seen_.insert(group_name).second) group_names_.push_back(group_name);
+    }
+    const bool named =
+        std::find(tokens_.begin() + 1, tokens_.end(), std::string_view(group_)) != tokens_.end();
+    if (keyword == "o") {
+      // A new object: its faces belong to it (and to the groups later `g` lines name).
+      object_selected_ = named;
+      group_selected_ = false;
+    } else {
+      group_selected_ = named || (tokens_.size() == 1 && group_ == "default");
+    }
+    selected_ = object_selected_ || group_selected_;
+    group_seen_ = group_seen_ || selected_;
+  }
+
+  TextReader& in_;
+  const std::string& group_;
+  MeshReadReport& rep_;
+  std::vector<std::string> group_names_;  // for the error when `group` is missing
+  std::unordered_set<std::string> group_names_seen_;
+  std::vector<Eigen::Vector3d> positions_;
+  std::vector<Polygon> polygons_;  // node indices into `positions_`
+  long long texture_count_ = 0, normal_count_ = 0;
+  bool selected_;
+  bool group_seen_ = false;
+  bool object_selected_ = false, group_selected_ = false;
+  std::vector<std::string_view> tokens_;
+  std::vector<int> corners_;
+  std::vector<int> sorted_;
+};
+
 // The mesh of an OBJ text (ParseObj, ReadObjFile).
 Mesh MeshOf(TextReader in, const std::string& group, MeshReadReport* report) {
   MeshReadReport local_report;
   MeshReadReport& rep = report != nullptr ? *report : local_report;
   rep = MeshReadReport{};
-  std::vector<std::string> group_names;  // for the error when `group` is missing
-  std::unordered_set<std::string> group_names_seen;
-
-  std::vector<Eigen::Vector3d> positions;
-  std::vector<Polygon> polygons;  // node indices into `positions`
-  long long texture_count = 0, normal_count = 0;
-  bool selected = group.empty();
-  bool group_seen = false;
-  bool object_selected = false, group_selected = false;
-  std::vector<std::string_view> tokens;
-  std::vector<int> corners;
-  std::vector<int> sorted;
-
-  while (in.NextLine()) {
-    in.TokensInto(tokens);
-    DropComment(tokens);
-    if (tokens.empty()) continue;
-    const std::string_view keyword = tokens[0];
-    if (keyword == "v") {
-      if (tokens.size() < 4 || tokens.size() > 8) {
-        in.Fail("vertex " + std::to_string(positions.size() + 1),
-                "expected 'v x y z' (optionally w or r g b), got " +
-                    std::to_string(tokens.size() - 1) + " values");
-      }
-      positions.emplace_back(Coordinate(in, tokens[1], "vertex x"),
-                             Coordinate(in, tokens[2], "vertex y"),
-                             Coordinate(in, tokens[3], "vertex z"));
-      for (std::size_t k = 4; k < tokens.size(); ++k) Coordinate(in, tokens[k], "vertex w/colour");
-    } else if (keyword == "f") {
-      const std::size_t n = tokens.size() - 1;
-      const std::string face = "face on this line";
-      if (n < 3) in.Fail(face, "expected at least 3 nodes, got " + std::to_string(n));
-      if (n > kMaxFaceNodes) in.Fail(face, "implausibly many nodes");
-      corners.clear();
-      for (std::size_t k = 1; k <= n; ++k) {
-        const std::string_view corner = tokens[k];
-        const std::size_t slash = corner.find('/');
-        const std::string field = "face node " + std::to_string(k);
-        corners.push_back(static_cast<int>(ResolveIndex(in, corner.substr(0, slash),
-                                                        static_cast<long long>(positions.size()),
-                                                        field, "vertex")));
-        if (slash == std::string_view::npos) continue;
-        const std::string_view rest = corner.substr(slash + 1);
-        const std::size_t slash2 = rest.find('/');
-        const std::string_view vt = rest.substr(0, slash2);
-        if (!vt.empty()) ResolveIndex(in, vt, texture_count, field + " texture", "texture vertex");
-        if (slash2 != std::string_view::npos) {
-          const std::string_view vn = rest.substr(slash2 + 1);
-          if (vn.find('/') != std::string_view::npos) {
-            in.Fail(field, "expected v, v/vt, v//vn or v/vt/vn, got '" + std::string(corner) + "'");
-          }
-          if (!vn.empty()) ResolveIndex(in, vn, normal_count, field + " normal", "normal");
-        }
-      }
-      if (!selected) continue;
-      sorted.assign(corners.begin(), corners.end());
-      std::sort(sorted.begin(), sorted.end());
-      const auto repeat = std::adjacent_find(sorted.begin(), sorted.end());
-      if (repeat != sorted.end()) {
-        in.Fail(face, "repeats vertex " + std::to_string(*repeat + 1) +
-                          " (a polygon must have distinct nodes)");
-      }
-      if (n == 3) {
-        polygons.push_back(Polygon::Triangle(corners[0], corners[1], corners[2]));
-      } else if (n == 4) {
-        polygons.push_back(Polygon::Quad(corners[0], corners[1], corners[2], corners[3]));
-      } else {
-        ++rep.triangulated_faces;
-        for (std::size_t k = 1; k + 1 < n; ++k) {
-          polygons.push_back(Polygon::Triangle(corners[0], corners[k], corners[k + 1]));
-          ++rep.triangles_added;
-        }
-      }
-    } else if (keyword == "g" || keyword == "o") {
-      if (group.empty()) continue;
-      for (std::size_t k = 1; k < tokens.size() || (k == 1 && keyword == "g"); ++k) {
-        std::string group_name(k < tokens.size() ? tokens[k] : std::string_view("default"));
-        if (group_names_seen.insert(group_name).second) group_names.push_back(group_name);
-      }
-      const bool named =
-          std::find(tokens.begin() + 1, tokens.end(), std::string_view(group)) != tokens.end();
-      if (keyword == "o") {
-        // A new object: its faces belong to it (and to the groups later `g` lines name).
-        object_selected = named;
-        group_selected = false;
-      } else {
-        group_selected = named || (tokens.size() == 1 && group == "default");
-      }
-      selected = object_selected || group_selected;
-      group_seen = group_seen || selected;
-    } else if (keyword == "vt") {
-      ++texture_count;
-    } else if (keyword == "vn") {
-      ++normal_count;
-    } else if (IsIgnoredStatement(keyword)) {
-      continue;
-    } else if (IsFreeFormStatement(keyword)) {
-      in.Fail(std::string(keyword), "free-form curves and surfaces are not supported");
-    } else {
-      in.Fail("statement", "unknown OBJ statement '" + std::string(keyword.substr(0, 40)) +
-                               "', expected v, f, g, o or a display statement");
-    }
-  }
-
-  // Whole-file problems point at the end of the file, where the missing part was expected.
-  const ErrorLocation whole_file{in.name(), std::max(1, in.line_number()),
-                                 group.empty() ? "" : "group " + group};
-  if (!group.empty() && !group_seen) {
-    const auto& names = group_names;
-    std::string list;
-    for (std::size_t k = 0; k < names.size() && k < 12; ++k) list += (k ? ", " : "") + names[k];
-    if (names.size() > 12) list += ", ... (" + std::to_string(names.size()) + " in all)";
-    throw Error(whole_file, "no g/o group named '" + group + "'; the file has " +
-                                (names.empty() ? std::string("no groups") : list));
-  }
-  if (polygons.empty()) {
-    throw Error(whole_file, group.empty() ? "no faces (empty mesh)" : "the group has no faces");
-  }
-
-  Mesh mesh;
-  if (group.empty()) {
-    mesh.nodes = std::move(positions);
-    mesh.NumberNodesSequentially();
-    mesh.polygons = std::move(polygons);
-    return mesh;
-  }
-  // Keep only the nodes the group's faces use, in file order.
-  std::vector<int> index_of(positions.size(), -1);
-  for (const Polygon& p : polygons) {
-    for (int k = 0; k < p.size; ++k) index_of[p.nodes[k]] = 0;
-  }
-  for (std::size_t v = 0; v < positions.size(); ++v) {
-    if (index_of[v] < 0) continue;
-    index_of[v] = static_cast<int>(mesh.nodes.size());
-    mesh.nodes.push_back(positions[v]);
-    mesh.node_numbers.push_back(static_cast<int>(v) + 1);
-  }
-  mesh.polygons = std::move(polygons);
-  for (Polygon& p : mesh.polygons) {
-    for (int k = 0; k < 4; ++k) p.nodes[k] = index_of[p.nodes[k]];
-  }
-  return mesh;
+  ObjParser parser(in, group, rep);
+  parser.ReadStatements();
+  parser.CheckWholeFile();
+  return parser.TakeMesh();
 }
 
 }  // namespace
