@@ -4,8 +4,11 @@
 #pragma once
 
 #include <functional>
+#include <mutex>
 #include <string>
 #include <vector>
+
+#include "core/error.h"
 
 namespace mannequin {
 
@@ -39,6 +42,23 @@ const Plugin* LoadPlugin(const PluginLocation& location, const char* entry_symbo
       location, entry_symbol,
       [accept](const void* table) { return accept(*static_cast<const Plugin*>(table)); }, wanted,
       tried));
+}
+
+// The plugin `load` finds (nullptr: none, `tried` saying where it looked), loaded once per
+// process and Plugin type. When there is none, this and every later call throw
+// Error{field}: "cannot load the <what>; looked at:<tried>" and `hint` on its own line.
+template <typename Plugin>
+const Plugin& LoadPluginOnce(const Plugin* (*load)(std::string& tried), const std::string& field,
+                             const std::string& what, const std::string& hint) {
+  static std::once_flag once;
+  static const Plugin* plugin = nullptr;
+  static std::string tried;
+  std::call_once(once, [load] { plugin = load(tried); });
+  if (plugin == nullptr) {
+    throw Error(ErrorLocation{"", 0, field},
+                "cannot load the " + what + "; looked at:" + tried + "\n" + hint);
+  }
+  return *plugin;
 }
 
 }  // namespace mannequin

@@ -212,16 +212,8 @@ LoadedMesh Read(const std::string& path, const std::string* bytes, AssimpIsolati
 }  // namespace
 
 const AssimpPlugin& LoadAssimpPlugin() {
-  static std::once_flag once;
-  static const AssimpPlugin* plugin = nullptr;
-  static std::string tried;
-  std::call_once(once, [] { plugin = Load(tried); });
-  if (plugin == nullptr) {
-    throw Error(ErrorLocation{"", 0, "FBX/Collada"},
-                "cannot load the Assimp plugin; looked at:" + tried +
-                    "\nset MANNEQUIN_ASSIMP_PLUGIN to its path, or convert the mesh to glTF/OBJ");
-  }
-  return *plugin;
+  return LoadPluginOnce(&Load, "FBX/Collada", "Assimp plugin",
+                        "set MANNEQUIN_ASSIMP_PLUGIN to its path, or convert the mesh to glTF/OBJ");
 }
 
 LoadedMesh ReadAssimpMesh(const std::string& path, AssimpIsolation isolation) {

@@ -23,16 +23,8 @@ const VideoPlugin* Load(std::string& tried) {
 }  // namespace
 
 const VideoPlugin& LoadVideoPlugin() {
-  static std::once_flag once;
-  static const VideoPlugin* plugin = nullptr;
-  static std::string tried;
-  std::call_once(once, [] { plugin = Load(tried); });
-  if (plugin == nullptr) {
-    throw Error(ErrorLocation{"", 0, "video"},
-                "cannot load the video plugin (OpenCV videoio); looked at:" + tried +
-                    "\nset MANNEQUIN_VIDEO_PLUGIN to its path, or write a contact sheet instead");
-  }
-  return *plugin;
+  return LoadPluginOnce(&Load, "video", "video plugin (OpenCV videoio)",
+                        "set MANNEQUIN_VIDEO_PLUGIN to its path, or write a contact sheet instead");
 }
 
 }  // namespace mannequin
