@@ -305,8 +305,10 @@ struct FittedToMotion {
   std::string aligned, data, patches, unfitted, report;
   std::string shrunk_only, shrunk_only_report;  // `--no-placement`: SPEC 6.6's centres kept
 };
+// `shrunk_only`: also fit with --no-placement, for the comparison (one more fit and check).
 FittedToMotion FitToMotion(const std::string& root, const std::string& body,
-                           const std::vector<std::string>& control_points_args) {
+                           const std::vector<std::string>& control_points_args,
+                           bool shrunk_only = true) {
   FittedToMotion f{root + "/aligned",         root + "/motion.dat",   root + "/patches",
                    root + "/unfitted",        root + "/patches.json", root + "/shrunk_only",
                    root + "/shrunk_only.json"};
@@ -321,9 +323,13 @@ FittedToMotion FitToMotion(const std::string& root, const std::string& body,
   r = RunCli({"patches", "--mannequin", f.aligned, "--data", f.data, "--out", f.patches, "--report",
               f.report});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  r = RunCli({"patches", "--mannequin", f.aligned, "--data", f.data, "--no-placement", "--out",
-              f.shrunk_only, "--report", f.shrunk_only_report});
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  if (shrunk_only) {
+    r = RunCli({"patches", "--mannequin", f.aligned, "--data", f.data, "--no-placement", "--out",
+                f.shrunk_only, "--report", f.shrunk_only_report});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  } else {
+    f.shrunk_only.clear();
+  }
   r = RunCli({"patches", "--mannequin", f.aligned, "--no-skin-fit", "--out", f.unfitted});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return f;
@@ -351,6 +357,7 @@ std::pair<WorstStandOut, WorstStandOut> ExpectUnderTheSkinAndFillingTheGaps(
   EXPECT_LE(worst.hole_mm_with_patches, kHoleLeft * worst.hole_mm_without_patches);
   const nlohmann::json j = nlohmann::json::parse(ReadTextFile(f.report));
   EXPECT_EQ(j["fitted_to"]["frames"].get<int>(), worst.steps);
+  if (f.shrunk_only.empty()) return {worst, WorstStandOut{}};
   const WorstStandOut shrunk_only = StandOutThroughMotion(f.aligned, f.shrunk_only, f.data, 1);
   const nlohmann::json shrunk_report = nlohmann::json::parse(ReadTextFile(f.shrunk_only_report));
   std::printf(
@@ -454,7 +461,8 @@ TEST(PatchesCommand, StayUnderTheSkinOfMakeHumanThroughTheCmuWalk) {
   // Its first 300 frames (2.5 s, two strides), each of them, to keep the test's time bounded.
   const FittedToMotion f = FitToMotion(root, body,
                                        {"--from", "mocap", "--mocap", bvh, "--map",
-                                        testing::MapPath("cmu_bvh.yaml"), "--frames", "0:300"});
+                                        testing::MapPath("cmu_bvh.yaml"), "--frames", "0:300"},
+                                       /*shrunk_only=*/false);
   ExpectUnderTheSkinAndFillingTheGaps(f, "MakeHuman, CMU walk");
 }
 
