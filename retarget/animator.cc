@@ -30,6 +30,8 @@ std::string GroupNameFor(const std::array<int, 3>& points) {
 
 void AnimationOptions::Check() const {
   if (stride < 1) throw Error(ErrorLocation{"", 0, "stride"}, "must be at least 1");
+  if (rest_step && *rest_step < 0)
+    throw Error(ErrorLocation{"", 0, "rest step"}, "frames count from 0");
 }
 
 RigidAnimator::RigidAnimator(const std::vector<AnimatedPart>& parts, const ControlPointSeries& data,
@@ -39,6 +41,12 @@ RigidAnimator::RigidAnimator(const std::vector<AnimatedPart>& parts, const Contr
   if (data_steps == 0) throw Error("animation data has no time steps");
   const FrameRange::Resolved range = options.frames.Resolve(data_steps);
   for (int s = range.begin; s < range.end; s += options.stride) data_steps_.push_back(s);
+  rest_step_ = options.rest_step.value_or(range.begin);
+  if (rest_step_ >= data_steps) {
+    throw Error(ErrorLocation{"", 0, "rest step"}, "frame " + std::to_string(rest_step_) +
+                                                       " is beyond the motion: it has " +
+                                                       std::to_string(data_steps) + " frames");
+  }
 
   // Parts sharing a control-point triple share one frame per step.
   int node_total = 0;
@@ -63,21 +71,22 @@ RigidAnimator::RigidAnimator(const std::vector<AnimatedPart>& parts, const Contr
   }
 
   const int group_count = static_cast<int>(groups_.size());
+  const auto frame_at = [&](int s, int g) {
+    const auto& cp = groups_[g].control_points;
+    return MakeThreePointFrame(data.At(s, cp[0]), data.At(s, cp[1]), data.At(s, cp[2]),
+                               FrameContext{groups_[g].name, s});
+  };
   frames_.resize(data_steps_.size() * group_count);
   for (std::size_t k = 0; k < data_steps_.size(); ++k) {
-    const int s = data_steps_[k];
-    for (int g = 0; g < group_count; ++g) {
-      const auto& cp = groups_[g].control_points;
-      frames_[k * group_count + g] =
-          MakeThreePointFrame(data.At(s, cp[0]), data.At(s, cp[1]), data.At(s, cp[2]),
-                              FrameContext{groups_[g].name, s});
-    }
+    for (int g = 0; g < group_count; ++g)
+      frames_[k * group_count + g] = frame_at(data_steps_[k], g);
   }
+  for (int g = 0; g < group_count; ++g) rest_frames_.push_back(frame_at(rest_step_, g));
 
-  // x_n = E0 (X_n - O0), once, from the first used step.
+  // x_n = E0 (X_n - O0), once, from the rest step.
   local_.resize(3, node_total);
   for (std::size_t p = 0; p < parts.size(); ++p) {
-    const ThreePointFrame& frame0 = frames_[parts_[p].group];
+    const ThreePointFrame& frame0 = rest_frames_[parts_[p].group];
     const auto& nodes = parts[p].nodes_in_world;
     for (int i = 0; i < parts_[p].node_count; ++i) {
       local_.col(parts_[p].node_begin + i) = frame0.ToFrame(nodes[i]);
@@ -96,7 +105,7 @@ const ThreePointFrame& RigidAnimator::Frame(int part, int k) const {
 
 RigidTransform<double> RigidAnimator::WorldFromRest(int part, int k) const {
   const ThreePointFrame& now = Frame(part, k);
-  const ThreePointFrame& rest = Frame(part, 0);
+  const ThreePointFrame& rest = rest_frames_[parts_[part].group];
   return now.WorldFromFrame() * rest.WorldFromFrame().Inverse();
 }
 

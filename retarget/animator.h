@@ -1,6 +1,7 @@
 // Rigid animation of a whole mannequin (SPEC 6.2): every part (segment or patch file) follows
 // the three-point frame of its control points. Local coordinates x_n = E0 (X_n - O0) are
-// computed once from the first used time step; at used step k, X_n = O(k) + E(k)^T x_n.
+// computed once from the rest step (the data step the nodes are posed in: by default the first
+// used step); at used step k, X_n = O(k) + E(k)^T x_n.
 //
 // Every frame of every used step is built (and checked) when the animator is made, so a
 // degenerate frame is reported before any output is written; posing a step is then one tight
@@ -9,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -26,26 +28,31 @@ namespace mannequin {
 struct AnimatedPart {
   std::string name;                                 // e.g. "right_hand" or a patch's file stem
   std::array<int, 3> control_points{};              // 1-based numbers into the data (P1, P2, P3)
-  std::span<const Eigen::Vector3d> nodes_in_world;  // positions at the first used step
+  std::span<const Eigen::Vector3d> nodes_in_world;  // positions at the rest step
 };
 
 struct AnimationOptions {
   int stride = 1;     // use every stride-th time step of the data (SPEC 4.2); >= 1
-  FrameRange frames;  // data steps used (SPEC 7.1); the first defines the local coordinates
+  FrameRange frames;  // data steps used (SPEC 7.1)
+  // Data step the parts' nodes are posed in (the frame the mannequin was aligned to), which
+  // defines the local coordinates; unset: the first used step. Need not be a used step.
+  std::optional<int> rest_step;
 
-  void Check() const;  // throws Error on stride < 1
+  void Check() const;  // throws Error on stride < 1 or a negative rest step
 };
 
 class RigidAnimator {
  public:
   // Copies the node positions; `parts` and `data` need not outlive the animator. Throws Error
-  // when a control-point number is beyond the data's columns, the step range is outside the
-  // data, or any used frame is degenerate (naming the group and the time step).
+  // when a control-point number is beyond the data's columns, the step range or the rest step
+  // is outside the data, or any used (or the rest) frame is degenerate (naming the group and
+  // the time step).
   RigidAnimator(const std::vector<AnimatedPart>& parts, const ControlPointSeries& data,
                 const AnimationOptions& options = {});
 
   int StepCount() const { return static_cast<int>(data_steps_.size()); }  // used steps
   int DataStep(int k) const { return data_steps_[k]; }  // 0-based data step of used step k
+  int RestStep() const { return rest_step_; }           // 0-based data step of the rest pose
   int PartCount() const { return static_cast<int>(parts_.size()); }
   int NodeCount() const { return static_cast<int>(local_.cols()); }
   const std::string& PartName(int part) const { return parts_[part].name; }
@@ -64,8 +71,8 @@ class RigidAnimator {
 
   // The frame (O, E) of the part's group at used step k.
   const ThreePointFrame& Frame(int part, int k) const;
-  // world_from_frame(k) = [E(k)^T, O(k)] composed with the inverse of the first used step's:
-  // the rigid motion that takes the part's nodes from the first used step to used step k.
+  // world_from_frame(k) = [E(k)^T, O(k)] composed with the inverse of the rest step's: the
+  // rigid motion that takes the part's nodes from the rest step to used step k.
   RigidTransform<double> WorldFromRest(int part, int k) const;
 
   // Local coordinates x_n of every node (3 x NodeCount, parts one after another).
@@ -94,7 +101,9 @@ class RigidAnimator {
   std::vector<PartInfo> parts_;
   std::vector<FrameGroup> groups_;
   std::vector<int> data_steps_;
-  std::vector<ThreePointFrame> frames_;  // step-major: used step k, group g at k * groups + g
+  int rest_step_ = 0;
+  std::vector<ThreePointFrame> frames_;       // step-major: used step k, group g at k * groups + g
+  std::vector<ThreePointFrame> rest_frames_;  // group g's frame at the rest step
   std::vector<Block> blocks_;
   Eigen::Matrix3Xd local_;
 };

@@ -170,6 +170,36 @@ TEST(RigidAnimator, StrideAndRangeSelectStepsAndTheRestFrame) {
   EXPECT_EQ(RigidAnimator(m.parts, m.data, stride_only).StepCount(), 3);  // 0, 5, 10
 }
 
+TEST(RigidAnimator, RestStepOutsideTheUsedStepsDefinesTheLocalCoordinates) {
+  // One used step (data step 7) of a mannequin whose nodes are posed at data step 0 (the frame
+  // it was aligned to): the pose is motion[7] * motion[0]^-1, not the nodes unmoved.
+  const SyntheticMannequin m = MakeSynthetic(12, 10);
+  AnimationOptions options;
+  options.frames = FrameRange::Single(7);
+  options.rest_step = 0;
+  const RigidAnimator animator(m.parts, m.data, options);
+  ASSERT_EQ(animator.StepCount(), 1);
+  EXPECT_EQ(animator.DataStep(0), 7);
+  EXPECT_EQ(animator.RestStep(), 0);
+  Eigen::Matrix3Xd positions;
+  animator.Pose(0, positions);
+  for (int p = 0; p < animator.PartCount(); ++p) {
+    const int g = m.group_of_part[p];
+    const RigidTransform<double> t = m.motion[7][g] * m.motion[0][g].Inverse();
+    const RigidTransform<double> w = animator.WorldFromRest(p, 0);
+    EXPECT_NEAR((w.rotation - t.rotation).norm(), 0, kExact);
+    EXPECT_NEAR((w.translation - t.translation).norm(), 0, kExact);
+    for (int i = 0; i < animator.PartNodeCount(p); ++i) {
+      EXPECT_NEAR((positions.col(animator.PartNodeBegin(p) + i) - t * m.nodes[p][i]).norm(), 0,
+                  kExact);
+    }
+  }
+  options.rest_step = 12;  // the data has steps 0..11
+  EXPECT_THROW(RigidAnimator(m.parts, m.data, options), Error);
+  options.rest_step = -1;
+  EXPECT_THROW(RigidAnimator(m.parts, m.data, options), Error);
+}
+
 TEST(RigidAnimator, ParallelPathMatchesTheKnownMotion) {
   // 15 parts x 5000 nodes = 75k nodes, above the parallel threshold.
   const SyntheticMannequin m = MakeSynthetic(3, 5000);
