@@ -206,7 +206,7 @@ void DrawView(const RenderScene& scene, const RenderOptions& options, int view, 
   for (const auto& p : scene.joint_centres) {
     const Eigen::Vector3d q = project(p);
     const cv::Point centre(int(std::floor(q.x())), int(std::floor(q.y())));
-    cv::circle(image, centre, r + 1, cv::Scalar(30, 30, 30), cv::FILLED, cv::LINE_8);
+    cv::circle(image, centre, r + 1, cv::Scalar(kJointRimBgr), cv::FILLED, cv::LINE_8);
     cv::circle(image, centre, r, cv::Scalar(kJointMarkerBgr), cv::FILLED, cv::LINE_8);
   }
 }

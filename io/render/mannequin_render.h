@@ -22,6 +22,7 @@ namespace mannequin {
 // Marker colours (BGR 0..255), chosen outside the shaded palette so a test (or a viewer) can
 // tell them from the body.
 inline const cv::Vec3b kJointMarkerBgr{255, 0, 255};   // magenta dot
+inline const cv::Vec3b kJointRimBgr{30, 30, 30};       // the dot's 1-px dark rim
 inline const cv::Vec3b kTargetMarkerBgr{0, 200, 255};  // amber cross
 inline const cv::Vec3b kBackgroundBgr{255, 255, 255};  // white
 
