@@ -1,7 +1,7 @@
 // mannequin render --mannequin DIR [--data DATA] [--frame K | --frames A:B] [--sheet N]
 //   --out PNG [--width W --height H] [--patches DIR] [--targets DATA]
 //   [--video V.mp4|V.webm [--fps F] [--stride K]] [--residuals REPORT.json]
-//   [--torques T.json]
+//   [--torques T.json] [--rest-frame R]
 // PNG previews (front and side views) of one frame, a contact sheet of N frames, a video of
 // every (stride-th) frame at the data's rate, and a residual bar chart of an alignment report.
 #include <algorithm>
@@ -31,6 +31,7 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
     FrameFlags frames;
     int sheet = 0;
     int stride = 1;
+    int rest_frame = 0;  // data frame the mannequin's meshes are posed in
     double fps = 0.0;
     RenderOptions render;
   };
@@ -44,6 +45,9 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
   options->frames.AddTo(cmd,
                         " of the data: --frame is the PNG's frame (default: the first); "
                         "--frames limits the sheet and the video");
+  cmd->add_option("--rest-frame", options->rest_frame,
+                  "Frame of the data the mannequin is posed in (the one `align --frame` fitted)")
+      ->capture_default_str();
   cmd->add_option(cli::kSheet, options->sheet, "Contact sheet of N evenly spaced frames");
   RetireFlag(cmd, "--step", "--frame K");
   cmd->add_option(cli::kOut, options->out, "PNG to write (the view, sheet or residual chart)");
@@ -123,6 +127,9 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
                     "needs --data (the mannequin alone has one pose)");
       AnimationOptions range;
       range.frames = o.frames.Range();
+      // The meshes stay in the aligned frame's posture whatever frames are drawn, so every
+      // drawn frame is posed from it (not from the first drawn frame).
+      range.rest_step = o.rest_frame;
       const PosedSceneMaker maker(parts, data_ptr, range, targets_ptr);
       const auto frame_text = [&maker](const std::vector<int>& used) {
         std::string text;

@@ -10,6 +10,7 @@
 #include "body/synth_mannequin.h"
 #include "io/legacy/data_file.h"
 #include "io/legacy/mannequin_directory.h"
+#include "io/render/mannequin_render.h"
 #include "tests/app/turning_mannequin.h"
 #include "tests/support/test_support.h"
 
@@ -44,6 +45,69 @@ TEST(RenderCommand, OneStepAndAContactSheet) {
   r = RunCli({"render", "--mannequin", in.mannequin, "--out", in.root + "/rest.png"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ExpectPng(in.root + "/rest.png", 1200, 800);
+}
+
+// Share of the joint-marker pixels in the columns [begin_x, end_x) of `image` with a body pixel
+// (not background, marker or the dot's rim) within `radius` px.
+double MarkerShareOnTheBody(const cv::Mat& image, int begin_x, int end_x, int radius) {
+  int markers = 0, on_body = 0;
+  for (int y = 0; y < image.rows; ++y) {
+    for (int x = begin_x; x < end_x; ++x) {
+      if (image.at<cv::Vec3b>(y, x) != kJointMarkerBgr) continue;
+      ++markers;
+      bool near = false;
+      for (int v = std::max(0, y - radius); v <= std::min(image.rows - 1, y + radius) && !near; ++v)
+        for (int u = std::max(0, x - radius); u <= std::min(image.cols - 1, x + radius); ++u) {
+          const cv::Vec3b c = image.at<cv::Vec3b>(v, u);
+          if (c != kBackgroundBgr && c != kJointMarkerBgr && c != kJointRimBgr &&
+              c != kTargetMarkerBgr)
+            near = true;
+        }
+      on_body += near;
+    }
+  }
+  return markers == 0 ? 0.0 : double(on_body) / markers;
+}
+
+TEST(RenderCommand, OneFrameOfAWalkIsPosedFromTheAlignedFrame) {
+  // The mannequin stands in frame 0's posture and walks 0.5 m a frame: `--frame 6` must draw
+  // the body where frame 6's joint centres are (the bug drew it in frame 0's place, the dots
+  // 3 m ahead), and `--rest-frame` names another aligned frame.
+  const Inputs in = WriteInputs("cli_render_walk", 1);
+  ControlPointSeries walk;
+  walk.point_count = kControlPointCount;
+  constexpr double kMetresPerFrame = 0.5;
+  for (int s = 0; s < 8; ++s) {
+    std::vector<Eigen::Vector3d> points;
+    for (const auto& p : in.neutral)
+      points.push_back(p + Eigen::Vector3d(kMetresPerFrame * s, 0, 0));
+    walk.AppendStep(points);
+  }
+  const std::string data = in.root + "/straight_walk.dat";
+  WriteDataFile(data, walk);
+  constexpr int kOnTheBody = 8;  // pixels: marker radius 5, rim 1, and 2 of slack
+  // 800 px wide: the front view is columns 0..319, the side view 320..639, then the legend
+  // strip (with a dot of its own). Walking along +x shows in the side view only.
+  constexpr int kSideX = 320, kLegendX = 640;
+  constexpr double kAllMarkers = 1.0;
+  for (const std::string frame : {"0", "6"}) {
+    const std::string png = in.root + "/frame" + frame + ".png";
+    const auto r = RunCli({"render", "--mannequin", in.mannequin, "--data", data, "--frame", frame,
+                           "--out", png, "--width", "800", "--height", "400"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(MarkerShareOnTheBody(cv::imread(png), 0, kLegendX, kOnTheBody), kAllMarkers)
+        << "frame " << frame;
+  }
+  // As if the mannequin had been aligned to frame 6: the body stays 3 m behind frame 6's dots.
+  const std::string png = in.root + "/rest6.png";
+  auto r = RunCli({"render", "--mannequin", in.mannequin, "--data", data, "--frame", "6",
+                   "--rest-frame", "6", "--out", png, "--width", "800", "--height", "400"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  constexpr double kFewMarkers = 0.1;
+  EXPECT_LT(MarkerShareOnTheBody(cv::imread(png), kSideX, kLegendX, kOnTheBody), kFewMarkers);
+  r = RunCli({"render", "--mannequin", in.mannequin, "--data", data, "--frame", "6", "--rest-frame",
+              "8", "--out", png});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
 }
 
 TEST(RenderCommand, ResidualChartFromAnAlignmentReport) {
