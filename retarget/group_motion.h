@@ -8,9 +8,10 @@
 
 namespace mannequin {
 
-// For every used step of `data` (options: stride and frames; the first used step is the
-// mannequin's own posture), each SPEC 3 group's rigid motion from that first step. Throws what
-// RigidAnimator throws (a degenerate frame, control points beyond the data's columns).
+// For every used step of `data` (options: stride and frames; the rest step, by default the first
+// used step, is the mannequin's own posture), each SPEC 3 group's rigid motion from the rest
+// step. Throws what RigidAnimator throws (a degenerate frame, control points beyond the data's
+// columns).
 GroupMotion GroupMotionOf(const ControlPointSeries& data, const AnimationOptions& options = {});
 
 }  // namespace mannequin
