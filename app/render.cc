@@ -47,7 +47,8 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
                         "--frames limits the sheet and the video");
   cmd->add_option("--rest-frame", options->rest_frame,
                   "Frame of the data the mannequin is posed in (the one `align --frame` fitted)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option(cli::kSheet, options->sheet, "Contact sheet of N evenly spaced frames");
   RetireFlag(cmd, "--step", "--frame K");
   cmd->add_option(cli::kOut, options->out, "PNG to write (the view, sheet or residual chart)");
@@ -129,6 +130,11 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
       range.frames = o.frames.Range();
       // The meshes stay in the aligned frame's posture whatever frames are drawn, so every
       // drawn frame is posed from it (not from the first drawn frame).
+      if (data_ptr != nullptr && o.rest_frame >= data_ptr->StepCount()) {
+        throw Error(ErrorLocation{"", 0, "--rest-frame"},
+                    "frame " + std::to_string(o.rest_frame) + " is beyond the data: it has " +
+                        std::to_string(data_ptr->StepCount()) + " frames");
+      }
       range.rest_step = o.rest_frame;
       const PosedSceneMaker maker(parts, data_ptr, range, targets_ptr);
       const auto frame_text = [&maker](const std::vector<int>& used) {

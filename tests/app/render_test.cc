@@ -108,6 +108,7 @@ TEST(RenderCommand, OneFrameOfAWalkIsPosedFromTheAlignedFrame) {
   r = RunCli({"render", "--mannequin", in.mannequin, "--data", data, "--frame", "6", "--rest-frame",
               "8", "--out", png});
   EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--rest-frame: frame 8 is beyond the data"), std::string::npos) << r.err;
 }
 
 TEST(RenderCommand, ResidualChartFromAnAlignmentReport) {
