@@ -263,16 +263,7 @@ TEST(SegmentCli, SmplTPoseWithoutLandmarksSegmentsAlignsAndAnimates) {
     EXPECT_NEAR(Vec(joint["landmark"]).z(), it->second * stature, 0.06) << kJoints[j].name;
   }
   // The CMU walk: align to its first frame, then animate to its end.
-  r = RunCli({"align", "--mannequin", dir + "/out", "--targets", bvh, "--map",
-              MapPath("cmu_bvh.yaml"), "--out", dir + "/aligned", "--report", dir + "/align.json"});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = RunCli({"control-points", "--from", "mocap", "--input", bvh, "--map", MapPath("cmu_bvh.yaml"),
-              "--stride", "8", "--out", dir + "/walk.dat"});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = RunCli({"animate", "--mannequin", dir + "/aligned", "--data", dir + "/walk.dat", "--out",
-              dir + "/walk.glb"});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(std::filesystem::exists(dir + "/walk.glb"));
+  ExpectAlignsAndWalksTheCmuWalk(dir);
 }
 
 // An A-pose body whose joints are known: SMPL's T-pose with both arms lowered 45 degrees about
