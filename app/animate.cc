@@ -27,6 +27,7 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
     std::string mannequin, data, out, format = "gltf", patches, control, layout = "parts";
     AnimationOptions animation;
     FrameFlags frames;
+    RestFrameFlag rest;
     double fps = 0.0;
     bool floor = false;
     bool velocities = false, accelerations = false;
@@ -53,7 +54,10 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
                   "data frame); gltf: .glb")
       ->check(CLI::IsMember({"seg", "obj", "ply", "gltf", "glb"}))
       ->capture_default_str();
-  options->frames.AddTo(cmd, " of the data; the first defines the local coordinates");
+  options->frames.AddTo(cmd,
+                        " of the data; the first defines the local coordinates unless "
+                        "--rest-frame says otherwise");
+  options->rest.AddTo(cmd, "the first frame used, SPEC 6.2");
   auto* stride = cmd->add_option(cli::kStride, options->animation.stride,
                                  "Use every K-th frame (default: the control file's, or 1)");
   cmd->add_option("--fps", options->fps,
@@ -87,6 +91,7 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
     export_options.on_floor = o.floor;
     o.animation.frames = o.frames.Range();
     const ControlPointSeries data = ReadDataFile(o.data);
+    o.rest.ApplyTo(o.animation, data.StepCount());
     export_options.rate_hz = OutputRate(o.fps, data.rate_hz, o.data);
     export_options.Check();
     AnimationParts parts;

@@ -14,6 +14,7 @@
 #include "core/frame_range.h"
 #include "io/cli_values.h"
 #include "io/mocap/map_lookup.h"
+#include "retarget/animator.h"
 
 namespace mannequin::app {
 
@@ -36,6 +37,33 @@ struct FrameFlags {
     if (!frame.empty()) return ParseSingleFrame(frame, "--frame");
     if (!frames.empty()) return ParseFrameRange(frames, "--frames");
     return FrameRange::All();
+  }
+};
+
+// --rest-frame R: the data frame the mannequin's meshes are posed in (the frame `align
+// --frame` fitted). Unset (-1), the command's default: SPEC 6.2's first used frame for animate
+// and patches, frame 0 for render.
+struct RestFrameFlag {
+  int frame = -1;
+
+  void AddTo(CLI::App* cmd, const std::string& unset) {
+    cmd->add_option("--rest-frame", frame,
+                    "Frame of the data the mannequin is posed in (the one `align --frame` "
+                    "fitted; default: " +
+                        unset + ")")
+        ->check(CLI::NonNegativeNumber);
+  }
+  // Sets options.rest_step when given (or when `fallback` >= 0), checked against the data's
+  // `steps`.
+  void ApplyTo(AnimationOptions& options, int steps, int fallback = -1) const {
+    const int rest = frame >= 0 ? frame : fallback;
+    if (rest < 0) return;
+    if (rest >= steps) {
+      throw Error(ErrorLocation{"", 0, "--rest-frame"}, "frame " + std::to_string(rest) +
+                                                            " is beyond the data: it has " +
+                                                            std::to_string(steps) + " frames");
+    }
+    options.rest_step = rest;
   }
 };
 

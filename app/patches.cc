@@ -26,6 +26,7 @@ void AddPatchesCommand(CLI::App& root, int& exit_code) {
   struct Options {
     std::string mannequin, out, report, data;
     FrameFlags frames;
+    RestFrameFlag rest;
     AnimationOptions animation;
     PatchOptions patches;
     bool json = false;
@@ -45,7 +46,8 @@ void AddPatchesCommand(CLI::App& root, int& exit_code) {
       ->check(ExistingFileCheck());
   options->frames.AddTo(cmd,
                         " of the data (as given to animate; the first is the mannequin's "
-                        "posture)");
+                        "posture unless --rest-frame says otherwise)");
+  options->rest.AddTo(cmd, "the first frame used, SPEC 6.2");
   cmd->add_option(cli::kStride, options->animation.stride,
                   "Fit against every K-th frame only (faster; frames in between are not checked)")
       ->capture_default_str();
@@ -75,13 +77,15 @@ void AddPatchesCommand(CLI::App& root, int& exit_code) {
   cmd->add_flag("--json", options->json, "Print the report JSON instead of the table");
   OnRun(cmd, options, exit_code, [](Options& o) {
     const MannequinSegments segments = ReadMannequinDirectory(o.mannequin);
-    if (o.data.empty() &&
-        (!o.frames.frame.empty() || !o.frames.frames.empty() || o.animation.stride != 1))
+    if (o.data.empty() && (!o.frames.frame.empty() || !o.frames.frames.empty() ||
+                           o.animation.stride != 1 || o.rest.frame >= 0))
       throw Error(ErrorLocation{"", 0, "--frames"}, "needs --data (the motion to fit against)");
     std::optional<GroupMotion> motion;
     if (!o.data.empty()) {
       o.animation.frames = o.frames.Range();
-      motion = GroupMotionOf(ReadDataFile(o.data), o.animation);
+      const ControlPointSeries data = ReadDataFile(o.data);
+      o.rest.ApplyTo(o.animation, data.StepCount());
+      motion = GroupMotionOf(data, o.animation);
     }
     PatchesReportInput report{
         o.mannequin, o.out,

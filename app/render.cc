@@ -31,7 +31,7 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
     FrameFlags frames;
     int sheet = 0;
     int stride = 1;
-    int rest_frame = 0;  // data frame the mannequin's meshes are posed in
+    RestFrameFlag rest;  // data frame the mannequin's meshes are posed in (default 0)
     double fps = 0.0;
     RenderOptions render;
   };
@@ -45,10 +45,7 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
   options->frames.AddTo(cmd,
                         " of the data: --frame is the PNG's frame (default: the first); "
                         "--frames limits the sheet and the video");
-  cmd->add_option("--rest-frame", options->rest_frame,
-                  "Frame of the data the mannequin is posed in (the one `align --frame` fitted)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  options->rest.AddTo(cmd, "0, the frame `align` fits by default");
   cmd->add_option(cli::kSheet, options->sheet, "Contact sheet of N evenly spaced frames");
   RetireFlag(cmd, "--step", "--frame K");
   cmd->add_option(cli::kOut, options->out, "PNG to write (the view, sheet or residual chart)");
@@ -130,12 +127,7 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
       range.frames = o.frames.Range();
       // The meshes stay in the aligned frame's posture whatever frames are drawn, so every
       // drawn frame is posed from it (not from the first drawn frame).
-      if (data_ptr != nullptr && o.rest_frame >= data_ptr->StepCount()) {
-        throw Error(ErrorLocation{"", 0, "--rest-frame"},
-                    "frame " + std::to_string(o.rest_frame) + " is beyond the data: it has " +
-                        std::to_string(data_ptr->StepCount()) + " frames");
-      }
-      range.rest_step = o.rest_frame;
+      if (data_ptr != nullptr) o.rest.ApplyTo(range, data_ptr->StepCount(), 0);
       const PosedSceneMaker maker(parts, data_ptr, range, targets_ptr);
       const auto frame_text = [&maker](const std::vector<int>& used) {
         std::string text;

@@ -57,6 +57,33 @@ TEST(AnimateCommand, SegmentFoldersWithStrideAndPatches) {
     EXPECT_EQ(hand.mesh.nodes[i], patch.mesh.nodes[i]);
 }
 
+// A mannequin aligned to frame 0 animated over a later range: --rest-frame 0 poses frame 4
+// exactly as the whole run does; without it frame 3 (the first used) is the rest posture, as
+// SPEC 6.2 says, so frame 3 comes out unmoved.
+TEST(AnimateCommand, RestFrameNamesTheFrameTheMannequinIsPosedIn) {
+  const Inputs in = WriteInputs("cli_animate_rest", 6);
+  const auto run = [&](const std::string& out, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"animate", "--mannequin", in.mannequin, "--data", in.data,
+                                     "--out",   out,           "--format",   "seg"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = RunCli(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+  };
+  run(in.root + "/all", {});
+  run(in.root + "/rest0", {"--frames", "3:6", "--rest-frame", "0"});
+  run(in.root + "/first", {"--frames", "3:6"});
+  const auto nodes = [&](const std::string& dir, const char* frame) {
+    return ReadSegmentFile(in.root + "/" + dir + "/" + frame + "/right_hand.seg").mesh.nodes;
+  };
+  EXPECT_EQ(nodes("rest0", "frame_0004"), nodes("all", "frame_0004"));
+  EXPECT_EQ(nodes("first", "frame_0003"), nodes("all", "frame_0000"));
+  EXPECT_NE(nodes("first", "frame_0004"), nodes("all", "frame_0004"));
+  const auto bad = RunCli({"animate", "--mannequin", in.mannequin, "--data", in.data, "--out",
+                           in.root + "/bad", "--rest-frame", "6"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--rest-frame: frame 6 is beyond the data"), std::string::npos) << bad.err;
+}
+
 TEST(AnimateCommand, ObjAndPlySequences) {
   const Inputs in = WriteInputs("cli_animate_seq", 3);
   for (const std::string format : {"obj", "ply"}) {
