@@ -4,10 +4,14 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "io/text_reader.h"
@@ -344,12 +348,43 @@ bool SkipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int
   return true;
 }
 
+// tinygltf's own ReadWholeFile sizes its buffer from seekg/tellg, which a directory answers
+// with 2^63 - 1: a buffer uri naming a folder then asked for that much memory (found by
+// fuzz_mesh_scene). External buffers are read only from regular files, sized by the file system.
+// Any existing path, so that ReadRegularFile can say what a folder is.
+bool PathExists(const std::string& path, void*) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec);
+}
+
+bool ReadRegularFile(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                     void*) {
+  std::error_code ec;
+  const bool regular = std::filesystem::is_regular_file(path, ec);
+  const std::uintmax_t size = regular ? std::filesystem::file_size(path, ec) : 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!regular || ec || !in) {
+    if (err != nullptr) *err += "'" + path + "' is not a readable regular file\n";
+    return false;
+  }
+  out->resize(static_cast<std::size_t>(size));
+  in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
+  if (static_cast<std::uintmax_t>(in.gcount()) != size) {
+    if (err != nullptr) *err += "cannot read '" + path + "'\n";
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 LoadedMesh ParseGltfMesh(const std::string& name, const std::string& bytes, bool binary,
                          const std::string& base_dir) {
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&SkipImage, nullptr);
+  loader.SetFsCallbacks(tinygltf::FsCallbacks{&PathExists, &tinygltf::ExpandFilePath,
+                                              &ReadRegularFile, &tinygltf::WriteWholeFile,
+                                              nullptr});
   tinygltf::Model model;
   std::string err, warn;
   const bool ok =

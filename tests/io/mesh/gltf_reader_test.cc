@@ -189,6 +189,26 @@ TEST(GltfReader, MalformedFilesAreErrors) {
   ExpectErrorContaining([] { ReadGltfMesh("/nonexistent/x.glb"); }, "cannot open");
 }
 
+// The case fuzz_mesh_scene found: an external buffer whose uri names a folder. tinygltf's own
+// file reader asked for 2^63 bytes; the reader says what is wrong instead.
+TEST(GltfReader, ExternalBufferNamingAFolderIsAnError) {
+  const std::string dir = testing::TempDir("gltf_buffer_folder");
+  std::filesystem::create_directories(dir + "/data");
+  const std::string gltf =
+      R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 108, "uri": "data"}]})";
+  ExpectErrorContaining([&] { ParseGltfMesh("folder.gltf", gltf, false, dir); },
+                        "is not a readable regular file");
+  // A regular external file is still read.
+  std::ofstream(dir + "/bytes.bin", std::ios::binary) << std::string(108, '\0');
+  const std::string ok =
+      R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 108, "uri": "bytes.bin"}]})";
+  try {
+    ParseGltfMesh("file.gltf", ok, false, dir);
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).find("regular file"), std::string::npos) << e.what();
+  }
+}
+
 // Assimp's own reading of a glTF: the mesh's stored vertices and each bone's offset matrix
 // (bone_from_mesh at bind time), without any node transform.
 struct AssimpSkin {
