@@ -546,6 +546,26 @@ GapFill MeasureGapFill(int joint, const JointEdge& edge, const Vector3d& proxima
 
 namespace {
 
+// `patch` once per carrier, each copy following that carrier's group (as the patch files do).
+std::vector<JointPatch> CarriedCopies(const JointPatch& patch,
+                                      const std::vector<PatchCarrier>& carriers) {
+  std::vector<JointPatch> copies;
+  for (const PatchCarrier& c : carriers) {
+    copies.push_back(patch);
+    copies.back().group = c.followed_group;
+  }
+  return copies;
+}
+
+// JointPatch::gap_fill of `patch` carried by `carriers` through every frame of `motion`.
+double GapFillThroughMotion(const JointPatch& patch, const std::vector<PatchCarrier>& carriers,
+                            const JointEdge& edge, const Vector3d& proximal_out,
+                            const GroupMotion& motion) {
+  const GapFill fill =
+      MeasureGapFill(patch.joint, edge, proximal_out, CarriedCopies(patch, carriers), motion);
+  return fill.gap_points > 0 ? fill.Fraction() : -1.0;
+}
+
 // Along the edge's normal, a hip ellipsoid in the hip edge's frame starts as long as the edge's
 // minor width (fitting under the skin then decides).
 constexpr double kHipEdgeNormalRatio = 1.0;
@@ -564,14 +584,6 @@ void PlaceThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carr
                            : Vector3d(FunctionalCentre(carriers.front(), motion, c0) - c0);
   if (to_centre.norm() > 2.0 * radius) to_centre *= 2.0 * radius / to_centre.norm();
   const GroupMotion sample = Thinned(motion, kSearchFrames);
-  auto copies = [&](const JointPatch& p) {
-    std::vector<JointPatch> all;
-    for (const PatchCarrier& c : carriers) {
-      all.push_back(p);
-      all.back().group = c.followed_group;
-    }
-    return all;
-  };
   auto at = [&](const Vector3d& centre) {
     JointPatch trial = patch;
     trial.centre = centre;
@@ -589,7 +601,8 @@ void PlaceThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carr
       const Vector3d cap = trial.axes;
       FitUnderSkinThroughMotion(trial, carriers, sample, tolerance, resolution);
       const double fill =
-          MeasureGapFill(trial.joint, edge, proximal_out, copies(trial), sample).Fraction();
+          MeasureGapFill(trial.joint, edge, proximal_out, CarriedCopies(trial, carriers), sample)
+              .Fraction();
       const double volume = trial.axes.prod();
       if (fill > best_fill + kFillTie || (fill > best_fill - kFillTie && volume > best_volume)) {
         best = trial;
@@ -601,8 +614,7 @@ void PlaceThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carr
   }
   patch = best;
   FitUnderSkinThroughMotion(patch, carriers, motion, tolerance, resolution);
-  const GapFill fill = MeasureGapFill(patch.joint, edge, proximal_out, copies(patch), motion);
-  patch.gap_fill = fill.gap_points > 0 ? fill.Fraction() : -1.0;
+  patch.gap_fill = GapFillThroughMotion(patch, carriers, edge, proximal_out, motion);
 }
 
 std::array<JointEdge, kJointCount> FindJointEdges(
@@ -765,14 +777,14 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
   // The proximal edge's normal pointing out of the proximal segment, towards the distal one.
   auto proximal_out = [&](int joint) {
     Vector3d n = edges[joint].loop.plane_normal.normalized();
-    const Mesh a = segments[*SegmentIndex(kJoints[joint].proximal_segment)].WorldMesh();
-    const Mesh b = segments[*SegmentIndex(kJoints[joint].distal_segment)].WorldMesh();
-    auto mean = [](const Mesh& m) {
+    auto mean = [&](std::string_view segment) {
+      const std::vector<Vector3d> nodes = segments[*SegmentIndex(segment)].WorldNodes();
       Vector3d sum = Vector3d::Zero();
-      for (const Vector3d& p : m.nodes) sum += p;
-      return Vector3d(sum / std::max<std::size_t>(1, m.nodes.size()));
+      for (const Vector3d& p : nodes) sum += p;
+      return Vector3d(sum / std::max<std::size_t>(1, nodes.size()));
     };
-    return (mean(b) - mean(a)).dot(n) < 0.0 ? Vector3d(-n) : n;
+    const Vector3d a = mean(kJoints[joint].proximal_segment);
+    return (mean(kJoints[joint].distal_segment) - a).dot(n) < 0.0 ? Vector3d(-n) : n;
   };
   auto fit_through_motion = [&](JointPatch& patch, int joint,
                                 const std::vector<PatchCarrier>& carriers) {
@@ -784,13 +796,8 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
       return;
     }
     FitUnderSkinThroughMotion(patch, carriers, *motion, options.skin_tolerance, options.resolution);
-    std::vector<JointPatch> copies;
-    for (const PatchCarrier& c : carriers) {
-      copies.push_back(patch);
-      copies.back().group = c.followed_group;
-    }
-    const GapFill fill = MeasureGapFill(joint, edges[joint], proximal_out(joint), copies, *motion);
-    patch.gap_fill = fill.gap_points > 0 ? fill.Fraction() : -1.0;
+    patch.gap_fill =
+        GapFillThroughMotion(patch, carriers, edges[joint], proximal_out(joint), *motion);
   };
   auto fit = [&](JointPatch& patch, int joint, std::string_view followed) {
     if (!options.keep_under_skin) return;
