@@ -37,6 +37,13 @@ double Smoothstep(double x) {
 // 2012: mean upper arm circumference 0.19 of stature, over 2 pi).
 constexpr double kArmRadiusPerStature = 0.03;
 
+// Cut options for measuring a section only: no node is snapped onto the plane.
+PlaneCutOptions MeasureOnly() {
+  PlaneCutOptions options;
+  options.snap_tolerance = 0.0;
+  return options;
+}
+
 // Step of the shoulder plane's tilt search (SegmentOptions::shoulder_tilt_max_deg), degrees.
 constexpr double kShoulderTiltStepDeg = 5.0;
 
@@ -229,14 +236,12 @@ class Segmenter {
     static constexpr std::array<double, 2> kGirthStations = {0.5, 0.7};
     std::vector<int> all(mesh_.polygons.size());
     std::iota(all.begin(), all.end(), 0);
-    PlaneCutOptions exact;
-    exact.snap_tolerance = 0.0;  // measure only: no node moves
     ArmGirth girth;
     int found = 0;
     for (const double f : kGirthStations) {
       const Eigen::Vector3d at = s + f * (e - s);
-      const CutAnalysis a =
-          AnalyseCut(mesh_, all, CutSurface::FromPlane(Plane{at, (e - s).normalized()}), exact);
+      const CutAnalysis a = AnalyseCut(
+          mesh_, all, CutSurface::FromPlane(Plane{at, (e - s).normalized()}), MeasureOnly());
       int best = -1;
       for (int k = 0; k < static_cast<int>(a.sections.size()); ++k) {
         if (best < 0 || (a.sections[k].centroid - at).squaredNorm() <
@@ -384,17 +389,13 @@ class Segmenter {
     const double median = 0.5 * (landmark_[kRightHipJoint].y() + landmark_[kLeftHipJoint].y());
     const double hip_offset = lateral * (h.y() - median);
     if (!(hip_offset > 0.0)) return;
-    auto smooth = [](double x) {
-      x = std::clamp(x, 0.0, 1.0);
-      return x * x * (3.0 - 2.0 * x);
-    };
     const double full = 60.0 * std::numbers::pi / 180.0, none = 110.0 * std::numbers::pi / 180.0;
     const Eigen::Matrix3d rotation = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()).matrix();
     for (auto& p : mesh_.nodes) {
       const Eigen::Vector3d d = p - h;
       const double phi = std::abs(std::atan2(d.y(), -d.z()));
-      const double a = 1.0 - smooth((phi - full) / (none - full));
-      const double b = smooth(2.0 * lateral * (p.y() - median) / hip_offset);
+      const double a = 1.0 - Smoothstep((phi - full) / (none - full));
+      const double b = Smoothstep(2.0 * lateral * (p.y() - median) / hip_offset);
       const double w = a * b;
       if (w > 0.0) p = h + Eigen::AngleAxisd(w * angle, Eigen::Vector3d::UnitX()) * d;
     }
@@ -562,8 +563,6 @@ class Segmenter {
   Eigen::Vector3d ShoulderNormal(int joint, const std::vector<int>& piece) {
     const double lateral = SideOf(kJoints[joint].name) == 0 ? -1.0 : 1.0;
     const Eigen::Vector3d sagittal(0.0, lateral, 0.0);
-    PlaneCutOptions exact;
-    exact.snap_tolerance = 0.0;  // measure only: no node moves
     const int steps = static_cast<int>(options_.shoulder_tilt_max_deg / kShoulderTiltStepDeg);
     Eigen::Vector3d best = sagittal;
     double shortest = std::numeric_limits<double>::infinity();
@@ -572,7 +571,8 @@ class Segmenter {
       const double tilt = step * kShoulderTiltStepDeg * std::numbers::pi / 180.0;
       const Eigen::Vector3d normal(0.0, lateral * std::cos(tilt), std::sin(tilt));
       const Plane plane{landmark_[joint], normal};
-      const CutAnalysis analysis = AnalyseCut(mesh_, piece, CutSurface::FromPlane(plane), exact);
+      const CutAnalysis analysis =
+          AnalyseCut(mesh_, piece, CutSurface::FromPlane(plane), MeasureOnly());
       for (int c = 0; c < static_cast<int>(analysis.sections.size()); ++c) {
         const double length = analysis.sections[c].length;
         if (!(length < shortest - 1e-9) ||
