@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <map>
@@ -16,6 +17,7 @@
 #include "body/body_model.h"
 #include "body/edge_loops.h"
 #include "body/plane_cut.h"
+#include "body/skin_surface.h"
 #include "core/error.h"
 
 namespace mannequin {
@@ -154,6 +156,7 @@ class Segmenter {
     cut(kPelvisTorsoJoint, body);
     put(kJoints[kPelvisTorsoJoint].proximal_segment, std::move(body));
 
+    MeasureLandmarkDepths();
     BuildSegments(parts);
     return std::move(result_);
   }
@@ -737,6 +740,27 @@ class Segmenter {
                                  "no cross-section encloses the landmark; used the nearest");
     }
     return out;
+  }
+
+  // How deep each landmark lies under the skin. A joint edge's centroid lies at the middle of
+  // the limb's cross-section, so a round joint's landmark that lies nearer the skin than the
+  // centroid is off the limb's axis (a rig's joint placed under the top of the shoulder, say):
+  // no loop around the limb can come near it, and the user is told so (the offset joints lie
+  // off their centroids by design, SPEC 3).
+  void MeasureLandmarkDepths() {
+    const ClosedSkin skin = CloseSkin(mesh_);
+    for (int j = 0; j < kJointCount; ++j) {
+      JointCut& cut = result_.joints[j];
+      cut.landmark_depth = DistanceToSurface(skin, cut.landmark, /*with_caps=*/false);
+      if (OffsetSlotOfJoint(j) >= 0 || !(cut.distance > cut.landmark_depth)) continue;
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "%s: the landmark lies %.1f cm under the skin and %.1f cm from the edge "
+                    "centroid, off the limb's axis (a rig's joint or a landmark placed near the "
+                    "surface); the edge is cut around the limb",
+                    cut.name.c_str(), 100.0 * cut.landmark_depth, 100.0 * cut.distance);
+      result_.warnings.push_back(line);
+    }
   }
 
   void BuildSegments(const std::array<std::vector<int>, kSegmentCount>& parts) {

@@ -75,6 +75,7 @@ struct JointCut {
   bool enclosed = false;            // the landmark lies inside the loop (seen along the normal)
   double max_plane_distance = 0.0;  // largest distance of a loop node to its plane
   int attempt = 0;                  // 0: the joint's plane; > 0: a retry (see warnings)
+  double landmark_depth = 0.0;      // distance of the landmark to the skin (posture cut)
   std::vector<CrossSectionReport> others;  // other loops the plane met (not cut)
 };
 

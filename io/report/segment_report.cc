@@ -41,6 +41,7 @@ std::string SegmentReportJson(const SegmentInputs& inputs, const Segmentation& r
                       {"landmark", Vec(j.landmark)},
                       {"centroid", Vec(j.centroid)},
                       {"distance", j.distance},
+                      {"landmark_depth", j.landmark_depth},
                       {"attempt", j.attempt},
                       {"offset", Vec(j.centroid - j.landmark)},
                       {"length", j.length},
@@ -88,13 +89,13 @@ std::string SegmentReportJson(const SegmentInputs& inputs, const Segmentation& r
 std::string SegmentSummary(const Segmentation& result) {
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "%-16s %8s %8s %6s %6s  %s\n", "joint", "dist_mm", "len_mm",
-                "nodes", "closed", "other loops");
+  std::snprintf(line, sizeof line, "%-16s %8s %8s %8s %6s %6s  %s\n", "joint", "dist_mm",
+                "depth_mm", "len_mm", "nodes", "closed", "other loops");
   out += line;
   for (const JointCut& j : result.joints) {
-    std::snprintf(line, sizeof line, "%-16s %8.1f %8.1f %6d %6s  %zu\n", j.name.c_str(),
-                  1e3 * j.distance, 1e3 * j.length, j.loop_nodes, j.closed ? "yes" : "NO",
-                  j.others.size());
+    std::snprintf(line, sizeof line, "%-16s %8.1f %8.1f %8.1f %6d %6s  %zu\n", j.name.c_str(),
+                  1e3 * j.distance, 1e3 * j.landmark_depth, 1e3 * j.length, j.loop_nodes,
+                  j.closed ? "yes" : "NO", j.others.size());
     out += line;
   }
   std::snprintf(line, sizeof line,

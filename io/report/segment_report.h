@@ -19,8 +19,9 @@ struct SegmentInputs {
 
 // {"units": "m", "mesh": {...}, "landmarks": {...}, "arm_rotation_deg": {"right", "left"},
 //  "segments": [{"name", "nodes", "polygons", "loops": [{"nodes", "length", "centroid"}]}],
-//  "joints": [{"name", "landmark", "centroid", "distance", "length", "loop_nodes", "closed",
-//              "enclosed", "normal", "max_plane_distance", "other_loops": [...]}],
+//  "joints": [{"name", "landmark", "centroid", "distance", "landmark_depth", "length",
+//              "loop_nodes", "closed", "enclosed", "normal", "max_plane_distance",
+//              "other_loops": [...]}],
 //  "holes": [{"centroid", "length", "nodes", "segment", "capped"}], "snapped_nodes",
 //  "warnings": [...]}
 std::string SegmentReportJson(const SegmentInputs& inputs, const Segmentation& result);

@@ -69,6 +69,10 @@ TEST(SegmentInputsCli, RiggedGlbBodyFromOneCommandThenWalks) {
       // (sagittal: 0.67 m down the torso's side wall, which lies under this joint).
       constexpr double kShoulderGap = 0.065;  // m: the 6.0 cm above and 5 mm of margin
       EXPECT_LE(distance, kShoulderGap) << name;
+      // The report says why: the joint lies nearer the skin (2.2 cm, any direction) than the
+      // edge centroid, and a warning names the joint.
+      EXPECT_LT(joint["landmark_depth"].get<double>(), distance) << name;
+      EXPECT_TRUE(Contains(r.err, name + ": the landmark lies")) << r.err;
       continue;
     }
     EXPECT_LE(distance, Tolerance(name)) << name;

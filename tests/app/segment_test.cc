@@ -99,7 +99,11 @@ TEST(SegmentCli, MakeHumanBaseMeshWithDefaultSkeleton) {
       continue;
     }
     EXPECT_LE(distance, 0.03) << name;
+    // Each skeleton joint lies nearer its edge centroid than the skin: on the limb's axis.
+    EXPECT_LT(distance, joint["landmark_depth"].get<double>()) << name;
   }
+  for (const auto& w : report["warnings"])
+    EXPECT_EQ(w.get<std::string>().find("off the limb's axis"), std::string::npos) << w;
   // The A-pose arms were raised by about 45 degrees.
   EXPECT_NEAR(report["arm_rotation_deg"]["left"].get<double>(), 46.7, 2.0);
   EXPECT_NEAR(report["arm_rotation_deg"]["right"].get<double>(), -46.7, 2.0);
