@@ -23,6 +23,16 @@ CLI::Validator ExistingFileCheck() {
   return CLI::Validator([](std::string& path) { return CheckPath(path, false); }, "FILE");
 }
 
+CLI::Validator ExistingFileOrWordCheck(const std::string& word) {
+  return CLI::Validator(
+      [word](std::string& value) {
+        if (value == word) return std::string();
+        const std::string problem = CheckPath(value, false);
+        return problem.empty() ? problem : problem + " (expected a file or '" + word + "')";
+      },
+      "FILE|" + word);
+}
+
 CLI::Validator ExistingDirectoryCheck() {
   return CLI::Validator([](std::string& path) { return CheckPath(path, true); }, "DIR");
 }

@@ -13,6 +13,8 @@ namespace mannequin::app {
 
 // For ->check(): the path exists and is a file (a directory is "is a directory").
 CLI::Validator ExistingFileCheck();
+// An existing file, or exactly `word` (e.g. `--landmarks auto`).
+CLI::Validator ExistingFileOrWordCheck(const std::string& word);
 // For ->check(): the path exists and is a directory.
 CLI::Validator ExistingDirectoryCheck();
 

@@ -39,10 +39,10 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
                   "Mesh axis the subject faces (default: from the skeleton, else the file "
                   "format's, else x)");
   cmd->add_option(cli::kLandmarks, options->landmarks,
-                  "Joint landmarks: landmarks .yaml, MakeHuman .mhskel, or a rigged mesh "
-                  "(default: the mesh's own skin, else estimated from the mesh's shape, see "
-                  "`mannequin landmarks`)")
-      ->check(ExistingFileCheck());
+                  "Joint landmarks: landmarks .yaml, MakeHuman .mhskel, a rigged mesh, or "
+                  "'auto' to estimate them from the mesh's shape (default: the mesh's own "
+                  "skin, else estimated from the mesh's shape, see `mannequin landmarks`)")
+      ->check(ExistingFileOrWordCheck(kEstimateLandmarks));
   cmd->add_option("--joint-map", options->joint_map,
                   "Canonical joint -> skeleton joint names (default: MakeHuman's rig for "
                   ".mhskel; for a skin, the built-in rig map its joint names fit)")
@@ -59,15 +59,16 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
   OnRun(cmd, options, exit_code, [](Options& o) {
     BodyInScan body = LoadBodyInScan(
         {o.mesh, o.group, FrameFlags{o.units, o.up, o.front}, o.landmarks, o.joint_map});
-    const SegmentInputs inputs{o.mesh,
-                               o.group,
-                               body.frame.units,
-                               body.frame.up,
-                               body.frame.front,
-                               body.input_nodes,
-                               body.input_polygons,
-                               o.landmarks.empty() ? o.mesh : o.landmarks,
-                               body.notes};
+    const SegmentInputs inputs{
+        o.mesh,
+        o.group,
+        body.frame.units,
+        body.frame.up,
+        body.frame.front,
+        body.input_nodes,
+        body.input_polygons,
+        o.landmarks.empty() || o.landmarks == kEstimateLandmarks ? o.mesh : o.landmarks,
+        body.notes};
     for (const auto& w : body.frame.warnings) std::cerr << "mannequin: warning: " << w << "\n";
     for (const auto& n : inputs.notes) std::cerr << "mannequin: note: " << n << "\n";
 

@@ -15,8 +15,9 @@ BodyInScan LoadBodyInScan(const BodyInScanRequest& request) {
       request.joint_map.empty() ? std::nullopt : std::optional(ReadJointNameMap(request.joint_map));
   LoadedMesh loaded = LoadBodyMesh(request.mesh, BodyMeshOptions{request.group});
   // Landmarks: the file given, else the mesh's own skin, else (below) the mesh's shape.
+  const bool estimate = request.landmarks == kEstimateLandmarks;
   const std::optional<LandmarkSource> found =
-      LandmarksForMesh(request.landmarks, request.mesh, loaded, map);
+      estimate ? std::nullopt : LandmarksForMesh(request.landmarks, request.mesh, loaded, map);
   const LandmarkSource source = found.value_or(LandmarkSource{});
   BodyInScan out;
   out.frame = ChooseMeshFrame(request.frame, loaded.frame, found ? &source : nullptr);
@@ -27,7 +28,8 @@ BodyInScan LoadBodyInScan(const BodyInScanRequest& request) {
   const InputFrame landmark_frame = MakeInputFrame(
       source.units.value_or(frame.units), source.up.value_or(frame.up),
       source.front.value_or(frame.front),
-      ErrorLocation{request.landmarks.empty() ? request.mesh : request.landmarks, 0, "landmarks"});
+      ErrorLocation{request.landmarks.empty() || estimate ? request.mesh : request.landmarks, 0,
+                    "landmarks"});
 
   out.input_nodes = static_cast<int>(loaded.mesh.nodes.size());
   out.input_polygons = static_cast<int>(loaded.mesh.polygons.size());
@@ -40,8 +42,10 @@ BodyInScan LoadBodyInScan(const BodyInScanRequest& request) {
   if (!found) {
     const AutoLandmarks estimated = EstimateLandmarks(out.mesh);
     out.landmarks = estimated.landmarks;
-    out.notes.push_back(
-        "no --landmarks and no skin: joint centres estimated from the mesh's shape");
+    out.notes.push_back(estimate ? "--landmarks auto: joint centres estimated from the mesh's "
+                                   "shape (a skin, if any, is not used)"
+                                 : "no --landmarks and no skin: joint centres estimated from "
+                                   "the mesh's shape");
     for (const auto& n : estimated.notes) out.notes.push_back(n);
   } else {
     out.landmarks = ToScan(source, landmark_frame);

@@ -13,11 +13,15 @@
 
 namespace mannequin {
 
+// `--landmarks auto`: estimate the joint centres from the mesh's shape even when it has a skin
+// (a rig no built-in map fits, or a skeleton placed badly).
+inline constexpr const char* kEstimateLandmarks = "auto";
+
 struct BodyInScanRequest {
   std::string mesh;       // body mesh path
   std::string group;      // OBJ: only this g/o group ("" all)
   FrameFlags frame;       // --units/--up/--front, empty when not given
-  std::string landmarks;  // landmarks file ("" none)
+  std::string landmarks;  // landmarks file ("" none; kEstimateLandmarks: from the shape)
   std::string joint_map;  // canonical joint -> skeleton joint names ("" the default)
 };
 

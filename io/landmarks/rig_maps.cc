@@ -76,7 +76,7 @@ ChosenRig ChooseRigMap(const std::vector<SkinJoint>& skin, const std::string& so
   throw Error(ErrorLocation{source, 0, "skin"},
               "no built-in rig map fits this skeleton (joints found per map: " + tried +
                   "); give --joint-map with a map of its joints (data/maps/rigs/ shows the "
-                  "format). Its " +
+                  "format), or --landmarks auto to estimate them from the mesh's shape. Its " +
                   std::to_string(skin.size()) + " joints: " + names);
 }
 

@@ -128,6 +128,31 @@ TEST(SegmentInputsCli, UnknownRigExitsTwoListingItsJoints) {
   EXPECT_TRUE(Contains(r.err, "no built-in rig map fits")) << r.err;
   EXPECT_TRUE(Contains(r.err, "Bone.001")) << r.err;
   EXPECT_TRUE(Contains(r.err, "--joint-map")) << r.err;
+  EXPECT_TRUE(Contains(r.err, "--landmarks auto")) << r.err;
+}
+
+// `--landmarks auto` estimates the joints from the shape even when the mesh has a skin (an
+// unknown rig, or a skeleton placed badly); without the skeleton the axes are the format's
+// or the flags'.
+TEST(SegmentInputsCli, LandmarksAutoIgnoresTheSkin) {
+  const std::string glb = SharedDataPath("bodies/male_base_mesh.glb");
+  MANNEQUIN_REQUIRE_SHARED_DATA(glb);
+  const std::string dir = TempDir("segment_glb_auto");
+  const auto r = RunCli({"segment", "--mesh", glb, "--landmarks", "auto", "--front", "x", "--out",
+                         dir + "/out", "--report", dir + "/report.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.err, "--landmarks auto: joint centres estimated from the mesh's shape"))
+      << r.err;
+  EXPECT_FALSE(Contains(r.err, "rig map")) << r.err;
+  const nlohmann::json report = ReadJson(dir + "/report.json");
+  ASSERT_EQ(report["segments"].size(), 15u);
+  ExpectSharedLoops(dir + "/out", report);
+  EXPECT_EQ(report["landmarks"]["path"], glb);
+  // A word that is not `auto` and no file: exit 2 naming both.
+  const auto bad =
+      RunCli({"segment", "--mesh", glb, "--landmarks", dir + "/none.yaml", "--out", dir + "/bad"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_TRUE(Contains(bad.err, "does not exist (expected a file or 'auto')")) << bad.err;
 }
 
 TEST(SegmentInputsCli, MakeHumanColladaWithoutSkin) {
