@@ -158,8 +158,12 @@ class Estimator {
     height_ = hi.z() - lo.z();
     out_.stature = height_;
     if (!(height_ >= 0.3 && height_ <= 3.0)) {
-      throw Error("landmarks: the mesh is " + Cm(height_) +
-                  " tall; a standing body in metres is 0.3-3 m (check --units and --up)");
+      std::ostringstream tall;
+      tall.precision(4);
+      tall << height_;
+      throw Error("landmarks: the mesh is " + tall.str() +
+                  " m tall in the units and up axis used; a standing body is 0.3-3 m (check "
+                  "--units and --up)");
     }
     centre_ = sum / static_cast<double>(mesh_.nodes.size());
     top_ = hi.z();
