@@ -44,6 +44,10 @@ PlaneCutOptions MeasureOnly() {
   return options;
 }
 
+// Inclinations (below horizontal, towards the median plane) of the hip's inclined plane tried
+// after SPEC 3's 45 degrees, before planes across the limb, when its loop is implausible.
+constexpr std::array<double, 3> kSteeperHipDeg = {55.0, 65.0, 75.0};
+
 // Step of the shoulder plane's tilt search (SegmentOptions::shoulder_tilt_max_deg), degrees.
 constexpr double kShoulderTiltStepDeg = 5.0;
 
@@ -489,7 +493,8 @@ class Segmenter {
     std::string what;
   };
 
-  // The joint's plane first; then planes across the limb (normal along the limb's proximal ->
+  // The joint's plane first (for a hip, then its inclined part steeper: kSteeperHipDeg); then
+  // planes across the limb (normal along the limb's proximal ->
   // distal landmark direction) through the landmark and moved along the limb by 10, 20, 30%
   // of the segment's length (distally; proximally for wrists and ankles, whose distal side
   // is the hand or foot).
@@ -497,6 +502,20 @@ class Segmenter {
     std::vector<Attempt> out{{landmark_[joint], own_normal, true, "its plane"}};
     const int side = SideOf(kJoints[joint].name);
     const std::string_view part = WithoutSide(kJoints[joint].name);
+    if (kJoints[joint].plane == EdgePlane::kHip && !landmarks_.normals[joint]) {
+      // The hip's inclined plane made steeper (still closed by the transverse plane through
+      // the hip centre): it meets the median plane further below the hip, under a crotch
+      // that lies higher than the 45-degree plane allows (a coarse mesh bridges the crotch
+      // lower down; thighs that touch).
+      const double lateral = side == 0 ? -1.0 : 1.0;
+      for (const double degrees : kSteeperHipDeg) {
+        const double a = degrees * std::numbers::pi / 180.0;
+        out.push_back({landmark_[joint], Eigen::Vector3d(0.0, lateral * std::sin(a), -std::cos(a)),
+                       true,
+                       "its plane inclined " + std::to_string(static_cast<int>(degrees)) +
+                           " degrees (not 45)"});
+      }
+    }
     auto at = [&](std::string_view p) { return landmark_[SidedJoint(p, side)]; };
     Eigen::Vector3d from, to;
     double slide = 1.0;
@@ -527,15 +546,27 @@ class Segmenter {
     return out;
   }
 
-  // Why the chosen section cannot be this joint's edge, or empty: a loop longer than
-  // kMaxLoopLengthPerStature x stature, or one that encloses another landmark lying within
-  // half the loop's equivalent radius (length / 2 pi) of its plane.
+  // Why the chosen section cannot be this joint's edge, or empty: a loop that does not close, one
+  // longer than kMaxLoopLengthPerStature x stature, or one that encloses another landmark lying
+  // within half the loop's equivalent radius (length / 2 pi) of its plane.
   std::string Implausible(int joint, const CutAnalysis& analysis, int chosen,
                           const Plane& plane) const {
     const CutCrossSection& section = analysis.sections[chosen];
     const double limit = kMaxLoopLengthPerStature[joint] * stature_;
     std::ostringstream why;
     why.precision(3);
+    // One closed loop: every cut point of the section ends exactly two of its sides.
+    std::unordered_map<int, int> degree;
+    for (const auto& [a, b] : section.sides) {
+      ++degree[a];
+      ++degree[b];
+    }
+    for (const auto& [point, count] : degree) {
+      if (count != 2) {
+        why << "its loop does not close: it runs into a hole or the edge of an earlier cut";
+        return why.str();
+      }
+    }
     if (section.length > limit) {
       why << "its loop is " << section.length << " m long, more than " << limit
           << " m plausible for this joint";

@@ -14,12 +14,12 @@
 //     shortest loop around the landmark (up to shoulder_tilt_max_deg). A plane may meet the mesh in
 //     several loops (a wrist plane catching the thumb, a hip plane the other leg): only the
 //     cross-section around the landmark is cut, the others are reported. A loop implausible for its
-//     joint (longer than kMaxLoopLengthPerStature times the stature, or enclosing another landmark
-//     near its plane) is refused and the cut retried with the plane turned to the limb's direction
-//     and then moved distally; if no attempt is plausible, SegmentBody throws (nothing written).
-//     The distal segment is the part reached from the distal side of
-//     that loop without crossing it, so each joint edge is one closed loop, lying in its
-//     plane, whose nodes are shared by its two segments.
+//     joint (not closed, longer than kMaxLoopLengthPerStature times the stature, or enclosing
+//     another landmark near its plane) is refused and the cut retried (a hip's inclined plane first
+//     made steeper), with the plane turned to the limb's direction and then moved distally; if no
+//     attempt is plausible, SegmentBody throws (nothing written). The distal segment is the part
+//     reached from the distal side of that loop without crossing it, so each joint edge is one
+//     closed loop, lying in its plane, whose nodes are shared by its two segments.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,12 +1,13 @@
 // CLI tests of `mannequin segment` on bodies made at test time from the shared SMPL body, as the
-// bodies it has not seen differ from it: in centimetres or millimetres without --units, and a
-// jointed mannequin of separate pieces.
+// bodies it has not seen differ from it: in centimetres or millimetres without --units, with a
+// rig's hip joints higher above the crotch, and a jointed mannequin of separate pieces.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <string>
 
 #include "body/patches.h"
@@ -19,11 +20,18 @@
 namespace mannequin {
 namespace {
 
+using ::mannequin::testing::ExpectSharedLoops;
 using ::mannequin::testing::ReadJson;
 using ::mannequin::testing::RunCli;
 using ::mannequin::testing::SharedDataPath;
 using ::mannequin::testing::TempDir;
 using ::mannequin::testing::Vec;
+
+// Mirror image in the median plane (scan y).
+Eigen::Vector3d Mirrored(Eigen::Vector3d p) {
+  p.y() = -p.y();
+  return p;
+}
 
 // An OBJ from many tools is in centimetres or millimetres: without --units, segment takes the
 // unit that makes the body's height a stature, says so, and cuts the same mannequin as from
@@ -65,6 +73,59 @@ TEST(SegmentCli, SmplInCentimetresOrMillimetresWithoutUnitsIsReadFromItsHeight) 
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("check --units and --up"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/wrong"));
+}
+
+// A rig's hip joints may lie higher above the crotch than SPEC 3's 45-degree hip plane allows
+// (here SMPL's own estimate raised 5 cm, to about 0.53 of the stature, the anthropometric hip
+// height; a coarse mesh whose polygons bridge the crotch lower down does the same): the
+// 45-degree plane then meets the other leg. segment refuses that loop and inclines the plane
+// more steeply, so each hip is one closed loop near its joint, mirrored left and right.
+TEST(SegmentCli, HipsHighAboveTheCrotchAreCutWithASteeperPlane) {
+  const std::string obj = SharedDataPath("bodies/smpl_man_tpose.obj");
+  MANNEQUIN_REQUIRE_SHARED_DATA(obj);
+  const std::string dir = TempDir("segment_smpl_high_hips");
+  auto r = RunCli(
+      {"landmarks", "--mesh", obj, "--up", "y", "--front", "z", "--out", dir + "/auto.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The file is in the mesh's axes (+Y up): raise the hips' second coordinate.
+  constexpr double kRaise = 0.05;  // m
+  std::string text = ReadTextFile(dir + "/auto.yaml");
+  const std::regex hip(R"((  (right|left)_hip: \[)([^,]+), ([^,]+), ([^\]]+)\])");
+  std::string raised;
+  auto begin = std::sregex_iterator(text.begin(), text.end(), hip);
+  std::size_t last = 0;
+  int found = 0;
+  for (auto it = begin; it != std::sregex_iterator(); ++it, ++found) {
+    const std::smatch& m = *it;
+    raised += text.substr(last, m.position() - last);
+    raised += m[1].str() + m[3].str() + ", " + std::to_string(std::stod(m[4].str()) + kRaise) +
+              ", " + m[5].str() + "]";
+    last = m.position() + m.length();
+  }
+  raised += text.substr(last);
+  ASSERT_EQ(found, 2) << text;
+  std::ofstream(dir + "/high_hips.yaml") << raised;
+  r = RunCli({"segment", "--mesh", obj, "--landmarks", dir + "/high_hips.yaml", "--out",
+              dir + "/out", "--report", dir + "/report.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("inclined"), std::string::npos) << r.err;
+  const nlohmann::json report = ReadJson(dir + "/report.json");
+  ASSERT_EQ(report["segments"].size(), 15u);
+  ExpectSharedLoops(dir + "/out", report);
+  const double stature = 1.791;  // the mesh's height
+  // The issue's 6 cm for hips, from the (raised) hip landmark; a loop a hip can have.
+  constexpr double kHipTolerance = 0.06;
+  for (int j : kHipJoints) {
+    const nlohmann::json& joint = report["joints"][j];
+    EXPECT_LE(joint["distance"].get<double>(), kHipTolerance) << kJoints[j].name;
+    EXPECT_LE(joint["length"].get<double>(), kMaxLoopLengthPerStature[j] * stature)
+        << kJoints[j].name;
+  }
+  // Mirrored: SMPL's template is nearly symmetric (1.5 cm as for its A-pose).
+  EXPECT_LE((Vec(report["joints"][kHipJoints[0]]["centroid"]) -
+             Mirrored(Vec(report["joints"][kHipJoints[1]]["centroid"])))
+                .norm(),
+            0.015);
 }
 
 // A jointed mannequin of 15 separate closed pieces (an artist's wooden figure) is no body
