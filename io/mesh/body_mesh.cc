@@ -1,7 +1,10 @@
 #include "io/mesh/body_mesh.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <unordered_map>
 
 #include "body/mesh_weld.h"
 #include "core/error.h"
@@ -34,9 +37,30 @@ std::string DescribeOthers(const std::vector<MeshPart>& parts) {
   return out;
 }
 
+// Total length of the sides used by one polygon only.
+double BoundaryLength(const Mesh& mesh) {
+  std::unordered_map<std::uint64_t, int> uses;
+  for (const Polygon& p : mesh.polygons) {
+    for (int k = 0; k < p.size; ++k) {
+      const auto a = static_cast<std::uint32_t>(p.nodes[k]);
+      const auto b = static_cast<std::uint32_t>(p.nodes[(k + 1) % p.size]);
+      ++uses[(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b)];
+    }
+  }
+  double length = 0.0;
+  for (const auto& [key, count] : uses) {
+    if (count != 1) continue;
+    length += (mesh.nodes[key >> 32] - mesh.nodes[key & 0xffffffffu]).norm();
+  }
+  return length;
+}
+
 }  // namespace
 
 void BodyMeshOptions::Check() const {
+  if (!(max_open_boundary > 0.0)) {
+    throw Error(ErrorLocation{"", 0, "max open boundary"}, "expected a positive factor");
+  }
   if (!(weld_tolerance >= 0.0 && weld_tolerance < 0.01)) {
     throw Error(ErrorLocation{"", 0, "weld tolerance"}, "expected a fraction in [0, 0.01)");
   }
@@ -79,6 +103,20 @@ LoadedMesh LoadBodyMesh(const std::string& path, const BodyMeshOptions& options)
     loaded.notes.push_back(path + ": " + std::to_string(parts.size()) +
                            " separate parts; the body is the largest (" + Describe(parts[0]) +
                            "), the others are set aside:" + aside);
+  }
+  if (!parts[0].Closed()) {
+    const double boundary = BoundaryLength(parts[0].mesh);
+    if (boundary > options.max_open_boundary * parts[0].size) {
+      throw Error(ErrorLocation{path, 0, ""},
+                  "no closed body surface: the body part (" + Describe(parts[0]) +
+                      Format(") is open along %.3g units of boundary, %.1f times its size",
+                             boundary, boundary / parts[0].size) +
+                      Format(" (at most %.1f expected: small holes such as eyes or a scan's "
+                             "crown, ",
+                             options.max_open_boundary) +
+                      "which --cap-holes closes); an open shell (one side of a scan, a sheet) "
+                      "cannot be cut into segments");
+    }
   }
   loaded.mesh = std::move(parts[0].mesh);
   return loaded;

@@ -1,6 +1,7 @@
 // CLI tests of `mannequin segment` on bodies made at test time from the shared SMPL body, as the
 // bodies it has not seen differ from it: in centimetres or millimetres without --units, with a
-// rig's hip joints higher above the crotch, and a jointed mannequin of separate pieces.
+// rig's hip joints higher above the crotch, a jointed mannequin of separate pieces and an open
+// shell.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
+#include <vector>
 
 #include "body/patches.h"
 #include "body/segmentation.h"
@@ -159,6 +161,31 @@ TEST(SegmentCli, JointedMannequinOfSeparatePiecesIsRefused) {
   const auto r = RunCli({"segment", "--mesh", dir + "/jointed.obj", "--out", dir + "/out"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("15 separate parts"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
+// One side of a scan: SMPL's front half (the polygons in front of its mean frontal coordinate)
+// is an open shell, not a body surface with small holes: a clear refusal, nothing written.
+TEST(SegmentCli, OpenShellOfABodyIsRefused) {
+  const std::string obj = SharedDataPath("bodies/smpl_man_tpose.obj");
+  MANNEQUIN_REQUIRE_SHARED_DATA(obj);
+  const std::string dir = TempDir("segment_open_shell");
+  Mesh mesh = ReadObjFile(obj);
+  double mean_front = 0.0;  // file z is SMPL's front
+  for (const auto& p : mesh.nodes) mean_front += p.z();
+  mean_front /= static_cast<double>(mesh.nodes.size());
+  std::vector<Polygon> front;
+  for (const Polygon& p : mesh.polygons) {
+    bool in_front = true;
+    for (int k = 0; k < p.size; ++k) in_front &= mesh.nodes[p.nodes[k]].z() > mean_front;
+    if (in_front) front.push_back(p);
+  }
+  mesh.polygons = front;
+  WriteObjFile(dir + "/front.obj", mesh);
+  const auto r = RunCli({"segment", "--mesh", dir + "/front.obj", "--up", "y", "--front", "z",
+                         "--out", dir + "/out"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no closed body surface"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
 }
 
