@@ -30,8 +30,8 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
                   "Body mesh (.obj, .ply, .glb, .gltf, .fbx, .dae, .zae)");
   cmd->add_option("--group", options->group, "OBJ: read only this g/o group (MakeHuman: body)");
   cmd->add_option("--units", options->units,
-                  "Units of the mesh: m, dm, cm, mm (default: landmarks "
-                  "file's, else m)");
+                  "Units of the mesh: m, dm, cm, mm (default: the landmarks file's, else the "
+                  "format's, else the one that makes the body's height 0.5-2.5 m, else m)");
   cmd->add_option("--up", options->up,
                   "Mesh axis pointing up: x, y, z, -x, -y, -z (default: from the skeleton, "
                   "else the file format's, else z)");

@@ -1,7 +1,8 @@
 // What `segment` cuts (SPEC 6.7): a body mesh in scan axes and metres with its joint
 // landmarks, from what the user gave. Landmarks: the landmarks file, else the mesh's own skin,
 // else estimated from the mesh's shape (body/auto_landmarks.h). Units and axes: the flags, the
-// skeleton, the landmarks file, the mesh format, then the defaults (input_frame_choice.h).
+// skeleton, the landmarks file, the mesh format, then the defaults (input_frame_choice.h); units
+// nobody states are the ones that make the body's height a stature (a note says so).
 #pragma once
 
 #include <string>
