@@ -466,6 +466,24 @@ TEST(PatchesCommand, StayUnderTheSkinOfMakeHumanThroughTheCmuWalk) {
   ExpectUnderTheSkinAndFillingTheGaps(f, "MakeHuman, CMU walk");
 }
 
+// Another shared body made a mannequin by `segment` alone (the glb, from its skin), through the
+// same 300 CMU frames: the patches stay under its skin in every frame and fill part of the gaps
+// there too.
+TEST(PatchesCommand, StayUnderTheSkinOfTheRiggedGlbThroughTheCmuWalk) {
+  const std::string glb = testing::SharedDataPath("bodies/male_base_mesh.glb");
+  const std::string bvh = testing::SharedDataPath("cmu/131_01.bvh");
+  MANNEQUIN_REQUIRE_SHARED_DATA(glb);
+  MANNEQUIN_REQUIRE_SHARED_DATA(bvh);
+  const std::string root = testing::TempDir("cli_patches_skin_glb");
+  const auto r = RunCli({"segment", "--mesh", glb, "--out", root + "/body"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const FittedToMotion f = FitToMotion(root, root + "/body",
+                                       {"--from", "mocap", "--mocap", bvh, "--map",
+                                        testing::MapPath("cmu_bvh.yaml"), "--frames", "0:300"},
+                                       /*shrunk_only=*/false);
+  ExpectUnderTheSkinAndFillingTheGaps(f, "glb, CMU walk");
+}
+
 // Flags that need the motion are refused without it.
 TEST(PatchesCommand, FramesWithoutDataExitTwo) {
   const std::string root = testing::TempDir("cli_patches_frames");
