@@ -203,7 +203,10 @@ class CarriedPatch {
  public:
   CarriedPatch(const PatchCarrier& carrier, const GroupMotion& motion, const Vector3d& centre,
                double patch_reach, double tolerance)
-      : centre_(centre), tolerance_(tolerance) {
+      : centre_(centre),
+        tolerance_(tolerance),
+        followed_whole_(carrier.followed),
+        neighbour_whole_(carrier.neighbour) {
     constexpr double kMargin = 1e-3;  // m, so that faces just beyond a ray's end are kept
     side_ = SideNear(*carrier.followed, centre);
     followed_ = NearPart(*carrier.followed, centre, patch_reach + kMargin);
@@ -240,9 +243,12 @@ class CarriedPatch {
   double Allowed(const Vector3d& ray) const {
     if (ray.norm() <= 0.0) return 1.0;
     const std::vector<SurfaceCrossing> in_followed = RayCrossings(followed_, centre_, ray, 1.0);
+    const bool on_cap = (centre_ - side_.centroid).norm() < kOnCap;
+    const bool starts_in_followed =
+        on_cap ? GoesIn(*followed_whole_, centre_, ray, ray.dot(side_.out)) : centre_inside_;
     double allowed = 1.0;
     for (const Frame& f : frames_) {
-      allowed = std::min(allowed, AllowedInFrame(f, ray, in_followed));
+      allowed = std::min(allowed, AllowedInFrame(f, ray, in_followed, starts_in_followed));
       if (allowed <= 0.0) break;
     }
     return allowed;
@@ -266,7 +272,8 @@ class CarriedPatch {
   // there was still well within it. Returns the first t where E(t) > tolerance, 1 when there is
   // none.
   double AllowedInFrame(const Frame& f, const Vector3d& ray,
-                        const std::vector<SurfaceCrossing>& in_followed) const {
+                        const std::vector<SurfaceCrossing>& in_followed,
+                        bool starts_in_followed) const {
     const RigidTransform<double>& m = f.neighbour_from_followed;
     const Vector3d c = m * centre_, d = m.rotation * ray;
     const double length = ray.norm();
@@ -292,7 +299,7 @@ class CarriedPatch {
     // Which solids the ray starts in. A centre on a joint edge's cap (the edge centroid, the
     // cap's apex) is in the solid just when the ray goes into it; crossings at t ~ 0 are then
     // that same cap and are not counted again.
-    bool inside[2] = {centre_inside_, f.centre_inside};
+    bool inside[2] = {starts_in_followed, f.centre_inside};
     // The bound anchored at the best point seen so far: E(t) <= anchor_d + (t - anchor_t) |ray|.
     double anchor_t = 0.0, anchor_d = f.centre_distance;
     auto anchor = [&](double t, double distance) {
@@ -303,14 +310,17 @@ class CarriedPatch {
     };
     const bool on_cap[2] = {(centre_ - side_.centroid).norm() < kOnCap,
                             (c - f.side.centroid).norm() < kOnCap};
-    if (on_cap[0]) inside[0] = r_f < 0.0;
-    if (on_cap[1]) inside[1] = r_n < 0.0;
+    if (on_cap[1]) inside[1] = GoesIn(*neighbour_whole_, c, d, r_n);
+    const bool grazing[2] = {on_cap[0] && std::abs(r_f) <= kInPlane * length,
+                             on_cap[1] && std::abs(r_n) <= kInPlane * length};
     double from = 0.0;
     for (const Event& e : events) {
       const double to = std::max(from, e.t);
       if (to > from && !inside[0] && !inside[1]) {
         const double mid = 0.5 * (from + to);
-        const bool gap = s_f + mid * r_f > 0.0 && s_n + mid * r_n > 0.0;
+        // Strictly beyond both planes: a ray within a plane (from a cap's apex) is on it, and
+        // its points are held to their distance to the surface as MeasureStandOut holds them.
+        const bool gap = s_f + mid * r_f > kBeyond && s_n + mid * r_n > kBeyond;
         if (gap) {
           const double limit = (f.reach + tolerance_) / length;
           if (limit < to) return std::max(limit, from);
@@ -330,7 +340,9 @@ class CarriedPatch {
         }
       }
       if (e.solid >= 0 && !(on_cap[e.solid] && e.t < kOnCap / length)) {
-        inside[e.solid] = e.entering;
+        // A crossing is on the surface (an anchor at distance 0); a ray grazing a cap from its
+        // apex meets the fan's triangles edge-on, so its crossings do not tell in from out.
+        if (!grazing[e.solid]) inside[e.solid] = e.entering;
         anchor(e.t, 0.0);
       } else if (e.solid < 0 && e.t < 1.0) {
         // A joint-edge plane: where it is crossed inside its cap, the point is on the surface
@@ -343,16 +355,36 @@ class CarriedPatch {
     return 1.0;
   }
 
-  static constexpr double kOnCap = 1e-7;  // m, a centre this near a cap's apex is on it
+  // Whether a ray from `start`, the apex of a joint edge's cap, goes into `whole`. The cap is a
+  // fan over the edge loop, which need not be planar (a hip edge is bent where its front and
+  // back parts meet), so the side of the loop's plane does not decide it: the solid is asked
+  // at a small step along the ray. A ray within the plane (`rate` = ray . plane normal ~ 0)
+  // grazes the cap: it counts as outside all along, so that its bound is walked by distances
+  // (when it counted as inside, an edge-on crossing of the fan with no exit after it allowed
+  // the whole ray: the SMPL hip ellipsoid's long axis lies in its edge's plane and stood 6 mm
+  // out of the pelvis through the CMU walk).
+  static bool GoesIn(const ClosedSkin& whole, const Vector3d& start, const Vector3d& ray,
+                     double rate) {
+    const double length = ray.norm();
+    if (std::abs(rate) <= kInPlane * length) return false;
+    return IsInside(whole, start + (kCapStep / length) * ray);
+  }
+
+  static constexpr double kOnCap = 1e-7;    // m, a centre this near a cap's apex is on it
+  static constexpr double kCapStep = 1e-4;  // m, the step along a ray from a cap's apex
+  static constexpr double kInPlane = 1e-3;  // a ray this close (radians) to the cap's plane
+  static constexpr double kBeyond = 1e-6;   // m, how far beyond a plane a point is in the gap
   // A point outside both solids whose distance to them is at most this fraction of the
   // tolerance anchors the bound anew (each step then advances by >= (1 - it) * tolerance).
   static constexpr double kReanchor = 0.75;
 
   Vector3d centre_;
   double tolerance_ = 0.0;
-  JointSide side_;                   // the followed segment's joint edge
-  ClosedSkin followed_, neighbour_;  // the parts near the patch
-  bool centre_inside_ = false;       // the centre is inside the followed segment
+  JointSide side_;                    // the followed segment's joint edge
+  ClosedSkin followed_, neighbour_;   // the parts near the patch
+  bool centre_inside_ = false;        // the centre is inside the followed segment
+  const ClosedSkin* followed_whole_;  // the whole solids, for inside-ness
+  const ClosedSkin* neighbour_whole_;
   std::vector<Frame> frames_;
 };
 

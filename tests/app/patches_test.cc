@@ -484,6 +484,26 @@ TEST(PatchesCommand, StayUnderTheSkinOfTheRiggedGlbThroughTheCmuWalk) {
   ExpectUnderTheSkinAndFillingTheGaps(f, "glb, CMU walk");
 }
 
+// SMPL made a mannequin from its shape alone, through the same 300 CMU frames. Its hip edges are
+// bent (front and back parts, SPEC 3) and its hip ellipsoids' long axes lie in their edges'
+// planes: rays along them graze the caps, which the fit once read as the gap and allowed to
+// stand 6.2 mm out of the pelvis.
+TEST(PatchesCommand, StayUnderTheSkinOfSmplThroughTheCmuWalk) {
+  const std::string obj = testing::SharedDataPath("bodies/smpl_man_tpose.obj");
+  const std::string bvh = testing::SharedDataPath("cmu/131_01.bvh");
+  MANNEQUIN_REQUIRE_SHARED_DATA(obj);
+  MANNEQUIN_REQUIRE_SHARED_DATA(bvh);
+  const std::string root = testing::TempDir("cli_patches_skin_smpl");
+  const auto r =
+      RunCli({"segment", "--mesh", obj, "--up", "y", "--front", "z", "--out", root + "/body"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const FittedToMotion f = FitToMotion(root, root + "/body",
+                                       {"--from", "mocap", "--mocap", bvh, "--map",
+                                        testing::MapPath("cmu_bvh.yaml"), "--frames", "0:300"},
+                                       /*shrunk_only=*/false);
+  ExpectUnderTheSkinAndFillingTheGaps(f, "SMPL, CMU walk");
+}
+
 // Flags that need the motion are refused without it.
 TEST(PatchesCommand, FramesWithoutDataExitTwo) {
   const std::string root = testing::TempDir("cli_patches_frames");
