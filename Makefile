@@ -23,8 +23,8 @@ build: configure
 demo: build
 	$(BUILD)/app/mannequin demo --out out/demo
 
-# Bounded fuzz runs, then the unit, golden, synthetic and real-data tests (CTest's summary
-# closes the output).
+# Bounded fuzz runs (10 s per target, two at a time), then the unit, golden, synthetic and
+# real-data tests (CTest's summary closes the output).
 test: build
 	@bash scripts/fuzz.sh
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 600

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang in build-fuzz/ and runs each for a bounded time.
-#   scripts/fuzz.sh            bounded run (CI): FUZZ_SECONDS per target, default 10
+#   scripts/fuzz.sh            bounded run (CI): FUZZ_SECONDS per target, default 10, two
+#                              targets at a time (FUZZ_PARALLEL)
 #   scripts/fuzz.sh --long     long run (make fuzz-long): FUZZ_SECONDS per target, default 600,
 #                              printing executions, execs/s, coverage and crashes per target
 # FUZZ_TARGETS="bvh trc" limits the run to those targets (default: all of them).
+# FUZZ_PARALLEL targets run at a time (default 2 bounded, 1 long); FUZZ_JOBS builds (default 2).
 # Each target starts from its committed seeds (fuzz/corpus/<name>/) plus seeds derived at fuzz
 # time from the real files in ../shared/data and Debian's assimp-testmodels (cut to a few
 # frames, never committed), minimised together with -merge=1 in a temporary folder.
@@ -20,8 +22,12 @@ shared=../shared/data
 assimp_models=/usr/share/assimp/models
 launcher=()
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
-cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE= -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}" \
-  -DCMAKE_CXX_FLAGS="-O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
+# Release (-O3 -DNDEBUG) plus the sanitizers: an empty CMAKE_BUILD_TYPE becomes Release in
+# CMakeLists.txt anyway, so the -O1 this line once gave was overridden (and -O1 compiles no
+# faster than -O3 with ASan + UBSan). -gline-tables-only: reports keep function, file and
+# line (inlined frames too), without the full debug info that was a quarter of the compile time.
+cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}" \
+  -DCMAKE_CXX_FLAGS="-gline-tables-only -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
   -DMANNEQUIN_BUILD_FUZZ=ON -DMANNEQUIN_BUILD_TESTS=OFF -DMANNEQUIN_BUILD_BENCH=OFF >/dev/null
 all_targets=$(cmake --build build-fuzz --target help | sed -n 's/^\.\.\. \(fuzz_[a-z0-9_]*\).*/\1/p')
 targets=$all_targets
@@ -58,10 +64,10 @@ derive_seeds() {
   esac
 }
 
-passed=0
-failed=0
-summary=""
-for t in $targets; do
+# One target: merge its seeds, fuzz it, and write its summary line (and ok/FAILED) to
+# build-fuzz/<target>.result.
+run_target() {
+  local t=$1 name work derived seeds status execs rate cov ft cpu per_cpu line
   name=${t#fuzz_}
   work=$(mktemp -d)
   derived=$(mktemp -d)
@@ -75,12 +81,8 @@ for t in $targets; do
        -timeout=10 -print_final_stats=1 -artifact_prefix=build-fuzz/"$t"- "$work" \
        >build-fuzz/"$t".log 2>&1; } 2>build-fuzz/"$t".cpu; then
     status=ok
-    passed=$((passed + 1))
   else
     status=FAILED
-    failed=$((failed + 1))
-    echo "fuzz: $t FAILED, see build-fuzz/$t.log:" >&2
-    tail -30 build-fuzz/"$t".log >&2
   fi
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' build-fuzz/"$t".log | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' build-fuzz/"$t".log | tail -1)
@@ -90,9 +92,46 @@ for t in $targets; do
   per_cpu=$(awk -v e="${execs:-0}" '{c = $1 + $2; printf "%.0f", (c > 0 ? e / c : 0)}' build-fuzz/"$t".cpu)
   line="$t $status ${seconds}s seeds=$seeds execs=${execs:-?} execs/s=${rate:-?} cpu=${cpu}s"
   line+=" execs/cpu-s=$per_cpu cov=${cov:-?} ft=${ft:-?}"
+  printf '%s\n%s\n' "$status" "$line" >build-fuzz/"$t".result
+  rm -rf "$work" "$derived"
+}
+
+# FUZZ_PARALLEL targets at a time (bounded run: 2, one per core of CI, so 18 targets x 10 s take
+# half the wall time at the same seconds each; long run: 1, so that each target has a core to
+# itself for its figures). Results are printed in target order.
+if [ "$mode" = long ]; then parallel=${FUZZ_PARALLEL:-1}; else parallel=${FUZZ_PARALLEL:-2}; fi
+running=0
+for t in $targets; do
+  rm -f build-fuzz/"$t".result
+  if [ "$running" -ge "$parallel" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+  run_target "$t" &
+  running=$((running + 1))
+done
+wait || true
+
+passed=0
+failed=0
+summary=""
+for t in $targets; do
+  if [ -f build-fuzz/"$t".result ]; then
+    status=$(sed -n 1p build-fuzz/"$t".result)
+    line=$(sed -n 2p build-fuzz/"$t".result)
+  else
+    status=FAILED
+    line="$t FAILED (no result)"
+  fi
+  if [ "$status" = ok ]; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1))
+    echo "fuzz: $t FAILED, see build-fuzz/$t.log:" >&2
+    tail -30 build-fuzz/"$t".log >&2
+  fi
   echo "fuzz: $line"
   summary+="$line"$'\n'
-  rm -rf "$work" "$derived"
 done
 if [ "$mode" = long ]; then printf 'fuzz-long summary:\n%s' "$summary"; fi
 echo "fuzz: $passed passed, $failed failed"
