@@ -2,3 +2,14 @@ add_subdirectory(support)
 foreach(folder body kinematics calib retarget io batch app package)
   add_subdirectory(${folder})
 endforeach()
+
+# ctest -j starts the tests it knows to be long first, from the times it keeps in
+# Testing/Temporary/CTestCostData.txt after each run. A fresh build (CI's clean clone) has no
+# such file, so the longest CLI tests (the MakeHuman patches walks), declared near the end,
+# started last and ran on alone while the other core idled. ctest_costs.txt seeds the file with
+# the tests that took over a second (names no longer found are ignored; ctest then keeps it).
+set(mannequin_ctest_costs "${PROJECT_BINARY_DIR}/Testing/Temporary/CTestCostData.txt")
+if(NOT EXISTS "${mannequin_ctest_costs}")
+  file(MAKE_DIRECTORY "${PROJECT_BINARY_DIR}/Testing/Temporary")
+  file(COPY_FILE "${CMAKE_CURRENT_SOURCE_DIR}/ctest_costs.txt" "${mannequin_ctest_costs}")
+endif()
