@@ -84,10 +84,11 @@ run_target() {
   else
     status=FAILED
   fi
-  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' build-fuzz/"$t".log | tail -1)
-  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' build-fuzz/"$t".log | tail -1)
-  cov=$(grep -o 'cov: [0-9]*' build-fuzz/"$t".log | tail -1 | tr -dc 0-9)
-  ft=$(grep -o 'ft: [0-9]*' build-fuzz/"$t".log | tail -1 | tr -dc 0-9)
+  # A target that crashed before its first coverage line still gets its summary line.
+  execs=$(sed -n 's/^stat::number_of_executed_units: *//p' build-fuzz/"$t".log | tail -1 || true)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' build-fuzz/"$t".log | tail -1 || true)
+  cov=$(grep -o 'cov: [0-9]*' build-fuzz/"$t".log | tail -1 | tr -dc 0-9 || true)
+  ft=$(grep -o 'ft: [0-9]*' build-fuzz/"$t".log | tail -1 | tr -dc 0-9 || true)
   cpu=$(awk '{printf "%.0f", $1 + $2}' build-fuzz/"$t".cpu)
   per_cpu=$(awk -v e="${execs:-0}" '{c = $1 + $2; printf "%.0f", (c > 0 ? e / c : 0)}' build-fuzz/"$t".cpu)
   line="$t $status ${seconds}s seeds=$seeds execs=${execs:-?} execs/s=${rate:-?} cpu=${cpu}s"
