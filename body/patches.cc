@@ -206,9 +206,9 @@ class CarriedPatch {
       : centre_(centre), tolerance_(tolerance) {
     constexpr double kMargin = 1e-3;  // m, so that faces just beyond a ray's end are kept
     side_ = SideNear(*carrier.followed, centre);
-    followed_ = NearPart(*carrier.followed, centre, patch_reach + kMargin);
+    followed_ = SurfaceIndex(NearPart(*carrier.followed, centre, patch_reach + kMargin));
     centre_inside_ = IsInside(*carrier.followed, centre);
-    const double centre_distance = DistanceToSurface(followed_, centre);
+    const double centre_distance = followed_.Distance(centre);
     double own_reach = 0.0;  // MeasureStandOut's reach, the followed segment's part
     if (side_.points != nullptr) {
       for (const Vector3d& q : *side_.points) own_reach = std::max(own_reach, (q - centre).norm());
@@ -228,10 +228,10 @@ class CarriedPatch {
       f.centre_inside = IsInside(*carrier.neighbour, c);
       frames_.push_back(std::move(f));
     }
-    neighbour_ = NearPart(*carrier.neighbour, centre, patch_reach + drift + kMargin);
+    neighbour_ = SurfaceIndex(NearPart(*carrier.neighbour, centre, patch_reach + drift + kMargin));
     for (Frame& f : frames_) {
-      f.centre_distance = std::min(
-          centre_distance, DistanceToSurface(neighbour_, f.neighbour_from_followed * centre));
+      f.centre_distance =
+          std::min(centre_distance, neighbour_.Distance(f.neighbour_from_followed * centre));
     }
   }
 
@@ -239,13 +239,22 @@ class CarriedPatch {
   // coordinates of the followed segment) stands out by more than the tolerance.
   double Allowed(const Vector3d& ray) const {
     if (ray.norm() <= 0.0) return 1.0;
-    const std::vector<SurfaceCrossing> in_followed = RayCrossings(followed_, centre_, ray, 1.0);
+    const std::vector<SurfaceCrossing> in_followed = followed_.Crossings(centre_, ray, 1.0);
+    // The frame that bound the last ray first (nearby directions are mostly bound by the same
+    // frame), then the others in order, each walked only as far as the bound found so far: the
+    // minimum over the frames is the same in any order, and a frame's walk up to t decides
+    // whether it binds before t.
     double allowed = 1.0;
-    for (const Frame& f : frames_) {
-      allowed = std::min(allowed, AllowedInFrame(f, ray, in_followed));
-      if (allowed <= 0.0) break;
+    const int n = static_cast<int>(frames_.size()), first = binding_;
+    for (int i = 0; i < n && allowed > 0.0; ++i) {
+      const int k = i == 0 ? first : (i <= first ? i - 1 : i);
+      const double t = AllowedInFrame(frames_[k], ray, in_followed, allowed);
+      if (t < allowed) {
+        allowed = t;
+        binding_ = k;
+      }
     }
-    return allowed;
+    return std::max(allowed, 0.0);
   }
 
  private:
@@ -263,10 +272,10 @@ class CarriedPatch {
   // nearer surface, at most d(t_a) + (t - t_a) |ray| for any earlier point t_a whose distance
   // d(t_a) is known (the triangle inequality): the centre, each crossing (0), each plane
   // crossing, and each point where the bound reached the tolerance but the distance measured
-  // there was still well within it. Returns the first t where E(t) > tolerance, 1 when there is
-  // none.
+  // there was still well within it. Returns the first t < t_end where E(t) > tolerance, 1 when
+  // there is none (the walk stops at t_end).
   double AllowedInFrame(const Frame& f, const Vector3d& ray,
-                        const std::vector<SurfaceCrossing>& in_followed) const {
+                        const std::vector<SurfaceCrossing>& in_followed, double t_end) const {
     const RigidTransform<double>& m = f.neighbour_from_followed;
     const Vector3d c = m * centre_, d = m.rotation * ray;
     const double length = ray.norm();
@@ -276,19 +285,21 @@ class CarriedPatch {
       bool entering = false;
     };
     std::vector<Event> events;
-    for (const SurfaceCrossing& x : in_followed) events.push_back({x.t, 0, x.entering});
-    for (const SurfaceCrossing& x : RayCrossings(neighbour_, c, d, 1.0))
+    for (const SurfaceCrossing& x : in_followed) {
+      if (x.t <= t_end) events.push_back({x.t, 0, x.entering});
+    }
+    for (const SurfaceCrossing& x : neighbour_.Crossings(c, d, t_end))
       events.push_back({x.t, 1, x.entering});
     // Signed distances beyond the two planes along the ray: s + t * rate.
     const double s_f = (centre_ - side_.centroid).dot(side_.out), r_f = ray.dot(side_.out);
     const double s_n = (c - f.side.centroid).dot(f.side.out), r_n = d.dot(f.side.out);
     for (const auto& [s0, rate] : {std::pair{s_f, r_f}, std::pair{s_n, r_n}}) {
       const double t = rate != 0.0 ? -s0 / rate : -1.0;
-      if (t > 0.0 && t < 1.0) events.push_back({t});
+      if (t > 0.0 && t < t_end) events.push_back({t});
     }
     std::sort(events.begin(), events.end(),
               [](const Event& a, const Event& b) { return a.t < b.t; });
-    events.push_back({1.0});
+    events.push_back({t_end});
     // Which solids the ray starts in. A centre on a joint edge's cap (the edge centroid, the
     // cap's apex) is in the solid just when the ray goes into it; crossings at t ~ 0 are then
     // that same cap and are not counted again.
@@ -320,8 +331,8 @@ class CarriedPatch {
           // for long); stop where it is not.
           double limit = std::max(from, anchor_t + (tolerance_ - anchor_d) / length);
           while (limit < to) {
-            const double distance = std::min(DistanceToSurface(followed_, centre_ + limit * ray),
-                                             DistanceToSurface(neighbour_, c + limit * d));
+            const double distance = std::min(followed_.Distance(centre_ + limit * ray),
+                                             neighbour_.Distance(c + limit * d));
             if (distance > kReanchor * tolerance_) return limit;
             anchor_t = limit;
             anchor_d = distance;
@@ -332,11 +343,11 @@ class CarriedPatch {
       if (e.solid >= 0 && !(on_cap[e.solid] && e.t < kOnCap / length)) {
         inside[e.solid] = e.entering;
         anchor(e.t, 0.0);
-      } else if (e.solid < 0 && e.t < 1.0) {
+      } else if (e.solid < 0 && e.t < t_end) {
         // A joint-edge plane: where it is crossed inside its cap, the point is on the surface
         // (the cap and the plane coincide, so their events come in either order).
-        anchor(e.t, std::min(DistanceToSurface(followed_, centre_ + e.t * ray),
-                             DistanceToSurface(neighbour_, c + e.t * d)));
+        anchor(e.t,
+               std::min(followed_.Distance(centre_ + e.t * ray), neighbour_.Distance(c + e.t * d)));
       }
       from = to;
     }
@@ -350,10 +361,11 @@ class CarriedPatch {
 
   Vector3d centre_;
   double tolerance_ = 0.0;
-  JointSide side_;                   // the followed segment's joint edge
-  ClosedSkin followed_, neighbour_;  // the parts near the patch
-  bool centre_inside_ = false;       // the centre is inside the followed segment
+  JointSide side_;                     // the followed segment's joint edge
+  SurfaceIndex followed_, neighbour_;  // the faces near the patch
+  bool centre_inside_ = false;         // the centre is inside the followed segment
   std::vector<Frame> frames_;
+  mutable int binding_ = 0;  // the frame that bound the last ray
 };
 
 // Extent from the centre of the ellipsoid of semi-axes `semi` along unit direction u (patch

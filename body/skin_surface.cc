@@ -47,6 +47,33 @@ double SolidAngle(const Vector3d& p, const Triangle& t) {
   return 2.0 * std::atan2(numerator, denominator);
 }
 
+// Moller-Trumbore: where origin + t d = f0 + u e1 + v e2 with t in [0, t_max], if it does.
+bool CrossFace(const Triangle& f, const Vector3d& origin, const Vector3d& direction, double t_max,
+               int orientation, SurfaceCrossing& crossing) {
+  const Vector3d e1 = f[1] - f[0], e2 = f[2] - f[0];
+  const Vector3d h = direction.cross(e2);
+  const double det = e1.dot(h);
+  if (std::abs(det) < 1e-300) return false;  // parallel to the face
+  const double inv = 1.0 / det;
+  const Vector3d s = origin - f[0];
+  const double u = inv * s.dot(h);
+  if (u < 0.0 || u > 1.0) return false;
+  const Vector3d q = s.cross(e1);
+  const double v = inv * direction.dot(q);
+  if (v < 0.0 || u + v > 1.0) return false;
+  const double t = inv * e2.dot(q);
+  if (t < 0.0 || t > t_max) return false;
+  // det = -d.(e1 x e2): negative when the ray runs along the face normal (outwards for
+  // outward-wound faces).
+  crossing = {t, (det > 0.0) == (orientation > 0)};
+  return true;
+}
+
+void SortByT(std::vector<SurfaceCrossing>& crossings) {
+  std::sort(crossings.begin(), crossings.end(),
+            [](const SurfaceCrossing& a, const SurfaceCrossing& b) { return a.t < b.t; });
+}
+
 }  // namespace
 
 ClosedSkin CloseSkin(const Mesh& mesh) {
@@ -105,29 +132,13 @@ std::vector<SurfaceCrossing> RayCrossings(const ClosedSkin& solid, const Vector3
   std::vector<SurfaceCrossing> crossings;
   auto visit = [&](const std::vector<Triangle>& faces) {
     for (const Triangle& f : faces) {
-      // Moller-Trumbore: origin + t d = f0 + u e1 + v e2.
-      const Vector3d e1 = f[1] - f[0], e2 = f[2] - f[0];
-      const Vector3d h = direction.cross(e2);
-      const double det = e1.dot(h);
-      if (std::abs(det) < 1e-300) continue;  // parallel to the face
-      const double inv = 1.0 / det;
-      const Vector3d s = origin - f[0];
-      const double u = inv * s.dot(h);
-      if (u < 0.0 || u > 1.0) continue;
-      const Vector3d q = s.cross(e1);
-      const double v = inv * direction.dot(q);
-      if (v < 0.0 || u + v > 1.0) continue;
-      const double t = inv * e2.dot(q);
-      if (t < 0.0 || t > t_max) continue;
-      // det = -d.(e1 x e2): negative when the ray runs along the face normal (outwards for
-      // outward-wound faces).
-      crossings.push_back({t, (det > 0.0) == (solid.orientation > 0)});
+      SurfaceCrossing x;
+      if (CrossFace(f, origin, direction, t_max, solid.orientation, x)) crossings.push_back(x);
     }
   };
   visit(solid.skin);
   visit(solid.caps);
-  std::sort(crossings.begin(), crossings.end(),
-            [](const SurfaceCrossing& a, const SurfaceCrossing& b) { return a.t < b.t; });
+  SortByT(crossings);
   return crossings;
 }
 
@@ -147,6 +158,137 @@ double DistanceToSurface(const ClosedSkin& solid, const Vector3d& p, bool with_c
   visit(solid.skin);
   if (with_caps) visit(solid.caps);
   return std::sqrt(best);
+}
+
+namespace {
+constexpr int kLeafFaces = 8;
+// Box padding, m: far above the rounding of a face's closest point or of a crossing's position
+// (~1e-16 m), so a box never leaves out a face a query would find.
+constexpr double kBoxPad = 1e-7;
+}  // namespace
+
+SurfaceIndex::SurfaceIndex(const ClosedSkin& solid) : orientation_(solid.orientation) {
+  faces_ = solid.skin;
+  faces_.insert(faces_.end(), solid.caps.begin(), solid.caps.end());
+  index_.resize(faces_.size());
+  for (std::size_t k = 0; k < index_.size(); ++k) index_[k] = static_cast<int>(k);
+  if (!faces_.empty()) Build(0, static_cast<int>(faces_.size()));
+  std::vector<Triangle> ordered;
+  ordered.reserve(faces_.size());
+  for (int k : index_) ordered.push_back(faces_[k]);
+  faces_ = std::move(ordered);
+}
+
+// Node over index_[begin, end): its faces' box; split at the median centroid along the box's
+// longest side.
+int SurfaceIndex::Build(int begin, int end) {
+  const int id = static_cast<int>(nodes_.size());
+  nodes_.push_back({});
+  Eigen::AlignedBox3d box;
+  for (int k = begin; k < end; ++k) {
+    for (const Vector3d& p : faces_[index_[k]]) box.extend(p);
+  }
+  box.min().array() -= kBoxPad;
+  box.max().array() += kBoxPad;
+  nodes_[id].box = box;
+  nodes_[id].begin = begin;
+  nodes_[id].end = end;
+  if (end - begin <= kLeafFaces) return id;
+  int axis = 0;
+  box.sizes().maxCoeff(&axis);
+  const int middle = begin + (end - begin) / 2;
+  auto centroid = [&](int face) {
+    const Triangle& t = faces_[face];
+    return t[0][axis] + t[1][axis] + t[2][axis];
+  };
+  std::nth_element(index_.begin() + begin, index_.begin() + middle, index_.begin() + end,
+                   [&](int a, int b) { return centroid(a) < centroid(b); });
+  const int left = Build(begin, middle);
+  const int right = Build(middle, end);
+  nodes_[id].left = left;
+  nodes_[id].right = right;
+  return id;
+}
+
+double SurfaceIndex::Distance(const Vector3d& p) const {
+  double best = std::numeric_limits<double>::infinity();
+  if (nodes_.empty()) return best;
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (node.box.squaredExteriorDistance(p) > best) continue;
+    if (node.left < 0) {
+      for (int k = node.begin; k < node.end; ++k) {
+        const Triangle& t = faces_[k];
+        best = std::min(best, (ClosestPointOnTriangle(p, t[0], t[1], t[2]) - p).squaredNorm());
+      }
+      continue;
+    }
+    // The nearer child on top, so its faces tighten the bound first.
+    const double dl = nodes_[node.left].box.squaredExteriorDistance(p);
+    const double dr = nodes_[node.right].box.squaredExteriorDistance(p);
+    if (dl < dr) {
+      stack[top++] = node.right;
+      stack[top++] = node.left;
+    } else {
+      stack[top++] = node.left;
+      stack[top++] = node.right;
+    }
+  }
+  return std::sqrt(best);
+}
+
+std::vector<SurfaceCrossing> SurfaceIndex::Crossings(const Vector3d& origin,
+                                                     const Vector3d& direction,
+                                                     double t_max) const {
+  // Slab test of the segment origin + [0, t_max] direction against a box.
+  auto reaches = [&](const Eigen::AlignedBox3d& box) {
+    double lo = 0.0, hi = t_max;
+    for (int i = 0; i < 3; ++i) {
+      if (direction[i] == 0.0) {
+        if (origin[i] < box.min()[i] || origin[i] > box.max()[i]) return false;
+        continue;
+      }
+      double a = (box.min()[i] - origin[i]) / direction[i];
+      double b = (box.max()[i] - origin[i]) / direction[i];
+      if (a > b) std::swap(a, b);
+      lo = std::max(lo, a);
+      hi = std::min(hi, b);
+      if (lo > hi) return false;
+    }
+    return true;
+  };
+  std::vector<std::pair<int, SurfaceCrossing>> found;  // face index, crossing
+  if (!nodes_.empty()) {
+    int stack[64];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+      const Node& node = nodes_[stack[--top]];
+      if (!reaches(node.box)) continue;
+      if (node.left >= 0) {
+        stack[top++] = node.left;
+        stack[top++] = node.right;
+        continue;
+      }
+      for (int k = node.begin; k < node.end; ++k) {
+        SurfaceCrossing x;
+        if (CrossFace(faces_[k], origin, direction, t_max, orientation_, x))
+          found.push_back({index_[k], x});
+      }
+    }
+  }
+  // The faces' own order first (as RayCrossings visits them), so that sorting by t treats ties
+  // as it does there.
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<SurfaceCrossing> crossings;
+  crossings.reserve(found.size());
+  for (const auto& f : found) crossings.push_back(f.second);
+  SortByT(crossings);
+  return crossings;
 }
 
 int NearestLoop(const ClosedSkin& solid, const Vector3d& point) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <vector>
 
@@ -52,6 +53,31 @@ struct SurfaceCrossing {
 };
 std::vector<SurfaceCrossing> RayCrossings(const ClosedSkin& solid, const Eigen::Vector3d& origin,
                                           const Eigen::Vector3d& direction, double t_max);
+
+// A bounding-box hierarchy over a solid's faces (skin, then caps), for the queries that are
+// asked of one solid many times: the same answers as DistanceToSurface (with caps) and
+// RayCrossings, bit for bit (the same per-face arithmetic on the same faces, crossings in the
+// same order), visiting only the boxes a query can reach. Copies the faces.
+class SurfaceIndex {
+ public:
+  SurfaceIndex() = default;  // no faces
+  explicit SurfaceIndex(const ClosedSkin& solid);
+  double Distance(const Eigen::Vector3d& p) const;
+  std::vector<SurfaceCrossing> Crossings(const Eigen::Vector3d& origin,
+                                         const Eigen::Vector3d& direction, double t_max) const;
+
+ private:
+  struct Node {
+    Eigen::AlignedBox3d box;
+    int begin = 0, end = 0;     // faces_[begin, end) below this node
+    int left = -1, right = -1;  // children, -1 for a leaf
+  };
+  int Build(int begin, int end);
+  std::vector<std::array<Eigen::Vector3d, 3>> faces_;  // in leaf order
+  std::vector<int> index_;                             // faces_[k] is face index_[k] of the solid
+  std::vector<Node> nodes_;
+  int orientation_ = 1;
+};
 
 // Index into solid.loops of the loop whose centroid is nearest `point`, -1 when none.
 int NearestLoop(const ClosedSkin& solid, const Eigen::Vector3d& point);

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <numbers>
+#include <random>
 
 #include "body/patches.h"
 #include "body/synth_mannequin.h"
@@ -99,6 +101,48 @@ TEST(SkinSurface, RayCrossingsSayInAndOut) {
     EXPECT_EQ(near.caps.size(), 24u);
     EXPECT_LT(near.skin.size(), solid.skin.size());
   }
+}
+
+// The index answers exactly as the brute-force queries do, on the fixture's torso (a real
+// segment with open loops and caps): the same distance and the same crossings, in order,
+// for points and rays inside, outside and through the solid, rays along axes included.
+TEST(SkinSurface, IndexAnswersAsTheBruteForceQueries) {
+  const SyntheticMannequin body = GenerateSyntheticMannequin();
+  const ClosedSkin solid = CloseSkin(body.segments[*SegmentIndex("torso")].WorldMesh());
+  ASSERT_FALSE(solid.caps.empty());
+  const SurfaceIndex index(solid);
+  Eigen::AlignedBox3d box;
+  for (const auto& t : solid.skin) {
+    for (const Vector3d& p : t) box.extend(p);
+  }
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto point = [&] {
+    const Vector3d u(unit(random), unit(random), unit(random));
+    return Vector3d(box.center() + 0.75 * u.cwiseProduct(box.sizes()));
+  };
+  int crossings = 0;
+  constexpr int kQueries = 2000;
+  for (int q = 0; q < kQueries; ++q) {
+    const Vector3d p = point();
+    ASSERT_EQ(index.Distance(p), DistanceToSurface(solid, p)) << q;
+    Vector3d d = point() - p;
+    if (q % 10 == 0) d = Vector3d::Unit(q % 3) * d.norm();  // along an axis: zero components
+    const double t_max = q % 2 == 0 ? 1.0 : 0.5;
+    const std::vector<SurfaceCrossing> a = index.Crossings(p, d, t_max);
+    const std::vector<SurfaceCrossing> b = RayCrossings(solid, p, d, t_max);
+    ASSERT_EQ(a.size(), b.size()) << q;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(a[k].t, b[k].t) << q;
+      EXPECT_EQ(a[k].entering, b[k].entering) << q;
+    }
+    crossings += static_cast<int>(a.size());
+  }
+  EXPECT_GT(crossings, kQueries / 2);  // the rays do cross the surface
+  EXPECT_EQ(SurfaceIndex(ClosedSkin{}).Distance(Vector3d::Zero()),
+            std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(
+      SurfaceIndex(ClosedSkin{}).Crossings(Vector3d::Zero(), Vector3d::UnitX(), 1.0).empty());
 }
 
 // A knee bending 60 degrees about a centre 1 cm off its edge centroid, the lower tube sliding
