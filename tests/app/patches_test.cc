@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 
 #include "body/edge_loops.h"
 #include "body/skin_surface.h"
@@ -147,9 +149,23 @@ WorstStandOut StandOutThroughMotion(const std::string& mannequin, const std::str
       edge_pairs[j].push_back({u, best});
     }
   }
-  double hole_without = 0.0, hole_with = 0.0;
-  Eigen::Matrix3Xd posed;
-  for (int k = 0; k < animator.StepCount(); ++k) {
+  // Every step is measured on its own (threads over the steps), then the steps are summed in
+  // order, as one loop over them would.
+  std::vector<int> joint_of_patch;
+  for (const std::string& stem : stems) {
+    joint_of_patch.push_back(JointOfPatch(stem));
+    EXPECT_GE(joint_of_patch.back(), 0) << stem;
+  }
+  struct Step {
+    double worst_mm = 0.0;
+    int worst_patch = -1;
+    std::array<GapFill, kJointCount> gap_fill;
+    std::vector<std::pair<double, double>> holes;  // depth without, with patches, per point
+  };
+  std::vector<Step> steps(animator.StepCount());
+  auto measure = [&](int k) {
+    Step& step = steps[k];
+    Eigen::Matrix3Xd posed;
     animator.Pose(k, posed);
     std::vector<Mesh> meshes = world;
     for (std::size_t i = 0; i < meshes.size(); ++i) {
@@ -159,8 +175,7 @@ WorstStandOut StandOutThroughMotion(const std::string& mannequin, const std::str
     std::array<ClosedSkin, kSegmentCount> solids;
     for (int s = 0; s < kSegmentCount; ++s) solids[s] = CloseSkin(meshes[s]);
     for (std::size_t p = 0; p < patch_files.size(); ++p) {
-      const int joint = JointOfPatch(stems[p]);
-      EXPECT_GE(joint, 0) << stems[p];
+      const int joint = joint_of_patch[p];
       if (joint < 0) continue;
       const int part = static_cast<int>(segments.size() + p);
       const Eigen::Vector3d centre =
@@ -168,17 +183,15 @@ WorstStandOut StandOutThroughMotion(const std::string& mannequin, const std::str
       const StandOut out = MeasureStandOut(meshes[part].nodes, centre,
                                            solids[*SegmentIndex(kJoints[joint].proximal_segment)],
                                            solids[*SegmentIndex(kJoints[joint].distal_segment)]);
-      if (k == 0) worst.first_step_mm = std::max(worst.first_step_mm, 1000.0 * out.max);
-      if (1000.0 * out.max > worst.mm) {
-        worst.mm = 1000.0 * out.max;
-        worst.where = stems[p] + " at data step " + std::to_string(animator.DataStep(k));
+      if (1000.0 * out.max > step.worst_mm) {
+        step.worst_mm = 1000.0 * out.max;
+        step.worst_patch = static_cast<int>(p);
       }
     }
     for (int j = 0; j < kJointCount; ++j) {
       std::vector<ClosedSkin> patch_solids;
       for (std::size_t p = 0; p < patch_files.size(); ++p) {
-        if (JointOfPatch(stems[p]) == j)
-          patch_solids.push_back(CloseSkin(meshes[segments.size() + p]));
+        if (joint_of_patch[p] == j) patch_solids.push_back(CloseSkin(meshes[segments.size() + p]));
       }
       if (patch_solids.empty()) continue;
       const int a = *SegmentIndex(kJoints[j].proximal_segment);
@@ -192,7 +205,7 @@ WorstStandOut StandOutThroughMotion(const std::string& mannequin, const std::str
       rim_b.out = -(animator.WorldFromRest(b, k).rotation * proximal_out[j]);
       std::vector<PlacedEllipsoid> placed;
       for (std::size_t p = 0; p < patch_files.size(); ++p) {
-        if (JointOfPatch(stems[p]) != j) continue;
+        if (joint_of_patch[p] != j) continue;
         const int part = static_cast<int>(segments.size() + p);
         PlacedEllipsoid e = EllipsoidOfPatch(patch_files[p]);
         const RigidTransform<double> m = animator.WorldFromRest(part, k);
@@ -200,9 +213,7 @@ WorstStandOut StandOutThroughMotion(const std::string& mannequin, const std::str
         e.world_from_patch = m.rotation * e.world_from_patch;
         placed.push_back(e);
       }
-      const GapFill fill = CountGapFill(rim_a, rim_b, placed, kOpenGap);
-      worst.gap_fill[j].Add(fill);
-      worst.all_gaps.Add(fill);
+      step.gap_fill[j] = CountGapFill(rim_a, rim_b, placed, kOpenGap);
       for (const auto& [u, v] : edge_pairs[j]) {
         const Eigen::Vector3d pa = meshes[a].nodes[u], pb = meshes[b].nodes[v];
         if ((pa - pb).norm() <= kOpenGap) continue;
@@ -210,10 +221,38 @@ WorstStandOut StandOutThroughMotion(const std::string& mannequin, const std::str
         const double without = std::min(DepthOutside(solids[a], m), DepthOutside(solids[b], m));
         double with = without;
         for (const ClosedSkin& patch : patch_solids) with = std::min(with, DepthOutside(patch, m));
-        hole_without += without;
-        hole_with += with;
-        ++worst.gap_points;
+        step.holes.push_back({without, with});
       }
+    }
+  };
+  {
+    std::atomic<int> next{0};
+    const int workers = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+    std::vector<std::thread> threads;
+    for (int w = 0; w < workers; ++w) {
+      threads.emplace_back([&] {
+        for (int k = next++; k < animator.StepCount(); k = next++) measure(k);
+      });
+    }
+    for (std::thread& t : threads) t.join();
+  }
+  double hole_without = 0.0, hole_with = 0.0;
+  for (int k = 0; k < animator.StepCount(); ++k) {
+    const Step& step = steps[k];
+    if (k == 0) worst.first_step_mm = step.worst_mm;
+    if (step.worst_mm > worst.mm) {
+      worst.mm = step.worst_mm;
+      worst.where =
+          stems[step.worst_patch] + " at data step " + std::to_string(animator.DataStep(k));
+    }
+    for (int j = 0; j < kJointCount; ++j) {
+      worst.gap_fill[j].Add(step.gap_fill[j]);
+      worst.all_gaps.Add(step.gap_fill[j]);
+    }
+    for (const auto& [without, with] : step.holes) {
+      hole_without += without;
+      hole_with += with;
+      ++worst.gap_points;
     }
     ++worst.steps;
   }
