@@ -149,6 +149,17 @@ double WindingNumber(const ClosedSkin& solid, const Vector3d& p) {
   return std::abs(omega) / (4.0 * std::numbers::pi);
 }
 
+bool IsInside(const ClosedSkin& solid, const Vector3d& p) {
+  Eigen::AlignedBox3d box;
+  for (const auto* faces : {&solid.skin, &solid.caps}) {
+    for (const Triangle& t : *faces) {
+      for (const Vector3d& q : t) box.extend(q);
+    }
+  }
+  if (!box.contains(p)) return false;
+  return WindingNumber(solid, p) > 0.5;
+}
+
 double DistanceToSurface(const ClosedSkin& solid, const Vector3d& p, bool with_caps) {
   double best = std::numeric_limits<double>::infinity();
   auto visit = [&](const std::vector<Triangle>& triangles) {

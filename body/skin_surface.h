@@ -31,9 +31,10 @@ ClosedSkin CloseSkin(const Mesh& mesh);
 // |generalized winding number| of p (sum of signed solid angles / 4 pi, Van Oosterom and
 // Strackee 1983): ~1 inside, ~0 outside, robust to small cracks.
 double WindingNumber(const ClosedSkin& solid, const Eigen::Vector3d& p);
-inline bool IsInside(const ClosedSkin& solid, const Eigen::Vector3d& p) {
-  return WindingNumber(solid, p) > 0.5;
-}
+// WindingNumber > 0.5, the sum skipped for a point outside the faces' bounding box: there the
+// winding number of a closed surface is 0, and that of one with holes (|the holes' solid
+// angle| / 4 pi, each hole's rim lying beyond a box plane that p is not beyond) below 1/2.
+bool IsInside(const ClosedSkin& solid, const Eigen::Vector3d& p);
 
 // Distance from p to the nearest triangle (Ericson, Real-Time Collision Detection, 5.1.5);
 // `with_caps` = false measures to the skin alone.
