@@ -91,8 +91,9 @@ BodyInScan LoadBodyInScan(const BodyInScanRequest& request) {
   if (!found) {
     const AutoLandmarks estimated = EstimateLandmarks(out.mesh);
     out.landmarks = estimated.landmarks;
-    out.notes.push_back(estimate ? "--landmarks auto: joint centres estimated from the mesh's "
-                                   "shape (a skin, if any, is not used)"
+    out.notes.push_back(estimate ? std::string(kEstimateNote) +
+                                       " joint centres estimated from the mesh's shape (a skin, "
+                                       "if any, is not used)"
                                  : "no --landmarks and no skin: joint centres estimated from "
                                    "the mesh's shape");
     for (const auto& n : estimated.notes) out.notes.push_back(n);

@@ -17,6 +17,8 @@ namespace mannequin {
 // `--landmarks auto`: estimate the joint centres from the mesh's shape even when it has a skin
 // (a rig no built-in map fits, or a skeleton placed badly).
 inline constexpr const char* kEstimateLandmarks = "auto";
+// How BodyInScan::notes begins the note that says so.
+inline constexpr const char* kEstimateNote = "--landmarks auto:";
 
 struct BodyInScanRequest {
   std::string mesh;       // body mesh path

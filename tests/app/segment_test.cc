@@ -363,6 +363,32 @@ TEST(LandmarksCli, WritesLandmarksThatSegmentReadsBack) {
   }
 }
 
+// `landmarks` reads a body as segment does: a glTF in its format's units and up axis, welded,
+// its skin not used; the file it writes gives segment the same cuts as `--landmarks auto`.
+TEST(LandmarksCli, ReadsARiggedGlbAsSegmentDoes) {
+  const std::string glb = SharedDataPath("bodies/male_base_mesh.glb");
+  MANNEQUIN_REQUIRE_SHARED_DATA(glb);
+  const std::string dir = TempDir("landmarks_glb");
+  auto r = RunCli({"landmarks", "--mesh", glb, "--front", "x", "--out", dir + "/l.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("A-pose"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("welded"), std::string::npos) << r.err;
+  const LandmarkSource source = ReadLandmarksYaml(dir + "/l.yaml");
+  EXPECT_EQ(source.up.value_or(""), "y");
+  EXPECT_EQ(source.units.value_or(""), "m");
+  r = RunCli({"segment", "--mesh", glb, "--landmarks", dir + "/l.yaml", "--out", dir + "/out",
+              "--report", dir + "/file.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli({"segment", "--mesh", glb, "--landmarks", "auto", "--front", "x", "--out",
+              dir + "/auto", "--report", dir + "/auto.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json a = ReadJson(dir + "/file.json"), b = ReadJson(dir + "/auto.json");
+  for (int j = 0; j < kJointCount; ++j) {
+    EXPECT_LE((Vec(a["joints"][j]["centroid"]) - Vec(b["joints"][j]["centroid"])).norm(), 1e-3)
+        << kJoints[j].name;
+  }
+}
+
 TEST(LandmarksCli, RefusesAMeshThatIsNoBody) {
   const std::string dir = TempDir("landmarks_bad");
   // A closed ellipsoid of a person's size: no legs, no arms.
