@@ -485,6 +485,19 @@ TEST(PatchesCommand, StayUnderTheSkinOfMakeHumanThroughThePlugInGaitWalk) {
   EXPECT_LE(at_posture.first_step_mm, 1000.0 * (kSkinTolerance + kPoseSlack));
 }
 
+// The mannequin in `body` through the first 300 frames of the CMU walk (2.5 s, two strides),
+// each of them, to keep the test's time bounded.
+void ExpectUnderTheSkinThroughTheCmuWalk(const std::string& root, const std::string& body,
+                                         const std::string& name) {
+  const std::string bvh = testing::SharedDataPath("cmu/131_01.bvh");
+  MANNEQUIN_REQUIRE_SHARED_DATA(bvh);
+  const FittedToMotion f = FitToMotion(root, body,
+                                       {"--from", "mocap", "--mocap", bvh, "--map",
+                                        testing::MapPath("cmu_bvh.yaml"), "--frames", "0:300"},
+                                       /*shrunk_only=*/false);
+  ExpectUnderTheSkinAndFillingTheGaps(f, name + ", CMU walk");
+}
+
 // The same body through the CMU walk (BVH).
 TEST(PatchesCommand, StayUnderTheSkinOfMakeHumanThroughTheCmuWalk) {
   const std::string mesh = testing::SharedDataPath("makehuman/base.obj");
@@ -497,12 +510,7 @@ TEST(PatchesCommand, StayUnderTheSkinOfMakeHumanThroughTheCmuWalk) {
   const auto r = RunCli({"segment", "--mesh", mesh, "--group", "body", "--units", "dm", "--up", "y",
                          "--front", "z", "--landmarks", skeleton, "--out", body});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // Its first 300 frames (2.5 s, two strides), each of them, to keep the test's time bounded.
-  const FittedToMotion f = FitToMotion(root, body,
-                                       {"--from", "mocap", "--mocap", bvh, "--map",
-                                        testing::MapPath("cmu_bvh.yaml"), "--frames", "0:300"},
-                                       /*shrunk_only=*/false);
-  ExpectUnderTheSkinAndFillingTheGaps(f, "MakeHuman, CMU walk");
+  ExpectUnderTheSkinThroughTheCmuWalk(root, body, "MakeHuman");
 }
 
 // Another shared body made a mannequin by `segment` alone (the glb, from its skin), through the
@@ -510,17 +518,11 @@ TEST(PatchesCommand, StayUnderTheSkinOfMakeHumanThroughTheCmuWalk) {
 // there too.
 TEST(PatchesCommand, StayUnderTheSkinOfTheRiggedGlbThroughTheCmuWalk) {
   const std::string glb = testing::SharedDataPath("bodies/male_base_mesh.glb");
-  const std::string bvh = testing::SharedDataPath("cmu/131_01.bvh");
   MANNEQUIN_REQUIRE_SHARED_DATA(glb);
-  MANNEQUIN_REQUIRE_SHARED_DATA(bvh);
   const std::string root = testing::TempDir("cli_patches_skin_glb");
   const auto r = RunCli({"segment", "--mesh", glb, "--out", root + "/body"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const FittedToMotion f = FitToMotion(root, root + "/body",
-                                       {"--from", "mocap", "--mocap", bvh, "--map",
-                                        testing::MapPath("cmu_bvh.yaml"), "--frames", "0:300"},
-                                       /*shrunk_only=*/false);
-  ExpectUnderTheSkinAndFillingTheGaps(f, "glb, CMU walk");
+  ExpectUnderTheSkinThroughTheCmuWalk(root, root + "/body", "glb");
 }
 
 // SMPL made a mannequin from its shape alone, through the same 300 CMU frames. Its hip edges are
@@ -529,18 +531,12 @@ TEST(PatchesCommand, StayUnderTheSkinOfTheRiggedGlbThroughTheCmuWalk) {
 // stand 6.2 mm out of the pelvis.
 TEST(PatchesCommand, StayUnderTheSkinOfSmplThroughTheCmuWalk) {
   const std::string obj = testing::SharedDataPath("bodies/smpl_man_tpose.obj");
-  const std::string bvh = testing::SharedDataPath("cmu/131_01.bvh");
   MANNEQUIN_REQUIRE_SHARED_DATA(obj);
-  MANNEQUIN_REQUIRE_SHARED_DATA(bvh);
   const std::string root = testing::TempDir("cli_patches_skin_smpl");
   const auto r =
       RunCli({"segment", "--mesh", obj, "--up", "y", "--front", "z", "--out", root + "/body"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const FittedToMotion f = FitToMotion(root, root + "/body",
-                                       {"--from", "mocap", "--mocap", bvh, "--map",
-                                        testing::MapPath("cmu_bvh.yaml"), "--frames", "0:300"},
-                                       /*shrunk_only=*/false);
-  ExpectUnderTheSkinAndFillingTheGaps(f, "SMPL, CMU walk");
+  ExpectUnderTheSkinThroughTheCmuWalk(root, root + "/body", "SMPL");
 }
 
 // Flags that need the motion are refused without it.
