@@ -22,6 +22,8 @@ constexpr double kUpperArm = 0.186, kForearm = 0.146, kHand = 0.108;
 constexpr double kThigh = 0.245, kLeg = 0.246;
 constexpr double kAnkleHeight = 0.039, kShoulderHeight = 0.818, kHipHeight = 0.530;
 constexpr double kShoulderHalfWidth = 0.259 / 2, kChinHeight = 0.870;
+// The neck's base: where its section has grown by a fifth over the narrowest.
+constexpr double kNeckBaseGrowth = 1.2;
 
 std::string Cm(double metres) {
   std::ostringstream s;
@@ -382,6 +384,17 @@ class Estimator {
       }
     }
     if (!neck) throw Error("landmarks: no neck found between shoulder and chin height");
+    // The neck joint lies at the neck's base (C7/T1, where rigs and skeletons put it: the head
+    // segment takes the whole neck), not at its narrowest: below the narrowest section, the
+    // lowest one still within kNeckBaseGrowth of its length, before the neck widens into the
+    // shoulders.
+    const Section narrowest = *neck;
+    for (double z = neck_z - Step(); z >= z_lo; z -= Step()) {
+      std::optional<Section> s = TrunkSection(z, near);
+      if (!s || s->length > kNeckBaseGrowth * narrowest.length) break;
+      neck = s;
+      neck_z = z;
+    }
     Set(kNeckJoint, Vector3d(neck->centroid.x(), neck->centroid.y(), neck_z));
     out_.landmarks.head_top = Vector3d(neck->centroid.x(), neck->centroid.y(), top_);
     // pelvis_torso: between the hips and the shoulders.

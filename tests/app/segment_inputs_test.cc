@@ -22,6 +22,7 @@ using ::mannequin::testing::ReadJson;
 using ::mannequin::testing::RunCli;
 using ::mannequin::testing::SharedDataPath;
 using ::mannequin::testing::TempDir;
+using ::mannequin::testing::Vec;
 
 const std::string kModels = "/usr/share/assimp/models/";  // Debian assimp-testmodels
 
@@ -148,6 +149,17 @@ TEST(SegmentInputsCli, LandmarksAutoIgnoresTheSkin) {
   ASSERT_EQ(report["segments"].size(), 15u);
   ExpectSharedLoops(dir + "/out", report);
   EXPECT_EQ(report["landmarks"]["path"], glb);
+  // The estimated neck lies at the neck's base, where the rig's spine.004 head is (5 mm measured;
+  // the narrowest neck section, used before, was 5.8 cm above it).
+  const auto rig =
+      RunCli({"segment", "--mesh", glb, "--out", dir + "/rig", "--report", dir + "/rig.json"});
+  ASSERT_EQ(rig.exit_code, 0) << rig.err;
+  constexpr double kNeckNearTheRig = 0.02;  // m
+  const nlohmann::json rig_report = ReadJson(dir + "/rig.json");
+  EXPECT_LE((Vec(report["joints"][kNeckJoint]["centroid"]) -
+             Vec(rig_report["joints"][kNeckJoint]["landmark"]))
+                .norm(),
+            kNeckNearTheRig);
   // A word that is not `auto` and no file: exit 2 naming both.
   const auto bad =
       RunCli({"segment", "--mesh", glb, "--landmarks", dir + "/none.yaml", "--out", dir + "/bad"});

@@ -206,6 +206,10 @@ TEST(SegmentCli, MakeHumanWithoutSkeletonGetsAutomaticLandmarksNearItsJoints) {
   for (int j = 0; j < kJointCount; ++j) reference[j] = *skeleton.centres[j];
   reference = PoseLikeReport(reference, report);
   ExpectCentroidsNear(report, reference);
+  // The neck at its base, as the skeleton's neck01 (7 mm measured; 2.6 cm at the narrowest).
+  constexpr double kNeckNearTheSkeleton = 0.015;  // m
+  EXPECT_LE((Vec(report["joints"][kNeckJoint]["centroid"]) - reference[kNeckJoint]).norm(),
+            kNeckNearTheSkeleton);
   // The A-pose: arms raised, spread legs turned to vertical, mirrored left and right.
   EXPECT_GT(report["arm_rotation_deg"]["left"].get<double>(), 30.0);
   EXPECT_NEAR(report["arm_rotation_deg"]["left"].get<double>(),
