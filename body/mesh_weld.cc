@@ -192,7 +192,13 @@ std::vector<MeshPart> SplitConnectedParts(const Mesh& mesh) {
                                   v[static_cast<std::size_t>(p.nodes[3])]);
       }
     }
-    for (const auto& [edge, uses] : edge_uses) part.boundary_edges += uses == 1;
+    for (const auto& [edge, uses] : edge_uses) {
+      if (uses != 1) continue;
+      ++part.boundary_edges;
+      part.boundary_length += (part.mesh.nodes[static_cast<std::size_t>(edge.first)] -
+                               part.mesh.nodes[static_cast<std::size_t>(edge.second)])
+                                  .norm();
+    }
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     for (const auto& p : part.mesh.nodes) sum += p;
     part.centre = sum / static_cast<double>(std::max<std::size_t>(1, part.mesh.nodes.size()));

@@ -24,11 +24,12 @@ WeldResult WeldCoincidentNodes(const Mesh& mesh, double tolerance);
 double BoundingBoxDiagonal(const Mesh& mesh);
 
 struct MeshPart {
-  Mesh mesh;                 // the part alone (nodes in file order, file numbers kept)
-  int boundary_edges = 0;    // edges used by one polygon only (0: a closed surface)
-  double area = 0.0;         // surface area, mesh units squared
-  Eigen::Vector3d centre{};  // mean of its nodes
-  double size = 0.0;         // bounding-box diagonal
+  Mesh mesh;                     // the part alone (nodes in file order, file numbers kept)
+  int boundary_edges = 0;        // edges used by one polygon only (0: a closed surface)
+  double boundary_length = 0.0;  // their total length, mesh units
+  double area = 0.0;             // surface area, mesh units squared
+  Eigen::Vector3d centre{};      // mean of its nodes
+  double size = 0.0;             // bounding-box diagonal
   bool Closed() const { return boundary_edges == 0; }
 };
 

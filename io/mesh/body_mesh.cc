@@ -1,10 +1,7 @@
 #include "io/mesh/body_mesh.h"
 
-#include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
-#include <unordered_map>
 
 #include "body/mesh_weld.h"
 #include "core/error.h"
@@ -35,24 +32,6 @@ std::string DescribeOthers(const std::vector<MeshPart>& parts) {
   }
   if (parts.size() > 6) out += "\n  ... and " + std::to_string(parts.size() - 6) + " more";
   return out;
-}
-
-// Total length of the sides used by one polygon only.
-double BoundaryLength(const Mesh& mesh) {
-  std::unordered_map<std::uint64_t, int> uses;
-  for (const Polygon& p : mesh.polygons) {
-    for (int k = 0; k < p.size; ++k) {
-      const auto a = static_cast<std::uint32_t>(p.nodes[k]);
-      const auto b = static_cast<std::uint32_t>(p.nodes[(k + 1) % p.size]);
-      ++uses[(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b)];
-    }
-  }
-  double length = 0.0;
-  for (const auto& [key, count] : uses) {
-    if (count != 1) continue;
-    length += (mesh.nodes[key >> 32] - mesh.nodes[key & 0xffffffffu]).norm();
-  }
-  return length;
 }
 
 }  // namespace
@@ -105,7 +84,7 @@ LoadedMesh LoadBodyMesh(const std::string& path, const BodyMeshOptions& options)
                            "), the others are set aside:" + aside);
   }
   if (!parts[0].Closed()) {
-    const double boundary = BoundaryLength(parts[0].mesh);
+    const double boundary = parts[0].boundary_length;
     if (boundary > options.max_open_boundary * parts[0].size) {
       throw Error(ErrorLocation{path, 0, ""},
                   "no closed body surface: the body part (" + Describe(parts[0]) +
