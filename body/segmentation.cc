@@ -558,17 +558,9 @@ class Segmenter {
     const double limit = kMaxLoopLengthPerStature[joint] * stature_;
     std::ostringstream why;
     why.precision(3);
-    // One closed loop: every cut point of the section ends exactly two of its sides.
-    std::unordered_map<int, int> degree;
-    for (const auto& [a, b] : section.sides) {
-      ++degree[a];
-      ++degree[b];
-    }
-    for (const auto& [point, count] : degree) {
-      if (count != 2) {
-        why << "its loop does not close: it runs into a hole or the edge of an earlier cut";
-        return why.str();
-      }
+    if (!ChainLoop(section.sides).closed) {
+      why << "its loop does not close: it runs into a hole or the edge of an earlier cut";
+      return why.str();
     }
     if (section.length > limit) {
       why << "its loop is " << section.length << " m long, more than " << limit
