@@ -211,6 +211,7 @@ class CarriedPatch {
     side_ = SideNear(*carrier.followed, centre);
     followed_ = SurfaceIndex(NearPart(*carrier.followed, centre, patch_reach + kMargin));
     centre_inside_ = IsInside(*carrier.followed, centre);
+    centre_on_cap_ = (centre - side_.centroid).norm() < kOnCap;
     const double centre_distance = followed_.Distance(centre);
     double own_reach = 0.0;  // MeasureStandOut's reach, the followed segment's part
     if (side_.points != nullptr) {
@@ -243,9 +244,9 @@ class CarriedPatch {
   double Allowed(const Vector3d& ray) const {
     if (ray.norm() <= 0.0) return 1.0;
     const std::vector<SurfaceCrossing> in_followed = followed_.Crossings(centre_, ray, 1.0);
-    const bool on_cap = (centre_ - side_.centroid).norm() < kOnCap;
-    const bool starts_in_followed =
-        on_cap ? GoesIn(*followed_whole_, centre_, ray, ray.dot(side_.out)) : centre_inside_;
+    const bool starts_in_followed = centre_on_cap_
+                                        ? GoesIn(*followed_whole_, centre_, ray, ray.dot(side_.out))
+                                        : centre_inside_;
     // The frame that bound the last ray first (nearby directions are mostly bound by the same
     // frame), then the others in order, each walked only as far as the bound found so far: the
     // minimum over the frames is the same in any order, and a frame's walk up to t decides
@@ -319,8 +320,7 @@ class CarriedPatch {
         anchor_d = distance;
       }
     };
-    const bool on_cap[2] = {(centre_ - side_.centroid).norm() < kOnCap,
-                            (c - f.side.centroid).norm() < kOnCap};
+    const bool on_cap[2] = {centre_on_cap_, (c - f.side.centroid).norm() < kOnCap};
     if (on_cap[1]) inside[1] = GoesIn(*neighbour_whole_, c, d, r_n);
     const bool grazing[2] = {on_cap[0] && std::abs(r_f) <= kInPlane * length,
                              on_cap[1] && std::abs(r_n) <= kInPlane * length};
@@ -394,6 +394,7 @@ class CarriedPatch {
   JointSide side_;                     // the followed segment's joint edge
   SurfaceIndex followed_, neighbour_;  // the faces near the patch
   bool centre_inside_ = false;         // the centre is inside the followed segment
+  bool centre_on_cap_ = false;         // the centre is the apex of the followed segment's cap
   const ClosedSkin* followed_whole_;   // the whole solids, for inside-ness
   const ClosedSkin* neighbour_whole_;
   std::vector<Frame> frames_;
