@@ -104,7 +104,10 @@ ClosedSkin CloseSkin(const Mesh& mesh) {
   // Signed volume (divergence theorem): sum of a.(b x c) / 6 over the closed surface.
   double volume = 0.0;
   for (const auto* faces : {&solid.skin, &solid.caps}) {
-    for (const Triangle& t : *faces) volume += t[0].dot(t[1].cross(t[2])) / 6.0;
+    for (const Triangle& t : *faces) {
+      volume += t[0].dot(t[1].cross(t[2])) / 6.0;
+      for (const Vector3d& q : t) solid.box.extend(q);
+    }
   }
   solid.orientation = volume < 0.0 ? -1 : 1;
   return solid;
@@ -118,8 +121,9 @@ ClosedSkin NearPart(const ClosedSkin& solid, const Vector3d& centre, double radi
   const double r2 = radius * radius;
   auto keep = [&](const std::vector<Triangle>& from, std::vector<Triangle>& to) {
     for (const Triangle& t : from) {
-      if ((ClosestPointOnTriangle(centre, t[0], t[1], t[2]) - centre).squaredNorm() <= r2)
-        to.push_back(t);
+      if ((ClosestPointOnTriangle(centre, t[0], t[1], t[2]) - centre).squaredNorm() > r2) continue;
+      to.push_back(t);
+      for (const Vector3d& q : t) part.box.extend(q);
     }
   };
   keep(solid.skin, part.skin);
@@ -150,13 +154,7 @@ double WindingNumber(const ClosedSkin& solid, const Vector3d& p) {
 }
 
 bool IsInside(const ClosedSkin& solid, const Vector3d& p) {
-  Eigen::AlignedBox3d box;
-  for (const auto* faces : {&solid.skin, &solid.caps}) {
-    for (const Triangle& t : *faces) {
-      for (const Vector3d& q : t) box.extend(q);
-    }
-  }
-  if (!box.contains(p)) return false;
+  if (!solid.box.contains(p)) return false;
   return WindingNumber(solid, p) > 0.5;
 }
 

@@ -21,6 +21,7 @@ struct ClosedSkin {
   // +1 when the faces (skin and caps) wind outwards (the enclosed signed volume is positive),
   // -1 when inwards: which way a ray crossing a face goes, into or out of the solid.
   int orientation = 1;
+  Eigen::AlignedBox3d box;  // the faces' bounding box (CloseSkin and NearPart set it)
 };
 
 // Closes `mesh` (positions in the frame wanted, e.g. a segment's WorldMesh()). Caps are wound
@@ -31,9 +32,9 @@ ClosedSkin CloseSkin(const Mesh& mesh);
 // |generalized winding number| of p (sum of signed solid angles / 4 pi, Van Oosterom and
 // Strackee 1983): ~1 inside, ~0 outside, robust to small cracks.
 double WindingNumber(const ClosedSkin& solid, const Eigen::Vector3d& p);
-// WindingNumber > 0.5, the sum skipped for a point outside the faces' bounding box: there the
-// winding number of a closed surface is 0, and that of one with holes (|the holes' solid
-// angle| / 4 pi, each hole's rim lying beyond a box plane that p is not beyond) below 1/2.
+// WindingNumber > 0.5, the sum skipped for a point outside the faces' bounding box (`box`): there
+// the winding number of a closed surface is 0, and that of one with holes (|the holes' solid angle|
+// / 4 pi, each hole's rim lying beyond a box plane that p is not beyond) below 1/2.
 bool IsInside(const ClosedSkin& solid, const Eigen::Vector3d& p);
 
 // Distance from p to the nearest triangle (Ericson, Real-Time Collision Detection, 5.1.5);
