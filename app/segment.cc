@@ -60,14 +60,8 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
     BodyInScan body = LoadBodyInScan(
         {o.mesh, o.group, FrameFlags{o.units, o.up, o.front}, o.landmarks, o.joint_map});
     const SegmentInputs inputs{
-        o.mesh,
-        o.group,
-        body.frame.units,
-        body.frame.up,
-        body.frame.front,
-        body.input_nodes,
-        body.input_polygons,
-        o.landmarks.empty() || o.landmarks == kEstimateLandmarks ? o.mesh : o.landmarks,
+        o.mesh,           o.group,          body.frame.units,    body.frame.up,
+        body.frame.front, body.input_nodes, body.input_polygons, body.landmarks_path,
         body.notes};
     for (const auto& w : body.frame.warnings) std::cerr << "mannequin: warning: " << w << "\n";
     for (const auto& n : inputs.notes) std::cerr << "mannequin: note: " << n << "\n";

@@ -53,6 +53,7 @@ BodyInScan LoadBodyInScan(const BodyInScanRequest& request) {
       estimate ? std::nullopt : LandmarksForMesh(request.landmarks, request.mesh, loaded, map);
   const LandmarkSource source = found.value_or(LandmarkSource{});
   BodyInScan out;
+  out.landmarks_path = request.landmarks.empty() || estimate ? request.mesh : request.landmarks;
   out.frame = ChooseMeshFrame(request.frame, loaded.frame, found ? &source : nullptr);
   // Units nobody stated: from the body's height (an OBJ from many tools is in cm or mm).
   if (request.frame.units.empty() && !(found && source.units) && !loaded.frame.units) {
@@ -76,9 +77,7 @@ BodyInScan LoadBodyInScan(const BodyInScanRequest& request) {
   // Landmarks: in the frame their file declares, else in the mesh's.
   const InputFrame landmark_frame = MakeInputFrame(
       source.units.value_or(frame.units), source.up.value_or(frame.up),
-      source.front.value_or(frame.front),
-      ErrorLocation{request.landmarks.empty() || estimate ? request.mesh : request.landmarks, 0,
-                    "landmarks"});
+      source.front.value_or(frame.front), ErrorLocation{out.landmarks_path, 0, "landmarks"});
 
   out.input_nodes = static_cast<int>(loaded.mesh.nodes.size());
   out.input_polygons = static_cast<int>(loaded.mesh.polygons.size());

@@ -29,9 +29,10 @@ struct BodyInScanRequest {
 };
 
 struct BodyInScan {
-  Mesh mesh;                                // scan axes, metres
-  JointLandmarks landmarks;                 // scan axes, metres
-  ChosenFrame frame;                        // the mesh's units and axes as used, and why
+  Mesh mesh;                   // scan axes, metres
+  JointLandmarks landmarks;    // scan axes, metres
+  std::string landmarks_path;  // where they came from: the file given, else the mesh (skin, shape)
+  ChosenFrame frame;           // the mesh's units and axes as used, and why
   int input_nodes = 0, input_polygons = 0;  // as read, before anything is changed
   // Reader, landmark-source and frame notes, then each frame warning as "warning: ...", then
   // how the landmarks were estimated when they were.
