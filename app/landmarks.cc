@@ -59,6 +59,7 @@ void AddLandmarksCommand(CLI::App& root, int& exit_code) {
       for (const auto& c : body.landmarks.centres) scene.targets.push_back(*c);
       scene.caption = "estimated landmarks: " + o.mesh;
       scene.targets_label = "landmark";
+      scene.others_label = "body";
       WritePng(o.png, RenderScene8(scene, RenderOptions{}));
     }
     return 0;

@@ -222,7 +222,7 @@ void DrawLegend(const RenderScene& scene, const RenderOptions& options, cv::Mat&
   int y = layout.view_top + 14;
   const int line = 17;
   auto room = [&] { return y + line < options.height; };
-  // Canonical segments first, then the patches (and any other part) as one entry.
+  // Canonical segments first, then the patches (any other part) as one entry, counted.
   std::vector<const RenderPart*> entries;
   const RenderPart* other = nullptr;
   int other_count = 0;
@@ -252,7 +252,10 @@ void DrawLegend(const RenderScene& scene, const RenderOptions& options, cv::Mat&
   if (other && room()) {
     cv::rectangle(image, cv::Rect(x, y - 10, 14, 12), cv::Scalar(Shade(other->colour, 1.0)),
                   cv::FILLED);
-    PutText(image, "patches (" + std::to_string(other_count) + ")", cv::Point(x + 20, y), font);
+    const std::string label = other_count > 1
+                                  ? scene.others_label + " (" + std::to_string(other_count) + ")"
+                                  : scene.others_label;
+    PutText(image, label, cv::Point(x + 20, y), font);
     y += line;
   }
   y += 4;

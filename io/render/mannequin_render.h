@@ -39,6 +39,7 @@ struct RenderScene {
   std::string caption;                         // e.g. "step 12"
   std::string joint_centres_label = "joint centre";  // legend text of the dots
   std::string targets_label = "alignment target";    // legend text of the crosses
+  std::string others_label = "patches";              // legend text of the parts that are no segment
 };
 
 enum class RenderViews { kFrontAndSide, kFront, kSide };
