@@ -179,6 +179,7 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
     AlignmentResult result;
     try {
       result = Align(scan, targets.joints, options);
+      PrintWarnings(result.warnings);
     } catch (const Error& e) {
       // Degenerate targets (coincident joints) are bad input of that frame.
       if (e.problem().rfind("targets:", 0) != 0) throw;

@@ -53,8 +53,8 @@ CalibrationTargets LoadJointTargets(const CalibrateCliOptions& cli) {
   std::vector<int> numbers;
   std::vector<std::uint8_t> missing;
   if (!cli.map.empty()) {
-    const MocapJointMap map = ReadJointMap(ResolveMap(cli.map));
     const MocapRecording recording = ReadMocapFile(cli.targets);
+    const MocapJointMap map = JointMapFor(ResolveMap(cli.map), recording, {});
     const FrameRange::Resolved frames = range.Resolve(recording.frame_count);
     for (int f = frames.begin; f < frames.end; ++f) numbers.push_back(f);
     MocapControlPoints points = ComputeMocapControlPoints(recording, map, numbers);

@@ -11,6 +11,7 @@
 #include "io/legacy/data_file.h"
 #include "io/mocap/capture_floor.h"
 #include "io/mocap/joint_map.h"
+#include "io/mocap/map_table.h"
 #include "io/mocap/mocap_file.h"
 #include "io/model/dh_model_file.h"
 #include "io/model/joint_angle_history_file.h"
@@ -123,10 +124,11 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
     conversion.last_frame = frames.end.value_or(-1);
     conversion.stride = o.stride;
     conversion.Check();
-    const MocapJointMap map = ReadJointMap(ResolveMap(o.map));
     std::vector<std::string> warnings;
     const MocapRecording recording = ReadMocapFile(o.input, o.read, &warnings);
+    const MocapJointMap map = JointMapFor(ResolveMap(o.map), recording, {}, &warnings);
     PrintWarnings(warnings);
+    if (o.map == kAutoMapName) std::cout << MapTableText(map, recording);  // what auto chose
     MocapConversion result = ConvertMocap(recording, map, conversion);
     for (const std::string& warning : result.points.orientation.warnings) {
       std::cerr << "warning: " << o.map << ": " << warning << "\n";

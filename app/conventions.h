@@ -93,11 +93,13 @@ inline std::vector<std::string> MapSearchDirs() {
 
 inline constexpr const char* kMapHelp =
     "Joint map: a YAML path or a shipped map's name (plugin-gait, cmu, opensim, "
-    "plugin-gait-markers; data/maps/)";
+    "plugin-gait-markers; data/maps/), or auto (a humanoid BVH skeleton recognised)";
 
 // The joint map file `--map` names (a path or a shipped map's name); "" stays "".
 inline std::string ResolveMap(const std::string& name_or_path) {
-  return name_or_path.empty() ? name_or_path : ResolveMapPath(name_or_path, MapSearchDirs());
+  if (name_or_path.empty() || name_or_path == kAutoMapName)
+    return name_or_path;  // auto: JointMapFor
+  return ResolveMapPath(name_or_path, MapSearchDirs());
 }
 
 // The robust loss `--loss` names (none, huber, cauchy), or `fallback` when it was not given.

@@ -1,6 +1,7 @@
 // mannequin inspect FILE [--json] [--frame K | --frames A:B] [--units U] [--fps F]: what a mocap
 // file (BVH, TRC, C3D) holds, and the positions at the frames asked for (frames from 0, SPEC 7.1).
 #include <iostream>
+#include <optional>
 #include <vector>
 
 #include "app/command.h"
@@ -8,6 +9,8 @@
 #include "app/conventions.h"
 #include "app/file_options.h"
 #include "core/error.h"
+#include "io/mocap/map_lookup.h"
+#include "io/mocap/map_table.h"
 #include "io/mocap/mocap_file.h"
 #include "io/report/inspect_report.h"
 
@@ -19,6 +22,7 @@ void AddInspectCommand(CLI::App& root, int& exit_code) {
     bool json = false;
     FrameFlags frames;
     MocapReadOptions read;
+    std::string map;
   };
   const auto [cmd, options] = AddCommand<Options>(
       root, "inspect",
@@ -29,9 +33,15 @@ void AddInspectCommand(CLI::App& root, int& exit_code) {
   cmd->add_flag("--json", options->json, "Print JSON instead of a table");
   options->frames.AddTo(cmd, ": also print every label's position there");
   AddMocapReadFlags(cmd, options->read);
+  cmd->add_option("--map", options->map,
+                  std::string("Also print what this joint map takes from the file (control point "
+                              "<- labels or joints) and what is missing. ") +
+                      kMapHelp);
   OnRun(cmd, options, exit_code, [](Options& o) {
     std::vector<std::string> warnings;
     const MocapRecording recording = ReadMocapFile(o.file, o.read, &warnings);
+    std::optional<MocapJointMap> map;
+    if (!o.map.empty()) map = JointMapFor(ResolveMap(o.map), recording, {}, &warnings);
     PrintWarnings(warnings);
     std::vector<int> frames;
     if (!o.frames.frame.empty() || !o.frames.frames.empty()) {
@@ -47,6 +57,7 @@ void AddInspectCommand(CLI::App& root, int& exit_code) {
     }
     std::cout << (o.json ? InspectJson(recording, frames, warnings)
                          : InspectText(recording, frames));
+    if (map) (o.json ? std::cerr : std::cout) << MapTableText(*map, recording);
     return 0;
   });
 }

@@ -7,6 +7,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 
@@ -692,8 +693,8 @@ void AddFloorContact(const Geometry& geo, const AlignOptions& options, bool floo
       blocks);
   problem.AddResidualBlock(FootPriorCost::Create(options.target_sigma, options.foot_height_sigma),
                            nullptr, &p.foot);
-  problem.SetParameterLowerBound(&p.foot, 0, 0.2);
-  problem.SetParameterUpperBound(&p.foot, 0, 3.0);
+  problem.SetParameterLowerBound(&p.foot, 0, kFootHeightBounds[0]);
+  problem.SetParameterUpperBound(&p.foot, 0, kFootHeightBounds[1]);
 }
 
 void AddTwistPenalties(const Geometry& geo, const AlignOptions& options, Parameters& p,
@@ -732,8 +733,8 @@ void AddGroupPriors(const AlignOptions& options, const std::array<bool, kGroupCo
                                                       options.across_scale_sigma),
                                nullptr, p.scale[g].data());
       for (int k = 0; k < 3; ++k) {
-        problem.SetParameterLowerBound(p.scale[g].data(), k, 0.5);
-        problem.SetParameterUpperBound(p.scale[g].data(), k, 2.0);
+        problem.SetParameterLowerBound(p.scale[g].data(), k, kScaleBounds[0]);
+        problem.SetParameterUpperBound(p.scale[g].data(), k, kScaleBounds[1]);
       }
     } else {
       problem.SetParameterBlockConstant(p.scale[g].data());
@@ -915,6 +916,38 @@ JointTargets JointTargetsFromSeries(const ControlPointSeries& series, int step) 
   return targets;
 }
 
+namespace {
+
+// "scale pelvis width 0.500 is at its lower bound 0.5" for each fitted parameter at a bound.
+std::vector<std::string> BoundWarnings(const AlignmentResult& result) {
+  std::vector<std::string> out;
+  auto check = [&](const std::string& what, double value, const std::array<double, 2>& bounds) {
+    const double tolerance = 1e-6;
+    for (int side = 0; side < 2; ++side) {
+      if (std::abs(value - bounds[side]) <= tolerance * bounds[side]) {
+        char text[200];
+        std::snprintf(text, sizeof text, "%s %.4f is at its %s bound %g", what.c_str(), value,
+                      side == 0 ? "lower" : "upper", bounds[side]);
+        out.emplace_back(text);
+      }
+    }
+  };
+  for (int g = 0; g < kGroupCount; ++g) {
+    const GroupFit& fit = result.groups[g];
+    for (int k = 0; k < 3; ++k) {
+      if (!fit.scale_fitted[k]) continue;
+      check("scale " + std::string(kGroups[g].name) + " " + std::string(fit.scale_axis_names[k]),
+            fit.scale_axes[k], kScaleBounds);
+    }
+  }
+  if (result.floor.foot_height_fitted) {
+    check("foot height scale", result.floor.foot_height_scale, kFootHeightBounds);
+  }
+  return out;
+}
+
+}  // namespace
+
 AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
                       const AlignOptions& options) {
   options.Check();
@@ -939,6 +972,7 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
   ReportGroups(geo, p, problem, result);
   ReportOffsetsAndFeet(geo, p, options, floor_used, result);
   result.floor.stance_foot = stance;
+  result.warnings = BoundWarnings(result);
   return result;
 }
 

@@ -67,6 +67,10 @@
 
 namespace mannequin {
 
+// Bounds of the fitted scale factors: each group's per-axis scales, and the feet's height.
+inline constexpr std::array<double, 2> kScaleBounds = {0.5, 2.0};
+inline constexpr std::array<double, 2> kFootHeightBounds = {0.2, 3.0};
+
 struct AlignOptions {
   // Weight of each joint's residual (kJoints order); 0 leaves a joint out of the fit.
   JointWeights joint_weight = AllJointsWeighted();
@@ -186,6 +190,9 @@ struct AlignmentResult {
   // Same for the right and left shoulder (zero unless fitted, see shoulder_offset_prior).
   std::array<Eigen::Vector3d, 2> shoulder_offsets{};
   FloorFit floor;
+  // A fitted parameter that stopped at its bound (kScaleBounds, kFootHeightBounds), each
+  // naming the parameter, its value and the bound: the targets ask for what the model cannot.
+  std::vector<std::string> warnings;
   std::array<ScaledTransform<double>, 2>
       feet{};  // world_from_scan of the right / left foot segments
   SolveSummary solver;

@@ -169,6 +169,172 @@ void CollectRefs(const MocapPointExpression& e, const MocapJointMap& map, std::v
   for (const auto& op : e.operands) CollectRefs(op, map, out);
 }
 
+// Label names of an expression (recording labels, not the map's computed points).
+void CollectLabelNames(const MocapPointExpression& e, const MocapJointMap& map,
+                       std::vector<std::string>& out) {
+  using Kind = MocapPointExpression::Kind;
+  if (e.kind == Kind::kLabel || e.kind == Kind::kOffsetInJoint) {
+    bool computed = false;
+    for (const auto& entry : map.computed) computed = computed || entry.first == e.name;
+    if (!computed || e.kind == Kind::kOffsetInJoint) out.push_back(e.name);
+  }
+  for (const auto& op : e.operands) CollectLabelNames(op, map, out);
+}
+
+// The label as matching compares it: no namespace or subject prefix ("Subject:", "a|b|"),
+// lower case; with `drop_number` also no number suffix ("Hips_01", "Spine.002").
+std::string LabelKey(std::string_view label, bool drop_number) {
+  const std::size_t cut = label.find_last_of(":|");
+  if (cut != std::string_view::npos) label.remove_prefix(cut + 1);
+  if (drop_number) {
+    std::size_t end = label.size();
+    while (end > 0 && std::isdigit(static_cast<unsigned char>(label[end - 1]))) --end;
+    if (end < label.size() && end > 0 && (label[end - 1] == '_' || label[end - 1] == '.')) {
+      label = label.substr(0, end - 1);
+    }
+  }
+  std::string key;
+  for (char c : label) key += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return key;
+}
+
+std::string LowerCase(std::string_view text) {
+  std::string lower;
+  for (char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return lower;
+}
+
+std::size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+const char* LabelRuleName(LabelRule rule) {
+  switch (rule) {
+    case LabelRule::kExact:
+      return "exact";
+    case LabelRule::kCase:
+      return "case-insensitive";
+    case LabelRule::kPrefix:
+      return "prefix/namespace ignored";
+    case LabelRule::kPrefixAndNumber:
+      return "prefix/namespace and number suffix ignored";
+    case LabelRule::kSynonym:
+      return "the map's synonym";
+  }
+  return "?";
+}
+
+std::optional<LabelMatch> MatchLabel(const MocapRecording& recording, std::string_view name) {
+  const std::array<LabelRule, 4> rules = {LabelRule::kExact, LabelRule::kCase, LabelRule::kPrefix,
+                                          LabelRule::kPrefixAndNumber};
+  for (LabelRule rule : rules) {
+    auto key = [&](std::string_view label) -> std::string {
+      switch (rule) {
+        case LabelRule::kExact:
+          return std::string(label);
+        case LabelRule::kCase:
+          return LowerCase(label);
+        case LabelRule::kPrefix:
+          return LabelKey(label, false);
+        case LabelRule::kPrefixAndNumber:
+        case LabelRule::kSynonym:
+          return LabelKey(label, true);
+      }
+      return std::string(label);
+    };
+    const std::string wanted = key(name);
+    int found = -1, count = 0;
+    for (int i = 0; i < recording.LabelCount(); ++i) {
+      if (key(recording.labels[i]) == wanted) {
+        if (count++ == 0) found = i;
+      }
+    }
+    if (count == 1) return LabelMatch{found, rule};
+    if (count > 1 && rule == LabelRule::kExact) return LabelMatch{found, rule};
+    if (count > 1) return std::nullopt;  // ambiguous: a looser rule would only be more so
+  }
+  return std::nullopt;
+}
+
+std::optional<LabelMatch> MatchLabel(const MocapRecording& recording, const MocapJointMap& map,
+                                     std::string_view name) {
+  if (auto match = MatchLabel(recording, name)) return match;
+  for (const auto& [label, others] : map.synonyms) {
+    if (label != name) continue;
+    for (const std::string& other : others) {
+      if (auto match = MatchLabel(recording, other))
+        return LabelMatch{match->index, LabelRule::kSynonym};
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> NearestLabels(const MocapRecording& recording, std::string_view name,
+                                       int count) {
+  const std::string wanted = LabelKey(name, true);
+  // Ranked by edit distance, a label holding the whole name first among equals.
+  std::vector<std::pair<std::size_t, int>> ranked;
+  for (int i = 0; i < recording.LabelCount(); ++i) {
+    const std::string key = LabelKey(recording.labels[i], true);
+    const bool holds = !wanted.empty() && key.find(wanted) != std::string::npos;
+    ranked.emplace_back(2 * EditDistance(wanted, key) - (holds ? 1 : 0), i);
+  }
+  std::stable_sort(ranked.begin(), ranked.end());
+  std::vector<std::string> out;
+  // Only labels a few edits away (about a third of the name) are offered.
+  const std::size_t limit = 2 * std::max<std::size_t>(2, wanted.size() / 3 + 1);
+  for (const auto& [score, i] : ranked) {
+    if (static_cast<int>(out.size()) >= count || score > limit) break;
+    out.push_back(recording.labels[i]);
+  }
+  return out;
+}
+
+std::vector<std::string> MissingLabels(const MocapJointMap& map, const MocapRecording& recording) {
+  std::vector<std::string> out, seen;
+  auto check = [&](const MocapPointExpression& e, const std::string& where) {
+    std::vector<std::string> names;
+    CollectLabelNames(e, map, names);
+    for (const std::string& name : names) {
+      if (MatchLabel(recording, map, name) ||
+          std::find(seen.begin(), seen.end(), name) != seen.end()) {
+        continue;
+      }
+      seen.push_back(name);
+      std::string line = where + " <- " + name;
+      const std::vector<std::string> near = NearestLabels(recording, name);
+      if (!near.empty()) {
+        line += " (did you mean ";
+        for (std::size_t k = 0; k < near.size(); ++k) line += (k ? ", " : "") + near[k];
+        line += "?)";
+      }
+      out.push_back(line);
+    }
+  };
+  for (int i = 0; i < kControlPointCount; ++i) check(map.points[i], PointName(i));
+  for (const auto& [name, expression] : map.computed) check(expression, name);
+  check(map.orientation.up.from, "orientation");
+  check(map.orientation.up.to, "orientation");
+  check(map.orientation.left.from, "orientation");
+  check(map.orientation.left.to, "orientation");
+  return out;
+}
+
+namespace {
+
 // Expression with label names resolved to indices and lengths to source units.
 struct Compiled {
   MocapPointExpression::Kind kind;
@@ -181,6 +347,17 @@ struct Compiled {
   // Source units; NaN = unset (measured / regressed).
   double distance = 0.0, inter_asis = 0.0, asis_trochanter = 0.0, marker_radius = 0.0;
 };
+
+// One Error listing every label the map reads that the recording lacks.
+[[noreturn]] void ThrowMissing(const MocapRecording& recording, const MocapJointMap& map) {
+  const std::vector<std::string> missing = MissingLabels(map, recording);
+  std::string list;
+  for (const std::string& line : missing) list += "\n  " + line;
+  throw Error(ErrorLocation{recording.source.empty() ? map.name : recording.source, 0, "labels"},
+              std::to_string(missing.size()) + " label(s) the map " + map.name +
+                  " reads are not in the file (" + std::to_string(recording.LabelCount()) +
+                  " labels; see `mannequin inspect`):" + list);
+}
 
 struct Compiler {
   const MocapRecording& recording;
@@ -257,15 +434,9 @@ struct Compiler {
       }
     }
     if (e.kind == Kind::kLabel || e.kind == Kind::kOffsetInJoint) {
-      const auto index = recording.LabelIndex(e.name);
-      if (!index) {
-        throw Error(
-            ErrorLocation{"", 0, "control point " + point},
-            "label '" + e.name + "' is not in " +
-                (recording.source.empty() ? std::string("the recording") : recording.source) +
-                " (" + std::to_string(recording.LabelCount()) +
-                " labels; see `mannequin inspect`)");
-      }
+      const auto match = MatchLabel(recording, map, e.name);
+      if (!match) ThrowMissing(recording, map);
+      const std::optional<int> index = match->index;
       if (e.kind == Kind::kOffsetInJoint && !recording.HasOrientations()) {
         throw Error(ErrorLocation{"", 0, "control point " + point},
                     "a joint offset needs joint orientations, which only BVH provides");
@@ -702,6 +873,60 @@ std::string DescribeDirection(const MocapDirection& d, const MocapJointMap& map)
   return DescribeEnd(d.from, map) + " -> " + DescribeEnd(d.to, map);
 }
 
+// Shank + thigh (mean of the sides) + hips-to-neck in metres, the median over some frames:
+// pose-independent, about 0.78 of the stature. 0 when no frame has those points.
+double LegAndTrunkMetres(const MocapRecording& recording, const MocapJointMap& map,
+                         double metres_per_unit) {
+  const CompiledMap compiled = CompileMap(recording, map, metres_per_unit, nullptr);
+  FrameEvaluator evaluator{recording, compiled, metres_per_unit, 0, {}, {}, {}, {}, {}};
+  for (const auto& entry : map.computed) evaluator.computed_names.push_back(entry.first);
+  auto point = [&](const char* name) { return evaluator.Point(*ControlPointNumber(name) - 1); };
+  std::vector<double> lengths;
+  const int step = std::max(1, recording.frame_count / 20);
+  for (int f = 0; f < recording.frame_count; f += step) {
+    evaluator.Reset(f);
+    const auto neck = point("neck");
+    double legs = 0.0;
+    bool complete = neck.has_value();
+    Eigen::Vector3d mid_hip = Eigen::Vector3d::Zero();
+    for (const char* side : {"right_", "left_"}) {
+      const std::string s = side;
+      const auto hip = point((s + "hip").c_str());
+      const auto knee = point((s + "knee").c_str());
+      const auto ankle = point((s + "ankle").c_str());
+      if (!hip || !knee || !ankle) {
+        complete = false;
+        break;
+      }
+      legs += 0.5 * ((*hip - *knee).norm() + (*knee - *ankle).norm());
+      mid_hip += 0.5 * *hip;
+    }
+    if (complete) lengths.push_back(metres_per_unit * (legs + (*neck - mid_hip).norm()));
+  }
+  if (lengths.empty()) return 0.0;
+  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+  return lengths[lengths.size() / 2];
+}
+
+// A warning when the subject's stature (from LegAndTrunkMetres) is not an adult's: wrong
+// units, or a file read with its offsets twice.
+std::optional<std::string> StatureWarning(const MocapRecording& recording, const MocapJointMap& map,
+                                          double metres_per_unit) {
+  const double leg_and_trunk = LegAndTrunkMetres(recording, map, metres_per_unit);
+  const double stature = leg_and_trunk / kLegAndTrunkPerStature;
+  if (leg_and_trunk == 0.0 ||
+      (stature >= kPlausibleStatureM[0] && stature <= kPlausibleStatureM[1])) {
+    return std::nullopt;
+  }
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "the subject is about %.2f m tall (shank, thigh and hips-to-neck %.2f m), "
+                "outside %.1f-%.1f m: are the units (%.6g m per unit) right?",
+                stature, leg_and_trunk, kPlausibleStatureM[0], kPlausibleStatureM[1],
+                metres_per_unit);
+  return std::string(text);
+}
+
 }  // namespace
 
 MocapOrientation EstimateMocapOrientation(const MocapRecording& recording,
@@ -763,6 +988,9 @@ MocapOrientation EstimateMocapOrientation(const MocapRecording& recording,
                              ", the data face " + AxisName(front) + " (" + out.heading_from +
                              "); using " + AxisName(front));
     }
+  }
+  if (auto warning = StatureWarning(recording, map, metres_per_unit)) {
+    out.warnings.push_back(*warning);
   }
   return out;
 }

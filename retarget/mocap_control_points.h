@@ -101,6 +101,9 @@ struct MocapJointMap {
   std::optional<SourceAxes> axes;         // declared axes: a check against the data's
   MocapOrientationSpec orientation;       // how the vertical and heading are found
   std::vector<std::pair<std::string, MocapParameter>> parameters;
+  // Other names of a label (marker-set synonyms, e.g. LASI: LFWT), tried in order when the
+  // label itself matches nothing in the recording.
+  std::vector<std::pair<std::string, std::vector<std::string>>> synonyms;
   // Named computed points, referenced like labels (they shadow the recording's labels).
   std::vector<std::pair<std::string, MocapPointExpression>> computed;
   // Control point number n (1-based, SPEC 3 order) at index n - 1.
@@ -110,15 +113,21 @@ struct MocapJointMap {
   void Check() const;
 };
 
+// An adult's stature range (m): a subject outside it is a warning (wrong units, or offsets
+// read twice), and its shank + thigh + hips-to-neck is about this fraction of the stature.
+inline constexpr std::array<double, 2> kPlausibleStatureM = {1.2, 2.3};
+inline constexpr double kLegAndTrunkPerStature = 0.78;
+
 // The rotation from a trial's source axes to scan axes, found from its data.
 struct MocapOrientation {
   Eigen::Matrix3d scan_from_source = Eigen::Matrix3d::Identity();  // a rotation
   Eigen::Vector3d up_in_source = Eigen::Vector3d::UnitZ();         // unit
   Eigen::Vector3d front_in_source = Eigen::Vector3d::UnitX();      // unit, horizontal
-  bool up_on_axis = true;             // the vertical was snapped to a source axis
-  std::string heading_from;           // "hip centres", "progression" or "first frame"
-  int frames_used = 0;                // frames the estimate averaged
-  std::vector<std::string> warnings;  // contradictions with declared axes or the front check
+  bool up_on_axis = true;    // the vertical was snapped to a source axis
+  std::string heading_from;  // "hip centres", "progression" or "first frame"
+  int frames_used = 0;       // frames the estimate averaged
+  // Contradictions with declared axes or the front check; a subject of implausible stature.
+  std::vector<std::string> warnings;
 };
 
 // Control points per step in metres and scan axes, with a missing flag per point.
@@ -133,8 +142,35 @@ struct MocapControlPoints {
   int MissingCount() const;
 };
 
+// How a map's label name found a recording's label, most exact first: the same name; in
+// another case ("c7" for "C7"); past a subject prefix or namespace ("Subject:C7",
+// "mixamorig:Hips"); past that and a number suffix as well ("mixamorig:Hips_01").
+enum class LabelRule { kExact, kCase, kPrefix, kPrefixAndNumber, kSynonym };
+const char* LabelRuleName(LabelRule rule);  // "exact", "case-insensitive", ...
+
+struct LabelMatch {
+  int index = -1;  // into recording.labels
+  LabelRule rule = LabelRule::kExact;
+};
+
+// The recording label `name` stands for: the first rule above with exactly one match.
+std::optional<LabelMatch> MatchLabel(const MocapRecording& recording, std::string_view name);
+// Same, then the map's synonyms of `name` in order (rule kSynonym).
+std::optional<LabelMatch> MatchLabel(const MocapRecording& recording, const MocapJointMap& map,
+                                     std::string_view name);
+
+// Up to `count` recording labels nearest to `name` (edit distance, ignoring case, prefixes
+// and number suffixes), for "did you mean" messages.
+std::vector<std::string> NearestLabels(const MocapRecording& recording, std::string_view name,
+                                       int count = 3);
+
+// Every label the map reads that the recording lacks, as "control point <- label (did you
+// mean A, B?)" lines; empty when none is missing.
+std::vector<std::string> MissingLabels(const MocapJointMap& map, const MocapRecording& recording);
+
 // Indices of the recording labels the map reads; throws Error naming the control point and
-// the label when a label is not in the recording (or a joint offset needs BVH orientations).
+// the labels when labels are not in the recording (every one missing, with the nearest labels
+// of the recording), or a joint offset needs BVH orientations.
 std::vector<int> ReferencedLabels(const MocapJointMap& map, const MocapRecording& recording);
 
 // Metres per source unit: the map's declaration, else the recording's; throws when neither.

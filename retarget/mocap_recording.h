@@ -29,6 +29,8 @@ struct MocapRecording {
   std::vector<std::uint8_t> missing;  // same layout; 1 = point missing in that frame
   // BVH only (else empty): world_from_joint rotation per frame and joint, same layout.
   std::vector<Eigen::Quaterniond> orientations;
+  // BVH only (else empty): each label's parent label (-1 for a root), from the hierarchy.
+  std::vector<int> parents;
   // C3D only: subject measurements of the PROCESSING group by upper-case name
   // (e.g. LEFTKNEEWIDTH), lengths in the file's units.
   std::map<std::string, double> subject_parameters;

@@ -53,6 +53,18 @@ parameters:
   right_wrist_width: {file: [RWristWidth, RightWristWidth], default: 0.04}
   left_wrist_width: {file: [LWristWidth, LeftWristWidth], default: 0.04}
   right_elbow_width: {file: [RElbowWidth, RightElbowWidth], default: 0.08}
+# Classic names other labs and older marker sets give the same markers (tried when the file
+# lacks the Plug-in Gait name): front and back waist for the ASIS and PSIS (Helen Hayes,
+# MOTEK), shank for tibia, forearm.
+synonyms:
+  LASI: [LFWT]
+  RASI: [RFWT]
+  LPSI: [LBWT]
+  RPSI: [RBWT]
+  LTIB: [LSHN]
+  RTIB: [RSHN]
+  LFRA: [LFRM]
+  RFRA: [RFRM]
 computed:
   # Pelvis: a point ahead of mid-ASIS (mid-ASIS + (mid-ASIS - mid-PSIS)).
   pelvis_ahead: {weights: {LASI: 1, RASI: 1, LPSI: -0.5, RPSI: -0.5}}

@@ -4,6 +4,7 @@
 #include "io/legacy/data_file.h"
 #include "io/mocap/capture_floor.h"
 #include "io/mocap/joint_map.h"
+#include "io/mocap/map_lookup.h"
 #include "io/mocap/mocap_file.h"
 
 namespace mannequin {
@@ -11,8 +12,8 @@ namespace {
 
 AlignTargets MocapTargets(const std::string& targets, const std::string& map_path,
                           const FrameRange& frame, std::vector<std::string>& reader_warnings) {
-  const MocapJointMap map = ReadJointMap(map_path);
   const MocapRecording recording = ReadMocapFile(targets, {}, &reader_warnings);
+  const MocapJointMap map = JointMapFor(map_path, recording, {}, &reader_warnings);
   if (recording.frame_count < 1) {
     throw Error(ErrorLocation{targets, 0, "frames"}, "the file holds no frame");
   }

@@ -91,6 +91,7 @@ class Parser {
     rec.units = options.units;
     rec.metres_per_unit = options.metres_per_unit;
     rec.labels = labels_;
+    for (const Joint& joint : joints_) rec.parents.push_back(joint.parent);
     rec.Allocate(static_cast<int>(frame_lines.size()));
     rec.orientations.assign(rec.positions.size(), Eigen::Quaterniond::Identity());
     ComposeFrames(frame_lines, rec);
@@ -176,14 +177,17 @@ class Parser {
           const double v = values[joint.first_channel + k];
           const double radians = v * std::numbers::pi / 180.0;
           switch (joint.channels[k]) {
+            // A position channel is the joint's translation from its parent in place of
+            // that OFFSET component (Blender's and Assimp's importers): files repeat the
+            // OFFSET in the channels, or set a root OFFSET beside absolute positions.
             case Channel::kXpos:
-              translation.x() += v;
+              translation.x() = v;
               break;
             case Channel::kYpos:
-              translation.y() += v;
+              translation.y() = v;
               break;
             case Channel::kZpos:
-              translation.z() += v;
+              translation.z() = v;
               break;
             case Channel::kXrot:
               rotation = rotation * Eigen::AngleAxisd(radians, Eigen::Vector3d::UnitX());

@@ -20,9 +20,11 @@ struct BvhReadOptions {
 
 // Labels: every joint in hierarchy order, each End Site as "<parent>_end" right after its
 // parent's subtree. Rotation channels are degrees and compose in the order listed
-// (R = R_first * R_second * R_third); position channels add to the OFFSET. orientations hold
-// world_from_joint per frame (an End Site takes its parent's). Throws Error{file, line, field}.
-// Lenient where real files are (as Assimp and Blender are), with a warning appended to
+// (R = R_first * R_second * R_third); a position channel gives that component of the joint's
+// translation from its parent in place of its OFFSET (as Blender and Assimp read it; a root
+// with absolute positions ignores its OFFSET). orientations hold world_from_joint per frame
+// (an End Site takes its parent's); parents the hierarchy (-1 for a ROOT). Throws Error{file, line,
+// field}. Lenient where real files are (as Assimp and Blender are), with a warning appended to
 // `warnings` when not null: a frame count that disagrees with the frame lines (more lines:
 // the declared count is read; fewer: those present). Frame Time 0 or missing is an error
 // unless options.rate_hz gives the rate. Joint names may hold spaces (the rest of the line).

@@ -340,6 +340,45 @@ long long FrameCount(const std::string& name, const C3dDetails& details,
   return *from_parameters;
 }
 
+// Frames of one point whose coordinates are not finite, for one warning per point.
+struct NonFiniteSamples {
+  int count = 0, first = 0, last = 0;
+  void Add(int frame) {
+    if (count++ == 0) first = frame;
+    last = frame;
+  }
+};
+
+// Vicon names a subject's points "Prefix:Label" and declares the prefix in
+// SUBJECTS:LABEL_PREFIXES: with one subject, its prefix is dropped from the labels (the maps
+// name markers without it), unless that would make two labels the same.
+void StripDeclaredPrefix(const std::string& name, const std::vector<std::string>& prefixes,
+                         MocapRecording& rec, std::vector<std::string>* warnings) {
+  std::vector<std::string> declared;
+  for (const std::string& p : prefixes) {
+    if (!p.empty()) declared.push_back(p);
+  }
+  if (declared.size() != 1) return;
+  const std::string& prefix = declared.front();
+  std::vector<std::string> stripped = rec.labels;
+  int changed = 0;
+  for (std::string& label : stripped) {
+    if (label.size() > prefix.size() && label.compare(0, prefix.size(), prefix) == 0) {
+      label.erase(0, prefix.size());
+      ++changed;
+    }
+  }
+  std::vector<std::string> sorted = stripped;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
+    AddReadWarning(
+        warnings, ErrorLocation{name, 0, "SUBJECTS:LABEL_PREFIXES"},
+        "the declared prefix '" + prefix + "' is kept: without it two labels would be the same");
+    return;
+  }
+  if (changed > 0) rec.labels = std::move(stripped);
+}
+
 }  // namespace
 
 MocapRecording ParseC3d(const std::string& name, std::string_view data, C3dDetails* details_out,
@@ -426,6 +465,7 @@ MocapRecording ParseC3d(const std::string& name, std::string_view data, C3dDetai
   rec.Allocate(static_cast<int>(frames));
 
   const auto* base = reinterpret_cast<const std::uint8_t*>(data.data());
+  std::vector<NonFiniteSamples> non_finite(static_cast<std::size_t>(points));
   for (long long f = 0; f < frames; ++f) {
     const std::size_t frame_offset = data_offset + static_cast<std::size_t>(f) * frame_bytes;
     for (int i = 0; i < points; ++i) {
@@ -448,12 +488,25 @@ MocapRecording ParseC3d(const std::string& name, std::string_view data, C3dDetai
         continue;
       }
       if (!p.allFinite()) {
-        bytes.Fail("point data", "point '" + rec.labels[i] + "' at frame " + std::to_string(f) +
-                                     " has a non-finite coordinate but a valid residual");
+        // A gap, as ezc3d and BTK read it (writers leave NaN in unused points).
+        rec.missing[index] = 1;
+        non_finite[i].Add(static_cast<int>(f));
+        continue;
       }
       rec.positions[index] = p;
     }
   }
+  for (int i = 0; i < points; ++i) {
+    if (non_finite[i].count == 0) continue;
+    AddReadWarning(warnings, ErrorLocation{name, 0, "point data"},
+                   "point '" + rec.labels[i] +
+                       "' has a non-finite coordinate with a valid "
+                       "residual in " +
+                       std::to_string(non_finite[i].count) + " frame(s) (" +
+                       std::to_string(non_finite[i].first) + ".." +
+                       std::to_string(non_finite[i].last) + ", from 0); read as missing");
+  }
+  StripDeclaredPrefix(name, parameters.Strings("SUBJECTS:LABEL_PREFIXES"), rec, warnings);
   // Subject measurements (Vicon's PROCESSING group: LeftKneeWidth, InterAsisDistance, ...):
   // the first number of every numeric parameter, for joint maps that read them.
   for (const auto& [key, parameter] : details.parameters) {

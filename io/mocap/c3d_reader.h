@@ -2,7 +2,10 @@
 // section (groups and parameters with type and dimensions) and the 3-D point data. Intel,
 // DEC (VAX floats) and MIPS/SGI (big-endian) processor types; integer storage (POINT:SCALE > 0)
 // and real storage (POINT:SCALE < 0); POINT:LABELS, LABELS2..., RATE, UNITS, FRAMES,
-// DATA_START; a negative residual word marks a missing point; analog samples are skipped.
+// DATA_START; a negative residual word marks a missing point, and so does a non-finite
+// coordinate (one warning per point naming its frames); analog samples are skipped. With one
+// subject, the prefix it declares in SUBJECTS:LABEL_PREFIXES ("Name:") is dropped from the
+// labels.
 // Every read is bounds-checked: a corrupt file gives an Error, never an out-of-range read.
 #pragma once
 

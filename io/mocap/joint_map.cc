@@ -310,6 +310,20 @@ class MapParser : public YamlReader {
     }
   }
 
+  // synonyms: {LASI: [LFWT], LTIB: LSHN}: other names a marker set's labs write.
+  void ParseSynonyms(const YAML::Node& node, MocapJointMap& map) const {
+    for (const auto& [name, value] : Entries(node, "synonyms", {})) {
+      std::vector<std::string> names;
+      if (value.IsSequence()) {
+        for (const auto& item : value) names.push_back(Scalar(item, "synonyms " + name));
+      } else {
+        names.push_back(Scalar(value, "synonyms " + name));
+      }
+      if (names.empty()) Fail(value, "synonyms " + name, "expected a name or a list of names");
+      map.synonyms.emplace_back(name, std::move(names));
+    }
+  }
+
   void ParseParameters(const YAML::Node& node, MocapJointMap& map) const {
     for (const auto& [name, value] : Entries(node, "parameters", {})) {
       const std::string field = "parameters " + name;
@@ -341,7 +355,7 @@ class MapParser : public YamlReader {
     if (!root.IsMap()) Fail(root, "", "expected a joint map (a YAML mapping)");
     OnlyKeys(root, "",
              {"format", "marker_set", "units", "axes", "orientation", "parameters", "computed",
-              "points", "description"});
+              "synonyms", "points", "description"});
     if (root["format"]) {
       map.format = Scalar(root["format"], "format");
       if (map.format != "bvh" && map.format != "trc" && map.format != "c3d") {
@@ -365,6 +379,7 @@ class MapParser : public YamlReader {
     if (const YAML::Node axes = root["axes"]) map.axes = Axes(axes);
     if (root["orientation"]) ParseOrientation(root["orientation"], map);
     if (root["parameters"]) ParseParameters(root["parameters"], map);
+    if (root["synonyms"]) ParseSynonyms(root["synonyms"], map);
     if (const YAML::Node computed = root["computed"]) {
       // A bound keeps evaluation and the cycle search shallow on any input.
       if (computed.size() > 256) Fail(computed, "computed", "at most 256 computed points");

@@ -15,6 +15,8 @@
 //   parameters:                          # optional named lengths (metres)
 //     marker_diameter: 0.014
 //     left_knee_width: {file: [LKneeWidth, LeftKneeWidth], default: 0.105}  # C3D PROCESSING
+//   synonyms: {LASI: [LFWT], LTIB: LSHN}  # optional: other names of a label, tried in order
+//                                        # when the label itself is not in the file
 //   computed:                            # optional named points, referenced like labels
 //     wrist_bar: {mean: [LWRA, LWRB]}
 //   points:                              # all 24 control points, by canonical name

@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "io/mocap/auto_map.h"
+#include "retarget/mocap_control_points.h"
+#include "retarget/mocap_recording.h"
+
 namespace mannequin {
 
 // Names users type for the shipped maps and the file each one selects.
@@ -22,10 +26,17 @@ std::string NamedMapList();
 
 // `name_or_path` unchanged when it names an existing file; otherwise a name above (or a file
 // stem in one of `search_dirs`, with '-' for '_', e.g. "cmu-bvh") resolved to the first
-// directory holding it. Throws Error naming the flag, the directories searched and the names
-// known when it is neither.
+// directory holding it, even when the working folder holds a folder of that name. Throws
+// Error naming the flag, the directories searched and the names known when it is neither.
 std::string ResolveMapPath(const std::string& name_or_path,
                            const std::vector<std::string>& search_dirs,
                            const std::string& flag = "--map");
+
+// The joint map a `--map` value selects for `recording`, the one rule of every command:
+// "auto" recognises a humanoid BVH skeleton (io/mocap/auto_map.h; its unit guess is appended
+// to `warnings`), anything else is a map file or name as ResolveMapPath finds it.
+MocapJointMap JointMapFor(const std::string& map_value, const MocapRecording& recording,
+                          const std::vector<std::string>& search_dirs,
+                          std::vector<std::string>* warnings = nullptr);
 
 }  // namespace mannequin

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <unordered_set>
@@ -47,6 +48,17 @@ bool IsNanText(std::string_view cell) {
   return lower == "nan" || lower == "-nan";
 }
 
+// A count of the header: an integer, or a number with an integral value ("100.0", as some
+// writers print every header value).
+long long HeaderCount(const std::string& text, const ErrorLocation& where) {
+  double number = 0.0;
+  if (TryParseFiniteDouble(text, &number) && number == std::floor(number) &&
+      std::abs(number) < 9e15) {
+    return static_cast<long long>(number);
+  }
+  return ParseInteger(text, where);  // throws, naming the text
+}
+
 }  // namespace
 
 MocapRecording ParseTrc(const std::string& name, std::string text,
@@ -56,11 +68,13 @@ MocapRecording ParseTrc(const std::string& name, std::string text,
   if (Trim(reader.line()).substr(0, 12) != "PathFileType") {
     reader.Fail("header", "expected a TRC file starting with 'PathFileType'");
   }
+  // The two header lines split at any run of blanks and tabs, as OpenSim reads them: its own
+  // files separate the values by two tabs, and no field name or value holds a blank.
   reader.RequireLine("header field names (DataRate, NumFrames, NumMarkers, Units, ...)");
-  const std::vector<std::string_view> keys = Cells(reader.line());
+  const std::vector<std::string_view> keys = SplitWhitespace(reader.line());
   reader.RequireLine("header field values");
   const int values_line = reader.line_number();
-  const std::vector<std::string_view> values = Cells(reader.line());
+  const std::vector<std::string_view> values = SplitWhitespace(reader.line());
   if (values.size() < keys.size()) {
     reader.Fail("header values", "expected " + std::to_string(keys.size()) +
                                      " values under the field names, found " +
@@ -88,8 +102,8 @@ MocapRecording ParseTrc(const std::string& name, std::string text,
   rec.source = name;
   rec.rate_hz = ParseFiniteDouble(field("DataRate"), at("DataRate"));
   if (!(rec.rate_hz > 0.0)) throw Error(at("DataRate"), "must be positive");
-  const long long frames = ParseInteger(field("NumFrames"), at("NumFrames"));
-  const long long markers = ParseInteger(field("NumMarkers"), at("NumMarkers"));
+  const long long frames = HeaderCount(field("NumFrames"), at("NumFrames"));
+  const long long markers = HeaderCount(field("NumMarkers"), at("NumMarkers"));
   if (frames < 0) throw Error(at("NumFrames"), "must not be negative");
   if (markers < 0) throw Error(at("NumMarkers"), "must not be negative");
   rec.units = field("Units");

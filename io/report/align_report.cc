@@ -46,6 +46,19 @@ AlignGateResult EvaluateAlignGate(const AlignmentResult& result, const AlignGate
   return out;
 }
 
+namespace {
+
+// The targets reader's warnings, then the fit's own (a parameter at its bound), once each.
+std::vector<std::string> ReportWarnings(const AlignReportInput& input) {
+  std::vector<std::string> out = input.warnings;
+  for (const std::string& w : input.result->warnings) {
+    if (std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string AlignReportJson(const AlignReportInput& input) {
   const AlignmentResult& r = *input.result;
   nlohmann::json joints = nlohmann::json::array();
@@ -141,7 +154,7 @@ std::string AlignReportJson(const AlignReportInput& input) {
         {"passed", gate.passed},
         {"rms_failed", gate.rms_failed},
         {"failed_joints", failed}}},
-      {"warnings", input.warnings}};
+      {"warnings", ReportWarnings(input)}};
   return out.dump(2) + "\n";
 }
 

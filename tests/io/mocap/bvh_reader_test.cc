@@ -217,6 +217,57 @@ TEST(BvhReader, DeepNestingDoesNotOverflowTheStack) {
   EXPECT_DOUBLE_EQ(rec.At(0, depth - 1).y(), depth - 1.0);
 }
 
+// Position channels are the joint's translation from its parent in place of its OFFSET
+// (Blender's and Assimp's reading): a file that repeats each OFFSET in its channels keeps its
+// bone lengths, and a root OFFSET beside absolute positions does not lift the subject.
+TEST(BvhReader, PositionChannelsReplaceTheOffset) {
+  const std::string repeated = R"(HIERARCHY
+ROOT Hips
+{
+  OFFSET 0 0 0
+  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
+  JOINT Knee
+  {
+    OFFSET 0 -2 0
+    CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+    End Site
+    {
+      OFFSET 0 -3 0
+    }
+  }
+}
+MOTION
+Frames: 2
+Frame Time: 0.02
+0 10 0 0 0 0 0 -2 0 0 0 0
+0 10 0 0 0 0 0 -2.5 0 0 0 0
+)";
+  const MocapRecording rec = ParseBvh("repeated.bvh", repeated);
+  const double tolerance = 1e-12;
+  EXPECT_LT((rec.At(0, 1) - Eigen::Vector3d(0, 8, 0)).norm(), tolerance);    // not 6
+  EXPECT_LT((rec.At(1, 1) - Eigen::Vector3d(0, 7.5, 0)).norm(), tolerance);  // the channel's
+  EXPECT_LT((rec.At(1, 2) - Eigen::Vector3d(0, 4.5, 0)).norm(), tolerance);
+  EXPECT_EQ(rec.parents, (std::vector<int>{-1, 0, 1}));
+
+  std::string root_offset = kSmallBvh;
+  root_offset.replace(root_offset.find("OFFSET 0 0 0"), 12, "OFFSET 1 2 3");
+  const MocapRecording plain = ParseBvh("small.bvh", kSmallBvh);
+  const MocapRecording offset = ParseBvh("root_offset.bvh", root_offset);
+  ASSERT_EQ(offset.positions.size(), plain.positions.size());
+  for (std::size_t i = 0; i < plain.positions.size(); ++i) {
+    EXPECT_LT((offset.positions[i] - plain.positions[i]).norm(), tolerance) << i;
+  }
+  // One position channel replaces that component only.
+  std::string y_only = root_offset;
+  y_only.replace(y_only.find("CHANNELS 6 Xposition Yposition Zposition"), 40,
+                 "CHANNELS 4 Yposition");
+  y_only.replace(y_only.find("1 2 3 0 0 0"), 11, "2 0 0 0");
+  y_only.replace(y_only.find("0 0 0 90 0 0"), 12, "0 90 0 0");
+  const MocapRecording partial = ParseBvh("y_only.bvh", y_only);
+  EXPECT_LT((partial.At(0, 0) - Eigen::Vector3d(1, 2, 3)).norm(), tolerance);
+  EXPECT_LT((partial.At(1, 0) - Eigen::Vector3d(1, 0, 3)).norm(), tolerance);
+}
+
 // Real data: CMU subject 131 trial 01 "start, walk, stop" (../shared/data/cmu, +Y up, CMU
 // units of 0.05644 m). Frame-0 positions were computed independently (a Python forward
 // kinematics of the same file); the plausibility checks hold for any correct reader.

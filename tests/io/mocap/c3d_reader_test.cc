@@ -1,5 +1,6 @@
 #include "io/mocap/c3d_reader.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,6 +17,7 @@
 namespace mannequin {
 namespace {
 
+using ::testing::HasSubstr;
 using testing::SyntheticC3d;
 using testing::WriteSyntheticC3d;
 
@@ -177,12 +179,42 @@ TEST(C3dReader, RejectsMalformedHeaders) {
   expect_error(good.substr(0, good.size() - 512), "truncated point data");
 }
 
-TEST(C3dReader, NonFiniteCoordinateWithValidResidualIsAnError) {
+TEST(C3dReader, NonFiniteCoordinateWithValidResidualIsAGapWithOneWarning) {
   SyntheticC3d c = SmallC3d(C3dProcessor::kIntel, true);
-  c.positions[4].x() = std::nan("");
-  EXPECT_THROW(ParseC3d("nan.c3d", WriteSyntheticC3d(c)), Error);
-  c.residuals[4] = -1.0;  // the same NaN in a point marked missing is ignored
-  EXPECT_TRUE(ParseC3d("nan.c3d", WriteSyntheticC3d(c)).IsMissing(1, 1));
+  const int points = static_cast<int>(c.labels.size());
+  c.positions[4].x() = std::nan("");                                     // frame 1, point 1
+  c.positions[static_cast<std::size_t>(3) * points + 1].z() = INFINITY;  // frame 3, point 1
+  std::vector<std::string> warnings;
+  const MocapRecording rec = ParseC3d("nan.c3d", WriteSyntheticC3d(c), nullptr, &warnings);
+  EXPECT_TRUE(rec.IsMissing(1, 1));
+  EXPECT_TRUE(rec.IsMissing(3, 1));
+  EXPECT_FALSE(rec.IsMissing(0, 1));
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_THAT(warnings[0], HasSubstr("'" + c.labels[1] + "'"));
+  EXPECT_THAT(warnings[0], HasSubstr("2 frame(s) (1..3"));
+  c.residuals[4] = -1.0;  // the same NaN in a point marked missing is no warning
+  c.positions[static_cast<std::size_t>(3) * points + 1].z() = 0.0;
+  warnings.clear();
+  EXPECT_TRUE(ParseC3d("nan.c3d", WriteSyntheticC3d(c), nullptr, &warnings).IsMissing(1, 1));
+  EXPECT_TRUE(warnings.empty());
+}
+
+TEST(C3dReader, DeclaredSubjectPrefixIsDroppedFromLabels) {
+  SyntheticC3d c = SmallC3d(C3dProcessor::kIntel, true);
+  const std::vector<std::string> plain = c.labels;
+  for (std::string& label : c.labels) label = "Jane:" + label;
+  c.label_prefix = "Jane:";
+  EXPECT_EQ(ParseC3d("prefixed.c3d", WriteSyntheticC3d(c)).labels, plain);
+  // A prefix that would make two labels the same is kept, with a warning.
+  c.labels[1] = plain[0];
+  std::vector<std::string> warnings;
+  const MocapRecording kept = ParseC3d("clash.c3d", WriteSyntheticC3d(c), nullptr, &warnings);
+  EXPECT_EQ(kept.labels[0], "Jane:" + plain[0]);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_THAT(warnings[0], HasSubstr("LABEL_PREFIXES"));
+  // No declared prefix: the labels stay as written.
+  c.label_prefix.clear();
+  EXPECT_EQ(ParseC3d("undeclared.c3d", WriteSyntheticC3d(c)).labels[0], "Jane:" + plain[0]);
 }
 
 TEST(C3dReader, EveryTruncationAndRandomCorruptionFailsCleanly) {

@@ -3,9 +3,9 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <cstdint>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <functional>
 #include <string>
@@ -28,10 +28,11 @@ struct SyntheticC3d {
   int frames = 0;
   int analog_words = 0;  // per frame, filled with a recognisable pattern
   int first_frame = 1;
-  int header_last_frame = -1;          // -1: first_frame + frames - 1
-  int point_frames_parameter = -1;     // -1: frames (stored as int16 bits)
-  bool trial_actual_fields = false;    // write TRIAL:ACTUAL_START/END_FIELD
+  int header_last_frame = -1;        // -1: first_frame + frames - 1
+  int point_frames_parameter = -1;   // -1: frames (stored as int16 bits)
+  bool trial_actual_fields = false;  // write TRIAL:ACTUAL_START/END_FIELD
   bool write_point_scale = true;
+  std::string label_prefix;  // written as SUBJECTS:LABEL_PREFIXES when not empty
 };
 
 class C3dBytes {
@@ -104,25 +105,33 @@ inline std::string WriteSyntheticC3d(const SyntheticC3d& c) {
   const double signed_scale = c.real_storage ? -c.scale : c.scale;
   if (c.write_point_scale) parameter("SCALE", 1, 4, {}, [&](C3dBytes& b) { b.F32(signed_scale); });
   parameter("RATE", 1, 4, {}, [&](C3dBytes& b) { b.F32(c.rate); });
-  parameter("UNITS", 1, -1, {static_cast<int>(c.units.size())}, [&](C3dBytes& b) { b.Text(c.units); });
+  parameter("UNITS", 1, -1, {static_cast<int>(c.units.size())},
+            [&](C3dBytes& b) { b.Text(c.units); });
   for (int start = 0, k = 1; start < points; start += 255, ++k) {
     const int count = std::min(255, points - start);
     const std::string name = k == 1 ? "LABELS" : "LABELS" + std::to_string(k);
-    parameter(name, 1, -1, {8, count}, [&](C3dBytes& b) {
+    std::size_t width = 8;
+    for (const std::string& label : c.labels) width = std::max(width, label.size());
+    parameter(name, 1, -1, {static_cast<int>(width), count}, [&](C3dBytes& b) {
       for (int i = start; i < start + count; ++i) {
         std::string label = c.labels[i];
-        label.resize(8, ' ');
+        label.resize(width, ' ');
         b.Text(label);
       }
     });
   }
+  if (!c.label_prefix.empty()) {
+    group("SUBJECTS", 3);
+    parameter("LABEL_PREFIXES", 3, -1, {static_cast<int>(c.label_prefix.size()), 1},
+              [&](C3dBytes& b) { b.Text(c.label_prefix); });
+  }
   if (c.trial_actual_fields) {
     group("TRIAL", 2);
     const int last = c.first_frame + c.frames - 1;
-    parameter("ACTUAL_START_FIELD", 2, 2, {2}, [&](C3dBytes& b) {
-      b.U16(c.first_frame & 0xffff), b.U16(c.first_frame >> 16);
-    });
-    parameter("ACTUAL_END_FIELD", 2, 2, {2}, [&](C3dBytes& b) { b.U16(last & 0xffff), b.U16(last >> 16); });
+    parameter("ACTUAL_START_FIELD", 2, 2, {2},
+              [&](C3dBytes& b) { b.U16(c.first_frame & 0xffff), b.U16(c.first_frame >> 16); });
+    parameter("ACTUAL_END_FIELD", 2, 2, {2},
+              [&](C3dBytes& b) { b.U16(last & 0xffff), b.U16(last >> 16); });
   }
   params.U8(0), params.U8(0);
   const int param_blocks = static_cast<int>((params.out.size() + 4 + 511) / 512);

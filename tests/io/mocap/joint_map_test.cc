@@ -167,6 +167,61 @@ TEST(JointMap, DegenerateHeadingNamesThePoints) {
   }
 }
 
+// Labels as labs write them: a subject prefix or namespace, another case, a number suffix;
+// the rule that matched is told, and an ambiguous label matches nothing.
+TEST(JointMapLabels, MatchIgnoringCasePrefixesAndNumbersInThatOrder) {
+  MocapRecording rec;
+  rec.labels = {"Jane:C7", "mixamorig:Hips_01", "lasi", "T10", "A:STRN", "B:STRN", "t10"};
+  auto rule = [&](const char* name) {
+    const auto match = MatchLabel(rec, name);
+    return match ? std::string(LabelRuleName(match->rule)) + " " + rec.labels[match->index]
+                 : std::string("none");
+  };
+  EXPECT_EQ(rule("T10"), "exact T10");
+  EXPECT_EQ(rule("LASI"), "case-insensitive lasi");
+  EXPECT_EQ(rule("C7"), "prefix/namespace ignored Jane:C7");
+  EXPECT_EQ(rule("Hips"), "prefix/namespace and number suffix ignored mixamorig:Hips_01");
+  EXPECT_EQ(rule("STRN"), "none");  // two subjects' STRN: ambiguous
+  EXPECT_EQ(rule("RASI"), "none");
+  // Malformed names match nothing and do not crash.
+  for (const char* odd : {"", ":", "_01", "|", "a:b:"}) EXPECT_EQ(rule(odd), "none") << odd;
+}
+
+// A missing label names every one at once, each with the nearest labels of the file, and a
+// map's synonyms are tried when the label itself is absent.
+TEST(JointMapLabels, EveryMissingLabelListedWithSuggestionsAndSynonymsTried) {
+  std::string yaml = SyntheticMap("{frontal: x, lateral: y, up: z}");
+  yaml.replace(yaml.find("points:"), 7, "synonyms: {J5: [X5, Y5]}\npoints:");
+  const MocapJointMap map = ParseJointMap("syn.yaml", yaml);
+  MocapRecording rec = SyntheticRecording(2);
+  rec.labels[4] = "Y5";             // J5 through its second synonym
+  rec.labels[0] = "Subject:J01";    // J1: prefix and the number is another
+  rec.labels[2] = "Subject:Q3";     // J3 gone; nothing close
+  rec.labels[12] = "Subject:J13x";  // J13: one edit away
+  const auto j5 = MatchLabel(rec, map, "J5");
+  ASSERT_TRUE(j5);
+  EXPECT_EQ(j5->index, 4);
+  EXPECT_EQ(j5->rule, LabelRule::kSynonym);
+  const std::vector<std::string> missing = MissingLabels(map, rec);
+  ASSERT_EQ(missing.size(), 3u) << ::testing::PrintToString(missing);
+  EXPECT_EQ(missing[0].rfind("neck <- J1", 0), 0u) << missing[0];
+  EXPECT_NE(missing[2].find("did you mean Subject:J13x"), std::string::npos) << missing[2];
+  try {
+    ComputeMocapControlPoints(rec, map, {0});
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    for (const char* needle : {"3 label(s)", "J1", "J3", "J13", "Subject:J13x"}) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  }
+  // Malformed synonyms are refused.
+  std::string bad = yaml;
+  bad.replace(bad.find("{J5: [X5, Y5]}"), 14, "{J5: []}");
+  EXPECT_THROW(ParseJointMap("bad.yaml", bad), Error);
+  bad.replace(bad.find("{J5: []}"), 8, "{J5: {a: b}}");
+  EXPECT_THROW(ParseJointMap("bad.yaml", bad), Error);
+}
+
 TEST(JointMap, RejectsBadMaps) {
   auto expect_error = [](const std::string& yaml, const std::string& needle) {
     try {

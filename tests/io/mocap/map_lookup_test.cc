@@ -41,6 +41,27 @@ TEST(MapLookup, NamesResolveInSearchOrderAndPathsStayPaths) {
   EXPECT_THROW(ResolveMapPath("no/such/map.yaml", dirs), Error);
 }
 
+// A bare name is the shipped map even when the working folder holds a folder of that name;
+// a folder that is no map name is still refused as a directory.
+TEST(MapLookup, BareNameBesideAFolderOfThatNameIsTheShippedMap) {
+  const fs::path root = testing::TempDir("map_lookup_folder");
+  fs::create_directories(root / "work" / "cmu");
+  fs::create_directories(root / "work" / "mymaps");
+  fs::create_directories(root / "maps");
+  std::ofstream(root / "maps" / "cmu_bvh.yaml") << "format: bvh\n";
+  const std::vector<std::string> dirs = {(root / "maps").string()};
+  const fs::path previous = fs::current_path();
+  fs::current_path(root / "work");
+  EXPECT_EQ(ResolveMapPath("cmu", dirs), (root / "maps" / "cmu_bvh.yaml").string());
+  try {
+    ResolveMapPath("mymaps", dirs);
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("is a directory"));
+  }
+  fs::current_path(previous);
+}
+
 TEST(MapLookup, EveryShippedNameIsInDataMaps) {
   const std::vector<std::string> dirs = {std::string(MANNEQUIN_SOURCE_DIR) + "/data/maps"};
   for (const NamedMap& map : NamedMaps()) {

@@ -56,6 +56,29 @@ TEST(TrcReader, RejectsMalformedInputNamingTheLine) {
   expect_error(SmallTrc("1", "1\t0.0\t1\t2\t3\t4\t5\t6\n") + "1\n", "Frame# and Time");
 }
 
+// OpenSim's own files separate the header values by two tabs and print counts as "100.0":
+// read as OpenSim reads them (blanks and tabs collapse; an integral number is a count).
+TEST(TrcReader, HeaderValuesAsOpenSimWritesThem) {
+  const std::string row = "1\t0.0\t1\t2\t3\t4\t5\t6\n";
+  std::string text = SmallTrc("1.0", row);
+  const std::string values = "60.00\t60.00\t1.0\t2\tmm";
+  text.replace(text.find(values), values.size(), "60.00\t\t60.00\t\t1.0\t\t2.0\t\tmm\t");
+  const MocapRecording rec = ParseTrc("opensim.trc", text);
+  EXPECT_EQ(rec.frame_count, 1);
+  EXPECT_EQ(rec.units, "mm");
+  EXPECT_EQ(rec.labels, (std::vector<std::string>{"A", "B"}));
+  EXPECT_EQ(rec.At(0, 1), Eigen::Vector3d(4, 5, 6));
+  // Malformed: a count that is not whole, or not a number, names the field.
+  for (const char* bad : {"1.5", "1e400", "one"}) {
+    try {
+      ParseTrc("bad.trc", SmallTrc(bad, row));
+      ADD_FAILURE() << bad;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("NumFrames"), std::string::npos) << e.what();
+    }
+  }
+}
+
 // Header counts that disagree with the rows are read as the rows say, with one warning each
 // naming the header line; a huge NumFrames allocates nothing.
 TEST(TrcReader, HeaderCountsThatDisagreeWarn) {

@@ -1,7 +1,10 @@
 // The BVH reader against a peer: Assimp's BVH importer on every BVH file of Debian's
 // assimp-testmodels (/usr/share/assimp/models/BVH: two CMU trials and Boxing_Toes, whose
-// header declares one frame fewer than it holds). Both read the same frames at the same rate,
-// and every joint and End Site lands at the same world position on several frames.
+// header declares one frame fewer than it holds), and on the position-channel cases of
+// fixtures/motion (non-root joints whose position channels repeat their OFFSET, a root OFFSET
+// beside absolute positions: both read in place of the OFFSET). Both read the same frames at
+// the same rate, and every joint and End Site lands at the same world position (every frame of
+// the fixtures, 400 spread over each long trial and its last).
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
 
@@ -76,6 +79,9 @@ TEST(BvhReaderPeer, AgreesWithAssimpOnEveryTestModel) {
   }
   std::sort(paths.begin(), paths.end());
   ASSERT_GE(paths.size(), 3u);
+  for (const char* fixture : {"mixamo_cm_joint_positions.bvh", "vrm_m_root_offset.bvh"}) {
+    paths.push_back(std::string(MANNEQUIN_SOURCE_DIR) + "/fixtures/motion/" + fixture);
+  }
   // Assimp stores keys as 32-bit floats (ai_real): its positions carry float rounding through
   // the chain, about 1e-7 of the figure's size per joint; ours are doubles.
   const double relative_tolerance = 1e-6;
@@ -98,7 +104,11 @@ TEST(BvhReaderPeer, AgreesWithAssimpOnEveryTestModel) {
     const AssimpPose pose(*scene);
     double worst = 0.0;
     const int n = ours.frame_count;
-    for (int f : {0, 1, n / 3, n / 2, (2 * n) / 3, n - 1}) {
+    // Every frame of the fixtures, some 400 spread over each long trial (a unit test's time).
+    std::vector<int> frames;
+    for (int f = 0; f < n; f += std::max(1, n / 400)) frames.push_back(f);
+    if (frames.back() != n - 1) frames.push_back(n - 1);
+    for (int f : frames) {
       const auto theirs = pose.At(static_cast<unsigned>(f));
       EXPECT_EQ(theirs.size(), static_cast<std::size_t>(ours.LabelCount()));
       double extent = 0.0;
