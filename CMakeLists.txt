@@ -35,7 +35,8 @@ find_package(ZLIB REQUIRED)
 find_package(PNG REQUIRED)
 find_package(assimp 5 REQUIRED)  # only the FBX/Collada plugin links it (io/mesh/assimp_plugin.h)
 
-# Floors, lowest first: core <- body, kinematics <- calib, retarget, batch <- io <- app.
+# Floors, lowest first: core <- body, kinematics <- calib, retarget, batch <- io <- workflows
+# <- app.
 add_subdirectory(core)
 add_subdirectory(body)
 add_subdirectory(kinematics)
@@ -43,6 +44,7 @@ add_subdirectory(calib)
 add_subdirectory(retarget)
 add_subdirectory(batch)
 add_subdirectory(io)
+add_subdirectory(workflows)
 add_subdirectory(app)
 
 # Installable package: `cmake --install` puts the CLI, the libraries, their headers and a

@@ -5,7 +5,7 @@ target_compile_options(mannequin PRIVATE ${MANNEQUIN_WARNINGS})
 target_compile_definitions(mannequin PRIVATE
   MANNEQUIN_VERSION="${PROJECT_VERSION}"
   MANNEQUIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-foreach(lib body kinematics calib retarget io io_legacy io_mesh io_mocap io_model io_config io_landmarks io_report io_render io_batch io_contact batch)
+foreach(lib body kinematics calib retarget io io_legacy io_mesh io_mocap io_model io_config io_landmarks io_report io_render io_batch io_contact batch workflows)
   if(TARGET ${lib})
     target_link_libraries(mannequin PRIVATE mannequin::${lib})
   endif()

@@ -2,16 +2,9 @@
 // [--frame K] [--junit J.xml] [--markdown M.md] [--max-rms M] [--max-error M]
 // [--scale-segments | --no-scale] [--floor Z] [--loss none|huber|cauchy] [--loss-scale S]
 // [--config C.yaml]: fits the mannequin to one frame of a motion (SPEC 6.5) and gates on the
-// residuals (exit 1).
-//
-// Scaling and floor by target kind (docs/real_data.md): mocap is another person than the
-// scan, so the per-axis scale factors are fitted and the feet put on the capture's floor
-// (io/mocap/capture_floor.h). Mocap is a file read through --map, or an animation data file
-// whose sidecar says `source: mocap` (control-points --from mocap writes it, with the floor
-// as `floor_z`); a data file of DH FK (`source: dh`, fk and control-points --from dh) or of
-// unstated source is the scan's own model: s = 1, no floor. --scale-segments, --no-scale and
-// --floor override.
-#include <filesystem>
+// residuals (exit 1). What it decides (scaling and floor by target kind): workflows/align.h.
+#include "workflows/align.h"
+
 #include <iostream>
 
 #include "app/command.h"
@@ -19,16 +12,8 @@
 #include "app/conventions.h"
 #include "app/file_options.h"
 #include "batch/cli_flags.h"
-#include "calib/alignment.h"
-#include "calib/scan_joints.h"
 #include "core/error.h"
-#include "io/atomic_file.h"
 #include "io/cli_values.h"
-#include "io/config/align_options_file.h"
-#include "io/config/align_targets.h"
-#include "io/legacy/data_file.h"
-#include "io/legacy/mannequin_directory.h"
-#include "io/report/align_report.h"
 
 namespace mannequin::app {
 namespace {
@@ -52,56 +37,34 @@ struct AlignCliOptions {
   bool no_scale = false;        // --no-scale: force it off
 };
 
-// The targets of --frame (io/config/align_targets.h); the reader's and the orientation's
-// warnings go to stderr and to `warnings` (the report's).
-AlignTargets LoadAlignTargets(const AlignCliOptions& cli, std::vector<std::string>& warnings) {
-  const FrameRange frame = ParseSingleFrame(cli.frame, "--frame");
-  AlignTargets out;
-  try {
-    out = ReadAlignTargets(cli.targets, ResolveMap(cli.map), frame, warnings);
-  } catch (const Error&) {
-    PrintWarnings(warnings);
-    throw;
-  }
-  PrintWarnings(warnings);
-  for (const std::string& w : out.orientation_warnings) {
-    std::cerr << "warning: " << cli.map << ": " << w << "\n";
-    warnings.push_back(cli.map + ": " + w);
-  }
-  return out;
-}
-
-// Defaults, then the YAML (--config, or align.yaml beside the mannequin), then the flags.
-AlignOptions LoadAlignOptions(const AlignCliOptions& cli, const AlignTargets& targets) {
-  AlignOptions options;
-  // Another person than the scan: scale and stand on the floor by default.
-  options.scale_segments = targets.mocap;
-  options.floor_height = targets.floor_height;
-  const std::string beside = AlignOptionsPathBesideMannequin(cli.mannequin);
-  if (!cli.config.empty()) {
-    options = ReadAlignOptionsFile(cli.config, options);
-  } else if (std::filesystem::exists(beside)) {
-    options = ReadAlignOptionsFile(beside, options);
-  }
-  if (cli.scale_segments && cli.no_scale) {
-    throw Error(ErrorLocation{"", 0, "--no-scale"}, "contradicts --scale-segments");
-  }
-  if (cli.scale_segments) options.scale_segments = true;
-  if (cli.no_scale) options.scale_segments = false;
-  if (!cli.floor.empty()) options.floor_height = ParseLength(cli.floor, "--floor");
-  options.loss.kind = LossFlag(cli.loss, options.loss.kind);
-  if (cli.loss_scale) options.loss.scale = *cli.loss_scale;
-  try {
-    options.Check();
-  } catch (const Error& e) {
-    throw Error(ErrorLocation{"", 0, "options"}, e.problem());
-  }
-  return options;
-}
-
 std::optional<double> GateOf(const std::string& text, const char* flag) {
   if (text.empty()) return std::nullopt;
   return ParseResidualGate(text, flag);
+}
+
+// The flags as a request: lengths and gates parsed, the scale flags checked against each
+// other.
+AlignRequest RequestOf(const AlignCliOptions& o) {
+  AlignRequest request;
+  request.mannequin = o.mannequin;
+  request.targets = o.targets;
+  request.map = o.map;
+  request.frame = ParseSingleFrame(o.frame, "--frame");
+  request.out = o.out;
+  request.report = o.report;
+  request.junit = o.junit;
+  request.markdown = o.markdown;
+  request.config = o.config;
+  request.gate = {GateOf(o.max_rms, "--max-rms"), GateOf(o.max_error, "--max-error")};
+  if (o.scale_segments && o.no_scale) {
+    throw Error(ErrorLocation{"", 0, "--no-scale"}, "contradicts --scale-segments");
+  }
+  if (o.scale_segments) request.scale_segments = true;
+  if (o.no_scale) request.scale_segments = false;
+  if (!o.floor.empty()) request.floor_height = ParseLength(o.floor, "--floor");
+  if (!o.loss.empty()) request.loss = LossFlag(o.loss, RobustLoss::kNone);
+  request.loss_scale = o.loss_scale;
+  return request;
 }
 
 // One line per group with its scale factors per axis, and the feet against the floor.
@@ -163,55 +126,25 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
                   "Alignment YAML (default: align.yaml beside the mannequin, if present)")
       ->check(ExistingFileCheck());
   OnRun(cmd, cli, exit_code, [](AlignCliOptions& o) {
-    const AlignGate gate_limits{GateOf(o.max_rms, "--max-rms"), GateOf(o.max_error, "--max-error")};
-    std::vector<std::string> warnings;
-    const AlignTargets targets = LoadAlignTargets(o, warnings);
-    const AlignOptions options = LoadAlignOptions(o, targets);
-    const MannequinSegments segments = ReadMannequinDirectory(o.mannequin);
-    ScanJoints scan;
-    try {
-      ScanJointOptions scan_options;
-      scan_options.up = options.scan_from_body.col(2);
-      scan = FindScanJoints(segments, scan_options);
-    } catch (const Error& e) {
-      throw Error(ErrorLocation{o.mannequin, 0, "mannequin"}, e.problem());
-    }
-    AlignmentResult result;
-    try {
-      result = Align(scan, targets.joints, options);
-    } catch (const Error& e) {
-      // Degenerate targets (coincident joints) are bad input of that frame.
-      if (e.problem().rfind("targets:", 0) != 0) throw;
-      throw Error(ErrorLocation{o.targets, 0, "frame " + std::to_string(targets.frame)},
-                  e.problem());
-    }
-
-    WriteMannequinDirectory(o.out, ApplyAlignment(segments, result));
-    AlignReportInput report{&result, options, gate_limits, o.mannequin, o.targets, warnings};
-    report.frame = targets.frame;
-    report.target_kind = o.map.empty() ? "data" : "mocap";
-    report.target_source = std::string(MotionSourceName(targets.source));
-    WriteStringAtomically(o.report, AlignReportJson(report));
-    if (!o.junit.empty()) WriteStringAtomically(o.junit, AlignJunitXml(report));
-    if (!o.markdown.empty()) WriteStringAtomically(o.markdown, AlignMarkdown(report));
-
-    const AlignGateResult gate = EvaluateAlignGate(result, report.gate);
+    const AlignRequest request = RequestOf(o);
+    const AlignResult run = RunAlign(request, StderrLog());
+    const AlignmentResult& result = run.fit;
     std::cout << "align: rms " << result.final.rms * 1000.0 << " mm, max "
               << result.final.max * 1000.0 << " mm (initial rms " << result.initial.rms * 1000.0
               << " mm), " << result.solver.iterations << " iterations, "
               << result.solver.termination << "\n";
     PrintScalesAndFloor(result);
-    if (!gate.passed) {
+    if (!run.gate.passed) {
       std::cerr << "mannequin: align: quality gate failed:";
-      if (gate.rms_failed) {
-        std::cerr << " rms " << result.final.rms << " m > " << *gate_limits.max_rms << " m";
+      if (run.gate.rms_failed) {
+        std::cerr << " rms " << result.final.rms << " m > " << *request.gate.max_rms << " m";
       }
-      for (int j : gate.failed_joints) {
+      for (int j : run.gate.failed_joints) {
         std::cerr << " " << kJoints[j].name << " " << result.final.joints[j].error << " m";
       }
       std::cerr << "\n";
     }
-    return gate.passed ? 0 : 1;
+    return run.gate.passed ? 0 : 1;
   });
 }
 

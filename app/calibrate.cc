@@ -2,25 +2,16 @@
 // [--frames A:B]) --out MODEL.yaml --report R.json [--max-rms M] [--max-error M]: DH link
 // lengths and the posture of every frame from a scan's edge centroids or from mocap joint
 // centres (SPEC 6.4, calib/link_lengths.h); exit 1 when a gate is exceeded.
+#include "workflows/calibrate.h"
+
 #include <iostream>
-#include <map>
 
 #include "app/command.h"
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
 #include "batch/cli_flags.h"
-#include "calib/link_lengths.h"
-#include "calib/scan_joints.h"
-#include "core/error.h"
-#include "io/atomic_file.h"
 #include "io/cli_values.h"
-#include "io/legacy/data_file.h"
-#include "io/legacy/mannequin_directory.h"
-#include "io/mocap/joint_map.h"
-#include "io/mocap/mocap_file.h"
-#include "io/model/dh_model_file.h"
-#include "io/report/calibrate_report.h"
 
 namespace mannequin::app {
 namespace {
@@ -34,83 +25,13 @@ struct CalibrateCliOptions {
   bool neutral = false;
 };
 
-// The scan's edge centroids (one frame).
-CalibrationTargets LoadScanTargets(const CalibrateCliOptions& cli) {
-  const MannequinSegments segments = ReadMannequinDirectory(cli.mannequin);
-  try {
-    return TargetsOfScan(
-        FindScanJoints(std::vector<BodySegment>(segments.begin(), segments.end())));
-  } catch (const Error& e) {
-    throw Error(ErrorLocation{cli.mannequin, 0, "mannequin"}, e.problem());
-  }
-}
-
-// Joint centres of the --frames range: mocap through the joint map (a joint whose labels are
-// missing in a frame is left out of that frame), or an animation data file.
-CalibrationTargets LoadJointTargets(const CalibrateCliOptions& cli) {
-  const FrameRange range = cli.frames.empty() ? FrameRange::All() : ParseFrameRange(cli.frames);
-  ControlPointSeries series;
-  std::vector<int> numbers;
-  std::vector<std::uint8_t> missing;
-  if (!cli.map.empty()) {
-    const MocapJointMap map = ReadJointMap(ResolveMap(cli.map));
-    const MocapRecording recording = ReadMocapFile(cli.targets);
-    const FrameRange::Resolved frames = range.Resolve(recording.frame_count);
-    for (int f = frames.begin; f < frames.end; ++f) numbers.push_back(f);
-    MocapControlPoints points = ComputeMocapControlPoints(recording, map, numbers);
-    series = std::move(points.series);
-    numbers = points.source_frames;
-    missing = std::move(points.missing);
-  } else {
-    const ControlPointSeries all = ReadDataFile(cli.targets);
-    const FrameRange::Resolved frames = range.Resolve(all.StepCount());
-    series.point_count = all.point_count;
-    for (int f = frames.begin; f < frames.end; ++f) {
-      numbers.push_back(f);
-      for (int n = 1; n <= all.point_count; ++n) series.points.push_back(all.At(f, n));
-    }
-  }
-  try {
-    return TargetsOfSeries(series, numbers, missing);
-  } catch (const Error& e) {
-    throw Error(ErrorLocation{cli.targets, 0, e.where().field}, e.problem());
-  }
-}
-
-// Defaults, then the flags. Several mocap frames default to a Cauchy loss: a noisy frame
-// then weighs less than the rest.
-LinkLengthOptions LoadCalibrateOptions(const CalibrateCliOptions& cli, int frames) {
-  LinkLengthOptions solve;
-  solve.loss.kind = LossFlag(cli.loss, frames > 1 ? RobustLoss::kCauchy : RobustLoss::kNone);
-  solve.loss.scale = cli.loss_scale;
-  solve.fit_translation = !cli.fixed_origin;
-  solve.fit_posture = !cli.neutral;
-  try {
-    solve.Check();
-  } catch (const Error& e) {
-    throw Error(ErrorLocation{"", 0, "options"}, e.problem());
-  }
-  return solve;
-}
-
-void CheckSources(const CalibrateCliOptions& cli) {
-  if (cli.mannequin.empty() == cli.targets.empty()) {
-    throw Error(ErrorLocation{"", 0, "--mannequin/--targets"},
-                "give exactly one of --mannequin DIR (a scan) or --targets FILE (joint centres)");
-  }
-  if (!cli.mannequin.empty() && (!cli.map.empty() || !cli.frames.empty())) {
-    throw Error(ErrorLocation{"", 0, cli.map.empty() ? "--frames" : "--map"},
-                "only with --targets (a scan is one frame)");
-  }
-}
-
-void PrintSummary(const LinkLengthResult& result, const CalibrateGate& gate) {
+void PrintSummary(const LinkLengthResult& result, const CalibrateGate& gate,
+                  const CalibrateGateResult& verdict) {
   std::cerr << "mannequin: calibrate: " << result.lengths.size() << " lengths, "
             << result.frames.size() << (result.frames.size() == 1 ? " frame" : " frames")
             << ", joint RMS " << result.rms * 1000.0 << " mm, max " << result.max * 1000.0
             << " mm, " << result.unobservable.size() << " unobservable parameters, "
             << result.solver.iterations << " iterations\n";
-  const CalibrateGateResult verdict = EvaluateCalibrateGate(result, gate);
   if (!verdict.passed) {
     std::cerr << "mannequin: calibrate: quality gate failed:";
     if (verdict.rms_failed) std::cerr << " rms " << result.rms << " m > " << *gate.max_rms;
@@ -157,40 +78,28 @@ void AddCalibrateCommand(CLI::App& root, int& exit_code) {
   cmd->add_flag("--neutral", cli->neutral,
                 "Take every frame as the neutral posture (q = 0) instead of fitting it");
   OnRun(cmd, cli, exit_code, [](CalibrateCliOptions& o) {
-    CheckSources(o);
-    CalibrateGate gate;
-    if (!o.max_rms.empty()) gate.max_rms = ParseResidualGate(o.max_rms, "--max-rms");
-    if (!o.max_error.empty()) gate.max_error = ParseResidualGate(o.max_error, "--max-error");
-    const DhModel model = ReadDhModelFile(o.model);
-    if (!model.calibration) {
-      throw Error(ErrorLocation{o.model, 0, "calibration"},
-                  "the template has no calibration: section (which d/a are free)");
+    CalibrateRequest request;
+    request.model = o.model;
+    request.mannequin = o.mannequin;
+    request.targets = o.targets;
+    request.map = o.map;
+    request.out = o.out;
+    request.report = o.report;
+    request.markdown = o.markdown;
+    if (!o.frames.empty()) request.frames = ParseFrameRange(o.frames);
+    if (!o.max_rms.empty()) request.gate.max_rms = ParseResidualGate(o.max_rms, "--max-rms");
+    if (!o.max_error.empty()) {
+      request.gate.max_error = ParseResidualGate(o.max_error, "--max-error");
     }
-    DhCalibrationSettings settings = *model.calibration;
-    if (o.stature) settings.stature = *o.stature;
-    if (o.symmetry_weight) settings.symmetry_weight = *o.symmetry_weight;
-
-    const CalibrationTargets targets = o.targets.empty() ? LoadScanTargets(o) : LoadJointTargets(o);
-    // The Winter priors are ratios of the subject's stature: a scan measures its own, the
-    // model file's `stature` is the template's subject (--stature overrides both).
-    if (!o.stature && settings.stature && targets.stature) {
-      std::cerr << "note: the Winter ratio priors use the scan's stature " << *targets.stature
-                << " m (the template's is " << *settings.stature << " m; --stature sets it)\n";
-      settings.stature = *targets.stature;
-    }
-    const LinkLengthOptions solve =
-        LoadCalibrateOptions(o, static_cast<int>(targets.frames.size()));
-    const LinkLengthResult result = CalibrateLinkLengths(model, settings, targets, solve);
-
-    const CalibrateReportInputs inputs{o.model, o.mannequin, o.out, o.targets, o.map};
-    WriteDhModelFile(o.out, result.calibrated);
-    WriteStringAtomically(o.report,
-                          CalibrateReportJson(result, inputs, solve.correlation_threshold, gate));
-    if (!o.markdown.empty()) {
-      WriteStringAtomically(o.markdown, CalibrateReportMarkdown(result, inputs));
-    }
-    PrintSummary(result, gate);
-    return EvaluateCalibrateGate(result, gate).passed ? 0 : 1;
+    request.stature = o.stature;
+    request.symmetry_weight = o.symmetry_weight;
+    if (!o.loss.empty()) request.loss = LossFlag(o.loss, RobustLoss::kNone);
+    request.loss_scale = o.loss_scale;
+    request.fixed_origin = o.fixed_origin;
+    request.neutral = o.neutral;
+    const CalibrateResult result = RunCalibrate(request, StderrLog());
+    PrintSummary(result.fit, request.gate, result.gate);
+    return result.gate.passed ? 0 : 1;
   });
 }
 

@@ -15,6 +15,7 @@
 #include "io/cli_values.h"
 #include "io/mocap/map_lookup.h"
 #include "retarget/animator.h"
+#include "workflows/shipped_data.h"
 
 namespace mannequin::app {
 
@@ -79,26 +80,9 @@ inline void RetireFlag(CLI::App* cmd, const std::string& old_flag, const std::st
       ->group("");
 }
 
-// Where `--map NAME` looks: share/mannequin/maps beside the binary (an installed package),
-// then data/maps of the source tree the binary was built from.
-inline std::vector<std::string> MapSearchDirs() {
-  namespace fs = std::filesystem;
-  std::vector<std::string> dirs;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) dirs.push_back((exe.parent_path().parent_path() / "share/mannequin/maps").string());
-  dirs.push_back(std::string(MANNEQUIN_SOURCE_DIR) + "/data/maps");
-  return dirs;
-}
-
 inline constexpr const char* kMapHelp =
     "Joint map: a YAML path or a shipped map's name (plugin-gait, cmu, opensim, "
     "plugin-gait-markers; data/maps/)";
-
-// The joint map file `--map` names (a path or a shipped map's name); "" stays "".
-inline std::string ResolveMap(const std::string& name_or_path) {
-  return name_or_path.empty() ? name_or_path : ResolveMapPath(name_or_path, MapSearchDirs());
-}
 
 // The robust loss `--loss` names (none, huber, cauchy), or `fallback` when it was not given.
 inline RobustLoss LossFlag(const std::string& name, RobustLoss fallback) {

@@ -61,4 +61,11 @@ void PrintWarnings(const std::vector<std::string>& warnings) {
   for (const std::string& w : warnings) std::cerr << "mannequin: warning: " << w << "\n";
 }
 
+WorkflowLog StderrLog() {
+  WorkflowLog log;
+  log.on_warning = [](const std::string& w) { PrintWarnings({w}); };
+  log.on_note = [](const std::string& n) { std::cerr << "note: " << n << "\n"; };
+  return log;
+}
+
 }  // namespace mannequin::app

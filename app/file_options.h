@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "io/mocap/mocap_file.h"
+#include "workflows/workflow.h"
 
 namespace mannequin::app {
 
@@ -29,5 +30,8 @@ void AddMocapReadFlags(CLI::App* cmd, MocapReadOptions& options);
 
 // Each warning on stderr, once: "mannequin: warning: <file:line: field: what>".
 void PrintWarnings(const std::vector<std::string>& warnings);
+
+// A workflow's messages on stderr: warnings as PrintWarnings, notes as "note: <what>".
+WorkflowLog StderrLog();
 
 }  // namespace mannequin::app

@@ -1,8 +1,9 @@
 // mannequin fk --model M --angles H [--out DATA] [--json] [--axes scan|model]
 // [--frames A:B | --frame K] [--stride K]: control points of a DH model for every frame of a
 // joint-angle history (frames count from 0, SPEC 7.1).
+#include "workflows/fk.h"
+
 #include <iostream>
-#include <optional>
 
 #include "app/command.h"
 #include "app/commands.h"
@@ -10,12 +11,7 @@
 #include "app/file_options.h"
 #include "batch/cli_flags.h"
 #include "core/error.h"
-#include "io/legacy/data_file.h"
-#include "io/model/dh_model_file.h"
-#include "io/model/joint_angle_history_file.h"
-#include "io/progress.h"
 #include "io/report/fk_report.h"
-#include "retarget/dh_control_points.h"
 
 namespace mannequin::app {
 
@@ -53,30 +49,19 @@ void AddFkCommand(CLI::App& root, int& exit_code) {
     if (o.out.empty() && !o.json) {
       throw Error(ErrorLocation{"", 0, "--out"}, "nothing to do: give --out DATA and/or --json");
     }
-    DhControlPointOptions fk;
-    fk.scan_axes = o.axes == "scan";
-    fk.stride = o.stride;
-    fk.frames = o.frames.Range();
+    FkRequest request{o.model, o.angles, o.out, {}};
+    request.fk.scan_axes = o.axes == "scan";
+    request.fk.stride = o.stride;
+    request.fk.frames = o.frames.Range();
     // A data file has all 24 points in SPEC 3 order; JSON alone shows what the model has.
-    fk.points = o.out.empty() ? DhPointSelection::kDefined : DhPointSelection::kAll;
-    fk.Check();
-    // Everything is read and checked before anything is written.
-    const DhModel model = ReadDhModelFile(o.model);
-    const JointAngleHistory history = ReadJointAngleHistory(o.angles, model);
-    std::optional<ProgressBar> progress;
-    fk.progress = [&progress](int done, int total) {
-      if (!progress) progress.emplace("fk", total);
-      progress->Update(done);
-    };
-    const DhControlPointResult result = DhControlPoints(model, history, fk);
-    if (progress) progress->Finish();
-    if (!o.out.empty()) WriteDataFile(o.out, result.series);
+    request.fk.points = o.out.empty() ? DhPointSelection::kDefined : DhPointSelection::kAll;
+    const DhControlPointResult result = RunFk(request).points;
     if (o.json) {
-      std::cout << FkJson(result, fk.scan_axes);
+      std::cout << FkJson(result, request.fk.scan_axes);
     } else {
       std::cout << "wrote " << o.out << ": " << result.series.StepCount() << " frames x "
                 << result.series.point_count << " control points (metres, "
-                << (fk.scan_axes ? "scan" : "model") << " axes";
+                << (request.fk.scan_axes ? "scan" : "model") << " axes";
       if (result.series.rate_hz > 0) std::cout << ", " << result.series.rate_hz << " Hz";
       std::cout << ") from frames " << result.steps.front() << ".." << result.steps.back() << " of "
                 << o.angles << "\n";

@@ -1,0 +1,49 @@
+// `mannequin calibrate`: DH link lengths and the posture of every frame (SPEC 6.4,
+// calib/link_lengths.h) from a scan's edge centroids (a mannequin directory) or from joint
+// centres over frames of a motion; the calibrated model, a report and a quality gate.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "calib/link_lengths.h"
+#include "calib/loss_and_priors.h"
+#include "core/frame_range.h"
+#include "io/report/calibrate_report.h"
+#include "workflows/workflow.h"
+
+namespace mannequin {
+
+struct CalibrateRequest {
+  std::string model;      // DH template (YAML with a calibration: section)
+  std::string mannequin;  // a scan: mannequin directory; exactly one of this and `targets`
+  std::string targets;    // joint centres: animation data file, or mocap with `map`
+  std::string map;        // joint map: a path or a shipped map's name; "" for a data file
+  std::optional<FrameRange> frames;       // frames of `targets` (default all); not with a scan
+  std::string out;                        // calibrated model YAML to write
+  std::string report;                     // report JSON to write
+  std::string markdown;                   // Markdown summary to write ("" none)
+  CalibrateGate gate;                     // --max-rms, --max-error
+  std::optional<double> stature;          // m; overrides the model file's (Winter priors)
+  std::optional<double> symmetry_weight;  // 1/m; overrides the model file's
+  // Robust loss on joint residuals; unset: none for one frame, Cauchy for several.
+  std::optional<RobustLoss> loss;
+  double loss_scale = 0.02;   // m
+  bool fixed_origin = false;  // fit no global translation (the scan stands on z = 0)
+  bool neutral = false;       // every frame neutral (q = 0) instead of fitted
+};
+
+struct CalibrateResult {
+  LinkLengthResult fit;
+  LinkLengthOptions options;  // what the solve used
+  CalibrateGateResult gate;
+};
+
+// Reads the template and the targets, solves, writes the model and the report(s). Throws
+// Error (exit 2) on bad input; a failed gate is `gate.passed == false` (exit 1).
+CalibrateResult RunCalibrate(const CalibrateRequest& request, const WorkflowLog& log = {});
+
+std::vector<WorkflowOutput> CalibrateOutputs(const CalibrateRequest& request);
+
+}  // namespace mannequin
