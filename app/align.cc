@@ -14,6 +14,7 @@
 #include "batch/cli_flags.h"
 #include "core/error.h"
 #include "io/cli_values.h"
+#include "io/report/align_report.h"
 
 namespace mannequin::app {
 namespace {
@@ -67,30 +68,6 @@ AlignRequest RequestOf(const AlignCliOptions& o) {
   return request;
 }
 
-// One line per group with its scale factors per axis, and the feet against the floor.
-void PrintScalesAndFloor(const AlignmentResult& result) {
-  std::cout << "scales:";
-  for (int g = 0; g < kGroupCount; ++g) {
-    const GroupFit& fit = result.groups[g];
-    std::cout << " " << kGroups[g].name << " " << fit.scale_axis_names[0] << " "
-              << fit.scale_axes[0];
-    if (fit.scale_fitted[1]) {
-      std::cout << " " << fit.scale_axis_names[1] << " " << fit.scale_axes[1] << " "
-                << fit.scale_axis_names[2] << " " << fit.scale_axes[2];
-    }
-    std::cout << (g + 1 < kGroupCount ? ";" : "\n");
-  }
-  const FloorFit& floor = result.floor;
-  if (floor.measured && floor.used) {
-    std::cout << "floor: z " << floor.floor_height << " m, sole height right "
-              << floor.sole_height[0] * 1000.0 << " mm, left " << floor.sole_height[1] * 1000.0
-              << " mm, foot height scale " << floor.foot_height_scale << "\n";
-  } else if (floor.measured) {
-    std::cout << "floor: not fitted; lowest sole z right " << floor.lowest_sole_z[0] << " m, left "
-              << floor.lowest_sole_z[1] << " m\n";
-  }
-}
-
 }  // namespace
 
 void AddAlignCommand(CLI::App& root, int& exit_code) {
@@ -128,22 +105,8 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
   OnRun(cmd, cli, exit_code, [](AlignCliOptions& o) {
     const AlignRequest request = RequestOf(o);
     const AlignResult run = RunAlign(request, StderrLog());
-    const AlignmentResult& result = run.fit;
-    std::cout << "align: rms " << result.final.rms * 1000.0 << " mm, max "
-              << result.final.max * 1000.0 << " mm (initial rms " << result.initial.rms * 1000.0
-              << " mm), " << result.solver.iterations << " iterations, "
-              << result.solver.termination << "\n";
-    PrintScalesAndFloor(result);
-    if (!run.gate.passed) {
-      std::cerr << "mannequin: align: quality gate failed:";
-      if (run.gate.rms_failed) {
-        std::cerr << " rms " << result.final.rms << " m > " << *request.gate.max_rms << " m";
-      }
-      for (int j : run.gate.failed_joints) {
-        std::cerr << " " << kJoints[j].name << " " << result.final.joints[j].error << " m";
-      }
-      std::cerr << "\n";
-    }
+    std::cout << AlignSummaryText(run.fit);
+    if (!run.gate.passed) std::cerr << AlignGateFailureText(run.fit, request.gate, run.gate);
     return run.gate.passed ? 0 : 1;
   });
 }

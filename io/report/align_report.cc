@@ -258,4 +258,52 @@ std::string AlignMarkdown(const AlignReportInput& input) {
   return out.str();
 }
 
+namespace {
+
+// One line per group with its scale factors per axis, and the feet against the floor.
+void PrintScalesAndFloor(const AlignmentResult& result, std::ostream& out) {
+  out << "scales:";
+  for (int g = 0; g < kGroupCount; ++g) {
+    const GroupFit& fit = result.groups[g];
+    out << " " << kGroups[g].name << " " << fit.scale_axis_names[0] << " " << fit.scale_axes[0];
+    if (fit.scale_fitted[1]) {
+      out << " " << fit.scale_axis_names[1] << " " << fit.scale_axes[1] << " "
+          << fit.scale_axis_names[2] << " " << fit.scale_axes[2];
+    }
+    out << (g + 1 < kGroupCount ? ";" : "\n");
+  }
+  const FloorFit& floor = result.floor;
+  if (floor.measured && floor.used) {
+    out << "floor: z " << floor.floor_height << " m, sole height right "
+        << floor.sole_height[0] * 1000.0 << " mm, left " << floor.sole_height[1] * 1000.0
+        << " mm, foot height scale " << floor.foot_height_scale << "\n";
+  } else if (floor.measured) {
+    out << "floor: not fitted; lowest sole z right " << floor.lowest_sole_z[0] << " m, left "
+        << floor.lowest_sole_z[1] << " m\n";
+  }
+}
+
+}  // namespace
+
+std::string AlignSummaryText(const AlignmentResult& result) {
+  std::ostringstream out;
+  out << "align: rms " << result.final.rms * 1000.0 << " mm, max " << result.final.max * 1000.0
+      << " mm (initial rms " << result.initial.rms * 1000.0 << " mm), " << result.solver.iterations
+      << " iterations, " << result.solver.termination << "\n";
+  PrintScalesAndFloor(result, out);
+  return out.str();
+}
+
+std::string AlignGateFailureText(const AlignmentResult& result, const AlignGate& limits,
+                                 const AlignGateResult& gate) {
+  std::ostringstream out;
+  out << "mannequin: align: quality gate failed:";
+  if (gate.rms_failed) out << " rms " << result.final.rms << " m > " << *limits.max_rms << " m";
+  for (int j : gate.failed_joints) {
+    out << " " << kJoints[j].name << " " << result.final.joints[j].error << " m";
+  }
+  out << "\n";
+  return out.str();
+}
+
 }  // namespace mannequin

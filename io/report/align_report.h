@@ -54,4 +54,11 @@ std::string AlignReportJson(const AlignReportInput& input);
 std::string AlignJunitXml(const AlignReportInput& input);
 std::string AlignMarkdown(const AlignReportInput& input);
 
+// What `align` prints when done: "align: rms ... mm, max ..." then the scale factors of every
+// group and the feet against the floor, one line each.
+std::string AlignSummaryText(const AlignmentResult& result);
+// "mannequin: align: quality gate failed: ..." naming the RMS and every joint over the gate.
+std::string AlignGateFailureText(const AlignmentResult& result, const AlignGate& limits,
+                                 const AlignGateResult& gate);
+
 }  // namespace mannequin
