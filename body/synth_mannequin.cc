@@ -38,6 +38,9 @@ constexpr double kPelvisBottomZ = 0.92;  // lowest ring of the pelvis side wall
 constexpr double kCrotchZ = 0.81;        // seam between the two leg holes, at its lowest
 constexpr double kHandLength = 0.19, kFootLength = 0.26;
 
+// The lateral sign of a side of body/body_model.h (0 right: y < 0; 1 left: y > 0).
+double LateralSign(int side) { return side == 0 ? -1.0 : 1.0; }
+
 // Rounded to the 1e-8 grid of the legacy node format (%16.8f), so files equal memory.
 double Quantize(double v) { return std::round(v * 1e8) / 1e8; }
 Vector3d Quantize(const Vector3d& p) { return {Quantize(p.x()), Quantize(p.y()), Quantize(p.z())}; }
@@ -230,15 +233,6 @@ Vector3d TrunkPoint(double qx, double qy, double a, double b, double p, double x
   return {x0 + a * m * d.x(), b * m * d.y(), z};
 }
 
-struct Loops {
-  std::array<std::vector<Vector3d>, kJointCount> edge;
-};
-
-// side: -1 right (y < 0), +1 left.
-std::string Sided(int side, const char* what) {
-  return std::string(kSidePrefixes[side < 0 ? 0 : 1]) + what;
-}
-
 }  // namespace
 
 void SynthOptions::Check() const {
@@ -259,13 +253,14 @@ std::array<Vector3d, kJointCount> SyntheticJointCentres() {
   std::array<Vector3d, kJointCount> c{};
   c[kNeckJoint] = {0, 0, kNeckZ};
   c[kPelvisTorsoJoint] = {0, 0, kWaistZ};
-  for (int side : {-1, 1}) {
-    c[JointIndex(Sided(side, "shoulder"))] = {0, side * kShoulderY, kArmZ};
-    c[JointIndex(Sided(side, "elbow"))] = {0, side * kElbowY, kArmZ};
-    c[JointIndex(Sided(side, "wrist"))] = {0, side * kWristY, kArmZ};
-    c[JointIndex(Sided(side, "hip"))] = {0, side * kHipY, kHipZ};
-    c[JointIndex(Sided(side, "knee"))] = {0, side * kHipY, kKneeZ};
-    c[JointIndex(Sided(side, "ankle"))] = {0, side * kHipY, kAnkleZ};
+  for (int side = 0; side < kSideCount; ++side) {
+    const double y = LateralSign(side);
+    c[kShoulderJoints[side]] = {0, y * kShoulderY, kArmZ};
+    c[kElbowJoints[side]] = {0, y * kElbowY, kArmZ};
+    c[kWristJoints[side]] = {0, y * kWristY, kArmZ};
+    c[kHipJoints[side]] = {0, y * kHipY, kHipZ};
+    c[kKneeJoints[side]] = {0, y * kHipY, kKneeZ};
+    c[kAnkleJoints[side]] = {0, y * kHipY, kAnkleZ};
   }
   return c;
 }
@@ -352,266 +347,290 @@ void OrientOutward(Mesh& mesh) {
   }
 }
 
-SyntheticMannequin GenerateSyntheticMannequin(const SynthOptions& options) {
-  options.Check();
-  const int n = options.loop_nodes;  // nodes per limb edge loop
-  const int k = n / 4;               // lattice cells per hole tile side (even)
-  const double spacing = options.ring_spacing;
-  SyntheticMannequin out;
-  Loops loops;
-  const Vector3d ex = Vector3d::UnitX(), ey = Vector3d::UnitY(), ez = Vector3d::UnitZ();
+namespace {
 
-  // ---- Edge loops (computed once; both neighbours take these very positions) ----
-  loops.edge[kNeckJoint] =
-      EllipseLoop(Vector3d(kTrunkFrontal, 0, kNeckZ), ex, ey, kNeckA, kNeckB, n);
-  {
-    // Waist: rim of the k x 2k trunk rectangle, counter-clockwise seen from above.
-    std::vector<Vector3d> waist;
-    for (int j = 0; j < 2 * k; ++j) waist.push_back(WaistPoint(k, j, k));
-    for (int i = k; i > 0; --i) waist.push_back(WaistPoint(i, 2 * k, k));
-    for (int j = 2 * k; j > 0; --j) waist.push_back(WaistPoint(0, j, k));
-    for (int i = 0; i < k; ++i) waist.push_back(WaistPoint(i, 0, k));
-    loops.edge[kPelvisTorsoJoint] = waist;
+const Vector3d kEx = Vector3d::UnitX(), kEy = Vector3d::UnitY(), kEz = Vector3d::UnitZ();
+
+// Builds the 15 meshes in steps: the edge loops first (computed once, so that both
+// neighbours of a joint take these very positions), then each segment around its loops.
+struct SynthBuilder {
+  int n;           // nodes per limb edge loop
+  int k;           // lattice cells per hole tile side (even)
+  double spacing;  // target ring spacing (m)
+  int annulus_rings;
+  std::array<std::vector<Vector3d>, kJointCount> loops;
+  std::array<Mesh, kSegmentCount> meshes;
+
+  explicit SynthBuilder(const SynthOptions& options)
+      : n(options.loop_nodes),
+        k(options.loop_nodes / 4),
+        spacing(options.ring_spacing),
+        annulus_rings(options.annulus_rings) {}
+
+  Mesh& MeshOf(int segment) { return meshes[segment]; }
+  Mesh& MeshOf(std::string_view name) { return meshes[*SegmentIndex(name)]; }
+  const std::vector<Vector3d>& LoopOf(int joint) const { return loops[joint]; }
+
+  void AddEdgeLoops();
+  void AddHipLoop(int side);
+  void AddTorso();
+  void AddPelvis();
+  void AddHead();
+  void AddArmTube(int segment, int from_joint, int to_joint, double y0, double y1,
+                  const std::vector<std::pair<double, double>>& radius, int side);
+  void AddHand(int side);
+  void AddUpperLeg(int side);
+  void AddLowerLeg(int side);
+  void AddFoot(int side);
+};
+
+void SynthBuilder::AddEdgeLoops() {
+  loops[kNeckJoint] = EllipseLoop(Vector3d(kTrunkFrontal, 0, kNeckZ), kEx, kEy, kNeckA, kNeckB, n);
+  // Waist: rim of the k x 2k trunk rectangle, counter-clockwise seen from above.
+  std::vector<Vector3d> waist;
+  for (int j = 0; j < 2 * k; ++j) waist.push_back(WaistPoint(k, j, k));
+  for (int i = k; i > 0; --i) waist.push_back(WaistPoint(i, 2 * k, k));
+  for (int j = 2 * k; j > 0; --j) waist.push_back(WaistPoint(0, j, k));
+  for (int i = 0; i < k; ++i) waist.push_back(WaistPoint(i, 0, k));
+  loops[kPelvisTorsoJoint] = waist;
+  for (int side = 0; side < kSideCount; ++side) {
+    const double y = LateralSign(side);
+    loops[kShoulderJoints[side]] =
+        EllipseLoop(Vector3d(0, y * kShoulderY, kArmZ), kEx, kEz, kShoulderR, kShoulderR, n);
+    loops[kElbowJoints[side]] =
+        EllipseLoop(Vector3d(0, y * kElbowY, kArmZ), kEx, kEz, kElbowR, kElbowR, n);
+    loops[kWristJoints[side]] =
+        EllipseLoop(Vector3d(0, y * kWristY, kArmZ), kEx, kEz, kWristR, kWristR, n);
+    loops[kKneeJoints[side]] =
+        EllipseLoop(Vector3d(0, y * kHipY, kKneeZ), kEx, kEy, kKneeR, kKneeR, n);
+    loops[kAnkleJoints[side]] =
+        EllipseLoop(Vector3d(0, y * kHipY, kAnkleZ), kEx, kEy, kAnkleR, kAnkleR, n);
+    AddHipLoop(side);
   }
-  for (int side : {-1, 1}) {
-    loops.edge[JointIndex(Sided(side, "shoulder"))] =
-        EllipseLoop(Vector3d(0, side * kShoulderY, kArmZ), ex, ez, kShoulderR, kShoulderR, n);
-    loops.edge[JointIndex(Sided(side, "elbow"))] =
-        EllipseLoop(Vector3d(0, side * kElbowY, kArmZ), ex, ez, kElbowR, kElbowR, n);
-    loops.edge[JointIndex(Sided(side, "wrist"))] =
-        EllipseLoop(Vector3d(0, side * kWristY, kArmZ), ex, ez, kWristR, kWristR, n);
-    loops.edge[JointIndex(Sided(side, "knee"))] =
-        EllipseLoop(Vector3d(0, side * kHipY, kKneeZ), ex, ey, kKneeR, kKneeR, n);
-    loops.edge[JointIndex(Sided(side, "ankle"))] =
-        EllipseLoop(Vector3d(0, side * kHipY, kAnkleZ), ex, ey, kAnkleR, kAnkleR, n);
-    // Hip: on the thigh cylinder; medial half in the tilted plane z = 0.80 + side * y (normal
-    // (0, side, -1) up to sign, through the hip centre), lateral half transverse at z = 0.89.
-    std::vector<Vector3d> hip(n);
+}
+
+// Hip: on the thigh cylinder; medial half in the tilted plane z = 0.80 + sign * y (normal
+// (0, sign, -1) up to sign, through the hip centre), lateral half transverse at z = 0.89.
+void SynthBuilder::AddHipLoop(int side) {
+  const double sign = LateralSign(side);
+  std::vector<Vector3d> hip(n);
+  for (int i = 0; i < n; ++i) {
+    const double a = LoopAngle(i, n);
+    const double x = Quantize(kThighR * std::cos(a));
+    const double y = Quantize(sign * kHipY + Quantize(kThighR * std::sin(a)));
+    const double tilted = Quantize(kHipZ - kHipY + sign * y);
+    hip[i] = Vector3d(x, y, std::min(kHipZ, tilted));
+  }
+  loops[kHipJoints[side]] = hip;
+}
+
+// Torso: box lattice k x 2k x mz, waist open, neck hole on top, shoulder holes at the sides.
+// Rows 0..mz-k span the trunk up to kTorsoSplitZ, the top k rows the shoulder tile.
+void SynthBuilder::AddTorso() {
+  const int trunk_rows = Intervals(kTorsoSplitZ - kWaistZ, spacing);
+  const int mz = trunk_rows + k;
+  const int cells = k;
+  auto row_z = [=](int l) {
+    if (l <= trunk_rows) return kWaistZ + (kTorsoSplitZ - kWaistZ) * l / trunk_rows;
+    return kTorsoSplitZ + (kNeckZ - kTorsoSplitZ) * (l - trunk_rows) / cells;
+  };
+  BoxLattice box;
+  box.mx = k;
+  box.my = 2 * k;
+  box.mz = mz;
+  box.open_face = BoxFace::kMinusZ;
+  box.holes.push_back({BoxFace::kPlusZ, 0, k / 2, k, LoopOf(kNeckJoint)});
+  box.holes.push_back({BoxFace::kMinusY, 0, mz - k, k, LoopOf(kRightShoulderJoint)});
+  box.holes.push_back({BoxFace::kPlusY, 0, mz - k, k, LoopOf(kLeftShoulderJoint)});
+  box.position = [=](int i, int j, int l) -> Vector3d {
+    if (l == 0) return WaistPoint(i, j, cells);
+    const double z = row_z(l);
+    const double a = Profile({{kWaistZ, kWaistA}, {1.20, 0.110}, {1.33, 0.115}, {1.50, 0.095}}, z);
+    const double b = Profile({{kWaistZ, kWaistB}, {1.20, 0.150}, {1.33, 0.170}, {1.50, 0.165}}, z);
+    const double p = Profile({{kWaistZ, kWaistP}, {1.33, 3.0}, {1.50, 4.0}}, z);
+    return TrunkPoint(static_cast<double>(2 * i - cells) / cells,
+                      static_cast<double>(j - cells) / cells, a, b, p, kTrunkFrontal, z);
+  };
+  AddBoxLattice(box, annulus_rings, MeshOf("torso"));
+}
+
+// Pelvis: box lattice k x 2k x mz, waist open on top, the two hip holes below with the crotch
+// seam between them.
+void SynthBuilder::AddPelvis() {
+  const int mz = Intervals(kWaistZ - kPelvisBottomZ, spacing);
+  const int cells = k;
+  BoxLattice box;
+  box.mx = k;
+  box.my = 2 * k;
+  box.mz = mz;
+  box.open_face = BoxFace::kPlusZ;
+  box.holes.push_back({BoxFace::kMinusZ, 0, 0, k, LoopOf(kRightHipJoint)});
+  box.holes.push_back({BoxFace::kMinusZ, 0, k, k, LoopOf(kLeftHipJoint)});
+  box.position = [=](int i, int j, int l) -> Vector3d {
+    if (l == mz) return WaistPoint(i, j, cells);
+    const double h = static_cast<double>(l) / mz;  // 0 at the bottom rim, 1 at the waist
+    const double qx = static_cast<double>(2 * i - cells) / cells;
+    const double qy = static_cast<double>(j - cells) / cells;
+    const double a = Profile({{0.0, 0.105}, {1.0, kWaistA}}, h);
+    const double b = Profile({{0.0, 0.170}, {0.5, 0.166}, {1.0, kWaistB}}, h);
+    const double p = Profile({{0.0, 4.0}, {1.0, kWaistP}}, h);
+    const double x0 = Profile({{0.0, 0.010}, {1.0, kTrunkFrontal}}, h);
+    double z = kPelvisBottomZ + (kWaistZ - kPelvisBottomZ) * h;
+    if (l == 0 && j == cells && i > 0 && i < cells) {  // crotch seam, lowest in the middle
+      z = kCrotchZ + (kPelvisBottomZ - kCrotchZ) * std::pow(std::abs(qx), 3.0);
+      return {x0 + 0.09 * qx, 0.0, z};
+    }
+    return TrunkPoint(qx, qy, a, b, p, x0, z);
+  };
+  AddBoxLattice(box, annulus_rings, MeshOf("pelvis"));
+}
+
+// Head: neck tube up into an ellipsoid, closed at the crown (z = 1.75).
+void SynthBuilder::AddHead() {
+  Mesh& mesh = MeshOf("head");
+  const Vector3d centre(0.035, 0.0, 1.635);
+  const Vector3d axes(0.100, 0.080, 0.115);  // crown at 1.635 + 0.115 = 1.750
+  std::vector<int> ring = AddRing(mesh, LoopOf(kNeckJoint));
+  std::vector<Vector3d> neck_top =
+      EllipseLoop(Vector3d(kTrunkFrontal, 0, 1.525), kEx, kEy, kNeckA, kNeckB, n);
+  std::vector<int> next = AddRing(mesh, neck_top);
+  AddBand(mesh, ring, next);
+  ring = next;
+  const double psi0 = -std::acos(0.65), psi1 = std::numbers::pi / 2.0;
+  const int steps = Intervals((psi1 - psi0) * 0.105, spacing, 4);
+  for (int s = 0; s < steps; ++s) {  // the last latitude before the crown is s = steps - 1
+    const double psi = psi0 + (psi1 - psi0) * s / steps;
+    std::vector<Vector3d> r(n);
     for (int i = 0; i < n; ++i) {
       const double a = LoopAngle(i, n);
-      const double x = Quantize(kThighR * std::cos(a));
-      const double y = Quantize(side * kHipY + Quantize(kThighR * std::sin(a)));
-      const double tilted = Quantize(kHipZ - kHipY + side * y);
-      hip[i] = Vector3d(x, y, std::min(kHipZ, tilted));
+      r[i] = Quantize(Vector3d(centre + Vector3d(axes.x() * std::cos(psi) * std::cos(a),
+                                                 axes.y() * std::cos(psi) * std::sin(a),
+                                                 axes.z() * std::sin(psi))));
     }
-    loops.edge[JointIndex(Sided(side, "hip"))] = hip;
-  }
-
-  std::array<Mesh, kSegmentCount> meshes;
-  auto mesh_of = [&](const std::string& name) -> Mesh& { return meshes[*SegmentIndex(name)]; };
-  auto loop_of = [&](const std::string& name) -> const std::vector<Vector3d>& {
-    return loops.edge[JointIndex(name)];
-  };
-
-  // ---- Torso: box lattice k x 2k x mz, waist open, neck hole on top, shoulder holes at the
-  // sides. Rows 0..mz-k span the trunk up to kTorsoSplitZ, the top k rows the shoulder tile.
-  {
-    const int trunk_rows = Intervals(kTorsoSplitZ - kWaistZ, spacing);
-    const int mz = trunk_rows + k;
-    auto row_z = [=](int l) {
-      if (l <= trunk_rows) return kWaistZ + (kTorsoSplitZ - kWaistZ) * l / trunk_rows;
-      return kTorsoSplitZ + (kNeckZ - kTorsoSplitZ) * (l - trunk_rows) / k;
-    };
-    BoxLattice box;
-    box.mx = k;
-    box.my = 2 * k;
-    box.mz = mz;
-    box.open_face = BoxFace::kMinusZ;
-    box.holes.push_back({BoxFace::kPlusZ, 0, k / 2, k, loop_of("neck")});
-    box.holes.push_back({BoxFace::kMinusY, 0, mz - k, k, loop_of("right_shoulder")});
-    box.holes.push_back({BoxFace::kPlusY, 0, mz - k, k, loop_of("left_shoulder")});
-    box.position = [=](int i, int j, int l) -> Vector3d {
-      if (l == 0) return WaistPoint(i, j, k);
-      const double z = row_z(l);
-      const double a =
-          Profile({{kWaistZ, kWaistA}, {1.20, 0.110}, {1.33, 0.115}, {1.50, 0.095}}, z);
-      const double b =
-          Profile({{kWaistZ, kWaistB}, {1.20, 0.150}, {1.33, 0.170}, {1.50, 0.165}}, z);
-      const double p = Profile({{kWaistZ, kWaistP}, {1.33, 3.0}, {1.50, 4.0}}, z);
-      return TrunkPoint(static_cast<double>(2 * i - k) / k, static_cast<double>(j - k) / k, a, b, p,
-                        kTrunkFrontal, z);
-    };
-    AddBoxLattice(box, options.annulus_rings, mesh_of("torso"));
-  }
-
-  // ---- Pelvis: box lattice k x 2k x mz, waist open on top, the two hip holes below with the
-  // crotch seam between them.
-  {
-    const int mz = Intervals(kWaistZ - kPelvisBottomZ, spacing);
-    BoxLattice box;
-    box.mx = k;
-    box.my = 2 * k;
-    box.mz = mz;
-    box.open_face = BoxFace::kPlusZ;
-    box.holes.push_back({BoxFace::kMinusZ, 0, 0, k, loop_of("right_hip")});
-    box.holes.push_back({BoxFace::kMinusZ, 0, k, k, loop_of("left_hip")});
-    box.position = [=](int i, int j, int l) -> Vector3d {
-      if (l == mz) return WaistPoint(i, j, k);
-      const double h = static_cast<double>(l) / mz;  // 0 at the bottom rim, 1 at the waist
-      const double qx = static_cast<double>(2 * i - k) / k;
-      const double qy = static_cast<double>(j - k) / k;
-      const double a = Profile({{0.0, 0.105}, {1.0, kWaistA}}, h);
-      const double b = Profile({{0.0, 0.170}, {0.5, 0.166}, {1.0, kWaistB}}, h);
-      const double p = Profile({{0.0, 4.0}, {1.0, kWaistP}}, h);
-      const double x0 = Profile({{0.0, 0.010}, {1.0, kTrunkFrontal}}, h);
-      double z = kPelvisBottomZ + (kWaistZ - kPelvisBottomZ) * h;
-      if (l == 0 && j == k && i > 0 && i < k) {  // crotch seam, lowest in the middle
-        z = kCrotchZ + (kPelvisBottomZ - kCrotchZ) * std::pow(std::abs(qx), 3.0);
-        return {x0 + 0.09 * qx, 0.0, z};
-      }
-      return TrunkPoint(qx, qy, a, b, p, x0, z);
-    };
-    AddBoxLattice(box, options.annulus_rings, mesh_of("pelvis"));
-  }
-
-  // ---- Head: neck tube up into an ellipsoid, closed at the crown (z = 1.75).
-  {
-    Mesh& mesh = mesh_of("head");
-    const Vector3d centre(0.035, 0.0, 1.635);
-    const Vector3d axes(0.100, 0.080, 0.115);  // crown at 1.635 + 0.115 = 1.750
-    std::vector<int> ring = AddRing(mesh, loop_of("neck"));
-    std::vector<Vector3d> neck_top =
-        EllipseLoop(Vector3d(kTrunkFrontal, 0, 1.525), ex, ey, kNeckA, kNeckB, n);
-    std::vector<int> next = AddRing(mesh, neck_top);
+    next = AddRing(mesh, r);
     AddBand(mesh, ring, next);
     ring = next;
-    const double psi0 = -std::acos(0.65), psi1 = std::numbers::pi / 2.0;
-    const int steps = Intervals((psi1 - psi0) * 0.105, spacing, 4);
-    for (int s = 0; s < steps; ++s) {  // the last latitude before the crown is s = steps - 1
-      const double psi = psi0 + (psi1 - psi0) * s / steps;
-      std::vector<Vector3d> r(n);
-      for (int i = 0; i < n; ++i) {
-        const double a = LoopAngle(i, n);
-        r[i] = Quantize(Vector3d(centre + Vector3d(axes.x() * std::cos(psi) * std::cos(a),
-                                                   axes.y() * std::cos(psi) * std::sin(a),
-                                                   axes.z() * std::sin(psi))));
-      }
-      next = AddRing(mesh, r);
-      AddBand(mesh, ring, next);
-      ring = next;
-    }
-    AddFan(mesh, ring, AddNode(mesh, Quantize(Vector3d(centre + Vector3d(0, 0, axes.z())))));
   }
+  AddFan(mesh, ring, AddNode(mesh, Quantize(Vector3d(centre + Vector3d(0, 0, axes.z())))));
+}
 
-  for (int side : {-1, 1}) {
-    // ---- Upper and lower arm: circular tubes along y in sagittal sections.
-    auto arm_tube = [&](const std::string& segment, const std::vector<Vector3d>& from,
-                        const std::vector<Vector3d>& to, double y0, double y1,
-                        const std::vector<std::pair<double, double>>& radius) {
-      Mesh& mesh = mesh_of(segment);
-      std::vector<int> ring = AddRing(mesh, from);
-      const int steps = Intervals(y1 - y0, spacing);
-      for (int s = 1; s < steps; ++s) {
-        const double t = static_cast<double>(s) / steps;
-        const double r = Profile(radius, t);
-        std::vector<Vector3d> rr =
-            EllipseLoop(Vector3d(0, side * (y0 + (y1 - y0) * t), kArmZ), ex, ez, r, r, n);
-        std::vector<int> next = AddRing(mesh, rr);
-        AddBand(mesh, ring, next);
-        ring = next;
-      }
-      std::vector<int> last = AddRing(mesh, to);
-      AddBand(mesh, ring, last);
-    };
-    arm_tube(Sided(side, "upper_arm"), loop_of(Sided(side, "shoulder")),
-             loop_of(Sided(side, "elbow")), kShoulderY, kElbowY,
-             {{0.0, kShoulderR}, {0.35, 0.047}, {1.0, kElbowR}});
-    arm_tube(Sided(side, "lower_arm"), loop_of(Sided(side, "elbow")), loop_of(Sided(side, "wrist")),
-             kElbowY, kWristY, {{0.0, kElbowR}, {0.25, 0.042}, {1.0, kWristR}});
-
-    // ---- Hand: flattens from the round wrist to a palm (palm down), rounded at the tip.
-    {
-      Mesh& mesh = mesh_of(Sided(side, "hand"));
-      std::vector<int> ring = AddRing(mesh, loop_of(Sided(side, "wrist")));
-      const int steps = Intervals(kHandLength, spacing * 0.8, 5);
-      const double s1 = 0.11;  // start of the rounded tip
-      for (int s = 1; s < steps; ++s) {
-        const double d = kHandLength * s / steps;
-        double a = Profile({{0.0, kWristR}, {0.05, 0.044}, {s1, 0.046}}, d);
-        double c = Profile({{0.0, kWristR}, {0.05, 0.017}, {s1, 0.015}}, d);
-        const double p = Profile({{0.0, 2.0}, {0.05, 3.5}}, d);
-        if (d > s1) {
-          const double u = (d - s1) / (kHandLength - s1);
-          a *= std::sqrt(1.0 - u * u);
-          c *= std::sqrt(1.0 - u * u);
-        }
-        std::vector<Vector3d> rr(n);
-        for (int i = 0; i < n; ++i) {
-          const double ang = LoopAngle(i, n);
-          const Vector2d dir = SuperellipseDirection(std::cos(ang), std::sin(ang), p);
-          rr[i] = Quantize(Vector3d(a * dir.x(), side * (kWristY + d), kArmZ + c * dir.y()));
-        }
-        std::vector<int> next = AddRing(mesh, rr);
-        AddBand(mesh, ring, next);
-        ring = next;
-      }
-      AddFan(mesh, ring,
-             AddNode(mesh, Quantize(Vector3d(0, side * (kWristY + kHandLength), kArmZ))));
-    }
-
-    // ---- Upper and lower leg: vertical circular tubes around y = side * 0.09.
-    {
-      Mesh& mesh = mesh_of(Sided(side, "upper_leg"));
-      const std::vector<Vector3d>& hip = loop_of(Sided(side, "hip"));
-      std::vector<int> ring = AddRing(mesh, hip);
-      const int steps = Intervals(kHipZ - kKneeZ, spacing);
-      for (int s = 1; s < steps; ++s) {
-        const double t = static_cast<double>(s) / steps;
-        const double r = Profile({{0.0, kThighR}, {0.45, 0.068}, {1.0, kKneeR}}, t);
-        std::vector<Vector3d> rr(n);
-        for (int i = 0; i < n; ++i) {
-          const double a = LoopAngle(i, n);
-          rr[i] = Quantize(Vector3d(r * std::cos(a), side * kHipY + r * std::sin(a),
-                                    (1.0 - t) * hip[i].z() + t * kKneeZ));
-        }
-        std::vector<int> next = AddRing(mesh, rr);
-        AddBand(mesh, ring, next);
-        ring = next;
-      }
-      AddBand(mesh, ring, AddRing(mesh, loop_of(Sided(side, "knee"))));
-    }
-    {
-      Mesh& mesh = mesh_of(Sided(side, "lower_leg"));
-      std::vector<int> ring = AddRing(mesh, loop_of(Sided(side, "knee")));
-      const int steps = Intervals(kKneeZ - kAnkleZ, spacing);
-      for (int s = 1; s < steps; ++s) {
-        const double t = static_cast<double>(s) / steps;
-        const double r = Profile({{0.0, kKneeR}, {0.3, 0.058}, {0.75, 0.041}, {1.0, kAnkleR}}, t);
-        const double calf = -0.012 * std::sin(std::numbers::pi * t);  // calf bulges backwards
-        std::vector<Vector3d> rr = EllipseLoop(
-            Vector3d(calf, side * kHipY, kKneeZ + (kAnkleZ - kKneeZ) * t), ex, ey, r, r, n);
-        std::vector<int> next = AddRing(mesh, rr);
-        AddBand(mesh, ring, next);
-        ring = next;
-      }
-      AddBand(mesh, ring, AddRing(mesh, loop_of(Sided(side, "ankle"))));
-    }
-
-    // ---- Foot: rounded box (sole at z = 0, heel behind the ankle, toes forward) with the
-    // ankle hole in the back half of its top face.
-    {
-      BoxLattice box;
-      box.mx = 2 * k;
-      box.my = k;
-      box.mz = std::max(2, k / 2);
-      box.holes.push_back({BoxFace::kPlusZ, 0, 0, k, loop_of(Sided(side, "ankle"))});
-      const Vector3d centre(-0.06 + kFootLength / 2, side * kHipY, kAnkleZ / 2);
-      const Vector3d half(kFootLength / 2, 0.050, kAnkleZ / 2);
-      const int mx = box.mx, my = box.my, mz = box.mz;
-      box.position = [=](int i, int j, int l) -> Vector3d {
-        const Vector3d q(static_cast<double>(2 * i - mx) / mx, static_cast<double>(2 * j - my) / my,
-                         static_cast<double>(2 * l - mz) / mz);
-        const double p = 5.0;
-        const double norm = std::pow(std::pow(std::abs(q.x()), p) + std::pow(std::abs(q.y()), p) +
-                                         std::pow(std::abs(q.z()), p),
-                                     1.0 / p);
-        return centre + half.cwiseProduct(q / norm);
-      };
-      AddBoxLattice(box, options.annulus_rings, mesh_of(Sided(side, "foot")));
-    }
+// Upper and lower arm: circular tubes along y in sagittal sections.
+void SynthBuilder::AddArmTube(int segment, int from_joint, int to_joint, double y0, double y1,
+                              const std::vector<std::pair<double, double>>& radius, int side) {
+  const double sign = LateralSign(side);
+  Mesh& mesh = MeshOf(segment);
+  std::vector<int> ring = AddRing(mesh, LoopOf(from_joint));
+  const int steps = Intervals(y1 - y0, spacing);
+  for (int s = 1; s < steps; ++s) {
+    const double t = static_cast<double>(s) / steps;
+    const double r = Profile(radius, t);
+    std::vector<Vector3d> rr =
+        EllipseLoop(Vector3d(0, sign * (y0 + (y1 - y0) * t), kArmZ), kEx, kEz, r, r, n);
+    std::vector<int> next = AddRing(mesh, rr);
+    AddBand(mesh, ring, next);
+    ring = next;
   }
+  std::vector<int> last = AddRing(mesh, LoopOf(to_joint));
+  AddBand(mesh, ring, last);
+}
 
-  // ---- Segments: orientation, numbering, control points.
+// Hand: flattens from the round wrist to a palm (palm down), rounded at the tip.
+void SynthBuilder::AddHand(int side) {
+  const double sign = LateralSign(side);
+  Mesh& mesh = MeshOf(SidedSegment("hand", side));
+  std::vector<int> ring = AddRing(mesh, LoopOf(kWristJoints[side]));
+  const int steps = Intervals(kHandLength, spacing * 0.8, 5);
+  const double s1 = 0.11;  // start of the rounded tip
+  for (int s = 1; s < steps; ++s) {
+    const double d = kHandLength * s / steps;
+    double a = Profile({{0.0, kWristR}, {0.05, 0.044}, {s1, 0.046}}, d);
+    double c = Profile({{0.0, kWristR}, {0.05, 0.017}, {s1, 0.015}}, d);
+    const double p = Profile({{0.0, 2.0}, {0.05, 3.5}}, d);
+    if (d > s1) {
+      const double u = (d - s1) / (kHandLength - s1);
+      a *= std::sqrt(1.0 - u * u);
+      c *= std::sqrt(1.0 - u * u);
+    }
+    std::vector<Vector3d> rr(n);
+    for (int i = 0; i < n; ++i) {
+      const double ang = LoopAngle(i, n);
+      const Vector2d dir = SuperellipseDirection(std::cos(ang), std::sin(ang), p);
+      rr[i] = Quantize(Vector3d(a * dir.x(), sign * (kWristY + d), kArmZ + c * dir.y()));
+    }
+    std::vector<int> next = AddRing(mesh, rr);
+    AddBand(mesh, ring, next);
+    ring = next;
+  }
+  AddFan(mesh, ring, AddNode(mesh, Quantize(Vector3d(0, sign * (kWristY + kHandLength), kArmZ))));
+}
+
+// Upper leg: a vertical circular tube around y = sign * 0.09 from the hip loop to the knee.
+void SynthBuilder::AddUpperLeg(int side) {
+  const double sign = LateralSign(side);
+  Mesh& mesh = MeshOf(SidedSegment("upper_leg", side));
+  const std::vector<Vector3d>& hip = LoopOf(kHipJoints[side]);
+  std::vector<int> ring = AddRing(mesh, hip);
+  const int steps = Intervals(kHipZ - kKneeZ, spacing);
+  for (int s = 1; s < steps; ++s) {
+    const double t = static_cast<double>(s) / steps;
+    const double r = Profile({{0.0, kThighR}, {0.45, 0.068}, {1.0, kKneeR}}, t);
+    std::vector<Vector3d> rr(n);
+    for (int i = 0; i < n; ++i) {
+      const double a = LoopAngle(i, n);
+      rr[i] = Quantize(Vector3d(r * std::cos(a), sign * kHipY + r * std::sin(a),
+                                (1.0 - t) * hip[i].z() + t * kKneeZ));
+    }
+    std::vector<int> next = AddRing(mesh, rr);
+    AddBand(mesh, ring, next);
+    ring = next;
+  }
+  AddBand(mesh, ring, AddRing(mesh, LoopOf(kKneeJoints[side])));
+}
+
+// Lower leg: knee to ankle, the calf bulging backwards.
+void SynthBuilder::AddLowerLeg(int side) {
+  const double sign = LateralSign(side);
+  Mesh& mesh = MeshOf(SidedSegment("lower_leg", side));
+  std::vector<int> ring = AddRing(mesh, LoopOf(kKneeJoints[side]));
+  const int steps = Intervals(kKneeZ - kAnkleZ, spacing);
+  for (int s = 1; s < steps; ++s) {
+    const double t = static_cast<double>(s) / steps;
+    const double r = Profile({{0.0, kKneeR}, {0.3, 0.058}, {0.75, 0.041}, {1.0, kAnkleR}}, t);
+    const double calf = -0.012 * std::sin(std::numbers::pi * t);
+    std::vector<Vector3d> rr = EllipseLoop(
+        Vector3d(calf, sign * kHipY, kKneeZ + (kAnkleZ - kKneeZ) * t), kEx, kEy, r, r, n);
+    std::vector<int> next = AddRing(mesh, rr);
+    AddBand(mesh, ring, next);
+    ring = next;
+  }
+  AddBand(mesh, ring, AddRing(mesh, LoopOf(kAnkleJoints[side])));
+}
+
+// Foot: rounded box (sole at z = 0, heel behind the ankle, toes forward) with the ankle hole
+// in the back half of its top face.
+void SynthBuilder::AddFoot(int side) {
+  BoxLattice box;
+  box.mx = 2 * k;
+  box.my = k;
+  box.mz = std::max(2, k / 2);
+  box.holes.push_back({BoxFace::kPlusZ, 0, 0, k, LoopOf(kAnkleJoints[side])});
+  const Vector3d centre(-0.06 + kFootLength / 2, LateralSign(side) * kHipY, kAnkleZ / 2);
+  const Vector3d half(kFootLength / 2, 0.050, kAnkleZ / 2);
+  const int mx = box.mx, my = box.my, mz = box.mz;
+  box.position = [=](int i, int j, int l) -> Vector3d {
+    const Vector3d q(static_cast<double>(2 * i - mx) / mx, static_cast<double>(2 * j - my) / my,
+                     static_cast<double>(2 * l - mz) / mz);
+    const double p = 5.0;
+    const double norm = std::pow(
+        std::pow(std::abs(q.x()), p) + std::pow(std::abs(q.y()), p) + std::pow(std::abs(q.z()), p),
+        1.0 / p);
+    return centre + half.cwiseProduct(q / norm);
+  };
+  AddBoxLattice(box, annulus_rings, MeshOf(SidedSegment("foot", side)));
+}
+
+// Segments: orientation, numbering, control points.
+void FinishSegments(std::array<Mesh, kSegmentCount>& meshes, SyntheticMannequin& out) {
   for (int s = 0; s < kSegmentCount; ++s) {
     BodySegment& seg = out.segments[s];
     seg.title = "SYNTHETIC MANNEQUIN " + std::string(kSegmentNames[s]);
@@ -620,20 +639,23 @@ SyntheticMannequin GenerateSyntheticMannequin(const SynthOptions& options) {
     seg.mesh.NumberNodesSequentially();
     seg.control_points = kGroups[GroupOfSegment(kSegmentNames[s])].control_points;
   }
+}
 
-  // ---- Joints: true centres, edge centroids (designed values; hips measured).
+// Joints: true centres, edge centroids (designed values; hips measured).
+void FillJoints(const std::array<std::vector<Vector3d>, kJointCount>& loops,
+                SyntheticMannequin& out) {
   out.joints.spine_base = SyntheticSpineBase();
   out.joints.joint_centres = SyntheticJointCentres();
   for (int j = 0; j < kJointCount; ++j) {
-    out.edge_loops[j] = loops.edge[j];
+    out.edge_loops[j] = loops[j];
     Vector3d centroid = out.joints.joint_centres[j];
-    if (kJoints[j].name == "neck" || kJoints[j].name == "pelvis_torso") {
+    if (j == kNeckJoint || j == kPelvisTorsoJoint) {
       centroid.x() += kTrunkFrontal;
     } else if (kJoints[j].plane == EdgePlane::kHip) {
       Mesh ring;
-      ring.nodes = loops.edge[j];
+      ring.nodes = loops[j];
       EdgeLoop loop;
-      for (int i = 0; i < n; ++i) loop.nodes.push_back(i);
+      for (int i = 0; i < static_cast<int>(loops[j].size()); ++i) loop.nodes.push_back(i);
       MeasureLoop(ring, loop);
       // Rounded to 1e-12 m so that the sidecar shows clean mirror-image numbers (the sums
       // differ in their last bits between the sides, and x is 0 by front/back symmetry).
@@ -642,6 +664,30 @@ SyntheticMannequin GenerateSyntheticMannequin(const SynthOptions& options) {
     out.joints.edge_centroids[j] = centroid;
   }
   out.joints.neutral_control_points = NeutralControlPoints(out.joints.joint_centres);
+}
+
+}  // namespace
+
+SyntheticMannequin GenerateSyntheticMannequin(const SynthOptions& options) {
+  options.Check();
+  SynthBuilder build(options);
+  build.AddEdgeLoops();
+  build.AddTorso();
+  build.AddPelvis();
+  build.AddHead();
+  for (int side = 0; side < kSideCount; ++side) {
+    build.AddArmTube(SidedSegment("upper_arm", side), kShoulderJoints[side], kElbowJoints[side],
+                     kShoulderY, kElbowY, {{0.0, kShoulderR}, {0.35, 0.047}, {1.0, kElbowR}}, side);
+    build.AddArmTube(SidedSegment("lower_arm", side), kElbowJoints[side], kWristJoints[side],
+                     kElbowY, kWristY, {{0.0, kElbowR}, {0.25, 0.042}, {1.0, kWristR}}, side);
+    build.AddHand(side);
+    build.AddUpperLeg(side);
+    build.AddLowerLeg(side);
+    build.AddFoot(side);
+  }
+  SyntheticMannequin out;
+  FinishSegments(build.meshes, out);
+  FillJoints(build.loops, out);
   return out;
 }
 
