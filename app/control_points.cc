@@ -124,9 +124,10 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
     conversion.last_frame = frames.end.value_or(-1);
     conversion.stride = o.stride;
     conversion.Check();
+    const std::string map_path = ResolveMap(o.map);  // a bad --map is told before the file
     std::vector<std::string> warnings;
     const MocapRecording recording = ReadMocapFile(o.input, o.read, &warnings);
-    const MocapJointMap map = JointMapFor(ResolveMap(o.map), recording, {}, &warnings);
+    const MocapJointMap map = JointMapFor(map_path, recording, {}, &warnings);
     PrintWarnings(warnings);
     if (o.map == kAutoMapName) std::cout << MapTableText(map, recording);  // what auto chose
     MocapConversion result = ConvertMocap(recording, map, conversion);

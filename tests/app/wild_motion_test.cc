@@ -76,7 +76,8 @@ TEST(WildMotion, InspectPrintsTheMatchedTableAndRefusesNonHumans) {
   EXPECT_THAT(bones.err, HasSubstr("not a humanoid skeleton"));
   const auto align = RunCli({"align", "--mannequin", testing::FixturePath("mannequin"), "--targets",
                              testing::FixturePath("motion/three_bones.bvh"), "--map", "auto",
-                             "--out", testing::TempDir("wild_bones") + "/out"});
+                             "--out", testing::TempDir("wild_bones") + "/out", "--report",
+                             testing::TempDir("wild_bones") + "/report.json"});
   EXPECT_EQ(align.exit_code, 2);
   EXPECT_THAT(align.err, HasSubstr("not a humanoid skeleton"));
 }
