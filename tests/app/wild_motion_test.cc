@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "io/mocap/c3d_reader.h"
 #include "tests/io/mocap/c3d_writer.h"
@@ -80,6 +81,34 @@ TEST(WildMotion, InspectPrintsTheMatchedTableAndRefusesNonHumans) {
                              testing::TempDir("wild_bones") + "/report.json"});
   EXPECT_EQ(align.exit_code, 2);
   EXPECT_THAT(align.err, HasSubstr("not a humanoid skeleton"));
+}
+
+// A fitted scale that stops at its bound is a warning on stderr and in the report: the VRM
+// fixture with thighs 3 times their length (the upper legs' scale stops at 2).
+TEST(WildMotion, ScaleAtItsBoundIsAWarning) {
+  std::ifstream in(testing::FixturePath("motion/vrm_m_root_offset.bvh"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string bvh = text.str();
+  for (const std::string knee : {"JOINT LowerLeg_L", "JOINT LowerLeg_R"}) {
+    const std::size_t offset = bvh.find("OFFSET ", bvh.find(knee)) + 7;
+    const std::size_t end = bvh.find('\n', offset);
+    std::istringstream values(bvh.substr(offset, end - offset));
+    double x, y, z;
+    values >> x >> y >> z;
+    bvh.replace(offset, end - offset,
+                std::to_string(3 * x) + " " + std::to_string(3 * y) + " " + std::to_string(3 * z));
+  }
+  const std::string root = testing::TempDir("wild_bound");
+  std::ofstream(root + "/long_thighs.bvh") << bvh;
+  const auto r = RunCli({"align", "--mannequin", testing::FixturePath("mannequin"), "--targets",
+                         root + "/long_thighs.bvh", "--map", "auto", "--out", root + "/aligned",
+                         "--report", root + "/report.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("upper_leg length 2.0000 is at its upper bound 2"));
+  const std::string report = ReadJson(root + "/report.json")["warnings"].dump();
+  EXPECT_THAT(report, HasSubstr("upper_leg length 2.0000 is at its upper bound 2"));
+  EXPECT_THAT(report, HasSubstr("tall"));  // the stature warning
 }
 
 // The first frames of BTK's Plug-in Gait walk, relabelled as other labs write them.
