@@ -4,11 +4,13 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <atomic>
 #include <cassert>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <thread>
 
 #include "body/body_model.h"
 #include "core/error.h"
@@ -53,9 +55,7 @@ JointSide SideNear(const ClosedSkin& solid, const Vector3d& centre) {
   JointSide side;
   const int l = NearestLoop(solid, centre);
   if (l < 0) return side;  // a closed segment: nothing is beyond it
-  Vector3d mean = Vector3d::Zero();
-  for (const auto& t : solid.skin) mean += t[0] + t[1] + t[2];
-  mean /= 3.0 * std::max<std::size_t>(1, solid.skin.size());
+  const Vector3d& mean = solid.skin_mean;
   side.centroid = solid.loops[l].centroid;
   side.out = solid.loops[l].plane_normal.normalized();
   if ((side.centroid - mean).dot(side.out) < 0.0) side.out = -side.out;
@@ -69,6 +69,38 @@ std::vector<Vector3d> PlacedNodes(const Vector3d& semi, const Eigen::Matrix3d& r
   std::vector<Vector3d> nodes = EllipsoidMesh(semi, resolution).nodes;
   for (Vector3d& p : nodes) p = centre + rotation * p;
   return nodes;
+}
+
+// Threads for the loops below: hardware_concurrency(), at most 8.
+int WorkerCount() {
+  static const int count =
+      static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+  return count;
+}
+
+// Runs body(i, worker) for every i in [0, n) on up to WorkerCount() threads (body/ has no TBB,
+// CONTRIBUTING.md floors), each taking the next index; worker in [0, WorkerCount()) names the
+// thread (for per-thread scratch). A call from inside a worker runs serially on it, so nested
+// loops do not multiply the threads. Every body(i) must only write its own results, which
+// keeps the answers those of a serial loop.
+template <typename Body>
+void ForEachIndex(int n, const Body& body) {
+  thread_local int worker_id = -1;
+  const int workers = std::min(n, WorkerCount());
+  if (worker_id >= 0 || workers <= 1) {
+    for (int i = 0; i < n; ++i) body(i, std::max(worker_id, 0));
+    return;
+  }
+  std::atomic<int> next{0};
+  auto work = [&](int worker) {
+    worker_id = worker;
+    for (int i = next++; i < n; i = next++) body(i, worker);
+    worker_id = -1;
+  };
+  std::vector<std::thread> threads;
+  for (int w = 1; w < workers; ++w) threads.emplace_back(work, w);
+  work(0);
+  for (std::thread& t : threads) t.join();
 }
 
 }  // namespace
@@ -217,48 +249,58 @@ class CarriedPatch {
     if (side_.points != nullptr) {
       for (const Vector3d& q : *side_.points) own_reach = std::max(own_reach, (q - centre).norm());
     }
-    double drift = 0.0;  // how far the centre moves in the neighbour's rest coordinates
-    for (const auto& pose : motion.world_from_rest) {
-      Frame f;
+    // Per frame (in parallel: the inside test is a winding number over the whole neighbour):
+    // where the neighbour is, its joint edge, the gap ball and whether it holds the centre.
+    frames_.resize(motion.world_from_rest.size());
+    ForEachIndex(static_cast<int>(frames_.size()), [&](int k, int) {
+      const auto& pose = motion.world_from_rest[k];
+      Frame& f = frames_[k];
       f.neighbour_from_followed =
           pose[carrier.neighbour_group].Inverse() * pose[carrier.followed_group];
       const Vector3d c = f.neighbour_from_followed * centre;
-      drift = std::max(drift, (c - centre).norm());
       f.side = SideNear(*carrier.neighbour, c);
       f.reach = own_reach;
       if (f.side.points != nullptr) {
         for (const Vector3d& q : *f.side.points) f.reach = std::max(f.reach, (q - c).norm());
       }
       f.centre_inside = IsInside(*carrier.neighbour, c);
-      frames_.push_back(std::move(f));
-    }
+    });
+    double drift = 0.0;  // how far the centre moves in the neighbour's rest coordinates
+    for (const Frame& f : frames_)
+      drift = std::max(drift, (f.neighbour_from_followed * centre - centre).norm());
     neighbour_ = SurfaceIndex(NearPart(*carrier.neighbour, centre, patch_reach + drift + kMargin));
-    for (Frame& f : frames_) {
+    ForEachIndex(static_cast<int>(frames_.size()), [&](int k, int) {
+      Frame& f = frames_[k];
       f.centre_distance =
           std::min(centre_distance, neighbour_.Distance(f.neighbour_from_followed * centre));
-    }
+    });
   }
 
   // The largest t in [0, 1] such that, in every frame, no point of centre + [0, t] * ray (rest
-  // coordinates of the followed segment) stands out by more than the tolerance.
-  double Allowed(const Vector3d& ray) const {
+  // coordinates of the followed segment) stands out by more than the tolerance. `binding`: the
+  // frame that bound the caller's previous ray (a hint, updated; the answer does not depend on
+  // it), one per thread asking.
+  double Allowed(const Vector3d& ray, int& binding) const {
     if (ray.norm() <= 0.0) return 1.0;
     const std::vector<SurfaceCrossing> in_followed = followed_.Crossings(centre_, ray, 1.0);
     const bool starts_in_followed = centre_on_cap_
                                         ? GoesIn(*followed_whole_, centre_, ray, ray.dot(side_.out))
                                         : centre_inside_;
+    // A ray inside the followed segment all along is inside in every frame (no walk binds it).
+    if (starts_in_followed && in_followed.empty()) return 1.0;
     // The frame that bound the last ray first (nearby directions are mostly bound by the same
     // frame), then the others in order, each walked only as far as the bound found so far: the
     // minimum over the frames is the same in any order, and a frame's walk up to t decides
     // whether it binds before t.
     double allowed = 1.0;
-    const int n = static_cast<int>(frames_.size()), first = binding_;
+    const int n = static_cast<int>(frames_.size());
+    const int first = std::clamp(binding, 0, std::max(0, n - 1));
     for (int i = 0; i < n && allowed > 0.0; ++i) {
       const int k = i == 0 ? first : (i <= first ? i - 1 : i);
       const double t = AllowedInFrame(frames_[k], ray, in_followed, starts_in_followed, allowed);
       if (t < allowed) {
         allowed = t;
-        binding_ = k;
+        binding = k;
       }
     }
     return std::max(allowed, 0.0);
@@ -292,12 +334,14 @@ class CarriedPatch {
       int solid = -1;  // 0 followed, 1 neighbour, -1 a plane or the end
       bool entering = false;
     };
-    std::vector<Event> events;
+    thread_local std::vector<Event> events;  // scratch, reused by every walk on this thread
+    thread_local std::vector<SurfaceCrossing> in_neighbour;
+    events.clear();
     for (const SurfaceCrossing& x : in_followed) {
       if (x.t <= t_end) events.push_back({x.t, 0, x.entering});
     }
-    for (const SurfaceCrossing& x : neighbour_.Crossings(c, d, t_end))
-      events.push_back({x.t, 1, x.entering});
+    neighbour_.Crossings(c, d, t_end, in_neighbour);
+    for (const SurfaceCrossing& x : in_neighbour) events.push_back({x.t, 1, x.entering});
     // Signed distances beyond the two planes along the ray: s + t * rate.
     const double s_f = (centre_ - side_.centroid).dot(side_.out), r_f = ray.dot(side_.out);
     const double s_n = (c - f.side.centroid).dot(f.side.out), r_n = d.dot(f.side.out);
@@ -341,8 +385,8 @@ class CarriedPatch {
           // for long); stop where it is not.
           double limit = std::max(from, anchor_t + (tolerance_ - anchor_d) / length);
           while (limit < to) {
-            const double distance = std::min(followed_.Distance(centre_ + limit * ray),
-                                             neighbour_.Distance(c + limit * d));
+            const double distance =
+                NearerWithin(centre_ + limit * ray, c + limit * d, kReanchor * tolerance_);
             if (distance > kReanchor * tolerance_) return limit;
             anchor_t = limit;
             anchor_d = distance;
@@ -358,12 +402,22 @@ class CarriedPatch {
       } else if (e.solid < 0 && e.t < t_end) {
         // A joint-edge plane: where it is crossed inside its cap, the point is on the surface
         // (the cap and the plane coincide, so their events come in either order).
-        anchor(e.t,
-               std::min(followed_.Distance(centre_ + e.t * ray), neighbour_.Distance(c + e.t * d)));
+        // Only a distance below this can move the anchor (with a margin far above rounding).
+        const double useful = ((e.t - anchor_t) * length + anchor_d) * (1.0 + 1e-9) + 1e-12;
+        anchor(e.t, NearerWithin(centre_ + e.t * ray, c + e.t * d, useful));
       }
       from = to;
     }
     return 1.0;
+  }
+
+  // min(distance of p_followed to the followed part, of p_neighbour to the neighbour's) when
+  // it is at most `within`, +infinity otherwise (SurfaceIndex::DistanceWithin).
+  double NearerWithin(const Vector3d& p_followed, const Vector3d& p_neighbour,
+                      double within) const {
+    const double to_followed = followed_.DistanceWithin(p_followed, within);
+    return std::min(to_followed,
+                    neighbour_.DistanceWithin(p_neighbour, std::min(within, to_followed)));
   }
 
   // Whether a ray from `start`, the apex of a joint edge's cap, goes into `whole`. The cap is a
@@ -398,7 +452,6 @@ class CarriedPatch {
   const ClosedSkin* followed_whole_;   // the whole solids, for inside-ness
   const ClosedSkin* neighbour_whole_;
   std::vector<Frame> frames_;
-  mutable int binding_ = 0;  // the frame that bound the last ray
 };
 
 // Extent from the centre of the ellipsoid of semi-axes `semi` along unit direction u (patch
@@ -490,23 +543,42 @@ void FitUnderSkinThroughMotion(JointPatch& patch, const std::vector<PatchCarrier
   for (const PatchCarrier& carrier : carriers)
     carried.emplace_back(carrier, motion, patch.centre, sized.maxCoeff(), tolerance);
   // How far the patch may reach along unit u (patch frame) in every frame, for every carrier;
-  // each direction's ray is walked once.
+  // each direction's ray is walked once. The new directions of a mesh are walked in parallel,
+  // then kept in node order (the first of two directions within 1e-12 stands for both).
   std::vector<DirectionLimit> limits;
-  auto limit_along = [&](const Vector3d& u) {
-    for (const DirectionLimit& l : limits) {
-      if (l.u.dot(u) > 1.0 - 1e-12) return l.limit;
+  std::vector<int> hints(WorkerCount() * carried.size(), 0);  // per thread and carrier
+  auto known = [&](const Vector3d& u, std::size_t end) {
+    for (std::size_t i = 0; i < end; ++i) {
+      if (limits[i].u.dot(u) > 1.0 - 1e-12) return static_cast<int>(i);
     }
-    const double extent = Extent(sized, u);
-    double t = 1.0;
-    for (const CarriedPatch& c : carried) t = std::min(t, c.Allowed(rotation * (extent * u)));
-    limits.push_back({u, std::max(t * extent, 1e-9)});
-    return limits.back().limit;
+    return -1;
+  };
+  auto add_limits = [&](const std::vector<Vector3d>& directions) {
+    const std::size_t before = limits.size();
+    for (const Vector3d& u : directions) {
+      if (known(u, limits.size()) < 0) limits.push_back({u, 0.0});
+    }
+    const int count = static_cast<int>(limits.size() - before);
+    ForEachIndex(count, [&](int i, int worker) {
+      DirectionLimit& l = limits[before + i];
+      const double extent = Extent(sized, l.u);
+      double t = 1.0;
+      for (std::size_t c = 0; c < carried.size(); ++c) {
+        t = std::min(
+            t, carried[c].Allowed(rotation * (extent * l.u), hints[worker * carried.size() + c]));
+      }
+      l.limit = std::max(t * extent, 1e-9);
+    });
   };
   // Largest extent / limit over the nodes of the ellipsoid of semi-axes `semi`.
   auto worst_ratio = [&](const Vector3d& semi) {
+    const std::vector<Vector3d> nodes = EllipsoidMesh(semi, resolution).nodes;
+    std::vector<Vector3d> directions;
+    for (const Vector3d& p : nodes) directions.push_back(p.normalized());
+    add_limits(directions);
     double worst = 0.0;
-    for (const Vector3d& p : EllipsoidMesh(semi, resolution).nodes)
-      worst = std::max(worst, p.norm() / limit_along(p.normalized()));
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      worst = std::max(worst, nodes[i].norm() / limits[known(directions[i], limits.size())].limit);
     return worst;
   };
   Vector3d semi = sized;
@@ -637,24 +709,37 @@ void PlaceThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carr
     trial.axes = patch.sized_axes + Vector3d::Constant(2.0 * (centre - c0).norm());
     return trial;
   };
-  JointPatch best = at(c0);
-  double best_fill = -1.0, best_volume = -1.0;
+  // The 12 candidates are fitted and scored in parallel, then compared in their order.
+  struct Candidate {
+    JointPatch trial;
+    Vector3d cap;
+    double fill = 0.0;
+  };
+  std::vector<Candidate> candidates;
   for (double along : {0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0}) {
     for (double normal : {-0.5, 0.0, 0.5}) {
       const Vector3d centre = c0 + along * to_centre + normal * radius * proximal_out;
       JointPatch trial = at(centre);
       const Vector3d cap = trial.axes;
-      FitUnderSkinThroughMotion(trial, carriers, sample, tolerance, resolution);
-      const double fill =
-          MeasureGapFill(trial.joint, edge, proximal_out, CarriedCopies(trial, carriers), sample)
-              .Fraction();
-      const double volume = trial.axes.prod();
-      if (fill > best_fill + kFillTie || (fill > best_fill - kFillTie && volume > best_volume)) {
-        best = trial;
-        best.axes = cap;
-        best_fill = fill;
-        best_volume = volume;
-      }
+      candidates.push_back({std::move(trial), cap});
+    }
+  }
+  ForEachIndex(static_cast<int>(candidates.size()), [&](int i, int) {
+    Candidate& c = candidates[i];
+    FitUnderSkinThroughMotion(c.trial, carriers, sample, tolerance, resolution);
+    c.fill =
+        MeasureGapFill(c.trial.joint, edge, proximal_out, CarriedCopies(c.trial, carriers), sample)
+            .Fraction();
+  });
+  JointPatch best = at(c0);
+  double best_fill = -1.0, best_volume = -1.0;
+  for (Candidate& c : candidates) {
+    const double volume = c.trial.axes.prod();
+    if (c.fill > best_fill + kFillTie || (c.fill > best_fill - kFillTie && volume > best_volume)) {
+      best = c.trial;
+      best.axes = c.cap;
+      best_fill = c.fill;
+      best_volume = volume;
     }
   }
   patch = best;

@@ -110,6 +110,8 @@ ClosedSkin CloseSkin(const Mesh& mesh) {
     }
   }
   solid.orientation = volume < 0.0 ? -1 : 1;
+  for (const auto& t : solid.skin) solid.skin_mean += t[0] + t[1] + t[2];
+  solid.skin_mean /= 3.0 * std::max<std::size_t>(1, solid.skin.size());
   return solid;
 }
 
@@ -118,6 +120,7 @@ ClosedSkin NearPart(const ClosedSkin& solid, const Vector3d& centre, double radi
   part.loops = solid.loops;
   part.loop_points = solid.loop_points;
   part.orientation = solid.orientation;
+  part.skin_mean = solid.skin_mean;
   const double r2 = radius * radius;
   auto keep = [&](const std::vector<Triangle>& from, std::vector<Triangle>& to) {
     for (const Triangle& t : from) {
@@ -220,8 +223,17 @@ int SurfaceIndex::Build(int begin, int end) {
 }
 
 double SurfaceIndex::Distance(const Vector3d& p) const {
-  double best = std::numeric_limits<double>::infinity();
-  if (nodes_.empty()) return best;
+  return DistanceWithin(p, std::numeric_limits<double>::infinity());
+}
+
+double SurfaceIndex::DistanceWithin(const Vector3d& p, double within) const {
+  // Squared distances: the best so far starts at within^2, and a face at most that far is
+  // taken (<=), so the nearest face is found whenever it is within reach, with the same
+  // arithmetic as the unbounded search (boxes farther than the best are skipped either way).
+  const double infinity = std::numeric_limits<double>::infinity();
+  double best = within == infinity ? infinity : within * within;
+  bool found = false;
+  if (nodes_.empty()) return infinity;
   int stack[64];
   int top = 0;
   stack[top++] = 0;
@@ -231,7 +243,11 @@ double SurfaceIndex::Distance(const Vector3d& p) const {
     if (node.left < 0) {
       for (int k = node.begin; k < node.end; ++k) {
         const Triangle& t = faces_[k];
-        best = std::min(best, (ClosestPointOnTriangle(p, t[0], t[1], t[2]) - p).squaredNorm());
+        const double d = (ClosestPointOnTriangle(p, t[0], t[1], t[2]) - p).squaredNorm();
+        if (d <= best) {
+          best = d;
+          found = true;
+        }
       }
       continue;
     }
@@ -246,12 +262,19 @@ double SurfaceIndex::Distance(const Vector3d& p) const {
       stack[top++] = node.right;
     }
   }
-  return std::sqrt(best);
+  return found ? std::sqrt(best) : infinity;
 }
 
 std::vector<SurfaceCrossing> SurfaceIndex::Crossings(const Vector3d& origin,
                                                      const Vector3d& direction,
                                                      double t_max) const {
+  std::vector<SurfaceCrossing> crossings;
+  Crossings(origin, direction, t_max, crossings);
+  return crossings;
+}
+
+void SurfaceIndex::Crossings(const Vector3d& origin, const Vector3d& direction, double t_max,
+                             std::vector<SurfaceCrossing>& crossings) const {
   // Slab test of the segment origin + [0, t_max] direction against a box.
   auto reaches = [&](const Eigen::AlignedBox3d& box) {
     double lo = 0.0, hi = t_max;
@@ -269,7 +292,9 @@ std::vector<SurfaceCrossing> SurfaceIndex::Crossings(const Vector3d& origin,
     }
     return true;
   };
-  std::vector<std::pair<int, SurfaceCrossing>> found;  // face index, crossing
+  thread_local std::vector<std::pair<int, SurfaceCrossing>> found;  // face index, crossing
+  found.clear();
+  crossings.clear();
   if (!nodes_.empty()) {
     int stack[64];
     int top = 0;
@@ -293,11 +318,8 @@ std::vector<SurfaceCrossing> SurfaceIndex::Crossings(const Vector3d& origin,
   // as it does there.
   std::sort(found.begin(), found.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<SurfaceCrossing> crossings;
-  crossings.reserve(found.size());
   for (const auto& f : found) crossings.push_back(f.second);
   SortByT(crossings);
-  return crossings;
 }
 
 int NearestLoop(const ClosedSkin& solid, const Vector3d& point) {

@@ -22,6 +22,9 @@ struct ClosedSkin {
   // -1 when inwards: which way a ray crossing a face goes, into or out of the solid.
   int orientation = 1;
   Eigen::AlignedBox3d box;  // the faces' bounding box (CloseSkin and NearPart set it)
+  // Mean of the skin triangles' corners (CloseSkin sets it, NearPart keeps the whole solid's):
+  // which side of a joint edge the segment's body lies on, asked once per frame of a motion.
+  Eigen::Vector3d skin_mean = Eigen::Vector3d::Zero();
 };
 
 // Closes `mesh` (positions in the frame wanted, e.g. a segment's WorldMesh()). Caps are wound
@@ -65,8 +68,14 @@ class SurfaceIndex {
   SurfaceIndex() = default;  // no faces
   explicit SurfaceIndex(const ClosedSkin& solid);
   double Distance(const Eigen::Vector3d& p) const;
+  // Distance(p) when it is at most `within`, +infinity otherwise: the same faces' same arithmetic
+  // where the answer is found, far fewer boxes visited where it is not.
+  double DistanceWithin(const Eigen::Vector3d& p, double within) const;
   std::vector<SurfaceCrossing> Crossings(const Eigen::Vector3d& origin,
                                          const Eigen::Vector3d& direction, double t_max) const;
+  // The same into `crossings` (cleared first), reusing its storage: for the many rays of a fit.
+  void Crossings(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
+                 std::vector<SurfaceCrossing>& crossings) const;
 
  private:
   struct Node {
