@@ -73,6 +73,14 @@ ContactBody::ContactBody(std::span<const BodySegment> segments, const ControlPoi
       pivots_[k * group_count + g] = motion.At(k, cp[0]);
     }
   }
+  // a_n = X_n(0) - O(0) of the segment's group, contiguous per segment.
+  for (int s = 0; s < kSegmentCount; ++s) {
+    const Eigen::Vector3d& origin = frames_[segment_group_[s]].origin;
+    std::vector<double>& offsets = rest_offsets_.emplace_back(3 * rest_nodes_[s].size());
+    for (std::size_t i = 0; i < rest_nodes_[s].size(); ++i) {
+      for (int c = 0; c < 3; ++c) offsets[3 * i + c] = rest_nodes_[s][i][c] - origin[c];
+    }
+  }
 }
 
 Eigen::Vector3d ContactBody::NodePosition(int frame, int segment, int node) const {
@@ -90,15 +98,42 @@ Eigen::Vector3d ContactBody::ProximalPivot(int frame, int group) const {
 
 void ContactBody::GroupWrenchesAboutOrigins(int frame, std::span<const NodalForce> forces,
                                             std::span<Wrench> wrenches) const {
-  std::fill(wrenches.begin(), wrenches.end(), Wrench{});
+  // r_n(k) = E(k)^T E(0) (X_n(0) - O(0)) = R a_n, so M = sum_n (R a_n) x f_n is bilinear in
+  // a_n and f_n: with S = sum_n a_n f_n^T (per group), M_i = eps_ijk (R S)_jk. The nodes then
+  // stream through one outer product each (no rotation per node); runs of one segment's
+  // forces (the usual order) are summed in registers.
+  thread_local std::vector<std::array<double, 12>> sums;  // per group: F (3), S row-major (9)
+  sums.assign(groups_.size(), {});
+  const NodalForce* f = forces.data();
+  const std::size_t n = forces.size();
+  for (std::size_t i = 0; i < n;) {
+    const int segment = f[i].segment;
+    const double* a = rest_offsets_[segment].data();
+    double fx = 0, fy = 0, fz = 0, s00 = 0, s01 = 0, s02 = 0, s10 = 0, s11 = 0, s12 = 0, s20 = 0,
+           s21 = 0, s22 = 0;
+    for (; i < n && f[i].segment == segment; ++i) {
+      const double* p = a + 3 * f[i].node;
+      const double x = f[i].force.x(), y = f[i].force.y(), z = f[i].force.z();
+      fx += x;
+      fy += y;
+      fz += z;
+      s00 += p[0] * x, s01 += p[0] * y, s02 += p[0] * z;
+      s10 += p[1] * x, s11 += p[1] * y, s12 += p[1] * z;
+      s20 += p[2] * x, s21 += p[2] * y, s22 += p[2] * z;
+    }
+    std::array<double, 12>& sum = sums[segment_group_[segment]];
+    const double run[12] = {fx, fy, fz, s00, s01, s02, s10, s11, s12, s20, s21, s22};
+    for (int c = 0; c < 12; ++c) sum[c] += run[c];
+  }
   const std::size_t base = static_cast<std::size_t>(frame) * groups_.size();
-  for (const NodalForce& f : forces) {
-    const int g = segment_group_[f.segment];
-    // r_n(k) = X_n(k) - O(k) = E(k)^T E(0) (X_n(0) - O(0)).
-    const Eigen::Vector3d r =
-        rest_rotations_[base + g] * (rest_nodes_[f.segment][f.node] - frames_[g].origin);
-    wrenches[g].force += f.force;
-    wrenches[g].moment += r.cross(f.force);
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    const std::array<double, 12>& sum = sums[g];
+    const Eigen::Matrix3d rs =
+        rest_rotations_[base + g] *
+        Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(sum.data() + 3);
+    wrenches[g].force = Eigen::Vector3d(sum[0], sum[1], sum[2]);
+    wrenches[g].moment =
+        Eigen::Vector3d(rs(1, 2) - rs(2, 1), rs(2, 0) - rs(0, 2), rs(0, 1) - rs(1, 0));
   }
 }
 
@@ -180,18 +215,20 @@ GroupWrenchSeries ComputeGroupWrenches(const ContactBody& body, const ForcesByFr
   return ComputeGroupWrenches(body, [&forces](int k) { return forces.Frame(k); });
 }
 
-GroupWrenchSeries ComputeGroupWrenches(const ContactBody& body, const ForcesAtFrame& forces_at) {
+namespace {
+
+// The series of group wrenches about the proximal pivots in group axes, from the wrenches about
+// the frame origins in scan axes (frame-major, as GroupWrenchSeries).
+GroupWrenchSeries AboutPivotsInGroupAxes(const ContactBody& body, std::vector<Wrench> wrenches) {
   GroupWrenchSeries out;
   for (int g = 0; g < body.GroupCount(); ++g) out.group_names.push_back(body.GroupName(g));
   out.frame_count = body.FrameCount();
   const std::size_t groups = body.GroupCount();
-  out.wrenches.resize(out.frame_count * groups);
+  out.wrenches = std::move(wrenches);
   tbb::parallel_for(0, out.frame_count, [&](int k) {
-    std::span<Wrench> about_origin(out.wrenches.data() + k * groups, groups);
-    body.GroupWrenchesAboutOrigins(k, forces_at(k), about_origin);
     for (std::size_t g = 0; g < groups; ++g) {
       const ThreePointFrame& frame = body.Frame(k, static_cast<int>(g));
-      Wrench& w = about_origin[g];
+      Wrench& w = out.wrenches[k * groups + g];
       // M_pivot = M_O + (O - pivot) x F; then both into the group's axes (rows e1, e2, e3).
       const Eigen::Vector3d moment =
           w.moment + (frame.origin - body.ProximalPivot(k, static_cast<int>(g))).cross(w.force);
@@ -199,6 +236,18 @@ GroupWrenchSeries ComputeGroupWrenches(const ContactBody& body, const ForcesAtFr
     }
   });
   return out;
+}
+
+}  // namespace
+
+GroupWrenchSeries ComputeGroupWrenches(const ContactBody& body, const ForcesAtFrame& forces_at) {
+  const std::size_t groups = body.GroupCount();
+  std::vector<Wrench> about_origins(body.FrameCount() * groups);
+  tbb::parallel_for(0, body.FrameCount(), [&](int k) {
+    body.GroupWrenchesAboutOrigins(k, forces_at(k),
+                                   std::span<Wrench>(about_origins.data() + k * groups, groups));
+  });
+  return AboutPivotsInGroupAxes(body, std::move(about_origins));
 }
 
 ContactTorques ComputeContactTorques(const DhModel& model, const JointAngleHistory& history,
@@ -241,9 +290,12 @@ ContactTorques ComputeContactTorques(const DhModel& model, const JointAngleHisto
                         body.GroupName(static_cast<int>(g)) + " needs it)");
     }
   }
+  // Each frame's nodes are reduced once: the wrenches about the origins give tau and, kept,
+  // the group series.
+  std::vector<Wrench> about_origins(frames * groups);
   tbb::parallel_for(tbb::blocked_range<int>(0, frames), [&](const tbb::blocked_range<int>& r) {
-    std::vector<Wrench> wrenches(groups);
     for (int k = r.begin(); k != r.end(); ++k) {
+      const std::span<Wrench> wrenches(about_origins.data() + k * groups, groups);
       body.GroupWrenchesAboutOrigins(k, forces_at(k), wrenches);
       GeneralisedForces(model, history.Step(k), body, wrenches, out.tau.col(k));
     }
@@ -272,7 +324,7 @@ ContactTorques ComputeContactTorques(const DhModel& model, const JointAngleHisto
       joint.peak_power = std::max(joint.peak_power, std::abs(p));
     }
   }
-  out.groups = ComputeGroupWrenches(body, forces_at);
+  out.groups = AboutPivotsInGroupAxes(body, std::move(about_origins));
   return out;
 }
 

@@ -89,7 +89,8 @@ class ContactBody {
   std::vector<Group> groups_;
   std::vector<int> segment_group_;
   std::vector<std::vector<Eigen::Vector3d>> rest_nodes_;  // X_n at frame 0, per segment
-  std::vector<ThreePointFrame> frames_;                   // frame-major
+  std::vector<std::vector<double>> rest_offsets_;  // X_n(0) - O(0) of its group, xyz per node
+  std::vector<ThreePointFrame> frames_;            // frame-major
   // world_from_rest(k, g) rotation E(k)^T E(0) per frame and group (frame-major), so that
   // r_n(k) = rest_rotation (X_n(0) - O(0)).
   std::vector<Eigen::Matrix3d> rest_rotations_;

@@ -1,5 +1,9 @@
 #include "retarget/node_rates.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -61,43 +65,102 @@ NodeRates::NodeRates(const RigidAnimator& animator, const ControlPointSeries& da
   }
 }
 
-void NodeRates::Velocities(int k, Eigen::Matrix3Xd& velocities) const {
+namespace {
+
+// Nodes per unit of parallel work and the size below which a step runs on the calling thread,
+// as the animator poses (retarget/animator.cc): the loops are the same memory-bound stream.
+constexpr int kBlockNodes = 16384;
+constexpr int kParallelThreshold = 2 * kBlockNodes;
+
+// [w]x, the matrix of w x (.).
+Eigen::Matrix3d Cross(const Eigen::Vector3d& w) {
+  Eigen::Matrix3d m;
+  m << 0.0, -w.z(), w.y(), w.z(), 0.0, -w.x(), -w.y(), w.x(), 0.0;
+  return m;
+}
+
+}  // namespace
+
+// Every rate here is affine in the node's local coordinates x_n (r_n = E^T x_n): out_n = b + A
+// x_n with one A, b per part, so the nodes stream through one 3x3 product as Pose streams them.
+void NodeRates::AffineOfNodes(const std::vector<Eigen::Matrix3d>& linear,
+                              const std::vector<Eigen::Vector3d>& offset,
+                              Eigen::Matrix3Xd& out) const {
   const Eigen::Matrix3Xd& local = animator_.LocalCoordinates();
-  if (velocities.cols() != local.cols()) velocities.resize(3, local.cols());
+  if (out.cols() != local.cols()) out.resize(3, local.cols());
+  struct Block {
+    int part, begin, end;
+  };
+  // Scratch of the calling thread, named by reference: TBB's workers must read this one.
+  thread_local std::vector<Block> scratch;
+  std::vector<Block>& blocks = scratch;
+  blocks.clear();
   for (int p = 0; p < animator_.PartCount(); ++p) {
-    const int g = animator_.PartGroup(p);
-    const ThreePointFrame& frame = animator_.Frame(p, k);
-    const FrameTwist& t = Twist(k, g);
-    const Eigen::Matrix3d world_from_frame = frame.frame_from_world.transpose();
-    const int begin = animator_.PartNodeBegin(p);
-    for (int i = begin; i < begin + animator_.PartNodeCount(p); ++i) {
-      const Eigen::Vector3d r = world_from_frame * local.col(i);  // X_n - O
-      velocities.col(i) = t.origin_velocity + t.angular_velocity.cross(r);
-    }
+    const int begin = animator_.PartNodeBegin(p), end = begin + animator_.PartNodeCount(p);
+    for (int b = begin; b < end; b += kBlockNodes)
+      blocks.push_back({p, b, std::min(end, b + kBlockNodes)});
   }
+  const double* x = local.data();
+  double* o = out.data();
+  auto run = [&](const Block& block) {
+    const Eigen::Matrix3d& a = linear[block.part];
+    const Eigen::Vector3d& b = offset[block.part];
+    const double a00 = a(0, 0), a01 = a(0, 1), a02 = a(0, 2);
+    const double a10 = a(1, 0), a11 = a(1, 1), a12 = a(1, 2);
+    const double a20 = a(2, 0), a21 = a(2, 1), a22 = a(2, 2);
+    const double bx = b.x(), by = b.y(), bz = b.z();
+    for (int i = block.begin; i < block.end; ++i) {
+      const double u = x[3 * i], v = x[3 * i + 1], w = x[3 * i + 2];
+      o[3 * i] = bx + a00 * u + a01 * v + a02 * w;
+      o[3 * i + 1] = by + a10 * u + a11 * v + a12 * w;
+      o[3 * i + 2] = bz + a20 * u + a21 * v + a22 * w;
+    }
+  };
+  if (local.cols() < kParallelThreshold) {
+    for (const Block& block : blocks) run(block);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 1),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t b = range.begin(); b != range.end(); ++b) run(blocks[b]);
+                    });
+}
+
+void NodeRates::Velocities(int k, Eigen::Matrix3Xd& velocities) const {
+  // v_n = v_O + w x (E^T x_n) = v_O + ([w]x E^T) x_n.
+  thread_local std::vector<Eigen::Matrix3d> linear;
+  thread_local std::vector<Eigen::Vector3d> offset;
+  linear.resize(animator_.PartCount());
+  offset.resize(animator_.PartCount());
+  for (int p = 0; p < animator_.PartCount(); ++p) {
+    const FrameTwist& t = Twist(k, animator_.PartGroup(p));
+    linear[p] = Cross(t.angular_velocity) * animator_.Frame(p, k).frame_from_world.transpose();
+    offset[p] = t.origin_velocity;
+  }
+  AffineOfNodes(linear, offset, velocities);
 }
 
 void NodeRates::Accelerations(int k, Eigen::Matrix3Xd& accelerations) const {
-  const Eigen::Matrix3Xd& local = animator_.LocalCoordinates();
-  if (accelerations.cols() != local.cols()) accelerations.resize(3, local.cols());
   if (!HasAccelerations()) {
+    const Eigen::Index n = animator_.LocalCoordinates().cols();
+    if (accelerations.cols() != n) accelerations.resize(3, n);
     accelerations.setZero();
     return;
   }
+  // a_n = a_O + alpha x r + w x (w x r) = a_O + ([alpha]x + [w]x [w]x) E^T x_n.
+  thread_local std::vector<Eigen::Matrix3d> linear;
+  thread_local std::vector<Eigen::Vector3d> offset;
+  linear.resize(animator_.PartCount());
+  offset.resize(animator_.PartCount());
   for (int p = 0; p < animator_.PartCount(); ++p) {
     const int g = animator_.PartGroup(p);
-    const ThreePointFrame& frame = animator_.Frame(p, k);
-    const FrameTwist& t = Twist(k, g);
+    const Eigen::Matrix3d w = Cross(Twist(k, g).angular_velocity);
     const FrameTwist& dt = TwistRate(k, g);
-    const Eigen::Matrix3d world_from_frame = frame.frame_from_world.transpose();
-    const Eigen::Vector3d& w = t.angular_velocity;
-    const int begin = animator_.PartNodeBegin(p);
-    for (int i = begin; i < begin + animator_.PartNodeCount(p); ++i) {
-      const Eigen::Vector3d r = world_from_frame * local.col(i);
-      accelerations.col(i) =
-          dt.origin_velocity + dt.angular_velocity.cross(r) + w.cross(w.cross(r));
-    }
+    linear[p] =
+        (Cross(dt.angular_velocity) + w * w) * animator_.Frame(p, k).frame_from_world.transpose();
+    offset[p] = dt.origin_velocity;
   }
+  AffineOfNodes(linear, offset, accelerations);
 }
 
 }  // namespace mannequin

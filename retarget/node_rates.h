@@ -52,6 +52,11 @@ class NodeRates {
   void Accelerations(int k, Eigen::Matrix3Xd& accelerations) const;
 
  private:
+  // out_n = offset[p] + linear[p] x_n for every node n of every part p (x_n the animator's
+  // local coordinates), TBB over node blocks as RigidAnimator::Pose.
+  void AffineOfNodes(const std::vector<Eigen::Matrix3d>& linear,
+                     const std::vector<Eigen::Vector3d>& offset, Eigen::Matrix3Xd& out) const;
+
   const RigidAnimator& animator_;
   std::size_t groups_ = 0;
   double fps_ = 100.0;
