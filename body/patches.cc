@@ -471,25 +471,39 @@ struct DirectionLimit {
 Vector3d LargestEllipsoidWithin(const std::vector<DirectionLimit>& limits, const Vector3d& sized,
                                 double smallest) {
   constexpr int kSteps = 100;
+  // Per limit, the terms that do not depend on the grid point (the same arithmetic as written
+  // out per point: 1 / limit^2, u_j^2).
+  struct Terms {
+    double inverse_square, x2, y2, z2;
+  };
+  std::vector<Terms> terms;
+  terms.reserve(limits.size());
+  for (const DirectionLimit& l : limits) {
+    terms.push_back(
+        {1.0 / (l.limit * l.limit), l.u.x() * l.u.x(), l.u.y() * l.u.y(), l.u.z() * l.u.z()});
+  }
   Vector3d best = Vector3d::Constant(smallest);
   double best_volume = -1.0;
   for (int i = 1; i <= kSteps; ++i) {
     const double a = std::max(smallest, sized.x() * i / kSteps);
     for (int k = 1; k <= kSteps; ++k) {
       const double b = std::max(smallest, sized.y() * k / kSteps);
-      double c = sized.z();
+      // c <= sized.z: a point that cannot beat the best even at that height is skipped.
+      if (!(a * b * sized.z() > best_volume)) continue;
+      // c = min(sized.z, min over the limits of sqrt(z2 / need)) = the sqrt of the smallest
+      // ratio (sqrt is monotone and correctly rounded).
+      double c2 = std::numeric_limits<double>::infinity();
       bool feasible = true;
-      for (const DirectionLimit& l : limits) {
-        const double need =
-            1.0 / (l.limit * l.limit) - l.u.x() * l.u.x() / (a * a) - l.u.y() * l.u.y() / (b * b);
+      for (const Terms& t : terms) {
+        const double need = t.inverse_square - t.x2 / (a * a) - t.y2 / (b * b);
         if (need <= 0.0) continue;
-        const double z2 = l.u.z() * l.u.z();
-        if (z2 < 1e-12) {
+        if (t.z2 < 1e-12) {
           feasible = false;
           break;
         }
-        c = std::min(c, std::sqrt(z2 / need));
+        c2 = std::min(c2, t.z2 / need);
       }
+      const double c = std::min(sized.z(), std::sqrt(c2));
       if (feasible && c >= smallest && a * b * c > best_volume) {
         best_volume = a * b * c;
         best = Vector3d(a, b, c);

@@ -234,12 +234,14 @@ double SurfaceIndex::DistanceWithin(const Vector3d& p, double within) const {
   double best = within == infinity ? infinity : within * within;
   bool found = false;
   if (nodes_.empty()) return infinity;
-  int stack[64];
+  // Each entry carries its box's squared distance, computed once when it is pushed.
+  std::pair<int, double> stack[64];
   int top = 0;
-  stack[top++] = 0;
+  stack[top++] = {0, nodes_[0].box.squaredExteriorDistance(p)};
   while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    if (node.box.squaredExteriorDistance(p) > best) continue;
+    const auto [id, box_distance] = stack[--top];
+    if (box_distance > best) continue;
+    const Node& node = nodes_[id];
     if (node.left < 0) {
       for (int k = node.begin; k < node.end; ++k) {
         const Triangle& t = faces_[k];
@@ -255,11 +257,11 @@ double SurfaceIndex::DistanceWithin(const Vector3d& p, double within) const {
     const double dl = nodes_[node.left].box.squaredExteriorDistance(p);
     const double dr = nodes_[node.right].box.squaredExteriorDistance(p);
     if (dl < dr) {
-      stack[top++] = node.right;
-      stack[top++] = node.left;
+      stack[top++] = {node.right, dr};
+      stack[top++] = {node.left, dl};
     } else {
-      stack[top++] = node.left;
-      stack[top++] = node.right;
+      stack[top++] = {node.left, dl};
+      stack[top++] = {node.right, dr};
     }
   }
   return found ? std::sqrt(best) : infinity;
@@ -275,7 +277,10 @@ std::vector<SurfaceCrossing> SurfaceIndex::Crossings(const Vector3d& origin,
 
 void SurfaceIndex::Crossings(const Vector3d& origin, const Vector3d& direction, double t_max,
                              std::vector<SurfaceCrossing>& crossings) const {
-  // Slab test of the segment origin + [0, t_max] direction against a box.
+  // Slab test of the segment origin + [0, t_max] direction against a box, by the inverse
+  // direction (a rounding of the slab bounds only decides boxes the segment grazes, whose
+  // faces lie kBoxPad inside: no crossing is gained or lost).
+  const Vector3d inverse = direction.cwiseInverse();
   auto reaches = [&](const Eigen::AlignedBox3d& box) {
     double lo = 0.0, hi = t_max;
     for (int i = 0; i < 3; ++i) {
@@ -283,8 +288,8 @@ void SurfaceIndex::Crossings(const Vector3d& origin, const Vector3d& direction, 
         if (origin[i] < box.min()[i] || origin[i] > box.max()[i]) return false;
         continue;
       }
-      double a = (box.min()[i] - origin[i]) / direction[i];
-      double b = (box.max()[i] - origin[i]) / direction[i];
+      double a = (box.min()[i] - origin[i]) * inverse[i];
+      double b = (box.max()[i] - origin[i]) * inverse[i];
       if (a > b) std::swap(a, b);
       lo = std::max(lo, a);
       hi = std::min(hi, b);
