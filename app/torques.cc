@@ -49,7 +49,8 @@ void AddTorquesCommand(CLI::App& root, int& exit_code) {
       ->required()
       ->check(ExistingDirectoryCheck());
   cmd->add_option("--forces", options->forces,
-                  "Nodal forces file: 'frame segment node fx fy fz' lines (N, scan axes)")
+                  "Nodal forces file: 'frame segment node fx fy fz' lines (N, scan axes), or "
+                  "the binary form (docs/contact.md 3.1)")
       ->required()
       ->check(ExistingFileCheck());
   cmd->add_option("--out", options->out, "Torques JSON to write")->required();

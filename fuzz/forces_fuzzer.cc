@@ -1,5 +1,6 @@
-// libFuzzer target: the nodal forces file (io/contact/nodal_forces_file.h) must throw
-// mannequin::Error on bad input and never crash, hang or read out of bounds.
+// libFuzzer target: the nodal forces file (io/contact/nodal_forces_file.h), text and binary (an
+// input starting with the binary magic), must throw mannequin::Error on bad input and never
+// crash, hang or read out of bounds.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -19,8 +20,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }();
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const auto forces = mannequin::ParseNodalForces("fuzz.forces", text, segments, 3);
-    (void)mannequin::FormatNodalForces(forces, segments);
+    if (text.starts_with(mannequin::kBinaryForcesMagic)) {
+      const auto forces = mannequin::ParseNodalForcesBinary("fuzz.forces", text, segments, 3);
+      (void)mannequin::FormatNodalForcesBinary(forces, segments, 4);
+    } else {
+      const auto forces = mannequin::ParseNodalForces("fuzz.forces", text, segments, 3);
+      (void)mannequin::FormatNodalForces(forces, segments);
+    }
   } catch (const mannequin::Error&) {
   }
   return 0;
