@@ -91,6 +91,7 @@ AlignResult RunAlign(const AlignRequest& request, const WorkflowLog& log) {
   const ScanJoints scan = LoadScanJoints(request.mannequin, segments, run.options);
   try {
     run.fit = Align(scan, targets.joints, run.options);
+    log.Warnings(run.fit.warnings);  // a parameter at its bound (also in the report)
   } catch (const Error& e) {
     // Degenerate targets (coincident joints) are bad input of that frame.
     if (e.problem().rfind("targets:", 0) != 0) throw;

@@ -18,7 +18,8 @@ std::vector<std::string> MapSearchDirs() {
 }
 
 std::string ResolveMap(const std::string& name_or_path) {
-  return name_or_path.empty() ? name_or_path : ResolveMapPath(name_or_path, MapSearchDirs());
+  if (name_or_path.empty() || name_or_path == kAutoMapName) return name_or_path;  // JointMapFor
+  return ResolveMapPath(name_or_path, MapSearchDirs());
 }
 
 }  // namespace mannequin
