@@ -1,25 +1,50 @@
 // mannequin segment: cut a whole-body mesh into the 15 segment files (SPEC 6.7, 7).
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "app/command.h"
 #include "app/commands.h"
 #include "app/file_options.h"
 #include "batch/cli_flags.h"
 #include "body/segmentation.h"
+#include "calib/scan_joints.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/cli_values.h"
 #include "io/landmarks/body_in_scan.h"
 #include "io/legacy/mannequin_directory.h"
+#include "io/legacy/segment_file.h"
 #include "io/mesh/segment_colours.h"
 #include "io/render/mannequin_render.h"
 #include "io/report/segment_report.h"
 
 namespace mannequin::app {
+namespace {
+
+// The segments as align and calibrate will read them (each formatted as its file and parsed
+// back) through the one check they run on a mannequin directory (FindScanJoints): what it
+// refuses is not written.
+void CheckAsTheNextCommandWill(const std::string& out, const MannequinSegments& segments) {
+  MannequinSegments written;
+  for (int s = 0; s < kSegmentCount; ++s) {
+    written[s] = ParseSegmentFile(MannequinSegmentPath(out, s), FormatSegmentFile(segments[s]));
+  }
+  try {
+    FindScanJoints(written);
+  } catch (const Error& e) {
+    throw Error(
+        e.where(),
+        "the cut is no mannequin align and calibrate accept (nothing written): " + e.problem());
+  }
+}
+
+}  // namespace
 
 void AddSegmentCommand(CLI::App& root, int& exit_code) {
   struct Options {
-    std::string mesh, group, units, up, front, landmarks, joint_map, out, report, png;
+    std::string mesh, group, units, up, front, landmarks, joint_map, out, report, png, height;
+    std::optional<double> scale;
     bool cap_holes = false;
     bool keep_posture = false;
   };
@@ -30,14 +55,21 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
                   "Body mesh (.obj, .ply, .glb, .gltf, .fbx, .dae, .zae)");
   cmd->add_option("--group", options->group, "OBJ: read only this g/o group (MakeHuman: body)");
   cmd->add_option("--units", options->units,
-                  "Units of the mesh: m, dm, cm, mm (default: the landmarks file's, else the "
-                  "format's, else the one that makes the body's height 0.5-2.5 m, else m)");
+                  "Units of the mesh: m, dm, cm, mm, in, ft (default: the landmarks file's, else "
+                  "the format's, else the one that makes the body's height 0.5-2.5 m, else m)");
   cmd->add_option("--up", options->up,
-                  "Mesh axis pointing up: x, y, z, -x, -y, -z (default: from the skeleton, "
-                  "else the file format's, else z)");
+                  "Mesh axis pointing up: x, y, z, -x, -y, -z (default: from the skeleton, else "
+                  "the body's shape: two legs at the bottom, the head on top; else the format's, "
+                  "else z). Given, it is checked against them (a warning)");
   cmd->add_option("--front", options->front,
-                  "Mesh axis the subject faces (default: from the skeleton, else the file "
-                  "format's, else x)");
+                  "Mesh axis the subject faces (default: from the skeleton, else where the "
+                  "body's feet point, else the format's, else x)");
+  cmd->add_option("--height", options->height,
+                  "The body's stature, e.g. 1.75 or 175cm: scale the mesh to it (a body outside "
+                  "0.5-3 m is refused without --height or --scale)");
+  cmd->add_option("--scale", options->scale,
+                  "Factor on the mesh's coordinates after --units (instead of --height)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option(cli::kLandmarks, options->landmarks,
                   "Joint landmarks: landmarks .yaml, MakeHuman .mhskel, a rigged mesh, or "
                   "'auto' to estimate them from the mesh's shape (default: the mesh's own "
@@ -58,7 +90,9 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
                   "edge centroids as dots, landmarks as crosses)");
   OnRun(cmd, options, exit_code, [](Options& o) {
     BodyInScan body = LoadBodyInScan(
-        {o.mesh, o.group, FrameFlags{o.units, o.up, o.front}, o.landmarks, o.joint_map});
+        {o.mesh, o.group, FrameFlags{o.units, o.up, o.front}, o.landmarks, o.joint_map,
+         o.height.empty() ? std::nullopt : std::optional(ParseLength(o.height, "--height")),
+         o.scale});
     const SegmentInputs inputs{
         o.mesh,           o.group,          body.frame.units,    body.frame.up,
         body.frame.front, body.input_nodes, body.input_polygons, body.landmarks_path,
@@ -71,6 +105,7 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
     segmentation.neutral_posture = !o.keep_posture;
     const Segmentation result = SegmentBody(body.mesh, body.landmarks, segmentation);
 
+    CheckAsTheNextCommandWill(o.out, result.segments);
     WriteMannequinDirectory(o.out, result.segments);
     if (!o.report.empty()) WriteStringAtomically(o.report, SegmentReportJson(inputs, result));
     if (!o.png.empty()) {

@@ -404,6 +404,40 @@ class Estimator {
     Set(kPelvisTorsoJoint, Vector3d(waist->centroid.x(), waist->centroid.y(), pt_z));
   }
 
+  // The elbow from the arm's shape: its girth rises from the wrist to the forearm muscles'
+  // belly (flexors and extensors bulge just distal of the elbow), narrows over the joint and
+  // rises again over biceps and triceps. Returns the `along` of the first narrowing after the
+  // forearm's first widest, the girth smoothed over three stations; nullopt when the girth has no
+  // such waist before half an upper arm (0.186 H) from the shoulder station. Checked against SMPL's
+  // own part boundary (issue 25's figures) and MakeHuman's skeleton, where a fixed share of
+  // shoulder-wrist was 4-7 cm and 2.6 cm off.
+  std::optional<double> ElbowWaist(const std::vector<Station>& arm, double wrist,
+                                   double shoulder) const {
+    const double h = height_;
+    std::vector<std::pair<double, double>> profile;  // (along, smoothed girth), wrist outwards
+    for (std::size_t k = 1; k + 1 < arm.size(); ++k) {
+      if (arm[k].along < wrist) continue;
+      profile.emplace_back(arm[k].along,
+                           (arm[k - 1].length + arm[k].length + arm[k + 1].length) / 3.0);
+    }
+    // The forearm's belly: the first widest point from 0.3 forearm lengths from the wrist.
+    std::size_t belly = profile.size();
+    for (std::size_t k = 1; k + 1 < profile.size(); ++k) {
+      if (profile[k].first - wrist < 0.3 * kForearm * h) continue;
+      if (profile[k].second > profile[k - 1].second && profile[k].second > profile[k + 1].second) {
+        belly = k;
+        break;
+      }
+    }
+    const double last = shoulder - 0.5 * kUpperArm * h;
+    for (std::size_t k = belly + 1; k + 1 < profile.size() && profile[k].first <= last; ++k) {
+      if (profile[k].second <= profile[k - 1].second && profile[k].second < profile[k + 1].second) {
+        return profile[k].first;
+      }
+    }
+    return std::nullopt;
+  }
+
   void PlaceArmJoints(int side) {
     const std::vector<Station>& arm = arms_[side];
     const double h = height_;
@@ -424,8 +458,15 @@ class Estimator {
     const double radius = share * armpit.length / (2.0 * std::numbers::pi);
     shoulder.centroid += radius * inward;
     shoulder.along += radius;
-    const double elbow_along =
-        wrist.along + kForearm / (kUpperArm + kForearm) * (shoulder.along - wrist.along);
+    const std::optional<double> waist = ElbowWaist(arm, wrist.along, shoulder.along);
+    // Without a waist (a limb of even girth, a low-poly mesh): the elbow at the forearm's share
+    // of upper arm + forearm between the wrist and the shoulder station.
+    const double elbow_along = waist.value_or(wrist.along + kForearm / (kUpperArm + kForearm) *
+                                                                (shoulder.along - wrist.along));
+    out_.notes.push_back(std::string("automatic landmarks: ") + (side == 0 ? "right" : "left") +
+                         " elbow " + Cm(elbow_along - wrist.along) + " from the wrist, " +
+                         (waist ? "at the arm's waist between forearm and upper arm muscles"
+                                : "at the forearm's share of the arm (no waist in its girth)"));
     Set(kWristJoints[side], wrist.centroid);
     Set(kElbowJoints[side], StationAt(arm, elbow_along).centroid);
     Set(kShoulderJoints[side], shoulder.centroid);

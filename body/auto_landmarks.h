@@ -11,8 +11,8 @@
 //  - arms: sections perpendicular to the arm, from the fingertip towards the body, along the
 //    track of section centroids, until the arm's section merges with the torso (the armpit);
 //    wrist: the narrowest section of the distal forearm; shoulder: just lateral of the
-//    armpit station; elbow: the arm section at its anthropometric fraction between shoulder
-//    and wrist;
+//    armpit station; elbow: the arm's waist, the narrowest section after the forearm muscles'
+//    belly (else its anthropometric fraction between shoulder and wrist);
 //  - neck: the narrowest section of the neck; pelvis_torso: the torso section at its
 //    anthropometric height between hips and shoulders.
 // Anthropometric fractions: segment lengths as fractions of stature H from Drillis & Contini

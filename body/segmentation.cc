@@ -756,7 +756,9 @@ class Segmenter {
     if (!chain.closed) {
       result_.warnings.push_back(where +
                                  "the edge is not one simple closed loop (it meets a hole "
-                                 "or pinches); try --cap-holes or move the landmark");
+                                 "or pinches); " +
+                                 (options_.cap_holes ? "move the landmark (holes are capped)"
+                                                     : "try --cap-holes or move the landmark"));
     }
     if (!enclosed) {
       result_.warnings.push_back(where +

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <utility>
 
+#include "core/length_units.h"
 #include "io/text_reader.h"
 
 namespace mannequin {
@@ -30,18 +31,21 @@ struct LengthToken {
 };
 
 LengthToken SplitLength(std::string_view text, const std::string& flag) {
-  static constexpr std::pair<std::string_view, double> kUnits[] = {
-      {"mm", 1e-3}, {"cm", 1e-2}, {"dm", 1e-1}, {"m", 1.0}};
   const ErrorLocation where{"", 0, flag};
   std::string_view s = Trim(text);
   LengthToken token;
-  for (const auto& [suffix, scale] : kUnits) {
-    if (s.size() > suffix.size() && s.substr(s.size() - suffix.size()) == suffix) {
-      s = Trim(s.substr(0, s.size() - suffix.size()));
-      token.metres_per_unit = scale;
-      token.suffixed = true;
-      break;
+  // The longest unit name that ends the text ("mm" before "m").
+  const LengthUnit* unit = nullptr;
+  for (const LengthUnit& u : kLengthUnits) {
+    if (s.size() > u.name.size() && s.substr(s.size() - u.name.size()) == u.name &&
+        (unit == nullptr || u.name.size() > unit->name.size())) {
+      unit = &u;
     }
+  }
+  if (unit != nullptr) {
+    s = Trim(s.substr(0, s.size() - unit->name.size()));
+    token.metres_per_unit = unit->metres;
+    token.suffixed = true;
   }
   if (s.empty()) {
     throw Error(where, "expected a length such as 0.01, 10mm, 1cm or 0.01m, found '" +

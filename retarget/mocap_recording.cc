@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 
+#include "core/length_units.h"
+
 namespace mannequin {
 
 std::optional<double> MetresPerUnitNamed(std::string_view units) {
@@ -12,12 +14,7 @@ std::optional<double> MetresPerUnitNamed(std::string_view units) {
       name += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     }
   }
-  if (name == "m") return 1.0;
-  if (name == "dm") return 0.1;
-  if (name == "cm") return 0.01;
-  if (name == "mm") return 0.001;
-  if (name == "in") return 0.0254;
-  return std::nullopt;
+  return MetresPerLengthUnit(name);
 }
 
 MocapRecording SliceFrames(const MocapRecording& recording, int first, int last) {

@@ -1,10 +1,12 @@
 #include "io/landmarks/body_in_scan.h"
 
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <optional>
 
 #include "body/auto_landmarks.h"
+#include "body/body_size.h"
 #include "core/error.h"
 #include "io/landmarks/landmarks_file.h"
 #include "io/landmarks/rig_maps.h"
@@ -41,6 +43,62 @@ std::optional<std::string> UnitsFromHeight(const Mesh& mesh, const std::string& 
   return std::nullopt;
 }
 
+// The landmarks of a body scaled by `scale` about the origin (plane normals keep their
+// direction).
+void ScaleLandmarks(double scale, JointLandmarks& landmarks) {
+  if (scale == 1.0) return;
+  for (auto& c : landmarks.centres) {
+    if (c) *c *= scale;
+  }
+  if (landmarks.head_top) *landmarks.head_top *= scale;
+  for (auto& d : landmarks.back_offsets) {
+    if (d) *d *= scale;
+  }
+}
+
+// The one size rule on the body in scan axes and metres (before any --height/--scale): the
+// factor to apply (1 without them); a warning outside the usual statures; an Error outside the
+// plausible ones unless the request says what the body is.
+double CheckSize(const BodyInScanRequest& request, const Mesh& mesh, ChosenFrame& frame) {
+  const ErrorLocation where{request.mesh, 0, "height"};
+  if (request.height && request.scale) {
+    throw Error(where, "--height and --scale both say how big the body is: give one");
+  }
+  const double measured = HeightAlongZ(mesh);
+  if (!(measured > 0.0)) throw Error(where, "the body has no height along its up axis");
+  const double scale = request.height ? *request.height / measured : request.scale.value_or(1.0);
+  if (!(scale > 0.0) || !std::isfinite(scale)) {
+    throw Error(where, "--height and --scale must be positive");
+  }
+  const double stature = measured * scale;
+  char line[400];
+  const StatureRule rule;
+  switch (JudgeStature(stature, rule)) {
+    case StatureVerdict::kUsual:
+      break;
+    case StatureVerdict::kUnusual:
+      std::snprintf(line, sizeof line,
+                    "the body is %.3g m tall (units %s, up %s); adults are %.1f-%.1f m", stature,
+                    frame.units.c_str(), frame.up.c_str(), rule.usual_min, rule.usual_max);
+      frame.warnings.push_back(line);
+      break;
+    case StatureVerdict::kImplausible:
+      if (request.height || request.scale) break;  // the user said what the body is
+      std::snprintf(line, sizeof line,
+                    "the body is %.3g m tall in units %s along up %s; a body %.1f-%.1f m tall "
+                    "is expected: give --units, --up, --height H (its stature) or --scale S",
+                    stature, frame.units.c_str(), frame.up.c_str(), rule.plausible_min,
+                    rule.plausible_max);
+      throw Error(where, line);
+  }
+  if (scale != 1.0) {
+    std::snprintf(line, sizeof line, "size: scaled by %.6g to a stature of %.4g m (%s)", scale,
+                  stature, request.height ? "--height" : "--scale");
+    frame.notes.push_back(line);
+  }
+  return scale;
+}
+
 }  // namespace
 
 BodyInScan LoadBodyInScan(const BodyInScanRequest& request) {
@@ -54,7 +112,13 @@ BodyInScan LoadBodyInScan(const BodyInScanRequest& request) {
   const LandmarkSource source = found.value_or(LandmarkSource{});
   BodyInScan out;
   out.landmarks_path = request.landmarks.empty() || estimate ? request.mesh : request.landmarks;
-  out.frame = ChooseMeshFrame(request.frame, loaded.frame, found ? &source : nullptr);
+  std::string shape_why;
+  const std::optional<ShapeAxes> shape = AxesFromShape(loaded.mesh, &shape_why);
+  out.frame = ChooseMeshFrame(request.frame, loaded.frame, found ? &source : nullptr,
+                              shape ? &*shape : nullptr);
+  if (!shape) {
+    out.frame.notes.push_back("axes: the body's shape does not tell them (" + shape_why + ")");
+  }
   // Units nobody stated: from the body's height (an OBJ from many tools is in cm or mm).
   if (request.frame.units.empty() && !(found && source.units) && !loaded.frame.units) {
     double height = 0.0;
@@ -81,12 +145,17 @@ BodyInScan LoadBodyInScan(const BodyInScanRequest& request) {
 
   out.input_nodes = static_cast<int>(loaded.mesh.nodes.size());
   out.input_polygons = static_cast<int>(loaded.mesh.polygons.size());
+  for (auto& p : loaded.mesh.nodes) p = mesh_frame.ToScan(p);
+  out.mesh = std::move(loaded.mesh);
+  const double scale = CheckSize(request, out.mesh, out.frame);
+  out.scale = scale;
+  if (scale != 1.0) {
+    for (auto& p : out.mesh.nodes) p *= scale;
+  }
   for (const auto& n : loaded.notes) out.notes.push_back(n);
   for (const auto& n : source.notes) out.notes.push_back(n);
   for (const auto& n : frame.notes) out.notes.push_back(n);
   for (const auto& w : frame.warnings) out.notes.push_back("warning: " + w);
-  for (auto& p : loaded.mesh.nodes) p = mesh_frame.ToScan(p);
-  out.mesh = std::move(loaded.mesh);
   if (!found) {
     const AutoLandmarks estimated = EstimateLandmarks(out.mesh);
     out.landmarks = estimated.landmarks;
@@ -98,6 +167,7 @@ BodyInScan LoadBodyInScan(const BodyInScanRequest& request) {
     for (const auto& n : estimated.notes) out.notes.push_back(n);
   } else {
     out.landmarks = ToScan(source, landmark_frame);
+    ScaleLandmarks(scale, out.landmarks);
   }
   return out;
 }

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <numbers>
 
+#include "body/body_shape_axes.h"
+
 namespace mannequin {
 namespace {
 
@@ -73,8 +75,103 @@ std::optional<SkeletonAxes> AxesFromSkeleton(const JointLandmarks& landmarks, st
   return axes;
 }
 
+std::optional<ShapeAxes> AxesFromShape(const Mesh& mesh, std::string* why) {
+  const std::optional<BodyShapeAxes> body = AxesFromBodyShape(mesh, why);
+  if (!body) return std::nullopt;
+  ShapeAxes axes;
+  axes.up = NearestAxis(body->up, &axes.up_off_degrees);
+  if (body->front) axes.front = NearestAxis(*body->front, &axes.front_off_degrees, axes.up);
+  return axes;
+}
+
+namespace {
+
+// What an axis was taken from, for the notes.
+struct AxisPick {
+  std::string axis, from;
+};
+
+bool Parallel(const std::string& a, const std::string& b) { return a.back() == b.back(); }
+
+constexpr const char* kShapeUpFrom = "the body's shape (two legs at the bottom, a head at the top)";
+constexpr const char* kShapeFrontFrom = "the body's shape (the feet point that way)";
+
+std::string SkeletonFrom(const SkeletonAxes& skeleton) {
+  char off[96];
+  std::snprintf(off, sizeof(off), " (skeleton %.0f and %.0f degrees from these axes)",
+                skeleton.up_off_degrees, skeleton.front_off_degrees);
+  return "the skeleton: neck above pelvis above ankles, left shoulder on the left" +
+         std::string(off);
+}
+
+AxisPick PickUp(const FrameFlags& flags, const DeclaredFrame& declared,
+                const LandmarkSource* landmarks, const std::optional<SkeletonAxes>& skeleton,
+                const ShapeAxes* shape) {
+  if (!flags.up.empty()) return {flags.up, "--up"};
+  if (skeleton) return {skeleton->up, SkeletonFrom(*skeleton)};
+  if (landmarks && landmarks->up && landmarks->front) return {*landmarks->up, "the landmarks file"};
+  if (shape) return {shape->up, kShapeUpFrom};
+  if (declared.up && declared.front) return {*declared.up, declared.source};
+  return {"z", "the defaults"};
+}
+
+// The front, never parallel to `up` (a source whose front is parallel to it is passed over).
+AxisPick PickFront(const FrameFlags& flags, const DeclaredFrame& declared,
+                   const LandmarkSource* landmarks, const std::optional<SkeletonAxes>& skeleton,
+                   const ShapeAxes* shape, const std::string& up) {
+  if (!flags.front.empty()) return {flags.front, "--front"};
+  if (skeleton && !Parallel(skeleton->front, up)) return {skeleton->front, SkeletonFrom(*skeleton)};
+  if (landmarks && landmarks->up && landmarks->front && !Parallel(*landmarks->front, up)) {
+    return {*landmarks->front, "the landmarks file"};
+  }
+  if (shape && !shape->front.empty() && !Parallel(shape->front, up)) {
+    return {shape->front, kShapeFrontFrom};
+  }
+  if (declared.up && declared.front && !Parallel(*declared.front, up)) {
+    return {*declared.front, declared.source};
+  }
+  return {Parallel("x", up) ? "y" : "x", "the defaults"};
+}
+
+std::string AxesNote(const AxisPick& up, const AxisPick& front) {
+  if (up.from == front.from) return "axes: " + Axes(up.axis, front.axis) + " from " + up.from;
+  return "axes: up " + up.axis + " from " + up.from + "; front " + front.axis + " from " +
+         front.from;
+}
+
+// Warnings where the body's shape disagrees with the flags or the format that decided.
+void CheckAgainstShape(const ShapeAxes& shape, const AxisPick& up, const AxisPick& front,
+                       std::vector<std::string>& warnings) {
+  const bool up_differs = up.from != kShapeUpFrom && up.axis != shape.up;
+  const bool front_differs = !shape.front.empty() && Parallel(shape.up, up.axis) &&
+                             front.from != kShapeFrontFrom && front.axis != shape.front;
+  if (!up_differs && !front_differs) return;
+  const std::string from = up_differs ? up.from : front.from;
+  warnings.push_back(Axes(up.axis, front.axis) + " (from " + from +
+                     ") contradict the body's shape, " + "which has up " + shape.up +
+                     (shape.front.empty() ? std::string() : ", front " + shape.front) +
+                     " (two legs at the bottom, a head at the top, the feet pointing forward); "
+                     "using " +
+                     from);
+}
+
+// A warning where the format's axes differ from those the body's shape decided.
+void CheckFormatAgainstShape(const DeclaredFrame& declared, const AxisPick& up,
+                             const AxisPick& front, std::vector<std::string>& warnings) {
+  if (!declared.up || !declared.front) return;
+  const bool shape_up = up.from == kShapeUpFrom, shape_front = front.from == kShapeFrontFrom;
+  if ((shape_up && *declared.up != up.axis) || (shape_front && *declared.front != front.axis)) {
+    warnings.push_back(declared.source + " says " + Axes(*declared.up, *declared.front) +
+                       ", but the body's shape has " + Axes(up.axis, front.axis) +
+                       " (two legs at the bottom, a head at the top, the feet pointing "
+                       "forward); using the body's shape (--up/--front override)");
+  }
+}
+
+}  // namespace
+
 ChosenFrame ChooseMeshFrame(const FrameFlags& flags, const DeclaredFrame& declared,
-                            const LandmarkSource* landmarks) {
+                            const LandmarkSource* landmarks, const ShapeAxes* shape) {
   ChosenFrame out;
   // Units: flag, landmarks file, format, metres.
   if (!flags.units.empty()) {
@@ -91,32 +188,12 @@ ChosenFrame ChooseMeshFrame(const FrameFlags& flags, const DeclaredFrame& declar
   std::optional<SkeletonAxes> skeleton;
   std::string why;
   if (landmarks && !landmarks->up) skeleton = AxesFromSkeleton(landmarks->landmarks, &why);
-  std::string up, front, from;
-  if (skeleton) {
-    up = skeleton->up;
-    front = skeleton->front;
-    char off[96];
-    std::snprintf(off, sizeof(off), " (skeleton %.0f and %.0f degrees from these axes)",
-                  skeleton->up_off_degrees, skeleton->front_off_degrees);
-    from = "the skeleton: neck above pelvis above ankles, left shoulder on the left" +
-           std::string(off);
-  } else if (landmarks && landmarks->up && landmarks->front) {
-    up = *landmarks->up;
-    front = *landmarks->front;
-    from = "the landmarks file";
-  } else if (declared.up && declared.front) {
-    up = *declared.up;
-    front = *declared.front;
-    from = declared.source;
-  } else {
-    up = "z";
-    front = "x";
-    from = "the defaults";
-  }
-  out.up = flags.up.empty() ? up : flags.up;
-  out.front = flags.front.empty() ? front : flags.front;
+  const AxisPick up = PickUp(flags, declared, landmarks, skeleton, shape);
+  const AxisPick front = PickFront(flags, declared, landmarks, skeleton, shape, up.axis);
+  out.up = up.axis;
+  out.front = front.axis;
   if (flags.up.empty() || flags.front.empty()) {
-    out.notes.push_back("axes: " + Axes(out.up, out.front) + " from " + from);
+    out.notes.push_back(AxesNote(up, front));
     if (skeleton && declared.up && declared.front &&
         (*declared.up != skeleton->up || *declared.front != skeleton->front)) {
       out.notes.push_back("axes: " + declared.source + " says " +
@@ -129,6 +206,9 @@ ChosenFrame ChooseMeshFrame(const FrameFlags& flags, const DeclaredFrame& declar
                            Axes(skeleton->up, skeleton->front) +
                            " (neck above pelvis above ankles, left shoulder on the left); using "
                            "the flags");
+  } else if (!skeleton && shape) {
+    CheckAgainstShape(*shape, up, front, out.warnings);
+    CheckFormatAgainstShape(declared, up, front, out.warnings);
   }
   if (landmarks && !landmarks->up && !skeleton && !why.empty()) {
     out.notes.push_back("axes: the landmarks do not tell the axes (" + why + ")");

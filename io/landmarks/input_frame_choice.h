@@ -1,9 +1,11 @@
 // Which units and axes a body mesh is in (SPEC 7.1 --units/--up/--front), from what is known:
 // the command-line flags, the skeleton (neck above pelvis above ankles, left shoulder on the
-// left), the landmarks file, and what the mesh format declares (glTF: +Y up, +Z front;
-// Collada: its up axis; FBX: its axis settings). Flags win; a skeleton that disagrees with
-// them is a warning naming both. Without flags the skeleton decides, then the landmarks file,
-// then the format, then the defaults (m, z up, x front).
+// left), the landmarks file, the body's own shape (two legs at the bottom, a head on top, the
+// feet pointing forward) and what the mesh format declares (glTF: +Y up, +Z front; Collada: its
+// up axis; FBX: its axis settings). Flags win; a skeleton or a body shape that disagrees with
+// what decided is a warning naming both. Without flags the skeleton decides, then the landmarks
+// file, then the body's shape, then the format (a tie-break), then the defaults (m, z up, x
+// front). Each note says where each axis came from.
 #pragma once
 
 #include <optional>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "body/body_model.h"
+#include "body/mesh.h"
 #include "io/landmarks/landmarks_file.h"
 #include "io/mesh/skinned_mesh.h"
 
@@ -30,6 +33,17 @@ struct SkeletonAxes {
 std::optional<SkeletonAxes> AxesFromSkeleton(const JointLandmarks& landmarks,
                                              std::string* why = nullptr);
 
+// Up and front read from the mesh's own shape (body/body_shape_axes.h: two legs at the bottom,
+// a head at the top, the feet pointing forward), snapped to signed axes of the mesh.
+struct ShapeAxes {
+  std::string up;
+  std::string front;  // empty when the feet do not tell it
+  double up_off_degrees = 0.0, front_off_degrees = 0.0;
+};
+
+// Unset (with `why`) when the mesh does not look like a standing body.
+std::optional<ShapeAxes> AxesFromShape(const Mesh& mesh, std::string* why = nullptr);
+
 struct FrameFlags {
   std::string units, up, front;  // empty when not given
 };
@@ -41,8 +55,11 @@ struct ChosenFrame {
 };
 
 // `landmarks`: the source as read; its own frame fields say whether its coordinates are in
-// the mesh's frame (none declared: the skeleton can tell the mesh's axes).
+// the mesh's frame (none declared: the skeleton can tell the mesh's axes). `shape`: the axes
+// the mesh's shape tells, if any. Each of up and front: the flag, else the skeleton, else the
+// landmarks file, else the body's shape, else the format, else z up and x front; the body's
+// shape contradicting the flags or format that decided is a warning naming both.
 ChosenFrame ChooseMeshFrame(const FrameFlags& flags, const DeclaredFrame& declared,
-                            const LandmarkSource* landmarks);
+                            const LandmarkSource* landmarks, const ShapeAxes* shape = nullptr);
 
 }  // namespace mannequin

@@ -13,6 +13,7 @@
 #include <set>
 
 #include "body/body_model.h"
+#include "core/length_units.h"
 #include "io/axis_name.h"
 #include "io/landmarks/rig_maps.h"
 #include "io/mesh/gltf_reader.h"
@@ -107,13 +108,10 @@ std::string Lower(std::string s) {
 }  // namespace
 
 double MetresPerUnit(const std::string& units, const ErrorLocation& where) {
-  if (units == "m") return 1.0;
-  if (units == "dm") return 0.1;
-  if (units == "cm") return 0.01;
-  if (units == "mm") return 0.001;
+  if (const std::optional<double> metres = MetresPerLengthUnit(units)) return *metres;
   ErrorLocation w = where;
   if (w.field.empty()) w.field = "units";
-  throw Error(w, "expected one of m, dm, cm, mm, got '" + units + "'");
+  throw Error(w, "expected one of " + LengthUnitNames() + ", got '" + units + "'");
 }
 
 InputFrame MakeInputFrame(const std::string& units, const std::string& up, const std::string& front,

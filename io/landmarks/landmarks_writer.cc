@@ -25,7 +25,15 @@ std::string LandmarksYaml(const JointLandmarks& landmarks, const std::string& un
     return frame.scan_from_input.transpose() * p / frame.metres_per_unit;
   };
   std::string out;
-  for (const std::string& c : comments) out += "# " + c + "\n";
+  // Every line of a comment stays a comment (a note listing a mesh's parts spans several lines,
+  // which the reader would otherwise take for keys).
+  for (const std::string& c : comments) {
+    std::size_t begin = 0;
+    for (std::size_t end; (end = c.find('\n', begin)) != std::string::npos; begin = end + 1) {
+      out += "# " + c.substr(begin, end - begin) + "\n";
+    }
+    out += "# " + c.substr(begin) + "\n";
+  }
   out += "units: " + units + "\nup: " + up + "\nfront: " + front + "\njoints:\n";
   for (int j = 0; j < kJointCount; ++j) {
     if (!landmarks.centres[j]) continue;

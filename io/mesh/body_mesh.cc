@@ -1,8 +1,11 @@
 #include "io/mesh/body_mesh.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
+#include "body/mesh_repair.h"
 #include "body/mesh_weld.h"
 #include "core/error.h"
 
@@ -24,14 +27,41 @@ std::string Describe(const MeshPart& part) {
          Format("%.3g across at (%.3g, ", part.size, c.x()) + Format("%.3g, %.3g)", c.y(), c.z());
 }
 
-// Parts 2.. (up to five of them), a line each.
-std::string DescribeOthers(const std::vector<MeshPart>& parts) {
+// Parts 2.. (up to five of them), a line each (a note), or after "; " (an error's one line).
+std::string DescribeOthers(const std::vector<MeshPart>& parts, bool one_line = false) {
+  const std::string separator = one_line ? "; " : "\n  ";
   std::string out;
   for (std::size_t i = 1; i < parts.size() && i <= 5; ++i) {
-    out += "\n  part " + std::to_string(i + 1) + ": " + Describe(parts[i]);
+    out += separator + "part " + std::to_string(i + 1) + ": " + Describe(parts[i]);
   }
-  if (parts.size() > 6) out += "\n  ... and " + std::to_string(parts.size() - 6) + " more";
+  if (parts.size() > 6) out += separator + "... and " + std::to_string(parts.size() - 6) + " more";
   return out;
+}
+
+// The skin among the parts (largest area first): the first closed surface (or open only at
+// small holes) that spans the closed ones together (a character whose skin is one of many
+// meshes beside an open cloak or a ground sheet larger than it); else the largest, which the
+// checks that follow judge and name.
+std::size_t ChooseSkin(const std::vector<MeshPart>& parts, const BodyMeshOptions& options) {
+  auto closed_enough = [&](const MeshPart& part) {
+    return part.boundary_length <= options.max_open_boundary * part.size;
+  };
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (const MeshPart& part : parts) {
+    if (!closed_enough(part)) continue;
+    for (const auto& p : part.mesh.nodes) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  const double closed_diagonal = (hi - lo).norm();
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (closed_enough(parts[i]) && parts[i].size >= options.min_body_span * closed_diagonal) {
+      return i;
+    }
+  }
+  return 0;
 }
 
 }  // namespace
@@ -65,10 +95,23 @@ LoadedMesh LoadBodyMesh(const std::string& path, const BodyMeshOptions& options)
                            " of the size), " + std::to_string(welded.dropped_polygons) +
                            " collapsed or repeated polygons dropped");
   }
+  // Fins on a side two polygons already close: the cut would hand them to a segment as an open
+  // boundary chain, which align and calibrate refuse.
+  const DanglingRepair repair = DropDanglingPolygons(welded.mesh);
+  if (repair.dropped_polygons > 0) {
+    loaded.notes.push_back(path + ": dropped " + std::to_string(repair.dropped_polygons) +
+                           " polygons hanging off non-manifold sides (first at nodes " +
+                           std::to_string(repair.first_side_node_a) + "-" +
+                           std::to_string(repair.first_side_node_b) + ")");
+  }
   std::vector<MeshPart> parts = SplitConnectedParts(welded.mesh);
+  const std::size_t skin = ChooseSkin(parts, options);
+  std::rotate(parts.begin(), parts.begin() + static_cast<std::ptrdiff_t>(skin),
+              parts.begin() + static_cast<std::ptrdiff_t>(skin) + 1);
   if (parts.size() > 1) {
     const std::string aside = DescribeOthers(parts);
-    const double span = parts[0].size / BoundingBoxDiagonal(welded.mesh);
+    // The chosen skin spans the closed parts; the largest part otherwise spans the whole.
+    const double span = skin > 0 ? 1.0 : parts[0].size / BoundingBoxDiagonal(welded.mesh);
     if (span < options.min_body_span) {
       throw Error(ErrorLocation{path, 0, ""},
                   "no single body surface: " + std::to_string(parts.size()) +
@@ -76,12 +119,13 @@ LoadedMesh LoadBodyMesh(const std::string& path, const BodyMeshOptions& options)
                       Format("%.0f%% of the whole mesh (at least %.0f%% expected); ", 100 * span,
                              100 * options.min_body_span) +
                       "a body in separate pieces (e.g. a jointed mannequin) must be joined into "
-                      "one surface first:" +
-                      aside);
+                      "one surface first" +
+                      DescribeOthers(parts, true));
     }
-    loaded.notes.push_back(path + ": " + std::to_string(parts.size()) +
-                           " separate parts; the body is the largest (" + Describe(parts[0]) +
-                           "), the others are set aside:" + aside);
+    loaded.notes.push_back(
+        path + ": " + std::to_string(parts.size()) + " separate parts; the body is " +
+        (skin == 0 ? "the largest" : "the largest closed surface spanning the mesh") + " (" +
+        Describe(parts[0]) + "), the others are left out (set aside):" + aside);
   }
   if (!parts[0].Closed()) {
     const double boundary = parts[0].boundary_length;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -73,7 +74,8 @@ TEST(SegmentCli, SmplInCentimetresOrMillimetresWithoutUnitsIsReadFromItsHeight) 
   r = RunCli({"segment", "--mesh", dir + "/smpl_cm.obj", "--units", "m", "--up", "y", "--front",
               "z", "--out", dir + "/wrong"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("check --units and --up"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("179 m tall in units m along up y"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("give --units, --up, --height H"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/wrong"));
 }
 
@@ -161,6 +163,7 @@ TEST(SegmentCli, JointedMannequinOfSeparatePiecesIsRefused) {
   const auto r = RunCli({"segment", "--mesh", dir + "/jointed.obj", "--out", dir + "/out"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("15 separate parts"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;  // one line (issue 25)
   EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
 }
 
@@ -186,6 +189,7 @@ TEST(SegmentCli, OpenShellOfABodyIsRefused) {
                          "--out", dir + "/out"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no closed body surface"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;  // one line (issue 25)
   EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
 }
 

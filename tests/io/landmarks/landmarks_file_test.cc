@@ -10,6 +10,7 @@
 
 #include "body/body_model.h"
 #include "core/error.h"
+#include "io/landmarks/landmarks_writer.h"
 #include "io/text_reader.h"
 #include "tests/support/test_support.h"
 
@@ -109,8 +110,8 @@ TEST(LandmarksYaml, MalformedInputsAreErrorsWithLocations) {
   ExpectErrorContaining([] { ParseLandmarksYaml("l.yaml", "joints: [\n"); }, "YAML syntax error");
   ExpectErrorContaining([] { ParseLandmarksYaml("l.yaml", "- 1\n- 2\n"); },
                         "expected a landmarks map");
-  ExpectErrorContaining([] { ParseLandmarksYaml("l.yaml", AllJointsYaml() + "units: ft\n"); },
-                        "m, dm, cm, mm");
+  ExpectErrorContaining([] { ParseLandmarksYaml("l.yaml", AllJointsYaml() + "units: yd\n"); },
+                        "m, dm, cm, mm, in, ft");  // core/length_units.h
   ExpectErrorContaining([] { ParseLandmarksYaml("l.yaml", AllJointsYaml() + "up: y\n"); },
                         "together");
   ExpectErrorContaining(
@@ -301,6 +302,30 @@ TEST(GltfSkin, MalformedRigsAreErrors) {
   std::ofstream(junk) << "not a glb";
   ExpectErrorContaining([&] { ReadGltfSkinLandmarks(junk, NodeMap()); }, "cannot read glTF");
   ExpectErrorContaining([&] { ReadLandmarks(dir + "/x.txt", ""); }, "expected landmarks as");
+}
+
+}  // namespace
+}  // namespace mannequin
+
+namespace mannequin {
+namespace {
+
+// Inches and feet through the one units table (core/length_units.h).
+TEST(InputFrame, InchesAndFeet) {
+  EXPECT_DOUBLE_EQ(MakeInputFrame("in", "z", "x").metres_per_unit, 0.0254);
+  EXPECT_DOUBLE_EQ(MakeInputFrame("ft", "z", "x").metres_per_unit, 0.3048);
+}
+
+// A note listing a mesh's parts spans several lines: every line is written as a comment, so
+// the file reads back (issue 25: `unknown key 'part 2'`).
+TEST(LandmarksYaml, MultiLineCommentsStayComments) {
+  JointLandmarks l;
+  for (auto& c : l.centres) c = Eigen::Vector3d(0.1, 0.2, 0.3);
+  const std::string text = LandmarksYaml(
+      l, "m", "z", "x", {"mesh.obj: 3 separate parts:\n  part 2: eye\n  part 3: eye"});
+  EXPECT_NE(text.find("#   part 2: eye\n"), std::string::npos) << text;
+  const LandmarkSource read = ParseLandmarksYaml("l.yaml", text);
+  EXPECT_TRUE(read.landmarks.centres[0]);
 }
 
 }  // namespace

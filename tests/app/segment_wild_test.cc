@@ -1,0 +1,271 @@
+// CLI tests of `mannequin segment` on bodies as they come from the wild (issue 25), made at test
+// time from the synthetic fixture mannequin (its joints known): turned to +Y up and facing -Z,
+// mirrored front to back, rescaled, with a fin on its pelvis (a non-manifold side), with a
+// large open sheet and small pieces beside the skin; and the shared SMPL man with no flags.
+// Every output is checked with the very function align and calibrate run (FindScanJoints).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "body/segmentation.h"
+#include "body/synth_mannequin.h"
+#include "calib/scan_joints.h"
+#include "io/legacy/mannequin_directory.h"
+#include "io/mesh/gltf.h"
+#include "io/mesh/obj.h"
+#include "tests/app/segment_checks.h"
+#include "tests/support/test_support.h"
+
+namespace mannequin {
+namespace {
+
+using ::mannequin::testing::ExpectSharedLoops;
+using ::mannequin::testing::FixturePath;
+using ::mannequin::testing::ReadJson;
+using ::mannequin::testing::RunCli;
+using ::mannequin::testing::SharedDataPath;
+using ::mannequin::testing::TempDir;
+using ::mannequin::testing::Vec;
+
+bool Contains(const std::string& text, const std::string& needle) {
+  return text.find(needle) != std::string::npos;
+}
+
+// The welded synthetic body in scan axes (x front, y left, z up), metres, 1.75 m tall.
+const Mesh& SyntheticBody() {
+  static const Mesh body = WeldSegments(GenerateSyntheticMannequin().segments);
+  return body;
+}
+
+Mesh Mapped(const Mesh& mesh, const Eigen::Matrix3d& input_from_scan, double scale = 1.0) {
+  Mesh out = mesh;
+  for (auto& p : out.nodes) p = scale * (input_from_scan * p);
+  return out;
+}
+
+// What a later command sees: the directory passes align's and calibrate's one check, stands
+// 1.4-2.1 m tall, and has its left segments at +y (scan axes).
+void ExpectUsableMannequin(const std::string& dir, const nlohmann::json& report) {
+  const MannequinSegments segments = ReadMannequinDirectory(dir);
+  ScanJoints scan;
+  ASSERT_NO_THROW(scan = FindScanJoints(segments));
+  EXPECT_GE(scan.stature, 1.4);
+  EXPECT_LE(scan.stature, 2.1);
+  for (int j = 0; j < kJointCount; ++j) {
+    const std::string name(kJoints[j].name);
+    if (name.starts_with("left_")) {
+      EXPECT_GT(scan.centroid[j].y(), 0.0) << name;
+    } else if (name.starts_with("right_")) {
+      EXPECT_LT(scan.centroid[j].y(), 0.0) << name;
+    }
+  }
+  ExpectSharedLoops(dir, report);
+}
+
+// The fixture's true centres (scan axes): the synthetic body is cut where it was built.
+const std::string kTrueCentres = "landmarks/synthetic_true_centres.yaml";
+
+TEST(SegmentWildCli, FinOnThePelvisIsDroppedAndTheOutputPassesAlignsCheck) {
+  const std::string dir = TempDir("segment_wild_fin");
+  Mesh body = SyntheticBody();
+  // A fin on a side of the pelvis (between the hips and pelvis_torso heights, at the front):
+  // the side is then used three times, an open boundary chain align refuses.
+  int best = -1;
+  for (int pi = 0; pi < static_cast<int>(body.polygons.size()); ++pi) {
+    const Eigen::Vector3d& a = body.nodes[body.polygons[pi].nodes[0]];
+    if (a.z() > 0.95 && a.z() < 1.0 && a.x() > 0.05 && std::abs(a.y()) < 0.05) best = pi;
+  }
+  ASSERT_GE(best, 0);
+  const Polygon& p = body.polygons[best];
+  const Eigen::Vector3d tip = body.nodes[p.nodes[0]] + Eigen::Vector3d(0.02, 0.0, 0.01);
+  body.nodes.push_back(tip);
+  body.node_numbers.push_back(static_cast<int>(body.nodes.size()));
+  body.polygons.push_back(
+      Polygon::Triangle(p.nodes[0], p.nodes[1], static_cast<int>(body.nodes.size()) - 1));
+  WriteObjFile(dir + "/fin.obj", body);
+  const auto r =
+      RunCli({"segment", "--mesh", dir + "/fin.obj", "--landmarks", FixturePath(kTrueCentres),
+              "--out", dir + "/out", "--report", dir + "/report.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.err, "polygons hanging off non-manifold sides")) << r.err;
+  ExpectUsableMannequin(dir + "/out", ReadJson(dir + "/report.json"));
+}
+
+TEST(SegmentWildCli, YUpBodyFacingMinusZIsReadFromItsShape) {
+  const std::string dir = TempDir("segment_wild_yup");
+  // input x = scan y (left), input y = scan z (up), input z = -scan x: faces -Z.
+  Eigen::Matrix3d input_from_scan;
+  input_from_scan << 0, 1, 0, 0, 0, 1, -1, 0, 0;
+  WriteObjFile(dir + "/yup.obj", Mapped(SyntheticBody(), input_from_scan));
+  const auto r = RunCli({"segment", "--mesh", dir + "/yup.obj", "--out", dir + "/out", "--report",
+                         dir + "/report.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json report = ReadJson(dir + "/report.json");
+  EXPECT_EQ(report["mesh"]["up"], "y");
+  EXPECT_EQ(report["mesh"]["front"], "-z");
+  EXPECT_TRUE(Contains(r.err, "from the body's shape")) << r.err;
+  ExpectUsableMannequin(dir + "/out", report);
+  // The flags stay an override, checked against the body: a warning naming both.
+  const auto flagged = RunCli({"segment", "--mesh", dir + "/yup.obj", "--up", "y", "--front", "z",
+                               "--out", dir + "/flagged"});
+  EXPECT_TRUE(Contains(flagged.err,
+                       "warning: up y, front z (from --front) contradict the body's "
+                       "shape, which has up y, front -z"))
+      << flagged.err;
+  EXPECT_FALSE(Contains(flagged.err, "front z from")) << flagged.err;
+}
+
+TEST(SegmentWildCli, GlbFacingMinusZWarnsThatTheFormatDisagrees) {
+  const std::string dir = TempDir("segment_wild_glb");
+  // A half turn about up before the export: in glTF axes the body faces -Z.
+  const Mesh turned =
+      Mapped(SyntheticBody(), Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix());
+  GltfAnimation glb;
+  glb.joints.push_back({"body", -1, {Eigen::Quaterniond::Identity()}, {Eigen::Vector3d::Zero()}});
+  glb.parts.push_back({"body", &turned, 0});
+  glb.times_s = {0.0};
+  WriteAnimatedGlb(dir + "/turned.glb", glb);
+  const auto r = RunCli({"segment", "--mesh", dir + "/turned.glb", "--out", dir + "/out",
+                         "--report", dir + "/report.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json report = ReadJson(dir + "/report.json");
+  EXPECT_EQ(report["mesh"]["front"], "-z");
+  EXPECT_TRUE(Contains(r.err,
+                       "glTF 2.0 (metres, +Y up, +Z front) says up y, front z, but the body's "
+                       "shape has up y, front -z"))
+      << r.err;
+  ExpectUsableMannequin(dir + "/out", report);
+}
+
+TEST(SegmentWildCli, SizeIsCheckedOnEveryRouteAndHeightOrScaleSayWhatTheBodyIs) {
+  const std::string dir = TempDir("segment_wild_size");
+  // 2.9 times the fixture: 5.08 m in metres.
+  WriteObjFile(dir + "/giant.obj", Mapped(SyntheticBody(), Eigen::Matrix3d::Identity(), 2.9));
+  const auto start = std::chrono::steady_clock::now();
+  auto r =
+      RunCli({"segment", "--mesh", dir + "/giant.obj", "--units", "m", "--out", dir + "/refused"});
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(Contains(r.err, "5.08 m tall in units m")) << r.err;  // 2.9 x 1.75 m
+  EXPECT_TRUE(Contains(r.err, "--height")) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;  // one line
+  EXPECT_LT(seconds, 1.0);  // the issue's bar for a refusal (the cut never starts)
+  EXPECT_FALSE(std::filesystem::exists(dir + "/refused"));
+  // The landmarks file route (no shape estimate) is held to the same rule.
+  r = RunCli({"segment", "--mesh", dir + "/giant.obj", "--units", "m", "--landmarks",
+              FixturePath(kTrueCentres), "--out", dir + "/refused"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  // --height scales it to what it is.
+  r = RunCli({"segment", "--mesh", dir + "/giant.obj", "--units", "m", "--height", "175cm", "--out",
+              dir + "/out", "--report", dir + "/report.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ExpectUsableMannequin(dir + "/out", ReadJson(dir + "/report.json"));
+  // Inches, through the one units table.
+  WriteObjFile(dir + "/inches.obj",
+               Mapped(SyntheticBody(), Eigen::Matrix3d::Identity(), 1.0 / 0.0254));
+  r = RunCli({"segment", "--mesh", dir + "/inches.obj", "--units", "in", "--out", dir + "/in",
+              "--report", dir + "/in.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ExpectUsableMannequin(dir + "/in", ReadJson(dir + "/in.json"));
+}
+
+// A cube of side `size` at `centre`, outward.
+Mesh Cube(const Eigen::Vector3d& centre, double size) {
+  Mesh m;
+  for (int i = 0; i < 8; ++i) {
+    m.nodes.push_back(centre +
+                      0.5 * size * Eigen::Vector3d(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1));
+  }
+  const int f[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                       {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : f) m.polygons.push_back(Polygon::Quad(q[0], q[1], q[2], q[3]));
+  m.NumberNodesSequentially();
+  return m;
+}
+
+TEST(SegmentWildCli, SkinAmongPiecesAndAnOpenSheetIsTheLargestClosedSurface) {
+  const std::string dir = TempDir("segment_wild_pieces");
+  Mesh all = SyntheticBody();
+  // A ground sheet 3 m square (open, larger than the body in area) and joint cubes.
+  Mesh sheet;
+  sheet.nodes = {{-1.5, -1.5, -0.01}, {1.5, -1.5, -0.01}, {1.5, 1.5, -0.01}, {-1.5, 1.5, -0.01}};
+  sheet.polygons = {Polygon::Quad(0, 1, 2, 3)};
+  sheet.NumberNodesSequentially();
+  all.Append(sheet);
+  for (const Eigen::Vector3d& c : SyntheticJointCentres())
+    all.Append(Cube(c + Eigen::Vector3d(0, 0, 0), 0.02));
+  WriteObjFile(dir + "/pieces.obj", all);
+  const auto r =
+      RunCli({"segment", "--mesh", dir + "/pieces.obj", "--landmarks", FixturePath(kTrueCentres),
+              "--out", dir + "/out", "--report", dir + "/report.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.err, "the largest closed surface spanning the mesh")) << r.err;
+  EXPECT_TRUE(Contains(r.err, "left out")) << r.err;
+  ExpectUsableMannequin(dir + "/out", ReadJson(dir + "/report.json"));
+}
+
+TEST(SegmentWildCli, LandmarksOfAMultiPartMeshRoundTripThroughSegment) {
+  const std::string dir = TempDir("segment_wild_roundtrip");
+  Mesh all = SyntheticBody();
+  all.Append(Cube(Eigen::Vector3d(0.08, 0.03, 1.65), 0.01));  // an eye
+  all.Append(Cube(Eigen::Vector3d(0.08, -0.03, 1.65), 0.01));
+  WriteObjFile(dir + "/eyes.obj", all);
+  auto r = RunCli({"landmarks", "--mesh", dir + "/eyes.obj", "--out", dir + "/l.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli({"segment", "--mesh", dir + "/eyes.obj", "--landmarks", dir + "/l.yaml", "--out",
+              dir + "/out", "--report", dir + "/report.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ExpectUsableMannequin(dir + "/out", ReadJson(dir + "/report.json"));
+}
+
+}  // namespace
+}  // namespace mannequin
+
+namespace mannequin {
+namespace {
+
+double Distance(const nlohmann::json& report, const std::string& a, const std::string& b) {
+  Eigen::Vector3d pa = Eigen::Vector3d::Zero(), pb = Eigen::Vector3d::Zero();
+  for (const auto& j : report["joints"]) {
+    if (j["name"] == a) pa = Vec(j["centroid"]);
+    if (j["name"] == b) pb = Vec(j["centroid"]);
+  }
+  return (pa - pb).norm();
+}
+
+// The shared SMPL man (+Y up, +Z front, no skeleton) from `--mesh --out` alone: axes from its
+// shape, usable by align (CMU 131_01 frame 0 at RMS <= 5 mm), and its elbows where SMPL's own
+// part segmentation puts them. The OBJ carries no part labels; issue 25 measured SMPL's
+// upper-arm/forearm ring 0.22-0.24 m from its shoulder ring and 0.28-0.29 m from its wrist
+// ring on this body: each link within the issue's 3 cm of the middle of those.
+TEST(SegmentWildCli, SmplFromMeshAndOutAloneStandsAlignsAndBendsAtItsOwnElbows) {
+  const std::string obj = SharedDataPath("bodies/smpl_man_tpose.obj");
+  const std::string bvh = SharedDataPath("cmu/131_01.bvh");
+  MANNEQUIN_REQUIRE_SHARED_DATA(obj);
+  MANNEQUIN_REQUIRE_SHARED_DATA(bvh);
+  const std::string dir = TempDir("segment_wild_smpl");
+  auto r =
+      RunCli({"segment", "--mesh", obj, "--out", dir + "/out", "--report", dir + "/report.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json report = ReadJson(dir + "/report.json");
+  EXPECT_EQ(report["mesh"]["up"], "y");
+  EXPECT_EQ(report["mesh"]["front"], "z");
+  ExpectUsableMannequin(dir + "/out", report);
+  constexpr double kLinkTolerance = 0.03;  // the issue's bar for limb links
+  for (const std::string side : {"right_", "left_"}) {
+    EXPECT_NEAR(Distance(report, side + "shoulder", side + "elbow"), 0.23, kLinkTolerance) << side;
+    EXPECT_NEAR(Distance(report, side + "elbow", side + "wrist"), 0.285, kLinkTolerance) << side;
+  }
+  r = RunCli({"align", "--mannequin", dir + "/out", "--targets", bvh, "--map", "cmu", "--frame",
+              "0", "--out", dir + "/aligned", "--report", dir + "/align.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_LE(ReadJson(dir + "/align.json")["rms"].get<double>(), 0.005);
+}
+
+}  // namespace
+}  // namespace mannequin
