@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <chrono>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -93,6 +94,40 @@ TEST(SegmentWildCli, FinOnThePelvisIsDroppedAndTheOutputPassesAlignsCheck) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(Contains(r.err, "polygons hanging off non-manifold sides")) << r.err;
   ExpectUsableMannequin(dir + "/out", ReadJson(dir + "/report.json"));
+}
+
+// A flap the repair cannot peel (its polygon on the shared side has no boundary side of its
+// own: triangles a-b-c, a-c-d, b-c-d over the pelvis side a-b leave the open chain a-d-b): the
+// cut pelvis fails align's check, so segment exits 2 naming the segment and writes nothing.
+TEST(SegmentWildCli, FlapThatCannotBeRepairedIsRefusedNamingThePelvis) {
+  const std::string dir = TempDir("segment_wild_flap");
+  Mesh body = SyntheticBody();
+  int best = -1;
+  for (int pi = 0; pi < static_cast<int>(body.polygons.size()); ++pi) {
+    const Eigen::Vector3d& a = body.nodes[body.polygons[pi].nodes[0]];
+    if (a.z() > 0.95 && a.z() < 1.0 && a.x() > 0.05 && std::abs(a.y()) < 0.05) best = pi;
+  }
+  ASSERT_GE(best, 0);
+  const int a = body.polygons[best].nodes[0], b = body.polygons[best].nodes[1];
+  const int c = static_cast<int>(body.nodes.size()), d = c + 1;
+  body.nodes.push_back(body.nodes[a] + Eigen::Vector3d(0.02, 0.0, 0.005));
+  body.nodes.push_back(body.nodes[b] + Eigen::Vector3d(0.03, 0.0, -0.005));
+  body.node_numbers = {};
+  body.NumberNodesSequentially();
+  body.polygons.push_back(Polygon::Triangle(a, b, c));
+  body.polygons.push_back(Polygon::Triangle(a, c, d));
+  body.polygons.push_back(Polygon::Triangle(b, c, d));
+  WriteObjFile(dir + "/flap.obj", body);
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = RunCli({"segment", "--mesh", dir + "/flap.obj", "--landmarks",
+                         FixturePath(kTrueCentres), "--out", dir + "/out"});
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(Contains(r.err, "segment 'pelvis': an edge is not one closed loop")) << r.err;
+  EXPECT_TRUE(Contains(r.err, "nothing written")) << r.err;
+  EXPECT_LT(seconds, 1.0);  // the bar for a refusal
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
 }
 
 TEST(SegmentWildCli, YUpBodyFacingMinusZIsReadFromItsShape) {
