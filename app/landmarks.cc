@@ -15,7 +15,7 @@ namespace mannequin::app {
 
 void AddLandmarksCommand(CLI::App& root, int& exit_code) {
   struct Options {
-    std::string mesh, group, units, up, front, out, png, height;
+    std::string mesh, group, part, units, up, front, out, png, height;
     std::optional<double> scale;
   };
   const auto [cmd, options] = AddCommand<Options>(
@@ -25,6 +25,7 @@ void AddLandmarksCommand(CLI::App& root, int& exit_code) {
   AddRequiredFile(cmd, "--mesh", options->mesh,
                   "Body mesh (.obj, .ply, .glb, .gltf, .fbx, .dae, .zae; a skin is not used)");
   cmd->add_option("--group", options->group, "OBJ: read only this g/o group (MakeHuman: body)");
+  cmd->add_option("--part", options->part, "glTF: read only the mesh nodes of this name");
   cmd->add_option("--units", options->units,
                   "Units of the mesh: m, dm, cm, mm, in, ft (default: the file format's, else "
                   "from the body's height, as segment chooses them)");
@@ -47,7 +48,7 @@ void AddLandmarksCommand(CLI::App& root, int& exit_code) {
     const BodyInScan body = LoadBodyInScan(
         {o.mesh, o.group, FrameFlags{o.units, o.up, o.front}, kEstimateLandmarks, "",
          o.height.empty() ? std::nullopt : std::optional(ParseLength(o.height, "--height")),
-         o.scale});
+         o.scale, o.part});
     // The file is in the mesh's own units: undo --height/--scale (segment applies them again).
     JointLandmarks in_mesh_size = body.landmarks;
     for (auto& c : in_mesh_size.centres) {

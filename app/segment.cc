@@ -43,7 +43,7 @@ void CheckAsTheNextCommandWill(const std::string& out, const MannequinSegments& 
 
 void AddSegmentCommand(CLI::App& root, int& exit_code) {
   struct Options {
-    std::string mesh, group, units, up, front, landmarks, joint_map, out, report, png, height;
+    std::string mesh, group, part, units, up, front, landmarks, joint_map, out, report, png, height;
     std::optional<double> scale;
     bool cap_holes = false;
     bool keep_posture = false;
@@ -54,6 +54,9 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
   AddRequiredFile(cmd, cli::kMesh, options->mesh,
                   "Body mesh (.obj, .ply, .glb, .gltf, .fbx, .dae, .zae)");
   cmd->add_option("--group", options->group, "OBJ: read only this g/o group (MakeHuman: body)");
+  cmd->add_option("--part", options->part,
+                  "glTF: read only the mesh nodes of this name (the skin among clothes and props; "
+                  "default: the largest closed surface)");
   cmd->add_option("--units", options->units,
                   "Units of the mesh: m, dm, cm, mm, in, ft (default: the landmarks file's, else "
                   "the format's, else the one that makes the body's height 0.5-2.5 m, else m)");
@@ -92,7 +95,7 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
     BodyInScan body = LoadBodyInScan(
         {o.mesh, o.group, FrameFlags{o.units, o.up, o.front}, o.landmarks, o.joint_map,
          o.height.empty() ? std::nullopt : std::optional(ParseLength(o.height, "--height")),
-         o.scale});
+         o.scale, o.part});
     const SegmentInputs inputs{
         o.mesh,           o.group,          body.frame.units,    body.frame.up,
         body.frame.front, body.input_nodes, body.input_polygons, body.landmarks_path,

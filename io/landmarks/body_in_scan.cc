@@ -104,7 +104,10 @@ double CheckSize(const BodyInScanRequest& request, const Mesh& mesh, ChosenFrame
 BodyInScan LoadBodyInScan(const BodyInScanRequest& request) {
   const std::optional<JointNameMap> map =
       request.joint_map.empty() ? std::nullopt : std::optional(ReadJointNameMap(request.joint_map));
-  LoadedMesh loaded = LoadBodyMesh(request.mesh, BodyMeshOptions{request.group});
+  BodyMeshOptions mesh_options;
+  mesh_options.group = request.group;
+  mesh_options.part = request.part;
+  LoadedMesh loaded = LoadBodyMesh(request.mesh, mesh_options);
   // Landmarks: the file given, else the mesh's own skin, else (below) the mesh's shape.
   const bool estimate = request.landmarks == kEstimateLandmarks;
   const std::optional<LandmarkSource> found =

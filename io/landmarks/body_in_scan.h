@@ -35,6 +35,7 @@ struct BodyInScanRequest {
   // giant, a file in odd units): the stature to scale it to (m), or a factor on top of the
   // units. At most one; either lets a body outside the plausible range through.
   std::optional<double> height, scale;
+  std::string part;  // glTF: only the nodes of this name (the skin among clothes and props)
 };
 
 struct BodyInScan {

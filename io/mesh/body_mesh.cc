@@ -1,13 +1,16 @@
 #include "io/mesh/body_mesh.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 
 #include "body/mesh_repair.h"
 #include "body/mesh_weld.h"
 #include "core/error.h"
+#include "io/mesh/gltf_reader.h"
 
 namespace mannequin {
 namespace {
@@ -64,6 +67,19 @@ std::size_t ChooseSkin(const std::vector<MeshPart>& parts, const BodyMeshOptions
   return 0;
 }
 
+// The file, or only its glTF nodes named options.part.
+LoadedMesh ReadBody(const std::string& path, const BodyMeshOptions& options) {
+  if (options.part.empty()) return LoadMeshFileWithNotes(path, MeshLoadOptions{options.group});
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".glb" && ext != ".gltf") {
+    throw Error(
+        ErrorLocation{path, 0, "part"},
+        "a part ('" + options.part + "') can be selected in glTF files only (OBJ: --group)");
+  }
+  return ReadGltfMesh(path, options.part);
+}
+
 }  // namespace
 
 void BodyMeshOptions::Check() const {
@@ -80,7 +96,7 @@ void BodyMeshOptions::Check() const {
 
 LoadedMesh LoadBodyMesh(const std::string& path, const BodyMeshOptions& options) {
   options.Check();
-  LoadedMesh loaded = LoadMeshFileWithNotes(path, MeshLoadOptions{options.group});
+  LoadedMesh loaded = ReadBody(path, options);
   if (loaded.mesh.polygons.empty()) {
     throw Error(ErrorLocation{path, 0, ""}, "the mesh has no polygons");
   }

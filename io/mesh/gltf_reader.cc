@@ -276,8 +276,9 @@ void AppendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pr
   }
 }
 
+// `part`: read only the nodes of that name (or whose mesh has it); "" reads every node.
 LoadedMesh Convert(const tinygltf::Model& model, const std::string& name,
-                   const std::string& warnings) {
+                   const std::string& warnings, const std::string& part) {
   std::vector<int> roots;
   const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
   if (scene < static_cast<int>(model.scenes.size())) {
@@ -297,12 +298,18 @@ LoadedMesh Convert(const tinygltf::Model& model, const std::string& name,
   const std::map<int, Eigen::Matrix4d> world = WorldTransforms(model, roots, name);
   LoadedMesh out;
   int skin_index = -1, skipped = 0;
+  std::string part_names;  // the mesh nodes' names, for a --part that matches none
   for (const auto& [n, world_from_node] : world) {
     const tinygltf::Node& node = model.nodes[static_cast<std::size_t>(n)];
     if (node.mesh < 0) continue;
     if (node.mesh >= static_cast<int>(model.meshes.size())) {
       throw Error(ErrorLocation{name, 0, "nodes[" + std::to_string(n) + "].mesh"},
                   "refers to no mesh");
+    }
+    const std::string& mesh_name = model.meshes[static_cast<std::size_t>(node.mesh)].name;
+    if (!part.empty() && node.name != part && mesh_name != part) {
+      part_names += (part_names.empty() ? "'" : ", '") + node.name + "'";
+      continue;
     }
     if (node.skin >= static_cast<int>(model.skins.size())) {
       throw Error(ErrorLocation{name, 0, "nodes[" + std::to_string(n) + "].skin"},
@@ -325,6 +332,11 @@ LoadedMesh Convert(const tinygltf::Model& model, const std::string& name,
           "meshes[" + std::to_string(node.mesh) + "].primitives[" + std::to_string(p) + "]"};
       AppendPrimitive(model, m.primitives[p], world_from_mesh, where, out.mesh);
     }
+  }
+  if (!part.empty() && out.mesh.polygons.empty()) {
+    throw Error(ErrorLocation{name, 0, "part"},
+                "no mesh node named '" + part + "'; the mesh nodes are " +
+                    (part_names.empty() ? std::string("none") : part_names));
   }
   if (skin_index < 0 && !model.skins.empty()) skin_index = 0;
   if (skin_index >= 0) out.skin = ReadSkin(model, skin_index, name);
@@ -379,7 +391,7 @@ bool ReadRegularFile(std::vector<unsigned char>* out, std::string* err, const st
 }  // namespace
 
 LoadedMesh ParseGltfMesh(const std::string& name, const std::string& bytes, bool binary,
-                         const std::string& base_dir) {
+                         const std::string& base_dir, const std::string& part) {
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(&SkipImage, nullptr);
   loader.SetFsCallbacks(tinygltf::FsCallbacks{&PathExists, &tinygltf::ExpandFilePath,
@@ -394,14 +406,14 @@ LoadedMesh ParseGltfMesh(const std::string& name, const std::string& bytes, bool
              : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
                                           static_cast<unsigned int>(bytes.size()), base_dir);
   if (!ok) throw Error(ErrorLocation{name, 0, ""}, "cannot read glTF: " + err);
-  return Convert(model, name, warn);
+  return Convert(model, name, warn, part);
 }
 
-LoadedMesh ReadGltfMesh(const std::string& path) {
+LoadedMesh ReadGltfMesh(const std::string& path, const std::string& part) {
   const std::filesystem::path p(path);
   std::string ext = p.extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ParseGltfMesh(path, ReadTextFile(path), ext != ".gltf", p.parent_path().string());
+  return ParseGltfMesh(path, ReadTextFile(path), ext != ".gltf", p.parent_path().string(), part);
 }
 
 }  // namespace mannequin

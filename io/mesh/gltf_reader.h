@@ -17,10 +17,12 @@
 
 namespace mannequin {
 
-LoadedMesh ReadGltfMesh(const std::string& path);
+// `part`: only the nodes of that name (or whose mesh has it), e.g. a character's skin among its
+// clothes and props; "" reads every node. A name that matches none is an Error listing them.
+LoadedMesh ReadGltfMesh(const std::string& path, const std::string& part = "");
 // `name` stands for the path in messages; `binary` selects GLB over JSON text. External
 // buffers (uri) are resolved relative to `base_dir`.
 LoadedMesh ParseGltfMesh(const std::string& name, const std::string& bytes, bool binary,
-                         const std::string& base_dir = "");
+                         const std::string& base_dir = "", const std::string& part = "");
 
 }  // namespace mannequin

@@ -223,6 +223,29 @@ Mesh Cube(const Eigen::Vector3d& centre, double size) {
   return m;
 }
 
+// A glTF scene whose largest closed surface is a plinth, not the body: --part names the skin's
+// node (as --group does for OBJ); a name no node has lists the nodes.
+TEST(SegmentWildCli, PartSelectsTheSkinNodeOfAGltfScene) {
+  const std::string dir = TempDir("segment_wild_part");
+  const Mesh body = SyntheticBody();
+  Mesh plinth = Cube(Eigen::Vector3d(0, 0, -0.3), 1.0);
+  for (auto& p : plinth.nodes) p.z() = p.z() * 0.5 - 0.1;  // 1 x 1 x 0.5 m below the feet
+  GltfAnimation glb;
+  glb.joints.push_back({"root", -1, {Eigen::Quaterniond::Identity()}, {Eigen::Vector3d::Zero()}});
+  glb.parts.push_back({"body", &body, 0});
+  glb.parts.push_back({"plinth", &plinth, 0});
+  glb.times_s = {0.0};
+  WriteAnimatedGlb(dir + "/statue.glb", glb);
+  auto r = RunCli({"segment", "--mesh", dir + "/statue.glb", "--part", "body", "--out",
+                   dir + "/out", "--report", dir + "/report.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ExpectUsableMannequin(dir + "/out", ReadJson(dir + "/report.json"));
+  r = RunCli({"segment", "--mesh", dir + "/statue.glb", "--part", "skin", "--out", dir + "/no"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, "no mesh node named 'skin'; the mesh nodes are 'body', 'plinth'"))
+      << r.err;
+}
+
 TEST(SegmentWildCli, SkinAmongPiecesAndAnOpenSheetIsTheLargestClosedSurface) {
   const std::string dir = TempDir("segment_wild_pieces");
   Mesh all = SyntheticBody();
