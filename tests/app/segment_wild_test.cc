@@ -327,3 +327,26 @@ TEST(SegmentWildCli, SmplFromMeshAndOutAloneStandsAlignsAndBendsAtItsOwnElbows) 
 
 }  // namespace
 }  // namespace mannequin
+
+namespace mannequin {
+namespace {
+
+// The MakeHuman base mesh whole (154 parts: the skin, clothes helpers, joint cubes), in
+// decimetres, +Y up, +Z front, with no flag beyond --mesh --out: skin, units and axes are read
+// from the body.
+TEST(SegmentWildCli, MakeHumanWholeObjFromMeshAndOutAlone) {
+  const std::string obj = SharedDataPath("makehuman/base.obj");
+  MANNEQUIN_REQUIRE_SHARED_DATA(obj);
+  const std::string dir = TempDir("segment_wild_makehuman");
+  const auto r =
+      RunCli({"segment", "--mesh", obj, "--out", dir + "/out", "--report", dir + "/report.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json report = ReadJson(dir + "/report.json");
+  EXPECT_EQ(report["mesh"]["input_units"], "dm");
+  EXPECT_EQ(report["mesh"]["up"], "y");
+  EXPECT_EQ(report["mesh"]["front"], "z");
+  ExpectUsableMannequin(dir + "/out", report);
+}
+
+}  // namespace
+}  // namespace mannequin
