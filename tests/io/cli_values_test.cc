@@ -49,6 +49,8 @@ TEST(Length, AcceptsUnitSuffixes) {
   EXPECT_DOUBLE_EQ(ParseLength("1cm", "--x"), 0.01);
   EXPECT_DOUBLE_EQ(ParseLength("0.01m", "--x"), 0.01);
   EXPECT_DOUBLE_EQ(ParseLength("1.5 dm", "--x"), 0.15);
+  EXPECT_DOUBLE_EQ(ParseLength("70in", "--x"), 70 * 0.0254);  // core/length_units.h
+  EXPECT_DOUBLE_EQ(ParseLength("6 ft", "--x"), 6 * 0.3048);
   EXPECT_THROW(ParseLength("mm", "--x"), Error);
   EXPECT_THROW(ParseLength("10 furlongs", "--x"), Error);
   EXPECT_THROW(ParseLength("nan", "--x"), Error);
