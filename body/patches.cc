@@ -484,6 +484,8 @@ Vector3d LargestEllipsoidWithin(const std::vector<DirectionLimit>& limits, const
   }
   Vector3d best = Vector3d::Constant(smallest);
   double best_volume = -1.0;
+  const int n = static_cast<int>(terms.size());
+  int hot = 0;  // the limit that bound the last grid point, tried first (the minimum is the same)
   for (int i = 1; i <= kSteps; ++i) {
     const double a = std::max(smallest, sized.x() * i / kSteps);
     for (int k = 1; k <= kSteps; ++k) {
@@ -491,20 +493,38 @@ Vector3d LargestEllipsoidWithin(const std::vector<DirectionLimit>& limits, const
       // c <= sized.z: a point that cannot beat the best even at that height is skipped.
       if (!(a * b * sized.z() > best_volume)) continue;
       // c = min(sized.z, min over the limits of sqrt(z2 / need)) = the sqrt of the smallest
-      // ratio (sqrt is monotone and correctly rounded).
+      // ratio (sqrt is monotone and correctly rounded). Once the ratio is so small that the
+      // point cannot beat the best (with a margin far above rounding), the rest is not needed.
+      const double beat = best_volume / (a * b);
+      const double hopeless = best_volume > 0.0 ? beat * beat * (1.0 - 1e-9) : -1.0;
       double c2 = std::numeric_limits<double>::infinity();
-      bool feasible = true;
-      for (const Terms& t : terms) {
+      bool feasible = true, complete = true;
+      const int first = hot;
+      for (int j = 0; j < n; ++j) {
+        const int l = first + j < n ? first + j : first + j - n;
+        const Terms& t = terms[l];
         const double need = t.inverse_square - t.x2 / (a * a) - t.y2 / (b * b);
         if (need <= 0.0) continue;
         if (t.z2 < 1e-12) {
           feasible = false;
           break;
         }
-        c2 = std::min(c2, t.z2 / need);
+        const double ratio = t.z2 / need;
+        if (ratio < c2) {
+          c2 = ratio;
+          hot = l;
+        }
+        if (c2 < hopeless) {
+          complete = false;
+          break;
+        }
       }
+      if (!complete) continue;
       const double c = std::min(sized.z(), std::sqrt(c2));
-      if (feasible && c >= smallest && a * b * c > best_volume) {
+      // Along b, need only grows (y2 / b^2 shrinks), so c only falls and an infeasible limit
+      // stays so: no larger b of this row can be taken.
+      if (!feasible || c < smallest) break;
+      if (a * b * c > best_volume) {
         best_volume = a * b * c;
         best = Vector3d(a, b, c);
       }
