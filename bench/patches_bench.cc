@@ -85,11 +85,13 @@ void RunPatches(benchmark::State& state, bool place) {
 void BM_PlaceThroughMotion(benchmark::State& state) { RunPatches(state, true); }
 void BM_ShrinkThroughMotionBaseline(benchmark::State& state) { RunPatches(state, false); }
 
-BENCHMARK(BM_PlaceThroughMotion)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ShrinkThroughMotionBaseline)->Unit(benchmark::kMillisecond);
+// Wall time: the fit runs on threads (body/patches.cc, ForEachIndex), which a CPU clock of the
+// main thread would not count.
+BENCHMARK(BM_PlaceThroughMotion)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ShrinkThroughMotionBaseline)->Unit(benchmark::kMillisecond)->UseRealTime();
 MANNEQUIN_BASELINE({"16 patches through 120 frames: placed (12 candidates each) vs shrunk only",
-                    "BM_PlaceThroughMotion", "BM_ShrinkThroughMotionBaseline", bench::Clock::kCpu,
-                    1.0, ""});
+                    "BM_PlaceThroughMotion/real_time", "BM_ShrinkThroughMotionBaseline/real_time",
+                    bench::Clock::kReal, 1.0, ""});
 
 // 1000 query points (and rays to another such point) in the torso's box, fixed seed.
 struct Queries {

@@ -128,10 +128,12 @@ BENCHMARK(BM_NodeVelocities1000Frames)->Unit(benchmark::kMillisecond)->UseRealTi
 
 MANNEQUIN_BASELINE({"torques, a force on each of ~118k nodes x 1000 frames, vs animating them",
                     "BM_TorquesEveryNode1000Frames/real_time",
-                    "BM_AnimateSameNodes1000Frames/real_time", bench::Clock::kReal, 1.0, ""});
+                    "BM_AnimateSameNodes1000Frames/real_time", bench::Clock::kReal, 1.0,
+                    ">= 0.5 (at most 2x the animation)"});
 MANNEQUIN_BASELINE({"node velocities, ~118k nodes x 1000 frames, vs animating them",
                     "BM_NodeVelocities1000Frames/real_time",
-                    "BM_AnimateSameNodes1000Frames/real_time", bench::Clock::kReal, 1.0, ""});
+                    "BM_AnimateSameNodes1000Frames/real_time", bench::Clock::kReal, 1.0,
+                    ">= 0.67 (at most 1.5x the animation)"});
 
 }  // namespace
 }  // namespace mannequin
