@@ -21,11 +21,14 @@
 // Twist offsets. A marker set's offset points are not the model's: the angle between the two
 // e2 directions about a group's long axis is a property of the subject and the marker set,
 // constant over the motion, not an error. IkOptions::twist_offset gives it; when it is not
-// given, SolveInverseKinematics fits it once first: an evenly spread subset of the frames is
-// solved on the joint centres alone, and phi_g is the circular mean of the measured twist
-// angles weighted by how well the joints alone fix the group's turn about its axis (a bent
-// elbow fixes the upper arm's). The fitted (or given) offsets are in IkResult::twist_offset,
-// so that a caller (retarget) can reuse them for another solve of the same motion.
+// given, SolveInverseKinematics fits it once first, over an evenly spread subset of the
+// frames: solve them with the current offsets (0 at first), take per group the circular mean
+// of the twist left, weighted by how well the joints alone fix the group's turn about its
+// axis (a bent elbow fixes the upper arm's), add it to the offset; four passes (the first at the
+// full twist weight, the rest at a fifth). Where only the twist target fixes a turn (a forearm's
+// own twist DOF) the DOF follows it and the offset stays near 0. The fitted (or given) offsets are
+// in IkResult::twist_offset, so that a caller (retarget) can reuse them for another solve of the
+// same motion.
 //
 // Near a singular pose (a limb straight with its twist target missing, a DOF no present
 // target sees) the prior holds the DOF at its previous value; the result names the frames and
@@ -86,10 +89,12 @@ struct IkOptions {
   // that 1 deg of twist weighs as 0.05 m * 0.0175 = 0.9 mm of joint residual. 0: no twist.
   double twist_weight = 0.05;
   // Weight (m/rad) of the prior toward the previous frame on a revolute DOF: small beside the
-  // joints (a 0.3 m limb moves its far joint 0.3 m/rad), enough to hold what they do not see.
-  double prior_weight = 0.003;
+  // joints (a 0.3 m limb moves its far joint 0.3 m/rad: the solution lags a steady motion by
+  // (w / 0.3)^2 of a frame's step), enough that noise n does not swing what the joints hardly
+  // see (at most n / 2w per frame: 0.6 deg for 2 mm).
+  double prior_weight = 0.1;
   // Weight (1, m/m) of the same prior on a prismatic DOF (the global translation).
-  double prismatic_prior_weight = 0.003;
+  double prismatic_prior_weight = 0.1;
   // Robust loss on the joint and twist residuals (kNone: plain squares; kCauchy/kHuber for
   // motions with marker swaps or gaps filled badly).
   LossOptions loss;
@@ -106,14 +111,19 @@ struct IkOptions {
   // A DOF is "held by the prior" in a frame when the targets alone pin it more weakly than
   // this (m/rad, or m/m): a 1 rad turn of it, the other DOFs readjusting, changes the fit by
   // less than this.
-  double singular_stiffness = 0.002;
+  double singular_stiffness = 0.02;
   // Solver limits of every frame after the first (the warm start is good: few iterations).
   SolverOptions solver = {.max_iterations = 20,
                           .function_tolerance = 1e-8,
                           .parameter_tolerance = 1e-8,
-                          .gradient_tolerance = 1e-12};
-  // Solver limits of the first frame (started from the rigid fit, far from the solution).
-  SolverOptions first_frame_solver = {.max_iterations = 200};
+                          .gradient_tolerance = 1e-12,
+                          .normal_equations = true};
+  // Solver limits of the first frame and of the twist-offset fit's frames (started far from
+  // the solution).
+  SolverOptions first_frame_solver = {.max_iterations = 100,
+                                      .function_tolerance = 1e-10,
+                                      .parameter_tolerance = 1e-10,
+                                      .normal_equations = true};
   // Called after each solved frame with (frames done, frames in all); may be empty.
   std::function<void(int, int)> progress;
 
@@ -170,10 +180,12 @@ struct IkResult {
   std::array<double, kGroupCount> twist_offset{};  // radians, used (given or fitted)
   bool twist_offset_fitted = false;                // true: fitted by this call
   std::vector<IkDofSummary> dofs;                  // model DOF order
-  double rms = 0.0;              // m, joint residuals over all frames and present joints
-  double max = 0.0;              // m
-  double twist_rms_deg = 0.0;    // over all groups and frames
-  SolveSummary solver;           // totals: iterations, costs of first/last, time
+  double rms = 0.0;            // m, joint residuals over all frames and present joints
+  double max = 0.0;            // m
+  double twist_rms_deg = 0.0;  // over all groups and frames
+  // Totals over the frames: iterations, initial and final costs summed, the first frame's
+  // termination unless a later one did not converge; time_s is the whole call (wall clock).
+  SolveSummary solver;
   int frames_not_converged = 0;  // frames whose solve stopped at the iteration limit
 };
 

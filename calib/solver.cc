@@ -12,7 +12,8 @@ namespace {
 
 ceres::Solver::Options ToCeres(const SolverOptions& options) {
   ceres::Solver::Options out;
-  out.linear_solver_type = ceres::DENSE_QR;
+  out.linear_solver_type =
+      options.normal_equations ? ceres::DENSE_NORMAL_CHOLESKY : ceres::DENSE_QR;
   if (options.sparse && ceres::IsSparseLinearAlgebraLibraryTypeAvailable(ceres::SUITE_SPARSE)) {
     out.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   }

@@ -20,6 +20,9 @@ struct SolverOptions {
   // Sparse normal Cholesky (SuiteSparse, when Ceres has it) instead of dense QR: for problems
   // of many frames, whose Jacobian is mostly zeros.
   bool sparse = false;
+  // Dense normal equations (Cholesky of J^T J) instead of dense QR: faster for a small, well
+  // conditioned problem solved many times (ik, one frame at a time).
+  bool normal_equations = false;
 
   // Throws Error ("<what> options: ...") when a limit is not positive.
   void Check(const std::string& what) const;

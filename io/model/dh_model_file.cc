@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "body/body_model.h"
@@ -102,6 +103,43 @@ class ModelParser : public YamlReader {
     return m;
   }
 
+  // `min: L, max: U` (or the older `limits: [L, U]`) of q: L < U and the neutral q = 0 inside,
+  // so that the template's own posture is a valid start.
+  template <typename KeyMap>
+  std::optional<DofLimits> ParseLimits(const YAML::Node& entry, const KeyMap& keys,
+                                       const std::string& field) {
+    const auto min = keys.find("min"), max = keys.find("max"), pair = keys.find("limits");
+    if (pair != keys.end() && (min != keys.end() || max != keys.end())) {
+      Fail(pair->second, field + " limits",
+           "give either limits: [min, max] or min:/max:, not both");
+    }
+    if ((min == keys.end()) != (max == keys.end())) {
+      Fail(entry, field + (min == keys.end() ? " min" : " max"),
+           "min and max go together (use a large value for a side without a limit)");
+    }
+    DofLimits limits;
+    YAML::Node where;
+    if (pair != keys.end()) {
+      const YAML::Node& l = pair->second;
+      if (!l.IsSequence() || l.size() != 2) Fail(l, field + " limits", "expected [min, max]");
+      limits = {Number(l[0], field + " limits"), Number(l[1], field + " limits")};
+      where = l;
+    } else if (min != keys.end()) {
+      limits = {Number(min->second, field + " min"), Number(max->second, field + " max")};
+      where = min->second;
+    } else {
+      return std::nullopt;
+    }
+    if (!(limits.lower < limits.upper)) {
+      Fail(where, field + " min", "lower limit is above upper limit (min must be < max)");
+    }
+    if (limits.lower > 0.0 || limits.upper < 0.0) {
+      Fail(where, field + " min",
+           "the limits exclude the neutral posture q = 0 (min <= 0 <= max is required)");
+    }
+    return limits;
+  }
+
   void ParseDofs(const YAML::Node& node, DhModel& model) {
     if (!node.IsSequence() || node.size() == 0) {
       Fail(node, "dofs", "expected a non-empty list of DOFs");
@@ -117,7 +155,8 @@ class ModelParser : public YamlReader {
       const YAML::Node entry = node[i];
       const std::string where = "dof " + std::to_string(i + 1);
       const auto keys =
-          Keys(entry, where, {"name", "parent", "type", "d", "a", "alpha", "theta", "limits"});
+          Keys(entry, where,
+               {"name", "parent", "type", "d", "a", "alpha", "theta", "limits", "min", "max"});
       auto require = [&](const char* key) -> const YAML::Node& {
         const auto it = keys.find(key);
         if (it == keys.end()) Fail(entry, where, "missing '" + std::string(key) + "'");
@@ -149,14 +188,7 @@ class ModelParser : public YamlReader {
       dof.a = Number(require("a"), field + " a");
       dof.alpha = Number(require("alpha"), field + " alpha");
       dof.theta = Number(require("theta"), field + " theta");
-      if (auto it = keys.find("limits"); it != keys.end()) {
-        const YAML::Node& l = it->second;
-        if (!l.IsSequence() || l.size() != 2) Fail(l, field + " limits", "expected [lower, upper]");
-        dof.limits = DofLimits{Number(l[0], field + " limits"), Number(l[1], field + " limits")};
-        if (dof.limits->lower > dof.limits->upper) {
-          Fail(l, field + " limits", "lower limit is above upper limit");
-        }
-      }
+      dof.limits = ParseLimits(entry, keys, field);
       Pending p;
       p.line = entry.Mark().line + 1;
       if (auto it = keys.find("parent"); it != keys.end()) {
@@ -368,7 +400,7 @@ std::string FormatDhModel(const DhModel& model) {
     out += ", d: " + Num(dof.d) + ", a: " + Num(dof.a) + ", alpha: " + Num(dof.alpha) +
            ", theta: " + Num(dof.theta);
     if (dof.limits) {
-      out += ", limits: [" + Num(dof.limits->lower) + ", " + Num(dof.limits->upper) + "]";
+      out += ", min: " + Num(dof.limits->lower) + ", max: " + Num(dof.limits->upper);
     }
     out += "}\n";
   }

@@ -22,7 +22,11 @@
 //                                         # name a DOF later in the file
 //        type: revolute,                  # required; revolute (theta + q) or prismatic (d + q)
 //        d: 0.41, a: 0, alpha: -1.5707963267948966, theta: 0,   # required, metres/radians
-//        limits: [-0.5, 2.0]}             # optional [lower, upper] of q
+//        min: -0.5, max: 2.0}             # optional limits of q (radians or metres),
+//                                         # both or neither; min < max, and the neutral
+//                                         # q = 0 inside (min <= 0 <= max). The older
+//                                         # `limits: [min, max]` is read too (not with
+//                                         # min/max); the writer emits min/max.
 //   control_points:                       # optional; SPEC 3 names only, each at most once
 //     right_knee: {dof: r_hip_3, offset: [0, 0, 0]}   # p = T_0..dof * [offset, 1]; offset
 //                                         # (metres, in the DOF's frame) defaults to 0

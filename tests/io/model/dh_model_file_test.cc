@@ -332,3 +332,46 @@ TEST(DhModelFile, MissingFileNamesThePath) {
 
 }  // namespace
 }  // namespace mannequin
+
+namespace mannequin {
+namespace {
+
+// kMinimal with `text` in the hip DOF's braces.
+std::string WithHipLimits(const std::string& text) {
+  std::string out = kMinimal;
+  out.replace(out.find("theta: 0.1}"), 11, "theta: 0.1, " + text + "}");
+  return out;
+}
+
+TEST(DhModelFile, MinMaxLimitsAreReadAndWritten) {
+  const DhModel m = ParseDhModel("m.yaml", WithHipLimits("min: -0.5, max: 2.25"));
+  ASSERT_TRUE(m.dofs[1].limits.has_value());
+  EXPECT_EQ(m.dofs[1].limits->lower, -0.5);
+  EXPECT_EQ(m.dofs[1].limits->upper, 2.25);
+  EXPECT_THAT(FormatDhModel(m), HasSubstr("min: -0.5, max: 2.25"));
+  const DhModel old = ParseDhModel("m.yaml", WithHipLimits("limits: [-0.5, 2.25]"));
+  EXPECT_EQ(old.dofs[1].limits->upper, 2.25);
+}
+
+TEST(DhModelFile, MalformedLimitsAreErrors) {
+  const Error swapped = ParseError(WithHipLimits("min: 1, max: -1"));
+  EXPECT_THAT(swapped.problem(), HasSubstr("min must be < max"));
+  EXPECT_EQ(swapped.where().file, "m.yaml");
+  EXPECT_EQ(swapped.where().line, 4);
+  EXPECT_THAT(swapped.where().field, HasSubstr("dof 'hip' min"));
+  EXPECT_THAT(ParseError(WithHipLimits("min: 0.2, max: 1")).problem(),
+              HasSubstr("exclude the neutral posture"));
+  EXPECT_THAT(ParseError(WithHipLimits("limits: [-1, -0.2]")).problem(),
+              HasSubstr("exclude the neutral posture"));
+  EXPECT_THAT(ParseError(WithHipLimits("min: 0.5, max: 0.5")).problem(), HasSubstr("min must be"));
+  EXPECT_THAT(ParseError(WithHipLimits("min: -1")).problem(), HasSubstr("go together"));
+  EXPECT_THAT(ParseError(WithHipLimits("max: 1")).where().field, HasSubstr("min"));
+  EXPECT_THAT(ParseError(WithHipLimits("min: -1, max: 1, limits: [-1, 1]")).problem(),
+              HasSubstr("not both"));
+  EXPECT_THAT(ParseError(WithHipLimits("min: x, max: 1")).where().field, HasSubstr("min"));
+  EXPECT_THAT(ParseError(WithHipLimits("min: -1, max: .nan")).where().field, HasSubstr("max"));
+  EXPECT_THAT(ParseError(WithHipLimits("limits: [-1]")).problem(), HasSubstr("[min, max]"));
+}
+
+}  // namespace
+}  // namespace mannequin
