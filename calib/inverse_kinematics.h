@@ -120,7 +120,7 @@ struct IkOptions {
                           .normal_equations = true};
   // Solver limits of the first frame and of the twist-offset fit's frames (started far from
   // the solution).
-  SolverOptions first_frame_solver = {.max_iterations = 100,
+  SolverOptions first_frame_solver = {.max_iterations = 300,
                                       .function_tolerance = 1e-10,
                                       .parameter_tolerance = 1e-10,
                                       .normal_equations = true};

@@ -19,6 +19,7 @@ MotionControlPoints ReadMotionControlPoints(const std::string& targets, const st
     for (int f = range.begin; f < range.end; ++f) numbers.push_back(f);
     MocapControlPoints points = ComputeMocapControlPoints(recording, map, numbers);
     out.series = std::move(points.series);
+    out.series.rate_hz = recording.rate_hz;  // the motion's rate travels with it (SPEC 7.1)
     out.source_frames = std::move(points.source_frames);
     out.missing = std::move(points.missing);
     return out;

@@ -1,0 +1,84 @@
+// mannequin ik --model SUBJECT.yaml --targets FILE [--map MAP] [--frames A:B] --out H.angles
+// --report R.json [--max-rms L] [--max-error L]: a motion as a joint-angle history of the
+// subject's DH model (SPEC 6.8, workflows/ik.h); exit 1 when a gate is exceeded.
+#include "workflows/ik.h"
+
+#include <cstdio>
+#include <iostream>
+
+#include "app/command.h"
+#include "app/commands.h"
+#include "app/conventions.h"
+#include "app/file_options.h"
+#include "batch/cli_flags.h"
+#include "io/cli_values.h"
+
+namespace mannequin::app {
+namespace {
+
+struct IkCliOptions {
+  std::string model, targets, map, out, report, max_rms, max_error, loss;
+  FrameFlags frames;
+  double loss_scale = 0.02;
+};
+
+void PrintSummary(const IkRequest& request, const IkWorkflowResult& r) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "mannequin: ik: %zu frames, joint RMS %.2f mm, p99 %.2f mm, max %.2f mm, "
+                "twist RMS %.2f deg, %d not converged, %.0f frames/s\n",
+                r.ik.frames.size(), r.ik.rms * 1e3, r.p99 * 1e3, r.ik.max * 1e3, r.ik.twist_rms_deg,
+                r.ik.frames_not_converged,
+                r.ik.solver.time_s > 0 ? r.ik.frames.size() / r.ik.solver.time_s : 0.0);
+  std::cerr << line << "wrote " << request.out << "\n";
+  if (!r.gate.passed) {
+    std::cerr << "mannequin: ik: quality gate failed:";
+    if (r.gate.rms_failed) std::cerr << " rms " << r.ik.rms << " m > " << *request.gate.max_rms;
+    for (const std::string& joint : r.gate.failed) std::cerr << "; " << joint;
+    std::cerr << "\n";
+  }
+}
+
+}  // namespace
+
+void AddIkCommand(CLI::App& root, int& exit_code) {
+  const auto [cmd, cli] = AddCommand<IkCliOptions>(
+      root, "ik",
+      "A motion as a joint-angle history of a subject's DH model (SPEC 6.8): every DOF per "
+      "frame fitted to the 14 joint centres and each group's twist, within the model's limits; "
+      "exit 1 when a gate is exceeded");
+  AddRequiredFile(cmd, cli::kModel, cli->model,
+                  "The subject's DH model (calibrate --targets of the same motion)");
+  AddRequiredFile(cmd, cli::kTargets, cli->targets,
+                  "Animation data file, or mocap (BVH, TRC, C3D) with --map");
+  cmd->add_option(cli::kMap, cli->map, std::string(kMapHelp) + "; --targets is then mocap");
+  cli->frames.AddTo(cmd, " of --targets");
+  cmd->add_option(cli::kOut, cli->out, "Joint-angle history to write (# dofs:, # rate:)")
+      ->required();
+  cmd->add_option(cli::kReport, cli->report, "Report JSON to write")->required();
+  cmd->add_option(cli::kMaxRms, cli->max_rms, "Gate: largest joint RMS over all frames (10mm)");
+  cmd->add_option(cli::kMaxError, cli->max_error, "Gate: largest error of any joint (25mm)");
+  cmd->add_option("--loss", cli->loss,
+                  "Robust loss on the residuals: none (default), huber, cauchy");
+  cmd->add_option("--loss-scale", cli->loss_scale, "Robust loss scale (m)")->capture_default_str();
+  OnRun(cmd, cli, exit_code, [](IkCliOptions& o) {
+    IkRequest request;
+    request.model = o.model;
+    request.targets = o.targets;
+    request.map = o.map;
+    request.frames = o.frames.Range();
+    request.out = o.out;
+    request.report = o.report;
+    if (!o.max_rms.empty()) request.gate.max_rms = ParseResidualGate(o.max_rms, "--max-rms");
+    if (!o.max_error.empty()) {
+      request.gate.max_error = ParseResidualGate(o.max_error, "--max-error");
+    }
+    request.options.loss.kind = LossFlag(o.loss, RobustLoss::kNone);
+    request.options.loss.scale = o.loss_scale;
+    const IkWorkflowResult result = RunIk(request, StderrLog());
+    PrintSummary(request, result);
+    return result.gate.passed ? 0 : 1;
+  });
+}
+
+}  // namespace mannequin::app
