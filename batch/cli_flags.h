@@ -14,6 +14,7 @@ inline constexpr const char* kAlignCommand = "align";
 inline constexpr const char* kPatchesCommand = "patches";
 inline constexpr const char* kAnimateCommand = "animate";
 inline constexpr const char* kRenderCommand = "render";
+inline constexpr const char* kRetargetCommand = "retarget";
 
 // Inputs.
 inline constexpr const char* kMesh = "--mesh";

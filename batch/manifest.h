@@ -39,7 +39,7 @@ struct BatchGates {
 
 // Step names in the order a job runs them; a manifest lists the ones it wants.
 inline const std::vector<std::string> kBatchStepOrder = {
-    "segment", "calibrate", "control-points", "align", "patches", "animate", "render"};
+    "segment", "calibrate", "retarget", "control-points", "align", "patches", "animate", "render"};
 
 struct BatchManifest {
   std::string path;    // the manifest file (relative paths in it are resolved already)
@@ -51,6 +51,8 @@ struct BatchManifest {
   std::string animate_format = "gltf";  // seg|obj|ply|gltf
   int animate_stride = 1;               // every k-th step
   std::vector<std::string> align_args;  // extra flags for align (e.g. --loss huber)
+  // Extra flags for retarget (e.g. --feet free, --frames 0:300).
+  std::vector<std::string> retarget_args;
 };
 
 }  // namespace mannequin

@@ -21,6 +21,42 @@ std::string Num(double v) {
   return buffer;
 }
 
+// The retarget step (replacing control-points, and for mocap also align): a mocap motion runs
+// the whole chain onto the subject's body in its own shape (OUT/target.dat, OUT/aligned); a
+// joint-angle history the motion part alone on the subject's calibrated model. Returns the
+// aligned mannequin the chain wrote ("" when align is still to run).
+std::string PlanRetarget(const BatchManifest& m, const BatchSubject& subject,
+                         const BatchMotion& motion, const std::string& model, BatchJob& job) {
+  using namespace cli;
+  const std::string dir = job.folder + "/";
+  BatchJobOutputs& out = job.outputs;
+  BatchStep step{kRetargetCommand, {}, {}};
+  if (motion.kind == MotionKind::kMocap) {
+    out.retarget = dir + "retarget";
+    out.motion = out.retarget + "/target.dat";
+    out.reports.push_back(out.retarget + "/report.json");
+    step.args = {kRetargetCommand, kMocap,        motion.path, kMap,        motion.map,
+                 kMannequin,       out.mannequin, kOut,        out.retarget};
+    step.inputs = {motion.path, motion.map, out.mannequin};
+    if (!subject.model.empty()) {
+      step.args.insert(step.args.end(), {kModel, subject.model});
+      step.inputs.push_back(subject.model);
+    }
+  } else {
+    if (model.empty() || model == subject.model) {
+      throw Error(ErrorLocation{m.path, 0, "steps"},
+                  "retargeting the joint-angle history '" + motion.name +
+                      "' needs the subject's calibrated model: add the 'calibrate' step");
+    }
+    out.motion = dir + "motion.dat";
+    step.args = {kRetargetCommand, kAngles, motion.path, kModel, model, kOut, out.motion};
+    step.inputs = {motion.path, model};
+  }
+  step.args.insert(step.args.end(), m.retarget_args.begin(), m.retarget_args.end());
+  job.steps.push_back(step);
+  return motion.kind == MotionKind::kMocap ? out.retarget + "/aligned" : "";
+}
+
 // One job's steps in the fixed order; each step's outputs are named once, in `job.outputs`,
 // and its arguments are built from them and from batch/cli_flags.h.
 void PlanSteps(const BatchManifest& m, const BatchSubject& subject, const BatchMotion& motion,
@@ -67,7 +103,11 @@ void PlanSteps(const BatchManifest& m, const BatchSubject& subject, const BatchM
   }
 
   out.motion = motion.path;
-  if (motion.kind != MotionKind::kData && Wants(m, kControlPointsCommand)) {
+  std::string retargeted;  // the aligned mannequin retarget wrote
+  const bool retarget = motion.kind != MotionKind::kData && Wants(m, kRetargetCommand);
+  if (retarget) {
+    retargeted = PlanRetarget(m, subject, motion, model, job);
+  } else if (motion.kind != MotionKind::kData && Wants(m, kControlPointsCommand)) {
     out.motion = dir + "motion.dat";
     BatchStep step;
     step.name = kControlPointsCommand;
@@ -92,13 +132,15 @@ void PlanSteps(const BatchManifest& m, const BatchSubject& subject, const BatchM
     job.steps.push_back(step);
   } else if (motion.kind != MotionKind::kData) {
     throw Error(ErrorLocation{m.path, 0, "steps"},
-                "motion '" + motion.name + "' needs the 'control-points' step");
+                "motion '" + motion.name + "' needs the 'control-points' (or 'retarget') step");
   }
   const std::string& data = out.motion;
 
   std::string animated = out.mannequin;
   std::string align_report;
-  if (Wants(m, kAlignCommand)) {
+  if (!retargeted.empty()) {
+    animated = out.aligned = retargeted;
+  } else if (Wants(m, kAlignCommand)) {
     animated = out.aligned = dir + "aligned";
     align_report = dir + "align.json";
     out.reports.push_back(align_report);

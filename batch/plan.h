@@ -21,6 +21,7 @@ struct BatchStep {
 struct BatchJobOutputs {
   std::string mannequin;       // the mannequin the job fits: segment's folder or the subject's
   std::string model;           // calibrated DH model (calibrate)
+  std::string retarget;        // retarget's output folder (the whole chain, mocap motions)
   std::string motion;          // control-point data (control-points or fk), else the motion's
   std::string aligned;         // aligned mannequin folder (align)
   std::string patches;         // patches folder

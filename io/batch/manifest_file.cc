@@ -67,7 +67,7 @@ BatchManifest ParseManifestNodes(const std::string& name, const std::string& tex
   if (!root.IsMap())
     throw Error(ErrorLocation{name, 1, "manifest"}, "expected a mapping at the top level");
   c.OnlyKeys(root, "manifest",
-             {"output", "steps", "gates", "animate", "align", "subjects", "motions"});
+             {"output", "steps", "gates", "animate", "align", "retarget", "subjects", "motions"});
   BatchManifest m;
   m.path = name;
   m.output = root["output"] ? c.PathOf(root["output"], "output")
@@ -110,6 +110,11 @@ BatchManifest ParseManifestNodes(const std::string& name, const std::string& tex
   if (const auto a = root["align"]) {
     c.OnlyKeys(a, "align", {"args"});
     if (a["args"]) m.align_args = c.Strings(a["args"], "align.args");
+  }
+
+  if (const auto a = root["retarget"]) {
+    c.OnlyKeys(a, "retarget", {"args"});
+    if (a["args"]) m.retarget_args = c.Strings(a["args"], "retarget.args");
   }
 
   if (!root["subjects"] || !root["subjects"].IsSequence() || root["subjects"].size() == 0) {

@@ -144,5 +144,51 @@ TEST(SelectShard, IsDeterministic) {
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].id, b[i].id);
 }
 
+// One motion retargeted to every subject (docs/batch_manifest.md): the retarget step runs the
+// whole chain per subject, replacing control-points and align; later steps use its outputs.
+TEST(PlanBatch, RetargetStepRunsTheWholeChainPerSubject) {
+  BatchManifest m = ThreeByTwo();
+  m.steps = {"calibrate", "retarget", "control-points", "align", "animate"};
+  m.retarget_args = {"--feet", "free"};
+  const auto jobs = PlanBatch(m);
+  const BatchJob& run = jobs[0];  // alice/run
+  ASSERT_EQ(run.id, "alice/run");
+  std::vector<std::string> names;
+  for (const auto& s : run.steps) names.push_back(s.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"retarget", "animate"}));
+  EXPECT_EQ(run.steps[0].args,
+            (std::vector<std::string>{"retarget", "--mocap", "/data/run.c3d", "--map",
+                                      "/data/pig.yaml", "--mannequin", "/data/alice", "--out",
+                                      "/tmp/out/alice/run/retarget", "--model",
+                                      "/data/full_body.yaml", "--feet", "free"}));
+  EXPECT_EQ(run.outputs.motion, "/tmp/out/alice/run/retarget/target.dat");
+  EXPECT_EQ(run.outputs.aligned, "/tmp/out/alice/run/retarget/aligned");
+  EXPECT_EQ(run.outputs.reports,
+            (std::vector<std::string>{"/tmp/out/alice/run/retarget/report.json"}));
+  const auto& animate = run.steps[1].args;
+  EXPECT_NE(std::find(animate.begin(), animate.end(), run.outputs.aligned), animate.end());
+  EXPECT_NE(std::find(animate.begin(), animate.end(), run.outputs.motion), animate.end());
+  // A joint-angle history: the motion part alone on the calibrated model, then align.
+  const BatchJob& walk = jobs[1];
+  names.clear();
+  for (const auto& s : walk.steps) names.push_back(s.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"calibrate", "retarget", "align", "animate"}));
+  EXPECT_EQ(walk.steps[1].args,
+            (std::vector<std::string>{"retarget", "--angles", "/data/walk.angles", "--model",
+                                      "/tmp/out/alice/walk/model.yaml", "--out",
+                                      "/tmp/out/alice/walk/motion.dat", "--feet", "free"}));
+}
+
+TEST(PlanBatch, RetargetingAHistoryNeedsTheCalibrateStep) {
+  BatchManifest m = ThreeByTwo();
+  m.steps = {"retarget", "animate"};
+  try {
+    PlanBatch(m);
+    FAIL() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("calibrate"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace mannequin

@@ -44,6 +44,21 @@ TEST(ManifestFile, ParsesEveryFieldAndResolvesRelativePaths) {
   EXPECT_EQ(m.motions[1].control_point_args, (std::vector<std::string>{"--gaps", "fill:5"}));
 }
 
+// One motion retargeted to every subject: the retarget step and its extra flags.
+TEST(ManifestFile, ParsesTheRetargetStepAndItsArgs) {
+  const BatchManifest m = ParseManifest("m.yaml", R"(steps: [render, retarget, segment]
+retarget: {args: [--feet, free]}
+subjects:
+  - {name: mh, mesh: base.obj, landmarks: default.mhskel}
+  - {name: fixture, mannequin: fixtures/mannequin}
+motions:
+  - {name: cmu, mocap: /abs/131_01.bvh, map: cmu}
+)",
+                                        "/base");
+  EXPECT_EQ(m.steps, (std::vector<std::string>{"segment", "retarget", "render"}));
+  EXPECT_EQ(m.retarget_args, (std::vector<std::string>{"--feet", "free"}));
+}
+
 // Each malformed manifest must fail with the file name, the 1-based line of the culprit and
 // the field in the message.
 struct MalformedCase {
@@ -71,6 +86,8 @@ INSTANTIATE_TEST_SUITE_P(
         MalformedCase{"unknown top key", "steps: [align]\nsubject: []\n",
                       "bad.yaml:2: manifest.subject"},
         MalformedCase{"unknown step", "steps: [align, dance]\n", "unknown step 'dance'"},
+        MalformedCase{"unknown retarget key", "steps: [retarget]\nretarget: {feet: free}\n",
+                      "bad.yaml:2: retarget.feet"},
         MalformedCase{"repeated key", "steps: [align]\nsteps: [fk]\n",
                       "bad.yaml:2: manifest: duplicate key 'steps'"},
         MalformedCase{"no steps", "subjects: []\n", "bad.yaml:1: steps"},
