@@ -52,6 +52,8 @@ add_subdirectory(app)
 include(CMakePackageConfigHelpers)
 # The shipped joint and rig maps, which `--map NAME` finds beside the installed CLI.
 install(DIRECTORY data/maps/ DESTINATION share/mannequin/maps FILES_MATCHING PATTERN "*.yaml")
+# The full-body DH template `retarget` calibrates both bodies from by default.
+install(FILES fixtures/dh/full_body.yaml DESTINATION share/mannequin/dh)
 install(EXPORT mannequinTargets NAMESPACE mannequin:: DESTINATION lib/cmake/mannequin)
 configure_package_config_file(cmake/mannequinConfig.cmake.in
   "${PROJECT_BINARY_DIR}/mannequinConfig.cmake" INSTALL_DESTINATION lib/cmake/mannequin)

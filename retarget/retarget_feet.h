@@ -29,7 +29,7 @@ namespace mannequin {
 
 struct StanceOptions {
   // Largest ankle speed of a planted foot, in leg lengths (hip-to-ankle) per second.
-  double stance_speed = 0.4;
+  double stance_speed = 0.25;
   // Largest height of a planted ankle above its floor level, in leg lengths.
   double stance_height = 0.06;
   // Half-width (s) of the central difference that gives the speed.

@@ -1,6 +1,7 @@
 #include "retarget/retarget_root.h"
 
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -128,6 +129,32 @@ JointAngleHistory ScaleRootTranslation(const DhModel& source, const DhModel& tar
     const Eigen::VectorXd change = solve.solve(wanted - MidHips(target, frames));
     double* row = out.Step(step);
     for (std::size_t c = 0; c < translation.size(); ++c) row[translation[c]] += change[c];
+  }
+  return out;
+}
+
+double NeutralJointLever(const DhModel& model, int dof) {
+  constexpr double kStep = 1e-6;  // rad or m: far below any lever's curvature, far above rounding
+  std::vector<double> q(model.DofCount(), 0.0);
+  const auto at_rest = JointCentresAt(model, q.data());
+  q[dof] = kStep;
+  const auto moved = JointCentresAt(model, q.data());
+  double lever = 0.0;
+  for (int j = 0; j < kJointCount; ++j) {
+    if (at_rest[j].allFinite()) lever = std::max(lever, (moved[j] - at_rest[j]).norm() / kStep);
+  }
+  return lever;
+}
+
+std::vector<int> DofsUnseenBySource(const DhModel& source, const DhModel& target, double lever) {
+  if (source.DofCount() != target.DofCount()) {
+    throw Error("DH models '" + source.name + "' and '" + target.name + "' differ in DOF count");
+  }
+  std::vector<int> out;
+  for (int i = 0; i < source.DofCount(); ++i) {
+    if (NeutralJointLever(source, i) < lever && NeutralJointLever(target, i) >= lever) {
+      out.push_back(i);
+    }
   }
   return out;
 }

@@ -58,4 +58,15 @@ JointAngleHistory ScaleRootTranslation(const DhModel& source, const DhModel& tar
                                        const JointAngleHistory& history, double scale,
                                        double floor_z);
 
+// How far (m per unit of q) a change of DOF `dof` moves the farthest joint centre (control
+// points 1-14) of `model` in its neutral posture, the other DOFs held.
+double NeutralJointLever(const DhModel& model, int dof);
+
+// The DOFs that move no joint centre of the motion's subject (lever below `lever` on
+// `source`) but do move the target's (lever at least `lever` on `target`): e.g. a spine bend
+// about an axis through the subject's neck and shoulders, decided only by an offset point's
+// twist. Their angle carries nothing the subject's joints showed, and on the target it would
+// bend a rigid segment. Same DOF order in both models (DOF counts must match).
+std::vector<int> DofsUnseenBySource(const DhModel& source, const DhModel& target, double lever);
+
 }  // namespace mannequin

@@ -1,0 +1,94 @@
+// mannequin retarget --mocap FILE --map MAP --mannequin DIR --out OUT [--model TEMPLATE.yaml]
+// [--frames A:B] [--feet planted|free]: a motion onto another body in its own shape (SPEC 6.9,
+// workflows/retarget.h); or --angles H --model TARGET.yaml [--source-model SUBJECT.yaml]
+// --out DATA for the motion part alone.
+#include "workflows/retarget.h"
+
+#include <iostream>
+
+#include "app/command.h"
+#include "app/commands.h"
+#include "app/conventions.h"
+#include "app/file_options.h"
+#include "batch/cli_flags.h"
+
+namespace mannequin::app {
+namespace {
+
+struct RetargetCliOptions {
+  std::string mocap, map, mannequin, model, out, angles, source_model;
+  std::string feet = "planted";
+  FrameFlags frames;
+};
+
+void PrintSummary(const RetargetResult& r, const RetargetRequest& request) {
+  const auto mm = [](double m) { return m * 1000.0; };
+  if (r.whole_chain) {
+    std::cout << "retarget: ik rms " << mm(r.ik.rms) << " mm, max " << mm(r.ik.max) << " mm over "
+              << r.motion.StepCount() << " frames; target alignment rms "
+              << mm(r.alignment.final.rms) << " mm, max " << mm(r.alignment.final.max) << " mm\n";
+  }
+  const RetargetedFeet& f = r.feet;
+  std::cout << "root scale " << r.root.scale << " (hip height " << r.root.target_hip_height
+            << " m / " << r.root.source_hip_height << " m); "
+            << f.stances.stances[0].size() + f.stances.stances[1].size()
+            << " stances; foot skating source " << mm(f.source.skating) << " mm, before "
+            << mm(f.before.skating) << " mm, after " << mm(f.after.skating)
+            << " mm; floor penetration before " << mm(f.before.floor_penetration) << " mm, after "
+            << mm(f.after.floor_penetration) << " mm\n";
+  double total = 0.0;
+  for (const auto& [stage, seconds] : r.stage_seconds) total += seconds;
+  std::cout << "wrote " << request.out << " (" << total << " s)\n";
+}
+
+}  // namespace
+
+void AddRetargetCommand(CLI::App& root, int& exit_code) {
+  const auto [cmd, cli] = AddCommand<RetargetCliOptions>(
+      root, cli::kRetargetCommand,
+      "A motion onto another body in its own shape (SPEC 6.9): calibrate the motion's subject "
+      "and the body from one DH template, ik, root scaled by hip height, planted feet, align "
+      "without scaling, animate; or --angles H --model TARGET.yaml for the motion part alone");
+  cmd->add_option(cli::kMocap, cli->mocap, "Motion capture (BVH, TRC, C3D) with --map")
+      ->check(ExistingFileCheck());
+  cmd->add_option(cli::kMap, cli->map, kMapHelp);
+  cmd->add_option(cli::kMannequin, cli->mannequin, "The target body: its 15 <segment>.seg files")
+      ->check(ExistingDirectoryCheck());
+  cmd->add_option(cli::kModel, cli->model,
+                  "DH template (default: the shipped full-body template); with --angles the "
+                  "target's calibrated model")
+      ->check(ExistingFileCheck());
+  cmd->add_option(cli::kOut, cli->out,
+                  "Output folder (source_model.yaml, target_model.yaml, motion.angles, target.dat, "
+                  "aligned/, animation.glb, report.json); with --angles the data file")
+      ->required();
+  cli->frames.AddTo(cmd, " of the motion");
+  cmd->add_option("--feet", cli->feet,
+                  "planted: hold the feet on the floor where the motion's are planted; free: the "
+                  "motion's angles as they are")
+      ->check(CLI::IsMember({"planted", "free"}))
+      ->capture_default_str();
+  cmd->add_option(cli::kAngles, cli->angles,
+                  "The motion part alone: a joint-angle history of the motion's subject")
+      ->check(ExistingFileCheck());
+  cmd->add_option("--source-model", cli->source_model,
+                  "With --angles: the subject's calibrated model (root scale and stances)")
+      ->check(ExistingFileCheck());
+  OnRun(cmd, cli, exit_code, [](RetargetCliOptions& o) {
+    RetargetRequest request;
+    request.mocap = o.mocap;
+    request.map = o.map;
+    request.mannequin = o.mannequin;
+    request.model = o.model;
+    request.out = o.out;
+    request.angles = o.angles;
+    request.source_model = o.source_model;
+    request.frames = o.frames.Range();
+    request.options.plant_feet = o.feet == "planted";
+    const RetargetResult result = RunRetarget(request, StderrLog());
+    PrintSummary(result, request);
+    return 0;
+  });
+}
+
+}  // namespace mannequin::app
