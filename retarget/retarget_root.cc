@@ -94,11 +94,15 @@ std::vector<int> RootTranslationDofs(const DhModel& model) {
   return out;
 }
 
-JointAngleHistory ScaleRootTranslation(const DhModel& source, const DhModel& target,
-                                       const JointAngleHistory& history, double scale,
+JointAngleHistory ScaleRootTranslation(const DhModel& source, const JointAngleHistory& history,
+                                       const DhModel& target,
+                                       const JointAngleHistory& target_angles, double scale,
                                        double floor_z) {
   CheckHistory(source, history);
-  CheckHistory(target, history);
+  CheckHistory(target, target_angles);
+  if (history.StepCount() != target_angles.StepCount()) {
+    throw Error("the source's and the target's histories differ in step count");
+  }
   const std::vector<int> translation = RootTranslationDofs(target);
   // Each root translation moves the hips along a fixed scan direction (no rotation above it):
   // its column of A, found by moving it one metre from neutral.
@@ -117,7 +121,7 @@ JointAngleHistory ScaleRootTranslation(const DhModel& source, const DhModel& tar
                 "in three directions; the motion's root cannot be scaled");
   }
 
-  JointAngleHistory out = history;
+  JointAngleHistory out = target_angles;
   std::vector<RigidTransform<double>> frames(target.dofs.size());
   Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
   for (int step = 0; step < history.StepCount(); ++step) {
@@ -125,7 +129,7 @@ JointAngleHistory ScaleRootTranslation(const DhModel& source, const DhModel& tar
     const Eigen::Vector3d source_hips = MidHips(source, frames);
     if (step == 0) pivot = {source_hips.x(), source_hips.y(), floor_z};
     const Eigen::Vector3d wanted = pivot + scale * (source_hips - pivot);
-    ComputeDofFrames<double>(target, history.Step(step), nullptr, nullptr, frames.data());
+    ComputeDofFrames<double>(target, out.Step(step), nullptr, nullptr, frames.data());
     const Eigen::VectorXd change = solve.solve(wanted - MidHips(target, frames));
     double* row = out.Step(step);
     for (std::size_t c = 0; c < translation.size(); ++c) row[translation[c]] += change[c];

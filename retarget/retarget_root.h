@@ -49,14 +49,22 @@ struct RootScale {
 // global translation.
 std::vector<int> RootTranslationDofs(const DhModel& model);
 
-// `history` (the source's angles, in the DOF order both models share) with the target's global
-// translation: its mid-hip point follows the source's scaled by `scale` about `floor_z`
-// vertically and about the source's first-frame hips horizontally. Throws Error when the
-// models' DOF counts differ from the history's or the target's root translation does not span
+// The target's angles `target_angles` (e.g. the source's `history` as it is) with their global
+// translation changed so that the target's mid-hip point follows the source's (through
+// `history` on `source`) scaled by `scale` about `floor_z` vertically and about the source's
+// first-frame hips horizontally. Throws Error when the models' DOF counts differ from the
+// histories' or their step counts differ, or the target's root translation does not span
 // three directions.
-JointAngleHistory ScaleRootTranslation(const DhModel& source, const DhModel& target,
-                                       const JointAngleHistory& history, double scale,
+JointAngleHistory ScaleRootTranslation(const DhModel& source, const JointAngleHistory& history,
+                                       const DhModel& target,
+                                       const JointAngleHistory& target_angles, double scale,
                                        double floor_z);
+// The same with the source's angles on the target.
+inline JointAngleHistory ScaleRootTranslation(const DhModel& source, const DhModel& target,
+                                              const JointAngleHistory& history, double scale,
+                                              double floor_z) {
+  return ScaleRootTranslation(source, history, target, history, scale, floor_z);
+}
 
 // How far (m per unit of q) a change of DOF `dof` moves the farthest joint centre (control
 // points 1-14) of `model` in its neutral posture, the other DOFs held.

@@ -24,6 +24,7 @@
 #include "retarget/animator.h"
 #include "retarget/dh_control_points.h"
 #include "retarget/mocap_control_points.h"
+#include "retarget/retarget_trunk.h"
 #include "workflows/shipped_data.h"
 
 namespace mannequin {
@@ -272,17 +273,21 @@ void RetargetMotion(const DhModel* source, const DhModel& target, const JointAng
   result.root.target_hip_height = target_leg + target_ankle_height;
   result.root.scale =
       source != nullptr ? result.root.target_hip_height / result.root.source_hip_height : 1.0;
-  result.target_history = source != nullptr ? ScaleRootTranslation(subject, target, history,
-                                                                   result.root.scale, feet.floor_z)
-                                            : history;
+  // The target's own angles: unseen DOFs neutral, the trunk rigid, then the root scaled.
+  JointAngleHistory shaped = history;
   if (source != nullptr) {
     for (int dof : DofsUnseenBySource(*source, target, options.unseen_lever)) {
       result.neutral_dofs.push_back(target.dofs[dof].name);
-      for (int f = 0; f < result.target_history.StepCount(); ++f) {
-        result.target_history.Step(f)[dof] = 0.0;
-      }
+      for (int f = 0; f < shaped.StepCount(); ++f) shaped.Step(f)[dof] = 0.0;
     }
   }
+  if (options.rigid_trunk) {
+    result.trunk_error_rad =
+        MakeTrunkRigid(subject, history, target, FindRigidTrunk(target), shaped);
+  }
+  result.target_history = source != nullptr ? ScaleRootTranslation(subject, history, target, shaped,
+                                                                   result.root.scale, feet.floor_z)
+                                            : shaped;
   feet.target_ankle_floor_z.fill(feet.floor_z + target_ankle_height);
   feet.source = MeasureFeet(source_ankles, feet.stances, feet.stances.ankle_floor_z);
   feet.before = MeasureFeet(AnkleTracks(target, result.target_history), feet.stances,

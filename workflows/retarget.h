@@ -50,6 +50,9 @@ struct RetargetOptions {
   // neutral, but the target's by at least as much, is set to neutral (0) on the target: its
   // angle came from an offset point's twist alone (retarget/retarget_root.h, DofsUnseenBySource).
   double unseen_lever = 0.02;
+  // Keep the target's torso rigid as its scan's segment: the spine's turn carried about
+  // pelvis_torso (retarget/retarget_trunk.h).
+  bool rigid_trunk = true;
   // Weight (m) of the leg re-solve's twist residuals on the two leg groups: they keep the
   // knee's swivel where the motion had it while the ankle is moved.
   double plant_twist_weight = 0.05;
@@ -82,6 +85,7 @@ struct RetargetResult {
   JointAngleHistory motion;               // the source's history
   JointAngleHistory target_history;       // root scaled, feet planted
   RootScale root;
+  double trunk_error_rad = 0.0;  // largest torso-frame error the rigid trunk left (rad)
   RetargetedFeet feet;
   ControlPointSeries target_points;  // 24 control points per frame, scan axes
   AlignmentResult alignment;         // chain only: the body onto target frame 0, s = 1
