@@ -21,6 +21,19 @@
 #include "retarget/node_rates.h"
 
 namespace mannequin::app {
+namespace {
+
+// One line: how far the motion was moved to stand on z = 0, and where its lowest sole is.
+void PrintFloorShift(const FloorShift& floor) {
+  std::cout << "floor: " << floor.from;
+  if (floor.under_capture_floor > 0)
+    std::cout << " (the soles reach " << floor.under_capture_floor * 1000.0
+              << " mm below the capture's floor)";
+  if (floor.from != "kept") std::cout << ", shifted " << floor.shift_z << " m along z";
+  std::cout << "; lowest sole over the motion at z = " << floor.lowest_sole_z << " m\n";
+}
+
+}  // namespace
 
 void AddAnimateCommand(CLI::App& root, int& exit_code) {
   struct Options {
@@ -29,7 +42,7 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
     FrameFlags frames;
     RestFrameFlag rest;
     double fps = 0.0;
-    bool floor = false;
+    std::string floor = "auto";
     bool velocities = false, accelerations = false;
   };
   const auto [cmd, options] = AddCommand<Options>(
@@ -68,9 +81,21 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
                   "group)")
       ->check(CLI::IsMember({"parts", "skinned"}))
       ->capture_default_str();
-  cmd->add_flag("--floor", options->floor,
-                "gltf: shift the motion vertically so that its lowest point over the clip is on "
-                "the viewer's ground (y = 0)");
+  cmd->add_option("--floor", options->floor,
+                  "auto: stand the motion on the ground (z = 0, glTF y = 0): the capture's floor "
+                  "(the data's sidecar), else the lowest sole over the motion; keep: the data's "
+                  "heights")
+      ->check(CLI::IsMember({"auto", "keep"}))
+      ->capture_default_str();
+  cmd->add_flag_callback(
+      "--blender-script",
+      [] {
+        std::cout << "blender -b --python " << MANNEQUIN_SOURCE_DIR
+                  << "/scripts/blender/mannequin_scene.py -- OUT/mannequin.glb [--out SCENE.blend]"
+                     " [--generate tube|sheet | --garment G.obj] [--frames A:B] (docs/cloth.md)\n";
+        throw CLI::Success();
+      },
+      "Print the command that makes the .glb a Blender cloth scene (scripts/blender/) and exit");
   RetireFlag(cmd, "--first", "--frames A:B");
   RetireFlag(cmd, "--last", "--frames A:B (B exclusive)");
   cmd->add_option(cli::kPatches, options->patches,
@@ -88,9 +113,8 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
     export_options.format = ParseAnimationFormat(o.format);
     export_options.gltf_layout =
         o.layout == "skinned" ? GltfLayout::kSkinned : GltfLayout::kNodePerPart;
-    export_options.on_floor = o.floor;
     o.animation.frames = o.frames.Range();
-    const ControlPointSeries data = ReadDataFile(o.data);
+    ControlPointSeries data = ReadDataFile(o.data);
     o.rest.ApplyTo(o.animation, data.StepCount());
     export_options.rate_hz = OutputRate(o.fps, data.rate_hz, o.data);
     export_options.Check();
@@ -110,6 +134,8 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
     }
     RigidAnimator animator = [&] {
       try {
+        export_options.floor = ChooseFloorShift(parts, data, o.animation, ParseFloorMode(o.floor));
+        ApplyFloorShift(export_options.floor, parts, data);
         return RigidAnimator(ToAnimatedParts(parts), data, o.animation);
       } catch (const Error& e) {
         throw Error(o.data + ": " + e.what());
@@ -140,6 +166,7 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
               << " s): " << summary.files.size() << " file(s), " << summary.bytes << " bytes";
     if (summary.files.size() == 1) std::cout << ": " << summary.files[0];
     std::cout << "\n";
+    PrintFloorShift(export_options.floor);
     return 0;
   });
 }

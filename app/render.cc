@@ -33,6 +33,7 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
     int stride = 1;
     RestFrameFlag rest;  // data frame the mannequin's meshes are posed in (default 0)
     double fps = 0.0;
+    std::string floor = "auto";
     RenderOptions render;
   };
   const auto [cmd, options] = AddCommand<Options>(
@@ -51,6 +52,11 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
   cmd->add_option(cli::kOut, options->out, "PNG to write (the view, sheet or residual chart)");
   cmd->add_option("--width", options->render.width, "Image width, pixels")->capture_default_str();
   cmd->add_option("--height", options->render.height, "Image height, pixels")
+      ->capture_default_str();
+  cmd->add_option("--floor", options->floor,
+                  "With --data: auto stands the motion on z = 0 as animate does (the capture's "
+                  "floor, else the lowest sole); keep: the data's heights")
+      ->check(CLI::IsMember({"auto", "keep"}))
       ->capture_default_str();
   cmd->add_option(cli::kPatches, options->patches, "Directory of patch .seg files")
       ->check(ExistingDirectoryCheck());
@@ -113,7 +119,7 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
     }
 
     if (!o.mannequin.empty()) {
-      const AnimationParts parts = LoadAnimationParts(o.mannequin, o.patches);
+      AnimationParts parts = LoadAnimationParts(o.mannequin, o.patches);
       std::optional<ControlPointSeries> data, targets;
       if (!o.data.empty()) data = ReadDataFile(o.data);
       if (!o.targets.empty()) targets = ReadDataFile(o.targets);
@@ -128,6 +134,13 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
       // The meshes stay in the aligned frame's posture whatever frames are drawn, so every
       // drawn frame is posed from it (not from the first drawn frame).
       if (data_ptr != nullptr) o.rest.ApplyTo(range, data_ptr->StepCount(), 0);
+      if (data) {
+        // The same floor as animate's outputs of this motion, whatever frames are drawn.
+        const FloorShift floor = ChooseFloorShift(parts, *data, range, ParseFloorMode(o.floor));
+        ApplyFloorShift(floor, parts, *data);
+        if (targets)  // drawn against the same ground
+          for (Eigen::Vector3d& p : targets->points) p.z() += floor.shift_z;
+      }
       const PosedSceneMaker maker(parts, data_ptr, range, targets_ptr);
       const auto frame_text = [&maker](const std::vector<int>& used) {
         std::string text;

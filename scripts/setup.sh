@@ -15,6 +15,13 @@ packages=(
   chromium libjs-three  # test tooling: the headless glTF viewer check (docs/animation_data.md)
 )
 
+# Debian's Blender for the cloth scene script's test (scripts/blender/, docs/cloth.md): not
+# installed by default, it costs CI about 40 s and 105 MB of downloads (440 MB on disk with
+# python3-numpy, which its glTF importer needs); the test skips with a message without it.
+if [ "${MANNEQUIN_SETUP_BLENDER:-0}" = 1 ]; then
+  packages+=(blender python3-numpy)
+fi
+
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

@@ -159,6 +159,72 @@ void AnimationExportOptions::Check() const {
     throw Error(ErrorLocation{"", 0, "fps"}, "the rate must be a finite number above 0 Hz");
 }
 
+FloorMode ParseFloorMode(std::string_view text) {
+  if (text == "auto") return FloorMode::kAuto;
+  if (text == "keep") return FloorMode::kKeep;
+  throw Error(ErrorLocation{"", 0, "--floor"},
+              "expected auto or keep, got '" + std::string(text) + "'");
+}
+
+namespace {
+
+// The lowest node of the foot segments (of every part when there is none) over the animator's
+// steps, built on those parts alone so that the 100k-node torso is never posed.
+double LowestSole(const AnimationParts& parts, const ControlPointSeries& data,
+                  const AnimationOptions& animation) {
+  AnimationParts soles;
+  for (std::size_t p = 0; p < parts.names.size(); ++p) {
+    if (parts.names[p] != "right_foot" && parts.names[p] != "left_foot") continue;
+    soles.names.push_back(parts.names[p]);
+    soles.segments.push_back(parts.segments[p]);
+    soles.nodes.push_back(parts.nodes[p]);
+  }
+  const AnimationParts& used = soles.names.empty() ? parts : soles;
+  const RigidAnimator animator(ToAnimatedParts(used), data, animation);
+  double lowest = std::numeric_limits<double>::infinity();
+  Eigen::Matrix3Xd positions;
+  for (int k = 0; k < animator.StepCount(); ++k) {
+    animator.Pose(k, positions);
+    if (positions.cols() > 0) lowest = std::min(lowest, positions.row(2).minCoeff());
+  }
+  return std::isfinite(lowest) ? lowest : 0.0;
+}
+
+}  // namespace
+
+FloorShift ChooseFloorShift(const AnimationParts& parts, const ControlPointSeries& data,
+                            const AnimationOptions& animation, FloorMode mode) {
+  AnimationOptions whole;
+  whole.rest_step = animation.rest_step.value_or(animation.frames.begin.value_or(0));
+  double lowest = 0.0;
+  try {
+    lowest = LowestSole(parts, data, whole);
+  } catch (const Error&) {
+    lowest = LowestSole(parts, data, animation);  // a degenerate frame outside the used ones
+  }
+  FloorShift shift;
+  if (data.floor_z) shift.under_capture_floor = std::max(0.0, *data.floor_z - lowest);
+  if (mode == FloorMode::kAuto && data.floor_z && shift.under_capture_floor == 0.0) {
+    shift.shift_z = -*data.floor_z;
+    shift.from = "capture floor";
+  } else if (mode == FloorMode::kAuto) {
+    shift.shift_z = -lowest;
+    shift.from = "lowest sole";
+  }
+  shift.lowest_sole_z = lowest + shift.shift_z;
+  return shift;
+}
+
+void ApplyFloorShift(const FloorShift& shift, AnimationParts& parts, ControlPointSeries& data) {
+  if (shift.shift_z == 0.0) return;
+  for (Eigen::Vector3d& p : data.points) p.z() += shift.shift_z;
+  if (data.floor_z) *data.floor_z += shift.shift_z;
+  for (BodySegment& segment : parts.segments)
+    for (Eigen::Vector3d& p : segment.mesh.nodes) p.z() += shift.shift_z;
+  for (auto& nodes : parts.nodes)
+    for (Eigen::Vector3d& p : nodes) p.z() += shift.shift_z;
+}
+
 std::string AnimationFrameName(int frame, int last_frame) {
   const int width = std::max(4, static_cast<int>(std::to_string(std::max(last_frame, 0)).size()));
   std::string digits = std::to_string(frame);
@@ -192,7 +258,7 @@ int GroupDepth(std::string_view group) {
 
 GltfAnimation MakeGltfAnimation(const RigidAnimator& animator,
                                 const std::vector<BodySegment>& parts, double rate_hz,
-                                std::vector<Mesh>& meshes, bool on_floor) {
+                                std::vector<Mesh>& meshes) {
   GltfAnimation clip;
   const int steps = animator.StepCount();
   for (int k = 0; k < steps; ++k)
@@ -230,19 +296,6 @@ GltfAnimation MakeGltfAnimation(const RigidAnimator& animator,
     }
     joint_names.push_back(joint.name);
     clip.joints.push_back(std::move(joint));
-  }
-
-  if (on_floor) {
-    double lowest = std::numeric_limits<double>::infinity();
-    Eigen::Matrix3Xd positions;
-    for (int k = 0; k < steps; ++k) {
-      animator.Pose(k, positions);
-      if (positions.cols() > 0) lowest = std::min(lowest, positions.row(2).minCoeff());
-    }
-    if (std::isfinite(lowest)) {
-      for (GltfJoint& joint : clip.joints)
-        for (Eigen::Vector3d& t : joint.translations) t.z() -= lowest;
-    }
   }
 
   // Meshes in frame coordinates x_n = E0 (X_n - O0); pose at step k is X = O(k) + E(k)^T x.
@@ -291,10 +344,15 @@ AnimationExportSummary WriteAnimation(const std::string& out, const RigidAnimato
     const std::string path =
         EndsWith(out, ".glb") ? out : (fs::path(out) / "mannequin.glb").string();
     std::vector<Mesh> meshes;
-    const GltfAnimation clip =
-        MakeGltfAnimation(animator, parts, options.rate_hz, meshes, options.on_floor);
+    const GltfAnimation clip = MakeGltfAnimation(animator, parts, options.rate_hz, meshes);
     GltfExportOptions gltf;
     gltf.layout = options.gltf_layout;
+    gltf.motion.rate_hz = options.rate_hz;
+    gltf.motion.first_frame = animator.DataStep(0);
+    gltf.motion.last_frame = animator.DataStep(animator.StepCount() - 1);
+    gltf.motion.stride = animator.StepCount() > 1 ? animator.DataStep(1) - animator.DataStep(0) : 1;
+    gltf.motion.floor_shift_m = options.floor.shift_z;
+    gltf.motion.floor_from = options.floor.from;
     WriteAnimatedGlb(path, clip, gltf);
     record(path);
     return summary;

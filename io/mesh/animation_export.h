@@ -55,6 +55,36 @@ AnimationParts LoadControlParts(const std::string& control_path,
 // Views into `parts` for RigidAnimator (they must outlive the returned vector's use).
 std::vector<AnimatedPart> ToAnimatedParts(const AnimationParts& parts);
 
+// Feet on the floor (`--floor auto|keep`, every animated output): the motion and the parts are
+// moved along scan z (glTF y) so that the floor is at z = 0, where viewers and simulators put
+// their ground. The floor is the capture's own when the data's sidecar states one (`floor_z`,
+// mocap: io/mocap/capture_floor.h) and no sole goes below it over the motion; otherwise the
+// lowest sole (node of a foot segment, or of any part when there is no foot) over the whole
+// motion, whatever frames are used, so that every output of one motion (glb, OBJ, PLY, PC2,
+// render, clearance) shares one floor. The soles do go below a capture's floor: each foot rides
+// rigidly with its shank's three-point frame (SPEC 3), so its toes dip when the ankle flexes
+// (the fixture mannequin through the CMU walk: 48 mm; a cloth scene's ground would cut them).
+enum class FloorMode {
+  kAuto,  // the capture's floor, else the lowest sole
+  kKeep,  // the data's heights as they are
+};
+FloorMode ParseFloorMode(std::string_view text);  // "auto" or "keep"; else an Error
+
+struct FloorShift {
+  double shift_z = 0.0;              // m, added to every height (scan z)
+  std::string from = "kept";         // "capture floor", "lowest sole" or "kept"
+  double lowest_sole_z = 0.0;        // m, the lowest sole over the motion after the shift
+  double under_capture_floor = 0.0;  // m, how far the soles went below the capture's floor
+};
+
+// `animation` as the outputs use it: its rest step (default: its first frame) poses the parts;
+// the frames and stride are widened to the whole motion (the used ones when another frame is
+// degenerate). Throws what RigidAnimator throws.
+FloorShift ChooseFloorShift(const AnimationParts& parts, const ControlPointSeries& data,
+                            const AnimationOptions& animation, FloorMode mode);
+// Adds shift.shift_z to the z of every control point, part node and the data's floor_z.
+void ApplyFloorShift(const FloorShift& shift, AnimationParts& parts, ControlPointSeries& data);
+
 enum class AnimationFormat { kSeg, kObj, kPly, kGltf };
 
 // "seg", "obj", "ply", "gltf" (also "glb"); anything else is an Error naming the field.
@@ -64,7 +94,7 @@ struct AnimationExportOptions {
   AnimationFormat format = AnimationFormat::kGltf;  // output layout (see above)
   double rate_hz = 100.0;  // data frames per second (the data's own rate, or --fps)
   GltfLayout gltf_layout = GltfLayout::kNodePerPart;  // gltf: a node per part, or skinned
-  bool on_floor = false;      // gltf: shift vertically so the lowest node of the clip is at y = 0
+  FloorShift floor;           // gltf: the shift already applied, stated in the glb's extras
   bool show_progress = true;  // progress bar on a terminal (never when stderr is not a tty)
 
   void Check() const;  // rate_hz finite and > 0
@@ -92,10 +122,9 @@ std::string AnimationFrameName(int frame, int last_frame);
 // frame group, the SPEC 3 groups in their body hierarchy (pelvis the root; torso and upper
 // legs on it; upper arms on the torso; lower limbs on the upper), other groups roots; every
 // part a mesh in its group's frame coordinates. `meshes` receives the part meshes the clip
-// points into. `on_floor`: every keyframe shifted along scan z so that the lowest node over
-// the whole clip lies at z = 0 (glTF y = 0, where viewers draw their ground).
+// points into.
 GltfAnimation MakeGltfAnimation(const RigidAnimator& animator,
                                 const std::vector<BodySegment>& parts, double rate_hz,
-                                std::vector<Mesh>& meshes, bool on_floor = false);
+                                std::vector<Mesh>& meshes);
 
 }  // namespace mannequin

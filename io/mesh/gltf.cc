@@ -313,6 +313,24 @@ void AddSkinned(tinygltf::Model& model, tinygltf::Scene& scene, tinygltf::Animat
   scene.nodes.push_back(node);
 }
 
+tinygltf::Value MotionExtrasValue(const GltfMotionExtras& motion) {
+  using Object = tinygltf::Value::Object;
+  Object floor;
+  floor["shift_m"] = tinygltf::Value(motion.floor_shift_m);
+  floor["from"] = tinygltf::Value(motion.floor_from);
+  Object extras;
+  extras["units"] = tinygltf::Value(std::string("m"));
+  extras["rate_hz"] = tinygltf::Value(motion.rate_hz);
+  extras["first_frame"] = tinygltf::Value(motion.first_frame);
+  extras["last_frame"] = tinygltf::Value(motion.last_frame);
+  extras["frame_count"] = tinygltf::Value(motion.last_frame - motion.first_frame + 1);
+  extras["stride"] = tinygltf::Value(motion.stride);
+  extras["floor"] = tinygltf::Value(floor);
+  Object root;
+  root["mannequin"] = tinygltf::Value(extras);
+  return tinygltf::Value(root);
+}
+
 }  // namespace
 
 Matrix3d GltfFromScan() {
@@ -358,6 +376,7 @@ std::string FormatAnimatedGlb(const GltfAnimation& animation, const GltfExportOp
     AddNodePerPart(model, scene, clip, time_accessor, animation, world_from_joint);
   }
   model.animations.push_back(clip);
+  if (options.motion.rate_hz > 0) scene.extras = MotionExtrasValue(options.motion);
   model.scenes.push_back(scene);
   model.defaultScene = 0;
 

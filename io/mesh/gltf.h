@@ -58,9 +58,23 @@ struct GltfAnimation {
 
 enum class GltfLayout { kNodePerPart, kSkinned };
 
+// What the clip is, written as the scene's extras `{"mannequin": {"rate_hz", "first_frame",
+// "last_frame", "frame_count", "stride", "floor": {"shift_m", "from"}, "units": "m"}}`, so that
+// a scene script (scripts/blender/mannequin_scene.py) sets its rate and frame range to the
+// motion's and knows how the figure was put on the floor. Not written when rate_hz is 0.
+struct GltfMotionExtras {
+  double rate_hz = 0.0;             // data frames per second
+  int first_frame = 0;              // data frame of the first keyframe
+  int last_frame = 0;               // data frame of the last keyframe
+  int stride = 1;                   // data frames between keyframes
+  double floor_shift_m = 0.0;       // added to every height (glTF y) to stand the figure on y = 0
+  std::string floor_from = "kept";  // how the shift was chosen (FloorShift::from)
+};
+
 struct GltfExportOptions {
   GltfLayout layout = GltfLayout::kNodePerPart;  // see above
   std::string animation_name = "motion";         // name of the one animation clip
+  GltfMotionExtras motion;                       // the scene's extras (see above)
 };
 
 // The .glb bytes. Throws Error when there are no parts, keyframe counts differ from

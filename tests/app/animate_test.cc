@@ -137,8 +137,10 @@ TEST(AnimateCommand, ControlFileGivesSegmentsTransformAndStride) {
   control.segment_files = {"mannequin/torso.seg", "mannequin/head.seg"};
   const std::string path = in.root + "/walk.ctl";
   WriteControlFile(path, control);
+  // --floor keep: the heights as the control file's transform leaves them (by default the
+  // lowest part would stand on z = 0, tests/app/floor_test.cc).
   auto r = RunCli({"animate", "--control", path, "--data", in.data, "--out", in.root + "/out",
-                   "--format", "seg"});
+                   "--format", "seg", "--floor", "keep"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(in.root + "/out/frame_0004/head.seg"));  // frames 0, 2, 4
   EXPECT_FALSE(fs::exists(in.root + "/out/frame_0003"));

@@ -5,6 +5,7 @@
 
 #include "io/batch/summary_file.h"
 #include "io/text_reader.h"
+#include "tests/support/glb_poses.h"
 #include "tests/support/test_support.h"
 
 namespace mannequin {
@@ -32,6 +33,9 @@ TEST(DemoCli, RunsThePipelineAndPrintsWhereTheOutputsAre) {
   // Calibrated model, its own walking history and the exact fixture: the fit is sub-millimetre;
   // 5 mm is the issue's end-to-end bound.
   EXPECT_LT(*summary.jobs[0].rms, 0.005);
+  // The animation stands on the ground (issue 28: the lowest sole within 5 mm of y = 0).
+  const tinygltf::Model glb = testing::LoadGlb((job / "animation/mannequin.glb").string());
+  EXPECT_NEAR(testing::LowestYOverClip(glb, {"right_foot", "left_foot"}), 0.0, 0.005);
 
   // A second run finds nothing changed and only reports.
   const auto again = testing::RunCli({"demo", "--out", out.string()});

@@ -1,8 +1,8 @@
 // The animated .glb as a web viewer shows it: three.js (Debian libjs-three) in headless
 // Chromium loads the CMU walk aligned to the fixture mannequin and reports the figure's
-// extent along Y (its height: it stands upright), its lowest point with --floor (on the
-// ground, y = 0) and the clip's duration (994 frames at 120 Hz). A screenshot is written
-// beside the test's outputs for a human to look at.
+// extent along Y (its height: it stands upright), its lowest point (on the
+// ground, y = 0, by default) and the clip's duration (994 frames at 120 Hz). A screenshot is
+// written beside the test's outputs for a human to look at.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -54,7 +54,7 @@ TEST(WebViewer, CmuWalkStandsUprightOnTheGroundForItsCaptureDuration) {
   for (const char* layout : {"parts", "skinned"}) {
     const std::string glb = dir + "/cmu_" + layout + ".glb";
     r = RunCli({"animate", "--mannequin", dir + "/aligned", "--data", dir + "/cmu.dat", "--out",
-                glb, "--layout", layout, "--floor"});
+                glb, "--layout", layout});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string url = "file://" + page + "?glb=" + glb + "&t=0";
     const std::string dom = Shell(Chromium("--dump-dom", url));
@@ -66,8 +66,9 @@ TEST(WebViewer, CmuWalkStandsUprightOnTheGroundForItsCaptureDuration) {
     // on its back it would span ~0.3 m).
     EXPECT_GT(height, 1.3) << layout;
     EXPECT_LT(height, 1.9) << layout;
-    // --floor puts the clip's lowest point on y = 0; the standing first frame is that low
-    // within a few centimetres (a bounding box of the parts' boxes is a little looser).
+    // animate stands the motion on the capture's floor (y = 0) by default; the standing first
+    // frame is that low within a few centimetres (a bounding box of the parts' boxes is a
+    // little looser; tests/app/floor_test.cc checks the soles within 5 mm).
     EXPECT_NEAR(lowest, 0.0, 0.05) << layout;
     EXPECT_NEAR(duration, 993 / 120.0, 0.01) << layout;
     Shell(Chromium("--window-size=640,720 --screenshot=" + dir + "/cmu_" + layout + ".png", url));

@@ -1,0 +1,304 @@
+"""A Blender cloth scene from `mannequin animate`'s .glb (docs/cloth.md).
+
+    blender -b --python scripts/blender/mannequin_scene.py -- OUT/animation.glb [options]
+
+Imports the glb (either layout), sets the scene's rate and frame range to the motion's own (read
+from the glb's scene extras, which `animate` writes), makes every mesh (parts and patches) a
+collision object, optionally adds a garment with a cloth modifier (an OBJ, or a generated tube
+around the torso or a sheet above the head for smoke tests), simulates frame by frame, writes the
+garment's positions per frame as a PC2 point cache and the .blend, and prints one JSON line.
+
+Axes: Blender is +Z up; the glTF importer maps glTF (X, Y, Z) to Blender (X, -Z, Y), so Blender
+world = (y, -x, z) of the scan axes (SPEC 2). The PC2 cache and the garment OBJ written here are
+in Blender world axes, metres (`mannequin clearance --axes blender`). Frame f of the scene is
+data frame first_frame + f (the importer puts time t at frame t * fps); the cache's start frame
+is the data frame of its first sample.
+"""
+
+import argparse
+import json
+import math
+import os
+import struct
+import sys
+import time
+
+import bpy
+
+try:  # Debian's numpy dropped numpy.bool, which Blender 3.4's glTF importer still uses.
+    import numpy
+
+    if not hasattr(numpy, "bool"):
+        numpy.bool = bool
+except ImportError:
+    pass
+
+
+def parse_args(argv):
+    parser = argparse.ArgumentParser(prog="mannequin_scene.py", description=__doc__.split("\n")[0])
+    parser.add_argument("glb", help="animation .glb written by `mannequin animate`")
+    parser.add_argument("--out", help="the .blend to write (default: beside the glb)")
+    parser.add_argument("--garment", help="garment OBJ (triangles or quads; its vertex order is "
+                        "kept, so the cache's points are the OBJ's vertices)")
+    parser.add_argument("--garment-axes", choices=["gltf", "blender", "scan"], default="gltf",
+                        help="axes of the garment OBJ (default gltf: +Y up, as the glb)")
+    parser.add_argument("--generate", choices=["none", "tube", "sheet"], default="none",
+                        help="a generated garment instead of --garment: a tube around the torso "
+                        "or a square sheet 3 cm above the head")
+    parser.add_argument("--sheet-size", type=float, default=0.9, help="sheet side, m")
+    parser.add_argument("--sheet-vertices", type=int, default=65, help="sheet vertices per side")
+    parser.add_argument("--pc2", help="garment cache to write (default: GARMENT.pc2 beside --out)")
+    parser.add_argument("--garment-out", help="garment rest mesh OBJ to write, Blender axes "
+                        "(default: beside the cache)")
+    parser.add_argument("--frames", help="A:B scene frames to simulate (default: the motion's)")
+    parser.add_argument("--thickness", type=float, default=0.005,
+                        help="collision outer thickness of every body part, m")
+    parser.add_argument("--thickness-inner", type=float, default=0.02,
+                        help="collision inner thickness, m (how deep a vertex is pushed back out)")
+    parser.add_argument("--friction", type=float, default=5.0, help="collision friction (0-80)")
+    parser.add_argument("--quality", type=int, default=5, help="cloth substeps per frame")
+    parser.add_argument("--collision-quality", type=int, default=3,
+                        help="collision iterations per substep")
+    parser.add_argument("--cloth-distance", type=float, default=0.005,
+                        help="cloth's own minimum distance to colliders, m")
+    parser.add_argument("--lowest-sole", action="store_true",
+                        help="also report the lowest foot vertex (Blender z) over the frames")
+    return parser.parse_args(argv)
+
+
+def read_glb_extras(path):
+    """The scene's extras {"mannequin": {...}} from the glb's JSON chunk (no importer needed)."""
+    with open(path, "rb") as f:
+        header = f.read(12)
+        if len(header) != 12 or header[:4] != b"glTF":
+            raise SystemExit(f"{path}: not a binary glTF (.glb)")
+        length, kind = struct.unpack("<II", f.read(8))
+        if kind != 0x4E4F534A:
+            raise SystemExit(f"{path}: the first chunk is not JSON")
+        document = json.loads(f.read(length))
+    scenes = document.get("scenes", [])
+    extras = scenes[document.get("scene", 0)].get("extras", {}) if scenes else {}
+    motion = extras.get("mannequin")
+    if motion is None:
+        raise SystemExit(f"{path}: no mannequin extras (rate, frames): write it with a current "
+                         "`mannequin animate`")
+    return motion
+
+
+def set_scene_rate(scene, motion, frames):
+    rate = float(motion["rate_hz"])
+    # Blender's rate is fps / fps_base; its glTF importer puts keyframes at t * fps, so fps is
+    # the rounded rate and fps_base corrects playback (exact for integer rates).
+    scene.render.fps = max(1, round(rate))
+    scene.render.fps_base = scene.render.fps / rate
+    count = (int(motion["last_frame"]) - int(motion["first_frame"])) + 1
+    begin, end = 0, count - 1
+    if frames:
+        a, b = frames.split(":")
+        begin = int(a) if a else 0
+        end = (int(b) - 1) if b else count - 1
+        if not (0 <= begin <= end < count):
+            raise SystemExit(f"--frames {frames}: the motion has scene frames 0..{count - 1}")
+    scene.frame_start, scene.frame_end = begin, end
+    return begin, end
+
+
+def clear_scene():
+    bpy.ops.wm.read_factory_settings(use_empty=True)
+
+
+def import_glb(path):
+    before = set(bpy.data.objects)
+    bpy.ops.import_scene.gltf(filepath=path)
+    return [o for o in bpy.data.objects if o not in before]
+
+
+def make_colliders(objects, args):
+    colliders = []
+    for obj in objects:
+        if obj.type != "MESH":
+            continue
+        obj.modifiers.new(name="Collision", type="COLLISION")
+        settings = obj.collision
+        settings.thickness_outer = args.thickness
+        settings.thickness_inner = args.thickness_inner
+        settings.cloth_friction = args.friction
+        settings.use_culling = False  # both sides collide: no open edge lets cloth through
+        settings.use_normal = False
+        colliders.append(obj)
+    return colliders
+
+
+def world_box(objects):
+    lo = [math.inf] * 3
+    hi = [-math.inf] * 3
+    depsgraph = bpy.context.evaluated_depsgraph_get()
+    for obj in objects:
+        evaluated = obj.evaluated_get(depsgraph)
+        mesh = evaluated.to_mesh()
+        matrix = evaluated.matrix_world
+        for v in mesh.vertices:
+            p = matrix @ v.co
+            for i in range(3):
+                lo[i], hi[i] = min(lo[i], p[i]), max(hi[i], p[i])
+        evaluated.to_mesh_clear()
+    return lo, hi
+
+
+def tube_garment(colliders):
+    torso = [o for o in colliders if o.name.split(".")[0] == "torso"]
+    if not torso:
+        raise SystemExit("--generate tube needs the parts layout (an object named torso)")
+    lo, hi = world_box(torso)
+    centre = [(lo[i] + hi[i]) / 2 for i in range(3)]
+    radius = 0.5 * max(hi[0] - lo[0], hi[1] - lo[1]) * 1.1 + 0.01
+    height = (hi[2] - lo[2]) * 0.8
+    rings, around = 24, 48
+    vertices, faces = [], []
+    for r in range(rings):
+        z = centre[2] - height / 2 + height * r / (rings - 1)
+        for a in range(around):
+            t = 2 * math.pi * a / around
+            vertices.append((centre[0] + radius * math.cos(t), centre[1] + radius * math.sin(t), z))
+    for r in range(rings - 1):
+        for a in range(around):
+            b = (a + 1) % around
+            faces.append((r * around + a, r * around + b, (r + 1) * around + b, (r + 1) * around + a))
+    return vertices, faces
+
+
+def sheet_garment(colliders, size, n):
+    lo, hi = world_box(colliders)
+    heads = [o for o in colliders if o.name.split(".")[0] == "head"]
+    hlo, hhi = world_box(heads) if heads else (lo, hi)
+    cx, cy = (hlo[0] + hhi[0]) / 2, (hlo[1] + hhi[1]) / 2
+    z = hi[2] + 0.03
+    vertices = [(cx - size / 2 + size * i / (n - 1), cy - size / 2 + size * j / (n - 1), z)
+                for j in range(n) for i in range(n)]
+    faces = [(j * n + i, j * n + i + 1, (j + 1) * n + i + 1, (j + 1) * n + i)
+             for j in range(n - 1) for i in range(n - 1)]
+    return vertices, faces
+
+
+def read_obj(path, axes):
+    """Vertices and faces of an OBJ in its own order (Blender's importer may reorder)."""
+    vertices, faces = [], []
+    with open(path) as f:
+        for number, line in enumerate(f, 1):
+            fields = line.split()
+            if not fields:
+                continue
+            if fields[0] == "v":
+                try:
+                    x, y, z = (float(t) for t in fields[1:4])
+                except ValueError:
+                    raise SystemExit(f"{path}:{number}: expected v x y z")
+                vertices.append({"gltf": (x, -z, y), "blender": (x, y, z),
+                                 "scan": (y, -x, z)}[axes])
+            elif fields[0] == "f":
+                faces.append(tuple(int(t.split("/")[0]) - 1 for t in fields[1:]))
+    if not vertices or not faces:
+        raise SystemExit(f"{path}: expected vertices and faces")
+    return vertices, faces
+
+
+def add_garment(name, vertices, faces, args, begin, end):
+    mesh = bpy.data.meshes.new(name)
+    mesh.from_pydata(vertices, [], faces)
+    mesh.update()
+    obj = bpy.data.objects.new(name, mesh)
+    bpy.context.scene.collection.objects.link(obj)
+    cloth = obj.modifiers.new(name="Cloth", type="CLOTH")
+    cloth.settings.quality = args.quality
+    cloth.collision_settings.collision_quality = args.collision_quality
+    cloth.collision_settings.distance_min = args.cloth_distance
+    cloth.point_cache.frame_start = begin
+    cloth.point_cache.frame_end = end
+    return obj
+
+
+def write_obj(path, vertices, faces):
+    with open(path, "w") as f:
+        f.write("# mannequin_scene.py garment at rest, Blender world axes (+Z up), metres\n")
+        for v in vertices:
+            f.write("v %.6f %.6f %.6f\n" % tuple(v))
+        for face in faces:
+            f.write("f " + " ".join(str(i + 1) for i in face) + "\n")
+
+
+def lowest_sole(colliders, scene, begin, end):
+    """The lowest world z of the feet (every collider without feet) over the frames."""
+    feet = [o for o in colliders if o.name.split(".")[0] in ("right_foot", "left_foot")]
+    lowest = math.inf
+    for frame in range(begin, end + 1):
+        scene.frame_set(frame)
+        lo, _ = world_box(feet or colliders)
+        lowest = min(lowest, lo[2])
+    return lowest
+
+
+def simulate(obj, scene, begin, end, pc2_path, start_data_frame):
+    """Steps the scene frame by frame (the cloth solves each in turn) and streams a PC2."""
+    count = end - begin + 1
+    points = len(obj.data.vertices)
+    with open(pc2_path + ".tmp", "wb") as f:
+        f.write(struct.pack("<12siiffi", b"POINTCACHE2\0", 1, points, float(start_data_frame),
+                            1.0, count))
+        for frame in range(begin, end + 1):
+            scene.frame_set(frame)
+            evaluated = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
+            mesh = evaluated.to_mesh()
+            matrix = evaluated.matrix_world
+            values = []
+            for v in mesh.vertices:
+                values.extend(matrix @ v.co)
+            evaluated.to_mesh_clear()
+            f.write(struct.pack("<%df" % len(values), *values))
+    os.replace(pc2_path + ".tmp", pc2_path)
+
+
+def main():
+    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    args = parse_args(argv)
+    started = time.time()
+    motion = read_glb_extras(args.glb)
+    blend = args.out or os.path.splitext(args.glb)[0] + ".blend"
+    clear_scene()
+    scene = bpy.context.scene
+    begin, end = set_scene_rate(scene, motion, args.frames)  # before the import: keyframes
+    imported = import_glb(args.glb)
+    scene.frame_set(begin)
+    colliders = make_colliders(imported, args)
+    report = {"glb": args.glb, "rate_hz": motion["rate_hz"], "fps": scene.render.fps,
+              "fps_base": scene.render.fps_base, "frame_start": begin, "frame_end": end,
+              "frames": end - begin + 1, "data_first_frame": int(motion["first_frame"]) + begin,
+              "floor": motion.get("floor"), "colliders": len(colliders), "axes": "blender",
+              "units": "m", "garment": None, "blend": blend}
+    if args.lowest_sole:
+        report["lowest_sole_z"] = lowest_sole(colliders, scene, begin, end)
+        scene.frame_set(begin)
+    if args.garment or args.generate != "none":
+        if args.garment:
+            vertices, faces = read_obj(args.garment, args.garment_axes)
+            name = os.path.splitext(os.path.basename(args.garment))[0]
+        elif args.generate == "tube":
+            vertices, faces, name = *tube_garment(colliders), "tube"
+        else:
+            vertices, faces = sheet_garment(colliders, args.sheet_size, args.sheet_vertices)
+            name = "sheet"
+        obj = add_garment(name, vertices, faces, args, begin, end)
+        base = os.path.splitext(blend)[0] + "_" + name
+        pc2 = args.pc2 or base + ".pc2"
+        garment_obj = args.garment_out or os.path.splitext(pc2)[0] + ".obj"
+        write_obj(garment_obj, vertices, faces)
+        simulate(obj, scene, begin, end, pc2, report["data_first_frame"])
+        report["garment"] = {"name": name, "vertices": len(vertices), "faces": len(faces),
+                             "pc2": pc2, "mesh": garment_obj}
+    scene.frame_set(begin)
+    bpy.ops.wm.save_as_mainfile(filepath=os.path.abspath(blend))
+    report["time_s"] = round(time.time() - started, 2)
+    print(json.dumps(report), flush=True)
+
+
+if __name__ == "__main__":
+    main()
