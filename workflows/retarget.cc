@@ -15,6 +15,7 @@
 #include "io/mesh/animation_export.h"
 #include "io/mocap/capture_floor.h"
 #include "io/mocap/joint_map.h"
+#include "io/mocap/map_lookup.h"
 #include "io/mocap/mocap_file.h"
 #include "io/model/dh_model_file.h"
 #include "io/model/joint_angle_history_file.h"
@@ -56,9 +57,10 @@ struct MotionPoints {
 };
 
 MotionPoints ReadMotion(const RetargetRequest& request, const WorkflowLog& log) {
-  const MocapJointMap map = ReadJointMap(ResolveMap(request.map));
+  const std::string map_path = ResolveMap(request.map);
   std::vector<std::string> warnings;
   const MocapRecording recording = ReadMocapFile(request.mocap, {}, &warnings);
+  const MocapJointMap map = JointMapFor(map_path, recording, {}, &warnings);  // auto too
   log.Warnings(warnings);
   if (recording.frame_count < 1) {
     throw Error(ErrorLocation{request.mocap, 0, "frames"}, "the file holds no frame");
