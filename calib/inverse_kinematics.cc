@@ -196,9 +196,8 @@ class FrameProblem {
 
   SolveSummary Run(const SolverOptions& options) { return Solve(*problem_, options, "ik"); }
 
-  // Free DOFs (indices into x) the targets pin more weakly than `stiffness` (m/rad): with
-  // H = J^T J of the data residuals, 1 / sqrt((H^-1)_kk) is how much the fit changes per
-  // unit of DOF k when the others readjust.
+  // Free DOFs (indices into x) the targets do not pin: after the others, a unit of DOF k
+  // changes the data residuals by less than `stiffness` (m/rad or m/m).
   std::vector<int> WeaklyPinned(double stiffness) {
     const int m = static_cast<int>(x_.size());
     Eigen::MatrixXd h = Eigen::MatrixXd::Zero(m, m);
@@ -210,13 +209,19 @@ class FrameProblem {
       cost->Evaluate(params, r, jac);
       h.noalias() += j.transpose() * j;
     }
-    const double ridge = 1e-12 * std::max(1.0, h.diagonal().maxCoeff());
-    h.diagonal().array() += ridge;
-    const Eigen::MatrixXd inverse = h.ldlt().solve(Eigen::MatrixXd::Identity(m, m));
+    // Pivoted LDL^T of H = J^T J: the pivots come largest first, so the DOFs left with a
+    // pivot below stiffness^2 are the ones the others (or nothing) already account for: one
+    // per direction the targets do not see.
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(h);
+    // order[i]: the DOF at pivot i (P H P^T = L D L^T, so (P H P^T)_ii = H_order[i]).
+    const Eigen::VectorXd order =
+        ldlt.transpositionsP() * Eigen::VectorXd::LinSpaced(m, 0.0, m - 1.0);
+    const Eigen::VectorXd& d = ldlt.vectorD();
     std::vector<int> out;
-    for (int k = 0; k < m; ++k) {
-      if (inverse(k, k) > 1.0 / (stiffness * stiffness)) out.push_back(k);
+    for (int i = 0; i < m; ++i) {
+      if (d[i] < stiffness * stiffness) out.push_back(static_cast<int>(std::lround(order[i])));
     }
+    std::sort(out.begin(), out.end());
     return out;
   }
 

@@ -108,10 +108,11 @@ struct IkOptions {
   std::optional<std::array<double, kGroupCount>> twist_offset;
   // Frames (evenly spread over the motion) the twist-offset fit solves; all when fewer.
   int twist_fit_frames = 60;
-  // A DOF is "held by the prior" in a frame when the targets alone pin it more weakly than
-  // this (m/rad, or m/m): a 1 rad turn of it, the other DOFs readjusting, changes the fit by
-  // less than this.
-  double singular_stiffness = 0.02;
+  // A DOF is "held by the prior" in a frame when, after the DOFs the pivoted LDL^T of the
+  // data's J^T J takes first, a unit of it changes the fit by less than this (m/rad, or m/m):
+  // one DOF is named per direction the targets do not see (which one, among equivalent DOFs
+  // such as the spine's, is the factorisation's choice).
+  double singular_stiffness = 0.001;
   // Solver limits of every frame after the first (the warm start is good: few iterations).
   SolverOptions solver = {.max_iterations = 20,
                           .function_tolerance = 1e-8,

@@ -54,12 +54,33 @@ nlohmann::json PerFrameJson(const IkResult& result) {
   return frames;
 }
 
+// A DOF the prior holds in at least half the frames is redundant in this model and motion
+// (the twelve spine DOFs between a few joint centres), not a singular pose.
+bool HeldThroughout(const IkResult& result, int dof) {
+  return 2 * result.dofs[dof].frames_held_by_prior >= static_cast<int>(result.frames.size());
+}
+
+// The number of directions the targets do not see in a typical frame of the motion.
+size_t MedianHeldCount(const IkResult& result) {
+  std::vector<size_t> counts;
+  for (const IkFrameFit& f : result.frames) counts.push_back(f.held_by_prior.size());
+  if (counts.empty()) return 0;
+  std::nth_element(counts.begin(), counts.begin() + counts.size() / 2, counts.end());
+  return counts[counts.size() / 2];
+}
+
+// Frames that lose more directions than the motion's median (a limb straight, a point
+// missing): a singular pose.
 nlohmann::json SingularJson(const IkResult& result) {
   nlohmann::json frames = nlohmann::json::array();
+  const size_t usual = MedianHeldCount(result);
   for (const IkFrameFit& f : result.frames) {
+    if (f.held_by_prior.size() <= usual) continue;
     nlohmann::json names = nlohmann::json::array();
     for (const int i : f.held_by_prior) {
-      if (!result.dofs[i].moves_nothing) names.push_back(result.dofs[i].name);
+      if (!result.dofs[i].moves_nothing && !HeldThroughout(result, i)) {
+        names.push_back(result.dofs[i].name);
+      }
     }
     if (!names.empty()) frames.push_back({{"frame", f.source_frame}, {"dofs", names}});
   }
@@ -153,6 +174,13 @@ std::string IkReportJson(const IkResult& result, const DhModel& model, const IkR
   }
   report["at_limits"] = at_limits;
   report["moves_nothing"] = nothing;
+  nlohmann::json throughout = nlohmann::json::array();
+  for (int i = 0; i < static_cast<int>(result.dofs.size()); ++i) {
+    if (!result.dofs[i].moves_nothing && HeldThroughout(result, i)) {
+      throughout.push_back(result.dofs[i].name);
+    }
+  }
+  report["held_by_prior_throughout"] = throughout;
   report["singular_frames"] = SingularJson(result);
   report["per_frame"] = PerFrameJson(result);
   report["gate"] = GateJson(gate, EvaluateIkGate(result, gate));

@@ -43,8 +43,12 @@ double JointErrorPercentile(const IkResult& result, double fraction);
 //    "max_step_frame", "frames_at_limit", "frames_held_by_prior", "moves_nothing",
 //    "min", "max" (limits, when the model has them)}],
 //  "at_limits": [DOF names at a limit in some frame], "moves_nothing": [DOF names],
-//  "singular_frames": [{"frame", "dofs": [names the prior held]}] (DOFs that move nothing left
-//    out), "per_frame": [{"frame", "rms", "max", "twist_deg": {group: deg}, "iterations",
+//  "held_by_prior_throughout": [DOF names the targets pin in fewer than half the frames: the
+//    model's redundancy for this motion, decided by the prior],
+//  "singular_frames": [{"frame", "dofs": [names the prior held in that frame]}]: the frames
+//    that lose more directions than the motion's median frame (a singular pose: a limb
+//    straight, a point missing); DOFs that move nothing or are held throughout left out,
+//  "per_frame": [{"frame", "rms", "max", "twist_deg": {group: deg}, "iterations",
 //    "termination"}],
 //  "gate": {"max_rms", "max_error", "passed", "failed": [..]},
 //  "solver": {"iterations", "initial_cost", "final_cost", "termination", "message", "time_s",
