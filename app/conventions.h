@@ -82,7 +82,7 @@ inline void RetireFlag(CLI::App* cmd, const std::string& old_flag, const std::st
 
 inline constexpr const char* kMapHelp =
     "Joint map: a YAML path or a shipped map's name (plugin-gait, cmu, opensim, "
-    "plugin-gait-markers; data/maps/)";
+    "plugin-gait-markers; data/maps/), or auto (a humanoid BVH skeleton recognised)";
 
 // The robust loss `--loss` names (none, huber, cauchy), or `fallback` when it was not given.
 inline RobustLoss LossFlag(const std::string& name, RobustLoss fallback) {

@@ -110,6 +110,8 @@ ClosedSkin CloseSkin(const Mesh& mesh) {
     }
   }
   solid.orientation = volume < 0.0 ? -1 : 1;
+  for (const auto& t : solid.skin) solid.skin_mean += t[0] + t[1] + t[2];
+  solid.skin_mean /= 3.0 * std::max<std::size_t>(1, solid.skin.size());
   return solid;
 }
 
@@ -118,6 +120,7 @@ ClosedSkin NearPart(const ClosedSkin& solid, const Vector3d& centre, double radi
   part.loops = solid.loops;
   part.loop_points = solid.loop_points;
   part.orientation = solid.orientation;
+  part.skin_mean = solid.skin_mean;
   const double r2 = radius * radius;
   auto keep = [&](const std::vector<Triangle>& from, std::vector<Triangle>& to) {
     for (const Triangle& t : from) {
@@ -220,18 +223,33 @@ int SurfaceIndex::Build(int begin, int end) {
 }
 
 double SurfaceIndex::Distance(const Vector3d& p) const {
-  double best = std::numeric_limits<double>::infinity();
-  if (nodes_.empty()) return best;
-  int stack[64];
+  return DistanceWithin(p, std::numeric_limits<double>::infinity());
+}
+
+double SurfaceIndex::DistanceWithin(const Vector3d& p, double within) const {
+  // Squared distances: the best so far starts at within^2, and a face at most that far is
+  // taken (<=), so the nearest face is found whenever it is within reach, with the same
+  // arithmetic as the unbounded search (boxes farther than the best are skipped either way).
+  const double infinity = std::numeric_limits<double>::infinity();
+  double best = within == infinity ? infinity : within * within;
+  bool found = false;
+  if (nodes_.empty()) return infinity;
+  // Each entry carries its box's squared distance, computed once when it is pushed.
+  std::pair<int, double> stack[64];
   int top = 0;
-  stack[top++] = 0;
+  stack[top++] = {0, nodes_[0].box.squaredExteriorDistance(p)};
   while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    if (node.box.squaredExteriorDistance(p) > best) continue;
+    const auto [id, box_distance] = stack[--top];
+    if (box_distance > best) continue;
+    const Node& node = nodes_[id];
     if (node.left < 0) {
       for (int k = node.begin; k < node.end; ++k) {
         const Triangle& t = faces_[k];
-        best = std::min(best, (ClosestPointOnTriangle(p, t[0], t[1], t[2]) - p).squaredNorm());
+        const double d = (ClosestPointOnTriangle(p, t[0], t[1], t[2]) - p).squaredNorm();
+        if (d <= best) {
+          best = d;
+          found = true;
+        }
       }
       continue;
     }
@@ -239,20 +257,30 @@ double SurfaceIndex::Distance(const Vector3d& p) const {
     const double dl = nodes_[node.left].box.squaredExteriorDistance(p);
     const double dr = nodes_[node.right].box.squaredExteriorDistance(p);
     if (dl < dr) {
-      stack[top++] = node.right;
-      stack[top++] = node.left;
+      stack[top++] = {node.right, dr};
+      stack[top++] = {node.left, dl};
     } else {
-      stack[top++] = node.left;
-      stack[top++] = node.right;
+      stack[top++] = {node.left, dl};
+      stack[top++] = {node.right, dr};
     }
   }
-  return std::sqrt(best);
+  return found ? std::sqrt(best) : infinity;
 }
 
 std::vector<SurfaceCrossing> SurfaceIndex::Crossings(const Vector3d& origin,
                                                      const Vector3d& direction,
                                                      double t_max) const {
-  // Slab test of the segment origin + [0, t_max] direction against a box.
+  std::vector<SurfaceCrossing> crossings;
+  Crossings(origin, direction, t_max, crossings);
+  return crossings;
+}
+
+void SurfaceIndex::Crossings(const Vector3d& origin, const Vector3d& direction, double t_max,
+                             std::vector<SurfaceCrossing>& crossings) const {
+  // Slab test of the segment origin + [0, t_max] direction against a box, by the inverse
+  // direction (a rounding of the slab bounds only decides boxes the segment grazes, whose
+  // faces lie kBoxPad inside: no crossing is gained or lost).
+  const Vector3d inverse = direction.cwiseInverse();
   auto reaches = [&](const Eigen::AlignedBox3d& box) {
     double lo = 0.0, hi = t_max;
     for (int i = 0; i < 3; ++i) {
@@ -260,8 +288,8 @@ std::vector<SurfaceCrossing> SurfaceIndex::Crossings(const Vector3d& origin,
         if (origin[i] < box.min()[i] || origin[i] > box.max()[i]) return false;
         continue;
       }
-      double a = (box.min()[i] - origin[i]) / direction[i];
-      double b = (box.max()[i] - origin[i]) / direction[i];
+      double a = (box.min()[i] - origin[i]) * inverse[i];
+      double b = (box.max()[i] - origin[i]) * inverse[i];
       if (a > b) std::swap(a, b);
       lo = std::max(lo, a);
       hi = std::min(hi, b);
@@ -269,7 +297,9 @@ std::vector<SurfaceCrossing> SurfaceIndex::Crossings(const Vector3d& origin,
     }
     return true;
   };
-  std::vector<std::pair<int, SurfaceCrossing>> found;  // face index, crossing
+  thread_local std::vector<std::pair<int, SurfaceCrossing>> found;  // face index, crossing
+  found.clear();
+  crossings.clear();
   if (!nodes_.empty()) {
     int stack[64];
     int top = 0;
@@ -293,11 +323,8 @@ std::vector<SurfaceCrossing> SurfaceIndex::Crossings(const Vector3d& origin,
   // as it does there.
   std::sort(found.begin(), found.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
-  std::vector<SurfaceCrossing> crossings;
-  crossings.reserve(found.size());
   for (const auto& f : found) crossings.push_back(f.second);
   SortByT(crossings);
-  return crossings;
 }
 
 int NearestLoop(const ClosedSkin& solid, const Vector3d& point) {
