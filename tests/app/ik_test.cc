@@ -110,11 +110,9 @@ TEST(IkCli, Cmu131WalkThroughFkMatchesTheMotionsControlPoints) {
 }
 
 TEST(IkCli, PluginGaitAndOpenSimWalks) {
-  // OpenSim's pelvis marker frame turns against the hip/spine joint centres by 8.5 deg RMS
-  // (its constant part removed): above the 8 deg; left out here, named in the report.
   for (const Trial& trial :
        {Trial{"btk/PiG_Motion-FlatFoot-Full.c3d", "vicon_plugin_gait.yaml", ""},
-        Trial{"opensim/subject01_walk1.trc", "opensim_trc.yaml", "pelvis"}}) {
+        Trial{"opensim/subject01_walk1.trc", "opensim_trc.yaml", ""}}) {
     MANNEQUIN_REQUIRE_SHARED_DATA(SharedDataPath(trial.data));
     const std::string dir = TempDir("ik_walk");
     std::string model_path, angles;
