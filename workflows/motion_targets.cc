@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "io/legacy/data_file.h"
 #include "io/mocap/joint_map.h"
+#include "io/mocap/map_lookup.h"
 #include "io/mocap/mocap_file.h"
 #include "retarget/mocap_control_points.h"
 
@@ -12,13 +13,14 @@ MotionControlPoints ReadMotionControlPoints(const std::string& targets, const st
                                             const FrameRange& frames) {
   MotionControlPoints out;
   if (!map_path.empty()) {
-    const MocapJointMap map = ReadJointMap(map_path);
     const MocapRecording recording = ReadMocapFile(targets);
+    const MocapJointMap map = JointMapFor(map_path, recording, {});
     const FrameRange::Resolved range = frames.Resolve(recording.frame_count);
     std::vector<int> numbers;
     for (int f = range.begin; f < range.end; ++f) numbers.push_back(f);
     MocapControlPoints points = ComputeMocapControlPoints(recording, map, numbers);
     out.series = std::move(points.series);
+    out.series.rate_hz = recording.rate_hz;  // the motion's rate travels with it (SPEC 7.1)
     out.source_frames = std::move(points.source_frames);
     out.missing = std::move(points.missing);
     return out;

@@ -12,7 +12,8 @@ namespace mannequin {
 // source tree.
 std::vector<std::string> MapSearchDirs();
 
-// The joint map file `--map` names (a path or a shipped map's name); "" stays "".
+// The joint map file `--map` names (a path or a shipped map's name); "" and "auto" stay
+// (io/mocap/map_lookup.h JointMapFor builds auto's from the recording).
 std::string ResolveMap(const std::string& name_or_path);
 
 }  // namespace mannequin
