@@ -146,8 +146,11 @@ LinkLengthResult CalibrateSubject(const DhModel& model, const std::string& model
 
 // The body from its scan (calibrate --mannequin), the Winter priors at the scan's stature.
 LinkLengthResult CalibrateBody(const DhModel& model, const std::string& model_path,
-                               const ScanJoints& scan, const WorkflowLog& log) {
+                               const ScanJoints& scan, double symmetry_weight,
+                               const WorkflowLog& log) {
   DhCalibrationSettings settings = CalibrationOf(model, model_path);
+  // The scan measures both sides: its own asymmetry is the body's shape, kept.
+  settings.symmetry_weight = symmetry_weight;
   if (settings.stature && scan.stature > 0) {
     log.Note("the target's Winter ratio priors use the scan's stature " +
              std::to_string(scan.stature) + " m");
@@ -402,7 +405,8 @@ RetargetResult RunChain(const RetargetRequest& request, const WorkflowLog& log) 
   clock.Done("read");
   result.source_calibration = CalibrateSubject(templ, template_path, motion, request);
   result.source_model = result.source_calibration.calibrated;
-  result.target_calibration = CalibrateBody(templ, template_path, scan, log);
+  result.target_calibration =
+      CalibrateBody(templ, template_path, scan, request.options.body_symmetry_weight, log);
   result.target_model = result.target_calibration.calibrated;
   clock.Done("calibrate");
   result.motion = SolveMotion(result.source_model, motion, request, result.ik);

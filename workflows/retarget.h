@@ -42,6 +42,9 @@ struct RetargetOptions {
   // frames that hold all 14 joints (the lengths are shared; more frames cost time, not
   // accuracy, on a clean capture).
   int calibration_frames = 12;
+  // Weight (1/m) of the left/right ties in the body's calibration: low, so that the scan's own
+  // asymmetry (measured on both sides) is kept; the template's (10) is for motion subjects.
+  double body_symmetry_weight = 0.1;
   StanceOptions stance;
   FootPlantOptions plant;
   // The ik of the motion on the subject (its progress is set by the workflow).
