@@ -25,7 +25,7 @@ struct RetargetReportInput {
   const IkResult* ik = nullptr;
   const DhModel* source_model = nullptr;       // the model the ik solved (its DOF names, limits)
   std::string source_model_path, angles_path;  // where the model and the history went
-  std::vector<std::string> neutral_dofs;       // DOFs the target holds neutral: unseen by the source
+  std::vector<std::string> neutral_dofs;  // DOFs the target holds neutral: unseen by the source
   RootScale root;
   const RetargetedFeet* feet = nullptr;
   const AlignmentResult* alignment = nullptr;
