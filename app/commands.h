@@ -22,5 +22,6 @@ void AddInspectCommand(CLI::App& root, int& exit_code);
 void AddDemoCommand(CLI::App& root, int& exit_code);
 void AddBatchCommand(CLI::App& root, int& exit_code);
 void AddTorquesCommand(CLI::App& root, int& exit_code);
+void AddClearanceCommand(CLI::App& root, int& exit_code);
 
 }  // namespace mannequin::app

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   app::AddDemoCommand(root, exit_code);
   app::AddBatchCommand(root, exit_code);
   app::AddTorquesCommand(root, exit_code);
+  app::AddClearanceCommand(root, exit_code);
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

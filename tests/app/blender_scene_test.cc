@@ -1,7 +1,7 @@
 // scripts/blender/mannequin_scene.py in Debian's Blender (headless), when `blender` is on PATH:
 // the fixture mannequin's DH walk (5 frames) as a .glb, imported at the motion's rate with its
 // frame range and every part a collider, a generated tube baked around the torso into a PC2
-// cache, the feet on Blender's ground.
+// cache, the feet on Blender's ground; then `clearance --axes blender` reads that cache back.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -69,6 +69,13 @@ TEST(BlenderScene, ImportsAtTheMotionsRateAndBakesAGarmentCache) {
   EXPECT_EQ(cache.header.samples, 5);
   EXPECT_EQ(cache.header.points, json["garment"]["vertices"].get<int>());
   EXPECT_TRUE(fs::exists(dir + "/scene.blend"));
+  const auto clearance =
+      RunCli({"clearance", "--mannequin", mannequin, "--data", dir + "/walk.dat", "--garment", pc2,
+              "--garment-mesh", mesh, "--axes", "blender", "--out", dir + "/clearance.json"});
+  ASSERT_EQ(clearance.exit_code, 0) << clearance.err;
+  const auto c = nlohmann::json::parse(ReadTextFile(dir + "/clearance.json"));
+  ASSERT_EQ(c["frames"].size(), 5u);
+  EXPECT_EQ(c["garment_vertices"].get<int>(), cache.header.points);
 }
 
 }  // namespace

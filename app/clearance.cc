@@ -1,0 +1,80 @@
+// mannequin clearance --mannequin DIR --data DATA --garment G.pc2 --garment-mesh G.obj
+//   --out C.json [--axes scan|blender|gltf] [--forces F.txt] [--patches DIR]
+//   [--contact-distance L] [--stiffness K] [--floor auto|keep] [--rest-frame R]
+// Where a simulated garment lies against the moving mannequin, per frame and segment, and the
+// penalty contact forces for `torques` (workflows/clearance.h, docs/cloth.md).
+#include "workflows/clearance.h"
+
+#include <algorithm>
+#include <iostream>
+
+#include "app/command.h"
+#include "app/commands.h"
+#include "app/file_options.h"
+#include "io/cli_values.h"
+
+namespace mannequin::app {
+
+void AddClearanceCommand(CLI::App& root, int& exit_code) {
+  struct Options {
+    ClearanceRequest request;
+    std::string axes = "scan", floor = "auto", contact_distance = "5mm";
+  };
+  const auto [cmd, options] = AddCommand<Options>(
+      root, "clearance",
+      "A simulated garment against the moving mannequin: distances, contact and penetration per "
+      "frame and segment, and penalty contact forces for torques (docs/cloth.md)");
+  ClearanceRequest& r = options->request;
+  AddRequiredDirectory(cmd, "--mannequin", r.mannequin,
+                       "Directory with the 15 <segment>.seg files");
+  AddRequiredFile(cmd, "--data", r.data, "Animation data file the garment was simulated against");
+  AddRequiredFile(cmd, "--garment", r.garment,
+                  "PC2 cache of the garment's vertices (sample i: data frame start + i * rate)");
+  AddRequiredFile(cmd, "--garment-mesh", r.garment_mesh, "OBJ of the garment (the cache's order)");
+  cmd->add_option("--out", r.out, "Clearance JSON to write")->required();
+  cmd->add_option("--forces", r.forces,
+                  "Penalty contact forces to write (docs/contact.md section 3, for torques)");
+  cmd->add_option("--patches", r.patches, "Directory of patch .seg files (inside-ness)")
+      ->check(ExistingDirectoryCheck());
+  cmd->add_option("--axes", options->axes,
+                  "The cache's axes: scan (animate's outputs), gltf (+Y up) or blender (+Z up, "
+                  "scripts/blender/mannequin_scene.py)")
+      ->check(CLI::IsMember({"scan", "gltf", "blender"}))
+      ->capture_default_str();
+  cmd->add_option("--floor", options->floor,
+                  "auto or keep: the body's floor as animate --floor put it")
+      ->check(CLI::IsMember({"auto", "keep"}))
+      ->capture_default_str();
+  cmd->add_option("--contact-distance", options->contact_distance,
+                  "Skin within this of the garment is in contact; the penalty's margin")
+      ->capture_default_str();
+  cmd->add_option("--stiffness", r.clearance.stiffness, "Penalty stiffness k, N/m")
+      ->capture_default_str();
+  cmd->add_option("--rest-frame", r.rest_frame,
+                  "Data frame the mannequin is posed in (as given to animate)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  OnRun(cmd, options, exit_code, [](Options& o) {
+    ClearanceRequest& request = o.request;
+    request.axes = ParseGarmentAxes(o.axes);
+    request.floor = ParseFloorMode(o.floor);
+    request.clearance.contact_distance = ParseLength(o.contact_distance, "--contact-distance");
+    const ClearanceResult result = RunClearance(request, StderrLog());
+    int worst = 0;
+    double deepest = 0.0;
+    for (const FrameClearance& frame : result.frames) {
+      worst = std::max(worst, frame.inside);
+      deepest = std::max(deepest, frame.deepest);
+    }
+    std::cout << "clearance: " << result.frames.size() << " frames of a " << result.garment_vertices
+              << "-vertex garment: at most " << worst << " vertices inside the body ("
+              << 100.0 * worst / result.garment_vertices << " %), deepest " << deepest * 1000.0
+              << " mm; wrote " << request.out;
+    if (!request.forces.empty())
+      std::cout << " and " << request.forces << " (" << result.forces_written << " forces)";
+    std::cout << "\n";
+    return 0;
+  });
+}
+
+}  // namespace mannequin::app
