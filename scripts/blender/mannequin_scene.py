@@ -54,7 +54,13 @@ def parse_args(argv):
     parser.add_argument("--thickness", type=float, default=0.005,
                         help="collision outer thickness of every body part, m")
     parser.add_argument("--thickness-inner", type=float, default=0.02,
-                        help="collision inner thickness, m (how deep a vertex is pushed back out)")
+                        help="collision inner thickness, m (Blender uses it for soft bodies only)")
+    parser.add_argument("--culling", choices=["on", "off"], default="on",
+                        help="on (Blender's default): collide against the front faces only, so a "
+                        "vertex that got in is pushed out along the outward normals; off: both "
+                        "sides, which also holds a vertex that got in inside")
+    parser.add_argument("--normal-impulses", choices=["on", "off"], default="off",
+                        help="collision impulses along the collider's normals")
     parser.add_argument("--friction", type=float, default=5.0, help="collision friction (0-80)")
     parser.add_argument("--quality", type=int, default=5, help="cloth substeps per frame")
     parser.add_argument("--collision-quality", type=int, default=3,
@@ -123,8 +129,8 @@ def make_colliders(objects, args):
         settings.thickness_outer = args.thickness
         settings.thickness_inner = args.thickness_inner
         settings.cloth_friction = args.friction
-        settings.use_culling = False  # both sides collide: no open edge lets cloth through
-        settings.use_normal = False
+        settings.use_culling = args.culling == "on"
+        settings.use_normal = args.normal_impulses == "on"
         colliders.append(obj)
     return colliders
 
