@@ -24,5 +24,6 @@ void AddBatchCommand(CLI::App& root, int& exit_code);
 void AddTorquesCommand(CLI::App& root, int& exit_code);
 void AddIkCommand(CLI::App& root, int& exit_code);
 void AddRetargetCommand(CLI::App& root, int& exit_code);
+void AddClearanceCommand(CLI::App& root, int& exit_code);
 
 }  // namespace mannequin::app
