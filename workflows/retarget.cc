@@ -358,10 +358,15 @@ void WriteChainOutputs(const RetargetRequest& request, const std::string& templa
   WriteDataFile(OutPath(request, "target.dat"), result.target_points);
   const std::string aligned = OutPath(request, "aligned");
   WriteMannequinDirectory(aligned, ApplyAlignment(segments, result.alignment));
-  const AnimationParts parts = LoadAnimationParts(aligned);
-  const RigidAnimator animator(ToAnimatedParts(parts), result.target_points, AnimationOptions{});
+  // The glb stands on y = 0 as animate's does (io/mesh/animation_export.h ChooseFloorShift);
+  // target.dat keeps the motion's heights.
+  AnimationParts parts = LoadAnimationParts(aligned);
+  ControlPointSeries shown = result.target_points;
   AnimationExportOptions animation;
   animation.rate_hz = result.target_points.rate_hz;
+  animation.floor = ChooseFloorShift(parts, shown, AnimationOptions{}, FloorMode::kAuto);
+  ApplyFloorShift(animation.floor, parts, shown);
+  const RigidAnimator animator(ToAnimatedParts(parts), shown, AnimationOptions{});
   result.animated_frames =
       WriteAnimation(OutPath(request, "animation.glb"), animator, parts.segments, animation).steps;
   RetargetReportInput report;
@@ -417,6 +422,9 @@ RetargetResult RunChain(const RetargetRequest& request, const WorkflowLog& log) 
                  ScanAnkleHeight(scan), request.options, result);
   NoteNeutral(result, log);
   result.target_points = DhControlPoints(result.target_model, result.target_history).series;
+  // The floor the feet were planted on travels with the data (its sidecar's floor_z), so that
+  // animate, render and clearance of target.dat stand it where this glb does.
+  result.target_points.floor_z = result.feet.floor_z;
   clock.Done("feet");
   result.alignment = AlignBody(scan, result.target_points);
   clock.Done("align");
@@ -444,6 +452,9 @@ RetargetResult RunMotionPart(const RetargetRequest& request, const WorkflowLog& 
                  std::nullopt, std::nullopt, request.options, result);
   NoteNeutral(result, log);
   result.target_points = DhControlPoints(result.target_model, result.target_history).series;
+  // The floor the feet were planted on travels with the data (its sidecar's floor_z), so that
+  // animate, render and clearance of target.dat stand it where this glb does.
+  result.target_points.floor_z = result.feet.floor_z;
   clock.Done("feet");
   WriteDataFile(request.out, result.target_points);
   return result;
