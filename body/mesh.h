@@ -20,6 +20,14 @@ struct Polygon {
   static Polygon Quad(int a, int b, int c, int d) { return Polygon{{a, b, c, d}, 4}; }
 };
 
+// An undirected polygon side (node indices a, b in either order) as one 64-bit key, for the
+// side maps of boundary finding, cutting and repair (SPEC 6.1: a side is an undirected pair).
+inline std::uint64_t SideKey(int a, int b) {
+  const auto lo = static_cast<std::uint32_t>(a < b ? a : b);
+  const auto hi = static_cast<std::uint32_t>(a < b ? b : a);
+  return (static_cast<std::uint64_t>(lo) << 32) | hi;
+}
+
 struct Mesh {
   std::vector<Eigen::Vector3d> nodes;  // positions, in the frame the producer states
   std::vector<int> node_numbers;       // 1-based file number of each node (same size as nodes)

@@ -8,12 +8,6 @@
 namespace mannequin {
 namespace {
 
-std::uint64_t SideKey(int a, int b) {
-  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
-  return (static_cast<std::uint64_t>(lo) << 32) | hi;
-}
-
 using SideUses = std::unordered_map<std::uint64_t, std::vector<int>>;  // side -> polygons
 
 SideUses CountSides(const Mesh& mesh, const std::vector<char>& dropped) {

@@ -13,12 +13,6 @@
 namespace mannequin {
 namespace {
 
-std::uint64_t PairKey(int a, int b) {
-  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
-  return (static_cast<std::uint64_t>(lo) << 32) | hi;
-}
-
 struct UnionFind {
   std::vector<int> parent;
   int Add() {
@@ -55,7 +49,7 @@ class CutBuilder {
 
   int CrossingPoint(int a, int b) {
     auto [it, inserted] =
-        crossings_.try_emplace(PairKey(a, b), static_cast<int>(out_.points.size()));
+        crossings_.try_emplace(SideKey(a, b), static_cast<int>(out_.points.size()));
     if (inserted) {
       CutAnalysis::CutPoint p;
       // Computed from the distal node towards the proximal one, so both polygons sharing the
@@ -73,7 +67,7 @@ class CutBuilder {
 
   void AddLoopSide(int p, int q) {
     if (p == q) return;
-    if (!loop_side_keys_.insert(PairKey(p, q)).second) return;
+    if (!loop_side_keys_.insert(SideKey(p, q)).second) return;
     loop_sides_.emplace_back(p, q);
     uf_.Join(p, q);
   }
@@ -142,7 +136,7 @@ class CutBuilder {
       const int v = corners[i], w = corners[(i + 1) % k];
       if (v < 0 || w < 0) continue;
       if (out_.node_side[v] != 0 || out_.node_side[w] != 0) continue;
-      plane_side_mask_[PairKey(v, w)] |= side > 0 ? 1 : 2;
+      plane_side_mask_[SideKey(v, w)] |= side > 0 ? 1 : 2;
     }
   }
 

@@ -23,12 +23,6 @@
 namespace mannequin {
 namespace {
 
-std::uint64_t SideKey(int a, int b) {
-  const auto lo = static_cast<std::uint32_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint32_t>(std::max(a, b));
-  return (static_cast<std::uint64_t>(lo) << 32) | hi;
-}
-
 // 0 below 0, 1 above 1, 3 x^2 - 2 x^3 between (continuous slope).
 double Smoothstep(double x) {
   x = std::clamp(x, 0.0, 1.0);

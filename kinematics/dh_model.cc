@@ -34,6 +34,15 @@ const DhControlPoint* DhModel::FindControlPoint(std::string_view point_name) con
   return nullptr;
 }
 
+const DhControlPoint& DhModel::RequireControlPoint(std::string_view point_name) const {
+  const DhControlPoint* point = FindControlPoint(point_name);
+  if (point == nullptr) {
+    throw Error(control_points_location, "DH model '" + name + "' defines no control point '" +
+                                             std::string(point_name) + "'");
+  }
+  return *point;
+}
+
 void DhModel::Finalize() {
   evaluation_order.clear();
   link_constants.clear();

@@ -109,6 +109,9 @@ struct DhModel {
   int DofIndex(std::string_view dof_name) const;
   // The control point called `point_name`, or nullptr.
   const DhControlPoint* FindControlPoint(std::string_view point_name) const;
+  // The control point called `point_name`; throws Error at control_points_location ("DH model
+  // 'M' defines no control point 'P'") when the model has none.
+  const DhControlPoint& RequireControlPoint(std::string_view point_name) const;
 
   static Eigen::Matrix3d DefaultScanFromModel();
 

@@ -42,13 +42,7 @@ double SmoothStep(double u) {
 }
 
 const DhControlPoint& JointPoint(const DhModel& model, int joint) {
-  const DhControlPoint* point = model.FindControlPoint(kJoints[joint].name);
-  if (point == nullptr) {
-    throw Error(model.control_points_location, "DH model '" + model.name +
-                                                   "' defines no control point '" +
-                                                   std::string(kJoints[joint].name) + "'");
-  }
-  return *point;
+  return model.RequireControlPoint(kJoints[joint].name);
 }
 
 std::vector<bool> AncestorsOrSelf(const DhModel& model, int dof) {

@@ -13,13 +13,7 @@ namespace mannequin {
 namespace {
 
 const DhControlPoint& RequiredJoint(const DhModel& model, int joint) {
-  const DhControlPoint* point = model.FindControlPoint(kJoints[joint].name);
-  if (point == nullptr) {
-    throw Error(model.control_points_location, "DH model '" + model.name +
-                                                   "' defines no control point '" +
-                                                   std::string(kJoints[joint].name) + "'");
-  }
-  return *point;
+  return model.RequireControlPoint(kJoints[joint].name);
 }
 
 void CheckHistory(const DhModel& model, const JointAngleHistory& history) {
