@@ -648,6 +648,58 @@ Eigen::Matrix4d SimilarityStart(const Setup& s, const std::array<Vec3, kJointCou
   return Eigen::umeyama(from, to, true);
 }
 
+// Frame f's posture DOFs from options.start_postures[f] (within their limits), its global
+// transform the rigid (Kabsch) fit of that posture's joints to the frame's targets.
+void StartFromPosture(const DhModel& model, const Setup& s, const CalibrationTargets& targets,
+                      int f, const LinkLengthOptions& options, Parameters& p) {
+  if (options.start_postures.size() != targets.frames.size()) {
+    throw Error(ErrorLocation{"", 0, "start_postures"},
+                std::to_string(options.start_postures.size()) + " postures for " +
+                    std::to_string(targets.frames.size()) + " frames");
+  }
+  const std::vector<double>& given = options.start_postures[f];
+  if (given.size() != static_cast<size_t>(model.DofCount())) {
+    throw Error(ErrorLocation{"", 0, "start_postures"},
+                "frame " + std::to_string(f) + " has " + std::to_string(given.size()) +
+                    " values, the model " + std::to_string(model.DofCount()) + " DOFs");
+  }
+  std::vector<double> q(model.DofCount(), 0.0);
+  for (size_t k = 0; k < s.posture.size(); ++k) {
+    const DhDof& dof = model.dofs[s.posture[k]];
+    double angle = given[s.posture[k]];
+    if (!std::isfinite(angle)) angle = 0.0;
+    if (dof.limits && dof.limits->lower <= 0.0 && dof.limits->upper >= 0.0) {
+      angle = std::clamp(angle, dof.limits->lower, dof.limits->upper);
+    }
+    p.q[f][k] = q[s.posture[k]] = angle;
+  }
+  const std::array<Vec3, kJointCount> posed = PosedJoints(model, s, p.lengths, q);
+  std::vector<int> joints;
+  for (int j = 0; j < kJointCount; ++j) {
+    if (s.control_point[j] >= 0 && s.weight[j] > 0.0 && targets.frames[f].present[j]) {
+      joints.push_back(j);
+    }
+  }
+  Eigen::Matrix4d rigid = Eigen::Matrix4d::Identity();
+  if (joints.size() >= 3) {
+    Eigen::Matrix3Xd from(3, joints.size()), to(3, joints.size());
+    for (size_t i = 0; i < joints.size(); ++i) {
+      from.col(i) = posed[joints[i]];
+      to.col(i) = StartTarget(targets, f, joints[i], options);
+    }
+    rigid = Eigen::umeyama(from, to, false);
+  }
+  Eigen::Matrix3d rotation = rigid.block<3, 3>(0, 0);
+  if (!options.fit_rotation) rotation.setIdentity();
+  ceres::RotationMatrixToAngleAxis(
+      ceres::ColumnMajorAdapter3x3(static_cast<const double*>(rotation.data())),
+      p.rotation[f].data());
+  if (options.fit_translation) {
+    const Vec3 t = rigid.block<3, 1>(0, 3);
+    for (int c = 0; c < 3; ++c) p.translation[f][c] = t[c];
+  }
+}
+
 // Start: lengths from the closed form (a neutral fit) or the template scaled to the subject;
 // each frame's global transform from the similarity; neutral posture; offsets at their means.
 Parameters StartParameters(const DhModel& model, const Setup& s, const CalibrationTargets& targets,
@@ -663,7 +715,14 @@ Parameters StartParameters(const DhModel& model, const Setup& s, const Calibrati
   }
   p.lengths.resize(n);
   for (int k = 0; k < n; ++k) p.lengths[k] = TemplateValue(model, s.free[k]);
-  if (targets.edge_centroids && s.posture.empty()) {
+  if (!options.start_lengths.empty()) {
+    if (options.start_lengths.size() != p.lengths.size()) {
+      throw Error(ErrorLocation{"", 0, "start_lengths"},
+                  std::to_string(options.start_lengths.size()) + " values for " +
+                      std::to_string(p.lengths.size()) + " free lengths");
+    }
+    p.lengths = options.start_lengths;
+  } else if (targets.edge_centroids && s.posture.empty()) {
     // Neutral: the closed form is the answer but for the scan's small departures from it.
     p.lengths = ClosedForm(model, s, targets.frames[0].joints, options);
   } else {
@@ -676,6 +735,10 @@ Parameters StartParameters(const DhModel& model, const Setup& s, const Calibrati
   }
   const std::array<Vec3, kJointCount> neutral = NeutralJoints(model, s, p.lengths);
   for (int f = 0; f < frames; ++f) {
+    if (!options.start_postures.empty()) {
+      StartFromPosture(model, s, targets, f, options, p);
+      continue;
+    }
     const Eigen::Matrix4d similarity = SimilarityStart(s, neutral, targets, f, options);
     const double scale = similarity.block<3, 1>(0, 0).norm();
     Eigen::Matrix3d rotation = similarity.block<3, 3>(0, 0) / scale;
@@ -830,7 +893,8 @@ void BuildProblem(const DhModel& model, const Setup& s, const CalibrationTargets
 // ---- Solve -----------------------------------------------------------------------------------
 
 // With a posture to find, first the postures and global transforms with the lengths held
-// (the start's lengths are roughly right, its neutral posture may be far off), then all.
+// (the start's lengths are roughly right, its neutral posture may be far off), then all;
+// from given start postures all at once.
 SolveSummary SolveInStages(const Setup& s, const CalibrationTargets& targets,
                            const LinkLengthOptions& options, Parameters& p,
                            CalibrationProblem& built) {
@@ -838,7 +902,8 @@ SolveSummary SolveInStages(const Setup& s, const CalibrationTargets& targets,
   SolverOptions solver = options.solver;
   solver.sparse = targets.frames.size() > 1;
   const std::string what = "calibrate";
-  if (s.posture.empty()) return Solve(problem, solver, what);
+  // Started from given postures (ik's) the first stage has nothing to find.
+  if (s.posture.empty() || !options.start_postures.empty()) return Solve(problem, solver, what);
   for (double& length : p.lengths) problem.SetParameterBlockConstant(&length);
   const SolveSummary posture = Solve(problem, solver, what);
   for (double& length : p.lengths) problem.SetParameterBlockVariable(&length);

@@ -27,6 +27,7 @@
 //   ratio prior: w * (s_i L_i - r_i / sum(r) * sum_k s_k L_k) for each member  (n)
 //   symmetry:    w * (s_r L_r - s_l L_l) for each free d / a of a left/right pair (1)
 //   length:      w_L * (L_k - L_k,start), L_start the template at the subject's size (1)
+//                (or LinkLengthOptions::start_lengths)
 //   stature:     w * (measure(FK(L, 0)) - ratio * H), the Winter table of SPEC 6.4 (1 each)
 // s = sign of the template's value (the mirrored left arm has negative d), so priors act
 // on the anatomical length |L|. The solve runs in two stages from a rigid (Kabsch) start:
@@ -107,6 +108,16 @@ struct LinkLengthOptions {
   double correlation_threshold = 0.5;
   // Singular values of the Jacobian below rank_tolerance * largest span the null space.
   double rank_tolerance = 1e-7;
+  // Start postures, one per target frame, each the model's DofCount() values (e.g. ik's
+  // history rows): the posture DOFs start there (clamped to their limits) and each frame's
+  // global transform starts from the rigid fit of that posture to the frame's joints. Empty:
+  // the neutral posture and the similarity start. A far-off start lets a limb fall into
+  // another IK branch (an elbow bent backwards) in frames far from neutral.
+  std::vector<std::vector<double>> start_postures;
+  // Start lengths (m, the settings' `free` order), e.g. those of a shorter calibration of the
+  // same subject that gave the start postures; also the length prior's L_start. Empty: the
+  // template at the subject's size.
+  std::vector<double> start_lengths;
   // Solver limits (sparse is chosen per problem: several frames).
   SolverOptions solver = {.function_tolerance = 1e-14};
 

@@ -7,6 +7,7 @@
 #include "io/atomic_file.h"
 #include "io/legacy/mannequin_directory.h"
 #include "io/model/dh_model_file.h"
+#include "workflows/motion_calibration.h"
 #include "workflows/motion_targets.h"
 #include "workflows/shipped_data.h"
 
@@ -69,22 +70,34 @@ CalibrateResult RunCalibrate(const CalibrateRequest& request, const WorkflowLog&
   CheckSources(request);
   const DhModel model = ReadDhModelFile(request.model);
   DhCalibrationSettings settings = SettingsOf(model, request);
-  const CalibrationTargets targets =
-      request.targets.empty() ? LoadScanTargets(request.mannequin)
-                              : ReadCalibrationTargets(request.targets, ResolveMap(request.map),
-                                                       request.frames.value_or(FrameRange::All()));
-  // The Winter priors are ratios of the subject's stature: a scan measures its own, the
-  // model file's `stature` is the template's subject (--stature overrides both).
-  if (!request.stature && settings.stature && targets.stature) {
-    std::ostringstream note;
-    note << "the Winter ratio priors use the scan's stature " << *targets.stature
-         << " m (the template's is " << *settings.stature << " m; --stature sets it)";
-    log.Note(note.str());
-    settings.stature = *targets.stature;
-  }
   CalibrateResult out;
-  out.options = SolveOptionsOf(request, static_cast<int>(targets.frames.size()));
-  out.fit = CalibrateLinkLengths(model, settings, targets, out.options);
+  if (!request.targets.empty()) {
+    const MotionControlPoints motion =
+        ReadMotionControlPoints(request.targets, request.map.empty() ? "" : ResolveMap(request.map),
+                                request.frames.value_or(FrameRange::All()));
+    out.options = SolveOptionsOf(request, motion.series.StepCount());
+    out.fit =
+        CalibrateOverMotion(model, settings, motion.series, motion.source_frames, motion.missing,
+                            out.options, request.motion_frames, request.targets);
+    if (static_cast<int>(out.fit.frames.size()) < motion.series.StepCount()) {
+      log.Note("calibrated over " + std::to_string(out.fit.frames.size()) + " of " +
+               std::to_string(motion.series.StepCount()) +
+               " frames, evenly spread, postures started from ik (the report lists them)");
+    }
+  } else {
+    const CalibrationTargets targets = LoadScanTargets(request.mannequin);
+    // The Winter priors are ratios of the subject's stature: a scan measures its own, the
+    // model file's `stature` is the template's subject (--stature overrides both).
+    if (!request.stature && settings.stature && targets.stature) {
+      std::ostringstream note;
+      note << "the Winter ratio priors use the scan's stature " << *targets.stature
+           << " m (the template's is " << *settings.stature << " m; --stature sets it)";
+      log.Note(note.str());
+      settings.stature = *targets.stature;
+    }
+    out.options = SolveOptionsOf(request, static_cast<int>(targets.frames.size()));
+    out.fit = CalibrateLinkLengths(model, settings, targets, out.options);
+  }
 
   const CalibrateReportInputs inputs{request.model, request.mannequin, request.out, request.targets,
                                      request.map};

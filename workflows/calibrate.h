@@ -11,6 +11,7 @@
 #include "calib/loss_and_priors.h"
 #include "core/frame_range.h"
 #include "io/report/calibrate_report.h"
+#include "workflows/motion_calibration.h"
 #include "workflows/workflow.h"
 
 namespace mannequin {
@@ -32,6 +33,9 @@ struct CalibrateRequest {
   double loss_scale = 0.02;   // m
   bool fixed_origin = false;  // fit no global translation (the scan stands on z = 0)
   bool neutral = false;       // every frame neutral (q = 0) instead of fitted
+  // A motion of more frames is calibrated over this many evenly spread complete frames,
+  // postures started from ik's (workflows/motion_calibration.h).
+  int motion_frames = kMotionCalibrationFrames;
 };
 
 struct CalibrateResult {
