@@ -23,6 +23,7 @@ struct CalibrateCliOptions {
   double loss_scale = 0.02;
   bool fixed_origin = false;
   bool neutral = false;
+  int motion_frames = kMotionCalibrationFrames;
 };
 
 void PrintSummary(const LinkLengthResult& result, const CalibrateGate& gate,
@@ -59,6 +60,11 @@ void AddCalibrateCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--frames", cli->frames,
                   "Frames A:B of --targets (from 0, B exclusive; default all): lengths shared, "
                   "a posture per frame");
+  cmd->add_option("--motion-frames", cli->motion_frames,
+                  "A longer range is calibrated over this many evenly spread frames holding all "
+                  "14 joints, postures started from ik's")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option(cli::kOut, cli->out, "Calibrated model YAML to write")->required();
   cmd->add_option(cli::kReport, cli->report, "Report JSON to write")->required();
   cmd->add_option("--markdown", cli->markdown, "Also write a Markdown summary");
@@ -97,6 +103,7 @@ void AddCalibrateCommand(CLI::App& root, int& exit_code) {
     request.loss_scale = o.loss_scale;
     request.fixed_origin = o.fixed_origin;
     request.neutral = o.neutral;
+    request.motion_frames = o.motion_frames;
     const CalibrateResult result = RunCalibrate(request, StderrLog());
     PrintSummary(result.fit, request.gate, result.gate);
     return result.gate.passed ? 0 : 1;

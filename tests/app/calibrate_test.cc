@@ -18,7 +18,9 @@ namespace mannequin {
 namespace {
 
 using testing::FixturePath;
+using testing::MapPath;
 using testing::RunCli;
+using testing::SharedDataPath;
 using testing::TempDir;
 
 std::string ReadText(const std::string& path) {
@@ -201,6 +203,55 @@ TEST(CalibrateCli, TargetsFromAnimationDataGiveTheTemplatesLimbs) {
                     dir + "/r2.json"})
                 .exit_code,
             2);
+}
+
+// A whole motion (CMU 131_01, 994 frames) over an evenly spread subset, postures started from
+// ik's: every frame fitted, and the limb lengths (observable) those of the motion's first frames.
+TEST(CalibrateCli, WholeMotionOverASpreadSubsetStartedFromIk) {
+  constexpr double kJointRmsBar = 0.010;  // m (issue 23)
+  constexpr double kLengthBar = 0.005;    // m, against a frames 0:5 calibration
+  constexpr int kSubset = 15;             // --motion-frames: a few seconds of CI
+  const std::string dir = TempDir("calibrate_motion");
+  const std::string data = SharedDataPath("cmu/131_01.bvh");
+  const auto run = [&](std::vector<std::string> extra, const std::string& report) {
+    std::vector<std::string> args = {"calibrate",
+                                     "--model",
+                                     FixturePath("dh/full_body.yaml"),
+                                     "--targets",
+                                     data,
+                                     "--map",
+                                     MapPath("cmu_bvh.yaml"),
+                                     "--out",
+                                     dir + "/" + report + ".yaml",
+                                     "--report",
+                                     dir + "/" + report + ".json"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = RunCli(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(ReadText(dir + "/" + report + ".json"));
+  };
+  const nlohmann::json whole = run({"--motion-frames", std::to_string(kSubset)}, "whole");
+  const nlohmann::json start = run({"--frames", "0:5"}, "start");
+  ASSERT_EQ(whole["frames"].size(), static_cast<size_t>(kSubset));
+  EXPECT_EQ(whole["frames"][0]["frame"].get<int>(), 0);
+  EXPECT_GT(whole["frames"][kSubset - 1]["frame"].get<int>(), 900);  // spread to the end
+  EXPECT_LT(whole["rms"].get<double>(), kJointRmsBar);
+  for (const auto& f : whole["frames"])
+    EXPECT_LT(f["rms"].get<double>(), kJointRmsBar) << f["frame"];
+  std::map<std::string, double> first;
+  for (const auto& l : start["lengths"]) first[l["name"]] = l["fitted"];
+  int limbs = 0;
+  for (const auto& l : whole["lengths"]) {
+    const std::string name = l["name"];
+    if (name.find("elbow_2.d") == std::string::npos &&
+        name.find("wrist_2.d") == std::string::npos && name.find("hip_3.d") == std::string::npos &&
+        name.find("knee_1.a") == std::string::npos) {
+      continue;
+    }
+    ++limbs;
+    EXPECT_NEAR(l["fitted"].get<double>(), first[name], kLengthBar) << name;
+  }
+  EXPECT_EQ(limbs, 8);
 }
 
 }  // namespace
