@@ -25,6 +25,7 @@
 #include "retarget/dh_control_points.h"
 #include "retarget/mocap_control_points.h"
 #include "retarget/retarget_trunk.h"
+#include "workflows/motion_calibration.h"
 #include "workflows/shipped_data.h"
 
 namespace mannequin {
@@ -82,30 +83,6 @@ MotionPoints ReadMotion(const RetargetRequest& request, const WorkflowLog& log) 
   return out;
 }
 
-// `count` frames holding all 14 joints, evenly spread over the motion.
-std::vector<int> CalibrationSubset(const MotionPoints& motion, int count, const std::string& file) {
-  std::vector<int> complete;
-  const int steps = motion.series.StepCount();
-  for (int s = 0; s < steps; ++s) {
-    bool all = true;
-    for (int n = 1; n <= kJointCount && all; ++n) {
-      all = motion.missing.empty() ||
-            motion.missing[static_cast<std::size_t>(s) * motion.series.point_count + n - 1] == 0;
-    }
-    if (all) complete.push_back(s);
-  }
-  if (complete.empty()) {
-    throw Error(ErrorLocation{file, 0, "joints"},
-                "no frame of the range holds all 14 joint centres (ik and calibration need one)");
-  }
-  if (static_cast<int>(complete.size()) <= count) return complete;
-  std::vector<int> out;
-  for (int k = 0; k < count; ++k) {
-    out.push_back(complete[(k * (complete.size() - 1)) / std::max(1, count - 1)]);
-  }
-  return out;
-}
-
 DhCalibrationSettings CalibrationOf(const DhModel& model, const std::string& path) {
   if (!model.calibration) {
     throw Error(ErrorLocation{path, 0, "calibration"},
@@ -114,34 +91,16 @@ DhCalibrationSettings CalibrationOf(const DhModel& model, const std::string& pat
   return *model.calibration;
 }
 
-// The subject from its joint centres (calibrate --targets): lengths shared over the subset,
-// a posture per frame, a Cauchy loss as calibrate uses for several frames.
+// The subject from its joint centres as calibrate --targets does over a motion
+// (workflows/motion_calibration.h): lengths shared over an evenly spread subset, postures
+// started from ik's, a Cauchy loss as calibrate uses for several frames.
 LinkLengthResult CalibrateSubject(const DhModel& model, const std::string& model_path,
                                   const MotionPoints& motion, const RetargetRequest& request) {
-  const std::vector<int> subset =
-      CalibrationSubset(motion, request.options.calibration_frames, request.mocap);
-  ControlPointSeries series;
-  series.point_count = motion.series.point_count;
-  std::vector<int> frames;
-  std::vector<std::uint8_t> missing;
-  for (int s : subset) {
-    frames.push_back(motion.source_frames[s]);
-    for (int n = 1; n <= series.point_count; ++n) {
-      series.points.push_back(motion.series.At(s, n));
-      if (!motion.missing.empty()) {
-        missing.push_back(motion.missing[static_cast<std::size_t>(s) * series.point_count + n - 1]);
-      }
-    }
-  }
-  CalibrationTargets targets;
-  try {
-    targets = TargetsOfSeries(series, frames, missing);
-  } catch (const Error& e) {
-    throw Error(ErrorLocation{request.mocap, 0, e.where().field}, e.problem());
-  }
   LinkLengthOptions solve;
-  solve.loss.kind = subset.size() > 1 ? RobustLoss::kCauchy : RobustLoss::kNone;
-  return CalibrateLinkLengths(model, CalibrationOf(model, model_path), targets, solve);
+  solve.loss.kind = motion.series.StepCount() > 1 ? RobustLoss::kCauchy : RobustLoss::kNone;
+  return CalibrateOverMotion(model, CalibrationOf(model, model_path), motion.series,
+                             motion.source_frames, motion.missing, solve,
+                             request.options.calibration_frames, request.mocap);
 }
 
 // The body from its scan (calibrate --mannequin), the Winter priors at the scan's stature.
