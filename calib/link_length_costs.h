@@ -153,6 +153,34 @@ struct RatioPriorCost {
   }
 };
 
+// Prior on the unobserved directions (k): w * N^T (L - start), N an n x k basis (orthonormal
+// columns) of directions of the n lengths. Blocks: L_1 .. L_n (1 each).
+struct NullSpacePriorCost {
+  Eigen::MatrixXd basis;  // n x k
+  std::vector<double> start;
+  double weight;
+
+  template <typename T>
+  bool operator()(T const* const* p, T* r) const {
+    for (int c = 0; c < basis.cols(); ++c) {
+      T sum(0.0);
+      for (int k = 0; k < basis.rows(); ++k) sum += T(basis(k, c)) * (p[k][0] - T(start[k]));
+      r[c] = T(weight) * sum;
+    }
+    return true;
+  }
+  static ceres::CostFunction* Create(Eigen::MatrixXd basis, std::vector<double> start,
+                                     double weight) {
+    const int n = static_cast<int>(basis.rows());
+    const int k = static_cast<int>(basis.cols());
+    auto* cost = new ceres::DynamicAutoDiffCostFunction<NullSpacePriorCost, kJetStride>(
+        new NullSpacePriorCost{std::move(basis), std::move(start), weight});
+    for (int i = 0; i < n; ++i) cost->AddParameterBlock(1);
+    cost->SetNumResiduals(k);
+    return cost;
+  }
+};
+
 // Symmetry tie (1): w * (s_r L_r - s_l L_l). Blocks: L_r (1), L_l (1).
 struct SymmetryCost {
   double sign_right, sign_left, weight;

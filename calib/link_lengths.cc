@@ -448,6 +448,71 @@ NeutralAffine LinearizeNeutralJoints(const DhModel& model, const Setup& s) {
   return out;
 }
 
+// Directions of the lengths (orthonormal columns, n x k) that a neutral posture does not
+// observe: null vectors of the neutral joints' Jacobian in the lengths and the global
+// transform (translation; rotation about the template's neutral joints; each when fitted),
+// stacked with the
+// ratio and symmetry ties' rows, restricted to the lengths. FK is affine in the lengths at
+// q = 0, so the Jacobian is exact and its null directions exactly null.
+Eigen::MatrixXd NeutralNullSpace(const DhModel& model, const Setup& s,
+                                 const LinkLengthOptions& options) {
+  const NeutralAffine fk = LinearizeNeutralJoints(model, s);
+  const int n = static_cast<int>(s.free.size());
+  std::vector<Eigen::RowVectorXd> rows;
+  for (int j = 0; j < kJointCount; ++j) {
+    if (s.control_point[j] < 0 || s.weight[j] <= 0.0) continue;
+    for (int c = 0; c < 3; ++c) {
+      Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(n + 6);
+      for (int k = 0; k < n; ++k) row[k] = fk.columns[k][j][c];
+      if (options.fit_translation) row[n + c] = 1.0;
+      // d(omega x p)_c / d omega = -[p]x, row c.
+      const Eigen::Matrix3d cross =
+          -(Eigen::Matrix3d() << 0, -fk.p_template[j].z(), fk.p_template[j].y(),
+            fk.p_template[j].z(), 0, -fk.p_template[j].x(), -fk.p_template[j].y(),
+            fk.p_template[j].x(), 0)
+               .finished();
+      if (options.fit_rotation) row.segment<3>(n + 3) = cross.row(c);
+      rows.push_back(row);
+    }
+  }
+  for (const Setup::Ratio& r : s.ratios) {
+    for (size_t i = 0; i < r.members.size(); ++i) {
+      Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(n + 6);
+      for (size_t k = 0; k < r.members.size(); ++k) {
+        row[r.members[k]] -= r.fractions[i] * s.signs[r.members[k]];
+      }
+      row[r.members[i]] += s.signs[r.members[i]];
+      rows.push_back(row);
+    }
+  }
+  for (const Setup::Symmetry& sym : s.symmetry) {
+    Eigen::RowVectorXd row = Eigen::RowVectorXd::Zero(n + 6);
+    row[sym.right] += s.signs[sym.right];
+    row[sym.left] -= s.signs[sym.left];
+    rows.push_back(row);
+  }
+  Eigen::MatrixXd m(rows.size(), n + 6);
+  for (size_t i = 0; i < rows.size(); ++i) m.row(i) = rows[i];
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(m, Eigen::ComputeFullV);
+  const Eigen::VectorXd& sigma = svd.singularValues();
+  const double floor = options.rank_tolerance * (sigma.size() > 0 ? sigma[0] : 0.0);
+  std::vector<Eigen::VectorXd> null_lengths;
+  for (int c = 0; c < n + 6; ++c) {
+    if (c < sigma.size() && sigma[c] > floor) continue;
+    null_lengths.push_back(svd.matrixV().col(c).head(n));
+  }
+  if (null_lengths.empty()) return Eigen::MatrixXd(n, 0);
+  Eigen::MatrixXd stacked(n, null_lengths.size());
+  for (size_t c = 0; c < null_lengths.size(); ++c) stacked.col(c) = null_lengths[c];
+  // An orthonormal basis of their span (a null vector may be mostly global transform).
+  const Eigen::JacobiSVD<Eigen::MatrixXd> span(stacked, Eigen::ComputeThinU);
+  int rank = 0;
+  for (int c = 0; c < span.singularValues().size(); ++c) {
+    if (span.singularValues()[c] > 1e-6) ++rank;
+  }
+  return span.matrixU().leftCols(rank);
+}
+
 // The rows of the closed form's least-squares system M x = y. Unknowns: the n lengths, then
 // the offsets (3 each) of the fitted offset joints.
 struct LinearRows {
@@ -604,7 +669,8 @@ struct CalibrationProblem {
   std::unique_ptr<ceres::Problem> problem = std::make_unique<ceres::Problem>();
   std::vector<NamedBlock> shared;                  // lengths, offsets; one frame: its R and t
   std::vector<std::vector<NamedBlock>> per_frame;  // posture; several frames: R and t too
-  std::vector<std::pair<ceres::ResidualBlockId, LinkLengthPriorInfo>> priors;
+  std::vector<std::pair<ceres::ResidualBlockId, LinkLengthPriorInfo>> priors;  // id null: done
+  ceres::ResidualBlockId unobserved_prior = nullptr;  // AddUnobservedLengthPrior's block
   int residuals = 0;
 };
 
@@ -873,6 +939,32 @@ void AddLengthPriors(const DhModel& model, const Setup& s, Parameters& p,
   }
 }
 
+// The prior on the lengths' neutral null space (mocap targets with postures; see
+// LinkLengthOptions::unobserved_length_weight), toward the start lengths.
+void AddUnobservedLengthPrior(const DhModel& model, const Setup& s,
+                              const CalibrationTargets& targets, const LinkLengthOptions& options,
+                              Parameters& p, CalibrationProblem& built) {
+  if (targets.edge_centroids || s.posture.empty() || options.unobserved_length_weight <= 0.0) {
+    return;
+  }
+  Eigen::MatrixXd basis = NeutralNullSpace(model, s, options);
+  if (basis.cols() == 0) return;
+  const int directions = static_cast<int>(basis.cols());
+  const double weight =
+      options.unobserved_length_weight * std::sqrt(static_cast<double>(targets.frames.size()));
+  std::vector<double*> parameters;
+  for (double& length : p.lengths) parameters.push_back(&length);
+  const ceres::ResidualBlockId id = built.problem->AddResidualBlock(
+      NullSpacePriorCost::Create(std::move(basis), p.lengths, weight), nullptr, parameters);
+  built.unobserved_prior = id;
+  built.priors.push_back(
+      {id,
+       {"unobserved",
+        std::to_string(directions) + " length directions a neutral posture does not see = start",
+        weight, 0.0}});
+  built.residuals += directions;
+}
+
 void BuildProblem(const DhModel& model, const Setup& s, const CalibrationTargets& targets,
                   const LinkLengthOptions& options, Parameters& p, CalibrationProblem& built) {
   for (size_t k = 0; k < p.lengths.size(); ++k) {
@@ -888,6 +980,7 @@ void BuildProblem(const DhModel& model, const Setup& s, const CalibrationTargets
   AddFrameBlocks(model, s, options, p, built);
   AddJointResiduals(model, s, targets, options, p, built);
   AddLengthPriors(model, s, p, built);
+  AddUnobservedLengthPrior(model, s, targets, options, p, built);
 }
 
 // ---- Solve -----------------------------------------------------------------------------------
@@ -923,6 +1016,22 @@ std::vector<std::string> ScalarNames(const std::vector<NamedBlock>& blocks) {
     }
   }
   return names;
+}
+
+// The unobserved-length prior evaluated for the report, then taken out of the problem: the
+// diagnosis asks what the data leave to the priors, and that prior decides exactly the
+// directions the data do not see (the diagnosis then names them unobservable).
+void SetAsideUnobservedPrior(CalibrationProblem& built) {
+  if (built.unobserved_prior == nullptr) return;
+  for (auto& [id, info] : built.priors) {
+    if (id != built.unobserved_prior) continue;
+    double cost = 0.0;
+    built.problem->EvaluateResidualBlock(id, false, &cost, nullptr, nullptr);
+    info.residual = std::sqrt(2.0 * cost);
+    id = nullptr;
+  }
+  built.problem->RemoveResidualBlock(built.unobserved_prior);
+  built.unobserved_prior = nullptr;
 }
 
 // Jacobian at the solution with the shared blocks first, then each frame's; the Schur
@@ -1102,6 +1211,10 @@ void ReportFrames(const DhModel& model, const Setup& s, const CalibrationTargets
     result.offsets[k] = Vec3(p.offsets[k][0], p.offsets[k][1], p.offsets[k][2]);
   }
   for (const auto& [id, info] : built.priors) {
+    if (id == nullptr) {
+      result.priors.push_back(info);
+      continue;
+    }
     double cost = 0.0;
     built.problem->EvaluateResidualBlock(id, false, &cost, nullptr, nullptr);
     LinkLengthPriorInfo evaluated = info;
@@ -1148,6 +1261,9 @@ void LinkLengthOptions::Check() const {
   }
   if (!(length_prior_weight >= 0.0) || !std::isfinite(length_prior_weight)) {
     throw Error("calibrate options: length_prior_weight must be finite and >= 0");
+  }
+  if (!(unobserved_length_weight >= 0.0) || !std::isfinite(unobserved_length_weight)) {
+    throw Error("calibrate options: unobserved_length_weight must be finite and >= 0");
   }
   if (!(joint_axis_tolerance >= 0.0) || !std::isfinite(joint_axis_tolerance)) {
     throw Error("calibrate options: joint_axis_tolerance must be finite and >= 0");
@@ -1223,6 +1339,7 @@ LinkLengthResult CalibrateLinkLengths(const DhModel& model, const DhCalibrationS
   for (const std::vector<NamedBlock>& frame : built.per_frame) {
     result.solver.parameters += static_cast<int>(ScalarNames(frame).size());
   }
+  SetAsideUnobservedPrior(built);
   const SchurDiagnosis diagnosis = DiagnoseProblem(built, options);
   ReportLengths(model, s, targets, options, p, result);
   ReportObservability(built, diagnosis, options, result);

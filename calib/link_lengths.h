@@ -29,6 +29,8 @@
 //   length:      w_L * (L_k - L_k,start), L_start the template at the subject's size (1)
 //                (or LinkLengthOptions::start_lengths)
 //   stature:     w * (measure(FK(L, 0)) - ratio * H), the Winter table of SPEC 6.4 (1 each)
+//   unobserved:  w sqrt(F) N^T (L - L_start), N the lengths' neutral null space   (dim N)
+//                (LinkLengthOptions::unobserved_length_weight; mocap targets with postures)
 // s = sign of the template's value (the mirrored left arm has negative d), so priors act
 // on the anatomical length |L|. The solve runs in two stages from a rigid (Kabsch) start:
 // posture and global transforms with the lengths held, then everything.
@@ -99,6 +101,18 @@ struct LinkLengthOptions {
   // collinear links are no longer exactly collinear, and could trade without bound); such
   // lengths are reported unobservable. 0.01: a 10 cm change weighs as 1 mm of joint residual.
   double length_prior_weight = 0.01;
+  // Weight (1/m, per frame) of the prior that holds at their start the directions of the
+  // lengths a standing posture does not observe (joint centres, applied to mocap targets):
+  // the null space of the neutral joints' Jacobian in the lengths with the global transform
+  // and the ratio and symmetry ties (a whole spine longer with the neck and clavicles
+  // shorter; clavicle against shoulder `a`; global_ty.d against the translation). A bent
+  // posture sees them only through its bends, which trade with the posture priors: over
+  // many frames the lengths drifted along them to nonsense (a 0.9 m upper spine, a negative
+  // neck) and the solve never converged. 1: a 1 cm move along such a direction weighs as a
+  // 1 cm joint residual in every frame (the residual is scaled by sqrt(frames)), so no
+  // posture can buy it; the observable combinations (sums along a collinear chain) stay
+  // free. 0 turns it off.
+  double unobserved_length_weight = 1.0;
   // Distance (m) from a DOF's axis to a joint centre within which it turns about that joint.
   double joint_axis_tolerance = 0.005;
   // Robust loss on the joint residuals and its scale (m): a noisy frame or a bad joint

@@ -8,8 +8,13 @@
 namespace mannequin {
 namespace {
 
-// Relative cost change at which the motion's solve stops.
-constexpr double kMotionFunctionTolerance = 1e-10;
+// Relative cost change per step at which the motion's solve stops. The cost is half the sum
+// of squared residuals, so a relative change c moves the joint RMS by c / 2 of itself: 1e-6
+// (Ceres' default) is 2.5 nm of a 5 mm RMS. Tighter, the solve crawled on for another 70
+// steps along the directions only the posture priors decide (CMU 131_01: the thorax pitch
+// about its shoulder line, its neck at the shoulders' height, traded with the clavicles),
+// changing the joints by 0.02 um.
+constexpr double kMotionFunctionTolerance = 1e-6;
 
 // The steps `steps` of the series as a series of their own (with their labels and gaps).
 struct SeriesSubset {
@@ -101,8 +106,6 @@ LinkLengthResult CalibrateOverMotion(const DhModel& model, const DhCalibrationSe
       model, settings, TargetsOf(SubsetOf(series, source_frames, missing, first), file), options);
   const IkResult ik = IkOverMotion(short_fit.calibrated, series, source_frames, missing, file);
   const std::vector<int> subset = EvenlySpreadCompleteSteps(series, missing, max_frames, file);
-  // 1e-14 (the default) asks more of 60 frames' cost than double sums of 5,000 residuals
-  // give: the solve ran to its iteration limit. 1e-10 of the cost is far below a joint's mm.
   options.solver.function_tolerance =
       std::max(options.solver.function_tolerance, kMotionFunctionTolerance);
   options.start_postures.clear();

@@ -254,5 +254,57 @@ TEST(CalibrateCli, WholeMotionOverASpreadSubsetStartedFromIk) {
   EXPECT_EQ(limbs, 8);
 }
 
+// The three shared walks over a spread subset: Ceres converges (the lengths no standing
+// posture sees are held, calib/link_lengths.h) and the trunk is a trunk. Before, CMU, the
+// Plug-in Gait and the OpenSim walk ran to the iteration limit with a negative neck and
+// clavicle height and an upper spine up to 0.9 m long.
+TEST(CalibrateCli, SharedWalksConvergeWithAPlausibleTrunk) {
+  constexpr int kSubset = 12;  // --motion-frames (the CLI default is 60: docs/retargeting.md)
+  struct Trial {
+    const char* data;
+    const char* map;
+  };
+  const std::string dir = TempDir("calibrate_walks");
+  const DhModel tmpl = ReadDhModel(FixturePath("dh/full_body.yaml"));
+  auto template_value = [&](const std::string& name) {
+    const DhDof& dof = tmpl.dofs[tmpl.DofIndex(name.substr(0, name.size() - 2))];
+    return name.back() == 'd' ? dof.d : dof.a;
+  };
+  for (const Trial& trial : {Trial{"cmu/131_01.bvh", "cmu_bvh.yaml"},
+                             Trial{"btk/PiG_Motion-FlatFoot-Full.c3d", "vicon_plugin_gait.yaml"},
+                             Trial{"opensim/subject01_walk1.trc", "opensim_trc.yaml"}}) {
+    MANNEQUIN_REQUIRE_SHARED_DATA(SharedDataPath(trial.data));
+    const auto run = RunCli({"calibrate", "--model", FixturePath("dh/full_body.yaml"), "--targets",
+                             SharedDataPath(trial.data), "--map", MapPath(trial.map), "--out",
+                             dir + "/model.yaml", "--report", dir + "/r.json", "--motion-frames",
+                             std::to_string(kSubset)});
+    ASSERT_EQ(run.exit_code, 0) << trial.data << ": " << run.err;
+    const nlohmann::json r = nlohmann::json::parse(ReadText(dir + "/r.json"));
+    EXPECT_EQ(r["solver"]["termination"], "CONVERGENCE") << trial.data;
+    for (const auto& l : r["lengths"]) {
+      const std::string name = l["name"];
+      const bool trunk = name.rfind("spine_", 0) == 0 || name == "neck_1.d" ||
+                         name.find("clavicle_1.d") != std::string::npos;
+      if (!trunk) continue;
+      // The template's direction, and not twice its length (the subjects are 1.6-1.9 m).
+      const double fitted = l["fitted"].get<double>(), expected = template_value(name);
+      EXPECT_GT(fitted / expected, 0.0) << trial.data << " " << name << " " << fitted;
+      EXPECT_LT(fitted / expected, 2.0) << trial.data << " " << name << " " << fitted;
+    }
+    for (const char* side : {"r_", "l_"}) {
+      // Clavicle and shoulder lateral parts: each positive, together half a shoulder width.
+      double clavicle = 0.0, shoulder = 0.0;
+      for (const auto& l : r["lengths"]) {
+        if (l["name"] == std::string(side) + "clavicle_1.a") clavicle = l["fitted"];
+        if (l["name"] == std::string(side) + "shoulder_2.a") shoulder = l["fitted"];
+      }
+      EXPECT_GT(clavicle, 0.0) << trial.data << " " << side;
+      EXPECT_GT(shoulder, 0.0) << trial.data << " " << side;
+      EXPECT_GT(clavicle + shoulder, 0.12) << trial.data << " " << side;
+      EXPECT_LT(clavicle + shoulder, 0.25) << trial.data << " " << side;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mannequin
