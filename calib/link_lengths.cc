@@ -902,12 +902,24 @@ void AddJointResiduals(const DhModel& model, const Setup& s, const CalibrationTa
   }
 }
 
+// sqrt(frames) for joint centres with postures, else 1: the factor of the priors that decide
+// how a collinear chain's observed sum is split (ratio, unobserved). Such a split is seen
+// only through the bends of each frame's posture, whose priors trade with it frame by frame;
+// a prior that did not grow with the frames lost to them (CMU, 60 frames: the spine split
+// 0.15:0.15:0.07:0.36 of the ratio prior's 0.15:0.15:0.15:0.55, and the body driven by the
+// history bent at other levels than the subject's).
+double PerFramePriorScale(const Setup& s, const CalibrationTargets& targets) {
+  if (targets.edge_centroids || s.posture.empty()) return 1.0;
+  return std::sqrt(static_cast<double>(targets.frames.size()));
+}
+
 // Ratio, symmetry and stature priors on the lengths.
-void AddLengthPriors(const DhModel& model, const Setup& s, Parameters& p,
-                     CalibrationProblem& built) {
+void AddLengthPriors(const DhModel& model, const Setup& s, const CalibrationTargets& targets,
+                     Parameters& p, CalibrationProblem& built) {
   ceres::Problem& problem = *built.problem;
   std::vector<double>& lengths = p.lengths;
-  for (const Setup::Ratio& r : s.ratios) {
+  for (Setup::Ratio r : s.ratios) {
+    r.weight *= PerFramePriorScale(s, targets);
     std::vector<double> signs;
     std::vector<double*> parameters;
     for (int k : r.members) {
@@ -950,8 +962,7 @@ void AddUnobservedLengthPrior(const DhModel& model, const Setup& s,
   Eigen::MatrixXd basis = NeutralNullSpace(model, s, options);
   if (basis.cols() == 0) return;
   const int directions = static_cast<int>(basis.cols());
-  const double weight =
-      options.unobserved_length_weight * std::sqrt(static_cast<double>(targets.frames.size()));
+  const double weight = options.unobserved_length_weight * PerFramePriorScale(s, targets);
   std::vector<double*> parameters;
   for (double& length : p.lengths) parameters.push_back(&length);
   const ceres::ResidualBlockId id = built.problem->AddResidualBlock(
@@ -979,7 +990,7 @@ void BuildProblem(const DhModel& model, const Setup& s, const CalibrationTargets
   }
   AddFrameBlocks(model, s, options, p, built);
   AddJointResiduals(model, s, targets, options, p, built);
-  AddLengthPriors(model, s, p, built);
+  AddLengthPriors(model, s, targets, p, built);
   AddUnobservedLengthPrior(model, s, targets, options, p, built);
 }
 

@@ -25,6 +25,7 @@
 //                     DOF turns: about a joint centre or inside a segment)             (1)
 //   offset k:    (o_k - mean_k) * target_sigma / sigma_k                        (3)
 //   ratio prior: w * (s_i L_i - r_i / sum(r) * sum_k s_k L_k) for each member  (n)
+//                (w sqrt(F) for F frames of joint centres with postures, as `unobserved`)
 //   symmetry:    w * (s_r L_r - s_l L_l) for each free d / a of a left/right pair (1)
 //   length:      w_L * (L_k - L_k,start), L_start the template at the subject's size (1)
 //                (or LinkLengthOptions::start_lengths)

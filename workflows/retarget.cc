@@ -100,6 +100,11 @@ LinkLengthResult CalibrateSubject(const DhModel& model, const std::string& model
                                   const MotionPoints& motion, const RetargetRequest& request) {
   LinkLengthOptions solve;
   solve.loss.kind = motion.series.StepCount() > 1 ? RobustLoss::kCauchy : RobustLoss::kNone;
+  // Not yet the prior that holds the trunk lengths no standing posture sees (calibrate
+  // --targets has it): with a plausible trunk the subject's thorax pitch about CMU's shoulder
+  // line, which its joints do not see, drove the body's, and align --no-scale of MakeHuman to
+  // target.dat frame 0 rose from 1.2 to 8 mm (docs/retargeting.md).
+  solve.unobserved_length_weight = 0.0;
   return CalibrateOverMotion(model, CalibrationOf(model, model_path), motion.series,
                              motion.source_frames, motion.missing, solve,
                              request.options.calibration_frames, request.mocap);
