@@ -4,6 +4,7 @@
 
 #include "calib/inverse_kinematics.h"
 #include "core/error.h"
+#include "io/progress.h"
 
 namespace mannequin {
 namespace {
@@ -15,6 +16,10 @@ namespace {
 // about its shoulder line, its neck at the shoulders' height, traded with the clavicles),
 // changing the joints by 0.02 um.
 constexpr double kMotionFunctionTolerance = 1e-6;
+
+// Shares of the progress bar (percent): the short fit, ik, then the final solve.
+constexpr long kProgressShortFit = 10;
+constexpr long kProgressIk = 30;
 
 // The steps `steps` of the series as a series of their own (with their labels and gaps).
 struct SeriesSubset {
@@ -51,11 +56,16 @@ CalibrationTargets TargetsOf(const SeriesSubset& subset, const std::string& file
 // ik over every step with `subject` (step 2).
 IkResult IkOverMotion(const DhModel& subject, const ControlPointSeries& series,
                       const std::vector<int>& source_frames,
-                      const std::vector<std::uint8_t>& missing, const std::string& file) {
+                      const std::vector<std::uint8_t>& missing, const std::string& file,
+                      ProgressBar& bar) {
   std::vector<IkFrameTargets> targets;
   try {
     targets = IkTargetsOfSeries(series, source_frames, missing);
-    return SolveInverseKinematics(subject, targets, IkOptions{});
+    IkOptions options;
+    options.progress = [&bar](int done, int total) {
+      bar.Update(kProgressShortFit + (kProgressIk * done) / std::max(1, total));
+    };
+    return SolveInverseKinematics(subject, targets, options);
   } catch (const Error& e) {
     throw Error(ErrorLocation{file, 0, e.where().field}, e.problem());
   }
@@ -101,10 +111,13 @@ LinkLengthResult CalibrateOverMotion(const DhModel& model, const DhCalibrationSe
     return CalibrateLinkLengths(
         model, settings, TargetsOf(SubsetOf(series, source_frames, missing, all), file), options);
   }
+  // A few seconds for a long motion: a bar on a terminal (silent otherwise).
+  ProgressBar bar("calibrate over the motion", 100);
   const std::vector<int> first(complete.begin(), complete.begin() + kShortCalibrationFrames);
   const LinkLengthResult short_fit = CalibrateLinkLengths(
       model, settings, TargetsOf(SubsetOf(series, source_frames, missing, first), file), options);
-  const IkResult ik = IkOverMotion(short_fit.calibrated, series, source_frames, missing, file);
+  bar.Update(kProgressShortFit);
+  const IkResult ik = IkOverMotion(short_fit.calibrated, series, source_frames, missing, file, bar);
   const std::vector<int> subset = EvenlySpreadCompleteSteps(series, missing, max_frames, file);
   options.solver.function_tolerance =
       std::max(options.solver.function_tolerance, kMotionFunctionTolerance);
@@ -116,8 +129,10 @@ LinkLengthResult CalibrateOverMotion(const DhModel& model, const DhCalibrationSe
     const double* row = ik.history.Step(s);
     options.start_postures.emplace_back(row, row + model.DofCount());
   }
-  return CalibrateLinkLengths(
+  LinkLengthResult result = CalibrateLinkLengths(
       model, settings, TargetsOf(SubsetOf(series, source_frames, missing, subset), file), options);
+  bar.Finish();
+  return result;
 }
 
 }  // namespace mannequin

@@ -306,5 +306,55 @@ TEST(CalibrateCli, SharedWalksConvergeWithAPlausibleTrunk) {
   }
 }
 
+// A template with joint limits (the AAOS ranges its comments give, on a copy): the motion's
+// solve still converges, every fitted posture inside the limits, and the joints within the
+// issue's 10 mm RMS.
+TEST(CalibrateCli, WholeMotionWithJointLimitsConvergesInsideThem) {
+  constexpr double kJointRmsBar = 0.010;  // m (issue 23)
+  constexpr int kSubset = 12;
+  const std::string data = SharedDataPath("btk/PiG_Motion-FlatFoot-Full.c3d");
+  MANNEQUIN_REQUIRE_SHARED_DATA(data);
+  const std::string dir = TempDir("calibrate_limits");
+  const std::map<std::string, std::pair<double, double>> limits = {
+      {"knee_1", {-0.174533, 2.356194}},
+      {"hip_2", {-0.523599, 2.094395}},
+      {"hip_1", {-0.523599, 0.785398}},
+      {"hip_3", {-0.785398, 0.785398}},
+      {"elbow_1", {-0.261799, 2.617994}}};
+  std::istringstream in(ReadText(FixturePath("dh/full_body.yaml")));
+  std::ofstream out(dir + "/limited.yaml");
+  for (std::string line; std::getline(in, line);) {
+    for (const auto& [dof, range] : limits) {
+      for (const char* side : {"r_", "l_"}) {
+        if (line.find("{name: " + std::string(side) + dof + ",") == std::string::npos) continue;
+        line.pop_back();  // the closing brace
+        line += ", min: " + std::to_string(range.first) + ", max: " + std::to_string(range.second) +
+                "}";
+      }
+    }
+    out << line << "\n";
+  }
+  out.close();
+  const auto run =
+      RunCli({"calibrate", "--model", dir + "/limited.yaml", "--targets", data, "--map",
+              MapPath("vicon_plugin_gait.yaml"), "--out", dir + "/m.yaml", "--report",
+              dir + "/r.json", "--motion-frames", std::to_string(kSubset)});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json r = nlohmann::json::parse(ReadText(dir + "/r.json"));
+  EXPECT_EQ(r["solver"]["termination"], "CONVERGENCE");
+  EXPECT_LT(r["rms"].get<double>(), kJointRmsBar);
+  constexpr double kDegPerRad = 57.29577951308232;
+  constexpr double kRoundingDeg = 1e-3;  // the limits above are written to 6 decimals
+  for (const auto& f : r["frames"]) {
+    for (const auto& [dof, range] : limits) {
+      for (const char* side : {"r_", "l_"}) {
+        const double angle = f["posture"][std::string(side) + dof].get<double>();
+        EXPECT_GE(angle, range.first * kDegPerRad - kRoundingDeg) << side << dof << f["frame"];
+        EXPECT_LE(angle, range.second * kDegPerRad + kRoundingDeg) << side << dof << f["frame"];
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mannequin
