@@ -187,7 +187,7 @@ struct CorrelatedPair {
 
 // A prior that entered the problem, for the report.
 struct LinkLengthPriorInfo {
-  std::string kind;  // "ratio", "symmetry", "stature", "offset"
+  std::string kind;  // "ratio", "symmetry", "stature", "offset", "posture", "unobserved"
   std::string what;  // e.g. "spine_1.d:spine_4.d:... = 0.15:...", "right upper arm = 0.186 H"
   double weight = 0.0;
   double residual = 0.0;  // final weighted residual norm
