@@ -19,6 +19,12 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   # GCC 12 at -O3 warns falsely on `"text" + std::string` (-Wrestrict, GCC bug 105329).
   list(APPEND MANNEQUIN_WARNINGS -Wno-restrict)
 endif()
+# Code whose own speed does not matter (the CLI's flag wiring, test bodies) is compiled at -O1:
+# its compile time is mostly CLI11's and GoogleTest's inline code optimised at -O3 in every
+# translation unit, and -O1 takes a quarter to a third of it off (measured per file: app/fk.cc
+# 11.5 -> 8.0 s, tests/app/ik_test.cc 8.8 -> 6.9 s of CPU). The libraries they call, and bench/,
+# stay at the build type's level.
+set(MANNEQUIN_WIRING_OPTIMIZATION $<$<CONFIG:Release>:-O1>)
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(MannequinTargets)
 

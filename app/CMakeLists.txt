@@ -1,7 +1,7 @@
 # The CLI: one small file per subcommand, wiring only.
 file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cc")
 add_executable(mannequin ${sources})
-target_compile_options(mannequin PRIVATE ${MANNEQUIN_WARNINGS})
+target_compile_options(mannequin PRIVATE ${MANNEQUIN_WARNINGS} ${MANNEQUIN_WIRING_OPTIMIZATION})
 target_compile_definitions(mannequin PRIVATE
   MANNEQUIN_VERSION="${PROJECT_VERSION}"
   MANNEQUIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -41,7 +41,7 @@ function(mannequin_test name)
   endif()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} test_support GTest::gmock GTest::gtest_main)
-  target_compile_options(${name} PRIVATE ${MANNEQUIN_WARNINGS})
+  target_compile_options(${name} PRIVATE ${MANNEQUIN_WARNINGS} ${MANNEQUIN_WIRING_OPTIMIZATION})
   # PRE_TEST: tests are listed when CTest runs, not after each link, so a test target does not
   # depend on the CLI that MANNEQUIN_BIN names (a broken subcommand no longer blocks building
   # the unit tests, and rebuilding one test binary does not relink the CLI).
