@@ -24,6 +24,8 @@ import sys
 import time
 
 import bpy
+import mathutils
+from mathutils.bvhtree import BVHTree
 
 try:  # Debian's numpy dropped numpy.bool, which Blender 3.4's glTF importer still uses.
     import numpy
@@ -45,6 +47,9 @@ def parse_args(argv):
     parser.add_argument("--generate", choices=["none", "tube", "sheet"], default="none",
                         help="a generated garment instead of --garment: a tube around the torso "
                         "or a square sheet 3 cm above the head")
+    parser.add_argument("--tube-margin", type=float, default=0.01,
+                        help="generated tube's distance outside the torso's skin, m; rings "
+                        "closer than this to another part are dropped")
     parser.add_argument("--sheet-size", type=float, default=0.9, help="sheet side, m")
     parser.add_argument("--sheet-vertices", type=int, default=65, help="sheet vertices per side")
     parser.add_argument("--pc2", help="garment cache to write (default: GARMENT.pc2 beside --out)")
@@ -62,6 +67,12 @@ def parse_args(argv):
     parser.add_argument("--normal-impulses", choices=["on", "off"], default="off",
                         help="collision impulses along the collider's normals")
     parser.add_argument("--friction", type=float, default=5.0, help="collision friction (0-80)")
+    parser.add_argument("--time-scale", default="real",
+                        help="cloth speed multiplier: real (default) = sqrt(1000) / rate, so that "
+                        "the cloth falls at 9.81 m/s^2 at the motion's rate (Blender's cloth "
+                        "counts time in frames with gravity scaled by 0.001, i.e. 31.6 frames a "
+                        "second, whatever the scene's rate: at 120 Hz its own 1.0 runs the cloth "
+                        "3.8 times too fast), or a number (Blender's Speed Multiplier)")
     parser.add_argument("--quality", type=int, default=5, help="cloth substeps per frame")
     parser.add_argument("--collision-quality", type=int, default=3,
                         help="collision iterations per substep")
@@ -109,6 +120,25 @@ def set_scene_rate(scene, motion, frames):
     return begin, end
 
 
+def cloth_time_scale(option, rate):
+    """Blender's cloth speed multiplier for a scene at `rate` frames a second.
+
+    Blender's cloth solver counts time in frames and scales gravity by 0.001, so with speed 1 a
+    free fall covers 0.5 * 0.00981 m * frames^2: real gravity at sqrt(1000) = 31.6 frames a
+    second, whatever the scene's rate (its soft-body manual: "at 25 fps set Speed to 1.3").
+    At the motion's rate the cloth keeps real time with sqrt(1000) / rate.
+    """
+    if option == "real":
+        return math.sqrt(1000.0) / rate
+    try:
+        value = float(option)
+    except ValueError:
+        raise SystemExit(f"--time-scale {option}: expected real or a number")
+    if value <= 0:
+        raise SystemExit(f"--time-scale {option}: expected a positive number")
+    return value
+
+
 def clear_scene():
     bpy.ops.wm.read_factory_settings(use_empty=True)
 
@@ -151,25 +181,109 @@ def world_box(objects):
     return lo, hi
 
 
-def tube_garment(colliders):
+def world_vertices(obj):
+    depsgraph = bpy.context.evaluated_depsgraph_get()
+    evaluated = obj.evaluated_get(depsgraph)
+    mesh = evaluated.to_mesh()
+    matrix = evaluated.matrix_world
+    points = [matrix @ v.co for v in mesh.vertices]
+    evaluated.to_mesh_clear()
+    return points
+
+
+def world_trees(objects):
+    """BVH trees of the objects' evaluated meshes in world axes."""
+    trees = []
+    for obj in objects:
+        points = world_vertices(obj)
+        faces = [tuple(p.vertices) for p in obj.data.polygons]
+        trees.append(BVHTree.FromPolygons(points, faces))
+    return trees
+
+
+AXES = [mathutils.Vector(d) for d in
+        ((1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1))]
+
+
+def inside(tree, point):
+    """True when most of six axis rays from `point` first meet a surface from behind (leave the
+    volume): a vote, since the parts are open at their joint edges."""
+    behind = 0
+    for direction in AXES:
+        hit, normal, _, _ = tree.ray_cast(point, direction)
+        behind += hit is not None and normal.dot(direction) > 0
+    return behind >= 4
+
+
+def inside_or_near(trees, point, margin):
+    """True when `point` is within `margin` of a collider or inside it."""
+    return any(tree.find_nearest(point, margin)[0] is not None or inside(tree, point)
+               for tree in trees)
+
+
+def torso_reach(tree, centre, z, around, far):
+    """Per angle, the horizontal distance from the torso's axis to its outer skin at height z (a
+    ray from `far` outside inwards; an angle the ray misses takes its neighbours' mean)."""
+    reach = [None] * around
+    for k in range(around):
+        t = 2 * math.pi * k / around
+        outward = mathutils.Vector((math.cos(t), math.sin(t), 0))
+        start = mathutils.Vector((centre[0], centre[1], z)) + far * outward
+        hit, _, _, distance = tree.ray_cast(start, -outward, far)
+        reach[k] = far - distance if hit is not None else None
+    known = [r for r in reach if r is not None]
+    if len(known) < around // 2:
+        return None
+    for k in range(around):
+        if reach[k] is None:
+            side = [reach[(k + d) % around] for d in (-1, 1)]
+            reach[k] = max([r for r in side if r is not None] or known)
+    return reach
+
+
+def tube_garment(colliders, margin, around=48, rings=24):
+    """A tube around the torso that starts clear of every collider.
+
+    Each ring follows the torso's own cross-section at its height (per angle, the torso's outer
+    skin along a ray towards its axis, plus `margin`), so it passes between the torso and the
+    arms instead of around the shoulders' width; rings that would start within `margin` of
+    another part (or of a patch) or inside it are dropped, keeping the longest run of clear
+    rings.
+    """
     torso = [o for o in colliders if o.name.split(".")[0] == "torso"]
     if not torso:
         raise SystemExit("--generate tube needs the parts layout (an object named torso)")
-    lo, hi = world_box(torso)
-    centre = [(lo[i] + hi[i]) / 2 for i in range(3)]
-    radius = 0.5 * max(hi[0] - lo[0], hi[1] - lo[1]) * 1.1 + 0.01
-    height = (hi[2] - lo[2]) * 0.8
-    rings, around = 24, 48
-    vertices, faces = [], []
+    points = world_vertices(torso[0])
+    lo = [min(p[i] for p in points) for i in range(3)]
+    hi = [max(p[i] for p in points) for i in range(3)]
+    centre = ((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2)
+    far = 2 * max(hi[0] - lo[0], hi[1] - lo[1])
+    torso_tree = world_trees(torso)[0]
+    others = world_trees([o for o in colliders if o not in torso])
+    spacing = (hi[2] - lo[2]) / rings
+    clear_rings = []
     for r in range(rings):
-        z = centre[2] - height / 2 + height * r / (rings - 1)
-        for a in range(around):
-            t = 2 * math.pi * a / around
-            vertices.append((centre[0] + radius * math.cos(t), centre[1] + radius * math.sin(t), z))
-    for r in range(rings - 1):
-        for a in range(around):
-            b = (a + 1) % around
-            faces.append((r * around + a, r * around + b, (r + 1) * around + b, (r + 1) * around + a))
+        z = lo[2] + spacing * (r + 0.5)
+        reach = torso_reach(torso_tree, centre, z, around, far)
+        ring = None if reach is None else [
+            (centre[0] + (reach[k] + margin) * math.cos(2 * math.pi * k / around),
+             centre[1] + (reach[k] + margin) * math.sin(2 * math.pi * k / around), z)
+            for k in range(around)]
+        if ring and any(inside_or_near(others, mathutils.Vector(v), margin) for v in ring):
+            ring = None
+        clear_rings.append(ring)
+    best, run = [], []
+    for ring in clear_rings + [None]:
+        if ring is None:
+            best, run = (run if len(run) > len(best) else best), []
+        else:
+            run.append(ring)
+    if len(best) < 2:
+        raise SystemExit("--generate tube: no two rings around the torso clear of the other parts")
+    vertices = [v for ring in best for v in ring]
+    faces = [(r * around + a, r * around + (a + 1) % around,
+              (r + 1) * around + (a + 1) % around, (r + 1) * around + a)
+             for r in range(len(best) - 1) for a in range(around)]
     return vertices, faces
 
 
@@ -216,6 +330,7 @@ def add_garment(name, vertices, faces, args, begin, end):
     bpy.context.scene.collection.objects.link(obj)
     cloth = obj.modifiers.new(name="Cloth", type="CLOTH")
     cloth.settings.quality = args.quality
+    cloth.settings.time_scale = args.time_scale_value
     cloth.collision_settings.collision_quality = args.collision_quality
     cloth.collision_settings.distance_min = args.cloth_distance
     cloth.point_cache.frame_start = begin
@@ -272,6 +387,7 @@ def main():
     clear_scene()
     scene = bpy.context.scene
     begin, end = set_scene_rate(scene, motion, args.frames)  # before the import: keyframes
+    args.time_scale_value = cloth_time_scale(args.time_scale, float(motion["rate_hz"]))
     imported = import_glb(args.glb)
     scene.frame_set(begin)
     colliders = make_colliders(imported, args)
@@ -279,7 +395,8 @@ def main():
               "fps_base": scene.render.fps_base, "frame_start": begin, "frame_end": end,
               "frames": end - begin + 1, "data_first_frame": int(motion["first_frame"]) + begin,
               "floor": motion.get("floor"), "colliders": len(colliders), "axes": "blender",
-              "units": "m", "garment": None, "blend": blend}
+              "units": "m", "garment": None, "blend": blend,
+              "cloth_time_scale": args.time_scale_value}
     if args.lowest_sole:
         report["lowest_sole_z"] = lowest_sole(colliders, scene, begin, end)
         scene.frame_set(begin)
@@ -288,7 +405,7 @@ def main():
             vertices, faces = read_obj(args.garment, args.garment_axes)
             name = os.path.splitext(os.path.basename(args.garment))[0]
         elif args.generate == "tube":
-            vertices, faces, name = *tube_garment(colliders), "tube"
+            vertices, faces, name = *tube_garment(colliders, args.tube_margin), "tube"
         else:
             vertices, faces = sheet_garment(colliders, args.sheet_size, args.sheet_vertices)
             name = "sheet"
