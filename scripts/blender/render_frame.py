@@ -1,7 +1,7 @@
 """A picture of one frame of a cloth scene: the glb's body and the garment from its PC2 cache.
 
     blender -b --python scripts/blender/render_frame.py -- OUT/animation.glb GARMENT.obj \
-        GARMENT.pc2 --frame K --out PICTURE.png [--size 480]
+        GARMENT.pc2 --frame K --out PICTURE.png [--size 480] [--view body|garment]
 
 The garment OBJ and cache are those mannequin_scene.py writes (Blender world axes); K is a
 data frame. Cycles on the CPU, a few samples: for docs and a quick look, not for beauty.
@@ -40,6 +40,8 @@ def main():
     parser.add_argument("--frame", type=int, required=True)
     parser.add_argument("--out", required=True)
     parser.add_argument("--size", type=int, default=480)
+    parser.add_argument("--view", choices=["body", "garment"], default="body",
+                        help="frame the whole figure (default) or the garment closer")
     args = parser.parse_args(argv)
     motion = mannequin_scene.read_glb_extras(args.glb)
     mannequin_scene.clear_scene()
@@ -53,9 +55,9 @@ def main():
     garment = bpy.data.objects.new("garment", mesh)
     scene.collection.objects.link(garment)
     material = bpy.data.materials.new("cloth")
-    material.diffuse_color = (0.15, 0.35, 0.8, 1.0)
+    material.diffuse_color = (0.95, 0.9, 0.75, 1.0)  # ivory: apart from the parts' colours
     mesh.materials.append(material)
-    lo, hi = mannequin_scene.world_box(body + [garment])
+    lo, hi = mannequin_scene.world_box([garment] if args.view == "garment" else body + [garment])
     centre = mathutils.Vector([(lo[i] + hi[i]) / 2 for i in range(3)])
     extent = max(hi[i] - lo[i] for i in range(3))
     camera = bpy.data.objects.new("camera", bpy.data.cameras.new("camera"))
