@@ -165,22 +165,6 @@ def make_colliders(objects, args):
     return colliders
 
 
-def world_box(objects):
-    lo = [math.inf] * 3
-    hi = [-math.inf] * 3
-    depsgraph = bpy.context.evaluated_depsgraph_get()
-    for obj in objects:
-        evaluated = obj.evaluated_get(depsgraph)
-        mesh = evaluated.to_mesh()
-        matrix = evaluated.matrix_world
-        for v in mesh.vertices:
-            p = matrix @ v.co
-            for i in range(3):
-                lo[i], hi[i] = min(lo[i], p[i]), max(hi[i], p[i])
-        evaluated.to_mesh_clear()
-    return lo, hi
-
-
 def world_vertices(obj):
     depsgraph = bpy.context.evaluated_depsgraph_get()
     evaluated = obj.evaluated_get(depsgraph)
@@ -189,6 +173,16 @@ def world_vertices(obj):
     points = [matrix @ v.co for v in mesh.vertices]
     evaluated.to_mesh_clear()
     return points
+
+
+def world_box(objects):
+    lo = [math.inf] * 3
+    hi = [-math.inf] * 3
+    for obj in objects:
+        for p in world_vertices(obj):
+            for i in range(3):
+                lo[i], hi[i] = min(lo[i], p[i]), max(hi[i], p[i])
+    return lo, hi
 
 
 def world_trees(objects):
@@ -223,7 +217,8 @@ def inside_or_near(trees, point, margin):
 
 def torso_reach(tree, centre, z, around, far):
     """Per angle, the horizontal distance from the torso's axis to its outer skin at height z (a
-    ray from `far` outside inwards; an angle the ray misses takes its neighbours' mean)."""
+    ray from `far` outside inwards; an angle the ray misses takes the larger of its neighbours',
+    or the largest of all; None when most rays miss)."""
     reach = [None] * around
     for k in range(around):
         t = 2 * math.pi * k / around
