@@ -16,6 +16,7 @@ import sys
 import bpy
 import mathutils
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mannequin_scene  # noqa: E402  (the numpy shim, the glb's extras, the OBJ reader)
 
