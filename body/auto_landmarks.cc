@@ -112,7 +112,15 @@ struct Station {
   Vector3d centroid = Vector3d::Zero();
   double length = 0.0;
   double along = 0.0;  // distance from the start of the track
+  double back = 0.0;   // legs: the section's rearmost point (least scan x)
 };
+
+// The rearmost point of a section (least scan x): the back of a leg.
+double Back(const Section& section) {
+  double back = std::numeric_limits<double>::infinity();
+  for (const auto& [a, b] : section.sides) back = std::min({back, a.x(), b.x()});
+  return back;
+}
 
 class Estimator {
  public:
@@ -200,7 +208,8 @@ class Estimator {
     }
     std::array<Vector3d, 2> at{first[pick[0]].centroid, first[pick[1]].centroid};
     for (int side = 0; side < 2; ++side) {
-      legs_[side].push_back({at[side], Vector3d::UnitZ(), at[side], first[pick[side]].length, 0});
+      legs_[side].push_back({at[side], Vector3d::UnitZ(), at[side], first[pick[side]].length, 0,
+                             Back(first[pick[side]])});
     }
     double z_separate = z_start, z_merged = std::numeric_limits<double>::quiet_NaN();
     for (double z = z_start + Step(); z < floor_ + 0.75 * height_; z += Step()) {
@@ -215,8 +224,8 @@ class Estimator {
       }
       for (int side = 0; side < 2; ++side) {
         at[side] = sections[s[side]].centroid;
-        legs_[side].push_back(
-            {at[side], Vector3d::UnitZ(), at[side], sections[s[side]].length, z - z_start});
+        legs_[side].push_back({at[side], Vector3d::UnitZ(), at[side], sections[s[side]].length,
+                               z - z_start, Back(sections[s[side]])});
       }
       z_separate = z;
     }
@@ -325,6 +334,60 @@ class Estimator {
     return *best;
   }
 
+  // The knee from a standing leg's shape. Its girth rises from the ankle to the calf's belly and
+  // narrows below the knee, where the calf's muscle gives way to the tibia's head and the patellar
+  // tendon (the leg's waist); above, the back of the leg comes forward to the deepest point of the
+  // popliteal fossa, between the hamstring tendons over the femoral condyles (the gastrocnemius
+  // heads fill the fossa's lower half), then goes back over the hamstrings. The joint lies
+  // between the two: the knee at their middle. Measured (2026-12-23): waist and hollow at 0.238 H
+  // and 0.304 H on MakeHuman (its skeleton's knee 0.268 H), 0.250 H and 0.310 H on the SMPL man,
+  // 0.262 H and 0.322 H on male_base_mesh.glb (its skeleton's knee 0.302 H); the share of thigh +
+  // leg put these knees at 0.278 H and 0.274 H. Returns the knee's height, nullopt when the leg has
+  // no such waist or hollow (a leg of even girth) or their middle lies outside 35-65 % of ankle to
+  // hip.
+  std::optional<double> KneeFromShape(const std::vector<Station>& leg, double ankle_z,
+                                      double hip_z) const {
+    const double h = height_, window = 0.02 * h;
+    std::vector<double> girth(leg.size());
+    for (std::size_t k = 0; k < leg.size(); ++k) {
+      const std::size_t lo = k == 0 ? 0 : k - 1, hi = std::min(k + 1, leg.size() - 1);
+      girth[k] = (leg[lo].length + leg[k].length + leg[hi].length) / 3.0;
+    }
+    // Whether station k's girth is the greatest (sign +1) or least (-1) within the window.
+    auto extreme = [&](std::size_t k, double sign) {
+      for (std::size_t i = 0; i < leg.size(); ++i) {
+        if (i != k && std::abs(leg[i].centroid.z() - leg[k].centroid.z()) <= window &&
+            sign * (girth[i] - girth[k]) > 0.0) {
+          return false;
+        }
+      }
+      return true;
+    };
+    std::size_t calf = 0, waist = 0;
+    while (calf + 1 < leg.size() && !(calf > 0 && girth[calf] > girth[0] && extreme(calf, 1.0)))
+      ++calf;
+    for (waist = calf + 1; waist + 1 < leg.size() && !extreme(waist, -1.0); ++waist) {
+    }
+    if (waist + 1 >= leg.size()) return std::nullopt;
+    const double waist_z = leg[waist].centroid.z(), last = waist_z + 0.12 * h;
+    std::size_t hollow = waist;
+    for (std::size_t k = waist; k < leg.size() && leg[k].centroid.z() <= last; ++k) {
+      if (leg[k].back > leg[hollow].back) hollow = k;
+    }
+    // A hollow, not the end of the range: the back goes back again above it.
+    if (hollow == waist || leg[hollow].centroid.z() > last - 0.01 * h) return std::nullopt;
+    // The middle of the hollow's flat: the stations next to it within 0.1 % of the stature of
+    // its depth (a flat back picks no one station; the units' rounding would).
+    std::size_t lo = hollow, hi = hollow;
+    while (lo > waist && leg[lo - 1].back >= leg[hollow].back - 0.001 * h) --lo;
+    while (hi + 1 < leg.size() && leg[hi + 1].back >= leg[hollow].back - 0.001 * h) ++hi;
+    const double hollow_z = 0.5 * (leg[lo].centroid.z() + leg[hi].centroid.z());
+    const double knee_z = 0.5 * (waist_z + hollow_z);
+    const double share = (knee_z - ankle_z) / (hip_z - ankle_z);
+    if (!(share >= 0.35 && share <= 0.65)) return std::nullopt;
+    return knee_z;
+  }
+
   void PlaceLegJoints() {
     for (int side = 0; side < 2; ++side) {
       const std::vector<Station>& leg = legs_[side];
@@ -349,9 +412,16 @@ class Estimator {
       const Vector3d hip(thigh.centroid.x(), thigh.centroid.y(),
                          std::max(std::min(hip_z, out_.crotch.z() + 0.8 * hip_offset),
                                   out_.crotch.z() + 0.01 * height_));
-      // Knee between ankle and hip by the leg's share of thigh + leg.
-      const double knee_z =
-          ankle.centroid.z() + kLeg / (kThigh + kLeg) * (hip.z() - ankle.centroid.z());
+      // Knee: between the leg's waist and the popliteal hollow, else at the leg's share of
+      // thigh + leg between ankle and hip.
+      const std::optional<double> found = KneeFromShape(leg, ankle.centroid.z(), hip.z());
+      const double knee_z = found.value_or(ankle.centroid.z() +
+                                           kLeg / (kThigh + kLeg) * (hip.z() - ankle.centroid.z()));
+      out_.notes.push_back(
+          std::string("automatic landmarks: ") + (side == 0 ? "right" : "left") + " knee " +
+          Cm(knee_z - ankle.centroid.z()) + " above the ankle, " +
+          (found ? "midway between the leg's waist below it and the hollow behind it"
+                 : "at the leg's share of thigh + leg (no waist or hollow in its shape)"));
       const Station& knee = StationAt(leg, knee_z - base);
       Set(kAnkleJoints[side], ankle.centroid);
       Set(kKneeJoints[side], knee.centroid);

@@ -5,8 +5,9 @@
 // slices the mesh with planes (body/plane_cut.h) and follows the limbs' cross-sections:
 //  - legs: horizontal sections from the shank upwards, each leg tracked by continuity, until
 //    the two legs merge at the crotch;
-//  - ankle: the narrowest section of the leg in the lower shank; knee: the leg section at its
-//    anthropometric fraction between hip and ankle; hip: above the crotch, at the thigh's
+//  - ankle: the narrowest section of the leg in the lower shank; knee: midway between the
+//    leg's waist below the knee and the popliteal hollow behind it (else the leg section at its
+//    anthropometric fraction between hip and ankle); hip: above the crotch, at the thigh's
 //    section centroid;
 //  - arms: sections perpendicular to the arm, from the fingertip towards the body, along the
 //    track of section centroids, until the arm's section merges with the torso (the armpit);

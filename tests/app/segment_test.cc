@@ -206,6 +206,19 @@ TEST(SegmentCli, MakeHumanWithoutSkeletonGetsAutomaticLandmarksNearItsJoints) {
   for (int j = 0; j < kJointCount; ++j) reference[j] = *skeleton.centres[j];
   reference = PoseLikeReport(reference, report);
   ExpectCentroidsNear(report, reference);
+  // The knees from the leg's shape: the knee-ankle link within the 3 cm of the
+  // skeleton's (measured 2026-12-23: +1.6 cm; +2.4 cm at the share of thigh + leg).
+  EXPECT_NE(r.err.find("midway between the leg's waist below it and the hollow behind it"),
+            std::string::npos)
+      << r.err;
+  constexpr double kLinkTolerance = 0.03;
+  for (const auto& [knee, ankle] :
+       {std::pair{kKneeJoints[0], kAnkleJoints[0]}, std::pair{kKneeJoints[1], kAnkleJoints[1]}}) {
+    EXPECT_NEAR(
+        (Vec(report["joints"][knee]["centroid"]) - Vec(report["joints"][ankle]["centroid"])).norm(),
+        (reference[knee] - reference[ankle]).norm(), kLinkTolerance)
+        << kJoints[knee].name;
+  }
   // The neck at its base, as the skeleton's neck01 (7 mm measured; 2.6 cm at the narrowest).
   constexpr double kNeckNearTheSkeleton = 0.015;  // m
   EXPECT_LE((Vec(report["joints"][kNeckJoint]["centroid"]) - reference[kNeckJoint]).norm(),

@@ -287,13 +287,52 @@ TEST(SegmentWildCli, LandmarksOfAMultiPartMeshRoundTripThroughSegment) {
 namespace mannequin {
 namespace {
 
-double Distance(const nlohmann::json& report, const std::string& a, const std::string& b) {
+// The distance between two joints' `key` points ("centroid": edge centroids; "landmark").
+double Distance(const nlohmann::json& report, const std::string& a, const std::string& b,
+                const std::string& key = "centroid") {
   Eigen::Vector3d pa = Eigen::Vector3d::Zero(), pb = Eigen::Vector3d::Zero();
   for (const auto& j : report["joints"]) {
-    if (j["name"] == a) pa = Vec(j["centroid"]);
-    if (j["name"] == b) pb = Vec(j["centroid"]);
+    if (j["name"] == a) pa = Vec(j[key]);
+    if (j["name"] == b) pb = Vec(j[key]);
   }
   return (pa - pb).norm();
+}
+
+Eigen::Vector3d Landmark(const nlohmann::json& report, const std::string& name) {
+  for (const auto& j : report["joints"]) {
+    if (j["name"] == name) return Vec(j["landmark"]);
+  }
+  ADD_FAILURE() << "no joint " << name;
+  return Eigen::Vector3d::Zero();
+}
+
+// male_base_mesh.glb treated as skeleton-less (`--landmarks auto`), its rig's joints as the
+// truth: the knee found from the leg's shape (midway between the leg's waist and the popliteal
+// hollow; the share of thigh + leg put it 5.1 cm below the rig's knee) and the knee-ankle link
+// within the 3 cm of the rig's (measured 2026-12-23: knee 1.3 cm off, link -0.6 cm).
+TEST(SegmentWildCli, GlbWithoutItsSkeletonFindsItsKneesFromTheLegsShape) {
+  const std::string glb = SharedDataPath("bodies/male_base_mesh.glb");
+  MANNEQUIN_REQUIRE_SHARED_DATA(glb);
+  const std::string dir = TempDir("segment_wild_glb_knees");
+  auto r = RunCli({"segment", "--mesh", glb, "--out", dir + "/rig", "--report", dir + "/rig.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli({"segment", "--mesh", glb, "--landmarks", "auto", "--out", dir + "/auto", "--report",
+              dir + "/auto.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.err, "right knee")) << r.err;
+  EXPECT_TRUE(Contains(r.err, "midway between the leg's waist below it and the hollow behind it"))
+      << r.err;
+  const nlohmann::json rig = ReadJson(dir + "/rig.json"), automatic = ReadJson(dir + "/auto.json");
+  constexpr double kLinkTolerance = 0.03;   // the bar for limb links
+  constexpr double kJointTolerance = 0.03;  // and for round joints
+  for (const std::string side : {"right_", "left_"}) {
+    EXPECT_NEAR(Distance(automatic, side + "knee", side + "ankle"),
+                Distance(rig, side + "knee", side + "ankle", "landmark"), kLinkTolerance)
+        << side;
+    EXPECT_LE((Landmark(automatic, side + "knee") - Landmark(rig, side + "knee")).norm(),
+              kJointTolerance)
+        << side;
+  }
 }
 
 // The shared SMPL man (+Y up, +Z front, no skeleton) from `--mesh --out` alone: axes from its
@@ -318,7 +357,13 @@ TEST(SegmentWildCli, SmplFromMeshAndOutAloneStandsAlignsAndBendsAtItsOwnElbows) 
   for (const std::string side : {"right_", "left_"}) {
     EXPECT_NEAR(Distance(report, side + "shoulder", side + "elbow"), 0.23, kLinkTolerance) << side;
     EXPECT_NEAR(Distance(report, side + "elbow", side + "wrist"), 0.285, kLinkTolerance) << side;
+    // Knees from the leg's shape; SMPL's own knee ring is not at hand here, so the reference is
+    // Winter's leg (knee-ankle) length, 0.246 x the stature of 1.791 m (measured 0.428 m).
+    EXPECT_NEAR(Distance(report, side + "knee", side + "ankle"), 0.246 * 1.791, kLinkTolerance)
+        << side;
   }
+  EXPECT_TRUE(Contains(r.err, "midway between the leg's waist below it and the hollow behind it"))
+      << r.err;
   r = RunCli({"align", "--mannequin", dir + "/out", "--targets", bvh, "--map", "cmu", "--frame",
               "0", "--out", dir + "/aligned", "--report", dir + "/align.json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
