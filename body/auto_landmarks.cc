@@ -1,5 +1,6 @@
 #include "body/auto_landmarks.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -508,6 +509,60 @@ class Estimator {
     return std::nullopt;
   }
 
+  // A line fitted to points: its centroid, unit direction and sum of squared distances.
+  struct FittedLine {
+    Vector3d centre = Vector3d::Zero(), direction = Vector3d::UnitX();
+    double residual = 0.0;
+  };
+  static FittedLine FitLine(const std::vector<Station>& track, std::size_t begin, std::size_t end) {
+    FittedLine line;
+    for (std::size_t k = begin; k < end; ++k) line.centre += track[k].centroid;
+    line.centre /= static_cast<double>(end - begin);
+    Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+    for (std::size_t k = begin; k < end; ++k) {
+      const Vector3d d = track[k].centroid - line.centre;
+      scatter += d * d.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+    line.direction = eigen.eigenvectors().col(2);
+    line.residual = eigen.eigenvalues()(0) + eigen.eigenvalues()(1);
+    return line;
+  }
+
+  // The elbow of a flexed arm: the forearm's and the upper arm's axes (lines through the
+  // section centroids, wrist to split and split to shoulder, the split that fits best) meet at
+  // the joint; the point nearest both. Only for a bend of more than 20 deg: an extended elbow
+  // already has a carrying angle of 10-15 deg between forearm and upper arm, and a T-pose arm's
+  // centroid track bends 3 deg (SMPL). MakeHuman's A-pose arm bends 37 deg: its elbow-wrist link
+  // is then 2.0 cm short of its skeleton's, 4.5 cm at the waist.
+  std::optional<Vector3d> ElbowBend(const std::vector<Station>& arm, double wrist,
+                                    double shoulder) const {
+    std::size_t begin = 0, end = arm.size();
+    while (begin < arm.size() && arm[begin].along < wrist) ++begin;
+    while (end > begin && arm[end - 1].along > shoulder) --end;
+    const std::size_t kMin = 5;  // stations on each side of the split
+    if (end < begin + 2 * kMin) return std::nullopt;
+    double best = std::numeric_limits<double>::infinity();
+    FittedLine forearm, upper;
+    for (std::size_t split = begin + kMin; split + kMin <= end; ++split) {
+      const FittedLine a = FitLine(arm, begin, split + 1), b = FitLine(arm, split, end);
+      if (a.residual + b.residual < best) {
+        best = a.residual + b.residual;
+        forearm = a;
+        upper = b;
+      }
+    }
+    const double cosine = std::abs(forearm.direction.dot(upper.direction));
+    if (cosine > std::cos(20.0 * std::numbers::pi / 180.0)) return std::nullopt;
+    // Nearest points of the two lines c1 + s d1 and c2 + t d2.
+    const Vector3d w = forearm.centre - upper.centre;
+    const Vector3d& d1 = forearm.direction;
+    const Vector3d& d2 = upper.direction;
+    const double b = d1.dot(d2), d = d1.dot(w), e = d2.dot(w), den = 1.0 - b * b;
+    const double s = (b * e - d) / den, t = (e - b * d) / den;
+    return 0.5 * (forearm.centre + s * d1 + upper.centre + t * d2);
+  }
+
   void PlaceArmJoints(int side) {
     const std::vector<Station>& arm = arms_[side];
     const double h = height_;
@@ -528,17 +583,21 @@ class Estimator {
     const double radius = share * armpit.length / (2.0 * std::numbers::pi);
     shoulder.centroid += radius * inward;
     shoulder.along += radius;
+    // A flexed arm: where its axes meet; else at the arm's waist; without a waist (a limb of
+    // even girth, a low-poly mesh) at the forearm's share of upper arm + forearm between the
+    // wrist and the shoulder station.
+    const std::optional<Vector3d> bend = ElbowBend(arm, wrist.along, shoulder.along);
     const std::optional<double> waist = ElbowWaist(arm, wrist.along, shoulder.along);
-    // Without a waist (a limb of even girth, a low-poly mesh): the elbow at the forearm's share
-    // of upper arm + forearm between the wrist and the shoulder station.
     const double elbow_along = waist.value_or(wrist.along + kForearm / (kUpperArm + kForearm) *
                                                                 (shoulder.along - wrist.along));
+    const Vector3d elbow = bend.value_or(StationAt(arm, elbow_along).centroid);
     out_.notes.push_back(std::string("automatic landmarks: ") + (side == 0 ? "right" : "left") +
-                         " elbow " + Cm(elbow_along - wrist.along) + " from the wrist, " +
-                         (waist ? "at the arm's waist between forearm and upper arm muscles"
-                                : "at the forearm's share of the arm (no waist in its girth)"));
+                         " elbow " + Cm((elbow - wrist.centroid).norm()) + " from the wrist, " +
+                         (bend    ? "where the flexed arm's forearm and upper arm axes meet"
+                          : waist ? "at the arm's waist between forearm and upper arm muscles"
+                                  : "at the forearm's share of the arm (no waist in its girth)"));
     Set(kWristJoints[side], wrist.centroid);
-    Set(kElbowJoints[side], StationAt(arm, elbow_along).centroid);
+    Set(kElbowJoints[side], elbow);
     Set(kShoulderJoints[side], shoulder.centroid);
   }
 

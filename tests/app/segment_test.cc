@@ -206,18 +206,24 @@ TEST(SegmentCli, MakeHumanWithoutSkeletonGetsAutomaticLandmarksNearItsJoints) {
   for (int j = 0; j < kJointCount; ++j) reference[j] = *skeleton.centres[j];
   reference = PoseLikeReport(reference, report);
   ExpectCentroidsNear(report, reference);
-  // The knees from the leg's shape: the knee-ankle link within the 3 cm of the
-  // skeleton's (measured 2026-12-23: +1.6 cm; +2.4 cm at the share of thigh + leg).
+  // Knees from the leg's shape, elbows where the flexed arm's axes meet: each limb link within
+  // the 3 cm of the skeleton's (measured 2026-12-23: knee-ankle +1.6 cm, +2.4 cm at the
+  // share of thigh + leg; shoulder-elbow -2.0 cm, elbow-wrist -2.6 cm, -4.5 cm at the waist).
   EXPECT_NE(r.err.find("midway between the leg's waist below it and the hollow behind it"),
             std::string::npos)
       << r.err;
+  EXPECT_NE(r.err.find("where the flexed arm's forearm and upper arm axes meet"), std::string::npos)
+      << r.err;
   constexpr double kLinkTolerance = 0.03;
-  for (const auto& [knee, ankle] :
-       {std::pair{kKneeJoints[0], kAnkleJoints[0]}, std::pair{kKneeJoints[1], kAnkleJoints[1]}}) {
-    EXPECT_NEAR(
-        (Vec(report["joints"][knee]["centroid"]) - Vec(report["joints"][ankle]["centroid"])).norm(),
-        (reference[knee] - reference[ankle]).norm(), kLinkTolerance)
-        << kJoints[knee].name;
+  for (int side = 0; side < kSideCount; ++side) {
+    for (const auto& [a, b] : {std::pair{kKneeJoints[side], kAnkleJoints[side]},
+                               std::pair{kShoulderJoints[side], kElbowJoints[side]},
+                               std::pair{kElbowJoints[side], kWristJoints[side]}}) {
+      EXPECT_NEAR(
+          (Vec(report["joints"][a]["centroid"]) - Vec(report["joints"][b]["centroid"])).norm(),
+          (reference[a] - reference[b]).norm(), kLinkTolerance)
+          << kJoints[a].name << " - " << kJoints[b].name;
+    }
   }
   // The neck at its base, as the skeleton's neck01 (7 mm measured; 2.6 cm at the narrowest).
   constexpr double kNeckNearTheSkeleton = 0.015;  // m
