@@ -31,7 +31,7 @@ void AddCentroidsCommand(CLI::App& root, int& exit_code) {
     meshes.reserve(o.files.size());
     std::vector<CentroidsEntry> entries;
     for (const auto& path : o.files) {
-      LoadedMesh loaded = LoadMeshFileWithNotes(path, MeshLoadOptions{o.group});
+      LoadedMesh loaded = LoadMeshFileWithNotes(path, MeshLoadOptions{o.group, ""});
       for (const auto& note : loaded.notes) std::cerr << "mannequin: note: " << note << "\n";
       meshes.push_back(std::move(loaded.mesh));
     }

@@ -55,7 +55,8 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
                   "Body mesh (.obj, .ply, .glb, .gltf, .fbx, .dae, .zae)");
   cmd->add_option("--group", options->group, "OBJ: read only this g/o group (MakeHuman: body)");
   cmd->add_option("--part", options->part,
-                  "glTF: read only the mesh nodes of this name (the skin among clothes and props; "
+                  "glTF, FBX, Collada: read only the mesh nodes of this name (the skin among "
+                  "clothes and props; "
                   "default: the largest closed surface)");
   cmd->add_option("--units", options->units,
                   "Units of the mesh: m, dm, cm, mm, in, ft (default: the landmarks file's, else "

@@ -110,10 +110,10 @@ class WireReader {
 constexpr std::uint32_t kWireMagic = 0x4d514153;  // "MQAS"
 
 LoadedMesh ReadInProcess(const AssimpPlugin& plugin, const std::string& path,
-                         const std::string* bytes) {
+                         const std::string* bytes, const std::string& part) {
   LoadedMesh out;
   std::string error;
-  if (!plugin.read(path, bytes, &out, &error)) {
+  if (!plugin.read(path, bytes, part, &out, &error)) {
     throw Error(ErrorLocation{path, 0, ""}, "cannot read with Assimp: " + error);
   }
   return out;
@@ -154,14 +154,14 @@ std::optional<std::string> ReadAllUntil(int fd, std::chrono::steady_clock::time_
 // ends with _exit, so none of the parent's exit handlers or stdio buffers run twice. No core
 // file: a crash here is reported by the parent.
 [[noreturn]] void RunChild(const AssimpPlugin& plugin, const std::string& path,
-                           const std::string* bytes, int fd) {
+                           const std::string* bytes, const std::string& part, int fd) {
   const rlimit no_core{0, 0};
   setrlimit(RLIMIT_CORE, &no_core);
   int code = 0;
   try {
     LoadedMesh out;
     std::string error;
-    const bool ok = plugin.read(path, bytes, &out, &error);
+    const bool ok = plugin.read(path, bytes, part, &out, &error);
     if (!WriteAll(fd, ok ? "1" + EncodeLoadedMesh(out) : "0" + error)) code = 3;
   } catch (...) {
     code = 4;
@@ -177,7 +177,7 @@ std::string SignalName(int signal) {
 }
 
 LoadedMesh ReadInChild(const AssimpPlugin& plugin, const std::string& path,
-                       const std::string* bytes, double time_limit_s) {
+                       const std::string* bytes, const std::string& part, double time_limit_s) {
   const ErrorLocation where{path, 0, ""};
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) {
@@ -194,7 +194,7 @@ LoadedMesh ReadInChild(const AssimpPlugin& plugin, const std::string& path,
   }
   if (pid == 0) {
     close(fds[0]);
-    RunChild(plugin, path, bytes, fds[1]);
+    RunChild(plugin, path, bytes, part, fds[1]);
   }
   close(fds[1]);
   const auto deadline = std::chrono::steady_clock::now() +
@@ -228,13 +228,22 @@ LoadedMesh ReadInChild(const AssimpPlugin& plugin, const std::string& path,
   return DecodeLoadedMesh(path, answer.substr(1));
 }
 
-LoadedMesh Read(const std::string& path, const std::string* bytes,
-                const AssimpReadOptions& options) {
+LoadedMesh Read(const std::string& path, const std::string* bytes, const AssimpReadOptions& options,
+                const std::string& part) {
   options.Check();
   const AssimpPlugin& plugin = LoadAssimpPlugin();
   LoadedMesh out = options.isolation == AssimpIsolation::kInProcess
-                       ? ReadInProcess(plugin, path, bytes)
-                       : ReadInChild(plugin, path, bytes, options.time_limit_s);
+                       ? ReadInProcess(plugin, path, bytes, part)
+                       : ReadInChild(plugin, path, bytes, part, options.time_limit_s);
+  if (!part.empty() && out.mesh.polygons.empty()) {
+    std::string names;
+    for (const std::string& name : out.mesh_nodes) {
+      names += (names.empty() ? "'" : ", '") + name + "'";
+    }
+    throw Error(ErrorLocation{path, 0, "part"}, "no mesh node named '" + part +
+                                                    "'; the mesh nodes are " +
+                                                    (names.empty() ? std::string("none") : names));
+  }
   out.mesh.NumberNodesSequentially();
   return out;
 }
@@ -252,17 +261,18 @@ void AssimpReadOptions::Check() const {
   }
 }
 
-LoadedMesh ReadAssimpMesh(const std::string& path, const AssimpReadOptions& options) {
+LoadedMesh ReadAssimpMesh(const std::string& path, const AssimpReadOptions& options,
+                          const std::string& part) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
     throw Error(ErrorLocation{path, 0, ""}, "cannot open file for reading");
   }
-  return Read(path, nullptr, options);
+  return Read(path, nullptr, options, part);
 }
 
 LoadedMesh ParseAssimpMesh(const std::string& name, const std::string& bytes,
-                           const AssimpReadOptions& options) {
-  return Read(name, &bytes, options);
+                           const AssimpReadOptions& options, const std::string& part) {
+  return Read(name, &bytes, options, part);
 }
 
 std::string EncodeLoadedMesh(const LoadedMesh& mesh) {
@@ -291,6 +301,8 @@ std::string EncodeLoadedMesh(const LoadedMesh& mesh) {
   w.PutString(mesh.frame.source);
   w.Put<std::uint64_t>(mesh.notes.size());
   for (const std::string& note : mesh.notes) w.PutString(note);
+  w.Put<std::uint64_t>(mesh.mesh_nodes.size());
+  for (const std::string& name : mesh.mesh_nodes) w.PutString(name);
   return w.Take();
 }
 
@@ -327,6 +339,8 @@ LoadedMesh DecodeLoadedMesh(const std::string& name, const std::string& bytes) {
   out.frame.source = r.GetString("frame");
   out.notes.resize(r.Count(sizeof(std::uint64_t), "notes"));
   for (std::string& note : out.notes) note = r.GetString("notes");
+  out.mesh_nodes.resize(r.Count(sizeof(std::uint64_t), "mesh nodes"));
+  for (std::string& name : out.mesh_nodes) name = r.GetString("mesh nodes");
   if (!r.AtEnd()) r.Fail("end");
   return out;
 }

@@ -30,14 +30,16 @@ namespace mannequin {
 
 // The plugin's table; its one exported symbol, mannequin_assimp_plugin(), returns it. Bump the
 // version when the layout of this table or of LoadedMesh changes.
-inline constexpr int kAssimpPluginVersion = 1;
+inline constexpr int kAssimpPluginVersion = 2;
 struct AssimpPlugin {
   int version = kAssimpPluginVersion;
   // Reads the file at `path`, or when `bytes` is non-null those bytes with `path`'s extension
-  // as the format hint. False with `error` set when Assimp cannot read it. Node numbers are
-  // left to the caller.
-  bool (*read)(const std::string& path, const std::string* bytes, LoadedMesh* out,
-               std::string* error) = nullptr;
+  // as the format hint; with a non-empty `part` only the meshes of the nodes of that name (or
+  // the meshes of that name). Fills out->mesh_nodes with the names of every node that holds a
+  // mesh, so the caller can name them when `part` matched none (an empty mesh, not false).
+  // False with `error` set when Assimp cannot read it. Node numbers are left to the caller.
+  bool (*read)(const std::string& path, const std::string* bytes, const std::string& part,
+               LoadedMesh* out, std::string* error) = nullptr;
 };
 
 // The loaded plugin. Looks, in order, at $MANNEQUIN_ASSIMP_PLUGIN, under
@@ -56,10 +58,13 @@ struct AssimpReadOptions {
   void Check() const;  // throws mannequin::Error
 };
 
-LoadedMesh ReadAssimpMesh(const std::string& path, const AssimpReadOptions& options = {});
+// `part`: only the meshes of the nodes of that name (or the meshes of that name); empty reads
+// every node. A part that matches none is an Error listing the nodes that hold meshes.
+LoadedMesh ReadAssimpMesh(const std::string& path, const AssimpReadOptions& options = {},
+                          const std::string& part = "");
 // For fuzzing and tests: `name`'s extension selects the format.
 LoadedMesh ParseAssimpMesh(const std::string& name, const std::string& bytes,
-                           const AssimpReadOptions& options = {});
+                           const AssimpReadOptions& options = {}, const std::string& part = "");
 
 // The child's answer on the pipe: a LoadedMesh as bytes (host byte order, the two ends are one
 // executable) and back. DecodeLoadedMesh throws Error(`name`) on a truncated or inconsistent

@@ -67,17 +67,9 @@ std::size_t ChooseSkin(const std::vector<MeshPart>& parts, const BodyMeshOptions
   return 0;
 }
 
-// The file, or only its glTF nodes named options.part.
+// The file, or only its nodes named options.part (glTF, FBX, Collada).
 LoadedMesh ReadBody(const std::string& path, const BodyMeshOptions& options) {
-  if (options.part.empty()) return LoadMeshFileWithNotes(path, MeshLoadOptions{options.group});
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext != ".glb" && ext != ".gltf") {
-    throw Error(
-        ErrorLocation{path, 0, "part"},
-        "a part ('" + options.part + "') can be selected in glTF files only (OBJ: --group)");
-  }
-  return ReadGltfMesh(path, options.part);
+  return LoadMeshFileWithNotes(path, MeshLoadOptions{options.group, options.part});
 }
 
 }  // namespace

@@ -14,7 +14,7 @@ namespace mannequin {
 
 struct BodyMeshOptions {
   std::string group;             // OBJ: read only this g/o group
-  std::string part;              // glTF: read only the nodes of this name
+  std::string part;              // glTF, FBX, Collada: read only the nodes of this name
   double weld_tolerance = 1e-5;  // welding distance as a fraction of the bounding-box diagonal
   // The body part's bounding-box diagonal at least this fraction of the whole mesh's: eyes,
   // teeth and hair cards lie inside the body's box; a torso among separate limbs spans ~1/3.

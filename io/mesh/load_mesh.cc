@@ -35,8 +35,13 @@ LoadedMesh LoadMeshFileWithNotes(const std::string& path, const MeshLoadOptions&
     throw Error(ErrorLocation{path, 0, "group"},
                 "a group ('" + options.group + "') can only be selected in OBJ files");
   }
-  if (ext == ".glb" || ext == ".gltf") return ReadGltfMesh(path);
-  if (IsAssimpMeshFile(path)) return ReadAssimpMesh(path);
+  if (!options.part.empty() && !scene) {
+    throw Error(ErrorLocation{path, 0, "part"},
+                "a part ('" + options.part +
+                    "') can be selected in glTF, FBX and Collada files only (OBJ: --group)");
+  }
+  if (ext == ".glb" || ext == ".gltf") return ReadGltfMesh(path, options.part);
+  if (IsAssimpMeshFile(path)) return ReadAssimpMesh(path, {}, options.part);
   LoadedMesh loaded;
   MeshReadReport report;
   if (ext == ".obj") {

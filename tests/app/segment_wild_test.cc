@@ -246,6 +246,18 @@ TEST(SegmentWildCli, PartSelectsTheSkinNodeOfAGltfScene) {
       << r.err;
 }
 
+// --part for Collada (and FBX, the same plugin route): a name that is no mesh node exits 2
+// listing the mesh nodes, in well under a second.
+TEST(SegmentWildCli, PartNotInAColladaSceneIsRefusedListingItsNodes) {
+  const std::string dir = TempDir("segment_wild_part_dae");
+  const auto r = RunCli({"segment", "--mesh", FixturePath("mesh/skin_and_eye.dae"), "--part",
+                         "nose", "--out", dir + "/out"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, "no mesh node named 'nose'; the mesh nodes are 'skin', 'eye'"))
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
 TEST(SegmentWildCli, SkinAmongPiecesAndAnOpenSheetIsTheLargestClosedSurface) {
   const std::string dir = TempDir("segment_wild_pieces");
   Mesh all = SyntheticBody();

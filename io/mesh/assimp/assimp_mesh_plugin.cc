@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cmath>
 #include <filesystem>
@@ -60,7 +61,8 @@ std::string UnitsName(double metres_per_unit) {
 
 class SceneReader {
  public:
-  SceneReader(const aiScene& scene, const std::string& name) : scene_(scene), name_(name) {}
+  SceneReader(const aiScene& scene, const std::string& name, const std::string& part)
+      : scene_(scene), name_(name), part_(part) {}
 
   void Run(LoadedMesh& out) {
     CollectBoneNames(scene_.mRootNode, 0);
@@ -105,9 +107,16 @@ class SceneReader {
       ancestor_bone_[node_name] = bone_above;
       bone_above = node_name;
     }
+    if (node->mNumMeshes > 0 && std::find(out.mesh_nodes.begin(), out.mesh_nodes.end(),
+                                          node_name) == out.mesh_nodes.end()) {
+      out.mesh_nodes.push_back(node_name);
+    }
     for (unsigned m = 0; m < node->mNumMeshes; ++m) {
-      if (node->mMeshes[m] < scene_.mNumMeshes) {
-        AddMesh(*scene_.mMeshes[node->mMeshes[m]], world, out);
+      if (node->mMeshes[m] >= scene_.mNumMeshes) continue;
+      const aiMesh& mesh = *scene_.mMeshes[node->mMeshes[m]];
+      // --part: the node of that name, or a mesh of that name (as for glTF).
+      if (part_.empty() || node_name == part_ || part_ == mesh.mName.C_Str()) {
+        AddMesh(mesh, world, out);
       }
     }
     for (unsigned c = 0; c < node->mNumChildren; ++c) {
@@ -191,6 +200,7 @@ class SceneReader {
 
   const aiScene& scene_;
   std::string name_;
+  std::string part_;  // only the meshes of the nodes (or meshes) of this name; empty: all
   std::set<std::string> bones_;
   std::map<std::string, int> joint_index_;
   std::map<std::string, std::string> ancestor_bone_;
@@ -198,7 +208,8 @@ class SceneReader {
   int skipped_ = 0;
 };
 
-bool Read(const std::string& path, const std::string* bytes, LoadedMesh* out, std::string* error) {
+bool Read(const std::string& path, const std::string* bytes, const std::string& part,
+          LoadedMesh* out, std::string* error) {
   try {
     Assimp::Importer importer;
     // Keep the skin's bind data and the file's own hierarchy; our welding is done later.
@@ -216,8 +227,9 @@ bool Read(const std::string& path, const std::string* bytes, LoadedMesh* out, st
       if (error->empty()) *error = "no scene";
       return false;
     }
-    SceneReader(*scene, path).Run(*out);
-    if (out->mesh.polygons.empty()) {
+    SceneReader(*scene, path, part).Run(*out);
+    // A part that matched nothing: the caller names the mesh nodes.
+    if (out->mesh.polygons.empty() && part.empty()) {
       *error = "no triangles in the file";
       return false;
     }

@@ -2,8 +2,12 @@
 // assimp-testmodels (body and separate eyes, +Y up, metres), a rigged FBX (bind pose and
 // joint tree), the plugin's absence as a clear error, malformed files, and the import in a
 // child process (the same mesh as in process; the answer's decoder refuses truncations).
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
 #include <gtest/gtest.h>
 
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -17,6 +21,7 @@
 namespace mannequin {
 namespace {
 
+using ::mannequin::testing::FixturePath;
 using ::mannequin::testing::TempDir;
 
 // Debian package assimp-testmodels (scripts/setup.sh installs it).
@@ -96,8 +101,11 @@ TEST(AssimpReader, MalformedFilesAreErrors) {
       [] { ParseAssimpMesh("bad.dae", "<?xml version=\"1.0\"?><COLLADA><library_geometries>"); },
       "cannot read with Assimp");
   ExpectErrorContaining([&] { LoadMeshFileWithNotes(dir + "/missing.fbx"); }, "cannot open");
-  ExpectErrorContaining([&] { LoadMeshFileWithNotes(dir + "/x.fbx", MeshLoadOptions{"body"}); },
-                        "only be selected in OBJ");
+  ExpectErrorContaining(
+      [&] {
+        LoadMeshFileWithNotes(dir + "/x.fbx", MeshLoadOptions{"body", ""});
+      },
+      "only be selected in OBJ");
 }
 
 TEST(AssimpReader, ChildProcessImportGivesWhatTheInProcessImportGives) {
@@ -181,6 +189,7 @@ TEST(AssimpReader, ChildAnswerDecoderRefusesTruncatedOrInconsistentAnswers) {
   m.frame.up = "y";
   m.frame.source = "test";
   m.notes = {"a note"};
+  m.mesh_nodes = {"skin", "eye"};
   const std::string bytes = EncodeLoadedMesh(m);
   const LoadedMesh back = DecodeLoadedMesh("answer", bytes);
   EXPECT_EQ(back.mesh.nodes, m.mesh.nodes);
@@ -189,6 +198,7 @@ TEST(AssimpReader, ChildAnswerDecoderRefusesTruncatedOrInconsistentAnswers) {
   EXPECT_EQ(back.frame.up, "y");
   EXPECT_FALSE(back.frame.front.has_value());
   EXPECT_EQ(back.notes, m.notes);
+  EXPECT_EQ(back.mesh_nodes, m.mesh_nodes);
   // Every proper prefix (a child that died while writing) and a trailing byte are errors.
   for (std::size_t n = 0; n < bytes.size(); ++n) {
     ExpectErrorContaining([&] { DecodeLoadedMesh("answer", bytes.substr(0, n)); }, "answer: ");
@@ -198,6 +208,62 @@ TEST(AssimpReader, ChildAnswerDecoderRefusesTruncatedOrInconsistentAnswers) {
   LoadedMesh bad = m;
   bad.mesh.polygons[0].nodes[2] = 3;
   ExpectErrorContaining([&] { DecodeLoadedMesh("answer", EncodeLoadedMesh(bad)); }, "polygons");
+}
+
+// --part on a scene format read through the plugin: the project's Collada fixture (node "skin",
+// a closed octahedron of 8 triangles; node "eye", a tetrahedron of 4) and, when this Assimp can
+// export one, the same scene as ASCII FBX. Only the named node's meshes are read; a name that
+// is no mesh node is refused listing the mesh nodes; without --part the skin is the largest
+// closed surface and the eye is set aside.
+void ExpectPartSelectsOneNode(const std::string& path) {
+  const LoadedMesh all = LoadMeshFileWithNotes(path);
+  EXPECT_EQ(all.mesh.polygons.size(), 12u) << path;
+  ASSERT_EQ(all.mesh_nodes.size(), 2u) << path;
+  const LoadedMesh skin = LoadMeshFileWithNotes(path, MeshLoadOptions{"", "skin"});
+  EXPECT_EQ(skin.mesh.polygons.size(), 8u) << path;
+  const LoadedMesh eye = LoadMeshFileWithNotes(path, MeshLoadOptions{"", "eye"});
+  EXPECT_EQ(eye.mesh.polygons.size(), 4u) << path;
+  ExpectErrorContaining(
+      [&] {
+        LoadMeshFileWithNotes(path, MeshLoadOptions{"", "nose"});
+      },
+      "no mesh node named 'nose'; the mesh nodes are 'skin', 'eye'");
+  BodyMeshOptions body;
+  body.part = "eye";
+  EXPECT_EQ(LoadBodyMesh(path, body).mesh.polygons.size(), 4u) << path;
+  EXPECT_EQ(LoadBodyMesh(path).mesh.polygons.size(), 8u) << path;
+}
+
+TEST(AssimpReader, PartSelectsOneColladaNodeAndARefusalNamesTheNodes) {
+  ExpectPartSelectsOneNode(FixturePath("mesh/skin_and_eye.dae"));
+  // In process as well (the fuzzer's route): the same selection.
+  AssimpReadOptions here;
+  here.isolation = AssimpIsolation::kInProcess;
+  EXPECT_EQ(ReadAssimpMesh(FixturePath("mesh/skin_and_eye.dae"), here, "skin").mesh.polygons.size(),
+            8u);
+  // Formats without nodes say where parts can be selected.
+  const std::string dir = TempDir("assimp_part");
+  std::ofstream(dir + "/t.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  ExpectErrorContaining(
+      [&] {
+        LoadMeshFileWithNotes(dir + "/t.obj", MeshLoadOptions{"", "skin"});
+      },
+      "glTF, FBX and Collada files only");
+}
+
+TEST(AssimpReader, PartSelectsOneFbxNodeOfTheFixtureExportedByAssimp) {
+  // Set-up: the Collada fixture exported as ASCII FBX by this Assimp (its "fbxa" exporter: the
+  // binary FBX that Assimp 5.2 writes its own importer refuses, "FBX-Tokenize ... block offset is
+  // out of range").
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(FixturePath("mesh/skin_and_eye.dae"), 0);
+  ASSERT_NE(scene, nullptr) << importer.GetErrorString();
+  const std::string path = TempDir("assimp_part_fbx") + "/skin_and_eye.fbx";
+  Assimp::Exporter exporter;
+  if (exporter.Export(scene, "fbxa", path) != aiReturn_SUCCESS) {
+    GTEST_SKIP() << "this Assimp cannot export FBX: " << exporter.GetErrorString();
+  }
+  ExpectPartSelectsOneNode(path);
 }
 
 }  // namespace
