@@ -93,6 +93,11 @@ void BodyShapeAxesOptions::Check() const {
     throw Error("body shape axes: expected 0 < foot band < shin band < 0.5");
   }
   if (!(min_foot_offset > 0.0)) throw Error("body shape axes: min_foot_offset must be > 0");
+  if (!(0.5 < neck_band_from && neck_band_from < neck_band_to && neck_band_to <= head_band_from &&
+        head_band_from < head_band_to && head_band_to <= 1.0)) {
+    throw Error("body shape axes: expected 0.5 < neck band <= head band <= 1");
+  }
+  if (!(min_face_offset > 0.0)) throw Error("body shape axes: min_face_offset must be > 0");
 }
 
 std::optional<BodyShapeAxes> AxesFromBodyShape(const Mesh& mesh, std::string* why,
@@ -135,12 +140,27 @@ std::optional<BodyShapeAxes> AxesFromBodyShape(const Mesh& mesh, std::string* wh
   double bottom = std::numeric_limits<double>::infinity();
   for (const auto& p : mesh.nodes) bottom = std::min(bottom, u.dot(p));
   const double h = axes.height;
-  Eigen::Vector3d offset =
-      BandCentre(mesh, u, bottom, bottom + options.foot_band_to * h) -
-      BandCentre(mesh, u, bottom + options.shin_band_from * h, bottom + options.shin_band_to * h);
-  offset -= offset.dot(u) * u;
-  axes.foot_offset = offset.norm();
-  if (axes.foot_offset >= options.min_foot_offset * h) axes.front = offset.normalized();
+  // The horizontal offset of band [a1, a2]'s centre from band [b1, b2]'s (fractions of h).
+  auto offset = [&](double a1, double a2, double b1, double b2) {
+    Eigen::Vector3d d = BandCentre(mesh, u, bottom + a1 * h, bottom + a2 * h) -
+                        BandCentre(mesh, u, bottom + b1 * h, bottom + b2 * h);
+    return Eigen::Vector3d(d - d.dot(u) * u);
+  };
+  const Eigen::Vector3d feet =
+      offset(0.0, options.foot_band_to, options.shin_band_from, options.shin_band_to);
+  const Eigen::Vector3d face = offset(options.head_band_from, options.head_band_to,
+                                      options.neck_band_from, options.neck_band_to);
+  axes.foot_offset = feet.norm();
+  axes.face_offset = face.norm();
+  if (axes.foot_offset >= options.min_foot_offset * h) axes.feet_front = feet.normalized();
+  if (axes.face_offset >= options.min_face_offset * h) axes.face_front = face.normalized();
+  if (axes.feet_front && axes.face_front) {
+    if (axes.feet_front->dot(*axes.face_front) > 0.0) {
+      axes.front = (*axes.feet_front + *axes.face_front).normalized();
+    }
+  } else {
+    axes.front = axes.feet_front ? axes.feet_front : axes.face_front;
+  }
   return axes;
 }
 

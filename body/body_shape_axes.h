@@ -1,7 +1,8 @@
 // Up and front of a standing body read from its shape alone (no skeleton, no flags): the up
 // axis is the end with two legs at the bottom and one head at the top, the front is where the
-// feet point. `segment` uses it to tell a mesh's axes when a file's format or the user does not,
-// and to check what they say (a glTF facing -Z, an OBJ in +Y up).
+// feet point and where the face looks (the two cues combined; unset when they disagree). `segment`
+// uses it to tell a mesh's axes when a file's format or the user does not, and to check what they
+// say (a glTF facing -Z, an OBJ in +Y up).
 #pragma once
 
 #include <Eigen/Core>
@@ -28,16 +29,28 @@ struct BodyShapeAxesOptions {
   // The feet must lie forward of the shins by at least this fraction of the height to tell
   // the front (below it the front is not told).
   double min_foot_offset = 0.01;
+  // Head band (chin 0.870 H to above the eyes 0.936 H, Winter) and neck band (above the
+  // shoulders 0.818 H, below the chin), fractions of the height from the lowest point. The
+  // head's centre of mass lies in front of the cervical spine, so the head band's centre lies
+  // forward of the neck's: measured 0.018 H on the SMPL man, 0.020 H on MakeHuman, 0.006 H on
+  // the low-poly male_base_mesh.glb (too little to tell: its feet do).
+  double head_band_from = 0.88, head_band_to = 0.95, neck_band_from = 0.84, neck_band_to = 0.87;
+  // The head must lie forward of the neck by at least this fraction of the height.
+  double min_face_offset = 0.01;
 
   void Check() const;  // throws mannequin::Error
 };
 
 struct BodyShapeAxes {
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  // unit, in the mesh's own axes
-  // Unit, perpendicular to up; unset when the feet do not tell it.
+  // Unit, perpendicular to up: the feet's and the face's fronts combined (their mean direction
+  // when they lie within 90 deg, else unset), or the one that tells; unset when neither does.
   std::optional<Eigen::Vector3d> front;
-  double height = 0.0;       // extent along up, mesh units
+  std::optional<Eigen::Vector3d> feet_front;  // where the feet point, when they tell
+  std::optional<Eigen::Vector3d> face_front;  // where the face looks, when it tells
+  double height = 0.0;                        // extent along up, mesh units
   double foot_offset = 0.0;  // how far the feet lie forward of the shins, mesh units
+  double face_offset = 0.0;  // how far the head lies forward of the neck, mesh units
 };
 
 // Tries each axis of the mesh whose extent is at least half the largest; unset (with `why`)

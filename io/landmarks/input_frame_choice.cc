@@ -81,7 +81,15 @@ std::optional<ShapeAxes> AxesFromShape(const Mesh& mesh, std::string* why) {
   ShapeAxes axes;
   axes.up = NearestAxis(body->up, &axes.up_off_degrees);
   if (body->front) axes.front = NearestAxis(*body->front, &axes.front_off_degrees, axes.up);
+  double off = 0.0;
+  if (body->feet_front) axes.feet_front = NearestAxis(*body->feet_front, &off, axes.up);
+  if (body->face_front) axes.face_front = NearestAxis(*body->face_front, &off, axes.up);
   return axes;
+}
+
+std::string ShapeAxes::FrontCue() const {
+  if (!feet_front.empty() && !face_front.empty()) return "the feet and the face point that way";
+  return face_front.empty() ? "the feet point that way" : "the face looks that way";
 }
 
 namespace {
@@ -94,7 +102,9 @@ struct AxisPick {
 bool Parallel(const std::string& a, const std::string& b) { return a.back() == b.back(); }
 
 constexpr const char* kShapeUpFrom = "the body's shape (two legs at the bottom, a head at the top)";
-constexpr const char* kShapeFrontFrom = "the body's shape (the feet point that way)";
+std::string ShapeFrontFrom(const ShapeAxes& shape) {
+  return "the body's shape (" + shape.FrontCue() + ")";
+}
 
 std::string SkeletonFrom(const SkeletonAxes& skeleton) {
   char off[96];
@@ -125,7 +135,7 @@ AxisPick PickFront(const FrameFlags& flags, const DeclaredFrame& declared,
     return {*landmarks->front, "the landmarks file"};
   }
   if (shape && !shape->front.empty() && !Parallel(shape->front, up)) {
-    return {shape->front, kShapeFrontFrom};
+    return {shape->front, ShapeFrontFrom(*shape)};
   }
   if (declared.up && declared.front && !Parallel(*declared.front, up)) {
     return {*declared.front, declared.source};
@@ -144,28 +154,40 @@ void CheckAgainstShape(const ShapeAxes& shape, const AxisPick& up, const AxisPic
                        std::vector<std::string>& warnings) {
   const bool up_differs = up.from != kShapeUpFrom && up.axis != shape.up;
   const bool front_differs = !shape.front.empty() && Parallel(shape.up, up.axis) &&
-                             front.from != kShapeFrontFrom && front.axis != shape.front;
+                             front.from != ShapeFrontFrom(shape) && front.axis != shape.front;
   if (!up_differs && !front_differs) return;
   const std::string from = up_differs ? up.from : front.from;
   warnings.push_back(Axes(up.axis, front.axis) + " (from " + from +
                      ") contradict the body's shape, " + "which has up " + shape.up +
                      (shape.front.empty() ? std::string() : ", front " + shape.front) +
-                     " (two legs at the bottom, a head at the top, the feet pointing forward); "
-                     "using " +
-                     from);
+                     " (two legs at the bottom, a head at the top, " + shape.FrontCue() +
+                     "); using " + from);
 }
 
 // A warning where the format's axes differ from those the body's shape decided.
-void CheckFormatAgainstShape(const DeclaredFrame& declared, const AxisPick& up,
-                             const AxisPick& front, std::vector<std::string>& warnings) {
+void CheckFormatAgainstShape(const DeclaredFrame& declared, const ShapeAxes& shape,
+                             const AxisPick& up, const AxisPick& front,
+                             std::vector<std::string>& warnings) {
   if (!declared.up || !declared.front) return;
-  const bool shape_up = up.from == kShapeUpFrom, shape_front = front.from == kShapeFrontFrom;
+  const bool shape_up = up.from == kShapeUpFrom;
+  const bool shape_front = !shape.front.empty() && front.from == ShapeFrontFrom(shape);
   if ((shape_up && *declared.up != up.axis) || (shape_front && *declared.front != front.axis)) {
     warnings.push_back(declared.source + " says " + Axes(*declared.up, *declared.front) +
                        ", but the body's shape has " + Axes(up.axis, front.axis) +
-                       " (two legs at the bottom, a head at the top, the feet pointing "
-                       "forward); using the body's shape (--up/--front override)");
+                       " (two legs at the bottom, a head at the top, " + shape.FrontCue() +
+                       "); using the body's shape (--up/--front override)");
   }
+}
+
+// A warning where the feet and the face disagree (a mirrored foot, a head turned back): the
+// front then came from what else there was, the format's default at most a tie-break.
+void CheckShapeCues(const ShapeAxes& shape, const AxisPick& front,
+                    std::vector<std::string>& warnings) {
+  if (shape.feet_front.empty() || shape.face_front.empty() || !shape.front.empty()) return;
+  if (front.from == "--front") return;
+  warnings.push_back("the body's feet point " + shape.feet_front + " but its face looks " +
+                     shape.face_front + "; front " + front.axis + " from " + front.from +
+                     " (--front decides)");
 }
 
 }  // namespace
@@ -208,7 +230,8 @@ ChosenFrame ChooseMeshFrame(const FrameFlags& flags, const DeclaredFrame& declar
                            "the flags");
   } else if (!skeleton && shape) {
     CheckAgainstShape(*shape, up, front, out.warnings);
-    CheckFormatAgainstShape(declared, up, front, out.warnings);
+    CheckFormatAgainstShape(declared, *shape, up, front, out.warnings);
+    CheckShapeCues(*shape, front, out.warnings);
   }
   if (landmarks && !landmarks->up && !skeleton && !why.empty()) {
     out.notes.push_back("axes: the landmarks do not tell the axes (" + why + ")");

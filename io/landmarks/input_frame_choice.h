@@ -34,11 +34,17 @@ std::optional<SkeletonAxes> AxesFromSkeleton(const JointLandmarks& landmarks,
                                              std::string* why = nullptr);
 
 // Up and front read from the mesh's own shape (body/body_shape_axes.h: two legs at the bottom,
-// a head at the top, the feet pointing forward), snapped to signed axes of the mesh.
+// a head at the top, the feet pointing forward and the face looking forward), snapped to signed
+// axes of the mesh.
 struct ShapeAxes {
   std::string up;
-  std::string front;  // empty when the feet do not tell it
+  std::string front;  // empty when neither feet nor face tell it, or when they disagree
+  std::string feet_front, face_front;  // what each cue says; empty when it does not tell
   double up_off_degrees = 0.0, front_off_degrees = 0.0;
+
+  // What told the front, for the notes: "the feet point that way", "the face looks that way"
+  // or "the feet and the face point that way".
+  std::string FrontCue() const;
 };
 
 // Unset (with `why`) when the mesh does not look like a standing body.

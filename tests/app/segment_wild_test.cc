@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -380,6 +382,61 @@ TEST(SegmentWildCli, SmplFromMeshAndOutAloneStandsAlignsAndBendsAtItsOwnElbows) 
               "0", "--out", dir + "/aligned", "--report", dir + "/align.json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_LE(ReadJson(dir + "/align.json")["rms"].get<double>(), 0.005);
+}
+
+// The SMPL man (file axes: +Y up, +Z front, feet at y = 0) with the feet of the chosen sides
+// (right: x < 0) turned back to front about their shin's centre (nodes below 5 % of the
+// height): a foot pointing backwards.
+Mesh SmplWithFeetTurnedBack(const std::string& obj, bool right, bool left) {
+  Mesh mesh = ReadObjFile(obj);
+  double top = 0.0;
+  for (const auto& p : mesh.nodes) top = std::max(top, p.y());
+  std::array<double, 2> shin_z{}, count{};
+  for (const auto& p : mesh.nodes) {
+    if (p.y() > 0.08 * top && p.y() < 0.14 * top) {
+      shin_z[p.x() > 0.0] += p.z();
+      ++count[p.x() > 0.0];
+    }
+  }
+  for (int side = 0; side < 2; ++side) shin_z[side] /= count[side];
+  for (auto& p : mesh.nodes) {
+    const int side = p.x() > 0.0;
+    if (p.y() < 0.05 * top && (side == 0 ? right : left)) p.z() = 2.0 * shin_z[side] - p.z();
+  }
+  return mesh;
+}
+
+// Facing from the face as well as the feet (issue 25): the SMPL man turned to face +X (both
+// cues agree), with one foot turned back (the feet no longer tell; the face does), and with both
+// feet turned back in a glb (the cues disagree: a warning, glTF's +Z front the tie-break).
+TEST(SegmentWildCli, FacingComesFromTheFaceAsWellAsTheFeet) {
+  const std::string obj = SharedDataPath("bodies/smpl_man_tpose.obj");
+  MANNEQUIN_REQUIRE_SHARED_DATA(obj);
+  const std::string dir = TempDir("segment_wild_face");
+  Mesh turned = ReadObjFile(obj);
+  for (auto& p : turned.nodes) p = Eigen::Vector3d(p.z(), p.y(), -p.x());  // front +Z -> +X
+  WriteObjFile(dir + "/turned.obj", turned);
+  auto r = RunCli({"landmarks", "--mesh", dir + "/turned.obj", "--out", dir + "/turned.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(
+      Contains(r.err, "front x from the body's shape (the feet and the face point that way)"))
+      << r.err;
+  WriteObjFile(dir + "/one_foot.obj", SmplWithFeetTurnedBack(obj, true, false));
+  r = RunCli({"landmarks", "--mesh", dir + "/one_foot.obj", "--out", dir + "/one_foot.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.err, "front z from the body's shape (the face looks that way)")) << r.err;
+  // Both feet back, as a glb (scan axes in, glTF's +Y up, +Z front out).
+  Mesh both = SmplWithFeetTurnedBack(obj, true, true);
+  for (auto& p : both.nodes) p = Eigen::Vector3d(p.z(), p.x(), p.y());  // file -> scan axes
+  GltfAnimation glb;
+  glb.joints.push_back({"body", -1, {Eigen::Quaterniond::Identity()}, {Eigen::Vector3d::Zero()}});
+  glb.parts.push_back({"body", &both, 0});
+  glb.times_s = {0.0};
+  WriteAnimatedGlb(dir + "/feet_back.glb", glb);
+  r = RunCli({"landmarks", "--mesh", dir + "/feet_back.glb", "--out", dir + "/feet_back.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.err, "the body's feet point -z but its face looks z; front z from glTF"))
+      << r.err;
 }
 
 }  // namespace
