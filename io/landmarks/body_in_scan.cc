@@ -99,6 +99,20 @@ double CheckSize(const BodyInScanRequest& request, const Mesh& mesh, ChosenFrame
   return scale;
 }
 
+// EstimateLandmarks, its refusal carrying the axes warnings: a body read in the wrong axes (its
+// feet and face disagreeing, the defaults deciding) is refused there, and the warnings that say
+// why are notes a refusal never prints.
+AutoLandmarks EstimateLandmarksSayingTheAxesWarnings(const Mesh& mesh, const ChosenFrame& frame) {
+  try {
+    return EstimateLandmarks(mesh);
+  } catch (const Error& e) {
+    if (frame.warnings.empty()) throw;
+    std::string why = e.problem();
+    for (const auto& w : frame.warnings) why += "; warning: " + w;
+    throw Error(e.where(), why);
+  }
+}
+
 }  // namespace
 
 BodyInScan LoadBodyInScan(const BodyInScanRequest& request) {
@@ -160,7 +174,7 @@ BodyInScan LoadBodyInScan(const BodyInScanRequest& request) {
   for (const auto& n : frame.notes) out.notes.push_back(n);
   for (const auto& w : frame.warnings) out.notes.push_back("warning: " + w);
   if (!found) {
-    const AutoLandmarks estimated = EstimateLandmarks(out.mesh);
+    const AutoLandmarks estimated = EstimateLandmarksSayingTheAxesWarnings(out.mesh, frame);
     out.landmarks = estimated.landmarks;
     out.notes.push_back(estimate ? std::string(kEstimateNote) +
                                        " joint centres estimated from the mesh's shape (a skin, "

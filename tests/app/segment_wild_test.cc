@@ -408,7 +408,8 @@ Mesh SmplWithFeetTurnedBack(const std::string& obj, bool right, bool left) {
 
 // Facing from the face as well as the feet (issue 25): the SMPL man turned to face +X (both
 // cues agree), with one foot turned back (the feet no longer tell; the face does), and with both
-// feet turned back in a glb (the cues disagree: a warning, glTF's +Z front the tie-break).
+// feet turned back (the cues disagree: a warning; in a glb glTF's +Z front breaks the tie, in an
+// OBJ the default x is wrong and the refusal carries the warning).
 TEST(SegmentWildCli, FacingComesFromTheFaceAsWellAsTheFeet) {
   const std::string obj = SharedDataPath("bodies/smpl_man_tpose.obj");
   MANNEQUIN_REQUIRE_SHARED_DATA(obj);
@@ -425,8 +426,17 @@ TEST(SegmentWildCli, FacingComesFromTheFaceAsWellAsTheFeet) {
   r = RunCli({"landmarks", "--mesh", dir + "/one_foot.obj", "--out", dir + "/one_foot.yaml"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(Contains(r.err, "front z from the body's shape (the face looks that way)")) << r.err;
-  // Both feet back, as a glb (scan axes in, glTF's +Y up, +Z front out).
+  // Both feet back in an OBJ: no format to break the tie, the default x is wrong and the body
+  // is refused; the refusal says why.
   Mesh both = SmplWithFeetTurnedBack(obj, true, true);
+  WriteObjFile(dir + "/feet_back.obj", both);
+  r = RunCli({"landmarks", "--mesh", dir + "/feet_back.obj", "--out", dir + "/feet_back.yaml"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err,
+                       "warning: the body's feet point -z but its face looks z; front x from the "
+                       "defaults (--front decides)"))
+      << r.err;
+  // As a glb (scan axes in, glTF's +Y up, +Z front out): glTF's front breaks the tie.
   for (auto& p : both.nodes) p = Eigen::Vector3d(p.z(), p.x(), p.y());  // file -> scan axes
   GltfAnimation glb;
   glb.joints.push_back({"body", -1, {Eigen::Quaterniond::Identity()}, {Eigen::Vector3d::Zero()}});
