@@ -1,11 +1,12 @@
 // AxesFromBodyShape on the synthetic fixture mannequin turned into other axes (its legs, head
-// and feet known): up is the end with two legs at the bottom, front where the feet point; a
-// shape with no legs tells nothing.
+// and feet known): up is the end with two legs at the bottom, front where the feet point and
+// the face looks; a shape with no legs tells nothing.
 #include "body/body_shape_axes.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <numbers>
 
 #include "body/segmentation.h"
@@ -51,6 +52,43 @@ TEST(BodyShapeAxes, UpsideDownBodyHasUpAlongMinusZ) {
   const auto axes = AxesFromBodyShape(SyntheticBodyIn(flipped));
   ASSERT_TRUE(axes);
   EXPECT_LE((axes->up + Eigen::Vector3d::UnitZ()).norm(), kAxisTolerance);
+}
+
+// The fixture's head moved forward over its neck (nodes above 88 % of the height, by 3 % of it):
+// a face looking +x. With its feet turned back (nodes below 5 %, mirrored about x = 0 where the
+// shins stand) the feet point -x: the cues disagree and the front is left to the caller.
+TEST(BodyShapeAxes, FaceAndFeetCombineAndLeaveTheFrontUnsetWhenTheyDisagree) {
+  Mesh body = SyntheticBodyIn(Eigen::Matrix3d::Identity());
+  double lo = body.nodes[0].z(), hi = lo;
+  for (const auto& p : body.nodes) {
+    lo = std::min(lo, p.z());
+    hi = std::max(hi, p.z());
+  }
+  const double h = hi - lo;
+  for (auto& p : body.nodes) {
+    if (p.z() > lo + 0.88 * h) p.x() += 0.03 * h;
+  }
+  auto axes = AxesFromBodyShape(body);
+  ASSERT_TRUE(axes && axes->front && axes->feet_front && axes->face_front);
+  EXPECT_GT(axes->face_front->x(), 0.95);
+  EXPECT_GT(axes->front->x(), 0.95);  // both cues: their mean direction
+  double shin_x = 0.0;
+  int shin_nodes = 0;
+  for (const auto& p : body.nodes) {
+    if (p.z() > lo + 0.08 * h && p.z() < lo + 0.14 * h) {
+      shin_x += p.x();
+      ++shin_nodes;
+    }
+  }
+  shin_x /= shin_nodes;
+  for (auto& p : body.nodes) {
+    if (p.z() < lo + 0.05 * h) p.x() = 2.0 * shin_x - p.x();
+  }
+  axes = AxesFromBodyShape(body);
+  ASSERT_TRUE(axes && axes->feet_front && axes->face_front);
+  EXPECT_LT(axes->feet_front->x(), -0.95);
+  EXPECT_GT(axes->face_front->x(), 0.95);
+  EXPECT_FALSE(axes->front);
 }
 
 TEST(BodyShapeAxes, ABoxTellsNothing) {
