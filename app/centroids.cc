@@ -1,9 +1,12 @@
 // mannequin centroids FILE... [--json]: boundary loops and their centroids per file.
+#include <filesystem>
 #include <iostream>
+#include <system_error>
 
 #include "app/command.h"
 #include "app/commands.h"
 #include "app/file_options.h"
+#include "app/heap_reserve.h"
 #include "body/edge_loops.h"
 #include "io/mesh/load_mesh.h"
 #include "io/report/centroids_report.h"
@@ -27,6 +30,13 @@ void AddCentroidsCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--group", options->group, "OBJ: read only this g/o group (e.g. body)")
       ->capture_default_str();
   OnRun(cmd, options, exit_code, [](Options& o) {
+    std::uintmax_t input_bytes = 0;
+    for (const auto& path : o.files) {
+      std::error_code ec;
+      const std::uintmax_t size = std::filesystem::file_size(path, ec);
+      if (!ec) input_bytes += size;
+    }
+    ReserveHeapForInput(input_bytes);
     std::vector<Mesh> meshes;
     meshes.reserve(o.files.size());
     std::vector<CentroidsEntry> entries;

@@ -49,6 +49,61 @@ double FastDouble(const TextReader& in, std::string_view token, const Field& fie
   return in.ParseDouble(token, field());
 }
 
+// Whitespace as TextReader splits tokens at (the line itself holds no '\n').
+bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+// A fast scanner over one record line: `count` whitespace-separated numbers, read in place
+// (no token vector). It only accepts what the token-by-token path (TokensInto, FastInt,
+// FastDouble) would accept with the same value; on anything else (a '+', a long or odd token,
+// a wrong count) it returns false and the caller re-reads the line that way, which gives the
+// message. So it changes speed, never results or errors.
+class LineScanner {
+ public:
+  explicit LineScanner(std::string_view line) : p_(line.data()), end_(line.data() + line.size()) {}
+
+  // A plain decimal integer of at most 18 digits (from_chars would give the same value).
+  bool Int(long long& value) {
+    if (!StartToken()) return false;
+    const bool negative = *p_ == '-';
+    const char* q = p_ + (negative ? 1 : 0);
+    const char* const first_digit = q;
+    long long v = 0;
+    while (q != end_ && *q >= '0' && *q <= '9' && q - first_digit < 18) {
+      v = v * 10 + (*q - '0');
+      ++q;
+    }
+    if (q == first_digit || !EndOfToken(q)) return false;
+    value = negative ? -v : v;
+    p_ = q;
+    return true;
+  }
+
+  // A finite double as from_chars reads it.
+  bool Double(double& value) {
+    if (!StartToken()) return false;
+    const auto [q, ec] = std::from_chars(p_, end_, value);
+    if (ec != std::errc() || !EndOfToken(q) || !std::isfinite(value)) return false;
+    p_ = q;
+    return true;
+  }
+
+  // Nothing but whitespace left.
+  bool AtEnd() {
+    while (p_ != end_ && IsBlank(*p_)) ++p_;
+    return p_ == end_;
+  }
+
+ private:
+  bool StartToken() {
+    if (!AtEnd()) return true;
+    return false;
+  }
+  bool EndOfToken(const char* q) const { return q == end_ || IsBlank(*q); }
+
+  const char* p_;
+  const char* end_;
+};
+
 }  // namespace
 
 namespace {
@@ -87,58 +142,91 @@ long long ReadHeader(TextReader& in, BodySegment& seg) {
   return node_count;
 }
 
-// The node and element loops run once per line of a 230k-polygon scan: they parse without
-// building field names, and build them (`field()`) only to throw.
+// The node and element loops run once per line of a 230k-polygon scan: a line is scanned in
+// place (LineScanner), and field names (`field()`) are built only to throw.
+// One node line token by token (the slow path, which names what is wrong).
 template <typename Field>
-void NextRecord(TextReader& in, const Field& field, std::size_t count,
-                std::vector<std::string_view>& tokens) {
-  if (!in.NextNonBlankLine()) {
-    throw Error(ErrorLocation{in.name(), in.line_number() + 1, field()},
-                "unexpected end of file, expected " + field());
-  }
+void ReadNodeTokens(TextReader& in, const Field& field, std::vector<std::string_view>& tokens,
+                    long long& number, Eigen::Vector3d& p) {
   in.TokensInto(tokens);
-  if (tokens.size() != count) {
-    in.Fail(field(),
-            "expected " + std::to_string(count) + " values, got " + std::to_string(tokens.size()));
+  if (tokens.size() != 4) {
+    in.Fail(field(), "expected 4 values, got " + std::to_string(tokens.size()));
+  }
+  number = FastInt(in, tokens[0], [] { return std::string("node number"); });
+  if (number < 1 || number > kMaxCount) in.Fail("node number", "expected a node number >= 1");
+  for (int c = 0; c < 3; ++c) {
+    p[c] = FastDouble(in, tokens[c + 1],
+                      [&] { return "node " + std::to_string(number) + " " + "xyz"[c]; });
   }
 }
 
-// `node_count` node lines into `mesh`; returns the line of each node (for the
-// duplicate-number message).
-std::vector<int> ReadNodes(TextReader& in, long long node_count, Mesh& mesh) {
+// The file line of each node, for the duplicate-number message. Nodes usually sit on
+// consecutive lines, so a table is only kept from the first blank line on.
+class NodeLines {
+ public:
+  void Add(int line) {
+    if (count_ == 0) first_ = line;
+    if (lines_.empty() && line == first_ + count_) {
+      ++count_;
+      return;
+    }
+    if (lines_.empty()) {
+      for (int i = 0; i < count_; ++i) lines_.push_back(first_ + i);
+    }
+    lines_.push_back(line);
+    ++count_;
+  }
+  int operator[](long long i) const {
+    return lines_.empty() ? first_ + static_cast<int>(i) : lines_[i];
+  }
+
+ private:
+  int first_ = 0;
+  int count_ = 0;
+  std::vector<int> lines_;  // empty while the lines are consecutive
+};
+
+// `node_count` node lines into `mesh`; returns the line of each node.
+NodeLines ReadNodes(TextReader& in, long long node_count, Mesh& mesh) {
   std::vector<std::string_view> tokens;
   mesh.nodes.reserve(node_count);
   mesh.node_numbers.reserve(node_count);
-  std::vector<int> node_line;
-  node_line.reserve(node_count);
+  NodeLines node_line;
   for (long long i = 0; i < node_count; ++i) {
     const auto field = [&] {
       return "node line " + std::to_string(i + 1) + " of " + std::to_string(node_count) +
              " (number x y z)";
     };
-    NextRecord(in, field, 4, tokens);
-    const long long number = FastInt(in, tokens[0], [] { return std::string("node number"); });
-    if (number < 1 || number > kMaxCount) in.Fail("node number", "expected a node number >= 1");
-    Eigen::Vector3d p;
-    for (int c = 0; c < 3; ++c) {
-      p[c] = FastDouble(in, tokens[c + 1],
-                        [&] { return "node " + std::to_string(number) + " " + "xyz"[c]; });
+    if (!in.NextNonBlankLine()) {
+      throw Error(ErrorLocation{in.name(), in.line_number() + 1, field()},
+                  "unexpected end of file, expected " + field());
     }
-    node_line.push_back(in.line_number());
+    long long number = 0;
+    Eigen::Vector3d p;
+    LineScanner scan(in.line());
+    if (!(scan.Int(number) && number >= 1 && number <= kMaxCount && scan.Double(p[0]) &&
+          scan.Double(p[1]) && scan.Double(p[2]) && scan.AtEnd())) {
+      ReadNodeTokens(in, field, tokens, number, p);
+    }
+    node_line.Add(in.line_number());
     mesh.nodes.push_back(p);
     mesh.node_numbers.push_back(static_cast<int>(number));
   }
   return node_line;
 }
 
-// Node number -> index: a dense table when the numbers are (nearly) 1..n, else a hash map.
-// Throws on a repeated number.
+// Node number -> index: none when the numbers are 1..n in order (the usual file), a dense
+// table when they are nearly so, else a hash map. Throws on a repeated number.
 class NodeIndex {
  public:
-  NodeIndex(const TextReader& in, const Mesh& mesh, const std::vector<int>& node_line) {
+  NodeIndex(const TextReader& in, const Mesh& mesh, const NodeLines& node_line) {
     const long long node_count = static_cast<long long>(mesh.node_numbers.size());
-    for (const int number : mesh.node_numbers)
-      max_number_ = std::max<long long>(max_number_, number);
+    sequential_ = true;
+    for (long long i = 0; i < node_count; ++i) {
+      sequential_ = sequential_ && mesh.node_numbers[i] == i + 1;
+      max_number_ = std::max<long long>(max_number_, mesh.node_numbers[i]);
+    }
+    if (sequential_) return;
     dense_ = max_number_ <= 4 * node_count + 1024;
     dense_index_.assign(dense_ ? max_number_ + 1 : 0, -1);
     if (!dense_) sparse_index_.reserve(node_count);
@@ -158,6 +246,8 @@ class NodeIndex {
 
   // The index of node `number`, or -1.
   int operator()(long long number) const {
+    if (sequential_)
+      return number >= 1 && number <= max_number_ ? static_cast<int>(number - 1) : -1;
     if (dense_) return number >= 0 && number <= max_number_ ? dense_index_[number] : -1;
     const auto it = sparse_index_.find(number);
     return it == sparse_index_.end() ? -1 : it->second;
@@ -165,6 +255,7 @@ class NodeIndex {
 
  private:
   long long max_number_ = 0;
+  bool sequential_ = false;  // numbers 1..n in order: the index is the number - 1
   bool dense_ = true;
   std::vector<int> dense_index_;
   std::unordered_map<long long, int> sparse_index_;
@@ -184,22 +275,18 @@ long long ReadMisc(TextReader& in, BodySegment& seg) {
   return element_count;
 }
 
-// One element line's polygon (its node numbers resolved through `index`).
-Polygon ReadElement(const TextReader& in, const std::vector<std::string_view>& tokens,
+// The polygon of an element whose numbers are read: its node numbers resolved through
+// `index`, a triangle when n3 == n4.
+Polygon MakeElement(const TextReader& in, int number, int material, const long long (&numbers)[4],
                     const NodeIndex& index) {
   Polygon p;
-  p.number = static_cast<int>(FastInt(
-      in, tokens[0], [] { return std::string("element number"); }, true));
+  p.number = number;
+  p.material = material;
   const auto element = [&] { return "element " + std::to_string(p.number); };
-  p.material = static_cast<int>(FastInt(
-      in, tokens[1], [&] { return element() + " material"; }, true));
-  long long numbers[4];
   for (int k = 0; k < 4; ++k) {
-    const auto nfield = [&] { return element() + " node " + std::to_string(k + 1); };
-    numbers[k] = FastInt(in, tokens[k + 2], nfield);
     p.nodes[k] = index(numbers[k]);
     if (p.nodes[k] < 0) {
-      in.Fail(nfield(),
+      in.Fail(element() + " node " + std::to_string(k + 1),
               "refers to node " + std::to_string(numbers[k]) + ", which the file does not define");
     }
   }
@@ -216,11 +303,56 @@ Polygon ReadElement(const TextReader& in, const std::vector<std::string_view>& t
   return p;
 }
 
+// One element line token by token (the slow path, which names a bad token).
+Polygon ReadElementTokens(const TextReader& in, const std::vector<std::string_view>& tokens,
+                          const NodeIndex& index) {
+  const int number = static_cast<int>(FastInt(
+      in, tokens[0], [] { return std::string("element number"); }, true));
+  const auto element = [&] { return "element " + std::to_string(number); };
+  const int material = static_cast<int>(FastInt(
+      in, tokens[1], [&] { return element() + " material"; }, true));
+  long long numbers[4] = {};
+  for (int k = 0; k < 4; ++k) {
+    numbers[k] =
+        FastInt(in, tokens[k + 2], [&] { return element() + " node " + std::to_string(k + 1); });
+    // A node the file does not define is named before the next token is read.
+    if (index(numbers[k]) < 0) break;
+  }
+  return MakeElement(in, number, material, numbers, index);
+}
+
+// The next element line: scanned in place, or token by token when anything looks unusual.
+template <typename Field>
+Polygon ReadElement(TextReader& in, const Field& field, std::vector<std::string_view>& tokens,
+                    const NodeIndex& index) {
+  if (!in.NextNonBlankLine()) {
+    throw Error(ErrorLocation{in.name(), in.line_number() + 1, field()},
+                "unexpected end of file, expected " + field());
+  }
+  long long values[6];
+  LineScanner scan(in.line());
+  bool scanned = true;
+  for (int k = 0; k < 6 && scanned; ++k) scanned = scan.Int(values[k]);
+  const auto fits_int = [](long long v) {
+    return v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max();
+  };
+  if (scanned && scan.AtEnd() && fits_int(values[0]) && fits_int(values[1])) {
+    const long long numbers[4] = {values[2], values[3], values[4], values[5]};
+    return MakeElement(in, static_cast<int>(values[0]), static_cast<int>(values[1]), numbers,
+                       index);
+  }
+  in.TokensInto(tokens);
+  if (tokens.size() != 6) {
+    in.Fail(field(), "expected 6 values, got " + std::to_string(tokens.size()));
+  }
+  return ReadElementTokens(in, tokens, index);
+}
+
 // The records of a segment file (SPEC 4.1), from a reader over a string or a mapped file.
 BodySegment ParseSegment(TextReader in) {
   BodySegment seg;
   const long long node_count = ReadHeader(in, seg);
-  const std::vector<int> node_line = ReadNodes(in, node_count, seg.mesh);
+  const NodeLines node_line = ReadNodes(in, node_count, seg.mesh);
   const NodeIndex index(in, seg.mesh, node_line);
   const long long element_count = ReadMisc(in, seg);
   std::vector<std::string_view> tokens;
@@ -230,8 +362,7 @@ BodySegment ParseSegment(TextReader in) {
       return "element line " + std::to_string(e + 1) + " of " + std::to_string(element_count) +
              " (number material n1 n2 n3 n4)";
     };
-    NextRecord(in, field, 6, tokens);
-    seg.mesh.polygons.push_back(ReadElement(in, tokens, index));
+    seg.mesh.polygons.push_back(ReadElement(in, field, tokens, index));
   }
   if (in.NextNonBlankLine()) {
     in.Fail("end of file", "unexpected content after the " + std::to_string(element_count) +
