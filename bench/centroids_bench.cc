@@ -11,6 +11,7 @@
 #include <cmath>
 #include <ctime>
 #include <filesystem>
+#include <map>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -194,17 +195,20 @@ MANNEQUIN_BASELINE({"edge loops + centroids, 8,000 polygons, vs all-pairs matchi
                     "BM_CentroidsLinear/8000", "BM_CentroidsQuadraticBaseline/8000",
                     bench::Clock::kCpu, 1.0,
                     "230k polygons < 100 ms (see BM_CentroidsLinear/230000)"});
-// The 230k tube as a file, and the whole `mannequin centroids` on it: reading the file is
-// most of the command (the in-process figure above leaves it out).
-const std::string& TubeFile() {
-  static const std::string path = [] {
-    const std::string p =
-        (std::filesystem::temp_directory_path() / "mannequin_bench_tube230k.seg").string();
-    WriteStringAtomically(p, TubeText(230000));
-    return p;
-  }();
+// The tubes as files, and the whole `mannequin centroids` on them: reading the file and
+// starting the process are most of the command (the in-process figures above leave them out).
+const std::string& TubeFile(int polygons) {
+  static std::map<int, std::string> paths;
+  std::string& path = paths[polygons];
+  if (path.empty()) {
+    path = (std::filesystem::temp_directory_path() /
+            ("mannequin_bench_tube" + std::to_string(polygons / 1000) + "k.seg"))
+               .string();
+    WriteStringAtomically(path, TubeText(polygons));
+  }
   return path;
 }
+const std::string& TubeFile() { return TubeFile(230000); }
 
 // As the command reads it (io/mesh/load_mesh.h: the file mapped into the parser).
 void BM_CentroidsFromFile(benchmark::State& state) {
@@ -238,7 +242,7 @@ MANNEQUIN_BASELINE({"edge loops + centroids from the 230k-polygon file: mapped v
 // The whole command, one process per run (wall clock, start-up included); counter child_cpu_ms
 // is the command's own CPU time (user + system), which a loaded machine does not inflate.
 void BM_CentroidsCommand(benchmark::State& state) {
-  const std::string& path = TubeFile();
+  const std::string& path = TubeFile(static_cast<int>(state.range(0)));
   const auto children_cpu_ms = [] {
     rusage usage{};
     getrusage(RUSAGE_CHILDREN, &usage);
@@ -255,7 +259,37 @@ void BM_CentroidsCommand(benchmark::State& state) {
   state.counters["child_cpu_ms"] =
       (children_cpu_ms() - before) / std::max<double>(1, state.iterations());
 }
-BENCHMARK(BM_CentroidsCommand)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CentroidsCommand)
+    ->Arg(32000)
+    ->Arg(230000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// QUADRATIC BASELINE on the 32k file as the method's program runs: read the file, match every
+// side against every other, chain the boundary (one run: ~5 s).
+void BM_CentroidsQuadraticFromFile(benchmark::State& state) {
+  const std::string& path = TubeFile(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const Mesh mesh = ReadSegmentFile(path).WorldMesh();
+    auto centroids = QuadraticBaselineCentroids(mesh);
+    benchmark::DoNotOptimize(centroids);
+    if (centroids.size() != 2) state.SkipWithError("expected two loops");
+  }
+}
+BENCHMARK(BM_CentroidsQuadraticFromFile)
+    ->Arg(32000)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+MANNEQUIN_BASELINE(
+    {"`mannequin centroids` on the 32k-polygon file (a process) vs the quadratic "
+     "method reading it",
+     "BM_CentroidsCommand/32000/real_time",
+     "BM_CentroidsQuadraticFromFile/32000/iterations:1/real_time", bench::Clock::kReal, 1.0,
+     ">= 200"});
+MANNEQUIN_BASELINE({"`mannequin centroids` on the 230k-polygon file (a process) vs in-process",
+                    "BM_CentroidsCommand/230000/real_time", "BM_CentroidsFromFile",
+                    bench::Clock::kReal, 1.0, "command < 100 ms"});
 
 // Not run at 32k and beyond: 16x the 8k time per quadrupling (about 4.5 s CPU at 32k, 4 min
 // at 230k), which is the point of the comparison.

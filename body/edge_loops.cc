@@ -13,6 +13,9 @@
 namespace mannequin {
 namespace {
 
+// The index after k around a polygon of `size` nodes (no division in the hot loops).
+inline int NextCorner(int k, int size) { return k + 1 == size ? 0 : k + 1; }
+
 // Sides are bucketed by their smaller node (a counting sort), so finding all uses of a side
 // costs O(bucket) and the whole pass is linear in the number of polygon sides.
 struct SideTable {
@@ -28,7 +31,7 @@ struct SideTable {
     bucket_start.assign(n + 1, 0);
     for (const Polygon& p : mesh.polygons) {
       for (int k = 0; k < p.size; ++k) {
-        const int a = p.nodes[k], b = p.nodes[(k + 1) % p.size];
+        const int a = p.nodes[k], b = p.nodes[NextCorner(k, p.size)];
         ++bucket_start[std::min(a, b) + 1];
       }
     }
@@ -38,15 +41,27 @@ struct SideTable {
     for (int pi = 0; pi < static_cast<int>(mesh.polygons.size()); ++pi) {
       const Polygon& p = mesh.polygons[pi];
       for (int k = 0; k < p.size; ++k) {
-        const int a = p.nodes[k], b = p.nodes[(k + 1) % p.size];
+        const int a = p.nodes[k], b = p.nodes[NextCorner(k, p.size)];
         uses[fill[std::min(a, b)]++] = Use{std::max(a, b), pi};
       }
     }
+    const auto before = [](const Use& x, const Use& y) {
+      return x.other != y.other ? x.other < y.other : x.polygon < y.polygon;
+    };
     for (int v = 0; v < n; ++v) {
-      std::sort(uses.begin() + bucket_start[v], uses.begin() + bucket_start[v + 1],
-                [](const Use& x, const Use& y) {
-                  return x.other != y.other ? x.other < y.other : x.polygon < y.polygon;
-                });
+      Use* const first = uses.data() + bucket_start[v];
+      Use* const last = uses.data() + bucket_start[v + 1];
+      if (last - first > 16) {
+        std::sort(first, last, before);
+        continue;
+      }
+      // A node has a handful of sides: an insertion sort (the same order: `before` is total).
+      for (Use* i = first + 1; i < last; ++i) {
+        const Use u = *i;
+        Use* j = i;
+        for (; j > first && before(u, *(j - 1)); --j) *j = *(j - 1);
+        *j = u;
+      }
     }
   }
 
@@ -160,7 +175,8 @@ void FindDegenerateParts(const Mesh& mesh, MeshDiagnostics& diag) {
     double longest = 0.0;
     for (int k = 0; k < p.size; ++k) {
       longest = std::max(
-          longest, (mesh.nodes[p.nodes[(k + 1) % p.size]] - mesh.nodes[p.nodes[k]]).squaredNorm());
+          longest,
+          (mesh.nodes[p.nodes[NextCorner(k, p.size)]] - mesh.nodes[p.nodes[k]]).squaredNorm());
     }
     if (PolygonAreaTwice(mesh, p) <= 1e-12 * longest || longest == 0.0) {
       diag.degenerate_polygons.push_back(pi);
@@ -191,7 +207,7 @@ std::vector<BoundarySide> FindBoundarySides(const Mesh& mesh, const SideTable& t
         const Polygon& p = mesh.polygons[pi];
         bool forward = false;
         for (int k = 0; k < p.size; ++k) {
-          forward = forward || (p.nodes[k] == v && p.nodes[(k + 1) % p.size] == w);
+          forward = forward || (p.nodes[k] == v && p.nodes[NextCorner(k, p.size)] == w);
         }
         boundary.push_back(forward ? BoundarySide{v, w, pi} : BoundarySide{w, v, pi});
       }

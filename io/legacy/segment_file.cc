@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <unordered_map>
 
@@ -78,9 +79,13 @@ class LineScanner {
     return true;
   }
 
-  // A finite double as from_chars reads it.
+  // A finite double as from_chars reads it. Plain decimals ("-0.11182696": digits, a point,
+  // digits, no exponent) of at most 15 digits are read here: the digits as an
+  // exact integer divided by an exact power of ten is one correctly rounded operation, so the
+  // value is the one from_chars gives (Clinger's fast path). Anything else goes to from_chars.
   bool Double(double& value) {
     if (!StartToken()) return false;
+    if (PlainDecimal(value)) return true;
     const auto [q, ec] = std::from_chars(p_, end_, value);
     if (ec != std::errc() || !EndOfToken(q) || !std::isfinite(value)) return false;
     p_ = q;
@@ -99,6 +104,28 @@ class LineScanner {
     return false;
   }
   bool EndOfToken(const char* q) const { return q == end_ || IsBlank(*q); }
+
+  bool PlainDecimal(double& value) {
+    static constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                              1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                              1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    const bool negative = *p_ == '-';
+    const char* q = p_ + (negative ? 1 : 0);
+    std::uint64_t digits = 0;
+    int count = 0;
+    const char* const integer_start = q;
+    for (; q != end_ && *q >= '0' && *q <= '9'; ++q, ++count) digits = digits * 10 + (*q - '0');
+    if (q == integer_start || q == end_ || *q != '.') return false;
+    const char* const fraction_start = ++q;
+    for (; q != end_ && *q >= '0' && *q <= '9'; ++q, ++count) digits = digits * 10 + (*q - '0');
+    const long decimals = q - fraction_start;
+    // 15 digits keep `digits` below 2^53 (exact as a double); 10^22 is the last exact power.
+    if (decimals == 0 || count > 15 || decimals > 22 || !EndOfToken(q)) return false;
+    const double magnitude = static_cast<double>(digits) / kPowersOfTen[decimals];
+    value = negative ? -magnitude : magnitude;
+    p_ = q;
+    return true;
+  }
 
   const char* p_;
   const char* end_;

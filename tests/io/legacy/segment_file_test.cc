@@ -2,6 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <random>
+
 #include "body/edge_loops.h"
 #include "io/text_reader.h"
 #include "tests/support/test_support.h"
@@ -49,6 +55,58 @@ TEST(SegmentFile, AppendixSphereIsClosed) {
   const EdgeLoopResult loops = FindEdgeLoops(seg.mesh);
   EXPECT_TRUE(loops.loops.empty());
   EXPECT_TRUE(loops.diagnostics.Clean());
+}
+
+// The node lines are scanned in place with a fast path for plain decimals; every value must be
+// the one std::from_chars gives for the same token, bit for bit, including the cases at the
+// fast path's limits (15 digits, 22 decimals, signed zeros) and the ones it hands on (16+
+// digits, exponents, a leading '+', numbers without a digit on one side of the point).
+TEST(SegmentFile, NodeCoordinatesReadAsFromChars) {
+  std::vector<std::string> tokens = {"0.0",
+                                     "-0.0",
+                                     "-0.00000000",
+                                     "1.5",
+                                     "0.11182696",
+                                     "123456789012.345",
+                                     "1234567890.12345",
+                                     "12345678901.2345678",
+                                     "0.0000000000000000000001",
+                                     "0.00000000000000000000001",
+                                     "1e-3",
+                                     "-2.5E2",
+                                     "+0.5",
+                                     "7",
+                                     "-7",
+                                     "0.1000000000000000055511151231257827",
+                                     "9007199254740993.0",
+                                     "00012.50"};
+  std::mt19937 rng(27);
+  for (int i = 0; i < 2000; ++i) {
+    const int decimals = static_cast<int>(rng() % 17);
+    char buffer[64];
+    const double v = std::uniform_real_distribution<double>(-5000.0, 5000.0)(rng) /
+                     std::pow(10.0, static_cast<double>(rng() % 8));
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
+    tokens.push_back(buffer);
+  }
+  std::string text = "NUMBERS\n" + std::to_string(tokens.size()) + " 1 2 3\n";
+  text += "1.0 0.0 0.0\n0.0 1.0 0.0\n0.0 0.0 1.0\n0.0 0.0 0.0\n";
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    text += std::to_string(i + 1) + "\t" + tokens[i] + "  0.5 " + tokens[i] + "\n";
+  }
+  text += "1 5 1 4 1\n1 1 1 2 3 3\n";
+  const BodySegment seg = ParseSegmentFile("numbers.seg", text);
+  ASSERT_EQ(seg.mesh.nodes.size(), tokens.size());
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    std::string_view t = tokens[i];
+    if (t.front() == '+') t.remove_prefix(1);
+    double expected = 0.0;
+    std::from_chars(t.data(), t.data() + t.size(), expected);
+    for (const int c : {0, 2}) {
+      const double got = seg.mesh.nodes[i][c];
+      EXPECT_EQ(std::memcmp(&got, &expected, sizeof got), 0) << tokens[i] << " read as " << got;
+    }
+  }
 }
 
 }  // namespace
