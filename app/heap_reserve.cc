@@ -1,6 +1,7 @@
 #include "app/heap_reserve.h"
 
 #include <algorithm>
+#include <cstddef>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -28,12 +29,20 @@ void ReserveHeapForInput(std::uintmax_t input_bytes) {
   // (volatile: a malloc/free pair that is not used may be optimised away).
   const auto before = reinterpret_cast<std::uintptr_t>(sbrk(0));
   void* volatile probe = malloc(kHugePage);
+  const auto probe_address = reinterpret_cast<std::uintptr_t>(probe);
   free(probe);
   const auto after = reinterpret_cast<std::uintptr_t>(sbrk(0));
   const std::uintptr_t start = (before + kHugePage - 1) & ~(kHugePage - 1);
-  if (after > start + kHugePage) {
-    madvise(reinterpret_cast<void*>(start), after - start, MADV_HUGEPAGE);
-  }
+  if (probe == nullptr || after <= start + kHugePage) return;
+  madvise(reinterpret_cast<void*>(start), after - start, MADV_HUGEPAGE);
+  // The free top of the heap now begins at the probe's chunk (its header is two words before
+  // it), up to 2 MB below the first huge page. A block that ends exactly there is kept for the
+  // life of the process (address space only: its pages are never touched), so that the next
+  // arrays start on huge pages; at 32k polygons that gap was half the working set.
+  const std::uintptr_t chunk = probe_address - 2 * sizeof(std::size_t);
+  if (start - chunk < 64) return;
+  void* filler = malloc(start - chunk - sizeof(std::size_t));
+  if (reinterpret_cast<std::uintptr_t>(filler) != probe_address) free(filler);
 #else
   (void)input_bytes;
 #endif
