@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -118,6 +120,61 @@ TEST(CentroidsCli, MalformedCorpusExitsTwoWithFileAndLine) {
     }
   }
   EXPECT_GE(files, 50);
+}
+
+// A tube large enough (2.7 MB) for the command's heap reserve and the parser's in-place scan:
+// a regular 200-gon of radius 0.1 swept from z = 0 to z = 1 in 120 rings of quads. Each end loop
+// has its centroid on the axis and the 200-gon's perimeter as its length.
+TEST(CentroidsCli, LargeTubeThroughTheHeapReserve) {
+  constexpr int kAround = 200, kRings = 120;
+  constexpr double kRadius = 0.1;
+  const std::string path = testing::TempDir("centroids_large") + "/tube.seg";
+  {
+    std::ofstream out(path);
+    out << "LARGE TUBE\n" << kAround * (kRings + 1) << " 1 2 3\n";
+    out << "1.0 0.0 0.0\n0.0 1.0 0.0\n0.0 0.0 1.0\n0.0 0.0 0.0\n";
+    char line[128];
+    for (int j = 0; j <= kRings; ++j) {
+      for (int i = 0; i < kAround; ++i) {
+        const double a = 2 * M_PI * i / kAround;
+        std::snprintf(line, sizeof line, "%d%16.8f%16.8f%16.8f\n", j * kAround + i + 1,
+                      kRadius * std::cos(a), kRadius * std::sin(a),
+                      static_cast<double>(j) / kRings);
+        out << line;
+      }
+    }
+    out << "1 5 " << kAround * kRings << " 4 1\n";
+    const auto id = [&](int i, int j) { return j * kAround + i % kAround + 1; };
+    for (int j = 0; j < kRings; ++j) {
+      for (int i = 0; i < kAround; ++i) {
+        std::snprintf(line, sizeof line, "%d%10d%10d%10d%10d%10d\n", j * kAround + i + 1, 1,
+                      id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+        out << line;
+      }
+    }
+  }
+  ASSERT_GT(fs::file_size(path), 2u << 20);
+  const auto r = testing::RunCli({"centroids", path, "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const auto& file = j["files"][0];
+  EXPECT_EQ(file["nodes"], kAround * (kRings + 1));
+  EXPECT_EQ(file["polygons"], kAround * kRings);
+  ASSERT_EQ(file["loops"].size(), 2u);
+  // The file's 8 decimals put each node within 5e-9 of the circle.
+  constexpr double kTolerance = 1e-8;
+  const double perimeter = 2 * kAround * kRadius * std::sin(M_PI / kAround);
+  std::vector<double> heights;
+  for (const auto& loop : file["loops"]) {
+    EXPECT_EQ(loop["nodes"].size(), static_cast<std::size_t>(kAround));
+    EXPECT_NEAR(loop["length"].get<double>(), perimeter, kAround * kTolerance);
+    EXPECT_NEAR(loop["centroid"][0].get<double>(), 0.0, kTolerance);
+    EXPECT_NEAR(loop["centroid"][1].get<double>(), 0.0, kTolerance);
+    heights.push_back(loop["centroid"][2].get<double>());
+  }
+  std::sort(heights.begin(), heights.end());
+  EXPECT_NEAR(heights[0], 0.0, kTolerance);
+  EXPECT_NEAR(heights[1], 1.0, kTolerance);
 }
 
 }  // namespace
