@@ -53,8 +53,8 @@ double FastDouble(const TextReader& in, std::string_view token, const Field& fie
 // Whitespace as TextReader splits tokens at (the line itself holds no '\n').
 bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 
-// A fast scanner over one record line: `count` whitespace-separated numbers, read in place
-// (no token vector). It only accepts what the token-by-token path (TokensInto, FastInt,
+// A fast scanner over one record line: its whitespace-separated numbers, read in place (no
+// token vector). It only accepts what the token-by-token path (TokensInto, FastInt,
 // FastDouble) would accept with the same value; on anything else (a '+', a long or odd token,
 // a wrong count) it returns false and the caller re-reads the line that way, which gives the
 // message. So it changes speed, never results or errors.
@@ -80,9 +80,9 @@ class LineScanner {
   }
 
   // A finite double as from_chars reads it. Plain decimals ("-0.11182696": digits, a point,
-  // digits, no exponent) of at most 15 digits are read here: the digits as an
-  // exact integer divided by an exact power of ten is one correctly rounded operation, so the
-  // value is the one from_chars gives (Clinger's fast path). Anything else goes to from_chars.
+  // digits, no exponent) of at most 15 digits are read here: the digits as an exact integer
+  // divided by an exact power of ten is one correctly rounded operation, so the value is the
+  // one from_chars gives (Clinger's fast path). Anything else goes to from_chars.
   bool Double(double& value) {
     if (!StartToken()) return false;
     if (PlainDecimal(value)) return true;
@@ -99,10 +99,8 @@ class LineScanner {
   }
 
  private:
-  bool StartToken() {
-    if (!AtEnd()) return true;
-    return false;
-  }
+  // Skips to the next token; false when the line has none left.
+  bool StartToken() { return !AtEnd(); }
   bool EndOfToken(const char* q) const { return q == end_ || IsBlank(*q); }
 
   bool PlainDecimal(double& value) {
@@ -119,7 +117,8 @@ class LineScanner {
     const char* const fraction_start = ++q;
     for (; q != end_ && *q >= '0' && *q <= '9'; ++q, ++count) digits = digits * 10 + (*q - '0');
     const long decimals = q - fraction_start;
-    // 15 digits keep `digits` below 2^53 (exact as a double); 10^22 is the last exact power.
+    // 15 digits keep `digits` below 2^53 (exact as a double; more may have wrapped and are
+    // refused); 10^22 is the last exact power of ten.
     if (decimals == 0 || count > 15 || decimals > 22 || !EndOfToken(q)) return false;
     const double magnitude = static_cast<double>(digits) / kPowersOfTen[decimals];
     value = negative ? -magnitude : magnitude;
