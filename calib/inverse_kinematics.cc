@@ -373,6 +373,150 @@ void FitGlobalChain(const DhModel& model, const IkSetup& setup, const IkFrameTar
   q = best;
 }
 
+// A limb of the first frame's start (root, middle and far joint: shoulder, elbow, wrist; hip,
+// knee, ankle), its free DOFs (those that move the middle or far joint but never the root) and
+// the start values tried for the two DOFs that pick its IK branch: the upper segment's turn
+// about its own axis (twist: a DOF of the upper segment that never moves the middle joint) and
+// the middle joint's bend (flex: the lower segment's DOF that moves the far joint most at the
+// neutral posture). Bending the middle joint one way or the other, with the upper segment turned
+// by half a turn, reaches the same far joint: a solve started from the straight T-pose takes
+// whichever side its first step leans to, and with limits it stops at the bound there.
+struct LimbStart {
+  std::array<int, 3> joints{};  // kJoints: root, middle, far
+  std::array<int, 2> groups{};  // upper, lower segment's group
+  std::vector<int> dofs;        // model DOF indices
+  int twist = -1, flex = -1;    // model DOF indices, -1: none found
+};
+
+// Each free DOF's largest move (m/rad) of each joint centre, at the neutral posture and at a
+// bent one (as MovesNothing): reach[dof][joint].
+std::vector<std::array<double, kJointCount>> JointReach(const DhModel& model, const IkSetup& setup,
+                                                        bool neutral_only) {
+  std::vector<int> all(model.dofs.size());
+  for (int i = 0; i < model.DofCount(); ++i) all[i] = i;
+  std::vector<std::array<double, kJointCount>> reach(model.dofs.size());
+  for (const double bend : {0.0, 0.3}) {
+    if (neutral_only && bend > 0.0) break;
+    std::vector<double> q(model.dofs.size(), 0.0);
+    for (int i = 0; i < model.DofCount(); ++i) {
+      if (model.dofs[i].type == DofType::kRevolute) q[i] = bend * (1 + i % 3);
+    }
+    KinematicsCache cache(model, all, q);
+    cache.Update(q.data());
+    for (int j = 0; j < kJointCount; ++j) {
+      const PointJacobian& jac = cache.Jacobian(setup.joint_point[j]);
+      for (int i = 0; i < model.DofCount(); ++i) {
+        reach[i][j] = std::max(reach[i][j], jac.col(i).norm());
+      }
+    }
+  }
+  return reach;
+}
+
+std::vector<LimbStart> FindLimbs(const DhModel& model, const IkSetup& setup,
+                                 const std::vector<int>& free) {
+  const auto reach = JointReach(model, setup, false);
+  const auto neutral = JointReach(model, setup, true);
+  std::vector<LimbStart> limbs;
+  for (int upper = kFirstLimbGroup; upper < kGroupCount; ++upper) {
+    if (ParentGroup(upper) != kTorsoGroup && ParentGroup(upper) != kRootGroup) continue;
+    for (int lower = kFirstLimbGroup; lower < kGroupCount; ++lower) {
+      if (ParentGroup(lower) != upper) continue;
+      LimbStart limb;
+      limb.joints = {PivotJoint(upper), DistalJoint(upper), DistalJoint(lower)};
+      limb.groups = {upper, lower};
+      const auto [root, middle, far] = limb.joints;
+      const std::vector<bool> upper_chain =
+          ChainOf(model, model.control_points[setup.joint_point[middle]].dof);
+      double flex_reach = kMovesNothing;
+      for (const int i : free) {
+        if (reach[i][root] >= kMovesNothing) continue;
+        if (reach[i][middle] < kMovesNothing && reach[i][far] < kMovesNothing) continue;
+        limb.dofs.push_back(i);
+        if (upper_chain[i] && reach[i][middle] < kMovesNothing) limb.twist = i;
+        if (!upper_chain[i] && neutral[i][far] > flex_reach) {
+          flex_reach = neutral[i][far];
+          limb.flex = i;
+        }
+      }
+      if (!limb.dofs.empty()) limbs.push_back(limb);
+    }
+  }
+  return limbs;
+}
+
+// The start values tried for a branch DOF (-1: none, the current value only): a twist's four
+// quarter turns, a flex's +-0.5 rad either way; a limited DOF's clamped to half its range each
+// side (inside, so that no solve starts on a bound).
+std::vector<double> BranchStarts(const IkSetup& setup, int dof, bool twist, double current) {
+  if (dof < 0) return {current};
+  const double pi = std::numbers::pi;
+  const std::vector<double> values =
+      twist ? std::vector<double>{0.0, pi / 2.0, pi, -pi / 2.0} : std::vector<double>{0.5, -0.5};
+  std::vector<double> out;
+  for (double v : values) {
+    if (std::isfinite(setup.lower[dof])) v = std::max(v, 0.5 * setup.lower[dof]);
+    if (std::isfinite(setup.upper[dof])) v = std::min(v, 0.5 * setup.upper[dof]);
+    if (std::find(out.begin(), out.end(), v) == out.end()) out.push_back(v);
+  }
+  return out;
+}
+
+// Solves the DOFs `dofs` of q alone against the joints `weights` keeps (and every group's
+// twist), started from q; returns the final cost and leaves the solution in q.
+double SolvePart(const DhModel& model, const IkSetup& setup, const IkFrameTargets& frame,
+                 const std::vector<int>& dofs, const JointWeights& weights,
+                 const std::array<double, kGroupCount>& offset, const IkOptions& options,
+                 std::vector<double>& q) {
+  FrameProblem problem(model, setup, dofs, q, weights, options.twist_weight, options);
+  problem.SetFrame(frame, offset, kFarPriorScale);
+  const SolveSummary summary = problem.Run({.max_iterations = 50, .normal_equations = true});
+  for (size_t k = 0; k < dofs.size(); ++k) q[dofs[k]] = problem.x()[k];
+  return summary.final_cost;
+}
+
+// The first frame's start (see the header): the global chain by FitGlobalChain, then each limb
+// (its DOFs alone, the rest held) from every pair of its branch starts (BranchStarts), the one of
+// lowest cost kept; within the limits, so that no start is on the wrong side of a knee or an
+// elbow. The spine, neck, clavicles and pelvis links stay at their start values: the joints
+// they move (the trunk's) hardly fix them from a start this far (the pelvis links would turn
+// the hips about the pelvis by tens of degrees); the frame's own solve sets them.
+void StartFirstFrame(const DhModel& model, const IkSetup& setup, const IkFrameTargets& first,
+                     const std::vector<int>& free, const std::array<double, kGroupCount>& offset,
+                     const IkOptions& options, std::vector<double>& q, int only_limb = -1) {
+  FitGlobalChain(model, setup, first, options, q);
+  const std::vector<LimbStart> limbs = FindLimbs(model, setup, free);
+  for (int l = 0; l < static_cast<int>(limbs.size()); ++l) {
+    if (only_limb >= 0 && l != only_limb) continue;
+    const LimbStart& limb = limbs[l];
+    JointWeights weights{};
+    for (const int j : {limb.joints[1], limb.joints[2]}) {
+      if (first.joint_present[j]) weights[j] = options.joint_weight[j];
+    }
+    double best_cost = std::numeric_limits<double>::infinity();
+    std::vector<double> best = q;
+    for (const double twist : BranchStarts(setup, limb.twist, true, 0.0)) {
+      for (const double flex : BranchStarts(setup, limb.flex, false, 0.0)) {
+        std::vector<double> trial = q;
+        if (limb.twist >= 0) trial[limb.twist] = twist;
+        if (limb.flex >= 0) trial[limb.flex] = flex;
+        const double cost =
+            SolvePart(model, setup, first, limb.dofs, weights, offset, options, trial);
+        if (cost < best_cost) {
+          best_cost = cost;
+          best = trial;
+        }
+      }
+    }
+    for (const int i : limb.dofs) {
+      if (!std::isfinite(setup.lower[i]) && !std::isfinite(setup.upper[i])) {
+        best[i] = std::remainder(best[i], 2.0 * std::numbers::pi);
+      }
+    }
+    q = best;
+  }
+}
+
 // Evenly spread frame indices (at most `count`), first and last included.
 std::vector<int> SpreadFrames(int frames, int count) {
   std::vector<int> out;
@@ -394,6 +538,66 @@ std::pair<Vec3, Vec3> ModelAxes(KinematicsCache& cache, const std::array<int, 3>
   const Vec3 e1 = (cache.Point(points[1]) - a).normalized();
   const Vec3 v = cache.Point(points[2]) - a;
   return {e1, (v - v.dot(e1) * e1).normalized()};
+}
+
+// A limb bent more than this at its middle joint (rad, 20 deg: a forearm of 0.25 m then moves
+// 9 cm off the upper arm's axis) fixes its upper segment's turn.
+constexpr double kSeedBend = 0.35;
+
+// Seeds of the twist offsets (see the header; 0 where none). The pelvis's from the rigid fit of
+// the first complete frame: its turn about the hip axis is its pitch, which the joints
+// hardly fix (the spine's DOFs at the pelvis take it up), so a marker set whose pelvis offset
+// point is not frontal would tilt the pelvis by as much (the legs then out of their hip range).
+// Per limb, the frame where its
+// middle joint is bent most, from the targets alone; when bent more than kSeedBend, that frame
+// is solved by StartFirstFrame from the joints alone (the bend fixes the upper segment's turn,
+// whatever the marker set's offset points) and the upper group's twist left is its seed. Without
+// it the first frame's branch would be picked by twist targets whose offset is not known yet:
+// a straight limb at the start, turned half a turn, bent backwards at its bound ever after.
+std::array<double, kGroupCount> BentLimbTwistSeeds(const DhModel& model, const IkSetup& setup,
+                                                   const std::vector<IkFrameTargets>& frames,
+                                                   const std::vector<int>& free,
+                                                   const IkOptions& options) {
+  std::array<double, kGroupCount> offset{};
+  IkOptions joints_only = options;
+  joints_only.twist_weight = 0.0;
+  // The pelvis's: the global chain's rigid fit to the trunk joints, the spine straight, in the
+  // first frame that holds them all.
+  const auto complete = std::find_if(frames.begin(), frames.end(),
+                                     [](const IkFrameTargets& t) { return t.AllJointsPresent(); });
+  const std::optional<Vec3> pelvis = TargetE2(*complete, kRootGroup);
+  if (pelvis && setup.group_points[kRootGroup][2] >= 0) {
+    std::vector<double> rigid(model.dofs.size(), 0.0);
+    FitGlobalChain(model, setup, *complete, options, rigid);
+    FrameProblem trunk(model, setup, free, rigid, options.joint_weight, 0.0, joints_only);
+    const auto [e1, e2] = ModelAxes(trunk.cache(), setup.group_points[kRootGroup]);
+    offset[kRootGroup] = TwistAngleAbout(e1, e2, *pelvis);
+  }
+  const std::vector<LimbStart> limbs = FindLimbs(model, setup, free);
+  for (int l = 0; l < static_cast<int>(limbs.size()); ++l) {
+    const auto [root, middle, far] = limbs[l].joints;
+    const int upper = limbs[l].groups[0];
+    int bent = -1;
+    double most = kSeedBend;
+    for (int f = 0; f < static_cast<int>(frames.size()); ++f) {
+      const IkFrameTargets& t = frames[f];
+      if (!t.joint_present[root] || !t.joint_present[middle] || !t.joint_present[far]) continue;
+      const Vec3 a = t.joints[middle] - t.joints[root], b = t.joints[far] - t.joints[middle];
+      const double bend = std::atan2(a.cross(b).norm(), a.dot(b));
+      if (bend > most) {
+        most = bend;
+        bent = f;
+      }
+    }
+    const std::optional<Vec3> target = bent < 0 ? std::nullopt : TargetE2(frames[bent], upper);
+    if (!target || setup.group_points[upper][2] < 0) continue;
+    std::vector<double> q(model.dofs.size(), 0.0);
+    StartFirstFrame(model, setup, frames[bent], free, offset, joints_only, q, l);
+    FrameProblem solved(model, setup, free, q, options.joint_weight, 0.0, joints_only);
+    const auto [e1, e2] = ModelAxes(solved.cache(), setup.group_points[upper]);
+    offset[upper] = TwistAngleAbout(e1, e2, *target);
+  }
+  return offset;
 }
 
 // How well the joint centres alone fix group g's turn about its long axis at this posture:
@@ -459,6 +663,7 @@ std::array<double, kGroupCount> FitTwistOffsets(const DhModel& model, const IkSe
                                                 const std::vector<IkFrameTargets>& frames,
                                                 const std::vector<int>& free,
                                                 const std::vector<double>& start,
+                                                std::array<double, kGroupCount> offset,
                                                 const IkOptions& options) {
   constexpr int kPasses = 4;
   // After the first pass (the motion's twist weight, so that no limb starts on a half-turned
@@ -470,7 +675,6 @@ std::array<double, kGroupCount> FitTwistOffsets(const DhModel& model, const IkSe
   const std::vector<int> spread =
       SpreadFrames(static_cast<int>(frames.size()), options.twist_fit_frames);
   std::vector<std::vector<double>> solved(spread.size(), problem.x());
-  std::array<double, kGroupCount> offset{};
   for (int pass = 0; pass < kPasses; ++pass) {
     std::vector<std::array<double, kGroupCount>> angle(spread.size()), observability(spread.size());
     for (size_t k = 0; k < spread.size(); ++k) {
@@ -650,14 +854,23 @@ IkResult SolveInverseKinematics(const DhModel& model, const std::vector<IkFrameT
   const int n = model.DofCount();
   std::vector<double> start = start_q != nullptr ? *start_q : std::vector<double>(n, 0.0);
   const std::vector<int> free = FreeDofs(model, setup, options);
-  if (start_q == nullptr) FitGlobalChain(model, setup, frames.front(), options, start);
-
   IkResult result;
   result.twist_offset_fitted = !options.twist_offset && options.twist_weight > 0.0;
-  if (options.twist_offset) {
-    result.twist_offset = *options.twist_offset;
-  } else if (result.twist_offset_fitted) {
-    result.twist_offset = FitTwistOffsets(model, setup, frames, free, start, options);
+  result.twist_offset = options.twist_offset.value_or(std::array<double, kGroupCount>{});
+  if (result.twist_offset_fitted) {
+    result.twist_offset = BentLimbTwistSeeds(model, setup, frames, free, options);
+  }
+  if (start_q == nullptr) {
+    StartFirstFrame(model, setup, frames.front(), free, result.twist_offset, options, start);
+  }
+  if (result.twist_offset_fitted) {
+    result.twist_offset =
+        FitTwistOffsets(model, setup, frames, free, start, result.twist_offset, options);
+    if (start_q == nullptr) {
+      // Again with the fitted offsets: the first frame's branch by its own twist targets.
+      start.assign(n, 0.0);
+      StartFirstFrame(model, setup, frames.front(), free, result.twist_offset, options, start);
+    }
   }
   result.history.dof_count = n;
   for (const DhDof& dof : model.dofs) result.history.dof_names.push_back(dof.name);

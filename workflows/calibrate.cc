@@ -96,7 +96,7 @@ CalibrateResult RunCalibrate(const CalibrateRequest& request, const WorkflowLog&
       settings.stature = *targets.stature;
     }
     out.options = SolveOptionsOf(request, static_cast<int>(targets.frames.size()));
-    out.fit = CalibrateLinkLengths(model, settings, targets, out.options);
+    out.fit = CalibrateFromNeutral(model, settings, targets, out.options);
   }
 
   const CalibrateReportInputs inputs{request.model, request.mannequin, request.out, request.targets,

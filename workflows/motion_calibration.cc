@@ -90,17 +90,21 @@ LinkLengthResult CalibrateOverMotion(const DhModel& model, const DhCalibrationSe
                                      const std::string& file) {
   const std::vector<int> complete =
       EvenlySpreadCompleteSteps(series, missing, series.StepCount(), file);
-  if (!options.fit_posture || static_cast<int>(complete.size()) <= kShortCalibrationFrames) {
-    std::vector<int> all(series.StepCount());
-    for (int s = 0; s < series.StepCount(); ++s) all[s] = s;
+  std::vector<int> all(series.StepCount());
+  for (int s = 0; s < series.StepCount(); ++s) all[s] = s;
+  if (!options.fit_posture) {
     return CalibrateLinkLengths(
         model, settings, TargetsOf(SubsetOf(series, source_frames, missing, all), file), options);
   }
-  const std::vector<int> first(complete.begin(), complete.begin() + kShortCalibrationFrames);
-  const LinkLengthResult short_fit = CalibrateLinkLengths(
+  const bool short_motion = static_cast<int>(complete.size()) <= kShortCalibrationFrames;
+  const std::vector<int> first(
+      complete.begin(),
+      complete.begin() + (short_motion ? complete.size() : kShortCalibrationFrames));
+  const LinkLengthResult short_fit = CalibrateFromNeutral(
       model, settings, TargetsOf(SubsetOf(series, source_frames, missing, first), file), options);
   const IkResult ik = IkOverMotion(short_fit.calibrated, series, source_frames, missing, file);
-  const std::vector<int> subset = EvenlySpreadCompleteSteps(series, missing, max_frames, file);
+  const std::vector<int> subset =
+      short_motion ? all : EvenlySpreadCompleteSteps(series, missing, max_frames, file);
   // 1e-14 (the default) asks more of 60 frames' cost than double sums of 5,000 residuals
   // give: the solve ran to its iteration limit. 1e-10 of the cost is far below a joint's mm.
   options.solver.function_tolerance =
@@ -115,6 +119,16 @@ LinkLengthResult CalibrateOverMotion(const DhModel& model, const DhCalibrationSe
   }
   return CalibrateLinkLengths(
       model, settings, TargetsOf(SubsetOf(series, source_frames, missing, subset), file), options);
+}
+
+LinkLengthResult CalibrateFromNeutral(const DhModel& model, const DhCalibrationSettings& settings,
+                                      const CalibrationTargets& targets,
+                                      const LinkLengthOptions& options) {
+  DhModel unbounded = model;
+  for (DhDof& dof : unbounded.dofs) dof.limits.reset();
+  LinkLengthResult fit = CalibrateLinkLengths(unbounded, settings, targets, options);
+  for (int i = 0; i < model.DofCount(); ++i) fit.calibrated.dofs[i].limits = model.dofs[i].limits;
+  return fit;
 }
 
 }  // namespace mannequin

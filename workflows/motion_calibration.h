@@ -5,7 +5,8 @@
 // frame far from neutral (an elbow bent backwards, a hip turned half round), so the postures
 // jump and the solve does not converge. Hence three steps:
 //   1. a short calibration on the first kShortCalibrationFrames complete frames (a walk's
-//      first frames are close to standing, the neutral start finds them);
+//      first frames are close to standing, the neutral start finds them; not bounded by the
+//      joint limits, see CalibrateFromNeutral);
 //   2. ik (calib/inverse_kinematics.h) over every frame of the range with that model, each
 //      frame started from the last: continuous postures;
 //   3. the calibration over at most max_frames complete frames evenly spread over the range
@@ -45,5 +46,13 @@ LinkLengthResult CalibrateOverMotion(const DhModel& model, const DhCalibrationSe
                                      const std::vector<std::uint8_t>& missing,
                                      LinkLengthOptions options, int max_frames,
                                      const std::string& file);
+
+// CalibrateLinkLengths with the posture fit not bounded by the model's joint limits, which
+// the calibrated model keeps: for a fit started from the T-pose (a scan's posture, the short
+// calibration of step 1), whose straight limbs would stop at a bound on the wrong side of a
+// knee or an elbow (MakeHuman's scan 15 mm RMS with them, the Plug-in Gait walk 62 mm).
+LinkLengthResult CalibrateFromNeutral(const DhModel& model, const DhCalibrationSettings& settings,
+                                      const CalibrationTargets& targets,
+                                      const LinkLengthOptions& options = {});
 
 }  // namespace mannequin

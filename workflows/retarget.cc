@@ -117,7 +117,7 @@ LinkLengthResult CalibrateBody(const DhModel& model, const std::string& model_pa
              std::to_string(scan.stature) + " m");
     settings.stature = scan.stature;
   }
-  return CalibrateLinkLengths(model, settings, TargetsOfScan(scan));
+  return CalibrateFromNeutral(model, settings, TargetsOfScan(scan));
 }
 
 ScanJoints ReadScanJoints(const std::string& mannequin, MannequinSegments& segments) {

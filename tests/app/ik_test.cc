@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string_view>
 
 #include "body/body_model.h"
 #include "io/legacy/data_file.h"
@@ -78,6 +79,57 @@ void ExpectWalkBars(const Trial& trial, const nlohmann::json& report, const DhMo
   }
 }
 
+// Human ranges (AAOS, as fixtures/dh/full_body.yaml names them), degrees: a walk's history
+// stays inside, independently of what the model file says.
+struct AnatomicalRange {
+  const char* dof;
+  double min_deg, max_deg;
+};
+constexpr AnatomicalRange kAnatomicalRanges[] = {{"r_knee_1", -10, 135},  {"l_knee_1", -10, 135},
+                                                 {"r_hip_3", -45, 45},    {"l_hip_3", -45, 45},
+                                                 {"r_hip_2", -30, 120},   {"l_hip_2", -30, 120},
+                                                 {"r_wrist_1", -15, 150}, {"l_wrist_1", -15, 150}};
+// In a walk the knees bend forwards (> 30 deg in swing) and rest at the hyperextension bound
+// in few frames (the branch bent backwards stays there).
+constexpr double kWalkKneeSwingDeg = 30.0;
+constexpr double kMaxFramesAtKneeBound = 0.05;
+
+// Every DOF within the model's limits (the template's are on), every knee, hip, thigh twist
+// and elbow within its human range, each knee bending forwards.
+void ExpectAnatomical(const Trial& trial, const DhModel& model, const JointAngleHistory& history) {
+  constexpr double kRadToDeg = 180.0 / M_PI, kTolerance = 1e-6;
+  constexpr double kToleranceDeg = 1e-3;  // the file's 6 decimals of a radian
+  for (int i = 0; i < model.DofCount(); ++i) {
+    const auto& limits = model.dofs[i].limits;
+    if (!limits) continue;
+    for (int s = 0; s < history.StepCount(); ++s) {
+      const double q = history.Step(s)[i];
+      ASSERT_TRUE(q >= limits->lower - kTolerance && q <= limits->upper + kTolerance)
+          << trial.data << " " << model.dofs[i].name << " frame " << s << ": " << q;
+    }
+  }
+  for (const AnatomicalRange& range : kAnatomicalRanges) {
+    const int i = model.DofIndex(range.dof);
+    ASSERT_GE(i, 0) << range.dof;
+    ASSERT_TRUE(model.dofs[i].limits.has_value()) << trial.data << " " << range.dof;
+    double lowest = 1e9, highest = -1e9;
+    int at_lower = 0;
+    for (int s = 0; s < history.StepCount(); ++s) {
+      const double q = history.Step(s)[i] * kRadToDeg;
+      lowest = std::min(lowest, q);
+      highest = std::max(highest, q);
+      if (q < range.min_deg + 0.01) ++at_lower;
+    }
+    EXPECT_GE(lowest, range.min_deg - kToleranceDeg) << trial.data << " " << range.dof;
+    EXPECT_LE(highest, range.max_deg + kToleranceDeg) << trial.data << " " << range.dof;
+    if (std::string_view(range.dof).ends_with("knee_1")) {
+      EXPECT_GE(highest, kWalkKneeSwingDeg) << trial.data << " " << range.dof;
+      EXPECT_LE(at_lower, kMaxFramesAtKneeBound * history.StepCount())
+          << trial.data << " " << range.dof;
+    }
+  }
+}
+
 TEST(IkCli, Cmu131WalkThroughFkMatchesTheMotionsControlPoints) {
   const Trial trial{"cmu/131_01.bvh", "cmu_bvh.yaml", ""};
   MANNEQUIN_REQUIRE_SHARED_DATA(SharedDataPath(trial.data));
@@ -89,6 +141,7 @@ TEST(IkCli, Cmu131WalkThroughFkMatchesTheMotionsControlPoints) {
   EXPECT_EQ(history.StepCount(), 994);
   EXPECT_NEAR(history.rate_hz, 120.0, 1e-3);  // BVH Frame Time 0.008333
   ExpectWalkBars(trial, report, model, history);
+  ExpectAnatomical(trial, model, history);
   // Independently of the report: fk of the history against control-points --from mocap.
   const std::string fk = dir + "/fk.dat", mocap = dir + "/mocap.dat";
   ASSERT_EQ(RunCli({"fk", "--model", model_path, "--angles", angles, "--out", fk}).exit_code, 0);
@@ -118,7 +171,9 @@ TEST(IkCli, PluginGaitAndOpenSimWalks) {
     std::string model_path, angles;
     const nlohmann::json report = RunTrial(trial, dir, model_path, angles);
     const DhModel model = ReadDhModelFile(model_path);
-    ExpectWalkBars(trial, report, model, ReadJointAngleHistory(angles, model));
+    const JointAngleHistory history = ReadJointAngleHistory(angles, model);
+    ExpectWalkBars(trial, report, model, history);
+    ExpectAnatomical(trial, model, history);
   }
 }
 
@@ -143,11 +198,10 @@ TEST(IkCli, GateAndBadInput) {
   std::stringstream text;
   text << in.rdbuf();
   std::string yaml = text.str();
-  const std::string knee =
-      "{name: r_knee_1, type: revolute, d: 0, a: 0.4, alpha: 0, theta: -1.5707963267948966";
-  const size_t at = yaml.find(knee);
+  const std::string knee = "theta: -1.5707963267948966, min: -0.174533, max: 2.356194}";
+  const size_t at = yaml.find(knee);  // r_knee_1, the first knee
   ASSERT_NE(at, std::string::npos);
-  yaml.insert(at + knee.size(), ", min: 0.1, max: 2");
+  yaml.replace(at, knee.size(), "theta: -1.5707963267948966, min: 0.1, max: 2}");
   const std::string bad_model = dir + "/bad.yaml";
   std::ofstream(bad_model) << yaml;
   const std::string out2 = dir + "/h2.angles";

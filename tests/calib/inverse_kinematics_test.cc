@@ -122,7 +122,7 @@ TEST(InverseKinematics, NoiseFreeTargetsAreMatchedAndOffsetsAreZero) {
   targets.resize(20);
   const IkResult result = SolveInverseKinematics(walk.model, targets);
   EXPECT_LT(result.rms, kNoiseFreeRmsBar);
-  for (const double offset : result.twist_offset) EXPECT_NEAR(offset, 0.0, 0.5 * kDeg);
+  for (int g = 0; g < kGroupCount; ++g) EXPECT_NEAR(result.twist_offset[g], 0.0, 0.5 * kDeg) << kGroups[g].name;
   EXPECT_TRUE(result.dofs[walk.model.DofIndex("r_ankle_1")].moves_nothing);
   EXPECT_FALSE(result.dofs[walk.model.DofIndex("r_knee_1")].moves_nothing);
 }
@@ -144,6 +144,31 @@ TEST(InverseKinematics, ATwistedMarkerSetIsFittedAsAConstantOffset) {
   const IkResult result = SolveInverseKinematics(walk.model, targets);
   EXPECT_NEAR(result.twist_offset[g] / kDeg, 30.0, 1.0);
   EXPECT_LT(result.twist[g].rms_deg, 1.0);
+  EXPECT_LT(result.rms, kNoiseFreeRmsBar);
+}
+
+TEST(InverseKinematics, AHalfTurnedUpperArmMarkerSetKeepsTheElbowBendingForwards) {
+  const Walk walk;
+  ControlPointSeries turned = walk.clean;
+  // The right upper arm's offset point behind the arm instead of in front (turned 180 deg about
+  // its axis) in every frame: started from the T-pose with a zero offset, the twist target
+  // would turn the arm half a turn and the elbow would bend backwards, at its limit.
+  const int g = kRightUpperArmGroup;
+  const auto [a, b, o] = kGroups[g].control_points;
+  for (int s = 0; s < turned.StepCount(); ++s) {
+    const Eigen::Vector3d axis = (turned.At(s, b) - turned.At(s, a)).normalized();
+    turned.At(s, o) =
+        turned.At(s, a) + Eigen::AngleAxisd(180 * kDeg, axis) * (turned.At(s, o) - turned.At(s, a));
+  }
+  std::vector<IkFrameTargets> targets = IkTargetsOfSeries(turned);
+  targets.resize(60);
+  const IkResult result = SolveInverseKinematics(walk.model, targets);
+  EXPECT_NEAR(std::abs(result.twist_offset[g]) / kDeg, 180.0, 1.0);
+  const int elbow = walk.model.DofIndex("r_wrist_1");  // the elbow's flexion
+  ASSERT_TRUE(walk.model.dofs[elbow].limits.has_value());
+  for (int s = 0; s < result.history.StepCount(); ++s) {
+    EXPECT_NEAR(result.history.Step(s)[elbow], walk.truth.Step(s)[elbow], 1.0 * kDeg) << s;
+  }
   EXPECT_LT(result.rms, kNoiseFreeRmsBar);
 }
 
