@@ -15,20 +15,34 @@
 //           solution; for the first frame the start posture)                        (1 each)
 // with q bounded by the model's limits (DhDof::limits) when IkOptions::use_limits. Frames are
 // solved in order, each started from the previous solution, so angles stay continuous: an
-// unlimited revolute DOF is never wrapped to (-pi, pi] and may run past it (unwrapped). The
-// first frame is started by a rigid fit of the global chain from several headings.
+// unlimited revolute DOF is never wrapped to (-pi, pi] and may run past it (unwrapped).
+//
+// The first frame's start (when no start_q is given). A limb (shoulder-elbow-wrist,
+// hip-knee-ankle) reaches the same far joint bent either way with its upper segment turned
+// half a turn: a solve from the straight T-pose takes whichever side its first step leans to,
+// and with limits it then stays at the bound (an elbow at -15 deg for a whole motion). So:
+// the global chain by a rigid fit to the trunk joints from several headings; then each limb's
+// DOFs alone (those that move its middle or far joint, not its root) from every pair of start
+// values of its two branch DOFs, found from the model's Jacobians: the upper segment's turn
+// about its own axis (a quarter-turn grid, or within its limits) and the middle joint's bend
+// (+-0.5 rad, within its limits); the lowest cost kept. A straight limb's branch is then picked
+// by its twist target, whose offset is not known before the fit below: the offsets are first
+// seeded, per limb from its most bent frame solved from the joints alone (the bend fixes the
+// upper segment's turn whatever the marker set), the pelvis's from the trunk's rigid fit (its
+// turn about the hip axis is its pitch, which the spine's DOFs would otherwise take from
+// the legs); the first frame's start is redone with the fitted offsets.
 //
 // Twist offsets. A marker set's offset points are not the model's: the angle between the two
 // e2 directions about a group's long axis is a property of the subject and the marker set,
 // constant over the motion, not an error. IkOptions::twist_offset gives it; when it is not
 // given, SolveInverseKinematics fits it once first, over an evenly spread subset of the
-// frames: solve them with the current offsets (0 at first), take per group the circular mean
-// of the twist left, weighted by how well the joints alone fix the group's turn about its
-// axis (a bent elbow fixes the upper arm's), add it to the offset; four passes (the first at the
-// full twist weight, the rest at a fifth). Where only the twist target fixes a turn (a forearm's
-// own twist DOF) the DOF follows it and the offset stays near 0. The fitted (or given) offsets are
-// in IkResult::twist_offset, so that a caller (retarget) can reuse them for another solve of the
-// same motion.
+// frames: solve them with the current offsets (the seeds at first), take per group the circular
+// mean of the twist left, weighted by how well the joints alone fix the group's turn about its axis
+// (a bent elbow fixes the upper arm's), add it to the offset; four passes (the first at the full
+// twist weight, the rest at a fifth; started from the seeds above). Where only the twist target
+// fixes a turn (a forearm's own twist DOF) the DOF follows it and the offset stays near 0. The
+// fitted (or given) offsets are in IkResult::twist_offset, so that a caller (retarget) can reuse
+// them for another solve of the same motion.
 //
 // Near a singular pose (a limb straight with its twist target missing, a DOF no present
 // target sees) the prior holds the DOF at its previous value; the result names the frames and
