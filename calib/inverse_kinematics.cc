@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 #include <numbers>
 
@@ -475,16 +476,41 @@ double SolvePart(const DhModel& model, const IkSetup& setup, const IkFrameTarget
   return summary.final_cost;
 }
 
-// The first frame's start (see the header): the global chain by FitGlobalChain, then each limb
-// (its DOFs alone, the rest held) from every pair of its branch starts (BranchStarts), the one of
-// lowest cost kept; within the limits, so that no start is on the wrong side of a knee or an
-// elbow. The spine, neck, clavicles and pelvis links stay at their start values: the joints
-// they move (the trunk's) hardly fix them from a start this far (the pelvis links would turn
-// the hips about the pelvis by tens of degrees); the frame's own solve sets them.
-void StartFirstFrame(const DhModel& model, const IkSetup& setup, const IkFrameTargets& first,
-                     const std::vector<int>& free, const std::array<double, kGroupCount>& offset,
-                     const IkOptions& options, std::vector<double>& q, int only_limb = -1) {
-  FitGlobalChain(model, setup, first, options, q);
+// The global chain's rigid fit (FitGlobalChain from q = 0) of each frame asked for, computed once.
+class RigidStarts {
+ public:
+  RigidStarts(const DhModel& model, const IkSetup& setup, const std::vector<IkFrameTargets>& frames,
+              const IkOptions& options)
+      : model_(model), setup_(setup), frames_(frames), options_(options) {}
+
+  const std::vector<double>& At(int frame) {
+    auto it = fits_.find(frame);
+    if (it == fits_.end()) {
+      std::vector<double> q(model_.dofs.size(), 0.0);
+      FitGlobalChain(model_, setup_, frames_[frame], options_, q);
+      it = fits_.emplace(frame, std::move(q)).first;
+    }
+    return it->second;
+  }
+
+ private:
+  const DhModel& model_;
+  const IkSetup& setup_;
+  const std::vector<IkFrameTargets>& frames_;
+  const IkOptions& options_;
+  std::map<int, std::vector<double>> fits_;
+};
+
+// The first frame's start (see the header) after the global chain's (q holds RigidStarts'):
+// each limb (its DOFs alone, the rest held; only `only_limb` when >= 0) from every pair of its
+// branch starts (BranchStarts), the one of lowest cost kept; within the limits, so that no
+// start is on the wrong side of a knee or an elbow. The spine, neck, clavicles and pelvis links
+// stay at their start values: the joints they move (the trunk's) hardly fix them from a start
+// this far (the pelvis links would turn the hips about the pelvis by tens of degrees); the
+// frame's own solve sets them.
+void StartLimbs(const DhModel& model, const IkSetup& setup, const IkFrameTargets& first,
+                const std::vector<int>& free, const std::array<double, kGroupCount>& offset,
+                const IkOptions& options, std::vector<double>& q, int only_limb = -1) {
   const std::vector<LimbStart> limbs = FindLimbs(model, setup, free);
   for (int l = 0; l < static_cast<int>(limbs.size()); ++l) {
     if (only_limb >= 0 && l != only_limb) continue;
@@ -550,14 +576,14 @@ constexpr double kSeedBend = 0.35;
 // point is not frontal would tilt the pelvis by as much (the legs then out of their hip range).
 // Per limb, the frame where its
 // middle joint is bent most, from the targets alone; when bent more than kSeedBend, that frame
-// is solved by StartFirstFrame from the joints alone (the bend fixes the upper segment's turn,
+// is solved by StartLimbs from the joints alone (the bend fixes the upper segment's turn,
 // whatever the marker set's offset points) and the upper group's twist left is its seed. Without
 // it the first frame's branch would be picked by twist targets whose offset is not known yet:
 // a straight limb at the start, turned half a turn, bent backwards at its bound ever after.
 std::array<double, kGroupCount> BentLimbTwistSeeds(const DhModel& model, const IkSetup& setup,
                                                    const std::vector<IkFrameTargets>& frames,
                                                    const std::vector<int>& free,
-                                                   const IkOptions& options) {
+                                                   const IkOptions& options, RigidStarts& rigid) {
   std::array<double, kGroupCount> offset{};
   IkOptions joints_only = options;
   joints_only.twist_weight = 0.0;
@@ -567,9 +593,8 @@ std::array<double, kGroupCount> BentLimbTwistSeeds(const DhModel& model, const I
                                      [](const IkFrameTargets& t) { return t.AllJointsPresent(); });
   const std::optional<Vec3> pelvis = TargetE2(*complete, kRootGroup);
   if (pelvis && setup.group_points[kRootGroup][2] >= 0) {
-    std::vector<double> rigid(model.dofs.size(), 0.0);
-    FitGlobalChain(model, setup, *complete, options, rigid);
-    FrameProblem trunk(model, setup, free, rigid, options.joint_weight, 0.0, joints_only);
+    const int f = static_cast<int>(complete - frames.begin());
+    FrameProblem trunk(model, setup, free, rigid.At(f), options.joint_weight, 0.0, joints_only);
     const auto [e1, e2] = ModelAxes(trunk.cache(), setup.group_points[kRootGroup]);
     offset[kRootGroup] = TwistAngleAbout(e1, e2, *pelvis);
   }
@@ -591,8 +616,8 @@ std::array<double, kGroupCount> BentLimbTwistSeeds(const DhModel& model, const I
     }
     const std::optional<Vec3> target = bent < 0 ? std::nullopt : TargetE2(frames[bent], upper);
     if (!target || setup.group_points[upper][2] < 0) continue;
-    std::vector<double> q(model.dofs.size(), 0.0);
-    StartFirstFrame(model, setup, frames[bent], free, offset, joints_only, q, l);
+    std::vector<double> q = rigid.At(bent);
+    StartLimbs(model, setup, frames[bent], free, offset, joints_only, q, l);
     FrameProblem solved(model, setup, free, q, options.joint_weight, 0.0, joints_only);
     const auto [e1, e2] = ModelAxes(solved.cache(), setup.group_points[upper]);
     offset[upper] = TwistAngleAbout(e1, e2, *target);
@@ -857,19 +882,21 @@ IkResult SolveInverseKinematics(const DhModel& model, const std::vector<IkFrameT
   IkResult result;
   result.twist_offset_fitted = !options.twist_offset && options.twist_weight > 0.0;
   result.twist_offset = options.twist_offset.value_or(std::array<double, kGroupCount>{});
+  RigidStarts rigid(model, setup, frames, options);
   if (result.twist_offset_fitted) {
-    result.twist_offset = BentLimbTwistSeeds(model, setup, frames, free, options);
+    result.twist_offset = BentLimbTwistSeeds(model, setup, frames, free, options, rigid);
   }
   if (start_q == nullptr) {
-    StartFirstFrame(model, setup, frames.front(), free, result.twist_offset, options, start);
+    start = rigid.At(0);
+    StartLimbs(model, setup, frames.front(), free, result.twist_offset, options, start);
   }
   if (result.twist_offset_fitted) {
     result.twist_offset =
         FitTwistOffsets(model, setup, frames, free, start, result.twist_offset, options);
     if (start_q == nullptr) {
       // Again with the fitted offsets: the first frame's branch by its own twist targets.
-      start.assign(n, 0.0);
-      StartFirstFrame(model, setup, frames.front(), free, result.twist_offset, options, start);
+      start = rigid.At(0);
+      StartLimbs(model, setup, frames.front(), free, result.twist_offset, options, start);
     }
   }
   result.history.dof_count = n;
