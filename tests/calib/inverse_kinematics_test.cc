@@ -122,7 +122,8 @@ TEST(InverseKinematics, NoiseFreeTargetsAreMatchedAndOffsetsAreZero) {
   targets.resize(20);
   const IkResult result = SolveInverseKinematics(walk.model, targets);
   EXPECT_LT(result.rms, kNoiseFreeRmsBar);
-  for (int g = 0; g < kGroupCount; ++g) EXPECT_NEAR(result.twist_offset[g], 0.0, 0.5 * kDeg) << kGroups[g].name;
+  for (int g = 0; g < kGroupCount; ++g)
+    EXPECT_NEAR(result.twist_offset[g], 0.0, 0.5 * kDeg) << kGroups[g].name;
   EXPECT_TRUE(result.dofs[walk.model.DofIndex("r_ankle_1")].moves_nothing);
   EXPECT_FALSE(result.dofs[walk.model.DofIndex("r_knee_1")].moves_nothing);
 }
