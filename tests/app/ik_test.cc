@@ -89,10 +89,10 @@ constexpr AnatomicalRange kAnatomicalRanges[] = {{"r_knee_1", -10, 135},  {"l_kn
                                                  {"r_hip_3", -45, 45},    {"l_hip_3", -45, 45},
                                                  {"r_hip_2", -30, 120},   {"l_hip_2", -30, 120},
                                                  {"r_wrist_1", -15, 150}, {"l_wrist_1", -15, 150}};
-// In a walk the knees bend forwards (> 30 deg in swing) and rest at the hyperextension bound
-// in few frames (the branch bent backwards stays there).
+// In a walk the knees bend forwards (> 30 deg in swing), and knees and elbows rest at their
+// hyperextension bound in few frames (a limb on the branch bent backwards stays there).
 constexpr double kWalkKneeSwingDeg = 30.0;
-constexpr double kMaxFramesAtKneeBound = 0.05;
+constexpr double kMaxFramesAtBendBound = 0.05;
 
 // Every DOF within the model's limits (the template's are on), every knee, hip, thigh twist
 // and elbow within its human range, each knee bending forwards.
@@ -122,9 +122,12 @@ void ExpectAnatomical(const Trial& trial, const DhModel& model, const JointAngle
     }
     EXPECT_GE(lowest, range.min_deg - kToleranceDeg) << trial.data << " " << range.dof;
     EXPECT_LE(highest, range.max_deg + kToleranceDeg) << trial.data << " " << range.dof;
-    if (std::string_view(range.dof).ends_with("knee_1")) {
+    const std::string_view dof(range.dof);
+    if (dof.ends_with("knee_1")) {
       EXPECT_GE(highest, kWalkKneeSwingDeg) << trial.data << " " << range.dof;
-      EXPECT_LE(at_lower, kMaxFramesAtKneeBound * history.StepCount())
+    }
+    if (dof.ends_with("knee_1") || dof.ends_with("wrist_1")) {
+      EXPECT_LE(at_lower, kMaxFramesAtBendBound * history.StepCount())
           << trial.data << " " << range.dof;
     }
   }
