@@ -105,20 +105,24 @@ LinkLengthResult CalibrateOverMotion(const DhModel& model, const DhCalibrationSe
                                      const std::string& file) {
   const std::vector<int> complete =
       EvenlySpreadCompleteSteps(series, missing, series.StepCount(), file);
-  if (!options.fit_posture || static_cast<int>(complete.size()) <= kShortCalibrationFrames) {
-    std::vector<int> all(series.StepCount());
-    for (int s = 0; s < series.StepCount(); ++s) all[s] = s;
+  std::vector<int> all(series.StepCount());
+  for (int s = 0; s < series.StepCount(); ++s) all[s] = s;
+  if (!options.fit_posture) {
     return CalibrateLinkLengths(
         model, settings, TargetsOf(SubsetOf(series, source_frames, missing, all), file), options);
   }
   // A few seconds for a long motion: a bar on a terminal (silent otherwise).
   ProgressBar bar("calibrate over the motion", 100);
-  const std::vector<int> first(complete.begin(), complete.begin() + kShortCalibrationFrames);
-  const LinkLengthResult short_fit = CalibrateLinkLengths(
+  const bool short_motion = static_cast<int>(complete.size()) <= kShortCalibrationFrames;
+  const std::vector<int> first(
+      complete.begin(),
+      complete.begin() + (short_motion ? complete.size() : kShortCalibrationFrames));
+  const LinkLengthResult short_fit = CalibrateFromNeutral(
       model, settings, TargetsOf(SubsetOf(series, source_frames, missing, first), file), options);
   bar.Update(kProgressShortFit);
   const IkResult ik = IkOverMotion(short_fit.calibrated, series, source_frames, missing, file, bar);
-  const std::vector<int> subset = EvenlySpreadCompleteSteps(series, missing, max_frames, file);
+  const std::vector<int> subset =
+      short_motion ? all : EvenlySpreadCompleteSteps(series, missing, max_frames, file);
   options.solver.function_tolerance =
       std::max(options.solver.function_tolerance, kMotionFunctionTolerance);
   options.start_postures.clear();
@@ -133,6 +137,16 @@ LinkLengthResult CalibrateOverMotion(const DhModel& model, const DhCalibrationSe
       model, settings, TargetsOf(SubsetOf(series, source_frames, missing, subset), file), options);
   bar.Finish();
   return result;
+}
+
+LinkLengthResult CalibrateFromNeutral(const DhModel& model, const DhCalibrationSettings& settings,
+                                      const CalibrationTargets& targets,
+                                      const LinkLengthOptions& options) {
+  DhModel unbounded = model;
+  for (DhDof& dof : unbounded.dofs) dof.limits.reset();
+  LinkLengthResult fit = CalibrateLinkLengths(unbounded, settings, targets, options);
+  for (int i = 0; i < model.DofCount(); ++i) fit.calibrated.dofs[i].limits = model.dofs[i].limits;
+  return fit;
 }
 
 }  // namespace mannequin

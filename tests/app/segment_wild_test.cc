@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -246,6 +248,18 @@ TEST(SegmentWildCli, PartSelectsTheSkinNodeOfAGltfScene) {
       << r.err;
 }
 
+// --part for Collada (and FBX, the same plugin route): a name that is no mesh node exits 2
+// listing the mesh nodes, in well under a second.
+TEST(SegmentWildCli, PartNotInAColladaSceneIsRefusedListingItsNodes) {
+  const std::string dir = TempDir("segment_wild_part_dae");
+  const auto r = RunCli({"segment", "--mesh", FixturePath("mesh/skin_and_eye.dae"), "--part",
+                         "nose", "--out", dir + "/out"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, "no mesh node named 'nose'; the mesh nodes are 'skin', 'eye'"))
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
 TEST(SegmentWildCli, SkinAmongPiecesAndAnOpenSheetIsTheLargestClosedSurface) {
   const std::string dir = TempDir("segment_wild_pieces");
   Mesh all = SyntheticBody();
@@ -287,13 +301,52 @@ TEST(SegmentWildCli, LandmarksOfAMultiPartMeshRoundTripThroughSegment) {
 namespace mannequin {
 namespace {
 
-double Distance(const nlohmann::json& report, const std::string& a, const std::string& b) {
+// The distance between two joints' `key` points ("centroid": edge centroids; "landmark").
+double Distance(const nlohmann::json& report, const std::string& a, const std::string& b,
+                const std::string& key = "centroid") {
   Eigen::Vector3d pa = Eigen::Vector3d::Zero(), pb = Eigen::Vector3d::Zero();
   for (const auto& j : report["joints"]) {
-    if (j["name"] == a) pa = Vec(j["centroid"]);
-    if (j["name"] == b) pb = Vec(j["centroid"]);
+    if (j["name"] == a) pa = Vec(j[key]);
+    if (j["name"] == b) pb = Vec(j[key]);
   }
   return (pa - pb).norm();
+}
+
+Eigen::Vector3d Landmark(const nlohmann::json& report, const std::string& name) {
+  for (const auto& j : report["joints"]) {
+    if (j["name"] == name) return Vec(j["landmark"]);
+  }
+  ADD_FAILURE() << "no joint " << name;
+  return Eigen::Vector3d::Zero();
+}
+
+// male_base_mesh.glb treated as skeleton-less (`--landmarks auto`), its rig's joints as the
+// truth: the knee found from the leg's shape (midway between the leg's waist and the popliteal
+// hollow; the share of thigh + leg put it 5.1 cm below the rig's knee) and the knee-ankle link
+// within the issue's 3 cm of the rig's (measured 2026-12-23: knee 1.3 cm off, link -0.6 cm).
+TEST(SegmentWildCli, GlbWithoutItsSkeletonFindsItsKneesFromTheLegsShape) {
+  const std::string glb = SharedDataPath("bodies/male_base_mesh.glb");
+  MANNEQUIN_REQUIRE_SHARED_DATA(glb);
+  const std::string dir = TempDir("segment_wild_glb_knees");
+  auto r = RunCli({"segment", "--mesh", glb, "--out", dir + "/rig", "--report", dir + "/rig.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli({"segment", "--mesh", glb, "--landmarks", "auto", "--out", dir + "/auto", "--report",
+              dir + "/auto.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.err, "right knee")) << r.err;
+  EXPECT_TRUE(Contains(r.err, "midway between the leg's waist below it and the hollow behind it"))
+      << r.err;
+  const nlohmann::json rig = ReadJson(dir + "/rig.json"), automatic = ReadJson(dir + "/auto.json");
+  constexpr double kLinkTolerance = 0.03;   // the issue's bar for limb links
+  constexpr double kJointTolerance = 0.03;  // and for round joints
+  for (const std::string side : {"right_", "left_"}) {
+    EXPECT_NEAR(Distance(automatic, side + "knee", side + "ankle"),
+                Distance(rig, side + "knee", side + "ankle", "landmark"), kLinkTolerance)
+        << side;
+    EXPECT_LE((Landmark(automatic, side + "knee") - Landmark(rig, side + "knee")).norm(),
+              kJointTolerance)
+        << side;
+  }
 }
 
 // The shared SMPL man (+Y up, +Z front, no skeleton) from `--mesh --out` alone: axes from its
@@ -318,11 +371,82 @@ TEST(SegmentWildCli, SmplFromMeshAndOutAloneStandsAlignsAndBendsAtItsOwnElbows) 
   for (const std::string side : {"right_", "left_"}) {
     EXPECT_NEAR(Distance(report, side + "shoulder", side + "elbow"), 0.23, kLinkTolerance) << side;
     EXPECT_NEAR(Distance(report, side + "elbow", side + "wrist"), 0.285, kLinkTolerance) << side;
+    // Knees from the leg's shape; SMPL's own knee ring is not at hand here, so the reference is
+    // Winter's leg (knee-ankle) length, 0.246 x the stature of 1.791 m (measured 0.428 m).
+    EXPECT_NEAR(Distance(report, side + "knee", side + "ankle"), 0.246 * 1.791, kLinkTolerance)
+        << side;
   }
+  EXPECT_TRUE(Contains(r.err, "midway between the leg's waist below it and the hollow behind it"))
+      << r.err;
   r = RunCli({"align", "--mannequin", dir + "/out", "--targets", bvh, "--map", "cmu", "--frame",
               "0", "--out", dir + "/aligned", "--report", dir + "/align.json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_LE(ReadJson(dir + "/align.json")["rms"].get<double>(), 0.005);
+}
+
+// The SMPL man (file axes: +Y up, +Z front, feet at y = 0) with the feet of the chosen sides
+// (right: x < 0) turned back to front about their shin's centre (nodes below 5 % of the
+// height): a foot pointing backwards.
+Mesh SmplWithFeetTurnedBack(const std::string& obj, bool right, bool left) {
+  Mesh mesh = ReadObjFile(obj);
+  double top = 0.0;
+  for (const auto& p : mesh.nodes) top = std::max(top, p.y());
+  std::array<double, 2> shin_z{}, count{};
+  for (const auto& p : mesh.nodes) {
+    if (p.y() > 0.08 * top && p.y() < 0.14 * top) {
+      shin_z[p.x() > 0.0] += p.z();
+      ++count[p.x() > 0.0];
+    }
+  }
+  for (int side = 0; side < 2; ++side) shin_z[side] /= count[side];
+  for (auto& p : mesh.nodes) {
+    const int side = p.x() > 0.0;
+    if (p.y() < 0.05 * top && (side == 0 ? right : left)) p.z() = 2.0 * shin_z[side] - p.z();
+  }
+  return mesh;
+}
+
+// Facing from the face as well as the feet (issue 25): the SMPL man turned to face +X (both
+// cues agree), with one foot turned back (the feet no longer tell; the face does), and with both
+// feet turned back (the cues disagree: a warning; in a glb glTF's +Z front breaks the tie, in an
+// OBJ the default x is wrong and the refusal carries the warning).
+TEST(SegmentWildCli, FacingComesFromTheFaceAsWellAsTheFeet) {
+  const std::string obj = SharedDataPath("bodies/smpl_man_tpose.obj");
+  MANNEQUIN_REQUIRE_SHARED_DATA(obj);
+  const std::string dir = TempDir("segment_wild_face");
+  Mesh turned = ReadObjFile(obj);
+  for (auto& p : turned.nodes) p = Eigen::Vector3d(p.z(), p.y(), -p.x());  // front +Z -> +X
+  WriteObjFile(dir + "/turned.obj", turned);
+  auto r = RunCli({"landmarks", "--mesh", dir + "/turned.obj", "--out", dir + "/turned.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(
+      Contains(r.err, "front x from the body's shape (the feet and the face point that way)"))
+      << r.err;
+  WriteObjFile(dir + "/one_foot.obj", SmplWithFeetTurnedBack(obj, true, false));
+  r = RunCli({"landmarks", "--mesh", dir + "/one_foot.obj", "--out", dir + "/one_foot.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.err, "front z from the body's shape (the face looks that way)")) << r.err;
+  // Both feet back in an OBJ: no format to break the tie, the default x is wrong and the body
+  // is refused; the refusal says why.
+  Mesh both = SmplWithFeetTurnedBack(obj, true, true);
+  WriteObjFile(dir + "/feet_back.obj", both);
+  r = RunCli({"landmarks", "--mesh", dir + "/feet_back.obj", "--out", dir + "/feet_back.yaml"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err,
+                       "warning: the body's feet point -z but its face looks z; front x from the "
+                       "defaults (--front decides)"))
+      << r.err;
+  // As a glb (scan axes in, glTF's +Y up, +Z front out): glTF's front breaks the tie.
+  for (auto& p : both.nodes) p = Eigen::Vector3d(p.z(), p.x(), p.y());  // file -> scan axes
+  GltfAnimation glb;
+  glb.joints.push_back({"body", -1, {Eigen::Quaterniond::Identity()}, {Eigen::Vector3d::Zero()}});
+  glb.parts.push_back({"body", &both, 0});
+  glb.times_s = {0.0};
+  WriteAnimatedGlb(dir + "/feet_back.glb", glb);
+  r = RunCli({"landmarks", "--mesh", dir + "/feet_back.glb", "--out", dir + "/feet_back.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.err, "the body's feet point -z but its face looks z; front z from glTF"))
+      << r.err;
 }
 
 }  // namespace
