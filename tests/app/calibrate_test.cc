@@ -306,9 +306,9 @@ TEST(CalibrateCli, SharedWalksConvergeWithAPlausibleTrunk) {
   }
 }
 
-// A template with joint limits (the AAOS ranges its comments give, on a copy): the motion's
-// solve still converges, every fitted posture inside the limits, and the joints within the
-// issue's 10 mm RMS.
+// A template with joint limits (the AAOS ranges its comments give, added on a copy where the
+// template has none): the motion's solve still converges, every fitted posture inside the
+// limits, and the joints within the issue's 10 mm RMS.
 TEST(CalibrateCli, WholeMotionWithJointLimitsConvergesInsideThem) {
   constexpr double kJointRmsBar = 0.010;  // m (issue 23)
   constexpr int kSubset = 12;
@@ -326,7 +326,10 @@ TEST(CalibrateCli, WholeMotionWithJointLimitsConvergesInsideThem) {
   for (std::string line; std::getline(in, line);) {
     for (const auto& [dof, range] : limits) {
       for (const char* side : {"r_", "l_"}) {
-        if (line.find("{name: " + std::string(side) + dof + ",") == std::string::npos) continue;
+        if (line.find("{name: " + std::string(side) + dof + ",") == std::string::npos ||
+            line.find("min:") != std::string::npos) {
+          continue;  // not this DOF, or limited already (the shipped template is, since ik)
+        }
         line.pop_back();  // the closing brace
         line += ", min: " + std::to_string(range.first) + ", max: " + std::to_string(range.second) +
                 "}";
