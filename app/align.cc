@@ -11,7 +11,9 @@
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
+#include "app/option_flags.h"
 #include "batch/cli_flags.h"
+#include "calib/align_option_fields.h"
 #include "core/error.h"
 #include "io/cli_values.h"
 #include "io/report/align_report.h"
@@ -91,14 +93,14 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
   cmd->add_option(cli::kMaxRms, cli->max_rms, "Gate: largest final RMS (10mm, 0.01m, 1cm)");
   cmd->add_option(cli::kMaxError, cli->max_error,
                   "Gate: largest final error of any joint (10mm, 0.01m, 1cm)");
-  cmd->add_flag("--scale-segments", cli->scale_segments,
-                "Fit per-axis scale factors per group (prior 1); the default for mocap");
+  AddOptionFlag(cmd, AlignOptionFields(), "scale_segments", cli->scale_segments,
+                "; the default for mocap");
   cmd->add_flag("--no-scale", cli->no_scale, "Keep the scan's proportions (s = 1), also for mocap");
   cmd->add_option("--floor", cli->floor,
                   "Floor height (scan z, a length) the soles stand on; --map decides it from "
                   "the file type");
-  cmd->add_option("--loss", cli->loss, "Robust loss: none, huber or cauchy");
-  cmd->add_option("--loss-scale", cli->loss_scale, "Scale of the robust loss (m)");
+  AddOptionFlag(cmd, AlignOptionFields(), "loss", cli->loss);
+  AddOptionFlag(cmd, AlignOptionFields(), "loss_scale", cli->loss_scale);
   cmd->add_option("--config", cli->config,
                   "Alignment YAML (default: align.yaml beside the mannequin, if present)")
       ->check(ExistingFileCheck());

@@ -1,10 +1,8 @@
-// mannequin animate --mannequin DIR --data DATA --out OUT --format seg|obj|ply|gltf
-//   [--frames A:B | --frame K] [--stride K] [--fps F] [--layout parts|skinned] [--patches DIR]
-//   [--velocities [--accelerations]]
-// or --control CONTROL_FILE instead of (or, when it lists no segment files, with) --mannequin.
-// Moves every node of the mannequin (and of the patches) rigidly with its group's three-point
-// frame (SPEC 6.2) and writes the animation; the layouts are described in
-// io/mesh/animation_export.h.
+// mannequin animate --mannequin DIR | --control FILE --data DATA --out OUT [--format ...]: every
+// node moved rigidly with its group's three-point frame (SPEC 6.2), written in a layout of
+// io/mesh/animation_export.h; the workflow is workflows/animate.h.
+#include "workflows/animate.h"
+
 #include <iostream>
 
 #include "app/command.h"
@@ -12,68 +10,65 @@
 #include "app/conventions.h"
 #include "app/file_options.h"
 #include "batch/cli_flags.h"
-#include "core/error.h"
-#include "io/legacy/control_file.h"
-#include "io/legacy/data_file.h"
-#include "io/mesh/animation_export.h"
-#include "io/mesh/node_rates_export.h"
-#include "retarget/animator.h"
-#include "retarget/node_rates.h"
+#include "batch/cli_outputs.h"
 
 namespace mannequin::app {
 namespace {
 
-// One line: how far the motion was moved to stand on z = 0, and where its lowest sole is.
-void PrintFloorShift(const FloorShift& floor) {
-  std::cout << "floor: " << floor.from;
-  if (floor.under_capture_floor > 0)
-    std::cout << " (the soles reach " << floor.under_capture_floor * 1000.0
-              << " mm below the capture's floor)";
-  if (floor.from != "kept") std::cout << ", shifted " << floor.shift_z << " m along z";
-  std::cout << "; lowest sole over the motion at z = " << floor.lowest_sole_z << " m\n";
+// What was written: parts, frames, rate, files; the node rates' files when asked for.
+void PrintAnimation(const AnimateRequest& request, const AnimateResult& r) {
+  if (r.rates) {
+    std::cout << "node velocities" << (request.accelerations ? " and accelerations" : "") << " at "
+              << r.rate_hz << " Hz: " << r.rates->files.size() << " file(s), " << r.rates->bytes
+              << " bytes\n";
+  }
+  std::cout << "animated " << r.part_count << " parts (" << r.node_count << " nodes) over "
+            << r.animation.steps << " frames (data frames " << r.first_frame << ".." << r.last_frame
+            << " at " << r.rate_hz << " Hz: " << (r.last_frame - r.first_frame + 1) / r.rate_hz
+            << " s): " << r.animation.files.size() << " file(s), " << r.animation.bytes << " bytes";
+  if (r.animation.files.size() == 1) std::cout << ": " << r.animation.files[0];
+  std::cout << "\n" << FloorShiftText(r.floor);
 }
 
 }  // namespace
 
 void AddAnimateCommand(CLI::App& root, int& exit_code) {
   struct Options {
-    std::string mannequin, data, out, format = "gltf", patches, control, layout = "parts";
-    AnimationOptions animation;
-    FrameFlags frames;
+    AnimateRequest request;
+    FrameRangeFlags frames;
     RestFrameFlag rest;
-    double fps = 0.0;
-    std::string floor = "auto";
-    bool velocities = false, accelerations = false;
+    int stride = 1;
+    std::string format = "gltf", layout = "parts", floor = "auto";
   };
   const auto [cmd, options] = AddCommand<Options>(
       root, cli::kAnimateCommand,
       "Move every mesh node rigidly with its group's three-point frame (SPEC 6.2) and write "
       "segment files per frame, an OBJ or PLY sequence, or one animated .glb (+Y up, metres, "
       "the data's frame rate)");
-  auto* mannequin = cmd->add_option(cli::kMannequin, options->mannequin,
-                                    "Directory with the 15 <segment>.seg files")
-                        ->check(ExistingDirectoryCheck());
-  cmd->add_option("--control", options->control,
+  AnimateRequest& r = options->request;
+  cmd->add_option(cli::kMannequin, r.mannequin, "Directory with the 15 <segment>.seg files")
+      ->check(ExistingDirectoryCheck());
+  cmd->add_option("--control", r.control,
                   "Legacy control file (SPEC 4.2): segment list, transform, "
                   "stride (a segment-less one needs --mannequin)")
       ->check(ExistingFileCheck());
-  AddRequiredFile(cmd, cli::kData, options->data,
+  AddRequiredFile(cmd, cli::kData, r.data,
                   "Animation data file (SPEC 4.3), 24 control points; its rate from DATA.meta");
-  cmd->add_option(cli::kOut, options->out,
+  cmd->add_option(cli::kOut, r.out,
                   "Output directory (gltf: also a .glb path; default OUT/mannequin.glb)")
       ->required();
   cmd->add_option(cli::kFormat, options->format,
                   "seg: OUT/frame_NNNN/<part>.seg; obj, ply: OUT/frame_NNNN.obj|.ply (NNNN: the "
                   "data frame); gltf: .glb")
-      ->check(CLI::IsMember({"seg", "obj", "ply", "gltf", "glb"}))
+      ->check(CLI::IsMember(cli::AnimateFormatNames(/*with_glb=*/true)))
       ->capture_default_str();
   options->frames.AddTo(cmd,
                         " of the data; the first defines the local coordinates unless "
                         "--rest-frame says otherwise");
   options->rest.AddTo(cmd, "the first frame used, SPEC 6.2");
-  auto* stride = cmd->add_option(cli::kStride, options->animation.stride,
+  auto* stride = cmd->add_option(cli::kStride, options->stride,
                                  "Use every K-th frame (default: the control file's, or 1)");
-  cmd->add_option("--fps", options->fps,
+  cmd->add_option("--fps", r.fps,
                   "Frames per second of the data (default: the data's own rate, DATA.meta)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--layout", options->layout,
@@ -90,83 +85,29 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
   cmd->add_flag_callback(
       "--blender-script",
       [] {
-        std::cout << "blender -b --python " << MANNEQUIN_SOURCE_DIR
-                  << "/scripts/blender/mannequin_scene.py -- OUT/mannequin.glb [--out SCENE.blend]"
-                     " [--generate tube|sheet | --garment G.obj] [--frames A:B] (docs/cloth.md)\n";
+        std::cout << BlenderSceneCommand();
         throw CLI::Success();
       },
       "Print the command that makes the .glb a Blender cloth scene (scripts/blender/) and exit");
   RetireFlag(cmd, "--first", "--frames A:B");
   RetireFlag(cmd, "--last", "--frames A:B (B exclusive)");
-  cmd->add_option(cli::kPatches, options->patches,
+  cmd->add_option(cli::kPatches, r.patches,
                   "Directory of patch .seg files (each follows its own control points)")
       ->check(ExistingDirectoryCheck());
-  cmd->add_flag("--velocities", options->velocities,
+  cmd->add_flag("--velocities", r.velocities,
                 "Also node velocities for a contact model: positions/velocities.pc2 point "
                 "caches and .vel sidecars beside seg/obj/ply steps (docs/contact.md)");
-  cmd->add_flag("--accelerations", options->accelerations,
+  cmd->add_flag("--accelerations", r.accelerations,
                 "With --velocities: node accelerations too (accelerations.pc2, sidecar columns)");
-  OnRun(cmd, options, exit_code, [mannequin, stride](Options& o) {
-    if (o.control.empty() && mannequin->count() == 0)
-      throw Error(ErrorLocation{"", 0, "--mannequin"}, "needed (or --control)");
-    AnimationExportOptions export_options;
-    export_options.format = ParseAnimationFormat(o.format);
-    export_options.gltf_layout =
-        o.layout == "skinned" ? GltfLayout::kSkinned : GltfLayout::kNodePerPart;
-    o.animation.frames = o.frames.Range();
-    ControlPointSeries data = ReadDataFile(o.data);
-    o.rest.ApplyTo(o.animation, data.StepCount());
-    export_options.rate_hz = OutputRate(o.fps, data.rate_hz, o.data);
-    export_options.Check();
-    AnimationParts parts;
-    if (o.control.empty()) {
-      parts = LoadAnimationParts(o.mannequin, o.patches);
-    } else {
-      const AnimationControl control = ReadControlFile(o.control);
-      if (control.control_point_count != data.point_count || control.time_steps != data.StepCount())
-        throw Error(ErrorLocation{o.control, 1, "counts"},
-                    "says " + std::to_string(control.control_point_count) + " control points x " +
-                        std::to_string(control.time_steps) + " time steps, but " + o.data +
-                        " has " + std::to_string(data.point_count) + " x " +
-                        std::to_string(data.StepCount()));
-      if (stride->count() == 0) o.animation.stride = control.stride;
-      parts = LoadControlParts(o.control, o.mannequin, o.patches);
-    }
-    RigidAnimator animator = [&] {
-      try {
-        export_options.floor = ChooseFloorShift(parts, data, o.animation, ParseFloorMode(o.floor));
-        ApplyFloorShift(export_options.floor, parts, data);
-        return RigidAnimator(ToAnimatedParts(parts), data, o.animation);
-      } catch (const Error& e) {
-        throw Error(o.data + ": " + e.what());
-      }
-    }();
-    const AnimationExportSummary summary =
-        WriteAnimation(o.out, animator, parts.segments, export_options);
-    if (o.velocities || o.accelerations) {
-      // The data's time step is 1/fps: velocities use the data's own steps, not the stride.
-      NodeRateOptions rate_options;
-      rate_options.fps = export_options.rate_hz;
-      rate_options.accelerations = o.accelerations;
-      const NodeRates rates(animator, data, rate_options);
-      NodeRatesExportOptions rates_export;
-      rates_export.format = export_options.format;
-      const AnimationExportSummary written =
-          WriteNodeRates(o.out, animator, rates, parts.segments, rates_export);
-      std::cout << "node velocities" << (o.accelerations ? " and accelerations" : "") << " at "
-                << export_options.rate_hz << " Hz: " << written.files.size() << " file(s), "
-                << written.bytes << " bytes\n";
-    }
-    const int first = animator.DataStep(0);
-    const int last = animator.DataStep(animator.StepCount() - 1);
-    std::cout << "animated " << animator.PartCount() << " parts (" << animator.NodeCount()
-              << " nodes) over " << summary.steps << " frames (data frames " << first << ".."
-              << last << " at " << export_options.rate_hz
-              << " Hz: " << (last - first + 1) / export_options.rate_hz
-              << " s): " << summary.files.size() << " file(s), " << summary.bytes << " bytes";
-    if (summary.files.size() == 1) std::cout << ": " << summary.files[0];
-    std::cout << "\n";
-    PrintFloorShift(export_options.floor);
+  OnRun(cmd, options, exit_code, [stride](Options& o) {
+    AnimateRequest& request = o.request;
+    request.format = ParseAnimationFormat(o.format);
+    request.layout = o.layout == "skinned" ? GltfLayout::kSkinned : GltfLayout::kNodePerPart;
+    request.frames = o.frames.Range();
+    if (stride->count() > 0) request.stride = o.stride;
+    if (o.rest.frame >= 0) request.rest_frame = o.rest.frame;
+    request.floor = ParseFloorMode(o.floor);
+    PrintAnimation(request, RunAnimate(request, StderrLog()));
     return 0;
   });
 }

@@ -23,8 +23,9 @@ inline constexpr const char* kFramesHelp =
     "Frames A:B (frames count from 0; A inclusive, B exclusive; A: or :B open)";
 inline constexpr const char* kFrameHelp = "One frame K (frames count from 0)";
 
-// The text of --frames and --frame, filled by the parser.
-struct FrameFlags {
+// The text of --frames and --frame, filled by the parser (the input frame's --units/--up/
+// --front are io/landmarks/input_frame_choice.h's FrameFlags).
+struct FrameRangeFlags {
   std::string frames;
   std::string frame;
 

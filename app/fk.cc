@@ -21,7 +21,7 @@ void AddFkCommand(CLI::App& root, int& exit_code) {
     std::string angles;
     std::string out;
     std::string axes = "scan";
-    FrameFlags frames;
+    FrameRangeFlags frames;
     int stride = 1;
     bool json = false;
   };

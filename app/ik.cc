@@ -18,7 +18,7 @@ namespace {
 
 struct IkCliOptions {
   std::string model, targets, map, out, report, max_rms, max_error, loss;
-  FrameFlags frames;
+  FrameRangeFlags frames;
   double loss_scale = 0.02;
 };
 

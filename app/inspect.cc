@@ -1,17 +1,14 @@
 // mannequin inspect FILE [--json] [--frame K | --frames A:B] [--units U] [--fps F]: what a mocap
 // file (BVH, TRC, C3D) holds, and the positions at the frames asked for (frames from 0, SPEC 7.1).
+#include "workflows/inspect.h"
+
 #include <iostream>
-#include <optional>
-#include <vector>
 
 #include "app/command.h"
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
-#include "core/error.h"
-#include "io/mocap/map_lookup.h"
 #include "io/mocap/map_table.h"
-#include "io/mocap/mocap_file.h"
 #include "io/report/inspect_report.h"
 
 namespace mannequin::app {
@@ -20,7 +17,7 @@ void AddInspectCommand(CLI::App& root, int& exit_code) {
   struct Options {
     std::string file;
     bool json = false;
-    FrameFlags frames;
+    FrameRangeFlags frames;
     MocapReadOptions read;
     std::string map;
   };
@@ -38,26 +35,15 @@ void AddInspectCommand(CLI::App& root, int& exit_code) {
                               "<- labels or joints) and what is missing. ") +
                       kMapHelp);
   OnRun(cmd, options, exit_code, [](Options& o) {
-    std::vector<std::string> warnings;
-    const MocapRecording recording = ReadMocapFile(o.file, o.read, &warnings);
-    std::optional<MocapJointMap> map;
-    if (!o.map.empty()) map = JointMapFor(ResolveMap(o.map), recording, {}, &warnings);
-    PrintWarnings(warnings);
-    std::vector<int> frames;
+    InspectRequest request{o.file, std::nullopt, "--frames", o.read, o.map};
     if (!o.frames.frame.empty() || !o.frames.frames.empty()) {
-      const FrameRange::Resolved range = [&] {
-        try {
-          return o.frames.Range().Resolve(recording.frame_count,
-                                          o.frames.frame.empty() ? "--frames" : "--frame");
-        } catch (const Error& e) {
-          throw Error(o.file + ": " + e.what());
-        }
-      }();
-      for (int f = range.begin; f < range.end; ++f) frames.push_back(f);
+      request.frames = o.frames.Range();
+      if (!o.frames.frame.empty()) request.frames_flag = "--frame";
     }
-    std::cout << (o.json ? InspectJson(recording, frames, warnings)
-                         : InspectText(recording, frames));
-    if (map) (o.json ? std::cerr : std::cout) << MapTableText(*map, recording);
+    const InspectResult r = RunInspect(request, StderrLog());
+    std::cout << (o.json ? InspectJson(r.recording, r.frames, r.warnings)
+                         : InspectText(r.recording, r.frames));
+    if (r.map) (o.json ? std::cerr : std::cout) << MapTableText(*r.map, r.recording);
     return 0;
   });
 }

@@ -1,5 +1,7 @@
 // mannequin landmarks: estimate the 14 joint centres of a body mesh without a skeleton from its
 // geometry (body/auto_landmarks.h) and write them as a landmarks YAML for a person to check.
+#include "workflows/landmarks.h"
+
 #include <iostream>
 #include <optional>
 
@@ -7,9 +9,6 @@
 #include "app/commands.h"
 #include "app/file_options.h"
 #include "io/cli_values.h"
-#include "io/landmarks/body_in_scan.h"
-#include "io/landmarks/landmarks_writer.h"
-#include "io/render/mannequin_render.h"
 
 namespace mannequin::app {
 
@@ -43,42 +42,21 @@ void AddLandmarksCommand(CLI::App& root, int& exit_code) {
       ->required();
   cmd->add_option("--png", options->png, "Picture of the mesh with the estimated landmarks");
   OnRun(cmd, options, exit_code, [](Options& o) {
-    // The body as segment reads it (welded, separate parts set aside, units and axes chosen the
-    // same way), so that the landmarks written are the estimate segment makes by itself.
-    const BodyInScan body = LoadBodyInScan(
-        {o.mesh, o.group, FrameFlags{o.units, o.up, o.front}, kEstimateLandmarks, "",
-         o.height.empty() ? std::nullopt : std::optional(ParseLength(o.height, "--height")),
-         o.scale, o.part});
-    // The file is in the mesh's own units: undo --height/--scale (segment applies them again).
-    JointLandmarks in_mesh_size = body.landmarks;
-    for (auto& c : in_mesh_size.centres) {
-      if (c) *c /= body.scale;
-    }
-    if (in_mesh_size.head_top) *in_mesh_size.head_top /= body.scale;
-    for (const auto& w : body.frame.warnings) std::cerr << "mannequin: warning: " << w << "\n";
-    std::vector<std::string> comments = {"estimated by `mannequin landmarks` from " + o.mesh +
-                                         "; check and edit before use"};
-    for (const auto& n : body.notes) {
-      if (n.starts_with(kEstimateNote)) continue;  // what this command does anyway
-      std::cerr << "mannequin: note: " << n << "\n";
-      comments.push_back(n);
-    }
-    WriteLandmarksYaml(o.out, in_mesh_size, body.frame.units, body.frame.up, body.frame.front,
-                       comments);
-    for (const auto& n : body.notes) {
-      if (n.starts_with("automatic landmarks")) std::cout << n << "\n";
-    }
-    std::cout << "wrote " << o.out << " (" << body.frame.units << ", up " << body.frame.up
-              << ", front " << body.frame.front << ")\n";
-    if (!o.png.empty()) {
-      RenderScene scene;
-      scene.parts.push_back({"body", &body.mesh, Rgb{0.78, 0.78, 0.78}});
-      for (const auto& c : body.landmarks.centres) scene.targets.push_back(*c);
-      scene.caption = "estimated landmarks: " + o.mesh;
-      scene.targets_label = "landmark";
-      scene.others_label = "body";
-      WritePng(o.png, RenderScene8(scene, RenderOptions{}));
-    }
+    const LandmarksRequest request{
+        o.mesh,
+        o.group,
+        o.part,
+        FrameFlags{o.units, o.up, o.front},
+        o.height.empty() ? std::nullopt : std::optional(ParseLength(o.height, "--height")),
+        o.scale,
+        o.out,
+        o.png};
+    const LandmarksResult r = RunLandmarks(request, StderrLog());
+    for (const auto& w : r.warnings) std::cerr << "mannequin: warning: " << w << "\n";
+    for (const auto& n : r.notes) std::cerr << "mannequin: note: " << n << "\n";
+    for (const auto& n : r.estimate_notes) std::cout << n << "\n";
+    std::cout << "wrote " << o.out << " (" << r.frame.units << ", up " << r.frame.up << ", front "
+              << r.frame.front << ")\n";
     return 0;
   });
 }

@@ -25,7 +25,7 @@ namespace mannequin::app {
 void AddPatchesCommand(CLI::App& root, int& exit_code) {
   struct Options {
     std::string mannequin, out, report, data;
-    FrameFlags frames;
+    FrameRangeFlags frames;
     RestFrameFlag rest;
     AnimationOptions animation;
     PatchOptions patches;

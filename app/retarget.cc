@@ -18,7 +18,7 @@ namespace {
 struct RetargetCliOptions {
   std::string mocap, map, mannequin, model, out, angles, source_model;
   std::string feet = "planted";
-  FrameFlags frames;
+  FrameRangeFlags frames;
 };
 
 void PrintSummary(const RetargetResult& r, const RetargetRequest& request) {

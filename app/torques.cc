@@ -5,41 +5,18 @@
 // power and work over the motion; with animation data alone (mocap), the net force and moment
 // on each group about its proximal joint. DIR is the mannequin aligned to the motion's first
 // frame, as `animate` takes it.
-#include <filesystem>
+#include "workflows/torques.h"
+
 #include <iostream>
 
 #include "app/command.h"
 #include "app/commands.h"
 #include "app/file_options.h"
-#include "body/body_model.h"
-#include "core/error.h"
-#include "io/atomic_file.h"
-#include "io/contact/nodal_forces_file.h"
-#include "io/legacy/data_file.h"
-#include "io/legacy/mannequin_directory.h"
-#include "io/model/dh_model_file.h"
-#include "io/model/joint_angle_history_file.h"
-#include "io/report/torques_report.h"
-#include "retarget/contact_loads.h"
-#include "retarget/dh_control_points.h"
 
 namespace mannequin::app {
-namespace {
-
-std::vector<BodySegment> WorldSegments(const std::string& directory) {
-  const MannequinSegments segments = ReadMannequinDirectory(directory);
-  std::vector<BodySegment> out(segments.begin(), segments.end());
-  for (BodySegment& s : out) s.MoveToWorld();
-  return out;
-}
-
-}  // namespace
 
 void AddTorquesCommand(CLI::App& root, int& exit_code) {
-  struct Options {
-    std::string mannequin, forces, out, report, model, angles, data;
-    ContactTorqueOptions torques;
-  };
+  using Options = TorquesRequest;
   const auto [cmd, options] = AddCommand<Options>(
       root, "torques",
       "Clothing nodal forces -> generalised forces on every DOF (tau = sum J^T f), power and "
@@ -68,46 +45,16 @@ void AddTorquesCommand(CLI::App& root, int& exit_code) {
   data->excludes(model)->excludes(angles);
   cmd->add_option("--fps", options->torques.fps, "Frames per second of the motion")
       ->capture_default_str();
-  OnRun(cmd, options, exit_code, [data](Options& o) {
-    o.torques.Check();
-    if (data->count() == 0 && o.model.empty())
-      throw Error(ErrorLocation{"", 0, "--model"}, "needed with --angles (or --data for mocap)");
-    const std::string report = o.report.empty()
-                                   ? std::filesystem::path(o.out).replace_extension(".md").string()
-                                   : o.report;
-    const std::vector<BodySegment> segments = WorldSegments(o.mannequin);
-    const std::string title = std::filesystem::path(o.forces).filename().string();
-    auto build_body = [&](const ControlPointSeries& motion, const std::string& source) {
-      try {
-        return ContactBody(segments, motion);
-      } catch (const Error& e) {
-        throw Error(source + ": " + e.what());
-      }
-    };
-    if (data->count() > 0) {
-      const ControlPointSeries motion = ReadDataFile(o.data, kControlPointCount);
-      const ContactBody body = build_body(motion, o.data);
-      const ForcesByFrame forces = SortForcesByFrame(
-          ReadNodalForcesFile(o.forces, segments, body.FrameCount()), body.FrameCount());
-      const GroupWrenchSeries groups = ComputeGroupWrenches(body, forces);
-      WriteStringAtomically(o.out, GroupWrenchesJson(groups, o.torques.fps));
-      WriteStringAtomically(report, GroupWrenchesMarkdown(groups, o.torques.fps, title));
-      std::cout << "group wrenches of " << forces.forces.size() << " nodal forces over "
-                << body.FrameCount() << " frames: " << o.out << ", " << report << "\n";
-      return 0;
+  OnRun(cmd, options, exit_code, [](TorquesRequest& request) {
+    const TorquesResult r = RunTorques(request, StderrLog());
+    if (r.per_dof) {
+      std::cout << "torques on " << r.dof_count << " DOFs from " << r.force_count
+                << " nodal forces over " << r.frame_count << " frames: total work " << r.work_j
+                << " J: " << request.out << ", " << r.report << "\n";
+    } else {
+      std::cout << "group wrenches of " << r.force_count << " nodal forces over " << r.frame_count
+                << " frames: " << request.out << ", " << r.report << "\n";
     }
-    const DhModel dh = ReadDhModelFile(o.model);
-    const JointAngleHistory history = ReadJointAngleHistory(o.angles, dh);
-    const DhControlPointResult motion = DhControlPoints(dh, history);
-    const ContactBody body = build_body(motion.series, o.angles);
-    const ForcesByFrame forces = SortForcesByFrame(
-        ReadNodalForcesFile(o.forces, segments, body.FrameCount()), body.FrameCount());
-    const ContactTorques torques = ComputeContactTorques(dh, history, body, forces, o.torques);
-    WriteStringAtomically(o.out, TorquesJson(torques));
-    WriteStringAtomically(report, TorquesMarkdown(torques, title));
-    std::cout << "torques on " << dh.DofCount() << " DOFs from " << forces.forces.size()
-              << " nodal forces over " << body.FrameCount() << " frames: total work "
-              << torques.work.sum() << " J: " << o.out << ", " << report << "\n";
     return 0;
   });
 }

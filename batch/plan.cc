@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "batch/cli_flags.h"
+#include "batch/cli_outputs.h"
 #include "core/error.h"
 
 namespace mannequin {
@@ -57,150 +58,193 @@ std::string PlanRetarget(const BatchManifest& m, const BatchSubject& subject,
   return motion.kind == MotionKind::kMocap ? out.retarget + "/aligned" : "";
 }
 
+// A subject given as a mesh: segment it into the job's mannequin folder.
+void PlanSegment(const BatchManifest& m, const BatchSubject& subject, BatchJob& job) {
+  using namespace cli;
+  const std::string dir = job.folder + "/";
+  BatchJobOutputs& out = job.outputs;
+  out.mannequin = dir + "mannequin";
+  if (!Wants(m, kSegmentCommand)) {
+    throw Error(ErrorLocation{m.path, 0, "subjects." + subject.name},
+                "a subject given as a mesh needs the 'segment' step");
+  }
+  out.reports.push_back(dir + "segment.json");
+  BatchStep step{kSegmentCommand,
+                 {kSegmentCommand, kMesh, subject.mesh, kLandmarks, subject.landmarks, kOut,
+                  out.mannequin, kReport, out.reports.back()},
+                 {subject.mesh, subject.landmarks}};
+  step.args.insert(step.args.end(), subject.segment_args.begin(), subject.segment_args.end());
+  job.steps.push_back(step);
+}
+
+// The DH model a joint-angle history drives: the subject's, calibrated to the scan when the
+// manifest asks. Returns the model the later steps use.
+std::string PlanCalibrate(const BatchManifest& m, const BatchSubject& subject,
+                          const BatchMotion& motion, BatchJob& job) {
+  using namespace cli;
+  if (motion.kind != MotionKind::kAngles) return subject.model;
+  if (subject.model.empty()) {
+    throw Error(ErrorLocation{m.path, 0, "subjects." + subject.name + ".model"},
+                "motion '" + motion.name + "' is a joint-angle history and needs a DH model");
+  }
+  if (!Wants(m, kCalibrateCommand)) return subject.model;
+  const std::string dir = job.folder + "/";
+  BatchJobOutputs& out = job.outputs;
+  out.model = dir + "model.yaml";
+  out.reports.push_back(dir + "calibrate.json");
+  BatchStep step{kCalibrateCommand,
+                 {kCalibrateCommand, kModel, subject.model, kMannequin, out.mannequin, kOut,
+                  out.model, kReport, out.reports.back()},
+                 {subject.model, out.mannequin}};
+  if (subject.stature) {
+    step.args.push_back(kStature);
+    step.args.push_back(Num(*subject.stature));
+  }
+  job.steps.push_back(step);
+  return out.model;
+}
+
+// The motion as an animation data file: fk for a history, control-points for mocap.
+void PlanControlPoints(const BatchMotion& motion, const std::string& model, BatchJob& job) {
+  using namespace cli;
+  BatchJobOutputs& out = job.outputs;
+  out.motion = job.folder + "/motion.dat";
+  BatchStep step;
+  step.name = kControlPointsCommand;
+  if (motion.kind == MotionKind::kAngles) {
+    // `fk` is the SPEC 7 contract for DH histories (same output as control-points --from dh).
+    step.args = {kFkCommand, kModel, model, kAngles, motion.path, kOut, out.motion};
+    step.inputs = {model, motion.path};
+  } else {
+    step.args = {kControlPointsCommand,
+                 kFrom,
+                 "mocap",
+                 kMocap,
+                 motion.path,
+                 kMap,
+                 motion.map,
+                 kOut,
+                 out.motion};
+    step.inputs = {motion.path, motion.map};
+  }
+  step.args.insert(step.args.end(), motion.control_point_args.begin(),
+                   motion.control_point_args.end());
+  job.steps.push_back(step);
+}
+
+// The motion the later steps read (out.motion), through retarget or control-points unless it
+// is a data file already. Returns the aligned mannequin retarget wrote ("" without retarget).
+std::string PlanMotion(const BatchManifest& m, const BatchSubject& subject,
+                       const BatchMotion& motion, const std::string& model, BatchJob& job) {
+  using namespace cli;
+  job.outputs.motion = motion.path;
+  if (motion.kind == MotionKind::kData) return "";
+  if (Wants(m, kRetargetCommand)) return PlanRetarget(m, subject, motion, model, job);
+  if (!Wants(m, kControlPointsCommand)) {
+    throw Error(ErrorLocation{m.path, 0, "steps"},
+                "motion '" + motion.name + "' needs the 'control-points' (or 'retarget') step");
+  }
+  PlanControlPoints(motion, model, job);
+  return "";
+}
+
+// The mannequin fitted to the motion's first frame. Returns the align report ("" without).
+std::string PlanAlign(const BatchManifest& m, BatchJob& job) {
+  using namespace cli;
+  const std::string dir = job.folder + "/";
+  BatchJobOutputs& out = job.outputs;
+  out.aligned = dir + "aligned";
+  const std::string align_report = dir + "align.json";
+  out.reports.push_back(align_report);
+  BatchStep step{kAlignCommand,
+                 {kAlignCommand, kMannequin, out.mannequin, kTargets, out.motion, kOut, out.aligned,
+                  kReport, align_report, kJunit, dir + "align.xml"},
+                 {out.mannequin, out.motion},
+                 true};
+  if (m.gates.max_rms) {
+    step.args.push_back(kMaxRms);
+    step.args.push_back(Num(*m.gates.max_rms));
+  }
+  if (m.gates.max_error) {
+    step.args.push_back(kMaxError);
+    step.args.push_back(Num(*m.gates.max_error));
+  }
+  step.args.insert(step.args.end(), m.align_args.begin(), m.align_args.end());
+  job.steps.push_back(step);
+  return align_report;
+}
+
+// Patches go to their own folder so the aligned mannequin stays the 15 segments; they are
+// fitted against the motion the mannequin is then animated by (under the skin in each of
+// its frames).
+void PlanPatches(const std::string& animated, BatchJob& job) {
+  using namespace cli;
+  BatchJobOutputs& out = job.outputs;
+  out.patches = job.folder + "/patches";
+  out.reports.push_back(job.folder + "/patches.json");
+  job.steps.push_back({kPatchesCommand,
+                       {kPatchesCommand, kMannequin, animated, kData, out.motion, kOut, out.patches,
+                        kReport, out.reports.back()},
+                       {animated, out.motion}});
+}
+
+void PlanAnimate(const BatchManifest& m, const std::string& animated, BatchJob& job) {
+  using namespace cli;
+  BatchJobOutputs& out = job.outputs;
+  out.animation = job.folder + "/animation";
+  BatchStep step{kAnimateCommand,
+                 {kAnimateCommand, kMannequin, animated, kData, out.motion, kOut, out.animation,
+                  kFormat, m.animate_format, kStride, std::to_string(m.animate_stride)},
+                 {animated, out.motion}};
+  if (!out.patches.empty()) {
+    step.args.push_back(kPatches);
+    step.args.push_back(out.patches);
+  }
+  job.steps.push_back(step);
+}
+
+void PlanRender(const std::string& animated, const std::string& align_report, BatchJob& job) {
+  using namespace cli;
+  BatchJobOutputs& out = job.outputs;
+  out.preview = job.folder + "/preview.png";
+  BatchStep step{
+      kRenderCommand,
+      {kRenderCommand, kMannequin, animated, kData, out.motion, kSheet, "6", kOut, out.preview},
+      {animated, out.motion}};
+  if (!out.patches.empty()) {
+    step.args.push_back(kPatches);
+    step.args.push_back(out.patches);
+  }
+  if (!align_report.empty()) {
+    // render writes the residual bar chart beside the sheet (workflows/render.h).
+    out.residual_chart = BesideOutput(out.preview, kResidualChartSuffix);
+    step.args.push_back(kResiduals);
+    step.args.push_back(align_report);
+  }
+  job.steps.push_back(step);
+}
+
 // One job's steps in the fixed order; each step's outputs are named once, in `job.outputs`,
 // and its arguments are built from them and from batch/cli_flags.h.
 void PlanSteps(const BatchManifest& m, const BatchSubject& subject, const BatchMotion& motion,
                BatchJob& job) {
   using namespace cli;
-  const std::string dir = job.folder + "/";
   BatchJobOutputs& out = job.outputs;
-
   out.mannequin = subject.mannequin;
-  if (!subject.mesh.empty()) {
-    out.mannequin = dir + "mannequin";
-    if (!Wants(m, kSegmentCommand)) {
-      throw Error(ErrorLocation{m.path, 0, "subjects." + subject.name},
-                  "a subject given as a mesh needs the 'segment' step");
-    }
-    out.reports.push_back(dir + "segment.json");
-    BatchStep step{kSegmentCommand,
-                   {kSegmentCommand, kMesh, subject.mesh, kLandmarks, subject.landmarks, kOut,
-                    out.mannequin, kReport, out.reports.back()},
-                   {subject.mesh, subject.landmarks}};
-    step.args.insert(step.args.end(), subject.segment_args.begin(), subject.segment_args.end());
-    job.steps.push_back(step);
-  }
-
-  std::string model = subject.model;
-  if (motion.kind == MotionKind::kAngles) {
-    if (subject.model.empty()) {
-      throw Error(ErrorLocation{m.path, 0, "subjects." + subject.name + ".model"},
-                  "motion '" + motion.name + "' is a joint-angle history and needs a DH model");
-    }
-    if (Wants(m, kCalibrateCommand)) {
-      model = out.model = dir + "model.yaml";
-      out.reports.push_back(dir + "calibrate.json");
-      BatchStep step{kCalibrateCommand,
-                     {kCalibrateCommand, kModel, subject.model, kMannequin, out.mannequin, kOut,
-                      model, kReport, out.reports.back()},
-                     {subject.model, out.mannequin}};
-      if (subject.stature) {
-        step.args.push_back(kStature);
-        step.args.push_back(Num(*subject.stature));
-      }
-      job.steps.push_back(step);
-    }
-  }
-
-  out.motion = motion.path;
-  std::string retargeted;  // the aligned mannequin retarget wrote
-  const bool retarget = motion.kind != MotionKind::kData && Wants(m, kRetargetCommand);
-  if (retarget) {
-    retargeted = PlanRetarget(m, subject, motion, model, job);
-  } else if (motion.kind != MotionKind::kData && Wants(m, kControlPointsCommand)) {
-    out.motion = dir + "motion.dat";
-    BatchStep step;
-    step.name = kControlPointsCommand;
-    if (motion.kind == MotionKind::kAngles) {
-      // `fk` is the SPEC 7 contract for DH histories (same output as control-points --from dh).
-      step.args = {kFkCommand, kModel, model, kAngles, motion.path, kOut, out.motion};
-      step.inputs = {model, motion.path};
-    } else {
-      step.args = {kControlPointsCommand,
-                   kFrom,
-                   "mocap",
-                   kMocap,
-                   motion.path,
-                   kMap,
-                   motion.map,
-                   kOut,
-                   out.motion};
-      step.inputs = {motion.path, motion.map};
-    }
-    step.args.insert(step.args.end(), motion.control_point_args.begin(),
-                     motion.control_point_args.end());
-    job.steps.push_back(step);
-  } else if (motion.kind != MotionKind::kData) {
-    throw Error(ErrorLocation{m.path, 0, "steps"},
-                "motion '" + motion.name + "' needs the 'control-points' (or 'retarget') step");
-  }
-  const std::string& data = out.motion;
-
+  if (!subject.mesh.empty()) PlanSegment(m, subject, job);
+  const std::string model = PlanCalibrate(m, subject, motion, job);
+  const std::string retargeted = PlanMotion(m, subject, motion, model, job);
   std::string animated = out.mannequin;
   std::string align_report;
   if (!retargeted.empty()) {
     animated = out.aligned = retargeted;
   } else if (Wants(m, kAlignCommand)) {
-    animated = out.aligned = dir + "aligned";
-    align_report = dir + "align.json";
-    out.reports.push_back(align_report);
-    BatchStep step{kAlignCommand,
-                   {kAlignCommand, kMannequin, out.mannequin, kTargets, data, kOut, animated,
-                    kReport, align_report, kJunit, dir + "align.xml"},
-                   {out.mannequin, data},
-                   true};
-    if (m.gates.max_rms) {
-      step.args.push_back(kMaxRms);
-      step.args.push_back(Num(*m.gates.max_rms));
-    }
-    if (m.gates.max_error) {
-      step.args.push_back(kMaxError);
-      step.args.push_back(Num(*m.gates.max_error));
-    }
-    step.args.insert(step.args.end(), m.align_args.begin(), m.align_args.end());
-    job.steps.push_back(step);
+    align_report = PlanAlign(m, job);
+    animated = out.aligned;
   }
-  // Patches go to their own folder so the aligned mannequin stays the 15 segments; they are
-  // fitted against the motion the mannequin is then animated by (under the skin in each of
-  // its frames).
-  if (Wants(m, kPatchesCommand)) {
-    out.patches = dir + "patches";
-    out.reports.push_back(dir + "patches.json");
-    job.steps.push_back({kPatchesCommand,
-                         {kPatchesCommand, kMannequin, animated, kData, data, kOut, out.patches,
-                          kReport, out.reports.back()},
-                         {animated, data}});
-  }
-  if (Wants(m, kAnimateCommand)) {
-    out.animation = dir + "animation";
-    BatchStep step{kAnimateCommand,
-                   {kAnimateCommand, kMannequin, animated, kData, data, kOut, out.animation,
-                    kFormat, m.animate_format, kStride, std::to_string(m.animate_stride)},
-                   {animated, data}};
-    if (!out.patches.empty()) {
-      step.args.push_back(kPatches);
-      step.args.push_back(out.patches);
-    }
-    job.steps.push_back(step);
-  }
-  if (Wants(m, kRenderCommand)) {
-    out.preview = dir + "preview.png";
-    BatchStep step{
-        kRenderCommand,
-        {kRenderCommand, kMannequin, animated, kData, data, kSheet, "6", kOut, out.preview},
-        {animated, data}};
-    if (!out.patches.empty()) {
-      step.args.push_back(kPatches);
-      step.args.push_back(out.patches);
-    }
-    if (!align_report.empty()) {
-      // render writes the residual bar chart beside the sheet: <out>_residuals.png.
-      out.residual_chart = dir + "preview_residuals.png";
-      step.args.push_back(kResiduals);
-      step.args.push_back(align_report);
-    }
-    job.steps.push_back(step);
-  }
+  if (Wants(m, kPatchesCommand)) PlanPatches(animated, job);
+  if (Wants(m, kAnimateCommand)) PlanAnimate(m, animated, job);
+  if (Wants(m, kRenderCommand)) PlanRender(animated, align_report, job);
 }
 
 }  // namespace

@@ -607,11 +607,20 @@ class Segmenter {
     return best;
   }
 
-  // Cuts the distal segment of `joint` off `piece` (which keeps the rest) and returns it.
-  std::vector<int> CutOff(int joint, std::vector<int>& piece) {
-    const std::string_view joint_name = kJoints[joint].name;
-    const Eigen::Vector3d landmark = landmark_[joint];
-    const std::string where = std::string(joint_name) + ": ";
+  // The cut through `joint` that `CutOff` applies: its surface, its analysis on the piece and
+  // the cross-section chosen (the one enclosing the landmark, else the nearest).
+  struct ChosenCut {
+    CutAnalysis analysis;
+    CutSurface surface;
+    int chosen = -1;        // the section cut along
+    int attempt = 0;        // the attempt that gave it (0: the first)
+    bool enclosed = false;  // whether it encloses the landmark
+  };
+
+  // The first plausible cut of the joint's attempts (its own surface, then tilted planes);
+  // an Error naming every refusal when none is, a warning when it was not the first.
+  ChosenCut ChooseCut(int joint, const std::vector<int>& piece) {
+    const std::string where = std::string(kJoints[joint].name) + ": ";
     PlaneCutOptions cut_options;
     cut_options.snap_tolerance = options_.snap_tolerance;
     const bool shoulder = joint == kShoulderJoints[0] || joint == kShoulderJoints[1];
@@ -619,10 +628,12 @@ class Segmenter {
         AttemptsFor(joint, shoulder && !landmarks_.normals[joint] ? ShoulderNormal(joint, piece)
                                                                   : DefaultNormal(joint));
     std::vector<std::string> refused;
-    CutAnalysis analysis;
-    CutSurface surface;
-    int chosen = -1, attempt = 0;
-    bool enclosed = false;
+    ChosenCut c;
+    CutAnalysis& analysis = c.analysis;
+    CutSurface& surface = c.surface;
+    int& chosen = c.chosen;
+    int& attempt = c.attempt;
+    bool& enclosed = c.enclosed;
     for (; attempt < static_cast<int>(attempts.size()); ++attempt) {
       const Attempt& a = attempts[attempt];
       surface =
@@ -652,7 +663,8 @@ class Segmenter {
       chosen = -1;
     }
     if (chosen < 0) {
-      std::string message = where + "no plausible cut through the landmark " + Format(landmark);
+      std::string message =
+          where + "no plausible cut through the landmark " + Format(landmark_[joint]);
       for (const auto& r : refused) message += "; " + r;
       throw Error(message + " (is the landmark at the joint? see `mannequin landmarks`)");
     }
@@ -661,9 +673,13 @@ class Segmenter {
       for (std::size_t r = 0; r < refused.size(); ++r) message += (r ? "; " : "") + refused[r];
       result_.warnings.push_back(message + ")");
     }
-    const AppliedCut applied = ApplyCut(mesh_, analysis, {chosen});
+    return c;
+  }
 
-    // The piece after splitting.
+  // The polygons of `piece` after the cut, split at the cut loop: returns the distal side
+  // (flooded from the loop without crossing it) and leaves the rest in `piece`.
+  std::vector<int> SplitAtLoop(const std::string& where, const CutAnalysis& analysis,
+                               const AppliedCut& applied, std::vector<int>& piece) {
     std::vector<char> removed(mesh_.polygons.size(), 0);
     for (int r : applied.removed_polygons) removed[r] = 1;
     std::vector<int> cut_piece;
@@ -726,14 +742,25 @@ class Segmenter {
       throw Error(where + "the cut leaves an empty segment");
     }
     piece = std::move(rest);
+    return out;
+  }
 
+  // What the cut of `joint` was, for the report, with a warning when its edge is not one
+  // closed loop or encloses no landmark.
+  void RecordCut(int joint, const ChosenCut& c, const AppliedCut& applied) {
+    const std::string where = std::string(kJoints[joint].name) + ": ";
+    const CutAnalysis& analysis = c.analysis;
+    const CutSurface& surface = c.surface;
+    const int chosen = c.chosen;
+    const bool enclosed = c.enclosed;
+    const Eigen::Vector3d landmark = landmark_[joint];
     JointCut& cut = result_.joints[joint];
-    cut.name = std::string(joint_name);
+    cut.name = std::string(kJoints[joint].name);
     cut.landmark = landmark;
     cut.normal = surface.front.normal;
     cut.centroid = analysis.sections[chosen].centroid;
     cut.distance = (cut.centroid - landmark).norm();
-    cut.attempt = attempt;
+    cut.attempt = c.attempt;
     cut.length = analysis.sections[chosen].length;
     cut.enclosed = enclosed;
     const Chain chain = ChainLoop(applied.loop_sides);
@@ -758,6 +785,15 @@ class Segmenter {
       result_.warnings.push_back(where +
                                  "no cross-section encloses the landmark; used the nearest");
     }
+  }
+
+  // Cuts the distal segment of `joint` off `piece` (which keeps the rest) and returns it.
+  std::vector<int> CutOff(int joint, std::vector<int>& piece) {
+    const ChosenCut chosen = ChooseCut(joint, piece);
+    const AppliedCut applied = ApplyCut(mesh_, chosen.analysis, {chosen.chosen});
+    const std::string where = std::string(kJoints[joint].name) + ": ";
+    std::vector<int> out = SplitAtLoop(where, chosen.analysis, applied, piece);
+    RecordCut(joint, chosen, applied);
     return out;
   }
 

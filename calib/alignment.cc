@@ -12,12 +12,11 @@
 #include <numbers>
 
 #include "calib/rank_diagnosis.h"
+#include "core/angle_units.h"
 #include "core/error.h"
 
 namespace mannequin {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 // The kinematic tree of SPEC 6.5 over kGroups (body/body_model.h), tabled for the residuals:
 // parent group, the joint it pivots about and the joint at the far end of its long axis (-1
@@ -819,10 +818,10 @@ void ReportGroups(const Geometry& geo, const Parameters& p, const ceres::Problem
   for (int g = 0; g < kGroupCount; ++g) {
     GroupFit& fit = result.groups[g];
     const Eigen::AngleAxisd aa(p.Rotation(g));
-    fit.rotation_deg = aa.axis() * aa.angle() * kRadToDeg;
-    fit.angle_deg = aa.angle() * kRadToDeg;
+    fit.rotation_deg = aa.axis() * aa.angle() * kDegreesPerRadian;
+    fit.angle_deg = aa.angle() * kDegreesPerRadian;
     fit.twist_deg =
-        g == kPelvisGroup ? 0.0 : TwistAngle(p.rotation[g].data(), geo.axis[g]) * kRadToDeg;
+        g == kPelvisGroup ? 0.0 : TwistAngle(p.rotation[g].data(), geo.axis[g]) * kDegreesPerRadian;
     fit.scale = p.scale[g][0];
     fit.scale_axes = Eigen::Vector3d(p.scale[g][0], p.scale[g][1], p.scale[g][2]);
     fit.scale_axis_names = ScaleAxisNames(g);

@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "calib/inverse_kinematics_costs.h"
+#include "core/angle_units.h"
 #include "core/error.h"
 #include "kinematics/forward_kinematics.h"
 
@@ -19,7 +20,6 @@ namespace {
 
 using namespace ik_detail;
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // The prior's weight, relative, on a frame far from its start (the first frame, the spread
 // frames of the twist-offset fit): enough to hold what nothing sees, too weak to bias the rest.
@@ -527,7 +527,7 @@ IkFrameFit EvaluateFrame(FrameProblem& problem, const IkFrameTargets& t,
     if (!target || setup.group_points[g][2] < 0) continue;
     const auto [e1, e2] = ModelAxes(cache, setup.group_points[g]);
     const Vec3 turned = std::cos(offset[g]) * e2 + std::sin(offset[g]) * e1.cross(e2);
-    fit.twist_error_deg[g] = TwistAngleAbout(e1, turned, *target) * kDegPerRad;
+    fit.twist_error_deg[g] = TwistAngleAbout(e1, turned, *target) * kDegreesPerRadian;
   }
   return fit;
 }
@@ -590,7 +590,7 @@ void Summarise(const DhModel& model, const IkSetup& setup, IkResult& r) {
   for (int g = 0; g < kGroupCount; ++g) {
     IkTwistError& e = r.twist[g];
     e.name = kGroups[g].name;
-    e.offset_deg = r.twist_offset[g] * kDegPerRad;
+    e.offset_deg = r.twist_offset[g] * kDegreesPerRadian;
     double sum = 0.0;
     for (const IkFrameFit& f : r.frames) {
       const double x = f.twist_error_deg[g];

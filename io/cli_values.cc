@@ -99,4 +99,17 @@ double ParseResidualGate(std::string_view text, const std::string& flag) {
   return metres;
 }
 
+Shard ParseShard(std::string_view text, const std::string& flag) {
+  const std::string shard(text);
+  const auto slash = shard.find('/');
+  const ErrorLocation where{flag, 0, ""};
+  if (slash == std::string::npos)
+    throw Error(where, "expected I/N (0 <= I < N), got '" + shard + "'");
+  const long long i = ParseInteger(shard.substr(0, slash), where);
+  const long long n = ParseInteger(shard.substr(slash + 1), where);
+  if (n < 1 || i < 0 || i >= n)
+    throw Error(where, "expected I/N with 0 <= I < N, got '" + shard + "'");
+  return {static_cast<int>(i), static_cast<int>(n)};
+}
+
 }  // namespace mannequin

@@ -23,4 +23,11 @@ double ParseLength(std::string_view text, const std::string& flag);
 // above 1 m is refused as probably millimetres (the message suggests the suffix).
 double ParseResidualGate(std::string_view text, const std::string& flag);
 
+// "I/N" (0 <= I < N) of --shard: shard I of N.
+struct Shard {
+  int index = 0;
+  int count = 1;
+};
+Shard ParseShard(std::string_view text, const std::string& flag = "--shard");
+
 }  // namespace mannequin

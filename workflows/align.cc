@@ -6,7 +6,7 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/config/align_options_file.h"
-#include "io/config/align_targets.h"
+#include "workflows/align_targets.h"
 #include "io/legacy/data_file.h"
 #include "io/legacy/mannequin_directory.h"
 #include "workflows/shipped_data.h"

@@ -3,7 +3,7 @@
 //
 // Scaling and floor by target kind (docs/real_data.md): mocap is another person than the
 // scan, so the per-axis scale factors are fitted and the feet put on the capture's floor
-// (io/mocap/capture_floor.h). Mocap is a file read through a joint map, or an animation data
+// (workflows/capture_floor.h). Mocap is a file read through a joint map, or an animation data
 // file whose sidecar says `source: mocap` (control-points --from mocap writes it, with the
 // floor as `floor_z`); a data file of DH FK (`source: dh`) or of unstated source is the
 // scan's own model: s = 1, no floor. The request's scale and floor override; an align YAML

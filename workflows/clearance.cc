@@ -1,4 +1,5 @@
 #include "workflows/clearance.h"
+#include "workflows/animation_parts.h"
 
 #include <cmath>
 #include <sstream>

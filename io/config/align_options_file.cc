@@ -10,8 +10,10 @@
 #include <map>
 
 #include "body/body_model.h"
+#include "calib/align_option_fields.h"
 #include "io/axis_name.h"
 #include "io/text_reader.h"
+#include "io/yaml/option_yaml.h"
 #include "io/yaml/yaml_reader.h"
 
 namespace mannequin {
@@ -24,42 +26,16 @@ class AlignOptionsParser : public YamlReader {
   AlignOptions Parse(const std::string& text, AlignOptions out) {
     const YAML::Node root = Load(text);
     if (root.IsNull()) return out;  // an empty file keeps every default
+    // The registered fields (calib/align_option_fields.h) and the structured keys, in the
+    // order messages list them.
     const auto keys =
         Keys(root, "align options",
              {"target_sigma", "weights", "offset_priors", "twist_weight", "torso_twist_weight",
               "scale_segments", "scale_sigma", "across_scale_sigma", "floor_weight",
               "foot_height_sigma", "loss", "loss_scale", "max_iterations", "axes"});
     for (const auto& [key, node] : keys) {
-      if (key == "target_sigma") {
-        out.target_sigma = Number(node, key);
-      } else if (key == "twist_weight") {
-        out.twist_weight = Number(node, key);
-      } else if (key == "torso_twist_weight") {
-        out.torso_twist_weight = Number(node, key);
-      } else if (key == "scale_sigma") {
-        out.scale_sigma = Number(node, key);
-      } else if (key == "across_scale_sigma") {
-        out.across_scale_sigma = Number(node, key);
-      } else if (key == "floor_weight") {
-        out.floor_weight = Number(node, key);
-      } else if (key == "foot_height_sigma") {
-        out.foot_height_sigma = Number(node, key);
-      } else if (key == "loss_scale") {
-        out.loss.scale = Number(node, key);
-      } else if (key == "max_iterations") {
-        const double n = Number(node, key);
-        if (n != std::floor(n) || n < 1 || n > 1e6) Fail(node, key, "expected an integer >= 1");
-        out.solver.max_iterations = static_cast<int>(n);
-      } else if (key == "scale_segments") {
-        bool value = false;
-        if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
-          Fail(node, key, "expected true or false");
-        }
-        out.scale_segments = value;
-      } else if (key == "loss") {
-        const auto loss = node.IsScalar() ? RobustLossFromName(node.Scalar()) : std::nullopt;
-        if (!loss) Fail(node, key, "expected none, huber or cauchy");
-        out.loss.kind = *loss;
+      if (const auto* field = AlignOptionFields().Find(key)) {
+        SetFromYaml(*field, node, *this, out);
       } else if (key == "weights") {
         Weights(node, out);
       } else if (key == "offset_priors") {

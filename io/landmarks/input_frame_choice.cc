@@ -6,11 +6,10 @@
 #include <numbers>
 
 #include "body/body_shape_axes.h"
+#include "core/angle_units.h"
 
 namespace mannequin {
 namespace {
-
-constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
 
 Eigen::Vector3d Centre(const JointLandmarks& l, std::string_view joint) {
   for (int j = 0; j < kJointCount; ++j) {

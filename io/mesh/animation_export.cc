@@ -6,12 +6,11 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <sstream>
 
 #include "body/body_model.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
-#include "io/legacy/control_file.h"
-#include "io/legacy/mannequin_directory.h"
 #include "io/legacy/segment_file.h"
 #include "io/mesh/gltf.h"
 #include "io/mesh/ply.h"
@@ -75,76 +74,6 @@ std::uintmax_t SizeOf(const std::string& path) {
 
 }  // namespace
 
-AnimationParts LoadAnimationParts(const std::string& mannequin_directory,
-                                  const std::string& patches_directory) {
-  AnimationParts parts;
-  auto add = [&parts](std::string name, const BodySegment& segment) {
-    BodySegment world = segment;
-    world.MoveToWorld();
-    parts.nodes.push_back(world.mesh.nodes);
-    parts.segments.push_back(std::move(world));
-    parts.names.push_back(std::move(name));
-  };
-  const MannequinSegments segments = ReadMannequinDirectory(mannequin_directory);
-  for (int i = 0; i < kSegmentCount; ++i) add(std::string(kSegmentNames[i]), segments[i]);
-  if (patches_directory.empty()) return parts;
-  if (!fs::is_directory(patches_directory))
-    throw Error(ErrorLocation{patches_directory, 0, "patches"},
-                "expected a directory of .seg files");
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(patches_directory)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".seg")
-      files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  for (const fs::path& file : files) {
-    const std::string name = file.stem().string();
-    if (std::find(parts.names.begin(), parts.names.end(), name) != parts.names.end())
-      throw Error(ErrorLocation{file.string(), 0, "name"},
-                  "a patch file must not be named like a segment: " + name);
-    add(name, ReadSegmentFile(file.string()));
-  }
-  return parts;
-}
-
-AnimationParts LoadControlParts(const std::string& control_path,
-                                const std::string& mannequin_directory,
-                                const std::string& patches_directory) {
-  const AnimationControl control = ReadControlFile(control_path);
-  AnimationParts parts;
-  if (control.segment_files.empty()) {
-    if (mannequin_directory.empty())
-      throw Error(ErrorLocation{control_path, 0, "segment files"},
-                  "the control file lists no segment files; give --mannequin too");
-    parts = LoadAnimationParts(mannequin_directory, patches_directory);
-  } else {
-    for (const std::string& file : ResolveSegmentFiles(control_path, control)) {
-      const std::string name = fs::path(file).stem().string();
-      if (std::find(parts.names.begin(), parts.names.end(), name) != parts.names.end())
-        throw Error(ErrorLocation{control_path, 0, "segment files"},
-                    "two segment files are named " + name);
-      BodySegment segment = ReadSegmentFile(file);
-      segment.MoveToWorld();
-      parts.names.push_back(name);
-      parts.segments.push_back(std::move(segment));
-    }
-  }
-  // SPEC 4.2: the control file's transform is applied to every segment before animating.
-  parts.nodes.clear();
-  for (BodySegment& segment : parts.segments) {
-    for (Eigen::Vector3d& p : segment.mesh.nodes) p = control.world_from_segment * p;
-    parts.nodes.push_back(segment.mesh.nodes);
-  }
-  return parts;
-}
-
-std::vector<AnimatedPart> ToAnimatedParts(const AnimationParts& parts) {
-  std::vector<AnimatedPart> animated;
-  for (std::size_t i = 0; i < parts.names.size(); ++i)
-    animated.push_back({parts.names[i], parts.segments[i].control_points, parts.nodes[i]});
-  return animated;
-}
-
 AnimationFormat ParseAnimationFormat(std::string_view text) {
   if (text == "seg") return AnimationFormat::kSeg;
   if (text == "obj") return AnimationFormat::kObj;
@@ -166,63 +95,19 @@ FloorMode ParseFloorMode(std::string_view text) {
               "expected auto or keep, got '" + std::string(text) + "'");
 }
 
-namespace {
-
-// The lowest node of the foot segments (of every part when there is none) over the animator's
-// steps, built on those parts alone so that the 100k-node torso is never posed.
-double LowestSole(const AnimationParts& parts, const ControlPointSeries& data,
-                  const AnimationOptions& animation) {
-  AnimationParts soles;
-  for (std::size_t p = 0; p < parts.names.size(); ++p) {
-    if (parts.names[p] != "right_foot" && parts.names[p] != "left_foot") continue;
-    soles.names.push_back(parts.names[p]);
-    soles.segments.push_back(parts.segments[p]);
-    soles.nodes.push_back(parts.nodes[p]);
-  }
-  const AnimationParts& used = soles.names.empty() ? parts : soles;
-  const RigidAnimator animator(ToAnimatedParts(used), data, animation);
-  double lowest = std::numeric_limits<double>::infinity();
-  Eigen::Matrix3Xd positions;
-  for (int k = 0; k < animator.StepCount(); ++k) {
-    animator.Pose(k, positions);
-    if (positions.cols() > 0) lowest = std::min(lowest, positions.row(2).minCoeff());
-  }
-  return std::isfinite(lowest) ? lowest : 0.0;
+std::string FloorShiftText(const FloorShift& floor) {
+  std::ostringstream out;
+  out << "floor: " << floor.from;
+  if (floor.under_capture_floor > 0)
+    out << " (the soles reach " << floor.under_capture_floor * 1000.0
+        << " mm below the capture's floor)";
+  if (floor.from != "kept") out << ", shifted " << floor.shift_z << " m along z";
+  out << "; lowest sole over the motion at z = " << floor.lowest_sole_z << " m\n";
+  return out.str();
 }
 
-}  // namespace
-
-FloorShift ChooseFloorShift(const AnimationParts& parts, const ControlPointSeries& data,
-                            const AnimationOptions& animation, FloorMode mode) {
-  AnimationOptions whole;
-  whole.rest_step = animation.rest_step.value_or(animation.frames.begin.value_or(0));
-  double lowest = 0.0;
-  try {
-    lowest = LowestSole(parts, data, whole);
-  } catch (const Error&) {
-    lowest = LowestSole(parts, data, animation);  // a degenerate frame outside the used ones
-  }
-  FloorShift shift;
-  if (data.floor_z) shift.under_capture_floor = std::max(0.0, *data.floor_z - lowest);
-  if (mode == FloorMode::kAuto && data.floor_z && shift.under_capture_floor == 0.0) {
-    shift.shift_z = -*data.floor_z;
-    shift.from = "capture floor";
-  } else if (mode == FloorMode::kAuto) {
-    shift.shift_z = -lowest;
-    shift.from = "lowest sole";
-  }
-  shift.lowest_sole_z = lowest + shift.shift_z;
-  return shift;
-}
-
-void ApplyFloorShift(const FloorShift& shift, AnimationParts& parts, ControlPointSeries& data) {
-  if (shift.shift_z == 0.0) return;
-  for (Eigen::Vector3d& p : data.points) p.z() += shift.shift_z;
-  if (data.floor_z) *data.floor_z += shift.shift_z;
-  for (BodySegment& segment : parts.segments)
-    for (Eigen::Vector3d& p : segment.mesh.nodes) p.z() += shift.shift_z;
-  for (auto& nodes : parts.nodes)
-    for (Eigen::Vector3d& p : nodes) p.z() += shift.shift_z;
+std::string AnimationGlbPath(const std::string& out) {
+  return EndsWith(out, ".glb") ? out : (fs::path(out) / "mannequin.glb").string();
 }
 
 std::string AnimationFrameName(int frame, int last_frame) {
@@ -321,10 +206,9 @@ GltfAnimation MakeGltfAnimation(const RigidAnimator& animator,
   return clip;
 }
 
-AnimationExportSummary WriteAnimation(const std::string& out, const RigidAnimator& animator,
-                                      const std::vector<BodySegment>& parts,
-                                      const AnimationExportOptions& options) {
-  options.Check();
+namespace {
+
+void CheckParts(const RigidAnimator& animator, const std::vector<BodySegment>& parts) {
   if (static_cast<int>(parts.size()) != animator.PartCount())
     throw Error("animation export: " + std::to_string(parts.size()) + " parts given for " +
                 std::to_string(animator.PartCount()) + " animated parts");
@@ -333,28 +217,76 @@ AnimationExportSummary WriteAnimation(const std::string& out, const RigidAnimato
       throw Error("animation export: part " + animator.PartName(p) +
                   " has a different node count than the animated part");
   }
-  AnimationExportSummary summary;
-  summary.steps = animator.StepCount();
-  auto record = [&summary](const std::string& path) {
+}
+
+// Every file written, with the bytes they hold.
+struct WrittenFiles {
+  AnimationExportSummary& summary;
+  void Add(const std::string& path) {
     summary.files.push_back(path);
     summary.bytes += SizeOf(path);
-  };
+  }
+};
 
+void WriteGlbAnimation(const std::string& out, const RigidAnimator& animator,
+                       const std::vector<BodySegment>& parts, const AnimationExportOptions& options,
+                       WrittenFiles& written) {
+  const std::string path = AnimationGlbPath(out);
+  std::vector<Mesh> meshes;
+  const GltfAnimation clip = MakeGltfAnimation(animator, parts, options.rate_hz, meshes);
+  GltfExportOptions gltf;
+  gltf.layout = options.gltf_layout;
+  gltf.motion.rate_hz = options.rate_hz;
+  gltf.motion.first_frame = animator.DataStep(0);
+  gltf.motion.last_frame = animator.DataStep(animator.StepCount() - 1);
+  gltf.motion.stride = animator.StepCount() > 1 ? animator.DataStep(1) - animator.DataStep(0) : 1;
+  gltf.motion.floor_shift_m = options.floor.shift_z;
+  gltf.motion.floor_from = options.floor.from;
+  WriteAnimatedGlb(path, clip, gltf);
+  written.Add(path);
+}
+
+// PLY: one merged mesh whose polygons are fixed; only the nodes change per step.
+Mesh MergedPolygons(const RigidAnimator& animator, const std::vector<BodySegment>& parts) {
+  Mesh merged;
+  for (int p = 0; p < animator.PartCount(); ++p) {
+    for (Polygon polygon : parts[p].mesh.polygons) {
+      for (int c = 0; c < 4; ++c) polygon.nodes[c] += animator.PartNodeBegin(p);
+      merged.polygons.push_back(polygon);
+    }
+  }
+  merged.nodes.resize(animator.NodeCount());
+  return merged;
+}
+
+// seg: one folder per step, one segment file per part, R = I, t = 0.
+void WriteSegStep(const fs::path& folder, const RigidAnimator& animator,
+                  const std::vector<BodySegment>& parts, const Eigen::Matrix3Xd& positions,
+                  WrittenFiles& written) {
+  for (int p = 0; p < animator.PartCount(); ++p) {
+    BodySegment segment = parts[p];
+    segment.world_from_file = {};
+    const int begin = animator.PartNodeBegin(p);
+    for (int i = 0; i < animator.PartNodeCount(p); ++i)
+      segment.mesh.nodes[i] = positions.col(begin + i);
+    const std::string path = (folder / (animator.PartName(p) + ".seg")).string();
+    WriteSegmentFile(path, segment);
+    written.Add(path);
+  }
+}
+
+}  // namespace
+
+AnimationExportSummary WriteAnimation(const std::string& out, const RigidAnimator& animator,
+                                      const std::vector<BodySegment>& parts,
+                                      const AnimationExportOptions& options) {
+  options.Check();
+  CheckParts(animator, parts);
+  AnimationExportSummary summary;
+  summary.steps = animator.StepCount();
+  WrittenFiles written{summary};
   if (options.format == AnimationFormat::kGltf) {
-    const std::string path =
-        EndsWith(out, ".glb") ? out : (fs::path(out) / "mannequin.glb").string();
-    std::vector<Mesh> meshes;
-    const GltfAnimation clip = MakeGltfAnimation(animator, parts, options.rate_hz, meshes);
-    GltfExportOptions gltf;
-    gltf.layout = options.gltf_layout;
-    gltf.motion.rate_hz = options.rate_hz;
-    gltf.motion.first_frame = animator.DataStep(0);
-    gltf.motion.last_frame = animator.DataStep(animator.StepCount() - 1);
-    gltf.motion.stride = animator.StepCount() > 1 ? animator.DataStep(1) - animator.DataStep(0) : 1;
-    gltf.motion.floor_shift_m = options.floor.shift_z;
-    gltf.motion.floor_from = options.floor.from;
-    WriteAnimatedGlb(path, clip, gltf);
-    record(path);
+    WriteGlbAnimation(out, animator, parts, options, written);
     return summary;
   }
 
@@ -364,54 +296,23 @@ AnimationExportSummary WriteAnimation(const std::string& out, const RigidAnimato
                                                                 : "writing PLY sequence";
   ProgressBar progress(label, animator.StepCount(), options.show_progress);
   Eigen::Matrix3Xd positions;
-
-  // PLY: one merged mesh whose polygons are fixed; only the nodes change per step.
   Mesh merged;
-  if (options.format == AnimationFormat::kPly) {
-    for (int p = 0; p < animator.PartCount(); ++p) {
-      for (Polygon polygon : parts[p].mesh.polygons) {
-        for (int c = 0; c < 4; ++c) polygon.nodes[c] += animator.PartNodeBegin(p);
-        merged.polygons.push_back(polygon);
-      }
-    }
-    merged.nodes.resize(animator.NodeCount());
-  }
-
+  if (options.format == AnimationFormat::kPly) merged = MergedPolygons(animator, parts);
   for (int k = 0; k < animator.StepCount(); ++k) {
     animator.Pose(k, positions);
     const std::string step =
         AnimationFrameName(animator.DataStep(k), animator.DataStep(animator.StepCount() - 1));
-    switch (options.format) {
-      case AnimationFormat::kSeg: {
-        const fs::path folder = fs::path(out) / step;
-        for (int p = 0; p < animator.PartCount(); ++p) {
-          BodySegment segment = parts[p];
-          segment.world_from_file = {};
-          const int begin = animator.PartNodeBegin(p);
-          for (int i = 0; i < animator.PartNodeCount(p); ++i)
-            segment.mesh.nodes[i] = positions.col(begin + i);
-          const std::string path = (folder / (animator.PartName(p) + ".seg")).string();
-          WriteSegmentFile(path, segment);
-          record(path);
-        }
-        break;
-      }
-      case AnimationFormat::kObj: {
-        const std::string path = (fs::path(out) / (step + ".obj")).string();
-        WriteStringAtomically(path,
-                              FormatObjStep(animator, parts, positions, animator.DataStep(k)));
-        record(path);
-        break;
-      }
-      case AnimationFormat::kPly: {
-        for (int i = 0; i < animator.NodeCount(); ++i) merged.nodes[i] = positions.col(i);
-        const std::string path = (fs::path(out) / (step + ".ply")).string();
-        WritePlyFile(path, merged, PlyFormat::kBinaryLittleEndian);
-        record(path);
-        break;
-      }
-      case AnimationFormat::kGltf:
-        break;  // handled above
+    if (options.format == AnimationFormat::kSeg) {
+      WriteSegStep(fs::path(out) / step, animator, parts, positions, written);
+    } else if (options.format == AnimationFormat::kObj) {
+      const std::string path = (fs::path(out) / (step + ".obj")).string();
+      WriteStringAtomically(path, FormatObjStep(animator, parts, positions, animator.DataStep(k)));
+      written.Add(path);
+    } else {
+      for (int i = 0; i < animator.NodeCount(); ++i) merged.nodes[i] = positions.col(i);
+      const std::string path = (fs::path(out) / (step + ".ply")).string();
+      WritePlyFile(path, merged, PlyFormat::kBinaryLittleEndian);
+      written.Add(path);
     }
     progress.Update(k + 1);
   }

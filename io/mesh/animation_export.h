@@ -32,38 +32,8 @@
 
 namespace mannequin {
 
-// The meshes an animation moves: the 15 segments of a mannequin directory, then every `*.seg`
-// of an optional patches directory (by file name; the part name is the file stem). Each is in
-// world coordinates (R * x + t applied, then R = I, t = 0), driven by its own control points.
-struct AnimationParts {
-  std::vector<std::string> names;
-  std::vector<BodySegment> segments;
-  std::vector<std::vector<Eigen::Vector3d>> nodes;  // copies for AnimatedPart's spans
-};
-
-// Throws Error on a missing/bad segment file or a patch named like a segment (or another patch).
-AnimationParts LoadAnimationParts(const std::string& mannequin_directory,
-                                  const std::string& patches_directory = "");
-// The parts of a legacy control file (SPEC 4.2): its segment list (part name = file stem), or,
-// when it lists none, `mannequin_directory` (+ patches); then the control file's rigid
-// transform applied to every part (after each file's own R, t). Throws Error on a name used
-// twice, an unreadable file, or a control file without segments and no mannequin directory.
-AnimationParts LoadControlParts(const std::string& control_path,
-                                const std::string& mannequin_directory = "",
-                                const std::string& patches_directory = "");
-
-// Views into `parts` for RigidAnimator (they must outlive the returned vector's use).
-std::vector<AnimatedPart> ToAnimatedParts(const AnimationParts& parts);
-
-// Feet on the floor (`--floor auto|keep`, every animated output): the motion and the parts are
-// moved along scan z (glTF y) so that the floor is at z = 0, where viewers and simulators put
-// their ground. The floor is the capture's own when the data's sidecar states one (`floor_z`,
-// mocap: io/mocap/capture_floor.h) and no sole goes below it over the motion; otherwise the
-// lowest sole (node of a foot segment, or of any part when there is no foot) over the whole
-// motion, whatever frames are used, so that every output of one motion (glb, OBJ, PLY, PC2,
-// render, clearance) shares one floor. The soles do go below a capture's floor: each foot rides
-// rigidly with its shank's three-point frame (SPEC 3), so its toes dip when the ankle flexes
-// (the fixture mannequin through the CMU walk: 48 mm; a cloth scene's ground would cut them).
+// `--floor auto|keep` and how far a motion was moved to stand on the floor
+// (workflows/animation_parts.h chooses it; the glb's extras state it).
 enum class FloorMode {
   kAuto,  // the capture's floor, else the lowest sole
   kKeep,  // the data's heights as they are
@@ -77,13 +47,9 @@ struct FloorShift {
   double under_capture_floor = 0.0;  // m, how far the soles went below the capture's floor
 };
 
-// `animation` as the outputs use it: its rest step (default: its first frame) poses the parts;
-// the frames and stride are widened to the whole motion (the used ones when another frame is
-// degenerate). Throws what RigidAnimator throws.
-FloorShift ChooseFloorShift(const AnimationParts& parts, const ControlPointSeries& data,
-                            const AnimationOptions& animation, FloorMode mode);
-// Adds shift.shift_z to the z of every control point, part node and the data's floor_z.
-void ApplyFloorShift(const FloorShift& shift, AnimationParts& parts, ControlPointSeries& data);
+// One line: how far the motion was moved to stand on z = 0 and where its lowest sole is,
+// "floor: lowest sole, shifted 0.01 m along z; lowest sole over the motion at z = 0 m\n".
+std::string FloorShiftText(const FloorShift& floor);
 
 enum class AnimationFormat { kSeg, kObj, kPly, kGltf };
 
@@ -113,6 +79,9 @@ struct AnimationExportSummary {
 AnimationExportSummary WriteAnimation(const std::string& out, const RigidAnimator& animator,
                                       const std::vector<BodySegment>& parts,
                                       const AnimationExportOptions& options = {});
+
+// The .glb a gltf animation goes to: `out` itself when it ends in .glb, else OUT/mannequin.glb.
+std::string AnimationGlbPath(const std::string& out);
 
 // "frame_0042" for data frame 42 of a motion whose last frame is `last_frame` (at least 4
 // digits, as many as the last frame needs).

@@ -74,30 +74,89 @@ struct Header {
   int line_count = 0;           // lines of the header, end_header included
 };
 
+// One header line's tokens, and the line it is on, for messages.
+struct HeaderLine {
+  const std::string& name;
+  int line_number = 0;
+  std::vector<std::string_view> tokens;
+
+  [[noreturn]] void Fail(const std::string& field, const std::string& what) const {
+    throw Error(ErrorLocation{name, line_number, field}, what);
+  }
+};
+
+Encoding ParseFormat(const HeaderLine& line) {
+  const auto& tokens = line.tokens;
+  if (tokens.size() != 3 || tokens[2] != "1.0") line.Fail("format", "expected 'format <type> 1.0'");
+  if (tokens[1] == "ascii") return Encoding::kAscii;
+  if (tokens[1] == "binary_little_endian") return Encoding::kLittle;
+  if (tokens[1] == "binary_big_endian") return Encoding::kBig;
+  line.Fail("format", "expected ascii, binary_little_endian or binary_big_endian");
+}
+
+Element ParseElement(const HeaderLine& line) {
+  const auto& tokens = line.tokens;
+  if (tokens.size() != 3) line.Fail("element", "expected 'element <name> <count>'");
+  Element e;
+  e.name = std::string(tokens[1]);
+  e.count =
+      ParseInteger(tokens[2], ErrorLocation{line.name, line.line_number, "element " + e.name});
+  if (e.count < 0 || e.count > kMaxCount) {
+    line.Fail("element " + e.name, "expected a count from 0 to " + std::to_string(kMaxCount));
+  }
+  e.header_line = line.line_number;
+  return e;
+}
+
+Property ParseProperty(const HeaderLine& line) {
+  const auto& tokens = line.tokens;
+  Property p;
+  if (tokens.size() == 5 && tokens[1] == "list") {
+    const auto count_type = TypeNamed(tokens[2]);
+    const auto item_type = TypeNamed(tokens[3]);
+    if (!count_type || !IsInteger(*count_type))
+      line.Fail("property", "list count type must be an integer type");
+    if (!item_type)
+      line.Fail("property", "unknown list item type '" + std::string(tokens[3]) + "'");
+    p.is_list = true;
+    p.count_type = *count_type;
+    p.type = *item_type;
+    p.name = std::string(tokens[4]);
+  } else if (tokens.size() == 3) {
+    const auto type = TypeNamed(tokens[1]);
+    if (!type) line.Fail("property", "unknown type '" + std::string(tokens[1]) + "'");
+    p.type = *type;
+    p.name = std::string(tokens[2]);
+  } else {
+    line.Fail("property",
+              "expected 'property <type> <name>' or 'property list <count type> "
+              "<item type> <name>'");
+  }
+  return p;
+}
+
 Header ParseHeader(const std::string& name, std::string_view data) {
   Header h;
   std::size_t pos = 0;
-  int line_number = 0;
+  HeaderLine line{name, 0, {}};
   bool have_format = false;
-  auto fail = [&](const std::string& field, const std::string& what) {
-    throw Error(ErrorLocation{name, line_number, field}, what);
-  };
   while (true) {
     if (pos >= data.size()) {
-      ++line_number;
-      fail("header", "unexpected end of file, expected 'end_header'");
+      ++line.line_number;
+      line.Fail("header", "unexpected end of file, expected 'end_header'");
     }
     std::size_t end = data.find('\n', pos);
     if (end == std::string_view::npos) end = data.size();
-    std::string_view line = data.substr(pos, end - pos);
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    std::string_view text = data.substr(pos, end - pos);
+    if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
     pos = std::min(end + 1, data.size());
-    ++line_number;
-    if (line_number > 10'000) fail("header", "header longer than 10000 lines");
-    const auto tokens = SplitWhitespace(line);
-    if (line_number == 1) {
+    ++line.line_number;
+    if (line.line_number > 10'000) line.Fail("header", "header longer than 10000 lines");
+    line.tokens = SplitWhitespace(text);
+    const auto& tokens = line.tokens;
+    if (line.line_number == 1) {
       if (tokens.size() != 1 || tokens[0] != "ply")
-        fail("magic", "expected 'ply' (not a PLY file)");
+        line.Fail("magic", "expected 'ply' (not a PLY file)");
       continue;
     }
     if (tokens.empty()) continue;
@@ -105,60 +164,22 @@ Header ParseHeader(const std::string& name, std::string_view data) {
     if (key == "comment" || key == "obj_info") continue;
     if (key == "end_header") break;
     if (key == "format") {
-      if (tokens.size() != 3 || tokens[2] != "1.0") fail("format", "expected 'format <type> 1.0'");
-      if (tokens[1] == "ascii") {
-        h.encoding = Encoding::kAscii;
-      } else if (tokens[1] == "binary_little_endian") {
-        h.encoding = Encoding::kLittle;
-      } else if (tokens[1] == "binary_big_endian") {
-        h.encoding = Encoding::kBig;
-      } else {
-        fail("format", "expected ascii, binary_little_endian or binary_big_endian");
-      }
+      h.encoding = ParseFormat(line);
       have_format = true;
     } else if (key == "element") {
-      if (tokens.size() != 3) fail("element", "expected 'element <name> <count>'");
-      Element e;
-      e.name = std::string(tokens[1]);
-      e.count = ParseInteger(tokens[2], ErrorLocation{name, line_number, "element " + e.name});
-      if (e.count < 0 || e.count > kMaxCount) {
-        fail("element " + e.name, "expected a count from 0 to " + std::to_string(kMaxCount));
-      }
-      e.header_line = line_number;
-      h.elements.push_back(std::move(e));
+      h.elements.push_back(ParseElement(line));
     } else if (key == "property") {
-      if (h.elements.empty()) fail("property", "property before any element");
-      Property p;
-      if (tokens.size() == 5 && tokens[1] == "list") {
-        const auto count_type = TypeNamed(tokens[2]);
-        const auto item_type = TypeNamed(tokens[3]);
-        if (!count_type || !IsInteger(*count_type))
-          fail("property", "list count type must be an integer type");
-        if (!item_type) fail("property", "unknown list item type '" + std::string(tokens[3]) + "'");
-        p.is_list = true;
-        p.count_type = *count_type;
-        p.type = *item_type;
-        p.name = std::string(tokens[4]);
-      } else if (tokens.size() == 3) {
-        const auto type = TypeNamed(tokens[1]);
-        if (!type) fail("property", "unknown type '" + std::string(tokens[1]) + "'");
-        p.type = *type;
-        p.name = std::string(tokens[2]);
-      } else {
-        fail("property",
-             "expected 'property <type> <name>' or 'property list <count type> "
-             "<item type> <name>'");
-      }
-      h.elements.back().properties.push_back(std::move(p));
+      if (h.elements.empty()) line.Fail("property", "property before any element");
+      h.elements.back().properties.push_back(ParseProperty(line));
     } else {
-      fail("header", "unknown header line '" + std::string(key.substr(0, 40)) + "'");
+      line.Fail("header", "unknown header line '" + std::string(key.substr(0, 40)) + "'");
     }
   }
   if (!have_format) {
     throw Error(ErrorLocation{name, 2, "format"}, "missing 'format' line in the header");
   }
   h.data_offset = pos;
-  h.line_count = line_number;
+  h.line_count = line.line_number;
   return h;
 }
 

@@ -379,20 +379,24 @@ void StripDeclaredPrefix(const std::string& name, const std::vector<std::string>
   if (changed > 0) rec.labels = std::move(stripped);
 }
 
-}  // namespace
+// What the 512-byte header says, and where the parameter section lies.
+struct C3dHeader {
+  std::size_t section = 0, section_end = 0;  // the parameter section's bytes
+  int points = 0, analog = 0;                // point count, analog words per frame
+  double scale = 0.0, rate = 0.0;            // the header's POINT:SCALE and POINT:RATE
+  int data_start = 0;                        // first block of the point data
+};
 
-MocapRecording ParseC3d(const std::string& name, std::string_view data, C3dDetails* details_out,
-                        std::vector<std::string>* warnings) {
-  C3dDetails details;
-  Bytes bytes(name, data);
+C3dHeader ReadHeader(Bytes& bytes, std::string_view data, C3dDetails& details) {
+  C3dHeader header;
   if (data.size() < kBlock) bytes.Fail("header", "shorter than the 512-byte C3D header");
   const int parameter_block = bytes.U8(0, "header");
   if (bytes.U8(1, "header") != 0x50) {
     bytes.Fail("header", "byte 2 must be 0x50 (80): not a C3D file");
   }
   if (parameter_block < 1) bytes.Fail("header", "parameter block number must be at least 1");
-  const std::size_t section = (static_cast<std::size_t>(parameter_block) - 1) * kBlock;
-  const int processor_code = bytes.U8(section + 3, "parameter section header");
+  header.section = (static_cast<std::size_t>(parameter_block) - 1) * kBlock;
+  const int processor_code = bytes.U8(header.section + 3, "parameter section header");
   if (processor_code < 84 || processor_code > 86) {
     bytes.Fail("parameter section header",
                "processor type must be 84 (Intel), 85 (DEC) or 86 (MIPS/SGI), found " +
@@ -400,39 +404,28 @@ MocapRecording ParseC3d(const std::string& name, std::string_view data, C3dDetai
   }
   details.processor = static_cast<C3dProcessor>(processor_code - 83);
   bytes.set_processor(details.processor);
-  const int parameter_blocks = bytes.U8(section + 2, "parameter section header");
-  const std::size_t section_end =
-      std::min(bytes.size(), section + std::max(1, parameter_blocks) * kBlock);
-
-  const int header_points = bytes.U16(2, "header point count");
-  const int header_analog = bytes.U16(4, "header analog count");
+  const int parameter_blocks = bytes.U8(header.section + 2, "parameter section header");
+  header.section_end =
+      std::min(bytes.size(), header.section + std::max(1, parameter_blocks) * kBlock);
+  header.points = bytes.U16(2, "header point count");
+  header.analog = bytes.U16(4, "header analog count");
   details.header_first_frame = bytes.U16(6, "header first frame");
   details.header_last_frame = bytes.U16(8, "header last frame");
-  const double header_scale = bytes.F32(12, "header scale");
-  const int header_data_start = bytes.U16(16, "header data start");
-  const double header_rate = bytes.F32(20, "header frame rate");
+  header.scale = bytes.F32(12, "header scale");
+  header.data_start = bytes.U16(16, "header data start");
+  header.rate = bytes.F32(20, "header frame rate");
+  return header;
+}
 
-  ReadParameterSection(bytes, section, section_end, details.parameters);
-  const Parameters parameters(bytes, details.parameters);
-
-  MocapRecording rec;
-  rec.format = "c3d";
-  rec.source = name;
-  const int points = header_points;
-  details.analog_words_per_frame = header_analog;
-  const double scale = parameters.Number("POINT:SCALE").value_or(header_scale);
-  if (!std::isfinite(scale) || scale == 0.0) {
-    bytes.Fail("POINT:SCALE", "must be a finite non-zero number");
-  }
-  details.real_storage = scale < 0.0;
-  details.scale = std::abs(scale);
-  const double rate = parameters.Number("POINT:RATE").value_or(header_rate);
+// Rate, units and labels (POINT:LABELS, then LABELS2, LABELS3 ... for more than 255 points).
+void ReadPointParameters(const Parameters& parameters, const C3dHeader& header,
+                         MocapRecording& rec) {
+  const int points = header.points;
+  const double rate = parameters.Number("POINT:RATE").value_or(header.rate);
   rec.rate_hz = std::isfinite(rate) && rate > 0.0 ? rate : 0.0;
   const auto units = parameters.Strings("POINT:UNITS");
   rec.units = units.empty() ? "" : units[0];
   rec.metres_per_unit = MetresPerUnitNamed(rec.units).value_or(0.0);
-
-  // Labels: POINT:LABELS, then LABELS2, LABELS3 ... for more than 255 points.
   std::vector<std::string> labels = parameters.Strings("POINT:LABELS");
   for (int k = 2; static_cast<int>(labels.size()) < points; ++k) {
     const auto more = parameters.Strings("POINT:LABELS" + std::to_string(k));
@@ -440,36 +433,55 @@ MocapRecording ParseC3d(const std::string& name, std::string_view data, C3dDetai
     labels.insert(labels.end(), more.begin(), more.end());
   }
   rec.labels = PointLabels(std::move(labels), points);
+}
 
+// Where the point data lies: its first byte and the bytes of one frame.
+struct PointDataLayout {
+  std::size_t offset = 0;       // first byte of frame 0
+  std::size_t word = 2;         // bytes per value (4 for floats)
+  std::size_t frame_bytes = 0;  // bytes per frame (points and analog words)
+};
+
+PointDataLayout PointData(Bytes& bytes, const C3dHeader& header, const Parameters& parameters,
+                          const C3dDetails& details) {
   const auto data_start_parameter = parameters.Number("POINT:DATA_START", true);
   const int data_start =
-      data_start_parameter ? static_cast<int>(*data_start_parameter) : header_data_start;
+      data_start_parameter ? static_cast<int>(*data_start_parameter) : header.data_start;
   if (data_start < 2) bytes.Fail("data start", "data start block must be 2 or more");
-  const std::size_t data_offset = (static_cast<std::size_t>(data_start) - 1) * kBlock;
-  const std::size_t word = details.real_storage ? 4 : 2;
-  const std::size_t frame_bytes =
-      (static_cast<std::size_t>(points) * 4 + static_cast<std::size_t>(header_analog)) * word;
+  PointDataLayout layout;
+  layout.offset = (static_cast<std::size_t>(data_start) - 1) * kBlock;
+  layout.word = details.real_storage ? 4 : 2;
+  layout.frame_bytes =
+      (static_cast<std::size_t>(header.points) * 4 + static_cast<std::size_t>(header.analog)) *
+      layout.word;
+  return layout;
+}
 
-  long long frames = FrameCount(name, details, parameters, warnings);
-  rec.first_frame_number = details.header_first_frame;
-  if (frame_bytes > 0 && frames > 0) {
-    const std::size_t available = data_offset <= bytes.size() ? bytes.size() - data_offset : 0;
-    if (static_cast<unsigned long long>(frames) > available / frame_bytes) {
-      bytes.Fail("point data", "the header promises " + std::to_string(frames) + " frames of " +
-                                   std::to_string(frame_bytes) + " bytes from byte " +
-                                   std::to_string(data_offset) + ", but the file holds only " +
-                                   std::to_string(available / frame_bytes) + " (truncated)");
-    }
+// Frames the file promises, refused when it holds fewer.
+void CheckFramesPresent(Bytes& bytes, const PointDataLayout& layout, long long frames) {
+  if (layout.frame_bytes == 0 || frames <= 0) return;
+  const std::size_t available = layout.offset <= bytes.size() ? bytes.size() - layout.offset : 0;
+  if (static_cast<unsigned long long>(frames) > available / layout.frame_bytes) {
+    bytes.Fail("point data", "the header promises " + std::to_string(frames) + " frames of " +
+                                 std::to_string(layout.frame_bytes) + " bytes from byte " +
+                                 std::to_string(layout.offset) + ", but the file holds only " +
+                                 std::to_string(available / layout.frame_bytes) + " (truncated)");
   }
-  if (points == 0) frames = std::min<long long>(frames, 65535);  // nothing stored per frame
-  rec.Allocate(static_cast<int>(frames));
+}
 
+// Every frame's points: a negative residual word marks a point not seen in that frame; a
+// non-finite coordinate is a gap too, with one warning per point.
+void ReadPoints(const Bytes& bytes, std::string_view data, const PointDataLayout& layout,
+                const C3dDetails& details, MocapRecording& rec,
+                std::vector<std::string>* warnings) {
+  const int points = rec.LabelCount();
   const auto* base = reinterpret_cast<const std::uint8_t*>(data.data());
   std::vector<NonFiniteSamples> non_finite(static_cast<std::size_t>(points));
-  for (long long f = 0; f < frames; ++f) {
-    const std::size_t frame_offset = data_offset + static_cast<std::size_t>(f) * frame_bytes;
+  for (int f = 0; f < rec.frame_count; ++f) {
+    const std::size_t frame_offset =
+        layout.offset + static_cast<std::size_t>(f) * layout.frame_bytes;
     for (int i = 0; i < points; ++i) {
-      const std::uint8_t* b = base + frame_offset + static_cast<std::size_t>(i) * 4 * word;
+      const std::uint8_t* b = base + frame_offset + static_cast<std::size_t>(i) * 4 * layout.word;
       Eigen::Vector3d p;
       double residual;
       if (details.real_storage) {
@@ -481,8 +493,7 @@ MocapRecording ParseC3d(const std::string& name, std::string_view data, C3dDetai
         }
         residual = static_cast<std::int16_t>(bytes.DecodeU16(b + 6));
       }
-      const std::size_t index = rec.Index(static_cast<int>(f), i);
-      // The residual word: negative marks a point not seen in this frame.
+      const std::size_t index = rec.Index(f, i);
       if (!(residual >= 0.0)) {
         rec.missing[index] = 1;
         continue;
@@ -490,7 +501,7 @@ MocapRecording ParseC3d(const std::string& name, std::string_view data, C3dDetai
       if (!p.allFinite()) {
         // A gap, as ezc3d and BTK read it (writers leave NaN in unused points).
         rec.missing[index] = 1;
-        non_finite[i].Add(static_cast<int>(f));
+        non_finite[i].Add(f);
         continue;
       }
       rec.positions[index] = p;
@@ -498,7 +509,7 @@ MocapRecording ParseC3d(const std::string& name, std::string_view data, C3dDetai
   }
   for (int i = 0; i < points; ++i) {
     if (non_finite[i].count == 0) continue;
-    AddReadWarning(warnings, ErrorLocation{name, 0, "point data"},
+    AddReadWarning(warnings, ErrorLocation{rec.source, 0, "point data"},
                    "point '" + rec.labels[i] +
                        "' has a non-finite coordinate with a valid "
                        "residual in " +
@@ -506,15 +517,50 @@ MocapRecording ParseC3d(const std::string& name, std::string_view data, C3dDetai
                        std::to_string(non_finite[i].first) + ".." +
                        std::to_string(non_finite[i].last) + ", from 0); read as missing");
   }
-  StripDeclaredPrefix(name, parameters.Strings("SUBJECTS:LABEL_PREFIXES"), rec, warnings);
-  // Subject measurements (Vicon's PROCESSING group: LeftKneeWidth, InterAsisDistance, ...):
-  // the first number of every numeric parameter, for joint maps that read them.
+}
+
+// Subject measurements (Vicon's PROCESSING group: LeftKneeWidth, InterAsisDistance, ...):
+// the first number of every numeric parameter, for joint maps that read them.
+void ReadSubjectParameters(const C3dDetails& details, const Parameters& parameters,
+                           MocapRecording& rec) {
   for (const auto& [key, parameter] : details.parameters) {
     if (parameter.group != "PROCESSING" || parameter.type == -1) continue;
     if (const auto value = parameters.Number(key); value && std::isfinite(*value)) {
       rec.subject_parameters[parameter.name] = *value;
     }
   }
+}
+
+}  // namespace
+
+MocapRecording ParseC3d(const std::string& name, std::string_view data, C3dDetails* details_out,
+                        std::vector<std::string>* warnings) {
+  C3dDetails details;
+  Bytes bytes(name, data);
+  const C3dHeader header = ReadHeader(bytes, data, details);
+  ReadParameterSection(bytes, header.section, header.section_end, details.parameters);
+  const Parameters parameters(bytes, details.parameters);
+
+  MocapRecording rec;
+  rec.format = "c3d";
+  rec.source = name;
+  details.analog_words_per_frame = header.analog;
+  const double scale = parameters.Number("POINT:SCALE").value_or(header.scale);
+  if (!std::isfinite(scale) || scale == 0.0) {
+    bytes.Fail("POINT:SCALE", "must be a finite non-zero number");
+  }
+  details.real_storage = scale < 0.0;
+  details.scale = std::abs(scale);
+  ReadPointParameters(parameters, header, rec);
+  const PointDataLayout layout = PointData(bytes, header, parameters, details);
+  long long frames = FrameCount(name, details, parameters, warnings);
+  rec.first_frame_number = details.header_first_frame;
+  CheckFramesPresent(bytes, layout, frames);
+  if (header.points == 0) frames = std::min<long long>(frames, 65535);  // nothing per frame
+  rec.Allocate(static_cast<int>(frames));
+  ReadPoints(bytes, data, layout, details, rec, warnings);
+  StripDeclaredPrefix(name, parameters.Strings("SUBJECTS:LABEL_PREFIXES"), rec, warnings);
+  ReadSubjectParameters(details, parameters, rec);
   if (details_out) *details_out = std::move(details);
   return rec;
 }

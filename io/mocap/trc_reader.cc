@@ -59,56 +59,46 @@ long long HeaderCount(const std::string& text, const ErrorLocation& where) {
   return ParseInteger(text, where);  // throws, naming the text
 }
 
-}  // namespace
+// The two header lines (field names, values), split at any run of blanks and tabs, as OpenSim
+// reads them: its own files separate the values by two tabs, and no field name or value holds
+// a blank. Field names in any case ("Units", "UNITS", "units"), as writers differ.
+struct TrcHeader {
+  std::string name;
+  int values_line = 0;
+  std::map<std::string, std::string, std::less<>> fields;
 
-MocapRecording ParseTrc(const std::string& name, std::string text,
-                        std::vector<std::string>* warnings) {
-  TextReader reader = TextReader::FromString(name, std::move(text));
+  const std::string& Field(const std::string& key) const {
+    auto it = fields.find(Lower(key));
+    if (it == fields.end()) {
+      throw Error(ErrorLocation{name, values_line - 1, key}, "missing header field '" + key + "'");
+    }
+    return it->second;
+  }
+  ErrorLocation At(const std::string& key) const { return ErrorLocation{name, values_line, key}; }
+};
+
+TrcHeader ReadHeader(TextReader& reader, const std::string& name) {
   reader.RequireLine("PathFileType header line");
   if (Trim(reader.line()).substr(0, 12) != "PathFileType") {
     reader.Fail("header", "expected a TRC file starting with 'PathFileType'");
   }
-  // The two header lines split at any run of blanks and tabs, as OpenSim reads them: its own
-  // files separate the values by two tabs, and no field name or value holds a blank.
   reader.RequireLine("header field names (DataRate, NumFrames, NumMarkers, Units, ...)");
   const std::vector<std::string_view> keys = SplitWhitespace(reader.line());
   reader.RequireLine("header field values");
-  const int values_line = reader.line_number();
+  TrcHeader header{name, reader.line_number(), {}};
   const std::vector<std::string_view> values = SplitWhitespace(reader.line());
   if (values.size() < keys.size()) {
     reader.Fail("header values", "expected " + std::to_string(keys.size()) +
                                      " values under the field names, found " +
                                      std::to_string(values.size()));
   }
-  // Field names in any case ("Units", "UNITS", "units"), as writers differ.
-  std::map<std::string, std::string, std::less<>> header;
-  for (std::size_t i = 0; i < keys.size(); ++i) header[Lower(keys[i])] = values[i];
-  auto field = [&](const std::string& key) -> const std::string& {
-    auto it = header.find(Lower(key));
-    if (it == header.end()) {
-      throw Error(ErrorLocation{name, values_line - 1, key}, "missing header field '" + key + "'");
-    }
-    return it->second;
-  };
-  const ErrorLocation header_at{name, values_line, ""};
-  auto at = [&](const std::string& key) {
-    ErrorLocation where = header_at;
-    where.field = key;
-    return where;
-  };
+  for (std::size_t i = 0; i < keys.size(); ++i) header.fields[Lower(keys[i])] = values[i];
+  return header;
+}
 
-  MocapRecording rec;
-  rec.format = "trc";
-  rec.source = name;
-  rec.rate_hz = ParseFiniteDouble(field("DataRate"), at("DataRate"));
-  if (!(rec.rate_hz > 0.0)) throw Error(at("DataRate"), "must be positive");
-  const long long frames = HeaderCount(field("NumFrames"), at("NumFrames"));
-  const long long markers = HeaderCount(field("NumMarkers"), at("NumMarkers"));
-  if (frames < 0) throw Error(at("NumFrames"), "must not be negative");
-  if (markers < 0) throw Error(at("NumMarkers"), "must not be negative");
-  rec.units = field("Units");
-  rec.metres_per_unit = MetresPerUnitNamed(rec.units).value_or(0.0);
-
+// The marker name row (Frame# Time names...): the labels, a warning when NumMarkers differs.
+void ReadMarkerNames(TextReader& reader, const TrcHeader& header, long long markers,
+                     MocapRecording& rec, std::vector<std::string>* warnings) {
   reader.RequireLine("marker name row (Frame# Time names...)");
   const std::vector<std::string_view> name_cells = Cells(reader.line());
   if (name_cells.size() < 2 || name_cells[0] != "Frame#") {
@@ -124,17 +114,17 @@ MocapRecording ParseTrc(const std::string& name, std::string text,
   }
   if (rec.labels.empty()) reader.Fail("marker names", "the row names no marker");
   if (static_cast<long long>(rec.labels.size()) != markers) {
-    AddReadWarning(warnings, at("NumMarkers"),
+    AddReadWarning(warnings, header.At("NumMarkers"),
                    "NumMarkers is " + std::to_string(markers) + " but the marker name row (line " +
                        std::to_string(reader.line_number()) + ") names " +
                        std::to_string(rec.labels.size()) + "; read the named markers");
   }
-  reader.RequireLine("coordinate row (X1 Y1 Z1 ...)");
+}
 
-  // Rows are counted before storing, so a huge NumFrames allocates nothing.
+// The frame rows, counted before storing, so a huge NumFrames allocates nothing. Returns the
+// row count; an empty or NaN cell is a missing marker.
+int ReadFrameRows(TextReader& reader, MocapRecording& rec) {
   const std::size_t n = rec.labels.size();
-  std::vector<Eigen::Vector3d> positions;
-  std::vector<std::uint8_t> missing;
   int rows = 0;
   while (reader.NextNonBlankLine()) {
     const std::vector<std::string_view> cells = Cells(reader.line());
@@ -159,22 +149,42 @@ MocapRecording ParseTrc(const std::string& name, std::string text,
           reader.ParseDouble(cell, "marker " + rec.labels[m] + " " + "XYZ"[k]);
         }
       }
-      positions.push_back(absent ? Eigen::Vector3d::Zero() : p);
-      missing.push_back(absent ? 1 : 0);
+      rec.positions.push_back(absent ? Eigen::Vector3d::Zero() : p);
+      rec.missing.push_back(absent ? 1 : 0);
     }
     ++rows;
     if (rows == std::numeric_limits<int>::max()) reader.Fail("frame row", "too many frame rows");
   }
+  return rows;
+}
+
+}  // namespace
+
+MocapRecording ParseTrc(const std::string& name, std::string text,
+                        std::vector<std::string>* warnings) {
+  TextReader reader = TextReader::FromString(name, std::move(text));
+  const TrcHeader header = ReadHeader(reader, name);
+  MocapRecording rec;
+  rec.format = "trc";
+  rec.source = name;
+  rec.rate_hz = ParseFiniteDouble(header.Field("DataRate"), header.At("DataRate"));
+  if (!(rec.rate_hz > 0.0)) throw Error(header.At("DataRate"), "must be positive");
+  const long long frames = HeaderCount(header.Field("NumFrames"), header.At("NumFrames"));
+  const long long markers = HeaderCount(header.Field("NumMarkers"), header.At("NumMarkers"));
+  if (frames < 0) throw Error(header.At("NumFrames"), "must not be negative");
+  if (markers < 0) throw Error(header.At("NumMarkers"), "must not be negative");
+  rec.units = header.Field("Units");
+  rec.metres_per_unit = MetresPerUnitNamed(rec.units).value_or(0.0);
+  ReadMarkerNames(reader, header, markers, rec, warnings);
+  reader.RequireLine("coordinate row (X1 Y1 Z1 ...)");
+  const int rows = ReadFrameRows(reader, rec);
   // The rows are what counts (a header count goes stale when rows are cut or added by hand).
   if (rows != frames) {
-    AddReadWarning(warnings, at("NumFrames"),
+    AddReadWarning(warnings, header.At("NumFrames"),
                    "NumFrames is " + std::to_string(frames) + " but the file holds " +
                        std::to_string(rows) + " frame rows; read " + std::to_string(rows));
   }
-
   rec.frame_count = rows;
-  rec.positions = std::move(positions);
-  rec.missing = std::move(missing);
   return rec;
 }
 

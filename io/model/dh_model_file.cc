@@ -140,15 +140,17 @@ class ModelParser : public YamlReader {
     return limits;
   }
 
+  // A DOF's parent as written (resolved once every DOF is known) and its line.
+  struct Pending {
+    bool has_parent = false;
+    YAML::Node parent;
+    int line = 0;
+  };
+
   void ParseDofs(const YAML::Node& node, DhModel& model) {
     if (!node.IsSequence() || node.size() == 0) {
       Fail(node, "dofs", "expected a non-empty list of DOFs");
     }
-    struct Pending {
-      bool has_parent = false;
-      YAML::Node parent;
-      int line = 0;
-    };
     std::vector<Pending> pending;
     std::map<std::string, int> index;
     for (std::size_t i = 0; i < node.size(); ++i) {
@@ -198,7 +200,13 @@ class ModelParser : public YamlReader {
       pending.push_back(p);
       model.dofs.push_back(std::move(dof));
     }
-    // Parents may name a DOF later in the file; columns keep the file order.
+    ResolveParents(pending, index, model);
+    CheckParentCycles(pending, model);
+  }
+
+  // Parents may name a DOF later in the file; columns keep the file order.
+  void ResolveParents(const std::vector<Pending>& pending, const std::map<std::string, int>& index,
+                      DhModel& model) const {
     for (std::size_t i = 0; i < pending.size(); ++i) {
       DhDof& dof = model.dofs[i];
       if (!pending[i].has_parent) {
@@ -219,7 +227,10 @@ class ModelParser : public YamlReader {
         Fail(pending[i].parent, field, "a DOF cannot be its own parent");
       dof.parent = it->second;
     }
-    // A chain of parents longer than the DOF count revisits a DOF: a cycle.
+  }
+
+  // A chain of parents longer than the DOF count revisits a DOF: a cycle.
+  void CheckParentCycles(const std::vector<Pending>& pending, const DhModel& model) const {
     const int n = static_cast<int>(model.dofs.size());
     for (int i = 0; i < n; ++i) {
       int steps = 0;

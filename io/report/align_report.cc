@@ -57,10 +57,8 @@ std::vector<std::string> ReportWarnings(const AlignReportInput& input) {
   return out;
 }
 
-}  // namespace
-
-std::string AlignReportJson(const AlignReportInput& input) {
-  const AlignmentResult& r = *input.result;
+// joints[]: target, fit and residual of every joint, final and initial.
+nlohmann::json JointsJson(const AlignmentResult& r) {
   nlohmann::json joints = nlohmann::json::array();
   for (int j = 0; j < kJointCount; ++j) {
     const JointFit& f = r.final.joints[j];
@@ -76,12 +74,22 @@ std::string AlignReportJson(const AlignReportInput& input) {
                       {"initial_error", r.initial.joints[j].error},
                       {"initial_residual", Vec(r.initial.joints[j].residual)}});
   }
+  return joints;
+}
+
+// offsets: joint centre minus edge centroid of the offset joints (and the shoulders).
+nlohmann::json OffsetsJson(const AlignmentResult& r) {
   nlohmann::json offsets = nlohmann::json::object();
   for (int k = 0; k < kOffsetJointCount; ++k) {
     offsets[std::string(kJoints[kOffsetJoints[k]].name)] = Vec(r.offsets[k]);
   }
   offsets["right_shoulder"] = Vec(r.shoulder_offsets[0]);  // fitted only with scaling
   offsets["left_shoulder"] = Vec(r.shoulder_offsets[1]);
+  return offsets;
+}
+
+// groups[]: each group's rotation and its scale factors (which were fitted).
+nlohmann::json GroupsJson(const AlignmentResult& r) {
   nlohmann::json groups = nlohmann::json::array();
   for (int g = 0; g < kGroupCount; ++g) {
     const GroupFit& fit = r.groups[g];
@@ -101,22 +109,41 @@ std::string AlignReportJson(const AlignReportInput& input) {
                       {"scales", scales},
                       {"scales_fitted", fitted}});
   }
+  return groups;
+}
+
+nlohmann::json FloorJson(const AlignReportInput& input) {
+  const AlignmentResult& r = *input.result;
   const FloorFit& fl = r.floor;
   auto per_foot = [&](const std::array<double, 2>& v) {
     return fl.measured ? nlohmann::json{{"right_foot", v[0]}, {"left_foot", v[1]}}
                        : nlohmann::json();
   };
-  const nlohmann::json floor = {
-      {"used", fl.used},
-      {"stance_foot", fl.stance_foot == 0 ? "right_foot" : "left_foot"},
-      {"height",
-       input.options.floor_height ? nlohmann::json(*input.options.floor_height) : nlohmann::json()},
-      {"foot_height_scale", fl.foot_height_scale},
-      {"sole_height", input.options.floor_height ? per_foot(fl.sole_height) : nlohmann::json()},
-      {"lowest_sole_z", per_foot(fl.lowest_sole_z)}};
-  const AlignGateResult gate = EvaluateAlignGate(r, input.gate);
+  return {{"used", fl.used},
+          {"stance_foot", fl.stance_foot == 0 ? "right_foot" : "left_foot"},
+          {"height", input.options.floor_height ? nlohmann::json(*input.options.floor_height)
+                                                : nlohmann::json()},
+          {"foot_height_scale", fl.foot_height_scale},
+          {"sole_height", input.options.floor_height ? per_foot(fl.sole_height) : nlohmann::json()},
+          {"lowest_sole_z", per_foot(fl.lowest_sole_z)}};
+}
+
+nlohmann::json GateJson(const AlignReportInput& input) {
+  const AlignGateResult gate = EvaluateAlignGate(*input.result, input.gate);
   nlohmann::json failed = nlohmann::json::array();
   for (int j : gate.failed_joints) failed.push_back(std::string(kJoints[j].name));
+  return {{"max_rms", input.gate.max_rms ? nlohmann::json(*input.gate.max_rms) : nlohmann::json()},
+          {"max_error",
+           input.gate.max_error ? nlohmann::json(*input.gate.max_error) : nlohmann::json()},
+          {"passed", gate.passed},
+          {"rms_failed", gate.rms_failed},
+          {"failed_joints", failed}};
+}
+
+}  // namespace
+
+std::string AlignReportJson(const AlignReportInput& input) {
+  const AlignmentResult& r = *input.result;
   nlohmann::json out = {
       {"units", "m"},
       {"angle_units", "deg"},
@@ -125,18 +152,18 @@ std::string AlignReportJson(const AlignReportInput& input) {
       {"frame", input.frame},
       {"target_kind", input.target_kind},
       {"target_source", input.target_source},
-      {"joints", joints},
+      {"joints", JointsJson(r)},
       {"rms", r.final.rms},
       {"max", r.final.max},
       {"rms_non_offset", r.final.rms_non_offset},
       {"max_non_offset", r.final.max_non_offset},
       {"initial", Residuals(r.initial)},
-      {"offsets", offsets},
+      {"offsets", OffsetsJson(r)},
       {"offsets_frame",
        "joint centre minus edge centroid in the group's own neutral frame (frontal, lateral, "
        "vertical)"},
-      {"groups", groups},
-      {"floor", floor},
+      {"groups", GroupsJson(r)},
+      {"floor", FloorJson(input)},
       {"solver",
        {{"iterations", r.solver.iterations},
         {"initial_cost", r.solver.initial_cost},
@@ -147,13 +174,7 @@ std::string AlignReportJson(const AlignReportInput& input) {
         {"loss", std::string(RobustLossName(input.options.loss.kind))},
         {"loss_scale", input.options.loss.scale},
         {"scale_segments", input.options.scale_segments}}},
-      {"gate",
-       {{"max_rms", input.gate.max_rms ? nlohmann::json(*input.gate.max_rms) : nlohmann::json()},
-        {"max_error",
-         input.gate.max_error ? nlohmann::json(*input.gate.max_error) : nlohmann::json()},
-        {"passed", gate.passed},
-        {"rms_failed", gate.rms_failed},
-        {"failed_joints", failed}}},
+      {"gate", GateJson(input)},
       {"warnings", ReportWarnings(input)}};
   return out.dump(2) + "\n";
 }

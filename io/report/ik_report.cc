@@ -6,10 +6,10 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "core/angle_units.h"
+
 namespace mannequin {
 namespace {
-
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 // NaN (not measured) as JSON null.
 nlohmann::json Number(double x) { return std::isnan(x) ? nlohmann::json() : nlohmann::json(x); }
@@ -27,7 +27,7 @@ nlohmann::json DofsJson(const IkResult& result, const DhModel& model) {
                             {"frames_at_limit", d.frames_at_limit},
                             {"frames_held_by_prior", d.frames_held_by_prior},
                             {"moves_nothing", d.moves_nothing}};
-    if (revolute) entry["max_step_deg"] = d.max_step * kDegPerRad;
+    if (revolute) entry["max_step_deg"] = d.max_step * kDegreesPerRadian;
     if (model.dofs[i].limits) {
       entry["min"] = model.dofs[i].limits->lower;
       entry["max"] = model.dofs[i].limits->upper;

@@ -5,11 +5,10 @@
 #include <numbers>
 
 #include "body/edge_loops.h"
+#include "core/angle_units.h"
 
 namespace mannequin {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 nlohmann::json Vec(const Eigen::Vector3d& v) {
   return nlohmann::json::array({v.x(), v.y(), v.z()});
@@ -72,11 +71,11 @@ std::string SegmentReportJson(const SegmentInputs& inputs, const Segmentation& r
                         {"landmarks", {{"path", inputs.landmarks_path}}},
                         {"notes", inputs.notes},
                         {"arm_rotation_deg",
-                         {{"right", result.arm_rotation_rad[0] * kRadToDeg},
-                          {"left", result.arm_rotation_rad[1] * kRadToDeg}}},
+                         {{"right", result.arm_rotation_rad[0] * kDegreesPerRadian},
+                          {"left", result.arm_rotation_rad[1] * kDegreesPerRadian}}},
                         {"leg_rotation_deg",
-                         {{"right", result.leg_rotation_rad[0] * kRadToDeg},
-                          {"left", result.leg_rotation_rad[1] * kRadToDeg}}},
+                         {{"right", result.leg_rotation_rad[0] * kDegreesPerRadian},
+                          {"left", result.leg_rotation_rad[1] * kDegreesPerRadian}}},
                         {"segments", segments},
                         {"joints", joints},
                         {"holes", holes},
@@ -101,9 +100,10 @@ std::string SegmentSummary(const Segmentation& result) {
   std::snprintf(line, sizeof line,
                 "arms rotated: right %.1f deg, left %.1f deg; legs rotated: right %.1f deg, "
                 "left %.1f deg; holes: %zu\n",
-                result.arm_rotation_rad[0] * kRadToDeg, result.arm_rotation_rad[1] * kRadToDeg,
-                result.leg_rotation_rad[0] * kRadToDeg, result.leg_rotation_rad[1] * kRadToDeg,
-                result.holes.size());
+                result.arm_rotation_rad[0] * kDegreesPerRadian,
+                result.arm_rotation_rad[1] * kDegreesPerRadian,
+                result.leg_rotation_rad[0] * kDegreesPerRadian,
+                result.leg_rotation_rad[1] * kDegreesPerRadian, result.holes.size());
   out += line;
   return out;
 }

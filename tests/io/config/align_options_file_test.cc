@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
+#include "calib/align_option_fields.h"
 #include "core/error.h"
 
 namespace mannequin {
@@ -96,6 +99,61 @@ TEST(AlignOptionsFile, ErrorNamesTheLine) {
     EXPECT_EQ(e.where().line, 3);
     EXPECT_EQ(e.where().field, "loss");
   }
+}
+
+// Every registered field is a key of the file, set from it: the registration and the YAML
+// cannot drift apart (a field registered but not read, or read into another member).
+TEST(AlignOptionsFile, EveryRegisteredFieldIsReadFromItsKey) {
+  for (const auto& field : AlignOptionFields().fields()) {
+    AlignOptions expected;
+    std::string value;
+    switch (field.kind) {
+      case OptionKind::kNumber:
+        value = std::to_string(field.number(expected) * 1.5);
+        field.number(expected) *= 1.5;
+        break;
+      case OptionKind::kInteger:
+        value = std::to_string(field.integer(expected) + 7);
+        field.integer(expected) += 7;
+        break;
+      case OptionKind::kBool:
+        value = field.flag(expected) ? "false" : "true";
+        field.flag(expected) = !field.flag(expected);
+        break;
+      case OptionKind::kChoice:
+        value = field.choices.back();
+        ASSERT_TRUE(field.choose(expected, value));
+        break;
+    }
+    const AlignOptions read = ParseAlignOptionsFile("align.yaml", field.name + ": " + value + "\n");
+    AlignOptions from_file = read;
+    AlignOptions want = expected;
+    switch (field.kind) {
+      case OptionKind::kNumber:
+        EXPECT_DOUBLE_EQ(field.number(from_file), field.number(want)) << field.name;
+        break;
+      case OptionKind::kInteger:
+        EXPECT_EQ(field.integer(from_file), field.integer(want)) << field.name;
+        break;
+      case OptionKind::kBool:
+        EXPECT_EQ(field.flag(from_file), field.flag(want)) << field.name;
+        break;
+      case OptionKind::kChoice:
+        EXPECT_EQ(from_file.loss.kind, want.loss.kind) << field.name;  // the one choice
+        break;
+    }
+  }
+}
+
+TEST(AlignOptionFields, FlagsAndHelpComeFromTheRegistration) {
+  const auto* loss_scale = AlignOptionFields().Find("loss_scale");
+  ASSERT_NE(loss_scale, nullptr);
+  EXPECT_EQ(loss_scale->Flag(), "--loss-scale");
+  EXPECT_EQ(loss_scale->HelpText(), "Scale of the robust loss (m)");
+  const auto* loss = AlignOptionFields().Find("loss");
+  ASSERT_NE(loss, nullptr);
+  EXPECT_EQ(loss->HelpText(), "Robust loss: none, huber or cauchy");
+  EXPECT_EQ(AlignOptionFields().Find("weights"), nullptr);  // structured: its own reader
 }
 
 }  // namespace

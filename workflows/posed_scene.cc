@@ -1,4 +1,4 @@
-#include "io/render/posed_scene.h"
+#include "workflows/posed_scene.h"
 
 #include "body/body_model.h"
 #include "body/edge_loops.h"

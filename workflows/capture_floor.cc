@@ -1,4 +1,4 @@
-#include "io/mocap/capture_floor.h"
+#include "workflows/capture_floor.h"
 
 #include <algorithm>
 #include <limits>

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "body/control_points.h"
-#include "io/mesh/animation_export.h"
 #include "io/render/mannequin_render.h"
 #include "retarget/animator.h"
+#include "workflows/animation_parts.h"
 
 namespace mannequin {
 

@@ -1,8 +1,8 @@
-#include "io/config/align_targets.h"
+#include "workflows/align_targets.h"
 
 #include "core/error.h"
 #include "io/legacy/data_file.h"
-#include "io/mocap/capture_floor.h"
+#include "workflows/capture_floor.h"
 #include "io/mocap/joint_map.h"
 #include "io/mocap/map_lookup.h"
 #include "io/mocap/mocap_file.h"

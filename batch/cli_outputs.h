@@ -1,0 +1,34 @@
+// The names of the files the CLI's commands make beside the one they are asked for, and the
+// value lists batch manifests share with the CLI, spelled once: workflows/ (render, animate)
+// name their outputs with these and batch/plan.cc and io/batch/manifest_file.cc expect them,
+// so that the CLI and a batch cannot name one output two ways (batch/cli_flags.h does the
+// same for flags).
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mannequin::cli {
+
+// render: a chart drawn beside a mannequin goes to <out>_residuals.png / <out>_torques.png.
+inline constexpr const char* kResidualChartSuffix = "_residuals.png";
+inline constexpr const char* kTorqueChartSuffix = "_torques.png";
+
+// `<folder of base>/<stem of base><suffix>`: "dir/preview.png" -> "dir/preview_residuals.png".
+inline std::string BesideOutput(const std::string& base, std::string_view suffix) {
+  const std::filesystem::path path(base);
+  return (path.parent_path() / (path.stem().string() + std::string(suffix))).string();
+}
+
+// animate --format (and a manifest's animate.format); the CLI also takes "glb" for gltf.
+inline constexpr std::array<std::string_view, 4> kAnimateFormats = {"seg", "obj", "ply", "gltf"};
+inline std::vector<std::string> AnimateFormatNames(bool with_glb) {
+  std::vector<std::string> names(kAnimateFormats.begin(), kAnimateFormats.end());
+  if (with_glb) names.push_back("glb");
+  return names;
+}
+
+}  // namespace mannequin::cli

@@ -1,0 +1,82 @@
+// The CLI (through the workflows' declared outputs) and batch name a command's files the same
+// way: a render step the planner builds writes the residual chart where the planner expects
+// it, and animate declares the .glb where animate writes it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "batch/plan.h"
+#include "workflows/animate.h"
+#include "workflows/render.h"
+
+namespace mannequin {
+namespace {
+
+std::string OutputOf(const std::vector<WorkflowOutput>& outputs, const std::string& role) {
+  const auto it = std::find_if(outputs.begin(), outputs.end(),
+                               [&](const WorkflowOutput& o) { return o.role == role; });
+  return it == outputs.end() ? "" : it->path;
+}
+
+// The value after `flag` in a step's arguments.
+std::string ArgAfter(const BatchStep& step, const std::string& flag) {
+  const auto it = std::find(step.args.begin(), step.args.end(), flag);
+  return it == step.args.end() || it + 1 == step.args.end() ? "" : *(it + 1);
+}
+
+TEST(WorkflowOutputs, RenderNamesTheResidualChartWhereTheBatchPlannerExpectsIt) {
+  BatchManifest m;
+  m.path = "manifest.yaml";
+  m.output = "/tmp/out";
+  m.steps = {"align", "render"};
+  m.subjects = {BatchSubject{}};
+  m.subjects[0].name = "fixture";
+  m.subjects[0].mannequin = "/data/mannequin";
+  m.motions = {BatchMotion{"still", MotionKind::kData, "/data/still.dat", "", {}}};
+  const std::vector<BatchJob> jobs = PlanBatch(m);
+  ASSERT_EQ(jobs.size(), 1u);
+  const BatchJob& job = jobs[0];
+  const auto render = std::find_if(job.steps.begin(), job.steps.end(),
+                                   [](const BatchStep& s) { return s.name == "render"; });
+  ASSERT_NE(render, job.steps.end());
+  RenderRequest request;
+  request.mannequin = ArgAfter(*render, "--mannequin");
+  request.data = ArgAfter(*render, "--data");
+  request.out = ArgAfter(*render, "--out");
+  request.residuals = ArgAfter(*render, "--residuals");
+  request.sheet = 6;
+  const std::vector<WorkflowOutput> outputs = RenderOutputs(request);
+  EXPECT_EQ(OutputOf(outputs, "contact sheet"), job.outputs.preview);
+  EXPECT_EQ(OutputOf(outputs, "residual chart"), job.outputs.residual_chart);
+  EXPECT_FALSE(job.outputs.residual_chart.empty());
+}
+
+TEST(WorkflowOutputs, ChartsAloneGoToOutAndBesideAMannequinGetASuffix) {
+  RenderRequest alone;
+  alone.residuals = "align.json";
+  alone.out = "dir/chart.png";
+  EXPECT_EQ(OutputOf(RenderOutputs(alone), "residual chart"), "dir/chart.png");
+  RenderRequest both = alone;
+  both.torques = "t.json";
+  EXPECT_EQ(OutputOf(RenderOutputs(both), "torque chart"), "dir/chart_torques.png");
+  both.mannequin = "mannequin";
+  EXPECT_EQ(OutputOf(RenderOutputs(both), "residual chart"), "dir/chart_residuals.png");
+}
+
+TEST(WorkflowOutputs, AnimateDeclaresTheGlbItWrites) {
+  AnimateRequest request;
+  request.out = "out/animation";
+  EXPECT_EQ(OutputOf(AnimateOutputs(request), "animation"), "out/animation/mannequin.glb");
+  request.out = "out/walk.glb";
+  EXPECT_EQ(OutputOf(AnimateOutputs(request), "animation"), "out/walk.glb");
+  request.format = AnimationFormat::kObj;
+  request.out = "out/frames";
+  request.velocities = true;
+  EXPECT_EQ(OutputOf(AnimateOutputs(request), "animation"), "out/frames");
+  EXPECT_EQ(OutputOf(AnimateOutputs(request), "node rates"), "out/frames");
+}
+
+}  // namespace
+}  // namespace mannequin
