@@ -65,5 +65,21 @@ TEST(Length, ResidualGateRefusesProbableMillimetres) {
   EXPECT_THROW(ParseResidualGate("-1mm", "--max-rms"), Error);
 }
 
+TEST(Shard, IsIOfNWithIBelowN) {
+  const Shard shard = ParseShard("2/4");
+  EXPECT_EQ(shard.index, 2);
+  EXPECT_EQ(shard.count, 4);
+  EXPECT_EQ(ParseShard("0/1").count, 1);
+  for (const char* bad : {"4/4", "-1/4", "1/0", "2", "a/b", "1/", "/3", ""}) {
+    EXPECT_THROW(ParseShard(bad), Error) << bad;
+  }
+  try {
+    ParseShard("5/2");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("0 <= I < N"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace mannequin
