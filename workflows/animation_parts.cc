@@ -13,11 +13,8 @@
 #include "io/legacy/segment_file.h"
 
 namespace mannequin {
-namespace {
 
 namespace fs = std::filesystem;
-
-}  // namespace
 
 AnimationParts LoadAnimationParts(const std::string& mannequin_directory,
                                   const std::string& patches_directory) {

@@ -1,4 +1,4 @@
-// What the animated commands (animate, render, clearance, retarget, patches) move and how they
+// What the animated commands (animate, render, clearance, retarget) move and how they
 // stand it on the floor: the parts of a mannequin (and its patches, or of a legacy control
 // file) in world coordinates, and the floor shift every output of one motion shares. The files
 // they are written to are io/mesh/animation_export.h's.
