@@ -8,9 +8,11 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "body/body_model.h"
 #include "core/error.h"
@@ -161,6 +163,12 @@ Mesh EllipsoidMesh(const Vector3d& semi_axes, int resolution) {
 
 StandOut MeasureStandOut(const std::vector<Vector3d>& patch_nodes, const Vector3d& patch_centre,
                          const ClosedSkin& a, const ClosedSkin& b) {
+  return MeasureStandOut(patch_nodes, patch_centre, a, SurfaceIndex(a), b, SurfaceIndex(b));
+}
+
+StandOut MeasureStandOut(const std::vector<Vector3d>& patch_nodes, const Vector3d& patch_centre,
+                         const ClosedSkin& a, const SurfaceIndex& index_a, const ClosedSkin& b,
+                         const SurfaceIndex& index_b) {
   const JointSide side_a = SideNear(a, patch_centre), side_b = SideNear(b, patch_centre);
   double reach = 0.0;  // farthest joint-edge node from the centre
   for (const JointSide* side : {&side_a, &side_b}) {
@@ -170,10 +178,10 @@ StandOut MeasureStandOut(const std::vector<Vector3d>& patch_nodes, const Vector3
   StandOut result;
   for (int i = 0; i < static_cast<int>(patch_nodes.size()); ++i) {
     const Vector3d& p = patch_nodes[i];
-    if (IsInside(a, p) || IsInside(b, p)) continue;
+    if (index_a.Inside(p) || index_b.Inside(p)) continue;
     const double excess = side_a.Beyond(p) && side_b.Beyond(p)
                               ? (p - patch_centre).norm() - reach
-                              : std::min(DistanceToSurface(a, p), DistanceToSurface(b, p));
+                              : std::min(index_a.Distance(p), index_b.Distance(p));
     if (excess > result.max) {
       result.max = excess;
       result.node = i;
@@ -191,8 +199,9 @@ void FitUnderSkin(JointPatch& patch, const ClosedSkin& followed, const ClosedSki
   // The ball about q that stays inside the two segments however the neighbour turns about q.
   const double ball =
       std::min(DistanceToSurface(followed, q, false), DistanceToSurface(neighbour, q, false));
+  const SurfaceIndex index(followed);
   auto excess = [&](const Vector3d& p) {
-    if (!side.Beyond(p)) return IsInside(followed, p) ? 0.0 : DistanceToSurface(followed, p);
+    if (!side.Beyond(p)) return index.Inside(p) ? 0.0 : index.Distance(p);
     return (p - q).norm() - ball;
   };
   constexpr int kMaxSteps = 200;
@@ -237,19 +246,26 @@ class CarriedPatch {
                double patch_reach, double tolerance)
       : centre_(centre),
         tolerance_(tolerance),
-        followed_whole_(carrier.followed),
-        neighbour_whole_(carrier.neighbour) {
+        followed_whole_(carrier.followed_index),
+        neighbour_whole_(carrier.neighbour_index) {
     constexpr double kMargin = 1e-3;  // m, so that faces just beyond a ray's end are kept
+    for (auto [whole, solid, owned] :
+         {std::tuple{&followed_whole_, carrier.followed, &followed_owned_},
+          std::tuple{&neighbour_whole_, carrier.neighbour, &neighbour_owned_}}) {
+      if (*whole != nullptr) continue;
+      *owned = std::make_shared<const SurfaceIndex>(*solid);
+      *whole = owned->get();
+    }
     side_ = SideNear(*carrier.followed, centre);
     followed_ = SurfaceIndex(NearPart(*carrier.followed, centre, patch_reach + kMargin));
-    centre_inside_ = IsInside(*carrier.followed, centre);
+    centre_inside_ = followed_whole_->Inside(centre);
     centre_on_cap_ = (centre - side_.centroid).norm() < kOnCap;
     const double centre_distance = followed_.Distance(centre);
     double own_reach = 0.0;  // MeasureStandOut's reach, the followed segment's part
     if (side_.points != nullptr) {
       for (const Vector3d& q : *side_.points) own_reach = std::max(own_reach, (q - centre).norm());
     }
-    // Per frame (in parallel: the inside test is a winding number over the whole neighbour):
+    // Per frame (in parallel):
     // where the neighbour is, its joint edge, the gap ball and whether it holds the centre.
     frames_.resize(motion.world_from_rest.size());
     ForEachIndex(static_cast<int>(frames_.size()), [&](int k, int) {
@@ -263,7 +279,7 @@ class CarriedPatch {
       if (f.side.points != nullptr) {
         for (const Vector3d& q : *f.side.points) f.reach = std::max(f.reach, (q - c).norm());
       }
-      f.centre_inside = IsInside(*carrier.neighbour, c);
+      f.centre_inside = neighbour_whole_->Inside(c);
     });
     double drift = 0.0;  // how far the centre moves in the neighbour's rest coordinates
     for (const Frame& f : frames_)
@@ -428,11 +444,11 @@ class CarriedPatch {
   // (when it counted as inside, an edge-on crossing of the fan with no exit after it allowed
   // the whole ray: the SMPL hip ellipsoid's long axis lies in its edge's plane and stood 6 mm
   // out of the pelvis through the CMU walk).
-  static bool GoesIn(const ClosedSkin& whole, const Vector3d& start, const Vector3d& ray,
+  static bool GoesIn(const SurfaceIndex& whole, const Vector3d& start, const Vector3d& ray,
                      double rate) {
     const double length = ray.norm();
     if (std::abs(rate) <= kInPlane * length) return false;
-    return IsInside(whole, start + (kCapStep / length) * ray);
+    return whole.Inside(start + (kCapStep / length) * ray);
   }
 
   static constexpr double kOnCap = 1e-7;    // m, a centre this near a cap's apex is on it
@@ -445,12 +461,13 @@ class CarriedPatch {
 
   Vector3d centre_;
   double tolerance_ = 0.0;
-  JointSide side_;                     // the followed segment's joint edge
-  SurfaceIndex followed_, neighbour_;  // the faces near the patch
-  bool centre_inside_ = false;         // the centre is inside the followed segment
-  bool centre_on_cap_ = false;         // the centre is the apex of the followed segment's cap
-  const ClosedSkin* followed_whole_;   // the whole solids, for inside-ness
-  const ClosedSkin* neighbour_whole_;
+  JointSide side_;                      // the followed segment's joint edge
+  SurfaceIndex followed_, neighbour_;   // the faces near the patch
+  bool centre_inside_ = false;          // the centre is inside the followed segment
+  bool centre_on_cap_ = false;          // the centre is the apex of the followed segment's cap
+  const SurfaceIndex* followed_whole_;  // the whole solids, for inside-ness
+  const SurfaceIndex* neighbour_whole_;
+  std::shared_ptr<const SurfaceIndex> followed_owned_, neighbour_owned_;  // when not given
   std::vector<Frame> frames_;
 };
 
@@ -926,8 +943,12 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
   };
   // The closed segments, for keeping patches under the skin.
   std::array<ClosedSkin, kSegmentCount> solids;
+  std::array<SurfaceIndex, kSegmentCount> indices;  // theirs, for the inside tests of the fits
   if (options.keep_under_skin) {
     for (int s = 0; s < kSegmentCount; ++s) solids[s] = CloseSkin(segments[s].WorldMesh());
+    if (motion != nullptr) {
+      ForEachIndex(kSegmentCount, [&](int s, int) { indices[s] = SurfaceIndex(solids[s]); });
+    }
   }
   // Fits `patch` under the skin as the copy that follows the group of segment `followed` at
   // joint j (the neighbour is the joint's other segment).
@@ -935,8 +956,13 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
   auto carrier = [&](int joint, bool proximal_follows) {
     const std::string_view a = kJoints[joint].proximal_segment, b = kJoints[joint].distal_segment;
     const std::string_view followed = proximal_follows ? a : b, other = proximal_follows ? b : a;
-    return PatchCarrier{&solids[*SegmentIndex(followed)], &solids[*SegmentIndex(other)],
-                        GroupOfSegment(followed), GroupOfSegment(other)};
+    const int f = *SegmentIndex(followed), n = *SegmentIndex(other);
+    return PatchCarrier{&solids[f],
+                        &solids[n],
+                        GroupOfSegment(followed),
+                        GroupOfSegment(other),
+                        motion ? &indices[f] : nullptr,
+                        motion ? &indices[n] : nullptr};
   };
   // The proximal edge's normal pointing out of the proximal segment, towards the distal one.
   auto proximal_out = [&](int joint) {

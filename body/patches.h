@@ -119,6 +119,12 @@ struct StandOut {
 StandOut MeasureStandOut(const std::vector<Eigen::Vector3d>& patch_nodes,
                          const Eigen::Vector3d& patch_centre, const ClosedSkin& a,
                          const ClosedSkin& b);
+// The same with the two solids' indices (SurfaceIndex(a), SurfaceIndex(b)) given, for the many
+// patches measured against the same posed segments.
+StandOut MeasureStandOut(const std::vector<Eigen::Vector3d>& patch_nodes,
+                         const Eigen::Vector3d& patch_centre, const ClosedSkin& a,
+                         const SurfaceIndex& index_a, const ClosedSkin& b,
+                         const SurfaceIndex& index_b);
 
 // Shrinks the patch (axes and mesh, centre and frame kept) until, in the neutral posture, no
 // node is more than `tolerance` outside the space it may use in ANY posture of the joint: the
@@ -148,6 +154,10 @@ struct PatchCarrier {
   const ClosedSkin* neighbour = nullptr;
   int followed_group = 0;
   int neighbour_group = 0;
+  // The same solids indexed (their inside tests, SurfaceIndex::Inside); each fit builds its
+  // own when null.
+  const SurfaceIndex* followed_index = nullptr;
+  const SurfaceIndex* neighbour_index = nullptr;
 };
 
 // Sizes the patch (centre and frame kept, axes only shrink) so that in EVERY frame of `motion`,

@@ -189,6 +189,88 @@ SurfaceIndex::SurfaceIndex(const ClosedSkin& solid) : orientation_(solid.orienta
   ordered.reserve(faces_.size());
   for (int k : index_) ordered.push_back(faces_[k]);
   faces_ = std::move(ordered);
+  BuildDipoles();
+}
+
+// Children come after their parent (Build numbers a node before its children), so one pass from
+// the last node up sees both children of a node before it.
+void SurfaceIndex::BuildDipoles() {
+  dipoles_.assign(nodes_.size(), {});
+  for (int id = static_cast<int>(nodes_.size()) - 1; id >= 0; --id) {
+    const Node& node = nodes_[id];
+    Dipole& d = dipoles_[id];
+    Vector3d weighted = Vector3d::Zero();  // sum of area * centroid
+    if (node.left < 0) {
+      for (int k = node.begin; k < node.end; ++k) {
+        const Triangle& t = faces_[k];
+        const Vector3d n = 0.5 * (t[1] - t[0]).cross(t[2] - t[0]);
+        const double a = n.norm();
+        d.area_normal += n;
+        d.area += a;
+        weighted += a * (t[0] + t[1] + t[2]) / 3.0;
+      }
+    } else {
+      for (int child : {node.left, node.right}) {
+        const Dipole& c = dipoles_[child];
+        d.area_normal += c.area_normal;
+        d.area += c.area;
+        weighted += c.area * c.centre;
+      }
+    }
+    d.centre = d.area > 0.0 ? Vector3d(weighted / d.area) : Vector3d(node.box.center());
+    // C about the node's own centre: a leaf from its faces, a parent from its children's C
+    // moved from their centres (C' = C + (x_child - x) N_child^T).
+    if (node.left < 0) {
+      for (int k = node.begin; k < node.end; ++k) {
+        const Triangle& t = faces_[k];
+        const Vector3d n = 0.5 * (t[1] - t[0]).cross(t[2] - t[0]);
+        d.moment += ((t[0] + t[1] + t[2]) / 3.0 - d.centre) * n.transpose();
+      }
+    } else {
+      for (int child : {node.left, node.right}) {
+        const Dipole& c = dipoles_[child];
+        d.moment += c.moment + (c.centre - d.centre) * c.area_normal.transpose();
+      }
+    }
+    double r2 = 0.0;
+    for (int k = node.begin; k < node.end; ++k) {
+      for (const Vector3d& q : faces_[k]) r2 = std::max(r2, (q - d.centre).squaredNorm());
+    }
+    d.far2 = kFarRatio * kFarRatio * r2;
+  }
+}
+
+double SurfaceIndex::WindingNumber(const Vector3d& p) const {
+  if (nodes_.empty()) return 0.0;
+  double omega = 0.0;
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const int id = stack[--top];
+    const Dipole& d = dipoles_[id];
+    const Vector3d r = d.centre - p;
+    const double r2 = r.squaredNorm();
+    if (r2 > d.far2) {
+      const double inverse3 = 1.0 / (r2 * std::sqrt(r2));
+      omega +=
+          inverse3 * (r.dot(d.area_normal) + d.moment.trace() - 3.0 * r.dot(d.moment * r) / r2);
+      continue;
+    }
+    const Node& node = nodes_[id];
+    if (node.left < 0) {
+      for (int k = node.begin; k < node.end; ++k) omega += SolidAngle(p, faces_[k]);
+      continue;
+    }
+    stack[top++] = node.left;
+    stack[top++] = node.right;
+  }
+  return std::abs(omega) / (4.0 * std::numbers::pi);
+}
+
+bool SurfaceIndex::Inside(const Vector3d& p) const {
+  if (nodes_.empty() || !nodes_[0].box.contains(p)) return false;
+  return WindingNumber(p) > 0.5;
 }
 
 // Node over index_[begin, end): its faces' box; split at the median centroid along the box's

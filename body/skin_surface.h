@@ -76,6 +76,25 @@ class SurfaceIndex {
   // The same into `crossings` (cleared first), reusing its storage: for the many rays of a fit.
   void Crossings(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
                  std::vector<SurfaceCrossing>& crossings) const;
+  // The generalized winding number of p (as ::WindingNumber of the indexed solid), found
+  // hierarchically (Barill, Dickson, Schmidt, Levin and Jacobson 2018, "Fast Winding Numbers for
+  // Soups and Clouds"): a box whose faces all lie within r of their area centroid x, seen from p
+  // at |x - p| > kFarRatio r, adds its expansion about x to second order: with r = x - p, the
+  // area vector N = sum of n_t = (b - a) x (c - a) / 2 and C = sum of (c_t - x) n_t^T (c_t the
+  // face centroids), r . N / |r|^3 + tr(C) / |r|^3 - 3 r^T C r / |r|^5; nearer boxes are opened,
+  // and the faces of a near leaf are summed exactly. Within kWindingError of ::WindingNumber
+  // (tests/body/ skin_surface_test.cc measures it), at a cost of about log(faces) instead of every
+  // face.
+  double WindingNumber(const Eigen::Vector3d& p) const;
+  // WindingNumber(p) > 0.5, false outside the faces' box: IsInside's answer wherever the exact
+  // winding number is not within kWindingError of 1/2 (everywhere off the surface of a closed
+  // solid, whose winding number is 0 or 1).
+  bool Inside(const Eigen::Vector3d& p) const;
+  // A box this many of its radii away is one dipole (Barill et al.'s beta).
+  static constexpr double kFarRatio = 2.0;
+  // The largest |WindingNumber - ::WindingNumber| measured on random points near and far from
+  // closed and capped skins (the test's bound).
+  static constexpr double kWindingError = 0.05;
 
  private:
   struct Node {
@@ -83,7 +102,17 @@ class SurfaceIndex {
     int begin = 0, end = 0;     // faces_[begin, end) below this node
     int left = -1, right = -1;  // children, -1 for a leaf
   };
+  // A node's faces seen from afar (WindingNumber).
+  struct Dipole {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();       // area centroid x
+    Eigen::Vector3d area_normal = Eigen::Vector3d::Zero();  // N
+    Eigen::Matrix3d moment = Eigen::Matrix3d::Zero();       // C
+    double area = 0.0;                                      // sum of |face area vectors|
+    double far2 = 0.0;  // (kFarRatio r)^2: p is far when |x - p|^2 exceeds it
+  };
   int Build(int begin, int end);
+  void BuildDipoles();
+  std::vector<Dipole> dipoles_;                        // one per node
   std::vector<std::array<Eigen::Vector3d, 3>> faces_;  // in leaf order
   std::vector<int> index_;                             // faces_[k] is face index_[k] of the solid
   std::vector<Node> nodes_;

@@ -101,7 +101,8 @@ double BoxDistance(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& p) {
 }  // namespace
 
 struct GarmentClearance::Part {
-  ClosedSkin closed;       // capped: inside-ness
+  ClosedSkin closed;       // capped
+  SurfaceIndex inside;     // its index: inside-ness (SurfaceIndex::Inside)
   SurfaceIndex skin;       // the skin alone: distances
   Eigen::Matrix3Xd nodes;  // rest positions
   std::vector<Eigen::Vector3d> normals;
@@ -135,6 +136,7 @@ GarmentClearance::GarmentClearance(const RigidAnimator& animator,
   for (std::size_t p = 0; p < parts.size(); ++p) {
     Part& part = parts_[p];
     part.closed = CloseSkin(parts[p].mesh);
+    part.inside = SurfaceIndex(part.closed);
     ClosedSkin skin_only = part.closed;
     skin_only.caps.clear();
     part.skin = SurfaceIndex(skin_only);
@@ -170,7 +172,7 @@ FrameClearance GarmentClearance::Measure(int k, const Eigen::Matrix3Xd& garment)
       if (d < best) best = d, out.segment = p;
     }
     for (int p = 0; p < part_count && !out.inside; ++p)
-      out.inside = IsInside(parts_[p].closed, rest[p]);
+      out.inside = parts_[p].inside.Inside(rest[p]);
     out.distance = out.inside ? -best : best;
     out.rest = rest[out.segment];
   });

@@ -82,9 +82,9 @@ Eigen::Vector3d MeanNode(const Mesh& mesh) {
   return sum / static_cast<double>(mesh.nodes.size());
 }
 
-// Distance from p to the solid (0 inside).
-double DepthOutside(const ClosedSkin& solid, const Eigen::Vector3d& p) {
-  return IsInside(solid, p) ? 0.0 : DistanceToSurface(solid, p);
+// Distance from p to the solid (0 inside), by its index.
+double DepthOutside(const SurfaceIndex& solid, const Eigen::Vector3d& p) {
+  return solid.Inside(p) ? 0.0 : solid.Distance(p);
 }
 
 // Poses the mannequin and its patches by every `stride`-th step of `data` (the rigid animator,
@@ -173,25 +173,31 @@ WorstStandOut StandOutThroughMotion(const std::string& mannequin, const std::str
         meshes[i].nodes[n] = posed.col(animator.PartNodeBegin(i) + n);
     }
     std::array<ClosedSkin, kSegmentCount> solids;
-    for (int s = 0; s < kSegmentCount; ++s) solids[s] = CloseSkin(meshes[s]);
+    std::array<SurfaceIndex, kSegmentCount> indices;
+    for (int s = 0; s < kSegmentCount; ++s) {
+      solids[s] = CloseSkin(meshes[s]);
+      indices[s] = SurfaceIndex(solids[s]);
+    }
     for (std::size_t p = 0; p < patch_files.size(); ++p) {
       const int joint = joint_of_patch[p];
       if (joint < 0) continue;
       const int part = static_cast<int>(segments.size() + p);
       const Eigen::Vector3d centre =
           animator.WorldFromRest(part, k) * patch_files[p].world_from_file.translation;
-      const StandOut out = MeasureStandOut(meshes[part].nodes, centre,
-                                           solids[*SegmentIndex(kJoints[joint].proximal_segment)],
-                                           solids[*SegmentIndex(kJoints[joint].distal_segment)]);
+      const int a = *SegmentIndex(kJoints[joint].proximal_segment);
+      const int b = *SegmentIndex(kJoints[joint].distal_segment);
+      const StandOut out =
+          MeasureStandOut(meshes[part].nodes, centre, solids[a], indices[a], solids[b], indices[b]);
       if (1000.0 * out.max > step.worst_mm) {
         step.worst_mm = 1000.0 * out.max;
         step.worst_patch = static_cast<int>(p);
       }
     }
     for (int j = 0; j < kJointCount; ++j) {
-      std::vector<ClosedSkin> patch_solids;
+      std::vector<SurfaceIndex> patch_solids;
       for (std::size_t p = 0; p < patch_files.size(); ++p) {
-        if (joint_of_patch[p] == j) patch_solids.push_back(CloseSkin(meshes[segments.size() + p]));
+        if (joint_of_patch[p] == j)
+          patch_solids.emplace_back(CloseSkin(meshes[segments.size() + p]));
       }
       if (patch_solids.empty()) continue;
       const int a = *SegmentIndex(kJoints[j].proximal_segment);
@@ -218,9 +224,10 @@ WorstStandOut StandOutThroughMotion(const std::string& mannequin, const std::str
         const Eigen::Vector3d pa = meshes[a].nodes[u], pb = meshes[b].nodes[v];
         if ((pa - pb).norm() <= kOpenGap) continue;
         const Eigen::Vector3d m = 0.5 * (pa + pb);
-        const double without = std::min(DepthOutside(solids[a], m), DepthOutside(solids[b], m));
+        const double without = std::min(DepthOutside(indices[a], m), DepthOutside(indices[b], m));
         double with = without;
-        for (const ClosedSkin& patch : patch_solids) with = std::min(with, DepthOutside(patch, m));
+        for (const SurfaceIndex& patch : patch_solids)
+          with = std::min(with, DepthOutside(patch, m));
         step.holes.push_back({without, with});
       }
     }

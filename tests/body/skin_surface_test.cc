@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -143,6 +145,52 @@ TEST(SkinSurface, IndexAnswersAsTheBruteForceQueries) {
             std::numeric_limits<double>::infinity());
   EXPECT_TRUE(
       SurfaceIndex(ClosedSkin{}).Crossings(Vector3d::Zero(), Vector3d::UnitX(), 1.0).empty());
+}
+
+// The hierarchical winding number (SurfaceIndex::WindingNumber) against the exact sum over
+// every face, on a closed ellipsoid and on the fixture's torso (open loops closed by caps), at
+// random points near the surface (a corner moved up to 5 mm along a random direction) and far
+// from it (anywhere in twice the box): within kWindingError everywhere, and the same inside
+// answer as IsInside wherever the exact number is not within that of 1/2.
+TEST(SkinSurface, FastWindingNumberAgreesWithTheExactSum) {
+  const SyntheticMannequin body = GenerateSyntheticMannequin();
+  const ClosedSkin capped = CloseSkin(body.segments[*SegmentIndex("torso")].WorldMesh());
+  ASSERT_FALSE(capped.caps.empty());
+  const ClosedSkin closed = CloseSkin(EllipsoidMesh(Vector3d(0.1, 0.15, 0.3), 64));
+  ASSERT_TRUE(closed.caps.empty());
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  constexpr double kNear = 0.005;  // m
+  constexpr int kPoints = 400;     // of each kind per solid
+  for (const ClosedSkin* solid : {&closed, &capped}) {
+    const SurfaceIndex index(*solid);
+    std::vector<Vector3d> points;
+    for (int i = 0; i < kPoints; ++i) {
+      const auto& face = solid->skin[random() % solid->skin.size()];
+      const Vector3d u(unit(random), unit(random), unit(random));
+      points.push_back(face[random() % 3] + kNear * unit(random) * u.normalized());
+      const Vector3d v(unit(random), unit(random), unit(random));
+      points.push_back(Vector3d(solid->box.center() + v.cwiseProduct(solid->box.sizes())));
+    }
+    double worst = 0.0;
+    int inside = 0;
+    for (const Vector3d& p : points) {
+      const double exact = WindingNumber(*solid, p);
+      const double fast = index.WindingNumber(p);
+      worst = std::max(worst, std::abs(fast - exact));
+      if (std::abs(exact - 0.5) > SurfaceIndex::kWindingError) {
+        EXPECT_EQ(index.Inside(p), IsInside(*solid, p)) << p.transpose();
+      }
+      inside += IsInside(*solid, p);
+    }
+    std::printf("%s: %zu faces, worst |fast - exact| winding number %.2e, %d of %zu inside\n",
+                solid == &closed ? "closed ellipsoid" : "capped torso",
+                solid->skin.size() + solid->caps.size(), worst, inside, points.size());
+    EXPECT_LE(worst, SurfaceIndex::kWindingError);
+    EXPECT_GT(inside, kPoints / 4);  // near points fall on both sides
+  }
+  EXPECT_EQ(SurfaceIndex(ClosedSkin{}).WindingNumber(Vector3d::Zero()), 0.0);
+  EXPECT_FALSE(SurfaceIndex(ClosedSkin{}).Inside(Vector3d::Zero()));
 }
 
 // A knee bending 60 degrees about a centre 1 cm off its edge centroid, the lower tube sliding
