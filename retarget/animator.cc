@@ -1,22 +1,14 @@
 #include "retarget/animator.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cassert>
 
 #include "body/body_model.h"
 #include "core/error.h"
+#include "retarget/affine_blocks.h"
 
 namespace mannequin {
 namespace {
-
-// Nodes per unit of parallel work: large enough that TBB's scheduling cost (~1 us) is small
-// beside the work (~16k nodes x ~2 ns), small enough to balance 2-8 cores on a 115k-node scan.
-constexpr int kBlockNodes = 16384;
-// Below this many nodes a step is posed on the calling thread (the work is a few us).
-constexpr int kParallelThreshold = 2 * kBlockNodes;
 
 std::string GroupNameFor(const std::array<int, 3>& points) {
   for (const auto& group : kGroups) {
@@ -91,10 +83,8 @@ RigidAnimator::RigidAnimator(const std::vector<AnimatedPart>& parts, const Contr
     for (int i = 0; i < parts_[p].node_count; ++i) {
       local_.col(parts_[p].node_begin + i) = frame0.ToFrame(nodes[i]);
     }
-    for (int b = 0; b < parts_[p].node_count; b += kBlockNodes) {
-      blocks_.push_back({parts_[p].group, parts_[p].node_begin + b,
-                         parts_[p].node_begin + std::min(parts_[p].node_count, b + kBlockNodes)});
-    }
+    AppendAffineBlocks(parts_[p].group, parts_[p].node_begin,
+                       parts_[p].node_begin + parts_[p].node_count, blocks_);
   }
 }
 
@@ -111,35 +101,16 @@ RigidTransform<double> RigidAnimator::WorldFromRest(int part, int k) const {
 
 void RigidAnimator::Pose(int k, Eigen::Matrix3Xd& positions_in_world) const {
   assert(k >= 0 && k < StepCount());
-  if (positions_in_world.cols() != local_.cols()) positions_in_world.resize(3, local_.cols());
+  // X_n = O + E^T x_n per group. The maps are the call's own (not thread_local scratch: a TBB
+  // thread waiting in this call's loop may run another Pose).
   const ThreePointFrame* frames = frames_.data() + static_cast<std::size_t>(k) * groups_.size();
-  const double* local = local_.data();
-  double* out = positions_in_world.data();
-  // X_n = O + E^T x_n, written out so the compiler keeps E^T and O in registers and streams
-  // the 3 x N arrays (the loop is memory bound).
-  auto pose_block = [&](const Block& block) {
-    const Eigen::Matrix3d& e = frames[block.group].frame_from_world;
-    const Eigen::Vector3d& o = frames[block.group].origin;
-    const double r00 = e(0, 0), r01 = e(1, 0), r02 = e(2, 0);
-    const double r10 = e(0, 1), r11 = e(1, 1), r12 = e(2, 1);
-    const double r20 = e(0, 2), r21 = e(1, 2), r22 = e(2, 2);
-    const double ox = o.x(), oy = o.y(), oz = o.z();
-    for (int i = block.begin; i < block.end; ++i) {
-      const double x = local[3 * i], y = local[3 * i + 1], z = local[3 * i + 2];
-      out[3 * i] = ox + r00 * x + r01 * y + r02 * z;
-      out[3 * i + 1] = oy + r10 * x + r11 * y + r12 * z;
-      out[3 * i + 2] = oz + r20 * x + r21 * y + r22 * z;
-    }
-  };
-  if (local_.cols() < kParallelThreshold) {
-    for (const Block& block : blocks_) pose_block(block);
-    return;
+  std::vector<Eigen::Matrix3d> linear(groups_.size());
+  std::vector<Eigen::Vector3d> offset(groups_.size());
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    linear[g] = frames[g].frame_from_world.transpose();
+    offset[g] = frames[g].origin;
   }
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks_.size(), 1),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      for (std::size_t b = range.begin(); b != range.end(); ++b)
-                        pose_block(blocks_[b]);
-                    });
+  ApplyAffinePerBlock(blocks_, linear.data(), offset.data(), local_, positions_in_world);
 }
 
 }  // namespace mannequin

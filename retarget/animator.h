@@ -19,6 +19,7 @@
 #include "body/control_points.h"
 #include "core/frame_range.h"
 #include "core/rigid_transform.h"
+#include "retarget/affine_blocks.h"
 #include "retarget/three_point_frame.h"
 
 namespace mannequin {
@@ -92,11 +93,6 @@ class RigidAnimator {
     std::string name;
     std::array<int, 3> control_points{};
   };
-  struct Block {  // a run of nodes of one group, the unit of parallel work
-    int group = 0;
-    int begin = 0;
-    int end = 0;
-  };
 
   std::vector<PartInfo> parts_;
   std::vector<FrameGroup> groups_;
@@ -104,7 +100,7 @@ class RigidAnimator {
   int rest_step_ = 0;
   std::vector<ThreePointFrame> frames_;       // step-major: used step k, group g at k * groups + g
   std::vector<ThreePointFrame> rest_frames_;  // group g's frame at the rest step
-  std::vector<Block> blocks_;
+  std::vector<AffineBlock> blocks_;           // map = the nodes' group
   Eigen::Matrix3Xd local_;
 };
 

@@ -1,12 +1,10 @@
 #include "retarget/node_rates.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
+#include "retarget/affine_blocks.h"
 
 namespace mannequin {
 namespace {
@@ -67,11 +65,6 @@ NodeRates::NodeRates(const RigidAnimator& animator, const ControlPointSeries& da
 
 namespace {
 
-// Nodes per unit of parallel work and the size below which a step runs on the calling thread,
-// as the animator poses (retarget/animator.cc): the loops are the same memory-bound stream.
-constexpr int kBlockNodes = 16384;
-constexpr int kParallelThreshold = 2 * kBlockNodes;
-
 // [w]x, the matrix of w x (.).
 Eigen::Matrix3d Cross(const Eigen::Vector3d& w) {
   Eigen::Matrix3d m;
@@ -86,52 +79,20 @@ Eigen::Matrix3d Cross(const Eigen::Vector3d& w) {
 void NodeRates::AffineOfNodes(const std::vector<Eigen::Matrix3d>& linear,
                               const std::vector<Eigen::Vector3d>& offset,
                               Eigen::Matrix3Xd& out) const {
-  const Eigen::Matrix3Xd& local = animator_.LocalCoordinates();
-  if (out.cols() != local.cols()) out.resize(3, local.cols());
-  struct Block {
-    int part, begin, end;
-  };
-  // Scratch of the calling thread, named by reference: TBB's workers must read this one.
-  thread_local std::vector<Block> scratch;
-  std::vector<Block>& blocks = scratch;
-  blocks.clear();
+  // The call's own (not thread_local scratch: a TBB thread waiting in this call's loop may run
+  // another call).
+  std::vector<AffineBlock> blocks;
   for (int p = 0; p < animator_.PartCount(); ++p) {
-    const int begin = animator_.PartNodeBegin(p), end = begin + animator_.PartNodeCount(p);
-    for (int b = begin; b < end; b += kBlockNodes)
-      blocks.push_back({p, b, std::min(end, b + kBlockNodes)});
+    const int begin = animator_.PartNodeBegin(p);
+    AppendAffineBlocks(p, begin, begin + animator_.PartNodeCount(p), blocks);
   }
-  const double* x = local.data();
-  double* o = out.data();
-  auto run = [&](const Block& block) {
-    const Eigen::Matrix3d& a = linear[block.part];
-    const Eigen::Vector3d& b = offset[block.part];
-    const double a00 = a(0, 0), a01 = a(0, 1), a02 = a(0, 2);
-    const double a10 = a(1, 0), a11 = a(1, 1), a12 = a(1, 2);
-    const double a20 = a(2, 0), a21 = a(2, 1), a22 = a(2, 2);
-    const double bx = b.x(), by = b.y(), bz = b.z();
-    for (int i = block.begin; i < block.end; ++i) {
-      const double u = x[3 * i], v = x[3 * i + 1], w = x[3 * i + 2];
-      o[3 * i] = bx + a00 * u + a01 * v + a02 * w;
-      o[3 * i + 1] = by + a10 * u + a11 * v + a12 * w;
-      o[3 * i + 2] = bz + a20 * u + a21 * v + a22 * w;
-    }
-  };
-  if (local.cols() < kParallelThreshold) {
-    for (const Block& block : blocks) run(block);
-    return;
-  }
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks.size(), 1),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      for (std::size_t b = range.begin(); b != range.end(); ++b) run(blocks[b]);
-                    });
+  ApplyAffinePerBlock(blocks, linear.data(), offset.data(), animator_.LocalCoordinates(), out);
 }
 
 void NodeRates::Velocities(int k, Eigen::Matrix3Xd& velocities) const {
   // v_n = v_O + w x (E^T x_n) = v_O + ([w]x E^T) x_n.
-  thread_local std::vector<Eigen::Matrix3d> linear;
-  thread_local std::vector<Eigen::Vector3d> offset;
-  linear.resize(animator_.PartCount());
-  offset.resize(animator_.PartCount());
+  std::vector<Eigen::Matrix3d> linear(animator_.PartCount());
+  std::vector<Eigen::Vector3d> offset(animator_.PartCount());
   for (int p = 0; p < animator_.PartCount(); ++p) {
     const FrameTwist& t = Twist(k, animator_.PartGroup(p));
     linear[p] = Cross(t.angular_velocity) * animator_.Frame(p, k).frame_from_world.transpose();
@@ -148,10 +109,8 @@ void NodeRates::Accelerations(int k, Eigen::Matrix3Xd& accelerations) const {
     return;
   }
   // a_n = a_O + alpha x r + w x (w x r) = a_O + ([alpha]x + [w]x [w]x) E^T x_n.
-  thread_local std::vector<Eigen::Matrix3d> linear;
-  thread_local std::vector<Eigen::Vector3d> offset;
-  linear.resize(animator_.PartCount());
-  offset.resize(animator_.PartCount());
+  std::vector<Eigen::Matrix3d> linear(animator_.PartCount());
+  std::vector<Eigen::Vector3d> offset(animator_.PartCount());
   for (int p = 0; p < animator_.PartCount(); ++p) {
     const int g = animator_.PartGroup(p);
     const Eigen::Matrix3d w = Cross(Twist(k, g).angular_velocity);
