@@ -33,39 +33,39 @@ const SyntheticMannequin& Body() {
 
 // Each limb swung about its proximal joint's true centre (y is lateral on the fixture), the
 // distal group carried by the proximal one.
-const GroupMotion& Walk() {
-  static const GroupMotion motion = [] {
-    const auto& centres = Body().joints.joint_centres;
-    auto about = [&](int joint, double degrees) {
-      const Eigen::Matrix3d r =
-          Eigen::AngleAxisd(degrees * std::numbers::pi / 180.0, Vector3d::UnitY())
-              .toRotationMatrix();
-      return RigidTransform<double>{r, centres[joint] - r * centres[joint]};
-    };
-    GroupMotion m;
-    for (int k = 0; k < kFrames; ++k) {
-      const double phase = 2.0 * std::numbers::pi * k / kFrames;
-      std::array<RigidTransform<double>, kGroupCount> pose;
-      for (int side = 0; side < 2; ++side) {
-        const double s = side == 0 ? 1.0 : -1.0, swing = std::sin(phase) * s;
-        const double bend = 0.5 * (1.0 - std::cos(phase + side * std::numbers::pi));
-        const int hip = side == 0 ? kRightHipJoint : kLeftHipJoint;
-        const int knee = side == 0 ? kRightKneeJoint : kLeftKneeJoint;
-        const int shoulder = side == 0 ? kRightShoulderJoint : kLeftShoulderJoint;
-        const int elbow = side == 0 ? kRightElbowJoint : kLeftElbowJoint;
-        const int upper_leg = side == 0 ? kRightUpperLegGroup : kLeftUpperLegGroup;
-        const int lower_leg = side == 0 ? kRightLowerLegGroup : kLeftLowerLegGroup;
-        const int upper_arm = side == 0 ? kRightUpperArmGroup : kLeftUpperArmGroup;
-        const int lower_arm = side == 0 ? kRightLowerArmGroup : kLeftLowerArmGroup;
-        pose[upper_leg] = about(hip, 25.0 * swing);
-        pose[lower_leg] = pose[upper_leg] * about(knee, -60.0 * bend);
-        pose[upper_arm] = about(shoulder, -20.0 * swing);
-        pose[lower_arm] = pose[upper_arm] * about(elbow, 45.0 * bend);
-      }
-      m.world_from_rest.push_back(pose);
+GroupMotion WalkOf(const SyntheticMannequin& body) {
+  const auto& centres = body.joints.joint_centres;
+  auto about = [&](int joint, double degrees) {
+    const Eigen::Matrix3d r =
+        Eigen::AngleAxisd(degrees * std::numbers::pi / 180.0, Vector3d::UnitY()).toRotationMatrix();
+    return RigidTransform<double>{r, centres[joint] - r * centres[joint]};
+  };
+  GroupMotion m;
+  for (int k = 0; k < kFrames; ++k) {
+    const double phase = 2.0 * std::numbers::pi * k / kFrames;
+    std::array<RigidTransform<double>, kGroupCount> pose;
+    for (int side = 0; side < 2; ++side) {
+      const double s = side == 0 ? 1.0 : -1.0, swing = std::sin(phase) * s;
+      const double bend = 0.5 * (1.0 - std::cos(phase + side * std::numbers::pi));
+      const int hip = side == 0 ? kRightHipJoint : kLeftHipJoint;
+      const int knee = side == 0 ? kRightKneeJoint : kLeftKneeJoint;
+      const int shoulder = side == 0 ? kRightShoulderJoint : kLeftShoulderJoint;
+      const int elbow = side == 0 ? kRightElbowJoint : kLeftElbowJoint;
+      const int upper_leg = side == 0 ? kRightUpperLegGroup : kLeftUpperLegGroup;
+      const int lower_leg = side == 0 ? kRightLowerLegGroup : kLeftLowerLegGroup;
+      const int upper_arm = side == 0 ? kRightUpperArmGroup : kLeftUpperArmGroup;
+      const int lower_arm = side == 0 ? kRightLowerArmGroup : kLeftLowerArmGroup;
+      pose[upper_leg] = about(hip, 25.0 * swing);
+      pose[lower_leg] = pose[upper_leg] * about(knee, -60.0 * bend);
+      pose[upper_arm] = about(shoulder, -20.0 * swing);
+      pose[lower_arm] = pose[upper_arm] * about(elbow, 45.0 * bend);
     }
-    return m;
-  }();
+    m.world_from_rest.push_back(pose);
+  }
+  return m;
+}
+const GroupMotion& Walk() {
+  static const GroupMotion motion = WalkOf(Body());
   return motion;
 }
 
@@ -89,6 +89,28 @@ void BM_ShrinkThroughMotionBaseline(benchmark::State& state) { RunPatches(state,
 // main thread would not count.
 BENCHMARK(BM_PlaceThroughMotion)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ShrinkThroughMotionBaseline)->Unit(benchmark::kMillisecond)->UseRealTime();
+// The same at scan resolution (the animation benchmarks' body: 128 nodes per edge loop, 5.5 mm
+// rings; ~117k polygons), placed, once.
+void BM_PlaceThroughMotionScanResolution(benchmark::State& state) {
+  SynthOptions synth;
+  synth.loop_nodes = 128;
+  synth.ring_spacing = 0.0055;
+  synth.annulus_rings = 6;
+  const SyntheticMannequin body = GenerateSyntheticMannequin(synth);
+  const GroupMotion walk = WalkOf(body);
+  std::size_t polygons = 0;
+  for (const BodySegment& s : body.segments) polygons += s.mesh.polygons.size();
+  for (auto _ : state) {
+    const std::vector<JointPatch> p = GeneratePatches(body.segments, {}, nullptr, &walk);
+    benchmark::DoNotOptimize(p.data());
+  }
+  state.counters["frames"] = kFrames;
+  state.counters["polygons"] = static_cast<double>(polygons);
+}
+BENCHMARK(BM_PlaceThroughMotionScanResolution)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 MANNEQUIN_BASELINE({"16 patches through 120 frames: placed (12 candidates each) vs shrunk only",
                     "BM_PlaceThroughMotion/real_time", "BM_ShrinkThroughMotionBaseline/real_time",
                     bench::Clock::kReal, 1.0, ""});
@@ -152,6 +174,28 @@ void BM_RayCrossingsBruteForceBaseline(benchmark::State& state) {
   }
 }
 
+// The inside test: the hierarchical winding number (SurfaceIndex::Inside) vs the exact sum over
+// every face (IsInside), the same 1000 points (the same answers off the surface,
+// SkinSurface.FastWindingNumberAgreesWithTheExactSum).
+void BM_InsideIndexed(benchmark::State& state) {
+  const Queries& q = TorsoQueries();
+  const SurfaceIndex index(q.solid);
+  for (auto _ : state) {
+    for (const Vector3d& p : q.points) benchmark::DoNotOptimize(index.Inside(p));
+  }
+}
+void BM_InsideEveryFaceBaseline(benchmark::State& state) {
+  const Queries& q = TorsoQueries();
+  for (auto _ : state) {
+    for (const Vector3d& p : q.points) benchmark::DoNotOptimize(IsInside(q.solid, p));
+  }
+}
+
+BENCHMARK(BM_InsideIndexed)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_InsideEveryFaceBaseline)->Unit(benchmark::kMicrosecond);
+MANNEQUIN_BASELINE({"inside the torso, 1000 points: fast winding number vs every face",
+                    "BM_InsideIndexed", "BM_InsideEveryFaceBaseline", bench::Clock::kCpu, 1.0,
+                    "same answers off the surface"});
 BENCHMARK(BM_SurfaceDistanceIndexed)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SurfaceDistanceBruteForceBaseline)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RayCrossingsIndexed)->Unit(benchmark::kMicrosecond);
