@@ -169,19 +169,29 @@ StandOut MeasureStandOut(const std::vector<Vector3d>& patch_nodes, const Vector3
 StandOut MeasureStandOut(const std::vector<Vector3d>& patch_nodes, const Vector3d& patch_centre,
                          const ClosedSkin& a, const SurfaceIndex& index_a, const ClosedSkin& b,
                          const SurfaceIndex& index_b) {
-  const JointSide side_a = SideNear(a, patch_centre), side_b = SideNear(b, patch_centre);
+  return MeasureStandOut(patch_nodes, patch_centre, a, index_a, RigidTransform<double>{}, b,
+                         index_b, RigidTransform<double>{});
+}
+
+StandOut MeasureStandOut(const std::vector<Vector3d>& patch_nodes, const Vector3d& patch_centre,
+                         const ClosedSkin& a, const SurfaceIndex& index_a,
+                         const RigidTransform<double>& a_from_world, const ClosedSkin& b,
+                         const SurfaceIndex& index_b, const RigidTransform<double>& b_from_world) {
+  const Vector3d centre_a = a_from_world * patch_centre, centre_b = b_from_world * patch_centre;
+  const JointSide side_a = SideNear(a, centre_a), side_b = SideNear(b, centre_b);
   double reach = 0.0;  // farthest joint-edge node from the centre
-  for (const JointSide* side : {&side_a, &side_b}) {
+  for (const auto& [side, centre] : {std::pair{&side_a, centre_a}, std::pair{&side_b, centre_b}}) {
     if (side->points == nullptr) continue;
-    for (const Vector3d& q : *side->points) reach = std::max(reach, (q - patch_centre).norm());
+    for (const Vector3d& q : *side->points) reach = std::max(reach, (q - centre).norm());
   }
   StandOut result;
   for (int i = 0; i < static_cast<int>(patch_nodes.size()); ++i) {
     const Vector3d& p = patch_nodes[i];
-    if (index_a.Inside(p) || index_b.Inside(p)) continue;
-    const double excess = side_a.Beyond(p) && side_b.Beyond(p)
+    const Vector3d pa = a_from_world * p, pb = b_from_world * p;
+    if (index_a.Inside(pa) || index_b.Inside(pb)) continue;
+    const double excess = side_a.Beyond(pa) && side_b.Beyond(pb)
                               ? (p - patch_centre).norm() - reach
-                              : std::min(index_a.Distance(p), index_b.Distance(p));
+                              : std::min(index_a.Distance(pa), index_b.Distance(pb));
     if (excess > result.max) {
       result.max = excess;
       result.node = i;

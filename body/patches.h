@@ -125,6 +125,14 @@ StandOut MeasureStandOut(const std::vector<Eigen::Vector3d>& patch_nodes,
                          const Eigen::Vector3d& patch_centre, const ClosedSkin& a,
                          const SurfaceIndex& index_a, const ClosedSkin& b,
                          const SurfaceIndex& index_b);
+// The same with each solid (and its index) in its own coordinates, `a_from_world` and
+// `b_from_world` taking the world points there: a rigid segment's solid is built once at rest
+// and measured in every pose (distances and inside-ness do not change under a rigid motion).
+StandOut MeasureStandOut(const std::vector<Eigen::Vector3d>& patch_nodes,
+                         const Eigen::Vector3d& patch_centre, const ClosedSkin& a,
+                         const SurfaceIndex& index_a, const RigidTransform<double>& a_from_world,
+                         const ClosedSkin& b, const SurfaceIndex& index_b,
+                         const RigidTransform<double>& b_from_world);
 
 // Shrinks the patch (axes and mesh, centre and frame kept) until, in the neutral posture, no
 // node is more than `tolerance` outside the space it may use in ANY posture of the joint: the

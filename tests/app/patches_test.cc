@@ -156,6 +156,14 @@ WorstStandOut StandOutThroughMotion(const std::string& mannequin, const std::str
     joint_of_patch.push_back(JointOfPatch(stem));
     EXPECT_GE(joint_of_patch.back(), 0) << stem;
   }
+  // Every part is rigid: its solid is built once at rest and asked in the rest coordinates of
+  // each step (distances and inside-ness do not change under a rigid motion).
+  std::vector<ClosedSkin> rest_solids(world.size());
+  std::vector<SurfaceIndex> rest_indices(world.size());
+  for (std::size_t i = 0; i < world.size(); ++i) {
+    rest_solids[i] = CloseSkin(world[i]);
+    rest_indices[i] = SurfaceIndex(rest_solids[i]);
+  }
   struct Step {
     double worst_mm = 0.0;
     int worst_patch = -1;
@@ -167,17 +175,15 @@ WorstStandOut StandOutThroughMotion(const std::string& mannequin, const std::str
     Step& step = steps[k];
     Eigen::Matrix3Xd posed;
     animator.Pose(k, posed);
-    std::vector<Mesh> meshes = world;
-    for (std::size_t i = 0; i < meshes.size(); ++i) {
-      for (int n = 0; n < animator.PartNodeCount(i); ++n)
-        meshes[i].nodes[n] = posed.col(animator.PartNodeBegin(i) + n);
-    }
-    std::array<ClosedSkin, kSegmentCount> solids;
-    std::array<SurfaceIndex, kSegmentCount> indices;
-    for (int s = 0; s < kSegmentCount; ++s) {
-      solids[s] = CloseSkin(meshes[s]);
-      indices[s] = SurfaceIndex(solids[s]);
-    }
+    auto node = [&](int part, int n) -> Eigen::Vector3d {
+      return posed.col(animator.PartNodeBegin(part) + n);
+    };
+    std::vector<RigidTransform<double>> rest_from_world(world.size());
+    for (std::size_t i = 0; i < world.size(); ++i)
+      rest_from_world[i] = animator.WorldFromRest(static_cast<int>(i), k).Inverse();
+    auto depth_outside = [&](int part, const Eigen::Vector3d& p) {
+      return DepthOutside(rest_indices[part], rest_from_world[part] * p);
+    };
     for (std::size_t p = 0; p < patch_files.size(); ++p) {
       const int joint = joint_of_patch[p];
       if (joint < 0) continue;
@@ -186,26 +192,28 @@ WorstStandOut StandOutThroughMotion(const std::string& mannequin, const std::str
           animator.WorldFromRest(part, k) * patch_files[p].world_from_file.translation;
       const int a = *SegmentIndex(kJoints[joint].proximal_segment);
       const int b = *SegmentIndex(kJoints[joint].distal_segment);
+      std::vector<Eigen::Vector3d> nodes(animator.PartNodeCount(part));
+      for (int n = 0; n < animator.PartNodeCount(part); ++n) nodes[n] = node(part, n);
       const StandOut out =
-          MeasureStandOut(meshes[part].nodes, centre, solids[a], indices[a], solids[b], indices[b]);
+          MeasureStandOut(nodes, centre, rest_solids[a], rest_indices[a], rest_from_world[a],
+                          rest_solids[b], rest_indices[b], rest_from_world[b]);
       if (1000.0 * out.max > step.worst_mm) {
         step.worst_mm = 1000.0 * out.max;
         step.worst_patch = static_cast<int>(p);
       }
     }
     for (int j = 0; j < kJointCount; ++j) {
-      std::vector<SurfaceIndex> patch_solids;
+      std::vector<int> patch_parts;
       for (std::size_t p = 0; p < patch_files.size(); ++p) {
-        if (joint_of_patch[p] == j)
-          patch_solids.emplace_back(CloseSkin(meshes[segments.size() + p]));
+        if (joint_of_patch[p] == j) patch_parts.push_back(static_cast<int>(segments.size() + p));
       }
-      if (patch_solids.empty()) continue;
+      if (patch_parts.empty()) continue;
       const int a = *SegmentIndex(kJoints[j].proximal_segment);
       const int b = *SegmentIndex(kJoints[j].distal_segment);
       PosedRim rim_a, rim_b;
       for (const auto& [u, v] : edge_pairs[j]) {
-        rim_a.nodes.push_back(meshes[a].nodes[u]);
-        rim_b.nodes.push_back(meshes[b].nodes[v]);
+        rim_a.nodes.push_back(node(a, u));
+        rim_b.nodes.push_back(node(b, v));
       }
       rim_a.out = animator.WorldFromRest(a, k).rotation * proximal_out[j];
       rim_b.out = -(animator.WorldFromRest(b, k).rotation * proximal_out[j]);
@@ -221,13 +229,12 @@ WorstStandOut StandOutThroughMotion(const std::string& mannequin, const std::str
       }
       step.gap_fill[j] = CountGapFill(rim_a, rim_b, placed, kOpenGap);
       for (const auto& [u, v] : edge_pairs[j]) {
-        const Eigen::Vector3d pa = meshes[a].nodes[u], pb = meshes[b].nodes[v];
+        const Eigen::Vector3d pa = node(a, u), pb = node(b, v);
         if ((pa - pb).norm() <= kOpenGap) continue;
         const Eigen::Vector3d m = 0.5 * (pa + pb);
-        const double without = std::min(DepthOutside(indices[a], m), DepthOutside(indices[b], m));
+        const double without = std::min(depth_outside(a, m), depth_outside(b, m));
         double with = without;
-        for (const SurfaceIndex& patch : patch_solids)
-          with = std::min(with, DepthOutside(patch, m));
+        for (int patch : patch_parts) with = std::min(with, depth_outside(patch, m));
         step.holes.push_back({without, with});
       }
     }
