@@ -26,8 +26,11 @@ namespace mannequin {
 inline constexpr int kShortCalibrationFrames = 5;
 
 // Default for max_frames: enough frames to share the lengths over a gait cycle's postures,
-// few enough for 1,000-frame motions in a few seconds.
-inline constexpr int kMotionCalibrationFrames = 60;
+// few enough for 1,000-frame motions in a few seconds. The bounded solve's time grows with the
+// frames (CMU 131_01, limits on: 40 frames 7.2 s, 60 frames 11.1 s on one core) while every
+// length of the 40-frame fit lies within 1 mm of the 60-frame one (CMU; Plug-in Gait and
+// OpenSim walks converge alike, RMS within 0.13 mm).
+inline constexpr int kMotionCalibrationFrames = 40;
 
 // `count` step indices of the series holding all 14 joint centres, evenly spread (the first
 // and the last complete step included; all complete steps when fewer). Throws Error naming

@@ -259,7 +259,7 @@ TEST(CalibrateCli, WholeMotionOverASpreadSubsetStartedFromIk) {
 // Plug-in Gait and the OpenSim walk ran to the iteration limit with a negative neck and
 // clavicle height and an upper spine up to 0.9 m long.
 TEST(CalibrateCli, SharedWalksConvergeWithAPlausibleTrunk) {
-  constexpr int kSubset = 12;  // --motion-frames (the CLI default is 60: docs/retargeting.md)
+  constexpr int kSubset = 12;  // --motion-frames (the CLI default is 40: docs/retargeting.md)
   struct Trial {
     const char* data;
     const char* map;
