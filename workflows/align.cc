@@ -6,9 +6,9 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/config/align_options_file.h"
-#include "workflows/align_targets.h"
 #include "io/legacy/data_file.h"
 #include "io/legacy/mannequin_directory.h"
+#include "workflows/align_targets.h"
 #include "workflows/shipped_data.h"
 
 namespace mannequin {

@@ -2,10 +2,10 @@
 
 #include "core/error.h"
 #include "io/legacy/data_file.h"
-#include "workflows/capture_floor.h"
 #include "io/mocap/joint_map.h"
 #include "io/mocap/map_lookup.h"
 #include "io/mocap/mocap_file.h"
+#include "workflows/capture_floor.h"
 
 namespace mannequin {
 namespace {

@@ -1,5 +1,4 @@
 #include "workflows/clearance.h"
-#include "workflows/animation_parts.h"
 
 #include <cmath>
 #include <sstream>
@@ -14,6 +13,7 @@
 #include "io/mesh/point_cache.h"
 #include "io/progress.h"
 #include "io/report/clearance_report.h"
+#include "workflows/animation_parts.h"
 
 namespace mannequin {
 namespace {

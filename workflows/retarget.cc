@@ -12,8 +12,6 @@
 #include "io/atomic_file.h"
 #include "io/legacy/data_file.h"
 #include "io/legacy/mannequin_directory.h"
-#include "workflows/animation_parts.h"
-#include "workflows/capture_floor.h"
 #include "io/mocap/joint_map.h"
 #include "io/mocap/map_lookup.h"
 #include "io/mocap/mocap_file.h"
@@ -26,6 +24,8 @@
 #include "retarget/dh_control_points.h"
 #include "retarget/mocap_control_points.h"
 #include "retarget/retarget_trunk.h"
+#include "workflows/animation_parts.h"
+#include "workflows/capture_floor.h"
 #include "workflows/motion_calibration.h"
 #include "workflows/shipped_data.h"
 
