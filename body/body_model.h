@@ -7,6 +7,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace mannequin {
@@ -72,6 +73,16 @@ inline constexpr std::array<GroupSpec, kGroupCount> kGroups = {{
     {"right_lower_leg", {"right_lower_leg", "right_foot"}, {11, 13, 23}},
     {"left_lower_leg", {"left_lower_leg", "left_foot"}, {12, 14, 24}},
 }};
+
+// Name of the group these three control points drive (first end, second end, offset point),
+// or the numbers themselves for points that are no group's (a part animated by its own).
+inline std::string GroupNameOf(const std::array<int, 3>& points) {
+  for (const GroupSpec& group : kGroups) {
+    if (group.control_points == points) return std::string(group.name);
+  }
+  return "control points " + std::to_string(points[0]) + " " + std::to_string(points[1]) + " " +
+         std::to_string(points[2]);
+}
 
 // Name of control point `number` (1-based): joints 1-14, then the group offset points.
 constexpr std::string_view ControlPointName(int number) {

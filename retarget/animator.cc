@@ -8,17 +8,6 @@
 #include "retarget/affine_blocks.h"
 
 namespace mannequin {
-namespace {
-
-std::string GroupNameFor(const std::array<int, 3>& points) {
-  for (const auto& group : kGroups) {
-    if (group.control_points == points) return std::string(group.name);
-  }
-  return "control points " + std::to_string(points[0]) + " " + std::to_string(points[1]) + " " +
-         std::to_string(points[2]);
-}
-
-}  // namespace
 
 void AnimationOptions::Check() const {
   if (stride < 1) throw Error(ErrorLocation{"", 0, "stride"}, "must be at least 1");
@@ -54,7 +43,7 @@ RigidAnimator::RigidAnimator(const std::vector<AnimatedPart>& parts, const Contr
       return g.control_points == part.control_points;
     });
     if (it == groups_.end()) {
-      groups_.push_back({GroupNameFor(part.control_points), part.control_points});
+      groups_.push_back({GroupNameOf(part.control_points), part.control_points});
       it = groups_.end() - 1;
     }
     const int count = static_cast<int>(part.nodes_in_world.size());

@@ -15,14 +15,6 @@
 namespace mannequin {
 namespace {
 
-std::string GroupNameFor(const std::array<int, 3>& points) {
-  for (const auto& group : kGroups) {
-    if (group.control_points == points) return std::string(group.name);
-  }
-  return "control points " + std::to_string(points[0]) + " " + std::to_string(points[1]) + " " +
-         std::to_string(points[2]);
-}
-
 // "r_shoulder_2" -> "r_shoulder"; a name without a trailing "_<digits>" is its own joint.
 std::string JointOfDof(const std::string& dof) {
   const std::size_t underscore = dof.rfind('_');
@@ -52,7 +44,7 @@ ContactBody::ContactBody(std::span<const BodySegment> segments, const ControlPoi
     auto it = std::find_if(groups_.begin(), groups_.end(),
                            [&](const Group& g) { return g.control_points == points; });
     if (it == groups_.end()) {
-      groups_.push_back({GroupNameFor(points), points});
+      groups_.push_back({GroupNameOf(points), points});
       it = groups_.end() - 1;
     }
     segment_group_.push_back(static_cast<int>(it - groups_.begin()));
