@@ -10,6 +10,13 @@ function(mannequin_library name)
       $<INSTALL_INTERFACE:include/mannequin>)
     target_link_libraries(${name} PUBLIC ${ARG_DEPS})
     target_compile_options(${name} PRIVATE ${MANNEQUIN_WARNINGS})
+    if(MANNEQUIN_BUILD_FUZZ AND NOT name MATCHES "^io")
+      # The fuzz tree (ASan + UBSan) builds the floors below io/ only because the parsers link
+      # them: at -O0 they compile in two thirds of the time (with the sanitizers -O1 is no
+      # faster than -O3), still checked by the sanitizers; the parsers keep the build type's
+      # level, since their speed is the fuzzer's executions per second.
+      target_compile_options(${name} PRIVATE -O0)
+    endif()
   else()
     # Header-only (templates), e.g. kinematics.
     add_library(${name} INTERFACE)
