@@ -32,7 +32,9 @@ const cv::Mat& Sheet() {
 void BM_EncodePng(benchmark::State& state) {
   std::size_t bytes = 0;
   for (auto _ : state) {
-    const std::string png = EncodePng(Sheet());
+    const cv::Mat& sheet = Sheet();
+    const std::string png =
+        EncodePng(PixelRows{sheet.data, sheet.cols, sheet.rows, sheet.channels(), sheet.step});
     bytes = png.size();
     benchmark::DoNotOptimize(png.data());
   }

@@ -11,8 +11,8 @@ namespace fs = std::filesystem;
 
 std::vector<std::string> PluginCandidatePaths(const PluginLocation& location) {
   std::vector<std::string> paths;
-  if (const char* override_path = std::getenv(location.environment_variable.c_str()))
-    paths.push_back(override_path);
+  const char* override_path = std::getenv(location.environment_variable.c_str());
+  if (override_path != nullptr && *override_path != '\0') return {override_path};
   std::error_code ec;
   const fs::path executable = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {

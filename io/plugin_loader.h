@@ -14,7 +14,9 @@ namespace mannequin {
 
 // Where a plugin may be, tried in this order.
 struct PluginLocation {
-  std::string environment_variable;  // a path set here is tried first (e.g. MANNEQUIN_VIDEO_PLUGIN)
+  std::string environment_variable;  // a path set here is the only one tried (a user naming a
+                                     // plugin gets that one or an error, never another
+                                     // silently), e.g. MANNEQUIN_VIDEO_PLUGIN
   std::string file_name;             // looked for in <executable>/../lib/mannequin/ (an
                                      // installed CLI, even in a moved prefix)
   std::string build_path;            // this build tree (tests, `make demo`)

@@ -133,7 +133,7 @@ std::string WriteMannequinVideo(const RenderRequest& request, const PosedInputs&
         progress.Update(k + 1);
         return RenderScene8(maker.Scene(k)->scene, frame_options);
       },
-      cv::Size(request.render.width, request.render.height), fps);
+      ImageSize{request.render.width, request.render.height}, fps);
   progress.Finish();
   std::ostringstream what;
   what << request.video << " (" << VideoCodecName(request.video) << ", " << count << " frames "

@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
-#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "body/body_model.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
+#include "io/render/draw_plugin.h"
 #include "io/render/png_encoder.h"
 #include "io/render/video_plugin.h"
 #include "io/report/align_report_reader.h"
@@ -22,7 +22,15 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr int kCaptionBand = 26;  // pixels above the views for the caption and view names
-const cv::Scalar kTextBgr(40, 40, 40);
+constexpr Bgr kTextBgr{40, 40, 40};
+
+// The drawing calls (OpenCV in the render plugin, loaded by the first one).
+const DrawPlugin& Draw() { return LoadDrawPlugin(); }
+
+// A rectangle of pixels (x right, y down).
+struct PixelRect {
+  int x = 0, y = 0, width = 0, height = 0;
+};
 
 struct Layout {
   int legend_width = 0;
@@ -121,7 +129,7 @@ Projection ProjectionOf(const RenderScene& scene, const RenderOptions& options, 
   return projection;
 }
 
-cv::Vec3b Shade(const Rgb& colour, double intensity) {
+Bgr Shade(const Rgb& colour, double intensity) {
   auto channel = [&](double c) {
     return static_cast<unsigned char>(std::clamp(c * intensity * 255.0 + 0.5, 0.0, 255.0));
   };
@@ -131,8 +139,7 @@ cv::Vec3b Shade(const Rgb& colour, double intensity) {
 // Fills one triangle with a flat colour where it is nearer than the z-buffer. Pixel centres
 // (x + 0.5, y + 0.5) inside the triangle (edge functions of one sign) are covered.
 void RasteriseTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                       const cv::Vec3b& colour, const cv::Rect& clip, cv::Mat& image,
-                       cv::Mat& depth) {
+                       Bgr colour, const PixelRect& clip, Image& image, std::vector<float>& depth) {
   const double area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
   if (std::abs(area) < 1e-12) return;
   const int x0 = std::max(clip.x, static_cast<int>(std::floor(std::min({a.x(), b.x(), c.x()}))));
@@ -151,8 +158,8 @@ void RasteriseTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const
     const double px = x0 + 0.5;
     double w0 = ((b.x() - px) * (c.y() - py) - (b.y() - py) * (c.x() - px)) * inv;
     double w1 = ((c.x() - px) * (a.y() - py) - (c.y() - py) * (a.x() - px)) * inv;
-    auto* row = image.ptr<cv::Vec3b>(y);
-    auto* zrow = depth.ptr<float>(y);
+    Bgr* row = image.row(y);
+    float* zrow = depth.data() + static_cast<std::size_t>(y) * image.width();
     for (int x = x0; x <= x1; ++x, w0 += dw0_dx, w1 += dw1_dx) {
       const double w2 = 1.0 - w0 - w1;
       if (w0 < 0 || w1 < 0 || w2 < 0) continue;
@@ -164,12 +171,13 @@ void RasteriseTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const
   }
 }
 
-void DrawView(const RenderScene& scene, const RenderOptions& options, int view, cv::Mat& image) {
+void DrawView(const RenderScene& scene, const RenderOptions& options, int view, Image& image) {
   const Layout layout = LayoutOf(options);
   const Projection project = ProjectionOf(scene, options, view);
-  const cv::Rect clip(layout.view_width * view, layout.view_top, layout.view_width,
-                      layout.view_height);
-  cv::Mat depth(image.size(), CV_32F, cv::Scalar(-std::numeric_limits<float>::infinity()));
+  const PixelRect clip{layout.view_width * view, layout.view_top, layout.view_width,
+                       layout.view_height};
+  std::vector<float> depth(static_cast<std::size_t>(image.width()) * image.height(),
+                           -std::numeric_limits<float>::infinity());
   const Eigen::Vector3d light = options.light_direction.normalized();
   std::vector<Eigen::Vector3d> projected;
   for (const RenderPart& part : scene.parts) {
@@ -187,8 +195,7 @@ void DrawView(const RenderScene& scene, const RenderOptions& options, int view, 
       const double length = unit.norm();
       // Two-sided Lambert: segments are open at their edges, so inner faces show through.
       const double lambert = length > 0 ? std::abs(unit.dot(light)) / length : 0.0;
-      const cv::Vec3b colour =
-          Shade(part.colour, options.ambient + (1 - options.ambient) * lambert);
+      const Bgr colour = Shade(part.colour, options.ambient + (1 - options.ambient) * lambert);
       RasteriseTriangle(projected[n[0]], projected[n[1]], projected[n[2]], colour, clip, image,
                         depth);
       if (polygon.size == 4)
@@ -200,22 +207,26 @@ void DrawView(const RenderScene& scene, const RenderOptions& options, int view, 
   const int r = options.marker_radius;
   for (const auto& p : scene.targets) {
     const Eigen::Vector3d q = project(p);
-    cv::drawMarker(image, cv::Point(int(std::floor(q.x())), int(std::floor(q.y()))),
-                   cv::Scalar(kTargetMarkerBgr), cv::MARKER_TILTED_CROSS, 2 * r + 6, 2, cv::LINE_8);
+    Draw().tilted_cross(image, {int(std::floor(q.x())), int(std::floor(q.y()))}, 2 * r + 6,
+                        kTargetMarkerBgr, 2);
   }
   for (const auto& p : scene.joint_centres) {
     const Eigen::Vector3d q = project(p);
-    const cv::Point centre(int(std::floor(q.x())), int(std::floor(q.y())));
-    cv::circle(image, centre, r + 1, cv::Scalar(kJointRimBgr), cv::FILLED, cv::LINE_8);
-    cv::circle(image, centre, r, cv::Scalar(kJointMarkerBgr), cv::FILLED, cv::LINE_8);
+    const PixelPoint centre{int(std::floor(q.x())), int(std::floor(q.y()))};
+    Draw().circle(image, centre, r + 1, kJointRimBgr, kFilled, Stroke::kSharp);
+    Draw().circle(image, centre, r, kJointMarkerBgr, kFilled, Stroke::kSharp);
   }
 }
 
-void PutText(cv::Mat& image, const std::string& text, cv::Point origin, double scale = 0.45) {
-  cv::putText(image, text, origin, cv::FONT_HERSHEY_SIMPLEX, scale, kTextBgr, 1, cv::LINE_AA);
+void PutText(Image& image, const std::string& text, PixelPoint origin, double scale = 0.45) {
+  Draw().text(image, text.c_str(), origin, scale, kTextBgr);
 }
 
-void DrawLegend(const RenderScene& scene, const RenderOptions& options, cv::Mat& image) {
+int TextWidth(const std::string& text, double scale) {
+  return Draw().text_width(text.c_str(), scale);
+}
+
+void DrawLegend(const RenderScene& scene, const RenderOptions& options, Image& image) {
   const Layout layout = LayoutOf(options);
   if (layout.legend_width == 0) return;
   const int x = options.width - layout.legend_width + 8;
@@ -237,38 +248,34 @@ void DrawLegend(const RenderScene& scene, const RenderOptions& options, cv::Mat&
   // One font size that fits the longest label into the strip.
   double font = 0.45;
   for (const RenderPart* part : entries) {
-    int baseline = 0;
     const int available = layout.legend_width - 28;
-    const int w = cv::getTextSize(part->name, cv::FONT_HERSHEY_SIMPLEX, font, 1, &baseline).width;
+    const int w = TextWidth(part->name, font);
     if (w > available) font = std::max(0.25, font * available / w);
   }
   for (const RenderPart* part : entries) {
     if (!room()) return;
-    cv::rectangle(image, cv::Rect(x, y - 10, 14, 12), cv::Scalar(Shade(part->colour, 1.0)),
-                  cv::FILLED);
-    PutText(image, part->name, cv::Point(x + 20, y), font);
+    DrawRectangle(image, x, y - 10, 14, 12, Shade(part->colour, 1.0), kFilled);
+    PutText(image, part->name, {x + 20, y}, font);
     y += line;
   }
   if (other && room()) {
-    cv::rectangle(image, cv::Rect(x, y - 10, 14, 12), cv::Scalar(Shade(other->colour, 1.0)),
-                  cv::FILLED);
+    DrawRectangle(image, x, y - 10, 14, 12, Shade(other->colour, 1.0), kFilled);
     const std::string label = other_count > 1
                                   ? scene.others_label + " (" + std::to_string(other_count) + ")"
                                   : scene.others_label;
-    PutText(image, label, cv::Point(x + 20, y), font);
+    PutText(image, label, {x + 20, y}, font);
     y += line;
   }
   y += 4;
   if (room() && !scene.joint_centres.empty()) {
-    cv::circle(image, cv::Point(x + 7, y - 4), options.marker_radius, cv::Scalar(kJointMarkerBgr),
-               cv::FILLED);
-    PutText(image, scene.joint_centres_label, cv::Point(x + 20, y), font);
+    Draw().circle(image, {x + 7, y - 4}, options.marker_radius, kJointMarkerBgr, kFilled,
+                  Stroke::kSharp);
+    PutText(image, scene.joint_centres_label, {x + 20, y}, font);
     y += line;
   }
   if (room() && !scene.targets.empty()) {
-    cv::drawMarker(image, cv::Point(x + 7, y - 4), cv::Scalar(kTargetMarkerBgr),
-                   cv::MARKER_TILTED_CROSS, 12, 2);
-    PutText(image, scene.targets_label, cv::Point(x + 20, y), font);
+    Draw().tilted_cross(image, {x + 7, y - 4}, 12, kTargetMarkerBgr, 2);
+    PutText(image, scene.targets_label, {x + 20, y}, font);
   }
 }
 
@@ -302,41 +309,40 @@ Eigen::Vector2d ProjectToImage(const RenderScene& scene, const RenderOptions& op
   return {q.x(), q.y()};
 }
 
-cv::Mat RenderScene8(const RenderScene& scene, const RenderOptions& options) {
+Image RenderScene8(const RenderScene& scene, const RenderOptions& options) {
   options.Check();
   for (const auto& part : scene.parts) {
     if (part.mesh == nullptr) throw Error("render: part " + part.name + " has no mesh");
   }
-  cv::Mat image(options.height, options.width, CV_8UC3, cv::Scalar(kBackgroundBgr));
+  Image image(options.width, options.height, kBackgroundBgr);
   const Layout layout = LayoutOf(options);
   for (int v = 0; v < layout.view_count; ++v) DrawView(scene, options, v, image);
   if (layout.view_top > 0) {
-    PutText(image, scene.caption, cv::Point(8, 18), 0.55);
+    PutText(image, scene.caption, {8, 18}, 0.55);
     for (int v = 0; v < layout.view_count; ++v) {
       const char* name = IsSideView(options, v) ? "side (from the right)" : "front";
       // Centred under its view, smaller where the view is narrow (contact sheet cells).
       double scale = 0.4;
-      int baseline = 0;
-      int width = cv::getTextSize(name, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline).width;
+      int width = TextWidth(name, scale);
       if (width > layout.view_width - 8) {
         scale *= std::max(0.5, (layout.view_width - 8.0) / width);
-        width = cv::getTextSize(name, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline).width;
+        width = TextWidth(name, scale);
       }
       PutText(image, name,
-              cv::Point(layout.view_width * v + std::max(2, (layout.view_width - width) / 2),
-                        options.height - 8),
+              {layout.view_width * v + std::max(2, (layout.view_width - width) / 2),
+               options.height - 8},
               scale);
     }
   }
   if (layout.view_count == 2) {
-    cv::line(image, cv::Point(layout.view_width, layout.view_top),
-             cv::Point(layout.view_width, options.height - 1), cv::Scalar(210, 210, 210));
+    Draw().line(image, {layout.view_width, layout.view_top},
+                {layout.view_width, options.height - 1}, Bgr{210, 210, 210}, 1, Stroke::kSharp);
   }
   DrawLegend(scene, options, image);
   return image;
 }
 
-cv::Mat RenderContactSheet(const std::vector<RenderScene>& scenes, const RenderOptions& options) {
+Image RenderContactSheet(const std::vector<RenderScene>& scenes, const RenderOptions& options) {
   options.Check();
   if (scenes.empty()) throw Error("contact sheet: no steps to render");
   const int n = static_cast<int>(scenes.size());
@@ -363,22 +369,22 @@ cv::Mat RenderContactSheet(const std::vector<RenderScene>& scenes, const RenderO
   cell.width = options.width / best_columns;
   cell.height = (options.height - caption) / rows;
   cell.pixels_per_metre = options.pixels_per_metre > 0 ? options.pixels_per_metre : best_scale;
-  cv::Mat sheet(options.height, options.width, CV_8UC3, cv::Scalar(kBackgroundBgr));
+  Image sheet(options.width, options.height, kBackgroundBgr);
   for (int i = 0; i < n; ++i) {
-    const cv::Mat tile = RenderScene8(scenes[i], cell);
-    const cv::Rect where((i % best_columns) * cell.width,
-                         caption + (i / best_columns) * cell.height, cell.width, cell.height);
-    tile.copyTo(sheet(where));
-    cv::rectangle(sheet, where, cv::Scalar(215, 215, 215));
+    const Image tile = RenderScene8(scenes[i], cell);
+    const int x = (i % best_columns) * cell.width;
+    const int y = caption + (i / best_columns) * cell.height;
+    sheet.Paste(tile, x, y);
+    DrawRectangle(sheet, x, y, cell.width, cell.height, Bgr{215, 215, 215}, 1);
   }
   if (caption > 0) {
-    PutText(sheet, std::to_string(n) + " steps, side view (from the right), one scale",
-            cv::Point(8, 18), 0.55);
+    PutText(sheet, std::to_string(n) + " steps, side view (from the right), one scale", {8, 18},
+            0.55);
   }
   return sheet;
 }
 
-void WritePng(const std::string& path, const cv::Mat& image) {
+void WritePng(const std::string& path, const Image& image) {
   WriteStringAtomically(path, EncodePng(image));
 }
 
@@ -400,8 +406,8 @@ std::string VideoCodecName(const std::string& path) {
   return "";
 }
 
-void WriteVideo(const std::string& path, int frame_count, const std::function<cv::Mat(int)>& frame,
-                cv::Size size, double fps) {
+void WriteVideo(const std::string& path, int frame_count, const std::function<Image(int)>& frame,
+                ImageSize size, double fps) {
   if (!(std::isfinite(fps) && fps > 0))
     throw Error(ErrorLocation{"", 0, "fps"}, "must be a finite number above 0");
   if (frame_count <= 0) throw Error(ErrorLocation{path, 0, ""}, "no steps to write");
@@ -430,8 +436,8 @@ void WriteVideo(const std::string& path, int frame_count, const std::function<cv
                       "contact sheet (--sheet N) or try .avi (Motion JPEG)");
     }
     for (int i = 0; i < frame_count; ++i) {
-      const cv::Mat image = frame(i);
-      if (image.size() != size || image.type() != CV_8UC3) {
+      const Image image = frame(i);
+      if (image.size() != size) {
         writer->Close();
         throw Error(ErrorLocation{path, 0, "video"},
                     "frame " + std::to_string(i) + " has a different size than the video");
@@ -459,10 +465,10 @@ ResidualChart ReadResidualReport(const std::string& path) {
   return ResidualChartOf(ReadAlignReport(path));
 }
 
-cv::Mat RenderResidualChart(const ResidualChart& chart, int width, int height) {
+Image RenderResidualChart(const ResidualChart& chart, int width, int height) {
   if (width < 200 || height < 120 || width > 16384 || height > 16384)
     throw Error(ErrorLocation{"", 0, "size"}, "a residual chart needs at least 200 x 120 pixels");
-  cv::Mat image(height, width, CV_8UC3, cv::Scalar(kBackgroundBgr));
+  Image image(width, height, kBackgroundBgr);
   const int top = 36, bottom = 30, label_width = std::min(160, width / 3), right = 80;
   const int n = static_cast<int>(chart.bars.size());
   const double slot = double(height - top - bottom) / n;
@@ -477,31 +483,31 @@ cv::Mat RenderResidualChart(const ResidualChart& chart, int width, int height) {
   title << "alignment residuals per joint (mm)";
   if (chart.rms >= 0) title << ", rms " << chart.rms * 1000;
   if (chart.max >= 0) title << ", max " << chart.max * 1000;
-  PutText(image, title.str(), cv::Point(8, 22), 0.55);
+  PutText(image, title.str(), {8, 22}, 0.55);
   for (int i = 0; i < n; ++i) {
     const auto& bar = chart.bars[i];
     const int y0 = static_cast<int>(top + i * slot + 0.15 * slot);
     const int y1 = static_cast<int>(top + (i + 1) * slot - 0.15 * slot);
     const double scale = std::clamp(slot / 30.0, 0.3, 0.45);
-    PutText(image, bar.name, cv::Point(6, (y0 + y1) / 2 + 5), scale);
-    cv::rectangle(image, cv::Point(label_width, y0),
-                  cv::Point(std::max(label_width + 1, int(x_of(bar.error))), std::max(y0 + 1, y1)),
-                  cv::Scalar(180, 119, 31), cv::FILLED);
+    PutText(image, bar.name, {6, (y0 + y1) / 2 + 5}, scale);
+    Draw().rectangle(image, {label_width, y0},
+                     {std::max(label_width + 1, int(x_of(bar.error))), std::max(y0 + 1, y1)},
+                     Bgr{180, 119, 31}, kFilled);
     std::ostringstream value;
     value.setf(std::ios::fixed);
     value.precision(2);
     value << bar.error * 1000;
-    PutText(image, value.str(), cv::Point(int(x_of(bar.error)) + 4, (y0 + y1) / 2 + 5), scale);
+    PutText(image, value.str(), {int(x_of(bar.error)) + 4, (y0 + y1) / 2 + 5}, scale);
   }
   if (chart.rms >= 0) {
     const int x = static_cast<int>(x_of(chart.rms));
     for (int y = top; y < height - bottom; y += 8)
-      cv::line(image, cv::Point(x, y), cv::Point(x, std::min(y + 4, height - bottom)),
-               cv::Scalar(40, 40, 200), 1);
-    PutText(image, "rms", cv::Point(x - 10, height - bottom + 14), 0.4);
+      Draw().line(image, {x, y}, {x, std::min(y + 4, height - bottom)}, Bgr{40, 40, 200}, 1,
+                  Stroke::kSharp);
+    PutText(image, "rms", {x - 10, height - bottom + 14}, 0.4);
   }
-  cv::line(image, cv::Point(label_width, top), cv::Point(label_width, height - bottom),
-           cv::Scalar(60, 60, 60));
+  Draw().line(image, {label_width, top}, {label_width, height - bottom}, Bgr{60, 60, 60}, 1,
+              Stroke::kSharp);
   return image;
 }
 

@@ -1,30 +1,31 @@
-// Rendered previews of a (posed) mannequin with OpenCV: two orthographic views side by side,
+// Rendered previews of a (posed) mannequin: two orthographic views side by side,
 // front (camera on +x looking back, subject's left on the image's right) and side (camera on
 // the subject's right, -y, so the facing direction +x points right), both with z up at one
 // common scale. Polygons are flat shaded (ambient + two-sided Lambert with a light direction)
 // and z-buffered; joint centres (filled dots) and alignment targets (crosses) are drawn on top
 // of the body so hidden ones stay visible; a legend names the segment colours and markers, a
 // caption gives the step. Also a contact sheet of several steps, a video, and a bar chart of
-// alignment residuals.
+// alignment residuals. Lines, dots and text are drawn by OpenCV in the render plugin
+// (draw_plugin.h, loaded by the first render); the polygons are rasterised here.
 #pragma once
 
 #include <Eigen/Core>
 #include <functional>
-#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
 #include "body/mesh.h"
 #include "io/mesh/segment_colours.h"
+#include "io/render/image.h"
 
 namespace mannequin {
 
-// Marker colours (BGR 0..255), chosen outside the shaded palette so a test (or a viewer) can
+// Marker colours, chosen outside the shaded palette so a test (or a viewer) can
 // tell them from the body.
-inline const cv::Vec3b kJointMarkerBgr{255, 0, 255};   // magenta dot
-inline const cv::Vec3b kJointRimBgr{30, 30, 30};       // the dot's 1-px dark rim
-inline const cv::Vec3b kTargetMarkerBgr{0, 200, 255};  // amber cross
-inline const cv::Vec3b kBackgroundBgr{255, 255, 255};  // white
+inline constexpr Bgr kJointMarkerBgr{255, 0, 255};   // magenta dot
+inline constexpr Bgr kJointRimBgr{30, 30, 30};       // the dot's 1-px dark rim
+inline constexpr Bgr kTargetMarkerBgr{0, 200, 255};  // amber cross
+inline constexpr Bgr kBackgroundBgr{255, 255, 255};  // white
 
 struct RenderPart {
   std::string name;            // legend label, e.g. "right_upper_arm"
@@ -63,8 +64,8 @@ struct RenderOptions {
 // views of `options`: gives a contact sheet or a video one common scale.
 double FitScale(const std::vector<RenderScene>& scenes, const RenderOptions& options);
 
-// BGR 8-bit image of one scene.
-cv::Mat RenderScene8(const RenderScene& scene, const RenderOptions& options);
+// The image of one scene.
+Image RenderScene8(const RenderScene& scene, const RenderOptions& options);
 
 // Where a world point lands in the image of RenderScene8 for the given view (0: first view,
 // 1: second), in pixels (x right, y down); for tests and overlays.
@@ -73,23 +74,23 @@ Eigen::Vector2d ProjectToImage(const RenderScene& scene, const RenderOptions& op
 
 // A grid of the scenes (rows x columns chosen to suit the image's aspect), one scale for all,
 // each cell captioned with its scene's caption; `options` gives the whole sheet's size.
-cv::Mat RenderContactSheet(const std::vector<RenderScene>& scenes, const RenderOptions& options);
+Image RenderContactSheet(const std::vector<RenderScene>& scenes, const RenderOptions& options);
 
 // PNG (png_encoder.h), written atomically. Throws Error when the image cannot be encoded.
-void WritePng(const std::string& path, const cv::Mat& image);
+void WritePng(const std::string& path, const Image& image);
 
 // The codec WriteVideo uses for a file name's extension: "H.264" (.mp4, what browsers play;
 // FFmpeg's libx264 on Debian), "VP9" (.webm, libvpx), "Motion JPEG" (.avi); "" for others.
 std::string VideoCodecName(const std::string& path);
 
-// `frame_count` frames of `size` (BGR 8-bit, from `frame(i)`) through cv::VideoWriter
+// `frame_count` frames of `size` (from `frame(i)`) through cv::VideoWriter
 // (codec by VideoCodecName; H.264 and VP9 need an even width and height) in the video plugin
 // (video_plugin.h, loaded on the first call), written to a temporary file beside `path` and
 // renamed. Throws Error with a clear message when OpenCV has no usable encoder or backend for the
 // extension, or the extension is neither. Frames are made one at a time, so long animations need
 // little memory.
-void WriteVideo(const std::string& path, int frame_count, const std::function<cv::Mat(int)>& frame,
-                cv::Size size, double fps);
+void WriteVideo(const std::string& path, int frame_count, const std::function<Image(int)>& frame,
+                ImageSize size, double fps);
 
 // Residual bar chart of an alignment report (SPEC 7: "joints": [{"name", "error"}], optional
 // "rms", "max", "units"): one horizontal bar per joint, lengths in millimetres.
@@ -106,6 +107,6 @@ struct ResidualChart {
 // Parses the report JSON; `name` stands for the path in errors (missing keys, wrong types).
 ResidualChart ParseResidualReport(const std::string& name, const std::string& json_text);
 ResidualChart ReadResidualReport(const std::string& path);
-cv::Mat RenderResidualChart(const ResidualChart& chart, int width, int height);
+Image RenderResidualChart(const ResidualChart& chart, int width, int height);
 
 }  // namespace mannequin

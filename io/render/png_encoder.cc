@@ -60,25 +60,31 @@ bool Encode(const std::vector<png_bytep>& rows, int width, int height, int color
 
 }  // namespace
 
-std::string EncodePng(const cv::Mat& image) {
-  if (image.empty() || image.depth() != CV_8U ||
-      (image.channels() != 1 && image.channels() != 3 && image.channels() != 4)) {
+std::string EncodePng(const PixelRows& image) {
+  const int channels = image.channels;
+  if (image.data == nullptr || image.width <= 0 || image.height <= 0 ||
+      (channels != 1 && channels != 3 && channels != 4) ||
+      image.stride < static_cast<std::size_t>(image.width) * channels) {
     throw Error(ErrorLocation{"", 0, "png"},
                 "can only encode a non-empty 8-bit grey, BGR or BGRA image");
   }
-  const int channels = image.channels();
   const int color_type = channels == 1   ? PNG_COLOR_TYPE_GRAY
                          : channels == 3 ? PNG_COLOR_TYPE_RGB
                                          : PNG_COLOR_TYPE_RGB_ALPHA;
   // Row pointers into the image itself (views that are not continuous included): no copy.
-  std::vector<png_bytep> rows(static_cast<std::size_t>(image.rows));
-  for (int y = 0; y < image.rows; ++y) rows[y] = const_cast<png_bytep>(image.ptr<png_byte>(y));
+  std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
+  for (int y = 0; y < image.height; ++y)
+    rows[y] = const_cast<png_bytep>(image.data + static_cast<std::size_t>(y) * image.stride);
   std::string out;
   std::string message;
-  if (!Encode(rows, image.cols, image.rows, color_type, channels > 1, out, message)) {
+  if (!Encode(rows, image.width, image.height, color_type, channels > 1, out, message)) {
     throw Error(ErrorLocation{"", 0, "png"}, "libpng: " + message);
   }
   return out;
+}
+
+std::string EncodePng(const Image& image) {
+  return EncodePng(PixelRows{image.data(), image.width(), image.height(), 3, image.stride()});
 }
 
 }  // namespace mannequin

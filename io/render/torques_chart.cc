@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <numeric>
-#include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "io/render/draw_plugin.h"
 #include "io/text_reader.h"
 
 namespace mannequin {
@@ -15,16 +15,23 @@ namespace {
 
 using Json = nlohmann::json;
 
-const cv::Scalar kBackground(255, 255, 255);
-const cv::Scalar kInk(40, 40, 40);
-const cv::Scalar kGrid(225, 225, 225);
+constexpr Bgr kBackground{255, 255, 255};
+constexpr Bgr kInk{40, 40, 40};
+constexpr Bgr kGrid{225, 225, 225};
 // Tableau 10 (BGR): distinct on white, colour-blind friendlier than pure hues.
-const cv::Scalar kPalette[] = {{180, 119, 31},  {14, 127, 255}, {44, 160, 44},   {40, 39, 214},
-                               {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {127, 127, 127},
-                               {34, 189, 188},  {207, 190, 23}};
+constexpr Bgr kPalette[] = {{180, 119, 31},  {14, 127, 255}, {44, 160, 44},   {40, 39, 214},
+                            {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {127, 127, 127},
+                            {34, 189, 188},  {207, 190, 23}};
 
-void Text(cv::Mat& image, const std::string& text, cv::Point at, double scale = 0.42) {
-  cv::putText(image, text, at, cv::FONT_HERSHEY_SIMPLEX, scale, kInk, 1, cv::LINE_AA);
+// The drawing calls (OpenCV in the render plugin, loaded by the first one).
+const DrawPlugin& Draw() { return LoadDrawPlugin(); }
+
+void Text(Image& image, const std::string& text, PixelPoint at, double scale = 0.42) {
+  Draw().text(image, text.c_str(), at, scale, kInk);
+}
+
+void Line(Image& image, PixelPoint from, PixelPoint to, Bgr colour, int thickness = 1) {
+  Draw().line(image, from, to, colour, thickness, Stroke::kSharp);
 }
 
 std::string Number(double v) {
@@ -95,10 +102,10 @@ TorqueChartData ReadTorqueChartData(const std::string& path) {
   return ParseTorqueChartData(path, ReadTextFile(path));
 }
 
-cv::Mat RenderTorqueChart(const TorqueChartData& data, int width, int height, int max_series) {
+Image RenderTorqueChart(const TorqueChartData& data, int width, int height, int max_series) {
   if (width < 320 || height < 200 || width > 16384 || height > 16384)
     throw Error(ErrorLocation{"", 0, "size"}, "a torque chart needs at least 320 x 200 pixels");
-  cv::Mat image(height, width, CV_8UC3, kBackground);
+  Image image(width, height, kBackground);
   // The series with the largest peaks, largest first.
   std::vector<double> peak(data.names.size(), 0.0);
   for (std::size_t s = 0; s < data.names.size(); ++s)
@@ -124,36 +131,35 @@ cv::Mat RenderTorqueChart(const TorqueChartData& data, int width, int height, in
   const double t1 = data.frames.empty() ? 1.0 : std::max(data.frames.back() / data.fps, t0 + 1e-9);
   auto x_of = [&](double t) { return left + plot_w * (t - t0) / (t1 - t0); };
   auto y_of = [&](double v) { return top + plot_h * (high - v) / (high - low); };
-  Text(image, data.title, cv::Point(left, 22), 0.5);
+  Text(image, data.title, {left, 22}, 0.5);
   // Grid and ticks.
   const double vstep = TickStep(high - low, 8);
   for (double v = std::ceil(low / vstep) * vstep; v <= high; v += vstep) {
     const int y = static_cast<int>(y_of(v));
-    cv::line(image, cv::Point(left, y), cv::Point(left + plot_w, y), kGrid);
-    Text(image, Number(std::abs(v) < 1e-12 * vstep ? 0.0 : v), cv::Point(6, y + 4));
+    Line(image, {left, y}, {left + plot_w, y}, kGrid);
+    Text(image, Number(std::abs(v) < 1e-12 * vstep ? 0.0 : v), {6, y + 4});
   }
   const double tstep = TickStep(t1 - t0, 8);
   for (double t = std::ceil(t0 / tstep) * tstep; t <= t1 + 1e-12; t += tstep) {
     const int x = static_cast<int>(x_of(t));
-    cv::line(image, cv::Point(x, top), cv::Point(x, top + plot_h), kGrid);
-    Text(image, Number(t), cv::Point(x - 8, top + plot_h + 16));
+    Line(image, {x, top}, {x, top + plot_h}, kGrid);
+    Text(image, Number(t), {x - 8, top + plot_h + 16});
   }
-  Text(image, "time (s)", cv::Point(left + plot_w / 2 - 24, height - 8));
-  cv::line(image, cv::Point(left, static_cast<int>(y_of(0))),
-           cv::Point(left + plot_w, static_cast<int>(y_of(0))), kInk);
-  cv::rectangle(image, cv::Rect(left, top, plot_w, plot_h), kInk);
+  Text(image, "time (s)", {left + plot_w / 2 - 24, height - 8});
+  Line(image, {left, static_cast<int>(y_of(0))}, {left + plot_w, static_cast<int>(y_of(0))}, kInk);
+  DrawRectangle(image, left, top, plot_w, plot_h, kInk, 1);
   for (std::size_t i = 0; i < order.size(); ++i) {
     const auto& values = data.values[order[i]];
-    const cv::Scalar colour = kPalette[i % std::size(kPalette)];
-    std::vector<cv::Point> line;
+    const Bgr colour = kPalette[i % std::size(kPalette)];
+    std::vector<PixelPoint> line;
     for (std::size_t k = 0; k < values.size(); ++k)
-      line.emplace_back(static_cast<int>(x_of(data.frames[k] / data.fps)),
-                        static_cast<int>(y_of(values[k])));
-    if (line.size() == 1) cv::circle(image, line[0], 3, colour, cv::FILLED, cv::LINE_AA);
-    cv::polylines(image, line, false, colour, 2, cv::LINE_AA);
+      line.push_back(
+          {static_cast<int>(x_of(data.frames[k] / data.fps)), static_cast<int>(y_of(values[k]))});
+    if (line.size() == 1) Draw().circle(image, line[0], 3, colour, kFilled, Stroke::kSmooth);
+    Draw().polyline(image, line.data(), static_cast<int>(line.size()), colour, 2, Stroke::kSmooth);
     const int y = top + 8 + static_cast<int>(i) * 18;
-    cv::line(image, cv::Point(width - right + 10, y), cv::Point(width - right + 30, y), colour, 3);
-    Text(image, data.names[order[i]], cv::Point(width - right + 36, y + 4), 0.4);
+    Line(image, {width - right + 10, y}, {width - right + 30, y}, colour, 3);
+    Text(image, data.names[order[i]], {width - right + 36, y + 4}, 0.4);
   }
   return image;
 }

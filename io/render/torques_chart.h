@@ -4,9 +4,10 @@
 // (io/report/torques_report.h).
 #pragma once
 
-#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
+
+#include "io/render/image.h"
 
 namespace mannequin {
 
@@ -25,6 +26,6 @@ TorqueChartData ReadTorqueChartData(const std::string& path);
 
 // The `max_series` series with the largest peak |value|, one coloured line each, with a zero
 // line, axes in seconds and N m, and a legend. Throws Error on a size below 320 x 200.
-cv::Mat RenderTorqueChart(const TorqueChartData& data, int width, int height, int max_series = 8);
+Image RenderTorqueChart(const TorqueChartData& data, int width, int height, int max_series = 8);
 
 }  // namespace mannequin

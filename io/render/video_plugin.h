@@ -4,27 +4,28 @@
 // libraries (FFmpeg, GStreamer, libdc1394, GDAL via imgcodecs, ...), ~0.3 s of CPU at each start
 // of the CLI even for commands that write no video, and a batch starts the CLI once per step.
 
-#include <opencv2/core.hpp>
 #include <string>
+
+#include "io/render/image.h"
 
 namespace mannequin {
 
-// One open video file; frames must all have the size it was opened with (BGR 8-bit).
+// One open video file; frames must all have the size it was opened with.
 class VideoSink {
  public:
   virtual ~VideoSink() = default;
-  virtual void Write(const cv::Mat& frame) = 0;
+  virtual void Write(const Image& frame) = 0;
   // Flushes and closes the file; later writes are ignored.
   virtual void Close() = 0;
 };
 
 // The plugin's table; its one exported symbol, mannequin_video_plugin(), returns it. Bump the
 // version when the layout changes, so a stale plugin beside a new binary is refused, not misread.
-inline constexpr int kVideoPluginVersion = 1;
+inline constexpr int kVideoPluginVersion = 2;  // 2: frames as Image, not cv::Mat
 struct VideoPlugin {
   int version = kVideoPluginVersion;
   // An open video (caller owns it), or nullptr when OpenCV has no encoder or backend for it.
-  VideoSink* (*open)(const std::string& path, int fourcc, double fps, cv::Size size) = nullptr;
+  VideoSink* (*open)(const std::string& path, int fourcc, double fps, ImageSize size) = nullptr;
 };
 
 // The loaded plugin. Looks, in order, at $MANNEQUIN_VIDEO_PLUGIN, under

@@ -6,6 +6,6 @@ foreach(lib retarget io_legacy io_mesh io_mocap io_model io_config io_landmarks 
   endif()
 endforeach()
 # imgcodecs, videoio: the independent PNG and video decoders of what the CLI writes.
-mannequin_test(app_tests DEPS ${app_test_deps} opencv::imgcodecs opencv::videoio TinyGLTF::TinyGLTF)
+mannequin_test(app_tests DEPS ${app_test_deps} opencv::imgcodecs opencv::videoio opencv::core TinyGLTF::TinyGLTF)
 # The CLI tests run the built CLI (MANNEQUIN_BIN), so it must be built first.
 add_dependencies(app_tests mannequin)

@@ -12,6 +12,7 @@
 #include "io/legacy/mannequin_directory.h"
 #include "io/render/mannequin_render.h"
 #include "tests/app/turning_mannequin.h"
+#include "tests/support/opencv_image.h"
 #include "tests/support/test_support.h"
 
 namespace mannequin {
@@ -53,14 +54,14 @@ double MarkerShareOnTheBody(const cv::Mat& image, int begin_x, int end_x, int ra
   int markers = 0, on_body = 0;
   for (int y = 0; y < image.rows; ++y) {
     for (int x = begin_x; x < end_x; ++x) {
-      if (image.at<cv::Vec3b>(y, x) != kJointMarkerBgr) continue;
+      if (image.at<cv::Vec3b>(y, x) != testing::Vec3bOf(kJointMarkerBgr)) continue;
       ++markers;
       bool near = false;
       for (int v = std::max(0, y - radius); v <= std::min(image.rows - 1, y + radius) && !near; ++v)
         for (int u = std::max(0, x - radius); u <= std::min(image.cols - 1, x + radius); ++u) {
           const cv::Vec3b c = image.at<cv::Vec3b>(v, u);
-          if (c != kBackgroundBgr && c != kJointMarkerBgr && c != kJointRimBgr &&
-              c != kTargetMarkerBgr)
+          if (c != testing::Vec3bOf(kBackgroundBgr) && c != testing::Vec3bOf(kJointMarkerBgr) &&
+              c != testing::Vec3bOf(kJointRimBgr) && c != testing::Vec3bOf(kTargetMarkerBgr))
             near = true;
         }
       on_body += near;

@@ -1,12 +1,19 @@
 // Every step of a batch starts the CLI anew, so what it loads at start is paid per step:
 // OpenCV imgcodecs and videoio (GDAL, FFmpeg, GStreamer, ...) cost ~0.4 s of CPU per start
 // (bench/README.md, "Batch"). PNGs go through zlib and video through a plugin instead; so does
-// Assimp (FBX/Collada, ~8 ms of CPU per start when linked, io/mesh/assimp_plugin.h).
+// Assimp (FBX/Collada, ~8 ms of CPU per start when linked, io/mesh/assimp_plugin.h), and so
+// does OpenCV's drawing (core + imgproc and the OpenGL/X11 they pull in, ~12 ms per start:
+// io/render/draw_plugin.h).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <string>
+
+#include "tests/support/test_support.h"
 
 namespace mannequin {
 namespace {
@@ -26,10 +33,28 @@ TEST(CliStartup, DoesNotLinkImageCodecOrVideoLibraries) {
   ASSERT_NE(bin, nullptr) << "MANNEQUIN_BIN not set";
   const std::string libraries = LinkedLibraries(bin);
   ASSERT_NE(libraries.find("libc.so"), std::string::npos) << libraries;  // ldd worked
-  for (const char* heavy : {"libopencv_imgcodecs", "libopencv_videoio", "libgdal", "libavcodec",
-                            "libgstreamer", "libassimp"}) {
+  for (const char* heavy :
+       {"libopencv", "libgdal", "libavcodec", "libgstreamer", "libassimp", "libX11", "libGLX"}) {
     EXPECT_EQ(libraries.find(heavy), std::string::npos) << heavy << " is linked:\n" << libraries;
   }
+}
+
+// The drawing is in the render plugin: without it a render fails with one line naming where it
+// looked and how to point at it, exit 2, and writes nothing.
+TEST(CliStartup, RenderingWithoutTheRenderPluginIsOneLineAndExit2) {
+  const std::string out = testing::TempDir("no_render_plugin") + "/rest.png";
+  setenv("MANNEQUIN_RENDER_PLUGIN", "/nonexistent/libmannequin_render_plugin.so", 1);
+  const testing::CliResult r =
+      testing::RunCli({"render", "--mannequin", "fixtures/mannequin", "--out", out});
+  unsetenv("MANNEQUIN_RENDER_PLUGIN");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("render plugin"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/nonexistent/libmannequin_render_plugin.so (no such file)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("MANNEQUIN_RENDER_PLUGIN"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 }  // namespace

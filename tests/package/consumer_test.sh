@@ -23,5 +23,8 @@ LD_DEBUG=files "$work/prefix/bin/mannequin" render --mannequin "$source_dir/fixt
   --data "$source_dir/fixtures/mannequin/control_points.dat" --video "$work/walk.avi" \
   >/dev/null 2>"$work/loader.log"
 grep -q "file=$work/prefix/lib/mannequin/libmannequin_video_plugin.so" "$work/loader.log"
+# ... and draws through the render plugin installed beside it.
+test -f "$work/prefix/lib/mannequin/libmannequin_render_plugin.so"
+grep -q "file=$work/prefix/lib/mannequin/libmannequin_render_plugin.so" "$work/loader.log"
 test -s "$work/walk.avi"
 echo "video through $work/prefix/lib/mannequin/libmannequin_video_plugin.so"

@@ -9,12 +9,15 @@
 #include "body/synth_mannequin.h"
 #include "io/legacy/mannequin_directory.h"
 #include "io/render/mannequin_render.h"
+#include "tests/support/opencv_image.h"
 #include "tests/support/test_support.h"
 
 namespace mannequin {
 namespace {
 
 using Eigen::Vector3d;
+using testing::ToMat;
+using testing::Vec3bOf;
 
 cv::Vec3b Pixel(const cv::Mat& image, const Eigen::Vector2d& p) {
   return image.at<cv::Vec3b>(static_cast<int>(std::floor(p.y())),
@@ -55,7 +58,8 @@ bool BodyNear(const cv::Mat& image, const Eigen::Vector2d& p, int radius) {
       const int y = static_cast<int>(std::floor(p.y())) + dy;
       if (x < 0 || y < 0 || x >= image.cols || y >= image.rows) continue;
       const cv::Vec3b c = image.at<cv::Vec3b>(y, x);
-      if (c != kBackgroundBgr && c != kJointMarkerBgr && c != kJointRimBgr && c != kTargetMarkerBgr)
+      if (c != Vec3bOf(kBackgroundBgr) && c != Vec3bOf(kJointMarkerBgr) &&
+          c != Vec3bOf(kJointRimBgr) && c != Vec3bOf(kTargetMarkerBgr))
         return true;
     }
   }
@@ -69,7 +73,7 @@ TEST(RenderScene8, HasTheRequestedSizeAndMarkersAtProjectedJointCentres) {
   RenderOptions options;
   options.width = 900;
   options.height = 500;
-  const cv::Mat image = RenderScene8(posed->scene, options);
+  const cv::Mat image = ToMat(RenderScene8(posed->scene, options));
   EXPECT_EQ(image.cols, 900);
   EXPECT_EQ(image.rows, 500);
   EXPECT_EQ(image.type(), CV_8UC3);
@@ -77,7 +81,8 @@ TEST(RenderScene8, HasTheRequestedSizeAndMarkersAtProjectedJointCentres) {
   for (int view = 0; view < 2; ++view) {
     for (const Vector3d& joint : posed->scene.joint_centres) {
       const Eigen::Vector2d p = ProjectToImage(posed->scene, options, view, joint);
-      EXPECT_EQ(Pixel(image, p), kJointMarkerBgr) << "view " << view << " at " << p.transpose();
+      EXPECT_EQ(Pixel(image, p), Vec3bOf(kJointMarkerBgr))
+          << "view " << view << " at " << p.transpose();
     }
   }
   EXPECT_EQ(posed->scene.caption, "frame 1");
@@ -95,11 +100,12 @@ TEST(ContactSheet, HasTheRequestedSizeAndABodyInEveryCell) {
   RenderOptions options;
   options.width = 1200;
   options.height = 600;
-  const cv::Mat sheet = RenderContactSheet(scenes, options);
+  const Image drawn = RenderContactSheet(scenes, options);
+  const cv::Mat sheet = ToMat(drawn);
   EXPECT_EQ(sheet.cols, 1200);
   EXPECT_EQ(sheet.rows, 600);
   const std::string path = testing::TempDir("sheet") + "/sheet.png";
-  WritePng(path, sheet);
+  WritePng(path, drawn);
   const cv::Mat back = cv::imread(path);
   ASSERT_FALSE(back.empty());
   EXPECT_EQ(back.cols, 1200);
@@ -133,7 +139,7 @@ TEST(PosedScene, OneLaterFrameIsPosedFromTheRestFrameWithItsJointCentresOnTheBod
   RenderOptions options;
   options.width = 900;
   options.height = 500;
-  const cv::Mat image = RenderScene8(posed->scene, options);
+  const cv::Mat image = ToMat(RenderScene8(posed->scene, options));
   const int kOnTheBody = options.marker_radius + 3;  // pixels from the dot's centre
   for (int view = 0; view < 2; ++view) {
     for (const Vector3d& joint : posed->scene.joint_centres) {

@@ -9,8 +9,11 @@ namespace {
 class OpenCvVideoSink final : public mannequin::VideoSink {
  public:
   explicit OpenCvVideoSink(cv::VideoWriter writer) : writer_(std::move(writer)) {}
-  void Write(const cv::Mat& frame) override {
-    if (writer_.isOpened()) writer_.write(frame);
+  void Write(const mannequin::Image& frame) override {
+    // A cv::Mat header over the frame's pixels (no copy); VideoWriter only reads them.
+    const cv::Mat pixels(frame.height(), frame.width(), CV_8UC3,
+                         const_cast<std::uint8_t*>(frame.data()), frame.stride());
+    if (writer_.isOpened()) writer_.write(pixels);
   }
   void Close() override { writer_.release(); }
 
@@ -18,9 +21,10 @@ class OpenCvVideoSink final : public mannequin::VideoSink {
   cv::VideoWriter writer_;
 };
 
-mannequin::VideoSink* Open(const std::string& path, int fourcc, double fps, cv::Size size) {
+mannequin::VideoSink* Open(const std::string& path, int fourcc, double fps,
+                           mannequin::ImageSize size) {
   cv::VideoWriter writer;
-  writer.open(path, fourcc, fps, size, true);
+  writer.open(path, fourcc, fps, cv::Size(size.width, size.height), true);
   if (!writer.isOpened()) return nullptr;
   return new OpenCvVideoSink(std::move(writer));
 }

@@ -27,9 +27,13 @@ Mesh FrontSquare(double depth, double y, double z, double half) {
   return mesh;
 }
 
-cv::Vec3b Pixel(const cv::Mat& image, const Eigen::Vector2d& p) {
-  return image.at<cv::Vec3b>(static_cast<int>(std::floor(p.y())),
-                             static_cast<int>(std::floor(p.x())));
+Bgr Pixel(const Image& image, const Eigen::Vector2d& p) {
+  return image.at(static_cast<int>(std::floor(p.y())), static_cast<int>(std::floor(p.x())));
+}
+
+// A frame of one colour, as a video's frame source makes it.
+Image Plain(ImageSize size, int i) {
+  return Image(size.width, size.height, Bgr{static_cast<std::uint8_t>(10 * i), 100, 200});
 }
 
 TEST(RenderScene8, TargetsAreCrossesAtTheirProjections) {
@@ -40,7 +44,7 @@ TEST(RenderScene8, TargetsAreCrossesAtTheirProjections) {
   RenderOptions options;
   options.width = 400;
   options.height = 300;
-  const cv::Mat image = RenderScene8(scene, options);
+  const Image image = RenderScene8(scene, options);
   EXPECT_EQ(Pixel(image, ProjectToImage(scene, options, 0, scene.targets[0])), kTargetMarkerBgr);
 }
 
@@ -58,11 +62,11 @@ TEST(RenderScene8, NearerPolygonsHideFartherOnesWhateverTheOrder) {
     const RenderPart near_part{"near", &near_square, {1, 0, 0}};
     const RenderPart far_part{"far", &far_square, {0, 0, 1}};
     scene.parts = near_first ? std::vector{near_part, far_part} : std::vector{far_part, near_part};
-    const cv::Mat image = RenderScene8(scene, options);
+    const Image image = RenderScene8(scene, options);
     const auto centre = ProjectToImage(scene, options, 0, Vector3d(0, 0, 1));
-    EXPECT_EQ(Pixel(image, centre), cv::Vec3b(0, 0, 255)) << near_first;  // red, BGR
+    EXPECT_EQ(Pixel(image, centre), (Bgr{0, 0, 255})) << near_first;  // red, BGR
     const auto outer = ProjectToImage(scene, options, 0, Vector3d(0, 0.3, 1));
-    EXPECT_EQ(Pixel(image, outer), cv::Vec3b(255, 0, 0)) << near_first;  // blue
+    EXPECT_EQ(Pixel(image, outer), (Bgr{255, 0, 0})) << near_first;  // blue
   }
 }
 
@@ -78,9 +82,9 @@ TEST(RenderScene8, FacesTowardsTheLightAreBrighter) {
   options.views = RenderViews::kFront;
   options.light_direction = Vector3d(1, 0, 0);
   options.legend = false;
-  const cv::Mat image = RenderScene8(scene, options);
-  const int lit = Pixel(image, ProjectToImage(scene, options, 0, Vector3d(0, -0.5, 1)))[1];
-  const int dim = Pixel(image, ProjectToImage(scene, options, 0, Vector3d(0, 0.5, 1)))[1];
+  const Image image = RenderScene8(scene, options);
+  const int lit = Pixel(image, ProjectToImage(scene, options, 0, Vector3d(0, -0.5, 1))).g;
+  const int dim = Pixel(image, ProjectToImage(scene, options, 0, Vector3d(0, 0.5, 1))).g;
   EXPECT_EQ(lit, 204);  // 0.8 * 255, fully lit
   EXPECT_LT(dim, lit - 80);
 }
@@ -100,8 +104,8 @@ TEST(RenderScene8, BadOptionsAreErrors) {
 
 TEST(WriteVideo, WritesAFileOrSaysThatNoCodecIsAvailable) {
   const std::string path = testing::TempDir("video") + "/walk.avi";
-  const cv::Size size(160, 120);
-  auto frame = [&](int i) { return cv::Mat(size, CV_8UC3, cv::Scalar(10 * i, 100, 200)); };
+  const ImageSize size{160, 120};
+  auto frame = [&](int i) { return Plain(size, i); };
   try {
     WriteVideo(path, 5, frame, size, 10);
     EXPECT_TRUE(fs::exists(path));
@@ -112,7 +116,7 @@ TEST(WriteVideo, WritesAFileOrSaysThatNoCodecIsAvailable) {
     EXPECT_EQ(video.get(cv::CAP_PROP_FRAME_COUNT), 5);
     cv::Mat first;
     ASSERT_TRUE(video.read(first));
-    EXPECT_EQ(first.size(), size);
+    EXPECT_EQ(first.size(), cv::Size(size.width, size.height));
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("no usable encoder"), std::string::npos) << e.what();
     EXPECT_FALSE(fs::exists(path));
@@ -124,8 +128,8 @@ TEST(WriteVideo, WritesAFileOrSaysThatNoCodecIsAvailable) {
 // Browsers play H.264 in MP4 and VP9 in WebM; Debian's OpenCV encodes both through FFmpeg
 // (libx264, libvpx). Decoded back, the stream is that codec at the rate asked for.
 TEST(WriteVideo, Mp4IsH264AndWebmIsVp9AtTheGivenRate) {
-  const cv::Size size(160, 120);
-  auto frame = [&](int i) { return cv::Mat(size, CV_8UC3, cv::Scalar(10 * i, 100, 200)); };
+  const ImageSize size{160, 120};
+  auto frame = [&](int i) { return Plain(size, i); };
   struct Case {
     const char* file;
     std::vector<std::string> fourccs;  // as FFmpeg reports the stream's codec
@@ -149,11 +153,11 @@ TEST(WriteVideo, Mp4IsH264AndWebmIsVp9AtTheGivenRate) {
     EXPECT_NEAR(video.get(cv::CAP_PROP_FPS), 120, 0.01) << c.file;
     cv::Mat first;
     ASSERT_TRUE(video.read(first));
-    EXPECT_EQ(first.size(), size);
+    EXPECT_EQ(first.size(), cv::Size(size.width, size.height));
   }
   // H.264 and VP9 (4:2:0) need even sizes.
-  const cv::Size odd(161, 120);
-  auto odd_frame = [&](int) { return cv::Mat(odd, CV_8UC3, cv::Scalar(0, 0, 0)); };
+  const ImageSize odd{161, 120};
+  auto odd_frame = [&](int) { return Plain(odd, 0); };
   EXPECT_THROW(WriteVideo(testing::TempDir("odd") + "/x.mp4", 2, odd_frame, odd, 10), Error);
 }
 
@@ -166,9 +170,9 @@ TEST(ResidualChart, ParsesTheAlignmentReportAndRendersBars) {
   EXPECT_EQ(chart.bars[1].name, "right_knee");
   EXPECT_DOUBLE_EQ(chart.bars[1].error, 0.012);
   EXPECT_DOUBLE_EQ(chart.rms, 0.0089);
-  const cv::Mat image = RenderResidualChart(chart, 640, 300);
-  EXPECT_EQ(image.cols, 640);
-  EXPECT_EQ(image.rows, 300);
+  const Image image = RenderResidualChart(chart, 640, 300);
+  EXPECT_EQ(image.width(), 640);
+  EXPECT_EQ(image.height(), 300);
 }
 
 TEST(ResidualChart, MalformedReportsNameTheField) {

@@ -11,6 +11,11 @@
 namespace mannequin {
 namespace {
 
+// The rows of an OpenCV picture, as EncodePng reads them.
+PixelRows RowsOf(const cv::Mat& image) {
+  return PixelRows{image.data, image.cols, image.rows, image.channels(), image.step};
+}
+
 cv::Mat Decode(const std::string& png) {
   const std::vector<unsigned char> bytes(png.begin(), png.end());
   return cv::imdecode(bytes, cv::IMREAD_UNCHANGED);
@@ -35,7 +40,7 @@ TEST(EncodePng, RoundTripsGreyBgrAndBgraExactly) {
   for (const int type : {CV_8UC1, CV_8UC3, CV_8UC4}) {
     for (const cv::Size size : {cv::Size(1, 1), cv::Size(7, 3), cv::Size(160, 90)}) {
       const cv::Mat image = NoiseAndDrawing(size.height, size.width, type);
-      const cv::Mat back = Decode(EncodePng(image));
+      const cv::Mat back = Decode(EncodePng(RowsOf(image)));
       ASSERT_FALSE(back.empty()) << "type " << type << " size " << size;
       ASSERT_EQ(back.type(), type);
       ASSERT_EQ(back.size(), image.size());
@@ -47,13 +52,13 @@ TEST(EncodePng, RoundTripsGreyBgrAndBgraExactly) {
 TEST(EncodePng, KeepsOpenCvChannelOrderAndNonContinuousViews) {
   cv::Mat big(40, 60, CV_8UC3, cv::Scalar(255, 0, 0));  // pure blue in BGR
   const cv::Mat view = big(cv::Rect(5, 5, 20, 10));     // rows are not contiguous
-  const cv::Mat back = Decode(EncodePng(view));
+  const cv::Mat back = Decode(EncodePng(RowsOf(view)));
   ASSERT_EQ(back.size(), view.size());
   EXPECT_EQ(back.at<cv::Vec3b>(3, 3), cv::Vec3b(255, 0, 0));
 }
 
 TEST(EncodePng, StartsWithTheSignatureAndHeader) {
-  const std::string png = EncodePng(cv::Mat(2, 3, CV_8UC3, cv::Scalar::all(0)));
+  const std::string png = EncodePng(Image(3, 2, Bgr{}));
   ASSERT_GT(png.size(), 33u);
   EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   EXPECT_EQ(png.substr(12, 4), "IHDR");
@@ -76,17 +81,28 @@ TEST(EncodePng, CompressesARenderedPictureLikeLibpng) {
   }
   std::vector<unsigned char> reference;
   ASSERT_TRUE(cv::imencode(".png", sheet, reference));
-  const std::string ours = EncodePng(sheet);
+  const std::string ours = EncodePng(RowsOf(sheet));
   EXPECT_LT(static_cast<double>(ours.size()), 1.5 * static_cast<double>(reference.size()))
       << "ours " << ours.size() << " bytes, libpng " << reference.size();
   EXPECT_EQ(cv::norm(Decode(ours), sheet, cv::NORM_INF), 0);
 }
 
-TEST(EncodePng, RefusesEmptyAndNon8BitImages) {
-  EXPECT_THROW(EncodePng(cv::Mat()), Error);
-  EXPECT_THROW(EncodePng(cv::Mat(4, 4, CV_16UC3, cv::Scalar::all(0))), Error);
-  EXPECT_THROW(EncodePng(cv::Mat(4, 4, CV_8UC2, cv::Scalar::all(0))), Error);
-  EXPECT_THROW(EncodePng(cv::Mat(4, 4, CV_32FC1, cv::Scalar::all(0))), Error);
+TEST(EncodePng, RefusesEmptyPicturesOtherChannelCountsAndShortRows) {
+  EXPECT_THROW(EncodePng(Image()), Error);
+  EXPECT_THROW(EncodePng(RowsOf(cv::Mat())), Error);
+  EXPECT_THROW(EncodePng(RowsOf(cv::Mat(4, 4, CV_8UC2, cv::Scalar::all(0)))), Error);
+  const std::vector<std::uint8_t> pixels(4 * 4 * 3);
+  EXPECT_THROW(EncodePng(PixelRows{pixels.data(), 4, 4, 3, 11}), Error);  // a row is 12 bytes
+  EXPECT_NO_THROW(EncodePng(PixelRows{pixels.data(), 4, 4, 3, 12}));
+}
+
+TEST(EncodePng, AnImageIsItsBgrRows) {
+  Image image(5, 2, Bgr{255, 0, 0});  // pure blue
+  image.at(1, 4) = Bgr{0, 0, 255};    // one red pixel
+  const cv::Mat back = Decode(EncodePng(image));
+  ASSERT_EQ(back.size(), cv::Size(5, 2));
+  EXPECT_EQ(back.at<cv::Vec3b>(0, 0), cv::Vec3b(255, 0, 0));
+  EXPECT_EQ(back.at<cv::Vec3b>(1, 4), cv::Vec3b(0, 0, 255));
 }
 
 }  // namespace
