@@ -11,4 +11,6 @@ foreach(lib body kinematics calib retarget io io_legacy io_mesh io_mocap io_mode
   endif()
 endforeach()
 target_link_libraries(mannequin PRIVATE CLI11::CLI11)
+include(StaticSolverLibraries)
+mannequin_link_solver_libraries_statically(mannequin)
 install(TARGETS mannequin RUNTIME DESTINATION bin)

@@ -9,3 +9,7 @@ endforeach()
 mannequin_test(app_tests DEPS ${app_test_deps} opencv::imgcodecs opencv::videoio opencv::core TinyGLTF::TinyGLTF)
 # The CLI tests run the built CLI (MANNEQUIN_BIN), so it must be built first.
 add_dependencies(app_tests mannequin)
+get_property(solver_static GLOBAL PROPERTY MANNEQUIN_CLI_SOLVER_LIBRARIES_STATIC)
+if(solver_static)
+  target_compile_definitions(app_tests PRIVATE MANNEQUIN_CLI_SOLVER_LIBRARIES_STATIC=1)
+endif()

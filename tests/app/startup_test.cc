@@ -39,6 +39,22 @@ TEST(CliStartup, DoesNotLinkImageCodecOrVideoLibraries) {
   }
 }
 
+// Ceres's solver libraries are linked statically into the CLI where Debian ships their archives
+// (cmake/StaticSolverLibraries.cmake): ~17 shared libraries fewer to map at every start.
+TEST(CliStartup, LinksTheSolverLibrariesStatically) {
+#if !MANNEQUIN_CLI_SOLVER_LIBRARIES_STATIC
+  GTEST_SKIP() << "this build links the solver libraries shared (an archive was missing)";
+#endif
+  const char* bin = std::getenv("MANNEQUIN_BIN");
+  ASSERT_NE(bin, nullptr) << "MANNEQUIN_BIN not set";
+  const std::string libraries = LinkedLibraries(bin);
+  ASSERT_NE(libraries.find("libc.so"), std::string::npos) << libraries;  // ldd worked
+  for (const char* solver : {"libcholmod", "libcxsparse", "liblapack", "libblas", "libatlas",
+                             "libgfortran", "libglog", "libgflags"}) {
+    EXPECT_EQ(libraries.find(solver), std::string::npos) << solver << " is linked:\n" << libraries;
+  }
+}
+
 // The drawing is in the render plugin: without it a render fails with one line naming where it
 // looked and how to point at it, exit 2, and writes nothing.
 TEST(CliStartup, RenderingWithoutTheRenderPluginIsOneLineAndExit2) {
