@@ -39,8 +39,11 @@ function(mannequin_link_solver_libraries_statically target)
   # behind them on the link line, so every reference to the solver resolves to them; the
   # shared libraries Ceres's interface names come later and are dropped by --as-needed.
   target_link_options(${target} PRIVATE "LINKER:--as-needed")
+  # libgcc_s before libunwind: both define _Unwind_RaiseException and the first one loaded
+  # serves every C++ exception; it must stay the compiler's (libunwind is there for glog's stack
+  # traces only, as it was when glog was shared).
   target_link_libraries(${target} PRIVATE mannequin::calib Ceres::ceres ${archives}
-                        ${MANNEQUIN_METIS_LIBRARY} ${MANNEQUIN_UNWIND_LIBRARY} gomp)
+                        ${MANNEQUIN_METIS_LIBRARY} gcc_s ${MANNEQUIN_UNWIND_LIBRARY} gomp)
   # For CliStartup (tests/app/startup_test.cc), which then checks that none is linked shared.
   set_property(GLOBAL PROPERTY MANNEQUIN_CLI_SOLVER_LIBRARIES_STATIC ON)
 endfunction()
