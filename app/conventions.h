@@ -24,7 +24,7 @@ inline constexpr const char* kFramesHelp =
 inline constexpr const char* kFrameHelp = "One frame K (frames count from 0)";
 
 // The text of --frames and --frame, filled by the parser (the input frame's --units/--up/
-// --front are io/landmarks/input_frame_choice.h's FrameFlags).
+// --front are workflows/input_frame_choice.h's FrameFlags).
 struct FrameRangeFlags {
   std::string frames;
   std::string frame;

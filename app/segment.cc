@@ -1,5 +1,7 @@
 // mannequin segment: cut a whole-body mesh into the 15 segment files (SPEC 6.7, 7).
-#include <filesystem>
+// The workflow is workflows/segment.h.
+#include "workflows/segment.h"
+
 #include <iostream>
 #include <optional>
 
@@ -7,39 +9,10 @@
 #include "app/commands.h"
 #include "app/file_options.h"
 #include "batch/cli_flags.h"
-#include "body/segmentation.h"
-#include "calib/scan_joints.h"
-#include "core/error.h"
-#include "io/atomic_file.h"
 #include "io/cli_values.h"
-#include "io/landmarks/body_in_scan.h"
-#include "io/legacy/mannequin_directory.h"
-#include "io/legacy/segment_file.h"
-#include "io/mesh/segment_colours.h"
-#include "io/render/mannequin_render.h"
-#include "io/report/segment_report.h"
+#include "workflows/body_in_scan.h"
 
 namespace mannequin::app {
-namespace {
-
-// The segments as align and calibrate will read them (each formatted as its file and parsed
-// back) through the one check they run on a mannequin directory (FindScanJoints): what it
-// refuses is not written.
-void CheckAsTheNextCommandWill(const std::string& out, const MannequinSegments& segments) {
-  MannequinSegments written;
-  for (int s = 0; s < kSegmentCount; ++s) {
-    written[s] = ParseSegmentFile(MannequinSegmentPath(out, s), FormatSegmentFile(segments[s]));
-  }
-  try {
-    FindScanJoints(written);
-  } catch (const Error& e) {
-    throw Error(
-        e.where(),
-        "the cut is no mannequin align and calibrate accept (nothing written): " + e.problem());
-  }
-}
-
-}  // namespace
 
 void AddSegmentCommand(CLI::App& root, int& exit_code) {
   struct Options {
@@ -93,50 +66,31 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
                   "Picture of the segmented mannequin (front and side, a colour per segment, "
                   "edge centroids as dots, landmarks as crosses)");
   OnRun(cmd, options, exit_code, [](Options& o) {
-    BodyInScan body = LoadBodyInScan(
-        {o.mesh, o.group, FrameFlags{o.units, o.up, o.front}, o.landmarks, o.joint_map,
-         o.height.empty() ? std::nullopt : std::optional(ParseLength(o.height, "--height")),
-         o.scale, o.part});
-    const SegmentInputs inputs{
-        o.mesh,           o.group,          body.frame.units,    body.frame.up,
-        body.frame.front, body.input_nodes, body.input_polygons, body.landmarks_path,
-        body.notes};
-    for (const auto& w : body.frame.warnings) std::cerr << "mannequin: warning: " << w << "\n";
-    for (const auto& n : inputs.notes) std::cerr << "mannequin: note: " << n << "\n";
-
-    SegmentOptions segmentation;
-    segmentation.cap_holes = o.cap_holes;
-    segmentation.neutral_posture = !o.keep_posture;
-    const Segmentation result = SegmentBody(body.mesh, body.landmarks, segmentation);
-
-    CheckAsTheNextCommandWill(o.out, result.segments);
-    WriteMannequinDirectory(o.out, result.segments);
-    if (!o.report.empty()) WriteStringAtomically(o.report, SegmentReportJson(inputs, result));
-    if (!o.png.empty()) {
-      std::vector<Mesh> meshes;
-      meshes.reserve(kSegmentCount);
-      RenderScene scene;
-      for (int s = 0; s < kSegmentCount; ++s) meshes.push_back(result.segments[s].WorldMesh());
-      for (int s = 0; s < kSegmentCount; ++s) {
-        scene.parts.push_back({std::string(kSegmentNames[s]), &meshes[s],
-                               SegmentColour(kSegmentNames[s], result.segments[s].control_points)});
-      }
-      for (const JointCut& j : result.joints) {
-        scene.joint_centres.push_back(j.centroid);
-        scene.targets.push_back(j.landmark);
-      }
-      scene.caption = "segmented: " + o.mesh;
-      scene.joint_centres_label = "edge centroid";
-      scene.targets_label = "landmark";
-      WritePng(o.png, RenderScene8(scene, RenderOptions{}));
-    }
-    std::cout << SegmentSummary(result);
-    for (const auto& w : result.warnings) std::cerr << "mannequin: warning: " << w << "\n";
-    const std::vector<std::string> open = OpenJointEdges(result);
-    for (const auto& name : open) {
+    SegmentRequest request{
+        o.mesh,
+        o.group,
+        o.part,
+        FrameFlags{o.units, o.up, o.front},
+        o.landmarks,
+        o.joint_map,
+        o.height.empty() ? std::nullopt : std::optional(ParseLength(o.height, "--height")),
+        o.scale,
+        {},
+        o.out,
+        o.report,
+        o.png};
+    request.segmentation.cap_holes = o.cap_holes;
+    request.segmentation.neutral_posture = !o.keep_posture;
+    WorkflowLog log;
+    log.on_warning = [](const std::string& w) { PrintWarnings({w}); };
+    log.on_note = [](const std::string& n) { std::cerr << "mannequin: note: " << n << "\n"; };
+    const SegmentResult result = RunSegment(request, log);
+    std::cout << SegmentSummary(result.cut);
+    PrintWarnings(result.cut.warnings);
+    for (const auto& name : result.open_edges) {
       std::cerr << "mannequin: " << name << " edge is not one closed loop\n";
     }
-    return open.empty() ? 0 : 1;
+    return result.open_edges.empty() ? 0 : 1;
   });
 }
 

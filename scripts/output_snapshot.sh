@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Runs the demo and the commands that moved to workflows/ (render, animate, control-points,
-# torques, inspect, landmarks, synth, batch) on the fixtures and the shared data, and prints one
-# "sha256  path" line per file made (JSON with its time keys blanked) plus every command's
-# stdout, so that two builds can be compared: scripts/output_snapshot.sh BIN OUT > a.txt, then
-# diff a.txt b.txt. Usage: scripts/output_snapshot.sh build/app/mannequin /tmp/snapshot
+# torques, inspect, landmarks, segment, patches, synth, batch) on the fixtures and the shared
+# data, and prints one "sha256  path" line per file made (JSON with its time keys blanked) plus
+# every command's stdout, so that two builds can be compared: scripts/output_snapshot.sh BIN OUT
+# > a.txt, then diff a.txt b.txt. Usage: scripts/output_snapshot.sh build/app/mannequin /tmp/snapshot
 set -euo pipefail
 bin=$(realpath "$1")
 out=$2
@@ -39,6 +39,12 @@ run inspect ../shared/data/cmu/131_01.bvh --frame 0
 run inspect ../shared/data/cmu/131_01.bvh --frames 0:2 --json --map cmu
 run landmarks --mesh ../shared/data/bodies/smpl_man_tpose.obj --up y --front z --out "$out/smpl.yaml" --png "$out/smpl.png"
 run landmarks --mesh ../shared/data/makehuman/base.obj --group body --out "$out/mh.yaml"
+run segment --mesh ../shared/data/bodies/smpl_man_tpose.obj --up y --front z --out "$out/seg_smpl" --report "$out/seg_smpl.json" --png "$out/seg_smpl.png"
+run segment --mesh ../shared/data/bodies/male_base_mesh.glb --out "$out/seg_glb" --report "$out/seg_glb.json"
+run segment --mesh ../shared/data/makehuman/base.obj --group body --landmarks ../shared/data/makehuman/default.mhskel --out "$out/seg_mh" --report "$out/seg_mh.json" --cap-holes
+run segment --mesh ../shared/data/bodies/smpl_man_tpose.obj --up y --front z --units mm --out "$out/seg_refused"
+run patches --mannequin $m --out "$out/patches" --report "$out/patches.json"
+run patches --mannequin $m --out "$out/patches_walk" --data "$out/walk.dat" --frames 0:40 --stride 4 --json
 printf '# frame segment node fx fy fz\n0 right_hand 7 0 0 -10\n1 right_hand 7 0 0 -10\n2 torso 3 1 0 0\n' >"$out/cloth.forces"
 run torques --model fixtures/dh/full_body.yaml --angles fixtures/dh/walking.angles --mannequin $m --forces "$out/cloth.forces" --out "$out/t.json"
 run torques --data "$out/walk.dat" --mannequin $m --forces "$out/cloth.forces" --out "$out/w.json" --report "$out/w_report.md"

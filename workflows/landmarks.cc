@@ -1,6 +1,6 @@
 #include "workflows/landmarks.h"
 
-#include "io/landmarks/body_in_scan.h"
+#include "workflows/body_in_scan.h"
 #include "io/landmarks/landmarks_writer.h"
 #include "io/render/mannequin_render.h"
 

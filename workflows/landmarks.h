@@ -1,7 +1,7 @@
 // `mannequin landmarks`: the 14 joint centres of a standing T- or A-pose body mesh estimated
 // from its shape (body/auto_landmarks.h), written as a landmarks YAML in the mesh's own units
 // and axes for a person to check (and for `segment --landmarks`), with a picture on request.
-// The body is read as segment reads it (io/landmarks/body_in_scan.h: welded, separate parts
+// The body is read as segment reads it (workflows/body_in_scan.h: welded, separate parts
 // set aside, units and axes chosen the same way), so the landmarks written are the estimate
 // segment makes by itself.
 #pragma once
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "io/landmarks/input_frame_choice.h"
+#include "workflows/input_frame_choice.h"
 #include "workflows/workflow.h"
 
 namespace mannequin {

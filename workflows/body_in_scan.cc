@@ -1,4 +1,4 @@
-#include "io/landmarks/body_in_scan.h"
+#include "workflows/body_in_scan.h"
 
 #include <cmath>
 #include <cstdio>

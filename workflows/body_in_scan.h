@@ -15,7 +15,7 @@
 
 #include "body/body_model.h"
 #include "body/mesh.h"
-#include "io/landmarks/input_frame_choice.h"
+#include "workflows/input_frame_choice.h"
 
 namespace mannequin {
 

@@ -1,4 +1,4 @@
-#include "io/landmarks/input_frame_choice.h"
+#include "workflows/input_frame_choice.h"
 
 #include <Eigen/Geometry>
 #include <cmath>
