@@ -30,6 +30,13 @@ void WriteSummaries(const BatchSummary& summary, const std::string& json_path,
 
 }  // namespace
 
+std::vector<JobOutcome> RunJobs(const std::vector<BatchJob>& jobs, BatchRunOptions run) {
+  UseJobRecords(run);
+  std::vector<JobOutcome> outcomes = RunBatch(jobs, run);
+  for (auto& j : outcomes) ReadAlignMetrics(j);
+  return outcomes;
+}
+
 BatchResult RunBatchManifest(const BatchRequest& request, const WorkflowLog&) {
   const BatchManifest manifest = ReadManifestFile(request.manifest);
   std::vector<BatchJob> jobs = PlanBatch(manifest);
@@ -47,10 +54,8 @@ BatchResult RunBatchManifest(const BatchRequest& request, const WorkflowLog&) {
   run.tool_version = request.tool_version;
   run.parallel_jobs = request.parallel_jobs;
   run.force = request.force;
-  UseJobRecords(run);
   run.on_job_done = request.on_job_done;
-  result.summary.jobs = RunBatch(jobs, run);
-  for (auto& j : result.summary.jobs) ReadAlignMetrics(j);
+  result.summary.jobs = RunJobs(jobs, run);
   WriteSummaries(result.summary, result.summary_path, request.markdown, request.junit);
   result.exit_code = BatchExitCode(result.summary.jobs);
   return result;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "batch/plan.h"
+#include "batch/runner.h"
 #include "io/batch/summary_file.h"
 #include "io/cli_values.h"
 #include "workflows/workflow.h"
@@ -34,6 +36,11 @@ struct BatchResult {
   std::string summary_path;  // where the summary JSON went
   int exit_code = 0;         // BatchExitCode of the jobs: 0 all ok, else the worst
 };
+
+// Planned jobs run as batch runs them (`run` with the job records of io/batch/summary_file.h:
+// an unchanged job is skipped unless `run.force`), each job's align metrics read back. The
+// demo runs its one job through it.
+std::vector<JobOutcome> RunJobs(const std::vector<BatchJob>& jobs, BatchRunOptions run);
 
 BatchResult RunBatchManifest(const BatchRequest& request, const WorkflowLog& log = {});
 

@@ -9,6 +9,7 @@
 
 #include "batch/plan.h"
 #include "workflows/animate.h"
+#include "workflows/demo.h"
 #include "workflows/render.h"
 
 namespace mannequin {
@@ -76,6 +77,20 @@ TEST(WorkflowOutputs, AnimateDeclaresTheGlbItWrites) {
   request.velocities = true;
   EXPECT_EQ(OutputOf(AnimateOutputs(request), "animation"), "out/frames");
   EXPECT_EQ(OutputOf(AnimateOutputs(request), "node rates"), "out/frames");
+}
+
+TEST(WorkflowOutputs, DemoDeclaresItsReportsAndThePlannersNamesOfTheJobsFiles) {
+  DemoRequest request;
+  request.out = "/tmp/demo";
+  request.fixtures = "/src/fixtures";
+  const BatchJob job = PlanBatch(DemoManifest(request.fixtures, request.out)).at(0);
+  const std::vector<WorkflowOutput> outputs = DemoOutputs(request);
+  EXPECT_EQ(OutputOf(outputs, "report"), "/tmp/demo/report.json");
+  EXPECT_EQ(OutputOf(outputs, "markdown"), "/tmp/demo/report.md");
+  EXPECT_EQ(OutputOf(outputs, "mannequin"), job.outputs.aligned);
+  EXPECT_EQ(OutputOf(outputs, "contact sheet"), job.outputs.preview);
+  EXPECT_FALSE(job.outputs.residual_chart.empty());
+  EXPECT_EQ(OutputOf(outputs, "residual chart"), job.outputs.residual_chart);
 }
 
 }  // namespace
