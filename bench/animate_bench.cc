@@ -15,6 +15,7 @@
 #include "body/synth_mannequin.h"
 #include "io/mesh/animation_export.h"
 #include "retarget/animator.h"
+#include "workflows/animator_frames.h"
 
 namespace mannequin {
 namespace {
@@ -171,7 +172,7 @@ std::uintmax_t WriteAndMeasure(benchmark::State& state, const BenchAnimation& b,
   std::uintmax_t bytes = 0;
   for (auto _ : state) {
     fs::remove_all(dir);
-    bytes = WriteAnimation(dir.string(), *b.animator, b.parts, options).bytes;
+    bytes = WriteAnimation(dir.string(), AnimatorFrames(*b.animator), b.parts, options).bytes;
   }
   fs::remove_all(dir);
   state.counters["MB_written"] = double(bytes) / 1e6;

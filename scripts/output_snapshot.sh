@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Runs the demo and the commands that moved to workflows/ (render, animate, control-points,
-# torques, inspect, landmarks, segment, patches, synth, batch) on the fixtures and the shared
-# data, and prints one "sha256  path" line per file made (JSON with its time keys blanked) plus
-# every command's stdout, so that two builds can be compared: scripts/output_snapshot.sh BIN OUT
-# > a.txt, then diff a.txt b.txt. Usage: scripts/output_snapshot.sh build/app/mannequin /tmp/snapshot
+# torques, inspect, landmarks, segment, patches, retarget, synth, batch) on the fixtures and the
+# shared data, and prints one "sha256  path" line per file made (JSON with its time keys
+# blanked) plus every command's stdout, so that two builds can be compared:
+# scripts/output_snapshot.sh BIN OUT > a.txt, then diff a.txt b.txt.
+# Usage: scripts/output_snapshot.sh build/app/mannequin /tmp/snapshot
 set -euo pipefail
 bin=$(realpath "$1")
 out=$2
@@ -45,6 +46,7 @@ run segment --mesh ../shared/data/makehuman/base.obj --group body --landmarks ..
 run segment --mesh ../shared/data/bodies/smpl_man_tpose.obj --up y --front z --units mm --out "$out/seg_refused"
 run patches --mannequin $m --out "$out/patches" --report "$out/patches.json"
 run patches --mannequin $m --out "$out/patches_walk" --data "$out/walk.dat" --frames 0:40 --stride 4 --json
+run retarget --mocap ../shared/data/cmu/131_01.bvh --map cmu --mannequin "$out/seg_glb" --out "$out/retarget" --frames 0:60
 printf '# frame segment node fx fy fz\n0 right_hand 7 0 0 -10\n1 right_hand 7 0 0 -10\n2 torso 3 1 0 0\n' >"$out/cloth.forces"
 run torques --model fixtures/dh/full_body.yaml --angles fixtures/dh/walking.angles --mannequin $m --forces "$out/cloth.forces" --out "$out/t.json"
 run torques --data "$out/walk.dat" --mannequin $m --forces "$out/cloth.forces" --out "$out/w.json" --report "$out/w_report.md"
@@ -65,7 +67,9 @@ norm=$(mktemp)
 trap 'rm -f "$norm"' EXIT
 cat >"$norm" <<'SED'
 s#/work/[a-z0-9_-]+/data/maps#SRC/data/maps#g
-s#"(time_s|seconds|time|wall_s|started|finished|date|duration_s|elapsed_s)": *[0-9.e+"T:Z-]+#"\1": T#g
+s#/work/[a-z0-9_-]+/fixtures#SRC/fixtures#g
+/"time_s": \{/,/\}/ s#": *[0-9.e+-]+#": T#
+s#"(frames_per_s|time_s|seconds|time|wall_s|started|finished|date|duration_s|elapsed_s)": *[0-9.e+"T:Z-]+#"\1": T#g
 s#time="[0-9.]+"#time="T"#g
 s#\| [0-9]+\.[0-9]+ \| ([^|]*)\|$#| T | \1|#
 s#"hash": *"[0-9a-f]+"#"hash": H#g

@@ -9,6 +9,7 @@
 #include "retarget/animator.h"
 #include "retarget/node_rates.h"
 #include "workflows/animation_parts.h"
+#include "workflows/animator_frames.h"
 
 namespace mannequin {
 namespace {
@@ -39,7 +40,8 @@ AnimationExportSummary WriteRates(const AnimateRequest& request, const RigidAnim
   const NodeRates rates(animator, data, rate_options);
   NodeRatesExportOptions rates_export;
   rates_export.format = request.format;
-  return WriteNodeRates(request.out, animator, rates, parts.segments, rates_export);
+  return WriteNodeRates(request.out, AnimatorFrames(animator), NodeRatesFrames(rates),
+                        parts.segments, rates_export);
 }
 
 }  // namespace
@@ -68,7 +70,8 @@ AnimateResult RunAnimate(const AnimateRequest& request, const WorkflowLog& log) 
     }
   }();
   AnimateResult result;
-  result.animation = WriteAnimation(request.out, animator, parts.segments, export_options);
+  result.animation =
+      WriteAnimation(request.out, AnimatorFrames(animator), parts.segments, export_options);
   if (request.velocities || request.accelerations)
     result.rates = WriteRates(request, animator, data, parts, export_options.rate_hz);
   result.floor = export_options.floor;

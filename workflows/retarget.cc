@@ -25,6 +25,7 @@
 #include "retarget/mocap_control_points.h"
 #include "retarget/retarget_trunk.h"
 #include "workflows/animation_parts.h"
+#include "workflows/animator_frames.h"
 #include "workflows/capture_floor.h"
 #include "workflows/motion_calibration.h"
 #include "workflows/shipped_data.h"
@@ -322,7 +323,7 @@ void WriteChainOutputs(const RetargetRequest& request, const std::string& templa
   WriteDataFile(OutPath(request, "target.dat"), result.target_points);
   const std::string aligned = OutPath(request, "aligned");
   WriteMannequinDirectory(aligned, ApplyAlignment(segments, result.alignment));
-  // The glb stands on y = 0 as animate's does (io/mesh/animation_export.h ChooseFloorShift);
+  // The glb stands on y = 0 as animate's does (workflows/animation_parts.h ChooseFloorShift);
   // target.dat keeps the motion's heights.
   AnimationParts parts = LoadAnimationParts(aligned);
   ControlPointSeries shown = result.target_points;
@@ -331,8 +332,9 @@ void WriteChainOutputs(const RetargetRequest& request, const std::string& templa
   animation.floor = ChooseFloorShift(parts, shown, AnimationOptions{}, FloorMode::kAuto);
   ApplyFloorShift(animation.floor, parts, shown);
   const RigidAnimator animator(ToAnimatedParts(parts), shown, AnimationOptions{});
-  result.animated_frames =
-      WriteAnimation(OutPath(request, "animation.glb"), animator, parts.segments, animation).steps;
+  result.animated_frames = WriteAnimation(OutPath(request, "animation.glb"),
+                                          AnimatorFrames(animator), parts.segments, animation)
+                               .steps;
   RetargetReportInput report;
   report.mocap = request.mocap;
   report.map = request.map;

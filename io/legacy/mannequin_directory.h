@@ -1,5 +1,5 @@
 // A mannequin directory: the 15 segment files of SPEC 3, named `<segment>.seg`, in one folder.
-// Align, calibrate, animate and patches all read (and align/segment write) this layout.
+// The align, calibrate, animate and patches commands read it (align and segment write it).
 #pragma once
 
 #include <array>

@@ -35,16 +35,16 @@ void AppendFixed6(std::string& out, double value) {
   out.append(buffer, ec == std::errc() ? end : buffer);
 }
 
-std::string FormatObjStep(const RigidAnimator& animator, const std::vector<BodySegment>& parts,
+std::string FormatObjStep(const AnimationFrames& frames, const std::vector<BodySegment>& parts,
                           const Eigen::Matrix3Xd& positions, int data_step) {
   std::string out = "# mannequin animate: data frame " + std::to_string(data_step) + " (metres)\n";
   out.reserve(out.size() + 40 * positions.cols() + 24 * positions.cols());
   long first_vertex = 1;
-  for (int p = 0; p < animator.PartCount(); ++p) {
-    const std::string& name = animator.PartName(p);
+  for (int p = 0; p < frames.PartCount(); ++p) {
+    const std::string& name = frames.PartName(p);
     out += "o " + name + "\ng " + name + "\n";
-    const int begin = animator.PartNodeBegin(p);
-    for (int i = 0; i < animator.PartNodeCount(p); ++i) {
+    const int begin = frames.PartNodeBegin(p);
+    for (int i = 0; i < frames.PartNodeCount(p); ++i) {
       out += "v ";
       AppendFixed6(out, positions(0, begin + i));
       out += ' ';
@@ -61,7 +61,7 @@ std::string FormatObjStep(const RigidAnimator& animator, const std::vector<BodyS
       }
       out += '\n';
     }
-    first_vertex += animator.PartNodeCount(p);
+    first_vertex += frames.PartNodeCount(p);
   }
   return out;
 }
@@ -141,19 +141,19 @@ int GroupDepth(std::string_view group) {
 
 }  // namespace
 
-GltfAnimation MakeGltfAnimation(const RigidAnimator& animator,
+GltfAnimation MakeGltfAnimation(const AnimationFrames& frames,
                                 const std::vector<BodySegment>& parts, double rate_hz,
                                 std::vector<Mesh>& meshes) {
   GltfAnimation clip;
-  const int steps = animator.StepCount();
+  const int steps = frames.StepCount();
   for (int k = 0; k < steps; ++k)
-    clip.times_s.push_back((animator.DataStep(k) - animator.DataStep(0)) / rate_hz);
+    clip.times_s.push_back((frames.DataStep(k) - frames.DataStep(0)) / rate_hz);
 
   // One joint per group, parents first; the first part of a group gives its frames.
   std::vector<int> first_part_of_joint;
   std::vector<std::string> group_of_joint;
-  for (int p = 0; p < animator.PartCount(); ++p) {
-    const std::string& group = animator.GroupName(p);
+  for (int p = 0; p < frames.PartCount(); ++p) {
+    const std::string& group = frames.GroupName(p);
     if (std::find(group_of_joint.begin(), group_of_joint.end(), group) == group_of_joint.end()) {
       group_of_joint.push_back(group);
       first_part_of_joint.push_back(p);
@@ -175,28 +175,29 @@ GltfAnimation MakeGltfAnimation(const RigidAnimator& animator,
       if (it != joint_names.end()) joint.parent = static_cast<int>(it - joint_names.begin());
     }
     for (int k = 0; k < steps; ++k) {
-      const ThreePointFrame& frame = animator.Frame(first_part_of_joint[j], k);
-      joint.rotations.emplace_back(Eigen::Matrix3d(frame.frame_from_world.transpose()));
-      joint.translations.push_back(frame.origin);
+      const RigidTransform<double> world_from_group =
+          frames.WorldFromGroup(first_part_of_joint[j], k);
+      joint.rotations.emplace_back(world_from_group.rotation);
+      joint.translations.push_back(world_from_group.translation);
     }
     joint_names.push_back(joint.name);
     clip.joints.push_back(std::move(joint));
   }
 
   // Meshes in frame coordinates x_n = E0 (X_n - O0); pose at step k is X = O(k) + E(k)^T x.
-  meshes.assign(animator.PartCount(), Mesh{});
-  const Eigen::Matrix3Xd& local = animator.LocalCoordinates();
-  for (int p = 0; p < animator.PartCount(); ++p) {
+  meshes.assign(frames.PartCount(), Mesh{});
+  const Eigen::Matrix3Xd& local = frames.LocalCoordinates();
+  for (int p = 0; p < frames.PartCount(); ++p) {
     Mesh& mesh = meshes[p];
     mesh.polygons = parts[p].mesh.polygons;
-    mesh.nodes.resize(animator.PartNodeCount(p));
-    for (int i = 0; i < animator.PartNodeCount(p); ++i)
-      mesh.nodes[i] = local.col(animator.PartNodeBegin(p) + i);
+    mesh.nodes.resize(frames.PartNodeCount(p));
+    for (int i = 0; i < frames.PartNodeCount(p); ++i)
+      mesh.nodes[i] = local.col(frames.PartNodeBegin(p) + i);
     GltfPart part;
-    part.name = animator.PartName(p);
+    part.name = frames.PartName(p);
     part.mesh = &mesh;
     part.joint =
-        static_cast<int>(std::find(joint_names.begin(), joint_names.end(), animator.GroupName(p)) -
+        static_cast<int>(std::find(joint_names.begin(), joint_names.end(), frames.GroupName(p)) -
                          joint_names.begin());
     const Rgb colour = SegmentColour(part.name, parts[p].control_points);
     part.base_colour = {float(SrgbToLinear(colour.r)), float(SrgbToLinear(colour.g)),
@@ -208,13 +209,13 @@ GltfAnimation MakeGltfAnimation(const RigidAnimator& animator,
 
 namespace {
 
-void CheckParts(const RigidAnimator& animator, const std::vector<BodySegment>& parts) {
-  if (static_cast<int>(parts.size()) != animator.PartCount())
+void CheckParts(const AnimationFrames& frames, const std::vector<BodySegment>& parts) {
+  if (static_cast<int>(parts.size()) != frames.PartCount())
     throw Error("animation export: " + std::to_string(parts.size()) + " parts given for " +
-                std::to_string(animator.PartCount()) + " animated parts");
-  for (int p = 0; p < animator.PartCount(); ++p) {
-    if (static_cast<int>(parts[p].mesh.nodes.size()) != animator.PartNodeCount(p))
-      throw Error("animation export: part " + animator.PartName(p) +
+                std::to_string(frames.PartCount()) + " animated parts");
+  for (int p = 0; p < frames.PartCount(); ++p) {
+    if (static_cast<int>(parts[p].mesh.nodes.size()) != frames.PartNodeCount(p))
+      throw Error("animation export: part " + frames.PartName(p) +
                   " has a different node count than the animated part");
   }
 }
@@ -228,18 +229,18 @@ struct WrittenFiles {
   }
 };
 
-void WriteGlbAnimation(const std::string& out, const RigidAnimator& animator,
+void WriteGlbAnimation(const std::string& out, const AnimationFrames& frames,
                        const std::vector<BodySegment>& parts, const AnimationExportOptions& options,
                        WrittenFiles& written) {
   const std::string path = AnimationGlbPath(out);
   std::vector<Mesh> meshes;
-  const GltfAnimation clip = MakeGltfAnimation(animator, parts, options.rate_hz, meshes);
+  const GltfAnimation clip = MakeGltfAnimation(frames, parts, options.rate_hz, meshes);
   GltfExportOptions gltf;
   gltf.layout = options.gltf_layout;
   gltf.motion.rate_hz = options.rate_hz;
-  gltf.motion.first_frame = animator.DataStep(0);
-  gltf.motion.last_frame = animator.DataStep(animator.StepCount() - 1);
-  gltf.motion.stride = animator.StepCount() > 1 ? animator.DataStep(1) - animator.DataStep(0) : 1;
+  gltf.motion.first_frame = frames.DataStep(0);
+  gltf.motion.last_frame = frames.DataStep(frames.StepCount() - 1);
+  gltf.motion.stride = frames.StepCount() > 1 ? frames.DataStep(1) - frames.DataStep(0) : 1;
   gltf.motion.floor_shift_m = options.floor.shift_z;
   gltf.motion.floor_from = options.floor.from;
   WriteAnimatedGlb(path, clip, gltf);
@@ -247,29 +248,29 @@ void WriteGlbAnimation(const std::string& out, const RigidAnimator& animator,
 }
 
 // PLY: one merged mesh whose polygons are fixed; only the nodes change per step.
-Mesh MergedPolygons(const RigidAnimator& animator, const std::vector<BodySegment>& parts) {
+Mesh MergedPolygons(const AnimationFrames& frames, const std::vector<BodySegment>& parts) {
   Mesh merged;
-  for (int p = 0; p < animator.PartCount(); ++p) {
+  for (int p = 0; p < frames.PartCount(); ++p) {
     for (Polygon polygon : parts[p].mesh.polygons) {
-      for (int c = 0; c < 4; ++c) polygon.nodes[c] += animator.PartNodeBegin(p);
+      for (int c = 0; c < 4; ++c) polygon.nodes[c] += frames.PartNodeBegin(p);
       merged.polygons.push_back(polygon);
     }
   }
-  merged.nodes.resize(animator.NodeCount());
+  merged.nodes.resize(frames.NodeCount());
   return merged;
 }
 
 // seg: one folder per step, one segment file per part, R = I, t = 0.
-void WriteSegStep(const fs::path& folder, const RigidAnimator& animator,
+void WriteSegStep(const fs::path& folder, const AnimationFrames& frames,
                   const std::vector<BodySegment>& parts, const Eigen::Matrix3Xd& positions,
                   WrittenFiles& written) {
-  for (int p = 0; p < animator.PartCount(); ++p) {
+  for (int p = 0; p < frames.PartCount(); ++p) {
     BodySegment segment = parts[p];
     segment.world_from_file = {};
-    const int begin = animator.PartNodeBegin(p);
-    for (int i = 0; i < animator.PartNodeCount(p); ++i)
+    const int begin = frames.PartNodeBegin(p);
+    for (int i = 0; i < frames.PartNodeCount(p); ++i)
       segment.mesh.nodes[i] = positions.col(begin + i);
-    const std::string path = (folder / (animator.PartName(p) + ".seg")).string();
+    const std::string path = (folder / (frames.PartName(p) + ".seg")).string();
     WriteSegmentFile(path, segment);
     written.Add(path);
   }
@@ -277,16 +278,16 @@ void WriteSegStep(const fs::path& folder, const RigidAnimator& animator,
 
 }  // namespace
 
-AnimationExportSummary WriteAnimation(const std::string& out, const RigidAnimator& animator,
+AnimationExportSummary WriteAnimation(const std::string& out, const AnimationFrames& frames,
                                       const std::vector<BodySegment>& parts,
                                       const AnimationExportOptions& options) {
   options.Check();
-  CheckParts(animator, parts);
+  CheckParts(frames, parts);
   AnimationExportSummary summary;
-  summary.steps = animator.StepCount();
+  summary.steps = frames.StepCount();
   WrittenFiles written{summary};
   if (options.format == AnimationFormat::kGltf) {
-    WriteGlbAnimation(out, animator, parts, options, written);
+    WriteGlbAnimation(out, frames, parts, options, written);
     return summary;
   }
 
@@ -294,22 +295,22 @@ AnimationExportSummary WriteAnimation(const std::string& out, const RigidAnimato
   const char* label = options.format == AnimationFormat::kSeg   ? "writing segment files"
                       : options.format == AnimationFormat::kObj ? "writing OBJ sequence"
                                                                 : "writing PLY sequence";
-  ProgressBar progress(label, animator.StepCount(), options.show_progress);
+  ProgressBar progress(label, frames.StepCount(), options.show_progress);
   Eigen::Matrix3Xd positions;
   Mesh merged;
-  if (options.format == AnimationFormat::kPly) merged = MergedPolygons(animator, parts);
-  for (int k = 0; k < animator.StepCount(); ++k) {
-    animator.Pose(k, positions);
+  if (options.format == AnimationFormat::kPly) merged = MergedPolygons(frames, parts);
+  for (int k = 0; k < frames.StepCount(); ++k) {
+    frames.Pose(k, positions);
     const std::string step =
-        AnimationFrameName(animator.DataStep(k), animator.DataStep(animator.StepCount() - 1));
+        AnimationFrameName(frames.DataStep(k), frames.DataStep(frames.StepCount() - 1));
     if (options.format == AnimationFormat::kSeg) {
-      WriteSegStep(fs::path(out) / step, animator, parts, positions, written);
+      WriteSegStep(fs::path(out) / step, frames, parts, positions, written);
     } else if (options.format == AnimationFormat::kObj) {
       const std::string path = (fs::path(out) / (step + ".obj")).string();
-      WriteStringAtomically(path, FormatObjStep(animator, parts, positions, animator.DataStep(k)));
+      WriteStringAtomically(path, FormatObjStep(frames, parts, positions, frames.DataStep(k)));
       written.Add(path);
     } else {
-      for (int i = 0; i < animator.NodeCount(); ++i) merged.nodes[i] = positions.col(i);
+      for (int i = 0; i < frames.NodeCount(); ++i) merged.nodes[i] = positions.col(i);
       const std::string path = (fs::path(out) / (step + ".ply")).string();
       WritePlyFile(path, merged, PlyFormat::kBinaryLittleEndian);
       written.Add(path);

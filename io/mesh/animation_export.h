@@ -1,4 +1,5 @@
-// Writing a rigid animation (retarget/animator.h) to disk in one of four layouts
+// Writing a rigid animation to disk, each step posed as it is written (io/mesh/animation_frames.h;
+// the workflows drive retarget's animator through it), in one of four layouts
 // (`mannequin animate --format`):
 //
 //   seg   OUT/frame_0000/<part>.seg ...  one folder per used frame, one legacy segment file
@@ -27,8 +28,8 @@
 #include <vector>
 
 #include "body/segment.h"
+#include "io/mesh/animation_frames.h"
 #include "io/mesh/gltf.h"
-#include "retarget/animator.h"
 
 namespace mannequin {
 
@@ -72,11 +73,11 @@ struct AnimationExportSummary {
   std::uintmax_t bytes = 0;        // total size written
 };
 
-// `parts` are the animator's parts in its order (same node counts), each in world coordinates
+// `parts` are the frames' parts in their order (same node counts), each in world coordinates
 // at the first used step (R = I, t = 0): they give names, polygons, node numbers, titles,
-// control points and misc lines (names come from the animator). `out` is a directory (created when
+// control points and misc lines (names come from the frames). `out` is a directory (created when
 // missing), or for gltf also a `.glb` path.
-AnimationExportSummary WriteAnimation(const std::string& out, const RigidAnimator& animator,
+AnimationExportSummary WriteAnimation(const std::string& out, const AnimationFrames& frames,
                                       const std::vector<BodySegment>& parts,
                                       const AnimationExportOptions& options = {});
 
@@ -92,7 +93,7 @@ std::string AnimationFrameName(int frame, int last_frame);
 // legs on it; upper arms on the torso; lower limbs on the upper), other groups roots; every
 // part a mesh in its group's frame coordinates. `meshes` receives the part meshes the clip
 // points into.
-GltfAnimation MakeGltfAnimation(const RigidAnimator& animator,
+GltfAnimation MakeGltfAnimation(const AnimationFrames& frames,
                                 const std::vector<BodySegment>& parts, double rate_hz,
                                 std::vector<Mesh>& meshes);
 

@@ -8,8 +8,9 @@
 //     '#' header lines (data step, rate, units), then one line per node in the step file's
 //     vertex order: `part node vx vy vz [ax ay az]` (node = the number in the part's segment
 //     file, m/s and m/s^2, scan axes, 6 decimals).
-// The node order is the animator's (parts in order, nodes in file order) everywhere, the
-// order of the first frame's files.
+// The node order is the frames' (parts in order, nodes in file order) everywhere, the order
+// of the first frame's files. Each step is posed and its rates taken as it is written
+// (io/mesh/animation_frames.h).
 #pragma once
 
 #include <string>
@@ -17,8 +18,7 @@
 
 #include "body/segment.h"
 #include "io/mesh/animation_export.h"
-#include "retarget/animator.h"
-#include "retarget/node_rates.h"
+#include "io/mesh/animation_frames.h"
 
 namespace mannequin {
 
@@ -29,8 +29,9 @@ struct NodeRatesExportOptions {
 };
 
 // `parts` as for WriteAnimation. Returns the files written (appended to a summary).
-AnimationExportSummary WriteNodeRates(const std::string& out, const RigidAnimator& animator,
-                                      const NodeRates& rates, const std::vector<BodySegment>& parts,
+AnimationExportSummary WriteNodeRates(const std::string& out, const AnimationFrames& frames,
+                                      const NodeRateFrames& rates,
+                                      const std::vector<BodySegment>& parts,
                                       const NodeRatesExportOptions& options = {});
 
 }  // namespace mannequin

@@ -10,6 +10,7 @@
 #include "body/body_model.h"
 #include "body/synth_mannequin.h"
 #include "retarget/animator.h"
+#include "workflows/animator_frames.h"
 
 namespace mannequin::testing {
 

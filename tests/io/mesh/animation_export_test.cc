@@ -42,7 +42,8 @@ TEST(AnimationExport, SegmentFolderPerStepHoldsThePosedNodes) {
   const std::string dir = testing::TempDir("anim_seg");
   AnimationExportOptions options;
   options.format = AnimationFormat::kSeg;
-  const AnimationExportSummary summary = WriteAnimation(dir, *a->animator, a->parts, options);
+  const AnimationExportSummary summary =
+      WriteAnimation(dir, AnimatorFrames(*a->animator), a->parts, options);
   EXPECT_EQ(summary.steps, 4);
   EXPECT_EQ(summary.files.size(), 4u * kSegmentCount);
   EXPECT_GT(summary.bytes, 0u);
@@ -71,7 +72,8 @@ TEST(AnimationExport, ObjSequenceHasOneObjectPerPart) {
   const std::string dir = testing::TempDir("anim_obj");
   AnimationExportOptions options;
   options.format = AnimationFormat::kObj;
-  const AnimationExportSummary summary = WriteAnimation(dir, *a->animator, a->parts, options);
+  const AnimationExportSummary summary =
+      WriteAnimation(dir, AnimatorFrames(*a->animator), a->parts, options);
   ASSERT_EQ(summary.files.size(), 3u);
   Eigen::Matrix3Xd expected;
   a->animator->Pose(2, expected);
@@ -93,7 +95,7 @@ TEST(AnimationExport, PlySequenceIsTheMergedPoseExactly) {
   const std::string dir = testing::TempDir("anim_ply");
   AnimationExportOptions options;
   options.format = AnimationFormat::kPly;
-  WriteAnimation(dir, *a->animator, a->parts, options);
+  WriteAnimation(dir, AnimatorFrames(*a->animator), a->parts, options);
   Eigen::Matrix3Xd expected;
   a->animator->Pose(1, expected);
   const Mesh mesh = ReadPlyFile(dir + "/frame_0001.ply");
@@ -105,11 +107,59 @@ TEST(AnimationExport, PlySequenceIsTheMergedPoseExactly) {
 TEST(AnimationExport, PartCountMismatchIsAnError) {
   const auto a = MakeAnimated(2);
   std::vector<BodySegment> fewer(a->parts.begin(), a->parts.end() - 1);
-  EXPECT_THROW(WriteAnimation(testing::TempDir("anim_bad"), *a->animator, fewer), Error);
+  EXPECT_THROW(WriteAnimation(testing::TempDir("anim_bad"), AnimatorFrames(*a->animator), fewer),
+               Error);
   AnimationExportOptions options;
   options.rate_hz = -1;
-  EXPECT_THROW(WriteAnimation(testing::TempDir("anim_bad"), *a->animator, a->parts, options),
-               Error);
+  EXPECT_THROW(
+      WriteAnimation(testing::TempDir("anim_bad"), AnimatorFrames(*a->animator), a->parts, options),
+      Error);
+}
+
+// A frame source that is no animator: one triangle sliding along x by 1 m per step, counting
+// the poses it is asked for.
+class SlidingTriangle final : public AnimationFrames {
+ public:
+  int StepCount() const override { return 3; }
+  int DataStep(int k) const override { return 10 + 2 * k; }
+  int PartCount() const override { return 1; }
+  int NodeCount() const override { return 3; }
+  const std::string& PartName(int) const override { return name_; }
+  int PartNodeBegin(int) const override { return 0; }
+  int PartNodeCount(int) const override { return 3; }
+  const std::string& GroupName(int) const override { return name_; }
+  RigidTransform<double> WorldFromGroup(int, int k) const override {
+    return {Eigen::Matrix3d::Identity(), Vector3d(k, 0, 0)};
+  }
+  const Eigen::Matrix3Xd& LocalCoordinates() const override { return local_; }
+  void Pose(int k, Eigen::Matrix3Xd& positions) const override {
+    ++poses;
+    positions = local_.colwise() + Vector3d(k, 0, 0);
+  }
+
+  mutable int poses = 0;
+
+ private:
+  std::string name_ = "torso";
+  Eigen::Matrix3Xd local_ = (Eigen::Matrix3Xd(3, 3) << 0, 1, 0, 0, 0, 1, 0, 0, 0).finished();
+};
+
+TEST(AnimationExport, WritesAnyFrameSourcePosingEachStepOnceAsItIsWritten) {
+  SlidingTriangle frames;
+  BodySegment part;
+  part.control_points = {1, 2, 3};
+  part.mesh.nodes = {Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0)};
+  part.mesh.polygons = {Polygon::Triangle(0, 1, 2)};
+  const std::string dir = testing::TempDir("anim_source");
+  AnimationExportOptions options;
+  options.format = AnimationFormat::kObj;
+  const AnimationExportSummary summary = WriteAnimation(dir, frames, {part}, options);
+  EXPECT_EQ(frames.poses, 3);  // one pose per step: nothing held beyond the step written
+  ASSERT_EQ(summary.files.size(), 3u);
+  EXPECT_EQ(summary.files[2], dir + "/frame_0014.obj");  // the data frame's own index
+  const Mesh last = ReadObjFile(summary.files[2], "torso");
+  ASSERT_EQ(last.nodes.size(), 3u);
+  EXPECT_NEAR((last.nodes[1] - Vector3d(3, 0, 0)).norm(), 0, kObjTolerance);
 }
 
 }  // namespace

@@ -40,7 +40,7 @@ TEST_P(AnimatedGlbLayouts, PosesReproduceTheAnimatedNodesInGltfAxes) {
   const std::string path = testing::TempDir("glb") + "/walk.glb";
   AnimationExportOptions options;
   options.gltf_layout = GetParam();
-  WriteAnimation(path, *a->animator, a->parts, options);
+  WriteAnimation(path, AnimatorFrames(*a->animator), a->parts, options);
   const tinygltf::Model model = LoadGlb(path);
   ASSERT_EQ(model.animations.size(), 1u);
   const Eigen::Matrix3d gltf_from_scan = GltfFromScan();
@@ -66,7 +66,7 @@ TEST_P(AnimatedGlbLayouts, EveryPrimitiveHasUnitNormalsAndIsYUp) {
   const std::string path = testing::TempDir("glb_normals") + "/walk.glb";
   AnimationExportOptions options;
   options.gltf_layout = GetParam();
-  WriteAnimation(path, *a->animator, a->parts, options);
+  WriteAnimation(path, AnimatorFrames(*a->animator), a->parts, options);
   const tinygltf::Model model = LoadGlb(path);
   int primitives = 0;
   for (const auto& mesh : model.meshes) {
@@ -106,7 +106,7 @@ TEST_P(AnimatedGlbLayouts, PassesTheKhronosValidator) {
   const std::string path = testing::TempDir("glb_validator") + "/walk.glb";
   AnimationExportOptions options;
   options.gltf_layout = GetParam();
-  WriteAnimation(path, *a->animator, a->parts, options);
+  WriteAnimation(path, AnimatorFrames(*a->animator), a->parts, options);
   const testing::GltfValidation validation = testing::ValidateGltf(path);
   if (!validation.available) {
     // The C++ tests above assert the same properties (normals, axes, poses).
@@ -126,7 +126,7 @@ TEST(AnimatedGlb, SkinnedSkeletonFollowsTheBodyHierarchy) {
   const std::string path = testing::TempDir("glb_skin") + "/walk.glb";
   AnimationExportOptions options;
   options.gltf_layout = GltfLayout::kSkinned;
-  WriteAnimation(path, *a->animator, a->parts, options);
+  WriteAnimation(path, AnimatorFrames(*a->animator), a->parts, options);
   const tinygltf::Model model = LoadGlb(path);
   ASSERT_EQ(model.skins.size(), 1u);
   EXPECT_EQ(model.skins[0].joints.size(), static_cast<std::size_t>(kGroupCount));
@@ -149,7 +149,7 @@ TEST(AnimatedGlb, TimesFollowTheRateAndTheDataFrames) {
   const std::string path = testing::TempDir("glb_fps") + "/walk.glb";
   AnimationExportOptions options;
   options.rate_hz = 25;
-  WriteAnimation(path, *a->animator, a->parts, options);
+  WriteAnimation(path, AnimatorFrames(*a->animator), a->parts, options);
   const tinygltf::Model model = LoadGlb(path);
   const auto& sampler = model.animations.at(0).samplers.at(0);
   const std::vector<float> times = ReadFloats(model, sampler.input, 1);
@@ -170,7 +170,7 @@ TEST(AnimatedGlb, TimesFollowTheRateAndTheDataFrames) {
   AnimationOptions stride;
   stride.stride = 2;
   const RigidAnimator every_other(animated, a->data, stride);
-  WriteAnimation(path, every_other, a->parts, options);
+  WriteAnimation(path, AnimatorFrames(every_other), a->parts, options);
   const tinygltf::Model strided = LoadGlb(path);
   const std::vector<float> strided_times =
       ReadFloats(strided, strided.animations.at(0).samplers.at(0).input, 1);
