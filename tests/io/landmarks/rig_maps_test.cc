@@ -12,32 +12,16 @@
 
 #include "core/error.h"
 #include "io/text_reader.h"
+#include "tests/support/standing_joints.h"
 #include "tests/support/test_support.h"
 
 namespace mannequin {
 namespace {
 
 using ::mannequin::testing::MapPath;
+using ::mannequin::testing::StandingJoints;
 
 using ::mannequin::testing::ExpectErrorContaining;
-
-// Standing subject in scan axes (x front, y left, z up), metres.
-std::map<std::string, Eigen::Vector3d> StandingJoints() {
-  return {{"neck", {0, 0, 1.5}},
-          {"pelvis_torso", {0, 0, 1.05}},
-          {"right_shoulder", {0, -0.18, 1.42}},
-          {"left_shoulder", {0, 0.18, 1.42}},
-          {"right_elbow", {0, -0.2, 1.12}},
-          {"left_elbow", {0, 0.2, 1.12}},
-          {"right_wrist", {0, -0.22, 0.85}},
-          {"left_wrist", {0, 0.22, 0.85}},
-          {"right_hip", {0, -0.09, 0.92}},
-          {"left_hip", {0, 0.09, 0.92}},
-          {"right_knee", {0, -0.1, 0.5}},
-          {"left_knee", {0, 0.1, 0.5}},
-          {"right_ankle", {0, -0.1, 0.08}},
-          {"left_ankle", {0, 0.1, 0.08}}};
-}
 
 // A skin whose joints carry the names `map` gives them (".head" stripped), at the standing
 // positions, plus a few unmapped extra bones.
