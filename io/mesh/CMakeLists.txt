@@ -1,4 +1,4 @@
-mannequin_library(io_mesh DEPS mannequin::io mannequin::io_legacy mannequin::body mannequin::retarget TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
+mannequin_library(io_mesh DEPS mannequin::io mannequin::io_legacy mannequin::body TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
 # FBX and Collada go through a plugin loaded on first use (assimp_plugin.h says why).
 add_subdirectory(assimp)
 add_dependencies(io_mesh mannequin_assimp_plugin)
