@@ -1,8 +1,8 @@
 #include "workflows/landmarks.h"
 
-#include "workflows/body_in_scan.h"
 #include "io/landmarks/landmarks_writer.h"
 #include "io/render/mannequin_render.h"
+#include "workflows/body_in_scan.h"
 
 namespace mannequin {
 namespace {
