@@ -1,6 +1,7 @@
 // The CLI (through the workflows' declared outputs) and batch name a command's files the same
 // way: a render step the planner builds writes the residual chart where the planner expects
-// it, and animate declares the .glb where animate writes it.
+// it, segment and patches steps their folders and reports, animate declares the .glb where
+// animate writes it, and the demo names its job's files as the planner does.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,7 +11,9 @@
 #include "batch/plan.h"
 #include "workflows/animate.h"
 #include "workflows/demo.h"
+#include "workflows/patches.h"
 #include "workflows/render.h"
+#include "workflows/segment.h"
 
 namespace mannequin {
 namespace {
@@ -91,6 +94,40 @@ TEST(WorkflowOutputs, DemoDeclaresItsReportsAndThePlannersNamesOfTheJobsFiles) {
   EXPECT_EQ(OutputOf(outputs, "contact sheet"), job.outputs.preview);
   EXPECT_FALSE(job.outputs.residual_chart.empty());
   EXPECT_EQ(OutputOf(outputs, "residual chart"), job.outputs.residual_chart);
+}
+
+// The step of `job` named `name` (a test failure when there is none).
+const BatchStep& StepNamed(const BatchJob& job, const std::string& name) {
+  const auto it = std::find_if(job.steps.begin(), job.steps.end(),
+                               [&](const BatchStep& s) { return s.name == name; });
+  EXPECT_NE(it, job.steps.end()) << name;
+  return *it;
+}
+
+TEST(WorkflowOutputs, SegmentAndPatchesStepsWriteWhereTheBatchPlannerExpects) {
+  BatchManifest m;
+  m.path = "manifest.yaml";
+  m.output = "/tmp/out";
+  m.steps = {"segment", "patches", "animate"};
+  BatchSubject subject;
+  subject.name = "scan";
+  subject.mesh = "/data/body.obj";
+  subject.landmarks = "/data/body.yaml";
+  m.subjects = {subject};
+  m.motions = {BatchMotion{"walk", MotionKind::kData, "/data/walk.dat", "", {}}};
+  const BatchJob job = PlanBatch(m).at(0);
+  const BatchStep& cut = StepNamed(job, "segment");
+  SegmentRequest segment;
+  segment.out = ArgAfter(cut, "--out");
+  segment.report = ArgAfter(cut, "--report");
+  EXPECT_EQ(OutputOf(SegmentOutputs(segment), "mannequin"), job.outputs.mannequin);
+  EXPECT_EQ(OutputOf(SegmentOutputs(segment), "report"), job.outputs.reports.at(0));
+  const BatchStep& fit = StepNamed(job, "patches");
+  PatchesRequest patches;
+  patches.out = ArgAfter(fit, "--out");
+  patches.report = ArgAfter(fit, "--report");
+  EXPECT_EQ(OutputOf(PatchesOutputs(patches), "patches"), job.outputs.patches);
+  EXPECT_FALSE(job.outputs.patches.empty());
 }
 
 }  // namespace
