@@ -1,5 +1,7 @@
 // mannequin segment: cut a whole-body mesh into the 15 segment files (SPEC 6.7, 7).
-#include <filesystem>
+// The workflow is workflows/segment.h.
+#include "workflows/segment.h"
+
 #include <iostream>
 #include <optional>
 
@@ -7,136 +9,75 @@
 #include "app/commands.h"
 #include "app/file_options.h"
 #include "batch/cli_flags.h"
-#include "body/segmentation.h"
-#include "calib/scan_joints.h"
-#include "core/error.h"
-#include "io/atomic_file.h"
 #include "io/cli_values.h"
-#include "io/landmarks/body_in_scan.h"
-#include "io/legacy/mannequin_directory.h"
-#include "io/legacy/segment_file.h"
-#include "io/mesh/segment_colours.h"
-#include "io/render/mannequin_render.h"
-#include "io/report/segment_report.h"
+#include "workflows/body_in_scan.h"
 
 namespace mannequin::app {
-namespace {
-
-// The segments as align and calibrate will read them (each formatted as its file and parsed
-// back) through the one check they run on a mannequin directory (FindScanJoints): what it
-// refuses is not written.
-void CheckAsTheNextCommandWill(const std::string& out, const MannequinSegments& segments) {
-  MannequinSegments written;
-  for (int s = 0; s < kSegmentCount; ++s) {
-    written[s] = ParseSegmentFile(MannequinSegmentPath(out, s), FormatSegmentFile(segments[s]));
-  }
-  try {
-    FindScanJoints(written);
-  } catch (const Error& e) {
-    throw Error(
-        e.where(),
-        "the cut is no mannequin align and calibrate accept (nothing written): " + e.problem());
-  }
-}
-
-}  // namespace
 
 void AddSegmentCommand(CLI::App& root, int& exit_code) {
   struct Options {
-    std::string mesh, group, part, units, up, front, landmarks, joint_map, out, report, png, height;
-    std::optional<double> scale;
-    bool cap_holes = false;
+    SegmentRequest request;
+    std::string height;  // a length with its unit, parsed when the command runs
     bool keep_posture = false;
   };
   const auto [cmd, options] = AddCommand<Options>(
       root, cli::kSegmentCommand,
       "Cut a whole-body mesh into the 15 segment files (SPEC 6.7), posed to neutral first");
-  AddRequiredFile(cmd, cli::kMesh, options->mesh,
-                  "Body mesh (.obj, .ply, .glb, .gltf, .fbx, .dae, .zae)");
-  cmd->add_option("--group", options->group, "OBJ: read only this g/o group (MakeHuman: body)");
-  cmd->add_option("--part", options->part,
+  SegmentRequest& r = options->request;
+  AddRequiredFile(cmd, cli::kMesh, r.mesh, "Body mesh (.obj, .ply, .glb, .gltf, .fbx, .dae, .zae)");
+  cmd->add_option("--group", r.group, "OBJ: read only this g/o group (MakeHuman: body)");
+  cmd->add_option("--part", r.part,
                   "glTF, FBX, Collada: read only the mesh nodes of this name (the skin among "
                   "clothes and props; "
                   "default: the largest closed surface)");
-  cmd->add_option("--units", options->units,
+  cmd->add_option("--units", r.frame.units,
                   "Units of the mesh: m, dm, cm, mm, in, ft (default: the landmarks file's, else "
                   "the format's, else the one that makes the body's height 0.5-2.5 m, else m)");
-  cmd->add_option("--up", options->up,
+  cmd->add_option("--up", r.frame.up,
                   "Mesh axis pointing up: x, y, z, -x, -y, -z (default: from the skeleton, else "
                   "the body's shape: two legs at the bottom, the head on top; else the format's, "
                   "else z). Given, it is checked against them (a warning)");
-  cmd->add_option("--front", options->front,
+  cmd->add_option("--front", r.frame.front,
                   "Mesh axis the subject faces (default: from the skeleton, else where the "
                   "body's feet point, else the format's, else x)");
   cmd->add_option("--height", options->height,
                   "The body's stature, e.g. 1.75 or 175cm: scale the mesh to it (a body outside "
                   "0.5-3 m is refused without --height or --scale)");
-  cmd->add_option("--scale", options->scale,
+  cmd->add_option("--scale", r.scale,
                   "Factor on the mesh's coordinates after --units (instead of --height)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option(cli::kLandmarks, options->landmarks,
+  cmd->add_option(cli::kLandmarks, r.landmarks,
                   "Joint landmarks: landmarks .yaml, MakeHuman .mhskel, a rigged mesh, or "
                   "'auto' to estimate them from the mesh's shape (default: the mesh's own "
                   "skin, else estimated from the mesh's shape, see `mannequin landmarks`)")
       ->check(ExistingFileOrWordCheck(kEstimateLandmarks));
-  cmd->add_option("--joint-map", options->joint_map,
+  cmd->add_option("--joint-map", r.joint_map,
                   "Canonical joint -> skeleton joint names (default: MakeHuman's rig for "
                   ".mhskel; for a skin, the built-in rig map its joint names fit)")
       ->check(ExistingFileCheck());
-  cmd->add_option(cli::kOut, options->out, "Output folder for the 15 <segment>.seg files")
-      ->required();
-  cmd->add_option(cli::kReport, options->report, "Write the JSON report here");
-  cmd->add_flag("--cap-holes", options->cap_holes, "Close holes of the input (eyes, mouth) first");
+  cmd->add_option(cli::kOut, r.out, "Output folder for the 15 <segment>.seg files")->required();
+  cmd->add_option(cli::kReport, r.report, "Write the JSON report here");
+  cmd->add_flag("--cap-holes", r.segmentation.cap_holes,
+                "Close holes of the input (eyes, mouth) first");
   cmd->add_flag("--keep-posture", options->keep_posture,
                 "Do not rotate the arms to horizontal (the mesh is already neutral)");
-  cmd->add_option("--png", options->png,
+  cmd->add_option("--png", r.png,
                   "Picture of the segmented mannequin (front and side, a colour per segment, "
                   "edge centroids as dots, landmarks as crosses)");
   OnRun(cmd, options, exit_code, [](Options& o) {
-    BodyInScan body = LoadBodyInScan(
-        {o.mesh, o.group, FrameFlags{o.units, o.up, o.front}, o.landmarks, o.joint_map,
-         o.height.empty() ? std::nullopt : std::optional(ParseLength(o.height, "--height")),
-         o.scale, o.part});
-    const SegmentInputs inputs{
-        o.mesh,           o.group,          body.frame.units,    body.frame.up,
-        body.frame.front, body.input_nodes, body.input_polygons, body.landmarks_path,
-        body.notes};
-    for (const auto& w : body.frame.warnings) std::cerr << "mannequin: warning: " << w << "\n";
-    for (const auto& n : inputs.notes) std::cerr << "mannequin: note: " << n << "\n";
-
-    SegmentOptions segmentation;
-    segmentation.cap_holes = o.cap_holes;
-    segmentation.neutral_posture = !o.keep_posture;
-    const Segmentation result = SegmentBody(body.mesh, body.landmarks, segmentation);
-
-    CheckAsTheNextCommandWill(o.out, result.segments);
-    WriteMannequinDirectory(o.out, result.segments);
-    if (!o.report.empty()) WriteStringAtomically(o.report, SegmentReportJson(inputs, result));
-    if (!o.png.empty()) {
-      std::vector<Mesh> meshes;
-      meshes.reserve(kSegmentCount);
-      RenderScene scene;
-      for (int s = 0; s < kSegmentCount; ++s) meshes.push_back(result.segments[s].WorldMesh());
-      for (int s = 0; s < kSegmentCount; ++s) {
-        scene.parts.push_back({std::string(kSegmentNames[s]), &meshes[s],
-                               SegmentColour(kSegmentNames[s], result.segments[s].control_points)});
-      }
-      for (const JointCut& j : result.joints) {
-        scene.joint_centres.push_back(j.centroid);
-        scene.targets.push_back(j.landmark);
-      }
-      scene.caption = "segmented: " + o.mesh;
-      scene.joint_centres_label = "edge centroid";
-      scene.targets_label = "landmark";
-      WritePng(o.png, RenderScene8(scene, RenderOptions{}));
-    }
-    std::cout << SegmentSummary(result);
-    for (const auto& w : result.warnings) std::cerr << "mannequin: warning: " << w << "\n";
-    const std::vector<std::string> open = OpenJointEdges(result);
-    for (const auto& name : open) {
+    SegmentRequest& request = o.request;
+    if (!o.height.empty()) request.height = ParseLength(o.height, "--height");
+    request.segmentation.neutral_posture = !o.keep_posture;
+    WorkflowLog log;
+    log.on_warning = [](const std::string& w) { PrintWarnings({w}); };
+    log.on_note = [](const std::string& n) { std::cerr << "mannequin: note: " << n << "\n"; };
+    const SegmentResult result = RunSegment(request, log);
+    std::cout << SegmentSummary(result.cut);
+    PrintWarnings(result.cut.warnings);
+    for (const auto& name : result.open_edges) {
       std::cerr << "mannequin: " << name << " edge is not one closed loop\n";
     }
-    return open.empty() ? 0 : 1;
+    return result.open_edges.empty() ? 0 : 1;
   });
 }
 
