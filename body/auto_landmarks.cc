@@ -573,7 +573,16 @@ class Estimator {
     // below it, and the centre lies about one arm radius (length / 2 pi of the last arm
     // section) further in. Between the two the share of the radius is sin(elevation) /
     // sin(45 deg), clamped to [0, 1]: an interpolation checked on a T-pose (SMPL) and an
-    // A-pose (MakeHuman, against its skeleton), not a published rule.
+    // A-pose (MakeHuman, against its skeleton), not a published rule. Measured against
+    // bodies with known joints (2026-12-24, along the upper arm's axis of section centroids):
+    // 1.5 cm distal of MakeHuman's upperarm01, 1.4-1.7 cm from the synthetic mannequin's
+    // shoulders in a T-pose and with its arms lowered 40 deg. male_base_mesh.glb's rig puts
+    // upper_arm.head 6.3 cm above that axis and 2.0 cm under the skin, less than the humeral
+    // head's radius (24 mm, Iannotti et al., JBJS 1992): not the centre of a humeral head, so no
+    // point on the arm's axis comes within 4 cm of it (this estimate: 6.3 cm; its lateral
+    // place, at the chest wall under the axilla, agrees with the rig's within 1 cm). A sagittal
+    // plane moved medially along the axis to the chest wall (the axilla's apex in any arm
+    // elevation) was tried: the glb unchanged, MakeHuman's shoulder 2.3 cm off (1.4 here).
     const Station& armpit = arm.back();
     const Vector3d inward =
         (armpit.centroid - StationAt(arm, armpit.along - 0.05 * h).centroid).normalized();

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -40,9 +41,13 @@ struct BarFigures {
   std::array<double, kJointCount> core_error{};                // m, after the rigid fit
 };
 
-// The figures, and a failure for each one over its bar, `what` naming the body.
+// The figures, and a failure for each one over its bar, `what` naming the body. A joint in
+// `excused` (a body's own joint that is no anatomical centre, the test says why) is measured
+// and printed but not held to its bar, nor are the limb links it ends.
 inline BarFigures ExpectWithinIssueBars(const JointPoints& estimated, const JointPoints& truth,
-                                        const std::string& what) {
+                                        const std::string& what,
+                                        const std::vector<int>& excused = {}) {
+  auto held = [&](int j) { return std::find(excused.begin(), excused.end(), j) == excused.end(); };
   BarFigures figures;
   for (int side = 0; side < kSideCount; ++side) {
     const std::array<std::pair<int, int>, 3> links = {
@@ -53,8 +58,10 @@ inline BarFigures ExpectWithinIssueBars(const JointPoints& estimated, const Join
       const auto [a, b] = links[k];
       const double error = (estimated[a] - estimated[b]).norm() - (truth[a] - truth[b]).norm();
       figures.link_error[side][k] = error;
-      EXPECT_LE(std::abs(error), kLimbLinkBar)
-          << what << ": " << kJoints[a].name << " - " << kJoints[b].name << " link";
+      if (held(a) && held(b)) {
+        EXPECT_LE(std::abs(error), kLimbLinkBar)
+            << what << ": " << kJoints[a].name << " - " << kJoints[b].name << " link";
+      }
     }
   }
   Eigen::Matrix<double, 3, kCoreJoints.size()> from, to;
@@ -69,8 +76,10 @@ inline BarFigures ExpectWithinIssueBars(const JointPoints& estimated, const Join
         (true_from_estimated * estimated[j].homogeneous()).template head<3>();
     figures.core_error[j] = (fitted - truth[j]).norm();
     const bool shoulder = j == kRightShoulderJoint || j == kLeftShoulderJoint;
-    EXPECT_LE(figures.core_error[j], shoulder ? kShoulderBar : kCoreJointBar)
-        << what << ": " << kJoints[j].name << " after the rigid fit of the core";
+    if (held(j)) {
+      EXPECT_LE(figures.core_error[j], shoulder ? kShoulderBar : kCoreJointBar)
+          << what << ": " << kJoints[j].name << " after the rigid fit of the core";
+    }
   }
   if (std::getenv("MANNEQUIN_PRINT_BARS")) {
     std::printf("%s: links (cm) R %+.1f %+.1f %+.1f L %+.1f %+.1f %+.1f; core (cm)", what.c_str(),

@@ -103,3 +103,68 @@ TEST(SegmentKnownJointsCli, SyntheticAPoseMirroredAndTurnedIsWithinTheIssuesBars
 
 }  // namespace
 }  // namespace mannequin
+
+namespace mannequin {
+namespace {
+
+using ::mannequin::testing::SharedDataPath;
+
+// segment on `mesh` with its own joints (`truth_flags`, e.g. a skeleton file; none: the skin)
+// and with `--landmarks auto`: the estimate against the body's own joints within the bars but
+// for the `excused` joints. Returns the report of the run with the body's own joints.
+nlohmann::json ExpectSharedBodyWithinBars(const std::string& mesh,
+                                          const std::vector<std::string>& truth_flags,
+                                          const std::string& what,
+                                          const std::vector<int>& excused = {}) {
+  const std::string dir = TempDir("segment_known_" + what);
+  std::vector<std::string> own = {"segment",  "--mesh",         mesh, "--out", dir + "/own",
+                                  "--report", dir + "/own.json"};
+  own.insert(own.end(), truth_flags.begin(), truth_flags.end());
+  auto r = RunCli(own);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli({"segment", "--mesh", mesh, "--landmarks", "auto", "--out", dir + "/auto", "--report",
+              dir + "/auto.json"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  if (r.exit_code != 0) return nlohmann::json();
+  const nlohmann::json truth = ReadJson(dir + "/own.json");
+  ExpectWithinIssueBars(ReportLandmarks(ReadJson(dir + "/auto.json")), ReportLandmarks(truth), what,
+                        excused);
+  return truth;
+}
+
+TEST(SegmentKnownJointsCli, MakeHumanWithoutItsSkeletonIsWithinTheIssuesBars) {
+  const std::string obj = SharedDataPath("makehuman/base.obj");
+  const std::string skel = SharedDataPath("makehuman/default.mhskel");
+  MANNEQUIN_REQUIRE_SHARED_DATA(obj);
+  MANNEQUIN_REQUIRE_SHARED_DATA(skel);
+  ExpectSharedBodyWithinBars(obj, {"--landmarks", skel}, "makehuman");
+}
+
+// The glb's rig is held to the bars but for two joints that are no anatomical centres
+// (measured 2026-12-24, figures of the estimate in body/auto_landmarks.cc):
+//  - upper_arm.head (the shoulders, and so the shoulder-elbow links) lies 6.3 cm above the upper
+//    arm's axis of section centroids and 2.2 cm under the skin, less than the humeral head's
+//    radius (24 mm): segment itself warns that it is off the limb's axis. The estimate, on the
+//    axis, is 6.3 cm from it after the rigid fit, the link 5.2 cm short (bars 4 and 3 cm).
+//  - spine.001.head (pelvis_torso) lies 8.5 cm above the rig's hips, MakeHuman's spine03 14 cm,
+//    the estimate (0.60 H) 19 cm: 10.1 cm after the rigid fit (bar 6 cm), a convention of
+//    where the torso/pelvis edge goes that this rig does not share; not resolved here.
+TEST(SegmentKnownJointsCli, GlbWithoutItsRigIsWithinTheIssuesBarsWhereItsRigIsAnatomical) {
+  const std::string glb = SharedDataPath("bodies/male_base_mesh.glb");
+  MANNEQUIN_REQUIRE_SHARED_DATA(glb);
+  const nlohmann::json rig = ExpectSharedBodyWithinBars(
+      glb, {}, "glb", {kRightShoulderJoint, kLeftShoulderJoint, kPelvisTorsoJoint});
+  ASSERT_FALSE(rig.is_null());
+  constexpr double kHumeralHeadRadius = 0.024;  // m, Iannotti et al. (JBJS 1992)
+  for (int j : kShoulderJoints) {
+    EXPECT_LT(rig["joints"][j]["landmark_depth"].get<double>(), kHumeralHeadRadius);
+  }
+  int off_axis = 0;
+  for (const auto& w : rig["warnings"])
+    off_axis += w.get<std::string>().find("_shoulder: the landmark lies") != std::string::npos &&
+                w.get<std::string>().find("off the limb's axis") != std::string::npos;
+  EXPECT_EQ(off_axis, 2) << rig["warnings"];
+}
+
+}  // namespace
+}  // namespace mannequin
