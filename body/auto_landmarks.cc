@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "body/body_model.h"
+#include "body/edge_loops.h"
 #include "body/plane_cut.h"
 #include "core/error.h"
 
@@ -619,6 +620,31 @@ class Estimator {
   std::array<std::vector<Station>, 2> legs_, arms_;
 };
 
+// A hole longer around than a wrist (about 0.1 of the stature; an eye or a mouth is smaller)
+// means an open shell: clothes without the body inside, a scan cut off at the neck or the
+// hem. Its sections would be open curves, so the estimate refuses it, naming the hole.
+void RefuseOpenShell(const Mesh& mesh) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Vector3d& p : mesh.nodes) {
+    lo = std::min(lo, p.z());
+    hi = std::max(hi, p.z());
+  }
+  const double largest_hole = 0.1 * (hi - lo);
+  for (const EdgeLoop& loop : FindEdgeLoops(mesh).loops) {
+    if (loop.length <= largest_hole) continue;
+    std::ostringstream at;
+    at.setf(std::ios::fixed);
+    at.precision(2);
+    at << "(" << loop.centroid.x() + 0.0 << ", " << loop.centroid.y() + 0.0 << ", "
+       << loop.centroid.z() + 0.0 << ") m";
+    throw Error("landmarks: the mesh is an open shell: a hole " + Cm(loop.length) + " around at " +
+                at.str() +
+                " (a neckline, a sleeve or a hem?); a closed body surface is expected (holes up "
+                "to " +
+                Cm(largest_hole) + " around, eyes and mouth, are accepted)");
+  }
+}
+
 }  // namespace
 
 void AutoLandmarkOptions::Check() const {
@@ -633,6 +659,7 @@ AutoLandmarks EstimateLandmarks(const Mesh& mesh, const AutoLandmarkOptions& opt
     throw Error("landmarks: the mesh has " + std::to_string(mesh.polygons.size()) +
                 " polygons; a body surface has hundreds at least");
   }
+  RefuseOpenShell(mesh);
   Estimator estimator(mesh, options);
   return estimator.Run();
 }

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "body/patches.h"
 #include "body/segmentation.h"
 #include "body/synth_mannequin.h"
 #include "calib/scan_joints.h"
@@ -51,13 +52,21 @@ Mesh Mapped(const Mesh& mesh, const Eigen::Matrix3d& input_from_scan, double sca
 }
 
 // What a later command sees: the directory passes align's and calibrate's one check, stands
-// 1.4-2.1 m tall, and has its left segments at +y (scan axes).
+// 1.4-2.1 m tall, has its left segments at +y and its feet pointing forward (+x: the foot's
+// nodes in front of its ankle edge, scan axes).
 void ExpectUsableMannequin(const std::string& dir, const nlohmann::json& report) {
   const MannequinSegments segments = ReadMannequinDirectory(dir);
   ScanJoints scan;
   ASSERT_NO_THROW(scan = FindScanJoints(segments));
   EXPECT_GE(scan.stature, 1.4);
   EXPECT_LE(scan.stature, 2.1);
+  for (int side = 0; side < kSideCount; ++side) {
+    const Mesh foot = segments[kFootSegments[side]].WorldMesh();
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d& p : foot.nodes) mean += p;
+    mean /= static_cast<double>(foot.nodes.size());
+    EXPECT_GT(mean.x(), scan.centroid[kAnkleJoints[side]].x()) << "foot " << side;
+  }
   for (int j = 0; j < kJointCount; ++j) {
     const std::string name(kJoints[j].name);
     if (name.starts_with("left_")) {
@@ -457,10 +466,12 @@ namespace {
 
 // The MakeHuman base mesh whole (154 parts: the skin, clothes helpers, joint cubes), in
 // decimetres, +Y up, +Z front, with no flag beyond --mesh --out: skin, units and axes are read
-// from the body.
+// from the body; align to CMU 131_01 frame 0 at RMS <= 5 mm (measured 2026-12-24: 1.7 mm).
 TEST(SegmentWildCli, MakeHumanWholeObjFromMeshAndOutAlone) {
   const std::string obj = SharedDataPath("makehuman/base.obj");
+  const std::string bvh = SharedDataPath("cmu/131_01.bvh");
   MANNEQUIN_REQUIRE_SHARED_DATA(obj);
+  MANNEQUIN_REQUIRE_SHARED_DATA(bvh);
   const std::string dir = TempDir("segment_wild_makehuman");
   const auto r =
       RunCli({"segment", "--mesh", obj, "--out", dir + "/out", "--report", dir + "/report.json"});
@@ -470,6 +481,80 @@ TEST(SegmentWildCli, MakeHumanWholeObjFromMeshAndOutAlone) {
   EXPECT_EQ(report["mesh"]["up"], "y");
   EXPECT_EQ(report["mesh"]["front"], "z");
   ExpectUsableMannequin(dir + "/out", report);
+  const auto aligned =
+      RunCli({"align", "--mannequin", dir + "/out", "--targets", bvh, "--map", "cmu", "--frame",
+              "0", "--out", dir + "/aligned", "--report", dir + "/align.json"});
+  ASSERT_EQ(aligned.exit_code, 0) << aligned.err;
+  EXPECT_LE(ReadJson(dir + "/align.json")["rms"].get<double>(), 0.005);
+}
+
+}  // namespace
+}  // namespace mannequin
+
+namespace mannequin {
+namespace {
+
+// Issue 25's "must reach" on the rigged glb as a user runs it, with no flag beyond --mesh --out:
+// its own rig, and without it (--landmarks auto); each output usable (stature, feet +x, left +y,
+// every joint edge one closed loop shared by its two segments) and aligned to CMU 131_01 frame 0
+// at RMS <= 5 mm (measured 2026-12-24: rig 2.6 mm).
+TEST(SegmentWildCli, GlbFromMeshAndOutAloneIsUsableAndAlignsToTheCmuWalk) {
+  const std::string glb = SharedDataPath("bodies/male_base_mesh.glb");
+  const std::string bvh = SharedDataPath("cmu/131_01.bvh");
+  MANNEQUIN_REQUIRE_SHARED_DATA(glb);
+  MANNEQUIN_REQUIRE_SHARED_DATA(bvh);
+  const std::string dir = TempDir("segment_wild_glb_user");
+  for (const std::string route : {"rig", "auto"}) {
+    std::vector<std::string> args = {"segment",
+                                     "--mesh",
+                                     glb,
+                                     "--out",
+                                     dir + "/" + route,
+                                     "--report",
+                                     dir + "/" + route + ".json"};
+    if (route == "auto") args.insert(args.end(), {"--landmarks", "auto"});
+    auto r = RunCli(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ExpectUsableMannequin(dir + "/" + route, ReadJson(dir + "/" + route + ".json"));
+    r = RunCli({"align", "--mannequin", dir + "/" + route, "--targets", bvh, "--map", "cmu",
+                "--frame", "0", "--out", dir + "/" + route + "_aligned", "--report",
+                dir + "/" + route + "_align.json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_LE(ReadJson(dir + "/" + route + "_align.json")["rms"].get<double>(), 0.005) << route;
+  }
+}
+
+// The refusals a user meets (issue 25): an open clothed shell (the synthetic body without the
+// top of its head: a 56 cm hole) and a statue in a dress (a person-sized ellipsoid: no two
+// legs) exit 2 in under a second with one line saying what is expected, writing nothing.
+TEST(SegmentWildCli, OpenShellAndBodyWithoutLegsAreRefusedInOneLine) {
+  const std::string dir = TempDir("segment_wild_refusals");
+  const Mesh& body = SyntheticBody();
+  Mesh open = body;
+  open.polygons.clear();
+  for (const Polygon& p : body.polygons) {
+    bool top = true;
+    for (int k = 0; k < p.size; ++k) top = top && body.nodes[p.nodes[k]].z() > 1.62;
+    if (!top) open.polygons.push_back(p);
+  }
+  WriteObjFile(dir + "/open.obj", open);
+  Mesh dress = EllipsoidMesh(Eigen::Vector3d(0.2, 0.3, 0.85), 48);
+  for (Eigen::Vector3d& p : dress.nodes) p.z() += 0.85;
+  WriteObjFile(dir + "/dress.obj", dress);
+  for (const auto& [name, expected] :
+       {std::pair<std::string, std::string>{"open", "a closed body surface is expected"},
+        std::pair<std::string, std::string>{"dress", "no two legs"}}) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto r =
+        RunCli({"segment", "--mesh", dir + "/" + name + ".obj", "--out", dir + "/" + name});
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_TRUE(Contains(r.err, expected)) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_LT(seconds, 1.0) << name;  // the issue's bar for a refusal
+    EXPECT_FALSE(std::filesystem::exists(dir + "/" + name)) << name;
+  }
 }
 
 }  // namespace
