@@ -535,7 +535,10 @@ class Estimator {
   // the joint; the point nearest both. Only for a bend of more than 20 deg: an extended elbow
   // already has a carrying angle of 10-15 deg between forearm and upper arm, and a T-pose arm's
   // centroid track bends 3 deg (SMPL). MakeHuman's A-pose arm bends 37 deg: its elbow-wrist link
-  // is then 2.0 cm short of its skeleton's, 4.5 cm at the waist.
+  // is then 2.0 cm short of its skeleton's, 4.5 cm at the waist. Each line spans a third of a
+  // forearm (0.146 H / 3) at least: over a few stations the last one, half merged with the
+  // torso at the armpit, tilted a straight slender arm's upper line by 23 deg (the synthetic
+  // mannequin thinned to 0.8 front to back, 0.9 across).
   std::optional<Vector3d> ElbowBend(const std::vector<Station>& arm, double wrist,
                                     double shoulder) const {
     std::size_t begin = 0, end = arm.size();
@@ -543,9 +546,14 @@ class Estimator {
     while (end > begin && arm[end - 1].along > shoulder) --end;
     const std::size_t kMin = 5;  // stations on each side of the split
     if (end < begin + 2 * kMin) return std::nullopt;
+    const double min_span = kForearm * height_ / 3.0;
     double best = std::numeric_limits<double>::infinity();
     FittedLine forearm, upper;
     for (std::size_t split = begin + kMin; split + kMin <= end; ++split) {
+      if (arm[split].along - arm[begin].along < min_span ||
+          arm[end - 1].along - arm[split].along < min_span) {
+        continue;
+      }
       const FittedLine a = FitLine(arm, begin, split + 1), b = FitLine(arm, split, end);
       if (a.residual + b.residual < best) {
         best = a.residual + b.residual;

@@ -30,13 +30,21 @@ using ::mannequin::testing::ReportLandmarks;
 using ::mannequin::testing::RunCli;
 using ::mannequin::testing::TempDir;
 
-// The synthetic body with each arm lowered by `degrees` about its true shoulder centre (scan
-// axes), blended over the direction seen from the shoulder as the SMPL A-pose test does (full
-// from lateral to 10 degrees above it, smoothstep to none straight down and at 170 degrees), so
-// the surface stays one closed surface.
-Mesh SyntheticBody(double degrees) {
+// The synthetic body's true joint centres with its build (scan axes) scaled by `build`.
+JointPoints SyntheticCentres(const Eigen::Vector3d& build) {
+  JointPoints truth = SyntheticJointCentres();
+  for (Eigen::Vector3d& p : truth) p = build.cwiseProduct(p);
+  return truth;
+}
+
+// The synthetic body, its build (scan axes) scaled by `build`, then each arm lowered by
+// `degrees` about its true shoulder centre, blended over the direction seen from the shoulder
+// as the SMPL A-pose test does (full from lateral to 10 degrees above it, smoothstep to none
+// straight down and at 170 degrees), so the surface stays one closed surface.
+Mesh SyntheticBody(double degrees, const Eigen::Vector3d& build) {
   Mesh body = WeldSegments(GenerateSyntheticMannequin().segments);
-  const JointPoints truth = SyntheticJointCentres();
+  for (Eigen::Vector3d& p : body.nodes) p = build.cwiseProduct(p);
+  const JointPoints truth = SyntheticCentres(build);
   for (int side = 0; side < kSideCount; ++side) {
     const double lateral = side == 0 ? -1.0 : 1.0;
     const Eigen::Vector3d s = truth[kShoulderJoints[side]];
@@ -63,6 +71,7 @@ Mesh SyntheticBody(double degrees) {
 struct Variant {
   const char* name;
   double lowered_deg;         // arms below horizontal
+  Eigen::Vector3d build;      // front-back, across, up factors before the arms are lowered
   double scale;               // stature 1.75 m x scale
   Eigen::Matrix3d from_scan;  // file axes from scan axes
 };
@@ -71,7 +80,7 @@ struct Variant {
 // generator's true joint centres (scaled) within the issue's bars, every edge one closed loop.
 void ExpectVariantWithinBars(const Variant& variant) {
   const std::string dir = TempDir(std::string("segment_known_") + variant.name);
-  Mesh body = SyntheticBody(variant.lowered_deg);
+  Mesh body = SyntheticBody(variant.lowered_deg, variant.build);
   for (Eigen::Vector3d& p : body.nodes) p = variant.scale * (variant.from_scan * p);
   WriteObjFile(dir + "/body.obj", body);
   const auto r = RunCli({"segment", "--mesh", dir + "/body.obj", "--out", dir + "/out", "--report",
@@ -79,7 +88,7 @@ void ExpectVariantWithinBars(const Variant& variant) {
   ASSERT_EQ(r.exit_code, 0) << variant.name << ": " << r.err;
   const nlohmann::json report = ReadJson(dir + "/report.json");
   ExpectSharedLoops(dir + "/out", report);
-  JointPoints truth = SyntheticJointCentres();
+  JointPoints truth = SyntheticCentres(variant.build);
   for (Eigen::Vector3d& p : truth) p *= variant.scale;
   ExpectWithinIssueBars(ReportLandmarks(report), truth, variant.name);
 }
@@ -91,14 +100,28 @@ Eigen::Matrix3d YUpFacingMinusZ() {
   return m;
 }
 
+const Eigen::Vector3d kAsBuilt(1, 1, 1);
+
 TEST(SegmentKnownJointsCli, SyntheticTPoseRescaledAndTurnedIsWithinTheIssuesBars) {
-  ExpectVariantWithinBars({"tpose_yup_1.1", 0.0, 1.1, YUpFacingMinusZ()});
+  ExpectVariantWithinBars({"tpose_yup_1.1", 0.0, kAsBuilt, 1.1, YUpFacingMinusZ()});
 }
 
 TEST(SegmentKnownJointsCli, SyntheticAPoseMirroredAndTurnedIsWithinTheIssuesBars) {
-  ExpectVariantWithinBars(
-      {"apose_mirrored_0.9", 40.0, 0.9, Eigen::Vector3d(-1, 1, 1).asDiagonal().toDenseMatrix()});
-  ExpectVariantWithinBars({"apose_yup_1.05", 40.0, 1.05, YUpFacingMinusZ()});
+  ExpectVariantWithinBars({"apose_mirrored_0.9", 40.0, kAsBuilt, 0.9,
+                           Eigen::Vector3d(-1, 1, 1).asDiagonal().toDenseMatrix()});
+  ExpectVariantWithinBars({"apose_yup_1.05", 40.0, kAsBuilt, 1.05, YUpFacingMinusZ()});
+}
+
+// Other builds: slender (0.8 front to back, 0.9 across: its straight T-pose arm was taken for a
+// bent one, 23 deg, before each of ElbowBend's lines had to span a third of a forearm, and the
+// shoulder cut then enclosed the elbow) and broad (1.3 front to back, 1.15 across), in a T-pose
+// and an A-pose (45 deg).
+TEST(SegmentKnownJointsCli, SyntheticSlenderAndBroadBuildsAreWithinTheIssuesBars) {
+  const Eigen::Matrix3d z_up = Eigen::Matrix3d::Identity();
+  for (const double lowered : {0.0, 45.0}) {
+    ExpectVariantWithinBars({"slender", lowered, Eigen::Vector3d(0.8, 0.9, 1.0), 1.0, z_up});
+    ExpectVariantWithinBars({"broad", lowered, Eigen::Vector3d(1.3, 1.15, 1.0), 1.0, z_up});
+  }
 }
 
 }  // namespace
