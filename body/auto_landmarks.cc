@@ -390,21 +390,41 @@ class Estimator {
     return knee_z;
   }
 
+  // The leg's axis at height z (see PlaceLegJoints' ankle).
+  Vector3d OnShankAxis(const std::vector<Station>& leg, const Station& shank, double z) {
+    std::size_t begin = 0, end = leg.size();
+    while (begin < leg.size() && leg[begin].along < 0.02 * height_) ++begin;
+    while (end > begin && leg[end - 1].along > 0.12 * height_) --end;
+    if (end >= begin + 3) {
+      const FittedLine line = FitLine(leg, begin, end);
+      if (std::abs(line.direction.z()) > 0.5) {
+        return line.centre + (z - line.centre.z()) / line.direction.z() * line.direction;
+      }
+    }
+    const Vector3d near(shank.centroid.x(), shank.centroid.y(), z);
+    const std::vector<Section> at = Horizontal(z);
+    const int a = SectionAt(at, near, Vector3d::UnitZ());
+    Vector3d out = a < 0 ? near : at[a].centroid;
+    out.z() = z;
+    return out;
+  }
+
   void PlaceLegJoints() {
     for (int side = 0; side < 2; ++side) {
       const std::vector<Station>& leg = legs_[side];
       const double base = floor_ + 0.05 * height_;
       (void)base;
       // Ankle: at the anthropometric ankle height (the narrowest section of the shank lies
-      // higher, above the malleoli), in the section around the shank's narrowest centroid.
+      // higher, above the malleoli), on the shank's axis (the talocrural centre lies between
+      // the malleoli, on the tibia's line): the line through the leg's section centroids 2-12 %
+      // of the stature above the start of its track, where heel and instep are not yet in the
+      // section. The section at the ankle's own height takes them in: its centroid lay 1.9 and
+      // 2.0 cm in front of MakeHuman's and the glb's ankles (0.5 and 0.9 cm on the axis,
+      // 2026-12-24). Without three such stations: the section around the shank's narrowest.
       const Station& shank = Narrowest(leg, 0.0, 0.15 * height_);
       const double ankle_z = floor_ + kAnkleHeight * height_;
-      const std::vector<Section> at_ankle = Horizontal(ankle_z);
-      const Vector3d shank_axis(shank.centroid.x(), shank.centroid.y(), ankle_z);
-      const int a = SectionAt(at_ankle, shank_axis, Vector3d::UnitZ());
       Station ankle = shank;
-      ankle.centroid = a < 0 ? shank_axis : at_ankle[a].centroid;
-      ankle.centroid.z() = ankle_z;
+      ankle.centroid = OnShankAxis(leg, shank, ankle_z);
       const double hip_z = floor_ + kHipHeight * height_;
       const Station& thigh = StationAt(leg, out_.crotch.z() - 0.02 * height_ - base);
       // Hip height: the anthropometric one, but no higher than the crotch plus 0.8 of the
