@@ -650,16 +650,22 @@ class Estimator {
 
 // A hole longer around than a wrist (about 0.1 of the stature; an eye or a mouth is smaller)
 // means an open shell: clothes without the body inside, a scan cut off at the neck or the
-// hem. Its sections would be open curves, so the estimate refuses it, naming the hole.
+// hem. Its sections would be open curves, so the estimate refuses it, naming the hole. Holes
+// below 5 % of the stature (open soles) are left to segment's --cap-holes: no section used
+// here reaches them.
 void RefuseOpenShell(const Mesh& mesh) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const Vector3d& p : mesh.nodes) {
     lo = std::min(lo, p.z());
     hi = std::max(hi, p.z());
   }
-  const double largest_hole = 0.1 * (hi - lo);
+  const double largest_hole = 0.1 * (hi - lo), soles = lo + 0.05 * (hi - lo);
   for (const EdgeLoop& loop : FindEdgeLoops(mesh).loops) {
     if (loop.length <= largest_hole) continue;
+    // Open soles (a scan that did not see under the feet) lie below the sections used.
+    bool below_sections = true;
+    for (int v : loop.nodes) below_sections = below_sections && mesh.nodes[v].z() < soles;
+    if (below_sections) continue;
     std::ostringstream at;
     at.setf(std::ios::fixed);
     at.precision(2);

@@ -526,7 +526,8 @@ TEST(SegmentWildCli, GlbFromMeshAndOutAloneIsUsableAndAlignsToTheCmuWalk) {
 
 // The refusals a user meets (issue 25): an open clothed shell (the synthetic body without the
 // top of its head: a 56 cm hole) and a statue in a dress (a person-sized ellipsoid: no two
-// legs) exit 2 in under a second with one line saying what is expected, writing nothing.
+// legs) exit 2 in under a second with one line saying what is expected, writing nothing; open
+// soles are accepted.
 TEST(SegmentWildCli, OpenShellAndBodyWithoutLegsAreRefusedInOneLine) {
   const std::string dir = TempDir("segment_wild_refusals");
   const Mesh& body = SyntheticBody();
@@ -555,6 +556,22 @@ TEST(SegmentWildCli, OpenShellAndBodyWithoutLegsAreRefusedInOneLine) {
     EXPECT_LT(seconds, 1.0) << name;  // the issue's bar for a refusal
     EXPECT_FALSE(std::filesystem::exists(dir + "/" + name)) << name;
   }
+  // Open soles (a scan that did not see under the feet, 52 cm holes) are no open shell: below
+  // the sections the estimate uses, they are reported as holes of the feet.
+  Mesh soles = body;
+  soles.polygons.clear();
+  for (const Polygon& p : body.polygons) {
+    bool floor = true;
+    for (int k = 0; k < p.size; ++k) floor = floor && body.nodes[p.nodes[k]].z() < 0.005;
+    if (!floor) soles.polygons.push_back(p);
+  }
+  WriteObjFile(dir + "/soles.obj", soles);
+  const auto r = RunCli({"segment", "--mesh", dir + "/soles.obj", "--out", dir + "/soles",
+                         "--report", dir + "/soles.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json report = ReadJson(dir + "/soles.json");
+  EXPECT_EQ(report["holes"].size(), 2u) << report["holes"];
+  ExpectUsableMannequin(dir + "/soles", report);
 }
 
 }  // namespace
