@@ -48,5 +48,41 @@ TEST(AutoLandmarks, ShapesThatAreNoBodyAreRefused) {
   EXPECT_THROW(bad.Check(), Error);
 }
 
+// The welded synthetic body without the polygons whose nodes all satisfy `drop`.
+template <typename Drop>
+Mesh SyntheticWithout(Drop drop) {
+  const Mesh body = WeldSegments(GenerateSyntheticMannequin().segments);
+  Mesh out = body;
+  out.polygons.clear();
+  for (const Polygon& p : body.polygons) {
+    bool dropped = true;
+    for (int k = 0; k < p.size; ++k) dropped = dropped && drop(body.nodes[p.nodes[k]]);
+    if (!dropped) out.polygons.push_back(p);
+  }
+  return out;
+}
+
+TEST(AutoLandmarks, OpenShellIsRefusedNamingItsHoleButOpenSolesAreNot) {
+  // The top of the head open (a 56 cm hole, over 0.1 of the stature): an open shell.
+  const Mesh open = SyntheticWithout([](const Eigen::Vector3d& p) { return p.z() > 1.62; });
+  try {
+    EstimateLandmarks(open);
+    FAIL() << "an open shell was taken for a body";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("open shell: a hole 56.5 cm around"), std::string::npos)
+        << e.what();
+  }
+  // The soles open (below 5 % of the stature): estimated as the closed body is.
+  const Mesh soles = SyntheticWithout([](const Eigen::Vector3d& p) { return p.z() < 0.005; });
+  const AutoLandmarks closed =
+      EstimateLandmarks(WeldSegments(GenerateSyntheticMannequin().segments));
+  const AutoLandmarks found = EstimateLandmarks(soles);
+  constexpr double kSameEstimate = 1e-3;  // m
+  for (int j = 0; j < kJointCount; ++j) {
+    EXPECT_LE((*found.landmarks.centres[j] - *closed.landmarks.centres[j]).norm(), kSameEstimate)
+        << kJoints[j].name;
+  }
+}
+
 }  // namespace
 }  // namespace mannequin
