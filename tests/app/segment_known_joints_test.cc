@@ -37,16 +37,33 @@ JointPoints SyntheticCentres(const Eigen::Vector3d& build) {
   return truth;
 }
 
-// The synthetic body, its build (scan axes) scaled by `build`, then each arm lowered by
+// The T-pose arm of side `lateral` (scan y sign) flexed forward by `degrees` about the vertical
+// through its elbow centre: the nodes beyond the elbow turned in full, blended by smoothstep
+// over 3 cm either side of it (the inside of the elbow is pressed, the surface stays closed).
+void FlexElbow(Mesh& body, const Eigen::Vector3d& elbow, double lateral, double degrees) {
+  if (degrees == 0.0) return;
+  const double angle = -lateral * degrees * std::numbers::pi / 180.0;  // forearm towards +x
+  constexpr double kBlend = 0.03;                                      // m either side
+  for (Eigen::Vector3d& p : body.nodes) {
+    double x = std::clamp((lateral * (p.y() - elbow.y()) + kBlend) / (2.0 * kBlend), 0.0, 1.0);
+    x = x * x * (3.0 - 2.0 * x);
+    if (x == 0.0) continue;
+    p = elbow + Eigen::AngleAxisd(x * angle, Eigen::Vector3d::UnitZ()) * (p - elbow);
+  }
+}
+
+// The synthetic body, its build (scan axes) scaled by `build`, each elbow flexed by
+// `flexed_deg` (FlexElbow), then each arm lowered by
 // `degrees` about its true shoulder centre, blended over the direction seen from the shoulder
 // as the SMPL A-pose test does (full from lateral to 10 degrees above it, smoothstep to none
 // straight down and at 170 degrees), so the surface stays one closed surface.
-Mesh SyntheticBody(double degrees, const Eigen::Vector3d& build) {
+Mesh SyntheticBody(double degrees, const Eigen::Vector3d& build, double flexed_deg = 0.0) {
   Mesh body = WeldSegments(GenerateSyntheticMannequin().segments);
   for (Eigen::Vector3d& p : body.nodes) p = build.cwiseProduct(p);
   const JointPoints truth = SyntheticCentres(build);
   for (int side = 0; side < kSideCount; ++side) {
     const double lateral = side == 0 ? -1.0 : 1.0;
+    FlexElbow(body, truth[kElbowJoints[side]], lateral, flexed_deg);
     const Eigen::Vector3d s = truth[kShoulderJoints[side]];
     const double angle = -lateral * degrees * std::numbers::pi / 180.0;
     auto weight = [&](const Eigen::Vector3d& d) {
@@ -74,13 +91,14 @@ struct Variant {
   Eigen::Vector3d build;      // front-back, across, up factors before the arms are lowered
   double scale;               // stature 1.75 m x scale
   Eigen::Matrix3d from_scan;  // file axes from scan axes
+  double flexed_deg = 0.0;    // elbows flexed forward (FlexElbow)
 };
 
 // segment with no flag beyond --mesh --out on the body of `variant`; its landmarks against the
 // generator's true joint centres (scaled) within the issue's bars, every edge one closed loop.
 void ExpectVariantWithinBars(const Variant& variant) {
   const std::string dir = TempDir(std::string("segment_known_") + variant.name);
-  Mesh body = SyntheticBody(variant.lowered_deg, variant.build);
+  Mesh body = SyntheticBody(variant.lowered_deg, variant.build, variant.flexed_deg);
   for (Eigen::Vector3d& p : body.nodes) p = variant.scale * (variant.from_scan * p);
   WriteObjFile(dir + "/body.obj", body);
   const auto r = RunCli({"segment", "--mesh", dir + "/body.obj", "--out", dir + "/out", "--report",
@@ -110,6 +128,15 @@ TEST(SegmentKnownJointsCli, SyntheticAPoseMirroredAndTurnedIsWithinTheIssuesBars
   ExpectVariantWithinBars({"apose_mirrored_0.9", 40.0, kAsBuilt, 0.9,
                            Eigen::Vector3d(-1, 1, 1).asDiagonal().toDenseMatrix()});
   ExpectVariantWithinBars({"apose_yup_1.05", 40.0, kAsBuilt, 1.05, YUpFacingMinusZ()});
+}
+
+// Elbows flexed 35 deg forward (where a flexed arm's forearm and upper arm axes meet), in a
+// T-pose and an A-pose (40 deg). Measured: elbow-wrist -0.7 and -1.7 cm, shoulder-elbow +0.4,
+// +0.8 cm (15-50 deg flexion all within the bars, -2.3 cm the worst at 50 deg).
+TEST(SegmentKnownJointsCli, SyntheticFlexedElbowsAreWithinTheIssuesBars) {
+  const Eigen::Matrix3d z_up = Eigen::Matrix3d::Identity();
+  ExpectVariantWithinBars({"flexed_tpose", 0.0, kAsBuilt, 1.0, z_up, 35.0});
+  ExpectVariantWithinBars({"flexed_apose", 40.0, kAsBuilt, 1.0, z_up, 35.0});
 }
 
 // Other builds: slender (0.8 front to back, 0.9 across: its straight T-pose arm was taken for a
