@@ -196,9 +196,10 @@ TEST(SegmentKnownJointsCli, MakeHumanWithoutItsSkeletonIsWithinTheIssuesBars) {
 //    arm's axis of section centroids and 2.2 cm under the skin, less than the humeral head's
 //    radius (24 mm): segment itself warns that it is off the limb's axis. The estimate, on the
 //    axis, is 6.3 cm from it after the rigid fit, the link 5.2 cm short (bars 4 and 3 cm).
-//  - spine.001.head (pelvis_torso) lies 8.5 cm above the rig's hips, MakeHuman's spine03 14 cm,
-//    the estimate (0.60 H) 19 cm: 10.1 cm after the rigid fit (bar 6 cm), a convention of
-//    where the torso/pelvis edge goes that this rig does not share; not resolved here.
+//  - spine.001.head (pelvis_torso) lies 8.5 cm above the rig's hips and the next joint,
+//    spine.002.head, 31 cm: the rig has no joint at the torso/pelvis edge of MakeHuman's spine03
+//    (14 cm) or the synthetic body (15.5 cm). The estimate (0.60 H, 19 cm) is 10.1 cm from
+//    spine.001.head after the rigid fit (bar 6 cm); not resolved here.
 TEST(SegmentKnownJointsCli, GlbWithoutItsRigIsWithinTheIssuesBarsWhereItsRigIsAnatomical) {
   const std::string glb = SharedDataPath("bodies/male_base_mesh.glb");
   MANNEQUIN_REQUIRE_SHARED_DATA(glb);
