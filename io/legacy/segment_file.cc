@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <unordered_map>
 
@@ -57,10 +58,12 @@ bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' ||
 // token vector). It only accepts what the token-by-token path (TokensInto, FastInt,
 // FastDouble) would accept with the same value; on anything else (a '+', a long or odd token,
 // a wrong count) it returns false and the caller re-reads the line that way, which gives the
-// message. So it changes speed, never results or errors.
+// message. So it changes speed, never results or errors. The line ends at its view's end or at
+// the first '\n', so it can also read a record in place in the whole text (RecordCursor).
 class LineScanner {
  public:
   explicit LineScanner(std::string_view line) : p_(line.data()), end_(line.data() + line.size()) {}
+  LineScanner(const char* begin, const char* end) : p_(begin), end_(end) {}
 
   // A plain decimal integer of at most 18 digits (from_chars would give the same value).
   bool Int(long long& value) {
@@ -92,16 +95,19 @@ class LineScanner {
     return true;
   }
 
-  // Nothing but whitespace left.
+  // Nothing but whitespace left on the line.
   bool AtEnd() {
     while (p_ != end_ && IsBlank(*p_)) ++p_;
-    return p_ == end_;
+    return p_ == end_ || *p_ == '\n';
   }
+
+  // Where scanning stopped: after AtEnd(), the line's '\n' or the end.
+  const char* position() const { return p_; }
 
  private:
   // Skips to the next token; false when the line has none left.
   bool StartToken() { return !AtEnd(); }
-  bool EndOfToken(const char* q) const { return q == end_ || IsBlank(*q); }
+  bool EndOfToken(const char* q) const { return q == end_ || IsBlank(*q) || *q == '\n'; }
 
   bool PlainDecimal(double& value) {
     static constexpr double kPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
@@ -302,22 +308,38 @@ long long ReadMisc(TextReader& in, BodySegment& seg) {
 }
 
 // The polygon of an element whose numbers are read: its node numbers resolved through
-// `index`, a triangle when n3 == n4.
+// `index`, a triangle when n3 == n4. False when a node is not defined or is repeated
+// (MakeElement names which).
+bool FillElement(int number, int material, const long long (&numbers)[4], const NodeIndex& index,
+                 Polygon& p) {
+  p.number = number;
+  p.material = material;
+  for (int k = 0; k < 4; ++k) {
+    p.nodes[k] = index(numbers[k]);
+    if (p.nodes[k] < 0) return false;
+  }
+  // A triangle repeats its third node as the fourth; any other repeat is degenerate.
+  p.size = numbers[2] == numbers[3] ? 3 : 4;
+  for (int a = 0; a < p.size; ++a) {
+    for (int b = a + 1; b < p.size; ++b) {
+      if (numbers[a] == numbers[b]) return false;
+    }
+  }
+  return true;
+}
+
+// As FillElement, throwing what is wrong.
 Polygon MakeElement(const TextReader& in, int number, int material, const long long (&numbers)[4],
                     const NodeIndex& index) {
   Polygon p;
-  p.number = number;
-  p.material = material;
-  const auto element = [&] { return "element " + std::to_string(p.number); };
+  if (FillElement(number, material, numbers, index, p)) return p;
+  const auto element = [&] { return "element " + std::to_string(number); };
   for (int k = 0; k < 4; ++k) {
-    p.nodes[k] = index(numbers[k]);
-    if (p.nodes[k] < 0) {
+    if (index(numbers[k]) < 0) {
       in.Fail(element() + " node " + std::to_string(k + 1),
               "refers to node " + std::to_string(numbers[k]) + ", which the file does not define");
     }
   }
-  // A triangle repeats its third node as the fourth; any other repeat is degenerate.
-  p.size = numbers[2] == numbers[3] ? 3 : 4;
   for (int a = 0; a < p.size; ++a) {
     for (int b = a + 1; b < p.size; ++b) {
       if (numbers[a] == numbers[b]) {
@@ -374,8 +396,9 @@ Polygon ReadElement(TextReader& in, const Field& field, std::vector<std::string_
   return ReadElementTokens(in, tokens, index);
 }
 
-// The records of a segment file (SPEC 4.1), from a reader over a string or a mapped file.
-BodySegment ParseSegment(TextReader in) {
+// The records of a segment file (SPEC 4.1) line by line: what ParseSegment falls back to, so
+// every message comes from here.
+BodySegment ParseSegmentLineByLine(TextReader in) {
   BodySegment seg;
   const long long node_count = ReadHeader(in, seg);
   const NodeLines node_line = ReadNodes(in, node_count, seg.mesh);
@@ -397,14 +420,129 @@ BodySegment ParseSegment(TextReader in) {
   return seg;
 }
 
+// The records after the header read in place in the text, in one pass: no line's end is
+// searched for before the line is scanned. Blank lines count as TextReader counts them.
+class RecordCursor {
+ public:
+  RecordCursor(const char* begin, const char* end, int line_number)
+      : p_(begin), end_(end), line_number_(line_number) {}
+
+  // Skips blank lines to the next record, whose line is then line_number(); false at the end.
+  bool Next() {
+    for (;;) {
+      while (p_ != end_ && IsBlank(*p_)) ++p_;
+      if (p_ == end_) return false;
+      ++line_number_;
+      if (*p_ != '\n') return true;
+      ++p_;
+    }
+  }
+  LineScanner Scan() const { return LineScanner(p_, end_); }
+  // After a record scanned to its AtEnd(): past its '\n'.
+  void Finish(const LineScanner& scan) {
+    p_ = scan.position();
+    if (p_ != end_) ++p_;
+  }
+  int line_number() const { return line_number_; }
+
+ private:
+  const char* p_;
+  const char* end_;
+  int line_number_;
+};
+
+// A record of `count` plain integers that fit an int, alone on its line.
+bool ScanInts(RecordCursor& cursor, int count, long long* values) {
+  if (!cursor.Next()) return false;
+  LineScanner scan = cursor.Scan();
+  for (int k = 0; k < count; ++k) {
+    if (!scan.Int(values[k]) || values[k] < std::numeric_limits<int>::min() ||
+        values[k] > std::numeric_limits<int>::max()) {
+      return false;
+    }
+  }
+  if (!scan.AtEnd()) return false;
+  cursor.Finish(scan);
+  return true;
+}
+
+// The nodes, misc line and elements after the header (`in` is there) in one pass over the
+// text. False on anything the line-by-line path might read otherwise or refuse (a '+', an odd
+// token, a bad count or reference, content after the elements): the caller then reads the file
+// that way. A repeated node number throws here as it does there (same lines, same message).
+bool ReadRecordsInOnePass(const TextReader& in, const char* begin, const char* end,
+                          long long node_count, BodySegment& seg) {
+  RecordCursor cursor(begin, end, in.line_number());
+  Mesh& mesh = seg.mesh;
+  mesh.nodes.reserve(node_count);
+  mesh.node_numbers.reserve(node_count);
+  NodeLines node_line;
+  for (long long i = 0; i < node_count; ++i) {
+    if (!cursor.Next()) return false;
+    LineScanner scan = cursor.Scan();
+    long long number = 0;
+    Eigen::Vector3d p;
+    if (!(scan.Int(number) && number >= 1 && number <= kMaxCount && scan.Double(p[0]) &&
+          scan.Double(p[1]) && scan.Double(p[2]) && scan.AtEnd())) {
+      return false;
+    }
+    cursor.Finish(scan);
+    node_line.Add(cursor.line_number());
+    mesh.nodes.push_back(p);
+    mesh.node_numbers.push_back(static_cast<int>(number));
+  }
+  const NodeIndex index(in, mesh, node_line);
+  long long misc[5];
+  if (!ScanInts(cursor, 5, misc) || misc[2] <= 0 || misc[2] > kMaxCount) return false;
+  for (int k = 0; k < 5; ++k) seg.misc[k] = static_cast<int>(misc[k]);
+  mesh.polygons.reserve(misc[2]);
+  for (long long e = 0; e < misc[2]; ++e) {
+    long long values[6];
+    if (!cursor.Next()) return false;
+    LineScanner scan = cursor.Scan();
+    for (int k = 0; k < 6; ++k) {
+      if (!scan.Int(values[k])) return false;
+    }
+    if (!scan.AtEnd()) return false;
+    cursor.Finish(scan);
+    const auto fits_int = [](long long v) {
+      return v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max();
+    };
+    const long long numbers[4] = {values[2], values[3], values[4], values[5]};
+    Polygon polygon;
+    if (!fits_int(values[0]) || !fits_int(values[1]) ||
+        !FillElement(static_cast<int>(values[0]), static_cast<int>(values[1]), numbers, index,
+                     polygon)) {
+      return false;
+    }
+    mesh.polygons.push_back(polygon);
+  }
+  return !cursor.Next();
+}
+
+// The records of a segment file (SPEC 4.1), from a mapped file or a string: the header line by
+// line, the rest in one pass, or line by line again from the start when that pass declines.
+BodySegment ParseSegment(const std::string& name, const MappedText& text) {
+  TextReader in = TextReader::FromMapped(name, text);
+  BodySegment seg;
+  const long long node_count = ReadHeader(in, seg);
+  // The translation line is a view into the text: the records start after its '\n'.
+  const char* const end = text.text.data() + text.text.size();
+  const char* begin = in.line().data() + in.line().size();
+  const void* newline = std::memchr(begin, '\n', static_cast<std::size_t>(end - begin));
+  begin = newline == nullptr ? end : static_cast<const char*>(newline) + 1;
+  if (ReadRecordsInOnePass(in, begin, end, node_count, seg)) return seg;
+  return ParseSegmentLineByLine(TextReader::FromMapped(name, text));
+}
+
 }  // namespace
 
 BodySegment ParseSegmentFile(const std::string& name, std::string text) {
-  return ParseSegment(TextReader::FromString(name, std::move(text)));
+  return ParseSegment(name, OwnedText(std::move(text)));
 }
 
 BodySegment ReadSegmentFile(const std::string& path) {
-  return ParseSegment(TextReader::FromFile(path));
+  return ParseSegment(path, MapTextFile(path));
 }
 
 std::string FormatSegmentFile(const BodySegment& seg) {
