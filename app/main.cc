@@ -1,38 +1,79 @@
 // mannequin: prepares a segmented 3-D body scan for animation and drives it with motion.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <memory>
+#include <string>
+#include <string_view>
 
 #include "app/commands.h"
 #include "core/error.h"
 
-int main(int argc, char** argv) {
-  CLI::App root{
+namespace {
+
+namespace app = mannequin::app;
+
+// Every command with the name its Add function registers it under (app/commands.h).
+struct NamedCommand {
+  std::string_view name;
+  void (*add)(CLI::App& root, int& exit_code);
+};
+constexpr NamedCommand kCommands[] = {
+    {"centroids", app::AddCentroidsCommand},
+    {"synth", app::AddSynthCommand},
+    {"fk", app::AddFkCommand},
+    {"calibrate", app::AddCalibrateCommand},
+    {"align", app::AddAlignCommand},
+    {"control-points", app::AddControlPointsCommand},
+    {"animate", app::AddAnimateCommand},
+    {"patches", app::AddPatchesCommand},
+    {"render", app::AddRenderCommand},
+    {"segment", app::AddSegmentCommand},
+    {"landmarks", app::AddLandmarksCommand},
+    {"inspect", app::AddInspectCommand},
+    {"demo", app::AddDemoCommand},
+    {"batch", app::AddBatchCommand},
+    {"torques", app::AddTorquesCommand},
+    {"ik", app::AddIkCommand},
+    {"retarget", app::AddRetargetCommand},
+    {"clearance", app::AddClearanceCommand},
+};
+
+std::unique_ptr<CLI::App> MakeRoot() {
+  auto root = std::make_unique<CLI::App>(
       "mannequin: find joint centres of a segmented body scan, fit it to motion capture or a\n"
       "Denavit-Hartenberg skeleton, and animate it with three-point frames.\n"
-      "Exit status: 0 ok, 1 a quality gate failed, 2 bad input or usage."};
-  root.set_version_flag("--version", std::string("mannequin ") + MANNEQUIN_VERSION);
-  root.require_subcommand(1);
-  root.get_formatter()->column_width(36);
+      "Exit status: 0 ok, 1 a quality gate failed, 2 bad input or usage.");
+  root->set_version_flag("--version", std::string("mannequin ") + MANNEQUIN_VERSION);
+  root->require_subcommand(1);
+  root->get_formatter()->column_width(36);
+  return root;
+}
+
+// The root with the command `first_argument` names, when it names one: building every
+// command's options and checks was part of each start. Anything else (--help, --version, a
+// misspelt name, a table name its function does not register) gets every command, so help
+// and usage errors read as they always did.
+std::unique_ptr<CLI::App> MakeRootFor(const char* first_argument, int& exit_code) {
+  if (first_argument != nullptr) {
+    for (const NamedCommand& command : kCommands) {
+      if (command.name != first_argument) continue;
+      auto root = MakeRoot();
+      command.add(*root, exit_code);
+      if (root->get_subcommand(0)->get_name() == command.name) return root;
+      break;
+    }
+  }
+  auto root = MakeRoot();
+  for (const NamedCommand& command : kCommands) command.add(*root, exit_code);
+  return root;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
   int exit_code = 0;
-  namespace app = mannequin::app;
-  app::AddCentroidsCommand(root, exit_code);
-  app::AddSynthCommand(root, exit_code);
-  app::AddFkCommand(root, exit_code);
-  app::AddCalibrateCommand(root, exit_code);
-  app::AddAlignCommand(root, exit_code);
-  app::AddControlPointsCommand(root, exit_code);
-  app::AddAnimateCommand(root, exit_code);
-  app::AddPatchesCommand(root, exit_code);
-  app::AddRenderCommand(root, exit_code);
-  app::AddSegmentCommand(root, exit_code);
-  app::AddLandmarksCommand(root, exit_code);
-  app::AddInspectCommand(root, exit_code);
-  app::AddDemoCommand(root, exit_code);
-  app::AddBatchCommand(root, exit_code);
-  app::AddTorquesCommand(root, exit_code);
-  app::AddIkCommand(root, exit_code);
-  app::AddRetargetCommand(root, exit_code);
-  app::AddClearanceCommand(root, exit_code);
+  const std::unique_ptr<CLI::App> root_app = MakeRootFor(argc > 1 ? argv[1] : nullptr, exit_code);
+  CLI::App& root = *root_app;
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
