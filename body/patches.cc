@@ -257,7 +257,9 @@ class CarriedPatch {
       : centre_(centre),
         tolerance_(tolerance),
         followed_whole_(carrier.followed_index),
-        neighbour_whole_(carrier.neighbour_index) {
+        neighbour_whole_(carrier.neighbour_index),
+        followed_grid_(carrier.followed_grid),
+        neighbour_grid_(carrier.neighbour_grid) {
     constexpr double kMargin = 1e-3;  // m, so that faces just beyond a ray's end are kept
     for (auto [whole, solid, owned] :
          {std::tuple{&followed_whole_, carrier.followed, &followed_owned_},
@@ -341,6 +343,98 @@ class CarriedPatch {
     double centre_distance = 0.0;  // >= the centre's distance to the nearer surface
   };
 
+  // One event of a frame's walk along a ray.
+  struct Event {
+    double t = 0.0;
+    int solid = -1;  // 0 followed, 1 neighbour, -1 a plane or the end
+    bool entering = false;
+  };
+  // The ray in one frame: in the neighbour's rest coordinates (c + t d), its signed distances
+  // beyond the two joint-edge planes (s + t * rate), which solids it starts in and where it
+  // meets the caps.
+  struct FrameRay {
+    Vector3d c, d;
+    double length = 0.0;
+    double s_f = 0.0, r_f = 0.0, s_n = 0.0, r_n = 0.0;
+    bool inside[2] = {false, false};
+    bool on_cap[2] = {false, false};
+    bool grazing[2] = {false, false};  // on a cap and within its plane
+  };
+  // The bound anchored at the best point seen so far: E(t) <= d + (t - t_anchor) |ray|.
+  struct Anchor {
+    double t = 0.0, d = 0.0;
+    void Move(double at, double distance, double length) {
+      if (at - distance / length > t - d / length) {
+        t = at;
+        d = distance;
+      }
+    }
+  };
+
+  FrameRay RayInFrame(const Frame& f, const Vector3d& ray, bool starts_in_followed) const {
+    const RigidTransform<double>& m = f.neighbour_from_followed;
+    FrameRay r;
+    r.c = m * centre_;
+    r.d = m.rotation * ray;
+    r.length = ray.norm();
+    r.s_f = (centre_ - side_.centroid).dot(side_.out);
+    r.r_f = ray.dot(side_.out);
+    r.s_n = (r.c - f.side.centroid).dot(f.side.out);
+    r.r_n = r.d.dot(f.side.out);
+    // Which solids the ray starts in. A centre on a joint edge's cap (the edge centroid, the
+    // cap's apex) is in the solid just when the ray goes into it; crossings at t ~ 0 are then
+    // that same cap and are not counted again.
+    r.inside[0] = starts_in_followed;
+    r.inside[1] = f.centre_inside;
+    r.on_cap[0] = centre_on_cap_;
+    r.on_cap[1] = (r.c - f.side.centroid).norm() < kOnCap;
+    if (r.on_cap[1]) r.inside[1] = GoesIn(*neighbour_whole_, r.c, r.d, r.r_n);
+    r.grazing[0] = r.on_cap[0] && std::abs(r.r_f) <= kInPlane * r.length;
+    r.grazing[1] = r.on_cap[1] && std::abs(r.r_n) <= kInPlane * r.length;
+    return r;
+  }
+
+  // The walk's events up to t_end, sorted by t and closed by t_end: the crossings of either
+  // solid and of the two joint-edge planes. Scratch storage, one per thread.
+  const std::vector<Event>& EventsOf(const FrameRay& r,
+                                     const std::vector<SurfaceCrossing>& in_followed,
+                                     double t_end) const {
+    thread_local std::vector<Event> events;  // reused by every walk on this thread
+    thread_local std::vector<SurfaceCrossing> in_neighbour;
+    events.clear();
+    for (const SurfaceCrossing& x : in_followed) {
+      if (x.t <= t_end) events.push_back({x.t, 0, x.entering});
+    }
+    neighbour_.Crossings(r.c, r.d, t_end, in_neighbour);
+    for (const SurfaceCrossing& x : in_neighbour) events.push_back({x.t, 1, x.entering});
+    for (const auto& [s0, rate] : {std::pair{r.s_f, r.r_f}, std::pair{r.s_n, r.r_n}}) {
+      const double t = rate != 0.0 ? -s0 / rate : -1.0;
+      if (t > 0.0 && t < t_end) events.push_back({t});
+    }
+    std::sort(events.begin(), events.end(),
+              [](const Event& a, const Event& b) { return a.t < b.t; });
+    events.push_back({t_end});
+    return events;
+  }
+
+  // Where the bound reaches the tolerance in [from, to) outside both solids and the gap,
+  // measures the distance there and anchors anew while it is well within it (a ray running
+  // along the skin or a cap stays near it for long). Returns the first t where it is not, `to`
+  // when the bound holds all the way.
+  double WalkByDistance(const Vector3d& ray, const FrameRay& r, double from, double to,
+                        Anchor& anchor) const {
+    double limit = std::max(from, anchor.t + (tolerance_ - anchor.d) / r.length);
+    while (limit < to) {
+      const double distance =
+          NearerWithin(centre_ + limit * ray, r.c + limit * r.d, kReanchor * tolerance_);
+      if (distance > kReanchor * tolerance_) return limit;
+      anchor.t = limit;
+      anchor.d = distance;
+      limit = anchor.t + (tolerance_ - anchor.d) / r.length;
+    }
+    return to;
+  }
+
   // Walks the ray through the frame's events (crossings of either solid and of the two
   // joint-edge planes) keeping an upper bound E(t) of MeasureStandOut's excess: 0 inside either
   // solid; t |ray| - reach in the gap (beyond both planes); elsewhere the distance to the
@@ -352,85 +446,34 @@ class CarriedPatch {
   double AllowedInFrame(const Frame& f, const Vector3d& ray,
                         const std::vector<SurfaceCrossing>& in_followed, bool starts_in_followed,
                         double t_end) const {
-    const RigidTransform<double>& m = f.neighbour_from_followed;
-    const Vector3d c = m * centre_, d = m.rotation * ray;
-    const double length = ray.norm();
-    struct Event {
-      double t = 0.0;
-      int solid = -1;  // 0 followed, 1 neighbour, -1 a plane or the end
-      bool entering = false;
-    };
-    thread_local std::vector<Event> events;  // scratch, reused by every walk on this thread
-    thread_local std::vector<SurfaceCrossing> in_neighbour;
-    events.clear();
-    for (const SurfaceCrossing& x : in_followed) {
-      if (x.t <= t_end) events.push_back({x.t, 0, x.entering});
-    }
-    neighbour_.Crossings(c, d, t_end, in_neighbour);
-    for (const SurfaceCrossing& x : in_neighbour) events.push_back({x.t, 1, x.entering});
-    // Signed distances beyond the two planes along the ray: s + t * rate.
-    const double s_f = (centre_ - side_.centroid).dot(side_.out), r_f = ray.dot(side_.out);
-    const double s_n = (c - f.side.centroid).dot(f.side.out), r_n = d.dot(f.side.out);
-    for (const auto& [s0, rate] : {std::pair{s_f, r_f}, std::pair{s_n, r_n}}) {
-      const double t = rate != 0.0 ? -s0 / rate : -1.0;
-      if (t > 0.0 && t < t_end) events.push_back({t});
-    }
-    std::sort(events.begin(), events.end(),
-              [](const Event& a, const Event& b) { return a.t < b.t; });
-    events.push_back({t_end});
-    // Which solids the ray starts in. A centre on a joint edge's cap (the edge centroid, the
-    // cap's apex) is in the solid just when the ray goes into it; crossings at t ~ 0 are then
-    // that same cap and are not counted again.
-    bool inside[2] = {starts_in_followed, f.centre_inside};
-    // The bound anchored at the best point seen so far: E(t) <= anchor_d + (t - anchor_t) |ray|.
-    double anchor_t = 0.0, anchor_d = f.centre_distance;
-    auto anchor = [&](double t, double distance) {
-      if (t - distance / length > anchor_t - anchor_d / length) {
-        anchor_t = t;
-        anchor_d = distance;
-      }
-    };
-    const bool on_cap[2] = {centre_on_cap_, (c - f.side.centroid).norm() < kOnCap};
-    if (on_cap[1]) inside[1] = GoesIn(*neighbour_whole_, c, d, r_n);
-    const bool grazing[2] = {on_cap[0] && std::abs(r_f) <= kInPlane * length,
-                             on_cap[1] && std::abs(r_n) <= kInPlane * length};
+    FrameRay r = RayInFrame(f, ray, starts_in_followed);
+    Anchor anchor{0.0, f.centre_distance};
     double from = 0.0;
-    for (const Event& e : events) {
+    for (const Event& e : EventsOf(r, in_followed, t_end)) {
       const double to = std::max(from, e.t);
-      if (to > from && !inside[0] && !inside[1]) {
+      if (to > from && !r.inside[0] && !r.inside[1]) {
         const double mid = 0.5 * (from + to);
         // Strictly beyond both planes: a ray within a plane (from a cap's apex) is on it, and
         // its points are held to their distance to the surface as MeasureStandOut holds them.
-        const bool gap = s_f + mid * r_f > kBeyond && s_n + mid * r_n > kBeyond;
+        const bool gap = r.s_f + mid * r.r_f > kBeyond && r.s_n + mid * r.r_n > kBeyond;
         if (gap) {
-          const double limit = (f.reach + tolerance_) / length;
+          const double limit = (f.reach + tolerance_) / r.length;
           if (limit < to) return std::max(limit, from);
-        } else {
-          // Where the bound reaches the tolerance, measure the distance there and anchor anew
-          // while it is well within it (a ray running along the skin or a cap stays near it
-          // for long); stop where it is not.
-          double limit = std::max(from, anchor_t + (tolerance_ - anchor_d) / length);
-          while (limit < to) {
-            const double distance =
-                NearerWithin(centre_ + limit * ray, c + limit * d, kReanchor * tolerance_);
-            if (distance > kReanchor * tolerance_) return limit;
-            anchor_t = limit;
-            anchor_d = distance;
-            limit = anchor_t + (tolerance_ - anchor_d) / length;
-          }
+        } else if (const double limit = WalkByDistance(ray, r, from, to, anchor); limit < to) {
+          return limit;
         }
       }
-      if (e.solid >= 0 && !(on_cap[e.solid] && e.t < kOnCap / length)) {
+      if (e.solid >= 0 && !(r.on_cap[e.solid] && e.t < kOnCap / r.length)) {
         // A crossing is on the surface (an anchor at distance 0); a ray grazing a cap from its
         // apex meets the fan's triangles edge-on, so its crossings do not tell in from out.
-        if (!grazing[e.solid]) inside[e.solid] = e.entering;
-        anchor(e.t, 0.0);
+        if (!r.grazing[e.solid]) r.inside[e.solid] = e.entering;
+        anchor.Move(e.t, 0.0, r.length);
       } else if (e.solid < 0 && e.t < t_end) {
         // A joint-edge plane: where it is crossed inside its cap, the point is on the surface
         // (the cap and the plane coincide, so their events come in either order).
         // Only a distance below this can move the anchor (with a margin far above rounding).
-        const double useful = ((e.t - anchor_t) * length + anchor_d) * (1.0 + 1e-9) + 1e-12;
-        anchor(e.t, NearerWithin(centre_ + e.t * ray, c + e.t * d, useful));
+        const double useful = ((e.t - anchor.t) * r.length + anchor.d) * (1.0 + 1e-9) + 1e-12;
+        anchor.Move(e.t, NearerWithin(centre_ + e.t * ray, r.c + e.t * r.d, useful), r.length);
       }
       from = to;
     }
@@ -439,8 +482,14 @@ class CarriedPatch {
 
   // min(distance of p_followed to the followed part, of p_neighbour to the neighbour's) when
   // it is at most `within`, +infinity otherwise (SurfaceIndex::DistanceWithin).
+  // With the solids' grids, their interpolated distances instead (DistanceGrid::Distance).
   double NearerWithin(const Vector3d& p_followed, const Vector3d& p_neighbour,
                       double within) const {
+    if (followed_grid_ != nullptr && neighbour_grid_ != nullptr) {
+      const double d =
+          std::min(followed_grid_->Distance(p_followed), neighbour_grid_->Distance(p_neighbour));
+      return d <= within ? d : std::numeric_limits<double>::infinity();
+    }
     const double to_followed = followed_.DistanceWithin(p_followed, within);
     return std::min(to_followed,
                     neighbour_.DistanceWithin(p_neighbour, std::min(within, to_followed)));
@@ -477,6 +526,8 @@ class CarriedPatch {
   bool centre_on_cap_ = false;          // the centre is the apex of the followed segment's cap
   const SurfaceIndex* followed_whole_;  // the whole solids, for inside-ness
   const SurfaceIndex* neighbour_whole_;
+  const DistanceGrid* followed_grid_;  // the whole solids' distance grids, when given
+  const DistanceGrid* neighbour_grid_;
   std::shared_ptr<const SurfaceIndex> followed_owned_, neighbour_owned_;  // when not given
   std::vector<Frame> frames_;
 };
@@ -927,21 +978,66 @@ JointPatch HipPatch(const std::array<JointEdge, kJointCount>& edges, int joint,
   return MakePatch(PatchShape::kEllipsoid, centre, world_from_body, axes, options.resolution);
 }
 
-}  // namespace
+// The closed segments GeneratePatches keeps patches under, and, with a motion, their indices
+// (the fits' inside tests) and distance grids (the walks' distances).
+struct SegmentSolids {
+  std::array<ClosedSkin, kSegmentCount> solids;
+  std::array<SurfaceIndex, kSegmentCount> indices;
+  std::array<std::unique_ptr<DistanceGrid>, kSegmentCount> grids;
+};
 
-std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCount>& segments,
-                                        const PatchOptions& options,
-                                        const std::array<Vector3d, kJointCount>* joint_centres,
-                                        const GroupMotion* motion) {
-  options.Check();
-  const std::array<JointEdge, kJointCount> edges = FindJointEdges(segments);
-  const int waist = kPelvisTorsoJoint;
-  const int right_hip = kRightHipJoint, left_hip = kLeftHipJoint;
-  const Eigen::Matrix3d world_from_body = BodyAxesOfEdges(edges);
-  const Vector3d lateral = world_from_body.col(1), vertical = world_from_body.col(2);
+void CloseSegments(const std::array<BodySegment, kSegmentCount>& segments,
+                   const PatchOptions& options, bool with_motion, SegmentSolids& out) {
+  if (!options.keep_under_skin) return;
+  for (int s = 0; s < kSegmentCount; ++s) out.solids[s] = CloseSkin(segments[s].WorldMesh());
+  if (!with_motion) return;
+  ForEachIndex(kSegmentCount, [&](int s, int) {
+    out.indices[s] = SurfaceIndex(out.solids[s]);
+    out.grids[s] = std::make_unique<DistanceGrid>(
+        out.indices[s], out.solids[s].box, kPatchGridSpacingPerTolerance * options.skin_tolerance,
+        kPatchGridReachPerTolerance * options.skin_tolerance);
+  });
+}
 
-  std::vector<JointPatch> patches;
-  auto add = [&](JointPatch patch, int joint, int group, bool with_group_suffix) {
+// GeneratePatches' steps over what they share: the segments, their edges and solids, the
+// options, the joint centres and the motion.
+class PatchBuilder {
+ public:
+  PatchBuilder(const std::array<BodySegment, kSegmentCount>& segments, const PatchOptions& options,
+               const std::array<Vector3d, kJointCount>* joint_centres, const GroupMotion* motion)
+      : segments_(segments),
+        options_(options),
+        joint_centres_(joint_centres),
+        motion_(motion),
+        edges_(FindJointEdges(segments)),
+        world_from_body_(BodyAxesOfEdges(edges_)) {
+    CloseSegments(segments, options, motion != nullptr, solids_);
+  }
+
+  // Every joint's patches, in kJoints order.
+  std::vector<JointPatch> Build() {
+    const Vector3d lateral = world_from_body_.col(1), vertical = world_from_body_.col(2);
+    const double pelvis_span = PelvisVerticalSpan(segments_, vertical);
+    for (int j = 0; j < kJointCount; ++j) {
+      const std::string_view name = kJoints[j].name;
+      const bool round =
+          name.ends_with("shoulder") || name.ends_with("elbow") || name.ends_with("knee");
+      const bool optional_round = name.ends_with("wrist") || name.ends_with("ankle");
+      if (round || (optional_round && options_.wrists_and_ankles)) {
+        AddPair(SpherePatch(edges_[j], options_.resolution), j);
+      } else if (j == kPelvisTorsoJoint) {
+        AddPair(EllipticEdgePatch(edges_[j], vertical, lateral,
+                                  options_.pelvis_torso_vertical_ratio, options_.resolution),
+                j);
+      } else if (j == kRightHipJoint || j == kLeftHipJoint) {
+        AddHip(j, pelvis_span);
+      }
+    }
+    return std::move(patches_);
+  }
+
+ private:
+  void Add(JointPatch patch, int joint, int group, bool with_group_suffix) {
     patch.joint = joint;
     patch.group = group;
     patch.name = "patch_" + std::string(kJoints[joint].name);
@@ -949,129 +1045,134 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
     patch.segment.title = ShapeTitle(patch.shape) + " " + std::string(kJoints[joint].name) +
                           " (follows " + std::string(kGroups[group].name) + ")";
     patch.segment.control_points = kGroups[group].control_points;
-    patches.push_back(std::move(patch));
-  };
-  // The closed segments, for keeping patches under the skin.
-  std::array<ClosedSkin, kSegmentCount> solids;
-  std::array<SurfaceIndex, kSegmentCount> indices;  // theirs, for the inside tests of the fits
-  if (options.keep_under_skin) {
-    for (int s = 0; s < kSegmentCount; ++s) solids[s] = CloseSkin(segments[s].WorldMesh());
-    if (motion != nullptr) {
-      ForEachIndex(kSegmentCount, [&](int s, int) { indices[s] = SurfaceIndex(solids[s]); });
-    }
+    patches_.push_back(std::move(patch));
   }
-  // Fits `patch` under the skin as the copy that follows the group of segment `followed` at
-  // joint j (the neighbour is the joint's other segment).
-  // With a motion: the carriers of the joint's copies (one per group that carries a copy).
-  auto carrier = [&](int joint, bool proximal_follows) {
+
+  // With a motion: the carrier of joint's copy that follows its proximal (or distal) segment,
+  // next to the joint's other segment.
+  PatchCarrier Carrier(int joint, bool proximal_follows) const {
     const std::string_view a = kJoints[joint].proximal_segment, b = kJoints[joint].distal_segment;
     const std::string_view followed = proximal_follows ? a : b, other = proximal_follows ? b : a;
     const int f = *SegmentIndex(followed), n = *SegmentIndex(other);
-    return PatchCarrier{&solids[f],
-                        &solids[n],
+    const bool indexed = motion_ != nullptr;
+    return PatchCarrier{&solids_.solids[f],
+                        &solids_.solids[n],
                         GroupOfSegment(followed),
                         GroupOfSegment(other),
-                        motion ? &indices[f] : nullptr,
-                        motion ? &indices[n] : nullptr};
-  };
+                        indexed ? &solids_.indices[f] : nullptr,
+                        indexed ? &solids_.indices[n] : nullptr,
+                        solids_.grids[f].get(),
+                        solids_.grids[n].get()};
+  }
+
   // The proximal edge's normal pointing out of the proximal segment, towards the distal one.
-  auto proximal_out = [&](int joint) {
-    Vector3d n = edges[joint].loop.plane_normal.normalized();
+  Vector3d ProximalOut(int joint) const {
+    Vector3d n = edges_[joint].loop.plane_normal.normalized();
     auto mean = [&](std::string_view segment) {
-      const std::vector<Vector3d> nodes = segments[*SegmentIndex(segment)].WorldNodes();
+      const std::vector<Vector3d> nodes = segments_[*SegmentIndex(segment)].WorldNodes();
       Vector3d sum = Vector3d::Zero();
       for (const Vector3d& p : nodes) sum += p;
       return Vector3d(sum / std::max<std::size_t>(1, nodes.size()));
     };
     const Vector3d a = mean(kJoints[joint].proximal_segment);
     return (mean(kJoints[joint].distal_segment) - a).dot(n) < 0.0 ? Vector3d(-n) : n;
-  };
-  auto fit_through_motion = [&](JointPatch& patch, int joint,
-                                const std::vector<PatchCarrier>& carriers) {
-    if (!options.keep_under_skin) return;
+  }
+
+  void FitThroughMotion(JointPatch& patch, int joint,
+                        const std::vector<PatchCarrier>& carriers) const {
+    if (!options_.keep_under_skin) return;
     patch.joint = joint;
-    if (options.place_through_motion) {
-      PlaceThroughMotion(patch, carriers, edges[joint], proximal_out(joint), *motion,
-                         options.skin_tolerance, options.resolution);
+    if (options_.place_through_motion) {
+      PlaceThroughMotion(patch, carriers, edges_[joint], ProximalOut(joint), *motion_,
+                         options_.skin_tolerance, options_.resolution);
       return;
     }
-    FitUnderSkinThroughMotion(patch, carriers, *motion, options.skin_tolerance, options.resolution);
+    FitUnderSkinThroughMotion(patch, carriers, *motion_, options_.skin_tolerance,
+                              options_.resolution);
     patch.gap_fill =
-        GapFillThroughMotion(patch, carriers, edges[joint], proximal_out(joint), *motion);
-  };
-  auto fit = [&](JointPatch& patch, int joint, std::string_view followed) {
-    if (!options.keep_under_skin) return;
-    if (motion != nullptr) {
-      fit_through_motion(patch, joint,
-                         {carrier(joint, kJoints[joint].proximal_segment == followed)});
+        GapFillThroughMotion(patch, carriers, edges_[joint], ProximalOut(joint), *motion_);
+  }
+
+  // Fits `patch` under the skin as the copy that follows segment `followed` at `joint` (the
+  // neighbour is the joint's other segment).
+  void Fit(JointPatch& patch, int joint, std::string_view followed) const {
+    if (!options_.keep_under_skin) return;
+    const bool proximal = kJoints[joint].proximal_segment == followed;
+    if (motion_ != nullptr) {
+      FitThroughMotion(patch, joint, {Carrier(joint, proximal)});
       return;
     }
     const int a = *SegmentIndex(kJoints[joint].proximal_segment);
     const int b = *SegmentIndex(kJoints[joint].distal_segment);
-    const bool proximal = kJoints[joint].proximal_segment == followed;
-    const Vector3d centre = joint_centres != nullptr ? (*joint_centres)[joint] : patch.centre;
-    FitUnderSkin(patch, solids[proximal ? a : b], solids[proximal ? b : a], centre,
-                 options.skin_tolerance, options.resolution);
-  };
+    const Vector3d centre = joint_centres_ != nullptr ? (*joint_centres_)[joint] : patch.centre;
+    FitUnderSkin(patch, solids_.solids[proximal ? a : b], solids_.solids[proximal ? b : a], centre,
+                 options_.skin_tolerance, options_.resolution);
+  }
+
   // One copy per neighbouring group; a single patch when both segments ride with one group
   // (wrist: lower arm + hand; ankle: lower leg + foot). Each copy is fitted for the group it
   // follows, then both take the smaller size so the pair stays identical (SPEC 6.6).
-  auto add_pair = [&](const JointPatch& patch, int joint) {
+  void AddPair(const JointPatch& patch, int joint) {
     const int g0 = GroupOfSegment(kJoints[joint].proximal_segment);
     const int g1 = GroupOfSegment(kJoints[joint].distal_segment);
     JointPatch first = patch, second = patch;
-    if (motion != nullptr && g1 != g0) {  // one fit that holds for both copies
-      fit_through_motion(first, joint, {carrier(joint, true), carrier(joint, false)});
+    if (motion_ != nullptr && g1 != g0) {  // one fit that holds for both copies
+      FitThroughMotion(first, joint, {Carrier(joint, true), Carrier(joint, false)});
       const int group = second.group;
       second = first;
       second.group = group;
     } else {
-      fit(first, joint, kJoints[joint].proximal_segment);
+      Fit(first, joint, kJoints[joint].proximal_segment);
     }
-    if (motion == nullptr && g1 != g0) {
-      fit(second, joint, kJoints[joint].distal_segment);
+    if (motion_ == nullptr && g1 != g0) {
+      Fit(second, joint, kJoints[joint].distal_segment);
       const Vector3d semi = 0.5 * first.axes.cwiseMin(second.axes);
       for (JointPatch* p : {&first, &second}) {
         p->axes = 2.0 * semi;
-        p->segment.mesh = EllipsoidMesh(semi, options.resolution);
+        p->segment.mesh = EllipsoidMesh(semi, options_.resolution);
       }
     }
-    add(first, joint, g0, g0 != g1);
-    if (g1 != g0) add(second, joint, g1, true);
-  };
-
-  const double pelvis_span = PelvisVerticalSpan(segments, vertical);
-
-  for (int j = 0; j < kJointCount; ++j) {
-    const std::string_view name = kJoints[j].name;
-    const bool round =
-        name.ends_with("shoulder") || name.ends_with("elbow") || name.ends_with("knee");
-    const bool optional_round = name.ends_with("wrist") || name.ends_with("ankle");
-    if (round || (optional_round && options.wrists_and_ankles)) {
-      add_pair(SpherePatch(edges[j], options.resolution), j);
-    } else if (j == waist) {
-      add_pair(EllipticEdgePatch(edges[j], vertical, lateral, options.pelvis_torso_vertical_ratio,
-                                 options.resolution),
-               j);
-    } else if (j == right_hip || j == left_hip) {
-      JointPatch patch = HipPatch(edges, j, world_from_body, pelvis_span, options);
-      fit(patch, j, "pelvis");
-      if (motion != nullptr && options.keep_under_skin && options.place_through_motion) {
-        // Through a motion the hip edge's own frame competes with the body frame: on a body
-        // whose hip edge runs obliquely from the crotch to the side of the hip the gap opens
-        // along that edge's normal, which a tall body-frame ellipsoid cannot follow.
-        JointPatch along_edge = EllipticEdgePatch(edges[j], proximal_out(j), lateral,
-                                                  kHipEdgeNormalRatio, options.resolution);
-        fit(along_edge, j, "pelvis");
-        if (along_edge.gap_fill > patch.gap_fill + kFillTie ||
-            (along_edge.gap_fill > patch.gap_fill - kFillTie &&
-             along_edge.axes.prod() > patch.axes.prod()))
-          patch = along_edge;
-      }
-      add(patch, j, GroupOfSegment("pelvis"), false);
-    }
+    Add(first, joint, g0, g0 != g1);
+    if (g1 != g0) Add(second, joint, g1, true);
   }
-  return patches;
+
+  void AddHip(int joint, double pelvis_span) {
+    JointPatch patch = HipPatch(edges_, joint, world_from_body_, pelvis_span, options_);
+    Fit(patch, joint, "pelvis");
+    if (motion_ != nullptr && options_.keep_under_skin && options_.place_through_motion) {
+      // Through a motion the hip edge's own frame competes with the body frame: on a body
+      // whose hip edge runs obliquely from the crotch to the side of the hip the gap opens
+      // along that edge's normal, which a tall body-frame ellipsoid cannot follow.
+      JointPatch along_edge =
+          EllipticEdgePatch(edges_[joint], ProximalOut(joint), world_from_body_.col(1),
+                            kHipEdgeNormalRatio, options_.resolution);
+      Fit(along_edge, joint, "pelvis");
+      if (along_edge.gap_fill > patch.gap_fill + kFillTie ||
+          (along_edge.gap_fill > patch.gap_fill - kFillTie &&
+           along_edge.axes.prod() > patch.axes.prod()))
+        patch = along_edge;
+    }
+    Add(patch, joint, GroupOfSegment("pelvis"), false);
+  }
+
+  const std::array<BodySegment, kSegmentCount>& segments_;
+  const PatchOptions& options_;
+  const std::array<Vector3d, kJointCount>* joint_centres_;
+  const GroupMotion* motion_;
+  const std::array<JointEdge, kJointCount> edges_;
+  const Eigen::Matrix3d world_from_body_;  // columns frontal, lateral, vertical
+  SegmentSolids solids_;
+  std::vector<JointPatch> patches_;
+};
+
+}  // namespace
+
+std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCount>& segments,
+                                        const PatchOptions& options,
+                                        const std::array<Vector3d, kJointCount>* joint_centres,
+                                        const GroupMotion* motion) {
+  options.Check();
+  return PatchBuilder(segments, options, joint_centres, motion).Build();
 }
 
 }  // namespace mannequin

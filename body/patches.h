@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "body/body_model.h"
+#include "body/distance_grid.h"
 #include "body/edge_loops.h"
 #include "body/segment.h"
 #include "body/skin_surface.h"
@@ -166,7 +167,19 @@ struct PatchCarrier {
   // own when null.
   const SurfaceIndex* followed_index = nullptr;
   const SurfaceIndex* neighbour_index = nullptr;
+  // The solids' distance grids (DistanceGrid over the indices above, spacing
+  // kPatchGridSpacingPerTolerance * tolerance): the re-anchoring walks of a fit read distances
+  // there instead of measuring them (answers within the grid's interpolation error, ~0.1
+  // spacing); exact distances when null.
+  const DistanceGrid* followed_grid = nullptr;
+  const DistanceGrid* neighbour_grid = nullptr;
 };
+// The grids' spacing as a fraction of the skin tolerance: interpolation errors ~spacing^2 / (8 R)
+// off the surface (R the distance field's curvature radius), well below the tolerance.
+constexpr double kPatchGridSpacingPerTolerance = 0.4;
+// How far the grids measure distances, in tolerances: the walks only need them up to the
+// tolerance (a distance beyond it stops a walk whatever its value).
+constexpr double kPatchGridReachPerTolerance = 1.2;
 
 // Sizes the patch (centre and frame kept, axes only shrink) so that in EVERY frame of `motion`,
 // carried by each of `carriers` (a sphere pair: one per copy, both copies then identical), no

@@ -1,0 +1,110 @@
+#include "body/distance_grid.h"
+
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace mannequin {
+
+using Eigen::Vector3d;
+
+DistanceGrid::DistanceGrid(const SurfaceIndex& index, const Eigen::AlignedBox3d& box,
+                           double spacing, double max_distance)
+    : index_(index), spacing_(spacing), max_distance_(max_distance) {
+  Eigen::AlignedBox3d grown = box;
+  if (grown.isEmpty()) grown = Eigen::AlignedBox3d(Vector3d::Zero(), Vector3d::Zero());
+  origin_ = grown.min() - Vector3d::Constant(max_distance);
+  const Vector3d size = grown.sizes() + Vector3d::Constant(2.0 * max_distance);
+  for (int i = 0; i < 3; ++i) {
+    cells_[i] = std::max(1, static_cast<int>(std::ceil(size[i] / spacing)));
+    blocks_[i] = (cells_[i] + kCells - 1) / kCells;
+  }
+  const std::size_t count = static_cast<std::size_t>(blocks_.x()) * blocks_.y() * blocks_.z();
+  block_ = std::make_unique<std::atomic<std::atomic<float>*>[]>(count);
+  for (std::size_t b = 0; b < count; ++b) block_[b].store(nullptr, std::memory_order_relaxed);
+}
+
+// Node values are a function of the node alone (its position from its global indices), so the
+// grid's answers do not depend on which thread measured a node or when (two threads measuring
+// the same node store the same value).
+DistanceGrid::Nodes DistanceGrid::Block(int bx, int by, int bz) const {
+  std::atomic<std::atomic<float>*>& slot =
+      block_[(static_cast<std::size_t>(bx) * blocks_.y() + by) * blocks_.z() + bz];
+  std::atomic<float>* ready = slot.load(std::memory_order_acquire);
+  if (ready != nullptr) return ready;
+  // A block whose centre is farther than max_distance + its half-diagonal has every node beyond
+  // max_distance (the distance is 1-Lipschitz): one query for all of them.
+  const Vector3d centre =
+      origin_ + spacing_ * (Vector3d(bx, by, bz) * kCells + Vector3d::Constant(0.5 * kCells));
+  const double half_diagonal = 0.5 * std::sqrt(3.0) * kCells * spacing_;
+  std::unique_ptr<std::atomic<float>[]> values;
+  if (index_.DistanceWithin(centre, max_distance_ + half_diagonal) ==
+      std::numeric_limits<double>::infinity()) {
+    ready = FarBlock();
+  } else {
+    values = std::make_unique<std::atomic<float>[]>(kBlockSize);
+    for (int n = 0; n < kBlockSize; ++n) values[n].store(kUnmeasured, std::memory_order_relaxed);
+  }
+  std::lock_guard<std::mutex> lock(owned_mutex_);
+  std::atomic<float>* first = slot.load(std::memory_order_acquire);
+  if (first != nullptr) return first;  // another thread made it first
+  if (values != nullptr) {
+    owned_.push_back(std::move(values));
+    ready = owned_.back().get();
+  }
+  slot.store(ready, std::memory_order_release);
+  return ready;
+}
+
+std::atomic<float>* DistanceGrid::FarBlock() {
+  static std::array<std::atomic<float>, kBlockSize> far;  // never written after this
+  static const bool filled = [] {
+    for (auto& v : far) v.store(std::numeric_limits<float>::infinity());
+    return true;
+  }();
+  (void)filled;
+  return far.data();
+}
+
+// A node measured on first use: min(exact distance, +infinity beyond max_distance).
+float DistanceGrid::NodeValue(Nodes block, int bx, int by, int bz, int i, int j, int k) const {
+  std::atomic<float>& slot = block[(i * kNodes + j) * kNodes + k];
+  const float known = slot.load(std::memory_order_relaxed);
+  if (!std::isnan(known)) return known;
+  const Vector3d node =
+      origin_ + spacing_ * Vector3d(bx * kCells + i, by * kCells + j, bz * kCells + k);
+  const double d = index_.DistanceWithin(node, max_distance_);
+  const float value =
+      d <= max_distance_ ? static_cast<float>(d) : std::numeric_limits<float>::infinity();
+  slot.store(value, std::memory_order_relaxed);
+  return value;
+}
+
+double DistanceGrid::Distance(const Vector3d& p) const {
+  const double infinity = std::numeric_limits<double>::infinity();
+  const Vector3d q = (p - origin_) / spacing_;
+  int cell[3];
+  double frac[3];
+  for (int a = 0; a < 3; ++a) {
+    if (!(q[a] >= 0.0 && q[a] < cells_[a])) return infinity;  // off the grid (or NaN)
+    cell[a] = static_cast<int>(q[a]);
+    frac[a] = q[a] - cell[a];
+  }
+  const int bx = cell[0] / kCells, by = cell[1] / kCells, bz = cell[2] / kCells;
+  const Nodes v = Block(bx, by, bz);
+  const int i = cell[0] % kCells, j = cell[1] % kCells, k = cell[2] % kCells;
+  auto at = [&](int di, int dj, int dk) {
+    return static_cast<double>(NodeValue(v, bx, by, bz, i + di, j + dj, k + dk));
+  };
+  const double c000 = at(0, 0, 0), c001 = at(0, 0, 1), c010 = at(0, 1, 0), c011 = at(0, 1, 1);
+  const double c100 = at(1, 0, 0), c101 = at(1, 0, 1), c110 = at(1, 1, 0), c111 = at(1, 1, 1);
+  // An infinite node (beyond max_distance) makes the sum infinite or NaN: either way not within.
+  const double x = frac[0], y = frac[1], z = frac[2];
+  const double c00 = c000 + z * (c001 - c000), c01 = c010 + z * (c011 - c010);
+  const double c10 = c100 + z * (c101 - c100), c11 = c110 + z * (c111 - c110);
+  const double c0 = c00 + y * (c01 - c00), c1 = c10 + y * (c11 - c10);
+  const double d = c0 + x * (c1 - c0);
+  return d < infinity ? d : infinity;
+}
+
+}  // namespace mannequin
