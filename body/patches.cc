@@ -273,6 +273,7 @@ class CarriedPatch {
     centre_inside_ = followed_whole_->Inside(centre);
     centre_on_cap_ = (centre - side_.centroid).norm() < kOnCap;
     const double centre_distance = followed_.Distance(centre);
+    followed_centre_distance_ = centre_distance;
     double own_reach = 0.0;  // MeasureStandOut's reach, the followed segment's part
     if (side_.points != nullptr) {
       for (const Vector3d& q : *side_.points) own_reach = std::max(own_reach, (q - centre).norm());
@@ -316,6 +317,15 @@ class CarriedPatch {
                                         : centre_inside_;
     // A ray inside the followed segment all along is inside in every frame (no walk binds it).
     if (starts_in_followed && in_followed.empty()) return 1.0;
+    // A ray that never goes beyond the followed segment's joint-edge plane never reaches the
+    // gap: in every frame its excess is at most that against the followed segment alone (0
+    // inside it, else the distance to it), so a ray that solid's walk allows whole is allowed
+    // in every frame. One walk instead of one per frame (today's per-frame walks could allow
+    // less: their anchors differ, not their soundness).
+    const double s_f = (centre_ - side_.centroid).dot(side_.out);
+    if (std::max(s_f, s_f + ray.dot(side_.out)) <= kBeyond &&
+        AllowedByFollowed(ray, in_followed, starts_in_followed) >= 1.0)
+      return 1.0;
     // The frame that bound the last ray first (nearby directions are mostly bound by the same
     // frame), then the others in order, each walked only as far as the bound found so far: the
     // minimum over the frames is the same in any order, and a frame's walk up to t decides
@@ -435,6 +445,42 @@ class CarriedPatch {
     return to;
   }
 
+  // The walk of AllowedInFrame against the followed segment alone (no gap, no neighbour): the
+  // largest t in [0, 1] up to which the ray stays inside it or within the tolerance of it.
+  double AllowedByFollowed(const Vector3d& ray, const std::vector<SurfaceCrossing>& in_followed,
+                           bool starts_in_followed) const {
+    const double length = ray.norm();
+    const bool grazing = centre_on_cap_ && std::abs(ray.dot(side_.out)) <= kInPlane * length;
+    bool inside = starts_in_followed;
+    Anchor anchor{0.0, followed_centre_distance_};
+    double from = 0.0;
+    auto distance = [&](double t, double within) {
+      const Vector3d p = centre_ + t * ray;
+      if (followed_grid_ == nullptr) return followed_.DistanceWithin(p, within);
+      const double d = followed_grid_->Distance(p);
+      return d <= within ? d : std::numeric_limits<double>::infinity();
+    };
+    for (std::size_t i = 0; i <= in_followed.size(); ++i) {
+      const double t = i < in_followed.size() ? std::min(in_followed[i].t, 1.0) : 1.0;
+      const double to = std::max(from, t);
+      if (to > from && !inside) {
+        double limit = std::max(from, anchor.t + (tolerance_ - anchor.d) / length);
+        while (limit < to) {
+          const double d = distance(limit, kReanchor * tolerance_);
+          if (d > kReanchor * tolerance_) return limit;
+          anchor = {limit, d};
+          limit = anchor.t + (tolerance_ - anchor.d) / length;
+        }
+      }
+      if (i < in_followed.size() && !(centre_on_cap_ && t < kOnCap / length)) {
+        if (!grazing) inside = in_followed[i].entering;
+        anchor.Move(t, 0.0, length);
+      }
+      from = to;
+    }
+    return 1.0;
+  }
+
   // Walks the ray through the frame's events (crossings of either solid and of the two
   // joint-edge planes) keeping an upper bound E(t) of MeasureStandOut's excess: 0 inside either
   // solid; t |ray| - reach in the gap (beyond both planes); elsewhere the distance to the
@@ -520,11 +566,12 @@ class CarriedPatch {
 
   Vector3d centre_;
   double tolerance_ = 0.0;
-  JointSide side_;                      // the followed segment's joint edge
-  SurfaceIndex followed_, neighbour_;   // the faces near the patch
-  bool centre_inside_ = false;          // the centre is inside the followed segment
-  bool centre_on_cap_ = false;          // the centre is the apex of the followed segment's cap
-  const SurfaceIndex* followed_whole_;  // the whole solids, for inside-ness
+  JointSide side_;                         // the followed segment's joint edge
+  SurfaceIndex followed_, neighbour_;      // the faces near the patch
+  bool centre_inside_ = false;             // the centre is inside the followed segment
+  double followed_centre_distance_ = 0.0;  // the centre's distance to the followed part
+  bool centre_on_cap_ = false;             // the centre is the apex of the followed segment's cap
+  const SurfaceIndex* followed_whole_;     // the whole solids, for inside-ness
   const SurfaceIndex* neighbour_whole_;
   const DistanceGrid* followed_grid_;  // the whole solids' distance grids, when given
   const DistanceGrid* neighbour_grid_;

@@ -177,9 +177,10 @@ struct PatchCarrier {
 // The grids' spacing as a fraction of the skin tolerance: interpolation errors ~spacing^2 / (8 R)
 // off the surface (R the distance field's curvature radius), well below the tolerance.
 constexpr double kPatchGridSpacingPerTolerance = 0.4;
-// How far the grids measure distances, in tolerances: the walks only need them up to the
-// tolerance (a distance beyond it stops a walk whatever its value).
-constexpr double kPatchGridReachPerTolerance = 1.2;
+// How far the grids measure distances, in tolerances: a walk re-anchors where the distance is
+// within 0.75 tolerance, and the grid answers there only when its cell's 8 nodes, up to
+// sqrt(3) spacings farther, are measured: 0.75 + sqrt(3) * 0.4 = 1.44, rounded up.
+constexpr double kPatchGridReachPerTolerance = 1.5;
 
 // Sizes the patch (centre and frame kept, axes only shrink) so that in EVERY frame of `motion`,
 // carried by each of `carriers` (a sphere pair: one per copy, both copies then identical), no
