@@ -15,6 +15,7 @@
 #include <random>
 
 #include "bench/baselines.h"
+#include "body/distance_grid.h"
 #include "body/patches.h"
 #include "body/skin_surface.h"
 #include "body/synth_mannequin.h"
@@ -33,7 +34,7 @@ const SyntheticMannequin& Body() {
 
 // Each limb swung about its proximal joint's true centre (y is lateral on the fixture), the
 // distal group carried by the proximal one.
-GroupMotion WalkOf(const SyntheticMannequin& body) {
+GroupMotion WalkOf(const SyntheticMannequin& body, int frames = kFrames) {
   const auto& centres = body.joints.joint_centres;
   auto about = [&](int joint, double degrees) {
     const Eigen::Matrix3d r =
@@ -41,8 +42,8 @@ GroupMotion WalkOf(const SyntheticMannequin& body) {
     return RigidTransform<double>{r, centres[joint] - r * centres[joint]};
   };
   GroupMotion m;
-  for (int k = 0; k < kFrames; ++k) {
-    const double phase = 2.0 * std::numbers::pi * k / kFrames;
+  for (int k = 0; k < frames; ++k) {
+    const double phase = 2.0 * std::numbers::pi * k / frames;
     std::array<RigidTransform<double>, kGroupCount> pose;
     for (int side = 0; side < 2; ++side) {
       const double s = side == 0 ? 1.0 : -1.0, swing = std::sin(phase) * s;
@@ -91,23 +92,27 @@ BENCHMARK(BM_PlaceThroughMotion)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ShrinkThroughMotionBaseline)->Unit(benchmark::kMillisecond)->UseRealTime();
 // The same at scan resolution (the animation benchmarks' body: 128 nodes per edge loop, 5.5 mm
 // rings; ~117k polygons), placed, once.
+// state.range(0): the walk's frames (120, or 994 as CMU 131_01, issue 27).
 void BM_PlaceThroughMotionScanResolution(benchmark::State& state) {
   SynthOptions synth;
   synth.loop_nodes = 128;
   synth.ring_spacing = 0.0055;
   synth.annulus_rings = 6;
   const SyntheticMannequin body = GenerateSyntheticMannequin(synth);
-  const GroupMotion walk = WalkOf(body);
+  const int frames = static_cast<int>(state.range(0));
+  const GroupMotion walk = WalkOf(body, frames);
   std::size_t polygons = 0;
   for (const BodySegment& s : body.segments) polygons += s.mesh.polygons.size();
   for (auto _ : state) {
     const std::vector<JointPatch> p = GeneratePatches(body.segments, {}, nullptr, &walk);
     benchmark::DoNotOptimize(p.data());
   }
-  state.counters["frames"] = kFrames;
+  state.counters["frames"] = frames;
   state.counters["polygons"] = static_cast<double>(polygons);
 }
 BENCHMARK(BM_PlaceThroughMotionScanResolution)
+    ->Arg(kFrames)
+    ->Arg(994)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
@@ -173,6 +178,53 @@ void BM_RayCrossingsBruteForceBaseline(benchmark::State& state) {
       benchmark::DoNotOptimize(RayCrossings(q.solid, q.points[i], q.directions[i], 1.0).size());
   }
 }
+
+// The walks' distance query (body/patches.cc, NearerWithin): 1000 points outside the torso
+// within 1.5 tolerances of its skin, as the re-anchoring walks ask them, read from the torso's
+// DistanceGrid (the patch fit's spacing and reach; its nodes measured in the first pass, as a
+// fit measures them on first use) vs SurfaceIndex::DistanceWithin the same reach.
+constexpr double kWalkTolerance = 0.005;  // m, PatchOptions::skin_tolerance's default
+const std::vector<Vector3d>& NearTorsoPoints() {
+  static const std::vector<Vector3d> points = [] {
+    const Queries& q = TorsoQueries();
+    const SurfaceIndex index(q.solid);
+    std::mt19937 random(13);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    std::vector<Vector3d> near;
+    while (near.size() < 1000) {
+      const auto& face = q.solid.skin[random() % q.solid.skin.size()];
+      const Vector3d u(unit(random), unit(random), unit(random));
+      const Vector3d p = face[0] + 0.75 * kWalkTolerance * std::abs(unit(random)) * u.normalized();
+      if (!index.Inside(p)) near.push_back(p);
+    }
+    return near;
+  }();
+  return points;
+}
+void BM_WalkDistanceGrid(benchmark::State& state) {
+  const Queries& q = TorsoQueries();
+  const SurfaceIndex index(q.solid);
+  const DistanceGrid grid(index, q.solid.box, kPatchGridSpacingPerTolerance * kWalkTolerance,
+                          kPatchGridReachPerTolerance * kWalkTolerance);
+  for (const Vector3d& p : NearTorsoPoints()) benchmark::DoNotOptimize(grid.Distance(p));
+  for (auto _ : state) {
+    for (const Vector3d& p : NearTorsoPoints()) benchmark::DoNotOptimize(grid.Distance(p));
+  }
+}
+void BM_WalkDistanceIndexedBaseline(benchmark::State& state) {
+  const Queries& q = TorsoQueries();
+  const SurfaceIndex index(q.solid);
+  const double within = kPatchGridReachPerTolerance * kWalkTolerance;
+  for (auto _ : state) {
+    for (const Vector3d& p : NearTorsoPoints())
+      benchmark::DoNotOptimize(index.DistanceWithin(p, within));
+  }
+}
+BENCHMARK(BM_WalkDistanceGrid)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WalkDistanceIndexedBaseline)->Unit(benchmark::kMicrosecond);
+MANNEQUIN_BASELINE({"the walks' distance, 1000 points near the torso: DistanceGrid vs SurfaceIndex",
+                    "BM_WalkDistanceGrid", "BM_WalkDistanceIndexedBaseline", bench::Clock::kCpu,
+                    1.0, "within 0.15 spacing of the exact distance"});
 
 // The inside test: the hierarchical winding number (SurfaceIndex::Inside) vs the exact sum over
 // every face (IsInside), the same 1000 points (the same answers off the surface,
