@@ -8,6 +8,15 @@ namespace mannequin {
 
 using Eigen::Vector3d;
 
+double DistanceGrid::BlockCount(const Eigen::AlignedBox3d& box, double spacing,
+                                double max_distance) {
+  const Vector3d size = (box.isEmpty() ? Vector3d::Zero() : Vector3d(box.sizes())) +
+                        Vector3d::Constant(2.0 * max_distance);
+  double count = 1.0;
+  for (int i = 0; i < 3; ++i) count *= std::ceil(std::ceil(size[i] / spacing) / kCells);
+  return count;
+}
+
 DistanceGrid::DistanceGrid(const SurfaceIndex& index, const Eigen::AlignedBox3d& box,
                            double spacing, double max_distance)
     : index_(index), spacing_(spacing), max_distance_(max_distance) {

@@ -24,6 +24,9 @@ class DistanceGrid {
   // that every distance exceeds max_distance. `index` must outlive the grid.
   DistanceGrid(const SurfaceIndex& index, const Eigen::AlignedBox3d& box, double spacing,
                double max_distance);
+  // How many blocks (of 8^3 cells, one pointer each until used) such a grid has: a caller keeps
+  // the grid's fixed cost bounded (a tiny spacing over a large box needs billions).
+  static double BlockCount(const Eigen::AlignedBox3d& box, double spacing, double max_distance);
   DistanceGrid(const DistanceGrid&) = delete;
   DistanceGrid& operator=(const DistanceGrid&) = delete;
 

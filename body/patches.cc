@@ -1025,6 +1025,10 @@ JointPatch HipPatch(const std::array<JointEdge, kJointCount>& edges, int joint,
   return MakePatch(PatchShape::kEllipsoid, centre, world_from_body, axes, options.resolution);
 }
 
+// At most this many blocks per segment's grid (8 bytes each until used: 34 MB; a 1 m box at the
+// default 2 mm spacing has 0.25 M, at a 1 mm tolerance 30 M).
+constexpr double kMaxGridBlocks = 1 << 22;
+
 // The closed segments GeneratePatches keeps patches under, and, with a motion, their indices
 // (the fits' inside tests) and distance grids (the walks' distances).
 struct SegmentSolids {
@@ -1038,11 +1042,16 @@ void CloseSegments(const std::array<BodySegment, kSegmentCount>& segments,
   if (!options.keep_under_skin) return;
   for (int s = 0; s < kSegmentCount; ++s) out.solids[s] = CloseSkin(segments[s].WorldMesh());
   if (!with_motion) return;
+  const double spacing = kPatchGridSpacingPerTolerance * options.skin_tolerance;
+  const double reach = kPatchGridReachPerTolerance * options.skin_tolerance;
   ForEachIndex(kSegmentCount, [&](int s, int) {
     out.indices[s] = SurfaceIndex(out.solids[s]);
-    out.grids[s] = std::make_unique<DistanceGrid>(
-        out.indices[s], out.solids[s].box, kPatchGridSpacingPerTolerance * options.skin_tolerance,
-        kPatchGridReachPerTolerance * options.skin_tolerance);
+    // A tolerance so small that the grid's blocks alone would take too much memory: the walks
+    // measure exactly (no grid).
+    if (DistanceGrid::BlockCount(out.solids[s].box, spacing, reach) <= kMaxGridBlocks) {
+      out.grids[s] =
+          std::make_unique<DistanceGrid>(out.indices[s], out.solids[s].box, spacing, reach);
+    }
   });
 }
 

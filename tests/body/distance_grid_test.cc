@@ -71,6 +71,14 @@ TEST(DistanceGrid, FarPointsAreBeyondTheMaximum) {
   EXPECT_LT(grid.Distance(Vector3d(0.053, 0.0, 0.0)), 0.004);
 }
 
+// A grid's fixed cost: one pointer per block of 8^3 cells over the box grown by max_distance.
+TEST(DistanceGrid, CountsItsBlocks) {
+  const Eigen::AlignedBox3d unit(Vector3d::Zero(), Vector3d::Ones());
+  EXPECT_EQ(DistanceGrid::BlockCount(unit, 0.01, 0.0), 13.0 * 13.0 * 13.0);    // 100 cells a side
+  EXPECT_EQ(DistanceGrid::BlockCount(unit, 0.01, 0.025), 14.0 * 14.0 * 14.0);  // 105 cells
+  EXPECT_GT(DistanceGrid::BlockCount(unit, 1e-5, 0.0), 1e12);  // counted, not allocated
+}
+
 // Blocks measured by several threads at once give the answers of one thread.
 TEST(DistanceGrid, AnswersDoNotDependOnTheThreads) {
   const ClosedSkin solid = CloseSkin(EllipsoidMesh(Vector3d(0.04, 0.05, 0.06), 32));
