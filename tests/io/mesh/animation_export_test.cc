@@ -10,6 +10,7 @@
 #include "io/mesh/obj.h"
 #include "io/mesh/ply.h"
 #include "tests/io/mesh/animated_fixture.h"
+#include "tests/io/mesh/sliding_triangle.h"
 #include "tests/support/test_support.h"
 
 namespace mannequin {
@@ -17,6 +18,8 @@ namespace {
 
 using Eigen::Vector3d;
 using testing::MakeAnimated;
+using testing::SlidingTriangle;
+using testing::SlidingTrianglePart;
 
 // Segment files print %16.8f: half a unit of the 8th decimal, plus rounding.
 constexpr double kSegTolerance = 1e-8;
@@ -116,40 +119,9 @@ TEST(AnimationExport, PartCountMismatchIsAnError) {
       Error);
 }
 
-// A frame source that is no animator: one triangle sliding along x by 1 m per step, counting
-// the poses it is asked for.
-class SlidingTriangle final : public AnimationFrames {
- public:
-  int StepCount() const override { return 3; }
-  int DataStep(int k) const override { return 10 + 2 * k; }
-  int PartCount() const override { return 1; }
-  int NodeCount() const override { return 3; }
-  const std::string& PartName(int) const override { return name_; }
-  int PartNodeBegin(int) const override { return 0; }
-  int PartNodeCount(int) const override { return 3; }
-  const std::string& GroupName(int) const override { return name_; }
-  RigidTransform<double> WorldFromGroup(int, int k) const override {
-    return {Eigen::Matrix3d::Identity(), Vector3d(k, 0, 0)};
-  }
-  const Eigen::Matrix3Xd& LocalCoordinates() const override { return local_; }
-  void Pose(int k, Eigen::Matrix3Xd& positions) const override {
-    ++poses;
-    positions = local_.colwise() + Vector3d(k, 0, 0);
-  }
-
-  mutable int poses = 0;
-
- private:
-  std::string name_ = "torso";
-  Eigen::Matrix3Xd local_ = (Eigen::Matrix3Xd(3, 3) << 0, 1, 0, 0, 0, 1, 0, 0, 0).finished();
-};
-
 TEST(AnimationExport, WritesAnyFrameSourcePosingEachStepOnceAsItIsWritten) {
   SlidingTriangle frames;
-  BodySegment part;
-  part.control_points = {1, 2, 3};
-  part.mesh.nodes = {Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0)};
-  part.mesh.polygons = {Polygon::Triangle(0, 1, 2)};
+  const BodySegment part = SlidingTrianglePart();
   const std::string dir = testing::TempDir("anim_source");
   AnimationExportOptions options;
   options.format = AnimationFormat::kObj;
