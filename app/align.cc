@@ -13,7 +13,7 @@
 #include "app/file_options.h"
 #include "app/option_flags.h"
 #include "batch/cli_flags.h"
-#include "calib/align_option_fields.h"
+#include "calib/option_fields.h"
 #include "core/error.h"
 #include "io/cli_values.h"
 #include "io/report/align_report.h"
@@ -21,90 +21,63 @@
 namespace mannequin::app {
 namespace {
 
-struct AlignCliOptions {
-  std::string mannequin;
-  std::string targets;
-  std::string map;  // joint map: --targets is then a BVH, TRC or C3D file
-  std::string out;
-  std::string report;
-  std::string junit;
-  std::string markdown;
-  std::string config;
-  std::string loss;
-  std::optional<double> loss_scale;
-  std::string frame = "0";      // --frame K
-  std::string max_rms;          // --max-rms, a length (10mm)
-  std::string max_error;        // --max-error
-  std::string floor;            // --floor Z, a length
-  bool scale_segments = false;  // --scale-segments: force scaling on
-  bool no_scale = false;        // --no-scale: force it off
+// The request the flags fill, and --no-scale (scale_segments = false, checked against
+// --scale-segments after parsing).
+struct AlignCli {
+  AlignRequest request;
+  bool no_scale = false;
 };
 
-std::optional<double> GateOf(const std::string& text, const char* flag) {
-  if (text.empty()) return std::nullopt;
-  return ParseResidualGate(text, flag);
+void AddFitFlags(CLI::App* cmd, AlignCli& cli) {
+  OptionOverrides<AlignOptions>& given = cli.request.options;
+  AddOverrideFlag(cmd, AlignOptionFields(), "scale_segments", given,
+                  {.more = "; the default for mocap"});
+  cmd->add_flag("--no-scale", cli.no_scale, "Keep the scan's proportions (s = 1), also for mocap");
+  AddOverrideFlag(cmd, AlignOptionFields(), "floor_height", given);
+  AddOverrideFlag(cmd, AlignOptionFields(), "loss", given);
+  AddOverrideFlag(cmd, AlignOptionFields(), "loss_scale", given);
 }
 
-// The flags as a request: lengths and gates parsed, the scale flags checked against each
-// other.
-AlignRequest RequestOf(const AlignCliOptions& o) {
-  AlignRequest request;
-  request.mannequin = o.mannequin;
-  request.targets = o.targets;
-  request.map = o.map;
-  request.frame = ParseSingleFrame(o.frame, "--frame");
-  request.out = o.out;
-  request.report = o.report;
-  request.junit = o.junit;
-  request.markdown = o.markdown;
-  request.config = o.config;
-  request.gate = {GateOf(o.max_rms, "--max-rms"), GateOf(o.max_error, "--max-error")};
-  if (o.scale_segments && o.no_scale) {
+// --no-scale over --scale-segments: they contradict each other.
+AlignRequest RequestOf(AlignCli& cli) {
+  AlignRequest request = cli.request;
+  if (cli.no_scale && request.options.IsGiven("scale_segments")) {
     throw Error(ErrorLocation{"", 0, "--no-scale"}, "contradicts --scale-segments");
   }
-  if (o.scale_segments) request.scale_segments = true;
-  if (o.no_scale) request.scale_segments = false;
-  if (!o.floor.empty()) request.floor_height = ParseLength(o.floor, "--floor");
-  if (!o.loss.empty()) request.loss = LossFlag(o.loss, RobustLoss::kNone);
-  request.loss_scale = o.loss_scale;
+  if (cli.no_scale) request.options.Give("scale_segments").scale_segments = false;
   return request;
 }
 
 }  // namespace
 
 void AddAlignCommand(CLI::App& root, int& exit_code) {
-  const auto [cmd, cli] = AddCommand<AlignCliOptions>(
+  const auto [cmd, cli] = AddCommand<AlignCli>(
       root, cli::kAlignCommand,
       "Fit a mannequin to one frame of a motion (Ceres, SPEC 6.5): aligned segment files, "
       "residual report, JUnit/Markdown; exit 1 when a gate is exceeded");
-  AddRequiredDirectory(cmd, cli::kMannequin, cli->mannequin,
-                       "Folder of the 15 <segment>.seg files");
-  cmd->add_option(cli::kMap, cli->map,
+  AlignRequest& r = cli->request;
+  AddRequiredDirectory(cmd, cli::kMannequin, r.mannequin, "Folder of the 15 <segment>.seg files");
+  cmd->add_option(cli::kMap, r.map,
                   std::string(kMapHelp) +
                       "; --targets is then a BVH, TRC or C3D file (another person: scaled)");
-  AddRequiredFile(cmd, cli::kTargets, cli->targets,
+  AddRequiredFile(cmd, cli::kTargets, r.targets,
                   "Animation data file (its DATA.meta source: mocap is scaled, dh keeps s = 1), "
                   "or mocap with --map");
-  cmd->add_option(cli::kOut, cli->out, "Folder for the aligned <segment>.seg files")->required();
-  cmd->add_option(cli::kReport, cli->report, "Report JSON (SPEC 7)")->required();
-  cmd->add_option(cli::kJunit, cli->junit, "JUnit XML, one testcase per joint");
-  cmd->add_option("--markdown", cli->markdown, "Markdown table of the residuals");
-  cmd->add_option("--frame", cli->frame, "Frame to fit (from 0; default 0)");
-  cmd->add_option(cli::kMaxRms, cli->max_rms, "Gate: largest final RMS (10mm, 0.01m, 1cm)");
-  cmd->add_option(cli::kMaxError, cli->max_error,
-                  "Gate: largest final error of any joint (10mm, 0.01m, 1cm)");
-  AddOptionFlag(cmd, AlignOptionFields(), "scale_segments", cli->scale_segments,
-                "; the default for mocap");
-  cmd->add_flag("--no-scale", cli->no_scale, "Keep the scan's proportions (s = 1), also for mocap");
-  cmd->add_option("--floor", cli->floor,
-                  "Floor height (scan z, a length) the soles stand on; --map decides it from "
-                  "the file type");
-  AddOptionFlag(cmd, AlignOptionFields(), "loss", cli->loss);
-  AddOptionFlag(cmd, AlignOptionFields(), "loss_scale", cli->loss_scale);
-  cmd->add_option("--config", cli->config,
+  cmd->add_option(cli::kOut, r.out, "Folder for the aligned <segment>.seg files")->required();
+  cmd->add_option(cli::kReport, r.report, "Report JSON (SPEC 7)")->required();
+  cmd->add_option(cli::kJunit, r.junit, "JUnit XML, one testcase per joint");
+  cmd->add_option("--markdown", r.markdown, "Markdown table of the residuals");
+  cmd->add_option_function<std::string>(
+      "--frame", [&r](const std::string& k) { r.frame = ParseSingleFrame(k, "--frame"); },
+      "Frame to fit (from 0; default 0)");
+  AddGateFlag(cmd, cli::kMaxRms, r.gate.max_rms, "Gate: largest final RMS (10mm, 0.01m, 1cm)");
+  AddGateFlag(cmd, cli::kMaxError, r.gate.max_error,
+              "Gate: largest final error of any joint (10mm, 0.01m, 1cm)");
+  AddFitFlags(cmd, *cli);
+  cmd->add_option("--config", r.config,
                   "Alignment YAML (default: align.yaml beside the mannequin, if present)")
       ->check(ExistingFileCheck());
-  OnRun(cmd, cli, exit_code, [](AlignCliOptions& o) {
+  OnRun(cmd, cli, exit_code, [](AlignCli& o) {
     const AlignRequest request = RequestOf(o);
     const AlignResult run = RunAlign(request, StderrLog());
     std::cout << AlignSummaryText(run.fit);

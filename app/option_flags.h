@@ -1,28 +1,133 @@
-// A registered option field (core/option_registry.h) bound to a CLI11 flag: the flag's name
-// and help come from the registration, so that the CLI and the YAML keys cannot drift apart.
+// Registered option fields (core/option_registry.h) bound to CLI11 flags: the flag's name,
+// help, value check and default come from the registration, so that the CLI and the YAML keys
+// cannot drift apart. A flag either sets the request's options directly (AddOptionFlag) or is
+// given over a file's values (AddOverrideFlag: OptionOverrides, applied by the workflow).
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <stdexcept>
+#include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "core/error.h"
 #include "core/option_registry.h"
+#include "io/cli_values.h"
 
 namespace mannequin::app {
 
-// The field `name` of `fields` as `--name` into `target` (the flag's text or value, which the
-// command applies over the file's); a name not registered is a programming error.
-template <typename Options, typename Target>
-CLI::Option* AddOptionFlag(CLI::App* cmd, const OptionRegistry<Options>& fields,
-                           std::string_view name, Target& target, const std::string& more = "") {
-  const auto* field = fields.Find(name);
-  if (field == nullptr) throw std::logic_error("no option field " + std::string(name));
-  if constexpr (std::is_same_v<Target, bool>) {
-    return cmd->add_flag(field->Flag(), target, field->HelpText() + more);
-  } else {
-    return cmd->add_option(field->Flag(), target, field->HelpText() + more);
+struct OptionFlagText {
+  std::string more;           // appended to the registered help ("; the default for mocap")
+  bool show_default = false;  // print the struct's default in --help ([0.02])
+};
+
+namespace detail {
+
+// A number, length or whole number field as its flag: parsed (a length with its unit suffix),
+// checked, set, then `given()`.
+template <typename Options>
+CLI::Option* AddNumberFieldFlag(CLI::App* cmd, const OptionField<Options>& field, Options& target,
+                                std::function<void()> given, const std::string& help) {
+  const std::string flag = field.Flag();
+  auto set = [&field, &target, flag, given](double value) {
+    if (field.check) {
+      if (const auto why = field.check(value)) throw Error(ErrorLocation{"", 0, flag}, *why);
+    }
+    if (field.kind == OptionKind::kInteger) {
+      field.integer(target) = static_cast<int>(value);
+    } else if (field.optional_number) {
+      field.optional_number(target) = value;
+    } else {
+      field.number(target) = value;
+    }
+    given();
+  };
+  switch (field.kind) {
+    case OptionKind::kLength:
+      return cmd->add_option_function<std::string>(
+          flag, [set, flag](const std::string& text) { set(ParseLength(text, flag)); }, help);
+    case OptionKind::kInteger:
+      return cmd->add_option_function<int>(
+          flag, [set](const int& value) { set(value); }, help);
+    default:
+      return cmd->add_option_function<double>(
+          flag, [set](const double& value) { set(value); }, help);
   }
+}
+
+}  // namespace detail
+
+// `field` as its flag, setting it in `target` and then calling `given()`; a value the field's
+// check refuses (or a choice not among its names) is an Error naming the flag (exit 2).
+template <typename Options>
+CLI::Option* AddFieldFlag(CLI::App* cmd, const OptionField<Options>& field, Options& target,
+                          std::function<void()> given, const OptionFlagText& text = {}) {
+  const std::string flag = field.Flag();
+  const std::string help = field.HelpText() + text.more;
+  CLI::Option* option = nullptr;
+  switch (field.kind) {
+    case OptionKind::kNumber:
+    case OptionKind::kLength:
+    case OptionKind::kInteger:
+      option = detail::AddNumberFieldFlag(cmd, field, target, given, help);
+      break;
+    case OptionKind::kBool:
+      option = cmd->add_flag_function(
+          flag,
+          [&field, &target, given](std::int64_t) {
+            field.flag(target) = true;
+            given();
+          },
+          help);
+      break;
+    case OptionKind::kChoice:
+    case OptionKind::kText:
+      option = cmd->add_option_function<std::string>(
+          flag,
+          [&field, &target, given, flag](const std::string& value) {
+            if (field.kind == OptionKind::kText) {
+              field.text(target) = value;
+            } else if (!field.choose(target, value)) {
+              throw Error(ErrorLocation{"", 0, flag},
+                          "expected " + OptionChoiceNames(field.choices) + ", got '" + value + "'");
+            }
+            given();
+          },
+          help);
+      break;
+    case OptionKind::kStructured:
+      throw std::logic_error("option " + field.name + " is structured: it has no flag");
+  }
+  if (text.show_default) option->default_str(field.ValueText(target));
+  return option;
+}
+
+// The field `name` of `fields` as its flag, into `target` (the request's options).
+template <typename Options>
+CLI::Option* AddOptionFlag(CLI::App* cmd, const OptionRegistry<Options>& fields,
+                           std::string_view name, Options& target, OptionFlagText text = {}) {
+  return AddFieldFlag(
+      cmd, fields.Get(name), target, [] {}, text);
+}
+
+// The field `name` as its flag, given over the values the workflow reads from a file.
+template <typename Options>
+CLI::Option* AddOverrideFlag(CLI::App* cmd, const OptionRegistry<Options>& fields,
+                             std::string_view name, OptionOverrides<Options>& overrides,
+                             OptionFlagText text = {}) {
+  const OptionField<Options>& field = fields.Get(name);
+  return AddFieldFlag(
+      cmd, field, overrides.values, [&overrides, &field] { overrides.Give(field.name); }, text);
+}
+
+// `flag LENGTH` into `target` (10mm, 0.01m, 1cm; a gate: ParseResidualGate's checks).
+inline CLI::Option* AddGateFlag(CLI::App* cmd, const std::string& flag,
+                                std::optional<double>& target, const std::string& help) {
+  return cmd->add_option_function<std::string>(
+      flag, [flag, &target](const std::string& text) { target = ParseResidualGate(text, flag); },
+      help);
 }
 
 }  // namespace mannequin::app

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "calib/option_fields.h"
 #include "calib/scan_joints.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -46,10 +47,7 @@ AlignOptions LoadAlignOptions(const AlignRequest& request, const AlignTargets& t
   } else if (std::filesystem::exists(beside)) {
     options = ReadAlignOptionsFile(beside, options);
   }
-  if (request.scale_segments) options.scale_segments = *request.scale_segments;
-  if (request.floor_height) options.floor_height = *request.floor_height;
-  if (request.loss) options.loss.kind = *request.loss;
-  if (request.loss_scale) options.loss.scale = *request.loss_scale;
+  request.options.ApplyTo(AlignOptionFields(), options);
   try {
     options.Check();
   } catch (const Error& e) {

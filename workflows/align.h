@@ -6,7 +6,8 @@
 // (workflows/capture_floor.h). Mocap is a file read through a joint map, or an animation data
 // file whose sidecar says `source: mocap` (control-points --from mocap writes it, with the
 // floor as `floor_z`); a data file of DH FK (`source: dh`) or of unstated source is the
-// scan's own model: s = 1, no floor. The request's scale and floor override; an align YAML
+// scan's own model: s = 1, no floor. The request's options (scale, floor, loss) override; an align
+// YAML
 // (`config`, or align.yaml beside the mannequin) comes between the defaults and them.
 #pragma once
 
@@ -17,6 +18,7 @@
 #include "calib/alignment.h"
 #include "calib/loss_and_priors.h"
 #include "core/frame_range.h"
+#include "core/option_registry.h"
 #include "io/report/align_report.h"
 #include "workflows/workflow.h"
 
@@ -33,10 +35,9 @@ struct AlignRequest {
   std::string markdown;                      // Markdown table of the residuals ("" none)
   std::string config;  // alignment YAML ("" : align.yaml beside the mannequin, if present)
   AlignGate gate;      // --max-rms, --max-error (m)
-  std::optional<bool> scale_segments;  // unset: fitted for mocap, s = 1 otherwise
-  std::optional<double> floor_height;  // scan z (m) the soles stand on; unset: by target kind
-  std::optional<RobustLoss> loss;      // unset: the options' (YAML or default)
-  std::optional<double> loss_scale;    // m
+  // Options given over the defaults by target kind and the YAML (calib/option_fields.h:
+  // scale_segments, floor_height, loss, loss_scale; the flags of the same names).
+  OptionOverrides<AlignOptions> options;
 };
 
 struct AlignResult {

@@ -10,7 +10,7 @@
 #include <map>
 
 #include "body/body_model.h"
-#include "calib/align_option_fields.h"
+#include "calib/option_fields.h"
 #include "io/axis_name.h"
 #include "io/text_reader.h"
 #include "io/yaml/option_yaml.h"
@@ -26,24 +26,17 @@ class AlignOptionsParser : public YamlReader {
   AlignOptions Parse(const std::string& text, AlignOptions out) {
     const YAML::Node root = Load(text);
     if (root.IsNull()) return out;  // an empty file keeps every default
-    // The registered fields (calib/align_option_fields.h) and the structured keys, in the
-    // order messages list them.
-    const auto keys =
-        Keys(root, "align options",
-             {"target_sigma", "weights", "offset_priors", "twist_weight", "torso_twist_weight",
-              "scale_segments", "scale_sigma", "across_scale_sigma", "floor_weight",
-              "foot_height_sigma", "loss", "loss_scale", "max_iterations", "axes"});
-    for (const auto& [key, node] : keys) {
-      if (const auto* field = AlignOptionFields().Find(key)) {
-        SetFromYaml(*field, node, *this, out);
-      } else if (key == "weights") {
-        Weights(node, out);
-      } else if (key == "offset_priors") {
-        OffsetPriors(node, out);
-      } else if (key == "axes") {
-        out.scan_from_body = Axes(node);
-      }
-    }
+    // The registered fields and keys (calib/option_fields.h), the structured ones read here.
+    ReadOptionKeys(*this, root, "align options", AlignOptionFields(), out,
+                   [&](const std::string& key, const YAML::Node& node) {
+                     if (key == "weights") {
+                       Weights(node, out);
+                     } else if (key == "offset_priors") {
+                       OffsetPriors(node, out);
+                     } else if (key == "axes") {
+                       out.scan_from_body = Axes(node);
+                     }
+                   });
     try {
       out.Check();
     } catch (const Error& e) {

@@ -1,32 +1,41 @@
-// A registered option field (core/option_registry.h) bound to a YAML key: the value read,
-// checked and set, errors naming the file, line and key as every YAML reader's do.
+// Registered option fields (core/option_registry.h) bound to YAML keys: each value read,
+// checked and set, errors naming the file, line and key as every YAML reader's do, and the
+// map's allowed keys the registry's (an unknown key is an error listing them).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
+#include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "core/option_registry.h"
 #include "io/yaml/yaml_reader.h"
 
 namespace mannequin {
 
-// Sets `field` of `out` from `node` (the value of key field.name).
+// Sets `field` of `out` from `node` (the value of key field.name). A structured field has its
+// own reader: passing one is a programming error.
 template <typename Options>
 void SetFromYaml(const OptionField<Options>& field, const YAML::Node& node,
                  const YamlReader& reader, Options& out) {
   const std::string& key = field.name;
   switch (field.kind) {
     case OptionKind::kNumber:
+    case OptionKind::kLength:
     case OptionKind::kInteger: {
       const double value = reader.Number(node, key);
       if (field.check) {
         if (const auto why = field.check(value)) reader.Fail(node, key, *why);
       }
-      if (field.kind == OptionKind::kNumber) {
-        field.number(out) = value;
-      } else {
+      if (field.kind == OptionKind::kInteger) {
         field.integer(out) = static_cast<int>(value);
+      } else if (field.optional_number) {
+        field.optional_number(out) = value;
+      } else {
+        field.number(out) = value;
       }
       return;
     }
@@ -43,6 +52,35 @@ void SetFromYaml(const OptionField<Options>& field, const YAML::Node& node,
         reader.Fail(node, key, "expected " + OptionChoiceNames(field.choices));
       }
       return;
+    case OptionKind::kText:
+      field.text(out) = reader.Scalar(node, key);
+      return;
+    case OptionKind::kStructured:
+      throw std::logic_error("option " + key + " is structured: read it with its own reader");
+  }
+}
+
+// The map `root` read into `out`: its keys must be `fields`' (Names(); `what` names the map in
+// messages), each registered value set by SetFromYaml, each structured one handed to
+// `structured(key, node)`. Keys are read in name order (as YamlReader::Keys gives them).
+template <typename Options>
+void ReadOptionKeys(
+    const YamlReader& reader, const YAML::Node& root, const std::string& what,
+    const OptionRegistry<Options>& fields, Options& out,
+    const std::function<void(const std::string&, const YAML::Node&)>& structured = {}) {
+  const std::vector<std::string> names = fields.Names();
+  const std::vector<std::string_view> allowed(names.begin(), names.end());
+  std::map<std::string, YAML::Node> keys;
+  for (auto& [key, node] : reader.Entries(root, what, allowed)) keys.emplace(key, node);
+  for (const auto& [key, node] : keys) {
+    const OptionField<Options>& field = fields.Get(key);
+    if (field.kind != OptionKind::kStructured) {
+      SetFromYaml(field, node, reader, out);
+    } else if (structured) {
+      structured(key, node);
+    } else {
+      throw std::logic_error("option " + key + " is structured: no reader given");
+    }
   }
 }
 

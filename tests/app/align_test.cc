@@ -11,6 +11,7 @@
 
 #include "body/edge_loops.h"
 #include "body/synth_mannequin.h"
+#include "calib/option_fields.h"
 #include "calib/scan_joints.h"
 #include "io/legacy/data_file.h"
 #include "io/legacy/mannequin_directory.h"
@@ -285,6 +286,18 @@ TEST(AlignCommand, ConfigIsReadAndUnknownKeysFail) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("align.yaml:2"), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find("unknown key 'los_scale'"), std::string::npos) << bad.err;
+}
+
+// Every registered field bound to a flag is a flag of align, with the registration's help:
+// the CLI and the YAML keys come from one list.
+TEST(AlignCli, EveryRegisteredFlagIsDeclared) {
+  const auto r = RunCli({"align", "--help"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const auto& field : AlignOptionFields().fields()) {
+    if (!field.OnCli()) continue;
+    EXPECT_NE(r.out.find(field.Flag()), std::string::npos) << field.name;
+    EXPECT_NE(r.out.find(field.HelpText()), std::string::npos) << field.name;
+  }
 }
 
 }  // namespace

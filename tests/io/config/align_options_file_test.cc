@@ -1,14 +1,17 @@
 #include "io/config/align_options_file.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <string>
 
-#include "calib/align_option_fields.h"
+#include "calib/option_fields.h"
 #include "core/error.h"
 
 namespace mannequin {
 namespace {
+
+using ::testing::HasSubstr;
 
 TEST(AlignOptionsFile, EmptyFileKeepsDefaults) {
   const AlignOptions o = ParseAlignOptionsFile("align.yaml", "");
@@ -101,47 +104,82 @@ TEST(AlignOptionsFile, ErrorNamesTheLine) {
   }
 }
 
-// Every registered field is a key of the file, set from it: the registration and the YAML
-// cannot drift apart (a field registered but not read, or read into another member).
+// Every registered key round-trips: a value other than the default, written as YAML, read
+// back into the struct, reads out as written (the registration and the YAML cannot drift
+// apart: a field registered but not read, or read into another member).
 TEST(AlignOptionsFile, EveryRegisteredFieldIsReadFromItsKey) {
+  const AlignOptions defaults;
   for (const auto& field : AlignOptionFields().fields()) {
-    AlignOptions expected;
+    if (!field.InFile() || field.kind == OptionKind::kStructured) continue;
     std::string value;
     switch (field.kind) {
       case OptionKind::kNumber:
-        value = std::to_string(field.number(expected) * 1.5);
-        field.number(expected) *= 1.5;
+      case OptionKind::kLength:
+        value = OptionNumberText(std::stod(field.ValueText(defaults)) * 1.5);
         break;
       case OptionKind::kInteger:
-        value = std::to_string(field.integer(expected) + 7);
-        field.integer(expected) += 7;
+        value = std::to_string(std::stoi(field.ValueText(defaults)) + 7);
         break;
       case OptionKind::kBool:
-        value = field.flag(expected) ? "false" : "true";
-        field.flag(expected) = !field.flag(expected);
+        value = field.ValueText(defaults) == "true" ? "false" : "true";
         break;
       case OptionKind::kChoice:
         value = field.choices.back();
-        ASSERT_TRUE(field.choose(expected, value));
+        break;
+      case OptionKind::kText:
+        value = "other";
+        break;
+      case OptionKind::kStructured:
         break;
     }
+    ASSERT_NE(value, field.ValueText(defaults)) << field.name;
     const AlignOptions read = ParseAlignOptionsFile("align.yaml", field.name + ": " + value + "\n");
-    AlignOptions from_file = read;
-    AlignOptions want = expected;
-    switch (field.kind) {
-      case OptionKind::kNumber:
-        EXPECT_DOUBLE_EQ(field.number(from_file), field.number(want)) << field.name;
-        break;
-      case OptionKind::kInteger:
-        EXPECT_EQ(field.integer(from_file), field.integer(want)) << field.name;
-        break;
-      case OptionKind::kBool:
-        EXPECT_EQ(field.flag(from_file), field.flag(want)) << field.name;
-        break;
-      case OptionKind::kChoice:
-        EXPECT_EQ(from_file.loss.kind, want.loss.kind) << field.name;  // the one choice
-        break;
+    EXPECT_EQ(field.ValueText(read), value) << field.name;
+    // Every other field keeps its default.
+    for (const auto& other : AlignOptionFields().fields()) {
+      if (&other != &field && other.kind != OptionKind::kStructured) {
+        EXPECT_EQ(other.ValueText(read), other.ValueText(defaults))
+            << field.name << " " << other.name;
+      }
     }
+  }
+}
+
+// The file's keys are the registry's, in the order SPEC's example and the messages list them;
+// the flag-only floor is no key.
+TEST(AlignOptionFields, KeysAreTheRegisteredNames) {
+  EXPECT_EQ(AlignOptionFields().Names(),
+            (std::vector<std::string>{"target_sigma", "weights", "offset_priors", "twist_weight",
+                                      "torso_twist_weight", "scale_segments", "scale_sigma",
+                                      "across_scale_sigma", "floor_weight", "foot_height_sigma",
+                                      "loss", "loss_scale", "max_iterations", "axes"}));
+  try {
+    ParseAlignOptionsFile("align.yaml", "loss: huber\nfloor_height: 0.1\n");
+    FAIL() << "floor_height is a flag only";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.where().field, "align options.floor_height");
+    EXPECT_THAT(e.problem(), HasSubstr("unknown key 'floor_height'"));
+  }
+}
+
+// The struct's Check() runs after the keys are set: a value every key accepts alone but the
+// struct refuses is an error naming the file.
+TEST(AlignOptionsFile, ChecksTheStructAfterTheKeys) {
+  try {
+    ParseAlignOptionsFile("align.yaml", "loss_scale: -0.5\n");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where().file, "align.yaml");
+    EXPECT_THAT(e.problem(), HasSubstr("loss_scale must be > 0"));
+  }
+  try {
+    ParseAlignOptionsFile("align.yaml", "max_iterations: 0\n");  // the field's own check
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where().line, 1);
+    EXPECT_EQ(e.where().field, "max_iterations");
+    EXPECT_EQ(e.problem(), "expected an integer >= 1");
   }
 }
 
@@ -153,7 +191,13 @@ TEST(AlignOptionFields, FlagsAndHelpComeFromTheRegistration) {
   const auto* loss = AlignOptionFields().Find("loss");
   ASSERT_NE(loss, nullptr);
   EXPECT_EQ(loss->HelpText(), "Robust loss: none, huber or cauchy");
-  EXPECT_EQ(AlignOptionFields().Find("weights"), nullptr);  // structured: its own reader
+  const auto& floor = AlignOptionFields().Get("floor_height");
+  EXPECT_EQ(floor.Flag(), "--floor");
+  EXPECT_TRUE(floor.OnCli());
+  EXPECT_FALSE(floor.InFile());
+  const auto* weights = AlignOptionFields().Find("weights");  // structured: its own reader
+  ASSERT_NE(weights, nullptr);
+  EXPECT_FALSE(weights->OnCli());
 }
 
 }  // namespace
