@@ -10,16 +10,18 @@
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
+#include "app/option_flags.h"
 #include "batch/cli_flags.h"
+#include "calib/option_fields.h"
 #include "io/cli_values.h"
 
 namespace mannequin::app {
 namespace {
 
-struct IkCliOptions {
-  std::string model, targets, map, out, report, max_rms, max_error, loss;
+// The request the flags fill; the frame flags are parsed after.
+struct IkCli {
+  IkRequest request;
   FrameRangeFlags frames;
-  double loss_scale = 0.02;
 };
 
 void PrintSummary(const IkRequest& request, const IkWorkflowResult& r) {
@@ -42,39 +44,27 @@ void PrintSummary(const IkRequest& request, const IkWorkflowResult& r) {
 }  // namespace
 
 void AddIkCommand(CLI::App& root, int& exit_code) {
-  const auto [cmd, cli] = AddCommand<IkCliOptions>(
+  const auto [cmd, cli] = AddCommand<IkCli>(
       root, "ik",
       "A motion as a joint-angle history of a subject's DH model (SPEC 6.8): every DOF per "
       "frame fitted to the 14 joint centres and each group's twist, within the model's limits; "
       "exit 1 when a gate is exceeded");
-  AddRequiredFile(cmd, cli::kModel, cli->model,
+  IkRequest& r = cli->request;
+  AddRequiredFile(cmd, cli::kModel, r.model,
                   "The subject's DH model (calibrate --targets of the same motion)");
-  AddRequiredFile(cmd, cli::kTargets, cli->targets,
+  AddRequiredFile(cmd, cli::kTargets, r.targets,
                   "Animation data file, or mocap (BVH, TRC, C3D) with --map");
-  cmd->add_option(cli::kMap, cli->map, std::string(kMapHelp) + "; --targets is then mocap");
+  cmd->add_option(cli::kMap, r.map, std::string(kMapHelp) + "; --targets is then mocap");
   cli->frames.AddTo(cmd, " of --targets");
-  cmd->add_option(cli::kOut, cli->out, "Joint-angle history to write (# dofs:, # rate:)")
-      ->required();
-  cmd->add_option(cli::kReport, cli->report, "Report JSON to write")->required();
-  cmd->add_option(cli::kMaxRms, cli->max_rms, "Gate: largest joint RMS over all frames (10mm)");
-  cmd->add_option(cli::kMaxError, cli->max_error, "Gate: largest error of any joint (25mm)");
-  cmd->add_option("--loss", cli->loss,
-                  "Robust loss on the residuals: none (default), huber, cauchy");
-  cmd->add_option("--loss-scale", cli->loss_scale, "Robust loss scale (m)")->capture_default_str();
-  OnRun(cmd, cli, exit_code, [](IkCliOptions& o) {
-    IkRequest request;
-    request.model = o.model;
-    request.targets = o.targets;
-    request.map = o.map;
+  cmd->add_option(cli::kOut, r.out, "Joint-angle history to write (# dofs:, # rate:)")->required();
+  cmd->add_option(cli::kReport, r.report, "Report JSON to write")->required();
+  AddGateFlag(cmd, cli::kMaxRms, r.gate.max_rms, "Gate: largest joint RMS over all frames (10mm)");
+  AddGateFlag(cmd, cli::kMaxError, r.gate.max_error, "Gate: largest error of any joint (25mm)");
+  AddOptionFlag(cmd, IkOptionFields(), "loss", r.options, ShowingDefault());
+  AddOptionFlag(cmd, IkOptionFields(), "loss_scale", r.options, ShowingDefault());
+  OnRun(cmd, cli, exit_code, [](IkCli& o) {
+    IkRequest request = o.request;
     request.frames = o.frames.Range();
-    request.out = o.out;
-    request.report = o.report;
-    if (!o.max_rms.empty()) request.gate.max_rms = ParseResidualGate(o.max_rms, "--max-rms");
-    if (!o.max_error.empty()) {
-      request.gate.max_error = ParseResidualGate(o.max_error, "--max-error");
-    }
-    request.options.loss.kind = LossFlag(o.loss, RobustLoss::kNone);
-    request.options.loss.scale = o.loss_scale;
     const IkWorkflowResult result = RunIk(request, StderrLog());
     PrintSummary(request, result);
     return result.gate.passed ? 0 : 1;

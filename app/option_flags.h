@@ -23,6 +23,9 @@ struct OptionFlagText {
   bool show_default = false;  // print the struct's default in --help ([0.02])
 };
 
+// Help text that shows the default.
+inline OptionFlagText ShowingDefault(std::string more = "") { return {std::move(more), true}; }
+
 namespace detail {
 
 // A number, length or whole number field as its flag: parsed (a length with its unit suffix),
@@ -77,7 +80,7 @@ CLI::Option* AddFieldFlag(CLI::App* cmd, const OptionField<Options>& field, Opti
       option = cmd->add_flag_function(
           flag,
           [&field, &target, given](std::int64_t) {
-            field.flag(target) = true;
+            field.SetYes(target, true);
             given();
           },
           help);

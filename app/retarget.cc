@@ -10,14 +10,15 @@
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
+#include "app/option_flags.h"
 #include "batch/cli_flags.h"
 
 namespace mannequin::app {
 namespace {
 
-struct RetargetCliOptions {
-  std::string mocap, map, mannequin, model, out, angles, source_model;
-  std::string feet = "planted";
+// The request the flags fill; the frame flags are parsed after.
+struct RetargetCli {
+  RetargetRequest request;
   FrameRangeFlags frames;
 };
 
@@ -44,47 +45,36 @@ void PrintSummary(const RetargetResult& r, const RetargetRequest& request) {
 }  // namespace
 
 void AddRetargetCommand(CLI::App& root, int& exit_code) {
-  const auto [cmd, cli] = AddCommand<RetargetCliOptions>(
+  const auto [cmd, cli] = AddCommand<RetargetCli>(
       root, cli::kRetargetCommand,
       "A motion onto another body in its own shape (SPEC 6.9): calibrate the motion's subject "
       "and the body from one DH template, ik, root scaled by hip height, planted feet, align "
       "without scaling, animate; or --angles H --model TARGET.yaml for the motion part alone");
-  cmd->add_option(cli::kMocap, cli->mocap, "Motion capture (BVH, TRC, C3D) with --map")
+  RetargetRequest& r = cli->request;
+  cmd->add_option(cli::kMocap, r.mocap, "Motion capture (BVH, TRC, C3D) with --map")
       ->check(ExistingFileCheck());
-  cmd->add_option(cli::kMap, cli->map, kMapHelp);
-  cmd->add_option(cli::kMannequin, cli->mannequin, "The target body: its 15 <segment>.seg files")
+  cmd->add_option(cli::kMap, r.map, kMapHelp);
+  cmd->add_option(cli::kMannequin, r.mannequin, "The target body: its 15 <segment>.seg files")
       ->check(ExistingDirectoryCheck());
-  cmd->add_option(cli::kModel, cli->model,
+  cmd->add_option(cli::kModel, r.model,
                   "DH template (default: the shipped full-body template); with --angles the "
                   "target's calibrated model")
       ->check(ExistingFileCheck());
-  cmd->add_option(cli::kOut, cli->out,
+  cmd->add_option(cli::kOut, r.out,
                   "Output folder (source_model.yaml, target_model.yaml, motion.angles, target.dat, "
                   "aligned/, animation.glb, report.json); with --angles the data file")
       ->required();
   cli->frames.AddTo(cmd, " of the motion");
-  cmd->add_option("--feet", cli->feet,
-                  "planted: hold the feet on the floor where the motion's are planted; free: the "
-                  "motion's angles as they are")
-      ->check(CLI::IsMember({"planted", "free"}))
-      ->capture_default_str();
-  cmd->add_option(cli::kAngles, cli->angles,
+  AddOptionFlag(cmd, RetargetOptionFields(), "feet", r.options, ShowingDefault());
+  cmd->add_option(cli::kAngles, r.angles,
                   "The motion part alone: a joint-angle history of the motion's subject")
       ->check(ExistingFileCheck());
-  cmd->add_option("--source-model", cli->source_model,
+  cmd->add_option("--source-model", r.source_model,
                   "With --angles: the subject's calibrated model (root scale and stances)")
       ->check(ExistingFileCheck());
-  OnRun(cmd, cli, exit_code, [](RetargetCliOptions& o) {
-    RetargetRequest request;
-    request.mocap = o.mocap;
-    request.map = o.map;
-    request.mannequin = o.mannequin;
-    request.model = o.model;
-    request.out = o.out;
-    request.angles = o.angles;
-    request.source_model = o.source_model;
+  OnRun(cmd, cli, exit_code, [](RetargetCli& o) {
+    RetargetRequest request = o.request;
     request.frames = o.frames.Range();
-    request.options.plant_feet = o.feet == "planted";
     const RetargetResult result = RunRetarget(request, StderrLog());
     PrintSummary(result, request);
     return 0;

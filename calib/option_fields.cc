@@ -129,4 +129,20 @@ const OptionRegistry<IkOptions>& IkOptionFields() {
   return fields;
 }
 
+const OptionRegistry<LinkLengthOptions>& LinkLengthOptionFields() {
+  static const OptionRegistry<LinkLengthOptions> fields = [] {
+    OptionRegistry<LinkLengthOptions> r;
+    r.Include(LossOptionFields(), [](LinkLengthOptions& o) -> LossOptions& { return o.loss; })
+        .NegatedBool("fixed_origin",
+                     "The scan stands on z = 0 at the model base: fit no global translation, so "
+                     "the global chain's height is observable",
+                     [](LinkLengthOptions& o) -> bool& { return o.fit_translation; })
+        .NegatedBool("neutral",
+                     "Take every frame as the neutral posture (q = 0) instead of fitting it",
+                     [](LinkLengthOptions& o) -> bool& { return o.fit_posture; });
+    return r;
+  }();
+  return fields;
+}
+
 }  // namespace mannequin

@@ -7,6 +7,7 @@
 
 #include "calib/alignment.h"
 #include "calib/inverse_kinematics.h"
+#include "calib/link_lengths.h"
 #include "calib/loss_and_priors.h"
 #include "calib/solver.h"
 #include "core/option_registry.h"
@@ -22,6 +23,8 @@ const OptionRegistry<SolverOptions>& SolverOptionFields();
 const OptionRegistry<AlignOptions>& AlignOptionFields();
 // loss, loss_scale, twist_weight, prior_weight, use_limits, max_iterations.
 const OptionRegistry<IkOptions>& IkOptionFields();
+// loss, loss_scale, fixed_origin (!fit_translation), neutral (!fit_posture).
+const OptionRegistry<LinkLengthOptions>& LinkLengthOptionFields();
 
 // "expected an integer >= 1" for a count that is not one (at most 1e6).
 std::optional<std::string> CheckCount(double n);

@@ -61,8 +61,9 @@ struct OptionField {
   // kNumber, kLength: the value, or (optional_number) a value that may be unset.
   std::function<double&(Options&)> number;
   std::function<std::optional<double>&(Options&)> optional_number;
-  std::function<int&(Options&)> integer;       // kInteger
-  std::function<bool&(Options&)> flag;         // kBool
+  std::function<int&(Options&)> integer;  // kInteger
+  std::function<bool&(Options&)> flag;    // kBool
+  bool inverted = false;  // kBool: the option is the member's negation (neutral: !fit_posture)
   std::function<std::string&(Options&)> text;  // kText
   // kChoice: the names, setting the field by one (false for a name not among them), and the
   // name of the value it holds.
@@ -103,7 +104,7 @@ struct OptionField {
       case OptionKind::kInteger:
         return std::to_string(integer(options));
       case OptionKind::kBool:
-        return flag(options) ? "true" : "false";
+        return Yes(options) ? "true" : "false";
       case OptionKind::kChoice:
         return chosen(options);
       case OptionKind::kText:
@@ -113,6 +114,9 @@ struct OptionField {
     }
     return "";
   }
+  // kBool: the option's value (the member's, or its negation), and setting it.
+  bool Yes(Options& options) const { return flag(options) != inverted; }
+  void SetYes(Options& options, bool yes) const { flag(options) = yes != inverted; }
   // Copies this field's value from `from` to `to` (a flag given over a file's value).
   void Assign(Options& to, Options from) const {
     switch (kind) {
@@ -192,6 +196,14 @@ class OptionRegistry {
   }
   OptionRegistry& Bool(std::string name, std::string help, std::function<bool&(Options&)> ref) {
     Add(std::move(name), OptionKind::kBool, std::move(help)).flag = std::move(ref);
+    return *this;
+  }
+  // A yes/no option that is the negation of the member `ref` (fixed_origin: !fit_translation).
+  OptionRegistry& NegatedBool(std::string name, std::string help,
+                              std::function<bool&(Options&)> ref) {
+    Field& f = Add(std::move(name), OptionKind::kBool, std::move(help));
+    f.flag = std::move(ref);
+    f.inverted = true;
     return *this;
   }
   OptionRegistry& Choice(std::string name, std::string help, std::vector<std::string> choices,
@@ -294,6 +306,7 @@ class OptionRegistry {
     f.optional_number = Through(in.optional_number, member);
     f.integer = Through(in.integer, member);
     f.flag = Through(in.flag, member);
+    f.inverted = in.inverted;
     f.text = Through(in.text, member);
     f.choices = in.choices;
     if (in.choose) {

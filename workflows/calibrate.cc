@@ -2,11 +2,13 @@
 
 #include <sstream>
 
+#include "calib/option_fields.h"
 #include "calib/scan_joints.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/legacy/mannequin_directory.h"
 #include "io/model/dh_model_file.h"
+#include "kinematics/calibration_settings_fields.h"
 #include "workflows/motion_calibration.h"
 #include "workflows/motion_targets.h"
 #include "workflows/shipped_data.h"
@@ -43,8 +45,7 @@ DhCalibrationSettings SettingsOf(const DhModel& model, const CalibrateRequest& r
                 "the template has no calibration: section (which d/a are free)");
   }
   DhCalibrationSettings settings = *model.calibration;
-  if (request.stature) settings.stature = *request.stature;
-  if (request.symmetry_weight) settings.symmetry_weight = *request.symmetry_weight;
+  request.settings.ApplyTo(CalibrationSettingFields(), settings);
   return settings;
 }
 
@@ -52,10 +53,8 @@ DhCalibrationSettings SettingsOf(const DhModel& model, const CalibrateRequest& r
 // then weighs less than the rest.
 LinkLengthOptions SolveOptionsOf(const CalibrateRequest& request, int frames) {
   LinkLengthOptions solve;
-  solve.loss.kind = request.loss.value_or(frames > 1 ? RobustLoss::kCauchy : RobustLoss::kNone);
-  solve.loss.scale = request.loss_scale;
-  solve.fit_translation = !request.fixed_origin;
-  solve.fit_posture = !request.neutral;
+  solve.loss.kind = frames > 1 ? RobustLoss::kCauchy : RobustLoss::kNone;
+  request.options.ApplyTo(LinkLengthOptionFields(), solve);
   try {
     solve.Check();
   } catch (const Error& e) {
@@ -88,7 +87,7 @@ CalibrateResult RunCalibrate(const CalibrateRequest& request, const WorkflowLog&
     const CalibrationTargets targets = LoadScanTargets(request.mannequin);
     // The Winter priors are ratios of the subject's stature: a scan measures its own, the
     // model file's `stature` is the template's subject (--stature overrides both).
-    if (!request.stature && settings.stature && targets.stature) {
+    if (!request.settings.IsGiven("stature") && settings.stature && targets.stature) {
       std::ostringstream note;
       note << "the Winter ratio priors use the scan's stature " << *targets.stature
            << " m (the template's is " << *settings.stature << " m; --stature sets it)";

@@ -10,7 +10,9 @@
 #include "calib/link_lengths.h"
 #include "calib/loss_and_priors.h"
 #include "core/frame_range.h"
+#include "core/option_registry.h"
 #include "io/report/calibrate_report.h"
+#include "kinematics/dh_model.h"
 #include "workflows/motion_calibration.h"
 #include "workflows/workflow.h"
 
@@ -21,18 +23,18 @@ struct CalibrateRequest {
   std::string mannequin;  // a scan: mannequin directory; exactly one of this and `targets`
   std::string targets;    // joint centres: animation data file, or mocap with `map`
   std::string map;        // joint map: a path or a shipped map's name; "" for a data file
-  std::optional<FrameRange> frames;       // frames of `targets` (default all); not with a scan
-  std::string out;                        // calibrated model YAML to write
-  std::string report;                     // report JSON to write
-  std::string markdown;                   // Markdown summary to write ("" none)
-  CalibrateGate gate;                     // --max-rms, --max-error
-  std::optional<double> stature;          // m; overrides the model file's (Winter priors)
-  std::optional<double> symmetry_weight;  // 1/m; overrides the model file's
-  // Robust loss on joint residuals; unset: none for one frame, Cauchy for several.
-  std::optional<RobustLoss> loss;
-  double loss_scale = 0.02;   // m
-  bool fixed_origin = false;  // fit no global translation (the scan stands on z = 0)
-  bool neutral = false;       // every frame neutral (q = 0) instead of fitted
+  std::optional<FrameRange> frames;  // frames of `targets` (default all); not with a scan
+  std::string out;                   // calibrated model YAML to write
+  std::string report;                // report JSON to write
+  std::string markdown;              // Markdown summary to write ("" none)
+  CalibrateGate gate;                // --max-rms, --max-error
+  // Over the model file's calibration: section (kinematics/calibration_settings_fields.h):
+  // stature (m, Winter priors), symmetry_weight (1/m).
+  OptionOverrides<DhCalibrationSettings> settings;
+  // Over the solve's defaults (calib/option_fields.h): loss (unset: none for one frame,
+  // Cauchy for several), loss_scale (m), fixed_origin (fit no global translation: the scan
+  // stands on z = 0), neutral (every frame neutral, q = 0, instead of fitted).
+  OptionOverrides<LinkLengthOptions> options;
   // A motion of more frames is calibrated over this many evenly spread complete frames,
   // postures started from ik's (workflows/motion_calibration.h).
   int motion_frames = kMotionCalibrationFrames;

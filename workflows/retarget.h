@@ -28,6 +28,7 @@
 #include "calib/inverse_kinematics.h"
 #include "calib/link_lengths.h"
 #include "core/frame_range.h"
+#include "core/option_registry.h"
 #include "kinematics/joint_angle_history.h"
 #include "retarget/retarget_feet.h"
 #include "retarget/retarget_root.h"
@@ -62,6 +63,10 @@ struct RetargetOptions {
 
   void Check() const;  // throws Error on a bad value (naming it)
 };
+
+// The RetargetOptions a user sets (core/option_registry.h; workflows/retarget_options.cc):
+// feet (planted or free: plant_feet).
+const OptionRegistry<RetargetOptions>& RetargetOptionFields();
 
 struct RetargetRequest {
   // The whole chain.

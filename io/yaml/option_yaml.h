@@ -44,7 +44,7 @@ void SetFromYaml(const OptionField<Options>& field, const YAML::Node& node,
       if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value)) {
         reader.Fail(node, key, "expected true or false");
       }
-      field.flag(out) = value;
+      field.SetYes(out, value);
       return;
     }
     case OptionKind::kChoice:

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/option_registry.h"
+#include "kinematics/calibration_settings_fields.h"
 
 namespace mannequin {
 namespace {
@@ -85,6 +86,34 @@ TEST(OptionRegistry, RefusesProgrammingErrors) {
   EXPECT_THROW(given.ApplyTo(r, toy), std::logic_error);  // a structured key has no flag
   EXPECT_EQ(r.Get("a").Flag(), "--a");
   EXPECT_EQ(r.Get("a").HelpText(), "A (m)");
+}
+
+// fixed_origin and neutral are the negations of fit_translation and fit_posture: the option
+// reads "false" by default and setting it clears the member.
+TEST(OptionFields, NegatedBoolsClearTheirMember) {
+  LinkLengthOptions solve;
+  const auto& fixed = LinkLengthOptionFields().Get("fixed_origin");
+  EXPECT_EQ(fixed.ValueText(solve), "false");
+  fixed.SetYes(solve, true);
+  EXPECT_FALSE(solve.fit_translation);
+  EXPECT_TRUE(solve.fit_posture);
+  OptionOverrides<LinkLengthOptions> given;
+  LinkLengthOptionFields().Get("neutral").SetYes(given.Give("neutral"), true);
+  given.ApplyTo(LinkLengthOptionFields(), solve);
+  EXPECT_FALSE(solve.fit_posture);
+}
+
+TEST(OptionFields, CalibrationSettingsOverTheModelFile) {
+  DhCalibrationSettings settings;
+  settings.stature = 1.6;  // the model file's
+  OptionOverrides<DhCalibrationSettings> given;
+  given.Give("symmetry_weight").symmetry_weight = 0.5;
+  given.ApplyTo(CalibrationSettingFields(), settings);
+  EXPECT_EQ(settings.symmetry_weight, 0.5);
+  ASSERT_TRUE(settings.stature.has_value());
+  EXPECT_EQ(*settings.stature, 1.6);  // not given: the file's stays
+  EXPECT_EQ(CalibrationSettingFields().Get("stature").Flag(), "--stature");
+  EXPECT_EQ(CalibrationSettingFields().Get("stature").ValueText(DhCalibrationSettings{}), "");
 }
 
 }  // namespace

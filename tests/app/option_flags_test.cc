@@ -1,0 +1,59 @@
+// The commands declare their option flags from the registrations (core/option_registry.h):
+// every field a command binds is in its --help with the registered help, and the flags the
+// batch planner passes (batch/cli_flags.h) are the registered names.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "batch/cli_flags.h"
+#include "calib/option_fields.h"
+#include "kinematics/calibration_settings_fields.h"
+#include "tests/support/test_support.h"
+#include "workflows/retarget.h"
+
+namespace mannequin {
+namespace {
+
+using testing::RunCli;
+
+template <typename Options>
+void ExpectInHelp(const std::string& command, const OptionRegistry<Options>& fields,
+                  const std::vector<std::string>& names) {
+  const auto r = RunCli({command, "--help"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const std::string& name : names) {
+    const auto& field = fields.Get(name);
+    EXPECT_NE(r.out.find(field.Flag()), std::string::npos) << command << " " << name;
+    EXPECT_NE(r.out.find(field.HelpText()), std::string::npos) << command << " " << name;
+  }
+}
+
+TEST(OptionFlags, CalibrateIkRetargetDeclareTheRegisteredFlags) {
+  ExpectInHelp("calibrate", CalibrationSettingFields(), {"stature", "symmetry_weight"});
+  ExpectInHelp("calibrate", LinkLengthOptionFields(),
+               {"loss", "loss_scale", "fixed_origin", "neutral"});
+  ExpectInHelp("ik", IkOptionFields(), {"loss", "loss_scale"});
+  ExpectInHelp("retarget", RetargetOptionFields(), {"feet"});
+  EXPECT_EQ(CalibrationSettingFields().Get("stature").Flag(), cli::kStature);
+}
+
+// A choice outside the registered names is a usage error naming the flag and the choices.
+TEST(OptionFlags, ChoiceOutsideTheNamesIsRefused) {
+  const auto r = RunCli({"retarget", "--angles", testing::FixturePath("dh/walking.angles"),
+                         "--model", testing::FixturePath("dh/full_body.yaml"), "--out",
+                         testing::TempDir("option_flags") + "/r.dat", "--feet", "flying"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--feet: expected planted or free, got 'flying'"), std::string::npos)
+      << r.err;
+  const auto ik = RunCli({"ik", "--model", testing::FixturePath("dh/full_body.yaml"), "--targets",
+                          testing::FixturePath("mannequin/control_points.dat"), "--out",
+                          testing::TempDir("option_flags") + "/h.angles", "--report",
+                          testing::TempDir("option_flags") + "/r.json", "--loss", "l2"});
+  EXPECT_EQ(ik.exit_code, 2);
+  EXPECT_NE(ik.err.find("--loss: expected none, huber or cauchy, got 'l2'"), std::string::npos)
+      << ik.err;
+}
+
+}  // namespace
+}  // namespace mannequin
