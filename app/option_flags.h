@@ -35,15 +35,8 @@ CLI::Option* AddNumberFieldFlag(CLI::App* cmd, const OptionField<Options>& field
                                 std::function<void()> given, const std::string& help) {
   const std::string flag = field.Flag();
   auto set = [&field, &target, flag, given](double value) {
-    if (field.check) {
-      if (const auto why = field.check(value)) throw Error(ErrorLocation{"", 0, flag}, *why);
-    }
-    if (field.kind == OptionKind::kInteger) {
-      field.integer(target) = static_cast<int>(value);
-    } else if (field.optional_number) {
-      field.optional_number(target) = value;
-    } else {
-      field.number(target) = value;
+    if (const auto why = field.SetNumber(target, value)) {
+      throw Error(ErrorLocation{"", 0, flag}, *why);
     }
     given();
   };

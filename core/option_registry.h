@@ -114,6 +114,21 @@ struct OptionField {
     }
     return "";
   }
+  // kNumber, kLength, kInteger: checks `value` and sets it; what is wrong with it otherwise
+  // (the field keeps its value).
+  std::optional<std::string> SetNumber(Options& options, double value) const {
+    if (check) {
+      if (auto why = check(value)) return why;
+    }
+    if (kind == OptionKind::kInteger) {
+      integer(options) = static_cast<int>(value);
+    } else if (optional_number) {
+      optional_number(options) = value;
+    } else {
+      number(options) = value;
+    }
+    return std::nullopt;
+  }
   // kBool: the option's value (the member's, or its negation), and setting it.
   bool Yes(Options& options) const { return flag(options) != inverted; }
   void SetYes(Options& options, bool yes) const { flag(options) = yes != inverted; }

@@ -3,6 +3,7 @@
 #include "io/landmarks/body_in_scan.h"
 #include "io/landmarks/landmarks_writer.h"
 #include "io/render/mannequin_render.h"
+#include "workflows/mesh_input_fields.h"
 
 namespace mannequin {
 namespace {
@@ -28,6 +29,15 @@ void WritePicture(const std::string& png, const std::string& mesh, const BodyInS
 }
 
 }  // namespace
+
+const OptionRegistry<LandmarksRequest>& LandmarksOptionFields() {
+  static const OptionRegistry<LandmarksRequest> fields = [] {
+    OptionRegistry<LandmarksRequest> r;
+    RegisterMeshInputFields(r);
+    return r;
+  }();
+  return fields;
+}
 
 LandmarksResult RunLandmarks(const LandmarksRequest& request, const WorkflowLog&) {
   const BodyInScan body =

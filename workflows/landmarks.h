@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/option_registry.h"
 #include "io/landmarks/input_frame_choice.h"
 #include "workflows/workflow.h"
 
@@ -32,6 +33,10 @@ struct LandmarksResult {
   std::vector<std::string> notes;           // the reader's and the frame choice's
   std::vector<std::string> estimate_notes;  // how the landmarks were estimated
 };
+
+// The request's mesh input fields (workflows/mesh_input_fields.h): group, part, units, up,
+// front, height, scale.
+const OptionRegistry<LandmarksRequest>& LandmarksOptionFields();
 
 LandmarksResult RunLandmarks(const LandmarksRequest& request, const WorkflowLog& log = {});
 

@@ -26,17 +26,8 @@ void SetFromYaml(const OptionField<Options>& field, const YAML::Node& node,
     case OptionKind::kNumber:
     case OptionKind::kLength:
     case OptionKind::kInteger: {
-      const double value = reader.Number(node, key);
-      if (field.check) {
-        if (const auto why = field.check(value)) reader.Fail(node, key, *why);
-      }
-      if (field.kind == OptionKind::kInteger) {
-        field.integer(out) = static_cast<int>(value);
-      } else if (field.optional_number) {
-        field.optional_number(out) = value;
-      } else {
-        field.number(out) = value;
-      }
+      const auto why = field.SetNumber(out, reader.Number(node, key));
+      if (why) reader.Fail(node, key, *why);
       return;
     }
     case OptionKind::kBool: {

@@ -10,6 +10,7 @@
 #include "calib/option_fields.h"
 #include "kinematics/calibration_settings_fields.h"
 #include "tests/support/test_support.h"
+#include "workflows/landmarks.h"
 #include "workflows/retarget.h"
 
 namespace mannequin {
@@ -35,6 +36,8 @@ TEST(OptionFlags, CalibrateIkRetargetDeclareTheRegisteredFlags) {
                {"loss", "loss_scale", "fixed_origin", "neutral"});
   ExpectInHelp("ik", IkOptionFields(), {"loss", "loss_scale"});
   ExpectInHelp("retarget", RetargetOptionFields(), {"feet"});
+  ExpectInHelp("landmarks", LandmarksOptionFields(),
+               {"group", "part", "units", "up", "front", "height", "scale"});
   EXPECT_EQ(CalibrationSettingFields().Get("stature").Flag(), cli::kStature);
 }
 
@@ -53,6 +56,14 @@ TEST(OptionFlags, ChoiceOutsideTheNamesIsRefused) {
   EXPECT_EQ(ik.exit_code, 2);
   EXPECT_NE(ik.err.find("--loss: expected none, huber or cauchy, got 'l2'"), std::string::npos)
       << ik.err;
+}
+
+// A registered check refuses before anything is read: the flag named, exit 2.
+TEST(OptionFlags, CheckedValueIsRefusedNamingTheFlag) {
+  const auto r = RunCli({"landmarks", "--mesh", testing::FixturePath("mannequin/head.seg"),
+                         "--scale", "-1", "--out", testing::TempDir("option_flags") + "/l.yaml"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--scale: expected a factor > 0"), std::string::npos) << r.err;
 }
 
 }  // namespace
