@@ -11,14 +11,16 @@
 #include "app/command.h"
 #include "app/commands.h"
 #include "app/file_options.h"
+#include "app/option_flags.h"
 #include "io/cli_values.h"
+#include "retarget/option_fields.h"
 
 namespace mannequin::app {
 
 void AddClearanceCommand(CLI::App& root, int& exit_code) {
   struct Options {
     ClearanceRequest request;
-    std::string axes = "scan", floor = "auto", contact_distance = "5mm";
+    std::string axes = "scan", floor = "auto";
   };
   const auto [cmd, options] = AddCommand<Options>(
       root, "clearance",
@@ -45,11 +47,8 @@ void AddClearanceCommand(CLI::App& root, int& exit_code) {
                   "auto or keep: the body's floor as animate --floor put it")
       ->check(CLI::IsMember({"auto", "keep"}))
       ->capture_default_str();
-  cmd->add_option("--contact-distance", options->contact_distance,
-                  "Skin within this of the garment is in contact; the penalty's margin")
-      ->capture_default_str();
-  cmd->add_option("--stiffness", r.clearance.stiffness, "Penalty stiffness k, N/m")
-      ->capture_default_str();
+  AddOptionFlag(cmd, ClearanceOptionFields(), "contact_distance", r.clearance, ShowingDefault());
+  AddOptionFlag(cmd, ClearanceOptionFields(), "stiffness", r.clearance, ShowingDefault());
   cmd->add_option("--rest-frame", r.rest_frame,
                   "Data frame the mannequin is posed in (as given to animate)")
       ->check(CLI::NonNegativeNumber)
@@ -58,7 +57,6 @@ void AddClearanceCommand(CLI::App& root, int& exit_code) {
     ClearanceRequest& request = o.request;
     request.axes = ParseGarmentAxes(o.axes);
     request.floor = ParseFloorMode(o.floor);
-    request.clearance.contact_distance = ParseLength(o.contact_distance, "--contact-distance");
     const ClearanceResult result = RunClearance(request, StderrLog());
     int worst = 0;
     double deepest = 0.0;

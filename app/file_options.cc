@@ -3,6 +3,9 @@
 #include <filesystem>
 #include <iostream>
 
+#include "app/option_flags.h"
+#include "io/mocap/mocap_read_fields.h"
+
 namespace mannequin::app {
 namespace {
 
@@ -48,13 +51,8 @@ CLI::Option* AddRequiredDirectory(CLI::App* cmd, const std::string& flag, std::s
 }
 
 void AddMocapReadFlags(CLI::App* cmd, MocapReadOptions& options) {
-  cmd->add_option("--units", options.units,
-                  "Length unit of a file that does not declare one (BVH): m|dm|cm|mm|in")
-      ->capture_default_str();
-  cmd->add_option("--fps", options.rate_hz,
-                  "Frame rate (Hz) overriding the file's; needed when a BVH's Frame Time is 0 "
-                  "or missing (0 = the file's)")
-      ->capture_default_str();
+  AddOptionFlag(cmd, MocapReadOptionFields(), "units", options, ShowingDefault());
+  AddOptionFlag(cmd, MocapReadOptionFields(), "rate_hz", options, ShowingDefault());
 }
 
 void PrintWarnings(const std::vector<std::string>& warnings) {

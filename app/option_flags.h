@@ -96,7 +96,12 @@ CLI::Option* AddFieldFlag(CLI::App* cmd, const OptionField<Options>& field, Opti
     case OptionKind::kStructured:
       throw std::logic_error("option " + field.name + " is structured: it has no flag");
   }
-  if (text.show_default) option->default_str(field.ValueText(target));
+  if (text.show_default) {
+    // A length's default with its unit, as the flag takes it (0.005m).
+    const std::string value = field.ValueText(target);
+    const bool length = field.kind == OptionKind::kLength && !value.empty();
+    option->default_str(length ? value + "m" : value);
+  }
   return option;
 }
 

@@ -12,6 +12,8 @@
 #include "app/command.h"
 #include "app/commands.h"
 #include "app/file_options.h"
+#include "app/option_flags.h"
+#include "retarget/option_fields.h"
 
 namespace mannequin::app {
 
@@ -43,8 +45,7 @@ void AddTorquesCommand(CLI::App& root, int& exit_code) {
   model->needs(angles);
   angles->needs(model);
   data->excludes(model)->excludes(angles);
-  cmd->add_option("--fps", options->torques.fps, "Frames per second of the motion")
-      ->capture_default_str();
+  AddOptionFlag(cmd, ContactTorqueOptionFields(), "fps", options->torques, ShowingDefault());
   OnRun(cmd, options, exit_code, [](TorquesRequest& request) {
     const TorquesResult r = RunTorques(request, StderrLog());
     if (r.per_dof) {

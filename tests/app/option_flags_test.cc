@@ -8,7 +8,9 @@
 
 #include "batch/cli_flags.h"
 #include "calib/option_fields.h"
+#include "io/mocap/mocap_read_fields.h"
 #include "kinematics/calibration_settings_fields.h"
+#include "retarget/option_fields.h"
 #include "tests/support/test_support.h"
 #include "workflows/landmarks.h"
 #include "workflows/retarget.h"
@@ -38,6 +40,10 @@ TEST(OptionFlags, CalibrateIkRetargetDeclareTheRegisteredFlags) {
   ExpectInHelp("retarget", RetargetOptionFields(), {"feet"});
   ExpectInHelp("landmarks", LandmarksOptionFields(),
                {"group", "part", "units", "up", "front", "height", "scale"});
+  ExpectInHelp("clearance", ClearanceOptionFields(), {"contact_distance", "stiffness"});
+  ExpectInHelp("torques", ContactTorqueOptionFields(), {"fps"});
+  ExpectInHelp("control-points", MocapReadOptionFields(), {"units", "rate_hz"});
+  ExpectInHelp("inspect", MocapReadOptionFields(), {"units", "rate_hz"});
   EXPECT_EQ(CalibrationSettingFields().Get("stature").Flag(), cli::kStature);
 }
 
