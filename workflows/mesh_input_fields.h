@@ -1,6 +1,6 @@
 // The fields of a command that reads a body mesh (landmarks, segment), registered once
 // (core/option_registry.h) for any request that holds them under these names: group, part,
-// frame (FrameFlags: units, up, front as given; io/landmarks/input_frame_choice.h parses
+// frame (FrameFlags: units, up, front as given; workflows/input_frame_choice.h parses
 // them), height, scale. A command appends its own defaults to the help (the flag's `more`).
 #pragma once
 
@@ -8,7 +8,7 @@
 #include <string>
 
 #include "core/option_registry.h"
-#include "io/landmarks/input_frame_choice.h"
+#include "workflows/input_frame_choice.h"
 
 namespace mannequin {
 
