@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "batch/cli_flags.h"
+#include "body/patch_option_fields.h"
 #include "calib/option_fields.h"
 #include "io/mocap/mocap_read_fields.h"
 #include "kinematics/calibration_settings_fields.h"
@@ -45,6 +46,21 @@ TEST(OptionFlags, CalibrateIkRetargetDeclareTheRegisteredFlags) {
   ExpectInHelp("control-points", MocapReadOptionFields(), {"units", "rate_hz"});
   ExpectInHelp("inspect", MocapReadOptionFields(), {"units", "rate_hz"});
   EXPECT_EQ(CalibrationSettingFields().Get("stature").Flag(), cli::kStature);
+}
+
+// PatchOptions is registered under patches' flag names (app/patches.cc still binds them by
+// hand, its lane's to move): every registered flag is one patches declares, and a negated
+// field clears its member.
+TEST(OptionFlags, PatchOptionsAreRegisteredUnderPatchesFlags) {
+  const auto r = RunCli({"patches", "--help"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const auto& field : PatchOptionFields().fields()) {
+    EXPECT_NE(r.out.find("  " + field.Flag()), std::string::npos) << field.name;
+  }
+  PatchOptions patches;
+  EXPECT_EQ(PatchOptionFields().Get("resolution").ValueText(patches), "16");
+  PatchOptionFields().Get("no_skin_fit").SetYes(patches, true);
+  EXPECT_FALSE(patches.keep_under_skin);
 }
 
 // A choice outside the registered names is a usage error naming the flag and the choices.
