@@ -1,0 +1,221 @@
+// `mannequin segment --mesh X --out D` (no other flag) on bodies whose joints are known, held to
+// issue 25's bars (tests/app/landmark_bars.h): the synthetic fixture mannequin made at test
+// time in a T-pose and with its arms lowered into an A-pose, rescaled, mirrored front to back
+// and turned to +Y up facing -Z; and the shared bodies with a skeleton (MakeHuman's, the glb's
+// rig) treated as skeleton-less.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+
+#include "body/segmentation.h"
+#include "body/synth_mannequin.h"
+#include "io/mesh/obj.h"
+#include "tests/app/landmark_bars.h"
+#include "tests/app/segment_checks.h"
+#include "tests/support/test_support.h"
+
+namespace mannequin {
+namespace {
+
+using ::mannequin::testing::ExpectSharedLoops;
+using ::mannequin::testing::ExpectWithinIssueBars;
+using ::mannequin::testing::JointPoints;
+using ::mannequin::testing::ReadJson;
+using ::mannequin::testing::ReportLandmarks;
+using ::mannequin::testing::RunCli;
+using ::mannequin::testing::TempDir;
+
+// The synthetic body's true joint centres with its build (scan axes) scaled by `build`.
+JointPoints SyntheticCentres(const Eigen::Vector3d& build) {
+  JointPoints truth = SyntheticJointCentres();
+  for (Eigen::Vector3d& p : truth) p = build.cwiseProduct(p);
+  return truth;
+}
+
+// The T-pose arm of side `lateral` (scan y sign) flexed forward by `degrees` about the vertical
+// through its elbow centre: the nodes beyond the elbow turned in full, blended by smoothstep
+// over 3 cm either side of it (the inside of the elbow is pressed, the surface stays closed).
+void FlexElbow(Mesh& body, const Eigen::Vector3d& elbow, double lateral, double degrees) {
+  if (degrees == 0.0) return;
+  const double angle = -lateral * degrees * std::numbers::pi / 180.0;  // forearm towards +x
+  constexpr double kBlend = 0.03;                                      // m either side
+  for (Eigen::Vector3d& p : body.nodes) {
+    double x = std::clamp((lateral * (p.y() - elbow.y()) + kBlend) / (2.0 * kBlend), 0.0, 1.0);
+    x = x * x * (3.0 - 2.0 * x);
+    if (x == 0.0) continue;
+    p = elbow + Eigen::AngleAxisd(x * angle, Eigen::Vector3d::UnitZ()) * (p - elbow);
+  }
+}
+
+// The synthetic body, its build (scan axes) scaled by `build`, each elbow flexed by
+// `flexed_deg` (FlexElbow), then each arm lowered by
+// `degrees` about its true shoulder centre, blended over the direction seen from the shoulder
+// as the SMPL A-pose test does (full from lateral to 10 degrees above it, smoothstep to none
+// straight down and at 170 degrees), so the surface stays one closed surface.
+Mesh SyntheticBody(double degrees, const Eigen::Vector3d& build, double flexed_deg = 0.0) {
+  Mesh body = WeldSegments(GenerateSyntheticMannequin().segments);
+  for (Eigen::Vector3d& p : body.nodes) p = build.cwiseProduct(p);
+  const JointPoints truth = SyntheticCentres(build);
+  for (int side = 0; side < kSideCount; ++side) {
+    const double lateral = side == 0 ? -1.0 : 1.0;
+    FlexElbow(body, truth[kElbowJoints[side]], lateral, flexed_deg);
+    const Eigen::Vector3d s = truth[kShoulderJoints[side]];
+    const double angle = -lateral * degrees * std::numbers::pi / 180.0;
+    auto weight = [&](const Eigen::Vector3d& d) {
+      const double phi = std::atan2(lateral * d.y(), -d.z()) * 180.0 / std::numbers::pi;
+      auto smooth = [](double x) {
+        x = std::clamp(x, 0.0, 1.0);
+        return x * x * (3.0 - 2.0 * x);
+      };
+      if (phi <= 0.0 || phi >= 170.0) return 0.0;
+      if (phi < 90.0) return smooth(phi / 90.0);
+      if (phi <= 100.0) return 1.0;
+      return 1.0 - smooth((phi - 100.0) / 70.0);
+    };
+    for (Eigen::Vector3d& p : body.nodes) {
+      if (lateral * p.y() <= 0.0) continue;
+      p = s + Eigen::AngleAxisd(weight(p - s) * angle, Eigen::Vector3d::UnitX()) * (p - s);
+    }
+  }
+  return body;
+}
+
+struct Variant {
+  const char* name;
+  double lowered_deg;         // arms below horizontal
+  Eigen::Vector3d build;      // front-back, across, up factors before the arms are lowered
+  double scale;               // stature 1.75 m x scale
+  Eigen::Matrix3d from_scan;  // file axes from scan axes
+  double flexed_deg = 0.0;    // elbows flexed forward (FlexElbow)
+};
+
+// segment with no flag beyond --mesh --out on the body of `variant`; its landmarks against the
+// generator's true joint centres (scaled) within the issue's bars, every edge one closed loop.
+void ExpectVariantWithinBars(const Variant& variant) {
+  const std::string dir = TempDir(std::string("segment_known_") + variant.name);
+  Mesh body = SyntheticBody(variant.lowered_deg, variant.build, variant.flexed_deg);
+  for (Eigen::Vector3d& p : body.nodes) p = variant.scale * (variant.from_scan * p);
+  WriteObjFile(dir + "/body.obj", body);
+  const auto r = RunCli({"segment", "--mesh", dir + "/body.obj", "--out", dir + "/out", "--report",
+                         dir + "/report.json"});
+  ASSERT_EQ(r.exit_code, 0) << variant.name << ": " << r.err;
+  const nlohmann::json report = ReadJson(dir + "/report.json");
+  ExpectSharedLoops(dir + "/out", report);
+  JointPoints truth = SyntheticCentres(variant.build);
+  for (Eigen::Vector3d& p : truth) p *= variant.scale;
+  ExpectWithinIssueBars(ReportLandmarks(report), truth, variant.name);
+}
+
+// input x = scan y (left), input y = scan z (up), input z = -scan x: +Y up, facing -Z.
+Eigen::Matrix3d YUpFacingMinusZ() {
+  Eigen::Matrix3d m;
+  m << 0, 1, 0, 0, 0, 1, -1, 0, 0;
+  return m;
+}
+
+const Eigen::Vector3d kAsBuilt(1, 1, 1);
+
+TEST(SegmentKnownJointsCli, SyntheticTPoseRescaledAndTurnedIsWithinTheIssuesBars) {
+  ExpectVariantWithinBars({"tpose_yup_1.1", 0.0, kAsBuilt, 1.1, YUpFacingMinusZ()});
+}
+
+TEST(SegmentKnownJointsCli, SyntheticAPoseMirroredAndTurnedIsWithinTheIssuesBars) {
+  ExpectVariantWithinBars({"apose_mirrored_0.9", 40.0, kAsBuilt, 0.9,
+                           Eigen::Vector3d(-1, 1, 1).asDiagonal().toDenseMatrix()});
+  ExpectVariantWithinBars({"apose_yup_1.05", 40.0, kAsBuilt, 1.05, YUpFacingMinusZ()});
+}
+
+// Elbows flexed 35 deg forward (where a flexed arm's forearm and upper arm axes meet), in a
+// T-pose and an A-pose (40 deg). Measured: elbow-wrist -0.7 and -1.7 cm, shoulder-elbow +0.4,
+// +0.8 cm (15-50 deg flexion all within the bars, -2.3 cm the worst at 50 deg).
+TEST(SegmentKnownJointsCli, SyntheticFlexedElbowsAreWithinTheIssuesBars) {
+  const Eigen::Matrix3d z_up = Eigen::Matrix3d::Identity();
+  ExpectVariantWithinBars({"flexed_tpose", 0.0, kAsBuilt, 1.0, z_up, 35.0});
+  ExpectVariantWithinBars({"flexed_apose", 40.0, kAsBuilt, 1.0, z_up, 35.0});
+}
+
+// Other builds: slender (0.8 front to back, 0.9 across: its straight T-pose arm was taken for a
+// bent one, 23 deg, before each of ElbowBend's lines had to span a third of a forearm, and the
+// shoulder cut then enclosed the elbow) and broad (1.3 front to back, 1.15 across), in a T-pose
+// and an A-pose (45 deg).
+TEST(SegmentKnownJointsCli, SyntheticSlenderAndBroadBuildsAreWithinTheIssuesBars) {
+  const Eigen::Matrix3d z_up = Eigen::Matrix3d::Identity();
+  for (const double lowered : {0.0, 45.0}) {
+    ExpectVariantWithinBars({"slender", lowered, Eigen::Vector3d(0.8, 0.9, 1.0), 1.0, z_up});
+    ExpectVariantWithinBars({"broad", lowered, Eigen::Vector3d(1.3, 1.15, 1.0), 1.0, z_up});
+  }
+}
+
+}  // namespace
+}  // namespace mannequin
+
+namespace mannequin {
+namespace {
+
+using ::mannequin::testing::SharedDataPath;
+
+// segment on `mesh` with its own joints (`truth_flags`, e.g. a skeleton file; none: the skin)
+// and with `--landmarks auto`: the estimate against the body's own joints within the bars but
+// for the `excused` joints. Returns the report of the run with the body's own joints.
+nlohmann::json ExpectSharedBodyWithinBars(const std::string& mesh,
+                                          const std::vector<std::string>& truth_flags,
+                                          const std::string& what,
+                                          const std::vector<int>& excused = {}) {
+  const std::string dir = TempDir("segment_known_" + what);
+  std::vector<std::string> own = {"segment",  "--mesh",         mesh, "--out", dir + "/own",
+                                  "--report", dir + "/own.json"};
+  own.insert(own.end(), truth_flags.begin(), truth_flags.end());
+  auto r = RunCli(own);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = RunCli({"segment", "--mesh", mesh, "--landmarks", "auto", "--out", dir + "/auto", "--report",
+              dir + "/auto.json"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  if (r.exit_code != 0) return nlohmann::json();
+  const nlohmann::json truth = ReadJson(dir + "/own.json");
+  ExpectWithinIssueBars(ReportLandmarks(ReadJson(dir + "/auto.json")), ReportLandmarks(truth), what,
+                        excused);
+  return truth;
+}
+
+TEST(SegmentKnownJointsCli, MakeHumanWithoutItsSkeletonIsWithinTheIssuesBars) {
+  const std::string obj = SharedDataPath("makehuman/base.obj");
+  const std::string skel = SharedDataPath("makehuman/default.mhskel");
+  MANNEQUIN_REQUIRE_SHARED_DATA(obj);
+  MANNEQUIN_REQUIRE_SHARED_DATA(skel);
+  ExpectSharedBodyWithinBars(obj, {"--landmarks", skel}, "makehuman");
+}
+
+// The glb's rig is held to the bars but for two joints that are no anatomical centres
+// (measured 2026-12-24, figures of the estimate in body/auto_landmarks.cc):
+//  - upper_arm.head (the shoulders, and so the shoulder-elbow links) lies 6.3 cm above the upper
+//    arm's axis of section centroids and 2.2 cm under the skin, less than the humeral head's
+//    radius (24 mm): segment itself warns that it is off the limb's axis. The estimate, on the
+//    axis, is 6.3 cm from it after the rigid fit, the link 5.2 cm short (bars 4 and 3 cm).
+//  - spine.001.head (pelvis_torso) lies 8.5 cm above the rig's hips and the next joint,
+//    spine.002.head, 31 cm: the rig has no joint at the torso/pelvis edge of MakeHuman's spine03
+//    (14 cm) or the synthetic body (15.5 cm). The estimate (0.60 H, 19 cm) is 10.1 cm from
+//    spine.001.head after the rigid fit (bar 6 cm); not resolved here.
+TEST(SegmentKnownJointsCli, GlbWithoutItsRigIsWithinTheIssuesBarsWhereItsRigIsAnatomical) {
+  const std::string glb = SharedDataPath("bodies/male_base_mesh.glb");
+  MANNEQUIN_REQUIRE_SHARED_DATA(glb);
+  const nlohmann::json rig = ExpectSharedBodyWithinBars(
+      glb, {}, "glb", {kRightShoulderJoint, kLeftShoulderJoint, kPelvisTorsoJoint});
+  ASSERT_FALSE(rig.is_null());
+  constexpr double kHumeralHeadRadius = 0.024;  // m, Iannotti et al. (JBJS 1992)
+  for (int j : kShoulderJoints) {
+    EXPECT_LT(rig["joints"][j]["landmark_depth"].get<double>(), kHumeralHeadRadius);
+  }
+  int off_axis = 0;
+  for (const auto& w : rig["warnings"])
+    off_axis += w.get<std::string>().find("_shoulder: the landmark lies") != std::string::npos &&
+                w.get<std::string>().find("off the limb's axis") != std::string::npos;
+  EXPECT_EQ(off_axis, 2) << rig["warnings"];
+}
+
+}  // namespace
+}  // namespace mannequin
