@@ -37,14 +37,17 @@ struct SideTable {
     }
     std::partial_sum(bucket_start.begin(), bucket_start.end(), bucket_start.begin());
     uses.resize(bucket_start.back());
-    std::vector<int> fill(bucket_start.begin(), bucket_start.end() - 1);
+    // Filled through the bucket starts themselves (no second table of n ints to fault in):
+    // each start advances past its bucket's uses, then all move back by one bucket.
     for (int pi = 0; pi < static_cast<int>(mesh.polygons.size()); ++pi) {
       const Polygon& p = mesh.polygons[pi];
       for (int k = 0; k < p.size; ++k) {
         const int a = p.nodes[k], b = p.nodes[NextCorner(k, p.size)];
-        uses[fill[std::min(a, b)]++] = Use{std::max(a, b), pi};
+        uses[bucket_start[std::min(a, b)]++] = Use{std::max(a, b), pi};
       }
     }
+    for (int v = n; v > 0; --v) bucket_start[v] = bucket_start[v - 1];
+    bucket_start[0] = 0;
     const auto before = [](const Use& x, const Use& y) {
       return x.other != y.other ? x.other < y.other : x.polygon < y.polygon;
     };
