@@ -3,7 +3,7 @@
 #include <cmath>
 #include <utility>
 
-#include "core/length_units.h"
+#include "core/units.h"
 #include "io/text_reader.h"
 
 namespace mannequin {
@@ -34,10 +34,10 @@ LengthToken SplitLength(std::string_view text, const std::string& flag) {
   const ErrorLocation where{"", 0, flag};
   std::string_view s = Trim(text);
   LengthToken token;
-  // The longest unit name that ends the text ("mm" before "m").
+  // The longest unit name that ends the text ("mm" before "m"), in any case (core/units.h).
   const LengthUnit* unit = nullptr;
   for (const LengthUnit& u : kLengthUnits) {
-    if (s.size() > u.name.size() && s.substr(s.size() - u.name.size()) == u.name &&
+    if (s.size() > u.name.size() && FindLengthUnit(s.substr(s.size() - u.name.size())) == &u &&
         (unit == nullptr || u.name.size() > unit->name.size())) {
       unit = &u;
     }

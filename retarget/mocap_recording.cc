@@ -1,21 +1,8 @@
 #include "retarget/mocap_recording.h"
 
 #include <algorithm>
-#include <cctype>
-
-#include "core/length_units.h"
 
 namespace mannequin {
-
-std::optional<double> MetresPerUnitNamed(std::string_view units) {
-  std::string name;
-  for (char c : units) {
-    if (!std::isspace(static_cast<unsigned char>(c))) {
-      name += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    }
-  }
-  return MetresPerLengthUnit(name);
-}
 
 MocapRecording SliceFrames(const MocapRecording& recording, int first, int last) {
   assert(0 <= first && first <= last && last <= recording.frame_count);

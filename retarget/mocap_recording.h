@@ -65,10 +65,6 @@ struct MocapRecording {
   }
 };
 
-// Metres per unit for a unit name ("m", "dm", "cm", "mm", "in"; case-insensitive,
-// surrounding blanks ignored); nullopt when the name is not one of these.
-std::optional<double> MetresPerUnitNamed(std::string_view units);
-
 // Frames [first, last) of a recording (0-based, last exclusive), with every label.
 MocapRecording SliceFrames(const MocapRecording& recording, int first, int last);
 

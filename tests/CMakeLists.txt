@@ -1,5 +1,5 @@
 add_subdirectory(support)
-foreach(folder body kinematics calib retarget io batch workflows app package)
+foreach(folder core body kinematics calib retarget io batch workflows app package)
   add_subdirectory(${folder})
 endforeach()
 

@@ -13,7 +13,7 @@
 #include <set>
 
 #include "body/body_model.h"
-#include "core/length_units.h"
+#include "core/units.h"
 #include "io/axis_name.h"
 #include "io/landmarks/rig_maps.h"
 #include "io/mesh/gltf_reader.h"

@@ -2,7 +2,7 @@
 // SPEC 3, from one of three sources, converted to scan axes and metres.
 //
 //  * A landmarks YAML (the project's format; unknown keys are errors):
-//      units: m            # optional: m, dm, cm, mm of the coordinates below
+//      units: m            # optional: a unit of core/units.h (m, cm, mm, in, ...; any case)
 //      up: z               # optional: input axis that points up   (x, y, z, -x, -y, -z)
 //      front: x            # optional: input axis the subject faces
 //      joints:             # all 14 joints, [x, y, z] in those units and axes
@@ -47,7 +47,7 @@ struct InputFrame {
   }
 };
 
-// Units m|dm|cm|mm; up and front one of x, y, z, -x, -y, -z and perpendicular. The lateral
+// Units as core/units.h reads them (any case); up and front one of x, y, z, -x, -y, -z and perpendicular. The lateral
 // axis (scan +y, right to left) is up x front. `where` names the source in errors.
 InputFrame MakeInputFrame(const std::string& units, const std::string& up, const std::string& front,
                           const ErrorLocation& where = {});

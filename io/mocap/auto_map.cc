@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "core/error.h"
+#include "core/units.h"
 
 namespace mannequin {
 namespace {
@@ -389,10 +390,11 @@ GuessedUnits GuessBvhUnits(double leg_and_trunk_length_in_units) {
   // An adult's shank + thigh + hips-to-head-joint is some 1.45 m (the head joint sits
   // between the neck's base and the skull's, by rig).
   const double adult_m = 1.45;
-  static const std::array<GuessedUnits, 5> units = {{{"m", 1.0},
-                                                     {"cm", 0.01},
-                                                     {"mm", 0.001},
-                                                     {"in", 0.0254},
+  // The candidates: units of the one table (core/units.h) and CMU's own.
+  static const std::array<GuessedUnits, 5> units = {{{"m", *MetresPerLengthUnit("m")},
+                                                     {"cm", *MetresPerLengthUnit("cm")},
+                                                     {"mm", *MetresPerLengthUnit("mm")},
+                                                     {"in", *MetresPerLengthUnit("in")},
                                                      {"CMU units (1/0.45 in)", 0.05644}}};
   GuessedUnits best = units[0];
   double best_error = std::numeric_limits<double>::infinity();

@@ -10,6 +10,7 @@
 #include <unordered_set>
 
 #include "core/error.h"
+#include "core/units.h"
 #include "io/mocap/read_warnings.h"
 #include "io/text_reader.h"
 
@@ -425,7 +426,7 @@ void ReadPointParameters(const Parameters& parameters, const C3dHeader& header,
   rec.rate_hz = std::isfinite(rate) && rate > 0.0 ? rate : 0.0;
   const auto units = parameters.Strings("POINT:UNITS");
   rec.units = units.empty() ? "" : units[0];
-  rec.metres_per_unit = MetresPerUnitNamed(rec.units).value_or(0.0);
+  rec.metres_per_unit = MetresPerLengthUnit(rec.units).value_or(0.0);
   std::vector<std::string> labels = parameters.Strings("POINT:LABELS");
   for (int k = 2; static_cast<int>(labels.size()) < points; ++k) {
     const auto more = parameters.Strings("POINT:LABELS" + std::to_string(k));

@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "core/units.h"
 #include "io/axis_name.h"
 #include "io/text_reader.h"
 #include "io/yaml/yaml_reader.h"
@@ -364,8 +365,9 @@ class MapParser : public YamlReader {
     }
     if (const YAML::Node units = root["units"]) {
       if (units.IsScalar()) {
-        const auto m = MetresPerUnitNamed(units.Scalar());
-        if (!m) Fail(units, "units", "expected m, dm, cm, mm, in or {metres_per_unit: S}");
+        const auto m = MetresPerLengthUnit(units.Scalar());
+        if (!m)
+          Fail(units, "units", "expected one of " + LengthUnitNames() + " or {metres_per_unit: S}");
         map.metres_per_unit = *m;
       } else {
         OnlyKeys(units, "units", {"metres_per_unit"});

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/units.h"
 #include "io/mocap/bvh_reader.h"
 #include "io/mocap/c3d_reader.h"
 #include "io/mocap/trc_reader.h"
@@ -13,9 +14,9 @@
 namespace mannequin {
 
 void MocapReadOptions::Check() const {
-  if (!units.empty() && !MetresPerUnitNamed(units)) {
+  if (!units.empty() && !MetresPerLengthUnit(units)) {
     throw Error(ErrorLocation{"", 0, "units"},
-                "expected one of m, dm, cm, mm, in, found '" + units + "'");
+                "expected one of " + LengthUnitNames() + ", found '" + units + "'");
   }
   if (!(rate_hz >= 0.0) || !std::isfinite(rate_hz)) {
     throw Error(ErrorLocation{"", 0, "--fps"}, "must be a positive frame rate in Hz");
@@ -46,7 +47,7 @@ MocapRecording ReadMocapFile(const std::string& path, const MocapReadOptions& op
   } else {
     BvhReadOptions bvh;
     bvh.units = options.units;
-    bvh.metres_per_unit = options.units.empty() ? 0.0 : *MetresPerUnitNamed(options.units);
+    bvh.metres_per_unit = options.units.empty() ? 0.0 : *MetresPerLengthUnit(options.units);
     bvh.rate_hz = options.rate_hz;
     return ParseBvh(path, bytes, bvh, warnings);
   }

@@ -7,6 +7,7 @@
 #include <map>
 #include <unordered_set>
 
+#include "core/units.h"
 #include "io/mocap/read_warnings.h"
 #include "io/text_reader.h"
 
@@ -174,7 +175,7 @@ MocapRecording ParseTrc(const std::string& name, std::string text,
   if (frames < 0) throw Error(header.At("NumFrames"), "must not be negative");
   if (markers < 0) throw Error(header.At("NumMarkers"), "must not be negative");
   rec.units = header.Field("Units");
-  rec.metres_per_unit = MetresPerUnitNamed(rec.units).value_or(0.0);
+  rec.metres_per_unit = MetresPerLengthUnit(rec.units).value_or(0.0);
   ReadMarkerNames(reader, header, markers, rec, warnings);
   reader.RequireLine("coordinate row (X1 Y1 Z1 ...)");
   const int rows = ReadFrameRows(reader, rec);

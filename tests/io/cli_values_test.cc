@@ -49,11 +49,21 @@ TEST(Length, AcceptsUnitSuffixes) {
   EXPECT_DOUBLE_EQ(ParseLength("1cm", "--x"), 0.01);
   EXPECT_DOUBLE_EQ(ParseLength("0.01m", "--x"), 0.01);
   EXPECT_DOUBLE_EQ(ParseLength("1.5 dm", "--x"), 0.15);
-  EXPECT_DOUBLE_EQ(ParseLength("70in", "--x"), 70 * 0.0254);  // core/length_units.h
+  EXPECT_DOUBLE_EQ(ParseLength("70in", "--x"), 70 * 0.0254);  // core/units.h
   EXPECT_DOUBLE_EQ(ParseLength("6 ft", "--x"), 6 * 0.3048);
   EXPECT_THROW(ParseLength("mm", "--x"), Error);
+  EXPECT_THROW(ParseLength("MM", "--x"), Error);
   EXPECT_THROW(ParseLength("10 furlongs", "--x"), Error);
   EXPECT_THROW(ParseLength("nan", "--x"), Error);
+}
+
+// Suffixes in any case, as the one table reads names (core/units.h).
+TEST(Length, SuffixesInAnyCase) {
+  EXPECT_DOUBLE_EQ(ParseLength("10MM", "--x"), 0.01);
+  EXPECT_DOUBLE_EQ(ParseLength("1Cm", "--x"), 0.01);
+  EXPECT_DOUBLE_EQ(ParseLength("2 M", "--x"), 2.0);
+  EXPECT_DOUBLE_EQ(ParseLength("70IN", "--x"), 70 * 0.0254);
+  EXPECT_DOUBLE_EQ(ParseLength("1E-2m", "--x"), 0.01);
 }
 
 TEST(Length, ResidualGateRefusesProbableMillimetres) {

@@ -14,6 +14,7 @@
 #include <map>
 #include <set>
 
+#include "core/units.h"
 #include "io/mesh/assimp_plugin.h"
 
 namespace {
@@ -52,11 +53,7 @@ std::string AxisName(double axis, double sign) {
 }
 
 std::string UnitsName(double metres_per_unit) {
-  for (const auto& [name, value] : std::initializer_list<std::pair<const char*, double>>{
-           {"m", 1.0}, {"dm", 0.1}, {"cm", 0.01}, {"mm", 0.001}}) {
-    if (std::abs(metres_per_unit / value - 1.0) < 1e-6) return name;
-  }
-  return "";
+  return std::string(mannequin::LengthUnitName(metres_per_unit));
 }
 
 class SceneReader {

@@ -111,7 +111,7 @@ TEST(LandmarksYaml, MalformedInputsAreErrorsWithLocations) {
   ExpectErrorContaining([] { ParseLandmarksYaml("l.yaml", "- 1\n- 2\n"); },
                         "expected a landmarks map");
   ExpectErrorContaining([] { ParseLandmarksYaml("l.yaml", AllJointsYaml() + "units: yd\n"); },
-                        "m, dm, cm, mm, in, ft");  // core/length_units.h
+                        "m, dm, cm, mm, in, ft");  // core/units.h
   ExpectErrorContaining([] { ParseLandmarksYaml("l.yaml", AllJointsYaml() + "up: y\n"); },
                         "together");
   ExpectErrorContaining(
@@ -310,10 +310,19 @@ TEST(GltfSkin, MalformedRigsAreErrors) {
 namespace mannequin {
 namespace {
 
-// Inches and feet through the one units table (core/length_units.h).
+// Inches and feet through the one units table (core/units.h).
 TEST(InputFrame, InchesAndFeet) {
   EXPECT_DOUBLE_EQ(MakeInputFrame("in", "z", "x").metres_per_unit, 0.0254);
   EXPECT_DOUBLE_EQ(MakeInputFrame("ft", "z", "x").metres_per_unit, 0.3048);
+}
+
+// Unit names in any case, as C3D and TRC writers spell them (core/units.h).
+TEST(InputFrame, UnitsInAnyCase) {
+  EXPECT_DOUBLE_EQ(MakeInputFrame("MM", "z", "x").metres_per_unit, 0.001);
+  EXPECT_DOUBLE_EQ(MakeInputFrame("In", "z", "x").metres_per_unit, 0.0254);
+  const LandmarkSource s =
+      ParseLandmarksYaml("l.yaml", "units: CM\nup: y\nfront: z\n" + AllJointsYaml());
+  EXPECT_DOUBLE_EQ(MakeInputFrame(*s.units, *s.up, *s.front).metres_per_unit, 0.01);
 }
 
 // A note listing a mesh's parts spans several lines: every line is written as a comment, so

@@ -1,0 +1,1 @@
+mannequin_test(core_tests DEPS mannequin::core)
