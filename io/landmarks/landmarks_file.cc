@@ -13,13 +13,12 @@
 #include <set>
 
 #include "body/body_model.h"
-#include "core/units.h"
-#include "io/axis_name.h"
 #include "io/landmarks/rig_maps.h"
 #include "io/mesh/gltf_reader.h"
 #include "io/mesh/load_mesh.h"
 #include "io/mesh/obj.h"
 #include "io/text_reader.h"
+#include "io/yaml/axes_block.h"
 #include "io/yaml/yaml_reader.h"
 
 namespace mannequin {
@@ -62,15 +61,6 @@ class LandmarksReader : public YamlReader {
   }
 };
 
-Eigen::Vector3d AxisVector(const std::string& axis, const ErrorLocation& where,
-                           const std::string& what) {
-  const auto parsed = ParseSignedAxis(axis);
-  if (!parsed) {
-    throw Error(where, what + ": expected one of x, y, z, -x, -y, -z, got '" + axis + "'");
-  }
-  return parsed->Direction();
-}
-
 void CheckFrameFields(const LandmarkSource& source, const ErrorLocation& where) {
   if (source.units) MetresPerUnit(*source.units, where);
   if (source.up && source.front) {
@@ -107,29 +97,6 @@ std::string Lower(std::string s) {
 
 }  // namespace
 
-double MetresPerUnit(const std::string& units, const ErrorLocation& where) {
-  if (const std::optional<double> metres = MetresPerLengthUnit(units)) return *metres;
-  ErrorLocation w = where;
-  if (w.field.empty()) w.field = "units";
-  throw Error(w, "expected one of " + LengthUnitNames() + ", got '" + units + "'");
-}
-
-InputFrame MakeInputFrame(const std::string& units, const std::string& up, const std::string& front,
-                          const ErrorLocation& where) {
-  InputFrame frame;
-  frame.metres_per_unit = MetresPerUnit(units, where);
-  ErrorLocation w = where;
-  w.field = where.field.empty() ? "up" : where.field;
-  const Eigen::Vector3d u = AxisVector(up, w, "up");
-  w.field = where.field.empty() ? "front" : where.field;
-  const Eigen::Vector3d f = AxisVector(front, w, "front");
-  if (std::abs(u.dot(f)) > 0.5) {
-    throw Error(w, "up '" + up + "' and front '" + front + "' must be different axes");
-  }
-  frame.scan_from_input = ScanFromFrontUp(f, u);
-  return frame;
-}
-
 LandmarkSource ReadLandmarksYaml(const std::string& path) {
   return ParseLandmarksYaml(path, ReadTextFile(path));
 }
@@ -140,9 +107,16 @@ LandmarkSource ParseLandmarksYaml(const std::string& name, const std::string& te
   if (!root.IsMap()) r.Fail(root, "", "expected a landmarks map with 'joints:'");
   LandmarkSource out;
   bool have_joints = false;
-  for (const auto& [key, node] :
-       r.Entries(root, "landmarks", {"units", "up", "front", "joints", "head_top", "planes"})) {
-    if (key == "units") {
+  for (const auto& [key, node] : r.Entries(
+           root, "landmarks", {"units", "up", "front", "axes", "joints", "head_top", "planes"})) {
+    if (key == "axes") {
+      if (root["up"] || root["front"]) {
+        r.Fail(node, "axes", "give either axes: or up: and front:, not both");
+      }
+      const InputFrame frame{1.0, ParseAxesBlock(r, node)};
+      out.up = InputAxisAlong(frame, 2);
+      out.front = InputAxisAlong(frame, 0);
+    } else if (key == "units") {
       out.units = r.Scalar(node, "units");
       MetresPerUnit(*out.units, r.Where(node, "units"));
     } else if (key == "up") {

@@ -5,6 +5,8 @@
 //      units: m            # optional: a unit of core/units.h (m, cm, mm, in, ...; any case)
 //      up: z               # optional: input axis that points up   (x, y, z, -x, -y, -z)
 //      front: x            # optional: input axis the subject faces
+//                          # (or, instead of up and front, the `axes:` block of DH models
+//                          # and joint maps: axes: {x: frontal, y: lateral, z: vertical})
 //      joints:             # all 14 joints, [x, y, z] in those units and axes
 //        neck: [0.03, 0, 1.5]
 //        ...
@@ -33,25 +35,11 @@
 #include "body/body_model.h"
 #include "body/segmentation.h"
 #include "core/error.h"
+#include "io/input_frame.h"
 
 namespace mannequin {
 
-// Units and axes of an input (mesh or landmarks): p_in_scan = metres_per_unit *
-// scan_from_input * p_in_input.
-struct InputFrame {
-  double metres_per_unit = 1.0;
-  Eigen::Matrix3d scan_from_input = Eigen::Matrix3d::Identity();
-
-  Eigen::Vector3d ToScan(const Eigen::Vector3d& p_in_input) const {
-    return metres_per_unit * (scan_from_input * p_in_input);
-  }
-};
-
-// Units as core/units.h reads them (any case); up and front one of x, y, z, -x, -y, -z and perpendicular. The lateral
-// axis (scan +y, right to left) is up x front. `where` names the source in errors.
-InputFrame MakeInputFrame(const std::string& units, const std::string& up, const std::string& front,
-                          const ErrorLocation& where = {});
-double MetresPerUnit(const std::string& units, const ErrorLocation& where = {});
+// InputFrame, MakeInputFrame and MetresPerUnit: io/input_frame.h (the frame of any input).
 
 // Landmarks as read, in the source's own units and axes (frame fields say what the source
 // declared, if anything). Plane overrides are in scan axes already.

@@ -7,8 +7,8 @@
 #include <set>
 
 #include "core/units.h"
-#include "io/axis_name.h"
 #include "io/text_reader.h"
+#include "io/yaml/axes_block.h"
 #include "io/yaml/yaml_reader.h"
 
 namespace mannequin {
@@ -261,19 +261,16 @@ class MapParser : public YamlReader {
     return length;
   }
 
+  // The one `axes:` parser (either direction, io/yaml/axes_block.h) as frontal, lateral, up.
   SourceAxes Axes(const YAML::Node& axes) const {
+    const Eigen::Matrix3d scan_from_source = ParseAxesBlock(*this, axes);
     SourceAxes out;
-    OnlyKeys(axes, "axes", {"frontal", "lateral", "up"});
-    const std::array<const char*, 3> names = {"frontal", "lateral", "up"};
     for (int i = 0; i < 3; ++i) {
-      if (!axes[names[i]]) Fail(axes, "axes", std::string("missing '") + names[i] + "'");
-      const std::string text = Scalar(axes[names[i]], std::string("axes ") + names[i]);
-      const auto axis = ParseSignedAxis(text);
-      if (!axis) {
-        Fail(axes[names[i]], std::string("axes ") + names[i], "expected x, y, z, -x, -y or -z");
+      for (int k = 0; k < 3; ++k) {
+        if (scan_from_source(i, k) == 0.0) continue;
+        out.axis[i] = k;
+        out.sign[i] = scan_from_source(i, k) > 0 ? 1 : -1;
       }
-      out.axis[i] = axis->index;
-      out.sign[i] = axis->sign;
     }
     try {
       out.Check();

@@ -4,10 +4,13 @@
 //
 //   format: c3d                          # optional: bvh | trc | c3d (checked against the file)
 //   marker_set: Vicon Plug-in Gait       # optional, free text
-//   units: mm                            # optional: m|dm|cm|mm|in or {metres_per_unit: 0.05644};
-//                                        # default: the file's own declaration
-//   axes: {frontal: x, lateral: y, up: z}  # optional CHECK: each trial's vertical and heading
-//                                        # come from its data; a contradiction is a warning
+//   units: mm                            # optional: a unit of core/units.h (any case) or
+//                                        # {metres_per_unit: 0.05644}; default: the file's own
+//   axes: {x: frontal, y: lateral, z: vertical}  # optional CHECK: each trial's vertical and
+//                                        # heading come from its data; a contradiction is a
+//                                        # warning. File axis: scan axis, as DH models
+//                                        # (io/yaml/axes_block.h); the older spelling
+//                                        # {frontal: x, lateral: y, up: z} is still read.
 //   orientation:                         # optional; defaults: up mid-ankle -> neck, left
 //     up: [{mean: [{control_point: left_ankle}, {control_point: right_ankle}]},
 //          {control_point: neck}]        # right_hip -> left_hip; front: none

@@ -13,14 +13,12 @@
 
 #include "body/body_model.h"
 #include "io/atomic_file.h"
-#include "io/axis_name.h"
 #include "io/text_reader.h"
+#include "io/yaml/axes_block.h"
 #include "io/yaml/yaml_reader.h"
 
 namespace mannequin {
 namespace {
-
-constexpr std::array<std::string_view, 3> kScanAxisNames = {"frontal", "lateral", "vertical"};
 
 // Reads one YAML document and reports every problem with the file and 1-based line.
 class ModelParser : public YamlReader {
@@ -45,7 +43,7 @@ class ModelParser : public YamlReader {
       }
     }
     if (auto it = keys.find("axes"); it != keys.end()) {
-      model.scan_from_model = ParseAxes(it->second);
+      model.scan_from_model = ParseAxesBlock(*this, it->second);
     }
     const auto dofs = keys.find("dofs");
     if (dofs == keys.end()) Fail(root, "dofs", "missing 'dofs:' (the list of DH rows)");
@@ -74,33 +72,6 @@ class ModelParser : public YamlReader {
       if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
     }
     return true;
-  }
-
-  Eigen::Matrix3d ParseAxes(const YAML::Node& node) const {
-    const auto keys = Keys(node, "axes", {"x", "y", "z"});
-    Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
-    std::set<int> used;
-    int column = 0;
-    for (const char* axis : {"x", "y", "z"}) {
-      const auto it = keys.find(axis);
-      const std::string field = std::string("axes ") + axis;
-      if (it == keys.end()) Fail(node, field, "missing model axis '" + std::string(axis) + "'");
-      const auto scan = ParseSignedAxis(Scalar(it->second, field), kScanAxisNames);
-      if (!scan) {
-        Fail(it->second, field,
-             "expected frontal, lateral or vertical (optionally with '-'), got '" +
-                 it->second.Scalar() + "'");
-      }
-      if (!used.insert(scan->index).second) {
-        Fail(it->second, field,
-             "scan axis '" + std::string(kScanAxisNames[scan->index]) + "' is used twice");
-      }
-      m(scan->index, column++) = scan->sign;
-    }
-    if (m.determinant() < 0) {
-      Fail(node, "axes", "the mapping is left-handed (model x cross y must be model z)");
-    }
-    return m;
   }
 
   // `min: L, max: U` (or the older `limits: [L, U]`) of q: L < U and the neutral q = 0 inside,
@@ -371,15 +342,6 @@ std::string Quoted(const std::string& s) {
   return out + "\"";
 }
 
-std::string AxisName(const Eigen::Matrix3d& scan_from_model, int column) {
-  for (int k = 0; k < 3; ++k) {
-    const double v = scan_from_model(k, column);
-    if (v > 0.5) return std::string(kScanAxisNames[k]);
-    if (v < -0.5) return "-" + std::string(kScanAxisNames[k]);
-  }
-  throw Error("axes mapping of DH model '' is not a signed permutation; cannot be written");
-}
-
 std::string LengthName(const DhModel& model, const DhLengthRef& ref) {
   return model.dofs.at(ref.dof).name + "." + ref.parameter;
 }
@@ -397,9 +359,7 @@ std::string FormatDhModel(const DhModel& model) {
   if (!model.name.empty()) out += "name: " + Quoted(model.name) + "\n";
   out += std::string("convention: ") +
          (model.convention == DhConvention::kStandard ? "standard" : "modified") + "\n";
-  out += "axes: {x: " + AxisName(model.scan_from_model, 0) +
-         ", y: " + AxisName(model.scan_from_model, 1) +
-         ", z: " + AxisName(model.scan_from_model, 2) + "}\n";
+  out += "axes: " + AxesBlockText(model.scan_from_model) + "\n";
   out += "dofs:\n";
   for (int i = 0; i < model.DofCount(); ++i) {
     const DhDof& dof = model.dofs[i];

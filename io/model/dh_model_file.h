@@ -14,7 +14,8 @@
 //   axes: {x: lateral, y: vertical, z: frontal}   # optional (this is the default): the scan
 //                                         # axis each model axis points along; frontal,
 //                                         # lateral, vertical, each optionally with '-';
-//                                         # must be right-handed.
+//                                         # must be right-handed. Also read in the older
+//                                         # spellings of io/yaml/axes_block.h; written so.
 //   dofs:                                 # required, non-empty; file order = history columns
 //     - {name: r_hip_3,                   # required; letters, digits, '_', '-'; not 'base'
 //        parent: r_hip_2,                 # optional; omitted = previous DOF (base for the

@@ -339,3 +339,49 @@ TEST(LandmarksYaml, MultiLineCommentsStayComments) {
 
 }  // namespace
 }  // namespace mannequin
+
+namespace mannequin {
+namespace {
+
+// The frame of a landmarks file as up/front (the flags' spelling) or as the `axes:` block of
+// DH models and joint maps: the same frame either way, and never both.
+TEST(LandmarksYaml, FrameAsUpFrontOrAxesBlock) {
+  const LandmarkSource a = ParseLandmarksYaml("a.yaml", "up: y\nfront: z\n" + AllJointsYaml());
+  const LandmarkSource b = ParseLandmarksYaml(
+      "b.yaml", "axes: {x: lateral, y: vertical, z: frontal}\n" + AllJointsYaml());
+  const LandmarkSource c =
+      ParseLandmarksYaml("c.yaml", "axes: {frontal: -x, lateral: z, up: y}\n" + AllJointsYaml());
+  EXPECT_EQ(b.up, a.up);
+  EXPECT_EQ(b.front, a.front);
+  EXPECT_EQ(c.up, "y");
+  EXPECT_EQ(c.front, "-x");
+  EXPECT_EQ(MakeInputFrame("m", *b.up, *b.front).scan_from_input,
+            MakeInputFrame("m", *a.up, *a.front).scan_from_input);
+  ExpectErrorContaining(
+      [] {
+        ParseLandmarksYaml(
+            "l.yaml", "up: y\naxes: {x: lateral, y: vertical, z: frontal}\n" + AllJointsYaml());
+      },
+      "not both");
+  ExpectErrorContaining(
+      [] {
+        ParseLandmarksYaml("l.yaml",
+                           "axes: {x: lateral, y: vertical, z: lateral}\n" + AllJointsYaml());
+      },
+      "used twice");
+}
+
+// InputAxisAlong prints a frame as the flags spell it (the inverse of MakeInputFrame).
+TEST(InputFrame, PrintsUpAndFrontAsTheFlags) {
+  for (const char* up : {"x", "-x", "y", "-y", "z", "-z"}) {
+    for (const char* front : {"x", "-x", "y", "-y", "z", "-z"}) {
+      if (std::string(up).back() == std::string(front).back()) continue;
+      const InputFrame f = MakeInputFrame("cm", up, front);
+      EXPECT_EQ(InputAxisAlong(f, 2), up);
+      EXPECT_EQ(InputAxisAlong(f, 0), front);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace mannequin

@@ -464,3 +464,44 @@ TEST(ShippedMapPlugInGaitMarkers, WorksWithoutSubjectParameters) {
 
 }  // namespace
 }  // namespace mannequin
+
+namespace mannequin {
+namespace {
+
+// A joint map's `axes:` in SPEC 5's direction (file axis: scan axis, as DH models) and in the
+// older scan -> file spelling read the same axes (io/yaml/axes_block.h).
+TEST(JointMap, AxesInEitherSpellingReadTheSame) {
+  const struct {
+    const char* spec;
+    const char* older;
+  } pairs[] = {{"{x: lateral, y: vertical, z: frontal}", "{frontal: z, lateral: x, up: y}"},
+               {"{x: frontal, y: vertical, z: -lateral}", "{frontal: x, lateral: -z, up: y}"},
+               {"{x: frontal, y: lateral, z: vertical}", "{frontal: x, lateral: y, up: z}"}};
+  for (const auto& p : pairs) {
+    const MocapJointMap a = ParseJointMap("a.yaml", SyntheticMap(p.spec));
+    const MocapJointMap b = ParseJointMap("b.yaml", SyntheticMap(p.older));
+    ASSERT_TRUE(a.axes && b.axes) << p.spec;
+    EXPECT_EQ(a.axes->axis, b.axes->axis) << p.spec;
+    EXPECT_EQ(a.axes->sign, b.axes->sign) << p.spec;
+  }
+  // The shipped CMU map: frontal = file z, lateral = file x, up = file y, as before.
+  const MocapJointMap cmu = ReadJointMap(testing::MapPath("cmu_bvh.yaml"));
+  ASSERT_TRUE(cmu.axes);
+  EXPECT_EQ(cmu.axes->ScanFromSource(),
+            ParseJointMap("c.yaml", SyntheticMap("{x: lateral, y: vertical, z: frontal}"))
+                .axes->ScanFromSource());
+}
+
+TEST(JointMap, MalformedAxesNameTheKey) {
+  try {
+    ParseJointMap("bad.yaml", SyntheticMap("{x: lateral, y: up, z: frontal}"));
+    ADD_FAILURE() << "expected an Error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where().file, "bad.yaml");
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.where().field, "axes.y");
+  }
+}
+
+}  // namespace
+}  // namespace mannequin

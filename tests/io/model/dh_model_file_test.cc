@@ -375,3 +375,38 @@ TEST(DhModelFile, MalformedLimitsAreErrors) {
 
 }  // namespace
 }  // namespace mannequin
+
+namespace mannequin {
+namespace {
+
+// The `axes:` block in either direction (io/yaml/axes_block.h): the older scan -> file
+// spelling of joint maps reads the same model, and the writer uses SPEC 5's direction.
+TEST(DhModelFile, AxesInEitherSpellingReadTheSameAndWriteSpecs) {
+  const struct {
+    const char* spec;
+    const char* older;
+  } pairs[] = {{"{x: lateral, y: vertical, z: frontal}", "{frontal: z, lateral: x, up: y}"},
+               {"{x: frontal, y: lateral, z: vertical}", "{front: x, up: z}"},
+               {"{x: -lateral, y: vertical, z: -frontal}", "{frontal: -z, lateral: -x, up: y}"}};
+  for (const auto& p : pairs) {
+    std::string spec = kMinimal, older = kMinimal;
+    spec.insert(spec.find("dofs:"), std::string("axes: ") + p.spec + "\n");
+    older.insert(older.find("dofs:"), std::string("axes: ") + p.older + "\n");
+    const DhModel a = ParseDhModel("a.yaml", spec), b = ParseDhModel("b.yaml", older);
+    EXPECT_EQ(a.scan_from_model, b.scan_from_model) << p.older;
+    EXPECT_THAT(FormatDhModel(b), HasSubstr(std::string("\naxes: ") + p.spec + "\n"));
+    EXPECT_EQ(FormatDhModel(a), FormatDhModel(b));
+  }
+}
+
+// Every DH model the project ships still reads, and writes its axes line as before.
+TEST(DhModelFile, ShippedModelsWriteTheirAxesUnchanged) {
+  for (const char* name : {"full_body.yaml", "golden_right_arm.yaml"}) {
+    const std::string path = std::string(MANNEQUIN_SOURCE_DIR) + "/fixtures/dh/" + name;
+    const DhModel m = ReadDhModelFile(path);
+    EXPECT_THAT(FormatDhModel(m), HasSubstr("\naxes: {x: lateral, y: vertical, z: frontal}\n"));
+  }
+}
+
+}  // namespace
+}  // namespace mannequin

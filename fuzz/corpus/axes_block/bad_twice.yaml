@@ -1,0 +1,5 @@
+axes:
+  x: lateral
+  y: lateral
+  z: -frontal
+units: yd

@@ -1,0 +1,1 @@
+axes: {front: -z, up: y}

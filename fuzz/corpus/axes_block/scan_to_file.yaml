@@ -1,0 +1,2 @@
+axes: {frontal: z, lateral: -x, up: y}
+units: IN

@@ -1,0 +1,2 @@
+axes: {x: lateral, y: vertical, z: frontal}
+units: mm
