@@ -7,36 +7,11 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
-#include <numbers>
 
+#include "core/angle_units.h"
 #include "core/error.h"
 
 namespace mannequin {
-
-Eigen::Matrix3d SourceAxes::ScanFromSource() const {
-  Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
-  for (int i = 0; i < 3; ++i) m(i, axis[i]) = sign[i];
-  return m;
-}
-
-void SourceAxes::Check() const {
-  std::array<int, 3> used = {0, 0, 0};
-  for (int i = 0; i < 3; ++i) {
-    if (axis[i] < 0 || axis[i] > 2 || (sign[i] != 1 && sign[i] != -1)) {
-      throw Error(ErrorLocation{"", 0, "axes"}, "each axis must be one of x, y, z, -x, -y, -z");
-    }
-    ++used[axis[i]];
-  }
-  if (used != std::array<int, 3>{1, 1, 1}) {
-    throw Error(ErrorLocation{"", 0, "axes"},
-                "frontal, lateral and up must name three different source axes");
-  }
-  if (ScanFromSource().determinant() < 0) {
-    throw Error(ErrorLocation{"", 0, "axes"},
-                "frontal, lateral (to the subject's left) and up must form a right-handed "
-                "frame (this mapping would mirror left and right)");
-  }
-}
 
 MocapOrientationSpec::MocapOrientationSpec() {
   using Kind = MocapPointExpression::Kind;
@@ -633,10 +608,27 @@ struct FrameEvaluator {
   }
 };
 
+// Declared axes are a signed permutation without a mirror (what io/yaml/axes_block.h reads).
+void CheckDeclaredAxes(const Eigen::Matrix3d& scan_from_source, const std::string& map) {
+  const Eigen::Matrix3d magnitude = scan_from_source.cwiseAbs();
+  const bool permutation = (magnitude.array() == 0.0 || magnitude.array() == 1.0).all() &&
+                           (magnitude.rowwise().sum().array() == 1.0).all() &&
+                           (magnitude.colwise().sum().array() == 1.0).all();
+  if (!permutation) {
+    throw Error(ErrorLocation{map, 0, "axes"},
+                "frontal, lateral and up must name three different source axes");
+  }
+  if (scan_from_source.determinant() < 0) {
+    throw Error(ErrorLocation{map, 0, "axes"},
+                "frontal, lateral (to the subject's left) and up must form a right-handed "
+                "frame (this mapping would mirror left and right)");
+  }
+}
+
 }  // namespace
 
 void MocapJointMap::Check() const {
-  if (axes) axes->Check();
+  if (scan_from_source) CheckDeclaredAxes(*scan_from_source, name);
   if (metres_per_unit && !(*metres_per_unit > 0.0 && std::isfinite(*metres_per_unit))) {
     throw Error(ErrorLocation{name, 0, "units"}, "metres per unit must be positive and finite");
   }
@@ -753,7 +745,7 @@ std::string AxisName(const Eigen::Vector3d& v) {
 }
 
 double AngleDegrees(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / std::numbers::pi;
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * kDegreesPerRadian;
 }
 
 // Per-frame samples of the orientation spec's directions, in source units.
@@ -975,8 +967,8 @@ MocapOrientation EstimateMocapOrientation(const MocapRecording& recording,
                              " x up: are left and right swapped, or the file mirrored?");
     }
   }
-  if (map.axes) {
-    const Eigen::Matrix3d declared = map.axes->ScanFromSource();
+  if (map.scan_from_source) {
+    const Eigen::Matrix3d& declared = *map.scan_from_source;
     const Eigen::Vector3d declared_up = declared.row(2).transpose();
     const Eigen::Vector3d declared_front = declared.row(0).transpose();
     if (AngleDegrees(declared_up, up) > 30.0) {

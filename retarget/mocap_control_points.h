@@ -57,16 +57,6 @@ struct MocapPointExpression {
   MocapLength marker_radius;
 };
 
-// Which signed source axis each scan axis is: scan[i] = sign[i] * source[axis[i]].
-// Example: CMU BVH (+Y up, facing +Z, +X to the subject's left) is frontal z, lateral x, up y.
-struct SourceAxes {
-  std::array<int, 3> axis = {0, 1, 2};  // source axis (0 x, 1 y, 2 z) of scan x, y, z
-  std::array<int, 3> sign = {1, 1, 1};  // +1 or -1
-  Eigen::Matrix3d ScanFromSource() const;
-  // Throws Error unless the axes are a permutation with signs forming a rotation (no mirror).
-  void Check() const;
-};
-
 // A direction in the data: from one point to another (evaluated per frame).
 struct MocapDirection {
   MocapPointExpression from;
@@ -98,8 +88,10 @@ struct MocapJointMap {
   std::string format;                     // "bvh", "trc", "c3d", or "" for any
   std::string marker_set;                 // what the map is for (free text, for messages)
   std::optional<double> metres_per_unit;  // declared source units; else the file's own
-  std::optional<SourceAxes> axes;         // declared axes: a check against the data's
-  MocapOrientationSpec orientation;       // how the vertical and heading are found
+  // Declared axes (io/yaml/axes_block.h; row k = scan axis k in source axes, a right-handed
+  // signed permutation): a check against the data's.
+  std::optional<Eigen::Matrix3d> scan_from_source;
+  MocapOrientationSpec orientation;  // how the vertical and heading are found
   std::vector<std::pair<std::string, MocapParameter>> parameters;
   // Other names of a label (marker-set synonyms, e.g. LASI: LFWT), tried in order when the
   // label itself matches nothing in the recording.

@@ -117,8 +117,8 @@ LandmarkSource ParseLandmarksYaml(const std::string& name, const std::string& te
       out.up = InputAxisAlong(frame, 2);
       out.front = InputAxisAlong(frame, 0);
     } else if (key == "units") {
+      ParseUnitsName(r, node);  // the one `units:` reader (io/yaml/axes_block.h)
       out.units = r.Scalar(node, "units");
-      MetresPerUnit(*out.units, r.Where(node, "units"));
     } else if (key == "up") {
       out.up = r.Scalar(node, "up");
     } else if (key == "front") {

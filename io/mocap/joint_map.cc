@@ -261,25 +261,6 @@ class MapParser : public YamlReader {
     return length;
   }
 
-  // The one `axes:` parser (either direction, io/yaml/axes_block.h) as frontal, lateral, up.
-  SourceAxes Axes(const YAML::Node& axes) const {
-    const Eigen::Matrix3d scan_from_source = ParseAxesBlock(*this, axes);
-    SourceAxes out;
-    for (int i = 0; i < 3; ++i) {
-      for (int k = 0; k < 3; ++k) {
-        if (scan_from_source(i, k) == 0.0) continue;
-        out.axis[i] = k;
-        out.sign[i] = scan_from_source(i, k) > 0 ? 1 : -1;
-      }
-    }
-    try {
-      out.Check();
-    } catch (const Error& e) {
-      Fail(axes, "axes", e.problem());
-    }
-    return out;
-  }
-
   // [x, y, z]: numbers (metres) or lengths with parameters; the constants are returned, the
   // parameter terms go to `lengths`.
   Eigen::Vector3d Offset(const YAML::Node& node, const std::string& field,
@@ -375,7 +356,8 @@ class MapParser : public YamlReader {
       }
     }
     if (root["marker_set"]) map.marker_set = Scalar(root["marker_set"], "marker_set");
-    if (const YAML::Node axes = root["axes"]) map.axes = Axes(axes);
+    // The one `axes:` parser, either direction (io/yaml/axes_block.h).
+    if (const YAML::Node axes = root["axes"]) map.scan_from_source = ParseAxesBlock(*this, axes);
     if (root["orientation"]) ParseOrientation(root["orientation"], map);
     if (root["parameters"]) ParseParameters(root["parameters"], map);
     if (root["synonyms"]) ParseSynonyms(root["synonyms"], map);

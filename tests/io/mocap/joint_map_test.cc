@@ -480,16 +480,15 @@ TEST(JointMap, AxesInEitherSpellingReadTheSame) {
   for (const auto& p : pairs) {
     const MocapJointMap a = ParseJointMap("a.yaml", SyntheticMap(p.spec));
     const MocapJointMap b = ParseJointMap("b.yaml", SyntheticMap(p.older));
-    ASSERT_TRUE(a.axes && b.axes) << p.spec;
-    EXPECT_EQ(a.axes->axis, b.axes->axis) << p.spec;
-    EXPECT_EQ(a.axes->sign, b.axes->sign) << p.spec;
+    ASSERT_TRUE(a.scan_from_source && b.scan_from_source) << p.spec;
+    EXPECT_EQ(*a.scan_from_source, *b.scan_from_source) << p.spec;
   }
   // The shipped CMU map: frontal = file z, lateral = file x, up = file y, as before.
   const MocapJointMap cmu = ReadJointMap(testing::MapPath("cmu_bvh.yaml"));
-  ASSERT_TRUE(cmu.axes);
-  EXPECT_EQ(cmu.axes->ScanFromSource(),
-            ParseJointMap("c.yaml", SyntheticMap("{x: lateral, y: vertical, z: frontal}"))
-                .axes->ScanFromSource());
+  ASSERT_TRUE(cmu.scan_from_source);
+  Eigen::Matrix3d cmu_axes;
+  cmu_axes << 0, 0, 1, 1, 0, 0, 0, 1, 0;
+  EXPECT_EQ(*cmu.scan_from_source, cmu_axes);
 }
 
 TEST(JointMap, MalformedAxesNameTheKey) {
