@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "body/body_model.h"
+#include "body/edge_loops.h"
 #include "body/plane_cut.h"
 #include "core/error.h"
 
@@ -389,21 +390,41 @@ class Estimator {
     return knee_z;
   }
 
+  // The leg's axis at height z (see PlaceLegJoints' ankle).
+  Vector3d OnShankAxis(const std::vector<Station>& leg, const Station& shank, double z) {
+    std::size_t begin = 0, end = leg.size();
+    while (begin < leg.size() && leg[begin].along < 0.02 * height_) ++begin;
+    while (end > begin && leg[end - 1].along > 0.12 * height_) --end;
+    if (end >= begin + 3) {
+      const FittedLine line = FitLine(leg, begin, end);
+      if (std::abs(line.direction.z()) > 0.5) {
+        return line.centre + (z - line.centre.z()) / line.direction.z() * line.direction;
+      }
+    }
+    const Vector3d near(shank.centroid.x(), shank.centroid.y(), z);
+    const std::vector<Section> at = Horizontal(z);
+    const int a = SectionAt(at, near, Vector3d::UnitZ());
+    Vector3d out = a < 0 ? near : at[a].centroid;
+    out.z() = z;
+    return out;
+  }
+
   void PlaceLegJoints() {
     for (int side = 0; side < 2; ++side) {
       const std::vector<Station>& leg = legs_[side];
       const double base = floor_ + 0.05 * height_;
       (void)base;
       // Ankle: at the anthropometric ankle height (the narrowest section of the shank lies
-      // higher, above the malleoli), in the section around the shank's narrowest centroid.
+      // higher, above the malleoli), on the shank's axis (the talocrural centre lies between
+      // the malleoli, on the tibia's line): the line through the leg's section centroids 2-12 %
+      // of the stature above the start of its track, where heel and instep are not yet in the
+      // section. The section at the ankle's own height takes them in: its centroid lay 1.9 and
+      // 2.0 cm in front of MakeHuman's and the glb's ankles (0.5 and 0.9 cm on the axis,
+      // 2026-12-24). Without three such stations: the section around the shank's narrowest.
       const Station& shank = Narrowest(leg, 0.0, 0.15 * height_);
       const double ankle_z = floor_ + kAnkleHeight * height_;
-      const std::vector<Section> at_ankle = Horizontal(ankle_z);
-      const Vector3d shank_axis(shank.centroid.x(), shank.centroid.y(), ankle_z);
-      const int a = SectionAt(at_ankle, shank_axis, Vector3d::UnitZ());
       Station ankle = shank;
-      ankle.centroid = a < 0 ? shank_axis : at_ankle[a].centroid;
-      ankle.centroid.z() = ankle_z;
+      ankle.centroid = OnShankAxis(leg, shank, ankle_z);
       const double hip_z = floor_ + kHipHeight * height_;
       const Station& thigh = StationAt(leg, out_.crotch.z() - 0.02 * height_ - base);
       // Hip height: the anthropometric one, but no higher than the crotch plus 0.8 of the
@@ -534,7 +555,10 @@ class Estimator {
   // the joint; the point nearest both. Only for a bend of more than 20 deg: an extended elbow
   // already has a carrying angle of 10-15 deg between forearm and upper arm, and a T-pose arm's
   // centroid track bends 3 deg (SMPL). MakeHuman's A-pose arm bends 37 deg: its elbow-wrist link
-  // is then 2.0 cm short of its skeleton's, 4.5 cm at the waist.
+  // is then 2.0 cm short of its skeleton's, 4.5 cm at the waist. Each line spans a third of a
+  // forearm (0.146 H / 3) at least: over a few stations the last one, half merged with the
+  // torso at the armpit, tilted a straight slender arm's upper line by 23 deg (the synthetic
+  // mannequin thinned to 0.8 front to back, 0.9 across).
   std::optional<Vector3d> ElbowBend(const std::vector<Station>& arm, double wrist,
                                     double shoulder) const {
     std::size_t begin = 0, end = arm.size();
@@ -542,9 +566,14 @@ class Estimator {
     while (end > begin && arm[end - 1].along > shoulder) --end;
     const std::size_t kMin = 5;  // stations on each side of the split
     if (end < begin + 2 * kMin) return std::nullopt;
+    const double min_span = kForearm * height_ / 3.0;
     double best = std::numeric_limits<double>::infinity();
     FittedLine forearm, upper;
     for (std::size_t split = begin + kMin; split + kMin <= end; ++split) {
+      if (arm[split].along - arm[begin].along < min_span ||
+          arm[end - 1].along - arm[split].along < min_span) {
+        continue;
+      }
       const FittedLine a = FitLine(arm, begin, split + 1), b = FitLine(arm, split, end);
       if (a.residual + b.residual < best) {
         best = a.residual + b.residual;
@@ -573,7 +602,16 @@ class Estimator {
     // below it, and the centre lies about one arm radius (length / 2 pi of the last arm
     // section) further in. Between the two the share of the radius is sin(elevation) /
     // sin(45 deg), clamped to [0, 1]: an interpolation checked on a T-pose (SMPL) and an
-    // A-pose (MakeHuman, against its skeleton), not a published rule.
+    // A-pose (MakeHuman, against its skeleton), not a published rule. Measured against
+    // bodies with known joints (2026-12-24, along the upper arm's axis of section centroids):
+    // 1.5 cm distal of MakeHuman's upperarm01, 1.4-1.7 cm from the synthetic mannequin's
+    // shoulders in a T-pose and with its arms lowered 40 deg. male_base_mesh.glb's rig puts
+    // upper_arm.head 6.3 cm above that axis and 2.0 cm under the skin, less than the humeral
+    // head's radius (24 mm, Iannotti et al., JBJS 1992): not the centre of a humeral head, so no
+    // point on the arm's axis comes within 4 cm of it (this estimate: 6.3 cm; its lateral
+    // place, at the chest wall under the axilla, agrees with the rig's within 1 cm). A sagittal
+    // plane moved medially along the axis to the chest wall (the axilla's apex in any arm
+    // elevation) was tried: the glb unchanged, MakeHuman's shoulder 2.3 cm off (1.4 here).
     const Station& armpit = arm.back();
     const Vector3d inward =
         (armpit.centroid - StationAt(arm, armpit.along - 0.05 * h).centroid).normalized();
@@ -610,6 +648,37 @@ class Estimator {
   std::array<std::vector<Station>, 2> legs_, arms_;
 };
 
+// A hole longer around than a wrist (about 0.1 of the stature; an eye or a mouth is smaller)
+// means an open shell: clothes without the body inside, a scan cut off at the neck or the
+// hem. Its sections would be open curves, so the estimate refuses it, naming the hole. Holes
+// below 5 % of the stature (open soles) are left to segment's --cap-holes: no section used
+// here reaches them.
+void RefuseOpenShell(const Mesh& mesh) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Vector3d& p : mesh.nodes) {
+    lo = std::min(lo, p.z());
+    hi = std::max(hi, p.z());
+  }
+  const double largest_hole = 0.1 * (hi - lo), soles = lo + 0.05 * (hi - lo);
+  for (const EdgeLoop& loop : FindEdgeLoops(mesh).loops) {
+    if (loop.length <= largest_hole) continue;
+    // Open soles (a scan that did not see under the feet) lie below the sections used.
+    bool below_sections = true;
+    for (int v : loop.nodes) below_sections = below_sections && mesh.nodes[v].z() < soles;
+    if (below_sections) continue;
+    std::ostringstream at;
+    at.setf(std::ios::fixed);
+    at.precision(2);
+    at << "(" << loop.centroid.x() + 0.0 << ", " << loop.centroid.y() + 0.0 << ", "
+       << loop.centroid.z() + 0.0 << ") m";
+    throw Error("landmarks: the mesh is an open shell: a hole " + Cm(loop.length) + " around at " +
+                at.str() +
+                " (a neckline, a sleeve or a hem?); a closed body surface is expected (holes up "
+                "to " +
+                Cm(largest_hole) + " around, eyes and mouth, are accepted)");
+  }
+}
+
 }  // namespace
 
 void AutoLandmarkOptions::Check() const {
@@ -624,6 +693,7 @@ AutoLandmarks EstimateLandmarks(const Mesh& mesh, const AutoLandmarkOptions& opt
     throw Error("landmarks: the mesh has " + std::to_string(mesh.polygons.size()) +
                 " polygons; a body surface has hundreds at least");
   }
+  RefuseOpenShell(mesh);
   Estimator estimator(mesh, options);
   return estimator.Run();
 }
