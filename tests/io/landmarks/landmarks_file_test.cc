@@ -111,7 +111,7 @@ TEST(LandmarksYaml, MalformedInputsAreErrorsWithLocations) {
   ExpectErrorContaining([] { ParseLandmarksYaml("l.yaml", "- 1\n- 2\n"); },
                         "expected a landmarks map");
   ExpectErrorContaining([] { ParseLandmarksYaml("l.yaml", AllJointsYaml() + "units: yd\n"); },
-                        "m, dm, cm, mm, in, ft");  // core/length_units.h
+                        "m, dm, cm, mm, in, ft");  // core/units.h
   ExpectErrorContaining([] { ParseLandmarksYaml("l.yaml", AllJointsYaml() + "up: y\n"); },
                         "together");
   ExpectErrorContaining(
@@ -310,10 +310,19 @@ TEST(GltfSkin, MalformedRigsAreErrors) {
 namespace mannequin {
 namespace {
 
-// Inches and feet through the one units table (core/length_units.h).
+// Inches and feet through the one units table (core/units.h).
 TEST(InputFrame, InchesAndFeet) {
   EXPECT_DOUBLE_EQ(MakeInputFrame("in", "z", "x").metres_per_unit, 0.0254);
   EXPECT_DOUBLE_EQ(MakeInputFrame("ft", "z", "x").metres_per_unit, 0.3048);
+}
+
+// Unit names in any case, as C3D and TRC writers spell them (core/units.h).
+TEST(InputFrame, UnitsInAnyCase) {
+  EXPECT_DOUBLE_EQ(MakeInputFrame("MM", "z", "x").metres_per_unit, 0.001);
+  EXPECT_DOUBLE_EQ(MakeInputFrame("In", "z", "x").metres_per_unit, 0.0254);
+  const LandmarkSource s =
+      ParseLandmarksYaml("l.yaml", "units: CM\nup: y\nfront: z\n" + AllJointsYaml());
+  EXPECT_DOUBLE_EQ(MakeInputFrame(*s.units, *s.up, *s.front).metres_per_unit, 0.01);
 }
 
 // A note listing a mesh's parts spans several lines: every line is written as a comment, so
@@ -326,6 +335,52 @@ TEST(LandmarksYaml, MultiLineCommentsStayComments) {
   EXPECT_NE(text.find("#   part 2: eye\n"), std::string::npos) << text;
   const LandmarkSource read = ParseLandmarksYaml("l.yaml", text);
   EXPECT_TRUE(read.landmarks.centres[0]);
+}
+
+}  // namespace
+}  // namespace mannequin
+
+namespace mannequin {
+namespace {
+
+// The frame of a landmarks file as up/front (the flags' spelling) or as the `axes:` block of
+// DH models and joint maps: the same frame either way, and never both.
+TEST(LandmarksYaml, FrameAsUpFrontOrAxesBlock) {
+  const LandmarkSource a = ParseLandmarksYaml("a.yaml", "up: y\nfront: z\n" + AllJointsYaml());
+  const LandmarkSource b = ParseLandmarksYaml(
+      "b.yaml", "axes: {x: lateral, y: vertical, z: frontal}\n" + AllJointsYaml());
+  const LandmarkSource c =
+      ParseLandmarksYaml("c.yaml", "axes: {frontal: -x, lateral: z, up: y}\n" + AllJointsYaml());
+  EXPECT_EQ(b.up, a.up);
+  EXPECT_EQ(b.front, a.front);
+  EXPECT_EQ(c.up, "y");
+  EXPECT_EQ(c.front, "-x");
+  EXPECT_EQ(MakeInputFrame("m", *b.up, *b.front).scan_from_input,
+            MakeInputFrame("m", *a.up, *a.front).scan_from_input);
+  ExpectErrorContaining(
+      [] {
+        ParseLandmarksYaml(
+            "l.yaml", "up: y\naxes: {x: lateral, y: vertical, z: frontal}\n" + AllJointsYaml());
+      },
+      "not both");
+  ExpectErrorContaining(
+      [] {
+        ParseLandmarksYaml("l.yaml",
+                           "axes: {x: lateral, y: vertical, z: lateral}\n" + AllJointsYaml());
+      },
+      "used twice");
+}
+
+// InputAxisAlong prints a frame as the flags spell it (the inverse of MakeInputFrame).
+TEST(InputFrame, PrintsUpAndFrontAsTheFlags) {
+  for (const char* up : {"x", "-x", "y", "-y", "z", "-z"}) {
+    for (const char* front : {"x", "-x", "y", "-y", "z", "-z"}) {
+      if (std::string(up).back() == std::string(front).back()) continue;
+      const InputFrame f = MakeInputFrame("cm", up, front);
+      EXPECT_EQ(InputAxisAlong(f, 2), up);
+      EXPECT_EQ(InputAxisAlong(f, 0), front);
+    }
+  }
 }
 
 }  // namespace
