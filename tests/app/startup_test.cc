@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "tests/support/test_support.h"
 
@@ -71,6 +72,31 @@ TEST(CliStartup, RenderingWithoutTheRenderPluginIsOneLineAndExit2) {
       << r.err;
   EXPECT_NE(r.err.find("MANNEQUIN_RENDER_PLUGIN"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// main builds only the command argv[1] names (app/main.cc): each command the root's help lists
+// must still be found alone, and a misspelt name must still be refused with the full list.
+TEST(CliStartup, EachListedCommandRunsAloneAndAMisspeltOneIsRefused) {
+  const testing::CliResult root = testing::RunCli({"--help"});
+  ASSERT_EQ(root.exit_code, 0) << root.err;
+  const std::size_t list = root.out.find("Subcommands:\n");
+  ASSERT_NE(list, std::string::npos) << root.out;
+  std::vector<std::string> names;
+  for (std::size_t line = list + 13; line < root.out.size();) {
+    const std::size_t end = std::min(root.out.find('\n', line), root.out.size());
+    const std::size_t first = root.out.find_first_not_of(' ', line);
+    if (first < end) names.push_back(root.out.substr(first, root.out.find(' ', first) - first));
+    line = end + 1;
+  }
+  EXPECT_EQ(names.size(), 18u) << root.out;
+  for (const std::string& name : names) {
+    const testing::CliResult help = testing::RunCli({name, "--help"});
+    EXPECT_EQ(help.exit_code, 0) << name << ": " << help.err;
+    EXPECT_NE(help.out.find(" " + name + " [OPTIONS]"), std::string::npos) << help.out;
+  }
+  const testing::CliResult misspelt = testing::RunCli({"centroid"});
+  EXPECT_EQ(misspelt.exit_code, 2);
+  EXPECT_NE(misspelt.err.find("A subcommand is required"), std::string::npos) << misspelt.err;
 }
 
 }  // namespace
