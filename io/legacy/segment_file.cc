@@ -532,6 +532,7 @@ BodySegment ParseSegment(const std::string& name, const MappedText& text) {
   const void* newline = std::memchr(begin, '\n', static_cast<std::size_t>(end - begin));
   begin = newline == nullptr ? end : static_cast<const char*>(newline) + 1;
   if (ReadRecordsInOnePass(in, begin, end, node_count, seg)) return seg;
+  seg = BodySegment();  // its arrays reserved for the counts are released before the re-read
   return ParseSegmentLineByLine(TextReader::FromMapped(name, text));
 }
 
