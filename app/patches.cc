@@ -11,7 +11,9 @@
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
+#include "app/option_flags.h"
 #include "batch/cli_flags.h"
+#include "body/patch_option_fields.h"
 
 namespace mannequin::app {
 
@@ -42,29 +44,14 @@ void AddPatchesCommand(CLI::App& root, int& exit_code) {
   cmd->add_option(cli::kStride, r.stride,
                   "Fit against every K-th frame only (faster; frames in between are not checked)")
       ->capture_default_str();
-  cmd->add_option("--resolution", r.patches.resolution,
-                  "Nodes around each patch's equator (even, >= 4)")
-      ->capture_default_str();
-  cmd->add_option("--pelvis-torso-vertical-ratio", r.patches.pelvis_torso_vertical_ratio,
-                  "pelvis_torso vertical axis / its minor axis (0.5-1)")
-      ->capture_default_str();
-  cmd->add_option("--hip-vertical-ratio", r.patches.hip_vertical_ratio,
-                  "Hip vertical axis / pelvis vertical span (1.5-2)")
-      ->capture_default_str();
-  cmd->add_option("--hip-medial-shift", r.patches.hip_medial_shift,
-                  "Hip patch move towards the median plane, fraction of its lateral semi-axis")
-      ->capture_default_str();
-  cmd->add_option("--skin-tolerance", r.patches.skin_tolerance,
-                  "How far (m) a patch node may stand out of its two segments; patches shrink "
-                  "until none does, in any posture of the joint")
-      ->capture_default_str();
-  cmd->add_flag("!--no-skin-fit", r.patches.keep_under_skin,
-                "Keep SPEC 6.6's sizes even where a patch stands out of the skin");
-  cmd->add_flag("!--no-placement", r.patches.place_through_motion,
-                "With --data, keep SPEC 6.6's patch centres (only shrink the patches) instead "
-                "of placing each where it fills most of its joint's gap");
-  cmd->add_flag("--wrists-and-ankles", r.patches.wrists_and_ankles,
-                "Also a sphere at each wrist and ankle");
+  const auto& fields = PatchOptionFields();
+  for (const char* name : {"resolution", "pelvis_torso_vertical_ratio", "hip_vertical_ratio",
+                           "hip_medial_shift", "skin_tolerance"}) {
+    AddOptionFlag(cmd, fields, name, r.patches, ShowingDefault());
+  }
+  for (const char* name : {"no_skin_fit", "no_placement", "wrists_and_ankles"}) {
+    AddOptionFlag(cmd, fields, name, r.patches);
+  }
   cmd->add_flag("--json", options->json, "Print the report JSON instead of the table");
   OnRun(cmd, options, exit_code, [](Options& o) {
     PatchesRequest& request = o.request;

@@ -8,6 +8,7 @@
 #include "app/command.h"
 #include "app/commands.h"
 #include "app/file_options.h"
+#include "app/option_flags.h"
 #include "batch/cli_flags.h"
 #include "io/cli_values.h"
 #include "workflows/body_in_scan.h"
@@ -17,7 +18,6 @@ namespace mannequin::app {
 void AddSegmentCommand(CLI::App& root, int& exit_code) {
   struct Options {
     SegmentRequest request;
-    std::string height;  // a length with its unit, parsed when the command runs
     bool keep_posture = false;
   };
   const auto [cmd, options] = AddCommand<Options>(
@@ -25,27 +25,24 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
       "Cut a whole-body mesh into the 15 segment files (SPEC 6.7), posed to neutral first");
   SegmentRequest& r = options->request;
   AddRequiredFile(cmd, cli::kMesh, r.mesh, "Body mesh (.obj, .ply, .glb, .gltf, .fbx, .dae, .zae)");
-  cmd->add_option("--group", r.group, "OBJ: read only this g/o group (MakeHuman: body)");
-  cmd->add_option("--part", r.part,
-                  "glTF, FBX, Collada: read only the mesh nodes of this name (the skin among "
-                  "clothes and props; "
-                  "default: the largest closed surface)");
-  cmd->add_option("--units", r.frame.units,
-                  "Units of the mesh: m, dm, cm, mm, in, ft (default: the landmarks file's, else "
-                  "the format's, else the one that makes the body's height 0.5-2.5 m, else m)");
-  cmd->add_option("--up", r.frame.up,
-                  "Mesh axis pointing up: x, y, z, -x, -y, -z (default: from the skeleton, else "
-                  "the body's shape: two legs at the bottom, the head on top; else the format's, "
-                  "else z). Given, it is checked against them (a warning)");
-  cmd->add_option("--front", r.frame.front,
-                  "Mesh axis the subject faces (default: from the skeleton, else where the "
-                  "body's feet point, else the format's, else x)");
-  cmd->add_option("--height", options->height,
-                  "The body's stature, e.g. 1.75 or 175cm: scale the mesh to it (a body outside "
-                  "0.5-3 m is refused without --height or --scale)");
-  cmd->add_option("--scale", r.scale,
-                  "Factor on the mesh's coordinates after --units (instead of --height)")
-      ->check(CLI::PositiveNumber);
+  const auto& fields = SegmentOptionFields();
+  AddOptionFlag(cmd, fields, "group", r);
+  AddOptionFlag(cmd, fields, "part", r,
+                {" (the skin among clothes and props; default: the largest closed surface)"});
+  AddOptionFlag(cmd, fields, "units", r,
+                {" (default: the landmarks file's, else the format's, else the one that makes "
+                 "the body's height 0.5-2.5 m, else m)"});
+  AddOptionFlag(cmd, fields, "up", r,
+                {" (default: from the skeleton, else the body's shape: two legs at the bottom, "
+                 "the head on top; else the format's, else z). Given, it is checked against "
+                 "them (a warning)"});
+  AddOptionFlag(cmd, fields, "front", r,
+                {" (default: from the skeleton, else where the body's feet point, else the "
+                 "format's, else x)"});
+  AddOptionFlag(cmd, fields, "height", r,
+                {": scale the mesh to it (a body outside 0.5-3 m is refused without --height "
+                 "or --scale)"});
+  AddOptionFlag(cmd, fields, "scale", r, {" (instead of --height)"});
   cmd->add_option(cli::kLandmarks, r.landmarks,
                   "Joint landmarks: landmarks .yaml, MakeHuman .mhskel, a rigged mesh, or "
                   "'auto' to estimate them from the mesh's shape (default: the mesh's own "
@@ -66,7 +63,6 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
                   "edge centroids as dots, landmarks as crosses)");
   OnRun(cmd, options, exit_code, [](Options& o) {
     SegmentRequest& request = o.request;
-    if (!o.height.empty()) request.height = ParseLength(o.height, "--height");
     request.segmentation.neutral_posture = !o.keep_posture;
     WorkflowLog log;
     log.on_warning = [](const std::string& w) { PrintWarnings({w}); };

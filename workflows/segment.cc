@@ -8,6 +8,7 @@
 #include "io/mesh/segment_colours.h"
 #include "io/render/mannequin_render.h"
 #include "workflows/body_in_scan.h"
+#include "workflows/mesh_input_fields.h"
 
 namespace mannequin {
 namespace {
@@ -50,6 +51,15 @@ void WritePicture(const std::string& png, const std::string& mesh, const Segment
 }
 
 }  // namespace
+
+const OptionRegistry<SegmentRequest>& SegmentOptionFields() {
+  static const OptionRegistry<SegmentRequest> fields = [] {
+    OptionRegistry<SegmentRequest> r;
+    RegisterMeshInputFields(r);
+    return r;
+  }();
+  return fields;
+}
 
 SegmentResult RunSegment(const SegmentRequest& request, const WorkflowLog& log) {
   const BodyInScan body =

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "body/segmentation.h"
+#include "core/option_registry.h"
 #include "io/report/segment_report.h"
 #include "workflows/input_frame_choice.h"
 #include "workflows/workflow.h"
@@ -42,6 +43,10 @@ struct SegmentResult {
 // reading's notes go to `log` before the cut (a refusal of the cut still follows them); the
 // cut's own warnings are `cut.warnings`. Throws Error (exit 2) on bad input or a cut align
 // and calibrate would refuse (nothing written).
+// segment's options registered once (the mesh input fields landmarks shares,
+// workflows/mesh_input_fields.h): bound to its flags by app/segment.cc.
+const OptionRegistry<SegmentRequest>& SegmentOptionFields();
+
 SegmentResult RunSegment(const SegmentRequest& request, const WorkflowLog& log = {});
 
 std::vector<WorkflowOutput> SegmentOutputs(const SegmentRequest& request);
