@@ -29,29 +29,60 @@ enum class EdgePlane {
   kHip,         // front part with normal (0, -+1, -1), back part transverse
 };
 
+// What a joint is, for the code that treats joints alike by their kind.
+enum class JointKind {
+  kSpine,  // neck, pelvis_torso: on the midline; centre off the edge loop's (SPEC 3)
+  kBall,   // shoulders, hips: where a limb turns freely about the trunk
+  kHinge,  // elbows, knees: between a limb's two long bones, bending about one axis
+  kEnd,    // wrists, ankles: between a long bone and the hand or foot beyond it
+};
+
+// The patch SPEC 6.6 puts at a joint's edge.
+enum class JointPatchShape {
+  kNone,            // neck
+  kSphere,          // round cross-section: shoulders, elbows, knees
+  kOptionalSphere,  // round, where wanted: wrists, ankles
+  kEllipsoid,       // elliptic cross-section: pelvis_torso, hips
+};
+
 struct JointSpec {
   std::string_view name;
   std::string_view proximal_segment;  // the segment nearer the torso/pelvis
   std::string_view distal_segment;
   EdgePlane plane;
+  JointKind kind;
+  JointPatchShape patch;
 };
 
 // SPEC 3 table, in order (joint number = index + 1 = control point number).
 inline constexpr std::array<JointSpec, kJointCount> kJoints = {{
-    {"neck", "torso", "head", EdgePlane::kTransverse},
-    {"pelvis_torso", "pelvis", "torso", EdgePlane::kTransverse},
-    {"right_shoulder", "torso", "right_upper_arm", EdgePlane::kSagittal},
-    {"left_shoulder", "torso", "left_upper_arm", EdgePlane::kSagittal},
-    {"right_elbow", "right_upper_arm", "right_lower_arm", EdgePlane::kSagittal},
-    {"left_elbow", "left_upper_arm", "left_lower_arm", EdgePlane::kSagittal},
-    {"right_wrist", "right_lower_arm", "right_hand", EdgePlane::kSagittal},
-    {"left_wrist", "left_lower_arm", "left_hand", EdgePlane::kSagittal},
-    {"right_hip", "pelvis", "right_upper_leg", EdgePlane::kHip},
-    {"left_hip", "pelvis", "left_upper_leg", EdgePlane::kHip},
-    {"right_knee", "right_upper_leg", "right_lower_leg", EdgePlane::kTransverse},
-    {"left_knee", "left_upper_leg", "left_lower_leg", EdgePlane::kTransverse},
-    {"right_ankle", "right_lower_leg", "right_foot", EdgePlane::kTransverse},
-    {"left_ankle", "left_lower_leg", "left_foot", EdgePlane::kTransverse},
+    {"neck", "torso", "head", EdgePlane::kTransverse, JointKind::kSpine, JointPatchShape::kNone},
+    {"pelvis_torso", "pelvis", "torso", EdgePlane::kTransverse, JointKind::kSpine,
+     JointPatchShape::kEllipsoid},
+    {"right_shoulder", "torso", "right_upper_arm", EdgePlane::kSagittal, JointKind::kBall,
+     JointPatchShape::kSphere},
+    {"left_shoulder", "torso", "left_upper_arm", EdgePlane::kSagittal, JointKind::kBall,
+     JointPatchShape::kSphere},
+    {"right_elbow", "right_upper_arm", "right_lower_arm", EdgePlane::kSagittal, JointKind::kHinge,
+     JointPatchShape::kSphere},
+    {"left_elbow", "left_upper_arm", "left_lower_arm", EdgePlane::kSagittal, JointKind::kHinge,
+     JointPatchShape::kSphere},
+    {"right_wrist", "right_lower_arm", "right_hand", EdgePlane::kSagittal, JointKind::kEnd,
+     JointPatchShape::kOptionalSphere},
+    {"left_wrist", "left_lower_arm", "left_hand", EdgePlane::kSagittal, JointKind::kEnd,
+     JointPatchShape::kOptionalSphere},
+    {"right_hip", "pelvis", "right_upper_leg", EdgePlane::kHip, JointKind::kBall,
+     JointPatchShape::kEllipsoid},
+    {"left_hip", "pelvis", "left_upper_leg", EdgePlane::kHip, JointKind::kBall,
+     JointPatchShape::kEllipsoid},
+    {"right_knee", "right_upper_leg", "right_lower_leg", EdgePlane::kTransverse, JointKind::kHinge,
+     JointPatchShape::kSphere},
+    {"left_knee", "left_upper_leg", "left_lower_leg", EdgePlane::kTransverse, JointKind::kHinge,
+     JointPatchShape::kSphere},
+    {"right_ankle", "right_lower_leg", "right_foot", EdgePlane::kTransverse, JointKind::kEnd,
+     JointPatchShape::kOptionalSphere},
+    {"left_ankle", "left_lower_leg", "left_foot", EdgePlane::kTransverse, JointKind::kEnd,
+     JointPatchShape::kOptionalSphere},
 }};
 
 struct GroupSpec {
@@ -157,9 +188,26 @@ inline constexpr int kLeftUpperLegGroup = GroupIndex("left_upper_leg");
 inline constexpr int kRightLowerLegGroup = GroupIndex("right_lower_leg");
 inline constexpr int kLeftLowerLegGroup = GroupIndex("left_lower_leg");
 
-// Left/right pairs: side 0 is the right, 1 the left (the order of every table above).
+// Left/right pairs. A side is a Side, or as an index into [right, left] arrays 0 the right and
+// 1 the left (the order of every table above); across the body, its sign on the lateral axis
+// (+y, right to left, SPEC 2): -1 the right, +1 the left. These three spellings are the only
+// ones; convert with the functions below.
+enum class Side { kRight = 0, kLeft = 1 };
 inline constexpr int kSideCount = 2;
+inline constexpr std::array<Side, kSideCount> kSides = {Side::kRight, Side::kLeft};
 inline constexpr std::array<std::string_view, kSideCount> kSidePrefixes = {"right_", "left_"};
+// The index of a side into [right, left] arrays, and back.
+constexpr int IndexOfSide(Side side) { return static_cast<int>(side); }
+constexpr Side SideAt(int index) { return index == 0 ? Side::kRight : Side::kLeft; }
+// "right" or "left".
+constexpr std::string_view SideWord(Side side) {
+  const std::string_view prefix = kSidePrefixes[IndexOfSide(side)];
+  return prefix.substr(0, prefix.size() - 1);
+}
+// The side's sign on the lateral axis: -1 right, +1 left (of a side index too).
+constexpr double LateralSign(Side side) { return side == Side::kRight ? -1.0 : 1.0; }
+constexpr double LateralSign(int side_index) { return LateralSign(SideAt(side_index)); }
+constexpr Side Opposite(Side side) { return side == Side::kRight ? Side::kLeft : Side::kRight; }
 
 // The side of a name ("right_..." 0, "left_..." 1), or -1 on the midline ("neck", "torso").
 constexpr int SideOf(std::string_view name) {
@@ -238,6 +286,41 @@ constexpr int ParentGroup(int group) {
   return group == kRootGroup ? -1 : CarrierGroup(PivotJoint(group));
 }
 
+// The parent table of the tree (-1 for the root), for its forward model in
+// kinematics/group_tree.h.
+inline constexpr std::array<int, kGroupCount> kGroupParents = [] {
+  std::array<int, kGroupCount> parents{};
+  for (int g = 0; g < kGroupCount; ++g) parents[g] = ParentGroup(g);
+  return parents;
+}();
+
+// The joint at the far end of a segment's long axis: the joint the segment is proximal to on
+// its group's long axis (upper arm: elbow, lower arm: wrist, torso: neck); -1 for a segment
+// at the end of a chain (head, hands, feet) and for the pelvis, whose axis runs hip to hip.
+constexpr int DistalJointOfSegment(int segment) {
+  const int joint = DistalJoint(GroupOfSegment(kSegmentNames[segment]));
+  return joint >= 0 && kJoints[joint].proximal_segment == kSegmentNames[segment] ? joint : -1;
+}
+// The joint at the near end of a segment (the joint it is distal to); -1 for the pelvis.
+constexpr int ProximalJointOfSegment(int segment) {
+  for (int j = 0; j < kJointCount; ++j) {
+    if (kJoints[j].distal_segment == kSegmentNames[segment]) return j;
+  }
+  return -1;
+}
+
+// The core joints: the trunk's (spine, shoulders, hips), whose targets fix a body's placement
+// best because they move least with the posture (kJoints order).
+inline constexpr int kCoreJointCount = 6;
+inline constexpr std::array<int, kCoreJointCount> kCoreJoints = [] {
+  std::array<int, kCoreJointCount> core{};
+  int n = 0;
+  for (int j = 0; j < kJointCount; ++j) {
+    if (kJoints[j].kind == JointKind::kSpine || kJoints[j].kind == JointKind::kBall) core[n++] = j;
+  }
+  return core;
+}();
+
 // The joints whose centre is not at their edge loop's centroid (SPEC 6.5): the spine's
 // (neck, pelvis_torso) and the hips, modelled as the centroid plus a fitted offset.
 inline constexpr int kOffsetJointCount = 4;
@@ -262,6 +345,9 @@ static_assert([] {
   }
   return ParentGroup(kTorsoGroup) == kRootGroup && kFirstLimbGroup == 2;
 }());
+static_assert(kCoreJoints ==
+              std::array<int, kCoreJointCount>{kNeckJoint, kPelvisTorsoJoint, kRightShoulderJoint,
+                                               kLeftShoulderJoint, kRightHipJoint, kLeftHipJoint});
 static_assert(MirrorJoint(kRightKneeJoint) == kLeftKneeJoint &&
               MirrorJoint(kNeckJoint) == kNeckJoint);
 

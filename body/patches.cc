@@ -1043,10 +1043,8 @@ std::vector<JointPatch> GeneratePatches(const std::array<BodySegment, kSegmentCo
   const double pelvis_span = PelvisVerticalSpan(segments, vertical);
 
   for (int j = 0; j < kJointCount; ++j) {
-    const std::string_view name = kJoints[j].name;
-    const bool round =
-        name.ends_with("shoulder") || name.ends_with("elbow") || name.ends_with("knee");
-    const bool optional_round = name.ends_with("wrist") || name.ends_with("ankle");
+    const bool round = kJoints[j].patch == JointPatchShape::kSphere;
+    const bool optional_round = kJoints[j].patch == JointPatchShape::kOptionalSphere;
     if (round || (optional_round && options.wrists_and_ankles)) {
       add_pair(SpherePatch(edges[j], options.resolution), j);
     } else if (j == waist) {

@@ -293,7 +293,7 @@ class Segmenter {
     const int elbow = kElbowJoints[side];
     const int wrist = kWristJoints[side];
     const Eigen::Vector3d s = landmark_[shoulder];
-    const double lateral = side == 0 ? -1.0 : 1.0;
+    const double lateral = LateralSign(side);
     const Eigen::Vector3d v = landmark_[wrist] - s;
     const double out = lateral * v.y(), down = -v.z();
     if (!options_.neutral_posture || !(std::hypot(out, down) > 0.0)) return;
@@ -379,7 +379,7 @@ class Segmenter {
   void PoseLegToNeutral(int side) {
     const int hip = kHipJoints[side];
     const Eigen::Vector3d h = landmark_[hip];
-    const double lateral = side == 0 ? -1.0 : 1.0;
+    const double lateral = LateralSign(side);
     const Eigen::Vector3d v = landmark_[kAnkleJoints[side]] - h;
     const double out = lateral * v.y(), down = -v.z();
     if (!options_.neutral_posture || !(down > 0.0)) return;
@@ -407,12 +407,12 @@ class Segmenter {
 
   Eigen::Vector3d DefaultNormal(int joint) const {
     const std::string_view name = kJoints[joint].name;
-    const double lateral = SideOf(name) == 0 ? -1.0 : 1.0;
+    const double lateral = LateralSign(SideOf(name));
     if (landmarks_.normals[joint]) return landmarks_.normals[joint]->normalized();
     switch (kJoints[joint].plane) {
       case EdgePlane::kSagittal: {
         const Eigen::Vector3d sagittal(0.0, lateral, 0.0);
-        if (!options_.follow_limb || name.find("shoulder") != std::string_view::npos) {
+        if (!options_.follow_limb || kJoints[joint].kind == JointKind::kBall) {
           return sagittal;
         }
         // Elbow: bisector of the upper arm and forearm directions; wrist: the forearm
@@ -424,7 +424,7 @@ class Segmenter {
         const Eigen::Vector3d elbow = landmark_[kElbowJoints[side]];
         const Eigen::Vector3d wrist = landmark_[kWristJoints[side]];
         Eigen::Vector3d d = (wrist - elbow).normalized();
-        if (name.find("elbow") != std::string_view::npos) d += (elbow - shoulder).normalized();
+        if (kJoints[joint].kind == JointKind::kHinge) d += (elbow - shoulder).normalized();
         d.z() = 0.0;
         if (!(d.norm() > 1e-9) || d.dot(sagittal) <= 0.0) return sagittal;
         return d.normalized();
@@ -497,14 +497,13 @@ class Segmenter {
   // is the hand or foot).
   std::vector<Attempt> AttemptsFor(int joint, const Eigen::Vector3d& own_normal) const {
     std::vector<Attempt> out{{landmark_[joint], own_normal, true, "its plane"}};
-    const int side = SideOf(kJoints[joint].name);
-    const std::string_view part = WithoutSide(kJoints[joint].name);
-    if (kJoints[joint].plane == EdgePlane::kHip && !landmarks_.normals[joint]) {
+    const JointSpec& spec = kJoints[joint];
+    if (spec.plane == EdgePlane::kHip && !landmarks_.normals[joint]) {
       // The hip's inclined plane made steeper (still closed by the transverse plane through
       // the hip centre): it meets the median plane further below the hip, under a crotch
       // that lies higher than the 45-degree plane allows (a coarse mesh bridges the crotch
       // lower down; thighs that touch).
-      const double lateral = side == 0 ? -1.0 : 1.0;
+      const double lateral = LateralSign(SideOf(spec.name));
       for (const double degrees : kSteeperHipDeg) {
         const double a = degrees * std::numbers::pi / 180.0;
         out.push_back({landmark_[joint], Eigen::Vector3d(0.0, lateral * std::sin(a), -std::cos(a)),
@@ -513,23 +512,18 @@ class Segmenter {
                            " degrees (not 45)"});
       }
     }
-    auto at = [&](std::string_view p) { return landmark_[SidedJoint(p, side)]; };
+    // The limb's direction: from the joint to the far end of its distal segment; before a
+    // hand or foot, from the near end of its proximal segment; the spine's for the spine.
     Eigen::Vector3d from, to;
     double slide = 1.0;
-    if (part == "shoulder") {
-      from = at("shoulder"), to = at("elbow");
-    } else if (part == "elbow") {
-      from = at("elbow"), to = at("wrist");
-    } else if (part == "wrist") {
-      from = at("elbow"), to = at("wrist"), slide = -1.0;
-    } else if (part == "hip") {
-      from = at("hip"), to = at("knee");
-    } else if (part == "knee") {
-      from = at("knee"), to = at("ankle");
-    } else if (part == "ankle") {
-      from = at("knee"), to = at("ankle"), slide = -1.0;
-    } else {
+    if (spec.kind == JointKind::kSpine) {
       from = landmark_[kPelvisTorsoJoint], to = landmark_[kNeckJoint];
+    } else if (spec.kind == JointKind::kEnd) {
+      from = landmark_[ProximalJointOfSegment(*SegmentIndex(spec.proximal_segment))];
+      to = landmark_[joint], slide = -1.0;
+    } else {
+      from = landmark_[joint];
+      to = landmark_[DistalJointOfSegment(*SegmentIndex(spec.distal_segment))];
     }
     const Eigen::Vector3d u = (to - from).normalized();
     if (!u.allFinite()) return out;
@@ -581,7 +575,7 @@ class Segmenter {
   // armpit there), the sagittal plane runs down that wall. For a limb like a cylinder the
   // sagittal plane is the shortest and is kept; ties keep the smaller tilt.
   Eigen::Vector3d ShoulderNormal(int joint, const std::vector<int>& piece) {
-    const double lateral = SideOf(kJoints[joint].name) == 0 ? -1.0 : 1.0;
+    const double lateral = LateralSign(SideOf(kJoints[joint].name));
     const Eigen::Vector3d sagittal(0.0, lateral, 0.0);
     const int steps = static_cast<int>(options_.shoulder_tilt_max_deg / kShoulderTiltStepDeg);
     Eigen::Vector3d best = sagittal;

@@ -38,9 +38,6 @@ constexpr double kPelvisBottomZ = 0.92;  // lowest ring of the pelvis side wall
 constexpr double kCrotchZ = 0.81;        // seam between the two leg holes, at its lowest
 constexpr double kHandLength = 0.19, kFootLength = 0.26;
 
-// The lateral sign of a side of body/body_model.h (0 right: y < 0; 1 left: y > 0).
-double LateralSign(int side) { return side == 0 ? -1.0 : 1.0; }
-
 // Rounded to the 1e-8 grid of the legacy node format (%16.8f), so files equal memory.
 double Quantize(double v) { return std::round(v * 1e8) / 1e8; }
 Vector3d Quantize(const Vector3d& p) { return {Quantize(p.x()), Quantize(p.y()), Quantize(p.z())}; }

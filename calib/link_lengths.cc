@@ -674,9 +674,6 @@ struct CalibrationProblem {
   int residuals = 0;
 };
 
-// Joints whose targets fix the body's placement best (they move least with the posture).
-constexpr std::array<int, 6> kCoreJoints = {0, 1, 2, 3, 8, 9};
-
 // The target of joint j at frame f as the start sees it (centroid + the offset prior mean).
 Vec3 StartTarget(const CalibrationTargets& targets, int f, int j,
                  const LinkLengthOptions& options) {

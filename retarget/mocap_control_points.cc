@@ -80,7 +80,7 @@ std::string Describe(const MocapPointExpression& e) {
       return "chord(" + Describe(e.operands[0]) + ", " + Describe(e.operands[1]) + ", " +
              Describe(e.operands[2]) + ")";
     case Kind::kDavisHip:
-      return std::string(e.side > 0 ? "left" : "right") + " Davis hip";
+      return std::string(SideWord(e.side)) + " Davis hip";
   }
   return "?";
 }
@@ -136,8 +136,6 @@ void CheckExpression(const MocapPointExpression& e, const std::string& where, in
       if (!e.distance.IsSet()) {
         throw Error(ErrorLocation{"", 0, where}, "a Davis hip needs a leg_length");
       }
-      if (e.side != 1 && e.side != -1)
-        throw Error(ErrorLocation{"", 0, where}, "side is left or right");
       for (const MocapLength* l :
            {&e.distance, &e.inter_asis, &e.asis_trochanter, &e.marker_radius}) {
         CollectParameters(*l, parameters);
@@ -343,7 +341,7 @@ struct Compiled {
   std::vector<Compiled> operands;
   std::vector<double> weights;
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // source units
-  int side = 1;
+  Side side = Side::kLeft;
   // Source units; NaN = unset (measured / regressed).
   double distance = 0.0, inter_asis = 0.0, asis_trochanter = 0.0, marker_radius = 0.0;
 };
@@ -484,7 +482,7 @@ CompiledMap CompileMap(const MocapRecording& recording, const MocapJointMap& map
 // radius, aa half the inter-ASIS distance, theta = 0.5 rad, beta = 0.314 rad:
 //   C = 0.115 L - 15.3
 //   X = C cos(theta) sin(beta) - (AT + r) cos(beta)
-//   Y = side (aa - C sin(theta))        (side +1 left, -1 right)
+//   Y = side (aa - C sin(theta))        (side: LateralSign, +1 left, -1 right)
 //   Z = -C cos(theta) cos(beta) - (AT + r) sin(beta)
 // hip = O + X x + Y y + Z z.
 Eigen::Vector3d DavisHip(const std::array<Eigen::Vector3d, 4>& pelvis, const Compiled& c,
@@ -505,7 +503,7 @@ Eigen::Vector3d DavisHip(const std::array<Eigen::Vector3d, 4>& pelvis, const Com
   const double theta = 0.500000178813934, beta = 0.314000427722931;
   const double big_c = 0.115 * leg - 15.3;
   const double hx = big_c * std::cos(theta) * std::sin(beta) - (at + r) * std::cos(beta);
-  const double hy = c.side * (0.5 * inter_asis / mm - big_c * std::sin(theta));
+  const double hy = LateralSign(c.side) * (0.5 * inter_asis / mm - big_c * std::sin(theta));
   const double hz = -big_c * std::cos(theta) * std::cos(beta) - (at + r) * std::sin(beta);
   return origin + mm * (hx * x + hy * y + hz * z);
 }
@@ -889,8 +887,8 @@ double LegAndTrunkMetres(const MocapRecording& recording, const MocapJointMap& m
     double legs = 0.0;
     bool complete = neck.has_value();
     Eigen::Vector3d mid_hip = Eigen::Vector3d::Zero();
-    for (const char* side : {"right_", "left_"}) {
-      const std::string s = side;
+    for (const std::string_view side : kSidePrefixes) {
+      const std::string s(side);
       const auto hip = point((s + "hip").c_str());
       const auto knee = point((s + "knee").c_str());
       const auto ankle = point((s + "ankle").c_str());

@@ -49,9 +49,9 @@ struct MocapPointExpression {
   std::array<MocapLength, 3> offset_terms;
   // kChord: distance from C. kDavisHip: leg length (distance = its `leg_length`).
   MocapLength distance;
-  // kDavisHip only: +1 left hip, -1 right; inter-ASIS distance and ASIS-trochanter distance
-  // (unset: measured from the markers / Davis' regression on the leg length); marker radius.
-  int side = 1;
+  // kDavisHip only: which hip; inter-ASIS distance and ASIS-trochanter distance (unset:
+  // measured from the markers / Davis' regression on the leg length); marker radius.
+  Side side = Side::kLeft;
   MocapLength inter_asis;
   MocapLength asis_trochanter;
   MocapLength marker_radius;

@@ -201,7 +201,7 @@ struct HumanoidJoints {
 
 // "left knee (a joint named like LeftLeg, LeftKnee, LowerLeg_L, calf_l)" for messages.
 std::string Wanted(const char* what, int side) {
-  const std::string s = side ? "left" : "right";
+  const std::string s(SideWord(SideAt(side)));
   const std::string S = side ? "Left" : "Right";
   const std::string x = side ? "L" : "R";
   const std::string lo = side ? "l" : "r";
@@ -349,9 +349,8 @@ void SetPoints(MocapJointMap& map, const Skeleton& s, const HumanoidJoints& h, c
   auto at = [&](const char* name) -> MocapPointExpression& {
     return map.points[*ControlPointNumber(name) - 1];
   };
-  const char* const sides[2] = {"right_", "left_"};
-  for (int side = 0; side < 2; ++side) {
-    const std::string p = sides[side];
+  for (int side = 0; side < kSideCount; ++side) {
+    const std::string p(kSidePrefixes[side]);
     at((p + "hip").c_str()) = Label(s.Name(h.hip[side]));
     at((p + "knee").c_str()) = Label(s.Name(h.knee[side]));
     at((p + "ankle").c_str()) = Label(s.Name(h.ankle[side]));

@@ -110,7 +110,7 @@ class MapParser : public YamlReader {
     }
     MocapPointExpression e;
     e.kind = MocapPointExpression::Kind::kDavisHip;
-    e.side = side == "left" ? 1 : -1;
+    e.side = side == "left" ? Side::kLeft : Side::kRight;
     if (!keys.Has("pelvis") || !keys.At("pelvis").IsSequence() || keys.At("pelvis").size() != 4) {
       Fail(node, field, "davis_hip needs 'pelvis: [RASI, LASI, RPSI, LPSI]'");
     }

@@ -48,7 +48,7 @@ std::string Describe(const MocapPointExpression& e, const MocapJointMap& map,
     case Kind::kChord:
       return list("chord(");
     case Kind::kDavisHip:
-      return list(e.side > 0 ? "left Davis hip(" : "right Davis hip(");
+      return list((std::string(SideWord(e.side)) + " Davis hip(").c_str());
   }
   return "?";
 }
