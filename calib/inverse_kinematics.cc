@@ -788,51 +788,58 @@ void CheckInputs(const DhModel& model, const std::vector<IkFrameTargets>& frames
   }
 }
 
+// Sums over the frames of one error (NaN where it was not measured): its squares, the frames
+// measured, and its largest magnitude with the source frame where it first occurs.
+struct OverFrames {
+  double sum_of_squares = 0.0;
+  int frames = 0;
+  double max = 0.0;
+  int max_frame = 0;
+
+  template <typename Error>
+  OverFrames(const std::vector<IkFrameFit>& fits, Error error) {
+    for (const IkFrameFit& f : fits) {
+      const double x = error(f);
+      if (std::isnan(x)) continue;
+      sum_of_squares += x * x;
+      ++frames;
+      if (std::abs(x) > max) {
+        max = std::abs(x);
+        max_frame = f.source_frame;
+      }
+    }
+  }
+  // Root mean square over the frames measured (0 when none was).
+  static double Rms(double sum_of_squares, int frames) {
+    return frames > 0 ? std::sqrt(sum_of_squares / frames) : 0.0;
+  }
+  double Rms() const { return Rms(sum_of_squares, frames); }
+};
+
 // Per joint, per group and per DOF statistics over the solved frames.
 void Summarise(const DhModel& model, const IkSetup& setup, IkResult& r) {
   r.joints.resize(kJointCount);
   double all = 0.0;
   int all_count = 0;
   for (int j = 0; j < kJointCount; ++j) {
-    IkJointError& e = r.joints[j];
-    e.name = kJoints[j].name;
-    double sum = 0.0;
-    for (const IkFrameFit& f : r.frames) {
-      const double x = f.joint_error[j];
-      if (std::isnan(x)) continue;
-      sum += x * x;
-      ++e.frames;
-      if (x > e.max) {
-        e.max = x;
-        e.max_frame = f.source_frame;
-      }
-    }
-    e.rms = e.frames > 0 ? std::sqrt(sum / e.frames) : 0.0;
-    all += sum;
-    all_count += e.frames;
-    r.max = std::max(r.max, e.max);
+    const OverFrames s(r.frames, [j](const IkFrameFit& f) { return f.joint_error[j]; });
+    r.joints[j] = {std::string(kJoints[j].name), s.Rms(), s.max, s.max_frame, s.frames};
+    all += s.sum_of_squares;
+    all_count += s.frames;
+    r.max = std::max(r.max, s.max);
   }
-  r.rms = all_count > 0 ? std::sqrt(all / all_count) : 0.0;
+  r.rms = OverFrames::Rms(all, all_count);
   r.twist.resize(kGroupCount);
   double twist_all = 0.0;
   int twist_count = 0;
   for (int g = 0; g < kGroupCount; ++g) {
-    IkTwistError& e = r.twist[g];
-    e.name = kGroups[g].name;
-    e.offset_deg = r.twist_offset[g] * kDegreesPerRadian;
-    double sum = 0.0;
-    for (const IkFrameFit& f : r.frames) {
-      const double x = f.twist_error_deg[g];
-      if (std::isnan(x)) continue;
-      sum += x * x;
-      ++e.frames;
-      e.max_deg = std::max(e.max_deg, std::abs(x));
-    }
-    e.rms_deg = e.frames > 0 ? std::sqrt(sum / e.frames) : 0.0;
-    twist_all += sum;
-    twist_count += e.frames;
+    const OverFrames s(r.frames, [g](const IkFrameFit& f) { return f.twist_error_deg[g]; });
+    r.twist[g] = {std::string(kGroups[g].name), r.twist_offset[g] * kDegreesPerRadian, s.Rms(),
+                  s.max, s.frames};
+    twist_all += s.sum_of_squares;
+    twist_count += s.frames;
   }
-  r.twist_rms_deg = twist_count > 0 ? std::sqrt(twist_all / twist_count) : 0.0;
+  r.twist_rms_deg = OverFrames::Rms(twist_all, twist_count);
   const int n = model.DofCount();
   r.dofs.resize(n);
   for (int i = 0; i < n; ++i) {
