@@ -14,6 +14,7 @@
 #include "calib/rank_diagnosis.h"
 #include "core/angle_units.h"
 #include "core/error.h"
+#include "kinematics/group_tree.h"
 
 namespace mannequin {
 namespace {
@@ -31,6 +32,8 @@ constexpr std::array<TreeLink, kGroupCount> kTree = [] {
   for (int g = 0; g < kGroupCount; ++g) tree[g] = {ParentGroup(g), PivotJoint(g), DistalJoint(g)};
   return tree;
 }();
+// The same tree for its forward model (kinematics/group_tree.h).
+constexpr GroupTree<kGroupCount> kBodyTree = MakeGroupTree(kGroupParents);
 // The group whose transform places each joint's modelled point (kJoints order).
 constexpr std::array<int, kJointCount> kCarrierGroup = [] {
   std::array<int, kJointCount> carrier{};
@@ -97,23 +100,31 @@ Vec3<T> ModelledJointInScan(const Geometry& geo, int joint, const ParameterView<
   return p;
 }
 
-// S_g d = d + sum_k (s_gk - 1) e_gk (e_gk . d), the group's per-axis scaling.
+// The parameters as the group tree's posture (kinematics/group_tree.h): group g turns about
+// its pivot joint's modelled point (the root about c_ref, which t places) by its quaternion
+// block and stretches along geo.scale_frame[g] by its scale block.
 template <typename T>
-Vec3<T> Stretch(const Geometry& geo, int g, const Vec3<T>& d, const ParameterView<T>& v) {
-  Vec3<T> out = d;
-  for (int k = 0; k < 3; ++k) {
-    const Vec3<T> e = geo.scale_frame[g].col(k).cast<T>();
-    out += (v.scale[g][k] - T(1)) * e * e.dot(d);
+struct AlignPosture {
+  const Geometry& geo;
+  const ParameterView<T>& v;
+  Vec3<T> Pivot(int g) const {
+    return g == kRootGroup ? Vec3<T>(geo.reference.cast<T>())
+                           : ModelledJointInScan(geo, kTree[g].pivot_joint, v);
   }
-  return out;
-}
+  Vec3<T> Stretch(int g, const Vec3<T>& d) const {
+    return StretchAlong(geo.scale_frame[g], v.scale[g], d);
+  }
+  Vec3<T> Rotate(int g, const Vec3<T>& d) const {
+    Vec3<T> out;
+    ceres::QuaternionRotatePoint(v.rotation[g], d.data(), out.data());
+    return out;
+  }
+  Vec3<T> Translation() const { return Vec3<T>(Eigen::Map<const Vec3<T>>(v.translation)); }
+};
 
-// x_world of a scan point x of `group`. A group's scale stretches only its own points, not
-// its descendants (a longer upper arm moves the forearm, it does not lengthen it): with
-// anchor a = x and arm u = 0, for g from the group up to the root
-//   u <- R_g (S_g (a - pivot_g) + u),  a <- pivot_g,
-// and finally x_world = t + u (the root's pivot is c_ref, which t places). A point of a foot
-// (`in_foot`, group a lower leg) starts with S_g (ankle - knee) + F (x - ankle) instead.
+// x_world of a scan point x of `group` (PointInWorld of the tree). A point of a foot
+// (`in_foot`, group a lower leg) starts with anchor = ankle and arm = F (x - ankle), F the
+// foot's height scale along the lower leg's axis, instead of anchor = x and arm = 0.
 template <typename T>
 Vec3<T> PoseInWorld(const Geometry& geo, int group, const Vec3<T>& x, const ParameterView<T>& v,
                     bool in_foot = false) {
@@ -126,15 +137,7 @@ Vec3<T> PoseInWorld(const Geometry& geo, int group, const Vec3<T>& x, const Para
     arm = below + (*v.foot - T(1)) * a * a.dot(below);
     anchor = ankle;
   }
-  for (int g = group; g != -1; g = kTree[g].parent) {
-    const Vec3<T> pivot = g == kPelvisGroup ? Vec3<T>(geo.reference.cast<T>())
-                                            : ModelledJointInScan(geo, kTree[g].pivot_joint, v);
-    Vec3<T> d = Stretch(geo, g, Vec3<T>(anchor - pivot), v);
-    d += arm;
-    ceres::QuaternionRotatePoint(v.rotation[g], d.data(), arm.data());
-    anchor = pivot;
-  }
-  return Vec3<T>(Eigen::Map<const Vec3<T>>(v.translation)) + arm;
+  return PointInWorld<T>(kBodyTree, AlignPosture<T>{geo, v}, group, anchor, arm);
 }
 
 // Twist angle of unit quaternion q about unit axis a (swing-twist decomposition q = swing *
@@ -445,14 +448,9 @@ std::vector<double*> BlockPointers(const std::vector<BlockRef>& layout, Paramete
 }
 
 std::array<Eigen::Matrix3d, kGroupCount> WorldRotations(const Parameters& p) {
-  std::array<Eigen::Matrix3d, kGroupCount> world;
-  // kTree lists every parent before its children except the torso (whose parent, the pelvis,
-  // is index 1), so resolve the pelvis first.
-  world[kPelvisGroup] = p.Rotation(kPelvisGroup);
-  world[kTorsoGroup] = world[kPelvisGroup] * p.Rotation(kTorsoGroup);
-  for (int g = kFirstLimbGroup; g < kGroupCount; ++g)
-    world[g] = world[kTree[g].parent] * p.Rotation(g);
-  return world;
+  std::array<Eigen::Matrix3d, kGroupCount> relative;
+  for (int g = 0; g < kGroupCount; ++g) relative[g] = p.Rotation(g);
+  return GroupWorldRotations(kBodyTree, relative);
 }
 
 // Least-squares rotation taking the `from` points onto the `to` points (Kabsch, about their
@@ -498,7 +496,8 @@ Parameters Initialise(const Geometry& geo, const JointTargets& targets,
     for (int c = 0; c < 3; ++c) p.translation[c] = targets[kPelvisTorsoJoint][c];
     return p;
   }
-  const Eigen::Matrix3d torso_world = kabsch({kPelvisTorsoJoint, 0, 2, 3});
+  const Eigen::Matrix3d torso_world =
+      kabsch({kPelvisTorsoJoint, kNeckJoint, kRightShoulderJoint, kLeftShoulderJoint});
   const int pelvis_points = used(kPelvisTorsoJoint) + used(kRightHipJoint) + used(kLeftHipJoint);
   const Eigen::Matrix3d pelvis_world =
       pelvis_points == 3 ? kabsch({kPelvisTorsoJoint, kRightHipJoint, kLeftHipJoint}) : torso_world;
@@ -507,7 +506,7 @@ Parameters Initialise(const Geometry& geo, const JointTargets& targets,
 
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();
   double weight_sum = 0.0;
-  for (int j : {0, 1, 2, 3, 8, 9}) {
+  for (int j : kCoreJoints) {
     const double w = options.joint_weight[j];
     if (w <= 0.0) continue;
     shift += w * (targets[j] - PoseInWorld(geo, kCarrierGroup[j], modelled(j), p.View()));

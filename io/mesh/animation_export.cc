@@ -16,6 +16,7 @@
 #include "io/mesh/ply.h"
 #include "io/mesh/segment_colours.h"
 #include "io/progress.h"
+#include "kinematics/group_tree.h"
 
 namespace mannequin {
 namespace {
@@ -119,24 +120,22 @@ std::string AnimationFrameName(int frame, int last_frame) {
 
 namespace {
 
+// The body tree (SPEC 6.5) the skin's joints follow.
+constexpr GroupTree<kGroupCount> kBodyTree = MakeGroupTree(kGroupParents);
+
 // Parent of a SPEC 3 group in the body tree ("" for the root, the pelvis, and for groups
 // outside SPEC 3).
 std::string_view ParentGroupName(std::string_view group) {
   const int g = GroupIndex(group);
-  const int parent = g < 0 ? -1 : ParentGroup(g);
+  const int parent = g < 0 ? -1 : kBodyTree.parent[g];
   return parent < 0 ? std::string_view() : kGroups[parent].name;
 }
 
-// Depth in the hierarchy above, so that sorting by it puts parents before children; groups
-// outside SPEC 3 (patches on other triples) come last.
+// Depth in the tree, so that sorting by it puts parents before children; groups outside
+// SPEC 3 (patches on other triples) come last.
 int GroupDepth(std::string_view group) {
-  if (group == "pelvis") return 0;
-  bool known = false;
-  for (const GroupSpec& spec : kGroups) known = known || spec.name == group;
-  if (!known) return 100;
-  int depth = 0;
-  for (std::string_view g = group; !g.empty(); g = ParentGroupName(g)) ++depth;
-  return depth;
+  const int g = GroupIndex(group);
+  return g < 0 ? kGroupCount : kBodyTree.Depth(g);
 }
 
 }  // namespace
