@@ -878,20 +878,20 @@ double LegAndTrunkMetres(const MocapRecording& recording, const MocapJointMap& m
   const CompiledMap compiled = CompileMap(recording, map, metres_per_unit, nullptr);
   FrameEvaluator evaluator{recording, compiled, metres_per_unit, 0, {}, {}, {}, {}, {}};
   for (const auto& entry : map.computed) evaluator.computed_names.push_back(entry.first);
-  auto point = [&](const char* name) { return evaluator.Point(*ControlPointNumber(name) - 1); };
+  // Control point j + 1 is joint j.
+  auto point = [&](int joint) { return evaluator.Point(joint); };
   std::vector<double> lengths;
   const int step = std::max(1, recording.frame_count / 20);
   for (int f = 0; f < recording.frame_count; f += step) {
     evaluator.Reset(f);
-    const auto neck = point("neck");
+    const auto neck = point(kNeckJoint);
     double legs = 0.0;
     bool complete = neck.has_value();
     Eigen::Vector3d mid_hip = Eigen::Vector3d::Zero();
-    for (const std::string_view side : kSidePrefixes) {
-      const std::string s(side);
-      const auto hip = point((s + "hip").c_str());
-      const auto knee = point((s + "knee").c_str());
-      const auto ankle = point((s + "ankle").c_str());
+    for (int side = 0; side < kSideCount; ++side) {
+      const auto hip = point(kHipJoints[side]);
+      const auto knee = point(kKneeJoints[side]);
+      const auto ankle = point(kAnkleJoints[side]);
       if (!hip || !knee || !ankle) {
         complete = false;
         break;

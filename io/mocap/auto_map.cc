@@ -346,40 +346,43 @@ std::string Format(const char* format, double value) {
 
 void SetPoints(MocapJointMap& map, const Skeleton& s, const HumanoidJoints& h, const BodyAxes& axes,
                double mpu) {
-  auto at = [&](const char* name) -> MocapPointExpression& {
-    return map.points[*ControlPointNumber(name) - 1];
+  // Control point j + 1 is joint j; a group's offset point is its third control point.
+  auto joint = [&](int j) -> MocapPointExpression& { return map.points[j]; };
+  auto offset_point = [&](int group) -> MocapPointExpression& {
+    return map.points[kGroups[group].control_points[2] - 1];
   };
   for (int side = 0; side < kSideCount; ++side) {
-    const std::string p(kSidePrefixes[side]);
-    at((p + "hip").c_str()) = Label(s.Name(h.hip[side]));
-    at((p + "knee").c_str()) = Label(s.Name(h.knee[side]));
-    at((p + "ankle").c_str()) = Label(s.Name(h.ankle[side]));
-    at((p + "shoulder").c_str()) = Label(s.Name(h.shoulder[side]));
-    at((p + "elbow").c_str()) = Label(s.Name(h.elbow[side]));
-    at((p + "wrist").c_str()) = Label(s.Name(h.wrist[side]));
-    const auto position = [&](const std::array<int, 2>& joint) { return s.Position(joint[side]); };
-    at((p + "upper_leg").c_str()) =
+    joint(kHipJoints[side]) = Label(s.Name(h.hip[side]));
+    joint(kKneeJoints[side]) = Label(s.Name(h.knee[side]));
+    joint(kAnkleJoints[side]) = Label(s.Name(h.ankle[side]));
+    joint(kShoulderJoints[side]) = Label(s.Name(h.shoulder[side]));
+    joint(kElbowJoints[side]) = Label(s.Name(h.elbow[side]));
+    joint(kWristJoints[side]) = Label(s.Name(h.wrist[side]));
+    const auto position = [&](const std::array<int, 2>& j) { return s.Position(j[side]); };
+    offset_point(SidedGroup("upper_leg", side)) =
         OffsetPoint(s, h.hip[side], position(h.hip), position(h.knee), axes, mpu);
-    at((p + "lower_leg").c_str()) =
+    offset_point(SidedGroup("lower_leg", side)) =
         OffsetPoint(s, h.knee[side], position(h.knee), position(h.ankle), axes, mpu);
-    at((p + "upper_arm").c_str()) =
+    offset_point(SidedGroup("upper_arm", side)) =
         OffsetPoint(s, h.shoulder[side], position(h.shoulder), position(h.elbow), axes, mpu);
-    at((p + "lower_arm").c_str()) =
+    offset_point(SidedGroup("lower_arm", side)) =
         OffsetPoint(s, h.elbow[side], position(h.elbow), position(h.wrist), axes, mpu);
   }
-  at("neck") = Label(s.Name(h.neck));
+  joint(kNeckJoint) = Label(s.Name(h.neck));
   // pelvis_torso is the lumbar junction, above the hip centres: the pelvis joint when it is
   // (CMU, Mixamo), else 0.09 m above the hips' middle, fixed in the pelvis.
   const Eigen::Vector3d mid_hip = 0.5 * (s.Position(h.hip[0]) + s.Position(h.hip[1]));
   Eigen::Vector3d pelvis_torso = s.Position(h.pelvis);
   if ((pelvis_torso - mid_hip).dot(axes.up) * mpu >= 0.04) {
-    at("pelvis_torso") = Label(s.Name(h.pelvis));
+    joint(kPelvisTorsoJoint) = Label(s.Name(h.pelvis));
   } else {
     pelvis_torso = mid_hip + (0.09 / mpu) * axes.up;
-    at("pelvis_torso") = InJoint(s, h.pelvis, pelvis_torso, mpu);
+    joint(kPelvisTorsoJoint) = InJoint(s, h.pelvis, pelvis_torso, mpu);
   }
-  at("pelvis") = OffsetPoint(s, h.pelvis, s.Position(h.hip[0]), s.Position(h.hip[1]), axes, mpu);
-  at("torso") = OffsetPoint(s, h.upper_torso, pelvis_torso, s.Position(h.neck), axes, mpu);
+  offset_point(kPelvisGroup) =
+      OffsetPoint(s, h.pelvis, s.Position(h.hip[0]), s.Position(h.hip[1]), axes, mpu);
+  offset_point(kTorsoGroup) =
+      OffsetPoint(s, h.upper_torso, pelvis_torso, s.Position(h.neck), axes, mpu);
 }
 
 }  // namespace
