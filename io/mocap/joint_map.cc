@@ -6,8 +6,9 @@
 #include <map>
 #include <set>
 
-#include "io/axis_name.h"
+#include "core/units.h"
 #include "io/text_reader.h"
+#include "io/yaml/axes_block.h"
 #include "io/yaml/yaml_reader.h"
 
 namespace mannequin {
@@ -260,28 +261,6 @@ class MapParser : public YamlReader {
     return length;
   }
 
-  SourceAxes Axes(const YAML::Node& axes) const {
-    SourceAxes out;
-    OnlyKeys(axes, "axes", {"frontal", "lateral", "up"});
-    const std::array<const char*, 3> names = {"frontal", "lateral", "up"};
-    for (int i = 0; i < 3; ++i) {
-      if (!axes[names[i]]) Fail(axes, "axes", std::string("missing '") + names[i] + "'");
-      const std::string text = Scalar(axes[names[i]], std::string("axes ") + names[i]);
-      const auto axis = ParseSignedAxis(text);
-      if (!axis) {
-        Fail(axes[names[i]], std::string("axes ") + names[i], "expected x, y, z, -x, -y or -z");
-      }
-      out.axis[i] = axis->index;
-      out.sign[i] = axis->sign;
-    }
-    try {
-      out.Check();
-    } catch (const Error& e) {
-      Fail(axes, "axes", e.problem());
-    }
-    return out;
-  }
-
   // [x, y, z]: numbers (metres) or lengths with parameters; the constants are returned, the
   // parameter terms go to `lengths`.
   Eigen::Vector3d Offset(const YAML::Node& node, const std::string& field,
@@ -364,8 +343,9 @@ class MapParser : public YamlReader {
     }
     if (const YAML::Node units = root["units"]) {
       if (units.IsScalar()) {
-        const auto m = MetresPerUnitNamed(units.Scalar());
-        if (!m) Fail(units, "units", "expected m, dm, cm, mm, in or {metres_per_unit: S}");
+        const auto m = MetresPerLengthUnit(units.Scalar());
+        if (!m)
+          Fail(units, "units", "expected one of " + LengthUnitNames() + " or {metres_per_unit: S}");
         map.metres_per_unit = *m;
       } else {
         OnlyKeys(units, "units", {"metres_per_unit"});
@@ -376,7 +356,8 @@ class MapParser : public YamlReader {
       }
     }
     if (root["marker_set"]) map.marker_set = Scalar(root["marker_set"], "marker_set");
-    if (const YAML::Node axes = root["axes"]) map.axes = Axes(axes);
+    // The one `axes:` parser, either direction (io/yaml/axes_block.h).
+    if (const YAML::Node axes = root["axes"]) map.scan_from_source = ParseAxesBlock(*this, axes);
     if (root["orientation"]) ParseOrientation(root["orientation"], map);
     if (root["parameters"]) ParseParameters(root["parameters"], map);
     if (root["synonyms"]) ParseSynonyms(root["synonyms"], map);
