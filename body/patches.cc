@@ -1075,10 +1075,8 @@ class PatchBuilder {
     const Vector3d lateral = world_from_body_.col(1), vertical = world_from_body_.col(2);
     const double pelvis_span = PelvisVerticalSpan(segments_, vertical);
     for (int j = 0; j < kJointCount; ++j) {
-      const std::string_view name = kJoints[j].name;
-      const bool round =
-          name.ends_with("shoulder") || name.ends_with("elbow") || name.ends_with("knee");
-      const bool optional_round = name.ends_with("wrist") || name.ends_with("ankle");
+      const bool round = kJoints[j].patch == JointPatchShape::kSphere;
+      const bool optional_round = kJoints[j].patch == JointPatchShape::kOptionalSphere;
       if (round || (optional_round && options_.wrists_and_ankles)) {
         AddPair(SpherePatch(edges_[j], options_.resolution), j);
       } else if (j == kPelvisTorsoJoint) {
