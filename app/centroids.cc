@@ -1,4 +1,7 @@
 // mannequin centroids FILE... [--json]: boundary loops and their centroids per file.
+// The workflow is workflows/centroids.h.
+#include "workflows/centroids.h"
+
 #include <filesystem>
 #include <iostream>
 #include <system_error>
@@ -7,8 +10,6 @@
 #include "app/commands.h"
 #include "app/file_options.h"
 #include "app/heap_reserve.h"
-#include "body/edge_loops.h"
-#include "io/mesh/load_mesh.h"
 #include "io/report/centroids_report.h"
 
 namespace mannequin::app {
@@ -37,16 +38,12 @@ void AddCentroidsCommand(CLI::App& root, int& exit_code) {
       if (!ec) input_bytes += size;
     }
     ReserveHeapForInput(input_bytes);
-    std::vector<Mesh> meshes;
-    meshes.reserve(o.files.size());
+    WorkflowLog log;
+    log.on_note = [](const std::string& n) { std::cerr << "mannequin: note: " << n << "\n"; };
+    CentroidsResult result = RunCentroids({o.files, o.group}, log);
     std::vector<CentroidsEntry> entries;
-    for (const auto& path : o.files) {
-      LoadedMesh loaded = LoadMeshFileWithNotes(path, MeshLoadOptions{o.group, ""});
-      for (const auto& note : loaded.notes) std::cerr << "mannequin: note: " << note << "\n";
-      meshes.push_back(std::move(loaded.mesh));
-    }
-    for (std::size_t i = 0; i < meshes.size(); ++i) {
-      entries.push_back({o.files[i], &meshes[i], FindEdgeLoops(meshes[i])});
+    for (std::size_t i = 0; i < result.meshes.size(); ++i) {
+      entries.push_back({o.files[i], &result.meshes[i], std::move(result.loops[i])});
     }
     std::cout << (o.json ? CentroidsJson(entries) : CentroidsTable(entries));
     return 0;

@@ -31,12 +31,7 @@ void WritePicture(const std::string& png, const std::string& mesh, const BodyInS
 }  // namespace
 
 const OptionRegistry<LandmarksRequest>& LandmarksOptionFields() {
-  static const OptionRegistry<LandmarksRequest> fields = [] {
-    OptionRegistry<LandmarksRequest> r;
-    RegisterMeshInputFields(r);
-    return r;
-  }();
-  return fields;
+  return MeshInputFields<LandmarksRequest>();
 }
 
 LandmarksResult RunLandmarks(const LandmarksRequest& request, const WorkflowLog&) {

@@ -35,4 +35,15 @@ void RegisterMeshInputFields(OptionRegistry<Request>& r) {
           });
 }
 
+// A request's registry of the mesh input fields alone (landmarks, segment), built once.
+template <typename Request>
+const OptionRegistry<Request>& MeshInputFields() {
+  static const OptionRegistry<Request> fields = [] {
+    OptionRegistry<Request> r;
+    RegisterMeshInputFields(r);
+    return r;
+  }();
+  return fields;
+}
+
 }  // namespace mannequin

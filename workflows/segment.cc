@@ -53,12 +53,7 @@ void WritePicture(const std::string& png, const std::string& mesh, const Segment
 }  // namespace
 
 const OptionRegistry<SegmentRequest>& SegmentOptionFields() {
-  static const OptionRegistry<SegmentRequest> fields = [] {
-    OptionRegistry<SegmentRequest> r;
-    RegisterMeshInputFields(r);
-    return r;
-  }();
-  return fields;
+  return MeshInputFields<SegmentRequest>();
 }
 
 SegmentResult RunSegment(const SegmentRequest& request, const WorkflowLog& log) {
