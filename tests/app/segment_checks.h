@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <set>
 #include <string>
 
@@ -17,6 +20,22 @@
 #include "tests/support/test_support.h"
 
 namespace mannequin::testing {
+
+// The share (0..1) of an arm's lowering about +x that a point at d from the shoulder takes
+// (scan axes; lateral -1 the right arm, +1 the left): all of it along the arm (90-100 deg from
+// -z about the shoulder), none across the median plane or at the chest, a smooth blend between,
+// so that an A-pose made from a T-pose body keeps its armpit and shoulder closed.
+inline double ArmLoweringWeight(const Eigen::Vector3d& d, double lateral) {
+  const double phi = std::atan2(lateral * d.y(), -d.z()) * 180.0 / std::numbers::pi;
+  auto smooth = [](double x) {
+    x = std::clamp(x, 0.0, 1.0);
+    return x * x * (3.0 - 2.0 * x);
+  };
+  if (phi <= 0.0 || phi >= 170.0) return 0.0;
+  if (phi < 90.0) return smooth(phi / 90.0);
+  if (phi <= 100.0) return 1.0;
+  return 1.0 - smooth((phi - 100.0) / 70.0);
+}
 
 inline nlohmann::json ReadJson(const std::string& path) {
   return nlohmann::json::parse(ReadTextFile(path));

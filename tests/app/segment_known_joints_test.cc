@@ -66,20 +66,11 @@ Mesh SyntheticBody(double degrees, const Eigen::Vector3d& build, double flexed_d
     FlexElbow(body, truth[kElbowJoints[side]], lateral, flexed_deg);
     const Eigen::Vector3d s = truth[kShoulderJoints[side]];
     const double angle = -lateral * degrees * std::numbers::pi / 180.0;
-    auto weight = [&](const Eigen::Vector3d& d) {
-      const double phi = std::atan2(lateral * d.y(), -d.z()) * 180.0 / std::numbers::pi;
-      auto smooth = [](double x) {
-        x = std::clamp(x, 0.0, 1.0);
-        return x * x * (3.0 - 2.0 * x);
-      };
-      if (phi <= 0.0 || phi >= 170.0) return 0.0;
-      if (phi < 90.0) return smooth(phi / 90.0);
-      if (phi <= 100.0) return 1.0;
-      return 1.0 - smooth((phi - 100.0) / 70.0);
-    };
     for (Eigen::Vector3d& p : body.nodes) {
       if (lateral * p.y() <= 0.0) continue;
-      p = s + Eigen::AngleAxisd(weight(p - s) * angle, Eigen::Vector3d::UnitX()) * (p - s);
+      p = s + Eigen::AngleAxisd(testing::ArmLoweringWeight(p - s, lateral) * angle,
+                                Eigen::Vector3d::UnitX()) *
+                  (p - s);
     }
   }
   return body;

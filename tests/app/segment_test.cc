@@ -318,22 +318,13 @@ TEST(SegmentCli, SmplWithArmsLoweredIntoAnAPoseCutsItsShouldersAtTheJoints) {
     const Eigen::Vector3d s = reference[*ControlPointNumber(prefix + "shoulder") - 1];
     // About +x (scan): lowering the right arm (-y) is positive, the left negative.
     const double angle = -lateral * lowered;
-    auto weight = [&](const Eigen::Vector3d& d) {
-      const double phi = std::atan2(lateral * d.y(), -d.z()) * 180.0 / std::numbers::pi;
-      auto smooth = [](double x) {
-        x = std::clamp(x, 0.0, 1.0);
-        return x * x * (3.0 - 2.0 * x);
-      };
-      if (phi <= 0.0 || phi >= 170.0) return 0.0;
-      if (phi < 90.0) return smooth(phi / 90.0);
-      if (phi <= 100.0) return 1.0;
-      return 1.0 - smooth((phi - 100.0) / 70.0);
-    };
     for (Eigen::Vector3d& p_in_file : mesh.nodes) {
       const Eigen::Vector3d p = frame.ToScan(p_in_file);
       if (lateral * p.y() <= 0.0) continue;
       const Eigen::Vector3d q =
-          s + Eigen::AngleAxisd(weight(p - s) * angle, Eigen::Vector3d::UnitX()) * (p - s);
+          s + Eigen::AngleAxisd(testing::ArmLoweringWeight(p - s, lateral) * angle,
+                                Eigen::Vector3d::UnitX()) *
+                  (p - s);
       p_in_file = Eigen::Vector3d(q.y(), q.z(), q.x());  // scan (front, left, up) -> file (x, y, z)
     }
     for (const char* j : {"elbow", "wrist"}) {
