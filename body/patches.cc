@@ -80,6 +80,11 @@ int WorkerCount() {
   return count;
 }
 
+// The worker ForEachIndex runs the calling thread as, -1 outside every loop. One variable for
+// every instantiation of ForEachIndex (a thread_local inside the template would be one per body
+// type, so a loop nested in another loop's body would start threads of its own).
+thread_local int worker_id = -1;
+
 // Runs body(i, worker) for every i in [0, n) on up to WorkerCount() threads (body/ has no TBB,
 // CONTRIBUTING.md floors), each taking the next index; worker in [0, WorkerCount()) names the
 // thread (for per-thread scratch). A call from inside a worker runs serially on it, so nested
@@ -87,7 +92,6 @@ int WorkerCount() {
 // keeps the answers those of a serial loop.
 template <typename Body>
 void ForEachIndex(int n, const Body& body) {
-  thread_local int worker_id = -1;
   const int workers = std::min(n, WorkerCount());
   if (worker_id >= 0 || workers <= 1) {
     for (int i = 0; i < n; ++i) body(i, std::max(worker_id, 0));
@@ -1070,28 +1074,54 @@ class PatchBuilder {
     CloseSegments(segments, options, motion != nullptr, solids_);
   }
 
-  // Every joint's patches, in kJoints order.
+  // Every joint's patches, in kJoints order. The joints are fitted in parallel (each fit's own
+  // loops then run on its thread): a joint's patches depend on nothing another joint computes,
+  // so the answers are those of a serial loop. The costliest joints start first (the hips fit
+  // two shapes, the ellipsoids and shoulders walk the longest rays), so that no big one is left
+  // alone at the end.
   std::vector<JointPatch> Build() {
-    const Vector3d lateral = world_from_body_.col(1), vertical = world_from_body_.col(2);
-    const double pelvis_span = PelvisVerticalSpan(segments_, vertical);
-    for (int j = 0; j < kJointCount; ++j) {
-      const bool round = kJoints[j].patch == JointPatchShape::kSphere;
-      const bool optional_round = kJoints[j].patch == JointPatchShape::kOptionalSphere;
-      if (round || (optional_round && options_.wrists_and_ankles)) {
-        AddPair(SpherePatch(edges_[j], options_.resolution), j);
-      } else if (j == kPelvisTorsoJoint) {
-        AddPair(EllipticEdgePatch(edges_[j], vertical, lateral,
-                                  options_.pelvis_torso_vertical_ratio, options_.resolution),
-                j);
-      } else if (j == kRightHipJoint || j == kLeftHipJoint) {
-        AddHip(j, pelvis_span);
-      }
+    const double pelvis_span = PelvisVerticalSpan(segments_, world_from_body_.col(2));
+    std::array<int, kJointCount> order;
+    for (int j = 0; j < kJointCount; ++j) order[j] = j;
+    auto cost = [](int j) {
+      if (j == kRightHipJoint || j == kLeftHipJoint) return 0;
+      if (kJoints[j].patch == JointPatchShape::kEllipsoid) return 1;
+      return kJoints[j].kind == JointKind::kBall ? 2 : 3;
+    };
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost(a) < cost(b); });
+    std::array<std::vector<JointPatch>, kJointCount> per_joint;
+    ForEachIndex(kJointCount, [&](int i, int) {
+      const int j = order[i];
+      per_joint[j] = JointPatches(j, pelvis_span);
+    });
+    std::vector<JointPatch> patches;
+    for (std::vector<JointPatch>& of_joint : per_joint) {
+      for (JointPatch& patch : of_joint) patches.push_back(std::move(patch));
     }
-    return std::move(patches_);
+    return patches;
   }
 
  private:
-  void Add(JointPatch patch, int joint, int group, bool with_group_suffix) {
+  // The patches of joint j (none, one or a pair), as SPEC 6.6 shapes them.
+  std::vector<JointPatch> JointPatches(int j, double pelvis_span) const {
+    const Vector3d lateral = world_from_body_.col(1), vertical = world_from_body_.col(2);
+    const bool round = kJoints[j].patch == JointPatchShape::kSphere;
+    const bool optional_round = kJoints[j].patch == JointPatchShape::kOptionalSphere;
+    std::vector<JointPatch> patches;
+    if (round || (optional_round && options_.wrists_and_ankles)) {
+      AddPair(SpherePatch(edges_[j], options_.resolution), j, patches);
+    } else if (j == kPelvisTorsoJoint) {
+      AddPair(EllipticEdgePatch(edges_[j], vertical, lateral, options_.pelvis_torso_vertical_ratio,
+                                options_.resolution),
+              j, patches);
+    } else if (j == kRightHipJoint || j == kLeftHipJoint) {
+      AddHip(j, pelvis_span, patches);
+    }
+    return patches;
+  }
+
+  static void Add(JointPatch patch, int joint, int group, bool with_group_suffix,
+                  std::vector<JointPatch>& patches) {
     patch.joint = joint;
     patch.group = group;
     patch.name = "patch_" + std::string(kJoints[joint].name);
@@ -1099,7 +1129,7 @@ class PatchBuilder {
     patch.segment.title = ShapeTitle(patch.shape) + " " + std::string(kJoints[joint].name) +
                           " (follows " + std::string(kGroups[group].name) + ")";
     patch.segment.control_points = kGroups[group].control_points;
-    patches_.push_back(std::move(patch));
+    patches.push_back(std::move(patch));
   }
 
   // With a motion: the carrier of joint's copy that follows its proximal (or distal) segment,
@@ -1166,7 +1196,7 @@ class PatchBuilder {
   // One copy per neighbouring group; a single patch when both segments ride with one group
   // (wrist: lower arm + hand; ankle: lower leg + foot). Each copy is fitted for the group it
   // follows, then both take the smaller size so the pair stays identical (SPEC 6.6).
-  void AddPair(const JointPatch& patch, int joint) {
+  void AddPair(const JointPatch& patch, int joint, std::vector<JointPatch>& patches) const {
     const int g0 = GroupOfSegment(kJoints[joint].proximal_segment);
     const int g1 = GroupOfSegment(kJoints[joint].distal_segment);
     JointPatch first = patch, second = patch;
@@ -1186,11 +1216,11 @@ class PatchBuilder {
         p->segment.mesh = EllipsoidMesh(semi, options_.resolution);
       }
     }
-    Add(first, joint, g0, g0 != g1);
-    if (g1 != g0) Add(second, joint, g1, true);
+    Add(first, joint, g0, g0 != g1, patches);
+    if (g1 != g0) Add(second, joint, g1, true, patches);
   }
 
-  void AddHip(int joint, double pelvis_span) {
+  void AddHip(int joint, double pelvis_span, std::vector<JointPatch>& patches) const {
     JointPatch patch = HipPatch(edges_, joint, world_from_body_, pelvis_span, options_);
     Fit(patch, joint, "pelvis");
     if (motion_ != nullptr && options_.keep_under_skin && options_.place_through_motion) {
@@ -1206,7 +1236,7 @@ class PatchBuilder {
            along_edge.axes.prod() > patch.axes.prod()))
         patch = along_edge;
     }
-    Add(patch, joint, GroupOfSegment("pelvis"), false);
+    Add(patch, joint, GroupOfSegment("pelvis"), false, patches);
   }
 
   const std::array<BodySegment, kSegmentCount>& segments_;
@@ -1216,7 +1246,6 @@ class PatchBuilder {
   const std::array<JointEdge, kJointCount> edges_;
   const Eigen::Matrix3d world_from_body_;  // columns frontal, lateral, vertical
   SegmentSolids solids_;
-  std::vector<JointPatch> patches_;
 };
 
 }  // namespace

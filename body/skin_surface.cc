@@ -189,7 +189,28 @@ SurfaceIndex::SurfaceIndex(const ClosedSkin& solid) : orientation_(solid.orienta
   ordered.reserve(faces_.size());
   for (int k : index_) ordered.push_back(faces_[k]);
   faces_ = std::move(ordered);
+  planes_.reserve(faces_.size());
+  for (const Triangle& t : faces_) {
+    const Vector3d e1 = t[1] - t[0], e2 = t[2] - t[0];
+    planes_.push_back({e1.cross(e2), e1.norm() * e2.norm()});
+  }
   BuildDipoles();
+}
+
+// a = n . s and a + t_max n . d are the signed (unnormalised) distances of the segment's ends
+// from the face's plane; CrossFace computes its t = -a / (n . d) in floating point, with an error
+// in n . (origin + t d - f0) of a few ulps of |e1| |e2| (|s| + t_max |d|) (the cross and dot
+// products of its inputs; when n . d is that small, |t| comes out far beyond t_max). Both ends
+// beyond kMargin times that bound on one side: the plane, so the face, is not crossed in
+// [0, t_max], and CrossFace would not find it either. kMargin leaves six orders of magnitude
+// above the rounding (~1e-15); L1 norms bound the Euclidean ones.
+bool SurfaceIndex::FacePlane::Misses(const Vector3d& s, const Vector3d& direction, double t_max,
+                                     double reach) const {
+  constexpr double kMargin = 1e-9;
+  const double a = normal.dot(s);
+  const double a_end = a + t_max * normal.dot(direction);
+  const double margin = kMargin * edge_scale * (s.cwiseAbs().sum() + reach);
+  return (a > margin && a_end > margin) || (a < -margin && a_end < -margin);
 }
 
 // Children come after their parent (Build numbers a node before its children), so one pass from
@@ -379,6 +400,7 @@ void SurfaceIndex::Crossings(const Vector3d& origin, const Vector3d& direction, 
     }
     return true;
   };
+  const double reach = t_max * direction.cwiseAbs().sum();  // FacePlane::Misses' margin term
   thread_local std::vector<std::pair<int, SurfaceCrossing>> found;  // face index, crossing
   found.clear();
   crossings.clear();
@@ -395,6 +417,7 @@ void SurfaceIndex::Crossings(const Vector3d& origin, const Vector3d& direction, 
         continue;
       }
       for (int k = node.begin; k < node.end; ++k) {
+        if (planes_[k].Misses(origin - faces_[k][0], direction, t_max, reach)) continue;
         SurfaceCrossing x;
         if (CrossFace(faces_[k], origin, direction, t_max, orientation_, x))
           found.push_back({index_[k], x});

@@ -110,11 +110,22 @@ class SurfaceIndex {
     double area = 0.0;                                      // sum of |face area vectors|
     double far2 = 0.0;  // (kFarRatio r)^2: p is far when |x - p|^2 exceeds it
   };
+  // A face's plane, for a cheap test that a segment cannot cross the face (Crossings skips it
+  // only where CrossFace would find no crossing either; see Misses).
+  struct FacePlane {
+    Eigen::Vector3d normal;   // e1 x e2 (unnormalised), e1 = b - a, e2 = c - a
+    double edge_scale = 0.0;  // |e1| |e2|, the scale of CrossFace's rounding
+    // Whether the segment origin + [0, t_max] direction stays on one side of the plane by far more
+    // than rounding; s = origin - a, reach = t_max |direction|_1.
+    bool Misses(const Eigen::Vector3d& s, const Eigen::Vector3d& direction, double t_max,
+                double reach) const;
+  };
   int Build(int begin, int end);
   void BuildDipoles();
   std::vector<Dipole> dipoles_;                        // one per node
   std::vector<std::array<Eigen::Vector3d, 3>> faces_;  // in leaf order
   std::vector<int> index_;                             // faces_[k] is face index_[k] of the solid
+  std::vector<FacePlane> planes_;                      // planes_[k] of faces_[k]
   std::vector<Node> nodes_;
   int orientation_ = 1;
 };
