@@ -29,7 +29,7 @@ DistanceGrid::DistanceGrid(const SurfaceIndex& index, const Eigen::AlignedBox3d&
     blocks_[i] = (cells_[i] + kCells - 1) / kCells;
   }
   const std::size_t count = static_cast<std::size_t>(blocks_.x()) * blocks_.y() * blocks_.z();
-  block_ = std::make_unique<std::atomic<std::atomic<float>*>[]>(count);
+  block_ = std::make_unique<std::atomic<Nodes>[]>(count);
   for (std::size_t b = 0; b < count; ++b) block_[b].store(nullptr, std::memory_order_relaxed);
 }
 
@@ -37,52 +37,55 @@ DistanceGrid::DistanceGrid(const SurfaceIndex& index, const Eigen::AlignedBox3d&
 // grid's answers do not depend on which thread measured a node or when (two threads measuring
 // the same node store the same value).
 DistanceGrid::Nodes DistanceGrid::Block(int bx, int by, int bz) const {
-  std::atomic<std::atomic<float>*>& slot =
+  std::atomic<Nodes>& slot =
       block_[(static_cast<std::size_t>(bx) * blocks_.y() + by) * blocks_.z() + bz];
-  std::atomic<float>* ready = slot.load(std::memory_order_acquire);
+  Nodes ready = slot.load(std::memory_order_acquire);
   if (ready != nullptr) return ready;
   // A block whose centre is farther than max_distance + its half-diagonal has every node beyond
   // max_distance (the distance is 1-Lipschitz): one query for all of them.
   const Vector3d centre =
       origin_ + spacing_ * (Vector3d(bx, by, bz) * kCells + Vector3d::Constant(0.5 * kCells));
   const double half_diagonal = 0.5 * std::sqrt(3.0) * kCells * spacing_;
-  std::unique_ptr<std::atomic<float>[]> values;
+  std::unique_ptr<BlockNodes> made;
   if (index_.DistanceWithin(centre, max_distance_ + half_diagonal) ==
       std::numeric_limits<double>::infinity()) {
     ready = FarBlock();
   } else {
-    values = std::make_unique<std::atomic<float>[]>(kBlockSize);
-    for (int n = 0; n < kBlockSize; ++n) values[n].store(kUnmeasured, std::memory_order_relaxed);
+    made = std::make_unique<BlockNodes>();
+    for (auto& v : made->values) v.store(kUnmeasured, std::memory_order_relaxed);
+    // The nodes span centre +- kCells / 2 spacings on each axis.
+    const Vector3d half = Vector3d::Constant(0.5 * kCells * spacing_);
+    index_.FacesNear(Eigen::AlignedBox3d(centre - half, centre + half), max_distance_, made->faces);
   }
   std::lock_guard<std::mutex> lock(owned_mutex_);
-  std::atomic<float>* first = slot.load(std::memory_order_acquire);
+  Nodes first = slot.load(std::memory_order_acquire);
   if (first != nullptr) return first;  // another thread made it first
-  if (values != nullptr) {
-    owned_.push_back(std::move(values));
+  if (made != nullptr) {
+    owned_.push_back(std::move(made));
     ready = owned_.back().get();
   }
   slot.store(ready, std::memory_order_release);
   return ready;
 }
 
-std::atomic<float>* DistanceGrid::FarBlock() {
-  static std::array<std::atomic<float>, kBlockSize> far;  // never written after this
+DistanceGrid::Nodes DistanceGrid::FarBlock() {
+  static BlockNodes far;  // never written after this
   static const bool filled = [] {
-    for (auto& v : far) v.store(std::numeric_limits<float>::infinity());
+    for (auto& v : far.values) v.store(std::numeric_limits<float>::infinity());
     return true;
   }();
   (void)filled;
-  return far.data();
+  return &far;
 }
 
 // A node measured on first use: min(exact distance, +infinity beyond max_distance).
 float DistanceGrid::NodeValue(Nodes block, int bx, int by, int bz, int i, int j, int k) const {
-  std::atomic<float>& slot = block[(i * kNodes + j) * kNodes + k];
+  std::atomic<float>& slot = block->values[(i * kNodes + j) * kNodes + k];
   const float known = slot.load(std::memory_order_relaxed);
   if (!std::isnan(known)) return known;
   const Vector3d node =
       origin_ + spacing_ * Vector3d(bx * kCells + i, by * kCells + j, bz * kCells + k);
-  const double d = index_.DistanceWithin(node, max_distance_);
+  const double d = index_.DistanceWithinFaces(node, max_distance_, block->faces);
   const float value =
       d <= max_distance_ ? static_cast<float>(d) : std::numeric_limits<float>::infinity();
   slot.store(value, std::memory_order_relaxed);

@@ -49,7 +49,14 @@ class DistanceGrid {
   static constexpr int kCells = 8;           // cells per block side
   static constexpr int kNodes = kCells + 1;  // nodes per block side (shared faces repeated)
   static constexpr int kBlockSize = kNodes * kNodes * kNodes;
-  using Nodes = std::atomic<float>*;
+  // A block's nodes and the faces their distances are measured on: those that come within
+  // max_distance of the block (SurfaceIndex::FacesNear), gathered once, so that each node's
+  // measure visits a short list instead of the whole index (the same answers).
+  struct BlockNodes {
+    mutable std::atomic<float> values[kBlockSize];  // kUnmeasured until first asked
+    std::vector<int> faces;
+  };
+  using Nodes = const BlockNodes*;
   Nodes Block(int bx, int by, int bz) const;  // made on first use
   static Nodes FarBlock();                    // every node beyond max_distance
   float NodeValue(Nodes block, int bx, int by, int bz, int i, int j, int k) const;
@@ -63,7 +70,7 @@ class DistanceGrid {
   // Per block, null until first used; its nodes kUnmeasured until first used.
   std::unique_ptr<std::atomic<Nodes>[]> block_;
   mutable std::mutex owned_mutex_;
-  mutable std::vector<std::unique_ptr<std::atomic<float>[]>> owned_;  // the blocks made
+  mutable std::vector<std::unique_ptr<BlockNodes>> owned_;  // the blocks made
 };
 
 }  // namespace mannequin

@@ -190,9 +190,14 @@ SurfaceIndex::SurfaceIndex(const ClosedSkin& solid) : orientation_(solid.orienta
   for (int k : index_) ordered.push_back(faces_[k]);
   faces_ = std::move(ordered);
   planes_.reserve(faces_.size());
+  spheres_.reserve(faces_.size());
   for (const Triangle& t : faces_) {
     const Vector3d e1 = t[1] - t[0], e2 = t[2] - t[0];
     planes_.push_back({e1.cross(e2), e1.norm() * e2.norm()});
+    const Vector3d centre = (t[0] + t[1] + t[2]) / 3.0;
+    double radius = 0.0;
+    for (const Vector3d& q : t) radius = std::max(radius, (q - centre).norm());
+    spheres_.push_back({centre, radius});
   }
   BuildDipoles();
 }
@@ -365,6 +370,58 @@ double SurfaceIndex::DistanceWithin(const Vector3d& p, double within) const {
     } else {
       stack[top++] = {node.left, dl};
       stack[top++] = {node.right, dr};
+    }
+  }
+  return found ? std::sqrt(best) : infinity;
+}
+
+namespace {
+// Relative margin of the sphere tests below: far above the rounding of a face's closest point or
+// of a sphere's distance (~1e-16 relative), so a face they leave out is never the one that
+// DistanceWithin would take.
+constexpr double kSphereMargin = 1e-9;
+}  // namespace
+
+void SurfaceIndex::FacesNear(const Eigen::AlignedBox3d& box, double within,
+                             std::vector<int>& faces) const {
+  faces.clear();
+  if (nodes_.empty()) return;
+  Eigen::AlignedBox3d grown = box;
+  grown.min().array() -= within;
+  grown.max().array() += within;
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (!node.box.intersects(grown)) continue;
+    if (node.left >= 0) {
+      stack[top++] = node.right;
+      stack[top++] = node.left;
+      continue;
+    }
+    for (int k = node.begin; k < node.end; ++k) {
+      const double reach = (within + spheres_[k].radius) * (1.0 + kSphereMargin) + 1e-12;
+      if (box.squaredExteriorDistance(spheres_[k].centre) <= reach * reach) faces.push_back(k);
+    }
+  }
+}
+
+double SurfaceIndex::DistanceWithinFaces(const Vector3d& p, double within,
+                                         const std::vector<int>& faces) const {
+  const double infinity = std::numeric_limits<double>::infinity();
+  double best = within == infinity ? infinity : within * within;
+  bool found = false;
+  for (int k : faces) {
+    // No point of the face is nearer than its sphere: skipped only when that is clearly beyond
+    // the best so far (so its closest point would not have been taken either).
+    const double gap = (p - spheres_[k].centre).norm() - spheres_[k].radius;
+    if (gap > 0.0 && gap * gap > best * (1.0 + kSphereMargin)) continue;
+    const Triangle& t = faces_[k];
+    const double d = (ClosestPointOnTriangle(p, t[0], t[1], t[2]) - p).squaredNorm();
+    if (d <= best) {
+      best = d;
+      found = true;
     }
   }
   return found ? std::sqrt(best) : infinity;

@@ -71,6 +71,15 @@ class SurfaceIndex {
   // Distance(p) when it is at most `within`, +infinity otherwise: the same faces' same arithmetic
   // where the answer is found, far fewer boxes visited where it is not.
   double DistanceWithin(const Eigen::Vector3d& p, double within) const;
+  // The faces (their positions in this index, for DistanceWithinFaces) that come within `within`
+  // of `box`, into `faces` (cleared first), in index order: every face the nearest point of a
+  // query in the box at distance <= within can lie on.
+  void FacesNear(const Eigen::AlignedBox3d& box, double within, std::vector<int>& faces) const;
+  // DistanceWithin(p, within) over the given faces only: the same answer, bit for bit, whenever
+  // they hold every face within `within` of p (FacesNear of a box around p): the same per-face
+  // arithmetic, each face skipped only when its bounding sphere is farther than the best so far.
+  double DistanceWithinFaces(const Eigen::Vector3d& p, double within,
+                             const std::vector<int>& faces) const;
   std::vector<SurfaceCrossing> Crossings(const Eigen::Vector3d& origin,
                                          const Eigen::Vector3d& direction, double t_max) const;
   // The same into `crossings` (cleared first), reusing its storage: for the many rays of a fit.
@@ -126,6 +135,12 @@ class SurfaceIndex {
   std::vector<std::array<Eigen::Vector3d, 3>> faces_;  // in leaf order
   std::vector<int> index_;                             // faces_[k] is face index_[k] of the solid
   std::vector<FacePlane> planes_;                      // planes_[k] of faces_[k]
+  // Bounding sphere of faces_[k]: its corners' mean and their largest distance from it.
+  struct FaceSphere {
+    Eigen::Vector3d centre;
+    double radius = 0.0;
+  };
+  std::vector<FaceSphere> spheres_;
   std::vector<Node> nodes_;
   int orientation_ = 1;
 };

@@ -147,6 +147,36 @@ TEST(SkinSurface, IndexAnswersAsTheBruteForceQueries) {
       SurfaceIndex(ClosedSkin{}).Crossings(Vector3d::Zero(), Vector3d::UnitX(), 1.0).empty());
 }
 
+// The faces near a box (FacesNear) answer every distance within reach from that box as the
+// whole index does, bit for bit: boxes of 16 mm (a distance grid's block) all over the fixture's
+// torso, 20 points in each, searched within 7.5 mm (the patch walks' grid reach).
+TEST(SkinSurface, FacesNearABoxAnswerItsDistancesAsTheWholeIndex) {
+  const SyntheticMannequin body = GenerateSyntheticMannequin();
+  const ClosedSkin solid = CloseSkin(body.segments[*SegmentIndex("torso")].WorldMesh());
+  const SurfaceIndex index(solid);
+  constexpr double kSide = 0.016, kWithin = 0.0075;  // m
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<int> faces;
+  int found = 0, beyond = 0;
+  for (int b = 0; b < 200; ++b) {
+    // A box about a random skin corner, so that most hold the surface or lie near it.
+    const Vector3d corner = solid.skin[random() % solid.skin.size()][0] +
+                            Vector3d(unit(random), unit(random), unit(random)) * 0.03 -
+                            Vector3d::Constant(0.015 + 0.5 * kSide);
+    const Eigen::AlignedBox3d box(corner, corner + Vector3d::Constant(kSide));
+    index.FacesNear(box, kWithin, faces);
+    for (int q = 0; q < 20; ++q) {
+      const Vector3d p = corner + kSide * Vector3d(unit(random), unit(random), unit(random));
+      const double whole = index.DistanceWithin(p, kWithin);
+      ASSERT_EQ(index.DistanceWithinFaces(p, kWithin, faces), whole) << b << " " << q;
+      ++(whole <= kWithin ? found : beyond);
+    }
+  }
+  EXPECT_GT(found, 1000);  // most points are within reach, some are not
+  EXPECT_GT(beyond, 100);
+}
+
 // The hierarchical winding number (SurfaceIndex::WindingNumber) against the exact sum over
 // every face, on a closed ellipsoid and on the fixture's torso (open loops closed by caps), at
 // random points near the surface (a corner moved up to 5 mm along a random direction) and far
