@@ -85,7 +85,13 @@ float DistanceGrid::NodeValue(Nodes block, int bx, int by, int bz, int i, int j,
   if (!std::isnan(known)) return known;
   const Vector3d node =
       origin_ + spacing_ * Vector3d(bx * kCells + i, by * kCells + j, bz * kCells + k);
-  const double d = index_.DistanceWithinFaces(node, max_distance_, block->faces);
+  // The nearest face of the last node measured on this thread, when in this block: nodes are
+  // asked a cell at a time, so it is mostly the nearest of a node one spacing away.
+  thread_local Nodes hint_block = nullptr;
+  thread_local int hint = -1;
+  if (hint_block != block) hint = -1;
+  hint_block = block;
+  const double d = index_.DistanceWithinFaces(node, max_distance_, block->faces, &hint);
   const float value =
       d <= max_distance_ ? static_cast<float>(d) : std::numeric_limits<float>::infinity();
   slot.store(value, std::memory_order_relaxed);

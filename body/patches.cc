@@ -291,6 +291,7 @@ class CarriedPatch {
       f.neighbour_from_followed =
           pose[carrier.neighbour_group].Inverse() * pose[carrier.followed_group];
       const Vector3d c = f.neighbour_from_followed * centre;
+      f.centre = c;
       f.side = SideNear(*carrier.neighbour, c);
       f.reach = own_reach;
       if (f.side.points != nullptr) {
@@ -337,9 +338,12 @@ class CarriedPatch {
     double allowed = 1.0;
     const int n = static_cast<int>(frames_.size());
     const int first = std::clamp(binding, 0, std::max(0, n - 1));
+    ChunkFaces& chunks = ChunksOf(n);
     for (int i = 0; i < n && allowed > 0.0; ++i) {
       const int k = i == 0 ? first : (i <= first ? i - 1 : i);
-      const double t = AllowedInFrame(frames_[k], ray, in_followed, starts_in_followed, allowed);
+      const std::vector<int>* near = NearFaces(chunks, k, ray, allowed);
+      const double t =
+          AllowedInFrame(frames_[k], ray, in_followed, starts_in_followed, allowed, near);
       if (t < allowed) {
         allowed = t;
         binding = k;
@@ -349,8 +353,54 @@ class CarriedPatch {
   }
 
  private:
+  // The frames in chunks of kChunkFrames consecutive ones: per chunk, the faces of the
+  // neighbour's part that one ray can cross in any of its frames (SurfaceIndex::FacesNearSegment
+  // about the ray in the chunk's first frame walked, the radius its largest deviation in the
+  // others), so that each frame's crossings test those faces alone (CrossingsOfFaces, the same
+  // crossings as SurfaceIndex::Crossings) instead of walking the index: consecutive frames move
+  // a ray by millimetres, and the faces near it are a few dozen.
+  static constexpr int kChunkFrames = 8;
+  // A chunk whose ray moves farther than this (m) keeps the index walk: its faces would be many.
+  static constexpr double kChunkReach = 0.01;
+  struct ChunkFaces {
+    std::vector<std::vector<int>> faces;  // per chunk
+    std::vector<char> state;              // per chunk: 0 not built, 1 faces, 2 the index walk
+  };
+  // One per thread (Allowed is asked concurrently), reset for each ray.
+  static ChunkFaces& ChunksOf(int frames) {
+    thread_local ChunkFaces chunks;
+    const int count = (frames + kChunkFrames - 1) / kChunkFrames;
+    if (static_cast<int>(chunks.faces.size()) < count) chunks.faces.resize(count);
+    chunks.state.assign(count, 0);
+    return chunks;
+  }
+  // The faces frame k's walk up to t_end may cross (null: walk the index), built with the first
+  // t_end asked in the chunk (later walks of one ray go no farther: the bound only falls).
+  const std::vector<int>* NearFaces(ChunkFaces& chunks, int k, const Vector3d& ray,
+                                    double t_end) const {
+    const int chunk = k / kChunkFrames;
+    if (chunks.state[chunk] == 0) {
+      const Frame& reference = frames_[k];
+      const Vector3d d = reference.neighbour_from_followed.rotation * ray;
+      const Vector3d end = reference.centre + t_end * d;
+      double radius = 0.0;  // |q_j(t) - q_k(t)| is convex in t: largest at an end
+      const int last = std::min(static_cast<int>(frames_.size()), (chunk + 1) * kChunkFrames);
+      for (int j = chunk * kChunkFrames; j < last; ++j) {
+        const Frame& f = frames_[j];
+        const Vector3d end_j = f.centre + t_end * (f.neighbour_from_followed.rotation * ray);
+        radius = std::max({radius, (f.centre - reference.centre).norm(), (end_j - end).norm()});
+      }
+      chunks.state[chunk] = radius <= kChunkReach ? 1 : 2;
+      if (chunks.state[chunk] == 1) {
+        neighbour_.FacesNearSegment(reference.centre, d, t_end, radius, chunks.faces[chunk]);
+      }
+    }
+    return chunks.state[chunk] == 1 ? &chunks.faces[chunk] : nullptr;
+  }
+
   struct Frame {
     RigidTransform<double> neighbour_from_followed;  // rest coordinates to rest coordinates
+    Vector3d centre = Vector3d::Zero();              // the patch centre there
     JointSide side;                // the neighbour's joint edge, its rest coordinates
     double reach = 0.0;            // the gap ball's radius about the centre
     bool centre_inside = false;    // the centre is inside the neighbour
@@ -411,15 +461,19 @@ class CarriedPatch {
   // The walk's events up to t_end, sorted by t and closed by t_end: the crossings of either
   // solid and of the two joint-edge planes. Scratch storage, one per thread.
   const std::vector<Event>& EventsOf(const FrameRay& r,
-                                     const std::vector<SurfaceCrossing>& in_followed,
-                                     double t_end) const {
+                                     const std::vector<SurfaceCrossing>& in_followed, double t_end,
+                                     const std::vector<int>* near) const {
     thread_local std::vector<Event> events;  // reused by every walk on this thread
     thread_local std::vector<SurfaceCrossing> in_neighbour;
     events.clear();
     for (const SurfaceCrossing& x : in_followed) {
       if (x.t <= t_end) events.push_back({x.t, 0, x.entering});
     }
-    neighbour_.Crossings(r.c, r.d, t_end, in_neighbour);
+    if (near != nullptr) {
+      neighbour_.CrossingsOfFaces(r.c, r.d, t_end, *near, in_neighbour);
+    } else {
+      neighbour_.Crossings(r.c, r.d, t_end, in_neighbour);
+    }
     for (const SurfaceCrossing& x : in_neighbour) events.push_back({x.t, 1, x.entering});
     for (const auto& [s0, rate] : {std::pair{r.s_f, r.r_f}, std::pair{r.s_n, r.r_n}}) {
       const double t = rate != 0.0 ? -s0 / rate : -1.0;
@@ -495,11 +549,11 @@ class CarriedPatch {
   // there is none (the walk stops at t_end).
   double AllowedInFrame(const Frame& f, const Vector3d& ray,
                         const std::vector<SurfaceCrossing>& in_followed, bool starts_in_followed,
-                        double t_end) const {
+                        double t_end, const std::vector<int>* near) const {
     FrameRay r = RayInFrame(f, ray, starts_in_followed);
     Anchor anchor{0.0, f.centre_distance};
     double from = 0.0;
-    for (const Event& e : EventsOf(r, in_followed, t_end)) {
+    for (const Event& e : EventsOf(r, in_followed, t_end, near)) {
       const double to = std::max(from, e.t);
       if (to > from && !r.inside[0] && !r.inside[1]) {
         const double mid = 0.5 * (from + to);

@@ -48,8 +48,9 @@ double SolidAngle(const Vector3d& p, const Triangle& t) {
 }
 
 // Moller-Trumbore: where origin + t d = f0 + u e1 + v e2 with t in [0, t_max], if it does.
-bool CrossFace(const Triangle& f, const Vector3d& origin, const Vector3d& direction, double t_max,
-               int orientation, SurfaceCrossing& crossing) {
+inline __attribute__((always_inline)) bool CrossFace(const Triangle& f, const Vector3d& origin,
+                                                     const Vector3d& direction, double t_max,
+                                                     int orientation, SurfaceCrossing& crossing) {
   const Vector3d e1 = f[1] - f[0], e2 = f[2] - f[0];
   const Vector3d h = direction.cross(e2);
   const double det = e1.dot(h);
@@ -408,22 +409,33 @@ void SurfaceIndex::FacesNear(const Eigen::AlignedBox3d& box, double within,
 }
 
 double SurfaceIndex::DistanceWithinFaces(const Vector3d& p, double within,
-                                         const std::vector<int>& faces) const {
+                                         const std::vector<int>& faces, int* nearest) const {
   const double infinity = std::numeric_limits<double>::infinity();
   double best = within == infinity ? infinity : within * within;
+  double root = within;  // sqrt(best)
   bool found = false;
-  for (int k : faces) {
+  int at = -1;
+  auto visit = [&](int i) {
+    const int k = faces[i];
     // No point of the face is nearer than its sphere: skipped only when that is clearly beyond
     // the best so far (so its closest point would not have been taken either).
-    const double gap = (p - spheres_[k].centre).norm() - spheres_[k].radius;
-    if (gap > 0.0 && gap * gap > best * (1.0 + kSphereMargin)) continue;
+    const double reach = spheres_[k].radius + root;
+    if ((p - spheres_[k].centre).squaredNorm() > reach * reach * (1.0 + kSphereMargin)) return;
     const Triangle& t = faces_[k];
     const double d = (ClosestPointOnTriangle(p, t[0], t[1], t[2]) - p).squaredNorm();
     if (d <= best) {
       best = d;
+      root = std::sqrt(d);
       found = true;
+      at = i;
     }
-  }
+  };
+  // The hinted face first (the nearest of a nearby point): the bound it sets prunes the others.
+  // The minimum over the faces, and so the answer, is the same in any order.
+  const int count = static_cast<int>(faces.size());
+  if (nearest != nullptr && *nearest >= 0 && *nearest < count) visit(*nearest);
+  for (int i = 0; i < count; ++i) visit(i);
+  if (nearest != nullptr && at >= 0) *nearest = at;
   return found ? std::sqrt(best) : infinity;
 }
 
@@ -435,39 +447,58 @@ std::vector<SurfaceCrossing> SurfaceIndex::Crossings(const Vector3d& origin,
   return crossings;
 }
 
+namespace {
+
+// Slab test of the segment origin + [0, t_max] direction against the box [lo, hi], by the inverse
+// direction (a rounding of the slab bounds only decides boxes the segment grazes, whose faces
+// lie kBoxPad inside: no crossing is gained or lost).
+inline __attribute__((always_inline)) bool SegmentReaches(const Vector3d& origin,
+                                                          const Vector3d& direction,
+                                                          const Vector3d& inverse, double t_max,
+                                                          const Vector3d& lo, const Vector3d& hi) {
+  double first = 0.0, last = t_max;
+  for (int i = 0; i < 3; ++i) {
+    if (direction[i] == 0.0) {
+      if (origin[i] < lo[i] || origin[i] > hi[i]) return false;
+      continue;
+    }
+    double a = (lo[i] - origin[i]) * inverse[i];
+    double b = (hi[i] - origin[i]) * inverse[i];
+    if (a > b) std::swap(a, b);
+    first = std::max(first, a);
+    last = std::min(last, b);
+    if (first > last) return false;
+  }
+  return true;
+}
+
+// The crossings found (face index in the solid, crossing) in the order RayCrossings gives them:
+// the faces' own order first, so that sorting by t treats ties as it does there.
+void SortedCrossings(std::vector<std::pair<int, SurfaceCrossing>>& found,
+                     std::vector<SurfaceCrossing>& crossings) {
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  crossings.clear();
+  for (const auto& f : found) crossings.push_back(f.second);
+  SortByT(crossings);
+}
+
+}  // namespace
+
 void SurfaceIndex::Crossings(const Vector3d& origin, const Vector3d& direction, double t_max,
                              std::vector<SurfaceCrossing>& crossings) const {
-  // Slab test of the segment origin + [0, t_max] direction against a box, by the inverse
-  // direction (a rounding of the slab bounds only decides boxes the segment grazes, whose
-  // faces lie kBoxPad inside: no crossing is gained or lost).
   const Vector3d inverse = direction.cwiseInverse();
-  auto reaches = [&](const Eigen::AlignedBox3d& box) {
-    double lo = 0.0, hi = t_max;
-    for (int i = 0; i < 3; ++i) {
-      if (direction[i] == 0.0) {
-        if (origin[i] < box.min()[i] || origin[i] > box.max()[i]) return false;
-        continue;
-      }
-      double a = (box.min()[i] - origin[i]) * inverse[i];
-      double b = (box.max()[i] - origin[i]) * inverse[i];
-      if (a > b) std::swap(a, b);
-      lo = std::max(lo, a);
-      hi = std::min(hi, b);
-      if (lo > hi) return false;
-    }
-    return true;
-  };
   const double reach = t_max * direction.cwiseAbs().sum();  // FacePlane::Misses' margin term
   thread_local std::vector<std::pair<int, SurfaceCrossing>> found;  // face index, crossing
   found.clear();
-  crossings.clear();
   if (!nodes_.empty()) {
     int stack[64];
     int top = 0;
     stack[top++] = 0;
     while (top > 0) {
       const Node& node = nodes_[stack[--top]];
-      if (!reaches(node.box)) continue;
+      if (!SegmentReaches(origin, direction, inverse, t_max, node.box.min(), node.box.max()))
+        continue;
       if (node.left >= 0) {
         stack[top++] = node.left;
         stack[top++] = node.right;
@@ -481,12 +512,53 @@ void SurfaceIndex::Crossings(const Vector3d& origin, const Vector3d& direction, 
       }
     }
   }
-  // The faces' own order first (as RayCrossings visits them), so that sorting by t treats ties
-  // as it does there.
-  std::sort(found.begin(), found.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& f : found) crossings.push_back(f.second);
-  SortByT(crossings);
+  SortedCrossings(found, crossings);
+}
+
+void SurfaceIndex::FacesNearSegment(const Vector3d& origin, const Vector3d& direction, double t_max,
+                                    double radius, std::vector<int>& faces) const {
+  faces.clear();
+  if (nodes_.empty()) return;
+  const Vector3d inverse = direction.cwiseInverse();
+  const Vector3d grow = Vector3d::Constant(radius);
+  const double length2 = direction.squaredNorm();
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (!SegmentReaches(origin, direction, inverse, t_max, node.box.min() - grow,
+                        node.box.max() + grow))
+      continue;
+    if (node.left >= 0) {
+      stack[top++] = node.right;
+      stack[top++] = node.left;
+      continue;
+    }
+    for (int k = node.begin; k < node.end; ++k) {
+      // The segment's point nearest the face's bounding sphere centre.
+      const Vector3d& centre = spheres_[k].centre;
+      const double t =
+          length2 > 0.0 ? std::clamp((centre - origin).dot(direction) / length2, 0.0, t_max) : 0.0;
+      const double reach = (radius + spheres_[k].radius) * (1.0 + kSphereMargin) + 1e-12;
+      if ((origin + t * direction - centre).squaredNorm() <= reach * reach) faces.push_back(k);
+    }
+  }
+}
+
+void SurfaceIndex::CrossingsOfFaces(const Vector3d& origin, const Vector3d& direction, double t_max,
+                                    const std::vector<int>& faces,
+                                    std::vector<SurfaceCrossing>& crossings) const {
+  const double reach = t_max * direction.cwiseAbs().sum();
+  thread_local std::vector<std::pair<int, SurfaceCrossing>> found;
+  found.clear();
+  for (int k : faces) {
+    if (planes_[k].Misses(origin - faces_[k][0], direction, t_max, reach)) continue;
+    SurfaceCrossing x;
+    if (CrossFace(faces_[k], origin, direction, t_max, orientation_, x))
+      found.push_back({index_[k], x});
+  }
+  SortedCrossings(found, crossings);
 }
 
 int NearestLoop(const ClosedSkin& solid, const Vector3d& point) {

@@ -78,13 +78,26 @@ class SurfaceIndex {
   // DistanceWithin(p, within) over the given faces only: the same answer, bit for bit, whenever
   // they hold every face within `within` of p (FacesNear of a box around p): the same per-face
   // arithmetic, each face skipped only when its bounding sphere is farther than the best so far.
-  double DistanceWithinFaces(const Eigen::Vector3d& p, double within,
-                             const std::vector<int>& faces) const;
+  // `nearest` (optional): a position in `faces` tried first (a hint, e.g. the nearest face of a
+  // nearby point; the answer does not depend on it), set to the nearest face's when found.
+  double DistanceWithinFaces(const Eigen::Vector3d& p, double within, const std::vector<int>& faces,
+                             int* nearest = nullptr) const;
   std::vector<SurfaceCrossing> Crossings(const Eigen::Vector3d& origin,
                                          const Eigen::Vector3d& direction, double t_max) const;
   // The same into `crossings` (cleared first), reusing its storage: for the many rays of a fit.
   void Crossings(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
                  std::vector<SurfaceCrossing>& crossings) const;
+  // The faces (positions in this index, for CrossingsOfFaces) that come within `radius` of the
+  // segment origin + [0, t_max] direction, in index order: every face that any segment whose
+  // points each lie within `radius` of the point at the same t here can cross (the nearby poses
+  // of one ray through a motion).
+  void FacesNearSegment(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                        double t_max, double radius, std::vector<int>& faces) const;
+  // Crossings over the given faces only: the same answer, bit for bit, whenever they hold every
+  // face the segment crosses (the same per-face arithmetic, the same order).
+  void CrossingsOfFaces(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                        double t_max, const std::vector<int>& faces,
+                        std::vector<SurfaceCrossing>& crossings) const;
   // The generalized winding number of p (as ::WindingNumber of the indexed solid), found
   // hierarchically (Barill, Dickson, Schmidt, Levin and Jacobson 2018, "Fast Winding Numbers for
   // Soups and Clouds"): a box whose faces all lie within r of their area centroid x, seen from p

@@ -177,6 +177,44 @@ TEST(SkinSurface, FacesNearABoxAnswerItsDistancesAsTheWholeIndex) {
   EXPECT_GT(beyond, 100);
 }
 
+// The faces near a segment (FacesNearSegment) give every segment that stays within the radius of
+// it the crossings the whole index gives, bit for bit (CrossingsOfFaces): rays through the
+// fixture's torso, each moved and turned by up to a centimetre as a ray is from frame to frame
+// of a motion.
+TEST(SkinSurface, FacesNearASegmentGiveTheCrossingsOfSegmentsNearIt) {
+  const SyntheticMannequin body = GenerateSyntheticMannequin();
+  const ClosedSkin solid = CloseSkin(body.segments[*SegmentIndex("torso")].WorldMesh());
+  const SurfaceIndex index(solid);
+  std::mt19937 random(13);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto jitter = [&](double size) {
+    return Vector3d(Vector3d(unit(random), unit(random), unit(random)).normalized() * size);
+  };
+  std::vector<int> faces;
+  std::vector<SurfaceCrossing> near, whole;
+  int crossings = 0;
+  for (int r = 0; r < 300; ++r) {
+    const Vector3d origin = solid.box.center() + 0.4 * solid.box.sizes().cwiseProduct(jitter(1.0));
+    const Vector3d direction = jitter(0.2);
+    const double radius = 0.01 * std::abs(unit(random));  // m
+    index.FacesNearSegment(origin, direction, 1.0, radius, faces);
+    for (int q = 0; q < 10; ++q) {
+      // Both ends within the radius of this segment's: every point of it is.
+      const Vector3d start = origin + jitter(radius * std::abs(unit(random)));
+      const Vector3d end = origin + direction + jitter(radius * std::abs(unit(random)));
+      index.CrossingsOfFaces(start, end - start, 1.0, faces, near);
+      index.Crossings(start, end - start, 1.0, whole);
+      ASSERT_EQ(near.size(), whole.size()) << r << " " << q;
+      for (std::size_t k = 0; k < near.size(); ++k) {
+        EXPECT_EQ(near[k].t, whole[k].t);
+        EXPECT_EQ(near[k].entering, whole[k].entering);
+      }
+      crossings += static_cast<int>(whole.size());
+    }
+  }
+  EXPECT_GT(crossings, 1000);  // the segments do cross the surface
+}
+
 // The hierarchical winding number (SurfaceIndex::WindingNumber) against the exact sum over
 // every face, on a closed ellipsoid and on the fixture's torso (open loops closed by caps), at
 // random points near the surface (a corner moved up to 5 mm along a random direction) and far
