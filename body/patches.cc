@@ -273,7 +273,9 @@ class CarriedPatch {
       *whole = owned->get();
     }
     side_ = SideNear(*carrier.followed, centre);
-    followed_ = SurfaceIndex(NearPart(*carrier.followed, centre, patch_reach + kMargin));
+    // The near parts are asked crossings and distances only (inside-ness: the whole solids).
+    followed_ = SurfaceIndex(
+        NearPart(*carrier.followed, *followed_whole_, centre, patch_reach + kMargin), false);
     centre_inside_ = followed_whole_->Inside(centre);
     centre_on_cap_ = (centre - side_.centroid).norm() < kOnCap;
     const double centre_distance = followed_.Distance(centre);
@@ -302,7 +304,9 @@ class CarriedPatch {
     double drift = 0.0;  // how far the centre moves in the neighbour's rest coordinates
     for (const Frame& f : frames_)
       drift = std::max(drift, (f.neighbour_from_followed * centre - centre).norm());
-    neighbour_ = SurfaceIndex(NearPart(*carrier.neighbour, centre, patch_reach + drift + kMargin));
+    neighbour_ = SurfaceIndex(
+        NearPart(*carrier.neighbour, *neighbour_whole_, centre, patch_reach + drift + kMargin),
+        false);
     ForEachIndex(static_cast<int>(frames_.size()), [&](int k, int) {
       Frame& f = frames_[k];
       f.centre_distance =

@@ -135,6 +135,24 @@ ClosedSkin NearPart(const ClosedSkin& solid, const Vector3d& centre, double radi
   return part;
 }
 
+ClosedSkin NearPart(const ClosedSkin& solid, const SurfaceIndex& index, const Vector3d& centre,
+                    double radius) {
+  ClosedSkin part;
+  part.loops = solid.loops;
+  part.loop_points = solid.loop_points;
+  part.orientation = solid.orientation;
+  part.skin_mean = solid.skin_mean;
+  std::vector<int> faces;
+  index.FacesWithin(centre, radius, faces);
+  const int skin = static_cast<int>(solid.skin.size());
+  for (int f : faces) {
+    const Triangle& t = f < skin ? solid.skin[f] : solid.caps[f - skin];
+    (f < skin ? part.skin : part.caps).push_back(t);
+    for (const Vector3d& q : t) part.box.extend(q);
+  }
+  return part;
+}
+
 std::vector<SurfaceCrossing> RayCrossings(const ClosedSkin& solid, const Vector3d& origin,
                                           const Vector3d& direction, double t_max) {
   std::vector<SurfaceCrossing> crossings;
@@ -180,7 +198,8 @@ constexpr int kLeafFaces = 8;
 constexpr double kBoxPad = 1e-7;
 }  // namespace
 
-SurfaceIndex::SurfaceIndex(const ClosedSkin& solid) : orientation_(solid.orientation) {
+SurfaceIndex::SurfaceIndex(const ClosedSkin& solid, bool with_winding)
+    : orientation_(solid.orientation) {
   faces_ = solid.skin;
   faces_.insert(faces_.end(), solid.caps.begin(), solid.caps.end());
   index_.resize(faces_.size());
@@ -200,7 +219,7 @@ SurfaceIndex::SurfaceIndex(const ClosedSkin& solid) : orientation_(solid.orienta
     for (const Vector3d& q : t) radius = std::max(radius, (q - centre).norm());
     spheres_.push_back({centre, radius});
   }
-  BuildDipoles();
+  if (with_winding) BuildDipoles();
 }
 
 // a = n . s and a + t_max n . d are the signed (unnormalised) distances of the segment's ends
@@ -269,6 +288,11 @@ void SurfaceIndex::BuildDipoles() {
 
 double SurfaceIndex::WindingNumber(const Vector3d& p) const {
   if (nodes_.empty()) return 0.0;
+  if (dipoles_.empty()) {  // built without them: every face exactly
+    double omega = 0.0;
+    for (const Triangle& t : faces_) omega += SolidAngle(p, t);
+    return std::abs(omega) / (4.0 * std::numbers::pi);
+  }
   double omega = 0.0;
   int stack[64];
   int top = 0;
@@ -382,6 +406,32 @@ namespace {
 // DistanceWithin would take.
 constexpr double kSphereMargin = 1e-9;
 }  // namespace
+
+void SurfaceIndex::FacesWithin(const Vector3d& centre, double radius,
+                               std::vector<int>& faces) const {
+  faces.clear();
+  if (nodes_.empty()) return;
+  const double r2 = radius * radius;
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    // The padded box holds its faces, so a face within the radius has its box within it too.
+    if (node.box.squaredExteriorDistance(centre) > r2) continue;
+    if (node.left >= 0) {
+      stack[top++] = node.right;
+      stack[top++] = node.left;
+      continue;
+    }
+    for (int k = node.begin; k < node.end; ++k) {
+      const Triangle& t = faces_[k];
+      if ((ClosestPointOnTriangle(centre, t[0], t[1], t[2]) - centre).squaredNorm() <= r2)
+        faces.push_back(index_[k]);
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+}
 
 void SurfaceIndex::FacesNear(const Eigen::AlignedBox3d& box, double within,
                              std::vector<int>& faces) const {

@@ -49,6 +49,11 @@ double DistanceToSurface(const ClosedSkin& solid, const Eigen::Vector3d& p, bool
 // an upper bound of the distance to the surface from any point in it, are found on this part
 // alone, at the cost of its size; inside-ness (winding numbers) needs the whole solid.
 ClosedSkin NearPart(const ClosedSkin& solid, const Eigen::Vector3d& centre, double radius);
+class SurfaceIndex;
+// The same part (the same faces in the same order, bit for bit) found through `index`, the
+// solid's SurfaceIndex: the faces the ball cannot reach are not visited.
+ClosedSkin NearPart(const ClosedSkin& solid, const SurfaceIndex& index,
+                    const Eigen::Vector3d& centre, double radius);
 
 // Where the segment origin + t * direction, t in [0, t_max], crosses the faces of `solid`
 // (Moller and Trumbore 1997), sorted by t; `entering` says whether it goes into the solid there.
@@ -66,11 +71,16 @@ std::vector<SurfaceCrossing> RayCrossings(const ClosedSkin& solid, const Eigen::
 class SurfaceIndex {
  public:
   SurfaceIndex() = default;  // no faces
-  explicit SurfaceIndex(const ClosedSkin& solid);
+  // `with_winding` = false leaves out the far-field expansions of WindingNumber (which then sums
+  // every face exactly): for an index asked only distances and crossings.
+  explicit SurfaceIndex(const ClosedSkin& solid, bool with_winding = true);
   double Distance(const Eigen::Vector3d& p) const;
   // Distance(p) when it is at most `within`, +infinity otherwise: the same faces' same arithmetic
   // where the answer is found, far fewer boxes visited where it is not.
   double DistanceWithin(const Eigen::Vector3d& p, double within) const;
+  // The solid's faces (their indices in it: skin, then caps) whose nearest point to `centre` is
+  // within `radius`, sorted: NearPart's test, on the faces the ball reaches.
+  void FacesWithin(const Eigen::Vector3d& centre, double radius, std::vector<int>& faces) const;
   // The faces (their positions in this index, for DistanceWithinFaces) that come within `within`
   // of `box`, into `faces` (cleared first), in index order: every face the nearest point of a
   // query in the box at distance <= within can lie on.

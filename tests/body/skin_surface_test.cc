@@ -177,6 +177,28 @@ TEST(SkinSurface, FacesNearABoxAnswerItsDistancesAsTheWholeIndex) {
   EXPECT_GT(beyond, 100);
 }
 
+// The part near a point found through the index is the brute-force NearPart: the same faces in
+// the same order, for balls all over the fixture's torso, from a few faces to most of it.
+TEST(SkinSurface, IndexedNearPartIsTheBruteForceOne) {
+  const SyntheticMannequin body = GenerateSyntheticMannequin();
+  const ClosedSkin solid = CloseSkin(body.segments[*SegmentIndex("torso")].WorldMesh());
+  const SurfaceIndex index(solid);
+  std::mt19937 random(17);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), radius(0.005, 0.2);
+  for (int q = 0; q < 50; ++q) {
+    const Vector3d centre =
+        solid.box.center() +
+        0.6 * solid.box.sizes().cwiseProduct(Vector3d(unit(random), unit(random), unit(random)));
+    const double r = radius(random);
+    const ClosedSkin a = NearPart(solid, centre, r), b = NearPart(solid, index, centre, r);
+    ASSERT_EQ(a.skin.size(), b.skin.size()) << q;
+    ASSERT_EQ(a.caps.size(), b.caps.size()) << q;
+    for (std::size_t k = 0; k < a.skin.size(); ++k) EXPECT_EQ(a.skin[k], b.skin[k]);
+    for (std::size_t k = 0; k < a.caps.size(); ++k) EXPECT_EQ(a.caps[k], b.caps[k]);
+    EXPECT_TRUE(a.box.isApprox(b.box) || (a.box.isEmpty() && b.box.isEmpty()));
+  }
+}
+
 // The faces near a segment (FacesNearSegment) give every segment that stays within the radius of
 // it the crossings the whole index gives, bit for bit (CrossingsOfFaces): rays through the
 // fixture's torso, each moved and turned by up to a centimetre as a ray is from frame to frame
