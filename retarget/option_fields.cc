@@ -1,6 +1,30 @@
 #include "retarget/option_fields.h"
 
+#include <cmath>
+#include <optional>
+#include <string>
+
 namespace mannequin {
+namespace {
+
+std::optional<std::string> WholeAtLeastOne(double n) {
+  if (n != std::floor(n) || n < 1) return "expected a whole number >= 1";
+  return std::nullopt;
+}
+std::optional<std::string> Positive(double x) {
+  if (!(std::isfinite(x) && x > 0)) return "expected a number > 0";
+  return std::nullopt;
+}
+std::optional<std::string> NotNegative(double x) {
+  if (!(std::isfinite(x) && x >= 0)) return "expected a number >= 0";
+  return std::nullopt;
+}
+std::optional<std::string> Quantile(double q) {
+  if (!(q >= 0 && q < 1)) return "expected a number in [0, 1)";
+  return std::nullopt;
+}
+
+}  // namespace
 
 // The values' checks are the structs' Check()s, run by the workflows.
 const OptionRegistry<ContactTorqueOptions>& ContactTorqueOptionFields() {
@@ -21,6 +45,68 @@ const OptionRegistry<ClearanceOptions>& ClearanceOptionFields() {
              [](ClearanceOptions& o) -> double& { return o.contact_distance; })
         .Number("stiffness", "", "Penalty stiffness k, N/m",
                 [](ClearanceOptions& o) -> double& { return o.stiffness; });
+    return r;
+  }();
+  return fields;
+}
+
+// The checks are the structs' Check()s' (the workflows run those too), said per value.
+const OptionRegistry<AnimationOptions>& AnimationOptionFields() {
+  static const OptionRegistry<AnimationOptions> fields = [] {
+    OptionRegistry<AnimationOptions> r;
+    r.Integer(
+        "stride", "Use every K-th frame", [](AnimationOptions& o) -> int& { return o.stride; },
+        WholeAtLeastOne);
+    return r;
+  }();
+  return fields;
+}
+
+const OptionRegistry<NodeRateOptions>& NodeRateOptionFields() {
+  static const OptionRegistry<NodeRateOptions> fields = [] {
+    OptionRegistry<NodeRateOptions> r;
+    r.Number(
+         "fps", "", "Frames per second of the data",
+         [](NodeRateOptions& o) -> double& { return o.fps; }, Positive)
+        .Bool("accelerations",
+              "With --velocities: node accelerations too (accelerations.pc2, sidecar columns)",
+              [](NodeRateOptions& o) -> bool& { return o.accelerations; });
+    return r;
+  }();
+  return fields;
+}
+
+const OptionRegistry<StanceOptions>& StanceOptionFields() {
+  static const OptionRegistry<StanceOptions> fields = [] {
+    OptionRegistry<StanceOptions> r;
+    r.Number(
+         "stance_speed", "leg lengths per s", "Largest ankle speed of a planted foot",
+         [](StanceOptions& o) -> double& { return o.stance_speed; }, Positive)
+        .Number(
+            "stance_height", "leg lengths",
+            "Largest height of a planted ankle above its floor level",
+            [](StanceOptions& o) -> double& { return o.stance_height; }, Positive)
+        .Number(
+            "smoothing_s", "s", "Half-width of the central difference that gives the speed",
+            [](StanceOptions& o) -> double& { return o.smoothing_s; }, Positive)
+        .Number(
+            "min_stance_s", "s", "Shortest stance; shorter runs of slow, low frames are noise",
+            [](StanceOptions& o) -> double& { return o.min_stance_s; }, Positive)
+        .Number(
+            "floor_quantile", "",
+            "The ankle's floor level is this quantile of its height over the motion",
+            [](StanceOptions& o) -> double& { return o.floor_quantile; }, Quantile);
+    return r;
+  }();
+  return fields;
+}
+
+const OptionRegistry<FootPlantOptions>& FootPlantOptionFields() {
+  static const OptionRegistry<FootPlantOptions> fields = [] {
+    OptionRegistry<FootPlantOptions> r;
+    r.Number(
+        "blend_s", "s", "Blending before a stance (free to planted ankle) and after it",
+        [](FootPlantOptions& o) -> double& { return o.blend_s; }, NotNegative);
     return r;
   }();
   return fields;
