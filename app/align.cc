@@ -50,9 +50,9 @@ AlignRequest RequestOf(AlignCli& cli) {
 
 }  // namespace
 
-void AddAlignCommand(CLI::App& root, int& exit_code) {
+void AddAlignCommand(CLI::App& root, const std::string& name, int& exit_code) {
   const auto [cmd, cli] = AddCommand<AlignCli>(
-      root, cli::kAlignCommand,
+      root, name,
       "Fit a mannequin to one frame of a motion (Ceres, SPEC 6.5): aligned segment files, "
       "residual report, JUnit/Markdown; exit 1 when a gate is exceeded");
   AlignRequest& r = cli->request;

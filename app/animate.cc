@@ -9,8 +9,10 @@
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
+#include "app/option_flags.h"
 #include "batch/cli_flags.h"
-#include "batch/cli_outputs.h"
+#include "io/mesh/animation_export_fields.h"
+#include "retarget/option_fields.h"
 
 namespace mannequin::app {
 namespace {
@@ -32,16 +34,18 @@ void PrintAnimation(const AnimateRequest& request, const AnimateResult& r) {
 
 }  // namespace
 
-void AddAnimateCommand(CLI::App& root, int& exit_code) {
+void AddAnimateCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     AnimateRequest request;
     FrameRangeFlags frames;
     RestFrameFlag rest;
-    int stride = 1;
-    std::string format = "gltf", layout = "parts", floor = "auto";
+    AnimationExportOptions output;                // --format, --layout
+    OptionOverrides<AnimationOptions> animation;  // --stride, over the control file's
+    OptionOverrides<NodeRateOptions> rates;       // --fps over the data's, --accelerations
+    std::string floor = "auto";
   };
   const auto [cmd, options] = AddCommand<Options>(
-      root, cli::kAnimateCommand,
+      root, name,
       "Move every mesh node rigidly with its group's three-point frame (SPEC 6.2) and write "
       "segment files per frame, an OBJ or PLY sequence, or one animated .glb (+Y up, metres, "
       "the data's frame rate)");
@@ -57,25 +61,16 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
   cmd->add_option(cli::kOut, r.out,
                   "Output directory (gltf: also a .glb path; default OUT/mannequin.glb)")
       ->required();
-  cmd->add_option(cli::kFormat, options->format,
-                  "seg: OUT/frame_NNNN/<part>.seg; obj, ply: OUT/frame_NNNN.obj|.ply (NNNN: the "
-                  "data frame); gltf: .glb")
-      ->check(CLI::IsMember(cli::AnimateFormatNames(/*with_glb=*/true)))
-      ->capture_default_str();
+  AddOptionFlag(cmd, AnimationExportOptionFields(), "format", options->output, ShowingDefault());
   options->frames.AddTo(cmd,
                         " of the data; the first defines the local coordinates unless "
                         "--rest-frame says otherwise");
   options->rest.AddTo(cmd, "the first frame used, SPEC 6.2");
-  auto* stride = cmd->add_option(cli::kStride, options->stride,
-                                 "Use every K-th frame (default: the control file's, or 1)");
-  cmd->add_option("--fps", r.fps,
-                  "Frames per second of the data (default: the data's own rate, DATA.meta)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--layout", options->layout,
-                  "gltf: parts (a node per part) or skinned (one skinned mesh, a joint per "
-                  "group)")
-      ->check(CLI::IsMember({"parts", "skinned"}))
-      ->capture_default_str();
+  AddOverrideFlag(cmd, AnimationOptionFields(), "stride", options->animation,
+                  {" (default: the control file's, or 1)"});
+  AddOverrideFlag(cmd, NodeRateOptionFields(), "fps", options->rates,
+                  {" (default: the data's own rate, DATA.meta)"});
+  AddOptionFlag(cmd, AnimationExportOptionFields(), "layout", options->output, ShowingDefault());
   cmd->add_option("--floor", options->floor,
                   "auto: stand the motion on the ground (z = 0, glTF y = 0): the capture's floor "
                   "(the data's sidecar), else the lowest sole over the motion; keep: the data's "
@@ -97,14 +92,15 @@ void AddAnimateCommand(CLI::App& root, int& exit_code) {
   cmd->add_flag("--velocities", r.velocities,
                 "Also node velocities for a contact model: positions/velocities.pc2 point "
                 "caches and .vel sidecars beside seg/obj/ply steps (docs/contact.md)");
-  cmd->add_flag("--accelerations", r.accelerations,
-                "With --velocities: node accelerations too (accelerations.pc2, sidecar columns)");
-  OnRun(cmd, options, exit_code, [stride](Options& o) {
+  AddOverrideFlag(cmd, NodeRateOptionFields(), "accelerations", options->rates);
+  OnRun(cmd, options, exit_code, [](Options& o) {
     AnimateRequest& request = o.request;
-    request.format = ParseAnimationFormat(o.format);
-    request.layout = o.layout == "skinned" ? GltfLayout::kSkinned : GltfLayout::kNodePerPart;
+    request.format = o.output.format;
+    request.layout = o.output.gltf_layout;
     request.frames = o.frames.Range();
-    if (stride->count() > 0) request.stride = o.stride;
+    if (o.animation.IsGiven("stride")) request.stride = o.animation.values.stride;
+    if (o.rates.IsGiven("fps")) request.fps = o.rates.values.fps;
+    request.accelerations = o.rates.values.accelerations;
     if (o.rest.frame >= 0) request.rest_frame = o.rest.frame;
     request.floor = ParseFloorMode(o.floor);
     PrintAnimation(request, RunAnimate(request, StderrLog()));

@@ -31,7 +31,7 @@ void PrintCounts(const BatchResult& result) {
 
 }  // namespace
 
-void AddBatchCommand(CLI::App& root, int& exit_code) {
+void AddBatchCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     BatchRequest run;
     BatchMergeRequest merge;
@@ -40,8 +40,7 @@ void AddBatchCommand(CLI::App& root, int& exit_code) {
   auto o = std::make_shared<Options>();
   o->run.parallel_jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   CLI::App* cmd = root.add_subcommand(
-      "batch",
-      "Run many subjects x motions from a manifest: jobs in parallel, resumable, shardable");
+      name, "Run many subjects x motions from a manifest: jobs in parallel, resumable, shardable");
   cmd->add_option("manifest", o->run.manifest, "Batch manifest YAML (see io/batch/manifest_file.h)")
       ->check(ExistingFileCheck());
   cmd->add_option("-j,--jobs", o->run.parallel_jobs, "Jobs to run at once")

@@ -56,9 +56,9 @@ void PrintSummary(const LinkLengthResult& result, const CalibrateGate& gate,
 
 }  // namespace
 
-void AddCalibrateCommand(CLI::App& root, int& exit_code) {
+void AddCalibrateCommand(CLI::App& root, const std::string& name, int& exit_code) {
   const auto [cmd, cli] = AddCommand<CalibrateCli>(
-      root, cli::kCalibrateCommand,
+      root, name,
       "DH link lengths and posture from a scan's edge centroids or mocap joint centres "
       "(SPEC 6.4): calibrated model YAML and a report with residuals, posture, standard "
       "deviations and what is unobservable; exit 1 when a gate is exceeded");

@@ -14,14 +14,14 @@
 
 namespace mannequin::app {
 
-void AddCentroidsCommand(CLI::App& root, int& exit_code) {
+void AddCentroidsCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     std::vector<std::string> files;
     bool json = false;
     std::string group;
   };
   const auto [cmd, options] = AddCommand<Options>(
-      root, "centroids",
+      root, name,
       "Edge loops of segment files or meshes (.seg, .obj, .ply): length, centroid, "
       "plane, widths, and mesh diagnostics");
   cmd->add_option("files", options->files, "Body segment files or meshes")

@@ -17,13 +17,13 @@
 
 namespace mannequin::app {
 
-void AddClearanceCommand(CLI::App& root, int& exit_code) {
+void AddClearanceCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     ClearanceRequest request;
     std::string axes = "scan", floor = "auto";
   };
   const auto [cmd, options] = AddCommand<Options>(
-      root, "clearance",
+      root, name,
       "A simulated garment against the moving mannequin: distances, contact and penetration per "
       "frame and segment, and penalty contact forces for torques (docs/cloth.md)");
   ClearanceRequest& r = options->request;

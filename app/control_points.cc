@@ -44,14 +44,14 @@ std::string RateText(const ControlPointSeries& series) {
 
 }  // namespace
 
-void AddControlPointsCommand(CLI::App& root, int& exit_code) {
+void AddControlPointsCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     ControlPointsRequest request;
     std::string from, gaps = "fail";
     FrameRangeFlags frames;
   };
   const auto [cmd, options] = AddCommand<Options>(
-      root, cli::kControlPointsCommand,
+      root, name,
       "Animation data file (24 control points per frame, metres, scan axes, its rate in DATA.meta) "
       "from mocap "
       "(BVH, TRC, C3D with a joint map) or from a DH model and a joint-angle history");
@@ -84,7 +84,7 @@ void AddControlPointsCommand(CLI::App& root, int& exit_code) {
     const ControlPointsResult result = RunControlPoints(request, StderrLog());
     std::cout << result.map_table;
     for (const std::string& warning : result.orientation_warnings)
-      std::cerr << "warning: " << request.map << ": " << warning << "\n";
+      PrintWarning(request.map + ": " + warning);
     std::cout << result.orientation_text << result.gap_text;
     std::cout << "wrote " << request.out << ": " << result.series.StepCount()
               << " frames x 24 control points (metres, scan axes" << RateText(result.series)

@@ -96,16 +96,4 @@ inline RobustLoss LossFlag(const std::string& name, RobustLoss fallback) {
   return *loss;
 }
 
-// Frames per second of a motion's outputs: --fps when given (> 0), else the data's own rate.
-// Data without a rate (a legacy data file without its sidecar) fall back to `fallback_hz`,
-// with a note on stderr.
-inline double OutputRate(double fps_flag, double data_rate_hz, const std::string& data,
-                         double fallback_hz = 100.0) {
-  if (fps_flag > 0) return fps_flag;
-  if (data_rate_hz > 0) return data_rate_hz;
-  std::cerr << "note: " << data << " states no frame rate (no " << data << ".meta sidecar); using "
-            << fallback_hz << " Hz, give --fps to set it\n";
-  return fallback_hz;
-}
-
 }  // namespace mannequin::app

@@ -43,9 +43,9 @@ void PrintDemo(const DemoResult& r) {
 
 }  // namespace
 
-void AddDemoCommand(CLI::App& root, int& exit_code) {
+void AddDemoCommand(CLI::App& root, const std::string& name, int& exit_code) {
   const auto [cmd, options] = AddCommand<DemoRequest>(
-      root, "demo",
+      root, name,
       "The full pipeline on the built-in fixtures: calibrate -> fk -> align -> patches -> "
       "animate (.glb) -> contact sheet, with a report");
   options->fixtures = std::string(MANNEQUIN_SOURCE_DIR) + "/fixtures";

@@ -55,14 +55,20 @@ void AddMocapReadFlags(CLI::App* cmd, MocapReadOptions& options) {
   AddOptionFlag(cmd, MocapReadOptionFields(), "rate_hz", options, ShowingDefault());
 }
 
+void PrintWarning(const std::string& warning) {
+  std::cerr << "mannequin: warning: " << warning << "\n";
+}
+
+void PrintNote(const std::string& note) { std::cerr << "mannequin: note: " << note << "\n"; }
+
 void PrintWarnings(const std::vector<std::string>& warnings) {
-  for (const std::string& w : warnings) std::cerr << "mannequin: warning: " << w << "\n";
+  for (const std::string& w : warnings) PrintWarning(w);
 }
 
 WorkflowLog StderrLog() {
   WorkflowLog log;
-  log.on_warning = [](const std::string& w) { PrintWarnings({w}); };
-  log.on_note = [](const std::string& n) { std::cerr << "note: " << n << "\n"; };
+  log.on_warning = PrintWarning;
+  log.on_note = PrintNote;
   return log;
 }
 

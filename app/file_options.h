@@ -28,10 +28,14 @@ CLI::Option* AddRequiredDirectory(CLI::App* cmd, const std::string& flag, std::s
 // --units and --fps of a command that reads mocap, into `options`.
 void AddMocapReadFlags(CLI::App* cmd, MocapReadOptions& options);
 
-// Each warning on stderr, once: "mannequin: warning: <file:line: field: what>".
+// The one convention of the CLI's messages on stderr, as its errors ("mannequin: <what>"):
+// "mannequin: warning: <file:line: field: what>" and "mannequin: note: <what>", one a line.
+void PrintWarning(const std::string& warning);
+void PrintNote(const std::string& note);
+// Each warning on stderr, once, as PrintWarning.
 void PrintWarnings(const std::vector<std::string>& warnings);
 
-// A workflow's messages on stderr: warnings as PrintWarnings, notes as "note: <what>".
+// A workflow's messages on stderr: warnings as PrintWarning, notes as PrintNote.
 WorkflowLog StderrLog();
 
 }  // namespace mannequin::app

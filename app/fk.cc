@@ -15,7 +15,7 @@
 
 namespace mannequin::app {
 
-void AddFkCommand(CLI::App& root, int& exit_code) {
+void AddFkCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     std::string model;
     std::string angles;
@@ -26,7 +26,7 @@ void AddFkCommand(CLI::App& root, int& exit_code) {
     bool json = false;
   };
   const auto [cmd, options] = AddCommand<Options>(
-      root, cli::kFkCommand,
+      root, name,
       "Control points for every frame of a joint-angle history through a DH model: an "
       "animation data file (24 points per frame, metres) and/or JSON");
   AddRequiredFile(cmd, cli::kModel, options->model, "DH model YAML (SPEC 5)");

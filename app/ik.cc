@@ -43,9 +43,9 @@ void PrintSummary(const IkRequest& request, const IkWorkflowResult& r) {
 
 }  // namespace
 
-void AddIkCommand(CLI::App& root, int& exit_code) {
+void AddIkCommand(CLI::App& root, const std::string& name, int& exit_code) {
   const auto [cmd, cli] = AddCommand<IkCli>(
-      root, "ik",
+      root, name,
       "A motion as a joint-angle history of a subject's DH model (SPEC 6.8): every DOF per "
       "frame fitted to the 14 joint centres and each group's twist, within the model's limits; "
       "exit 1 when a gate is exceeded");

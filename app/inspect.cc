@@ -13,7 +13,7 @@
 
 namespace mannequin::app {
 
-void AddInspectCommand(CLI::App& root, int& exit_code) {
+void AddInspectCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     std::string file;
     bool json = false;
@@ -22,7 +22,7 @@ void AddInspectCommand(CLI::App& root, int& exit_code) {
     std::string map;
   };
   const auto [cmd, options] = AddCommand<Options>(
-      root, "inspect",
+      root, name,
       "What a mocap file (BVH, TRC, C3D) holds: format, frames, rate, units, labels, missing "
       "frames per label, and with --frame K or --frames A:B every label's position (file "
       "units and axes)");

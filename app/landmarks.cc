@@ -12,9 +12,9 @@
 
 namespace mannequin::app {
 
-void AddLandmarksCommand(CLI::App& root, int& exit_code) {
+void AddLandmarksCommand(CLI::App& root, const std::string& name, int& exit_code) {
   const auto [cmd, request] = AddCommand<LandmarksRequest>(
-      root, "landmarks",
+      root, name,
       "Estimate the 14 joint centres of a standing T- or A-pose body mesh from its shape and "
       "write them as a landmarks .yaml (for `segment --landmarks`)");
   AddRequiredFile(cmd, "--mesh", request->mesh,
@@ -37,8 +37,8 @@ void AddLandmarksCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--png", r.png, "Picture of the mesh with the estimated landmarks");
   OnRun(cmd, request, exit_code, [](LandmarksRequest& q) {
     const LandmarksResult result = RunLandmarks(q, StderrLog());
-    for (const auto& w : result.warnings) std::cerr << "mannequin: warning: " << w << "\n";
-    for (const auto& n : result.notes) std::cerr << "mannequin: note: " << n << "\n";
+    PrintWarnings(result.warnings);
+    for (const auto& n : result.notes) PrintNote(n);
     for (const auto& n : result.estimate_notes) std::cout << n << "\n";
     std::cout << "wrote " << q.out << " (" << result.frame.units << ", up " << result.frame.up
               << ", front " << result.frame.front << ")\n";

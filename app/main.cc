@@ -6,37 +6,44 @@
 #include <string_view>
 
 #include "app/commands.h"
+#include "batch/cli_flags.h"
 #include "core/error.h"
 
 namespace {
 
 namespace app = mannequin::app;
+namespace cli = mannequin::cli;
 
-// Every command with the name its Add function registers it under (app/commands.h).
+// Every command under its name: the one list of names (the batch planner's from
+// batch/cli_flags.h); each Add function registers its command under the name it is given.
 struct NamedCommand {
   std::string_view name;
-  void (*add)(CLI::App& root, int& exit_code);
+  void (*add)(CLI::App& root, const std::string& name, int& exit_code);
 };
 constexpr NamedCommand kCommands[] = {
     {"centroids", app::AddCentroidsCommand},
     {"synth", app::AddSynthCommand},
-    {"fk", app::AddFkCommand},
-    {"calibrate", app::AddCalibrateCommand},
-    {"align", app::AddAlignCommand},
-    {"control-points", app::AddControlPointsCommand},
-    {"animate", app::AddAnimateCommand},
-    {"patches", app::AddPatchesCommand},
-    {"render", app::AddRenderCommand},
-    {"segment", app::AddSegmentCommand},
+    {cli::kFkCommand, app::AddFkCommand},
+    {cli::kCalibrateCommand, app::AddCalibrateCommand},
+    {cli::kAlignCommand, app::AddAlignCommand},
+    {cli::kControlPointsCommand, app::AddControlPointsCommand},
+    {cli::kAnimateCommand, app::AddAnimateCommand},
+    {cli::kPatchesCommand, app::AddPatchesCommand},
+    {cli::kRenderCommand, app::AddRenderCommand},
+    {cli::kSegmentCommand, app::AddSegmentCommand},
     {"landmarks", app::AddLandmarksCommand},
     {"inspect", app::AddInspectCommand},
     {"demo", app::AddDemoCommand},
     {"batch", app::AddBatchCommand},
     {"torques", app::AddTorquesCommand},
     {"ik", app::AddIkCommand},
-    {"retarget", app::AddRetargetCommand},
+    {cli::kRetargetCommand, app::AddRetargetCommand},
     {"clearance", app::AddClearanceCommand},
 };
+
+void Add(const NamedCommand& command, CLI::App& root, int& exit_code) {
+  command.add(root, std::string(command.name), exit_code);
+}
 
 std::unique_ptr<CLI::App> MakeRoot() {
   auto root = std::make_unique<CLI::App>(
@@ -51,20 +58,16 @@ std::unique_ptr<CLI::App> MakeRoot() {
 
 // The root with the command `first_argument` names, when it names one: building every
 // command's options and checks was part of each start. Anything else (--help, --version, a
-// misspelt name, a table name its function does not register) gets every command, so help
-// and usage errors read as they always did.
+// misspelt name) gets every command, so help and usage errors read as they always did.
 std::unique_ptr<CLI::App> MakeRootFor(const char* first_argument, int& exit_code) {
-  if (first_argument != nullptr) {
-    for (const NamedCommand& command : kCommands) {
-      if (command.name != first_argument) continue;
-      auto root = MakeRoot();
-      command.add(*root, exit_code);
-      if (root->get_subcommand(0)->get_name() == command.name) return root;
-      break;
+  auto root = MakeRoot();
+  for (const NamedCommand& command : kCommands) {
+    if (first_argument != nullptr && command.name == first_argument) {
+      Add(command, *root, exit_code);
+      return root;
     }
   }
-  auto root = MakeRoot();
-  for (const NamedCommand& command : kCommands) command.add(*root, exit_code);
+  for (const NamedCommand& command : kCommands) Add(command, *root, exit_code);
   return root;
 }
 

@@ -17,7 +17,7 @@
 
 namespace mannequin::app {
 
-void AddPatchesCommand(CLI::App& root, int& exit_code) {
+void AddPatchesCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     PatchesRequest request;
     FrameRangeFlags frames;
@@ -25,7 +25,7 @@ void AddPatchesCommand(CLI::App& root, int& exit_code) {
     bool json = false;
   };
   const auto [cmd, options] =
-      AddCommand<Options>(root, cli::kPatchesCommand,
+      AddCommand<Options>(root, name,
                           "Sphere and ellipsoid patches over the joint gaps (SPEC 6.6), written as "
                           "patch_<joint>[_<group>].seg segment files placed by their R and t");
   PatchesRequest& r = options->request;
@@ -45,12 +45,12 @@ void AddPatchesCommand(CLI::App& root, int& exit_code) {
                   "Fit against every K-th frame only (faster; frames in between are not checked)")
       ->capture_default_str();
   const auto& fields = PatchOptionFields();
-  for (const char* name : {"resolution", "pelvis_torso_vertical_ratio", "hip_vertical_ratio",
-                           "hip_medial_shift", "skin_tolerance"}) {
-    AddOptionFlag(cmd, fields, name, r.patches, ShowingDefault());
+  for (const char* field : {"resolution", "pelvis_torso_vertical_ratio", "hip_vertical_ratio",
+                            "hip_medial_shift", "skin_tolerance"}) {
+    AddOptionFlag(cmd, fields, field, r.patches, ShowingDefault());
   }
-  for (const char* name : {"no_skin_fit", "no_placement", "wrists_and_ankles"}) {
-    AddOptionFlag(cmd, fields, name, r.patches);
+  for (const char* field : {"no_skin_fit", "no_placement", "wrists_and_ankles"}) {
+    AddOptionFlag(cmd, fields, field, r.patches);
   }
   cmd->add_flag("--json", options->json, "Print the report JSON instead of the table");
   OnRun(cmd, options, exit_code, [](Options& o) {

@@ -12,20 +12,25 @@
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
+#include "app/option_flags.h"
 #include "batch/cli_flags.h"
 #include "core/error.h"
+#include "io/render/render_option_fields.h"
+#include "retarget/option_fields.h"
 
 namespace mannequin::app {
 
-void AddRenderCommand(CLI::App& root, int& exit_code) {
+void AddRenderCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     RenderRequest request;
     FrameRangeFlags frames;
-    RestFrameFlag rest;  // data frame the mannequin's meshes are posed in (default 0)
+    RestFrameFlag rest;      // data frame the mannequin's meshes are posed in (default 0)
+    AnimationOptions video;  // --stride
+    OptionOverrides<NodeRateOptions> rates;  // --fps over the data's
     std::string floor = "auto";
   };
   const auto [cmd, options] = AddCommand<Options>(
-      root, cli::kRenderCommand,
+      root, name,
       "PNG previews (front and side views), contact sheets, videos and residual bar charts");
   RenderRequest& r = options->request;
   cmd->add_option(cli::kMannequin, r.mannequin, "Directory with the 15 <segment>.seg files")
@@ -39,8 +44,8 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
   cmd->add_option(cli::kSheet, r.sheet, "Contact sheet of N evenly spaced frames");
   RetireFlag(cmd, "--step", "--frame K");
   cmd->add_option(cli::kOut, r.out, "PNG to write (the view, sheet or residual chart)");
-  cmd->add_option("--width", r.render.width, "Image width, pixels")->capture_default_str();
-  cmd->add_option("--height", r.render.height, "Image height, pixels")->capture_default_str();
+  AddOptionFlag(cmd, RenderOptionFields(), "width", r.render, ShowingDefault());
+  AddOptionFlag(cmd, RenderOptionFields(), "height", r.render, ShowingDefault());
   cmd->add_option("--floor", options->floor,
                   "With --data: auto stands the motion on z = 0 as animate does (the capture's "
                   "floor, else the lowest sole); keep: the data's heights")
@@ -54,11 +59,11 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
   cmd->add_option("--video", r.video,
                   "Video of every stride-th frame: .mp4 (H.264) or .webm (VP9), which browsers "
                   "play; .avi (Motion JPEG)");
-  cmd->add_option("--fps", r.fps,
-                  "Frames per second of the data (default: the data's own rate, DATA.meta); the "
-                  "video plays at fps / stride, in real time")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option(cli::kStride, r.stride, "Video: use every K-th frame")->capture_default_str();
+  AddOverrideFlag(cmd, NodeRateOptionFields(), "fps", options->rates,
+                  {" (default: the data's own rate, DATA.meta); the video plays at fps / stride, "
+                   "in real time"});
+  AddOptionFlag(cmd, AnimationOptionFields(), "stride", options->video,
+                ShowingDefault(" of the video"));
   cmd->add_option(cli::kResiduals, r.residuals,
                   "Alignment report JSON: bar chart of joints[].error (to --out, or to "
                   "<out>_residuals.png when a mannequin is rendered too)")
@@ -70,6 +75,8 @@ void AddRenderCommand(CLI::App& root, int& exit_code) {
   OnRun(cmd, options, exit_code, [](Options& o) {
     RenderRequest& request = o.request;
     request.frames = o.frames.Range();
+    request.stride = o.video.stride;
+    if (o.rates.IsGiven("fps")) request.fps = o.rates.values.fps;
     if (o.rest.frame >= 0) request.rest_frame = o.rest.frame;
     request.floor = ParseFloorMode(o.floor);
     const bool frames_given = !o.frames.frame.empty() || !o.frames.frames.empty();

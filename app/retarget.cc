@@ -44,9 +44,9 @@ void PrintSummary(const RetargetResult& r, const RetargetRequest& request) {
 
 }  // namespace
 
-void AddRetargetCommand(CLI::App& root, int& exit_code) {
+void AddRetargetCommand(CLI::App& root, const std::string& name, int& exit_code) {
   const auto [cmd, cli] = AddCommand<RetargetCli>(
-      root, cli::kRetargetCommand,
+      root, name,
       "A motion onto another body in its own shape (SPEC 6.9): calibrate the motion's subject "
       "and the body from one DH template, ik, root scaled by hip height, planted feet, align "
       "without scaling, animate; or --angles H --model TARGET.yaml for the motion part alone");

@@ -15,15 +15,12 @@
 
 namespace mannequin::app {
 
-void AddSegmentCommand(CLI::App& root, int& exit_code) {
-  struct Options {
-    SegmentRequest request;
-    bool keep_posture = false;
-  };
+void AddSegmentCommand(CLI::App& root, const std::string& name, int& exit_code) {
+  using Options = SegmentRequest;
   const auto [cmd, options] = AddCommand<Options>(
-      root, cli::kSegmentCommand,
+      root, name,
       "Cut a whole-body mesh into the 15 segment files (SPEC 6.7), posed to neutral first");
-  SegmentRequest& r = options->request;
+  SegmentRequest& r = *options;
   AddRequiredFile(cmd, cli::kMesh, r.mesh, "Body mesh (.obj, .ply, .glb, .gltf, .fbx, .dae, .zae)");
   const auto& fields = SegmentOptionFields();
   AddOptionFlag(cmd, fields, "group", r);
@@ -54,20 +51,13 @@ void AddSegmentCommand(CLI::App& root, int& exit_code) {
       ->check(ExistingFileCheck());
   cmd->add_option(cli::kOut, r.out, "Output folder for the 15 <segment>.seg files")->required();
   cmd->add_option(cli::kReport, r.report, "Write the JSON report here");
-  cmd->add_flag("--cap-holes", r.segmentation.cap_holes,
-                "Close holes of the input (eyes, mouth) first");
-  cmd->add_flag("--keep-posture", options->keep_posture,
-                "Do not rotate the arms to horizontal (the mesh is already neutral)");
+  AddOptionFlag(cmd, fields, "cap_holes", r);
+  AddOptionFlag(cmd, fields, "keep_posture", r);
   cmd->add_option("--png", r.png,
                   "Picture of the segmented mannequin (front and side, a colour per segment, "
                   "edge centroids as dots, landmarks as crosses)");
-  OnRun(cmd, options, exit_code, [](Options& o) {
-    SegmentRequest& request = o.request;
-    request.segmentation.neutral_posture = !o.keep_posture;
-    WorkflowLog log;
-    log.on_warning = [](const std::string& w) { PrintWarnings({w}); };
-    log.on_note = [](const std::string& n) { std::cerr << "mannequin: note: " << n << "\n"; };
-    const SegmentResult result = RunSegment(request, log);
+  OnRun(cmd, options, exit_code, [](SegmentRequest& request) {
+    const SegmentResult result = RunSegment(request, StderrLog());
     std::cout << SegmentSummary(result.cut);
     PrintWarnings(result.cut.warnings);
     for (const auto& name : result.open_edges) {

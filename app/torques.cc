@@ -17,10 +17,10 @@
 
 namespace mannequin::app {
 
-void AddTorquesCommand(CLI::App& root, int& exit_code) {
+void AddTorquesCommand(CLI::App& root, const std::string& name, int& exit_code) {
   using Options = TorquesRequest;
   const auto [cmd, options] = AddCommand<Options>(
-      root, "torques",
+      root, name,
       "Clothing nodal forces -> generalised forces on every DOF (tau = sum J^T f), power and "
       "work; or, for mocap data, net force and moment on each group (docs/contact.md)");
   cmd->add_option("--mannequin", options->mannequin,

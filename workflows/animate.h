@@ -20,9 +20,10 @@ struct AnimateRequest {
   std::string data;       // animation data file (SPEC 4.3), 24 control points
   std::string out;        // output folder (gltf: also a .glb path)
   std::string patches;    // folder of patch .seg files, "" for none
-  AnimationFormat format = AnimationFormat::kGltf;
-  GltfLayout layout = GltfLayout::kNodePerPart;  // gltf: a node per part, or skinned
-  FrameRange frames;                             // data frames used
+  // The registered defaults (io/mesh/animation_export_fields.h: --format, --layout).
+  AnimationFormat format = AnimationExportOptions{}.format;
+  GltfLayout layout = AnimationExportOptions{}.gltf_layout;  // gltf: a node per part, or skinned
+  FrameRange frames;                                         // data frames used
   std::optional<int> stride;      // every stride-th frame; unset: the control file's, or 1
   std::optional<int> rest_frame;  // frame the meshes are posed in; unset: the first used
   double fps = 0.0;               // frames per second of the data; 0: its own rate

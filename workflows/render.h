@@ -10,6 +10,7 @@
 #include "core/frame_range.h"
 #include "io/mesh/animation_export.h"
 #include "io/render/mannequin_render.h"
+#include "retarget/animator.h"
 #include "workflows/workflow.h"
 
 namespace mannequin {
@@ -25,9 +26,9 @@ struct RenderRequest {
   std::string video;      // .mp4, .webm or .avi, "" for none
   FrameRange frames;      // the PNG's frame is the first; the sheet and video use them all
   int sheet = 0;          // a contact sheet of N frames instead of one view (0: one view)
-  int stride = 1;         // video: every stride-th frame
-  int rest_frame = 0;     // data frame the mannequin's meshes are posed in
-  double fps = 0.0;       // frames per second of the data; 0: its own rate
+  int stride = AnimationOptions{}.stride;  // video: every stride-th frame
+  int rest_frame = 0;                      // data frame the mannequin's meshes are posed in
+  double fps = 0.0;                        // frames per second of the data; 0: its own rate
   FloorMode floor = FloorMode::kAuto;
   RenderOptions render;  // image size and look
 };

@@ -1,5 +1,6 @@
 #include "workflows/segment.h"
 
+#include "body/segment_option_fields.h"
 #include "calib/scan_joints.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -53,7 +54,14 @@ void WritePicture(const std::string& png, const std::string& mesh, const Segment
 }  // namespace
 
 const OptionRegistry<SegmentRequest>& SegmentOptionFields() {
-  return MeshInputFields<SegmentRequest>();
+  static const OptionRegistry<SegmentRequest> fields = [] {
+    OptionRegistry<SegmentRequest> r;
+    RegisterMeshInputFields(r);
+    r.Include(SegmentCutOptionFields(),
+              [](SegmentRequest& q) -> SegmentOptions& { return q.segmentation; });
+    return r;
+  }();
+  return fields;
 }
 
 SegmentResult RunSegment(const SegmentRequest& request, const WorkflowLog& log) {

@@ -44,7 +44,8 @@ struct SegmentResult {
 // cut's own warnings are `cut.warnings`. Throws Error (exit 2) on bad input or a cut align
 // and calibrate would refuse (nothing written).
 // segment's options registered once (the mesh input fields landmarks shares,
-// workflows/mesh_input_fields.h): bound to its flags by app/segment.cc.
+// workflows/mesh_input_fields.h, and the cut's cap_holes, keep_posture:
+// body/segment_option_fields.h): bound to its flags by app/segment.cc.
 const OptionRegistry<SegmentRequest>& SegmentOptionFields();
 
 SegmentResult RunSegment(const SegmentRequest& request, const WorkflowLog& log = {});
