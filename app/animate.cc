@@ -13,6 +13,7 @@
 #include "batch/cli_flags.h"
 #include "io/mesh/animation_export_fields.h"
 #include "retarget/option_fields.h"
+#include "workflows/floor_fields.h"
 
 namespace mannequin::app {
 namespace {
@@ -42,7 +43,6 @@ void AddAnimateCommand(CLI::App& root, const std::string& name, int& exit_code) 
     AnimationExportOptions output;                // --format, --layout
     OptionOverrides<AnimationOptions> animation;  // --stride, over the control file's
     OptionOverrides<NodeRateOptions> rates;       // --fps over the data's, --accelerations
-    std::string floor = "auto";
   };
   const auto [cmd, options] = AddCommand<Options>(
       root, name,
@@ -71,12 +71,7 @@ void AddAnimateCommand(CLI::App& root, const std::string& name, int& exit_code) 
   AddOverrideFlag(cmd, NodeRateOptionFields(), "fps", options->rates,
                   {" (default: the data's own rate, DATA.meta)"});
   AddOptionFlag(cmd, AnimationExportOptionFields(), "layout", options->output, ShowingDefault());
-  cmd->add_option("--floor", options->floor,
-                  "auto: stand the motion on the ground (z = 0, glTF y = 0): the capture's floor "
-                  "(the data's sidecar), else the lowest sole over the motion; keep: the data's "
-                  "heights")
-      ->check(CLI::IsMember({"auto", "keep"}))
-      ->capture_default_str();
+  AddOptionFlag(cmd, FloorFields<AnimateRequest>(), "floor", r, ShowingDefault());
   cmd->add_flag_callback(
       "--blender-script",
       [] {
@@ -102,7 +97,6 @@ void AddAnimateCommand(CLI::App& root, const std::string& name, int& exit_code) 
     if (o.rates.IsGiven("fps")) request.fps = o.rates.values.fps;
     request.accelerations = o.rates.values.accelerations;
     if (o.rest.frame >= 0) request.rest_frame = o.rest.frame;
-    request.floor = ParseFloorMode(o.floor);
     PrintAnimation(request, RunAnimate(request, StderrLog()));
     return 0;
   });

@@ -14,13 +14,14 @@
 #include "app/option_flags.h"
 #include "io/cli_values.h"
 #include "retarget/option_fields.h"
+#include "workflows/floor_fields.h"
 
 namespace mannequin::app {
 
 void AddClearanceCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     ClearanceRequest request;
-    std::string axes = "scan", floor = "auto";
+    std::string axes = "scan";
   };
   const auto [cmd, options] = AddCommand<Options>(
       root, name,
@@ -43,10 +44,8 @@ void AddClearanceCommand(CLI::App& root, const std::string& name, int& exit_code
                   "scripts/blender/mannequin_scene.py)")
       ->check(CLI::IsMember({"scan", "gltf", "blender"}))
       ->capture_default_str();
-  cmd->add_option("--floor", options->floor,
-                  "auto or keep: the body's floor as animate --floor put it")
-      ->check(CLI::IsMember({"auto", "keep"}))
-      ->capture_default_str();
+  AddOptionFlag(cmd, FloorFields<ClearanceRequest>(), "floor", r,
+                ShowingDefault(" (the body's floor as animate --floor put it)"));
   AddOptionFlag(cmd, ClearanceOptionFields(), "contact_distance", r.clearance, ShowingDefault());
   AddOptionFlag(cmd, ClearanceOptionFields(), "stiffness", r.clearance, ShowingDefault());
   cmd->add_option("--rest-frame", r.rest_frame,
@@ -56,7 +55,6 @@ void AddClearanceCommand(CLI::App& root, const std::string& name, int& exit_code
   OnRun(cmd, options, exit_code, [](Options& o) {
     ClearanceRequest& request = o.request;
     request.axes = ParseGarmentAxes(o.axes);
-    request.floor = ParseFloorMode(o.floor);
     const ClearanceResult result = RunClearance(request, StderrLog());
     int worst = 0;
     double deepest = 0.0;

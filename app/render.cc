@@ -17,6 +17,7 @@
 #include "core/error.h"
 #include "io/render/render_option_fields.h"
 #include "retarget/option_fields.h"
+#include "workflows/floor_fields.h"
 
 namespace mannequin::app {
 
@@ -27,7 +28,6 @@ void AddRenderCommand(CLI::App& root, const std::string& name, int& exit_code) {
     RestFrameFlag rest;      // data frame the mannequin's meshes are posed in (default 0)
     AnimationOptions video;  // --stride
     OptionOverrides<NodeRateOptions> rates;  // --fps over the data's
-    std::string floor = "auto";
   };
   const auto [cmd, options] = AddCommand<Options>(
       root, name,
@@ -46,11 +46,8 @@ void AddRenderCommand(CLI::App& root, const std::string& name, int& exit_code) {
   cmd->add_option(cli::kOut, r.out, "PNG to write (the view, sheet or residual chart)");
   AddOptionFlag(cmd, RenderOptionFields(), "width", r.render, ShowingDefault());
   AddOptionFlag(cmd, RenderOptionFields(), "height", r.render, ShowingDefault());
-  cmd->add_option("--floor", options->floor,
-                  "With --data: auto stands the motion on z = 0 as animate does (the capture's "
-                  "floor, else the lowest sole); keep: the data's heights")
-      ->check(CLI::IsMember({"auto", "keep"}))
-      ->capture_default_str();
+  AddOptionFlag(cmd, FloorFields<RenderRequest>(), "floor", r,
+                ShowingDefault(" (with --data, as animate does)"));
   cmd->add_option(cli::kPatches, r.patches, "Directory of patch .seg files")
       ->check(ExistingDirectoryCheck());
   cmd->add_option(cli::kTargets, r.targets,
@@ -78,7 +75,6 @@ void AddRenderCommand(CLI::App& root, const std::string& name, int& exit_code) {
     request.stride = o.video.stride;
     if (o.rates.IsGiven("fps")) request.fps = o.rates.values.fps;
     if (o.rest.frame >= 0) request.rest_frame = o.rest.frame;
-    request.floor = ParseFloorMode(o.floor);
     const bool frames_given = !o.frames.frame.empty() || !o.frames.frames.empty();
     if (!request.mannequin.empty() && request.data.empty() && frames_given)
       throw Error(ErrorLocation{"", 0, o.frames.frame.empty() ? "--frames" : "--frame"},

@@ -89,13 +89,6 @@ void AnimationExportOptions::Check() const {
     throw Error(ErrorLocation{"", 0, "fps"}, "the rate must be a finite number above 0 Hz");
 }
 
-FloorMode ParseFloorMode(std::string_view text) {
-  if (text == "auto") return FloorMode::kAuto;
-  if (text == "keep") return FloorMode::kKeep;
-  throw Error(ErrorLocation{"", 0, "--floor"},
-              "expected auto or keep, got '" + std::string(text) + "'");
-}
-
 std::string FloorShiftText(const FloorShift& floor) {
   std::ostringstream out;
   out << "floor: " << floor.from;

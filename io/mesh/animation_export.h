@@ -33,13 +33,12 @@
 
 namespace mannequin {
 
-// `--floor auto|keep` and how far a motion was moved to stand on the floor
-// (workflows/animation_parts.h chooses it; the glb's extras state it).
+// `--floor auto|keep` (registered by workflows/floor_fields.h) and how far a motion was moved
+// to stand on the floor (workflows/animation_parts.h chooses it; the glb's extras state it).
 enum class FloorMode {
   kAuto,  // the capture's floor, else the lowest sole
   kKeep,  // the data's heights as they are
 };
-FloorMode ParseFloorMode(std::string_view text);  // "auto" or "keep"; else an Error
 
 struct FloorShift {
   double shift_z = 0.0;              // m, added to every height (scan z)

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -24,6 +25,8 @@
 #include "tests/support/test_support.h"
 #include "workflows/align.h"
 #include "workflows/animate.h"
+#include "workflows/clearance.h"
+#include "workflows/floor_fields.h"
 #include "workflows/landmarks.h"
 #include "workflows/render.h"
 #include "workflows/retarget.h"
@@ -124,18 +127,19 @@ TEST(CommandFlags, RenderAndAnimateAreTheRegistrys) {
   Bind(render, RenderOptionFields(), {"width", "height"}, true);
   Bind(render, AnimationOptionFields(), {"stride"}, true);
   Bind(render, NodeRateOptionFields(), {"fps"}, false);
+  Bind(render, FloorFields<RenderRequest>(), {"floor"}, true);
   ExpectFlagsAreTheRegistrys(
       "render", render,
       {"--mannequin", "--data", "--frames", "--frame", "--rest-frame", "--sheet", "--out",
-       "--floor", "--patches", "--targets", "--video", "--residuals", "--torques"});
+       "--patches", "--targets", "--video", "--residuals", "--torques"});
   std::vector<Bound> animate;
   Bind(animate, AnimationExportOptionFields(), {"format", "layout"}, true);
   Bind(animate, AnimationOptionFields(), {"stride"}, false);
   Bind(animate, NodeRateOptionFields(), {"fps", "accelerations"}, false);
-  ExpectFlagsAreTheRegistrys(
-      "animate", animate,
-      {"--mannequin", "--control", "--data", "--out", "--frames", "--frame", "--rest-frame",
-       "--floor", "--blender-script", "--patches", "--velocities"});
+  Bind(animate, FloorFields<AnimateRequest>(), {"floor"}, true);
+  ExpectFlagsAreTheRegistrys("animate", animate,
+                             {"--mannequin", "--control", "--data", "--out", "--frames", "--frame",
+                              "--rest-frame", "--blender-script", "--patches", "--velocities"});
 }
 
 TEST(CommandFlags, FittingCommandsAreTheRegistrys) {
@@ -209,9 +213,10 @@ TEST(CommandFlags, MotionAndContactCommandsAreTheRegistrys) {
       {"--mannequin", "--forces", "--out", "--report", "--model", "--angles", "--data"});
   std::vector<Bound> clearance;
   Bind(clearance, ClearanceOptionFields(), {"contact_distance", "stiffness"}, true);
+  Bind(clearance, FloorFields<ClearanceRequest>(), {"floor"}, true);
   ExpectFlagsAreTheRegistrys("clearance", clearance,
                              {"--mannequin", "--data", "--garment", "--garment-mesh", "--out",
-                              "--forces", "--patches", "--axes", "--floor", "--rest-frame"});
+                              "--forces", "--patches", "--axes", "--rest-frame"});
   ExpectFlagsAreTheRegistrys("demo", {}, {"--out", "--fixtures", "--force"});
   ExpectFlagsAreTheRegistrys(
       "batch", {}, {"--jobs", "--shard", "--force", "--summary", "--markdown", "--junit"});
@@ -226,6 +231,52 @@ TEST(CommandFlags, RequestDefaultsAreTheRegisteredStructs) {
   // The batch planner passes animate's registered flags.
   EXPECT_EQ(AnimationExportOptionFields().Get("format").Flag(), cli::kFormat);
   EXPECT_EQ(AnimationOptionFields().Get("stride").Flag(), cli::kStride);
+}
+
+// animate has always taken glb for gltf; the registry reads it so, names gltf, refuses others.
+TEST(CommandFlags, AnimationFormatReadsGlbAsGltf) {
+  const auto& format = AnimationExportOptionFields().Get("format");
+  AnimationExportOptions options;
+  options.format = AnimationFormat::kObj;
+  ASSERT_TRUE(format.choose(options, "glb"));
+  EXPECT_EQ(options.format, AnimationFormat::kGltf);
+  EXPECT_EQ(format.ValueText(options), "gltf");
+  EXPECT_FALSE(format.choose(options, "fbx"));
+  EXPECT_EQ(OptionChoiceNames(format.choices), "seg, obj, ply or gltf");
+  EXPECT_TRUE(format.choose(options, "ply"));
+  EXPECT_EQ(options.format, AnimationFormat::kPly);
+  // A stride the manifest or the flag gives is checked as a whole number >= 1.
+  AnimationOptions animation;
+  EXPECT_EQ(AnimationOptionFields().Get("stride").SetNumber(animation, 1.5),
+            "expected a whole number >= 1");
+  EXPECT_EQ(AnimationOptionFields().Get("stride").SetNumber(animation, 3), std::nullopt);
+  EXPECT_EQ(animation.stride, 3);
+}
+
+// Each registered check passes its struct's default (a check no stricter than the default).
+template <typename Options>
+void ExpectDefaultsPassTheirChecks(const OptionRegistry<Options>& fields) {
+  for (const auto& field : fields.fields()) {
+    if (!field.check) continue;
+    Options options;
+    const double value = field.kind == OptionKind::kInteger ? field.integer(options)
+                         : field.number                     ? field.number(options)
+                                        : field.optional_number(options).value_or(1.0);
+    EXPECT_EQ(field.check(value), std::nullopt) << field.name << " = " << value;
+  }
+}
+
+TEST(CommandFlags, NewRegistrationsAcceptTheirDefaults) {
+  ExpectDefaultsPassTheirChecks(RenderOptionFields());
+  ExpectDefaultsPassTheirChecks(AnimationOptionFields());
+  ExpectDefaultsPassTheirChecks(NodeRateOptionFields());
+  ExpectDefaultsPassTheirChecks(StanceOptionFields());
+  ExpectDefaultsPassTheirChecks(FootPlantOptionFields());
+  ExpectDefaultsPassTheirChecks(SynthOptionFields());
+  StanceOptions stance;
+  EXPECT_NE(StanceOptionFields().Get("floor_quantile").SetNumber(stance, 1.0), std::nullopt);
+  FootPlantOptions plant;
+  EXPECT_NE(FootPlantOptionFields().Get("blend_s").SetNumber(plant, -0.1), std::nullopt);
 }
 
 }  // namespace

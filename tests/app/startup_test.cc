@@ -74,8 +74,9 @@ TEST(CliStartup, RenderingWithoutTheRenderPluginIsOneLineAndExit2) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
-// main builds only the command argv[1] names (app/main.cc): each command the root's help lists
-// must still be found alone, and a misspelt name must still be refused with the full list.
+// main builds only the command argv[1] names (app/main.cc's table, the one list of names:
+// each Add function registers its command under the name the table gives it): each command the
+// root's help lists must be found alone, and a misspelt name still refused with the full list.
 TEST(CliStartup, EachListedCommandRunsAloneAndAMisspeltOneIsRefused) {
   const testing::CliResult root = testing::RunCli({"--help"});
   ASSERT_EQ(root.exit_code, 0) << root.err;
