@@ -801,7 +801,7 @@ class Segmenter {
     for (int j = 0; j < kJointCount; ++j) {
       JointCut& cut = result_.joints[j];
       cut.landmark_depth = DistanceToSurface(skin, cut.landmark, /*with_caps=*/false);
-      if (OffsetSlotOfJoint(j) >= 0 || !(cut.distance > cut.landmark_depth)) continue;
+      if (!LandmarkOffLimbAxis(j, cut)) continue;
       char line[256];
       std::snprintf(line, sizeof line,
                     "%s: the landmark lies %.1f cm under the skin and %.1f cm from the edge "

@@ -79,6 +79,14 @@ struct JointCut {
   std::vector<CrossSectionReport> others;  // other loops the plane met (not cut)
 };
 
+// A landmark off its limb's axis: a joint without an offset (SPEC 3: neck, pelvis_torso and
+// hips lie off their centroids by design) whose landmark lies nearer the skin than its edge
+// centroid, e.g. a rig's joint placed under the top of the shoulder. No loop around the limb
+// comes near it; segment warns.
+inline bool LandmarkOffLimbAxis(int joint, const JointCut& cut) {
+  return OffsetSlotOfJoint(joint) < 0 && cut.distance > cut.landmark_depth;
+}
+
 struct HoleReport {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   double length = 0.0;

@@ -185,6 +185,7 @@ BodyInScan LoadBodyInScan(const BodyInScanRequest& request) {
   } else {
     out.landmarks = ToScan(source, landmark_frame);
     ScaleLandmarks(scale, out.landmarks);
+    out.landmarks_from_skin = request.landmarks.empty();
   }
   return out;
 }

@@ -42,7 +42,8 @@ struct BodyInScan {
   Mesh mesh;                   // scan axes, metres
   JointLandmarks landmarks;    // scan axes, metres
   std::string landmarks_path;  // where they came from: the file given, else the mesh (skin, shape)
-  ChosenFrame frame;           // the mesh's units and axes as used, and why
+  bool landmarks_from_skin = false;         // the mesh's own skin gave them (no landmarks file)
+  ChosenFrame frame;                        // the mesh's units and axes as used, and why
   int input_nodes = 0, input_polygons = 0;  // as read, before anything is changed
   double scale = 1.0;  // factor applied after the units (--height/--scale), 1 without them
   // Reader, landmark-source and frame notes, then each frame warning as "warning: ...", then

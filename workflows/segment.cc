@@ -1,5 +1,8 @@
 #include "workflows/segment.h"
 
+#include <cstdio>
+
+#include "body/auto_landmarks.h"
 #include "calib/scan_joints.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -28,6 +31,45 @@ void CheckAsTheNextCommandWill(const std::string& out, const MannequinSegments& 
         e.where(),
         "the cut is no mannequin align and calibrate accept (nothing written): " + e.problem());
   }
+}
+
+// The cut of `body` at its landmarks. A skin's joint that the cut finds off its limb's axis
+// (LandmarkOffLimbAxis: a Rigify upper_arm.head under the top of the shoulder) is no place the
+// body bends, and the edge cut around the limb lies where the loop could close instead (6 cm
+// out along the glb's upper arm): such joints are taken from the body's shape (EstimateLandmarks,
+// as --landmarks auto) and the body cut again, a warning naming each. A landmarks file is the
+// user's word and is kept; so are the skin's joints when the shape gives none (the estimate
+// refuses the body): the first cut's warnings then say what is off.
+Segmentation CutAtWhereTheBodyBends(const BodyInScan& body, const SegmentOptions& options) {
+  Segmentation cut = SegmentBody(body.mesh, body.landmarks, options);
+  if (!body.landmarks_from_skin) return cut;
+  std::vector<int> off;
+  for (int j = 0; j < kJointCount; ++j) {
+    if (LandmarkOffLimbAxis(j, cut.joints[j])) off.push_back(j);
+  }
+  if (off.empty()) return cut;
+  AutoLandmarks estimate;
+  try {
+    estimate = EstimateLandmarks(body.mesh);
+  } catch (const Error&) {
+    return cut;
+  }
+  JointLandmarks landmarks = body.landmarks;
+  std::vector<std::string> said;
+  for (int j : off) {
+    landmarks.centres[j] = estimate.landmarks.centres[j];
+    char line[300];
+    std::snprintf(line, sizeof line,
+                  "%s: the skin's joint lies %.1f cm under the skin, off the limb's axis (%.1f cm "
+                  "from the edge centroid); cut at the centre estimated from the body's shape "
+                  "instead (a --landmarks file cuts where it says)",
+                  cut.joints[j].name.c_str(), 100.0 * cut.joints[j].landmark_depth,
+                  100.0 * cut.joints[j].distance);
+    said.emplace_back(line);
+  }
+  Segmentation again = SegmentBody(body.mesh, landmarks, options);
+  again.warnings.insert(again.warnings.begin(), said.begin(), said.end());
+  return again;
 }
 
 // Front and side, a colour per segment, edge centroids as dots, landmarks as crosses.
@@ -67,7 +109,7 @@ SegmentResult RunSegment(const SegmentRequest& request, const WorkflowLog& log) 
   log.Warnings(body.frame.warnings);
   for (const auto& n : result.inputs.notes) log.Note(n);
 
-  result.cut = SegmentBody(body.mesh, body.landmarks, request.segmentation);
+  result.cut = CutAtWhereTheBodyBends(body, request.segmentation);
   CheckAsTheNextCommandWill(request.out, result.cut.segments);
   WriteMannequinDirectory(request.out, result.cut.segments);
   if (!request.report.empty()) {

@@ -58,23 +58,11 @@ TEST(SegmentInputsCli, RiggedGlbBodyFromOneCommandThenWalks) {
     const std::string name = joint["name"];
     const double distance = joint["distance"];
     if (Contains(name, "shoulder")) {
-      // KNOWN GAP (issue 13): the loop centroid is 6.0 cm from this rig's upper_arm.head
-      // (6.7 cm before the arm was posed by position along the limb and the shoulder plane
-      // tilted to its shortest loop), and 3 cm cannot be had from a loop around the arm. The
-      // joint sits 1.6 cm under the top of the shoulder straight above it, and 6.3 cm off the
-      // arm's own axis (the line through the section centroids at 50% and 90% of the upper
-      // arm, unposed); posed to neutral, the horizontal arm's sections 8-10 cm out have their
-      // centroids 3.9-4.7 cm below and 2.6 cm behind the joint, so a loop of the arm alone has
-      // its centroid about 4.7 cm away or more. The planes through the joint turned -60..60
-      // deg about the frontal axis give 6.0 cm (50 deg, the shortest loop, 0.55 m) to 9.0 cm
-      // (sagittal: 0.67 m down the torso's side wall, which lies under this joint).
-      constexpr double kShoulderGap = 0.065;  // m: the 6.0 cm above and 5 mm of margin
-      EXPECT_LE(distance, kShoulderGap) << name;
-      // The report says why: the joint lies nearer the skin (2.2 cm, any direction) than the
-      // edge centroid, and a warning names the joint.
-      EXPECT_LT(joint["landmark_depth"].get<double>(), distance) << name;
-      EXPECT_TRUE(Contains(r.err, name + ": the landmark lies")) << r.err;
-      continue;
+      // This rig's upper_arm.head lies 2.2 cm under the skin, 6.3 cm above the arm's axis: the
+      // cut there found its loop 6.0 cm from it (issue 13), and segment now cuts at the centre
+      // estimated from the body's shape instead, saying so (workflows/segment.cc); the loop's
+      // centroid is then 0.3 cm from that centre (measured 2026-12-24).
+      EXPECT_TRUE(Contains(r.err, name + ": the skin's joint lies 2.2 cm under the skin")) << r.err;
     }
     EXPECT_LE(distance, Tolerance(name)) << name;
   }

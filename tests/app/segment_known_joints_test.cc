@@ -195,7 +195,8 @@ TEST(SegmentKnownJointsCli, MakeHumanWithoutItsSkeletonIsWithinTheIssuesBars) {
 // last sides, so that is a measure of the mesh, not of the estimate. The rig's own joints against
 // the bands: shoulders 5.4 cm (upper_arm.head 6.3 cm above the arm's axis, 2.2 cm under the skin,
 // less than the humeral head's radius, 24 mm, Iannotti et al., JBJS 1992; segment warns that it
-// is off the limb's axis), pelvis_torso 2.8 (spine.001.head within its band).
+// is off the limb's axis), pelvis_torso 2.8 (spine.001.head within its band); the rig route
+// therefore cuts the shoulders at the estimate's (workflows/segment.cc).
 TEST(SegmentKnownJointsCli, GlbWithoutItsRigIsWithinTheIssuesBarsOfItsSkinsPartBoundaries) {
   const std::string glb = SharedDataPath("bodies/male_base_mesh.glb");
   MANNEQUIN_REQUIRE_SHARED_DATA(glb);
@@ -219,21 +220,24 @@ TEST(SegmentKnownJointsCli, GlbWithoutItsRigIsWithinTheIssuesBarsOfItsSkinsPartB
   testing::PrintBars(testing::MeasureBars(estimated, testing::AtPoints(rings)),
                      "glb against its equal-weight rings' centroids (not held)");
 
-  // The rig route: its shoulders are no anatomical centres, and segment says so.
+  // The rig route (no flag beyond --mesh --out): its shoulders, found off the limb's axis, are
+  // replaced by the estimate's and said so; the rest are the rig's. Measured against the bands:
+  // shoulders 1.4 cm (the rig's own 5.4), links 0.0, neck 0.9, pelvis_torso 1.9, hips 2.6; the
+  // shoulder edges' centroids 2.3 cm (6.2 when cut at the rig's joints).
   r = RunCli({"segment", "--mesh", glb, "--out", dir + "/own", "--report", dir + "/own.json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json rig = ReadJson(dir + "/own.json");
-  testing::PrintBars(testing::MeasureBars(ReportLandmarks(rig), bands),
-                     "glb's rig against its skin's part boundaries (not held)");
-  constexpr double kHumeralHeadRadius = 0.024;  // m, Iannotti et al. (JBJS 1992)
-  for (int j : kShoulderJoints) {
-    EXPECT_LT(rig["joints"][j]["landmark_depth"].get<double>(), kHumeralHeadRadius);
+  ExpectWithinIssueBars(ReportLandmarks(rig), bands,
+                        "glb's rig route against its skin's boundaries");
+  int replaced = 0;
+  for (const auto& w : rig["warnings"]) {
+    const std::string text = w.get<std::string>();
+    replaced += text.find(
+                    "_shoulder: the skin's joint lies 2.2 cm under the skin, off the limb's "
+                    "axis") != std::string::npos &&
+                text.find("cut at the centre estimated from the body's shape") != std::string::npos;
   }
-  int off_axis = 0;
-  for (const auto& w : rig["warnings"])
-    off_axis += w.get<std::string>().find("_shoulder: the landmark lies") != std::string::npos &&
-                w.get<std::string>().find("off the limb's axis") != std::string::npos;
-  EXPECT_EQ(off_axis, 2) << rig["warnings"];
+  EXPECT_EQ(replaced, 2) << rig["warnings"];
 }
 
 }  // namespace

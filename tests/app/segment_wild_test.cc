@@ -497,7 +497,8 @@ namespace {
 // Issue 25's "must reach" on the rigged glb as a user runs it, with no flag beyond --mesh --out:
 // its own rig, and without it (--landmarks auto); each output usable (stature, feet +x, left +y,
 // every joint edge one closed loop shared by its two segments) and aligned to CMU 131_01 frame 0
-// at RMS <= 5 mm (measured 2026-12-24: rig 2.6 mm).
+// at RMS <= 5 mm (measured 2026-12-24: rig 3.0 mm with its off-axis shoulders cut at the
+// estimate, 2.6 mm at the rig's own; auto 2.6 mm).
 TEST(SegmentWildCli, GlbFromMeshAndOutAloneIsUsableAndAlignsToTheCmuWalk) {
   const std::string glb = SharedDataPath("bodies/male_base_mesh.glb");
   const std::string bvh = SharedDataPath("cmu/131_01.bvh");
