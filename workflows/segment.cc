@@ -1,6 +1,7 @@
 #include "workflows/segment.h"
 
 #include <cstdio>
+#include <optional>
 
 #include "body/auto_landmarks.h"
 #include "calib/scan_joints.h"
@@ -39,7 +40,7 @@ void CheckAsTheNextCommandWill(const std::string& out, const MannequinSegments& 
 // out along the glb's upper arm): such joints are taken from the body's shape (EstimateLandmarks,
 // as --landmarks auto) and the body cut again, a warning naming each. A landmarks file is the
 // user's word and is kept; so are the skin's joints when the shape gives none (the estimate
-// refuses the body): the first cut's warnings then say what is off.
+// refuses the body, or its cut is worse): the first cut's warnings then say what is off.
 Segmentation CutAtWhereTheBodyBends(const BodyInScan& body, const SegmentOptions& options) {
   Segmentation cut = SegmentBody(body.mesh, body.landmarks, options);
   if (!body.landmarks_from_skin) return cut;
@@ -67,9 +68,20 @@ Segmentation CutAtWhereTheBodyBends(const BodyInScan& body, const SegmentOptions
                   100.0 * cut.joints[j].distance);
     said.emplace_back(line);
   }
-  Segmentation again = SegmentBody(body.mesh, landmarks, options);
-  again.warnings.insert(again.warnings.begin(), said.begin(), said.end());
-  return again;
+  // The second cut is kept only when it is no worse: it cuts, closes as many edges, and the
+  // estimate's centres lie on their limbs' axes.
+  std::optional<Segmentation> again;
+  try {
+    again = SegmentBody(body.mesh, landmarks, options);
+  } catch (const Error&) {
+    return cut;
+  }
+  if (OpenJointEdges(*again).size() > OpenJointEdges(cut).size()) return cut;
+  for (int j : off) {
+    if (LandmarkOffLimbAxis(j, again->joints[j])) return cut;
+  }
+  again->warnings.insert(again->warnings.begin(), said.begin(), said.end());
+  return *again;
 }
 
 // Front and side, a colour per segment, edge centroids as dots, landmarks as crosses.
