@@ -15,6 +15,7 @@
 #include "body/part_boundaries.h"
 #include "body/segmentation.h"
 #include "body/synth_mannequin.h"
+#include "io/mesh/gltf.h"
 #include "io/mesh/obj.h"
 #include "tests/app/landmark_bars.h"
 #include "tests/app/segment_checks.h"
@@ -141,6 +142,68 @@ TEST(SegmentKnownJointsCli, SyntheticSlenderAndBroadBuildsAreWithinTheIssuesBars
   for (const double lowered : {0.0, 45.0}) {
     ExpectVariantWithinBars({"slender", lowered, Eigen::Vector3d(0.8, 0.9, 1.0), 1.0, z_up});
     ExpectVariantWithinBars({"broad", lowered, Eigen::Vector3d(1.3, 1.15, 1.0), 1.0, z_up});
+  }
+}
+
+// The synthetic T-pose body as a rigged glTF (one skinned mesh, weighted to the root) whose
+// skeleton has the Rigify metarig's names at the true joint centres but for the shoulders,
+// `shoulder_rise` above them (m): a rig whose upper_arm.head lies under the top of the
+// shoulder, as male_base_mesh.glb's does.
+std::string WriteRiggedSyntheticBody(const std::string& dir, double shoulder_rise) {
+  static const Mesh body = SyntheticBody(0.0, kAsBuilt);
+  JointPoints at = SyntheticCentres(kAsBuilt);
+  for (int j : kShoulderJoints) at[j].z() += shoulder_rise;
+  GltfAnimation glb;
+  glb.joints.push_back({"spine", -1, {Eigen::Quaterniond::Identity()}, {Eigen::Vector3d::Zero()}});
+  const std::array<std::pair<int, const char*>, kJointCount> names = {
+      {{kNeckJoint, "spine.004"},
+       {kPelvisTorsoJoint, "spine.001"},
+       {kRightShoulderJoint, "upper_arm.R"},
+       {kLeftShoulderJoint, "upper_arm.L"},
+       {kRightElbowJoint, "forearm.R"},
+       {kLeftElbowJoint, "forearm.L"},
+       {kRightWristJoint, "hand.R"},
+       {kLeftWristJoint, "hand.L"},
+       {kRightHipJoint, "thigh.R"},
+       {kLeftHipJoint, "thigh.L"},
+       {kRightKneeJoint, "shin.R"},
+       {kLeftKneeJoint, "shin.L"},
+       {kRightAnkleJoint, "foot.R"},
+       {kLeftAnkleJoint, "foot.L"}}};
+  for (const auto& [j, name] : names) {
+    glb.joints.push_back({name, 0, {Eigen::Quaterniond::Identity()}, {at[j]}});
+  }
+  glb.parts.push_back({"body", &body, 0});
+  glb.times_s = {0.0};
+  GltfExportOptions options;
+  options.layout = GltfLayout::kSkinned;
+  const std::string path = dir + "/rigged.glb";
+  WriteAnimatedGlb(path, glb, options);
+  return path;
+}
+
+// segment --mesh --out alone on a rigged body: a skin's shoulder placed off the arm's axis
+// (4 cm above the true centre) is cut at the estimate's instead, a warning naming each, and
+// the landmarks are within the issue's bars of the true centres; at the true centres nothing
+// is replaced. Measured (2026-12-24), raised 4 cm: links +0.3 / 0.0 / 0.0 cm, shoulders 0.7,
+// neck 0.4, pelvis_torso 0.3, hips 0.3 (cut at the rig's, the shoulders would be 4 cm off).
+TEST(SegmentKnownJointsCli, RigJointsOffTheLimbsAxisAreCutWhereTheBodyBends) {
+  const std::string dir = TempDir("segment_known_rigged");
+  for (const double rise : {0.0, 0.04}) {
+    const std::string glb = WriteRiggedSyntheticBody(dir, rise);
+    const auto r =
+        RunCli({"segment", "--mesh", glb, "--out", dir + "/out", "--report", dir + "/report.json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json report = ReadJson(dir + "/report.json");
+    int replaced = 0;
+    for (const auto& w : report["warnings"]) {
+      replaced += w.get<std::string>().find("cut at the centre estimated from the body's shape") !=
+                  std::string::npos;
+    }
+    EXPECT_EQ(replaced, rise == 0.0 ? 0 : 2) << rise << ": " << report["warnings"];
+    ExpectWithinIssueBars(
+        ReportLandmarks(report), SyntheticCentres(kAsBuilt),
+        "rigged synthetic, shoulders raised (cm) " + std::to_string(std::lround(100 * rise)));
   }
 }
 
