@@ -43,6 +43,13 @@ struct BarFigures {
   std::array<double, kJointCount> core_error{};                // m, after the rigid fit
 };
 
+// The limb links of `side` held by length: shoulder-elbow, elbow-wrist, knee-ankle.
+inline std::array<std::pair<int, int>, 3> LimbLinks(int side) {
+  return {std::pair{kShoulderJoints[side], kElbowJoints[side]},
+          std::pair{kElbowJoints[side], kWristJoints[side]},
+          std::pair{kKneeJoints[side], kAnkleJoints[side]}};
+}
+
 // Where a body's own joints are: each anywhere on the segment from `from` to `to` (a skin's part
 // boundary, known only within the band its crossing sides span: body/part_boundaries.h), a
 // point when the two are equal (a skeleton's joint).
@@ -89,10 +96,7 @@ inline double LinkError(const JointBands& bands, int a, int b, double length) {
 inline BarFigures MeasureBars(const JointPoints& estimated, const JointBands& truth) {
   BarFigures figures;
   for (int side = 0; side < kSideCount; ++side) {
-    const std::array<std::pair<int, int>, 3> links = {
-        std::pair{kShoulderJoints[side], kElbowJoints[side]},
-        std::pair{kElbowJoints[side], kWristJoints[side]},
-        std::pair{kKneeJoints[side], kAnkleJoints[side]}};
+    const std::array<std::pair<int, int>, 3> links = LimbLinks(side);
     for (int k = 0; k < 3; ++k) {
       const auto [a, b] = links[k];
       figures.link_error[side][k] = LinkError(truth, a, b, (estimated[a] - estimated[b]).norm());
@@ -131,10 +135,7 @@ inline BarFigures ExpectWithinIssueBars(const JointPoints& estimated, const Join
                                         const std::string& what) {
   const BarFigures figures = MeasureBars(estimated, truth);
   for (int side = 0; side < kSideCount; ++side) {
-    const std::array<std::pair<int, int>, 3> links = {
-        std::pair{kShoulderJoints[side], kElbowJoints[side]},
-        std::pair{kElbowJoints[side], kWristJoints[side]},
-        std::pair{kKneeJoints[side], kAnkleJoints[side]}};
+    const std::array<std::pair<int, int>, 3> links = LimbLinks(side);
     for (int k = 0; k < 3; ++k) {
       const auto [a, b] = links[k];
       EXPECT_LE(std::abs(figures.link_error[side][k]), kLimbLinkBar)
