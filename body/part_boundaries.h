@@ -28,8 +28,8 @@ struct PartBoundary {
   int crossings = 0;                                   // polygon sides between the two segments
   double ring_length = 0.0;                            // length of the equal-weight ring
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // the ring's, weighted by its length
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();   // unit, of the ring's best plane, proximal
-                                                       // to distal
+  // Unit normal of the ring's best plane (least spread), from the proximal to the distal side.
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();
   // Centroids of the crossing sides' nodes in the proximal and the distal segment: the band
   // within which the mesh puts the boundary.
   Eigen::Vector3d proximal_side = Eigen::Vector3d::Zero();
