@@ -9,9 +9,11 @@
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
+#include "app/option_flags.h"
 #include "batch/cli_flags.h"
 #include "core/error.h"
 #include "io/report/fk_report.h"
+#include "retarget/option_fields.h"
 
 namespace mannequin::app {
 
@@ -20,9 +22,8 @@ void AddFkCommand(CLI::App& root, const std::string& name, int& exit_code) {
     std::string model;
     std::string angles;
     std::string out;
-    std::string axes = "scan";
+    DhControlPointOptions fk;  // --axes, --stride
     FrameRangeFlags frames;
-    int stride = 1;
     bool json = false;
   };
   const auto [cmd, options] = AddCommand<Options>(
@@ -38,20 +39,16 @@ void AddFkCommand(CLI::App& root, const std::string& name, int& exit_code) {
   cmd->add_flag("--json", options->json,
                 "Print {\"units\": \"m\", \"steps\": [{\"frame\", \"control_points\": {name: "
                 "[x, y, z]}}]} (without --out: the control points the model defines)");
-  cmd->add_option("--axes", options->axes, "scan (SPEC 2) or model (the DH model's own axes)")
-      ->check(CLI::IsMember({"scan", "model"}))
-      ->capture_default_str();
+  AddOptionFlag(cmd, DhControlPointOptionFields(), "axes", options->fk, ShowingDefault());
   options->frames.AddTo(cmd, " of the history");
-  cmd->add_option(cli::kStride, options->stride, "Use every K-th frame of the range")
-      ->capture_default_str();
+  AddOptionFlag(cmd, DhControlPointOptionFields(), "stride", options->fk,
+                ShowingDefault(" of the range"));
   RetireFlag(cmd, "--steps", "--frames A:B");
   OnRun(cmd, options, exit_code, [](Options& o) {
     if (o.out.empty() && !o.json) {
       throw Error(ErrorLocation{"", 0, "--out"}, "nothing to do: give --out DATA and/or --json");
     }
-    FkRequest request{o.model, o.angles, o.out, {}};
-    request.fk.scan_axes = o.axes == "scan";
-    request.fk.stride = o.stride;
+    FkRequest request{o.model, o.angles, o.out, o.fk};
     request.fk.frames = o.frames.Range();
     // A data file has all 24 points in SPEC 3 order; JSON alone shows what the model has.
     request.fk.points = o.out.empty() ? DhPointSelection::kDefined : DhPointSelection::kAll;

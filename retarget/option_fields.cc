@@ -112,4 +112,24 @@ const OptionRegistry<FootPlantOptions>& FootPlantOptionFields() {
   return fields;
 }
 
+const OptionRegistry<DhControlPointOptions>& DhControlPointOptionFields() {
+  static const OptionRegistry<DhControlPointOptions> fields = [] {
+    OptionRegistry<DhControlPointOptions> r;
+    r.Choice(
+         "axes", "Axes of the control points (scan: SPEC 2; model: the DH model's own axes)",
+         {"scan", "model"},
+         [](DhControlPointOptions& o, std::string_view name) {
+           if (name != "scan" && name != "model") return false;
+           o.scan_axes = name == "scan";
+           return true;
+         },
+         [](DhControlPointOptions& o) { return std::string(o.scan_axes ? "scan" : "model"); })
+        .Integer(
+            "stride", "Use every K-th frame",
+            [](DhControlPointOptions& o) -> int& { return o.stride; }, WholeAtLeastOne);
+    return r;
+  }();
+  return fields;
+}
+
 }  // namespace mannequin

@@ -1,5 +1,5 @@
 // The registrations (core/option_registry.h) of the retarget floor's options that users set
-// from a flag or a file: torques --fps, clearance --contact-distance and --stiffness, the
+// from a flag or a file: fk's --axes and --stride, torques --fps, clearance --contact-distance and --stiffness, the
 // animator's stride (animate's and render's --stride, a manifest's animate.stride), the node
 // rates (animate's --accelerations; the data's rate, animate's and render's --fps), and the
 // feet of a retargeted motion (no flag yet: registered for the file or flag that sets them).
@@ -8,6 +8,7 @@
 #include "core/option_registry.h"
 #include "retarget/animator.h"
 #include "retarget/contact_loads.h"
+#include "retarget/dh_control_points.h"
 #include "retarget/garment_clearance.h"
 #include "retarget/node_rates.h"
 #include "retarget/retarget_feet.h"
@@ -28,5 +29,7 @@ const OptionRegistry<NodeRateOptions>& NodeRateOptionFields();
 const OptionRegistry<StanceOptions>& StanceOptionFields();
 // blend_s (s, >= 0).
 const OptionRegistry<FootPlantOptions>& FootPlantOptionFields();
+// axes (scan or model: scan_axes), stride (a whole number >= 1): fk's --axes and --stride.
+const OptionRegistry<DhControlPointOptions>& DhControlPointOptionFields();
 
 }  // namespace mannequin

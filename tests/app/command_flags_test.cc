@@ -203,9 +203,10 @@ TEST(CommandFlags, MotionAndContactCommandsAreTheRegistrys) {
                              {"--from", "--input", "--mocap", "--map", "--gaps", "--frames",
                               "--frame", "--stride", "--model", "--angles", "--out"});
   ExpectFlagsAreTheRegistrys("inspect", mocap, {"--json", "--frames", "--frame", "--map"});
-  ExpectFlagsAreTheRegistrys(
-      "fk", {},
-      {"--model", "--angles", "--out", "--json", "--axes", "--frames", "--frame", "--stride"});
+  std::vector<Bound> fk;
+  Bind(fk, DhControlPointOptionFields(), {"axes", "stride"}, true);
+  ExpectFlagsAreTheRegistrys("fk", fk,
+                             {"--model", "--angles", "--out", "--json", "--frames", "--frame"});
   std::vector<Bound> torques;
   Bind(torques, ContactTorqueOptionFields(), {"fps"}, true);
   ExpectFlagsAreTheRegistrys(
@@ -273,6 +274,7 @@ TEST(CommandFlags, NewRegistrationsAcceptTheirDefaults) {
   ExpectDefaultsPassTheirChecks(StanceOptionFields());
   ExpectDefaultsPassTheirChecks(FootPlantOptionFields());
   ExpectDefaultsPassTheirChecks(SynthOptionFields());
+  ExpectDefaultsPassTheirChecks(DhControlPointOptionFields());
   StanceOptions stance;
   EXPECT_NE(StanceOptionFields().Get("floor_quantile").SetNumber(stance, 1.0), std::nullopt);
   FootPlantOptions plant;
