@@ -1,8 +1,9 @@
 // The registrations (core/option_registry.h) of the retarget floor's options that users set
-// from a flag or a file: fk's --axes and --stride, torques --fps, clearance --contact-distance and --stiffness, the
-// animator's stride (animate's and render's --stride, a manifest's animate.stride), the node
-// rates (animate's --accelerations; the data's rate, animate's and render's --fps), and the
-// feet of a retargeted motion (no flag yet: registered for the file or flag that sets them).
+// from a flag or a file: fk's --axes and --stride, torques --fps, clearance --contact-distance
+// and --stiffness, the animator's stride (animate's and render's --stride, a manifest's
+// animate.stride), the node rates (animate's --accelerations; the data's rate, animate's and
+// render's --fps), and the feet of a retargeted motion (no flag yet: registered for the file
+// or flag that sets them).
 #pragma once
 
 #include "core/option_registry.h"
