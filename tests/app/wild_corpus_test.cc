@@ -1,0 +1,118 @@
+// The wild corpus (tests/app/wild_corpus.h) through `mannequin segment --mesh X --out D` alone:
+// a representative sample per source body in CI (a few seconds), the whole corpus by hand
+// (`app_tests --gtest_also_run_disabled_tests --gtest_filter='WildCorpus*CrossProduct'`, a
+// Markdown table on stdout and in $TMPDIR), and the generator's own shapes.
+#include "tests/app/wild_corpus.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "io/mesh/load_mesh.h"
+#include "tests/support/test_support.h"
+
+namespace mannequin {
+namespace {
+
+using ::mannequin::testing::RunWildVariant;
+using ::mannequin::testing::SharedDataPath;
+using ::mannequin::testing::TempDir;
+using ::mannequin::testing::WildCrossProduct;
+using ::mannequin::testing::WildFormat;
+using ::mannequin::testing::WildFrame;
+using ::mannequin::testing::WildOutcome;
+using ::mannequin::testing::WildPose;
+using ::mannequin::testing::WildSample;
+using ::mannequin::testing::WildSource;
+using ::mannequin::testing::WildSourceAvailable;
+using ::mannequin::testing::WildTopology;
+using ::mannequin::testing::WildVariant;
+using ::mannequin::testing::WriteWildVariant;
+
+std::string Problems(const WildOutcome& o) {
+  std::string s;
+  for (const auto& p : o.problems) s += "\n  " + p;
+  return s;
+}
+
+// Issue 25's "must reach" on the sample: each variant a usable mannequin (stature 1.4-2.1 m,
+// feet +x, left +y, every joint edge one closed loop shared by its two segments) or refused
+// in one line in under a second; the rigged glb in a T-pose also aligned to CMU 131_01 frame 0
+// at RMS <= 5 mm.
+TEST(WildCorpusCli, SampleBecomesUsableMannequinsOrIsRefused) {
+  const std::string dir = TempDir("wild_corpus_sample");
+  for (const WildVariant& v : WildSample()) {
+    if (!WildSourceAvailable(v.source)) {
+      MANNEQUIN_REQUIRE_SHARED_DATA(SharedDataPath("bodies/smpl_man_tpose.obj"));
+      continue;
+    }
+    const bool align = v.source == WildSource::kGlb && v.pose == WildPose::kTPose;
+    const WildOutcome o = RunWildVariant(v, dir, align);
+    EXPECT_TRUE(o.problems.empty()) << v.Name() << Problems(o);
+    if (align) {
+      EXPECT_TRUE(o.rms_m.has_value()) << v.Name();
+    }
+  }
+}
+
+// The generator makes what it says: a decimated figure of 1-2k faces, a subdivision of 4x the
+// faces, unwelded seams that add coincident nodes, pieces and a split skin as separate parts.
+TEST(WildCorpus, VariantsHaveTheShapesTheyAreNamedFor) {
+  const std::string dir = TempDir("wild_corpus_shapes");
+  const WildSource s = WildSource::kSynthetic;
+  auto read = [&](WildTopology t, WildFormat f = WildFormat::kObj) {
+    return LoadMeshFile(WriteWildVariant({s, WildFrame{}, t, {}, f}, dir));
+  };
+  const Mesh base = read(WildTopology::kAsIs);
+  const Mesh decimated = read(WildTopology::kDecimated);
+  EXPECT_GE(decimated.polygons.size(), 1000u);
+  EXPECT_LE(decimated.polygons.size(), 2000u);
+  EXPECT_EQ(read(WildTopology::kSubdivided).polygons.size(), 4 * base.polygons.size());
+  const Mesh seams = read(WildTopology::kUnweldedSeams);
+  EXPECT_GT(seams.nodes.size(), base.nodes.size());
+  EXPECT_EQ(seams.polygons.size(), base.polygons.size());
+  EXPECT_GT(read(WildTopology::kWithPieces).polygons.size(), base.polygons.size());
+  EXPECT_GT(read(WildTopology::kSplitSkin).nodes.size(), base.nodes.size());
+}
+
+// The whole corpus, by hand: a Markdown table of every variant's outcome.
+TEST(WildCorpusCli, DISABLED_CrossProduct) {
+  const std::string dir = TempDir("wild_corpus_all");
+  const std::string table_path = dir + "/table.md";
+  std::ofstream table(table_path);
+  auto line = [&](const std::string& s) {
+    table << s << "\n";
+    std::cout << s << std::endl;
+  };
+  line(
+      "| variant | expected | exit | s | stature m | feet +x | left +y | loops | rms mm | verdict "
+      "|");
+  line("|---|---|---|---|---|---|---|---|---|---|");
+  int failures = 0, runs = 0;
+  const char* align_env = std::getenv("WILD_CORPUS_ALIGN");
+  for (const WildVariant& v : WildCrossProduct()) {
+    if (!WildSourceAvailable(v.source)) continue;
+    const bool align = align_env != nullptr && v.topology == WildTopology::kAsIs &&
+                       v.frame.units == "m" && !v.ExpectRefusal();
+    const WildOutcome o = RunWildVariant(v, dir, align);
+    ++runs;
+    char row[1200];
+    std::snprintf(row, sizeof row, "| %s | %s | %d | %.2f | %.3f | %s | %s | %s | %s | %s |",
+                  v.Name().c_str(), v.ExpectRefusal() ? "refuse" : "mannequin", o.exit_code,
+                  o.seconds, o.stature, o.feet_forward ? "y" : "-", o.left_at_plus_y ? "y" : "-",
+                  o.loops_shared ? "y" : "-",
+                  o.rms_m ? std::to_string(*o.rms_m * 1000).substr(0, 4).c_str() : "",
+                  o.problems.empty() ? "ok" : o.problems.front().substr(0, 300).c_str());
+    line(row);
+    failures += !o.problems.empty();
+  }
+  line("\n" + std::to_string(runs - failures) + " of " + std::to_string(runs) + " ok");
+  std::cout << "table: " << table_path << std::endl;
+}
+
+}  // namespace
+}  // namespace mannequin
