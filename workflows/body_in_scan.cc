@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <limits>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "body/auto_landmarks.h"
 #include "body/body_size.h"
@@ -15,16 +17,23 @@
 namespace mannequin {
 namespace {
 
-// Stature range of a standing body whose units are inferred (m, then cm, mm, dm): wide enough
-// for children and tall adults, narrow enough that two units never both fit (factor 10 apart).
+// Stature range of a standing body whose units are inferred in the common units (m, then cm,
+// mm): wide enough for children and tall adults, narrow enough that two units never both fit
+// (factor 10 apart).
 constexpr double kInferredStatureMin = 0.5, kInferredStatureMax = 2.5;  // m
 
 // The units that make the mesh's extent along `up` a standing body's stature, when nothing
-// states them (no --units, landmarks file or format): metres when its height in metres is
-// plausible, else the first of cm, mm, dm that puts it in [kInferredStatureMin,
-// kInferredStatureMax]; unset when none does (the height check of what follows says why).
+// states them (no --units, landmarks file or format). First the one unit of m, cm, mm, dm and
+// in that makes it an adult's stature (StatureRule's usual range, 1.2-2.3 m: no two of these
+// units both fit, the closest pair, in and cm, being 2.54 apart), so that an adult modelled in
+// inches (3ds Max's default) is not taken for a 0.7 m child in centimetres; else metres, cm
+// or mm in [kInferredStatureMin, kInferredStatureMax] (a child, a statuette). Decimetres and
+// inches only for an adult: a 5.1-unit game character is not a 0.51 m body in decimetres.
+// Feet are never inferred (a 4-7-unit body is as likely in a game's own units). Unset when
+// none fits (the size rule that follows says why).
 std::optional<std::string> UnitsFromHeight(const Mesh& mesh, const std::string& up,
-                                           const std::string& front, double* height_in_units) {
+                                           const std::string& front, double* height_in_units,
+                                           bool* adult) {
   const InputFrame axes = MakeInputFrame("m", up, front, ErrorLocation{"", 0, "--up/--front"});
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const auto& p : mesh.nodes) {
@@ -34,13 +43,58 @@ std::optional<std::string> UnitsFromHeight(const Mesh& mesh, const std::string& 
   }
   const double height = hi - lo;
   *height_in_units = height;
+  *adult = false;
   if (!(height > 0.0)) return std::nullopt;
-  if (height >= kInferredStatureMin && height <= kInferredStatureMax) return "m";
-  for (const char* units : {"cm", "mm", "dm"}) {
+  const StatureRule rule;
+  for (const char* units : {"m", "cm", "mm", "dm", "in"}) {
+    if (JudgeStature(height * MetresPerUnit(units), rule) == StatureVerdict::kUsual) {
+      *adult = true;
+      return units;
+    }
+  }
+  *adult = false;
+  for (const char* units : {"m", "cm", "mm"}) {
     const double metres = height * MetresPerUnit(units);
     if (metres >= kInferredStatureMin && metres <= kInferredStatureMax) return units;
   }
   return std::nullopt;
+}
+
+// Units nobody stated (an OBJ from many tools is in cm, mm or inches): from the body's height,
+// a note says so. Units a format states (glTF's metres) that make the body no stature at all
+// (a glb exported in centimetres stands 175 m tall) give way to the one unit that makes it an
+// adult's, with a warning naming both. Units given by --units or a landmarks file stay.
+void InferUnits(const BodyInScanRequest& request, const LoadedMesh& loaded, bool landmark_units,
+                ChosenFrame& frame) {
+  if (!request.frame.units.empty() || landmark_units) return;
+  double height = 0.0;
+  bool adult = false;
+  const std::optional<std::string> units =
+      UnitsFromHeight(loaded.mesh, frame.up, frame.front, &height, &adult);
+  if (!units || *units == frame.units) return;
+  char line[400];
+  if (!loaded.frame.units) {
+    std::snprintf(line, sizeof line,
+                  "units: %s, from the mesh's height of %.4g units along %s (%s %.1f-%.1f m "
+                  "tall; --units overrides)",
+                  units->c_str(), height, frame.up.c_str(), adult ? "an adult is" : "a body is",
+                  adult ? StatureRule{}.usual_min : kInferredStatureMin,
+                  adult ? StatureRule{}.usual_max : kInferredStatureMax);
+    frame.units = *units;
+    frame.notes.push_back(line);
+    return;
+  }
+  const double declared = height * MetresPerUnit(*loaded.frame.units);
+  if (!adult || JudgeStature(declared) != StatureVerdict::kImplausible) return;
+  std::snprintf(line, sizeof line,
+                "%s states units %s, which make the body %.3g m tall; units %s instead, from its "
+                "height of %.4g units along %s (an adult's stature; --units overrides)",
+                loaded.frame.source.c_str(), loaded.frame.units->c_str(), declared, units->c_str(),
+                height, frame.up.c_str());
+  frame.units = *units;
+  // The note that the format's units were taken no longer holds.
+  std::erase_if(frame.notes, [](const std::string& n) { return n.starts_with("units: "); });
+  frame.warnings.push_back(line);
 }
 
 // The landmarks of a body scaled by `scale` about the origin (plane normals keep their
@@ -136,22 +190,7 @@ BodyInScan LoadBodyInScan(const BodyInScanRequest& request) {
   if (!shape) {
     out.frame.notes.push_back("axes: the body's shape does not tell them (" + shape_why + ")");
   }
-  // Units nobody stated: from the body's height (an OBJ from many tools is in cm or mm).
-  if (request.frame.units.empty() && !(found && source.units) && !loaded.frame.units) {
-    double height = 0.0;
-    const std::optional<std::string> units =
-        UnitsFromHeight(loaded.mesh, out.frame.up, out.frame.front, &height);
-    if (units && *units != out.frame.units) {
-      char note[200];
-      std::snprintf(note, sizeof note,
-                    "units: %s, from the mesh's height of %.4g units along %s (a standing body "
-                    "is %.1f-%.1f m tall; --units overrides)",
-                    units->c_str(), height, out.frame.up.c_str(), kInferredStatureMin,
-                    kInferredStatureMax);
-      out.frame.units = *units;
-      out.frame.notes.push_back(note);
-    }
-  }
+  InferUnits(request, loaded, found && source.units, out.frame);
   const ChosenFrame& frame = out.frame;
   const InputFrame mesh_frame =
       MakeInputFrame(frame.units, frame.up, frame.front, ErrorLocation{"", 0, "--up/--front"});

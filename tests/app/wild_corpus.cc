@@ -1037,7 +1037,7 @@ std::vector<WildVariant> WildSample() {
   using F = WildFrame;
   return {
       {WildSource::kSynthetic,
-       F{"m", "z", "-y"},
+       F{"in", "z", "-y"},
        WildTopology::kUnweldedSeams,
        {},
        WildFormat::kGlb},
@@ -1052,6 +1052,7 @@ std::vector<WildVariant> WildSample() {
       {WildSource::kSmpl, F{"m", "z", "y"}, WildTopology::kDecimated, {}, WildFormat::kPly},
       {WildSource::kMakeHuman, F{"cm", "-y", "z"}, WildTopology::kDecimated, {}, WildFormat::kObj},
       {WildSource::kSmpl, F{}, {}, {}, WildFormat::kObj, WildRefusal::kOpenShell},
+      {WildSource::kGlb, F{"game", "z", "x"}, {}, {}, WildFormat::kPly},
   };
 }
 

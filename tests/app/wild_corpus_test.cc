@@ -59,6 +59,34 @@ TEST(WildCorpusCli, SampleBecomesUsableMannequinsOrIsRefused) {
   }
 }
 
+// Units nobody states are the ones that make the body an adult first: an OBJ 68.9 units tall is
+// an adult in inches, not a 0.69 m child in centimetres; a glb 175 units tall (glTF states
+// metres) is one in centimetres, with a warning; a game character 5.1 units tall is no 0.51 m
+// body in decimetres but refused, asking for its height.
+TEST(WildCorpusCli, UnitsNobodyStatesAreTheOnesThatMakeAnAdult) {
+  const std::string dir = TempDir("wild_corpus_units");
+  const WildSource s = WildSource::kSynthetic;
+  WildOutcome o =
+      RunWildVariant({s, WildFrame{"in", "y", "z"}, {}, {}, WildFormat::kObj}, dir, false);
+  EXPECT_TRUE(o.problems.empty()) << Problems(o);
+  EXPECT_NEAR(o.stature, 1.75, 0.01);
+  EXPECT_NE(o.err.find("units: in, from the mesh's height of 68.9 units along y (an adult is"),
+            std::string::npos)
+      << o.err;
+  o = RunWildVariant({s, WildFrame{"cm", "z", "x"}, {}, {}, WildFormat::kGlb}, dir, false);
+  EXPECT_TRUE(o.problems.empty()) << Problems(o);
+  EXPECT_NEAR(o.stature, 1.75, 0.01);
+  EXPECT_NE(o.err.find("warning: glTF 2.0"), std::string::npos) << o.err;
+  EXPECT_EQ(o.err.find("units: m ("), std::string::npos) << o.err;  // no note left saying m
+  EXPECT_NE(o.err.find("states units m, which make the body 175 m tall; units cm instead"),
+            std::string::npos)
+      << o.err;
+  o = RunWildVariant({s, WildFrame{"game", "y", "z"}, {}, {}, WildFormat::kObj}, dir, false);
+  EXPECT_TRUE(o.problems.empty()) << Problems(o);  // refused in one line, in under a second
+  EXPECT_NE(o.err.find("5.1 m tall in units m along up y"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("--height H"), std::string::npos) << o.err;
+}
+
 // The generator makes what it says: a decimated figure of 1-2k faces, a subdivision of 4x the
 // faces, unwelded seams that add coincident nodes, pieces and a split skin as separate parts.
 TEST(WildCorpus, VariantsHaveTheShapesTheyAreNamedFor) {
