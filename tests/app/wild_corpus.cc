@@ -793,6 +793,8 @@ void WriteParts(const std::string& path, WildFormat format, const std::vector<Na
 std::string FrameName(const WildFrame& f) {
   std::string s = f.units + ".up" + f.up + ".front" + f.front;
   if (f.mirrored) s += ".mirrored";
+  if (f.yaw_deg != 0.0) s += ".yaw" + Number(f.yaw_deg);
+  if (!f.offset.isZero()) s += ".offset";
   return s;
 }
 
@@ -874,8 +876,13 @@ std::string WriteWildVariant(const WildVariant& v, const std::string& dir) {
       break;
   }
   const double units_per_metre = UnitsPerMetre(v.frame.units, e.Height());
-  const Matrix3d file_from_scan = FileFromScan(v.frame);
-  for (NamedMesh& part : parts) part.mesh = Transformed(part.mesh, file_from_scan, units_per_metre);
+  const Matrix3d file_from_scan =
+      FileFromScan(v.frame) *
+      Eigen::AngleAxisd(v.frame.yaw_deg * std::numbers::pi / 180.0, Vector3d::UnitZ())
+          .toRotationMatrix();
+  for (NamedMesh& part : parts) {
+    part.mesh = Transformed(Moved(part.mesh, v.frame.offset), file_from_scan, units_per_metre);
+  }
   std::filesystem::create_directories(dir);
   const std::string path = dir + "/" + v.Name();
   // Game units are a unit nobody states: Collada's <unit> then says metres.
@@ -933,11 +940,14 @@ void Judge(const std::string& out, WildOutcome& o) {
     o.feet_forward &= mean.x() > scan.centroid[kAnkleJoints[side]].x();
   }
   if (!o.feet_forward) o.problems.push_back("a foot does not point +x");
+  // Left of the body's middle (the mean of its joints: a scan may lie far from the origin).
+  double middle = 0.0;
+  for (const auto& c : scan.centroid) middle += c.y() / kJointCount;
   o.left_at_plus_y = true;
   for (int j = 0; j < kJointCount; ++j) {
     const std::string name(kJoints[j].name);
-    if (name.starts_with("left_")) o.left_at_plus_y &= scan.centroid[j].y() > 0.0;
-    if (name.starts_with("right_")) o.left_at_plus_y &= scan.centroid[j].y() < 0.0;
+    if (name.starts_with("left_")) o.left_at_plus_y &= scan.centroid[j].y() > middle;
+    if (name.starts_with("right_")) o.left_at_plus_y &= scan.centroid[j].y() < middle;
   }
   if (!o.left_at_plus_y) o.problems.push_back("left joints not all at +y");
   o.loops_shared = LoopsShared(segments, scan);
@@ -946,7 +956,8 @@ void Judge(const std::string& out, WildOutcome& o) {
 
 }  // namespace
 
-WildOutcome RunWildVariant(const WildVariant& v, const std::string& dir, bool align) {
+WildOutcome RunWildVariant(const WildVariant& v, const std::string& dir, bool align,
+                           bool round_trip) {
   WildOutcome o;
   const std::string path = WriteWildVariant(v, dir);
   const std::string out = dir + "/" + v.Name() + ".out";
@@ -988,6 +999,24 @@ WildOutcome RunWildVariant(const WildVariant& v, const std::string& dir, bool al
       if (*o.rms_m > 0.005) o.problems.push_back("align RMS " + Number(*o.rms_m) + " m > 5 mm");
     }
   }
+  if (round_trip && o.loaded) {
+    // landmarks -> (an edit) -> segment --landmarks: the file segment reads back gives a
+    // mannequin as usable, of the same stature.
+    const std::string yaml = out + ".landmarks.yaml", again = out + ".again";
+    const CliResult l = RunCli({"landmarks", "--mesh", path, "--out", yaml});
+    const CliResult s =
+        l.exit_code == 0 ? RunCli({"segment", "--mesh", path, "--landmarks", yaml, "--out", again})
+                         : l;
+    WildOutcome second;
+    if (s.exit_code == 0) Judge(again, second);
+    if (s.exit_code != 0) {
+      second.problems.push_back("exit " + std::to_string(s.exit_code) + ": " + s.err);
+    } else if (std::abs(second.stature - o.stature) > 1e-3) {
+      second.problems.push_back("stature " + Number(second.stature) + " m, not " +
+                                Number(o.stature));
+    }
+    for (const auto& p : second.problems) o.problems.push_back("round trip: " + p);
+  }
   if (!o.problems.empty()) o.first_line = o.problems.front();
   return o;
 }
@@ -1009,6 +1038,9 @@ std::vector<WildFrame> Frames() {
     out.push_back({"m", up, front});
   out.push_back({"m", "y", "z", true});
   out.push_back({"cm", "z", "-y", true});
+  out.push_back({"m", "y", "z", false, 20.0});
+  out.push_back({"m", "z", "x", false, -30.0});
+  out.push_back({"mm", "z", "x", false, 0.0, Vector3d(2.5, -4.0, 0.8)});
   return out;
 }
 
@@ -1028,6 +1060,22 @@ std::vector<WildVariant> WildCrossProduct() {
       if (source == WildSource::kGlb) out.push_back({source, {}, {}, WildPose::kTPose, format});
       out.push_back({source, {}, {}, {}, format, WildRefusal::kOpenShell});
       out.push_back({source, {}, {}, {}, format, WildRefusal::kDress});
+    }
+    // Changes together (a frame, a topology, a pose, a format each), as files combine them.
+    const std::vector<WildFrame> frames = Frames();
+    constexpr WildTopology kTopologies[] = {
+        WildTopology::kAsIs,      WildTopology::kTriangulated, WildTopology::kUnweldedSeams,
+        WildTopology::kDecimated, WildTopology::kSubdivided,   WildTopology::kWithPieces,
+        WildTopology::kSplitSkin};
+    const int s = static_cast<int>(source);
+    for (int i = 0; i < 12; ++i) {
+      const WildPose pose = i % 3 == 0                   ? WildPose::kAsIs
+                            : i % 3 == 1                 ? WildPose::kFlexed
+                            : source == WildSource::kGlb ? WildPose::kTPose
+                                                         : WildPose::kFlexed;
+      out.push_back({source, frames[(7 * i + 3 * s) % frames.size()],
+                     kTopologies[(5 * i + s) % std::size(kTopologies)], pose,
+                     kFormats[(i + s) % std::size(kFormats)]});
     }
   }
   return out;

@@ -7,6 +7,7 @@
 // `mannequin segment --mesh X --out D` alone and judged by what issue 25 must reach.
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,12 +38,16 @@ enum class WildRefusal { kNone, kOpenShell, kDress };
 
 // How the file's coordinates relate to the body: `units` m, cm, mm, in, or "game" (the body
 // 5.1 units tall, a unit nobody states); the file axes the body's up and front lie along; a
-// mirror image (left and right swapped, the winding reversed).
+// mirror image (left and right swapped, the winding reversed); the body turned about its up
+// axis (a scan of someone standing at an angle to the scanner) and far from the origin (a
+// scanner's own coordinates).
 struct WildFrame {
   std::string units = "m";
   std::string up = "y";
   std::string front = "z";
   bool mirrored = false;
+  double yaw_deg = 0.0;                              // turned to its left about up
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // scan axes, metres
 };
 
 struct WildVariant {
@@ -78,14 +83,16 @@ struct WildOutcome {
   double stature = 0.0;               // FindScanJoints' stature of the written mannequin (m)
   bool loaded = false;                // the written directory passed align's check
   bool feet_forward = false;          // each foot's nodes in front (+x) of its ankle edge
-  bool left_at_plus_y = false;        // every left_ joint at +y, every right_ one at -y
+  bool left_at_plus_y = false;        // every left_ joint at +y of the middle, right_ at -y
   bool loops_shared = false;          // every joint edge one closed loop shared by its two segments
   std::optional<double> rms_m;        // align's RMS when run
   std::vector<std::string> problems;  // what falls short of issue 25's "must reach"
 };
 
-// Segments the variant (written into `dir`) and judges it; align only when `align`.
-WildOutcome RunWildVariant(const WildVariant& variant, const std::string& dir, bool align);
+// Segments the variant (written into `dir`) and judges it; align only when `align`; with
+// `round_trip`, `landmarks` writes the estimate and `segment --landmarks` reads it back.
+WildOutcome RunWildVariant(const WildVariant& variant, const std::string& dir, bool align,
+                           bool round_trip = false);
 
 // The representative sample the CI test runs (a few seconds) and the corpus run by hand (every
 // source x format with each single change from the base frame, plus the refusals).
