@@ -1,8 +1,11 @@
 #include "workflows/body_in_scan.h"
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <vector>
@@ -167,6 +170,83 @@ AutoLandmarks EstimateLandmarksSayingTheAxesWarnings(const Mesh& mesh, const Cho
   }
 }
 
+// A body standing at an angle to the file's axes (a scan of someone turned to the scanner, the
+// axes snapped to the nearest signed ones) is estimated turned about the vertical to face +x,
+// as EstimateLandmarks reads left and right along y; the landmarks are turned back. Its
+// left-right axis is the widest horizontal direction between the hips and the shoulders (0.55
+// to 0.85 of the height: arms held out, shoulders (~0.4 m) wider than the chest is deep (~0.25
+// m) even with the arms down), trusted when the spread along it is at least
+// kMinHeadingSpreadRatio times the spread across it (standard deviations) and turned only when
+// it lies more than kMinHeadingTurnDeg off y. Axes snapped to the nearest signed ones leave a
+// turned body at most 45 deg off: further off, the front was read along the wrong axis (the
+// defaults deciding), which the estimate then refuses.
+constexpr double kMinHeadingSpreadRatio = 1.5, kMinHeadingTurnDeg = 2.0, kMaxHeadingTurnDeg = 45.0;
+
+// Degrees about +z from y to the body's left-right axis, in (-90, 90]; unset when not clear.
+std::optional<double> LateralAxisOffY(const Mesh& mesh) {
+  const double height = HeightAlongZ(mesh);
+  double lo = std::numeric_limits<double>::infinity();
+  for (const auto& p : mesh.nodes) lo = std::min(lo, p.z());
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d second = Eigen::Matrix2d::Zero();
+  int n = 0;
+  for (const auto& p : mesh.nodes) {
+    if (p.z() < lo + 0.55 * height || p.z() > lo + 0.85 * height) continue;
+    const Eigen::Vector2d q = p.head<2>();
+    mean += q;
+    second += q * q.transpose();
+    ++n;
+  }
+  if (n < 10) return std::nullopt;
+  mean /= n;
+  const Eigen::Matrix2d covariance = second / n - mean * mean.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(covariance);
+  const Eigen::Vector2d spread = eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  if (!(spread(1) >= kMinHeadingSpreadRatio * spread(0))) return std::nullopt;
+  Eigen::Vector2d lateral = eigen.eigenvectors().col(1);
+  if (lateral.y() < 0.0) lateral = -lateral;
+  return std::atan2(-lateral.x(), lateral.y()) * 180.0 / std::numbers::pi;
+}
+
+// EstimateLandmarksSayingTheAxesWarnings on the body turned to face +x when it stands at an
+// angle (a note says by how much), the landmarks turned back into the mesh's frame.
+AutoLandmarks EstimateLandmarksFacingX(const Mesh& mesh, const ChosenFrame& frame) {
+  const std::optional<double> off = LateralAxisOffY(mesh);
+  if (!off || std::abs(*off) <= kMinHeadingTurnDeg || std::abs(*off) >= kMaxHeadingTurnDeg) {
+    return EstimateLandmarksSayingTheAxesWarnings(mesh, frame);
+  }
+  double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
+  for (const auto& p : mesh.nodes) {
+    x_lo = std::min(x_lo, p.x()), x_hi = std::max(x_hi, p.x());
+    y_lo = std::min(y_lo, p.y()), y_hi = std::max(y_hi, p.y());
+  }
+  const Eigen::Vector3d centre(0.5 * (x_lo + x_hi), 0.5 * (y_lo + y_hi), 0.0);
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(-*off * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ())
+          .toRotationMatrix();
+  Mesh turned = mesh;
+  for (auto& p : turned.nodes) p = centre + turn * (p - centre);
+  AutoLandmarks estimated = EstimateLandmarksSayingTheAxesWarnings(turned, frame);
+  const Eigen::Matrix3d back = turn.transpose();
+  JointLandmarks& l = estimated.landmarks;
+  for (auto& c : l.centres) {
+    if (c) *c = centre + back * (*c - centre);
+  }
+  if (l.head_top) *l.head_top = centre + back * (*l.head_top - centre);
+  for (auto* normals : {&l.normals, &l.back_normals}) {
+    for (auto& v : *normals) {
+      if (v) *v = back * *v;
+    }
+  }
+  char note[200];
+  std::snprintf(note, sizeof note,
+                "heading: the body stands %.1f deg off the axes (its shoulders and arms span that "
+                "way); its joints were estimated with it turned to face front",
+                *off);
+  estimated.notes.insert(estimated.notes.begin(), note);
+  return estimated;
+}
+
 }  // namespace
 
 BodyInScan LoadBodyInScan(const BodyInScanRequest& request) {
@@ -213,7 +293,7 @@ BodyInScan LoadBodyInScan(const BodyInScanRequest& request) {
   for (const auto& n : frame.notes) out.notes.push_back(n);
   for (const auto& w : frame.warnings) out.notes.push_back("warning: " + w);
   if (!found) {
-    const AutoLandmarks estimated = EstimateLandmarksSayingTheAxesWarnings(out.mesh, frame);
+    const AutoLandmarks estimated = EstimateLandmarksFacingX(out.mesh, frame);
     out.landmarks = estimated.landmarks;
     out.notes.push_back(estimate ? std::string(kEstimateNote) +
                                        " joint centres estimated from the mesh's shape (a skin, "

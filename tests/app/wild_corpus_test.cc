@@ -87,6 +87,23 @@ TEST(WildCorpusCli, UnitsNobodyStatesAreTheOnesThatMakeAnAdult) {
   EXPECT_NE(o.err.find("--height H"), std::string::npos) << o.err;
 }
 
+// A scan of someone standing at an angle to the scanner: MakeHuman (A-pose) turned 20 deg about
+// up is estimated turned to face front (its hands were "only 40.8 cm from the median plane"
+// before), its landmarks turned back: a usable mannequin in the file's own frame.
+TEST(WildCorpusCli, BodyTurnedToTheScannerIsEstimatedFacingFront) {
+  if (!WildSourceAvailable(WildSource::kMakeHuman)) {
+    MANNEQUIN_REQUIRE_SHARED_DATA(SharedDataPath("makehuman/base.obj"));
+    return;
+  }
+  const std::string dir = TempDir("wild_corpus_heading");
+  const WildOutcome o = RunWildVariant(
+      {WildSource::kMakeHuman, WildFrame{"m", "y", "z", false, 20.0}, {}, {}, WildFormat::kObj},
+      dir, false);
+  EXPECT_TRUE(o.problems.empty()) << Problems(o);
+  EXPECT_NE(o.err.find("heading: the body stands 20.0 deg off the axes"), std::string::npos)
+      << o.err;
+}
+
 // The generator makes what it says: a decimated figure of 1-2k faces, a subdivision of 4x the
 // faces, unwelded seams that add coincident nodes, pieces and a split skin as separate parts.
 TEST(WildCorpus, VariantsHaveTheShapesTheyAreNamedFor) {
@@ -121,12 +138,18 @@ TEST(WildCorpusCli, DISABLED_CrossProduct) {
       "|");
   line("|---|---|---|---|---|---|---|---|---|---|");
   int failures = 0, runs = 0;
+  // WILD_CORPUS_ALIGN=1: align the metre variants as they are; WILD_CORPUS_ROUND_TRIP=1: the
+  // landmarks -> segment --landmarks round trip on every variant; WILD_CORPUS_ONLY=text: only
+  // the variants whose name contains it.
   const char* align_env = std::getenv("WILD_CORPUS_ALIGN");
+  const bool round_trip = std::getenv("WILD_CORPUS_ROUND_TRIP") != nullptr;
+  const char* only = std::getenv("WILD_CORPUS_ONLY");  // only the variants whose name has it
   for (const WildVariant& v : WildCrossProduct()) {
     if (!WildSourceAvailable(v.source)) continue;
+    if (only != nullptr && v.Name().find(only) == std::string::npos) continue;
     const bool align = align_env != nullptr && v.topology == WildTopology::kAsIs &&
                        v.frame.units == "m" && !v.ExpectRefusal();
-    const WildOutcome o = RunWildVariant(v, dir, align);
+    const WildOutcome o = RunWildVariant(v, dir, align, round_trip);
     ++runs;
     char row[1200];
     std::snprintf(row, sizeof row, "| %s | %s | %d | %.2f | %.3f | %s | %s | %s | %s | %s |",
