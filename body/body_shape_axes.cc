@@ -128,6 +128,14 @@ std::optional<BodyShapeAxes> AxesFromBodyShape(const Mesh& mesh, std::string* wh
     axes.height = e;
     found.push_back(axes);
   }
+  // Turned at an angle to the axes, an A-pose body can look like its length along a horizontal
+  // axis too (a hand at one end, the other hand beside a foot at the other): its stature
+  // exceeds the span of its lowered arms, so the longest axis by a clear margin is its length
+  // (a T-pose's span about equals the stature: a tie stays undecided).
+  constexpr double kClearlyLonger = 1.15;
+  std::sort(found.begin(), found.end(),
+            [](const BodyShapeAxes& a, const BodyShapeAxes& b) { return a.height > b.height; });
+  if (found.size() > 1 && found[0].height >= kClearlyLonger * found[1].height) found.resize(1);
   if (found.size() != 1) {
     if (why) {
       *why = found.empty() ? "no axis has two legs at one end and a head at the other"

@@ -104,6 +104,22 @@ TEST(WildCorpusCli, BodyTurnedToTheScannerIsEstimatedFacingFront) {
       << o.err;
 }
 
+// Turned 30 deg with +Z up in a glb (glTF says +Y), the A-pose body looked like its length along
+// a horizontal axis as well ("more than one axis looks like the body's length"): the longest
+// by a clear margin is its length, so up is read from the body and the format's +Y overruled.
+TEST(WildCorpusCli, TurnedAPoseBodyIsTallerThanItsArmsSpan) {
+  if (!WildSourceAvailable(WildSource::kMakeHuman)) {
+    MANNEQUIN_REQUIRE_SHARED_DATA(SharedDataPath("makehuman/base.obj"));
+    return;
+  }
+  const std::string dir = TempDir("wild_corpus_turned_length");
+  const WildOutcome o = RunWildVariant(
+      {WildSource::kMakeHuman, WildFrame{"m", "z", "x", false, -30.0}, {}, {}, WildFormat::kGlb},
+      dir, false);
+  EXPECT_TRUE(o.problems.empty()) << Problems(o);
+  EXPECT_NE(o.err.find("up z from the body's shape"), std::string::npos) << o.err;
+}
+
 // The generator makes what it says: a decimated figure of 1-2k faces, a subdivision of 4x the
 // faces, unwelded seams that add coincident nodes, pieces and a split skin as separate parts.
 TEST(WildCorpus, VariantsHaveTheShapesTheyAreNamedFor) {
