@@ -112,6 +112,13 @@ LoadedMesh LoadBodyMesh(const std::string& path, const BodyMeshOptions& options)
                            std::to_string(repair.first_side_node_a) + "-" +
                            std::to_string(repair.first_side_node_b) + ")");
   }
+  if (repair.remaining_non_manifold > 0) {
+    loaded.notes.push_back(
+        path + ": " + std::to_string(repair.remaining_non_manifold) +
+        " sides are used by more than two polygons and have none to peel (a non-manifold "
+        "surface, e.g. pinched by vertex-clustering decimation): a cut through one leaves an "
+        "open edge, which segment refuses naming the segment");
+  }
   std::vector<MeshPart> parts = SplitConnectedParts(welded.mesh);
   const std::size_t skin = ChooseSkin(parts, options);
   std::rotate(parts.begin(), parts.begin() + static_cast<std::ptrdiff_t>(skin),

@@ -120,6 +120,24 @@ TEST(WildCorpusCli, TurnedAPoseBodyIsTallerThanItsArmsSpan) {
   EXPECT_NE(o.err.find("up z from the body's shape"), std::string::npos) << o.err;
 }
 
+// A vertex-clustered MakeHuman (1-2k faces, pinched into sides used by three to six polygons)
+// cannot be cut into segments align accepts: the refusal follows a note saying why.
+TEST(WildCorpusCli, NonManifoldSurfaceIsNamedBeforeTheCutIsRefused) {
+  if (!WildSourceAvailable(WildSource::kMakeHuman)) {
+    MANNEQUIN_REQUIRE_SHARED_DATA(SharedDataPath("makehuman/base.obj"));
+    return;
+  }
+  const std::string dir = TempDir("wild_corpus_clustered");
+  const WildOutcome o = RunWildVariant(
+      {WildSource::kMakeHuman, WildFrame{}, WildTopology::kClustered, {}, WildFormat::kObj}, dir,
+      false);
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_NE(o.err.find("sides are used by more than two polygons and have none to peel"),
+            std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find("an edge is not one closed loop"), std::string::npos) << o.err;
+}
+
 // The generator makes what it says: a decimated figure of 1-2k faces, a subdivision of 4x the
 // faces, unwelded seams that add coincident nodes, pieces and a split skin as separate parts.
 TEST(WildCorpus, VariantsHaveTheShapesTheyAreNamedFor) {
