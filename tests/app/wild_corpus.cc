@@ -293,6 +293,10 @@ const char* TopologyName(WildTopology t) {
       return "pieces";
     case WildTopology::kSplitSkin:
       return "split";
+    case WildTopology::kHairCards:
+      return "hair";
+    case WildTopology::kDirty:
+      return "dirty";
   }
   return "?";
 }
@@ -593,6 +597,42 @@ std::vector<NamedMesh> SplitSkin(const Mesh& skin) {
           {"head", Filtered(skin, above)}};
 }
 
+// Hair cards: 60 open quads 4 % of the stature long hanging from the crown and the back of the
+// head, through the skin.
+Mesh HairCards(const Mesh& skin) {
+  const Extent e = ExtentOf(skin);
+  const double h = e.Height();
+  const Vector3d crown(0.5 * (e.lo.x() + e.hi.x()), 0.5 * (e.lo.y() + e.hi.y()), e.hi.z());
+  Mesh out;
+  for (int i = 0; i < 60; ++i) {
+    const double a = 2.0 * std::numbers::pi * i / 60.0;
+    const Vector3d root = crown + 0.05 * h * Vector3d(0.8 * std::cos(a), std::sin(a), -0.3);
+    const Vector3d across = 0.01 * h * Vector3d(-std::sin(a), std::cos(a), 0.0);
+    const Vector3d down(0.0, 0.0, -0.04 * h);
+    const int n = static_cast<int>(out.nodes.size());
+    out.nodes.insert(out.nodes.end(), {root, root + across, root + across + down, root + down});
+    out.polygons.push_back(Polygon::Quad(n, n + 1, n + 2, n + 3));
+  }
+  out.NumberNodesSequentially();
+  return out;
+}
+
+// A scan's flaws: every 50th face repeated, every 37th wound the other way, and a degenerate
+// triangle (two corners the same node) after every 61st.
+Mesh Dirty(const Mesh& mesh) {
+  Mesh out = mesh;
+  out.polygons.clear();
+  for (std::size_t i = 0; i < mesh.polygons.size(); ++i) {
+    Polygon p = mesh.polygons[i];
+    if (i % 37 == 0) std::reverse(p.nodes.begin(), p.nodes.begin() + p.size);
+    if (p.size == 3) p.nodes[3] = p.nodes[2];
+    out.polygons.push_back(p);
+    if (i % 50 == 0) out.polygons.push_back(p);
+    if (i % 61 == 0) out.polygons.push_back(Polygon::Triangle(p.nodes[0], p.nodes[1], p.nodes[1]));
+  }
+  return out;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Pose.
 
@@ -874,6 +914,12 @@ std::string WriteWildVariant(const WildVariant& v, const std::string& dir) {
     case WildTopology::kSplitSkin:
       parts = SplitSkin(body);
       break;
+    case WildTopology::kHairCards:
+      parts = {{"body", body}, {"hair", HairCards(body)}};
+      break;
+    case WildTopology::kDirty:
+      parts = {{"body", Dirty(body)}};
+      break;
   }
   const double units_per_metre = UnitsPerMetre(v.frame.units, e.Height());
   const Matrix3d file_from_scan =
@@ -1054,7 +1100,7 @@ std::vector<WildVariant> WildCrossProduct() {
       for (WildTopology t :
            {WildTopology::kTriangulated, WildTopology::kUnweldedSeams, WildTopology::kDecimated,
             WildTopology::kClustered, WildTopology::kSubdivided, WildTopology::kWithPieces,
-            WildTopology::kSplitSkin})
+            WildTopology::kSplitSkin, WildTopology::kHairCards, WildTopology::kDirty})
         out.push_back({source, {}, t, {}, format});
       out.push_back({source, {}, {}, WildPose::kFlexed, format});
       if (source == WildSource::kGlb) out.push_back({source, {}, {}, WildPose::kTPose, format});

@@ -27,6 +27,8 @@ enum class WildTopology {
   kSubdivided,     // one linear subdivision (4 faces per face)
   kWithPieces,     // separate eyes, teeth and nails beside the skin
   kSplitSkin,      // the skin as two parts (head, body) meeting at a seam at the neck
+  kHairCards,      // open quads (hair cards) around the head beside the skin
+  kDirty,          // a scan's flaws: faces repeated, some wound the other way, degenerate ones
 };
 enum class WildPose {
   kAsIs,
