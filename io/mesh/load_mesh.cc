@@ -65,6 +65,13 @@ LoadedMesh LoadMeshFileWithNotes(const std::string& path, const MeshLoadOptions&
                            " faces with more than 4 nodes were split into " +
                            std::to_string(report.triangles_added) + " triangles (fan)");
   }
+  if (report.collapsed_faces > 0 || report.dropped_faces > 0) {
+    loaded.notes.push_back(path + ": " + std::to_string(report.collapsed_faces) +
+                           " faces naming a vertex twice in a row kept with the repeat folded "
+                           "away, " +
+                           std::to_string(report.dropped_faces) +
+                           " left with fewer than 3 distinct nodes dropped");
+  }
   return loaded;
 }
 

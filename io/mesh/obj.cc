@@ -213,20 +213,23 @@ class ObjParser {
     corners_.clear();
     for (std::size_t k = 1; k <= n; ++k) corners_.push_back(ReadCorner(k));
     if (!selected_) return;
+    const std::size_t distinct = FoldRepeatedCorners(corners_, rep_);
+    if (distinct == 0) return;
     sorted_.assign(corners_.begin(), corners_.end());
     std::sort(sorted_.begin(), sorted_.end());
     const auto repeat = std::adjacent_find(sorted_.begin(), sorted_.end());
     if (repeat != sorted_.end()) {
       in_.Fail(face, "repeats vertex " + std::to_string(*repeat + 1) +
-                         " (a polygon must have distinct nodes)");
+                         " apart (a polygon must have distinct nodes)");
     }
-    if (n == 3) {
+    const std::size_t n_kept = corners_.size();
+    if (n_kept == 3) {
       polygons_.push_back(Polygon::Triangle(corners_[0], corners_[1], corners_[2]));
-    } else if (n == 4) {
+    } else if (n_kept == 4) {
       polygons_.push_back(Polygon::Quad(corners_[0], corners_[1], corners_[2], corners_[3]));
     } else {
       ++rep_.triangulated_faces;
-      for (std::size_t k = 1; k + 1 < n; ++k) {
+      for (std::size_t k = 1; k + 1 < n_kept; ++k) {
         polygons_.push_back(Polygon::Triangle(corners_[0], corners_[k], corners_[k + 1]));
         ++rep_.triangles_added;
       }

@@ -5,7 +5,10 @@
 // unknown statements are errors. Face corners may be `v`, `v/vt`, `v//vn` or `v/vt/vn`, with
 // negative (relative) indices; every index must refer to an element defined before it. Faces
 // with more than 4 nodes are triangulated as a fan from their first node (this keeps the
-// boundary sides, hence the edge loops, unchanged) and counted in MeshReadReport.
+// boundary sides, hence the edge loops, unchanged) and counted in MeshReadReport. A face
+// naming a vertex twice in a row (`f 1 2 2 3`, a scan's degenerate face) has the repeat folded
+// away, or is dropped when fewer than 3 distinct nodes remain (counted there too); a repeat
+// further apart (`f 1 2 1 3`) is an error.
 //
 // With a group, only faces inside that `g` group (a face belongs to every name on the last
 // `g` line) or `o` object are read, and only the nodes those faces use, renumbered 0..k-1 in

@@ -262,13 +262,20 @@ class FaceBuilder {
                         std::to_string(vertex_count_) + " vertices (0-based)");
       }
     }
-    sorted_.assign(nodes.begin(), nodes.end());
+    kept_.assign(nodes.begin(), nodes.end());
+    if (FoldRepeatedCorners(kept_, report_) == 0) return;
+    sorted_.assign(kept_.begin(), kept_.end());
     std::sort(sorted_.begin(), sorted_.end());
     const auto repeat = std::adjacent_find(sorted_.begin(), sorted_.end());
     if (repeat != sorted_.end()) {
       fail(field, "repeats vertex index " + std::to_string(*repeat) +
-                      " (a polygon must have distinct nodes)");
+                      " apart (a polygon must have distinct nodes)");
     }
+    AddPolygon(kept_);
+  }
+
+ private:
+  void AddPolygon(const std::vector<long long>& nodes) {
     const auto i = [&](std::size_t k) { return static_cast<int>(nodes[k]); };
     if (nodes.size() == 3) {
       mesh_.polygons.push_back(Polygon::Triangle(i(0), i(1), i(2)));
@@ -287,7 +294,7 @@ class FaceBuilder {
   long long vertex_count_;
   Mesh& mesh_;
   MeshReadReport& report_;
-  std::vector<long long> sorted_;
+  std::vector<long long> kept_, sorted_;
 };
 
 void ParseAscii(const std::string& name, MappedText data, const Header& h, const Layout& l,

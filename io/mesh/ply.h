@@ -5,7 +5,9 @@
 // element `face` with a list property `vertex_indices` (or `vertex_index`) of integers; any
 // other element or property is read and skipped. Faces with more than 4 nodes are
 // triangulated as a fan from their first node (the boundary sides stay the same) and counted
-// in MeshReadReport. Errors name the header or data line (ascii) or the byte offset (binary).
+// in MeshReadReport, as are faces naming a vertex twice in a row (the repeat folded away; the
+// face dropped when fewer than 3 distinct nodes remain; a repeat further apart is an error). Errors
+// name the header or data line (ascii) or the byte offset (binary).
 #pragma once
 
 #include <string>

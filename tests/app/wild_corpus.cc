@@ -1146,6 +1146,7 @@ std::vector<WildVariant> WildSample() {
       {WildSource::kSmpl, F{"m", "z", "y"}, WildTopology::kDecimated, {}, WildFormat::kPly},
       {WildSource::kMakeHuman, F{"cm", "-y", "z"}, WildTopology::kDecimated, {}, WildFormat::kObj},
       {WildSource::kSmpl, F{}, {}, {}, WildFormat::kObj, WildRefusal::kOpenShell},
+      {WildSource::kSynthetic, F{"cm", "z", "x"}, WildTopology::kDirty, {}, WildFormat::kPly},
       {WildSource::kGlb, F{"game", "z", "x"}, {}, {}, WildFormat::kPly},
   };
 }

@@ -123,6 +123,23 @@ TEST(Obj, TriangulatesLargerFacesAsAFanAndSaysSo) {
   EXPECT_EQ(loops.loops[0].nodes.size(), 5u);
 }
 
+// A scan's or a decimator's degenerate faces: a vertex named twice in a row is folded away
+// (a quad becomes a triangle, also across the wrap), a face left with two nodes is dropped,
+// each counted; a repeat further apart (a bow tie) is still refused.
+TEST(Obj, FoldsFacesNamingAVertexTwiceInARowAndSaysSo) {
+  MeshReadReport report;
+  const Mesh mesh = ParseObj(
+      "d.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 2 3\nf 1 3 4 1\nf 2 2 3\nf 1 2 3 4\n", "",
+      &report);
+  ASSERT_EQ(mesh.polygons.size(), 3u);
+  EXPECT_EQ(mesh.polygons[0].size, 3);
+  EXPECT_EQ(mesh.polygons[1].size, 3);
+  EXPECT_EQ(mesh.polygons[2].size, 4);
+  EXPECT_EQ(report.collapsed_faces, 2);
+  EXPECT_EQ(report.dropped_faces, 1);
+  EXPECT_THROW(ParseObj("b.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 1 3\n"), Error);
+}
+
 TEST(Obj, AcceptsCrlfTabsAndCommentsAfterStatements) {
   const Mesh mesh = ParseObj("c.obj", "v\t0 0 0\r\nv 1 0 0 # x\r\nv 0 1 0\r\n\r\nf 1 2 3\r\n");
   ASSERT_EQ(mesh.nodes.size(), 3u);

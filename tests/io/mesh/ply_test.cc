@@ -126,5 +126,19 @@ TEST(Ply, TriangulatesLargerFacesAsAFanAndSaysSo) {
   EXPECT_EQ(report.triangles_added, 3);
 }
 
+// As OBJ: a vertex named twice in a row is folded away, a face left with two nodes dropped.
+TEST(Ply, FoldsFacesNamingAVertexTwiceInARowAndSaysSo) {
+  const std::string text =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\n"
+      "property double z\nelement face 3\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 1 2\n3 2 2 3\n4 0 1 2 3\n";
+  MeshReadReport report;
+  const Mesh mesh = ParsePly("d.ply", text, &report);
+  ASSERT_EQ(mesh.polygons.size(), 2u);
+  EXPECT_EQ(mesh.polygons[0].size, 3);
+  EXPECT_EQ(report.collapsed_faces, 1);
+  EXPECT_EQ(report.dropped_faces, 1);
+}
+
 }  // namespace
 }  // namespace mannequin
