@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "body/auto_landmarks.h"
+#include "body/segment_option_fields.h"
 #include "calib/scan_joints.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -107,7 +108,14 @@ void WritePicture(const std::string& png, const std::string& mesh, const Segment
 }  // namespace
 
 const OptionRegistry<SegmentRequest>& SegmentOptionFields() {
-  return MeshInputFields<SegmentRequest>();
+  static const OptionRegistry<SegmentRequest> fields = [] {
+    OptionRegistry<SegmentRequest> r;
+    RegisterMeshInputFields(r);
+    r.Include(SegmentCutOptionFields(),
+              [](SegmentRequest& q) -> SegmentOptions& { return q.segmentation; });
+    return r;
+  }();
+  return fields;
 }
 
 SegmentResult RunSegment(const SegmentRequest& request, const WorkflowLog& log) {
