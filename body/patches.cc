@@ -80,6 +80,11 @@ int WorkerCount() {
   return count;
 }
 
+// The worker ForEachIndex runs the calling thread as, -1 outside every loop. One variable for
+// every instantiation of ForEachIndex (a thread_local inside the template would be one per body
+// type, so a loop nested in another loop's body would start threads of its own).
+thread_local int worker_id = -1;
+
 // Runs body(i, worker) for every i in [0, n) on up to WorkerCount() threads (body/ has no TBB,
 // CONTRIBUTING.md floors), each taking the next index; worker in [0, WorkerCount()) names the
 // thread (for per-thread scratch). A call from inside a worker runs serially on it, so nested
@@ -87,7 +92,6 @@ int WorkerCount() {
 // keeps the answers those of a serial loop.
 template <typename Body>
 void ForEachIndex(int n, const Body& body) {
-  thread_local int worker_id = -1;
   const int workers = std::min(n, WorkerCount());
   if (worker_id >= 0 || workers <= 1) {
     for (int i = 0; i < n; ++i) body(i, std::max(worker_id, 0));
@@ -269,7 +273,9 @@ class CarriedPatch {
       *whole = owned->get();
     }
     side_ = SideNear(*carrier.followed, centre);
-    followed_ = SurfaceIndex(NearPart(*carrier.followed, centre, patch_reach + kMargin));
+    // The near parts are asked crossings and distances only (inside-ness: the whole solids).
+    followed_ = SurfaceIndex(
+        NearPart(*carrier.followed, *followed_whole_, centre, patch_reach + kMargin), false);
     centre_inside_ = followed_whole_->Inside(centre);
     centre_on_cap_ = (centre - side_.centroid).norm() < kOnCap;
     const double centre_distance = followed_.Distance(centre);
@@ -287,6 +293,7 @@ class CarriedPatch {
       f.neighbour_from_followed =
           pose[carrier.neighbour_group].Inverse() * pose[carrier.followed_group];
       const Vector3d c = f.neighbour_from_followed * centre;
+      f.centre = c;
       f.side = SideNear(*carrier.neighbour, c);
       f.reach = own_reach;
       if (f.side.points != nullptr) {
@@ -297,7 +304,9 @@ class CarriedPatch {
     double drift = 0.0;  // how far the centre moves in the neighbour's rest coordinates
     for (const Frame& f : frames_)
       drift = std::max(drift, (f.neighbour_from_followed * centre - centre).norm());
-    neighbour_ = SurfaceIndex(NearPart(*carrier.neighbour, centre, patch_reach + drift + kMargin));
+    neighbour_ = SurfaceIndex(
+        NearPart(*carrier.neighbour, *neighbour_whole_, centre, patch_reach + drift + kMargin),
+        false);
     ForEachIndex(static_cast<int>(frames_.size()), [&](int k, int) {
       Frame& f = frames_[k];
       f.centre_distance =
@@ -333,9 +342,12 @@ class CarriedPatch {
     double allowed = 1.0;
     const int n = static_cast<int>(frames_.size());
     const int first = std::clamp(binding, 0, std::max(0, n - 1));
+    ChunkFaces& chunks = ChunksOf(n);
     for (int i = 0; i < n && allowed > 0.0; ++i) {
       const int k = i == 0 ? first : (i <= first ? i - 1 : i);
-      const double t = AllowedInFrame(frames_[k], ray, in_followed, starts_in_followed, allowed);
+      const std::vector<int>* near = NearFaces(chunks, k, ray, allowed);
+      const double t =
+          AllowedInFrame(frames_[k], ray, in_followed, starts_in_followed, allowed, near);
       if (t < allowed) {
         allowed = t;
         binding = k;
@@ -345,8 +357,54 @@ class CarriedPatch {
   }
 
  private:
+  // The frames in chunks of kChunkFrames consecutive ones: per chunk, the faces of the
+  // neighbour's part that one ray can cross in any of its frames (SurfaceIndex::FacesNearSegment
+  // about the ray in the chunk's first frame walked, the radius its largest deviation in the
+  // others), so that each frame's crossings test those faces alone (CrossingsOfFaces, the same
+  // crossings as SurfaceIndex::Crossings) instead of walking the index: consecutive frames move
+  // a ray by millimetres, and the faces near it are a few dozen.
+  static constexpr int kChunkFrames = 8;
+  // A chunk whose ray moves farther than this (m) keeps the index walk: its faces would be many.
+  static constexpr double kChunkReach = 0.01;
+  struct ChunkFaces {
+    std::vector<std::vector<int>> faces;  // per chunk
+    std::vector<char> state;              // per chunk: 0 not built, 1 faces, 2 the index walk
+  };
+  // One per thread (Allowed is asked concurrently), reset for each ray.
+  static ChunkFaces& ChunksOf(int frames) {
+    thread_local ChunkFaces chunks;
+    const int count = (frames + kChunkFrames - 1) / kChunkFrames;
+    if (static_cast<int>(chunks.faces.size()) < count) chunks.faces.resize(count);
+    chunks.state.assign(count, 0);
+    return chunks;
+  }
+  // The faces frame k's walk up to t_end may cross (null: walk the index), built with the first
+  // t_end asked in the chunk (later walks of one ray go no farther: the bound only falls).
+  const std::vector<int>* NearFaces(ChunkFaces& chunks, int k, const Vector3d& ray,
+                                    double t_end) const {
+    const int chunk = k / kChunkFrames;
+    if (chunks.state[chunk] == 0) {
+      const Frame& reference = frames_[k];
+      const Vector3d d = reference.neighbour_from_followed.rotation * ray;
+      const Vector3d end = reference.centre + t_end * d;
+      double radius = 0.0;  // |q_j(t) - q_k(t)| is convex in t: largest at an end
+      const int last = std::min(static_cast<int>(frames_.size()), (chunk + 1) * kChunkFrames);
+      for (int j = chunk * kChunkFrames; j < last; ++j) {
+        const Frame& f = frames_[j];
+        const Vector3d end_j = f.centre + t_end * (f.neighbour_from_followed.rotation * ray);
+        radius = std::max({radius, (f.centre - reference.centre).norm(), (end_j - end).norm()});
+      }
+      chunks.state[chunk] = radius <= kChunkReach ? 1 : 2;
+      if (chunks.state[chunk] == 1) {
+        neighbour_.FacesNearSegment(reference.centre, d, t_end, radius, chunks.faces[chunk]);
+      }
+    }
+    return chunks.state[chunk] == 1 ? &chunks.faces[chunk] : nullptr;
+  }
+
   struct Frame {
     RigidTransform<double> neighbour_from_followed;  // rest coordinates to rest coordinates
+    Vector3d centre = Vector3d::Zero();              // the patch centre there
     JointSide side;                // the neighbour's joint edge, its rest coordinates
     double reach = 0.0;            // the gap ball's radius about the centre
     bool centre_inside = false;    // the centre is inside the neighbour
@@ -407,15 +465,19 @@ class CarriedPatch {
   // The walk's events up to t_end, sorted by t and closed by t_end: the crossings of either
   // solid and of the two joint-edge planes. Scratch storage, one per thread.
   const std::vector<Event>& EventsOf(const FrameRay& r,
-                                     const std::vector<SurfaceCrossing>& in_followed,
-                                     double t_end) const {
+                                     const std::vector<SurfaceCrossing>& in_followed, double t_end,
+                                     const std::vector<int>* near) const {
     thread_local std::vector<Event> events;  // reused by every walk on this thread
     thread_local std::vector<SurfaceCrossing> in_neighbour;
     events.clear();
     for (const SurfaceCrossing& x : in_followed) {
       if (x.t <= t_end) events.push_back({x.t, 0, x.entering});
     }
-    neighbour_.Crossings(r.c, r.d, t_end, in_neighbour);
+    if (near != nullptr) {
+      neighbour_.CrossingsOfFaces(r.c, r.d, t_end, *near, in_neighbour);
+    } else {
+      neighbour_.Crossings(r.c, r.d, t_end, in_neighbour);
+    }
     for (const SurfaceCrossing& x : in_neighbour) events.push_back({x.t, 1, x.entering});
     for (const auto& [s0, rate] : {std::pair{r.s_f, r.r_f}, std::pair{r.s_n, r.r_n}}) {
       const double t = rate != 0.0 ? -s0 / rate : -1.0;
@@ -491,11 +553,11 @@ class CarriedPatch {
   // there is none (the walk stops at t_end).
   double AllowedInFrame(const Frame& f, const Vector3d& ray,
                         const std::vector<SurfaceCrossing>& in_followed, bool starts_in_followed,
-                        double t_end) const {
+                        double t_end, const std::vector<int>* near) const {
     FrameRay r = RayInFrame(f, ray, starts_in_followed);
     Anchor anchor{0.0, f.centre_distance};
     double from = 0.0;
-    for (const Event& e : EventsOf(r, in_followed, t_end)) {
+    for (const Event& e : EventsOf(r, in_followed, t_end, near)) {
       const double to = std::max(from, e.t);
       if (to > from && !r.inside[0] && !r.inside[1]) {
         const double mid = 0.5 * (from + to);
@@ -1070,28 +1132,54 @@ class PatchBuilder {
     CloseSegments(segments, options, motion != nullptr, solids_);
   }
 
-  // Every joint's patches, in kJoints order.
+  // Every joint's patches, in kJoints order. The joints are fitted in parallel (each fit's own
+  // loops then run on its thread): a joint's patches depend on nothing another joint computes,
+  // so the answers are those of a serial loop. The costliest joints start first (the hips fit
+  // two shapes, the ellipsoids and shoulders walk the longest rays), so that no big one is left
+  // alone at the end.
   std::vector<JointPatch> Build() {
-    const Vector3d lateral = world_from_body_.col(1), vertical = world_from_body_.col(2);
-    const double pelvis_span = PelvisVerticalSpan(segments_, vertical);
-    for (int j = 0; j < kJointCount; ++j) {
-      const bool round = kJoints[j].patch == JointPatchShape::kSphere;
-      const bool optional_round = kJoints[j].patch == JointPatchShape::kOptionalSphere;
-      if (round || (optional_round && options_.wrists_and_ankles)) {
-        AddPair(SpherePatch(edges_[j], options_.resolution), j);
-      } else if (j == kPelvisTorsoJoint) {
-        AddPair(EllipticEdgePatch(edges_[j], vertical, lateral,
-                                  options_.pelvis_torso_vertical_ratio, options_.resolution),
-                j);
-      } else if (j == kRightHipJoint || j == kLeftHipJoint) {
-        AddHip(j, pelvis_span);
-      }
+    const double pelvis_span = PelvisVerticalSpan(segments_, world_from_body_.col(2));
+    std::array<int, kJointCount> order;
+    for (int j = 0; j < kJointCount; ++j) order[j] = j;
+    auto cost = [](int j) {
+      if (j == kRightHipJoint || j == kLeftHipJoint) return 0;
+      if (kJoints[j].patch == JointPatchShape::kEllipsoid) return 1;
+      return kJoints[j].kind == JointKind::kBall ? 2 : 3;
+    };
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost(a) < cost(b); });
+    std::array<std::vector<JointPatch>, kJointCount> per_joint;
+    ForEachIndex(kJointCount, [&](int i, int) {
+      const int j = order[i];
+      per_joint[j] = JointPatches(j, pelvis_span);
+    });
+    std::vector<JointPatch> patches;
+    for (std::vector<JointPatch>& of_joint : per_joint) {
+      for (JointPatch& patch : of_joint) patches.push_back(std::move(patch));
     }
-    return std::move(patches_);
+    return patches;
   }
 
  private:
-  void Add(JointPatch patch, int joint, int group, bool with_group_suffix) {
+  // The patches of joint j (none, one or a pair), as SPEC 6.6 shapes them.
+  std::vector<JointPatch> JointPatches(int j, double pelvis_span) const {
+    const Vector3d lateral = world_from_body_.col(1), vertical = world_from_body_.col(2);
+    const bool round = kJoints[j].patch == JointPatchShape::kSphere;
+    const bool optional_round = kJoints[j].patch == JointPatchShape::kOptionalSphere;
+    std::vector<JointPatch> patches;
+    if (round || (optional_round && options_.wrists_and_ankles)) {
+      AddPair(SpherePatch(edges_[j], options_.resolution), j, patches);
+    } else if (j == kPelvisTorsoJoint) {
+      AddPair(EllipticEdgePatch(edges_[j], vertical, lateral, options_.pelvis_torso_vertical_ratio,
+                                options_.resolution),
+              j, patches);
+    } else if (j == kRightHipJoint || j == kLeftHipJoint) {
+      AddHip(j, pelvis_span, patches);
+    }
+    return patches;
+  }
+
+  static void Add(JointPatch patch, int joint, int group, bool with_group_suffix,
+                  std::vector<JointPatch>& patches) {
     patch.joint = joint;
     patch.group = group;
     patch.name = "patch_" + std::string(kJoints[joint].name);
@@ -1099,7 +1187,7 @@ class PatchBuilder {
     patch.segment.title = ShapeTitle(patch.shape) + " " + std::string(kJoints[joint].name) +
                           " (follows " + std::string(kGroups[group].name) + ")";
     patch.segment.control_points = kGroups[group].control_points;
-    patches_.push_back(std::move(patch));
+    patches.push_back(std::move(patch));
   }
 
   // With a motion: the carrier of joint's copy that follows its proximal (or distal) segment,
@@ -1166,7 +1254,7 @@ class PatchBuilder {
   // One copy per neighbouring group; a single patch when both segments ride with one group
   // (wrist: lower arm + hand; ankle: lower leg + foot). Each copy is fitted for the group it
   // follows, then both take the smaller size so the pair stays identical (SPEC 6.6).
-  void AddPair(const JointPatch& patch, int joint) {
+  void AddPair(const JointPatch& patch, int joint, std::vector<JointPatch>& patches) const {
     const int g0 = GroupOfSegment(kJoints[joint].proximal_segment);
     const int g1 = GroupOfSegment(kJoints[joint].distal_segment);
     JointPatch first = patch, second = patch;
@@ -1186,11 +1274,11 @@ class PatchBuilder {
         p->segment.mesh = EllipsoidMesh(semi, options_.resolution);
       }
     }
-    Add(first, joint, g0, g0 != g1);
-    if (g1 != g0) Add(second, joint, g1, true);
+    Add(first, joint, g0, g0 != g1, patches);
+    if (g1 != g0) Add(second, joint, g1, true, patches);
   }
 
-  void AddHip(int joint, double pelvis_span) {
+  void AddHip(int joint, double pelvis_span, std::vector<JointPatch>& patches) const {
     JointPatch patch = HipPatch(edges_, joint, world_from_body_, pelvis_span, options_);
     Fit(patch, joint, "pelvis");
     if (motion_ != nullptr && options_.keep_under_skin && options_.place_through_motion) {
@@ -1206,7 +1294,7 @@ class PatchBuilder {
            along_edge.axes.prod() > patch.axes.prod()))
         patch = along_edge;
     }
-    Add(patch, joint, GroupOfSegment("pelvis"), false);
+    Add(patch, joint, GroupOfSegment("pelvis"), false, patches);
   }
 
   const std::array<BodySegment, kSegmentCount>& segments_;
@@ -1216,7 +1304,6 @@ class PatchBuilder {
   const std::array<JointEdge, kJointCount> edges_;
   const Eigen::Matrix3d world_from_body_;  // columns frontal, lateral, vertical
   SegmentSolids solids_;
-  std::vector<JointPatch> patches_;
 };
 
 }  // namespace
