@@ -36,12 +36,16 @@ void ReserveHeapForInput(std::uintmax_t input_bytes) {
   if (probe == nullptr || after <= start + kHugePage) return;
   madvise(reinterpret_cast<void*>(start), after - start, MADV_HUGEPAGE);
   // The free top of the heap now begins at the probe's chunk (its header is two words before
-  // it), up to 2 MB below the first huge page. A block that ends exactly there is kept for the
-  // life of the process (address space only: its pages are never touched), so that the next
-  // arrays start on huge pages; at 32k polygons that gap was half the working set.
+  // it). Splitting the probe off the top wrote the next chunk's header 2 MB above it, before
+  // the advice: that 4 kB page gave its whole 2 MB range a page table of small pages (512
+  // faults at 32k polygons). A block that ends at the first huge page above that header is
+  // kept for the life of the process (address space only: only that one page is touched), so
+  // that the next arrays start on huge pages.
   const std::uintptr_t chunk = probe_address - 2 * sizeof(std::size_t);
-  if (start - chunk < 64) return;
-  void* filler = malloc(start - chunk - sizeof(std::size_t));
+  const std::uintptr_t touched = probe_address + kHugePage + 2 * sizeof(std::size_t);
+  const std::uintptr_t first_clean = (touched + kHugePage - 1) & ~(kHugePage - 1);
+  if (after <= first_clean + kHugePage) return;
+  void* filler = malloc(first_clean - chunk - sizeof(std::size_t));
   if (reinterpret_cast<std::uintptr_t>(filler) != probe_address) free(filler);
 #else
   (void)input_bytes;
