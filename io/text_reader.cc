@@ -8,8 +8,10 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace mannequin {
@@ -120,16 +122,73 @@ MappedText OwnedText(std::string text) {
   return {std::move(owner), view};
 }
 
+namespace {
+
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+
+// Whether the kernel gives transparent huge pages to regions advised MADV_HUGEPAGE.
+bool HugePagesOnAdvice() {
+  static const bool enabled = [] {
+    std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string modes;
+    std::getline(in, modes);
+    return modes.find("[always]") != std::string::npos ||
+           modes.find("[madvise]") != std::string::npos;
+  }();
+  return enabled;
+}
+
+// A file of at least a huge page, read into an anonymous mapping advised as transparent huge
+// pages; empty when that is not possible (the caller maps the file instead). Mapping a file
+// sets one page-table entry per 4 kB page of it and clears them again (2.1 ms for 3.5 MB in
+// the 2-core VM, 15 ms for 25.6 MB); a read into huge pages is a copy and a fault per 2 MB
+// (1.0 and 6-8 ms). bench/README.md, "Issue 27, session 11".
+std::optional<MappedText> ReadIntoHugePages(int fd, std::size_t size) {
+#if defined(MADV_HUGEPAGE)
+  if (size < kHugePage || !HugePagesOnAdvice()) return std::nullopt;
+  const std::size_t length = (size + kHugePage - 1) & ~(kHugePage - 1);
+  void* const region = ::mmap(nullptr, length + kHugePage, PROT_READ | PROT_WRITE,
+                              MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (region == MAP_FAILED) return std::nullopt;
+  // Only a 2 MB-aligned range can be a huge page: the unaligned head and tail are given back.
+  const auto base = reinterpret_cast<std::uintptr_t>(region);
+  const std::uintptr_t aligned = (base + kHugePage - 1) & ~(kHugePage - 1);
+  if (aligned > base) ::munmap(region, aligned - base);
+  if (aligned + length < base + length + kHugePage) {
+    ::munmap(reinterpret_cast<void*>(aligned + length), base + kHugePage - aligned);
+  }
+  auto owner = std::make_shared<const FileMapping>(reinterpret_cast<void*>(aligned), length);
+  char* const text = reinterpret_cast<char*>(aligned);
+  ::madvise(text, length, MADV_HUGEPAGE);
+  std::size_t got = 0;
+  while (got < size) {
+    const ssize_t n = ::pread(fd, text + got, size - got, static_cast<off_t>(got));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return std::nullopt;  // a read error or a shorter file: mapped instead
+    got += static_cast<std::size_t>(n);
+  }
+  return MappedText{std::move(owner), std::string_view(text, size)};
+#else
+  (void)fd;
+  (void)size;
+  return std::nullopt;
+#endif
+}
+
+}  // namespace
+
 MappedText MapTextFile(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   struct stat st {};
   const bool mappable = fd >= 0 && ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0;
-  void* address = mappable ? ::mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ,
-                                    MAP_PRIVATE | MAP_POPULATE, fd, 0)
-                           : MAP_FAILED;
-  if (fd >= 0) ::close(fd);  // a mapping outlives its descriptor
-  if (address == MAP_FAILED) return OwnedText(ReadTextFile(path));  // and its messages
   const auto size = static_cast<std::size_t>(st.st_size);
+  std::optional<MappedText> read = mappable ? ReadIntoHugePages(fd, size) : std::nullopt;
+  void* address = mappable && !read
+                      ? ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0)
+                      : MAP_FAILED;
+  if (fd >= 0) ::close(fd);  // a mapping outlives its descriptor
+  if (read) return *std::move(read);
+  if (address == MAP_FAILED) return OwnedText(ReadTextFile(path));  // and its messages
   auto owner = std::make_shared<const FileMapping>(address, size);
   return {std::move(owner), std::string_view(static_cast<const char*>(address), size)};
 }

@@ -68,9 +68,9 @@ class TextReader {
 // The whole content of a file; throws Error naming the path when it cannot be read.
 std::string ReadTextFile(const std::string& path);
 
-// The whole content of a file without copying it: a regular file is mapped read-only with its
-// pages mapped in advance (no zero-filled buffer, no page fault per 4 kB), anything else (a
-// pipe, /proc) is read. The text lives as long as the returned owner. Throws as ReadTextFile.
+// A file's content, no zero-filled buffer, no fault per 4 kB: >= 2 MB read into transparent huge
+// pages where the kernel gives them, else mapped read-only with its pages mapped in advance; a
+// pipe or /proc file is read. The text lives as long as the owner. Throws as ReadTextFile.
 MappedText MapTextFile(const std::string& path);
 // A string as MappedText (the owner holds it), for parsers that take either.
 MappedText OwnedText(std::string text);
