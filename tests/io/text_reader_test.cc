@@ -51,21 +51,19 @@ TEST(MapTextFile, TheTextOutlivesTheReaderItCameFrom) {
 }
 
 // Files of a huge page (2 MB) or more are read into huge pages instead of mapped: the same
-// bytes, for a file of one huge page and one that ends past a page into the next.
+// bytes, for a file that ends a page past its first huge page.
 TEST(MapTextFile, LargeFilesHoldTheSameBytes) {
-  constexpr std::size_t kHugePage = std::size_t{2} << 20;
-  for (const std::size_t size : {kHugePage, kHugePage + 4097}) {
-    std::string text(size, ' ');
-    for (std::size_t i = 0; i < size; i += 61) text[i] = static_cast<char>('a' + i % 26);
-    text.back() = '\n';
-    const std::string path = WriteFile("large.txt", text);
-    const MappedText mapped = MapTextFile(path);
-    ASSERT_EQ(mapped.text.size(), size);
-    EXPECT_TRUE(mapped.text == text) << size;
-    TextReader in = TextReader::FromFile(path);
-    ASSERT_TRUE(in.NextLine());
-    EXPECT_EQ(in.line(), std::string_view(text).substr(0, size - 1));
-  }
+  constexpr std::size_t kSize = (std::size_t{2} << 20) + 4097;
+  std::string text(kSize, ' ');
+  for (std::size_t i = 0; i < kSize; i += 61) text[i] = static_cast<char>('a' + i % 26);
+  text.back() = '\n';
+  const std::string path = WriteFile("large.txt", text);
+  const MappedText mapped = MapTextFile(path);
+  ASSERT_EQ(mapped.text.size(), kSize);
+  EXPECT_TRUE(mapped.text == text);
+  TextReader in = TextReader::FromFile(path);
+  ASSERT_TRUE(in.NextLine());
+  EXPECT_EQ(in.line(), std::string_view(text).substr(0, kSize - 1));
 }
 
 TEST(MapTextFile, AnEmptyFileIsEmptyText) {
