@@ -15,6 +15,7 @@
 #include "batch/cli_flags.h"
 #include "calib/option_fields.h"
 #include "core/error.h"
+#include "core/quality_gate.h"
 #include "io/cli_values.h"
 #include "io/report/align_report.h"
 
@@ -70,9 +71,10 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
   cmd->add_option_function<std::string>(
       "--frame", [&r](const std::string& k) { r.frame = ParseSingleFrame(k, "--frame"); },
       "Frame to fit (from 0; default 0)");
-  AddGateFlag(cmd, cli::kMaxRms, r.gate.max_rms, "Gate: largest final RMS (10mm, 0.01m, 1cm)");
-  AddGateFlag(cmd, cli::kMaxError, r.gate.max_error,
-              "Gate: largest final error of any joint (10mm, 0.01m, 1cm)");
+  AddOptionFlag(cmd, QualityGateFields(), "max_rms", r.gate,
+                {.more = " of the final fit (10mm, 0.01m, 1cm)"});
+  AddOptionFlag(cmd, QualityGateFields(), "max_error", r.gate,
+                {.more = " in the final fit (10mm, 0.01m, 1cm)"});
   AddFitFlags(cmd, *cli);
   cmd->add_option("--config", r.config,
                   "Alignment YAML (default: align.yaml beside the mannequin, if present)")

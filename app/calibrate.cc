@@ -13,6 +13,7 @@
 #include "app/option_flags.h"
 #include "batch/cli_flags.h"
 #include "calib/option_fields.h"
+#include "core/quality_gate.h"
 #include "io/cli_values.h"
 #include "kinematics/calibration_settings_fields.h"
 
@@ -39,8 +40,8 @@ void AddSolveFlags(CLI::App* cmd, CalibrateRequest& r) {
   AddOverrideFlag(cmd, LinkLengthOptionFields(), "neutral", r.options);
 }
 
-void PrintSummary(const LinkLengthResult& result, const CalibrateGate& gate,
-                  const CalibrateGateResult& verdict) {
+void PrintSummary(const LinkLengthResult& result, const QualityGate& gate,
+                  const QualityGateResult& verdict) {
   std::cerr << "mannequin: calibrate: " << result.lengths.size() << " lengths, "
             << result.frames.size() << (result.frames.size() == 1 ? " frame" : " frames")
             << ", joint RMS " << result.rms * 1000.0 << " mm, max " << result.max * 1000.0
@@ -49,7 +50,9 @@ void PrintSummary(const LinkLengthResult& result, const CalibrateGate& gate,
   if (!verdict.passed) {
     std::cerr << "mannequin: calibrate: quality gate failed:";
     if (verdict.rms_failed) std::cerr << " rms " << result.rms << " m > " << *gate.max_rms;
-    for (const std::string& joint : verdict.failed) std::cerr << "; " << joint;
+    for (const GateFailure& joint : verdict.failed) {
+      std::cerr << "; " << CalibrateGateFailureText(joint);
+    }
     std::cerr << "\n";
   }
 }
@@ -82,9 +85,8 @@ void AddCalibrateCommand(CLI::App& root, int& exit_code) {
   cmd->add_option(cli::kOut, r.out, "Calibrated model YAML to write")->required();
   cmd->add_option(cli::kReport, r.report, "Report JSON to write")->required();
   cmd->add_option("--markdown", r.markdown, "Also write a Markdown summary");
-  AddGateFlag(cmd, cli::kMaxRms, r.gate.max_rms, "Gate: largest joint RMS (e.g. 10mm)");
-  AddGateFlag(cmd, cli::kMaxError, r.gate.max_error,
-              "Gate: largest error of any joint (e.g. 20mm)");
+  AddOptionFlag(cmd, QualityGateFields(), "max_rms", r.gate, {.more = " (e.g. 10mm)"});
+  AddOptionFlag(cmd, QualityGateFields(), "max_error", r.gate, {.more = " (e.g. 20mm)"});
   AddSolveFlags(cmd, r);
   OnRun(cmd, cli, exit_code, [](CalibrateCli& o) {
     CalibrateRequest request = o.request;

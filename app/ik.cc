@@ -13,6 +13,7 @@
 #include "app/option_flags.h"
 #include "batch/cli_flags.h"
 #include "calib/option_fields.h"
+#include "core/quality_gate.h"
 #include "io/cli_values.h"
 
 namespace mannequin::app {
@@ -36,7 +37,7 @@ void PrintSummary(const IkRequest& request, const IkWorkflowResult& r) {
   if (!r.gate.passed) {
     std::cerr << "mannequin: ik: quality gate failed:";
     if (r.gate.rms_failed) std::cerr << " rms " << r.ik.rms << " m > " << *request.gate.max_rms;
-    for (const std::string& joint : r.gate.failed) std::cerr << "; " << joint;
+    for (const GateFailure& joint : r.gate.failed) std::cerr << "; " << IkGateFailureText(joint);
     std::cerr << "\n";
   }
 }
@@ -58,8 +59,8 @@ void AddIkCommand(CLI::App& root, int& exit_code) {
   cli->frames.AddTo(cmd, " of --targets");
   cmd->add_option(cli::kOut, r.out, "Joint-angle history to write (# dofs:, # rate:)")->required();
   cmd->add_option(cli::kReport, r.report, "Report JSON to write")->required();
-  AddGateFlag(cmd, cli::kMaxRms, r.gate.max_rms, "Gate: largest joint RMS over all frames (10mm)");
-  AddGateFlag(cmd, cli::kMaxError, r.gate.max_error, "Gate: largest error of any joint (25mm)");
+  AddOptionFlag(cmd, QualityGateFields(), "max_rms", r.gate, {.more = " over all frames (10mm)"});
+  AddOptionFlag(cmd, QualityGateFields(), "max_error", r.gate, {.more = " (25mm)"});
   AddOptionFlag(cmd, IkOptionFields(), "loss", r.options, ShowingDefault());
   AddOptionFlag(cmd, IkOptionFields(), "loss_scale", r.options, ShowingDefault());
   OnRun(cmd, cli, exit_code, [](IkCli& o) {

@@ -43,7 +43,17 @@ CLI::Option* AddNumberFieldFlag(CLI::App* cmd, const OptionField<Options>& field
   switch (field.kind) {
     case OptionKind::kLength:
       return cmd->add_option_function<std::string>(
-          flag, [set, flag](const std::string& text) { set(ParseLength(text, flag)); }, help);
+          flag,
+          [set, flag, &field](const std::string& text) {
+            const TypedLength length = ParseTypedLength(text, flag);
+            if (field.check_bare && !length.has_unit) {
+              if (const auto why = field.check_bare(length.text, length.metres)) {
+                throw Error(ErrorLocation{"", 0, flag}, *why);
+              }
+            }
+            set(length.metres);
+          },
+          help);
     case OptionKind::kInteger:
       return cmd->add_option_function<int>(
           flag, [set](const int& value) { set(value); }, help);
@@ -121,14 +131,6 @@ CLI::Option* AddOverrideFlag(CLI::App* cmd, const OptionRegistry<Options>& field
   const OptionField<Options>& field = fields.Get(name);
   return AddFieldFlag(
       cmd, field, overrides.values, [&overrides, &field] { overrides.Give(field.name); }, text);
-}
-
-// `flag LENGTH` into `target` (10mm, 0.01m, 1cm; a gate: ParseResidualGate's checks).
-inline CLI::Option* AddGateFlag(CLI::App* cmd, const std::string& flag,
-                                std::optional<double>& target, const std::string& help) {
-  return cmd->add_option_function<std::string>(
-      flag, [flag, &target](const std::string& text) { target = ParseResidualGate(text, flag); },
-      help);
 }
 
 }  // namespace mannequin::app

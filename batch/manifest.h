@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/quality_gate.h"
+
 namespace mannequin {
 
 struct BatchSubject {
@@ -32,11 +34,6 @@ struct BatchMotion {
   std::vector<std::string> control_point_args;  // extra flags (e.g. --gaps fill:5)
 };
 
-struct BatchGates {
-  std::optional<double> max_rms;    // metres; align exits 1 above it
-  std::optional<double> max_error;  // metres, per joint
-};
-
 // Step names in the order a job runs them; a manifest lists the ones it wants.
 inline const std::vector<std::string> kBatchStepOrder = {
     "segment", "calibrate", "retarget", "control-points", "align", "patches", "animate", "render"};
@@ -46,8 +43,8 @@ struct BatchManifest {
   std::string output;  // folder receiving one sub-folder per job
   std::vector<BatchSubject> subjects;
   std::vector<BatchMotion> motions;
-  std::vector<std::string> steps;  // subset of kBatchStepOrder, kept in that order
-  BatchGates gates;
+  std::vector<std::string> steps;       // subset of kBatchStepOrder, kept in that order
+  QualityGate gates;                    // max_rms, max_error (m): passed to align
   std::string animate_format = "gltf";  // seg|obj|ply|gltf
   int animate_stride = 1;               // every k-th step
   std::vector<std::string> align_args;  // extra flags for align (e.g. --loss huber)

@@ -73,6 +73,9 @@ struct OptionField {
   // kNumber, kLength, kInteger: what is wrong with a value ("expected an integer >= 1"), or
   // nullopt.
   std::function<std::optional<std::string>(double)> check;
+  // kLength on the CLI: what is wrong with a value typed without a unit (the text, trimmed, and
+  // its metres: "5" for a gate is surely millimetres), or nullopt. Unset: any bare number.
+  std::function<std::optional<std::string>(std::string_view, double)> check_bare;
 
   bool InFile() const { return scope != OptionScope::kCliOnly; }
   bool OnCli() const { return scope != OptionScope::kFileOnly && kind != OptionKind::kStructured; }
@@ -247,6 +250,12 @@ class OptionRegistry {
     Last().flag_name = std::move(flag);
     return *this;
   }
+  // kLength: a check of a number typed on the CLI without a unit (OptionField::check_bare).
+  OptionRegistry& BareNumberCheck(
+      std::function<std::optional<std::string>(std::string_view, double)> check) {
+    Last().check_bare = std::move(check);
+    return *this;
+  }
   OptionRegistry& FileOnly() {
     Last().scope = OptionScope::kFileOnly;
     return *this;
@@ -331,6 +340,7 @@ class OptionRegistry {
       f.chosen = [chosen = in.chosen, member](Options& o) { return chosen(member(o)); };
     }
     f.check = in.check;
+    f.check_bare = in.check_bare;
     return f;
   }
 

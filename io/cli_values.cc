@@ -82,21 +82,12 @@ FrameRange ParseSingleFrame(std::string_view text, const std::string& flag) {
 }
 
 double ParseLength(std::string_view text, const std::string& flag) {
-  const LengthToken token = SplitLength(text, flag);
-  return token.value * token.metres_per_unit;
+  return ParseTypedLength(text, flag).metres;
 }
 
-double ParseResidualGate(std::string_view text, const std::string& flag) {
-  const ErrorLocation where{"", 0, flag};
+TypedLength ParseTypedLength(std::string_view text, const std::string& flag) {
   const LengthToken token = SplitLength(text, flag);
-  const double metres = token.value * token.metres_per_unit;
-  if (!(metres > 0.0)) throw Error(where, "a residual gate must be > 0");
-  if (!token.suffixed && metres > 1.0) {
-    throw Error(where, "a residual gate of " + std::string(Trim(text)) +
-                           " m is probably meant in millimetres: write " + std::string(Trim(text)) +
-                           "mm (bare numbers are metres)");
-  }
-  return metres;
+  return {token.value * token.metres_per_unit, token.suffixed, std::string(Trim(text))};
 }
 
 Shard ParseShard(std::string_view text, const std::string& flag) {

@@ -19,9 +19,14 @@ FrameRange ParseSingleFrame(std::string_view text, const std::string& flag = "--
 // A length in metres from "0.01", "0.01m", "10mm", "1cm", "1.5 dm". A bare number is metres.
 double ParseLength(std::string_view text, const std::string& flag);
 
-// A residual gate (--max-rms, --max-error): a length as above, finite and > 0; a bare number
-// above 1 m is refused as probably millimetres (the message suggests the suffix).
-double ParseResidualGate(std::string_view text, const std::string& flag);
+// A length as typed: its metres, and whether a unit was written ("10mm") or not ("0.01"), with
+// the text trimmed (a check of bare numbers names it: core/option_registry.h check_bare).
+struct TypedLength {
+  double metres = 0.0;
+  bool has_unit = false;
+  std::string text;
+};
+TypedLength ParseTypedLength(std::string_view text, const std::string& flag);
 
 // "I/N" (0 <= I < N) of --shard: shard I of N.
 struct Shard {

@@ -34,7 +34,7 @@ struct AlignRequest {
   std::string junit;                         // JUnit XML, one testcase per joint ("" none)
   std::string markdown;                      // Markdown table of the residuals ("" none)
   std::string config;  // alignment YAML ("" : align.yaml beside the mannequin, if present)
-  AlignGate gate;      // --max-rms, --max-error (m)
+  QualityGate gate;    // --max-rms, --max-error (m)
   // Options given over the defaults by target kind and the YAML (calib/option_fields.h:
   // scale_segments, floor_height, loss, loss_scale; the flags of the same names).
   OptionOverrides<AlignOptions> options;
@@ -43,7 +43,7 @@ struct AlignRequest {
 struct AlignResult {
   AlignmentResult fit;
   AlignOptions options;  // what the solve used
-  AlignGateResult gate;
+  QualityGateResult gate;
   std::vector<std::string> warnings;  // the reader's and the orientation's, as reported
 };
 

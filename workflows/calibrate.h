@@ -27,7 +27,7 @@ struct CalibrateRequest {
   std::string out;                   // calibrated model YAML to write
   std::string report;                // report JSON to write
   std::string markdown;              // Markdown summary to write ("" none)
-  CalibrateGate gate;                // --max-rms, --max-error
+  QualityGate gate;                  // --max-rms, --max-error
   // Over the model file's calibration: section (kinematics/calibration_settings_fields.h):
   // stature (m, Winter priors), symmetry_weight (1/m).
   OptionOverrides<DhCalibrationSettings> settings;
@@ -43,7 +43,7 @@ struct CalibrateRequest {
 struct CalibrateResult {
   LinkLengthResult fit;
   LinkLengthOptions options;  // what the solve used
-  CalibrateGateResult gate;
+  QualityGateResult gate;
 };
 
 // Reads the template and the targets, solves, writes the model and the report(s). Throws

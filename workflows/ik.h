@@ -21,14 +21,14 @@ struct IkRequest {
   std::optional<FrameRange> frames;  // frames of `targets` (default all)
   std::string out;                   // joint-angle history to write (`# dofs:`, `# rate:`)
   std::string report;                // report JSON to write ("" none)
-  IkGate gate;                       // --max-rms, --max-error (m)
+  QualityGate gate;                  // --max-rms, --max-error (m)
   IkOptions options;                 // solver settings (its progress is set here on a terminal)
   bool progress = true;              // a progress bar on a terminal
 };
 
 struct IkWorkflowResult {
   IkResult ik;
-  IkGateResult gate;
+  QualityGateResult gate;
   double rate_hz = 0.0;  // the history's rate (the motion's; 0 when unknown)
   double p99 = 0.0;      // 99th percentile of the joint errors (m)
 };

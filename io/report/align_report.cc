@@ -33,16 +33,16 @@ std::string Mm(double metres) { return Format("%.2f", metres * 1000.0); }
 
 }  // namespace
 
-AlignGateResult EvaluateAlignGate(const AlignmentResult& result, const AlignGate& gate) {
-  AlignGateResult out;
-  if (gate.max_rms && result.final.rms > *gate.max_rms) out.rms_failed = true;
-  if (gate.max_error) {
-    for (int j = 0; j < kJointCount; ++j) {
-      const JointFit& fit = result.final.joints[j];
-      if (Gated(fit) && fit.error > *gate.max_error) out.failed_joints.push_back(j);
+QualityGateResult EvaluateAlignGate(const AlignmentResult& result, const QualityGate& gate) {
+  QualityGateResult out;
+  out.rms_failed = gate.RmsFails(result.final.rms);
+  for (int j = 0; j < kJointCount; ++j) {
+    const JointFit& fit = result.final.joints[j];
+    if (Gated(fit) && gate.ErrorFails(fit.error)) {
+      out.failed.push_back({std::string(kJoints[j].name), fit.error, std::nullopt});
     }
   }
-  out.passed = !out.rms_failed && out.failed_joints.empty();
+  out.Decide();
   return out;
 }
 
@@ -129,9 +129,9 @@ nlohmann::json FloorJson(const AlignReportInput& input) {
 }
 
 nlohmann::json GateJson(const AlignReportInput& input) {
-  const AlignGateResult gate = EvaluateAlignGate(*input.result, input.gate);
+  const QualityGateResult gate = EvaluateAlignGate(*input.result, input.gate);
   nlohmann::json failed = nlohmann::json::array();
-  for (int j : gate.failed_joints) failed.push_back(std::string(kJoints[j].name));
+  for (const GateFailure& f : gate.failed) failed.push_back(f.joint);
   return {{"max_rms", input.gate.max_rms ? nlohmann::json(*input.gate.max_rms) : nlohmann::json()},
           {"max_error",
            input.gate.max_error ? nlohmann::json(*input.gate.max_error) : nlohmann::json()},
@@ -181,7 +181,7 @@ std::string AlignReportJson(const AlignReportInput& input) {
 
 std::string AlignJunitXml(const AlignReportInput& input) {
   const AlignmentResult& r = *input.result;
-  const AlignGateResult gate = EvaluateAlignGate(r, input.gate);
+  const QualityGateResult gate = EvaluateAlignGate(r, input.gate);
   int tests = 0, skipped = 0;
   std::ostringstream cases;
   for (int j = 0; j < kJointCount; ++j) {
@@ -192,7 +192,7 @@ std::string AlignJunitXml(const AlignReportInput& input) {
     if (!Gated(f)) {
       ++skipped;
       cases << "      <skipped message=\"weight 0: not part of the fit\"/>\n";
-    } else if (input.gate.max_error && f.error > *input.gate.max_error) {
+    } else if (input.gate.ErrorFails(f.error)) {
       const std::string message = Format("error %.3f mm exceeds --max-error %.3f mm",
                                          f.error * 1000.0, *input.gate.max_error * 1000.0);
       cases << "      <failure type=\"max-error\" message=\"" << XmlEscape(message) << "\">"
@@ -217,7 +217,7 @@ std::string AlignJunitXml(const AlignReportInput& input) {
     }
     cases << "    </testcase>\n";
   }
-  const int failures = static_cast<int>(gate.failed_joints.size()) + (gate.rms_failed ? 1 : 0);
+  const int failures = static_cast<int>(gate.failed.size()) + (gate.rms_failed ? 1 : 0);
   std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<testsuites tests=\"" << tests << "\" failures=\"" << failures << "\">\n"
@@ -230,7 +230,7 @@ std::string AlignJunitXml(const AlignReportInput& input) {
 
 std::string AlignMarkdown(const AlignReportInput& input) {
   const AlignmentResult& r = *input.result;
-  const AlignGateResult gate = EvaluateAlignGate(r, input.gate);
+  const QualityGateResult gate = EvaluateAlignGate(r, input.gate);
   std::ostringstream out;
   out << "# Alignment of " << input.mannequin << " to " << input.targets << "\n\n"
       << "RMS " << Mm(r.final.rms) << " mm, max " << Mm(r.final.max) << " mm (initial RMS "
@@ -240,8 +240,9 @@ std::string AlignMarkdown(const AlignReportInput& input) {
       << "|---|---|---|---:|---:|---|\n";
   for (int j = 0; j < kJointCount; ++j) {
     const JointFit& f = r.final.joints[j];
-    const bool failed = std::find(gate.failed_joints.begin(), gate.failed_joints.end(), j) !=
-                        gate.failed_joints.end();
+    const bool failed =
+        std::any_of(gate.failed.begin(), gate.failed.end(),
+                    [j](const GateFailure& failure) { return failure.joint == kJoints[j].name; });
     out << "| " << kJoints[j].name << (f.offset_joint ? " (offset)" : "") << " | "
         << Format("%.4f %.4f %.4f", f.target.x(), f.target.y(), f.target.z()) << " | "
         << Format("%.4f %.4f %.4f", f.fitted.x(), f.fitted.y(), f.fitted.z()) << " | "
@@ -328,14 +329,13 @@ std::string AlignSummaryText(const AlignmentResult& result) {
   return out.str();
 }
 
-std::string AlignGateFailureText(const AlignmentResult& result, const AlignGate& limits,
-                                 const AlignGateResult& gate) {
+std::string AlignGateFailureText(const AlignmentResult& result, const QualityGate& limits,
+                                 const QualityGateResult& gate) {
   std::ostringstream out;
   out << "mannequin: align: quality gate failed:";
   if (gate.rms_failed) out << " rms " << result.final.rms << " m > " << *limits.max_rms << " m";
-  for (int j : gate.failed_joints) {
-    out << " " << kJoints[j].name << " " << result.final.joints[j].error << " m";
-  }
+  for (const GateFailure& failure : gate.failed)
+    out << " " << failure.joint << " " << failure.error << " m";
   out << "\n";
   return out.str();
 }

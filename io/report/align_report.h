@@ -8,27 +8,18 @@
 #include <vector>
 
 #include "calib/alignment.h"
+#include "core/quality_gate.h"
 
 namespace mannequin {
 
-struct AlignGate {
-  std::optional<double> max_rms;    // m; the final RMS over the weighted joints
-  std::optional<double> max_error;  // m; every weighted joint's final error
-};
-
-struct AlignGateResult {
-  bool passed = true;
-  bool rms_failed = false;
-  std::vector<int> failed_joints;  // joint indices (kJoints order) whose error > max_error
-};
-
 // Joints with weight 0 take no part in the fit and are never gated.
-AlignGateResult EvaluateAlignGate(const AlignmentResult& result, const AlignGate& gate);
+// failed: each gated joint over max_error, by name, in kJoints order (no frame: one is fitted).
+QualityGateResult EvaluateAlignGate(const AlignmentResult& result, const QualityGate& gate);
 
 struct AlignReportInput {
   const AlignmentResult* result = nullptr;
   AlignOptions options;  // what the solve used (loss, weights, scale_segments)
-  AlignGate gate;
+  QualityGate gate;
   std::string mannequin;  // paths as the user gave them
   std::string targets;
   std::vector<std::string> warnings;      // the targets reader's, once each (reported as given)
@@ -58,7 +49,7 @@ std::string AlignMarkdown(const AlignReportInput& input);
 // group and the feet against the floor, one line each.
 std::string AlignSummaryText(const AlignmentResult& result);
 // "mannequin: align: quality gate failed: ..." naming the RMS and every joint over the gate.
-std::string AlignGateFailureText(const AlignmentResult& result, const AlignGate& limits,
-                                 const AlignGateResult& gate);
+std::string AlignGateFailureText(const AlignmentResult& result, const QualityGate& limits,
+                                 const QualityGateResult& gate);
 
 }  // namespace mannequin

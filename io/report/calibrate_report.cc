@@ -69,27 +69,29 @@ std::string Deg(double degrees) {
 
 }  // namespace
 
-CalibrateGateResult EvaluateCalibrateGate(const LinkLengthResult& result,
-                                          const CalibrateGate& gate) {
-  CalibrateGateResult out;
-  if (gate.max_rms && result.rms > *gate.max_rms) out.rms_failed = true;
-  if (gate.max_error) {
-    for (const LinkLengthFrameFit& frame : result.frames) {
-      for (const LinkLengthJointFit& joint : frame.joints) {
-        if (!joint.in_model || joint.weight <= 0.0 || joint.error <= *gate.max_error) continue;
-        std::string what = result.frames.size() > 1
-                               ? "frame " + std::to_string(frame.source_frame) + " "
-                               : std::string();
-        out.failed.push_back(what + joint.name + " " + M(joint.error) + " m");
-      }
+QualityGateResult EvaluateCalibrateGate(const LinkLengthResult& result, const QualityGate& gate) {
+  QualityGateResult out;
+  out.rms_failed = gate.RmsFails(result.rms);
+  for (const LinkLengthFrameFit& frame : result.frames) {
+    for (const LinkLengthJointFit& joint : frame.joints) {
+      if (!joint.in_model || joint.weight <= 0.0 || !gate.ErrorFails(joint.error)) continue;
+      const std::optional<int> source_frame =
+          result.frames.size() > 1 ? std::optional<int>(frame.source_frame) : std::nullopt;
+      out.failed.push_back({joint.name, joint.error, source_frame});
     }
   }
-  out.passed = !out.rms_failed && out.failed.empty();
+  out.Decide();
   return out;
 }
 
+std::string CalibrateGateFailureText(const GateFailure& failure) {
+  const std::string frame =
+      failure.frame ? "frame " + std::to_string(*failure.frame) + " " : std::string();
+  return frame + failure.joint + " " + M(failure.error) + " m";
+}
+
 std::string CalibrateReportJson(const LinkLengthResult& result, const CalibrateReportInputs& inputs,
-                                double correlation_threshold, const CalibrateGate& gate) {
+                                double correlation_threshold, const QualityGate& gate) {
   nlohmann::json report;
   report["units"] = "m";
   report["angle_units"] = "deg";
@@ -138,13 +140,16 @@ std::string CalibrateReportJson(const LinkLengthResult& result, const CalibrateR
       result.frames.empty() ? nlohmann::json::object() : PostureJson(result.frames[0]);
   report["posture_from_prior"] = result.posture_from_prior;
   report["frames"] = FramesJson(result);
-  const CalibrateGateResult verdict = EvaluateCalibrateGate(result, gate);
+  const QualityGateResult verdict = EvaluateCalibrateGate(result, gate);
+  std::vector<std::string> failed;
+  for (const GateFailure& failure : verdict.failed)
+    failed.push_back(CalibrateGateFailureText(failure));
   report["gate"] = {
       {"max_rms", gate.max_rms ? nlohmann::json(*gate.max_rms) : nlohmann::json(nullptr)},
       {"max_error", gate.max_error ? nlohmann::json(*gate.max_error) : nlohmann::json(nullptr)},
       {"passed", verdict.passed},
       {"rms_failed", verdict.rms_failed},
-      {"failed", verdict.failed}};
+      {"failed", failed}};
   nlohmann::json priors = nlohmann::json::array();
   for (const LinkLengthPriorInfo& prior : result.priors) {
     priors.push_back({{"kind", prior.kind},

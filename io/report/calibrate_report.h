@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "calib/link_lengths.h"
+#include "core/quality_gate.h"
 
 namespace mannequin {
 
@@ -18,17 +19,12 @@ struct CalibrateReportInputs {
   std::string map;        // joint map ("" without)
 };
 
-// The quality gate (--max-rms, --max-error; metres) and its outcome.
-struct CalibrateGate {
-  std::optional<double> max_rms, max_error;
-};
-struct CalibrateGateResult {
-  bool passed = true;
-  bool rms_failed = false;
-  std::vector<std::string> failed;  // "frame 3 right_wrist 0.031 m" (frame only with several)
-};
-CalibrateGateResult EvaluateCalibrateGate(const LinkLengthResult& result,
-                                          const CalibrateGate& gate);
+// The quality gate (core/quality_gate.h; --max-rms over the fit, --max-error of any gated
+// joint in any frame): failed holds the joint's source frame only when the fit has several.
+QualityGateResult EvaluateCalibrateGate(const LinkLengthResult& result, const QualityGate& gate);
+// "frame 3 right_wrist 0.031 m" ("right_wrist 0.031 m" without a frame): the report's
+// gate.failed and the command's message.
+std::string CalibrateGateFailureText(const GateFailure& failure);
 
 // {"units": "m", "angle_units": "deg", "joints" (frame 0): [{"name", "centroid", "target",
 // "fitted", "residual", "error",
@@ -45,7 +41,7 @@ CalibrateGateResult EvaluateCalibrateGate(const LinkLengthResult& result,
 //  "solver": {"iterations", "initial_cost", "final_cost", "termination", "message", "time_s",
 //   "residuals", "parameters"}}
 std::string CalibrateReportJson(const LinkLengthResult& result, const CalibrateReportInputs& inputs,
-                                double correlation_threshold, const CalibrateGate& gate = {});
+                                double correlation_threshold, const QualityGate& gate = {});
 std::string CalibrateReportMarkdown(const LinkLengthResult& result,
                                     const CalibrateReportInputs& inputs);
 

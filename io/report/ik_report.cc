@@ -87,31 +87,32 @@ nlohmann::json SingularJson(const IkResult& result) {
   return frames;
 }
 
-nlohmann::json GateJson(const IkGate& gate, const IkGateResult& verdict) {
+nlohmann::json GateJson(const QualityGate& gate, const QualityGateResult& verdict) {
+  std::vector<std::string> failed;
+  for (const GateFailure& failure : verdict.failed) failed.push_back(IkGateFailureText(failure));
   return {{"max_rms", gate.max_rms ? nlohmann::json(*gate.max_rms) : nlohmann::json()},
           {"max_error", gate.max_error ? nlohmann::json(*gate.max_error) : nlohmann::json()},
           {"passed", verdict.passed},
-          {"failed", verdict.failed}};
+          {"failed", failed}};
 }
 
 }  // namespace
 
-IkGateResult EvaluateIkGate(const IkResult& result, const IkGate& gate) {
-  IkGateResult out;
-  if (gate.max_rms && result.rms > *gate.max_rms) {
-    out.rms_failed = true;
-    out.passed = false;
+QualityGateResult EvaluateIkGate(const IkResult& result, const QualityGate& gate) {
+  QualityGateResult out;
+  out.rms_failed = gate.RmsFails(result.rms);
+  for (const IkJointError& j : result.joints) {
+    if (gate.ErrorFails(j.max)) out.failed.push_back({j.name, j.max, j.max_frame});
   }
-  if (gate.max_error) {
-    for (const IkJointError& j : result.joints) {
-      if (j.max <= *gate.max_error) continue;
-      char text[160];
-      std::snprintf(text, sizeof text, "%s %.4f m at frame %d", j.name.c_str(), j.max, j.max_frame);
-      out.failed.push_back(text);
-      out.passed = false;
-    }
-  }
+  out.Decide();
   return out;
+}
+
+std::string IkGateFailureText(const GateFailure& failure) {
+  char text[160];
+  std::snprintf(text, sizeof text, "%s %.4f m at frame %d", failure.joint.c_str(), failure.error,
+                failure.frame.value_or(0));
+  return text;
 }
 
 double JointErrorPercentile(const IkResult& result, double fraction) {
@@ -129,7 +130,7 @@ double JointErrorPercentile(const IkResult& result, double fraction) {
 }
 
 std::string IkReportJson(const IkResult& result, const DhModel& model, const IkReportInputs& inputs,
-                         const IkGate& gate) {
+                         const QualityGate& gate) {
   nlohmann::json report;
   report["units"] = "m";
   report["angle_units"] = "deg";

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "calib/inverse_kinematics.h"
+#include "core/quality_gate.h"
 #include "kinematics/dh_model.h"
 
 namespace mannequin {
@@ -19,17 +20,11 @@ struct IkReportInputs {
   double rate_hz = 0.0;  // the history's rate (0: unknown)
 };
 
-// The quality gate (--max-rms over all frames and joints, --max-error of any joint in any
-// frame; metres) and its outcome.
-struct IkGate {
-  std::optional<double> max_rms, max_error;
-};
-struct IkGateResult {
-  bool passed = true;
-  bool rms_failed = false;
-  std::vector<std::string> failed;  // "right_wrist 0.031 m at frame 12"
-};
-IkGateResult EvaluateIkGate(const IkResult& result, const IkGate& gate);
+// The quality gate (core/quality_gate.h; --max-rms over all frames and joints, --max-error of
+// any joint in any frame): failed holds each joint over it once, at its worst frame.
+QualityGateResult EvaluateIkGate(const IkResult& result, const QualityGate& gate);
+// "right_wrist 0.0310 m at frame 12": the report's gate.failed and the command's message.
+std::string IkGateFailureText(const GateFailure& failure);
 
 // The 99th percentile (m) of every present joint's error over every frame.
 double JointErrorPercentile(const IkResult& result, double fraction);
@@ -54,6 +49,6 @@ double JointErrorPercentile(const IkResult& result, double fraction);
 //  "solver": {"iterations", "initial_cost", "final_cost", "termination", "message", "time_s",
 //    "frames_per_s", "frames_not_converged", "residuals", "parameters"}}
 std::string IkReportJson(const IkResult& result, const DhModel& model, const IkReportInputs& inputs,
-                         const IkGate& gate = {});
+                         const QualityGate& gate = {});
 
 }  // namespace mannequin

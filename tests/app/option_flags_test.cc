@@ -9,6 +9,7 @@
 #include "batch/cli_flags.h"
 #include "body/patch_option_fields.h"
 #include "calib/option_fields.h"
+#include "core/quality_gate.h"
 #include "io/mocap/mocap_read_fields.h"
 #include "kinematics/calibration_settings_fields.h"
 #include "retarget/option_fields.h"
@@ -46,6 +47,22 @@ TEST(OptionFlags, CalibrateIkRetargetDeclareTheRegisteredFlags) {
   ExpectInHelp("control-points", MocapReadOptionFields(), {"units", "rate_hz"});
   ExpectInHelp("inspect", MocapReadOptionFields(), {"units", "rate_hz"});
   EXPECT_EQ(CalibrationSettingFields().Get("stature").Flag(), cli::kStature);
+}
+
+// The one gate registration gives align, calibrate and ik their --max-rms/--max-error, under
+// the names the batch planner passes; a bare gate above 1 m and a gate of 0 are refused.
+TEST(OptionFlags, GateFlagsAreTheRegisteredOnes) {
+  for (const char* command : {"align", "calibrate", "ik"}) {
+    ExpectInHelp(command, QualityGateFields(), {"max_rms", "max_error"});
+  }
+  EXPECT_EQ(QualityGateFields().Get("max_rms").Flag(), cli::kMaxRms);
+  EXPECT_EQ(QualityGateFields().Get("max_error").Flag(), cli::kMaxError);
+  for (const char* value : {"0", "-1mm", "25"}) {
+    const auto r = RunCli({"ik", "--max-error", value});
+    EXPECT_EQ(r.exit_code, 2) << value;
+    EXPECT_NE(r.err.find("--max-error"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("residual gate"), std::string::npos) << r.err;
+  }
 }
 
 // PatchOptions is registered under patches' flag names (app/patches.cc still binds them by

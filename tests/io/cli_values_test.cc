@@ -66,13 +66,17 @@ TEST(Length, SuffixesInAnyCase) {
   EXPECT_DOUBLE_EQ(ParseLength("1E-2m", "--x"), 0.01);
 }
 
-TEST(Length, ResidualGateRefusesProbableMillimetres) {
-  EXPECT_DOUBLE_EQ(ParseResidualGate("10mm", "--max-rms"), 0.01);
-  EXPECT_DOUBLE_EQ(ParseResidualGate("0.01", "--max-rms"), 0.01);
-  EXPECT_DOUBLE_EQ(ParseResidualGate("1.5m", "--max-rms"), 1.5);  // explicit: allowed
-  EXPECT_THROW(ParseResidualGate("10", "--max-rms"), Error);
-  EXPECT_THROW(ParseResidualGate("0", "--max-rms"), Error);
-  EXPECT_THROW(ParseResidualGate("-1mm", "--max-rms"), Error);
+// A length as typed says whether it had a unit: a gate refuses a bare 10 (core/quality_gate.h).
+TEST(Length, TypedLengthSaysWhetherAUnitWasWritten) {
+  const TypedLength bare = ParseTypedLength(" 10 ", "--max-rms");
+  EXPECT_DOUBLE_EQ(bare.metres, 10.0);
+  EXPECT_FALSE(bare.has_unit);
+  EXPECT_EQ(bare.text, "10");
+  const TypedLength suffixed = ParseTypedLength("10mm", "--max-rms");
+  EXPECT_DOUBLE_EQ(suffixed.metres, 0.01);
+  EXPECT_TRUE(suffixed.has_unit);
+  EXPECT_THROW(ParseTypedLength("mm", "--max-rms"), Error);
+  EXPECT_THROW(ParseTypedLength("ten", "--max-rms"), Error);
 }
 
 TEST(Shard, IsIOfNWithIBelowN) {

@@ -25,7 +25,7 @@ TEST(AlignReportReader, ReadsBackWhatAlignWrites) {
   for (int j = 0; j < kJointCount; ++j) r.final.joints[j].error = 0.001 * (j + 1);
   r.final.rms = 0.0035;
   r.final.max = 0.014;
-  const AlignReportInput input{&r, AlignOptions{}, AlignGate{}, "mannequin/", "walk.dat", {}};
+  const AlignReportInput input{&r, AlignOptions{}, QualityGate{}, "mannequin/", "walk.dat", {}};
   const AlignReportSummary back = ParseAlignReport("align.json", AlignReportJson(input));
   ASSERT_EQ(back.joints.size(), static_cast<std::size_t>(kJointCount));
   for (int j = 0; j < kJointCount; ++j) {
@@ -43,7 +43,7 @@ TEST(AlignReportReader, RmsAndMaxAreOptionalAndNullMeansNone) {
   // A residual align could not compute is written as null (NaN has no JSON spelling).
   AlignmentResult r;
   r.final.rms = std::numeric_limits<double>::quiet_NaN();
-  const AlignReportInput input{&r, AlignOptions{}, AlignGate{}, "m/", "t.dat", {}};
+  const AlignReportInput input{&r, AlignOptions{}, QualityGate{}, "m/", "t.dat", {}};
   EXPECT_FALSE(ParseAlignReport("align.json", AlignReportJson(input)).rms.has_value());
 }
 

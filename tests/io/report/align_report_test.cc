@@ -36,7 +36,7 @@ AlignmentResult MadeUpResult() {
   return r;
 }
 
-AlignReportInput Input(const AlignmentResult& r, AlignGate gate) {
+AlignReportInput Input(const AlignmentResult& r, QualityGate gate) {
   return AlignReportInput{&r, AlignOptions{}, gate, "mannequin/", "walk.dat", {}};
 }
 
@@ -70,19 +70,21 @@ TEST(AlignReport, JsonHasTheSpecKeys) {
 TEST(AlignReport, GateNamesJointsOverMaxErrorAndSkipsUnweighted) {
   AlignmentResult r = MadeUpResult();
   r.final.joints[13].error = 1.0;  // weight 0: never gated
-  const AlignGateResult gate = EvaluateAlignGate(r, AlignGate{std::nullopt, 0.01});
+  const QualityGateResult gate = EvaluateAlignGate(r, QualityGate{std::nullopt, 0.01});
   EXPECT_FALSE(gate.passed);
-  ASSERT_EQ(gate.failed_joints.size(), 1u);
-  EXPECT_EQ(gate.failed_joints[0], 6);
+  ASSERT_EQ(gate.failed.size(), 1u);
+  EXPECT_EQ(gate.failed[0].joint, kJoints[6].name);
+  EXPECT_DOUBLE_EQ(gate.failed[0].error, r.final.joints[6].error);
+  EXPECT_FALSE(gate.failed[0].frame.has_value());
   EXPECT_FALSE(gate.rms_failed);
-  EXPECT_TRUE(EvaluateAlignGate(r, AlignGate{0.004, std::nullopt}).passed);
-  EXPECT_TRUE(EvaluateAlignGate(r, AlignGate{0.003, std::nullopt}).rms_failed);
-  EXPECT_TRUE(EvaluateAlignGate(r, AlignGate{}).passed);
+  EXPECT_TRUE(EvaluateAlignGate(r, QualityGate{0.004, std::nullopt}).passed);
+  EXPECT_TRUE(EvaluateAlignGate(r, QualityGate{0.003, std::nullopt}).rms_failed);
+  EXPECT_TRUE(EvaluateAlignGate(r, QualityGate{}).passed);
 }
 
 TEST(AlignReport, JunitHasOneTestcasePerJointAndFailsTheGatedOnes) {
   const AlignmentResult r = MadeUpResult();
-  const std::string xml = AlignJunitXml(Input(r, AlignGate{0.001, 0.0005}));
+  const std::string xml = AlignJunitXml(Input(r, QualityGate{0.001, 0.0005}));
   std::size_t cases = 0;
   for (std::size_t at = xml.find("<testcase"); at != std::string::npos;
        at = xml.find("<testcase", at + 1)) {
@@ -106,7 +108,7 @@ TEST(AlignReport, JunitWithoutGateHasNoFailures) {
 
 TEST(AlignReport, MarkdownTableListsEveryJoint) {
   const AlignmentResult r = MadeUpResult();
-  const std::string md = AlignMarkdown(Input(r, AlignGate{std::nullopt, 0.01}));
+  const std::string md = AlignMarkdown(Input(r, QualityGate{std::nullopt, 0.01}));
   for (const auto& joint : kJoints)
     EXPECT_NE(md.find("| " + std::string(joint.name)), std::string::npos);
   EXPECT_NE(md.find("| right_wrist | "), std::string::npos);
