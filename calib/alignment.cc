@@ -390,7 +390,7 @@ struct Parameters {
   }
 };
 
-Geometry MakeGeometry(const ScanJoints& scan, const Eigen::Matrix3d& scan_from_body) {
+Geometry MakeGeometry(const ScanJoints& scan, const Eigen::Matrix3d& body_from_scan) {
   Geometry geo;
   geo.centroid = scan.centroid;
   geo.reference = scan.centroid[kPelvisTorsoJoint];
@@ -408,11 +408,10 @@ Geometry MakeGeometry(const ScanJoints& scan, const Eigen::Matrix3d& scan_from_b
     geo.axis[g] = d.normalized();
     // Across axes: the body's frontal axis made orthogonal to the long one (the vertical for
     // a group whose long axis is frontal), and their cross product.
-    Eigen::Vector3d across =
-        scan_from_body.col(0) - scan_from_body.col(0).dot(geo.axis[g]) * geo.axis[g];
-    if (across.norm() < 0.3) {
-      across = scan_from_body.col(2) - scan_from_body.col(2).dot(geo.axis[g]) * geo.axis[g];
-    }
+    const Eigen::Vector3d frontal = body_from_scan.row(0).transpose();
+    const Eigen::Vector3d vertical = body_from_scan.row(2).transpose();
+    Eigen::Vector3d across = frontal - frontal.dot(geo.axis[g]) * geo.axis[g];
+    if (across.norm() < 0.3) across = vertical - vertical.dot(geo.axis[g]) * geo.axis[g];
     across.normalize();
     geo.scale_frame[g].col(0) = geo.axis[g];
     geo.scale_frame[g].col(1) = across;
@@ -477,7 +476,8 @@ Parameters Initialise(const Geometry& geo, const JointTargets& targets,
                       const AlignOptions& options) {
   Parameters p;
   for (int k = 0; k < kModelOffsetCount; ++k) {
-    const Eigen::Vector3d mean = options.scan_from_body * ModelOffsetPrior(options, k).mean;
+    const Eigen::Vector3d mean =
+        options.body_from_scan.transpose() * ModelOffsetPrior(options, k).mean;
     for (int c = 0; c < 3; ++c) p.offset[k][c] = mean[c];
   }
   const ParameterView<double> view = p.View();
@@ -709,7 +709,7 @@ void AddTwistPenalties(const Geometry& geo, const AlignOptions& options, Paramet
 void AddOffsetPriors(const AlignOptions& options, Parameters& p, ceres::Problem& problem) {
   for (int k = 0; k < kModelOffsetCount; ++k) {
     problem.AddResidualBlock(OffsetPriorCost::Create(ModelOffsetPrior(options, k),
-                                                     options.target_sigma, options.scan_from_body),
+                                                     options.target_sigma, options.body_from_scan),
                              nullptr, p.offset[k].data());
     // The shoulders' offsets belong to another person's girdle: held at the prior's mean
     // unless the proportions are fitted too.
@@ -835,8 +835,8 @@ void ReportGroups(const Geometry& geo, const Parameters& p, const ceres::Problem
 void ReportOffsetsAndFeet(const Geometry& geo, const Parameters& p, const AlignOptions& options,
                           bool floor_used, AlignmentResult& result) {
   for (int k = 0; k < kModelOffsetCount; ++k) {
-    const Eigen::Vector3d in_body = options.scan_from_body.transpose() *
-                                    Eigen::Vector3d(p.offset[k][0], p.offset[k][1], p.offset[k][2]);
+    const Eigen::Vector3d in_body =
+        options.body_from_scan * Eigen::Vector3d(p.offset[k][0], p.offset[k][1], p.offset[k][2]);
     if (k < kOffsetJointCount) {
       result.offsets[k] = in_body;
     } else {
@@ -885,9 +885,9 @@ void AlignOptions::Check() const {
   solver.Check("align");
   // A signed permutation: every entry 0 or +-1, orthogonal, right-handed.
   const bool entries_ok =
-      ((scan_from_body.array() == 0.0) || (scan_from_body.array().abs() == 1.0)).all();
-  if (!entries_ok || !(scan_from_body.transpose() * scan_from_body).isIdentity(1e-12) ||
-      scan_from_body.determinant() < 0.0) {
+      ((body_from_scan.array() == 0.0) || (body_from_scan.array().abs() == 1.0)).all();
+  if (!entries_ok || !(body_from_scan.transpose() * body_from_scan).isIdentity(1e-12) ||
+      body_from_scan.determinant() < 0.0) {
     throw Error(
         "align options: axes must map front, lateral (left) and up onto distinct scan axes "
         "(x, y, z, -x, -y, -z) forming a right-handed frame");
@@ -950,7 +950,7 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
                       const AlignOptions& options) {
   options.Check();
   CheckInputs(scan, targets, options);
-  const Geometry geo = MakeGeometry(scan, options.scan_from_body);
+  const Geometry geo = MakeGeometry(scan, options.body_from_scan);
   // The floor decides the foot height scale; without scaling the feet keep the scan's height
   // and the contact would only fight the joint targets, so it is left out (the sole height is
   // still reported).

@@ -110,10 +110,12 @@ struct AlignOptions {
   double foot_height_sigma = 0.5;
   // Robust loss on the joint residuals and its scale (m).
   LossOptions loss;
-  // The mannequin's body axes in its file (scan) axes: columns frontal, lateral, vertical.
-  // A signed permutation (io/config `axes: {front: x, up: z}`); offset priors are given and
-  // offsets reported in these axes (the group's own, neutral frame).
-  Eigen::Matrix3d scan_from_body = Eigen::Matrix3d::Identity();
+  // The mannequin's body axes in its file (scan) axes: row k is body axis k (frontal, lateral,
+  // vertical) in the scan's axes, the direction every `axes:` block reads (io/yaml/axes_block.h,
+  // whose "file" is here the mannequin's scan). A signed permutation (the align options'
+  // `axes:`); offset priors are given and offsets reported in these axes (the group's own,
+  // neutral frame).
+  Eigen::Matrix3d body_from_scan = Eigen::Matrix3d::Identity();
   // Singular values of the column-scaled Jacobian below rank_tolerance * largest mean that
   // the targets, penalties and priors do not determine some parameter (an error).
   double rank_tolerance = 1e-9;

@@ -56,9 +56,9 @@ bool IsValidOffsetPrior(const OffsetPrior& prior) {
 }
 
 ceres::CostFunction* OffsetPriorCost::Create(const OffsetPrior& prior, double target_sigma,
-                                             const Eigen::Matrix3d& scan_from_body) {
+                                             const Eigen::Matrix3d& body_from_scan) {
   return new ceres::AutoDiffCostFunction<OffsetPriorCost, 3, 3>(
-      new OffsetPriorCost{scan_from_body.transpose(), prior.mean,
+      new OffsetPriorCost{body_from_scan, prior.mean,
                           Eigen::Vector3d::Constant(target_sigma).cwiseQuotient(prior.sigma)});
 }
 

@@ -77,8 +77,8 @@ inline std::array<OffsetPrior, kOffsetJointCount> DefaultOffsetPriors() {
 bool IsValidOffsetPrior(const OffsetPrior& prior);
 
 // The offset prior as a residual, for the alignment and the link lengths alike: the offset o
-// is in scan axes and its prior in the axes B = scan_from_body (the identity when the prior is
-// in scan axes too), r_k = (target_sigma / sigma_k) (B_k . o - mean_k), B_k the k-th column.
+// is in scan axes and its prior in the axes of B = body_from_scan (the identity when the prior
+// is in scan axes too), r_k = (target_sigma / sigma_k) (B_k . o - mean_k), B_k the k-th row.
 // Block: o [3].
 struct OffsetPriorCost {
   Eigen::Matrix3d body_from_scan;
@@ -95,7 +95,7 @@ struct OffsetPriorCost {
   // The problem that receives the cost takes ownership.
   static ceres::CostFunction* Create(
       const OffsetPrior& prior, double target_sigma,
-      const Eigen::Matrix3d& scan_from_body = Eigen::Matrix3d::Identity());
+      const Eigen::Matrix3d& body_from_scan = Eigen::Matrix3d::Identity());
 };
 
 }  // namespace mannequin

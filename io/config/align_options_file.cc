@@ -11,8 +11,8 @@
 
 #include "body/body_model.h"
 #include "calib/option_fields.h"
-#include "io/axis_name.h"
 #include "io/text_reader.h"
+#include "io/yaml/axes_block.h"
 #include "io/yaml/option_yaml.h"
 #include "io/yaml/yaml_reader.h"
 
@@ -34,7 +34,7 @@ class AlignOptionsParser : public YamlReader {
                      } else if (key == "offset_priors") {
                        OffsetPriors(node, out);
                      } else if (key == "axes") {
-                       out.scan_from_body = Axes(node);
+                       out.body_from_scan = ParseAxesBlock(*this, node);
                      }
                    });
     try {
@@ -88,23 +88,6 @@ class AlignOptionsParser : public YamlReader {
         prior.sigma = sigma;
       }
     }
-  }
-
-  Eigen::Vector3d AxisOf(const YAML::Node& node, const std::string& field) const {
-    const auto axis = node.IsScalar() ? ParseSignedAxis(node.Scalar()) : std::nullopt;
-    if (!axis) Fail(node, field, "expected one of x, y, z, -x, -y, -z");
-    return axis->Direction();
-  }
-
-  // Columns frontal, lateral (= up x front, towards the left), vertical.
-  Eigen::Matrix3d Axes(const YAML::Node& node) const {
-    const auto fields = Keys(node, "axes", {"front", "up"});
-    const auto front = fields.find("front"), up = fields.find("up");
-    if (front == fields.end() || up == fields.end()) Fail(node, "axes", "expected front and up");
-    const Eigen::Vector3d f = AxisOf(front->second, "axes.front");
-    const Eigen::Vector3d u = AxisOf(up->second, "axes.up");
-    if (f.cross(u).norm() == 0.0) Fail(node, "axes", "front and up must be different axes");
-    return ScanFromFrontUp(f, u).transpose();
   }
 };
 

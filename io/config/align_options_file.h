@@ -18,7 +18,8 @@
 //   loss: huber                  # none | huber | cauchy
 //   loss_scale: 0.02             # m
 //   max_iterations: 100
-//   axes: {front: x, up: z}      # the mannequin's frontal and vertical file axes
+//   axes: {front: x, up: z}      # the mannequin's frontal and vertical file axes, or any
+//                                # spelling of io/yaml/axes_block.h ({x: frontal, ...})
 #pragma once
 
 #include <string>

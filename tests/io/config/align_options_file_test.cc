@@ -51,9 +51,25 @@ axes: {front: -y, up: z}
   EXPECT_EQ(o.loss.scale, 0.01);
   EXPECT_EQ(o.solver.max_iterations, 50);
   // front -y, up z: lateral (towards the left) = up x front = +x.
-  EXPECT_EQ(o.scan_from_body.col(0), Eigen::Vector3d(0, -1, 0));
-  EXPECT_EQ(o.scan_from_body.col(1), Eigen::Vector3d(1, 0, 0));
-  EXPECT_EQ(o.scan_from_body.col(2), Eigen::Vector3d(0, 0, 1));
+  EXPECT_EQ(o.body_from_scan.row(0), Eigen::RowVector3d(0, -1, 0));
+  EXPECT_EQ(o.body_from_scan.row(1), Eigen::RowVector3d(1, 0, 0));
+  EXPECT_EQ(o.body_from_scan.row(2), Eigen::RowVector3d(0, 0, 1));
+}
+
+// The align options' `axes:` is read by the one axes parser (io/yaml/axes_block.h): the
+// front/up spelling, SPEC 5's file axis -> scan axis and the older scan axis -> file axis give
+// the same body_from_scan, read in that parser's direction (no transpose at the call).
+TEST(AlignOptionsFile, AxesInEverySpellingOfTheSharedParser) {
+  const Eigen::Matrix3d front_up =
+      ParseAlignOptionsFile("align.yaml", "axes: {front: -y, up: z}\n").body_from_scan;
+  EXPECT_EQ(front_up,
+            ParseAlignOptionsFile("align.yaml", "axes: {x: lateral, y: -frontal, z: vertical}\n")
+                .body_from_scan);
+  EXPECT_EQ(front_up,
+            ParseAlignOptionsFile("align.yaml", "axes: {frontal: -y, lateral: x, up: z}\n")
+                .body_from_scan);
+  // The scan's frontal direction (-y) is body_from_scan's first row.
+  EXPECT_EQ(front_up.row(0), Eigen::RowVector3d(0, -1, 0));
 }
 
 // Each malformed input fails with the file, its line and the key.
@@ -88,8 +104,11 @@ INSTANTIATE_TEST_SUITE_P(
         Malformed{"offset_priors: {neck: {sigma: [0, 1, 1]}}\n", "sigmas > 0"},
         Malformed{"offset_priors: {neck: {median: [0, 0, 0]}}\n", "unknown key 'median'"},
         Malformed{"axes: {front: x, up: x}\n", "different axes"},
-        Malformed{"axes: {front: q, up: z}\n", "expected one of x"},
-        Malformed{"max_iterations: 2.5\n", "integer"},
+        Malformed{"axes: {front: q, up: z}\n", "expected x, y, z"},
+        Malformed{"axes: {front: x}\n", "expected front and up"},
+        Malformed{"axes: {x: frontal, y: frontal, z: vertical}\n", "used twice"},
+        Malformed{"axes: {x: lateral, y: frontal, z: vertical}\n", "left-handed"},
+        Malformed{"axes: [x, z]\n", "axes"}, Malformed{"max_iterations: 2.5\n", "integer"},
         Malformed{"scale_segments: maybe\n", "true or false"},
         Malformed{"loss_scale: 0\n", "loss_scale"}, Malformed{"[1, 2]\n", "expected a map"},
         Malformed{"a: [\n", "YAML syntax error"}));
