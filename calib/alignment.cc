@@ -54,8 +54,8 @@ constexpr int ModelOffsetSlot(int joint) {
   return -1;
 }
 const OffsetPrior& ModelOffsetPrior(const AlignOptions& options, int k) {
-  return k < kOffsetJointCount ? options.offset_prior[k]
-                               : options.shoulder_offset_prior[k - kOffsetJointCount];
+  return k < kOffsetJointCount ? options.offset_prior_in_body[k]
+                               : options.shoulder_offset_prior_in_body[k - kOffsetJointCount];
 }  // groups carrying the right / left foot
 
 // Names of each group's scale axes (long axis first), SPEC 3 body terms.

@@ -77,14 +77,15 @@ struct AlignOptions {
   // Expected accuracy of the targets (m); priors enter as sigma_target / sigma_prior.
   double target_sigma = 0.003;
   // Offset priors for neck, pelvis_torso, right_hip, left_hip (kOffsetJoints order; see
-  // DefaultOffsetPriors).
-  std::array<OffsetPrior, kOffsetJointCount> offset_prior = DefaultOffsetPriors();
+  // DefaultOffsetPriors), in body axes (frontal, lateral, vertical): the align YAML's
+  // offset_priors, turned into scan axes by body_from_scan where the fit uses them.
+  std::array<OffsetPrior, kOffsetJointCount> offset_prior_in_body = DefaultOffsetPriors();
   // Shoulder centre minus shoulder edge centroid (right, left; body axes), fitted only with
   // scale_segments: raised arms lift the shoulder girdle, and another person's shoulder
   // centre (a marker-set regression) sits where a one-piece torso cannot put it.
   // The girdle moves up and forward, hardly sideways: a tight lateral sigma leaves the
   // shoulder width to the torso's width scale.
-  std::array<OffsetPrior, 2> shoulder_offset_prior = {{
+  std::array<OffsetPrior, 2> shoulder_offset_prior_in_body = {{
       {{0.0, 0.0, 0.0}, {0.01, 0.003, 0.01}},
       {{0.0, 0.0, 0.0}, {0.01, 0.003, 0.01}},
   }};
@@ -189,7 +190,7 @@ struct AlignmentResult {
   std::array<GroupFit, kGroupCount> groups{};
   // Joint centre minus edge centroid, in the group's own (neutral, body-axes) frame.
   std::array<Eigen::Vector3d, kOffsetJointCount> offsets{};
-  // Same for the right and left shoulder (zero unless fitted, see shoulder_offset_prior).
+  // Same for the right and left shoulder (zero unless fitted, see shoulder_offset_prior_in_body).
   std::array<Eigen::Vector3d, 2> shoulder_offsets{};
   FloorFit floor;
   // A fitted parameter that stopped at its bound (kScaleBounds, kFootHeightBounds), each

@@ -118,6 +118,9 @@ struct Setup {
   std::vector<int> posture;
   std::vector<double> posture_weight;  // prior weight (m/rad) per posture DOF
   std::array<std::vector<int>, kJointCount> posture_chain;
+  // The offset priors' means in scan axes (options' offset_prior_in_body through
+  // body_from_scan), kOffsetJoints order: the offsets' start and the closed form's centre.
+  std::array<Vec3, kOffsetJointCount> offset_mean_in_scan{};
 };
 
 int FreeIndex(const std::vector<DhLengthRef>& free, const DhLengthRef& ref) {
@@ -380,6 +383,10 @@ Setup MakeSetup(const DhModel& model, const DhCalibrationSettings& settings,
   CheckTargets(targets);
   if (!model.finalized()) throw Error("calibrate: the DH model is not finalized");
   Setup s;
+  for (int k = 0; k < kOffsetJointCount; ++k) {
+    s.offset_mean_in_scan[k] =
+        options.body_from_scan.transpose() * options.offset_prior_in_body[k].mean;
+  }
   FindFreeLengths(model, settings, s);
   FindFittedJoints(model, options, s);
   if (options.fit_posture) {
@@ -542,8 +549,8 @@ LinearRows LayOutUnknowns(const Setup& s) {
   return sys;
 }
 
-// w (p0 + A L - (c + o)) = 0 per fitted joint, and (o - mean) target_sigma / sigma = 0 per
-// offset.
+// w (p0 + A L - (c + o)) = 0 per fitted joint, and (B o - mean) target_sigma / sigma = 0 per
+// offset (B = body_from_scan: the prior is in body axes).
 void AddJointRows(const Setup& s, const NeutralAffine& fk, const JointTargets& centroid,
                   const LinkLengthOptions& options, LinearRows& sys) {
   for (int j = 0; j < kJointCount; ++j) {
@@ -556,11 +563,11 @@ void AddJointRows(const Setup& s, const NeutralAffine& fk, const JointTargets& c
       sys.Add(row, s.weight[j] * (centroid[j][c] - fk.p0[j][c]));
     }
     if (offset < 0) continue;
-    const OffsetPrior& prior = options.offset_prior[OffsetSlotOfJoint(j)];
+    const OffsetPrior& prior = options.offset_prior_in_body[OffsetSlotOfJoint(j)];
     for (int c = 0; c < 3; ++c) {
       Eigen::RowVectorXd row = sys.Zero();
       const double scale = options.target_sigma / prior.sigma[c];
-      row[offset + c] = scale;
+      row.segment<3>(offset) = scale * options.body_from_scan.row(c);
       sys.Add(row, scale * prior.mean[c]);
     }
   }
@@ -622,7 +629,7 @@ std::vector<double> SolveFromTemplate(const DhModel& model, const Setup& s, cons
   for (int k = 0; k < sys.lengths; ++k) l0[k] = TemplateValue(model, s.free[k]);
   for (int j = 0; j < kJointCount; ++j) {
     if (sys.offset_column[j] >= 0) {
-      l0.segment<3>(sys.offset_column[j]) = options.offset_prior[OffsetSlotOfJoint(j)].mean;
+      l0.segment<3>(sys.offset_column[j]) = s.offset_mean_in_scan[OffsetSlotOfJoint(j)];
     }
   }
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(m);
@@ -675,11 +682,10 @@ struct CalibrationProblem {
 };
 
 // The target of joint j at frame f as the start sees it (centroid + the offset prior mean).
-Vec3 StartTarget(const CalibrationTargets& targets, int f, int j,
-                 const LinkLengthOptions& options) {
+Vec3 StartTarget(const Setup& s, const CalibrationTargets& targets, int f, int j) {
   Vec3 target = targets.frames[f].joints[j];
   if (targets.edge_centroids && OffsetSlotOfJoint(j) >= 0) {
-    target += options.offset_prior[OffsetSlotOfJoint(j)].mean;
+    target += s.offset_mean_in_scan[OffsetSlotOfJoint(j)];
   }
   return target;
 }
@@ -687,8 +693,7 @@ Vec3 StartTarget(const CalibrationTargets& targets, int f, int j,
 // Similarity (Umeyama) from the neutral model joints to frame f's targets over the core
 // joints (all fitted joints when fewer than three core ones are present).
 Eigen::Matrix4d SimilarityStart(const Setup& s, const std::array<Vec3, kJointCount>& neutral,
-                                const CalibrationTargets& targets, int f,
-                                const LinkLengthOptions& options) {
+                                const CalibrationTargets& targets, int f) {
   auto usable = [&](int j) {
     return s.control_point[j] >= 0 && s.weight[j] > 0.0 && targets.frames[f].present[j];
   };
@@ -706,7 +711,7 @@ Eigen::Matrix4d SimilarityStart(const Setup& s, const std::array<Vec3, kJointCou
   Eigen::Matrix3Xd from(3, joints.size()), to(3, joints.size());
   for (size_t i = 0; i < joints.size(); ++i) {
     from.col(i) = neutral[joints[i]];
-    to.col(i) = StartTarget(targets, f, joints[i], options);
+    to.col(i) = StartTarget(s, targets, f, joints[i]);
   }
   return Eigen::umeyama(from, to, true);
 }
@@ -748,7 +753,7 @@ void StartFromPosture(const DhModel& model, const Setup& s, const CalibrationTar
     Eigen::Matrix3Xd from(3, joints.size()), to(3, joints.size());
     for (size_t i = 0; i < joints.size(); ++i) {
       from.col(i) = posed[joints[i]];
-      to.col(i) = StartTarget(targets, f, joints[i], options);
+      to.col(i) = StartTarget(s, targets, f, joints[i]);
     }
     rigid = Eigen::umeyama(from, to, false);
   }
@@ -774,7 +779,7 @@ Parameters StartParameters(const DhModel& model, const Setup& s, const Calibrati
   p.translation.assign(frames, {0.0, 0.0, 0.0});
   p.q.assign(frames, std::vector<double>(s.posture.size(), 0.0));
   for (int k = 0; k < kOffsetJointCount; ++k) {
-    for (int c = 0; c < 3; ++c) p.offsets[k][c] = options.offset_prior[k].mean[c];
+    for (int c = 0; c < 3; ++c) p.offsets[k][c] = s.offset_mean_in_scan[k][c];
   }
   p.lengths.resize(n);
   for (int k = 0; k < n; ++k) p.lengths[k] = TemplateValue(model, s.free[k]);
@@ -792,7 +797,7 @@ Parameters StartParameters(const DhModel& model, const Setup& s, const Calibrati
     // The closed form reads a bent limb as a short one and takes the scan's origin for the
     // model's base: start from the template at the subject's size instead.
     const Eigen::Matrix4d similarity =
-        SimilarityStart(s, NeutralJoints(model, s, p.lengths), targets, 0, options);
+        SimilarityStart(s, NeutralJoints(model, s, p.lengths), targets, 0);
     const double scale = std::clamp(similarity.block<3, 1>(0, 0).norm(), 0.5, 2.0);
     for (double& length : p.lengths) length *= scale;
   }
@@ -802,7 +807,7 @@ Parameters StartParameters(const DhModel& model, const Setup& s, const Calibrati
       StartFromPosture(model, s, targets, f, options, p);
       continue;
     }
-    const Eigen::Matrix4d similarity = SimilarityStart(s, neutral, targets, f, options);
+    const Eigen::Matrix4d similarity = SimilarityStart(s, neutral, targets, f);
     const double scale = similarity.block<3, 1>(0, 0).norm();
     Eigen::Matrix3d rotation = similarity.block<3, 3>(0, 0) / scale;
     if (!options.fit_rotation) rotation.setIdentity();
@@ -816,7 +821,7 @@ Parameters StartParameters(const DhModel& model, const Setup& s, const Calibrati
       for (int j = 0; j < kJointCount; ++j) {
         if (s.control_point[j] < 0 || s.weight[j] <= 0.0 || !targets.frames[f].present[j]) continue;
         from += neutral[j];
-        to += StartTarget(targets, f, j, options);
+        to += StartTarget(s, targets, f, j);
         ++count;
       }
       const Vec3 t = (to - rotation * from) / std::max(count, 1);
@@ -884,8 +889,9 @@ void AddJointResiduals(const DhModel& model, const Setup& s, const CalibrationTa
           built.shared.push_back(
               {p.offsets[slot].data(), 3, "offset." + std::string(kJoints[j].name)});
           const ceres::ResidualBlockId id = problem.AddResidualBlock(
-              OffsetPriorCost::Create(options.offset_prior[slot], options.target_sigma), nullptr,
-              p.offsets[slot].data());
+              OffsetPriorCost::Create(options.offset_prior_in_body[slot], options.target_sigma,
+                                      options.body_from_scan),
+              nullptr, p.offsets[slot].data());
           built.priors.push_back({id, {"offset", std::string(kJoints[j].name), 1.0, 0.0}});
           built.residuals += 3;
         }
@@ -1248,11 +1254,16 @@ void LinkLengthOptions::Check() const {
     throw Error("calibrate options: target_sigma must be > 0");
   }
   for (int k = 0; k < kOffsetJointCount; ++k) {
-    if (!IsValidOffsetPrior(offset_prior[k])) {
+    if (!IsValidOffsetPrior(offset_prior_in_body[k])) {
       throw Error("calibrate options: offset prior of " +
                   std::string(kJoints[kOffsetJoints[k]].name) +
                   " needs a finite mean and sigmas > 0");
     }
+  }
+  if (!body_from_scan.allFinite() ||
+      !(body_from_scan.transpose() * body_from_scan).isIdentity(1e-9) ||
+      body_from_scan.determinant() < 0.0) {
+    throw Error("calibrate options: body_from_scan must be a rotation (the scan's body axes)");
   }
   for (double r : default_spine_ratios) {
     if (!(r > 0.0) || !std::isfinite(r)) {

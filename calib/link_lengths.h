@@ -14,7 +14,8 @@
 // left at 0). With fit_posture false q = 0 (the neutral posture SPEC 6.4's closed form
 // assumes). For a scan (edge_centroids) neck, pelvis_torso and the hips are matched to
 // centroid + offset, the offset a free 3-vector (scan axes) with the Gaussian prior of
-// alignment (AlignOptions::offset_prior): the spinal joints lie behind the neck /
+// alignment in body axes (offset_prior_in_body, through body_from_scan B, as
+// AlignOptions::offset_prior_in_body): the spinal joints lie behind the neck /
 // pelvis_torso centroids, the hip centres lateral of the hip centroids. Mocap joint centres
 // are matched as they are.
 //
@@ -23,7 +24,7 @@
 //   joint j, frame f: w_j * (R_f scan_from_model FK_j(L, q_f) + t_f - (c_fj + o_j))  (3, robust)
 //   posture prior:    w_i * q_fi for each posture DOF i (towards neutral; w_i by where the
 //                     DOF turns: about a joint centre or inside a segment)             (1)
-//   offset k:    (o_k - mean_k) * target_sigma / sigma_k                        (3)
+//   offset k:    (B o_k - mean_k) * target_sigma / sigma_k (body axes)           (3)
 //   ratio prior: w * (s_i L_i - r_i / sum(r) * sum_k s_k L_k) for each member  (n)
 //                (w sqrt(F) for F frames of joint centres with postures, as `unobserved`)
 //   symmetry:    w * (s_r L_r - s_l L_l) for each free d / a of a left/right pair (1)
@@ -73,8 +74,13 @@ struct LinkLengthOptions {
   // Expected accuracy of the edge centroids (m): scales the offset priors and the reported
   // standard deviations (covariance = target_sigma^2 (J^T J)^-1).
   double target_sigma = 0.003;
-  // Offset priors for neck, pelvis_torso, right_hip, left_hip (scan axes), as in alignment.
-  std::array<OffsetPrior, kOffsetJointCount> offset_prior = DefaultOffsetPriors();
+  // Offset priors for neck, pelvis_torso, right_hip, left_hip in body axes (frontal, lateral,
+  // vertical), as alignment's (AlignOptions::offset_prior_in_body).
+  std::array<OffsetPrior, kOffsetJointCount> offset_prior_in_body = DefaultOffsetPriors();
+  // The scan's body axes: row k is body axis k (frontal, lateral, vertical) in the scan's axes,
+  // a rotation. The identity for a scan in SPEC 2's scan axes (calibrate's: the neutral posture
+  // has its body axes on them); the priors are turned into scan axes with it once (MakeSetup).
+  Eigen::Matrix3d body_from_scan = Eigen::Matrix3d::Identity();
   // Spine ratios used when the model declares no ratio prior: applied to the free `d` of
   // the DOFs named spine_* in file order (SPEC 6.4 default); ignored if counts differ.
   std::vector<double> default_spine_ratios = {0.15, 0.15, 0.15, 0.55};

@@ -75,7 +75,8 @@ class AlignOptionsParser : public YamlReader {
                  "' (expected neck, pelvis_torso, right_shoulder, left_shoulder, right_hip, "
                  "left_hip)");
       }
-      OffsetPrior& prior = slot >= 0 ? out.offset_prior[slot] : out.shoulder_offset_prior[shoulder];
+      OffsetPrior& prior =
+          slot >= 0 ? out.offset_prior_in_body[slot] : out.shoulder_offset_prior_in_body[shoulder];
       const std::string field = "offset_priors." + name;
       const auto fields = Keys(value, field, {"mean", "sigma"});
       if (auto m = fields.find("mean"); m != fields.end()) {

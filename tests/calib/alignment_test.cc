@@ -40,7 +40,7 @@ std::array<Eigen::Vector3d, kOffsetJointCount> FixtureOffsets() {
 // Options whose offset priors are centred on `offsets`.
 AlignOptions OptionsWithPriorsAt(const std::array<Eigen::Vector3d, kOffsetJointCount>& offsets) {
   AlignOptions options;
-  for (int k = 0; k < kOffsetJointCount; ++k) options.offset_prior[k].mean = offsets[k];
+  for (int k = 0; k < kOffsetJointCount; ++k) options.offset_prior_in_body[k].mean = offsets[k];
   return options;
 }
 

@@ -237,7 +237,7 @@ TEST(LinkLengths, StandardDeviationsScaleWithTargetSigmaAndCorrelationsAreReport
   LinkLengthOptions options;
   const LinkLengthResult base = CalibrateLinkLengths(model, settings, scan, options);
   options.target_sigma *= 2.0;
-  for (auto& prior : options.offset_prior) prior.sigma *= 2.0;  // same relative weights
+  for (auto& prior : options.offset_prior_in_body) prior.sigma *= 2.0;  // same relative weights
   const LinkLengthResult doubled = CalibrateLinkLengths(model, settings, scan, options);
   ASSERT_EQ(base.lengths.size(), doubled.lengths.size());
   for (size_t k = 0; k < base.lengths.size(); ++k) {
@@ -450,6 +450,48 @@ TEST(LinkLengths, TargetsOfSeriesKeepsFramesAndMissingJoints) {
     EXPECT_NE(std::string(e.what()).find("left_shoulder"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("frame 7"), std::string::npos) << e.what();
   }
+}
+
+// The offset priors are in body axes (as alignment's), turned into scan axes by
+// body_from_scan: priors in body axes with the body turned a quarter about the vertical solve
+// as the same priors written in scan axes (mean and sigmas permuted) with no turn.
+TEST(LinkLengths, OffsetPriorsInBodyAxesAreTurnedByBodyFromScan) {
+  const DhModel model = FixtureModel();
+  const DhCalibrationSettings settings = ConsistentSettings(model);
+  const ScanJoints scan = ScanOf(ScaledModel(model, KnownFactors()), Eigen::Matrix3d::Identity());
+  // Body frontal along scan +y, body lateral along scan -x.
+  const Eigen::Matrix3d scan_from_body =
+      Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  LinkLengthOptions in_body;
+  in_body.body_from_scan = scan_from_body.transpose().array().round().matrix();
+  in_body.fit_posture = false;  // the neutral scan: a cheaper solve, the same priors
+  LinkLengthOptions in_scan = in_body;
+  in_scan.body_from_scan.setIdentity();
+  for (int k = 0; k < kOffsetJointCount; ++k) {
+    const OffsetPrior& prior = in_body.offset_prior_in_body[k];
+    in_scan.offset_prior_in_body[k].mean = in_body.body_from_scan.transpose() * prior.mean;
+    in_scan.offset_prior_in_body[k].sigma =
+        in_body.body_from_scan.transpose().cwiseAbs() * prior.sigma;
+  }
+  const LinkLengthResult turned = CalibrateLinkLengths(model, settings, scan, in_body);
+  const LinkLengthResult written = CalibrateLinkLengths(model, settings, scan, in_scan);
+  // The same problem up to the order of the prior's residuals: equal to rounding.
+  constexpr double kSameProblem = 1e-9;
+  ASSERT_EQ(turned.lengths.size(), written.lengths.size());
+  for (size_t k = 0; k < turned.lengths.size(); ++k) {
+    EXPECT_NEAR(turned.lengths[k].fitted, written.lengths[k].fitted, kSameProblem)
+        << turned.lengths[k].name;
+  }
+  for (int k = 0; k < kOffsetJointCount; ++k) {
+    EXPECT_LT((turned.offsets[k] - written.offsets[k]).norm(), kSameProblem)
+        << kJoints[kOffsetJoints[k]].name;
+  }
+  // Not vacuous: the default priors are not symmetric in frontal and lateral, so ignoring
+  // body_from_scan would solve the unturned priors, not these.
+  EXPECT_NE(in_scan.offset_prior_in_body[0].sigma, in_body.offset_prior_in_body[0].sigma);
+  LinkLengthOptions mirrored;
+  mirrored.body_from_scan(1, 1) = -1.0;  // a mirror is no body frame
+  EXPECT_THROW(mirrored.Check(), Error);
 }
 
 TEST(LinkLengths, BadInputIsAnError) {

@@ -39,10 +39,10 @@ axes: {front: -y, up: z}
   EXPECT_EQ(o.joint_weight[6], 0.5);
   EXPECT_EQ(o.joint_weight[13], 0.0);
   EXPECT_EQ(o.joint_weight[0], 1.0);
-  EXPECT_EQ(o.offset_prior[0].mean, Eigen::Vector3d(-0.025, 0, 0.001));
-  EXPECT_EQ(o.offset_prior[0].sigma, Eigen::Vector3d(0.02, 0.003, 0.01));
-  EXPECT_EQ(o.offset_prior[3].mean, AlignOptions{}.offset_prior[3].mean);
-  EXPECT_EQ(o.offset_prior[3].sigma, Eigen::Vector3d(0.004, 0.01, 0.01));
+  EXPECT_EQ(o.offset_prior_in_body[0].mean, Eigen::Vector3d(-0.025, 0, 0.001));
+  EXPECT_EQ(o.offset_prior_in_body[0].sigma, Eigen::Vector3d(0.02, 0.003, 0.01));
+  EXPECT_EQ(o.offset_prior_in_body[3].mean, AlignOptions{}.offset_prior_in_body[3].mean);
+  EXPECT_EQ(o.offset_prior_in_body[3].sigma, Eigen::Vector3d(0.004, 0.01, 0.01));
   EXPECT_EQ(o.twist_weight, 0.1);
   EXPECT_EQ(o.torso_twist_weight, 0.0);
   EXPECT_TRUE(o.scale_segments);
