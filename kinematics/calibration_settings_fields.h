@@ -1,6 +1,6 @@
-// The registration (core/option_registry.h) of the DhCalibrationSettings (kinematics/dh_model.h)
-// that a command sets over the model file's calibration: section (calibrate --stature,
-// --symmetry-weight).
+// The registration (core/option_registry.h) of the DhCalibrationSettings (kinematics/dh_model.h):
+// every key of a DH model file's calibration: section, read through it (io/model), and the
+// ones a command sets over the file's (calibrate --stature, --symmetry-weight).
 #pragma once
 
 #include "core/option_registry.h"
@@ -8,7 +8,8 @@
 
 namespace mannequin {
 
-// stature (m, may be unset), symmetry_weight (1/m).
+// free, ratio_priors, symmetry (structured: lists read by io/model), symmetry_weight (1/m),
+// stature (m, may be unset), stature_weight (1/m); every number > 0. File order.
 const OptionRegistry<DhCalibrationSettings>& CalibrationSettingFields();
 
 }  // namespace mannequin

@@ -15,7 +15,9 @@
 #include "io/atomic_file.h"
 #include "io/text_reader.h"
 #include "io/yaml/axes_block.h"
+#include "io/yaml/option_yaml.h"
 #include "io/yaml/yaml_reader.h"
+#include "kinematics/calibration_settings_fields.h"
 
 namespace mannequin {
 namespace {
@@ -262,65 +264,79 @@ class ModelParser : public YamlReader {
     return v;
   }
 
+  // calibration.free: each `<dof>.d` or `<dof>.a` once.
+  std::vector<DhLengthRef> FreeLengths(const YAML::Node& node, const DhModel& model) const {
+    if (!node.IsSequence()) Fail(node, "calibration free", "expected a list");
+    std::vector<DhLengthRef> free;
+    for (const auto& item : node) {
+      const DhLengthRef ref = LengthRef(item, model, "calibration free");
+      for (const auto& f : free) {
+        if (f == ref) Fail(item, "calibration free", "listed twice");
+      }
+      free.push_back(ref);
+    }
+    return free;
+  }
+
+  // calibration.ratio_priors: [{lengths, ratios, weight}], lengths and ratios of one size.
+  std::vector<DhRatioPrior> RatioPriors(const YAML::Node& node, const DhModel& model) const {
+    const std::string field = "calibration ratio_priors";
+    if (!node.IsSequence()) Fail(node, field, "expected a list");
+    std::vector<DhRatioPrior> priors;
+    for (const auto& item : node) {
+      const auto k = Keys(item, field, {"lengths", "ratios", "weight"});
+      DhRatioPrior prior;
+      const auto lengths = k.find("lengths");
+      const auto ratios = k.find("ratios");
+      if (lengths == k.end() || ratios == k.end()) {
+        Fail(item, field, "needs 'lengths' and 'ratios'");
+      }
+      if (!lengths->second.IsSequence() || !ratios->second.IsSequence() ||
+          lengths->second.size() != ratios->second.size() || lengths->second.size() < 2) {
+        Fail(item, field, "'lengths' and 'ratios' must be lists of the same size (at least 2)");
+      }
+      for (const auto& l : lengths->second) prior.lengths.push_back(LengthRef(l, model, field));
+      for (const auto& r : ratios->second) prior.ratios.push_back(PositiveNumber(r, field));
+      if (auto w = k.find("weight"); w != k.end()) {
+        prior.weight = PositiveNumber(w->second, field + " weight");
+      }
+      priors.push_back(prior);
+    }
+    return priors;
+  }
+
+  // calibration.symmetry: [[right DOF, left DOF], ...].
+  std::vector<DhSymmetryPair> SymmetryPairs(const YAML::Node& node, const DhModel& model) const {
+    const std::string field = "calibration symmetry";
+    if (!node.IsSequence()) Fail(node, field, "expected a list");
+    std::vector<DhSymmetryPair> pairs;
+    for (const auto& item : node) {
+      if (!item.IsSequence() || item.size() != 2) Fail(item, field, "expected [right, left]");
+      DhSymmetryPair pair{model.DofIndex(Scalar(item[0], field)),
+                          model.DofIndex(Scalar(item[1], field))};
+      if (pair.right_dof < 0) Fail(item[0], field, "unknown DOF '" + item[0].Scalar() + "'");
+      if (pair.left_dof < 0) Fail(item[1], field, "unknown DOF '" + item[1].Scalar() + "'");
+      pairs.push_back(pair);
+    }
+    return pairs;
+  }
+
+  // The keys are the registration's (kinematics/calibration_settings_fields.h): the numbers
+  // read and checked from it, the three lists here.
   DhCalibrationSettings ParseCalibration(const YAML::Node& node, const DhModel& model) const {
     DhCalibrationSettings out;
-    const auto keys =
-        Keys(node, "calibration",
-             {"free", "ratio_priors", "symmetry", "symmetry_weight", "stature", "stature_weight"});
-    if (auto it = keys.find("free"); it != keys.end()) {
-      if (!it->second.IsSequence()) Fail(it->second, "calibration free", "expected a list");
-      for (const auto& item : it->second) {
-        const DhLengthRef ref = LengthRef(item, model, "calibration free");
-        for (const auto& f : out.free) {
-          if (f == ref) Fail(item, "calibration free", "listed twice");
-        }
-        out.free.push_back(ref);
-      }
-    }
-    if (auto it = keys.find("ratio_priors"); it != keys.end()) {
-      if (!it->second.IsSequence()) Fail(it->second, "calibration ratio_priors", "expected a list");
-      for (const auto& item : it->second) {
-        const std::string field = "calibration ratio_priors";
-        const auto k = Keys(item, field, {"lengths", "ratios", "weight"});
-        DhRatioPrior prior;
-        const auto lengths = k.find("lengths");
-        const auto ratios = k.find("ratios");
-        if (lengths == k.end() || ratios == k.end()) {
-          Fail(item, field, "needs 'lengths' and 'ratios'");
-        }
-        if (!lengths->second.IsSequence() || !ratios->second.IsSequence() ||
-            lengths->second.size() != ratios->second.size() || lengths->second.size() < 2) {
-          Fail(item, field, "'lengths' and 'ratios' must be lists of the same size (at least 2)");
-        }
-        for (const auto& l : lengths->second) prior.lengths.push_back(LengthRef(l, model, field));
-        for (const auto& r : ratios->second) prior.ratios.push_back(PositiveNumber(r, field));
-        if (auto w = k.find("weight"); w != k.end()) {
-          prior.weight = PositiveNumber(w->second, field + " weight");
-        }
-        out.ratio_priors.push_back(prior);
-      }
-    }
-    if (auto it = keys.find("symmetry"); it != keys.end()) {
-      if (!it->second.IsSequence()) Fail(it->second, "calibration symmetry", "expected a list");
-      for (const auto& item : it->second) {
-        const std::string field = "calibration symmetry";
-        if (!item.IsSequence() || item.size() != 2) Fail(item, field, "expected [right, left]");
-        DhSymmetryPair pair{model.DofIndex(Scalar(item[0], field)),
-                            model.DofIndex(Scalar(item[1], field))};
-        if (pair.right_dof < 0) Fail(item[0], field, "unknown DOF '" + item[0].Scalar() + "'");
-        if (pair.left_dof < 0) Fail(item[1], field, "unknown DOF '" + item[1].Scalar() + "'");
-        out.symmetry.push_back(pair);
-      }
-    }
-    if (auto it = keys.find("symmetry_weight"); it != keys.end()) {
-      out.symmetry_weight = PositiveNumber(it->second, "calibration symmetry_weight");
-    }
-    if (auto it = keys.find("stature"); it != keys.end()) {
-      out.stature = PositiveNumber(it->second, "calibration stature");
-    }
-    if (auto it = keys.find("stature_weight"); it != keys.end()) {
-      out.stature_weight = PositiveNumber(it->second, "calibration stature_weight");
-    }
+    ReadOptionKeys(
+        *this, node, "calibration", CalibrationSettingFields(), out,
+        [&](const std::string& key, const YAML::Node& value) {
+          if (key == "free") {
+            out.free = FreeLengths(value, model);
+          } else if (key == "ratio_priors") {
+            out.ratio_priors = RatioPriors(value, model);
+          } else if (key == "symmetry") {
+            out.symmetry = SymmetryPairs(value, model);
+          }
+        },
+        "calibration ");
     return out;
   }
 };
@@ -340,6 +356,23 @@ std::string Quoted(const std::string& s) {
     if (static_cast<unsigned char>(c) >= 32) out += c;
   }
   return out + "\"";
+}
+
+// The registered numbers of a calibration: section (symmetry_weight, stature when set,
+// stature_weight), one "  key: value" line each, in registration order.
+std::string CalibrationNumbersText(DhCalibrationSettings settings) {
+  std::string out;
+  for (const auto& field : CalibrationSettingFields().fields()) {
+    if (field.kind == OptionKind::kStructured) continue;
+    std::optional<double> value;
+    if (field.optional_number) {
+      value = field.optional_number(settings);
+    } else {
+      value = field.number(settings);
+    }
+    if (value) out += "  " + field.name + ": " + Num(*value) + "\n";
+  }
+  return out;
 }
 
 std::string LengthName(const DhModel& model, const DhLengthRef& ref) {
@@ -414,9 +447,7 @@ std::string FormatDhModel(const DhModel& model) {
                model.dofs.at(pair.left_dof).name + "]\n";
       }
     }
-    out += "  symmetry_weight: " + Num(c.symmetry_weight) + "\n";
-    if (c.stature) out += "  stature: " + Num(*c.stature) + "\n";
-    out += "  stature_weight: " + Num(c.stature_weight) + "\n";
+    out += CalibrationNumbersText(c);
   }
   return out;
 }

@@ -16,12 +16,13 @@
 
 namespace mannequin {
 
-// Sets `field` of `out` from `node` (the value of key field.name). A structured field has its
-// own reader: passing one is a programming error.
+// Sets `field` of `out` from `node` (the value of key field.name; messages name it
+// key_prefix + field.name, e.g. "calibration stature"). A structured field has its own
+// reader: passing one is a programming error.
 template <typename Options>
 void SetFromYaml(const OptionField<Options>& field, const YAML::Node& node,
-                 const YamlReader& reader, Options& out) {
-  const std::string& key = field.name;
+                 const YamlReader& reader, Options& out, const std::string& key_prefix = "") {
+  const std::string key = key_prefix + field.name;
   switch (field.kind) {
     case OptionKind::kNumber:
     case OptionKind::kLength:
@@ -53,12 +54,14 @@ void SetFromYaml(const OptionField<Options>& field, const YAML::Node& node,
 
 // The map `root` read into `out`: its keys must be `fields`' (Names(); `what` names the map in
 // messages), each registered value set by SetFromYaml, each structured one handed to
-// `structured(key, node)`. Keys are read in name order (as YamlReader::Keys gives them).
+// `structured(key, node)`. Keys are read in name order (as YamlReader::Keys gives them);
+// a value's messages name it key_prefix + key (SetFromYaml).
 template <typename Options>
 void ReadOptionKeys(
     const YamlReader& reader, const YAML::Node& root, const std::string& what,
     const OptionRegistry<Options>& fields, Options& out,
-    const std::function<void(const std::string&, const YAML::Node&)>& structured = {}) {
+    const std::function<void(const std::string&, const YAML::Node&)>& structured = {},
+    const std::string& key_prefix = "") {
   const std::vector<std::string> names = fields.Names();
   const std::vector<std::string_view> allowed(names.begin(), names.end());
   std::map<std::string, YAML::Node> keys;
@@ -66,7 +69,7 @@ void ReadOptionKeys(
   for (const auto& [key, node] : keys) {
     const OptionField<Options>& field = fields.Get(key);
     if (field.kind != OptionKind::kStructured) {
-      SetFromYaml(field, node, reader, out);
+      SetFromYaml(field, node, reader, out, key_prefix);
     } else if (structured) {
       structured(key, node);
     } else {

@@ -65,6 +65,17 @@ TEST(OptionFlags, GateFlagsAreTheRegisteredOnes) {
   }
 }
 
+// The calibration settings' checks are the model file's (one registration): a flag refuses
+// what the file refuses.
+TEST(OptionFlags, CalibrationSettingFlagsCheckAsTheModelFileDoes) {
+  for (const char* flag : {"--symmetry-weight", "--stature"}) {
+    const auto r = RunCli({"calibrate", flag, "0"});
+    EXPECT_EQ(r.exit_code, 2) << flag;
+    EXPECT_NE(r.err.find(std::string(flag) + ": expected a positive number"), std::string::npos)
+        << r.err;
+  }
+}
+
 // PatchOptions is registered under patches' flag names (app/patches.cc still binds them by
 // hand, its lane's to move): every registered flag is one patches declares, and a negated
 // field clears its member.

@@ -6,6 +6,7 @@
 
 #include <fstream>
 
+#include "kinematics/calibration_settings_fields.h"
 #include "tests/support/test_support.h"
 
 namespace mannequin {
@@ -285,6 +286,39 @@ TEST(DhModelFile, BadCalibrationSettingsAreErrors) {
   EXPECT_THAT(ParseError(base + "calibration: {stature: -1}\n").problem(), HasSubstr("positive"));
   EXPECT_THAT(ParseError(base + "calibration: {symmetry: [[hip]]}\n").problem(),
               HasSubstr("[right, left]"));
+}
+
+// The calibration: section's keys are the registration's (CalibrationSettingFields): the
+// numbers are checked by it and named "calibration <key>" as before, the lists by io/model.
+TEST(DhModelFile, MalformedCalibrationNumbersNameTheirKeyAndLine) {
+  const std::string base = std::string(kMinimal) + "calibration:\n  free: [hip.a]\n";
+  for (const char* key : {"symmetry_weight", "stature", "stature_weight"}) {
+    for (const char* value : {"0", "-1", "abc", "[1, 2]", ".nan"}) {
+      const Error e = ParseError(base + "  " + key + ": " + value + "\n");
+      EXPECT_EQ(e.where().field, std::string("calibration ") + key) << key << " " << value;
+      EXPECT_EQ(e.where().line, 9) << key << " " << value;
+    }
+    EXPECT_THAT(ParseError(base + "  " + key + ": 0\n").problem(), HasSubstr("positive")) << key;
+  }
+  EXPECT_THAT(ParseError(std::string(kMinimal) + "calibration: [1, 2]\n").problem(),
+              HasSubstr("expected a map of free, ratio_priors, symmetry, symmetry_weight, "
+                        "stature, stature_weight"));
+  EXPECT_THAT(ParseError(std::string(kMinimal) + "calibration: {free: hip.a}\n").problem(),
+              HasSubstr("expected a list"));
+  EXPECT_THAT(ParseError(std::string(kMinimal) + "calibration: {symmetry: hip}\n").problem(),
+              HasSubstr("expected a list"));
+}
+
+// Every registered number of the section is read from its key and written back under it.
+TEST(DhModelFile, EveryRegisteredCalibrationNumberIsReadAndWritten) {
+  for (const auto& field : CalibrationSettingFields().fields()) {
+    if (field.kind == OptionKind::kStructured) continue;
+    const DhModel m =
+        ParseDhModel("m.yaml", std::string(kMinimal) + "calibration: {" + field.name + ": 0.77}\n");
+    ASSERT_TRUE(m.calibration.has_value()) << field.name;
+    EXPECT_EQ(field.ValueText(*m.calibration), "0.77") << field.name;
+    EXPECT_THAT(FormatDhModel(m), HasSubstr("  " + field.name + ": 0.77\n")) << field.name;
+  }
 }
 
 TEST(DhModelFile, WriterRoundTripsTheFixturesExactly) {
