@@ -12,11 +12,14 @@
 #include <numbers>
 #include <string>
 
+#include "body/part_boundaries.h"
 #include "body/segmentation.h"
 #include "body/synth_mannequin.h"
+#include "io/mesh/gltf.h"
 #include "io/mesh/obj.h"
 #include "tests/app/landmark_bars.h"
 #include "tests/app/segment_checks.h"
+#include "tests/app/skin_part_boundaries.h"
 #include "tests/support/test_support.h"
 
 namespace mannequin {
@@ -142,6 +145,68 @@ TEST(SegmentKnownJointsCli, SyntheticSlenderAndBroadBuildsAreWithinTheIssuesBars
   }
 }
 
+// The synthetic T-pose body as a rigged glTF (one skinned mesh, weighted to the root) whose
+// skeleton has the Rigify metarig's names at the true joint centres but for the shoulders,
+// `shoulder_rise` above them (m): a rig whose upper_arm.head lies under the top of the
+// shoulder, as male_base_mesh.glb's does.
+std::string WriteRiggedSyntheticBody(const std::string& dir, double shoulder_rise) {
+  static const Mesh body = SyntheticBody(0.0, kAsBuilt);
+  JointPoints at = SyntheticCentres(kAsBuilt);
+  for (int j : kShoulderJoints) at[j].z() += shoulder_rise;
+  GltfAnimation glb;
+  glb.joints.push_back({"spine", -1, {Eigen::Quaterniond::Identity()}, {Eigen::Vector3d::Zero()}});
+  const std::array<std::pair<int, const char*>, kJointCount> names = {
+      {{kNeckJoint, "spine.004"},
+       {kPelvisTorsoJoint, "spine.001"},
+       {kRightShoulderJoint, "upper_arm.R"},
+       {kLeftShoulderJoint, "upper_arm.L"},
+       {kRightElbowJoint, "forearm.R"},
+       {kLeftElbowJoint, "forearm.L"},
+       {kRightWristJoint, "hand.R"},
+       {kLeftWristJoint, "hand.L"},
+       {kRightHipJoint, "thigh.R"},
+       {kLeftHipJoint, "thigh.L"},
+       {kRightKneeJoint, "shin.R"},
+       {kLeftKneeJoint, "shin.L"},
+       {kRightAnkleJoint, "foot.R"},
+       {kLeftAnkleJoint, "foot.L"}}};
+  for (const auto& [j, name] : names) {
+    glb.joints.push_back({name, 0, {Eigen::Quaterniond::Identity()}, {at[j]}});
+  }
+  glb.parts.push_back({"body", &body, 0});
+  glb.times_s = {0.0};
+  GltfExportOptions options;
+  options.layout = GltfLayout::kSkinned;
+  const std::string path = dir + "/rigged.glb";
+  WriteAnimatedGlb(path, glb, options);
+  return path;
+}
+
+// segment --mesh --out alone on a rigged body: a skin's shoulder placed off the arm's axis
+// (4 cm above the true centre) is cut at the estimate's instead, a warning naming each, and
+// the landmarks are within the issue's bars of the true centres; at the true centres nothing
+// is replaced. Measured (2026-12-24), raised 4 cm: links +0.3 / 0.0 / 0.0 cm, shoulders 0.7,
+// neck 0.4, pelvis_torso 0.3, hips 0.3 (cut at the rig's, the shoulders would be 4 cm off).
+TEST(SegmentKnownJointsCli, RigJointsOffTheLimbsAxisAreCutWhereTheBodyBends) {
+  const std::string dir = TempDir("segment_known_rigged");
+  for (const double rise : {0.0, 0.04}) {
+    const std::string glb = WriteRiggedSyntheticBody(dir, rise);
+    const auto r =
+        RunCli({"segment", "--mesh", glb, "--out", dir + "/out", "--report", dir + "/report.json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json report = ReadJson(dir + "/report.json");
+    int replaced = 0;
+    for (const auto& w : report["warnings"]) {
+      replaced += w.get<std::string>().find("cut at the centre estimated from the body's shape") !=
+                  std::string::npos;
+    }
+    EXPECT_EQ(replaced, rise == 0.0 ? 0 : 2) << rise << ": " << report["warnings"];
+    ExpectWithinIssueBars(
+        ReportLandmarks(report), SyntheticCentres(kAsBuilt),
+        "rigged synthetic, shoulders raised (cm) " + std::to_string(std::lround(100 * rise)));
+  }
+}
+
 }  // namespace
 }  // namespace mannequin
 
@@ -151,12 +216,11 @@ namespace {
 using ::mannequin::testing::SharedDataPath;
 
 // segment on `mesh` with its own joints (`truth_flags`, e.g. a skeleton file; none: the skin)
-// and with `--landmarks auto`: the estimate against the body's own joints within the bars but
-// for the `excused` joints. Returns the report of the run with the body's own joints.
+// and with `--landmarks auto`: the estimate against the body's own joints within the bars.
+// Returns the report of the run with the body's own joints.
 nlohmann::json ExpectSharedBodyWithinBars(const std::string& mesh,
                                           const std::vector<std::string>& truth_flags,
-                                          const std::string& what,
-                                          const std::vector<int>& excused = {}) {
+                                          const std::string& what) {
   const std::string dir = TempDir("segment_known_" + what);
   std::vector<std::string> own = {"segment",  "--mesh",         mesh, "--out", dir + "/own",
                                   "--report", dir + "/own.json"};
@@ -168,8 +232,8 @@ nlohmann::json ExpectSharedBodyWithinBars(const std::string& mesh,
   EXPECT_EQ(r.exit_code, 0) << r.err;
   if (r.exit_code != 0) return nlohmann::json();
   const nlohmann::json truth = ReadJson(dir + "/own.json");
-  ExpectWithinIssueBars(ReportLandmarks(ReadJson(dir + "/auto.json")), ReportLandmarks(truth), what,
-                        excused);
+  ExpectWithinIssueBars(ReportLandmarks(ReadJson(dir + "/auto.json")), ReportLandmarks(truth),
+                        what);
   return truth;
 }
 
@@ -181,31 +245,62 @@ TEST(SegmentKnownJointsCli, MakeHumanWithoutItsSkeletonIsWithinTheIssuesBars) {
   ExpectSharedBodyWithinBars(obj, {"--landmarks", skel}, "makehuman");
 }
 
-// The glb's rig is held to the bars but for two joints that are no anatomical centres
-// (measured 2026-12-24, figures of the estimate in body/auto_landmarks.cc):
-//  - upper_arm.head (the shoulders, and so the shoulder-elbow links) lies 6.3 cm above the upper
-//    arm's axis of section centroids and 2.2 cm under the skin, less than the humeral head's
-//    radius (24 mm): segment itself warns that it is off the limb's axis. The estimate, on the
-//    axis, is 6.3 cm from it after the rigid fit, the link 5.2 cm short (bars 4 and 3 cm).
-//  - spine.001.head (pelvis_torso) lies 8.5 cm above the rig's hips and the next joint,
-//    spine.002.head, 31 cm: the rig has no joint at the torso/pelvis edge of MakeHuman's spine03
-//    (14 cm) or the synthetic body (15.5 cm). The estimate (0.60 H, 19 cm) is 10.1 cm from
-//    spine.001.head after the rigid fit (bar 6 cm); not resolved here.
-TEST(SegmentKnownJointsCli, GlbWithoutItsRigIsWithinTheIssuesBarsWhereItsRigIsAnatomical) {
+// The glb against its own part boundaries, the rings where its skin's dominant segment changes
+// (tests/app/skin_part_boundaries.h: its JOINTS_0/WEIGHTS_0 summed by segment under the rigify
+// metarig map), with no joint excused. Its skin is low-polygon with weights of 1 and 0 (a
+// forearm of two rings of nodes), so a ring is known only within the band of its crossing sides
+// (body/part_boundaries.h): wrist 11.1 cm wide, pelvis_torso 9.8, ankle 7.4, neck 6.2, hip 6.0,
+// knee 5.7, shoulder 5.4, elbow 3.3. Measured (2026-12-24), estimate against the bands: links
+// shoulder-elbow 0.0, elbow-wrist 0.0 (at the band's long end), knee-ankle 0.0 cm; neck 2.0,
+// pelvis_torso 1.0, shoulders 0.9, hips 2.3 cm. Against the equal-weight rings' centroids alone
+// (the middle of each band): elbow-wrist +7.1 cm, the ring 5.4 cm proximal of the rig's
+// hand.head and of the forearm's narrowest section, in the middle of the forearm's 10 cm long
+// last sides, so that is a measure of the mesh, not of the estimate. The rig's own joints against
+// the bands: shoulders 5.4 cm (upper_arm.head 6.3 cm above the arm's axis, 2.2 cm under the skin,
+// less than the humeral head's radius, 24 mm, Iannotti et al., JBJS 1992; segment warns that it
+// is off the limb's axis), pelvis_torso 2.8 (spine.001.head within its band); the rig route
+// therefore cuts the shoulders at the estimate's (workflows/segment.cc).
+TEST(SegmentKnownJointsCli, GlbWithoutItsRigIsWithinTheIssuesBarsOfItsSkinsPartBoundaries) {
   const std::string glb = SharedDataPath("bodies/male_base_mesh.glb");
   MANNEQUIN_REQUIRE_SHARED_DATA(glb);
-  const nlohmann::json rig = ExpectSharedBodyWithinBars(
-      glb, {}, "glb", {kRightShoulderJoint, kLeftShoulderJoint, kPelvisTorsoJoint});
-  ASSERT_FALSE(rig.is_null());
-  constexpr double kHumeralHeadRadius = 0.024;  // m, Iannotti et al. (JBJS 1992)
-  for (int j : kShoulderJoints) {
-    EXPECT_LT(rig["joints"][j]["landmark_depth"].get<double>(), kHumeralHeadRadius);
+  Mesh mesh;
+  const std::vector<SegmentWeights> weights = testing::GlbSegmentWeights(glb, mesh);
+  const auto boundaries = PartBoundaries(mesh, weights);
+  testing::JointBands bands;
+  JointPoints rings;
+  for (int j = 0; j < kJointCount; ++j) {
+    ASSERT_TRUE(boundaries[j]) << kJoints[j].name;
+    bands.from[j] = boundaries[j]->proximal_side;
+    bands.to[j] = boundaries[j]->distal_side;
+    rings[j] = boundaries[j]->centroid;
   }
-  int off_axis = 0;
-  for (const auto& w : rig["warnings"])
-    off_axis += w.get<std::string>().find("_shoulder: the landmark lies") != std::string::npos &&
-                w.get<std::string>().find("off the limb's axis") != std::string::npos;
-  EXPECT_EQ(off_axis, 2) << rig["warnings"];
+  const std::string dir = TempDir("segment_known_glb");
+  auto r = RunCli({"segment", "--mesh", glb, "--landmarks", "auto", "--out", dir + "/auto",
+                   "--report", dir + "/auto.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const JointPoints estimated = ReportLandmarks(ReadJson(dir + "/auto.json"));
+  ExpectWithinIssueBars(estimated, bands, "glb against its skin's part boundaries");
+  testing::PrintBars(testing::MeasureBars(estimated, testing::AtPoints(rings)),
+                     "glb against its equal-weight rings' centroids (not held)");
+
+  // The rig route (no flag beyond --mesh --out): its shoulders, found off the limb's axis, are
+  // replaced by the estimate's and said so; the rest are the rig's. Measured against the bands:
+  // shoulders 1.4 cm (the rig's own 5.4), links 0.0, neck 0.9, pelvis_torso 1.9, hips 2.6; the
+  // shoulder edges' centroids 2.3 cm (6.2 when cut at the rig's joints).
+  r = RunCli({"segment", "--mesh", glb, "--out", dir + "/own", "--report", dir + "/own.json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json rig = ReadJson(dir + "/own.json");
+  ExpectWithinIssueBars(ReportLandmarks(rig), bands,
+                        "glb's rig route against its skin's boundaries");
+  int replaced = 0;
+  for (const auto& w : rig["warnings"]) {
+    const std::string text = w.get<std::string>();
+    replaced += text.find(
+                    "_shoulder: the skin's joint lies 2.2 cm under the skin, off the limb's "
+                    "axis") != std::string::npos &&
+                text.find("cut at the centre estimated from the body's shape") != std::string::npos;
+  }
+  EXPECT_EQ(replaced, 2) << rig["warnings"];
 }
 
 }  // namespace
