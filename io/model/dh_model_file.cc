@@ -264,61 +264,56 @@ class ModelParser : public YamlReader {
     return v;
   }
 
+  // The list `node` (`field`: "expected a list" otherwise), each item read by
+  // read(item, items so far).
+  template <typename Item, typename ReadItem>
+  std::vector<Item> ListOf(const YAML::Node& node, const std::string& field,
+                           const ReadItem& read) const {
+    if (!node.IsSequence()) Fail(node, field, "expected a list");
+    std::vector<Item> items;
+    for (const auto& item : node) items.push_back(read(item, items));
+    return items;
+  }
+
   // calibration.free: each `<dof>.d` or `<dof>.a` once.
-  std::vector<DhLengthRef> FreeLengths(const YAML::Node& node, const DhModel& model) const {
-    if (!node.IsSequence()) Fail(node, "calibration free", "expected a list");
-    std::vector<DhLengthRef> free;
-    for (const auto& item : node) {
-      const DhLengthRef ref = LengthRef(item, model, "calibration free");
-      for (const auto& f : free) {
-        if (f == ref) Fail(item, "calibration free", "listed twice");
-      }
-      free.push_back(ref);
+  DhLengthRef FreeLength(const YAML::Node& item, const DhModel& model,
+                         const std::vector<DhLengthRef>& listed) const {
+    const DhLengthRef ref = LengthRef(item, model, "calibration free");
+    if (std::find(listed.begin(), listed.end(), ref) != listed.end()) {
+      Fail(item, "calibration free", "listed twice");
     }
-    return free;
+    return ref;
   }
 
-  // calibration.ratio_priors: [{lengths, ratios, weight}], lengths and ratios of one size.
-  std::vector<DhRatioPrior> RatioPriors(const YAML::Node& node, const DhModel& model) const {
+  // calibration.ratio_priors item: {lengths, ratios, weight}, lengths and ratios of one size.
+  DhRatioPrior RatioPrior(const YAML::Node& item, const DhModel& model) const {
     const std::string field = "calibration ratio_priors";
-    if (!node.IsSequence()) Fail(node, field, "expected a list");
-    std::vector<DhRatioPrior> priors;
-    for (const auto& item : node) {
-      const auto k = Keys(item, field, {"lengths", "ratios", "weight"});
-      DhRatioPrior prior;
-      const auto lengths = k.find("lengths");
-      const auto ratios = k.find("ratios");
-      if (lengths == k.end() || ratios == k.end()) {
-        Fail(item, field, "needs 'lengths' and 'ratios'");
-      }
-      if (!lengths->second.IsSequence() || !ratios->second.IsSequence() ||
-          lengths->second.size() != ratios->second.size() || lengths->second.size() < 2) {
-        Fail(item, field, "'lengths' and 'ratios' must be lists of the same size (at least 2)");
-      }
-      for (const auto& l : lengths->second) prior.lengths.push_back(LengthRef(l, model, field));
-      for (const auto& r : ratios->second) prior.ratios.push_back(PositiveNumber(r, field));
-      if (auto w = k.find("weight"); w != k.end()) {
-        prior.weight = PositiveNumber(w->second, field + " weight");
-      }
-      priors.push_back(prior);
+    const auto k = Keys(item, field, {"lengths", "ratios", "weight"});
+    DhRatioPrior prior;
+    const auto lengths = k.find("lengths");
+    const auto ratios = k.find("ratios");
+    if (lengths == k.end() || ratios == k.end()) Fail(item, field, "needs 'lengths' and 'ratios'");
+    if (!lengths->second.IsSequence() || !ratios->second.IsSequence() ||
+        lengths->second.size() != ratios->second.size() || lengths->second.size() < 2) {
+      Fail(item, field, "'lengths' and 'ratios' must be lists of the same size (at least 2)");
     }
-    return priors;
+    for (const auto& l : lengths->second) prior.lengths.push_back(LengthRef(l, model, field));
+    for (const auto& r : ratios->second) prior.ratios.push_back(PositiveNumber(r, field));
+    if (auto w = k.find("weight"); w != k.end()) {
+      prior.weight = PositiveNumber(w->second, field + " weight");
+    }
+    return prior;
   }
 
-  // calibration.symmetry: [[right DOF, left DOF], ...].
-  std::vector<DhSymmetryPair> SymmetryPairs(const YAML::Node& node, const DhModel& model) const {
+  // calibration.symmetry item: [right DOF, left DOF].
+  DhSymmetryPair SymmetryPair(const YAML::Node& item, const DhModel& model) const {
     const std::string field = "calibration symmetry";
-    if (!node.IsSequence()) Fail(node, field, "expected a list");
-    std::vector<DhSymmetryPair> pairs;
-    for (const auto& item : node) {
-      if (!item.IsSequence() || item.size() != 2) Fail(item, field, "expected [right, left]");
-      DhSymmetryPair pair{model.DofIndex(Scalar(item[0], field)),
-                          model.DofIndex(Scalar(item[1], field))};
-      if (pair.right_dof < 0) Fail(item[0], field, "unknown DOF '" + item[0].Scalar() + "'");
-      if (pair.left_dof < 0) Fail(item[1], field, "unknown DOF '" + item[1].Scalar() + "'");
-      pairs.push_back(pair);
-    }
-    return pairs;
+    if (!item.IsSequence() || item.size() != 2) Fail(item, field, "expected [right, left]");
+    DhSymmetryPair pair{model.DofIndex(Scalar(item[0], field)),
+                        model.DofIndex(Scalar(item[1], field))};
+    if (pair.right_dof < 0) Fail(item[0], field, "unknown DOF '" + item[0].Scalar() + "'");
+    if (pair.left_dof < 0) Fail(item[1], field, "unknown DOF '" + item[1].Scalar() + "'");
+    return pair;
   }
 
   // The keys are the registration's (kinematics/calibration_settings_fields.h): the numbers
@@ -329,11 +324,17 @@ class ModelParser : public YamlReader {
         *this, node, "calibration", CalibrationSettingFields(), out,
         [&](const std::string& key, const YAML::Node& value) {
           if (key == "free") {
-            out.free = FreeLengths(value, model);
+            out.free = ListOf<DhLengthRef>(
+                value, "calibration free",
+                [&](auto& item, auto& listed) { return FreeLength(item, model, listed); });
           } else if (key == "ratio_priors") {
-            out.ratio_priors = RatioPriors(value, model);
+            out.ratio_priors =
+                ListOf<DhRatioPrior>(value, "calibration ratio_priors",
+                                     [&](auto& item, auto&) { return RatioPrior(item, model); });
           } else if (key == "symmetry") {
-            out.symmetry = SymmetryPairs(value, model);
+            out.symmetry = ListOf<DhSymmetryPair>(
+                value, "calibration symmetry",
+                [&](auto& item, auto&) { return SymmetryPair(item, model); });
           }
         },
         "calibration ");

@@ -17,6 +17,7 @@
 #include "body/patch_option_fields.h"
 #include "body/synth_option_fields.h"
 #include "calib/option_fields.h"
+#include "core/quality_gate.h"
 #include "io/mesh/animation_export_fields.h"
 #include "io/mocap/mocap_read_fields.h"
 #include "io/render/render_option_fields.h"
@@ -147,21 +148,21 @@ TEST(CommandFlags, FittingCommandsAreTheRegistrys) {
   Bind(calibrate, CalibrationSettingFields(), {"stature", "symmetry_weight"}, false);
   Bind(calibrate, LinkLengthOptionFields(), {"loss", "fixed_origin", "neutral"}, false);
   Bind(calibrate, LinkLengthOptionFields(), {"loss_scale"}, true);
-  ExpectFlagsAreTheRegistrys(
-      "calibrate", calibrate,
-      {"--model", "--mannequin", "--targets", "--map", "--frames", "--motion-frames", "--out",
-       "--report", "--markdown", "--max-rms", "--max-error"});
+  Bind(calibrate, QualityGateFields(), {"max_rms", "max_error"}, false);
+  ExpectFlagsAreTheRegistrys("calibrate", calibrate,
+                             {"--model", "--mannequin", "--targets", "--map", "--frames",
+                              "--motion-frames", "--out", "--report", "--markdown"});
   std::vector<Bound> align;
   Bind(align, AlignOptionFields(), {"scale_segments", "floor_height", "loss", "loss_scale"}, false);
-  ExpectFlagsAreTheRegistrys(
-      "align", align,
-      {"--mannequin", "--map", "--targets", "--out", "--report", "--junit", "--markdown", "--frame",
-       "--max-rms", "--max-error", "--no-scale", "--config"});
+  Bind(align, QualityGateFields(), {"max_rms", "max_error"}, false);
+  ExpectFlagsAreTheRegistrys("align", align,
+                             {"--mannequin", "--map", "--targets", "--out", "--report", "--junit",
+                              "--markdown", "--frame", "--no-scale", "--config"});
   std::vector<Bound> ik;
   Bind(ik, IkOptionFields(), {"loss", "loss_scale"}, true);
-  ExpectFlagsAreTheRegistrys("ik", ik,
-                             {"--model", "--targets", "--map", "--frames", "--frame", "--out",
-                              "--report", "--max-rms", "--max-error"});
+  Bind(ik, QualityGateFields(), {"max_rms", "max_error"}, false);
+  ExpectFlagsAreTheRegistrys(
+      "ik", ik, {"--model", "--targets", "--map", "--frames", "--frame", "--out", "--report"});
   std::vector<Bound> retarget;
   Bind(retarget, RetargetOptionFields(), {"feet"}, true);
   ExpectFlagsAreTheRegistrys("retarget", retarget,
