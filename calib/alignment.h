@@ -77,14 +77,15 @@ struct AlignOptions {
   // Expected accuracy of the targets (m); priors enter as sigma_target / sigma_prior.
   double target_sigma = 0.003;
   // Offset priors for neck, pelvis_torso, right_hip, left_hip (kOffsetJoints order; see
-  // DefaultOffsetPriors).
-  std::array<OffsetPrior, kOffsetJointCount> offset_prior = DefaultOffsetPriors();
+  // DefaultOffsetPriors), in body axes (frontal, lateral, vertical): the align YAML's
+  // offset_priors, turned into scan axes by body_from_scan where the fit uses them.
+  std::array<OffsetPrior, kOffsetJointCount> offset_prior_in_body = DefaultOffsetPriors();
   // Shoulder centre minus shoulder edge centroid (right, left; body axes), fitted only with
   // scale_segments: raised arms lift the shoulder girdle, and another person's shoulder
   // centre (a marker-set regression) sits where a one-piece torso cannot put it.
   // The girdle moves up and forward, hardly sideways: a tight lateral sigma leaves the
   // shoulder width to the torso's width scale.
-  std::array<OffsetPrior, 2> shoulder_offset_prior = {{
+  std::array<OffsetPrior, 2> shoulder_offset_prior_in_body = {{
       {{0.0, 0.0, 0.0}, {0.01, 0.003, 0.01}},
       {{0.0, 0.0, 0.0}, {0.01, 0.003, 0.01}},
   }};
@@ -110,10 +111,12 @@ struct AlignOptions {
   double foot_height_sigma = 0.5;
   // Robust loss on the joint residuals and its scale (m).
   LossOptions loss;
-  // The mannequin's body axes in its file (scan) axes: columns frontal, lateral, vertical.
-  // A signed permutation (io/config `axes: {front: x, up: z}`); offset priors are given and
-  // offsets reported in these axes (the group's own, neutral frame).
-  Eigen::Matrix3d scan_from_body = Eigen::Matrix3d::Identity();
+  // The mannequin's body axes in its file (scan) axes: row k is body axis k (frontal, lateral,
+  // vertical) in the scan's axes, the direction every `axes:` block reads (io/yaml/axes_block.h,
+  // whose "file" is here the mannequin's scan). A signed permutation (the align options'
+  // `axes:`); offset priors are given and offsets reported in these axes (the group's own,
+  // neutral frame).
+  Eigen::Matrix3d body_from_scan = Eigen::Matrix3d::Identity();
   // Singular values of the column-scaled Jacobian below rank_tolerance * largest mean that
   // the targets, penalties and priors do not determine some parameter (an error).
   double rank_tolerance = 1e-9;
@@ -187,7 +190,7 @@ struct AlignmentResult {
   std::array<GroupFit, kGroupCount> groups{};
   // Joint centre minus edge centroid, in the group's own (neutral, body-axes) frame.
   std::array<Eigen::Vector3d, kOffsetJointCount> offsets{};
-  // Same for the right and left shoulder (zero unless fitted, see shoulder_offset_prior).
+  // Same for the right and left shoulder (zero unless fitted, see shoulder_offset_prior_in_body).
   std::array<Eigen::Vector3d, 2> shoulder_offsets{};
   FloorFit floor;
   // A fitted parameter that stopped at its bound (kScaleBounds, kFootHeightBounds), each

@@ -40,7 +40,7 @@ std::array<Eigen::Vector3d, kOffsetJointCount> FixtureOffsets() {
 // Options whose offset priors are centred on `offsets`.
 AlignOptions OptionsWithPriorsAt(const std::array<Eigen::Vector3d, kOffsetJointCount>& offsets) {
   AlignOptions options;
-  for (int k = 0; k < kOffsetJointCount; ++k) options.offset_prior[k].mean = offsets[k];
+  for (int k = 0; k < kOffsetJointCount; ++k) options.offset_prior_in_body[k].mean = offsets[k];
   return options;
 }
 
@@ -472,7 +472,7 @@ TEST(Alignment, OptionsAreChecked) {
   options.loss.scale = 0.0;
   EXPECT_THROW(options.Check(), Error);
   options = {};
-  options.scan_from_body(0, 0) = 0.5;
+  options.body_from_scan(0, 0) = 0.5;
   EXPECT_THROW(options.Check(), Error);
   options = {};
   options.joint_weight[kLeftShoulderJoint] = -1.0;
