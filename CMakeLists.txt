@@ -25,6 +25,18 @@ endif()
 # 11.5 -> 8.0 s, tests/app/ik_test.cc 8.8 -> 6.9 s of CPU). The libraries they call, and bench/,
 # stay at the build type's level.
 set(MANNEQUIN_WIRING_OPTIMIZATION $<$<CONFIG:Release>:-O1>)
+# Precompiled headers for the third-party headers every translation unit parses again (GoogleTest,
+# Eigen, nlohmann/json, the standard library): one header per group of targets compiled with the
+# same flags, reused by all of them (cmake/MannequinTargets.cmake). Off by default when a
+# compiler launcher is set: ccache caches no compile that includes a precompiled header unless
+# its sloppiness allows pch_defines,time_macros, so a ccache build keeps its hits without them.
+if(CMAKE_CXX_COMPILER_LAUNCHER)
+  set(mannequin_pch_default OFF)
+else()
+  set(mannequin_pch_default ON)
+endif()
+option(MANNEQUIN_PRECOMPILED_HEADERS "Precompile the third-party headers (default: no launcher)"
+       ${mannequin_pch_default})
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(MannequinTargets)
 

@@ -49,6 +49,10 @@ function(mannequin_test name)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} test_support GTest::gmock GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${MANNEQUIN_WARNINGS} ${MANNEQUIN_WIRING_OPTIMIZATION})
+  if(MANNEQUIN_PRECOMPILED_HEADERS)
+    # test_support owns the tests' precompiled header, compiled with the same flags.
+    target_precompile_headers(${name} REUSE_FROM test_support)
+  endif()
   # PRE_TEST: tests are listed when CTest runs, not after each link, so a test target does not
   # depend on the CLI that MANNEQUIN_BIN names (a broken subcommand no longer blocks building
   # the unit tests, and rebuilding one test binary does not relink the CLI).
