@@ -37,6 +37,12 @@ else()
 endif()
 option(MANNEQUIN_PRECOMPILED_HEADERS "Precompile the third-party headers (default: no launcher)"
        ${mannequin_pch_default})
+# Unity build of the product libraries (cmake/MannequinTargets.cmake): a library's files compiled
+# in batches of 8, so that Eigen's and the standard library's headers and templates are parsed
+# and instantiated once per batch (body/: 73 -> 35 s of CPU). Same default as the precompiled
+# headers: a developer's incremental build recompiles one file, not its batch.
+option(MANNEQUIN_UNITY_BUILD "Compile the product libraries as unity batches (default: no launcher)"
+       ${mannequin_pch_default})
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(MannequinTargets)
 

@@ -1,3 +1,11 @@
+# Libraries left out of the unity build (MANNEQUIN_UNITY_BUILD): two of their files define a
+# file-local (anonymous namespace) function of the same name, which one batch would turn into a
+# redefinition or, with other parameters, into an overload (calib: MakeSetup, CheckInputs,
+# Summarise; retarget: AncestorsOrSelf; io_mesh: MeshOf; io_render: Load; io_report: JointsJson,
+# Vec, Mm; workflows: WritePicture; found with nm on the objects). A new such pair in a unity
+# library fails to compile (same parameters) or overloads: give file-local helpers distinct names.
+set(MANNEQUIN_NO_UNITY_LIBRARIES calib retarget io_mesh io_render io_report workflows)
+
 # One library target per source folder. Sources are every .cc directly in the folder;
 # CONFIGURE_DEPENDS keeps the build correct when files are added.
 function(mannequin_library name)
@@ -10,6 +18,9 @@ function(mannequin_library name)
       $<INSTALL_INTERFACE:include/mannequin>)
     target_link_libraries(${name} PUBLIC ${ARG_DEPS})
     target_compile_options(${name} PRIVATE ${MANNEQUIN_WARNINGS})
+    if(MANNEQUIN_UNITY_BUILD AND NOT name IN_LIST MANNEQUIN_NO_UNITY_LIBRARIES)
+      set_target_properties(${name} PROPERTIES UNITY_BUILD ON)
+    endif()
     if(MANNEQUIN_BUILD_FUZZ AND NOT name MATCHES "^io")
       # The fuzz tree (ASan + UBSan) builds the floors below io/ only because the parsers link
       # them: at -O0 they compile in two thirds of the time (with the sanitizers -O1 is no

@@ -21,7 +21,12 @@ fi
 shared=../shared/data
 assimp_models=/usr/share/assimp/models
 launcher=()
-if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+# ccache when it is there and enabled: without a launcher the build precompiles headers and
+# compiles the libraries as unity batches instead (CMakeLists.txt), which a clean build (CI's)
+# gains from and a cached one would not.
+if command -v ccache >/dev/null && [ "${CCACHE_DISABLE:-0}" != 1 ]; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
 # Release (-O3 -DNDEBUG) plus the sanitizers: an empty CMAKE_BUILD_TYPE becomes Release in
 # CMakeLists.txt anyway, so the -O1 this line once gave was overridden (and -O1 compiles no
 # faster than -O3 with ASan + UBSan). -gline-tables-only: reports keep function, file and
