@@ -1,10 +1,18 @@
-# Libraries left out of the unity build (MANNEQUIN_UNITY_BUILD): two of their files define a
-# file-local (anonymous namespace) function of the same name, which one batch would turn into a
-# redefinition or, with other parameters, into an overload (calib: MakeSetup, CheckInputs,
-# Summarise; retarget: AncestorsOrSelf; io_mesh: MeshOf; io_render: Load; io_report: JointsJson,
-# Vec, Mm; workflows: WritePicture; found with nm on the objects). A new such pair in a unity
-# library fails to compile (same parameters) or overloads: give file-local helpers distinct names.
-set(MANNEQUIN_NO_UNITY_LIBRARIES calib retarget io_mesh io_render io_report workflows)
+# Files kept out of their library's unity batches (MANNEQUIN_UNITY_BUILD): each defines a
+# file-local function or constant whose name another file of the library defines too, which one
+# batch would turn into a redefinition or an overload (found by scanning the anonymous namespaces
+# and with nm on the objects). io_report stays per file: six of its files define Vec. Overloads
+# with unrelated parameter types are left in (app: PrintSummary; io_mocap: ReadHeader). A new
+# pair in one library fails to compile (same parameters) or overloads: give file-local helpers
+# distinct names, or add one of the two files here.
+set(MANNEQUIN_NO_UNITY_SOURCES
+  calib/inverse_kinematics.cc calib/link_lengths.cc  # CheckInputs, Summarise, MakeSetup, ...
+  io/legacy/segment_file.cc                          # kMaxCount (control_file.cc)
+  io/mesh/ply.cc io/mesh/node_rates_export.cc        # MeshOf, SizeOf, AppendFixed6
+  io/render/torques_chart.cc io/render/video_plugin.cc  # Draw, Load
+  retarget/retarget_trunk.cc                         # AncestorsOrSelf (retarget_feet.cc)
+  workflows/segment.cc)                              # WritePicture (landmarks.cc)
+set(MANNEQUIN_NO_UNITY_LIBRARIES io_report)
 
 # One library target per source folder. Sources are every .cc directly in the folder;
 # CONFIGURE_DEPENDS keeps the build correct when files are added.
@@ -20,6 +28,12 @@ function(mannequin_library name)
     target_compile_options(${name} PRIVATE ${MANNEQUIN_WARNINGS})
     if(MANNEQUIN_UNITY_BUILD AND NOT name IN_LIST MANNEQUIN_NO_UNITY_LIBRARIES)
       set_target_properties(${name} PROPERTIES UNITY_BUILD ON)
+      foreach(source ${MANNEQUIN_NO_UNITY_SOURCES})
+        if(EXISTS "${PROJECT_SOURCE_DIR}/${source}")
+          set_source_files_properties("${PROJECT_SOURCE_DIR}/${source}" PROPERTIES
+                                      SKIP_UNITY_BUILD_INCLUSION ON)
+        endif()
+      endforeach()
     endif()
     if(MANNEQUIN_BUILD_FUZZ AND NOT name MATCHES "^io")
       # The fuzz tree (ASan + UBSan) builds the floors below io/ only because the parsers link
