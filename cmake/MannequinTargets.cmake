@@ -1,14 +1,15 @@
 # Files kept out of their library's unity batches (MANNEQUIN_UNITY_BUILD): each defines a
 # file-local function or constant whose name another file of the library defines too, which one
-# batch would turn into a redefinition or an overload (found by scanning the anonymous namespaces
-# and with nm on the objects). io_report stays per file: six of its files define Vec. Overloads
-# with unrelated parameter types are left in (app: PrintSummary; io_mocap: ReadHeader). A new
-# pair in one library fails to compile (same parameters) or overloads: give file-local helpers
-# distinct names, or add one of the two files here.
+# batch would turn into a redefinition or an overload. io_report stays per file: six of its
+# files define Vec. scripts/unity_collisions.py lists such names (CTest runs it: a new pair
+# fails UnityBuild.FileLocalNamesDiffer); give file-local helpers distinct names, or add one
+# of the two files here.
 set(MANNEQUIN_NO_UNITY_SOURCES
+  app/ik.cc app/retarget.cc                          # PrintSummary (app/calibrate.cc)
   calib/inverse_kinematics.cc calib/link_lengths.cc  # CheckInputs, Summarise, MakeSetup, ...
   io/legacy/segment_file.cc                          # kMaxCount (control_file.cc)
   io/mesh/ply.cc io/mesh/node_rates_export.cc        # MeshOf, SizeOf, AppendFixed6
+  io/mocap/trc_reader.cc                             # ReadHeader (c3d_reader.cc)
   io/render/torques_chart.cc io/render/video_plugin.cc  # Draw, Load
   retarget/retarget_trunk.cc                         # AncestorsOrSelf (retarget_feet.cc)
   workflows/segment.cc)                              # WritePicture (landmarks.cc)

@@ -13,3 +13,12 @@ if(NOT EXISTS "${mannequin_ctest_costs}")
   file(MAKE_DIRECTORY "${PROJECT_BINARY_DIR}/Testing/Temporary")
   file(COPY_FILE "${CMAKE_CURRENT_SOURCE_DIR}/ctest_costs.txt" "${mannequin_ctest_costs}")
 endif()
+
+# No file-local name twice in one library's unity batches (cmake/MannequinTargets.cmake): checked
+# in every build, since only a build without a compiler launcher compiles the batches.
+find_program(MANNEQUIN_PYTHON3 python3)
+if(MANNEQUIN_PYTHON3)
+  add_test(NAME UnityBuild.FileLocalNamesDiffer
+    COMMAND ${MANNEQUIN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/unity_collisions.py
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
