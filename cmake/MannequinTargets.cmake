@@ -11,7 +11,7 @@ set(MANNEQUIN_NO_UNITY_SOURCES
   io/mesh/ply.cc io/mesh/node_rates_export.cc        # MeshOf, SizeOf, AppendFixed6
   io/mocap/trc_reader.cc                             # ReadHeader (c3d_reader.cc)
   io/render/torques_chart.cc io/render/video_plugin.cc  # Draw, Load
-  retarget/retarget_trunk.cc                         # AncestorsOrSelf (retarget_feet.cc)
+  retarget/retarget_feet.cc                          # AncestorsOrSelf (retarget_trunk.cc), Quantile
   workflows/segment.cc)                              # WritePicture (landmarks.cc)
 set(MANNEQUIN_NO_UNITY_LIBRARIES io_report)
 
