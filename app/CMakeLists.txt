@@ -11,10 +11,9 @@ foreach(lib body kinematics calib retarget io io_legacy io_mesh io_mocap io_mode
   endif()
 endforeach()
 target_link_libraries(mannequin PRIVATE CLI11::CLI11)
-if(MANNEQUIN_UNITY_BUILD)
-  # Wiring files that each parse CLI11 and the workflow headers again (no file-local name twice).
-  set_target_properties(mannequin PROPERTIES UNITY_BUILD ON)
-endif()
+# Wiring files that each parse CLI11 and the workflow headers again: unity batches in a clean
+# build (cmake/MannequinTargets.cmake).
+mannequin_unity_build(mannequin)
 include(StaticSolverLibraries)
 mannequin_link_solver_libraries_statically(mannequin)
 install(TARGETS mannequin RUNTIME DESTINATION bin)

@@ -14,6 +14,27 @@ set(MANNEQUIN_NO_UNITY_SOURCES
   retarget/retarget_feet.cc                          # AncestorsOrSelf (retarget_trunk.cc), Quantile
   workflows/segment.cc)                              # WritePicture (landmarks.cc)
 set(MANNEQUIN_NO_UNITY_LIBRARIES io_report)
+# GCC warns of a class whose member's type is file-local (-Wsubobject-linkage) when the class is
+# in an included file, which a unity batch makes of every .cc (retarget/garment_clearance.cc's
+# GarmentClearance::Part holds its PointGrid); per-file builds keep the warning.
+set(MANNEQUIN_UNITY_WARNINGS $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
+
+# With MANNEQUIN_UNITY_BUILD, compiles the target's files in unity batches, but for its files in
+# MANNEQUIN_NO_UNITY_SOURCES. Call it from the folder that defines the target.
+function(mannequin_unity_build target)
+  if(NOT MANNEQUIN_UNITY_BUILD)
+    return()
+  endif()
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON)
+  target_compile_options(${target} PRIVATE ${MANNEQUIN_UNITY_WARNINGS})
+  foreach(source ${MANNEQUIN_NO_UNITY_SOURCES})
+    get_filename_component(folder "${PROJECT_SOURCE_DIR}/${source}" DIRECTORY)
+    if(folder STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+      set_source_files_properties("${PROJECT_SOURCE_DIR}/${source}" PROPERTIES
+                                  SKIP_UNITY_BUILD_INCLUSION ON)
+    endif()
+  endforeach()
+endfunction()
 
 # One library target per source folder. Sources are every .cc directly in the folder;
 # CONFIGURE_DEPENDS keeps the build correct when files are added.
@@ -27,14 +48,8 @@ function(mannequin_library name)
       $<INSTALL_INTERFACE:include/mannequin>)
     target_link_libraries(${name} PUBLIC ${ARG_DEPS})
     target_compile_options(${name} PRIVATE ${MANNEQUIN_WARNINGS})
-    if(MANNEQUIN_UNITY_BUILD AND NOT name IN_LIST MANNEQUIN_NO_UNITY_LIBRARIES)
-      set_target_properties(${name} PROPERTIES UNITY_BUILD ON)
-      foreach(source ${MANNEQUIN_NO_UNITY_SOURCES})
-        if(EXISTS "${PROJECT_SOURCE_DIR}/${source}")
-          set_source_files_properties("${PROJECT_SOURCE_DIR}/${source}" PROPERTIES
-                                      SKIP_UNITY_BUILD_INCLUSION ON)
-        endif()
-      endforeach()
+    if(NOT name IN_LIST MANNEQUIN_NO_UNITY_LIBRARIES)
+      mannequin_unity_build(${name})
     endif()
     if(MANNEQUIN_BUILD_FUZZ AND NOT name MATCHES "^io")
       # The fuzz tree (ASan + UBSan) builds the floors below io/ only because the parsers link
