@@ -32,7 +32,7 @@ void AddFitFlags(CLI::App* cmd, AlignCli& cli) {
   OptionOverrides<AlignOptions>& given = cli.request.options;
   AddOverrideFlag(cmd, AlignOptionFields(), "scale_segments", given,
                   {.more = "; the default for mocap"});
-  cmd->add_flag("--no-scale", cli.no_scale, "Keep the scan's proportions (s = 1), also for mocap");
+  cmd->add_flag(cli::kNoScale, cli.no_scale, "Keep the scan's proportions (s = 1), also for mocap");
   AddOverrideFlag(cmd, AlignOptionFields(), "floor_height", given);
   AddOverrideFlag(cmd, AlignOptionFields(), "loss", given);
   AddOverrideFlag(cmd, AlignOptionFields(), "loss_scale", given);
@@ -42,7 +42,7 @@ void AddFitFlags(CLI::App* cmd, AlignCli& cli) {
 AlignRequest RequestOf(AlignCli& cli) {
   AlignRequest request = cli.request;
   if (cli.no_scale && request.options.IsGiven("scale_segments")) {
-    throw Error(ErrorLocation{"", 0, "--no-scale"}, "contradicts --scale-segments");
+    throw Error(ErrorLocation{"", 0, cli::kNoScale}, "contradicts --scale-segments");
   }
   if (cli.no_scale) request.options.Give("scale_segments").scale_segments = false;
   return request;

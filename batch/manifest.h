@@ -2,6 +2,7 @@
 // job, and the gates. io/batch/manifest_file.h turns YAML into it.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,7 +14,9 @@ struct BatchSubject {
   std::string mannequin;  // a mannequin folder of <segment>.seg files, or empty when `mesh`
   std::string mesh;       // a whole-body mesh to segment first (with `landmarks`)
   std::string landmarks;  // landmarks for `segment`
-  std::vector<std::string> segment_args;  // extra flags for `segment` (--group, --units, ...)
+  // Flags for `segment`: its `segment:` block's keys as their registered flags
+  // (io/batch/step_option_keys.h), then `segment_args` as given.
+  std::vector<std::string> segment_flags;
   std::string model;              // DH template to calibrate (needed for joint-angle motions)
   std::optional<double> stature;  // metres, a prior for `calibrate`
 };
@@ -41,6 +44,11 @@ struct BatchGates {
 inline const std::vector<std::string> kBatchStepOrder = {
     "segment", "calibrate", "retarget", "control-points", "align", "patches", "animate", "render"};
 
+// Steps whose options a manifest gives in a top-level block of that name (a subject's mesh
+// has its own `segment` block).
+inline const std::vector<std::string> kBatchStepBlocks = {"calibrate", "retarget", "align",
+                                                          "patches", "animate"};
+
 struct BatchManifest {
   std::string path;    // the manifest file (relative paths in it are resolved already)
   std::string output;  // folder receiving one sub-folder per job
@@ -50,9 +58,16 @@ struct BatchManifest {
   BatchGates gates;
   std::string animate_format = "gltf";  // seg|obj|ply|gltf
   int animate_stride = 1;               // every k-th step
-  std::vector<std::string> align_args;  // extra flags for align (e.g. --loss huber)
-  // Extra flags for retarget (e.g. --feet free, --frames 0:300).
-  std::vector<std::string> retarget_args;
+  // Flags per step name (align, calibrate, retarget, patches, animate): its block's keys as
+  // their registered flags (io/batch/step_option_keys.h), then the block's `args` as given.
+  std::map<std::string, std::vector<std::string>> step_flags;
+
+  // step_flags' entry for `step` (empty when the manifest has none).
+  const std::vector<std::string>& FlagsOf(const std::string& step) const {
+    static const std::vector<std::string> none;
+    const auto it = step_flags.find(step);
+    return it == step_flags.end() ? none : it->second;
+  }
 };
 
 }  // namespace mannequin

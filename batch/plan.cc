@@ -22,6 +22,12 @@ std::string Num(double v) {
   return buffer;
 }
 
+// The manifest's flags for `command` (its block's keys and args) after the planned ones.
+void AppendFlags(const BatchManifest& m, const std::string& command, BatchStep& step) {
+  const std::vector<std::string>& flags = m.FlagsOf(command);
+  step.args.insert(step.args.end(), flags.begin(), flags.end());
+}
+
 // The retarget step (replacing control-points, and for mocap also align): a mocap motion runs
 // the whole chain onto the subject's body in its own shape (OUT/target.dat, OUT/aligned); a
 // joint-angle history the motion part alone on the subject's calibrated model. Returns the
@@ -53,7 +59,7 @@ std::string PlanRetarget(const BatchManifest& m, const BatchSubject& subject,
     step.args = {kRetargetCommand, kAngles, motion.path, kModel, model, kOut, out.motion};
     step.inputs = {motion.path, model};
   }
-  step.args.insert(step.args.end(), m.retarget_args.begin(), m.retarget_args.end());
+  AppendFlags(m, kRetargetCommand, step);
   job.steps.push_back(step);
   return motion.kind == MotionKind::kMocap ? out.retarget + "/aligned" : "";
 }
@@ -73,7 +79,7 @@ void PlanSegment(const BatchManifest& m, const BatchSubject& subject, BatchJob& 
                  {kSegmentCommand, kMesh, subject.mesh, kLandmarks, subject.landmarks, kOut,
                   out.mannequin, kReport, out.reports.back()},
                  {subject.mesh, subject.landmarks}};
-  step.args.insert(step.args.end(), subject.segment_args.begin(), subject.segment_args.end());
+  step.args.insert(step.args.end(), subject.segment_flags.begin(), subject.segment_flags.end());
   job.steps.push_back(step);
 }
 
@@ -100,6 +106,7 @@ std::string PlanCalibrate(const BatchManifest& m, const BatchSubject& subject,
     step.args.push_back(kStature);
     step.args.push_back(Num(*subject.stature));
   }
+  AppendFlags(m, kCalibrateCommand, step);
   job.steps.push_back(step);
   return out.model;
 }
@@ -169,7 +176,7 @@ std::string PlanAlign(const BatchManifest& m, BatchJob& job) {
     step.args.push_back(kMaxError);
     step.args.push_back(Num(*m.gates.max_error));
   }
-  step.args.insert(step.args.end(), m.align_args.begin(), m.align_args.end());
+  AppendFlags(m, kAlignCommand, step);
   job.steps.push_back(step);
   return align_report;
 }
@@ -177,15 +184,17 @@ std::string PlanAlign(const BatchManifest& m, BatchJob& job) {
 // Patches go to their own folder so the aligned mannequin stays the 15 segments; they are
 // fitted against the motion the mannequin is then animated by (under the skin in each of
 // its frames).
-void PlanPatches(const std::string& animated, BatchJob& job) {
+void PlanPatches(const BatchManifest& m, const std::string& animated, BatchJob& job) {
   using namespace cli;
   BatchJobOutputs& out = job.outputs;
   out.patches = job.folder + "/patches";
   out.reports.push_back(job.folder + "/patches.json");
-  job.steps.push_back({kPatchesCommand,
-                       {kPatchesCommand, kMannequin, animated, kData, out.motion, kOut, out.patches,
-                        kReport, out.reports.back()},
-                       {animated, out.motion}});
+  BatchStep step{kPatchesCommand,
+                 {kPatchesCommand, kMannequin, animated, kData, out.motion, kOut, out.patches,
+                  kReport, out.reports.back()},
+                 {animated, out.motion}};
+  AppendFlags(m, kPatchesCommand, step);
+  job.steps.push_back(step);
 }
 
 void PlanAnimate(const BatchManifest& m, const std::string& animated, BatchJob& job) {
@@ -200,6 +209,7 @@ void PlanAnimate(const BatchManifest& m, const std::string& animated, BatchJob& 
     step.args.push_back(kPatches);
     step.args.push_back(out.patches);
   }
+  AppendFlags(m, kAnimateCommand, step);
   job.steps.push_back(step);
 }
 
@@ -242,7 +252,7 @@ void PlanSteps(const BatchManifest& m, const BatchSubject& subject, const BatchM
     align_report = PlanAlign(m, job);
     animated = out.aligned;
   }
-  if (Wants(m, kPatchesCommand)) PlanPatches(animated, job);
+  if (Wants(m, kPatchesCommand)) PlanPatches(m, animated, job);
   if (Wants(m, kAnimateCommand)) PlanAnimate(m, animated, job);
   if (Wants(m, kRenderCommand)) PlanRender(animated, align_report, job);
 }

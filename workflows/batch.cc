@@ -7,6 +7,7 @@
 #include "io/atomic_file.h"
 #include "io/batch/manifest_file.h"
 #include "io/text_reader.h"
+#include "workflows/batch_steps.h"
 
 namespace mannequin {
 namespace {
@@ -38,7 +39,7 @@ std::vector<JobOutcome> RunJobs(const std::vector<BatchJob>& jobs, BatchRunOptio
 }
 
 BatchResult RunBatchManifest(const BatchRequest& request, const WorkflowLog&) {
-  const BatchManifest manifest = ReadManifestFile(request.manifest);
+  const BatchManifest manifest = ReadManifestFile(request.manifest, BatchStepOptionKeys());
   std::vector<BatchJob> jobs = PlanBatch(manifest);
   BatchResult result;
   result.summary.tool_version = request.tool_version;

@@ -4,10 +4,14 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <set>
 
+#include "batch/cli_flags.h"
 #include "batch/cli_outputs.h"
 #include "core/error.h"
+#include "io/batch/step_option_keys.h"
+#include "io/cli_values.h"
 #include "io/text_reader.h"
 #include "io/yaml/yaml_reader.h"
 
@@ -65,42 +69,97 @@ std::vector<std::string> ParseSteps(const Context& c, const YAML::Node& root) {
   return ordered;
 }
 
-// `gates`, `animate`, `align` and `retarget`: what the planner passes to those steps.
-void ParseStepOptions(const Context& c, const YAML::Node& root, BatchManifest& m) {
-  if (const auto g = root["gates"]) {
-    c.OnlyKeys(g, "gates", {"max_rms", "max_error"});
-    if (g["max_rms"]) m.gates.max_rms = c.Number(g["max_rms"], "gates.max_rms");
-    if (g["max_error"]) m.gates.max_error = c.Number(g["max_error"], "gates.max_error");
-  }
-  if (const auto a = root["animate"]) {
-    c.OnlyKeys(a, "animate", {"format", "stride"});
-    if (a["format"]) {
-      m.animate_format = c.String(a["format"], "animate.format");
-      const auto& formats = cli::kAnimateFormats;  // animate --format's, glb aside
-      if (std::find(formats.begin(), formats.end(), m.animate_format) == formats.end())
-        c.Fail(a["format"], "animate.format", "expected seg, obj, ply or gltf");
-    }
-    if (a["stride"]) {
-      const double stride = c.Number(a["stride"], "animate.stride");
-      if (stride < 1 || stride != static_cast<int>(stride))
-        c.Fail(a["stride"], "animate.stride", "expected a whole number >= 1");
-      m.animate_stride = static_cast<int>(stride);
-    }
-  }
-  if (const auto a = root["align"]) {
-    c.OnlyKeys(a, "align", {"args"});
-    if (a["args"]) m.align_args = c.Strings(a["args"], "align.args");
-  }
+// A step block read: its flags (the registered keys' flags, then `args`), and its keys.
+struct StepBlock {
+  std::vector<std::string> flags;
+  std::map<std::string, YAML::Node> registered;  // the registered keys given
+  std::map<std::string, YAML::Node> own;         // the manifest's own keys (animate's format)
+};
 
-  if (const auto a = root["retarget"]) {
-    c.OnlyKeys(a, "retarget", {"args"});
-    if (a["args"]) m.retarget_args = c.Strings(a["args"], "retarget.args");
+// A step block `what` (a map): the step's registered keys (`keys`, null: none), `args`
+// (checked by `keys`), and the manifest's own keys `own`.
+StepBlock ReadStepBlock(const Context& c, const YAML::Node& block, const std::string& what,
+                        const StepOptionKeys* keys, const std::vector<std::string>& own = {}) {
+  std::vector<std::string_view> allowed(own.begin(), own.end());
+  if (keys != nullptr) allowed.insert(allowed.end(), keys->Names().begin(), keys->Names().end());
+  allowed.push_back("args");
+  StepBlock out;
+  std::vector<std::string> args;
+  for (const auto& [key, node] : c.Entries(block, what, allowed)) {
+    if (key == "args") {
+      args = c.Strings(node, what + ".args");
+    } else if (std::find(own.begin(), own.end(), key) != own.end()) {
+      out.own.emplace(key, node);
+    } else {
+      out.registered.emplace(key, node);
+    }
+  }
+  if (keys != nullptr) {
+    out.flags = keys->Flags(c, out.registered, what);
+    if (block["args"]) keys->CheckArgs(c, block["args"], what + ".args", args, out.registered);
+  }
+  out.flags.insert(out.flags.end(), args.begin(), args.end());
+  return out;
+}
+
+// animate's own keys: format (animate --format's names, glb aside) and stride.
+void ReadAnimateKeys(const Context& c, const std::map<std::string, YAML::Node>& own,
+                     BatchManifest& m) {
+  if (const auto f = own.find("format"); f != own.end()) {
+    m.animate_format = c.String(f->second, "animate.format");
+    const auto& formats = cli::kAnimateFormats;
+    if (std::find(formats.begin(), formats.end(), m.animate_format) == formats.end())
+      c.Fail(f->second, "animate.format", "expected seg, obj, ply or gltf");
+  }
+  if (const auto s = own.find("stride"); s != own.end()) {
+    const double stride = c.Number(s->second, "animate.stride");
+    if (stride < 1 || stride != static_cast<int>(stride))
+      c.Fail(s->second, "animate.stride", "expected a whole number >= 1");
+    m.animate_stride = static_cast<int>(stride);
   }
 }
 
-BatchSubject ParseSubject(const Context& c, const YAML::Node& s, std::set<std::string>& names) {
-  c.OnlyKeys(s, "subjects[]",
-             {"name", "mannequin", "mesh", "landmarks", "segment_args", "model", "stature"});
+// A gate as align's --max-rms/--max-error read it (ParseResidualGate: > 0, a unit suffix or
+// metres, a bare number over 1 m refused as probably millimetres).
+double Gate(const Context& c, const YAML::Node& node, const std::string& field) {
+  const std::string text = c.Scalar(node, field);
+  try {
+    return ParseResidualGate(text, field);
+  } catch (const Error& e) {
+    c.Fail(node, field, e.problem());
+  }
+}
+
+const StepOptionKeys* KeysOf(const BatchStepKeys& keys, const std::string& step) {
+  const auto it = keys.find(step);
+  return it == keys.end() ? nullptr : &it->second;
+}
+
+// `gates` and the step blocks: what the planner passes to those steps.
+void ParseStepOptions(const Context& c, const YAML::Node& root, const BatchStepKeys& keys,
+                      BatchManifest& m) {
+  if (const auto g = root["gates"]) {
+    c.OnlyKeys(g, "gates", {"max_rms", "max_error"});
+    if (g["max_rms"]) m.gates.max_rms = Gate(c, g["max_rms"], "gates.max_rms");
+    if (g["max_error"]) m.gates.max_error = Gate(c, g["max_error"], "gates.max_error");
+  }
+  for (const std::string& step : kBatchStepBlocks) {
+    const YAML::Node block = root[step];
+    if (!block) continue;
+    const std::vector<std::string> own = step == "animate"
+                                             ? std::vector<std::string>{"format", "stride"}
+                                             : std::vector<std::string>{};
+    const StepBlock read = ReadStepBlock(c, block, step, KeysOf(keys, step), own);
+    m.step_flags[step] = read.flags;
+    if (step == "animate") ReadAnimateKeys(c, read.own, m);
+  }
+}
+
+BatchSubject ParseSubject(const Context& c, const YAML::Node& s, const BatchStepKeys& keys,
+                          std::set<std::string>& names) {
+  c.OnlyKeys(
+      s, "subjects[]",
+      {"name", "mannequin", "mesh", "landmarks", "segment", "segment_args", "model", "stature"});
   BatchSubject subject;
   if (!s["name"]) c.Fail(s, "subjects[].name", "missing");
   subject.name = c.Name(s["name"], "subjects[].name");
@@ -109,8 +168,17 @@ BatchSubject ParseSubject(const Context& c, const YAML::Node& s, std::set<std::s
   if (s["mannequin"]) subject.mannequin = c.PathOf(s["mannequin"], field + ".mannequin");
   if (s["mesh"]) subject.mesh = c.PathOf(s["mesh"], field + ".mesh");
   if (s["landmarks"]) subject.landmarks = c.PathOf(s["landmarks"], field + ".landmarks");
-  if (s["segment_args"])
-    subject.segment_args = c.Strings(s["segment_args"], field + ".segment_args");
+  // The segment block's keys, then segment_args (checked as its args).
+  const StepOptionKeys* segment_keys = KeysOf(keys, "segment");
+  StepBlock segment;
+  if (s["segment"]) segment = ReadStepBlock(c, s["segment"], field + ".segment", segment_keys);
+  subject.segment_flags = segment.flags;
+  if (s["segment_args"]) {
+    const std::string what = field + ".segment_args";
+    const auto args = c.Strings(s["segment_args"], what);
+    if (segment_keys) segment_keys->CheckArgs(c, s["segment_args"], what, args, segment.registered);
+    subject.segment_flags.insert(subject.segment_flags.end(), args.begin(), args.end());
+  }
   if (s["model"]) subject.model = c.PathOf(s["model"], field + ".model");
   if (s["stature"]) subject.stature = c.Number(s["stature"], field + ".stature");
   if (subject.mannequin.empty() == subject.mesh.empty()) {
@@ -167,36 +235,45 @@ BatchMotion ParseMotion(const Context& c, const YAML::Node& mo, std::set<std::st
 }  // namespace
 
 BatchManifest ParseManifestNodes(const std::string& name, const std::string& text,
-                                 const std::string& base_dir);
+                                 const std::string& base_dir, const BatchStepKeys& keys);
 
 BatchManifest ParseManifest(const std::string& name, const std::string& text,
-                            const std::string& base_dir) {
+                            const std::string& base_dir, const BatchStepKeys& keys) {
   try {
-    return ParseManifestNodes(name, text, base_dir);
+    return ParseManifestNodes(name, text, base_dir, keys);
   } catch (const YAML::Exception& e) {
     throw Error(ErrorLocation{name, e.mark.line + 1, "yaml"}, e.msg);
   }
 }
 
 BatchManifest ParseManifestNodes(const std::string& name, const std::string& text,
-                                 const std::string& base_dir) {
+                                 const std::string& base_dir, const BatchStepKeys& keys) {
   const Context c(name, base_dir);
   const YAML::Node root = YAML::Load(text);
   if (!root.IsMap())
     throw Error(ErrorLocation{name, 1, "manifest"}, "expected a mapping at the top level");
-  c.OnlyKeys(root, "manifest",
-             {"output", "steps", "gates", "animate", "align", "retarget", "subjects", "motions"});
+  std::vector<std::string_view> top = {"output", "steps", "gates", "subjects", "motions"};
+  top.insert(top.end(), kBatchStepBlocks.begin(), kBatchStepBlocks.end());
+  c.Entries(root, "manifest", top);
   BatchManifest m;
   m.path = name;
   m.output = root["output"] ? c.PathOf(root["output"], "output")
                             : (fs::path(base_dir) / "batch-out").string();
   m.steps = ParseSteps(c, root);
-  ParseStepOptions(c, root, m);
+  ParseStepOptions(c, root, keys, m);
   if (!root["subjects"] || !root["subjects"].IsSequence() || root["subjects"].size() == 0) {
     c.Fail(root, "subjects", "expected a non-empty list of subjects");
   }
   std::set<std::string> names;  // "s:<subject>", "m:<motion>"
-  for (const auto& s : root["subjects"]) m.subjects.push_back(ParseSubject(c, s, names));
+  for (const auto& s : root["subjects"]) {
+    m.subjects.push_back(ParseSubject(c, s, keys, names));
+    const auto& calibrate = m.FlagsOf(cli::kCalibrateCommand);
+    if (m.subjects.back().stature &&
+        std::find(calibrate.begin(), calibrate.end(), cli::kStature) != calibrate.end()) {
+      c.Fail(s["stature"], "subjects." + m.subjects.back().name + ".stature",
+             "the calibrate block gives every subject's stature already");
+    }
+  }
   if (!root["motions"] || !root["motions"].IsSequence() || root["motions"].size() == 0) {
     c.Fail(root, "motions", "expected a non-empty list of motions");
   }
@@ -204,9 +281,9 @@ BatchManifest ParseManifestNodes(const std::string& name, const std::string& tex
   return m;
 }
 
-BatchManifest ReadManifestFile(const std::string& path) {
+BatchManifest ReadManifestFile(const std::string& path, const BatchStepKeys& keys) {
   const std::string base = fs::path(path).parent_path().string();
-  return ParseManifest(path, ReadTextFile(path), base.empty() ? "." : base);
+  return ParseManifest(path, ReadTextFile(path), base.empty() ? "." : base, keys);
 }
 
 }  // namespace mannequin

@@ -4,10 +4,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 #include "io/batch/summary_file.h"
 #include "io/text_reader.h"
 #include "tests/support/test_support.h"
+#include "workflows/batch_steps.h"
 
 namespace mannequin {
 namespace {
@@ -111,6 +113,35 @@ TEST(BatchCli, BadShardAndManifestAreUsageErrors) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("bad.yaml:2"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(dir / "out"));  // nothing written for a manifest that did not parse
+}
+
+// Every key a step block takes becomes a flag its command declares (the manifest and the CLI
+// read one registration, workflows/batch_steps.h), and a value the command refuses is refused
+// when the manifest is read, with the command's own message and before any job runs.
+TEST(BatchCli, StepBlockKeysAreTheCommandsFlagsWithItsChecks) {
+  for (const auto& [step, keys] : BatchStepOptionKeys()) {
+    const auto help = RunCli({step, "--help"});
+    ASSERT_EQ(help.exit_code, 0) << step << help.err;
+    const std::string flat = std::regex_replace(help.out, std::regex("\\s+"), " ");
+    for (const std::string& flag : keys.FlagNames()) {
+      EXPECT_NE(flat.find(" " + flag + " "), std::string::npos) << step << " " << flag;
+    }
+  }
+  const fs::path dir = testing::TempDir("batch_keys");
+  const std::string mesh = FixturePath("mannequin/head.seg");
+  std::ofstream(dir / "scale.yaml") << "steps: [segment]\nsubjects:\n  - {name: a, mesh: " << mesh
+                                    << ", landmarks: auto,\n     segment: {scale: -1}}\n"
+                                    << "motions: [{name: w, data: w.dat}]\n";
+  const auto bad = RunCli({"batch", (dir / "scale.yaml").string()});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("scale.yaml:4: subjects.a.segment.scale: expected a factor > 0"),
+            std::string::npos)
+      << bad.err;
+  const auto cli =
+      RunCli({"segment", "--mesh", mesh, "--scale", "-1", "--out", (dir / "seg").string()});
+  EXPECT_EQ(cli.exit_code, 2);
+  EXPECT_NE(cli.err.find("--scale: expected a factor > 0"), std::string::npos) << cli.err;
+  EXPECT_FALSE(fs::exists(dir / "batch-out"));
 }
 
 }  // namespace

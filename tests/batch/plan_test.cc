@@ -149,7 +149,7 @@ TEST(SelectShard, IsDeterministic) {
 TEST(PlanBatch, RetargetStepRunsTheWholeChainPerSubject) {
   BatchManifest m = ThreeByTwo();
   m.steps = {"calibrate", "retarget", "control-points", "align", "animate"};
-  m.retarget_args = {"--feet", "free"};
+  m.step_flags["retarget"] = {"--feet", "free"};
   const auto jobs = PlanBatch(m);
   const BatchJob& run = jobs[0];  // alice/run
   ASSERT_EQ(run.id, "alice/run");

@@ -32,7 +32,7 @@ TEST(ManifestFile, ParsesEveryFieldAndResolvesRelativePaths) {
   EXPECT_DOUBLE_EQ(*m.gates.max_error, 0.02);
   EXPECT_EQ(m.animate_format, "obj");
   EXPECT_EQ(m.animate_stride, 2);
-  EXPECT_EQ(m.align_args, (std::vector<std::string>{"--loss", "huber"}));
+  EXPECT_EQ(m.FlagsOf("align"), (std::vector<std::string>{"--loss", "huber"}));
   ASSERT_EQ(m.subjects.size(), 1u);
   EXPECT_EQ(m.subjects[0].mannequin, "/base/fixtures/mannequin");
   EXPECT_EQ(m.subjects[0].model, "/base/dh/full_body.yaml");
@@ -56,7 +56,7 @@ motions:
 )",
                                         "/base");
   EXPECT_EQ(m.steps, (std::vector<std::string>{"segment", "retarget", "render"}));
-  EXPECT_EQ(m.retarget_args, (std::vector<std::string>{"--feet", "free"}));
+  EXPECT_EQ(m.FlagsOf("retarget"), (std::vector<std::string>{"--feet", "free"}));
 }
 
 // Each malformed manifest must fail with the file name, the 1-based line of the culprit and
@@ -117,6 +117,10 @@ INSTANTIATE_TEST_SUITE_P(
                       "motions.a.map"},
         MalformedCase{"non-finite gate", "steps: [align]\ngates: {max_rms: .nan}\n",
                       "gates.max_rms"},
+        MalformedCase{"negative gate", "steps: [align]\ngates: {max_error: -0.01}\n",
+                      "bad.yaml:2: gates.max_error: a residual gate must be > 0"},
+        MalformedCase{"gate in millimetres", "steps: [align]\ngates: {max_rms: 10}\n",
+                      "probably meant in millimetres"},
         MalformedCase{"bad stride", "steps: [align]\nanimate: {stride: 0}\n", "animate.stride"},
         MalformedCase{"bad format", "steps: [align]\nanimate: {format: fbx}\n", "animate.format"},
         MalformedCase{"not yaml", "steps: [align\n", "bad.yaml:"},

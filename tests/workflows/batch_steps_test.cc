@@ -1,0 +1,196 @@
+// The batch manifest cannot drift from the CLI: every registered field a batch step's command
+// declares as a flag is a key of that step's manifest block under the same name, read with the
+// same check (a value the CLI's flag refuses is refused when the manifest is read, with the
+// same message), and becomes that flag with a value the flag reads back exactly.
+#include "workflows/batch_steps.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "batch/cli_flags.h"
+#include "batch/plan.h"
+#include "body/patch_option_fields.h"
+#include "calib/option_fields.h"
+#include "core/error.h"
+#include "io/batch/manifest_file.h"
+#include "kinematics/calibration_settings_fields.h"
+#include "workflows/retarget.h"
+#include "workflows/segment.h"
+
+namespace mannequin {
+namespace {
+
+const char* kSubjectsAndMotions = R"(subjects:
+  - {name: mh, mesh: base.obj, landmarks: default.mhskel%SEGMENT%}
+motions:
+  - {name: walk, data: walk.dat}
+)";
+
+// A manifest with `block` at the top level (or a subject's `segment:` block) and every step.
+std::string ManifestWith(const std::string& step, const std::string& block) {
+  std::string subjects = kSubjectsAndMotions;
+  const std::string segment = step == "segment" ? ",\n     segment: " + block : "";
+  subjects.replace(subjects.find("%SEGMENT%"), 9, segment);
+  std::string text = "steps: [segment, align, patches, animate]\n";
+  if (step != "segment") text += step + ": " + block + "\n";
+  return text + subjects;
+}
+
+const std::vector<std::string>& FlagsOfStep(const BatchManifest& m, const std::string& step) {
+  return step == "segment" ? m.subjects.at(0).segment_flags : m.FlagsOf(step);
+}
+
+BatchManifest Parse(const std::string& text) {
+  return ParseManifest("m.yaml", text, "/base", BatchStepOptionKeys());
+}
+
+// A value the field takes, as YAML, and the flag's text of it: a number its default (which
+// the struct's checks take), an unset one 0.7 (a stature, height or factor).
+struct Sample {
+  std::string yaml, flag_value;
+};
+
+template <typename Options>
+Sample ValidSample(const OptionField<Options>& field) {
+  Options defaults{};
+  switch (field.kind) {
+    case OptionKind::kChoice:
+      return {field.choices.back(), field.choices.back()};
+    case OptionKind::kText:
+      return {"body", "body"};
+    case OptionKind::kInteger:
+      return {field.ValueText(defaults), field.ValueText(defaults)};
+    case OptionKind::kBool:
+      return {"true", ""};
+    default:
+      if (field.optional_number) return {"0.7", "0.7"};
+      return {ExactNumberText(field.number(defaults)), ExactNumberText(field.number(defaults))};
+  }
+}
+
+// A value the field's own check refuses (nullopt when none of the candidates is refused).
+template <typename Options>
+std::optional<double> RefusedValue(const OptionField<Options>& field) {
+  if (!field.check) return std::nullopt;
+  for (double v : {-1.0, 0.0, 0.5, 1e9}) {
+    if (field.check(v)) return v;
+  }
+  return std::nullopt;
+}
+
+template <typename Options>
+void ExpectEveryFieldIsAKey(const std::string& step, const OptionRegistry<Options>& fields) {
+  const StepOptionKeys& keys = BatchStepOptionKeys().at(step);
+  for (const auto& field : fields.fields()) {
+    if (!field.OnCli()) continue;
+    SCOPED_TRACE(step + "." + field.name);
+    const auto& names = keys.Names();
+    ASSERT_NE(std::find(names.begin(), names.end(), field.name), names.end());
+    const Sample sample = ValidSample(field);
+    const BatchManifest m = Parse(ManifestWith(step, "{" + field.name + ": " + sample.yaml + "}"));
+    std::vector<std::string> expected = {field.Flag()};
+    if (!sample.flag_value.empty()) expected.push_back(sample.flag_value);
+    EXPECT_EQ(FlagsOfStep(m, step), expected);
+    if (const auto bad = RefusedValue(field)) {
+      const std::string why = *field.check(*bad);  // the CLI's message after "--flag: "
+      try {
+        Parse(ManifestWith(step, "{" + field.name + ": " + ExactNumberText(*bad) + "}"));
+        ADD_FAILURE() << "accepted " << *bad;
+      } catch (const Error& e) {
+        EXPECT_EQ(e.problem(), why);
+        EXPECT_EQ(e.where().file, "m.yaml");
+        EXPECT_GT(e.where().line, 0);
+        EXPECT_NE(e.where().field.find(field.name), std::string::npos) << e.where().field;
+      }
+    }
+    if (field.kind == OptionKind::kChoice) {
+      EXPECT_THROW(Parse(ManifestWith(step, "{" + field.name + ": no_such_choice}")), Error);
+    }
+  }
+}
+
+TEST(BatchStepKeys, EveryRegisteredFlagOfEachStepIsAManifestKeyWithTheSameCheck) {
+  ExpectEveryFieldIsAKey(cli::kSegmentCommand, SegmentOptionFields());
+  ExpectEveryFieldIsAKey(cli::kCalibrateCommand, CalibrationSettingFields());
+  ExpectEveryFieldIsAKey(cli::kCalibrateCommand, LinkLengthOptionFields());
+  ExpectEveryFieldIsAKey(cli::kRetargetCommand, RetargetOptionFields());
+  ExpectEveryFieldIsAKey(cli::kAlignCommand, AlignOptionFields());
+  ExpectEveryFieldIsAKey(cli::kPatchesCommand, PatchOptionFields());
+}
+
+// Keys no registration has are refused naming the file, line and key; a value's own check
+// (PatchOptions::Check: an even resolution) refuses at load, not when the job runs.
+TEST(BatchStepKeys, UnknownKeyOrBadValueIsRefusedAtLoad) {
+  try {
+    Parse(ManifestWith("align", "{los: huber}"));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("m.yaml:2: align.los: unknown key 'los'"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    Parse(ManifestWith("segment", "{unit: dm}"));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("subjects.mh.segment.unit: unknown key"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(Parse(ManifestWith("patches", "{resolution: 5}")), Error);
+  EXPECT_THROW(Parse(ManifestWith("retarget", "{feet: flying}")), Error);
+}
+
+// The keys become the step's flags in the planned command line, before the block's args;
+// scale_segments false is align's --no-scale (its default depends on the targets).
+TEST(BatchStepKeys, PlannedStepsCarryTheFlagsThenTheArgs) {
+  const BatchManifest m = Parse(ManifestWith(
+      "align", "{loss: huber, loss_scale: 0.02, scale_segments: false, args: [--frame, 3]}"));
+  const std::vector<std::string> expected = {cli::kNoScale, "--loss",  "huber", "--loss-scale",
+                                             "0.02",        "--frame", "3"};
+  EXPECT_EQ(m.FlagsOf("align"), expected);
+  const BatchManifest seg = Parse(ManifestWith("segment", "{group: body, units: dm, up: y}"));
+  EXPECT_EQ(seg.subjects[0].segment_flags,
+            (std::vector<std::string>{"--group", "body", "--units", "dm", "--up", "y"}));
+}
+
+// A registered flag in a block's args is checked as the CLI checks it (the CLI's message
+// after the flag: app/option_flags.h), and refused when the block gives its key too; other
+// flags pass as they are.
+TEST(BatchStepKeys, RegisteredFlagsInArgsAreCheckedAsTheCliChecksThem) {
+  const auto problem = [](const std::string& text) -> std::string {
+    try {
+      Parse(text);
+    } catch (const Error& e) {
+      return e.where().field + ": " + e.problem();
+    }
+    return "accepted";
+  };
+  EXPECT_EQ(problem(ManifestWith("align", "{args: [--loss, l2]}")),
+            "align.args: --loss: expected none, huber or cauchy, got 'l2'");
+  EXPECT_EQ(problem(ManifestWith("align", "{loss: huber, args: [--loss=cauchy]}")),
+            "align.args: --loss given twice: as the key 'loss' and in args");
+  EXPECT_EQ(problem(ManifestWith("align", "{scale_segments: true, args: [--no-scale]}")),
+            "align.args: --no-scale given twice: as the key 'scale_segments' and in args");
+  EXPECT_EQ(problem("steps: [segment]\nsubjects:\n  - {name: mh, mesh: b.obj, landmarks: l.yaml, "
+                    "segment_args: [--scale, \"-1\"]}\nmotions: [{name: w, data: w.dat}]\n"),
+            "subjects.mh.segment_args: --scale: expected a factor > 0");
+  EXPECT_EQ(problem(ManifestWith("patches", "{args: [--resolution]}")),
+            "patches.args: --resolution: expected a value after it");
+  EXPECT_EQ(problem(ManifestWith("retarget", "{feet: free, args: [--frames, \"0:300\"]}")),
+            "accepted");
+}
+
+TEST(BatchStepKeys, StatureInTheCalibrateBlockAndASubjectIsRefused) {
+  const std::string text =
+      "steps: [calibrate]\ncalibrate: {stature: 1.8}\nsubjects:\n"
+      "  - {name: a, mannequin: m, model: d.yaml, stature: 1.7}\n"
+      "motions:\n  - {name: w, angles: w.angles}\n";
+  EXPECT_THROW(Parse(text), Error);
+}
+
+}  // namespace
+}  // namespace mannequin

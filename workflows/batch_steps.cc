@@ -1,0 +1,25 @@
+#include "workflows/batch_steps.h"
+
+#include "batch/cli_flags.h"
+#include "body/patch_option_fields.h"
+#include "calib/option_fields.h"
+#include "kinematics/calibration_settings_fields.h"
+#include "workflows/retarget.h"
+#include "workflows/segment.h"
+
+namespace mannequin {
+
+const BatchStepKeys& BatchStepOptionKeys() {
+  static const BatchStepKeys keys = [] {
+    BatchStepKeys k;
+    k[cli::kSegmentCommand].Add(SegmentOptionFields());
+    k[cli::kCalibrateCommand].Add(CalibrationSettingFields()).Add(LinkLengthOptionFields());
+    k[cli::kRetargetCommand].Add(RetargetOptionFields());
+    k[cli::kAlignCommand].Add(AlignOptionFields()).FalseFlag("scale_segments", cli::kNoScale);
+    k[cli::kPatchesCommand].Add(PatchOptionFields());
+    return k;
+  }();
+  return keys;
+}
+
+}  // namespace mannequin

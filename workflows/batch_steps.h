@@ -1,0 +1,15 @@
+// Which registrations (core/option_registry.h) each batch step's manifest block reads: the
+// ones its command declares its flags from (app/<command>.cc), so that a manifest key is the
+// option's registered name and becomes the command's flag (io/batch/step_option_keys.h).
+#pragma once
+
+#include "io/batch/step_option_keys.h"
+
+namespace mannequin {
+
+// segment (a subject's block): the mesh input fields; calibrate: the calibration settings and
+// the link-length solve; retarget: feet; align: the fit's flags (scale_segments false is
+// --no-scale); patches: every PatchOptions field. Built once.
+const BatchStepKeys& BatchStepOptionKeys();
+
+}  // namespace mannequin
