@@ -1,8 +1,8 @@
-// The names of the files the CLI's commands make beside the one they are asked for, and the
-// value lists batch manifests share with the CLI, spelled once: workflows/ (render, animate)
-// name their outputs with these and batch/plan.cc and io/batch/manifest_file.cc expect them,
-// so that the CLI and a batch cannot name one output two ways (batch/cli_flags.h does the
-// same for flags).
+// The names of the files the CLI's commands make beside the one they are asked for (and in
+// the folder they are given), spelled once: workflows/ (render, retarget) name their outputs
+// with these and batch/plan.cc expects them, so that the CLI and a batch cannot name one
+// output two ways (batch/cli_flags.h does the same for flags; the option values a manifest
+// shares with the CLI are the registrations', workflows/batch_steps.h).
 #pragma once
 
 #include <array>
@@ -23,7 +23,17 @@ inline std::string BesideOutput(const std::string& base, std::string_view suffix
   return (path.parent_path() / (path.stem().string() + std::string(suffix))).string();
 }
 
-// animate --format (and a manifest's animate.format); the CLI also takes "glb" for gltf.
+// retarget's whole chain: what OUT receives (SPEC 7), for workflows/retarget.cc and the planner.
+inline constexpr const char* kRetargetSourceModel = "source_model.yaml";
+inline constexpr const char* kRetargetTargetModel = "target_model.yaml";
+inline constexpr const char* kRetargetMotion = "motion.angles";
+inline constexpr const char* kRetargetData = "target.dat";
+inline constexpr const char* kRetargetAligned = "aligned";  // the aligned mannequin folder
+inline constexpr const char* kRetargetAnimation = "animation.glb";
+inline constexpr const char* kRetargetReport = "report.json";
+
+// animate --format's check until app/animate.cc binds AnimationExportOptionFields (its
+// registration, which a manifest's animate.format reads); the CLI also takes "glb" for gltf.
 inline constexpr std::array<std::string_view, 4> kAnimateFormats = {"seg", "obj", "ply", "gltf"};
 inline std::vector<std::string> AnimateFormatNames(bool with_glb) {
   std::vector<std::string> names(kAnimateFormats.begin(), kAnimateFormats.end());

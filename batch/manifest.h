@@ -47,7 +47,7 @@ inline const std::vector<std::string> kBatchStepOrder = {
 // Steps whose options a manifest gives in a top-level block of that name (a subject's mesh
 // has its own `segment` block).
 inline const std::vector<std::string> kBatchStepBlocks = {"calibrate", "retarget", "align",
-                                                          "patches", "animate"};
+                                                          "patches",   "animate",  "render"};
 
 struct BatchManifest {
   std::string path;    // the manifest file (relative paths in it are resolved already)
@@ -58,7 +58,7 @@ struct BatchManifest {
   BatchGates gates;
   std::string animate_format = "gltf";  // seg|obj|ply|gltf
   int animate_stride = 1;               // every k-th step
-  // Flags per step name (align, calibrate, retarget, patches, animate): its block's keys as
+  // Flags per step name (kBatchStepBlocks' names): its block's keys as
   // their registered flags (io/batch/step_option_keys.h), then the block's `args` as given.
   std::map<std::string, std::vector<std::string>> step_flags;
 

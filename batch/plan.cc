@@ -29,7 +29,8 @@ void AppendFlags(const BatchManifest& m, const std::string& command, BatchStep& 
 }
 
 // The retarget step (replacing control-points, and for mocap also align): a mocap motion runs
-// the whole chain onto the subject's body in its own shape (OUT/target.dat, OUT/aligned); a
+// the whole chain onto the subject's body in its own shape (OUT/target.dat, OUT/aligned: the
+// names of batch/cli_outputs.h, workflows/retarget.cc's); a
 // joint-angle history the motion part alone on the subject's calibrated model. Returns the
 // aligned mannequin the chain wrote ("" when align is still to run).
 std::string PlanRetarget(const BatchManifest& m, const BatchSubject& subject,
@@ -40,8 +41,8 @@ std::string PlanRetarget(const BatchManifest& m, const BatchSubject& subject,
   BatchStep step{kRetargetCommand, {}, {}};
   if (motion.kind == MotionKind::kMocap) {
     out.retarget = dir + "retarget";
-    out.motion = out.retarget + "/target.dat";
-    out.reports.push_back(out.retarget + "/report.json");
+    out.motion = out.retarget + "/" + kRetargetData;
+    out.reports.push_back(out.retarget + "/" + kRetargetReport);
     step.args = {kRetargetCommand, kMocap,        motion.path, kMap,        motion.map,
                  kMannequin,       out.mannequin, kOut,        out.retarget};
     step.inputs = {motion.path, motion.map, out.mannequin};
@@ -61,7 +62,7 @@ std::string PlanRetarget(const BatchManifest& m, const BatchSubject& subject,
   }
   AppendFlags(m, kRetargetCommand, step);
   job.steps.push_back(step);
-  return motion.kind == MotionKind::kMocap ? out.retarget + "/aligned" : "";
+  return motion.kind == MotionKind::kMocap ? out.retarget + "/" + kRetargetAligned : "";
 }
 
 // A subject given as a mesh: segment it into the job's mannequin folder.
@@ -213,7 +214,8 @@ void PlanAnimate(const BatchManifest& m, const std::string& animated, BatchJob& 
   job.steps.push_back(step);
 }
 
-void PlanRender(const std::string& animated, const std::string& align_report, BatchJob& job) {
+void PlanRender(const BatchManifest& m, const std::string& animated,
+                const std::string& align_report, BatchJob& job) {
   using namespace cli;
   BatchJobOutputs& out = job.outputs;
   out.preview = job.folder + "/preview.png";
@@ -231,6 +233,7 @@ void PlanRender(const std::string& animated, const std::string& align_report, Ba
     step.args.push_back(kResiduals);
     step.args.push_back(align_report);
   }
+  AppendFlags(m, kRenderCommand, step);
   job.steps.push_back(step);
 }
 
@@ -254,7 +257,7 @@ void PlanSteps(const BatchManifest& m, const BatchSubject& subject, const BatchM
   }
   if (Wants(m, kPatchesCommand)) PlanPatches(m, animated, job);
   if (Wants(m, kAnimateCommand)) PlanAnimate(m, animated, job);
-  if (Wants(m, kRenderCommand)) PlanRender(animated, align_report, job);
+  if (Wants(m, kRenderCommand)) PlanRender(m, animated, align_report, job);
 }
 
 }  // namespace

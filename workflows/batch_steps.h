@@ -7,9 +7,10 @@
 
 namespace mannequin {
 
-// segment (a subject's block): the mesh input fields; calibrate: the calibration settings and
-// the link-length solve; retarget: feet; align: the fit's flags (scale_segments false is
-// --no-scale); patches: every PatchOptions field. Built once.
+// segment (a subject's block): the mesh input fields and the cut's (cap_holes, keep_posture);
+// calibrate: the calibration settings and the link-length solve; retarget: feet; align: the
+// fit's flags (scale_segments false is --no-scale); patches: every PatchOptions field;
+// animate: format, layout, stride, fps, accelerations; render: width, height. Built once.
 const BatchStepKeys& BatchStepOptionKeys();
 
 }  // namespace mannequin

@@ -7,6 +7,7 @@
 #include <optional>
 #include <system_error>
 
+#include "batch/cli_outputs.h"
 #include "calib/scan_joints.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
@@ -316,12 +317,12 @@ std::string OutPath(const RetargetRequest& request, const std::string& name) {
 void WriteChainOutputs(const RetargetRequest& request, const std::string& template_path,
                        const MannequinSegments& segments, RetargetResult& result) {
   fs::create_directories(request.out);
-  WriteDhModelFile(OutPath(request, "source_model.yaml"), result.source_model);
-  WriteDhModelFile(OutPath(request, "target_model.yaml"), result.target_model);
-  WriteJointAngleHistory(OutPath(request, "motion.angles"), result.motion,
+  WriteDhModelFile(OutPath(request, cli::kRetargetSourceModel), result.source_model);
+  WriteDhModelFile(OutPath(request, cli::kRetargetTargetModel), result.target_model);
+  WriteJointAngleHistory(OutPath(request, cli::kRetargetMotion), result.motion,
                          "the motion of " + request.mocap + " on its subject (source_model.yaml)");
-  WriteDataFile(OutPath(request, "target.dat"), result.target_points);
-  const std::string aligned = OutPath(request, "aligned");
+  WriteDataFile(OutPath(request, cli::kRetargetData), result.target_points);
+  const std::string aligned = OutPath(request, cli::kRetargetAligned);
   WriteMannequinDirectory(aligned, ApplyAlignment(segments, result.alignment));
   // The glb stands on y = 0 as animate's does (workflows/animation_parts.h ChooseFloorShift);
   // target.dat keeps the motion's heights.
@@ -332,7 +333,7 @@ void WriteChainOutputs(const RetargetRequest& request, const std::string& templa
   animation.floor = ChooseFloorShift(parts, shown, AnimationOptions{}, FloorMode::kAuto);
   ApplyFloorShift(animation.floor, parts, shown);
   const RigidAnimator animator(ToAnimatedParts(parts), shown, AnimationOptions{});
-  result.animated_frames = WriteAnimation(OutPath(request, "animation.glb"),
+  result.animated_frames = WriteAnimation(OutPath(request, cli::kRetargetAnimation),
                                           AnimatorFrames(animator), parts.segments, animation)
                                .steps;
   RetargetReportInput report;
@@ -345,8 +346,8 @@ void WriteChainOutputs(const RetargetRequest& request, const std::string& templa
   report.target_calibration = &result.target_calibration;
   report.ik = &result.ik;
   report.source_model = &result.source_model;
-  report.source_model_path = OutPath(request, "source_model.yaml");
-  report.angles_path = OutPath(request, "motion.angles");
+  report.source_model_path = OutPath(request, cli::kRetargetSourceModel);
+  report.angles_path = OutPath(request, cli::kRetargetMotion);
   report.neutral_dofs = result.neutral_dofs;
   report.root = result.root;
   report.feet = &result.feet;
@@ -354,7 +355,7 @@ void WriteChainOutputs(const RetargetRequest& request, const std::string& templa
   report.frames = result.target_points.StepCount();
   report.rate_hz = result.target_points.rate_hz;
   report.stage_seconds = result.stage_seconds;
-  WriteStringAtomically(OutPath(request, "report.json"), RetargetReportJson(report));
+  WriteStringAtomically(OutPath(request, cli::kRetargetReport), RetargetReportJson(report));
 }
 
 void NoteNeutral(const RetargetResult& result, const WorkflowLog& log) {
@@ -472,13 +473,13 @@ RetargetResult RunRetarget(const RetargetRequest& request, const WorkflowLog& lo
 std::vector<WorkflowOutput> RetargetOutputs(const RetargetRequest& request) {
   if (!request.angles.empty()) return NonEmptyOutputs({{"data", request.out}});
   if (request.out.empty()) return {};
-  return {{"model", OutPath(request, "source_model.yaml")},
-          {"model", OutPath(request, "target_model.yaml")},
-          {"angles", OutPath(request, "motion.angles")},
-          {"data", OutPath(request, "target.dat")},
-          {"mannequin", OutPath(request, "aligned")},
-          {"animation", OutPath(request, "animation.glb")},
-          {"report", OutPath(request, "report.json")}};
+  return {{"model", OutPath(request, cli::kRetargetSourceModel)},
+          {"model", OutPath(request, cli::kRetargetTargetModel)},
+          {"angles", OutPath(request, cli::kRetargetMotion)},
+          {"data", OutPath(request, cli::kRetargetData)},
+          {"mannequin", OutPath(request, cli::kRetargetAligned)},
+          {"animation", OutPath(request, cli::kRetargetAnimation)},
+          {"report", OutPath(request, cli::kRetargetReport)}};
 }
 
 std::string DefaultRetargetTemplate() {

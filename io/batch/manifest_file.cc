@@ -8,7 +8,6 @@
 #include <set>
 
 #include "batch/cli_flags.h"
-#include "batch/cli_outputs.h"
 #include "core/error.h"
 #include "io/batch/step_option_keys.h"
 #include "io/cli_values.h"
@@ -73,50 +72,38 @@ std::vector<std::string> ParseSteps(const Context& c, const YAML::Node& root) {
 struct StepBlock {
   std::vector<std::string> flags;
   std::map<std::string, YAML::Node> registered;  // the registered keys given
-  std::map<std::string, YAML::Node> own;         // the manifest's own keys (animate's format)
+  std::map<std::string, std::string> values;     // the keys `kept`: their values' text
 };
 
-// A step block `what` (a map): the step's registered keys (`keys`, null: none), `args`
-// (checked by `keys`), and the manifest's own keys `own`.
+// A step block `what` (a map): the step's registered keys (`keys`, null: none) and `args`
+// (checked by `keys`); the keys `kept` (animate's format and stride, which the planner passes
+// itself) as their values instead of flags.
 StepBlock ReadStepBlock(const Context& c, const YAML::Node& block, const std::string& what,
-                        const StepOptionKeys* keys, const std::vector<std::string>& own = {}) {
-  std::vector<std::string_view> allowed(own.begin(), own.end());
-  if (keys != nullptr) allowed.insert(allowed.end(), keys->Names().begin(), keys->Names().end());
+                        const StepOptionKeys* keys, const std::vector<std::string>& kept = {}) {
+  std::vector<std::string_view> allowed;
+  if (keys != nullptr) allowed.assign(keys->Names().begin(), keys->Names().end());
   allowed.push_back("args");
   StepBlock out;
   std::vector<std::string> args;
   for (const auto& [key, node] : c.Entries(block, what, allowed)) {
     if (key == "args") {
       args = c.Strings(node, what + ".args");
-    } else if (std::find(own.begin(), own.end(), key) != own.end()) {
-      out.own.emplace(key, node);
     } else {
       out.registered.emplace(key, node);
     }
   }
   if (keys != nullptr) {
-    out.flags = keys->Flags(c, out.registered, what);
+    for (const StepFlag& flag : keys->Flags(c, out.registered, what)) {
+      if (std::find(kept.begin(), kept.end(), flag.name) != kept.end()) {
+        out.values[flag.name] = flag.args.back();
+      } else {
+        out.flags.insert(out.flags.end(), flag.args.begin(), flag.args.end());
+      }
+    }
     if (block["args"]) keys->CheckArgs(c, block["args"], what + ".args", args, out.registered);
   }
   out.flags.insert(out.flags.end(), args.begin(), args.end());
   return out;
-}
-
-// animate's own keys: format (animate --format's names, glb aside) and stride.
-void ReadAnimateKeys(const Context& c, const std::map<std::string, YAML::Node>& own,
-                     BatchManifest& m) {
-  if (const auto f = own.find("format"); f != own.end()) {
-    m.animate_format = c.String(f->second, "animate.format");
-    const auto& formats = cli::kAnimateFormats;
-    if (std::find(formats.begin(), formats.end(), m.animate_format) == formats.end())
-      c.Fail(f->second, "animate.format", "expected seg, obj, ply or gltf");
-  }
-  if (const auto s = own.find("stride"); s != own.end()) {
-    const double stride = c.Number(s->second, "animate.stride");
-    if (stride < 1 || stride != static_cast<int>(stride))
-      c.Fail(s->second, "animate.stride", "expected a whole number >= 1");
-    m.animate_stride = static_cast<int>(stride);
-  }
 }
 
 // A gate as align's --max-rms/--max-error read it (ParseResidualGate: > 0, a unit suffix or
@@ -146,12 +133,16 @@ void ParseStepOptions(const Context& c, const YAML::Node& root, const BatchStepK
   for (const std::string& step : kBatchStepBlocks) {
     const YAML::Node block = root[step];
     if (!block) continue;
-    const std::vector<std::string> own = step == "animate"
-                                             ? std::vector<std::string>{"format", "stride"}
-                                             : std::vector<std::string>{};
-    const StepBlock read = ReadStepBlock(c, block, step, KeysOf(keys, step), own);
+    // The planner passes animate's format and stride itself (the demo sets them too).
+    const StepBlock read =
+        ReadStepBlock(c, block, step, KeysOf(keys, step),
+                      step == cli::kAnimateCommand ? std::vector<std::string>{"format", "stride"}
+                                                   : std::vector<std::string>{});
     m.step_flags[step] = read.flags;
-    if (step == "animate") ReadAnimateKeys(c, read.own, m);
+    if (const auto format = read.values.find("format"); format != read.values.end())
+      m.animate_format = format->second;
+    if (const auto stride = read.values.find("stride"); stride != read.values.end())
+      m.animate_stride = std::stoi(stride->second);
   }
 }
 

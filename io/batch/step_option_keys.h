@@ -34,6 +34,13 @@ inline std::string ExactNumberText(double value) {
   return ec == std::errc() ? std::string(buffer, end) : OptionNumberText(value);
 }
 
+// One key of a step block as its flag: the registered name, and the flag with its value
+// (`{"--loss", "huber"}`, `{"--fixed-origin"}`, or nothing for a yes/no field left at no).
+struct StepFlag {
+  std::string name;
+  std::vector<std::string> args;
+};
+
 // The keys of one step block and how they become the step's flags.
 class StepOptionKeys {
  public:
@@ -104,12 +111,12 @@ class StepOptionKeys {
   }
 
   // The flags of the keys `given` (key -> value node of the block `what`), registration order.
-  std::vector<std::string> Flags(const YamlReader& reader,
-                                 const std::map<std::string, YAML::Node>& given,
-                                 const std::string& what) const {
-    std::vector<std::string> flags;
+  std::vector<StepFlag> Flags(const YamlReader& reader,
+                              const std::map<std::string, YAML::Node>& given,
+                              const std::string& what) const {
+    std::vector<StepFlag> flags;
     for (const auto& part : parts_) {
-      const std::vector<std::string> more = part(reader, given, what, negations_);
+      const std::vector<StepFlag> more = part(reader, given, what, negations_);
       flags.insert(flags.end(), more.begin(), more.end());
     }
     return flags;
@@ -147,12 +154,12 @@ class StepOptionKeys {
   }
 
   template <typename Options>
-  static std::vector<std::string> FlagsOf(const OptionRegistry<Options>& fields,
-                                          const std::vector<std::string>& names,
-                                          const YamlReader& reader, const Given& given,
-                                          const std::string& what, const Negations& negations) {
+  static std::vector<StepFlag> FlagsOf(const OptionRegistry<Options>& fields,
+                                       const std::vector<std::string>& names,
+                                       const YamlReader& reader, const Given& given,
+                                       const std::string& what, const Negations& negations) {
     Options options{};
-    std::vector<std::string> flags;
+    std::vector<StepFlag> flags;
     for (const std::string& name : names) {
       const auto entry = given.find(name);
       if (entry == given.end()) continue;
@@ -164,8 +171,7 @@ class StepOptionKeys {
         // The same check and message, the key named with its block.
         throw Error(ErrorLocation{e.where().file, e.where().line, key}, e.problem());
       }
-      const auto more = FlagOf(field, options, entry->second, reader, key, negations);
-      flags.insert(flags.end(), more.begin(), more.end());
+      flags.push_back({name, FlagOf(field, options, entry->second, reader, key, negations)});
     }
     if constexpr (requires(const Options& o) { o.Check(); }) {
       // The struct's own checks (ranges a field's registration leaves to it), on the defaults
@@ -216,8 +222,8 @@ class StepOptionKeys {
   std::vector<std::string> names_;
   Negations negations_;
   std::map<std::string, FlagCheck> flags_;  // by flag (--loss, --no-scale)
-  std::vector<std::function<std::vector<std::string>(const YamlReader&, const Given&,
-                                                     const std::string&, const Negations&)>>
+  std::vector<std::function<std::vector<StepFlag>(const YamlReader&, const Given&,
+                                                  const std::string&, const Negations&)>>
       parts_;
 };
 

@@ -13,10 +13,14 @@
 #include "batch/cli_flags.h"
 #include "batch/plan.h"
 #include "body/patch_option_fields.h"
+#include "body/segment_option_fields.h"
 #include "calib/option_fields.h"
 #include "core/error.h"
 #include "io/batch/manifest_file.h"
+#include "io/mesh/animation_export_fields.h"
+#include "io/render/render_option_fields.h"
 #include "kinematics/calibration_settings_fields.h"
+#include "retarget/option_fields.h"
 #include "workflows/retarget.h"
 #include "workflows/segment.h"
 
@@ -93,7 +97,14 @@ void ExpectEveryFieldIsAKey(const std::string& step, const OptionRegistry<Option
     const BatchManifest m = Parse(ManifestWith(step, "{" + field.name + ": " + sample.yaml + "}"));
     std::vector<std::string> expected = {field.Flag()};
     if (!sample.flag_value.empty()) expected.push_back(sample.flag_value);
-    EXPECT_EQ(FlagsOfStep(m, step), expected);
+    if (step == cli::kAnimateCommand && (field.name == "format" || field.name == "stride")) {
+      // The planner passes these itself, from the manifest's values.
+      EXPECT_TRUE(FlagsOfStep(m, step).empty());
+      EXPECT_EQ(field.name == "format" ? m.animate_format : std::to_string(m.animate_stride),
+                sample.flag_value);
+    } else {
+      EXPECT_EQ(FlagsOfStep(m, step), expected);
+    }
     if (const auto bad = RefusedValue(field)) {
       const std::string why = *field.check(*bad);  // the CLI's message after "--flag: "
       try {
@@ -119,6 +130,26 @@ TEST(BatchStepKeys, EveryRegisteredFlagOfEachStepIsAManifestKeyWithTheSameCheck)
   ExpectEveryFieldIsAKey(cli::kRetargetCommand, RetargetOptionFields());
   ExpectEveryFieldIsAKey(cli::kAlignCommand, AlignOptionFields());
   ExpectEveryFieldIsAKey(cli::kPatchesCommand, PatchOptionFields());
+  ExpectEveryFieldIsAKey(cli::kSegmentCommand, SegmentCutOptionFields());
+  ExpectEveryFieldIsAKey(cli::kAnimateCommand, AnimationExportOptionFields());
+  ExpectEveryFieldIsAKey(cli::kAnimateCommand, AnimationOptionFields());
+  ExpectEveryFieldIsAKey(cli::kAnimateCommand, NodeRateOptionFields());
+  ExpectEveryFieldIsAKey(cli::kRenderCommand, RenderOptionFields());
+}
+
+// animate's format and stride are the manifest's values, which the planner passes (glb is
+// read as gltf, as animate --format reads it); the other keys follow them as flags.
+TEST(BatchStepKeys, AnimateFormatAndStrideAreThePlannersValues) {
+  const BatchManifest m =
+      Parse(ManifestWith("animate", "{format: glb, stride: 3, layout: skinned, fps: 50}"));
+  EXPECT_EQ(m.animate_format, "gltf");
+  EXPECT_EQ(m.animate_stride, 3);
+  EXPECT_EQ(m.FlagsOf("animate"), (std::vector<std::string>{"--layout", "skinned", "--fps", "50"}));
+  for (const auto& job : PlanBatch(m)) {
+    const auto& args = job.steps.back().args;
+    EXPECT_EQ(std::count(args.begin(), args.end(), std::string(cli::kFormat)), 1);
+    EXPECT_EQ(std::count(args.begin(), args.end(), std::string(cli::kStride)), 1);
+  }
 }
 
 // Keys no registration has are refused naming the file, line and key; a value's own check

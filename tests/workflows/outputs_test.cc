@@ -13,6 +13,7 @@
 #include "workflows/demo.h"
 #include "workflows/patches.h"
 #include "workflows/render.h"
+#include "workflows/retarget.h"
 #include "workflows/segment.h"
 
 namespace mannequin {
@@ -128,6 +129,29 @@ TEST(WorkflowOutputs, SegmentAndPatchesStepsWriteWhereTheBatchPlannerExpects) {
   patches.report = ArgAfter(fit, "--report");
   EXPECT_EQ(OutputOf(PatchesOutputs(patches), "patches"), job.outputs.patches);
   EXPECT_FALSE(job.outputs.patches.empty());
+}
+
+// A mocap motion's retarget step: the data, aligned mannequin and report the later steps read
+// are the ones the workflow declares (batch/cli_outputs.h names them for both).
+TEST(WorkflowOutputs, RetargetStepWritesWhereTheBatchPlannerExpects) {
+  BatchManifest m;
+  m.path = "manifest.yaml";
+  m.output = "/tmp/out";
+  m.steps = {"retarget", "animate"};
+  BatchSubject subject;
+  subject.name = "body";
+  subject.mannequin = "/data/body";
+  m.subjects = {subject};
+  m.motions = {BatchMotion{"walk", MotionKind::kMocap, "/data/walk.bvh", "cmu", {}}};
+  const BatchJob job = PlanBatch(m).at(0);
+  RetargetRequest retarget;
+  retarget.mocap = ArgAfter(StepNamed(job, "retarget"), "--mocap");
+  retarget.out = ArgAfter(StepNamed(job, "retarget"), "--out");
+  const auto outputs = RetargetOutputs(retarget);
+  EXPECT_EQ(OutputOf(outputs, "data"), job.outputs.motion);
+  EXPECT_EQ(OutputOf(outputs, "mannequin"), job.outputs.aligned);
+  EXPECT_EQ(OutputOf(outputs, "report"), job.outputs.reports.at(0));
+  EXPECT_EQ(ArgAfter(StepNamed(job, "animate"), "--mannequin"), job.outputs.aligned);
 }
 
 }  // namespace

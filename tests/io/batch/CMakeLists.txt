@@ -1,1 +1,1 @@
-mannequin_test(io_batch_tests DEPS mannequin::io_batch)
+mannequin_test(io_batch_tests DEPS mannequin::io_batch mannequin::io_mesh mannequin::retarget)

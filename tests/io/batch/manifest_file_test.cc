@@ -6,9 +6,22 @@
 #include <string>
 
 #include "core/error.h"
+#include "io/mesh/animation_export_fields.h"
+#include "retarget/option_fields.h"
 
 namespace mannequin {
 namespace {
+
+// animate's keys as the CLI's registrations give them (workflows/batch_steps.h binds every
+// step; this floor's tests read animate's alone).
+const BatchStepKeys& AnimateKeys() {
+  static const BatchStepKeys keys = [] {
+    BatchStepKeys k;
+    k["animate"].Add(AnimationExportOptionFields()).Add(AnimationOptionFields());
+    return k;
+  }();
+  return keys;
+}
 
 const char* kGood = R"(output: out
 steps: [animate, align, control-points]
@@ -23,7 +36,7 @@ motions:
 )";
 
 TEST(ManifestFile, ParsesEveryFieldAndResolvesRelativePaths) {
-  const BatchManifest m = ParseManifest("m.yaml", kGood, "/base");
+  const BatchManifest m = ParseManifest("m.yaml", kGood, "/base", AnimateKeys());
   EXPECT_EQ(m.output, "/base/out");
   EXPECT_EQ(m.steps,
             (std::vector<std::string>{"control-points", "align", "animate"}));  // fixed order
@@ -72,7 +85,7 @@ class ManifestMalformed : public ::testing::TestWithParam<MalformedCase> {};
 TEST_P(ManifestMalformed, IsRejectedWithLineAndField) {
   const MalformedCase& c = GetParam();
   try {
-    ParseManifest("bad.yaml", c.text, "/base");
+    ParseManifest("bad.yaml", c.text, "/base", AnimateKeys());
     FAIL() << c.what << ": expected Error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos)
@@ -132,6 +145,21 @@ INSTANTIATE_TEST_SUITE_P(
       }
       return name;
     });
+
+// Without a step's registrations its block takes `args` alone; gates take a unit as the
+// CLI's --max-rms does.
+TEST(ManifestFile, BlocksWithoutRegistrationsTakeArgsAloneAndGatesTakeUnits) {
+  const char* text = R"(steps: [align]
+gates: {max_rms: 10mm, max_error: 0.02}
+align: {args: [--loss, huber]}
+subjects: [{name: s, mannequin: m}]
+motions: [{name: a, data: x.dat}]
+)";
+  const BatchManifest m = ParseManifest("m.yaml", text, "/base");
+  EXPECT_DOUBLE_EQ(*m.gates.max_rms, 0.01);
+  EXPECT_EQ(m.FlagsOf("align"), (std::vector<std::string>{"--loss", "huber"}));
+  EXPECT_THROW(ParseManifest("m.yaml", "steps: [align]\nalign: {loss: huber}\n", "/base"), Error);
+}
 
 TEST(ManifestFile, MissingFileNamesThePath) {
   try {
