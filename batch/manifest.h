@@ -32,9 +32,11 @@ enum class MotionKind {
 struct BatchMotion {
   std::string name;  // unique; names the job folder
   MotionKind kind = MotionKind::kData;
-  std::string path;                             // the history, mocap or data file
-  std::string map;                              // joint map (mocap)
-  std::vector<std::string> control_point_args;  // extra flags (e.g. --gaps fill:5)
+  std::string path;  // the history, mocap or data file
+  std::string map;   // joint map (mocap)
+  // Flags for control-points (or fk): a mocap motion's `control_points:` block's keys as their
+  // registered flags, then `args` as given (e.g. --gaps fill:5).
+  std::vector<std::string> control_point_args;
 };
 
 // Step names in the order a job runs them; a manifest lists the ones it wants.

@@ -8,7 +8,8 @@
 namespace mannequin {
 
 // segment (a subject's block): the mesh input fields and the cut's (cap_holes, keep_posture);
-// calibrate: the calibration settings and the link-length solve; retarget: feet; align: the
+// calibrate: the calibration settings and the link-length solve; control-points (a mocap
+// motion's block): units, rate_hz (--fps); retarget: feet; align: the
 // fit's flags (scale_segments false is --no-scale); patches: every PatchOptions field;
 // animate: format, layout, stride, fps, accelerations; render: width, height. Built once.
 const BatchStepKeys& BatchStepOptionKeys();

@@ -9,8 +9,8 @@
 
 #include "batch/cli_flags.h"
 #include "core/error.h"
+#include "core/quality_gate.h"
 #include "io/batch/step_option_keys.h"
-#include "io/cli_values.h"
 #include "io/text_reader.h"
 #include "io/yaml/yaml_reader.h"
 
@@ -94,7 +94,7 @@ StepBlock ReadStepBlock(const Context& c, const YAML::Node& block, const std::st
   }
   if (keys != nullptr) {
     for (const StepFlag& flag : keys->Flags(c, out.registered, what)) {
-      if (std::find(kept.begin(), kept.end(), flag.name) != kept.end()) {
+      if (std::find(kept.begin(), kept.end(), flag.name) != kept.end() && !flag.args.empty()) {
         out.values[flag.name] = flag.args.back();
       } else {
         out.flags.insert(out.flags.end(), flag.args.begin(), flag.args.end());
@@ -106,14 +106,14 @@ StepBlock ReadStepBlock(const Context& c, const YAML::Node& block, const std::st
   return out;
 }
 
-// A gate as align's --max-rms/--max-error read it (ParseResidualGate: > 0, a unit suffix or
-// metres, a bare number over 1 m refused as probably millimetres).
-double Gate(const Context& c, const YAML::Node& node, const std::string& field) {
-  const std::string text = c.Scalar(node, field);
-  try {
-    return ParseResidualGate(text, field);
-  } catch (const Error& e) {
-    c.Fail(node, field, e.problem());
+// `gates`: QualityGateFields' keys (metres), checked as align's --max-rms/--max-error check
+// them (the planner passes them as bare numbers).
+void ReadGates(const Context& c, const YAML::Node& node, QualityGate& gates) {
+  const auto& fields = QualityGateFields();
+  const std::vector<std::string> names = fields.Names();
+  for (const auto& [key, value] :
+       c.Entries(node, "gates", std::vector<std::string_view>(names.begin(), names.end()))) {
+    StepOptionKeys::SetFieldFromYaml(fields.Get(key), value, c, "gates." + key, gates);
   }
 }
 
@@ -126,9 +126,7 @@ const StepOptionKeys* KeysOf(const BatchStepKeys& keys, const std::string& step)
 void ParseStepOptions(const Context& c, const YAML::Node& root, const BatchStepKeys& keys,
                       BatchManifest& m) {
   if (const auto g = root["gates"]) {
-    c.OnlyKeys(g, "gates", {"max_rms", "max_error"});
-    if (g["max_rms"]) m.gates.max_rms = Gate(c, g["max_rms"], "gates.max_rms");
-    if (g["max_error"]) m.gates.max_error = Gate(c, g["max_error"], "gates.max_error");
+    ReadGates(c, g, m.gates);
   }
   for (const std::string& step : kBatchStepBlocks) {
     const YAML::Node block = root[step];
@@ -202,8 +200,9 @@ void ParseMotionFile(const Context& c, const YAML::Node& mo, const std::string& 
   if (kinds != 1) c.Fail(mo, field, "expected exactly one of 'angles', 'mocap' or 'data'");
 }
 
-BatchMotion ParseMotion(const Context& c, const YAML::Node& mo, std::set<std::string>& names) {
-  c.OnlyKeys(mo, "motions[]", {"name", "angles", "mocap", "data", "map", "args"});
+BatchMotion ParseMotion(const Context& c, const YAML::Node& mo, const BatchStepKeys& keys,
+                        std::set<std::string>& names) {
+  c.OnlyKeys(mo, "motions[]", {"name", "angles", "mocap", "data", "map", "control_points", "args"});
   BatchMotion motion;
   if (!mo["name"]) c.Fail(mo, "motions[].name", "missing");
   motion.name = c.Name(mo["name"], "motions[].name");
@@ -219,7 +218,20 @@ BatchMotion ParseMotion(const Context& c, const YAML::Node& mo, std::set<std::st
   }
   if (motion.kind == MotionKind::kMocap && motion.map.empty())
     c.Fail(mo, field + ".map", "missing (a mocap motion needs a joint map)");
-  if (mo["args"]) motion.control_point_args = c.Strings(mo["args"], field + ".args");
+  // The control_points block's keys (mocap reading: units, rate_hz), then args (checked).
+  const StepOptionKeys* read_keys = KeysOf(keys, cli::kControlPointsCommand);
+  StepBlock read;
+  if (mo["control_points"]) {
+    if (motion.kind != MotionKind::kMocap)
+      c.Fail(mo["control_points"], field + ".control_points", "only for a mocap motion");
+    read = ReadStepBlock(c, mo["control_points"], field + ".control_points", read_keys);
+  }
+  motion.control_point_args = read.flags;
+  if (mo["args"]) {
+    const auto args = c.Strings(mo["args"], field + ".args");
+    if (read_keys) read_keys->CheckArgs(c, mo["args"], field + ".args", args, read.registered);
+    motion.control_point_args.insert(motion.control_point_args.end(), args.begin(), args.end());
+  }
   return motion;
 }
 
@@ -268,7 +280,7 @@ BatchManifest ParseManifestNodes(const std::string& name, const std::string& tex
   if (!root["motions"] || !root["motions"].IsSequence() || root["motions"].size() == 0) {
     c.Fail(root, "motions", "expected a non-empty list of motions");
   }
-  for (const auto& mo : root["motions"]) m.motions.push_back(ParseMotion(c, mo, names));
+  for (const auto& mo : root["motions"]) m.motions.push_back(ParseMotion(c, mo, keys, names));
   return m;
 }
 

@@ -74,6 +74,19 @@ class StepOptionKeys {
     return *this;
   }
 
+  // Sets `field` from `node` as every YAML key is set (SetFromYaml: the registered check and
+  // message), and with the CLI's check of a bare length; errors name `key` (align.loss).
+  template <typename Options>
+  static void SetFieldFromYaml(const OptionField<Options>& field, const YAML::Node& node,
+                               const YamlReader& reader, const std::string& key, Options& options) {
+    try {
+      SetFromYaml(field, node, reader, options);
+    } catch (const Error& e) {
+      throw Error(ErrorLocation{e.where().file, e.where().line, key}, e.problem());
+    }
+    CheckBare(field, node, reader, key, options);
+  }
+
   // The registered names a block may hold, in registration order.
   const std::vector<std::string>& Names() const { return names_; }
   // Every flag the keys may become (--loss, --no-scale), in name order.
@@ -165,12 +178,7 @@ class StepOptionKeys {
       if (entry == given.end()) continue;
       const std::string key = what + "." + name;
       const OptionField<Options>& field = fields.Get(name);
-      try {
-        SetFromYaml(field, entry->second, reader, options);
-      } catch (const Error& e) {
-        // The same check and message, the key named with its block.
-        throw Error(ErrorLocation{e.where().file, e.where().line, key}, e.problem());
-      }
+      SetFieldFromYaml(field, entry->second, reader, key, options);
       flags.push_back({name, FlagOf(field, options, entry->second, reader, key, negations)});
     }
     if constexpr (requires(const Options& o) { o.Check(); }) {
@@ -187,6 +195,17 @@ class StepOptionKeys {
     return flags;
   }
 
+  // A kLength's flag takes the YAML's metres without a unit, so the CLI's check of a bare
+  // number (a gate of 5 m is surely millimetres) applies to the text the key was given.
+  template <typename Options>
+  static void CheckBare(const OptionField<Options>& field, const YAML::Node& node,
+                        const YamlReader& reader, const std::string& key, Options& options) {
+    if (field.kind != OptionKind::kLength || !field.check_bare) return;
+    const double metres =
+        field.optional_number ? *field.optional_number(options) : field.number(options);
+    if (const auto why = field.check_bare(node.Scalar(), metres)) reader.Fail(node, key, *why);
+  }
+
   // What is wrong with `text` as the value of `field`'s flag, as the CLI reads and checks it
   // (app/option_flags.h), or nullopt.
   template <typename Options>
@@ -196,8 +215,13 @@ class StepOptionKeys {
     const ErrorLocation where{"", 0, field.Flag()};
     try {
       switch (field.kind) {
-        case OptionKind::kLength:
-          return field.SetNumber(options, ParseLength(text, field.Flag()));
+        case OptionKind::kLength: {
+          const TypedLength length = ParseTypedLength(text, field.Flag());
+          if (field.check_bare && !length.has_unit) {
+            if (auto why = field.check_bare(length.text, length.metres)) return why;
+          }
+          return field.SetNumber(options, length.metres);
+        }
         case OptionKind::kInteger:
           return field.SetNumber(options, static_cast<double>(ParseInteger(text, where)));
         case OptionKind::kNumber:

@@ -16,8 +16,10 @@
 #include "body/segment_option_fields.h"
 #include "calib/option_fields.h"
 #include "core/error.h"
+#include "core/quality_gate.h"
 #include "io/batch/manifest_file.h"
 #include "io/mesh/animation_export_fields.h"
+#include "io/mocap/mocap_read_fields.h"
 #include "io/render/render_option_fields.h"
 #include "kinematics/calibration_settings_fields.h"
 #include "retarget/option_fields.h"
@@ -30,21 +32,26 @@ namespace {
 const char* kSubjectsAndMotions = R"(subjects:
   - {name: mh, mesh: base.obj, landmarks: default.mhskel%SEGMENT%}
 motions:
-  - {name: walk, data: walk.dat}
+  - {name: walk, mocap: walk.bvh, map: cmu%MOTION%}
 )";
 
-// A manifest with `block` at the top level (or a subject's `segment:` block) and every step.
+// A manifest with `block` at the top level, or as a subject's `segment:` block, or as the
+// mocap motion's `control_points:` block.
 std::string ManifestWith(const std::string& step, const std::string& block) {
-  std::string subjects = kSubjectsAndMotions;
+  std::string text = kSubjectsAndMotions;
   const std::string segment = step == "segment" ? ",\n     segment: " + block : "";
-  subjects.replace(subjects.find("%SEGMENT%"), 9, segment);
-  std::string text = "steps: [segment, align, patches, animate]\n";
-  if (step != "segment") text += step + ": " + block + "\n";
-  return text + subjects;
+  text.replace(text.find("%SEGMENT%"), 9, segment);
+  const std::string motion = step == "control-points" ? ", control_points: " + block : "";
+  text.replace(text.find("%MOTION%"), 8, motion);
+  const bool nested = step == "segment" || step == "control-points";
+  return "steps: [segment, control-points, align, patches, animate]\n" +
+         (nested ? "" : step + ": " + block + "\n") + text;
 }
 
 const std::vector<std::string>& FlagsOfStep(const BatchManifest& m, const std::string& step) {
-  return step == "segment" ? m.subjects.at(0).segment_flags : m.FlagsOf(step);
+  if (step == "segment") return m.subjects.at(0).segment_flags;
+  if (step == "control-points") return m.motions.at(0).control_point_args;
+  return m.FlagsOf(step);
 }
 
 BatchManifest Parse(const std::string& text) {
@@ -52,7 +59,7 @@ BatchManifest Parse(const std::string& text) {
 }
 
 // A value the field takes, as YAML, and the flag's text of it: a number its default (which
-// the struct's checks take), an unset one 0.7 (a stature, height or factor).
+// the struct's checks take), an unset one 0.7 (a stature, height or factor), a text "cm".
 struct Sample {
   std::string yaml, flag_value;
 };
@@ -64,7 +71,7 @@ Sample ValidSample(const OptionField<Options>& field) {
     case OptionKind::kChoice:
       return {field.choices.back(), field.choices.back()};
     case OptionKind::kText:
-      return {"body", "body"};
+      return {"cm", "cm"};  // a name, a group, or units (MocapReadOptions::Check takes it)
     case OptionKind::kInteger:
       return {field.ValueText(defaults), field.ValueText(defaults)};
     case OptionKind::kBool:
@@ -135,6 +142,27 @@ TEST(BatchStepKeys, EveryRegisteredFlagOfEachStepIsAManifestKeyWithTheSameCheck)
   ExpectEveryFieldIsAKey(cli::kAnimateCommand, AnimationOptionFields());
   ExpectEveryFieldIsAKey(cli::kAnimateCommand, NodeRateOptionFields());
   ExpectEveryFieldIsAKey(cli::kRenderCommand, RenderOptionFields());
+  ExpectEveryFieldIsAKey(cli::kControlPointsCommand, MocapReadOptionFields());
+}
+
+// The manifest's gates are align's --max-rms/--max-error (QualityGateFields): the same names
+// and checks, a bare number over 1 m refused as the CLI refuses it (the planner passes it so).
+TEST(BatchStepKeys, GatesAreTheRegisteredGateFieldsWithTheCliChecks) {
+  const auto problem = [](const std::string& gates) -> std::string {
+    try {
+      Parse("gates: " + gates + "\n" + ManifestWith("align", "{}"));
+    } catch (const Error& e) {
+      return e.where().field + ": " + e.problem();
+    }
+    return "accepted";
+  };
+  for (const auto& field : QualityGateFields().fields()) {
+    EXPECT_EQ(problem("{" + field.name + ": 0.01}"), "accepted");
+    EXPECT_EQ(problem("{" + field.name + ": 0}"), "gates." + field.name + ": " + *field.check(0));
+    EXPECT_EQ(problem("{" + field.name + ": 5}"),
+              "gates." + field.name + ": " + *field.check_bare("5", 5.0));
+  }
+  EXPECT_NE(problem("{max_rmss: 0.01}").find("unknown key"), std::string::npos);
 }
 
 // animate's format and stride are the manifest's values, which the planner passes (glb is
@@ -172,6 +200,10 @@ TEST(BatchStepKeys, UnknownKeyOrBadValueIsRefusedAtLoad) {
         << e.what();
   }
   EXPECT_THROW(Parse(ManifestWith("patches", "{resolution: 5}")), Error);
+  // fk reads a joint-angle history: no mocap reading options for it.
+  std::string angles = ManifestWith("control-points", "{units: cm}");
+  angles.replace(angles.find("mocap: walk.bvh, map: cmu"), 25, "angles: walk.angles");
+  EXPECT_THROW(Parse(angles), Error);
   EXPECT_THROW(Parse(ManifestWith("retarget", "{feet: flying}")), Error);
 }
 

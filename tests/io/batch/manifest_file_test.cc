@@ -146,11 +146,10 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
-// Without a step's registrations its block takes `args` alone; gates take a unit as the
-// CLI's --max-rms does.
-TEST(ManifestFile, BlocksWithoutRegistrationsTakeArgsAloneAndGatesTakeUnits) {
+// Without a step's registrations its block takes `args` alone.
+TEST(ManifestFile, BlocksWithoutRegistrationsTakeArgsAlone) {
   const char* text = R"(steps: [align]
-gates: {max_rms: 10mm, max_error: 0.02}
+gates: {max_rms: 0.01, max_error: 0.02}
 align: {args: [--loss, huber]}
 subjects: [{name: s, mannequin: m}]
 motions: [{name: a, data: x.dat}]
