@@ -76,7 +76,7 @@ void AddAlignCommand(CLI::App& root, int& exit_code) {
   AddOptionFlag(cmd, QualityGateFields(), "max_error", r.gate,
                 {.more = " in the final fit (10mm, 0.01m, 1cm)"});
   AddFitFlags(cmd, *cli);
-  cmd->add_option("--config", r.config,
+  cmd->add_option(cli::kConfig, r.config,
                   "Alignment YAML (default: align.yaml beside the mannequin, if present)")
       ->check(ExistingFileCheck());
   OnRun(cmd, cli, exit_code, [](AlignCli& o) {

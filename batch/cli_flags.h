@@ -30,6 +30,7 @@ inline constexpr const char* kData = "--data";
 inline constexpr const char* kPatches = "--patches";
 inline constexpr const char* kResiduals = "--residuals";
 inline constexpr const char* kStature = "--stature";
+inline constexpr const char* kConfig = "--config";     // align's options file
 inline constexpr const char* kNoScale = "--no-scale";  // align: scale_segments false
 
 // Outputs.

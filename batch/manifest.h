@@ -61,6 +61,10 @@ struct BatchManifest {
   // their registered flags (io/batch/step_option_keys.h), then the block's `args` as given.
   std::map<std::string, std::vector<std::string>> step_flags;
 
+  // An options file per step name (align's file-only keys: target_sigma, weights, ...) as YAML
+  // text, which the planner hands to the step (`--config`, written into the job's folder).
+  std::map<std::string, std::string> step_files;
+
   // step_flags' entry for `step` (empty when the manifest has none).
   const std::vector<std::string>& FlagsOf(const std::string& step) const {
     static const std::vector<std::string> none;

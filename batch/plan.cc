@@ -178,6 +178,12 @@ std::string PlanAlign(const BatchManifest& m, BatchJob& job) {
     step.args.push_back(Num(*m.gates.max_error));
   }
   AppendFlags(m, kAlignCommand, step);
+  if (const auto file = m.step_files.find(kAlignCommand); file != m.step_files.end()) {
+    // The manifest's file keys of align, as its --config (instead of an align.yaml beside the
+    // mannequin).
+    step.files.push_back({dir + "align_options.yaml", file->second});
+    step.args.insert(step.args.end(), {kConfig, step.files.back().first});
+  }
   job.steps.push_back(step);
   return align_report;
 }

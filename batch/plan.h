@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "batch/manifest.h"
@@ -14,6 +15,8 @@ struct BatchStep {
   std::vector<std::string> args;    // CLI arguments after the executable
   std::vector<std::string> inputs;  // files or folders whose content the step depends on
   bool gate = false;                // exit 1 means a quality gate failed, not an error
+  // Files the runner writes before the step runs (path, text): a manifest's options file.
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 // What a job's steps write, as the planner named it in their arguments (empty: the step is

@@ -39,6 +39,24 @@ std::string LastLine(const std::string& path) {
   return last;
 }
 
+// The files a step reads that the planner made (a manifest's options file): each written to a
+// temporary beside it and renamed, so that a reader never sees half of one. False on failure.
+bool WriteStepFiles(const BatchStep& step) {
+  for (const auto& [path, text] : step.files) {
+    std::error_code ec;
+    fs::create_directories(fs::path(path).parent_path(), ec);
+    const std::string temporary = path + ".tmp";
+    {
+      std::ofstream out(temporary, std::ios::binary);
+      out << text;
+      if (!out.flush()) return false;
+    }
+    fs::rename(temporary, path, ec);
+    if (ec) return false;
+  }
+  return true;
+}
+
 JobOutcome RunJob(const BatchJob& job, const BatchRunOptions& options, const std::string& hash) {
   JobOutcome outcome;
   outcome.id = job.id;
@@ -54,7 +72,7 @@ JobOutcome RunJob(const BatchJob& job, const BatchRunOptions& options, const std
     s.name = step.name;
     s.log = (fs::path(JobLogFolder(job)) / (step.name + ".log")).string();
     const auto start = std::chrono::steady_clock::now();
-    s.exit_code = RunProcess(options.executable, step.args, s.log);
+    s.exit_code = WriteStepFiles(step) ? RunProcess(options.executable, step.args, s.log) : -1;
     s.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (s.exit_code != 0) s.message = LastLine(s.log);
     outcome.steps.push_back(s);
@@ -122,6 +140,7 @@ std::string JobHash(const BatchJob& job, const std::string& tool_version) {
   for (const BatchStep& step : job.steps) {
     h.Add(step.name);
     for (const auto& a : step.args) h.Add(a);
+    for (const auto& file : step.files) h.Add(file.second);
     for (const auto& input : step.inputs) {
       // Outputs of earlier steps of the same job are covered by their own inputs.
       if (!InsideFolder(input, job.folder)) h.AddPath(input);

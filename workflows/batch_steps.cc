@@ -4,6 +4,7 @@
 #include "body/patch_option_fields.h"
 #include "body/segment_option_fields.h"
 #include "calib/option_fields.h"
+#include "io/config/align_options_file.h"
 #include "io/mesh/animation_export_fields.h"
 #include "io/mocap/mocap_read_fields.h"
 #include "io/render/render_option_fields.h"
@@ -14,6 +15,18 @@
 
 namespace mannequin {
 
+namespace {
+
+// Align's keys that only its options file reads (target_sigma, weights, ...; io/config).
+std::vector<std::string> AlignFileOnlyNames() {
+  std::vector<std::string> names;
+  for (const auto& field : AlignOptionFields().fields())
+    if (field.InFile() && !field.OnCli()) names.push_back(field.name);
+  return names;
+}
+
+}  // namespace
+
 const BatchStepKeys& BatchStepOptionKeys() {
   static const BatchStepKeys keys = [] {
     BatchStepKeys k;
@@ -21,7 +34,12 @@ const BatchStepKeys& BatchStepOptionKeys() {
     k[cli::kCalibrateCommand].Add(CalibrationSettingFields()).Add(LinkLengthOptionFields());
     k[cli::kControlPointsCommand].Add(MocapReadOptionFields());
     k[cli::kRetargetCommand].Add(RetargetOptionFields());
-    k[cli::kAlignCommand].Add(AlignOptionFields()).FalseFlag("scale_segments", cli::kNoScale);
+    k[cli::kAlignCommand]
+        .Add(AlignOptionFields())
+        .FalseFlag("scale_segments", cli::kNoScale)
+        .AddFileKeys(AlignFileOnlyNames(), [](const std::string& name, const std::string& text) {
+          ParseAlignOptionsFile(name, text);
+        });
     k[cli::kPatchesCommand].Add(PatchOptionFields());
     k[cli::kAnimateCommand]
         .Add(AnimationExportOptionFields())

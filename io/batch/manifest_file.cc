@@ -71,6 +71,7 @@ std::vector<std::string> ParseSteps(const Context& c, const YAML::Node& root) {
 // A step block read: its flags (the registered keys' flags, then `args`), and its keys.
 struct StepBlock {
   std::vector<std::string> flags;
+  std::string file;                              // the options file of its file keys ("" none)
   std::map<std::string, YAML::Node> registered;  // the registered keys given
   std::map<std::string, std::string> values;     // the keys `kept`: their values' text
 };
@@ -93,6 +94,7 @@ StepBlock ReadStepBlock(const Context& c, const YAML::Node& block, const std::st
     }
   }
   if (keys != nullptr) {
+    out.file = keys->FileText(c, out.registered, what);
     for (const StepFlag& flag : keys->Flags(c, out.registered, what)) {
       if (std::find(kept.begin(), kept.end(), flag.name) != kept.end() && !flag.args.empty()) {
         out.values[flag.name] = flag.args.back();
@@ -137,6 +139,7 @@ void ParseStepOptions(const Context& c, const YAML::Node& root, const BatchStepK
                       step == cli::kAnimateCommand ? std::vector<std::string>{"format", "stride"}
                                                    : std::vector<std::string>{});
     m.step_flags[step] = read.flags;
+    if (!read.file.empty()) m.step_files[step] = read.file;
     if (const auto format = read.values.find("format"); format != read.values.end())
       m.animate_format = format->second;
     if (const auto stride = read.values.find("stride"); stride != read.values.end())

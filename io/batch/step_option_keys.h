@@ -66,6 +66,45 @@ class StepOptionKeys {
     });
     return *this;
   }
+  // The keys `names` that the command reads from an options file only (align's target_sigma,
+  // weights, ...): checked by `parse(name, text)` (the command's own file reader) and handed
+  // to the step as that file's text (FileText).
+  StepOptionKeys& AddFileKeys(std::vector<std::string> names,
+                              std::function<void(const std::string&, const std::string&)> parse) {
+    names_.insert(names_.end(), names.begin(), names.end());
+    file_names_ = std::move(names);
+    parse_file_ = std::move(parse);
+    return *this;
+  }
+  // The options file of the file keys in `given` ("" when none), each checked by the file's
+  // reader, an error located at its key in the manifest.
+  std::string FileText(const YamlReader& reader, const std::map<std::string, YAML::Node>& given,
+                       const std::string& what) const {
+    YAML::Node file(YAML::NodeType::Map);
+    for (const std::string& name : file_names_) {
+      const auto entry = given.find(name);
+      if (entry == given.end()) continue;
+      YAML::Node one(YAML::NodeType::Map);
+      one[name] = entry->second;
+      try {
+        parse_file_(what, YAML::Dump(one));
+      } catch (const Error& e) {
+        reader.Fail(entry->second,
+                    e.where().field.empty() ? what + "." + name : what + "." + e.where().field,
+                    e.problem());
+      }
+      file[name] = entry->second;
+    }
+    if (file.size() == 0) return "";
+    std::string text = YAML::Dump(file);
+    try {
+      parse_file_(what, text);  // the keys together (the struct's checks)
+    } catch (const Error& e) {
+      reader.Fail(given.begin()->second, what, e.problem());
+    }
+    return text + "\n";
+  }
+
   // The yes/no field `name` set false is passed as `flag` (align's --no-scale): its own flag
   // only turns it on, and its default may depend on the inputs.
   StepOptionKeys& FalseFlag(std::string name, std::string flag) {
@@ -244,6 +283,8 @@ class StepOptionKeys {
   };
 
   std::vector<std::string> names_;
+  std::vector<std::string> file_names_;  // AddFileKeys'
+  std::function<void(const std::string&, const std::string&)> parse_file_;
   Negations negations_;
   std::map<std::string, FlagCheck> flags_;  // by flag (--loss, --no-scale)
   std::vector<std::function<std::vector<StepFlag>(const YamlReader&, const Given&,

@@ -144,5 +144,22 @@ TEST(BatchCli, StepBlockKeysAreTheCommandsFlagsWithItsChecks) {
   EXPECT_FALSE(fs::exists(dir / "batch-out"));
 }
 
+// An align block's flag keys and file keys run as align takes them: the flags on its command
+// line, the file keys as its --config in the job's folder.
+TEST(BatchCli, AlignBlockRunsWithItsFlagsAndOptionsFile) {
+  const fs::path dir = testing::TempDir("batch_align_keys");
+  std::ofstream(dir / "m.yaml") << "output: out\nsteps: [align]\n"
+                                << "align: {loss: huber, max_iterations: 40, target_sigma: 0.004}\n"
+                                << "subjects: [{name: f, mannequin: " << FixturePath("mannequin")
+                                << "}]\nmotions: [{name: still, data: "
+                                << FixturePath("mannequin/control_points.dat") << "}]\n";
+  const auto r = RunCli({"batch", (dir / "m.yaml").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const fs::path job = dir / "out" / "f" / "still";
+  EXPECT_NE(ReadTextFile((job / "align_options.yaml").string()).find("target_sigma: 0.004"),
+            std::string::npos);
+  EXPECT_NE(ReadTextFile((job / "align.json").string()).find("huber"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace mannequin

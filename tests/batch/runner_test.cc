@@ -149,5 +149,23 @@ TEST(BatchRunOptions, CheckRejectsBadValues) {
   EXPECT_NO_THROW(options.Check());
 }
 
+// A step's files (a manifest's options file) are written before it runs, and their text is
+// part of the job's hash: another text reruns the job.
+TEST(RunBatch, WritesAStepsFilesFirstAndHashesTheirText) {
+  const std::string root = testing::TempDir("runner_files");
+  const std::string exe = WriteFakeExecutable(root);
+  BatchJob job = Job(root, "a/m", {0}, exe);
+  job.steps[0].files = {{job.folder + "/options.yaml", "loss: huber\n"}};
+  Records records;
+  const auto outcomes = RunBatch({job}, Options(exe, records));
+  ASSERT_EQ(outcomes.at(0).status, JobStatus::kOk);
+  std::ifstream in(job.folder + "/options.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, "loss: huber\n");
+  BatchJob other = job;
+  other.steps[0].files[0].second = "loss: cauchy\n";
+  EXPECT_NE(JobHash(job, "test"), JobHash(other, "test"));
+}
+
 }  // namespace
 }  // namespace mannequin

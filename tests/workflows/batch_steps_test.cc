@@ -18,6 +18,7 @@
 #include "core/error.h"
 #include "core/quality_gate.h"
 #include "io/batch/manifest_file.h"
+#include "io/config/align_options_file.h"
 #include "io/mesh/animation_export_fields.h"
 #include "io/mocap/mocap_read_fields.h"
 #include "io/render/render_option_fields.h"
@@ -143,6 +144,42 @@ TEST(BatchStepKeys, EveryRegisteredFlagOfEachStepIsAManifestKeyWithTheSameCheck)
   ExpectEveryFieldIsAKey(cli::kAnimateCommand, NodeRateOptionFields());
   ExpectEveryFieldIsAKey(cli::kRenderCommand, RenderOptionFields());
   ExpectEveryFieldIsAKey(cli::kControlPointsCommand, MocapReadOptionFields());
+}
+
+// Align's file-only keys (target_sigma, weights, max_iterations, ...) are read by align's own
+// file reader at load (its messages) and handed to align as its --config in the job's folder.
+TEST(BatchStepKeys, AlignFileKeysBecomeItsOptionsFile) {
+  const BatchManifest m = Parse(ManifestWith(
+      "align", "{loss: huber, target_sigma: 0.004, max_iterations: 30, weights: {neck: 0.5}}"));
+  EXPECT_EQ(m.FlagsOf("align"), (std::vector<std::string>{"--loss", "huber"}));
+  const AlignOptions read = ParseAlignOptionsFile("file", m.step_files.at("align"));
+  EXPECT_DOUBLE_EQ(read.target_sigma, 0.004);
+  EXPECT_EQ(read.solver.max_iterations, 30);
+  for (const auto& job : PlanBatch(m)) {
+    const BatchStep& align = job.steps.at(2);
+    ASSERT_EQ(align.name, "align");
+    ASSERT_EQ(align.files.size(), 1u);
+    const auto config = std::find(align.args.begin(), align.args.end(), cli::kConfig);
+    ASSERT_NE(config, align.args.end());
+    EXPECT_EQ(*(config + 1), align.files[0].first);
+    EXPECT_EQ(align.files[0].second, m.step_files.at("align"));
+  }
+  for (const auto& field : AlignOptionFields().fields()) {
+    if (!field.InFile() || field.OnCli() || field.kind == OptionKind::kStructured) continue;
+    SCOPED_TRACE(field.name);
+    const std::string value = field.kind == OptionKind::kInteger ? "7" : "0.5";
+    EXPECT_NO_THROW(Parse(ManifestWith("align", "{" + field.name + ": " + value + "}")));
+    if (const auto bad = RefusedValue(field)) {
+      try {
+        Parse(ManifestWith("align", "{" + field.name + ": " + ExactNumberText(*bad) + "}"));
+        ADD_FAILURE() << "accepted " << *bad;
+      } catch (const Error& e) {
+        EXPECT_EQ(e.problem(), *field.check(*bad));
+        EXPECT_EQ(e.where().file, "m.yaml");
+        EXPECT_EQ(e.where().line, 2);
+      }
+    }
+  }
 }
 
 // The manifest's gates are align's --max-rms/--max-error (QualityGateFields): the same names
