@@ -5,11 +5,9 @@
 // shares with the CLI are the registrations', workflows/batch_steps.h).
 #pragma once
 
-#include <array>
 #include <filesystem>
 #include <string>
 #include <string_view>
-#include <vector>
 
 namespace mannequin::cli {
 
@@ -31,14 +29,5 @@ inline constexpr const char* kRetargetData = "target.dat";
 inline constexpr const char* kRetargetAligned = "aligned";  // the aligned mannequin folder
 inline constexpr const char* kRetargetAnimation = "animation.glb";
 inline constexpr const char* kRetargetReport = "report.json";
-
-// animate --format's check until app/animate.cc binds AnimationExportOptionFields (its
-// registration, which a manifest's animate.format reads); the CLI also takes "glb" for gltf.
-inline constexpr std::array<std::string_view, 4> kAnimateFormats = {"seg", "obj", "ply", "gltf"};
-inline std::vector<std::string> AnimateFormatNames(bool with_glb) {
-  std::vector<std::string> names(kAnimateFormats.begin(), kAnimateFormats.end());
-  if (with_glb) names.push_back("glb");
-  return names;
-}
 
 }  // namespace mannequin::cli

@@ -16,7 +16,7 @@ struct BatchStep {
   std::vector<std::string> inputs;  // files or folders whose content the step depends on
   bool gate = false;                // exit 1 means a quality gate failed, not an error
   // Files the runner writes before the step runs (path, text): a manifest's options file.
-  std::vector<std::pair<std::string, std::string>> files;
+  std::vector<std::pair<std::string, std::string>> files = {};
 };
 
 // What a job's steps write, as the planner named it in their arguments (empty: the step is

@@ -2,7 +2,6 @@
 
 #include "batch/cli_flags.h"
 #include "body/patch_option_fields.h"
-#include "body/segment_option_fields.h"
 #include "calib/option_fields.h"
 #include "io/config/align_options_file.h"
 #include "io/mesh/animation_export_fields.h"
@@ -30,7 +29,7 @@ std::vector<std::string> AlignFileOnlyNames() {
 const BatchStepKeys& BatchStepOptionKeys() {
   static const BatchStepKeys keys = [] {
     BatchStepKeys k;
-    k[cli::kSegmentCommand].Add(SegmentOptionFields()).Add(SegmentCutOptionFields());
+    k[cli::kSegmentCommand].Add(SegmentOptionFields());  // the mesh input and the cut's
     k[cli::kCalibrateCommand].Add(CalibrationSettingFields()).Add(LinkLengthOptionFields());
     k[cli::kControlPointsCommand].Add(MocapReadOptionFields());
     k[cli::kRetargetCommand].Add(RetargetOptionFields());

@@ -10,6 +10,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <functional>
 #include <map>
@@ -55,6 +56,8 @@ class StepOptionKeys {
       const OptionField<Options>& field = fields.Get(name);
       if (!field.OnCli())
         throw std::logic_error("option " + name + " has no flag for a manifest to pass");
+      if (std::find(names_.begin(), names_.end(), name) != names_.end())
+        throw std::logic_error("option " + name + " bound twice to one step");
       names_.push_back(name);
       flags_[field.Flag()] = {
           name, field.kind != OptionKind::kBool,
