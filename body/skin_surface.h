@@ -49,6 +49,11 @@ double DistanceToSurface(const ClosedSkin& solid, const Eigen::Vector3d& p, bool
 // an upper bound of the distance to the surface from any point in it, are found on this part
 // alone, at the cost of its size; inside-ness (winding numbers) needs the whole solid.
 ClosedSkin NearPart(const ClosedSkin& solid, const Eigen::Vector3d& centre, double radius);
+class SurfaceIndex;
+// The same part (the same faces in the same order, bit for bit) found through `index`, the
+// solid's SurfaceIndex: the faces the ball cannot reach are not visited.
+ClosedSkin NearPart(const ClosedSkin& solid, const SurfaceIndex& index,
+                    const Eigen::Vector3d& centre, double radius);
 
 // Where the segment origin + t * direction, t in [0, t_max], crosses the faces of `solid`
 // (Moller and Trumbore 1997), sorted by t; `entering` says whether it goes into the solid there.
@@ -66,16 +71,43 @@ std::vector<SurfaceCrossing> RayCrossings(const ClosedSkin& solid, const Eigen::
 class SurfaceIndex {
  public:
   SurfaceIndex() = default;  // no faces
-  explicit SurfaceIndex(const ClosedSkin& solid);
+  // `with_winding` = false leaves out the far-field expansions of WindingNumber (which then sums
+  // every face exactly): for an index asked only distances and crossings.
+  explicit SurfaceIndex(const ClosedSkin& solid, bool with_winding = true);
   double Distance(const Eigen::Vector3d& p) const;
   // Distance(p) when it is at most `within`, +infinity otherwise: the same faces' same arithmetic
   // where the answer is found, far fewer boxes visited where it is not.
   double DistanceWithin(const Eigen::Vector3d& p, double within) const;
+  // The solid's faces (their indices in it: skin, then caps) whose nearest point to `centre` is
+  // within `radius`, sorted: NearPart's test, on the faces the ball reaches.
+  void FacesWithin(const Eigen::Vector3d& centre, double radius, std::vector<int>& faces) const;
+  // The faces (their positions in this index, for DistanceWithinFaces) that come within `within`
+  // of `box`, into `faces` (cleared first), in index order: every face the nearest point of a
+  // query in the box at distance <= within can lie on.
+  void FacesNear(const Eigen::AlignedBox3d& box, double within, std::vector<int>& faces) const;
+  // DistanceWithin(p, within) over the given faces only: the same answer, bit for bit, whenever
+  // they hold every face within `within` of p (FacesNear of a box around p): the same per-face
+  // arithmetic, each face skipped only when its bounding sphere is farther than the best so far.
+  // `nearest` (optional): a position in `faces` tried first (a hint, e.g. the nearest face of a
+  // nearby point; the answer does not depend on it), set to the nearest face's when found.
+  double DistanceWithinFaces(const Eigen::Vector3d& p, double within, const std::vector<int>& faces,
+                             int* nearest = nullptr) const;
   std::vector<SurfaceCrossing> Crossings(const Eigen::Vector3d& origin,
                                          const Eigen::Vector3d& direction, double t_max) const;
   // The same into `crossings` (cleared first), reusing its storage: for the many rays of a fit.
   void Crossings(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
                  std::vector<SurfaceCrossing>& crossings) const;
+  // The faces (positions in this index, for CrossingsOfFaces) that come within `radius` of the
+  // segment origin + [0, t_max] direction, in index order: every face that any segment whose
+  // points each lie within `radius` of the point at the same t here can cross (the nearby poses
+  // of one ray through a motion).
+  void FacesNearSegment(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                        double t_max, double radius, std::vector<int>& faces) const;
+  // Crossings over the given faces only: the same answer, bit for bit, whenever they hold every
+  // face the segment crosses (the same per-face arithmetic, the same order).
+  void CrossingsOfFaces(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                        double t_max, const std::vector<int>& faces,
+                        std::vector<SurfaceCrossing>& crossings) const;
   // The generalized winding number of p (as ::WindingNumber of the indexed solid), found
   // hierarchically (Barill, Dickson, Schmidt, Levin and Jacobson 2018, "Fast Winding Numbers for
   // Soups and Clouds"): a box whose faces all lie within r of their area centroid x, seen from p
@@ -110,11 +142,28 @@ class SurfaceIndex {
     double area = 0.0;                                      // sum of |face area vectors|
     double far2 = 0.0;  // (kFarRatio r)^2: p is far when |x - p|^2 exceeds it
   };
+  // A face's plane, for a cheap test that a segment cannot cross the face (Crossings skips it
+  // only where CrossFace would find no crossing either; see Misses).
+  struct FacePlane {
+    Eigen::Vector3d normal;   // e1 x e2 (unnormalised), e1 = b - a, e2 = c - a
+    double edge_scale = 0.0;  // |e1| |e2|, the scale of CrossFace's rounding
+    // Whether the segment origin + [0, t_max] direction stays on one side of the plane by far more
+    // than rounding; s = origin - a, reach = t_max |direction|_1.
+    bool Misses(const Eigen::Vector3d& s, const Eigen::Vector3d& direction, double t_max,
+                double reach) const;
+  };
   int Build(int begin, int end);
   void BuildDipoles();
   std::vector<Dipole> dipoles_;                        // one per node
   std::vector<std::array<Eigen::Vector3d, 3>> faces_;  // in leaf order
   std::vector<int> index_;                             // faces_[k] is face index_[k] of the solid
+  std::vector<FacePlane> planes_;                      // planes_[k] of faces_[k]
+  // Bounding sphere of faces_[k]: its corners' mean and their largest distance from it.
+  struct FaceSphere {
+    Eigen::Vector3d centre;
+    double radius = 0.0;
+  };
+  std::vector<FaceSphere> spheres_;
   std::vector<Node> nodes_;
   int orientation_ = 1;
 };

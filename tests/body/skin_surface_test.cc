@@ -147,6 +147,96 @@ TEST(SkinSurface, IndexAnswersAsTheBruteForceQueries) {
       SurfaceIndex(ClosedSkin{}).Crossings(Vector3d::Zero(), Vector3d::UnitX(), 1.0).empty());
 }
 
+// The faces near a box (FacesNear) answer every distance within reach from that box as the
+// whole index does, bit for bit: boxes of 16 mm (a distance grid's block) all over the fixture's
+// torso, 20 points in each, searched within 7.5 mm (the patch walks' grid reach).
+TEST(SkinSurface, FacesNearABoxAnswerItsDistancesAsTheWholeIndex) {
+  const SyntheticMannequin body = GenerateSyntheticMannequin();
+  const ClosedSkin solid = CloseSkin(body.segments[*SegmentIndex("torso")].WorldMesh());
+  const SurfaceIndex index(solid);
+  constexpr double kSide = 0.016, kWithin = 0.0075;  // m
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<int> faces;
+  int found = 0, beyond = 0;
+  for (int b = 0; b < 200; ++b) {
+    // A box about a random skin corner, so that most hold the surface or lie near it.
+    const Vector3d corner = solid.skin[random() % solid.skin.size()][0] +
+                            Vector3d(unit(random), unit(random), unit(random)) * 0.03 -
+                            Vector3d::Constant(0.015 + 0.5 * kSide);
+    const Eigen::AlignedBox3d box(corner, corner + Vector3d::Constant(kSide));
+    index.FacesNear(box, kWithin, faces);
+    for (int q = 0; q < 20; ++q) {
+      const Vector3d p = corner + kSide * Vector3d(unit(random), unit(random), unit(random));
+      const double whole = index.DistanceWithin(p, kWithin);
+      ASSERT_EQ(index.DistanceWithinFaces(p, kWithin, faces), whole) << b << " " << q;
+      ++(whole <= kWithin ? found : beyond);
+    }
+  }
+  EXPECT_GT(found, 1000);  // most points are within reach, some are not
+  EXPECT_GT(beyond, 100);
+}
+
+// The part near a point found through the index is the brute-force NearPart: the same faces in
+// the same order, for balls all over the fixture's torso, from a few faces to most of it.
+TEST(SkinSurface, IndexedNearPartIsTheBruteForceOne) {
+  const SyntheticMannequin body = GenerateSyntheticMannequin();
+  const ClosedSkin solid = CloseSkin(body.segments[*SegmentIndex("torso")].WorldMesh());
+  const SurfaceIndex index(solid);
+  std::mt19937 random(17);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), radius(0.005, 0.2);
+  for (int q = 0; q < 50; ++q) {
+    const Vector3d centre =
+        solid.box.center() +
+        0.6 * solid.box.sizes().cwiseProduct(Vector3d(unit(random), unit(random), unit(random)));
+    const double r = radius(random);
+    const ClosedSkin a = NearPart(solid, centre, r), b = NearPart(solid, index, centre, r);
+    ASSERT_EQ(a.skin.size(), b.skin.size()) << q;
+    ASSERT_EQ(a.caps.size(), b.caps.size()) << q;
+    for (std::size_t k = 0; k < a.skin.size(); ++k) EXPECT_EQ(a.skin[k], b.skin[k]);
+    for (std::size_t k = 0; k < a.caps.size(); ++k) EXPECT_EQ(a.caps[k], b.caps[k]);
+    EXPECT_TRUE(a.box.isApprox(b.box) || (a.box.isEmpty() && b.box.isEmpty()));
+  }
+}
+
+// The faces near a segment (FacesNearSegment) give every segment that stays within the radius of
+// it the crossings the whole index gives, bit for bit (CrossingsOfFaces): rays through the
+// fixture's torso, each moved and turned by up to a centimetre as a ray is from frame to frame
+// of a motion.
+TEST(SkinSurface, FacesNearASegmentGiveTheCrossingsOfSegmentsNearIt) {
+  const SyntheticMannequin body = GenerateSyntheticMannequin();
+  const ClosedSkin solid = CloseSkin(body.segments[*SegmentIndex("torso")].WorldMesh());
+  const SurfaceIndex index(solid);
+  std::mt19937 random(13);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto jitter = [&](double size) {
+    return Vector3d(Vector3d(unit(random), unit(random), unit(random)).normalized() * size);
+  };
+  std::vector<int> faces;
+  std::vector<SurfaceCrossing> near, whole;
+  int crossings = 0;
+  for (int r = 0; r < 300; ++r) {
+    const Vector3d origin = solid.box.center() + 0.4 * solid.box.sizes().cwiseProduct(jitter(1.0));
+    const Vector3d direction = jitter(0.2);
+    const double radius = 0.01 * std::abs(unit(random));  // m
+    index.FacesNearSegment(origin, direction, 1.0, radius, faces);
+    for (int q = 0; q < 10; ++q) {
+      // Both ends within the radius of this segment's: every point of it is.
+      const Vector3d start = origin + jitter(radius * std::abs(unit(random)));
+      const Vector3d end = origin + direction + jitter(radius * std::abs(unit(random)));
+      index.CrossingsOfFaces(start, end - start, 1.0, faces, near);
+      index.Crossings(start, end - start, 1.0, whole);
+      ASSERT_EQ(near.size(), whole.size()) << r << " " << q;
+      for (std::size_t k = 0; k < near.size(); ++k) {
+        EXPECT_EQ(near[k].t, whole[k].t);
+        EXPECT_EQ(near[k].entering, whole[k].entering);
+      }
+      crossings += static_cast<int>(whole.size());
+    }
+  }
+  EXPECT_GT(crossings, 1000);  // the segments do cross the surface
+}
+
 // The hierarchical winding number (SurfaceIndex::WindingNumber) against the exact sum over
 // every face, on a closed ellipsoid and on the fixture's torso (open loops closed by caps), at
 // random points near the surface (a corner moved up to 5 mm along a random direction) and far

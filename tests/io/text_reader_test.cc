@@ -50,6 +50,22 @@ TEST(MapTextFile, TheTextOutlivesTheReaderItCameFrom) {
   EXPECT_EQ(b.line(), "ab");
 }
 
+// Files of a huge page (2 MB) or more are read into huge pages instead of mapped: the same
+// bytes, for a file that ends a page past its first huge page.
+TEST(MapTextFile, LargeFilesHoldTheSameBytes) {
+  constexpr std::size_t kSize = (std::size_t{2} << 20) + 4097;
+  std::string text(kSize, ' ');
+  for (std::size_t i = 0; i < kSize; i += 61) text[i] = static_cast<char>('a' + i % 26);
+  text.back() = '\n';
+  const std::string path = WriteFile("large.txt", text);
+  const MappedText mapped = MapTextFile(path);
+  ASSERT_EQ(mapped.text.size(), kSize);
+  EXPECT_TRUE(mapped.text == text);
+  TextReader in = TextReader::FromFile(path);
+  ASSERT_TRUE(in.NextLine());
+  EXPECT_EQ(in.line(), std::string_view(text).substr(0, kSize - 1));
+}
+
 TEST(MapTextFile, AnEmptyFileIsEmptyText) {
   EXPECT_TRUE(MapTextFile(WriteFile("empty.txt", "")).text.empty());
   TextReader in = TextReader::FromFile(WriteFile("empty2.txt", ""));
