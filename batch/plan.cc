@@ -22,8 +22,15 @@ std::string Num(double v) {
   return buffer;
 }
 
+// The manifest's flags for `command` (its block's keys and args) after the planned ones.
+void AppendFlags(const BatchManifest& m, const std::string& command, BatchStep& step) {
+  const std::vector<std::string>& flags = m.FlagsOf(command);
+  step.args.insert(step.args.end(), flags.begin(), flags.end());
+}
+
 // The retarget step (replacing control-points, and for mocap also align): a mocap motion runs
-// the whole chain onto the subject's body in its own shape (OUT/target.dat, OUT/aligned); a
+// the whole chain onto the subject's body in its own shape (OUT/target.dat, OUT/aligned: the
+// names of batch/cli_outputs.h, workflows/retarget.cc's); a
 // joint-angle history the motion part alone on the subject's calibrated model. Returns the
 // aligned mannequin the chain wrote ("" when align is still to run).
 std::string PlanRetarget(const BatchManifest& m, const BatchSubject& subject,
@@ -34,8 +41,8 @@ std::string PlanRetarget(const BatchManifest& m, const BatchSubject& subject,
   BatchStep step{kRetargetCommand, {}, {}};
   if (motion.kind == MotionKind::kMocap) {
     out.retarget = dir + "retarget";
-    out.motion = out.retarget + "/target.dat";
-    out.reports.push_back(out.retarget + "/report.json");
+    out.motion = out.retarget + "/" + kRetargetData;
+    out.reports.push_back(out.retarget + "/" + kRetargetReport);
     step.args = {kRetargetCommand, kMocap,        motion.path, kMap,        motion.map,
                  kMannequin,       out.mannequin, kOut,        out.retarget};
     step.inputs = {motion.path, motion.map, out.mannequin};
@@ -53,9 +60,9 @@ std::string PlanRetarget(const BatchManifest& m, const BatchSubject& subject,
     step.args = {kRetargetCommand, kAngles, motion.path, kModel, model, kOut, out.motion};
     step.inputs = {motion.path, model};
   }
-  step.args.insert(step.args.end(), m.retarget_args.begin(), m.retarget_args.end());
+  AppendFlags(m, kRetargetCommand, step);
   job.steps.push_back(step);
-  return motion.kind == MotionKind::kMocap ? out.retarget + "/aligned" : "";
+  return motion.kind == MotionKind::kMocap ? out.retarget + "/" + kRetargetAligned : "";
 }
 
 // A subject given as a mesh: segment it into the job's mannequin folder.
@@ -73,7 +80,7 @@ void PlanSegment(const BatchManifest& m, const BatchSubject& subject, BatchJob& 
                  {kSegmentCommand, kMesh, subject.mesh, kLandmarks, subject.landmarks, kOut,
                   out.mannequin, kReport, out.reports.back()},
                  {subject.mesh, subject.landmarks}};
-  step.args.insert(step.args.end(), subject.segment_args.begin(), subject.segment_args.end());
+  step.args.insert(step.args.end(), subject.segment_flags.begin(), subject.segment_flags.end());
   job.steps.push_back(step);
 }
 
@@ -100,6 +107,7 @@ std::string PlanCalibrate(const BatchManifest& m, const BatchSubject& subject,
     step.args.push_back(kStature);
     step.args.push_back(Num(*subject.stature));
   }
+  AppendFlags(m, kCalibrateCommand, step);
   job.steps.push_back(step);
   return out.model;
 }
@@ -169,7 +177,13 @@ std::string PlanAlign(const BatchManifest& m, BatchJob& job) {
     step.args.push_back(kMaxError);
     step.args.push_back(Num(*m.gates.max_error));
   }
-  step.args.insert(step.args.end(), m.align_args.begin(), m.align_args.end());
+  AppendFlags(m, kAlignCommand, step);
+  if (const auto file = m.step_files.find(kAlignCommand); file != m.step_files.end()) {
+    // The manifest's file keys of align, as its --config (instead of an align.yaml beside the
+    // mannequin).
+    step.files.push_back({dir + "align_options.yaml", file->second});
+    step.args.insert(step.args.end(), {kConfig, step.files.back().first});
+  }
   job.steps.push_back(step);
   return align_report;
 }
@@ -177,15 +191,17 @@ std::string PlanAlign(const BatchManifest& m, BatchJob& job) {
 // Patches go to their own folder so the aligned mannequin stays the 15 segments; they are
 // fitted against the motion the mannequin is then animated by (under the skin in each of
 // its frames).
-void PlanPatches(const std::string& animated, BatchJob& job) {
+void PlanPatches(const BatchManifest& m, const std::string& animated, BatchJob& job) {
   using namespace cli;
   BatchJobOutputs& out = job.outputs;
   out.patches = job.folder + "/patches";
   out.reports.push_back(job.folder + "/patches.json");
-  job.steps.push_back({kPatchesCommand,
-                       {kPatchesCommand, kMannequin, animated, kData, out.motion, kOut, out.patches,
-                        kReport, out.reports.back()},
-                       {animated, out.motion}});
+  BatchStep step{kPatchesCommand,
+                 {kPatchesCommand, kMannequin, animated, kData, out.motion, kOut, out.patches,
+                  kReport, out.reports.back()},
+                 {animated, out.motion}};
+  AppendFlags(m, kPatchesCommand, step);
+  job.steps.push_back(step);
 }
 
 void PlanAnimate(const BatchManifest& m, const std::string& animated, BatchJob& job) {
@@ -200,10 +216,12 @@ void PlanAnimate(const BatchManifest& m, const std::string& animated, BatchJob& 
     step.args.push_back(kPatches);
     step.args.push_back(out.patches);
   }
+  AppendFlags(m, kAnimateCommand, step);
   job.steps.push_back(step);
 }
 
-void PlanRender(const std::string& animated, const std::string& align_report, BatchJob& job) {
+void PlanRender(const BatchManifest& m, const std::string& animated,
+                const std::string& align_report, BatchJob& job) {
   using namespace cli;
   BatchJobOutputs& out = job.outputs;
   out.preview = job.folder + "/preview.png";
@@ -221,6 +239,7 @@ void PlanRender(const std::string& animated, const std::string& align_report, Ba
     step.args.push_back(kResiduals);
     step.args.push_back(align_report);
   }
+  AppendFlags(m, kRenderCommand, step);
   job.steps.push_back(step);
 }
 
@@ -242,9 +261,9 @@ void PlanSteps(const BatchManifest& m, const BatchSubject& subject, const BatchM
     align_report = PlanAlign(m, job);
     animated = out.aligned;
   }
-  if (Wants(m, kPatchesCommand)) PlanPatches(animated, job);
+  if (Wants(m, kPatchesCommand)) PlanPatches(m, animated, job);
   if (Wants(m, kAnimateCommand)) PlanAnimate(m, animated, job);
-  if (Wants(m, kRenderCommand)) PlanRender(animated, align_report, job);
+  if (Wants(m, kRenderCommand)) PlanRender(m, animated, align_report, job);
 }
 
 }  // namespace

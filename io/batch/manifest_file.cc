@@ -4,10 +4,13 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <set>
 
-#include "batch/cli_outputs.h"
+#include "batch/cli_flags.h"
 #include "core/error.h"
+#include "core/quality_gate.h"
+#include "io/batch/step_option_keys.h"
 #include "io/text_reader.h"
 #include "io/yaml/yaml_reader.h"
 
@@ -65,42 +68,90 @@ std::vector<std::string> ParseSteps(const Context& c, const YAML::Node& root) {
   return ordered;
 }
 
-// `gates`, `animate`, `align` and `retarget`: what the planner passes to those steps.
-void ParseStepOptions(const Context& c, const YAML::Node& root, BatchManifest& m) {
-  if (const auto g = root["gates"]) {
-    c.OnlyKeys(g, "gates", {"max_rms", "max_error"});
-    if (g["max_rms"]) m.gates.max_rms = c.Number(g["max_rms"], "gates.max_rms");
-    if (g["max_error"]) m.gates.max_error = c.Number(g["max_error"], "gates.max_error");
-  }
-  if (const auto a = root["animate"]) {
-    c.OnlyKeys(a, "animate", {"format", "stride"});
-    if (a["format"]) {
-      m.animate_format = c.String(a["format"], "animate.format");
-      const auto& formats = cli::kAnimateFormats;  // animate --format's, glb aside
-      if (std::find(formats.begin(), formats.end(), m.animate_format) == formats.end())
-        c.Fail(a["format"], "animate.format", "expected seg, obj, ply or gltf");
-    }
-    if (a["stride"]) {
-      const double stride = c.Number(a["stride"], "animate.stride");
-      if (stride < 1 || stride != static_cast<int>(stride))
-        c.Fail(a["stride"], "animate.stride", "expected a whole number >= 1");
-      m.animate_stride = static_cast<int>(stride);
-    }
-  }
-  if (const auto a = root["align"]) {
-    c.OnlyKeys(a, "align", {"args"});
-    if (a["args"]) m.align_args = c.Strings(a["args"], "align.args");
-  }
+// A step block read: its flags (the registered keys' flags, then `args`), and its keys.
+struct StepBlock {
+  std::vector<std::string> flags;
+  std::string file;                              // the options file of its file keys ("" none)
+  std::map<std::string, YAML::Node> registered;  // the registered keys given
+  std::map<std::string, std::string> values;     // the keys `kept`: their values' text
+};
 
-  if (const auto a = root["retarget"]) {
-    c.OnlyKeys(a, "retarget", {"args"});
-    if (a["args"]) m.retarget_args = c.Strings(a["args"], "retarget.args");
+// A step block `what` (a map): the step's registered keys (`keys`, null: none) and `args`
+// (checked by `keys`); the keys `kept` (animate's format and stride, which the planner passes
+// itself) as their values instead of flags.
+StepBlock ReadStepBlock(const Context& c, const YAML::Node& block, const std::string& what,
+                        const StepOptionKeys* keys, const std::vector<std::string>& kept = {}) {
+  std::vector<std::string_view> allowed;
+  if (keys != nullptr) allowed.assign(keys->Names().begin(), keys->Names().end());
+  allowed.push_back("args");
+  StepBlock out;
+  std::vector<std::string> args;
+  for (const auto& [key, node] : c.Entries(block, what, allowed)) {
+    if (key == "args") {
+      args = c.Strings(node, what + ".args");
+    } else {
+      out.registered.emplace(key, node);
+    }
+  }
+  if (keys != nullptr) {
+    out.file = keys->FileText(c, out.registered, what);
+    for (const StepFlag& flag : keys->Flags(c, out.registered, what)) {
+      if (std::find(kept.begin(), kept.end(), flag.name) != kept.end() && !flag.args.empty()) {
+        out.values[flag.name] = flag.args.back();
+      } else {
+        out.flags.insert(out.flags.end(), flag.args.begin(), flag.args.end());
+      }
+    }
+    if (block["args"]) keys->CheckArgs(c, block["args"], what + ".args", args, out.registered);
+  }
+  out.flags.insert(out.flags.end(), args.begin(), args.end());
+  return out;
+}
+
+// `gates`: QualityGateFields' keys (metres), checked as align's --max-rms/--max-error check
+// them (the planner passes them as bare numbers).
+void ReadGates(const Context& c, const YAML::Node& node, QualityGate& gates) {
+  const auto& fields = QualityGateFields();
+  const std::vector<std::string> names = fields.Names();
+  for (const auto& [key, value] :
+       c.Entries(node, "gates", std::vector<std::string_view>(names.begin(), names.end()))) {
+    StepOptionKeys::SetFieldFromYaml(fields.Get(key), value, c, "gates." + key, gates);
   }
 }
 
-BatchSubject ParseSubject(const Context& c, const YAML::Node& s, std::set<std::string>& names) {
-  c.OnlyKeys(s, "subjects[]",
-             {"name", "mannequin", "mesh", "landmarks", "segment_args", "model", "stature"});
+const StepOptionKeys* KeysOf(const BatchStepKeys& keys, const std::string& step) {
+  const auto it = keys.find(step);
+  return it == keys.end() ? nullptr : &it->second;
+}
+
+// `gates` and the step blocks: what the planner passes to those steps.
+void ParseStepOptions(const Context& c, const YAML::Node& root, const BatchStepKeys& keys,
+                      BatchManifest& m) {
+  if (const auto g = root["gates"]) {
+    ReadGates(c, g, m.gates);
+  }
+  for (const std::string& step : kBatchStepBlocks) {
+    const YAML::Node block = root[step];
+    if (!block) continue;
+    // The planner passes animate's format and stride itself (the demo sets them too).
+    const StepBlock read =
+        ReadStepBlock(c, block, step, KeysOf(keys, step),
+                      step == cli::kAnimateCommand ? std::vector<std::string>{"format", "stride"}
+                                                   : std::vector<std::string>{});
+    m.step_flags[step] = read.flags;
+    if (!read.file.empty()) m.step_files[step] = read.file;
+    if (const auto format = read.values.find("format"); format != read.values.end())
+      m.animate_format = format->second;
+    if (const auto stride = read.values.find("stride"); stride != read.values.end())
+      m.animate_stride = std::stoi(stride->second);
+  }
+}
+
+BatchSubject ParseSubject(const Context& c, const YAML::Node& s, const BatchStepKeys& keys,
+                          std::set<std::string>& names) {
+  c.OnlyKeys(
+      s, "subjects[]",
+      {"name", "mannequin", "mesh", "landmarks", "segment", "segment_args", "model", "stature"});
   BatchSubject subject;
   if (!s["name"]) c.Fail(s, "subjects[].name", "missing");
   subject.name = c.Name(s["name"], "subjects[].name");
@@ -109,8 +160,17 @@ BatchSubject ParseSubject(const Context& c, const YAML::Node& s, std::set<std::s
   if (s["mannequin"]) subject.mannequin = c.PathOf(s["mannequin"], field + ".mannequin");
   if (s["mesh"]) subject.mesh = c.PathOf(s["mesh"], field + ".mesh");
   if (s["landmarks"]) subject.landmarks = c.PathOf(s["landmarks"], field + ".landmarks");
-  if (s["segment_args"])
-    subject.segment_args = c.Strings(s["segment_args"], field + ".segment_args");
+  // The segment block's keys, then segment_args (checked as its args).
+  const StepOptionKeys* segment_keys = KeysOf(keys, "segment");
+  StepBlock segment;
+  if (s["segment"]) segment = ReadStepBlock(c, s["segment"], field + ".segment", segment_keys);
+  subject.segment_flags = segment.flags;
+  if (s["segment_args"]) {
+    const std::string what = field + ".segment_args";
+    const auto args = c.Strings(s["segment_args"], what);
+    if (segment_keys) segment_keys->CheckArgs(c, s["segment_args"], what, args, segment.registered);
+    subject.segment_flags.insert(subject.segment_flags.end(), args.begin(), args.end());
+  }
   if (s["model"]) subject.model = c.PathOf(s["model"], field + ".model");
   if (s["stature"]) subject.stature = c.Number(s["stature"], field + ".stature");
   if (subject.mannequin.empty() == subject.mesh.empty()) {
@@ -143,8 +203,9 @@ void ParseMotionFile(const Context& c, const YAML::Node& mo, const std::string& 
   if (kinds != 1) c.Fail(mo, field, "expected exactly one of 'angles', 'mocap' or 'data'");
 }
 
-BatchMotion ParseMotion(const Context& c, const YAML::Node& mo, std::set<std::string>& names) {
-  c.OnlyKeys(mo, "motions[]", {"name", "angles", "mocap", "data", "map", "args"});
+BatchMotion ParseMotion(const Context& c, const YAML::Node& mo, const BatchStepKeys& keys,
+                        std::set<std::string>& names) {
+  c.OnlyKeys(mo, "motions[]", {"name", "angles", "mocap", "data", "map", "control_points", "args"});
   BatchMotion motion;
   if (!mo["name"]) c.Fail(mo, "motions[].name", "missing");
   motion.name = c.Name(mo["name"], "motions[].name");
@@ -160,53 +221,75 @@ BatchMotion ParseMotion(const Context& c, const YAML::Node& mo, std::set<std::st
   }
   if (motion.kind == MotionKind::kMocap && motion.map.empty())
     c.Fail(mo, field + ".map", "missing (a mocap motion needs a joint map)");
-  if (mo["args"]) motion.control_point_args = c.Strings(mo["args"], field + ".args");
+  // The control_points block's keys (mocap reading: units, rate_hz), then args (checked).
+  const StepOptionKeys* read_keys = KeysOf(keys, cli::kControlPointsCommand);
+  StepBlock read;
+  if (mo["control_points"]) {
+    if (motion.kind != MotionKind::kMocap)
+      c.Fail(mo["control_points"], field + ".control_points", "only for a mocap motion");
+    read = ReadStepBlock(c, mo["control_points"], field + ".control_points", read_keys);
+  }
+  motion.control_point_args = read.flags;
+  if (mo["args"]) {
+    const auto args = c.Strings(mo["args"], field + ".args");
+    if (read_keys) read_keys->CheckArgs(c, mo["args"], field + ".args", args, read.registered);
+    motion.control_point_args.insert(motion.control_point_args.end(), args.begin(), args.end());
+  }
   return motion;
 }
 
 }  // namespace
 
 BatchManifest ParseManifestNodes(const std::string& name, const std::string& text,
-                                 const std::string& base_dir);
+                                 const std::string& base_dir, const BatchStepKeys& keys);
 
 BatchManifest ParseManifest(const std::string& name, const std::string& text,
-                            const std::string& base_dir) {
+                            const std::string& base_dir, const BatchStepKeys& keys) {
   try {
-    return ParseManifestNodes(name, text, base_dir);
+    return ParseManifestNodes(name, text, base_dir, keys);
   } catch (const YAML::Exception& e) {
     throw Error(ErrorLocation{name, e.mark.line + 1, "yaml"}, e.msg);
   }
 }
 
 BatchManifest ParseManifestNodes(const std::string& name, const std::string& text,
-                                 const std::string& base_dir) {
+                                 const std::string& base_dir, const BatchStepKeys& keys) {
   const Context c(name, base_dir);
   const YAML::Node root = YAML::Load(text);
   if (!root.IsMap())
     throw Error(ErrorLocation{name, 1, "manifest"}, "expected a mapping at the top level");
-  c.OnlyKeys(root, "manifest",
-             {"output", "steps", "gates", "animate", "align", "retarget", "subjects", "motions"});
+  std::vector<std::string_view> top = {"output", "steps", "gates", "subjects", "motions"};
+  top.insert(top.end(), kBatchStepBlocks.begin(), kBatchStepBlocks.end());
+  c.Entries(root, "manifest", top);
   BatchManifest m;
   m.path = name;
   m.output = root["output"] ? c.PathOf(root["output"], "output")
                             : (fs::path(base_dir) / "batch-out").string();
   m.steps = ParseSteps(c, root);
-  ParseStepOptions(c, root, m);
+  ParseStepOptions(c, root, keys, m);
   if (!root["subjects"] || !root["subjects"].IsSequence() || root["subjects"].size() == 0) {
     c.Fail(root, "subjects", "expected a non-empty list of subjects");
   }
   std::set<std::string> names;  // "s:<subject>", "m:<motion>"
-  for (const auto& s : root["subjects"]) m.subjects.push_back(ParseSubject(c, s, names));
+  for (const auto& s : root["subjects"]) {
+    m.subjects.push_back(ParseSubject(c, s, keys, names));
+    const auto& calibrate = m.FlagsOf(cli::kCalibrateCommand);
+    if (m.subjects.back().stature &&
+        std::find(calibrate.begin(), calibrate.end(), cli::kStature) != calibrate.end()) {
+      c.Fail(s["stature"], "subjects." + m.subjects.back().name + ".stature",
+             "the calibrate block gives every subject's stature already");
+    }
+  }
   if (!root["motions"] || !root["motions"].IsSequence() || root["motions"].size() == 0) {
     c.Fail(root, "motions", "expected a non-empty list of motions");
   }
-  for (const auto& mo : root["motions"]) m.motions.push_back(ParseMotion(c, mo, names));
+  for (const auto& mo : root["motions"]) m.motions.push_back(ParseMotion(c, mo, keys, names));
   return m;
 }
 
-BatchManifest ReadManifestFile(const std::string& path) {
+BatchManifest ReadManifestFile(const std::string& path, const BatchStepKeys& keys) {
   const std::string base = fs::path(path).parent_path().string();
-  return ParseManifest(path, ReadTextFile(path), base.empty() ? "." : base);
+  return ParseManifest(path, ReadTextFile(path), base.empty() ? "." : base, keys);
 }
 
 }  // namespace mannequin

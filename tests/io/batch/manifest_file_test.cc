@@ -6,9 +6,22 @@
 #include <string>
 
 #include "core/error.h"
+#include "io/mesh/animation_export_fields.h"
+#include "retarget/option_fields.h"
 
 namespace mannequin {
 namespace {
+
+// animate's keys as the CLI's registrations give them (workflows/batch_steps.h binds every
+// step; this floor's tests read animate's alone).
+const BatchStepKeys& AnimateKeys() {
+  static const BatchStepKeys keys = [] {
+    BatchStepKeys k;
+    k["animate"].Add(AnimationExportOptionFields()).Add(AnimationOptionFields());
+    return k;
+  }();
+  return keys;
+}
 
 const char* kGood = R"(output: out
 steps: [animate, align, control-points]
@@ -23,7 +36,7 @@ motions:
 )";
 
 TEST(ManifestFile, ParsesEveryFieldAndResolvesRelativePaths) {
-  const BatchManifest m = ParseManifest("m.yaml", kGood, "/base");
+  const BatchManifest m = ParseManifest("m.yaml", kGood, "/base", AnimateKeys());
   EXPECT_EQ(m.output, "/base/out");
   EXPECT_EQ(m.steps,
             (std::vector<std::string>{"control-points", "align", "animate"}));  // fixed order
@@ -32,7 +45,7 @@ TEST(ManifestFile, ParsesEveryFieldAndResolvesRelativePaths) {
   EXPECT_DOUBLE_EQ(*m.gates.max_error, 0.02);
   EXPECT_EQ(m.animate_format, "obj");
   EXPECT_EQ(m.animate_stride, 2);
-  EXPECT_EQ(m.align_args, (std::vector<std::string>{"--loss", "huber"}));
+  EXPECT_EQ(m.FlagsOf("align"), (std::vector<std::string>{"--loss", "huber"}));
   ASSERT_EQ(m.subjects.size(), 1u);
   EXPECT_EQ(m.subjects[0].mannequin, "/base/fixtures/mannequin");
   EXPECT_EQ(m.subjects[0].model, "/base/dh/full_body.yaml");
@@ -56,7 +69,7 @@ motions:
 )",
                                         "/base");
   EXPECT_EQ(m.steps, (std::vector<std::string>{"segment", "retarget", "render"}));
-  EXPECT_EQ(m.retarget_args, (std::vector<std::string>{"--feet", "free"}));
+  EXPECT_EQ(m.FlagsOf("retarget"), (std::vector<std::string>{"--feet", "free"}));
 }
 
 // Each malformed manifest must fail with the file name, the 1-based line of the culprit and
@@ -72,7 +85,7 @@ class ManifestMalformed : public ::testing::TestWithParam<MalformedCase> {};
 TEST_P(ManifestMalformed, IsRejectedWithLineAndField) {
   const MalformedCase& c = GetParam();
   try {
-    ParseManifest("bad.yaml", c.text, "/base");
+    ParseManifest("bad.yaml", c.text, "/base", AnimateKeys());
     FAIL() << c.what << ": expected Error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos)
@@ -117,6 +130,10 @@ INSTANTIATE_TEST_SUITE_P(
                       "motions.a.map"},
         MalformedCase{"non-finite gate", "steps: [align]\ngates: {max_rms: .nan}\n",
                       "gates.max_rms"},
+        MalformedCase{"negative gate", "steps: [align]\ngates: {max_error: -0.01}\n",
+                      "bad.yaml:2: gates.max_error: a residual gate must be > 0"},
+        MalformedCase{"gate in millimetres", "steps: [align]\ngates: {max_rms: 10}\n",
+                      "probably meant in millimetres"},
         MalformedCase{"bad stride", "steps: [align]\nanimate: {stride: 0}\n", "animate.stride"},
         MalformedCase{"bad format", "steps: [align]\nanimate: {format: fbx}\n", "animate.format"},
         MalformedCase{"not yaml", "steps: [align\n", "bad.yaml:"},
@@ -128,6 +145,20 @@ INSTANTIATE_TEST_SUITE_P(
       }
       return name;
     });
+
+// Without a step's registrations its block takes `args` alone.
+TEST(ManifestFile, BlocksWithoutRegistrationsTakeArgsAlone) {
+  const char* text = R"(steps: [align]
+gates: {max_rms: 0.01, max_error: 0.02}
+align: {args: [--loss, huber]}
+subjects: [{name: s, mannequin: m}]
+motions: [{name: a, data: x.dat}]
+)";
+  const BatchManifest m = ParseManifest("m.yaml", text, "/base");
+  EXPECT_DOUBLE_EQ(*m.gates.max_rms, 0.01);
+  EXPECT_EQ(m.FlagsOf("align"), (std::vector<std::string>{"--loss", "huber"}));
+  EXPECT_THROW(ParseManifest("m.yaml", "steps: [align]\nalign: {loss: huber}\n", "/base"), Error);
+}
 
 TEST(ManifestFile, MissingFileNamesThePath) {
   try {
