@@ -28,7 +28,8 @@ const OptionRegistry<DhCalibrationSettings>& CalibrationSettingFields() {
         .Number(
             "stature_weight", "1/m", "Weight of the Winter stature priors",
             [](DhCalibrationSettings& s) -> double& { return s.stature_weight; },
-            CheckPositiveNumber);
+            CheckPositiveNumber)
+        .FileOnly();  // the model file's key; calibrate has no flag for it
     return r;
   }();
   return fields;
