@@ -54,6 +54,7 @@ struct SideTable {
     for (int v = 0; v < n; ++v) {
       Use* const first = uses.data() + bucket_start[v];
       Use* const last = uses.data() + bucket_start[v + 1];
+      if (last - first < 2) continue;  // nothing to order (and no pointer past an empty one)
       if (last - first > 16) {
         std::sort(first, last, before);
         continue;

@@ -519,6 +519,12 @@ Mesh MeshOf(const std::string& name, MappedText data, MeshReadReport* report) {
   } else {
     ParseBinary(name, data.text, header, layout, mesh, rep);
   }
+  // As OBJ: faces that named too few distinct vertices were dropped, and none may be left.
+  if (mesh.polygons.empty()) {
+    throw Error(
+        ErrorLocation{name, header.elements[layout.face_element].header_line, "element face"},
+        "no faces (empty mesh): every face names fewer than 3 distinct vertices");
+  }
   mesh.NumberNodesSequentially();
   return mesh;
 }

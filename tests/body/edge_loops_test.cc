@@ -141,6 +141,13 @@ TEST(EdgeLoops, TriangleStripIsOneRectangularLoop) {
   EXPECT_NEAR(result.loops[0].widths.min, 1.0, kExact);  // top node above each bottom node
 }
 
+// Nodes without a polygon (a reader's faces all dropped): no loop, and no pointer arithmetic
+// on the empty side table (found by fuzz_ply under UBSan).
+TEST(EdgeLoops, NodesWithoutPolygonsHaveNoLoops) {
+  const Mesh mesh = MakeMesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {});
+  EXPECT_TRUE(FindEdgeLoops(mesh).loops.empty());
+}
+
 TEST(EdgeLoops, QuadWithOneTriangle) {
   // Unit square plus the triangle (1,0) (2,0.5) (1,1). With s = sqrt(1.25) the loop has sides
   // 1, s, s, 1, 1: length 3 + 2s; sum L*m = (0.5 + 1.5s + 1.5s + 0.5, 0.25s + 0.75s + 1 + 0.5).

@@ -140,5 +140,21 @@ TEST(Ply, FoldsFacesNamingAVertexTwiceInARowAndSaysSo) {
   EXPECT_EQ(report.dropped_faces, 1);
 }
 
+// Faces that all fold to fewer than 3 distinct vertices leave no face: refused at the face
+// element as an empty mesh (OBJ refuses the same), never handed on as a mesh of bare nodes.
+TEST(Ply, RefusesAMeshWhoseFacesAllFoldAway) {
+  const std::string text =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
+      "property double z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n3 0 0 1\n";
+  try {
+    ParsePly("f.ply", text);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("f.ply:7: element face: no faces"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace mannequin
