@@ -45,6 +45,32 @@ inline Eigen::Vector3d Vec(const nlohmann::json& j) {
   return Eigen::Vector3d(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
 }
 
+// The loops of `mesh` whose centroid is `centroid` (files hold %16.8f coordinates: centroids
+// agree to ~1e-8): how many there are, and their nodes' coordinates.
+struct LoopsAtCentroid {
+  int count = 0;
+  std::set<std::array<double, 3>> nodes;
+};
+inline LoopsAtCentroid FindLoopsAtCentroid(const Mesh& mesh, const Eigen::Vector3d& centroid) {
+  LoopsAtCentroid found;
+  for (const EdgeLoop& loop : FindEdgeLoops(mesh).loops) {
+    if ((loop.centroid - centroid).norm() > 1e-6) continue;
+    ++found.count;
+    for (int v : loop.nodes)
+      found.nodes.insert({mesh.nodes[v].x(), mesh.nodes[v].y(), mesh.nodes[v].z()});
+  }
+  return found;
+}
+
+// Joint j's two loops at `centroid`: one in each of its segments (proximal, distal).
+inline std::array<LoopsAtCentroid, 2> JointLoops(const MannequinSegments& segments, int j,
+                                                 const Eigen::Vector3d& centroid) {
+  return {FindLoopsAtCentroid(segments[*SegmentIndex(kJoints[j].proximal_segment)].WorldMesh(),
+                              centroid),
+          FindLoopsAtCentroid(segments[*SegmentIndex(kJoints[j].distal_segment)].WorldMesh(),
+                              centroid)};
+}
+
 // Each joint edge: exactly one loop of each of its two segment files at the reported
 // centroid, with the same node coordinates on both.
 inline void ExpectSharedLoops(const std::string& dir, const nlohmann::json& report) {
@@ -53,24 +79,11 @@ inline void ExpectSharedLoops(const std::string& dir, const nlohmann::json& repo
     const nlohmann::json& joint = report["joints"][j];
     ASSERT_EQ(joint["name"], std::string(kJoints[j].name));
     EXPECT_TRUE(joint["closed"].get<bool>()) << kJoints[j].name;
-    const Eigen::Vector3d centroid = Vec(joint["centroid"]);
-    std::array<std::set<std::array<double, 3>>, 2> nodes;
-    int side = 0;
-    for (std::string_view name : {kJoints[j].proximal_segment, kJoints[j].distal_segment}) {
-      const Mesh mesh = segments[*SegmentIndex(name)].WorldMesh();
-      int matches = 0;
-      for (const EdgeLoop& loop : FindEdgeLoops(mesh).loops) {
-        // Files hold %16.8f coordinates: centroids agree to ~1e-8.
-        if ((loop.centroid - centroid).norm() > 1e-6) continue;
-        ++matches;
-        for (int v : loop.nodes)
-          nodes[side].insert({mesh.nodes[v].x(), mesh.nodes[v].y(), mesh.nodes[v].z()});
-      }
-      EXPECT_EQ(matches, 1) << kJoints[j].name << " on " << name;
-      ++side;
-    }
-    EXPECT_EQ(nodes[0], nodes[1]) << kJoints[j].name;
-    EXPECT_FALSE(nodes[0].empty()) << kJoints[j].name;
+    const auto loops = JointLoops(segments, j, Vec(joint["centroid"]));
+    EXPECT_EQ(loops[0].count, 1) << kJoints[j].name << " on " << kJoints[j].proximal_segment;
+    EXPECT_EQ(loops[1].count, 1) << kJoints[j].name << " on " << kJoints[j].distal_segment;
+    EXPECT_EQ(loops[0].nodes, loops[1].nodes) << kJoints[j].name;
+    EXPECT_FALSE(loops[0].nodes.empty()) << kJoints[j].name;
   }
 }
 

@@ -32,6 +32,7 @@
 #include "io/mesh/obj.h"
 #include "io/mesh/ply.h"
 #include "io/text_reader.h"
+#include "tests/app/segment_checks.h"
 #include "tests/support/test_support.h"
 
 namespace mannequin::testing {
@@ -943,21 +944,9 @@ namespace {
 // node for node (what ExpectSharedLoops asserts, as a verdict).
 bool LoopsShared(const MannequinSegments& segments, const ScanJoints& scan) {
   for (int j = 0; j < kJointCount; ++j) {
-    std::array<std::set<std::array<double, 3>>, 2> nodes;
-    int side = 0;
-    for (std::string_view name : {kJoints[j].proximal_segment, kJoints[j].distal_segment}) {
-      const Mesh mesh = segments[*SegmentIndex(name)].WorldMesh();
-      int matches = 0;
-      for (const EdgeLoop& loop : FindEdgeLoops(mesh).loops) {
-        if ((loop.centroid - scan.centroid[j]).norm() > 1e-6) continue;
-        ++matches;
-        for (int v : loop.nodes)
-          nodes[side].insert({mesh.nodes[v].x(), mesh.nodes[v].y(), mesh.nodes[v].z()});
-      }
-      if (matches != 1) return false;
-      ++side;
-    }
-    if (nodes[0] != nodes[1] || nodes[0].empty()) return false;
+    const auto loops = JointLoops(segments, j, scan.centroid[j]);
+    if (loops[0].count != 1 || loops[1].count != 1) return false;
+    if (loops[0].nodes != loops[1].nodes || loops[0].nodes.empty()) return false;
   }
   return true;
 }
