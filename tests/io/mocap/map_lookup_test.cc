@@ -63,7 +63,11 @@ TEST(MapLookup, BareNameBesideAFolderOfThatNameIsTheShippedMap) {
 }
 
 TEST(MapLookup, EveryShippedNameIsInDataMaps) {
-  const std::vector<std::string> dirs = {std::string(MANNEQUIN_SOURCE_DIR) + "/data/maps"};
+  // A path, not `std::string(...) + "..."`: the string moved out of that sum's temporary made
+  // GCC 12 warn falsely (-Warray-bounds, a memcpy past the short-string buffer) where the
+  // tests' precompiled header changes the inlining, in CI's build only.
+  const fs::path maps = fs::path(MANNEQUIN_SOURCE_DIR) / "data" / "maps";
+  const std::vector<std::string> dirs = {maps.string()};
   for (const NamedMap& map : NamedMaps()) {
     EXPECT_EQ(fs::path(ResolveMapPath(map.name, dirs)).filename(), map.file) << map.name;
   }
