@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -26,6 +27,17 @@ std::string Quote(std::string_view token) {
   for (char c : token.substr(0, 40)) out += (static_cast<unsigned char>(c) < 32 ? '?' : c);
   if (token.size() > 40) out += "...";
   return out + "'";
+}
+
+// Refuses a file larger than kMaxTextFileBytes, before reading any of it.
+void CheckTextFileSize(const std::string& path, std::uint64_t size) {
+  if (size <= kMaxTextFileBytes) return;
+  char gigabytes[32];
+  std::snprintf(gigabytes, sizeof gigabytes, "%.1f", static_cast<double>(size) / (1 << 30));
+  throw Error(ErrorLocation{path, 0, ""},
+              "is " + std::string(gigabytes) + " GB, larger than " +
+                  std::to_string(kMaxTextFileGigabytes) +
+                  " GB, the largest text file read (it is held in memory whole)");
 }
 
 }  // namespace
@@ -96,6 +108,7 @@ std::string ReadTextFile(const std::string& path) {
     if (in.bad()) throw Error(ErrorLocation{path, 0, ""}, "read error");
     return buffer.str();
   }
+  CheckTextFileSize(path, static_cast<std::uint64_t>(size));
   std::string text(static_cast<std::size_t>(size), '\0');
   in.read(text.data(), size);
   if (in.gcount() != size || in.bad()) throw Error(ErrorLocation{path, 0, ""}, "read error");
@@ -181,6 +194,10 @@ MappedText MapTextFile(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   struct stat st {};
   const bool mappable = fd >= 0 && ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0;
+  if (mappable && static_cast<std::uint64_t>(st.st_size) > kMaxTextFileBytes) {
+    ::close(fd);
+    CheckTextFileSize(path, static_cast<std::uint64_t>(st.st_size));
+  }
   const auto size = static_cast<std::size_t>(st.st_size);
   std::optional<MappedText> read = mappable ? ReadIntoHugePages(fd, size) : std::nullopt;
   void* address = mappable && !read

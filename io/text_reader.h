@@ -2,6 +2,7 @@
 // records through a TextReader and reports problems as Error{file, line, field}.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -65,12 +66,21 @@ class TextReader {
   int line_number_ = 0;
 };
 
-// The whole content of a file; throws Error naming the path when it cannot be read.
+// The largest file ReadTextFile and MapTextFile read, in GB (2^30 bytes): the whole text is
+// held in memory (a copy, or a mapping whose pages are all read in), so a larger file (a wrong
+// path, a disk image) is refused, naming it, before any of it is read. The largest scans are a
+// few hundred MB of text.
+inline constexpr std::uint64_t kMaxTextFileGigabytes = 4;
+inline constexpr std::uint64_t kMaxTextFileBytes = kMaxTextFileGigabytes << 30;
+
+// The whole content of a file; throws Error naming the path when it cannot be read or is
+// larger than kMaxTextFileBytes.
 std::string ReadTextFile(const std::string& path);
 
 // A file's content, no zero-filled buffer, no fault per 4 kB: >= 2 MB read into transparent huge
 // pages where the kernel gives them, else mapped read-only with its pages mapped in advance; a
-// pipe or /proc file is read. The text lives as long as the owner. Throws as ReadTextFile.
+// pipe or /proc file is read. The text lives as long as the owner. Throws as ReadTextFile
+// (a file larger than kMaxTextFileBytes too).
 MappedText MapTextFile(const std::string& path);
 // A string as MappedText (the owner holds it), for parsers that take either.
 MappedText OwnedText(std::string text);

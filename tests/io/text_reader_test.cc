@@ -89,5 +89,26 @@ TEST(MapTextFile, ErrorsNameThePath) {
   }
 }
 
+// A file larger than kMaxTextFileBytes is refused by its size, before any of it is read: a
+// sparse file of one byte more (no data on the disk, nothing read into memory).
+TEST(MapTextFile, RefusesAFileLargerThanTheLimitNamingIt) {
+  const std::string path = testing::TempDir("text_reader") + "/huge.obj";
+  std::ofstream(path, std::ios::binary) << "v 0 0 0\n";
+  std::filesystem::resize_file(path, kMaxTextFileBytes + 1);
+  const std::string limit = "larger than " + std::to_string(kMaxTextFileGigabytes) + " GB";
+  for (const auto& read : {+[](const std::string& p) { MapTextFile(p); },
+                           +[](const std::string& p) { ReadTextFile(p); },
+                           +[](const std::string& p) { TextReader::FromFile(p); }}) {
+    try {
+      read(path);
+      ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(limit), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace mannequin
