@@ -1,1 +1,2 @@
-mannequin_library(calib DEPS mannequin::body mannequin::kinematics Ceres::ceres)
+add_subdirectory(options)
+mannequin_library(calib DEPS mannequin::calib_options mannequin::body mannequin::kinematics Ceres::ceres)

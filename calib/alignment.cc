@@ -851,52 +851,6 @@ void ReportOffsetsAndFeet(const Geometry& geo, const Parameters& p, const AlignO
 
 }  // namespace
 
-void AlignOptions::Check() const {
-  auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
-  for (int j = 0; j < kJointCount; ++j) {
-    if (!std::isfinite(joint_weight[j]) || joint_weight[j] < 0.0) {
-      throw Error("align options: weight of joint '" + std::string(kJoints[j].name) +
-                  "' must be a finite number >= 0");
-    }
-  }
-  if (!positive(target_sigma)) throw Error("align options: target_sigma must be > 0 (m)");
-  for (int k = 0; k < kModelOffsetCount; ++k) {
-    if (!IsValidOffsetPrior(ModelOffsetPrior(*this, k))) {
-      throw Error("align options: offset prior of '" +
-                  std::string(kJoints[kModelOffsetJoints[k]].name) +
-                  "' needs a finite mean and sigmas > 0 (m)");
-    }
-  }
-  if (!std::isfinite(twist_weight) || twist_weight < 0.0 || !std::isfinite(torso_twist_weight) ||
-      torso_twist_weight < 0.0) {
-    throw Error("align options: twist weights must be finite and >= 0 (m/rad)");
-  }
-  if (!positive(scale_sigma) || !positive(across_scale_sigma)) {
-    throw Error("align options: scale_sigma and across_scale_sigma must be > 0");
-  }
-  if (floor_height && !std::isfinite(*floor_height)) {
-    throw Error("align options: floor_height must be finite (m)");
-  }
-  if (!std::isfinite(floor_weight) || floor_weight < 0.0) {
-    throw Error("align options: floor_weight must be finite and >= 0");
-  }
-  if (!positive(foot_height_sigma)) throw Error("align options: foot_height_sigma must be > 0");
-  loss.Check("align");
-  solver.Check("align");
-  // A signed permutation: every entry 0 or +-1, orthogonal, right-handed.
-  const bool entries_ok =
-      ((body_from_scan.array() == 0.0) || (body_from_scan.array().abs() == 1.0)).all();
-  if (!entries_ok || !(body_from_scan.transpose() * body_from_scan).isIdentity(1e-12) ||
-      body_from_scan.determinant() < 0.0) {
-    throw Error(
-        "align options: axes must map front, lateral (left) and up onto distinct scan axes "
-        "(x, y, z, -x, -y, -z) forming a right-handed frame");
-  }
-  if (!std::isfinite(rank_tolerance) || !(rank_tolerance > 0.0) || rank_tolerance >= 1.0) {
-    throw Error("align options: rank_tolerance must be in (0, 1)");
-  }
-}
-
 JointTargets JointTargetsFromSeries(const ControlPointSeries& series, int step) {
   if (series.point_count < kJointCount) {
     throw Error("targets: need at least " + std::to_string(kJointCount) +

@@ -3,41 +3,7 @@
 #include <ceres/autodiff_cost_function.h>
 #include <ceres/loss_function.h>
 
-#include <cmath>
-#include <utility>
-
-#include "core/error.h"
-
 namespace mannequin {
-namespace {
-
-constexpr std::array<std::pair<RobustLoss, std::string_view>, 3> kRobustLossNames = {{
-    {RobustLoss::kNone, "none"},
-    {RobustLoss::kHuber, "huber"},
-    {RobustLoss::kCauchy, "cauchy"},
-}};
-
-}  // namespace
-
-std::optional<RobustLoss> RobustLossFromName(std::string_view name) {
-  for (const auto& [loss, loss_name] : kRobustLossNames) {
-    if (loss_name == name) return loss;
-  }
-  return std::nullopt;
-}
-
-std::string_view RobustLossName(RobustLoss loss) {
-  for (const auto& [kind, name] : kRobustLossNames) {
-    if (kind == loss) return name;
-  }
-  return "none";
-}
-
-void LossOptions::Check(const std::string& what) const {
-  if (!std::isfinite(scale) || !(scale > 0.0)) {
-    throw Error(what + " options: loss_scale must be > 0 (m)");
-  }
-}
 
 ceres::LossFunction* MakeRobustLoss(const LossOptions& loss) {
   switch (loss.kind) {
@@ -49,10 +15,6 @@ ceres::LossFunction* MakeRobustLoss(const LossOptions& loss) {
       return new ceres::CauchyLoss(loss.scale);
   }
   return nullptr;
-}
-
-bool IsValidOffsetPrior(const OffsetPrior& prior) {
-  return prior.mean.allFinite() && prior.sigma.allFinite() && (prior.sigma.array() > 0.0).all();
 }
 
 ceres::CostFunction* OffsetPriorCost::Create(const OffsetPrior& prior, double target_sigma,

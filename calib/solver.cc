@@ -3,7 +3,6 @@
 #include <ceres/ceres.h>
 
 #include <chrono>
-#include <cmath>
 
 #include "core/error.h"
 
@@ -41,15 +40,6 @@ SolveSummary SummaryOf(const ceres::Solver::Summary& summary, double time_s) {
 }
 
 }  // namespace
-
-void SolverOptions::Check(const std::string& what) const {
-  if (max_iterations < 1) throw Error(what + " options: max_iterations must be >= 1");
-  auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
-  if (!positive(function_tolerance) || !positive(parameter_tolerance) ||
-      !positive(gradient_tolerance)) {
-    throw Error(what + " options: solver tolerances must be > 0");
-  }
-}
 
 SolveSummary Solve(ceres::Problem& problem, const SolverOptions& options, const std::string& what) {
   ceres::Solver::Summary summary;

@@ -21,4 +21,7 @@ if(MANNEQUIN_PYTHON3)
   add_test(NAME UnityBuild.FileLocalNamesDiffer
     COMMAND ${MANNEQUIN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/unity_collisions.py
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # Includes and links run down the floors (CONTRIBUTING.md); io/ links no Ceres (calib).
+  add_test(NAME Floors.IncludesAndLinksRunDown
+    COMMAND ${MANNEQUIN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_floors.py)
 endif()
