@@ -111,11 +111,26 @@ double DistanceGrid::Distance(const Vector3d& p) const {
   const int bx = cell[0] / kCells, by = cell[1] / kCells, bz = cell[2] / kCells;
   const Nodes v = Block(bx, by, bz);
   const int i = cell[0] % kCells, j = cell[1] % kCells, k = cell[2] % kCells;
-  auto at = [&](int di, int dj, int dk) {
-    return static_cast<double>(NodeValue(v, bx, by, bz, i + di, j + dj, k + dk));
-  };
-  const double c000 = at(0, 0, 0), c001 = at(0, 0, 1), c010 = at(0, 1, 0), c011 = at(0, 1, 1);
-  const double c100 = at(1, 0, 0), c101 = at(1, 0, 1), c110 = at(1, 1, 0), c111 = at(1, 1, 1);
+  // The cell's 8 nodes as stored (relaxed loads); those not measured yet (NaN) through NodeValue.
+  // Most lookups fall in cells already measured: one pass over 8 floats, no call.
+  constexpr int kDi = kNodes * kNodes, kDj = kNodes;
+  const int base = (i * kNodes + j) * kNodes + k;
+  constexpr int kOffset[8] = {0, 1, kDj, kDj + 1, kDi, kDi + 1, kDi + kDj, kDi + kDj + 1};
+  double c[8];
+  bool measured = true;
+  for (int n = 0; n < 8; ++n) {
+    const float value = v->values[base + kOffset[n]].load(std::memory_order_relaxed);
+    measured &= !std::isnan(value);
+    c[n] = value;
+  }
+  if (!measured) {
+    for (int n = 0; n < 8; ++n) {
+      if (std::isnan(c[n]))
+        c[n] = NodeValue(v, bx, by, bz, i + (n >> 2), j + ((n >> 1) & 1), k + (n & 1));
+    }
+  }
+  const double c000 = c[0], c001 = c[1], c010 = c[2], c011 = c[3];
+  const double c100 = c[4], c101 = c[5], c110 = c[6], c111 = c[7];
   // An infinite node (beyond max_distance) makes the sum infinite or NaN: either way not within.
   const double x = frac[0], y = frac[1], z = frac[2];
   const double c00 = c000 + z * (c001 - c000), c01 = c010 + z * (c011 - c010);

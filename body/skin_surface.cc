@@ -47,16 +47,17 @@ double SolidAngle(const Vector3d& p, const Triangle& t) {
   return 2.0 * std::atan2(numerator, denominator);
 }
 
-// Moller-Trumbore: where origin + t d = f0 + u e1 + v e2 with t in [0, t_max], if it does.
-inline __attribute__((always_inline)) bool CrossFace(const Triangle& f, const Vector3d& origin,
+// Moller-Trumbore: where origin + t d = f0 + u e1 + v e2 with t in [0, t_max], if it does
+// (e1 = f1 - f0, e2 = f2 - f0, given: SurfaceIndex keeps them per face, the same values).
+inline __attribute__((always_inline)) bool CrossFace(const Vector3d& f0, const Vector3d& e1,
+                                                     const Vector3d& e2, const Vector3d& origin,
                                                      const Vector3d& direction, double t_max,
                                                      int orientation, SurfaceCrossing& crossing) {
-  const Vector3d e1 = f[1] - f[0], e2 = f[2] - f[0];
   const Vector3d h = direction.cross(e2);
   const double det = e1.dot(h);
   if (std::abs(det) < 1e-300) return false;  // parallel to the face
   const double inv = 1.0 / det;
-  const Vector3d s = origin - f[0];
+  const Vector3d s = origin - f0;
   const double u = inv * s.dot(h);
   if (u < 0.0 || u > 1.0) return false;
   const Vector3d q = s.cross(e1);
@@ -68,6 +69,11 @@ inline __attribute__((always_inline)) bool CrossFace(const Triangle& f, const Ve
   // outward-wound faces).
   crossing = {t, (det > 0.0) == (orientation > 0)};
   return true;
+}
+inline __attribute__((always_inline)) bool CrossFace(const Triangle& f, const Vector3d& origin,
+                                                     const Vector3d& direction, double t_max,
+                                                     int orientation, SurfaceCrossing& crossing) {
+  return CrossFace(f[0], f[1] - f[0], f[2] - f[0], origin, direction, t_max, orientation, crossing);
 }
 
 void SortByT(std::vector<SurfaceCrossing>& crossings) {
@@ -210,10 +216,12 @@ SurfaceIndex::SurfaceIndex(const ClosedSkin& solid, bool with_winding)
   for (int k : index_) ordered.push_back(faces_[k]);
   faces_ = std::move(ordered);
   planes_.reserve(faces_.size());
+  edges_.reserve(faces_.size());
   spheres_.reserve(faces_.size());
   for (const Triangle& t : faces_) {
     const Vector3d e1 = t[1] - t[0], e2 = t[2] - t[0];
-    planes_.push_back({e1.cross(e2), e1.norm() * e2.norm()});
+    planes_.push_back({t[0], e1.cross(e2), e1.norm() * e2.norm()});
+    edges_.push_back({e1, e2});
     const Vector3d centre = (t[0] + t[1] + t[2]) / 3.0;
     double radius = 0.0;
     for (const Vector3d& q : t) radius = std::max(radius, (q - centre).norm());
@@ -229,13 +237,16 @@ SurfaceIndex::SurfaceIndex(const ClosedSkin& solid, bool with_winding)
 // beyond kMargin times that bound on one side: the plane, so the face, is not crossed in
 // [0, t_max], and CrossFace would not find it either. kMargin leaves six orders of magnitude
 // above the rounding (~1e-15); L1 norms bound the Euclidean ones.
-bool SurfaceIndex::FacePlane::Misses(const Vector3d& s, const Vector3d& direction, double t_max,
-                                     double reach) const {
+inline __attribute__((always_inline)) bool SurfaceIndex::FacePlane::Misses(
+    const Vector3d& origin, const Vector3d& direction, double t_max, double reach) const {
   constexpr double kMargin = 1e-9;
+  const Vector3d s = origin - corner;
   const double a = normal.dot(s);
   const double a_end = a + t_max * normal.dot(direction);
   const double margin = kMargin * edge_scale * (s.cwiseAbs().sum() + reach);
-  return (a > margin && a_end > margin) || (a < -margin && a_end < -margin);
+  // The same comparisons as (a > margin && a_end > margin) || (a < -margin && a_end < -margin),
+  // evaluated without branches (a face missed or not is a coin toss the predictor loses).
+  return ((a > margin) & (a_end > margin)) | ((a < -margin) & (a_end < -margin));
 }
 
 // Children come after their parent (Build numbers a node before its children), so one pass from
@@ -522,6 +533,29 @@ inline __attribute__((always_inline)) bool SegmentReaches(const Vector3d& origin
   return true;
 }
 
+// SegmentReaches for a segment whose inverse direction is finite on every axis (no axis
+// parallel to the slabs): the same slab bounds (a, b are finite or infinite, never NaN, so
+// min/max order them as the swap does), the same answer, without a branch per axis. `first`
+// only grows and `last` only shrinks, so testing them once at the end decides as the early exits.
+inline __attribute__((always_inline)) bool FiniteSegmentReaches(const Vector3d& origin,
+                                                                const Vector3d& inverse,
+                                                                double t_max, const Vector3d& lo,
+                                                                const Vector3d& hi) {
+  double first = 0.0, last = t_max;
+  for (int i = 0; i < 3; ++i) {
+    const double a = (lo[i] - origin[i]) * inverse[i];
+    const double b = (hi[i] - origin[i]) * inverse[i];
+    first = std::max(first, std::min(a, b));
+    last = std::min(last, std::max(a, b));
+  }
+  return first <= last;
+}
+
+// Whether FiniteSegmentReaches applies to a segment with this inverse direction.
+inline bool AllFinite(const Vector3d& inverse) {
+  return std::isfinite(inverse[0]) && std::isfinite(inverse[1]) && std::isfinite(inverse[2]);
+}
+
 // The crossings found (face index in the solid, crossing) in the order RayCrossings gives them:
 // the faces' own order first, so that sorting by t treats ties as it does there.
 void SortedCrossings(std::vector<std::pair<int, SurfaceCrossing>>& found,
@@ -539,6 +573,7 @@ void SurfaceIndex::Crossings(const Vector3d& origin, const Vector3d& direction, 
                              std::vector<SurfaceCrossing>& crossings) const {
   const Vector3d inverse = direction.cwiseInverse();
   const double reach = t_max * direction.cwiseAbs().sum();  // FacePlane::Misses' margin term
+  const bool finite = AllFinite(inverse);
   thread_local std::vector<std::pair<int, SurfaceCrossing>> found;  // face index, crossing
   found.clear();
   if (!nodes_.empty()) {
@@ -547,7 +582,9 @@ void SurfaceIndex::Crossings(const Vector3d& origin, const Vector3d& direction, 
     stack[top++] = 0;
     while (top > 0) {
       const Node& node = nodes_[stack[--top]];
-      if (!SegmentReaches(origin, direction, inverse, t_max, node.box.min(), node.box.max()))
+      if (finite
+              ? !FiniteSegmentReaches(origin, inverse, t_max, node.box.min(), node.box.max())
+              : !SegmentReaches(origin, direction, inverse, t_max, node.box.min(), node.box.max()))
         continue;
       if (node.left >= 0) {
         stack[top++] = node.left;
@@ -555,9 +592,10 @@ void SurfaceIndex::Crossings(const Vector3d& origin, const Vector3d& direction, 
         continue;
       }
       for (int k = node.begin; k < node.end; ++k) {
-        if (planes_[k].Misses(origin - faces_[k][0], direction, t_max, reach)) continue;
+        if (planes_[k].Misses(origin, direction, t_max, reach)) continue;
         SurfaceCrossing x;
-        if (CrossFace(faces_[k], origin, direction, t_max, orientation_, x))
+        if (CrossFace(planes_[k].corner, edges_[k].e1, edges_[k].e2, origin, direction, t_max,
+                      orientation_, x))
           found.push_back({index_[k], x});
       }
     }
@@ -571,14 +609,16 @@ void SurfaceIndex::FacesNearSegment(const Vector3d& origin, const Vector3d& dire
   if (nodes_.empty()) return;
   const Vector3d inverse = direction.cwiseInverse();
   const Vector3d grow = Vector3d::Constant(radius);
+  const bool finite = AllFinite(inverse);
   const double length2 = direction.squaredNorm();
   int stack[64];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const Node& node = nodes_[stack[--top]];
-    if (!SegmentReaches(origin, direction, inverse, t_max, node.box.min() - grow,
-                        node.box.max() + grow))
+    const Vector3d lo = node.box.min() - grow, hi = node.box.max() + grow;
+    if (finite ? !FiniteSegmentReaches(origin, inverse, t_max, lo, hi)
+               : !SegmentReaches(origin, direction, inverse, t_max, lo, hi))
       continue;
     if (node.left >= 0) {
       stack[top++] = node.right;
@@ -603,9 +643,10 @@ void SurfaceIndex::CrossingsOfFaces(const Vector3d& origin, const Vector3d& dire
   thread_local std::vector<std::pair<int, SurfaceCrossing>> found;
   found.clear();
   for (int k : faces) {
-    if (planes_[k].Misses(origin - faces_[k][0], direction, t_max, reach)) continue;
+    if (planes_[k].Misses(origin, direction, t_max, reach)) continue;
     SurfaceCrossing x;
-    if (CrossFace(faces_[k], origin, direction, t_max, orientation_, x))
+    if (CrossFace(planes_[k].corner, edges_[k].e1, edges_[k].e2, origin, direction, t_max,
+                  orientation_, x))
       found.push_back({index_[k], x});
   }
   SortedCrossings(found, crossings);

@@ -143,14 +143,22 @@ class SurfaceIndex {
     double far2 = 0.0;  // (kFarRatio r)^2: p is far when |x - p|^2 exceeds it
   };
   // A face's plane, for a cheap test that a segment cannot cross the face (Crossings skips it
-  // only where CrossFace would find no crossing either; see Misses).
+  // only where CrossFace would find no crossing either; see Misses), with the face's first
+  // corner, so that the test reads one record per face.
   struct FacePlane {
+    Eigen::Vector3d corner;   // f0, the face's first corner
     Eigen::Vector3d normal;   // e1 x e2 (unnormalised), e1 = b - a, e2 = c - a
     double edge_scale = 0.0;  // |e1| |e2|, the scale of CrossFace's rounding
     // Whether the segment origin + [0, t_max] direction stays on one side of the plane by far more
-    // than rounding; s = origin - a, reach = t_max |direction|_1.
-    bool Misses(const Eigen::Vector3d& s, const Eigen::Vector3d& direction, double t_max,
+    // than rounding; reach = t_max |direction|_1. Branch-free: the leaves test their faces in a
+    // row.
+    bool Misses(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_max,
                 double reach) const;
+  };
+  // A face's edges from its first corner (e1 = b - a, e2 = c - a, as CrossFace computes them):
+  // the crossing test of the faces a segment does not provably miss.
+  struct FaceEdges {
+    Eigen::Vector3d e1, e2;
   };
   int Build(int begin, int end);
   void BuildDipoles();
@@ -158,6 +166,7 @@ class SurfaceIndex {
   std::vector<std::array<Eigen::Vector3d, 3>> faces_;  // in leaf order
   std::vector<int> index_;                             // faces_[k] is face index_[k] of the solid
   std::vector<FacePlane> planes_;                      // planes_[k] of faces_[k]
+  std::vector<FaceEdges> edges_;                       // edges_[k] of faces_[k]
   // Bounding sphere of faces_[k]: its corners' mean and their largest distance from it.
   struct FaceSphere {
     Eigen::Vector3d centre;

@@ -147,6 +147,38 @@ TEST(SkinSurface, IndexAnswersAsTheBruteForceQueries) {
       SurfaceIndex(ClosedSkin{}).Crossings(Vector3d::Zero(), Vector3d::UnitX(), 1.0).empty());
 }
 
+// The index's shortcuts (the slab test without branches, the faces' planes) keep the brute
+// force's crossings on the hardest rays: segments from one skin corner to another (through
+// corners and along shared edges), short ones near the skin (a patch walk's cast), and
+// directions with a component of zero or so small that its inverse is infinite.
+TEST(SkinSurface, IndexCrossesAsTheBruteForceThroughCornersAndEdges) {
+  const SyntheticMannequin body = GenerateSyntheticMannequin();
+  const ClosedSkin solid = CloseSkin(body.segments[*SegmentIndex("torso")].WorldMesh());
+  const SurfaceIndex index(solid, false);
+  std::mt19937 random(29);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto corner = [&] { return solid.skin[random() % solid.skin.size()][random() % 3]; };
+  std::vector<SurfaceCrossing> a;
+  int crossings = 0;
+  for (int q = 0; q < 1500; ++q) {
+    Vector3d p = corner(), d = corner() - p;
+    if (q % 3 == 1) d = 0.074 * Vector3d(unit(random), unit(random), unit(random)).normalized();
+    if (q % 3 == 2) p += 0.004 * Vector3d(unit(random), unit(random), unit(random));
+    if (q % 5 == 0) d[q % 3] = 0.0;
+    if (q % 7 == 0) d[(q + 1) % 3] = 1e-310;  // denormal: 1 / d is infinite
+    const double t_max = q % 2 == 0 ? 1.0 : 0.7;
+    index.Crossings(p, d, t_max, a);
+    const std::vector<SurfaceCrossing> b = RayCrossings(solid, p, d, t_max);
+    ASSERT_EQ(a.size(), b.size()) << q;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(a[k].t, b[k].t) << q;
+      EXPECT_EQ(a[k].entering, b[k].entering) << q;
+    }
+    crossings += static_cast<int>(a.size());
+  }
+  EXPECT_GT(crossings, 500);
+}
+
 // The faces near a box (FacesNear) answer every distance within reach from that box as the
 // whole index does, bit for bit: boxes of 16 mm (a distance grid's block) all over the fixture's
 // torso, 20 points in each, searched within 7.5 mm (the patch walks' grid reach).
