@@ -199,13 +199,17 @@ double DistanceToSurface(const ClosedSkin& solid, const Vector3d& p, bool with_c
 
 namespace {
 constexpr int kLeafFaces = 8;
+// Without the winding expansions: the walks of bench/skin_kernels_bench.cc (segments near the
+// torso, CPU) took 575-605 us at 8, 516-529 at 4, 485-487 at 2.
+constexpr int kLeafFacesWithoutWinding = 2;
 // Box padding, m: far above the rounding of a face's closest point or of a crossing's position
 // (~1e-16 m), so a box never leaves out a face a query would find.
 constexpr double kBoxPad = 1e-7;
 }  // namespace
 
 SurfaceIndex::SurfaceIndex(const ClosedSkin& solid, bool with_winding)
-    : orientation_(solid.orientation) {
+    : orientation_(solid.orientation),
+      leaf_faces_(with_winding ? kLeafFaces : kLeafFacesWithoutWinding) {
   faces_ = solid.skin;
   faces_.insert(faces_.end(), solid.caps.begin(), solid.caps.end());
   index_.resize(faces_.size());
@@ -349,7 +353,7 @@ int SurfaceIndex::Build(int begin, int end) {
   nodes_[id].box = box;
   nodes_[id].begin = begin;
   nodes_[id].end = end;
-  if (end - begin <= kLeafFaces) return id;
+  if (end - begin <= leaf_faces_) return id;
   int axis = 0;
   box.sizes().maxCoeff(&axis);
   const int middle = begin + (end - begin) / 2;

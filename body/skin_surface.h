@@ -175,6 +175,10 @@ class SurfaceIndex {
   std::vector<FaceSphere> spheres_;
   std::vector<Node> nodes_;
   int orientation_ = 1;
+  // Faces per leaf at most: kLeafFaces in the .cc with the winding expansions (their boxes are
+  // the expansions' clusters), fewer without (the crossings' and distances' walks then test
+  // fewer faces per box; the answers do not depend on the tree).
+  int leaf_faces_ = 8;
 };
 
 // Index into solid.loops of the loop whose centroid is nearest `point`, -1 when none.
