@@ -497,9 +497,13 @@ double SurfaceIndex::DistanceWithinFaces(const Vector3d& p, double within,
   };
   // The hinted face first (the nearest of a nearby point): the bound it sets prunes the others.
   // The minimum over the faces, and so the answer, is the same in any order.
+  // (The hinted face is not measured twice: its distance is in the minimum already.)
   const int count = static_cast<int>(faces.size());
-  if (nearest != nullptr && *nearest >= 0 && *nearest < count) visit(*nearest);
-  for (int i = 0; i < count; ++i) visit(i);
+  const int hinted = nearest != nullptr && *nearest >= 0 && *nearest < count ? *nearest : -1;
+  if (hinted >= 0) visit(hinted);
+  for (int i = 0; i < count; ++i) {
+    if (i != hinted) visit(i);
+  }
   if (nearest != nullptr && at >= 0) *nearest = at;
   return found ? std::sqrt(best) : infinity;
 }
