@@ -109,7 +109,10 @@ double DistanceGrid::Distance(const Vector3d& p) const {
     frac[a] = q[a] - cell[a];
   }
   const int bx = cell[0] / kCells, by = cell[1] / kCells, bz = cell[2] / kCells;
-  const Nodes v = Block(bx, by, bz);
+  // The block as made (Block's first load, without its call), else made now.
+  Nodes v = block_[(static_cast<std::size_t>(bx) * blocks_.y() + by) * blocks_.z() + bz].load(
+      std::memory_order_acquire);
+  if (v == nullptr) v = Block(bx, by, bz);
   const int i = cell[0] % kCells, j = cell[1] % kCells, k = cell[2] % kCells;
   // The cell's 8 nodes as stored (relaxed loads); those not measured yet (NaN) through NodeValue.
   // Most lookups fall in cells already measured: one pass over 8 floats, no call.
