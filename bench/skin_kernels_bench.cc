@@ -1,13 +1,13 @@
 // The inner kernels of the patch fit (issue 27), on the synthetic fixture's torso with queries
 // shaped as the fit asks them (body/patches.cc):
 // - the walks' neighbour crossings: segments of 74 mm (the mean cast of MakeHuman x CMU 131_01)
-//   from points within 5 mm of the skin, by the index walk (SurfaceIndex::Crossings) and over
-//   the faces near a segment 5 mm away (FacesNearSegment once, CrossingsOfFaces), as a chunk of
-//   8 frames asks them;
-// - the grid's node measures: a fresh DistanceGrid (the fit's spacing and reach) asked 1000
-//   points within 3.75 mm of the skin, so that every node it reads is measured
-//   (FacesNear + DistanceWithinFaces), vs the same points asked SurfaceIndex::DistanceWithin;
-//   and the same points asked again once their nodes are measured (the walks' lookups).
+//   from 1000 points outside the torso within 3.75 mm of a skin face's centroid, by the index
+//   walk (SurfaceIndex::Crossings) and over the faces near a segment 5 mm away
+//   (FacesNearSegment once, CrossingsOfFaces), as a chunk of 8 frames asks them;
+// - the grid's node measures: a fresh DistanceGrid (the fit's spacing and reach) asked the same
+//   points, so that every node it reads is measured (FacesNear + DistanceWithinFaces), vs the
+//   same points asked SurfaceIndex::DistanceWithin; and the same points asked again once their
+//   nodes are measured (the walks' lookups).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
