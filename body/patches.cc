@@ -7,9 +7,12 @@
 #include <atomic>
 #include <cassert>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <thread>
 #include <tuple>
@@ -647,6 +650,8 @@ double Extent(const Vector3d& semi, const Vector3d& u) {
   return 1.0 / std::sqrt(u.cwiseQuotient(semi).squaredNorm());
 }
 
+constexpr double kSmallestSemiAxis = 1e-3;  // m, a fit does not shrink a semi-axis below this
+
 struct DirectionLimit {
   Vector3d u;          // unit, patch frame
   double limit = 0.0;  // m, how far from the centre the patch may reach along u
@@ -752,11 +757,17 @@ Vector3d FunctionalCentre(const PatchCarrier& carrier, const GroupMotion& motion
   return normal.ldlt().solve(rhs);
 }
 
-}  // namespace
+// Asked by a fit while its direction limits are found: whether to give up (the patch can no
+// longer be worth fitting), with the first `found` of the limits known.
+using GiveUp = std::function<bool(const std::vector<DirectionLimit>& limits, std::size_t found)>;
 
-void FitUnderSkinThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
-                               const GroupMotion& motion, double tolerance, int resolution) {
-  constexpr double kSmallest = 1e-3;  // m, a semi-axis is not shrunk below this
+// FitUnderSkinThroughMotion, asking `give_up` (when given) after every kGiveUpBatch new
+// directions; false, the patch untouched, when it gave up. The directions are found in the same
+// order and each limit is the same whatever the batches (Allowed does not depend on them).
+constexpr std::size_t kGiveUpBatch = 16;
+bool FitThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
+                      const GroupMotion& motion, double tolerance, int resolution,
+                      const GiveUp* give_up) {
   constexpr int kMaxRounds = 8;
   const Vector3d sized = 0.5 * patch.axes;
   const Eigen::Matrix3d& rotation = patch.segment.world_from_file.linear;
@@ -768,6 +779,7 @@ void FitUnderSkinThroughMotion(JointPatch& patch, const std::vector<PatchCarrier
   // then kept in node order (the first of two directions within 1e-12 stands for both).
   std::vector<DirectionLimit> limits;
   std::vector<int> hints(WorkerCount() * carried.size(), 0);  // per thread and carrier
+  bool gave_up = false;
   auto known = [&](const Vector3d& u, std::size_t end) {
     for (std::size_t i = 0; i < end; ++i) {
       if (limits[i].u.dot(u) > 1.0 - 1e-12) return static_cast<int>(i);
@@ -779,24 +791,30 @@ void FitUnderSkinThroughMotion(JointPatch& patch, const std::vector<PatchCarrier
     for (const Vector3d& u : directions) {
       if (known(u, limits.size()) < 0) limits.push_back({u, 0.0});
     }
-    const int count = static_cast<int>(limits.size() - before);
-    ForEachIndex(count, [&](int i, int worker) {
-      DirectionLimit& l = limits[before + i];
-      const double extent = Extent(sized, l.u);
-      double t = 1.0;
-      for (std::size_t c = 0; c < carried.size(); ++c) {
-        t = std::min(
-            t, carried[c].Allowed(rotation * (extent * l.u), hints[worker * carried.size() + c]));
-      }
-      l.limit = std::max(t * extent, 1e-9);
-    });
+    const std::size_t end = limits.size();
+    const std::size_t batch = give_up != nullptr ? kGiveUpBatch : std::max<std::size_t>(1, end);
+    for (std::size_t from = before; from < end && !gave_up; from += batch) {
+      const std::size_t to = std::min(end, from + batch);
+      ForEachIndex(static_cast<int>(to - from), [&](int i, int worker) {
+        DirectionLimit& l = limits[from + i];
+        const double extent = Extent(sized, l.u);
+        double t = 1.0;
+        for (std::size_t c = 0; c < carried.size(); ++c) {
+          t = std::min(
+              t, carried[c].Allowed(rotation * (extent * l.u), hints[worker * carried.size() + c]));
+        }
+        l.limit = std::max(t * extent, 1e-9);
+      });
+      if (give_up != nullptr && (*give_up)(limits, to)) gave_up = true;
+    }
   };
-  // Largest extent / limit over the nodes of the ellipsoid of semi-axes `semi`.
+  // Largest extent / limit over the nodes of the ellipsoid of semi-axes `semi` (0 once given up).
   auto worst_ratio = [&](const Vector3d& semi) {
     const std::vector<Vector3d> nodes = EllipsoidMesh(semi, resolution).nodes;
     std::vector<Vector3d> directions;
     for (const Vector3d& p : nodes) directions.push_back(p.normalized());
     add_limits(directions);
+    if (gave_up) return 0.0;
     double worst = 0.0;
     for (std::size_t i = 0; i < nodes.size(); ++i)
       worst = std::max(worst, nodes[i].norm() / limits[known(directions[i], limits.size())].limit);
@@ -807,16 +825,25 @@ void FitUnderSkinThroughMotion(JointPatch& patch, const std::vector<PatchCarrier
     if (patch.shape == PatchShape::kSphere) {
       double r = semi.x();
       for (const DirectionLimit& l : limits) r = std::min(r, l.limit);
-      semi = Vector3d::Constant(std::max(r, kSmallest));
+      semi = Vector3d::Constant(std::max(r, kSmallestSemiAxis));
     } else {
-      semi = LargestEllipsoidWithin(limits, sized, kSmallest);
+      semi = LargestEllipsoidWithin(limits, sized, kSmallestSemiAxis);
     }
   }
   // Rounds that did not settle: shrink uniformly onto the limits of the nodes' directions.
   const double ratio = worst_ratio(semi);
-  if (ratio > 1.0 + 1e-9) semi = (semi / ratio).cwiseMax(kSmallest);
+  if (gave_up) return false;
+  if (ratio > 1.0 + 1e-9) semi = (semi / ratio).cwiseMax(kSmallestSemiAxis);
   patch.axes = 2.0 * semi;
   patch.segment.mesh = EllipsoidMesh(semi, resolution);
+  return true;
+}
+
+}  // namespace
+
+void FitUnderSkinThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
+                               const GroupMotion& motion, double tolerance, int resolution) {
+  FitThroughMotion(patch, carriers, motion, tolerance, resolution, nullptr);
 }
 
 bool PlacedEllipsoid::Contains(const Vector3d& p) const {
@@ -824,11 +851,13 @@ bool PlacedEllipsoid::Contains(const Vector3d& p) const {
          1.0;
 }
 
-GapFill CountGapFill(const PosedRim& a, const PosedRim& b,
-                     const std::vector<PlacedEllipsoid>& patches, double open_gap) {
-  GapFill fill;
+namespace {
+
+// The gap points CountGapFill samples between rims a and b: fn(q) for each, in its order.
+template <typename Fn>
+void ForEachGapPoint(const PosedRim& a, const PosedRim& b, double open_gap, const Fn& fn) {
   const std::size_t n = std::min(a.nodes.size(), b.nodes.size());
-  if (n == 0) return fill;
+  if (n == 0) return;
   Vector3d ca = Vector3d::Zero(), cb = Vector3d::Zero();
   for (std::size_t i = 0; i < n; ++i) {
     ca += a.nodes[i];
@@ -843,23 +872,20 @@ GapFill CountGapFill(const PosedRim& a, const PosedRim& b,
       for (double s : {0.25, 0.5, 0.75}) {
         const Vector3d q = (1.0 - s) * qa + s * qb;
         if ((q - ca).dot(a.out) <= 0.0 || (q - cb).dot(b.out) <= 0.0) continue;
-        ++fill.gap_points;
-        if (std::any_of(patches.begin(), patches.end(),
-                        [&](const PlacedEllipsoid& e) { return e.Contains(q); }))
-          ++fill.covered;
+        fn(q);
       }
     }
   }
-  return fill;
 }
 
-GapFill MeasureGapFill(int joint, const JointEdge& edge, const Vector3d& proximal_out,
-                       const std::vector<JointPatch>& patches, const GroupMotion& motion,
-                       int stride) {
+// Every frame of `motion` (each `stride`-th), its pose and the two rims of `joint` there
+// (MeasureGapFill): fn(pose, a, b). Nothing when both segments ride with one group.
+template <typename Fn>
+void ForEachPosedRims(int joint, const JointEdge& edge, const Vector3d& proximal_out,
+                      const GroupMotion& motion, int stride, const Fn& fn) {
   const int ga = GroupOfSegment(kJoints[joint].proximal_segment);
   const int gb = GroupOfSegment(kJoints[joint].distal_segment);
-  GapFill fill;
-  if (ga == gb) return fill;  // both segments ride with one group: no gap opens
+  if (ga == gb) return;  // both segments ride with one group: no gap opens
   for (std::size_t k = 0; k < motion.world_from_rest.size();
        k += static_cast<std::size_t>(std::max(1, stride))) {
     const auto& pose = motion.world_from_rest[k];
@@ -870,15 +896,40 @@ GapFill MeasureGapFill(int joint, const JointEdge& edge, const Vector3d& proxima
     }
     a.out = pose[ga].rotation * proximal_out;
     b.out = -(pose[gb].rotation * proximal_out);
-    std::vector<PlacedEllipsoid> placed;
-    for (const JointPatch& patch : patches) {
-      if (patch.joint != joint) continue;
-      const RigidTransform<double>& m = pose[patch.group];
-      placed.push_back(
-          {m * patch.centre, m.rotation * patch.segment.world_from_file.linear, 0.5 * patch.axes});
-    }
-    fill.Add(CountGapFill(a, b, placed, kOpenGap));
+    fn(pose, a, b);
   }
+}
+
+}  // namespace
+
+GapFill CountGapFill(const PosedRim& a, const PosedRim& b,
+                     const std::vector<PlacedEllipsoid>& patches, double open_gap) {
+  GapFill fill;
+  ForEachGapPoint(a, b, open_gap, [&](const Vector3d& q) {
+    ++fill.gap_points;
+    if (std::any_of(patches.begin(), patches.end(),
+                    [&](const PlacedEllipsoid& e) { return e.Contains(q); }))
+      ++fill.covered;
+  });
+  return fill;
+}
+
+GapFill MeasureGapFill(int joint, const JointEdge& edge, const Vector3d& proximal_out,
+                       const std::vector<JointPatch>& patches, const GroupMotion& motion,
+                       int stride) {
+  GapFill fill;
+  ForEachPosedRims(
+      joint, edge, proximal_out, motion, stride,
+      [&](const auto& pose, const PosedRim& a, const PosedRim& b) {
+        std::vector<PlacedEllipsoid> placed;
+        for (const JointPatch& patch : patches) {
+          if (patch.joint != joint) continue;
+          const RigidTransform<double>& m = pose[patch.group];
+          placed.push_back({m * patch.centre, m.rotation * patch.segment.world_from_file.linear,
+                            0.5 * patch.axes});
+        }
+        fill.Add(CountGapFill(a, b, placed, kOpenGap));
+      });
   return fill;
 }
 
@@ -904,6 +955,71 @@ double GapFillThroughMotion(const JointPatch& patch, const std::vector<PatchCarr
   return fill.gap_points > 0 ? fill.Fraction() : -1.0;
 }
 
+// How far from a sphere's centre each gap point of `motion` is (MeasureGapFill's gap points,
+// each at the nearer of the sphere's copies, one per carrier, placed by the carrier's followed
+// group), in ascending order: a sphere of radius r covers those up to r.
+std::vector<double> GapPointReaches(int joint, const JointEdge& edge, const Vector3d& proximal_out,
+                                    const std::vector<PatchCarrier>& carriers,
+                                    const GroupMotion& motion, const Vector3d& centre) {
+  std::vector<double> reaches;
+  ForEachPosedRims(joint, edge, proximal_out, motion, 1,
+                   [&](const auto& pose, const PosedRim& a, const PosedRim& b) {
+                     ForEachGapPoint(a, b, kOpenGap, [&](const Vector3d& q) {
+                       double reach = std::numeric_limits<double>::infinity();
+                       for (const PatchCarrier& c : carriers) {
+                         reach = std::min(reach,
+                                          (pose[c.followed_group].Inverse() * q - centre).norm());
+                       }
+                       reaches.push_back(reach);
+                     });
+                   });
+  std::sort(reaches.begin(), reaches.end());
+  return reaches;
+}
+
+// The best candidate scored so far: its covered gap points, then its volume (the comparison of
+// PlaceThroughMotion). Shared by the candidates' fits, which may run in parallel.
+class BestCandidate {
+ public:
+  void Offer(int covered, double volume) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (covered > covered_ || (covered == covered_ && volume > volume_)) {
+      covered_ = covered;
+      volume_ = volume;
+    }
+  }
+  // Whether a candidate covering at most `covered` points with a volume at most `volume` loses
+  // to it (`volume` with a relative margin far above rounding).
+  bool Beats(int covered, double volume) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return covered < covered_ || (covered == covered_ && volume * (1.0 + 1e-9) < volume_);
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  int covered_ = -1;
+  double volume_ = -1.0;
+};
+
+// Whether a sphere whose fit has found `limits` [0, found) so far, its radius at most `sized`
+// at the start, can no longer beat `best`: its radius is at most the smallest limit (or
+// kSmallestSemiAxis, below which it does not shrink), and a smaller sphere about the same centre
+// covers no gap point more (`reaches`: GapPointReaches) and has the smaller volume.
+bool SphereLoses(const std::vector<double>& reaches, double sized,
+                 const std::vector<DirectionLimit>& limits, std::size_t found,
+                 const BestCandidate& best) {
+  double radius = sized;
+  for (std::size_t i = 0; i < found; ++i) radius = std::min(radius, limits[i].limit);
+  radius = std::max(radius, kSmallestSemiAxis);
+  constexpr double kMargin = 1.0 + 1e-9;  // relative, far above rounding of the reaches
+  const auto covered = std::upper_bound(reaches.begin(), reaches.end(), radius * kMargin);
+  return best.Beats(static_cast<int>(covered - reaches.begin()), std::pow(2.0 * radius, 3));
+}
+
+// Fills of at most this many gap points differ by more than kFillTie (1 / count): the counts
+// then order the candidates as their fills do.
+constexpr std::size_t kMaxCountedGapPoints = 100000;
+
 // Along the edge's normal, a hip ellipsoid in the hip edge's frame starts as long as the edge's
 // minor width (fitting under the skin then decides).
 constexpr double kHipEdgeNormalRatio = 1.0;
@@ -913,7 +1029,8 @@ constexpr double kFillTie = 1e-6;  // gap fills this close are equal; the larger
 
 void PlaceThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
                         const JointEdge& edge, const Vector3d& proximal_out,
-                        const GroupMotion& motion, double tolerance, int resolution) {
+                        const GroupMotion& motion, double tolerance, int resolution,
+                        bool give_up_losing_spheres) {
   constexpr int kSearchFrames = 24;  // frames each candidate is fitted and scored on
   const Vector3d c0 = patch.rule_centre;
   const double radius = 0.5 * edge.loop.widths.mean;  // the edge's mean radius
@@ -935,6 +1052,7 @@ void PlaceThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carr
     JointPatch trial;
     Vector3d cap;
     double fill = 0.0;
+    bool gave_up = false;  // its fit was given up: it could not fill as much as another
   };
   std::vector<Candidate> candidates;
   for (double along : {0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0}) {
@@ -945,16 +1063,37 @@ void PlaceThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carr
       candidates.push_back({std::move(trial), cap});
     }
   }
+  // A sphere's fit is given up once it can no longer cover as many of the sampled gap points as
+  // a candidate scored before it (or as many with a larger volume; SphereLoses): it would lose
+  // the comparison below, so the choice is the same. The candidates on the edge's plane
+  // (normal 0), the likeliest to fill most, go first. (An ellipsoid's reach differs by direction;
+  // what the limits found so far leave it can cover is most of the gap, so it is fitted whole.)
+  BestCandidate best_so_far;
+  constexpr std::array<int, 12> kOrder = {1, 4, 7, 10, 0, 2, 3, 5, 6, 8, 9, 11};
   ForEachIndex(static_cast<int>(candidates.size()), [&](int i, int) {
-    Candidate& c = candidates[i];
-    FitUnderSkinThroughMotion(c.trial, carriers, sample, tolerance, resolution);
-    c.fill =
-        MeasureGapFill(c.trial.joint, edge, proximal_out, CarriedCopies(c.trial, carriers), sample)
-            .Fraction();
+    Candidate& c = candidates[kOrder[i]];
+    std::vector<double> own;
+    if (give_up_losing_spheres && patch.shape == PatchShape::kSphere)
+      own = GapPointReaches(patch.joint, edge, proximal_out, carriers, sample, c.trial.centre);
+    if (own.size() > kMaxCountedGapPoints) own.clear();
+    const double sized = 0.5 * c.trial.axes.x();
+    const GiveUp give_up = [&](const std::vector<DirectionLimit>& limits, std::size_t found) {
+      return SphereLoses(own, sized, limits, found, best_so_far);
+    };
+    if (!FitThroughMotion(c.trial, carriers, sample, tolerance, resolution,
+                          own.empty() ? nullptr : &give_up)) {
+      c.gave_up = true;
+      return;
+    }
+    const GapFill fill =
+        MeasureGapFill(c.trial.joint, edge, proximal_out, CarriedCopies(c.trial, carriers), sample);
+    c.fill = fill.Fraction();
+    best_so_far.Offer(fill.covered, c.trial.axes.prod());
   });
   JointPatch best = at(c0);
   double best_fill = -1.0, best_volume = -1.0;
   for (Candidate& c : candidates) {
+    if (c.gave_up) continue;
     const double volume = c.trial.axes.prod();
     if (c.fill > best_fill + kFillTie || (c.fill > best_fill - kFillTie && volume > best_volume)) {
       best = c.trial;

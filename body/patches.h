@@ -247,10 +247,14 @@ GapFill MeasureGapFill(int joint, const JointEdge& edge, const Eigen::Vector3d& 
 // grown by twice its move, is fitted under the skin and scored by MeasureGapFill on a few
 // evenly spaced frames; the one filling most of the gap (then the largest) is fitted on every
 // frame. Sets `gap_fill`. Frame kept; the every-frame under-the-skin rule is that of
-// FitUnderSkinThroughMotion.
+// FitUnderSkinThroughMotion. With `give_up_losing_spheres`, a sphere candidate's fit stops as
+// soon as the limits it has found show it can no longer beat a candidate scored before it (its
+// radius is at most the smallest limit, and a smaller sphere covers no more of the gap): the
+// same choice, for less work; false fits every candidate whole (the tests' reference).
 void PlaceThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
                         const JointEdge& edge, const Eigen::Vector3d& proximal_out,
-                        const GroupMotion& motion, double tolerance, int resolution);
+                        const GroupMotion& motion, double tolerance, int resolution,
+                        bool give_up_losing_spheres = true);
 
 // All patches of the mannequin, in kJoints order (per joint the proximal group's copy first).
 // `joint_centres` (scan frame, kJoints order; e.g. the joint control points of the first step

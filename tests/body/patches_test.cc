@@ -296,6 +296,25 @@ TEST(Patches, PlacedThroughAMotionMovesToTheTurningCentre) {
   EXPECT_LE(knee.WorstStandOut(shrunk), kTolerance + kPolygonSlack);
 }
 
+// The candidate search gives up on a sphere once the limits its fit has found show it cannot
+// beat a candidate scored before it: the patch chosen and fitted is the same, bit for bit, as
+// when every candidate is fitted whole.
+TEST(Patches, GivingUpLosingCandidatesKeepsTheChoice) {
+  const OffCentreKnee knee;
+  constexpr double kTolerance = 0.005;  // m, PatchOptions::skin_tolerance
+  JointPatch whole = SpherePatch(knee.edge, 16);
+  whole.joint = kRightKneeJoint;
+  JointPatch given_up = whole;
+  PlaceThroughMotion(whole, knee.Carriers(), knee.edge, knee.thigh_out, knee.motion, kTolerance, 16,
+                     false);
+  PlaceThroughMotion(given_up, knee.Carriers(), knee.edge, knee.thigh_out, knee.motion, kTolerance,
+                     16, true);
+  EXPECT_EQ(given_up.centre, whole.centre);
+  EXPECT_EQ(given_up.axes, whole.axes);
+  EXPECT_EQ(given_up.gap_fill, whole.gap_fill);
+  EXPECT_EQ(given_up.segment.mesh.nodes, whole.segment.mesh.nodes);
+}
+
 // The gap-fill measure on a hinge opened by a known angle: a ball of the edge's radius about
 // the hinge's centre (the edge centroid) covers every gap point, half that radius only the
 // samples near the centre.
