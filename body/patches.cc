@@ -320,15 +320,18 @@ class CarriedPatch {
   // The largest t in [0, 1] such that, in every frame, no point of centre + [0, t] * ray (rest
   // coordinates of the followed segment) stands out by more than the tolerance. `binding`: the
   // frame that bound the caller's previous ray (a hint, updated; the answer does not depend on
-  // it), one per thread asking.
-  double Allowed(const Vector3d& ray, int& binding) const {
-    if (ray.norm() <= 0.0) return 1.0;
+  // it), one per thread asking. With `only`, the frames listed there alone, and `start` the
+  // bound already known from the others (the minimum over all frames is min(start, the listed
+  // frames' minimum)).
+  double Allowed(const Vector3d& ray, int& binding, const std::vector<int>* only = nullptr,
+                 double start = 1.0) const {
+    if (ray.norm() <= 0.0) return start;
     const std::vector<SurfaceCrossing> in_followed = followed_.Crossings(centre_, ray, 1.0);
     const bool starts_in_followed = centre_on_cap_
                                         ? GoesIn(*followed_whole_, centre_, ray, ray.dot(side_.out))
                                         : centre_inside_;
     // A ray inside the followed segment all along is inside in every frame (no walk binds it).
-    if (starts_in_followed && in_followed.empty()) return 1.0;
+    if (starts_in_followed && in_followed.empty()) return start;
     // A ray that never goes beyond the followed segment's joint-edge plane never reaches the
     // gap: in every frame its excess is at most that against the followed segment alone (0
     // inside it, else the distance to it), so a ray that solid's walk allows whole is allowed
@@ -337,17 +340,19 @@ class CarriedPatch {
     const double s_f = (centre_ - side_.centroid).dot(side_.out);
     if (std::max(s_f, s_f + ray.dot(side_.out)) <= kBeyond &&
         AllowedByFollowed(ray, in_followed, starts_in_followed) >= 1.0)
-      return 1.0;
+      return start;
     // The frame that bound the last ray first (nearby directions are mostly bound by the same
     // frame), then the others in order, each walked only as far as the bound found so far: the
     // minimum over the frames is the same in any order, and a frame's walk up to t decides
     // whether it binds before t.
-    double allowed = 1.0;
+    double allowed = start;
     const int n = static_cast<int>(frames_.size());
+    const int count = only != nullptr ? static_cast<int>(only->size()) : n;
     const int first = std::clamp(binding, 0, std::max(0, n - 1));
+    const bool hint_walked =
+        only == nullptr || std::binary_search(only->begin(), only->end(), first);
     ChunkFaces& chunks = ChunksOf(n);
-    for (int i = 0; i < n && allowed > 0.0; ++i) {
-      const int k = i == 0 ? first : (i <= first ? i - 1 : i);
+    auto walk = [&](int k) {
       const std::vector<int>* near = NearFaces(chunks, k, ray, allowed);
       const double t =
           AllowedInFrame(frames_[k], ray, in_followed, starts_in_followed, allowed, near);
@@ -355,6 +360,11 @@ class CarriedPatch {
         allowed = t;
         binding = k;
       }
+    };
+    if (hint_walked && count > 0 && allowed > 0.0) walk(first);
+    for (int i = 0; i < count && allowed > 0.0; ++i) {
+      const int k = only != nullptr ? (*only)[i] : i;
+      if (!(hint_walked && k == first)) walk(k);
     }
     return std::max(allowed, 0.0);
   }
@@ -764,21 +774,44 @@ using GiveUp = std::function<bool(const std::vector<DirectionLimit>& limits, std
 // FitUnderSkinThroughMotion, asking `give_up` (when given) after every kGiveUpBatch new
 // directions; false, the patch untouched, when it gave up. The directions are found in the same
 // order and each limit is the same whatever the batches (Allowed does not depend on them).
+//
+// With `by_binding_frames` (an ellipsoid; issue 27, the frames that matter): a patch's limits
+// are set by the few frames where its joint is bent farthest towards each direction, and the
+// rounds of an ellipsoid's fit walk directions near those of the round before. So the first
+// directions (the sized patch's nodes) are walked through every frame, and the frames that bind
+// any of them (per carrier) are kept; the directions of later rounds are walked through those
+// frames alone (an upper bound of their limit over every frame), and the patch the rounds settle
+// on is then checked against every frame along each of its nodes' directions (the frames not
+// yet walked there, from the bound the kept ones gave): where a node's limit over every frame
+// falls short, its binding frame is kept too and the rounds go on. The patch returned meets
+// every frame's limit along each of its own nodes, as without it; the directions it passed on
+// the way may have been held by the kept frames only, so it may be larger.
 constexpr std::size_t kGiveUpBatch = 16;
 bool FitThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
                       const GroupMotion& motion, double tolerance, int resolution,
-                      const GiveUp* give_up) {
+                      const GiveUp* give_up, bool by_binding_frames = false) {
   constexpr int kMaxRounds = 8;
   const Vector3d sized = 0.5 * patch.axes;
   const Eigen::Matrix3d& rotation = patch.segment.world_from_file.linear;
   std::vector<CarriedPatch> carried;
   for (const PatchCarrier& carrier : carriers)
     carried.emplace_back(carrier, motion, patch.centre, sized.maxCoeff(), tolerance);
+  const std::size_t carriers_count = carried.size();
   // How far the patch may reach along unit u (patch frame) in every frame, for every carrier;
   // each direction's ray is walked once. The new directions of a mesh are walked in parallel,
   // then kept in node order (the first of two directions within 1e-12 stands for both).
   std::vector<DirectionLimit> limits;
-  std::vector<int> hints(WorkerCount() * carried.size(), 0);  // per thread and carrier
+  // Per limit and carrier: the t found, the frame that bound it (-1: none), whether it holds
+  // over every frame (else over `kept`, which held the frames `through` when it was walked).
+  struct Walked {
+    std::vector<double> t;
+    std::vector<int> binding;
+    bool every_frame = true;
+    std::vector<std::vector<int>> through;  // per carrier, when not every_frame
+  };
+  std::vector<Walked> walked;
+  std::vector<std::vector<int>> kept(carriers_count);         // per carrier, sorted frames
+  std::vector<int> hints(WorkerCount() * carriers_count, 0);  // per thread and carrier
   bool gave_up = false;
   auto known = [&](const Vector3d& u, std::size_t end) {
     for (std::size_t i = 0; i < end; ++i) {
@@ -786,42 +819,111 @@ bool FitThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carrie
     }
     return -1;
   };
+  // The binding frames of limits [from, to) that hold over every frame join `kept`.
+  auto keep_binding_frames = [&](std::size_t from, std::size_t to) {
+    if (!by_binding_frames) return;
+    for (std::size_t c = 0; c < carriers_count; ++c) {
+      for (std::size_t i = from; i < to; ++i) {
+        if (walked[i].every_frame && walked[i].binding[c] >= 0)
+          kept[c].push_back(walked[i].binding[c]);
+      }
+      std::sort(kept[c].begin(), kept[c].end());
+      kept[c].erase(std::unique(kept[c].begin(), kept[c].end()), kept[c].end());
+    }
+  };
+  // The frames not in sorted `frames`.
+  const int frame_count = static_cast<int>(motion.world_from_rest.size());
+  auto rest_of = [&](const std::vector<int>& frames) {
+    std::vector<int> rest;
+    for (int k = 0, j = 0; k < frame_count; ++k) {
+      while (j < static_cast<int>(frames.size()) && frames[j] < k) ++j;
+      if (j == static_cast<int>(frames.size()) || frames[j] != k) rest.push_back(k);
+    }
+    return rest;
+  };
+  // Walks limit i through `frames` per carrier (null: every frame) from the bounds in `walked`
+  // (1 when new).
+  auto walk = [&](std::size_t i, int worker, const std::vector<std::vector<int>>* frames) {
+    DirectionLimit& l = limits[i];
+    Walked& w = walked[i];
+    const double extent = Extent(sized, l.u);
+    double t = 1.0;
+    for (std::size_t c = 0; c < carriers_count; ++c) {
+      int& hint = hints[worker * carriers_count + c];
+      const double tc = carried[c].Allowed(rotation * (extent * l.u), hint,
+                                           frames != nullptr ? &(*frames)[c] : nullptr, w.t[c]);
+      if (tc < w.t[c]) w.binding[c] = hint;
+      w.t[c] = tc;
+      t = std::min(t, tc);
+    }
+    l.limit = std::max(t * extent, 1e-9);
+  };
   auto add_limits = [&](const std::vector<Vector3d>& directions) {
     const std::size_t before = limits.size();
+    // Through the kept frames alone once some are kept (and only with by_binding_frames).
+    const bool every_frame =
+        std::all_of(kept.begin(), kept.end(), [](const std::vector<int>& k) { return k.empty(); });
     for (const Vector3d& u : directions) {
-      if (known(u, limits.size()) < 0) limits.push_back({u, 0.0});
+      if (known(u, limits.size()) >= 0) continue;
+      limits.push_back({u, 0.0});
+      walked.push_back({std::vector<double>(carriers_count, 1.0),
+                        std::vector<int>(carriers_count, -1), every_frame,
+                        every_frame ? std::vector<std::vector<int>>{} : kept});
     }
     const std::size_t end = limits.size();
     const std::size_t batch = give_up != nullptr ? kGiveUpBatch : std::max<std::size_t>(1, end);
     for (std::size_t from = before; from < end && !gave_up; from += batch) {
       const std::size_t to = std::min(end, from + batch);
       ForEachIndex(static_cast<int>(to - from), [&](int i, int worker) {
-        DirectionLimit& l = limits[from + i];
-        const double extent = Extent(sized, l.u);
-        double t = 1.0;
-        for (std::size_t c = 0; c < carried.size(); ++c) {
-          t = std::min(
-              t, carried[c].Allowed(rotation * (extent * l.u), hints[worker * carried.size() + c]));
-        }
-        l.limit = std::max(t * extent, 1e-9);
+        walk(from + i, worker, every_frame ? nullptr : &kept);
       });
       if (give_up != nullptr && (*give_up)(limits, to)) gave_up = true;
     }
+    if (every_frame) keep_binding_frames(before, end);
   };
-  // Largest extent / limit over the nodes of the ellipsoid of semi-axes `semi` (0 once given up).
-  auto worst_ratio = [&](const Vector3d& semi) {
+  // The limits of `indices` not yet walked through every frame, walked through the frames they
+  // were not.
+  auto over_every_frame = [&](const std::vector<int>& indices) {
+    std::vector<int> open;
+    for (int i : indices) {
+      if (!walked[i].every_frame) open.push_back(i);
+    }
+    std::sort(open.begin(), open.end());
+    open.erase(std::unique(open.begin(), open.end()), open.end());
+    ForEachIndex(static_cast<int>(open.size()), [&](int j, int worker) {
+      std::vector<std::vector<int>> rest;
+      for (const std::vector<int>& frames : walked[open[j]].through)
+        rest.push_back(rest_of(frames));
+      walk(open[j], worker, &rest);
+    });
+    for (int i : open) {
+      walked[i].every_frame = true;
+      walked[i].through.clear();
+      keep_binding_frames(i, i + 1);
+    }
+  };
+  // Largest extent / limit over the nodes of the ellipsoid of semi-axes `semi` (0 once given
+  // up); with `every_frame`, their limits walked through every frame first.
+  auto worst_ratio = [&](const Vector3d& semi, bool every_frame) {
     const std::vector<Vector3d> nodes = EllipsoidMesh(semi, resolution).nodes;
     std::vector<Vector3d> directions;
     for (const Vector3d& p : nodes) directions.push_back(p.normalized());
     add_limits(directions);
     if (gave_up) return 0.0;
+    std::vector<int> indices;
+    for (const Vector3d& u : directions) indices.push_back(known(u, limits.size()));
+    if (every_frame && by_binding_frames) over_every_frame(indices);
     double worst = 0.0;
     for (std::size_t i = 0; i < nodes.size(); ++i)
-      worst = std::max(worst, nodes[i].norm() / limits[known(directions[i], limits.size())].limit);
+      worst = std::max(worst, nodes[i].norm() / limits[indices[i]].limit);
     return worst;
   };
   Vector3d semi = sized;
-  for (int round = 0; round < kMaxRounds && worst_ratio(semi) > 1.0 + 1e-9; ++round) {
+  for (int round = 0; round < kMaxRounds; ++round) {
+    // Settled on the limits walked so far, then (with by_binding_frames) on every frame's.
+    if (!(worst_ratio(semi, false) > 1.0 + 1e-9) &&
+        (!by_binding_frames || !(worst_ratio(semi, true) > 1.0 + 1e-9)))
+      break;
     if (patch.shape == PatchShape::kSphere) {
       double r = semi.x();
       for (const DirectionLimit& l : limits) r = std::min(r, l.limit);
@@ -831,7 +933,7 @@ bool FitThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carrie
     }
   }
   // Rounds that did not settle: shrink uniformly onto the limits of the nodes' directions.
-  const double ratio = worst_ratio(semi);
+  const double ratio = worst_ratio(semi, true);
   if (gave_up) return false;
   if (ratio > 1.0 + 1e-9) semi = (semi / ratio).cwiseMax(kSmallestSemiAxis);
   patch.axes = 2.0 * semi;
@@ -842,8 +944,10 @@ bool FitThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carrie
 }  // namespace
 
 void FitUnderSkinThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
-                               const GroupMotion& motion, double tolerance, int resolution) {
-  FitThroughMotion(patch, carriers, motion, tolerance, resolution, nullptr);
+                               const GroupMotion& motion, double tolerance, int resolution,
+                               bool through_binding_frames) {
+  FitThroughMotion(patch, carriers, motion, tolerance, resolution, nullptr,
+                   through_binding_frames && patch.shape == PatchShape::kEllipsoid);
 }
 
 bool PlacedEllipsoid::Contains(const Vector3d& p) const {

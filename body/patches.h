@@ -193,8 +193,16 @@ constexpr double kPatchGridReachPerTolerance = 1.5;
 // reaches the tolerance); a sphere then takes the smallest limit, an ellipsoid the largest volume
 // whose extent stays within every limit found (the limits of its new node directions added until
 // all hold). A semi-axis is not shrunk below 1 mm.
+// An ellipsoid's rounds (`through_binding_frames`, issue 27: the frames that matter): the first
+// directions (the sized patch's nodes) are walked through every frame and the frames that bind
+// them are kept; later rounds' directions are walked through the kept frames alone, and the
+// ellipsoid they settle on is checked along each of its nodes through every frame (a shortfall
+// keeps its binding frame and the rounds go on). The ellipsoid returned meets every frame along
+// its own nodes' directions as the whole walk's does; false walks every direction through every
+// frame (the tests' reference).
 void FitUnderSkinThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
-                               const GroupMotion& motion, double tolerance, int resolution);
+                               const GroupMotion& motion, double tolerance, int resolution,
+                               bool through_binding_frames = true);
 
 // A patch as a solid, posed: p is inside when |semi^-1 world_from_patch^T (p - centre)| <= 1.
 struct PlacedEllipsoid {

@@ -315,6 +315,34 @@ TEST(Patches, GivingUpLosingCandidatesKeepsTheChoice) {
   EXPECT_EQ(given_up.segment.mesh.nodes, whole.segment.mesh.nodes);
 }
 
+// An ellipsoid fitted through the frames that bind its first directions (later rounds walk
+// those frames alone, the settled ellipsoid is checked along its nodes through every frame)
+// stays under the skin in every frame and comes out as the whole walk's fit here.
+TEST(Patches, EllipsoidFittedThroughItsBindingFramesStaysUnderTheSkin) {
+  const OffCentreKnee knee;
+  constexpr double kTolerance = 0.005;    // m, PatchOptions::skin_tolerance
+  constexpr double kPolygonSlack = 5e-4;  // m, the 32-gon tubes lie inside the true cylinders
+  // Wider than the tubes across the hinge axis, so that the bent frames bind it.
+  JointPatch whole;
+  whole.shape = PatchShape::kEllipsoid;
+  whole.joint = kRightKneeJoint;
+  whole.centre = whole.rule_centre = Vector3d(0, 0, -0.01);
+  whole.axes = whole.sized_axes = Vector3d(0.14, 0.12, 0.10);
+  whole.segment.world_from_file.translation = whole.centre;
+  JointPatch kept = whole;
+  FitUnderSkinThroughMotion(whole, knee.Carriers(), knee.motion, kTolerance, 16, false);
+  FitUnderSkinThroughMotion(kept, knee.Carriers(), knee.motion, kTolerance, 16, true);
+  const double stand_out = knee.WorstStandOut(kept);
+  std::printf(
+      "knee ellipsoid: whole walk %.1f x %.1f x %.1f mm, binding frames %.1f x %.1f x "
+      "%.1f mm, stand-out %.2f mm\n",
+      1e3 * whole.axes.x(), 1e3 * whole.axes.y(), 1e3 * whole.axes.z(), 1e3 * kept.axes.x(),
+      1e3 * kept.axes.y(), 1e3 * kept.axes.z(), 1e3 * stand_out);
+  EXPECT_LT(whole.axes.z(), 0.10);  // it had to shrink
+  EXPECT_LE(stand_out, kTolerance + kPolygonSlack);
+  EXPECT_EQ(kept.axes, whole.axes);
+}
+
 // The gap-fill measure on a hinge opened by a known angle: a ball of the edge's radius about
 // the hinge's centre (the edge centroid) covers every gap point, half that radius only the
 // samples near the centre.
