@@ -843,20 +843,33 @@ bool FitThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carrie
   };
   // Walks limit i through `frames` per carrier (null: every frame) from the bounds in `walked`
   // (1 when new).
+  // A sphere's radius is the smallest limit (at most sized), and a direction's walk from a bound
+  // s returns min(s, its t): so each direction is walked only up to the smallest limit found so
+  // far (`radius_bound`), and a direction no frame binds below it takes that limit itself. The
+  // smallest limit, hence the radius, is the same; only limits above it are not measured.
+  const bool sphere = patch.shape == PatchShape::kSphere;
+  std::atomic<double> radius_bound{sized.x()};
   auto walk = [&](std::size_t i, int worker, const std::vector<std::vector<int>>* frames) {
     DirectionLimit& l = limits[i];
     Walked& w = walked[i];
     const double extent = Extent(sized, l.u);
+    const double bound = sphere ? radius_bound.load() : 1.0;
+    const double cap = sphere ? std::min(1.0, bound / extent) : 1.0;
     double t = 1.0;
     for (std::size_t c = 0; c < carriers_count; ++c) {
       int& hint = hints[worker * carriers_count + c];
+      const double from = std::min(w.t[c], cap);
       const double tc = carried[c].Allowed(rotation * (extent * l.u), hint,
-                                           frames != nullptr ? &(*frames)[c] : nullptr, w.t[c]);
-      if (tc < w.t[c]) w.binding[c] = hint;
+                                           frames != nullptr ? &(*frames)[c] : nullptr, from);
+      if (tc < from) w.binding[c] = hint;
       w.t[c] = tc;
       t = std::min(t, tc);
     }
-    l.limit = std::max(t * extent, 1e-9);
+    l.limit = cap < 1.0 && t >= cap ? bound : std::max(t * extent, 1e-9);
+    if (!sphere) return;
+    for (double r = radius_bound.load(); l.limit < r;) {
+      if (radius_bound.compare_exchange_weak(r, l.limit)) break;
+    }
   };
   auto add_limits = [&](const std::vector<Vector3d>& directions) {
     const std::size_t before = limits.size();
