@@ -1228,10 +1228,10 @@ std::array<JointEdge, kJointCount> FindJointEdges(
     const std::array<BodySegment, kSegmentCount>& segments) {
   std::array<Mesh, kSegmentCount> world;
   std::array<std::vector<EdgeLoop>, kSegmentCount> loops;
-  for (int s = 0; s < kSegmentCount; ++s) {
+  ForEachIndex(kSegmentCount, [&](int s, int) {  // each segment on its own, in parallel
     world[s] = segments[s].WorldMesh();
     loops[s] = FindEdgeLoops(world[s]).loops;
-  }
+  });
   std::array<JointEdge, kJointCount> edges;
   for (int j = 0; j < kJointCount; ++j) {
     const int a = *SegmentIndex(kJoints[j].proximal_segment);
@@ -1358,11 +1358,12 @@ struct SegmentSolids {
 void CloseSegments(const std::array<BodySegment, kSegmentCount>& segments,
                    const PatchOptions& options, bool with_motion, SegmentSolids& out) {
   if (!options.keep_under_skin) return;
-  for (int s = 0; s < kSegmentCount; ++s) out.solids[s] = CloseSkin(segments[s].WorldMesh());
-  if (!with_motion) return;
   const double spacing = kPatchGridSpacingPerTolerance * options.skin_tolerance;
   const double reach = kPatchGridReachPerTolerance * options.skin_tolerance;
+  // Each segment on its own (in parallel: nothing is shared).
   ForEachIndex(kSegmentCount, [&](int s, int) {
+    out.solids[s] = CloseSkin(segments[s].WorldMesh());
+    if (!with_motion) return;
     out.indices[s] = SurfaceIndex(out.solids[s]);
     // A tolerance so small that the grid's blocks alone would take too much memory: the walks
     // measure exactly (no grid).
