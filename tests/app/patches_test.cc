@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -554,6 +555,19 @@ TEST(PatchesCommand, StayUnderTheSkinOfSmplThroughTheCmuWalk) {
 }
 
 // Flags that need the motion are refused without it.
+// A checker for patches made elsewhere (e.g. the 214k-quad body of bench/README.md, too large
+// for a test): MANNEQUIN_CHECK_MANNEQUIN, MANNEQUIN_CHECK_PATCHES, MANNEQUIN_CHECK_DATA name the
+// aligned mannequin, the patch folder and the data file; skipped without them.
+TEST(PatchesCommand, DISABLED_StandOutOfGivenPatches) {
+  const char* mannequin = std::getenv("MANNEQUIN_CHECK_MANNEQUIN");
+  const char* patches = std::getenv("MANNEQUIN_CHECK_PATCHES");
+  const char* data = std::getenv("MANNEQUIN_CHECK_DATA");
+  if (mannequin == nullptr || patches == nullptr || data == nullptr) GTEST_SKIP();
+  const WorstStandOut worst = StandOutThroughMotion(mannequin, patches, data, 1);
+  std::printf("%s: %d steps; stand-out %.2f mm (%s)\n", patches, worst.steps, worst.mm,
+              worst.where.c_str());
+}
+
 TEST(PatchesCommand, FramesWithoutDataExitTwo) {
   const std::string root = testing::TempDir("cli_patches_frames");
   const auto r = RunCli({"patches", "--mannequin", testing::FixturePath("mannequin"), "--out",
