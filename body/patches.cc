@@ -787,167 +787,206 @@ using GiveUp = std::function<bool(const std::vector<DirectionLimit>& limits, std
 // every frame's limit along each of its own nodes, as without it; the directions it passed on
 // the way may have been held by the kept frames only, so it may be larger.
 constexpr std::size_t kGiveUpBatch = 16;
-bool FitThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
-                      const GroupMotion& motion, double tolerance, int resolution,
-                      const GiveUp* give_up, bool by_binding_frames = false) {
-  constexpr int kMaxRounds = 8;
-  const Vector3d sized = 0.5 * patch.axes;
-  const Eigen::Matrix3d& rotation = patch.segment.world_from_file.linear;
-  std::vector<CarriedPatch> carried;
-  for (const PatchCarrier& carrier : carriers)
-    carried.emplace_back(carrier, motion, patch.centre, sized.maxCoeff(), tolerance);
-  const std::size_t carriers_count = carried.size();
-  // How far the patch may reach along unit u (patch frame) in every frame, for every carrier;
-  // each direction's ray is walked once. The new directions of a mesh are walked in parallel,
-  // then kept in node order (the first of two directions within 1e-12 stands for both).
-  std::vector<DirectionLimit> limits;
+
+// The direction limits of one FitThroughMotion: how far the patch may reach along unit u (patch
+// frame) in every frame, for every carrier; each direction's ray is walked once. The new
+// directions of a mesh are walked in parallel, then kept in node order (the first of two
+// directions within 1e-12 stands for both).
+class DirectionLimits {
+ public:
+  DirectionLimits(const JointPatch& patch, const std::vector<PatchCarrier>& carriers,
+                  const GroupMotion& motion, double tolerance, int resolution,
+                  const GiveUp* give_up, bool by_binding_frames)
+      : sized_(0.5 * patch.axes),
+        rotation_(patch.segment.world_from_file.linear),
+        resolution_(resolution),
+        frame_count_(static_cast<int>(motion.world_from_rest.size())),
+        give_up_(give_up),
+        by_binding_frames_(by_binding_frames),
+        sphere_(patch.shape == PatchShape::kSphere),
+        radius_bound_(sized_.x()) {
+    for (const PatchCarrier& carrier : carriers)
+      carried_.emplace_back(carrier, motion, patch.centre, sized_.maxCoeff(), tolerance);
+    kept_.resize(carried_.size());
+    hints_.assign(WorkerCount() * carried_.size(), 0);
+  }
+
+  const std::vector<DirectionLimit>& limits() const { return limits_; }
+  bool gave_up() const { return gave_up_; }
+
+  // Largest extent / limit over the nodes of the ellipsoid of semi-axes `semi` (0 once given
+  // up); with `every_frame`, their limits walked through every frame first.
+  double WorstRatio(const Vector3d& semi, bool every_frame) {
+    const std::vector<Vector3d> nodes = EllipsoidMesh(semi, resolution_).nodes;
+    std::vector<Vector3d> directions;
+    for (const Vector3d& p : nodes) directions.push_back(p.normalized());
+    Add(directions);
+    if (gave_up_) return 0.0;
+    std::vector<int> indices;
+    for (const Vector3d& u : directions) indices.push_back(Known(u));
+    if (every_frame && by_binding_frames_) OverEveryFrame(indices);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      worst = std::max(worst, nodes[i].norm() / limits_[indices[i]].limit);
+    return worst;
+  }
+
+ private:
   // Per limit and carrier: the t found, the frame that bound it (-1: none), whether it holds
-  // over every frame (else over `kept`, which held the frames `through` when it was walked).
+  // over every frame (else over `kept_`, which held the frames `through` when it was walked).
   struct Walked {
     std::vector<double> t;
     std::vector<int> binding;
     bool every_frame = true;
     std::vector<std::vector<int>> through;  // per carrier, when not every_frame
   };
-  std::vector<Walked> walked;
-  std::vector<std::vector<int>> kept(carriers_count);         // per carrier, sorted frames
-  std::vector<int> hints(WorkerCount() * carriers_count, 0);  // per thread and carrier
-  bool gave_up = false;
-  auto known = [&](const Vector3d& u, std::size_t end) {
-    for (std::size_t i = 0; i < end; ++i) {
-      if (limits[i].u.dot(u) > 1.0 - 1e-12) return static_cast<int>(i);
+
+  int Known(const Vector3d& u) const {
+    for (std::size_t i = 0; i < limits_.size(); ++i) {
+      if (limits_[i].u.dot(u) > 1.0 - 1e-12) return static_cast<int>(i);
     }
     return -1;
-  };
-  // The binding frames of limits [from, to) that hold over every frame join `kept`.
-  auto keep_binding_frames = [&](std::size_t from, std::size_t to) {
-    if (!by_binding_frames) return;
-    for (std::size_t c = 0; c < carriers_count; ++c) {
+  }
+
+  // The binding frames of limits [from, to) that hold over every frame join `kept_`.
+  void KeepBindingFrames(std::size_t from, std::size_t to) {
+    if (!by_binding_frames_) return;
+    for (std::size_t c = 0; c < carried_.size(); ++c) {
       for (std::size_t i = from; i < to; ++i) {
-        if (walked[i].every_frame && walked[i].binding[c] >= 0)
-          kept[c].push_back(walked[i].binding[c]);
+        if (walked_[i].every_frame && walked_[i].binding[c] >= 0)
+          kept_[c].push_back(walked_[i].binding[c]);
       }
-      std::sort(kept[c].begin(), kept[c].end());
-      kept[c].erase(std::unique(kept[c].begin(), kept[c].end()), kept[c].end());
+      std::sort(kept_[c].begin(), kept_[c].end());
+      kept_[c].erase(std::unique(kept_[c].begin(), kept_[c].end()), kept_[c].end());
     }
-  };
+  }
+
   // The frames not in sorted `frames`.
-  const int frame_count = static_cast<int>(motion.world_from_rest.size());
-  auto rest_of = [&](const std::vector<int>& frames) {
+  std::vector<int> RestOf(const std::vector<int>& frames) const {
     std::vector<int> rest;
-    for (int k = 0, j = 0; k < frame_count; ++k) {
+    for (int k = 0, j = 0; k < frame_count_; ++k) {
       while (j < static_cast<int>(frames.size()) && frames[j] < k) ++j;
       if (j == static_cast<int>(frames.size()) || frames[j] != k) rest.push_back(k);
     }
     return rest;
-  };
-  // Walks limit i through `frames` per carrier (null: every frame) from the bounds in `walked`
-  // (1 when new).
-  // A sphere's radius is the smallest limit (at most sized), and a direction's walk from a bound
-  // s returns min(s, its t): so each direction is walked only up to the smallest limit found so
-  // far (`radius_bound`), and a direction no frame binds below it takes that limit itself. The
-  // smallest limit, hence the radius, is the same; only limits above it are not measured.
-  const bool sphere = patch.shape == PatchShape::kSphere;
-  std::atomic<double> radius_bound{sized.x()};
-  auto walk = [&](std::size_t i, int worker, const std::vector<std::vector<int>>* frames) {
-    DirectionLimit& l = limits[i];
-    Walked& w = walked[i];
-    const double extent = Extent(sized, l.u);
-    const double bound = sphere ? radius_bound.load() : 1.0;
-    const double cap = sphere ? std::min(1.0, bound / extent) : 1.0;
+  }
+
+  // Walks limit i through `frames` per carrier (null: every frame) from the bounds in `walked_`
+  // (1 when new). A sphere's radius is the smallest limit (at most sized), and a direction's
+  // walk from a bound s returns min(s, its t): so each direction is walked only up to the
+  // smallest limit found so far (`radius_bound_`), and a direction no frame binds below it takes
+  // that limit itself. The smallest limit, hence the radius, is the same; only limits above it
+  // are not measured.
+  void Walk(std::size_t i, int worker, const std::vector<std::vector<int>>* frames) {
+    DirectionLimit& l = limits_[i];
+    Walked& w = walked_[i];
+    const double extent = Extent(sized_, l.u);
+    const double bound = sphere_ ? radius_bound_.load() : 1.0;
+    const double cap = sphere_ ? std::min(1.0, bound / extent) : 1.0;
     double t = 1.0;
-    for (std::size_t c = 0; c < carriers_count; ++c) {
-      int& hint = hints[worker * carriers_count + c];
+    for (std::size_t c = 0; c < carried_.size(); ++c) {
+      int& hint = hints_[worker * carried_.size() + c];
       const double from = std::min(w.t[c], cap);
-      const double tc = carried[c].Allowed(rotation * (extent * l.u), hint,
-                                           frames != nullptr ? &(*frames)[c] : nullptr, from);
+      const double tc = carried_[c].Allowed(rotation_ * (extent * l.u), hint,
+                                            frames != nullptr ? &(*frames)[c] : nullptr, from);
       if (tc < from) w.binding[c] = hint;
       w.t[c] = tc;
       t = std::min(t, tc);
     }
     l.limit = cap < 1.0 && t >= cap ? bound : std::max(t * extent, 1e-9);
-    if (!sphere) return;
-    for (double r = radius_bound.load(); l.limit < r;) {
-      if (radius_bound.compare_exchange_weak(r, l.limit)) break;
+    if (!sphere_) return;
+    for (double r = radius_bound_.load(); l.limit < r;) {
+      if (radius_bound_.compare_exchange_weak(r, l.limit)) break;
     }
-  };
-  auto add_limits = [&](const std::vector<Vector3d>& directions) {
-    const std::size_t before = limits.size();
-    // Through the kept frames alone once some are kept (and only with by_binding_frames).
-    const bool every_frame =
-        std::all_of(kept.begin(), kept.end(), [](const std::vector<int>& k) { return k.empty(); });
+  }
+
+  // The new ones of `directions`: through every frame until some frames are kept (only with
+  // by_binding_frames), then through the kept frames alone; asking give_up_ every batch.
+  void Add(const std::vector<Vector3d>& directions) {
+    const std::size_t before = limits_.size();
+    const bool every_frame = std::all_of(kept_.begin(), kept_.end(),
+                                         [](const std::vector<int>& k) { return k.empty(); });
     for (const Vector3d& u : directions) {
-      if (known(u, limits.size()) >= 0) continue;
-      limits.push_back({u, 0.0});
-      walked.push_back({std::vector<double>(carriers_count, 1.0),
-                        std::vector<int>(carriers_count, -1), every_frame,
-                        every_frame ? std::vector<std::vector<int>>{} : kept});
+      if (Known(u) >= 0) continue;
+      limits_.push_back({u, 0.0});
+      walked_.push_back({std::vector<double>(carried_.size(), 1.0),
+                         std::vector<int>(carried_.size(), -1), every_frame,
+                         every_frame ? std::vector<std::vector<int>>{} : kept_});
     }
-    const std::size_t end = limits.size();
-    const std::size_t batch = give_up != nullptr ? kGiveUpBatch : std::max<std::size_t>(1, end);
-    for (std::size_t from = before; from < end && !gave_up; from += batch) {
+    const std::size_t end = limits_.size();
+    const std::size_t batch = give_up_ != nullptr ? kGiveUpBatch : std::max<std::size_t>(1, end);
+    for (std::size_t from = before; from < end && !gave_up_; from += batch) {
       const std::size_t to = std::min(end, from + batch);
       ForEachIndex(static_cast<int>(to - from), [&](int i, int worker) {
-        walk(from + i, worker, every_frame ? nullptr : &kept);
+        Walk(from + i, worker, every_frame ? nullptr : &kept_);
       });
-      if (give_up != nullptr && (*give_up)(limits, to)) gave_up = true;
+      if (give_up_ != nullptr && (*give_up_)(limits_, to)) gave_up_ = true;
     }
-    if (every_frame) keep_binding_frames(before, end);
-  };
+    if (every_frame) KeepBindingFrames(before, end);
+  }
+
   // The limits of `indices` not yet walked through every frame, walked through the frames they
   // were not.
-  auto over_every_frame = [&](const std::vector<int>& indices) {
+  void OverEveryFrame(const std::vector<int>& indices) {
     std::vector<int> open;
     for (int i : indices) {
-      if (!walked[i].every_frame) open.push_back(i);
+      if (!walked_[i].every_frame) open.push_back(i);
     }
     std::sort(open.begin(), open.end());
     open.erase(std::unique(open.begin(), open.end()), open.end());
     ForEachIndex(static_cast<int>(open.size()), [&](int j, int worker) {
       std::vector<std::vector<int>> rest;
-      for (const std::vector<int>& frames : walked[open[j]].through)
-        rest.push_back(rest_of(frames));
-      walk(open[j], worker, &rest);
+      for (const std::vector<int>& frames : walked_[open[j]].through)
+        rest.push_back(RestOf(frames));
+      Walk(open[j], worker, &rest);
     });
     for (int i : open) {
-      walked[i].every_frame = true;
-      walked[i].through.clear();
-      keep_binding_frames(i, i + 1);
+      walked_[i].every_frame = true;
+      walked_[i].through.clear();
+      KeepBindingFrames(i, i + 1);
     }
-  };
-  // Largest extent / limit over the nodes of the ellipsoid of semi-axes `semi` (0 once given
-  // up); with `every_frame`, their limits walked through every frame first.
-  auto worst_ratio = [&](const Vector3d& semi, bool every_frame) {
-    const std::vector<Vector3d> nodes = EllipsoidMesh(semi, resolution).nodes;
-    std::vector<Vector3d> directions;
-    for (const Vector3d& p : nodes) directions.push_back(p.normalized());
-    add_limits(directions);
-    if (gave_up) return 0.0;
-    std::vector<int> indices;
-    for (const Vector3d& u : directions) indices.push_back(known(u, limits.size()));
-    if (every_frame && by_binding_frames) over_every_frame(indices);
-    double worst = 0.0;
-    for (std::size_t i = 0; i < nodes.size(); ++i)
-      worst = std::max(worst, nodes[i].norm() / limits[indices[i]].limit);
-    return worst;
-  };
+  }
+
+  const Vector3d sized_;
+  const Eigen::Matrix3d rotation_;
+  const int resolution_;
+  const int frame_count_;
+  const GiveUp* give_up_;
+  const bool by_binding_frames_;
+  const bool sphere_;
+  std::vector<CarriedPatch> carried_;
+  std::vector<DirectionLimit> limits_;
+  std::vector<Walked> walked_;
+  std::vector<std::vector<int>> kept_;  // per carrier, sorted frames
+  std::vector<int> hints_;              // per thread and carrier
+  std::atomic<double> radius_bound_;
+  bool gave_up_ = false;
+};
+
+bool FitThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
+                      const GroupMotion& motion, double tolerance, int resolution,
+                      const GiveUp* give_up, bool by_binding_frames = false) {
+  constexpr int kMaxRounds = 8;
+  const Vector3d sized = 0.5 * patch.axes;
+  DirectionLimits limits(patch, carriers, motion, tolerance, resolution, give_up,
+                         by_binding_frames);
   Vector3d semi = sized;
   for (int round = 0; round < kMaxRounds; ++round) {
     // Settled on the limits walked so far, then (with by_binding_frames) on every frame's.
-    if (!(worst_ratio(semi, false) > 1.0 + 1e-9) &&
-        (!by_binding_frames || !(worst_ratio(semi, true) > 1.0 + 1e-9)))
+    if (!(limits.WorstRatio(semi, false) > 1.0 + 1e-9) &&
+        (!by_binding_frames || !(limits.WorstRatio(semi, true) > 1.0 + 1e-9)))
       break;
     if (patch.shape == PatchShape::kSphere) {
       double r = semi.x();
-      for (const DirectionLimit& l : limits) r = std::min(r, l.limit);
+      for (const DirectionLimit& l : limits.limits()) r = std::min(r, l.limit);
       semi = Vector3d::Constant(std::max(r, kSmallestSemiAxis));
     } else {
-      semi = LargestEllipsoidWithin(limits, sized, kSmallestSemiAxis);
+      semi = LargestEllipsoidWithin(limits.limits(), sized, kSmallestSemiAxis);
     }
   }
   // Rounds that did not settle: shrink uniformly onto the limits of the nodes' directions.
-  const double ratio = worst_ratio(semi, true);
-  if (gave_up) return false;
+  const double ratio = limits.WorstRatio(semi, true);
+  if (limits.gave_up()) return false;
   if (ratio > 1.0 + 1e-9) semi = (semi / ratio).cwiseMax(kSmallestSemiAxis);
   patch.axes = 2.0 * semi;
   patch.segment.mesh = EllipsoidMesh(semi, resolution);
