@@ -28,8 +28,8 @@ inline OptionFlagText ShowingDefault(std::string more = "") { return {std::move(
 
 namespace detail {
 
-// A number, length or whole number field as its flag: parsed (a length with its unit suffix),
-// checked, set, then `given()`.
+// A plain or whole number field as its flag: CLI11 reads the number (its messages), the
+// registered check then sets it, then `given()`.
 template <typename Options>
 CLI::Option* AddNumberFieldFlag(CLI::App* cmd, const OptionField<Options>& field, Options& target,
                                 std::function<void()> given, const std::string& help) {
@@ -40,27 +40,29 @@ CLI::Option* AddNumberFieldFlag(CLI::App* cmd, const OptionField<Options>& field
     }
     given();
   };
-  switch (field.kind) {
-    case OptionKind::kLength:
-      return cmd->add_option_function<std::string>(
-          flag,
-          [set, flag, &field](const std::string& text) {
-            const TypedLength length = ParseTypedLength(text, flag);
-            if (field.check_bare && !length.has_unit) {
-              if (const auto why = field.check_bare(length.text, length.metres)) {
-                throw Error(ErrorLocation{"", 0, flag}, *why);
-              }
-            }
-            set(length.metres);
-          },
-          help);
-    case OptionKind::kInteger:
-      return cmd->add_option_function<int>(
-          flag, [set](const int& value) { set(value); }, help);
-    default:
-      return cmd->add_option_function<double>(
-          flag, [set](const double& value) { set(value); }, help);
+  if (field.kind == OptionKind::kInteger) {
+    return cmd->add_option_function<int>(
+        flag, [set](const int& value) { set(value); }, help);
   }
+  return cmd->add_option_function<double>(
+      flag, [set](const double& value) { set(value); }, help);
+}
+
+// A length (with its unit suffix), choice or text field as its flag: read and checked as the
+// manifest reads it (SetFieldFromFlagText, io/cli_values.h), then `given()`.
+template <typename Options>
+CLI::Option* AddTextFieldFlag(CLI::App* cmd, const OptionField<Options>& field, Options& target,
+                              std::function<void()> given, const std::string& help) {
+  const std::string flag = field.Flag();
+  return cmd->add_option_function<std::string>(
+      flag,
+      [&field, &target, given, flag](const std::string& text) {
+        if (const auto why = SetFieldFromFlagText(field, target, text)) {
+          throw Error(ErrorLocation{"", 0, flag}, *why);
+        }
+        given();
+      },
+      help);
 }
 
 }  // namespace detail
@@ -75,30 +77,19 @@ CLI::Option* AddFieldFlag(CLI::App* cmd, const OptionField<Options>& field, Opti
   CLI::Option* option = nullptr;
   switch (field.kind) {
     case OptionKind::kNumber:
-    case OptionKind::kLength:
     case OptionKind::kInteger:
       option = detail::AddNumberFieldFlag(cmd, field, target, given, help);
+      break;
+    case OptionKind::kLength:
+    case OptionKind::kChoice:
+    case OptionKind::kText:
+      option = detail::AddTextFieldFlag(cmd, field, target, given, help);
       break;
     case OptionKind::kBool:
       option = cmd->add_flag_function(
           flag,
           [&field, &target, given](std::int64_t) {
             field.SetYes(target, true);
-            given();
-          },
-          help);
-      break;
-    case OptionKind::kChoice:
-    case OptionKind::kText:
-      option = cmd->add_option_function<std::string>(
-          flag,
-          [&field, &target, given, flag](const std::string& value) {
-            if (field.kind == OptionKind::kText) {
-              field.text(target) = value;
-            } else if (!field.choose(target, value)) {
-              throw Error(ErrorLocation{"", 0, flag},
-                          "expected " + OptionChoiceNames(field.choices) + ", got '" + value + "'");
-            }
             given();
           },
           help);

@@ -65,6 +65,10 @@ struct OptionField {
   std::function<bool&(Options&)> flag;    // kBool
   bool inverted = false;  // kBool: the option is the member's negation (neutral: !fit_posture)
   std::function<std::string&(Options&)> text;  // kText
+  // kText: what is wrong with a text ("expected one of x, y, z, -x, -y, -z, got 'w'"), or
+  // nullopt; run by the CLI's flag, the YAML key and the manifest alike (SetText). Unset: any.
+  // An empty text is a text field's "not given" (the file's, the inferred): never checked.
+  std::function<std::optional<std::string>(std::string_view)> check_text;
   // kChoice: the names, setting the field by one (false for a name not among them), and the
   // name of the value it holds.
   std::vector<std::string> choices;
@@ -130,6 +134,15 @@ struct OptionField {
     } else {
       number(options) = value;
     }
+    return std::nullopt;
+  }
+  // kText: checks `value` and sets it; what is wrong with it otherwise (the field keeps its
+  // value).
+  std::optional<std::string> SetText(Options& options, std::string_view value) const {
+    if (check_text && !value.empty()) {
+      if (auto why = check_text(value)) return why;
+    }
+    text(options) = std::string(value);
     return std::nullopt;
   }
   // kBool: the option's value (the member's, or its negation), and setting it.
@@ -256,6 +269,13 @@ class OptionRegistry {
     Last().check_bare = std::move(check);
     return *this;
   }
+  // kText: the check of its value (OptionField::check_text).
+  OptionRegistry& TextCheck(std::function<std::optional<std::string>(std::string_view)> check) {
+    if (Last().kind != OptionKind::kText)
+      throw std::logic_error("option " + Last().name + " is not a text: no text check");
+    Last().check_text = std::move(check);
+    return *this;
+  }
   OptionRegistry& FileOnly() {
     Last().scope = OptionScope::kFileOnly;
     return *this;
@@ -332,6 +352,7 @@ class OptionRegistry {
     f.flag = Through(in.flag, member);
     f.inverted = in.inverted;
     f.text = Through(in.text, member);
+    f.check_text = in.check_text;
     f.choices = in.choices;
     if (in.choose) {
       f.choose = [choose = in.choose, member](Options& o, std::string_view name) {

@@ -91,4 +91,11 @@ inline std::string LengthUnitNames() {
   return out;
 }
 
+// What is wrong with `name` as a length unit ("expected one of m, dm, cm, mm, in, ft, got
+// 'inch'"), or nullopt for a unit of the table: the check of --units and every `units:` key.
+inline std::optional<std::string> LengthUnitProblem(std::string_view name) {
+  if (FindLengthUnit(name) != nullptr) return std::nullopt;
+  return "expected one of " + LengthUnitNames() + ", got '" + std::string(name) + "'";
+}
+
 }  // namespace mannequin

@@ -31,6 +31,17 @@ std::optional<SignedAxis> ParseSignedAxis(std::string_view text,
   return std::nullopt;
 }
 
+std::optional<std::string> SignedAxisProblem(std::string_view text,
+                                             const std::array<std::string_view, 3>& names) {
+  if (ParseSignedAxis(text, names)) return std::nullopt;
+  std::string expected;
+  for (const char* sign : {"", "-"}) {
+    for (std::string_view name : names)
+      expected += (expected.empty() ? "" : ", ") + (sign + std::string(name));
+  }
+  return "expected one of " + expected + ", got '" + std::string(text) + "'";
+}
+
 Eigen::Matrix3d ScanFromFrontUp(const Eigen::Vector3d& front, const Eigen::Vector3d& up) {
   Eigen::Matrix3d scan_from_input;
   scan_from_input.row(0) = front.transpose();

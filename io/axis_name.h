@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace mannequin {
@@ -23,6 +24,12 @@ struct SignedAxis {
 // "x", "+y", "-z" (case and white space ignored), each name one of `names`; nullopt when the
 // text is not one of them. Callers turn nullopt into an Error naming their field.
 std::optional<SignedAxis> ParseSignedAxis(
+    std::string_view text, const std::array<std::string_view, 3>& names = kInputAxisNames);
+
+// What is wrong with `text` as a signed axis of `names` ("expected one of x, y, z, -x, -y, -z,
+// got 'w'"), or nullopt when ParseSignedAxis reads it: the check of --up/--front and of every
+// `up:`/`front:` key.
+std::optional<std::string> SignedAxisProblem(
     std::string_view text, const std::array<std::string_view, 3>& names = kInputAxisNames);
 
 // The rotation scan_from_input of an input whose subject faces `front` with `up` vertical

@@ -2,10 +2,14 @@
 // single frames and lengths with a unit suffix. Errors name the flag the user typed.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 
+#include "core/error.h"
 #include "core/frame_range.h"
+#include "core/option_registry.h"
+#include "io/text_reader.h"
 
 namespace mannequin {
 
@@ -27,6 +31,47 @@ struct TypedLength {
   std::string text;
 };
 TypedLength ParseTypedLength(std::string_view text, const std::string& flag);
+
+// The one reading of a registered field's flag text (core/option_registry.h), for the CLI
+// (app/option_flags.h) and a batch manifest's args (io/batch/step_option_keys.h): sets `field`
+// in `options` from `text` and returns nullopt, or returns what is wrong (the field keeps its
+// value). A length takes its unit suffix (ParseTypedLength), a bare one is checked by
+// check_bare too; a choice is one of the registered names ("expected A, B or C, got 'x'"); a
+// text runs check_text; a plain or whole number is read by ParseFiniteDouble/ParseInteger, the
+// manifest's reading (the CLI lets CLI11 read those, with CLI11's messages, and calls
+// OptionField::SetNumber); each value then runs the field's registered check. A yes/no field
+// takes no text.
+template <typename Options>
+std::optional<std::string> SetFieldFromFlagText(const OptionField<Options>& field, Options& options,
+                                                std::string_view text) {
+  const ErrorLocation where{"", 0, field.Flag()};
+  try {
+    switch (field.kind) {
+      case OptionKind::kLength: {
+        const TypedLength length = ParseTypedLength(text, field.Flag());
+        if (field.check_bare && !length.has_unit) {
+          if (auto why = field.check_bare(length.text, length.metres)) return why;
+        }
+        return field.SetNumber(options, length.metres);
+      }
+      case OptionKind::kInteger:
+        return field.SetNumber(options, static_cast<double>(ParseInteger(text, where)));
+      case OptionKind::kNumber:
+        return field.SetNumber(options, ParseFiniteDouble(text, where));
+      case OptionKind::kChoice:
+        if (field.choose(options, text)) return std::nullopt;
+        return "expected " + OptionChoiceNames(field.choices) + ", got '" + std::string(text) + "'";
+      case OptionKind::kText:
+        return field.SetText(options, text);
+      case OptionKind::kBool:
+      case OptionKind::kStructured:
+        return std::nullopt;
+    }
+  } catch (const Error& e) {
+    return e.problem();
+  }
+  return std::nullopt;
+}
 
 // "I/N" (0 <= I < N) of --shard: shard I of N.
 struct Shard {

@@ -11,11 +11,8 @@ namespace {
 
 Eigen::Vector3d AxisVector(const std::string& axis, const ErrorLocation& where,
                            const std::string& what) {
-  const auto parsed = ParseSignedAxis(axis);
-  if (!parsed) {
-    throw Error(where, what + ": expected one of x, y, z, -x, -y, -z, got '" + axis + "'");
-  }
-  return parsed->Direction();
+  if (const auto problem = SignedAxisProblem(axis)) throw Error(where, what + ": " + *problem);
+  return ParseSignedAxis(axis)->Direction();
 }
 
 }  // namespace
@@ -24,7 +21,7 @@ double MetresPerUnit(const std::string& units, const ErrorLocation& where) {
   if (const std::optional<double> metres = MetresPerLengthUnit(units)) return *metres;
   ErrorLocation w = where;
   if (w.field.empty()) w.field = "units";
-  throw Error(w, "expected one of " + LengthUnitNames() + ", got '" + units + "'");
+  throw Error(w, *LengthUnitProblem(units));
 }
 
 InputFrame MakeInputFrame(const std::string& units, const std::string& up, const std::string& front,

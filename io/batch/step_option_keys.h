@@ -21,7 +21,6 @@
 #include "core/error.h"
 #include "core/option_registry.h"
 #include "io/cli_values.h"
-#include "io/text_reader.h"
 #include "io/yaml/option_yaml.h"
 #include "io/yaml/yaml_reader.h"
 
@@ -249,34 +248,12 @@ class StepOptionKeys {
   }
 
   // What is wrong with `text` as the value of `field`'s flag, as the CLI reads and checks it
-  // (app/option_flags.h), or nullopt.
+  // (SetFieldFromFlagText, io/cli_values.h), or nullopt.
   template <typename Options>
   static std::optional<std::string> CheckFlagValue(const OptionField<Options>& field,
                                                    const std::string& text) {
     Options options{};
-    const ErrorLocation where{"", 0, field.Flag()};
-    try {
-      switch (field.kind) {
-        case OptionKind::kLength: {
-          const TypedLength length = ParseTypedLength(text, field.Flag());
-          if (field.check_bare && !length.has_unit) {
-            if (auto why = field.check_bare(length.text, length.metres)) return why;
-          }
-          return field.SetNumber(options, length.metres);
-        }
-        case OptionKind::kInteger:
-          return field.SetNumber(options, static_cast<double>(ParseInteger(text, where)));
-        case OptionKind::kNumber:
-          return field.SetNumber(options, ParseFiniteDouble(text, where));
-        case OptionKind::kChoice:
-          if (field.choose(options, text)) return std::nullopt;
-          return "expected " + OptionChoiceNames(field.choices) + ", got '" + text + "'";
-        default:
-          return std::nullopt;
-      }
-    } catch (const Error& e) {
-      return e.problem();
-    }
+    return SetFieldFromFlagText(field, options, text);
   }
 
   struct FlagCheck {

@@ -14,9 +14,8 @@
 namespace mannequin {
 
 void MocapReadOptions::Check() const {
-  if (!units.empty() && !MetresPerLengthUnit(units)) {
-    throw Error(ErrorLocation{"", 0, "units"},
-                "expected one of " + LengthUnitNames() + ", found '" + units + "'");
+  if (const auto problem = units.empty() ? std::nullopt : LengthUnitProblem(units)) {
+    throw Error(ErrorLocation{"", 0, "units"}, *problem);
   }
   if (!(rate_hz >= 0.0) || !std::isfinite(rate_hz)) {
     throw Error(ErrorLocation{"", 0, "--fps"}, "must be a positive frame rate in Hz");

@@ -45,7 +45,8 @@ void SetFromYaml(const OptionField<Options>& field, const YAML::Node& node,
       }
       return;
     case OptionKind::kText:
-      field.text(out) = reader.Scalar(node, key);
+      if (const auto why = field.SetText(out, reader.Scalar(node, key)))
+        reader.Fail(node, key, *why);
       return;
     case OptionKind::kStructured:
       throw std::logic_error("option " + key + " is structured: read it with its own reader");

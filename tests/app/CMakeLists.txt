@@ -1,5 +1,5 @@
 # CLI tests: run the built `mannequin` (MANNEQUIN_BIN) and check exit codes, messages, outputs.
-set(app_test_deps mannequin::io)
+set(app_test_deps mannequin::io CLI11::CLI11)
 foreach(lib retarget io_legacy io_mesh io_mocap io_model io_config io_landmarks io_report io_render io_batch io_contact workflows)
   if(TARGET ${lib})
     list(APPEND app_test_deps mannequin::${lib})

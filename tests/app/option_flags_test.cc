@@ -3,6 +3,9 @@
 // batch planner passes (batch/cli_flags.h) are the registered names.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -114,6 +117,42 @@ TEST(OptionFlags, CheckedValueIsRefusedNamingTheFlag) {
                          "--scale", "-1", "--out", testing::TempDir("option_flags") + "/l.yaml"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--scale: expected a factor > 0"), std::string::npos) << r.err;
+}
+
+// --up/--front and --units have their registered checks (io/axis_name.h, core/units.h): a bad
+// value is refused at the flag, in a manifest's step key and in its args with one message, before
+// anything is read or run.
+TEST(OptionFlags, AxesAndUnitsAreCheckedAtTheFlagAndInAManifest) {
+  const std::string axes = "expected one of x, y, z, -x, -y, -z, got 'w'";
+  const std::string units = "expected one of m, dm, cm, mm, in, ft, got 'parsec'";
+  const std::filesystem::path dir = testing::TempDir("option_flags_frame");
+  const std::string mesh = testing::FixturePath("mannequin/head.seg");
+  for (const auto& [flag, value, problem] : std::vector<std::array<std::string, 3>>{
+           {"--up", "w", axes}, {"--front", "w", axes}, {"--units", "parsec", units}}) {
+    const auto cli =
+        RunCli({"segment", "--mesh", mesh, flag, value, "--out", (dir / "s").string()});
+    EXPECT_EQ(cli.exit_code, 2) << flag;
+    EXPECT_NE(cli.err.find(flag + ": " + problem), std::string::npos) << cli.err;
+    const std::string key = flag.substr(2);
+    std::ofstream(dir / "m.yaml") << "steps: [segment]\nsubjects:\n  - {name: a, mesh: " << mesh
+                                  << ", landmarks: auto,\n     segment: {" << key << ": " << value
+                                  << "}}\nmotions: [{name: w, data: w.dat}]\n";
+    const auto manifest = RunCli({"batch", (dir / "m.yaml").string()});
+    EXPECT_EQ(manifest.exit_code, 2) << key;
+    EXPECT_NE(manifest.err.find("m.yaml:4: subjects.a.segment." + key + ": " + problem),
+              std::string::npos)
+        << manifest.err;
+    std::ofstream(dir / "a.yaml") << "steps: [segment]\nsubjects:\n  - {name: a, mesh: " << mesh
+                                  << ", landmarks: auto,\n     segment_args: [" << flag << ", "
+                                  << value << "]}\nmotions: [{name: w, data: w.dat}]\n";
+    const auto args = RunCli({"batch", (dir / "a.yaml").string()});
+    EXPECT_EQ(args.exit_code, 2) << flag;
+    EXPECT_NE(args.err.find(flag + ": " + problem), std::string::npos) << args.err;
+  }
+  const auto mocap = RunCli({"control-points", "--units", "parsec"});
+  EXPECT_EQ(mocap.exit_code, 2);
+  EXPECT_NE(mocap.err.find("--units: " + units), std::string::npos) << mocap.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "s"));
 }
 
 }  // namespace

@@ -60,7 +60,8 @@ BatchManifest Parse(const std::string& text) {
 }
 
 // A value the field takes, as YAML, and the flag's text of it: a number its default (which
-// the struct's checks take), an unset one 0.7 (a stature, height or factor), a text "cm".
+// the struct's checks take), an unset one 0.7 (a stature, height or factor), a text "cm" or
+// "z".
 struct Sample {
   std::string yaml, flag_value;
 };
@@ -72,7 +73,10 @@ Sample ValidSample(const OptionField<Options>& field) {
     case OptionKind::kChoice:
       return {field.choices.back(), field.choices.back()};
     case OptionKind::kText:
-      return {"cm", "cm"};  // a name, a group, or units (MocapReadOptions::Check takes it)
+      // A name, a group, units or an axis: the first its registered check takes.
+      for (const char* text : {"cm", "z"})
+        if (!field.check_text || !field.check_text(text)) return {text, text};
+      return {"", ""};
     case OptionKind::kInteger:
       return {field.ValueText(defaults), field.ValueText(defaults)};
     case OptionKind::kBool:
