@@ -27,6 +27,7 @@ namespace {
 struct AlignCli {
   AlignRequest request;
   bool no_scale = false;
+  FrameSelection frames;  // --frame
 };
 
 void AddFitFlags(CLI::App* cmd, AlignCli& cli) {
@@ -46,6 +47,7 @@ AlignRequest RequestOf(AlignCli& cli) {
     throw Error(ErrorLocation{"", 0, cli::kNoScale}, "contradicts --scale-segments");
   }
   if (cli.no_scale) request.options.Give("scale_segments").scale_segments = false;
+  if (cli.frames.Given()) request.frame = cli.frames.Range();
   return request;
 }
 
@@ -68,9 +70,7 @@ void AddAlignCommand(CLI::App& root, const std::string& name, int& exit_code) {
   cmd->add_option(cli::kReport, r.report, "Report JSON (SPEC 7)")->required();
   cmd->add_option(cli::kJunit, r.junit, "JUnit XML, one testcase per joint");
   cmd->add_option("--markdown", r.markdown, "Markdown table of the residuals");
-  cmd->add_option_function<std::string>(
-      "--frame", [&r](const std::string& k) { r.frame = ParseSingleFrame(k, "--frame"); },
-      "Frame to fit (from 0; default 0)");
+  AddOptionFlag(cmd, FrameSelectionFields(), "frame", cli->frames, {" to fit (default 0)"});
   AddOptionFlag(cmd, QualityGateFields(), "max_rms", r.gate,
                 {.more = " of the final fit (10mm, 0.01m, 1cm)"});
   AddOptionFlag(cmd, QualityGateFields(), "max_error", r.gate,

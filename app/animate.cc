@@ -13,6 +13,7 @@
 #include "batch/cli_flags.h"
 #include "io/mesh/animation_export_fields.h"
 #include "retarget/option_fields.h"
+#include "workflows/animate_fields.h"
 #include "workflows/floor_fields.h"
 
 namespace mannequin::app {
@@ -38,8 +39,7 @@ void PrintAnimation(const AnimateRequest& request, const AnimateResult& r) {
 void AddAnimateCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     AnimateRequest request;
-    FrameRangeFlags frames;
-    RestFrameFlag rest;
+    FrameSelection frames;                        // --frames, --frame, --rest-frame
     AnimationExportOptions output;                // --format, --layout
     OptionOverrides<AnimationOptions> animation;  // --stride, over the control file's
     OptionOverrides<NodeRateOptions> rates;       // --fps over the data's, --accelerations
@@ -62,10 +62,10 @@ void AddAnimateCommand(CLI::App& root, const std::string& name, int& exit_code) 
                   "Output directory (gltf: also a .glb path; default OUT/mannequin.glb)")
       ->required();
   AddOptionFlag(cmd, AnimationExportOptionFields(), "format", options->output, ShowingDefault());
-  options->frames.AddTo(cmd,
-                        " of the data; the first defines the local coordinates unless "
-                        "--rest-frame says otherwise");
-  options->rest.AddTo(cmd, "the first frame used, SPEC 6.2");
+  AddFrameFlags(cmd, options->frames,
+                " of the data; the first defines the local coordinates unless "
+                "--rest-frame says otherwise");
+  AddRestFrameFlag(cmd, options->frames, "the first frame used, SPEC 6.2");
   AddOverrideFlag(cmd, AnimationOptionFields(), "stride", options->animation,
                   {" (default: the control file's, or 1)"});
   AddOverrideFlag(cmd, NodeRateOptionFields(), "fps", options->rates,
@@ -84,9 +84,7 @@ void AddAnimateCommand(CLI::App& root, const std::string& name, int& exit_code) 
   cmd->add_option(cli::kPatches, r.patches,
                   "Directory of patch .seg files (each follows its own control points)")
       ->check(ExistingDirectoryCheck());
-  cmd->add_flag("--velocities", r.velocities,
-                "Also node velocities for a contact model: positions/velocities.pc2 point "
-                "caches and .vel sidecars beside seg/obj/ply steps (docs/contact.md)");
+  AddOptionFlag(cmd, AnimateSwitchFields(), "velocities", r);
   AddOverrideFlag(cmd, NodeRateOptionFields(), "accelerations", options->rates);
   OnRun(cmd, options, exit_code, [](Options& o) {
     AnimateRequest& request = o.request;
@@ -96,7 +94,7 @@ void AddAnimateCommand(CLI::App& root, const std::string& name, int& exit_code) 
     if (o.animation.IsGiven("stride")) request.stride = o.animation.values.stride;
     if (o.rates.IsGiven("fps")) request.fps = o.rates.values.fps;
     request.accelerations = o.rates.values.accelerations;
-    if (o.rest.frame >= 0) request.rest_frame = o.rest.frame;
+    request.rest_frame = o.frames.RestFrame();
     PrintAnimation(request, RunAnimate(request, StderrLog()));
     return 0;
   });

@@ -23,7 +23,7 @@ namespace {
 // The request the flags fill; --frames is parsed after (a range of the targets).
 struct CalibrateCli {
   CalibrateRequest request;
-  std::string frames;
+  FrameSelection frames;
 };
 
 // The solve's flags, from the registrations: over the model file's settings and the solve's
@@ -74,9 +74,8 @@ void AddCalibrateCommand(CLI::App& root, const std::string& name, int& exit_code
       ->check(ExistingFileCheck());
   cmd->add_option(cli::kMap, r.map,
                   std::string(kMapHelp) + "; --targets is then a BVH, TRC or C3D file");
-  cmd->add_option("--frames", cli->frames,
-                  "Frames A:B of --targets (from 0, B exclusive; default all): lengths shared, "
-                  "a posture per frame");
+  AddOptionFlag(cmd, FrameSelectionFields(), "frames", cli->frames,
+                {" of --targets (default all): lengths shared, a posture per frame"});
   cmd->add_option("--motion-frames", r.motion_frames,
                   "A longer range is calibrated over this many evenly spread frames holding all "
                   "14 joints, postures started from ik's")
@@ -90,7 +89,7 @@ void AddCalibrateCommand(CLI::App& root, const std::string& name, int& exit_code
   AddSolveFlags(cmd, r);
   OnRun(cmd, cli, exit_code, [](CalibrateCli& o) {
     CalibrateRequest request = o.request;
-    if (!o.frames.empty()) request.frames = ParseFrameRange(o.frames);
+    if (o.frames.Given()) request.frames = o.frames.Range();
     const CalibrateResult result = RunCalibrate(request, StderrLog());
     PrintSummary(result.fit, request.gate, result.gate);
     return result.gate.passed ? 0 : 1;

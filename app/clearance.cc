@@ -10,6 +10,7 @@
 
 #include "app/command.h"
 #include "app/commands.h"
+#include "app/conventions.h"
 #include "app/file_options.h"
 #include "app/option_flags.h"
 #include "io/cli_values.h"
@@ -22,6 +23,7 @@ void AddClearanceCommand(CLI::App& root, const std::string& name, int& exit_code
   struct Options {
     ClearanceRequest request;
     std::string axes = "scan";
+    FrameSelection frames;  // --rest-frame
   };
   const auto [cmd, options] = AddCommand<Options>(
       root, name,
@@ -48,13 +50,11 @@ void AddClearanceCommand(CLI::App& root, const std::string& name, int& exit_code
                 ShowingDefault(" (the body's floor as animate --floor put it)"));
   AddOptionFlag(cmd, ClearanceOptionFields(), "contact_distance", r.clearance, ShowingDefault());
   AddOptionFlag(cmd, ClearanceOptionFields(), "stiffness", r.clearance, ShowingDefault());
-  cmd->add_option("--rest-frame", r.rest_frame,
-                  "Data frame the mannequin is posed in (as given to animate)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  AddRestFrameFlag(cmd, options->frames, "0; as given to animate");
   OnRun(cmd, options, exit_code, [](Options& o) {
     ClearanceRequest& request = o.request;
     request.axes = ParseGarmentAxes(o.axes);
+    request.rest_frame = o.frames.RestFrame().value_or(request.rest_frame);
     const ClearanceResult result = RunClearance(request, StderrLog());
     int worst = 0;
     double deepest = 0.0;

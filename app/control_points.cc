@@ -8,31 +8,14 @@
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
+#include "app/option_flags.h"
 #include "batch/cli_flags.h"
 #include "core/error.h"
-#include "io/text_reader.h"
+#include "retarget/option_fields.h"
+#include "workflows/control_point_fields.h"
 
 namespace mannequin::app {
 namespace {
-
-GapPolicy ParseGapPolicy(const std::string& text) {
-  GapPolicy policy;
-  if (text == "fail") return policy;
-  if (text == "drop") {
-    policy.kind = GapPolicyKind::kDrop;
-    return policy;
-  }
-  if (text.rfind("fill:", 0) == 0) {
-    policy.kind = GapPolicyKind::kFill;
-    const long long n = ParseInteger(text.substr(5), ErrorLocation{"", 0, "--gaps"});
-    if (n < 1 || n > 1000000)
-      throw Error(ErrorLocation{"", 0, "--gaps"}, "fill length must be 1 or more frames");
-    policy.max_fill_frames = static_cast<int>(n);
-    return policy;
-  }
-  throw Error(ErrorLocation{"", 0, "--gaps"},
-              "expected fail, drop or fill:N, found '" + text + "'");
-}
 
 // ", 120 Hz" when the series has a rate.
 std::string RateText(const ControlPointSeries& series) {
@@ -47,8 +30,9 @@ std::string RateText(const ControlPointSeries& series) {
 void AddControlPointsCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     ControlPointsRequest request;
-    std::string from, gaps = "fail";
-    FrameRangeFlags frames;
+    ControlPointSwitches switches;  // --from, --gaps
+    FrameSelection frames;
+    AnimationOptions every;  // --stride
   };
   const auto [cmd, options] = AddCommand<Options>(
       root, name,
@@ -56,31 +40,28 @@ void AddControlPointsCommand(CLI::App& root, const std::string& name, int& exit_
       "from mocap "
       "(BVH, TRC, C3D with a joint map) or from a DH model and a joint-angle history");
   ControlPointsRequest& r = options->request;
-  cmd->add_option(cli::kFrom, options->from, "Source: mocap or dh")
-      ->required()
-      ->check(CLI::IsMember({"mocap", "dh"}));
+  const auto& switches = ControlPointSwitchFields();
+  AddOptionFlag(cmd, switches, "from", options->switches)->required();
   // Two options (not one with two names), so that a message names the one the user typed.
   cmd->add_option("--input", r.mocap, "mocap: BVH, TRC or C3D file")->check(ExistingFileCheck());
   cmd->add_option(cli::kMocap, r.mocap, "mocap: the same as --input")
       ->check(ExistingFileCheck())
       ->excludes("--input");
   cmd->add_option(cli::kMap, r.map, std::string("mocap: ") + kMapHelp);
-  cmd->add_option("--gaps", options->gaps,
-                  "mocap: missing points: fail (name them), fill:N (cubic, gaps <= N frames) "
-                  "or drop (skip frames)")
-      ->capture_default_str();
-  options->frames.AddTo(cmd, " of the mocap file or history");
-  cmd->add_option(cli::kStride, r.stride, "Use every K-th frame of the range")
-      ->capture_default_str();
+  AddOptionFlag(cmd, switches, "gaps", options->switches, ShowingDefault());
+  AddFrameFlags(cmd, options->frames, " of the mocap file or history");
+  AddOptionFlag(cmd, AnimationOptionFields(), "stride", options->every,
+                ShowingDefault(" of the range"));
   AddMocapReadFlags(cmd, r.read);
   cmd->add_option(cli::kModel, r.model, "dh: DH model YAML")->check(ExistingFileCheck());
   cmd->add_option(cli::kAngles, r.angles, "dh: joint-angle history")->check(ExistingFileCheck());
   cmd->add_option(cli::kOut, r.out, "Animation data file to write")->required();
   OnRun(cmd, options, exit_code, [](Options& o) {
     ControlPointsRequest& request = o.request;
-    request.from = o.from == "dh" ? ControlPointSource::kDh : ControlPointSource::kMocap;
-    if (request.from == ControlPointSource::kMocap) request.gaps = ParseGapPolicy(o.gaps);
+    request.from = o.switches.from;
+    if (request.from == ControlPointSource::kMocap) request.gaps = ParseGapPolicy(o.switches.gaps);
     request.frames = o.frames.Range();
+    request.stride = o.every.stride;
     const ControlPointsResult result = RunControlPoints(request, StderrLog());
     std::cout << result.map_table;
     for (const std::string& warning : result.orientation_warnings)

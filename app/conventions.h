@@ -1,6 +1,7 @@
 // The CLI conventions every command shares (SPEC 7.1), wired once: the frame flags
-// (`--frames A:B`, `--frame K`), retired flags that name their replacement, and the rate a
-// motion's outputs use (the data's own unless `--fps` overrides it).
+// (`--frames A:B`, `--frame K`, `--rest-frame R`: workflows/frame_fields.h), retired flags that
+// name their replacement, and the rate a motion's outputs use (the data's own unless `--fps`
+// overrides it).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -9,65 +10,32 @@
 #include <string>
 #include <vector>
 
+#include "app/option_flags.h"
 #include "calib/alignment.h"
 #include "core/error.h"
 #include "core/frame_range.h"
 #include "io/cli_values.h"
 #include "io/mocap/map_lookup.h"
 #include "retarget/animator.h"
+#include "workflows/frame_fields.h"
 #include "workflows/shipped_data.h"
 
 namespace mannequin::app {
 
-inline constexpr const char* kFramesHelp =
-    "Frames A:B (frames count from 0; A inclusive, B exclusive; A: or :B open)";
-inline constexpr const char* kFrameHelp = "One frame K (frames count from 0)";
+// --frames A:B and --frame K from their registration (workflows/frame_fields.h), into
+// `selection`; they exclude each other. `what` ends the help, e.g. " of the history".
+inline void AddFrameFlags(CLI::App* cmd, FrameSelection& selection, const std::string& what = "") {
+  auto* range = AddOptionFlag(cmd, FrameSelectionFields(), "frames", selection, {what});
+  AddOptionFlag(cmd, FrameSelectionFields(), "frame", selection, {what})->excludes(range);
+}
 
-// The text of --frames and --frame, filled by the parser (the input frame's --units/--up/
-// --front are workflows/input_frame_choice.h's FrameFlags).
-struct FrameRangeFlags {
-  std::string frames;
-  std::string frame;
-
-  // Both flags; they exclude each other. `what` ends the help, e.g. " of the history".
-  void AddTo(CLI::App* cmd, const std::string& what = "") {
-    auto* range = cmd->add_option("--frames", frames, kFramesHelp + what);
-    cmd->add_option("--frame", frame, kFrameHelp + what)->excludes(range);
-  }
-  // The selection: all frames when neither flag was given.
-  FrameRange Range() const {
-    if (!frame.empty()) return ParseSingleFrame(frame, "--frame");
-    if (!frames.empty()) return ParseFrameRange(frames, "--frames");
-    return FrameRange::All();
-  }
-};
-
-// --rest-frame R: the data frame the mannequin's meshes are posed in (the frame `align
-// --frame` fitted). Unset (-1), the command's default: SPEC 6.2's first used frame for animate
-// and patches, frame 0 for render.
-struct RestFrameFlag {
-  int frame = -1;
-
-  void AddTo(CLI::App* cmd, const std::string& unset) {
-    cmd->add_option("--rest-frame", frame,
-                    "Frame of the data the mannequin is posed in (the one `align --frame` "
-                    "fitted; default: " +
-                        unset + ")")
-        ->check(CLI::NonNegativeNumber);
-  }
-  // Sets options.rest_step when given (or when `fallback` >= 0), checked against the data's
-  // `steps`.
-  void ApplyTo(AnimationOptions& options, int steps, int fallback = -1) const {
-    const int rest = frame >= 0 ? frame : fallback;
-    if (rest < 0) return;
-    if (rest >= steps) {
-      throw Error(ErrorLocation{"", 0, "--rest-frame"}, "frame " + std::to_string(rest) +
-                                                            " is beyond the data: it has " +
-                                                            std::to_string(steps) + " frames");
-    }
-    options.rest_step = rest;
-  }
-};
+// --rest-frame R from its registration: the data frame the mannequin's meshes are posed in
+// (the frame `align --frame` fitted). Not given, the command's default (`unset`): SPEC 6.2's
+// first used frame for animate and patches, frame 0 for render.
+inline void AddRestFrameFlag(CLI::App* cmd, FrameSelection& selection, const std::string& unset) {
+  AddOptionFlag(cmd, FrameSelectionFields(), "rest_frame", selection,
+                {" (default: " + unset + ")"});
+}
 
 // A flag that was renamed: giving it is a usage error (exit 2) naming the new flag. Hidden
 // from --help.

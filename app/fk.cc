@@ -23,7 +23,7 @@ void AddFkCommand(CLI::App& root, const std::string& name, int& exit_code) {
     std::string angles;
     std::string out;
     DhControlPointOptions fk;  // --axes, --stride
-    FrameRangeFlags frames;
+    FrameSelection frames;
     bool json = false;
   };
   const auto [cmd, options] = AddCommand<Options>(
@@ -40,7 +40,7 @@ void AddFkCommand(CLI::App& root, const std::string& name, int& exit_code) {
                 "Print {\"units\": \"m\", \"steps\": [{\"frame\", \"control_points\": {name: "
                 "[x, y, z]}}]} (without --out: the control points the model defines)");
   AddOptionFlag(cmd, DhControlPointOptionFields(), "axes", options->fk, ShowingDefault());
-  options->frames.AddTo(cmd, " of the history");
+  AddFrameFlags(cmd, options->frames, " of the history");
   AddOptionFlag(cmd, DhControlPointOptionFields(), "stride", options->fk,
                 ShowingDefault(" of the range"));
   RetireFlag(cmd, "--steps", "--frames A:B");

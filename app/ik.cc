@@ -22,7 +22,7 @@ namespace {
 // The request the flags fill; the frame flags are parsed after.
 struct IkCli {
   IkRequest request;
-  FrameRangeFlags frames;
+  FrameSelection frames;
 };
 
 void PrintSummary(const IkRequest& request, const IkWorkflowResult& r) {
@@ -56,7 +56,7 @@ void AddIkCommand(CLI::App& root, const std::string& name, int& exit_code) {
   AddRequiredFile(cmd, cli::kTargets, r.targets,
                   "Animation data file, or mocap (BVH, TRC, C3D) with --map");
   cmd->add_option(cli::kMap, r.map, std::string(kMapHelp) + "; --targets is then mocap");
-  cli->frames.AddTo(cmd, " of --targets");
+  AddFrameFlags(cmd, cli->frames, " of --targets");
   cmd->add_option(cli::kOut, r.out, "Joint-angle history to write (# dofs:, # rate:)")->required();
   cmd->add_option(cli::kReport, r.report, "Report JSON to write")->required();
   AddOptionFlag(cmd, QualityGateFields(), "max_rms", r.gate, {.more = " over all frames (10mm)"});

@@ -17,7 +17,7 @@ void AddInspectCommand(CLI::App& root, const std::string& name, int& exit_code) 
   struct Options {
     std::string file;
     bool json = false;
-    FrameRangeFlags frames;
+    FrameSelection frames;
     MocapReadOptions read;
     std::string map;
   };
@@ -28,7 +28,7 @@ void AddInspectCommand(CLI::App& root, const std::string& name, int& exit_code) 
       "units and axes)");
   AddRequiredFile(cmd, "file", options->file, "BVH, TRC or C3D file");
   cmd->add_flag("--json", options->json, "Print JSON instead of a table");
-  options->frames.AddTo(cmd, ": also print every label's position there");
+  AddFrameFlags(cmd, options->frames, ": also print every label's position there");
   AddMocapReadFlags(cmd, options->read);
   cmd->add_option("--map", options->map,
                   std::string("Also print what this joint map takes from the file (control point "
@@ -36,9 +36,9 @@ void AddInspectCommand(CLI::App& root, const std::string& name, int& exit_code) 
                       kMapHelp);
   OnRun(cmd, options, exit_code, [](Options& o) {
     InspectRequest request{o.file, std::nullopt, "--frames", o.read, o.map};
-    if (!o.frames.frame.empty() || !o.frames.frames.empty()) {
+    if (o.frames.Given()) {
       request.frames = o.frames.Range();
-      if (!o.frames.frame.empty()) request.frames_flag = "--frame";
+      request.frames_flag = o.frames.Flag();
     }
     const InspectResult r = RunInspect(request, StderrLog());
     std::cout << (o.json ? InspectJson(r.recording, r.frames, r.warnings)

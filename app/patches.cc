@@ -14,14 +14,15 @@
 #include "app/option_flags.h"
 #include "batch/cli_flags.h"
 #include "body/patch_option_fields.h"
+#include "retarget/option_fields.h"
 
 namespace mannequin::app {
 
 void AddPatchesCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     PatchesRequest request;
-    FrameRangeFlags frames;
-    RestFrameFlag rest;
+    FrameSelection frames;   // --frames, --frame, --rest-frame
+    AnimationOptions every;  // --stride
     bool json = false;
   };
   const auto [cmd, options] =
@@ -37,13 +38,13 @@ void AddPatchesCommand(CLI::App& root, const std::string& name, int& exit_code) 
                   "under the skin in every frame of it (as `animate --data` plays it), not "
                   "only in the mannequin's own posture")
       ->check(ExistingFileCheck());
-  options->frames.AddTo(cmd,
-                        " of the data (as given to animate; the first is the mannequin's "
-                        "posture unless --rest-frame says otherwise)");
-  options->rest.AddTo(cmd, "the first frame used, SPEC 6.2");
-  cmd->add_option(cli::kStride, r.stride,
-                  "Fit against every K-th frame only (faster; frames in between are not checked)")
-      ->capture_default_str();
+  AddFrameFlags(cmd, options->frames,
+                " of the data (as given to animate; the first is the mannequin's "
+                "posture unless --rest-frame says otherwise)");
+  AddRestFrameFlag(cmd, options->frames, "the first frame used, SPEC 6.2");
+  AddOptionFlag(cmd, AnimationOptionFields(), "stride", options->every,
+                ShowingDefault(" of the data in the fit (faster; frames in between are not "
+                               "checked)"));
   const auto& fields = PatchOptionFields();
   for (const char* field : {"resolution", "pelvis_torso_vertical_ratio", "hip_vertical_ratio",
                             "hip_medial_shift", "skin_tolerance"}) {
@@ -55,8 +56,9 @@ void AddPatchesCommand(CLI::App& root, const std::string& name, int& exit_code) 
   cmd->add_flag("--json", options->json, "Print the report JSON instead of the table");
   OnRun(cmd, options, exit_code, [](Options& o) {
     PatchesRequest& request = o.request;
-    if (!o.frames.frame.empty() || !o.frames.frames.empty()) request.frames = o.frames.Range();
-    if (o.rest.frame >= 0) request.rest_frame = o.rest.frame;
+    if (o.frames.Given()) request.frames = o.frames.Range();
+    request.rest_frame = o.frames.RestFrame();
+    request.stride = o.every.stride;
     const PatchesResult result = RunPatches(request, StderrLog());
     std::cout << (o.json ? PatchesJson(result) : PatchesTable(result));
     return 0;

@@ -18,15 +18,15 @@
 #include "io/render/render_option_fields.h"
 #include "retarget/option_fields.h"
 #include "workflows/floor_fields.h"
+#include "workflows/render_fields.h"
 
 namespace mannequin::app {
 
 void AddRenderCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     RenderRequest request;
-    FrameRangeFlags frames;
-    RestFrameFlag rest;      // data frame the mannequin's meshes are posed in (default 0)
-    AnimationOptions video;  // --stride
+    FrameSelection frames;                   // --frame, --frames, --rest-frame (default 0)
+    AnimationOptions video;                  // --stride
     OptionOverrides<NodeRateOptions> rates;  // --fps over the data's
   };
   const auto [cmd, options] = AddCommand<Options>(
@@ -37,11 +37,11 @@ void AddRenderCommand(CLI::App& root, const std::string& name, int& exit_code) {
       ->check(ExistingDirectoryCheck());
   cmd->add_option(cli::kData, r.data, "Animation data file: pose the mannequin by it")
       ->check(ExistingFileCheck());
-  options->frames.AddTo(cmd,
-                        " of the data: --frame is the PNG's frame (default: the first); "
-                        "--frames limits the sheet and the video");
-  options->rest.AddTo(cmd, "0, the frame `align` fits by default");
-  cmd->add_option(cli::kSheet, r.sheet, "Contact sheet of N evenly spaced frames");
+  AddFrameFlags(cmd, options->frames,
+                " of the data: --frame is the PNG's frame (default: the first); "
+                "--frames limits the sheet and the video");
+  AddRestFrameFlag(cmd, options->frames, "0, the frame `align` fits by default");
+  AddOptionFlag(cmd, RenderSwitchFields(), "sheet", r);
   RetireFlag(cmd, "--step", "--frame K");
   cmd->add_option(cli::kOut, r.out, "PNG to write (the view, sheet or residual chart)");
   AddOptionFlag(cmd, RenderOptionFields(), "width", r.render, ShowingDefault());
@@ -74,10 +74,9 @@ void AddRenderCommand(CLI::App& root, const std::string& name, int& exit_code) {
     request.frames = o.frames.Range();
     request.stride = o.video.stride;
     if (o.rates.IsGiven("fps")) request.fps = o.rates.values.fps;
-    if (o.rest.frame >= 0) request.rest_frame = o.rest.frame;
-    const bool frames_given = !o.frames.frame.empty() || !o.frames.frames.empty();
-    if (!request.mannequin.empty() && request.data.empty() && frames_given)
-      throw Error(ErrorLocation{"", 0, o.frames.frame.empty() ? "--frames" : "--frame"},
+    request.rest_frame = o.frames.RestFrame().value_or(request.rest_frame);
+    if (!request.mannequin.empty() && request.data.empty() && o.frames.Given())
+      throw Error(ErrorLocation{"", 0, o.frames.Flag()},
                   "needs --data (the mannequin alone has one pose)");
     for (const auto& path : RunRender(request, StderrLog()).written)
       std::cout << "wrote " << path << "\n";

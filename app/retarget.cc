@@ -19,7 +19,7 @@ namespace {
 // The request the flags fill; the frame flags are parsed after.
 struct RetargetCli {
   RetargetRequest request;
-  FrameRangeFlags frames;
+  FrameSelection frames;
 };
 
 void PrintSummary(const RetargetResult& r, const RetargetRequest& request) {
@@ -64,7 +64,7 @@ void AddRetargetCommand(CLI::App& root, const std::string& name, int& exit_code)
                   "Output folder (source_model.yaml, target_model.yaml, motion.angles, target.dat, "
                   "aligned/, animation.glb, report.json); with --angles the data file")
       ->required();
-  cli->frames.AddTo(cmd, " of the motion");
+  AddFrameFlags(cmd, cli->frames, " of the motion");
   AddOptionFlag(cmd, RetargetOptionFields(), "feet", r.options, ShowingDefault());
   cmd->add_option(cli::kAngles, r.angles,
                   "The motion part alone: a joint-angle history of the motion's subject")

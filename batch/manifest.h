@@ -57,6 +57,7 @@ struct BatchManifest {
   QualityGate gates;                    // max_rms, max_error (m): passed to align
   std::string animate_format = "gltf";  // seg|obj|ply|gltf
   int animate_stride = 1;               // every k-th step
+  int render_sheet = 6;                 // render's contact sheet of N frames
   // Flags per step name (kBatchStepBlocks' names): its block's keys as
   // their registered flags (io/batch/step_option_keys.h), then the block's `args` as given.
   std::map<std::string, std::vector<std::string>> step_flags;

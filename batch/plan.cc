@@ -225,10 +225,10 @@ void PlanRender(const BatchManifest& m, const std::string& animated,
   using namespace cli;
   BatchJobOutputs& out = job.outputs;
   out.preview = job.folder + "/preview.png";
-  BatchStep step{
-      kRenderCommand,
-      {kRenderCommand, kMannequin, animated, kData, out.motion, kSheet, "6", kOut, out.preview},
-      {animated, out.motion}};
+  BatchStep step{kRenderCommand,
+                 {kRenderCommand, kMannequin, animated, kData, out.motion, kSheet,
+                  std::to_string(m.render_sheet), kOut, out.preview},
+                 {animated, out.motion}};
   if (!out.patches.empty()) {
     step.args.push_back(kPatches);
     step.args.push_back(out.patches);

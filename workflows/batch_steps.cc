@@ -9,6 +9,10 @@
 #include "io/render/render_option_fields.h"
 #include "kinematics/calibration_settings_fields.h"
 #include "retarget/option_fields.h"
+#include "workflows/animate_fields.h"
+#include "workflows/control_point_fields.h"
+#include "workflows/frame_fields.h"
+#include "workflows/render_fields.h"
 #include "workflows/retarget.h"
 #include "workflows/segment.h"
 
@@ -31,20 +35,36 @@ const BatchStepKeys& BatchStepOptionKeys() {
     BatchStepKeys k;
     k[cli::kSegmentCommand].Add(SegmentOptionFields());  // the mesh input and the cut's
     k[cli::kCalibrateCommand].Add(CalibrationSettingFields()).Add(LinkLengthOptionFields());
-    k[cli::kControlPointsCommand].Add(MocapReadOptionFields());
-    k[cli::kRetargetCommand].Add(RetargetOptionFields());
+    const auto& frames = FrameSelectionFields();
+    const std::vector<std::string> range = {"frames", "frame"};
+    const std::vector<std::string> posed = {"frames", "frame", "rest_frame"};
+    k[cli::kControlPointsCommand]
+        .Add(MocapReadOptionFields())
+        .Add(frames, range)
+        .Add(ControlPointSwitchFields(), {"gaps"})  // the planner passes --from itself
+        .Add(AnimationOptionFields());              // stride
+    k[cli::kRetargetCommand].Add(RetargetOptionFields()).Add(frames, range);
     k[cli::kAlignCommand]
         .Add(AlignOptionFields())
+        .Add(frames, {"frame"})
         .FalseFlag("scale_segments", cli::kNoScale)
         .AddFileKeys(AlignFileOnlyNames(), [](const std::string& name, const std::string& text) {
           ParseAlignOptionsFile(name, text);
         });
-    k[cli::kPatchesCommand].Add(PatchOptionFields());
+    k[cli::kPatchesCommand]
+        .Add(PatchOptionFields())
+        .Add(frames, posed)
+        .Add(AnimationOptionFields());  // stride
     k[cli::kAnimateCommand]
         .Add(AnimationExportOptionFields())
         .Add(AnimationOptionFields())
-        .Add(NodeRateOptionFields());
-    k[cli::kRenderCommand].Add(RenderOptionFields());
+        .Add(NodeRateOptionFields())
+        .Add(frames, posed)
+        .Add(AnimateSwitchFields());  // velocities
+    k[cli::kRenderCommand]
+        .Add(RenderOptionFields())
+        .Add(frames, posed)
+        .Add(RenderSwitchFields());  // sheet: the planner's value
     return k;
   }();
   return keys;

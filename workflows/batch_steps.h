@@ -8,10 +8,12 @@
 namespace mannequin {
 
 // segment (a subject's block): the mesh input fields and the cut's (cap_holes, keep_posture);
-// calibrate: the calibration settings and the link-length solve; control-points (a mocap
-// motion's block): units, rate_hz (--fps); retarget: feet; align: the
-// fit's flags (scale_segments false is --no-scale); patches: every PatchOptions field;
-// animate: format, layout, stride, fps, accelerations; render: width, height. Built once.
+// calibrate: the calibration settings and the link-length solve (not frames: batch calibrates
+// to the scan); control-points (a mocap motion's block): units, rate_hz (--fps), frames,
+// frame; retarget: feet, frames, frame; align: the fit's flags (scale_segments false is
+// --no-scale), frame; patches: every PatchOptions field; animate: format, layout, stride, fps,
+// accelerations; render: width, height; patches, animate and render also frames, frame and
+// rest_frame (workflows/frame_fields.h). Built once.
 const BatchStepKeys& BatchStepOptionKeys();
 
 }  // namespace mannequin

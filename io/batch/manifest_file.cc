@@ -76,11 +76,38 @@ struct StepBlock {
   std::map<std::string, std::string> values;     // the keys `kept`: their values' text
 };
 
+// A key whose flag the planner passes itself, from the key's value (animate's format and
+// stride, render's sheet): the flag is refused in `args` (the step would get it twice).
+struct PlannerKey {
+  std::string name;  // the registered key
+  std::string flag;  // its flag
+};
+
+const std::vector<PlannerKey>& PlannerKeysOf(const std::string& step) {
+  static const std::map<std::string, std::vector<PlannerKey>> keys = {
+      {cli::kAnimateCommand, {{"format", cli::kFormat}, {"stride", cli::kStride}}},
+      {cli::kRenderCommand, {{"sheet", cli::kSheet}}}};
+  static const std::vector<PlannerKey> none;
+  const auto it = keys.find(step);
+  return it == keys.end() ? none : it->second;
+}
+
+// `args` giving a flag the planner passes: refused naming the key to use.
+void RefusePlannerFlags(const Context& c, const YAML::Node& node, const std::string& what,
+                        const std::vector<std::string>& args, const std::vector<PlannerKey>& kept) {
+  for (const std::string& arg : args) {
+    for (const PlannerKey& key : kept) {
+      if (arg == key.flag || arg.rfind(key.flag + "=", 0) == 0)
+        c.Fail(node, what, key.flag + ": the planner passes it; give the key '" + key.name + "'");
+    }
+  }
+}
+
 // A step block `what` (a map): the step's registered keys (`keys`, null: none) and `args`
-// (checked by `keys`); the keys `kept` (animate's format and stride, which the planner passes
-// itself) as their values instead of flags.
+// (checked by `keys`); the keys `kept` (which the planner passes itself) as their values
+// instead of flags.
 StepBlock ReadStepBlock(const Context& c, const YAML::Node& block, const std::string& what,
-                        const StepOptionKeys* keys, const std::vector<std::string>& kept = {}) {
+                        const StepOptionKeys* keys, const std::vector<PlannerKey>& kept = {}) {
   std::vector<std::string_view> allowed;
   if (keys != nullptr) allowed.assign(keys->Names().begin(), keys->Names().end());
   allowed.push_back("args");
@@ -93,16 +120,24 @@ StepBlock ReadStepBlock(const Context& c, const YAML::Node& block, const std::st
       out.registered.emplace(key, node);
     }
   }
+  if (const auto frame = out.registered.find("frame");
+      frame != out.registered.end() && out.registered.count("frames") != 0) {
+    // As --frame excludes --frames (workflows/frame_fields.h).
+    c.Fail(frame->second, what + ".frame", "excludes frames (one frame K or a range A:B)");
+  }
   if (keys != nullptr) {
     out.file = keys->FileText(c, out.registered, what);
     for (const StepFlag& flag : keys->Flags(c, out.registered, what)) {
-      if (std::find(kept.begin(), kept.end(), flag.name) != kept.end() && !flag.args.empty()) {
+      const bool planned = std::any_of(
+          kept.begin(), kept.end(), [&](const PlannerKey& key) { return key.name == flag.name; });
+      if (planned && !flag.args.empty()) {
         out.values[flag.name] = flag.args.back();
       } else {
         out.flags.insert(out.flags.end(), flag.args.begin(), flag.args.end());
       }
     }
     if (block["args"]) keys->CheckArgs(c, block["args"], what + ".args", args, out.registered);
+    if (block["args"]) RefusePlannerFlags(c, block["args"], what + ".args", args, kept);
   }
   out.flags.insert(out.flags.end(), args.begin(), args.end());
   return out;
@@ -133,17 +168,17 @@ void ParseStepOptions(const Context& c, const YAML::Node& root, const BatchStepK
   for (const std::string& step : kBatchStepBlocks) {
     const YAML::Node block = root[step];
     if (!block) continue;
-    // The planner passes animate's format and stride itself (the demo sets them too).
-    const StepBlock read =
-        ReadStepBlock(c, block, step, KeysOf(keys, step),
-                      step == cli::kAnimateCommand ? std::vector<std::string>{"format", "stride"}
-                                                   : std::vector<std::string>{});
+    // The planner passes animate's format and stride and render's sheet itself (the demo
+    // sets animate's too).
+    const StepBlock read = ReadStepBlock(c, block, step, KeysOf(keys, step), PlannerKeysOf(step));
     m.step_flags[step] = read.flags;
     if (!read.file.empty()) m.step_files[step] = read.file;
     if (const auto format = read.values.find("format"); format != read.values.end())
       m.animate_format = format->second;
     if (const auto stride = read.values.find("stride"); stride != read.values.end())
       m.animate_stride = std::stoi(stride->second);
+    if (const auto sheet = read.values.find("sheet"); sheet != read.values.end())
+      m.render_sheet = std::stoi(sheet->second);
   }
 }
 

@@ -26,10 +26,15 @@
 #include "tests/support/test_support.h"
 #include "workflows/align.h"
 #include "workflows/animate.h"
+#include "workflows/animate_fields.h"
 #include "workflows/clearance.h"
+#include "workflows/control_point_fields.h"
 #include "workflows/floor_fields.h"
+#include "workflows/frame_fields.h"
 #include "workflows/landmarks.h"
+#include "workflows/patches.h"
 #include "workflows/render.h"
+#include "workflows/render_fields.h"
 #include "workflows/retarget.h"
 #include "workflows/segment.h"
 
@@ -129,18 +134,21 @@ TEST(CommandFlags, RenderAndAnimateAreTheRegistrys) {
   Bind(render, AnimationOptionFields(), {"stride"}, true);
   Bind(render, NodeRateOptionFields(), {"fps"}, false);
   Bind(render, FloorFields<RenderRequest>(), {"floor"}, true);
-  ExpectFlagsAreTheRegistrys(
-      "render", render,
-      {"--mannequin", "--data", "--frames", "--frame", "--rest-frame", "--sheet", "--out",
-       "--patches", "--targets", "--video", "--residuals", "--torques"});
+  Bind(render, FrameSelectionFields(), {"frames", "frame", "rest_frame"}, false);
+  Bind(render, RenderSwitchFields(), {"sheet"}, false);
+  ExpectFlagsAreTheRegistrys("render", render,
+                             {"--mannequin", "--data", "--out", "--patches", "--targets", "--video",
+                              "--residuals", "--torques"});
   std::vector<Bound> animate;
   Bind(animate, AnimationExportOptionFields(), {"format", "layout"}, true);
   Bind(animate, AnimationOptionFields(), {"stride"}, false);
   Bind(animate, NodeRateOptionFields(), {"fps", "accelerations"}, false);
   Bind(animate, FloorFields<AnimateRequest>(), {"floor"}, true);
-  ExpectFlagsAreTheRegistrys("animate", animate,
-                             {"--mannequin", "--control", "--data", "--out", "--frames", "--frame",
-                              "--rest-frame", "--blender-script", "--patches", "--velocities"});
+  Bind(animate, FrameSelectionFields(), {"frames", "frame", "rest_frame"}, false);
+  Bind(animate, AnimateSwitchFields(), {"velocities"}, false);
+  ExpectFlagsAreTheRegistrys(
+      "animate", animate,
+      {"--mannequin", "--control", "--data", "--out", "--blender-script", "--patches"});
 }
 
 TEST(CommandFlags, FittingCommandsAreTheRegistrys) {
@@ -149,25 +157,28 @@ TEST(CommandFlags, FittingCommandsAreTheRegistrys) {
   Bind(calibrate, LinkLengthOptionFields(), {"loss", "fixed_origin", "neutral"}, false);
   Bind(calibrate, LinkLengthOptionFields(), {"loss_scale"}, true);
   Bind(calibrate, QualityGateFields(), {"max_rms", "max_error"}, false);
+  Bind(calibrate, FrameSelectionFields(), {"frames"}, false);
   ExpectFlagsAreTheRegistrys("calibrate", calibrate,
-                             {"--model", "--mannequin", "--targets", "--map", "--frames",
-                              "--motion-frames", "--out", "--report", "--markdown"});
+                             {"--model", "--mannequin", "--targets", "--map", "--motion-frames",
+                              "--out", "--report", "--markdown"});
   std::vector<Bound> align;
   Bind(align, AlignOptionFields(), {"scale_segments", "floor_height", "loss", "loss_scale"}, false);
   Bind(align, QualityGateFields(), {"max_rms", "max_error"}, false);
+  Bind(align, FrameSelectionFields(), {"frame"}, false);
   ExpectFlagsAreTheRegistrys("align", align,
                              {"--mannequin", "--map", "--targets", "--out", "--report", "--junit",
-                              "--markdown", "--frame", "--no-scale", "--config"});
+                              "--markdown", "--no-scale", "--config"});
   std::vector<Bound> ik;
   Bind(ik, IkOptionFields(), {"loss", "loss_scale"}, true);
   Bind(ik, QualityGateFields(), {"max_rms", "max_error"}, false);
-  ExpectFlagsAreTheRegistrys(
-      "ik", ik, {"--model", "--targets", "--map", "--frames", "--frame", "--out", "--report"});
+  Bind(ik, FrameSelectionFields(), {"frames", "frame"}, false);
+  ExpectFlagsAreTheRegistrys("ik", ik, {"--model", "--targets", "--map", "--out", "--report"});
   std::vector<Bound> retarget;
   Bind(retarget, RetargetOptionFields(), {"feet"}, true);
-  ExpectFlagsAreTheRegistrys("retarget", retarget,
-                             {"--mocap", "--map", "--mannequin", "--model", "--out", "--frames",
-                              "--frame", "--angles", "--source-model"});
+  Bind(retarget, FrameSelectionFields(), {"frames", "frame"}, false);
+  ExpectFlagsAreTheRegistrys(
+      "retarget", retarget,
+      {"--mocap", "--map", "--mannequin", "--model", "--out", "--angles", "--source-model"});
 }
 
 TEST(CommandFlags, BodyCommandsAreTheRegistrys) {
@@ -190,9 +201,10 @@ TEST(CommandFlags, BodyCommandsAreTheRegistrys) {
         "skin_tolerance"},
        true);
   Bind(patches, PatchOptionFields(), {"no_skin_fit", "no_placement", "wrists_and_ankles"}, false);
+  Bind(patches, FrameSelectionFields(), {"frames", "frame", "rest_frame"}, false);
+  Bind(patches, AnimationOptionFields(), {"stride"}, true);
   ExpectFlagsAreTheRegistrys("patches", patches,
-                             {"--mannequin", "--out", "--report", "--data", "--frames", "--frame",
-                              "--rest-frame", "--stride", "--json"});
+                             {"--mannequin", "--out", "--report", "--data", "--json"});
   // centroids binds no options struct (its --group is the segment files' reader's).
   ExpectFlagsAreTheRegistrys("centroids", {}, {"--json", "--group"});
 }
@@ -200,14 +212,18 @@ TEST(CommandFlags, BodyCommandsAreTheRegistrys) {
 TEST(CommandFlags, MotionAndContactCommandsAreTheRegistrys) {
   std::vector<Bound> mocap;
   Bind(mocap, MocapReadOptionFields(), {"units", "rate_hz"}, true);
-  ExpectFlagsAreTheRegistrys("control-points", mocap,
-                             {"--from", "--input", "--mocap", "--map", "--gaps", "--frames",
-                              "--frame", "--stride", "--model", "--angles", "--out"});
-  ExpectFlagsAreTheRegistrys("inspect", mocap, {"--json", "--frames", "--frame", "--map"});
+  Bind(mocap, FrameSelectionFields(), {"frames", "frame"}, false);
+  ExpectFlagsAreTheRegistrys("inspect", mocap, {"--json", "--map"});
+  std::vector<Bound> control_points = mocap;
+  Bind(control_points, ControlPointSwitchFields(), {"from"}, false);
+  Bind(control_points, ControlPointSwitchFields(), {"gaps"}, true);
+  Bind(control_points, AnimationOptionFields(), {"stride"}, true);
+  ExpectFlagsAreTheRegistrys("control-points", control_points,
+                             {"--input", "--mocap", "--map", "--model", "--angles", "--out"});
   std::vector<Bound> fk;
   Bind(fk, DhControlPointOptionFields(), {"axes", "stride"}, true);
-  ExpectFlagsAreTheRegistrys("fk", fk,
-                             {"--model", "--angles", "--out", "--json", "--frames", "--frame"});
+  Bind(fk, FrameSelectionFields(), {"frames", "frame"}, false);
+  ExpectFlagsAreTheRegistrys("fk", fk, {"--model", "--angles", "--out", "--json"});
   std::vector<Bound> torques;
   Bind(torques, ContactTorqueOptionFields(), {"fps"}, true);
   ExpectFlagsAreTheRegistrys(
@@ -216,9 +232,10 @@ TEST(CommandFlags, MotionAndContactCommandsAreTheRegistrys) {
   std::vector<Bound> clearance;
   Bind(clearance, ClearanceOptionFields(), {"contact_distance", "stiffness"}, true);
   Bind(clearance, FloorFields<ClearanceRequest>(), {"floor"}, true);
+  Bind(clearance, FrameSelectionFields(), {"rest_frame"}, false);
   ExpectFlagsAreTheRegistrys("clearance", clearance,
                              {"--mannequin", "--data", "--garment", "--garment-mesh", "--out",
-                              "--forces", "--patches", "--axes", "--rest-frame"});
+                              "--forces", "--patches", "--axes"});
   ExpectFlagsAreTheRegistrys("demo", {}, {"--out", "--fixtures", "--force"});
   ExpectFlagsAreTheRegistrys(
       "batch", {}, {"--jobs", "--shard", "--force", "--summary", "--markdown", "--junit"});
@@ -229,6 +246,8 @@ TEST(CommandFlags, RequestDefaultsAreTheRegisteredStructs) {
   EXPECT_EQ(AnimateRequest{}.format, AnimationExportOptions{}.format);
   EXPECT_EQ(AnimateRequest{}.layout, AnimationExportOptions{}.gltf_layout);
   EXPECT_EQ(RenderRequest{}.stride, AnimationOptions{}.stride);
+  EXPECT_EQ(PatchesRequest{}.stride, AnimationOptions{}.stride);
+  EXPECT_EQ(ControlPointsRequest{}.stride, AnimationOptions{}.stride);
   EXPECT_EQ(RenderRequest{}.render.width, RenderOptions{}.width);
   // The batch planner passes animate's registered flags.
   EXPECT_EQ(AnimationExportOptionFields().Get("format").Flag(), cli::kFormat);
@@ -276,6 +295,8 @@ TEST(CommandFlags, NewRegistrationsAcceptTheirDefaults) {
   ExpectDefaultsPassTheirChecks(FootPlantOptionFields());
   ExpectDefaultsPassTheirChecks(SynthOptionFields());
   ExpectDefaultsPassTheirChecks(DhControlPointOptionFields());
+  ExpectDefaultsPassTheirChecks(RenderSwitchFields());
+  EXPECT_EQ(ControlPointSwitchFields().Get("gaps").check_text("fail"), std::nullopt);
   StanceOptions stance;
   EXPECT_NE(StanceOptionFields().Get("floor_quantile").SetNumber(stance, 1.0), std::nullopt);
   FootPlantOptions plant;

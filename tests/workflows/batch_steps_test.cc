@@ -24,6 +24,10 @@
 #include "io/render/render_option_fields.h"
 #include "kinematics/calibration_settings_fields.h"
 #include "retarget/option_fields.h"
+#include "workflows/animate_fields.h"
+#include "workflows/control_point_fields.h"
+#include "workflows/frame_fields.h"
+#include "workflows/render_fields.h"
 #include "workflows/retarget.h"
 #include "workflows/segment.h"
 
@@ -73,11 +77,15 @@ Sample ValidSample(const OptionField<Options>& field) {
     case OptionKind::kChoice:
       return {field.choices.back(), field.choices.back()};
     case OptionKind::kText:
-      // A name, a group, units or an axis: the first its registered check takes.
-      for (const char* text : {"cm", "z"})
-        if (!field.check_text || !field.check_text(text)) return {text, text};
+      // A name, a group, units, an axis, a frame range, a frame or a gap policy: the first its
+      // registered check takes (quoted: "2:5" is a text in YAML).
+      for (const char* text : {"cm", "z", "2:5", "3", "fill:5"})
+        if (!field.check_text || !field.check_text(text))
+          return {"\"" + std::string(text) + "\"", text};
       return {"", ""};
     case OptionKind::kInteger:
+      // The default, unless it is the field's "not given" (rest_frame -1): then 2.
+      if (field.check && field.check(field.integer(defaults))) return {"2", "2"};
       return {field.ValueText(defaults), field.ValueText(defaults)};
     case OptionKind::kBool:
       return {"true", ""};
@@ -97,11 +105,24 @@ std::optional<double> RefusedValue(const OptionField<Options>& field) {
   return std::nullopt;
 }
 
+// A text the field's check refuses, and the check's message (nullopt when it has no check).
 template <typename Options>
-void ExpectEveryFieldIsAKey(const std::string& step, const OptionRegistry<Options>& fields) {
+std::optional<std::pair<std::string, std::string>> RefusedText(const OptionField<Options>& field) {
+  if (field.kind != OptionKind::kText || !field.check_text) return std::nullopt;
+  const std::string bad = "not_a_value";
+  const auto why = field.check_text(bad);
+  if (!why) return std::nullopt;
+  return std::make_pair(bad, *why);
+}
+
+// Every field of `fields` (or those `only`) the CLI has a flag for is a key of `step`'s block.
+template <typename Options>
+void ExpectEveryFieldIsAKey(const std::string& step, const OptionRegistry<Options>& fields,
+                            const std::vector<std::string>& only = {}) {
   const StepOptionKeys& keys = BatchStepOptionKeys().at(step);
   for (const auto& field : fields.fields()) {
     if (!field.OnCli()) continue;
+    if (!only.empty() && std::find(only.begin(), only.end(), field.name) == only.end()) continue;
     SCOPED_TRACE(step + "." + field.name);
     const auto& names = keys.Names();
     ASSERT_NE(std::find(names.begin(), names.end(), field.name), names.end());
@@ -114,6 +135,9 @@ void ExpectEveryFieldIsAKey(const std::string& step, const OptionRegistry<Option
       EXPECT_TRUE(FlagsOfStep(m, step).empty());
       EXPECT_EQ(field.name == "format" ? m.animate_format : std::to_string(m.animate_stride),
                 sample.flag_value);
+    } else if (step == cli::kRenderCommand && field.name == "sheet") {
+      EXPECT_TRUE(FlagsOfStep(m, step).empty());
+      EXPECT_EQ(std::to_string(m.render_sheet), sample.flag_value);
     } else {
       EXPECT_EQ(FlagsOfStep(m, step), expected);
     }
@@ -124,6 +148,17 @@ void ExpectEveryFieldIsAKey(const std::string& step, const OptionRegistry<Option
         ADD_FAILURE() << "accepted " << *bad;
       } catch (const Error& e) {
         EXPECT_EQ(e.problem(), why);
+        EXPECT_EQ(e.where().file, "m.yaml");
+        EXPECT_GT(e.where().line, 0);
+        EXPECT_NE(e.where().field.find(field.name), std::string::npos) << e.where().field;
+      }
+    }
+    if (const auto bad = RefusedText(field)) {
+      try {
+        Parse(ManifestWith(step, "{" + field.name + ": " + bad->first + "}"));
+        ADD_FAILURE() << "accepted " << bad->first;
+      } catch (const Error& e) {
+        EXPECT_EQ(e.problem(), bad->second);  // the flag's message (the shared parser's)
         EXPECT_EQ(e.where().file, "m.yaml");
         EXPECT_GT(e.where().line, 0);
         EXPECT_NE(e.where().field.find(field.name), std::string::npos) << e.where().field;
@@ -148,6 +183,89 @@ TEST(BatchStepKeys, EveryRegisteredFlagOfEachStepIsAManifestKeyWithTheSameCheck)
   ExpectEveryFieldIsAKey(cli::kAnimateCommand, NodeRateOptionFields());
   ExpectEveryFieldIsAKey(cli::kRenderCommand, RenderOptionFields());
   ExpectEveryFieldIsAKey(cli::kControlPointsCommand, MocapReadOptionFields());
+  // The frame selection where the step's command takes it (not calibrate: batch calibrates to
+  // the scan, which takes no frames).
+  const auto& frames = FrameSelectionFields();
+  ExpectEveryFieldIsAKey(cli::kControlPointsCommand, frames, {"frames", "frame"});
+  ExpectEveryFieldIsAKey(cli::kRetargetCommand, frames, {"frames", "frame"});
+  ExpectEveryFieldIsAKey(cli::kAlignCommand, frames, {"frame"});
+  ExpectEveryFieldIsAKey(cli::kPatchesCommand, frames);
+  ExpectEveryFieldIsAKey(cli::kAnimateCommand, frames);
+  ExpectEveryFieldIsAKey(cli::kRenderCommand, frames);
+  // The request-level switches (the planner passes control-points' --from itself).
+  ExpectEveryFieldIsAKey(cli::kControlPointsCommand, ControlPointSwitchFields(), {"gaps"});
+  ExpectEveryFieldIsAKey(cli::kControlPointsCommand, AnimationOptionFields());
+  ExpectEveryFieldIsAKey(cli::kPatchesCommand, AnimationOptionFields());
+  ExpectEveryFieldIsAKey(cli::kAnimateCommand, AnimateSwitchFields());
+  ExpectEveryFieldIsAKey(cli::kRenderCommand, RenderSwitchFields());
+}
+
+// control-points' gaps in a mocap motion's block: checked at load with --gaps' parser.
+TEST(BatchStepKeys, BadGapsAreRefusedAtLoadNamingFileLineAndKey) {
+  try {
+    Parse(ManifestWith("control-points", "{gaps: \"fill:0\"}"));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("m.yaml:5: motions.walk.control_points.gaps: ", 0), 0u)
+        << e.what();
+    EXPECT_EQ(e.problem(), "fill length must be 1 or more frames");
+  }
+  const BatchManifest m = Parse(ManifestWith("control-points", "{gaps: drop, stride: 2}"));
+  EXPECT_EQ(m.motions[0].control_point_args,
+            (std::vector<std::string>{"--gaps", "drop", "--stride", "2"}));
+}
+
+// A flag the planner passes itself (render's --sheet, animate's --format and --stride) is its
+// block's key, the planner's value; in args it is refused at load, naming the key.
+TEST(BatchStepKeys, PlannerFlagsAreKeysAndRefusedInArgs) {
+  std::string text = ManifestWith("render", "{sheet: 4}");
+  text.replace(text.find("animate]"), 8, "animate, render]");
+  const BatchManifest m = Parse(text);
+  EXPECT_EQ(m.render_sheet, 4);
+  for (const auto& job : PlanBatch(m)) {
+    const auto& args = job.steps.back().args;
+    const auto sheet = std::find(args.begin(), args.end(), std::string(cli::kSheet));
+    ASSERT_NE(sheet, args.end());
+    EXPECT_EQ(*(sheet + 1), "4");
+    EXPECT_EQ(std::count(args.begin(), args.end(), std::string(cli::kSheet)), 1);
+  }
+  try {
+    Parse(ManifestWith("render", "{args: [--sheet, \"4\"]}"));
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where().field, "render.args");
+    EXPECT_EQ(e.problem(), "--sheet: the planner passes it; give the key 'sheet'");
+  }
+  EXPECT_THROW(Parse(ManifestWith("animate", "{args: [--stride=2]}")), Error);
+}
+
+// A malformed frame selection in a step block stops the manifest at load, naming the file,
+// line and key, with the message `--frames`/`--frame`/`--rest-frame` give.
+TEST(BatchStepKeys, BadFrameSelectionIsRefusedAtLoadNamingFileLineAndKey) {
+  const auto problem = [](const std::string& text) -> std::string {
+    try {
+      Parse(text);
+    } catch (const Error& e) {
+      return e.where().file + ":" + std::to_string(e.where().line) + ": " + e.where().field + ": " +
+             e.problem();
+    }
+    return "accepted";
+  };
+  EXPECT_EQ(problem(ManifestWith("render", "{frames: \"5:2\"}")),
+            "m.yaml:2: render.frames: the range '5:2' holds no frame (B is exclusive)");
+  EXPECT_EQ(problem(ManifestWith("align", "{frame: -3}")),
+            "m.yaml:2: align.frame: frames count from 0, found -3");
+  EXPECT_EQ(problem(ManifestWith("animate", "{rest_frame: -1}")),
+            "m.yaml:2: animate.rest_frame: frames count from 0, found -1");
+  EXPECT_EQ(problem(ManifestWith("control-points", "{frames: \"a:b\"}"))
+                .rfind("m.yaml:5: motions.walk.control_points.frames: ", 0),
+            0u);
+  EXPECT_EQ(problem(ManifestWith("patches", "{frames: \"0:10\", frame: 3}")),
+            "m.yaml:2: patches.frame: excludes frames (one frame K or a range A:B)");
+  EXPECT_EQ(problem(ManifestWith("retarget", "{args: [--frames, \"3\"]}"))
+                .rfind("m.yaml:2: retarget.args: --frames: expected A:B", 0),
+            0u);
+  EXPECT_EQ(problem(ManifestWith("render", "{frames: \"10:\", rest_frame: 4}")), "accepted");
 }
 
 // Align's file-only keys (target_sigma, weights, max_iterations, ...) are read by align's own
