@@ -11,7 +11,9 @@
 
 #include "app/commands.h"
 #include "app/file_options.h"
+#include "app/option_flags.h"
 #include "core/error.h"
+#include "workflows/run_switch_fields.h"
 
 namespace mannequin::app {
 namespace {
@@ -35,7 +37,7 @@ void AddBatchCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     BatchRequest run;
     BatchMergeRequest merge;
-    std::string shard;
+    BatchShardText shard;  // --shard I/N, parsed after
   };
   auto o = std::make_shared<Options>();
   o->run.parallel_jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -43,12 +45,9 @@ void AddBatchCommand(CLI::App& root, const std::string& name, int& exit_code) {
       name, "Run many subjects x motions from a manifest: jobs in parallel, resumable, shardable");
   cmd->add_option("manifest", o->run.manifest, "Batch manifest YAML (see io/batch/manifest_file.h)")
       ->check(ExistingFileCheck());
-  cmd->add_option("-j,--jobs", o->run.parallel_jobs, "Jobs to run at once")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--shard", o->shard,
-                  "Run only shard I of N (I/N, 0 <= I < N), e.g. $SLURM_ARRAY_TASK_ID/4");
-  cmd->add_flag("--force", o->run.force, "Rerun jobs even when their inputs are unchanged");
+  AddOptionFlag(cmd, BatchRunFields(), "jobs", o->run, ShowingDefault());
+  AddOptionFlag(cmd, BatchShardFields(), "shard", o->shard, {", e.g. $SLURM_ARRAY_TASK_ID/4"});
+  AddOptionFlag(cmd, ForceFields<BatchRequest>(), "force", o->run, {" (each job)"});
   cmd->add_option(
       "--summary", o->run.summary,
       "Summary JSON (default <output>/summary.json, or summary-<I>-of-<N>.json for a shard)");
@@ -77,7 +76,7 @@ void AddBatchCommand(CLI::App& root, const std::string& name, int& exit_code) {
     BatchRequest& request = o->run;
     if (request.manifest.empty())
       throw Error("batch: give a manifest (mannequin batch MANIFEST.yaml)");
-    if (!o->shard.empty()) request.shard = ParseShard(o->shard);
+    if (!o->shard.shard.empty()) request.shard = ParseShard(o->shard.shard);
     request.executable = std::filesystem::read_symlink("/proc/self/exe").string();
     request.tool_version = MANNEQUIN_VERSION;
     const bool tty = ::isatty(STDERR_FILENO);

@@ -16,6 +16,7 @@
 #include "core/quality_gate.h"
 #include "io/cli_values.h"
 #include "kinematics/calibration_settings_fields.h"
+#include "workflows/run_switch_fields.h"
 
 namespace mannequin::app {
 namespace {
@@ -76,11 +77,7 @@ void AddCalibrateCommand(CLI::App& root, const std::string& name, int& exit_code
                   std::string(kMapHelp) + "; --targets is then a BVH, TRC or C3D file");
   AddOptionFlag(cmd, FrameSelectionFields(), "frames", cli->frames,
                 {" of --targets (default all): lengths shared, a posture per frame"});
-  cmd->add_option("--motion-frames", r.motion_frames,
-                  "A longer range is calibrated over this many evenly spread frames holding all "
-                  "14 joints, postures started from ik's")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  AddOptionFlag(cmd, CalibrateRunFields(), "motion_frames", r, ShowingDefault());
   cmd->add_option(cli::kOut, r.out, "Calibrated model YAML to write")->required();
   cmd->add_option(cli::kReport, r.report, "Report JSON to write")->required();
   cmd->add_option("--markdown", r.markdown, "Also write a Markdown summary");

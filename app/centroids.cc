@@ -10,14 +10,16 @@
 #include "app/commands.h"
 #include "app/file_options.h"
 #include "app/heap_reserve.h"
+#include "app/option_flags.h"
 #include "io/report/centroids_report.h"
+#include "workflows/run_switch_fields.h"
 
 namespace mannequin::app {
 
 void AddCentroidsCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     std::vector<std::string> files;
-    bool json = false;
+    JsonOutput json;  // --json
     std::string group;
   };
   const auto [cmd, options] = AddCommand<Options>(
@@ -27,7 +29,7 @@ void AddCentroidsCommand(CLI::App& root, const std::string& name, int& exit_code
   cmd->add_option("files", options->files, "Body segment files or meshes")
       ->required()
       ->check(ExistingFileCheck());
-  cmd->add_flag("--json", options->json, "Print JSON (SPEC 7) instead of a table");
+  AddOptionFlag(cmd, JsonOutputFields(), "json", options->json, {" (SPEC 7) instead of a table"});
   cmd->add_option("--group", options->group, "OBJ: read only this g/o group (e.g. body)")
       ->capture_default_str();
   OnRun(cmd, options, exit_code, [](Options& o) {
@@ -45,7 +47,7 @@ void AddCentroidsCommand(CLI::App& root, const std::string& name, int& exit_code
     for (std::size_t i = 0; i < result.meshes.size(); ++i) {
       entries.push_back({o.files[i], &result.meshes[i], std::move(result.loops[i])});
     }
-    std::cout << (o.json ? CentroidsJson(entries) : CentroidsTable(entries));
+    std::cout << (o.json.json ? CentroidsJson(entries) : CentroidsTable(entries));
     return 0;
   });
 }

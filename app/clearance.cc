@@ -16,13 +16,13 @@
 #include "io/cli_values.h"
 #include "retarget/option_fields.h"
 #include "workflows/floor_fields.h"
+#include "workflows/run_switch_fields.h"
 
 namespace mannequin::app {
 
 void AddClearanceCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     ClearanceRequest request;
-    std::string axes = "scan";
     FrameSelection frames;  // --rest-frame
   };
   const auto [cmd, options] = AddCommand<Options>(
@@ -41,11 +41,9 @@ void AddClearanceCommand(CLI::App& root, const std::string& name, int& exit_code
                   "Penalty contact forces to write (docs/contact.md section 3, for torques)");
   cmd->add_option("--patches", r.patches, "Directory of patch .seg files (inside-ness)")
       ->check(ExistingDirectoryCheck());
-  cmd->add_option("--axes", options->axes,
-                  "The cache's axes: scan (animate's outputs), gltf (+Y up) or blender (+Z up, "
-                  "scripts/blender/mannequin_scene.py)")
-      ->check(CLI::IsMember({"scan", "gltf", "blender"}))
-      ->capture_default_str();
+  AddOptionFlag(cmd, ClearanceRunFields(), "axes", r,
+                ShowingDefault(" (scan: animate's outputs; gltf: +Y up; blender: +Z up, "
+                               "scripts/blender/mannequin_scene.py)"));
   AddOptionFlag(cmd, FloorFields<ClearanceRequest>(), "floor", r,
                 ShowingDefault(" (the body's floor as animate --floor put it)"));
   AddOptionFlag(cmd, ClearanceOptionFields(), "contact_distance", r.clearance, ShowingDefault());
@@ -53,7 +51,6 @@ void AddClearanceCommand(CLI::App& root, const std::string& name, int& exit_code
   AddRestFrameFlag(cmd, options->frames, "0; as given to animate");
   OnRun(cmd, options, exit_code, [](Options& o) {
     ClearanceRequest& request = o.request;
-    request.axes = ParseGarmentAxes(o.axes);
     request.rest_frame = o.frames.RestFrame().value_or(request.rest_frame);
     const ClearanceResult result = RunClearance(request, StderrLog());
     int worst = 0;

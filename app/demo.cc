@@ -8,6 +8,8 @@
 #include "app/command.h"
 #include "app/commands.h"
 #include "app/file_options.h"
+#include "app/option_flags.h"
+#include "workflows/run_switch_fields.h"
 
 namespace mannequin::app {
 namespace {
@@ -53,7 +55,7 @@ void AddDemoCommand(CLI::App& root, const std::string& name, int& exit_code) {
   cmd->add_option("--fixtures", options->fixtures, "The project's fixtures folder")
       ->capture_default_str()
       ->check(ExistingDirectoryCheck());
-  cmd->add_flag("--force", options->force, "Rerun every step even when its inputs are unchanged");
+  AddOptionFlag(cmd, ForceFields<DemoRequest>(), "force", *options, {" (every step)"});
   OnRun(cmd, options, exit_code, [](DemoRequest& request) {
     request.executable = std::filesystem::read_symlink("/proc/self/exe").string();
     request.tool_version = MANNEQUIN_VERSION;

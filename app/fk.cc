@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "io/report/fk_report.h"
 #include "retarget/option_fields.h"
+#include "workflows/run_switch_fields.h"
 
 namespace mannequin::app {
 
@@ -24,7 +25,7 @@ void AddFkCommand(CLI::App& root, const std::string& name, int& exit_code) {
     std::string out;
     DhControlPointOptions fk;  // --axes, --stride
     FrameSelection frames;
-    bool json = false;
+    JsonOutput json;  // --json
   };
   const auto [cmd, options] = AddCommand<Options>(
       root, name,
@@ -36,16 +37,17 @@ void AddFkCommand(CLI::App& root, const std::string& name, int& exit_code) {
   cmd->add_option(cli::kOut, options->out,
                   "Animation data file to write (needs all 24 control points in the model); "
                   "its rate goes to DATA.meta");
-  cmd->add_flag("--json", options->json,
-                "Print {\"units\": \"m\", \"steps\": [{\"frame\", \"control_points\": {name: "
-                "[x, y, z]}}]} (without --out: the control points the model defines)");
+  AddOptionFlag(
+      cmd, JsonOutputFields(), "json", options->json,
+      {" {\"units\": \"m\", \"steps\": [{\"frame\", \"control_points\": {name: [x, y, z]}}]} "
+       "(without --out: the control points the model defines)"});
   AddOptionFlag(cmd, DhControlPointOptionFields(), "axes", options->fk, ShowingDefault());
   AddFrameFlags(cmd, options->frames, " of the history");
   AddOptionFlag(cmd, DhControlPointOptionFields(), "stride", options->fk,
                 ShowingDefault(" of the range"));
   RetireFlag(cmd, "--steps", "--frames A:B");
   OnRun(cmd, options, exit_code, [](Options& o) {
-    if (o.out.empty() && !o.json) {
+    if (o.out.empty() && !o.json.json) {
       throw Error(ErrorLocation{"", 0, "--out"}, "nothing to do: give --out DATA and/or --json");
     }
     FkRequest request{o.model, o.angles, o.out, o.fk};
@@ -53,7 +55,7 @@ void AddFkCommand(CLI::App& root, const std::string& name, int& exit_code) {
     // A data file has all 24 points in SPEC 3 order; JSON alone shows what the model has.
     request.fk.points = o.out.empty() ? DhPointSelection::kDefined : DhPointSelection::kAll;
     const DhControlPointResult result = RunFk(request).points;
-    if (o.json) {
+    if (o.json.json) {
       std::cout << FkJson(result, request.fk.scan_axes);
     } else {
       std::cout << "wrote " << o.out << ": " << result.series.StepCount() << " frames x "

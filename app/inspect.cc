@@ -8,15 +8,17 @@
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
+#include "app/option_flags.h"
 #include "io/mocap/map_table.h"
 #include "io/report/inspect_report.h"
+#include "workflows/run_switch_fields.h"
 
 namespace mannequin::app {
 
 void AddInspectCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     std::string file;
-    bool json = false;
+    JsonOutput json;  // --json
     FrameSelection frames;
     MocapReadOptions read;
     std::string map;
@@ -27,7 +29,7 @@ void AddInspectCommand(CLI::App& root, const std::string& name, int& exit_code) 
       "frames per label, and with --frame K or --frames A:B every label's position (file "
       "units and axes)");
   AddRequiredFile(cmd, "file", options->file, "BVH, TRC or C3D file");
-  cmd->add_flag("--json", options->json, "Print JSON instead of a table");
+  AddOptionFlag(cmd, JsonOutputFields(), "json", options->json, {" instead of a table"});
   AddFrameFlags(cmd, options->frames, ": also print every label's position there");
   AddMocapReadFlags(cmd, options->read);
   cmd->add_option("--map", options->map,
@@ -41,9 +43,9 @@ void AddInspectCommand(CLI::App& root, const std::string& name, int& exit_code) 
       request.frames_flag = o.frames.Flag();
     }
     const InspectResult r = RunInspect(request, StderrLog());
-    std::cout << (o.json ? InspectJson(r.recording, r.frames, r.warnings)
-                         : InspectText(r.recording, r.frames));
-    if (r.map) (o.json ? std::cerr : std::cout) << MapTableText(*r.map, r.recording);
+    std::cout << (o.json.json ? InspectJson(r.recording, r.frames, r.warnings)
+                              : InspectText(r.recording, r.frames));
+    if (r.map) (o.json.json ? std::cerr : std::cout) << MapTableText(*r.map, r.recording);
     return 0;
   });
 }

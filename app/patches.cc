@@ -15,6 +15,7 @@
 #include "batch/cli_flags.h"
 #include "body/patch_option_fields.h"
 #include "retarget/option_fields.h"
+#include "workflows/run_switch_fields.h"
 
 namespace mannequin::app {
 
@@ -23,7 +24,7 @@ void AddPatchesCommand(CLI::App& root, const std::string& name, int& exit_code) 
     PatchesRequest request;
     FrameSelection frames;   // --frames, --frame, --rest-frame
     AnimationOptions every;  // --stride
-    bool json = false;
+    JsonOutput json;         // --json
   };
   const auto [cmd, options] =
       AddCommand<Options>(root, name,
@@ -53,14 +54,15 @@ void AddPatchesCommand(CLI::App& root, const std::string& name, int& exit_code) 
   for (const char* field : {"no_skin_fit", "no_placement", "wrists_and_ankles"}) {
     AddOptionFlag(cmd, fields, field, r.patches);
   }
-  cmd->add_flag("--json", options->json, "Print the report JSON instead of the table");
+  AddOptionFlag(cmd, JsonOutputFields(), "json", options->json,
+                {" (the report) instead of the table"});
   OnRun(cmd, options, exit_code, [](Options& o) {
     PatchesRequest& request = o.request;
     if (o.frames.Given()) request.frames = o.frames.Range();
     request.rest_frame = o.frames.RestFrame();
     request.stride = o.every.stride;
     const PatchesResult result = RunPatches(request, StderrLog());
-    std::cout << (o.json ? PatchesJson(result) : PatchesTable(result));
+    std::cout << (o.json.json ? PatchesJson(result) : PatchesTable(result));
     return 0;
   });
 }

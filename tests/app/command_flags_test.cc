@@ -6,11 +6,13 @@
 // table answers its own --help is CliStartup's.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "batch/cli_flags.h"
@@ -28,6 +30,7 @@
 #include "workflows/animate.h"
 #include "workflows/animate_fields.h"
 #include "workflows/clearance.h"
+#include "workflows/demo.h"
 #include "workflows/control_point_fields.h"
 #include "workflows/floor_fields.h"
 #include "workflows/frame_fields.h"
@@ -36,6 +39,7 @@
 #include "workflows/render.h"
 #include "workflows/render_fields.h"
 #include "workflows/retarget.h"
+#include "workflows/run_switch_fields.h"
 #include "workflows/segment.h"
 
 namespace mannequin {
@@ -97,7 +101,9 @@ void Bind(std::vector<Bound>& bound, const OptionRegistry<Options>& fields,
     const auto& field = fields.Get(name);
     std::string value = show_default ? field.ValueText(Options{}) : "";
     if (!value.empty() && field.kind == OptionKind::kLength) value += "m";
-    bound.push_back({name, field.Flag(), field.HelpText(), value});
+    // "-j,--jobs": the long name, as --help lists it.
+    const std::string flag = field.Flag();
+    bound.push_back({name, flag.substr(flag.rfind(',') + 1), field.HelpText(), value});
   }
 }
 
@@ -158,9 +164,10 @@ TEST(CommandFlags, FittingCommandsAreTheRegistrys) {
   Bind(calibrate, LinkLengthOptionFields(), {"loss_scale"}, true);
   Bind(calibrate, QualityGateFields(), {"max_rms", "max_error"}, false);
   Bind(calibrate, FrameSelectionFields(), {"frames"}, false);
-  ExpectFlagsAreTheRegistrys("calibrate", calibrate,
-                             {"--model", "--mannequin", "--targets", "--map", "--motion-frames",
-                              "--out", "--report", "--markdown"});
+  Bind(calibrate, CalibrateRunFields(), {"motion_frames"}, true);
+  ExpectFlagsAreTheRegistrys(
+      "calibrate", calibrate,
+      {"--model", "--mannequin", "--targets", "--map", "--out", "--report", "--markdown"});
   std::vector<Bound> align;
   Bind(align, AlignOptionFields(), {"scale_segments", "floor_height", "loss", "loss_scale"}, false);
   Bind(align, QualityGateFields(), {"max_rms", "max_error"}, false);
@@ -203,18 +210,21 @@ TEST(CommandFlags, BodyCommandsAreTheRegistrys) {
   Bind(patches, PatchOptionFields(), {"no_skin_fit", "no_placement", "wrists_and_ankles"}, false);
   Bind(patches, FrameSelectionFields(), {"frames", "frame", "rest_frame"}, false);
   Bind(patches, AnimationOptionFields(), {"stride"}, true);
-  ExpectFlagsAreTheRegistrys("patches", patches,
-                             {"--mannequin", "--out", "--report", "--data", "--json"});
+  Bind(patches, JsonOutputFields(), {"json"}, false);
+  ExpectFlagsAreTheRegistrys("patches", patches, {"--mannequin", "--out", "--report", "--data"});
   // centroids binds no options struct (its --group is the segment files' reader's).
-  ExpectFlagsAreTheRegistrys("centroids", {}, {"--json", "--group"});
+  std::vector<Bound> centroids;
+  Bind(centroids, JsonOutputFields(), {"json"}, false);
+  ExpectFlagsAreTheRegistrys("centroids", centroids, {"--group"});
 }
 
 TEST(CommandFlags, MotionAndContactCommandsAreTheRegistrys) {
   std::vector<Bound> mocap;
   Bind(mocap, MocapReadOptionFields(), {"units", "rate_hz"}, true);
   Bind(mocap, FrameSelectionFields(), {"frames", "frame"}, false);
-  ExpectFlagsAreTheRegistrys("inspect", mocap, {"--json", "--map"});
   std::vector<Bound> control_points = mocap;
+  Bind(mocap, JsonOutputFields(), {"json"}, false);
+  ExpectFlagsAreTheRegistrys("inspect", mocap, {"--map"});
   Bind(control_points, ControlPointSwitchFields(), {"from"}, false);
   Bind(control_points, ControlPointSwitchFields(), {"gaps"}, true);
   Bind(control_points, AnimationOptionFields(), {"stride"}, true);
@@ -223,7 +233,8 @@ TEST(CommandFlags, MotionAndContactCommandsAreTheRegistrys) {
   std::vector<Bound> fk;
   Bind(fk, DhControlPointOptionFields(), {"axes", "stride"}, true);
   Bind(fk, FrameSelectionFields(), {"frames", "frame"}, false);
-  ExpectFlagsAreTheRegistrys("fk", fk, {"--model", "--angles", "--out", "--json"});
+  Bind(fk, JsonOutputFields(), {"json"}, false);
+  ExpectFlagsAreTheRegistrys("fk", fk, {"--model", "--angles", "--out"});
   std::vector<Bound> torques;
   Bind(torques, ContactTorqueOptionFields(), {"fps"}, true);
   ExpectFlagsAreTheRegistrys(
@@ -233,12 +244,20 @@ TEST(CommandFlags, MotionAndContactCommandsAreTheRegistrys) {
   Bind(clearance, ClearanceOptionFields(), {"contact_distance", "stiffness"}, true);
   Bind(clearance, FloorFields<ClearanceRequest>(), {"floor"}, true);
   Bind(clearance, FrameSelectionFields(), {"rest_frame"}, false);
-  ExpectFlagsAreTheRegistrys("clearance", clearance,
-                             {"--mannequin", "--data", "--garment", "--garment-mesh", "--out",
-                              "--forces", "--patches", "--axes"});
-  ExpectFlagsAreTheRegistrys("demo", {}, {"--out", "--fixtures", "--force"});
+  Bind(clearance, ClearanceRunFields(), {"axes"}, true);
   ExpectFlagsAreTheRegistrys(
-      "batch", {}, {"--jobs", "--shard", "--force", "--summary", "--markdown", "--junit"});
+      "clearance", clearance,
+      {"--mannequin", "--data", "--garment", "--garment-mesh", "--out", "--forces", "--patches"});
+  std::vector<Bound> demo;
+  Bind(demo, ForceFields<DemoRequest>(), {"force"}, false);
+  ExpectFlagsAreTheRegistrys("demo", demo, {"--out", "--fixtures"});
+  std::vector<Bound> batch;
+  Bind(batch, BatchRunFields(), {"jobs"}, false);
+  // The default shown is the machine's cores (app/batch.cc sets it before binding).
+  batch.back().default_text = std::to_string(std::max(1u, std::thread::hardware_concurrency()));
+  Bind(batch, BatchShardFields(), {"shard"}, false);
+  Bind(batch, ForceFields<BatchRequest>(), {"force"}, false);
+  ExpectFlagsAreTheRegistrys("batch", batch, {"--summary", "--markdown", "--junit"});
 }
 
 // The requests' defaults are the registered structs' (what --help shows is what runs).
