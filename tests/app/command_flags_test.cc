@@ -30,8 +30,8 @@
 #include "workflows/animate.h"
 #include "workflows/animate_fields.h"
 #include "workflows/clearance.h"
-#include "workflows/demo.h"
 #include "workflows/control_point_fields.h"
+#include "workflows/demo.h"
 #include "workflows/floor_fields.h"
 #include "workflows/frame_fields.h"
 #include "workflows/landmarks.h"
@@ -306,6 +306,15 @@ void ExpectDefaultsPassTheirChecks(const OptionRegistry<Options>& fields) {
   }
 }
 
+// The request-level switches' checks take their defaults (rest_frame's -1 is "not given").
+TEST(CommandFlags, SwitchRegistrationsAcceptTheirDefaults) {
+  ExpectDefaultsPassTheirChecks(RenderSwitchFields());
+  ExpectDefaultsPassTheirChecks(CalibrateRunFields());
+  ExpectDefaultsPassTheirChecks(BatchRunFields());
+  EXPECT_EQ(ControlPointSwitchFields().Get("gaps").check_text("fail"), std::nullopt);
+  EXPECT_EQ(FrameSelectionFields().Get("rest_frame").check(-1), "frames count from 0, found -1");
+}
+
 TEST(CommandFlags, NewRegistrationsAcceptTheirDefaults) {
   ExpectDefaultsPassTheirChecks(RenderOptionFields());
   ExpectDefaultsPassTheirChecks(AnimationOptionFields());
@@ -314,8 +323,6 @@ TEST(CommandFlags, NewRegistrationsAcceptTheirDefaults) {
   ExpectDefaultsPassTheirChecks(FootPlantOptionFields());
   ExpectDefaultsPassTheirChecks(SynthOptionFields());
   ExpectDefaultsPassTheirChecks(DhControlPointOptionFields());
-  ExpectDefaultsPassTheirChecks(RenderSwitchFields());
-  EXPECT_EQ(ControlPointSwitchFields().Get("gaps").check_text("fail"), std::nullopt);
   StanceOptions stance;
   EXPECT_NE(StanceOptionFields().Get("floor_quantile").SetNumber(stance, 1.0), std::nullopt);
   FootPlantOptions plant;
