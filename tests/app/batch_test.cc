@@ -144,6 +144,33 @@ TEST(BatchCli, StepBlockKeysAreTheCommandsFlagsWithItsChecks) {
   EXPECT_FALSE(fs::exists(dir / "batch-out"));
 }
 
+// A frame selection or gap policy in a step block is refused when the manifest is read (exit 2,
+// nothing run), naming the file, line and key, with the message the command's flag gives.
+TEST(BatchCli, FramesAndGapsKeysAreCheckedAtLoadAsTheFlagsAre) {
+  const fs::path dir = testing::TempDir("batch_frame_keys");
+  const std::string mannequin = FixturePath("mannequin");
+  std::ofstream(dir / "frames.yaml") << "steps: [render]\nrender: {frames: \"5:2\"}\n"
+                                     << "subjects: [{name: f, mannequin: " << mannequin << "}]\n"
+                                     << "motions: [{name: w, data: w.dat}]\n";
+  const auto bad = RunCli({"batch", (dir / "frames.yaml").string()});
+  EXPECT_EQ(bad.exit_code, 2);
+  const std::string why = "the range '5:2' holds no frame (B is exclusive)";
+  EXPECT_NE(bad.err.find("frames.yaml:2: render.frames: " + why), std::string::npos) << bad.err;
+  const auto cli = RunCli(
+      {"render", "--mannequin", mannequin, "--frames", "5:2", "--out", (dir / "x.png").string()});
+  EXPECT_EQ(cli.exit_code, 2);
+  EXPECT_NE(cli.err.find("--frames: " + why), std::string::npos) << cli.err;
+  std::ofstream(dir / "gaps.yaml") << "steps: [control-points]\n"
+                                   << "subjects: [{name: f, mannequin: " << mannequin << "}]\n"
+                                   << "motions:\n  - {name: w, mocap: w.bvh, map: cmu,\n"
+                                   << "     control_points: {gaps: \"fill:x\"}}\n";
+  const auto gaps = RunCli({"batch", (dir / "gaps.yaml").string()});
+  EXPECT_EQ(gaps.exit_code, 2);
+  EXPECT_NE(gaps.err.find("gaps.yaml:5: motions.w.control_points.gaps: "), std::string::npos)
+      << gaps.err;
+  EXPECT_FALSE(fs::exists(dir / "batch-out"));
+}
+
 // An align block's flag keys and file keys run as align takes them: the flags on its command
 // line, the file keys as its --config in the job's folder.
 TEST(BatchCli, AlignBlockRunsWithItsFlagsAndOptionsFile) {
