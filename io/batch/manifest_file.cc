@@ -79,14 +79,16 @@ struct StepBlock {
 // A key whose flag the planner passes itself, from the key's value (animate's format and
 // stride, render's sheet): the flag is refused in `args` (the step would get it twice).
 struct PlannerKey {
-  std::string name;  // the registered key
+  std::string name;  // the registered key ("" : none, the planner's alone)
   std::string flag;  // its flag
 };
 
 const std::vector<PlannerKey>& PlannerKeysOf(const std::string& step) {
   static const std::map<std::string, std::vector<PlannerKey>> keys = {
       {cli::kAnimateCommand, {{"format", cli::kFormat}, {"stride", cli::kStride}}},
-      {cli::kRenderCommand, {{"sheet", cli::kSheet}}}};
+      {cli::kRenderCommand, {{"sheet", cli::kSheet}}},
+      // control-points' --from is the motion's kind (mocap, or fk for a history).
+      {cli::kControlPointsCommand, {{"", cli::kFrom}}}};
   static const std::vector<PlannerKey> none;
   const auto it = keys.find(step);
   return it == keys.end() ? none : it->second;
@@ -97,8 +99,10 @@ void RefusePlannerFlags(const Context& c, const YAML::Node& node, const std::str
                         const std::vector<std::string>& args, const std::vector<PlannerKey>& kept) {
   for (const std::string& arg : args) {
     for (const PlannerKey& key : kept) {
-      if (arg == key.flag || arg.rfind(key.flag + "=", 0) == 0)
-        c.Fail(node, what, key.flag + ": the planner passes it; give the key '" + key.name + "'");
+      if (arg != key.flag && arg.rfind(key.flag + "=", 0) != 0) continue;
+      c.Fail(node, what,
+             key.flag + ": the planner passes it" +
+                 (key.name.empty() ? "" : "; give the key '" + key.name + "'"));
     }
   }
 }
@@ -268,6 +272,8 @@ BatchMotion ParseMotion(const Context& c, const YAML::Node& mo, const BatchStepK
   if (mo["args"]) {
     const auto args = c.Strings(mo["args"], field + ".args");
     if (read_keys) read_keys->CheckArgs(c, mo["args"], field + ".args", args, read.registered);
+    RefusePlannerFlags(c, mo["args"], field + ".args", args,
+                       PlannerKeysOf(cli::kControlPointsCommand));
     motion.control_point_args.insert(motion.control_point_args.end(), args.begin(), args.end());
   }
   return motion;

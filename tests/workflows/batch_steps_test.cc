@@ -237,6 +237,16 @@ TEST(BatchStepKeys, PlannerFlagsAreKeysAndRefusedInArgs) {
     EXPECT_EQ(e.problem(), "--sheet: the planner passes it; give the key 'sheet'");
   }
   EXPECT_THROW(Parse(ManifestWith("animate", "{args: [--stride=2]}")), Error);
+  // control-points' --from is the motion's kind: no key, and refused in a motion's args.
+  std::string from = ManifestWith("control-points", "{gaps: drop}");
+  from.replace(from.find("map: cmu"), 8, "map: cmu, args: [--from, dh]");
+  try {
+    Parse(from);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.where().field, "motions.walk.args");
+    EXPECT_EQ(e.problem(), "--from: the planner passes it");
+  }
 }
 
 // A malformed frame selection in a step block stops the manifest at load, naming the file,
