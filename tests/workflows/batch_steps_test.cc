@@ -153,6 +153,11 @@ void ExpectEveryFieldIsAKey(const std::string& step, const OptionRegistry<Option
         EXPECT_NE(e.where().field.find(field.name), std::string::npos) << e.where().field;
       }
     }
+    if (field.kind == OptionKind::kText && !field.check_text) {
+      // A text a manifest gives is checked at load as its flag checks it; only free names
+      // (an OBJ group, a glTF node) take any text.
+      EXPECT_TRUE(field.name == "group" || field.name == "part") << "no check_text";
+    }
     if (const auto bad = RefusedText(field)) {
       try {
         Parse(ManifestWith(step, "{" + field.name + ": " + bad->first + "}"));
