@@ -7,9 +7,12 @@
 #include <atomic>
 #include <cassert>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <thread>
 #include <tuple>
@@ -317,15 +320,18 @@ class CarriedPatch {
   // The largest t in [0, 1] such that, in every frame, no point of centre + [0, t] * ray (rest
   // coordinates of the followed segment) stands out by more than the tolerance. `binding`: the
   // frame that bound the caller's previous ray (a hint, updated; the answer does not depend on
-  // it), one per thread asking.
-  double Allowed(const Vector3d& ray, int& binding) const {
-    if (ray.norm() <= 0.0) return 1.0;
+  // it), one per thread asking. With `only`, the frames listed there alone, and `start` the
+  // bound already known from the others (the minimum over all frames is min(start, the listed
+  // frames' minimum)).
+  double Allowed(const Vector3d& ray, int& binding, const std::vector<int>* only = nullptr,
+                 double start = 1.0) const {
+    if (ray.norm() <= 0.0) return start;
     const std::vector<SurfaceCrossing> in_followed = followed_.Crossings(centre_, ray, 1.0);
     const bool starts_in_followed = centre_on_cap_
                                         ? GoesIn(*followed_whole_, centre_, ray, ray.dot(side_.out))
                                         : centre_inside_;
     // A ray inside the followed segment all along is inside in every frame (no walk binds it).
-    if (starts_in_followed && in_followed.empty()) return 1.0;
+    if (starts_in_followed && in_followed.empty()) return start;
     // A ray that never goes beyond the followed segment's joint-edge plane never reaches the
     // gap: in every frame its excess is at most that against the followed segment alone (0
     // inside it, else the distance to it), so a ray that solid's walk allows whole is allowed
@@ -334,17 +340,19 @@ class CarriedPatch {
     const double s_f = (centre_ - side_.centroid).dot(side_.out);
     if (std::max(s_f, s_f + ray.dot(side_.out)) <= kBeyond &&
         AllowedByFollowed(ray, in_followed, starts_in_followed) >= 1.0)
-      return 1.0;
+      return start;
     // The frame that bound the last ray first (nearby directions are mostly bound by the same
     // frame), then the others in order, each walked only as far as the bound found so far: the
     // minimum over the frames is the same in any order, and a frame's walk up to t decides
     // whether it binds before t.
-    double allowed = 1.0;
+    double allowed = start;
     const int n = static_cast<int>(frames_.size());
+    const int count = only != nullptr ? static_cast<int>(only->size()) : n;
     const int first = std::clamp(binding, 0, std::max(0, n - 1));
+    const bool hint_walked =
+        only == nullptr || std::binary_search(only->begin(), only->end(), first);
     ChunkFaces& chunks = ChunksOf(n);
-    for (int i = 0; i < n && allowed > 0.0; ++i) {
-      const int k = i == 0 ? first : (i <= first ? i - 1 : i);
+    auto walk = [&](int k) {
       const std::vector<int>* near = NearFaces(chunks, k, ray, allowed);
       const double t =
           AllowedInFrame(frames_[k], ray, in_followed, starts_in_followed, allowed, near);
@@ -352,6 +360,11 @@ class CarriedPatch {
         allowed = t;
         binding = k;
       }
+    };
+    if (hint_walked && count > 0 && allowed > 0.0) walk(first);
+    for (int i = 0; i < count && allowed > 0.0; ++i) {
+      const int k = only != nullptr ? (*only)[i] : i;
+      if (!(hint_walked && k == first)) walk(k);
     }
     return std::max(allowed, 0.0);
   }
@@ -647,6 +660,8 @@ double Extent(const Vector3d& semi, const Vector3d& u) {
   return 1.0 / std::sqrt(u.cwiseQuotient(semi).squaredNorm());
 }
 
+constexpr double kSmallestSemiAxis = 1e-3;  // m, a fit does not shrink a semi-axis below this
+
 struct DirectionLimit {
   Vector3d u;          // unit, patch frame
   double limit = 0.0;  // m, how far from the centre the patch may reach along u
@@ -752,71 +767,239 @@ Vector3d FunctionalCentre(const PatchCarrier& carrier, const GroupMotion& motion
   return normal.ldlt().solve(rhs);
 }
 
-}  // namespace
+// Asked by a fit while its direction limits are found: whether to give up (the patch can no
+// longer be worth fitting), with the first `found` of the limits known.
+using GiveUp = std::function<bool(const std::vector<DirectionLimit>& limits, std::size_t found)>;
 
-void FitUnderSkinThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
-                               const GroupMotion& motion, double tolerance, int resolution) {
-  constexpr double kSmallest = 1e-3;  // m, a semi-axis is not shrunk below this
-  constexpr int kMaxRounds = 8;
-  const Vector3d sized = 0.5 * patch.axes;
-  const Eigen::Matrix3d& rotation = patch.segment.world_from_file.linear;
-  std::vector<CarriedPatch> carried;
-  for (const PatchCarrier& carrier : carriers)
-    carried.emplace_back(carrier, motion, patch.centre, sized.maxCoeff(), tolerance);
-  // How far the patch may reach along unit u (patch frame) in every frame, for every carrier;
-  // each direction's ray is walked once. The new directions of a mesh are walked in parallel,
-  // then kept in node order (the first of two directions within 1e-12 stands for both).
-  std::vector<DirectionLimit> limits;
-  std::vector<int> hints(WorkerCount() * carried.size(), 0);  // per thread and carrier
-  auto known = [&](const Vector3d& u, std::size_t end) {
-    for (std::size_t i = 0; i < end; ++i) {
-      if (limits[i].u.dot(u) > 1.0 - 1e-12) return static_cast<int>(i);
-    }
-    return -1;
-  };
-  auto add_limits = [&](const std::vector<Vector3d>& directions) {
-    const std::size_t before = limits.size();
-    for (const Vector3d& u : directions) {
-      if (known(u, limits.size()) < 0) limits.push_back({u, 0.0});
-    }
-    const int count = static_cast<int>(limits.size() - before);
-    ForEachIndex(count, [&](int i, int worker) {
-      DirectionLimit& l = limits[before + i];
-      const double extent = Extent(sized, l.u);
-      double t = 1.0;
-      for (std::size_t c = 0; c < carried.size(); ++c) {
-        t = std::min(
-            t, carried[c].Allowed(rotation * (extent * l.u), hints[worker * carried.size() + c]));
-      }
-      l.limit = std::max(t * extent, 1e-9);
-    });
-  };
-  // Largest extent / limit over the nodes of the ellipsoid of semi-axes `semi`.
-  auto worst_ratio = [&](const Vector3d& semi) {
-    const std::vector<Vector3d> nodes = EllipsoidMesh(semi, resolution).nodes;
+// FitUnderSkinThroughMotion, asking `give_up` (when given) after every kGiveUpBatch new
+// directions; false, the patch untouched, when it gave up. The directions are found in the same
+// order and each limit is the same whatever the batches (Allowed does not depend on them).
+//
+// With `by_binding_frames` (an ellipsoid; issue 27, the frames that matter): a patch's limits
+// are set by the few frames where its joint is bent farthest towards each direction, and the
+// rounds of an ellipsoid's fit walk directions near those of the round before. So the first
+// directions (the sized patch's nodes) are walked through every frame, and the frames that bind
+// any of them (per carrier) are kept; the directions of later rounds are walked through those
+// frames alone (an upper bound of their limit over every frame), and the patch the rounds settle
+// on is then checked against every frame along each of its nodes' directions (the frames not
+// yet walked there, from the bound the kept ones gave): where a node's limit over every frame
+// falls short, its binding frame is kept too and the rounds go on. The patch returned meets
+// every frame's limit along each of its own nodes, as without it; the directions it passed on
+// the way may have been held by the kept frames only, so it may be larger.
+constexpr std::size_t kGiveUpBatch = 16;
+
+// The direction limits of one FitThroughMotion: how far the patch may reach along unit u (patch
+// frame) in every frame, for every carrier; each direction's ray is walked once. The new
+// directions of a mesh are walked in parallel, then kept in node order (the first of two
+// directions within 1e-12 stands for both).
+class DirectionLimits {
+ public:
+  DirectionLimits(const JointPatch& patch, const std::vector<PatchCarrier>& carriers,
+                  const GroupMotion& motion, double tolerance, int resolution,
+                  const GiveUp* give_up, bool by_binding_frames)
+      : sized_(0.5 * patch.axes),
+        rotation_(patch.segment.world_from_file.linear),
+        resolution_(resolution),
+        frame_count_(static_cast<int>(motion.world_from_rest.size())),
+        give_up_(give_up),
+        by_binding_frames_(by_binding_frames),
+        sphere_(patch.shape == PatchShape::kSphere),
+        radius_bound_(sized_.x()) {
+    for (const PatchCarrier& carrier : carriers)
+      carried_.emplace_back(carrier, motion, patch.centre, sized_.maxCoeff(), tolerance);
+    kept_.resize(carried_.size());
+    hints_.assign(WorkerCount() * carried_.size(), 0);
+  }
+
+  const std::vector<DirectionLimit>& limits() const { return limits_; }
+  bool gave_up() const { return gave_up_; }
+
+  // Largest extent / limit over the nodes of the ellipsoid of semi-axes `semi` (0 once given
+  // up); with `every_frame`, their limits walked through every frame first.
+  double WorstRatio(const Vector3d& semi, bool every_frame) {
+    const std::vector<Vector3d> nodes = EllipsoidMesh(semi, resolution_).nodes;
     std::vector<Vector3d> directions;
     for (const Vector3d& p : nodes) directions.push_back(p.normalized());
-    add_limits(directions);
+    Add(directions);
+    if (gave_up_) return 0.0;
+    std::vector<int> indices;
+    for (const Vector3d& u : directions) indices.push_back(Known(u));
+    if (every_frame && by_binding_frames_) OverEveryFrame(indices);
     double worst = 0.0;
     for (std::size_t i = 0; i < nodes.size(); ++i)
-      worst = std::max(worst, nodes[i].norm() / limits[known(directions[i], limits.size())].limit);
+      worst = std::max(worst, nodes[i].norm() / limits_[indices[i]].limit);
     return worst;
+  }
+
+ private:
+  // Per limit and carrier: the t found, the frame that bound it (-1: none), whether it holds
+  // over every frame (else over `kept_`, which held the frames `through` when it was walked).
+  struct Walked {
+    std::vector<double> t;
+    std::vector<int> binding;
+    bool every_frame = true;
+    std::vector<std::vector<int>> through;  // per carrier, when not every_frame
   };
+
+  int Known(const Vector3d& u) const {
+    for (std::size_t i = 0; i < limits_.size(); ++i) {
+      if (limits_[i].u.dot(u) > 1.0 - 1e-12) return static_cast<int>(i);
+    }
+    return -1;
+  }
+
+  // The binding frames of limits [from, to) that hold over every frame join `kept_`.
+  void KeepBindingFrames(std::size_t from, std::size_t to) {
+    if (!by_binding_frames_) return;
+    for (std::size_t c = 0; c < carried_.size(); ++c) {
+      for (std::size_t i = from; i < to; ++i) {
+        if (walked_[i].every_frame && walked_[i].binding[c] >= 0)
+          kept_[c].push_back(walked_[i].binding[c]);
+      }
+      std::sort(kept_[c].begin(), kept_[c].end());
+      kept_[c].erase(std::unique(kept_[c].begin(), kept_[c].end()), kept_[c].end());
+    }
+  }
+
+  // The frames not in sorted `frames`.
+  std::vector<int> RestOf(const std::vector<int>& frames) const {
+    std::vector<int> rest;
+    for (int k = 0, j = 0; k < frame_count_; ++k) {
+      while (j < static_cast<int>(frames.size()) && frames[j] < k) ++j;
+      if (j == static_cast<int>(frames.size()) || frames[j] != k) rest.push_back(k);
+    }
+    return rest;
+  }
+
+  // Walks limit i through `frames` per carrier (null: every frame) from the bounds in `walked_`
+  // (1 when new). A sphere's radius is the smallest limit (at most sized), and a direction's
+  // walk from a bound s returns min(s, its t): so each direction is walked only up to the
+  // smallest limit found so far (`radius_bound_`), and a direction no frame binds below it takes
+  // that limit itself. The smallest limit, hence the radius, is the same; only limits above it
+  // are not measured.
+  void Walk(std::size_t i, int worker, const std::vector<std::vector<int>>* frames) {
+    DirectionLimit& l = limits_[i];
+    Walked& w = walked_[i];
+    const double extent = Extent(sized_, l.u);
+    const double bound = sphere_ ? radius_bound_.load() : 1.0;
+    const double cap = sphere_ ? std::min(1.0, bound / extent) : 1.0;
+    double t = 1.0;
+    for (std::size_t c = 0; c < carried_.size(); ++c) {
+      int& hint = hints_[worker * carried_.size() + c];
+      const double from = std::min(w.t[c], cap);
+      const double tc = carried_[c].Allowed(rotation_ * (extent * l.u), hint,
+                                            frames != nullptr ? &(*frames)[c] : nullptr, from);
+      if (tc < from) w.binding[c] = hint;
+      w.t[c] = tc;
+      t = std::min(t, tc);
+    }
+    l.limit = cap < 1.0 && t >= cap ? bound : std::max(t * extent, 1e-9);
+    if (!sphere_) return;
+    for (double r = radius_bound_.load(); l.limit < r;) {
+      if (radius_bound_.compare_exchange_weak(r, l.limit)) break;
+    }
+  }
+
+  // The new ones of `directions`: through every frame until some frames are kept (only with
+  // by_binding_frames), then through the kept frames alone; asking give_up_ every batch.
+  void Add(const std::vector<Vector3d>& directions) {
+    const std::size_t before = limits_.size();
+    const bool every_frame = std::all_of(kept_.begin(), kept_.end(),
+                                         [](const std::vector<int>& k) { return k.empty(); });
+    for (const Vector3d& u : directions) {
+      if (Known(u) >= 0) continue;
+      limits_.push_back({u, 0.0});
+      walked_.push_back({std::vector<double>(carried_.size(), 1.0),
+                         std::vector<int>(carried_.size(), -1), every_frame,
+                         every_frame ? std::vector<std::vector<int>>{} : kept_});
+    }
+    const std::size_t end = limits_.size();
+    const std::size_t batch = give_up_ != nullptr ? kGiveUpBatch : std::max<std::size_t>(1, end);
+    for (std::size_t from = before; from < end && !gave_up_; from += batch) {
+      const std::size_t to = std::min(end, from + batch);
+      ForEachIndex(static_cast<int>(to - from), [&](int i, int worker) {
+        Walk(from + i, worker, every_frame ? nullptr : &kept_);
+      });
+      if (give_up_ != nullptr && (*give_up_)(limits_, to)) gave_up_ = true;
+    }
+    if (every_frame) KeepBindingFrames(before, end);
+  }
+
+  // The limits of `indices` not yet walked through every frame, walked through the frames they
+  // were not.
+  void OverEveryFrame(const std::vector<int>& indices) {
+    std::vector<int> open;
+    for (int i : indices) {
+      if (!walked_[i].every_frame) open.push_back(i);
+    }
+    std::sort(open.begin(), open.end());
+    open.erase(std::unique(open.begin(), open.end()), open.end());
+    ForEachIndex(static_cast<int>(open.size()), [&](int j, int worker) {
+      std::vector<std::vector<int>> rest;
+      for (const std::vector<int>& frames : walked_[open[j]].through)
+        rest.push_back(RestOf(frames));
+      Walk(open[j], worker, &rest);
+    });
+    for (int i : open) {
+      walked_[i].every_frame = true;
+      walked_[i].through.clear();
+      KeepBindingFrames(i, i + 1);
+    }
+  }
+
+  const Vector3d sized_;
+  const Eigen::Matrix3d rotation_;
+  const int resolution_;
+  const int frame_count_;
+  const GiveUp* give_up_;
+  const bool by_binding_frames_;
+  const bool sphere_;
+  std::vector<CarriedPatch> carried_;
+  std::vector<DirectionLimit> limits_;
+  std::vector<Walked> walked_;
+  std::vector<std::vector<int>> kept_;  // per carrier, sorted frames
+  std::vector<int> hints_;              // per thread and carrier
+  std::atomic<double> radius_bound_;
+  bool gave_up_ = false;
+};
+
+bool FitThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
+                      const GroupMotion& motion, double tolerance, int resolution,
+                      const GiveUp* give_up, bool by_binding_frames = false) {
+  constexpr int kMaxRounds = 8;
+  const Vector3d sized = 0.5 * patch.axes;
+  DirectionLimits limits(patch, carriers, motion, tolerance, resolution, give_up,
+                         by_binding_frames);
   Vector3d semi = sized;
-  for (int round = 0; round < kMaxRounds && worst_ratio(semi) > 1.0 + 1e-9; ++round) {
+  for (int round = 0; round < kMaxRounds; ++round) {
+    // Settled on the limits walked so far, then (with by_binding_frames) on every frame's.
+    if (!(limits.WorstRatio(semi, false) > 1.0 + 1e-9) &&
+        (!by_binding_frames || !(limits.WorstRatio(semi, true) > 1.0 + 1e-9)))
+      break;
     if (patch.shape == PatchShape::kSphere) {
       double r = semi.x();
-      for (const DirectionLimit& l : limits) r = std::min(r, l.limit);
-      semi = Vector3d::Constant(std::max(r, kSmallest));
+      for (const DirectionLimit& l : limits.limits()) r = std::min(r, l.limit);
+      semi = Vector3d::Constant(std::max(r, kSmallestSemiAxis));
     } else {
-      semi = LargestEllipsoidWithin(limits, sized, kSmallest);
+      semi = LargestEllipsoidWithin(limits.limits(), sized, kSmallestSemiAxis);
     }
   }
   // Rounds that did not settle: shrink uniformly onto the limits of the nodes' directions.
-  const double ratio = worst_ratio(semi);
-  if (ratio > 1.0 + 1e-9) semi = (semi / ratio).cwiseMax(kSmallest);
+  const double ratio = limits.WorstRatio(semi, true);
+  if (limits.gave_up()) return false;
+  if (ratio > 1.0 + 1e-9) semi = (semi / ratio).cwiseMax(kSmallestSemiAxis);
   patch.axes = 2.0 * semi;
   patch.segment.mesh = EllipsoidMesh(semi, resolution);
+  return true;
+}
+
+}  // namespace
+
+void FitUnderSkinThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
+                               const GroupMotion& motion, double tolerance, int resolution,
+                               bool through_binding_frames) {
+  FitThroughMotion(patch, carriers, motion, tolerance, resolution, nullptr,
+                   through_binding_frames && patch.shape == PatchShape::kEllipsoid);
 }
 
 bool PlacedEllipsoid::Contains(const Vector3d& p) const {
@@ -824,11 +1007,13 @@ bool PlacedEllipsoid::Contains(const Vector3d& p) const {
          1.0;
 }
 
-GapFill CountGapFill(const PosedRim& a, const PosedRim& b,
-                     const std::vector<PlacedEllipsoid>& patches, double open_gap) {
-  GapFill fill;
+namespace {
+
+// The gap points CountGapFill samples between rims a and b: fn(q) for each, in its order.
+template <typename Fn>
+void ForEachGapPoint(const PosedRim& a, const PosedRim& b, double open_gap, const Fn& fn) {
   const std::size_t n = std::min(a.nodes.size(), b.nodes.size());
-  if (n == 0) return fill;
+  if (n == 0) return;
   Vector3d ca = Vector3d::Zero(), cb = Vector3d::Zero();
   for (std::size_t i = 0; i < n; ++i) {
     ca += a.nodes[i];
@@ -843,23 +1028,20 @@ GapFill CountGapFill(const PosedRim& a, const PosedRim& b,
       for (double s : {0.25, 0.5, 0.75}) {
         const Vector3d q = (1.0 - s) * qa + s * qb;
         if ((q - ca).dot(a.out) <= 0.0 || (q - cb).dot(b.out) <= 0.0) continue;
-        ++fill.gap_points;
-        if (std::any_of(patches.begin(), patches.end(),
-                        [&](const PlacedEllipsoid& e) { return e.Contains(q); }))
-          ++fill.covered;
+        fn(q);
       }
     }
   }
-  return fill;
 }
 
-GapFill MeasureGapFill(int joint, const JointEdge& edge, const Vector3d& proximal_out,
-                       const std::vector<JointPatch>& patches, const GroupMotion& motion,
-                       int stride) {
+// Every frame of `motion` (each `stride`-th), its pose and the two rims of `joint` there
+// (MeasureGapFill): fn(pose, a, b). Nothing when both segments ride with one group.
+template <typename Fn>
+void ForEachPosedRims(int joint, const JointEdge& edge, const Vector3d& proximal_out,
+                      const GroupMotion& motion, int stride, const Fn& fn) {
   const int ga = GroupOfSegment(kJoints[joint].proximal_segment);
   const int gb = GroupOfSegment(kJoints[joint].distal_segment);
-  GapFill fill;
-  if (ga == gb) return fill;  // both segments ride with one group: no gap opens
+  if (ga == gb) return;  // both segments ride with one group: no gap opens
   for (std::size_t k = 0; k < motion.world_from_rest.size();
        k += static_cast<std::size_t>(std::max(1, stride))) {
     const auto& pose = motion.world_from_rest[k];
@@ -870,15 +1052,40 @@ GapFill MeasureGapFill(int joint, const JointEdge& edge, const Vector3d& proxima
     }
     a.out = pose[ga].rotation * proximal_out;
     b.out = -(pose[gb].rotation * proximal_out);
-    std::vector<PlacedEllipsoid> placed;
-    for (const JointPatch& patch : patches) {
-      if (patch.joint != joint) continue;
-      const RigidTransform<double>& m = pose[patch.group];
-      placed.push_back(
-          {m * patch.centre, m.rotation * patch.segment.world_from_file.linear, 0.5 * patch.axes});
-    }
-    fill.Add(CountGapFill(a, b, placed, kOpenGap));
+    fn(pose, a, b);
   }
+}
+
+}  // namespace
+
+GapFill CountGapFill(const PosedRim& a, const PosedRim& b,
+                     const std::vector<PlacedEllipsoid>& patches, double open_gap) {
+  GapFill fill;
+  ForEachGapPoint(a, b, open_gap, [&](const Vector3d& q) {
+    ++fill.gap_points;
+    if (std::any_of(patches.begin(), patches.end(),
+                    [&](const PlacedEllipsoid& e) { return e.Contains(q); }))
+      ++fill.covered;
+  });
+  return fill;
+}
+
+GapFill MeasureGapFill(int joint, const JointEdge& edge, const Vector3d& proximal_out,
+                       const std::vector<JointPatch>& patches, const GroupMotion& motion,
+                       int stride) {
+  GapFill fill;
+  ForEachPosedRims(
+      joint, edge, proximal_out, motion, stride,
+      [&](const auto& pose, const PosedRim& a, const PosedRim& b) {
+        std::vector<PlacedEllipsoid> placed;
+        for (const JointPatch& patch : patches) {
+          if (patch.joint != joint) continue;
+          const RigidTransform<double>& m = pose[patch.group];
+          placed.push_back({m * patch.centre, m.rotation * patch.segment.world_from_file.linear,
+                            0.5 * patch.axes});
+        }
+        fill.Add(CountGapFill(a, b, placed, kOpenGap));
+      });
   return fill;
 }
 
@@ -904,6 +1111,71 @@ double GapFillThroughMotion(const JointPatch& patch, const std::vector<PatchCarr
   return fill.gap_points > 0 ? fill.Fraction() : -1.0;
 }
 
+// How far from a sphere's centre each gap point of `motion` is (MeasureGapFill's gap points,
+// each at the nearer of the sphere's copies, one per carrier, placed by the carrier's followed
+// group), in ascending order: a sphere of radius r covers those up to r.
+std::vector<double> GapPointReaches(int joint, const JointEdge& edge, const Vector3d& proximal_out,
+                                    const std::vector<PatchCarrier>& carriers,
+                                    const GroupMotion& motion, const Vector3d& centre) {
+  std::vector<double> reaches;
+  ForEachPosedRims(joint, edge, proximal_out, motion, 1,
+                   [&](const auto& pose, const PosedRim& a, const PosedRim& b) {
+                     ForEachGapPoint(a, b, kOpenGap, [&](const Vector3d& q) {
+                       double reach = std::numeric_limits<double>::infinity();
+                       for (const PatchCarrier& c : carriers) {
+                         reach = std::min(reach,
+                                          (pose[c.followed_group].Inverse() * q - centre).norm());
+                       }
+                       reaches.push_back(reach);
+                     });
+                   });
+  std::sort(reaches.begin(), reaches.end());
+  return reaches;
+}
+
+// The best candidate scored so far: its covered gap points, then its volume (the comparison of
+// PlaceThroughMotion). Shared by the candidates' fits, which may run in parallel.
+class BestCandidate {
+ public:
+  void Offer(int covered, double volume) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (covered > covered_ || (covered == covered_ && volume > volume_)) {
+      covered_ = covered;
+      volume_ = volume;
+    }
+  }
+  // Whether a candidate covering at most `covered` points with a volume at most `volume` loses
+  // to it (`volume` with a relative margin far above rounding).
+  bool Beats(int covered, double volume) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return covered < covered_ || (covered == covered_ && volume * (1.0 + 1e-9) < volume_);
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  int covered_ = -1;
+  double volume_ = -1.0;
+};
+
+// Whether a sphere whose fit has found `limits` [0, found) so far, its radius at most `sized`
+// at the start, can no longer beat `best`: its radius is at most the smallest limit (or
+// kSmallestSemiAxis, below which it does not shrink), and a smaller sphere about the same centre
+// covers no gap point more (`reaches`: GapPointReaches) and has the smaller volume.
+bool SphereLoses(const std::vector<double>& reaches, double sized,
+                 const std::vector<DirectionLimit>& limits, std::size_t found,
+                 const BestCandidate& best) {
+  double radius = sized;
+  for (std::size_t i = 0; i < found; ++i) radius = std::min(radius, limits[i].limit);
+  radius = std::max(radius, kSmallestSemiAxis);
+  constexpr double kMargin = 1.0 + 1e-9;  // relative, far above rounding of the reaches
+  const auto covered = std::upper_bound(reaches.begin(), reaches.end(), radius * kMargin);
+  return best.Beats(static_cast<int>(covered - reaches.begin()), std::pow(2.0 * radius, 3));
+}
+
+// Fills of at most this many gap points differ by more than kFillTie (1 / count): the counts
+// then order the candidates as their fills do.
+constexpr std::size_t kMaxCountedGapPoints = 100000;
+
 // Along the edge's normal, a hip ellipsoid in the hip edge's frame starts as long as the edge's
 // minor width (fitting under the skin then decides).
 constexpr double kHipEdgeNormalRatio = 1.0;
@@ -913,7 +1185,8 @@ constexpr double kFillTie = 1e-6;  // gap fills this close are equal; the larger
 
 void PlaceThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
                         const JointEdge& edge, const Vector3d& proximal_out,
-                        const GroupMotion& motion, double tolerance, int resolution) {
+                        const GroupMotion& motion, double tolerance, int resolution,
+                        bool give_up_losing_spheres) {
   constexpr int kSearchFrames = 24;  // frames each candidate is fitted and scored on
   const Vector3d c0 = patch.rule_centre;
   const double radius = 0.5 * edge.loop.widths.mean;  // the edge's mean radius
@@ -935,6 +1208,7 @@ void PlaceThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carr
     JointPatch trial;
     Vector3d cap;
     double fill = 0.0;
+    bool gave_up = false;  // its fit was given up: it could not fill as much as another
   };
   std::vector<Candidate> candidates;
   for (double along : {0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0}) {
@@ -945,16 +1219,37 @@ void PlaceThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carr
       candidates.push_back({std::move(trial), cap});
     }
   }
+  // A sphere's fit is given up once it can no longer cover as many of the sampled gap points as
+  // a candidate scored before it (or as many with a larger volume; SphereLoses): it would lose
+  // the comparison below, so the choice is the same. The candidates on the edge's plane
+  // (normal 0), the likeliest to fill most, go first. (An ellipsoid's reach differs by direction;
+  // what the limits found so far leave it can cover is most of the gap, so it is fitted whole.)
+  BestCandidate best_so_far;
+  constexpr std::array<int, 12> kOrder = {1, 4, 7, 10, 0, 2, 3, 5, 6, 8, 9, 11};
   ForEachIndex(static_cast<int>(candidates.size()), [&](int i, int) {
-    Candidate& c = candidates[i];
-    FitUnderSkinThroughMotion(c.trial, carriers, sample, tolerance, resolution);
-    c.fill =
-        MeasureGapFill(c.trial.joint, edge, proximal_out, CarriedCopies(c.trial, carriers), sample)
-            .Fraction();
+    Candidate& c = candidates[kOrder[i]];
+    std::vector<double> own;
+    if (give_up_losing_spheres && patch.shape == PatchShape::kSphere)
+      own = GapPointReaches(patch.joint, edge, proximal_out, carriers, sample, c.trial.centre);
+    if (own.size() > kMaxCountedGapPoints) own.clear();
+    const double sized = 0.5 * c.trial.axes.x();
+    const GiveUp give_up = [&](const std::vector<DirectionLimit>& limits, std::size_t found) {
+      return SphereLoses(own, sized, limits, found, best_so_far);
+    };
+    if (!FitThroughMotion(c.trial, carriers, sample, tolerance, resolution,
+                          own.empty() ? nullptr : &give_up)) {
+      c.gave_up = true;
+      return;
+    }
+    const GapFill fill =
+        MeasureGapFill(c.trial.joint, edge, proximal_out, CarriedCopies(c.trial, carriers), sample);
+    c.fill = fill.Fraction();
+    best_so_far.Offer(fill.covered, c.trial.axes.prod());
   });
   JointPatch best = at(c0);
   double best_fill = -1.0, best_volume = -1.0;
   for (Candidate& c : candidates) {
+    if (c.gave_up) continue;
     const double volume = c.trial.axes.prod();
     if (c.fill > best_fill + kFillTie || (c.fill > best_fill - kFillTie && volume > best_volume)) {
       best = c.trial;
@@ -972,10 +1267,10 @@ std::array<JointEdge, kJointCount> FindJointEdges(
     const std::array<BodySegment, kSegmentCount>& segments) {
   std::array<Mesh, kSegmentCount> world;
   std::array<std::vector<EdgeLoop>, kSegmentCount> loops;
-  for (int s = 0; s < kSegmentCount; ++s) {
+  ForEachIndex(kSegmentCount, [&](int s, int) {  // each segment on its own, in parallel
     world[s] = segments[s].WorldMesh();
     loops[s] = FindEdgeLoops(world[s]).loops;
-  }
+  });
   std::array<JointEdge, kJointCount> edges;
   for (int j = 0; j < kJointCount; ++j) {
     const int a = *SegmentIndex(kJoints[j].proximal_segment);
@@ -1102,11 +1397,12 @@ struct SegmentSolids {
 void CloseSegments(const std::array<BodySegment, kSegmentCount>& segments,
                    const PatchOptions& options, bool with_motion, SegmentSolids& out) {
   if (!options.keep_under_skin) return;
-  for (int s = 0; s < kSegmentCount; ++s) out.solids[s] = CloseSkin(segments[s].WorldMesh());
-  if (!with_motion) return;
   const double spacing = kPatchGridSpacingPerTolerance * options.skin_tolerance;
   const double reach = kPatchGridReachPerTolerance * options.skin_tolerance;
+  // Each segment on its own (in parallel: nothing is shared).
   ForEachIndex(kSegmentCount, [&](int s, int) {
+    out.solids[s] = CloseSkin(segments[s].WorldMesh());
+    if (!with_motion) return;
     out.indices[s] = SurfaceIndex(out.solids[s]);
     // A tolerance so small that the grid's blocks alone would take too much memory: the walks
     // measure exactly (no grid).
