@@ -16,6 +16,7 @@
 #include "core/quality_gate.h"
 #include "io/cli_values.h"
 #include "kinematics/calibration_settings_fields.h"
+#include "workflows/run_switch_fields.h"
 
 namespace mannequin::app {
 namespace {
@@ -23,7 +24,7 @@ namespace {
 // The request the flags fill; --frames is parsed after (a range of the targets).
 struct CalibrateCli {
   CalibrateRequest request;
-  std::string frames;
+  FrameSelection frames;
 };
 
 // The solve's flags, from the registrations: over the model file's settings and the solve's
@@ -74,14 +75,9 @@ void AddCalibrateCommand(CLI::App& root, const std::string& name, int& exit_code
       ->check(ExistingFileCheck());
   cmd->add_option(cli::kMap, r.map,
                   std::string(kMapHelp) + "; --targets is then a BVH, TRC or C3D file");
-  cmd->add_option("--frames", cli->frames,
-                  "Frames A:B of --targets (from 0, B exclusive; default all): lengths shared, "
-                  "a posture per frame");
-  cmd->add_option("--motion-frames", r.motion_frames,
-                  "A longer range is calibrated over this many evenly spread frames holding all "
-                  "14 joints, postures started from ik's")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  AddOptionFlag(cmd, FrameSelectionFields(), "frames", cli->frames,
+                {" of --targets (default all): lengths shared, a posture per frame"});
+  AddOptionFlag(cmd, CalibrateRunFields(), "motion_frames", r, ShowingDefault());
   cmd->add_option(cli::kOut, r.out, "Calibrated model YAML to write")->required();
   cmd->add_option(cli::kReport, r.report, "Report JSON to write")->required();
   cmd->add_option("--markdown", r.markdown, "Also write a Markdown summary");
@@ -90,7 +86,7 @@ void AddCalibrateCommand(CLI::App& root, const std::string& name, int& exit_code
   AddSolveFlags(cmd, r);
   OnRun(cmd, cli, exit_code, [](CalibrateCli& o) {
     CalibrateRequest request = o.request;
-    if (!o.frames.empty()) request.frames = ParseFrameRange(o.frames);
+    if (o.frames.Given()) request.frames = o.frames.Range();
     const CalibrateResult result = RunCalibrate(request, StderrLog());
     PrintSummary(result.fit, request.gate, result.gate);
     return result.gate.passed ? 0 : 1;
