@@ -85,15 +85,4 @@ inline constexpr const char* kMapHelp =
     "Joint map: a YAML path or a shipped map's name (plugin-gait, cmu, opensim, "
     "plugin-gait-markers; data/maps/), or auto (a humanoid BVH skeleton recognised)";
 
-// The robust loss `--loss` names (none, huber, cauchy), or `fallback` when it was not given.
-inline RobustLoss LossFlag(const std::string& name, RobustLoss fallback) {
-  if (name.empty()) return fallback;
-  const auto loss = RobustLossFromName(name);
-  if (!loss) {
-    throw Error(ErrorLocation{"", 0, "--loss"},
-                "expected none, huber or cauchy, got '" + name + "'");
-  }
-  return *loss;
-}
-
 }  // namespace mannequin::app

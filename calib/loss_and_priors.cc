@@ -33,6 +33,12 @@ std::string_view RobustLossName(RobustLoss loss) {
   return "none";
 }
 
+std::vector<std::string> RobustLossNames() {
+  std::vector<std::string> names;
+  for (const auto& [kind, name] : kRobustLossNames) names.emplace_back(name);
+  return names;
+}
+
 void LossOptions::Check(const std::string& what) const {
   if (!std::isfinite(scale) || !(scale > 0.0)) {
     throw Error(what + " options: loss_scale must be > 0 (m)");

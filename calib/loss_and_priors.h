@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "body/body_model.h"
 
@@ -37,6 +38,8 @@ std::optional<RobustLoss> RobustLossFromName(std::string_view name);
 
 // Names used by reports and configuration.
 std::string_view RobustLossName(RobustLoss loss);
+// Every RobustLossName, in the enum's order ("none", "huber", "cauchy"): --loss's choices.
+std::vector<std::string> RobustLossNames();
 
 // The robust loss on the joint residuals.
 struct LossOptions {

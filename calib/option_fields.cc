@@ -19,7 +19,7 @@ const OptionRegistry<LossOptions>& LossOptionFields() {
     OptionRegistry<LossOptions> r;
     // The scale's check is LossOptions::Check's (run after every field is set).
     r.Choice(
-         "loss", "Robust loss", {"none", "huber", "cauchy"},
+         "loss", "Robust loss", RobustLossNames(),
          [](LossOptions& o, std::string_view name) {
            const auto loss = RobustLossFromName(name);
            if (loss) o.kind = *loss;

@@ -75,15 +75,6 @@ std::uintmax_t SizeOf(const std::string& path) {
 
 }  // namespace
 
-AnimationFormat ParseAnimationFormat(std::string_view text) {
-  if (text == "seg") return AnimationFormat::kSeg;
-  if (text == "obj") return AnimationFormat::kObj;
-  if (text == "ply") return AnimationFormat::kPly;
-  if (text == "gltf" || text == "glb") return AnimationFormat::kGltf;
-  throw Error(ErrorLocation{"", 0, "format"},
-              "expected seg, obj, ply or gltf, got '" + std::string(text) + "'");
-}
-
 void AnimationExportOptions::Check() const {
   if (!(std::isfinite(rate_hz) && rate_hz > 0))
     throw Error(ErrorLocation{"", 0, "fps"}, "the rate must be a finite number above 0 Hz");

@@ -53,9 +53,6 @@ std::string FloorShiftText(const FloorShift& floor);
 
 enum class AnimationFormat { kSeg, kObj, kPly, kGltf };
 
-// "seg", "obj", "ply", "gltf" (also "glb"); anything else is an Error naming the field.
-AnimationFormat ParseAnimationFormat(std::string_view text);
-
 struct AnimationExportOptions {
   AnimationFormat format = AnimationFormat::kGltf;  // output layout (see above)
   double rate_hz = 100.0;  // data frames per second (the data's own rate, or --fps)

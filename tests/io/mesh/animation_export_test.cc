@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "io/legacy/segment_file.h"
+#include "io/mesh/animation_export_fields.h"
 #include "io/mesh/obj.h"
 #include "io/mesh/ply.h"
 #include "tests/io/mesh/animated_fixture.h"
@@ -31,13 +32,20 @@ TEST(AnimationExport, FrameNamesAreTheFramesOwnIndexPaddedToFourDigits) {
   EXPECT_EQ(AnimationFrameName(12, 19999), "frame_00012");
 }
 
-TEST(AnimationExport, FormatNames) {
-  EXPECT_EQ(ParseAnimationFormat("seg"), AnimationFormat::kSeg);
-  EXPECT_EQ(ParseAnimationFormat("obj"), AnimationFormat::kObj);
-  EXPECT_EQ(ParseAnimationFormat("ply"), AnimationFormat::kPly);
-  EXPECT_EQ(ParseAnimationFormat("gltf"), AnimationFormat::kGltf);
-  EXPECT_EQ(ParseAnimationFormat("glb"), AnimationFormat::kGltf);
-  EXPECT_THROW(ParseAnimationFormat("fbx"), Error);
+// The format names are the registration's, spelled once (animate --format, a manifest's
+// animate.format): each chooses its format and is printed back; glb is read as gltf.
+TEST(AnimationExport, FormatNamesAreTheRegisteredChoices) {
+  const auto& field = AnimationExportOptionFields().Get("format");
+  EXPECT_EQ(field.choices, (std::vector<std::string>{"seg", "obj", "ply", "gltf"}));
+  AnimationExportOptions options;
+  for (const std::string& name : field.choices) {
+    ASSERT_TRUE(field.choose(options, name)) << name;
+    EXPECT_EQ(AnimationFormatName(options.format), name);
+  }
+  ASSERT_TRUE(field.choose(options, "glb"));
+  EXPECT_EQ(options.format, AnimationFormat::kGltf);
+  EXPECT_FALSE(field.choose(options, "fbx"));
+  EXPECT_EQ(options.format, AnimationFormat::kGltf);
 }
 
 TEST(AnimationExport, SegmentFolderPerStepHoldsThePosedNodes) {
