@@ -15,14 +15,6 @@ std::optional<std::string> Positive(double x) {
   if (!(std::isfinite(x) && x > 0)) return "expected a number > 0";
   return std::nullopt;
 }
-std::optional<std::string> NotNegative(double x) {
-  if (!(std::isfinite(x) && x >= 0)) return "expected a number >= 0";
-  return std::nullopt;
-}
-std::optional<std::string> Quantile(double q) {
-  if (!(q >= 0 && q < 1)) return "expected a number in [0, 1)";
-  return std::nullopt;
-}
 
 }  // namespace
 
@@ -71,42 +63,6 @@ const OptionRegistry<NodeRateOptions>& NodeRateOptionFields() {
         .Bool("accelerations",
               "With --velocities: node accelerations too (accelerations.pc2, sidecar columns)",
               [](NodeRateOptions& o) -> bool& { return o.accelerations; });
-    return r;
-  }();
-  return fields;
-}
-
-const OptionRegistry<StanceOptions>& StanceOptionFields() {
-  static const OptionRegistry<StanceOptions> fields = [] {
-    OptionRegistry<StanceOptions> r;
-    r.Number(
-         "stance_speed", "leg lengths per s", "Largest ankle speed of a planted foot",
-         [](StanceOptions& o) -> double& { return o.stance_speed; }, Positive)
-        .Number(
-            "stance_height", "leg lengths",
-            "Largest height of a planted ankle above its floor level",
-            [](StanceOptions& o) -> double& { return o.stance_height; }, Positive)
-        .Number(
-            "smoothing_s", "s", "Half-width of the central difference that gives the speed",
-            [](StanceOptions& o) -> double& { return o.smoothing_s; }, Positive)
-        .Number(
-            "min_stance_s", "s", "Shortest stance; shorter runs of slow, low frames are noise",
-            [](StanceOptions& o) -> double& { return o.min_stance_s; }, Positive)
-        .Number(
-            "floor_quantile", "",
-            "The ankle's floor level is this quantile of its height over the motion",
-            [](StanceOptions& o) -> double& { return o.floor_quantile; }, Quantile);
-    return r;
-  }();
-  return fields;
-}
-
-const OptionRegistry<FootPlantOptions>& FootPlantOptionFields() {
-  static const OptionRegistry<FootPlantOptions> fields = [] {
-    OptionRegistry<FootPlantOptions> r;
-    r.Number(
-        "blend_s", "s", "Blending before a stance (free to planted ankle) and after it",
-        [](FootPlantOptions& o) -> double& { return o.blend_s; }, NotNegative);
     return r;
   }();
   return fields;

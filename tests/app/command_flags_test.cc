@@ -272,14 +272,8 @@ TEST(CommandFlags, NewRegistrationsAcceptTheirDefaults) {
   ExpectDefaultsPassTheirChecks(RenderOptionFields());
   ExpectDefaultsPassTheirChecks(AnimationOptionFields());
   ExpectDefaultsPassTheirChecks(NodeRateOptionFields());
-  ExpectDefaultsPassTheirChecks(StanceOptionFields());
-  ExpectDefaultsPassTheirChecks(FootPlantOptionFields());
   ExpectDefaultsPassTheirChecks(SynthOptionFields());
   ExpectDefaultsPassTheirChecks(DhControlPointOptionFields());
-  StanceOptions stance;
-  EXPECT_NE(StanceOptionFields().Get("floor_quantile").SetNumber(stance, 1.0), std::nullopt);
-  FootPlantOptions plant;
-  EXPECT_NE(FootPlantOptionFields().Get("blend_s").SetNumber(plant, -0.1), std::nullopt);
 }
 
 }  // namespace
