@@ -22,22 +22,15 @@ class PointGrid {
     for (int i = 0; i < points.cols(); ++i) cells_[Key(Cell(points.col(i)))].push_back(i);
   }
 
+  // Whether a point lies within `radius` of q.
   bool AnyWithin(const Eigen::Vector3d& q, double radius) const {
-    const Eigen::Array3i lo = Cell(q.array() - radius), hi = Cell(q.array() + radius);
-    for (int x = lo.x(); x <= hi.x(); ++x)
-      for (int y = lo.y(); y <= hi.y(); ++y)
-        for (int z = lo.z(); z <= hi.z(); ++z) {
-          const auto it = cells_.find(Key({x, y, z}));
-          if (it == cells_.end()) continue;
-          for (int i : it->second)
-            if ((points_.col(i) - q).norm() <= radius) return true;
-        }
-    return false;
+    return !VisitWithin(q, radius, [](int, double) { return false; });
   }
 
-  // Calls visit(i, distance) for every point within `radius` of q.
+  // Calls visit(i, distance) for the points within `radius` of q, cube by cube, until it
+  // returns false; false when it did.
   template <typename Visit>
-  void ForEachWithin(const Eigen::Vector3d& q, double radius, Visit visit) const {
+  bool VisitWithin(const Eigen::Vector3d& q, double radius, Visit visit) const {
     const Eigen::Array3i lo = Cell(q.array() - radius), hi = Cell(q.array() + radius);
     for (int x = lo.x(); x <= hi.x(); ++x)
       for (int y = lo.y(); y <= hi.y(); ++y)
@@ -46,9 +39,10 @@ class PointGrid {
           if (it == cells_.end()) continue;
           for (int i : it->second) {
             const double d = (points_.col(i) - q).norm();
-            if (d <= radius) visit(i, d);
+            if (d <= radius && !visit(i, d)) return false;
           }
         }
+    return true;
   }
 
   // The nearest point to q (-1 for an empty grid), searching balls of doubling radius.
@@ -57,8 +51,9 @@ class PointGrid {
     for (double radius = cell_;; radius *= 2) {
       int best = -1;
       double best_d = std::numeric_limits<double>::infinity();
-      ForEachWithin(q, radius, [&](int i, double d) {
+      VisitWithin(q, radius, [&](int i, double d) {
         if (d < best_d) best_d = d, best = i;
+        return true;
       });
       if (best >= 0) return best;
     }
