@@ -91,9 +91,10 @@ struct ParameterView {
 template <typename T>
 using Vec3 = Eigen::Matrix<T, 3, 1>;
 
-// The modelled joint in the scan frame: its centroid, plus the offset for the four offset joints.
+// The modelled joint in the mannequin's frame: its centroid, plus the offset of the four offset
+// joints.
 template <typename T>
-Vec3<T> ModelledJointInScan(const Geometry& geo, int joint, const ParameterView<T>& v) {
+Vec3<T> ModelledJointInMannequin(const Geometry& geo, int joint, const ParameterView<T>& v) {
   Vec3<T> p = geo.centroid[joint].cast<T>();
   const int slot = ModelOffsetSlot(joint);
   if (slot >= 0) p += Eigen::Map<const Vec3<T>>(v.offset[slot]);
@@ -109,7 +110,7 @@ struct AlignPosture {
   const ParameterView<T>& v;
   Vec3<T> Pivot(int g) const {
     return g == kRootGroup ? Vec3<T>(geo.reference.cast<T>())
-                           : ModelledJointInScan(geo, kTree[g].pivot_joint, v);
+                           : ModelledJointInMannequin(geo, kTree[g].pivot_joint, v);
   }
   Vec3<T> Stretch(int g, const Vec3<T>& d) const {
     return StretchAlong(geo.scale_frame[g], v.scale[g], d);
@@ -244,7 +245,7 @@ struct JointTargetCost {
   template <typename T>
   bool operator()(T const* const* parameters, T* residual) const {
     const ParameterView<T> v = ViewOf(layout, parameters);
-    const Vec3<T> x = ModelledJointInScan(*geometry, joint, v);
+    const Vec3<T> x = ModelledJointInMannequin(*geometry, joint, v);
     const Vec3<T> posed = PoseInWorld(*geometry, kCarrierGroup[joint], x, v);
     for (int k = 0; k < 3; ++k) residual[k] = T(weight) * (posed[k] - T(target[k]));
     return true;
@@ -390,7 +391,7 @@ struct Parameters {
   }
 };
 
-Geometry MakeGeometry(const ScanJoints& scan, const Eigen::Matrix3d& body_from_scan) {
+Geometry MakeGeometry(const ScanJoints& scan, const Eigen::Matrix3d& body_from_mannequin) {
   Geometry geo;
   geo.centroid = scan.centroid;
   geo.reference = scan.centroid[kPelvisTorsoJoint];
@@ -408,8 +409,8 @@ Geometry MakeGeometry(const ScanJoints& scan, const Eigen::Matrix3d& body_from_s
     geo.axis[g] = d.normalized();
     // Across axes: the body's frontal axis made orthogonal to the long one (the vertical for
     // a group whose long axis is frontal), and their cross product.
-    const Eigen::Vector3d frontal = body_from_scan.row(0).transpose();
-    const Eigen::Vector3d vertical = body_from_scan.row(2).transpose();
+    const Eigen::Vector3d frontal = body_from_mannequin.row(0).transpose();
+    const Eigen::Vector3d vertical = body_from_mannequin.row(2).transpose();
     Eigen::Vector3d across = frontal - frontal.dot(geo.axis[g]) * geo.axis[g];
     if (across.norm() < 0.3) across = vertical - vertical.dot(geo.axis[g]) * geo.axis[g];
     across.normalize();
@@ -477,11 +478,11 @@ Parameters Initialise(const Geometry& geo, const JointTargets& targets,
   Parameters p;
   for (int k = 0; k < kModelOffsetCount; ++k) {
     const Eigen::Vector3d mean =
-        options.body_from_scan.transpose() * ModelOffsetPrior(options, k).mean;
+        options.body_from_mannequin.transpose() * ModelOffsetPrior(options, k).mean;
     for (int c = 0; c < 3; ++c) p.offset[k][c] = mean[c];
   }
   const ParameterView<double> view = p.View();
-  auto modelled = [&](int j) { return ModelledJointInScan(geo, j, view); };
+  auto modelled = [&](int j) { return ModelledJointInMannequin(geo, j, view); };
   auto used = [&](int j) { return options.joint_weight[j] > 0.0; };
   auto kabsch = [&](std::initializer_list<int> joints) {
     std::vector<Eigen::Vector3d> from, to;
@@ -545,7 +546,7 @@ JointResidualSummary Summarise(const Geometry& geo, const Parameters& p,
   for (int j = 0; j < kJointCount; ++j) {
     JointFit& f = out.joints[j];
     f.target = targets[j];
-    f.fitted = PoseInWorld(geo, kCarrierGroup[j], ModelledJointInScan(geo, j, v), v);
+    f.fitted = PoseInWorld(geo, kCarrierGroup[j], ModelledJointInMannequin(geo, j, v), v);
     f.residual = f.fitted - f.target;
     f.error = f.residual.norm();
     f.centroid = PoseInWorld(geo, kCarrierGroup[j], Eigen::Vector3d(geo.centroid[j]), v);
@@ -708,9 +709,10 @@ void AddTwistPenalties(const Geometry& geo, const AlignOptions& options, Paramet
 
 void AddOffsetPriors(const AlignOptions& options, Parameters& p, ceres::Problem& problem) {
   for (int k = 0; k < kModelOffsetCount; ++k) {
-    problem.AddResidualBlock(OffsetPriorCost::Create(ModelOffsetPrior(options, k),
-                                                     options.target_sigma, options.body_from_scan),
-                             nullptr, p.offset[k].data());
+    problem.AddResidualBlock(
+        OffsetPriorCost::Create(ModelOffsetPrior(options, k), options.target_sigma,
+                                options.body_from_mannequin),
+        nullptr, p.offset[k].data());
     // The shoulders' offsets belong to another person's girdle: held at the prior's mean
     // unless the proportions are fitted too.
     if (k >= kOffsetJointCount && !options.scale_segments) {
@@ -797,7 +799,7 @@ void CheckRank(ceres::Problem& problem, Parameters& p, const AlignOptions& optio
 
 // ---- Report ----------------------------------------------------------------------------------
 
-// p_world = linear p_scan + translation of a group's (or with in_foot, its foot's) points.
+// p_world = linear p_mannequin + translation of a group's (or with in_foot, its foot's) points.
 ScaledTransform<double> PlacementOf(const Geometry& geo, int g, const ParameterView<double>& v,
                                     bool in_foot = false) {
   ScaledTransform<double> out;
@@ -826,7 +828,7 @@ void ReportGroups(const Geometry& geo, const Parameters& p, const ceres::Problem
     fit.scale_axis_names = ScaleAxisNames(g);
     const bool fitted = !problem.IsParameterBlockConstant(p.scale[g].data());
     fit.scale_fitted = {fitted, fitted && AcrossScaleFitted(g), fitted && AcrossScaleFitted(g)};
-    fit.world_from_scan = PlacementOf(geo, g, v);
+    fit.world_from_mannequin = PlacementOf(geo, g, v);
     fit.world_rotation = world[g];
   }
 }
@@ -835,8 +837,8 @@ void ReportGroups(const Geometry& geo, const Parameters& p, const ceres::Problem
 void ReportOffsetsAndFeet(const Geometry& geo, const Parameters& p, const AlignOptions& options,
                           bool floor_used, AlignmentResult& result) {
   for (int k = 0; k < kModelOffsetCount; ++k) {
-    const Eigen::Vector3d in_body =
-        options.body_from_scan * Eigen::Vector3d(p.offset[k][0], p.offset[k][1], p.offset[k][2]);
+    const Eigen::Vector3d in_body = options.body_from_mannequin *
+                                    Eigen::Vector3d(p.offset[k][0], p.offset[k][1], p.offset[k][2]);
     if (k < kOffsetJointCount) {
       result.offsets[k] = in_body;
     } else {
@@ -885,9 +887,9 @@ void AlignOptions::Check() const {
   solver.Check("align");
   // A signed permutation: every entry 0 or +-1, orthogonal, right-handed.
   const bool entries_ok =
-      ((body_from_scan.array() == 0.0) || (body_from_scan.array().abs() == 1.0)).all();
-  if (!entries_ok || !(body_from_scan.transpose() * body_from_scan).isIdentity(1e-12) ||
-      body_from_scan.determinant() < 0.0) {
+      ((body_from_mannequin.array() == 0.0) || (body_from_mannequin.array().abs() == 1.0)).all();
+  if (!entries_ok || !(body_from_mannequin.transpose() * body_from_mannequin).isIdentity(1e-12) ||
+      body_from_mannequin.determinant() < 0.0) {
     throw Error(
         "align options: axes must map front, lateral (left) and up onto distinct scan axes "
         "(x, y, z, -x, -y, -z) forming a right-handed frame");
@@ -950,7 +952,7 @@ AlignmentResult Align(const ScanJoints& scan, const JointTargets& targets,
                       const AlignOptions& options) {
   options.Check();
   CheckInputs(scan, targets, options);
-  const Geometry geo = MakeGeometry(scan, options.body_from_scan);
+  const Geometry geo = MakeGeometry(scan, options.body_from_mannequin);
   // The floor decides the foot height scale; without scaling the feet keep the scan's height
   // and the contact would only fight the joint targets, so it is left out (the sole height is
   // still reported).
@@ -983,12 +985,12 @@ std::vector<BodySegment> ApplyAlignment(const std::vector<BodySegment>& segments
   std::vector<BodySegment> out = segments;
   for (int s = 0; s < kSegmentCount; ++s) {
     const GroupFit& fit = result.groups[GroupOfSegment(kSegmentNames[s])];
-    ScaledTransform<double> world_from_scan = fit.world_from_scan;
+    ScaledTransform<double> world_from_mannequin = fit.world_from_mannequin;
     for (int side = 0; side < kSideCount; ++side) {
-      if (s == kFootSegments[side]) world_from_scan = result.feet[side];
+      if (s == kFootSegments[side]) world_from_mannequin = result.feet[side];
     }
     BodySegment& seg = out[s];
-    seg.world_from_file = world_from_scan * seg.world_from_file;
+    seg.world_from_file = world_from_mannequin * seg.world_from_file;
   }
   return out;
 }

@@ -8,7 +8,7 @@
 //         right / left lower arm (+hand) about the elbow
 //     right / left upper leg about the hip
 //       right / left lower leg (+foot) about the knee
-// A point x of group g (scan frame, neutral posture) is posed as
+// A point x of group g (the mannequin's frame, core/input_frame.h; neutral posture) is posed as
 //   x_world = T_parent(pivot_g) + W_parent R_g S_g (x - pivot_g),   W_g = W_parent R_g,
 // and for the root x_world = t + R_0 S_0 (x - c_ref), where
 // R_g is the group's rotation relative to its parent (a unit quaternion on
@@ -33,7 +33,7 @@
 // spine runs along the back of the torso, so the neck and pelvis_torso centroids lie in front
 // of the spinal joints, and the hip edge's centroid lies nearer the median plane than the hip
 // centre. Those are modelled as centroid + offset, the offset a free 3-vector in the group's
-// own (neutral scan) frame with a Gaussian prior. The torso pivots about the modelled
+// own (neutral) frame with a Gaussian prior. The torso pivots about the modelled
 // pelvis_torso joint and the upper legs about the modelled hips.
 //
 // Observability (why the priors and penalties exist):
@@ -78,7 +78,8 @@ struct AlignOptions {
   double target_sigma = 0.003;
   // Offset priors for neck, pelvis_torso, right_hip, left_hip (kOffsetJoints order; see
   // DefaultOffsetPriors), in body axes (frontal, lateral, vertical): the align YAML's
-  // offset_priors, turned into scan axes by body_from_scan where the fit uses them.
+  // offset_priors, turned into the mannequin's axes by body_from_mannequin where the fit uses
+  // them.
   std::array<OffsetPrior, kOffsetJointCount> offset_prior_in_body = DefaultOffsetPriors();
   // Shoulder centre minus shoulder edge centroid (right, left; body axes), fitted only with
   // scale_segments: raised arms lift the shoulder girdle, and another person's shoulder
@@ -111,12 +112,12 @@ struct AlignOptions {
   double foot_height_sigma = 0.5;
   // Robust loss on the joint residuals and its scale (m).
   LossOptions loss;
-  // The mannequin's body axes in its file (scan) axes: row k is body axis k (frontal, lateral,
-  // vertical) in the scan's axes, the direction every `axes:` block reads (io/yaml/axes_block.h,
-  // whose "file" is here the mannequin's scan). A signed permutation (the align options'
-  // `axes:`); offset priors are given and offsets reported in these axes (the group's own,
-  // neutral frame).
-  Eigen::Matrix3d body_from_scan = Eigen::Matrix3d::Identity();
+  // The mannequin's body axes in the mannequin's frame (core/input_frame.h): row k is body axis
+  // k (frontal, lateral, vertical) in the mannequin's axes, the direction every `axes:` block
+  // reads (io/yaml/axes_block.h, whose "file" is here the mannequin's). A signed permutation (the
+  // align options' `axes:`); offset priors are given and offsets reported in these axes (the
+  // group's own, neutral frame).
+  Eigen::Matrix3d body_from_mannequin = Eigen::Matrix3d::Identity();
   // Singular values of the column-scaled Jacobian below rank_tolerance * largest mean that
   // the targets, penalties and priors do not determine some parameter (an error).
   double rank_tolerance = 1e-9;
@@ -157,9 +158,10 @@ struct GroupFit {
   std::array<std::string_view, 3> scale_axis_names{};
   // Which of scale_axes were fitted (the rest are held at 1).
   std::array<bool, 3> scale_fitted{};
-  // world_from_scan of the group's points: p_world = linear * p_scan + translation (linear
+  // world_from_mannequin of the group's points: p_world = linear * p_mannequin + translation
+  // (linear
   // is a rotation times the scale matrices of the group and its ancestors).
-  ScaledTransform<double> world_from_scan;
+  ScaledTransform<double> world_from_mannequin;
   Eigen::Matrix3d world_rotation = Eigen::Matrix3d::Identity();  // rotation part only
 };
 
@@ -197,7 +199,7 @@ struct AlignmentResult {
   // naming the parameter, its value and the bound: the targets ask for what the model cannot.
   std::vector<std::string> warnings;
   std::array<ScaledTransform<double>, 2>
-      feet{};  // world_from_scan of the right / left foot segments
+      feet{};  // world_from_mannequin of the right / left foot segments
   SolveSummary solver;
 };
 

@@ -118,9 +118,9 @@ struct Setup {
   std::vector<int> posture;
   std::vector<double> posture_weight;  // prior weight (m/rad) per posture DOF
   std::array<std::vector<int>, kJointCount> posture_chain;
-  // The offset priors' means in scan axes (options' offset_prior_in_body through
-  // body_from_scan), kOffsetJoints order: the offsets' start and the closed form's centre.
-  std::array<Vec3, kOffsetJointCount> offset_mean_in_scan{};
+  // The offset priors' means in the mannequin's axes (options' offset_prior_in_body through
+  // body_from_mannequin), kOffsetJoints order: the offsets' start and the closed form's centre.
+  std::array<Vec3, kOffsetJointCount> offset_mean_in_mannequin{};
 };
 
 int FreeIndex(const std::vector<DhLengthRef>& free, const DhLengthRef& ref) {
@@ -384,8 +384,8 @@ Setup MakeSetup(const DhModel& model, const DhCalibrationSettings& settings,
   if (!model.finalized()) throw Error("calibrate: the DH model is not finalized");
   Setup s;
   for (int k = 0; k < kOffsetJointCount; ++k) {
-    s.offset_mean_in_scan[k] =
-        options.body_from_scan.transpose() * options.offset_prior_in_body[k].mean;
+    s.offset_mean_in_mannequin[k] =
+        options.body_from_mannequin.transpose() * options.offset_prior_in_body[k].mean;
   }
   FindFreeLengths(model, settings, s);
   FindFittedJoints(model, options, s);
@@ -550,7 +550,7 @@ LinearRows LayOutUnknowns(const Setup& s) {
 }
 
 // w (p0 + A L - (c + o)) = 0 per fitted joint, and (B o - mean) target_sigma / sigma = 0 per
-// offset (B = body_from_scan: the prior is in body axes).
+// offset (B = body_from_mannequin: the prior is in body axes).
 void AddJointRows(const Setup& s, const NeutralAffine& fk, const JointTargets& centroid,
                   const LinkLengthOptions& options, LinearRows& sys) {
   for (int j = 0; j < kJointCount; ++j) {
@@ -567,7 +567,7 @@ void AddJointRows(const Setup& s, const NeutralAffine& fk, const JointTargets& c
     for (int c = 0; c < 3; ++c) {
       Eigen::RowVectorXd row = sys.Zero();
       const double scale = options.target_sigma / prior.sigma[c];
-      row.segment<3>(offset) = scale * options.body_from_scan.row(c);
+      row.segment<3>(offset) = scale * options.body_from_mannequin.row(c);
       sys.Add(row, scale * prior.mean[c]);
     }
   }
@@ -629,7 +629,7 @@ std::vector<double> SolveFromTemplate(const DhModel& model, const Setup& s, cons
   for (int k = 0; k < sys.lengths; ++k) l0[k] = TemplateValue(model, s.free[k]);
   for (int j = 0; j < kJointCount; ++j) {
     if (sys.offset_column[j] >= 0) {
-      l0.segment<3>(sys.offset_column[j]) = s.offset_mean_in_scan[OffsetSlotOfJoint(j)];
+      l0.segment<3>(sys.offset_column[j]) = s.offset_mean_in_mannequin[OffsetSlotOfJoint(j)];
     }
   }
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(m);
@@ -685,7 +685,7 @@ struct CalibrationProblem {
 Vec3 StartTarget(const Setup& s, const CalibrationTargets& targets, int f, int j) {
   Vec3 target = targets.frames[f].joints[j];
   if (targets.edge_centroids && OffsetSlotOfJoint(j) >= 0) {
-    target += s.offset_mean_in_scan[OffsetSlotOfJoint(j)];
+    target += s.offset_mean_in_mannequin[OffsetSlotOfJoint(j)];
   }
   return target;
 }
@@ -779,7 +779,7 @@ Parameters StartParameters(const DhModel& model, const Setup& s, const Calibrati
   p.translation.assign(frames, {0.0, 0.0, 0.0});
   p.q.assign(frames, std::vector<double>(s.posture.size(), 0.0));
   for (int k = 0; k < kOffsetJointCount; ++k) {
-    for (int c = 0; c < 3; ++c) p.offsets[k][c] = s.offset_mean_in_scan[k][c];
+    for (int c = 0; c < 3; ++c) p.offsets[k][c] = s.offset_mean_in_mannequin[k][c];
   }
   p.lengths.resize(n);
   for (int k = 0; k < n; ++k) p.lengths[k] = TemplateValue(model, s.free[k]);
@@ -890,7 +890,7 @@ void AddJointResiduals(const DhModel& model, const Setup& s, const CalibrationTa
               {p.offsets[slot].data(), 3, "offset." + std::string(kJoints[j].name)});
           const ceres::ResidualBlockId id = problem.AddResidualBlock(
               OffsetPriorCost::Create(options.offset_prior_in_body[slot], options.target_sigma,
-                                      options.body_from_scan),
+                                      options.body_from_mannequin),
               nullptr, p.offsets[slot].data());
           built.priors.push_back({id, {"offset", std::string(kJoints[j].name), 1.0, 0.0}});
           built.residuals += 3;
@@ -1260,10 +1260,11 @@ void LinkLengthOptions::Check() const {
                   " needs a finite mean and sigmas > 0");
     }
   }
-  if (!body_from_scan.allFinite() ||
-      !(body_from_scan.transpose() * body_from_scan).isIdentity(1e-9) ||
-      body_from_scan.determinant() < 0.0) {
-    throw Error("calibrate options: body_from_scan must be a rotation (the scan's body axes)");
+  if (!body_from_mannequin.allFinite() ||
+      !(body_from_mannequin.transpose() * body_from_mannequin).isIdentity(1e-9) ||
+      body_from_mannequin.determinant() < 0.0) {
+    throw Error(
+        "calibrate options: body_from_mannequin must be a rotation (the mannequin's body axes)");
   }
   for (double r : default_spine_ratios) {
     if (!(r > 0.0) || !std::isfinite(r)) {

@@ -14,7 +14,7 @@
 // left at 0). With fit_posture false q = 0 (the neutral posture SPEC 6.4's closed form
 // assumes). For a scan (edge_centroids) neck, pelvis_torso and the hips are matched to
 // centroid + offset, the offset a free 3-vector (scan axes) with the Gaussian prior of
-// alignment in body axes (offset_prior_in_body, through body_from_scan B, as
+// alignment in body axes (offset_prior_in_body, through body_from_mannequin B, as
 // AlignOptions::offset_prior_in_body): the spinal joints lie behind the neck /
 // pelvis_torso centroids, the hip centres lateral of the hip centroids. Mocap joint centres
 // are matched as they are.
@@ -77,10 +77,11 @@ struct LinkLengthOptions {
   // Offset priors for neck, pelvis_torso, right_hip, left_hip in body axes (frontal, lateral,
   // vertical), as alignment's (AlignOptions::offset_prior_in_body).
   std::array<OffsetPrior, kOffsetJointCount> offset_prior_in_body = DefaultOffsetPriors();
-  // The scan's body axes: row k is body axis k (frontal, lateral, vertical) in the scan's axes,
-  // a rotation. The identity for a scan in SPEC 2's scan axes (calibrate's: the neutral posture
-  // has its body axes on them); the priors are turned into scan axes with it once (MakeSetup).
-  Eigen::Matrix3d body_from_scan = Eigen::Matrix3d::Identity();
+  // The mannequin's body axes: row k is body axis k (frontal, lateral, vertical) in the
+  // mannequin's axes (core/input_frame.h), a rotation. The identity for a mannequin in SPEC 2's
+  // scan axes (calibrate's: the neutral posture has its body axes on them); the priors are
+  // turned into the mannequin's axes with it once (MakeSetup).
+  Eigen::Matrix3d body_from_mannequin = Eigen::Matrix3d::Identity();
   // Spine ratios used when the model declares no ratio prior: applied to the free `d` of
   // the DOFs named spine_* in file order (SPEC 6.4 default); ignored if counts differ.
   std::vector<double> default_spine_ratios = {0.15, 0.15, 0.15, 0.55};

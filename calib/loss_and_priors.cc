@@ -62,9 +62,9 @@ bool IsValidOffsetPrior(const OffsetPrior& prior) {
 }
 
 ceres::CostFunction* OffsetPriorCost::Create(const OffsetPrior& prior, double target_sigma,
-                                             const Eigen::Matrix3d& body_from_scan) {
+                                             const Eigen::Matrix3d& body_from_mannequin) {
   return new ceres::AutoDiffCostFunction<OffsetPriorCost, 3, 3>(
-      new OffsetPriorCost{body_from_scan, prior.mean,
+      new OffsetPriorCost{body_from_mannequin, prior.mean,
                           Eigen::Vector3d::Constant(target_sigma).cwiseQuotient(prior.sigma)});
 }
 

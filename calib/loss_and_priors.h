@@ -57,7 +57,7 @@ ceres::LossFunction* MakeRobustLoss(const LossOptions& loss);
 // The joints whose edge centroid is not the joint centre: kOffsetJoints (body/body_model.h).
 
 // Gaussian prior on an offset (joint centre minus edge centroid), per component, in the
-// group's own frame (neutral scan axes: frontal, lateral, vertical), metres.
+// group's own frame (its neutral body axes: frontal, lateral, vertical), metres.
 struct OffsetPrior {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();  // expected joint - centroid (m)
   Eigen::Vector3d sigma{0.01, 0.01, 0.01};         // standard deviation per component (m)
@@ -80,25 +80,25 @@ inline std::array<OffsetPrior, kOffsetJointCount> DefaultOffsetPriors() {
 bool IsValidOffsetPrior(const OffsetPrior& prior);
 
 // The offset prior as a residual, for the alignment and the link lengths alike: the offset o
-// is in scan axes and its prior in the axes of B = body_from_scan (the identity when the prior
-// is in scan axes too), r_k = (target_sigma / sigma_k) (B_k . o - mean_k), B_k the k-th row.
-// Block: o [3].
+// is in the mannequin's axes and its prior in the axes of B = body_from_mannequin (the identity
+// when the prior is in the mannequin's axes too), r_k = (target_sigma / sigma_k) (B_k . o -
+// mean_k), B_k the k-th row. Block: o [3].
 struct OffsetPriorCost {
-  Eigen::Matrix3d body_from_scan;
+  Eigen::Matrix3d body_from_mannequin;
   Eigen::Vector3d mean;
   Eigen::Vector3d scale;  // target_sigma / sigma_k
 
   template <typename T>
   bool operator()(const T* o, T* residual) const {
     using Vec3T = Eigen::Matrix<T, 3, 1>;
-    const Vec3T in_body = body_from_scan.cast<T>() * Eigen::Map<const Vec3T>(o);
+    const Vec3T in_body = body_from_mannequin.cast<T>() * Eigen::Map<const Vec3T>(o);
     for (int k = 0; k < 3; ++k) residual[k] = T(scale[k]) * (in_body[k] - T(mean[k]));
     return true;
   }
   // The problem that receives the cost takes ownership.
   static ceres::CostFunction* Create(
       const OffsetPrior& prior, double target_sigma,
-      const Eigen::Matrix3d& body_from_scan = Eigen::Matrix3d::Identity());
+      const Eigen::Matrix3d& body_from_mannequin = Eigen::Matrix3d::Identity());
 };
 
 }  // namespace mannequin

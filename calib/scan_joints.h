@@ -11,14 +11,15 @@
 
 namespace mannequin {
 
-// Edge centroids in the scan's global frame (segment file R and t applied), by joint index
+// Edge centroids in the mannequin's frame (core/input_frame.h: each segment file's R and t
+// applied), by joint index
 // (kJoints order), plus the loop data that patch sizing and reports use, and the sole nodes
 // of the two feet (what alignment puts on the capture's floor).
 struct ScanJoints {
   std::array<Eigen::Vector3d, kJointCount> centroid{};
   std::array<double, kJointCount> loop_length{};  // length of the shared edge loop (m)
   // Nodes of the right_foot / left_foot segments (index 0 / 1) within sole_band of the foot's
-  // lowest node along the scan's up axis; empty when not measured (alignment then ignores
+  // lowest node along the mannequin's up axis; empty when not measured (alignment then ignores
   // the floor).
   std::array<std::vector<Eigen::Vector3d>, 2> sole{};
   // The scan's stature (m): its highest node minus its lowest sole node along the up axis
@@ -31,7 +32,7 @@ struct ScanJointOptions {
   // Largest distance (m) between the centroids of the two loops that form one joint edge;
   // adjacent segments share identical edge nodes, so a cut mesh gives ~0.
   double match_tolerance = 0.002;
-  // The scan's up axis (unit), to find the soles: the mannequin's vertical in its file axes.
+  // The mannequin's up axis (unit) in the mannequin's frame, to find the soles.
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   // Height band (m) above a foot's lowest node whose nodes count as its sole.
   double sole_band = 0.005;

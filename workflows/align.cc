@@ -60,7 +60,7 @@ ScanJoints LoadScanJoints(const std::string& mannequin, const MannequinSegments&
                           const AlignOptions& options) {
   try {
     ScanJointOptions scan_options;
-    scan_options.up = options.body_from_scan.row(2).transpose();
+    scan_options.up = options.body_from_mannequin.row(2).transpose();
     return FindScanJoints(segments, scan_options);
   } catch (const Error& e) {
     throw Error(ErrorLocation{mannequin, 0, "mannequin"}, e.problem());

@@ -34,7 +34,7 @@ class AlignOptionsParser : public YamlReader {
                      } else if (key == "offset_priors") {
                        OffsetPriors(node, out);
                      } else if (key == "axes") {
-                       out.body_from_scan = ParseAxesBlock(*this, node);
+                       out.body_from_mannequin = ParseAxesBlock(*this, node);
                      }
                    });
     try {

@@ -472,7 +472,7 @@ TEST(Alignment, OptionsAreChecked) {
   options.loss.scale = 0.0;
   EXPECT_THROW(options.Check(), Error);
   options = {};
-  options.body_from_scan(0, 0) = 0.5;
+  options.body_from_mannequin(0, 0) = 0.5;
   EXPECT_THROW(options.Check(), Error);
   options = {};
   options.joint_weight[kLeftShoulderJoint] = -1.0;

@@ -453,9 +453,9 @@ TEST(LinkLengths, TargetsOfSeriesKeepsFramesAndMissingJoints) {
 }
 
 // The offset priors are in body axes (as alignment's), turned into scan axes by
-// body_from_scan: priors in body axes with the body turned a quarter about the vertical solve
+// body_from_mannequin: priors in body axes with the body turned a quarter about the vertical solve
 // as the same priors written in scan axes (mean and sigmas permuted) with no turn.
-TEST(LinkLengths, OffsetPriorsInBodyAxesAreTurnedByBodyFromScan) {
+TEST(LinkLengths, OffsetPriorsInBodyAxesAreTurnedByBodyFromMannequin) {
   const DhModel model = FixtureModel();
   const DhCalibrationSettings settings = ConsistentSettings(model);
   const ScanJoints scan = ScanOf(ScaledModel(model, KnownFactors()), Eigen::Matrix3d::Identity());
@@ -463,15 +463,15 @@ TEST(LinkLengths, OffsetPriorsInBodyAxesAreTurnedByBodyFromScan) {
   const Eigen::Matrix3d scan_from_body =
       Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   LinkLengthOptions in_body;
-  in_body.body_from_scan = scan_from_body.transpose().array().round().matrix();
+  in_body.body_from_mannequin = scan_from_body.transpose().array().round().matrix();
   in_body.fit_posture = false;  // the neutral scan: a cheaper solve, the same priors
   LinkLengthOptions in_scan = in_body;
-  in_scan.body_from_scan.setIdentity();
+  in_scan.body_from_mannequin.setIdentity();
   for (int k = 0; k < kOffsetJointCount; ++k) {
     const OffsetPrior& prior = in_body.offset_prior_in_body[k];
-    in_scan.offset_prior_in_body[k].mean = in_body.body_from_scan.transpose() * prior.mean;
+    in_scan.offset_prior_in_body[k].mean = in_body.body_from_mannequin.transpose() * prior.mean;
     in_scan.offset_prior_in_body[k].sigma =
-        in_body.body_from_scan.transpose().cwiseAbs() * prior.sigma;
+        in_body.body_from_mannequin.transpose().cwiseAbs() * prior.sigma;
   }
   const LinkLengthResult turned = CalibrateLinkLengths(model, settings, scan, in_body);
   const LinkLengthResult written = CalibrateLinkLengths(model, settings, scan, in_scan);
@@ -487,10 +487,10 @@ TEST(LinkLengths, OffsetPriorsInBodyAxesAreTurnedByBodyFromScan) {
         << kJoints[kOffsetJoints[k]].name;
   }
   // Not vacuous: the default priors are not symmetric in frontal and lateral, so ignoring
-  // body_from_scan would solve the unturned priors, not these.
+  // body_from_mannequin would solve the unturned priors, not these.
   EXPECT_NE(in_scan.offset_prior_in_body[0].sigma, in_body.offset_prior_in_body[0].sigma);
   LinkLengthOptions mirrored;
-  mirrored.body_from_scan(1, 1) = -1.0;  // a mirror is no body frame
+  mirrored.body_from_mannequin(1, 1) = -1.0;  // a mirror is no body frame
   EXPECT_THROW(mirrored.Check(), Error);
 }
 

@@ -51,24 +51,24 @@ axes: {front: -y, up: z}
   EXPECT_EQ(o.loss.scale, 0.01);
   EXPECT_EQ(o.solver.max_iterations, 50);
   // front -y, up z: lateral (towards the left) = up x front = +x.
-  EXPECT_EQ(o.body_from_scan.row(0), Eigen::RowVector3d(0, -1, 0));
-  EXPECT_EQ(o.body_from_scan.row(1), Eigen::RowVector3d(1, 0, 0));
-  EXPECT_EQ(o.body_from_scan.row(2), Eigen::RowVector3d(0, 0, 1));
+  EXPECT_EQ(o.body_from_mannequin.row(0), Eigen::RowVector3d(0, -1, 0));
+  EXPECT_EQ(o.body_from_mannequin.row(1), Eigen::RowVector3d(1, 0, 0));
+  EXPECT_EQ(o.body_from_mannequin.row(2), Eigen::RowVector3d(0, 0, 1));
 }
 
 // The align options' `axes:` is read by the one axes parser (io/yaml/axes_block.h): the
 // front/up spelling, SPEC 5's file axis -> scan axis and the older scan axis -> file axis give
-// the same body_from_scan, read in that parser's direction (no transpose at the call).
+// the same body_from_mannequin, read in that parser's direction (no transpose at the call).
 TEST(AlignOptionsFile, AxesInEverySpellingOfTheSharedParser) {
   const Eigen::Matrix3d front_up =
-      ParseAlignOptionsFile("align.yaml", "axes: {front: -y, up: z}\n").body_from_scan;
+      ParseAlignOptionsFile("align.yaml", "axes: {front: -y, up: z}\n").body_from_mannequin;
   EXPECT_EQ(front_up,
             ParseAlignOptionsFile("align.yaml", "axes: {x: lateral, y: -frontal, z: vertical}\n")
-                .body_from_scan);
+                .body_from_mannequin);
   EXPECT_EQ(front_up,
             ParseAlignOptionsFile("align.yaml", "axes: {frontal: -y, lateral: x, up: z}\n")
-                .body_from_scan);
-  // The scan's frontal direction (-y) is body_from_scan's first row.
+                .body_from_mannequin);
+  // The scan's frontal direction (-y) is body_from_mannequin's first row.
   EXPECT_EQ(front_up.row(0), Eigen::RowVector3d(0, -1, 0));
 }
 
