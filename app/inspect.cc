@@ -8,16 +8,18 @@
 #include "app/commands.h"
 #include "app/conventions.h"
 #include "app/file_options.h"
+#include "app/option_flags.h"
 #include "io/mocap/map_table.h"
 #include "io/report/inspect_report.h"
+#include "workflows/run_switch_fields.h"
 
 namespace mannequin::app {
 
 void AddInspectCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     std::string file;
-    bool json = false;
-    FrameRangeFlags frames;
+    JsonOutput json;  // --json
+    FrameSelection frames;
     MocapReadOptions read;
     std::string map;
   };
@@ -27,8 +29,8 @@ void AddInspectCommand(CLI::App& root, const std::string& name, int& exit_code) 
       "frames per label, and with --frame K or --frames A:B every label's position (file "
       "units and axes)");
   AddRequiredFile(cmd, "file", options->file, "BVH, TRC or C3D file");
-  cmd->add_flag("--json", options->json, "Print JSON instead of a table");
-  options->frames.AddTo(cmd, ": also print every label's position there");
+  AddOptionFlag(cmd, JsonOutputFields(), "json", options->json, {" instead of a table"});
+  AddFrameFlags(cmd, options->frames, ": also print every label's position there");
   AddMocapReadFlags(cmd, options->read);
   cmd->add_option("--map", options->map,
                   std::string("Also print what this joint map takes from the file (control point "
@@ -36,14 +38,14 @@ void AddInspectCommand(CLI::App& root, const std::string& name, int& exit_code) 
                       kMapHelp);
   OnRun(cmd, options, exit_code, [](Options& o) {
     InspectRequest request{o.file, std::nullopt, "--frames", o.read, o.map};
-    if (!o.frames.frame.empty() || !o.frames.frames.empty()) {
+    if (o.frames.Given()) {
       request.frames = o.frames.Range();
-      if (!o.frames.frame.empty()) request.frames_flag = "--frame";
+      request.frames_flag = o.frames.Flag();
     }
     const InspectResult r = RunInspect(request, StderrLog());
-    std::cout << (o.json ? InspectJson(r.recording, r.frames, r.warnings)
-                         : InspectText(r.recording, r.frames));
-    if (r.map) (o.json ? std::cerr : std::cout) << MapTableText(*r.map, r.recording);
+    std::cout << (o.json.json ? InspectJson(r.recording, r.frames, r.warnings)
+                              : InspectText(r.recording, r.frames));
+    if (r.map) (o.json.json ? std::cerr : std::cout) << MapTableText(*r.map, r.recording);
     return 0;
   });
 }
