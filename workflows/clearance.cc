@@ -56,14 +56,6 @@ std::string PenaltyForcesText(const std::vector<NodalForce>& forces,
 
 }  // namespace
 
-GarmentAxes ParseGarmentAxes(std::string_view text) {
-  if (text == "scan") return GarmentAxes::kScan;
-  if (text == "gltf") return GarmentAxes::kGltf;
-  if (text == "blender") return GarmentAxes::kBlender;
-  throw Error(ErrorLocation{"", 0, "--axes"},
-              "expected scan, gltf or blender, got '" + std::string(text) + "'");
-}
-
 std::string_view GarmentAxesName(GarmentAxes axes) {
   return axes == GarmentAxes::kScan ? "scan" : axes == GarmentAxes::kGltf ? "gltf" : "blender";
 }

@@ -17,7 +17,9 @@ namespace mannequin {
 // The frame a garment cache is in: the scan axes of the animated outputs (positions.pc2), a
 // glTF viewer's (+Y up, the glb's) or Blender's world (+Z up, after its glTF import).
 enum class GarmentAxes { kScan, kGltf, kBlender };
-GarmentAxes ParseGarmentAxes(std::string_view text);  // "scan", "gltf", "blender"; else Error
+inline constexpr GarmentAxes kGarmentAxes[] = {GarmentAxes::kScan, GarmentAxes::kGltf,
+                                               GarmentAxes::kBlender};
+// "scan", "gltf", "blender": the names clearance --axes takes (workflows/run_switch_fields.h).
 std::string_view GarmentAxesName(GarmentAxes axes);
 // scan_from_garment for those axes (a rotation).
 Eigen::Matrix3d ScanFromGarment(GarmentAxes axes);

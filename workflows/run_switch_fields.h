@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/error.h"
 #include "core/option_registry.h"
@@ -106,10 +107,12 @@ inline const OptionRegistry<CalibrateRequest>& CalibrateRunFields() {
 inline const OptionRegistry<ClearanceRequest>& ClearanceRunFields() {
   static const OptionRegistry<ClearanceRequest> fields = [] {
     OptionRegistry<ClearanceRequest> r;
+    std::vector<std::string> names;
+    for (GarmentAxes axes : kGarmentAxes) names.emplace_back(GarmentAxesName(axes));
     r.Choice(
-        "axes", "The cache's axes", {"scan", "gltf", "blender"},
+        "axes", "The cache's axes", names,
         [](ClearanceRequest& q, std::string_view name) {
-          for (GarmentAxes axes : {GarmentAxes::kScan, GarmentAxes::kGltf, GarmentAxes::kBlender}) {
+          for (GarmentAxes axes : kGarmentAxes) {
             if (GarmentAxesName(axes) != name) continue;
             q.axes = axes;
             return true;
