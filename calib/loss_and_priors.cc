@@ -33,6 +33,12 @@ std::string_view RobustLossName(RobustLoss loss) {
   return "none";
 }
 
+std::vector<std::string> RobustLossNames() {
+  std::vector<std::string> names;
+  for (const auto& [kind, name] : kRobustLossNames) names.emplace_back(name);
+  return names;
+}
+
 void LossOptions::Check(const std::string& what) const {
   if (!std::isfinite(scale) || !(scale > 0.0)) {
     throw Error(what + " options: loss_scale must be > 0 (m)");
@@ -56,9 +62,9 @@ bool IsValidOffsetPrior(const OffsetPrior& prior) {
 }
 
 ceres::CostFunction* OffsetPriorCost::Create(const OffsetPrior& prior, double target_sigma,
-                                             const Eigen::Matrix3d& body_from_scan) {
+                                             const Eigen::Matrix3d& body_from_mannequin) {
   return new ceres::AutoDiffCostFunction<OffsetPriorCost, 3, 3>(
-      new OffsetPriorCost{body_from_scan, prior.mean,
+      new OffsetPriorCost{body_from_mannequin, prior.mean,
                           Eigen::Vector3d::Constant(target_sigma).cwiseQuotient(prior.sigma)});
 }
 
