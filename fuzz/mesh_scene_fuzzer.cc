@@ -1,7 +1,8 @@
 // libFuzzer target: the glTF reader (tinygltf, GLB and JSON), the Assimp plugin path (FBX,
-// Collada) and the decoder of the Assimp child's answer, then welding and part splitting, must
-// throw mannequin::Error on bad input and never crash, hang or read out of bounds. The first
-// byte picks the format (its value mod 5).
+// Collada, STL), the decoder of the Assimp child's answer and the STL storage check
+// (io/mesh/stl.h), then welding and part splitting, must throw mannequin::Error on bad input
+// and never crash, hang or read out of bounds. The first byte picks the format (its value
+// mod 6; 5: STL, checked, then imported only with MANNEQUIN_FUZZ_ASSIMP=1).
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -11,6 +12,7 @@
 #include "core/error.h"
 #include "io/mesh/assimp_plugin.h"
 #include "io/mesh/gltf_reader.h"
+#include "io/mesh/stl.h"
 
 // Debian's libassimp 5.2 leaks, and within seconds SEGVs, inside its own Collada/FBX importers
 // on malformed scenes (every frame of the reports is in libassimp.so). The CLI survives that:
@@ -24,7 +26,7 @@ extern "C" const char* __asan_default_options() { return "detect_leaks=0"; }
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size == 0) return 0;
   static const bool with_assimp = std::getenv("MANNEQUIN_FUZZ_ASSIMP") != nullptr;
-  const int format = data[0] % 5;
+  const int format = data[0] % 6;
   if (!with_assimp && (format == 2 || format == 3)) return 0;
   const std::string bytes(reinterpret_cast<const char*>(data) + 1, size - 1);
   try {
@@ -42,8 +44,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       case 3:
         m = mannequin::ParseAssimpMesh("fuzz.fbx", bytes, {mannequin::AssimpIsolation::kInProcess});
         break;
-      default:
+      case 4:
         m = mannequin::DecodeLoadedMesh("fuzz.wire", bytes);
+        break;
+      default:
+        (void)mannequin::CheckStlStorage("fuzz.stl", bytes, bytes.size());
+        if (!with_assimp) return 0;
+        m = mannequin::ParseAssimpMesh("fuzz.stl", bytes, {mannequin::AssimpIsolation::kInProcess});
         break;
     }
     const auto welded = mannequin::WeldCoincidentNodes(m.mesh, 1e-5);

@@ -244,6 +244,15 @@ LoadedMesh Read(const std::string& path, const std::string* bytes, const AssimpR
                                                     "'; the mesh nodes are " +
                                                     (names.empty() ? std::string("none") : names));
   }
+  // Assimp copies what the file holds: a NaN of a binary STL, "nan" or "inf" of an ASCII one.
+  for (std::size_t i = 0; i < out.mesh.nodes.size(); ++i) {
+    if (!out.mesh.nodes[i].allFinite()) {
+      throw Error(ErrorLocation{path, 0, "vertices"},
+                  "vertex " + std::to_string(i + 1) + " of " +
+                      std::to_string(out.mesh.nodes.size()) +
+                      " is not a finite number (NaN or infinite coordinates)");
+    }
+  }
   out.mesh.NumberNodesSequentially();
   return out;
 }

@@ -1,5 +1,6 @@
-// FBX and Collada (.dae, .zae) meshes through Assimp, which lives in a plugin
-// (io/mesh/assimp/) loaded on the first such read, like the video plugin
+// FBX and Collada (.dae, .zae) scenes, and the STL and OFF surfaces of scanners and CAD tools
+// (io/mesh/load_mesh.h), through Assimp, which lives in a plugin (io/mesh/assimp/) loaded on
+// the first such read, like the video plugin
 // (io/render/video_plugin.h). Why: linking libassimp (10 MB of C++ with many static
 // initialisers) costs every start of the CLI ~8 ms of CPU, measured, against ~5 ms for a start
 // without it, and a batch starts the CLI once per step; most commands never read FBX.
@@ -35,8 +36,9 @@ struct AssimpPlugin {
   int version = kAssimpPluginVersion;
   // Reads the file at `path`, or when `bytes` is non-null those bytes with `path`'s extension
   // as the format hint; with a non-empty `part` only the meshes of the nodes of that name (or
-  // the meshes of that name). Fills out->mesh_nodes with the names of every node that holds a
-  // mesh, so the caller can name them when `part` matched none (an empty mesh, not false).
+  // the meshes of that name). Coordinates are copied as the file holds them; the caller refuses
+  // NaN and infinities naming the file. Fills out->mesh_nodes with the names of every node that
+  // holds a mesh, so the caller can name them when `part` matched none (an empty mesh, not false).
   // False with `error` set when Assimp cannot read it. Node numbers are left to the caller.
   bool (*read)(const std::string& path, const std::string* bytes, const std::string& part,
                LoadedMesh* out, std::string* error) = nullptr;

@@ -1,7 +1,12 @@
 // Loads any supported mesh file by its extension into the global frame:
 // .seg (legacy body segment, R and t applied), .obj, .ply, .glb/.gltf (tinygltf), and through
-// the Assimp plugin (io/mesh/assimp_plugin.h) .fbx, .dae and .zae. Files with a skin give
-// their bind pose: the polygons as skinned with every joint at its bind matrix, and the joints.
+// the Assimp plugin (io/mesh/assimp_plugin.h) the scenes .fbx, .dae and .zae and the plain
+// surfaces a scanner or a CAD tool writes, .stl (binary and ASCII) and .off. Files with a skin
+// give their bind pose: the polygons as skinned with every joint at its bind matrix, and the
+// joints. STL stores each triangle's three corners on their own (no shared vertices): corners
+// at one place are welded into one node (body/mesh_weld.h), as the edge loops need, within
+// kStlWeldFraction of the mesh's bounding-box diagonal (a fraction: a body in millimetres welds
+// as the same body in metres).
 #pragma once
 
 #include <string>
@@ -28,8 +33,18 @@ struct LoadedMesh {
   std::vector<std::string> mesh_nodes;  // FBX, Collada: the names of the nodes holding meshes
 };
 
-// True for the extensions LoadMeshFile reads through Assimp (.fbx, .dae, .zae).
+// True for the scene formats LoadMeshFile reads through Assimp (.fbx, .dae, .zae): nodes a
+// --part selects, a skin, declared units and axes.
 bool IsAssimpMeshFile(const std::string& path);
+// True for the plain surfaces read through Assimp (.stl, .off): one mesh, no nodes to select,
+// no skin, nothing stated about units or axes (inferred as for OBJ).
+bool IsAssimpSurfaceFile(const std::string& path);
+
+// STL corners closer than this fraction of the bounding-box diagonal are one node. A writer
+// prints a shared corner from the same float each time (a distance of 0); 1e-6 of a 1.8 m body
+// is 2 um, far below any scanner's node spacing, and above float rounding of a body in mm
+// placed metres from the scanner's origin (2.4e-4 mm at 2500 mm).
+inline constexpr double kStlWeldFraction = 1e-6;
 
 Mesh LoadMeshFile(const std::string& path, const MeshLoadOptions& options = {});
 LoadedMesh LoadMeshFileWithNotes(const std::string& path, const MeshLoadOptions& options = {});

@@ -33,6 +33,7 @@
 #include "io/mesh/ply.h"
 #include "io/text_reader.h"
 #include "tests/app/segment_checks.h"
+#include "tests/io/mesh/stl_writer.h"
 #include "tests/support/test_support.h"
 
 namespace mannequin::testing {
@@ -312,6 +313,10 @@ const char* FormatExtension(WildFormat f) {
       return "glb";
     case WildFormat::kDae:
       return "dae";
+    case WildFormat::kStl:
+      return "stl";
+    case WildFormat::kStlAscii:
+      return "ascii.stl";
   }
   return "?";
 }
@@ -813,6 +818,13 @@ void WriteParts(const std::string& path, WildFormat format, const std::vector<Na
     case WildFormat::kDae:
       WriteText(path, FormatDae(parts, metres_per_unit, up));
       return;
+    case WildFormat::kStl:
+    case WildFormat::kStlAscii: {
+      Mesh all;
+      for (const NamedMesh& part : parts) all.Append(part.mesh);
+      WriteBytes(path, format == WildFormat::kStl ? FormatBinaryStl(all) : FormatAsciiStl(all));
+      return;
+    }
     case WildFormat::kGlb: {
       // The writer turns scan axes into glTF's (y, z, x): hand it the file's coordinates
       // turned back, so the file holds them as they are.
@@ -1061,7 +1073,7 @@ namespace {
 constexpr WildSource kSources[] = {WildSource::kSynthetic, WildSource::kSmpl,
                                    WildSource::kMakeHuman, WildSource::kGlb};
 constexpr WildFormat kFormats[] = {WildFormat::kObj, WildFormat::kPly, WildFormat::kGlb,
-                                   WildFormat::kDae};
+                                   WildFormat::kDae, WildFormat::kStl, WildFormat::kStlAscii};
 
 // The frames a real file is in, each one change from the base (metres, +Y up, +Z front).
 std::vector<WildFrame> Frames() {

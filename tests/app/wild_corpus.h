@@ -3,8 +3,9 @@
 // each source turned into the variants real files have (units, up and facing axes, a mirror
 // image; unwelded UV seams, triangulated, decimated, subdivided, with eye/teeth/nail pieces, a
 // skin in two parts; knees and elbows slightly flexed, the glb's A-pose skinned to a T-pose)
-// and written in a format the project reads (OBJ, PLY, glb, Collada). A variant is then cut by
-// `mannequin segment --mesh X --out D` alone and judged by what issue 25 must reach.
+// and written in a format the project reads (OBJ, PLY, glb, Collada, binary and ASCII STL). A
+// variant is then cut by `mannequin segment --mesh X --out D` alone and judged by what issue 25
+// must reach.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,7 +18,14 @@
 namespace mannequin::testing {
 
 enum class WildSource { kSynthetic, kSmpl, kMakeHuman, kGlb };
-enum class WildFormat { kObj, kPly, kGlb, kDae };
+enum class WildFormat {
+  kObj,
+  kPly,
+  kGlb,
+  kDae,
+  kStl,       // binary STL: each triangle's own three corners (a scanner's output)
+  kStlAscii,  // ASCII STL ("solid ..."), named *.ascii.stl
+};
 enum class WildTopology {
   kAsIs,
   kTriangulated,   // every quad split along its first diagonal

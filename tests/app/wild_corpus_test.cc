@@ -33,6 +33,9 @@ using ::mannequin::testing::WildTopology;
 using ::mannequin::testing::WildVariant;
 using ::mannequin::testing::WriteWildVariant;
 
+// An STL holds floats: the same body as the OBJ's doubles, to well under a millimetre.
+constexpr double kSameStatureM = 1e-3;
+
 std::string Problems(const WildOutcome& o) {
   std::string s;
   for (const auto& p : o.problems) s += "\n  " + p;
@@ -136,6 +139,32 @@ TEST(WildCorpusCli, NonManifoldSurfaceIsNamedBeforeTheCutIsRefused) {
             std::string::npos)
       << o.err;
   EXPECT_NE(o.err.find("an edge is not one closed loop"), std::string::npos) << o.err;
+}
+
+// A scanner's STL (binary and ASCII: one vertex per triangle corner, no units, +Z up, in mm)
+// of the MakeHuman skin and of the synthetic mannequin, cut from `--mesh X --out D` alone, is
+// held to the bars of the OBJ of the same body: a usable mannequin (stature 1.4-2.1 m, feet +x,
+// left +y, every joint edge one closed loop shared by its two segments) of the OBJ's stature.
+TEST(WildCorpusCli, StlBodiesMeetTheBarsOfTheirObj) {
+  const std::string dir = TempDir("wild_corpus_stl");
+  for (WildSource source : {WildSource::kMakeHuman, WildSource::kSynthetic}) {
+    if (!WildSourceAvailable(source)) {
+      MANNEQUIN_REQUIRE_SHARED_DATA(SharedDataPath("makehuman/base.obj"));
+      continue;
+    }
+    const WildFrame scanner{"mm", "z", "x"};
+    const WildOutcome obj = RunWildVariant({source, scanner, {}, {}, WildFormat::kObj}, dir, false);
+    EXPECT_TRUE(obj.problems.empty()) << Problems(obj);
+    for (WildFormat format : {WildFormat::kStl, WildFormat::kStlAscii}) {
+      const WildVariant v{source, scanner, {}, {}, format};
+      const WildOutcome stl = RunWildVariant(v, dir, false);
+      EXPECT_TRUE(stl.problems.empty()) << v.Name() << Problems(stl);
+      EXPECT_TRUE(stl.loops_shared) << v.Name();
+      EXPECT_NEAR(stl.stature, obj.stature, kSameStatureM) << v.Name();
+      EXPECT_NE(stl.err.find("triangle corners welded into"), std::string::npos) << stl.err;
+      EXPECT_NE(stl.err.find("units: mm, from the mesh's height"), std::string::npos) << stl.err;
+    }
+  }
 }
 
 // The generator makes what it says: a decimated figure of 1-2k faces, a subdivision of 4x the

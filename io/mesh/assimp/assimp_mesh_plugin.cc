@@ -1,6 +1,6 @@
 // The plugin behind io/mesh/assimp_plugin.h, the only code that links Assimp. Loaded with
-// dlopen by the first FBX or Collada read of a process. Nothing here throws across the plugin
-// boundary: every failure becomes `false` and a message.
+// dlopen by the first FBX, Collada, STL or OFF read of a process. Nothing here throws across the
+// plugin boundary: every failure becomes `false` and a message.
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -178,6 +178,7 @@ class SceneReader {
       out.frame = {"m", "y", "z", "Collada (up axis and unit as declared, made +Y up by Assimp)"};
       return;
     }
+    if (ext != ".fbx") return;  // STL, OFF: no units nor axes stated (inferred as for OBJ)
     double up = 0, up_sign = 0, front = 0, front_sign = 0, scale = 0;
     if (MetaNumber(scene_, "UpAxis", up) && MetaNumber(scene_, "UpAxisSign", up_sign) &&
         MetaNumber(scene_, "FrontAxis", front) && MetaNumber(scene_, "FrontAxisSign", front_sign)) {
