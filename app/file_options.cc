@@ -59,7 +59,39 @@ void PrintWarning(const std::string& warning) {
   std::cerr << "mannequin: warning: " << warning << "\n";
 }
 
-void PrintNote(const std::string& note) { std::cerr << "mannequin: note: " << note << "\n"; }
+namespace {
+
+struct HeldNotes {
+  std::vector<std::string> notes;
+  bool as_they_come = false;
+};
+
+HeldNotes& Held() {
+  static HeldNotes held;
+  return held;
+}
+
+void WriteNote(const std::string& note) { std::cerr << "mannequin: note: " << note << "\n"; }
+
+}  // namespace
+
+void PrintNote(const std::string& note) {
+  if (Held().as_they_come) {
+    WriteNote(note);
+  } else {
+    Held().notes.push_back(note);
+  }
+}
+
+void PrintNotesAsTheyCome() {
+  PrintHeldNotes();
+  Held().as_they_come = true;
+}
+
+void PrintHeldNotes() {
+  for (const std::string& note : Held().notes) WriteNote(note);
+  Held().notes.clear();
+}
 
 void PrintWarnings(const std::vector<std::string>& warnings) {
   for (const std::string& w : warnings) PrintWarning(w);

@@ -30,8 +30,18 @@ void AddMocapReadFlags(CLI::App* cmd, MocapReadOptions& options);
 
 // The one convention of the CLI's messages on stderr, as its errors ("mannequin: <what>"):
 // "mannequin: warning: <file:line: field: what>" and "mannequin: note: <what>", one a line.
+// Warnings are printed at once. Notes (the choices made for the user: units, axes, welding,
+// parts set aside) are held until the command has run: main prints them after a command that
+// ran (exit 0, or 1 for a failed quality gate) and drops them when it is refused (exit 2), so
+// that a refusal is its one line, saying itself what matters (the place and the count), not
+// the last of ten notes that went before it. `mannequin --verbose <command>` prints every
+// note as it comes, before a refusal too.
 void PrintWarning(const std::string& warning);
 void PrintNote(const std::string& note);
+// --verbose: notes from now on printed as they come (and any held ones now).
+void PrintNotesAsTheyCome();
+// The notes held so far, printed in order and forgotten (main, after the command ran).
+void PrintHeldNotes();
 // Each warning on stderr, once, as PrintWarning.
 void PrintWarnings(const std::vector<std::string>& warnings);
 

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "app/commands.h"
+#include "app/file_options.h"
 #include "batch/cli_flags.h"
 #include "core/error.h"
 
@@ -51,6 +52,11 @@ std::unique_ptr<CLI::App> MakeRoot() {
       "Denavit-Hartenberg skeleton, and animate it with three-point frames.\n"
       "Exit status: 0 ok, 1 a quality gate failed, 2 bad input or usage.");
   root->set_version_flag("--version", std::string("mannequin ") + MANNEQUIN_VERSION);
+  // Before the command: notes are otherwise held until it has run, and dropped when it is
+  // refused (app/file_options.h).
+  root->add_flag_callback(
+      "--verbose", [] { app::PrintNotesAsTheyCome(); },
+      "Print every note as it comes, before a refusal too (give it before the command)");
   root->require_subcommand(1);
   root->get_formatter()->column_width(36);
   return root;
@@ -94,5 +100,6 @@ int main(int argc, char** argv) {
     std::cerr << "mannequin: " << e.what() << "\n";
     return 2;
   }
+  app::PrintHeldNotes();  // the command ran (a refusal above drops them: its one line says why)
   return exit_code;
 }

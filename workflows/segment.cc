@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "body/auto_landmarks.h"
+#include "body/mesh_repair.h"
 #include "body/segment_option_fields.h"
 #include "calib/scan_joints.h"
 #include "core/error.h"
@@ -33,6 +34,20 @@ void CheckAsTheNextCommandWill(const std::string& out, const MannequinSegments& 
         e.where(),
         "the cut is no mannequin align and calibrate accept (nothing written): " + e.problem());
   }
+}
+
+// What a refusal of the cut says itself when the surface has sides used by more than two
+// polygons (the reader's note, dropped with a refusal: app/file_options.h): their count and
+// the first; "" on a manifold surface.
+std::string NonManifoldCause(const Mesh& mesh) {
+  Mesh copy = mesh;
+  const DanglingRepair sides = DropDanglingPolygons(copy);
+  if (sides.remaining_non_manifold == 0) return "";
+  return "; the mesh has " + std::to_string(sides.remaining_non_manifold) +
+         " sides used by more than two polygons (first at nodes " +
+         std::to_string(sides.first_side_node_a) + "-" + std::to_string(sides.first_side_node_b) +
+         "; a non-manifold surface, e.g. pinched by vertex-clustering decimation), and a cut "
+         "through one leaves an open edge";
 }
 
 // The cut of `body` at its landmarks. A skin's joint that the cut finds off its limb's axis
@@ -130,7 +145,13 @@ SegmentResult RunSegment(const SegmentRequest& request, const WorkflowLog& log) 
   for (const auto& n : result.inputs.notes) log.Note(n);
 
   result.cut = CutAtWhereTheBodyBends(body, request.segmentation);
-  CheckAsTheNextCommandWill(request.out, result.cut.segments);
+  try {
+    CheckAsTheNextCommandWill(request.out, result.cut.segments);
+  } catch (const Error& e) {
+    const std::string cause = NonManifoldCause(body.mesh);
+    if (cause.empty()) throw;
+    throw Error(e.where(), e.problem() + cause);
+  }
   WriteMannequinDirectory(request.out, result.cut.segments);
   if (!request.report.empty()) {
     WriteStringAtomically(request.report, SegmentReportJson(result.inputs, result.cut));

@@ -18,6 +18,8 @@
 namespace mannequin {
 namespace {
 
+using ::mannequin::testing::CliResult;
+using ::mannequin::testing::RunCli;
 using ::mannequin::testing::RunWildVariant;
 using ::mannequin::testing::SharedDataPath;
 using ::mannequin::testing::TempDir;
@@ -124,21 +126,31 @@ TEST(WildCorpusCli, TurnedAPoseBodyIsTallerThanItsArmsSpan) {
 }
 
 // A vertex-clustered MakeHuman (1-2k faces, pinched into sides used by three to six polygons)
-// cannot be cut into segments align accepts: the refusal follows a note saying why.
-TEST(WildCorpusCli, NonManifoldSurfaceIsNamedBeforeTheCutIsRefused) {
+// cannot be cut into segments align accepts: refused in one line naming the segment, the open
+// chain and the count of such sides (the notes that went before it are held back: the one line
+// says why); `mannequin --verbose` prints the notes before it.
+TEST(WildCorpusCli, NonManifoldSurfaceIsRefusedInOneLineWithItsCount) {
   if (!WildSourceAvailable(WildSource::kMakeHuman)) {
     MANNEQUIN_REQUIRE_SHARED_DATA(SharedDataPath("makehuman/base.obj"));
     return;
   }
   const std::string dir = TempDir("wild_corpus_clustered");
-  const WildOutcome o = RunWildVariant(
-      {WildSource::kMakeHuman, WildFrame{}, WildTopology::kClustered, {}, WildFormat::kObj}, dir,
-      false);
+  const WildVariant v{
+      WildSource::kMakeHuman, WildFrame{}, WildTopology::kClustered, {}, WildFormat::kObj};
+  const WildOutcome o = RunWildVariant(v, dir, false);
   EXPECT_EQ(o.exit_code, 2) << o.err;
-  EXPECT_NE(o.err.find("sides are used by more than two polygons and have none to peel"),
-            std::string::npos)
-      << o.err;
+  EXPECT_EQ(o.stderr_lines, 1) << o.err;
   EXPECT_NE(o.err.find("an edge is not one closed loop"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("sides used by more than two polygons (first at nodes "), std::string::npos)
+      << o.err;
+  const CliResult verbose = RunCli(
+      {"--verbose", "segment", "--mesh", dir + "/" + v.Name(), "--out", dir + "/verbose.out"});
+  EXPECT_EQ(verbose.exit_code, 2);
+  const std::size_t note = verbose.err.find("mannequin: note: ");
+  const std::size_t refusal = verbose.err.find("mannequin: the cut is no mannequin");
+  ASSERT_NE(note, std::string::npos) << verbose.err;
+  EXPECT_LT(note, refusal) << verbose.err;
+  EXPECT_NE(verbose.err.find("have none to peel"), std::string::npos) << verbose.err;
 }
 
 // A scanner's STL (binary and ASCII: one vertex per triangle corner, no units, +Z up, in mm)
