@@ -52,7 +52,7 @@ LoadedMesh ReadStl(const std::string& path) {
 
 bool IsAssimpSurfaceFile(const std::string& path) {
   const std::string ext = Extension(path);
-  return ext == ".stl" || ext == ".off";
+  return ext == ".stl" || ext == ".off" || ext == ".3mf";
 }
 
 bool IsAssimpMeshFile(const std::string& path) {
@@ -66,9 +66,10 @@ LoadedMesh LoadMeshFileWithNotes(const std::string& path, const MeshLoadOptions&
   const bool known =
       scene || IsAssimpSurfaceFile(path) || ext == ".obj" || ext == ".ply" || ext == ".seg";
   if (!known) {
-    throw Error(ErrorLocation{path, 0, "file type"},
-                "unknown mesh file type '" + ext +
-                    "', expected .seg, .obj, .ply, .stl, .off, .glb, .gltf, .fbx, .dae or .zae");
+    throw Error(
+        ErrorLocation{path, 0, "file type"},
+        "unknown mesh file type '" + ext +
+            "', expected .seg, .obj, .ply, .stl, .off, .3mf, .glb, .gltf, .fbx, .dae or .zae");
   }
   if (!options.group.empty() && ext != ".obj") {
     throw Error(ErrorLocation{path, 0, "group"},
@@ -82,7 +83,7 @@ LoadedMesh LoadMeshFileWithNotes(const std::string& path, const MeshLoadOptions&
   if (ext == ".glb" || ext == ".gltf") return ReadGltfMesh(path, options.part);
   if (IsAssimpMeshFile(path)) return ReadAssimpMesh(path, {}, options.part);
   if (ext == ".stl") return ReadStl(path);
-  if (ext == ".off") return ReadAssimpMesh(path);
+  if (ext == ".off" || ext == ".3mf") return ReadAssimpMesh(path);
   LoadedMesh loaded;
   MeshReadReport report;
   if (ext == ".obj") {

@@ -1,8 +1,8 @@
 // Loads any supported mesh file by its extension into the global frame:
 // .seg (legacy body segment, R and t applied), .obj, .ply, .glb/.gltf (tinygltf), and through
 // the Assimp plugin (io/mesh/assimp_plugin.h) the scenes .fbx, .dae and .zae and the plain
-// surfaces a scanner or a CAD tool writes, .stl (binary and ASCII) and .off. Files with a skin
-// give their bind pose: the polygons as skinned with every joint at its bind matrix, and the
+// surfaces a scanner or a CAD tool writes, .stl (binary and ASCII), .off and .3mf. Files with a
+// skin give their bind pose: the polygons as skinned with every joint at its bind matrix, and the
 // joints. STL stores each triangle's three corners on their own (no shared vertices): corners
 // at one place are welded into one node (body/mesh_weld.h), as the edge loops need, within
 // kStlWeldFraction of the mesh's bounding-box diagonal (a fraction: a body in millimetres welds
@@ -36,8 +36,10 @@ struct LoadedMesh {
 // True for the scene formats LoadMeshFile reads through Assimp (.fbx, .dae, .zae): nodes a
 // --part selects, a skin, declared units and axes.
 bool IsAssimpMeshFile(const std::string& path);
-// True for the plain surfaces read through Assimp (.stl, .off): one mesh, no nodes to select,
-// no skin, nothing stated about units or axes (inferred as for OBJ).
+// True for the plain surfaces read through Assimp (.stl, .off, .3mf): no nodes to select, no
+// skin, nothing stated about units or axes, which are inferred as for OBJ. 3MF does state a
+// unit (millimetres unless its <model unit> says otherwise) and +Z up, but Assimp 5.2 passes
+// neither on; the inference from the body's height finds the same unit for any adult.
 bool IsAssimpSurfaceFile(const std::string& path);
 
 // STL corners closer than this fraction of the bounding-box diagonal are one node. A writer

@@ -34,6 +34,7 @@
 #include "io/text_reader.h"
 #include "tests/app/segment_checks.h"
 #include "tests/io/mesh/stl_writer.h"
+#include "tests/io/mesh/threemf_writer.h"
 #include "tests/support/test_support.h"
 
 namespace mannequin::testing {
@@ -317,6 +318,8 @@ const char* FormatExtension(WildFormat f) {
       return "stl";
     case WildFormat::kStlAscii:
       return "ascii.stl";
+    case WildFormat::k3mf:
+      return "3mf";
   }
   return "?";
 }
@@ -825,6 +828,14 @@ void WriteParts(const std::string& path, WildFormat format, const std::vector<Na
       WriteBytes(path, format == WildFormat::kStl ? FormatBinaryStl(all) : FormatAsciiStl(all));
       return;
     }
+    case WildFormat::k3mf: {
+      // The unit a 3MF states is not read (Assimp 5.2 passes none on): "millimeter", the
+      // default, stands for any; a variant in other units is as a file mislabelled.
+      Mesh all;
+      for (const NamedMesh& part : parts) all.Append(part.mesh);
+      WriteBytes(path, Format3mf(all));
+      return;
+    }
     case WildFormat::kGlb: {
       // The writer turns scan axes into glTF's (y, z, x): hand it the file's coordinates
       // turned back, so the file holds them as they are.
@@ -1073,7 +1084,8 @@ namespace {
 constexpr WildSource kSources[] = {WildSource::kSynthetic, WildSource::kSmpl,
                                    WildSource::kMakeHuman, WildSource::kGlb};
 constexpr WildFormat kFormats[] = {WildFormat::kObj, WildFormat::kPly, WildFormat::kGlb,
-                                   WildFormat::kDae, WildFormat::kStl, WildFormat::kStlAscii};
+                                   WildFormat::kDae, WildFormat::kStl, WildFormat::kStlAscii,
+                                   WildFormat::k3mf};
 
 // The frames a real file is in, each one change from the base (metres, +Y up, +Z front).
 std::vector<WildFrame> Frames() {

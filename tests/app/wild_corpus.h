@@ -3,7 +3,7 @@
 // each source turned into the variants real files have (units, up and facing axes, a mirror
 // image; unwelded UV seams, triangulated, decimated, subdivided, with eye/teeth/nail pieces, a
 // skin in two parts; knees and elbows slightly flexed, the glb's A-pose skinned to a T-pose)
-// and written in a format the project reads (OBJ, PLY, glb, Collada, binary and ASCII STL). A
+// and written in a format the project reads (OBJ, PLY, glb, Collada, binary and ASCII STL, 3MF). A
 // variant is then cut by `mannequin segment --mesh X --out D` alone and judged by what issue 25
 // must reach.
 #pragma once
@@ -25,6 +25,7 @@ enum class WildFormat {
   kDae,
   kStl,       // binary STL: each triangle's own three corners (a scanner's output)
   kStlAscii,  // ASCII STL ("solid ..."), named *.ascii.stl
+  k3mf,       // 3MF (zipped XML, shared vertices), unit "millimeter" whatever the file's
 };
 enum class WildTopology {
   kAsIs,

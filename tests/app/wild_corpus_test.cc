@@ -153,11 +153,12 @@ TEST(WildCorpusCli, NonManifoldSurfaceIsRefusedInOneLineWithItsCount) {
   EXPECT_NE(verbose.err.find("have none to peel"), std::string::npos) << verbose.err;
 }
 
-// A scanner's STL (binary and ASCII: one vertex per triangle corner, no units, +Z up, in mm)
-// of the MakeHuman skin and of the synthetic mannequin, cut from `--mesh X --out D` alone, is
-// held to the bars of the OBJ of the same body: a usable mannequin (stature 1.4-2.1 m, feet +x,
-// left +y, every joint edge one closed loop shared by its two segments) of the OBJ's stature.
-TEST(WildCorpusCli, StlBodiesMeetTheBarsOfTheirObj) {
+// A scanner's STL (binary and ASCII: one vertex per triangle corner, no units) and 3MF (+Z up,
+// in mm) of the MakeHuman skin and of the synthetic mannequin, cut from `--mesh X --out D`
+// alone, are held to the bars of the OBJ of the same body: a usable mannequin (stature 1.4-2.1
+// m, feet +x, left +y, every joint edge one closed loop shared by its two segments) of the
+// OBJ's stature.
+TEST(WildCorpusCli, StlAnd3mfBodiesMeetTheBarsOfTheirObj) {
   const std::string dir = TempDir("wild_corpus_stl");
   for (WildSource source : {WildSource::kMakeHuman, WildSource::kSynthetic}) {
     if (!WildSourceAvailable(source)) {
@@ -167,13 +168,15 @@ TEST(WildCorpusCli, StlBodiesMeetTheBarsOfTheirObj) {
     const WildFrame scanner{"mm", "z", "x"};
     const WildOutcome obj = RunWildVariant({source, scanner, {}, {}, WildFormat::kObj}, dir, false);
     EXPECT_TRUE(obj.problems.empty()) << Problems(obj);
-    for (WildFormat format : {WildFormat::kStl, WildFormat::kStlAscii}) {
+    for (WildFormat format : {WildFormat::kStl, WildFormat::kStlAscii, WildFormat::k3mf}) {
       const WildVariant v{source, scanner, {}, {}, format};
       const WildOutcome stl = RunWildVariant(v, dir, false);
       EXPECT_TRUE(stl.problems.empty()) << v.Name() << Problems(stl);
       EXPECT_TRUE(stl.loops_shared) << v.Name();
       EXPECT_NEAR(stl.stature, obj.stature, kSameStatureM) << v.Name();
-      EXPECT_NE(stl.err.find("triangle corners welded into"), std::string::npos) << stl.err;
+      if (format != WildFormat::k3mf) {
+        EXPECT_NE(stl.err.find("triangle corners welded into"), std::string::npos) << stl.err;
+      }
       EXPECT_NE(stl.err.find("units: mm, from the mesh's height"), std::string::npos) << stl.err;
     }
   }

@@ -14,12 +14,14 @@
 #include "core/error.h"
 #include "io/mesh/load_mesh.h"
 #include "tests/io/mesh/stl_writer.h"
+#include "tests/io/mesh/threemf_writer.h"
 #include "tests/support/test_support.h"
 
 namespace mannequin {
 namespace {
 
 using ::mannequin::testing::ExpectErrorContaining;
+using ::mannequin::testing::Format3mf;
 using ::mannequin::testing::FormatAsciiStl;
 using ::mannequin::testing::FormatBinaryStl;
 using ::mannequin::testing::TempDir;
@@ -110,6 +112,29 @@ TEST(StlReader, OffIsReadThroughAssimp) {
   const WeldResult welded = WeldCoincidentNodes(m.mesh, 1e-9);
   EXPECT_EQ(welded.mesh.nodes.size(), 8u);
   EXPECT_TRUE(SplitConnectedParts(welded.mesh)[0].Closed());
+}
+
+// 3MF (a zip of XML; shared vertices) through Assimp: the mesh as written, in the file's unit,
+// nothing declared (Assimp 5.2 passes on neither the unit nor 3MF's +Z up).
+TEST(ThreeMfReader, ZippedModelIsReadAsWrittenWithNothingDeclared) {
+  const std::string dir = TempDir("3mf_cube");
+  const std::string path = dir + "/cube.3mf";
+  WriteBytes(path, Format3mf(Cube(10.0)));
+  const LoadedMesh m = LoadMeshFileWithNotes(path);
+  EXPECT_EQ(m.mesh.nodes.size(), 8u);
+  EXPECT_EQ(m.mesh.polygons.size(), 12u);
+  const std::vector<MeshPart> parts = SplitConnectedParts(m.mesh);
+  ASSERT_EQ(parts.size(), 1u);
+  EXPECT_TRUE(parts[0].Closed());
+  EXPECT_NEAR(parts[0].size, std::sqrt(300.0), 1e-9);
+  EXPECT_FALSE(m.frame.units.has_value());
+  EXPECT_FALSE(m.frame.up.has_value());
+  const std::string junk = dir + "/junk.3mf";
+  WriteBytes(junk, "PK\x03\x04 this is no zip");
+  ExpectOneLineError(junk, "cannot read with Assimp");
+  std::string cut = Format3mf(Cube(10.0));
+  WriteBytes(junk, cut.substr(0, cut.size() / 2));
+  ExpectOneLineError(junk, "cannot read with Assimp");
 }
 
 TEST(StlReader, MalformedFilesAreRefusedInOneLineNamingTheFile) {
