@@ -9,11 +9,13 @@
 namespace mannequin {
 namespace {
 
-// ASCII STL begins "solid" after any white space (what Assimp looks for).
+// ASCII STL begins "solid" after any white space (what Assimp looks for), and is text: no NUL
+// byte. A binary STL whose label begins "solid" (some CAD tools write that) has one in its
+// triangle count (bytes 80-83) below 16.7 million triangles, and usually in its label's padding.
 bool BeginsSolid(std::string_view head) {
   std::size_t i = 0;
   while (i < head.size() && std::isspace(static_cast<unsigned char>(head[i]))) ++i;
-  return head.substr(i, 5) == "solid";
+  return head.substr(i, 5) == "solid" && head.find('\0') == std::string_view::npos;
 }
 
 }  // namespace
@@ -37,7 +39,7 @@ StlStorage CheckStlStorage(const std::string& path, std::string_view head, std::
                            std::to_string(expected) + " bytes, but the file has " +
                            std::to_string(size) +
                            (size < expected ? " (truncated?)" : " (a wrong count?)") +
-                           "; as ASCII STL it would begin 'solid'");
+                           "; as ASCII STL it would be text beginning 'solid'");
   }
   if (BeginsSolid(head)) return StlStorage::kAscii;
   throw Error(where, "not an STL: " + std::to_string(size) +
@@ -50,7 +52,7 @@ StlStorage CheckStlFile(const std::string& path) {
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (!in || ec) throw Error(ErrorLocation{path, 0, ""}, "cannot open file for reading");
-  std::string head(kStlHeaderBytes, '\0');
+  std::string head(512, '\0');  // the header and then some: enough to tell text
   in.read(head.data(), static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<std::size_t>(in.gcount()));
   return CheckStlStorage(path, head, size);

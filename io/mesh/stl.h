@@ -19,7 +19,8 @@ inline constexpr std::uint64_t kStlTriangleBytes = 50;  // normal, 3 corners, at
 
 // `head`: the file's first bytes (at least kStlHeaderBytes of them when the file has that
 // many); `size`: the file's size in bytes. Throws mannequin::Error naming `path` when the
-// file is empty, or neither an exact binary STL nor text beginning "solid".
+// file is empty, or neither an exact binary STL nor text (no NUL byte in `head`) beginning
+// "solid": a binary STL labelled "solid ..." that is truncated is named as binary.
 StlStorage CheckStlStorage(const std::string& path, std::string_view head, std::uint64_t size);
 
 // CheckStlStorage on the file's first bytes and size.

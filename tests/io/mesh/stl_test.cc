@@ -1,7 +1,8 @@
-// STL (binary and ASCII) and OFF through the Assimp plugin: the corners welded into shared
-// nodes within a fraction of the mesh's size, nothing declared about units or axes, and
-// malformed files (empty, truncated, a count that does not match, NaN) refused in one line
-// naming the file. Bodies from STL are held to the OBJ's bars in tests/app/wild_corpus_test.cc.
+// STL (binary and ASCII), OFF and 3MF through the Assimp plugin: STL's corners welded into
+// shared nodes within a fraction of the mesh's size, nothing declared about units or axes, and
+// malformed files (empty, truncated, a count that does not match, NaN, a broken zip) refused in
+// one line naming the file. Bodies from STL and 3MF are held to the OBJ's bars in
+// tests/app/wild_corpus_test.cc.
 #include "io/mesh/stl.h"
 
 #include <gtest/gtest.h>
@@ -192,6 +193,10 @@ TEST(StlStorage, BinaryByExactSizeAsciiBySolid) {
   ExpectErrorContaining([&] { CheckStlStorage("d.stl", one, one.size() + 1); },
                         "but the file has 135 (a wrong count?)");
   ExpectErrorContaining([&] { CheckStlStorage("e.stl", "soli", 4); }, "not an STL: 4 bytes");
+  // Labelled "solid" and cut short: binary still (its count has a NUL byte), not ASCII.
+  ExpectErrorContaining(
+      [&] { CheckStlStorage("f.stl", labelled, labelled.size() - 7); },
+      "its header counts 1 triangles, which take 134 bytes, but the file has 127");
 }
 
 }  // namespace
