@@ -66,10 +66,13 @@ LoadedMesh LoadMeshFileWithNotes(const std::string& path, const MeshLoadOptions&
   const bool known =
       scene || IsAssimpSurfaceFile(path) || ext == ".obj" || ext == ".ply" || ext == ".seg";
   if (!known) {
+    // VRML, which some body scanners export: Debian's Assimp 5.2 has no reader for it.
+    const bool vrml = ext == ".wrl" || ext == ".vrml";
     throw Error(
         ErrorLocation{path, 0, "file type"},
         "unknown mesh file type '" + ext +
-            "', expected .seg, .obj, .ply, .stl, .off, .3mf, .glb, .gltf, .fbx, .dae or .zae");
+            "', expected .seg, .obj, .ply, .stl, .off, .3mf, .glb, .gltf, .fbx, .dae or .zae" +
+            (vrml ? " (VRML is not read: export the scan as OBJ, PLY or STL)" : ""));
   }
   if (!options.group.empty() && ext != ".obj") {
     throw Error(ErrorLocation{path, 0, "group"},

@@ -169,6 +169,7 @@ TEST(StlReader, MalformedFilesAreRefusedInOneLineNamingTheFile) {
   ExpectOneLineError(write("no_facets.stl", "solid empty\nendsolid empty\n"),
                      "cannot read with Assimp");
   ExpectErrorContaining([&] { LoadMeshFileWithNotes(dir + "/missing.stl"); }, "cannot open");
+  ExpectOneLineError(write("scan.wrl", "#VRML V2.0 utf8\n"), "export the scan as OBJ, PLY or STL");
   ExpectErrorContaining(
       [&] {
         LoadMeshFileWithNotes(dir + "/x.stl", MeshLoadOptions{"body", ""});
