@@ -18,6 +18,8 @@
 namespace mannequin {
 namespace {
 
+using ::mannequin::testing::CliResult;
+using ::mannequin::testing::RunCli;
 using ::mannequin::testing::RunWildVariant;
 using ::mannequin::testing::SharedDataPath;
 using ::mannequin::testing::TempDir;
@@ -32,6 +34,9 @@ using ::mannequin::testing::WildSourceAvailable;
 using ::mannequin::testing::WildTopology;
 using ::mannequin::testing::WildVariant;
 using ::mannequin::testing::WriteWildVariant;
+
+// An STL holds floats: the same body as the OBJ's doubles, to well under a millimetre.
+constexpr double kSameStatureM = 1e-3;
 
 std::string Problems(const WildOutcome& o) {
   std::string s;
@@ -121,21 +126,60 @@ TEST(WildCorpusCli, TurnedAPoseBodyIsTallerThanItsArmsSpan) {
 }
 
 // A vertex-clustered MakeHuman (1-2k faces, pinched into sides used by three to six polygons)
-// cannot be cut into segments align accepts: the refusal follows a note saying why.
-TEST(WildCorpusCli, NonManifoldSurfaceIsNamedBeforeTheCutIsRefused) {
+// cannot be cut into segments align accepts: refused in one line naming the segment, the open
+// chain and the count of such sides (the notes that went before it are held back: the one line
+// says why); `mannequin --verbose` prints the notes before it.
+TEST(WildCorpusCli, NonManifoldSurfaceIsRefusedInOneLineWithItsCount) {
   if (!WildSourceAvailable(WildSource::kMakeHuman)) {
     MANNEQUIN_REQUIRE_SHARED_DATA(SharedDataPath("makehuman/base.obj"));
     return;
   }
   const std::string dir = TempDir("wild_corpus_clustered");
-  const WildOutcome o = RunWildVariant(
-      {WildSource::kMakeHuman, WildFrame{}, WildTopology::kClustered, {}, WildFormat::kObj}, dir,
-      false);
+  const WildVariant v{
+      WildSource::kMakeHuman, WildFrame{}, WildTopology::kClustered, {}, WildFormat::kObj};
+  const WildOutcome o = RunWildVariant(v, dir, false);
   EXPECT_EQ(o.exit_code, 2) << o.err;
-  EXPECT_NE(o.err.find("sides are used by more than two polygons and have none to peel"),
-            std::string::npos)
-      << o.err;
+  EXPECT_EQ(o.stderr_lines, 1) << o.err;
   EXPECT_NE(o.err.find("an edge is not one closed loop"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("sides used by more than two polygons (first at nodes "), std::string::npos)
+      << o.err;
+  const CliResult verbose = RunCli(
+      {"--verbose", "segment", "--mesh", dir + "/" + v.Name(), "--out", dir + "/verbose.out"});
+  EXPECT_EQ(verbose.exit_code, 2);
+  const std::size_t note = verbose.err.find("mannequin: note: ");
+  const std::size_t refusal = verbose.err.find("mannequin: the cut is no mannequin");
+  ASSERT_NE(note, std::string::npos) << verbose.err;
+  EXPECT_LT(note, refusal) << verbose.err;
+  EXPECT_NE(verbose.err.find("have none to peel"), std::string::npos) << verbose.err;
+}
+
+// A scanner's STL (binary and ASCII: one vertex per triangle corner, no units) and 3MF (+Z up,
+// in mm) of the MakeHuman skin and of the synthetic mannequin, cut from `--mesh X --out D`
+// alone, are held to the bars of the OBJ of the same body: a usable mannequin (stature 1.4-2.1
+// m, feet +x, left +y, every joint edge one closed loop shared by its two segments) of the
+// OBJ's stature.
+TEST(WildCorpusCli, StlAnd3mfBodiesMeetTheBarsOfTheirObj) {
+  const std::string dir = TempDir("wild_corpus_stl");
+  for (WildSource source : {WildSource::kMakeHuman, WildSource::kSynthetic}) {
+    if (!WildSourceAvailable(source)) {
+      MANNEQUIN_REQUIRE_SHARED_DATA(SharedDataPath("makehuman/base.obj"));
+      continue;
+    }
+    const WildFrame scanner{"mm", "z", "x"};
+    const WildOutcome obj = RunWildVariant({source, scanner, {}, {}, WildFormat::kObj}, dir, false);
+    EXPECT_TRUE(obj.problems.empty()) << Problems(obj);
+    for (WildFormat format : {WildFormat::kStl, WildFormat::kStlAscii, WildFormat::k3mf}) {
+      const WildVariant v{source, scanner, {}, {}, format};
+      const WildOutcome stl = RunWildVariant(v, dir, false);
+      EXPECT_TRUE(stl.problems.empty()) << v.Name() << Problems(stl);
+      EXPECT_TRUE(stl.loops_shared) << v.Name();
+      EXPECT_NEAR(stl.stature, obj.stature, kSameStatureM) << v.Name();
+      if (format != WildFormat::k3mf) {
+        EXPECT_NE(stl.err.find("triangle corners welded into"), std::string::npos) << stl.err;
+      }
+      EXPECT_NE(stl.err.find("units: mm, from the mesh's height"), std::string::npos) << stl.err;
+    }
+  }
 }
 
 // The generator makes what it says: a decimated figure of 1-2k faces, a subdivision of 4x the
