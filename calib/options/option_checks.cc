@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "calib/alignment.h"
 #include "calib/loss_and_priors.h"
@@ -34,6 +35,12 @@ std::optional<RobustLoss> RobustLossFromName(std::string_view name) {
     if (loss_name == name) return loss;
   }
   return std::nullopt;
+}
+
+std::vector<std::string> RobustLossNames() {
+  std::vector<std::string> names;
+  for (const auto& [kind, name] : kRobustLossNames) names.emplace_back(name);
+  return names;
 }
 
 std::string_view RobustLossName(RobustLoss loss) {
@@ -94,9 +101,9 @@ void AlignOptions::Check() const {
   solver.Check("align");
   // A signed permutation: every entry 0 or +-1, orthogonal, right-handed.
   const bool entries_ok =
-      ((body_from_scan.array() == 0.0) || (body_from_scan.array().abs() == 1.0)).all();
-  if (!entries_ok || !(body_from_scan.transpose() * body_from_scan).isIdentity(1e-12) ||
-      body_from_scan.determinant() < 0.0) {
+      ((body_from_mannequin.array() == 0.0) || (body_from_mannequin.array().abs() == 1.0)).all();
+  if (!entries_ok || !(body_from_mannequin.transpose() * body_from_mannequin).isIdentity(1e-12) ||
+      body_from_mannequin.determinant() < 0.0) {
     throw Error(
         "align options: axes must map front, lateral (left) and up onto distinct scan axes "
         "(x, y, z, -x, -y, -z) forming a right-handed frame");
