@@ -29,15 +29,22 @@ std::string Quote(std::string_view token) {
   return out + "'";
 }
 
-// Refuses a file larger than kMaxTextFileBytes, before reading any of it.
-void CheckTextFileSize(const std::string& path, std::uint64_t size) {
-  if (size <= kMaxTextFileBytes) return;
-  char gigabytes[32];
-  std::snprintf(gigabytes, sizeof gigabytes, "%.1f", static_cast<double>(size) / (1 << 30));
-  throw Error(ErrorLocation{path, 0, ""},
-              "is " + std::string(gigabytes) + " GB, larger than " +
-                  std::to_string(kMaxTextFileGigabytes) +
-                  " GB, the largest text file read (it is held in memory whole)");
+// The machine's physical memory in bytes (0 when the system does not say).
+std::uint64_t PhysicalMemoryBytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES);
+  const long page_size = ::sysconf(_SC_PAGESIZE);
+  return pages > 0 && page_size > 0 ? static_cast<std::uint64_t>(pages) * page_size : 0;
+}
+
+// Refuses to copy into memory a file larger than the machine's memory, before reading any of
+// it: such a file cannot be held whole (a wrong path, a disk image).
+void CheckFitsInMemory(const std::string& path, std::uint64_t size) {
+  const std::uint64_t memory = PhysicalMemoryBytes();
+  if (memory == 0 || size <= memory) return;
+  char text[96];
+  std::snprintf(text, sizeof text, "is %.1f GB, larger than this machine's memory (%.1f GB)",
+                static_cast<double>(size) / (1 << 30), static_cast<double>(memory) / (1 << 30));
+  throw Error(ErrorLocation{path, 0, ""}, text);
 }
 
 }  // namespace
@@ -108,7 +115,7 @@ std::string ReadTextFile(const std::string& path) {
     if (in.bad()) throw Error(ErrorLocation{path, 0, ""}, "read error");
     return buffer.str();
   }
-  CheckTextFileSize(path, static_cast<std::uint64_t>(size));
+  CheckFitsInMemory(path, static_cast<std::uint64_t>(size));
   std::string text(static_cast<std::size_t>(size), '\0');
   in.read(text.data(), size);
   if (in.gcount() != size || in.bad()) throw Error(ErrorLocation{path, 0, ""}, "read error");
@@ -194,14 +201,13 @@ MappedText MapTextFile(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   struct stat st {};
   const bool mappable = fd >= 0 && ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0;
-  if (mappable && static_cast<std::uint64_t>(st.st_size) > kMaxTextFileBytes) {
-    ::close(fd);
-    CheckTextFileSize(path, static_cast<std::uint64_t>(st.st_size));
-  }
   const auto size = static_cast<std::size_t>(st.st_size);
-  std::optional<MappedText> read = mappable ? ReadIntoHugePages(fd, size) : std::nullopt;
+  const bool copy = size < kMapWithoutCopyBytes;
+  std::optional<MappedText> read = mappable && copy ? ReadIntoHugePages(fd, size) : std::nullopt;
+  // Below kMapWithoutCopyBytes the pages are mapped in advance (no fault per 4 kB page).
+  const int populate = copy ? MAP_POPULATE : 0;
   void* address = mappable && !read
-                      ? ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0)
+                      ? ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | populate, fd, 0)
                       : MAP_FAILED;
   if (fd >= 0) ::close(fd);  // a mapping outlives its descriptor
   if (read) return *std::move(read);

@@ -66,21 +66,19 @@ class TextReader {
   int line_number_ = 0;
 };
 
-// The largest file ReadTextFile and MapTextFile read, in GB (2^30 bytes): the whole text is
-// held in memory (a copy, or a mapping whose pages are all read in), so a larger file (a wrong
-// path, a disk image) is refused, naming it, before any of it is read. The largest scans are a
-// few hundred MB of text.
-inline constexpr std::uint64_t kMaxTextFileGigabytes = 4;
-inline constexpr std::uint64_t kMaxTextFileBytes = kMaxTextFileGigabytes << 30;
+// Files of at least this size are mapped by MapTextFile and their pages read as the parser
+// reaches them (the page cache holds them), never copied: a copy would hold a second image of a
+// text forces file of a long motion (~5 GB for 118 M forces, docs/contact.md) in memory.
+inline constexpr std::uint64_t kMapWithoutCopyBytes = std::uint64_t{256} << 20;
 
-// The whole content of a file; throws Error naming the path when it cannot be read or is
-// larger than kMaxTextFileBytes.
+// The whole content of a file; throws Error naming the path when it cannot be read or, since
+// it is copied into memory, when it is larger than the machine's physical memory.
 std::string ReadTextFile(const std::string& path);
 
 // A file's content, no zero-filled buffer, no fault per 4 kB: >= 2 MB read into transparent huge
 // pages where the kernel gives them, else mapped read-only with its pages mapped in advance; a
-// pipe or /proc file is read. The text lives as long as the owner. Throws as ReadTextFile
-// (a file larger than kMaxTextFileBytes too).
+// pipe or /proc file is read; a file of kMapWithoutCopyBytes or more is mapped and read as it is
+// reached. The text lives as long as the owner. Throws as ReadTextFile.
 MappedText MapTextFile(const std::string& path);
 // A string as MappedText (the owner holds it), for parsers that take either.
 MappedText OwnedText(std::string text);

@@ -1,6 +1,7 @@
 #include "io/text_reader.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -89,24 +90,33 @@ TEST(MapTextFile, ErrorsNameThePath) {
   }
 }
 
-// A file larger than kMaxTextFileBytes is refused by its size, before any of it is read: a
-// sparse file of one byte more (no data on the disk, nothing read into memory).
-TEST(MapTextFile, RefusesAFileLargerThanTheLimitNamingIt) {
+// A file too big to copy is refused by its size before any of it is read, naming it; one
+// larger than kMapWithoutCopyBytes is mapped whole, without a copy (a sparse file: no disk).
+TEST(ReadTextFile, RefusesAFileLargerThanMemoryNamingIt) {
   const std::string path = testing::TempDir("text_reader") + "/huge.obj";
   std::ofstream(path, std::ios::binary) << "v 0 0 0\n";
-  std::filesystem::resize_file(path, kMaxTextFileBytes + 1);
-  const std::string limit = "larger than " + std::to_string(kMaxTextFileGigabytes) + " GB";
-  for (const auto& read : {+[](const std::string& p) { MapTextFile(p); },
-                           +[](const std::string& p) { ReadTextFile(p); },
-                           +[](const std::string& p) { TextReader::FromFile(p); }}) {
-    try {
-      read(path);
-      ADD_FAILURE() << "no error";
-    } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(limit), std::string::npos) << e.what();
-    }
+  const std::uint64_t memory = std::uint64_t(::sysconf(_SC_PHYS_PAGES)) * ::sysconf(_SC_PAGESIZE);
+  std::filesystem::resize_file(path, memory + (std::uint64_t{1} << 30));
+  try {
+    ReadTextFile(path);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("larger than this machine's memory"), std::string::npos)
+        << e.what();
   }
+  std::filesystem::remove(path);
+}
+
+TEST(MapTextFile, MapsAFileTooBigToCopyWithoutReadingIt) {
+  const std::string path = testing::TempDir("text_reader") + "/big.txt";
+  std::ofstream(path, std::ios::binary) << "v 0 0 0\n";
+  const std::uint64_t size = std::uint64_t{5} << 30;  // a text forces file of a long motion
+  std::filesystem::resize_file(path, size);
+  const MappedText mapped = MapTextFile(path);
+  ASSERT_EQ(mapped.text.size(), size);
+  EXPECT_EQ(mapped.text.substr(0, 8), "v 0 0 0\n");
+  EXPECT_EQ(mapped.text.back(), '\0');
   std::filesystem::remove(path);
 }
 
