@@ -29,4 +29,8 @@ void AddIkCommand(CLI::App& root, const std::string& name, int& exit_code);
 void AddRetargetCommand(CLI::App& root, const std::string& name, int& exit_code);
 void AddClearanceCommand(CLI::App& root, const std::string& name, int& exit_code);
 
+// The whole CLI on `argv` (main's body, app/main.cc): its exit code. The demo runs its steps
+// through it in forks of itself.
+int RunCommandLine(int argc, char** argv);
+
 }  // namespace mannequin::app

@@ -57,6 +57,15 @@ void AddDemoCommand(CLI::App& root, const std::string& name, int& exit_code) {
   OnRun(cmd, options, exit_code, [](DemoRequest& request) {
     request.executable = std::filesystem::read_symlink("/proc/self/exe").string();
     request.tool_version = MANNEQUIN_VERSION;
+    // Each step is the CLI in a fork of this process: loaded, relocated and set up once.
+    request.run_in_fork = [executable = request.executable](const std::vector<std::string>& args) {
+      std::vector<std::string> storage{executable};
+      storage.insert(storage.end(), args.begin(), args.end());
+      std::vector<char*> argv;
+      for (std::string& a : storage) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      return RunCommandLine(static_cast<int>(storage.size()), argv.data());
+    };
     const DemoResult result = RunDemo(request, StderrLog());
     PrintDemo(result);
     return result.exit_code;

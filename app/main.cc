@@ -73,7 +73,9 @@ std::unique_ptr<CLI::App> MakeRootFor(const char* first_argument, int& exit_code
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace mannequin::app {
+
+int RunCommandLine(int argc, char** argv) {
   int exit_code = 0;
   const std::unique_ptr<CLI::App> root_app = MakeRootFor(argc > 1 ? argv[1] : nullptr, exit_code);
   CLI::App& root = *root_app;
@@ -96,3 +98,7 @@ int main(int argc, char** argv) {
   }
   return exit_code;
 }
+
+}  // namespace mannequin::app
+
+int main(int argc, char** argv) { return mannequin::app::RunCommandLine(argc, argv); }

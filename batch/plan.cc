@@ -215,6 +215,7 @@ void PlanAnimate(const BatchManifest& m, const std::string& animated, BatchJob& 
   if (!out.patches.empty()) {
     step.args.push_back(kPatches);
     step.args.push_back(out.patches);
+    step.inputs.push_back(out.patches);  // inside the job: ordering only, not the hash
   }
   AppendFlags(m, kAnimateCommand, step);
   job.steps.push_back(step);
@@ -232,12 +233,14 @@ void PlanRender(const BatchManifest& m, const std::string& animated,
   if (!out.patches.empty()) {
     step.args.push_back(kPatches);
     step.args.push_back(out.patches);
+    step.inputs.push_back(out.patches);  // inside the job: ordering only, not the hash
   }
   if (!align_report.empty()) {
     // render writes the residual bar chart beside the sheet (workflows/render.h).
     out.residual_chart = BesideOutput(out.preview, kResidualChartSuffix);
     step.args.push_back(kResiduals);
     step.args.push_back(align_report);
+    step.inputs.push_back(align_report);
   }
   AppendFlags(m, kRenderCommand, step);
   job.steps.push_back(step);

@@ -1,5 +1,6 @@
 // Runs batch jobs in parallel on the local cores. Each step is a child process of the CLI
-// (stdout and stderr to a log file per step), so a failing or crashing job is isolated.
+// (stdout and stderr to a log file per step), so a failing or crashing job is isolated. A job's
+// steps that do not touch each other's files may run at once (StepPrerequisites).
 #pragma once
 
 #include <functional>
@@ -48,6 +49,7 @@ struct BatchRunOptions {
   std::string executable;    // the mannequin binary that runs each step
   std::string tool_version;  // part of every job hash
   int parallel_jobs = 1;     // jobs run at once (-j)
+  int parallel_steps = 1;    // steps of one job run at once, at most (1: one after another)
   bool force = false;        // rerun jobs even when unchanged
   // Previous outcome recorded in a job folder, if any (io/ reads it).
   std::function<std::optional<JobOutcome>(const BatchJob&)> load_record;
@@ -55,6 +57,11 @@ struct BatchRunOptions {
   std::function<void(const JobOutcome&)> save_record;
   // Called after each job finishes, from worker threads (serialised by the runner).
   std::function<void(const JobOutcome&, int done, int total)> on_job_done;
+  // When set and the jobs run one at a time (no worker threads, so no lock another thread
+  // holds is copied), each step's child is a fork of this process that calls it with the
+  // step's arguments and exits with what it returns: the CLI's start-up (loading, relocating,
+  // static set-up: ~10 ms of CPU per step) is not repeated. Unset: `executable` is started.
+  std::function<int(const std::vector<std::string>& args)> run_in_fork;
 
   void Check() const;
 };
@@ -63,7 +70,13 @@ struct BatchRunOptions {
 // outside the job's own folder).
 std::string JobHash(const BatchJob& job, const std::string& tool_version);
 
-// Runs (or skips) every job; outcomes in the order of `jobs`.
+// For each step of `job`, the earlier steps it waits for: those with which it shares a path
+// inside the job's folder (the same path, or one inside the other) that either of them writes.
+// A step reads the paths its `inputs` list and writes its other arguments under the folder.
+std::vector<std::vector<std::size_t>> StepPrerequisites(const BatchJob& job);
+
+// Runs (or skips) every job; outcomes in the order of `jobs`. Steps run at once still report
+// as if run in order: after a step that stops the job, no later step is recorded.
 std::vector<JobOutcome> RunBatch(const std::vector<BatchJob>& jobs, const BatchRunOptions& options);
 
 }  // namespace mannequin

@@ -52,6 +52,8 @@ DemoResult RunDemo(const DemoRequest& request, const WorkflowLog&) {
   run.executable = request.executable;
   run.tool_version = request.tool_version;
   run.force = request.force;
+  run.parallel_steps = request.parallel_steps;
+  run.run_in_fork = request.run_in_fork;
   DemoResult result;
   result.summary.tool_version = request.tool_version;
   result.summary.manifest = manifest.path;

@@ -4,6 +4,7 @@
 // each job's align metrics read back), then the summary as report.json and report.md.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ struct DemoRequest {
   std::string executable;        // the mannequin binary each step runs
   std::string tool_version;      // part of the job hash and of the summary
   bool force = false;            // rerun every step even when its inputs are unchanged
+  int parallel_steps = 2;        // steps run at once when neither reads what the other writes
+  // Runs one step's arguments in a fork of this process (BatchRunOptions::run_in_fork); unset:
+  // each step starts `executable`.
+  std::function<int(const std::vector<std::string>& args)> run_in_fork;
 };
 
 struct DemoResult {

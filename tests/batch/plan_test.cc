@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <set>
 
+#include "batch/runner.h"
 #include "core/error.h"
 
 namespace mannequin {
@@ -188,6 +189,19 @@ TEST(PlanBatch, RetargetingAHistoryNeedsTheCalibrateStep) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("calibrate"), std::string::npos) << e.what();
   }
+}
+
+// What runs at once in a job (batch/runner.h): animate and render both read the patches and
+// write apart, so they wait for the same steps and not for each other.
+TEST(StepPrerequisites, TheDemosAnimateAndRenderRunTogetherAfterThePatches) {
+  BatchManifest m = ThreeByTwo();
+  m.steps = {"calibrate", "control-points", "align", "patches", "animate", "render"};
+  const std::vector<BatchJob> jobs = PlanBatch(m);
+  const BatchJob& walk = jobs.at(1);
+  ASSERT_EQ(walk.id, "alice/walk");
+  ASSERT_EQ(walk.steps.size(), 6u);
+  EXPECT_EQ(StepPrerequisites(walk),
+            (std::vector<std::vector<std::size_t>>{{}, {0}, {1}, {1, 2}, {1, 2, 3}, {1, 2, 3}}));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <mutex>
 
@@ -165,6 +166,72 @@ TEST(RunBatch, WritesAStepsFilesFirstAndHashesTheirText) {
   BatchJob other = job;
   other.steps[0].files[0].second = "loss: cauchy\n";
   EXPECT_NE(JobHash(job, "test"), JobHash(other, "test"));
+}
+
+// Steps that share no path under the job's folder run at once: `first` waits (up to 2 s) for
+// the flag `second` makes, so it only succeeds when both run together.
+TEST(RunBatch, IndependentStepsRunAtOnceAndReportInOrder) {
+  const std::string root = testing::TempDir("runner_parallel_steps");
+  const std::string exe = root + "/wait.sh", flag = root + "/flag";
+  std::ofstream(exe) << "#!/bin/sh\ncase \"$1\" in\n"
+                        "first) i=0; while [ ! -e \"$2\" ] && [ $i -lt 200 ]; do sleep 0.01; "
+                        "i=$((i+1)); done; [ -e \"$2\" ] ;;\n"
+                        "second) touch \"$2\" ;;\nesac\n";
+  fs::permissions(exe, fs::perms::owner_all);
+  BatchJob job;
+  job.id = "a/m";
+  job.folder = root + "/a/m";
+  job.steps = {{"first", {"first", flag}, {}}, {"second", {"second", flag}, {}}};
+  Records records;
+  BatchRunOptions options = Options(exe, records);
+  options.parallel_steps = 2;
+  const auto outcomes = RunBatch({job}, options);
+  ASSERT_EQ(outcomes.at(0).steps.size(), 2u);
+  EXPECT_EQ(outcomes[0].status, JobStatus::kOk) << outcomes[0].steps[0].message;
+  EXPECT_EQ(outcomes[0].steps[0].name, "first");
+  EXPECT_EQ(outcomes[0].steps[1].name, "second");
+}
+
+// A step that stops the job hides the later steps that ran beside it, as a run in order would
+// not have run them; a step reading what an earlier one wrote waits for it.
+TEST(RunBatch, ParallelStepsStopAsARunInOrderWould) {
+  const std::string root = testing::TempDir("runner_parallel_stop");
+  const std::string exe = WriteFakeExecutable(root);
+  BatchJob job = Job(root, "a/m", {0, 2, 0}, exe);
+  job.steps[0].args.push_back(job.folder + "/made");  // s0 writes it
+  job.steps[1].args.push_back(job.folder + "/made");  // s1 reads it
+  job.steps[1].inputs.push_back(job.folder + "/made");
+  EXPECT_EQ(StepPrerequisites(job), (std::vector<std::vector<std::size_t>>{{}, {0}, {}}));
+  Records records;
+  BatchRunOptions options = Options(exe, records);
+  options.parallel_steps = 2;
+  const auto outcomes = RunBatch({job}, options);
+  EXPECT_EQ(outcomes.at(0).status, JobStatus::kBadInput);
+  ASSERT_EQ(outcomes[0].steps.size(), 2u);  // s2 ran beside s0 but is not recorded
+  EXPECT_EQ(outcomes[0].steps[1].message, "step s1 says: exit 2");
+  const std::string stamp = Stamp(job);
+  EXPECT_LT(stamp.find("s0"), stamp.find("s1"));
+}
+
+// A step run in a fork of this process: its output goes to its log, its return value is its
+// exit code, and a failed gate is still only a failed gate.
+TEST(RunBatch, StepsRunInAForkOfThisProcess) {
+  const std::string root = testing::TempDir("runner_fork");
+  BatchJob job = Job(root, "a/m", {0, 1, 0}, root);
+  Records records;
+  BatchRunOptions options = Options("/bin/false", records);
+  options.run_in_fork = [](const std::vector<std::string>& args) {
+    std::cout << "forked " << args.at(0) << "\n";
+    return std::stoi(args.at(1));
+  };
+  const auto outcomes = RunBatch({job}, options);
+  EXPECT_EQ(outcomes.at(0).status, JobStatus::kGateFailed);
+  ASSERT_EQ(outcomes[0].steps.size(), 3u);
+  EXPECT_EQ(outcomes[0].steps[1].message, "forked s1");
+  std::ifstream log(job.folder + "/logs/s2.log");
+  std::string line;
+  std::getline(log, line);
+  EXPECT_EQ(line, "forked s2");
 }
 
 }  // namespace
