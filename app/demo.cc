@@ -8,9 +8,18 @@
 #include "app/command.h"
 #include "app/commands.h"
 #include "app/file_options.h"
+#include "app/heap_reserve.h"
+#include "io/render/draw_plugin.h"
 
 namespace mannequin::app {
 namespace {
+
+// Each step's fork grows its heap once by ~64 MB of address space advised as huge pages
+// (app/heap_reserve.h), so its arrays fault a 2 MB page at a time: the demo's steps fault 4-25 MB
+// each, 14,000 small-page faults in all (~7 us each in the VM). Any size works: a step that
+// needs more extends the heap past it in small pages as before; untouched address space costs
+// nothing.
+constexpr std::uintmax_t kStepHeapReserve = std::uintmax_t{24} << 20;
 
 // Each step's outcome, the fit's RMS, and where the demo's files are.
 void PrintDemo(const DemoResult& r) {
@@ -64,8 +73,11 @@ void AddDemoCommand(CLI::App& root, const std::string& name, int& exit_code) {
       std::vector<char*> argv;
       for (std::string& a : storage) argv.push_back(a.data());
       argv.push_back(nullptr);
+      ReserveHeapForInput(kStepHeapReserve);
       return RunCommandLine(static_cast<int>(storage.size()), argv.data());
     };
+    // The render step's drawing plugin (OpenCV), loaded while calibrate runs on one core.
+    request.warm_up = [] { LoadDrawPlugin(); };
     const DemoResult result = RunDemo(request, StderrLog());
     PrintDemo(result);
     return result.exit_code;

@@ -128,16 +128,34 @@ pid_t ForkProcess(const std::function<int(const std::vector<std::string>&)>& run
   _exit(code);
 }
 
+// A fork may only copy a process with no other thread (one could hold a lock, of malloc's or a
+// stream's, that the child would then wait for forever).
+bool OnlyThread() {
+  std::error_code ec;
+  std::size_t threads = 0;
+  for (auto it = fs::directory_iterator("/proc/self/task", ec); !ec && it != fs::end(it);
+       it.increment(ec)) {
+    ++threads;
+  }
+  return !ec && threads == 1;
+}
+
+// How a job's steps start: forks of this process when `fork`, else `executable`.
+struct StepStarter {
+  bool fork = false;
+  std::function<void()> warm_up;  // BatchRunOptions::warm_up, until it has run
+};
+
 RunningStep StartStep(const BatchJob& job, std::size_t index, const BatchRunOptions& options,
-                      bool fork_steps) {
+                      const StepStarter& starter) {
   const BatchStep& step = job.steps[index];
   RunningStep r;
   r.index = index;
   r.start = std::chrono::steady_clock::now();
   if (!WriteStepFiles(step)) return r;
   const std::string log = (fs::path(JobLogFolder(job)) / (step.name + ".log")).string();
-  r.pid = fork_steps ? ForkProcess(options.run_in_fork, step.args, log)
-                     : SpawnProcess(options.executable, step.args, log);
+  r.pid = starter.fork && OnlyThread() ? ForkProcess(options.run_in_fork, step.args, log)
+                                       : SpawnProcess(options.executable, step.args, log);
   if (r.pid > 0) r.exit_fd = static_cast<int>(syscall(SYS_pidfd_open, r.pid, 0));
   return r;
 }
@@ -197,7 +215,7 @@ void RecordInOrder(const BatchJob& job, std::vector<std::optional<StepOutcome>>&
 // Every step once its prerequisites have finished, at most `parallel_steps` at once, started in
 // plan order; after a step that stops the job, only earlier steps still start.
 JobOutcome RunJob(const BatchJob& job, const BatchRunOptions& options, const std::string& hash,
-                  bool fork_steps) {
+                  StepStarter& starter) {
   JobOutcome outcome;
   outcome.id = job.id;
   outcome.subject = job.subject;
@@ -220,10 +238,18 @@ JobOutcome RunJob(const BatchJob& job, const BatchRunOptions& options, const std
       const auto& before = prerequisites[i];
       if (std::all_of(before.begin(), before.end(), [&](std::size_t p) { return ran[p]; })) {
         started[i] = true;
-        running.push_back(StartStep(job, i, options, fork_steps));
+        running.push_back(StartStep(job, i, options, starter));
       }
     }
     if (running.empty()) break;
+    if (starter.warm_up) {
+      try {
+        starter.warm_up();
+      } catch (const std::exception&) {
+        // Only a head start: the step that needs it does the same and reports what failed.
+      }
+      starter.warm_up = nullptr;
+    }
     const auto [which, exit_code] = WaitForOne(running);
     const RunningStep done = running[which];
     running.erase(running.begin() + static_cast<std::ptrdiff_t>(which));
@@ -336,7 +362,9 @@ std::vector<JobOutcome> RunBatch(const std::vector<BatchJob>& jobs,
   std::atomic<int> done{0};
   std::mutex report_mutex;
   const int threads = std::min<int>(options.parallel_jobs, std::max<std::size_t>(jobs.size(), 1));
-  const bool fork_steps = options.run_in_fork && threads == 1;
+  StepStarter starter;
+  starter.fork = options.run_in_fork && threads == 1;
+  if (starter.fork) starter.warm_up = options.warm_up;
   auto worker = [&] {
     for (std::size_t i = next++; i < jobs.size(); i = next++) {
       const BatchJob& job = jobs[i];
@@ -354,7 +382,7 @@ std::vector<JobOutcome> RunBatch(const std::vector<BatchJob>& jobs,
         outcomes[i] = *previous;
         outcomes[i].skipped = true;
       } else {
-        outcomes[i] = RunJob(job, options, hash, fork_steps);
+        outcomes[i] = RunJob(job, options, hash, starter);
         try {
           if (options.save_record) options.save_record(outcomes[i]);
         } catch (const std::exception& e) {

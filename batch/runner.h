@@ -62,6 +62,10 @@ struct BatchRunOptions {
   // step's arguments and exits with what it returns: the CLI's start-up (loading, relocating,
   // static set-up: ~10 ms of CPU per step) is not repeated. Unset: `executable` is started.
   std::function<int(const std::vector<std::string>& args)> run_in_fork;
+  // With run_in_fork: called once in this process while the first step runs (an idle core),
+  // so that the forks of later steps inherit what it loads (e.g. a plugin). What it throws is
+  // ignored; it must start no thread (then later steps are started, not forked).
+  std::function<void()> warm_up;
 
   void Check() const;
 };

@@ -54,6 +54,7 @@ DemoResult RunDemo(const DemoRequest& request, const WorkflowLog&) {
   run.force = request.force;
   run.parallel_steps = request.parallel_steps;
   run.run_in_fork = request.run_in_fork;
+  run.warm_up = request.warm_up;
   DemoResult result;
   result.summary.tool_version = request.tool_version;
   result.summary.manifest = manifest.path;

@@ -28,6 +28,7 @@ struct DemoRequest {
   // Runs one step's arguments in a fork of this process (BatchRunOptions::run_in_fork); unset:
   // each step starts `executable`.
   std::function<int(const std::vector<std::string>& args)> run_in_fork;
+  std::function<void()> warm_up;  // BatchRunOptions::warm_up (with run_in_fork)
 };
 
 struct DemoResult {

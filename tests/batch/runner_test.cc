@@ -234,5 +234,21 @@ TEST(RunBatch, StepsRunInAForkOfThisProcess) {
   EXPECT_EQ(line, "forked s2");
 }
 
+// What the warm-up loads while the first step runs, the later steps' forks have.
+TEST(RunBatch, LaterForkedStepsInheritTheWarmUp) {
+  static int warm_ups = 0;
+  const std::string root = testing::TempDir("runner_warm_up");
+  BatchJob job = Job(root, "a/m", {0, 0}, root);
+  Records records;
+  BatchRunOptions options = Options("/bin/false", records);
+  options.run_in_fork = [](const std::vector<std::string>& args) {
+    return args.at(0) == "s0" || warm_ups == 1 ? 0 : 3;
+  };
+  options.warm_up = [] { ++warm_ups; };
+  const auto outcomes = RunBatch({job}, options);
+  EXPECT_EQ(outcomes.at(0).status, JobStatus::kOk);
+  EXPECT_EQ(warm_ups, 1);
+}
+
 }  // namespace
 }  // namespace mannequin
