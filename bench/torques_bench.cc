@@ -93,7 +93,10 @@ void BM_TorquesEveryNode1000Frames(benchmark::State& state) {
   }
   SetCounters(state, b);
 }
-BENCHMARK(BM_TorquesEveryNode1000Frames)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TorquesEveryNode1000Frames)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 // Baseline: posing the same nodes at the same 1000 frames (the animation itself).
 void BM_AnimateSameNodes1000Frames(benchmark::State& state) {
@@ -108,7 +111,10 @@ void BM_AnimateSameNodes1000Frames(benchmark::State& state) {
   }
   SetCounters(state, b);
 }
-BENCHMARK(BM_AnimateSameNodes1000Frames)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_AnimateSameNodes1000Frames)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 // Node velocities of the same animation, every frame (twists, then v = v_O + w x r).
 void BM_NodeVelocities1000Frames(benchmark::State& state) {
@@ -124,16 +130,30 @@ void BM_NodeVelocities1000Frames(benchmark::State& state) {
   }
   SetCounters(state, b);
 }
-BENCHMARK(BM_NodeVelocities1000Frames)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_NodeVelocities1000Frames)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
+// Wall time (the target's clock) and, beside it, the CPU of every thread of the process: on a
+// machine shared by other work the wall ratio of two threaded loops is whatever share of the
+// cores each got, the CPU ratio is the work's.
 MANNEQUIN_BASELINE({"torques, a force on each of ~118k nodes x 1000 frames, vs animating them",
-                    "BM_TorquesEveryNode1000Frames/real_time",
-                    "BM_AnimateSameNodes1000Frames/real_time", bench::Clock::kReal, 1.0,
-                    ">= 0.5 (at most 2x the animation)"});
+                    "BM_TorquesEveryNode1000Frames/process_time/real_time",
+                    "BM_AnimateSameNodes1000Frames/process_time/real_time", bench::Clock::kReal,
+                    1.0, ">= 0.5 (at most 2x the animation)"});
+MANNEQUIN_BASELINE({"torques vs animating, by CPU (all threads)",
+                    "BM_TorquesEveryNode1000Frames/process_time/real_time",
+                    "BM_AnimateSameNodes1000Frames/process_time/real_time", bench::Clock::kCpu, 1.0,
+                    "-"});
 MANNEQUIN_BASELINE({"node velocities, ~118k nodes x 1000 frames, vs animating them",
-                    "BM_NodeVelocities1000Frames/real_time",
-                    "BM_AnimateSameNodes1000Frames/real_time", bench::Clock::kReal, 1.0,
-                    ">= 0.67 (at most 1.5x the animation)"});
+                    "BM_NodeVelocities1000Frames/process_time/real_time",
+                    "BM_AnimateSameNodes1000Frames/process_time/real_time", bench::Clock::kReal,
+                    1.0, ">= 0.67 (at most 1.5x the animation)"});
+MANNEQUIN_BASELINE({"node velocities vs animating, by CPU (all threads)",
+                    "BM_NodeVelocities1000Frames/process_time/real_time",
+                    "BM_AnimateSameNodes1000Frames/process_time/real_time", bench::Clock::kCpu, 1.0,
+                    "-"});
 
 }  // namespace
 }  // namespace mannequin

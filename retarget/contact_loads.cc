@@ -3,7 +3,12 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
+
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 
@@ -25,7 +30,76 @@ std::string JointOfDof(const std::string& dof) {
   return dof.substr(0, underscore);
 }
 
+// The forces f[i..) of f[i]'s segment summed into `run`: F (3) and S = sum a_n f_n^T (9,
+// row-major, a_n at a + 3 node); returns the index after the run. Every entry is its own sum
+// in node order, a product then a sum each time (no fused multiply-add), so the two versions
+// below give the same bits.
+using SumRun = std::size_t (*)(const NodalForce* f, std::size_t i, std::size_t n, const double* a,
+                               double* run);
+
+std::size_t SumRunPortable(const NodalForce* f, std::size_t i, std::size_t n, const double* a,
+                           double* run) {
+  const int segment = f[i].segment;
+  double fx = 0, fy = 0, fz = 0, s00 = 0, s01 = 0, s02 = 0, s10 = 0, s11 = 0, s12 = 0, s20 = 0,
+         s21 = 0, s22 = 0;
+  for (; i < n && f[i].segment == segment; ++i) {
+    const double* p = a + 3 * f[i].node;
+    const double x = f[i].force.x(), y = f[i].force.y(), z = f[i].force.z();
+    fx += x;
+    fy += y;
+    fz += z;
+    s00 += p[0] * x, s01 += p[0] * y, s02 += p[0] * z;
+    s10 += p[1] * x, s11 += p[1] * y, s12 += p[1] * z;
+    s20 += p[2] * x, s21 += p[2] * y, s22 += p[2] * z;
+  }
+  const double sums[12] = {fx, fy, fz, s00, s01, s02, s10, s11, s12, s20, s21, s22};
+  std::copy(sums, sums + 12, run);
+  return i;
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// The same sums four lanes at a time (the build's baseline is SSE2: two): a force (x, y, z, -)
+// added to F and, times each of a_n's coordinates, to one row of S. AVX without FMA, chosen at
+// run time.
+__attribute__((target("avx"))) std::size_t SumRunAvx(const NodalForce* f, std::size_t i,
+                                                     std::size_t n, const double* a, double* run) {
+  const int segment = f[i].segment;
+  const __m256i xyz = _mm256_setr_epi64x(-1, -1, -1, 0);
+  __m256d force_sum = _mm256_setzero_pd(), row0 = force_sum, row1 = force_sum, row2 = force_sum;
+  for (; i < n && f[i].segment == segment; ++i) {
+    const double* p = a + 3 * f[i].node;
+    const __m256d force = _mm256_maskload_pd(f[i].force.data(), xyz);
+    force_sum = _mm256_add_pd(force_sum, force);
+    row0 = _mm256_add_pd(row0, _mm256_mul_pd(_mm256_broadcast_sd(p), force));
+    row1 = _mm256_add_pd(row1, _mm256_mul_pd(_mm256_broadcast_sd(p + 1), force));
+    row2 = _mm256_add_pd(row2, _mm256_mul_pd(_mm256_broadcast_sd(p + 2), force));
+  }
+  alignas(32) double lanes[4][4];
+  _mm256_store_pd(lanes[0], force_sum);
+  _mm256_store_pd(lanes[1], row0);
+  _mm256_store_pd(lanes[2], row1);
+  _mm256_store_pd(lanes[3], row2);
+  for (int r = 0; r < 4; ++r) std::copy(lanes[r], lanes[r] + 3, run + 3 * r);
+  return i;
+}
+#endif
+
+bool& PortableSumsForced() {
+  static bool forced = false;
+  return forced;
+}
+
+SumRun ChosenSumRun() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  static const bool has_avx = __builtin_cpu_supports("avx");
+  if (has_avx && !PortableSumsForced()) return SumRunAvx;
+#endif
+  return SumRunPortable;
+}
+
 }  // namespace
+
+void UsePortableContactSums(bool portable) { PortableSumsForced() = portable; }
 
 ContactBody::ContactBody(std::span<const BodySegment> segments, const ControlPointSeries& motion) {
   if (segments.size() != static_cast<std::size_t>(kSegmentCount))
@@ -98,23 +172,12 @@ void ContactBody::GroupWrenchesAboutOrigins(int frame, std::span<const NodalForc
   sums.assign(groups_.size(), {});
   const NodalForce* f = forces.data();
   const std::size_t n = forces.size();
+  const SumRun sum_run = ChosenSumRun();
   for (std::size_t i = 0; i < n;) {
     const int segment = f[i].segment;
-    const double* a = rest_offsets_[segment].data();
-    double fx = 0, fy = 0, fz = 0, s00 = 0, s01 = 0, s02 = 0, s10 = 0, s11 = 0, s12 = 0, s20 = 0,
-           s21 = 0, s22 = 0;
-    for (; i < n && f[i].segment == segment; ++i) {
-      const double* p = a + 3 * f[i].node;
-      const double x = f[i].force.x(), y = f[i].force.y(), z = f[i].force.z();
-      fx += x;
-      fy += y;
-      fz += z;
-      s00 += p[0] * x, s01 += p[0] * y, s02 += p[0] * z;
-      s10 += p[1] * x, s11 += p[1] * y, s12 += p[1] * z;
-      s20 += p[2] * x, s21 += p[2] * y, s22 += p[2] * z;
-    }
+    double run[12];
+    i = sum_run(f, i, n, rest_offsets_[segment].data(), run);
     std::array<double, 12>& sum = sums[segment_group_[segment]];
-    const double run[12] = {fx, fy, fz, s00, s01, s02, s10, s11, s12, s20, s21, s22};
     for (int c = 0; c < 12; ++c) sum[c] += run[c];
   }
   const std::size_t base = static_cast<std::size_t>(frame) * groups_.size();

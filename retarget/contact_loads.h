@@ -97,6 +97,11 @@ class ContactBody {
   std::vector<Eigen::Vector3d> pivots_;  // P1 per frame and group (frame-major)
 };
 
+// GroupWrenchesAboutOrigins sums each run of a segment's forces four doubles at a time where
+// the CPU has AVX, else two; both give the same bits. True: the portable sums everywhere (for
+// the test that compares them; not thread-safe against a running reduction).
+void UsePortableContactSums(bool portable);
+
 // Forces sorted by frame with the [begin, end) index range of every frame, so frames can be
 // processed independently (and in parallel).
 struct ForcesByFrame {

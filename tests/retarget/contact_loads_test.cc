@@ -203,5 +203,40 @@ TEST(ContactForces, FrameOutsideTheMotionIsAnError) {
   EXPECT_THROW(SortForcesByFrame({{-1, 0, 0, Eigen::Vector3d::Zero()}}, 3), Error);
 }
 
+// The reduction's two kernels (four lanes with AVX, two without) give the same bits: random
+// forces in runs of one segment and single ones, in every segment, at two frames.
+TEST(ContactWrenches, VectorisedAndPortableSumsAreTheSameBits) {
+  const DhModel model = FullBody();
+  const std::vector<BodySegment> segments = FixtureSegments();
+  std::vector<double> q(model.DofCount(), 0.1);
+  const DhControlPointResult motion = DhControlPoints(model, HistoryOf(model, {q, q}));
+  const ContactBody body(segments, motion.series);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<NodalForce> forces;
+  for (int k = 0; k < 2; ++k) {
+    for (int s = 0; s < kSegmentCount; ++s) {
+      const int nodes = body.SegmentNodeCount(s);
+      const int count = s % 3 == 0 ? 1 : 40;  // single forces and runs
+      for (int i = 0; i < count; ++i) {
+        forces.push_back(
+            {k, s, (i * 7 + s) % nodes, Eigen::Vector3d(unit(rng), unit(rng), unit(rng)) * 10.0});
+      }
+    }
+  }
+  const ForcesByFrame sorted = SortForcesByFrame(forces, 2);
+  UsePortableContactSums(true);
+  const GroupWrenchSeries portable = ComputeGroupWrenches(body, sorted);
+  UsePortableContactSums(false);
+  const GroupWrenchSeries chosen = ComputeGroupWrenches(body, sorted);
+  ASSERT_EQ(portable.wrenches.size(), chosen.wrenches.size());
+  for (std::size_t i = 0; i < chosen.wrenches.size(); ++i) {
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(portable.wrenches[i].force[c], chosen.wrenches[i].force[c]) << i;
+      EXPECT_EQ(portable.wrenches[i].moment[c], chosen.wrenches[i].moment[c]) << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mannequin
