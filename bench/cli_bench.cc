@@ -48,7 +48,9 @@ void BM_DemoLoadingCodecs(benchmark::State& s) {
 }
 BENCHMARK(BM_Demo)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 BENCHMARK(BM_DemoLoadingCodecs)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
-MANNEQUIN_BASELINE({"`mannequin demo` (6 steps, one process each)",
+// Since session 12 the steps are forks of the demo's process: the baseline's preloaded codecs
+// are loaded once, not per step, so this ratio no longer measures the start-up saved.
+MANNEQUIN_BASELINE({"`mannequin demo` (6 steps, forks of one CLI)",
                     "BM_Demo/iterations:5/real_time", "BM_DemoLoadingCodecs/iterations:5/real_time",
                     Clock::kReal, 1.0, ""});
 
