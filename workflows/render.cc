@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -160,11 +161,20 @@ void RenderMannequin(const RenderRequest& request, const WorkflowLog& log,
 RenderResult RunRender(const RenderRequest& request, const WorkflowLog& log) {
   CheckRequest(request);
   RenderResult result;
+  // The residual chart is read and drawn first, as before (its errors come first); its PNG
+  // (~17 ms of CPU at 1200 x 800) is encoded and written on another thread while the mannequin
+  // renders: the demo's render step ends its critical path. A future of std::async waits in
+  // its destructor, so the chart is written whatever the mannequin's rendering throws.
+  std::future<void> chart_written;
   if (!request.residuals.empty()) {
     const std::string path = ResidualChartPath(request);
     const ResidualChart chart = ReadResidualReport(request.residuals);
-    WritePng(path, RenderResidualChart(chart, request.render.width,
-                                       std::max(request.render.height, 120)));
+    chart_written =
+        std::async(std::launch::async,
+                   [path, image = RenderResidualChart(chart, request.render.width,
+                                                      std::max(request.render.height, 120))] {
+                     WritePng(path, image);
+                   });
     result.written.push_back(path);
   }
   if (!request.torques.empty()) {
@@ -175,6 +185,7 @@ RenderResult RunRender(const RenderRequest& request, const WorkflowLog& log) {
     result.written.push_back(path);
   }
   if (!request.mannequin.empty()) RenderMannequin(request, log, result.written);
+  if (chart_written.valid()) chart_written.get();  // rethrows what writing the chart threw
   return result;
 }
 
