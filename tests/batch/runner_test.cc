@@ -250,5 +250,22 @@ TEST(RunBatch, LaterForkedStepsInheritTheWarmUp) {
   EXPECT_EQ(warm_ups, 1);
 }
 
+// With worker threads (jobs at once) a fork could copy a lock another thread holds: the steps
+// are started from the executable instead.
+TEST(RunBatch, JobsAtOnceStartTheExecutableRatherThanFork) {
+  const std::string root = testing::TempDir("runner_no_fork");
+  const std::string exe = WriteFakeExecutable(root);
+  const std::vector<BatchJob> jobs = {Job(root, "a/m", {0}, root), Job(root, "b/m", {0}, root)};
+  Records records;
+  BatchRunOptions options = Options(exe, records);
+  options.parallel_jobs = 2;
+  options.run_in_fork = [](const std::vector<std::string>&) { return 3; };
+  const auto outcomes = RunBatch(jobs, options);
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    EXPECT_EQ(outcomes.at(j).status, JobStatus::kOk);
+    EXPECT_EQ(Stamp(jobs[j]), "s0 ");  // the fake executable ran
+  }
+}
+
 }  // namespace
 }  // namespace mannequin
