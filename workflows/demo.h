@@ -1,7 +1,9 @@
 // `mannequin demo`: the whole pipeline on the project's fixtures as one batch job (calibrate
 // the full-body DH model to the fixture mannequin, fk the walking history, align, patches,
 // animate to .glb, contact sheet), run as `batch` runs its jobs (workflows/batch.h: resumable,
-// each job's align metrics read back), then the summary as report.json and report.md.
+// each job's align metrics read back), then the summary as report.json and report.md. Unlike
+// batch, steps that share no written file run at once (animate beside render) and, when the
+// caller gives run_in_fork, each step is a fork of this process (batch/runner.h).
 #pragma once
 
 #include <functional>
