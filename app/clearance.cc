@@ -10,18 +10,20 @@
 
 #include "app/command.h"
 #include "app/commands.h"
+#include "app/conventions.h"
 #include "app/file_options.h"
 #include "app/option_flags.h"
 #include "io/cli_values.h"
 #include "retarget/option_fields.h"
 #include "workflows/floor_fields.h"
+#include "workflows/run_switch_fields.h"
 
 namespace mannequin::app {
 
 void AddClearanceCommand(CLI::App& root, const std::string& name, int& exit_code) {
   struct Options {
     ClearanceRequest request;
-    std::string axes = "scan";
+    FrameSelection frames;  // --rest-frame
   };
   const auto [cmd, options] = AddCommand<Options>(
       root, name,
@@ -39,22 +41,17 @@ void AddClearanceCommand(CLI::App& root, const std::string& name, int& exit_code
                   "Penalty contact forces to write (docs/contact.md section 3, for torques)");
   cmd->add_option("--patches", r.patches, "Directory of patch .seg files (inside-ness)")
       ->check(ExistingDirectoryCheck());
-  cmd->add_option("--axes", options->axes,
-                  "The cache's axes: scan (animate's outputs), gltf (+Y up) or blender (+Z up, "
-                  "scripts/blender/mannequin_scene.py)")
-      ->check(CLI::IsMember({"scan", "gltf", "blender"}))
-      ->capture_default_str();
+  AddOptionFlag(cmd, ClearanceRunFields(), "axes", r,
+                ShowingDefault(" (scan: animate's outputs; gltf: +Y up; blender: +Z up, "
+                               "scripts/blender/mannequin_scene.py)"));
   AddOptionFlag(cmd, FloorFields<ClearanceRequest>(), "floor", r,
                 ShowingDefault(" (the body's floor as animate --floor put it)"));
   AddOptionFlag(cmd, ClearanceOptionFields(), "contact_distance", r.clearance, ShowingDefault());
   AddOptionFlag(cmd, ClearanceOptionFields(), "stiffness", r.clearance, ShowingDefault());
-  cmd->add_option("--rest-frame", r.rest_frame,
-                  "Data frame the mannequin is posed in (as given to animate)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  AddRestFrameFlag(cmd, options->frames, "0; as given to animate");
   OnRun(cmd, options, exit_code, [](Options& o) {
     ClearanceRequest& request = o.request;
-    request.axes = ParseGarmentAxes(o.axes);
+    request.rest_frame = o.frames.RestFrame().value_or(request.rest_frame);
     const ClearanceResult result = RunClearance(request, StderrLog());
     int worst = 0;
     double deepest = 0.0;

@@ -9,7 +9,9 @@
 #include "app/commands.h"
 #include "app/file_options.h"
 #include "app/heap_reserve.h"
+#include "app/option_flags.h"
 #include "io/render/draw_plugin.h"
+#include "workflows/run_switch_fields.h"
 
 namespace mannequin::app {
 namespace {
@@ -62,7 +64,7 @@ void AddDemoCommand(CLI::App& root, const std::string& name, int& exit_code) {
   cmd->add_option("--fixtures", options->fixtures, "The project's fixtures folder")
       ->capture_default_str()
       ->check(ExistingDirectoryCheck());
-  cmd->add_flag("--force", options->force, "Rerun every step even when its inputs are unchanged");
+  AddOptionFlag(cmd, ForceFields<DemoRequest>(), "force", *options, {" (every step)"});
   OnRun(cmd, options, exit_code, [](DemoRequest& request) {
     request.executable = std::filesystem::read_symlink("/proc/self/exe").string();
     request.tool_version = MANNEQUIN_VERSION;

@@ -6,11 +6,13 @@
 // table answers its own --help is CliStartup's.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "batch/cli_flags.h"
@@ -26,11 +28,18 @@
 #include "tests/support/test_support.h"
 #include "workflows/align.h"
 #include "workflows/animate.h"
+#include "workflows/animate_fields.h"
 #include "workflows/clearance.h"
+#include "workflows/control_point_fields.h"
+#include "workflows/demo.h"
 #include "workflows/floor_fields.h"
+#include "workflows/frame_fields.h"
 #include "workflows/landmarks.h"
+#include "workflows/patches.h"
 #include "workflows/render.h"
+#include "workflows/render_fields.h"
 #include "workflows/retarget.h"
+#include "workflows/run_switch_fields.h"
 #include "workflows/segment.h"
 
 namespace mannequin {
@@ -92,7 +101,9 @@ void Bind(std::vector<Bound>& bound, const OptionRegistry<Options>& fields,
     const auto& field = fields.Get(name);
     std::string value = show_default ? field.ValueText(Options{}) : "";
     if (!value.empty() && field.kind == OptionKind::kLength) value += "m";
-    bound.push_back({name, field.Flag(), field.HelpText(), value});
+    // "-j,--jobs": the long name, as --help lists it.
+    const std::string flag = field.Flag();
+    bound.push_back({name, flag.substr(flag.rfind(',') + 1), field.HelpText(), value});
   }
 }
 
@@ -129,18 +140,21 @@ TEST(CommandFlags, RenderAndAnimateAreTheRegistrys) {
   Bind(render, AnimationOptionFields(), {"stride"}, true);
   Bind(render, NodeRateOptionFields(), {"fps"}, false);
   Bind(render, FloorFields<RenderRequest>(), {"floor"}, true);
-  ExpectFlagsAreTheRegistrys(
-      "render", render,
-      {"--mannequin", "--data", "--frames", "--frame", "--rest-frame", "--sheet", "--out",
-       "--patches", "--targets", "--video", "--residuals", "--torques"});
+  Bind(render, FrameSelectionFields(), {"frames", "frame", "rest_frame"}, false);
+  Bind(render, RenderSwitchFields(), {"sheet"}, false);
+  ExpectFlagsAreTheRegistrys("render", render,
+                             {"--mannequin", "--data", "--out", "--patches", "--targets", "--video",
+                              "--residuals", "--torques"});
   std::vector<Bound> animate;
   Bind(animate, AnimationExportOptionFields(), {"format", "layout"}, true);
   Bind(animate, AnimationOptionFields(), {"stride"}, false);
   Bind(animate, NodeRateOptionFields(), {"fps", "accelerations"}, false);
   Bind(animate, FloorFields<AnimateRequest>(), {"floor"}, true);
-  ExpectFlagsAreTheRegistrys("animate", animate,
-                             {"--mannequin", "--control", "--data", "--out", "--frames", "--frame",
-                              "--rest-frame", "--blender-script", "--patches", "--velocities"});
+  Bind(animate, FrameSelectionFields(), {"frames", "frame", "rest_frame"}, false);
+  Bind(animate, AnimateSwitchFields(), {"velocities"}, false);
+  ExpectFlagsAreTheRegistrys(
+      "animate", animate,
+      {"--mannequin", "--control", "--data", "--out", "--blender-script", "--patches"});
 }
 
 TEST(CommandFlags, FittingCommandsAreTheRegistrys) {
@@ -149,25 +163,29 @@ TEST(CommandFlags, FittingCommandsAreTheRegistrys) {
   Bind(calibrate, LinkLengthOptionFields(), {"loss", "fixed_origin", "neutral"}, false);
   Bind(calibrate, LinkLengthOptionFields(), {"loss_scale"}, true);
   Bind(calibrate, QualityGateFields(), {"max_rms", "max_error"}, false);
-  ExpectFlagsAreTheRegistrys("calibrate", calibrate,
-                             {"--model", "--mannequin", "--targets", "--map", "--frames",
-                              "--motion-frames", "--out", "--report", "--markdown"});
+  Bind(calibrate, FrameSelectionFields(), {"frames"}, false);
+  Bind(calibrate, CalibrateRunFields(), {"motion_frames"}, true);
+  ExpectFlagsAreTheRegistrys(
+      "calibrate", calibrate,
+      {"--model", "--mannequin", "--targets", "--map", "--out", "--report", "--markdown"});
   std::vector<Bound> align;
   Bind(align, AlignOptionFields(), {"scale_segments", "floor_height", "loss", "loss_scale"}, false);
   Bind(align, QualityGateFields(), {"max_rms", "max_error"}, false);
+  Bind(align, FrameSelectionFields(), {"frame"}, false);
   ExpectFlagsAreTheRegistrys("align", align,
                              {"--mannequin", "--map", "--targets", "--out", "--report", "--junit",
-                              "--markdown", "--frame", "--no-scale", "--config"});
+                              "--markdown", "--no-scale", "--config"});
   std::vector<Bound> ik;
   Bind(ik, IkOptionFields(), {"loss", "loss_scale"}, true);
   Bind(ik, QualityGateFields(), {"max_rms", "max_error"}, false);
-  ExpectFlagsAreTheRegistrys(
-      "ik", ik, {"--model", "--targets", "--map", "--frames", "--frame", "--out", "--report"});
+  Bind(ik, FrameSelectionFields(), {"frames", "frame"}, false);
+  ExpectFlagsAreTheRegistrys("ik", ik, {"--model", "--targets", "--map", "--out", "--report"});
   std::vector<Bound> retarget;
   Bind(retarget, RetargetOptionFields(), {"feet"}, true);
-  ExpectFlagsAreTheRegistrys("retarget", retarget,
-                             {"--mocap", "--map", "--mannequin", "--model", "--out", "--frames",
-                              "--frame", "--angles", "--source-model"});
+  Bind(retarget, FrameSelectionFields(), {"frames", "frame"}, false);
+  ExpectFlagsAreTheRegistrys(
+      "retarget", retarget,
+      {"--mocap", "--map", "--mannequin", "--model", "--out", "--angles", "--source-model"});
 }
 
 TEST(CommandFlags, BodyCommandsAreTheRegistrys) {
@@ -190,24 +208,33 @@ TEST(CommandFlags, BodyCommandsAreTheRegistrys) {
         "skin_tolerance"},
        true);
   Bind(patches, PatchOptionFields(), {"no_skin_fit", "no_placement", "wrists_and_ankles"}, false);
-  ExpectFlagsAreTheRegistrys("patches", patches,
-                             {"--mannequin", "--out", "--report", "--data", "--frames", "--frame",
-                              "--rest-frame", "--stride", "--json"});
+  Bind(patches, FrameSelectionFields(), {"frames", "frame", "rest_frame"}, false);
+  Bind(patches, AnimationOptionFields(), {"stride"}, true);
+  Bind(patches, JsonOutputFields(), {"json"}, false);
+  ExpectFlagsAreTheRegistrys("patches", patches, {"--mannequin", "--out", "--report", "--data"});
   // centroids binds no options struct (its --group is the segment files' reader's).
-  ExpectFlagsAreTheRegistrys("centroids", {}, {"--json", "--group"});
+  std::vector<Bound> centroids;
+  Bind(centroids, JsonOutputFields(), {"json"}, false);
+  ExpectFlagsAreTheRegistrys("centroids", centroids, {"--group"});
 }
 
 TEST(CommandFlags, MotionAndContactCommandsAreTheRegistrys) {
   std::vector<Bound> mocap;
   Bind(mocap, MocapReadOptionFields(), {"units", "rate_hz"}, true);
-  ExpectFlagsAreTheRegistrys("control-points", mocap,
-                             {"--from", "--input", "--mocap", "--map", "--gaps", "--frames",
-                              "--frame", "--stride", "--model", "--angles", "--out"});
-  ExpectFlagsAreTheRegistrys("inspect", mocap, {"--json", "--frames", "--frame", "--map"});
+  Bind(mocap, FrameSelectionFields(), {"frames", "frame"}, false);
+  std::vector<Bound> control_points = mocap;
+  Bind(mocap, JsonOutputFields(), {"json"}, false);
+  ExpectFlagsAreTheRegistrys("inspect", mocap, {"--map"});
+  Bind(control_points, ControlPointSwitchFields(), {"from"}, false);
+  Bind(control_points, ControlPointSwitchFields(), {"gaps"}, true);
+  Bind(control_points, AnimationOptionFields(), {"stride"}, true);
+  ExpectFlagsAreTheRegistrys("control-points", control_points,
+                             {"--input", "--mocap", "--map", "--model", "--angles", "--out"});
   std::vector<Bound> fk;
   Bind(fk, DhControlPointOptionFields(), {"axes", "stride"}, true);
-  ExpectFlagsAreTheRegistrys("fk", fk,
-                             {"--model", "--angles", "--out", "--json", "--frames", "--frame"});
+  Bind(fk, FrameSelectionFields(), {"frames", "frame"}, false);
+  Bind(fk, JsonOutputFields(), {"json"}, false);
+  ExpectFlagsAreTheRegistrys("fk", fk, {"--model", "--angles", "--out"});
   std::vector<Bound> torques;
   Bind(torques, ContactTorqueOptionFields(), {"fps"}, true);
   ExpectFlagsAreTheRegistrys(
@@ -216,12 +243,21 @@ TEST(CommandFlags, MotionAndContactCommandsAreTheRegistrys) {
   std::vector<Bound> clearance;
   Bind(clearance, ClearanceOptionFields(), {"contact_distance", "stiffness"}, true);
   Bind(clearance, FloorFields<ClearanceRequest>(), {"floor"}, true);
-  ExpectFlagsAreTheRegistrys("clearance", clearance,
-                             {"--mannequin", "--data", "--garment", "--garment-mesh", "--out",
-                              "--forces", "--patches", "--axes", "--rest-frame"});
-  ExpectFlagsAreTheRegistrys("demo", {}, {"--out", "--fixtures", "--force"});
+  Bind(clearance, FrameSelectionFields(), {"rest_frame"}, false);
+  Bind(clearance, ClearanceRunFields(), {"axes"}, true);
   ExpectFlagsAreTheRegistrys(
-      "batch", {}, {"--jobs", "--shard", "--force", "--summary", "--markdown", "--junit"});
+      "clearance", clearance,
+      {"--mannequin", "--data", "--garment", "--garment-mesh", "--out", "--forces", "--patches"});
+  std::vector<Bound> demo;
+  Bind(demo, ForceFields<DemoRequest>(), {"force"}, false);
+  ExpectFlagsAreTheRegistrys("demo", demo, {"--out", "--fixtures"});
+  std::vector<Bound> batch;
+  Bind(batch, BatchRunFields(), {"jobs"}, false);
+  // The default shown is the machine's cores (app/batch.cc sets it before binding).
+  batch.back().default_text = std::to_string(std::max(1u, std::thread::hardware_concurrency()));
+  Bind(batch, BatchShardFields(), {"shard"}, false);
+  Bind(batch, ForceFields<BatchRequest>(), {"force"}, false);
+  ExpectFlagsAreTheRegistrys("batch", batch, {"--summary", "--markdown", "--junit"});
 }
 
 // The requests' defaults are the registered structs' (what --help shows is what runs).
@@ -229,6 +265,8 @@ TEST(CommandFlags, RequestDefaultsAreTheRegisteredStructs) {
   EXPECT_EQ(AnimateRequest{}.format, AnimationExportOptions{}.format);
   EXPECT_EQ(AnimateRequest{}.layout, AnimationExportOptions{}.gltf_layout);
   EXPECT_EQ(RenderRequest{}.stride, AnimationOptions{}.stride);
+  EXPECT_EQ(PatchesRequest{}.stride, AnimationOptions{}.stride);
+  EXPECT_EQ(ControlPointsRequest{}.stride, AnimationOptions{}.stride);
   EXPECT_EQ(RenderRequest{}.render.width, RenderOptions{}.width);
   // The batch planner passes animate's registered flags.
   EXPECT_EQ(AnimationExportOptionFields().Get("format").Flag(), cli::kFormat);
@@ -266,6 +304,15 @@ void ExpectDefaultsPassTheirChecks(const OptionRegistry<Options>& fields) {
                                         : field.optional_number(options).value_or(1.0);
     EXPECT_EQ(field.check(value), std::nullopt) << field.name << " = " << value;
   }
+}
+
+// The request-level switches' checks take their defaults (rest_frame's -1 is "not given").
+TEST(CommandFlags, SwitchRegistrationsAcceptTheirDefaults) {
+  ExpectDefaultsPassTheirChecks(RenderSwitchFields());
+  ExpectDefaultsPassTheirChecks(CalibrateRunFields());
+  ExpectDefaultsPassTheirChecks(BatchRunFields());
+  EXPECT_EQ(ControlPointSwitchFields().Get("gaps").check_text("fail"), std::nullopt);
+  EXPECT_EQ(FrameSelectionFields().Get("rest_frame").check(-1), "frames count from 0, found -1");
 }
 
 TEST(CommandFlags, NewRegistrationsAcceptTheirDefaults) {
