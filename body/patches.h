@@ -193,8 +193,16 @@ constexpr double kPatchGridReachPerTolerance = 1.5;
 // reaches the tolerance); a sphere then takes the smallest limit, an ellipsoid the largest volume
 // whose extent stays within every limit found (the limits of its new node directions added until
 // all hold). A semi-axis is not shrunk below 1 mm.
+// An ellipsoid's rounds (`through_binding_frames`, issue 27: the frames that matter): the first
+// directions (the sized patch's nodes) are walked through every frame and the frames that bind
+// them are kept; later rounds' directions are walked through the kept frames alone, and the
+// ellipsoid they settle on is checked along each of its nodes through every frame (a shortfall
+// keeps its binding frame and the rounds go on). The ellipsoid returned meets every frame along
+// its own nodes' directions as the whole walk's does; false walks every direction through every
+// frame (the tests' reference).
 void FitUnderSkinThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
-                               const GroupMotion& motion, double tolerance, int resolution);
+                               const GroupMotion& motion, double tolerance, int resolution,
+                               bool through_binding_frames = true);
 
 // A patch as a solid, posed: p is inside when |semi^-1 world_from_patch^T (p - centre)| <= 1.
 struct PlacedEllipsoid {
@@ -247,10 +255,14 @@ GapFill MeasureGapFill(int joint, const JointEdge& edge, const Eigen::Vector3d& 
 // grown by twice its move, is fitted under the skin and scored by MeasureGapFill on a few
 // evenly spaced frames; the one filling most of the gap (then the largest) is fitted on every
 // frame. Sets `gap_fill`. Frame kept; the every-frame under-the-skin rule is that of
-// FitUnderSkinThroughMotion.
+// FitUnderSkinThroughMotion. With `give_up_losing_spheres`, a sphere candidate's fit stops as
+// soon as the limits it has found show it can no longer beat a candidate scored before it (its
+// radius is at most the smallest limit, and a smaller sphere covers no more of the gap): the
+// same choice, for less work; false fits every candidate whole (the tests' reference).
 void PlaceThroughMotion(JointPatch& patch, const std::vector<PatchCarrier>& carriers,
                         const JointEdge& edge, const Eigen::Vector3d& proximal_out,
-                        const GroupMotion& motion, double tolerance, int resolution);
+                        const GroupMotion& motion, double tolerance, int resolution,
+                        bool give_up_losing_spheres = true);
 
 // All patches of the mannequin, in kJoints order (per joint the proximal group's copy first).
 // `joint_centres` (scan frame, kJoints order; e.g. the joint control points of the first step
