@@ -1,9 +1,12 @@
 // `mannequin demo`: the whole pipeline on the project's fixtures as one batch job (calibrate
 // the full-body DH model to the fixture mannequin, fk the walking history, align, patches,
 // animate to .glb, contact sheet), run as `batch` runs its jobs (workflows/batch.h: resumable,
-// each job's align metrics read back), then the summary as report.json and report.md.
+// each job's align metrics read back), then the summary as report.json and report.md. Unlike
+// batch, steps that share no written file run at once (animate beside render) and, when the
+// caller gives run_in_fork, each step is a fork of this process (batch/runner.h).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,6 +26,11 @@ struct DemoRequest {
   std::string executable;        // the mannequin binary each step runs
   std::string tool_version;      // part of the job hash and of the summary
   bool force = false;            // rerun every step even when its inputs are unchanged
+  int parallel_steps = 2;        // steps run at once when neither reads what the other writes
+  // Runs one step's arguments in a fork of this process (BatchRunOptions::run_in_fork); unset:
+  // each step starts `executable`.
+  std::function<int(const std::vector<std::string>& args)> run_in_fork;
+  std::function<void()> warm_up;  // BatchRunOptions::warm_up (with run_in_fork)
 };
 
 struct DemoResult {
