@@ -10,6 +10,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -245,6 +246,33 @@ class OptionRegistry {
     f.choose = std::move(choose);
     f.chosen = std::move(chosen);
     return *this;
+  }
+  // A choice among named values of one member: each name spelled once, beside its value
+  // (`{{"auto", FloorMode::kAuto}, {"keep", FloorMode::kKeep}}`); the value shown is the
+  // name of the member's value.
+  template <typename Value>
+  OptionRegistry& NamedChoice(std::string name, std::string help,
+                              std::vector<std::pair<std::string, Value>> named,
+                              std::function<Value&(Options&)> ref) {
+    std::vector<std::string> names;
+    for (const auto& entry : named) names.push_back(entry.first);
+    auto table =
+        std::make_shared<const std::vector<std::pair<std::string, Value>>>(std::move(named));
+    return Choice(
+        std::move(name), std::move(help), std::move(names),
+        [table, ref](Options& o, std::string_view text) {
+          for (const auto& [n, value] : *table) {
+            if (n != text) continue;
+            ref(o) = value;
+            return true;
+          }
+          return false;
+        },
+        [table, ref](Options& o) {
+          for (const auto& [n, value] : *table)
+            if (ref(o) == value) return n;
+          return std::string();
+        });
   }
   OptionRegistry& Text(std::string name, std::string help,
                        std::function<std::string&(Options&)> ref) {

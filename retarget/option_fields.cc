@@ -16,6 +16,14 @@ std::optional<std::string> Positive(double x) {
   return std::nullopt;
 }
 
+// "Use every K-th frame": the animator's stride and fk's, one registration.
+template <typename Options>
+void RegisterStride(OptionRegistry<Options>& r) {
+  r.Integer(
+      "stride", "Use every K-th frame", [](Options& o) -> int& { return o.stride; },
+      WholeAtLeastOne);
+}
+
 }  // namespace
 
 // The values' checks are the structs' Check()s, run by the workflows.
@@ -46,9 +54,7 @@ const OptionRegistry<ClearanceOptions>& ClearanceOptionFields() {
 const OptionRegistry<AnimationOptions>& AnimationOptionFields() {
   static const OptionRegistry<AnimationOptions> fields = [] {
     OptionRegistry<AnimationOptions> r;
-    r.Integer(
-        "stride", "Use every K-th frame", [](AnimationOptions& o) -> int& { return o.stride; },
-        WholeAtLeastOne);
+    RegisterStride(r);
     return r;
   }();
   return fields;
@@ -71,18 +77,11 @@ const OptionRegistry<NodeRateOptions>& NodeRateOptionFields() {
 const OptionRegistry<DhControlPointOptions>& DhControlPointOptionFields() {
   static const OptionRegistry<DhControlPointOptions> fields = [] {
     OptionRegistry<DhControlPointOptions> r;
-    r.Choice(
-         "axes", "Axes of the control points (scan: SPEC 2; model: the DH model's own axes)",
-         {"scan", "model"},
-         [](DhControlPointOptions& o, std::string_view name) {
-           if (name != "scan" && name != "model") return false;
-           o.scan_axes = name == "scan";
-           return true;
-         },
-         [](DhControlPointOptions& o) { return std::string(o.scan_axes ? "scan" : "model"); })
-        .Integer(
-            "stride", "Use every K-th frame",
-            [](DhControlPointOptions& o) -> int& { return o.stride; }, WholeAtLeastOne);
+    r.NamedChoice<bool>("axes",
+                        "Axes of the control points (scan: SPEC 2; model: the DH model's own axes)",
+                        {{"scan", true}, {"model", false}},
+                        [](DhControlPointOptions& o) -> bool& { return o.scan_axes; });
+    RegisterStride(r);
     return r;
   }();
   return fields;

@@ -35,16 +35,9 @@ std::optional<std::string> GapPolicyProblem(std::string_view text) {
 const OptionRegistry<ControlPointSwitches>& ControlPointSwitchFields() {
   static const OptionRegistry<ControlPointSwitches> fields = [] {
     OptionRegistry<ControlPointSwitches> r;
-    r.Choice(
-         "from", "Source", {"mocap", "dh"},
-         [](ControlPointSwitches& s, std::string_view name) {
-           if (name != "mocap" && name != "dh") return false;
-           s.from = name == "dh" ? ControlPointSource::kDh : ControlPointSource::kMocap;
-           return true;
-         },
-         [](ControlPointSwitches& s) {
-           return std::string(s.from == ControlPointSource::kDh ? "dh" : "mocap");
-         })
+    r.NamedChoice<ControlPointSource>(
+         "from", "Source", {{"mocap", ControlPointSource::kMocap}, {"dh", ControlPointSource::kDh}},
+         [](ControlPointSwitches& s) -> ControlPointSource& { return s.from; })
         .Text("gaps",
               "mocap: missing points: fail (name them), fill:N (cubic, gaps <= N frames) or drop "
               "(skip frames)",

@@ -14,18 +14,13 @@ namespace mannequin {
 
 template <typename Request>
 void RegisterFloorField(OptionRegistry<Request>& r) {
-  r.Choice(
+  r.template NamedChoice<FloorMode>(
       "floor",
       "Where the motion stands (auto: on the ground, z = 0 and glTF y = 0, at the capture's "
       "floor from the data's sidecar, else at the lowest sole over the motion; keep: at the "
       "data's heights)",
-      {"auto", "keep"},
-      [](Request& q, std::string_view name) {
-        if (name != "auto" && name != "keep") return false;
-        q.floor = name == "auto" ? FloorMode::kAuto : FloorMode::kKeep;
-        return true;
-      },
-      [](Request& q) { return std::string(q.floor == FloorMode::kAuto ? "auto" : "keep"); });
+      {{"auto", FloorMode::kAuto}, {"keep", FloorMode::kKeep}},
+      [](Request& q) -> FloorMode& { return q.floor; });
 }
 
 // A request's registry of the floor field alone, built once.

@@ -6,17 +6,12 @@ namespace mannequin {
 const OptionRegistry<RetargetOptions>& RetargetOptionFields() {
   static const OptionRegistry<RetargetOptions> fields = [] {
     OptionRegistry<RetargetOptions> r;
-    r.Choice(
+    r.NamedChoice<bool>(
         "feet",
         "What the feet do (planted: held on the floor where the motion's are planted; free: the "
         "motion's angles as they are)",
-        {"planted", "free"},
-        [](RetargetOptions& o, std::string_view name) {
-          if (name != "planted" && name != "free") return false;
-          o.plant_feet = name == "planted";
-          return true;
-        },
-        [](RetargetOptions& o) { return std::string(o.plant_feet ? "planted" : "free"); });
+        {{"planted", true}, {"free", false}},
+        [](RetargetOptions& o) -> bool& { return o.plant_feet; });
     return r;
   }();
   return fields;

@@ -24,12 +24,6 @@ bool ChooseFormat(AnimationExportOptions& o, std::string_view name) {
   return false;
 }
 
-bool ChooseLayout(AnimationExportOptions& o, std::string_view name) {
-  if (name != "parts" && name != "skinned") return false;
-  o.gltf_layout = name == "skinned" ? GltfLayout::kSkinned : GltfLayout::kNodePerPart;
-  return true;
-}
-
 }  // namespace
 
 std::string AnimationFormatName(AnimationFormat format) {
@@ -48,11 +42,11 @@ const OptionRegistry<AnimationExportOptions>& AnimationExportOptionFields() {
              "NNNN the data frame; gltf, also glb: one .glb)",
              formats, ChooseFormat,
              [](AnimationExportOptions& o) { return AnimationFormatName(o.format); })
-        .Choice("layout",
-                "gltf: a node per part (parts) or one skinned mesh, a joint per group (skinned)",
-                {"parts", "skinned"}, ChooseLayout, [](AnimationExportOptions& o) {
-                  return std::string(o.gltf_layout == GltfLayout::kSkinned ? "skinned" : "parts");
-                });
+        .NamedChoice<GltfLayout>(
+            "layout",
+            "gltf: a node per part (parts) or one skinned mesh, a joint per group (skinned)",
+            {{"parts", GltfLayout::kNodePerPart}, {"skinned", GltfLayout::kSkinned}},
+            [](AnimationExportOptions& o) -> GltfLayout& { return o.gltf_layout; });
     return r;
   }();
   return fields;
