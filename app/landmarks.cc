@@ -4,11 +4,13 @@
 
 #include <iostream>
 #include <optional>
+#include <string>
 
 #include "app/command.h"
 #include "app/commands.h"
 #include "app/file_options.h"
 #include "app/option_flags.h"
+#include "io/mesh/load_mesh.h"
 
 namespace mannequin::app {
 
@@ -18,7 +20,7 @@ void AddLandmarksCommand(CLI::App& root, const std::string& name, int& exit_code
       "Estimate the 14 joint centres of a standing T- or A-pose body mesh from its shape and "
       "write them as a landmarks .yaml (for `segment --landmarks`)");
   AddRequiredFile(cmd, "--mesh", request->mesh,
-                  "Body mesh (.obj, .ply, .glb, .gltf, .fbx, .dae, .zae; a skin is not used)");
+                  "Body mesh (" + std::string(kBodyMeshExtensions) + "; a skin is not used)");
   const auto& fields = LandmarksOptionFields();
   LandmarksRequest& r = *request;
   AddOptionFlag(cmd, fields, "group", r);

@@ -4,6 +4,7 @@
 
 #include <iostream>
 #include <optional>
+#include <string>
 
 #include "app/command.h"
 #include "app/commands.h"
@@ -11,6 +12,7 @@
 #include "app/option_flags.h"
 #include "batch/cli_flags.h"
 #include "io/cli_values.h"
+#include "io/mesh/load_mesh.h"
 #include "workflows/body_in_scan.h"
 
 namespace mannequin::app {
@@ -21,7 +23,7 @@ void AddSegmentCommand(CLI::App& root, const std::string& name, int& exit_code) 
       root, name,
       "Cut a whole-body mesh into the 15 segment files (SPEC 6.7), posed to neutral first");
   SegmentRequest& r = *options;
-  AddRequiredFile(cmd, cli::kMesh, r.mesh, "Body mesh (.obj, .ply, .glb, .gltf, .fbx, .dae, .zae)");
+  AddRequiredFile(cmd, cli::kMesh, r.mesh, "Body mesh (" + std::string(kBodyMeshExtensions) + ")");
   const auto& fields = SegmentOptionFields();
   AddOptionFlag(cmd, fields, "group", r);
   AddOptionFlag(cmd, fields, "part", r,

@@ -17,7 +17,7 @@
 namespace mannequin {
 
 struct LandmarksRequest {
-  std::string mesh;              // body mesh (.obj, .ply, .glb, .gltf, .fbx, .dae, .zae)
+  std::string mesh;              // body mesh (io/mesh/load_mesh.h kBodyMeshExtensions)
   std::string group;             // OBJ: only this g/o group ("" all)
   std::string part;              // glTF: only the mesh nodes of this name ("" all)
   FrameFlags frame;              // --units/--up/--front, empty when not given

@@ -10,12 +10,17 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "body/mesh.h"
 #include "io/mesh/skinned_mesh.h"
 
 namespace mannequin {
+
+// The body mesh files LoadMeshFile reads, as a --mesh flag's help lists them.
+inline constexpr std::string_view kBodyMeshExtensions =
+    ".obj, .ply, .glb, .gltf, .stl, .off, .3mf, .fbx, .dae, .zae";
 
 struct MeshLoadOptions {
   std::string group;  // OBJ: read only this `g`/`o` group; empty reads every polygon

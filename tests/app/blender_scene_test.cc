@@ -39,7 +39,9 @@ constexpr const char* kNoBlender =
     "installs it with MANNEQUIN_SETUP_BLENDER=1)";
 
 std::string SceneScript() {
-  return std::string(MANNEQUIN_SOURCE_DIR) + "/scripts/blender/mannequin_scene.py";
+  // A path, not std::string(...) + "...": GCC 12's false -Warray-bounds on the inlined append.
+  return (std::filesystem::path(MANNEQUIN_SOURCE_DIR) / "scripts/blender/mannequin_scene.py")
+      .string();
 }
 
 // The fixture mannequin's DH walk, frames 0..4 (100 Hz), as dir/walk.dat and dir/walk.glb.
