@@ -564,6 +564,17 @@ inline bool AllFinite(const Vector3d& inverse) {
   return std::isfinite(inverse[0]) && std::isfinite(inverse[1]) && std::isfinite(inverse[2]);
 }
 
+// Whether the segment reaches the box [lo, hi]: FiniteSegmentReaches where it applies (`finite`,
+// AllFinite of the inverse direction, decided once per segment), else SegmentReaches.
+inline __attribute__((always_inline)) bool BoxReached(const Vector3d& origin,
+                                                      const Vector3d& direction,
+                                                      const Vector3d& inverse, bool finite,
+                                                      double t_max, const Vector3d& lo,
+                                                      const Vector3d& hi) {
+  return finite ? FiniteSegmentReaches(origin, inverse, t_max, lo, hi)
+                : SegmentReaches(origin, direction, inverse, t_max, lo, hi);
+}
+
 // The crossings found (face index in the solid, crossing) in the order RayCrossings gives them:
 // the faces' own order first, so that sorting by t treats ties as it does there.
 void SortedCrossings(std::vector<std::pair<int, SurfaceCrossing>>& found,
@@ -590,9 +601,7 @@ void SurfaceIndex::Crossings(const Vector3d& origin, const Vector3d& direction, 
     stack[top++] = 0;
     while (top > 0) {
       const Node& node = nodes_[stack[--top]];
-      if (finite
-              ? !FiniteSegmentReaches(origin, inverse, t_max, node.box.min(), node.box.max())
-              : !SegmentReaches(origin, direction, inverse, t_max, node.box.min(), node.box.max()))
+      if (!BoxReached(origin, direction, inverse, finite, t_max, node.box.min(), node.box.max()))
         continue;
       if (node.left >= 0) {
         stack[top++] = node.left;
@@ -625,9 +634,7 @@ void SurfaceIndex::FacesNearSegment(const Vector3d& origin, const Vector3d& dire
   while (top > 0) {
     const Node& node = nodes_[stack[--top]];
     const Vector3d lo = node.box.min() - grow, hi = node.box.max() + grow;
-    if (finite ? !FiniteSegmentReaches(origin, inverse, t_max, lo, hi)
-               : !SegmentReaches(origin, direction, inverse, t_max, lo, hi))
-      continue;
+    if (!BoxReached(origin, direction, inverse, finite, t_max, lo, hi)) continue;
     if (node.left >= 0) {
       stack[top++] = node.right;
       stack[top++] = node.left;
